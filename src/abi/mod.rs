@@ -1,0 +1,9 @@
+//! The C vocabulary: scalar types and enumerants, exactly as the system
+//! headers spell them. cbindgen writes `include/GL/*.h` from these files and
+//! from the `extern "C"` functions in [`crate::ffi`].
+
+pub mod gl;
+pub mod glu;
+pub mod glut;
+pub mod osmesa;
+pub mod types;

@@ -1,0 +1,2 @@
+//! The `softgl` command-line tool.
+fn main() {}

@@ -1,0 +1,1 @@
+//! Image comparison: per-pixel metrics between two renderings.

@@ -1,0 +1,1 @@
+//! The GLUT entry points.

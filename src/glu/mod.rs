@@ -1,0 +1,1 @@
+//! GLU: viewing and projection helpers over the GL.

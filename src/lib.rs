@@ -1,0 +1,17 @@
+//! softgl: legacy OpenGL 1.x (GL, GLU, a headless GLUT and the OSMesa API)
+//! over a software rasterizer, exported with the C names and types of the
+//! real headers.
+//!
+//! The module map follows the data: a C call enters [`ffi`], changes state in
+//! [`gl`] (or feeds a vertex to the primitive being assembled); the stages in
+//! [`pipeline`] transform, light, clip and rasterize it into the
+//! [`framebuffer`]. [`glu`] and [`glut`] are clients of the GL above it.
+
+pub mod abi;
+pub mod compare;
+pub mod ffi;
+pub mod framebuffer;
+pub mod gl;
+pub mod glu;
+pub mod glut;
+pub mod pipeline;
