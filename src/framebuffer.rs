@@ -1,0 +1,141 @@
+//! Colour and depth storage of one drawable: front and (optionally) back
+//! RGBA8 colour buffers, a 24-bit depth buffer and an 8-bit stencil buffer.
+//!
+//! Rows are stored bottom-up (row 0 is window y = 0), as GL addresses them.
+//! A colour is a `u32` whose little-endian bytes are R, G, B, A.
+
+/// The largest width or height softgl allocates (also `GL_MAX_VIEWPORT_DIMS`).
+pub const MAX_DIMENSION: usize = 16384;
+/// Depth buffer values are 24-bit unsigned integers.
+pub const DEPTH_BITS: u32 = 24;
+pub const DEPTH_MAX: u32 = (1 << DEPTH_BITS) - 1;
+
+/// What a context was asked to have, besides the front colour buffer.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct BufferConfig {
+    pub double_buffered: bool,
+    pub depth: bool,
+    pub stencil: bool,
+}
+
+/// Which colour buffer a read or draw addresses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ColorBuffer {
+    Front,
+    Back,
+}
+
+#[derive(Debug)]
+pub struct Framebuffer {
+    pub width: usize,
+    pub height: usize,
+    pub config: BufferConfig,
+    pub front: Vec<u32>,
+    pub back: Vec<u32>,
+    pub depth: Vec<u32>,
+    pub stencil: Vec<u8>,
+}
+
+/// Packs a colour with components already in 0..=255.
+#[inline]
+pub fn pack_rgba(r: u8, g: u8, b: u8, a: u8) -> u32 {
+    u32::from_le_bytes([r, g, b, a])
+}
+
+impl Framebuffer {
+    /// An empty (0×0) framebuffer with the given buffers; [`Self::resize`]
+    /// gives it storage.
+    pub fn new(config: BufferConfig) -> Self {
+        Framebuffer {
+            width: 0,
+            height: 0,
+            config,
+            front: Vec::new(),
+            back: Vec::new(),
+            depth: Vec::new(),
+            stencil: Vec::new(),
+        }
+    }
+
+    /// Resizes every buffer; contents are kept where they overlap (rows from
+    /// the bottom), new pixels are zero and depth is cleared to the far value.
+    pub fn resize(&mut self, width: usize, height: usize) {
+        if width == self.width && height == self.height {
+            return;
+        }
+        let (old_w, old_h) = (self.width, self.height);
+        let keep = |old: &[u32], fill: u32| -> Vec<u32> {
+            let mut new = vec![fill; width * height];
+            for y in 0..old_h.min(height) {
+                let n = old_w.min(width);
+                new[y * width..y * width + n].copy_from_slice(&old[y * old_w..y * old_w + n]);
+            }
+            new
+        };
+        self.front = keep(&self.front, 0);
+        if self.config.double_buffered {
+            self.back = keep(&self.back, 0);
+        }
+        if self.config.depth {
+            self.depth = keep(&self.depth, DEPTH_MAX);
+        }
+        if self.config.stencil {
+            self.stencil = vec![0; width * height];
+        }
+        self.width = width;
+        self.height = height;
+    }
+
+    pub fn color(&self, which: ColorBuffer) -> &[u32] {
+        match which {
+            ColorBuffer::Back if self.config.double_buffered => &self.back,
+            _ => &self.front,
+        }
+    }
+
+    pub fn color_mut(&mut self, which: ColorBuffer) -> &mut [u32] {
+        match which {
+            ColorBuffer::Back if self.config.double_buffered => &mut self.back,
+            _ => &mut self.front,
+        }
+    }
+
+    /// Copies the back buffer to the front (a swap that keeps the back).
+    pub fn swap(&mut self) {
+        if self.config.double_buffered {
+            self.front.copy_from_slice(&self.back);
+        }
+    }
+
+    pub fn has_depth(&self) -> bool {
+        self.config.depth
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn resize_keeps_overlap_and_clears_new_depth_to_far() {
+        let mut fb = Framebuffer::new(BufferConfig {
+            double_buffered: false,
+            depth: true,
+            stencil: false,
+        });
+        fb.resize(2, 2);
+        fb.front.copy_from_slice(&[1, 2, 3, 4]);
+        fb.depth.fill(7);
+        fb.resize(3, 1);
+        assert_eq!(fb.front, vec![1, 2, 0]);
+        assert_eq!(fb.depth, vec![7, 7, DEPTH_MAX]);
+    }
+
+    #[test]
+    fn single_buffered_back_is_front() {
+        let mut fb = Framebuffer::new(BufferConfig::default());
+        fb.resize(1, 1);
+        fb.color_mut(ColorBuffer::Back)[0] = 9;
+        assert_eq!(fb.color(ColorBuffer::Front)[0], 9);
+    }
+}

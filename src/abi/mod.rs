@@ -3,6 +3,7 @@
 //! from the `extern "C"` functions in [`crate::ffi`].
 
 pub mod gl;
+pub mod glext;
 pub mod glu;
 pub mod glut;
 pub mod osmesa;

@@ -1,0 +1,15 @@
+//! GL state, one file per state group (as Mesa's `main/` has it), and the
+//! commands that change it. [`context::Context`] holds it all.
+
+pub mod buffers;
+pub mod context;
+pub mod enable;
+pub mod error;
+pub mod get;
+pub mod lighting;
+pub mod matrix;
+pub mod pixels;
+pub mod polygon;
+
+pub use context::Context;
+pub use error::{GlError, GlResult};

@@ -1,0 +1,56 @@
+//! The pipeline stages, in the order data flows through them:
+//!
+//! 1. [`transform`]: object → eye → clip coordinates, normals, and the
+//!    lighting of [`light`] (per vertex, at `glVertex` time);
+//! 2. [`assemble`]: vertices → points, lines and triangles, with the
+//!    provoking vertex of each (at `glVertex` time, so memory stays bounded);
+//! 3. [`clip`]: homogeneous clipping against the view volume;
+//! 4. [`raster`]: perspective division, viewport mapping, facing and
+//!    culling, and rasterization of points, lines and triangles into spans;
+//! 5. [`fragment`]: depth test, masks and the write into the framebuffer.
+//!
+//! Which work each stage does is chosen once per state change (the
+//! `*Setup` values), not tested per vertex or per pixel.
+
+pub mod assemble;
+pub mod clip;
+pub mod fragment;
+pub mod light;
+pub mod raster;
+pub mod transform;
+
+use glam::Vec4;
+
+/// A vertex after transform and lighting: what assembly, clipping and
+/// rasterization work with.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Vertex {
+    pub clip: Vec4,
+    /// Primary colours of the front and back faces (equal unless two-sided
+    /// lighting is on).
+    pub color: [Vec4; 2],
+    /// Secondary (separate specular) colours, zero unless that mode is on.
+    pub secondary: [Vec4; 2],
+    pub texcoord: Vec4,
+    /// The edge flag: whether the polygon edge starting here is a boundary.
+    pub edge: bool,
+}
+
+impl Vertex {
+    /// The vertex at `t` along the way from `self` to `other` (clip space).
+    pub fn lerp(&self, other: &Vertex, t: f32) -> Vertex {
+        Vertex {
+            clip: self.clip.lerp(other.clip, t),
+            color: [
+                self.color[0].lerp(other.color[0], t),
+                self.color[1].lerp(other.color[1], t),
+            ],
+            secondary: [
+                self.secondary[0].lerp(other.secondary[0], t),
+                self.secondary[1].lerp(other.secondary[1], t),
+            ],
+            texcoord: self.texcoord.lerp(other.texcoord, t),
+            edge: self.edge,
+        }
+    }
+}

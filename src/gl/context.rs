@@ -1,0 +1,425 @@
+//! The GL context: all state, the sticky error, the primitive being
+//! assembled, and the drawable it renders into.
+//!
+//! State lives in [`State`]; anything that derived setups depend on is
+//! changed through [`Context::state_mut`], which drops the cached
+//! [`Derived`] setups so the next `glBegin` recomputes them. Current vertex
+//! attributes and materials (which may change between `glBegin` and
+//! `glEnd`) are read per vertex and never invalidate anything.
+
+use std::collections::BTreeSet;
+use std::sync::Arc;
+
+use glam::{Vec3, Vec4};
+
+use super::buffers::{ColorState, DepthState, Hints, Scissor, Viewport};
+use super::error::{GlError, GlResult, check_value};
+use super::lighting::Lighting;
+use super::matrix::MatrixState;
+use super::pixels::PixelStore;
+use super::polygon::{MAX_LINE_WIDTH, MAX_POINT_SIZE, PolygonState, rasterized_size};
+use crate::abi::gl::*;
+use crate::abi::types::GLenum;
+use crate::framebuffer::{BufferConfig, DEPTH_MAX, Framebuffer, MAX_DIMENSION};
+use crate::pipeline::assemble::{Assembler, Mode};
+use crate::pipeline::clip::ClipVolume;
+use crate::pipeline::fragment::{DepthTest, DrawTargets, FragmentSetup};
+use crate::pipeline::raster::{CullMode, PolygonMode, RasterSetup, Rect, ViewportMap};
+use crate::pipeline::transform::{CurrentAttribs, VertexSetup};
+
+/// Half-size of the clipping guard band, in pixels.
+const GUARD_BAND_PIXELS: f32 = (1 << 19) as f32;
+
+/// GL state that the derived setups are computed from.
+#[derive(Clone, Debug)]
+pub struct State {
+    pub matrices: MatrixState,
+    pub lighting: Lighting,
+    pub viewport: Viewport,
+    pub scissor: Scissor,
+    pub polygon: PolygonState,
+    pub depth: DepthState,
+    pub color: ColorState,
+    pub stencil_clear: i32,
+    pub pixel: PixelStore,
+    pub hints: Hints,
+    /// Capabilities softgl accepts but does not implement yet (blending,
+    /// fog, textures, ...), so `glIsEnabled` answers truthfully.
+    pub other_enables: BTreeSet<GLenum>,
+}
+
+/// Setups derived from [`State`]: what the pipeline stages do.
+#[derive(Debug)]
+pub struct Derived {
+    pub vertex: VertexSetup,
+    pub raster: RasterSetup,
+}
+
+struct Begin {
+    assembler: Assembler,
+    derived: Arc<Derived>,
+}
+
+pub struct Context {
+    state: State,
+    derived: Option<Arc<Derived>>,
+    error: Option<GlError>,
+    pub current: CurrentAttribs,
+    begin: Option<Begin>,
+    fb: Framebuffer,
+    /// Whether the drawable has been given a size yet (the first time sets
+    /// the viewport and scissor to it).
+    sized: bool,
+    /// Features already reported as not implemented (each once).
+    reported: BTreeSet<&'static str>,
+}
+
+impl Context {
+    pub fn new(config: BufferConfig) -> Context {
+        let mut other_enables = BTreeSet::new();
+        other_enables.insert(GL_DITHER);
+        Context {
+            state: State {
+                matrices: MatrixState::default(),
+                lighting: Lighting::default(),
+                viewport: Viewport::default(),
+                scissor: Scissor {
+                    enabled: false,
+                    x: 0,
+                    y: 0,
+                    width: 0,
+                    height: 0,
+                },
+                polygon: PolygonState::default(),
+                depth: DepthState::default(),
+                color: ColorState::new(config.double_buffered),
+                stencil_clear: 0,
+                pixel: PixelStore::default(),
+                hints: Hints::default(),
+                other_enables,
+            },
+            derived: None,
+            error: None,
+            current: CurrentAttribs::default(),
+            begin: None,
+            fb: Framebuffer::new(config),
+            sized: false,
+            reported: BTreeSet::new(),
+        }
+    }
+
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+
+    /// Mutable state; the derived setups are recomputed before the next
+    /// primitive.
+    pub fn state_mut(&mut self) -> &mut State {
+        self.derived = None;
+        &mut self.state
+    }
+
+    /// Lighting state for material and colour-material changes, which the
+    /// derived setups do not depend on (the equation reads materials per
+    /// vertex). Allowed between `glBegin` and `glEnd`.
+    pub fn materials_mut(&mut self) -> &mut Lighting {
+        &mut self.state.lighting
+    }
+
+    pub fn framebuffer(&self) -> &Framebuffer {
+        &self.fb
+    }
+
+    pub fn framebuffer_mut(&mut self) -> &mut Framebuffer {
+        &mut self.fb
+    }
+
+    /// Gives the drawable a size (OSMesaMakeCurrent, window resize). The
+    /// first time, the viewport and scissor box are set to it, as GL does
+    /// when a context is first made current.
+    pub fn resize_drawable(&mut self, width: usize, height: usize) {
+        let (w, h) = (width.min(MAX_DIMENSION), height.min(MAX_DIMENSION));
+        self.fb.resize(w, h);
+        self.derived = None;
+        if !self.sized {
+            self.sized = true;
+            let s = &mut self.state;
+            s.viewport.set(0, 0, w as i32, h as i32).ok();
+            s.scissor = Scissor {
+                enabled: false,
+                x: 0,
+                y: 0,
+                width: w as i32,
+                height: h as i32,
+            };
+        }
+    }
+
+    // ---- errors -------------------------------------------------------
+
+    /// Records `e` unless an earlier error is still unread.
+    pub fn record_error(&mut self, e: GlError) {
+        self.error.get_or_insert(e);
+    }
+
+    /// `glGetError`.
+    pub fn take_error(&mut self) -> GLenum {
+        self.error.take().map_or(GL_NO_ERROR, GlError::code)
+    }
+
+    /// Says once per process-lifetime of this context that a feature is
+    /// accepted but not implemented.
+    pub fn report_unimplemented(&mut self, what: &'static str) {
+        if self.reported.insert(what) {
+            eprintln!("softgl: {what} is not implemented yet; the call is ignored");
+        }
+    }
+
+    // ---- begin / end and vertices -------------------------------------
+
+    pub fn in_begin_end(&self) -> bool {
+        self.begin.is_some()
+    }
+
+    fn derived(&mut self) -> Arc<Derived> {
+        if self.derived.is_none() {
+            self.derived = Some(Arc::new(self.compute_derived()));
+        }
+        Arc::clone(self.derived.as_ref().expect("just computed"))
+    }
+
+    /// `glBegin`.
+    pub fn begin(&mut self, mode: GLenum) -> GlResult {
+        if self.begin.is_some() {
+            return Err(GlError::InvalidOperation);
+        }
+        let mode = Mode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
+        let derived = self.derived();
+        self.begin = Some(Begin {
+            assembler: Assembler::new(mode),
+            derived,
+        });
+        Ok(())
+    }
+
+    /// `glEnd`.
+    pub fn end(&mut self) -> GlResult {
+        let Some(mut b) = self.begin.take() else {
+            return Err(GlError::InvalidOperation);
+        };
+        let raster = &b.derived.raster;
+        let fb = &mut self.fb;
+        b.assembler.finish(&mut |p| raster.draw(&p, fb));
+        Ok(())
+    }
+
+    /// `glVertex`: transforms, lights and assembles a vertex. Outside
+    /// `glBegin`/`glEnd` it does nothing (as in Mesa).
+    pub fn vertex(&mut self, object: Vec4) {
+        let Context {
+            begin,
+            current,
+            state,
+            fb,
+            ..
+        } = self;
+        let Some(b) = begin.as_mut() else {
+            return;
+        };
+        let v = b.derived.vertex.process(object, current, &state.lighting);
+        let raster = &b.derived.raster;
+        b.assembler.push(v, &mut |p| raster.draw(&p, fb));
+    }
+
+    /// `glColor`: also sets the material properties colour material tracks.
+    pub fn set_color(&mut self, c: Vec4) {
+        self.current.color = c;
+        self.state.lighting.track_color(c);
+    }
+
+    pub fn set_normal(&mut self, n: Vec3) {
+        self.current.normal = n;
+    }
+
+    pub fn set_texcoord(&mut self, t: Vec4) {
+        self.current.texcoord = t;
+    }
+
+    pub fn set_edge_flag(&mut self, flag: bool) {
+        self.current.edge_flag = flag;
+    }
+
+    /// `glRect`: a polygon in the z = 0 plane, counter-clockwise when
+    /// x1 > x2 is false and y1 < y2.
+    pub fn rect(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) -> GlResult {
+        self.begin(GL_POLYGON)?;
+        for (x, y) in [(x1, y1), (x2, y1), (x2, y2), (x1, y2)] {
+            self.vertex(Vec4::new(x, y, 0.0, 1.0));
+        }
+        self.end()
+    }
+
+    // ---- buffers ------------------------------------------------------
+
+    /// `glClear`.
+    pub fn clear(&mut self, mask: u32) -> GlResult {
+        let known =
+            GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
+        check_value(mask & !known == 0)?;
+        let raster = self.derived().raster.clone();
+        let rect = raster.buffer_rect;
+        let s = &self.state;
+        let fb = &mut self.fb;
+        let width = fb.width;
+        let fill = |buf: &mut [u32], value: u32, keep: u32| {
+            for y in rect.y0..rect.y1 {
+                let row = &mut buf[y * width + rect.x0..y * width + rect.x1];
+                if keep == 0 {
+                    row.fill(value);
+                } else {
+                    for p in row {
+                        *p = (*p & keep) | (value & !keep);
+                    }
+                }
+            }
+        };
+        if mask & GL_COLOR_BUFFER_BIT != 0 {
+            let c = crate::pipeline::fragment::pack_unit_color(s.color.clear);
+            let write = raster.fragment.color_mask;
+            if write != 0 {
+                let double = fb.config.double_buffered;
+                match raster.fragment.targets {
+                    DrawTargets::None => {}
+                    DrawTargets::Back if double => fill(&mut fb.back, c, !write),
+                    DrawTargets::FrontAndBack if double => {
+                        fill(&mut fb.front, c, !write);
+                        fill(&mut fb.back, c, !write);
+                    }
+                    _ => fill(&mut fb.front, c, !write),
+                }
+            }
+        }
+        if mask & GL_DEPTH_BUFFER_BIT != 0 && fb.config.depth && s.depth.write_mask {
+            let d = (s.depth.clear * f64::from(DEPTH_MAX)).round() as u32;
+            fill(&mut fb.depth, d, 0);
+        }
+        if mask & GL_STENCIL_BUFFER_BIT != 0 && fb.config.stencil {
+            let v = s.stencil_clear as u8;
+            for y in rect.y0..rect.y1 {
+                fb.stencil[y * width + rect.x0..y * width + rect.x1].fill(v);
+            }
+        }
+        if mask & GL_ACCUM_BUFFER_BIT != 0 {
+            self.report_unimplemented("the accumulation buffer");
+        }
+        Ok(())
+    }
+
+    // ---- derived setups -----------------------------------------------
+
+    fn compute_derived(&self) -> Derived {
+        let s = &self.state;
+        let vertex = VertexSetup::new(
+            s.matrices.modelview.top(),
+            s.matrices.projection.top(),
+            &s.lighting,
+        );
+
+        let vp = &s.viewport;
+        let (w, h) = (vp.width as f32, vp.height as f32);
+        let dmax = DEPTH_MAX as f32;
+        let viewport = ViewportMap {
+            ox: vp.x as f32 + w / 2.0,
+            oy: vp.y as f32 + h / 2.0,
+            sx: w / 2.0,
+            sy: h / 2.0,
+            oz: ((vp.near + vp.far) / 2.0) as f32 * dmax,
+            sz: ((vp.far - vp.near) / 2.0) as f32 * dmax,
+        };
+        let full = Rect {
+            x0: 0,
+            y0: 0,
+            x1: self.fb.width,
+            y1: self.fb.height,
+        };
+        let clamp_rect = |x: i32, y: i32, w: i32, h: i32| {
+            let x0 = x.max(0) as usize;
+            let y0 = y.max(0) as usize;
+            let x1 = (i64::from(x) + i64::from(w)).clamp(0, i64::from(i32::MAX)) as usize;
+            let y1 = (i64::from(y) + i64::from(h)).clamp(0, i64::from(i32::MAX)) as usize;
+            Rect {
+                x0,
+                y0,
+                x1: x1.max(x0),
+                y1: y1.max(y0),
+            }
+        };
+        let buffer_rect = if s.scissor.enabled {
+            full.intersect(&clamp_rect(
+                s.scissor.x,
+                s.scissor.y,
+                s.scissor.width,
+                s.scissor.height,
+            ))
+        } else {
+            full
+        };
+        let viewport_rect = buffer_rect.intersect(&clamp_rect(vp.x, vp.y, vp.width, vp.height));
+        let guard = |o: f32, half: f32| ((GUARD_BAND_PIXELS - o.abs()) / half.max(0.5)).max(1.0);
+
+        let p = &s.polygon;
+        let mode = |m: GLenum| match m {
+            GL_POINT => PolygonMode::Point,
+            GL_LINE => PolygonMode::Line,
+            _ => PolygonMode::Fill,
+        };
+        let double = self.fb.config.double_buffered;
+        let targets = match s.color.draw_buffer {
+            GL_NONE => DrawTargets::None,
+            GL_BACK | GL_BACK_LEFT => DrawTargets::Back,
+            GL_FRONT_AND_BACK => DrawTargets::FrontAndBack,
+            GL_LEFT if double => DrawTargets::FrontAndBack,
+            _ => DrawTargets::Front,
+        };
+        let fragment = FragmentSetup {
+            depth: (s.depth.test && self.fb.config.depth).then_some(DepthTest {
+                func: s.depth.func,
+                write: s.depth.write_mask,
+            }),
+            color_mask: if targets == DrawTargets::None {
+                0
+            } else {
+                s.color.packed_mask()
+            },
+            targets,
+        };
+        let lit = s.lighting.enabled;
+        let raster = RasterSetup {
+            viewport,
+            viewport_rect,
+            buffer_rect,
+            volume: ClipVolume::new(
+                guard(viewport.ox, viewport.sx),
+                guard(viewport.oy, viewport.sy),
+            ),
+            cull: if !p.cull_enabled {
+                CullMode::None
+            } else {
+                match p.cull_face {
+                    GL_FRONT => CullMode::Front,
+                    GL_BACK => CullMode::Back,
+                    _ => CullMode::Both,
+                }
+            },
+            front_is_ccw: p.front_face == GL_CCW,
+            polygon_mode: [mode(p.mode[0]), mode(p.mode[1])],
+            flat: s.lighting.flat,
+            two_side: lit && s.lighting.model.two_side,
+            secondary: lit && s.lighting.model.separate_specular,
+            point_size: rasterized_size(p.point_size, MAX_POINT_SIZE),
+            line_width: rasterized_size(p.line_width, MAX_LINE_WIDTH),
+            fragment,
+        };
+        Derived { vertex, raster }
+    }
+}

@@ -1,0 +1,159 @@
+//! `glEnable`, `glDisable` and `glIsEnabled` (OpenGL 1.5 §2.13, §6.1.1).
+
+use super::context::Context;
+use super::error::{GlError, GlResult};
+use crate::abi::gl::*;
+use crate::abi::types::GLenum;
+
+/// Capabilities that exist in GL 1.x but that softgl does not implement yet:
+/// enabling one is remembered (and reported once), and drawing ignores it.
+const NOT_IMPLEMENTED: &[(GLenum, &str)] = &[
+    (GL_ALPHA_TEST, "GL_ALPHA_TEST"),
+    (GL_BLEND, "GL_BLEND"),
+    (GL_FOG, "GL_FOG"),
+    (GL_TEXTURE_1D, "GL_TEXTURE_1D"),
+    (GL_TEXTURE_2D, "GL_TEXTURE_2D"),
+    (GL_TEXTURE_3D, "GL_TEXTURE_3D"),
+    (GL_TEXTURE_CUBE_MAP, "GL_TEXTURE_CUBE_MAP"),
+    (GL_STENCIL_TEST, "GL_STENCIL_TEST"),
+    (GL_INDEX_LOGIC_OP, "GL_INDEX_LOGIC_OP"),
+    (GL_COLOR_LOGIC_OP, "GL_COLOR_LOGIC_OP"),
+    (GL_POINT_SMOOTH, "GL_POINT_SMOOTH"),
+    (GL_LINE_SMOOTH, "GL_LINE_SMOOTH"),
+    (GL_POLYGON_SMOOTH, "GL_POLYGON_SMOOTH"),
+    (GL_LINE_STIPPLE, "GL_LINE_STIPPLE"),
+    (GL_POLYGON_STIPPLE, "GL_POLYGON_STIPPLE"),
+    (GL_POLYGON_OFFSET_FILL, "GL_POLYGON_OFFSET_FILL"),
+    (GL_POLYGON_OFFSET_LINE, "GL_POLYGON_OFFSET_LINE"),
+    (GL_POLYGON_OFFSET_POINT, "GL_POLYGON_OFFSET_POINT"),
+    (GL_CLIP_PLANE0, "user clip planes"),
+    (GL_CLIP_PLANE1, "user clip planes"),
+    (GL_CLIP_PLANE2, "user clip planes"),
+    (GL_CLIP_PLANE3, "user clip planes"),
+    (GL_CLIP_PLANE4, "user clip planes"),
+    (GL_CLIP_PLANE5, "user clip planes"),
+    (GL_TEXTURE_GEN_S, "texture coordinate generation"),
+    (GL_TEXTURE_GEN_T, "texture coordinate generation"),
+    (GL_TEXTURE_GEN_R, "texture coordinate generation"),
+    (GL_TEXTURE_GEN_Q, "texture coordinate generation"),
+    (GL_AUTO_NORMAL, "evaluators"),
+    (GL_MAP1_COLOR_4, "evaluators"),
+    (GL_MAP1_INDEX, "evaluators"),
+    (GL_MAP1_NORMAL, "evaluators"),
+    (GL_MAP1_TEXTURE_COORD_1, "evaluators"),
+    (GL_MAP1_TEXTURE_COORD_2, "evaluators"),
+    (GL_MAP1_TEXTURE_COORD_3, "evaluators"),
+    (GL_MAP1_TEXTURE_COORD_4, "evaluators"),
+    (GL_MAP1_VERTEX_3, "evaluators"),
+    (GL_MAP1_VERTEX_4, "evaluators"),
+    (GL_MAP2_COLOR_4, "evaluators"),
+    (GL_MAP2_INDEX, "evaluators"),
+    (GL_MAP2_NORMAL, "evaluators"),
+    (GL_MAP2_TEXTURE_COORD_1, "evaluators"),
+    (GL_MAP2_TEXTURE_COORD_2, "evaluators"),
+    (GL_MAP2_TEXTURE_COORD_3, "evaluators"),
+    (GL_MAP2_TEXTURE_COORD_4, "evaluators"),
+    (GL_MAP2_VERTEX_3, "evaluators"),
+    (GL_MAP2_VERTEX_4, "evaluators"),
+    (GL_MULTISAMPLE, "GL_MULTISAMPLE"),
+    (GL_SAMPLE_ALPHA_TO_COVERAGE, "GL_SAMPLE_ALPHA_TO_COVERAGE"),
+    (GL_SAMPLE_ALPHA_TO_ONE, "GL_SAMPLE_ALPHA_TO_ONE"),
+    (GL_SAMPLE_COVERAGE, "GL_SAMPLE_COVERAGE"),
+];
+
+/// Client-side capabilities: valid for `glIsEnabled` only.
+const CLIENT_STATE: &[GLenum] = &[
+    GL_VERTEX_ARRAY,
+    GL_NORMAL_ARRAY,
+    GL_COLOR_ARRAY,
+    GL_INDEX_ARRAY,
+    GL_TEXTURE_COORD_ARRAY,
+    GL_EDGE_FLAG_ARRAY,
+];
+
+/// The boolean a server capability lives in, if softgl implements it.
+fn flag(ctx: &mut Context, cap: GLenum) -> Option<&mut bool> {
+    let s = ctx.state_mut();
+    Some(match cap {
+        GL_LIGHTING => &mut s.lighting.enabled,
+        GL_LIGHT0..=GL_LIGHT7 => &mut s.lighting.lights[(cap - GL_LIGHT0) as usize].enabled,
+        GL_NORMALIZE => &mut s.lighting.normalize,
+        GL_RESCALE_NORMAL => &mut s.lighting.rescale_normal,
+        GL_COLOR_MATERIAL => &mut s.lighting.color_material.enabled,
+        GL_DEPTH_TEST => &mut s.depth.test,
+        GL_CULL_FACE => &mut s.polygon.cull_enabled,
+        GL_SCISSOR_TEST => &mut s.scissor.enabled,
+        _ => return None,
+    })
+}
+
+/// `glEnable` / `glDisable`.
+pub fn set(ctx: &mut Context, cap: GLenum, on: bool) -> GlResult {
+    if let Some(f) = flag(ctx, cap) {
+        *f = on;
+        if cap == GL_COLOR_MATERIAL && on {
+            // Enabling colour material applies the current colour at once.
+            let c = ctx.current.color;
+            ctx.set_color(c);
+        }
+        return Ok(());
+    }
+    if cap == GL_DITHER {
+        set_other(ctx, cap, on);
+        return Ok(());
+    }
+    let Some(&(_, name)) = NOT_IMPLEMENTED.iter().find(|(c, _)| *c == cap) else {
+        return Err(GlError::InvalidEnum);
+    };
+    if on {
+        ctx.report_unimplemented(name);
+    }
+    set_other(ctx, cap, on);
+    Ok(())
+}
+
+fn set_other(ctx: &mut Context, cap: GLenum, on: bool) {
+    let set = &mut ctx.state_mut().other_enables;
+    if on {
+        set.insert(cap);
+    } else {
+        set.remove(&cap);
+    }
+}
+
+/// `glIsEnabled`.
+pub fn is_enabled(ctx: &Context, cap: GLenum) -> GlResult<bool> {
+    let s = ctx.state();
+    Ok(match cap {
+        GL_LIGHTING => s.lighting.enabled,
+        GL_LIGHT0..=GL_LIGHT7 => s.lighting.lights[(cap - GL_LIGHT0) as usize].enabled,
+        GL_NORMALIZE => s.lighting.normalize,
+        GL_RESCALE_NORMAL => s.lighting.rescale_normal,
+        GL_COLOR_MATERIAL => s.lighting.color_material.enabled,
+        GL_DEPTH_TEST => s.depth.test,
+        GL_CULL_FACE => s.polygon.cull_enabled,
+        GL_SCISSOR_TEST => s.scissor.enabled,
+        _ if cap == GL_DITHER || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap) => {
+            s.other_enables.contains(&cap)
+        }
+        _ if CLIENT_STATE.contains(&cap) => false,
+        _ => return Err(GlError::InvalidEnum),
+    })
+}
+
+/// Whether `cap` is a capability `glIsEnabled` knows (for `glGet`).
+pub fn is_capability(cap: GLenum) -> bool {
+    matches!(
+        cap,
+        GL_LIGHTING | GL_LIGHT0
+            ..=GL_LIGHT7
+                | GL_NORMALIZE
+                | GL_RESCALE_NORMAL
+                | GL_COLOR_MATERIAL
+                | GL_DEPTH_TEST
+                | GL_CULL_FACE
+                | GL_SCISSOR_TEST
+                | GL_DITHER
+    ) || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap)
+        || CLIENT_STATE.contains(&cap)
+}

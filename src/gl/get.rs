@@ -1,0 +1,264 @@
+//! State queries: `glGetBooleanv`, `glGetIntegerv`, `glGetFloatv`,
+//! `glGetDoublev` (OpenGL 1.5 §6.1), as a table from name to state plus the
+//! spec's type conversions.
+
+use glam::Mat4;
+
+use super::context::Context;
+use super::enable;
+use super::error::{GlError, GlResult};
+use super::lighting::MAX_LIGHTS;
+use super::matrix::{
+    MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH, MAX_TEXTURE_STACK_DEPTH, MatrixMode,
+};
+use super::polygon::{MAX_LINE_WIDTH, MAX_POINT_SIZE};
+use crate::abi::gl::*;
+use crate::abi::glext::GL_CURRENT_SECONDARY_COLOR;
+use crate::abi::types::GLenum;
+use crate::framebuffer::{DEPTH_BITS, MAX_DIMENSION};
+use crate::pipeline::raster::triangle::SUBPIXEL_BITS;
+
+/// How a value converts to the other query types.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    Bool,
+    Int,
+    Enum,
+    Float,
+    /// A colour, depth or normal value: integer queries map [-1, 1] to the
+    /// whole integer range.
+    Normalized,
+}
+
+/// A queried value: up to 16 numbers of one kind.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Value {
+    pub kind: Kind,
+    pub len: usize,
+    pub v: [f64; 16],
+}
+
+impl Value {
+    fn of(kind: Kind, vals: &[f64]) -> Value {
+        let mut v = [0.0; 16];
+        v[..vals.len()].copy_from_slice(vals);
+        Value {
+            kind,
+            len: vals.len(),
+            v,
+        }
+    }
+    fn bools(b: &[bool]) -> Value {
+        Value::of(
+            Kind::Bool,
+            &b.iter()
+                .map(|&b| f64::from(u8::from(b)))
+                .collect::<Vec<_>>(),
+        )
+    }
+    fn int(i: i64) -> Value {
+        Value::of(Kind::Int, &[i as f64])
+    }
+    fn ints(i: &[i64]) -> Value {
+        Value::of(Kind::Int, &i.iter().map(|&i| i as f64).collect::<Vec<_>>())
+    }
+    fn enums(e: &[GLenum]) -> Value {
+        Value::of(
+            Kind::Enum,
+            &e.iter().map(|&e| f64::from(e)).collect::<Vec<_>>(),
+        )
+    }
+    fn floats(f: &[f32]) -> Value {
+        Value::of(
+            Kind::Float,
+            &f.iter().map(|&f| f64::from(f)).collect::<Vec<_>>(),
+        )
+    }
+    fn norm(f: &[f32]) -> Value {
+        Value::of(
+            Kind::Normalized,
+            &f.iter().map(|&f| f64::from(f)).collect::<Vec<_>>(),
+        )
+    }
+    fn matrix(m: &Mat4) -> Value {
+        Value::floats(&m.to_cols_array())
+    }
+
+    pub fn values(&self) -> &[f64] {
+        &self.v[..self.len]
+    }
+
+    pub fn as_bools(&self) -> Vec<bool> {
+        self.values().iter().map(|&x| x != 0.0).collect()
+    }
+
+    /// Integer conversion as Mesa does it: normalized values scale by
+    /// 2^31 − 1, other floats round half away from zero.
+    pub fn as_ints(&self) -> Vec<i32> {
+        self.values()
+            .iter()
+            .map(|&x| match self.kind {
+                Kind::Normalized => (x * 2147483647.0) as i32,
+                Kind::Float => {
+                    let r = if x >= 0.0 { x + 0.5 } else { x - 0.5 };
+                    r.clamp(i32::MIN as f64, i32::MAX as f64) as i32
+                }
+                _ => x as i64 as i32,
+            })
+            .collect()
+    }
+
+    pub fn as_floats(&self) -> Vec<f32> {
+        self.values().iter().map(|&x| x as f32).collect()
+    }
+}
+
+/// The state named `pname`.
+pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
+    let s = ctx.state();
+    let fb = ctx.framebuffer();
+    let cur = &ctx.current;
+    let l = &s.lighting;
+    let m = &s.matrices;
+    let p = &s.polygon;
+    let vp = &s.viewport;
+    let b = |x: bool| Value::bools(&[x]);
+    let mode_enum = match m.mode {
+        MatrixMode::Modelview => GL_MODELVIEW,
+        MatrixMode::Projection => GL_PROJECTION,
+        MatrixMode::Texture => GL_TEXTURE,
+    };
+    Ok(match pname {
+        // Current values.
+        GL_CURRENT_COLOR => Value::norm(&cur.color.to_array()),
+        GL_CURRENT_SECONDARY_COLOR => Value::norm(&cur.secondary_color.to_array()),
+        GL_CURRENT_NORMAL => Value::norm(&cur.normal.to_array()),
+        GL_CURRENT_TEXTURE_COORDS => Value::floats(&cur.texcoord.to_array()),
+        GL_CURRENT_INDEX => Value::floats(&[1.0]),
+        GL_EDGE_FLAG => b(cur.edge_flag),
+        // Transformation.
+        GL_MATRIX_MODE => Value::enums(&[mode_enum]),
+        GL_MODELVIEW_MATRIX => Value::matrix(m.modelview.top()),
+        GL_PROJECTION_MATRIX => Value::matrix(m.projection.top()),
+        GL_TEXTURE_MATRIX => Value::matrix(m.texture.top()),
+        GL_TRANSPOSE_MODELVIEW_MATRIX => Value::matrix(&m.modelview.top().transpose()),
+        GL_TRANSPOSE_PROJECTION_MATRIX => Value::matrix(&m.projection.top().transpose()),
+        GL_TRANSPOSE_TEXTURE_MATRIX => Value::matrix(&m.texture.top().transpose()),
+        GL_MODELVIEW_STACK_DEPTH => Value::int(m.modelview.depth() as i64),
+        GL_PROJECTION_STACK_DEPTH => Value::int(m.projection.depth() as i64),
+        GL_TEXTURE_STACK_DEPTH => Value::int(m.texture.depth() as i64),
+        GL_MAX_MODELVIEW_STACK_DEPTH => Value::int(MAX_MODELVIEW_STACK_DEPTH as i64),
+        GL_MAX_PROJECTION_STACK_DEPTH => Value::int(MAX_PROJECTION_STACK_DEPTH as i64),
+        GL_MAX_TEXTURE_STACK_DEPTH => Value::int(MAX_TEXTURE_STACK_DEPTH as i64),
+        GL_VIEWPORT => Value::ints(&[vp.x.into(), vp.y.into(), vp.width.into(), vp.height.into()]),
+        GL_DEPTH_RANGE => Value::of(Kind::Normalized, &[vp.near, vp.far]),
+        GL_MAX_VIEWPORT_DIMS => Value::ints(&[MAX_DIMENSION as i64, MAX_DIMENSION as i64]),
+        // Lighting.
+        GL_LIGHT_MODEL_AMBIENT => Value::norm(&l.model.ambient.to_array()),
+        GL_LIGHT_MODEL_LOCAL_VIEWER => b(l.model.local_viewer),
+        GL_LIGHT_MODEL_TWO_SIDE => b(l.model.two_side),
+        GL_LIGHT_MODEL_COLOR_CONTROL => Value::enums(&[if l.model.separate_specular {
+            GL_SEPARATE_SPECULAR_COLOR
+        } else {
+            GL_SINGLE_COLOR
+        }]),
+        GL_SHADE_MODEL => Value::enums(&[if l.flat { GL_FLAT } else { GL_SMOOTH }]),
+        GL_COLOR_MATERIAL_FACE => Value::enums(&[l.color_material.faces.to_gl()]),
+        GL_COLOR_MATERIAL_PARAMETER => Value::enums(&[l.color_material.mode]),
+        GL_MAX_LIGHTS => Value::int(MAX_LIGHTS as i64),
+        // Rasterization.
+        GL_POINT_SIZE => Value::floats(&[p.point_size]),
+        GL_POINT_SIZE_RANGE | GL_ALIASED_POINT_SIZE_RANGE => Value::floats(&[1.0, MAX_POINT_SIZE]),
+        GL_POINT_SIZE_GRANULARITY => Value::floats(&[1.0]),
+        GL_LINE_WIDTH => Value::floats(&[p.line_width]),
+        GL_LINE_WIDTH_RANGE | GL_ALIASED_LINE_WIDTH_RANGE => Value::floats(&[1.0, MAX_LINE_WIDTH]),
+        GL_LINE_WIDTH_GRANULARITY => Value::floats(&[1.0]),
+        GL_CULL_FACE_MODE => Value::enums(&[p.cull_face]),
+        GL_FRONT_FACE => Value::enums(&[p.front_face]),
+        GL_POLYGON_MODE => Value::enums(&p.mode),
+        GL_SUBPIXEL_BITS => Value::int(SUBPIXEL_BITS.into()),
+        // Framebuffer.
+        GL_DEPTH_FUNC => Value::enums(&[s.depth.func]),
+        GL_DEPTH_WRITEMASK => b(s.depth.write_mask),
+        GL_DEPTH_CLEAR_VALUE => Value::of(Kind::Normalized, &[s.depth.clear]),
+        GL_COLOR_CLEAR_VALUE => Value::norm(&s.color.clear.to_array()),
+        GL_COLOR_WRITEMASK => Value::bools(&s.color.write_mask),
+        GL_DRAW_BUFFER => Value::enums(&[s.color.draw_buffer]),
+        GL_READ_BUFFER => Value::enums(&[s.color.read_buffer]),
+        GL_SCISSOR_BOX => Value::ints(&[
+            s.scissor.x.into(),
+            s.scissor.y.into(),
+            s.scissor.width.into(),
+            s.scissor.height.into(),
+        ]),
+        GL_STENCIL_CLEAR_VALUE => Value::int(s.stencil_clear.into()),
+        GL_DOUBLEBUFFER => b(fb.config.double_buffered),
+        GL_STEREO => b(false),
+        GL_RGBA_MODE => b(true),
+        GL_INDEX_MODE => b(false),
+        GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => Value::int(8),
+        GL_DEPTH_BITS => Value::int(if fb.config.depth {
+            DEPTH_BITS.into()
+        } else {
+            0
+        }),
+        GL_STENCIL_BITS => Value::int(if fb.config.stencil { 8 } else { 0 }),
+        GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
+            Value::int(0)
+        }
+        GL_INDEX_BITS | GL_AUX_BUFFERS => Value::int(0),
+        GL_RENDER_MODE => Value::enums(&[GL_RENDER]),
+        // Pixel storage.
+        GL_PACK_SWAP_BYTES => b(s.pixel.pack.swap_bytes),
+        GL_PACK_LSB_FIRST => b(s.pixel.pack.lsb_first),
+        GL_PACK_ROW_LENGTH => Value::int(s.pixel.pack.row_length.into()),
+        GL_PACK_SKIP_ROWS => Value::int(s.pixel.pack.skip_rows.into()),
+        GL_PACK_SKIP_PIXELS => Value::int(s.pixel.pack.skip_pixels.into()),
+        GL_PACK_ALIGNMENT => Value::int(s.pixel.pack.alignment.into()),
+        GL_PACK_SKIP_IMAGES => Value::int(s.pixel.pack.skip_images.into()),
+        GL_PACK_IMAGE_HEIGHT => Value::int(s.pixel.pack.image_height.into()),
+        GL_UNPACK_SWAP_BYTES => b(s.pixel.unpack.swap_bytes),
+        GL_UNPACK_LSB_FIRST => b(s.pixel.unpack.lsb_first),
+        GL_UNPACK_ROW_LENGTH => Value::int(s.pixel.unpack.row_length.into()),
+        GL_UNPACK_SKIP_ROWS => Value::int(s.pixel.unpack.skip_rows.into()),
+        GL_UNPACK_SKIP_PIXELS => Value::int(s.pixel.unpack.skip_pixels.into()),
+        GL_UNPACK_ALIGNMENT => Value::int(s.pixel.unpack.alignment.into()),
+        GL_UNPACK_SKIP_IMAGES => Value::int(s.pixel.unpack.skip_images.into()),
+        GL_UNPACK_IMAGE_HEIGHT => Value::int(s.pixel.unpack.image_height.into()),
+        // Hints.
+        GL_PERSPECTIVE_CORRECTION_HINT => Value::enums(&[s.hints.perspective_correction]),
+        GL_POINT_SMOOTH_HINT => Value::enums(&[s.hints.point_smooth]),
+        GL_LINE_SMOOTH_HINT => Value::enums(&[s.hints.line_smooth]),
+        GL_POLYGON_SMOOTH_HINT => Value::enums(&[s.hints.polygon_smooth]),
+        GL_FOG_HINT => Value::enums(&[s.hints.fog]),
+        // Implementation limits of features softgl does not have yet, with
+        // the spec's minimums so programs that size arrays by them work.
+        GL_MAX_TEXTURE_SIZE => Value::int(64),
+        GL_MAX_CLIP_PLANES => Value::int(6),
+        GL_MAX_ATTRIB_STACK_DEPTH => Value::int(16),
+        GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => Value::int(16),
+        GL_MAX_NAME_STACK_DEPTH => Value::int(64),
+        GL_MAX_LIST_NESTING => Value::int(64),
+        GL_MAX_EVAL_ORDER => Value::int(8),
+        GL_MAX_PIXEL_MAP_TABLE => Value::int(32),
+        GL_MAX_TEXTURE_UNITS => Value::int(1),
+        GL_ATTRIB_STACK_DEPTH | GL_CLIENT_ATTRIB_STACK_DEPTH | GL_NAME_STACK_DEPTH => Value::int(0),
+        _ if enable::is_capability(pname) => b(enable::is_enabled(ctx, pname)?),
+        _ => return Err(GlError::InvalidEnum),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn conversions_follow_mesa() {
+        let c = Value::norm(&[1.0, 0.5, 0.0, -1.0]);
+        assert_eq!(c.as_ints(), vec![2147483647, 1073741823, 0, -2147483647]);
+        let f = Value::floats(&[1.5, -1.5, 2.4]);
+        assert_eq!(f.as_ints(), vec![2, -2, 2]);
+        assert_eq!(Value::floats(&[0.0, 0.1]).as_bools(), vec![false, true]);
+        assert_eq!(Value::enums(&[GL_LESS]).as_floats(), vec![GL_LESS as f32]);
+    }
+}

@@ -1,0 +1,337 @@
+//! Pixel storage modes and `glReadPixels` (OpenGL 1.5 §4.3.2, §3.6.1).
+
+use super::error::{GlError, GlResult, check_value};
+use crate::abi::gl::*;
+use crate::abi::types::GLenum;
+use crate::framebuffer::{ColorBuffer, DEPTH_MAX, Framebuffer};
+
+/// One direction's pixel storage modes (`GL_PACK_*` or `GL_UNPACK_*`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PixelLayout {
+    pub swap_bytes: bool,
+    pub lsb_first: bool,
+    pub row_length: i32,
+    pub skip_rows: i32,
+    pub skip_pixels: i32,
+    pub alignment: i32,
+    pub image_height: i32,
+    pub skip_images: i32,
+}
+
+impl Default for PixelLayout {
+    fn default() -> Self {
+        PixelLayout {
+            swap_bytes: false,
+            lsb_first: false,
+            row_length: 0,
+            skip_rows: 0,
+            skip_pixels: 0,
+            alignment: 4,
+            image_height: 0,
+            skip_images: 0,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct PixelStore {
+    pub pack: PixelLayout,
+    pub unpack: PixelLayout,
+}
+
+impl PixelStore {
+    /// `glPixelStorei`.
+    pub fn set(&mut self, pname: GLenum, value: i32) -> GlResult {
+        let (layout, base) = match pname {
+            GL_PACK_SWAP_BYTES..=GL_PACK_ALIGNMENT | GL_PACK_SKIP_IMAGES | GL_PACK_IMAGE_HEIGHT => {
+                (&mut self.pack, GL_PACK_SWAP_BYTES)
+            }
+            GL_UNPACK_SWAP_BYTES..=GL_UNPACK_ALIGNMENT
+            | GL_UNPACK_SKIP_IMAGES
+            | GL_UNPACK_IMAGE_HEIGHT => (&mut self.unpack, GL_UNPACK_SWAP_BYTES),
+            _ => return Err(GlError::InvalidEnum),
+        };
+        let slot = if matches!(pname, GL_PACK_SKIP_IMAGES | GL_UNPACK_SKIP_IMAGES) {
+            &mut layout.skip_images
+        } else if matches!(pname, GL_PACK_IMAGE_HEIGHT | GL_UNPACK_IMAGE_HEIGHT) {
+            &mut layout.image_height
+        } else {
+            match pname - base {
+                0 => {
+                    layout.swap_bytes = value != 0;
+                    return Ok(());
+                }
+                1 => {
+                    layout.lsb_first = value != 0;
+                    return Ok(());
+                }
+                2 => &mut layout.row_length,
+                3 => &mut layout.skip_rows,
+                4 => &mut layout.skip_pixels,
+                _ => {
+                    check_value(matches!(value, 1 | 2 | 4 | 8))?;
+                    layout.alignment = value;
+                    return Ok(());
+                }
+            }
+        };
+        check_value(value >= 0)?;
+        *slot = value;
+        Ok(())
+    }
+}
+
+/// What a pixel transfer reads or writes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Source {
+    Color,
+    Depth,
+    Stencil,
+}
+
+/// The components of one pixel group in client memory, in order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Component {
+    R,
+    G,
+    B,
+    A,
+    /// R + G + B, clamped.
+    L,
+    Depth,
+    Stencil,
+}
+
+fn components(format: GLenum) -> GlResult<(&'static [Component], Source)> {
+    use Component::*;
+    Ok(match format {
+        GL_RGBA => (&[R, G, B, A], Source::Color),
+        GL_BGRA => (&[B, G, R, A], Source::Color),
+        GL_RGB => (&[R, G, B], Source::Color),
+        GL_BGR => (&[B, G, R], Source::Color),
+        GL_RED => (&[R], Source::Color),
+        GL_GREEN => (&[G], Source::Color),
+        GL_BLUE => (&[B], Source::Color),
+        GL_ALPHA => (&[A], Source::Color),
+        GL_LUMINANCE => (&[L], Source::Color),
+        GL_LUMINANCE_ALPHA => (&[L, A], Source::Color),
+        GL_DEPTH_COMPONENT => (&[Depth], Source::Depth),
+        GL_STENCIL_INDEX => (&[Stencil], Source::Stencil),
+        GL_COLOR_INDEX => return Err(GlError::InvalidOperation), // no colour-index mode
+        _ => return Err(GlError::InvalidEnum),
+    })
+}
+
+fn type_size(ty: GLenum) -> GlResult<usize> {
+    Ok(match ty {
+        GL_UNSIGNED_BYTE | GL_BYTE => 1,
+        GL_UNSIGNED_SHORT | GL_SHORT => 2,
+        GL_UNSIGNED_INT | GL_INT | GL_FLOAT => 4,
+        GL_BITMAP => return Err(GlError::InvalidEnum),
+        _ => return Err(GlError::InvalidEnum),
+    })
+}
+
+/// Where each row of a w×h transfer starts in client memory.
+#[derive(Clone, Copy, Debug)]
+pub struct Layout {
+    pub offset: usize,
+    pub stride: usize,
+    pub group: usize,
+    pub size: usize,
+    /// Bytes the transfer touches (0 for an empty one).
+    pub total: usize,
+}
+
+/// The memory layout of a transfer, per the storage modes.
+pub fn layout(
+    width: i32,
+    height: i32,
+    format: GLenum,
+    ty: GLenum,
+    modes: &PixelLayout,
+) -> GlResult<Layout> {
+    check_value(width >= 0 && height >= 0)?;
+    let (comps, _) = components(format)?;
+    let size = type_size(ty)?;
+    let group = comps.len() * size;
+    let row_pixels = if modes.row_length > 0 {
+        modes.row_length as usize
+    } else {
+        width as usize
+    };
+    let a = modes.alignment as usize;
+    let row_bytes = group * row_pixels;
+    let stride = if size >= a {
+        row_bytes
+    } else {
+        row_bytes.div_ceil(a) * a
+    };
+    let offset = modes.skip_rows as usize * stride + modes.skip_pixels as usize * group;
+    let total = if width == 0 || height == 0 {
+        0
+    } else {
+        offset + (height as usize - 1) * stride + width as usize * group
+    };
+    Ok(Layout {
+        offset,
+        stride,
+        group,
+        size,
+        total,
+    })
+}
+
+/// Checks a `glReadPixels` call against the framebuffer: returns the layout.
+pub fn check_read(
+    fb: &Framebuffer,
+    width: i32,
+    height: i32,
+    format: GLenum,
+    ty: GLenum,
+    modes: &PixelLayout,
+) -> GlResult<Layout> {
+    let l = layout(width, height, format, ty, modes)?;
+    let (_, source) = components(format)?;
+    match source {
+        Source::Depth if !fb.config.depth => Err(GlError::InvalidOperation),
+        Source::Stencil if !fb.config.stencil => Err(GlError::InvalidOperation),
+        _ => Ok(l),
+    }
+}
+
+fn store(out: &mut [u8], at: usize, ty: GLenum, unit: f64, raw: Option<u32>, swap: bool) {
+    // `unit` is the value in [0, 1] (colours, depth); `raw` an integer
+    // value (stencil) that integer types store as is.
+    let bytes: Vec<u8> = match ty {
+        GL_UNSIGNED_BYTE => vec![raw.map_or((unit * 255.0).round() as u8, |r| r as u8)],
+        GL_BYTE => vec![raw.map_or((unit * 127.0).round() as i8, |r| r as i8) as u8],
+        GL_UNSIGNED_SHORT => raw
+            .map_or((unit * 65535.0).round() as u16, |r| r as u16)
+            .to_ne_bytes()
+            .to_vec(),
+        GL_SHORT => raw
+            .map_or((unit * 32767.0).round() as i16, |r| r as i16)
+            .to_ne_bytes()
+            .to_vec(),
+        GL_UNSIGNED_INT => raw
+            .map_or((unit * 4294967295.0).round() as u32, |r| r)
+            .to_ne_bytes()
+            .to_vec(),
+        GL_INT => raw
+            .map_or((unit * 2147483647.0).round() as i32, |r| r as i32)
+            .to_ne_bytes()
+            .to_vec(),
+        _ => (raw.map_or(unit as f32, |r| r as f32))
+            .to_ne_bytes()
+            .to_vec(),
+    };
+    let n = bytes.len();
+    if at + n <= out.len() {
+        out[at..at + n].copy_from_slice(&bytes);
+        if swap {
+            out[at..at + n].reverse();
+        }
+    }
+}
+
+/// `glReadPixels` into `out` (at least `layout.total` bytes). Pixels outside
+/// the framebuffer leave `out` untouched.
+#[allow(clippy::too_many_arguments)]
+pub fn read(
+    fb: &Framebuffer,
+    buffer: ColorBuffer,
+    x: i32,
+    y: i32,
+    width: i32,
+    height: i32,
+    format: GLenum,
+    ty: GLenum,
+    modes: &PixelLayout,
+    out: &mut [u8],
+) -> GlResult {
+    let l = check_read(fb, width, height, format, ty, modes)?;
+    let (comps, _) = components(format)?;
+    let color = fb.color(buffer);
+    for row in 0..height {
+        let fy = y as i64 + row as i64;
+        if fy < 0 || fy >= fb.height as i64 {
+            continue;
+        }
+        for col in 0..width {
+            let fx = x as i64 + col as i64;
+            if fx < 0 || fx >= fb.width as i64 {
+                continue;
+            }
+            let idx = fy as usize * fb.width + fx as usize;
+            let base = l.offset + row as usize * l.stride + col as usize * l.group;
+            let rgba = color.get(idx).copied().unwrap_or(0).to_le_bytes();
+            for (k, c) in comps.iter().enumerate() {
+                let at = base + k * l.size;
+                let channel = |i: usize| f64::from(rgba[i]) / 255.0;
+                let (unit, raw) = match c {
+                    Component::R => (channel(0), None),
+                    Component::G => (channel(1), None),
+                    Component::B => (channel(2), None),
+                    Component::A => (channel(3), None),
+                    Component::L => ((channel(0) + channel(1) + channel(2)).min(1.0), None),
+                    Component::Depth => (f64::from(fb.depth[idx]) / f64::from(DEPTH_MAX), None),
+                    Component::Stencil => (0.0, Some(u32::from(fb.stencil[idx]))),
+                };
+                // Exact byte values for the common case.
+                if ty == GL_UNSIGNED_BYTE
+                    && raw.is_none()
+                    && !matches!(c, Component::L | Component::Depth)
+                {
+                    let i = match c {
+                        Component::R => 0,
+                        Component::G => 1,
+                        Component::B => 2,
+                        _ => 3,
+                    };
+                    if at < out.len() {
+                        out[at] = rgba[i];
+                    }
+                } else {
+                    store(out, at, ty, unit, raw, modes.swap_bytes);
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn row_stride_follows_alignment() {
+        let m = PixelLayout::default();
+        let l = layout(3, 2, GL_RGB, GL_UNSIGNED_BYTE, &m).unwrap();
+        assert_eq!((l.stride, l.total), (12, 12 + 9));
+        let m1 = PixelLayout { alignment: 1, ..m };
+        assert_eq!(
+            layout(3, 2, GL_RGB, GL_UNSIGNED_BYTE, &m1).unwrap().stride,
+            9
+        );
+        let skip = PixelLayout {
+            skip_rows: 1,
+            skip_pixels: 2,
+            row_length: 5,
+            ..m
+        };
+        let l = layout(1, 1, GL_RGBA, GL_FLOAT, &skip).unwrap();
+        assert_eq!(l.offset, 5 * 16 + 2 * 16);
+    }
+
+    #[test]
+    fn store_modes_validate() {
+        let mut p = PixelStore::default();
+        assert_eq!(p.set(GL_PACK_ALIGNMENT, 3), Err(GlError::InvalidValue));
+        assert_eq!(p.set(GL_PACK_ROW_LENGTH, -1), Err(GlError::InvalidValue));
+        assert_eq!(p.set(GL_TEXTURE_2D, 1), Err(GlError::InvalidEnum));
+        p.set(GL_UNPACK_ALIGNMENT, 1).unwrap();
+        assert_eq!(p.unpack.alignment, 1);
+    }
+}

@@ -1,0 +1,256 @@
+//! Homogeneous clipping (OpenGL 1.5 §2.12).
+//!
+//! Triangles are clipped exactly against the near and far planes and
+//! against w > 0, and against a guard band in x and y far outside the
+//! viewport: inside the band the rasterizer's scissor to the viewport gives
+//! exactly the fragments full clipping would, with no new vertices (so no
+//! rounding differences along the viewport edges). Lines are clipped
+//! against the full view volume; points are kept or dropped whole.
+//!
+//! New vertices are always computed from the inside vertex towards the
+//! outside one, so two triangles sharing an edge get the same point.
+
+use glam::Vec4;
+
+use super::Vertex;
+
+/// Smallest w kept: geometry at or behind the eye plane is cut away.
+const W_MIN: f32 = 1.0e-20;
+
+/// The most vertices a clipped triangle can have (3 + one per plane).
+pub const MAX_CLIPPED: usize = 3 + 7;
+
+/// A clip plane: a point p is inside when `dot(coef, p) - offset >= 0`.
+#[derive(Clone, Copy, Debug)]
+struct Plane {
+    coef: Vec4,
+    offset: f32,
+}
+
+impl Plane {
+    const fn new(x: f32, y: f32, z: f32, w: f32) -> Plane {
+        Plane {
+            coef: Vec4::new(x, y, z, w),
+            offset: 0.0,
+        }
+    }
+
+    #[inline]
+    fn distance(&self, p: Vec4) -> f32 {
+        self.coef.dot(p) - self.offset
+    }
+}
+
+/// The planes a triangle is clipped against.
+#[derive(Clone, Copy, Debug)]
+pub struct ClipVolume {
+    planes: [Plane; 7],
+}
+
+impl ClipVolume {
+    /// `guard_x`, `guard_y`: the band's half-size in NDC units (≥ 1).
+    pub fn new(guard_x: f32, guard_y: f32) -> ClipVolume {
+        ClipVolume {
+            planes: [
+                Plane {
+                    coef: Vec4::W,
+                    offset: W_MIN,
+                },
+                Plane::new(0.0, 0.0, 1.0, 1.0),  // near: z ≥ -w
+                Plane::new(0.0, 0.0, -1.0, 1.0), // far: z ≤ w
+                Plane::new(1.0, 0.0, 0.0, guard_x),
+                Plane::new(-1.0, 0.0, 0.0, guard_x),
+                Plane::new(0.0, 1.0, 0.0, guard_y),
+                Plane::new(0.0, -1.0, 0.0, guard_y),
+            ],
+        }
+    }
+}
+
+/// A clipped polygon: `v[..len]`, where `v[i].edge` says whether the edge
+/// from `v[i]` to the next vertex is a boundary edge (edges made by the
+/// clip planes are not).
+pub struct ClippedPolygon {
+    pub v: [Vertex; MAX_CLIPPED],
+    pub len: usize,
+}
+
+impl ClippedPolygon {
+    pub fn vertices(&self) -> &[Vertex] {
+        &self.v[..self.len]
+    }
+}
+
+/// Clips a triangle whose `v[i].edge` are its boundary-edge flags. Returns
+/// `None` when nothing is left.
+pub fn clip_triangle(tri: &[Vertex; 3], volume: &ClipVolume) -> Option<ClippedPolygon> {
+    if tri.iter().any(|v| !v.clip.is_finite()) {
+        return None; // NaN or infinite positions: drop, never guess.
+    }
+    let mut out_mask = 0u8;
+    for (k, plane) in volume.planes.iter().enumerate() {
+        let outside = tri.iter().filter(|v| plane.distance(v.clip) < 0.0).count();
+        if outside == 3 {
+            return None;
+        }
+        if outside > 0 {
+            out_mask |= 1 << k;
+        }
+    }
+    let mut poly = ClippedPolygon {
+        v: [Vertex::default(); MAX_CLIPPED],
+        len: 3,
+    };
+    poly.v[..3].copy_from_slice(tri);
+    if out_mask == 0 {
+        return Some(poly);
+    }
+    let mut scratch = [Vertex::default(); MAX_CLIPPED];
+    for (k, plane) in volume.planes.iter().enumerate() {
+        if out_mask & (1 << k) == 0 {
+            continue;
+        }
+        let n = clip_against(&poly.v[..poly.len], plane, &mut scratch);
+        if n < 3 {
+            return None;
+        }
+        poly.v[..n].copy_from_slice(&scratch[..n]);
+        poly.len = n;
+    }
+    Some(poly)
+}
+
+/// One Sutherland–Hodgman step; returns the vertex count written to `out`.
+fn clip_against(input: &[Vertex], plane: &Plane, out: &mut [Vertex; MAX_CLIPPED]) -> usize {
+    let mut n = 0;
+    let mut push = |v: Vertex| {
+        if n < MAX_CLIPPED {
+            out[n] = v;
+            n += 1;
+        }
+    };
+    for i in 0..input.len() {
+        let a = &input[i];
+        let b = &input[(i + 1) % input.len()];
+        let (da, db) = (plane.distance(a.clip), plane.distance(b.clip));
+        let (a_in, b_in) = (da >= 0.0, db >= 0.0);
+        if a_in {
+            push(*a);
+        }
+        if a_in != b_in {
+            // From the inside vertex towards the outside one.
+            let (inside, outside, d_in, d_out) = if a_in { (a, b, da, db) } else { (b, a, db, da) };
+            let t = d_in / (d_in - d_out);
+            let mut v = inside.lerp(outside, t);
+            // Leaving: the new edge runs along the plane, not a boundary.
+            // Entering: the rest of the edge a→b keeps a's flag.
+            v.edge = if a_in { false } else { a.edge };
+            push(v);
+        }
+    }
+    n
+}
+
+/// Clips a segment against the view volume; `None` when nothing is left.
+pub fn clip_line(a: &Vertex, b: &Vertex) -> Option<(Vertex, Vertex)> {
+    if !a.clip.is_finite() || !b.clip.is_finite() {
+        return None;
+    }
+    let planes = [
+        Plane {
+            coef: Vec4::W,
+            offset: W_MIN,
+        },
+        Plane::new(0.0, 0.0, 1.0, 1.0),
+        Plane::new(0.0, 0.0, -1.0, 1.0),
+        Plane::new(1.0, 0.0, 0.0, 1.0),
+        Plane::new(-1.0, 0.0, 0.0, 1.0),
+        Plane::new(0.0, 1.0, 0.0, 1.0),
+        Plane::new(0.0, -1.0, 0.0, 1.0),
+    ];
+    let (mut t0, mut t1) = (0.0f32, 1.0f32);
+    for plane in &planes {
+        let (da, db) = (plane.distance(a.clip), plane.distance(b.clip));
+        match (da >= 0.0, db >= 0.0) {
+            (true, true) => {}
+            (false, false) => return None,
+            (true, false) => t1 = t1.min(da / (da - db)),
+            (false, true) => t0 = t0.max(da / (da - db)),
+        }
+        if t0 > t1 {
+            return None;
+        }
+    }
+    let na = if t0 > 0.0 { a.lerp(b, t0) } else { *a };
+    let nb = if t1 < 1.0 { a.lerp(b, t1) } else { *b };
+    Some((na, nb))
+}
+
+/// Whether a point is inside the view volume (points are never split).
+pub fn point_visible(p: Vec4) -> bool {
+    p.is_finite() && p.w > W_MIN && p.x.abs() <= p.w && p.y.abs() <= p.w && p.z.abs() <= p.w
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: f32, y: f32, z: f32, w: f32) -> Vertex {
+        Vertex {
+            clip: Vec4::new(x, y, z, w),
+            edge: true,
+            ..Vertex::default()
+        }
+    }
+
+    #[test]
+    fn inside_triangle_is_untouched() {
+        let t = [
+            v(0.0, 0.0, 0.0, 1.0),
+            v(1.0, 0.0, 0.0, 1.0),
+            v(0.0, 1.0, 0.0, 1.0),
+        ];
+        let p = clip_triangle(&t, &ClipVolume::new(8.0, 8.0)).unwrap();
+        assert_eq!(p.len, 3);
+    }
+
+    #[test]
+    fn near_plane_cut_makes_a_quad_with_an_undrawn_edge() {
+        // One vertex behind the near plane (z < -w).
+        let t = [
+            v(0.0, 0.0, 0.0, 1.0),
+            v(1.0, 0.0, 0.0, 1.0),
+            v(0.0, 1.0, -3.0, 1.0),
+        ];
+        let p = clip_triangle(&t, &ClipVolume::new(8.0, 8.0)).unwrap();
+        assert_eq!(p.len, 4);
+        for q in p.vertices() {
+            assert!(q.clip.z >= -q.clip.w - 1e-6);
+        }
+        assert_eq!(p.vertices().iter().filter(|q| !q.edge).count(), 1);
+    }
+
+    #[test]
+    fn behind_the_eye_is_dropped_and_nan_too() {
+        let t = [
+            v(0.0, 0.0, 0.0, -1.0),
+            v(1.0, 0.0, 0.0, -1.0),
+            v(0.0, 1.0, 0.0, -2.0),
+        ];
+        assert!(clip_triangle(&t, &ClipVolume::new(8.0, 8.0)).is_none());
+        let n = [
+            v(f32::NAN, 0.0, 0.0, 1.0),
+            v(1.0, 0.0, 0.0, 1.0),
+            v(0.0, 1.0, 0.0, 1.0),
+        ];
+        assert!(clip_triangle(&n, &ClipVolume::new(8.0, 8.0)).is_none());
+    }
+
+    #[test]
+    fn line_is_cut_to_the_volume() {
+        let (a, b) = clip_line(&v(-3.0, 0.0, 0.0, 1.0), &v(0.5, 0.0, 0.0, 1.0)).unwrap();
+        assert!((a.clip.x + 1.0).abs() < 1e-6);
+        assert_eq!(b.clip.x, 0.5);
+        assert!(clip_line(&v(2.0, 0.0, 0.0, 1.0), &v(3.0, 0.0, 0.0, 1.0)).is_none());
+    }
+}

@@ -1,0 +1,268 @@
+//! Line segment rasterization (OpenGL 1.5 §3.4): the diamond-exit rule.
+//!
+//! Segment P_a→P_b produces the fragment of each pixel whose diamond
+//! |x − x_c| + |y − y_c| < ½ it intersects, except the diamond containing
+//! P_b (so the segments of a strip meet without a gap or a double hit).
+//! Endpoint ties are resolved as the spec does, by moving both endpoints by
+//! (ε, ε²). The tests are exact: positions are snapped to 1/256 pixel and
+//! the perturbation is applied in a finer integer grid, in i128.
+//!
+//! Wide lines (width w > 1) repeat each fragment w times along the minor
+//! axis, as the spec's non-antialiased wide lines do.
+
+use super::{Rect, WinVertex};
+use crate::pipeline::fragment::{FragmentSetup, Lerp, Span, SpanFn, Targets};
+
+/// Fixed-point position units per pixel (8 sub-pixel bits).
+const ONE: i128 = 256;
+/// The finer grid for the perturbation: one fixed-point unit = 2^32 steps.
+const FINE: i128 = 1 << 32;
+/// ε in fine steps (ε² is then one step).
+const EPS: i128 = 1 << 16;
+/// Half a pixel, in fine steps: the diamond's radius.
+const RADIUS: i128 = ONE / 2 * FINE;
+
+/// A rational bound t = num/den with den > 0.
+#[derive(Clone, Copy)]
+struct Ratio {
+    num: i128,
+    den: i128,
+}
+
+impl Ratio {
+    fn less(self, other: Ratio) -> bool {
+        self.num * other.den < other.num * self.den
+    }
+}
+
+struct Segment {
+    a: (i128, i128),
+    d: (i128, i128),
+    b: (i128, i128),
+}
+
+impl Segment {
+    fn new(ax: f32, ay: f32, bx: f32, by: f32) -> Segment {
+        let fine = |v: f32| (f64::from(v) * ONE as f64).round() as i128 * FINE;
+        let a = (fine(ax) + EPS, fine(ay) + 1);
+        let b = (fine(bx) + EPS, fine(by) + 1);
+        Segment {
+            a,
+            b,
+            d: (b.0 - a.0, b.1 - a.1),
+        }
+    }
+
+    fn contains_end(&self, c: (i128, i128)) -> bool {
+        (self.b.0 - c.0).abs() + (self.b.1 - c.1).abs() < RADIUS
+    }
+
+    /// Whether the segment meets the open diamond centred at `c`.
+    fn meets(&self, c: (i128, i128)) -> bool {
+        // t ∈ [0, 1] with s1·(x(t) − cx) + s2·(y(t) − cy) < RADIUS for all signs.
+        let mut lo: Option<Ratio> = None;
+        let mut hi: Option<Ratio> = None;
+        for (s1, s2) in [(1, 1), (1, -1), (-1, 1), (-1, -1)] {
+            let f0 = s1 * (self.a.0 - c.0) + s2 * (self.a.1 - c.1);
+            let f1 = s1 * self.d.0 + s2 * self.d.1;
+            let g = RADIUS - f0; // need t·f1 < g
+            if f1 == 0 {
+                if g <= 0 {
+                    return false;
+                }
+            } else if f1 > 0 {
+                let r = Ratio { num: g, den: f1 };
+                if hi.is_none_or(|h| r.less(h)) {
+                    hi = Some(r);
+                }
+            } else {
+                let r = Ratio { num: -g, den: -f1 };
+                if lo.is_none_or(|l| l.less(r)) {
+                    lo = Some(r);
+                }
+            }
+        }
+        let zero = Ratio { num: 0, den: 1 };
+        let one = Ratio { num: 1, den: 1 };
+        lo.is_none_or(|l| l.less(one))
+            && hi.is_none_or(|h| zero.less(h))
+            && match (lo, hi) {
+                (Some(l), Some(h)) => l.less(h),
+                _ => true,
+            }
+    }
+}
+
+/// Calls `emit(x, y)` for every fragment of the unit-width segment a→b
+/// whose major-axis coordinate is within `limit` (inclusive).
+pub fn diamond_exit(
+    a: (f32, f32),
+    b: (f32, f32),
+    limit: Option<(i64, i64)>,
+    mut emit: impl FnMut(i64, i64),
+) {
+    let seg = Segment::new(a.0, a.1, b.0, b.1);
+    let x_major = seg.d.0.abs() >= seg.d.1.abs();
+    let centre = |px: i64, py: i64| {
+        (
+            (i128::from(px) * ONE + ONE / 2) * FINE,
+            (i128::from(py) * ONE + ONE / 2) * FINE,
+        )
+    };
+    // Walk the major axis; at each step the candidates are the pixels near
+    // the segment on the minor axis.
+    let (ma, mb, na, nb) = if x_major {
+        (a.0, b.0, a.1, b.1)
+    } else {
+        (a.1, b.1, a.0, b.0)
+    };
+    let (m_lo, m_hi) = (ma.min(mb), ma.max(mb));
+    if !m_lo.is_finite() || !m_hi.is_finite() || !na.is_finite() || !nb.is_finite() {
+        return;
+    }
+    let mut first = (m_lo - 1.0).floor() as i64;
+    let mut last = (m_hi + 1.0).floor() as i64;
+    if let Some((lo, hi)) = limit {
+        first = first.max(lo);
+        last = last.min(hi);
+    }
+    for major in first..=last {
+        let mc = major as f32 + 0.5;
+        let t = if mb != ma { (mc - ma) / (mb - ma) } else { 0.0 };
+        let minor_at = na + (nb - na) * t.clamp(0.0, 1.0);
+        let guess = minor_at.floor() as i64;
+        for minor in guess - 1..=guess + 1 {
+            let (px, py) = if x_major {
+                (major, minor)
+            } else {
+                (minor, major)
+            };
+            let c = centre(px, py);
+            if seg.meets(c) && !seg.contains_end(c) {
+                emit(px, py);
+            }
+        }
+    }
+}
+
+/// Rasterizes a segment of `width` pixels with smooth or flat colour.
+#[allow(clippy::too_many_arguments)]
+pub fn draw(
+    a: &WinVertex,
+    b: &WinVertex,
+    width: u32,
+    flat: Option<u32>,
+    secondary: bool,
+    clip: &Rect,
+    frag: &FragmentSetup,
+    span_fn: SpanFn,
+    targets: &mut Targets<'_>,
+) {
+    let (dx, dy) = (b.x - a.x, b.y - a.y);
+    let len2 = dx * dx + dy * dy;
+    let x_major = dx.abs() >= dy.abs();
+    let w = width.max(1) as i64;
+    let below = (w - 1) / 2;
+    let limit = if x_major {
+        (clip.x0 as i64 - w, clip.x1 as i64 + w)
+    } else {
+        (clip.y0 as i64 - w, clip.y1 as i64 + w)
+    };
+    diamond_exit((a.x, a.y), (b.x, b.y), Some(limit), |px, py| {
+        // The fragment's parameter along the segment (spec eq. 3.1).
+        let t = if len2 > 0.0 {
+            (((px as f32 + 0.5 - a.x) * dx + (py as f32 + 0.5 - a.y) * dy) / len2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let mut s = Span {
+            flat: flat.unwrap_or(0),
+            ..Span::default()
+        };
+        s.z = Lerp {
+            start: a.z + (b.z - a.z) * t + 0.5,
+            step: 0.0,
+        };
+        if flat.is_none() {
+            // Perspective-correct colour: interpolate c/w and 1/w.
+            let q = a.inv_w + (b.inv_w - a.inv_w) * t;
+            let at = |ca: f32, cb: f32| {
+                let v =
+                    (ca * 255.0 * a.inv_w + (cb * 255.0 * b.inv_w - ca * 255.0 * a.inv_w) * t) / q;
+                Lerp {
+                    start: v,
+                    step: 0.0,
+                }
+            };
+            for k in 0..4 {
+                s.color[k] = at(a.color[k], b.color[k]);
+            }
+            if secondary {
+                for k in 0..3 {
+                    s.secondary[k] = at(a.secondary[k], b.secondary[k]);
+                }
+            }
+            s.q = Lerp {
+                start: 1.0,
+                step: 0.0,
+            };
+        }
+        for k in 0..w {
+            let (x, y) = if x_major {
+                (px, py - below + k)
+            } else {
+                (px - below + k, py)
+            };
+            if clip.contains(x, y) {
+                s.y = y as usize;
+                s.x0 = x as usize;
+                s.x1 = x as usize + 1;
+                span_fn(targets, frag, &s);
+            }
+        }
+    });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pixels(a: (f32, f32), b: (f32, f32)) -> Vec<(i64, i64)> {
+        let mut v = Vec::new();
+        diamond_exit(a, b, None, |x, y| v.push((x, y)));
+        v.sort();
+        v
+    }
+
+    #[test]
+    fn horizontal_line_is_half_open() {
+        // From the centre of pixel 1 to the centre of pixel 4: 1, 2, 3.
+        assert_eq!(pixels((1.5, 0.5), (4.5, 0.5)), vec![(1, 0), (2, 0), (3, 0)]);
+        // Reversed: 4, 3, 2.
+        assert_eq!(pixels((4.5, 0.5), (1.5, 0.5)), vec![(2, 0), (3, 0), (4, 0)]);
+    }
+
+    #[test]
+    fn strip_joints_are_hit_once() {
+        let mut all = pixels((0.5, 0.5), (5.3, 2.2));
+        all.extend(pixels((5.3, 2.2), (9.7, 0.9)));
+        let n = all.len();
+        all.sort();
+        all.dedup();
+        assert_eq!(all.len(), n);
+    }
+
+    #[test]
+    fn diagonal_has_one_pixel_per_column() {
+        let p = pixels((0.0, 0.0), (8.0, 8.0));
+        assert_eq!(p.len(), 8);
+        for (i, (x, y)) in p.iter().enumerate() {
+            assert_eq!((*x, *y), (i as i64, i as i64));
+        }
+    }
+
+    #[test]
+    fn segment_inside_one_diamond_draws_nothing() {
+        assert!(pixels((2.4, 2.5), (2.6, 2.5)).is_empty());
+    }
+}
