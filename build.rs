@@ -25,6 +25,8 @@ const LIBRARY_NAMES: &[&str] = &[
 
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
+    println!("cargo:rerun-if-changed=src/ffi");
+    write_procs_table();
     println!("cargo:rustc-cdylib-link-arg=-Wl,-soname,libGL.so.1");
 
     // OUT_DIR is <profile>/build/softgl-<hash>/out.
@@ -42,6 +44,74 @@ fn main() {
         let _ = std::fs::remove_file(&link);
         if let Err(e) = std::os::unix::fs::symlink("../libsoftgl.so", &link) {
             println!("cargo:warning=cannot link {}: {e}", link.display());
+        }
+    }
+}
+
+/// Writes `$OUT_DIR/procs_table.rs`: every `extern "C"` function defined in
+/// `src/ffi/`, by name, for the GetProcAddress entry points.
+fn write_procs_table() {
+    let mut entries = Vec::new();
+    collect_exports(std::path::Path::new("src/ffi"), "crate::ffi", &mut entries);
+    entries.sort();
+    entries.dedup_by(|a, b| a.0 == b.0);
+    let mut out =
+        String::from("fn exported_functions() -> Vec<(&'static str, usize)> {\n    vec![\n");
+    for (name, path) in &entries {
+        out.push_str(&format!(
+            "        (\"{name}\", {path}::{name} as *const () as usize),\n"
+        ));
+    }
+    out.push_str("    ]\n}\n");
+    let dest = PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR"))
+        .join("procs_table.rs");
+    std::fs::write(dest, out).expect("OUT_DIR is writable");
+}
+
+fn collect_exports(dir: &std::path::Path, module: &str, out: &mut Vec<(String, String)>) {
+    let Ok(read) = std::fs::read_dir(dir) else {
+        return;
+    };
+    let mut paths: Vec<_> = read.flatten().map(|e| e.path()).collect();
+    paths.sort();
+    for path in paths {
+        let stem = path
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or_default()
+            .to_string();
+        if path.is_dir() {
+            collect_exports(&path, &format!("{module}::{stem}"), out);
+            continue;
+        }
+        if path.extension().and_then(|e| e.to_str()) != Some("rs") {
+            continue;
+        }
+        let module = if stem == "mod" {
+            module.to_string()
+        } else {
+            format!("{module}::{stem}")
+        };
+        let text = std::fs::read_to_string(&path).unwrap_or_default();
+        let mut exported = false;
+        for line in text.lines() {
+            let line = line.trim();
+            if line == "#[unsafe(no_mangle)]" {
+                exported = true;
+                continue;
+            }
+            if exported {
+                for prefix in ["pub extern \"C\" fn ", "pub unsafe extern \"C\" fn "] {
+                    if let Some(rest) = line.strip_prefix(prefix) {
+                        let name: String = rest
+                            .chars()
+                            .take_while(|c| c.is_alphanumeric() || *c == '_')
+                            .collect();
+                        out.push((name, module.clone()));
+                    }
+                }
+                exported = false;
+            }
         }
     }
 }

@@ -1,5 +1,14 @@
-//! The C boundary, and nothing else: thin `extern "C"` functions that
-//! convert arguments, check pointers and call into [`crate::gl`].
+#![allow(non_snake_case)] // C parameter names, as the headers spell them.
 
+//! The C boundary, and nothing else: thin `extern "C"` functions that
+//! convert arguments, check pointers and call into [`crate::gl`]. Every one
+//! goes through [`boundary`], which contains panics and handles calls made
+//! without a current context.
+
+pub mod boundary;
+pub mod gl;
+pub mod glu;
 pub mod glut;
+pub mod glx;
+pub mod osmesa;
 pub mod procs;

@@ -1,0 +1,233 @@
+//! The one path every export takes into softgl: find the calling thread's
+//! current context, keep panics from unwinding into C, and turn misuse
+//! (no context, re-entry, a call illegal between `glBegin` and `glEnd`) into
+//! the GL's answer instead of a crash.
+
+use std::cell::Cell;
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::ptr;
+use std::sync::Mutex;
+use std::thread::{self, ThreadId};
+
+use super::osmesa::OsMesaContext;
+use crate::gl::{Context, GlError, GlResult};
+
+/// The calling thread's current context; released when the thread ends.
+struct CurrentSlot(Cell<*mut OsMesaContext>);
+
+impl Drop for CurrentSlot {
+    fn drop(&mut self) {
+        let p = self.0.get();
+        if !p.is_null() {
+            release_in_registry(p);
+        }
+    }
+}
+
+thread_local! {
+    static CURRENT: CurrentSlot = const { CurrentSlot(Cell::new(ptr::null_mut())) };
+    /// Set while a call is inside softgl, so a re-entrant call (which would
+    /// alias the context) is refused instead.
+    static BUSY: Cell<bool> = const { Cell::new(false) };
+}
+
+/// A live context and the thread it is current on.
+struct Registered {
+    addr: usize,
+    current_on: Option<ThreadId>,
+}
+
+/// Every context created and not yet destroyed.
+static CONTEXTS: Mutex<Vec<Registered>> = Mutex::new(Vec::new());
+
+fn registry() -> std::sync::MutexGuard<'static, Vec<Registered>> {
+    CONTEXTS
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+pub fn register(ctx: *mut OsMesaContext) {
+    registry().push(Registered {
+        addr: ctx as usize,
+        current_on: None,
+    });
+}
+
+/// Whether `ctx` is a live context handle.
+pub fn is_registered(ctx: *mut OsMesaContext) -> bool {
+    registry().iter().any(|r| r.addr == ctx as usize)
+}
+
+/// Why a context cannot be destroyed or made current.
+#[derive(Debug, PartialEq, Eq)]
+pub enum HandleError {
+    Unknown,
+    CurrentElsewhere,
+}
+
+/// Removes `ctx` from the registry before it is freed; it must not be
+/// current on another thread.
+pub fn unregister(ctx: *mut OsMesaContext) -> Result<(), HandleError> {
+    let me = thread::current().id();
+    let mut reg = registry();
+    let i = reg
+        .iter()
+        .position(|r| r.addr == ctx as usize)
+        .ok_or(HandleError::Unknown)?;
+    if reg[i].current_on.is_some_and(|t| t != me) {
+        return Err(HandleError::CurrentElsewhere);
+    }
+    reg.remove(i);
+    drop(reg);
+    CURRENT.with(|c| {
+        if c.0.get() == ctx {
+            c.0.set(ptr::null_mut());
+        }
+    });
+    Ok(())
+}
+
+fn release_in_registry(ctx: *mut OsMesaContext) {
+    if let Some(r) = registry().iter_mut().find(|r| r.addr == ctx as usize) {
+        r.current_on = None;
+    }
+}
+
+/// Makes `ctx` (or nothing, for null) current on this thread. A context
+/// can be current on one thread at a time.
+pub fn set_current(ctx: *mut OsMesaContext) -> Result<(), HandleError> {
+    let me = thread::current().id();
+    let old = CURRENT.with(|c| c.0.get());
+    if !ctx.is_null() {
+        let mut reg = registry();
+        let r = reg
+            .iter_mut()
+            .find(|r| r.addr == ctx as usize)
+            .ok_or(HandleError::Unknown)?;
+        if r.current_on.is_some_and(|t| t != me) {
+            return Err(HandleError::CurrentElsewhere);
+        }
+        r.current_on = Some(me);
+    }
+    if !old.is_null() && old != ctx {
+        release_in_registry(old);
+    }
+    CURRENT.with(|c| c.0.set(ctx));
+    Ok(())
+}
+
+/// The current context's handle (null when none).
+pub fn current_handle() -> *mut OsMesaContext {
+    CURRENT.with(|c| c.0.get())
+}
+
+/// Runs `f` on the calling thread's current context; returns `default`
+/// when there is none, when called re-entrantly, or when `f` panics.
+pub fn with_current<R>(
+    name: &'static str,
+    default: R,
+    f: impl FnOnce(&mut OsMesaContext) -> R,
+) -> R {
+    let p = current_handle();
+    if p.is_null() || BUSY.with(Cell::get) {
+        return default;
+    }
+    BUSY.with(|b| b.set(true));
+    // SAFETY: `p` came from Box::into_raw in OSMesaCreateContext* and is
+    // registered as current on this thread, so no other thread uses it and
+    // OSMesaDestroyContext clears it from this thread before freeing it; the
+    // BUSY flag makes this the only reference for the duration of `f`.
+    let ctx = unsafe { &mut *p };
+    let result = catch_unwind(AssertUnwindSafe(|| f(ctx)));
+    BUSY.with(|b| b.set(false));
+    match result {
+        Ok(r) => r,
+        Err(_) => {
+            eprintln!("softgl: internal error in {name}; the call was ignored");
+            default
+        }
+    }
+}
+
+/// Runs `f` with panics contained (for entry points that need no context).
+pub fn contained<R>(name: &'static str, default: R, f: impl FnOnce() -> R) -> R {
+    match catch_unwind(AssertUnwindSafe(f)) {
+        Ok(r) => r,
+        Err(_) => {
+            eprintln!("softgl: internal error in {name}; the call was ignored");
+            default
+        }
+    }
+}
+
+/// A GL command that is illegal between `glBegin` and `glEnd` (most are):
+/// there it raises `GL_INVALID_OPERATION`; its own errors are recorded.
+pub fn command(name: &'static str, f: impl FnOnce(&mut Context) -> GlResult) {
+    with_current(name, (), |os| {
+        let ctx = &mut os.gl;
+        let r = if ctx.in_begin_end() {
+            Err(GlError::InvalidOperation)
+        } else {
+            f(ctx)
+        };
+        if let Err(e) = r {
+            ctx.record_error(e);
+        }
+    })
+}
+
+/// A GL command allowed between `glBegin` and `glEnd`.
+pub fn command_anywhere(name: &'static str, f: impl FnOnce(&mut Context) -> GlResult) {
+    with_current(name, (), |os| {
+        if let Err(e) = f(&mut os.gl) {
+            os.gl.record_error(e);
+        }
+    })
+}
+
+/// A query: `default` when there is no context or on error.
+pub fn query<R>(name: &'static str, default: R, f: impl FnOnce(&mut Context) -> GlResult<R>) -> R {
+    with_current(name, None, |os| {
+        let ctx = &mut os.gl;
+        let r = if ctx.in_begin_end() {
+            Err(GlError::InvalidOperation)
+        } else {
+            f(ctx)
+        };
+        match r {
+            Ok(v) => Some(v),
+            Err(e) => {
+                ctx.record_error(e);
+                None
+            }
+        }
+    })
+    .unwrap_or(default)
+}
+
+/// Reads `N` values from a C array; `None` for a null pointer.
+///
+/// # Safety
+/// `p` must be null or point to `N` readable, initialised values.
+pub unsafe fn array<T: Copy, const N: usize>(p: *const T) -> Option<[T; N]> {
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: non-null, and the caller guarantees N readable values.
+    Some(unsafe { ptr::read_unaligned(p.cast::<[T; N]>()) })
+}
+
+/// Writes `vals` to a C array; false for a null pointer.
+///
+/// # Safety
+/// `p` must be null or point to room for `vals.len()` values.
+pub unsafe fn write_array<T: Copy>(p: *mut T, vals: &[T]) -> bool {
+    if p.is_null() {
+        return false;
+    }
+    for (i, v) in vals.iter().enumerate() {
+        // SAFETY: the caller guarantees room for vals.len() values.
+        unsafe { ptr::write_unaligned(p.add(i), *v) };
+    }
+    true
+}

@@ -1,0 +1,146 @@
+//! `glBegin`/`glEnd`, `glEdgeFlag`, and the helpers behind the generated
+//! vertex-attribute entry points in `attribs.rs`.
+
+use glam::{Vec3, Vec4};
+
+use crate::abi::gl::*;
+use crate::abi::types::*;
+pub use crate::ffi::boundary::array;
+use crate::ffi::boundary::{command, command_anywhere};
+use crate::gl::GlError;
+
+/// Signed integer colour/normal components map to [-1, 1]: (2c + 1)/(2^b − 1).
+pub fn snorm8(c: GLbyte) -> f32 {
+    (2.0 * f32::from(c) + 1.0) / 255.0
+}
+pub fn snorm16(c: GLshort) -> f32 {
+    (2.0 * f32::from(c) + 1.0) / 65535.0
+}
+pub fn snorm32(c: GLint) -> f32 {
+    ((2.0 * f64::from(c) + 1.0) / 4294967295.0) as f32
+}
+/// Unsigned ones map to [0, 1]: c/(2^b − 1).
+pub fn unorm8(c: GLubyte) -> f32 {
+    f32::from(c) / 255.0
+}
+pub fn unorm16(c: GLushort) -> f32 {
+    f32::from(c) / 65535.0
+}
+pub fn unorm32(c: GLuint) -> f32 {
+    (f64::from(c) / 4294967295.0) as f32
+}
+
+fn null_pointer(name: &'static str) {
+    command_anywhere(name, |_| Err(GlError::InvalidValue));
+}
+
+/// Runs `f` on `v`, or raises `GL_INVALID_VALUE` for a null array.
+fn with_array<const N: usize>(
+    name: &'static str,
+    v: Option<[f32; N]>,
+    f: fn(&'static str, [f32; N]),
+) {
+    match v {
+        Some(v) => f(name, v),
+        None => null_pointer(name),
+    }
+}
+
+pub fn vertex(name: &'static str, v: [f32; 4]) {
+    command_anywhere(name, |ctx| {
+        ctx.vertex(Vec4::from_array(v));
+        Ok(())
+    });
+}
+pub fn vertexv(name: &'static str, v: Option<[f32; 4]>) {
+    with_array(name, v, vertex);
+}
+
+pub fn color(name: &'static str, c: [f32; 4]) {
+    command_anywhere(name, |ctx| {
+        ctx.set_color(Vec4::from_array(c));
+        Ok(())
+    });
+}
+pub fn colorv(name: &'static str, c: Option<[f32; 4]>) {
+    with_array(name, c, color);
+}
+
+pub fn normal(name: &'static str, n: [f32; 3]) {
+    command_anywhere(name, |ctx| {
+        ctx.set_normal(Vec3::from_array(n));
+        Ok(())
+    });
+}
+pub fn normalv(name: &'static str, n: Option<[f32; 3]>) {
+    with_array(name, n, normal);
+}
+
+pub fn texcoord(name: &'static str, t: [f32; 4]) {
+    command_anywhere(name, |ctx| {
+        ctx.set_texcoord(Vec4::from_array(t));
+        Ok(())
+    });
+}
+pub fn texcoordv(name: &'static str, t: Option<[f32; 4]>) {
+    with_array(name, t, texcoord);
+}
+
+/// `glMultiTexCoord`: softgl has one texture unit; coordinates for the
+/// other units that exist in the enum range are accepted and dropped.
+pub fn texcoord_unit(name: &'static str, target: GLenum, t: [f32; 4]) {
+    match target {
+        GL_TEXTURE0 => texcoord(name, t),
+        GL_TEXTURE1..=GL_TEXTURE31 => {}
+        _ => command_anywhere(name, |_| Err(GlError::InvalidEnum)),
+    }
+}
+pub fn texcoord_unitv(name: &'static str, target: GLenum, t: Option<[f32; 4]>) {
+    match t {
+        Some(t) => texcoord_unit(name, target, t),
+        None => null_pointer(name),
+    }
+}
+
+/// `glIndex`: colour-index mode does not exist in softgl's RGBA contexts;
+/// the current index has no effect on drawing.
+pub fn index(name: &'static str, _i: [f32; 1]) {
+    command_anywhere(name, |_| Ok(()));
+}
+pub fn indexv(name: &'static str, i: Option<[f32; 1]>) {
+    with_array(name, i, index);
+}
+
+pub fn rect(name: &'static str, r: [f32; 4]) {
+    command(name, |ctx| ctx.rect(r[0], r[1], r[2], r[3]));
+}
+pub fn rectv(name: &'static str, r: Option<[f32; 4]>) {
+    with_array(name, r, rect);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glBegin(mode: GLenum) {
+    command_anywhere("glBegin", |ctx| ctx.begin(mode));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEnd() {
+    command_anywhere("glEnd", |ctx| ctx.end());
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEdgeFlag(flag: GLboolean) {
+    command_anywhere("glEdgeFlag", |ctx| {
+        ctx.set_edge_flag(flag != GL_FALSE);
+        Ok(())
+    });
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
+    // SAFETY: glEdgeFlagv reads one GLboolean; null is checked.
+    match unsafe { array::<GLboolean, 1>(flag) } {
+        Some([f]) => glEdgeFlag(f),
+        None => null_pointer("glEdgeFlagv"),
+    }
+}

@@ -1,0 +1,74 @@
+//! Entry points that touch the framebuffer: clearing, flushing (which
+//! brings an OSMesa caller's buffer up to date) and reading pixels back.
+
+use crate::abi::gl::*;
+use crate::abi::types::*;
+use crate::ffi::boundary::{command, with_current};
+use crate::framebuffer::ColorBuffer;
+use crate::gl::{GlError, pixels};
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glClear(mask: GLbitfield) {
+    command("glClear", |ctx| ctx.clear(mask));
+}
+
+fn flush(name: &'static str) {
+    with_current(name, (), |os| {
+        if os.gl.in_begin_end() {
+            os.gl.record_error(GlError::InvalidOperation);
+        } else {
+            os.present();
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glFlush() {
+    flush("glFlush");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glFinish() {
+    flush("glFinish");
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glReadPixels(
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *mut GLvoid,
+) {
+    command("glReadPixels", |ctx| {
+        let modes = ctx.state().pixel.pack;
+        let layout = pixels::check_read(ctx.framebuffer(), width, height, format, type_, &modes)?;
+        if layout.total == 0 {
+            return Ok(());
+        }
+        if pixels.is_null() {
+            return Err(GlError::InvalidValue);
+        }
+        // SAFETY: the GL API requires `pixels` to have room for the image
+        // as the pack modes lay it out, which is `layout.total` bytes.
+        let out = unsafe { std::slice::from_raw_parts_mut(pixels.cast::<u8>(), layout.total) };
+        let buffer = match ctx.state().color.read_buffer {
+            GL_BACK | GL_BACK_LEFT => ColorBuffer::Back,
+            _ => ColorBuffer::Front,
+        };
+        pixels::read(
+            ctx.framebuffer(),
+            buffer,
+            x,
+            y,
+            width,
+            height,
+            format,
+            type_,
+            &modes,
+            out,
+        )
+    });
+}

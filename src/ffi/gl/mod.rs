@@ -1,0 +1,10 @@
+//! The GL entry points, grouped as the spec groups the commands.
+
+pub mod attrib;
+pub mod attribs;
+pub mod framebuffer;
+pub mod lighting;
+pub mod matrix;
+pub mod query;
+pub mod state;
+pub mod unimplemented;

@@ -1,0 +1,108 @@
+//! State queries: `glGet*v`, `glIsEnabled`, `glGetString`, `glGetError`.
+
+use core::ffi::c_void;
+use std::ptr;
+
+use crate::abi::gl::*;
+use crate::abi::types::*;
+use crate::ffi::boundary::{query, write_array};
+use crate::gl::{GlError, enable, get};
+
+/// Runs a `glGet*v`: converts the value with `convert` and writes it.
+fn get_values<T: Copy>(
+    name: &'static str,
+    pname: GLenum,
+    params: *mut T,
+    convert: impl FnOnce(&get::Value) -> Vec<T>,
+) {
+    query(name, (), |ctx| {
+        let v = get::get(ctx, pname)?;
+        let out = convert(&v);
+        // SAFETY: the caller provides room for the values pname returns, as
+        // the GL API requires; null is checked.
+        if unsafe { write_array(params, &out) } {
+            Ok(())
+        } else {
+            Err(GlError::InvalidValue)
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetBooleanv(pname: GLenum, params: *mut GLboolean) {
+    get_values("glGetBooleanv", pname, params, |v| {
+        v.as_bools().into_iter().map(GLboolean::from).collect()
+    });
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetIntegerv(pname: GLenum, params: *mut GLint) {
+    get_values("glGetIntegerv", pname, params, get::Value::as_ints);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetFloatv(pname: GLenum, params: *mut GLfloat) {
+    get_values("glGetFloatv", pname, params, get::Value::as_floats);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetDoublev(pname: GLenum, params: *mut GLdouble) {
+    get_values("glGetDoublev", pname, params, |v| v.values().to_vec());
+}
+
+/// softgl has no client arrays yet: every array pointer reads as null.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut GLvoid) {
+    query("glGetPointerv", (), |_| {
+        match pname {
+            GL_VERTEX_ARRAY_POINTER
+            | GL_NORMAL_ARRAY_POINTER
+            | GL_COLOR_ARRAY_POINTER
+            | GL_INDEX_ARRAY_POINTER
+            | GL_TEXTURE_COORD_ARRAY_POINTER
+            | GL_EDGE_FLAG_ARRAY_POINTER
+            | GL_FEEDBACK_BUFFER_POINTER
+            | GL_SELECTION_BUFFER_POINTER => {}
+            _ => return Err(GlError::InvalidEnum),
+        }
+        // SAFETY: one pointer is written; null is checked.
+        if unsafe { write_array(params, &[ptr::null_mut::<c_void>()]) } {
+            Ok(())
+        } else {
+            Err(GlError::InvalidValue)
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
+    query("glIsEnabled", GL_FALSE, |ctx| {
+        enable::is_enabled(ctx, cap).map(GLboolean::from)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetError() -> GLenum {
+    query("glGetError", GL_NO_ERROR, |ctx| Ok(ctx.take_error()))
+}
+
+/// What `glGetString` reports.
+pub const VENDOR: &std::ffi::CStr = c"softgl";
+pub const RENDERER: &std::ffi::CStr = c"softgl software rasterizer";
+pub const VERSION: &std::ffi::CStr = c"1.3 softgl 0.1.0";
+pub const EXTENSIONS: &std::ffi::CStr =
+    c"GL_ARB_transpose_matrix GL_EXT_rescale_normal GL_EXT_separate_specular_color";
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
+    let s = query("glGetString", None, |_| {
+        Ok(Some(match name {
+            GL_VENDOR => VENDOR,
+            GL_RENDERER => RENDERER,
+            GL_VERSION => VERSION,
+            GL_EXTENSIONS => EXTENSIONS,
+            _ => return Err(GlError::InvalidEnum),
+        }))
+    });
+    s.map_or(ptr::null(), |s| s.as_ptr().cast())
+}

@@ -1,0 +1,1638 @@
+//! GL 1.0–1.3 entry points softgl does not implement yet (textures,
+//! display lists, vertex arrays, evaluators, selection and feedback,
+//! pixel drawing, accumulation, fog, stencil and blending functions, ...).
+//!
+//! They exist so that programs link and run; each reports itself once on
+//! stderr ("... is not implemented yet; the call is ignored") and returns
+//! a neutral value. None of them raises a GL error.
+
+use crate::abi::types::*;
+use crate::ffi::boundary::with_current;
+
+fn ignored(name: &'static str) {
+    with_current(name, (), |os| os.gl.report_unimplemented(name));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glIndexMask(mask: GLuint) {
+    let _ = (mask,);
+    ignored("glIndexMask");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glAlphaFunc(func: GLenum, ref_: GLclampf) {
+    let _ = (func, ref_);
+    ignored("glAlphaFunc");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendFunc(sfactor: GLenum, dfactor: GLenum) {
+    let _ = (sfactor, dfactor);
+    ignored("glBlendFunc");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glLogicOp(opcode: GLenum) {
+    let _ = (opcode,);
+    ignored("glLogicOp");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
+    let _ = (factor, pattern);
+    ignored("glLineStipple");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
+    let _ = (factor, units);
+    ignored("glPolygonOffset");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPolygonStipple(mask: *const GLubyte) {
+    let _ = (mask,);
+    ignored("glPolygonStipple");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
+    let _ = (mask,);
+    ignored("glGetPolygonStipple");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glClipPlane(plane: GLenum, equation: *const GLdouble) {
+    let _ = (plane, equation);
+    ignored("glClipPlane");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) {
+    let _ = (plane, equation);
+    ignored("glGetClipPlane");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEnableClientState(cap: GLenum) {
+    let _ = (cap,);
+    ignored("glEnableClientState");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glDisableClientState(cap: GLenum) {
+    let _ = (cap,);
+    ignored("glDisableClientState");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPushAttrib(mask: GLbitfield) {
+    let _ = (mask,);
+    ignored("glPushAttrib");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPopAttrib() {
+    ignored("glPopAttrib");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPushClientAttrib(mask: GLbitfield) {
+    let _ = (mask,);
+    ignored("glPushClientAttrib");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPopClientAttrib() {
+    ignored("glPopClientAttrib");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRenderMode(mode: GLenum) -> GLint {
+    let _ = (mode,);
+    ignored("glRenderMode");
+    0
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
+    let _ = (op, value);
+    ignored("glAccum");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glIsList(list: GLuint) -> GLboolean {
+    let _ = (list,);
+    ignored("glIsList");
+    0
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glDeleteLists(list: GLuint, range: GLsizei) {
+    let _ = (list, range);
+    ignored("glDeleteLists");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGenLists(range: GLsizei) -> GLuint {
+    let _ = (range,);
+    ignored("glGenLists");
+    0
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glNewList(list: GLuint, mode: GLenum) {
+    let _ = (list, mode);
+    ignored("glNewList");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEndList() {
+    ignored("glEndList");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCallList(list: GLuint) {
+    let _ = (list,);
+    ignored("glCallList");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCallLists(n: GLsizei, type_: GLenum, lists: *const GLvoid) {
+    let _ = (n, type_, lists);
+    ignored("glCallLists");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glListBase(base: GLuint) {
+    let _ = (base,);
+    ignored("glListBase");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2d(x: GLdouble, y: GLdouble) {
+    let _ = (x, y);
+    ignored("glRasterPos2d");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2f(x: GLfloat, y: GLfloat) {
+    let _ = (x, y);
+    ignored("glRasterPos2f");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2i(x: GLint, y: GLint) {
+    let _ = (x, y);
+    ignored("glRasterPos2i");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2s(x: GLshort, y: GLshort) {
+    let _ = (x, y);
+    ignored("glRasterPos2s");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3d(x: GLdouble, y: GLdouble, z: GLdouble) {
+    let _ = (x, y, z);
+    ignored("glRasterPos3d");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3f(x: GLfloat, y: GLfloat, z: GLfloat) {
+    let _ = (x, y, z);
+    ignored("glRasterPos3f");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3i(x: GLint, y: GLint, z: GLint) {
+    let _ = (x, y, z);
+    ignored("glRasterPos3i");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3s(x: GLshort, y: GLshort, z: GLshort) {
+    let _ = (x, y, z);
+    ignored("glRasterPos3s");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4d(x: GLdouble, y: GLdouble, z: GLdouble, w: GLdouble) {
+    let _ = (x, y, z, w);
+    ignored("glRasterPos4d");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4f(x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
+    let _ = (x, y, z, w);
+    ignored("glRasterPos4f");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4i(x: GLint, y: GLint, z: GLint, w: GLint) {
+    let _ = (x, y, z, w);
+    ignored("glRasterPos4i");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4s(x: GLshort, y: GLshort, z: GLshort, w: GLshort) {
+    let _ = (x, y, z, w);
+    ignored("glRasterPos4s");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2dv(v: *const GLdouble) {
+    let _ = (v,);
+    ignored("glRasterPos2dv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2fv(v: *const GLfloat) {
+    let _ = (v,);
+    ignored("glRasterPos2fv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2iv(v: *const GLint) {
+    let _ = (v,);
+    ignored("glRasterPos2iv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2sv(v: *const GLshort) {
+    let _ = (v,);
+    ignored("glRasterPos2sv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3dv(v: *const GLdouble) {
+    let _ = (v,);
+    ignored("glRasterPos3dv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3fv(v: *const GLfloat) {
+    let _ = (v,);
+    ignored("glRasterPos3fv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3iv(v: *const GLint) {
+    let _ = (v,);
+    ignored("glRasterPos3iv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3sv(v: *const GLshort) {
+    let _ = (v,);
+    ignored("glRasterPos3sv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4dv(v: *const GLdouble) {
+    let _ = (v,);
+    ignored("glRasterPos4dv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4fv(v: *const GLfloat) {
+    let _ = (v,);
+    ignored("glRasterPos4fv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4iv(v: *const GLint) {
+    let _ = (v,);
+    ignored("glRasterPos4iv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4sv(v: *const GLshort) {
+    let _ = (v,);
+    ignored("glRasterPos4sv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertexPointer(size: GLint, type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
+    let _ = (size, type_, stride, ptr);
+    ignored("glVertexPointer");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glNormalPointer(type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
+    let _ = (type_, stride, ptr);
+    ignored("glNormalPointer");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColorPointer(size: GLint, type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
+    let _ = (size, type_, stride, ptr);
+    ignored("glColorPointer");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glIndexPointer(type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
+    let _ = (type_, stride, ptr);
+    ignored("glIndexPointer");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoordPointer(
+    size: GLint,
+    type_: GLenum,
+    stride: GLsizei,
+    ptr: *const GLvoid,
+) {
+    let _ = (size, type_, stride, ptr);
+    ignored("glTexCoordPointer");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEdgeFlagPointer(stride: GLsizei, ptr: *const GLvoid) {
+    let _ = (stride, ptr);
+    ignored("glEdgeFlagPointer");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glArrayElement(i: GLint) {
+    let _ = (i,);
+    ignored("glArrayElement");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
+    let _ = (mode, first, count);
+    ignored("glDrawArrays");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glDrawElements(
+    mode: GLenum,
+    count: GLsizei,
+    type_: GLenum,
+    indices: *const GLvoid,
+) {
+    let _ = (mode, count, type_, indices);
+    ignored("glDrawElements");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *const GLvoid) {
+    let _ = (format, stride, pointer);
+    ignored("glInterleavedArrays");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelZoom(xfactor: GLfloat, yfactor: GLfloat) {
+    let _ = (xfactor, yfactor);
+    ignored("glPixelZoom");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelTransferf(pname: GLenum, param: GLfloat) {
+    let _ = (pname, param);
+    ignored("glPixelTransferf");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelTransferi(pname: GLenum, param: GLint) {
+    let _ = (pname, param);
+    ignored("glPixelTransferi");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelMapfv(map: GLenum, mapsize: GLsizei, values: *const GLfloat) {
+    let _ = (map, mapsize, values);
+    ignored("glPixelMapfv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelMapuiv(map: GLenum, mapsize: GLsizei, values: *const GLuint) {
+    let _ = (map, mapsize, values);
+    ignored("glPixelMapuiv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelMapusv(map: GLenum, mapsize: GLsizei, values: *const GLushort) {
+    let _ = (map, mapsize, values);
+    ignored("glPixelMapusv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetPixelMapfv(map: GLenum, values: *mut GLfloat) {
+    let _ = (map, values);
+    ignored("glGetPixelMapfv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetPixelMapuiv(map: GLenum, values: *mut GLuint) {
+    let _ = (map, values);
+    ignored("glGetPixelMapuiv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetPixelMapusv(map: GLenum, values: *mut GLushort) {
+    let _ = (map, values);
+    ignored("glGetPixelMapusv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glBitmap(
+    width: GLsizei,
+    height: GLsizei,
+    xorig: GLfloat,
+    yorig: GLfloat,
+    xmove: GLfloat,
+    ymove: GLfloat,
+    bitmap: *const GLubyte,
+) {
+    let _ = (width, height, xorig, yorig, xmove, ymove, bitmap);
+    ignored("glBitmap");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glDrawPixels(
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const GLvoid,
+) {
+    let _ = (width, height, format, type_, pixels);
+    ignored("glDrawPixels");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyPixels(x: GLint, y: GLint, width: GLsizei, height: GLsizei, type_: GLenum) {
+    let _ = (x, y, width, height, type_);
+    ignored("glCopyPixels");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glStencilFunc(func: GLenum, ref_: GLint, mask: GLuint) {
+    let _ = (func, ref_, mask);
+    ignored("glStencilFunc");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glStencilMask(mask: GLuint) {
+    let _ = (mask,);
+    ignored("glStencilMask");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glStencilOp(fail: GLenum, zfail: GLenum, zpass: GLenum) {
+    let _ = (fail, zfail, zpass);
+    ignored("glStencilOp");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexGend(coord: GLenum, pname: GLenum, param: GLdouble) {
+    let _ = (coord, pname, param);
+    ignored("glTexGend");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexGenf(coord: GLenum, pname: GLenum, param: GLfloat) {
+    let _ = (coord, pname, param);
+    ignored("glTexGenf");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexGeni(coord: GLenum, pname: GLenum, param: GLint) {
+    let _ = (coord, pname, param);
+    ignored("glTexGeni");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexGendv(coord: GLenum, pname: GLenum, params: *const GLdouble) {
+    let _ = (coord, pname, params);
+    ignored("glTexGendv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexGenfv(coord: GLenum, pname: GLenum, params: *const GLfloat) {
+    let _ = (coord, pname, params);
+    ignored("glTexGenfv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexGeniv(coord: GLenum, pname: GLenum, params: *const GLint) {
+    let _ = (coord, pname, params);
+    ignored("glTexGeniv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetTexGendv(coord: GLenum, pname: GLenum, params: *mut GLdouble) {
+    let _ = (coord, pname, params);
+    ignored("glGetTexGendv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetTexGenfv(coord: GLenum, pname: GLenum, params: *mut GLfloat) {
+    let _ = (coord, pname, params);
+    ignored("glGetTexGenfv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetTexGeniv(coord: GLenum, pname: GLenum, params: *mut GLint) {
+    let _ = (coord, pname, params);
+    ignored("glGetTexGeniv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexEnvf(target: GLenum, pname: GLenum, param: GLfloat) {
+    let _ = (target, pname, param);
+    ignored("glTexEnvf");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexEnvi(target: GLenum, pname: GLenum, param: GLint) {
+    let _ = (target, pname, param);
+    ignored("glTexEnvi");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexEnvfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
+    let _ = (target, pname, params);
+    ignored("glTexEnvfv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexEnviv(target: GLenum, pname: GLenum, params: *const GLint) {
+    let _ = (target, pname, params);
+    ignored("glTexEnviv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetTexEnvfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    let _ = (target, pname, params);
+    ignored("glGetTexEnvfv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetTexEnviv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    let _ = (target, pname, params);
+    ignored("glGetTexEnviv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat) {
+    let _ = (target, pname, param);
+    ignored("glTexParameterf");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) {
+    let _ = (target, pname, param);
+    ignored("glTexParameteri");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexParameterfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
+    let _ = (target, pname, params);
+    ignored("glTexParameterfv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexParameteriv(target: GLenum, pname: GLenum, params: *const GLint) {
+    let _ = (target, pname, params);
+    ignored("glTexParameteriv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetTexParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    let _ = (target, pname, params);
+    ignored("glGetTexParameterfv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetTexParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    let _ = (target, pname, params);
+    ignored("glGetTexParameteriv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetTexLevelParameterfv(
+    target: GLenum,
+    level: GLint,
+    pname: GLenum,
+    params: *mut GLfloat,
+) {
+    let _ = (target, level, pname, params);
+    ignored("glGetTexLevelParameterfv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetTexLevelParameteriv(
+    target: GLenum,
+    level: GLint,
+    pname: GLenum,
+    params: *mut GLint,
+) {
+    let _ = (target, level, pname, params);
+    ignored("glGetTexLevelParameteriv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexImage1D(
+    target: GLenum,
+    level: GLint,
+    internalFormat: GLint,
+    width: GLsizei,
+    border: GLint,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const GLvoid,
+) {
+    let _ = (
+        target,
+        level,
+        internalFormat,
+        width,
+        border,
+        format,
+        type_,
+        pixels,
+    );
+    ignored("glTexImage1D");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexImage2D(
+    target: GLenum,
+    level: GLint,
+    internalFormat: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    border: GLint,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const GLvoid,
+) {
+    let _ = (
+        target,
+        level,
+        internalFormat,
+        width,
+        height,
+        border,
+        format,
+        type_,
+        pixels,
+    );
+    ignored("glTexImage2D");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetTexImage(
+    target: GLenum,
+    level: GLint,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *mut GLvoid,
+) {
+    let _ = (target, level, format, type_, pixels);
+    ignored("glGetTexImage");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGenTextures(n: GLsizei, textures: *mut GLuint) {
+    let _ = (n, textures);
+    ignored("glGenTextures");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glDeleteTextures(n: GLsizei, textures: *const GLuint) {
+    let _ = (n, textures);
+    ignored("glDeleteTextures");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glBindTexture(target: GLenum, texture: GLuint) {
+    let _ = (target, texture);
+    ignored("glBindTexture");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPrioritizeTextures(
+    n: GLsizei,
+    textures: *const GLuint,
+    priorities: *const GLclampf,
+) {
+    let _ = (n, textures, priorities);
+    ignored("glPrioritizeTextures");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glAreTexturesResident(
+    n: GLsizei,
+    textures: *const GLuint,
+    residences: *mut GLboolean,
+) -> GLboolean {
+    let _ = (n, textures, residences);
+    ignored("glAreTexturesResident");
+    0
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glIsTexture(texture: GLuint) -> GLboolean {
+    let _ = (texture,);
+    ignored("glIsTexture");
+    0
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexSubImage1D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    width: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const GLvoid,
+) {
+    let _ = (target, level, xoffset, width, format, type_, pixels);
+    ignored("glTexSubImage1D");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexSubImage2D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const GLvoid,
+) {
+    let _ = (
+        target, level, xoffset, yoffset, width, height, format, type_, pixels,
+    );
+    ignored("glTexSubImage2D");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyTexImage1D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLenum,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    border: GLint,
+) {
+    let _ = (target, level, internalformat, x, y, width, border);
+    ignored("glCopyTexImage1D");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyTexImage2D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLenum,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    border: GLint,
+) {
+    let _ = (target, level, internalformat, x, y, width, height, border);
+    ignored("glCopyTexImage2D");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyTexSubImage1D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+) {
+    let _ = (target, level, xoffset, x, y, width);
+    ignored("glCopyTexSubImage1D");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyTexSubImage2D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+) {
+    let _ = (target, level, xoffset, yoffset, x, y, width, height);
+    ignored("glCopyTexSubImage2D");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMap1d(
+    target: GLenum,
+    u1: GLdouble,
+    u2: GLdouble,
+    stride: GLint,
+    order: GLint,
+    points: *const GLdouble,
+) {
+    let _ = (target, u1, u2, stride, order, points);
+    ignored("glMap1d");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMap1f(
+    target: GLenum,
+    u1: GLfloat,
+    u2: GLfloat,
+    stride: GLint,
+    order: GLint,
+    points: *const GLfloat,
+) {
+    let _ = (target, u1, u2, stride, order, points);
+    ignored("glMap1f");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMap2d(
+    target: GLenum,
+    u1: GLdouble,
+    u2: GLdouble,
+    ustride: GLint,
+    uorder: GLint,
+    v1: GLdouble,
+    v2: GLdouble,
+    vstride: GLint,
+    vorder: GLint,
+    points: *const GLdouble,
+) {
+    let _ = (
+        target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points,
+    );
+    ignored("glMap2d");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMap2f(
+    target: GLenum,
+    u1: GLfloat,
+    u2: GLfloat,
+    ustride: GLint,
+    uorder: GLint,
+    v1: GLfloat,
+    v2: GLfloat,
+    vstride: GLint,
+    vorder: GLint,
+    points: *const GLfloat,
+) {
+    let _ = (
+        target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points,
+    );
+    ignored("glMap2f");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetMapdv(target: GLenum, query: GLenum, v: *mut GLdouble) {
+    let _ = (target, query, v);
+    ignored("glGetMapdv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetMapfv(target: GLenum, query: GLenum, v: *mut GLfloat) {
+    let _ = (target, query, v);
+    ignored("glGetMapfv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetMapiv(target: GLenum, query: GLenum, v: *mut GLint) {
+    let _ = (target, query, v);
+    ignored("glGetMapiv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalCoord1d(u: GLdouble) {
+    let _ = (u,);
+    ignored("glEvalCoord1d");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalCoord1f(u: GLfloat) {
+    let _ = (u,);
+    ignored("glEvalCoord1f");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalCoord1dv(u: *const GLdouble) {
+    let _ = (u,);
+    ignored("glEvalCoord1dv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalCoord1fv(u: *const GLfloat) {
+    let _ = (u,);
+    ignored("glEvalCoord1fv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalCoord2d(u: GLdouble, v: GLdouble) {
+    let _ = (u, v);
+    ignored("glEvalCoord2d");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalCoord2f(u: GLfloat, v: GLfloat) {
+    let _ = (u, v);
+    ignored("glEvalCoord2f");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalCoord2dv(u: *const GLdouble) {
+    let _ = (u,);
+    ignored("glEvalCoord2dv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalCoord2fv(u: *const GLfloat) {
+    let _ = (u,);
+    ignored("glEvalCoord2fv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMapGrid1d(un: GLint, u1: GLdouble, u2: GLdouble) {
+    let _ = (un, u1, u2);
+    ignored("glMapGrid1d");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMapGrid1f(un: GLint, u1: GLfloat, u2: GLfloat) {
+    let _ = (un, u1, u2);
+    ignored("glMapGrid1f");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMapGrid2d(
+    un: GLint,
+    u1: GLdouble,
+    u2: GLdouble,
+    vn: GLint,
+    v1: GLdouble,
+    v2: GLdouble,
+) {
+    let _ = (un, u1, u2, vn, v1, v2);
+    ignored("glMapGrid2d");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMapGrid2f(
+    un: GLint,
+    u1: GLfloat,
+    u2: GLfloat,
+    vn: GLint,
+    v1: GLfloat,
+    v2: GLfloat,
+) {
+    let _ = (un, u1, u2, vn, v1, v2);
+    ignored("glMapGrid2f");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalPoint1(i: GLint) {
+    let _ = (i,);
+    ignored("glEvalPoint1");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalPoint2(i: GLint, j: GLint) {
+    let _ = (i, j);
+    ignored("glEvalPoint2");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalMesh1(mode: GLenum, i1: GLint, i2: GLint) {
+    let _ = (mode, i1, i2);
+    ignored("glEvalMesh1");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEvalMesh2(mode: GLenum, i1: GLint, i2: GLint, j1: GLint, j2: GLint) {
+    let _ = (mode, i1, i2, j1, j2);
+    ignored("glEvalMesh2");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
+    let _ = (pname, param);
+    ignored("glFogf");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
+    let _ = (pname, param);
+    ignored("glFogi");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
+    let _ = (pname, params);
+    ignored("glFogfv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
+    let _ = (pname, params);
+    ignored("glFogiv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glFeedbackBuffer(size: GLsizei, type_: GLenum, buffer: *mut GLfloat) {
+    let _ = (size, type_, buffer);
+    ignored("glFeedbackBuffer");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPassThrough(token: GLfloat) {
+    let _ = (token,);
+    ignored("glPassThrough");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glSelectBuffer(size: GLsizei, buffer: *mut GLuint) {
+    let _ = (size, buffer);
+    ignored("glSelectBuffer");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glInitNames() {
+    ignored("glInitNames");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glLoadName(name: GLuint) {
+    let _ = (name,);
+    ignored("glLoadName");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPushName(name: GLuint) {
+    let _ = (name,);
+    ignored("glPushName");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPopName() {
+    ignored("glPopName");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glDrawRangeElements(
+    mode: GLenum,
+    start: GLuint,
+    end: GLuint,
+    count: GLsizei,
+    type_: GLenum,
+    indices: *const GLvoid,
+) {
+    let _ = (mode, start, end, count, type_, indices);
+    ignored("glDrawRangeElements");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexImage3D(
+    target: GLenum,
+    level: GLint,
+    internalFormat: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    border: GLint,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const GLvoid,
+) {
+    let _ = (
+        target,
+        level,
+        internalFormat,
+        width,
+        height,
+        depth,
+        border,
+        format,
+        type_,
+        pixels,
+    );
+    ignored("glTexImage3D");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexSubImage3D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    zoffset: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const GLvoid,
+) {
+    let _ = (
+        target, level, xoffset, yoffset, zoffset, width, height, depth, format, type_, pixels,
+    );
+    ignored("glTexSubImage3D");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyTexSubImage3D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    zoffset: GLint,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+) {
+    let _ = (
+        target, level, xoffset, yoffset, zoffset, x, y, width, height,
+    );
+    ignored("glCopyTexSubImage3D");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColorTable(
+    target: GLenum,
+    internalformat: GLenum,
+    width: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    table: *const GLvoid,
+) {
+    let _ = (target, internalformat, width, format, type_, table);
+    ignored("glColorTable");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColorSubTable(
+    target: GLenum,
+    start: GLsizei,
+    count: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    data: *const GLvoid,
+) {
+    let _ = (target, start, count, format, type_, data);
+    ignored("glColorSubTable");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColorTableParameteriv(target: GLenum, pname: GLenum, params: *const GLint) {
+    let _ = (target, pname, params);
+    ignored("glColorTableParameteriv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColorTableParameterfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
+    let _ = (target, pname, params);
+    ignored("glColorTableParameterfv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyColorSubTable(
+    target: GLenum,
+    start: GLsizei,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+) {
+    let _ = (target, start, x, y, width);
+    ignored("glCopyColorSubTable");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyColorTable(
+    target: GLenum,
+    internalformat: GLenum,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+) {
+    let _ = (target, internalformat, x, y, width);
+    ignored("glCopyColorTable");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetColorTable(
+    target: GLenum,
+    format: GLenum,
+    type_: GLenum,
+    table: *mut GLvoid,
+) {
+    let _ = (target, format, type_, table);
+    ignored("glGetColorTable");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetColorTableParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    let _ = (target, pname, params);
+    ignored("glGetColorTableParameterfv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetColorTableParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    let _ = (target, pname, params);
+    ignored("glGetColorTableParameteriv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendEquation(mode: GLenum) {
+    let _ = (mode,);
+    ignored("glBlendEquation");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
+    let _ = (red, green, blue, alpha);
+    ignored("glBlendColor");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glHistogram(
+    target: GLenum,
+    width: GLsizei,
+    internalformat: GLenum,
+    sink: GLboolean,
+) {
+    let _ = (target, width, internalformat, sink);
+    ignored("glHistogram");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glResetHistogram(target: GLenum) {
+    let _ = (target,);
+    ignored("glResetHistogram");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetHistogram(
+    target: GLenum,
+    reset: GLboolean,
+    format: GLenum,
+    type_: GLenum,
+    values: *mut GLvoid,
+) {
+    let _ = (target, reset, format, type_, values);
+    ignored("glGetHistogram");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetHistogramParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    let _ = (target, pname, params);
+    ignored("glGetHistogramParameterfv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetHistogramParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    let _ = (target, pname, params);
+    ignored("glGetHistogramParameteriv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glMinmax(target: GLenum, internalformat: GLenum, sink: GLboolean) {
+    let _ = (target, internalformat, sink);
+    ignored("glMinmax");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glResetMinmax(target: GLenum) {
+    let _ = (target,);
+    ignored("glResetMinmax");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetMinmax(
+    target: GLenum,
+    reset: GLboolean,
+    format: GLenum,
+    types: GLenum,
+    values: *mut GLvoid,
+) {
+    let _ = (target, reset, format, types, values);
+    ignored("glGetMinmax");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetMinmaxParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    let _ = (target, pname, params);
+    ignored("glGetMinmaxParameterfv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetMinmaxParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    let _ = (target, pname, params);
+    ignored("glGetMinmaxParameteriv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glConvolutionFilter1D(
+    target: GLenum,
+    internalformat: GLenum,
+    width: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    image: *const GLvoid,
+) {
+    let _ = (target, internalformat, width, format, type_, image);
+    ignored("glConvolutionFilter1D");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glConvolutionFilter2D(
+    target: GLenum,
+    internalformat: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    image: *const GLvoid,
+) {
+    let _ = (target, internalformat, width, height, format, type_, image);
+    ignored("glConvolutionFilter2D");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glConvolutionParameterf(target: GLenum, pname: GLenum, params: GLfloat) {
+    let _ = (target, pname, params);
+    ignored("glConvolutionParameterf");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glConvolutionParameterfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
+    let _ = (target, pname, params);
+    ignored("glConvolutionParameterfv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glConvolutionParameteri(target: GLenum, pname: GLenum, params: GLint) {
+    let _ = (target, pname, params);
+    ignored("glConvolutionParameteri");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glConvolutionParameteriv(target: GLenum, pname: GLenum, params: *const GLint) {
+    let _ = (target, pname, params);
+    ignored("glConvolutionParameteriv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyConvolutionFilter1D(
+    target: GLenum,
+    internalformat: GLenum,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+) {
+    let _ = (target, internalformat, x, y, width);
+    ignored("glCopyConvolutionFilter1D");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCopyConvolutionFilter2D(
+    target: GLenum,
+    internalformat: GLenum,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+) {
+    let _ = (target, internalformat, x, y, width, height);
+    ignored("glCopyConvolutionFilter2D");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetConvolutionFilter(
+    target: GLenum,
+    format: GLenum,
+    type_: GLenum,
+    image: *mut GLvoid,
+) {
+    let _ = (target, format, type_, image);
+    ignored("glGetConvolutionFilter");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetConvolutionParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    let _ = (target, pname, params);
+    ignored("glGetConvolutionParameterfv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetConvolutionParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    let _ = (target, pname, params);
+    ignored("glGetConvolutionParameteriv");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glSeparableFilter2D(
+    target: GLenum,
+    internalformat: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    row: *const GLvoid,
+    column: *const GLvoid,
+) {
+    let _ = (
+        target,
+        internalformat,
+        width,
+        height,
+        format,
+        type_,
+        row,
+        column,
+    );
+    ignored("glSeparableFilter2D");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetSeparableFilter(
+    target: GLenum,
+    format: GLenum,
+    type_: GLenum,
+    row: *mut GLvoid,
+    column: *mut GLvoid,
+    span: *mut GLvoid,
+) {
+    let _ = (target, format, type_, row, column, span);
+    ignored("glGetSeparableFilter");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glActiveTexture(texture: GLenum) {
+    let _ = (texture,);
+    ignored("glActiveTexture");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glClientActiveTexture(texture: GLenum) {
+    let _ = (texture,);
+    ignored("glClientActiveTexture");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCompressedTexImage1D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLenum,
+    width: GLsizei,
+    border: GLint,
+    imageSize: GLsizei,
+    data: *const GLvoid,
+) {
+    let _ = (
+        target,
+        level,
+        internalformat,
+        width,
+        border,
+        imageSize,
+        data,
+    );
+    ignored("glCompressedTexImage1D");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCompressedTexImage2D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+    border: GLint,
+    imageSize: GLsizei,
+    data: *const GLvoid,
+) {
+    let _ = (
+        target,
+        level,
+        internalformat,
+        width,
+        height,
+        border,
+        imageSize,
+        data,
+    );
+    ignored("glCompressedTexImage2D");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCompressedTexImage3D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    border: GLint,
+    imageSize: GLsizei,
+    data: *const GLvoid,
+) {
+    let _ = (
+        target,
+        level,
+        internalformat,
+        width,
+        height,
+        depth,
+        border,
+        imageSize,
+        data,
+    );
+    ignored("glCompressedTexImage3D");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCompressedTexSubImage1D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    width: GLsizei,
+    format: GLenum,
+    imageSize: GLsizei,
+    data: *const GLvoid,
+) {
+    let _ = (target, level, xoffset, width, format, imageSize, data);
+    ignored("glCompressedTexSubImage1D");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCompressedTexSubImage2D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    imageSize: GLsizei,
+    data: *const GLvoid,
+) {
+    let _ = (
+        target, level, xoffset, yoffset, width, height, format, imageSize, data,
+    );
+    ignored("glCompressedTexSubImage2D");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glCompressedTexSubImage3D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    zoffset: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    format: GLenum,
+    imageSize: GLsizei,
+    data: *const GLvoid,
+) {
+    let _ = (
+        target, level, xoffset, yoffset, zoffset, width, height, depth, format, imageSize, data,
+    );
+    ignored("glCompressedTexSubImage3D");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetCompressedTexImage(target: GLenum, lod: GLint, img: *mut GLvoid) {
+    let _ = (target, lod, img);
+    ignored("glGetCompressedTexImage");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glSampleCoverage(value: GLclampf, invert: GLboolean) {
+    let _ = (value, invert);
+    ignored("glSampleCoverage");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glActiveTextureARB(texture: GLenum) {
+    let _ = (texture,);
+    ignored("glActiveTextureARB");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glClientActiveTextureARB(texture: GLenum) {
+    let _ = (texture,);
+    ignored("glClientActiveTextureARB");
+}

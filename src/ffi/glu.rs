@@ -1,0 +1,1 @@
+//! The GLU entry points.

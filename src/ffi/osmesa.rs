@@ -1,0 +1,395 @@
+//! The OSMesa API: contexts that render into a caller's buffer.
+//!
+//! softgl renders into its own framebuffer and copies the front buffer into
+//! the caller's memory at the points where Mesa's gallium OSMesa does
+//! (glFlush, glFinish, a buffer swap, switching contexts), converting to the
+//! requested format and row order.
+
+use core::ffi::{c_char, c_int, c_void};
+use std::ffi::CStr;
+use std::ptr;
+
+use super::boundary::{self, HandleError, array, contained, with_current, write_array};
+use super::procs;
+use crate::abi::gl::*;
+use crate::abi::osmesa::*;
+use crate::abi::types::*;
+use crate::framebuffer::{BufferConfig, MAX_DIMENSION};
+use crate::gl::Context;
+
+/// The caller's colour buffer.
+#[derive(Clone, Copy, Debug)]
+struct Binding {
+    /// The buffer's address (kept as an integer so contexts are `Send`).
+    addr: usize,
+    ty: GLenum,
+    width: usize,
+    height: usize,
+}
+
+/// What an `OSMesaContext` handle points to.
+pub struct OsMesaContext {
+    pub gl: Context,
+    format: GLenum,
+    binding: Option<Binding>,
+    /// `OSMESA_ROW_LENGTH` in pixels (0: the buffer width).
+    row_length: usize,
+    y_up: bool,
+}
+
+/// The C handle type: `typedef struct osmesa_context *OSMesaContext;`.
+#[allow(non_camel_case_types)]
+pub type osmesa_context = OsMesaContext;
+pub type OSMesaContextHandle = *mut OsMesaContext;
+/// `typedef void (*OSMESAproc)();`
+pub type OSMESAproc = Option<unsafe extern "C" fn()>;
+
+fn bytes_per_pixel(format: GLenum, ty: GLenum) -> Option<usize> {
+    match (format, ty) {
+        (OSMESA_RGBA | OSMESA_BGRA | OSMESA_ARGB, GL_UNSIGNED_BYTE) => Some(4),
+        (OSMESA_RGB | OSMESA_BGR, GL_UNSIGNED_BYTE) => Some(3),
+        (OSMESA_RGBA | OSMESA_BGRA | OSMESA_ARGB, GL_FLOAT) => Some(16),
+        (OSMESA_RGB_565, GL_UNSIGNED_SHORT_5_6_5) => Some(2),
+        _ => None,
+    }
+}
+
+impl OsMesaContext {
+    /// Copies the front buffer into the caller's buffer.
+    pub fn present(&mut self) {
+        let Some(b) = self.binding else {
+            return;
+        };
+        let Some(bpp) = bytes_per_pixel(self.format, b.ty) else {
+            return;
+        };
+        let fb = self.gl.framebuffer();
+        let (w, h) = (b.width.min(fb.width), b.height.min(fb.height));
+        let stride = self.row_length.max(b.width) * bpp;
+        let mut row = vec![0u8; w * bpp];
+        for y in 0..h {
+            let src = &fb.front[y * fb.width..y * fb.width + w];
+            for (x, &px) in src.iter().enumerate() {
+                let [r, g, bl, a] = px.to_le_bytes();
+                let out = &mut row[x * bpp..(x + 1) * bpp];
+                match (self.format, b.ty) {
+                    (OSMESA_RGBA, GL_UNSIGNED_BYTE) => out.copy_from_slice(&[r, g, bl, a]),
+                    (OSMESA_BGRA, GL_UNSIGNED_BYTE) => out.copy_from_slice(&[bl, g, r, a]),
+                    (OSMESA_ARGB, GL_UNSIGNED_BYTE) => out.copy_from_slice(&[a, r, g, bl]),
+                    (OSMESA_RGB, _) => out.copy_from_slice(&[r, g, bl]),
+                    (OSMESA_BGR, _) => out.copy_from_slice(&[bl, g, r]),
+                    (OSMESA_RGB_565, _) => {
+                        let v = (u16::from(r) >> 3) << 11
+                            | (u16::from(g) >> 2) << 5
+                            | u16::from(bl) >> 3;
+                        out.copy_from_slice(&v.to_ne_bytes());
+                    }
+                    (format, _) => {
+                        let c = [r, g, bl, a].map(|c| f32::from(c) / 255.0);
+                        let ordered = match format {
+                            OSMESA_BGRA => [c[2], c[1], c[0], c[3]],
+                            OSMESA_ARGB => [c[3], c[0], c[1], c[2]],
+                            _ => c,
+                        };
+                        for (k, v) in ordered.iter().enumerate() {
+                            out[k * 4..k * 4 + 4].copy_from_slice(&v.to_ne_bytes());
+                        }
+                    }
+                }
+            }
+            let dest_row = if self.y_up { y } else { b.height - 1 - y };
+            // SAFETY: OSMesaMakeCurrent's contract: the buffer holds `height`
+            // rows of `stride` bytes (row length ≥ width); dest_row < height
+            // and the row written is w·bpp ≤ stride bytes.
+            unsafe {
+                ptr::copy_nonoverlapping(
+                    row.as_ptr(),
+                    (b.addr as *mut u8).add(dest_row * stride),
+                    row.len(),
+                );
+            }
+        }
+    }
+}
+
+fn create(
+    format: GLenum,
+    depth_bits: c_int,
+    stencil_bits: c_int,
+    double_buffered: bool,
+) -> *mut OsMesaContext {
+    if !matches!(
+        format,
+        OSMESA_RGBA | OSMESA_BGRA | OSMESA_ARGB | OSMESA_RGB | OSMESA_BGR | OSMESA_RGB_565
+    ) {
+        return ptr::null_mut();
+    }
+    let config = BufferConfig {
+        double_buffered,
+        depth: depth_bits > 0,
+        stencil: stencil_bits > 0,
+    };
+    let ctx = Box::new(OsMesaContext {
+        gl: Context::new(config),
+        format,
+        binding: None,
+        row_length: 0,
+        y_up: true,
+    });
+    let p = Box::into_raw(ctx);
+    boundary::register(p);
+    p
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn OSMesaCreateContext(
+    format: GLenum,
+    sharelist: *mut osmesa_context,
+) -> *mut osmesa_context {
+    let _ = sharelist;
+    contained("OSMesaCreateContext", ptr::null_mut(), || {
+        create(format, 16, 8, false)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn OSMesaCreateContextExt(
+    format: GLenum,
+    depthBits: GLint,
+    stencilBits: GLint,
+    accumBits: GLint,
+    sharelist: *mut osmesa_context,
+) -> *mut osmesa_context {
+    let _ = (accumBits, sharelist);
+    contained("OSMesaCreateContextExt", ptr::null_mut(), || {
+        create(format, depthBits, stencilBits, false)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn OSMesaCreateContextAttribs(
+    attribList: *const c_int,
+    sharelist: *mut osmesa_context,
+) -> *mut osmesa_context {
+    let _ = sharelist;
+    contained("OSMesaCreateContextAttribs", ptr::null_mut(), || {
+        // Mesa's defaults: RGBA, no depth, stencil or accumulation buffer.
+        let (mut format, mut depth, mut stencil, mut double) = (OSMESA_RGBA, 0, 0, false);
+        let mut p = attribList;
+        // Attribute lists are short; a bounded walk cannot run away.
+        for _ in 0..64 {
+            // SAFETY: the list is (name, value) pairs ending with a 0 name, as
+            // the OSMesa API requires; a null list means no attributes.
+            let [name, value] = if p.is_null() {
+                [0, 0]
+            } else {
+                unsafe { array::<c_int, 2>(p) }.unwrap_or([0, 0])
+            };
+            if name == 0 {
+                return create(format, depth, stencil, double);
+            }
+            match name {
+                OSMESA_FORMAT => format = value as GLenum,
+                OSMESA_DEPTH_BITS => depth = value,
+                OSMESA_STENCIL_BITS => stencil = value,
+                OSMESA_ACCUM_BITS | OSMESA_CONTEXT_MAJOR_VERSION | OSMESA_CONTEXT_MINOR_VERSION => {
+                }
+                OSMESA_PROFILE if value == OSMESA_COMPAT_PROFILE => {}
+                SOFTGL_OSMESA_DOUBLE_BUFFER => double = value != 0,
+                _ => return ptr::null_mut(),
+            }
+            // SAFETY: the list continues until its 0 name.
+            p = unsafe { p.add(2) };
+        }
+        ptr::null_mut()
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn OSMesaDestroyContext(ctx: *mut osmesa_context) {
+    contained("OSMesaDestroyContext", (), || {
+        match boundary::unregister(ctx) {
+            Ok(()) => {
+                // SAFETY: registered handles come from Box::into_raw in `create`,
+                // and unregistering guarantees this is the only release.
+                drop(unsafe { Box::from_raw(ctx) });
+            }
+            Err(HandleError::CurrentElsewhere) => {
+                eprintln!(
+                    "softgl: OSMesaDestroyContext: the context is current in another thread; not destroyed"
+                );
+            }
+            Err(HandleError::Unknown) => {}
+        }
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn OSMesaMakeCurrent(
+    ctx: *mut osmesa_context,
+    buffer: *mut c_void,
+    type_: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+) -> GLboolean {
+    contained("OSMesaMakeCurrent", GL_FALSE, || {
+        // Leaving the old context: bring its caller's buffer up to date.
+        with_current("OSMesaMakeCurrent", (), |old| old.present());
+        if ctx.is_null() {
+            let _ = boundary::set_current(ptr::null_mut());
+            return GL_TRUE;
+        }
+        if !boundary::is_registered(ctx) || buffer.is_null() {
+            return GL_FALSE;
+        }
+        let max = MAX_DIMENSION as GLsizei;
+        if width < 1 || height < 1 || width > max || height > max {
+            return GL_FALSE;
+        }
+        if boundary::set_current(ctx).is_err() {
+            return GL_FALSE;
+        }
+        with_current("OSMesaMakeCurrent", GL_FALSE, |os| {
+            if bytes_per_pixel(os.format, type_).is_none() {
+                return GL_FALSE;
+            }
+            os.binding = Some(Binding {
+                addr: buffer as usize,
+                ty: type_,
+                width: width as usize,
+                height: height as usize,
+            });
+            os.gl.resize_drawable(width as usize, height as usize);
+            GL_TRUE
+        })
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn OSMesaGetCurrentContext() -> *mut osmesa_context {
+    boundary::current_handle()
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
+    with_current("OSMesaPixelStore", (), |os| match pname {
+        OSMESA_ROW_LENGTH if value >= 0 => os.row_length = value as usize,
+        OSMESA_Y_UP => os.y_up = value != 0,
+        _ => os.gl.record_error(crate::gl::GlError::InvalidEnum),
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn OSMesaGetIntegerv(pname: GLint, value: *mut GLint) {
+    let v = with_current("OSMesaGetIntegerv", None, |os| {
+        let b = os.binding;
+        Some(match pname {
+            OSMESA_WIDTH => b.map_or(0, |b| b.width as GLint),
+            OSMESA_HEIGHT => b.map_or(0, |b| b.height as GLint),
+            OSMESA_FORMAT => os.format as GLint,
+            OSMESA_TYPE => b.map_or(0, |b| b.ty as GLint),
+            OSMESA_ROW_LENGTH => os.row_length as GLint,
+            OSMESA_Y_UP => GLint::from(os.y_up),
+            OSMESA_MAX_WIDTH | OSMESA_MAX_HEIGHT => MAX_DIMENSION as GLint,
+            _ => return None,
+        })
+    });
+    if let Some(v) = v {
+        // SAFETY: OSMesaGetIntegerv writes one GLint to `value`; null is checked.
+        unsafe { write_array(value, &[v]) };
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn OSMesaGetDepthBuffer(
+    c: *mut osmesa_context,
+    width: *mut GLint,
+    height: *mut GLint,
+    bytesPerValue: *mut GLint,
+    buffer: *mut *mut c_void,
+) -> GLboolean {
+    let found = contained("OSMesaGetDepthBuffer", None, || {
+        if !boundary::is_registered(c) {
+            return None;
+        }
+        // SAFETY: registered handles are live contexts; this call only reads
+        // their depth buffer's address and size.
+        let os = unsafe { &mut *c };
+        let fb = os.gl.framebuffer_mut();
+        (fb.config.depth && !fb.depth.is_empty())
+            .then(|| (fb.width, fb.height, fb.depth.as_mut_ptr().cast::<c_void>()))
+    });
+    let (w, h, p) = found.unwrap_or((0, 0, ptr::null_mut()));
+    // SAFETY: each out-parameter receives one value; nulls are skipped.
+    unsafe {
+        write_array(width, &[w as GLint]);
+        write_array(height, &[h as GLint]);
+        write_array(bytesPerValue, &[if p.is_null() { 0 } else { 4 }]);
+        write_array(buffer, &[p]);
+    }
+    GLboolean::from(!p.is_null())
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn OSMesaGetColorBuffer(
+    c: *mut osmesa_context,
+    width: *mut GLint,
+    height: *mut GLint,
+    format: *mut GLint,
+    buffer: *mut *mut c_void,
+) -> GLboolean {
+    let found = contained("OSMesaGetColorBuffer", None, || {
+        if !boundary::is_registered(c) {
+            return None;
+        }
+        // SAFETY: registered handles are live contexts; only metadata is read
+        // and the front buffer copied into the caller's buffer.
+        let os = unsafe { &mut *c };
+        os.present();
+        os.binding
+            .map(|b| (b.width, b.height, os.format, b.addr as *mut c_void))
+    });
+    let (w, h, f, p) = found.unwrap_or((0, 0, 0, ptr::null_mut()));
+    // SAFETY: each out-parameter receives one value; nulls are skipped.
+    unsafe {
+        write_array(width, &[w as GLint]);
+        write_array(height, &[h as GLint]);
+        write_array(format, &[f as GLint]);
+        write_array(buffer, &[p]);
+    }
+    GLboolean::from(!p.is_null())
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn OSMesaGetProcAddress(funcName: *const c_char) -> OSMESAproc {
+    if funcName.is_null() {
+        return None;
+    }
+    // SAFETY: the caller passes a NUL-terminated function name.
+    let name = unsafe { CStr::from_ptr(funcName) };
+    contained("OSMesaGetProcAddress", None, || procs::lookup_proc(name))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn OSMesaColorClamp(enable: GLboolean) {
+    let _ = enable;
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn OSMesaPostprocess(
+    osmesa: *mut osmesa_context,
+    filter: *const c_char,
+    enable_value: GLuint,
+) {
+    let _ = (osmesa, filter, enable_value);
+}
+
+/// softgl only: copies the current context's back buffer to its front
+/// buffer (the caller's buffer), as a window system's swap would.
+#[unsafe(no_mangle)]
+pub extern "C" fn softglSwapBuffers() {
+    with_current("softglSwapBuffers", (), |os| {
+        os.gl.framebuffer_mut().swap();
+        os.present();
+    })
+}
