@@ -1,2 +1,91 @@
-//! The `softgl` command-line tool.
-fn main() {}
+//! The `softgl` command-line tool: build unchanged GLUT/GL 1.x C programs
+//! against softgl, run them headless and collect their frames as PNGs.
+//!
+//! Each subcommand is a module in `commands/`; building and running a
+//! program for a given GL is `runner`, shared by all of them.
+
+mod args;
+mod commands;
+mod compiler;
+mod error;
+mod locate;
+mod runner;
+mod tempdir;
+
+use std::ffi::OsString;
+
+use args::Args;
+use error::Failure;
+
+const HELP: &str = "\
+softgl: legacy OpenGL 1.x (GL, GLU, headless GLUT, OSMesa) in software
+
+usage: softgl <command> [arguments]
+
+commands:
+  run PROG.c ... [options]   compile C sources against softgl, run them
+                             headless and write PNG frames
+  run ./binary [options]     run an existing program on softgl
+  cc [compiler args]         the C compiler with softgl's headers and libraries
+  demo [--out DIR]           render every program in examples_c/
+  help [command]             this help, or a command's help
+
+`softgl <command> --help` shows a command's options. Environment:
+  SOFTGL_LIBDIR    softgl's library folder (default: <dir of softgl>/lib)
+  SOFTGL_INCLUDE   folder with GL/gl.h etc. (default: <source tree>/include)
+  CC, CXX          the compilers (default gcc then cc, g++ then c++)
+";
+
+fn main() {
+    let mut words: Vec<OsString> = std::env::args_os().skip(1).collect();
+    let status = match dispatch(&mut words) {
+        Ok(status) => status,
+        Err(failure) => {
+            failure.report();
+            failure.status
+        }
+    };
+    std::process::exit(status);
+}
+
+fn dispatch(words: &mut Vec<OsString>) -> error::Result<i32> {
+    if words.is_empty() {
+        eprint!("{HELP}");
+        return Ok(error::exit::USAGE);
+    }
+    let command = words.remove(0).to_string_lossy().into_owned();
+    let rest = Args::new(std::mem::take(words));
+    match command.as_str() {
+        "run" => commands::run::main(rest),
+        "cc" => commands::cc::main(rest),
+        "demo" => commands::demo::main(rest),
+        "help" | "-h" | "--help" => {
+            let topic = rest_first(rest);
+            match topic.as_deref() {
+                None => print!("{HELP}"),
+                Some("run") => print!("{}", commands::run::HELP),
+                Some("cc") => print!("{}", commands::cc::HELP),
+                Some("demo") => print!("{}", commands::demo::HELP),
+                Some(other) => return Err(unknown(other)),
+            }
+            Ok(0)
+        }
+        "--version" | "-V" => {
+            println!("softgl {}", env!("CARGO_PKG_VERSION"));
+            Ok(0)
+        }
+        other => Err(unknown(other)),
+    }
+}
+
+fn rest_first(mut args: Args) -> Option<String> {
+    args.rest()
+        .first()
+        .map(|w| w.to_string_lossy().into_owned())
+}
+
+fn unknown(command: &str) -> Failure {
+    Failure::usage(format!(
+        "unknown command `{command}`; the commands are run, cc, demo and help (softgl --help)"
+    ))
+}

@@ -1,0 +1,5 @@
+//! One module per subcommand; each has `HELP` and `main(args) -> Result<i32>`.
+
+pub mod cc;
+pub mod demo;
+pub mod run;

@@ -1,0 +1,728 @@
+//! Tests of the `softgl` tool: the cc wrapper, how programs are built and
+//! run, the messages for each way a run can fail, and `softgl demo`.
+//!
+//! Most use small C fixtures that write the file SOFTGL_OUTPUT names
+//! themselves, so they test the tool without needing softgl to draw. The
+//! tests that render the real examples need softgl's GLUT and GL: until
+//! libsoftgl.so exports `glutInit` they print a NOTICE and return early.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+const SOFTGL: &str = env!("CARGO_BIN_EXE_softgl");
+const CRATE_ROOT: &str = env!("CARGO_MANIFEST_DIR");
+
+/// softgl's libdir as the tool finds it: next to the executable.
+fn libdir() -> PathBuf {
+    Path::new(SOFTGL).parent().unwrap().join("lib")
+}
+
+/// A scratch folder of one test, emptied first.
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("softgl-tooltest-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+fn softgl(args: &[&str]) -> Command {
+    let mut cmd = Command::new(SOFTGL);
+    cmd.args(args);
+    cmd.env_remove("SOFTGL_LIBDIR")
+        .env_remove("SOFTGL_INCLUDE")
+        .env_remove("CC");
+    cmd
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+/// The last line of stderr, where the tool's one-line error is.
+fn last_error_line(out: &Output) -> String {
+    text(&out.stderr).lines().last().unwrap_or("").to_string()
+}
+
+/// A C program that does not draw but writes what a GLUT program would:
+/// the file SOFTGL_OUTPUT names, here holding the variables it was run
+/// with and its arguments, one `NAME=value` per line.
+const REPORTER: &str = r#"
+#include <stdio.h>
+#include <stdlib.h>
+static void show(FILE *f, const char *name)
+{
+    const char *v = getenv(name);
+    fprintf(f, "%s=%s\n", name, v ? v : "(unset)");
+}
+int main(int argc, char **argv)
+{
+    int i;
+    const char *out = getenv("SOFTGL_OUTPUT");
+    FILE *f;
+    if (!out) return 9;
+    f = fopen(out, "w");
+    if (!f) return 8;
+    show(f, "SOFTGL_FRAMES");
+    show(f, "SOFTGL_SIZE");
+    show(f, "SOFTGL_EVENTS");
+    show(f, "SOFTGL_ALPHA");
+    show(f, "LD_PRELOAD");
+    show(f, "GALLIUM_DRIVER");
+    show(f, "LD_LIBRARY_PATH");
+    for (i = 1; i < argc; i++)
+        fprintf(f, "arg=%s\n", argv[i]);
+    fclose(f);
+    return 0;
+}
+"#;
+
+fn report_value(report: &str, name: &str) -> String {
+    let prefix = format!("{name}=");
+    report
+        .lines()
+        .find_map(|l| l.strip_prefix(&prefix))
+        .unwrap_or_else(|| panic!("{name} missing from the report:\n{report}"))
+        .to_string()
+}
+
+#[test]
+fn cc_wrapper_puts_softgl_paths_before_the_arguments() {
+    let dir = scratch("cc-flags");
+    // a stand-in compiler that records its arguments and fails with 7
+    let log = dir.join("args.txt");
+    let fake = write(
+        &dir,
+        "fakecc",
+        &format!(
+            "#!/bin/sh\nfor a in \"$@\"; do echo \"$a\"; done > '{}'\nexit 7\n",
+            log.display()
+        ),
+    );
+    std::fs::set_permissions(&fake, std::os::unix::fs::PermissionsExt::from_mode(0o755)).unwrap();
+
+    let include = dir.join("inc");
+    let out = softgl(&["cc", "-o", "prog", "prog.c", "-lglut", "-lGL"])
+        .env("CC", &fake)
+        .env("SOFTGL_INCLUDE", &include)
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(7),
+        "the compiler's status is passed on"
+    );
+    let args: Vec<String> = std::fs::read_to_string(&log)
+        .unwrap()
+        .lines()
+        .map(str::to_string)
+        .collect();
+    let lib = libdir();
+    assert_eq!(
+        args,
+        vec![
+            format!("-I{}", include.display()),
+            format!("-L{}", lib.display()),
+            format!("-Wl,-rpath,{}", lib.display()),
+            "-o".into(),
+            "prog".into(),
+            "prog.c".into(),
+            "-lglut".into(),
+            "-lGL".into(),
+        ]
+    );
+
+    // another libdir; and without softgl headers (and no override) no -I at all
+    let other = dir.join("otherlib");
+    std::fs::create_dir(&other).unwrap();
+    std::fs::write(other.join("libGL.so.1"), b"").unwrap();
+    let out = softgl(&["cc", "-c", "x.c"])
+        .env("CC", &fake)
+        .env("SOFTGL_LIBDIR", &other)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(7));
+    let args: Vec<String> = std::fs::read_to_string(&log)
+        .unwrap()
+        .lines()
+        .map(str::to_string)
+        .collect();
+    let headers = Path::new(CRATE_ROOT).join("include");
+    let mut expected = Vec::new();
+    if headers.join("GL/gl.h").is_file() {
+        expected.push(format!("-I{}", headers.display()));
+    }
+    expected.extend([
+        format!("-L{}", other.display()),
+        format!("-Wl,-rpath,{}", other.display()),
+        "-c".into(),
+        "x.c".into(),
+    ]);
+    assert_eq!(args, expected);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn cc_wrapper_builds_a_program_that_finds_softgl_by_its_run_path() {
+    let dir = scratch("cc-real");
+    let src = write(&dir, "hello.c", "int main(void) { return 0; }\n");
+    let exe = dir.join("hello");
+    let out = softgl(&["cc", "-o", exe.to_str().unwrap(), src.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let dynamic = Command::new("readelf")
+        .args(["-d", exe.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let dynamic = text(&dynamic.stdout);
+    let runpath = dynamic
+        .lines()
+        .find(|l| l.contains("(RUNPATH)") || l.contains("(RPATH)"))
+        .unwrap_or_else(|| panic!("no run path in:\n{dynamic}"));
+    assert!(runpath.contains(libdir().to_str().unwrap()), "{runpath}");
+    assert!(Command::new(&exe).status().unwrap().success());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn compile_failure_shows_the_compiler_output() {
+    let dir = scratch("compile-fail");
+    let src = write(&dir, "broken.c", "int main(void) {\n    return 0 +;\n}\n");
+    let out = softgl(&["run", src.to_str().unwrap()]).output().unwrap();
+    assert_eq!(out.status.code(), Some(3));
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("broken.c:2"),
+        "the compiler's own message is shown:\n{err}"
+    );
+    assert!(err.contains("error"), "{err}");
+    let last = last_error_line(&out);
+    assert!(
+        last.starts_with("softgl: error: compiling ") && last.contains("broken.c failed"),
+        "{last}"
+    );
+    assert!(!dir.join("broken.png").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn old_style_code_is_retried_with_gnu89() {
+    let dir = scratch("gnu89");
+    // a plain `inline` function: C99 and later emit no out-of-line copy (so
+    // an unoptimised build fails to link), GNU C89 does
+    let src = write(
+        &dir,
+        "old.c",
+        "inline int twice(int x) { return 2 * x; }\nint main(void) { return twice(0); }\n",
+    );
+    // it does not draw: what matters is that it compiled and ran
+    let out = softgl(&["run", src.to_str().unwrap()])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("softgl: note: compiled with -std=gnu89"),
+        "{err}"
+    );
+    assert!(
+        last_error_line(&out).contains("old exited normally but wrote no PNG"),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn missing_compiler_is_named() {
+    let dir = scratch("no-cc");
+    let src = write(&dir, "p.c", "int main(void) { return 0; }\n");
+    let empty = dir.join("emptybin");
+    std::fs::create_dir(&empty).unwrap();
+    let out = softgl(&["run", src.to_str().unwrap()])
+        .env("PATH", &empty)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(4));
+    let last = last_error_line(&out);
+    assert!(
+        last.starts_with("softgl: error: no C compiler found"),
+        "{last}"
+    );
+    assert!(last.contains("gcc") && last.contains("set CC"), "{last}");
+
+    let out = softgl(&["cc", "p.c"]).env("PATH", &empty).output().unwrap();
+    assert_eq!(out.status.code(), Some(4));
+    assert!(last_error_line(&out).contains("no C compiler found"));
+
+    let out = softgl(&["run", src.to_str().unwrap()])
+        .env("CC", "/no/such/cc")
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(4));
+    assert!(
+        last_error_line(&out).contains("CC=/no/such/cc was not found"),
+        "{}",
+        last_error_line(&out)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn crash_names_the_signal() {
+    let dir = scratch("crash");
+    let segv = write(
+        &dir,
+        "segv.c",
+        "int main(void) { *(volatile int *)0 = 1; return 0; }\n",
+    );
+    let out = softgl(&["run", segv.to_str().unwrap()])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let last = last_error_line(&out);
+    assert!(
+        last.contains("segv crashed: killed by signal 11 (SIGSEGV, segmentation fault"),
+        "{last}"
+    );
+
+    let abrt = write(
+        &dir,
+        "abrt.c",
+        "#include <stdlib.h>\nint main(void) { abort(); }\n",
+    );
+    let out = softgl(&["run", abrt.to_str().unwrap()])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        last_error_line(&out).contains("signal 6 (SIGABRT"),
+        "{}",
+        last_error_line(&out)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn nonzero_exit_no_frame_and_timeout_are_told_apart() {
+    let dir = scratch("exits");
+    let three = write(&dir, "three.c", "int main(void) { return 3; }\n");
+    let out = softgl(&["run", three.to_str().unwrap()])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        last_error_line(&out).contains("three exited with status 3"),
+        "{}",
+        last_error_line(&out)
+    );
+
+    let quiet = write(&dir, "quiet.c", "int main(void) { return 0; }\n");
+    let out = softgl(&["run", quiet.to_str().unwrap()])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let last = last_error_line(&out);
+    assert!(
+        last.contains("quiet exited normally but wrote no PNG"),
+        "{last}"
+    );
+
+    let hang = write(
+        &dir,
+        "hang.c",
+        "#include <unistd.h>\nint main(void) { for (;;) pause(); }\n",
+    );
+    let out = softgl(&["run", hang.to_str().unwrap(), "--timeout", "0.3"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let last = last_error_line(&out);
+    assert!(
+        last.contains("hang did not finish within 0.3 s and was killed"),
+        "{last}"
+    );
+    assert!(last.contains("--timeout"), "{last}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn missing_libdir_says_to_build() {
+    let dir = scratch("no-libdir");
+    let out = softgl(&["run", "x.c"])
+        .env("SOFTGL_LIBDIR", &dir)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(4));
+    let last = last_error_line(&out);
+    assert!(
+        last.contains(&format!("{}/libGL.so.1 not found", dir.display())),
+        "{last}"
+    );
+    assert!(last.contains("SOFTGL_LIBDIR"), "{last}");
+
+    // a copy of the tool with no lib/ beside it
+    let copy = dir.join("softgl");
+    std::fs::copy(SOFTGL, &copy).unwrap();
+    let out = Command::new(&copy)
+        .args(["run", "x.c"])
+        .env_remove("SOFTGL_LIBDIR")
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(4));
+    let last = last_error_line(&out);
+    assert!(last.contains("softgl's libraries are missing"), "{last}");
+    assert!(last.contains("run `cargo build`"), "{last}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn run_maps_its_options_onto_the_environment_and_collects_the_png() {
+    let dir = scratch("contract");
+    let src = write(&dir, "reporter.c", REPORTER);
+    let target = dir.join("pictures").join("shot.png");
+    let out = softgl(&[
+        "run",
+        src.to_str().unwrap(),
+        "-o",
+        target.to_str().unwrap(),
+        "--frames",
+        "1,3-4",
+        "--size",
+        "64x48",
+        "--events",
+        "key:x key:y",
+        "--alpha",
+        "--",
+        "first arg",
+        "-v",
+    ])
+    .env_remove("LD_PRELOAD")
+    .output()
+    .unwrap();
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert_eq!(
+        text(&out.stdout).trim(),
+        target.display().to_string(),
+        "the PNGs written are listed"
+    );
+    let report = std::fs::read_to_string(&target).unwrap();
+    assert_eq!(report_value(&report, "SOFTGL_FRAMES"), "1,3-4");
+    assert_eq!(report_value(&report, "SOFTGL_SIZE"), "64x48");
+    assert_eq!(report_value(&report, "SOFTGL_EVENTS"), "key:x key:y");
+    assert_eq!(report_value(&report, "SOFTGL_ALPHA"), "1");
+    assert_eq!(report_value(&report, "LD_PRELOAD"), "(unset)");
+    assert_eq!(report_value(&report, "GALLIUM_DRIVER"), "(unset)");
+    assert!(report_value(&report, "LD_LIBRARY_PATH").starts_with(libdir().to_str().unwrap()));
+    let args: Vec<&str> = report
+        .lines()
+        .filter_map(|l| l.strip_prefix("arg="))
+        .collect();
+    assert_eq!(args, vec!["first arg", "-v"]);
+
+    // without options: nothing set, <name>.png in the current folder
+    let out = softgl(&["run", src.to_str().unwrap()])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let report = std::fs::read_to_string(dir.join("reporter.png")).unwrap();
+    for name in [
+        "SOFTGL_FRAMES",
+        "SOFTGL_SIZE",
+        "SOFTGL_EVENTS",
+        "SOFTGL_ALPHA",
+    ] {
+        assert_eq!(report_value(&report, name), "(unset)", "{name}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn every_frame_file_is_moved_and_stale_files_do_not_count() {
+    let dir = scratch("frames");
+    // writes <output>-0001.png and -0002.png, as GLUT does for several frames
+    let src = write(
+        &dir,
+        "two.c",
+        r#"
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+int main(void)
+{
+    char name[4096];
+    const char *out = getenv("SOFTGL_OUTPUT");
+    size_t n = strlen(out) - 4;
+    int i;
+    for (i = 1; i <= 2; i++) {
+        FILE *f;
+        sprintf(name, "%.*s-%04d.png", (int) n, out, i);
+        f = fopen(name, "w");
+        fprintf(f, "frame %d\n", i);
+        fclose(f);
+    }
+    return 0;
+}
+"#,
+    );
+    let out = softgl(&[
+        "run",
+        src.to_str().unwrap(),
+        "-o",
+        "out/",
+        "--frames",
+        "all",
+    ])
+    .current_dir(&dir)
+    .output()
+    .unwrap();
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert_eq!(text(&out.stdout), "out/two-0001.png\nout/two-0002.png\n");
+    assert_eq!(
+        std::fs::read_to_string(dir.join("out/two-0002.png")).unwrap(),
+        "frame 2\n"
+    );
+
+    // an old picture at the target does not hide a program that drew nothing
+    std::fs::write(dir.join("quiet.png"), b"old").unwrap();
+    let quiet = write(&dir, "quiet.c", "int main(void) { return 0; }\n");
+    let out = softgl(&["run", quiet.to_str().unwrap()])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(last_error_line(&out).contains("wrote no PNG"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn existing_binary_runs_on_softgl_and_gl_mesa_preloads_osmesa() {
+    let dir = scratch("binary");
+    let src = write(&dir, "reporter.c", REPORTER);
+    let exe = dir.join("reporter");
+    let built = softgl(&["cc", "-o", exe.to_str().unwrap(), src.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(built.status.success(), "{}", text(&built.stderr));
+
+    let out = softgl(&["run", "./reporter", "-o", "a.png"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let report = std::fs::read_to_string(dir.join("a.png")).unwrap();
+    assert!(report_value(&report, "LD_LIBRARY_PATH").starts_with(libdir().to_str().unwrap()));
+
+    let out = softgl(&["run", "./reporter", "-o", "m.png", "--gl", "mesa-softpipe"])
+        .current_dir(&dir)
+        .env_remove("LD_PRELOAD")
+        .output()
+        .unwrap();
+    let osmesa = "/usr/lib/x86_64-linux-gnu/libOSMesa.so.8";
+    if Path::new(osmesa).exists() {
+        assert!(out.status.success(), "{}", text(&out.stderr));
+        let report = std::fs::read_to_string(dir.join("m.png")).unwrap();
+        assert_eq!(
+            report_value(&report, "LD_PRELOAD"),
+            format!("{osmesa}:/usr/lib/x86_64-linux-gnu/libGLU.so.1")
+        );
+        assert_eq!(report_value(&report, "GALLIUM_DRIVER"), "softpipe");
+    } else {
+        assert_eq!(out.status.code(), Some(4));
+        assert!(last_error_line(&out).contains("install the Debian package libosmesa6"));
+    }
+
+    let out = softgl(&["run", "./nothing-here"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(last_error_line(&out).contains("./nothing-here does not exist"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn bad_options_are_usage_errors() {
+    for (args, needle) in [
+        (vec!["run", "x.c", "--size", "big"], "bad --size `big`"),
+        (vec!["run", "x.c", "--frames", "0"], "bad --frames `0`"),
+        (
+            vec!["run", "x.c", "--gl", "vulkan"],
+            "unknown --gl `vulkan`",
+        ),
+        (vec!["run", "x.c", "--bogus"], "unknown option --bogus"),
+        (vec!["run"], "needs a C source"),
+        (vec!["frobnicate"], "unknown command `frobnicate`"),
+    ] {
+        let out = softgl(&args).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(
+            last_error_line(&out).contains(needle),
+            "{args:?}: {}",
+            last_error_line(&out)
+        );
+    }
+    let out = softgl(&["run", "--help"]).output().unwrap();
+    assert!(out.status.success() && text(&out.stdout).contains("--frames SPEC"));
+    let out = softgl(&["help", "demo"]).output().unwrap();
+    assert!(out.status.success() && text(&out.stdout).contains("softgl-demo moved:"));
+}
+
+#[test]
+fn demo_lists_every_program_with_a_final_count() {
+    let dir = scratch("demo");
+    let examples = dir.join("examples");
+    std::fs::create_dir(&examples).unwrap();
+    write(
+        &examples,
+        "alpha.c",
+        &format!(
+            "/* softgl-demo: --size 8x8\n * softgl-demo turned: --events \"key:t\" */\n{REPORTER}"
+        ),
+    );
+    write(&examples, "broken.c", "int main(void) { return 0 +; }\n");
+    write(&examples, "quiet.c", "int main(void) { return 0; }\n");
+    let out_dir = dir.join("out");
+    let out = softgl(&[
+        "demo",
+        "--examples",
+        examples.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+    ])
+    .output()
+    .unwrap();
+    assert_eq!(out.status.code(), Some(1), "a failure makes demo fail");
+    let stdout = text(&out.stdout);
+    let lines: Vec<&str> = stdout.lines().collect();
+    assert_eq!(lines.len(), 4, "{stdout}");
+    let o = out_dir.display();
+    assert_eq!(
+        lines[0],
+        format!("ok    alpha   {o}/alpha.png {o}/alpha-turned.png")
+    );
+    assert!(
+        lines[1].starts_with("FAIL  broken  compiling "),
+        "{}",
+        lines[1]
+    );
+    assert!(
+        lines[2].starts_with("FAIL  quiet   quiet exited normally but wrote no PNG"),
+        "{}",
+        lines[2]
+    );
+    assert_eq!(
+        lines[3],
+        format!(
+            "softgl demo: 1 of 3 programs rendered on softgl (2 failed: broken, quiet), 2 PNGs in {o}"
+        )
+    );
+    // each frame got its own options
+    let main = std::fs::read_to_string(out_dir.join("alpha.png")).unwrap();
+    assert_eq!(report_value(&main, "SOFTGL_SIZE"), "8x8");
+    assert_eq!(report_value(&main, "SOFTGL_EVENTS"), "(unset)");
+    let turned = std::fs::read_to_string(out_dir.join("alpha-turned.png")).unwrap();
+    assert_eq!(report_value(&turned, "SOFTGL_EVENTS"), "key:t");
+    assert_eq!(report_value(&turned, "SOFTGL_SIZE"), "(unset)");
+
+    // picking one program by name
+    let out = softgl(&[
+        "demo",
+        "--examples",
+        examples.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+        "alpha",
+    ])
+    .output()
+    .unwrap();
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert_eq!(text(&out.stdout).lines().count(), 2);
+    let out = softgl(&["demo", "--examples", examples.to_str().unwrap(), "nosuch"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(last_error_line(&out).contains("alpha, broken, quiet"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Whether softgl can draw yet: libsoftgl.so must export glutInit.
+fn softgl_has_glut() -> bool {
+    let lib = Path::new(SOFTGL).parent().unwrap().join("libsoftgl.so");
+    let out = Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(&lib)
+        .output();
+    let has = match out {
+        Ok(out) => text(&out.stdout)
+            .lines()
+            .any(|l| l.split_whitespace().last() == Some("glutInit")),
+        Err(_) => false,
+    };
+    if !has {
+        eprintln!(
+            "NOTICE: {} does not export glutInit yet; the test that renders the examples is skipped",
+            lib.display()
+        );
+    }
+    has
+}
+
+#[test]
+fn examples_render_to_pngs_on_softgl() {
+    if !softgl_has_glut() {
+        return;
+    }
+    let dir = scratch("examples");
+    let sphere = Path::new(CRATE_ROOT).join("examples_c/sphere.c");
+    let png = dir.join("sphere.png");
+    let out = softgl(&["run", sphere.to_str().unwrap(), "-o", png.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let img = image::open(&png).unwrap().to_rgb8();
+    assert_eq!(img.dimensions(), (500, 500));
+    // background corner black; the middle of the smooth (right) sphere lit blue
+    assert_eq!(img.get_pixel(5, 5).0, [0, 0, 0]);
+    let [r, g, b] = img.get_pixel(412, 250).0;
+    assert!(
+        b > 100 && b > r && b > g,
+        "right sphere centre {:?}",
+        [r, g, b]
+    );
+
+    let out_dir = dir.join("demo");
+    let out = softgl(&["demo", "--out", out_dir.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let stdout = text(&out.stdout);
+    assert!(out.status.success(), "{stdout}\n{}", text(&out.stderr));
+    let programs = std::fs::read_dir(Path::new(CRATE_ROOT).join("examples_c"))
+        .unwrap()
+        .filter(|e| {
+            e.as_ref()
+                .unwrap()
+                .path()
+                .extension()
+                .is_some_and(|x| x == "c")
+        })
+        .count();
+    assert_eq!(
+        stdout.lines().filter(|l| l.starts_with("ok    ")).count(),
+        programs,
+        "{stdout}"
+    );
+    assert!(
+        out_dir.join("cube_view.png").is_file() && out_dir.join("cube_view-moved.png").is_file()
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
