@@ -11,6 +11,8 @@
  *
  * softgl-demo: --size 500x500
  * softgl-demo moved: --size 500x500 --events "key:X key:X key:Y key:z"
+ * softgl-demo spin: --size 500x500 --events "idle:30"
+ * softgl-demo spin-z: --size 500x500 --events "click:right:250,250 idle:20"
  */
 
 #include <stdlib.h>

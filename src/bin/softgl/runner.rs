@@ -447,19 +447,21 @@ fn collect_pngs(frames_dir: &Path, output: &Path) -> Result<Vec<PathBuf>> {
     if names.is_empty() {
         return Ok(names);
     }
-    let dest_dir = match output.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    std::fs::create_dir_all(&dest_dir).map_err(|e| {
-        Failure::setup(format!(
-            "cannot create the output folder {}: {e}",
-            dest_dir.display()
-        ))
-    })?;
+    // an -o without folder means the current one; the listing then shows
+    // plain file names, as the user wrote them
+    let dest_dir = output.parent().filter(|p| !p.as_os_str().is_empty());
+    if let Some(dir) = dest_dir {
+        std::fs::create_dir_all(dir).map_err(|e| {
+            Failure::setup(format!(
+                "cannot create the output folder {}: {e}",
+                dir.display()
+            ))
+        })?;
+    }
     let mut moved = Vec::new();
     for from in names {
-        let to = dest_dir.join(from.file_name().expect("read_dir entries have names"));
+        let name = from.file_name().expect("read_dir entries have names");
+        let to = dest_dir.map_or_else(|| PathBuf::from(name), |d| d.join(name));
         move_file(&from, &to)
             .map_err(|e| Failure::setup(format!("cannot write {}: {e}", to.display())))?;
         moved.push(to);
