@@ -55,6 +55,7 @@ fn last_error_line(out: &Output) -> String {
 const REPORTER: &str = r#"
 #include <stdio.h>
 #include <stdlib.h>
+#include <unistd.h>
 static void show(FILE *f, const char *name)
 {
     const char *v = getenv(name);
@@ -63,11 +64,13 @@ static void show(FILE *f, const char *name)
 int main(int argc, char **argv)
 {
     int i;
+    char cwd[4096];
     const char *out = getenv("SOFTGL_OUTPUT");
     FILE *f;
     if (!out) return 9;
     f = fopen(out, "w");
     if (!f) return 8;
+    fprintf(f, "cwd=%s\n", getcwd(cwd, sizeof cwd) ? cwd : "?");
     show(f, "SOFTGL_FRAMES");
     show(f, "SOFTGL_SIZE");
     show(f, "SOFTGL_EVENTS");
@@ -75,6 +78,7 @@ int main(int argc, char **argv)
     show(f, "LD_PRELOAD");
     show(f, "GALLIUM_DRIVER");
     show(f, "LD_LIBRARY_PATH");
+    show(f, "SOFTGL_VERBOSE");
     for (i = 1; i < argc; i++)
         fprintf(f, "arg=%s\n", argv[i]);
     fclose(f);
@@ -402,6 +406,7 @@ fn run_maps_its_options_onto_the_environment_and_collects_the_png() {
         "--events",
         "key:x key:y",
         "--alpha",
+        "--verbose",
         "--",
         "first arg",
         "-v",
@@ -420,6 +425,7 @@ fn run_maps_its_options_onto_the_environment_and_collects_the_png() {
     assert_eq!(report_value(&report, "SOFTGL_SIZE"), "64x48");
     assert_eq!(report_value(&report, "SOFTGL_EVENTS"), "key:x key:y");
     assert_eq!(report_value(&report, "SOFTGL_ALPHA"), "1");
+    assert_eq!(report_value(&report, "SOFTGL_VERBOSE"), "1");
     assert_eq!(report_value(&report, "LD_PRELOAD"), "(unset)");
     assert_eq!(report_value(&report, "GALLIUM_DRIVER"), "(unset)");
     assert!(report_value(&report, "LD_LIBRARY_PATH").starts_with(libdir().to_str().unwrap()));
@@ -630,6 +636,11 @@ fn demo_lists_every_program_with_a_final_count() {
     let main = std::fs::read_to_string(out_dir.join("alpha.png")).unwrap();
     assert_eq!(report_value(&main, "SOFTGL_SIZE"), "8x8");
     assert_eq!(report_value(&main, "SOFTGL_EVENTS"), "(unset)");
+    assert_eq!(
+        Path::new(&report_value(&main, "cwd")),
+        examples.canonicalize().unwrap(),
+        "a demo program runs in its own folder"
+    );
     let turned = std::fs::read_to_string(out_dir.join("alpha-turned.png")).unwrap();
     assert_eq!(report_value(&turned, "SOFTGL_EVENTS"), "key:t");
     assert_eq!(report_value(&turned, "SOFTGL_SIZE"), "(unset)");

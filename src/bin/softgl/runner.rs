@@ -181,7 +181,10 @@ pub struct RunOptions {
     /// Send the program's stdout/stderr to a log (shown when it fails)
     /// instead of the terminal.
     pub capture_output: bool,
+    /// Also asks GLUT for its details (SOFTGL_VERBOSE=1).
     pub verbose: bool,
+    /// The folder the program runs in (default: the current one).
+    pub cwd: Option<PathBuf>,
 }
 
 pub const DEFAULT_TIMEOUT: Duration = Duration::from_secs(60);
@@ -199,6 +202,7 @@ impl RunOptions {
             args: Vec::new(),
             capture_output: false,
             verbose: false,
+            cwd: None,
         }
     }
 }
@@ -229,6 +233,9 @@ pub fn run(install: &Install, program: &Program, options: &RunOptions) -> Result
 
     let mut cmd = Command::new(&program.exe);
     cmd.args(&options.args);
+    if let Some(dir) = &options.cwd {
+        cmd.current_dir(dir);
+    }
     cmd.envs(environment(
         install,
         options.gl,
@@ -314,6 +321,9 @@ pub fn environment(
     set("SOFTGL_SIZE", &options.size);
     if options.alpha {
         env.push(("SOFTGL_ALPHA".to_string(), OsString::from("1")));
+    }
+    if options.verbose {
+        env.push(("SOFTGL_VERBOSE".to_string(), OsString::from("1")));
     }
     if let Gl::Mesa(driver) = gl {
         let preload = format!("{MESA_OSMESA}:{MESA_GLU}");

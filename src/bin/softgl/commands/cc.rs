@@ -3,7 +3,7 @@
 use std::os::unix::process::ExitStatusExt;
 
 use crate::args::Args;
-use crate::compiler::{self, Compiler, Language};
+use crate::compiler::{Compiler, Language};
 use crate::error::{Failure, Result};
 use crate::locate::Install;
 
@@ -42,9 +42,6 @@ pub fn main(mut args: Args) -> Result<i32> {
     cmd.args(install.include_flags());
     cmd.args(install.link_flags());
     cmd.args(&args);
-    if std::env::var_os("SOFTGL_VERBOSE").is_some_and(|v| v == "1") {
-        eprintln!("softgl: {}", compiler::show_command(&cmd));
-    }
     let status = cmd.status().map_err(|e| {
         Failure::setup(format!(
             "cannot start the compiler {}: {e}; check $CC",

@@ -13,7 +13,8 @@ pub const HELP: &str = "\
 usage: softgl demo [--out DIR] [--gl NAME] [--examples DIR] [NAME ...]
 
 Builds and renders every C program in the examples folder (default: the
-examples_c/ of the softgl source tree) into DIR (default: demo-out/):
+examples_c/ of the softgl source tree; each runs in that folder) into DIR
+(default: demo-out/):
 DIR/<name>.png, plus DIR/<name>-<frame>.png for each extra frame the
 program's metadata asks for. Prints one line per program and a count; the
 exit status is 1 when any program failed. NAMEs pick programs (cube_view or
@@ -287,6 +288,12 @@ fn render_program(install: &Install, source: &Path, o: &DemoOptions) -> Result<V
         }
         let mut options = flags.run_options(o.out.join(&file));
         options.capture_output = !o.verbose;
+        // relative paths in a program (data files, `--events @script`) are
+        // taken from its own folder
+        options.cwd = source
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .map(Path::to_path_buf);
         let outcome = runner::run(install, &program, &options).map_err(|mut f| {
             if let Some(s) = &render.suffix {
                 f.message = format!("[frame {s}] {}", f.message);

@@ -29,14 +29,17 @@ options:
                       list such as 1,3,5-7 (frames count from 1)
   --size WxH          force the initial window size
   --events SCRIPT     the scripted events glutMainLoop runs after the first
-                      reshape and display (SOFTGL_EVENTS)
+                      reshape and display (SOFTGL_EVENTS), e.g.
+                      \"key:x special:UP click:left:10,20 idle:30\", or
+                      @FILE to read them from a file
   --alpha             write RGBA PNGs (default RGB)
   --gl NAME           softgl (default), mesa (Mesa's OSMesa with llvmpipe) or
                       mesa-softpipe; GLUT is softgl's either way
   --timeout SECS      kill the program after SECS seconds (default 60)
   --cflags \"FLAGS\"    extra compiler words, e.g. \"-DSLOW -O2 util.o\"
   --keep              keep the temporary build folder and say where it is
-  -v, --verbose       show the compiler command and the environment
+  -v, --verbose       show the compiler command and the environment, and
+                      ask GLUT for details (SOFTGL_VERBOSE=1)
   -h, --help          this help
 
 exit status: 0 PNGs written, 1 the program failed (crashed, exited non-zero,
