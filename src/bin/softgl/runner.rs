@@ -272,16 +272,18 @@ pub fn run(install: &Install, program: &Program, options: &RunOptions) -> Result
             String::new()
         }
     };
+    // frames written before a crash or a timeout are kept too
+    let pngs = collect_pngs(&frames_dir, &options.output)?;
     let Some(status) = status else {
         return Err(with_log(
             Failure::program(format!(
-                "{name} did not finish within {} s and was killed; it may loop forever or wait for input: check its event script, or allow more with --timeout SECS",
-                options.timeout.as_secs_f64()
+                "{name} did not finish within {} s and was killed{}; it may loop forever or wait for input: check its event script, or allow more with --timeout SECS",
+                options.timeout.as_secs_f64(),
+                wrote(pngs.len())
             )),
             log(),
         ));
     };
-    let pngs = collect_pngs(&frames_dir, &options.output)?;
     if let Some(failure) = status_failure(name, status, pngs.len()) {
         return Err(with_log(failure, log()));
     }
@@ -372,14 +374,7 @@ fn wait_with_timeout(
 
 /// The failure an exit status means, if any.
 fn status_failure(name: &str, status: ExitStatus, pngs: usize) -> Option<Failure> {
-    let wrote = if pngs > 0 {
-        format!(
-            " (after writing {pngs} PNG{})",
-            if pngs == 1 { "" } else { "s" }
-        )
-    } else {
-        String::new()
-    };
+    let wrote = wrote(pngs);
     if let Some(signal) = status.signal() {
         let core = if status.core_dumped() {
             ", core dumped"
@@ -399,6 +394,15 @@ fn status_failure(name: &str, status: ExitStatus, pngs: usize) -> Option<Failure
         Some(code) => Some(Failure::program(format!(
             "{name} exited with status {code}{wrote}; see its output for why"
         ))),
+    }
+}
+
+/// " (after writing N PNGs)", or nothing when none were written.
+fn wrote(pngs: usize) -> String {
+    match pngs {
+        0 => String::new(),
+        1 => " (after writing 1 PNG)".to_string(),
+        n => format!(" (after writing {n} PNGs)"),
     }
 }
 
