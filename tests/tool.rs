@@ -296,6 +296,30 @@ fn crash_names_the_signal() {
         "{last}"
     );
 
+    // frames written before the crash are kept, and counted in the message
+    let late = write(
+        &dir,
+        "late.c",
+        "#include <stdio.h>\n#include <stdlib.h>\nint main(void) {\n\
+         FILE *f = fopen(getenv(\"SOFTGL_OUTPUT\"), \"w\"); fputs(\"frame\", f); fclose(f);\n\
+         *(volatile int *)0 = 1; return 0; }\n",
+    );
+    let out = softgl(&["run", late.to_str().unwrap()])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let last = last_error_line(&out);
+    assert!(
+        last.contains("SIGSEGV")
+            && last.contains(") (after writing 1 PNG); run it again with --keep"),
+        "{last}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(dir.join("late.png")).unwrap(),
+        "frame"
+    );
+
     let abrt = write(
         &dir,
         "abrt.c",
