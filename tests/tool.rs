@@ -735,29 +735,25 @@ fn examples_render_to_pngs_on_softgl() {
         [r, g, b]
     );
 
+    // one program through demo (all of them would make the test slow):
+    // its frames exist and the scripted ones differ from the first
     let out_dir = dir.join("demo");
-    let out = softgl(&["demo", "--out", out_dir.to_str().unwrap()])
+    let out = softgl(&["demo", "--out", out_dir.to_str().unwrap(), "cube_view"])
         .output()
         .unwrap();
     let stdout = text(&out.stdout);
     assert!(out.status.success(), "{stdout}\n{}", text(&out.stderr));
-    let programs = std::fs::read_dir(Path::new(CRATE_ROOT).join("examples_c"))
+    assert!(stdout.starts_with("ok    cube_view  "), "{stdout}");
+    let start = image::open(out_dir.join("cube_view.png"))
         .unwrap()
-        .filter(|e| {
-            e.as_ref()
-                .unwrap()
-                .path()
-                .extension()
-                .is_some_and(|x| x == "c")
-        })
-        .count();
-    assert_eq!(
-        stdout.lines().filter(|l| l.starts_with("ok    ")).count(),
-        programs,
-        "{stdout}"
-    );
-    assert!(
-        out_dir.join("cube_view.png").is_file() && out_dir.join("cube_view-moved.png").is_file()
-    );
+        .to_rgb8();
+    assert_eq!(start.dimensions(), (500, 500));
+    for frame in ["moved", "spin", "spin-z"] {
+        let other = image::open(out_dir.join(format!("cube_view-{frame}.png")))
+            .unwrap()
+            .to_rgb8();
+        assert_eq!(other.dimensions(), (500, 500));
+        assert_ne!(start, other, "the {frame} frame looks like the first one");
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }
