@@ -735,6 +735,31 @@ fn examples_render_to_pngs_on_softgl() {
         [r, g, b]
     );
 
+    // the same program on Mesa's GL, through softgl's GLUT
+    if Path::new("/usr/lib/x86_64-linux-gnu/libOSMesa.so.8").exists() {
+        let mesa_png = dir.join("sphere-mesa.png");
+        let out = softgl(&[
+            "run",
+            sphere.to_str().unwrap(),
+            "--gl",
+            "mesa",
+            "-o",
+            mesa_png.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+        assert!(out.status.success(), "{}", text(&out.stderr));
+        let img = image::open(&mesa_png).unwrap().to_rgb8();
+        assert_eq!(img.dimensions(), (500, 500));
+        assert_eq!(img.get_pixel(5, 5).0, [0, 0, 0]);
+        let [r, g, b] = img.get_pixel(412, 250).0;
+        assert!(
+            b > 100 && b > r && b > g,
+            "Mesa: right sphere centre {:?}",
+            [r, g, b]
+        );
+    }
+
     // one program through demo (all of them would make the test slow):
     // its frames exist and the scripted ones differ from the first
     let out_dir = dir.join("demo");
