@@ -236,12 +236,8 @@ pub fn run(install: &Install, program: &Program, options: &RunOptions) -> Result
     if let Some(dir) = &options.cwd {
         cmd.current_dir(dir);
     }
-    cmd.envs(environment(
-        install,
-        options.gl,
-        &frames_dir.join(&file_name),
-        options,
-    ));
+    let env = environment(install, options.gl, &frames_dir.join(&file_name), options);
+    cmd.envs(env.iter().map(|(k, v)| (k, v)));
     let log_path = work.path().join("output.log");
     if options.capture_output {
         let log = File::create(&log_path)
@@ -252,7 +248,7 @@ pub fn run(install: &Install, program: &Program, options: &RunOptions) -> Result
         cmd.stdin(Stdio::null()).stdout(log).stderr(log2);
     }
     if options.verbose {
-        for (k, v) in environment(install, options.gl, &frames_dir.join(&file_name), options) {
+        for (k, v) in &env {
             eprintln!("softgl: {}={}", k, v.to_string_lossy());
         }
         eprintln!("softgl: {}", compiler::show_command(&cmd));
