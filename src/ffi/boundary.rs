@@ -9,7 +9,7 @@ use std::ptr;
 use std::sync::Mutex;
 use std::thread::{self, ThreadId};
 
-use super::osmesa::OsMesaContext;
+use super::osmesa::osmesa_context as OsMesaContext;
 use crate::gl::{Context, GlError, GlResult};
 
 /// The calling thread's current context; released when the thread ends.

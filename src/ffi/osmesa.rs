@@ -27,8 +27,9 @@ struct Binding {
     height: usize,
 }
 
-/// What an `OSMesaContext` handle points to.
-pub struct OsMesaContext {
+/// What an `OSMesaContext` handle points to (opaque to C).
+#[allow(non_camel_case_types)]
+pub struct osmesa_context {
     pub gl: Context,
     format: GLenum,
     binding: Option<Binding>,
@@ -37,10 +38,8 @@ pub struct OsMesaContext {
     y_up: bool,
 }
 
-/// The C handle type: `typedef struct osmesa_context *OSMesaContext;`.
-#[allow(non_camel_case_types)]
-pub type osmesa_context = OsMesaContext;
-pub type OSMesaContextHandle = *mut OsMesaContext;
+/// The C handle type.
+pub type OSMesaContext = *mut osmesa_context;
 /// `typedef void (*OSMESAproc)();`
 pub type OSMESAproc = Option<unsafe extern "C" fn()>;
 
@@ -54,7 +53,7 @@ fn bytes_per_pixel(format: GLenum, ty: GLenum) -> Option<usize> {
     }
 }
 
-impl OsMesaContext {
+impl osmesa_context {
     /// Copies the front buffer into the caller's buffer.
     pub fn present(&mut self) {
         let Some(b) = self.binding else {
@@ -117,7 +116,7 @@ fn create(
     depth_bits: c_int,
     stencil_bits: c_int,
     double_buffered: bool,
-) -> *mut OsMesaContext {
+) -> OSMesaContext {
     if !matches!(
         format,
         OSMESA_RGBA | OSMESA_BGRA | OSMESA_ARGB | OSMESA_RGB | OSMESA_BGR | OSMESA_RGB_565
@@ -129,7 +128,7 @@ fn create(
         depth: depth_bits > 0,
         stencil: stencil_bits > 0,
     };
-    let ctx = Box::new(OsMesaContext {
+    let ctx = Box::new(osmesa_context {
         gl: Context::new(config),
         format,
         binding: None,
@@ -144,8 +143,8 @@ fn create(
 #[unsafe(no_mangle)]
 pub extern "C" fn OSMesaCreateContext(
     format: GLenum,
-    sharelist: *mut osmesa_context,
-) -> *mut osmesa_context {
+    sharelist: OSMesaContext,
+) -> OSMesaContext {
     let _ = sharelist;
     contained("OSMesaCreateContext", ptr::null_mut(), || {
         create(format, 16, 8, false)
@@ -158,8 +157,8 @@ pub extern "C" fn OSMesaCreateContextExt(
     depthBits: GLint,
     stencilBits: GLint,
     accumBits: GLint,
-    sharelist: *mut osmesa_context,
-) -> *mut osmesa_context {
+    sharelist: OSMesaContext,
+) -> OSMesaContext {
     let _ = (accumBits, sharelist);
     contained("OSMesaCreateContextExt", ptr::null_mut(), || {
         create(format, depthBits, stencilBits, false)
@@ -169,8 +168,8 @@ pub extern "C" fn OSMesaCreateContextExt(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn OSMesaCreateContextAttribs(
     attribList: *const c_int,
-    sharelist: *mut osmesa_context,
-) -> *mut osmesa_context {
+    sharelist: OSMesaContext,
+) -> OSMesaContext {
     let _ = sharelist;
     contained("OSMesaCreateContextAttribs", ptr::null_mut(), || {
         // Mesa's defaults: RGBA, no depth, stencil or accumulation buffer.
@@ -206,7 +205,7 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn OSMesaDestroyContext(ctx: *mut osmesa_context) {
+pub extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
     contained("OSMesaDestroyContext", (), || {
         match boundary::unregister(ctx) {
             Ok(()) => {
@@ -226,7 +225,7 @@ pub extern "C" fn OSMesaDestroyContext(ctx: *mut osmesa_context) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn OSMesaMakeCurrent(
-    ctx: *mut osmesa_context,
+    ctx: OSMesaContext,
     buffer: *mut c_void,
     type_: GLenum,
     width: GLsizei,
@@ -266,7 +265,7 @@ pub extern "C" fn OSMesaMakeCurrent(
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn OSMesaGetCurrentContext() -> *mut osmesa_context {
+pub extern "C" fn OSMesaGetCurrentContext() -> OSMesaContext {
     boundary::current_handle()
 }
 
@@ -302,7 +301,7 @@ pub unsafe extern "C" fn OSMesaGetIntegerv(pname: GLint, value: *mut GLint) {
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn OSMesaGetDepthBuffer(
-    c: *mut osmesa_context,
+    c: OSMesaContext,
     width: *mut GLint,
     height: *mut GLint,
     bytesPerValue: *mut GLint,
@@ -332,7 +331,7 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn OSMesaGetColorBuffer(
-    c: *mut osmesa_context,
+    c: OSMesaContext,
     width: *mut GLint,
     height: *mut GLint,
     format: *mut GLint,
@@ -377,7 +376,7 @@ pub extern "C" fn OSMesaColorClamp(enable: GLboolean) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn OSMesaPostprocess(
-    osmesa: *mut osmesa_context,
+    osmesa: OSMesaContext,
     filter: *const c_char,
     enable_value: GLuint,
 ) {

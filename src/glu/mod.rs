@@ -1,1 +1,9 @@
-//! GLU: viewing and projection helpers over the GL.
+//! GLU: viewing and projection helpers over the GL (SGI GLU 1.3's
+//! behaviour, including its handling of degenerate input).
+//!
+//! The matrix functions compute a matrix here and hand it to the GL through
+//! its C entry points, as a GLU library built on libGL does.
+
+pub mod project;
+pub mod strings;
+pub mod viewing;

@@ -1,0 +1,205 @@
+//! softgl's headers must say what the system's Mesa, GLU and freeglut
+//! headers say: every enumerant the same value, every typedef the same size
+//! and signedness, every function the same prototype. A C program prints
+//! the values under each header set; a second one declares each system
+//! prototype after including softgl's header, so any mismatch is a
+//! "conflicting types" compile error.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("softgl-header-values-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+fn require_system_header(h: &str) {
+    assert!(
+        Path::new("/usr/include/GL").join(h).exists(),
+        "/usr/include/GL/{h} is missing: apt-get install libgl1-mesa-dev libglu1-mesa-dev libosmesa6-dev freeglut3-dev"
+    );
+}
+
+/// `#define NAME value` names in one of softgl's headers.
+fn defined_names(header: &str, prefix: &str) -> Vec<String> {
+    let text = std::fs::read_to_string(root().join("include/GL").join(header)).unwrap();
+    text.lines()
+        .filter_map(|l| l.strip_prefix("#define "))
+        .filter_map(|l| l.split_whitespace().next())
+        .filter(|n| n.starts_with(prefix) && !n.ends_with("_H") && !n.starts_with("__"))
+        .map(str::to_string)
+        .collect()
+}
+
+fn compile_and_run(src: &str, name: &str, include: Option<&Path>) -> String {
+    let c = scratch(&format!("{name}.c"));
+    let exe = scratch(name);
+    std::fs::write(&c, src).unwrap();
+    let mut cmd = Command::new("cc");
+    cmd.arg("-w");
+    if let Some(i) = include {
+        cmd.arg(format!("-I{}", i.display()));
+    }
+    let out = cmd.arg(&c).arg("-o").arg(&exe).output().expect("a C compiler (cc) is needed");
+    assert!(out.status.success(), "compiling {name} failed:\n{}", String::from_utf8_lossy(&out.stderr));
+    let run = Command::new(&exe).output().unwrap();
+    assert!(run.status.success());
+    String::from_utf8(run.stdout).unwrap()
+}
+
+fn values_program(includes: &[&str], names: &[String]) -> String {
+    let mut s = String::from("#include <stdio.h>\n");
+    for i in includes {
+        s.push_str(&format!("#include <GL/{i}>\n"));
+    }
+    s.push_str("int main(void) {\n");
+    for n in names {
+        if n == "GLU_TESS_MAX_COORD" {
+            s.push_str(&format!("#ifdef {n}\n  printf(\"{n} %g\\n\", (double)({n}));\n#else\n  printf(\"{n} missing\\n\");\n#endif\n"));
+        } else {
+            s.push_str(&format!(
+                "#ifdef {n}\n  printf(\"{n} %lld\\n\", (long long)({n}));\n#else\n  printf(\"{n} missing\\n\");\n#endif\n"
+            ));
+        }
+    }
+    for t in [
+        "GLenum", "GLboolean", "GLbitfield", "GLbyte", "GLshort", "GLint", "GLubyte", "GLushort", "GLuint", "GLsizei",
+        "GLfloat", "GLclampf", "GLdouble", "GLclampd",
+    ] {
+        s.push_str(&format!("  printf(\"{t} %zu %d\\n\", sizeof({t}), ({t})-1 < ({t})0);\n"));
+    }
+    s.push_str("  printf(\"GLvoid %zu\\n\", sizeof(GLvoid *));\n  return 0;\n}\n");
+    s
+}
+
+fn parse(out: &str) -> BTreeMap<String, String> {
+    out.lines()
+        .filter_map(|l| l.split_once(' '))
+        .map(|(k, v)| (k.to_string(), v.to_string()))
+        .collect()
+}
+
+#[test]
+fn enumerants_and_typedefs_match_the_system_headers() {
+    for h in ["gl.h", "glu.h", "osmesa.h"] {
+        require_system_header(h);
+    }
+    let mut names = defined_names("gl.h", "GL_");
+    names.extend(defined_names("glext.h", "GL_"));
+    names.extend(defined_names("glu.h", "GLU_"));
+    names.extend(defined_names("osmesa.h", "OSMESA_"));
+    assert!(names.len() > 1000, "only {} names found", names.len());
+    let includes = ["gl.h", "glu.h", "osmesa.h"];
+    let prog = values_program(&includes, &names);
+    let ours = parse(&compile_and_run(&prog, "values-softgl", Some(&root().join("include"))));
+    let theirs = parse(&compile_and_run(&prog, "values-system", None));
+    let mut wrong = Vec::new();
+    for (k, v) in &ours {
+        match theirs.get(k) {
+            Some(t) if t == v => {}
+            Some(t) if t == "missing" => wrong.push(format!("{k}: softgl {v}, not in the system headers")),
+            Some(t) => wrong.push(format!("{k}: softgl {v}, system {t}")),
+            None => wrong.push(format!("{k}: not printed for the system headers")),
+        }
+    }
+    assert!(wrong.is_empty(), "{} mismatches:\n{}", wrong.len(), wrong.join("\n"));
+}
+
+/// `GLAPI ret GLAPIENTRY name(params);` declarations of a system header.
+fn system_prototypes(header: &str, stop_at: Option<&str>) -> Vec<(String, String)> {
+    let text = std::fs::read_to_string(Path::new("/usr/include/GL").join(header)).unwrap();
+    let text = match stop_at.and_then(|s| text.find(s)) {
+        Some(i) => &text[..i],
+        None => &text[..],
+    };
+    let mut out = Vec::new();
+    let mut rest = text;
+    while let Some(i) = rest.find("GLAPI ") {
+        rest = &rest[i + 6..];
+        let Some(end) = rest.find(';') else { break };
+        let decl = rest[..end].split_whitespace().collect::<Vec<_>>().join(" ");
+        rest = &rest[end..];
+        if decl.contains('#') || !decl.contains("GLAPIENTRY") {
+            continue;
+        }
+        let name = decl
+            .split("GLAPIENTRY")
+            .nth(1)
+            .and_then(|s| s.trim().split('(').next())
+            .map(|s| s.trim().to_string())
+            .unwrap_or_default();
+        if !name.is_empty() {
+            out.push((name, decl));
+        }
+    }
+    out
+}
+
+#[test]
+fn prototypes_match_the_system_headers() {
+    for h in ["gl.h", "glu.h", "osmesa.h"] {
+        require_system_header(h);
+    }
+    let mut decls = system_prototypes("gl.h", Some("#ifndef GL_MESA_packed_depth_stencil"));
+    decls.extend(system_prototypes("glu.h", None));
+    decls.extend(system_prototypes("osmesa.h", None));
+    assert!(decls.len() > 400, "only {} prototypes found", decls.len());
+    let mut src = String::from("#include <GL/gl.h>\n#include <GL/glu.h>\n#include <GL/osmesa.h>\n");
+    src.push_str("#undef GLAPI\n#define GLAPI extern\n");
+    for (_, d) in &decls {
+        src.push_str(d);
+        src.push_str(";\n");
+    }
+    // Every function must also exist in softgl's header set: take its address.
+    src.push_str("int main(void) {\n  void *p;\n");
+    for (n, _) in &decls {
+        src.push_str(&format!("  p = (void *){n}; (void)p;\n"));
+    }
+    src.push_str("  return 0;\n}\n");
+    let c = scratch("protos.c");
+    std::fs::write(&c, &src).unwrap();
+    let out = Command::new("cc")
+        .arg("-c")
+        .arg("-Werror=implicit-function-declaration")
+        .arg(format!("-I{}", root().join("include").display()))
+        .arg(&c)
+        .arg("-o")
+        .arg(scratch("protos.o"))
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "prototype mismatch:\n{}", String::from_utf8_lossy(&out.stderr));
+}
+
+#[test]
+fn every_declared_function_is_exported() {
+    let lib = root().join("target").join(if cfg!(debug_assertions) { "debug" } else { "release" }).join("libsoftgl.so");
+    let exe_lib = std::env::current_exe().unwrap().parent().unwrap().parent().unwrap().join("libsoftgl.so");
+    let lib = if exe_lib.exists() { exe_lib } else { lib };
+    let nm = Command::new("nm").arg("-D").arg("--defined-only").arg(&lib).output().expect("nm (binutils) is needed");
+    let syms = String::from_utf8_lossy(&nm.stdout).to_string();
+    let exported: std::collections::BTreeSet<&str> = syms.lines().filter_map(|l| l.split_whitespace().nth(2)).collect();
+    let mut missing = Vec::new();
+    for h in ["gl.h", "glu.h", "osmesa.h"] {
+        let text = std::fs::read_to_string(root().join("include/GL").join(h)).unwrap();
+        for line in text.lines() {
+            let line = line.trim_start();
+            if let Some(open) = line.find('(') {
+                let head = &line[..open];
+                if head.contains("typedef") || head.starts_with('#') || head.contains(' ') == false {
+                    continue;
+                }
+                let name = head.rsplit(|c: char| c == ' ' || c == '*').next().unwrap_or("");
+                if (name.starts_with("gl") || name.starts_with("OSMesa")) && !exported.contains(name) {
+                    missing.push(name.to_string());
+                }
+            }
+        }
+    }
+    assert!(missing.is_empty(), "declared but not exported by {}: {missing:?}", lib.display());
+}
