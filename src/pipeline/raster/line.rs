@@ -4,7 +4,7 @@
 //! |x − x_c| + |y − y_c| < ½ it intersects, except the diamond containing
 //! P_b (so the segments of a strip meet without a gap or a double hit).
 //! Endpoint ties are resolved as the spec does, by moving both endpoints by
-//! (ε, ε²). The tests are exact: positions are snapped to 1/256 pixel and
+//! −(ε, ε²). The tests are exact: positions are snapped to 1/256 pixel and
 //! the perturbation is applied in a finer integer grid, in i128.
 //!
 //! Wide lines (width w > 1) repeat each fragment w times along the minor
@@ -44,8 +44,8 @@ struct Segment {
 impl Segment {
     fn new(ax: f32, ay: f32, bx: f32, by: f32) -> Segment {
         let fine = |v: f32| (f64::from(v) * ONE as f64).round() as i128 * FINE;
-        let a = (fine(ax) + EPS, fine(ay) + 1);
-        let b = (fine(bx) + EPS, fine(by) + 1);
+        let a = (fine(ax) - EPS, fine(ay) - 1);
+        let b = (fine(bx) - EPS, fine(by) - 1);
         Segment {
             a,
             b,
