@@ -1,1 +1,672 @@
-//! The GLUT entry points.
+//! The GLUT entry points, with freeglut's C prototypes (`GL/freeglut_std.h`
+//! and `GL/freeglut_ext.h`).
+//!
+//! Each one converts its arguments, contains panics, and calls the safe
+//! GLUT in [`crate::glut`]. Errors are reported as freeglut does: a message
+//! and exit(1), or the program's glutInitErrorFunc handler.
+#![allow(non_snake_case)]
+#![allow(clippy::not_unsafe_ptr_arg_deref)]
+
+use core::ffi::{c_char, c_int, c_uchar, c_uint, c_void};
+use std::ffi::CStr;
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use crate::abi::types::GLenum;
+use crate::glut::menu::EntryKind;
+use crate::glut::state::{FullScreen, MenuStatusKind};
+use crate::glut::{self, GlutError, GlutResult, mainloop, with};
+
+/// The boundary every entry point goes through.
+fn entry<R>(default: R, f: impl FnOnce() -> GlutResult<R>) -> R {
+    match catch_unwind(AssertUnwindSafe(f)) {
+        Ok(Ok(v)) => v,
+        Ok(Err(e)) => {
+            glut::report_error(e);
+            default
+        }
+        Err(_) => {
+            eprintln!("softgl: internal error in GLUT; the call was ignored");
+            default
+        }
+    }
+}
+
+/// A C string argument as Rust text (`None` for a null pointer).
+fn text(p: *const c_char) -> Option<String> {
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: the caller passes a NUL-terminated string, as the C prototype requires.
+    Some(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
+}
+
+fn null_callback(what: &str) -> GlutError {
+    GlutError::new(format!(
+        "Fatal error in program.  NULL {what} callback not permitted in GLUT 3.0+ or freeglut 2.0.1+"
+    ))
+}
+
+// ---- initialisation ---------------------------------------------------------
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutInit(pargc: *mut c_int, argv: *mut *mut c_char) {
+    entry((), || {
+        // SAFETY: a non-null pargc points to the program's argc.
+        let argc = if pargc.is_null() {
+            0
+        } else {
+            unsafe { *pargc }.max(0) as usize
+        };
+        let argc = if argv.is_null() { 0 } else { argc };
+        let pointers: Vec<*mut c_char> = (0..argc)
+            // SAFETY: argv holds argc entries (C's main guarantees argc+1).
+            .map(|i| unsafe { *argv.add(i) })
+            .collect();
+        let args: Vec<String> = pointers
+            .iter()
+            .map(|&p| text(p).unwrap_or_default())
+            .collect();
+        let kept = with(|g| g.glut_init(&args))?;
+        if argc > 0 {
+            for (slot, &index) in kept.iter().enumerate() {
+                // SAFETY: slot <= index < argc, inside the program's argv.
+                unsafe { *argv.add(slot) = pointers[index] };
+            }
+            for slot in kept.len()..argc {
+                // SAFETY: slot < argc; the entries freed by removed options are cleared.
+                unsafe { *argv.add(slot) = std::ptr::null_mut() };
+            }
+            // SAFETY: pargc is non-null when argc > 0.
+            unsafe { *pargc = kept.len() as c_int };
+        }
+        Ok(())
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutInitWindowPosition(x: c_int, y: c_int) {
+    entry((), || Ok(with(|g| g.init_window_position(x, y))))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutInitWindowSize(width: c_int, height: c_int) {
+    entry((), || Ok(with(|g| g.init_window_size(width, height))))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutInitDisplayMode(displayMode: c_uint) {
+    entry((), || Ok(with(|g| g.init.mode = displayMode)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutInitDisplayString(displayMode: *const c_char) {
+    entry((), || {
+        let s = text(displayMode).unwrap_or_default();
+        Ok(with(|g| g.init_display_string(&s)))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutInitContextVersion(majorVersion: c_int, minorVersion: c_int) {
+    entry((), || {
+        Ok(with(|g| {
+            g.init.context.major = majorVersion;
+            g.init.context.minor = minorVersion;
+        }))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutInitContextFlags(flags: c_int) {
+    entry((), || Ok(with(|g| g.init.context_flags = flags)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutInitContextProfile(profile: c_int) {
+    entry((), || Ok(with(|g| g.init.context.profile = profile)))
+}
+
+/// `callback` is `void (*)(const char *fmt, va_list ap)`.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutInitErrorFunc(
+    callback: Option<unsafe extern "C" fn(*const c_char, *mut c_void)>,
+) {
+    entry((), || Ok(with(|g| g.error_fn = callback)))
+}
+
+/// `callback` is `void (*)(const char *fmt, va_list ap)`.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutInitWarningFunc(
+    callback: Option<unsafe extern "C" fn(*const c_char, *mut c_void)>,
+) {
+    entry((), || Ok(with(|g| g.warning_fn = callback)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetOption(option_flag: GLenum, value: c_int) {
+    entry((), || with(|g| g.set_option(option_flag as c_int, value)))
+}
+
+// ---- main loop --------------------------------------------------------------
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMainLoop() {
+    entry((), mainloop::main_loop)
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMainLoopEvent() {
+    entry((), mainloop::main_loop_event)
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutLeaveMainLoop() {
+    entry((), || with(|g| g.leave_main_loop()))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutExit() {
+    entry((), mainloop::glut_exit)
+}
+
+// ---- windows ----------------------------------------------------------------
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutCreateWindow(title: *const c_char) -> c_int {
+    entry(0, || {
+        let title = text(title).unwrap_or_default();
+        with(|g| g.create_window(&title))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutCreateSubWindow(
+    window: c_int,
+    x: c_int,
+    y: c_int,
+    width: c_int,
+    height: c_int,
+) -> c_int {
+    entry(0, || {
+        with(|g| g.create_sub_window(window, x, y, width, height))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutDestroyWindow(window: c_int) {
+    entry((), || {
+        with(|g| g.require_init("glutDestroyWindow"))?;
+        mainloop::destroy_window(window);
+        Ok(())
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetWindow(window: c_int) {
+    entry((), || with(|g| g.set_window(window)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutGetWindow() -> c_int {
+    entry(0, || with(|g| g.get_window()))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetWindowTitle(title: *const c_char) {
+    entry((), || {
+        let title = text(title).unwrap_or_default();
+        with(|g| g.set_title("glutSetWindowTitle", &title, false))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetIconTitle(title: *const c_char) {
+    entry((), || {
+        let title = text(title).unwrap_or_default();
+        with(|g| g.set_title("glutSetIconTitle", &title, true))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutReshapeWindow(width: c_int, height: c_int) {
+    entry((), || with(|g| g.reshape_window(width, height)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutPositionWindow(x: c_int, y: c_int) {
+    entry((), || with(|g| g.position_window(x, y)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutShowWindow() {
+    entry((), || with(|g| g.show_window("glutShowWindow", true)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutHideWindow() {
+    entry((), || with(|g| g.show_window("glutHideWindow", false)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutIconifyWindow() {
+    entry((), || with(|g| g.show_window("glutIconifyWindow", false)))
+}
+
+/// Stacking order has no meaning without a screen.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutPushWindow() {
+    entry((), || with(|g| g.window_mut("glutPushWindow").map(|_| ())))
+}
+
+/// Stacking order has no meaning without a screen.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutPopWindow() {
+    entry((), || with(|g| g.window_mut("glutPopWindow").map(|_| ())))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutFullScreen() {
+    entry((), || {
+        with(|g| g.full_screen("glutFullScreen", FullScreen::Enter))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutLeaveFullScreen() {
+    entry((), || {
+        with(|g| g.full_screen("glutLeaveFullScreen", FullScreen::Leave))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutFullScreenToggle() {
+    entry((), || {
+        with(|g| g.full_screen("glutFullScreenToggle", FullScreen::Toggle))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutPostRedisplay() {
+    entry((), || with(|g| g.post_redisplay(None)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutPostWindowRedisplay(window: c_int) {
+    entry((), || with(|g| g.post_redisplay(Some(window))))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSwapBuffers() {
+    entry((), || with(|g| g.swap_buffers()))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWarpPointer(x: c_int, y: c_int) {
+    entry((), || with(|g| g.warp_pointer(x, y)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetCursor(cursor: c_int) {
+    entry((), || with(|g| g.set_cursor(cursor)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetWindowData(data: *mut c_void) {
+    entry((), || with(|g| g.set_window_data(data as usize)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutGetWindowData() -> *mut c_void {
+    entry(std::ptr::null_mut(), || {
+        with(|g| g.window_data()).map(|d| d as *mut c_void)
+    })
+}
+
+// ---- window callbacks -------------------------------------------------------
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutDisplayFunc(callback: Option<unsafe extern "C" fn()>) {
+    entry((), || {
+        with(|g| {
+            g.require_init("glutDisplayFunc")?;
+            if callback.is_none() {
+                return Err(null_callback("display"));
+            }
+            g.set_callback("glutDisplayFunc", |c| c.display = callback)
+        })
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutReshapeFunc(callback: Option<unsafe extern "C" fn(c_int, c_int)>) {
+    entry((), || {
+        with(|g| g.set_callback("glutReshapeFunc", |c| c.reshape = callback))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutKeyboardFunc(callback: Option<unsafe extern "C" fn(c_uchar, c_int, c_int)>) {
+    entry((), || {
+        with(|g| g.set_callback("glutKeyboardFunc", |c| c.keyboard = callback))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutKeyboardUpFunc(
+    callback: Option<unsafe extern "C" fn(c_uchar, c_int, c_int)>,
+) {
+    entry((), || {
+        with(|g| g.set_callback("glutKeyboardUpFunc", |c| c.keyboard_up = callback))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSpecialFunc(callback: Option<unsafe extern "C" fn(c_int, c_int, c_int)>) {
+    entry((), || {
+        with(|g| g.set_callback("glutSpecialFunc", |c| c.special = callback))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSpecialUpFunc(callback: Option<unsafe extern "C" fn(c_int, c_int, c_int)>) {
+    entry((), || {
+        with(|g| g.set_callback("glutSpecialUpFunc", |c| c.special_up = callback))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMouseFunc(
+    callback: Option<unsafe extern "C" fn(c_int, c_int, c_int, c_int)>,
+) {
+    entry((), || {
+        with(|g| g.set_callback("glutMouseFunc", |c| c.mouse = callback))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMotionFunc(callback: Option<unsafe extern "C" fn(c_int, c_int)>) {
+    entry((), || {
+        with(|g| g.set_callback("glutMotionFunc", |c| c.motion = callback))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutPassiveMotionFunc(callback: Option<unsafe extern "C" fn(c_int, c_int)>) {
+    entry((), || {
+        with(|g| g.set_callback("glutPassiveMotionFunc", |c| c.passive_motion = callback))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutEntryFunc(callback: Option<unsafe extern "C" fn(c_int)>) {
+    entry((), || {
+        with(|g| g.set_callback("glutEntryFunc", |c| c.entry = callback))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutVisibilityFunc(callback: Option<unsafe extern "C" fn(c_int)>) {
+    entry((), || {
+        with(|g| g.set_callback("glutVisibilityFunc", |c| c.visibility = callback))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWindowStatusFunc(callback: Option<unsafe extern "C" fn(c_int)>) {
+    entry((), || {
+        with(|g| g.set_callback("glutWindowStatusFunc", |c| c.window_status = callback))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutCloseFunc(callback: Option<unsafe extern "C" fn()>) {
+    entry((), || {
+        with(|g| g.set_callback("glutCloseFunc", |c| c.close = callback))
+    })
+}
+
+/// The older name of glutCloseFunc.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWMCloseFunc(callback: Option<unsafe extern "C" fn()>) {
+    entry((), || {
+        with(|g| g.set_callback("glutWMCloseFunc", |c| c.close = callback))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMouseWheelFunc(
+    callback: Option<unsafe extern "C" fn(c_int, c_int, c_int, c_int)>,
+) {
+    entry((), || {
+        with(|g| g.set_callback("glutMouseWheelFunc", |c| c.mouse_wheel = callback))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutPositionFunc(callback: Option<unsafe extern "C" fn(c_int, c_int)>) {
+    entry((), || {
+        with(|g| g.set_callback("glutPositionFunc", |c| c.position = callback))
+    })
+}
+
+// ---- global callbacks -------------------------------------------------------
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutIdleFunc(callback: Option<unsafe extern "C" fn()>) {
+    entry((), || with(|g| g.set_idle(callback)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutTimerFunc(
+    time: c_uint,
+    callback: Option<unsafe extern "C" fn(c_int)>,
+    value: c_int,
+) {
+    entry((), || with(|g| g.add_timer(time, callback, value)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMenuStatusFunc(callback: Option<unsafe extern "C" fn(c_int, c_int, c_int)>) {
+    entry((), || {
+        with(|g| g.set_menu_status(callback, None, MenuStatusKind::Status))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMenuStateFunc(callback: Option<unsafe extern "C" fn(c_int)>) {
+    entry((), || {
+        with(|g| g.set_menu_status(None, callback, MenuStatusKind::State))
+    })
+}
+
+// ---- state ------------------------------------------------------------------
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutGet(query: GLenum) -> c_int {
+    entry(-1, || with(|g| g.get(query as c_int)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutDeviceGet(query: GLenum) -> c_int {
+    entry(-1, || with(|g| g.device_get(query as c_int)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutGetModifiers() -> c_int {
+    entry(0, || with(|g| g.get_modifiers()))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutIgnoreKeyRepeat(ignore: c_int) {
+    entry((), || {
+        with(|g| {
+            g.require_init("glutIgnoreKeyRepeat")?;
+            g.ignore_key_repeat = ignore != 0;
+            Ok(())
+        })
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetKeyRepeat(repeatMode: c_int) {
+    entry((), || {
+        with(|g| {
+            g.require_init("glutSetKeyRepeat")?;
+            match repeatMode {
+                crate::abi::glut::GLUT_KEY_REPEAT_OFF | crate::abi::glut::GLUT_KEY_REPEAT_ON => {
+                    g.key_repeat = repeatMode;
+                }
+                crate::abi::glut::GLUT_KEY_REPEAT_DEFAULT => {
+                    g.key_repeat = crate::abi::glut::GLUT_KEY_REPEAT_ON
+                }
+                _ => {
+                    return Err(GlutError::new(format!(
+                        "Invalid glutSetKeyRepeat mode: {repeatMode}"
+                    )));
+                }
+            }
+            Ok(())
+        })
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutExtensionSupported(extension: *const c_char) -> c_int {
+    entry(0, || {
+        let name = text(extension).unwrap_or_default();
+        with(|g| g.extension_supported(&name))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutReportErrors() {
+    entry((), || with(|g| g.report_gl_errors()))
+}
+
+/// The address of a GL, GLU, OSMesa or GLUT function, or NULL.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutGetProcAddress(procName: *const c_char) -> Option<unsafe extern "C" fn()> {
+    entry(None, || {
+        let Some(name) = text(procName) else {
+            return Ok(None);
+        };
+        Ok(glut::api::symbol(&name).map(|p| {
+            // SAFETY: a non-null address of a function (GLUTproc is the
+            // generic function-pointer type the caller casts back).
+            unsafe { std::mem::transmute::<*const c_void, unsafe extern "C" fn()>(p) }
+        }))
+    })
+}
+
+// ---- menus ------------------------------------------------------------------
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutCreateMenu(callback: Option<unsafe extern "C" fn(c_int)>) -> c_int {
+    entry(0, || with(|g| g.create_menu(callback)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutDestroyMenu(menu: c_int) {
+    entry((), || {
+        let destroy = with(|g| g.destroy_menu(menu))?;
+        if let Some(f) = destroy {
+            glut::callbacks::Call::Void(f).run();
+        }
+        Ok(())
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutGetMenu() -> c_int {
+    entry(0, || with(|g| g.get_menu()))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetMenu(menu: c_int) {
+    entry((), || with(|g| g.set_menu(menu)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutAddMenuEntry(label: *const c_char, value: c_int) {
+    entry((), || {
+        let label = text(label).unwrap_or_default();
+        with(|g| g.add_menu_entry("glutAddMenuEntry", &label, EntryKind::Value(value)))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutAddSubMenu(label: *const c_char, subMenu: c_int) {
+    entry((), || {
+        let label = text(label).unwrap_or_default();
+        with(|g| g.add_menu_entry("glutAddSubMenu", &label, EntryKind::SubMenu(subMenu)))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutChangeToMenuEntry(item: c_int, label: *const c_char, value: c_int) {
+    entry((), || {
+        let label = text(label).unwrap_or_default();
+        with(|g| {
+            g.change_menu_item(
+                "glutChangeToMenuEntry",
+                item,
+                &label,
+                EntryKind::Value(value),
+            )
+        })
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutChangeToSubMenu(item: c_int, label: *const c_char, value: c_int) {
+    entry((), || {
+        let label = text(label).unwrap_or_default();
+        with(|g| {
+            g.change_menu_item(
+                "glutChangeToSubMenu",
+                item,
+                &label,
+                EntryKind::SubMenu(value),
+            )
+        })
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutRemoveMenuItem(item: c_int) {
+    entry((), || with(|g| g.remove_menu_item(item)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutAttachMenu(button: c_int) {
+    entry((), || with(|g| g.attach_menu(button, true)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutDetachMenu(button: c_int) {
+    entry((), || with(|g| g.attach_menu(button, false)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetMenuData(data: *mut c_void) {
+    entry((), || with(|g| g.set_menu_data(data as usize)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutGetMenuData() -> *mut c_void {
+    entry(std::ptr::null_mut(), || {
+        with(|g| g.menu_data()).map(|d| d as *mut c_void)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMenuDestroyFunc(callback: Option<unsafe extern "C" fn()>) {
+    entry((), || with(|g| g.set_menu_destroy_func(callback)))
+}
+
+/// Menus are never drawn headless, so their font does not matter.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetMenuFont(menuID: c_int, font: *mut c_void) {
+    let _ = (menuID, font);
+    entry((), || with(|g| g.require_init("glutSetMenuFont")))
+}
