@@ -487,15 +487,15 @@ fn next_job(g: &mut Glut) -> Option<Job> {
         if !w.mapped {
             return Some(Job::Map(w.id));
         }
-        if let Some((width, height)) = w.pending_size.take() {
-            if (width, height) != (w.width, w.height) {
-                return Some(Job::Resize(w.id, width, height));
-            }
-        }
         if let Some((x, y)) = w.pending_position.take()
             && (x, y) != (w.x, w.y)
         {
             return Some(Job::Move(w.id, x, y));
+        }
+        if let Some((width, height)) = w.pending_size.take()
+            && (width, height) != (w.width, w.height)
+        {
+            return Some(Job::Resize(w.id, width, height));
         }
         if let Some(shown) = w.pending_shown.take()
             && shown != w.shown
