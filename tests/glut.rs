@@ -80,7 +80,11 @@ fn libdir() -> PathBuf {
         let lib = library();
         if lib == profile.join("libsoftgl.so") {
             let dir = profile.join("lib");
-            assert!(dir.join("libglut.so").exists(), "softgl's libdir {} is missing", dir.display());
+            assert!(
+                dir.join("libglut.so").exists(),
+                "softgl's libdir {} is missing",
+                dir.display()
+            );
             return dir;
         }
         let dir = profile.join("glut-tests/lib");
@@ -674,6 +678,42 @@ fn what_counts_as_a_frame() {
             &format!("{} frame before exit", mode.name()),
         );
         assert_eq!(r.stderr.matches("softgl: wrote").count(), 1, "{}", r.stderr);
+    });
+}
+
+#[test]
+fn single_buffered_drawing_outside_display_is_a_frame() {
+    each_mode("paint", "paint", |mode, dir, run| {
+        let script = "click:left:5,6 key:a click:left:30,20 wait:100";
+        let r = run(&[], &[("SOFTGL_EVENTS", script), ("SOFTGL_FRAMES", "all")]);
+        r.assert_status(0, mode.name());
+        assert_eq!(r.lines(), ["key a 5 6"]);
+        // display, two clicks, the timer; the key callback drew nothing.
+        assert_eq!(
+            png_names(dir),
+            [
+                "paint-0001.png",
+                "paint-0002.png",
+                "paint-0003.png",
+                "paint-0004.png"
+            ]
+        );
+        let black = [0, 0, 0];
+        let f: Vec<Png> = (1..=4)
+            .map(|n| Png::open(&dir.join(format!("paint-{n:04}.png"))))
+            .collect();
+        assert_eq!(f[0].pixel(5, 6), black);
+        assert_eq!(
+            f[1].pixel(5, 6),
+            RED,
+            "{}: the click at 5,6 (from the top)",
+            mode.name()
+        );
+        assert_eq!(f[1].pixel(30, 20), black);
+        assert_eq!(f[2].pixel(30, 20), RED);
+        assert_eq!(f[2].pixel(10, 29), black);
+        assert_eq!(f[3].pixel(10, 29), BLUE, "the timer painted the bottom row");
+        assert_eq!(f[3].pixel(5, 6), RED);
     });
 }
 

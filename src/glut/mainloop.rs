@@ -133,7 +133,7 @@ fn next_event(g: &mut Glut) -> Next {
 /// One glutMainLoopEvent's worth of work.
 fn step() -> GlutResult<()> {
     // Drawing the program did outside callbacks since the last step.
-    with(|g| g.capture_flushed_frame(true));
+    with(|g| g.capture_drawing_outside_display(true));
     if process_work()? {
         return Ok(());
     }
@@ -255,7 +255,7 @@ fn run_event(step: &Step) -> GlutResult<()> {
                 g.input.buttons != 0
             });
             // Motion callbacks get no modifiers (glutGetModifiers is invalid there).
-            plain_call(win, |_, w| {
+            drawing_call(win, |_, w| {
                 if held {
                     w.callbacks.motion.map(|f| Call::Int2(f, x, y))
                 } else {
@@ -337,7 +337,7 @@ fn run_event(step: &Step) -> GlutResult<()> {
             });
             if let Some(c) = call {
                 c.run();
-                with(|g| g.capture_flushed_frame(true));
+                with(|g| g.capture_drawing_outside_display(true));
             }
         }
         &Event::Window(id) => {
@@ -402,7 +402,16 @@ fn plain_call(
     win: i32,
     pick: impl FnOnce(&Glut, &super::window::Window) -> Option<Call>,
 ) -> GlutResult<bool> {
-    callback(win, false, pick)
+    callback(win, false, false, pick)
+}
+
+/// Like [`plain_call`], for callbacks that may draw (motion): drawing there
+/// into a single-buffered window is a frame.
+fn drawing_call(
+    win: i32,
+    pick: impl FnOnce(&Glut, &super::window::Window) -> Option<Call>,
+) -> GlutResult<bool> {
+    callback(win, false, true, pick)
 }
 
 /// Like [`plain_call`], for keyboard/mouse callbacks: glutGetModifiers works inside.
@@ -410,12 +419,13 @@ fn input_call(
     win: i32,
     pick: impl FnOnce(&Glut, &super::window::Window) -> Option<Call>,
 ) -> GlutResult<bool> {
-    callback(win, true, pick)
+    callback(win, true, true, pick)
 }
 
 fn callback(
     win: i32,
     input: bool,
+    may_draw: bool,
     pick: impl FnOnce(&Glut, &super::window::Window) -> Option<Call>,
 ) -> GlutResult<bool> {
     let call = with(|g| {
@@ -432,7 +442,9 @@ fn callback(
         if input {
             g.input.in_input_callback = false;
         }
-        g.capture_flushed_frame(true);
+        if may_draw {
+            g.capture_drawing_outside_display(true);
+        }
     });
     Ok(true)
 }
@@ -446,7 +458,7 @@ fn idle_tick() -> GlutResult<()> {
     });
     if let Some(f) = idle {
         Call::Void(f).run();
-        with(|g| g.capture_flushed_frame(true));
+        with(|g| g.capture_drawing_outside_display(true));
         process_work()?;
     }
     wait(IDLE_TICK_MS)
@@ -462,7 +474,7 @@ fn wait(ms: u64) -> GlutResult<()> {
             return Ok(());
         };
         Call::Int(timer.callback, timer.value).run();
-        with(|g| g.capture_flushed_frame(true));
+        with(|g| g.capture_drawing_outside_display(true));
         process_work()?;
     }
     with(|g| {
@@ -557,6 +569,7 @@ fn resize_surface(g: &mut Glut, id: i32, width: i32, height: i32) -> bool {
         return false;
     }
     (w.width, w.height) = w.surface.size();
+    w.last_frame_hash = super::state::pixel_hash(w.surface.pixels());
     // The resized context is current now.
     g.current = Some(id);
     g.set_current(id);

@@ -124,7 +124,7 @@ pub fn report_error(e: GlutError) {
 pub extern "C" fn at_exit() {
     let _ = std::panic::catch_unwind(|| {
         if let Ok(mut g) = STATE.try_lock() {
-            g.capture_flushed_frame(false);
+            g.capture_drawing_outside_display(false);
         }
         frames::finish();
     });

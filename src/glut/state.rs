@@ -339,6 +339,7 @@ impl Glut {
         self.last_window_id += 1;
         let id = self.last_window_id;
         let shown = parent.is_some() || !self.iconic;
+        let last_frame_hash = pixel_hash(surface.pixels());
         self.windows.insert(
             id,
             Window {
@@ -366,6 +367,7 @@ impl Glut {
                 fullscreen: false,
                 saved_geometry: (x, y, w, h),
                 closing: false,
+                last_frame_hash,
             },
         );
         if let Some(p) = parent
@@ -547,9 +549,10 @@ impl Glut {
             return;
         }
         api().finish();
-        let w = &self.windows[&id];
+        let w = self.windows.get_mut(&id).expect("set_current found it");
         let (width, height) = w.surface.size();
         frames::record(width, height, w.surface.pixels());
+        w.last_frame_hash = pixel_hash(w.surface.pixels());
         // Flushes before this point belong to this frame.
         frames::take_flush();
     }
@@ -577,12 +580,16 @@ impl Glut {
         Ok(())
     }
 
-    /// The program flushed a single-buffered window outside its display
-    /// callback: that ends a frame. `with_gl` is false at exit (no GL calls).
-    pub fn capture_flushed_frame(&mut self, with_gl: bool) {
-        if self.in_display > 0 || !frames::take_flush() {
+    /// Drawing outside display callbacks in a single-buffered window: a
+    /// glFlush/glFinish the GL reported ([`frames::note_flush`]), or pixels
+    /// that changed since the last frame, ends a frame. Called after input,
+    /// timer, idle and menu callbacks, between glutMainLoopEvent calls and at
+    /// exit (`with_gl` false: no GL calls then).
+    pub fn capture_drawing_outside_display(&mut self, with_gl: bool) {
+        if self.in_display > 0 {
             return;
         }
+        let flushed = frames::take_flush();
         let Some(id) = self
             .current
             .filter(|id| self.windows.get(id).is_some_and(|w| !w.is_double()))
@@ -590,11 +597,17 @@ impl Glut {
             return;
         };
         if with_gl {
-            self.capture(id);
-        } else {
-            let w = &self.windows[&id];
+            if !self.set_current(id) {
+                return;
+            }
+            api().finish();
+        }
+        let w = self.windows.get_mut(&id).expect("checked above");
+        let hash = pixel_hash(w.surface.pixels());
+        if flushed || hash != w.last_frame_hash {
             let (width, height) = w.surface.size();
             frames::record(width, height, w.surface.pixels());
+            w.last_frame_hash = hash;
         }
     }
 
@@ -1116,6 +1129,14 @@ pub enum FullScreen {
     Enter,
     Leave,
     Toggle,
+}
+
+/// A digest of a window's pixels, to notice drawing outside display callbacks.
+pub fn pixel_hash(pixels: &[u8]) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::hash::DefaultHasher::new();
+    pixels.hash(&mut h);
+    h.finish()
 }
 
 /// The message gluErrorString gives for a GL error.

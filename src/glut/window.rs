@@ -232,6 +232,9 @@ pub struct Window {
     pub saved_geometry: (i32, i32, i32, i32),
     /// The close callback has been called (destruction in progress).
     pub closing: bool,
+    /// [`super::state::pixel_hash`] of the buffer when it last became a frame
+    /// (or was cleared by a resize).
+    pub last_frame_hash: u64,
 }
 
 impl Window {
