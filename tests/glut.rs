@@ -1121,3 +1121,27 @@ fn a_frame_matches_freeglut_on_xvfb() {
         );
     }
 }
+
+#[test]
+fn without_any_osmesa_window_creation_fails_clearly() {
+    if softgl_has_core() {
+        eprintln!("notice: softgl has its own OSMesa now; the no-OSMesa case cannot happen");
+        return;
+    }
+    if !Path::new(MESA_OSMESA).exists() {
+        eprintln!("notice: Mesa's libOSMesa is needed to link the program; skipped");
+        return;
+    }
+    // Linked with Mesa's libraries for the gl* symbols, but run with nothing
+    // preloaded: libOSMesa.so.8 then resolves to softgl's libdir, where no
+    // OSMesa implementation exists yet.
+    let exe = build("errors", Mode::Mesa);
+    let dir = work_dir("no-osmesa", Mode::Softgl);
+    let r = run(&exe, Mode::Softgl, &dir, &["nodisplay"], &[]);
+    r.assert_status(1, "no OSMesa");
+    assert!(
+        r.stderr.contains("ERROR:  glutCreateWindow: no OSMesa implementation found"),
+        "{}",
+        r.stderr
+    );
+}
