@@ -1051,74 +1051,97 @@ fn bad_settings_exit_with_status_2() {
 
 // ---- against real freeglut + Mesa -----------------------------------------
 
-#[test]
-fn a_frame_matches_freeglut_on_xvfb() {
+/// The mesaref tool, when it and Xvfb are there.
+fn mesaref_tool() -> Option<PathBuf> {
     let tool = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/tools/mesaref/run.sh");
     let tool = if tool.exists() {
         tool
     } else {
         PathBuf::from("/work/shared/tools/mesaref/run.sh")
     };
-    if !tool.exists()
-        || Command::new("sh")
-            .arg("-c")
-            .arg("command -v Xvfb")
-            .output()
-            .map_or(true, |o| !o.status.success())
-    {
+    let xvfb = Command::new("sh").arg("-c").arg("command -v Xvfb").output();
+    if !tool.exists() || !xvfb.is_ok_and(|o| o.status.success()) {
         eprintln!(
             "notice: Xvfb or the mesaref tool is missing; the freeglut comparison is skipped"
         );
-        return;
+        return None;
     }
-    let dir = work_dir("mesaref", Mode::Mesa);
+    Some(tool)
+}
+
+/// Renders `program` with real freeglut + Mesa on Xvfb (mesaref), with extra
+/// environment such as REF_KEYS; `None` (with a notice) if mesaref fails to run.
+fn mesaref(tool: &Path, program: &str, args: &[&str], env: &[(&str, &str)]) -> Option<Png> {
+    let dir = work_dir(&format!("mesaref-{program}"), Mode::Mesa);
     let reference = dir.join("reference.png");
-    let source = source_dir().join("frames.c");
-    // The first presented frame of the double-buffered program.
     let out = Command::new("bash")
-        .arg(&tool)
-        .arg(&source)
+        .arg(tool)
+        .arg(source_dir().join(format!("{program}.c")))
         .arg(&reference)
         .arg("--")
-        .arg("double")
+        .args(args)
         .env("REF_TIMEOUT", "20")
+        .envs(env.iter().copied())
         .output()
         .expect("run.sh runs");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_ne!(
+        out.status.code(),
+        Some(2),
+        "mesaref could not build {program}.c:\n{err}"
+    );
     if !out.status.success() {
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert!(
-            out.status.code() != Some(2),
-            "mesaref could not build frames.c:\n{err}"
-        );
         eprintln!(
             "notice: mesaref failed (status {:?}), comparison skipped:\n{err}",
             out.status.code()
         );
-        return;
+        return None;
     }
-    let expected = Png::open(&reference);
-    for mode in modes() {
-        let exe = build("frames", mode);
-        let run_dir = work_dir("mesaref-softgl", mode);
-        let r = run(
-            &exe,
-            mode,
-            &run_dir,
-            &["double"],
-            &[("SOFTGL_FRAMES", "first")],
-        );
-        r.assert_status(0, mode.name());
-        let ours = Png::open(&run_dir.join("frames.png"));
-        assert_eq!(
-            (ours.width, ours.height, ours.channels),
-            (expected.width, expected.height, expected.channels)
-        );
-        assert_eq!(
-            ours.data,
-            expected.data,
-            "{}: the frame differs from freeglut + Mesa's",
-            mode.name()
-        );
+    Some(Png::open(&reference))
+}
+
+#[test]
+fn frames_match_freeglut_on_xvfb() {
+    let Some(tool) = mesaref_tool() else { return };
+    // The first presented frame of frames.c; and spin.c after two arrow keys
+    // (mesaref feeds them after frame 1, then captures the next frame; here
+    // each key posts a redisplay, and the last frame shows both).
+    let cases: [(&str, &[&str], &[(&str, &str)], &[(&str, &str)]); 2] = [
+        ("frames", &["double"], &[], &[("SOFTGL_FRAMES", "first")]),
+        (
+            "spin",
+            &[],
+            &[("REF_KEYS", "{LEFT}{LEFT}")],
+            &[("SOFTGL_EVENTS", "special:LEFT special:LEFT")],
+        ),
+    ];
+    for (program, args, ref_env, our_env) in cases {
+        let Some(expected) = mesaref(&tool, program, args, ref_env) else {
+            return;
+        };
+        for mode in modes() {
+            let exe = build(program, mode);
+            let dir = work_dir(&format!("mesaref-ours-{program}"), mode);
+            let r = run(&exe, mode, &dir, args, our_env);
+            r.assert_status(0, mode.name());
+            let ours = Png::open(&dir.join(format!("{program}.png")));
+            assert_eq!(
+                (ours.width, ours.height, ours.channels),
+                (expected.width, expected.height, expected.channels)
+            );
+            let differing = ours
+                .data
+                .chunks(3)
+                .zip(expected.data.chunks(3))
+                .filter(|(a, b)| a != b)
+                .count();
+            assert_eq!(
+                differing,
+                0,
+                "{program} in {} mode: {differing} pixels differ from freeglut + Mesa",
+                mode.name()
+            );
+        }
     }
 }
 
@@ -1140,7 +1163,8 @@ fn without_any_osmesa_window_creation_fails_clearly() {
     let r = run(&exe, Mode::Softgl, &dir, &["nodisplay"], &[]);
     r.assert_status(1, "no OSMesa");
     assert!(
-        r.stderr.contains("ERROR:  glutCreateWindow: no OSMesa implementation found"),
+        r.stderr
+            .contains("ERROR:  glutCreateWindow: no OSMesa implementation found"),
         "{}",
         r.stderr
     );

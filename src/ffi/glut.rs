@@ -85,45 +85,62 @@ pub extern "C" fn glutInit(pargc: *mut c_int, argv: *mut *mut c_char) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitWindowPosition(x: c_int, y: c_int) {
-    entry((), || Ok(with(|g| g.init_window_position(x, y))))
+    entry((), || {
+        with(|g| g.init_window_position(x, y));
+        Ok(())
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitWindowSize(width: c_int, height: c_int) {
-    entry((), || Ok(with(|g| g.init_window_size(width, height))))
+    entry((), || {
+        with(|g| g.init_window_size(width, height));
+        Ok(())
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitDisplayMode(displayMode: c_uint) {
-    entry((), || Ok(with(|g| g.init.mode = displayMode)))
+    entry((), || {
+        with(|g| g.init.mode = displayMode);
+        Ok(())
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitDisplayString(displayMode: *const c_char) {
     entry((), || {
         let s = text(displayMode).unwrap_or_default();
-        Ok(with(|g| g.init_display_string(&s)))
+        with(|g| g.init_display_string(&s));
+        Ok(())
     })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitContextVersion(majorVersion: c_int, minorVersion: c_int) {
     entry((), || {
-        Ok(with(|g| {
+        with(|g| {
             g.init.context.major = majorVersion;
             g.init.context.minor = minorVersion;
-        }))
+        });
+        Ok(())
     })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitContextFlags(flags: c_int) {
-    entry((), || Ok(with(|g| g.init.context_flags = flags)))
+    entry((), || {
+        with(|g| g.init.context_flags = flags);
+        Ok(())
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitContextProfile(profile: c_int) {
-    entry((), || Ok(with(|g| g.init.context.profile = profile)))
+    entry((), || {
+        with(|g| g.init.context.profile = profile);
+        Ok(())
+    })
 }
 
 /// `callback` is `void (*)(const char *fmt, va_list ap)`.
@@ -131,7 +148,10 @@ pub extern "C" fn glutInitContextProfile(profile: c_int) {
 pub extern "C" fn glutInitErrorFunc(
     callback: Option<unsafe extern "C" fn(*const c_char, *mut c_void)>,
 ) {
-    entry((), || Ok(with(|g| g.error_fn = callback)))
+    entry((), || {
+        with(|g| g.error_fn = callback);
+        Ok(())
+    })
 }
 
 /// `callback` is `void (*)(const char *fmt, va_list ap)`.
@@ -139,7 +159,10 @@ pub extern "C" fn glutInitErrorFunc(
 pub extern "C" fn glutInitWarningFunc(
     callback: Option<unsafe extern "C" fn(*const c_char, *mut c_void)>,
 ) {
-    entry((), || Ok(with(|g| g.warning_fn = callback)))
+    entry((), || {
+        with(|g| g.warning_fn = callback);
+        Ok(())
+    })
 }
 
 #[unsafe(no_mangle)]
