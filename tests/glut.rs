@@ -714,6 +714,18 @@ fn single_buffered_drawing_outside_display_is_a_frame() {
         assert_eq!(f[2].pixel(10, 29), black);
         assert_eq!(f[3].pixel(10, 29), BLUE, "the timer painted the bottom row");
         assert_eq!(f[3].pixel(5, 6), RED);
+        // exit() inside the second display: its drawing is the last frame.
+        for n in png_names(dir) {
+            std::fs::remove_file(dir.join(n)).unwrap();
+        }
+        let r = run(
+            &[],
+            &[("SOFTGL_EVENTS", "click:left:5,6 redisplay click:left:1,1")],
+        );
+        r.assert_status(0, "exit in display");
+        let last = Png::open(&dir.join("paint.png"));
+        assert_eq!(last.pixel(0, 0), GREEN, "{}", mode.name());
+        assert_eq!(last.pixel(5, 6), [0, 0, 0], "the display cleared the click");
     });
 }
 

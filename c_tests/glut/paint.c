@@ -3,12 +3,22 @@
  * row, each followed by glFlush (the classic "click to draw points"). */
 #include <GL/glut.h>
 #include <stdio.h>
+#include <stdlib.h>
+
+static int displays;
 
 static void display(void)
 {
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     glFlush();
+    if (++displays == 2) {
+        /* Render-and-quit: the second display paints the top-left pixel green and exits. */
+        glColor3f(0, 1, 0);
+        glRecti(0, glutGet(GLUT_WINDOW_HEIGHT) - 1, 1, glutGet(GLUT_WINDOW_HEIGHT));
+        glFlush();
+        exit(0);
+    }
 }
 
 static void reshape(int w, int h)

@@ -124,6 +124,9 @@ pub fn report_error(e: GlutError) {
 pub extern "C" fn at_exit() {
     let _ = std::panic::catch_unwind(|| {
         if let Ok(mut g) = STATE.try_lock() {
+            // exit() inside a single-buffered display callback: what it drew
+            // so far is on screen, so the display counts as ended.
+            g.in_display = 0;
             g.capture_drawing_outside_display(false);
         }
         frames::finish();
