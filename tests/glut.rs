@@ -1118,7 +1118,13 @@ fn frames_match_freeglut_on_xvfb() {
     // The first presented frame of frames.c; and spin.c after two arrow keys
     // (mesaref feeds them after frame 1, then captures the next frame; here
     // each key posts a redisplay, and the last frame shows both).
-    let cases: [(&str, &[&str], &[(&str, &str)], &[(&str, &str)]); 2] = [
+    type Case<'a> = (
+        &'a str,
+        &'a [&'a str],
+        &'a [(&'a str, &'a str)],
+        &'a [(&'a str, &'a str)],
+    );
+    let cases: [Case; 2] = [
         ("frames", &["double"], &[], &[("SOFTGL_FRAMES", "first")]),
         (
             "spin",
