@@ -66,6 +66,31 @@ pub fn symbol(name: &str) -> Option<*const c_void> {
     crate::ffi::procs::lookup(name).filter(|p| !p.is_null())
 }
 
+/// The base address of the loaded object that defines `p`.
+fn object_of(p: *const c_void) -> Option<usize> {
+    let mut info: libc::Dl_info = unsafe {
+        // SAFETY: Dl_info is plain data; zeroed is a valid value.
+        std::mem::zeroed()
+    };
+    // SAFETY: dladdr only reads the loader's tables and fills `info`.
+    let found = unsafe { libc::dladdr(p, &mut info) };
+    (found != 0).then_some(info.dli_fbase as usize)
+}
+
+/// `softglSwapBuffers`, but only if it belongs to the same library as the
+/// OSMesa implementation in use (under a Mesa reference run, softgl's own
+/// library is loaded too, yet its swap does not apply to Mesa's contexts).
+fn native_swap() -> Option<*const c_void> {
+    let swap = symbol("softglSwapBuffers")?;
+    let osmesa = symbol("OSMesaCreateContextAttribs").or_else(|| symbol("OSMesaCreateContextExt"))?;
+    match (object_of(swap), object_of(osmesa)) {
+        (Some(a), Some(b)) if a == b => Some(swap),
+        // Outside a loaded object (a Rust test binary): both are softgl's.
+        (None, None) => Some(swap),
+        _ => None,
+    }
+}
+
 macro_rules! resolve {
     ($name:literal, $ty:ty) => {
         symbol($name).map(|p| {
@@ -84,7 +109,10 @@ impl Api {
             create_context_ext: resolve!("OSMesaCreateContextExt", CreateContextExtFn),
             destroy_context: resolve!("OSMesaDestroyContext", DestroyContextFn),
             make_current: resolve!("OSMesaMakeCurrent", MakeCurrentFn),
-            softgl_swap_buffers: resolve!("softglSwapBuffers", VoidFn),
+            softgl_swap_buffers: native_swap().map(|p| {
+                // SAFETY: softglSwapBuffers is `void (void)`.
+                unsafe { std::mem::transmute::<*const c_void, VoidFn>(p) }
+            }),
             viewport: resolve!("glViewport", ViewportFn),
             finish: resolve!("glFinish", VoidFn),
             flush: resolve!("glFlush", VoidFn),
