@@ -55,16 +55,14 @@ fn write_procs_table() {
     collect_exports(std::path::Path::new("src/ffi"), "crate::ffi", &mut entries);
     entries.sort();
     entries.dedup_by(|a, b| a.0 == b.0);
-    let mut out =
-        String::from("fn exported_functions() -> Vec<(&'static str, usize)> {\n    vec![\n");
+    let mut out = String::from("fn exported_functions() -> Vec<(&'static str, usize)> {\n    vec![\n");
     for (name, path) in &entries {
         out.push_str(&format!(
             "        (\"{name}\", {path}::{name} as *const () as usize),\n"
         ));
     }
     out.push_str("    ]\n}\n");
-    let dest = PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR"))
-        .join("procs_table.rs");
+    let dest = PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR")).join("procs_table.rs");
     std::fs::write(dest, out).expect("OUT_DIR is writable");
 }
 
@@ -103,10 +101,7 @@ fn collect_exports(dir: &std::path::Path, module: &str, out: &mut Vec<(String, S
             if exported {
                 for prefix in ["pub extern \"C\" fn ", "pub unsafe extern \"C\" fn "] {
                     if let Some(rest) = line.strip_prefix(prefix) {
-                        let name: String = rest
-                            .chars()
-                            .take_while(|c| c.is_alphanumeric() || *c == '_')
-                            .collect();
+                        let name: String = rest.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
                         out.push((name, module.clone()));
                     }
                 }

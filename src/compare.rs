@@ -38,10 +38,7 @@ impl Options {
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum CompareError {
     /// The images have different sizes (width, height of each).
-    SizeMismatch {
-        reference: (u32, u32),
-        other: (u32, u32),
-    },
+    SizeMismatch { reference: (u32, u32), other: (u32, u32) },
 }
 
 impl fmt::Display for CompareError {
@@ -147,18 +144,11 @@ fn check_sizes(reference: &RgbaImage, other: &RgbaImage) -> Result<(), CompareEr
 
 /// The largest compared-channel difference of one pixel.
 fn pixel_diff(a: &image::Rgba<u8>, b: &image::Rgba<u8>, channels: usize) -> u8 {
-    (0..channels)
-        .map(|c| a.0[c].abs_diff(b.0[c]))
-        .max()
-        .unwrap_or(0)
+    (0..channels).map(|c| a.0[c].abs_diff(b.0[c])).max().unwrap_or(0)
 }
 
 /// Compares `other` against `reference`.
-pub fn compare(
-    reference: &RgbaImage,
-    other: &RgbaImage,
-    options: Options,
-) -> Result<Metrics, CompareError> {
+pub fn compare(reference: &RgbaImage, other: &RgbaImage, options: Options) -> Result<Metrics, CompareError> {
     check_sizes(reference, other)?;
     let channels = options.channels();
     let mut m = Metrics {
@@ -234,11 +224,7 @@ fn luma(p: &image::Rgba<u8>) -> u8 {
 
 /// A picture of where and how much `other` differs from `reference` (see
 /// [`heat_colour`] for the colours).
-pub fn heat_map(
-    reference: &RgbaImage,
-    other: &RgbaImage,
-    options: Options,
-) -> Result<RgbaImage, CompareError> {
+pub fn heat_map(reference: &RgbaImage, other: &RgbaImage, options: Options) -> Result<RgbaImage, CompareError> {
     check_sizes(reference, other)?;
     let channels = options.channels();
     let mut out = RgbaImage::new(reference.width(), reference.height());
@@ -291,9 +277,7 @@ pub fn decode_image(bytes: &[u8]) -> Result<RgbaImage, ReadError> {
     } else if bytes.starts_with(b"P7") || bytes.starts_with(b"P6") {
         decode_netpbm(bytes)
     } else {
-        Err(ReadError::Format(
-            "not a PNG, PAM (P7) or PPM (P6) image".into(),
-        ))
+        Err(ReadError::Format("not a PNG, PAM (P7) or PPM (P6) image".into()))
     }
 }
 
@@ -335,8 +319,7 @@ impl<'a> HeaderReader<'a> {
         let t = self
             .token()
             .ok_or_else(|| ReadError::Format(format!("missing {what}")))?;
-        t.parse()
-            .map_err(|_| ReadError::Format(format!("bad {what} {t:?}")))
+        t.parse().map_err(|_| ReadError::Format(format!("bad {what} {t:?}")))
     }
 }
 
@@ -366,9 +349,7 @@ fn decode_netpbm(bytes: &[u8]) -> Result<RgbaImage, ReadError> {
                 }
                 "ENDHDR" => break,
                 other => {
-                    return Err(ReadError::Format(format!(
-                        "unknown PAM header field {other:?}"
-                    )));
+                    return Err(ReadError::Format(format!("unknown PAM header field {other:?}")));
                 }
             }
         }
@@ -542,9 +523,7 @@ mod tests {
 
     #[test]
     fn reads_rgb_pam_and_ppm_with_comments() {
-        let mut pam =
-            b"P7\n# made by hand\nWIDTH 2\nHEIGHT 1\nDEPTH 3\nMAXVAL 255\nTUPLTYPE RGB\nENDHDR\n"
-                .to_vec();
+        let mut pam = b"P7\n# made by hand\nWIDTH 2\nHEIGHT 1\nDEPTH 3\nMAXVAL 255\nTUPLTYPE RGB\nENDHDR\n".to_vec();
         pam.extend_from_slice(&[1, 2, 3, 4, 5, 6]);
         let img = decode_image(&pam).unwrap();
         assert_eq!(img.get_pixel(1, 0).0, [4, 5, 6, 255]);
@@ -574,10 +553,7 @@ mod tests {
         write_png(&a, &path, true).unwrap();
         assert_eq!(read_image(&path).unwrap(), a);
         write_png(&a, &path, false).unwrap();
-        assert_eq!(
-            read_image(&path).unwrap().get_pixel(0, 0).0,
-            [200, 100, 50, 255]
-        );
+        assert_eq!(read_image(&path).unwrap().get_pixel(0, 0).0, [200, 100, 50, 255]);
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }

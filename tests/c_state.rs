@@ -57,11 +57,7 @@ fn differences(mesa: &str, softgl: &str) -> Vec<String> {
     let s: Vec<&str> = softgl.lines().collect();
     let mut out = Vec::new();
     if m.len() != s.len() {
-        out.push(format!(
-            "Mesa printed {} lines, softgl {}",
-            m.len(),
-            s.len()
-        ));
+        out.push(format!("Mesa printed {} lines, softgl {}", m.len(), s.len()));
     }
     for (i, (a, b)) in m.iter().zip(&s).enumerate() {
         if a == b {
@@ -112,11 +108,7 @@ fn mesa_drivers_agree_except_known_lines() {
     // llvmpipe and softpipe share Mesa's state code; where they differ the
     // difference must be a known one (driver name, limits, sub-pixel bits).
     require_mesa();
-    let known = [
-        "GL_SUBPIXEL_BITS.i",
-        "GL_SUBPIXEL_BITS.f",
-        "GL_SUBPIXEL_BITS.d",
-    ];
+    let known = ["GL_SUBPIXEL_BITS.i", "GL_SUBPIXEL_BITS.f", "GL_SUBPIXEL_BITS.d"];
     let mut problems = Vec::new();
     for p in support::c_programs("state") {
         let a = run_program(&p, Target::Mesa(Driver::Llvmpipe)).unwrap_or_else(|e| panic!("{e}"));
@@ -142,8 +134,7 @@ fn softgl_state_matches_mesa() {
     let mut summary = String::new();
     for p in support::c_programs("state") {
         let name = support::program_name(&p);
-        let mesa =
-            run_program(&p, Target::Mesa(Driver::Llvmpipe)).unwrap_or_else(|e| panic!("{e}"));
+        let mesa = run_program(&p, Target::Mesa(Driver::Llvmpipe)).unwrap_or_else(|e| panic!("{e}"));
         let verdict = match run_program(&p, Target::Softgl) {
             Ok(softgl) => {
                 let d = differences(&mesa, &softgl);
@@ -163,10 +154,7 @@ fn softgl_state_matches_mesa() {
                 "FAIL (did not run)".to_string()
             }
         };
-        summary.push_str(&format!(
-            "{name:<24} {:>4} lines  {verdict}\n",
-            mesa.lines().count()
-        ));
+        summary.push_str(&format!("{name:<24} {:>4} lines  {verdict}\n", mesa.lines().count()));
     }
     println!("{summary}");
     assert!(failures.is_empty(), "{summary}\n{}", failures.join("\n"));
@@ -176,10 +164,7 @@ fn softgl_state_matches_mesa() {
 fn differences_ignore_only_allowlisted_names() {
     let mesa = "GL_RENDERER llvmpipe\nGL_DEPTH_FUNC.i 513\n";
     assert!(differences(mesa, "GL_RENDERER softgl\nGL_DEPTH_FUNC.i 513\n").is_empty());
-    assert_eq!(
-        differences(mesa, "GL_RENDERER softgl\nGL_DEPTH_FUNC.i 515\n").len(),
-        1
-    );
+    assert_eq!(differences(mesa, "GL_RENDERER softgl\nGL_DEPTH_FUNC.i 515\n").len(), 1);
     // The allowlisted name itself must still be there.
     assert_eq!(differences(mesa, "OTHER x\nGL_DEPTH_FUNC.i 513\n").len(), 1);
     assert_eq!(differences(mesa, "GL_RENDERER softgl\n").len(), 1);

@@ -86,11 +86,7 @@ fn tolerances() -> Result<HashMap<String, Tolerance>, String> {
         }
         let f: Vec<&str> = line.split_whitespace().collect();
         if f.len() != 5 {
-            return Err(format!(
-                "tolerances.txt:{}: expected 5 fields, got {}",
-                i + 1,
-                f.len()
-            ));
+            return Err(format!("tolerances.txt:{}: expected 5 fields, got {}", i + 1, f.len()));
         }
         let t = Tolerance {
             llvmpipe: parse_allowance(f[1], f[2], i + 1)?,
@@ -137,8 +133,7 @@ fn mesa_image(source: &Path, driver: Driver) -> Result<RgbaImage, String> {
         .entry((source.to_path_buf(), driver))
         .or_default()
         .clone();
-    cell.get_or_init(|| render(source, Target::Mesa(driver)))
-        .clone()
+    cell.get_or_init(|| render(source, Target::Mesa(driver))).clone()
 }
 
 fn require_mesa() {
@@ -162,10 +157,7 @@ fn save_png(img: &RgbaImage, path: &Path) {
 #[test]
 fn tolerance_table_lists_every_program_once() {
     let table = tolerances().unwrap_or_else(|e| panic!("{e}"));
-    let names: Vec<String> = render_programs()
-        .iter()
-        .map(|p| support::program_name(p))
-        .collect();
+    let names: Vec<String> = render_programs().iter().map(|p| support::program_name(p)).collect();
     let missing: Vec<&String> = names.iter().filter(|n| !table.contains_key(*n)).collect();
     let extra: Vec<&String> = table.keys().filter(|k| !names.contains(k)).collect();
     assert!(
@@ -305,9 +297,7 @@ fn softgl_matches_mesa() {
     require_mesa();
     let table = tolerances().unwrap_or_else(|e| panic!("{e}"));
     let programs = render_programs();
-    let rows = support::parallel_map(&programs, 2, |p| {
-        check_program(p, table.get(&support::program_name(p)))
-    });
+    let rows = support::parallel_map(&programs, 2, |p| check_program(p, table.get(&support::program_name(p))));
     let mut report = table_header();
     for r in &rows {
         let _ = writeln!(
@@ -331,10 +321,7 @@ fn softgl_matches_mesa() {
             let _ = writeln!(report, "{}: {f}", r.name);
         }
     }
-    let _ = std::fs::write(
-        support::output_dir("conformance").join("report.txt"),
-        &report,
-    );
+    let _ = std::fs::write(support::output_dir("conformance").join("report.txt"), &report);
     println!("{report}");
     assert!(
         failed.is_empty(),

@@ -108,11 +108,7 @@ fn softgl_has_core() -> bool {
     static HAS: OnceLock<bool> = OnceLock::new();
     *HAS.get_or_init(|| {
         let lib = profile_dir().join("libsoftgl.so");
-        let out = Command::new("nm")
-            .arg("-D")
-            .arg("--defined-only")
-            .arg(&lib)
-            .output();
+        let out = Command::new("nm").arg("-D").arg("--defined-only").arg(&lib).output();
         match out {
             Ok(o) => String::from_utf8_lossy(&o.stdout)
                 .lines()
@@ -133,9 +129,7 @@ fn modes() -> Vec<Mode> {
     if softgl_has_core() {
         modes.push(Mode::Softgl);
     } else {
-        eprintln!(
-            "notice: softgl does not export OSMesaCreateContextExt yet; the softgl-mode GLUT runs are skipped"
-        );
+        eprintln!("notice: softgl does not export OSMesaCreateContextExt yet; the softgl-mode GLUT runs are skipped");
     }
     assert!(
         !modes.is_empty(),
@@ -278,11 +272,7 @@ fn run(exe: &Path, mode: Mode, cwd: &Path, args: &[&str], env: &[(&str, &str)]) 
 }
 
 /// Builds and runs c_tests/glut/<name>.c in every available mode.
-fn each_mode(
-    test: &str,
-    program: &str,
-    mut check: impl FnMut(Mode, &Path, &dyn Fn(&[&str], &[(&str, &str)]) -> Run),
-) {
+fn each_mode(test: &str, program: &str, mut check: impl FnMut(Mode, &Path, &dyn Fn(&[&str], &[(&str, &str)]) -> Run)) {
     for mode in modes() {
         let exe = build(program, mode);
         let dir = work_dir(test, mode);
@@ -366,13 +356,7 @@ fn callbacks_run_in_order_with_their_arguments() {
             "display 3 t=0",
             "close window=1",
         ];
-        assert_eq!(
-            r.lines(),
-            expected,
-            "{}: stderr:\n{}",
-            mode.name(),
-            r.stderr
-        );
+        assert_eq!(r.lines(), expected, "{}: stderr:\n{}", mode.name(), r.stderr);
         assert!(!r.stdout.contains("not reached"));
     });
 }
@@ -384,14 +368,12 @@ fn modifiers_are_only_valid_in_input_callbacks() {
         r.assert_status(0, mode.name());
         assert_eq!(r.lines(), ["modifiers 0", "window 1"]);
         assert!(
-            r.stderr
-                .contains("glutGetModifiers() called outside an input callback"),
+            r.stderr.contains("glutGetModifiers() called outside an input callback"),
             "{}",
             r.stderr
         );
         assert!(
-            r.stderr
-                .contains("glutSetWindow(): window ID 42 not found!"),
+            r.stderr.contains("glutSetWindow(): window ID 42 not found!"),
             "{}",
             r.stderr
         );
@@ -426,29 +408,18 @@ fn menus_are_picked_by_script() {
             "mouse 0 0 1 2",
             "mouse 0 1 1 2",
         ];
-        assert_eq!(
-            r.lines(),
-            expected,
-            "{}: stderr:\n{}",
-            mode.name(),
-            r.stderr
-        );
+        assert_eq!(r.lines(), expected, "{}: stderr:\n{}", mode.name(), r.stderr);
 
         let r = run(&[], &[("SOFTGL_EVENTS", "menu:right:Colours/Green")]);
         r.assert_status(2, "a missing menu entry");
         assert!(
-            r.stderr.contains("token 1 `menu:right:Colours/Green`")
-                && r.stderr.contains("no entry \"Green\""),
+            r.stderr.contains("token 1 `menu:right:Colours/Green`") && r.stderr.contains("no entry \"Green\""),
             "{}",
             r.stderr
         );
         let r = run(&[], &[("SOFTGL_EVENTS", "menu:left:1")]);
         r.assert_status(2, "no menu on the left button");
-        assert!(
-            r.stderr.contains("no menu attached to mouse button 0"),
-            "{}",
-            r.stderr
-        );
+        assert!(r.stderr.contains("no menu attached to mouse button 0"), "{}", r.stderr);
     });
 }
 
@@ -478,13 +449,7 @@ fn timers_fire_at_their_virtual_times() {
             // the timer armed in idle 3 (5 ms) fires during that tick.
             "timer 9 t=225",
         ];
-        assert_eq!(
-            r.lines(),
-            expected,
-            "{}: stderr:\n{}",
-            mode.name(),
-            r.stderr
-        );
+        assert_eq!(r.lines(), expected, "{}: stderr:\n{}", mode.name(), r.stderr);
     });
 }
 
@@ -500,26 +465,14 @@ const WHITE: [u8; 3] = [255, 255, 255];
 /// square in the bottom-left quarter.
 fn assert_frame(png: &Png, background: [u8; 3], context: &str) {
     assert_eq!((png.width, png.height), (40, 30), "{context}: size");
-    assert_eq!(
-        png.pixel(39, 0)[..3],
-        background,
-        "{context}: top-right pixel"
-    );
+    assert_eq!(png.pixel(39, 0)[..3], background, "{context}: top-right pixel");
     assert_eq!(
         png.pixel(0, 29)[..3],
         WHITE,
         "{context}: bottom-left pixel is the square"
     );
-    assert_eq!(
-        png.pixel(0, 0)[..3],
-        background,
-        "{context}: top-left pixel"
-    );
-    assert_eq!(
-        png.pixel(39, 29)[..3],
-        background,
-        "{context}: bottom-right pixel"
-    );
+    assert_eq!(png.pixel(0, 0)[..3], background, "{context}: top-left pixel");
+    assert_eq!(png.pixel(39, 29)[..3], background, "{context}: bottom-right pixel");
 }
 
 #[test]
@@ -547,23 +500,10 @@ fn every_frame_is_written_with_numbered_names() {
             for (i, colour) in [RED, GREEN, BLUE, YELLOW].into_iter().enumerate() {
                 let png = Png::open(&out.join(format!("f-{:04}.png", i + 1)));
                 assert_eq!(png.channels, 3, "RGB by default");
-                assert_frame(
-                    &png,
-                    colour,
-                    &format!("{} {buffering} frame {}", mode.name(), i + 1),
-                );
+                assert_frame(&png, colour, &format!("{} {buffering} frame {}", mode.name(), i + 1));
             }
-            let wrote: Vec<&str> = r
-                .stderr
-                .lines()
-                .filter(|l| l.starts_with("softgl: wrote"))
-                .collect();
-            assert_eq!(
-                wrote.len(),
-                4,
-                "one line per file with SOFTGL_VERBOSE=1: {}",
-                r.stderr
-            );
+            let wrote: Vec<&str> = r.stderr.lines().filter(|l| l.starts_with("softgl: wrote")).collect();
+            assert_eq!(wrote.len(), 4, "one line per file with SOFTGL_VERBOSE=1: {}", r.stderr);
             assert!(
                 r.stdout.lines().all(|l| l.starts_with("reshape")),
                 "stdout is the program's: {}",
@@ -580,34 +520,19 @@ fn frame_lists_patterns_first_and_last() {
         // A list with a %03d pattern.
         let r = run(
             &["double"],
-            &[
-                ("SOFTGL_OUTPUT", "shot%03d.png"),
-                ("SOFTGL_FRAMES", "1,3-4"),
-                events,
-            ],
+            &[("SOFTGL_OUTPUT", "shot%03d.png"), ("SOFTGL_FRAMES", "1,3-4"), events],
         );
         r.assert_status(0, "list");
-        assert_eq!(
-            png_names(dir),
-            ["shot001.png", "shot003.png", "shot004.png"]
-        );
+        assert_eq!(png_names(dir), ["shot001.png", "shot003.png", "shot004.png"]);
         assert_frame(&Png::open(&dir.join("shot003.png")), BLUE, "frame 3");
-        assert!(
-            r.stderr.is_empty(),
-            "quiet without SOFTGL_VERBOSE: {}",
-            r.stderr
-        );
+        assert!(r.stderr.is_empty(), "quiet without SOFTGL_VERBOSE: {}", r.stderr);
         for n in png_names(dir) {
             std::fs::remove_file(dir.join(n)).unwrap();
         }
         // first, to a name without a pattern.
         let r = run(
             &["double"],
-            &[
-                ("SOFTGL_OUTPUT", "one.png"),
-                ("SOFTGL_FRAMES", "first"),
-                events,
-            ],
+            &[("SOFTGL_OUTPUT", "one.png"), ("SOFTGL_FRAMES", "first"), events],
         );
         r.assert_status(0, "first");
         assert_eq!(png_names(dir), ["one.png"]);
@@ -635,20 +560,13 @@ fn frame_lists_patterns_first_and_last() {
 fn alpha_is_kept_only_on_request() {
     each_mode("frames-alpha", "frames", |_mode, dir, run| {
         // Frame 2 clears to green with alpha 0.5.
-        let r = run(
-            &["double"],
-            &[("SOFTGL_ALPHA", "1"), ("SOFTGL_EVENTS", "redisplay")],
-        );
+        let r = run(&["double"], &[("SOFTGL_ALPHA", "1"), ("SOFTGL_EVENTS", "redisplay")]);
         r.assert_status(0, "alpha");
         let png = Png::open(&dir.join("frames.png"));
         assert_eq!(png.channels, 4);
         let top_right = png.pixel(39, 0);
         assert_eq!(top_right[..3], GREEN);
-        assert!(
-            (127..=128).contains(&top_right[3]),
-            "alpha {}",
-            top_right[3]
-        );
+        assert!((127..=128).contains(&top_right[3]), "alpha {}", top_right[3]);
         assert_eq!(png.pixel(0, 29), [255, 255, 255, 255]);
     });
 }
@@ -658,18 +576,12 @@ fn what_counts_as_a_frame() {
     each_mode("frames-count", "frames", |mode, dir, run| {
         let verbose = ("SOFTGL_VERBOSE", "1");
         // A double-buffered display that never swaps presents nothing.
-        let r = run(
-            &["double", "noswap"],
-            &[("SOFTGL_EVENTS", "redisplay"), verbose],
-        );
+        let r = run(&["double", "noswap"], &[("SOFTGL_EVENTS", "redisplay"), verbose]);
         r.assert_status(0, "noswap");
         assert!(png_names(dir).is_empty());
         assert!(r.stderr.contains("presented no frame"), "{}", r.stderr);
         // exit() from a callback still writes the last frame (atexit).
-        let r = run(
-            &["single"],
-            &[("SOFTGL_EVENTS", "redisplay key:q redisplay"), verbose],
-        );
+        let r = run(&["single"], &[("SOFTGL_EVENTS", "redisplay key:q redisplay"), verbose]);
         r.assert_status(0, "exit from a callback");
         assert_eq!(png_names(dir), ["frames.png"], "{}", r.stderr);
         assert_frame(
@@ -691,12 +603,7 @@ fn single_buffered_drawing_outside_display_is_a_frame() {
         // display, two clicks, the timer; the key callback drew nothing.
         assert_eq!(
             png_names(dir),
-            [
-                "paint-0001.png",
-                "paint-0002.png",
-                "paint-0003.png",
-                "paint-0004.png"
-            ]
+            ["paint-0001.png", "paint-0002.png", "paint-0003.png", "paint-0004.png"]
         );
         let black = [0, 0, 0];
         let f: Vec<Png> = (1..=4)
@@ -718,10 +625,7 @@ fn single_buffered_drawing_outside_display_is_a_frame() {
         for n in png_names(dir) {
             std::fs::remove_file(dir.join(n)).unwrap();
         }
-        let r = run(
-            &[],
-            &[("SOFTGL_EVENTS", "click:left:5,6 redisplay click:left:1,1")],
-        );
+        let r = run(&[], &[("SOFTGL_EVENTS", "click:left:5,6 redisplay click:left:1,1")]);
         r.assert_status(0, "exit in display");
         let last = Png::open(&dir.join("paint.png"));
         assert_eq!(last.pixel(0, 0), GREEN, "{}", mode.name());
@@ -772,23 +676,13 @@ fn the_end_of_the_script_closes_the_window() {
         // Default GLUT_ACTION_EXIT: close callback, then exit(0); atexit handlers run.
         let r = run(&[], &[("SOFTGL_EVENTS", "key:a")]);
         r.assert_status(0, m);
-        assert_eq!(
-            r.lines(),
-            ["action 0", "display", "key a", "close 1", "atexit"]
-        );
+        assert_eq!(r.lines(), ["action 0", "display", "key a", "close 1", "atexit"]);
 
         let r = run(&["returns"], &[("SOFTGL_EVENTS", "key:a")]);
         r.assert_status(0, m);
         assert_eq!(
             r.lines(),
-            [
-                "action 1",
-                "display",
-                "key a",
-                "close 1",
-                "returned init=0",
-                "atexit"
-            ]
+            ["action 1", "display", "key a", "close 1", "returned init=0", "atexit"]
         );
 
         // GLUT_ACTION_CONTINUE_EXECUTION: windows close one after another, then the loop returns.
@@ -812,23 +706,13 @@ fn the_end_of_the_script_closes_the_window() {
         r.assert_status(0, m);
         assert_eq!(
             r.lines(),
-            [
-                "action 1",
-                "display",
-                "key l",
-                "close 1",
-                "returned init=0",
-                "atexit"
-            ]
+            ["action 1", "display", "key l", "close 1", "returned init=0", "atexit"]
         );
 
         // As in freeglut, with GLUT_ACTION_EXIT leaving the loop exits the program.
         let r = run(&["leave-exit"], &[("SOFTGL_EVENTS", "key:l key:b")]);
         r.assert_status(0, m);
-        assert_eq!(
-            r.lines(),
-            ["action 0", "display", "key l", "close 1", "atexit"]
-        );
+        assert_eq!(r.lines(), ["action 0", "display", "key l", "close 1", "atexit"]);
     });
 }
 
@@ -918,21 +802,11 @@ fn windows_subwindows_and_their_geometry() {
             // The script ends: window 1 is the event window again, and closes.
             "close 1",
         ];
-        assert_eq!(
-            r.lines(),
-            expected,
-            "{}: stderr:\n{}",
-            mode.name(),
-            r.stderr
-        );
+        assert_eq!(r.lines(), expected, "{}: stderr:\n{}", mode.name(), r.stderr);
 
         let r = run(&[], &[("SOFTGL_EVENTS", "window:9")]);
         r.assert_status(2, "no such window");
-        assert!(
-            r.stderr.contains("there is no window 9 (open: 1 2 3)"),
-            "{}",
-            r.stderr
-        );
+        assert!(r.stderr.contains("there is no window 9 (open: 1 2 3)"), "{}", r.stderr);
     });
 }
 
@@ -968,13 +842,7 @@ fn glut_init_takes_its_options_and_answers_queries() {
             "data 5".into(),
             "unknown -1".into(),
         ];
-        assert_eq!(
-            r.lines(),
-            expected,
-            "{}: stderr:\n{}",
-            mode.name(),
-            r.stderr
-        );
+        assert_eq!(r.lines(), expected, "{}: stderr:\n{}", mode.name(), r.stderr);
         assert!(
             r.stderr.contains("glutGet(): missing enum handle 30583"),
             "{}",
@@ -997,14 +865,8 @@ fn misuse_ends_the_program_like_freeglut() {
                 "nowindow",
                 "ERROR:  Function <glutPostRedisplay> called with no current window defined.",
             ),
-            (
-                "nowindows",
-                "ERROR:  glutMainLoop called with no windows created.",
-            ),
-            (
-                "nodisplay",
-                "ERROR:  No display callback registered for window 1",
-            ),
+            ("nowindows", "ERROR:  glutMainLoop called with no windows created."),
+            ("nodisplay", "ERROR:  No display callback registered for window 1"),
             ("twice", "illegal glutInit() reinitialization attempt"),
             ("index", "no colour-index visual"),
         ];
@@ -1044,11 +906,7 @@ fn bad_settings_exit_with_status_2() {
                 "click:left:1",
                 "token 1 `click:left:1`: `1` is not a position X,Y",
             ),
-            (
-                "SOFTGL_FRAMES",
-                "2-1",
-                "SOFTGL_FRAMES: the range `2-1` is empty",
-            ),
+            ("SOFTGL_FRAMES", "2-1", "SOFTGL_FRAMES: the range `2-1` is empty"),
             ("SOFTGL_SIZE", "big", "SOFTGL_SIZE: `big` is not WxH"),
         ];
         for (var, value, message) in cases {
@@ -1073,9 +931,7 @@ fn mesaref_tool() -> Option<PathBuf> {
     };
     let xvfb = Command::new("sh").arg("-c").arg("command -v Xvfb").output();
     if !tool.exists() || !xvfb.is_ok_and(|o| o.status.success()) {
-        eprintln!(
-            "notice: Xvfb or the mesaref tool is missing; the freeglut comparison is skipped"
-        );
+        eprintln!("notice: Xvfb or the mesaref tool is missing; the freeglut comparison is skipped");
         return None;
     }
     Some(tool)

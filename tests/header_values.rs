@@ -46,8 +46,17 @@ fn compile_and_run(src: &str, name: &str, include: Option<&Path>) -> String {
     if let Some(i) = include {
         cmd.arg(format!("-I{}", i.display()));
     }
-    let out = cmd.arg(&c).arg("-o").arg(&exe).output().expect("a C compiler (cc) is needed");
-    assert!(out.status.success(), "compiling {name} failed:\n{}", String::from_utf8_lossy(&out.stderr));
+    let out = cmd
+        .arg(&c)
+        .arg("-o")
+        .arg(&exe)
+        .output()
+        .expect("a C compiler (cc) is needed");
+    assert!(
+        out.status.success(),
+        "compiling {name} failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let run = Command::new(&exe).output().unwrap();
     assert!(run.status.success());
     String::from_utf8(run.stdout).unwrap()
@@ -61,7 +70,9 @@ fn values_program(includes: &[&str], names: &[String]) -> String {
     s.push_str("int main(void) {\n");
     for n in names {
         if n == "GLU_TESS_MAX_COORD" {
-            s.push_str(&format!("#ifdef {n}\n  printf(\"{n} %g\\n\", (double)({n}));\n#else\n  printf(\"{n} missing\\n\");\n#endif\n"));
+            s.push_str(&format!(
+                "#ifdef {n}\n  printf(\"{n} %g\\n\", (double)({n}));\n#else\n  printf(\"{n} missing\\n\");\n#endif\n"
+            ));
         } else {
             s.push_str(&format!(
                 "#ifdef {n}\n  printf(\"{n} %lld\\n\", (long long)({n}));\n#else\n  printf(\"{n} missing\\n\");\n#endif\n"
@@ -69,10 +80,24 @@ fn values_program(includes: &[&str], names: &[String]) -> String {
         }
     }
     for t in [
-        "GLenum", "GLboolean", "GLbitfield", "GLbyte", "GLshort", "GLint", "GLubyte", "GLushort", "GLuint", "GLsizei",
-        "GLfloat", "GLclampf", "GLdouble", "GLclampd",
+        "GLenum",
+        "GLboolean",
+        "GLbitfield",
+        "GLbyte",
+        "GLshort",
+        "GLint",
+        "GLubyte",
+        "GLushort",
+        "GLuint",
+        "GLsizei",
+        "GLfloat",
+        "GLclampf",
+        "GLdouble",
+        "GLclampd",
     ] {
-        s.push_str(&format!("  printf(\"{t} %zu %d\\n\", sizeof({t}), ({t})-1 < ({t})0);\n"));
+        s.push_str(&format!(
+            "  printf(\"{t} %zu %d\\n\", sizeof({t}), ({t})-1 < ({t})0);\n"
+        ));
     }
     s.push_str("  printf(\"GLvoid %zu\\n\", sizeof(GLvoid *));\n  return 0;\n}\n");
     s
@@ -173,15 +198,33 @@ fn prototypes_match_the_system_headers() {
         .arg(scratch("protos.o"))
         .output()
         .unwrap();
-    assert!(out.status.success(), "prototype mismatch:\n{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "prototype mismatch:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
 
 #[test]
 fn every_declared_function_is_exported() {
-    let lib = root().join("target").join(if cfg!(debug_assertions) { "debug" } else { "release" }).join("libsoftgl.so");
-    let exe_lib = std::env::current_exe().unwrap().parent().unwrap().parent().unwrap().join("libsoftgl.so");
+    let lib = root()
+        .join("target")
+        .join(if cfg!(debug_assertions) { "debug" } else { "release" })
+        .join("libsoftgl.so");
+    let exe_lib = std::env::current_exe()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .join("libsoftgl.so");
     let lib = if exe_lib.exists() { exe_lib } else { lib };
-    let nm = Command::new("nm").arg("-D").arg("--defined-only").arg(&lib).output().expect("nm (binutils) is needed");
+    let nm = Command::new("nm")
+        .arg("-D")
+        .arg("--defined-only")
+        .arg(&lib)
+        .output()
+        .expect("nm (binutils) is needed");
     let syms = String::from_utf8_lossy(&nm.stdout).to_string();
     let exported: std::collections::BTreeSet<&str> = syms.lines().filter_map(|l| l.split_whitespace().nth(2)).collect();
     let mut missing = Vec::new();
@@ -201,5 +244,9 @@ fn every_declared_function_is_exported() {
             }
         }
     }
-    assert!(missing.is_empty(), "declared but not exported by {}: {missing:?}", lib.display());
+    assert!(
+        missing.is_empty(),
+        "declared but not exported by {}: {missing:?}",
+        lib.display()
+    );
 }

@@ -73,10 +73,17 @@ fn generate(h: &Header, extra_sources: &[String]) -> String {
         cbindgen::ItemType::Functions,
     ];
     let mut b = cbindgen::Builder::new().with_config(config);
-    for s in h.sources.iter().map(|s| s.to_string()).chain(extra_sources.iter().cloned()) {
+    for s in h
+        .sources
+        .iter()
+        .map(|s| s.to_string())
+        .chain(extra_sources.iter().cloned())
+    {
         b = b.with_src(root().join(s));
     }
-    let bindings = b.generate().unwrap_or_else(|e| panic!("cbindgen failed for {}: {e}", h.file));
+    let bindings = b
+        .generate()
+        .unwrap_or_else(|e| panic!("cbindgen failed for {}: {e}", h.file));
     let mut out = Vec::new();
     bindings.write(&mut out);
     String::from_utf8(out).expect("cbindgen writes UTF-8")

@@ -116,11 +116,7 @@ fn cc_wrapper_puts_softgl_paths_before_the_arguments() {
         .env("SOFTGL_INCLUDE", &include)
         .output()
         .unwrap();
-    assert_eq!(
-        out.status.code(),
-        Some(7),
-        "the compiler's status is passed on"
-    );
+    assert_eq!(out.status.code(), Some(7), "the compiler's status is passed on");
     let args: Vec<String> = std::fs::read_to_string(&log)
         .unwrap()
         .lines()
@@ -231,10 +227,7 @@ fn old_style_code_is_retried_with_gnu89() {
         .output()
         .unwrap();
     let err = text(&out.stderr);
-    assert!(
-        err.contains("softgl: note: compiled with -std=gnu89"),
-        "{err}"
-    );
+    assert!(err.contains("softgl: note: compiled with -std=gnu89"), "{err}");
     assert!(
         last_error_line(&out).contains("old exited normally but wrote no PNG"),
         "{err}"
@@ -254,10 +247,7 @@ fn missing_compiler_is_named() {
         .unwrap();
     assert_eq!(out.status.code(), Some(4));
     let last = last_error_line(&out);
-    assert!(
-        last.starts_with("softgl: error: no C compiler found"),
-        "{last}"
-    );
+    assert!(last.starts_with("softgl: error: no C compiler found"), "{last}");
     assert!(last.contains("gcc") && last.contains("set CC"), "{last}");
 
     let out = softgl(&["cc", "p.c"]).env("PATH", &empty).output().unwrap();
@@ -280,11 +270,7 @@ fn missing_compiler_is_named() {
 #[test]
 fn crash_names_the_signal() {
     let dir = scratch("crash");
-    let segv = write(
-        &dir,
-        "segv.c",
-        "int main(void) { *(volatile int *)0 = 1; return 0; }\n",
-    );
+    let segv = write(&dir, "segv.c", "int main(void) { *(volatile int *)0 = 1; return 0; }\n");
     let out = softgl(&["run", segv.to_str().unwrap()])
         .current_dir(&dir)
         .output()
@@ -311,20 +297,12 @@ fn crash_names_the_signal() {
     assert_eq!(out.status.code(), Some(1));
     let last = last_error_line(&out);
     assert!(
-        last.contains("SIGSEGV")
-            && last.contains(") (after writing 1 PNG); run it again with --keep"),
+        last.contains("SIGSEGV") && last.contains(") (after writing 1 PNG); run it again with --keep"),
         "{last}"
     );
-    assert_eq!(
-        std::fs::read_to_string(dir.join("late.png")).unwrap(),
-        "frame"
-    );
+    assert_eq!(std::fs::read_to_string(dir.join("late.png")).unwrap(), "frame");
 
-    let abrt = write(
-        &dir,
-        "abrt.c",
-        "#include <stdlib.h>\nint main(void) { abort(); }\n",
-    );
+    let abrt = write(&dir, "abrt.c", "#include <stdlib.h>\nint main(void) { abort(); }\n");
     let out = softgl(&["run", abrt.to_str().unwrap()])
         .current_dir(&dir)
         .output()
@@ -359,10 +337,7 @@ fn nonzero_exit_no_frame_and_timeout_are_told_apart() {
         .unwrap();
     assert_eq!(out.status.code(), Some(1));
     let last = last_error_line(&out);
-    assert!(
-        last.contains("quiet exited normally but wrote no PNG"),
-        "{last}"
-    );
+    assert!(last.contains("quiet exited normally but wrote no PNG"), "{last}");
 
     let hang = write(
         &dir,
@@ -386,10 +361,7 @@ fn nonzero_exit_no_frame_and_timeout_are_told_apart() {
 #[test]
 fn missing_libdir_says_to_build() {
     let dir = scratch("no-libdir");
-    let out = softgl(&["run", "x.c"])
-        .env("SOFTGL_LIBDIR", &dir)
-        .output()
-        .unwrap();
+    let out = softgl(&["run", "x.c"]).env("SOFTGL_LIBDIR", &dir).output().unwrap();
     assert_eq!(out.status.code(), Some(4));
     let last = last_error_line(&out);
     assert!(
@@ -453,10 +425,7 @@ fn run_maps_its_options_onto_the_environment_and_collects_the_png() {
     assert_eq!(report_value(&report, "LD_PRELOAD"), "(unset)");
     assert_eq!(report_value(&report, "GALLIUM_DRIVER"), "(unset)");
     assert!(report_value(&report, "LD_LIBRARY_PATH").starts_with(libdir().to_str().unwrap()));
-    let args: Vec<&str> = report
-        .lines()
-        .filter_map(|l| l.strip_prefix("arg="))
-        .collect();
+    let args: Vec<&str> = report.lines().filter_map(|l| l.strip_prefix("arg=")).collect();
     assert_eq!(args, vec!["first arg", "-v"]);
 
     // without options: nothing set, <name>.png in the current folder
@@ -466,12 +435,7 @@ fn run_maps_its_options_onto_the_environment_and_collects_the_png() {
         .unwrap();
     assert!(out.status.success(), "{}", text(&out.stderr));
     let report = std::fs::read_to_string(dir.join("reporter.png")).unwrap();
-    for name in [
-        "SOFTGL_FRAMES",
-        "SOFTGL_SIZE",
-        "SOFTGL_EVENTS",
-        "SOFTGL_ALPHA",
-    ] {
+    for name in ["SOFTGL_FRAMES", "SOFTGL_SIZE", "SOFTGL_EVENTS", "SOFTGL_ALPHA"] {
         assert_eq!(report_value(&report, name), "(unset)", "{name}");
     }
     let _ = std::fs::remove_dir_all(&dir);
@@ -505,17 +469,10 @@ int main(void)
 }
 "#,
     );
-    let out = softgl(&[
-        "run",
-        src.to_str().unwrap(),
-        "-o",
-        "out/",
-        "--frames",
-        "all",
-    ])
-    .current_dir(&dir)
-    .output()
-    .unwrap();
+    let out = softgl(&["run", src.to_str().unwrap(), "-o", "out/", "--frames", "all"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
     assert!(out.status.success(), "{}", text(&out.stderr));
     assert_eq!(text(&out.stdout), "out/two-0001.png\nout/two-0002.png\n");
     assert_eq!(
@@ -571,10 +528,7 @@ fn existing_binary_runs_on_softgl_and_gl_mesa_preloads_osmesa() {
         assert!(last_error_line(&out).contains("install the Debian package libosmesa6"));
     }
 
-    let out = softgl(&["run", "./nothing-here"])
-        .current_dir(&dir)
-        .output()
-        .unwrap();
+    let out = softgl(&["run", "./nothing-here"]).current_dir(&dir).output().unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(last_error_line(&out).contains("./nothing-here does not exist"));
     let _ = std::fs::remove_dir_all(&dir);
@@ -585,10 +539,7 @@ fn bad_options_are_usage_errors() {
     for (args, needle) in [
         (vec!["run", "x.c", "--size", "big"], "bad --size `big`"),
         (vec!["run", "x.c", "--frames", "0"], "bad --frames `0`"),
-        (
-            vec!["run", "x.c", "--gl", "vulkan"],
-            "unknown --gl `vulkan`",
-        ),
+        (vec!["run", "x.c", "--gl", "vulkan"], "unknown --gl `vulkan`"),
         (vec!["run", "x.c", "--bogus"], "unknown option --bogus"),
         (vec!["run"], "needs a C source"),
         (vec!["frobnicate"], "unknown command `frobnicate`"),
@@ -615,9 +566,7 @@ fn demo_lists_every_program_with_a_final_count() {
     write(
         &examples,
         "alpha.c",
-        &format!(
-            "/* softgl-demo: --size 8x8\n * softgl-demo turned: --events \"key:t\" */\n{REPORTER}"
-        ),
+        &format!("/* softgl-demo: --size 8x8\n * softgl-demo turned: --events \"key:t\" */\n{REPORTER}"),
     );
     write(&examples, "broken.c", "int main(void) { return 0 +; }\n");
     write(&examples, "quiet.c", "int main(void) { return 0; }\n");
@@ -636,15 +585,8 @@ fn demo_lists_every_program_with_a_final_count() {
     let lines: Vec<&str> = stdout.lines().collect();
     assert_eq!(lines.len(), 4, "{stdout}");
     let o = out_dir.display();
-    assert_eq!(
-        lines[0],
-        format!("ok    alpha   {o}/alpha.png {o}/alpha-turned.png")
-    );
-    assert!(
-        lines[1].starts_with("FAIL  broken  compiling "),
-        "{}",
-        lines[1]
-    );
+    assert_eq!(lines[0], format!("ok    alpha   {o}/alpha.png {o}/alpha-turned.png"));
+    assert!(lines[1].starts_with("FAIL  broken  compiling "), "{}", lines[1]);
     assert!(
         lines[2].starts_with("FAIL  quiet   quiet exited normally but wrote no PNG"),
         "{}",
@@ -652,9 +594,7 @@ fn demo_lists_every_program_with_a_final_count() {
     );
     assert_eq!(
         lines[3],
-        format!(
-            "softgl demo: 1 of 3 programs rendered on softgl (2 failed: broken, quiet), 2 PNGs in {o}"
-        )
+        format!("softgl demo: 1 of 3 programs rendered on softgl (2 failed: broken, quiet), 2 PNGs in {o}")
     );
     // each frame got its own options
     let main = std::fs::read_to_string(out_dir.join("alpha.png")).unwrap();
@@ -693,10 +633,7 @@ fn demo_lists_every_program_with_a_final_count() {
 /// Whether softgl can draw yet: libsoftgl.so must export glutInit.
 fn softgl_has_glut() -> bool {
     let lib = Path::new(SOFTGL).parent().unwrap().join("libsoftgl.so");
-    let out = Command::new("nm")
-        .args(["-D", "--defined-only"])
-        .arg(&lib)
-        .output();
+    let out = Command::new("nm").args(["-D", "--defined-only"]).arg(&lib).output();
     let has = match out {
         Ok(out) => text(&out.stdout)
             .lines()
@@ -729,11 +666,7 @@ fn examples_render_to_pngs_on_softgl() {
     // background corner black; the middle of the smooth (right) sphere lit blue
     assert_eq!(img.get_pixel(5, 5).0, [0, 0, 0]);
     let [r, g, b] = img.get_pixel(412, 250).0;
-    assert!(
-        b > 100 && b > r && b > g,
-        "right sphere centre {:?}",
-        [r, g, b]
-    );
+    assert!(b > 100 && b > r && b > g, "right sphere centre {:?}", [r, g, b]);
 
     // the same program on Mesa's GL, through softgl's GLUT
     if Path::new("/usr/lib/x86_64-linux-gnu/libOSMesa.so.8").exists() {
@@ -753,11 +686,7 @@ fn examples_render_to_pngs_on_softgl() {
         assert_eq!(img.dimensions(), (500, 500));
         assert_eq!(img.get_pixel(5, 5).0, [0, 0, 0]);
         let [r, g, b] = img.get_pixel(412, 250).0;
-        assert!(
-            b > 100 && b > r && b > g,
-            "Mesa: right sphere centre {:?}",
-            [r, g, b]
-        );
+        assert!(b > 100 && b > r && b > g, "Mesa: right sphere centre {:?}", [r, g, b]);
     }
 
     // one program through demo (all of them would make the test slow):
@@ -769,9 +698,7 @@ fn examples_render_to_pngs_on_softgl() {
     let stdout = text(&out.stdout);
     assert!(out.status.success(), "{stdout}\n{}", text(&out.stderr));
     assert!(stdout.starts_with("ok    cube_view  "), "{stdout}");
-    let start = image::open(out_dir.join("cube_view.png"))
-        .unwrap()
-        .to_rgb8();
+    let start = image::open(out_dir.join("cube_view.png")).unwrap().to_rgb8();
     assert_eq!(start.dimensions(), (500, 500));
     for frame in ["moved", "spin", "spin-z"] {
         let other = image::open(out_dir.join(format!("cube_view-{frame}.png")))

@@ -3,9 +3,7 @@
 //! These are the vocabulary of every entry point; cbindgen writes them into
 //! `include/GL/gl.h` as the same `typedef`s the Mesa header has.
 
-use core::ffi::{
-    c_char, c_double, c_float, c_int, c_schar, c_short, c_uchar, c_uint, c_ushort, c_void,
-};
+use core::ffi::{c_char, c_double, c_float, c_int, c_schar, c_short, c_uchar, c_uint, c_ushort, c_void};
 
 pub type GLenum = c_uint;
 pub type GLboolean = c_uchar;

@@ -41,9 +41,7 @@ struct Registered {
 static CONTEXTS: Mutex<Vec<Registered>> = Mutex::new(Vec::new());
 
 fn registry() -> std::sync::MutexGuard<'static, Vec<Registered>> {
-    CONTEXTS
-        .lock()
-        .unwrap_or_else(|poisoned| poisoned.into_inner())
+    CONTEXTS.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
 pub fn register(ctx: *mut OsMesaContext) {
@@ -123,11 +121,7 @@ pub fn current_handle() -> *mut OsMesaContext {
 
 /// Runs `f` on the calling thread's current context; returns `default`
 /// when there is none, when called re-entrantly, or when `f` panics.
-pub fn with_current<R>(
-    name: &'static str,
-    default: R,
-    f: impl FnOnce(&mut OsMesaContext) -> R,
-) -> R {
+pub fn with_current<R>(name: &'static str, default: R, f: impl FnOnce(&mut OsMesaContext) -> R) -> R {
     let p = current_handle();
     if p.is_null() || BUSY.with(Cell::get) {
         return default;

@@ -42,7 +42,11 @@ pub extern "C" fn gluLookAt(
     upZ: GLdouble,
 ) {
     let m = contained("gluLookAt", None, || {
-        Some(viewing::look_at_rotation([eyeX, eyeY, eyeZ], [centerX, centerY, centerZ], [upX, upY, upZ]))
+        Some(viewing::look_at_rotation(
+            [eyeX, eyeY, eyeZ],
+            [centerX, centerY, centerZ],
+            [upX, upY, upZ],
+        ))
     });
     if let Some(m) = m {
         // SAFETY: `m` is 16 floats.
@@ -53,7 +57,9 @@ pub extern "C" fn gluLookAt(
 
 #[unsafe(no_mangle)]
 pub extern "C" fn gluPerspective(fovy: GLdouble, aspect: GLdouble, zNear: GLdouble, zFar: GLdouble) {
-    if let Some(m) = contained("gluPerspective", None, || viewing::perspective(fovy, aspect, zNear, zFar)) {
+    if let Some(m) = contained("gluPerspective", None, || {
+        viewing::perspective(fovy, aspect, zNear, zFar)
+    }) {
         // SAFETY: `m` is 16 doubles.
         unsafe { glMultMatrixd(m.as_ptr()) };
     }
@@ -80,7 +86,11 @@ pub unsafe extern "C" fn gluPickMatrix(x: GLdouble, y: GLdouble, delX: GLdouble,
 ///
 /// # Safety
 /// Each pointer must be null or point to 16, 16 and 4 values.
-unsafe fn read_matrices(model: *const GLdouble, proj: *const GLdouble, view: *const GLint) -> Option<([f64; 16], [f64; 16], [i32; 4])> {
+unsafe fn read_matrices(
+    model: *const GLdouble,
+    proj: *const GLdouble,
+    view: *const GLint,
+) -> Option<([f64; 16], [f64; 16], [i32; 4])> {
     // SAFETY: per this function's contract.
     unsafe { Some((array(model)?, array(proj)?, array(view)?)) }
 }
@@ -131,7 +141,9 @@ pub unsafe extern "C" fn gluUnProject(
     let Some((m, p, v)) = (unsafe { read_matrices(model, proj, view) }) else {
         return GL_FALSE.into();
     };
-    match contained("gluUnProject", None, || project::unproject([winX, winY, winZ], &m, &p, v)) {
+    match contained("gluUnProject", None, || {
+        project::unproject([winX, winY, winZ], &m, &p, v)
+    }) {
         Some(o) => {
             // SAFETY: each output receives one double; nulls are skipped.
             unsafe {
@@ -165,7 +177,9 @@ pub unsafe extern "C" fn gluUnProject4(
     let Some((m, p, v)) = (unsafe { read_matrices(model, proj, view) }) else {
         return GL_FALSE.into();
     };
-    let r = contained("gluUnProject4", None, || project::unproject4([winX, winY, winZ, clipW], &m, &p, v, nearVal, farVal));
+    let r = contained("gluUnProject4", None, || {
+        project::unproject4([winX, winY, winZ, clipW], &m, &p, v, nearVal, farVal)
+    });
     match r {
         Some(o) => {
             // SAFETY: each output receives one double; nulls are skipped.
@@ -202,7 +216,12 @@ pub unsafe extern "C" fn gluCheckExtension(extName: *const GLubyte, extString: *
         return GL_FALSE;
     }
     // SAFETY: both are NUL-terminated strings, as the GLU API requires.
-    let (name, list) = unsafe { (CStr::from_ptr(extName.cast::<c_char>()), CStr::from_ptr(extString.cast::<c_char>())) };
+    let (name, list) = unsafe {
+        (
+            CStr::from_ptr(extName.cast::<c_char>()),
+            CStr::from_ptr(extString.cast::<c_char>()),
+        )
+    };
     let name = name.to_bytes();
     GLboolean::from(!name.is_empty() && list.to_bytes().split(|&b| b == b' ').any(|w| w == name))
 }
@@ -246,49 +265,136 @@ pub extern "C" fn gluBeginTrim(nurb: *mut GLUnurbs) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn gluBuild1DMipmapLevels(target: GLenum, internalFormat: GLint, width: GLsizei, format: GLenum, type_: GLenum, level: GLint, base: GLint, max: GLint, data: *const GLvoid) -> GLint {
+pub extern "C" fn gluBuild1DMipmapLevels(
+    target: GLenum,
+    internalFormat: GLint,
+    width: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    level: GLint,
+    base: GLint,
+    max: GLint,
+    data: *const GLvoid,
+) -> GLint {
     let _ = (target, internalFormat, width, format, type_, level, base, max, data);
     ignored("gluBuild1DMipmapLevels");
     GLU_INVALID_OPERATION as GLint
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn gluBuild1DMipmaps(target: GLenum, internalFormat: GLint, width: GLsizei, format: GLenum, type_: GLenum, data: *const GLvoid) -> GLint {
+pub extern "C" fn gluBuild1DMipmaps(
+    target: GLenum,
+    internalFormat: GLint,
+    width: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    data: *const GLvoid,
+) -> GLint {
     let _ = (target, internalFormat, width, format, type_, data);
     ignored("gluBuild1DMipmaps");
     GLU_INVALID_OPERATION as GLint
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn gluBuild2DMipmapLevels(target: GLenum, internalFormat: GLint, width: GLsizei, height: GLsizei, format: GLenum, type_: GLenum, level: GLint, base: GLint, max: GLint, data: *const GLvoid) -> GLint {
-    let _ = (target, internalFormat, width, height, format, type_, level, base, max, data);
+pub extern "C" fn gluBuild2DMipmapLevels(
+    target: GLenum,
+    internalFormat: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    level: GLint,
+    base: GLint,
+    max: GLint,
+    data: *const GLvoid,
+) -> GLint {
+    let _ = (
+        target,
+        internalFormat,
+        width,
+        height,
+        format,
+        type_,
+        level,
+        base,
+        max,
+        data,
+    );
     ignored("gluBuild2DMipmapLevels");
     GLU_INVALID_OPERATION as GLint
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn gluBuild2DMipmaps(target: GLenum, internalFormat: GLint, width: GLsizei, height: GLsizei, format: GLenum, type_: GLenum, data: *const GLvoid) -> GLint {
+pub extern "C" fn gluBuild2DMipmaps(
+    target: GLenum,
+    internalFormat: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    data: *const GLvoid,
+) -> GLint {
     let _ = (target, internalFormat, width, height, format, type_, data);
     ignored("gluBuild2DMipmaps");
     GLU_INVALID_OPERATION as GLint
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn gluBuild3DMipmapLevels(target: GLenum, internalFormat: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, type_: GLenum, level: GLint, base: GLint, max: GLint, data: *const GLvoid) -> GLint {
-    let _ = (target, internalFormat, width, height, depth, format, type_, level, base, max, data);
+pub extern "C" fn gluBuild3DMipmapLevels(
+    target: GLenum,
+    internalFormat: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    level: GLint,
+    base: GLint,
+    max: GLint,
+    data: *const GLvoid,
+) -> GLint {
+    let _ = (
+        target,
+        internalFormat,
+        width,
+        height,
+        depth,
+        format,
+        type_,
+        level,
+        base,
+        max,
+        data,
+    );
     ignored("gluBuild3DMipmapLevels");
     GLU_INVALID_OPERATION as GLint
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn gluBuild3DMipmaps(target: GLenum, internalFormat: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, type_: GLenum, data: *const GLvoid) -> GLint {
+pub extern "C" fn gluBuild3DMipmaps(
+    target: GLenum,
+    internalFormat: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    data: *const GLvoid,
+) -> GLint {
     let _ = (target, internalFormat, width, height, depth, format, type_, data);
     ignored("gluBuild3DMipmaps");
     GLU_INVALID_OPERATION as GLint
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn gluCylinder(quad: *mut GLUquadric, base: GLdouble, top: GLdouble, height: GLdouble, slices: GLint, stacks: GLint) {
+pub extern "C" fn gluCylinder(
+    quad: *mut GLUquadric,
+    base: GLdouble,
+    top: GLdouble,
+    height: GLdouble,
+    slices: GLint,
+    stacks: GLint,
+) {
     let _ = (quad, base, top, height, slices, stacks);
     ignored("gluCylinder");
 }
@@ -354,7 +460,12 @@ pub extern "C" fn gluGetTessProperty(tess: *mut GLUtesselator, which: GLenum, da
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn gluLoadSamplingMatrices(nurb: *mut GLUnurbs, model: *const GLfloat, perspective: *const GLfloat, view: *const GLint) {
+pub extern "C" fn gluLoadSamplingMatrices(
+    nurb: *mut GLUnurbs,
+    model: *const GLfloat,
+    perspective: *const GLfloat,
+    view: *const GLint,
+) {
     let _ = (nurb, model, perspective, view);
     ignored("gluLoadSamplingMatrices");
 }
@@ -402,7 +513,15 @@ pub extern "C" fn gluNurbsCallbackDataEXT(nurb: *mut GLUnurbs, userData: *mut GL
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn gluNurbsCurve(nurb: *mut GLUnurbs, knotCount: GLint, knots: *mut GLfloat, stride: GLint, control: *mut GLfloat, order: GLint, type_: GLenum) {
+pub extern "C" fn gluNurbsCurve(
+    nurb: *mut GLUnurbs,
+    knotCount: GLint,
+    knots: *mut GLfloat,
+    stride: GLint,
+    control: *mut GLfloat,
+    order: GLint,
+    type_: GLenum,
+) {
     let _ = (nurb, knotCount, knots, stride, control, order, type_);
     ignored("gluNurbsCurve");
 }
@@ -414,13 +533,35 @@ pub extern "C" fn gluNurbsProperty(nurb: *mut GLUnurbs, property: GLenum, value:
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn gluNurbsSurface(nurb: *mut GLUnurbs, sKnotCount: GLint, sKnots: *mut GLfloat, tKnotCount: GLint, tKnots: *mut GLfloat, sStride: GLint, tStride: GLint, control: *mut GLfloat, sOrder: GLint, tOrder: GLint, type_: GLenum) {
-    let _ = (nurb, sKnotCount, sKnots, tKnotCount, tKnots, sStride, tStride, control, sOrder, tOrder, type_);
+pub extern "C" fn gluNurbsSurface(
+    nurb: *mut GLUnurbs,
+    sKnotCount: GLint,
+    sKnots: *mut GLfloat,
+    tKnotCount: GLint,
+    tKnots: *mut GLfloat,
+    sStride: GLint,
+    tStride: GLint,
+    control: *mut GLfloat,
+    sOrder: GLint,
+    tOrder: GLint,
+    type_: GLenum,
+) {
+    let _ = (
+        nurb, sKnotCount, sKnots, tKnotCount, tKnots, sStride, tStride, control, sOrder, tOrder, type_,
+    );
     ignored("gluNurbsSurface");
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn gluPartialDisk(quad: *mut GLUquadric, inner: GLdouble, outer: GLdouble, slices: GLint, loops: GLint, start: GLdouble, sweep: GLdouble) {
+pub extern "C" fn gluPartialDisk(
+    quad: *mut GLUquadric,
+    inner: GLdouble,
+    outer: GLdouble,
+    slices: GLint,
+    loops: GLint,
+    start: GLdouble,
+    sweep: GLdouble,
+) {
     let _ = (quad, inner, outer, slices, loops, start, sweep);
     ignored("gluPartialDisk");
 }
@@ -462,7 +603,17 @@ pub extern "C" fn gluQuadricTexture(quad: *mut GLUquadric, texture: GLboolean) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn gluScaleImage(format: GLenum, wIn: GLsizei, hIn: GLsizei, typeIn: GLenum, dataIn: *const GLvoid, wOut: GLsizei, hOut: GLsizei, typeOut: GLenum, dataOut: *mut GLvoid) -> GLint {
+pub extern "C" fn gluScaleImage(
+    format: GLenum,
+    wIn: GLsizei,
+    hIn: GLsizei,
+    typeIn: GLenum,
+    dataIn: *const GLvoid,
+    wOut: GLsizei,
+    hOut: GLsizei,
+    typeOut: GLenum,
+    dataOut: *mut GLvoid,
+) -> GLint {
     let _ = (format, wIn, hIn, typeIn, dataIn, wOut, hOut, typeOut, dataOut);
     ignored("gluScaleImage");
     GLU_INVALID_OPERATION as GLint

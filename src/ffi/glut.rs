@@ -62,10 +62,7 @@ pub extern "C" fn glutInit(pargc: *mut c_int, argv: *mut *mut c_char) {
             // SAFETY: argv holds argc entries (C's main guarantees argc+1).
             .map(|i| unsafe { *argv.add(i) })
             .collect();
-        let args: Vec<String> = pointers
-            .iter()
-            .map(|&p| text(p).unwrap_or_default())
-            .collect();
+        let args: Vec<String> = pointers.iter().map(|&p| text(p).unwrap_or_default()).collect();
         let kept = with(|g| g.glut_init(&args))?;
         if argc > 0 {
             for (slot, &index) in kept.iter().enumerate() {
@@ -145,9 +142,7 @@ pub extern "C" fn glutInitContextProfile(profile: c_int) {
 
 /// `callback` is `void (*)(const char *fmt, va_list ap)`.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutInitErrorFunc(
-    callback: Option<unsafe extern "C" fn(*const c_char, *mut c_void)>,
-) {
+pub extern "C" fn glutInitErrorFunc(callback: Option<unsafe extern "C" fn(*const c_char, *mut c_void)>) {
     entry((), || {
         with(|g| g.error_fn = callback);
         Ok(())
@@ -156,9 +151,7 @@ pub extern "C" fn glutInitErrorFunc(
 
 /// `callback` is `void (*)(const char *fmt, va_list ap)`.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutInitWarningFunc(
-    callback: Option<unsafe extern "C" fn(*const c_char, *mut c_void)>,
-) {
+pub extern "C" fn glutInitWarningFunc(callback: Option<unsafe extern "C" fn(*const c_char, *mut c_void)>) {
     entry((), || {
         with(|g| g.warning_fn = callback);
         Ok(())
@@ -203,16 +196,8 @@ pub extern "C" fn glutCreateWindow(title: *const c_char) -> c_int {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glutCreateSubWindow(
-    window: c_int,
-    x: c_int,
-    y: c_int,
-    width: c_int,
-    height: c_int,
-) -> c_int {
-    entry(0, || {
-        with(|g| g.create_sub_window(window, x, y, width, height))
-    })
+pub extern "C" fn glutCreateSubWindow(window: c_int, x: c_int, y: c_int, width: c_int, height: c_int) -> c_int {
+    entry(0, || with(|g| g.create_sub_window(window, x, y, width, height)))
 }
 
 #[unsafe(no_mangle)]
@@ -289,16 +274,12 @@ pub extern "C" fn glutPopWindow() {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutFullScreen() {
-    entry((), || {
-        with(|g| g.full_screen("glutFullScreen", FullScreen::Enter))
-    })
+    entry((), || with(|g| g.full_screen("glutFullScreen", FullScreen::Enter)))
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutLeaveFullScreen() {
-    entry((), || {
-        with(|g| g.full_screen("glutLeaveFullScreen", FullScreen::Leave))
-    })
+    entry((), || with(|g| g.full_screen("glutLeaveFullScreen", FullScreen::Leave)))
 }
 
 #[unsafe(no_mangle)]
@@ -375,9 +356,7 @@ pub extern "C" fn glutKeyboardFunc(callback: Option<unsafe extern "C" fn(c_uchar
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glutKeyboardUpFunc(
-    callback: Option<unsafe extern "C" fn(c_uchar, c_int, c_int)>,
-) {
+pub extern "C" fn glutKeyboardUpFunc(callback: Option<unsafe extern "C" fn(c_uchar, c_int, c_int)>) {
     entry((), || {
         with(|g| g.set_callback("glutKeyboardUpFunc", |c| c.keyboard_up = callback))
     })
@@ -398,12 +377,8 @@ pub extern "C" fn glutSpecialUpFunc(callback: Option<unsafe extern "C" fn(c_int,
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glutMouseFunc(
-    callback: Option<unsafe extern "C" fn(c_int, c_int, c_int, c_int)>,
-) {
-    entry((), || {
-        with(|g| g.set_callback("glutMouseFunc", |c| c.mouse = callback))
-    })
+pub extern "C" fn glutMouseFunc(callback: Option<unsafe extern "C" fn(c_int, c_int, c_int, c_int)>) {
+    entry((), || with(|g| g.set_callback("glutMouseFunc", |c| c.mouse = callback)))
 }
 
 #[unsafe(no_mangle)]
@@ -422,9 +397,7 @@ pub extern "C" fn glutPassiveMotionFunc(callback: Option<unsafe extern "C" fn(c_
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutEntryFunc(callback: Option<unsafe extern "C" fn(c_int)>) {
-    entry((), || {
-        with(|g| g.set_callback("glutEntryFunc", |c| c.entry = callback))
-    })
+    entry((), || with(|g| g.set_callback("glutEntryFunc", |c| c.entry = callback)))
 }
 
 #[unsafe(no_mangle)]
@@ -443,9 +416,7 @@ pub extern "C" fn glutWindowStatusFunc(callback: Option<unsafe extern "C" fn(c_i
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutCloseFunc(callback: Option<unsafe extern "C" fn()>) {
-    entry((), || {
-        with(|g| g.set_callback("glutCloseFunc", |c| c.close = callback))
-    })
+    entry((), || with(|g| g.set_callback("glutCloseFunc", |c| c.close = callback)))
 }
 
 /// The older name of glutCloseFunc.
@@ -457,9 +428,7 @@ pub extern "C" fn glutWMCloseFunc(callback: Option<unsafe extern "C" fn()>) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glutMouseWheelFunc(
-    callback: Option<unsafe extern "C" fn(c_int, c_int, c_int, c_int)>,
-) {
+pub extern "C" fn glutMouseWheelFunc(callback: Option<unsafe extern "C" fn(c_int, c_int, c_int, c_int)>) {
     entry((), || {
         with(|g| g.set_callback("glutMouseWheelFunc", |c| c.mouse_wheel = callback))
     })
@@ -480,11 +449,7 @@ pub extern "C" fn glutIdleFunc(callback: Option<unsafe extern "C" fn()>) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glutTimerFunc(
-    time: c_uint,
-    callback: Option<unsafe extern "C" fn(c_int)>,
-    value: c_int,
-) {
+pub extern "C" fn glutTimerFunc(time: c_uint, callback: Option<unsafe extern "C" fn(c_int)>, value: c_int) {
     entry((), || with(|g| g.add_timer(time, callback, value)))
 }
 
@@ -539,13 +504,9 @@ pub extern "C" fn glutSetKeyRepeat(repeatMode: c_int) {
                 crate::abi::glut::GLUT_KEY_REPEAT_OFF | crate::abi::glut::GLUT_KEY_REPEAT_ON => {
                     g.key_repeat = repeatMode;
                 }
-                crate::abi::glut::GLUT_KEY_REPEAT_DEFAULT => {
-                    g.key_repeat = crate::abi::glut::GLUT_KEY_REPEAT_ON
-                }
+                crate::abi::glut::GLUT_KEY_REPEAT_DEFAULT => g.key_repeat = crate::abi::glut::GLUT_KEY_REPEAT_ON,
                 _ => {
-                    return Err(GlutError::new(format!(
-                        "Invalid glutSetKeyRepeat mode: {repeatMode}"
-                    )));
+                    return Err(GlutError::new(format!("Invalid glutSetKeyRepeat mode: {repeatMode}")));
                 }
             }
             Ok(())
@@ -629,14 +590,7 @@ pub extern "C" fn glutAddSubMenu(label: *const c_char, subMenu: c_int) {
 pub extern "C" fn glutChangeToMenuEntry(item: c_int, label: *const c_char, value: c_int) {
     entry((), || {
         let label = text(label).unwrap_or_default();
-        with(|g| {
-            g.change_menu_item(
-                "glutChangeToMenuEntry",
-                item,
-                &label,
-                EntryKind::Value(value),
-            )
-        })
+        with(|g| g.change_menu_item("glutChangeToMenuEntry", item, &label, EntryKind::Value(value)))
     })
 }
 
@@ -644,14 +598,7 @@ pub extern "C" fn glutChangeToMenuEntry(item: c_int, label: *const c_char, value
 pub extern "C" fn glutChangeToSubMenu(item: c_int, label: *const c_char, value: c_int) {
     entry((), || {
         let label = text(label).unwrap_or_default();
-        with(|g| {
-            g.change_menu_item(
-                "glutChangeToSubMenu",
-                item,
-                &label,
-                EntryKind::SubMenu(value),
-            )
-        })
+        with(|g| g.change_menu_item("glutChangeToSubMenu", item, &label, EntryKind::SubMenu(value)))
     })
 }
 

@@ -38,11 +38,7 @@ pub unsafe extern "C" fn glXGetProcAddressARB(procName: *const c_uchar) -> GlxPr
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glXChooseVisual(
-    dpy: *mut Display,
-    screen: c_int,
-    attribList: *mut c_int,
-) -> *mut XVisualInfo {
+pub extern "C" fn glXChooseVisual(dpy: *mut Display, screen: c_int, attribList: *mut c_int) -> *mut XVisualInfo {
     let _ = (dpy, screen, attribList);
     ptr::null_mut()
 }
@@ -64,22 +60,13 @@ pub extern "C" fn glXDestroyContext(dpy: *mut Display, ctx: GLXContext) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glXMakeCurrent(
-    dpy: *mut Display,
-    drawable: GLXDrawable,
-    ctx: GLXContext,
-) -> Bool {
+pub extern "C" fn glXMakeCurrent(dpy: *mut Display, drawable: GLXDrawable, ctx: GLXContext) -> Bool {
     let _ = (dpy, drawable, ctx);
     0
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glXCopyContext(
-    dpy: *mut Display,
-    src: GLXContext,
-    dst: GLXContext,
-    mask: c_ulong,
-) {
+pub extern "C" fn glXCopyContext(dpy: *mut Display, src: GLXContext, dst: GLXContext, mask: c_ulong) {
     let _ = (dpy, src, dst, mask);
 }
 
@@ -89,11 +76,7 @@ pub extern "C" fn glXSwapBuffers(dpy: *mut Display, drawable: GLXDrawable) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glXCreateGLXPixmap(
-    dpy: *mut Display,
-    visual: *mut XVisualInfo,
-    pixmap: c_ulong,
-) -> GLXDrawable {
+pub extern "C" fn glXCreateGLXPixmap(dpy: *mut Display, visual: *mut XVisualInfo, pixmap: c_ulong) -> GLXDrawable {
     let _ = (dpy, visual, pixmap);
     0
 }
@@ -104,11 +87,7 @@ pub extern "C" fn glXDestroyGLXPixmap(dpy: *mut Display, pixmap: GLXDrawable) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glXQueryExtension(
-    dpy: *mut Display,
-    errorb: *mut c_int,
-    event: *mut c_int,
-) -> Bool {
+pub extern "C" fn glXQueryExtension(dpy: *mut Display, errorb: *mut c_int, event: *mut c_int) -> Bool {
     let _ = (dpy, errorb, event);
     0
 }
@@ -126,12 +105,7 @@ pub extern "C" fn glXIsDirect(dpy: *mut Display, ctx: GLXContext) -> Bool {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glXGetConfig(
-    dpy: *mut Display,
-    visual: *mut XVisualInfo,
-    attrib: c_int,
-    value: *mut c_int,
-) -> c_int {
+pub extern "C" fn glXGetConfig(dpy: *mut Display, visual: *mut XVisualInfo, attrib: c_int, value: *mut c_int) -> c_int {
     let _ = (dpy, visual, attrib, value);
     // GLX_NO_EXTENSION: there is no GLX server.
     3
@@ -175,11 +149,7 @@ pub extern "C" fn glXQueryExtensionsString(dpy: *mut Display, screen: c_int) -> 
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glXQueryServerString(
-    dpy: *mut Display,
-    screen: c_int,
-    name: c_int,
-) -> *const c_char {
+pub extern "C" fn glXQueryServerString(dpy: *mut Display, screen: c_int, name: c_int) -> *const c_char {
     let _ = (dpy, screen, name);
     ptr::null()
 }
@@ -206,11 +176,7 @@ pub extern "C" fn glXChooseFBConfig(
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glXGetFBConfigs(
-    dpy: *mut Display,
-    screen: c_int,
-    nelements: *mut c_int,
-) -> *mut GLXFBConfig {
+pub extern "C" fn glXGetFBConfigs(dpy: *mut Display, screen: c_int, nelements: *mut c_int) -> *mut GLXFBConfig {
     glXChooseFBConfig(dpy, screen, ptr::null(), nelements)
 }
 
@@ -226,10 +192,7 @@ pub extern "C" fn glXGetFBConfigAttrib(
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glXGetVisualFromFBConfig(
-    dpy: *mut Display,
-    config: GLXFBConfig,
-) -> *mut XVisualInfo {
+pub extern "C" fn glXGetVisualFromFBConfig(dpy: *mut Display, config: GLXFBConfig) -> *mut XVisualInfo {
     let _ = (dpy, config);
     ptr::null_mut()
 }
@@ -267,11 +230,7 @@ pub extern "C" fn glXDestroyPixmap(dpy: *mut Display, pixmap: GLXDrawable) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glXCreatePbuffer(
-    dpy: *mut Display,
-    config: GLXFBConfig,
-    attribList: *const c_int,
-) -> GLXDrawable {
+pub extern "C" fn glXCreatePbuffer(dpy: *mut Display, config: GLXFBConfig, attribList: *const c_int) -> GLXDrawable {
     let _ = (dpy, config, attribList);
     0
 }
@@ -282,12 +241,7 @@ pub extern "C" fn glXDestroyPbuffer(dpy: *mut Display, pbuf: GLXDrawable) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glXQueryDrawable(
-    dpy: *mut Display,
-    draw: GLXDrawable,
-    attribute: c_int,
-    value: *mut u32,
-) {
+pub extern "C" fn glXQueryDrawable(dpy: *mut Display, draw: GLXDrawable, attribute: c_int, value: *mut u32) {
     let _ = (dpy, draw, attribute, value);
 }
 
@@ -315,12 +269,7 @@ pub extern "C" fn glXMakeContextCurrent(
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glXQueryContext(
-    dpy: *mut Display,
-    ctx: GLXContext,
-    attribute: c_int,
-    value: *mut c_int,
-) -> c_int {
+pub extern "C" fn glXQueryContext(dpy: *mut Display, ctx: GLXContext, attribute: c_int, value: *mut c_int) -> c_int {
     let _ = (dpy, ctx, attribute, value);
     3
 }
@@ -331,10 +280,6 @@ pub extern "C" fn glXSelectEvent(dpy: *mut Display, draw: GLXDrawable, event_mas
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glXGetSelectedEvent(
-    dpy: *mut Display,
-    draw: GLXDrawable,
-    event_mask: *mut c_ulong,
-) {
+pub extern "C" fn glXGetSelectedEvent(dpy: *mut Display, draw: GLXDrawable, event_mask: *mut c_ulong) {
     let _ = (dpy, draw, event_mask);
 }

@@ -78,9 +78,7 @@ impl osmesa_context {
                     (OSMESA_RGB, _) => out.copy_from_slice(&[r, g, bl]),
                     (OSMESA_BGR, _) => out.copy_from_slice(&[bl, g, r]),
                     (OSMESA_RGB_565, _) => {
-                        let v = (u16::from(r) >> 3) << 11
-                            | (u16::from(g) >> 2) << 5
-                            | u16::from(bl) >> 3;
+                        let v = (u16::from(r) >> 3) << 11 | (u16::from(g) >> 2) << 5 | u16::from(bl) >> 3;
                         out.copy_from_slice(&v.to_ne_bytes());
                     }
                     (format, _) => {
@@ -101,22 +99,13 @@ impl osmesa_context {
             // rows of `stride` bytes (row length ≥ width); dest_row < height
             // and the row written is w·bpp ≤ stride bytes.
             unsafe {
-                ptr::copy_nonoverlapping(
-                    row.as_ptr(),
-                    (b.addr as *mut u8).add(dest_row * stride),
-                    row.len(),
-                );
+                ptr::copy_nonoverlapping(row.as_ptr(), (b.addr as *mut u8).add(dest_row * stride), row.len());
             }
         }
     }
 }
 
-fn create(
-    format: GLenum,
-    depth_bits: c_int,
-    stencil_bits: c_int,
-    double_buffered: bool,
-) -> OSMesaContext {
+fn create(format: GLenum, depth_bits: c_int, stencil_bits: c_int, double_buffered: bool) -> OSMesaContext {
     if !matches!(
         format,
         OSMESA_RGBA | OSMESA_BGRA | OSMESA_ARGB | OSMESA_RGB | OSMESA_BGR | OSMESA_RGB_565
@@ -141,14 +130,9 @@ fn create(
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn OSMesaCreateContext(
-    format: GLenum,
-    sharelist: OSMesaContext,
-) -> OSMesaContext {
+pub extern "C" fn OSMesaCreateContext(format: GLenum, sharelist: OSMesaContext) -> OSMesaContext {
     let _ = sharelist;
-    contained("OSMesaCreateContext", ptr::null_mut(), || {
-        create(format, 16, 8, false)
-    })
+    contained("OSMesaCreateContext", ptr::null_mut(), || create(format, 16, 8, false))
 }
 
 #[unsafe(no_mangle)]
@@ -191,8 +175,7 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
                 OSMESA_FORMAT => format = value as GLenum,
                 OSMESA_DEPTH_BITS => depth = value,
                 OSMESA_STENCIL_BITS => stencil = value,
-                OSMESA_ACCUM_BITS | OSMESA_CONTEXT_MAJOR_VERSION | OSMESA_CONTEXT_MINOR_VERSION => {
-                }
+                OSMESA_ACCUM_BITS | OSMESA_CONTEXT_MAJOR_VERSION | OSMESA_CONTEXT_MINOR_VERSION => {}
                 OSMESA_PROFILE if value == OSMESA_COMPAT_PROFILE => {}
                 SOFTGL_OSMESA_DOUBLE_BUFFER => double = value != 0,
                 _ => return ptr::null_mut(),
@@ -214,9 +197,7 @@ pub extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
                 drop(unsafe { Box::from_raw(ctx) });
             }
             Err(HandleError::CurrentElsewhere) => {
-                eprintln!(
-                    "softgl: OSMesaDestroyContext: the context is current in another thread; not destroyed"
-                );
+                eprintln!("softgl: OSMesaDestroyContext: the context is current in another thread; not destroyed");
             }
             Err(HandleError::Unknown) => {}
         }
@@ -315,8 +296,7 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
         // their depth buffer's address and size.
         let os = unsafe { &mut *c };
         let fb = os.gl.framebuffer_mut();
-        (fb.config.depth && !fb.depth.is_empty())
-            .then(|| (fb.width, fb.height, fb.depth.as_mut_ptr().cast::<c_void>()))
+        (fb.config.depth && !fb.depth.is_empty()).then(|| (fb.width, fb.height, fb.depth.as_mut_ptr().cast::<c_void>()))
     });
     let (w, h, p) = found.unwrap_or((0, 0, ptr::null_mut()));
     // SAFETY: each out-parameter receives one value; nulls are skipped.
@@ -375,11 +355,7 @@ pub extern "C" fn OSMesaColorClamp(enable: GLboolean) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn OSMesaPostprocess(
-    osmesa: OSMesaContext,
-    filter: *const c_char,
-    enable_value: GLuint,
-) {
+pub extern "C" fn OSMesaPostprocess(osmesa: OSMesaContext, filter: *const c_char, enable_value: GLuint) {
     let _ = (osmesa, filter, enable_value);
 }
 

@@ -17,7 +17,7 @@ use super::error::{GlError, GlResult, check_value};
 use super::lighting::Lighting;
 use super::matrix::MatrixState;
 use super::pixels::PixelStore;
-use super::polygon::{MAX_LINE_WIDTH, MAX_POINT_SIZE, PolygonState, rasterized_size};
+use super::polygon::{PolygonState, rasterized_line_width, rasterized_point_size};
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
 use crate::framebuffer::{BufferConfig, DEPTH_MAX, Framebuffer, MAX_DIMENSION};
@@ -263,8 +263,7 @@ impl Context {
 
     /// `glClear`.
     pub fn clear(&mut self, mask: u32) -> GlResult {
-        let known =
-            GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
+        let known = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
         check_value(mask & !known == 0)?;
         let raster = self.derived().raster.clone();
         let rect = raster.buffer_rect;
@@ -319,11 +318,7 @@ impl Context {
 
     fn compute_derived(&self) -> Derived {
         let s = &self.state;
-        let vertex = VertexSetup::new(
-            s.matrices.modelview.top(),
-            s.matrices.projection.top(),
-            &s.lighting,
-        );
+        let vertex = VertexSetup::new(s.matrices.modelview.top(), s.matrices.projection.top(), &s.lighting);
 
         let vp = &s.viewport;
         let (w, h) = (vp.width as f32, vp.height as f32);
@@ -355,12 +350,7 @@ impl Context {
             }
         };
         let buffer_rect = if s.scissor.enabled {
-            full.intersect(&clamp_rect(
-                s.scissor.x,
-                s.scissor.y,
-                s.scissor.width,
-                s.scissor.height,
-            ))
+            full.intersect(&clamp_rect(s.scissor.x, s.scissor.y, s.scissor.width, s.scissor.height))
         } else {
             full
         };
@@ -398,10 +388,7 @@ impl Context {
             viewport,
             viewport_rect,
             buffer_rect,
-            volume: ClipVolume::new(
-                guard(viewport.ox, viewport.sx),
-                guard(viewport.oy, viewport.sy),
-            ),
+            volume: ClipVolume::new(guard(viewport.ox, viewport.sx), guard(viewport.oy, viewport.sy)),
             cull: if !p.cull_enabled {
                 CullMode::None
             } else {
@@ -416,8 +403,8 @@ impl Context {
             flat: s.lighting.flat,
             two_side: lit && s.lighting.model.two_side,
             secondary: lit && s.lighting.model.separate_specular,
-            point_size: rasterized_size(p.point_size, MAX_POINT_SIZE),
-            line_width: rasterized_size(p.line_width, MAX_LINE_WIDTH),
+            point_size: rasterized_point_size(p.point_size),
+            line_width: rasterized_line_width(p.line_width),
             fragment,
         };
         Derived { vertex, raster }

@@ -133,9 +133,7 @@ pub fn is_enabled(ctx: &Context, cap: GLenum) -> GlResult<bool> {
         GL_DEPTH_TEST => s.depth.test,
         GL_CULL_FACE => s.polygon.cull_enabled,
         GL_SCISSOR_TEST => s.scissor.enabled,
-        _ if cap == GL_DITHER || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap) => {
-            s.other_enables.contains(&cap)
-        }
+        _ if cap == GL_DITHER || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap) => s.other_enables.contains(&cap),
         _ if CLIENT_STATE.contains(&cap) => false,
         _ => return Err(GlError::InvalidEnum),
     })

@@ -33,19 +33,11 @@ pub type GlResult<T = ()> = Result<T, GlError>;
 /// Returns `Err(InvalidEnum)` unless `ok`.
 #[inline]
 pub fn check_enum(ok: bool) -> GlResult {
-    if ok {
-        Ok(())
-    } else {
-        Err(GlError::InvalidEnum)
-    }
+    if ok { Ok(()) } else { Err(GlError::InvalidEnum) }
 }
 
 /// Returns `Err(InvalidValue)` unless `ok`.
 #[inline]
 pub fn check_value(ok: bool) -> GlResult {
-    if ok {
-        Ok(())
-    } else {
-        Err(GlError::InvalidValue)
-    }
+    if ok { Ok(()) } else { Err(GlError::InvalidValue) }
 }

@@ -8,9 +8,7 @@ use super::context::Context;
 use super::enable;
 use super::error::{GlError, GlResult};
 use super::lighting::MAX_LIGHTS;
-use super::matrix::{
-    MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH, MAX_TEXTURE_STACK_DEPTH, MatrixMode,
-};
+use super::matrix::{MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH, MAX_TEXTURE_STACK_DEPTH, MatrixMode};
 use super::polygon::{MAX_LINE_WIDTH, MAX_POINT_SIZE};
 use crate::abi::gl::*;
 use crate::abi::glext::GL_CURRENT_SECONDARY_COLOR;
@@ -51,9 +49,7 @@ impl Value {
     fn bools(b: &[bool]) -> Value {
         Value::of(
             Kind::Bool,
-            &b.iter()
-                .map(|&b| f64::from(u8::from(b)))
-                .collect::<Vec<_>>(),
+            &b.iter().map(|&b| f64::from(u8::from(b))).collect::<Vec<_>>(),
         )
     }
     fn int(i: i64) -> Value {
@@ -63,22 +59,13 @@ impl Value {
         Value::of(Kind::Int, &i.iter().map(|&i| i as f64).collect::<Vec<_>>())
     }
     fn enums(e: &[GLenum]) -> Value {
-        Value::of(
-            Kind::Enum,
-            &e.iter().map(|&e| f64::from(e)).collect::<Vec<_>>(),
-        )
+        Value::of(Kind::Enum, &e.iter().map(|&e| f64::from(e)).collect::<Vec<_>>())
     }
     fn floats(f: &[f32]) -> Value {
-        Value::of(
-            Kind::Float,
-            &f.iter().map(|&f| f64::from(f)).collect::<Vec<_>>(),
-        )
+        Value::of(Kind::Float, &f.iter().map(|&f| f64::from(f)).collect::<Vec<_>>())
     }
     fn norm(f: &[f32]) -> Value {
-        Value::of(
-            Kind::Normalized,
-            &f.iter().map(|&f| f64::from(f)).collect::<Vec<_>>(),
-        )
+        Value::of(Kind::Normalized, &f.iter().map(|&f| f64::from(f)).collect::<Vec<_>>())
     }
     fn matrix(m: &Mat4) -> Value {
         Value::floats(&m.to_cols_array())
@@ -197,15 +184,9 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_RGBA_MODE => b(true),
         GL_INDEX_MODE => b(false),
         GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => Value::int(8),
-        GL_DEPTH_BITS => Value::int(if fb.config.depth {
-            DEPTH_BITS.into()
-        } else {
-            0
-        }),
+        GL_DEPTH_BITS => Value::int(if fb.config.depth { DEPTH_BITS.into() } else { 0 }),
         GL_STENCIL_BITS => Value::int(if fb.config.stencil { 8 } else { 0 }),
-        GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
-            Value::int(0)
-        }
+        GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => Value::int(0),
         GL_INDEX_BITS | GL_AUX_BUFFERS => Value::int(0),
         GL_RENDER_MODE => Value::enums(&[GL_RENDER]),
         // Pixel storage.

@@ -209,12 +209,7 @@ pub fn light_param_count(pname: GLenum) -> GlResult<usize> {
 pub fn is_color_param(pname: GLenum) -> bool {
     matches!(
         pname,
-        GL_AMBIENT
-            | GL_DIFFUSE
-            | GL_SPECULAR
-            | GL_EMISSION
-            | GL_AMBIENT_AND_DIFFUSE
-            | GL_LIGHT_MODEL_AMBIENT
+        GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION | GL_AMBIENT_AND_DIFFUSE | GL_LIGHT_MODEL_AMBIENT
     )
 }
 
@@ -225,13 +220,7 @@ fn vec4(p: &[f32]) -> Vec4 {
 impl Lighting {
     /// `glLightfv`: `params` holds [`light_param_count`] values; `modelview`
     /// is the current modelview matrix.
-    pub fn set_light(
-        &mut self,
-        light: GLenum,
-        pname: GLenum,
-        p: &[f32],
-        modelview: &Mat4,
-    ) -> GlResult {
+    pub fn set_light(&mut self, light: GLenum, pname: GLenum, p: &[f32], modelview: &Mat4) -> GlResult {
         let i = light_index(light)?;
         let n = light_param_count(pname)?;
         debug_assert!(p.len() >= n);
@@ -241,9 +230,7 @@ impl Lighting {
             GL_DIFFUSE => l.diffuse = vec4(p),
             GL_SPECULAR => l.specular = vec4(p),
             GL_POSITION => l.position = *modelview * vec4(p),
-            GL_SPOT_DIRECTION => {
-                l.spot_direction = modelview.transform_vector3(Vec3::new(p[0], p[1], p[2]))
-            }
+            GL_SPOT_DIRECTION => l.spot_direction = modelview.transform_vector3(Vec3::new(p[0], p[1], p[2])),
             GL_SPOT_EXPONENT => {
                 check_value((0.0..=128.0).contains(&p[0]))?;
                 l.spot_exponent = p[0];
@@ -314,9 +301,7 @@ impl Lighting {
             _ => return Err(GlError::InvalidEnum),
         };
         for &i in faces.indices() {
-            let tracked = if self.color_material.enabled
-                && self.color_material.faces.indices().contains(&i)
-            {
+            let tracked = if self.color_material.enabled && self.color_material.faces.indices().contains(&i) {
                 self.color_material.tracked()
             } else {
                 0
@@ -406,12 +391,10 @@ mod tests {
     fn position_is_transformed_at_set_time() {
         let mut l = Lighting::default();
         let mv = Mat4::from_translation(Vec3::new(0.0, 0.0, -5.0));
-        l.set_light(GL_LIGHT0, GL_POSITION, &[1.0, 2.0, 3.0, 1.0], &mv)
-            .unwrap();
+        l.set_light(GL_LIGHT0, GL_POSITION, &[1.0, 2.0, 3.0, 1.0], &mv).unwrap();
         assert_eq!(l.lights[0].position, Vec4::new(1.0, 2.0, -2.0, 1.0));
         // A direction (w = 0) ignores the translation.
-        l.set_light(GL_LIGHT0, GL_POSITION, &[0.0, 0.0, 1.0, 0.0], &mv)
-            .unwrap();
+        l.set_light(GL_LIGHT0, GL_POSITION, &[0.0, 0.0, 1.0, 0.0], &mv).unwrap();
         assert_eq!(l.lights[0].position, Vec4::new(0.0, 0.0, 1.0, 0.0));
     }
 
@@ -423,10 +406,7 @@ mod tests {
             l.set_light(GL_LIGHT0, GL_SPOT_CUTOFF, &[91.0], &id),
             Err(GlError::InvalidValue)
         );
-        assert!(
-            l.set_light(GL_LIGHT0, GL_SPOT_CUTOFF, &[180.0], &id)
-                .is_ok()
-        );
+        assert!(l.set_light(GL_LIGHT0, GL_SPOT_CUTOFF, &[180.0], &id).is_ok());
         assert_eq!(
             l.set_light(GL_LIGHT0, GL_SPOT_EXPONENT, &[129.0], &id),
             Err(GlError::InvalidValue)
@@ -443,10 +423,7 @@ mod tests {
             l.set_material(GL_FRONT, GL_SHININESS, &[128.5]),
             Err(GlError::InvalidValue)
         );
-        assert_eq!(
-            l.get_material(GL_FRONT_AND_BACK, GL_DIFFUSE),
-            Err(GlError::InvalidEnum)
-        );
+        assert_eq!(l.get_material(GL_FRONT_AND_BACK, GL_DIFFUSE), Err(GlError::InvalidEnum));
     }
 
     #[test]
@@ -455,11 +432,9 @@ mod tests {
         l.color_material.enabled = true;
         l.track_color(Vec4::new(1.0, 0.0, 0.0, 1.0));
         assert_eq!(l.material[1].diffuse, Vec4::new(1.0, 0.0, 0.0, 1.0));
-        l.set_material(GL_FRONT, GL_DIFFUSE, &[0.0, 1.0, 0.0, 1.0])
-            .unwrap();
+        l.set_material(GL_FRONT, GL_DIFFUSE, &[0.0, 1.0, 0.0, 1.0]).unwrap();
         assert_eq!(l.material[0].diffuse, Vec4::new(1.0, 0.0, 0.0, 1.0));
-        l.set_material(GL_FRONT, GL_SPECULAR, &[0.0, 1.0, 0.0, 1.0])
-            .unwrap();
+        l.set_material(GL_FRONT, GL_SPECULAR, &[0.0, 1.0, 0.0, 1.0]).unwrap();
         assert_eq!(l.material[0].specular, Vec4::new(0.0, 1.0, 0.0, 1.0));
     }
 }

@@ -40,9 +40,7 @@ impl MatrixStack {
     }
 
     pub fn top_mut(&mut self) -> &mut Mat4 {
-        self.entries
-            .last_mut()
-            .expect("a matrix stack is never empty")
+        self.entries.last_mut().expect("a matrix stack is never empty")
     }
 
     pub fn depth(&self) -> usize {
@@ -136,27 +134,15 @@ pub fn rotation(angle_degrees: f32, x: f32, y: f32, z: f32) -> Mat4 {
     match (x == 0.0, y == 0.0, z == 0.0) {
         (false, true, true) => {
             let s = if x < 0.0 { -s } else { s };
-            axis_only(Mat3::from_cols(
-                Vec3::X,
-                Vec3::new(0.0, c, s),
-                Vec3::new(0.0, -s, c),
-            ))
+            axis_only(Mat3::from_cols(Vec3::X, Vec3::new(0.0, c, s), Vec3::new(0.0, -s, c)))
         }
         (true, false, true) => {
             let s = if y < 0.0 { -s } else { s };
-            axis_only(Mat3::from_cols(
-                Vec3::new(c, 0.0, -s),
-                Vec3::Y,
-                Vec3::new(s, 0.0, c),
-            ))
+            axis_only(Mat3::from_cols(Vec3::new(c, 0.0, -s), Vec3::Y, Vec3::new(s, 0.0, c)))
         }
         (true, true, false) => {
             let s = if z < 0.0 { -s } else { s };
-            axis_only(Mat3::from_cols(
-                Vec3::new(c, s, 0.0),
-                Vec3::new(-s, c, 0.0),
-                Vec3::Z,
-            ))
+            axis_only(Mat3::from_cols(Vec3::new(c, s, 0.0), Vec3::new(-s, c, 0.0), Vec3::Z))
         }
         _ => {
             let mag = (x * x + y * y + z * z).sqrt();
@@ -166,21 +152,9 @@ pub fn rotation(angle_degrees: f32, x: f32, y: f32, z: f32) -> Mat4 {
             let (x, y, z) = (x / mag, y / mag, z / mag);
             let one_c = 1.0 - c;
             axis_only(Mat3::from_cols(
-                Vec3::new(
-                    x * x * one_c + c,
-                    y * x * one_c + z * s,
-                    x * z * one_c - y * s,
-                ),
-                Vec3::new(
-                    x * y * one_c - z * s,
-                    y * y * one_c + c,
-                    y * z * one_c + x * s,
-                ),
-                Vec3::new(
-                    x * z * one_c + y * s,
-                    y * z * one_c - x * s,
-                    z * z * one_c + c,
-                ),
+                Vec3::new(x * x * one_c + c, y * x * one_c + z * s, x * z * one_c - y * s),
+                Vec3::new(x * y * one_c - z * s, y * y * one_c + c, y * z * one_c + x * s),
+                Vec3::new(x * z * one_c + y * s, y * z * one_c - x * s, z * z * one_c + c),
             ))
         }
     }
@@ -195,12 +169,7 @@ pub fn ortho(l: f32, r: f32, b: f32, t: f32, n: f32, f: f32) -> GlResult<Mat4> {
         Vec4::new(2.0 / (r - l), 0.0, 0.0, 0.0),
         Vec4::new(0.0, 2.0 / (t - b), 0.0, 0.0),
         Vec4::new(0.0, 0.0, -2.0 / (f - n), 0.0),
-        Vec4::new(
-            -(r + l) / (r - l),
-            -(t + b) / (t - b),
-            -(f + n) / (f - n),
-            1.0,
-        ),
+        Vec4::new(-(r + l) / (r - l), -(t + b) / (t - b), -(f + n) / (f - n), 1.0),
     ))
 }
 
@@ -212,12 +181,7 @@ pub fn frustum(l: f32, r: f32, b: f32, t: f32, n: f32, f: f32) -> GlResult<Mat4>
     Ok(Mat4::from_cols(
         Vec4::new(2.0 * n / (r - l), 0.0, 0.0, 0.0),
         Vec4::new(0.0, 2.0 * n / (t - b), 0.0, 0.0),
-        Vec4::new(
-            (r + l) / (r - l),
-            (t + b) / (t - b),
-            -(f + n) / (f - n),
-            -1.0,
-        ),
+        Vec4::new((r + l) / (r - l), (t + b) / (t - b), -(f + n) / (f - n), -1.0),
         Vec4::new(0.0, 0.0, -2.0 * f * n / (f - n), 0.0),
     ))
 }
@@ -259,18 +223,9 @@ mod tests {
 
     #[test]
     fn frustum_and_ortho_errors() {
-        assert_eq!(
-            frustum(-1.0, 1.0, -1.0, 1.0, 0.0, 10.0),
-            Err(GlError::InvalidValue)
-        );
-        assert_eq!(
-            frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 1.0),
-            Err(GlError::InvalidValue)
-        );
-        assert_eq!(
-            ortho(0.0, 0.0, -1.0, 1.0, -1.0, 1.0),
-            Err(GlError::InvalidValue)
-        );
+        assert_eq!(frustum(-1.0, 1.0, -1.0, 1.0, 0.0, 10.0), Err(GlError::InvalidValue));
+        assert_eq!(frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 1.0), Err(GlError::InvalidValue));
+        assert_eq!(ortho(0.0, 0.0, -1.0, 1.0, -1.0, 1.0), Err(GlError::InvalidValue));
         assert!(ortho(-1.0, 1.0, -1.0, 1.0, 1.0, -1.0).is_ok());
     }
 

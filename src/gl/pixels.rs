@@ -46,9 +46,9 @@ impl PixelStore {
             GL_PACK_SWAP_BYTES..=GL_PACK_ALIGNMENT | GL_PACK_SKIP_IMAGES | GL_PACK_IMAGE_HEIGHT => {
                 (&mut self.pack, GL_PACK_SWAP_BYTES)
             }
-            GL_UNPACK_SWAP_BYTES..=GL_UNPACK_ALIGNMENT
-            | GL_UNPACK_SKIP_IMAGES
-            | GL_UNPACK_IMAGE_HEIGHT => (&mut self.unpack, GL_UNPACK_SWAP_BYTES),
+            GL_UNPACK_SWAP_BYTES..=GL_UNPACK_ALIGNMENT | GL_UNPACK_SKIP_IMAGES | GL_UNPACK_IMAGE_HEIGHT => {
+                (&mut self.unpack, GL_UNPACK_SWAP_BYTES)
+            }
             _ => return Err(GlError::InvalidEnum),
         };
         let slot = if matches!(pname, GL_PACK_SKIP_IMAGES | GL_UNPACK_SKIP_IMAGES) {
@@ -144,13 +144,7 @@ pub struct Layout {
 }
 
 /// The memory layout of a transfer, per the storage modes.
-pub fn layout(
-    width: i32,
-    height: i32,
-    format: GLenum,
-    ty: GLenum,
-    modes: &PixelLayout,
-) -> GlResult<Layout> {
+pub fn layout(width: i32, height: i32, format: GLenum, ty: GLenum, modes: &PixelLayout) -> GlResult<Layout> {
     check_value(width >= 0 && height >= 0)?;
     let (comps, _) = components(format)?;
     let size = type_size(ty)?;
@@ -222,9 +216,7 @@ fn store(out: &mut [u8], at: usize, ty: GLenum, unit: f64, raw: Option<u32>, swa
             .map_or((unit * 2147483647.0).round() as i32, |r| r as i32)
             .to_ne_bytes()
             .to_vec(),
-        _ => (raw.map_or(unit as f32, |r| r as f32))
-            .to_ne_bytes()
-            .to_vec(),
+        _ => (raw.map_or(unit as f32, |r| r as f32)).to_ne_bytes().to_vec(),
     };
     let n = bytes.len();
     if at + n <= out.len() {
@@ -279,10 +271,7 @@ pub fn read(
                     Component::Stencil => (0.0, Some(u32::from(fb.stencil[idx]))),
                 };
                 // Exact byte values for the common case.
-                if ty == GL_UNSIGNED_BYTE
-                    && raw.is_none()
-                    && !matches!(c, Component::L | Component::Depth)
-                {
+                if ty == GL_UNSIGNED_BYTE && raw.is_none() && !matches!(c, Component::L | Component::Depth) {
                     let i = match c {
                         Component::R => 0,
                         Component::G => 1,
@@ -311,10 +300,7 @@ mod tests {
         let l = layout(3, 2, GL_RGB, GL_UNSIGNED_BYTE, &m).unwrap();
         assert_eq!((l.stride, l.total), (12, 12 + 9));
         let m1 = PixelLayout { alignment: 1, ..m };
-        assert_eq!(
-            layout(3, 2, GL_RGB, GL_UNSIGNED_BYTE, &m1).unwrap().stride,
-            9
-        );
+        assert_eq!(layout(3, 2, GL_RGB, GL_UNSIGNED_BYTE, &m1).unwrap().stride, 9);
         let skip = PixelLayout {
             skip_rows: 1,
             skip_pixels: 2,

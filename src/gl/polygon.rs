@@ -70,8 +70,16 @@ impl PolygonState {
     }
 }
 
-/// Non-antialiased sizes are rounded to integers, at least 1 (§3.3, §3.4.2).
-pub fn rasterized_size(v: f32, max: f32) -> u32 {
-    let r = v.clamp(1.0, max).round();
+/// The width of a non-antialiased line: rounded to the nearest integer,
+/// at least 1 (§3.4.2). Halves round up, as in llvmpipe.
+pub fn rasterized_line_width(v: f32) -> u32 {
+    let r = v.clamp(1.0, MAX_LINE_WIDTH).round();
+    if r.is_finite() { (r as u32).max(1) } else { 1 }
+}
+
+/// The size of a non-antialiased point: rounded to the nearest integer, at
+/// least 1 (§3.3). Halves round down, as in both Mesa drivers.
+pub fn rasterized_point_size(v: f32) -> u32 {
+    let r = (v.clamp(1.0, MAX_POINT_SIZE) - 0.5).ceil();
     if r.is_finite() { (r as u32).max(1) } else { 1 }
 }

@@ -73,7 +73,10 @@ pub const EXTENSIONS: &CStr = c"GLU_EXT_nurbs_tessellator GLU_EXT_object_space_t
 mod tests {
     #[test]
     fn known_and_unknown_codes() {
-        assert_eq!(super::error_string(0x0502).unwrap().to_str().unwrap(), "invalid operation");
+        assert_eq!(
+            super::error_string(0x0502).unwrap().to_str().unwrap(),
+            "invalid operation"
+        );
         assert_eq!(super::error_string(100902).unwrap().to_str().unwrap(), "out of memory");
         assert!(super::error_string(0x1234).is_none());
     }

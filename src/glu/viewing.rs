@@ -8,7 +8,11 @@ fn normalize(v: [f32; 3]) -> [f32; 3] {
 }
 
 fn cross(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 
 /// `gluLookAt`'s rotation (column-major, for glMultMatrixf), computed in
@@ -26,10 +30,22 @@ pub fn look_at_rotation(eye: [f64; 3], center: [f64; 3], up: [f64; 3]) -> [f32; 
     let up = cross(side, forward);
     // Rows: side, up, −forward.
     [
-        side[0], up[0], -forward[0], 0.0, //
-        side[1], up[1], -forward[1], 0.0, //
-        side[2], up[2], -forward[2], 0.0, //
-        0.0, 0.0, 0.0, 1.0,
+        side[0],
+        up[0],
+        -forward[0],
+        0.0, //
+        side[1],
+        up[1],
+        -forward[1],
+        0.0, //
+        side[2],
+        up[2],
+        -forward[2],
+        0.0, //
+        0.0,
+        0.0,
+        0.0,
+        1.0,
     ]
 }
 
@@ -59,7 +75,11 @@ pub fn pick(x: f64, y: f64, dx: f64, dy: f64, viewport: [i32; 4]) -> Option<([f3
         return None;
     }
     let v = viewport.map(f64::from);
-    let t = [((v[2] - 2.0 * (x - v[0])) / dx) as f32, ((v[3] - 2.0 * (y - v[1])) / dy) as f32, 0.0];
+    let t = [
+        ((v[2] - 2.0 * (x - v[0])) / dx) as f32,
+        ((v[3] - 2.0 * (y - v[1])) / dy) as f32,
+        0.0,
+    ];
     let s = [(v[2] / dx) as f32, (v[3] / dy) as f32, 1.0];
     Some((t, s))
 }

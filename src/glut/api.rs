@@ -27,11 +27,9 @@ impl ContextHandle {
 }
 
 type CreateContextAttribsFn = unsafe extern "C" fn(*const c_int, *mut c_void) -> *mut c_void;
-type CreateContextExtFn =
-    unsafe extern "C" fn(GLenum, GLint, GLint, GLint, *mut c_void) -> *mut c_void;
+type CreateContextExtFn = unsafe extern "C" fn(GLenum, GLint, GLint, GLint, *mut c_void) -> *mut c_void;
 type DestroyContextFn = unsafe extern "C" fn(*mut c_void);
-type MakeCurrentFn =
-    unsafe extern "C" fn(*mut c_void, *mut c_void, GLenum, GLsizei, GLsizei) -> GLboolean;
+type MakeCurrentFn = unsafe extern "C" fn(*mut c_void, *mut c_void, GLenum, GLsizei, GLsizei) -> GLboolean;
 type VoidFn = unsafe extern "C" fn();
 type ViewportFn = unsafe extern "C" fn(GLint, GLint, GLsizei, GLsizei);
 type GetStringFn = unsafe extern "C" fn(GLenum) -> *const GLubyte;
@@ -125,8 +123,7 @@ impl Api {
 
     /// Whether an OSMesa implementation was found at all.
     pub fn has_osmesa(&self) -> bool {
-        (self.create_context_attribs.is_some() || self.create_context_ext.is_some())
-            && self.make_current.is_some()
+        (self.create_context_attribs.is_some() || self.create_context_ext.is_some()) && self.make_current.is_some()
     }
 
     pub fn has_create_attribs(&self) -> bool {
@@ -150,13 +147,7 @@ impl Api {
     }
 
     /// `OSMesaCreateContextExt(format, depth, stencil, accum, NULL)`.
-    pub fn create_context_ext(
-        &self,
-        format: GLenum,
-        depth: i32,
-        stencil: i32,
-        accum: i32,
-    ) -> Option<ContextHandle> {
+    pub fn create_context_ext(&self, format: GLenum, depth: i32, stencil: i32, accum: i32) -> Option<ContextHandle> {
         let f = self.create_context_ext?;
         // SAFETY: plain integer arguments and a null share list.
         let ctx = unsafe { f(format, depth, stencil, accum, std::ptr::null_mut()) };
@@ -173,13 +164,7 @@ impl Api {
     /// `OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, w, h)`: binds the
     /// RGBA buffer. The caller keeps `buffer` alive (and unmoved) for as long
     /// as the context may draw into it.
-    pub fn make_current(
-        &self,
-        ctx: ContextHandle,
-        buffer: &mut [u8],
-        width: i32,
-        height: i32,
-    ) -> bool {
+    pub fn make_current(&self, ctx: ContextHandle, buffer: &mut [u8], width: i32, height: i32) -> bool {
         let Some(f) = self.make_current else {
             return false;
         };

@@ -169,10 +169,7 @@ impl Default for Config {
 fn flag(name: &str) -> bool {
     std::env::var(name).is_ok_and(|v| {
         let v = v.trim();
-        !v.is_empty()
-            && v != "0"
-            && !v.eq_ignore_ascii_case("false")
-            && !v.eq_ignore_ascii_case("no")
+        !v.is_empty() && v != "0" && !v.eq_ignore_ascii_case("false") && !v.eq_ignore_ascii_case("no")
     })
 }
 
@@ -180,25 +177,21 @@ impl Config {
     /// Reads the variables; a malformed one is an error (the caller exits
     /// with status 2).
     pub fn from_env() -> Result<Config, String> {
-        let output = std::env::var("SOFTGL_OUTPUT")
-            .ok()
-            .filter(|s| !s.is_empty());
+        let output = std::env::var("SOFTGL_OUTPUT").ok().filter(|s| !s.is_empty());
         let frames = match std::env::var("SOFTGL_FRAMES") {
             Ok(s) => FrameSelection::parse(&s)?,
             Err(_) => FrameSelection::Last,
         };
         let size = match std::env::var("SOFTGL_SIZE") {
-            Ok(s) if !s.trim().is_empty() => Some(
-                parse_size(&s)
-                    .ok_or_else(|| format!("SOFTGL_SIZE: `{s}` is not WxH (like 640x480)"))?,
-            ),
+            Ok(s) if !s.trim().is_empty() => {
+                Some(parse_size(&s).ok_or_else(|| format!("SOFTGL_SIZE: `{s}` is not WxH (like 640x480)"))?)
+            }
             _ => None,
         };
         let events = match std::env::var("SOFTGL_EVENTS") {
             Ok(s) => match s.trim().strip_prefix('@') {
-                Some(path) => std::fs::read_to_string(path).map_err(|e| {
-                    format!("SOFTGL_EVENTS: cannot read the script file {path}: {e}")
-                })?,
+                Some(path) => std::fs::read_to_string(path)
+                    .map_err(|e| format!("SOFTGL_EVENTS: cannot read the script file {path}: {e}"))?,
                 None => s,
             },
             Err(_) => String::new(),
@@ -221,10 +214,7 @@ mod tests {
     #[test]
     fn frame_selections() {
         assert_eq!(FrameSelection::parse("").unwrap(), FrameSelection::Last);
-        assert_eq!(
-            FrameSelection::parse("first").unwrap(),
-            FrameSelection::First
-        );
+        assert_eq!(FrameSelection::parse("first").unwrap(), FrameSelection::First);
         let list = FrameSelection::parse("1,3,5-7").unwrap();
         let picked: Vec<u32> = (1..10).filter(|&n| list.selects(n)).collect();
         assert_eq!(picked, vec![1, 3, 5, 6, 7]);

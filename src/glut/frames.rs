@@ -55,21 +55,11 @@ fn recorder() -> std::sync::MutexGuard<'static, Recorder> {
 }
 
 /// Sets where and which frames go; called by glutInit.
-pub fn configure(
-    selection: FrameSelection,
-    output: Option<String>,
-    program: &str,
-    alpha: bool,
-    verbose: bool,
-) {
+pub fn configure(selection: FrameSelection, output: Option<String>, program: &str, alpha: bool, verbose: bool) {
     let mut r = recorder();
     r.selection = selection;
     r.pattern = output.unwrap_or_else(|| {
-        let base = program
-            .rsplit('/')
-            .next()
-            .filter(|b| !b.is_empty())
-            .unwrap_or("softgl");
+        let base = program.rsplit('/').next().filter(|b| !b.is_empty()).unwrap_or("softgl");
         format!("{base}.png")
     });
     r.alpha = alpha;
@@ -227,9 +217,6 @@ mod tests {
             rgba: vec![255, 0, 0, 10, 0, 255, 0, 20],
         };
         assert_eq!(top_down_pixels(&frame, false), vec![0, 255, 0, 255, 0, 0]);
-        assert_eq!(
-            top_down_pixels(&frame, true),
-            vec![0, 255, 0, 20, 255, 0, 0, 10]
-        );
+        assert_eq!(top_down_pixels(&frame, true), vec![0, 255, 0, 20, 255, 0, 0, 10]);
     }
 }

@@ -44,10 +44,7 @@ pub fn parse_args(args: &[String]) -> Result<InitOptions, String> {
             "-direct" | "-indirect" => {
                 let direct = args[i] == "-direct";
                 if o.direct == Some(!direct) {
-                    return Err(
-                        "parameters ambiguity, -direct and -indirect cannot be both specified"
-                            .into(),
-                    );
+                    return Err("parameters ambiguity, -direct and -indirect cannot be both specified".into());
                 }
                 o.direct = Some(direct);
             }
@@ -129,9 +126,9 @@ pub fn parse_display_string(text: &str) -> (u32, Vec<String>) {
         let bit = match name {
             "alpha" => g::GLUT_ALPHA,
             "acc" | "acca" => g::GLUT_ACCUM | if name == "acca" { g::GLUT_ALPHA } else { 0 },
-            "blue" | "green" | "red" | "rgb" | "rgba" | "buffer" | "conformant" | "slow"
-            | "win32pfd" | "xvisual" | "xstaticgray" | "xgrayscale" | "xstaticcolor"
-            | "xpseudocolor" | "xtruecolor" | "xdirectcolor" | "num" => g::GLUT_RGBA,
+            "blue" | "green" | "red" | "rgb" | "rgba" | "buffer" | "conformant" | "slow" | "win32pfd" | "xvisual"
+            | "xstaticgray" | "xgrayscale" | "xstaticcolor" | "xpseudocolor" | "xtruecolor" | "xdirectcolor"
+            | "num" => g::GLUT_RGBA,
             "depth" => g::GLUT_DEPTH,
             "double" => g::GLUT_DOUBLE,
             "single" => g::GLUT_SINGLE,
@@ -232,12 +229,8 @@ mod tests {
 
     #[test]
     fn display_strings() {
-        let (mode, unknown) =
-            parse_display_string("rgba double depth>=16 stencil~8 samples=0 wobbly");
-        assert_eq!(
-            mode,
-            (g::GLUT_DOUBLE | g::GLUT_DEPTH | g::GLUT_STENCIL) as u32
-        );
+        let (mode, unknown) = parse_display_string("rgba double depth>=16 stencil~8 samples=0 wobbly");
+        assert_eq!(mode, (g::GLUT_DOUBLE | g::GLUT_DEPTH | g::GLUT_STENCIL) as u32);
         assert_eq!(unknown, vec!["wobbly".to_string()]);
     }
 }

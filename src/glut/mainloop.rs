@@ -32,9 +32,7 @@ pub fn main_loop() -> GlutResult<()> {
     with(|g| -> GlutResult<()> {
         g.require_init("glutMainLoop")?;
         if g.windows.is_empty() {
-            return Err(GlutError::new(
-                "ERROR:  glutMainLoop called with no windows created.",
-            ));
+            return Err(GlutError::new("ERROR:  glutMainLoop called with no windows created."));
         }
         g.session.running = true;
         g.session.stop = false;
@@ -85,11 +83,7 @@ fn next_event(g: &mut Glut) -> Next {
         return Next::IdleTick;
     }
     let Some(step) = g.script.pop_front() else {
-        return if g.windows.is_empty() {
-            Next::Nothing
-        } else {
-            Next::End
-        };
+        return if g.windows.is_empty() { Next::Nothing } else { Next::End };
     };
     if let Event::Drag {
         button,
@@ -182,32 +176,24 @@ fn run_event(step: &Step) -> GlutResult<()> {
         &Event::Key { key, phase } => {
             if phase != Phase::Up {
                 input_call(win, |g, w| {
-                    w.callbacks
-                        .keyboard
-                        .map(|f| Call::Key(f, key, g.input.x, g.input.y))
+                    w.callbacks.keyboard.map(|f| Call::Key(f, key, g.input.x, g.input.y))
                 })?;
             }
             if phase != Phase::Down {
                 input_call(win, |g, w| {
-                    w.callbacks
-                        .keyboard_up
-                        .map(|f| Call::Key(f, key, g.input.x, g.input.y))
+                    w.callbacks.keyboard_up.map(|f| Call::Key(f, key, g.input.x, g.input.y))
                 })?;
             }
         }
         &Event::Special { key, phase } => {
             if phase != Phase::Up {
                 input_call(win, |g, w| {
-                    w.callbacks
-                        .special
-                        .map(|f| Call::Int3(f, key, g.input.x, g.input.y))
+                    w.callbacks.special.map(|f| Call::Int3(f, key, g.input.x, g.input.y))
                 })?;
             }
             if phase != Phase::Down {
                 input_call(win, |g, w| {
-                    w.callbacks
-                        .special_up
-                        .map(|f| Call::Int3(f, key, g.input.x, g.input.y))
+                    w.callbacks.special_up.map(|f| Call::Int3(f, key, g.input.x, g.input.y))
                 })?;
             }
         }
@@ -270,9 +256,7 @@ fn run_event(step: &Step) -> GlutResult<()> {
                     g.input.x = x;
                     g.input.y = y;
                 }
-                g.windows
-                    .get(&win)
-                    .is_some_and(|w| w.callbacks.mouse_wheel.is_some())
+                g.windows.get(&win).is_some_and(|w| w.callbacks.mouse_wheel.is_some())
             });
             if has_wheel {
                 input_call(win, |g, w| {
@@ -294,11 +278,7 @@ fn run_event(step: &Step) -> GlutResult<()> {
             }
         }
         &Event::Entry(entered) => {
-            let state = if entered {
-                g::GLUT_ENTERED
-            } else {
-                g::GLUT_LEFT
-            };
+            let state = if entered { g::GLUT_ENTERED } else { g::GLUT_LEFT };
             plain_call(win, |_, w| w.callbacks.entry.map(|f| Call::Int(f, state)))?;
         }
         &Event::Reshape { width, height } => with(|g| {
@@ -321,9 +301,8 @@ fn run_event(step: &Step) -> GlutResult<()> {
         }),
         Event::Menu { button, path } => {
             let (menu, value) = with(|g| {
-                let root = menu_on_button(g, win, *button).ok_or_else(|| {
-                    format!("window {win} has no menu attached to mouse button {button}")
-                })?;
+                let root = menu_on_button(g, win, *button)
+                    .ok_or_else(|| format!("window {win} has no menu attached to mouse button {button}"))?;
                 g.menus.resolve(root, path)
             })
             .map_err(|e| script_error(step, e))?;
@@ -398,27 +377,18 @@ fn menu_in_use(win: i32, in_use: bool) -> GlutResult<()> {
 
 /// Runs a callback of window `win` (if it still exists and has one) with
 /// the window current.
-fn plain_call(
-    win: i32,
-    pick: impl FnOnce(&Glut, &super::window::Window) -> Option<Call>,
-) -> GlutResult<bool> {
+fn plain_call(win: i32, pick: impl FnOnce(&Glut, &super::window::Window) -> Option<Call>) -> GlutResult<bool> {
     callback(win, false, false, pick)
 }
 
 /// Like [`plain_call`], for callbacks that may draw (motion): drawing there
 /// into a single-buffered window is a frame.
-fn drawing_call(
-    win: i32,
-    pick: impl FnOnce(&Glut, &super::window::Window) -> Option<Call>,
-) -> GlutResult<bool> {
+fn drawing_call(win: i32, pick: impl FnOnce(&Glut, &super::window::Window) -> Option<Call>) -> GlutResult<bool> {
     callback(win, false, true, pick)
 }
 
 /// Like [`plain_call`], for keyboard/mouse callbacks: glutGetModifiers works inside.
-fn input_call(
-    win: i32,
-    pick: impl FnOnce(&Glut, &super::window::Window) -> Option<Call>,
-) -> GlutResult<bool> {
+fn input_call(win: i32, pick: impl FnOnce(&Glut, &super::window::Window) -> Option<Call>) -> GlutResult<bool> {
     callback(win, true, true, pick)
 }
 
@@ -588,9 +558,7 @@ fn reshape(id: i32) -> GlutResult<()> {
     let Some((width, height)) = size else {
         return Ok(());
     };
-    let called = plain_call(id, |_, w| {
-        w.callbacks.reshape.map(|f| Call::Int2(f, width, height))
-    })?;
+    let called = plain_call(id, |_, w| w.callbacks.reshape.map(|f| Call::Int2(f, width, height)))?;
     if !called {
         // freeglut's default reshape.
         with(|g| {
@@ -629,22 +597,10 @@ fn map_window(id: i32) -> GlutResult<()> {
 }
 
 fn visibility(id: i32, shown: bool) -> GlutResult<()> {
-    let status = if shown {
-        g::GLUT_FULLY_RETAINED
-    } else {
-        g::GLUT_HIDDEN
-    };
-    let visible = if shown {
-        g::GLUT_VISIBLE
-    } else {
-        g::GLUT_NOT_VISIBLE
-    };
-    plain_call(id, |_, w| {
-        w.callbacks.window_status.map(|f| Call::Int(f, status))
-    })?;
-    plain_call(id, |_, w| {
-        w.callbacks.visibility.map(|f| Call::Int(f, visible))
-    })?;
+    let status = if shown { g::GLUT_FULLY_RETAINED } else { g::GLUT_HIDDEN };
+    let visible = if shown { g::GLUT_VISIBLE } else { g::GLUT_NOT_VISIBLE };
+    plain_call(id, |_, w| w.callbacks.window_status.map(|f| Call::Int(f, status)))?;
+    plain_call(id, |_, w| w.callbacks.visibility.map(|f| Call::Int(f, visible)))?;
     Ok(())
 }
 
@@ -673,11 +629,10 @@ fn display(id: i32) -> GlutResult<()> {
             return Ok(None);
         }
         w.needs_redisplay = false;
-        let f = w.callbacks.display.ok_or_else(|| {
-            GlutError::new(format!(
-                "ERROR:  No display callback registered for window {id}"
-            ))
-        })?;
+        let f = w
+            .callbacks
+            .display
+            .ok_or_else(|| GlutError::new(format!("ERROR:  No display callback registered for window {id}")))?;
         g.set_current(id);
         g.in_display += 1;
         Ok(Some(Call::Void(f)))
@@ -737,12 +692,7 @@ fn end_of_script() -> GlutResult<()> {
 
 /// Destroys every window (with their close callbacks) and resets GLUT.
 fn deinitialize() {
-    while let Some(id) = with(|g| {
-        g.windows
-            .values()
-            .find(|w| w.parent.is_none())
-            .map(|w| w.id)
-    }) {
+    while let Some(id) = with(|g| g.windows.values().find(|w| w.parent.is_none()).map(|w| w.id)) {
         destroy_window(id);
     }
     with(|g| g.deinitialize());

@@ -92,30 +92,19 @@ impl Menus {
                         menu.entries.len()
                     )
                 })?,
-                MenuStep::Label(label) => menu
-                    .entries
-                    .iter()
-                    .find(|e| e.label == *label)
-                    .ok_or_else(|| {
-                        let labels: Vec<String> = menu
-                            .entries
-                            .iter()
-                            .map(|e| format!("\"{}\"", e.label))
-                            .collect();
-                        format!(
-                            "menu {menu_id} has no entry \"{label}\" (its entries: {})",
-                            labels.join(", ")
-                        )
-                    })?,
+                MenuStep::Label(label) => menu.entries.iter().find(|e| e.label == *label).ok_or_else(|| {
+                    let labels: Vec<String> = menu.entries.iter().map(|e| format!("\"{}\"", e.label)).collect();
+                    format!(
+                        "menu {menu_id} has no entry \"{label}\" (its entries: {})",
+                        labels.join(", ")
+                    )
+                })?,
             };
             let last = depth + 1 == path.len();
             match (&entry.kind, last) {
                 (EntryKind::Value(v), true) => return Ok((menu_id, *v)),
                 (EntryKind::Value(_), false) => {
-                    return Err(format!(
-                        "entry \"{}\" of menu {menu_id} is not a submenu",
-                        entry.label
-                    ));
+                    return Err(format!("entry \"{}\" of menu {menu_id} is not a submenu", entry.label));
                 }
                 (EntryKind::SubMenu(sub), false) => menu_id = *sub,
                 (EntryKind::SubMenu(_), true) => {
@@ -165,15 +154,8 @@ mod tests {
             m.resolve(main, &[label("Colours"), MenuStep::Index(2)]),
             Ok((colours, 11))
         );
-        assert_eq!(
-            m.resolve(main, &[MenuStep::Index(1), label("Red")]),
-            Ok((colours, 10))
-        );
-        assert!(
-            m.resolve(main, &[MenuStep::Index(1)])
-                .unwrap_err()
-                .contains("submenu")
-        );
+        assert_eq!(m.resolve(main, &[MenuStep::Index(1), label("Red")]), Ok((colours, 10)));
+        assert!(m.resolve(main, &[MenuStep::Index(1)]).unwrap_err().contains("submenu"));
         assert!(
             m.resolve(main, &[label("Blue")])
                 .unwrap_err()

@@ -70,12 +70,7 @@ pub fn with<R>(f: impl FnOnce(&mut Glut) -> R) -> R {
     let (result, warnings, handler, program) = {
         let mut g = lock();
         let result = f(&mut g);
-        (
-            result,
-            std::mem::take(&mut g.warnings),
-            g.warning_fn,
-            g.program.clone(),
-        )
+        (result, std::mem::take(&mut g.warnings), g.warning_fn, g.program.clone())
     };
     for w in warnings {
         if let Some(h) = handler

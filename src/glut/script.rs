@@ -264,9 +264,7 @@ fn parse_token(token: &str) -> Result<Vec<Event>, String> {
             let args = need("a button and two positions, like drag:left:10,20:50,60")?;
             let parts: Vec<&str> = args.split(':').collect();
             if parts.len() != 3 && parts.len() != 4 {
-                return Err(
-                    "expected drag:BUTTON:X1,Y1:X2,Y2 or drag:BUTTON:X1,Y1:X2,Y2:STEPS".into(),
-                );
+                return Err("expected drag:BUTTON:X1,Y1:X2,Y2 or drag:BUTTON:X1,Y1:X2,Y2:STEPS".into());
             }
             let steps = match parts.get(3) {
                 Some(s) => count(s, "the number of moves")?,
@@ -295,9 +293,8 @@ fn parse_token(token: &str) -> Result<Vec<Event>, String> {
         "enter" => none(Event::Entry(true)),
         "leave" => none(Event::Entry(false)),
         "reshape" => {
-            let (width, height) =
-                crate::glut::config::parse_size(need("a size, like reshape:640x480")?)
-                    .ok_or("expected a size WxH, like reshape:640x480")?;
+            let (width, height) = crate::glut::config::parse_size(need("a size, like reshape:640x480")?)
+                .ok_or("expected a size WxH, like reshape:640x480")?;
             Ok(vec![Event::Reshape { width, height }])
         }
         "idle" => Ok(vec![Event::Idle(match args {
@@ -357,9 +354,7 @@ fn parse_token(token: &str) -> Result<Vec<Event>, String> {
 fn count(text: &str, what: &str) -> Result<u32, String> {
     match text.trim().parse::<u32>() {
         Ok(n) if n <= 1_000_000 => Ok(n),
-        _ => Err(format!(
-            "`{text}` is not a valid count for {what} (0 to 1000000)"
-        )),
+        _ => Err(format!("`{text}` is not a valid count for {what} (0 to 1000000)")),
     }
 }
 
@@ -378,9 +373,7 @@ fn duration(text: &str) -> Result<u32, String> {
         .ok()
         .and_then(|n| n.checked_mul(scale))
         .filter(|&ms| ms <= 86_400_000)
-        .ok_or_else(|| {
-            format!("`{text}` is not a time (milliseconds like 500, or 500ms, 2s; at most a day)")
-        })
+        .ok_or_else(|| format!("`{text}` is not a time (milliseconds like 500, or 500ms, 2s; at most a day)"))
 }
 
 fn point(text: &str) -> Result<(i32, i32), String> {
@@ -507,9 +500,7 @@ fn modifiers(text: &str) -> Result<i32, String> {
             "alt" => g::GLUT_ACTIVE_ALT,
             "super" => g::GLUT_ACTIVE_SUPER,
             _ => {
-                return Err(format!(
-                    "`{part}` is not a modifier (shift, ctrl, alt, super or none)"
-                ));
+                return Err(format!("`{part}` is not a modifier (shift, ctrl, alt, super or none)"));
             }
         };
     }
@@ -565,9 +556,7 @@ mod tests {
     #[test]
     fn keys_and_special_keys() {
         assert_eq!(
-            events(
-                "key:a key:: key:ESC keydown:#65 keyup:0x42 special:UP specialup:F12 special:PAGE_DOWN"
-            ),
+            events("key:a key:: key:ESC keydown:#65 keyup:0x42 special:UP specialup:F12 special:PAGE_DOWN"),
             vec![
                 Event::Key {
                     key: b'a',
@@ -720,10 +709,7 @@ mod tests {
     #[test]
     fn token_numbers_follow_the_text() {
         let steps = parse("keys:ab special:UP").unwrap();
-        assert_eq!(
-            steps.iter().map(|s| s.number).collect::<Vec<_>>(),
-            vec![1, 1, 2]
-        );
+        assert_eq!(steps.iter().map(|s| s.number).collect::<Vec<_>>(), vec![1, 1, 2]);
         assert_eq!(steps[2].token, "special:UP");
     }
 }

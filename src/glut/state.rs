@@ -185,11 +185,7 @@ impl Glut {
     }
 
     /// Changes a callback of the current window.
-    pub fn set_callback(
-        &mut self,
-        function: &str,
-        set: impl FnOnce(&mut WindowCallbacks),
-    ) -> GlutResult<()> {
+    pub fn set_callback(&mut self, function: &str, set: impl FnOnce(&mut WindowCallbacks)) -> GlutResult<()> {
         if let Some(cb) = self.callbacks_mut(function)? {
             set(cb);
         }
@@ -216,9 +212,7 @@ impl Glut {
     /// glutInit: returns the argv indices the program keeps.
     pub fn glut_init(&mut self, args: &[String]) -> GlutResult<Vec<usize>> {
         if self.initialized {
-            return Err(GlutError::new(
-                "ERROR:  illegal glutInit() reinitialization attempt",
-            ));
+            return Err(GlutError::new("ERROR:  illegal glutInit() reinitialization attempt"));
         }
         let program = args
             .first()
@@ -227,8 +221,8 @@ impl Glut {
             .unwrap_or_default();
         let options = init::parse_args(args).map_err(GlutError::new)?;
         let config = Config::from_env().map_err(GlutError::usage)?;
-        let script = super::script::parse(&config.events)
-            .map_err(|e| GlutError::usage(format!("SOFTGL_EVENTS: {e}")))?;
+        let script =
+            super::script::parse(&config.events).map_err(|e| GlutError::usage(format!("SOFTGL_EVENTS: {e}")))?;
 
         // Keep what glutInitWindow*/glutInitDisplayMode set before glutInit.
         let init = self.init;
@@ -266,9 +260,7 @@ impl Glut {
                         self.init.position = p;
                     }
                 }
-                None => self.warn(format!(
-                    "-geometry: `{spec}` is not a geometry like 640x480+0+0"
-                )),
+                None => self.warn(format!("-geometry: `{spec}` is not a geometry like 640x480+0+0")),
             }
         }
         frames::configure(
@@ -300,9 +292,7 @@ impl Glut {
     pub fn init_display_string(&mut self, text: &str) {
         let (mode, unknown) = init::parse_display_string(text);
         for word in unknown {
-            self.warn(format!(
-                "WARNING - Display string token not recognized:  {word}"
-            ));
+            self.warn(format!("WARNING - Display string token not recognized:  {word}"));
         }
         self.init.mode = mode;
     }
@@ -388,19 +378,10 @@ impl Glut {
         self.open_window("glutCreateWindow", title, None, (x, y, w, h))
     }
 
-    pub fn create_sub_window(
-        &mut self,
-        parent: i32,
-        x: i32,
-        y: i32,
-        w: i32,
-        h: i32,
-    ) -> GlutResult<i32> {
+    pub fn create_sub_window(&mut self, parent: i32, x: i32, y: i32, w: i32, h: i32) -> GlutResult<i32> {
         self.require_init("glutCreateSubWindow")?;
         let Some(p) = self.windows.get(&parent) else {
-            self.warn(format!(
-                "glutCreateSubWindow(): parent window ID {parent} not found"
-            ));
+            self.warn(format!("glutCreateSubWindow(): parent window ID {parent} not found"));
             return Ok(0);
         };
         // Negative values count from the parent's right/bottom edge, as in freeglut.
@@ -450,10 +431,7 @@ impl Glut {
 
     pub fn get_window(&self) -> GlutResult<i32> {
         self.require_init("glutGetWindow")?;
-        Ok(self
-            .current
-            .filter(|id| self.windows.contains_key(id))
-            .unwrap_or(0))
+        Ok(self.current.filter(|id| self.windows.contains_key(id)).unwrap_or(0))
     }
 
     pub fn set_title(&mut self, function: &str, title: &str, icon: bool) -> GlutResult<()> {
@@ -486,9 +464,7 @@ impl Glut {
         let w = self.window_mut(function)?;
         if w.parent.is_some() {
             let id = w.id;
-            self.warn(format!(
-                "{function} called on a subwindow (window {id}), ignoring"
-            ));
+            self.warn(format!("{function} called on a subwindow (window {id}), ignoring"));
             return Ok(());
         }
         let enter = match mode {
@@ -658,10 +634,7 @@ impl Glut {
             g::GLUT_ALLOW_NEGATIVE_WINDOW_POSITION => o.allow_negative_position,
             g::GLUT_AUX => o.aux,
             g::GLUT_MULTISAMPLE => o.samples,
-            g::GLUT_MENU_NUM_ITEMS => self
-                .menus
-                .current_mut()
-                .map_or(0, |m| m.entries.len() as i32),
+            g::GLUT_MENU_NUM_ITEMS => self.menus.current_mut().map_or(0, |m| m.entries.len() as i32),
             g::GLUT_WINDOW_BORDER_WIDTH | g::GLUT_WINDOW_HEADER_HEIGHT => 0,
             _ => return self.get_window_value(what),
         };
@@ -697,12 +670,7 @@ impl Glut {
             g::GLUT_WINDOW_SRGB => 0,
             g::GLUT_FULL_SCREEN => w.fullscreen as i32,
             g::GLUT_WINDOW_BUFFER_SIZE => {
-                let bits = [
-                    gl::GL_RED_BITS,
-                    gl::GL_GREEN_BITS,
-                    gl::GL_BLUE_BITS,
-                    gl::GL_ALPHA_BITS,
-                ];
+                let bits = [gl::GL_RED_BITS, gl::GL_GREEN_BITS, gl::GL_BLUE_BITS, gl::GL_ALPHA_BITS];
                 let asked = 32;
                 let mut sum = 0;
                 for b in bits {
@@ -715,34 +683,26 @@ impl Glut {
             }
             _ => {
                 let (pname, asked) = match what {
-                    g::GLUT_WINDOW_STENCIL_SIZE => (
-                        gl::GL_STENCIL_BITS,
-                        if mode & g::GLUT_STENCIL != 0 { 8 } else { 0 },
-                    ),
-                    g::GLUT_WINDOW_DEPTH_SIZE => (
-                        gl::GL_DEPTH_BITS,
-                        if mode & g::GLUT_DEPTH != 0 { 24 } else { 0 },
-                    ),
+                    g::GLUT_WINDOW_STENCIL_SIZE => {
+                        (gl::GL_STENCIL_BITS, if mode & g::GLUT_STENCIL != 0 { 8 } else { 0 })
+                    }
+                    g::GLUT_WINDOW_DEPTH_SIZE => (gl::GL_DEPTH_BITS, if mode & g::GLUT_DEPTH != 0 { 24 } else { 0 }),
                     g::GLUT_WINDOW_RED_SIZE => (gl::GL_RED_BITS, 8),
                     g::GLUT_WINDOW_GREEN_SIZE => (gl::GL_GREEN_BITS, 8),
                     g::GLUT_WINDOW_BLUE_SIZE => (gl::GL_BLUE_BITS, 8),
                     g::GLUT_WINDOW_ALPHA_SIZE => (gl::GL_ALPHA_BITS, 8),
-                    g::GLUT_WINDOW_ACCUM_RED_SIZE => (
-                        gl::GL_ACCUM_RED_BITS,
-                        if mode & g::GLUT_ACCUM != 0 { 16 } else { 0 },
-                    ),
-                    g::GLUT_WINDOW_ACCUM_GREEN_SIZE => (
-                        gl::GL_ACCUM_GREEN_BITS,
-                        if mode & g::GLUT_ACCUM != 0 { 16 } else { 0 },
-                    ),
-                    g::GLUT_WINDOW_ACCUM_BLUE_SIZE => (
-                        gl::GL_ACCUM_BLUE_BITS,
-                        if mode & g::GLUT_ACCUM != 0 { 16 } else { 0 },
-                    ),
-                    g::GLUT_WINDOW_ACCUM_ALPHA_SIZE => (
-                        gl::GL_ACCUM_ALPHA_BITS,
-                        if mode & g::GLUT_ACCUM != 0 { 16 } else { 0 },
-                    ),
+                    g::GLUT_WINDOW_ACCUM_RED_SIZE => {
+                        (gl::GL_ACCUM_RED_BITS, if mode & g::GLUT_ACCUM != 0 { 16 } else { 0 })
+                    }
+                    g::GLUT_WINDOW_ACCUM_GREEN_SIZE => {
+                        (gl::GL_ACCUM_GREEN_BITS, if mode & g::GLUT_ACCUM != 0 { 16 } else { 0 })
+                    }
+                    g::GLUT_WINDOW_ACCUM_BLUE_SIZE => {
+                        (gl::GL_ACCUM_BLUE_BITS, if mode & g::GLUT_ACCUM != 0 { 16 } else { 0 })
+                    }
+                    g::GLUT_WINDOW_ACCUM_ALPHA_SIZE => {
+                        (gl::GL_ACCUM_ALPHA_BITS, if mode & g::GLUT_ACCUM != 0 { 16 } else { 0 })
+                    }
                     _ => {
                         self.warn(format!("glutGet(): missing enum handle {what}"));
                         return Ok(-1);
@@ -816,9 +776,7 @@ impl Glut {
             g::GLUT_SKIP_STALE_MOTION_EVENTS => o.skip_stale_motion = (value != 0) as i32,
             g::GLUT_GEOMETRY_VISUALIZE_NORMALS => o.visualize_normals = (value != 0) as i32,
             g::GLUT_STROKE_FONT_DRAW_JOIN_DOTS => o.stroke_join_dots = (value != 0) as i32,
-            g::GLUT_ALLOW_NEGATIVE_WINDOW_POSITION => {
-                o.allow_negative_position = (value != 0) as i32
-            }
+            g::GLUT_ALLOW_NEGATIVE_WINDOW_POSITION => o.allow_negative_position = (value != 0) as i32,
             _ => self.warn(format!("glutSetOption(): missing enum handle {what}")),
         }
         Ok(())
@@ -895,12 +853,7 @@ impl Glut {
         Ok(())
     }
 
-    pub fn add_menu_entry(
-        &mut self,
-        function: &str,
-        label: &str,
-        kind: EntryKind,
-    ) -> GlutResult<()> {
+    pub fn add_menu_entry(&mut self, function: &str, label: &str, kind: EntryKind) -> GlutResult<()> {
         self.require_init(function)?;
         if let EntryKind::SubMenu(sub) = kind
             && !self.menus.exists(sub)
@@ -917,13 +870,7 @@ impl Glut {
         Ok(())
     }
 
-    pub fn change_menu_item(
-        &mut self,
-        function: &str,
-        item: i32,
-        label: &str,
-        kind: EntryKind,
-    ) -> GlutResult<()> {
+    pub fn change_menu_item(&mut self, function: &str, item: i32, label: &str, kind: EntryKind) -> GlutResult<()> {
         self.require_init(function)?;
         if let EntryKind::SubMenu(sub) = kind
             && !self.menus.exists(sub)
@@ -945,9 +892,7 @@ impl Glut {
                 }
                 None => {
                     let n = m.entries.len();
-                    self.warn(format!(
-                        "{function}(): item {item} not found (the menu has {n} items)"
-                    ));
+                    self.warn(format!("{function}(): item {item} not found (the menu has {n} items)"));
                 }
             }
         }
@@ -977,20 +922,13 @@ impl Glut {
     }
 
     pub fn attach_menu(&mut self, button: i32, attach: bool) -> GlutResult<()> {
-        let function = if attach {
-            "glutAttachMenu"
-        } else {
-            "glutDetachMenu"
-        };
+        let function = if attach { "glutAttachMenu" } else { "glutDetachMenu" };
         self.require_init(function)?;
         let menu = self.menus.current;
         let Some(w) = self.current.and_then(|id| self.windows.get_mut(&id)) else {
             return Ok(());
         };
-        let Some(slot) = usize::try_from(button)
-            .ok()
-            .and_then(|b| w.menus.get_mut(b))
-        else {
+        let Some(slot) = usize::try_from(button).ok().and_then(|b| w.menus.get_mut(b)) else {
             return Ok(());
         };
         if attach {

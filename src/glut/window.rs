@@ -63,18 +63,14 @@ pub struct Surface {
 impl Surface {
     /// Creates the context for `mode` (GLUT_DOUBLE, GLUT_DEPTH, ...), trying
     /// the most specific request first.
-    pub fn create(
-        api: &Api,
-        mode: u32,
-        width: i32,
-        height: i32,
-        request: ContextRequest,
-    ) -> Result<Surface, String> {
+    pub fn create(api: &Api, mode: u32, width: i32, height: i32, request: ContextRequest) -> Result<Surface, String> {
         if !api.has_osmesa() {
-            return Err("no OSMesa implementation found (OSMesaCreateContextAttribs/OSMesaCreateContextExt \
+            return Err(
+                "no OSMesa implementation found (OSMesaCreateContextAttribs/OSMesaCreateContextExt \
                         and OSMesaMakeCurrent): glutCreateWindow needs softgl's OSMesa, or Mesa's libOSMesa \
                         preloaded"
-                .into());
+                    .into(),
+            );
         }
         let mode = mode as c_int;
         let depth = if mode & g::GLUT_DEPTH != 0 { 24 } else { 0 };
@@ -113,11 +109,7 @@ impl Surface {
                     OSMESA_ACCUM_BITS,
                     accum,
                     OSMESA_PROFILE,
-                    if versioned {
-                        profile
-                    } else {
-                        OSMESA_COMPAT_PROFILE
-                    },
+                    if versioned { profile } else { OSMESA_COMPAT_PROFILE },
                 ];
                 if versioned && request.major > 0 {
                     attribs.extend([
@@ -156,9 +148,7 @@ impl Surface {
         };
         if !surface.resize(api, width, height) {
             api.destroy_context(ctx);
-            return Err(format!(
-                "OSMesaMakeCurrent failed for a {width}x{height} window"
-            ));
+            return Err(format!("OSMesaMakeCurrent failed for a {width}x{height} window"));
         }
         Ok(surface)
     }

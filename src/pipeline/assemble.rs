@@ -47,10 +47,7 @@ impl Mode {
     }
 
     pub fn is_polygon(self) -> bool {
-        !matches!(
-            self,
-            Mode::Points | Mode::Lines | Mode::LineLoop | Mode::LineStrip
-        )
+        !matches!(self, Mode::Points | Mode::Lines | Mode::LineLoop | Mode::LineStrip)
     }
 }
 
@@ -140,9 +137,7 @@ impl Assembler {
                 v: [p0, v],
                 flat: (&v).into(),
             }),
-            Mode::Triangles if i % 3 == 2 => {
-                emit(triangle([p1, p0, v], &v, [p1.edge, p0.edge, v.edge]))
-            }
+            Mode::Triangles if i % 3 == 2 => emit(triangle([p1, p0, v], &v, [p1.edge, p0.edge, v.edge])),
             Mode::TriangleStrip if i >= 2 => {
                 let order = if i % 2 == 0 { [p1, p0, v] } else { [p0, p1, v] };
                 emit(triangle(order, &v, [true; 3]));
@@ -222,11 +217,7 @@ mod tests {
 
     fn tri_ids(p: &Primitive) -> ([usize; 3], usize, [bool; 3]) {
         match p {
-            Primitive::Triangle { v, flat, edges } => (
-                v.map(|v| v.clip.x as usize),
-                flat.color[0].x as usize,
-                *edges,
-            ),
+            Primitive::Triangle { v, flat, edges } => (v.map(|v| v.clip.x as usize), flat.color[0].x as usize, *edges),
             _ => panic!("not a triangle"),
         }
     }
@@ -256,24 +247,14 @@ mod tests {
         let ids: Vec<_> = q.iter().map(tri_ids).map(|t| (t.0, t.1)).collect();
         assert_eq!(
             ids,
-            vec![
-                ([0, 1, 2], 3),
-                ([0, 2, 3], 3),
-                ([4, 5, 6], 7),
-                ([4, 6, 7], 7)
-            ]
+            vec![([0, 1, 2], 3), ([0, 2, 3], 3), ([4, 5, 6], 7), ([4, 6, 7], 7)]
         );
 
         let qs = run(Mode::QuadStrip, 6, &[]);
         let ids: Vec<_> = qs.iter().map(tri_ids).map(|t| (t.0, t.1)).collect();
         assert_eq!(
             ids,
-            vec![
-                ([0, 1, 3], 3),
-                ([0, 3, 2], 3),
-                ([2, 3, 5], 5),
-                ([2, 5, 4], 5)
-            ]
+            vec![([0, 1, 3], 3), ([0, 3, 2], 3), ([2, 3, 5], 5), ([2, 5, 4], 5)]
         );
 
         let p = run(Mode::Polygon, 5, &[]);
@@ -307,11 +288,7 @@ mod tests {
         let edges: Vec<_> = p.iter().map(|t| tri_ids(t).2).collect();
         assert_eq!(
             edges,
-            vec![
-                [true, true, false],
-                [false, true, false],
-                [false, true, true]
-            ]
+            vec![[true, true, false], [false, true, false], [false, true, true]]
         );
         // Edge flags switch off the edge that starts at the flagged vertex.
         let q = run(Mode::Quads, 4, &[1]);

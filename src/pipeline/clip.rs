@@ -205,11 +205,7 @@ mod tests {
 
     #[test]
     fn inside_triangle_is_untouched() {
-        let t = [
-            v(0.0, 0.0, 0.0, 1.0),
-            v(1.0, 0.0, 0.0, 1.0),
-            v(0.0, 1.0, 0.0, 1.0),
-        ];
+        let t = [v(0.0, 0.0, 0.0, 1.0), v(1.0, 0.0, 0.0, 1.0), v(0.0, 1.0, 0.0, 1.0)];
         let p = clip_triangle(&t, &ClipVolume::new(8.0, 8.0)).unwrap();
         assert_eq!(p.len, 3);
     }
@@ -217,11 +213,7 @@ mod tests {
     #[test]
     fn near_plane_cut_makes_a_quad_with_an_undrawn_edge() {
         // One vertex behind the near plane (z < -w).
-        let t = [
-            v(0.0, 0.0, 0.0, 1.0),
-            v(1.0, 0.0, 0.0, 1.0),
-            v(0.0, 1.0, -3.0, 1.0),
-        ];
+        let t = [v(0.0, 0.0, 0.0, 1.0), v(1.0, 0.0, 0.0, 1.0), v(0.0, 1.0, -3.0, 1.0)];
         let p = clip_triangle(&t, &ClipVolume::new(8.0, 8.0)).unwrap();
         assert_eq!(p.len, 4);
         for q in p.vertices() {
@@ -232,17 +224,9 @@ mod tests {
 
     #[test]
     fn behind_the_eye_is_dropped_and_nan_too() {
-        let t = [
-            v(0.0, 0.0, 0.0, -1.0),
-            v(1.0, 0.0, 0.0, -1.0),
-            v(0.0, 1.0, 0.0, -2.0),
-        ];
+        let t = [v(0.0, 0.0, 0.0, -1.0), v(1.0, 0.0, 0.0, -1.0), v(0.0, 1.0, 0.0, -2.0)];
         assert!(clip_triangle(&t, &ClipVolume::new(8.0, 8.0)).is_none());
-        let n = [
-            v(f32::NAN, 0.0, 0.0, 1.0),
-            v(1.0, 0.0, 0.0, 1.0),
-            v(0.0, 1.0, 0.0, 1.0),
-        ];
+        let n = [v(f32::NAN, 0.0, 0.0, 1.0), v(1.0, 0.0, 0.0, 1.0), v(0.0, 1.0, 0.0, 1.0)];
         assert!(clip_triangle(&n, &ClipVolume::new(8.0, 8.0)).is_none());
     }
 

@@ -105,10 +105,7 @@ pub fn to_byte(v: f32) -> u32 {
 /// Packs a colour with channels in [0, 1].
 #[inline]
 pub fn pack_unit_color(c: glam::Vec4) -> u32 {
-    to_byte(c.x * 255.0)
-        | to_byte(c.y * 255.0) << 8
-        | to_byte(c.z * 255.0) << 16
-        | to_byte(c.w * 255.0) << 24
+    to_byte(c.x * 255.0) | to_byte(c.y * 255.0) << 8 | to_byte(c.z * 255.0) << 16 | to_byte(c.w * 255.0) << 24
 }
 
 #[inline(always)]
@@ -134,11 +131,7 @@ const DEPTH_LESS: u8 = 1;
 const DEPTH_LEQUAL: u8 = 2;
 const DEPTH_OTHER: u8 = 3;
 
-fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(
-    t: &mut Targets<'_>,
-    f: &FragmentSetup,
-    s: &Span,
-) {
+fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(t: &mut Targets<'_>, f: &FragmentSetup, s: &Span) {
     let row = s.y * t.width;
     let mask = f.color_mask;
     let func = f.depth.map_or(GL_ALWAYS, |d| d.func);
@@ -167,11 +160,7 @@ fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(
         let color = if SHADE & SMOOTH == 0 {
             s.flat
         } else {
-            let inv_q = if SHADE & PERSPECTIVE != 0 {
-                1.0 / s.q.at(i)
-            } else {
-                1.0
-            };
+            let inv_q = if SHADE & PERSPECTIVE != 0 { 1.0 / s.q.at(i) } else { 1.0 };
             let mut c = [0u32; 4];
             for k in 0..4 {
                 let mut v = s.color[k].at(i) * inv_q;
@@ -277,10 +266,7 @@ mod tests {
             y: 0,
             x0: 0,
             x1: 4,
-            z: Lerp {
-                start: 50.5,
-                step: 0.0,
-            },
+            z: Lerp { start: 50.5, step: 0.0 },
             flat: 7,
             ..Span::default()
         };

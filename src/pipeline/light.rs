@@ -144,10 +144,7 @@ impl LightSetup {
                     to_light,
                     half_infinite,
                 } => (to_light, 1.0, Some(half_infinite)),
-                Placement::Positional {
-                    position,
-                    attenuation,
-                } => {
+                Placement::Positional { position, attenuation } => {
                     let v = position - eye;
                     let d = v.length();
                     let to_light = if d > 0.0 { v / d } else { v };
@@ -247,13 +244,7 @@ mod tests {
             1.0
         );
         // ... and 0 where n·l <= 0.
-        assert_eq!(
-            setup
-                .shade(&state.material[0], Vec3::ZERO, -Vec3::Z)
-                .primary
-                .x,
-            0.0
-        );
+        assert_eq!(setup.shade(&state.material[0], Vec3::ZERO, -Vec3::Z).primary.x, 0.0);
     }
 
     #[test]

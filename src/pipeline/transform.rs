@@ -111,10 +111,7 @@ impl VertexSetup {
                 } else {
                     front
                 };
-                (
-                    [front.primary, back.primary],
-                    [front.secondary, back.secondary],
-                )
+                ([front.primary, back.primary], [front.secondary, back.secondary])
             }
         };
         Vertex {

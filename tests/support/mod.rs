@@ -115,10 +115,8 @@ const MESA_OSMESA: &str = "/usr/lib/x86_64-linux-gnu/libOSMesa.so.8";
 /// Ok when Mesa's OSMesa and GLU (with headers) are installed, else an
 /// explanation with the command that installs them.
 pub fn mesa_available() -> Result<(), String> {
-    let osmesa_lib = Path::new(MESA_OSMESA).exists()
-        || Path::new("/usr/lib/x86_64-linux-gnu/libOSMesa.so").exists();
-    let headers = Path::new("/usr/include/GL/osmesa.h").exists()
-        && Path::new("/usr/include/GL/glu.h").exists();
+    let osmesa_lib = Path::new(MESA_OSMESA).exists() || Path::new("/usr/lib/x86_64-linux-gnu/libOSMesa.so").exists();
+    let headers = Path::new("/usr/include/GL/osmesa.h").exists() && Path::new("/usr/include/GL/glu.h").exists();
     if osmesa_lib && headers {
         Ok(())
     } else {
@@ -175,9 +173,7 @@ fn last_lines(s: &str, n: usize) -> String {
 
 /// Runs `cmd` with a timeout, capturing stdout and stderr.
 pub fn run_with_timeout(mut cmd: Command, timeout: Duration) -> std::io::Result<RunOutput> {
-    cmd.stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped());
+    cmd.stdin(Stdio::null()).stdout(Stdio::piped()).stderr(Stdio::piped());
     let mut child = cmd.spawn()?;
     let mut out = child.stdout.take().expect("stdout is piped");
     let mut err = child.stderr.take().expect("stderr is piped");
@@ -232,12 +228,7 @@ fn build_cache() -> &'static BuildCache {
 pub fn build(source: &Path, target: Target) -> Result<PathBuf, String> {
     let key = (source.to_path_buf(), target.build_kind());
     // One cell per program: concurrent callers wait for the one build.
-    let cell = build_cache()
-        .lock()
-        .unwrap()
-        .entry(key)
-        .or_default()
-        .clone();
+    let cell = build_cache().lock().unwrap().entry(key).or_default().clone();
     cell.get_or_init(|| compile(source, target)).clone()
 }
 
@@ -251,9 +242,7 @@ fn compile(source: &Path, target: Target) -> Result<PathBuf, String> {
         .and_then(Path::file_name)
         .and_then(|s| s.to_str())
         .unwrap_or("c");
-    let dir = output_dir("c-builds")
-        .join(target.build_kind())
-        .join(folder);
+    let dir = output_dir("c-builds").join(target.build_kind()).join(folder);
     std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
     let exe = dir.join(stem);
     // Build beside the final name and rename, so that a program another
@@ -304,8 +293,7 @@ pub fn run(exe: &Path, target: Target, args: &[&Path], timeout: Duration) -> Run
     let mut cmd = Command::new(exe);
     cmd.args(args);
     // Keep the reference independent of the caller's environment.
-    cmd.env_remove("LD_PRELOAD")
-        .env_remove("LIBGL_ALWAYS_SOFTWARE");
+    cmd.env_remove("LD_PRELOAD").env_remove("LIBGL_ALWAYS_SOFTWARE");
     match target {
         Target::Mesa(d) => {
             cmd.env("GALLIUM_DRIVER", d.name());
@@ -352,19 +340,12 @@ pub fn c_programs(folder: &str) -> Vec<PathBuf> {
 
 /// A program's name: its file stem.
 pub fn program_name(path: &Path) -> String {
-    path.file_stem()
-        .and_then(|s| s.to_str())
-        .unwrap_or("?")
-        .to_string()
+    path.file_stem().and_then(|s| s.to_str()).unwrap_or("?").to_string()
 }
 
 /// Runs `f` over `items` on a few threads (the machine is small), keeping the
 /// order of the results.
-pub fn parallel_map<T: Sync, R: Send>(
-    items: &[T],
-    threads: usize,
-    f: impl Fn(&T) -> R + Sync,
-) -> Vec<R> {
+pub fn parallel_map<T: Sync, R: Send>(items: &[T], threads: usize, f: impl Fn(&T) -> R + Sync) -> Vec<R> {
     let next = std::sync::atomic::AtomicUsize::new(0);
     let results: Mutex<Vec<Option<R>>> = Mutex::new((0..items.len()).map(|_| None).collect());
     std::thread::scope(|s| {

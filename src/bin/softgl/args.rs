@@ -66,9 +66,9 @@ impl Args {
         match self.items.get(self.pos) {
             Some(word) => {
                 self.pos += 1;
-                word.to_str().map(str::to_string).ok_or_else(|| {
-                    Failure::usage(format!("the value of {option} is not valid UTF-8"))
-                })
+                word.to_str()
+                    .map(str::to_string)
+                    .ok_or_else(|| Failure::usage(format!("the value of {option} is not valid UTF-8")))
             }
             None => Err(Failure::usage(format!("{option} needs a value"))),
         }
@@ -77,9 +77,7 @@ impl Args {
     /// Fails when a flag without value was given one (`--alpha=1`).
     pub fn no_value(&mut self, option: &str) -> Result<()> {
         match self.pending.take() {
-            Some(v) => Err(Failure::usage(format!(
-                "{option} takes no value (got `{v}`)"
-            ))),
+            Some(v) => Err(Failure::usage(format!("{option} takes no value (got `{v}`)"))),
             None => Ok(()),
         }
     }

@@ -123,11 +123,7 @@ pub struct Built {
 /// `-lglut -lGLU -lGL -lm`. The compiler's default standard is tried
 /// first, then the old one.
 pub fn build(install: &Install, request: &BuildRequest<'_>) -> Result<Built> {
-    let language = if request
-        .sources
-        .iter()
-        .any(|s| Language::of(s) == Some(Language::Cxx))
-    {
+    let language = if request.sources.iter().any(|s| Language::of(s) == Some(Language::Cxx)) {
         Language::Cxx
     } else {
         Language::C
@@ -158,12 +154,9 @@ pub fn build(install: &Install, request: &BuildRequest<'_>) -> Result<Built> {
         if request.verbose {
             eprintln!("softgl: {}", show_command(&cmd));
         }
-        let out = cmd.output().map_err(|e| {
-            Failure::setup(format!(
-                "cannot start the compiler {}: {e}; check $CC",
-                compiler.name()
-            ))
-        })?;
+        let out = cmd
+            .output()
+            .map_err(|e| Failure::setup(format!("cannot start the compiler {}: {e}; check $CC", compiler.name())))?;
         if out.status.success() {
             return Ok(Built { fallback_std: std });
         }
@@ -176,11 +169,7 @@ pub fn build(install: &Install, request: &BuildRequest<'_>) -> Result<Built> {
 
 /// The compiler's complaints (both tries when they differ) and one line
 /// that says what to do.
-fn compile_failure(
-    compiler: &Compiler,
-    sources: &[PathBuf],
-    logs: &[(Option<&str>, String)],
-) -> Failure {
+fn compile_failure(compiler: &Compiler, sources: &[PathBuf], logs: &[(Option<&str>, String)]) -> Failure {
     const MAX_LINES: usize = 60;
     let mut detail = String::new();
     for (i, (std, log)) in logs.iter().enumerate() {
@@ -205,17 +194,10 @@ fn compile_failure(
     let names = names.join(" ");
     let missing = missing_gl_functions(&logs[0].1);
     let message = if missing.is_empty() {
-        format!(
-            "compiling {names} failed (see the compiler's output); fix the source, or add flags with --cflags"
-        )
+        format!("compiling {names} failed (see the compiler's output); fix the source, or add flags with --cflags")
     } else {
         const SHOWN: usize = 5;
-        let mut list = missing
-            .iter()
-            .take(SHOWN)
-            .cloned()
-            .collect::<Vec<_>>()
-            .join(", ");
+        let mut list = missing.iter().take(SHOWN).cloned().collect::<Vec<_>>().join(", ");
         if missing.len() > SHOWN {
             list.push_str(", ...");
         }
@@ -291,11 +273,7 @@ pub fn is_executable(path: &Path) -> bool {
 pub fn show_command(cmd: &Command) -> String {
     let mut words = vec![cmd.get_program().to_string_lossy().into_owned()];
     words.extend(cmd.get_args().map(|a| a.to_string_lossy().into_owned()));
-    words
-        .iter()
-        .map(|w| shell_quote(w))
-        .collect::<Vec<_>>()
-        .join(" ")
+    words.iter().map(|w| shell_quote(w)).collect::<Vec<_>>().join(" ")
 }
 
 fn shell_quote(word: &str) -> String {
@@ -328,10 +306,7 @@ mod tests {
         let a = "/usr/bin/ld: /tmp/ccAb12Cd.o: in function `f':\nx.c:(.text+0x1): undefined reference to `glBegin'";
         let b = "/usr/bin/ld: /tmp/ccZZ99zz.o: in function `f':\nx.c:(.text+0x1): undefined reference to `glBegin'";
         assert_eq!(without_temp_names(a), without_temp_names(b));
-        assert_ne!(
-            without_temp_names(a),
-            without_temp_names("/tmp/cc.c: error")
-        );
+        assert_ne!(without_temp_names(a), without_temp_names("/tmp/cc.c: error"));
     }
 
     #[test]

@@ -79,9 +79,7 @@ fn dispatch(words: &mut Vec<OsString>) -> error::Result<i32> {
 }
 
 fn rest_first(mut args: Args) -> Option<String> {
-    args.rest()
-        .first()
-        .map(|w| w.to_string_lossy().into_owned())
+    args.rest().first().map(|w| w.to_string_lossy().into_owned())
 }
 
 fn unknown(command: &str) -> Failure {

@@ -59,10 +59,7 @@ impl Gl {
     /// Fails with the package to install when Mesa's libraries are missing.
     pub fn check_available(self) -> Result<()> {
         if let Gl::Mesa(_) = self {
-            for (lib, package) in [
-                (MESA_OSMESA, MESA_OSMESA_PACKAGE),
-                (MESA_GLU, MESA_GLU_PACKAGE),
-            ] {
+            for (lib, package) in [(MESA_OSMESA, MESA_OSMESA_PACKAGE), (MESA_GLU, MESA_GLU_PACKAGE)] {
                 if !Path::new(lib).exists() {
                     return Err(Failure::setup(format!(
                         "--gl {} needs Mesa's {lib}, which is missing: install the Debian package {package} (apt-get install {package})",
@@ -110,25 +107,15 @@ impl Program {
     }
 
     /// Compiles `sources` (C or C++) against softgl into a private folder.
-    pub fn build(
-        install: &Install,
-        sources: &[PathBuf],
-        options: &BuildOptions,
-    ) -> Result<Program> {
+    pub fn build(install: &Install, sources: &[PathBuf], options: &BuildOptions) -> Result<Program> {
         for s in sources {
             if !s.is_file() {
-                return Err(Failure::usage(format!(
-                    "no such source file: {}",
-                    s.display()
-                )));
+                return Err(Failure::usage(format!("no such source file: {}", s.display())));
             }
         }
         let stem = file_stem(&sources[0]);
-        let mut dir = TempDir::new("build").map_err(|e| {
-            Failure::setup(format!(
-                "cannot create a temporary folder: {e}; check TMPDIR"
-            ))
-        })?;
+        let mut dir = TempDir::new("build")
+            .map_err(|e| Failure::setup(format!("cannot create a temporary folder: {e}; check TMPDIR")))?;
         let exe = dir.path().join(&stem);
         let built = compiler::build(
             install,
@@ -144,10 +131,7 @@ impl Program {
         }
         if options.keep {
             dir.keep();
-            eprintln!(
-                "softgl: note: keeping the build folder {}",
-                dir.path().display()
-            );
+            eprintln!("softgl: note: keeping the build folder {}", dir.path().display());
         }
         Ok(Program {
             exe,
@@ -217,11 +201,8 @@ pub struct Outcome {
 /// failure saying why there are none (crash, exit status, timeout, no frame).
 pub fn run(install: &Install, program: &Program, options: &RunOptions) -> Result<Outcome> {
     options.gl.check_available()?;
-    let work = TempDir::new("run").map_err(|e| {
-        Failure::setup(format!(
-            "cannot create a temporary folder: {e}; check TMPDIR"
-        ))
-    })?;
+    let work = TempDir::new("run")
+        .map_err(|e| Failure::setup(format!("cannot create a temporary folder: {e}; check TMPDIR")))?;
     let frames_dir = work.path().join("frames");
     std::fs::create_dir(&frames_dir)
         .map_err(|e| Failure::setup(format!("cannot create {}: {e}", frames_dir.display())))?;
@@ -296,12 +277,7 @@ pub fn run(install: &Install, program: &Program, options: &RunOptions) -> Result
 
 /// The variables of the shared contract, the library path, and for Mesa the
 /// preload of OSMesa + GLU and the gallium driver.
-pub fn environment(
-    install: &Install,
-    gl: Gl,
-    output: &Path,
-    options: &RunOptions,
-) -> Vec<(String, OsString)> {
+pub fn environment(install: &Install, gl: Gl, output: &Path, options: &RunOptions) -> Vec<(String, OsString)> {
     let mut env = vec![
         (
             "LD_LIBRARY_PATH".to_string(),
@@ -325,10 +301,7 @@ pub fn environment(
     }
     if let Gl::Mesa(driver) = gl {
         let preload = format!("{MESA_OSMESA}:{MESA_GLU}");
-        env.push((
-            "LD_PRELOAD".to_string(),
-            prepend_path(preload.as_ref(), "LD_PRELOAD"),
-        ));
+        env.push(("LD_PRELOAD".to_string(), prepend_path(preload.as_ref(), "LD_PRELOAD")));
         let driver = match driver {
             MesaDriver::Llvmpipe => "llvmpipe",
             MesaDriver::Softpipe => "softpipe",
@@ -350,10 +323,7 @@ fn prepend_path(first: &std::ffi::OsStr, var: &str) -> OsString {
 
 /// Polls the child until it ends or the time is up; on timeout it is
 /// killed (by its own pid) and `None` returned.
-fn wait_with_timeout(
-    child: &mut std::process::Child,
-    timeout: Duration,
-) -> std::io::Result<Option<ExitStatus>> {
+fn wait_with_timeout(child: &mut std::process::Child, timeout: Duration) -> std::io::Result<Option<ExitStatus>> {
     let start = Instant::now();
     loop {
         if let Some(status) = child.try_wait()? {
@@ -372,11 +342,7 @@ fn wait_with_timeout(
 fn status_failure(name: &str, status: ExitStatus, pngs: usize) -> Option<Failure> {
     let wrote = wrote(pngs);
     if let Some(signal) = status.signal() {
-        let core = if status.core_dumped() {
-            ", core dumped"
-        } else {
-            ""
-        };
+        let core = if status.core_dumped() { ", core dumped" } else { "" };
         return Some(Failure::program(format!(
             "{name} crashed: killed by signal {signal} ({}{core}){wrote}; run it again with --keep and debug the kept binary (e.g. gdb)",
             signal_name(signal)
@@ -461,19 +427,14 @@ fn collect_pngs(frames_dir: &Path, output: &Path) -> Result<Vec<PathBuf>> {
     // plain file names, as the user wrote them
     let dest_dir = output.parent().filter(|p| !p.as_os_str().is_empty());
     if let Some(dir) = dest_dir {
-        std::fs::create_dir_all(dir).map_err(|e| {
-            Failure::setup(format!(
-                "cannot create the output folder {}: {e}",
-                dir.display()
-            ))
-        })?;
+        std::fs::create_dir_all(dir)
+            .map_err(|e| Failure::setup(format!("cannot create the output folder {}: {e}", dir.display())))?;
     }
     let mut moved = Vec::new();
     for from in names {
         let name = from.file_name().expect("read_dir entries have names");
         let to = dest_dir.map_or_else(|| PathBuf::from(name), |d| d.join(name));
-        move_file(&from, &to)
-            .map_err(|e| Failure::setup(format!("cannot write {}: {e}", to.display())))?;
+        move_file(&from, &to).map_err(|e| Failure::setup(format!("cannot write {}: {e}", to.display())))?;
         moved.push(to);
     }
     Ok(moved)
@@ -497,17 +458,12 @@ pub fn file_stem(path: &Path) -> String {
 
 /// True when every path names a source file the compiler understands.
 pub fn are_sources(paths: &[PathBuf]) -> bool {
-    paths
-        .iter()
-        .all(|p| Language::of(p).is_some() || is_object(p))
+    paths.iter().all(|p| Language::of(p).is_some() || is_object(p))
 }
 
 /// Objects and archives may go to the compiler along with the sources.
 pub fn is_object(path: &Path) -> bool {
-    matches!(
-        path.extension().and_then(|e| e.to_str()),
-        Some("o" | "a" | "so")
-    )
+    matches!(path.extension().and_then(|e| e.to_str()), Some("o" | "a" | "so"))
 }
 
 #[cfg(test)]
@@ -519,10 +475,7 @@ mod tests {
         for name in ["softgl", "mesa", "mesa-softpipe"] {
             assert_eq!(Gl::parse(name).map(Gl::name), Some(name));
         }
-        assert_eq!(
-            Gl::parse("mesa-llvmpipe"),
-            Some(Gl::Mesa(MesaDriver::Llvmpipe))
-        );
+        assert_eq!(Gl::parse("mesa-llvmpipe"), Some(Gl::Mesa(MesaDriver::Llvmpipe)));
         assert_eq!(Gl::parse("opengl"), None);
     }
 
@@ -559,9 +512,6 @@ mod tests {
         assert_eq!(get("SOFTGL_EVENTS"), None);
         assert!(get("LD_LIBRARY_PATH").unwrap().starts_with("/x/lib"));
         let env = environment(&install, Gl::Softgl, Path::new("/t/o.png"), &options);
-        assert!(
-            !env.iter()
-                .any(|(k, _)| k == "LD_PRELOAD" || k == "GALLIUM_DRIVER")
-        );
+        assert!(!env.iter().any(|(k, _)| k == "LD_PRELOAD" || k == "GALLIUM_DRIVER"));
     }
 }

@@ -35,11 +35,7 @@ fn null_pointer(name: &'static str) {
 }
 
 /// Runs `f` on `v`, or raises `GL_INVALID_VALUE` for a null array.
-fn with_array<const N: usize>(
-    name: &'static str,
-    v: Option<[f32; N]>,
-    f: fn(&'static str, [f32; N]),
-) {
+fn with_array<const N: usize>(name: &'static str, v: Option<[f32; N]>, f: fn(&'static str, [f32; N])) {
     match v {
         Some(v) => f(name, v),
         None => null_pointer(name),

@@ -17,10 +17,7 @@ pub extern "C" fn glVertex2s(x: GLshort, y: GLshort) {
 pub unsafe extern "C" fn glVertex2sv(v: *const GLshort) {
     // SAFETY: glVertex2sv reads 2 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLshort, 2>(v) };
-    vertexv(
-        "glVertex2sv",
-        a.map(|a| [a[0] as f32, a[1] as f32, 0.0, 1.0]),
-    );
+    vertexv("glVertex2sv", a.map(|a| [a[0] as f32, a[1] as f32, 0.0, 1.0]));
 }
 
 #[unsafe(no_mangle)]
@@ -32,10 +29,7 @@ pub extern "C" fn glVertex2i(x: GLint, y: GLint) {
 pub unsafe extern "C" fn glVertex2iv(v: *const GLint) {
     // SAFETY: glVertex2iv reads 2 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLint, 2>(v) };
-    vertexv(
-        "glVertex2iv",
-        a.map(|a| [a[0] as f32, a[1] as f32, 0.0, 1.0]),
-    );
+    vertexv("glVertex2iv", a.map(|a| [a[0] as f32, a[1] as f32, 0.0, 1.0]));
 }
 
 #[unsafe(no_mangle)]
@@ -59,10 +53,7 @@ pub extern "C" fn glVertex2d(x: GLdouble, y: GLdouble) {
 pub unsafe extern "C" fn glVertex2dv(v: *const GLdouble) {
     // SAFETY: glVertex2dv reads 2 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLdouble, 2>(v) };
-    vertexv(
-        "glVertex2dv",
-        a.map(|a| [a[0] as f32, a[1] as f32, 0.0, 1.0]),
-    );
+    vertexv("glVertex2dv", a.map(|a| [a[0] as f32, a[1] as f32, 0.0, 1.0]));
 }
 
 #[unsafe(no_mangle)]
@@ -74,10 +65,7 @@ pub extern "C" fn glVertex3s(x: GLshort, y: GLshort, z: GLshort) {
 pub unsafe extern "C" fn glVertex3sv(v: *const GLshort) {
     // SAFETY: glVertex3sv reads 3 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLshort, 3>(v) };
-    vertexv(
-        "glVertex3sv",
-        a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, 1.0]),
-    );
+    vertexv("glVertex3sv", a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, 1.0]));
 }
 
 #[unsafe(no_mangle)]
@@ -89,10 +77,7 @@ pub extern "C" fn glVertex3i(x: GLint, y: GLint, z: GLint) {
 pub unsafe extern "C" fn glVertex3iv(v: *const GLint) {
     // SAFETY: glVertex3iv reads 3 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLint, 3>(v) };
-    vertexv(
-        "glVertex3iv",
-        a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, 1.0]),
-    );
+    vertexv("glVertex3iv", a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, 1.0]));
 }
 
 #[unsafe(no_mangle)]
@@ -116,10 +101,7 @@ pub extern "C" fn glVertex3d(x: GLdouble, y: GLdouble, z: GLdouble) {
 pub unsafe extern "C" fn glVertex3dv(v: *const GLdouble) {
     // SAFETY: glVertex3dv reads 3 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLdouble, 3>(v) };
-    vertexv(
-        "glVertex3dv",
-        a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, 1.0]),
-    );
+    vertexv("glVertex3dv", a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, 1.0]));
 }
 
 #[unsafe(no_mangle)]
@@ -188,10 +170,7 @@ pub extern "C" fn glColor3b(x: GLbyte, y: GLbyte, z: GLbyte) {
 pub unsafe extern "C" fn glColor3bv(v: *const GLbyte) {
     // SAFETY: glColor3bv reads 3 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLbyte, 3>(v) };
-    colorv(
-        "glColor3bv",
-        a.map(|a| [snorm8(a[0]), snorm8(a[1]), snorm8(a[2]), 1.0]),
-    );
+    colorv("glColor3bv", a.map(|a| [snorm8(a[0]), snorm8(a[1]), snorm8(a[2]), 1.0]));
 }
 
 #[unsafe(no_mangle)]
@@ -245,10 +224,7 @@ pub extern "C" fn glColor3d(x: GLdouble, y: GLdouble, z: GLdouble) {
 pub unsafe extern "C" fn glColor3dv(v: *const GLdouble) {
     // SAFETY: glColor3dv reads 3 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLdouble, 3>(v) };
-    colorv(
-        "glColor3dv",
-        a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, 1.0]),
-    );
+    colorv("glColor3dv", a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, 1.0]));
 }
 
 #[unsafe(no_mangle)]
@@ -313,10 +289,7 @@ pub unsafe extern "C" fn glColor4bv(v: *const GLbyte) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4s(x: GLshort, y: GLshort, z: GLshort, w: GLshort) {
-    color(
-        "glColor4s",
-        [snorm16(x), snorm16(y), snorm16(z), snorm16(w)],
-    );
+    color("glColor4s", [snorm16(x), snorm16(y), snorm16(z), snorm16(w)]);
 }
 
 #[unsafe(no_mangle)]
@@ -331,10 +304,7 @@ pub unsafe extern "C" fn glColor4sv(v: *const GLshort) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4i(x: GLint, y: GLint, z: GLint, w: GLint) {
-    color(
-        "glColor4i",
-        [snorm32(x), snorm32(y), snorm32(z), snorm32(w)],
-    );
+    color("glColor4i", [snorm32(x), snorm32(y), snorm32(z), snorm32(w)]);
 }
 
 #[unsafe(no_mangle)]
@@ -391,10 +361,7 @@ pub unsafe extern "C" fn glColor4ubv(v: *const GLubyte) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4us(x: GLushort, y: GLushort, z: GLushort, w: GLushort) {
-    color(
-        "glColor4us",
-        [unorm16(x), unorm16(y), unorm16(z), unorm16(w)],
-    );
+    color("glColor4us", [unorm16(x), unorm16(y), unorm16(z), unorm16(w)]);
 }
 
 #[unsafe(no_mangle)]
@@ -409,10 +376,7 @@ pub unsafe extern "C" fn glColor4usv(v: *const GLushort) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4ui(x: GLuint, y: GLuint, z: GLuint, w: GLuint) {
-    color(
-        "glColor4ui",
-        [unorm32(x), unorm32(y), unorm32(z), unorm32(w)],
-    );
+    color("glColor4ui", [unorm32(x), unorm32(y), unorm32(z), unorm32(w)]);
 }
 
 #[unsafe(no_mangle)]
@@ -434,10 +398,7 @@ pub extern "C" fn glNormal3b(x: GLbyte, y: GLbyte, z: GLbyte) {
 pub unsafe extern "C" fn glNormal3bv(v: *const GLbyte) {
     // SAFETY: glNormal3bv reads 3 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLbyte, 3>(v) };
-    normalv(
-        "glNormal3bv",
-        a.map(|a| [snorm8(a[0]), snorm8(a[1]), snorm8(a[2])]),
-    );
+    normalv("glNormal3bv", a.map(|a| [snorm8(a[0]), snorm8(a[1]), snorm8(a[2])]));
 }
 
 #[unsafe(no_mangle)]
@@ -449,10 +410,7 @@ pub extern "C" fn glNormal3s(x: GLshort, y: GLshort, z: GLshort) {
 pub unsafe extern "C" fn glNormal3sv(v: *const GLshort) {
     // SAFETY: glNormal3sv reads 3 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLshort, 3>(v) };
-    normalv(
-        "glNormal3sv",
-        a.map(|a| [snorm16(a[0]), snorm16(a[1]), snorm16(a[2])]),
-    );
+    normalv("glNormal3sv", a.map(|a| [snorm16(a[0]), snorm16(a[1]), snorm16(a[2])]));
 }
 
 #[unsafe(no_mangle)]
@@ -464,10 +422,7 @@ pub extern "C" fn glNormal3i(x: GLint, y: GLint, z: GLint) {
 pub unsafe extern "C" fn glNormal3iv(v: *const GLint) {
     // SAFETY: glNormal3iv reads 3 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLint, 3>(v) };
-    normalv(
-        "glNormal3iv",
-        a.map(|a| [snorm32(a[0]), snorm32(a[1]), snorm32(a[2])]),
-    );
+    normalv("glNormal3iv", a.map(|a| [snorm32(a[0]), snorm32(a[1]), snorm32(a[2])]));
 }
 
 #[unsafe(no_mangle)]
@@ -491,10 +446,7 @@ pub extern "C" fn glNormal3d(x: GLdouble, y: GLdouble, z: GLdouble) {
 pub unsafe extern "C" fn glNormal3dv(v: *const GLdouble) {
     // SAFETY: glNormal3dv reads 3 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLdouble, 3>(v) };
-    normalv(
-        "glNormal3dv",
-        a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32]),
-    );
+    normalv("glNormal3dv", a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32]));
 }
 
 #[unsafe(no_mangle)]
@@ -523,22 +475,14 @@ pub unsafe extern "C" fn glTexCoord1sv(v: *const GLshort) {
 pub unsafe extern "C" fn glMultiTexCoord1sv(target: GLenum, v: *const GLshort) {
     // SAFETY: glMultiTexCoord1sv reads 1 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLshort, 1>(v) };
-    texcoord_unitv(
-        "glMultiTexCoord1sv",
-        target,
-        a.map(|a| [a[0] as f32, 0.0, 0.0, 1.0]),
-    );
+    texcoord_unitv("glMultiTexCoord1sv", target, a.map(|a| [a[0] as f32, 0.0, 0.0, 1.0]));
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiTexCoord1svARB(target: GLenum, v: *const GLshort) {
     // SAFETY: glMultiTexCoord1svARB reads 1 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLshort, 1>(v) };
-    texcoord_unitv(
-        "glMultiTexCoord1svARB",
-        target,
-        a.map(|a| [a[0] as f32, 0.0, 0.0, 1.0]),
-    );
+    texcoord_unitv("glMultiTexCoord1svARB", target, a.map(|a| [a[0] as f32, 0.0, 0.0, 1.0]));
 }
 
 #[unsafe(no_mangle)]
@@ -567,22 +511,14 @@ pub unsafe extern "C" fn glTexCoord1iv(v: *const GLint) {
 pub unsafe extern "C" fn glMultiTexCoord1iv(target: GLenum, v: *const GLint) {
     // SAFETY: glMultiTexCoord1iv reads 1 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLint, 1>(v) };
-    texcoord_unitv(
-        "glMultiTexCoord1iv",
-        target,
-        a.map(|a| [a[0] as f32, 0.0, 0.0, 1.0]),
-    );
+    texcoord_unitv("glMultiTexCoord1iv", target, a.map(|a| [a[0] as f32, 0.0, 0.0, 1.0]));
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiTexCoord1ivARB(target: GLenum, v: *const GLint) {
     // SAFETY: glMultiTexCoord1ivARB reads 1 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLint, 1>(v) };
-    texcoord_unitv(
-        "glMultiTexCoord1ivARB",
-        target,
-        a.map(|a| [a[0] as f32, 0.0, 0.0, 1.0]),
-    );
+    texcoord_unitv("glMultiTexCoord1ivARB", target, a.map(|a| [a[0] as f32, 0.0, 0.0, 1.0]));
 }
 
 #[unsafe(no_mangle)]
@@ -611,22 +547,14 @@ pub unsafe extern "C" fn glTexCoord1fv(v: *const GLfloat) {
 pub unsafe extern "C" fn glMultiTexCoord1fv(target: GLenum, v: *const GLfloat) {
     // SAFETY: glMultiTexCoord1fv reads 1 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLfloat, 1>(v) };
-    texcoord_unitv(
-        "glMultiTexCoord1fv",
-        target,
-        a.map(|a| [a[0], 0.0, 0.0, 1.0]),
-    );
+    texcoord_unitv("glMultiTexCoord1fv", target, a.map(|a| [a[0], 0.0, 0.0, 1.0]));
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiTexCoord1fvARB(target: GLenum, v: *const GLfloat) {
     // SAFETY: glMultiTexCoord1fvARB reads 1 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLfloat, 1>(v) };
-    texcoord_unitv(
-        "glMultiTexCoord1fvARB",
-        target,
-        a.map(|a| [a[0], 0.0, 0.0, 1.0]),
-    );
+    texcoord_unitv("glMultiTexCoord1fvARB", target, a.map(|a| [a[0], 0.0, 0.0, 1.0]));
 }
 
 #[unsafe(no_mangle)]
@@ -655,22 +583,14 @@ pub unsafe extern "C" fn glTexCoord1dv(v: *const GLdouble) {
 pub unsafe extern "C" fn glMultiTexCoord1dv(target: GLenum, v: *const GLdouble) {
     // SAFETY: glMultiTexCoord1dv reads 1 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLdouble, 1>(v) };
-    texcoord_unitv(
-        "glMultiTexCoord1dv",
-        target,
-        a.map(|a| [a[0] as f32, 0.0, 0.0, 1.0]),
-    );
+    texcoord_unitv("glMultiTexCoord1dv", target, a.map(|a| [a[0] as f32, 0.0, 0.0, 1.0]));
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiTexCoord1dvARB(target: GLenum, v: *const GLdouble) {
     // SAFETY: glMultiTexCoord1dvARB reads 1 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLdouble, 1>(v) };
-    texcoord_unitv(
-        "glMultiTexCoord1dvARB",
-        target,
-        a.map(|a| [a[0] as f32, 0.0, 0.0, 1.0]),
-    );
+    texcoord_unitv("glMultiTexCoord1dvARB", target, a.map(|a| [a[0] as f32, 0.0, 0.0, 1.0]));
 }
 
 #[unsafe(no_mangle)]
@@ -685,21 +605,14 @@ pub extern "C" fn glMultiTexCoord2s(target: GLenum, x: GLshort, y: GLshort) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glMultiTexCoord2sARB(target: GLenum, x: GLshort, y: GLshort) {
-    texcoord_unit(
-        "glMultiTexCoord2sARB",
-        target,
-        [x as f32, y as f32, 0.0, 1.0],
-    );
+    texcoord_unit("glMultiTexCoord2sARB", target, [x as f32, y as f32, 0.0, 1.0]);
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glTexCoord2sv(v: *const GLshort) {
     // SAFETY: glTexCoord2sv reads 2 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLshort, 2>(v) };
-    texcoordv(
-        "glTexCoord2sv",
-        a.map(|a| [a[0] as f32, a[1] as f32, 0.0, 1.0]),
-    );
+    texcoordv("glTexCoord2sv", a.map(|a| [a[0] as f32, a[1] as f32, 0.0, 1.0]));
 }
 
 #[unsafe(no_mangle)]
@@ -736,21 +649,14 @@ pub extern "C" fn glMultiTexCoord2i(target: GLenum, x: GLint, y: GLint) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glMultiTexCoord2iARB(target: GLenum, x: GLint, y: GLint) {
-    texcoord_unit(
-        "glMultiTexCoord2iARB",
-        target,
-        [x as f32, y as f32, 0.0, 1.0],
-    );
+    texcoord_unit("glMultiTexCoord2iARB", target, [x as f32, y as f32, 0.0, 1.0]);
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glTexCoord2iv(v: *const GLint) {
     // SAFETY: glTexCoord2iv reads 2 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLint, 2>(v) };
-    texcoordv(
-        "glTexCoord2iv",
-        a.map(|a| [a[0] as f32, a[1] as f32, 0.0, 1.0]),
-    );
+    texcoordv("glTexCoord2iv", a.map(|a| [a[0] as f32, a[1] as f32, 0.0, 1.0]));
 }
 
 #[unsafe(no_mangle)]
@@ -801,22 +707,14 @@ pub unsafe extern "C" fn glTexCoord2fv(v: *const GLfloat) {
 pub unsafe extern "C" fn glMultiTexCoord2fv(target: GLenum, v: *const GLfloat) {
     // SAFETY: glMultiTexCoord2fv reads 2 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLfloat, 2>(v) };
-    texcoord_unitv(
-        "glMultiTexCoord2fv",
-        target,
-        a.map(|a| [a[0], a[1], 0.0, 1.0]),
-    );
+    texcoord_unitv("glMultiTexCoord2fv", target, a.map(|a| [a[0], a[1], 0.0, 1.0]));
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiTexCoord2fvARB(target: GLenum, v: *const GLfloat) {
     // SAFETY: glMultiTexCoord2fvARB reads 2 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLfloat, 2>(v) };
-    texcoord_unitv(
-        "glMultiTexCoord2fvARB",
-        target,
-        a.map(|a| [a[0], a[1], 0.0, 1.0]),
-    );
+    texcoord_unitv("glMultiTexCoord2fvARB", target, a.map(|a| [a[0], a[1], 0.0, 1.0]));
 }
 
 #[unsafe(no_mangle)]
@@ -831,21 +729,14 @@ pub extern "C" fn glMultiTexCoord2d(target: GLenum, x: GLdouble, y: GLdouble) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glMultiTexCoord2dARB(target: GLenum, x: GLdouble, y: GLdouble) {
-    texcoord_unit(
-        "glMultiTexCoord2dARB",
-        target,
-        [x as f32, y as f32, 0.0, 1.0],
-    );
+    texcoord_unit("glMultiTexCoord2dARB", target, [x as f32, y as f32, 0.0, 1.0]);
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glTexCoord2dv(v: *const GLdouble) {
     // SAFETY: glTexCoord2dv reads 2 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLdouble, 2>(v) };
-    texcoordv(
-        "glTexCoord2dv",
-        a.map(|a| [a[0] as f32, a[1] as f32, 0.0, 1.0]),
-    );
+    texcoordv("glTexCoord2dv", a.map(|a| [a[0] as f32, a[1] as f32, 0.0, 1.0]));
 }
 
 #[unsafe(no_mangle)]
@@ -877,30 +768,19 @@ pub extern "C" fn glTexCoord3s(x: GLshort, y: GLshort, z: GLshort) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glMultiTexCoord3s(target: GLenum, x: GLshort, y: GLshort, z: GLshort) {
-    texcoord_unit(
-        "glMultiTexCoord3s",
-        target,
-        [x as f32, y as f32, z as f32, 1.0],
-    );
+    texcoord_unit("glMultiTexCoord3s", target, [x as f32, y as f32, z as f32, 1.0]);
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glMultiTexCoord3sARB(target: GLenum, x: GLshort, y: GLshort, z: GLshort) {
-    texcoord_unit(
-        "glMultiTexCoord3sARB",
-        target,
-        [x as f32, y as f32, z as f32, 1.0],
-    );
+    texcoord_unit("glMultiTexCoord3sARB", target, [x as f32, y as f32, z as f32, 1.0]);
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glTexCoord3sv(v: *const GLshort) {
     // SAFETY: glTexCoord3sv reads 3 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLshort, 3>(v) };
-    texcoordv(
-        "glTexCoord3sv",
-        a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, 1.0]),
-    );
+    texcoordv("glTexCoord3sv", a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, 1.0]));
 }
 
 #[unsafe(no_mangle)]
@@ -932,30 +812,19 @@ pub extern "C" fn glTexCoord3i(x: GLint, y: GLint, z: GLint) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glMultiTexCoord3i(target: GLenum, x: GLint, y: GLint, z: GLint) {
-    texcoord_unit(
-        "glMultiTexCoord3i",
-        target,
-        [x as f32, y as f32, z as f32, 1.0],
-    );
+    texcoord_unit("glMultiTexCoord3i", target, [x as f32, y as f32, z as f32, 1.0]);
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glMultiTexCoord3iARB(target: GLenum, x: GLint, y: GLint, z: GLint) {
-    texcoord_unit(
-        "glMultiTexCoord3iARB",
-        target,
-        [x as f32, y as f32, z as f32, 1.0],
-    );
+    texcoord_unit("glMultiTexCoord3iARB", target, [x as f32, y as f32, z as f32, 1.0]);
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glTexCoord3iv(v: *const GLint) {
     // SAFETY: glTexCoord3iv reads 3 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLint, 3>(v) };
-    texcoordv(
-        "glTexCoord3iv",
-        a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, 1.0]),
-    );
+    texcoordv("glTexCoord3iv", a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, 1.0]));
 }
 
 #[unsafe(no_mangle)]
@@ -1006,22 +875,14 @@ pub unsafe extern "C" fn glTexCoord3fv(v: *const GLfloat) {
 pub unsafe extern "C" fn glMultiTexCoord3fv(target: GLenum, v: *const GLfloat) {
     // SAFETY: glMultiTexCoord3fv reads 3 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLfloat, 3>(v) };
-    texcoord_unitv(
-        "glMultiTexCoord3fv",
-        target,
-        a.map(|a| [a[0], a[1], a[2], 1.0]),
-    );
+    texcoord_unitv("glMultiTexCoord3fv", target, a.map(|a| [a[0], a[1], a[2], 1.0]));
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiTexCoord3fvARB(target: GLenum, v: *const GLfloat) {
     // SAFETY: glMultiTexCoord3fvARB reads 3 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLfloat, 3>(v) };
-    texcoord_unitv(
-        "glMultiTexCoord3fvARB",
-        target,
-        a.map(|a| [a[0], a[1], a[2], 1.0]),
-    );
+    texcoord_unitv("glMultiTexCoord3fvARB", target, a.map(|a| [a[0], a[1], a[2], 1.0]));
 }
 
 #[unsafe(no_mangle)]
@@ -1031,30 +892,19 @@ pub extern "C" fn glTexCoord3d(x: GLdouble, y: GLdouble, z: GLdouble) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glMultiTexCoord3d(target: GLenum, x: GLdouble, y: GLdouble, z: GLdouble) {
-    texcoord_unit(
-        "glMultiTexCoord3d",
-        target,
-        [x as f32, y as f32, z as f32, 1.0],
-    );
+    texcoord_unit("glMultiTexCoord3d", target, [x as f32, y as f32, z as f32, 1.0]);
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glMultiTexCoord3dARB(target: GLenum, x: GLdouble, y: GLdouble, z: GLdouble) {
-    texcoord_unit(
-        "glMultiTexCoord3dARB",
-        target,
-        [x as f32, y as f32, z as f32, 1.0],
-    );
+    texcoord_unit("glMultiTexCoord3dARB", target, [x as f32, y as f32, z as f32, 1.0]);
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glTexCoord3dv(v: *const GLdouble) {
     // SAFETY: glTexCoord3dv reads 3 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLdouble, 3>(v) };
-    texcoordv(
-        "glTexCoord3dv",
-        a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, 1.0]),
-    );
+    texcoordv("glTexCoord3dv", a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, 1.0]));
 }
 
 #[unsafe(no_mangle)]
@@ -1085,33 +935,13 @@ pub extern "C" fn glTexCoord4s(x: GLshort, y: GLshort, z: GLshort, w: GLshort) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord4s(
-    target: GLenum,
-    x: GLshort,
-    y: GLshort,
-    z: GLshort,
-    w: GLshort,
-) {
-    texcoord_unit(
-        "glMultiTexCoord4s",
-        target,
-        [x as f32, y as f32, z as f32, w as f32],
-    );
+pub extern "C" fn glMultiTexCoord4s(target: GLenum, x: GLshort, y: GLshort, z: GLshort, w: GLshort) {
+    texcoord_unit("glMultiTexCoord4s", target, [x as f32, y as f32, z as f32, w as f32]);
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord4sARB(
-    target: GLenum,
-    x: GLshort,
-    y: GLshort,
-    z: GLshort,
-    w: GLshort,
-) {
-    texcoord_unit(
-        "glMultiTexCoord4sARB",
-        target,
-        [x as f32, y as f32, z as f32, w as f32],
-    );
+pub extern "C" fn glMultiTexCoord4sARB(target: GLenum, x: GLshort, y: GLshort, z: GLshort, w: GLshort) {
+    texcoord_unit("glMultiTexCoord4sARB", target, [x as f32, y as f32, z as f32, w as f32]);
 }
 
 #[unsafe(no_mangle)]
@@ -1153,20 +983,12 @@ pub extern "C" fn glTexCoord4i(x: GLint, y: GLint, z: GLint, w: GLint) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glMultiTexCoord4i(target: GLenum, x: GLint, y: GLint, z: GLint, w: GLint) {
-    texcoord_unit(
-        "glMultiTexCoord4i",
-        target,
-        [x as f32, y as f32, z as f32, w as f32],
-    );
+    texcoord_unit("glMultiTexCoord4i", target, [x as f32, y as f32, z as f32, w as f32]);
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glMultiTexCoord4iARB(target: GLenum, x: GLint, y: GLint, z: GLint, w: GLint) {
-    texcoord_unit(
-        "glMultiTexCoord4iARB",
-        target,
-        [x as f32, y as f32, z as f32, w as f32],
-    );
+    texcoord_unit("glMultiTexCoord4iARB", target, [x as f32, y as f32, z as f32, w as f32]);
 }
 
 #[unsafe(no_mangle)]
@@ -1207,24 +1029,12 @@ pub extern "C" fn glTexCoord4f(x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord4f(
-    target: GLenum,
-    x: GLfloat,
-    y: GLfloat,
-    z: GLfloat,
-    w: GLfloat,
-) {
+pub extern "C" fn glMultiTexCoord4f(target: GLenum, x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
     texcoord_unit("glMultiTexCoord4f", target, [x, y, z, w]);
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord4fARB(
-    target: GLenum,
-    x: GLfloat,
-    y: GLfloat,
-    z: GLfloat,
-    w: GLfloat,
-) {
+pub extern "C" fn glMultiTexCoord4fARB(target: GLenum, x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
     texcoord_unit("glMultiTexCoord4fARB", target, [x, y, z, w]);
 }
 
@@ -1239,22 +1049,14 @@ pub unsafe extern "C" fn glTexCoord4fv(v: *const GLfloat) {
 pub unsafe extern "C" fn glMultiTexCoord4fv(target: GLenum, v: *const GLfloat) {
     // SAFETY: glMultiTexCoord4fv reads 4 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLfloat, 4>(v) };
-    texcoord_unitv(
-        "glMultiTexCoord4fv",
-        target,
-        a.map(|a| [a[0], a[1], a[2], a[3]]),
-    );
+    texcoord_unitv("glMultiTexCoord4fv", target, a.map(|a| [a[0], a[1], a[2], a[3]]));
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultiTexCoord4fvARB(target: GLenum, v: *const GLfloat) {
     // SAFETY: glMultiTexCoord4fvARB reads 4 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLfloat, 4>(v) };
-    texcoord_unitv(
-        "glMultiTexCoord4fvARB",
-        target,
-        a.map(|a| [a[0], a[1], a[2], a[3]]),
-    );
+    texcoord_unitv("glMultiTexCoord4fvARB", target, a.map(|a| [a[0], a[1], a[2], a[3]]));
 }
 
 #[unsafe(no_mangle)]
@@ -1263,33 +1065,13 @@ pub extern "C" fn glTexCoord4d(x: GLdouble, y: GLdouble, z: GLdouble, w: GLdoubl
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord4d(
-    target: GLenum,
-    x: GLdouble,
-    y: GLdouble,
-    z: GLdouble,
-    w: GLdouble,
-) {
-    texcoord_unit(
-        "glMultiTexCoord4d",
-        target,
-        [x as f32, y as f32, z as f32, w as f32],
-    );
+pub extern "C" fn glMultiTexCoord4d(target: GLenum, x: GLdouble, y: GLdouble, z: GLdouble, w: GLdouble) {
+    texcoord_unit("glMultiTexCoord4d", target, [x as f32, y as f32, z as f32, w as f32]);
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord4dARB(
-    target: GLenum,
-    x: GLdouble,
-    y: GLdouble,
-    z: GLdouble,
-    w: GLdouble,
-) {
-    texcoord_unit(
-        "glMultiTexCoord4dARB",
-        target,
-        [x as f32, y as f32, z as f32, w as f32],
-    );
+pub extern "C" fn glMultiTexCoord4dARB(target: GLenum, x: GLdouble, y: GLdouble, z: GLdouble, w: GLdouble) {
+    texcoord_unit("glMultiTexCoord4dARB", target, [x as f32, y as f32, z as f32, w as f32]);
 }
 
 #[unsafe(no_mangle)]

@@ -84,11 +84,7 @@ fn light_model(name: &'static str, pname: GLenum, values: Option<&[f32]>) {
 }
 
 fn light_model_count(pname: GLenum) -> usize {
-    if pname == GL_LIGHT_MODEL_AMBIENT {
-        4
-    } else {
-        1
-    }
+    if pname == GL_LIGHT_MODEL_AMBIENT { 4 } else { 1 }
 }
 
 #[unsafe(no_mangle)]

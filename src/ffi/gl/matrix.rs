@@ -108,16 +108,12 @@ pub unsafe extern "C" fn glMultTransposeMatrixd(m: *const GLdouble) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glPushMatrix() {
-    command("glPushMatrix", |ctx| {
-        ctx.state_mut().matrices.current().push()
-    });
+    command("glPushMatrix", |ctx| ctx.state_mut().matrices.current().push());
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glPopMatrix() {
-    command("glPopMatrix", |ctx| {
-        ctx.state_mut().matrices.current().pop()
-    });
+    command("glPopMatrix", |ctx| ctx.state_mut().matrices.current().pop());
 }
 
 #[unsafe(no_mangle)]
@@ -127,10 +123,7 @@ pub extern "C" fn glTranslatef(x: GLfloat, y: GLfloat, z: GLfloat) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glTranslated(x: GLdouble, y: GLdouble, z: GLdouble) {
-    multiply(
-        "glTranslated",
-        Ok(matrix::translation(x as f32, y as f32, z as f32)),
-    );
+    multiply("glTranslated", Ok(matrix::translation(x as f32, y as f32, z as f32)));
 }
 
 #[unsafe(no_mangle)]
@@ -153,10 +146,7 @@ pub extern "C" fn glScalef(x: GLfloat, y: GLfloat, z: GLfloat) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glScaled(x: GLdouble, y: GLdouble, z: GLdouble) {
-    multiply(
-        "glScaled",
-        Ok(matrix::scaling(x as f32, y as f32, z as f32)),
-    );
+    multiply("glScaled", Ok(matrix::scaling(x as f32, y as f32, z as f32)));
 }
 
 #[unsafe(no_mangle)]

@@ -9,12 +9,7 @@ use crate::ffi::boundary::{query, write_array};
 use crate::gl::{GlError, enable, get};
 
 /// Runs a `glGet*v`: converts the value with `convert` and writes it.
-fn get_values<T: Copy>(
-    name: &'static str,
-    pname: GLenum,
-    params: *mut T,
-    convert: impl FnOnce(&get::Value) -> Vec<T>,
-) {
+fn get_values<T: Copy>(name: &'static str, pname: GLenum, params: *mut T, convert: impl FnOnce(&get::Value) -> Vec<T>) {
     query(name, (), |ctx| {
         let v = get::get(ctx, pname)?;
         let out = convert(&v);
@@ -90,8 +85,7 @@ pub extern "C" fn glGetError() -> GLenum {
 pub const VENDOR: &std::ffi::CStr = c"softgl";
 pub const RENDERER: &std::ffi::CStr = c"softgl software rasterizer";
 pub const VERSION: &std::ffi::CStr = c"1.3 softgl 0.1.0";
-pub const EXTENSIONS: &std::ffi::CStr =
-    c"GL_ARB_transpose_matrix GL_EXT_rescale_normal GL_EXT_separate_specular_color";
+pub const EXTENSIONS: &std::ffi::CStr = c"GL_ARB_transpose_matrix GL_EXT_rescale_normal GL_EXT_separate_specular_color";
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {

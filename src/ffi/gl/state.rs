@@ -22,9 +22,7 @@ pub extern "C" fn glDisable(cap: GLenum) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glViewport(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
-    command("glViewport", |ctx| {
-        ctx.state_mut().viewport.set(x, y, width, height)
-    });
+    command("glViewport", |ctx| ctx.state_mut().viewport.set(x, y, width, height));
 }
 
 #[unsafe(no_mangle)]
@@ -69,9 +67,7 @@ pub extern "C" fn glColorMask(red: GLboolean, green: GLboolean, blue: GLboolean,
 #[unsafe(no_mangle)]
 pub extern "C" fn glClearColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
     command("glClearColor", |ctx| {
-        ctx.state_mut()
-            .color
-            .set_clear(Vec4::new(red, green, blue, alpha));
+        ctx.state_mut().color.set_clear(Vec4::new(red, green, blue, alpha));
         Ok(())
     });
 }
@@ -139,16 +135,12 @@ pub extern "C" fn glShadeModel(mode: GLenum) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glFrontFace(mode: GLenum) {
-    command("glFrontFace", |ctx| {
-        ctx.state_mut().polygon.set_front_face(mode)
-    });
+    command("glFrontFace", |ctx| ctx.state_mut().polygon.set_front_face(mode));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glCullFace(mode: GLenum) {
-    command("glCullFace", |ctx| {
-        ctx.state_mut().polygon.set_cull_face(mode)
-    });
+    command("glCullFace", |ctx| ctx.state_mut().polygon.set_cull_face(mode));
 }
 
 #[unsafe(no_mangle)]
@@ -160,16 +152,12 @@ pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glPointSize(size: GLfloat) {
-    command("glPointSize", |ctx| {
-        ctx.state_mut().polygon.set_point_size(size)
-    });
+    command("glPointSize", |ctx| ctx.state_mut().polygon.set_point_size(size));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glLineWidth(width: GLfloat) {
-    command("glLineWidth", |ctx| {
-        ctx.state_mut().polygon.set_line_width(width)
-    });
+    command("glLineWidth", |ctx| ctx.state_mut().polygon.set_line_width(width));
 }
 
 #[unsafe(no_mangle)]
@@ -179,18 +167,12 @@ pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glPixelStorei(pname: GLenum, param: GLint) {
-    command("glPixelStorei", |ctx| {
-        ctx.state_mut().pixel.set(pname, param)
-    });
+    command("glPixelStorei", |ctx| ctx.state_mut().pixel.set(pname, param));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
     // Rounded to the nearest integer, as Mesa does.
-    let v = if param.is_finite() {
-        param.round() as GLint
-    } else {
-        -1
-    };
+    let v = if param.is_finite() { param.round() as GLint } else { -1 };
     command("glPixelStoref", |ctx| ctx.state_mut().pixel.set(pname, v));
 }

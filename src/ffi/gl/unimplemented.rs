@@ -338,12 +338,7 @@ pub extern "C" fn glIndexPointer(type_: GLenum, stride: GLsizei, ptr: *const GLv
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoordPointer(
-    size: GLint,
-    type_: GLenum,
-    stride: GLsizei,
-    ptr: *const GLvoid,
-) {
+pub extern "C" fn glTexCoordPointer(size: GLint, type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
     let _ = (size, type_, stride, ptr);
     ignored("glTexCoordPointer");
 }
@@ -367,12 +362,7 @@ pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glDrawElements(
-    mode: GLenum,
-    count: GLsizei,
-    type_: GLenum,
-    indices: *const GLvoid,
-) {
+pub extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, type_: GLenum, indices: *const GLvoid) {
     let _ = (mode, count, type_, indices);
     ignored("glDrawElements");
 }
@@ -452,13 +442,7 @@ pub extern "C" fn glBitmap(
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glDrawPixels(
-    width: GLsizei,
-    height: GLsizei,
-    format: GLenum,
-    type_: GLenum,
-    pixels: *const GLvoid,
-) {
+pub extern "C" fn glDrawPixels(width: GLsizei, height: GLsizei, format: GLenum, type_: GLenum, pixels: *const GLvoid) {
     let _ = (width, height, format, type_, pixels);
     ignored("glDrawPixels");
 }
@@ -614,23 +598,13 @@ pub extern "C" fn glGetTexParameteriv(target: GLenum, pname: GLenum, params: *mu
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glGetTexLevelParameterfv(
-    target: GLenum,
-    level: GLint,
-    pname: GLenum,
-    params: *mut GLfloat,
-) {
+pub extern "C" fn glGetTexLevelParameterfv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLfloat) {
     let _ = (target, level, pname, params);
     ignored("glGetTexLevelParameterfv");
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glGetTexLevelParameteriv(
-    target: GLenum,
-    level: GLint,
-    pname: GLenum,
-    params: *mut GLint,
-) {
+pub extern "C" fn glGetTexLevelParameteriv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLint) {
     let _ = (target, level, pname, params);
     ignored("glGetTexLevelParameteriv");
 }
@@ -646,16 +620,7 @@ pub extern "C" fn glTexImage1D(
     type_: GLenum,
     pixels: *const GLvoid,
 ) {
-    let _ = (
-        target,
-        level,
-        internalFormat,
-        width,
-        border,
-        format,
-        type_,
-        pixels,
-    );
+    let _ = (target, level, internalFormat, width, border, format, type_, pixels);
     ignored("glTexImage1D");
 }
 
@@ -686,13 +651,7 @@ pub extern "C" fn glTexImage2D(
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glGetTexImage(
-    target: GLenum,
-    level: GLint,
-    format: GLenum,
-    type_: GLenum,
-    pixels: *mut GLvoid,
-) {
+pub extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLenum, type_: GLenum, pixels: *mut GLvoid) {
     let _ = (target, level, format, type_, pixels);
     ignored("glGetTexImage");
 }
@@ -716,21 +675,13 @@ pub extern "C" fn glBindTexture(target: GLenum, texture: GLuint) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glPrioritizeTextures(
-    n: GLsizei,
-    textures: *const GLuint,
-    priorities: *const GLclampf,
-) {
+pub extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuint, priorities: *const GLclampf) {
     let _ = (n, textures, priorities);
     ignored("glPrioritizeTextures");
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glAreTexturesResident(
-    n: GLsizei,
-    textures: *const GLuint,
-    residences: *mut GLboolean,
-) -> GLboolean {
+pub extern "C" fn glAreTexturesResident(n: GLsizei, textures: *const GLuint, residences: *mut GLboolean) -> GLboolean {
     let _ = (n, textures, residences);
     ignored("glAreTexturesResident");
     0
@@ -769,9 +720,7 @@ pub extern "C" fn glTexSubImage2D(
     type_: GLenum,
     pixels: *const GLvoid,
 ) {
-    let _ = (
-        target, level, xoffset, yoffset, width, height, format, type_, pixels,
-    );
+    let _ = (target, level, xoffset, yoffset, width, height, format, type_, pixels);
     ignored("glTexSubImage2D");
 }
 
@@ -871,9 +820,7 @@ pub extern "C" fn glMap2d(
     vorder: GLint,
     points: *const GLdouble,
 ) {
-    let _ = (
-        target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points,
-    );
+    let _ = (target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points);
     ignored("glMap2d");
 }
 
@@ -890,9 +837,7 @@ pub extern "C" fn glMap2f(
     vorder: GLint,
     points: *const GLfloat,
 ) {
-    let _ = (
-        target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points,
-    );
+    let _ = (target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points);
     ignored("glMap2f");
 }
 
@@ -975,27 +920,13 @@ pub extern "C" fn glMapGrid1f(un: GLint, u1: GLfloat, u2: GLfloat) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glMapGrid2d(
-    un: GLint,
-    u1: GLdouble,
-    u2: GLdouble,
-    vn: GLint,
-    v1: GLdouble,
-    v2: GLdouble,
-) {
+pub extern "C" fn glMapGrid2d(un: GLint, u1: GLdouble, u2: GLdouble, vn: GLint, v1: GLdouble, v2: GLdouble) {
     let _ = (un, u1, u2, vn, v1, v2);
     ignored("glMapGrid2d");
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glMapGrid2f(
-    un: GLint,
-    u1: GLfloat,
-    u2: GLfloat,
-    vn: GLint,
-    v1: GLfloat,
-    v2: GLfloat,
-) {
+pub extern "C" fn glMapGrid2f(un: GLint, u1: GLfloat, u2: GLfloat, vn: GLint, v1: GLfloat, v2: GLfloat) {
     let _ = (un, u1, u2, vn, v1, v2);
     ignored("glMapGrid2f");
 }
@@ -1161,9 +1092,7 @@ pub extern "C" fn glCopyTexSubImage3D(
     width: GLsizei,
     height: GLsizei,
 ) {
-    let _ = (
-        target, level, xoffset, yoffset, zoffset, x, y, width, height,
-    );
+    let _ = (target, level, xoffset, yoffset, zoffset, x, y, width, height);
     ignored("glCopyTexSubImage3D");
 }
 
@@ -1206,36 +1135,19 @@ pub extern "C" fn glColorTableParameterfv(target: GLenum, pname: GLenum, params:
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glCopyColorSubTable(
-    target: GLenum,
-    start: GLsizei,
-    x: GLint,
-    y: GLint,
-    width: GLsizei,
-) {
+pub extern "C" fn glCopyColorSubTable(target: GLenum, start: GLsizei, x: GLint, y: GLint, width: GLsizei) {
     let _ = (target, start, x, y, width);
     ignored("glCopyColorSubTable");
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glCopyColorTable(
-    target: GLenum,
-    internalformat: GLenum,
-    x: GLint,
-    y: GLint,
-    width: GLsizei,
-) {
+pub extern "C" fn glCopyColorTable(target: GLenum, internalformat: GLenum, x: GLint, y: GLint, width: GLsizei) {
     let _ = (target, internalformat, x, y, width);
     ignored("glCopyColorTable");
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glGetColorTable(
-    target: GLenum,
-    format: GLenum,
-    type_: GLenum,
-    table: *mut GLvoid,
-) {
+pub extern "C" fn glGetColorTable(target: GLenum, format: GLenum, type_: GLenum, table: *mut GLvoid) {
     let _ = (target, format, type_, table);
     ignored("glGetColorTable");
 }
@@ -1265,12 +1177,7 @@ pub extern "C" fn glBlendColor(red: GLclampf, green: GLclampf, blue: GLclampf, a
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glHistogram(
-    target: GLenum,
-    width: GLsizei,
-    internalformat: GLenum,
-    sink: GLboolean,
-) {
+pub extern "C" fn glHistogram(target: GLenum, width: GLsizei, internalformat: GLenum, sink: GLboolean) {
     let _ = (target, width, internalformat, sink);
     ignored("glHistogram");
 }
@@ -1282,13 +1189,7 @@ pub extern "C" fn glResetHistogram(target: GLenum) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glGetHistogram(
-    target: GLenum,
-    reset: GLboolean,
-    format: GLenum,
-    type_: GLenum,
-    values: *mut GLvoid,
-) {
+pub extern "C" fn glGetHistogram(target: GLenum, reset: GLboolean, format: GLenum, type_: GLenum, values: *mut GLvoid) {
     let _ = (target, reset, format, type_, values);
     ignored("glGetHistogram");
 }
@@ -1318,13 +1219,7 @@ pub extern "C" fn glResetMinmax(target: GLenum) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glGetMinmax(
-    target: GLenum,
-    reset: GLboolean,
-    format: GLenum,
-    types: GLenum,
-    values: *mut GLvoid,
-) {
+pub extern "C" fn glGetMinmax(target: GLenum, reset: GLboolean, format: GLenum, types: GLenum, values: *mut GLvoid) {
     let _ = (target, reset, format, types, values);
     ignored("glGetMinmax");
 }
@@ -1418,12 +1313,7 @@ pub extern "C" fn glCopyConvolutionFilter2D(
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glGetConvolutionFilter(
-    target: GLenum,
-    format: GLenum,
-    type_: GLenum,
-    image: *mut GLvoid,
-) {
+pub extern "C" fn glGetConvolutionFilter(target: GLenum, format: GLenum, type_: GLenum, image: *mut GLvoid) {
     let _ = (target, format, type_, image);
     ignored("glGetConvolutionFilter");
 }
@@ -1451,16 +1341,7 @@ pub extern "C" fn glSeparableFilter2D(
     row: *const GLvoid,
     column: *const GLvoid,
 ) {
-    let _ = (
-        target,
-        internalformat,
-        width,
-        height,
-        format,
-        type_,
-        row,
-        column,
-    );
+    let _ = (target, internalformat, width, height, format, type_, row, column);
     ignored("glSeparableFilter2D");
 }
 
@@ -1499,15 +1380,7 @@ pub extern "C" fn glCompressedTexImage1D(
     imageSize: GLsizei,
     data: *const GLvoid,
 ) {
-    let _ = (
-        target,
-        level,
-        internalformat,
-        width,
-        border,
-        imageSize,
-        data,
-    );
+    let _ = (target, level, internalformat, width, border, imageSize, data);
     ignored("glCompressedTexImage1D");
 }
 
@@ -1522,16 +1395,7 @@ pub extern "C" fn glCompressedTexImage2D(
     imageSize: GLsizei,
     data: *const GLvoid,
 ) {
-    let _ = (
-        target,
-        level,
-        internalformat,
-        width,
-        height,
-        border,
-        imageSize,
-        data,
-    );
+    let _ = (target, level, internalformat, width, height, border, imageSize, data);
     ignored("glCompressedTexImage2D");
 }
 
@@ -1587,9 +1451,7 @@ pub extern "C" fn glCompressedTexSubImage2D(
     imageSize: GLsizei,
     data: *const GLvoid,
 ) {
-    let _ = (
-        target, level, xoffset, yoffset, width, height, format, imageSize, data,
-    );
+    let _ = (target, level, xoffset, yoffset, width, height, format, imageSize, data);
     ignored("glCompressedTexSubImage2D");
 }
 

@@ -7,8 +7,11 @@
 //! −(ε, ε²). The tests are exact: positions are snapped to 1/256 pixel and
 //! the perturbation is applied in a finer integer grid, in i128.
 //!
-//! Wide lines (width w > 1) repeat each fragment w times along the minor
-//! axis, as the spec's non-antialiased wide lines do.
+//! Wide lines (width w > 1), as the spec's non-antialiased wide lines: each
+//! column (x-major) or row (y-major) the unit-width segment covers gets w
+//! fragments, starting where the segment moved by −(w−1)/2 along the minor
+//! axis crosses it. (Taking the columns from the unmoved segment keeps the
+//! ends where both Mesa drivers put them.)
 
 use super::{Rect, WinVertex};
 use crate::pipeline::fragment::{FragmentSetup, Lerp, Span, SpanFn, Targets};
@@ -95,12 +98,7 @@ impl Segment {
 
 /// Calls `emit(x, y)` for every fragment of the unit-width segment a→b
 /// whose major-axis coordinate is within `limit` (inclusive).
-pub fn diamond_exit(
-    a: (f32, f32),
-    b: (f32, f32),
-    limit: Option<(i64, i64)>,
-    mut emit: impl FnMut(i64, i64),
-) {
+pub fn diamond_exit(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, mut emit: impl FnMut(i64, i64)) {
     let seg = Segment::new(a.0, a.1, b.0, b.1);
     let x_major = seg.d.0.abs() >= seg.d.1.abs();
     let centre = |px: i64, py: i64| {
@@ -132,11 +130,7 @@ pub fn diamond_exit(
         let minor_at = na + (nb - na) * t.clamp(0.0, 1.0);
         let guess = minor_at.floor() as i64;
         for minor in guess - 1..=guess + 1 {
-            let (px, py) = if x_major {
-                (major, minor)
-            } else {
-                (minor, major)
-            };
+            let (px, py) = if x_major { (major, minor) } else { (minor, major) };
             let c = centre(px, py);
             if seg.meets(c) && !seg.contains_end(c) {
                 emit(px, py);
@@ -162,11 +156,26 @@ pub fn draw(
     let len2 = dx * dx + dy * dy;
     let x_major = dx.abs() >= dy.abs();
     let w = width.max(1) as i64;
-    let below = (w - 1) / 2;
+    let shift = (w - 1) as f32 / 2.0;
     let limit = if x_major {
         (clip.x0 as i64 - w, clip.x1 as i64 + w)
     } else {
         (clip.y0 as i64 - w, clip.y1 as i64 + w)
+    };
+    // The lowest (x-major) or leftmost (y-major) fragment of a wide line's
+    // column: where the segment moved by −(w−1)/2 crosses the pixel's centre
+    // line, ties broken by the spec's −(ε, ε²) perturbation.
+    let (ma, mb, na, nb) = if x_major { (a.x, b.x, a.y, b.y) } else { (a.y, b.y, a.x, b.x) };
+    let slope = if mb != ma { (nb - na) / (mb - ma) } else { 0.0 };
+    let lowest = |major: i64, minor: i64| -> i64 {
+        if w == 1 {
+            return minor;
+        }
+        let m = ((major as f32 + 0.5 - ma) / if mb != ma { mb - ma } else { 1.0 }).clamp(0.0, 1.0);
+        let at = na + (nb - na) * m - shift;
+        let f = at.floor();
+        let up = if x_major { slope > 0.0 } else { false };
+        (if at == f && !up { f - 1.0 } else { f }) as i64
     };
     diamond_exit((a.x, a.y), (b.x, b.y), Some(limit), |px, py| {
         // The fragment's parameter along the segment (spec eq. 3.1).
@@ -175,6 +184,7 @@ pub fn draw(
         } else {
             0.0
         };
+        let low = if x_major { lowest(px, py) } else { lowest(py, px) };
         let mut s = Span {
             flat: flat.unwrap_or(0),
             ..Span::default()
@@ -187,12 +197,8 @@ pub fn draw(
             // Perspective-correct colour: interpolate c/w and 1/w.
             let q = a.inv_w + (b.inv_w - a.inv_w) * t;
             let at = |ca: f32, cb: f32| {
-                let v =
-                    (ca * 255.0 * a.inv_w + (cb * 255.0 * b.inv_w - ca * 255.0 * a.inv_w) * t) / q;
-                Lerp {
-                    start: v,
-                    step: 0.0,
-                }
+                let v = (ca * 255.0 * a.inv_w + (cb * 255.0 * b.inv_w - ca * 255.0 * a.inv_w) * t) / q;
+                Lerp { start: v, step: 0.0 }
             };
             for k in 0..4 {
                 s.color[k] = at(a.color[k], b.color[k]);
@@ -202,17 +208,10 @@ pub fn draw(
                     s.secondary[k] = at(a.secondary[k], b.secondary[k]);
                 }
             }
-            s.q = Lerp {
-                start: 1.0,
-                step: 0.0,
-            };
+            s.q = Lerp { start: 1.0, step: 0.0 };
         }
         for k in 0..w {
-            let (x, y) = if x_major {
-                (px, py - below + k)
-            } else {
-                (px - below + k, py)
-            };
+            let (x, y) = if x_major { (px, low + k) } else { (low + k, py) };
             if clip.contains(x, y) {
                 s.y = y as usize;
                 s.x0 = x as usize;

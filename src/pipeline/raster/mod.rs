@@ -11,9 +11,7 @@ use glam::Vec4;
 use super::Vertex;
 use super::assemble::{FlatColors, Primitive};
 use super::clip::{ClipVolume, clip_line, clip_triangle, point_visible};
-use super::fragment::{
-    DrawTargets, FragmentSetup, Shading, Span, Targets, pack_unit_color, select_span_fn,
-};
+use super::fragment::{DrawTargets, FragmentSetup, Shading, Span, Targets, pack_unit_color, select_span_fn};
 use crate::framebuffer::Framebuffer;
 
 /// A pixel rectangle, `x0..x1` × `y0..y1`.
@@ -200,33 +198,12 @@ impl RasterSetup {
         }
     }
 
-    fn line(
-        &self,
-        a: &WinVertex,
-        b: &WinVertex,
-        flat: Option<u32>,
-        clip: &Rect,
-        fb: &mut Framebuffer,
-    ) {
+    fn line(&self, a: &WinVertex, b: &WinVertex, flat: Option<u32>, clip: &Rect, fb: &mut Framebuffer) {
         let f = &self.fragment;
-        let shading = if flat.is_some() {
-            Shading::Flat
-        } else {
-            Shading::Linear
-        };
+        let shading = if flat.is_some() { Shading::Flat } else { Shading::Linear };
         let span_fn = select_span_fn(f, shading, self.secondary);
         let mut t = targets(fb, f.targets);
-        line::draw(
-            a,
-            b,
-            self.line_width,
-            flat,
-            self.secondary,
-            clip,
-            f,
-            span_fn,
-            &mut t,
-        );
+        line::draw(a, b, self.line_width, flat, self.secondary, clip, f, span_fn, &mut t);
     }
 
     fn triangle(&self, tri: &[Vertex; 3], flat: &FlatColors, fb: &mut Framebuffer) {
@@ -294,13 +271,7 @@ impl RasterSetup {
             PolygonMode::Line => {
                 for i in 0..win.len() {
                     if verts[i].edge {
-                        self.line(
-                            &win[i],
-                            &win[(i + 1) % win.len()],
-                            flat_color,
-                            &self.viewport_rect,
-                            fb,
-                        );
+                        self.line(&win[i], &win[(i + 1) % win.len()], flat_color, &self.viewport_rect, fb);
                     }
                 }
             }
@@ -310,8 +281,7 @@ impl RasterSetup {
                         let mut w = win[i];
                         if let Some(c) = flat_color {
                             let b = c.to_le_bytes();
-                            w.color = Vec4::new(b[0] as f32, b[1] as f32, b[2] as f32, b[3] as f32)
-                                / 255.0;
+                            w.color = Vec4::new(b[0] as f32, b[1] as f32, b[2] as f32, b[3] as f32) / 255.0;
                             w.secondary = Vec4::ZERO;
                         }
                         self.point_at(&w, &self.viewport_rect, fb);

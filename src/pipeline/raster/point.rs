@@ -10,26 +10,15 @@ use super::Rect;
 pub fn square(x: f32, y: f32, size: u32) -> (i64, i64, i64, i64) {
     let s = i64::from(size.max(1));
     let (x0, y0) = if s % 2 == 1 {
-        (
-            x.floor() as i64 - (s - 1) / 2,
-            y.floor() as i64 - (s - 1) / 2,
-        )
+        (x.floor() as i64 - (s - 1) / 2, y.floor() as i64 - (s - 1) / 2)
     } else {
-        (
-            (x + 0.5).floor() as i64 - s / 2,
-            (y + 0.5).floor() as i64 - s / 2,
-        )
+        ((x + 0.5).floor() as i64 - s / 2, (y + 0.5).floor() as i64 - s / 2)
     };
     (x0, y0, x0 + s, y0 + s)
 }
 
 /// The square clipped to `clip`, or `None` when nothing is left.
-pub fn clipped_square(
-    x: f32,
-    y: f32,
-    size: u32,
-    clip: &Rect,
-) -> Option<(usize, usize, usize, usize)> {
+pub fn clipped_square(x: f32, y: f32, size: u32, clip: &Rect) -> Option<(usize, usize, usize, usize)> {
     if !x.is_finite() || !y.is_finite() {
         return None;
     }

@@ -100,11 +100,7 @@ pub fn fill(
     // Counter-clockwise order for the edge functions.
     let order = if area > 0 { [0, 1, 2] } else { [0, 2, 1] };
     let q = order.map(|i| p[i]);
-    let edges = [
-        Edge::new(q[0], q[1]),
-        Edge::new(q[1], q[2]),
-        Edge::new(q[2], q[0]),
-    ];
+    let edges = [Edge::new(q[0], q[1]), Edge::new(q[1], q[2]), Edge::new(q[2], q[0])];
 
     // Rows and columns whose centres can be inside, within the clip rect.
     let min_x = p.iter().map(|c| c.0).min().unwrap_or(0);
@@ -122,13 +118,10 @@ pub fn fill(
     // Attribute planes from the snapped positions.
     let (rx, ry) = (px_lo, py_lo);
     let pos = p.map(|(x, y)| (x as f64 / ONE as f64, y as f64 / ONE as f64));
-    let det = (pos[1].0 - pos[0].0) * (pos[2].1 - pos[0].1)
-        - (pos[2].0 - pos[0].0) * (pos[1].1 - pos[0].1);
+    let det = (pos[1].0 - pos[0].0) * (pos[2].1 - pos[0].1) - (pos[2].0 - pos[0].0) * (pos[1].1 - pos[0].1);
     let plane = |a: [f64; 3]| -> Plane {
-        let dx =
-            ((a[1] - a[0]) * (pos[2].1 - pos[0].1) - (a[2] - a[0]) * (pos[1].1 - pos[0].1)) / det;
-        let dy =
-            ((a[2] - a[0]) * (pos[1].0 - pos[0].0) - (a[1] - a[0]) * (pos[2].0 - pos[0].0)) / det;
+        let dx = ((a[1] - a[0]) * (pos[2].1 - pos[0].1) - (a[2] - a[0]) * (pos[1].1 - pos[0].1)) / det;
+        let dy = ((a[2] - a[0]) * (pos[1].0 - pos[0].0) - (a[1] - a[0]) * (pos[2].0 - pos[0].0)) / det;
         // Value at the reference pixel's centre.
         let base = a[0] + dx * (rx as f64 + 0.5 - pos[0].0) + dy * (ry as f64 + 0.5 - pos[0].1);
         Plane { base, dx, dy }

@@ -42,13 +42,8 @@ pub fn main(mut args: Args) -> Result<i32> {
     cmd.args(install.include_flags());
     cmd.args(install.link_flags());
     cmd.args(&args);
-    let status = cmd.status().map_err(|e| {
-        Failure::setup(format!(
-            "cannot start the compiler {}: {e}; check $CC",
-            compiler.name()
-        ))
-    })?;
-    Ok(status
-        .code()
-        .unwrap_or_else(|| 128 + status.signal().unwrap_or(0)))
+    let status = cmd
+        .status()
+        .map_err(|e| Failure::setup(format!("cannot start the compiler {}: {e}; check $CC", compiler.name())))?;
+    Ok(status.code().unwrap_or_else(|| 128 + status.signal().unwrap_or(0)))
 }

@@ -63,11 +63,7 @@ pub fn parse_metadata(source: &str) -> std::result::Result<Vec<Render>, String> 
                 return Err(format!("line {}: a second `softgl-demo:` line", number + 1));
             }
             None => main = Some(render),
-            Some(ref s)
-                if extra
-                    .iter()
-                    .any(|r: &Render| r.suffix.as_deref() == Some(s)) =>
-            {
+            Some(ref s) if extra.iter().any(|r: &Render| r.suffix.as_deref() == Some(s)) => {
                 return Err(format!("line {}: frame name `{s}` used twice", number + 1));
             }
             Some(_) => extra.push(render),
@@ -81,15 +77,10 @@ pub fn parse_metadata(source: &str) -> std::result::Result<Vec<Render>, String> 
 fn parse_render(label: &str, flags: &str) -> std::result::Result<Render, String> {
     let suffix = if label.is_empty() {
         None
-    } else if label
-        .chars()
-        .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
-    {
+    } else if label.chars().all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_') {
         Some(label.to_string())
     } else {
-        return Err(format!(
-            "bad frame name `{label}` (letters, digits, - and _ only)"
-        ));
+        return Err(format!("bad frame name `{label}` (letters, digits, - and _ only)"));
     };
     let words = split_words(flags).map_err(|e| e.message)?;
     let mut args = Args::new(words.into_iter().map(Into::into).collect());
@@ -155,9 +146,7 @@ pub fn main(mut args: Args) -> Result<i32> {
                     )));
                 }
             },
-            Arg::Positional(p) => o
-                .names
-                .push(p.to_string_lossy().trim_end_matches(".c").to_string()),
+            Arg::Positional(p) => o.names.push(p.to_string_lossy().trim_end_matches(".c").to_string()),
             Arg::Rest => return Err(Failure::usage("softgl demo takes no program arguments")),
         }
     }
@@ -170,14 +159,9 @@ pub fn main(mut args: Args) -> Result<i32> {
     if let Some(note) = install.header_note() {
         eprintln!("softgl: note: {note}");
     }
-    std::fs::create_dir_all(&o.out)
-        .map_err(|e| Failure::setup(format!("cannot create {}: {e}", o.out.display())))?;
+    std::fs::create_dir_all(&o.out).map_err(|e| Failure::setup(format!("cannot create {}: {e}", o.out.display())))?;
 
-    let width = programs
-        .iter()
-        .map(|p| runner::file_stem(p).len())
-        .max()
-        .unwrap_or(0);
+    let width = programs.iter().map(|p| runner::file_stem(p).len()).max().unwrap_or(0);
     let mut failed = Vec::new();
     let mut png_count = 0;
     for source in &programs {
@@ -211,11 +195,7 @@ pub fn main(mut args: Args) -> Result<i32> {
         o.gl.name(),
         o.out.display()
     );
-    Ok(if failed.is_empty() {
-        0
-    } else {
-        exit::PROGRAM_FAILED
-    })
+    Ok(if failed.is_empty() { 0 } else { exit::PROGRAM_FAILED })
 }
 
 /// The .c files of `dir` in name order, or just the named ones.
@@ -232,10 +212,7 @@ fn find_programs(dir: &Path, names: &[String]) -> Result<Vec<PathBuf>> {
         .collect();
     all.sort();
     if all.is_empty() {
-        return Err(Failure::usage(format!(
-            "no C programs (*.c) in {}",
-            dir.display()
-        )));
+        return Err(Failure::usage(format!("no C programs (*.c) in {}", dir.display())));
     }
     if names.is_empty() {
         return Ok(all);
@@ -248,10 +225,7 @@ fn find_programs(dir: &Path, names: &[String]) -> Result<Vec<PathBuf>> {
                 return Err(Failure::usage(format!(
                     "no program {name}.c in {}; the programs are: {}",
                     dir.display(),
-                    all.iter()
-                        .map(|p| runner::file_stem(p))
-                        .collect::<Vec<_>>()
-                        .join(", ")
+                    all.iter().map(|p| runner::file_stem(p)).collect::<Vec<_>>().join(", ")
                 )));
             }
         }
@@ -263,12 +237,8 @@ fn find_programs(dir: &Path, names: &[String]) -> Result<Vec<PathBuf>> {
 fn render_program(install: &Install, source: &Path, o: &DemoOptions) -> Result<Vec<PathBuf>> {
     let text = std::fs::read_to_string(source)
         .map_err(|e| Failure::usage(format!("cannot read {}: {e}", source.display())))?;
-    let renders = parse_metadata(&text).map_err(|e| {
-        Failure::usage(format!(
-            "bad softgl-demo metadata in {}: {e}",
-            source.display()
-        ))
-    })?;
+    let renders = parse_metadata(&text)
+        .map_err(|e| Failure::usage(format!("bad softgl-demo metadata in {}: {e}", source.display())))?;
     let build = BuildOptions {
         verbose: o.verbose,
         ..BuildOptions::default()
@@ -311,7 +281,8 @@ mod tests {
 
     #[test]
     fn metadata_main_and_extra_frames() {
-        let src = "/* x\n * softgl-demo: --size 500x500\n * softgl-demo moved: --size 10x10 --events \"key:X key:y\"\n */\n";
+        let src =
+            "/* x\n * softgl-demo: --size 500x500\n * softgl-demo moved: --size 10x10 --events \"key:X key:y\"\n */\n";
         let r = parse_metadata(src).unwrap();
         assert_eq!(r.len(), 2);
         assert_eq!(r[0].suffix, None);
@@ -351,11 +322,7 @@ mod tests {
         for p in programs {
             let text = std::fs::read_to_string(&p).unwrap();
             let renders = parse_metadata(&text).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
-            assert!(
-                renders[0].flags.size.is_some(),
-                "{} has no --size",
-                p.display()
-            );
+            assert!(renders[0].flags.size.is_some(), "{} has no --size", p.display());
         }
     }
 }

@@ -78,16 +78,13 @@ impl RunFlags {
             }
             "--gl" => {
                 let v = args.value(name)?;
-                self.gl = Some(Gl::parse(&v).ok_or_else(|| {
-                    Failure::usage(format!(
-                        "unknown --gl `{v}`: use softgl, mesa or mesa-softpipe"
-                    ))
-                })?);
+                self.gl =
+                    Some(Gl::parse(&v).ok_or_else(|| {
+                        Failure::usage(format!("unknown --gl `{v}`: use softgl, mesa or mesa-softpipe"))
+                    })?);
             }
             "--timeout" => self.timeout = Some(check_timeout(&args.value(name)?)?),
-            "--cflags" => self
-                .cflags
-                .extend(crate::args::split_words(&args.value(name)?)?),
+            "--cflags" => self.cflags.extend(crate::args::split_words(&args.value(name)?)?),
             "--keep" => {
                 args.no_value(name)?;
                 self.keep = true;
@@ -222,9 +219,7 @@ pub fn check_size(spec: &str) -> Result<String> {
     if ok {
         Ok(spec.to_string())
     } else {
-        Err(Failure::usage(format!(
-            "bad --size `{spec}`: use WxH, e.g. 500x500"
-        )))
+        Err(Failure::usage(format!("bad --size `{spec}`: use WxH, e.g. 500x500")))
     }
 }
 
