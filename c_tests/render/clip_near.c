@@ -14,10 +14,8 @@ int main(int argc, char **argv)
     glFrustum(-0.1, 0.1, -0.1, 0.1, 0.1, 50);
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
-    /* Floor from z = +5 (behind the eye) to z = -20. A GL_POLYGON, not a
-     * GL_QUADS: how a clipped quad is split into triangles is up to the
-     * implementation (llvmpipe uses another diagonal when it clips). */
-    glBegin(GL_POLYGON);
+    /* Floor from z = +5 (behind the eye) to z = -20. */
+    glBegin(GL_QUADS);
     glColor3f(1, 0, 0);
     glVertex3f(-3, -1, 5);
     glColor3f(1, 1, 0);

@@ -23,9 +23,7 @@ int main(int argc, char **argv)
     glVertex3f(0, 4, 0);
     glEnd();
     glRotatef(60, 0, 1, 0);
-    /* GL_POLYGON: the triangle split of a clipped quad is up to the
-     * implementation. */
-    glBegin(GL_POLYGON);
+    glBegin(GL_QUADS);
     glColor3f(1, 1, 0);
     glVertex3f(-3, -1, 0);
     glColor3f(1, 0, 1);

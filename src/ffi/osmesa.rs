@@ -56,6 +56,7 @@ fn bytes_per_pixel(format: GLenum, ty: GLenum) -> Option<usize> {
 impl osmesa_context {
     /// Copies the front buffer into the caller's buffer.
     pub fn present(&mut self) {
+        self.gl.flush_batch();
         let Some(b) = self.binding else {
             return;
         };
@@ -364,6 +365,7 @@ pub extern "C" fn OSMesaPostprocess(osmesa: OSMesaContext, filter: *const c_char
 #[unsafe(no_mangle)]
 pub extern "C" fn softglSwapBuffers() {
     with_current("softglSwapBuffers", (), |os| {
+        os.gl.flush_batch();
         os.gl.framebuffer_mut().swap();
         os.present();
     })

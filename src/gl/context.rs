@@ -6,6 +6,15 @@
 //! [`Derived`] setups so the next `glBegin` recomputes them. Current vertex
 //! attributes and materials (which may change between `glBegin` and
 //! `glEnd`) are read per vertex and never invalidate anything.
+//!
+//! Independent quads are held back in a batch until something ends it (a
+//! state change, another primitive type, a clear, a flush or read-back),
+//! because the way a quad is split into two triangles — which shows in its
+//! smooth shading — is up to the implementation, and llvmpipe's choice
+//! depends on the batch: a fan from the first vertex, unless some vertex of
+//! the batch lies outside the view volume or polygons are not filled, when
+//! it splits along the other diagonal (as softpipe always does). softgl
+//! makes the same choice so its pictures agree with llvmpipe's.
 
 use std::collections::BTreeSet;
 use std::sync::Arc;
@@ -21,7 +30,8 @@ use super::polygon::{PolygonState, rasterized_line_width, rasterized_point_size}
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
 use crate::framebuffer::{BufferConfig, DEPTH_MAX, Framebuffer, MAX_DIMENSION};
-use crate::pipeline::assemble::{Assembler, Mode};
+use crate::pipeline::Vertex;
+use crate::pipeline::assemble::{Assembler, Mode, Primitive, QuadSplit, split_quad};
 use crate::pipeline::clip::ClipVolume;
 use crate::pipeline::fragment::{DepthTest, DrawTargets, FragmentSetup};
 use crate::pipeline::raster::{CullMode, PolygonMode, RasterSetup, Rect, ViewportMap};
@@ -60,12 +70,61 @@ struct Begin {
     derived: Arc<Derived>,
 }
 
+/// Quads whose split is decided when the batch ends.
+struct QuadBatch {
+    quads: Vec<[Vertex; 4]>,
+    /// Some vertex lies outside the view volume.
+    clipped: bool,
+    derived: Arc<Derived>,
+}
+
+/// A batch ends after this many quads at the latest (Mesa's immediate-mode
+/// buffer is of the same order).
+const MAX_BATCHED_QUADS: usize = 1024;
+
+fn outside_view_volume(v: &Vertex) -> bool {
+    let c = v.clip;
+    !(c.w > 0.0 && c.x.abs() <= c.w && c.y.abs() <= c.w && c.z.abs() <= c.w)
+}
+
+/// Draws a primitive, or adds a quad to the batch.
+fn dispatch(p: Primitive, derived: &Arc<Derived>, fb: &mut Framebuffer, batch: &mut Option<QuadBatch>) {
+    match p {
+        Primitive::Quad(q) => {
+            let b = batch.get_or_insert_with(|| QuadBatch {
+                quads: Vec::new(),
+                clipped: false,
+                derived: Arc::clone(derived),
+            });
+            b.clipped |= q.iter().any(outside_view_volume);
+            b.quads.push(q);
+            if b.quads.len() >= MAX_BATCHED_QUADS {
+                draw_quads(batch.take(), fb);
+            }
+        }
+        other => derived.raster.draw(&other, fb),
+    }
+}
+
+fn draw_quads(batch: Option<QuadBatch>, fb: &mut Framebuffer) {
+    let Some(b) = batch else { return };
+    let raster = &b.derived.raster;
+    let unfilled = raster.polygon_mode.iter().any(|m| *m != PolygonMode::Fill);
+    let split = if b.clipped || unfilled { QuadSplit::OtherDiagonal } else { QuadSplit::Fan };
+    for q in &b.quads {
+        for t in split_quad(q, split) {
+            raster.draw(&t, fb);
+        }
+    }
+}
+
 pub struct Context {
     state: State,
     derived: Option<Arc<Derived>>,
     error: Option<GlError>,
     pub current: CurrentAttribs,
     begin: Option<Begin>,
+    quads: Option<QuadBatch>,
     fb: Framebuffer,
     /// Whether the drawable has been given a size yet (the first time sets
     /// the viewport and scissor to it).
@@ -102,6 +161,7 @@ impl Context {
             error: None,
             current: CurrentAttribs::default(),
             begin: None,
+            quads: None,
             fb: Framebuffer::new(config),
             sized: false,
             reported: BTreeSet::new(),
@@ -115,8 +175,14 @@ impl Context {
     /// Mutable state; the derived setups are recomputed before the next
     /// primitive.
     pub fn state_mut(&mut self) -> &mut State {
+        self.flush_batch();
         self.derived = None;
         &mut self.state
+    }
+
+    /// Draws the batched quads: call before the framebuffer is read.
+    pub fn flush_batch(&mut self) {
+        draw_quads(self.quads.take(), &mut self.fb);
     }
 
     /// Lighting state for material and colour-material changes, which the
@@ -138,6 +204,7 @@ impl Context {
     /// first time, the viewport and scissor box are set to it, as GL does
     /// when a context is first made current.
     pub fn resize_drawable(&mut self, width: usize, height: usize) {
+        self.flush_batch();
         let (w, h) = (width.min(MAX_DIMENSION), height.min(MAX_DIMENSION));
         self.fb.resize(w, h);
         self.derived = None;
@@ -194,6 +261,9 @@ impl Context {
             return Err(GlError::InvalidOperation);
         }
         let mode = Mode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
+        if mode != Mode::Quads {
+            self.flush_batch();
+        }
         let derived = self.derived();
         self.begin = Some(Begin {
             assembler: Assembler::new(mode),
@@ -207,9 +277,8 @@ impl Context {
         let Some(mut b) = self.begin.take() else {
             return Err(GlError::InvalidOperation);
         };
-        let raster = &b.derived.raster;
-        let fb = &mut self.fb;
-        b.assembler.finish(&mut |p| raster.draw(&p, fb));
+        let Context { fb, quads, .. } = self;
+        b.assembler.finish(&mut |p| dispatch(p, &b.derived, fb, quads));
         Ok(())
     }
 
@@ -221,14 +290,14 @@ impl Context {
             current,
             state,
             fb,
+            quads,
             ..
         } = self;
         let Some(b) = begin.as_mut() else {
             return;
         };
         let v = b.derived.vertex.process(object, current, &state.lighting);
-        let raster = &b.derived.raster;
-        b.assembler.push(v, &mut |p| raster.draw(&p, fb));
+        b.assembler.push(v, &mut |p| dispatch(p, &b.derived, fb, quads));
     }
 
     /// `glColor`: also sets the material properties colour material tracks.
@@ -265,6 +334,7 @@ impl Context {
     pub fn clear(&mut self, mask: u32) -> GlResult {
         let known = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
         check_value(mask & !known == 0)?;
+        self.flush_batch();
         let raster = self.derived().raster.clone();
         let rect = raster.buffer_rect;
         let s = &self.state;

@@ -4,10 +4,13 @@
 //! and, for triangles, which edges are polygon boundary edges (what
 //! `glPolygonMode(GL_LINE)` draws).
 //!
-//! Quads and polygons become fans from their first vertex (as llvmpipe
-//! splits them); strips alternate vertex order so every triangle keeps the
-//! winding of the first. Primitives are emitted as soon as they are complete,
-//! so a long `glBegin`/`glEnd` never accumulates vertices.
+//! Polygons and quad-strip quads become fans from their first vertex, as
+//! both Mesa drivers split them; independent quads are emitted whole, and
+//! [`split_quad`] splits them once the caller knows which diagonal to use
+//! (see `gl::context` for why that depends on the batch). Strips alternate
+//! vertex order so every triangle keeps the winding of the first.
+//! Primitives are emitted as soon as they are complete, so a long
+//! `glBegin`/`glEnd` never accumulates vertices here.
 
 use glam::Vec4;
 
@@ -82,6 +85,32 @@ pub enum Primitive {
         flat: FlatColors,
         edges: [bool; 3],
     },
+    /// An independent quad of `GL_QUADS`, not yet split.
+    Quad([Vertex; 4]),
+}
+
+/// How a quad (q0, q1, q2, q3) becomes two triangles.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum QuadSplit {
+    /// (q0, q1, q2) + (q0, q2, q3): a fan from q0, like a polygon.
+    Fan,
+    /// (q0, q1, q3) + (q1, q2, q3): along the other diagonal.
+    OtherDiagonal,
+}
+
+/// The two triangles of a quad; both take their flat colour from q3.
+pub fn split_quad(q: &[Vertex; 4], split: QuadSplit) -> [Primitive; 2] {
+    let [q0, q1, q2, q3] = *q;
+    match split {
+        QuadSplit::Fan => [
+            triangle([q0, q1, q2], &q3, [q0.edge, q1.edge, false]),
+            triangle([q0, q2, q3], &q3, [false, q2.edge, q3.edge]),
+        ],
+        QuadSplit::OtherDiagonal => [
+            triangle([q0, q1, q3], &q3, [q0.edge, false, q3.edge]),
+            triangle([q1, q2, q3], &q3, [q1.edge, q2.edge, false]),
+        ],
+    }
 }
 
 fn triangle(v: [Vertex; 3], provoking: &Vertex, edges: [bool; 3]) -> Primitive {
@@ -143,12 +172,7 @@ impl Assembler {
                 emit(triangle(order, &v, [true; 3]));
             }
             Mode::TriangleFan if i >= 2 => emit(triangle([self.first, p0, v], &v, [true; 3])),
-            Mode::Quads if i % 4 == 3 => {
-                // (q0, q1, q2, q3) → (q0, q1, q2) + (q0, q2, q3); flat colour from q3.
-                let q0 = self.first;
-                emit(triangle([q0, p1, p0], &v, [q0.edge, p1.edge, false]));
-                emit(triangle([q0, p0, v], &v, [false, p0.edge, v.edge]));
-            }
+            Mode::Quads if i % 4 == 3 => emit(Primitive::Quad([p2, p1, p0, v])),
             Mode::QuadStrip if i >= 3 && i % 2 == 1 => {
                 // Quad (2k, 2k+1, 2k+3, 2k+2) as a fan from 2k; flat colour from 2k+3.
                 emit(triangle([p2, p1, v], &v, [true, true, false]));
@@ -162,11 +186,7 @@ impl Assembler {
             }
             _ => {}
         }
-        let starts_group = match self.mode {
-            Mode::Quads => i % 4 == 0,
-            _ => i == 0,
-        };
-        if starts_group {
+        if i == 0 {
             self.first = v;
         }
         self.prev = [p1, p0, v];
@@ -215,6 +235,16 @@ mod tests {
         out
     }
 
+    /// Splits quads (with the fan) so tests see triangles.
+    fn triangles(p: Vec<Primitive>) -> Vec<Primitive> {
+        p.into_iter()
+            .flat_map(|p| match p {
+                Primitive::Quad(q) => split_quad(&q, QuadSplit::Fan).to_vec(),
+                other => vec![other],
+            })
+            .collect()
+    }
+
     fn tri_ids(p: &Primitive) -> ([usize; 3], usize, [bool; 3]) {
         match p {
             Primitive::Triangle { v, flat, edges } => (v.map(|v| v.clip.x as usize), flat.color[0].x as usize, *edges),
@@ -243,7 +273,7 @@ mod tests {
         let f = run(Mode::TriangleFan, 5, &[]);
         assert_eq!(tri_ids(&f[2]).0, [0, 3, 4]);
 
-        let q = run(Mode::Quads, 8, &[]);
+        let q = triangles(run(Mode::Quads, 8, &[]));
         let ids: Vec<_> = q.iter().map(tri_ids).map(|t| (t.0, t.1)).collect();
         assert_eq!(
             ids,
@@ -291,9 +321,13 @@ mod tests {
             vec![[true, true, false], [false, true, false], [false, true, true]]
         );
         // Edge flags switch off the edge that starts at the flagged vertex.
-        let q = run(Mode::Quads, 4, &[1]);
+        let q = triangles(run(Mode::Quads, 4, &[1]));
         assert_eq!(tri_ids(&q[0]).2, [true, false, false]);
         assert_eq!(tri_ids(&q[1]).2, [false, true, true]);
+        let Primitive::Quad(quad) = run(Mode::Quads, 4, &[1])[0] else { panic!("not a quad") };
+        let other = split_quad(&quad, QuadSplit::OtherDiagonal);
+        assert_eq!((tri_ids(&other[0]).0, tri_ids(&other[0]).1), ([0, 1, 3], 3));
+        assert_eq!((tri_ids(&other[1]).0, tri_ids(&other[1]).2), ([1, 2, 3], [false, true, false]));
         let t = run(Mode::Polygon, 3, &[]);
         assert_eq!(tri_ids(&t[0]).2, [true, true, true]);
     }

@@ -43,6 +43,7 @@ pub unsafe extern "C" fn glReadPixels(
     pixels: *mut GLvoid,
 ) {
     command("glReadPixels", |ctx| {
+        ctx.flush_batch();
         let modes = ctx.state().pixel.pack;
         let layout = pixels::check_read(ctx.framebuffer(), width, height, format, type_, &modes)?;
         if layout.total == 0 {

@@ -46,7 +46,7 @@ struct Segment {
 
 impl Segment {
     fn new(ax: f32, ay: f32, bx: f32, by: f32) -> Segment {
-        let fine = |v: f32| (f64::from(v) * ONE as f64).round() as i128 * FINE;
+        let fine = |v: f32| (f64::from(v) * ONE as f64).round_ties_even() as i128 * FINE;
         let a = (fine(ax) - EPS, fine(ay) - 1);
         let b = (fine(bx) - EPS, fine(by) - 1);
         Segment {

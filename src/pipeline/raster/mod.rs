@@ -163,6 +163,11 @@ impl RasterSetup {
                 }
                 self.triangle(&tri, flat, fb);
             }
+            Primitive::Quad(q) => {
+                for t in crate::pipeline::assemble::split_quad(q, crate::pipeline::assemble::QuadSplit::Fan) {
+                    self.draw(&t, fb);
+                }
+            }
         }
     }
 

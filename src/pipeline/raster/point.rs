@@ -2,12 +2,16 @@
 //!
 //! A point of integer size s covers an s×s square of pixels: for odd s it is
 //! centred on the pixel containing (x_w, y_w); for even s on the pixel
-//! corner nearest to it.
+//! corner nearest to it. Positions are first snapped to the rasterizer's
+//! 1/256-pixel grid, as for lines and triangles (so 59.999 lands in pixel 60,
+//! as in Mesa).
 
 use super::Rect;
 
 /// The square of pixels (x0, y0, x1, y1), exclusive ends, of a point.
 pub fn square(x: f32, y: f32, size: u32) -> (i64, i64, i64, i64) {
+    let snap = |v: f32| ((f64::from(v) * 256.0).round_ties_even() / 256.0) as f32;
+    let (x, y) = (snap(x), snap(y));
     let s = i64::from(size.max(1));
     let (x0, y0) = if s % 2 == 1 {
         (x.floor() as i64 - (s - 1) / 2, y.floor() as i64 - (s - 1) / 2)

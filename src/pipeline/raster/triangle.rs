@@ -22,7 +22,8 @@ const HALF: i64 = ONE / 2;
 
 #[inline]
 fn snap(v: f32) -> i64 {
-    (f64::from(v) * ONE as f64).round() as i64
+    // Round to nearest, ties to even, as llvmpipe's snapping does.
+    (f64::from(v) * ONE as f64).round_ties_even() as i64
 }
 
 /// An attribute plane: value(x, y) = base + dx·(x − rx) + dy·(y − ry) at
