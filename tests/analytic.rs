@@ -18,3 +18,72 @@ fn back_face_colour_material_set_inside_begin_end() {
     // 0.15 ambient (38) plus the tracked diffuse colour at n.l = 1.
     assert_eq!(output_of("color_material_back"), "pass0 255 38 38\npass1 38 38 255\n");
 }
+
+/// softgl's output of the state programs, as (name, value) lines.
+fn state_lines() -> Vec<(String, String)> {
+    support::c_programs("state")
+        .iter()
+        .flat_map(|src| {
+            let out = support::build_and_run(src, Target::Softgl, &[]);
+            assert!(out.success(), "{}: {}", src.display(), out.describe());
+            out.stdout
+                .lines()
+                .filter_map(|l| l.split_once(' ').map(|(n, v)| (n.to_string(), v.to_string())))
+                .collect::<Vec<_>>()
+        })
+        .collect()
+}
+
+fn numbers(v: &str) -> Vec<f64> {
+    v.split_whitespace().map(|x| x.parse().unwrap_or(f64::NAN)).collect()
+}
+
+/// §6.1.2: integer queries round floating-point state to the nearest
+/// integer, except colours, normals and depth values, which map [-1, 1] to
+/// the whole integer range (Mesa treats matrices like colours, and
+/// overflows for values beyond [-1, 1]).
+#[test]
+fn integer_queries_convert_as_the_spec_says() {
+    let lines = state_lines();
+    let mut checked = 0;
+    for (i, (name, value)) in lines.iter().enumerate() {
+        let Some(base) = name.strip_suffix(".i") else { continue };
+        // The float query of the same state is printed right after it.
+        let Some((_, fvalue)) = lines.get(i + 1).filter(|(n, _)| n == &format!("{base}.f")) else {
+            continue;
+        };
+        let (ints, floats) = (numbers(value), numbers(fvalue));
+        let normalized = ["GL_CURRENT_COLOR", "GL_CURRENT_NORMAL", "GL_LIGHT_MODEL_AMBIENT", "GL_COLOR_CLEAR_VALUE"]
+            .contains(&base);
+        let matrix = base.ends_with("_MATRIX");
+        if !(normalized || matrix) {
+            continue;
+        }
+        for (k, (&iv, &fv)) in ints.iter().zip(&floats).enumerate() {
+            let expected = if normalized {
+                (fv * 2147483647.0).clamp(-2147483648.0, 2147483647.0).trunc()
+            } else {
+                fv.round()
+            };
+            // Floats are printed with 6 significant digits: allow for that.
+            let slack = if normalized { 2147483647.0 * 5e-6 } else { 0.0 };
+            assert!((iv - expected).abs() <= slack, "{base}[{k}]: integer {iv}, float {fv}, expected {expected}");
+            checked += 1;
+        }
+    }
+    assert!(checked > 100, "only {checked} values checked");
+}
+
+#[test]
+fn errors_where_mesa_strays_from_the_spec() {
+    let lines = state_lines();
+    for (name, expected) in [
+        ("glDrawBuffer(GL_BACK)", "GL_INVALID_OPERATION"),
+        ("glReadBuffer(GL_BACK)", "GL_INVALID_OPERATION"),
+    ] {
+        let got: Vec<&str> = lines.iter().filter(|(n, _)| n == name).map(|(_, v)| v.as_str()).collect();
+        assert_eq!(got, vec![expected], "{name}");
+    }
+    let bad_format = lines.iter().find(|(n, v)| n == "glReadPixels(bad" && v.starts_with("format)"));
+    assert_eq!(bad_format.map(|(_, v)| v.as_str()), Some("format) GL_INVALID_ENUM"));
+}

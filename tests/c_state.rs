@@ -41,6 +41,31 @@ const ALLOWED_TO_DIFFER: &[(&str, &str)] = &[
     ("GL_ALIASED_LINE_WIDTH_RANGE.i", "as GL_LINE_WIDTH_RANGE.i"),
     ("GL_ALIASED_LINE_WIDTH_RANGE.f", "as GL_LINE_WIDTH_RANGE.i"),
     ("GL_ALIASED_LINE_WIDTH_RANGE.d", "as GL_LINE_WIDTH_RANGE.i"),
+    // Mesa deviations from the OpenGL 1.5 specification, where softgl follows
+    // the spec; tests/analytic.rs checks softgl's values against the spec.
+    (
+        "GL_MODELVIEW_MATRIX.i",
+        "Mesa maps matrix entries to integers like colours (1.0 -> 2^31-1, overflowing beyond); the spec rounds them",
+    ),
+    ("GL_PROJECTION_MATRIX.i", "as GL_MODELVIEW_MATRIX.i"),
+    ("GL_TEXTURE_MATRIX.i", "as GL_MODELVIEW_MATRIX.i"),
+    ("GL_TRANSPOSE_MODELVIEW_MATRIX.i", "as GL_MODELVIEW_MATRIX.i"),
+    ("GL_TRANSPOSE_TEXTURE_MATRIX.i", "as GL_MODELVIEW_MATRIX.i"),
+    (
+        "GL_CURRENT_COLOR.i",
+        "Mesa's integer conversion overflows for values beyond [-1, 1]; softgl saturates",
+    ),
+    ("GL_CURRENT_NORMAL.i", "as GL_CURRENT_COLOR.i"),
+    ("GL_LIGHT_MODEL_AMBIENT.i", "as GL_CURRENT_COLOR.i"),
+    (
+        "glReadPixels(bad",
+        "an unknown format: the spec says GL_INVALID_ENUM, Mesa raises GL_INVALID_OPERATION",
+    ),
+    (
+        "glDrawBuffer(GL_BACK)",
+        "a single-buffered context has no back buffer: GL_INVALID_OPERATION per the spec; Mesa accepts it",
+    ),
+    ("glReadBuffer(GL_BACK)", "as glDrawBuffer(GL_BACK)"),
 ];
 
 fn name_of(line: &str) -> &str {

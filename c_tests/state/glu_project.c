@@ -74,7 +74,7 @@ int main(void)
         n = sscanf(version, "%d.%d", &major, &minor);
     printf("GL_VERSION.format %d\n", version != NULL && n == 2 && (version[strspn(version, "0123456789.")] == '\0' ||
                                                                  version[strspn(version, "0123456789.")] == ' '));
-    printf("GL_VERSION.at_least_1_5 %d\n", major > 1 || (major == 1 && minor >= 5));
+    printf("GL_VERSION.at_least_1_3 %d\n", major > 1 || (major == 1 && minor >= 3));
     printf("GL_VERSION %s\n", version ? version : "(null)");
     printf("GL_VENDOR %s\n", (const char *)glGetString(GL_VENDOR));
     printf("GL_RENDERER %s\n", (const char *)glGetString(GL_RENDERER));

@@ -106,9 +106,11 @@ int main(void)
     glDrawBuffer(GL_FRONT_LEFT);
     show_error("glDrawBuffer(GL_FRONT_LEFT)");
     SHOW_GET(GL_DRAW_BUFFER, 1);
-    glDrawBuffer(GL_BACK); /* single-buffered context: no back buffer */
+    /* A single-buffered context has no back buffer: GL_INVALID_OPERATION by
+     * the spec (Mesa accepts it; see tests/c_state.rs). */
+    glDrawBuffer(GL_BACK);
     show_error("glDrawBuffer(GL_BACK)");
-    SHOW_GET(GL_DRAW_BUFFER, 1);
+    glDrawBuffer(GL_FRONT);
     glReadBuffer(GL_BACK);
     show_error("glReadBuffer(GL_BACK)");
     glDrawBuffer(GL_NONE);
