@@ -5,7 +5,8 @@
 //! `libGL.so.1`), and `<profile>/lib/` gets one symlink per library name that
 //! programs link against (`libGL.so`, ...) or that already-built binaries ask
 //! the loader for (`libGL.so.1`, `libglut.so.3.12`, ...). All of them point
-//! at `../libsoftgl.so`, so the loader maps the library once whichever names
+//! at `../deps/libsoftgl.so` (the file both `cargo build` and `cargo test`
+//! write), so the loader maps the library once whichever names
 //! a binary asks for.
 
 use std::path::PathBuf;
@@ -42,7 +43,7 @@ fn main() {
     for name in LIBRARY_NAMES {
         let link = lib_dir.join(name);
         let _ = std::fs::remove_file(&link);
-        if let Err(e) = std::os::unix::fs::symlink("../libsoftgl.so", &link) {
+        if let Err(e) = std::os::unix::fs::symlink("../deps/libsoftgl.so", &link) {
             println!("cargo:warning=cannot link {}: {e}", link.display());
         }
     }

@@ -53,8 +53,13 @@ fn integer_queries_convert_as_the_spec_says() {
             continue;
         };
         let (ints, floats) = (numbers(value), numbers(fvalue));
-        let normalized = ["GL_CURRENT_COLOR", "GL_CURRENT_NORMAL", "GL_LIGHT_MODEL_AMBIENT", "GL_COLOR_CLEAR_VALUE"]
-            .contains(&base);
+        let normalized = [
+            "GL_CURRENT_COLOR",
+            "GL_CURRENT_NORMAL",
+            "GL_LIGHT_MODEL_AMBIENT",
+            "GL_COLOR_CLEAR_VALUE",
+        ]
+        .contains(&base);
         let matrix = base.ends_with("_MATRIX");
         if !(normalized || matrix) {
             continue;
@@ -67,7 +72,10 @@ fn integer_queries_convert_as_the_spec_says() {
             };
             // Floats are printed with 6 significant digits: allow for that.
             let slack = if normalized { 2147483647.0 * 5e-6 } else { 0.0 };
-            assert!((iv - expected).abs() <= slack, "{base}[{k}]: integer {iv}, float {fv}, expected {expected}");
+            assert!(
+                (iv - expected).abs() <= slack,
+                "{base}[{k}]: integer {iv}, float {fv}, expected {expected}"
+            );
             checked += 1;
         }
     }
@@ -81,9 +89,15 @@ fn errors_where_mesa_strays_from_the_spec() {
         ("glDrawBuffer(GL_BACK)", "GL_INVALID_OPERATION"),
         ("glReadBuffer(GL_BACK)", "GL_INVALID_OPERATION"),
     ] {
-        let got: Vec<&str> = lines.iter().filter(|(n, _)| n == name).map(|(_, v)| v.as_str()).collect();
+        let got: Vec<&str> = lines
+            .iter()
+            .filter(|(n, _)| n == name)
+            .map(|(_, v)| v.as_str())
+            .collect();
         assert_eq!(got, vec![expected], "{name}");
     }
-    let bad_format = lines.iter().find(|(n, v)| n == "glReadPixels(bad" && v.starts_with("format)"));
+    let bad_format = lines
+        .iter()
+        .find(|(n, v)| n == "glReadPixels(bad" && v.starts_with("format)"));
     assert_eq!(bad_format.map(|(_, v)| v.as_str()), Some("format) GL_INVALID_ENUM"));
 }

@@ -13,7 +13,7 @@
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
-use std::sync::{Mutex, OnceLock};
+use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
 const MESA_OSMESA: &str = "/usr/lib/x86_64-linux-gnu/libOSMesa.so.8";
@@ -43,99 +43,29 @@ fn profile_dir() -> PathBuf {
         .to_path_buf()
 }
 
-/// The library names build.rs links in softgl's libdir.
-const LIBRARY_NAMES: &[&str] = &[
-    "libGL.so",
-    "libGL.so.1",
-    "libGLU.so",
-    "libGLU.so.1",
-    "libglut.so",
-    "libglut.so.3",
-    "libglut.so.3.12",
-    "libOSMesa.so",
-    "libOSMesa.so.8",
-];
-
-/// The freshest softgl library: `cargo test` rebuilds target/<profile>/deps/
-/// libsoftgl.so but only `cargo build` copies it to target/<profile>/.
-fn library() -> PathBuf {
-    let profile = profile_dir();
-    let built = profile.join("libsoftgl.so");
-    let tested = profile.join("deps/libsoftgl.so");
-    let mtime = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
-    match (mtime(&built), mtime(&tested)) {
-        (Some(b), Some(t)) if t > b => tested,
-        (None, Some(_)) => tested,
-        _ => built,
-    }
-}
-
-/// softgl's libdir (target/<profile>/lib), or, when the library there is
-/// older than the one cargo test just built, a libdir of the same names
-/// pointing at the fresh one.
+/// softgl's libdir: build.rs links every library name there to the library
+/// `cargo test` builds.
 fn libdir() -> PathBuf {
-    static DIR: OnceLock<PathBuf> = OnceLock::new();
-    DIR.get_or_init(|| {
-        let profile = profile_dir();
-        let lib = library();
-        if lib == profile.join("libsoftgl.so") {
-            let dir = profile.join("lib");
-            assert!(
-                dir.join("libglut.so").exists(),
-                "softgl's libdir {} is missing",
-                dir.display()
-            );
-            return dir;
-        }
-        let dir = profile.join("glut-tests/lib");
-        std::fs::create_dir_all(&dir).unwrap();
-        for name in LIBRARY_NAMES {
-            let link = dir.join(name);
-            let _ = std::fs::remove_file(&link);
-            std::os::unix::fs::symlink(&lib, &link).unwrap();
-        }
-        dir
-    })
-    .clone()
+    let dir = profile_dir().join("lib");
+    assert!(
+        dir.join("libglut.so").exists(),
+        "softgl's libdir {} is missing",
+        dir.display()
+    );
+    dir
 }
 
 fn source_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("c_tests/glut")
 }
 
-/// Whether softgl's own GL core is in the library yet.
-fn softgl_has_core() -> bool {
-    static HAS: OnceLock<bool> = OnceLock::new();
-    *HAS.get_or_init(|| {
-        let lib = profile_dir().join("libsoftgl.so");
-        let out = Command::new("nm").arg("-D").arg("--defined-only").arg(&lib).output();
-        match out {
-            Ok(o) => String::from_utf8_lossy(&o.stdout)
-                .lines()
-                .any(|l| l.split_whitespace().last() == Some("OSMesaCreateContextExt")),
-            Err(_) => false,
-        }
-    })
-}
-
-/// The modes this machine can run, with a notice for those it cannot.
+/// The GLUT layer runs over Mesa's OSMesa (the reference) and softgl's own.
 fn modes() -> Vec<Mode> {
-    let mut modes = Vec::new();
-    if Path::new(MESA_OSMESA).exists() && Path::new(MESA_GLU).exists() {
-        modes.push(Mode::Mesa);
-    } else {
-        eprintln!("notice: Mesa's libOSMesa is not installed; the mesa-mode GLUT runs are skipped");
-    }
-    if softgl_has_core() {
-        modes.push(Mode::Softgl);
-    } else {
-        eprintln!("notice: softgl does not export OSMesaCreateContextExt yet; the softgl-mode GLUT runs are skipped");
-    }
     assert!(
-        !modes.is_empty(),
-        "neither Mesa's OSMesa nor softgl's GL core is available"
+        Path::new(MESA_OSMESA).exists() && Path::new(MESA_GLU).exists(),
+        "Mesa's OSMesa and GLU are needed: apt-get install libosmesa6-dev libglu1-mesa-dev"
     );
-    modes
+    vec![Mode::Mesa, Mode::Softgl]
 }
 
 /// Compiles c_tests/glut/<name>.c for `mode` (once per test run).

@@ -112,15 +112,17 @@ fn parse(out: &str) -> BTreeMap<String, String> {
 
 #[test]
 fn enumerants_and_typedefs_match_the_system_headers() {
-    for h in ["gl.h", "glu.h", "osmesa.h"] {
+    for h in ["gl.h", "glu.h", "osmesa.h", "freeglut.h"] {
         require_system_header(h);
     }
     let mut names = defined_names("gl.h", "GL_");
+    names.extend(defined_names("glut.h", "GLUT_"));
+    names.extend(defined_names("glut.h", "FREEGLUT"));
     names.extend(defined_names("glext.h", "GL_"));
     names.extend(defined_names("glu.h", "GLU_"));
     names.extend(defined_names("osmesa.h", "OSMESA_"));
     assert!(names.len() > 1000, "only {} names found", names.len());
-    let includes = ["gl.h", "glu.h", "osmesa.h"];
+    let includes = ["gl.h", "glu.h", "osmesa.h", "freeglut.h"];
     let prog = values_program(&includes, &names);
     let ours = parse(&compile_and_run(&prog, "values-softgl", Some(&root().join("include"))));
     let theirs = parse(&compile_and_run(&prog, "values-system", None));
@@ -136,9 +138,11 @@ fn enumerants_and_typedefs_match_the_system_headers() {
     assert!(wrong.is_empty(), "{} mismatches:\n{}", wrong.len(), wrong.join("\n"));
 }
 
-/// `GLAPI ret GLAPIENTRY name(params);` declarations of a system header.
+/// `GLAPI ret GLAPIENTRY name(params);` declarations of a system header
+/// (freeglut's say FGAPI and FGAPIENTRY).
 fn system_prototypes(header: &str, stop_at: Option<&str>) -> Vec<(String, String)> {
     let text = std::fs::read_to_string(Path::new("/usr/include/GL").join(header)).unwrap();
+    let text = text.replace("FGAPIENTRY", "GLAPIENTRY").replace("FGAPI ", "GLAPI ");
     let text = match stop_at.and_then(|s| text.find(s)) {
         Some(i) => &text[..i],
         None => &text[..],
@@ -159,7 +163,8 @@ fn system_prototypes(header: &str, stop_at: Option<&str>) -> Vec<(String, String
             .and_then(|s| s.trim().split('(').next())
             .map(|s| s.trim().to_string())
             .unwrap_or_default();
-        if !name.is_empty() {
+        // freeglut's __glut*WithExit exist on Windows only.
+        if !name.is_empty() && !name.starts_with("__") {
             out.push((name, decl));
         }
     }
@@ -168,14 +173,17 @@ fn system_prototypes(header: &str, stop_at: Option<&str>) -> Vec<(String, String
 
 #[test]
 fn prototypes_match_the_system_headers() {
-    for h in ["gl.h", "glu.h", "osmesa.h"] {
+    for h in ["gl.h", "glu.h", "osmesa.h", "freeglut_std.h", "freeglut_ext.h"] {
         require_system_header(h);
     }
     let mut decls = system_prototypes("gl.h", Some("#ifndef GL_MESA_packed_depth_stencil"));
     decls.extend(system_prototypes("glu.h", None));
     decls.extend(system_prototypes("osmesa.h", None));
+    decls.extend(system_prototypes("freeglut_std.h", None));
+    decls.extend(system_prototypes("freeglut_ext.h", None));
     assert!(decls.len() > 400, "only {} prototypes found", decls.len());
-    let mut src = String::from("#include <GL/gl.h>\n#include <GL/glu.h>\n#include <GL/osmesa.h>\n");
+    let mut src =
+        String::from("#include <GL/gl.h>\n#include <GL/glu.h>\n#include <GL/osmesa.h>\n#include <GL/freeglut.h>\n");
     src.push_str("#undef GLAPI\n#define GLAPI extern\n");
     for (_, d) in &decls {
         src.push_str(d);
@@ -228,7 +236,7 @@ fn every_declared_function_is_exported() {
     let syms = String::from_utf8_lossy(&nm.stdout).to_string();
     let exported: std::collections::BTreeSet<&str> = syms.lines().filter_map(|l| l.split_whitespace().nth(2)).collect();
     let mut missing = Vec::new();
-    for h in ["gl.h", "glu.h", "osmesa.h"] {
+    for h in ["gl.h", "glu.h", "osmesa.h", "glut.h"] {
         let text = std::fs::read_to_string(root().join("include/GL").join(h)).unwrap();
         for line in text.lines() {
             let line = line.trim_start();

@@ -64,6 +64,8 @@ fn generate(h: &Header, extra_sources: &[String]) -> String {
     config.cpp_compat = true;
     config.documentation = false;
     config.export.include = h.force.iter().map(|s| s.to_string()).collect();
+    // va_list comes from <stdarg.h>.
+    config.export.exclude = vec!["va_list".to_string()];
     config.function.sort_by = Some(cbindgen::SortKey::None);
     config.constant.sort_by = Some(cbindgen::SortKey::None);
     config.export.item_types = vec![
@@ -131,6 +133,18 @@ fn headers() -> Vec<(Header, Vec<String>)> {
         ),
         (
             Header {
+                file: "glut.h",
+                guard: "__FREEGLUT_STD_H__",
+                sources: &["src/abi/glut.rs", "src/ffi/glut.rs"],
+                sys_includes: &["stdarg.h", "GL/gl.h", "GL/glu.h"],
+                after_includes: "#define FREEGLUT 1\n#define FREEGLUT_VERSION_2_0 1\n".to_string(),
+                trailer: None,
+                force: &["GLUTproc"],
+            },
+            vec![],
+        ),
+        (
+            Header {
                 file: "osmesa.h",
                 guard: "OSMESA_H",
                 sources: &["src/abi/osmesa.rs", "src/ffi/osmesa.rs"],
@@ -157,6 +171,21 @@ fn committed_headers_match_the_rust_definitions() {
             std::fs::write(&path, &text).unwrap();
         } else if std::fs::read_to_string(&path).ok().as_deref() != Some(text.as_str()) {
             stale.push(h.file);
+        }
+    }
+    // freeglut.h and freeglut's split headers only include glut.h, which has
+    // the standard and the freeglut-specific API alike.
+    for (file, guard) in [
+        ("freeglut.h", "__FREEGLUT_H__"),
+        ("freeglut_std.h", "__FREEGLUT_STD_WRAPPER_H__"),
+        ("freeglut_ext.h", "__FREEGLUT_EXT_H__"),
+    ] {
+        let text = format!("{PREAMBLE}\n\n#ifndef {guard}\n#define {guard}\n\n#include <GL/glut.h>\n\n#endif\n");
+        let path = dir.join(file);
+        if bless {
+            std::fs::write(&path, &text).unwrap();
+        } else if std::fs::read_to_string(&path).ok().as_deref() != Some(text.as_str()) {
+            stale.push(file);
         }
     }
     assert!(

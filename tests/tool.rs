@@ -2,9 +2,8 @@
 //! run, the messages for each way a run can fail, and `softgl demo`.
 //!
 //! Most use small C fixtures that write the file SOFTGL_OUTPUT names
-//! themselves, so they test the tool without needing softgl to draw. The
-//! tests that render the real examples need softgl's GLUT and GL: until
-//! libsoftgl.so exports `glutInit` they print a NOTICE and return early.
+//! themselves, so they test the tool without needing softgl to draw; the
+//! last renders the real examples.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -630,30 +629,8 @@ fn demo_lists_every_program_with_a_final_count() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// Whether softgl can draw yet: libsoftgl.so must export glutInit.
-fn softgl_has_glut() -> bool {
-    let lib = Path::new(SOFTGL).parent().unwrap().join("libsoftgl.so");
-    let out = Command::new("nm").args(["-D", "--defined-only"]).arg(&lib).output();
-    let has = match out {
-        Ok(out) => text(&out.stdout)
-            .lines()
-            .any(|l| l.split_whitespace().last() == Some("glutInit")),
-        Err(_) => false,
-    };
-    if !has {
-        eprintln!(
-            "NOTICE: {} does not export glutInit yet; the test that renders the examples is skipped",
-            lib.display()
-        );
-    }
-    has
-}
-
 #[test]
 fn examples_render_to_pngs_on_softgl() {
-    if !softgl_has_glut() {
-        return;
-    }
     let dir = scratch("examples");
     let sphere = Path::new(CRATE_ROOT).join("examples_c/sphere.c");
     let png = dir.join("sphere.png");

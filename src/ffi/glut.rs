@@ -16,6 +16,13 @@ use crate::glut::menu::EntryKind;
 use crate::glut::state::{FullScreen, MenuStatusKind};
 use crate::glut::{self, GlutError, GlutResult, mainloop, with};
 
+/// `va_list` as a parameter: on the platforms softgl supports it is passed
+/// as a pointer (the header uses `<stdarg.h>`'s own type).
+#[allow(non_camel_case_types)]
+pub type va_list = *mut c_void;
+/// `typedef void (*GLUTproc)();`
+pub type GLUTproc = Option<unsafe extern "C" fn()>;
+
 /// The boundary every entry point goes through.
 fn entry<R>(default: R, f: impl FnOnce() -> GlutResult<R>) -> R {
     match catch_unwind(AssertUnwindSafe(f)) {
@@ -142,7 +149,7 @@ pub extern "C" fn glutInitContextProfile(profile: c_int) {
 
 /// `callback` is `void (*)(const char *fmt, va_list ap)`.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutInitErrorFunc(callback: Option<unsafe extern "C" fn(*const c_char, *mut c_void)>) {
+pub extern "C" fn glutInitErrorFunc(callback: Option<unsafe extern "C" fn(fmt: *const c_char, ap: va_list)>) {
     entry((), || {
         with(|g| g.error_fn = callback);
         Ok(())
@@ -151,7 +158,7 @@ pub extern "C" fn glutInitErrorFunc(callback: Option<unsafe extern "C" fn(*const
 
 /// `callback` is `void (*)(const char *fmt, va_list ap)`.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutInitWarningFunc(callback: Option<unsafe extern "C" fn(*const c_char, *mut c_void)>) {
+pub extern "C" fn glutInitWarningFunc(callback: Option<unsafe extern "C" fn(fmt: *const c_char, ap: va_list)>) {
     entry((), || {
         with(|g| g.warning_fn = callback);
         Ok(())
@@ -529,7 +536,7 @@ pub extern "C" fn glutReportErrors() {
 
 /// The address of a GL, GLU, OSMesa or GLUT function, or NULL.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutGetProcAddress(procName: *const c_char) -> Option<unsafe extern "C" fn()> {
+pub extern "C" fn glutGetProcAddress(procName: *const c_char) -> GLUTproc {
     entry(None, || {
         let Some(name) = text(procName) else {
             return Ok(None);

@@ -110,7 +110,11 @@ fn draw_quads(batch: Option<QuadBatch>, fb: &mut Framebuffer) {
     let Some(b) = batch else { return };
     let raster = &b.derived.raster;
     let unfilled = raster.polygon_mode.iter().any(|m| *m != PolygonMode::Fill);
-    let split = if b.clipped || unfilled { QuadSplit::OtherDiagonal } else { QuadSplit::Fan };
+    let split = if b.clipped || unfilled {
+        QuadSplit::OtherDiagonal
+    } else {
+        QuadSplit::Fan
+    };
     for q in &b.quads {
         for t in split_quad(q, split) {
             raster.draw(&t, fb);

@@ -324,10 +324,15 @@ mod tests {
         let q = triangles(run(Mode::Quads, 4, &[1]));
         assert_eq!(tri_ids(&q[0]).2, [true, false, false]);
         assert_eq!(tri_ids(&q[1]).2, [false, true, true]);
-        let Primitive::Quad(quad) = run(Mode::Quads, 4, &[1])[0] else { panic!("not a quad") };
+        let Primitive::Quad(quad) = run(Mode::Quads, 4, &[1])[0] else {
+            panic!("not a quad")
+        };
         let other = split_quad(&quad, QuadSplit::OtherDiagonal);
         assert_eq!((tri_ids(&other[0]).0, tri_ids(&other[0]).1), ([0, 1, 3], 3));
-        assert_eq!((tri_ids(&other[1]).0, tri_ids(&other[1]).2), ([1, 2, 3], [false, true, false]));
+        assert_eq!(
+            (tri_ids(&other[1]).0, tri_ids(&other[1]).2),
+            ([1, 2, 3], [false, true, false])
+        );
         let t = run(Mode::Polygon, 3, &[]);
         assert_eq!(tri_ids(&t[0]).2, [true, true, true]);
     }

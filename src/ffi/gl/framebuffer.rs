@@ -18,6 +18,9 @@ fn flush(name: &'static str) {
             os.gl.record_error(GlError::InvalidOperation);
         } else {
             os.present();
+            // A single-buffered GLUT window drawn outside its display
+            // callback presents a frame by flushing.
+            crate::glut::frames::note_flush();
         }
     });
 }

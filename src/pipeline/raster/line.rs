@@ -165,7 +165,11 @@ pub fn draw(
     // The lowest (x-major) or leftmost (y-major) fragment of a wide line's
     // column: where the segment moved by −(w−1)/2 crosses the pixel's centre
     // line, ties broken by the spec's −(ε, ε²) perturbation.
-    let (ma, mb, na, nb) = if x_major { (a.x, b.x, a.y, b.y) } else { (a.y, b.y, a.x, b.x) };
+    let (ma, mb, na, nb) = if x_major {
+        (a.x, b.x, a.y, b.y)
+    } else {
+        (a.y, b.y, a.x, b.x)
+    };
     let slope = if mb != ma { (nb - na) / (mb - ma) } else { 0.0 };
     let lowest = |major: i64, minor: i64| -> i64 {
         if w == 1 {
