@@ -211,17 +211,31 @@ impl Api {
         }
     }
 
+    /// glFinish on GLUT's own behalf: softgl's GL reports every flush to
+    /// GLUT (a single-buffered program drawing outside its display callback
+    /// ends a frame by flushing), so GLUT's own is taken back out.
     pub fn finish(&self) {
         if let Some(f) = self.finish {
+            let program_flushed = super::frames::take_flush();
             // SAFETY: no arguments.
             unsafe { f() }
+            super::frames::take_flush();
+            if program_flushed {
+                super::frames::note_flush();
+            }
         }
     }
 
+    /// glFlush on GLUT's own behalf (see [`Api::finish`]).
     pub fn flush(&self) {
         if let Some(f) = self.flush {
+            let program_flushed = super::frames::take_flush();
             // SAFETY: no arguments.
             unsafe { f() }
+            super::frames::take_flush();
+            if program_flushed {
+                super::frames::note_flush();
+            }
         }
     }
 
