@@ -215,18 +215,16 @@ fn prototypes_match_the_system_headers() {
 
 #[test]
 fn every_declared_function_is_exported() {
-    let lib = root()
-        .join("target")
-        .join(if cfg!(debug_assertions) { "debug" } else { "release" })
-        .join("libsoftgl.so");
-    let exe_lib = std::env::current_exe()
+    // softgl's libdir (target/<profile>/lib) links to the library this test run built.
+    let profile = std::env::current_exe()
         .unwrap()
         .parent()
         .unwrap()
         .parent()
         .unwrap()
-        .join("libsoftgl.so");
-    let lib = if exe_lib.exists() { exe_lib } else { lib };
+        .to_path_buf();
+    let lib = profile.join("lib/libGL.so");
+    assert!(lib.exists(), "{} is missing", lib.display());
     let nm = Command::new("nm")
         .arg("-D")
         .arg("--defined-only")

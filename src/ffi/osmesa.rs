@@ -296,6 +296,7 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
         // SAFETY: registered handles are live contexts; this call only reads
         // their depth buffer's address and size.
         let os = unsafe { &mut *c };
+        os.gl.flush_batch();
         let fb = os.gl.framebuffer_mut();
         (fb.config.depth && !fb.depth.is_empty()).then(|| (fb.width, fb.height, fb.depth.as_mut_ptr().cast::<c_void>()))
     });

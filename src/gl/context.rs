@@ -34,6 +34,7 @@ use crate::pipeline::Vertex;
 use crate::pipeline::assemble::{Assembler, Mode, Primitive, QuadSplit, split_quad};
 use crate::pipeline::clip::ClipVolume;
 use crate::pipeline::fragment::{DepthTest, DrawTargets, FragmentSetup};
+use crate::pipeline::raster::scene::Scene;
 use crate::pipeline::raster::{CullMode, PolygonMode, RasterSetup, Rect, ViewportMap};
 use crate::pipeline::transform::{CurrentAttribs, VertexSetup};
 
@@ -88,7 +89,13 @@ fn outside_view_volume(v: &Vertex) -> bool {
 }
 
 /// Draws a primitive, or adds a quad to the batch.
-fn dispatch(p: Primitive, derived: &Arc<Derived>, fb: &mut Framebuffer, batch: &mut Option<QuadBatch>) {
+fn dispatch(
+    p: Primitive,
+    derived: &Arc<Derived>,
+    fb: &mut Framebuffer,
+    scene: &mut Scene,
+    batch: &mut Option<QuadBatch>,
+) {
     match p {
         Primitive::Quad(q) => {
             let b = batch.get_or_insert_with(|| QuadBatch {
@@ -99,14 +106,14 @@ fn dispatch(p: Primitive, derived: &Arc<Derived>, fb: &mut Framebuffer, batch: &
             b.clipped |= q.iter().any(outside_view_volume);
             b.quads.push(q);
             if b.quads.len() >= MAX_BATCHED_QUADS {
-                draw_quads(batch.take(), fb);
+                draw_quads(batch.take(), fb, scene);
             }
         }
-        other => derived.raster.draw(&other, fb),
+        other => derived.raster.draw(&other, fb, scene),
     }
 }
 
-fn draw_quads(batch: Option<QuadBatch>, fb: &mut Framebuffer) {
+fn draw_quads(batch: Option<QuadBatch>, fb: &mut Framebuffer, scene: &mut Scene) {
     let Some(b) = batch else { return };
     let raster = &b.derived.raster;
     let unfilled = raster.polygon_mode.iter().any(|m| *m != PolygonMode::Fill);
@@ -117,7 +124,7 @@ fn draw_quads(batch: Option<QuadBatch>, fb: &mut Framebuffer) {
     };
     for q in &b.quads {
         for t in split_quad(q, split) {
-            raster.draw(&t, fb);
+            raster.draw(&t, fb, scene);
         }
     }
 }
@@ -129,6 +136,8 @@ pub struct Context {
     pub current: CurrentAttribs,
     begin: Option<Begin>,
     quads: Option<QuadBatch>,
+    /// Triangles set up but not yet shaded.
+    scene: Scene,
     fb: Framebuffer,
     /// Whether the drawable has been given a size yet (the first time sets
     /// the viewport and scissor to it).
@@ -166,6 +175,7 @@ impl Context {
             current: CurrentAttribs::default(),
             begin: None,
             quads: None,
+            scene: Scene::default(),
             fb: Framebuffer::new(config),
             sized: false,
             reported: BTreeSet::new(),
@@ -184,9 +194,11 @@ impl Context {
         &mut self.state
     }
 
-    /// Draws the batched quads: call before the framebuffer is read.
+    /// Draws everything held back (batched quads, binned triangles): call
+    /// before the framebuffer is read or written otherwise.
     pub fn flush_batch(&mut self) {
-        draw_quads(self.quads.take(), &mut self.fb);
+        draw_quads(self.quads.take(), &mut self.fb, &mut self.scene);
+        self.scene.flush(&mut self.fb);
     }
 
     /// Lighting state for material and colour-material changes, which the
@@ -211,6 +223,7 @@ impl Context {
         self.flush_batch();
         let (w, h) = (width.min(MAX_DIMENSION), height.min(MAX_DIMENSION));
         self.fb.resize(w, h);
+        self.scene.reset();
         self.derived = None;
         if !self.sized {
             self.sized = true;
@@ -281,8 +294,8 @@ impl Context {
         let Some(mut b) = self.begin.take() else {
             return Err(GlError::InvalidOperation);
         };
-        let Context { fb, quads, .. } = self;
-        b.assembler.finish(&mut |p| dispatch(p, &b.derived, fb, quads));
+        let Context { fb, scene, quads, .. } = self;
+        b.assembler.finish(&mut |p| dispatch(p, &b.derived, fb, scene, quads));
         Ok(())
     }
 
@@ -294,6 +307,7 @@ impl Context {
             current,
             state,
             fb,
+            scene,
             quads,
             ..
         } = self;
@@ -301,7 +315,7 @@ impl Context {
             return;
         };
         let v = b.derived.vertex.process(object, current, &state.lighting);
-        b.assembler.push(v, &mut |p| dispatch(p, &b.derived, fb, quads));
+        b.assembler.push(v, &mut |p| dispatch(p, &b.derived, fb, scene, quads));
     }
 
     /// `glColor`: also sets the material properties colour material tracks.
@@ -463,6 +477,7 @@ impl Context {
             viewport_rect,
             buffer_rect,
             volume: ClipVolume::new(guard(viewport.ox, viewport.sx), guard(viewport.oy, viewport.sy)),
+            guard: (guard(viewport.ox, viewport.sx), guard(viewport.oy, viewport.sy)),
             cull: if !p.cull_enabled {
                 CullMode::None
             } else {

@@ -81,9 +81,12 @@ pub enum Shading {
     Perspective,
 }
 
-/// The buffers a span writes into.
+/// The buffers a span writes into: whole rows `y0..` of the framebuffer
+/// (a band of it, when bands are shaded in parallel).
 pub struct Targets<'a> {
     pub width: usize,
+    /// The framebuffer row the slices start at.
+    pub y0: usize,
     pub color: &'a mut [u32],
     /// The second buffer of `GL_FRONT_AND_BACK`.
     pub color2: Option<&'a mut [u32]>,
@@ -109,7 +112,7 @@ pub fn pack_unit_color(c: glam::Vec4) -> u32 {
 }
 
 #[inline(always)]
-fn depth_passes(func: GLenum, z: u32, stored: u32) -> bool {
+fn depth_passes(func: GLenum, z: i32, stored: i32) -> bool {
     match func {
         GL_NEVER => false,
         GL_LESS => z < stored,
@@ -131,52 +134,114 @@ const DEPTH_LESS: u8 = 1;
 const DEPTH_LEQUAL: u8 = 2;
 const DEPTH_OTHER: u8 = 3;
 
+/// Pixels shaded together: the loops over a chunk's lanes have no branches,
+/// so the compiler turns them into vector code.
+const LANES: usize = 8;
+
+/// Shades lanes `0..LANES` of the chunk starting `i0` pixels into the span.
+#[inline(always)]
+fn shade_chunk<const SHADE: u8>(s: &Span, i0: f32) -> [u32; LANES] {
+    if SHADE & SMOOTH == 0 {
+        return [s.flat; LANES];
+    }
+    let lane: [f32; LANES] = std::array::from_fn(|k| i0 + k as f32);
+    let inv_q: [f32; LANES] = std::array::from_fn(|k| {
+        if SHADE & PERSPECTIVE != 0 {
+            1.0 / s.q.at(lane[k])
+        } else {
+            1.0
+        }
+    });
+    let mut out = [0u32; LANES];
+    for c in 0..4 {
+        let l = s.color[c];
+        for k in 0..LANES {
+            let mut v = l.at(lane[k]) * inv_q[k];
+            if SHADE & SECONDARY != 0 && c < 3 {
+                v += s.secondary[c].at(lane[k]) * inv_q[k];
+            }
+            out[k] |= to_byte(v) << (8 * c);
+        }
+    }
+    out
+}
+
+/// The depth test of a chunk: which lanes pass, with their depth values
+/// written back when the test writes depth.
+#[inline(always)]
+fn depth_chunk<const DEPTH: u8, const ZWRITE: bool>(
+    s: &Span,
+    i0: f32,
+    func: GLenum,
+    depth: &mut [u32; LANES],
+) -> [bool; LANES] {
+    if DEPTH == DEPTH_OFF {
+        return [true; LANES];
+    }
+    let zmax = DEPTH_MAX as f32;
+    let mut pass = [false; LANES];
+    for k in 0..LANES {
+        // Depth values are below 2^24, so signed comparisons are exact.
+        let z = s.z.at(i0 + k as f32).clamp(0.0, zmax) as i32;
+        let stored = depth[k] as i32;
+        pass[k] = match DEPTH {
+            DEPTH_LESS => z < stored,
+            DEPTH_LEQUAL => z <= stored,
+            _ => depth_passes(func, z, stored),
+        };
+        if ZWRITE {
+            depth[k] = if pass[k] { z as u32 } else { depth[k] };
+        }
+    }
+    pass
+}
+
 fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(t: &mut Targets<'_>, f: &FragmentSetup, s: &Span) {
-    let row = s.y * t.width;
+    let start = (s.y - t.y0) * t.width + s.x0;
+    let n = s.x1 - s.x0;
     let mask = f.color_mask;
     let func = f.depth.map_or(GL_ALWAYS, |d| d.func);
-    let zmax = DEPTH_MAX as f32;
-    for x in s.x0..s.x1 {
-        let i = (x - s.x0) as f32;
-        let idx = row + x;
+    let color = &mut t.color[start..start + n];
+    let mut color2 = t.color2.as_deref_mut().map(|c| &mut c[start..start + n]);
+    let depth: &mut [u32] = if DEPTH != DEPTH_OFF {
+        &mut t.depth[start..start + n]
+    } else {
+        &mut []
+    };
+    let mut i = 0;
+    while i < n {
+        let m = (n - i).min(LANES);
+        let i0 = i as f32;
+        let mut z = [0u32; LANES];
         if DEPTH != DEPTH_OFF {
-            let z = s.z.at(i).clamp(0.0, zmax) as u32;
-            let stored = t.depth[idx];
-            let pass = match DEPTH {
-                DEPTH_LESS => z < stored,
-                DEPTH_LEQUAL => z <= stored,
-                _ => depth_passes(func, z, stored),
-            };
-            if !pass {
+            z[..m].copy_from_slice(&depth[i..i + m]);
+        }
+        let pass = depth_chunk::<DEPTH, ZWRITE>(s, i0, func, &mut z);
+        if DEPTH != DEPTH_OFF {
+            if ZWRITE {
+                depth[i..i + m].copy_from_slice(&z[..m]);
+            }
+            if !pass[..m].iter().any(|&p| p) {
+                i += LANES;
                 continue;
             }
-            if ZWRITE {
-                t.depth[idx] = z;
+        }
+        if mask != 0 {
+            let c = shade_chunk::<SHADE>(s, i0);
+            for k in 0..m {
+                let dst = &mut color[i + k];
+                let v = (*dst & !mask) | (c[k] & mask);
+                *dst = if pass[k] { v } else { *dst };
             }
-        }
-        if mask == 0 {
-            continue;
-        }
-        let color = if SHADE & SMOOTH == 0 {
-            s.flat
-        } else {
-            let inv_q = if SHADE & PERSPECTIVE != 0 { 1.0 / s.q.at(i) } else { 1.0 };
-            let mut c = [0u32; 4];
-            for k in 0..4 {
-                let mut v = s.color[k].at(i) * inv_q;
-                if SHADE & SECONDARY != 0 && k < 3 {
-                    v += s.secondary[k].at(i) * inv_q;
+            if let Some(c2) = color2.as_deref_mut() {
+                for k in 0..m {
+                    let dst = &mut c2[i + k];
+                    let v = (*dst & !mask) | (c[k] & mask);
+                    *dst = if pass[k] { v } else { *dst };
                 }
-                c[k] = to_byte(v);
             }
-            c[0] | c[1] << 8 | c[2] << 16 | c[3] << 24
-        };
-        let dst = &mut t.color[idx];
-        *dst = (*dst & !mask) | (color & mask);
-        if let Some(c2) = t.color2.as_deref_mut() {
-            let dst = &mut c2[idx];
-            *dst = (*dst & !mask) | (color & mask);
         }
+        i += LANES;
     }
 }
 
@@ -243,6 +308,7 @@ mod tests {
     fn run(f: FragmentSetup, shading: Shading, span_: Span, color: &mut [u32], depth: &mut [u32]) {
         let mut t = Targets {
             width: color.len(),
+            y0: 0,
             color,
             color2: None,
             depth,

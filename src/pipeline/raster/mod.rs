@@ -4,15 +4,18 @@
 
 pub mod line;
 pub mod point;
+pub mod scene;
 pub mod triangle;
 
 use glam::Vec4;
 
 use super::Vertex;
-use super::assemble::{FlatColors, Primitive};
+use super::assemble::{FlatColors, Primitive, QuadSplit, split_quad};
 use super::clip::{ClipVolume, clip_line, clip_triangle, point_visible};
 use super::fragment::{DrawTargets, FragmentSetup, Shading, Span, Targets, pack_unit_color, select_span_fn};
 use crate::framebuffer::Framebuffer;
+use scene::Scene;
+use triangle::TriangleSetup;
 
 /// A pixel rectangle, `x0..x1` × `y0..y1`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -89,6 +92,8 @@ pub struct RasterSetup {
     /// Points and lines: the framebuffer.
     pub buffer_rect: Rect,
     pub volume: ClipVolume,
+    /// The guard band's half-size in NDC units, x and y (see `clip`).
+    pub guard: (f32, f32),
     pub cull: CullMode,
     pub front_is_ccw: bool,
     /// Front, back.
@@ -118,6 +123,7 @@ fn targets<'a>(fb: &'a mut Framebuffer, which: DrawTargets) -> Targets<'a> {
     };
     Targets {
         width: *width,
+        y0: 0,
         color,
         color2,
         depth,
@@ -146,10 +152,16 @@ impl RasterSetup {
         pack_unit_color(c)
     }
 
-    pub fn draw(&self, prim: &Primitive, fb: &mut Framebuffer) {
+    /// Rasterizes a primitive: triangles are binned in `scene`; points and
+    /// lines are drawn at once, after the scene is flushed.
+    pub fn draw(&self, prim: &Primitive, fb: &mut Framebuffer, scene: &mut Scene) {
         match prim {
-            Primitive::Point(v) => self.point(v, fb),
+            Primitive::Point(v) => {
+                scene.flush(fb);
+                self.point(v, fb);
+            }
             Primitive::Line { v, flat } => {
+                scene.flush(fb);
                 if let Some((a, b)) = clip_line(&v[0], &v[1]) {
                     let (wa, wb) = (self.to_window(&a, 0), self.to_window(&b, 0));
                     let flat = self.flat.then(|| self.flat_color(flat, 0));
@@ -161,11 +173,11 @@ impl RasterSetup {
                 for (t, e) in tri.iter_mut().zip(edges) {
                     t.edge = *e;
                 }
-                self.triangle(&tri, flat, fb);
+                self.triangle(&tri, flat, fb, scene);
             }
             Primitive::Quad(q) => {
-                for t in crate::pipeline::assemble::split_quad(q, crate::pipeline::assemble::QuadSplit::Fan) {
-                    self.draw(&t, fb);
+                for t in split_quad(q, QuadSplit::Fan) {
+                    self.draw(&t, fb, scene);
                 }
             }
         }
@@ -211,7 +223,25 @@ impl RasterSetup {
         line::draw(a, b, self.line_width, flat, self.secondary, clip, f, span_fn, &mut t);
     }
 
-    fn triangle(&self, tri: &[Vertex; 3], flat: &FlatColors, fb: &mut Framebuffer) {
+    /// Whether a triangle needs no clipping: all vertices inside the near
+    /// and far planes and the guard band.
+    fn inside_clip_volume(&self, tri: &[Vertex; 3]) -> bool {
+        tri.iter().all(|v| {
+            let c = v.clip;
+            c.w > 0.0 && c.z.abs() <= c.w && c.x.abs() <= self.guard.0 * c.w && c.y.abs() <= self.guard.1 * c.w
+        })
+    }
+
+    fn triangle(&self, tri: &[Vertex; 3], flat: &FlatColors, fb: &mut Framebuffer, scene: &mut Scene) {
+        if self.inside_clip_volume(tri) {
+            let win = [
+                self.to_window(&tri[0], 0),
+                self.to_window(&tri[1], 0),
+                self.to_window(&tri[2], 0),
+            ];
+            self.polygon(&win, tri, flat, fb, scene);
+            return;
+        }
         let Some(poly) = clip_triangle(tri, &self.volume) else {
             return;
         };
@@ -220,9 +250,13 @@ impl RasterSetup {
         for (w, v) in win.iter_mut().zip(verts) {
             *w = self.to_window(v, 0);
         }
-        let win = &mut win[..verts.len()];
+        self.polygon(&win[..verts.len()], verts, flat, fb, scene);
+    }
 
-        // Facing from the signed area of the clipped polygon (§3.5.1).
+    /// Facing, culling and polygon mode for a (clipped) convex polygon in
+    /// window coordinates; `verts` carry its back colours and edge flags.
+    fn polygon(&self, win: &[WinVertex], verts: &[Vertex], flat: &FlatColors, fb: &mut Framebuffer, scene: &mut Scene) {
+        // Facing from the signed area of the polygon (§3.5.1).
         let mut area = 0.0f64;
         for i in 0..win.len() {
             let (p, q) = (&win[i], &win[(i + 1) % win.len()]);
@@ -242,12 +276,19 @@ impl RasterSetup {
             return;
         }
         let side = usize::from(self.two_side && !front);
-        if side == 1 {
-            for (w, v) in win.iter_mut().zip(verts) {
-                w.color = v.color[1];
-                w.secondary = v.secondary[1];
+        let mut back = [WinVertex::default(); super::clip::MAX_CLIPPED];
+        let win: &[WinVertex] = if side == 1 {
+            for ((b, w), v) in back.iter_mut().zip(win).zip(verts) {
+                *b = WinVertex {
+                    color: v.color[1],
+                    secondary: v.secondary[1],
+                    ..*w
+                };
             }
-        }
+            &back[..win.len()]
+        } else {
+            win
+        };
         let flat_color = self.flat.then(|| self.flat_color(flat, side));
 
         match self.polygon_mode[usize::from(!front)] {
@@ -259,21 +300,24 @@ impl RasterSetup {
                 };
                 let f = &self.fragment;
                 let span_fn = select_span_fn(f, shading, self.secondary);
-                let mut t = targets(fb, f.targets);
+                let fragment = scene.fragment_index(f);
                 for i in 1..win.len() - 1 {
-                    triangle::fill(
+                    let setup = TriangleSetup::new(
                         [&win[0], &win[i], &win[i + 1]],
                         shading,
                         self.secondary,
                         flat_color.unwrap_or(0),
                         &self.viewport_rect,
-                        f,
                         span_fn,
-                        &mut t,
+                        fragment,
                     );
+                    if let Some(setup) = setup {
+                        scene.add(setup, fb);
+                    }
                 }
             }
             PolygonMode::Line => {
+                scene.flush(fb);
                 for i in 0..win.len() {
                     if verts[i].edge {
                         self.line(&win[i], &win[(i + 1) % win.len()], flat_color, &self.viewport_rect, fb);
@@ -281,6 +325,7 @@ impl RasterSetup {
                 }
             }
             PolygonMode::Point => {
+                scene.flush(fb);
                 for i in 0..win.len() {
                     if verts[i].edge {
                         let mut w = win[i];
