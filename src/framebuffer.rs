@@ -2,13 +2,17 @@
 //! RGBA8 colour buffers, a 24-bit depth buffer and an 8-bit stencil buffer.
 //!
 //! Rows are stored bottom-up (row 0 is window y = 0), as GL addresses them.
-//! A colour is a `u32` whose little-endian bytes are R, G, B, A.
+//! A colour is a `u32` whose little-endian bytes are R, G, B, A. A depth is
+//! an integer in 0 ..= 2^24 − 1 held in an `f32` (exactly: f32 has 24 bits of
+//! mantissa), so the depth test compares without converting.
 
 /// The largest width or height softgl allocates (also `GL_MAX_VIEWPORT_DIMS`).
 pub const MAX_DIMENSION: usize = 16384;
 /// Depth buffer values are 24-bit unsigned integers.
 pub const DEPTH_BITS: u32 = 24;
 pub const DEPTH_MAX: u32 = (1 << DEPTH_BITS) - 1;
+/// [`DEPTH_MAX`] as stored.
+pub const DEPTH_FAR: f32 = DEPTH_MAX as f32;
 
 /// What a context was asked to have, besides the front colour buffer.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -32,7 +36,7 @@ pub struct Framebuffer {
     pub config: BufferConfig,
     pub front: Vec<u32>,
     pub back: Vec<u32>,
-    pub depth: Vec<u32>,
+    pub depth: Vec<f32>,
     pub stencil: Vec<u8>,
 }
 
@@ -64,20 +68,26 @@ impl Framebuffer {
             return;
         }
         let (old_w, old_h) = (self.width, self.height);
-        let keep = |old: &[u32], fill: u32| -> Vec<u32> {
+        fn keep<T: Copy>(
+            old: &[T],
+            fill: T,
+            (old_w, old_h): (usize, usize),
+            (width, height): (usize, usize),
+        ) -> Vec<T> {
             let mut new = vec![fill; width * height];
             for y in 0..old_h.min(height) {
                 let n = old_w.min(width);
                 new[y * width..y * width + n].copy_from_slice(&old[y * old_w..y * old_w + n]);
             }
             new
-        };
-        self.front = keep(&self.front, 0);
+        }
+        let (was, now) = ((old_w, old_h), (width, height));
+        self.front = keep(&self.front, 0, was, now);
         if self.config.double_buffered {
-            self.back = keep(&self.back, 0);
+            self.back = keep(&self.back, 0, was, now);
         }
         if self.config.depth {
-            self.depth = keep(&self.depth, DEPTH_MAX);
+            self.depth = keep(&self.depth, DEPTH_FAR, was, now);
         }
         if self.config.stencil {
             self.stencil = vec![0; width * height];
@@ -125,10 +135,10 @@ mod tests {
         });
         fb.resize(2, 2);
         fb.front.copy_from_slice(&[1, 2, 3, 4]);
-        fb.depth.fill(7);
+        fb.depth.fill(7.0);
         fb.resize(3, 1);
         assert_eq!(fb.front, vec![1, 2, 0]);
-        assert_eq!(fb.depth, vec![7, 7, DEPTH_MAX]);
+        assert_eq!(fb.depth, vec![7.0, 7.0, DEPTH_FAR]);
     }
 
     #[test]

@@ -35,6 +35,8 @@ pub struct osmesa_context {
     binding: Option<Binding>,
     /// `OSMESA_ROW_LENGTH` in pixels (0: the buffer width).
     row_length: usize,
+    /// The depth buffer as 32-bit integers, for OSMesaGetDepthBuffer.
+    depth_export: Vec<u32>,
     y_up: bool,
 }
 
@@ -123,6 +125,7 @@ fn create(format: GLenum, depth_bits: c_int, stencil_bits: c_int, double_buffere
         format,
         binding: None,
         row_length: 0,
+        depth_export: Vec::new(),
         y_up: true,
     });
     let p = Box::into_raw(ctx);
@@ -297,8 +300,15 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
         // their depth buffer's address and size.
         let os = unsafe { &mut *c };
         os.gl.flush_batch();
-        let fb = os.gl.framebuffer_mut();
-        (fb.config.depth && !fb.depth.is_empty()).then(|| (fb.width, fb.height, fb.depth.as_mut_ptr().cast::<c_void>()))
+        // softgl keeps depth as integers in f32s; programs read GLuint values
+        // (0 ..= 2^24 − 1), so they get a copy, current as of this call.
+        let fb = os.gl.framebuffer();
+        if !fb.config.depth || fb.depth.is_empty() {
+            return None;
+        }
+        let (w, h) = (fb.width, fb.height);
+        os.depth_export = fb.depth.iter().map(|&d| d as u32).collect();
+        Some((w, h, os.depth_export.as_mut_ptr().cast::<c_void>()))
     });
     let (w, h, p) = found.unwrap_or((0, 0, ptr::null_mut()));
     // SAFETY: each out-parameter receives one value; nulls are skipped.

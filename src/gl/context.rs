@@ -387,8 +387,10 @@ impl Context {
             }
         }
         if mask & GL_DEPTH_BUFFER_BIT != 0 && fb.config.depth && s.depth.write_mask {
-            let d = (s.depth.clear * f64::from(DEPTH_MAX)).round() as u32;
-            fill(&mut fb.depth, d, 0);
+            let d = (s.depth.clear * f64::from(DEPTH_MAX)).round() as f32;
+            for y in rect.y0..rect.y1 {
+                fb.depth[y * width + rect.x0..y * width + rect.x1].fill(d);
+            }
         }
         if mask & GL_STENCIL_BUFFER_BIT != 0 && fb.config.stencil {
             let v = s.stencil_clear as u8;

@@ -7,9 +7,12 @@
 //! specialised at compile time for the shading and depth modes, so the
 //! per-pixel loop has no state tests and no dynamic dispatch.
 
+use bytemuck::cast;
+use wide::{f32x8, i32x8, u32x8};
+
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
-use crate::framebuffer::DEPTH_MAX;
+use crate::framebuffer::DEPTH_FAR;
 
 /// The depth test as the state configures it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -59,7 +62,7 @@ pub struct Span {
     pub y: usize,
     pub x0: usize,
     pub x1: usize,
-    /// Window depth in depth-buffer units, plus ½ (so truncation rounds).
+    /// Window depth in depth-buffer units (rounded to the nearest integer).
     pub z: Lerp,
     /// 1/w, for perspective-correct colours.
     pub q: Lerp,
@@ -90,7 +93,7 @@ pub struct Targets<'a> {
     pub color: &'a mut [u32],
     /// The second buffer of `GL_FRONT_AND_BACK`.
     pub color2: Option<&'a mut [u32]>,
-    pub depth: &'a mut [u32],
+    pub depth: &'a mut [f32],
 }
 
 pub type SpanFn = fn(&mut Targets<'_>, &FragmentSetup, &Span);
@@ -111,20 +114,6 @@ pub fn pack_unit_color(c: glam::Vec4) -> u32 {
     to_byte(c.x * 255.0) | to_byte(c.y * 255.0) << 8 | to_byte(c.z * 255.0) << 16 | to_byte(c.w * 255.0) << 24
 }
 
-#[inline(always)]
-fn depth_passes(func: GLenum, z: i32, stored: i32) -> bool {
-    match func {
-        GL_NEVER => false,
-        GL_LESS => z < stored,
-        GL_EQUAL => z == stored,
-        GL_LEQUAL => z <= stored,
-        GL_GREATER => z > stored,
-        GL_NOTEQUAL => z != stored,
-        GL_GEQUAL => z >= stored,
-        _ => true, // GL_ALWAYS
-    }
-}
-
 const SMOOTH: u8 = 1;
 const PERSPECTIVE: u8 = 2;
 const SECONDARY: u8 = 4;
@@ -138,62 +127,143 @@ const DEPTH_OTHER: u8 = 3;
 /// so the compiler turns them into vector code.
 const LANES: usize = 8;
 
-/// Shades lanes `0..LANES` of the chunk starting `i0` pixels into the span.
+/// A chunk's pixel offsets within it.
+const OFFSETS: f32x8 = f32x8::new([0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]);
+
 #[inline(always)]
-fn shade_chunk<const SHADE: u8>(s: &Span, i0: f32) -> [u32; LANES] {
-    if SHADE & SMOOTH == 0 {
-        return [s.flat; LANES];
-    }
-    let lane: [f32; LANES] = std::array::from_fn(|k| i0 + k as f32);
-    let inv_q: [f32; LANES] = std::array::from_fn(|k| {
-        if SHADE & PERSPECTIVE != 0 {
-            1.0 / s.q.at(lane[k])
-        } else {
-            1.0
-        }
-    });
-    let mut out = [0u32; LANES];
-    for c in 0..4 {
-        let l = s.color[c];
-        for k in 0..LANES {
-            let mut v = l.at(lane[k]) * inv_q[k];
-            if SHADE & SECONDARY != 0 && c < 3 {
-                v += s.secondary[c].at(lane[k]) * inv_q[k];
-            }
-            out[k] |= to_byte(v) << (8 * c);
-        }
-    }
-    out
+fn lerp8(l: &Lerp, lane: f32x8) -> f32x8 {
+    f32x8::splat(l.start) + f32x8::splat(l.step) * lane
 }
 
-/// The depth test of a chunk: which lanes pass, with their depth values
-/// written back when the test writes depth.
+/// Depths in [0, 2^24) rounded to the nearest integer (ties to even), kept
+/// as floats: below 2^23 adding and subtracting 2^23 rounds; from 2^23 on
+/// every f32 is already an integer.
+#[inline(always)]
+fn round_depth(z: f32x8) -> f32x8 {
+    let two23 = f32x8::splat(8_388_608.0);
+    z.simd_lt(two23).bitselect((z + two23) - two23, z)
+}
+
+/// Shades a chunk: the packed colours of its eight pixels.
+#[inline(always)]
+fn shade_chunk<const SHADE: u8>(s: &Span, lane: f32x8) -> u32x8 {
+    if SHADE & SMOOTH == 0 {
+        return u32x8::splat(s.flat);
+    }
+    let inv_q = if SHADE & PERSPECTIVE != 0 {
+        f32x8::ONE / lerp8(&s.q, lane)
+    } else {
+        f32x8::ONE
+    };
+    let mut out = i32x8::ZERO;
+    for c in 0..4 {
+        let mut v = lerp8(&s.color[c], lane);
+        if SHADE & SECONDARY != 0 && c < 3 {
+            v += lerp8(&s.secondary[c], lane);
+        }
+        // Clamped first, so the conversion (to nearest, ties to even) is exact.
+        let byte = (v * inv_q)
+            .fast_max(f32x8::ZERO)
+            .fast_min(f32x8::splat(255.0))
+            .fast_round_int();
+        out |= byte << (8 * c as i32);
+    }
+    cast(out)
+}
+
+/// The depth test of a chunk: the lanes that pass (all ones) among `valid`;
+/// `depth` receives their new depths when the test writes depth.
 #[inline(always)]
 fn depth_chunk<const DEPTH: u8, const ZWRITE: bool>(
     s: &Span,
-    i0: f32,
+    lane: f32x8,
     func: GLenum,
-    depth: &mut [u32; LANES],
-) -> [bool; LANES] {
+    valid: u32x8,
+    depth: &mut [f32; LANES],
+) -> u32x8 {
     if DEPTH == DEPTH_OFF {
-        return [true; LANES];
+        return valid;
     }
-    let zmax = DEPTH_MAX as f32;
-    let mut pass = [false; LANES];
-    for k in 0..LANES {
-        // Depth values are below 2^24, so signed comparisons are exact.
-        let z = s.z.at(i0 + k as f32).clamp(0.0, zmax) as i32;
-        let stored = depth[k] as i32;
-        pass[k] = match DEPTH {
-            DEPTH_LESS => z < stored,
-            DEPTH_LEQUAL => z <= stored,
-            _ => depth_passes(func, z, stored),
-        };
-        if ZWRITE {
-            depth[k] = if pass[k] { z as u32 } else { depth[k] };
-        }
+    let z = round_depth(
+        lerp8(&s.z, lane)
+            .fast_max(f32x8::ZERO)
+            .fast_min(f32x8::splat(DEPTH_FAR)),
+    );
+    let stored = f32x8::from(*depth);
+    let pass: f32x8 = match DEPTH {
+        DEPTH_LESS => z.simd_lt(stored),
+        DEPTH_LEQUAL => z.simd_le(stored),
+        _ => match func {
+            GL_NEVER => f32x8::ZERO,
+            GL_LESS => z.simd_lt(stored),
+            GL_EQUAL => z.simd_eq(stored),
+            GL_LEQUAL => z.simd_le(stored),
+            GL_GREATER => z.simd_gt(stored),
+            GL_NOTEQUAL => z.simd_ne(stored),
+            GL_GEQUAL => z.simd_ge(stored),
+            _ => cast(u32x8::splat(!0)),
+        },
+    };
+    let pass = cast::<f32x8, u32x8>(pass) & valid;
+    if ZWRITE {
+        *depth = cast::<f32x8, u32x8>(z).blend_bits(cast(stored), pass).to_depth();
     }
     pass
+}
+
+/// Bitwise select on u32 lanes.
+trait BlendBits {
+    fn blend_bits(self, other: u32x8, mask: u32x8) -> u32x8;
+}
+
+impl BlendBits for u32x8 {
+    /// `self` where `mask` is set, `other` elsewhere.
+    #[inline(always)]
+    fn blend_bits(self, other: u32x8, mask: u32x8) -> u32x8 {
+        (self & mask) | (other & !mask)
+    }
+}
+
+trait ToDepth {
+    fn to_depth(self) -> [f32; LANES];
+}
+
+impl ToDepth for u32x8 {
+    #[inline(always)]
+    fn to_depth(self) -> [f32; LANES] {
+        cast::<u32x8, f32x8>(self).to_array()
+    }
+}
+
+/// One chunk of [`LANES`] pixels starting `base` pixels into the span;
+/// lanes whose `valid` mask is zero (past the end of the span) are left
+/// alone.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(
+    s: &Span,
+    func: GLenum,
+    mask: u32,
+    base: f32,
+    valid: u32x8,
+    color: &mut [u32; LANES],
+    color2: Option<&mut [u32; LANES]>,
+    depth: &mut [f32; LANES],
+) {
+    let lane = f32x8::splat(base) + OFFSETS;
+    let pass = depth_chunk::<DEPTH, ZWRITE>(s, lane, func, valid, depth);
+    if DEPTH != DEPTH_OFF && !pass.any() {
+        return;
+    }
+    if mask == 0 {
+        return;
+    }
+    let c = shade_chunk::<SHADE>(s, lane);
+    let write = pass & u32x8::splat(mask);
+    *color = c.blend_bits(u32x8::from(*color), write).to_array();
+    if let Some(c2) = color2 {
+        *c2 = c.blend_bits(u32x8::from(*c2), write).to_array();
+    }
 }
 
 fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(t: &mut Targets<'_>, f: &FragmentSetup, s: &Span) {
@@ -203,45 +273,62 @@ fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(t: &mut Targets<'_
     let func = f.depth.map_or(GL_ALWAYS, |d| d.func);
     let color = &mut t.color[start..start + n];
     let mut color2 = t.color2.as_deref_mut().map(|c| &mut c[start..start + n]);
-    let depth: &mut [u32] = if DEPTH != DEPTH_OFF {
+    let mut no_depth = [0.0f32; LANES];
+    let depth: &mut [f32] = if DEPTH != DEPTH_OFF {
         &mut t.depth[start..start + n]
     } else {
         &mut []
     };
-    let mut i = 0;
-    while i < n {
-        let m = (n - i).min(LANES);
-        let i0 = i as f32;
-        let mut z = [0u32; LANES];
+    let full = n / LANES;
+    let all = u32x8::splat(!0);
+    for ci in 0..full {
+        let r = ci * LANES..(ci + 1) * LANES;
+        let c: &mut [u32; LANES] = (&mut color[r.clone()]).try_into().expect("a whole chunk");
+        let c2 = color2
+            .as_deref_mut()
+            .map(|c2| <&mut [u32; LANES]>::try_from(&mut c2[r.clone()]).expect("a whole chunk"));
+        let d: &mut [f32; LANES] = if DEPTH != DEPTH_OFF {
+            (&mut depth[r]).try_into().expect("a whole chunk")
+        } else {
+            &mut no_depth
+        };
+        chunk::<SHADE, DEPTH, ZWRITE>(s, func, mask, (ci * LANES) as f32, all, c, c2, d);
+    }
+    let rest = n - full * LANES;
+    if rest > 0 {
+        // The last, partial chunk, through a full-size copy.
+        let r = full * LANES..n;
+        let mut valid = [0u32; LANES];
+        valid[..rest].fill(!0);
+        let valid = u32x8::from(valid);
+        let mut c = [0u32; LANES];
+        c[..rest].copy_from_slice(&color[r.clone()]);
+        let mut c2 = [0u32; LANES];
+        if let Some(src) = color2.as_deref() {
+            c2[..rest].copy_from_slice(&src[r.clone()]);
+        }
+        let mut d = [0.0f32; LANES];
         if DEPTH != DEPTH_OFF {
-            z[..m].copy_from_slice(&depth[i..i + m]);
+            d[..rest].copy_from_slice(&depth[r.clone()]);
         }
-        let pass = depth_chunk::<DEPTH, ZWRITE>(s, i0, func, &mut z);
+        let has2 = color2.is_some();
+        chunk::<SHADE, DEPTH, ZWRITE>(
+            s,
+            func,
+            mask,
+            r.start as f32,
+            valid,
+            &mut c,
+            has2.then_some(&mut c2),
+            &mut d,
+        );
+        color[r.clone()].copy_from_slice(&c[..rest]);
+        if let Some(dst) = color2.as_deref_mut() {
+            dst[r.clone()].copy_from_slice(&c2[..rest]);
+        }
         if DEPTH != DEPTH_OFF {
-            if ZWRITE {
-                depth[i..i + m].copy_from_slice(&z[..m]);
-            }
-            if !pass[..m].iter().any(|&p| p) {
-                i += LANES;
-                continue;
-            }
+            depth[r].copy_from_slice(&d[..rest]);
         }
-        if mask != 0 {
-            let c = shade_chunk::<SHADE>(s, i0);
-            for k in 0..m {
-                let dst = &mut color[i + k];
-                let v = (*dst & !mask) | (c[k] & mask);
-                *dst = if pass[k] { v } else { *dst };
-            }
-            if let Some(c2) = color2.as_deref_mut() {
-                for k in 0..m {
-                    let dst = &mut c2[i + k];
-                    let v = (*dst & !mask) | (c[k] & mask);
-                    *dst = if pass[k] { v } else { *dst };
-                }
-            }
-        }
-        i += LANES;
     }
 }
 
@@ -294,6 +381,27 @@ mod tests {
     use super::*;
 
     #[test]
+    fn depth_rounds_over_the_whole_range() {
+        for z in [
+            0.0f32,
+            0.4,
+            0.6,
+            1.5,
+            2.5,
+            8_388_607.4,
+            8_388_608.0,
+            12_345_678.0,
+            16_777_215.0,
+        ] {
+            assert_eq!(
+                super::round_depth(f32x8::splat(z)).to_array()[0],
+                z.round_ties_even(),
+                "{z}"
+            );
+        }
+    }
+
+    #[test]
     fn to_byte_rounds_to_nearest_even_and_clamps() {
         assert_eq!(to_byte(0.0), 0);
         assert_eq!(to_byte(254.4), 254);
@@ -305,7 +413,7 @@ mod tests {
         assert_eq!(to_byte(f32::NAN), 0);
     }
 
-    fn run(f: FragmentSetup, shading: Shading, span_: Span, color: &mut [u32], depth: &mut [u32]) {
+    fn run(f: FragmentSetup, shading: Shading, span_: Span, color: &mut [u32], depth: &mut [f32]) {
         let mut t = Targets {
             width: color.len(),
             y0: 0,
@@ -327,18 +435,18 @@ mod tests {
             targets: DrawTargets::Front,
         };
         let mut color = [0u32; 4];
-        let mut depth = [100, 100, 0, 100];
+        let mut depth = [100.0, 100.0, 0.0, 100.0];
         let s = Span {
             y: 0,
             x0: 0,
             x1: 4,
-            z: Lerp { start: 50.5, step: 0.0 },
+            z: Lerp { start: 50.4, step: 0.0 },
             flat: 7,
             ..Span::default()
         };
         run(f, Shading::Flat, s, &mut color, &mut depth);
         assert_eq!(color, [7, 7, 0, 7]);
-        assert_eq!(depth, [50, 50, 0, 50]);
+        assert_eq!(depth, [50.0, 50.0, 0.0, 50.0]);
     }
 
     #[test]
@@ -352,7 +460,7 @@ mod tests {
             targets: DrawTargets::Front,
         };
         let mut color = [0x1122_3344u32];
-        let mut depth = [9];
+        let mut depth = [9.0];
         let s = Span {
             y: 0,
             x0: 0,
@@ -362,6 +470,6 @@ mod tests {
         };
         run(f, Shading::Flat, s, &mut color, &mut depth);
         assert_eq!(color, [0x1122_33dd]);
-        assert_eq!(depth, [9]);
+        assert_eq!(depth, [9.0]);
     }
 }

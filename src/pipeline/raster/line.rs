@@ -194,7 +194,7 @@ pub fn draw(
             ..Span::default()
         };
         s.z = Lerp {
-            start: a.z + (b.z - a.z) * t + 0.5,
+            start: a.z + (b.z - a.z) * t,
             step: 0.0,
         };
         if flat.is_none() {

@@ -208,7 +208,7 @@ impl RasterSetup {
             flat: pack_unit_color(c),
             ..Span::default()
         };
-        s.z.start = w.z + 0.5;
+        s.z.start = w.z;
         for y in y0..y1 {
             s.y = y;
             span_fn(&mut t, f, &s);

@@ -78,10 +78,9 @@ impl Scene {
             let y0 = b * h;
             let y1 = ((b + 1) * h).min(height);
             let range = y0 * width..y1 * width;
-            let band_of = |buf: &mut Vec<u32>| -> std::ops::Range<usize> {
-                if buf.len() >= range.end { range.clone() } else { 0..0 }
-            };
-            let (fr, br, dr) = (band_of(front), band_of(back), band_of(depth));
+            let band_of =
+                |len: usize| -> std::ops::Range<usize> { if len >= range.end { range.clone() } else { 0..0 } };
+            let (fr, br, dr) = (band_of(front.len()), band_of(back.len()), band_of(depth.len()));
             for &i in list.iter() {
                 let tri = &self.triangles[i as usize];
                 let frag = &self.fragments[tri.fragment as usize];

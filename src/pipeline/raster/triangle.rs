@@ -223,7 +223,6 @@ impl TriangleSetup {
                 ..Span::default()
             };
             s.z = lerp(&self.z, lo, py);
-            s.z.start += 0.5;
             if self.shading != Shading::Flat {
                 s.q = lerp(&self.q, lo, py);
                 for k in 0..4 {
