@@ -12,12 +12,22 @@ use std::thread::{self, ThreadId};
 use super::osmesa::osmesa_context as OsMesaContext;
 use crate::gl::{Context, GlError, GlResult};
 
-/// The calling thread's current context; released when the thread ends.
-struct CurrentSlot(Cell<*mut OsMesaContext>);
+/// The calling thread's current context, and whether a call is inside
+/// softgl right now: a re-entrant call, which would alias the context, is
+/// refused instead. One thread-local with no destructor, so an entry point
+/// looks it up once and cheaply.
+struct CurrentSlot {
+    context: Cell<*mut OsMesaContext>,
+    busy: Cell<bool>,
+}
 
-impl Drop for CurrentSlot {
+/// Releases the thread's current context when the thread ends (a separate
+/// thread-local: having a destructor makes every access dearer).
+struct ReleaseAtExit;
+
+impl Drop for ReleaseAtExit {
     fn drop(&mut self) {
-        let p = self.0.get();
+        let p = CURRENT.with(|c| c.context.replace(ptr::null_mut()));
         if !p.is_null() {
             release_in_registry(p);
         }
@@ -25,10 +35,8 @@ impl Drop for CurrentSlot {
 }
 
 thread_local! {
-    static CURRENT: CurrentSlot = const { CurrentSlot(Cell::new(ptr::null_mut())) };
-    /// Set while a call is inside softgl, so a re-entrant call (which would
-    /// alias the context) is refused instead.
-    static BUSY: Cell<bool> = const { Cell::new(false) };
+    static CURRENT: CurrentSlot = const { CurrentSlot { context: Cell::new(ptr::null_mut()), busy: Cell::new(false) } };
+    static RELEASE_AT_EXIT: ReleaseAtExit = const { ReleaseAtExit };
 }
 
 /// A live context and the thread it is current on.
@@ -78,8 +86,8 @@ pub fn unregister(ctx: *mut OsMesaContext) -> Result<(), HandleError> {
     reg.remove(i);
     drop(reg);
     CURRENT.with(|c| {
-        if c.0.get() == ctx {
-            c.0.set(ptr::null_mut());
+        if c.context.get() == ctx {
+            c.context.set(ptr::null_mut());
         }
     });
     Ok(())
@@ -95,7 +103,7 @@ fn release_in_registry(ctx: *mut OsMesaContext) {
 /// can be current on one thread at a time.
 pub fn set_current(ctx: *mut OsMesaContext) -> Result<(), HandleError> {
     let me = thread::current().id();
-    let old = CURRENT.with(|c| c.0.get());
+    let old = CURRENT.with(|c| c.context.get());
     if !ctx.is_null() {
         let mut reg = registry();
         let r = reg
@@ -110,37 +118,41 @@ pub fn set_current(ctx: *mut OsMesaContext) -> Result<(), HandleError> {
     if !old.is_null() && old != ctx {
         release_in_registry(old);
     }
-    CURRENT.with(|c| c.0.set(ctx));
+    CURRENT.with(|c| c.context.set(ctx));
+    // Registers the release at thread exit (the first time only).
+    RELEASE_AT_EXIT.with(|_| ());
     Ok(())
 }
 
 /// The current context's handle (null when none).
 pub fn current_handle() -> *mut OsMesaContext {
-    CURRENT.with(|c| c.0.get())
+    CURRENT.with(|c| c.context.get())
 }
 
 /// Runs `f` on the calling thread's current context; returns `default`
 /// when there is none, when called re-entrantly, or when `f` panics.
 pub fn with_current<R>(name: &'static str, default: R, f: impl FnOnce(&mut OsMesaContext) -> R) -> R {
-    let p = current_handle();
-    if p.is_null() || BUSY.with(Cell::get) {
-        return default;
-    }
-    BUSY.with(|b| b.set(true));
-    // SAFETY: `p` came from Box::into_raw in OSMesaCreateContext* and is
-    // registered as current on this thread, so no other thread uses it and
-    // OSMesaDestroyContext clears it from this thread before freeing it; the
-    // BUSY flag makes this the only reference for the duration of `f`.
-    let ctx = unsafe { &mut *p };
-    let result = catch_unwind(AssertUnwindSafe(|| f(ctx)));
-    BUSY.with(|b| b.set(false));
-    match result {
-        Ok(r) => r,
-        Err(_) => {
-            eprintln!("softgl: internal error in {name}; the call was ignored");
-            default
+    CURRENT.with(|slot| {
+        let p = slot.context.get();
+        if p.is_null() || slot.busy.get() {
+            return default;
         }
-    }
+        slot.busy.set(true);
+        // SAFETY: `p` came from Box::into_raw in OSMesaCreateContext* and is
+        // registered as current on this thread, so no other thread uses it and
+        // OSMesaDestroyContext clears it from this thread before freeing it; the
+        // busy flag makes this the only reference for the duration of `f`.
+        let ctx = unsafe { &mut *p };
+        let result = catch_unwind(AssertUnwindSafe(|| f(ctx)));
+        slot.busy.set(false);
+        match result {
+            Ok(r) => r,
+            Err(_) => {
+                eprintln!("softgl: internal error in {name}; the call was ignored");
+                default
+            }
+        }
+    })
 }
 
 /// Runs `f` with panics contained (for entry points that need no context).

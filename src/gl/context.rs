@@ -90,7 +90,7 @@ fn outside_view_volume(v: &Vertex) -> bool {
 
 /// Draws a primitive, or adds a quad to the batch.
 fn dispatch(
-    p: Primitive,
+    p: Primitive<'_>,
     derived: &Arc<Derived>,
     fb: &mut Framebuffer,
     scene: &mut Scene,
@@ -103,8 +103,8 @@ fn dispatch(
                 clipped: false,
                 derived: Arc::clone(derived),
             });
-            b.clipped |= q.iter().any(outside_view_volume);
-            b.quads.push(q);
+            b.clipped |= q.iter().any(|v| outside_view_volume(v));
+            b.quads.push(q.map(|v| *v));
             if b.quads.len() >= MAX_BATCHED_QUADS {
                 draw_quads(batch.take(), fb, scene);
             }
@@ -123,7 +123,7 @@ fn draw_quads(batch: Option<QuadBatch>, fb: &mut Framebuffer, scene: &mut Scene)
         QuadSplit::Fan
     };
     for q in &b.quads {
-        for t in split_quad(q, split) {
+        for t in split_quad(&q.each_ref(), split) {
             raster.draw(&t, fb, scene);
         }
     }

@@ -10,7 +10,7 @@ pub mod triangle;
 use glam::Vec4;
 
 use super::Vertex;
-use super::assemble::{FlatColors, Primitive, QuadSplit, split_quad};
+use super::assemble::{Primitive, QuadSplit, split_quad};
 use super::clip::{ClipVolume, clip_line, clip_triangle, point_visible};
 use super::fragment::{DrawTargets, FragmentSetup, Shading, Span, Targets, pack_unit_color, select_span_fn};
 use crate::framebuffer::Framebuffer;
@@ -144,7 +144,8 @@ impl RasterSetup {
         }
     }
 
-    fn flat_color(&self, flat: &FlatColors, side: usize) -> u32 {
+    /// The flat colour of a primitive whose provoking vertex is `flat`.
+    fn flat_color(&self, flat: &Vertex, side: usize) -> u32 {
         let mut c = flat.color[side];
         if self.secondary {
             c += flat.secondary[side].truncate().extend(0.0);
@@ -154,7 +155,7 @@ impl RasterSetup {
 
     /// Rasterizes a primitive: triangles are binned in `scene`; points and
     /// lines are drawn at once, after the scene is flushed.
-    pub fn draw(&self, prim: &Primitive, fb: &mut Framebuffer, scene: &mut Scene) {
+    pub fn draw(&self, prim: &Primitive<'_>, fb: &mut Framebuffer, scene: &mut Scene) {
         match prim {
             Primitive::Point(v) => {
                 scene.flush(fb);
@@ -168,13 +169,7 @@ impl RasterSetup {
                     self.line(&wa, &wb, flat, &self.buffer_rect, fb);
                 }
             }
-            Primitive::Triangle { v, flat, edges } => {
-                let mut tri = *v;
-                for (t, e) in tri.iter_mut().zip(edges) {
-                    t.edge = *e;
-                }
-                self.triangle(&tri, flat, fb, scene);
-            }
+            Primitive::Triangle { v, flat, edges } => self.triangle(v, *edges, flat, fb, scene),
             Primitive::Quad(q) => {
                 for t in split_quad(q, QuadSplit::Fan) {
                     self.draw(&t, fb, scene);
@@ -225,37 +220,117 @@ impl RasterSetup {
 
     /// Whether a triangle needs no clipping: all vertices inside the near
     /// and far planes and the guard band.
-    fn inside_clip_volume(&self, tri: &[Vertex; 3]) -> bool {
+    fn inside_clip_volume(&self, tri: &[&Vertex; 3]) -> bool {
         tri.iter().all(|v| {
             let c = v.clip;
             c.w > 0.0 && c.z.abs() <= c.w && c.x.abs() <= self.guard.0 * c.w && c.y.abs() <= self.guard.1 * c.w
         })
     }
 
-    fn triangle(&self, tri: &[Vertex; 3], flat: &FlatColors, fb: &mut Framebuffer, scene: &mut Scene) {
-        if self.inside_clip_volume(tri) {
-            let win = [
-                self.to_window(&tri[0], 0),
-                self.to_window(&tri[1], 0),
-                self.to_window(&tri[2], 0),
-            ];
-            self.polygon(&win, tri, flat, fb, scene);
+    fn triangle(&self, tri: &[&Vertex; 3], edges: [bool; 3], flat: &Vertex, fb: &mut Framebuffer, scene: &mut Scene) {
+        if self.polygon_mode == [PolygonMode::Fill; 2] && self.inside_clip_volume(tri) {
+            self.filled_triangle(tri, flat, fb, scene);
             return;
         }
-        let Some(poly) = clip_triangle(tri, &self.volume) else {
+        if self.inside_clip_volume(tri) {
+            let win = [
+                self.to_window(tri[0], 0),
+                self.to_window(tri[1], 0),
+                self.to_window(tri[2], 0),
+            ];
+            self.polygon(&win, tri, &edges, flat, fb, scene);
+            return;
+        }
+        let mut owned = [*tri[0], *tri[1], *tri[2]];
+        for (v, e) in owned.iter_mut().zip(edges) {
+            v.edge = e;
+        }
+        let Some(poly) = clip_triangle(&owned, &self.volume) else {
             return;
         };
         let verts = poly.vertices();
+        let n = verts.len();
         let mut win = [WinVertex::default(); super::clip::MAX_CLIPPED];
-        for (w, v) in win.iter_mut().zip(verts) {
-            *w = self.to_window(v, 0);
+        let mut refs = [&verts[0]; super::clip::MAX_CLIPPED];
+        let mut flags = [false; super::clip::MAX_CLIPPED];
+        for (i, v) in verts.iter().enumerate() {
+            win[i] = self.to_window(v, 0);
+            refs[i] = v;
+            flags[i] = v.edge;
         }
-        self.polygon(&win[..verts.len()], verts, flat, fb, scene);
+        self.polygon(&win[..n], &refs[..n], &flags[..n], flat, fb, scene);
+    }
+
+    /// The common case, a filled triangle needing no clipping: facing from
+    /// the snapped positions, straight into the scene.
+    fn filled_triangle(&self, tri: &[&Vertex; 3], flat: &Vertex, fb: &mut Framebuffer, scene: &mut Scene) {
+        let mut win = [
+            self.to_window(tri[0], 0),
+            self.to_window(tri[1], 0),
+            self.to_window(tri[2], 0),
+        ];
+        let p = [
+            triangle::snap_position(&win[0]),
+            triangle::snap_position(&win[1]),
+            triangle::snap_position(&win[2]),
+        ];
+        let area = triangle::snapped_area(&p);
+        if area == 0 {
+            return;
+        }
+        let front = (area > 0) == self.front_is_ccw;
+        let culled = match self.cull {
+            CullMode::None => false,
+            CullMode::Front => front,
+            CullMode::Back => !front,
+            CullMode::Both => true,
+        };
+        if culled {
+            return;
+        }
+        let side = usize::from(self.two_side && !front);
+        if side == 1 {
+            for (w, v) in win.iter_mut().zip(tri) {
+                w.color = v.color[1];
+                w.secondary = v.secondary[1];
+            }
+        }
+        let flat_color = self.flat.then(|| self.flat_color(flat, side));
+        let shading = match flat_color {
+            Some(_) => Shading::Flat,
+            None if win[0].inv_w == win[1].inv_w && win[1].inv_w == win[2].inv_w => Shading::Linear,
+            None => Shading::Perspective,
+        };
+        let f = &self.fragment;
+        let span_fn = select_span_fn(f, shading, self.secondary);
+        let fragment = scene.fragment_index(f);
+        let setup = TriangleSetup::new(
+            [&win[0], &win[1], &win[2]],
+            p,
+            shading,
+            self.secondary,
+            flat_color.unwrap_or(0),
+            &self.viewport_rect,
+            span_fn,
+            fragment,
+        );
+        if let Some(setup) = setup {
+            scene.add(setup, fb);
+        }
     }
 
     /// Facing, culling and polygon mode for a (clipped) convex polygon in
-    /// window coordinates; `verts` carry its back colours and edge flags.
-    fn polygon(&self, win: &[WinVertex], verts: &[Vertex], flat: &FlatColors, fb: &mut Framebuffer, scene: &mut Scene) {
+    /// window coordinates; `verts` carry its back colours, `edges` which of
+    /// its edges are boundary edges.
+    fn polygon(
+        &self,
+        win: &[WinVertex],
+        verts: &[&Vertex],
+        edges: &[bool],
+        flat: &Vertex,
+        fb: &mut Framebuffer,
+        scene: &mut Scene,
+    ) {
         // Facing from the signed area of the polygon (§3.5.1).
         let mut area = 0.0f64;
         for i in 0..win.len() {
@@ -302,8 +377,10 @@ impl RasterSetup {
                 let span_fn = select_span_fn(f, shading, self.secondary);
                 let fragment = scene.fragment_index(f);
                 for i in 1..win.len() - 1 {
+                    let tri = [&win[0], &win[i], &win[i + 1]];
                     let setup = TriangleSetup::new(
-                        [&win[0], &win[i], &win[i + 1]],
+                        tri,
+                        tri.map(triangle::snap_position),
                         shading,
                         self.secondary,
                         flat_color.unwrap_or(0),
@@ -319,7 +396,7 @@ impl RasterSetup {
             PolygonMode::Line => {
                 scene.flush(fb);
                 for i in 0..win.len() {
-                    if verts[i].edge {
+                    if edges[i] {
                         self.line(&win[i], &win[(i + 1) % win.len()], flat_color, &self.viewport_rect, fb);
                     }
                 }
@@ -327,7 +404,7 @@ impl RasterSetup {
             PolygonMode::Point => {
                 scene.flush(fb);
                 for i in 0..win.len() {
-                    if verts[i].edge {
+                    if edges[i] {
                         let mut w = win[i];
                         if let Some(c) = flat_color {
                             let b = c.to_le_bytes();

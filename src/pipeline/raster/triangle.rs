@@ -22,10 +22,31 @@ pub const SUBPIXEL_BITS: u32 = 8;
 const ONE: i64 = 1 << SUBPIXEL_BITS;
 const HALF: i64 = ONE / 2;
 
+/// A window coordinate in 1/256 pixels, rounded to nearest with ties to
+/// even as llvmpipe's snapping does (adding 1.5·2^52 rounds an f64 to an
+/// integer in one instruction; window coordinates are far below 2^51).
 #[inline]
 fn snap(v: f32) -> i64 {
-    // Round to nearest, ties to even, as llvmpipe's snapping does.
-    (f64::from(v) * ONE as f64).round_ties_even() as i64
+    const MAGIC: f64 = 6_755_399_441_055_744.0;
+    let x = f64::from(v) * ONE as f64;
+    if x.abs() < 4.0e15 {
+        ((x + MAGIC) - MAGIC) as i64
+    } else {
+        x as i64
+    }
+}
+
+/// A vertex's snapped window position.
+#[inline]
+pub fn snap_position(w: &WinVertex) -> (i64, i64) {
+    (snap(w.x), snap(w.y))
+}
+
+/// Twice the signed area of a snapped triangle, in (1/256 pixel)²:
+/// positive when counter-clockwise.
+#[inline]
+pub fn snapped_area(p: &[(i64, i64); 3]) -> i64 {
+    (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1)
 }
 
 /// An attribute plane: value = base + dx·(x − rx) + dy·(y − ry) at the
@@ -63,6 +84,39 @@ impl Edge {
             ay: a.1 as i32,
             bias: if included { 0 } else { 1 },
         }
+    }
+
+    /// [`Self::clamp_row`] for a narrow column range: steps along the row
+    /// instead of dividing.
+    #[inline]
+    fn clamp_row_narrow(&self, py: i64, lo: &mut i64, hi: &mut i64) -> bool {
+        let (dx, dy, ax, ay) = (
+            i64::from(self.dx),
+            i64::from(self.dy),
+            i64::from(self.ax),
+            i64::from(self.ay),
+        );
+        let cy = py * ONE + HALF;
+        let k = -dy * ONE;
+        let bias = i64::from(self.bias);
+        if k > 0 {
+            // Inside from some column on: move `lo` up to it.
+            let mut e = dx * (cy - ay) - dy * (*lo * ONE + HALF - ax);
+            while e < bias && *lo <= *hi {
+                e += k;
+                *lo += 1;
+            }
+        } else if k < 0 {
+            // Inside up to some column: move `hi` down to it.
+            let mut e = dx * (cy - ay) - dy * (*hi * ONE + HALF - ax);
+            while e < bias && *lo <= *hi {
+                e -= k;
+                *hi -= 1;
+            }
+        } else if dx * (cy - ay) < bias {
+            return false;
+        }
+        lo <= hi
     }
 
     /// Narrows `[lo, hi]` (pixel columns) to the centres of row `py` inside
@@ -115,10 +169,12 @@ pub struct TriangleSetup {
 }
 
 impl TriangleSetup {
-    /// Sets a triangle up, or `None` when it covers no pixel centre.
+    /// Sets a triangle up, or `None` when it covers no pixel centre. `p` are
+    /// the vertices' snapped positions ([`snap_position`]).
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         v: [&WinVertex; 3],
+        p: [(i64, i64); 3],
         shading: Shading,
         has_secondary: bool,
         flat: u32,
@@ -126,8 +182,7 @@ impl TriangleSetup {
         span_fn: SpanFn,
         fragment: u32,
     ) -> Option<TriangleSetup> {
-        let p: [(i64, i64); 3] = [0, 1, 2].map(|i| (snap(v[i].x), snap(v[i].y)));
-        let area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
+        let area = snapped_area(&p);
         if area == 0 {
             return None;
         }
@@ -137,10 +192,11 @@ impl TriangleSetup {
         let max_y = p[0].1.max(p[1].1).max(p[2].1);
         // Pixels whose centres are inside the bounding box (an empty range
         // for a triangle between two centres), within the clip rect.
-        let px_lo = (min_x - HALF + ONE - 1).div_euclid(ONE).max(clip.x0 as i64);
-        let px_hi = (max_x - HALF).div_euclid(ONE).min(clip.x1 as i64 - 1);
-        let py_lo = (min_y - HALF + ONE - 1).div_euclid(ONE).max(clip.y0 as i64);
-        let py_hi = (max_y - HALF).div_euclid(ONE).min(clip.y1 as i64 - 1);
+        // (Shifts are floor divisions by ONE.)
+        let px_lo = ((min_x - HALF + ONE - 1) >> SUBPIXEL_BITS).max(clip.x0 as i64);
+        let px_hi = ((max_x - HALF) >> SUBPIXEL_BITS).min(clip.x1 as i64 - 1);
+        let py_lo = ((min_y - HALF + ONE - 1) >> SUBPIXEL_BITS).max(clip.y0 as i64);
+        let py_hi = ((max_y - HALF) >> SUBPIXEL_BITS).min(clip.y1 as i64 - 1);
         if px_lo > px_hi || py_lo > py_hi {
             return None;
         }
@@ -155,29 +211,33 @@ impl TriangleSetup {
         // Attribute planes from the snapped positions, relative to the
         // reference pixel (so values stay small and exact in f32).
         let (rx, ry) = (px_lo, py_lo);
-        let pos = p.map(|(x, y)| ((x - rx * ONE) as f64 / ONE as f64, (y - ry * ONE) as f64 / ONE as f64));
-        let det = (pos[1].0 - pos[0].0) * (pos[2].1 - pos[0].1) - (pos[2].0 - pos[0].0) * (pos[1].1 - pos[0].1);
-        let (e1x, e1y) = (pos[1].0 - pos[0].0, pos[1].1 - pos[0].1);
-        let (e2x, e2y) = (pos[2].0 - pos[0].0, pos[2].1 - pos[0].1);
-        let plane = |a: [f64; 3]| -> Plane {
-            let dx = ((a[1] - a[0]) * e2y - (a[2] - a[0]) * e1y) / det;
-            let dy = ((a[2] - a[0]) * e1x - (a[1] - a[0]) * e2x) / det;
-            // Value at the reference pixel's centre.
-            let base = a[0] + dx * (0.5 - pos[0].0) + dy * (0.5 - pos[0].1);
+        let inv_one = 1.0 / ONE as f32;
+        let rel = |c: (i64, i64)| ((c.0 - rx * ONE) as f32 * inv_one, (c.1 - ry * ONE) as f32 * inv_one);
+        let (p0, p1, p2) = (rel(p[0]), rel(p[1]), rel(p[2]));
+        let (e1x, e1y) = (p1.0 - p0.0, p1.1 - p0.1);
+        let (e2x, e2y) = (p2.0 - p0.0, p2.1 - p0.1);
+        // The snapped area is exact; its reciprocal scales every plane.
+        let inv_det = (ONE * ONE) as f32 / area as f32;
+        let (cx, cy) = (0.5 - p0.0, 0.5 - p0.1);
+        let plane = |a0: f32, a1: f32, a2: f32| -> Plane {
+            let (d1, d2) = (a1 - a0, a2 - a0);
+            let dx = (d1 * e2y - d2 * e1y) * inv_det;
+            let dy = (d2 * e1x - d1 * e2x) * inv_det;
+            // The value at the reference pixel's centre.
             Plane {
-                base: base as f32,
-                dx: dx as f32,
-                dy: dy as f32,
+                base: a0 + dx * cx + dy * cy,
+                dx,
+                dy,
             }
         };
-        let z = plane(v.map(|w| f64::from(w.z)));
+        let (w0, w1, w2) = (v[0], v[1], v[2]);
         let mut setup = TriangleSetup {
             edges,
             rows: (py_lo as i32, py_hi as i32),
             cols: (px_lo as i32, px_hi as i32),
             rx: rx as i32,
             ry: ry as i32,
-            z,
+            z: plane(w0.z, w1.z, w2.z),
             q: Plane::default(),
             color: [Plane::default(); 4],
             secondary: [Plane::default(); 3],
@@ -188,15 +248,19 @@ impl TriangleSetup {
             fragment,
         };
         if shading != Shading::Flat {
-            let perspective = shading == Shading::Perspective;
-            let weight = |w: &WinVertex| if perspective { f64::from(w.inv_w) } else { 1.0 };
-            setup.q = plane(v.map(|w| weight(w)));
+            let (q0, q1, q2) = if shading == Shading::Perspective {
+                (w0.inv_w, w1.inv_w, w2.inv_w)
+            } else {
+                (1.0, 1.0, 1.0)
+            };
+            setup.q = plane(q0, q1, q2);
+            let (s0, s1, s2) = (255.0 * q0, 255.0 * q1, 255.0 * q2);
             for k in 0..4 {
-                setup.color[k] = plane(v.map(|w| f64::from(w.color[k]) * 255.0 * weight(w)));
+                setup.color[k] = plane(w0.color[k] * s0, w1.color[k] * s1, w2.color[k] * s2);
             }
             if has_secondary {
                 for k in 0..3 {
-                    setup.secondary[k] = plane(v.map(|w| f64::from(w.secondary[k]) * 255.0 * weight(w)));
+                    setup.secondary[k] = plane(w0.secondary[k] * s0, w1.secondary[k] * s1, w2.secondary[k] * s2);
                 }
             }
         }
@@ -209,9 +273,18 @@ impl TriangleSetup {
             start: pl.base + pl.dx * (x - self.rx) as f32 + pl.dy * (y - self.ry) as f32,
             step: pl.dx,
         };
+        // Narrow triangles step along their few columns; wide ones divide.
+        let narrow = self.cols.1 - self.cols.0 < 8;
         for py in y0.max(self.rows.0)..y1.min(self.rows.1 + 1) {
             let (mut lo, mut hi) = (i64::from(self.cols.0), i64::from(self.cols.1));
-            if !self.edges.iter().all(|e| e.clamp_row(i64::from(py), &mut lo, &mut hi)) {
+            let inside = if narrow {
+                self.edges
+                    .iter()
+                    .all(|e| e.clamp_row_narrow(i64::from(py), &mut lo, &mut hi))
+            } else {
+                self.edges.iter().all(|e| e.clamp_row(i64::from(py), &mut lo, &mut hi))
+            };
+            if !inside {
                 continue;
             }
             let (lo, hi) = (lo as i32, hi as i32);
@@ -235,6 +308,93 @@ impl TriangleSetup {
                 }
             }
             (self.span_fn)(targets, fragment, &s);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A small deterministic generator (no test dependency needed).
+    fn next(seed: &mut u64) -> i64 {
+        *seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        ((*seed >> 33) % 4096) as i64 - 2048
+    }
+
+    #[test]
+    fn stepping_and_dividing_find_the_same_columns() {
+        let mut seed = 7;
+        for _ in 0..20_000 {
+            let a = (next(&mut seed), next(&mut seed));
+            let b = (next(&mut seed), next(&mut seed));
+            let e = Edge::new(a, b);
+            let py = next(&mut seed) / 256;
+            let lo0 = next(&mut seed) / 256;
+            let hi0 = lo0 + (next(&mut seed).rem_euclid(8));
+            let (mut l1, mut h1, mut l2, mut h2) = (lo0, hi0, lo0, hi0);
+            let r1 = e.clamp_row(py, &mut l1, &mut h1);
+            let r2 = e.clamp_row_narrow(py, &mut l2, &mut h2);
+            assert_eq!(r1, r2, "{a:?} {b:?} row {py} cols {lo0}..={hi0}");
+            if r1 {
+                assert_eq!((l1, h1), (l2, h2), "{a:?} {b:?} row {py} cols {lo0}..={hi0}");
+            }
+        }
+    }
+
+    #[test]
+    fn shared_edge_pixels_go_to_one_triangle() {
+        // Two triangles sharing the diagonal of a square, edges through
+        // pixel centres: every centre inside the square is covered once.
+        let w = |x: f32, y: f32| WinVertex {
+            x,
+            y,
+            ..WinVertex::default()
+        };
+        let (a, b, c, d) = (w(1.5, 1.5), w(5.5, 1.5), w(5.5, 5.5), w(1.5, 5.5));
+        let mut hits = [[0u8; 8]; 8];
+        for tri in [[&a, &b, &c], [&a, &c, &d]] {
+            let p = tri.map(snap_position);
+            let clip = Rect {
+                x0: 0,
+                y0: 0,
+                x1: 8,
+                y1: 8,
+            };
+            let setup = TriangleSetup::new(
+                tri,
+                p,
+                Shading::Flat,
+                false,
+                0,
+                &clip,
+                crate::pipeline::fragment::select_span_fn(
+                    &FragmentSetup {
+                        depth: None,
+                        color_mask: !0,
+                        targets: crate::pipeline::fragment::DrawTargets::Front,
+                    },
+                    Shading::Flat,
+                    false,
+                ),
+                0,
+            )
+            .expect("covers pixels");
+            for py in setup.rows.0..=setup.rows.1 {
+                let (mut lo, mut hi) = (i64::from(setup.cols.0), i64::from(setup.cols.1));
+                if setup.edges.iter().all(|e| e.clamp_row(i64::from(py), &mut lo, &mut hi)) {
+                    for px in lo..=hi {
+                        hits[py as usize][px as usize] += 1;
+                    }
+                }
+            }
+        }
+        // Columns and rows 1..=4: left and bottom edges are in, right and top out.
+        for (y, row) in hits.iter().enumerate() {
+            for (x, &h) in row.iter().enumerate() {
+                let inside = (1..=4).contains(&x) && (1..=4).contains(&y);
+                assert_eq!(h, u8::from(inside), "pixel {x},{y}");
+            }
         }
     }
 }
