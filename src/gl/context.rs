@@ -408,7 +408,6 @@ impl Context {
 
     fn compute_derived(&self) -> Derived {
         let s = &self.state;
-        let vertex = VertexSetup::new(s.matrices.modelview.top(), s.matrices.projection.top(), &s.lighting);
 
         let vp = &s.viewport;
         let (w, h) = (vp.width as f32, vp.height as f32);
@@ -498,6 +497,13 @@ impl Context {
             line_width: rasterized_line_width(p.line_width),
             fragment,
         };
+        let vertex = VertexSetup::new(
+            s.matrices.modelview.top(),
+            s.matrices.projection.top(),
+            &s.lighting,
+            raster.viewport,
+            raster.guard,
+        );
         Derived { vertex, raster }
     }
 }

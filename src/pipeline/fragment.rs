@@ -296,38 +296,46 @@ fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(t: &mut Targets<'_
     }
     let rest = n - full * LANES;
     if rest > 0 {
-        // The last, partial chunk, through a full-size copy.
-        let r = full * LANES..n;
+        // The last, partial chunk, through full-size copies (element by
+        // element: short, so cheaper than a memcpy call).
+        let at = full * LANES;
         let mut valid = [0u32; LANES];
-        valid[..rest].fill(!0);
-        let valid = u32x8::from(valid);
         let mut c = [0u32; LANES];
-        c[..rest].copy_from_slice(&color[r.clone()]);
         let mut c2 = [0u32; LANES];
-        if let Some(src) = color2.as_deref() {
-            c2[..rest].copy_from_slice(&src[r.clone()]);
-        }
         let mut d = [0.0f32; LANES];
-        if DEPTH != DEPTH_OFF {
-            d[..rest].copy_from_slice(&depth[r.clone()]);
+        for k in 0..rest {
+            valid[k] = !0;
+            c[k] = color[at + k];
+            if DEPTH != DEPTH_OFF {
+                d[k] = depth[at + k];
+            }
+        }
+        if let Some(src) = color2.as_deref() {
+            for k in 0..rest {
+                c2[k] = src[at + k];
+            }
         }
         let has2 = color2.is_some();
         chunk::<SHADE, DEPTH, ZWRITE>(
             s,
             func,
             mask,
-            r.start as f32,
-            valid,
+            at as f32,
+            u32x8::from(valid),
             &mut c,
             has2.then_some(&mut c2),
             &mut d,
         );
-        color[r.clone()].copy_from_slice(&c[..rest]);
-        if let Some(dst) = color2.as_deref_mut() {
-            dst[r.clone()].copy_from_slice(&c2[..rest]);
+        for k in 0..rest {
+            color[at + k] = c[k];
+            if DEPTH != DEPTH_OFF {
+                depth[at + k] = d[k];
+            }
         }
-        if DEPTH != DEPTH_OFF {
-            depth[r].copy_from_slice(&d[..rest]);
+        if let Some(dst) = color2.as_deref_mut() {
+            for k in 0..rest {
+                dst[at + k] = c2[k];
+            }
         }
     }
 }

@@ -34,6 +34,23 @@ pub struct Vertex {
     pub texcoord: Vec4,
     /// The edge flag: whether the polygon edge starting here is a boundary.
     pub edge: bool,
+    /// Where the vertex lands in the window, worked out once per vertex (a
+    /// vertex is shared by several triangles of a strip or fan).
+    pub window: WindowPos,
+}
+
+/// A vertex's window position, valid when `inside` (the vertex needs no
+/// clipping: inside the near and far planes and the guard band).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct WindowPos {
+    pub x: f32,
+    pub y: f32,
+    /// Depth in depth-buffer units.
+    pub z: f32,
+    pub inv_w: f32,
+    /// The position snapped to the rasterizer's 1/256-pixel grid.
+    pub snap: [i32; 2],
+    pub inside: bool,
 }
 
 impl Vertex {
@@ -51,6 +68,8 @@ impl Vertex {
             ],
             texcoord: self.texcoord.lerp(other.texcoord, t),
             edge: self.edge,
+            // New vertices come from clipping, which maps them itself.
+            window: WindowPos::default(),
         }
     }
 }

@@ -4,8 +4,10 @@
 
 use glam::{Mat3, Mat4, Vec3, Vec4, Vec4Swizzles};
 
-use super::Vertex;
 use super::light::LightSetup;
+use super::raster::ViewportMap;
+use super::raster::triangle::snap_coordinate;
+use super::{Vertex, WindowPos};
 use crate::gl::lighting::Lighting;
 
 /// How eye-space normals are scaled before lighting.
@@ -28,6 +30,10 @@ pub struct VertexSetup {
     pub normal_scaling: NormalScaling,
     /// `None` when lighting is off: vertices keep the current colour.
     pub lighting: Option<LightSetup>,
+    /// The viewport transform and the guard band (as in `RasterSetup`), to
+    /// map vertices that need no clipping to the window once.
+    pub viewport: ViewportMap,
+    pub guard: (f32, f32),
 }
 
 /// The attributes current when `glVertex` is called.
@@ -53,7 +59,13 @@ impl Default for CurrentAttribs {
 }
 
 impl VertexSetup {
-    pub fn new(modelview: &Mat4, projection: &Mat4, lighting: &Lighting) -> VertexSetup {
+    pub fn new(
+        modelview: &Mat4,
+        projection: &Mat4,
+        lighting: &Lighting,
+        viewport: ViewportMap,
+        guard: (f32, f32),
+    ) -> VertexSetup {
         let upper = Mat3::from_mat4(*modelview);
         // A singular modelview has no inverse; keep normals as they are then.
         let inverse = if upper.determinant() != 0.0 {
@@ -77,6 +89,28 @@ impl VertexSetup {
             normal_matrix: inverse.transpose(),
             normal_scaling,
             lighting: lighting.enabled.then(|| LightSetup::new(lighting)),
+            viewport,
+            guard,
+        }
+    }
+
+    /// The window position of a vertex that needs no clipping.
+    #[inline]
+    fn window(&self, clip: Vec4) -> WindowPos {
+        let c = clip;
+        let inside =
+            c.w > 0.0 && c.z.abs() <= c.w && c.x.abs() <= self.guard.0 * c.w && c.y.abs() <= self.guard.1 * c.w;
+        if !inside {
+            return WindowPos::default();
+        }
+        let (x, y, z, inv_w) = self.viewport.map(c);
+        WindowPos {
+            x,
+            y,
+            z,
+            inv_w,
+            snap: [snap_coordinate(x) as i32, snap_coordinate(y) as i32],
+            inside,
         }
     }
 
@@ -120,6 +154,7 @@ impl VertexSetup {
             secondary,
             texcoord: current.texcoord,
             edge: current.edge_flag,
+            window: self.window(clip),
         }
     }
 }
@@ -128,12 +163,23 @@ impl VertexSetup {
 mod tests {
     use super::*;
 
+    fn test_viewport() -> ViewportMap {
+        ViewportMap {
+            ox: 0.0,
+            oy: 0.0,
+            sx: 1.0,
+            sy: 1.0,
+            oz: 0.0,
+            sz: 1.0,
+        }
+    }
+
     #[test]
     fn normals_use_inverse_transpose() {
         // Non-uniform scale: a normal (1,1,0)/√2 of the plane x + y = c
         // becomes proportional to (1/2, 1, 0) under scale (2, 1, 1).
         let mv = Mat4::from_scale(Vec3::new(2.0, 1.0, 1.0));
-        let setup = VertexSetup::new(&mv, &Mat4::IDENTITY, &Lighting::default());
+        let setup = VertexSetup::new(&mv, &Mat4::IDENTITY, &Lighting::default(), test_viewport(), (1.0, 1.0));
         let n = setup.normal_matrix * Vec3::new(1.0, 1.0, 0.0);
         assert!((n.x * 2.0 - n.y).abs() < 1e-6);
     }
@@ -142,7 +188,13 @@ mod tests {
     fn rescale_factor_undoes_uniform_scale() {
         let mut l = Lighting::default();
         l.rescale_normal = true;
-        let setup = VertexSetup::new(&Mat4::from_scale(Vec3::splat(4.0)), &Mat4::IDENTITY, &l);
+        let setup = VertexSetup::new(
+            &Mat4::from_scale(Vec3::splat(4.0)),
+            &Mat4::IDENTITY,
+            &l,
+            test_viewport(),
+            (1.0, 1.0),
+        );
         match setup.normal_scaling {
             NormalScaling::Rescale(f) => assert!((f - 4.0).abs() < 1e-5),
             other => panic!("{other:?}"),
@@ -151,7 +203,13 @@ mod tests {
 
     #[test]
     fn unlit_vertex_keeps_current_colour() {
-        let setup = VertexSetup::new(&Mat4::IDENTITY, &Mat4::IDENTITY, &Lighting::default());
+        let setup = VertexSetup::new(
+            &Mat4::IDENTITY,
+            &Mat4::IDENTITY,
+            &Lighting::default(),
+            test_viewport(),
+            (1.0, 1.0),
+        );
         let cur = CurrentAttribs {
             color: Vec4::new(0.1, 0.2, 0.3, 0.4),
             ..Default::default()

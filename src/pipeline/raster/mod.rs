@@ -26,6 +26,21 @@ pub struct Rect {
     pub y1: usize,
 }
 
+impl ViewportMap {
+    /// Perspective division and the viewport transform: window x, y, depth
+    /// (in depth-buffer units) and 1/w.
+    #[inline]
+    pub fn map(&self, clip: Vec4) -> (f32, f32, f32, f32) {
+        let inv_w = 1.0 / clip.w;
+        (
+            self.ox + self.sx * (clip.x * inv_w),
+            self.oy + self.sy * (clip.y * inv_w),
+            self.oz + self.sz * (clip.z * inv_w),
+            inv_w,
+        )
+    }
+}
+
 impl Rect {
     #[inline]
     pub fn contains(&self, x: i64, y: i64) -> bool {
@@ -132,12 +147,11 @@ fn targets<'a>(fb: &'a mut Framebuffer, which: DrawTargets) -> Targets<'a> {
 
 impl RasterSetup {
     pub fn to_window(&self, v: &Vertex, side: usize) -> WinVertex {
-        let inv_w = 1.0 / v.clip.w;
-        let m = &self.viewport;
+        let (x, y, z, inv_w) = self.viewport.map(v.clip);
         WinVertex {
-            x: m.ox + m.sx * (v.clip.x * inv_w),
-            y: m.oy + m.sy * (v.clip.y * inv_w),
-            z: m.oz + m.sz * (v.clip.z * inv_w),
+            x,
+            y,
+            z,
             inv_w,
             color: v.color[side],
             secondary: v.secondary[side],
@@ -219,12 +233,9 @@ impl RasterSetup {
     }
 
     /// Whether a triangle needs no clipping: all vertices inside the near
-    /// and far planes and the guard band.
+    /// and far planes and the guard band (the transform stage found out).
     fn inside_clip_volume(&self, tri: &[&Vertex; 3]) -> bool {
-        tri.iter().all(|v| {
-            let c = v.clip;
-            c.w > 0.0 && c.z.abs() <= c.w && c.x.abs() <= self.guard.0 * c.w && c.y.abs() <= self.guard.1 * c.w
-        })
+        tri.iter().all(|v| v.window.inside)
     }
 
     fn triangle(&self, tri: &[&Vertex; 3], edges: [bool; 3], flat: &Vertex, fb: &mut Framebuffer, scene: &mut Scene) {

@@ -26,7 +26,7 @@ const HALF: i64 = ONE / 2;
 /// even as llvmpipe's snapping does (adding 1.5·2^52 rounds an f64 to an
 /// integer in one instruction; window coordinates are far below 2^51).
 #[inline]
-fn snap(v: f32) -> i64 {
+pub fn snap_coordinate(v: f32) -> i64 {
     const MAGIC: f64 = 6_755_399_441_055_744.0;
     let x = f64::from(v) * ONE as f64;
     if x.abs() < 4.0e15 {
@@ -39,7 +39,7 @@ fn snap(v: f32) -> i64 {
 /// A vertex's snapped window position.
 #[inline]
 pub fn snap_position(w: &WinVertex) -> (i64, i64) {
-    (snap(w.x), snap(w.y))
+    (snap_coordinate(w.x), snap_coordinate(w.y))
 }
 
 /// Twice the signed area of a snapped triangle, in (1/256 pixel)²:
