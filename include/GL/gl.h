@@ -2028,6 +2028,22 @@ void glGetMaterialfv(GLenum face, GLenum pname, GLfloat *params);
 
 void glGetMaterialiv(GLenum face, GLenum pname, GLint *params);
 
+void glNewList(GLuint list, GLenum mode);
+
+void glEndList(void);
+
+void glCallList(GLuint list);
+
+void glCallLists(GLsizei n, GLenum type_, const GLvoid *lists);
+
+void glListBase(GLuint base);
+
+GLuint glGenLists(GLsizei range);
+
+void glDeleteLists(GLuint list, GLsizei range);
+
+GLboolean glIsList(GLuint list);
+
 void glMatrixMode(GLenum mode);
 
 void glLoadIdentity(void);
@@ -2177,22 +2193,6 @@ void glPopClientAttrib(void);
 GLint glRenderMode(GLenum mode);
 
 void glAccum(GLenum op, GLfloat value);
-
-GLboolean glIsList(GLuint list);
-
-void glDeleteLists(GLuint list, GLsizei range);
-
-GLuint glGenLists(GLsizei range);
-
-void glNewList(GLuint list, GLenum mode);
-
-void glEndList(void);
-
-void glCallList(GLuint list);
-
-void glCallLists(GLsizei n, GLenum type_, const GLvoid *lists);
-
-void glListBase(GLuint base);
 
 void glRasterPos2d(GLdouble x, GLdouble y);
 

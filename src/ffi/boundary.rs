@@ -10,6 +10,9 @@ use std::sync::Mutex;
 use std::thread::{self, ThreadId};
 
 use super::osmesa::osmesa_context as OsMesaContext;
+use std::sync::Arc;
+
+use crate::gl::lists::{CommandFn, Compiled, run_command};
 use crate::gl::{Context, GlError, GlResult};
 
 /// The calling thread's current context, and whether a call is inside
@@ -166,9 +169,52 @@ pub fn contained<R>(name: &'static str, default: R, f: impl FnOnce() -> R) -> R 
     }
 }
 
+/// Runs a GL command, or records it while a display list is compiling.
+fn compilable<F>(name: &'static str, anywhere: bool, f: F)
+where
+    F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
+{
+    with_current(name, (), |os| {
+        let ctx = &mut os.gl;
+        match ctx.lists().compiling() {
+            None => run_command(ctx, anywhere, &f),
+            Some(execute) => {
+                let run: Arc<CommandFn> = Arc::new(f);
+                ctx.lists_mut().record(Compiled {
+                    name,
+                    anywhere,
+                    run: Arc::clone(&run),
+                });
+                if execute {
+                    run_command(ctx, anywhere, &*run);
+                }
+            }
+        }
+    })
+}
+
 /// A GL command that is illegal between `glBegin` and `glEnd` (most are):
 /// there it raises `GL_INVALID_OPERATION`; its own errors are recorded.
-pub fn command(name: &'static str, f: impl FnOnce(&mut Context) -> GlResult) {
+/// Compiled into a display list while one is being defined.
+pub fn command<F>(name: &'static str, f: F)
+where
+    F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
+{
+    compilable(name, false, f);
+}
+
+/// A GL command allowed between `glBegin` and `glEnd`; compiled like
+/// [`command`].
+pub fn command_anywhere<F>(name: &'static str, f: F)
+where
+    F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
+{
+    compilable(name, true, f);
+}
+
+/// A command the spec executes at once even while a list is compiling
+/// (client state, pixel storage, reading pixels, list management).
+pub fn command_immediate(name: &'static str, f: impl FnOnce(&mut Context) -> GlResult) {
     with_current(name, (), |os| {
         let ctx = &mut os.gl;
         let r = if ctx.in_begin_end() {
@@ -178,15 +224,6 @@ pub fn command(name: &'static str, f: impl FnOnce(&mut Context) -> GlResult) {
         };
         if let Err(e) = r {
             ctx.record_error(e);
-        }
-    })
-}
-
-/// A GL command allowed between `glBegin` and `glEnd`.
-pub fn command_anywhere(name: &'static str, f: impl FnOnce(&mut Context) -> GlResult) {
-    with_current(name, (), |os| {
-        if let Err(e) = f(&mut os.gl) {
-            os.gl.record_error(e);
         }
     })
 }

@@ -24,6 +24,7 @@ use glam::{Vec3, Vec4};
 use super::buffers::{ColorState, DepthState, Hints, Scissor, Viewport};
 use super::error::{GlError, GlResult, check_value};
 use super::lighting::Lighting;
+use super::lists::DisplayLists;
 use super::matrix::MatrixState;
 use super::pixels::PixelStore;
 use super::polygon::{PolygonState, rasterized_line_width, rasterized_point_size};
@@ -144,6 +145,7 @@ pub struct Context {
     sized: bool,
     /// Features already reported as not implemented (each once).
     reported: BTreeSet<&'static str>,
+    lists: DisplayLists,
 }
 
 impl Context {
@@ -179,6 +181,7 @@ impl Context {
             fb: Framebuffer::new(config),
             sized: false,
             reported: BTreeSet::new(),
+            lists: DisplayLists::default(),
         }
     }
 
@@ -206,6 +209,15 @@ impl Context {
     /// vertex). Allowed between `glBegin` and `glEnd`.
     pub fn materials_mut(&mut self) -> &mut Lighting {
         &mut self.state.lighting
+    }
+
+    pub fn lists(&self) -> &DisplayLists {
+        &self.lists
+    }
+
+    /// Display lists are not GL state the derived setups read.
+    pub fn lists_mut(&mut self) -> &mut DisplayLists {
+        &mut self.lists
     }
 
     pub fn framebuffer(&self) -> &Framebuffer {

@@ -7,6 +7,7 @@ pub mod enable;
 pub mod error;
 pub mod get;
 pub mod lighting;
+pub mod lists;
 pub mod matrix;
 pub mod pixels;
 pub mod polygon;

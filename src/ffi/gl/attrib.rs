@@ -31,7 +31,7 @@ pub fn unorm32(c: GLuint) -> f32 {
 }
 
 fn null_pointer(name: &'static str) {
-    command_anywhere(name, |_| Err(GlError::InvalidValue));
+    command_anywhere(name, move |_| Err(GlError::InvalidValue));
 }
 
 /// Runs `f` on `v`, or raises `GL_INVALID_VALUE` for a null array.
@@ -43,7 +43,7 @@ fn with_array<const N: usize>(name: &'static str, v: Option<[f32; N]>, f: fn(&'s
 }
 
 pub fn vertex(name: &'static str, v: [f32; 4]) {
-    command_anywhere(name, |ctx| {
+    command_anywhere(name, move |ctx| {
         ctx.vertex(Vec4::from_array(v));
         Ok(())
     });
@@ -53,7 +53,7 @@ pub fn vertexv(name: &'static str, v: Option<[f32; 4]>) {
 }
 
 pub fn color(name: &'static str, c: [f32; 4]) {
-    command_anywhere(name, |ctx| {
+    command_anywhere(name, move |ctx| {
         ctx.set_color(Vec4::from_array(c));
         Ok(())
     });
@@ -63,7 +63,7 @@ pub fn colorv(name: &'static str, c: Option<[f32; 4]>) {
 }
 
 pub fn normal(name: &'static str, n: [f32; 3]) {
-    command_anywhere(name, |ctx| {
+    command_anywhere(name, move |ctx| {
         ctx.set_normal(Vec3::from_array(n));
         Ok(())
     });
@@ -73,7 +73,7 @@ pub fn normalv(name: &'static str, n: Option<[f32; 3]>) {
 }
 
 pub fn texcoord(name: &'static str, t: [f32; 4]) {
-    command_anywhere(name, |ctx| {
+    command_anywhere(name, move |ctx| {
         ctx.set_texcoord(Vec4::from_array(t));
         Ok(())
     });
@@ -88,7 +88,7 @@ pub fn texcoord_unit(name: &'static str, target: GLenum, t: [f32; 4]) {
     match target {
         GL_TEXTURE0 => texcoord(name, t),
         GL_TEXTURE1..=GL_TEXTURE31 => {}
-        _ => command_anywhere(name, |_| Err(GlError::InvalidEnum)),
+        _ => command_anywhere(name, move |_| Err(GlError::InvalidEnum)),
     }
 }
 pub fn texcoord_unitv(name: &'static str, target: GLenum, t: Option<[f32; 4]>) {
@@ -101,14 +101,14 @@ pub fn texcoord_unitv(name: &'static str, target: GLenum, t: Option<[f32; 4]>) {
 /// `glIndex`: colour-index mode does not exist in softgl's RGBA contexts;
 /// the current index has no effect on drawing.
 pub fn index(name: &'static str, _i: [f32; 1]) {
-    command_anywhere(name, |_| Ok(()));
+    command_anywhere(name, move |_| Ok(()));
 }
 pub fn indexv(name: &'static str, i: Option<[f32; 1]>) {
     with_array(name, i, index);
 }
 
 pub fn rect(name: &'static str, r: [f32; 4]) {
-    command(name, |ctx| ctx.rect(r[0], r[1], r[2], r[3]));
+    command(name, move |ctx| ctx.rect(r[0], r[1], r[2], r[3]));
 }
 pub fn rectv(name: &'static str, r: Option<[f32; 4]>) {
     with_array(name, r, rect);
@@ -116,17 +116,17 @@ pub fn rectv(name: &'static str, r: Option<[f32; 4]>) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glBegin(mode: GLenum) {
-    command_anywhere("glBegin", |ctx| ctx.begin(mode));
+    command_anywhere("glBegin", move |ctx| ctx.begin(mode));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glEnd() {
-    command_anywhere("glEnd", |ctx| ctx.end());
+    command_anywhere("glEnd", move |ctx| ctx.end());
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glEdgeFlag(flag: GLboolean) {
-    command_anywhere("glEdgeFlag", |ctx| {
+    command_anywhere("glEdgeFlag", move |ctx| {
         ctx.set_edge_flag(flag != GL_FALSE);
         Ok(())
     });

@@ -3,13 +3,13 @@
 
 use crate::abi::gl::*;
 use crate::abi::types::*;
-use crate::ffi::boundary::{command, with_current};
+use crate::ffi::boundary::{command, command_immediate, with_current};
 use crate::framebuffer::ColorBuffer;
 use crate::gl::{GlError, pixels};
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glClear(mask: GLbitfield) {
-    command("glClear", |ctx| ctx.clear(mask));
+    command("glClear", move |ctx| ctx.clear(mask));
 }
 
 fn flush(name: &'static str) {
@@ -45,7 +45,7 @@ pub unsafe extern "C" fn glReadPixels(
     type_: GLenum,
     pixels: *mut GLvoid,
 ) {
-    command("glReadPixels", |ctx| {
+    command_immediate("glReadPixels", |ctx| {
         ctx.flush_batch();
         let modes = ctx.state().pixel.pack;
         let layout = pixels::check_read(ctx.framebuffer(), width, height, format, type_, &modes)?;

@@ -3,7 +3,7 @@
 
 use crate::abi::gl::*;
 use crate::abi::types::*;
-use crate::ffi::boundary::{array, command, command_anywhere, write_array};
+use crate::ffi::boundary::{array, command, command_anywhere, command_immediate, write_array};
 use crate::gl::get::{Kind, Value};
 use crate::gl::lighting::{is_color_param, light_index, light_param_count};
 use crate::gl::{GlError, GlResult};
@@ -19,11 +19,11 @@ fn from_ints(pname: GLenum, v: &[GLint]) -> Vec<f32> {
     }
 }
 
-fn light(name: &'static str, light: GLenum, pname: GLenum, values: Option<&[f32]>) {
-    command(name, |ctx| {
+fn light(name: &'static str, light: GLenum, pname: GLenum, values: Option<Vec<f32>>) {
+    command(name, move |ctx| {
         light_index(light)?;
         light_param_count(pname)?;
-        let v = values.ok_or(GlError::InvalidValue)?;
+        let v = values.as_deref().ok_or(GlError::InvalidValue)?;
         let mv = *ctx.state().matrices.modelview.top();
         ctx.state_mut().lighting.set_light(light, pname, v, &mv)
     });
@@ -41,9 +41,9 @@ fn scalar_light_param(pname: GLenum) -> GlResult {
 #[unsafe(no_mangle)]
 pub extern "C" fn glLightf(light_: GLenum, pname: GLenum, param: GLfloat) {
     if scalar_light_param(pname).is_err() && light_index(light_).is_ok() {
-        return command("glLightf", |_| Err(GlError::InvalidEnum));
+        return command("glLightf", move |_| Err(GlError::InvalidEnum));
     }
-    light("glLightf", light_, pname, Some(&[param]));
+    light("glLightf", light_, pname, Some(vec![param]));
 }
 
 #[unsafe(no_mangle)]
@@ -60,7 +60,7 @@ pub unsafe extern "C" fn glLightfv(light_: GLenum, pname: GLenum, params: *const
         Ok(_) => unsafe { array::<GLfloat, 1>(params) }.map(|a| a.to_vec()),
         Err(_) => Some(Vec::new()),
     };
-    light("glLightfv", light_, pname, v.as_deref());
+    light("glLightfv", light_, pname, v);
 }
 
 #[unsafe(no_mangle)]
@@ -73,12 +73,12 @@ pub unsafe extern "C" fn glLightiv(light_: GLenum, pname: GLenum, params: *const
         Err(_) => Some(Vec::new()),
     };
     let f = v.map(|v| from_ints(pname, &v));
-    light("glLightiv", light_, pname, f.as_deref());
+    light("glLightiv", light_, pname, f);
 }
 
-fn light_model(name: &'static str, pname: GLenum, values: Option<&[f32]>) {
-    command(name, |ctx| {
-        let v = values.ok_or(GlError::InvalidValue)?;
+fn light_model(name: &'static str, pname: GLenum, values: Option<Vec<f32>>) {
+    command(name, move |ctx| {
+        let v = values.as_deref().ok_or(GlError::InvalidValue)?;
         ctx.state_mut().lighting.set_light_model(pname, v)
     });
 }
@@ -90,9 +90,9 @@ fn light_model_count(pname: GLenum) -> usize {
 #[unsafe(no_mangle)]
 pub extern "C" fn glLightModelf(pname: GLenum, param: GLfloat) {
     if pname == GL_LIGHT_MODEL_AMBIENT {
-        return command("glLightModelf", |_| Err(GlError::InvalidEnum));
+        return command("glLightModelf", move |_| Err(GlError::InvalidEnum));
     }
-    light_model("glLightModelf", pname, Some(&[param]));
+    light_model("glLightModelf", pname, Some(vec![param]));
 }
 
 #[unsafe(no_mangle)]
@@ -109,7 +109,7 @@ pub unsafe extern "C" fn glLightModelfv(pname: GLenum, params: *const GLfloat) {
         // SAFETY: other parameters are one float; null is checked.
         unsafe { array::<GLfloat, 1>(params) }.map(|a| a.to_vec())
     };
-    light_model("glLightModelfv", pname, v.as_deref());
+    light_model("glLightModelfv", pname, v);
 }
 
 #[unsafe(no_mangle)]
@@ -122,7 +122,7 @@ pub unsafe extern "C" fn glLightModeliv(pname: GLenum, params: *const GLint) {
         unsafe { array::<GLint, 1>(params) }.map(|a| a.to_vec())
     };
     let f = v.map(|v| from_ints(pname, &v));
-    light_model("glLightModeliv", pname, f.as_deref());
+    light_model("glLightModeliv", pname, f);
 }
 
 fn material_count(pname: GLenum) -> usize {
@@ -133,10 +133,10 @@ fn material_count(pname: GLenum) -> usize {
     }
 }
 
-fn material(name: &'static str, face: GLenum, pname: GLenum, values: Option<&[f32]>) {
+fn material(name: &'static str, face: GLenum, pname: GLenum, values: Option<Vec<f32>>) {
     // Allowed between glBegin and glEnd.
-    command_anywhere(name, |ctx| {
-        let v = values.ok_or(GlError::InvalidValue)?;
+    command_anywhere(name, move |ctx| {
+        let v = values.as_deref().ok_or(GlError::InvalidValue)?;
         ctx.materials_mut().set_material(face, pname, v)
     });
 }
@@ -144,9 +144,9 @@ fn material(name: &'static str, face: GLenum, pname: GLenum, values: Option<&[f3
 #[unsafe(no_mangle)]
 pub extern "C" fn glMaterialf(face: GLenum, pname: GLenum, param: GLfloat) {
     if pname != GL_SHININESS {
-        return command_anywhere("glMaterialf", |_| Err(GlError::InvalidEnum));
+        return command_anywhere("glMaterialf", move |_| Err(GlError::InvalidEnum));
     }
-    material("glMaterialf", face, pname, Some(&[param]));
+    material("glMaterialf", face, pname, Some(vec![param]));
 }
 
 #[unsafe(no_mangle)]
@@ -162,7 +162,7 @@ pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *cons
         3 => unsafe { array::<GLfloat, 3>(params) }.map(|a| a.to_vec()),
         _ => unsafe { array::<GLfloat, 1>(params) }.map(|a| a.to_vec()),
     };
-    material("glMaterialfv", face, pname, v.as_deref());
+    material("glMaterialfv", face, pname, v);
 }
 
 #[unsafe(no_mangle)]
@@ -174,12 +174,12 @@ pub unsafe extern "C" fn glMaterialiv(face: GLenum, pname: GLenum, params: *cons
         _ => unsafe { array::<GLint, 1>(params) }.map(|a| a.to_vec()),
     };
     let f = v.map(|v| from_ints(pname, &v));
-    material("glMaterialiv", face, pname, f.as_deref());
+    material("glMaterialiv", face, pname, f);
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glColorMaterial(face: GLenum, mode: GLenum) {
-    command("glColorMaterial", |ctx| {
+    command("glColorMaterial", move |ctx| {
         ctx.materials_mut().set_color_material(face, mode)?;
         // The tracked properties take the current colour at once.
         let c = ctx.current.color;
@@ -196,7 +196,7 @@ fn write_floats(
     params: *mut GLfloat,
     get: impl FnOnce(&mut crate::gl::Context) -> GlResult<Vec<f32>>,
 ) {
-    command(name, |ctx| {
+    command_immediate(name, |ctx| {
         let v = get(ctx)?;
         // SAFETY: the query writes as many floats as its pname returns (the
         // caller provides room, per the GL API); null is checked.
@@ -214,7 +214,7 @@ fn write_ints(
     round: bool,
     get: impl FnOnce(&mut crate::gl::Context) -> GlResult<(GLenum, Vec<f32>)>,
 ) {
-    command(name, |ctx| {
+    command_immediate(name, |ctx| {
         let (pname, v) = get(ctx)?;
         let kind = if is_color_param(pname) {
             Kind::Normalized

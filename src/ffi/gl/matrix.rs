@@ -9,7 +9,7 @@ use crate::gl::matrix::{self, MatrixMode};
 use crate::gl::{GlError, GlResult};
 
 fn multiply(name: &'static str, m: GlResult<Mat4>) {
-    command(name, |ctx| {
+    command(name, move |ctx| {
         let m = m?;
         ctx.state_mut().matrices.multiply(&m);
         Ok(())
@@ -17,7 +17,7 @@ fn multiply(name: &'static str, m: GlResult<Mat4>) {
 }
 
 fn load(name: &'static str, m: Option<[f32; 16]>, transpose: bool) {
-    command(name, |ctx| {
+    command(name, move |ctx| {
         let m = Mat4::from_cols_array(&m.ok_or(GlError::InvalidValue)?);
         *ctx.state_mut().matrices.current().top_mut() = if transpose { m.transpose() } else { m };
         Ok(())
@@ -38,7 +38,7 @@ fn doubles(m: Option<[GLdouble; 16]>) -> Option<[f32; 16]> {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glMatrixMode(mode: GLenum) {
-    command("glMatrixMode", |ctx| {
+    command("glMatrixMode", move |ctx| {
         let mode = match mode {
             GL_MODELVIEW => MatrixMode::Modelview,
             GL_PROJECTION => MatrixMode::Projection,
@@ -52,7 +52,7 @@ pub extern "C" fn glMatrixMode(mode: GLenum) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glLoadIdentity() {
-    command("glLoadIdentity", |ctx| {
+    command("glLoadIdentity", move |ctx| {
         *ctx.state_mut().matrices.current().top_mut() = Mat4::IDENTITY;
         Ok(())
     });
@@ -108,12 +108,12 @@ pub unsafe extern "C" fn glMultTransposeMatrixd(m: *const GLdouble) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glPushMatrix() {
-    command("glPushMatrix", |ctx| ctx.state_mut().matrices.current().push());
+    command("glPushMatrix", move |ctx| ctx.state_mut().matrices.current().push());
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glPopMatrix() {
-    command("glPopMatrix", |ctx| ctx.state_mut().matrices.current().pop());
+    command("glPopMatrix", move |ctx| ctx.state_mut().matrices.current().pop());
 }
 
 #[unsafe(no_mangle)]

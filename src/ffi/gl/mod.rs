@@ -4,6 +4,7 @@ pub mod attrib;
 pub mod attribs;
 pub mod framebuffer;
 pub mod lighting;
+pub mod lists;
 pub mod matrix;
 pub mod query;
 pub mod state;

@@ -6,28 +6,30 @@ use glam::Vec4;
 
 use crate::abi::gl::*;
 use crate::abi::types::*;
-use crate::ffi::boundary::command;
+use crate::ffi::boundary::{command, command_immediate};
 use crate::gl::error::check_value;
 use crate::gl::{GlError, enable};
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glEnable(cap: GLenum) {
-    command("glEnable", |ctx| enable::set(ctx, cap, true));
+    command("glEnable", move |ctx| enable::set(ctx, cap, true));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glDisable(cap: GLenum) {
-    command("glDisable", |ctx| enable::set(ctx, cap, false));
+    command("glDisable", move |ctx| enable::set(ctx, cap, false));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glViewport(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
-    command("glViewport", |ctx| ctx.state_mut().viewport.set(x, y, width, height));
+    command("glViewport", move |ctx| {
+        ctx.state_mut().viewport.set(x, y, width, height)
+    });
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glDepthRange(near_val: GLclampd, far_val: GLclampd) {
-    command("glDepthRange", |ctx| {
+    command("glDepthRange", move |ctx| {
         ctx.state_mut().viewport.set_depth_range(near_val, far_val);
         Ok(())
     });
@@ -35,7 +37,7 @@ pub extern "C" fn glDepthRange(near_val: GLclampd, far_val: GLclampd) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glScissor(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
-    command("glScissor", |ctx| {
+    command("glScissor", move |ctx| {
         check_value(width >= 0 && height >= 0)?;
         let s = &mut ctx.state_mut().scissor;
         (s.x, s.y, s.width, s.height) = (x, y, width, height);
@@ -45,12 +47,12 @@ pub extern "C" fn glScissor(x: GLint, y: GLint, width: GLsizei, height: GLsizei)
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glDepthFunc(func: GLenum) {
-    command("glDepthFunc", |ctx| ctx.state_mut().depth.set_func(func));
+    command("glDepthFunc", move |ctx| ctx.state_mut().depth.set_func(func));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glDepthMask(flag: GLboolean) {
-    command("glDepthMask", |ctx| {
+    command("glDepthMask", move |ctx| {
         ctx.state_mut().depth.write_mask = flag != GL_FALSE;
         Ok(())
     });
@@ -58,7 +60,7 @@ pub extern "C" fn glDepthMask(flag: GLboolean) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glColorMask(red: GLboolean, green: GLboolean, blue: GLboolean, alpha: GLboolean) {
-    command("glColorMask", |ctx| {
+    command("glColorMask", move |ctx| {
         ctx.state_mut().color.write_mask = [red, green, blue, alpha].map(|b| b != GL_FALSE);
         Ok(())
     });
@@ -66,7 +68,7 @@ pub extern "C" fn glColorMask(red: GLboolean, green: GLboolean, blue: GLboolean,
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glClearColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
-    command("glClearColor", |ctx| {
+    command("glClearColor", move |ctx| {
         ctx.state_mut().color.set_clear(Vec4::new(red, green, blue, alpha));
         Ok(())
     });
@@ -74,7 +76,7 @@ pub extern "C" fn glClearColor(red: GLclampf, green: GLclampf, blue: GLclampf, a
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glClearDepth(depth: GLclampd) {
-    command("glClearDepth", |ctx| {
+    command("glClearDepth", move |ctx| {
         ctx.state_mut().depth.set_clear(depth);
         Ok(())
     });
@@ -82,7 +84,7 @@ pub extern "C" fn glClearDepth(depth: GLclampd) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glClearStencil(s: GLint) {
-    command("glClearStencil", |ctx| {
+    command("glClearStencil", move |ctx| {
         ctx.state_mut().stencil_clear = s;
         Ok(())
     });
@@ -92,13 +94,13 @@ pub extern "C" fn glClearStencil(s: GLint) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glClearIndex(c: GLfloat) {
     let _ = c;
-    command("glClearIndex", |_| Ok(()));
+    command("glClearIndex", move |_| Ok(()));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glClearAccum(red: GLfloat, green: GLfloat, blue: GLfloat, alpha: GLfloat) {
     let _ = (red, green, blue, alpha);
-    command("glClearAccum", |ctx| {
+    command("glClearAccum", move |ctx| {
         ctx.report_unimplemented("the accumulation buffer");
         Ok(())
     });
@@ -106,7 +108,7 @@ pub extern "C" fn glClearAccum(red: GLfloat, green: GLfloat, blue: GLfloat, alph
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glDrawBuffer(mode: GLenum) {
-    command("glDrawBuffer", |ctx| {
+    command("glDrawBuffer", move |ctx| {
         let double = ctx.framebuffer().config.double_buffered;
         ctx.state_mut().color.set_draw_buffer(mode, double)
     });
@@ -114,7 +116,7 @@ pub extern "C" fn glDrawBuffer(mode: GLenum) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glReadBuffer(mode: GLenum) {
-    command("glReadBuffer", |ctx| {
+    command("glReadBuffer", move |ctx| {
         let double = ctx.framebuffer().config.double_buffered;
         ctx.state_mut().color.set_read_buffer(mode, double)
     });
@@ -122,7 +124,7 @@ pub extern "C" fn glReadBuffer(mode: GLenum) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glShadeModel(mode: GLenum) {
-    command("glShadeModel", |ctx| {
+    command("glShadeModel", move |ctx| {
         let flat = match mode {
             GL_FLAT => true,
             GL_SMOOTH => false,
@@ -135,44 +137,44 @@ pub extern "C" fn glShadeModel(mode: GLenum) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glFrontFace(mode: GLenum) {
-    command("glFrontFace", |ctx| ctx.state_mut().polygon.set_front_face(mode));
+    command("glFrontFace", move |ctx| ctx.state_mut().polygon.set_front_face(mode));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glCullFace(mode: GLenum) {
-    command("glCullFace", |ctx| ctx.state_mut().polygon.set_cull_face(mode));
+    command("glCullFace", move |ctx| ctx.state_mut().polygon.set_cull_face(mode));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
-    command("glPolygonMode", |ctx| {
+    command("glPolygonMode", move |ctx| {
         ctx.state_mut().polygon.set_polygon_mode(face, mode)
     });
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glPointSize(size: GLfloat) {
-    command("glPointSize", |ctx| ctx.state_mut().polygon.set_point_size(size));
+    command("glPointSize", move |ctx| ctx.state_mut().polygon.set_point_size(size));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glLineWidth(width: GLfloat) {
-    command("glLineWidth", |ctx| ctx.state_mut().polygon.set_line_width(width));
+    command("glLineWidth", move |ctx| ctx.state_mut().polygon.set_line_width(width));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
-    command("glHint", |ctx| ctx.state_mut().hints.set(target, mode));
+    command("glHint", move |ctx| ctx.state_mut().hints.set(target, mode));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glPixelStorei(pname: GLenum, param: GLint) {
-    command("glPixelStorei", |ctx| ctx.state_mut().pixel.set(pname, param));
+    command_immediate("glPixelStorei", |ctx| ctx.state_mut().pixel.set(pname, param));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
     // Rounded to the nearest integer, as Mesa does.
     let v = if param.is_finite() { param.round() as GLint } else { -1 };
-    command("glPixelStoref", |ctx| ctx.state_mut().pixel.set(pname, v));
+    command_immediate("glPixelStoref", |ctx| ctx.state_mut().pixel.set(pname, v));
 }

@@ -121,55 +121,6 @@ pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glIsList(list: GLuint) -> GLboolean {
-    let _ = (list,);
-    ignored("glIsList");
-    0
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glDeleteLists(list: GLuint, range: GLsizei) {
-    let _ = (list, range);
-    ignored("glDeleteLists");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glGenLists(range: GLsizei) -> GLuint {
-    let _ = (range,);
-    ignored("glGenLists");
-    0
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glNewList(list: GLuint, mode: GLenum) {
-    let _ = (list, mode);
-    ignored("glNewList");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glEndList() {
-    ignored("glEndList");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glCallList(list: GLuint) {
-    let _ = (list,);
-    ignored("glCallList");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glCallLists(n: GLsizei, type_: GLenum, lists: *const GLvoid) {
-    let _ = (n, type_, lists);
-    ignored("glCallLists");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glListBase(base: GLuint) {
-    let _ = (base,);
-    ignored("glListBase");
-}
-
-#[unsafe(no_mangle)]
 pub extern "C" fn glRasterPos2d(x: GLdouble, y: GLdouble) {
     let _ = (x, y);
     ignored("glRasterPos2d");

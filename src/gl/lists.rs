@@ -1,0 +1,210 @@
+//! Display lists (OpenGL 1.5 §5.4): lists of compiled commands, replayed by
+//! `glCallList`/`glCallLists`.
+//!
+//! A compiled command is the closure an entry point would have run, with
+//! its arguments already converted (and any client memory it reads already
+//! copied), so replaying a list skips the C boundary and argument checks.
+//! Errors are raised when the list is executed, as the spec says. Commands
+//! that the spec executes immediately even while compiling (queries,
+//! `glFlush`, pixel storage, client state, list management) never reach a
+//! list.
+
+use std::collections::BTreeMap;
+use std::sync::Arc;
+
+use super::context::Context;
+use super::error::{GlError, GlResult};
+use crate::abi::gl::{GL_COMPILE, GL_COMPILE_AND_EXECUTE};
+use crate::abi::types::GLenum;
+
+/// `GL_MAX_LIST_NESTING`.
+pub const MAX_LIST_NESTING: usize = 64;
+
+/// What a command does when it runs.
+pub type CommandFn = dyn Fn(&mut Context) -> GlResult + Send + Sync;
+
+/// One compiled command.
+#[derive(Clone)]
+pub struct Compiled {
+    pub name: &'static str,
+    /// Allowed between `glBegin` and `glEnd`.
+    pub anywhere: bool,
+    pub run: Arc<CommandFn>,
+}
+
+struct Compiling {
+    id: u32,
+    execute: bool,
+    commands: Vec<Compiled>,
+}
+
+#[derive(Default)]
+pub struct DisplayLists {
+    lists: BTreeMap<u32, Arc<[Compiled]>>,
+    compiling: Option<Compiling>,
+    pub base: u32,
+    nesting: usize,
+}
+
+/// Runs a command as the boundary would: illegal between `glBegin`/`glEnd`
+/// unless `anywhere`; its error is recorded.
+pub fn run_command(ctx: &mut Context, anywhere: bool, f: &CommandFn) {
+    let r = if !anywhere && ctx.in_begin_end() {
+        Err(GlError::InvalidOperation)
+    } else {
+        f(ctx)
+    };
+    if let Err(e) = r {
+        ctx.record_error(e);
+    }
+}
+
+impl DisplayLists {
+    /// `Some(execute_too)` while a list is being compiled.
+    pub fn compiling(&self) -> Option<bool> {
+        self.compiling.as_ref().map(|c| c.execute)
+    }
+
+    pub fn record(&mut self, c: Compiled) {
+        if let Some(list) = self.compiling.as_mut() {
+            list.commands.push(c);
+        }
+    }
+
+    /// `GL_LIST_INDEX` and `GL_LIST_MODE`.
+    pub fn current(&self) -> (u32, GLenum) {
+        match &self.compiling {
+            Some(c) => (c.id, if c.execute { GL_COMPILE_AND_EXECUTE } else { GL_COMPILE }),
+            None => (0, 0),
+        }
+    }
+
+    pub fn is_list(&self, id: u32) -> bool {
+        self.lists.contains_key(&id)
+    }
+
+    /// `glGenLists`: the first of `range` consecutive unused names, or 0;
+    /// each name becomes an empty list (§5.4).
+    pub fn gen_lists(&mut self, range: i32) -> GlResult<u32> {
+        if range < 0 {
+            return Err(GlError::InvalidValue);
+        }
+        if range == 0 {
+            return Ok(0);
+        }
+        let range = range as u32;
+        let mut first = 1u32;
+        loop {
+            let Some(last) = first.checked_add(range - 1) else {
+                return Ok(0);
+            };
+            // The first used name in first..=last, if any.
+            match self.lists.range(first..=last).next().map(|(k, _)| *k) {
+                None => {
+                    let empty: Arc<[Compiled]> = Arc::new([]);
+                    for id in first..=last {
+                        self.lists.insert(id, Arc::clone(&empty));
+                    }
+                    return Ok(first);
+                }
+                Some(k) => match k.checked_add(1) {
+                    Some(next) => first = next,
+                    None => return Ok(0),
+                },
+            }
+        }
+    }
+
+    /// `glDeleteLists`.
+    pub fn delete_lists(&mut self, list: u32, range: i32) -> GlResult {
+        if range < 0 {
+            return Err(GlError::InvalidValue);
+        }
+        let last = list.saturating_add((range as u32).saturating_sub(1));
+        if range > 0 {
+            let doomed: Vec<u32> = self.lists.range(list..=last).map(|(k, _)| *k).collect();
+            for k in doomed {
+                self.lists.remove(&k);
+            }
+        }
+        Ok(())
+    }
+
+    /// `glNewList`.
+    pub fn new_list(&mut self, id: u32, mode: GLenum) -> GlResult {
+        if id == 0 {
+            return Err(GlError::InvalidValue);
+        }
+        let execute = match mode {
+            GL_COMPILE => false,
+            GL_COMPILE_AND_EXECUTE => true,
+            _ => return Err(GlError::InvalidEnum),
+        };
+        if self.compiling.is_some() {
+            return Err(GlError::InvalidOperation);
+        }
+        self.compiling = Some(Compiling {
+            id,
+            execute,
+            commands: Vec::new(),
+        });
+        Ok(())
+    }
+
+    /// `glEndList`: the list replaces any earlier one of that name.
+    pub fn end_list(&mut self) -> GlResult {
+        let c = self.compiling.take().ok_or(GlError::InvalidOperation)?;
+        self.lists.insert(c.id, c.commands.into());
+        Ok(())
+    }
+
+    fn get(&self, id: u32) -> Option<Arc<[Compiled]>> {
+        self.lists.get(&id).cloned()
+    }
+}
+
+impl Context {
+    /// `glCallList`: runs a list's commands (a list that does not exist does
+    /// nothing). Calls nested deeper than `GL_MAX_LIST_NESTING` are ignored.
+    pub fn call_list(&mut self, id: u32) {
+        if self.lists().nesting >= MAX_LIST_NESTING {
+            return;
+        }
+        let Some(list) = self.lists().get(id) else {
+            return;
+        };
+        self.lists_mut().nesting += 1;
+        for c in list.iter() {
+            run_command(self, c.anywhere, &*c.run);
+        }
+        self.lists_mut().nesting -= 1;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gen_lists_finds_free_ranges() {
+        let mut l = DisplayLists::default();
+        assert_eq!(l.gen_lists(3), Ok(1));
+        assert_eq!(l.gen_lists(2), Ok(4));
+        l.delete_lists(2, 1).unwrap();
+        assert_eq!(l.gen_lists(1), Ok(2));
+        assert_eq!(l.gen_lists(0), Ok(0));
+        assert_eq!(l.gen_lists(-1), Err(GlError::InvalidValue));
+    }
+
+    #[test]
+    fn new_and_end_list_errors() {
+        let mut l = DisplayLists::default();
+        assert_eq!(l.end_list(), Err(GlError::InvalidOperation));
+        assert_eq!(l.new_list(0, GL_COMPILE), Err(GlError::InvalidValue));
+        assert_eq!(l.new_list(1, 0x1234), Err(GlError::InvalidEnum));
+        l.new_list(1, GL_COMPILE).unwrap();
+        assert_eq!(l.new_list(2, GL_COMPILE), Err(GlError::InvalidOperation));
+        l.end_list().unwrap();
+        assert!(l.is_list(1));
+    }
+}
