@@ -28,11 +28,17 @@
 
 typedef unsigned int GLenum;
 
+typedef int GLint;
+
+typedef int GLsizei;
+
+typedef void GLvoid;
+
+typedef unsigned int GLuint;
+
 typedef unsigned char GLboolean;
 
 typedef short GLshort;
-
-typedef int GLint;
 
 typedef float GLfloat;
 
@@ -44,13 +50,7 @@ typedef unsigned char GLubyte;
 
 typedef unsigned short GLushort;
 
-typedef unsigned int GLuint;
-
 typedef unsigned int GLbitfield;
-
-typedef int GLsizei;
-
-typedef void GLvoid;
 
 typedef double GLclampd;
 
@@ -1612,6 +1612,37 @@ typedef float GLclampf;
 extern "C" {
 #endif // __cplusplus
 
+void glDrawArrays(GLenum mode, GLint first, GLsizei count);
+
+void glDrawElements(GLenum mode, GLsizei count, GLenum type_, const GLvoid *indices);
+
+void glDrawRangeElements(GLenum mode,
+                         GLuint start,
+                         GLuint end,
+                         GLsizei count,
+                         GLenum type_,
+                         const GLvoid *indices);
+
+void glArrayElement(GLint i);
+
+void glVertexPointer(GLint size, GLenum type_, GLsizei stride, const GLvoid *ptr);
+
+void glNormalPointer(GLenum type_, GLsizei stride, const GLvoid *ptr);
+
+void glColorPointer(GLint size, GLenum type_, GLsizei stride, const GLvoid *ptr);
+
+void glTexCoordPointer(GLint size, GLenum type_, GLsizei stride, const GLvoid *ptr);
+
+void glEdgeFlagPointer(GLsizei stride, const GLvoid *ptr);
+
+void glIndexPointer(GLenum type_, GLsizei stride, const GLvoid *ptr);
+
+void glEnableClientState(GLenum cap);
+
+void glDisableClientState(GLenum cap);
+
+void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid *pointer);
+
 void glBegin(GLenum mode);
 
 void glEnd(void);
@@ -2178,10 +2209,6 @@ void glClipPlane(GLenum plane, const GLdouble *equation);
 
 void glGetClipPlane(GLenum plane, GLdouble *equation);
 
-void glEnableClientState(GLenum cap);
-
-void glDisableClientState(GLenum cap);
-
 void glPushAttrib(GLbitfield mask);
 
 void glPopAttrib(void);
@@ -2241,26 +2268,6 @@ void glRasterPos4fv(const GLfloat *v);
 void glRasterPos4iv(const GLint *v);
 
 void glRasterPos4sv(const GLshort *v);
-
-void glVertexPointer(GLint size, GLenum type_, GLsizei stride, const GLvoid *ptr);
-
-void glNormalPointer(GLenum type_, GLsizei stride, const GLvoid *ptr);
-
-void glColorPointer(GLint size, GLenum type_, GLsizei stride, const GLvoid *ptr);
-
-void glIndexPointer(GLenum type_, GLsizei stride, const GLvoid *ptr);
-
-void glTexCoordPointer(GLint size, GLenum type_, GLsizei stride, const GLvoid *ptr);
-
-void glEdgeFlagPointer(GLsizei stride, const GLvoid *ptr);
-
-void glArrayElement(GLint i);
-
-void glDrawArrays(GLenum mode, GLint first, GLsizei count);
-
-void glDrawElements(GLenum mode, GLsizei count, GLenum type_, const GLvoid *indices);
-
-void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid *pointer);
 
 void glPixelZoom(GLfloat xfactor, GLfloat yfactor);
 
@@ -2523,13 +2530,6 @@ void glLoadName(GLuint name);
 void glPushName(GLuint name);
 
 void glPopName(void);
-
-void glDrawRangeElements(GLenum mode,
-                         GLuint start,
-                         GLuint end,
-                         GLsizei count,
-                         GLenum type_,
-                         const GLvoid *indices);
 
 void glTexImage3D(GLenum target,
                   GLint level,

@@ -21,6 +21,7 @@ use std::sync::Arc;
 
 use glam::{Vec3, Vec4};
 
+use super::arrays::ClientArrays;
 use super::buffers::{ColorState, DepthState, Hints, Scissor, Viewport};
 use super::error::{GlError, GlResult, check_value};
 use super::lighting::Lighting;
@@ -146,6 +147,8 @@ pub struct Context {
     /// Features already reported as not implemented (each once).
     reported: BTreeSet<&'static str>,
     lists: DisplayLists,
+    /// Client state: the vertex arrays.
+    pub arrays: ClientArrays,
 }
 
 impl Context {
@@ -182,6 +185,7 @@ impl Context {
             sized: false,
             reported: BTreeSet::new(),
             lists: DisplayLists::default(),
+            arrays: ClientArrays::default(),
         }
     }
 

@@ -134,7 +134,10 @@ pub fn is_enabled(ctx: &Context, cap: GLenum) -> GlResult<bool> {
         GL_CULL_FACE => s.polygon.cull_enabled,
         GL_SCISSOR_TEST => s.scissor.enabled,
         _ if cap == GL_DITHER || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap) => s.other_enables.contains(&cap),
-        _ if CLIENT_STATE.contains(&cap) => false,
+        _ if CLIENT_STATE.contains(&cap) => {
+            let a = super::arrays::ClientArrays::array_of(cap)?;
+            ctx.arrays.get(a).enabled
+        }
         _ => return Err(GlError::InvalidEnum),
     })
 }

@@ -1,5 +1,6 @@
 //! The GL entry points, grouped as the spec groups the commands.
 
+pub mod arrays;
 pub mod attrib;
 pub mod attribs;
 pub mod framebuffer;

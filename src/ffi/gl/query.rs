@@ -45,23 +45,24 @@ pub unsafe extern "C" fn glGetDoublev(pname: GLenum, params: *mut GLdouble) {
     get_values("glGetDoublev", pname, params, |v| v.values().to_vec());
 }
 
-/// softgl has no client arrays yet: every array pointer reads as null.
+/// The vertex-array pointers (feedback and selection buffers read as null:
+/// softgl has no feedback or selection mode).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut GLvoid) {
-    query("glGetPointerv", (), |_| {
-        match pname {
-            GL_VERTEX_ARRAY_POINTER
-            | GL_NORMAL_ARRAY_POINTER
-            | GL_COLOR_ARRAY_POINTER
-            | GL_INDEX_ARRAY_POINTER
-            | GL_TEXTURE_COORD_ARRAY_POINTER
-            | GL_EDGE_FLAG_ARRAY_POINTER
-            | GL_FEEDBACK_BUFFER_POINTER
-            | GL_SELECTION_BUFFER_POINTER => {}
+    query("glGetPointerv", (), |ctx| {
+        let a = &ctx.arrays;
+        let p = match pname {
+            GL_VERTEX_ARRAY_POINTER => a.vertex.pointer,
+            GL_NORMAL_ARRAY_POINTER => a.normal.pointer,
+            GL_COLOR_ARRAY_POINTER => a.color.pointer,
+            GL_INDEX_ARRAY_POINTER => a.index.pointer,
+            GL_TEXTURE_COORD_ARRAY_POINTER => a.texcoord.pointer,
+            GL_EDGE_FLAG_ARRAY_POINTER => a.edge_flag.pointer,
+            GL_FEEDBACK_BUFFER_POINTER | GL_SELECTION_BUFFER_POINTER => 0,
             _ => return Err(GlError::InvalidEnum),
-        }
+        };
         // SAFETY: one pointer is written; null is checked.
-        if unsafe { write_array(params, &[ptr::null_mut::<c_void>()]) } {
+        if unsafe { write_array(params, &[p as *mut c_void]) } {
             Ok(())
         } else {
             Err(GlError::InvalidValue)

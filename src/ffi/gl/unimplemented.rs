@@ -74,18 +74,6 @@ pub extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glEnableClientState(cap: GLenum) {
-    let _ = (cap,);
-    ignored("glEnableClientState");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glDisableClientState(cap: GLenum) {
-    let _ = (cap,);
-    ignored("glDisableClientState");
-}
-
-#[unsafe(no_mangle)]
 pub extern "C" fn glPushAttrib(mask: GLbitfield) {
     let _ = (mask,);
     ignored("glPushAttrib");
@@ -262,66 +250,6 @@ pub extern "C" fn glRasterPos4iv(v: *const GLint) {
 pub extern "C" fn glRasterPos4sv(v: *const GLshort) {
     let _ = (v,);
     ignored("glRasterPos4sv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glVertexPointer(size: GLint, type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
-    let _ = (size, type_, stride, ptr);
-    ignored("glVertexPointer");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glNormalPointer(type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
-    let _ = (type_, stride, ptr);
-    ignored("glNormalPointer");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glColorPointer(size: GLint, type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
-    let _ = (size, type_, stride, ptr);
-    ignored("glColorPointer");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glIndexPointer(type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
-    let _ = (type_, stride, ptr);
-    ignored("glIndexPointer");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glTexCoordPointer(size: GLint, type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
-    let _ = (size, type_, stride, ptr);
-    ignored("glTexCoordPointer");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glEdgeFlagPointer(stride: GLsizei, ptr: *const GLvoid) {
-    let _ = (stride, ptr);
-    ignored("glEdgeFlagPointer");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glArrayElement(i: GLint) {
-    let _ = (i,);
-    ignored("glArrayElement");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
-    let _ = (mode, first, count);
-    ignored("glDrawArrays");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, type_: GLenum, indices: *const GLvoid) {
-    let _ = (mode, count, type_, indices);
-    ignored("glDrawElements");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *const GLvoid) {
-    let _ = (format, stride, pointer);
-    ignored("glInterleavedArrays");
 }
 
 #[unsafe(no_mangle)]
@@ -968,19 +896,6 @@ pub extern "C" fn glPushName(name: GLuint) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glPopName() {
     ignored("glPopName");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glDrawRangeElements(
-    mode: GLenum,
-    start: GLuint,
-    end: GLuint,
-    count: GLsizei,
-    type_: GLenum,
-    indices: *const GLvoid,
-) {
-    let _ = (mode, start, end, count, type_, indices);
-    ignored("glDrawRangeElements");
 }
 
 #[unsafe(no_mangle)]

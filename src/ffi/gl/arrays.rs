@@ -1,0 +1,289 @@
+//! Vertex-array entry points (OpenGL 1.5 §2.8). The arrays live in the
+//! program's memory; this is where softgl reads them, element by element,
+//! only at the indices a draw call uses.
+
+use glam::{Vec3, Vec4};
+
+use crate::abi::gl::*;
+use crate::abi::types::*;
+use crate::ffi::boundary::{command, command_anywhere, command_immediate, with_current};
+use crate::gl::arrays::{Array, ArrayPointer, ClientArrays};
+use crate::gl::{Context, GlError, GlResult};
+use crate::pipeline::assemble::Mode;
+
+/// The attributes of one array element, converted as the matching
+/// immediate-mode command would convert them.
+#[derive(Clone, Copy, Debug, Default)]
+struct Element {
+    vertex: Option<[f32; 4]>,
+    normal: Option<[f32; 3]>,
+    color: Option<[f32; 4]>,
+    texcoord: Option<[f32; 4]>,
+    edge: Option<bool>,
+}
+
+/// How integer components become floats.
+#[derive(Clone, Copy)]
+enum Scale {
+    /// Positions and texture coordinates: the value itself.
+    Direct,
+    /// Colours and normals: mapped to [-1, 1] or [0, 1] by type.
+    Normalized,
+}
+
+/// Reads component `k` of element `i` of `a`.
+///
+/// # Safety
+/// `a.pointer` must address at least `i + 1` elements of `a`'s layout, as
+/// the program promised when it set the pointer and enabled the array.
+unsafe fn component(a: &ArrayPointer, i: usize, k: usize, scale: Scale) -> f32 {
+    let at = (a.pointer + i * a.step() + k * a.type_size()) as *const u8;
+    // SAFETY: per this function's contract; unaligned reads are allowed.
+    unsafe {
+        match (a.ty, scale) {
+            (GL_FLOAT, _) => at.cast::<f32>().read_unaligned(),
+            (GL_DOUBLE, _) => at.cast::<f64>().read_unaligned() as f32,
+            (GL_BYTE, Scale::Direct) => f32::from(at.cast::<i8>().read_unaligned()),
+            (GL_UNSIGNED_BYTE, Scale::Direct) => f32::from(at.read_unaligned()),
+            (GL_SHORT, Scale::Direct) => f32::from(at.cast::<i16>().read_unaligned()),
+            (GL_UNSIGNED_SHORT, Scale::Direct) => f32::from(at.cast::<u16>().read_unaligned()),
+            (GL_INT, Scale::Direct) => at.cast::<i32>().read_unaligned() as f32,
+            (GL_UNSIGNED_INT, Scale::Direct) => at.cast::<u32>().read_unaligned() as f32,
+            (GL_BYTE, Scale::Normalized) => super::attrib::snorm8(at.cast::<i8>().read_unaligned()),
+            (GL_UNSIGNED_BYTE, Scale::Normalized) => super::attrib::unorm8(at.read_unaligned()),
+            (GL_SHORT, Scale::Normalized) => super::attrib::snorm16(at.cast::<i16>().read_unaligned()),
+            (GL_UNSIGNED_SHORT, Scale::Normalized) => super::attrib::unorm16(at.cast::<u16>().read_unaligned()),
+            (GL_INT, Scale::Normalized) => super::attrib::snorm32(at.cast::<i32>().read_unaligned()),
+            (_, Scale::Normalized) => super::attrib::unorm32(at.cast::<u32>().read_unaligned()),
+            _ => 0.0,
+        }
+    }
+}
+
+/// Element `i` of the enabled arrays.
+///
+/// # Safety
+/// Every enabled array must hold element `i` (see [`component`]).
+unsafe fn fetch(arrays: &ClientArrays, i: usize) -> Element {
+    let read4 = |a: &ArrayPointer, scale: Scale, fill: [f32; 4]| -> [f32; 4] {
+        let mut v = fill;
+        for (k, c) in v.iter_mut().enumerate().take(a.size as usize) {
+            // SAFETY: the caller guarantees element i of this enabled array.
+            *c = unsafe { component(a, i, k, scale) };
+        }
+        v
+    };
+    let on = |a: &ArrayPointer| a.enabled && a.pointer != 0;
+    let a = arrays;
+    Element {
+        vertex: on(&a.vertex).then(|| read4(&a.vertex, Scale::Direct, [0.0, 0.0, 0.0, 1.0])),
+        normal: on(&a.normal).then(|| {
+            let n = read4(&a.normal, Scale::Normalized, [0.0; 4]);
+            [n[0], n[1], n[2]]
+        }),
+        color: on(&a.color).then(|| read4(&a.color, Scale::Normalized, [0.0, 0.0, 0.0, 1.0])),
+        texcoord: on(&a.texcoord).then(|| read4(&a.texcoord, Scale::Direct, [0.0, 0.0, 0.0, 1.0])),
+        // SAFETY: as above; edge flags are one GLboolean each.
+        edge: on(&a.edge_flag).then(|| unsafe { component(&a.edge_flag, i, 0, Scale::Direct) } != 0.0),
+    }
+}
+
+/// What `glArrayElement` does with an element: the attributes, then the
+/// vertex (which ends it).
+fn apply(ctx: &mut Context, e: &Element) {
+    if let Some(f) = e.edge {
+        ctx.set_edge_flag(f);
+    }
+    if let Some(t) = e.texcoord {
+        ctx.set_texcoord(Vec4::from_array(t));
+    }
+    if let Some(c) = e.color {
+        ctx.set_color(Vec4::from_array(c));
+    }
+    if let Some(n) = e.normal {
+        ctx.set_normal(Vec3::from_array(n));
+    }
+    if let Some(v) = e.vertex {
+        ctx.vertex(Vec4::from_array(v));
+    }
+}
+
+/// Draws `indices` of the enabled arrays as one `glBegin(mode)`/`glEnd`.
+/// While a display list is compiling, the elements are read now and the
+/// list keeps them; otherwise they are read as they are drawn.
+fn draw(name: &'static str, mode: GLenum, indices: Result<Vec<usize>, GlError>) {
+    let compiling = with_current(name, false, |os| os.gl.lists().compiling().is_some());
+    if compiling {
+        let elements: Result<Vec<Element>, GlError> = indices.and_then(|idx| {
+            with_current(name, Ok(Vec::new()), |os| {
+                // SAFETY: drawing these indices is the program's promise that
+                // the enabled arrays hold them (the GL API contract).
+                Ok(idx.iter().map(|&i| unsafe { fetch(&os.gl.arrays, i) }).collect())
+            })
+        });
+        command(name, move |ctx| {
+            let elements = elements.as_ref().map_err(|e| *e)?;
+            Mode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
+            ctx.begin(mode)?;
+            for e in elements {
+                apply(ctx, e);
+            }
+            ctx.end()
+        });
+    } else {
+        command_immediate(name, |ctx| {
+            let indices = indices?;
+            Mode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
+            let arrays = ctx.arrays;
+            ctx.begin(mode)?;
+            for i in indices {
+                // SAFETY: as above.
+                let e = unsafe { fetch(&arrays, i) };
+                apply(ctx, &e);
+            }
+            ctx.end()
+        });
+    }
+}
+
+fn check_mode(mode: GLenum) -> GlResult {
+    Mode::from_gl(mode).map(|_| ()).ok_or(GlError::InvalidEnum)
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
+    let indices = check_mode(mode).and_then(|()| {
+        if first < 0 || count < 0 {
+            return Err(GlError::InvalidValue);
+        }
+        Ok((first as usize..first as usize + count as usize).collect())
+    });
+    draw("glDrawArrays", mode, indices);
+}
+
+/// The indices of a `glDrawElements`, read from the program's memory.
+fn read_indices(count: GLsizei, type_: GLenum, indices: *const GLvoid) -> Result<Vec<usize>, GlError> {
+    if count < 0 {
+        return Err(GlError::InvalidValue);
+    }
+    let size = match type_ {
+        GL_UNSIGNED_BYTE => 1,
+        GL_UNSIGNED_SHORT => 2,
+        GL_UNSIGNED_INT => 4,
+        _ => return Err(GlError::InvalidEnum),
+    };
+    if count == 0 {
+        return Ok(Vec::new());
+    }
+    if indices.is_null() {
+        return Err(GlError::InvalidValue);
+    }
+    // SAFETY: glDrawElements reads `count` indices of `type_` from
+    // `indices`, as the C API requires; null is checked above.
+    let bytes = unsafe { std::slice::from_raw_parts(indices.cast::<u8>(), count as usize * size) };
+    Ok(match size {
+        1 => bytes.iter().map(|&b| usize::from(b)).collect(),
+        2 => bytes
+            .chunks_exact(2)
+            .map(|c| usize::from(u16::from_ne_bytes([c[0], c[1]])))
+            .collect(),
+        _ => bytes
+            .chunks_exact(4)
+            .map(|c| u32::from_ne_bytes([c[0], c[1], c[2], c[3]]) as usize)
+            .collect(),
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, type_: GLenum, indices: *const GLvoid) {
+    let idx = check_mode(mode).and_then(|()| read_indices(count, type_, indices));
+    draw("glDrawElements", mode, idx);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glDrawRangeElements(
+    mode: GLenum,
+    start: GLuint,
+    end: GLuint,
+    count: GLsizei,
+    type_: GLenum,
+    indices: *const GLvoid,
+) {
+    let idx = check_mode(mode).and_then(|()| {
+        if end < start {
+            return Err(GlError::InvalidValue);
+        }
+        read_indices(count, type_, indices)
+    });
+    draw("glDrawRangeElements", mode, idx);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glArrayElement(i: GLint) {
+    // Read now (the element may be compiled into a list).
+    let e = with_current("glArrayElement", None, |os| {
+        // SAFETY: naming element i is the program's promise that the enabled
+        // arrays hold it (the GL API contract).
+        (i >= 0).then(|| unsafe { fetch(&os.gl.arrays, i as usize) })
+    });
+    command_anywhere("glArrayElement", move |ctx| {
+        if let Some(e) = &e {
+            apply(ctx, e);
+        }
+        Ok(())
+    });
+}
+
+fn pointer(name: &'static str, array: Array, size: GLint, type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
+    command_immediate(name, |ctx| {
+        ctx.arrays.set_pointer(array, size, type_, stride, ptr as usize)
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertexPointer(size: GLint, type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
+    pointer("glVertexPointer", Array::Vertex, size, type_, stride, ptr);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glNormalPointer(type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
+    pointer("glNormalPointer", Array::Normal, 3, type_, stride, ptr);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glColorPointer(size: GLint, type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
+    pointer("glColorPointer", Array::Color, size, type_, stride, ptr);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoordPointer(size: GLint, type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
+    pointer("glTexCoordPointer", Array::TexCoord, size, type_, stride, ptr);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEdgeFlagPointer(stride: GLsizei, ptr: *const GLvoid) {
+    pointer("glEdgeFlagPointer", Array::EdgeFlag, 1, GL_UNSIGNED_BYTE, stride, ptr);
+}
+
+/// Colour-index arrays are accepted (softgl has no colour-index mode).
+#[unsafe(no_mangle)]
+pub extern "C" fn glIndexPointer(type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
+    pointer("glIndexPointer", Array::Index, 1, type_, stride, ptr);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glEnableClientState(cap: GLenum) {
+    command_immediate("glEnableClientState", |ctx| ctx.arrays.set_enabled(cap, true));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glDisableClientState(cap: GLenum) {
+    command_immediate("glDisableClientState", |ctx| ctx.arrays.set_enabled(cap, false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *const GLvoid) {
+    command_immediate("glInterleavedArrays", |ctx| {
+        ctx.arrays.interleaved(format, stride, pointer as usize)
+    });
+}
