@@ -8,12 +8,18 @@ use super::gl::matrix::{glMultMatrixd, glMultMatrixf, glOrtho, glScalef, glTrans
 use crate::abi::gl::*;
 use crate::abi::glu::GLU_INVALID_OPERATION;
 use crate::abi::types::*;
+use crate::glu::quadric::{self, Quadric, QuadricError, QuadricResult};
 use crate::glu::{project, strings, viewing};
+use crate::glut::api::GlSink;
 
-/// `typedef struct GLUquadric GLUquadric;` (opaque to C).
+/// `typedef struct GLUquadric GLUquadric;` (opaque to C): the drawing
+/// settings and the `GLU_ERROR` callback.
 pub struct GLUquadric {
-    _private: (),
+    settings: Quadric,
+    error_callback: Option<QuadricErrorFn>,
 }
+/// The `GLU_ERROR` callback, `void (*)(GLenum)`.
+type QuadricErrorFn = unsafe extern "C" fn(GLenum);
 /// `typedef struct GLUtesselator GLUtesselator;` (opaque to C).
 pub struct GLUtesselator {
     _private: (),
@@ -226,7 +232,172 @@ pub unsafe extern "C" fn gluCheckExtension(extName: *const GLubyte, extString: *
     GLboolean::from(!name.is_empty() && list.to_bytes().split(|&b| b == b' ').any(|w| w == name))
 }
 
-// ---- not implemented yet: quadrics, tessellation, NURBS, mipmaps ----
+// ---- quadrics --------------------------------------------------------------
+//
+// A GLUquadric is a Box owned by C between gluNewQuadric and
+// gluDeleteQuadric. Live handles are registered, so that an unknown or
+// deleted pointer is ignored instead of dereferenced, and the settings are
+// only touched with the registry locked. The error callback runs after the
+// lock is released (it may call GLU again).
+
+static QUADRICS: std::sync::Mutex<Vec<usize>> = std::sync::Mutex::new(Vec::new());
+
+fn quadric_registry() -> std::sync::MutexGuard<'static, Vec<usize>> {
+    QUADRICS.lock().unwrap_or_else(|p| p.into_inner())
+}
+
+/// Runs `f` on a live quadric's fields; `None` for an unknown handle.
+fn with_quadric<R>(q: *mut GLUquadric, f: impl FnOnce(&mut GLUquadric) -> R) -> Option<R> {
+    let registry = quadric_registry();
+    if q.is_null() || !registry.contains(&(q as usize)) {
+        return None;
+    }
+    // SAFETY: registered handles come from Box::into_raw in gluNewQuadric
+    // and leave the registry before gluDeleteQuadric frees them; the lock is
+    // held, so no other GLU call uses the quadric meanwhile.
+    let quad = unsafe { &mut *q };
+    Some(f(quad))
+}
+
+/// Reports a quadric error through the callback the quadric had.
+fn report_quadric_error(callback: Option<QuadricErrorFn>, error: QuadricError) {
+    if let Some(f) = callback {
+        // SAFETY: the program registered `f` as `void (*)(GLenum)` for
+        // GLU_ERROR, the signature SGI's GLU calls it with.
+        unsafe { f(error.code()) }
+    }
+}
+
+/// Changes a quadric setting; an invalid value goes to its error callback.
+fn set_quadric(name: &'static str, q: *mut GLUquadric, f: impl FnOnce(&mut Quadric) -> QuadricResult) {
+    let outcome = contained(name, None, || {
+        with_quadric(q, |quad| (f(&mut quad.settings), quad.error_callback))
+    });
+    if let Some((Err(e), callback)) = outcome {
+        report_quadric_error(callback, e);
+    }
+}
+
+/// Draws with a quadric's settings through the GL (looked up by name).
+fn draw_quadric(name: &'static str, q: *mut GLUquadric, draw: impl FnOnce(&Quadric, &mut GlSink) -> QuadricResult) {
+    let Some((settings, callback)) = with_quadric(q, |quad| (quad.settings, quad.error_callback)) else {
+        return;
+    };
+    if let Err(e) = contained(name, Ok(()), || draw(&settings, &mut GlSink)) {
+        report_quadric_error(callback, e);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluNewQuadric() -> *mut GLUquadric {
+    contained("gluNewQuadric", std::ptr::null_mut(), || {
+        let q = Box::into_raw(Box::new(GLUquadric {
+            settings: Quadric::default(),
+            error_callback: None,
+        }));
+        quadric_registry().push(q as usize);
+        q
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluDeleteQuadric(quad: *mut GLUquadric) {
+    let mut registry = quadric_registry();
+    if let Some(i) = registry.iter().position(|&p| p == quad as usize) {
+        registry.swap_remove(i);
+        // SAFETY: the handle was registered, so it came from Box::into_raw in
+        // gluNewQuadric; it is now unregistered, so it is freed only once.
+        drop(unsafe { Box::from_raw(quad) });
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluQuadricCallback(quad: *mut GLUquadric, which: GLenum, CallBackFunc: _GLUfuncptr) {
+    let outcome = with_quadric(quad, |q| {
+        if which == crate::abi::glu::GLU_ERROR {
+            q.error_callback = CallBackFunc.map(|f| {
+                // SAFETY: for GLU_ERROR the program passes a
+                // `void (*)(GLenum)` cast to _GLUfuncptr, as the GLU API
+                // defines; function pointers share one representation.
+                unsafe { std::mem::transmute::<unsafe extern "C" fn(), QuadricErrorFn>(f) }
+            });
+            None
+        } else {
+            Some(q.error_callback)
+        }
+    });
+    if let Some(Some(callback)) = outcome {
+        report_quadric_error(callback, QuadricError::InvalidEnum);
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluQuadricDrawStyle(quad: *mut GLUquadric, draw: GLenum) {
+    set_quadric("gluQuadricDrawStyle", quad, |q| q.set_draw_style(draw));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluQuadricNormals(quad: *mut GLUquadric, normal: GLenum) {
+    set_quadric("gluQuadricNormals", quad, |q| q.set_normals(normal));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluQuadricOrientation(quad: *mut GLUquadric, orientation: GLenum) {
+    set_quadric("gluQuadricOrientation", quad, |q| q.set_orientation(orientation));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluQuadricTexture(quad: *mut GLUquadric, texture: GLboolean) {
+    set_quadric("gluQuadricTexture", quad, |q| {
+        q.texture = texture != 0;
+        Ok(())
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluSphere(quad: *mut GLUquadric, radius: GLdouble, slices: GLint, stacks: GLint) {
+    draw_quadric("gluSphere", quad, |q, gl| {
+        quadric::sphere(q, gl, radius, slices, stacks)
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluCylinder(
+    quad: *mut GLUquadric,
+    base: GLdouble,
+    top: GLdouble,
+    height: GLdouble,
+    slices: GLint,
+    stacks: GLint,
+) {
+    draw_quadric("gluCylinder", quad, |q, gl| {
+        quadric::cylinder(q, gl, base, top, height, slices, stacks)
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluDisk(quad: *mut GLUquadric, inner: GLdouble, outer: GLdouble, slices: GLint, loops: GLint) {
+    draw_quadric("gluDisk", quad, |q, gl| {
+        quadric::disk(q, gl, inner, outer, slices, loops)
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluPartialDisk(
+    quad: *mut GLUquadric,
+    inner: GLdouble,
+    outer: GLdouble,
+    slices: GLint,
+    loops: GLint,
+    start: GLdouble,
+    sweep: GLdouble,
+) {
+    draw_quadric("gluPartialDisk", quad, |q, gl| {
+        quadric::partial_disk(q, gl, inner, outer, slices, loops, start, sweep)
+    });
+}
+
+// ---- not implemented yet: tessellation, NURBS, mipmaps ----
 //
 // Programs link and run; each reports itself once on stderr. gluNew* return
 // null, which every other GLU function accepts and ignores.
@@ -387,40 +558,15 @@ pub extern "C" fn gluBuild3DMipmaps(
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn gluCylinder(
-    quad: *mut GLUquadric,
-    base: GLdouble,
-    top: GLdouble,
-    height: GLdouble,
-    slices: GLint,
-    stacks: GLint,
-) {
-    let _ = (quad, base, top, height, slices, stacks);
-    ignored("gluCylinder");
-}
-
-#[unsafe(no_mangle)]
 pub extern "C" fn gluDeleteNurbsRenderer(nurb: *mut GLUnurbs) {
     let _ = (nurb,);
     ignored("gluDeleteNurbsRenderer");
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn gluDeleteQuadric(quad: *mut GLUquadric) {
-    let _ = (quad,);
-    ignored("gluDeleteQuadric");
-}
-
-#[unsafe(no_mangle)]
 pub extern "C" fn gluDeleteTess(tess: *mut GLUtesselator) {
     let _ = (tess,);
     ignored("gluDeleteTess");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluDisk(quad: *mut GLUquadric, inner: GLdouble, outer: GLdouble, slices: GLint, loops: GLint) {
-    let _ = (quad, inner, outer, slices, loops);
-    ignored("gluDisk");
 }
 
 #[unsafe(no_mangle)]
@@ -473,12 +619,6 @@ pub extern "C" fn gluLoadSamplingMatrices(
 #[unsafe(no_mangle)]
 pub extern "C" fn gluNewNurbsRenderer() -> *mut GLUnurbs {
     ignored("gluNewNurbsRenderer");
-    std::ptr::null_mut()
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluNewQuadric() -> *mut GLUquadric {
-    ignored("gluNewQuadric");
     std::ptr::null_mut()
 }
 
@@ -553,53 +693,9 @@ pub extern "C" fn gluNurbsSurface(
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn gluPartialDisk(
-    quad: *mut GLUquadric,
-    inner: GLdouble,
-    outer: GLdouble,
-    slices: GLint,
-    loops: GLint,
-    start: GLdouble,
-    sweep: GLdouble,
-) {
-    let _ = (quad, inner, outer, slices, loops, start, sweep);
-    ignored("gluPartialDisk");
-}
-
-#[unsafe(no_mangle)]
 pub extern "C" fn gluPwlCurve(nurb: *mut GLUnurbs, count: GLint, data: *mut GLfloat, stride: GLint, type_: GLenum) {
     let _ = (nurb, count, data, stride, type_);
     ignored("gluPwlCurve");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluQuadricCallback(quad: *mut GLUquadric, which: GLenum, CallBackFunc: _GLUfuncptr) {
-    let _ = (quad, which, CallBackFunc);
-    ignored("gluQuadricCallback");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluQuadricDrawStyle(quad: *mut GLUquadric, draw: GLenum) {
-    let _ = (quad, draw);
-    ignored("gluQuadricDrawStyle");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluQuadricNormals(quad: *mut GLUquadric, normal: GLenum) {
-    let _ = (quad, normal);
-    ignored("gluQuadricNormals");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluQuadricOrientation(quad: *mut GLUquadric, orientation: GLenum) {
-    let _ = (quad, orientation);
-    ignored("gluQuadricOrientation");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluQuadricTexture(quad: *mut GLUquadric, texture: GLboolean) {
-    let _ = (quad, texture);
-    ignored("gluQuadricTexture");
 }
 
 #[unsafe(no_mangle)]
@@ -617,12 +713,6 @@ pub extern "C" fn gluScaleImage(
     let _ = (format, wIn, hIn, typeIn, dataIn, wOut, hOut, typeOut, dataOut);
     ignored("gluScaleImage");
     GLU_INVALID_OPERATION as GLint
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluSphere(quad: *mut GLUquadric, radius: GLdouble, slices: GLint, stacks: GLint) {
-    let _ = (quad, radius, slices, stacks);
-    ignored("gluSphere");
 }
 
 #[unsafe(no_mangle)]

@@ -5,5 +5,6 @@
 //! its C entry points, as a GLU library built on libGL does.
 
 pub mod project;
+pub mod quadric;
 pub mod strings;
 pub mod viewing;
