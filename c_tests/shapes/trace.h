@@ -185,6 +185,13 @@ void glTexCoord2fv(const GLfloat *v)
     real(v);
 }
 
+void glTexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q)
+{
+    TRACE_NEXT(glTexCoord4f);
+    trace_tex[0] = s, trace_tex[1] = t;
+    real(s, t, r, q);
+}
+
 void glVertex2f(GLfloat x, GLfloat y)
 {
     TRACE_NEXT(glVertex2f);

@@ -11,7 +11,7 @@ use core::ffi::{c_char, c_int, c_uchar, c_uint, c_void};
 use std::ffi::CStr;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
-use crate::abi::types::GLenum;
+use crate::abi::types::{GLenum, GLint};
 use crate::glut::menu::EntryKind;
 use crate::glut::state::{FullScreen, MenuStatusKind};
 use crate::glut::{self, GlutError, GlutResult, mainloop, with};
@@ -646,4 +646,194 @@ pub extern "C" fn glutMenuDestroyFunc(callback: Option<unsafe extern "C" fn()>) 
 pub extern "C" fn glutSetMenuFont(menuID: c_int, font: *mut c_void) {
     let _ = (menuID, font);
     entry((), || with(|g| g.require_init("glutSetMenuFont")))
+}
+
+// ---- geometric shapes ---------------------------------------------------------
+
+use crate::glut::shapes::{self, Mesh, ShapeResult};
+use crate::glut::teapot::{self, Piece};
+
+/// Draws a shape after freeglut's FREEGLUT_EXIT_IF_NOT_INITIALISED check.
+fn draw_shape(function: &'static str, make: impl FnOnce() -> ShapeResult) {
+    entry((), || {
+        let show_normals = with(|g| g.require_init(function).map(|()| g.options.visualize_normals != 0))?;
+        let mesh = make().map_err(|e| GlutError::new(e.message()))?;
+        if mesh.vertices.len() > 65535 {
+            with(|g| {
+                g.warn(format!(
+                    "{function}: too many slices or stacks requested, indices will wrap"
+                ))
+            });
+        }
+        shapes::draw(&mesh, show_normals);
+        Ok(())
+    })
+}
+
+fn draw_mesh(function: &'static str, make: impl FnOnce() -> Mesh) {
+    draw_shape(function, || Ok(make()));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidSphere(radius: f64, slices: GLint, stacks: GLint) {
+    draw_shape("glutSolidSphere", || shapes::sphere(radius, slices, stacks, false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireSphere(radius: f64, slices: GLint, stacks: GLint) {
+    draw_shape("glutWireSphere", || shapes::sphere(radius, slices, stacks, true));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidCone(base: f64, height: f64, slices: GLint, stacks: GLint) {
+    draw_shape("glutSolidCone", || shapes::cone(base, height, slices, stacks, false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireCone(base: f64, height: f64, slices: GLint, stacks: GLint) {
+    draw_shape("glutWireCone", || shapes::cone(base, height, slices, stacks, true));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidCylinder(radius: f64, height: f64, slices: GLint, stacks: GLint) {
+    draw_shape("glutSolidCylinder", || {
+        shapes::cylinder(radius, height, slices, stacks, false)
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireCylinder(radius: f64, height: f64, slices: GLint, stacks: GLint) {
+    draw_shape("glutWireCylinder", || {
+        shapes::cylinder(radius, height, slices, stacks, true)
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidTorus(innerRadius: f64, outerRadius: f64, sides: GLint, rings: GLint) {
+    draw_shape("glutSolidTorus", || {
+        shapes::torus(innerRadius, outerRadius, sides, rings, false)
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireTorus(innerRadius: f64, outerRadius: f64, sides: GLint, rings: GLint) {
+    draw_shape("glutWireTorus", || {
+        shapes::torus(innerRadius, outerRadius, sides, rings, true)
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidCube(size: f64) {
+    draw_mesh("glutSolidCube", || shapes::cube(size, false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireCube(size: f64) {
+    draw_mesh("glutWireCube", || shapes::cube(size, true));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidTetrahedron() {
+    draw_mesh("glutSolidTetrahedron", || shapes::tetrahedron(false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireTetrahedron() {
+    draw_mesh("glutWireTetrahedron", || shapes::tetrahedron(true));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidOctahedron() {
+    draw_mesh("glutSolidOctahedron", || shapes::octahedron(false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireOctahedron() {
+    draw_mesh("glutWireOctahedron", || shapes::octahedron(true));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidDodecahedron() {
+    draw_mesh("glutSolidDodecahedron", || shapes::dodecahedron(false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireDodecahedron() {
+    draw_mesh("glutWireDodecahedron", || shapes::dodecahedron(true));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidIcosahedron() {
+    draw_mesh("glutSolidIcosahedron", || shapes::icosahedron(false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireIcosahedron() {
+    draw_mesh("glutWireIcosahedron", || shapes::icosahedron(true));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidRhombicDodecahedron() {
+    draw_mesh("glutSolidRhombicDodecahedron", || shapes::rhombic_dodecahedron(false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireRhombicDodecahedron() {
+    draw_mesh("glutWireRhombicDodecahedron", || shapes::rhombic_dodecahedron(true));
+}
+
+/// Reads a sponge's offset (a null pointer is taken as the origin, where
+/// freeglut would crash).
+fn sponge_offset(offset: *mut f64) -> [f64; 3] {
+    if offset.is_null() {
+        return [0.0; 3];
+    }
+    // SAFETY: the prototype takes `double offset[3]`: three readable doubles.
+    unsafe { std::ptr::read_unaligned(offset.cast::<[f64; 3]>()) }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidSierpinskiSponge(num_levels: c_int, offset: *mut f64, scale: f64) {
+    let offset = sponge_offset(offset);
+    draw_mesh("glutSolidSierpinskiSponge", || {
+        shapes::sierpinski_sponge(num_levels, offset, scale, false)
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireSierpinskiSponge(num_levels: c_int, offset: *mut f64, scale: f64) {
+    let offset = sponge_offset(offset);
+    draw_mesh("glutWireSierpinskiSponge", || {
+        shapes::sierpinski_sponge(num_levels, offset, scale, true)
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidTeapot(size: f64) {
+    draw_mesh("glutSolidTeapot", || teapot::teaset(Piece::Teapot, size, false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireTeapot(size: f64) {
+    draw_mesh("glutWireTeapot", || teapot::teaset(Piece::Teapot, size, true));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidTeacup(size: f64) {
+    draw_mesh("glutSolidTeacup", || teapot::teaset(Piece::Teacup, size, false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireTeacup(size: f64) {
+    draw_mesh("glutWireTeacup", || teapot::teaset(Piece::Teacup, size, true));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidTeaspoon(size: f64) {
+    draw_mesh("glutSolidTeaspoon", || teapot::teaset(Piece::Teaspoon, size, false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireTeaspoon(size: f64) {
+    draw_mesh("glutWireTeaspoon", || teapot::teaset(Piece::Teaspoon, size, true));
 }

@@ -23,7 +23,9 @@ pub mod init;
 pub mod mainloop;
 pub mod menu;
 pub mod script;
+pub mod shapes;
 pub mod state;
+pub mod teapot;
 pub mod window;
 
 use std::sync::{LazyLock, Mutex, MutexGuard};
