@@ -837,3 +837,202 @@ pub extern "C" fn glutSolidTeaspoon(size: f64) {
 pub extern "C" fn glutWireTeaspoon(size: f64) {
     draw_mesh("glutWireTeaspoon", || teapot::teaset(Piece::Teaspoon, size, true));
 }
+
+// ---- fonts ----------------------------------------------------------------------
+//
+// A font handle is the address of one of these data symbols (freeglut's
+// `GLUT_BITMAP_HELVETICA_18` is `((void *) &glutBitmapHelvetica18)`); their
+// contents are never used. A program linked against them may hold its own
+// copy of a symbol (a copy relocation), so a handle is compared both with
+// softgl's address and with the one the dynamic linker gives the name.
+
+use crate::glut::fonts::{self, FontId};
+use crate::abi::types::GLfloat;
+
+#[unsafe(no_mangle)]
+pub static mut glutStrokeRoman: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+pub static mut glutStrokeMonoRoman: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+pub static mut glutBitmap9By15: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+pub static mut glutBitmap8By13: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+pub static mut glutBitmapTimesRoman10: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+pub static mut glutBitmapTimesRoman24: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+pub static mut glutBitmapHelvetica10: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+pub static mut glutBitmapHelvetica12: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+pub static mut glutBitmapHelvetica18: *mut c_void = std::ptr::null_mut();
+
+/// Every address that names a font.
+fn font_handles() -> &'static [(usize, FontId)] {
+    static HANDLES: std::sync::OnceLock<Vec<(usize, FontId)>> = std::sync::OnceLock::new();
+    HANDLES.get_or_init(|| {
+        let own: [(&str, *const *mut c_void, FontId); 9] = [
+            ("glutBitmap8By13", &raw const glutBitmap8By13, FontId::Bitmap(0)),
+            ("glutBitmap9By15", &raw const glutBitmap9By15, FontId::Bitmap(1)),
+            ("glutBitmapTimesRoman10", &raw const glutBitmapTimesRoman10, FontId::Bitmap(2)),
+            ("glutBitmapTimesRoman24", &raw const glutBitmapTimesRoman24, FontId::Bitmap(3)),
+            ("glutBitmapHelvetica10", &raw const glutBitmapHelvetica10, FontId::Bitmap(4)),
+            ("glutBitmapHelvetica12", &raw const glutBitmapHelvetica12, FontId::Bitmap(5)),
+            ("glutBitmapHelvetica18", &raw const glutBitmapHelvetica18, FontId::Bitmap(6)),
+            ("glutStrokeRoman", &raw const glutStrokeRoman, FontId::Stroke(0)),
+            ("glutStrokeMonoRoman", &raw const glutStrokeMonoRoman, FontId::Stroke(1)),
+        ];
+        let mut handles = Vec::new();
+        for (name, address, id) in own {
+            handles.push((address as usize, id));
+            if let Some(p) = glut::api::symbol(name) {
+                handles.push((p as usize, id));
+            }
+        }
+        handles
+    })
+}
+
+fn font_by_handle(font: *mut c_void) -> Option<FontId> {
+    font_handles()
+        .iter()
+        .find(|&&(address, _)| address == font as usize)
+        .map(|&(_, id)| id)
+}
+
+/// The bitmap font of a handle, or freeglut's warning.
+fn bitmap_font(function: &str, font: *mut c_void) -> GlutResult<Option<&'static fonts::BitmapFont>> {
+    with(|g| g.require_init(function))?;
+    match font_by_handle(font) {
+        Some(FontId::Bitmap(i)) => Ok(Some(&fonts::bitmap_fonts()[i])),
+        _ => {
+            with(|g| {
+                g.warn(format!(
+                    "{function}: bitmap font 0x{:08x} not found. Make sure you're not passing a stroke font.",
+                    font as usize as u32
+                ))
+            });
+            Ok(None)
+        }
+    }
+}
+
+/// The stroke font of a handle, or freeglut's warning.
+fn stroke_font(function: &str, font: *mut c_void) -> GlutResult<Option<&'static fonts::StrokeFont>> {
+    with(|g| g.require_init(function))?;
+    match font_by_handle(font) {
+        Some(FontId::Stroke(i)) => Ok(Some(&fonts::stroke_fonts()[i])),
+        _ => {
+            with(|g| {
+                g.warn(format!(
+                    "{function}: stroke font 0x{:08x} not found. Make sure you're not passing a bitmap font.",
+                    font as usize as u32
+                ))
+            });
+            Ok(None)
+        }
+    }
+}
+
+/// A C string argument as bytes (empty for a null pointer).
+fn bytes<'a>(p: *const c_uchar) -> &'a [u8] {
+    if p.is_null() {
+        return &[];
+    }
+    // SAFETY: the caller passes a NUL-terminated string, as the C prototype requires.
+    unsafe { CStr::from_ptr(p.cast::<c_char>()) }.to_bytes()
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutBitmapCharacter(font: *mut c_void, character: c_int) {
+    entry((), || {
+        if let Some(f) = bitmap_font("glutBitmapCharacter", font)? {
+            fonts::bitmap_character(f, character);
+        }
+        Ok(())
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutBitmapString(font: *mut c_void, string: *const c_uchar) {
+    entry((), || {
+        if let Some(f) = bitmap_font("glutBitmapString", font)? {
+            fonts::bitmap_string(f, bytes(string));
+        }
+        Ok(())
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutBitmapWidth(font: *mut c_void, character: c_int) -> c_int {
+    entry(0, || {
+        with(|g| g.require_init("glutBitmapWidth"))?;
+        if !(1..256).contains(&character) {
+            return Ok(0);
+        }
+        Ok(bitmap_font("glutBitmapWidth", font)?.map_or(0, |f| fonts::bitmap_width(f, character)))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutBitmapLength(font: *mut c_void, string: *const c_uchar) -> c_int {
+    entry(0, || {
+        Ok(bitmap_font("glutBitmapLength", font)?.map_or(0, |f| fonts::bitmap_length(f, bytes(string))))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutBitmapHeight(font: *mut c_void) -> c_int {
+    entry(0, || Ok(bitmap_font("glutBitmapHeight", font)?.map_or(0, |f| f.height)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutStrokeCharacter(font: *mut c_void, character: c_int) {
+    entry((), || {
+        if let Some(f) = stroke_font("glutStrokeCharacter", font)? {
+            let join_dots = with(|g| g.options.stroke_join_dots != 0);
+            fonts::stroke_character(f, character, join_dots);
+        }
+        Ok(())
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutStrokeString(font: *mut c_void, string: *const c_uchar) {
+    entry((), || {
+        if let Some(f) = stroke_font("glutStrokeString", font)? {
+            fonts::stroke_string(f, bytes(string));
+        }
+        Ok(())
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutStrokeWidthf(font: *mut c_void, character: c_int) -> GLfloat {
+    entry(0.0, || {
+        Ok(stroke_font("glutStrokeWidth", font)?.map_or(0.0, |f| fonts::stroke_width(f, character)))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutStrokeWidth(font: *mut c_void, character: c_int) -> c_int {
+    fonts::round_width(glutStrokeWidthf(font, character))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutStrokeLengthf(font: *mut c_void, string: *const c_uchar) -> GLfloat {
+    entry(0.0, || {
+        Ok(stroke_font("glutStrokeLength", font)?.map_or(0.0, |f| fonts::stroke_length(f, bytes(string))))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutStrokeLength(font: *mut c_void, string: *const c_uchar) -> c_int {
+    fonts::round_width(glutStrokeLengthf(font, string))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutStrokeHeight(font: *mut c_void) -> GLfloat {
+    entry(0.0, || Ok(stroke_font("glutStrokeHeight", font)?.map_or(0.0, |f| f.height)))
+}

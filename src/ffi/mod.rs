@@ -7,6 +7,7 @@
 
 pub mod boundary;
 pub mod gl;
+pub mod glext;
 pub mod glu;
 pub mod glut;
 pub mod glx;

@@ -127,6 +127,8 @@ pub struct Context {
     derived: Option<Arc<Derived>>,
     error: Option<GlError>,
     pub current: CurrentAttribs,
+    /// The current raster position (`glRasterPos`, `glWindowPos`, `glBitmap`).
+    pub raster: super::raster_pos::RasterPos,
     begin: Option<Begin>,
     quads: Option<QuadBatch>,
     fb: Framebuffer,
@@ -164,6 +166,7 @@ impl Context {
             derived: None,
             error: None,
             current: CurrentAttribs::default(),
+            raster: Default::default(),
             begin: None,
             quads: None,
             fb: Framebuffer::new(config),
@@ -257,6 +260,12 @@ impl Context {
             self.derived = Some(Arc::new(self.compute_derived()));
         }
         Arc::clone(self.derived.as_ref().expect("just computed"))
+    }
+
+    /// The setups for the current state, for drawing outside a primitive
+    /// (`glBitmap`).
+    pub fn raster_setup(&mut self) -> Arc<Derived> {
+        self.derived()
     }
 
     /// `glBegin`.

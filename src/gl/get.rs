@@ -11,6 +11,7 @@ use super::lighting::MAX_LIGHTS;
 use super::matrix::{MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH, MAX_TEXTURE_STACK_DEPTH, MatrixMode};
 use super::polygon::{MAX_LINE_WIDTH, MAX_POINT_SIZE};
 use crate::abi::gl::*;
+use super::raster_pos::GL_CURRENT_RASTER_SECONDARY_COLOR;
 use crate::abi::glext::GL_CURRENT_SECONDARY_COLOR;
 use crate::abi::types::GLenum;
 use crate::framebuffer::{DEPTH_BITS, MAX_DIMENSION};
@@ -123,6 +124,13 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_CURRENT_TEXTURE_COORDS => Value::floats(&cur.texcoord.to_array()),
         GL_CURRENT_INDEX => Value::floats(&[1.0]),
         GL_EDGE_FLAG => b(cur.edge_flag),
+        GL_CURRENT_RASTER_POSITION => Value::floats(&ctx.raster.window.to_array()),
+        GL_CURRENT_RASTER_POSITION_VALID => b(ctx.raster.valid),
+        GL_CURRENT_RASTER_COLOR => Value::norm(&ctx.raster.color.to_array()),
+        GL_CURRENT_RASTER_SECONDARY_COLOR => Value::norm(&ctx.raster.secondary.to_array()),
+        GL_CURRENT_RASTER_DISTANCE => Value::floats(&[ctx.raster.distance]),
+        GL_CURRENT_RASTER_TEXTURE_COORDS => Value::floats(&ctx.raster.texcoord.to_array()),
+        GL_CURRENT_RASTER_INDEX => Value::floats(&[1.0]),
         // Transformation.
         GL_MATRIX_MODE => Value::enums(&[mode_enum]),
         GL_MODELVIEW_MATRIX => Value::matrix(m.modelview.top()),

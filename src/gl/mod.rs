@@ -10,6 +10,7 @@ pub mod lighting;
 pub mod matrix;
 pub mod pixels;
 pub mod polygon;
+pub mod raster_pos;
 
 pub use context::Context;
 pub use error::{GlError, GlResult};

@@ -18,6 +18,7 @@ pub mod api;
 pub mod callbacks;
 pub mod clock;
 pub mod config;
+pub mod fonts;
 pub mod frames;
 pub mod init;
 pub mod mainloop;

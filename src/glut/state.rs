@@ -72,7 +72,8 @@ impl Default for Options {
             direct_rendering: g::GLUT_TRY_DIRECT_CONTEXT,
             skip_stale_motion: 0,
             visualize_normals: 0,
-            stroke_join_dots: 1,
+            // freeglut 3.4 starts with join dots off (glutGet answers 0).
+            stroke_join_dots: 0,
             allow_negative_position: 0,
             aux: 0,
             samples: 4,

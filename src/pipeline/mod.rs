@@ -13,6 +13,7 @@
 //! `*Setup` values), not tested per vertex or per pixel.
 
 pub mod assemble;
+pub mod bitmap;
 pub mod clip;
 pub mod fragment;
 pub mod light;

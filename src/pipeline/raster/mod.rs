@@ -102,7 +102,7 @@ pub struct RasterSetup {
 }
 
 /// The colour buffers and depth buffer the fragment setup draws into.
-fn targets<'a>(fb: &'a mut Framebuffer, which: DrawTargets) -> Targets<'a> {
+pub(crate) fn targets<'a>(fb: &'a mut Framebuffer, which: DrawTargets) -> Targets<'a> {
     let double = fb.config.double_buffered;
     let Framebuffer {
         width,

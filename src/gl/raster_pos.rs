@@ -1,0 +1,158 @@
+//! The current raster position (OpenGL 1.5 §2.13; `glWindowPos` of 1.4)
+//! and `glBitmap` (§3.7), which draws at it and moves it on.
+//!
+//! `glRasterPos` treats its argument like a vertex: modelview and
+//! projection, the clip test of a point (outside the view volume the raster
+//! position becomes invalid, and then bitmaps draw nothing and do not move
+//! it), the viewport. Its colour is the current colour, or the lit colour of
+//! the front face when lighting is on; its texture coordinates go through
+//! the texture matrix; its distance is the eye-space distance. An invalid
+//! raster position keeps its other values, as in Mesa. `glWindowPos` sets
+//! window coordinates directly (z clamped to [0, 1], then mapped to the depth
+//! range) with the current colour and texture coordinates, and is always
+//! valid.
+
+use glam::{Vec3, Vec4, Vec4Swizzles};
+
+use super::context::Context;
+use super::error::{GlError, GlResult};
+use crate::abi::types::GLenum;
+use crate::framebuffer::DEPTH_MAX;
+use crate::pipeline::bitmap::{self, BitmapImage};
+use crate::pipeline::clip::point_visible;
+use crate::pipeline::transform::VertexSetup;
+
+/// The raster position's secondary colour (OpenGL 2.1's name; Mesa answers
+/// it in every version).
+pub const GL_CURRENT_RASTER_SECONDARY_COLOR: GLenum = 0x845F;
+
+/// The state `GL_CURRENT_RASTER_*` reports.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RasterPos {
+    /// Window x, y, z (z in [0, 1]) and the clip w.
+    pub window: Vec4,
+    pub valid: bool,
+    pub color: Vec4,
+    pub secondary: Vec4,
+    pub distance: f32,
+    pub texcoord: Vec4,
+}
+
+impl Default for RasterPos {
+    fn default() -> Self {
+        RasterPos {
+            window: Vec4::new(0.0, 0.0, 0.0, 1.0),
+            valid: true,
+            color: Vec4::ONE,
+            secondary: Vec4::new(0.0, 0.0, 0.0, 1.0),
+            distance: 0.0,
+            texcoord: Vec4::new(0.0, 0.0, 0.0, 1.0),
+        }
+    }
+}
+
+fn clamp_color(c: Vec4) -> Vec4 {
+    c.clamp(Vec4::ZERO, Vec4::ONE)
+}
+
+/// `glRasterPos{234}{sifd}{v}`.
+pub fn raster_pos(ctx: &mut Context, object: Vec4) {
+    let s = ctx.state();
+    let m = &s.matrices;
+    let setup = VertexSetup::new(m.modelview.top(), m.projection.top(), &s.lighting);
+    let v = setup.process(object, &ctx.current, &s.lighting);
+    if !point_visible(v.clip) {
+        ctx.raster.valid = false;
+        return;
+    }
+    // Window coordinates as the viewport maps a vertex.
+    let vp = &s.viewport;
+    let inv_w = 1.0 / v.clip.w;
+    let (sx, sy) = (vp.width as f32 / 2.0, vp.height as f32 / 2.0);
+    let (ox, oy) = (vp.x as f32 + sx, vp.y as f32 + sy);
+    let sz = ((vp.far - vp.near) / 2.0) as f32;
+    let oz = ((vp.far + vp.near) / 2.0) as f32;
+    let eye = *m.modelview.top() * object;
+    let lit = s.lighting.enabled;
+    let raster = RasterPos {
+        window: Vec4::new(
+            ox + sx * (v.clip.x * inv_w),
+            oy + sy * (v.clip.y * inv_w),
+            oz + sz * (v.clip.z * inv_w),
+            v.clip.w,
+        ),
+        valid: true,
+        color: clamp_color(v.color[0]),
+        secondary: if lit {
+            clamp_color(v.secondary[0])
+        } else {
+            clamp_color(ctx.current.secondary_color)
+        },
+        distance: eye.xyz().length(),
+        texcoord: *m.texture.top() * ctx.current.texcoord,
+    };
+    ctx.raster = raster;
+}
+
+/// `glWindowPos{23}{sifd}{v}`.
+pub fn window_pos(ctx: &mut Context, x: f32, y: f32, z: f32) {
+    let vp = &ctx.state().viewport;
+    let z = f64::from(z.clamp(0.0, 1.0));
+    ctx.raster = RasterPos {
+        window: Vec4::new(x, y, (vp.near + z * (vp.far - vp.near)) as f32, 1.0),
+        valid: true,
+        color: clamp_color(ctx.current.color),
+        secondary: clamp_color(ctx.current.secondary_color),
+        distance: 0.0,
+        texcoord: ctx.current.texcoord,
+    };
+}
+
+/// Mesa places a bitmap at ⌊x_r − x_o + 10⁻⁴⌋ rather than the spec's
+/// ⌊x_r − x_o⌋, so that a raster position computed a little below an integer
+/// (9.99999 for 10) lands where the program meant it; softgl does the same
+/// so text sits where Mesa puts it.
+pub const BITMAP_EPSILON: f32 = 1.0e-4;
+
+/// `glBitmap`: draws the set bits as fragments of the raster colour and
+/// depth at the raster position less the origin, then moves the raster
+/// position by (`xmove`, `ymove`). Nothing happens while it is invalid.
+#[allow(clippy::too_many_arguments)]
+pub fn bitmap(
+    ctx: &mut Context,
+    width: i32,
+    height: i32,
+    xorig: f32,
+    yorig: f32,
+    xmove: f32,
+    ymove: f32,
+    image: Option<BitmapImage<'_>>,
+) -> GlResult {
+    if width < 0 || height < 0 {
+        return Err(GlError::InvalidValue);
+    }
+    if !ctx.raster.valid {
+        return Ok(());
+    }
+    let r = ctx.raster;
+    if let Some(image) = image.filter(|_| width > 0 && height > 0) {
+        let x = (r.window.x + BITMAP_EPSILON - xorig).floor();
+        let y = (r.window.y + BITMAP_EPSILON - yorig).floor();
+        if x.is_finite() && y.is_finite() {
+            ctx.flush_batch();
+            let derived = ctx.raster_setup();
+            let raster = &derived.raster;
+            let mut color = r.color;
+            if raster.secondary {
+                color += r.secondary.truncate().extend(0.0);
+            }
+            let fragment = bitmap::Fragment {
+                color: crate::pipeline::fragment::pack_unit_color(color),
+                depth: r.window.z * DEPTH_MAX as f32,
+            };
+            bitmap::draw(raster, ctx.framebuffer_mut(), x as i64, y as i64, &image, fragment);
+        }
+    }
+    ctx.raster.window += Vec3::new(xmove, ymove, 0.0).extend(0.0);
+    Ok(())
+}
