@@ -31,7 +31,7 @@ struct Header {
     sources: &'static [&'static str],
     sys_includes: &'static [&'static str],
     after_includes: String,
-    trailer: Option<&'static str>,
+    trailer: Option<String>,
     /// Types to write even when no function uses them.
     force: &'static [&'static str],
 }
@@ -60,7 +60,7 @@ fn generate(h: &Header, extra_sources: &[String]) -> String {
     config.no_includes = true;
     config.sys_includes = h.sys_includes.iter().map(|s| s.to_string()).collect();
     config.after_includes = Some(h.after_includes.clone());
-    config.trailer = h.trailer.map(str::to_string);
+    config.trailer = h.trailer.clone();
     config.cpp_compat = true;
     config.documentation = false;
     config.export.include = h.force.iter().map(|s| s.to_string()).collect();
@@ -91,6 +91,57 @@ fn generate(h: &Header, extra_sources: &[String]) -> String {
     String::from_utf8(out).expect("cbindgen writes UTF-8")
 }
 
+/// The font handles of glut.h, as freeglut declares them on non-Windows
+/// systems: the addresses of data symbols (src/ffi/glut.rs exports them).
+const GLUT_FONTS: &str = "\
+extern void *glutStrokeRoman;
+extern void *glutStrokeMonoRoman;
+extern void *glutBitmap9By15;
+extern void *glutBitmap8By13;
+extern void *glutBitmapTimesRoman10;
+extern void *glutBitmapTimesRoman24;
+extern void *glutBitmapHelvetica10;
+extern void *glutBitmapHelvetica12;
+extern void *glutBitmapHelvetica18;
+#define GLUT_STROKE_ROMAN ((void *)&glutStrokeRoman)
+#define GLUT_STROKE_MONO_ROMAN ((void *)&glutStrokeMonoRoman)
+#define GLUT_BITMAP_9_BY_15 ((void *)&glutBitmap9By15)
+#define GLUT_BITMAP_8_BY_13 ((void *)&glutBitmap8By13)
+#define GLUT_BITMAP_TIMES_ROMAN_10 ((void *)&glutBitmapTimesRoman10)
+#define GLUT_BITMAP_TIMES_ROMAN_24 ((void *)&glutBitmapTimesRoman24)
+#define GLUT_BITMAP_HELVETICA_10 ((void *)&glutBitmapHelvetica10)
+#define GLUT_BITMAP_HELVETICA_12 ((void *)&glutBitmapHelvetica12)
+#define GLUT_BITMAP_HELVETICA_18 ((void *)&glutBitmapHelvetica18)
+";
+
+/// The OpenGL 1.4+ entry points softgl exports (src/ffi/glext.rs), declared
+/// in glext.h only under GL_GLEXT_PROTOTYPES as Mesa's glext.h does (so that
+/// programs defining their own function pointers of the same names compile).
+fn glext_prototypes() -> String {
+    let mut config = cbindgen::Config::default();
+    config.language = cbindgen::Language::C;
+    config.no_includes = true;
+    config.cpp_compat = false;
+    config.documentation = false;
+    config.function.sort_by = Some(cbindgen::SortKey::None);
+    config.export.item_types = vec![cbindgen::ItemType::Functions];
+    let bindings = cbindgen::Builder::new()
+        .with_config(config)
+        .with_src(root().join("src/ffi/glext.rs"))
+        .generate()
+        .unwrap_or_else(|e| panic!("cbindgen failed for glext.h's prototypes: {e}"));
+    let mut out = Vec::new();
+    bindings.write(&mut out);
+    let text = String::from_utf8(out).expect("cbindgen writes UTF-8");
+    // The trailer follows the include guard, so it has its own (and its own
+    // C linkage for C++).
+    format!(
+        "#if defined(GL_GLEXT_PROTOTYPES) && !defined(SOFTGL_GLEXT_PROTOTYPES)\n#define SOFTGL_GLEXT_PROTOTYPES 1\n\
+         #ifdef __cplusplus\nextern \"C\" {{\n#endif\n\n{}\n\n#ifdef __cplusplus\n}}\n#endif\n#endif",
+        text.trim()
+    )
+}
+
 fn headers() -> Vec<(Header, Vec<String>)> {
     vec![
         (
@@ -102,7 +153,7 @@ fn headers() -> Vec<(Header, Vec<String>)> {
                 after_includes: format!(
                     "{API_MACROS}\n\n#define GL_VERSION_1_1 1\n#define GL_VERSION_1_2 1\n#define GL_VERSION_1_3 1\n#define GL_ARB_imaging 1\n#define GL_ARB_multitexture 1\n"
                 ),
-                trailer: Some("#if !defined(GL_GLEXT_LEGACY)\n#include <GL/glext.h>\n#endif"),
+                trailer: Some("#if !defined(GL_GLEXT_LEGACY)\n#include <GL/glext.h>\n#endif".to_string()),
                 force: &[],
             },
             ffi_gl_sources(),
@@ -114,7 +165,7 @@ fn headers() -> Vec<(Header, Vec<String>)> {
                 sources: &["src/abi/glext.rs"],
                 sys_includes: &["GL/gl.h"],
                 after_includes: "#define GL_VERSION_1_4 1\n#define GL_VERSION_1_5 1\n".to_string(),
-                trailer: None,
+                trailer: Some(glext_prototypes()),
                 force: &[],
             },
             vec![],
@@ -137,7 +188,7 @@ fn headers() -> Vec<(Header, Vec<String>)> {
                 guard: "__FREEGLUT_STD_H__",
                 sources: &["src/abi/glut.rs", "src/ffi/glut.rs"],
                 sys_includes: &["stdarg.h", "GL/gl.h", "GL/glu.h"],
-                after_includes: "#define FREEGLUT 1\n#define FREEGLUT_VERSION_2_0 1\n".to_string(),
+                after_includes: format!("#define FREEGLUT 1\n#define FREEGLUT_VERSION_2_0 1\n\n{GLUT_FONTS}"),
                 trailer: None,
                 force: &["GLUTproc"],
             },

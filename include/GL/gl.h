@@ -2094,6 +2094,62 @@ GLenum glGetError(void);
 
 const GLubyte *glGetString(GLenum name);
 
+void glRasterPos2s(GLshort x, GLshort y);
+
+void glRasterPos2i(GLint x, GLint y);
+
+void glRasterPos2f(GLfloat x, GLfloat y);
+
+void glRasterPos2d(GLdouble x, GLdouble y);
+
+void glRasterPos3s(GLshort x, GLshort y, GLshort z);
+
+void glRasterPos3i(GLint x, GLint y, GLint z);
+
+void glRasterPos3f(GLfloat x, GLfloat y, GLfloat z);
+
+void glRasterPos3d(GLdouble x, GLdouble y, GLdouble z);
+
+void glRasterPos4s(GLshort x, GLshort y, GLshort z, GLshort w);
+
+void glRasterPos4i(GLint x, GLint y, GLint z, GLint w);
+
+void glRasterPos4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w);
+
+void glRasterPos4d(GLdouble x, GLdouble y, GLdouble z, GLdouble w);
+
+void glRasterPos2sv(const GLshort *v);
+
+void glRasterPos2iv(const GLint *v);
+
+void glRasterPos2fv(const GLfloat *v);
+
+void glRasterPos2dv(const GLdouble *v);
+
+void glRasterPos3sv(const GLshort *v);
+
+void glRasterPos3iv(const GLint *v);
+
+void glRasterPos3fv(const GLfloat *v);
+
+void glRasterPos3dv(const GLdouble *v);
+
+void glRasterPos4sv(const GLshort *v);
+
+void glRasterPos4iv(const GLint *v);
+
+void glRasterPos4fv(const GLfloat *v);
+
+void glRasterPos4dv(const GLdouble *v);
+
+void glBitmap(GLsizei width,
+              GLsizei height,
+              GLfloat xorig,
+              GLfloat yorig,
+              GLfloat xmove,
+              GLfloat ymove,
+              const GLubyte *bitmap);
+
 void glEnable(GLenum cap);
 
 void glDisable(GLenum cap);
@@ -2194,54 +2250,6 @@ void glCallLists(GLsizei n, GLenum type_, const GLvoid *lists);
 
 void glListBase(GLuint base);
 
-void glRasterPos2d(GLdouble x, GLdouble y);
-
-void glRasterPos2f(GLfloat x, GLfloat y);
-
-void glRasterPos2i(GLint x, GLint y);
-
-void glRasterPos2s(GLshort x, GLshort y);
-
-void glRasterPos3d(GLdouble x, GLdouble y, GLdouble z);
-
-void glRasterPos3f(GLfloat x, GLfloat y, GLfloat z);
-
-void glRasterPos3i(GLint x, GLint y, GLint z);
-
-void glRasterPos3s(GLshort x, GLshort y, GLshort z);
-
-void glRasterPos4d(GLdouble x, GLdouble y, GLdouble z, GLdouble w);
-
-void glRasterPos4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w);
-
-void glRasterPos4i(GLint x, GLint y, GLint z, GLint w);
-
-void glRasterPos4s(GLshort x, GLshort y, GLshort z, GLshort w);
-
-void glRasterPos2dv(const GLdouble *v);
-
-void glRasterPos2fv(const GLfloat *v);
-
-void glRasterPos2iv(const GLint *v);
-
-void glRasterPos2sv(const GLshort *v);
-
-void glRasterPos3dv(const GLdouble *v);
-
-void glRasterPos3fv(const GLfloat *v);
-
-void glRasterPos3iv(const GLint *v);
-
-void glRasterPos3sv(const GLshort *v);
-
-void glRasterPos4dv(const GLdouble *v);
-
-void glRasterPos4fv(const GLfloat *v);
-
-void glRasterPos4iv(const GLint *v);
-
-void glRasterPos4sv(const GLshort *v);
-
 void glVertexPointer(GLint size, GLenum type_, GLsizei stride, const GLvoid *ptr);
 
 void glNormalPointer(GLenum type_, GLsizei stride, const GLvoid *ptr);
@@ -2279,14 +2287,6 @@ void glGetPixelMapfv(GLenum map, GLfloat *values);
 void glGetPixelMapuiv(GLenum map, GLuint *values);
 
 void glGetPixelMapusv(GLenum map, GLushort *values);
-
-void glBitmap(GLsizei width,
-              GLsizei height,
-              GLfloat xorig,
-              GLfloat yorig,
-              GLfloat xmove,
-              GLfloat ymove,
-              const GLubyte *bitmap);
 
 void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type_, const GLvoid *pixels);
 

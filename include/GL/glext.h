@@ -187,3 +187,78 @@
 #define GL_SRC2_ALPHA 34186
 
 #endif  /* __gl_glext_h_ */
+
+#if defined(GL_GLEXT_PROTOTYPES) && !defined(SOFTGL_GLEXT_PROTOTYPES)
+#define SOFTGL_GLEXT_PROTOTYPES 1
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+void glWindowPos2s(GLshort x, GLshort y);
+
+void glWindowPos2i(GLint x, GLint y);
+
+void glWindowPos2f(GLfloat x, GLfloat y);
+
+void glWindowPos2d(GLdouble x, GLdouble y);
+
+void glWindowPos2sv(const GLshort *v);
+
+void glWindowPos2iv(const GLint *v);
+
+void glWindowPos2fv(const GLfloat *v);
+
+void glWindowPos2dv(const GLdouble *v);
+
+void glWindowPos3s(GLshort x, GLshort y, GLshort z);
+
+void glWindowPos3i(GLint x, GLint y, GLint z);
+
+void glWindowPos3f(GLfloat x, GLfloat y, GLfloat z);
+
+void glWindowPos3d(GLdouble x, GLdouble y, GLdouble z);
+
+void glWindowPos3sv(const GLshort *v);
+
+void glWindowPos3iv(const GLint *v);
+
+void glWindowPos3fv(const GLfloat *v);
+
+void glWindowPos3dv(const GLdouble *v);
+
+void glWindowPos2sARB(GLshort x, GLshort y);
+
+void glWindowPos2iARB(GLint x, GLint y);
+
+void glWindowPos2fARB(GLfloat x, GLfloat y);
+
+void glWindowPos2dARB(GLdouble x, GLdouble y);
+
+void glWindowPos2svARB(const GLshort *v);
+
+void glWindowPos2ivARB(const GLint *v);
+
+void glWindowPos2fvARB(const GLfloat *v);
+
+void glWindowPos2dvARB(const GLdouble *v);
+
+void glWindowPos3sARB(GLshort x, GLshort y, GLshort z);
+
+void glWindowPos3iARB(GLint x, GLint y, GLint z);
+
+void glWindowPos3fARB(GLfloat x, GLfloat y, GLfloat z);
+
+void glWindowPos3dARB(GLdouble x, GLdouble y, GLdouble z);
+
+void glWindowPos3svARB(const GLshort *v);
+
+void glWindowPos3ivARB(const GLint *v);
+
+void glWindowPos3fvARB(const GLfloat *v);
+
+void glWindowPos3dvARB(const GLdouble *v);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

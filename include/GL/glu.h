@@ -387,6 +387,39 @@ const GLubyte *gluGetString(GLenum name);
 
 GLboolean gluCheckExtension(const GLubyte *extName, const GLubyte *extString);
 
+struct GLUquadric *gluNewQuadric(void);
+
+void gluDeleteQuadric(struct GLUquadric *quad);
+
+void gluQuadricCallback(struct GLUquadric *quad, GLenum which, _GLUfuncptr CallBackFunc);
+
+void gluQuadricDrawStyle(struct GLUquadric *quad, GLenum draw);
+
+void gluQuadricNormals(struct GLUquadric *quad, GLenum normal);
+
+void gluQuadricOrientation(struct GLUquadric *quad, GLenum orientation);
+
+void gluQuadricTexture(struct GLUquadric *quad, GLboolean texture);
+
+void gluSphere(struct GLUquadric *quad, GLdouble radius, GLint slices, GLint stacks);
+
+void gluCylinder(struct GLUquadric *quad,
+                 GLdouble base,
+                 GLdouble top,
+                 GLdouble height,
+                 GLint slices,
+                 GLint stacks);
+
+void gluDisk(struct GLUquadric *quad, GLdouble inner, GLdouble outer, GLint slices, GLint loops);
+
+void gluPartialDisk(struct GLUquadric *quad,
+                    GLdouble inner,
+                    GLdouble outer,
+                    GLint slices,
+                    GLint loops,
+                    GLdouble start,
+                    GLdouble sweep);
+
 void gluBeginCurve(struct GLUnurbs *nurb);
 
 void gluBeginPolygon(struct GLUtesselator *tess);
@@ -452,20 +485,9 @@ GLint gluBuild3DMipmaps(GLenum target,
                         GLenum type_,
                         const GLvoid *data);
 
-void gluCylinder(struct GLUquadric *quad,
-                 GLdouble base,
-                 GLdouble top,
-                 GLdouble height,
-                 GLint slices,
-                 GLint stacks);
-
 void gluDeleteNurbsRenderer(struct GLUnurbs *nurb);
 
-void gluDeleteQuadric(struct GLUquadric *quad);
-
 void gluDeleteTess(struct GLUtesselator *tess);
-
-void gluDisk(struct GLUquadric *quad, GLdouble inner, GLdouble outer, GLint slices, GLint loops);
 
 void gluEndCurve(struct GLUnurbs *nurb);
 
@@ -485,8 +507,6 @@ void gluLoadSamplingMatrices(struct GLUnurbs *nurb,
                              const GLint *view);
 
 struct GLUnurbs *gluNewNurbsRenderer(void);
-
-struct GLUquadric *gluNewQuadric(void);
 
 struct GLUtesselator *gluNewTess(void);
 
@@ -520,25 +540,7 @@ void gluNurbsSurface(struct GLUnurbs *nurb,
                      GLint tOrder,
                      GLenum type_);
 
-void gluPartialDisk(struct GLUquadric *quad,
-                    GLdouble inner,
-                    GLdouble outer,
-                    GLint slices,
-                    GLint loops,
-                    GLdouble start,
-                    GLdouble sweep);
-
 void gluPwlCurve(struct GLUnurbs *nurb, GLint count, GLfloat *data, GLint stride, GLenum type_);
-
-void gluQuadricCallback(struct GLUquadric *quad, GLenum which, _GLUfuncptr CallBackFunc);
-
-void gluQuadricDrawStyle(struct GLUquadric *quad, GLenum draw);
-
-void gluQuadricNormals(struct GLUquadric *quad, GLenum normal);
-
-void gluQuadricOrientation(struct GLUquadric *quad, GLenum orientation);
-
-void gluQuadricTexture(struct GLUquadric *quad, GLboolean texture);
 
 GLint gluScaleImage(GLenum format,
                     GLsizei wIn,
@@ -549,8 +551,6 @@ GLint gluScaleImage(GLenum format,
                     GLsizei hOut,
                     GLenum typeOut,
                     GLvoid *dataOut);
-
-void gluSphere(struct GLUquadric *quad, GLdouble radius, GLint slices, GLint stacks);
 
 void gluTessBeginContour(struct GLUtesselator *tess);
 

@@ -9,6 +9,25 @@
 #define FREEGLUT 1
 #define FREEGLUT_VERSION_2_0 1
 
+extern void *glutStrokeRoman;
+extern void *glutStrokeMonoRoman;
+extern void *glutBitmap9By15;
+extern void *glutBitmap8By13;
+extern void *glutBitmapTimesRoman10;
+extern void *glutBitmapTimesRoman24;
+extern void *glutBitmapHelvetica10;
+extern void *glutBitmapHelvetica12;
+extern void *glutBitmapHelvetica18;
+#define GLUT_STROKE_ROMAN ((void *)&glutStrokeRoman)
+#define GLUT_STROKE_MONO_ROMAN ((void *)&glutStrokeMonoRoman)
+#define GLUT_BITMAP_9_BY_15 ((void *)&glutBitmap9By15)
+#define GLUT_BITMAP_8_BY_13 ((void *)&glutBitmap8By13)
+#define GLUT_BITMAP_TIMES_ROMAN_10 ((void *)&glutBitmapTimesRoman10)
+#define GLUT_BITMAP_TIMES_ROMAN_24 ((void *)&glutBitmapTimesRoman24)
+#define GLUT_BITMAP_HELVETICA_10 ((void *)&glutBitmapHelvetica10)
+#define GLUT_BITMAP_HELVETICA_12 ((void *)&glutBitmapHelvetica12)
+#define GLUT_BITMAP_HELVETICA_18 ((void *)&glutBitmapHelvetica18)
+
 
 #define GLUT_API_VERSION 4
 
@@ -625,6 +644,86 @@ void *glutGetMenuData(void);
 void glutMenuDestroyFunc(void (*callback)(void));
 
 void glutSetMenuFont(int menuID, void *font);
+
+void glutSolidSphere(double radius, GLint slices, GLint stacks);
+
+void glutWireSphere(double radius, GLint slices, GLint stacks);
+
+void glutSolidCone(double base, double height, GLint slices, GLint stacks);
+
+void glutWireCone(double base, double height, GLint slices, GLint stacks);
+
+void glutSolidCylinder(double radius, double height, GLint slices, GLint stacks);
+
+void glutWireCylinder(double radius, double height, GLint slices, GLint stacks);
+
+void glutSolidTorus(double innerRadius, double outerRadius, GLint sides, GLint rings);
+
+void glutWireTorus(double innerRadius, double outerRadius, GLint sides, GLint rings);
+
+void glutSolidCube(double size);
+
+void glutWireCube(double size);
+
+void glutSolidTetrahedron(void);
+
+void glutWireTetrahedron(void);
+
+void glutSolidOctahedron(void);
+
+void glutWireOctahedron(void);
+
+void glutSolidDodecahedron(void);
+
+void glutWireDodecahedron(void);
+
+void glutSolidIcosahedron(void);
+
+void glutWireIcosahedron(void);
+
+void glutSolidRhombicDodecahedron(void);
+
+void glutWireRhombicDodecahedron(void);
+
+void glutSolidSierpinskiSponge(int num_levels, double *offset, double scale);
+
+void glutWireSierpinskiSponge(int num_levels, double *offset, double scale);
+
+void glutSolidTeapot(double size);
+
+void glutWireTeapot(double size);
+
+void glutSolidTeacup(double size);
+
+void glutWireTeacup(double size);
+
+void glutSolidTeaspoon(double size);
+
+void glutWireTeaspoon(double size);
+
+void glutBitmapCharacter(void *font, int character);
+
+void glutBitmapString(void *font, const unsigned char *string);
+
+int glutBitmapWidth(void *font, int character);
+
+int glutBitmapLength(void *font, const unsigned char *string);
+
+int glutBitmapHeight(void *font);
+
+void glutStrokeCharacter(void *font, int character);
+
+void glutStrokeString(void *font, const unsigned char *string);
+
+GLfloat glutStrokeWidthf(void *font, int character);
+
+int glutStrokeWidth(void *font, int character);
+
+GLfloat glutStrokeLengthf(void *font, const unsigned char *string);
+
+int glutStrokeLength(void *font, const unsigned char *string);
+
+GLfloat glutStrokeHeight(void *font);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -846,8 +846,8 @@ pub extern "C" fn glutWireTeaspoon(size: f64) {
 // copy of a symbol (a copy relocation), so a handle is compared both with
 // softgl's address and with the one the dynamic linker gives the name.
 
-use crate::glut::fonts::{self, FontId};
 use crate::abi::types::GLfloat;
+use crate::glut::fonts::{self, FontId};
 
 #[unsafe(no_mangle)]
 pub static mut glutStrokeRoman: *mut c_void = std::ptr::null_mut();
@@ -875,11 +875,31 @@ fn font_handles() -> &'static [(usize, FontId)] {
         let own: [(&str, *const *mut c_void, FontId); 9] = [
             ("glutBitmap8By13", &raw const glutBitmap8By13, FontId::Bitmap(0)),
             ("glutBitmap9By15", &raw const glutBitmap9By15, FontId::Bitmap(1)),
-            ("glutBitmapTimesRoman10", &raw const glutBitmapTimesRoman10, FontId::Bitmap(2)),
-            ("glutBitmapTimesRoman24", &raw const glutBitmapTimesRoman24, FontId::Bitmap(3)),
-            ("glutBitmapHelvetica10", &raw const glutBitmapHelvetica10, FontId::Bitmap(4)),
-            ("glutBitmapHelvetica12", &raw const glutBitmapHelvetica12, FontId::Bitmap(5)),
-            ("glutBitmapHelvetica18", &raw const glutBitmapHelvetica18, FontId::Bitmap(6)),
+            (
+                "glutBitmapTimesRoman10",
+                &raw const glutBitmapTimesRoman10,
+                FontId::Bitmap(2),
+            ),
+            (
+                "glutBitmapTimesRoman24",
+                &raw const glutBitmapTimesRoman24,
+                FontId::Bitmap(3),
+            ),
+            (
+                "glutBitmapHelvetica10",
+                &raw const glutBitmapHelvetica10,
+                FontId::Bitmap(4),
+            ),
+            (
+                "glutBitmapHelvetica12",
+                &raw const glutBitmapHelvetica12,
+                FontId::Bitmap(5),
+            ),
+            (
+                "glutBitmapHelvetica18",
+                &raw const glutBitmapHelvetica18,
+                FontId::Bitmap(6),
+            ),
             ("glutStrokeRoman", &raw const glutStrokeRoman, FontId::Stroke(0)),
             ("glutStrokeMonoRoman", &raw const glutStrokeMonoRoman, FontId::Stroke(1)),
         ];
@@ -1034,5 +1054,7 @@ pub extern "C" fn glutStrokeLength(font: *mut c_void, string: *const c_uchar) ->
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutStrokeHeight(font: *mut c_void) -> GLfloat {
-    entry(0.0, || Ok(stroke_font("glutStrokeHeight", font)?.map_or(0.0, |f| f.height)))
+    entry(0.0, || {
+        Ok(stroke_font("glutStrokeHeight", font)?.map_or(0.0, |f| f.height))
+    })
 }

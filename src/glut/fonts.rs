@@ -148,7 +148,10 @@ pub fn parse_stroke_fonts(text: &str) -> Vec<StrokeFont> {
                     if word == "|" {
                         strips.push(Vec::new());
                     } else if let Some((x, y)) = word.split_once(',') {
-                        strips.last_mut().expect("one strip at least").push([number(Some(x)), number(Some(y))]);
+                        strips
+                            .last_mut()
+                            .expect("one strip at least")
+                            .push([number(Some(x)), number(Some(y))]);
                     }
                 }
                 strips.truncate(count);
@@ -288,7 +291,10 @@ fn draw_strokes(glyph: &StrokeGlyph, join_dots: bool) {
 }
 
 fn stroke_glyph(font: &StrokeFont, character: i32) -> Option<&StrokeGlyph> {
-    usize::try_from(character).ok().and_then(|c| font.glyphs.get(c)).and_then(Option::as_ref)
+    usize::try_from(character)
+        .ok()
+        .and_then(|c| font.glyphs.get(c))
+        .and_then(Option::as_ref)
 }
 
 /// `glutStrokeCharacter`: the glyph's strips (and, with

@@ -114,14 +114,20 @@ pub unsafe extern "C" fn glRasterPos2dv(v: *const GLdouble) {
 pub unsafe extern "C" fn glRasterPos3sv(v: *const GLshort) {
     // SAFETY: glRasterPos3sv reads 3 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLshort, 3>(v) };
-    raster_posv("glRasterPos3sv", a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, 1.0]));
+    raster_posv(
+        "glRasterPos3sv",
+        a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, 1.0]),
+    );
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glRasterPos3iv(v: *const GLint) {
     // SAFETY: glRasterPos3iv reads 3 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLint, 3>(v) };
-    raster_posv("glRasterPos3iv", a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, 1.0]));
+    raster_posv(
+        "glRasterPos3iv",
+        a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, 1.0]),
+    );
 }
 
 #[unsafe(no_mangle)]
@@ -135,21 +141,30 @@ pub unsafe extern "C" fn glRasterPos3fv(v: *const GLfloat) {
 pub unsafe extern "C" fn glRasterPos3dv(v: *const GLdouble) {
     // SAFETY: glRasterPos3dv reads 3 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLdouble, 3>(v) };
-    raster_posv("glRasterPos3dv", a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, 1.0]));
+    raster_posv(
+        "glRasterPos3dv",
+        a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, 1.0]),
+    );
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glRasterPos4sv(v: *const GLshort) {
     // SAFETY: glRasterPos4sv reads 4 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLshort, 4>(v) };
-    raster_posv("glRasterPos4sv", a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, a[3] as f32]));
+    raster_posv(
+        "glRasterPos4sv",
+        a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, a[3] as f32]),
+    );
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glRasterPos4iv(v: *const GLint) {
     // SAFETY: glRasterPos4iv reads 4 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLint, 4>(v) };
-    raster_posv("glRasterPos4iv", a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, a[3] as f32]));
+    raster_posv(
+        "glRasterPos4iv",
+        a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, a[3] as f32]),
+    );
 }
 
 #[unsafe(no_mangle)]
@@ -163,7 +178,10 @@ pub unsafe extern "C" fn glRasterPos4fv(v: *const GLfloat) {
 pub unsafe extern "C" fn glRasterPos4dv(v: *const GLdouble) {
     // SAFETY: glRasterPos4dv reads 4 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLdouble, 4>(v) };
-    raster_posv("glRasterPos4dv", a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, a[3] as f32]));
+    raster_posv(
+        "glRasterPos4dv",
+        a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, a[3] as f32]),
+    );
 }
 
 #[unsafe(no_mangle)]
