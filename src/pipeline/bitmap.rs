@@ -77,7 +77,7 @@ pub fn draw(setup: &RasterSetup, fb: &mut Framebuffer, x0: i64, y0: i64, image: 
         flat: frag.color,
         ..Span::default()
     };
-    span.z.start = frag.depth + 0.5;
+    span.z.start = frag.depth;
     for j in 0..image.height {
         let y = y0 + j as i64;
         if y < clip.y0 as i64 || y >= clip.y1 as i64 {
