@@ -2,6 +2,11 @@
 //! entry points, which Mesa's `gl.h` (1.3) does not declare. They are
 //! exported, and declared in softgl's `glext.h` under `GL_GLEXT_PROTOTYPES`
 //! as in Mesa's, so programs call them as they would with Mesa.
+//!
+//! The `v` forms read as many values as the C API says from a pointer the
+//! caller must provide (a null pointer is ignored); that is their safety
+//! contract, so they carry no separate `# Safety` sections.
+#![allow(clippy::missing_safety_doc)]
 
 use crate::abi::types::*;
 use crate::ffi::boundary::{array, command};

@@ -300,8 +300,10 @@ pub extern "C" fn gluNewQuadric() -> *mut GLUquadric {
     })
 }
 
+/// # Safety
+/// `quad` must not be used after this call (unknown handles are ignored).
 #[unsafe(no_mangle)]
-pub extern "C" fn gluDeleteQuadric(quad: *mut GLUquadric) {
+pub unsafe extern "C" fn gluDeleteQuadric(quad: *mut GLUquadric) {
     let mut registry = quadric_registry();
     if let Some(i) = registry.iter().position(|&p| p == quad as usize) {
         registry.swap_remove(i);

@@ -293,6 +293,8 @@ pub fn partial_disk(
     }
     // SGI's clamping, including a sweep below -360 becoming a full +360.
     let (mut start, mut sweep) = (start, sweep);
+    // (Written as SGI compares, so that a NaN sweep is left alone.)
+    #[allow(clippy::manual_range_contains)]
     if sweep < -360.0 || sweep > 360.0 {
         sweep = 360.0;
     }
@@ -687,11 +689,8 @@ fn sphere_cap(
         match q.normals {
             GLU_SMOOTH => out.normal(sin_a[i] * s, cos_a[i] * s, c),
             // Flat: each triangle's normal comes with its second ring vertex.
-            GLU_FLAT if backwards => {
-                if i != n {
-                    out.normal(sin_fa[i + 1] * s, cos_fa[i + 1] * s, c);
-                }
-            }
+            GLU_FLAT if backwards && i != n => out.normal(sin_fa[i + 1] * s, cos_fa[i + 1] * s, c),
+            GLU_FLAT if backwards => {}
             GLU_FLAT => out.normal(sin_fa[i] * s, cos_fa[i] * s, c),
             _ => {}
         }

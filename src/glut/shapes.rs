@@ -98,12 +98,13 @@ pub fn draw(mesh: &Mesh, show_normals: bool) {
     let normal = g.get_float4(GL_CURRENT_NORMAL);
     let tex = g.get_float4(GL_CURRENT_TEXTURE_COORDS);
     mesh.emit(&mut GlSink);
-    if show_normals && mesh.solid {
-        if let Some(c) = g.get_float4(GL_CURRENT_COLOR) {
-            g.color([1.0 - c[0], 1.0 - c[1], 1.0 - c[2], c[3]]);
-            mesh.emit_normals(&mut GlSink);
-            g.color(c);
-        }
+    if show_normals
+        && mesh.solid
+        && let Some(c) = g.get_float4(GL_CURRENT_COLOR)
+    {
+        g.color([1.0 - c[0], 1.0 - c[1], 1.0 - c[2], c[3]]);
+        mesh.emit_normals(&mut GlSink);
+        g.color(c);
     }
     if let (Some(n), Some(t)) = (normal, tex) {
         g.set_normal_and_tex(n, t);
@@ -139,6 +140,7 @@ struct Polyhedron {
     edges_per_face: usize,
 }
 
+#[allow(clippy::excessive_precision, clippy::approx_constant)] // freeglut's own digits
 const CUBE: Polyhedron = Polyhedron {
     vertices: &[
         [0.5, 0.5, 0.5],
@@ -164,6 +166,7 @@ const CUBE: Polyhedron = Polyhedron {
 
 // The dodecahedron's vertices are (±x, 0, ±z), (±1, ±1, ±1), (0, ±z, ±x)
 // and (±z, ±x, 0) with x = (√5 − 1)/2 and z = (√5 + 1)/2.
+#[allow(clippy::excessive_precision, clippy::approx_constant)] // freeglut's own digits
 const DODECAHEDRON: Polyhedron = Polyhedron {
     vertices: &[
         [0.0, 1.618_033_988_75, 0.618_033_988_75],
@@ -208,6 +211,7 @@ const DODECAHEDRON: Polyhedron = Polyhedron {
     edges_per_face: 5,
 };
 
+#[allow(clippy::excessive_precision, clippy::approx_constant)] // freeglut's own digits
 const ICOSAHEDRON: Polyhedron = Polyhedron {
     vertices: &[
         [1.0, 0.0, 0.0],
@@ -252,6 +256,7 @@ const ICOSAHEDRON: Polyhedron = Polyhedron {
     edges_per_face: 3,
 };
 
+#[allow(clippy::excessive_precision, clippy::approx_constant)] // freeglut's own digits
 const OCTAHEDRON: Polyhedron = Polyhedron {
     vertices: &[
         [1.0, 0.0, 0.0],
@@ -276,6 +281,7 @@ const OCTAHEDRON: Polyhedron = Polyhedron {
     edges_per_face: 3,
 };
 
+#[allow(clippy::excessive_precision, clippy::approx_constant)] // freeglut's own digits
 const RHOMBIC_DODECAHEDRON: Polyhedron = Polyhedron {
     vertices: &[
         [0.0, 0.0, 1.0],
@@ -316,6 +322,7 @@ const RHOMBIC_DODECAHEDRON: Polyhedron = Polyhedron {
 
 // Vertices on the unit sphere, (1, 0, 0), (−1/3, 2√2/3, 0),
 // (−1/3, −√2/3, ±√6/3); each face's normal is minus the opposite vertex.
+#[allow(clippy::excessive_precision, clippy::approx_constant)] // freeglut's own digits
 const TETRAHEDRON: Polyhedron = Polyhedron {
     vertices: &[
         [1.0, 0.0, 0.0],

@@ -260,39 +260,6 @@ pub fn teaset(piece: Piece, size: f64, wire: bool) -> Mesh {
     m
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn bernstein_polynomials_sum_to_one() {
-        let (b0, b1) = bernstein(8);
-        for s in 0..8 {
-            assert!((b0[s].iter().sum::<f32>() - 1.0).abs() < 1e-6);
-            assert!(b1[s].iter().sum::<f32>().abs() < 1e-5);
-        }
-        assert_eq!(b0[0], [1.0, 0.0, 0.0, 0.0]);
-        assert_eq!(b0[7], [0.0, 0.0, 0.0, 1.0]);
-    }
-
-    #[test]
-    fn teapot_has_32_patches_and_unit_normals() {
-        let m = teaset(Piece::Teapot, 1.0, false);
-        assert_eq!(m.vertices.len(), 32 * 64);
-        assert_eq!(m.texcoords.len(), m.vertices.len());
-        assert_eq!(m.parts[0].indices.len(), 32 * 49 * 6);
-        for n in &m.normals {
-            let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
-            assert!((len - 1.0).abs() < 1e-4 || len.is_nan(), "{n:?}");
-        }
-        // Centred on the y axis: the rim tops out at y = (2.53125 - 1.575)/2.
-        let top = m.vertices.iter().map(|v| v[1]).fold(f32::MIN, f32::max);
-        assert!((top - (3.15 - 1.575) / 2.0).abs() < 1e-4, "{top}");
-        let wire = teaset(Piece::Teaspoon, 1.0, true);
-        assert_eq!(wire.parts.len(), 16 * 20);
-    }
-}
-
 // ---- the control points -------------------------------------------------------
 const TEAPOT_PATCHES: &[[u8; 16]] = &[
     [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15],
@@ -716,3 +683,36 @@ const TEASPOON_POINTS: &[[f32; 3]] = &[
     [-0.18884, -3.27321, 0.0299],
     [-0.18884, -3.27321, 0.09285],
 ];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bernstein_polynomials_sum_to_one() {
+        let (b0, b1) = bernstein(8);
+        for s in 0..8 {
+            assert!((b0[s].iter().sum::<f32>() - 1.0).abs() < 1e-6);
+            assert!(b1[s].iter().sum::<f32>().abs() < 1e-5);
+        }
+        assert_eq!(b0[0], [1.0, 0.0, 0.0, 0.0]);
+        assert_eq!(b0[7], [0.0, 0.0, 0.0, 1.0]);
+    }
+
+    #[test]
+    fn teapot_has_32_patches_and_unit_normals() {
+        let m = teaset(Piece::Teapot, 1.0, false);
+        assert_eq!(m.vertices.len(), 32 * 64);
+        assert_eq!(m.texcoords.len(), m.vertices.len());
+        assert_eq!(m.parts[0].indices.len(), 32 * 49 * 6);
+        for n in &m.normals {
+            let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+            assert!((len - 1.0).abs() < 1e-4 || len.is_nan(), "{n:?}");
+        }
+        // Centred on the y axis: the rim tops out at y = (2.53125 - 1.575)/2.
+        let top = m.vertices.iter().map(|v| v[1]).fold(f32::MIN, f32::max);
+        assert!((top - (3.15 - 1.575) / 2.0).abs() < 1e-4, "{top}");
+        let wire = teaset(Piece::Teaspoon, 1.0, true);
+        assert_eq!(wire.parts.len(), 16 * 20);
+    }
+}

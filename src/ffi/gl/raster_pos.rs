@@ -1,5 +1,10 @@
 //! `glRasterPos` and `glBitmap` (OpenGL 1.5 §2.13, §3.7); the state is
 //! in [`crate::gl::raster_pos`].
+//!
+//! The `v` forms read as many values as the C API says from a pointer the
+//! caller must provide (a null pointer is ignored); that is their safety
+//! contract, so they carry no separate `# Safety` sections.
+#![allow(clippy::missing_safety_doc)]
 
 use glam::Vec4;
 
