@@ -924,10 +924,6 @@ fn frames_match_freeglut_on_xvfb() {
             return;
         };
         for mode in modes() {
-            // spin.c draws with gluSphere, which softgl's GLU does not have yet.
-            if mode == Mode::Softgl && program == "spin" {
-                continue;
-            }
             let exe = build(program, mode);
             let dir = work_dir(&format!("mesaref-ours-{program}"), mode);
             let r = run(&exe, mode, &dir, args, our_env);

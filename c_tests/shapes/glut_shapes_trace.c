@@ -82,6 +82,15 @@ static void display(void)
     SHAPE(glutSolidTeaspoon(1.0));
     SHAPE(glutWireTeaspoon(1.0));
 
+    /* Normals shown as lines (solid shapes only). */
+    glutSetOption(GLUT_GEOMETRY_VISUALIZE_NORMALS, 1);
+    glNormal3f(0.0f, 0.6f, 0.8f);
+    SHAPE(glutSolidOctahedron());
+    SHAPE(glutWireOctahedron());
+    SHAPE(glutSolidSphere(0.5, 4, 3));
+    SHAPE(glutSolidTeaspoon(1.0));
+    glutSetOption(GLUT_GEOMETRY_VISUALIZE_NORMALS, 0);
+
     /* Shapes leave the current normal and texture coordinates alone. */
     glNormal3f(0.25f, 0.5f, 0.75f);
     glTexCoord2f(0.125f, 0.375f);

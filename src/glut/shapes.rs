@@ -92,12 +92,16 @@ impl Mesh {
 
 /// Draws a mesh through the GL, keeping the current normal and texture
 /// coordinates, optionally with its normals shown in the inverse of the
-/// current colour.
+/// current colour (drawn, as by freeglut, with the current normal as it was
+/// before the shape).
 pub fn draw(mesh: &Mesh, show_normals: bool) {
     let g = gl();
     let normal = g.get_float4(GL_CURRENT_NORMAL);
     let tex = g.get_float4(GL_CURRENT_TEXTURE_COORDS);
     mesh.emit(&mut GlSink);
+    if let (Some(n), Some(t)) = (normal, tex) {
+        g.set_normal_and_tex(n, t);
+    }
     if show_normals
         && mesh.solid
         && let Some(c) = g.get_float4(GL_CURRENT_COLOR)
@@ -105,9 +109,6 @@ pub fn draw(mesh: &Mesh, show_normals: bool) {
         g.color([1.0 - c[0], 1.0 - c[1], 1.0 - c[2], c[3]]);
         mesh.emit_normals(&mut GlSink);
         g.color(c);
-    }
-    if let (Some(n), Some(t)) = (normal, tex) {
-        g.set_normal_and_tex(n, t);
     }
 }
 
