@@ -69,7 +69,12 @@ fn values_program(includes: &[&str], names: &[String]) -> String {
     }
     s.push_str("int main(void) {\n");
     for n in names {
-        if n == "GLU_TESS_MAX_COORD" {
+        if n.starts_with("GLUT_BITMAP_") || n == "GLUT_STROKE_ROMAN" || n == "GLUT_STROKE_MONO_ROMAN" {
+            // Font handles are addresses of library symbols: only their presence is compared.
+            s.push_str(&format!(
+                "#ifdef {n}\n  printf(\"{n} defined\\n\");\n#else\n  printf(\"{n} missing\\n\");\n#endif\n"
+            ));
+        } else if n == "GLU_TESS_MAX_COORD" {
             s.push_str(&format!(
                 "#ifdef {n}\n  printf(\"{n} %g\\n\", (double)({n}));\n#else\n  printf(\"{n} missing\\n\");\n#endif\n"
             ));
