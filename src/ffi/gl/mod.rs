@@ -5,7 +5,7 @@ pub mod attribs;
 pub mod framebuffer;
 pub mod lighting;
 pub mod matrix;
-pub mod raster_pos;
 pub mod query;
+pub mod raster_pos;
 pub mod state;
 pub mod unimplemented;
