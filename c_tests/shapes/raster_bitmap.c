@@ -232,6 +232,27 @@ int main(int argc, char **argv)
     glWindowPos2f(40.0f, 39.99999f);
     glBitmap(8, 8, 0, 0, 0, 0, arrow);
 
+    /* Display lists: the bitmap is copied when the list is compiled (later
+     * changes to the caller's bytes and to the unpack modes do not show);
+     * glRasterPos and glWindowPos are recorded too. */
+    {
+        GLubyte bits[8];
+        GLuint list = glGenLists(1);
+        memcpy(bits, arrow, sizeof bits);
+        glNewList(list, GL_COMPILE);
+        glWindowPos2i(70, 4);
+        glBitmap(8, 8, 0, 0, 9, 0, bits);
+        glRasterPos2i(88, 4);
+        glBitmap(8, 8, 0, 0, 0, 0, bits);
+        glEndList();
+        memset(bits, 0xff, sizeof bits);
+        glPixelStorei(GL_UNPACK_LSB_FIRST, GL_TRUE);
+        glColor3f(0.5f, 1, 0.5f);
+        glCallList(list);
+        glPixelStorei(GL_UNPACK_LSB_FIRST, GL_FALSE);
+        glDeleteLists(list, 1);
+    }
+
     /* Lit raster colour, with the viewport mapping. */
     glEnable(GL_LIGHTING);
     glRasterPos2i(56, 40);

@@ -10,14 +10,27 @@ use std::sync::Mutex;
 use std::thread::{self, ThreadId};
 
 use super::osmesa::osmesa_context as OsMesaContext;
+use std::sync::Arc;
+
+use crate::gl::lists::{CommandFn, Compiled, run_command};
 use crate::gl::{Context, GlError, GlResult};
 
-/// The calling thread's current context; released when the thread ends.
-struct CurrentSlot(Cell<*mut OsMesaContext>);
+/// The calling thread's current context, and whether a call is inside
+/// softgl right now: a re-entrant call, which would alias the context, is
+/// refused instead. One thread-local with no destructor, so an entry point
+/// looks it up once and cheaply.
+struct CurrentSlot {
+    context: Cell<*mut OsMesaContext>,
+    busy: Cell<bool>,
+}
 
-impl Drop for CurrentSlot {
+/// Releases the thread's current context when the thread ends (a separate
+/// thread-local: having a destructor makes every access dearer).
+struct ReleaseAtExit;
+
+impl Drop for ReleaseAtExit {
     fn drop(&mut self) {
-        let p = self.0.get();
+        let p = CURRENT.with(|c| c.context.replace(ptr::null_mut()));
         if !p.is_null() {
             release_in_registry(p);
         }
@@ -25,10 +38,8 @@ impl Drop for CurrentSlot {
 }
 
 thread_local! {
-    static CURRENT: CurrentSlot = const { CurrentSlot(Cell::new(ptr::null_mut())) };
-    /// Set while a call is inside softgl, so a re-entrant call (which would
-    /// alias the context) is refused instead.
-    static BUSY: Cell<bool> = const { Cell::new(false) };
+    static CURRENT: CurrentSlot = const { CurrentSlot { context: Cell::new(ptr::null_mut()), busy: Cell::new(false) } };
+    static RELEASE_AT_EXIT: ReleaseAtExit = const { ReleaseAtExit };
 }
 
 /// A live context and the thread it is current on.
@@ -78,8 +89,8 @@ pub fn unregister(ctx: *mut OsMesaContext) -> Result<(), HandleError> {
     reg.remove(i);
     drop(reg);
     CURRENT.with(|c| {
-        if c.0.get() == ctx {
-            c.0.set(ptr::null_mut());
+        if c.context.get() == ctx {
+            c.context.set(ptr::null_mut());
         }
     });
     Ok(())
@@ -95,7 +106,7 @@ fn release_in_registry(ctx: *mut OsMesaContext) {
 /// can be current on one thread at a time.
 pub fn set_current(ctx: *mut OsMesaContext) -> Result<(), HandleError> {
     let me = thread::current().id();
-    let old = CURRENT.with(|c| c.0.get());
+    let old = CURRENT.with(|c| c.context.get());
     if !ctx.is_null() {
         let mut reg = registry();
         let r = reg
@@ -110,37 +121,41 @@ pub fn set_current(ctx: *mut OsMesaContext) -> Result<(), HandleError> {
     if !old.is_null() && old != ctx {
         release_in_registry(old);
     }
-    CURRENT.with(|c| c.0.set(ctx));
+    CURRENT.with(|c| c.context.set(ctx));
+    // Registers the release at thread exit (the first time only).
+    RELEASE_AT_EXIT.with(|_| ());
     Ok(())
 }
 
 /// The current context's handle (null when none).
 pub fn current_handle() -> *mut OsMesaContext {
-    CURRENT.with(|c| c.0.get())
+    CURRENT.with(|c| c.context.get())
 }
 
 /// Runs `f` on the calling thread's current context; returns `default`
 /// when there is none, when called re-entrantly, or when `f` panics.
 pub fn with_current<R>(name: &'static str, default: R, f: impl FnOnce(&mut OsMesaContext) -> R) -> R {
-    let p = current_handle();
-    if p.is_null() || BUSY.with(Cell::get) {
-        return default;
-    }
-    BUSY.with(|b| b.set(true));
-    // SAFETY: `p` came from Box::into_raw in OSMesaCreateContext* and is
-    // registered as current on this thread, so no other thread uses it and
-    // OSMesaDestroyContext clears it from this thread before freeing it; the
-    // BUSY flag makes this the only reference for the duration of `f`.
-    let ctx = unsafe { &mut *p };
-    let result = catch_unwind(AssertUnwindSafe(|| f(ctx)));
-    BUSY.with(|b| b.set(false));
-    match result {
-        Ok(r) => r,
-        Err(_) => {
-            eprintln!("softgl: internal error in {name}; the call was ignored");
-            default
+    CURRENT.with(|slot| {
+        let p = slot.context.get();
+        if p.is_null() || slot.busy.get() {
+            return default;
         }
-    }
+        slot.busy.set(true);
+        // SAFETY: `p` came from Box::into_raw in OSMesaCreateContext* and is
+        // registered as current on this thread, so no other thread uses it and
+        // OSMesaDestroyContext clears it from this thread before freeing it; the
+        // busy flag makes this the only reference for the duration of `f`.
+        let ctx = unsafe { &mut *p };
+        let result = catch_unwind(AssertUnwindSafe(|| f(ctx)));
+        slot.busy.set(false);
+        match result {
+            Ok(r) => r,
+            Err(_) => {
+                eprintln!("softgl: internal error in {name}; the call was ignored");
+                default
+            }
+        }
+    })
 }
 
 /// Runs `f` with panics contained (for entry points that need no context).
@@ -154,9 +169,52 @@ pub fn contained<R>(name: &'static str, default: R, f: impl FnOnce() -> R) -> R 
     }
 }
 
+/// Runs a GL command, or records it while a display list is compiling.
+fn compilable<F>(name: &'static str, anywhere: bool, f: F)
+where
+    F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
+{
+    with_current(name, (), |os| {
+        let ctx = &mut os.gl;
+        match ctx.lists().compiling() {
+            None => run_command(ctx, anywhere, &f),
+            Some(execute) => {
+                let run: Arc<CommandFn> = Arc::new(f);
+                ctx.lists_mut().record(Compiled {
+                    name,
+                    anywhere,
+                    run: Arc::clone(&run),
+                });
+                if execute {
+                    run_command(ctx, anywhere, &*run);
+                }
+            }
+        }
+    })
+}
+
 /// A GL command that is illegal between `glBegin` and `glEnd` (most are):
 /// there it raises `GL_INVALID_OPERATION`; its own errors are recorded.
-pub fn command(name: &'static str, f: impl FnOnce(&mut Context) -> GlResult) {
+/// Compiled into a display list while one is being defined.
+pub fn command<F>(name: &'static str, f: F)
+where
+    F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
+{
+    compilable(name, false, f);
+}
+
+/// A GL command allowed between `glBegin` and `glEnd`; compiled like
+/// [`command`].
+pub fn command_anywhere<F>(name: &'static str, f: F)
+where
+    F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
+{
+    compilable(name, true, f);
+}
+
+/// A command the spec executes at once even while a list is compiling
+/// (client state, pixel storage, reading pixels, list management).
+pub fn command_immediate(name: &'static str, f: impl FnOnce(&mut Context) -> GlResult) {
     with_current(name, (), |os| {
         let ctx = &mut os.gl;
         let r = if ctx.in_begin_end() {
@@ -166,15 +224,6 @@ pub fn command(name: &'static str, f: impl FnOnce(&mut Context) -> GlResult) {
         };
         if let Err(e) = r {
             ctx.record_error(e);
-        }
-    })
-}
-
-/// A GL command allowed between `glBegin` and `glEnd`.
-pub fn command_anywhere(name: &'static str, f: impl FnOnce(&mut Context) -> GlResult) {
-    with_current(name, (), |os| {
-        if let Err(e) = f(&mut os.gl) {
-            os.gl.record_error(e);
         }
     })
 }

@@ -13,7 +13,7 @@ use crate::ffi::boundary::{array, command};
 use crate::gl::raster_pos;
 
 fn window_pos(name: &'static str, v: [f32; 3]) {
-    command(name, |ctx| {
+    command(name, move |ctx| {
         raster_pos::window_pos(ctx, v[0], v[1], v[2]);
         Ok(())
     });

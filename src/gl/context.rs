@@ -24,6 +24,7 @@ use glam::{Vec3, Vec4};
 use super::buffers::{ColorState, DepthState, Hints, Scissor, Viewport};
 use super::error::{GlError, GlResult, check_value};
 use super::lighting::Lighting;
+use super::lists::DisplayLists;
 use super::matrix::MatrixState;
 use super::pixels::PixelStore;
 use super::polygon::{PolygonState, rasterized_line_width, rasterized_point_size};
@@ -90,7 +91,7 @@ fn outside_view_volume(v: &Vertex) -> bool {
 
 /// Draws a primitive, or adds a quad to the batch.
 fn dispatch(
-    p: Primitive,
+    p: Primitive<'_>,
     derived: &Arc<Derived>,
     fb: &mut Framebuffer,
     scene: &mut Scene,
@@ -103,8 +104,8 @@ fn dispatch(
                 clipped: false,
                 derived: Arc::clone(derived),
             });
-            b.clipped |= q.iter().any(outside_view_volume);
-            b.quads.push(q);
+            b.clipped |= q.iter().any(|v| outside_view_volume(v));
+            b.quads.push(q.map(|v| *v));
             if b.quads.len() >= MAX_BATCHED_QUADS {
                 draw_quads(batch.take(), fb, scene);
             }
@@ -123,7 +124,7 @@ fn draw_quads(batch: Option<QuadBatch>, fb: &mut Framebuffer, scene: &mut Scene)
         QuadSplit::Fan
     };
     for q in &b.quads {
-        for t in split_quad(q, split) {
+        for t in split_quad(&q.each_ref(), split) {
             raster.draw(&t, fb, scene);
         }
     }
@@ -146,6 +147,7 @@ pub struct Context {
     sized: bool,
     /// Features already reported as not implemented (each once).
     reported: BTreeSet<&'static str>,
+    lists: DisplayLists,
 }
 
 impl Context {
@@ -182,6 +184,7 @@ impl Context {
             fb: Framebuffer::new(config),
             sized: false,
             reported: BTreeSet::new(),
+            lists: DisplayLists::default(),
         }
     }
 
@@ -209,6 +212,15 @@ impl Context {
     /// vertex). Allowed between `glBegin` and `glEnd`.
     pub fn materials_mut(&mut self) -> &mut Lighting {
         &mut self.state.lighting
+    }
+
+    pub fn lists(&self) -> &DisplayLists {
+        &self.lists
+    }
+
+    /// Display lists are not GL state the derived setups read.
+    pub fn lists_mut(&mut self) -> &mut DisplayLists {
+        &mut self.lists
     }
 
     pub fn framebuffer(&self) -> &Framebuffer {
@@ -417,7 +429,6 @@ impl Context {
 
     fn compute_derived(&self) -> Derived {
         let s = &self.state;
-        let vertex = VertexSetup::new(s.matrices.modelview.top(), s.matrices.projection.top(), &s.lighting);
 
         let vp = &s.viewport;
         let (w, h) = (vp.width as f32, vp.height as f32);
@@ -507,6 +518,13 @@ impl Context {
             line_width: rasterized_line_width(p.line_width),
             fragment,
         };
+        let vertex = VertexSetup::new(
+            s.matrices.modelview.top(),
+            s.matrices.projection.top(),
+            &s.lighting,
+            raster.viewport,
+            raster.guard,
+        );
         Derived { vertex, raster }
     }
 }

@@ -20,7 +20,6 @@ use crate::abi::types::GLenum;
 use crate::framebuffer::DEPTH_MAX;
 use crate::pipeline::bitmap::{self, BitmapImage};
 use crate::pipeline::clip::point_visible;
-use crate::pipeline::transform::VertexSetup;
 
 /// The raster position's secondary colour (OpenGL 2.1's name; Mesa answers
 /// it in every version).
@@ -57,10 +56,11 @@ fn clamp_color(c: Vec4) -> Vec4 {
 
 /// `glRasterPos{234}{sifd}{v}`.
 pub fn raster_pos(ctx: &mut Context, object: Vec4) {
+    // Transformed and lit as a vertex would be under the current state.
+    let derived = ctx.raster_setup();
     let s = ctx.state();
     let m = &s.matrices;
-    let setup = VertexSetup::new(m.modelview.top(), m.projection.top(), &s.lighting);
-    let v = setup.process(object, &ctx.current, &s.lighting);
+    let v = derived.vertex.process(object, &ctx.current, &s.lighting);
     if !point_visible(v.clip) {
         ctx.raster.valid = false;
         return;

@@ -9,12 +9,12 @@
 use glam::Vec4;
 
 use crate::abi::types::*;
-use crate::ffi::boundary::{array, command};
+use crate::ffi::boundary::{array, command, with_current};
 use crate::gl::raster_pos;
 use crate::pipeline::bitmap::{BitmapImage, byte_len};
 
 fn raster_pos(name: &'static str, v: [f32; 4]) {
-    command(name, |ctx| {
+    command(name, move |ctx| {
         raster_pos::raster_pos(ctx, Vec4::from_array(v));
         Ok(())
     });
@@ -199,18 +199,26 @@ pub unsafe extern "C" fn glBitmap(
     ymove: GLfloat,
     bitmap: *const GLubyte,
 ) {
-    command("glBitmap", |ctx| {
-        let layout = ctx.state().pixel.unpack;
-        let (w, h) = (width.max(0) as usize, height.max(0) as usize);
+    // The image is read now, under the unpack modes of now (also when the
+    // command goes into a display list, as the spec says).
+    let layout = with_current("glBitmap", None, |os| Some(os.gl.state().pixel.unpack));
+    let (w, h) = (width.max(0) as usize, height.max(0) as usize);
+    let data: Option<Vec<u8>> = layout.and_then(|layout| {
         let len = byte_len(&layout, w, h);
-        let image = (!bitmap.is_null() && len > 0).then(|| BitmapImage {
-            width: w,
-            height: h,
-            layout,
+        (!bitmap.is_null() && len > 0).then(|| {
             // SAFETY: glBitmap reads the rows the unpack modes describe,
             // `len` bytes from `bitmap` (checked non-null), which the C API
             // requires the caller to provide.
-            data: unsafe { std::slice::from_raw_parts(bitmap, len) },
+            unsafe { std::slice::from_raw_parts(bitmap, len) }.to_vec()
+        })
+    });
+    let layout = layout.unwrap_or_default();
+    command("glBitmap", move |ctx| {
+        let image = data.as_deref().map(|data| BitmapImage {
+            width: w,
+            height: h,
+            layout,
+            data,
         });
         raster_pos::bitmap(ctx, width, height, xorig, yorig, xmove, ymove, image)
     });
