@@ -11,7 +11,7 @@ use core::ffi::{c_char, c_int, c_uchar, c_uint, c_void};
 use std::ffi::CStr;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
-use crate::abi::types::GLenum;
+use crate::abi::types::{GLenum, GLint};
 use crate::glut::menu::EntryKind;
 use crate::glut::state::{FullScreen, MenuStatusKind};
 use crate::glut::{self, GlutError, GlutResult, mainloop, with};
@@ -646,4 +646,415 @@ pub extern "C" fn glutMenuDestroyFunc(callback: Option<unsafe extern "C" fn()>) 
 pub extern "C" fn glutSetMenuFont(menuID: c_int, font: *mut c_void) {
     let _ = (menuID, font);
     entry((), || with(|g| g.require_init("glutSetMenuFont")))
+}
+
+// ---- geometric shapes ---------------------------------------------------------
+
+use crate::glut::shapes::{self, Mesh, ShapeResult};
+use crate::glut::teapot::{self, Piece};
+
+/// Draws a shape after freeglut's FREEGLUT_EXIT_IF_NOT_INITIALISED check.
+fn draw_shape(function: &'static str, make: impl FnOnce() -> ShapeResult) {
+    entry((), || {
+        let show_normals = with(|g| g.require_init(function).map(|()| g.options.visualize_normals != 0))?;
+        let mesh = make().map_err(|e| GlutError::new(e.message()))?;
+        if mesh.vertices.len() > 65535 {
+            with(|g| {
+                g.warn(format!(
+                    "{function}: too many slices or stacks requested, indices will wrap"
+                ))
+            });
+        }
+        shapes::draw(&mesh, show_normals);
+        Ok(())
+    })
+}
+
+fn draw_mesh(function: &'static str, make: impl FnOnce() -> Mesh) {
+    draw_shape(function, || Ok(make()));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidSphere(radius: f64, slices: GLint, stacks: GLint) {
+    draw_shape("glutSolidSphere", || shapes::sphere(radius, slices, stacks, false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireSphere(radius: f64, slices: GLint, stacks: GLint) {
+    draw_shape("glutWireSphere", || shapes::sphere(radius, slices, stacks, true));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidCone(base: f64, height: f64, slices: GLint, stacks: GLint) {
+    draw_shape("glutSolidCone", || shapes::cone(base, height, slices, stacks, false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireCone(base: f64, height: f64, slices: GLint, stacks: GLint) {
+    draw_shape("glutWireCone", || shapes::cone(base, height, slices, stacks, true));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidCylinder(radius: f64, height: f64, slices: GLint, stacks: GLint) {
+    draw_shape("glutSolidCylinder", || {
+        shapes::cylinder(radius, height, slices, stacks, false)
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireCylinder(radius: f64, height: f64, slices: GLint, stacks: GLint) {
+    draw_shape("glutWireCylinder", || {
+        shapes::cylinder(radius, height, slices, stacks, true)
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidTorus(innerRadius: f64, outerRadius: f64, sides: GLint, rings: GLint) {
+    draw_shape("glutSolidTorus", || {
+        shapes::torus(innerRadius, outerRadius, sides, rings, false)
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireTorus(innerRadius: f64, outerRadius: f64, sides: GLint, rings: GLint) {
+    draw_shape("glutWireTorus", || {
+        shapes::torus(innerRadius, outerRadius, sides, rings, true)
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidCube(size: f64) {
+    draw_mesh("glutSolidCube", || shapes::cube(size, false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireCube(size: f64) {
+    draw_mesh("glutWireCube", || shapes::cube(size, true));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidTetrahedron() {
+    draw_mesh("glutSolidTetrahedron", || shapes::tetrahedron(false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireTetrahedron() {
+    draw_mesh("glutWireTetrahedron", || shapes::tetrahedron(true));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidOctahedron() {
+    draw_mesh("glutSolidOctahedron", || shapes::octahedron(false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireOctahedron() {
+    draw_mesh("glutWireOctahedron", || shapes::octahedron(true));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidDodecahedron() {
+    draw_mesh("glutSolidDodecahedron", || shapes::dodecahedron(false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireDodecahedron() {
+    draw_mesh("glutWireDodecahedron", || shapes::dodecahedron(true));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidIcosahedron() {
+    draw_mesh("glutSolidIcosahedron", || shapes::icosahedron(false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireIcosahedron() {
+    draw_mesh("glutWireIcosahedron", || shapes::icosahedron(true));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidRhombicDodecahedron() {
+    draw_mesh("glutSolidRhombicDodecahedron", || shapes::rhombic_dodecahedron(false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireRhombicDodecahedron() {
+    draw_mesh("glutWireRhombicDodecahedron", || shapes::rhombic_dodecahedron(true));
+}
+
+/// Reads a sponge's offset (a null pointer is taken as the origin, where
+/// freeglut would crash).
+fn sponge_offset(offset: *mut f64) -> [f64; 3] {
+    if offset.is_null() {
+        return [0.0; 3];
+    }
+    // SAFETY: the prototype takes `double offset[3]`: three readable doubles.
+    unsafe { std::ptr::read_unaligned(offset.cast::<[f64; 3]>()) }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidSierpinskiSponge(num_levels: c_int, offset: *mut f64, scale: f64) {
+    let offset = sponge_offset(offset);
+    draw_mesh("glutSolidSierpinskiSponge", || {
+        shapes::sierpinski_sponge(num_levels, offset, scale, false)
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireSierpinskiSponge(num_levels: c_int, offset: *mut f64, scale: f64) {
+    let offset = sponge_offset(offset);
+    draw_mesh("glutWireSierpinskiSponge", || {
+        shapes::sierpinski_sponge(num_levels, offset, scale, true)
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidTeapot(size: f64) {
+    draw_mesh("glutSolidTeapot", || teapot::teaset(Piece::Teapot, size, false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireTeapot(size: f64) {
+    draw_mesh("glutWireTeapot", || teapot::teaset(Piece::Teapot, size, true));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidTeacup(size: f64) {
+    draw_mesh("glutSolidTeacup", || teapot::teaset(Piece::Teacup, size, false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireTeacup(size: f64) {
+    draw_mesh("glutWireTeacup", || teapot::teaset(Piece::Teacup, size, true));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidTeaspoon(size: f64) {
+    draw_mesh("glutSolidTeaspoon", || teapot::teaset(Piece::Teaspoon, size, false));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireTeaspoon(size: f64) {
+    draw_mesh("glutWireTeaspoon", || teapot::teaset(Piece::Teaspoon, size, true));
+}
+
+// ---- fonts ----------------------------------------------------------------------
+//
+// A font handle is the address of one of these data symbols (freeglut's
+// `GLUT_BITMAP_HELVETICA_18` is `((void *) &glutBitmapHelvetica18)`); their
+// contents are never used. A program linked against them may hold its own
+// copy of a symbol (a copy relocation), so a handle is compared both with
+// softgl's address and with the one the dynamic linker gives the name.
+
+use crate::abi::types::GLfloat;
+use crate::glut::fonts::{self, FontId};
+
+#[unsafe(no_mangle)]
+pub static mut glutStrokeRoman: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+pub static mut glutStrokeMonoRoman: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+pub static mut glutBitmap9By15: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+pub static mut glutBitmap8By13: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+pub static mut glutBitmapTimesRoman10: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+pub static mut glutBitmapTimesRoman24: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+pub static mut glutBitmapHelvetica10: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+pub static mut glutBitmapHelvetica12: *mut c_void = std::ptr::null_mut();
+#[unsafe(no_mangle)]
+pub static mut glutBitmapHelvetica18: *mut c_void = std::ptr::null_mut();
+
+/// Every address that names a font.
+fn font_handles() -> &'static [(usize, FontId)] {
+    static HANDLES: std::sync::OnceLock<Vec<(usize, FontId)>> = std::sync::OnceLock::new();
+    HANDLES.get_or_init(|| {
+        let own: [(&str, *const *mut c_void, FontId); 9] = [
+            ("glutBitmap8By13", &raw const glutBitmap8By13, FontId::Bitmap(0)),
+            ("glutBitmap9By15", &raw const glutBitmap9By15, FontId::Bitmap(1)),
+            (
+                "glutBitmapTimesRoman10",
+                &raw const glutBitmapTimesRoman10,
+                FontId::Bitmap(2),
+            ),
+            (
+                "glutBitmapTimesRoman24",
+                &raw const glutBitmapTimesRoman24,
+                FontId::Bitmap(3),
+            ),
+            (
+                "glutBitmapHelvetica10",
+                &raw const glutBitmapHelvetica10,
+                FontId::Bitmap(4),
+            ),
+            (
+                "glutBitmapHelvetica12",
+                &raw const glutBitmapHelvetica12,
+                FontId::Bitmap(5),
+            ),
+            (
+                "glutBitmapHelvetica18",
+                &raw const glutBitmapHelvetica18,
+                FontId::Bitmap(6),
+            ),
+            ("glutStrokeRoman", &raw const glutStrokeRoman, FontId::Stroke(0)),
+            ("glutStrokeMonoRoman", &raw const glutStrokeMonoRoman, FontId::Stroke(1)),
+        ];
+        let mut handles = Vec::new();
+        for (name, address, id) in own {
+            handles.push((address as usize, id));
+            if let Some(p) = glut::api::symbol(name) {
+                handles.push((p as usize, id));
+            }
+        }
+        handles
+    })
+}
+
+fn font_by_handle(font: *mut c_void) -> Option<FontId> {
+    font_handles()
+        .iter()
+        .find(|&&(address, _)| address == font as usize)
+        .map(|&(_, id)| id)
+}
+
+/// The bitmap font of a handle, or freeglut's warning.
+fn bitmap_font(function: &str, font: *mut c_void) -> GlutResult<Option<&'static fonts::BitmapFont>> {
+    with(|g| g.require_init(function))?;
+    match font_by_handle(font) {
+        Some(FontId::Bitmap(i)) => Ok(Some(&fonts::bitmap_fonts()[i])),
+        _ => {
+            with(|g| {
+                g.warn(format!(
+                    "{function}: bitmap font 0x{:08x} not found. Make sure you're not passing a stroke font.",
+                    font as usize as u32
+                ))
+            });
+            Ok(None)
+        }
+    }
+}
+
+/// The stroke font of a handle, or freeglut's warning.
+fn stroke_font(function: &str, font: *mut c_void) -> GlutResult<Option<&'static fonts::StrokeFont>> {
+    with(|g| g.require_init(function))?;
+    match font_by_handle(font) {
+        Some(FontId::Stroke(i)) => Ok(Some(&fonts::stroke_fonts()[i])),
+        _ => {
+            with(|g| {
+                g.warn(format!(
+                    "{function}: stroke font 0x{:08x} not found. Make sure you're not passing a bitmap font.",
+                    font as usize as u32
+                ))
+            });
+            Ok(None)
+        }
+    }
+}
+
+/// A C string argument as bytes (empty for a null pointer).
+fn bytes<'a>(p: *const c_uchar) -> &'a [u8] {
+    if p.is_null() {
+        return &[];
+    }
+    // SAFETY: the caller passes a NUL-terminated string, as the C prototype requires.
+    unsafe { CStr::from_ptr(p.cast::<c_char>()) }.to_bytes()
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutBitmapCharacter(font: *mut c_void, character: c_int) {
+    entry((), || {
+        if let Some(f) = bitmap_font("glutBitmapCharacter", font)? {
+            fonts::bitmap_character(f, character);
+        }
+        Ok(())
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutBitmapString(font: *mut c_void, string: *const c_uchar) {
+    entry((), || {
+        if let Some(f) = bitmap_font("glutBitmapString", font)? {
+            fonts::bitmap_string(f, bytes(string));
+        }
+        Ok(())
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutBitmapWidth(font: *mut c_void, character: c_int) -> c_int {
+    entry(0, || {
+        with(|g| g.require_init("glutBitmapWidth"))?;
+        if !(1..256).contains(&character) {
+            return Ok(0);
+        }
+        Ok(bitmap_font("glutBitmapWidth", font)?.map_or(0, |f| fonts::bitmap_width(f, character)))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutBitmapLength(font: *mut c_void, string: *const c_uchar) -> c_int {
+    entry(0, || {
+        Ok(bitmap_font("glutBitmapLength", font)?.map_or(0, |f| fonts::bitmap_length(f, bytes(string))))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutBitmapHeight(font: *mut c_void) -> c_int {
+    entry(0, || Ok(bitmap_font("glutBitmapHeight", font)?.map_or(0, |f| f.height)))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutStrokeCharacter(font: *mut c_void, character: c_int) {
+    entry((), || {
+        if let Some(f) = stroke_font("glutStrokeCharacter", font)? {
+            let join_dots = with(|g| g.options.stroke_join_dots != 0);
+            fonts::stroke_character(f, character, join_dots);
+        }
+        Ok(())
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutStrokeString(font: *mut c_void, string: *const c_uchar) {
+    entry((), || {
+        if let Some(f) = stroke_font("glutStrokeString", font)? {
+            fonts::stroke_string(f, bytes(string));
+        }
+        Ok(())
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutStrokeWidthf(font: *mut c_void, character: c_int) -> GLfloat {
+    entry(0.0, || {
+        Ok(stroke_font("glutStrokeWidth", font)?.map_or(0.0, |f| fonts::stroke_width(f, character)))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutStrokeWidth(font: *mut c_void, character: c_int) -> c_int {
+    fonts::round_width(glutStrokeWidthf(font, character))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutStrokeLengthf(font: *mut c_void, string: *const c_uchar) -> GLfloat {
+    entry(0.0, || {
+        Ok(stroke_font("glutStrokeLength", font)?.map_or(0.0, |f| fonts::stroke_length(f, bytes(string))))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutStrokeLength(font: *mut c_void, string: *const c_uchar) -> c_int {
+    fonts::round_width(glutStrokeLengthf(font, string))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutStrokeHeight(font: *mut c_void) -> GLfloat {
+    entry(0.0, || {
+        Ok(stroke_font("glutStrokeHeight", font)?.map_or(0.0, |f| f.height))
+    })
 }

@@ -136,6 +136,8 @@ pub struct Context {
     derived: Option<Arc<Derived>>,
     error: Option<GlError>,
     pub current: CurrentAttribs,
+    /// The current raster position (`glRasterPos`, `glWindowPos`, `glBitmap`).
+    pub raster: super::raster_pos::RasterPos,
     begin: Option<Begin>,
     quads: Option<QuadBatch>,
     /// Triangles set up but not yet shaded.
@@ -178,6 +180,7 @@ impl Context {
             derived: None,
             error: None,
             current: CurrentAttribs::default(),
+            raster: Default::default(),
             begin: None,
             quads: None,
             scene: Scene::default(),
@@ -286,6 +289,12 @@ impl Context {
             self.derived = Some(Arc::new(self.compute_derived()));
         }
         Arc::clone(self.derived.as_ref().expect("just computed"))
+    }
+
+    /// The setups for the current state, for drawing outside a primitive
+    /// (`glBitmap`).
+    pub fn raster_setup(&mut self) -> Arc<Derived> {
+        self.derived()
     }
 
     /// `glBegin`.

@@ -12,6 +12,7 @@ pub mod lists;
 pub mod matrix;
 pub mod pixels;
 pub mod polygon;
+pub mod raster_pos;
 
 pub use context::Context;
 pub use error::{GlError, GlResult};

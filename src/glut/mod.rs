@@ -18,12 +18,15 @@ pub mod api;
 pub mod callbacks;
 pub mod clock;
 pub mod config;
+pub mod fonts;
 pub mod frames;
 pub mod init;
 pub mod mainloop;
 pub mod menu;
 pub mod script;
+pub mod shapes;
 pub mod state;
+pub mod teapot;
 pub mod window;
 
 use std::sync::{LazyLock, Mutex, MutexGuard};

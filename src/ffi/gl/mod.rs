@@ -8,5 +8,6 @@ pub mod lighting;
 pub mod lists;
 pub mod matrix;
 pub mod query;
+pub mod raster_pos;
 pub mod state;
 pub mod unimplemented;
