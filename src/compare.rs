@@ -192,6 +192,38 @@ pub fn compare(reference: &RgbaImage, other: &RgbaImage, options: Options) -> Re
     Ok(m)
 }
 
+/// How many pixels have each largest channel difference: `counts[d]` is the
+/// number of pixels whose most different compared channel is `d` apart. It
+/// answers "how many pixels are off by more than T" for any T, which is what
+/// tolerances such as "at most 0.5% of pixels off by more than 2" ask.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Histogram {
+    pub counts: [u64; 256],
+}
+
+impl Histogram {
+    /// Pixels whose largest channel difference is more than `threshold`.
+    pub fn over(&self, threshold: u8) -> u64 {
+        self.counts[usize::from(threshold) + 1..].iter().sum()
+    }
+
+    /// All pixels counted.
+    pub fn pixels(&self) -> u64 {
+        self.counts.iter().sum()
+    }
+}
+
+/// The [`Histogram`] of `other` against `reference`.
+pub fn histogram(reference: &RgbaImage, other: &RgbaImage, options: Options) -> Result<Histogram, CompareError> {
+    check_sizes(reference, other)?;
+    let channels = options.channels();
+    let mut counts = [0u64; 256];
+    for (a, b) in reference.pixels().zip(other.pixels()) {
+        counts[usize::from(pixel_diff(a, b, channels))] += 1;
+    }
+    Ok(Histogram { counts })
+}
+
 /// The heat-map colour for a pixel whose largest channel difference is `d`,
 /// over a reference pixel of brightness `luma` (0..=255).
 ///
@@ -511,6 +543,28 @@ mod tests {
         assert_eq!(large, [255, 230, 0, 255]);
         assert_eq!(heat_colour(17, 0), [255, 0, 0, 255]);
         assert_eq!(heat_colour(0, 0), [0, 0, 0, 255]);
+    }
+
+    #[test]
+    fn histogram_counts_pixels_by_largest_channel_difference() {
+        let a = solid(4, 1, [100, 100, 100, 255]);
+        let mut b = a.clone();
+        b.put_pixel(0, 0, image::Rgba([101, 103, 100, 255])); // largest 3
+        b.put_pixel(1, 0, image::Rgba([100, 100, 117, 255])); // 17
+        b.put_pixel(2, 0, image::Rgba([100, 100, 100, 0])); // alpha only
+        let h = histogram(&a, &b, Options::default()).unwrap();
+        assert_eq!(h.pixels(), 4);
+        assert_eq!((h.counts[0], h.counts[3], h.counts[17]), (2, 1, 1));
+        assert_eq!(
+            (h.over(0), h.over(2), h.over(3), h.over(16), h.over(17)),
+            (2, 2, 1, 1, 0)
+        );
+        assert_eq!(h.over(255), 0);
+        let m = compare(&a, &b, Options::default()).unwrap();
+        assert_eq!((m.differing, m.over_2, m.over_16), (h.over(0), h.over(2), h.over(16)));
+        let ha = histogram(&a, &b, Options::with_alpha()).unwrap();
+        assert_eq!(ha.counts[255], 1);
+        assert!(histogram(&a, &solid(1, 1, [0; 4]), Options::default()).is_err());
     }
 
     #[test]

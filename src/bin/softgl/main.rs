@@ -28,6 +28,10 @@ commands:
   run ./binary [options]     run an existing program on softgl
   cc [compiler args]         the C compiler with softgl's headers and libraries
   demo [--out DIR]           render every program in examples_c/
+  diff PROG.c ... [options]  render a program on softgl and on Mesa's OSMesa,
+                             write both pictures and a heat map, print metrics
+  report [--out FILE]        a Markdown table of softgl against Mesa over
+                             c_tests/render and examples_c
   help [command]             this help, or a command's help
 
 `softgl <command> --help` shows a command's options. Environment:
@@ -59,6 +63,8 @@ fn dispatch(words: &mut Vec<OsString>) -> error::Result<i32> {
         "run" => commands::run::main(rest),
         "cc" => commands::cc::main(rest),
         "demo" => commands::demo::main(rest),
+        "diff" => commands::diff::main(rest),
+        "report" => commands::report::main(rest),
         "help" | "-h" | "--help" => {
             let topic = rest_first(rest);
             match topic.as_deref() {
@@ -66,6 +72,8 @@ fn dispatch(words: &mut Vec<OsString>) -> error::Result<i32> {
                 Some("run") => print!("{}", commands::run::HELP),
                 Some("cc") => print!("{}", commands::cc::HELP),
                 Some("demo") => print!("{}", commands::demo::HELP),
+                Some("diff") => print!("{}", commands::diff::HELP),
+                Some("report") => print!("{}", commands::report::HELP),
                 Some(other) => return Err(unknown(other)),
             }
             Ok(0)
@@ -84,6 +92,6 @@ fn rest_first(mut args: Args) -> Option<String> {
 
 fn unknown(command: &str) -> Failure {
     Failure::usage(format!(
-        "unknown command `{command}`; the commands are run, cc, demo and help (softgl --help)"
+        "unknown command `{command}`; the commands are run, cc, demo, diff, report and help (softgl --help)"
     ))
 }

@@ -21,8 +21,8 @@ use crate::tempdir::TempDir;
 /// that provide them.
 pub const MESA_OSMESA: &str = "/usr/lib/x86_64-linux-gnu/libOSMesa.so.8";
 pub const MESA_GLU: &str = "/usr/lib/x86_64-linux-gnu/libGLU.so.1";
-const MESA_OSMESA_PACKAGE: &str = "libosmesa6";
-const MESA_GLU_PACKAGE: &str = "libglu1-mesa";
+pub const MESA_OSMESA_PACKAGE: &str = "libosmesa6";
+pub const MESA_GLU_PACKAGE: &str = "libglu1-mesa";
 
 /// The GL a program's gl* and glu* calls go to. GLUT is always softgl's.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -169,6 +169,10 @@ pub struct RunOptions {
     pub verbose: bool,
     /// The folder the program runs in (default: the current one).
     pub cwd: Option<PathBuf>,
+    /// Give the program the path of its image as its first argument (an
+    /// OSMesa program that writes its own picture) instead of relying on
+    /// GLUT's SOFTGL_OUTPUT alone.
+    pub output_arg: bool,
 }
 
 pub const DEFAULT_TIMEOUT: Duration = Duration::from_secs(60);
@@ -187,6 +191,7 @@ impl RunOptions {
             capture_output: false,
             verbose: false,
             cwd: None,
+            output_arg: false,
         }
     }
 }
@@ -213,6 +218,9 @@ pub fn run(install: &Install, program: &Program, options: &RunOptions) -> Result
         .unwrap_or_else(|| PathBuf::from(format!("{}.png", program.stem)));
 
     let mut cmd = Command::new(&program.exe);
+    if options.output_arg {
+        cmd.arg(frames_dir.join(&file_name));
+    }
     cmd.args(&options.args);
     if let Some(dir) = &options.cwd {
         cmd.current_dir(dir);
@@ -265,12 +273,16 @@ pub fn run(install: &Install, program: &Program, options: &RunOptions) -> Result
         return Err(with_log(failure, log()));
     }
     if pngs.is_empty() {
-        return Err(with_log(
-            Failure::program(format!(
+        let why = if options.output_arg {
+            format!(
+                "{name} exited normally but wrote no image: it must write its picture (PAM, PPM or PNG) to the path given as its first argument"
+            )
+        } else {
+            format!(
                 "{name} exited normally but wrote no PNG: it never drew a frame; check that it reaches glutMainLoop and that its display callback draws and flushes or swaps"
-            )),
-            log(),
-        ));
+            )
+        };
+        return Err(with_log(Failure::program(why), log()));
     }
     Ok(Outcome { pngs })
 }

@@ -2,4 +2,6 @@
 
 pub mod cc;
 pub mod demo;
+pub mod diff;
+pub mod report;
 pub mod run;
