@@ -480,7 +480,10 @@ fn write_pictures(rows: &[Row], dir: &Path) -> Result<Vec<(String, PathBuf)>> {
 
 /// A path as seen from the folder of `from` (for Markdown links).
 fn relative_to(path: &Path, from: &Path) -> String {
-    let base = from.parent().unwrap_or(Path::new(""));
+    let base = from
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
     let abs = |p: &Path| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf());
     let (path, base) = (abs(path), abs(base));
     let common = path
