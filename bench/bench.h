@@ -5,12 +5,14 @@
  * context with a 24-bit depth buffer on a buffer of its scene's size, calls
  * the scene's setup once (not timed), then draws N frames, timing each with
  * clock_gettime(CLOCK_MONOTONIC) around the drawing (from glClear) and
- * glFinish. It prints, on stdout:
+ * glFinish, and the CPU time the process spent meanwhile. It prints:
  *
  *     # scene NAME WxH              what was drawn
  *     # renderer STRING             glGetString(GL_RENDERER)
  *     # KEY VALUE ...               whatever the scene reports (e.g. triangles)
- *     frame 1 12.345                one line per frame: its number and ms
+ *     frame 1 12.345 11.902         one line per frame: its number, then ms of
+ *                                   wall time and of CPU time (CLOCK_PROCESS_
+ *                                   CPUTIME_ID: every thread of the process)
  *
  * usage: PROGRAM [-f FRAMES] [-o OUT.pam] [scene switch]
  *   -f FRAMES   how many frames (default: the scene's)
@@ -47,10 +49,10 @@ struct scene {
 /* set when the scene's own switch was given */
 static int bench_option;
 
-static double bench_now_ms(void)
+static double bench_ms(clockid_t clock)
 {
     struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
+    clock_gettime(clock, &t);
     return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
 }
 
@@ -101,11 +103,12 @@ static int bench_run(const struct scene *s, int argc, char **argv)
     printf("# renderer %s\n", (const char *)glGetString(GL_RENDERER));
     s->setup();
     for (i = 0; i < frames; i++) {
-        double t0 = bench_now_ms(), t1;
+        double t0 = bench_ms(CLOCK_MONOTONIC), c0 = bench_ms(CLOCK_PROCESS_CPUTIME_ID), t1, c1;
         s->draw(i);
         glFinish();
-        t1 = bench_now_ms();
-        printf("frame %d %.3f\n", i + 1, t1 - t0);
+        t1 = bench_ms(CLOCK_MONOTONIC);
+        c1 = bench_ms(CLOCK_PROCESS_CPUTIME_ID);
+        printf("frame %d %.3f %.3f\n", i + 1, t1 - t0, c1 - c0);
     }
     err = glGetError();
     if (err != GL_NO_ERROR) {

@@ -111,6 +111,6 @@ static void draw(int frame)
 
 int main(int argc, char **argv)
 {
-    static const struct scene s = {"dense_sphere", 1920, 1080, 10, setup, draw, NULL};
+    static const struct scene s = {"dense_sphere", 1920, 1080, 8, setup, draw, NULL};
     return bench_run(&s, argc, argv);
 }

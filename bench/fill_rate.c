@@ -48,6 +48,6 @@ static void draw(int frame)
 
 int main(int argc, char **argv)
 {
-    static const struct scene s = {"fill_rate", 1920, 1080, 20, setup, draw, NULL};
+    static const struct scene s = {"fill_rate", 1920, 1080, 10, setup, draw, NULL};
     return bench_run(&s, argc, argv);
 }

@@ -40,15 +40,17 @@ fn the_runner_builds_runs_and_writes_its_tables() {
 
     // one row per scene in the time table, a number in every cell
     let rows: Vec<&str> = stdout.lines().filter(|l| l.starts_with("| lecture_sphere |")).collect();
-    assert_eq!(rows.len(), 4, "time, ratio, first frame and memory rows:\n{stdout}");
-    let cells: Vec<&str> = rows[0].split('|').map(str::trim).filter(|c| !c.is_empty()).collect();
-    assert_eq!(cells.len(), 5, "{}", rows[0]);
-    for c in &cells[1..] {
-        let median: f64 = c.split_whitespace().next().unwrap().parse().unwrap_or(-1.0);
-        assert!(median > 0.0, "{c} in {}", rows[0]);
+    assert_eq!(rows.len(), 5, "wall, CPU, ratio, first frame and memory rows:\n{stdout}");
+    for row in [rows[0], rows[1], rows[3], rows[4]] {
+        let cells: Vec<&str> = row.split('|').map(str::trim).filter(|c| !c.is_empty()).collect();
+        assert_eq!(cells.len(), 5, "{row}");
+        for c in &cells[1..] {
+            let value: f64 = c.split_whitespace().next().unwrap().parse().unwrap_or(-1.0);
+            assert!(value > 0.0, "{c} in {row}");
+        }
     }
     // the ratio of llvmpipe with one thread to itself
-    assert!(rows[1].contains("| 1.00× |"), "{}", rows[1]);
+    assert!(rows[2].contains("| 1.00× / 1.00× |"), "{}", rows[2]);
     // softgl has no display lists yet and says so; Mesa uses them
     let lists = stdout.lines().find(|l| l.starts_with("| gears_lists |")).unwrap();
     assert!(lists.contains("[lists]"), "{lists}");

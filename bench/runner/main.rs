@@ -308,6 +308,9 @@ fn build(source: &Path, exe: &Path, libdir: &Path, include: &Path, glut: bool) -
 struct Samples {
     /// Every frame but the first of each run (ms); process runs: wall ms.
     steady: Vec<f64>,
+    /// CPU time of the same frames (every thread of the process; ms);
+    /// process runs: user + system time.
+    cpu: Vec<f64>,
     /// The first frame of each run (ms).
     first: Vec<f64>,
     /// Peak RSS of each run (KiB).
@@ -317,19 +320,26 @@ struct Samples {
     failure: Option<String>,
 }
 
-/// `frame N MS` lines → ms per frame in order; `# mode ...`.
-fn parse_frames(stdout: &str) -> (Vec<f64>, Option<String>) {
+/// One timed frame: wall and CPU milliseconds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct FrameTime {
+    wall: f64,
+    cpu: f64,
+}
+
+/// `frame N WALL CPU` lines → the frames in order; `# mode ...`.
+fn parse_frames(stdout: &str) -> (Vec<FrameTime>, Option<String>) {
     let mut frames = Vec::new();
     let mut mode = None;
     for line in stdout.lines() {
         let mut w = line.split_whitespace();
-        match (w.next(), w.next(), w.next()) {
-            (Some("frame"), Some(_), Some(ms)) => {
-                if let Ok(ms) = ms.parse() {
-                    frames.push(ms);
+        match (w.next(), w.next(), w.next(), w.next()) {
+            (Some("frame"), Some(_), Some(wall), Some(cpu)) => {
+                if let (Ok(wall), Ok(cpu)) = (wall.parse(), cpu.parse()) {
+                    frames.push(FrameTime { wall, cpu });
                 }
             }
-            (Some("#"), Some("mode"), _) => mode = Some(line.trim_start_matches("# mode").trim().to_string()),
+            (Some("#"), Some("mode"), _, _) => mode = Some(line.trim_start_matches("# mode").trim().to_string()),
             _ => {}
         }
     }
@@ -501,16 +511,18 @@ fn main() {
                         }
                         let _ = std::fs::remove_file(work.join("sphere.png"));
                         samples.steady.push(m.wall.as_secs_f64() * 1e3);
+                        samples.cpu.push(m.cpu.as_secs_f64() * 1e3);
                     } else {
                         let (frames, mode) = parse_frames(&m.stdout);
                         if frames.is_empty() {
                             samples.failure = Some("printed no frame times".to_string());
                             break;
                         }
-                        samples.first.push(frames[0]);
+                        samples.first.push(frames[0].wall);
                         // the first frame warms caches (and llvmpipe compiles its shaders)
                         let steady = if frames.len() > 1 { &frames[1..] } else { &frames[..] };
-                        samples.steady.extend_from_slice(steady);
+                        samples.steady.extend(steady.iter().map(|f| f.wall));
+                        samples.cpu.extend(steady.iter().map(|f| f.cpu));
                         samples.mode = mode;
                     }
                 }
@@ -562,68 +574,81 @@ fn main() {
     std::process::exit(if failed { 1 } else { 0 });
 }
 
-/// The Markdown tables: ms per frame, ratios, first frames, memory.
+/// The Markdown tables: ms per frame (wall and CPU), ratios, first frames,
+/// memory.
 fn tables(o: &Options, results: &BTreeMap<(usize, Impl), Samples>) -> String {
     let mut s = String::new();
-    let header = |s: &mut String, first: &str| {
-        let _ = write!(s, "| {first} |");
+    let header = |s: &mut String| {
+        s.push_str("| scene |");
         for imp in &o.impls {
             let _ = write!(s, " {} |", imp.title());
         }
-        let _ = write!(s, "\n|---|");
+        s.push_str("\n|---|");
         for _ in &o.impls {
             s.push_str("---:|");
         }
         s.push('\n');
     };
-    let samples = |si: usize, imp: Impl| results.get(&(si, imp));
+    let ok = |si: usize, imp: Impl| results.get(&(si, imp)).filter(|x| x.failure.is_none());
 
     for scene in &o.scenes {
         let _ = writeln!(s, "- **{}**: {}", scene.name, scene.about);
     }
-    s.push('\n');
 
-    let _ = writeln!(
-        s,
-        "Milliseconds per frame: median (min–max) over every frame but the first of each of {} runs; for process_sphere, the wall time of each of {} processes from start to exit.\n",
-        o.repeat,
-        o.repeat * o.process_runs
-    );
-    header(&mut s, "scene");
-    for (si, scene) in o.scenes.iter().enumerate() {
-        let _ = write!(s, "| {} |", scene.name);
-        for &imp in &o.impls {
-            let cell = match samples(si, imp) {
-                Some(x) if x.failure.is_some() => format!("failed: {}", x.failure.as_deref().unwrap_or("")),
-                Some(x) if !x.steady.is_empty() => {
-                    let (lo, hi) = min_max(&x.steady);
-                    let mode = match x.mode.as_deref() {
-                        Some(m) if scene.args.contains(&"-l") => format!(" [{m}]"),
-                        _ => String::new(),
-                    };
-                    format!("{} ({}–{}){mode}", ms(median(&x.steady)), ms(lo), ms(hi))
-                }
-                _ => "–".to_string(),
-            };
-            let _ = write!(s, " {} |", cell.replace('|', "\\|"));
+    // one table of median (min–max) per measure
+    let range_table = |s: &mut String, intro: String, values: &dyn Fn(&Samples) -> &Vec<f64>| {
+        let _ = writeln!(s, "\n{intro}\n");
+        header(s);
+        for (si, scene) in o.scenes.iter().enumerate() {
+            let _ = write!(s, "| {} |", scene.name);
+            for &imp in &o.impls {
+                let cell = match results.get(&(si, imp)) {
+                    Some(x) if x.failure.is_some() => format!("failed: {}", x.failure.as_deref().unwrap_or("")),
+                    Some(x) if !values(x).is_empty() => {
+                        let v = values(x);
+                        let (lo, hi) = min_max(v);
+                        let mode = match x.mode.as_deref() {
+                            Some(m) if scene.args.contains(&"-l") => format!(" [{m}]"),
+                            _ => String::new(),
+                        };
+                        format!("{} ({}–{}){mode}", ms(median(v)), ms(lo), ms(hi))
+                    }
+                    _ => "–".to_string(),
+                };
+                let _ = write!(s, " {} |", cell.replace('|', "\\|"));
+            }
+            s.push('\n');
         }
-        s.push('\n');
-    }
+    };
+    range_table(
+        &mut s,
+        format!(
+            "**Wall time**, ms per frame: median (min–max) over every frame but the first of each of {} runs; for process_sphere, of each of {} processes from start to exit.",
+            o.repeat,
+            o.repeat * o.process_runs
+        ),
+        &|x: &Samples| &x.steady,
+    );
+    range_table(
+        &mut s,
+        "**CPU time**, ms per frame, of every thread of the process (CLOCK_PROCESS_CPUTIME_ID; for process_sphere, user + system time from wait4): less disturbed by other work on the machine than wall time; with 2 threads it is the sum of both.".to_string(),
+        &|x: &Samples| &x.cpu,
+    );
 
     if o.impls.contains(&Impl::Llvmpipe1) {
         let _ = writeln!(
             s,
-            "\nRatio of the median to llvmpipe with one thread (below 1: faster than it).\n"
+            "\n**Ratio to llvmpipe with one thread**: of the median wall time / of the median CPU time (below 1: faster).\n"
         );
-        header(&mut s, "scene");
+        header(&mut s);
         for (si, scene) in o.scenes.iter().enumerate() {
             let _ = write!(s, "| {} |", scene.name);
-            let base = samples(si, Impl::Llvmpipe1)
-                .filter(|x| x.failure.is_none())
-                .map(|x| median(&x.steady));
+            let base = ok(si, Impl::Llvmpipe1).map(|b| (median(&b.steady), median(&b.cpu)));
             for &imp in &o.impls {
-                let cell = match (samples(si, imp).filter(|x| x.failure.is_none()), base) {
-                    (Some(x), Some(b)) if b > 0.0 => format!("{:.2}×", median(&x.steady) / b),
+                let cell = match (ok(si, imp), base) {
+                    (Some(x), Some((bw, bc))) if bw > 0.0 && bc > 0.0 => {
+                        format!("{:.2}× / {:.2}×", median(&x.steady) / bw, median(&x.cpu) / bc)
+                    }
                     _ => "–".to_string(),
                 };
                 let _ = write!(s, " {cell} |");
@@ -634,14 +659,14 @@ fn tables(o: &Options, results: &BTreeMap<(usize, Impl), Samples>) -> String {
 
     let _ = writeln!(
         s,
-        "\nFirst frame of a run, median in ms (it includes llvmpipe's shader compilation and first-touch costs).\n"
+        "\n**First frame** of a run, median wall ms (llvmpipe compiles its shaders for the state it meets; caches and pages are cold).\n"
     );
-    header(&mut s, "scene");
+    header(&mut s);
     for (si, scene) in o.scenes.iter().enumerate().filter(|(_, sc)| !sc.process) {
         let _ = write!(s, "| {} |", scene.name);
         for &imp in &o.impls {
-            let cell = match samples(si, imp) {
-                Some(x) if x.failure.is_none() && !x.first.is_empty() => ms(median(&x.first)),
+            let cell = match ok(si, imp) {
+                Some(x) if !x.first.is_empty() => ms(median(&x.first)),
                 _ => "–".to_string(),
             };
             let _ = write!(s, " {cell} |");
@@ -649,13 +674,16 @@ fn tables(o: &Options, results: &BTreeMap<(usize, Impl), Samples>) -> String {
         s.push('\n');
     }
 
-    let _ = writeln!(s, "\nPeak memory of a run (largest maximum resident set size, MiB).\n");
-    header(&mut s, "scene");
+    let _ = writeln!(
+        s,
+        "\n**Peak memory** of a run: the largest maximum resident set size, MiB.\n"
+    );
+    header(&mut s);
     for (si, scene) in o.scenes.iter().enumerate() {
         let _ = write!(s, "| {} |", scene.name);
         for &imp in &o.impls {
-            let cell = match samples(si, imp) {
-                Some(x) if x.failure.is_none() && !x.rss.is_empty() => {
+            let cell = match ok(si, imp) {
+                Some(x) if !x.rss.is_empty() => {
                     format!("{:.1}", *x.rss.iter().max().unwrap_or(&0) as f64 / 1024.0)
                 }
                 _ => "–".to_string(),
@@ -673,9 +701,12 @@ mod tests {
 
     #[test]
     fn frame_lines_and_mode_are_read() {
-        let out = "# scene gears 1024x1024\n# renderer softgl\n# mode immediate (glGenLists returned 0)\nframe 1 20.5\nframe 2 3.25\nnoise\n";
+        let out = "# scene gears 1024x1024\n# renderer softgl\n# mode immediate (glGenLists returned 0)\nframe 1 20.5 19.0\nframe 2 3.25 6.5\nframe 3 1.0\nnoise\n";
         let (frames, mode) = parse_frames(out);
-        assert_eq!(frames, vec![20.5, 3.25]);
+        assert_eq!(
+            frames,
+            vec![FrameTime { wall: 20.5, cpu: 19.0 }, FrameTime { wall: 3.25, cpu: 6.5 }]
+        );
         assert_eq!(mode.as_deref(), Some("immediate (glGenLists returned 0)"));
     }
 

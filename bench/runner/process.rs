@@ -22,6 +22,8 @@ pub struct Measured {
     pub wall: Duration,
     /// Peak resident set size in KiB (`ru_maxrss`).
     pub max_rss_kib: u64,
+    /// User plus system CPU time of the process (every thread).
+    pub cpu: Duration,
     pub timed_out: bool,
 }
 
@@ -97,6 +99,11 @@ fn kill(pid: libc::pid_t) {
     }
 }
 
+fn timeval(t: libc::timeval) -> Duration {
+    Duration::from_secs(u64::try_from(t.tv_sec).unwrap_or(0))
+        + Duration::from_micros(u64::try_from(t.tv_usec).unwrap_or(0))
+}
+
 /// Runs `cmd` to the end (killing it after `timeout`), capturing its output.
 pub fn run(mut cmd: Command, timeout: Duration) -> std::io::Result<Measured> {
     cmd.stdin(Stdio::null()).stdout(Stdio::piped()).stderr(Stdio::piped());
@@ -164,6 +171,7 @@ pub fn run(mut cmd: Command, timeout: Duration) -> std::io::Result<Measured> {
         signal,
         wall,
         max_rss_kib: u64::try_from(usage.ru_maxrss).unwrap_or(0),
+        cpu: timeval(usage.ru_utime) + timeval(usage.ru_stime),
         timed_out: killed,
     })
 }
