@@ -34,6 +34,7 @@ use crate::pipeline::Vertex;
 use crate::pipeline::assemble::{Assembler, Mode, Primitive, QuadSplit, split_quad};
 use crate::pipeline::clip::ClipVolume;
 use crate::pipeline::fragment::{DepthTest, DrawTargets, FragmentSetup};
+use crate::pipeline::raster::scene::Scene;
 use crate::pipeline::raster::{CullMode, PolygonMode, RasterSetup, Rect, ViewportMap};
 use crate::pipeline::transform::{CurrentAttribs, VertexSetup};
 
@@ -88,7 +89,13 @@ fn outside_view_volume(v: &Vertex) -> bool {
 }
 
 /// Draws a primitive, or adds a quad to the batch.
-fn dispatch(p: Primitive, derived: &Arc<Derived>, fb: &mut Framebuffer, batch: &mut Option<QuadBatch>) {
+fn dispatch(
+    p: Primitive<'_>,
+    derived: &Arc<Derived>,
+    fb: &mut Framebuffer,
+    scene: &mut Scene,
+    batch: &mut Option<QuadBatch>,
+) {
     match p {
         Primitive::Quad(q) => {
             let b = batch.get_or_insert_with(|| QuadBatch {
@@ -96,17 +103,17 @@ fn dispatch(p: Primitive, derived: &Arc<Derived>, fb: &mut Framebuffer, batch: &
                 clipped: false,
                 derived: Arc::clone(derived),
             });
-            b.clipped |= q.iter().any(outside_view_volume);
-            b.quads.push(q);
+            b.clipped |= q.iter().any(|v| outside_view_volume(v));
+            b.quads.push(q.map(|v| *v));
             if b.quads.len() >= MAX_BATCHED_QUADS {
-                draw_quads(batch.take(), fb);
+                draw_quads(batch.take(), fb, scene);
             }
         }
-        other => derived.raster.draw(&other, fb),
+        other => derived.raster.draw(&other, fb, scene),
     }
 }
 
-fn draw_quads(batch: Option<QuadBatch>, fb: &mut Framebuffer) {
+fn draw_quads(batch: Option<QuadBatch>, fb: &mut Framebuffer, scene: &mut Scene) {
     let Some(b) = batch else { return };
     let raster = &b.derived.raster;
     let unfilled = raster.polygon_mode.iter().any(|m| *m != PolygonMode::Fill);
@@ -116,8 +123,8 @@ fn draw_quads(batch: Option<QuadBatch>, fb: &mut Framebuffer) {
         QuadSplit::Fan
     };
     for q in &b.quads {
-        for t in split_quad(q, split) {
-            raster.draw(&t, fb);
+        for t in split_quad(&q.each_ref(), split) {
+            raster.draw(&t, fb, scene);
         }
     }
 }
@@ -129,6 +136,8 @@ pub struct Context {
     pub current: CurrentAttribs,
     begin: Option<Begin>,
     quads: Option<QuadBatch>,
+    /// Triangles set up but not yet shaded.
+    scene: Scene,
     fb: Framebuffer,
     /// Whether the drawable has been given a size yet (the first time sets
     /// the viewport and scissor to it).
@@ -166,6 +175,7 @@ impl Context {
             current: CurrentAttribs::default(),
             begin: None,
             quads: None,
+            scene: Scene::default(),
             fb: Framebuffer::new(config),
             sized: false,
             reported: BTreeSet::new(),
@@ -184,9 +194,11 @@ impl Context {
         &mut self.state
     }
 
-    /// Draws the batched quads: call before the framebuffer is read.
+    /// Draws everything held back (batched quads, binned triangles): call
+    /// before the framebuffer is read or written otherwise.
     pub fn flush_batch(&mut self) {
-        draw_quads(self.quads.take(), &mut self.fb);
+        draw_quads(self.quads.take(), &mut self.fb, &mut self.scene);
+        self.scene.flush(&mut self.fb);
     }
 
     /// Lighting state for material and colour-material changes, which the
@@ -211,6 +223,7 @@ impl Context {
         self.flush_batch();
         let (w, h) = (width.min(MAX_DIMENSION), height.min(MAX_DIMENSION));
         self.fb.resize(w, h);
+        self.scene.reset();
         self.derived = None;
         if !self.sized {
             self.sized = true;
@@ -281,8 +294,8 @@ impl Context {
         let Some(mut b) = self.begin.take() else {
             return Err(GlError::InvalidOperation);
         };
-        let Context { fb, quads, .. } = self;
-        b.assembler.finish(&mut |p| dispatch(p, &b.derived, fb, quads));
+        let Context { fb, scene, quads, .. } = self;
+        b.assembler.finish(&mut |p| dispatch(p, &b.derived, fb, scene, quads));
         Ok(())
     }
 
@@ -294,6 +307,7 @@ impl Context {
             current,
             state,
             fb,
+            scene,
             quads,
             ..
         } = self;
@@ -301,7 +315,7 @@ impl Context {
             return;
         };
         let v = b.derived.vertex.process(object, current, &state.lighting);
-        b.assembler.push(v, &mut |p| dispatch(p, &b.derived, fb, quads));
+        b.assembler.push(v, &mut |p| dispatch(p, &b.derived, fb, scene, quads));
     }
 
     /// `glColor`: also sets the material properties colour material tracks.
@@ -373,8 +387,10 @@ impl Context {
             }
         }
         if mask & GL_DEPTH_BUFFER_BIT != 0 && fb.config.depth && s.depth.write_mask {
-            let d = (s.depth.clear * f64::from(DEPTH_MAX)).round() as u32;
-            fill(&mut fb.depth, d, 0);
+            let d = (s.depth.clear * f64::from(DEPTH_MAX)).round() as f32;
+            for y in rect.y0..rect.y1 {
+                fb.depth[y * width + rect.x0..y * width + rect.x1].fill(d);
+            }
         }
         if mask & GL_STENCIL_BUFFER_BIT != 0 && fb.config.stencil {
             let v = s.stencil_clear as u8;
@@ -392,7 +408,6 @@ impl Context {
 
     fn compute_derived(&self) -> Derived {
         let s = &self.state;
-        let vertex = VertexSetup::new(s.matrices.modelview.top(), s.matrices.projection.top(), &s.lighting);
 
         let vp = &s.viewport;
         let (w, h) = (vp.width as f32, vp.height as f32);
@@ -463,6 +478,7 @@ impl Context {
             viewport_rect,
             buffer_rect,
             volume: ClipVolume::new(guard(viewport.ox, viewport.sx), guard(viewport.oy, viewport.sy)),
+            guard: (guard(viewport.ox, viewport.sx), guard(viewport.oy, viewport.sy)),
             cull: if !p.cull_enabled {
                 CullMode::None
             } else {
@@ -481,6 +497,13 @@ impl Context {
             line_width: rasterized_line_width(p.line_width),
             fragment,
         };
+        let vertex = VertexSetup::new(
+            s.matrices.modelview.top(),
+            s.matrices.projection.top(),
+            &s.lighting,
+            raster.viewport,
+            raster.guard,
+        );
         Derived { vertex, raster }
     }
 }

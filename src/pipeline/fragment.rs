@@ -7,9 +7,12 @@
 //! specialised at compile time for the shading and depth modes, so the
 //! per-pixel loop has no state tests and no dynamic dispatch.
 
+use bytemuck::cast;
+use wide::{f32x8, i32x8, u32x8};
+
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
-use crate::framebuffer::DEPTH_MAX;
+use crate::framebuffer::DEPTH_FAR;
 
 /// The depth test as the state configures it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -59,7 +62,7 @@ pub struct Span {
     pub y: usize,
     pub x0: usize,
     pub x1: usize,
-    /// Window depth in depth-buffer units, plus ½ (so truncation rounds).
+    /// Window depth in depth-buffer units (rounded to the nearest integer).
     pub z: Lerp,
     /// 1/w, for perspective-correct colours.
     pub q: Lerp,
@@ -81,13 +84,16 @@ pub enum Shading {
     Perspective,
 }
 
-/// The buffers a span writes into.
+/// The buffers a span writes into: whole rows `y0..` of the framebuffer
+/// (a band of it, when bands are shaded in parallel).
 pub struct Targets<'a> {
     pub width: usize,
+    /// The framebuffer row the slices start at.
+    pub y0: usize,
     pub color: &'a mut [u32],
     /// The second buffer of `GL_FRONT_AND_BACK`.
     pub color2: Option<&'a mut [u32]>,
-    pub depth: &'a mut [u32],
+    pub depth: &'a mut [f32],
 }
 
 pub type SpanFn = fn(&mut Targets<'_>, &FragmentSetup, &Span);
@@ -108,20 +114,6 @@ pub fn pack_unit_color(c: glam::Vec4) -> u32 {
     to_byte(c.x * 255.0) | to_byte(c.y * 255.0) << 8 | to_byte(c.z * 255.0) << 16 | to_byte(c.w * 255.0) << 24
 }
 
-#[inline(always)]
-fn depth_passes(func: GLenum, z: u32, stored: u32) -> bool {
-    match func {
-        GL_NEVER => false,
-        GL_LESS => z < stored,
-        GL_EQUAL => z == stored,
-        GL_LEQUAL => z <= stored,
-        GL_GREATER => z > stored,
-        GL_NOTEQUAL => z != stored,
-        GL_GEQUAL => z >= stored,
-        _ => true, // GL_ALWAYS
-    }
-}
-
 const SMOOTH: u8 = 1;
 const PERSPECTIVE: u8 = 2;
 const SECONDARY: u8 = 4;
@@ -131,51 +123,219 @@ const DEPTH_LESS: u8 = 1;
 const DEPTH_LEQUAL: u8 = 2;
 const DEPTH_OTHER: u8 = 3;
 
+/// Pixels shaded together: the loops over a chunk's lanes have no branches,
+/// so the compiler turns them into vector code.
+const LANES: usize = 8;
+
+/// A chunk's pixel offsets within it.
+const OFFSETS: f32x8 = f32x8::new([0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]);
+
+#[inline(always)]
+fn lerp8(l: &Lerp, lane: f32x8) -> f32x8 {
+    f32x8::splat(l.start) + f32x8::splat(l.step) * lane
+}
+
+/// Depths in [0, 2^24) rounded to the nearest integer (ties to even), kept
+/// as floats: below 2^23 adding and subtracting 2^23 rounds; from 2^23 on
+/// every f32 is already an integer.
+#[inline(always)]
+fn round_depth(z: f32x8) -> f32x8 {
+    let two23 = f32x8::splat(8_388_608.0);
+    z.simd_lt(two23).bitselect((z + two23) - two23, z)
+}
+
+/// Shades a chunk: the packed colours of its eight pixels.
+#[inline(always)]
+fn shade_chunk<const SHADE: u8>(s: &Span, lane: f32x8) -> u32x8 {
+    if SHADE & SMOOTH == 0 {
+        return u32x8::splat(s.flat);
+    }
+    let inv_q = if SHADE & PERSPECTIVE != 0 {
+        f32x8::ONE / lerp8(&s.q, lane)
+    } else {
+        f32x8::ONE
+    };
+    let mut out = i32x8::ZERO;
+    for c in 0..4 {
+        let mut v = lerp8(&s.color[c], lane);
+        if SHADE & SECONDARY != 0 && c < 3 {
+            v += lerp8(&s.secondary[c], lane);
+        }
+        // Clamped first, so the conversion (to nearest, ties to even) is exact.
+        let byte = (v * inv_q)
+            .fast_max(f32x8::ZERO)
+            .fast_min(f32x8::splat(255.0))
+            .fast_round_int();
+        out |= byte << (8 * c as i32);
+    }
+    cast(out)
+}
+
+/// The depth test of a chunk: the lanes that pass (all ones) among `valid`;
+/// `depth` receives their new depths when the test writes depth.
+#[inline(always)]
+fn depth_chunk<const DEPTH: u8, const ZWRITE: bool>(
+    s: &Span,
+    lane: f32x8,
+    func: GLenum,
+    valid: u32x8,
+    depth: &mut [f32; LANES],
+) -> u32x8 {
+    if DEPTH == DEPTH_OFF {
+        return valid;
+    }
+    let z = round_depth(
+        lerp8(&s.z, lane)
+            .fast_max(f32x8::ZERO)
+            .fast_min(f32x8::splat(DEPTH_FAR)),
+    );
+    let stored = f32x8::from(*depth);
+    let pass: f32x8 = match DEPTH {
+        DEPTH_LESS => z.simd_lt(stored),
+        DEPTH_LEQUAL => z.simd_le(stored),
+        _ => match func {
+            GL_NEVER => f32x8::ZERO,
+            GL_LESS => z.simd_lt(stored),
+            GL_EQUAL => z.simd_eq(stored),
+            GL_LEQUAL => z.simd_le(stored),
+            GL_GREATER => z.simd_gt(stored),
+            GL_NOTEQUAL => z.simd_ne(stored),
+            GL_GEQUAL => z.simd_ge(stored),
+            _ => cast(u32x8::splat(!0)),
+        },
+    };
+    let pass = cast::<f32x8, u32x8>(pass) & valid;
+    if ZWRITE {
+        *depth = cast::<f32x8, u32x8>(z).blend_bits(cast(stored), pass).to_depth();
+    }
+    pass
+}
+
+/// Bitwise select on u32 lanes.
+trait BlendBits {
+    fn blend_bits(self, other: u32x8, mask: u32x8) -> u32x8;
+}
+
+impl BlendBits for u32x8 {
+    /// `self` where `mask` is set, `other` elsewhere.
+    #[inline(always)]
+    fn blend_bits(self, other: u32x8, mask: u32x8) -> u32x8 {
+        (self & mask) | (other & !mask)
+    }
+}
+
+trait ToDepth {
+    fn to_depth(self) -> [f32; LANES];
+}
+
+impl ToDepth for u32x8 {
+    #[inline(always)]
+    fn to_depth(self) -> [f32; LANES] {
+        cast::<u32x8, f32x8>(self).to_array()
+    }
+}
+
+/// One chunk of [`LANES`] pixels starting `base` pixels into the span;
+/// lanes whose `valid` mask is zero (past the end of the span) are left
+/// alone.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(
+    s: &Span,
+    func: GLenum,
+    mask: u32,
+    base: f32,
+    valid: u32x8,
+    color: &mut [u32; LANES],
+    color2: Option<&mut [u32; LANES]>,
+    depth: &mut [f32; LANES],
+) {
+    let lane = f32x8::splat(base) + OFFSETS;
+    let pass = depth_chunk::<DEPTH, ZWRITE>(s, lane, func, valid, depth);
+    if DEPTH != DEPTH_OFF && !pass.any() {
+        return;
+    }
+    if mask == 0 {
+        return;
+    }
+    let c = shade_chunk::<SHADE>(s, lane);
+    let write = pass & u32x8::splat(mask);
+    *color = c.blend_bits(u32x8::from(*color), write).to_array();
+    if let Some(c2) = color2 {
+        *c2 = c.blend_bits(u32x8::from(*c2), write).to_array();
+    }
+}
+
 fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(t: &mut Targets<'_>, f: &FragmentSetup, s: &Span) {
-    let row = s.y * t.width;
+    let start = (s.y - t.y0) * t.width + s.x0;
+    let n = s.x1 - s.x0;
     let mask = f.color_mask;
     let func = f.depth.map_or(GL_ALWAYS, |d| d.func);
-    let zmax = DEPTH_MAX as f32;
-    for x in s.x0..s.x1 {
-        let i = (x - s.x0) as f32;
-        let idx = row + x;
-        if DEPTH != DEPTH_OFF {
-            let z = s.z.at(i).clamp(0.0, zmax) as u32;
-            let stored = t.depth[idx];
-            let pass = match DEPTH {
-                DEPTH_LESS => z < stored,
-                DEPTH_LEQUAL => z <= stored,
-                _ => depth_passes(func, z, stored),
-            };
-            if !pass {
-                continue;
-            }
-            if ZWRITE {
-                t.depth[idx] = z;
-            }
-        }
-        if mask == 0 {
-            continue;
-        }
-        let color = if SHADE & SMOOTH == 0 {
-            s.flat
+    let color = &mut t.color[start..start + n];
+    let mut color2 = t.color2.as_deref_mut().map(|c| &mut c[start..start + n]);
+    let mut no_depth = [0.0f32; LANES];
+    let depth: &mut [f32] = if DEPTH != DEPTH_OFF {
+        &mut t.depth[start..start + n]
+    } else {
+        &mut []
+    };
+    let full = n / LANES;
+    let all = u32x8::splat(!0);
+    for ci in 0..full {
+        let r = ci * LANES..(ci + 1) * LANES;
+        let c: &mut [u32; LANES] = (&mut color[r.clone()]).try_into().expect("a whole chunk");
+        let c2 = color2
+            .as_deref_mut()
+            .map(|c2| <&mut [u32; LANES]>::try_from(&mut c2[r.clone()]).expect("a whole chunk"));
+        let d: &mut [f32; LANES] = if DEPTH != DEPTH_OFF {
+            (&mut depth[r]).try_into().expect("a whole chunk")
         } else {
-            let inv_q = if SHADE & PERSPECTIVE != 0 { 1.0 / s.q.at(i) } else { 1.0 };
-            let mut c = [0u32; 4];
-            for k in 0..4 {
-                let mut v = s.color[k].at(i) * inv_q;
-                if SHADE & SECONDARY != 0 && k < 3 {
-                    v += s.secondary[k].at(i) * inv_q;
-                }
-                c[k] = to_byte(v);
-            }
-            c[0] | c[1] << 8 | c[2] << 16 | c[3] << 24
+            &mut no_depth
         };
-        let dst = &mut t.color[idx];
-        *dst = (*dst & !mask) | (color & mask);
-        if let Some(c2) = t.color2.as_deref_mut() {
-            let dst = &mut c2[idx];
-            *dst = (*dst & !mask) | (color & mask);
+        chunk::<SHADE, DEPTH, ZWRITE>(s, func, mask, (ci * LANES) as f32, all, c, c2, d);
+    }
+    let rest = n - full * LANES;
+    if rest > 0 {
+        // The last, partial chunk, through full-size copies (element by
+        // element: short, so cheaper than a memcpy call).
+        let at = full * LANES;
+        let mut valid = [0u32; LANES];
+        let mut c = [0u32; LANES];
+        let mut c2 = [0u32; LANES];
+        let mut d = [0.0f32; LANES];
+        for k in 0..rest {
+            valid[k] = !0;
+            c[k] = color[at + k];
+            if DEPTH != DEPTH_OFF {
+                d[k] = depth[at + k];
+            }
+        }
+        if let Some(src) = color2.as_deref() {
+            for k in 0..rest {
+                c2[k] = src[at + k];
+            }
+        }
+        let has2 = color2.is_some();
+        chunk::<SHADE, DEPTH, ZWRITE>(
+            s,
+            func,
+            mask,
+            at as f32,
+            u32x8::from(valid),
+            &mut c,
+            has2.then_some(&mut c2),
+            &mut d,
+        );
+        for k in 0..rest {
+            color[at + k] = c[k];
+            if DEPTH != DEPTH_OFF {
+                depth[at + k] = d[k];
+            }
+        }
+        if let Some(dst) = color2.as_deref_mut() {
+            for k in 0..rest {
+                dst[at + k] = c2[k];
+            }
         }
     }
 }
@@ -229,6 +389,27 @@ mod tests {
     use super::*;
 
     #[test]
+    fn depth_rounds_over_the_whole_range() {
+        for z in [
+            0.0f32,
+            0.4,
+            0.6,
+            1.5,
+            2.5,
+            8_388_607.4,
+            8_388_608.0,
+            12_345_678.0,
+            16_777_215.0,
+        ] {
+            assert_eq!(
+                super::round_depth(f32x8::splat(z)).to_array()[0],
+                z.round_ties_even(),
+                "{z}"
+            );
+        }
+    }
+
+    #[test]
     fn to_byte_rounds_to_nearest_even_and_clamps() {
         assert_eq!(to_byte(0.0), 0);
         assert_eq!(to_byte(254.4), 254);
@@ -240,9 +421,10 @@ mod tests {
         assert_eq!(to_byte(f32::NAN), 0);
     }
 
-    fn run(f: FragmentSetup, shading: Shading, span_: Span, color: &mut [u32], depth: &mut [u32]) {
+    fn run(f: FragmentSetup, shading: Shading, span_: Span, color: &mut [u32], depth: &mut [f32]) {
         let mut t = Targets {
             width: color.len(),
+            y0: 0,
             color,
             color2: None,
             depth,
@@ -261,18 +443,18 @@ mod tests {
             targets: DrawTargets::Front,
         };
         let mut color = [0u32; 4];
-        let mut depth = [100, 100, 0, 100];
+        let mut depth = [100.0, 100.0, 0.0, 100.0];
         let s = Span {
             y: 0,
             x0: 0,
             x1: 4,
-            z: Lerp { start: 50.5, step: 0.0 },
+            z: Lerp { start: 50.4, step: 0.0 },
             flat: 7,
             ..Span::default()
         };
         run(f, Shading::Flat, s, &mut color, &mut depth);
         assert_eq!(color, [7, 7, 0, 7]);
-        assert_eq!(depth, [50, 50, 0, 50]);
+        assert_eq!(depth, [50.0, 50.0, 0.0, 50.0]);
     }
 
     #[test]
@@ -286,7 +468,7 @@ mod tests {
             targets: DrawTargets::Front,
         };
         let mut color = [0x1122_3344u32];
-        let mut depth = [9];
+        let mut depth = [9.0];
         let s = Span {
             y: 0,
             x0: 0,
@@ -296,6 +478,6 @@ mod tests {
         };
         run(f, Shading::Flat, s, &mut color, &mut depth);
         assert_eq!(color, [0x1122_33dd]);
-        assert_eq!(depth, [9]);
+        assert_eq!(depth, [9.0]);
     }
 }

@@ -4,15 +4,18 @@
 
 pub mod line;
 pub mod point;
+pub mod scene;
 pub mod triangle;
 
 use glam::Vec4;
 
 use super::Vertex;
-use super::assemble::{FlatColors, Primitive};
+use super::assemble::{Primitive, QuadSplit, split_quad};
 use super::clip::{ClipVolume, clip_line, clip_triangle, point_visible};
 use super::fragment::{DrawTargets, FragmentSetup, Shading, Span, Targets, pack_unit_color, select_span_fn};
 use crate::framebuffer::Framebuffer;
+use scene::Scene;
+use triangle::TriangleSetup;
 
 /// A pixel rectangle, `x0..x1` × `y0..y1`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -21,6 +24,21 @@ pub struct Rect {
     pub y0: usize,
     pub x1: usize,
     pub y1: usize,
+}
+
+impl ViewportMap {
+    /// Perspective division and the viewport transform: window x, y, depth
+    /// (in depth-buffer units) and 1/w.
+    #[inline]
+    pub fn map(&self, clip: Vec4) -> (f32, f32, f32, f32) {
+        let inv_w = 1.0 / clip.w;
+        (
+            self.ox + self.sx * (clip.x * inv_w),
+            self.oy + self.sy * (clip.y * inv_w),
+            self.oz + self.sz * (clip.z * inv_w),
+            inv_w,
+        )
+    }
 }
 
 impl Rect {
@@ -89,6 +107,8 @@ pub struct RasterSetup {
     /// Points and lines: the framebuffer.
     pub buffer_rect: Rect,
     pub volume: ClipVolume,
+    /// The guard band's half-size in NDC units, x and y (see `clip`).
+    pub guard: (f32, f32),
     pub cull: CullMode,
     pub front_is_ccw: bool,
     /// Front, back.
@@ -118,6 +138,7 @@ fn targets<'a>(fb: &'a mut Framebuffer, which: DrawTargets) -> Targets<'a> {
     };
     Targets {
         width: *width,
+        y0: 0,
         color,
         color2,
         depth,
@@ -126,19 +147,19 @@ fn targets<'a>(fb: &'a mut Framebuffer, which: DrawTargets) -> Targets<'a> {
 
 impl RasterSetup {
     pub fn to_window(&self, v: &Vertex, side: usize) -> WinVertex {
-        let inv_w = 1.0 / v.clip.w;
-        let m = &self.viewport;
+        let (x, y, z, inv_w) = self.viewport.map(v.clip);
         WinVertex {
-            x: m.ox + m.sx * (v.clip.x * inv_w),
-            y: m.oy + m.sy * (v.clip.y * inv_w),
-            z: m.oz + m.sz * (v.clip.z * inv_w),
+            x,
+            y,
+            z,
             inv_w,
             color: v.color[side],
             secondary: v.secondary[side],
         }
     }
 
-    fn flat_color(&self, flat: &FlatColors, side: usize) -> u32 {
+    /// The flat colour of a primitive whose provoking vertex is `flat`.
+    fn flat_color(&self, flat: &Vertex, side: usize) -> u32 {
         let mut c = flat.color[side];
         if self.secondary {
             c += flat.secondary[side].truncate().extend(0.0);
@@ -146,26 +167,26 @@ impl RasterSetup {
         pack_unit_color(c)
     }
 
-    pub fn draw(&self, prim: &Primitive, fb: &mut Framebuffer) {
+    /// Rasterizes a primitive: triangles are binned in `scene`; points and
+    /// lines are drawn at once, after the scene is flushed.
+    pub fn draw(&self, prim: &Primitive<'_>, fb: &mut Framebuffer, scene: &mut Scene) {
         match prim {
-            Primitive::Point(v) => self.point(v, fb),
+            Primitive::Point(v) => {
+                scene.flush(fb);
+                self.point(v, fb);
+            }
             Primitive::Line { v, flat } => {
+                scene.flush(fb);
                 if let Some((a, b)) = clip_line(&v[0], &v[1]) {
                     let (wa, wb) = (self.to_window(&a, 0), self.to_window(&b, 0));
                     let flat = self.flat.then(|| self.flat_color(flat, 0));
                     self.line(&wa, &wb, flat, &self.buffer_rect, fb);
                 }
             }
-            Primitive::Triangle { v, flat, edges } => {
-                let mut tri = *v;
-                for (t, e) in tri.iter_mut().zip(edges) {
-                    t.edge = *e;
-                }
-                self.triangle(&tri, flat, fb);
-            }
+            Primitive::Triangle { v, flat, edges } => self.triangle(v, *edges, flat, fb, scene),
             Primitive::Quad(q) => {
-                for t in crate::pipeline::assemble::split_quad(q, crate::pipeline::assemble::QuadSplit::Fan) {
-                    self.draw(&t, fb);
+                for t in split_quad(q, QuadSplit::Fan) {
+                    self.draw(&t, fb, scene);
                 }
             }
         }
@@ -196,7 +217,7 @@ impl RasterSetup {
             flat: pack_unit_color(c),
             ..Span::default()
         };
-        s.z.start = w.z + 0.5;
+        s.z.start = w.z;
         for y in y0..y1 {
             s.y = y;
             span_fn(&mut t, f, &s);
@@ -211,18 +232,117 @@ impl RasterSetup {
         line::draw(a, b, self.line_width, flat, self.secondary, clip, f, span_fn, &mut t);
     }
 
-    fn triangle(&self, tri: &[Vertex; 3], flat: &FlatColors, fb: &mut Framebuffer) {
-        let Some(poly) = clip_triangle(tri, &self.volume) else {
+    /// Whether a triangle needs no clipping: all vertices inside the near
+    /// and far planes and the guard band (the transform stage found out).
+    fn inside_clip_volume(&self, tri: &[&Vertex; 3]) -> bool {
+        tri.iter().all(|v| v.window.inside)
+    }
+
+    fn triangle(&self, tri: &[&Vertex; 3], edges: [bool; 3], flat: &Vertex, fb: &mut Framebuffer, scene: &mut Scene) {
+        if self.polygon_mode == [PolygonMode::Fill; 2] && self.inside_clip_volume(tri) {
+            self.filled_triangle(tri, flat, fb, scene);
+            return;
+        }
+        if self.inside_clip_volume(tri) {
+            let win = [
+                self.to_window(tri[0], 0),
+                self.to_window(tri[1], 0),
+                self.to_window(tri[2], 0),
+            ];
+            self.polygon(&win, tri, &edges, flat, fb, scene);
+            return;
+        }
+        let mut owned = [*tri[0], *tri[1], *tri[2]];
+        for (v, e) in owned.iter_mut().zip(edges) {
+            v.edge = e;
+        }
+        let Some(poly) = clip_triangle(&owned, &self.volume) else {
             return;
         };
         let verts = poly.vertices();
+        let n = verts.len();
         let mut win = [WinVertex::default(); super::clip::MAX_CLIPPED];
-        for (w, v) in win.iter_mut().zip(verts) {
-            *w = self.to_window(v, 0);
+        let mut refs = [&verts[0]; super::clip::MAX_CLIPPED];
+        let mut flags = [false; super::clip::MAX_CLIPPED];
+        for (i, v) in verts.iter().enumerate() {
+            win[i] = self.to_window(v, 0);
+            refs[i] = v;
+            flags[i] = v.edge;
         }
-        let win = &mut win[..verts.len()];
+        self.polygon(&win[..n], &refs[..n], &flags[..n], flat, fb, scene);
+    }
 
-        // Facing from the signed area of the clipped polygon (§3.5.1).
+    /// The common case, a filled triangle needing no clipping: facing from
+    /// the snapped positions, straight into the scene.
+    fn filled_triangle(&self, tri: &[&Vertex; 3], flat: &Vertex, fb: &mut Framebuffer, scene: &mut Scene) {
+        let mut win = [
+            self.to_window(tri[0], 0),
+            self.to_window(tri[1], 0),
+            self.to_window(tri[2], 0),
+        ];
+        let p = [
+            triangle::snap_position(&win[0]),
+            triangle::snap_position(&win[1]),
+            triangle::snap_position(&win[2]),
+        ];
+        let area = triangle::snapped_area(&p);
+        if area == 0 {
+            return;
+        }
+        let front = (area > 0) == self.front_is_ccw;
+        let culled = match self.cull {
+            CullMode::None => false,
+            CullMode::Front => front,
+            CullMode::Back => !front,
+            CullMode::Both => true,
+        };
+        if culled {
+            return;
+        }
+        let side = usize::from(self.two_side && !front);
+        if side == 1 {
+            for (w, v) in win.iter_mut().zip(tri) {
+                w.color = v.color[1];
+                w.secondary = v.secondary[1];
+            }
+        }
+        let flat_color = self.flat.then(|| self.flat_color(flat, side));
+        let shading = match flat_color {
+            Some(_) => Shading::Flat,
+            None if win[0].inv_w == win[1].inv_w && win[1].inv_w == win[2].inv_w => Shading::Linear,
+            None => Shading::Perspective,
+        };
+        let f = &self.fragment;
+        let span_fn = select_span_fn(f, shading, self.secondary);
+        let fragment = scene.fragment_index(f);
+        let setup = TriangleSetup::new(
+            [&win[0], &win[1], &win[2]],
+            p,
+            shading,
+            self.secondary,
+            flat_color.unwrap_or(0),
+            &self.viewport_rect,
+            span_fn,
+            fragment,
+        );
+        if let Some(setup) = setup {
+            scene.add(setup, fb);
+        }
+    }
+
+    /// Facing, culling and polygon mode for a (clipped) convex polygon in
+    /// window coordinates; `verts` carry its back colours, `edges` which of
+    /// its edges are boundary edges.
+    fn polygon(
+        &self,
+        win: &[WinVertex],
+        verts: &[&Vertex],
+        edges: &[bool],
+        flat: &Vertex,
+        fb: &mut Framebuffer,
+        scene: &mut Scene,
+    ) {
+        // Facing from the signed area of the polygon (§3.5.1).
         let mut area = 0.0f64;
         for i in 0..win.len() {
             let (p, q) = (&win[i], &win[(i + 1) % win.len()]);
@@ -242,12 +362,19 @@ impl RasterSetup {
             return;
         }
         let side = usize::from(self.two_side && !front);
-        if side == 1 {
-            for (w, v) in win.iter_mut().zip(verts) {
-                w.color = v.color[1];
-                w.secondary = v.secondary[1];
+        let mut back = [WinVertex::default(); super::clip::MAX_CLIPPED];
+        let win: &[WinVertex] = if side == 1 {
+            for ((b, w), v) in back.iter_mut().zip(win).zip(verts) {
+                *b = WinVertex {
+                    color: v.color[1],
+                    secondary: v.secondary[1],
+                    ..*w
+                };
             }
-        }
+            &back[..win.len()]
+        } else {
+            win
+        };
         let flat_color = self.flat.then(|| self.flat_color(flat, side));
 
         match self.polygon_mode[usize::from(!front)] {
@@ -259,30 +386,36 @@ impl RasterSetup {
                 };
                 let f = &self.fragment;
                 let span_fn = select_span_fn(f, shading, self.secondary);
-                let mut t = targets(fb, f.targets);
+                let fragment = scene.fragment_index(f);
                 for i in 1..win.len() - 1 {
-                    triangle::fill(
-                        [&win[0], &win[i], &win[i + 1]],
+                    let tri = [&win[0], &win[i], &win[i + 1]];
+                    let setup = TriangleSetup::new(
+                        tri,
+                        tri.map(triangle::snap_position),
                         shading,
                         self.secondary,
                         flat_color.unwrap_or(0),
                         &self.viewport_rect,
-                        f,
                         span_fn,
-                        &mut t,
+                        fragment,
                     );
+                    if let Some(setup) = setup {
+                        scene.add(setup, fb);
+                    }
                 }
             }
             PolygonMode::Line => {
+                scene.flush(fb);
                 for i in 0..win.len() {
-                    if verts[i].edge {
+                    if edges[i] {
                         self.line(&win[i], &win[(i + 1) % win.len()], flat_color, &self.viewport_rect, fb);
                     }
                 }
             }
             PolygonMode::Point => {
+                scene.flush(fb);
                 for i in 0..win.len() {
-                    if verts[i].edge {
+                    if edges[i] {
                         let mut w = win[i];
                         if let Some(c) = flat_color {
                             let b = c.to_le_bytes();

@@ -7,43 +7,67 @@
 //! left edge, or a bottom edge (in window coordinates, y up). This is the
 //! rule llvmpipe applies.
 //!
-//! Each row's covered run of pixels is found directly from the three edge
-//! functions (no per-pixel inside tests) and handed to the fragment stage
-//! with its interpolants.
+//! [`TriangleSetup::new`] does the per-triangle work once (edges, the rows
+//! and columns it may cover, the attribute planes); [`TriangleSetup::shade_rows`]
+//! then finds each row's covered run of pixels directly from the three edge
+//! functions (no per-pixel inside tests) and hands it to the fragment stage.
+//! The two halves are separate so that triangles can be binned by rows
+//! (see `scene`) and shaded band by band.
 
 use super::{Rect, WinVertex};
-use crate::pipeline::fragment::FragmentSetup;
-use crate::pipeline::fragment::{Lerp, Shading, Span, SpanFn, Targets};
+use crate::pipeline::fragment::{FragmentSetup, Lerp, Shading, Span, SpanFn, Targets};
 
 /// Sub-pixel precision: 8 bits, as llvmpipe.
 pub const SUBPIXEL_BITS: u32 = 8;
 const ONE: i64 = 1 << SUBPIXEL_BITS;
 const HALF: i64 = ONE / 2;
 
+/// A window coordinate in 1/256 pixels, rounded to nearest with ties to
+/// even as llvmpipe's snapping does (adding 1.5·2^52 rounds an f64 to an
+/// integer in one instruction; window coordinates are far below 2^51).
 #[inline]
-fn snap(v: f32) -> i64 {
-    // Round to nearest, ties to even, as llvmpipe's snapping does.
-    (f64::from(v) * ONE as f64).round_ties_even() as i64
+pub fn snap_coordinate(v: f32) -> i64 {
+    const MAGIC: f64 = 6_755_399_441_055_744.0;
+    let x = f64::from(v) * ONE as f64;
+    if x.abs() < 4.0e15 {
+        ((x + MAGIC) - MAGIC) as i64
+    } else {
+        x as i64
+    }
 }
 
-/// An attribute plane: value(x, y) = base + dx·(x − rx) + dy·(y − ry) at
-/// pixel centres, relative to the reference pixel (rx, ry).
+/// A vertex's snapped window position.
+#[inline]
+pub fn snap_position(w: &WinVertex) -> (i64, i64) {
+    (snap_coordinate(w.x), snap_coordinate(w.y))
+}
+
+/// Twice the signed area of a snapped triangle, in (1/256 pixel)²:
+/// positive when counter-clockwise.
+#[inline]
+pub fn snapped_area(p: &[(i64, i64); 3]) -> i64 {
+    (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1)
+}
+
+/// An attribute plane: value = base + dx·(x − rx) + dy·(y − ry) at the
+/// centre of pixel (x, y), relative to the setup's reference pixel.
 #[derive(Clone, Copy, Debug, Default)]
 struct Plane {
-    base: f64,
-    dx: f64,
-    dy: f64,
+    base: f32,
+    dx: f32,
+    dy: f32,
 }
 
 /// The edge from `a` to `b` of a counter-clockwise triangle, in fixed point.
+#[derive(Clone, Copy, Debug)]
 struct Edge {
-    dx: i64,
-    dy: i64,
-    ax: i64,
-    ay: i64,
+    dx: i32,
+    dy: i32,
+    ax: i32,
+    ay: i32,
     /// 0 when a centre exactly on the edge is inside (left and bottom
     /// edges), 1 when it is outside.
-    bias: i64,
+    bias: i32,
 }
 
 impl Edge {
@@ -52,24 +76,64 @@ impl Edge {
         // Interior on the left of a→b. Left edge: going down; bottom edge:
         // horizontal, going right.
         let included = dy < 0 || (dy == 0 && dx > 0);
+        // Positions are within the guard band (±2^19 pixels), so these fit.
         Edge {
-            dx,
-            dy,
-            ax: a.0,
-            ay: a.1,
+            dx: dx as i32,
+            dy: dy as i32,
+            ax: a.0 as i32,
+            ay: a.1 as i32,
             bias: if included { 0 } else { 1 },
         }
+    }
+
+    /// [`Self::clamp_row`] for a narrow column range: steps along the row
+    /// instead of dividing.
+    #[inline]
+    fn clamp_row_narrow(&self, py: i64, lo: &mut i64, hi: &mut i64) -> bool {
+        let (dx, dy, ax, ay) = (
+            i64::from(self.dx),
+            i64::from(self.dy),
+            i64::from(self.ax),
+            i64::from(self.ay),
+        );
+        let cy = py * ONE + HALF;
+        let k = -dy * ONE;
+        let bias = i64::from(self.bias);
+        if k > 0 {
+            // Inside from some column on: move `lo` up to it.
+            let mut e = dx * (cy - ay) - dy * (*lo * ONE + HALF - ax);
+            while e < bias && *lo <= *hi {
+                e += k;
+                *lo += 1;
+            }
+        } else if k < 0 {
+            // Inside up to some column: move `hi` down to it.
+            let mut e = dx * (cy - ay) - dy * (*hi * ONE + HALF - ax);
+            while e < bias && *lo <= *hi {
+                e -= k;
+                *hi -= 1;
+            }
+        } else if dx * (cy - ay) < bias {
+            return false;
+        }
+        lo <= hi
     }
 
     /// Narrows `[lo, hi]` (pixel columns) to the centres of row `py` inside
     /// this edge; returns false when none are.
     #[inline]
     fn clamp_row(&self, py: i64, lo: &mut i64, hi: &mut i64) -> bool {
+        let (dx, dy, ax, ay) = (
+            i64::from(self.dx),
+            i64::from(self.dy),
+            i64::from(self.ax),
+            i64::from(self.ay),
+        );
         // E(px) = dx·(cy − ay) − dy·(cx − ax), cx = px·ONE + HALF; need E ≥ bias.
         let cy = py * ONE + HALF;
-        let c = self.dx * (cy - self.ay) - self.dy * (HALF - self.ax);
-        let k = -self.dy * ONE; // E(px) = c + k·px
-        let need = self.bias - c; // k·px ≥ need
+        let c = dx * (cy - ay) - dy * (HALF - ax);
+        let k = -dy * ONE; // E(px) = c + k·px
+        let need = i64::from(self.bias) - c; // k·px ≥ need
         if k > 0 {
             *lo = (*lo).max(need.div_euclid(k) + i64::from(need.rem_euclid(k) != 0));
         } else if k < 0 {
@@ -82,97 +146,255 @@ impl Edge {
     }
 }
 
-/// Rasterizes one triangle into the spans `span_fn` shades.
-pub fn fill(
-    v: [&WinVertex; 3],
+/// A triangle ready to be shaded row by row.
+#[derive(Clone, Debug)]
+pub struct TriangleSetup {
+    edges: [Edge; 3],
+    /// Rows and columns whose centres can be inside, within the clip rect.
+    pub rows: (i32, i32),
+    cols: (i32, i32),
+    /// The reference pixel of the planes.
+    rx: i32,
+    ry: i32,
+    z: Plane,
+    q: Plane,
+    color: [Plane; 4],
+    secondary: [Plane; 3],
     shading: Shading,
-    secondary: bool,
+    has_secondary: bool,
     flat: u32,
-    clip: &Rect,
-    frag: &FragmentSetup,
     span_fn: SpanFn,
-    targets: &mut Targets<'_>,
-) {
-    let p: [(i64, i64); 3] = [0, 1, 2].map(|i| (snap(v[i].x), snap(v[i].y)));
-    let area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
-    if area == 0 {
-        return;
-    }
-    // Counter-clockwise order for the edge functions.
-    let order = if area > 0 { [0, 1, 2] } else { [0, 2, 1] };
-    let q = order.map(|i| p[i]);
-    let edges = [Edge::new(q[0], q[1]), Edge::new(q[1], q[2]), Edge::new(q[2], q[0])];
+    /// The fragment state, by index into the scene's list.
+    pub fragment: u32,
+}
 
-    // Rows and columns whose centres can be inside, within the clip rect.
-    let min_x = p.iter().map(|c| c.0).min().unwrap_or(0);
-    let max_x = p.iter().map(|c| c.0).max().unwrap_or(0);
-    let min_y = p.iter().map(|c| c.1).min().unwrap_or(0);
-    let max_y = p.iter().map(|c| c.1).max().unwrap_or(0);
-    let px_lo = ((min_x - HALF).div_euclid(ONE)).max(clip.x0 as i64);
-    let px_hi = ((max_x - HALF).div_euclid(ONE)).min(clip.x1 as i64 - 1);
-    let py_lo = ((min_y - HALF).div_euclid(ONE)).max(clip.y0 as i64);
-    let py_hi = ((max_y - HALF).div_euclid(ONE)).min(clip.y1 as i64 - 1);
-    if px_lo > px_hi || py_lo > py_hi {
-        return;
-    }
-
-    // Attribute planes from the snapped positions.
-    let (rx, ry) = (px_lo, py_lo);
-    let pos = p.map(|(x, y)| (x as f64 / ONE as f64, y as f64 / ONE as f64));
-    let det = (pos[1].0 - pos[0].0) * (pos[2].1 - pos[0].1) - (pos[2].0 - pos[0].0) * (pos[1].1 - pos[0].1);
-    let plane = |a: [f64; 3]| -> Plane {
-        let dx = ((a[1] - a[0]) * (pos[2].1 - pos[0].1) - (a[2] - a[0]) * (pos[1].1 - pos[0].1)) / det;
-        let dy = ((a[2] - a[0]) * (pos[1].0 - pos[0].0) - (a[1] - a[0]) * (pos[2].0 - pos[0].0)) / det;
-        // Value at the reference pixel's centre.
-        let base = a[0] + dx * (rx as f64 + 0.5 - pos[0].0) + dy * (ry as f64 + 0.5 - pos[0].1);
-        Plane { base, dx, dy }
-    };
-    let z = plane(v.map(|w| f64::from(w.z)));
-    let perspective = shading == Shading::Perspective;
-    let weight = |w: &WinVertex| if perspective { f64::from(w.inv_w) } else { 1.0 };
-    let q_plane = plane(v.map(|w| weight(w)));
-    let mut color = [Plane::default(); 4];
-    let mut spec = [Plane::default(); 3];
-    if shading != Shading::Flat {
-        for k in 0..4 {
-            color[k] = plane(v.map(|w| f64::from(w.color[k]) * 255.0 * weight(w)));
+impl TriangleSetup {
+    /// Sets a triangle up, or `None` when it covers no pixel centre. `p` are
+    /// the vertices' snapped positions ([`snap_position`]).
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        v: [&WinVertex; 3],
+        p: [(i64, i64); 3],
+        shading: Shading,
+        has_secondary: bool,
+        flat: u32,
+        clip: &Rect,
+        span_fn: SpanFn,
+        fragment: u32,
+    ) -> Option<TriangleSetup> {
+        let area = snapped_area(&p);
+        if area == 0 {
+            return None;
         }
-        if secondary {
-            for k in 0..3 {
-                spec[k] = plane(v.map(|w| f64::from(w.secondary[k]) * 255.0 * weight(w)));
-            }
+        let min_x = p[0].0.min(p[1].0).min(p[2].0);
+        let max_x = p[0].0.max(p[1].0).max(p[2].0);
+        let min_y = p[0].1.min(p[1].1).min(p[2].1);
+        let max_y = p[0].1.max(p[1].1).max(p[2].1);
+        // Pixels whose centres are inside the bounding box (an empty range
+        // for a triangle between two centres), within the clip rect.
+        // (Shifts are floor divisions by ONE.)
+        let px_lo = ((min_x - HALF + ONE - 1) >> SUBPIXEL_BITS).max(clip.x0 as i64);
+        let px_hi = ((max_x - HALF) >> SUBPIXEL_BITS).min(clip.x1 as i64 - 1);
+        let py_lo = ((min_y - HALF + ONE - 1) >> SUBPIXEL_BITS).max(clip.y0 as i64);
+        let py_hi = ((max_y - HALF) >> SUBPIXEL_BITS).min(clip.y1 as i64 - 1);
+        if px_lo > px_hi || py_lo > py_hi {
+            return None;
         }
-    }
-
-    let lerp_at = |pl: &Plane, x0: i64, y: i64| Lerp {
-        start: (pl.base + pl.dx * (x0 - rx) as f64 + pl.dy * (y - ry) as f64) as f32,
-        step: pl.dx as f32,
-    };
-    for py in py_lo..=py_hi {
-        let (mut lo, mut hi) = (px_lo, px_hi);
-        if !edges.iter().all(|e| e.clamp_row(py, &mut lo, &mut hi)) {
-            continue;
-        }
-        let mut s = Span {
-            y: py as usize,
-            x0: lo as usize,
-            x1: hi as usize + 1,
-            z: lerp_at(&z, lo, py),
-            flat,
-            ..Span::default()
+        // Counter-clockwise order for the edge functions.
+        let q = if area > 0 {
+            [p[0], p[1], p[2]]
+        } else {
+            [p[0], p[2], p[1]]
         };
-        s.z.start += 0.5;
-        if shading != Shading::Flat {
-            s.q = lerp_at(&q_plane, lo, py);
-            for k in 0..4 {
-                s.color[k] = lerp_at(&color[k], lo, py);
+        let edges = [Edge::new(q[0], q[1]), Edge::new(q[1], q[2]), Edge::new(q[2], q[0])];
+
+        // Attribute planes from the snapped positions, relative to the
+        // reference pixel (so values stay small and exact in f32).
+        let (rx, ry) = (px_lo, py_lo);
+        let inv_one = 1.0 / ONE as f32;
+        let rel = |c: (i64, i64)| ((c.0 - rx * ONE) as f32 * inv_one, (c.1 - ry * ONE) as f32 * inv_one);
+        let (p0, p1, p2) = (rel(p[0]), rel(p[1]), rel(p[2]));
+        let (e1x, e1y) = (p1.0 - p0.0, p1.1 - p0.1);
+        let (e2x, e2y) = (p2.0 - p0.0, p2.1 - p0.1);
+        // The snapped area is exact; its reciprocal scales every plane.
+        let inv_det = (ONE * ONE) as f32 / area as f32;
+        let (cx, cy) = (0.5 - p0.0, 0.5 - p0.1);
+        let plane = |a0: f32, a1: f32, a2: f32| -> Plane {
+            let (d1, d2) = (a1 - a0, a2 - a0);
+            let dx = (d1 * e2y - d2 * e1y) * inv_det;
+            let dy = (d2 * e1x - d1 * e2x) * inv_det;
+            // The value at the reference pixel's centre.
+            Plane {
+                base: a0 + dx * cx + dy * cy,
+                dx,
+                dy,
             }
-            if secondary {
+        };
+        let (w0, w1, w2) = (v[0], v[1], v[2]);
+        let mut setup = TriangleSetup {
+            edges,
+            rows: (py_lo as i32, py_hi as i32),
+            cols: (px_lo as i32, px_hi as i32),
+            rx: rx as i32,
+            ry: ry as i32,
+            z: plane(w0.z, w1.z, w2.z),
+            q: Plane::default(),
+            color: [Plane::default(); 4],
+            secondary: [Plane::default(); 3],
+            shading,
+            has_secondary,
+            flat,
+            span_fn,
+            fragment,
+        };
+        if shading != Shading::Flat {
+            let (q0, q1, q2) = if shading == Shading::Perspective {
+                (w0.inv_w, w1.inv_w, w2.inv_w)
+            } else {
+                (1.0, 1.0, 1.0)
+            };
+            setup.q = plane(q0, q1, q2);
+            let (s0, s1, s2) = (255.0 * q0, 255.0 * q1, 255.0 * q2);
+            for k in 0..4 {
+                setup.color[k] = plane(w0.color[k] * s0, w1.color[k] * s1, w2.color[k] * s2);
+            }
+            if has_secondary {
                 for k in 0..3 {
-                    s.secondary[k] = lerp_at(&spec[k], lo, py);
+                    setup.secondary[k] = plane(w0.secondary[k] * s0, w1.secondary[k] * s1, w2.secondary[k] * s2);
                 }
             }
         }
-        span_fn(targets, frag, &s);
+        Some(setup)
+    }
+
+    /// Shades rows `y0..y1` (clipped to the triangle's own rows).
+    pub fn shade_rows(&self, y0: i32, y1: i32, targets: &mut Targets<'_>, fragment: &FragmentSetup) {
+        let lerp = |pl: &Plane, x: i32, y: i32| Lerp {
+            start: pl.base + pl.dx * (x - self.rx) as f32 + pl.dy * (y - self.ry) as f32,
+            step: pl.dx,
+        };
+        // Narrow triangles step along their few columns; wide ones divide.
+        let narrow = self.cols.1 - self.cols.0 < 8;
+        for py in y0.max(self.rows.0)..y1.min(self.rows.1 + 1) {
+            let (mut lo, mut hi) = (i64::from(self.cols.0), i64::from(self.cols.1));
+            let inside = if narrow {
+                self.edges
+                    .iter()
+                    .all(|e| e.clamp_row_narrow(i64::from(py), &mut lo, &mut hi))
+            } else {
+                self.edges.iter().all(|e| e.clamp_row(i64::from(py), &mut lo, &mut hi))
+            };
+            if !inside {
+                continue;
+            }
+            let (lo, hi) = (lo as i32, hi as i32);
+            let mut s = Span {
+                y: py as usize,
+                x0: lo as usize,
+                x1: hi as usize + 1,
+                flat: self.flat,
+                ..Span::default()
+            };
+            s.z = lerp(&self.z, lo, py);
+            if self.shading != Shading::Flat {
+                s.q = lerp(&self.q, lo, py);
+                for k in 0..4 {
+                    s.color[k] = lerp(&self.color[k], lo, py);
+                }
+                if self.has_secondary {
+                    for k in 0..3 {
+                        s.secondary[k] = lerp(&self.secondary[k], lo, py);
+                    }
+                }
+            }
+            (self.span_fn)(targets, fragment, &s);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A small deterministic generator (no test dependency needed).
+    fn next(seed: &mut u64) -> i64 {
+        *seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        ((*seed >> 33) % 4096) as i64 - 2048
+    }
+
+    #[test]
+    fn stepping_and_dividing_find_the_same_columns() {
+        let mut seed = 7;
+        for _ in 0..20_000 {
+            let a = (next(&mut seed), next(&mut seed));
+            let b = (next(&mut seed), next(&mut seed));
+            let e = Edge::new(a, b);
+            let py = next(&mut seed) / 256;
+            let lo0 = next(&mut seed) / 256;
+            let hi0 = lo0 + (next(&mut seed).rem_euclid(8));
+            let (mut l1, mut h1, mut l2, mut h2) = (lo0, hi0, lo0, hi0);
+            let r1 = e.clamp_row(py, &mut l1, &mut h1);
+            let r2 = e.clamp_row_narrow(py, &mut l2, &mut h2);
+            assert_eq!(r1, r2, "{a:?} {b:?} row {py} cols {lo0}..={hi0}");
+            if r1 {
+                assert_eq!((l1, h1), (l2, h2), "{a:?} {b:?} row {py} cols {lo0}..={hi0}");
+            }
+        }
+    }
+
+    #[test]
+    fn shared_edge_pixels_go_to_one_triangle() {
+        // Two triangles sharing the diagonal of a square, edges through
+        // pixel centres: every centre inside the square is covered once.
+        let w = |x: f32, y: f32| WinVertex {
+            x,
+            y,
+            ..WinVertex::default()
+        };
+        let (a, b, c, d) = (w(1.5, 1.5), w(5.5, 1.5), w(5.5, 5.5), w(1.5, 5.5));
+        let mut hits = [[0u8; 8]; 8];
+        for tri in [[&a, &b, &c], [&a, &c, &d]] {
+            let p = tri.map(snap_position);
+            let clip = Rect {
+                x0: 0,
+                y0: 0,
+                x1: 8,
+                y1: 8,
+            };
+            let setup = TriangleSetup::new(
+                tri,
+                p,
+                Shading::Flat,
+                false,
+                0,
+                &clip,
+                crate::pipeline::fragment::select_span_fn(
+                    &FragmentSetup {
+                        depth: None,
+                        color_mask: !0,
+                        targets: crate::pipeline::fragment::DrawTargets::Front,
+                    },
+                    Shading::Flat,
+                    false,
+                ),
+                0,
+            )
+            .expect("covers pixels");
+            for py in setup.rows.0..=setup.rows.1 {
+                let (mut lo, mut hi) = (i64::from(setup.cols.0), i64::from(setup.cols.1));
+                if setup.edges.iter().all(|e| e.clamp_row(i64::from(py), &mut lo, &mut hi)) {
+                    for px in lo..=hi {
+                        hits[py as usize][px as usize] += 1;
+                    }
+                }
+            }
+        }
+        // Columns and rows 1..=4: left and bottom edges are in, right and top out.
+        for (y, row) in hits.iter().enumerate() {
+            for (x, &h) in row.iter().enumerate() {
+                let inside = (1..=4).contains(&x) && (1..=4).contains(&y);
+                assert_eq!(h, u8::from(inside), "pixel {x},{y}");
+            }
+        }
     }
 }
