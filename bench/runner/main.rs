@@ -408,6 +408,28 @@ fn load_average() -> String {
         .unwrap_or_else(|| "?".to_string())
 }
 
+/// The softgl source tree's commit (with `+changes` when it has uncommitted
+/// ones), when it is a git checkout.
+fn softgl_version() -> String {
+    let git = |args: &[&str]| {
+        Command::new("git")
+            .arg("-C")
+            .arg(CRATE_ROOT)
+            .args(args)
+            .output()
+            .ok()
+            .filter(|o| o.status.success())
+            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+    };
+    match git(&["rev-parse", "--short", "HEAD"]) {
+        Some(commit) => {
+            let dirty = git(&["status", "--porcelain", "--untracked-files=no"]).is_some_and(|s| !s.is_empty());
+            format!("commit {commit}{}", if dirty { "+changes" } else { "" })
+        }
+        None => format!("version {}", env!("CARGO_PKG_VERSION")),
+    }
+}
+
 fn mesa_version() -> String {
     Command::new("dpkg-query")
         .args(["-W", "-f", "${Version}", "libosmesa6"])
@@ -458,6 +480,8 @@ fn main() {
 
     let progress = std::io::stderr().is_terminal();
     let load_before = load_average();
+    // before the runs: --write may change the tree afterwards
+    let version = softgl_version();
     let mut results: BTreeMap<(usize, Impl), Samples> = BTreeMap::new();
     for rep in 0..o.repeat {
         for (si, scene) in o.scenes.iter().enumerate() {
@@ -552,7 +576,7 @@ fn main() {
         );
         let _ = writeln!(
             section,
-            "Machine: {}; Mesa {} (Debian libosmesa6); load average {load_before} before, {load_after} after{}.\n",
+            "Machine: {}; softgl {version}; Mesa {} (Debian libosmesa6); load average {load_before} before, {load_after} after{}.\n",
             machine(),
             mesa_version(),
             if cfg!(debug_assertions) {
