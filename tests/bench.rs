@@ -40,7 +40,11 @@ fn the_runner_builds_runs_and_writes_its_tables() {
 
     // one row per scene in the time table, a number in every cell
     let rows: Vec<&str> = stdout.lines().filter(|l| l.starts_with("| lecture_sphere |")).collect();
-    assert_eq!(rows.len(), 5, "wall, CPU, ratio, first frame and memory rows:\n{stdout}");
+    assert_eq!(
+        rows.len(),
+        5,
+        "wall, CPU, ratio, first frame and memory rows:\n{stdout}"
+    );
     for row in [rows[0], rows[1], rows[3], rows[4]] {
         let cells: Vec<&str> = row.split('|').map(str::trim).filter(|c| !c.is_empty()).collect();
         assert_eq!(cells.len(), 5, "{row}");
