@@ -18,7 +18,12 @@
  * softgl-demo: --size 640x480
  * softgl-demo filled: --size 640x480 --events "key:s"
  * softgl-demo lines: --size 640x480 --events "key:s key:s"
- * softgl-demo flat: --size 640x480 --events "key:n special:LEFT special:LEFT"
+ * softgl-demo flat: --size 640x480 --events "key:s key:n special:LEFT special:LEFT"
+ *
+ * (The flat render is all filled: SGI's GLU computes no per-face normal for
+ * the line, silhouette and point styles under GLU_FLAT and draws with
+ * whatever its uninitialised variables hold, so those pictures differ from
+ * run to run on Mesa.)
  */
 
 #include <stdlib.h>
