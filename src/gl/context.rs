@@ -17,6 +17,7 @@
 //! makes the same choice so its pictures agree with llvmpipe's.
 
 use std::collections::BTreeSet;
+use std::ffi::{CStr, CString};
 use std::sync::Arc;
 
 use glam::{Vec3, Vec4};
@@ -36,9 +37,15 @@ use crate::pipeline::Vertex;
 use crate::pipeline::assemble::{Assembler, Mode, Primitive, QuadSplit, split_quad};
 use crate::pipeline::clip::ClipVolume;
 use crate::pipeline::fragment::{DepthTest, DrawTargets, FragmentSetup};
+use crate::pipeline::light::LightSetup;
+use crate::pipeline::options::{Quality, RenderOptions, Shading};
+use crate::pipeline::per_pixel::{PerPixelSetup, PhongShader};
 use crate::pipeline::raster::scene::Scene;
 use crate::pipeline::raster::{CullMode, PolygonMode, RasterSetup, Rect, ViewportMap};
 use crate::pipeline::transform::{CurrentAttribs, VertexSetup};
+
+/// `GL_RENDERER` with the default options.
+const RENDERER: &str = "softgl software rasterizer";
 
 /// Half-size of the clipping guard band, in pixels.
 const GUARD_BAND_PIXELS: f32 = (1 << 19) as f32;
@@ -99,7 +106,7 @@ fn dispatch(
     batch: &mut Option<QuadBatch>,
 ) {
     match p {
-        Primitive::Quad(q) => {
+        Primitive::Quad(q) if derived.raster.batch_quads => {
             let b = batch.get_or_insert_with(|| QuadBatch {
                 quads: Vec::new(),
                 clipped: false,
@@ -151,10 +158,24 @@ pub struct Context {
     lists: DisplayLists,
     /// Client state: the vertex arrays.
     pub arrays: ClientArrays,
+    /// The rendering options of this run (from the environment).
+    options: RenderOptions,
+    /// `GL_RENDERER`: names the options that are not the default.
+    renderer: CString,
 }
 
 impl Context {
     pub fn new(config: BufferConfig) -> Context {
+        Context::with_options(config, RenderOptions::from_env())
+    }
+
+    pub fn with_options(config: BufferConfig, options: RenderOptions) -> Context {
+        let described = options.describe();
+        let renderer = if described.is_empty() {
+            RENDERER.to_owned()
+        } else {
+            format!("{RENDERER} ({described})")
+        };
         let mut other_enables = BTreeSet::new();
         other_enables.insert(GL_DITHER);
         Context {
@@ -189,7 +210,17 @@ impl Context {
             reported: BTreeSet::new(),
             lists: DisplayLists::default(),
             arrays: ClientArrays::default(),
+            options,
+            renderer: CString::new(renderer).unwrap_or_default(),
         }
+    }
+
+    pub fn options(&self) -> &RenderOptions {
+        &self.options
+    }
+
+    pub fn renderer(&self) -> &CStr {
+        &self.renderer
     }
 
     pub fn state(&self) -> &State {
@@ -498,6 +529,24 @@ impl Context {
             targets,
         };
         let lit = s.lighting.enabled;
+        let o = &self.options;
+        let phong = (lit && o.shading == Shading::Phong).then(|| {
+            let cm = &s.lighting.color_material;
+            let faces = cm.faces.indices();
+            Arc::new(PhongShader {
+                light: LightSetup::new(&s.lighting, o),
+                material: s.lighting.material,
+                color_material: cm
+                    .enabled
+                    .then(|| (cm.tracked(), [faces.contains(&0), faces.contains(&1)])),
+                double: o.quality == Quality::Exact,
+            })
+        });
+        let per_pixel = (o.quality == Quality::Exact || phong.is_some()).then(|| PerPixelSetup {
+            subpixel_bits: if o.quality == Quality::Exact { 32 } else { 8 },
+            flat_too: o.quality == Quality::Exact,
+            phong,
+        });
         let raster = RasterSetup {
             viewport,
             viewport_rect,
@@ -521,6 +570,9 @@ impl Context {
             point_size: rasterized_point_size(p.point_size),
             line_width: rasterized_line_width(p.line_width),
             fragment,
+            perspective_color: o.quality != Quality::Fast,
+            batch_quads: o.quality != Quality::Fast,
+            per_pixel,
         };
         let vertex = VertexSetup::new(
             s.matrices.modelview.top(),
@@ -528,6 +580,7 @@ impl Context {
             &s.lighting,
             raster.viewport,
             raster.guard,
+            o,
         );
         Derived { vertex, raster }
     }

@@ -359,7 +359,7 @@ impl Lighting {
     }
 }
 
-fn set_props(m: &mut Material, bits: u8, c: Vec4) {
+pub fn set_props(m: &mut Material, bits: u8, c: Vec4) {
     if bits & prop::AMBIENT != 0 {
         m.ambient = c;
     }

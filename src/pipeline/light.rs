@@ -17,9 +17,17 @@
 //! [`LightSetup`] is derived once per state change from `gl::lighting`: only
 //! the enabled lights, their eye-space vectors normalised, attenuation and
 //! spot maths present only where they change the result.
+//!
+//! The equation is written once, generic over the precision ([`Real`]):
+//! single precision normally, double precision in the `exact` quality mode.
+//! With the `phong` specular option the highlight is Phong's original
+//! (v̂⊙r̂)^s_rm, r̂ = 2(n·VP̂_i)n − VP̂_i, in place of (n⊙ĥ_i)^s_rm.
 
-use glam::{Vec3, Vec4, Vec4Swizzles};
+use std::ops::{Add, Mul, Neg, Sub};
 
+use glam::{DVec3, Vec3, Vec4, Vec4Swizzles};
+
+use super::options::{Quality, RenderOptions, Specular};
 use crate::gl::lighting::{Lighting, Material};
 
 /// Where a light is, in the form the equation needs.
@@ -60,6 +68,10 @@ pub struct LightSetup {
     pub local_viewer: bool,
     pub two_side: bool,
     pub separate_specular: bool,
+    pub specular_model: Specular,
+    /// Powers by a fast approximation (the `fast` mode; relative error
+    /// below 2·10⁻³ for exponents up to 128).
+    pub fast_pow: bool,
     /// Whether the equation needs the eye-space vertex position.
     pub needs_eye_position: bool,
 }
@@ -72,13 +84,145 @@ pub struct Lit {
     pub secondary: Vec4,
 }
 
+/// [`Lit`] in double precision (the `exact` mode).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LitF64 {
+    pub primary: DVec3,
+    pub alpha: f64,
+    pub secondary: DVec3,
+}
+
+/// A floating-point type the lighting equation can be evaluated in.
+pub trait Real: Copy + PartialOrd + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> {
+    type V3: Copy
+        + PartialEq
+        + Add<Output = Self::V3>
+        + Sub<Output = Self::V3>
+        + Mul<Output = Self::V3>
+        + Mul<Self, Output = Self::V3>
+        + Neg<Output = Self::V3>;
+    const ZERO: Self;
+    const ONE: Self;
+    fn of(v: f32) -> Self;
+    fn vec(v: Vec3) -> Self::V3;
+    fn dot(a: Self::V3, b: Self::V3) -> Self;
+    fn sqrt(self) -> Self;
+    fn powf(self, e: Self) -> Self;
+    fn recip(self) -> Self;
+    /// `powf`, approximated where the type has a fast form.
+    fn fast_powf(self, e: Self) -> Self {
+        self.powf(e)
+    }
+}
+
+impl Real for f32 {
+    type V3 = Vec3;
+    const ZERO: f32 = 0.0;
+    const ONE: f32 = 1.0;
+    #[inline(always)]
+    fn of(v: f32) -> f32 {
+        v
+    }
+    #[inline(always)]
+    fn vec(v: Vec3) -> Vec3 {
+        v
+    }
+    #[inline(always)]
+    fn dot(a: Vec3, b: Vec3) -> f32 {
+        a.dot(b)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> f32 {
+        f32::sqrt(self)
+    }
+    #[inline(always)]
+    fn powf(self, e: f32) -> f32 {
+        f32::powf(self, e)
+    }
+    #[inline(always)]
+    fn recip(self) -> f32 {
+        1.0 / self
+    }
+    #[inline(always)]
+    fn fast_powf(self, e: f32) -> f32 {
+        fast_pow(self, e)
+    }
+}
+
+/// x^e for x ≥ 0 as 2^(e·log2 x), each by a short series: log2 from the
+/// exponent bits and 2·atanh((m−1)/(m+1)) of the mantissa m, 2^f by its
+/// Taylor polynomial.
+#[inline]
+pub fn fast_pow(x: f32, e: f32) -> f32 {
+    if e == 0.0 {
+        return 1.0;
+    }
+    if x <= 0.0 {
+        return 0.0;
+    }
+    let bits = x.to_bits();
+    let exponent = ((bits >> 23) & 0xff) as i32 - 127;
+    let m = f32::from_bits((bits & 0x007f_ffff) | 0x3f80_0000);
+    let s = (m - 1.0) / (m + 1.0);
+    let s2 = s * s;
+    let log2_m = s * (2.885_39 + s2 * (0.961_797 + s2 * (0.577_078 + s2 * 0.412_199)));
+    let y = e * (exponent as f32 + log2_m);
+    if y < -126.0 {
+        return 0.0;
+    }
+    let i = y.floor();
+    let f = (y - i) * std::f32::consts::LN_2;
+    let p = 1.0 + f * (1.0 + f * (0.5 + f * (1.0 / 6.0 + f * (1.0 / 24.0 + f * (1.0 / 120.0 + f * (1.0 / 720.0))))));
+    p * f32::from_bits(((i as i32 + 127) as u32) << 23)
+}
+
+impl Real for f64 {
+    type V3 = DVec3;
+    const ZERO: f64 = 0.0;
+    const ONE: f64 = 1.0;
+    #[inline(always)]
+    fn of(v: f32) -> f64 {
+        f64::from(v)
+    }
+    #[inline(always)]
+    fn vec(v: Vec3) -> DVec3 {
+        v.as_dvec3()
+    }
+    #[inline(always)]
+    fn dot(a: DVec3, b: DVec3) -> f64 {
+        a.dot(b)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> f64 {
+        f64::sqrt(self)
+    }
+    #[inline(always)]
+    fn powf(self, e: f64) -> f64 {
+        f64::powf(self, e)
+    }
+    #[inline(always)]
+    fn recip(self) -> f64 {
+        1.0 / self
+    }
+}
+
+#[inline(always)]
+fn normalized<R: Real>(v: R::V3) -> R::V3 {
+    let len2 = R::dot(v, v);
+    if len2 > R::ZERO { v * len2.sqrt().recip() } else { v }
+}
+
+#[inline(always)]
+fn max0<R: Real>(v: R) -> R {
+    if v > R::ZERO { v } else { R::ZERO }
+}
+
 fn normalize_or_zero(v: Vec3) -> Vec3 {
-    let len2 = v.length_squared();
-    if len2 > 0.0 { v / len2.sqrt() } else { v }
+    normalized::<f32>(v)
 }
 
 impl LightSetup {
-    pub fn new(state: &Lighting) -> LightSetup {
+    pub fn new(state: &Lighting, options: &RenderOptions) -> LightSetup {
         let lights: Vec<EyeLight> = state
             .lights
             .iter()
@@ -122,6 +266,8 @@ impl LightSetup {
             local_viewer,
             two_side: state.model.two_side,
             separate_specular: state.model.separate_specular,
+            specular_model: options.specular,
+            fast_pow: options.quality == Quality::Fast,
             needs_eye_position,
         }
     }
@@ -129,13 +275,43 @@ impl LightSetup {
     /// Lights one face: `eye` is the eye-space position (only read when
     /// [`Self::needs_eye_position`]), `n` the eye-space normal as the
     /// equation should see it (already negated for a back face).
+    #[inline]
     pub fn shade(&self, m: &Material, eye: Vec3, n: Vec3) -> Lit {
-        let mut color = m.emission.xyz() + m.ambient.xyz() * self.scene_ambient.xyz();
-        let mut specular_sum = Vec3::ZERO;
+        let (color, specular) = self.equation::<f32>(m, eye, n);
+        let alpha = m.diffuse.w.clamp(0.0, 1.0);
+        Lit {
+            primary: color.clamp(Vec3::ZERO, Vec3::ONE).extend(alpha),
+            secondary: specular.clamp(Vec3::ZERO, Vec3::ONE).extend(0.0),
+        }
+    }
+
+    /// [`Self::shade`] in double precision.
+    pub fn shade_f64(&self, m: &Material, eye: DVec3, n: DVec3) -> LitF64 {
+        let (color, specular) = self.equation::<f64>(m, eye, n);
+        LitF64 {
+            primary: color.clamp(DVec3::ZERO, DVec3::ONE),
+            alpha: f64::from(m.diffuse.w).clamp(0.0, 1.0),
+            secondary: specular.clamp(DVec3::ZERO, DVec3::ONE),
+        }
+    }
+
+    #[inline(always)]
+    fn pow<R: Real>(&self, x: R, e: R) -> R {
+        if self.fast_pow { x.fast_powf(e) } else { x.powf(e) }
+    }
+
+    /// The lighting equation: the primary colour and, with separate
+    /// specular, the specular sum (both unclamped).
+    #[inline(always)]
+    fn equation<R: Real>(&self, m: &Material, eye: R::V3, n: R::V3) -> (R::V3, R::V3) {
+        let v = |c: Vec4| R::vec(c.xyz());
+        let zero = R::vec(Vec3::ZERO);
+        let mut color = v(m.emission) + v(m.ambient) * v(self.scene_ambient);
+        let mut specular_sum = zero;
         let to_eye = if self.local_viewer {
-            normalize_or_zero(-eye)
+            normalized::<R>(-eye)
         } else {
-            Vec3::Z
+            R::vec(Vec3::Z)
         };
 
         for light in &self.lights {
@@ -143,60 +319,66 @@ impl LightSetup {
                 Placement::Directional {
                     to_light,
                     half_infinite,
-                } => (to_light, 1.0, Some(half_infinite)),
+                } => (R::vec(to_light), R::ONE, Some(half_infinite)),
                 Placement::Positional { position, attenuation } => {
-                    let v = position - eye;
-                    let d = v.length();
-                    let to_light = if d > 0.0 { v / d } else { v };
+                    let d_vec = R::vec(position) - eye;
+                    let d = R::dot(d_vec, d_vec).sqrt();
+                    let to_light = if d > R::ZERO { d_vec * d.recip() } else { d_vec };
                     let att = match attenuation {
-                        None => 1.0,
-                        Some([k0, k1, k2]) => 1.0 / (k0 + k1 * d + k2 * d * d),
+                        None => R::ONE,
+                        Some([k0, k1, k2]) => (R::of(k0) + R::of(k1) * d + R::of(k2) * d * d).recip(),
                     };
                     (to_light, att, None)
                 }
             };
             if let Some(spot) = &light.spot {
-                let cos = (-to_light).dot(spot.direction);
+                let cos = R::dot(-to_light, R::vec(spot.direction));
                 // Mesa keeps only directions strictly inside the cone.
-                factor *= if cos > spot.cos_cutoff {
-                    cos.max(0.0).powf(spot.exponent)
-                } else {
-                    0.0
-                };
+                factor = factor
+                    * if cos > R::of(spot.cos_cutoff) {
+                        self.pow(max0(cos), R::of(spot.exponent))
+                    } else {
+                        R::ZERO
+                    };
             }
-            if factor == 0.0 {
+            if factor == R::ZERO {
                 continue;
             }
 
-            let mut term = m.ambient.xyz() * light.ambient.xyz();
-            let n_dot_l = n.dot(to_light);
-            if n_dot_l > 0.0 {
-                term += n_dot_l * (m.diffuse.xyz() * light.diffuse.xyz());
+            let mut term = v(m.ambient) * v(light.ambient);
+            let n_dot_l = R::dot(n, to_light);
+            if n_dot_l > R::ZERO {
+                term = term + (v(m.diffuse) * v(light.diffuse)) * n_dot_l;
                 let spec_color = m.specular.xyz() * light.specular.xyz();
                 if spec_color != Vec3::ZERO {
-                    let h = match (self.local_viewer, half_infinite) {
-                        (false, Some(h)) => h,
-                        _ => normalize_or_zero(to_light + to_eye),
+                    // The cosine the shininess exponent applies to.
+                    let cos = match self.specular_model {
+                        Specular::Blinn => {
+                            let h = match (self.local_viewer, half_infinite) {
+                                (false, Some(h)) => R::vec(h),
+                                _ => normalized::<R>(to_light + to_eye),
+                            };
+                            R::dot(n, h)
+                        }
+                        Specular::Phong => {
+                            let r = n * (n_dot_l + n_dot_l) - to_light;
+                            R::dot(r, to_eye)
+                        }
                     };
-                    let n_dot_h = n.dot(h);
-                    if n_dot_h > 0.0 || m.shininess == 0.0 {
-                        let s = n_dot_h.max(0.0).powf(m.shininess) * factor * spec_color;
+                    let shininess = R::of(m.shininess);
+                    if cos > R::ZERO || shininess == R::ZERO {
+                        let s = R::vec(spec_color) * (self.pow(max0(cos), shininess) * factor);
                         if self.separate_specular {
-                            specular_sum += s;
+                            specular_sum = specular_sum + s;
                         } else {
-                            color += s;
+                            color = color + s;
                         }
                     }
                 }
             }
-            color += factor * term;
+            color = color + term * factor;
         }
-
-        let alpha = m.diffuse.w.clamp(0.0, 1.0);
-        Lit {
-            primary: color.clamp(Vec3::ZERO, Vec3::ONE).extend(alpha),
-            secondary: specular_sum.clamp(Vec3::ZERO, Vec3::ONE).extend(0.0),
-        }
+        (color, specular_sum)
     }
 }
 
@@ -217,7 +399,7 @@ mod tests {
     fn lambert_term_is_cosine() {
         let mut state = one_light();
         state.material[0].ambient = Vec4::ZERO.with_w(1.0);
-        let setup = LightSetup::new(&state);
+        let setup = LightSetup::new(&state, &RenderOptions::default());
         let n = Vec3::new(0.0, (60f32).to_radians().sin(), (60f32).to_radians().cos());
         let lit = setup.shade(&state.material[0], Vec3::ZERO, n);
         assert!((lit.primary.x - 0.8 * 0.5).abs() < 1e-5, "{lit:?}");
@@ -234,7 +416,7 @@ mod tests {
         };
         state.material[0].ambient = Vec4::ZERO;
         state.material[0].diffuse = Vec4::ZERO;
-        let setup = LightSetup::new(&state);
+        let setup = LightSetup::new(&state, &RenderOptions::default());
         // Shininess 0: factor 1 wherever n·l > 0 ...
         assert_eq!(
             setup
@@ -255,7 +437,7 @@ mod tests {
         state.lights[0].attenuation = [0.0, 0.0, 1.0];
         state.material[0].diffuse = Vec4::ZERO.with_w(1.0);
         state.material[0].ambient = Vec4::new(1.0, 1.0, 1.0, 1.0);
-        let setup = LightSetup::new(&state);
+        let setup = LightSetup::new(&state, &RenderOptions::default());
         let lit = setup.shade(&state.material[0], Vec3::ZERO, Vec3::Z);
         assert!((lit.primary.x - 0.25).abs() < 1e-6, "{lit:?}");
     }
@@ -267,7 +449,7 @@ mod tests {
         state.lights[0].spot_cutoff = 45.0;
         state.lights[0].spot_direction = Vec3::new(0.0, 0.0, -1.0);
         state.material[0].ambient = Vec4::ZERO;
-        let setup = LightSetup::new(&state);
+        let setup = LightSetup::new(&state, &RenderOptions::default());
         let m = state.material[0];
         assert!(setup.shade(&m, Vec3::ZERO, Vec3::Z).primary.x > 0.7);
         // 60 degrees off the spot axis: outside the 45 degree cone.
@@ -276,12 +458,74 @@ mod tests {
     }
 
     #[test]
+    fn fast_pow_is_close() {
+        let mut worst = 0.0f32;
+        for i in 1..=1000 {
+            let x = i as f32 / 1000.0;
+            for e in [0.5f32, 1.0, 2.0, 7.5, 30.0, 64.0, 128.0] {
+                let (want, got) = (x.powf(e), fast_pow(x, e));
+                if want > 1e-6 {
+                    worst = worst.max((got - want).abs() / want);
+                }
+            }
+        }
+        assert!(worst < 2e-3, "worst relative error {worst}");
+        assert_eq!(fast_pow(0.0, 3.0), 0.0);
+        assert_eq!(fast_pow(0.3, 0.0), 1.0);
+    }
+
+    #[test]
+    fn phong_specular_reflects_the_light() {
+        // Light 30 degrees off the normal, viewer along it (infinite): the
+        // halfway vector is 15 degrees off, the reflection 30 degrees.
+        let mut state = one_light();
+        let a = 30f32.to_radians();
+        state.lights[0].position = Vec4::new(a.sin(), 0.0, a.cos(), 0.0);
+        state.material[0] = Material {
+            specular: Vec4::ONE,
+            shininess: 1.0,
+            ambient: Vec4::ZERO,
+            diffuse: Vec4::ZERO.with_w(1.0),
+            ..Material::default()
+        };
+        let m = state.material[0];
+        let blinn = LightSetup::new(&state, &RenderOptions::default()).shade(&m, Vec3::ZERO, Vec3::Z);
+        let phong = RenderOptions {
+            specular: Specular::Phong,
+            ..RenderOptions::default()
+        };
+        let phong = LightSetup::new(&state, &phong).shade(&m, Vec3::ZERO, Vec3::Z);
+        assert!((blinn.primary.x - 15f32.to_radians().cos()).abs() < 1e-5, "{blinn:?}");
+        assert!((phong.primary.x - 30f32.to_radians().cos()).abs() < 1e-5, "{phong:?}");
+    }
+
+    #[test]
+    fn double_precision_agrees_with_single() {
+        let mut state = one_light();
+        state.lights[0].position = Vec4::new(1.0, 2.0, 3.0, 1.0);
+        state.lights[0].attenuation = [1.0, 0.1, 0.01];
+        state.material[0].specular = Vec4::ONE;
+        state.material[0].shininess = 20.0;
+        state.model.local_viewer = true;
+        let setup = LightSetup::new(&state, &RenderOptions::default());
+        let (eye, n) = (Vec3::new(0.2, -0.1, -2.0), Vec3::new(0.3, 0.4, 0.866).normalize());
+        let single = setup.shade(&state.material[0], eye, n);
+        let double = setup.shade_f64(&state.material[0], eye.as_dvec3(), n.as_dvec3());
+        assert!(
+            (single.primary.truncate().as_dvec3() - double.primary)
+                .abs()
+                .max_element()
+                < 1e-5
+        );
+    }
+
+    #[test]
     fn separate_specular_goes_to_secondary() {
         let mut state = one_light();
         state.model.separate_specular = true;
         state.material[0].specular = Vec4::ONE;
         state.material[0].shininess = 1.0;
-        let setup = LightSetup::new(&state);
+        let setup = LightSetup::new(&state, &RenderOptions::default());
         let lit = setup.shade(&state.material[0], Vec3::ZERO, Vec3::Z);
         assert!((lit.secondary.x - 1.0).abs() < 1e-6);
         assert!((lit.primary.x - 0.8).abs() < 1e-6);

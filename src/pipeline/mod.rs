@@ -7,7 +7,11 @@
 //! 3. [`clip`]: homogeneous clipping against the view volume;
 //! 4. [`raster`]: perspective division, viewport mapping, facing and
 //!    culling, and rasterization of points, lines and triangles into spans;
-//! 5. [`fragment`]: depth test, masks and the write into the framebuffer.
+//! 5. [`fragment`]: depth test, masks and the write into the framebuffer;
+//!    [`per_pixel`]: the fragment path of the `exact` quality mode and of
+//!    per-pixel (Phong) shading, where attributes are evaluated per pixel.
+//!
+//! [`options`] holds the rendering options beyond fixed-function GL.
 //!
 //! Which work each stage does is chosen once per state change (the
 //! `*Setup` values), not tested per vertex or per pixel.
@@ -17,10 +21,12 @@ pub mod bitmap;
 pub mod clip;
 pub mod fragment;
 pub mod light;
+pub mod options;
+pub mod per_pixel;
 pub mod raster;
 pub mod transform;
 
-use glam::Vec4;
+use glam::{Vec3, Vec4};
 
 /// A vertex after transform and lighting: what assembly, clipping and
 /// rasterization work with.
@@ -38,6 +44,28 @@ pub struct Vertex {
     /// Where the vertex lands in the window, worked out once per vertex (a
     /// vertex is shared by several triangles of a strip or fan).
     pub window: WindowPos,
+    /// What per-pixel shading interpolates (zero unless it is on).
+    pub eye: EyeAttribs,
+}
+
+/// A vertex's eye-space position and normal (as the lighting equation would
+/// see it) and its unlit colour (for colour material), for per-pixel
+/// shading.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EyeAttribs {
+    pub position: Vec3,
+    pub normal: Vec3,
+    pub color: Vec4,
+}
+
+impl EyeAttribs {
+    pub fn lerp(&self, o: &EyeAttribs, t: f32) -> EyeAttribs {
+        EyeAttribs {
+            position: self.position.lerp(o.position, t),
+            normal: self.normal.lerp(o.normal, t),
+            color: self.color.lerp(o.color, t),
+        }
+    }
 }
 
 /// A vertex's window position, valid when `inside` (the vertex needs no
@@ -71,6 +99,7 @@ impl Vertex {
             edge: self.edge,
             // New vertices come from clipping, which maps them itself.
             window: WindowPos::default(),
+            eye: self.eye.lerp(&other.eye, t),
         }
     }
 }

@@ -2,12 +2,13 @@
 //! clip coordinates, normals by the inverse transpose of the modelview, and
 //! the per-vertex lighting call.
 
-use glam::{Mat3, Mat4, Vec3, Vec4, Vec4Swizzles};
+use glam::{DMat3, DMat4, DVec3, Mat3, Mat4, Vec3, Vec4, Vec4Swizzles};
 
 use super::light::LightSetup;
+use super::options::{Quality, RenderOptions, Shading};
 use super::raster::ViewportMap;
 use super::raster::triangle::snap_coordinate;
-use super::{Vertex, WindowPos};
+use super::{EyeAttribs, Vertex, WindowPos};
 use crate::gl::lighting::Lighting;
 
 /// How eye-space normals are scaled before lighting.
@@ -30,10 +31,22 @@ pub struct VertexSetup {
     pub normal_scaling: NormalScaling,
     /// `None` when lighting is off: vertices keep the current colour.
     pub lighting: Option<LightSetup>,
+    /// Per-pixel shading is on: vertices also carry [`EyeAttribs`].
+    pub per_pixel: bool,
+    /// The `exact` mode's double-precision matrices.
+    pub double: Option<DoubleMatrices>,
     /// The viewport transform and the guard band (as in `RasterSetup`), to
     /// map vertices that need no clipping to the window once.
     pub viewport: ViewportMap,
     pub guard: (f32, f32),
+}
+
+/// The transform in double precision.
+#[derive(Clone, Debug)]
+pub struct DoubleMatrices {
+    pub mvp: DMat4,
+    pub modelview: DMat4,
+    pub normal_matrix: DMat3,
 }
 
 /// The attributes current when `glVertex` is called.
@@ -65,6 +78,7 @@ impl VertexSetup {
         lighting: &Lighting,
         viewport: ViewportMap,
         guard: (f32, f32),
+        options: &RenderOptions,
     ) -> VertexSetup {
         let upper = Mat3::from_mat4(*modelview);
         // A singular modelview has no inverse; keep normals as they are then.
@@ -83,14 +97,98 @@ impl VertexSetup {
         } else {
             NormalScaling::None
         };
+        let double = (options.quality == Quality::Exact).then(|| {
+            let (mv, p) = (modelview.as_dmat4(), projection.as_dmat4());
+            let upper = DMat3::from_mat4(mv);
+            let inverse = if upper.determinant() != 0.0 {
+                upper.inverse()
+            } else {
+                DMat3::IDENTITY
+            };
+            DoubleMatrices {
+                mvp: p * mv,
+                modelview: mv,
+                normal_matrix: inverse.transpose(),
+            }
+        });
         VertexSetup {
             mvp: *projection * *modelview,
             modelview: *modelview,
             normal_matrix: inverse.transpose(),
             normal_scaling,
-            lighting: lighting.enabled.then(|| LightSetup::new(lighting)),
+            lighting: lighting.enabled.then(|| LightSetup::new(lighting, options)),
+            per_pixel: lighting.enabled && options.shading == Shading::Phong,
+            double,
             viewport,
             guard,
+        }
+    }
+
+    /// The normal as the lighting equation sees it: transformed, then
+    /// rescaled or normalised as the state asks.
+    #[inline]
+    fn eye_normal(&self, normal: Vec3) -> Vec3 {
+        let n = self.normal_matrix * normal;
+        match self.normal_scaling {
+            NormalScaling::None => n,
+            NormalScaling::Rescale(f) => n * f,
+            NormalScaling::Normalize => {
+                let len2 = n.length_squared();
+                if len2 > 0.0 { n / len2.sqrt() } else { n }
+            }
+        }
+    }
+
+    /// [`Self::process`] in double precision (the `exact` mode).
+    fn process_f64(&self, d: &DoubleMatrices, object: Vec4, current: &CurrentAttribs, lighting: &Lighting) -> Vertex {
+        let o = object.as_dvec4();
+        let clip = (d.mvp * o).as_vec4();
+        let mut eye_attribs = EyeAttribs::default();
+        let (color, secondary) = match &self.lighting {
+            None => ([current.color; 2], [Vec4::ZERO; 2]),
+            Some(light) => {
+                let e = d.modelview * o;
+                let eye = if e.w != 0.0 && e.w != 1.0 {
+                    e.xyz() / e.w
+                } else {
+                    e.xyz()
+                };
+                let n = d.normal_matrix * current.normal.as_dvec3();
+                let n = match self.normal_scaling {
+                    NormalScaling::None => n,
+                    NormalScaling::Rescale(f) => n * f64::from(f),
+                    NormalScaling::Normalize => {
+                        let len2 = n.length_squared();
+                        if len2 > 0.0 { n / len2.sqrt() } else { n }
+                    }
+                };
+                if self.per_pixel {
+                    eye_attribs = EyeAttribs {
+                        position: eye.as_vec3(),
+                        normal: n.as_vec3(),
+                        color: current.color,
+                    };
+                }
+                let lit = |side: usize, n: DVec3| {
+                    let l = light.shade_f64(&lighting.material[side], eye, n);
+                    (
+                        l.primary.as_vec3().extend(l.alpha as f32),
+                        l.secondary.as_vec3().extend(0.0),
+                    )
+                };
+                let front = lit(0, n);
+                let back = if light.two_side { lit(1, -n) } else { front };
+                ([front.0, back.0], [front.1, back.1])
+            }
+        };
+        Vertex {
+            clip,
+            color,
+            secondary,
+            texcoord: current.texcoord,
+            edge: current.edge_flag,
+            window: self.window(clip),
+            eye: eye_attribs,
         }
     }
 
@@ -116,7 +214,11 @@ impl VertexSetup {
 
     /// Transforms and lights one vertex.
     pub fn process(&self, object: Vec4, current: &CurrentAttribs, lighting: &Lighting) -> Vertex {
+        if let Some(d) = &self.double {
+            return self.process_f64(d, object, current, lighting);
+        }
         let clip = self.mvp * object;
+        let mut eye_attribs = EyeAttribs::default();
         let (color, secondary) = match &self.lighting {
             None => ([current.color; 2], [Vec4::ZERO; 2]),
             Some(light) => {
@@ -130,15 +232,15 @@ impl VertexSetup {
                 } else {
                     Vec3::ZERO
                 };
-                let n = self.normal_matrix * current.normal;
-                let n = match self.normal_scaling {
-                    NormalScaling::None => n,
-                    NormalScaling::Rescale(f) => n * f,
-                    NormalScaling::Normalize => {
-                        let len2 = n.length_squared();
-                        if len2 > 0.0 { n / len2.sqrt() } else { n }
-                    }
-                };
+                let n = self.eye_normal(current.normal);
+                if self.per_pixel {
+                    eye_attribs = EyeAttribs {
+                        // Read only when the equation needs it.
+                        position: eye,
+                        normal: n,
+                        color: current.color,
+                    };
+                }
                 let front = light.shade(&lighting.material[0], eye, n);
                 let back = if light.two_side {
                     light.shade(&lighting.material[1], eye, -n)
@@ -155,6 +257,7 @@ impl VertexSetup {
             texcoord: current.texcoord,
             edge: current.edge_flag,
             window: self.window(clip),
+            eye: eye_attribs,
         }
     }
 }
@@ -179,7 +282,14 @@ mod tests {
         // Non-uniform scale: a normal (1,1,0)/√2 of the plane x + y = c
         // becomes proportional to (1/2, 1, 0) under scale (2, 1, 1).
         let mv = Mat4::from_scale(Vec3::new(2.0, 1.0, 1.0));
-        let setup = VertexSetup::new(&mv, &Mat4::IDENTITY, &Lighting::default(), test_viewport(), (1.0, 1.0));
+        let setup = VertexSetup::new(
+            &mv,
+            &Mat4::IDENTITY,
+            &Lighting::default(),
+            test_viewport(),
+            (1.0, 1.0),
+            &RenderOptions::default(),
+        );
         let n = setup.normal_matrix * Vec3::new(1.0, 1.0, 0.0);
         assert!((n.x * 2.0 - n.y).abs() < 1e-6);
     }
@@ -194,6 +304,7 @@ mod tests {
             &l,
             test_viewport(),
             (1.0, 1.0),
+            &RenderOptions::default(),
         );
         match setup.normal_scaling {
             NormalScaling::Rescale(f) => assert!((f - 4.0).abs() < 1e-5),
@@ -209,6 +320,7 @@ mod tests {
             &Lighting::default(),
             test_viewport(),
             (1.0, 1.0),
+            &RenderOptions::default(),
         );
         let cur = CurrentAttribs {
             color: Vec4::new(0.1, 0.2, 0.3, 0.4),

@@ -299,7 +299,11 @@ pub fn run(exe: &Path, target: Target, args: &[&Path], timeout: Duration) -> Run
             cmd.env("GALLIUM_DRIVER", d.name());
         }
         Target::Softgl => {
-            cmd.env_remove("GALLIUM_DRIVER");
+            // The default rendering options, whatever the caller's are.
+            cmd.env_remove("GALLIUM_DRIVER")
+                .env_remove("SOFTGL_QUALITY")
+                .env_remove("SOFTGL_SHADING")
+                .env_remove("SOFTGL_SPECULAR");
         }
     }
     run_with_timeout(cmd, timeout).unwrap_or_else(|e| RunOutput {

@@ -84,20 +84,20 @@ pub extern "C" fn glGetError() -> GLenum {
 
 /// What `glGetString` reports.
 pub const VENDOR: &std::ffi::CStr = c"softgl";
-pub const RENDERER: &std::ffi::CStr = c"softgl software rasterizer";
 pub const VERSION: &std::ffi::CStr = c"1.3 softgl 0.1.0";
 pub const EXTENSIONS: &std::ffi::CStr = c"GL_ARB_transpose_matrix GL_EXT_rescale_normal GL_EXT_separate_specular_color";
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
-    let s = query("glGetString", None, |_| {
+    // The context's renderer string lives as long as the context.
+    let s = query("glGetString", None, |ctx| {
         Ok(Some(match name {
-            GL_VENDOR => VENDOR,
-            GL_RENDERER => RENDERER,
-            GL_VERSION => VERSION,
-            GL_EXTENSIONS => EXTENSIONS,
+            GL_VENDOR => VENDOR.as_ptr(),
+            GL_RENDERER => ctx.renderer().as_ptr(),
+            GL_VERSION => VERSION.as_ptr(),
+            GL_EXTENSIONS => EXTENSIONS.as_ptr(),
             _ => return Err(GlError::InvalidEnum),
         }))
     });
-    s.map_or(ptr::null(), |s| s.as_ptr().cast())
+    s.map_or(ptr::null(), |s| s.cast())
 }

@@ -9,10 +9,11 @@ pub mod triangle;
 
 use glam::Vec4;
 
-use super::Vertex;
 use super::assemble::{Primitive, QuadSplit, split_quad};
 use super::clip::{ClipVolume, clip_line, clip_triangle, point_visible};
 use super::fragment::{DrawTargets, FragmentSetup, Shading, Span, Targets, pack_unit_color, select_span_fn};
+use super::per_pixel::{self, Colouring, PerPixelSetup};
+use super::{EyeAttribs, Vertex};
 use crate::framebuffer::Framebuffer;
 use scene::Scene;
 use triangle::TriangleSetup;
@@ -69,6 +70,7 @@ pub struct WinVertex {
     pub inv_w: f32,
     pub color: Vec4,
     pub secondary: Vec4,
+    pub eye: EyeAttribs,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -119,6 +121,14 @@ pub struct RasterSetup {
     pub point_size: u32,
     pub line_width: u32,
     pub fragment: FragmentSetup,
+    /// Smooth colours perspective-correct (off in the `fast` mode).
+    pub perspective_color: bool,
+    /// Quads are held back in batches so that they split as llvmpipe
+    /// splits them (off in the `fast` mode: always a fan from the first).
+    pub batch_quads: bool,
+    /// Triangles evaluated pixel by pixel (the `exact` mode, per-pixel
+    /// shading); `None` normally.
+    pub per_pixel: Option<PerPixelSetup>,
 }
 
 /// The colour buffers and depth buffer the fragment setup draws into.
@@ -155,7 +165,52 @@ impl RasterSetup {
             inv_w,
             color: v.color[side],
             secondary: v.secondary[side],
+            eye: v.eye,
         }
+    }
+
+    /// How a smooth triangle with these vertices interpolates colour.
+    fn smooth_shading(&self, win: &[WinVertex]) -> Shading {
+        if !self.perspective_color || win.iter().all(|w| w.inv_w == win[0].inv_w) {
+            Shading::Linear
+        } else {
+            Shading::Perspective
+        }
+    }
+
+    /// Draws a filled triangle through the per-pixel path, if the state
+    /// sends it there; returns whether it did.
+    fn per_pixel_triangle(
+        &self,
+        tri: [&WinVertex; 3],
+        side: usize,
+        flat_color: Option<u32>,
+        fb: &mut Framebuffer,
+        scene: &mut Scene,
+    ) -> bool {
+        let Some(pp) = &self.per_pixel else { return false };
+        if !pp.applies(flat_color.is_some()) {
+            return false;
+        }
+        scene.flush(fb);
+        let colouring = match (flat_color, &pp.phong) {
+            (Some(c), _) => Colouring::Flat(c),
+            (None, Some(shader)) => Colouring::Phong(shader, side),
+            (None, None) => Colouring::Smooth,
+        };
+        let f = &self.fragment;
+        let mut t = targets(fb, f.targets);
+        per_pixel::draw_triangle(
+            pp,
+            tri,
+            colouring,
+            self.secondary,
+            self.perspective_color,
+            &self.viewport_rect,
+            f,
+            &mut t,
+        );
+        true
     }
 
     /// The flat colour of a primitive whose provoking vertex is `flat`.
@@ -307,10 +362,12 @@ impl RasterSetup {
             }
         }
         let flat_color = self.flat.then(|| self.flat_color(flat, side));
+        if self.per_pixel_triangle([&win[0], &win[1], &win[2]], side, flat_color, fb, scene) {
+            return;
+        }
         let shading = match flat_color {
             Some(_) => Shading::Flat,
-            None if win[0].inv_w == win[1].inv_w && win[1].inv_w == win[2].inv_w => Shading::Linear,
-            None => Shading::Perspective,
+            None => self.smooth_shading(&win),
         };
         let f = &self.fragment;
         let span_fn = select_span_fn(f, shading, self.secondary);
@@ -381,14 +438,16 @@ impl RasterSetup {
             PolygonMode::Fill => {
                 let shading = match flat_color {
                     Some(_) => Shading::Flat,
-                    None if win.iter().all(|w| w.inv_w == win[0].inv_w) => Shading::Linear,
-                    None => Shading::Perspective,
+                    None => self.smooth_shading(win),
                 };
                 let f = &self.fragment;
                 let span_fn = select_span_fn(f, shading, self.secondary);
                 let fragment = scene.fragment_index(f);
                 for i in 1..win.len() - 1 {
                     let tri = [&win[0], &win[i], &win[i + 1]];
+                    if self.per_pixel_triangle(tri, side, flat_color, fb, scene) {
+                        continue;
+                    }
                     let setup = TriangleSetup::new(
                         tri,
                         tri.map(triangle::snap_position),

@@ -1,0 +1,301 @@
+//! Triangles evaluated pixel by pixel: the fragment path of the `exact`
+//! quality mode and of per-pixel (Phong) shading (see [`super::options`]).
+//!
+//! The default path (`raster::triangle` and `fragment`) interpolates
+//! attributes with single-precision planes, eight pixels at a time. Here
+//! each covered pixel centre gets its barycentric coordinates from the edge
+//! functions themselves, in double precision, and the attributes follow
+//! from them (perspective-correct: a/w and 1/w interpolated, then divided).
+//! Coverage obeys the same left/bottom rule as the default path, evaluated
+//! exactly in integers on a grid of 2^-`subpixel_bits` pixel: 8 bits gives
+//! exactly the default path's pixels; the `exact` mode uses 32 bits, where
+//! snapping moves no vertex visibly (an f32 window coordinate above 2^-8 is
+//! represented exactly).
+//!
+//! Per-pixel shading evaluates the lighting equation of [`super::light`]
+//! (the one place it lives) at every pixel, from the interpolated eye-space
+//! position and normal; the normal's direction is renormalised and its
+//! length interpolated from the vertex normals' lengths, so unit vertex
+//! normals give unit pixel normals and a program's unnormalised normals
+//! light as they would per vertex. Under colour material the interpolated
+//! unlit colour stands for the tracked material properties.
+
+use std::sync::Arc;
+
+use glam::{DVec3, DVec4, Vec3, Vec4};
+
+use super::fragment::{FragmentSetup, Targets, to_byte};
+use super::light::LightSetup;
+use super::raster::triangle::snap_coordinate;
+use super::raster::{Rect, WinVertex};
+use crate::abi::gl::*;
+use crate::abi::types::GLenum;
+use crate::framebuffer::DEPTH_FAR;
+use crate::gl::lighting::{Material, set_props};
+
+/// The lighting a per-pixel shaded triangle needs.
+#[derive(Clone, Debug)]
+pub struct PhongShader {
+    pub light: LightSetup,
+    /// Front and back materials when the triangle is drawn.
+    pub material: [Material; 2],
+    /// Colour material: the tracked properties and which faces track.
+    pub color_material: Option<(u8, [bool; 2])>,
+    /// Light in double precision (the `exact` mode).
+    pub double: bool,
+}
+
+/// What the per-pixel path does for the current state.
+#[derive(Clone, Debug)]
+pub struct PerPixelSetup {
+    pub subpixel_bits: u32,
+    /// Flat-shaded triangles too (the `exact` mode), or only smooth ones
+    /// (per-pixel shading alone).
+    pub flat_too: bool,
+    pub phong: Option<Arc<PhongShader>>,
+}
+
+impl PerPixelSetup {
+    /// Whether a triangle with this shading takes the per-pixel path.
+    pub fn applies(&self, flat: bool) -> bool {
+        if flat {
+            self.flat_too
+        } else {
+            self.flat_too || self.phong.is_some()
+        }
+    }
+}
+
+/// How a triangle's pixels get their colour.
+pub enum Colouring<'a> {
+    /// One packed colour.
+    Flat(u32),
+    /// The vertices' colours, interpolated.
+    Smooth,
+    /// The lighting equation per pixel, for the face `side` (0 front, 1 back).
+    Phong(&'a PhongShader, usize),
+}
+
+#[inline]
+fn snap(v: f32, bits: u32) -> i128 {
+    if bits == 8 {
+        // Exactly the default path's snapping.
+        i128::from(snap_coordinate(v))
+    } else {
+        (f64::from(v) * 2f64.powi(bits as i32)).round_ties_even() as i128
+    }
+}
+
+fn depth_passes(func: GLenum, z: f32, stored: f32) -> bool {
+    match func {
+        GL_NEVER => false,
+        GL_LESS => z < stored,
+        GL_EQUAL => z == stored,
+        GL_LEQUAL => z <= stored,
+        GL_GREATER => z > stored,
+        GL_NOTEQUAL => z != stored,
+        GL_GEQUAL => z >= stored,
+        _ => true,
+    }
+}
+
+/// Rounds to the nearest integer, ties to even, for |x| < 2^51 (adding
+/// 1.5·2^52 leaves no fraction bits; no libm call).
+#[inline(always)]
+fn round_even(x: f64) -> f64 {
+    const MAGIC: f64 = 6_755_399_441_055_744.0;
+    (x + MAGIC) - MAGIC
+}
+
+/// Converts a colour channel in [0, 1] to a byte: the double is clamped,
+/// scaled and rounded to nearest once (ties to even).
+#[inline]
+fn byte_of(c: f64) -> u32 {
+    round_even(c.clamp(0.0, 1.0) * 255.0) as u32
+}
+
+fn pack_f64(c: [f64; 4]) -> u32 {
+    byte_of(c[0]) | byte_of(c[1]) << 8 | byte_of(c[2]) << 16 | byte_of(c[3]) << 24
+}
+
+/// Rasterizes one filled triangle pixel by pixel into `targets`.
+#[allow(clippy::too_many_arguments)]
+pub fn draw_triangle(
+    setup: &PerPixelSetup,
+    v: [&WinVertex; 3],
+    colouring: Colouring<'_>,
+    secondary: bool,
+    perspective: bool,
+    clip: &Rect,
+    frag: &FragmentSetup,
+    targets: &mut Targets<'_>,
+) {
+    let bits = setup.subpixel_bits;
+    let one: i128 = 1 << bits;
+    let half = one / 2;
+    let p = v.map(|w| (snap(w.x, bits), snap(w.y, bits)));
+    let area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
+    if area == 0 {
+        return;
+    }
+    // Counter-clockwise order; `order[k]` is the vertex opposite edge k+1.
+    let order = if area > 0 { [0, 1, 2] } else { [0, 2, 1] };
+    let q = order.map(|i| p[i]);
+    let area = area.abs();
+    let floor_div = |a: i128| a.div_euclid(one);
+    let min_x = q.iter().map(|c| c.0).min().unwrap_or(0);
+    let max_x = q.iter().map(|c| c.0).max().unwrap_or(0);
+    let min_y = q.iter().map(|c| c.1).min().unwrap_or(0);
+    let max_y = q.iter().map(|c| c.1).max().unwrap_or(0);
+    let px_lo = floor_div(min_x - half + one - 1).max(clip.x0 as i128);
+    let px_hi = floor_div(max_x - half).min(clip.x1 as i128 - 1);
+    let py_lo = floor_div(min_y - half + one - 1).max(clip.y0 as i128);
+    let py_hi = floor_div(max_y - half).min(clip.y1 as i128 - 1);
+    if px_lo > px_hi || py_lo > py_hi {
+        return;
+    }
+
+    // Edge k runs from q[k] to q[k+1]; its function at a centre is twice
+    // the area of the triangle the centre makes with it, which is the
+    // barycentric weight of the vertex opposite, q[k+2].
+    struct Edge {
+        dx: i128,
+        dy: i128,
+        ax: i128,
+        ay: i128,
+        bias: i128,
+    }
+    let edges: [Edge; 3] = std::array::from_fn(|k| {
+        let (a, b) = (q[k], q[(k + 1) % 3]);
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        let included = dy < 0 || (dy == 0 && dx > 0);
+        Edge {
+            dx,
+            dy,
+            ax: a.0,
+            ay: a.1,
+            bias: if included { 0 } else { 1 },
+        }
+    });
+    let opposite = [order[2], order[0], order[1]];
+    let inv_area = 1.0 / area as f64;
+    let w = opposite.map(|i| v[i]);
+    let inv_w = w.map(|x| if perspective { f64::from(x.inv_w) } else { 1.0 });
+
+    let depth = frag.depth;
+    let mask = frag.color_mask;
+    let lens = w.map(|x| f64::from(x.eye.normal.length()));
+    // Colours (with the secondary colour added) and the unlit colours, as
+    // doubles.
+    let smooth = w.map(|x| {
+        let c = x.color.as_dvec4();
+        if secondary {
+            c + x.secondary.truncate().as_dvec3().extend(0.0)
+        } else {
+            c
+        }
+    });
+    let base = w.map(|x| x.eye.color.as_dvec4());
+    for py in py_lo..=py_hi {
+        let cy = py * one + half;
+        // The row's covered columns, exactly: edge k is E(px) = c_k + k_k·px
+        // and needs E ≥ bias.
+        let (mut lo, mut hi) = (px_lo, px_hi);
+        let mut start = [0i128; 3];
+        for (k, edge) in edges.iter().enumerate() {
+            let c = edge.dx * (cy - edge.ay) - edge.dy * (half - edge.ax);
+            let slope = -edge.dy * one;
+            let need = edge.bias - c;
+            if slope > 0 {
+                lo = lo.max(need.div_euclid(slope) + i128::from(need.rem_euclid(slope) != 0));
+            } else if slope < 0 {
+                hi = hi.min((-need).div_euclid(-slope));
+            } else if need > 0 {
+                lo = hi + 1;
+            }
+            start[k] = c;
+        }
+        if lo > hi {
+            continue;
+        }
+        // Barycentric weights at the first centre, exactly, then stepped
+        // (in double precision: the drift over a row is ~1e-13).
+        let mut l: [f64; 3] = std::array::from_fn(|k| (start[k] + (-edges[k].dy * one) * lo) as f64 * inv_area);
+        let step: [f64; 3] = std::array::from_fn(|k| (-edges[k].dy * one) as f64 * inv_area);
+        let row = (py as usize - targets.y0) * targets.width;
+        for px in lo..=hi {
+            let at = row + px as usize;
+            {
+                let z = round_even(
+                    (l[0] * f64::from(w[0].z) + l[1] * f64::from(w[1].z) + l[2] * f64::from(w[2].z))
+                        .clamp(0.0, f64::from(DEPTH_FAR)),
+                ) as f32;
+                let pass = match depth {
+                    None => true,
+                    Some(d) => depth_passes(d.func, z, targets.depth[at]),
+                };
+                if pass {
+                    if let Some(d) = depth
+                        && d.write
+                    {
+                        targets.depth[at] = z;
+                    }
+                    if mask != 0 {
+                        // Perspective-correct weights.
+                        let pw = [l[0] * inv_w[0], l[1] * inv_w[1], l[2] * inv_w[2]];
+                        let norm = 1.0 / (pw[0] + pw[1] + pw[2]);
+                        let pw = pw.map(|x| x * norm);
+                        let lerp = |a: &[DVec4; 3]| a[0] * pw[0] + a[1] * pw[1] + a[2] * pw[2];
+                        let color = match &colouring {
+                            Colouring::Flat(c) => *c,
+                            Colouring::Smooth => pack_f64(lerp(&smooth).to_array()),
+                            Colouring::Phong(shader, side) => {
+                                let pos = lerp3(w.map(|x| x.eye.position), pw);
+                                let n = lerp3(w.map(|x| x.eye.normal), pw);
+                                let len = lens[0] * pw[0] + lens[1] * pw[1] + lens[2] * pw[2];
+                                let n = n.normalize_or_zero() * len;
+                                let n = if *side == 1 { -n } else { n };
+                                shader.shade(*side, pos, n, lerp(&base).to_array())
+                            }
+                        };
+                        let write = |buf: &mut [u32]| buf[at] = (buf[at] & !mask) | (color & mask);
+                        write(targets.color);
+                        if let Some(c2) = targets.color2.as_deref_mut() {
+                            write(c2);
+                        }
+                    }
+                }
+            }
+            for k in 0..3 {
+                l[k] += step[k];
+            }
+        }
+    }
+}
+
+fn lerp3(a: [Vec3; 3], w: [f64; 3]) -> DVec3 {
+    a[0].as_dvec3() * w[0] + a[1].as_dvec3() * w[1] + a[2].as_dvec3() * w[2]
+}
+
+impl PhongShader {
+    /// The packed colour of one pixel: `n` already faces the side lit.
+    fn shade(&self, side: usize, eye: DVec3, n: DVec3, base: [f64; 4]) -> u32 {
+        let mut m = self.material[side];
+        if let Some((bits, faces)) = self.color_material
+            && faces[side]
+        {
+            let c = Vec4::new(base[0] as f32, base[1] as f32, base[2] as f32, base[3] as f32);
+            set_props(&mut m, bits, c);
+        }
+        if self.double {
+            let lit = self.light.shade_f64(&m, eye, n);
+            let c = lit.primary + lit.secondary;
+            pack_f64([c.x, c.y, c.z, lit.alpha])
+        } else {
+            let lit = self.light.shade(&m, eye.as_vec3(), n.as_vec3());
+            let c = lit.primary + lit.secondary;
+            let c = c.min(Vec4::ONE) * 255.0;
+            to_byte(c.x) | to_byte(c.y) << 8 | to_byte(c.z) << 16 | to_byte(lit.primary.w * 255.0) << 24
+        }
+    }
+}

@@ -1,0 +1,126 @@
+//! The rendering options beyond fixed-function GL (`SOFTGL_QUALITY`,
+//! `SOFTGL_SHADING`, `SOFTGL_SPECULAR`), checked against the equations: each
+//! program in `c_tests/options/` draws a scene whose exact answer is worked
+//! out here, and is run with the options set in its environment.
+
+mod support;
+
+use std::process::Command;
+use std::time::Duration;
+
+use support::Target;
+
+/// Runs c_tests/options/<program>.c on softgl with `env` and `args`.
+fn output(program: &str, env: &[(&str, &str)], args: &[&str]) -> String {
+    let src = support::c_tests_dir().join("options").join(format!("{program}.c"));
+    let exe = support::build(&src, Target::Softgl).unwrap_or_else(|e| panic!("{e}"));
+    let mut cmd = Command::new(exe);
+    cmd.args(args);
+    for name in ["SOFTGL_QUALITY", "SOFTGL_SHADING", "SOFTGL_SPECULAR"] {
+        cmd.env_remove(name);
+    }
+    cmd.envs(env.iter().copied());
+    let out = support::run_with_timeout(cmd, Duration::from_secs(60)).expect("runs");
+    assert!(out.success(), "{program} {env:?}: {}", out.describe());
+    out.stdout
+}
+
+/// The red channel of lit_plane, indexed [row][column] (row 0 at the bottom).
+fn plane(env: &[(&str, &str)], material: &str) -> Vec<Vec<i32>> {
+    output("lit_plane", env, &[material])
+        .lines()
+        .map(|l| l.split(' ').map(|v| v.parse().expect("a number")).collect())
+        .collect()
+}
+
+/// The unit vector from pixel (px, py) of lit_plane to its light.
+fn to_light(px: usize, py: usize) -> [f64; 3] {
+    let (x, y) = ((px as f64 + 0.5) / 32.0 - 1.0, (py as f64 + 0.5) / 32.0 - 1.0);
+    let len = (x * x + y * y + 1.0).sqrt();
+    [-x / len, -y / len, 1.0 / len]
+}
+
+/// The largest difference from `want(px, py)` (in [0, 1]) over the image.
+fn worst(image: &[Vec<i32>], want: impl Fn(usize, usize) -> f64) -> i32 {
+    let mut worst = 0;
+    for (py, row) in image.iter().enumerate() {
+        for (px, &got) in row.iter().enumerate() {
+            let w = (want(px, py).clamp(0.0, 1.0) * 255.0).round() as i32;
+            worst = worst.max((got - w).abs());
+        }
+    }
+    worst
+}
+
+fn diffuse_truth(px: usize, py: usize) -> f64 {
+    to_light(px, py)[2]
+}
+
+#[test]
+fn per_pixel_shading_evaluates_the_equation_at_every_pixel() {
+    let gouraud = plane(&[], "diffuse");
+    assert_eq!(gouraud.len(), 64);
+    // Per vertex, the light is only seen from the corners: the middle of
+    // the quad is far darker than n.l = 1 there.
+    assert!(gouraud[32][32] < 170, "Gouraud centre {}", gouraud[32][32]);
+    assert!(worst(&gouraud, diffuse_truth) > 60);
+    for quality in ["conformant", "exact", "fast"] {
+        let phong = plane(&[("SOFTGL_SHADING", "phong"), ("SOFTGL_QUALITY", quality)], "diffuse");
+        assert!(worst(&phong, diffuse_truth) <= 1, "{quality}");
+    }
+}
+
+#[test]
+fn specular_models_follow_blinn_and_phong() {
+    let per_pixel = [("SOFTGL_SHADING", "phong")];
+    // Infinite viewer v = (0, 0, 1) = n: Blinn's n.h = sqrt((1 + n.l) / 2);
+    // Phong's r.v = 2(n.l)(n.v) - l.v = n.l.
+    let blinn = plane(&per_pixel, "specular");
+    assert!(worst(&blinn, |x, y| ((1.0 + to_light(x, y)[2]) / 2.0).sqrt().powi(10)) <= 1);
+    let phong = plane(&[per_pixel[0], ("SOFTGL_SPECULAR", "phong")], "specular");
+    assert!(worst(&phong, |x, y| to_light(x, y)[2].powi(10)) <= 1);
+    // The two differ visibly away from the highlight's centre.
+    assert!(blinn[4][4] - phong[4][4] > 40, "{} {}", blinn[4][4], phong[4][4]);
+}
+
+#[test]
+fn exact_mode_does_not_snap_edges() {
+    let conformant = output("sliver_edge", &[], &[]);
+    assert_eq!(conformant, "column9 51\ncolumn10 0\n");
+    let exact = output("sliver_edge", &[("SOFTGL_QUALITY", "exact")], &[]);
+    assert_eq!(exact, "column9 51\ncolumn10 58\n");
+}
+
+/// receding_quad's edge rows and its column of red values.
+fn receding(env: &[(&str, &str)]) -> (f64, f64, Vec<i32>) {
+    let out = output("receding_quad", env, &[]);
+    let value = |name: &str| -> &str {
+        out.lines()
+            .find_map(|l| l.strip_prefix(name).and_then(|r| r.strip_prefix(' ')))
+            .unwrap_or_else(|| panic!("no {name} in {out}"))
+    };
+    let near = value("near").parse().unwrap();
+    let far = value("far").parse().unwrap();
+    let column = (0..64).map(|y| value(&format!("row{y}")).parse().unwrap()).collect();
+    (near, far, column)
+}
+
+#[test]
+fn fast_mode_interpolates_colour_without_perspective() {
+    let (near, far, fast) = receding(&[("SOFTGL_QUALITY", "fast")]);
+    let (_, _, conformant) = receding(&[]);
+    let rows = (near.ceil() as usize + 1)..(far.floor() as usize - 1);
+    assert!(rows.len() > 10, "{near} {far}");
+    let mut largest_gap = 0;
+    for y in rows {
+        let affine = ((y as f64 + 0.5 - near) / (far - near) * 255.0).round() as i32;
+        assert!(
+            (fast[y] - affine).abs() <= 1,
+            "row {y}: fast {} affine {affine}",
+            fast[y]
+        );
+        largest_gap = largest_gap.max(affine - conformant[y]);
+    }
+    // Perspective correction keeps the near half dark for longer.
+    assert!(largest_gap > 40, "{largest_gap}");
+}
