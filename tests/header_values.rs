@@ -218,6 +218,39 @@ fn prototypes_match_the_system_headers() {
     );
 }
 
+/// freeglut's header includes <stdlib.h> "to get the prototype for exit()", and course programs
+/// (the Red Book's clip.c among them) call exit() having included only <GL/glut.h>: with a compiler
+/// that makes implicit declarations errors (GCC 14) they must still compile against softgl.
+#[test]
+fn glut_h_declares_exit_as_freeglut_does() {
+    require_system_header("freeglut_std.h");
+    let system = std::fs::read_to_string("/usr/include/GL/freeglut_std.h").unwrap();
+    assert!(
+        system.contains("#include <stdlib.h>"),
+        "the system freeglut_std.h no longer includes <stdlib.h>"
+    );
+    let c = scratch("exit_only_glut.c");
+    std::fs::write(
+        &c,
+        "#include <GL/glut.h>\nvoid quit(unsigned char key, int x, int y) { if (key == 27) exit(0); }\n",
+    )
+    .unwrap();
+    let out = Command::new("cc")
+        .arg("-c")
+        .arg("-Werror=implicit-function-declaration")
+        .arg(format!("-I{}", root().join("include").display()))
+        .arg(&c)
+        .arg("-o")
+        .arg(scratch("exit_only_glut.o"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "exit() undeclared after <GL/glut.h>:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
 #[test]
 fn every_declared_function_is_exported() {
     // softgl's libdir (target/<profile>/lib) links to the library this test run built.

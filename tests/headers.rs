@@ -187,7 +187,9 @@ fn headers() -> Vec<(Header, Vec<String>)> {
                 file: "glut.h",
                 guard: "__FREEGLUT_STD_H__",
                 sources: &["src/abi/glut.rs", "src/ffi/glut.rs"],
-                sys_includes: &["stdarg.h", "GL/gl.h", "GL/glu.h"],
+                // <stdlib.h> as freeglut's header has it ("to get the prototype for exit()"): course
+                // programs call exit() in their keyboard callbacks without including it themselves.
+                sys_includes: &["stdarg.h", "stdlib.h", "GL/gl.h", "GL/glu.h"],
                 after_includes: format!("#define FREEGLUT 1\n#define FREEGLUT_VERSION_2_0 1\n\n{GLUT_FONTS}"),
                 trailer: None,
                 force: &["GLUTproc"],

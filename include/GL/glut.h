@@ -4,6 +4,7 @@
 #define __FREEGLUT_STD_H__
 
 #include <stdarg.h>
+#include <stdlib.h>
 #include <GL/gl.h>
 #include <GL/glu.h>
 #define FREEGLUT 1
