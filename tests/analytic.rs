@@ -19,6 +19,14 @@ fn back_face_colour_material_set_inside_begin_end() {
     assert_eq!(output_of("color_material_back"), "pass0 255 38 38\npass1 38 38 255\n");
 }
 
+#[test]
+fn enabling_colour_material_tracks_the_current_colour_at_once() {
+    assert_eq!(
+        output_of("color_material_enable"),
+        "enabled diffuse 1.000 begin 255 arrays 255\ncoloured diffuse 0.250 begin 64 arrays 64\n"
+    );
+}
+
 /// softgl's output of the state programs, as (name, value) lines.
 fn state_lines() -> Vec<(String, String)> {
     support::c_programs("state")

@@ -564,6 +564,18 @@ fn single_buffered_drawing_outside_display_is_a_frame() {
 }
 
 #[test]
+fn drawing_in_a_reshape_callback_is_a_frame() {
+    each_mode("reshape-draws", "reshape_draws", |mode, dir, run| {
+        let r = run(&[], &[("SOFTGL_EVENTS", "reshape:40x30"), ("SOFTGL_FRAMES", "all")]);
+        r.assert_status(0, mode.name());
+        let names = png_names(dir);
+        assert_eq!(names.len(), 4, "{}: {names:?}", mode.name());
+        let colours: Vec<_> = names.iter().map(|n| Png::open(&dir.join(n)).pixel(1, 1).to_vec()).collect();
+        assert_eq!(colours, [RED.to_vec(), BLUE.to_vec(), RED.to_vec(), BLUE.to_vec()], "{}", mode.name());
+    });
+}
+
+#[test]
 fn reshape_gets_the_window_size_and_a_default_viewport() {
     each_mode("reshape", "frames", |mode, dir, run| {
         let r = run(

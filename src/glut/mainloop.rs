@@ -558,7 +558,9 @@ fn reshape(id: i32) -> GlutResult<()> {
     let Some((width, height)) = size else {
         return Ok(());
     };
-    let called = plain_call(id, |_, w| w.callbacks.reshape.map(|f| Call::Int2(f, width, height)))?;
+    // A reshape callback may draw (some course programs call their display
+    // function from it): in a single-buffered window that is a frame.
+    let called = drawing_call(id, |_, w| w.callbacks.reshape.map(|f| Call::Int2(f, width, height)))?;
     if !called {
         // freeglut's default reshape.
         with(|g| {
