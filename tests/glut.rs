@@ -570,8 +570,16 @@ fn drawing_in_a_reshape_callback_is_a_frame() {
         r.assert_status(0, mode.name());
         let names = png_names(dir);
         assert_eq!(names.len(), 4, "{}: {names:?}", mode.name());
-        let colours: Vec<_> = names.iter().map(|n| Png::open(&dir.join(n)).pixel(1, 1).to_vec()).collect();
-        assert_eq!(colours, [RED.to_vec(), BLUE.to_vec(), RED.to_vec(), BLUE.to_vec()], "{}", mode.name());
+        let colours: Vec<_> = names
+            .iter()
+            .map(|n| Png::open(&dir.join(n)).pixel(1, 1).to_vec())
+            .collect();
+        assert_eq!(
+            colours,
+            [RED.to_vec(), BLUE.to_vec(), RED.to_vec(), BLUE.to_vec()],
+            "{}",
+            mode.name()
+        );
     });
 }
 

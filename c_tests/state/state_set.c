@@ -68,6 +68,20 @@ int main(void)
     SHOW_GET(GL_LINE_WIDTH, 1);
     glLineWidth(2.49f);
     SHOW_GET(GL_LINE_WIDTH, 1);
+    SHOW_GET(GL_LINE_STIPPLE_PATTERN, 1);
+    SHOW_GET(GL_LINE_STIPPLE_REPEAT, 1);
+    glLineStipple(3, 0xabcd);
+    SHOW_GET(GL_LINE_STIPPLE_PATTERN, 1);
+    SHOW_GET(GL_LINE_STIPPLE_REPEAT, 1);
+    glLineStipple(300, 0x1234);
+    SHOW_GET(GL_LINE_STIPPLE_REPEAT, 1);
+    glLineStipple(-5, 0x1234);
+    SHOW_GET(GL_LINE_STIPPLE_REPEAT, 1);
+    show_error("glLineStipple(-5)");
+    glEnable(GL_LINE_STIPPLE);
+    show_enabled("GL_LINE_STIPPLE", GL_LINE_STIPPLE);
+    glDisable(GL_LINE_STIPPLE);
+    show_enabled("GL_LINE_STIPPLE", GL_LINE_STIPPLE);
     {
         GLfloat amb[4] = {0.5f, -0.5f, 2.0f, 1.0f};
         glLightModelfv(GL_LIGHT_MODEL_AMBIENT, amb);

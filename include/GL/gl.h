@@ -2239,6 +2239,8 @@ void glPointSize(GLfloat size);
 
 void glLineWidth(GLfloat width);
 
+void glLineStipple(GLint factor, GLushort pattern);
+
 void glHint(GLenum target, GLenum mode);
 
 void glPixelStorei(GLenum pname, GLint param);
@@ -2252,8 +2254,6 @@ void glAlphaFunc(GLenum func, GLclampf ref_);
 void glBlendFunc(GLenum sfactor, GLenum dfactor);
 
 void glLogicOp(GLenum opcode);
-
-void glLineStipple(GLint factor, GLushort pattern);
 
 void glPolygonOffset(GLfloat factor, GLfloat units);
 

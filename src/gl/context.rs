@@ -338,6 +338,7 @@ impl Context {
             self.flush_batch();
         }
         let derived = self.derived();
+        self.scene.stipple_counter = 0;
         self.begin = Some(Begin {
             assembler: Assembler::new(mode),
             derived,
@@ -569,6 +570,8 @@ impl Context {
             secondary: lit && s.lighting.model.separate_specular,
             point_size: rasterized_point_size(p.point_size),
             line_width: rasterized_line_width(p.line_width),
+            line_stipple: (p.line_stipple.enabled && p.line_stipple.pattern != 0xffff)
+                .then_some((p.line_stipple.pattern, p.line_stipple.factor)),
             fragment,
             perspective_color: o.quality != Quality::Fast,
             batch_quads: o.quality != Quality::Fast,

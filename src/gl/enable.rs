@@ -21,7 +21,6 @@ const NOT_IMPLEMENTED: &[(GLenum, &str)] = &[
     (GL_POINT_SMOOTH, "GL_POINT_SMOOTH"),
     (GL_LINE_SMOOTH, "GL_LINE_SMOOTH"),
     (GL_POLYGON_SMOOTH, "GL_POLYGON_SMOOTH"),
-    (GL_LINE_STIPPLE, "GL_LINE_STIPPLE"),
     (GL_POLYGON_STIPPLE, "GL_POLYGON_STIPPLE"),
     (GL_POLYGON_OFFSET_FILL, "GL_POLYGON_OFFSET_FILL"),
     (GL_POLYGON_OFFSET_LINE, "GL_POLYGON_OFFSET_LINE"),
@@ -36,7 +35,6 @@ const NOT_IMPLEMENTED: &[(GLenum, &str)] = &[
     (GL_TEXTURE_GEN_T, "texture coordinate generation"),
     (GL_TEXTURE_GEN_R, "texture coordinate generation"),
     (GL_TEXTURE_GEN_Q, "texture coordinate generation"),
-    (GL_AUTO_NORMAL, "evaluators"),
     (GL_MAP1_COLOR_4, "evaluators"),
     (GL_MAP1_INDEX, "evaluators"),
     (GL_MAP1_NORMAL, "evaluators"),
@@ -61,6 +59,11 @@ const NOT_IMPLEMENTED: &[(GLenum, &str)] = &[
     (GL_SAMPLE_COVERAGE, "GL_SAMPLE_COVERAGE"),
 ];
 
+/// Capabilities remembered for `glIsEnabled` without a report: dithering
+/// (softgl's 8-bit colour needs none) and `GL_AUTO_NORMAL`, which only
+/// evaluators read (their commands report themselves when called).
+const SILENT: &[GLenum] = &[GL_DITHER, GL_AUTO_NORMAL];
+
 /// Client-side capabilities: valid for `glIsEnabled` only.
 const CLIENT_STATE: &[GLenum] = &[
     GL_VERTEX_ARRAY,
@@ -83,6 +86,7 @@ fn flag(ctx: &mut Context, cap: GLenum) -> Option<&mut bool> {
         GL_DEPTH_TEST => &mut s.depth.test,
         GL_CULL_FACE => &mut s.polygon.cull_enabled,
         GL_SCISSOR_TEST => &mut s.scissor.enabled,
+        GL_LINE_STIPPLE => &mut s.polygon.line_stipple.enabled,
         _ => return None,
     })
 }
@@ -98,7 +102,7 @@ pub fn set(ctx: &mut Context, cap: GLenum, on: bool) -> GlResult {
         }
         return Ok(());
     }
-    if cap == GL_DITHER {
+    if SILENT.contains(&cap) {
         set_other(ctx, cap, on);
         return Ok(());
     }
@@ -133,7 +137,8 @@ pub fn is_enabled(ctx: &Context, cap: GLenum) -> GlResult<bool> {
         GL_DEPTH_TEST => s.depth.test,
         GL_CULL_FACE => s.polygon.cull_enabled,
         GL_SCISSOR_TEST => s.scissor.enabled,
-        _ if cap == GL_DITHER || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap) => s.other_enables.contains(&cap),
+        GL_LINE_STIPPLE => s.polygon.line_stipple.enabled,
+        _ if SILENT.contains(&cap) || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap) => s.other_enables.contains(&cap),
         _ if CLIENT_STATE.contains(&cap) => {
             let a = super::arrays::ClientArrays::array_of(cap)?;
             ctx.arrays.get(a).enabled

@@ -168,6 +168,8 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_LINE_WIDTH => Value::floats(&[p.line_width]),
         GL_LINE_WIDTH_RANGE | GL_ALIASED_LINE_WIDTH_RANGE => Value::floats(&[1.0, MAX_LINE_WIDTH]),
         GL_LINE_WIDTH_GRANULARITY => Value::floats(&[1.0]),
+        GL_LINE_STIPPLE_PATTERN => Value::int(p.line_stipple.pattern.into()),
+        GL_LINE_STIPPLE_REPEAT => Value::int(p.line_stipple.factor.into()),
         GL_CULL_FACE_MODE => Value::enums(&[p.cull_face]),
         GL_FRONT_FACE => Value::enums(&[p.front_face]),
         GL_POLYGON_MODE => Value::enums(&p.mode),

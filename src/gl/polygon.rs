@@ -18,6 +18,16 @@ pub struct PolygonState {
     pub mode: [GLenum; 2],
     pub point_size: f32,
     pub line_width: f32,
+    pub line_stipple: LineStipple,
+}
+
+/// `glLineStipple` and `GL_LINE_STIPPLE` (§3.4.2).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LineStipple {
+    pub enabled: bool,
+    /// The repeat count, clamped to [1, 256].
+    pub factor: u32,
+    pub pattern: u16,
 }
 
 impl Default for PolygonState {
@@ -29,6 +39,11 @@ impl Default for PolygonState {
             mode: [GL_FILL; 2],
             point_size: 1.0,
             line_width: 1.0,
+            line_stipple: LineStipple {
+                enabled: false,
+                factor: 1,
+                pattern: 0xffff,
+            },
         }
     }
 }
@@ -55,6 +70,12 @@ impl PolygonState {
             _ => return Err(super::GlError::InvalidEnum),
         }
         Ok(())
+    }
+
+    /// `glLineStipple`: the factor is clamped, not an error.
+    pub fn set_line_stipple(&mut self, factor: i32, pattern: u16) {
+        self.line_stipple.factor = factor.clamp(1, 256) as u32;
+        self.line_stipple.pattern = pattern;
     }
 
     pub fn set_point_size(&mut self, size: f32) -> GlResult {

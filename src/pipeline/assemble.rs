@@ -60,6 +60,8 @@ pub enum Primitive<'a> {
         v: [&'a Vertex; 2],
         /// The provoking vertex (its colours are the flat colours).
         flat: &'a Vertex,
+        /// An independent segment (`GL_LINES`): the stipple restarts.
+        restart: bool,
     },
     /// `edges[i]` says whether the edge from `v[i]` to `v[(i+1)%3]` is a
     /// boundary edge of the original polygon.
@@ -144,8 +146,16 @@ impl Assembler {
         let (v, p0, p1, p2) = (at(0), at(1), at(2), at(3));
         match self.mode {
             Mode::Points => emit(Primitive::Point(v)),
-            Mode::Lines if i % 2 == 1 => emit(Primitive::Line { v: [p0, v], flat: v }),
-            Mode::LineStrip | Mode::LineLoop if i >= 1 => emit(Primitive::Line { v: [p0, v], flat: v }),
+            Mode::Lines if i % 2 == 1 => emit(Primitive::Line {
+                v: [p0, v],
+                flat: v,
+                restart: true,
+            }),
+            Mode::LineStrip | Mode::LineLoop if i >= 1 => emit(Primitive::Line {
+                v: [p0, v],
+                flat: v,
+                restart: false,
+            }),
             Mode::Triangles if i % 3 == 2 => emit(triangle([p1, p0, v], v, [p1.edge, p0.edge, v.edge])),
             Mode::TriangleStrip if i >= 2 => {
                 let order = if i % 2 == 0 { [p1, p0, v] } else { [p0, p1, v] };
@@ -182,6 +192,7 @@ impl Assembler {
             Mode::LineLoop if n >= 2 => emit(Primitive::Line {
                 v: [last, &self.first],
                 flat: &self.first,
+                restart: false,
             }),
             Mode::Polygon => {
                 if let Some((_, first_edge)) = self.pending.take() {
@@ -220,7 +231,7 @@ mod tests {
     fn record(p: Primitive<'_>, out: &mut Vec<Rec>) {
         match p {
             Primitive::Point(v) => out.push(Rec::Point(id(v))),
-            Primitive::Line { v, flat } => out.push(Rec::Line(v.map(id), id(flat))),
+            Primitive::Line { v, flat, .. } => out.push(Rec::Line(v.map(id), id(flat))),
             Primitive::Triangle { v, flat, edges } => out.push(Rec::Tri(v.map(id), id(flat), edges)),
             // Quads are checked split with the fan here.
             Primitive::Quad(q) => {

@@ -163,6 +163,14 @@ pub extern "C" fn glLineWidth(width: GLfloat) {
 }
 
 #[unsafe(no_mangle)]
+pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
+    command("glLineStipple", move |ctx| {
+        ctx.state_mut().polygon.set_line_stipple(factor, pattern);
+        Ok(())
+    });
+}
+
+#[unsafe(no_mangle)]
 pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
     command("glHint", move |ctx| ctx.state_mut().hints.set(target, mode));
 }

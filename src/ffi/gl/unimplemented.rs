@@ -38,12 +38,6 @@ pub extern "C" fn glLogicOp(opcode: GLenum) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
-    let _ = (factor, pattern);
-    ignored("glLineStipple");
-}
-
-#[unsafe(no_mangle)]
 pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
     let _ = (factor, units);
     ignored("glPolygonOffset");

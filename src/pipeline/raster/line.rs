@@ -139,6 +139,15 @@ pub fn diamond_exit(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, mut
     }
 }
 
+/// Line stippling (§3.4.2): the fragment columns of a segment are counted
+/// from its starting vertex; column s is drawn when bit (s / factor) mod 16
+/// of the pattern is set.
+pub struct Stipple<'a> {
+    pub pattern: u16,
+    pub factor: u32,
+    pub counter: &'a mut u32,
+}
+
 /// Rasterizes a segment of `width` pixels with smooth or flat colour.
 #[allow(clippy::too_many_arguments)]
 pub fn draw(
@@ -151,6 +160,7 @@ pub fn draw(
     frag: &FragmentSetup,
     span_fn: SpanFn,
     targets: &mut Targets<'_>,
+    stipple: Option<Stipple<'_>>,
 ) {
     let (dx, dy) = (b.x - a.x, b.y - a.y);
     let len2 = dx * dx + dy * dy;
@@ -181,7 +191,7 @@ pub fn draw(
         let up = if x_major { slope > 0.0 } else { false };
         (if at == f && !up { f - 1.0 } else { f }) as i64
     };
-    diamond_exit((a.x, a.y), (b.x, b.y), Some(limit), |px, py| {
+    let mut column = |px: i64, py: i64| {
         // The fragment's parameter along the segment (spec eq. 3.1).
         let t = if len2 > 0.0 {
             (((px as f32 + 0.5 - a.x) * dx + (py as f32 + 0.5 - a.y) * dy) / len2).clamp(0.0, 1.0)
@@ -223,7 +233,26 @@ pub fn draw(
                 span_fn(targets, frag, &s);
             }
         }
-    });
+    };
+    match stipple {
+        None => diamond_exit((a.x, a.y), (b.x, b.y), Some(limit), column),
+        Some(st) => {
+            // Columns in the order they are produced, from the start.
+            let mut columns = Vec::new();
+            diamond_exit((a.x, a.y), (b.x, b.y), Some(limit), |px, py| columns.push((px, py)));
+            let backwards = if x_major { b.x < a.x } else { b.y < a.y };
+            if backwards {
+                columns.reverse();
+            }
+            for (px, py) in columns {
+                let bit = (*st.counter / st.factor) % 16;
+                if st.pattern >> bit & 1 != 0 {
+                    column(px, py);
+                }
+                *st.counter = st.counter.wrapping_add(1);
+            }
+        }
+    }
 }
 
 #[cfg(test)]

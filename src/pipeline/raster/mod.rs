@@ -120,6 +120,8 @@ pub struct RasterSetup {
     pub secondary: bool,
     pub point_size: u32,
     pub line_width: u32,
+    /// The line stipple (pattern, repeat count) when enabled.
+    pub line_stipple: Option<(u16, u32)>,
     pub fragment: FragmentSetup,
     /// Smooth colours perspective-correct (off in the `fast` mode).
     pub perspective_color: bool,
@@ -230,12 +232,15 @@ impl RasterSetup {
                 scene.flush(fb);
                 self.point(v, fb);
             }
-            Primitive::Line { v, flat } => {
+            Primitive::Line { v, flat, restart } => {
                 scene.flush(fb);
+                if *restart {
+                    scene.stipple_counter = 0;
+                }
                 if let Some((a, b)) = clip_line(&v[0], &v[1]) {
                     let (wa, wb) = (self.to_window(&a, 0), self.to_window(&b, 0));
                     let flat = self.flat.then(|| self.flat_color(flat, 0));
-                    self.line(&wa, &wb, flat, &self.buffer_rect, fb);
+                    self.line(&wa, &wb, flat, &self.buffer_rect, fb, &mut scene.stipple_counter);
                 }
             }
             Primitive::Triangle { v, flat, edges } => self.triangle(v, *edges, flat, fb, scene),
@@ -279,12 +284,37 @@ impl RasterSetup {
         }
     }
 
-    fn line(&self, a: &WinVertex, b: &WinVertex, flat: Option<u32>, clip: &Rect, fb: &mut Framebuffer) {
+    #[allow(clippy::too_many_arguments)]
+    fn line(
+        &self,
+        a: &WinVertex,
+        b: &WinVertex,
+        flat: Option<u32>,
+        clip: &Rect,
+        fb: &mut Framebuffer,
+        stipple_counter: &mut u32,
+    ) {
         let f = &self.fragment;
         let shading = if flat.is_some() { Shading::Flat } else { Shading::Linear };
         let span_fn = select_span_fn(f, shading, self.secondary);
         let mut t = targets(fb, f.targets);
-        line::draw(a, b, self.line_width, flat, self.secondary, clip, f, span_fn, &mut t);
+        let stipple = self.line_stipple.map(|(pattern, factor)| line::Stipple {
+            pattern,
+            factor,
+            counter: stipple_counter,
+        });
+        line::draw(
+            a,
+            b,
+            self.line_width,
+            flat,
+            self.secondary,
+            clip,
+            f,
+            span_fn,
+            &mut t,
+            stipple,
+        );
     }
 
     /// Whether a triangle needs no clipping: all vertices inside the near
@@ -465,9 +495,18 @@ impl RasterSetup {
             }
             PolygonMode::Line => {
                 scene.flush(fb);
+                // The stipple runs on around a polygon's outline.
+                scene.stipple_counter = 0;
                 for i in 0..win.len() {
                     if edges[i] {
-                        self.line(&win[i], &win[(i + 1) % win.len()], flat_color, &self.viewport_rect, fb);
+                        self.line(
+                            &win[i],
+                            &win[(i + 1) % win.len()],
+                            flat_color,
+                            &self.viewport_rect,
+                            fb,
+                            &mut scene.stipple_counter,
+                        );
                     }
                 }
             }

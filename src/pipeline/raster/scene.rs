@@ -27,6 +27,9 @@ pub struct Scene {
     /// Indices into `triangles`, per band.
     bands: Vec<Vec<u32>>,
     band_height: usize,
+    /// The line stipple counter s (§3.4.2): reset by `glBegin` and before
+    /// each independent segment, counting fragments along strips.
+    pub stipple_counter: u32,
 }
 
 impl Scene {
