@@ -101,3 +101,37 @@ fn errors_where_mesa_strays_from_the_spec() {
         .find(|(n, v)| n == "glReadPixels(bad" && v.starts_with("format)"));
     assert_eq!(bad_format.map(|(_, v)| v.as_str()), Some("format) GL_INVALID_ENUM"));
 }
+
+/// §6.1.14: glPopAttrib restores every group in the mask, including state
+/// changed just before it (which Mesa can leave pending and apply after the
+/// restore), and GL_ENABLE_BIT restores the GL_LIGHTi enables (which Mesa's
+/// does not). The expected values are in c_tests/state/attrib_stack.c.
+#[test]
+fn pop_attrib_restores_where_mesa_does_not() {
+    let src = support::c_tests_dir().join("state").join("attrib_stack.c");
+    let out = support::build_and_run(&src, Target::Softgl, &[]);
+    assert!(out.success(), "attrib_stack: {}", out.describe());
+    let value = |name: &str| -> String {
+        let prefix = format!("{name} ");
+        let found: Vec<&str> = out.stdout.lines().filter_map(|l| l.strip_prefix(&prefix)).collect();
+        assert_eq!(found.len(), 1, "{name} printed {} times", found.len());
+        found[0].to_string()
+    };
+    assert_eq!(
+        value("pending.current_enable.GL_CURRENT_COLOR"),
+        "0.3000 0.3000 0.9000 1.0000"
+    );
+    assert_eq!(value("pending.lighting.front.diffuse"), "0.2000 0.4000 0.6000 1.0000");
+    // GL_ENABLE_BIT must leave each light as GL_ALL_ATTRIB_BITS does (there
+    // Mesa restores them through GL_LIGHTING_BIT), which is not the state
+    // before the pop (what an empty mask leaves).
+    for light in ["GL_LIGHT0", "GL_LIGHT1", "GL_LIGHT7"] {
+        let enable_bit = value(&format!("GL_ENABLE_BIT.{light}.enabled"));
+        assert_eq!(
+            enable_bit,
+            value(&format!("GL_ALL_ATTRIB_BITS.{light}.enabled")),
+            "{light}"
+        );
+        assert_ne!(enable_bit, value(&format!("none.{light}.enabled")), "{light}");
+    }
+}

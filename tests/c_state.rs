@@ -66,6 +66,20 @@ const ALLOWED_TO_DIFFER: &[(&str, &str)] = &[
         "a single-buffered context has no back buffer: GL_INVALID_OPERATION per the spec; Mesa accepts it",
     ),
     ("glReadBuffer(GL_BACK)", "as glDrawBuffer(GL_BACK)"),
+    (
+        "GL_ENABLE_BIT.GL_LIGHT0.enabled",
+        "Mesa's glPopAttrib(GL_ENABLE_BIT) saves the GL_LIGHTi enables but does not restore them; the spec's enable group holds them",
+    ),
+    ("GL_ENABLE_BIT.GL_LIGHT1.enabled", "as GL_ENABLE_BIT.GL_LIGHT0.enabled"),
+    ("GL_ENABLE_BIT.GL_LIGHT7.enabled", "as GL_ENABLE_BIT.GL_LIGHT0.enabled"),
+    (
+        "pending.current_enable.GL_CURRENT_COLOR",
+        "Mesa applies a colour still pending from before glPopAttrib after it has restored the current values; the spec restores them",
+    ),
+    (
+        "pending.lighting.front.diffuse",
+        "as pending.current_enable.GL_CURRENT_COLOR, for a pending glMaterial and GL_LIGHTING_BIT",
+    ),
 ];
 
 fn name_of(line: &str) -> &str {

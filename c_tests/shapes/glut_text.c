@@ -3,7 +3,9 @@
  * glutBitmapLength), and stroke text scaled into place. Rendered by
  * softgl's GLUT and by freeglut (tests/shapes.rs compares the pictures);
  * also built against the system's freeglut and run on softgl through
- * LD_LIBRARY_PATH, as a prebuilt binary would be.
+ * LD_LIBRARY_PATH, as a prebuilt binary would be. The program's own unpack
+ * modes (least significant bit first, rows of 2 bytes) must survive the
+ * text: a bitmap drawn with them after it shows whether they did.
  */
 #include <GL/glut.h>
 #include <GL/freeglut.h>
@@ -23,7 +25,11 @@ static void display(void)
     const char *mono = "Mono 0123";
     int i, y = height - 28;
 
+    static const GLubyte flag[8 * 2] = {0x01, 0, 0x03, 0, 0x07, 0, 0x0f, 0, 0x1f, 0, 0x01, 0, 0x01, 0, 0x01, 0};
+
     glClear(GL_COLOR_BUFFER_BIT);
+    glPixelStorei(GL_UNPACK_LSB_FIRST, GL_TRUE);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
     gluOrtho2D(0, width, 0, height);
@@ -70,6 +76,13 @@ static void display(void)
         glutStrokeCharacter(GLUT_STROKE_MONO_ROMAN, mono[i]);
     glPopMatrix();
     glLineWidth(1.0f);
+
+    /* A flag drawn with the unpack modes set above. */
+    glColor3f(1.0f, 1.0f, 1.0f);
+    glRasterPos2i(width - 24, height - 24);
+    glBitmap(8, 8, 0, 0, 0, 0, flag);
+    glPixelStorei(GL_UNPACK_LSB_FIRST, GL_FALSE);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
 
     glutSwapBuffers();
 }

@@ -38,6 +38,8 @@ typedef unsigned int GLuint;
 
 typedef unsigned char GLboolean;
 
+typedef unsigned int GLbitfield;
+
 typedef short GLshort;
 
 typedef float GLfloat;
@@ -49,8 +51,6 @@ typedef signed char GLbyte;
 typedef unsigned char GLubyte;
 
 typedef unsigned short GLushort;
-
-typedef unsigned int GLbitfield;
 
 typedef double GLclampd;
 
@@ -1651,6 +1651,14 @@ void glEdgeFlag(GLboolean flag);
 
 void glEdgeFlagv(const GLboolean *flag);
 
+void glPushAttrib(GLbitfield mask);
+
+void glPopAttrib(void);
+
+void glPushClientAttrib(GLbitfield mask);
+
+void glPopClientAttrib(void);
+
 void glVertex2s(GLshort x, GLshort y);
 
 void glVertex2sv(const GLshort *v);
@@ -2264,14 +2272,6 @@ void glGetPolygonStipple(GLubyte *mask);
 void glClipPlane(GLenum plane, const GLdouble *equation);
 
 void glGetClipPlane(GLenum plane, GLdouble *equation);
-
-void glPushAttrib(GLbitfield mask);
-
-void glPopAttrib(void);
-
-void glPushClientAttrib(GLbitfield mask);
-
-void glPopClientAttrib(void);
 
 GLint glRenderMode(GLenum mode);
 

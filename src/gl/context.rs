@@ -22,6 +22,7 @@ use std::sync::Arc;
 use glam::{Vec3, Vec4};
 
 use super::arrays::ClientArrays;
+use super::attrib_stack::AttribStacks;
 use super::buffers::{ColorState, DepthState, Hints, Scissor, Viewport};
 use super::error::{GlError, GlResult, check_value};
 use super::lighting::Lighting;
@@ -151,6 +152,8 @@ pub struct Context {
     lists: DisplayLists,
     /// Client state: the vertex arrays.
     pub arrays: ClientArrays,
+    /// `glPushAttrib` and `glPushClientAttrib`.
+    pub attrib_stacks: AttribStacks,
 }
 
 impl Context {
@@ -189,6 +192,7 @@ impl Context {
             reported: BTreeSet::new(),
             lists: DisplayLists::default(),
             arrays: ClientArrays::default(),
+            attrib_stacks: AttribStacks::default(),
         }
     }
 

@@ -4,6 +4,7 @@
 
 use glam::Mat4;
 
+use super::attrib_stack::{MAX_ATTRIB_STACK_DEPTH, MAX_CLIENT_ATTRIB_STACK_DEPTH};
 use super::context::Context;
 use super::enable;
 use super::error::{GlError, GlResult};
@@ -224,8 +225,8 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         // the spec's minimums so programs that size arrays by them work.
         GL_MAX_TEXTURE_SIZE => Value::int(64),
         GL_MAX_CLIP_PLANES => Value::int(6),
-        GL_MAX_ATTRIB_STACK_DEPTH => Value::int(16),
-        GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => Value::int(16),
+        GL_MAX_ATTRIB_STACK_DEPTH => Value::int(MAX_ATTRIB_STACK_DEPTH as i64),
+        GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => Value::int(MAX_CLIENT_ATTRIB_STACK_DEPTH as i64),
         GL_MAX_NAME_STACK_DEPTH => Value::int(64),
         GL_MAX_LIST_NESTING => Value::int(super::lists::MAX_LIST_NESTING as i64),
         GL_LIST_BASE => Value::int(ctx.lists().base.into()),
@@ -234,7 +235,9 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_MAX_EVAL_ORDER => Value::int(8),
         GL_MAX_PIXEL_MAP_TABLE => Value::int(32),
         GL_MAX_TEXTURE_UNITS => Value::int(1),
-        GL_ATTRIB_STACK_DEPTH | GL_CLIENT_ATTRIB_STACK_DEPTH | GL_NAME_STACK_DEPTH => Value::int(0),
+        GL_ATTRIB_STACK_DEPTH => Value::int(ctx.attrib_stacks.server_depth() as i64),
+        GL_CLIENT_ATTRIB_STACK_DEPTH => Value::int(ctx.attrib_stacks.client_depth() as i64),
+        GL_NAME_STACK_DEPTH => Value::int(0),
         // Vertex arrays.
         GL_VERTEX_ARRAY_SIZE => Value::int(ctx.arrays.vertex.size.into()),
         GL_VERTEX_ARRAY_TYPE => Value::enums(&[ctx.arrays.vertex.ty]),

@@ -2,6 +2,7 @@
 //! commands that change it. [`context::Context`] holds it all.
 
 pub mod arrays;
+pub mod attrib_stack;
 pub mod buffers;
 pub mod context;
 pub mod enable;

@@ -13,7 +13,7 @@ use core::ffi::{c_char, c_int, c_uint, c_void};
 use std::ffi::CStr;
 use std::sync::OnceLock;
 
-use crate::abi::types::{GLboolean, GLenum, GLfloat, GLint, GLsizei, GLubyte};
+use crate::abi::types::{GLbitfield, GLboolean, GLenum, GLfloat, GLint, GLsizei, GLubyte};
 
 /// An OSMesa context handle, kept as an address so GLUT state can be shared
 /// between threads (the handle is only ever passed back to OSMesa).
@@ -323,6 +323,7 @@ type Float4Fn = unsafe extern "C" fn(GLfloat, GLfloat, GLfloat, GLfloat);
 type GetFloatvFn = unsafe extern "C" fn(GLenum, *mut GLfloat);
 type PixelStoreiFn = unsafe extern "C" fn(GLenum, GLint);
 type BitmapFn = unsafe extern "C" fn(GLsizei, GLsizei, GLfloat, GLfloat, GLfloat, GLfloat, *const GLubyte);
+type BitfieldFn = unsafe extern "C" fn(GLbitfield);
 
 /// The GL functions GLU quadrics and GLUT shapes and fonts draw with, looked
 /// up like [`Api`]'s (so that over Mesa they are Mesa's).
@@ -337,8 +338,9 @@ pub struct Gl {
     color4f: Option<Float4Fn>,
     translatef: Option<Float3Fn>,
     get_floatv: Option<GetFloatvFn>,
-    get_integerv: Option<GetIntegervFn>,
     pixel_storei: Option<PixelStoreiFn>,
+    push_client_attrib: Option<BitfieldFn>,
+    pop_client_attrib: Option<VoidFn>,
     bitmap: Option<BitmapFn>,
 }
 
@@ -355,8 +357,9 @@ impl Gl {
             color4f: resolve!("glColor4f", Float4Fn),
             translatef: resolve!("glTranslatef", Float3Fn),
             get_floatv: resolve!("glGetFloatv", GetFloatvFn),
-            get_integerv: resolve!("glGetIntegerv", GetIntegervFn),
             pixel_storei: resolve!("glPixelStorei", PixelStoreiFn),
+            push_client_attrib: resolve!("glPushClientAttrib", BitfieldFn),
+            pop_client_attrib: resolve!("glPopClientAttrib", VoidFn),
             bitmap: resolve!("glBitmap", BitmapFn),
         }
     }
@@ -385,15 +388,6 @@ impl Gl {
         Some([v[0], v[1], v[2], v[3]])
     }
 
-    /// `glGetIntegerv` of a single-valued state.
-    pub fn get_integer(&self, pname: GLenum) -> Option<i32> {
-        let f = self.get_integerv?;
-        let mut v = [0 as GLint; 16];
-        // SAFETY: 16 integers cover every glGet result.
-        unsafe { f(pname, v.as_mut_ptr()) };
-        Some(v[0])
-    }
-
     /// Sets the current normal and texture coordinates (restoring them).
     pub fn set_normal_and_tex(&self, n: [f32; 4], t: [f32; 4]) {
         if let Some(f) = self.normal3f {
@@ -410,6 +404,22 @@ impl Gl {
         if let Some(f) = self.pixel_storei {
             // SAFETY: plain integer arguments.
             unsafe { f(pname, value) }
+        }
+    }
+
+    /// `glPushClientAttrib`.
+    pub fn push_client_attrib(&self, mask: GLbitfield) {
+        if let Some(f) = self.push_client_attrib {
+            // SAFETY: plain bitfield argument.
+            unsafe { f(mask) }
+        }
+    }
+
+    /// `glPopClientAttrib`.
+    pub fn pop_client_attrib(&self) {
+        if let Some(f) = self.pop_client_attrib {
+            // SAFETY: no arguments.
+            unsafe { f() }
         }
     }
 

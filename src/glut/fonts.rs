@@ -179,7 +179,7 @@ pub fn stroke_fonts() -> &'static [StrokeFont] {
 // ---- bitmap fonts --------------------------------------------------------------
 
 /// The unpack modes glBitmap reads, which bitmap text sets to tightly packed
-/// bytes and then puts back (freeglut pushes the client attribute stack).
+/// bytes inside a client attribute push (as freeglut does).
 const UNPACK_MODES: [(GLenum, i32); 6] = [
     (GL_UNPACK_SWAP_BYTES, 0),
     (GL_UNPACK_LSB_FIRST, 0),
@@ -192,16 +192,12 @@ const UNPACK_MODES: [(GLenum, i32); 6] = [
 /// Runs `f` with the unpack modes set for glyph data, restoring them after.
 fn with_glyph_unpacking(f: impl FnOnce()) {
     let g = gl();
-    let saved: Vec<Option<i32>> = UNPACK_MODES.iter().map(|&(p, _)| g.get_integer(p)).collect();
+    g.push_client_attrib(GL_CLIENT_PIXEL_STORE_BIT);
     for &(p, v) in &UNPACK_MODES {
         g.pixel_store(p, v);
     }
     f();
-    for (&(p, _), v) in UNPACK_MODES.iter().zip(saved) {
-        if let Some(v) = v {
-            g.pixel_store(p, v);
-        }
-    }
+    g.pop_client_attrib();
 }
 
 fn draw_glyph(font: &BitmapFont, glyph: &Glyph) {

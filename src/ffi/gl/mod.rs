@@ -2,6 +2,7 @@
 
 pub mod arrays;
 pub mod attrib;
+pub mod attrib_stack;
 pub mod attribs;
 pub mod framebuffer;
 pub mod lighting;

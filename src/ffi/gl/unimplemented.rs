@@ -74,28 +74,6 @@ pub extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glPushAttrib(mask: GLbitfield) {
-    let _ = (mask,);
-    ignored("glPushAttrib");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glPopAttrib() {
-    ignored("glPopAttrib");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glPushClientAttrib(mask: GLbitfield) {
-    let _ = (mask,);
-    ignored("glPushClientAttrib");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glPopClientAttrib() {
-    ignored("glPopClientAttrib");
-}
-
-#[unsafe(no_mangle)]
 pub extern "C" fn glRenderMode(mode: GLenum) -> GLint {
     let _ = (mode,);
     ignored("glRenderMode");

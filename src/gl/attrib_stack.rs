@@ -1,0 +1,478 @@
+//! The attribute stacks (OpenGL 1.5 §6.1.14): `glPushAttrib`/`glPopAttrib`
+//! save and restore groups of server state, `glPushClientAttrib`/
+//! `glPopClientAttrib` groups of client state.
+//!
+//! Which state belongs to which group is the "attribute" column of the
+//! spec's state tables: [`CAPABILITY_GROUPS`] for the capabilities (every
+//! one is also in `GL_ENABLE_BIT`), [`SavedServer`] and [`SavedClient`] for
+//! the rest, one field per group. The matrix stacks belong to no group
+//! (`GL_TRANSFORM_BIT` holds only the matrix mode). Groups of features softgl
+//! does not implement (fog, textures, evaluators, accumulation, polygon
+//! stipple, multisampling) save only the capabilities softgl records for
+//! them.
+//!
+//! A pop restores the current values first, then the capabilities, then the
+//! rest, as Mesa does: re-enabling `GL_COLOR_MATERIAL` applies the restored
+//! current colour to the materials (as `glEnable` does), and a restored
+//! `GL_LIGHTING_BIT` then puts the saved materials back over it. Restoring
+//! the current colour alone does not touch the materials.
+
+use super::arrays::ClientArrays;
+use super::buffers::{Hints, Viewport};
+use super::context::Context;
+use super::enable;
+use super::error::{GlError, GlResult};
+use super::lighting::{Faces, Light, LightModel, MAX_LIGHTS, Material};
+use super::matrix::MatrixMode;
+use super::pixels::PixelStore;
+use super::raster_pos::RasterPos;
+use crate::abi::gl::*;
+use crate::abi::types::{GLbitfield, GLenum};
+use crate::pipeline::transform::CurrentAttribs;
+
+/// `GL_MAX_ATTRIB_STACK_DEPTH` (Mesa's value).
+pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
+/// `GL_MAX_CLIENT_ATTRIB_STACK_DEPTH` (Mesa's value).
+pub const MAX_CLIENT_ATTRIB_STACK_DEPTH: usize = 16;
+
+/// Every capability softgl records, with the group it belongs to besides
+/// `GL_ENABLE_BIT`.
+pub const CAPABILITY_GROUPS: &[(GLenum, GLbitfield)] = &[
+    (GL_ALPHA_TEST, GL_COLOR_BUFFER_BIT),
+    (GL_BLEND, GL_COLOR_BUFFER_BIT),
+    (GL_DITHER, GL_COLOR_BUFFER_BIT),
+    (GL_INDEX_LOGIC_OP, GL_COLOR_BUFFER_BIT),
+    (GL_COLOR_LOGIC_OP, GL_COLOR_BUFFER_BIT),
+    (GL_POINT_SMOOTH, GL_POINT_BIT),
+    (GL_LINE_SMOOTH, GL_LINE_BIT),
+    (GL_LINE_STIPPLE, GL_LINE_BIT),
+    (GL_CULL_FACE, GL_POLYGON_BIT),
+    (GL_POLYGON_SMOOTH, GL_POLYGON_BIT),
+    (GL_POLYGON_STIPPLE, GL_POLYGON_BIT),
+    (GL_POLYGON_OFFSET_FILL, GL_POLYGON_BIT),
+    (GL_POLYGON_OFFSET_LINE, GL_POLYGON_BIT),
+    (GL_POLYGON_OFFSET_POINT, GL_POLYGON_BIT),
+    (GL_LIGHTING, GL_LIGHTING_BIT),
+    (GL_LIGHT0, GL_LIGHTING_BIT),
+    (GL_LIGHT1, GL_LIGHTING_BIT),
+    (GL_LIGHT2, GL_LIGHTING_BIT),
+    (GL_LIGHT3, GL_LIGHTING_BIT),
+    (GL_LIGHT4, GL_LIGHTING_BIT),
+    (GL_LIGHT5, GL_LIGHTING_BIT),
+    (GL_LIGHT6, GL_LIGHTING_BIT),
+    (GL_LIGHT7, GL_LIGHTING_BIT),
+    (GL_COLOR_MATERIAL, GL_LIGHTING_BIT),
+    (GL_DEPTH_TEST, GL_DEPTH_BUFFER_BIT),
+    (GL_STENCIL_TEST, GL_STENCIL_BUFFER_BIT),
+    (GL_NORMALIZE, GL_TRANSFORM_BIT),
+    (GL_RESCALE_NORMAL, GL_TRANSFORM_BIT),
+    (GL_CLIP_PLANE0, GL_TRANSFORM_BIT),
+    (GL_CLIP_PLANE1, GL_TRANSFORM_BIT),
+    (GL_CLIP_PLANE2, GL_TRANSFORM_BIT),
+    (GL_CLIP_PLANE3, GL_TRANSFORM_BIT),
+    (GL_CLIP_PLANE4, GL_TRANSFORM_BIT),
+    (GL_CLIP_PLANE5, GL_TRANSFORM_BIT),
+    (GL_SCISSOR_TEST, GL_SCISSOR_BIT),
+    (GL_FOG, GL_FOG_BIT),
+    (GL_TEXTURE_1D, GL_TEXTURE_BIT),
+    (GL_TEXTURE_2D, GL_TEXTURE_BIT),
+    (GL_TEXTURE_3D, GL_TEXTURE_BIT),
+    (GL_TEXTURE_CUBE_MAP, GL_TEXTURE_BIT),
+    (GL_TEXTURE_GEN_S, GL_TEXTURE_BIT),
+    (GL_TEXTURE_GEN_T, GL_TEXTURE_BIT),
+    (GL_TEXTURE_GEN_R, GL_TEXTURE_BIT),
+    (GL_TEXTURE_GEN_Q, GL_TEXTURE_BIT),
+    (GL_AUTO_NORMAL, GL_EVAL_BIT),
+    (GL_MAP1_COLOR_4, GL_EVAL_BIT),
+    (GL_MAP1_INDEX, GL_EVAL_BIT),
+    (GL_MAP1_NORMAL, GL_EVAL_BIT),
+    (GL_MAP1_TEXTURE_COORD_1, GL_EVAL_BIT),
+    (GL_MAP1_TEXTURE_COORD_2, GL_EVAL_BIT),
+    (GL_MAP1_TEXTURE_COORD_3, GL_EVAL_BIT),
+    (GL_MAP1_TEXTURE_COORD_4, GL_EVAL_BIT),
+    (GL_MAP1_VERTEX_3, GL_EVAL_BIT),
+    (GL_MAP1_VERTEX_4, GL_EVAL_BIT),
+    (GL_MAP2_COLOR_4, GL_EVAL_BIT),
+    (GL_MAP2_INDEX, GL_EVAL_BIT),
+    (GL_MAP2_NORMAL, GL_EVAL_BIT),
+    (GL_MAP2_TEXTURE_COORD_1, GL_EVAL_BIT),
+    (GL_MAP2_TEXTURE_COORD_2, GL_EVAL_BIT),
+    (GL_MAP2_TEXTURE_COORD_3, GL_EVAL_BIT),
+    (GL_MAP2_TEXTURE_COORD_4, GL_EVAL_BIT),
+    (GL_MAP2_VERTEX_3, GL_EVAL_BIT),
+    (GL_MAP2_VERTEX_4, GL_EVAL_BIT),
+    (GL_MULTISAMPLE, GL_MULTISAMPLE_BIT),
+    (GL_SAMPLE_ALPHA_TO_COVERAGE, GL_MULTISAMPLE_BIT),
+    (GL_SAMPLE_ALPHA_TO_ONE, GL_MULTISAMPLE_BIT),
+    (GL_SAMPLE_COVERAGE, GL_MULTISAMPLE_BIT),
+];
+
+/// `GL_LIGHTING_BIT` besides its capabilities.
+#[derive(Clone, Debug)]
+struct LightingGroup {
+    /// Every parameter of every light (their enables are capabilities).
+    lights: [Light; MAX_LIGHTS],
+    model: LightModel,
+    /// Front and back.
+    materials: [Material; 2],
+    color_material_faces: Faces,
+    color_material_mode: GLenum,
+    /// `GL_SHADE_MODEL` is `GL_FLAT`.
+    flat: bool,
+}
+
+/// What one `glPushAttrib` saved: each group of its mask (`None` for the
+/// others).
+#[derive(Clone, Debug, Default)]
+struct SavedServer {
+    /// The capabilities of every group in the mask (all of them with
+    /// `GL_ENABLE_BIT`), with their values.
+    capabilities: Vec<(GLenum, bool)>,
+    /// `GL_CURRENT_BIT`: the current colour, secondary colour, normal,
+    /// texture coordinates and edge flag; the raster position with its
+    /// validity, colour, secondary colour, distance and texture coordinates.
+    current: Option<(CurrentAttribs, RasterPos)>,
+    /// `GL_POINT_BIT`: the point size.
+    point_size: Option<f32>,
+    /// `GL_LINE_BIT`: the line width.
+    line_width: Option<f32>,
+    /// `GL_POLYGON_BIT`: front face, cull face mode, polygon modes.
+    polygon: Option<(GLenum, GLenum, [GLenum; 2])>,
+    /// `GL_LIGHTING_BIT`.
+    lighting: Option<Box<LightingGroup>>,
+    /// `GL_DEPTH_BUFFER_BIT`: depth function, write mask, clear value.
+    depth: Option<(GLenum, bool, f64)>,
+    /// `GL_STENCIL_BUFFER_BIT`: the stencil clear value.
+    stencil_clear: Option<i32>,
+    /// `GL_VIEWPORT_BIT`: the viewport and the depth range.
+    viewport: Option<Viewport>,
+    /// `GL_TRANSFORM_BIT`: the matrix mode.
+    matrix_mode: Option<MatrixMode>,
+    /// `GL_COLOR_BUFFER_BIT`: clear colour, colour write mask, draw buffer.
+    color: Option<([f32; 4], [bool; 4], GLenum)>,
+    /// `GL_HINT_BIT`: every hint.
+    hints: Option<Hints>,
+    /// `GL_LIST_BIT`: the list base.
+    list_base: Option<u32>,
+    /// `GL_SCISSOR_BIT`: the scissor box.
+    scissor: Option<[i32; 4]>,
+    /// `GL_PIXEL_MODE_BIT`: the read buffer.
+    read_buffer: Option<GLenum>,
+}
+
+/// What one `glPushClientAttrib` saved.
+#[derive(Clone, Copy, Debug)]
+struct SavedClient {
+    /// `GL_CLIENT_PIXEL_STORE_BIT`: the pack and unpack modes.
+    pixel_store: Option<PixelStore>,
+    /// `GL_CLIENT_VERTEX_ARRAY_BIT`: every array's pointer, layout and
+    /// enable.
+    arrays: Option<ClientArrays>,
+}
+
+/// The two stacks of a context.
+#[derive(Default)]
+pub struct AttribStacks {
+    server: Vec<SavedServer>,
+    client: Vec<SavedClient>,
+}
+
+impl AttribStacks {
+    /// `GL_ATTRIB_STACK_DEPTH`.
+    pub fn server_depth(&self) -> usize {
+        self.server.len()
+    }
+
+    /// `GL_CLIENT_ATTRIB_STACK_DEPTH`.
+    pub fn client_depth(&self) -> usize {
+        self.client.len()
+    }
+}
+
+/// `value` when `mask` has `bit`.
+fn group<T>(mask: GLbitfield, bit: GLbitfield, value: impl FnOnce() -> T) -> Option<T> {
+    (mask & bit != 0).then(value)
+}
+
+/// `glPushAttrib`.
+pub fn push_attrib(ctx: &mut Context, mask: GLbitfield) -> GlResult {
+    if ctx.attrib_stacks.server.len() >= MAX_ATTRIB_STACK_DEPTH {
+        return Err(GlError::StackOverflow);
+    }
+    let mut capabilities = Vec::new();
+    for &(cap, bit) in CAPABILITY_GROUPS {
+        if mask & (bit | GL_ENABLE_BIT) != 0 {
+            capabilities.push((cap, enable::is_enabled(ctx, cap)?));
+        }
+    }
+    let s = ctx.state();
+    let l = &s.lighting;
+    let saved = SavedServer {
+        capabilities,
+        current: group(mask, GL_CURRENT_BIT, || (ctx.current, ctx.raster)),
+        point_size: group(mask, GL_POINT_BIT, || s.polygon.point_size),
+        line_width: group(mask, GL_LINE_BIT, || s.polygon.line_width),
+        polygon: group(mask, GL_POLYGON_BIT, || {
+            (s.polygon.front_face, s.polygon.cull_face, s.polygon.mode)
+        }),
+        lighting: group(mask, GL_LIGHTING_BIT, || {
+            Box::new(LightingGroup {
+                lights: l.lights.clone(),
+                model: l.model.clone(),
+                materials: l.material,
+                color_material_faces: l.color_material.faces,
+                color_material_mode: l.color_material.mode,
+                flat: l.flat,
+            })
+        }),
+        depth: group(mask, GL_DEPTH_BUFFER_BIT, || {
+            (s.depth.func, s.depth.write_mask, s.depth.clear)
+        }),
+        stencil_clear: group(mask, GL_STENCIL_BUFFER_BIT, || s.stencil_clear),
+        viewport: group(mask, GL_VIEWPORT_BIT, || s.viewport),
+        matrix_mode: group(mask, GL_TRANSFORM_BIT, || s.matrices.mode),
+        color: group(mask, GL_COLOR_BUFFER_BIT, || {
+            (s.color.clear.to_array(), s.color.write_mask, s.color.draw_buffer)
+        }),
+        hints: group(mask, GL_HINT_BIT, || s.hints.clone()),
+        list_base: group(mask, GL_LIST_BIT, || ctx.lists().base),
+        scissor: group(mask, GL_SCISSOR_BIT, || {
+            let b = &s.scissor;
+            [b.x, b.y, b.width, b.height]
+        }),
+        read_buffer: group(mask, GL_PIXEL_MODE_BIT, || s.color.read_buffer),
+    };
+    ctx.attrib_stacks.server.push(saved);
+    Ok(())
+}
+
+/// `glPopAttrib`.
+pub fn pop_attrib(ctx: &mut Context) -> GlResult {
+    // What is held back is drawn under the state it was given with.
+    ctx.flush_batch();
+    let saved = ctx.attrib_stacks.server.pop().ok_or(GlError::StackUnderflow)?;
+
+    if let Some((current, raster)) = saved.current {
+        ctx.current = current;
+        ctx.raster = raster;
+    }
+    // As glEnable and glDisable would (enabling colour material applies the
+    // current colour).
+    for (cap, on) in saved.capabilities {
+        if enable::is_enabled(ctx, cap)? != on {
+            enable::set(ctx, cap, on)?;
+        }
+    }
+    if let Some(base) = saved.list_base {
+        ctx.lists_mut().base = base;
+    }
+
+    let s = ctx.state_mut();
+    if let Some(size) = saved.point_size {
+        s.polygon.point_size = size;
+    }
+    if let Some(width) = saved.line_width {
+        s.polygon.line_width = width;
+    }
+    if let Some((front_face, cull_face, mode)) = saved.polygon {
+        (s.polygon.front_face, s.polygon.cull_face, s.polygon.mode) = (front_face, cull_face, mode);
+    }
+    if let Some(g) = saved.lighting {
+        let l = &mut s.lighting;
+        l.lights = g.lights;
+        l.model = g.model;
+        l.material = g.materials;
+        l.color_material.faces = g.color_material_faces;
+        l.color_material.mode = g.color_material_mode;
+        l.flat = g.flat;
+    }
+    if let Some((func, write_mask, clear)) = saved.depth {
+        (s.depth.func, s.depth.write_mask, s.depth.clear) = (func, write_mask, clear);
+    }
+    if let Some(clear) = saved.stencil_clear {
+        s.stencil_clear = clear;
+    }
+    if let Some(viewport) = saved.viewport {
+        s.viewport = viewport;
+    }
+    if let Some(mode) = saved.matrix_mode {
+        s.matrices.mode = mode;
+    }
+    if let Some((clear, write_mask, draw_buffer)) = saved.color {
+        s.color.clear = clear.into();
+        s.color.write_mask = write_mask;
+        s.color.draw_buffer = draw_buffer;
+    }
+    if let Some(hints) = saved.hints {
+        s.hints = hints;
+    }
+    if let Some([x, y, width, height]) = saved.scissor {
+        let b = &mut s.scissor;
+        (b.x, b.y, b.width, b.height) = (x, y, width, height);
+    }
+    if let Some(read_buffer) = saved.read_buffer {
+        s.color.read_buffer = read_buffer;
+    }
+    Ok(())
+}
+
+/// `glPushClientAttrib`.
+pub fn push_client_attrib(ctx: &mut Context, mask: GLbitfield) -> GlResult {
+    if ctx.attrib_stacks.client.len() >= MAX_CLIENT_ATTRIB_STACK_DEPTH {
+        return Err(GlError::StackOverflow);
+    }
+    let saved = SavedClient {
+        pixel_store: group(mask, GL_CLIENT_PIXEL_STORE_BIT, || ctx.state().pixel),
+        arrays: group(mask, GL_CLIENT_VERTEX_ARRAY_BIT, || ctx.arrays),
+    };
+    ctx.attrib_stacks.client.push(saved);
+    Ok(())
+}
+
+/// `glPopClientAttrib`.
+pub fn pop_client_attrib(ctx: &mut Context) -> GlResult {
+    ctx.flush_batch();
+    let saved = ctx.attrib_stacks.client.pop().ok_or(GlError::StackUnderflow)?;
+    if let Some(pixel_store) = saved.pixel_store {
+        ctx.state_mut().pixel = pixel_store;
+    }
+    if let Some(arrays) = saved.arrays {
+        ctx.arrays = arrays;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::Vec4;
+
+    use super::*;
+    use crate::framebuffer::BufferConfig;
+
+    fn context() -> Context {
+        let mut ctx = Context::new(BufferConfig {
+            double_buffered: false,
+            depth: true,
+            stencil: false,
+        });
+        ctx.resize_drawable(8, 8);
+        ctx
+    }
+
+    #[test]
+    fn every_capability_has_a_group() {
+        // Every server capability glIsEnabled knows is saved by GL_ENABLE_BIT.
+        let client = [
+            GL_VERTEX_ARRAY,
+            GL_NORMAL_ARRAY,
+            GL_COLOR_ARRAY,
+            GL_INDEX_ARRAY,
+            GL_TEXTURE_COORD_ARRAY,
+            GL_EDGE_FLAG_ARRAY,
+        ];
+        for cap in 0..0x10000 {
+            if enable::is_capability(cap) && !client.contains(&cap) {
+                assert!(
+                    CAPABILITY_GROUPS.iter().any(|(c, _)| *c == cap),
+                    "capability {cap:#x} is in no attribute group"
+                );
+            }
+        }
+        let mut ctx = context();
+        for &(cap, _) in CAPABILITY_GROUPS {
+            assert_eq!(enable::set(&mut ctx, cap, true), Ok(()), "{cap:#x}");
+            assert_eq!(enable::is_enabled(&ctx, cap), Ok(true), "{cap:#x}");
+        }
+    }
+
+    #[test]
+    fn stacks_overflow_and_underflow() {
+        let mut ctx = context();
+        assert_eq!(pop_attrib(&mut ctx), Err(GlError::StackUnderflow));
+        for _ in 0..MAX_ATTRIB_STACK_DEPTH {
+            push_attrib(&mut ctx, GL_ALL_ATTRIB_BITS).unwrap();
+        }
+        assert_eq!(push_attrib(&mut ctx, 0), Err(GlError::StackOverflow));
+        assert_eq!(ctx.attrib_stacks.server_depth(), MAX_ATTRIB_STACK_DEPTH);
+        assert_eq!(pop_client_attrib(&mut ctx), Err(GlError::StackUnderflow));
+        for _ in 0..MAX_CLIENT_ATTRIB_STACK_DEPTH {
+            push_client_attrib(&mut ctx, GL_CLIENT_ALL_ATTRIB_BITS).unwrap();
+        }
+        assert_eq!(push_client_attrib(&mut ctx, 0), Err(GlError::StackOverflow));
+    }
+
+    #[test]
+    fn a_group_restores_its_state_only() {
+        let mut ctx = context();
+        ctx.state_mut().polygon.line_width = 2.0;
+        ctx.state_mut().polygon.point_size = 3.0;
+        enable::set(&mut ctx, GL_LINE_STIPPLE, true).unwrap();
+        push_attrib(&mut ctx, GL_LINE_BIT).unwrap();
+        ctx.state_mut().polygon.line_width = 5.0;
+        ctx.state_mut().polygon.point_size = 6.0;
+        enable::set(&mut ctx, GL_LINE_STIPPLE, false).unwrap();
+        pop_attrib(&mut ctx).unwrap();
+        assert_eq!(ctx.state().polygon.line_width, 2.0);
+        assert_eq!(enable::is_enabled(&ctx, GL_LINE_STIPPLE), Ok(true));
+        assert_eq!(ctx.state().polygon.point_size, 6.0);
+    }
+
+    #[test]
+    fn lighting_restores_materials_over_colour_material() {
+        // Colour material re-enabled by the pop tracks the current colour;
+        // with GL_LIGHTING_BIT the saved materials then win.
+        for (mask, expect_saved) in [(GL_ENABLE_BIT, false), (GL_ENABLE_BIT | GL_LIGHTING_BIT, true)] {
+            let mut ctx = context();
+            let saved = Vec4::new(0.5, 0.5, 0.5, 1.0);
+            ctx.set_color(saved);
+            enable::set(&mut ctx, GL_COLOR_MATERIAL, true).unwrap();
+            push_attrib(&mut ctx, mask).unwrap();
+            enable::set(&mut ctx, GL_COLOR_MATERIAL, false).unwrap();
+            ctx.materials_mut().material[0].diffuse = Vec4::ONE;
+            let later = Vec4::new(0.1, 0.2, 0.3, 1.0);
+            ctx.set_color(later);
+            pop_attrib(&mut ctx).unwrap();
+            assert!(ctx.state().lighting.color_material.enabled);
+            let diffuse = ctx.state().lighting.material[0].diffuse;
+            assert_eq!(diffuse, if expect_saved { saved } else { later }, "mask {mask:#x}");
+        }
+    }
+
+    #[test]
+    fn current_restores_the_colour_without_tracking_it() {
+        let mut ctx = context();
+        let first = Vec4::new(0.3, 0.3, 0.9, 1.0);
+        ctx.set_color(first);
+        push_attrib(&mut ctx, GL_CURRENT_BIT | GL_DEPTH_BUFFER_BIT).unwrap();
+        enable::set(&mut ctx, GL_COLOR_MATERIAL, true).unwrap();
+        ctx.state_mut().depth.func = GL_GREATER;
+        let second = Vec4::new(0.1, 0.1, 0.1, 1.0);
+        ctx.set_color(second);
+        pop_attrib(&mut ctx).unwrap();
+        assert_eq!(ctx.current.color, first);
+        assert_eq!(ctx.state().depth.func, GL_LESS);
+        // Colour material is not in these groups: it stays on, and the
+        // material keeps the colour it tracked.
+        assert!(ctx.state().lighting.color_material.enabled);
+        assert_eq!(ctx.state().lighting.material[0].diffuse, second);
+    }
+
+    #[test]
+    fn client_groups() {
+        let mut ctx = context();
+        ctx.state_mut().pixel.unpack.alignment = 1;
+        ctx.arrays.vertex.stride = 12;
+        push_client_attrib(&mut ctx, GL_CLIENT_PIXEL_STORE_BIT).unwrap();
+        ctx.state_mut().pixel.unpack.alignment = 8;
+        ctx.arrays.vertex.stride = 16;
+        pop_client_attrib(&mut ctx).unwrap();
+        assert_eq!(ctx.state().pixel.unpack.alignment, 1);
+        assert_eq!(ctx.arrays.vertex.stride, 16);
+        push_client_attrib(&mut ctx, GL_CLIENT_VERTEX_ARRAY_BIT).unwrap();
+        ctx.arrays.vertex.stride = 20;
+        ctx.state_mut().pixel.unpack.alignment = 2;
+        pop_client_attrib(&mut ctx).unwrap();
+        assert_eq!(ctx.arrays.vertex.stride, 16);
+        assert_eq!(ctx.state().pixel.unpack.alignment, 2);
+    }
+}
