@@ -147,14 +147,13 @@ static void set_caps(int odd)
 }
 
 /* Mesa keeps current values and materials set outside glBegin/glEnd
- * pending until something is drawn, and neither glPopAttrib nor
- * glEnable(GL_COLOR_MATERIAL) applies them first: with some masks they then
- * land on top of the restored values (mesa_pending_values() shows it), and a
- * pending material lands on top of the colour that enabling colour material
- * gives it. Drawing a point applies them, as drawing between the push and the
- * pop does in a real program; the tests below draw one before each pop and
- * between glMaterial and glEnable(GL_COLOR_MATERIAL), so that they show the
- * groups alone. */
+ * pending until something is drawn, and glPopAttrib does not apply them
+ * first: with some masks they then land on top of the restored values
+ * (mesa_pending_values() shows it). Drawing a point applies them, as drawing
+ * between the push and the pop does in a real program; the tests below draw
+ * one before each pop, and before enabling colour material after glMaterial
+ * calls (where Mesa's results also depend on what is pending), so that they
+ * show the groups alone. */
 static void apply_pending(void)
 {
     glBegin(GL_POINTS);
