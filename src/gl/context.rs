@@ -23,6 +23,7 @@ use std::sync::Arc;
 use glam::{Vec3, Vec4};
 
 use super::arrays::ClientArrays;
+use super::attrib_stack::AttribStacks;
 use super::buffers::{ColorState, DepthState, Hints, Scissor, Viewport};
 use super::error::{GlError, GlResult, check_value};
 use super::lighting::Lighting;
@@ -158,6 +159,8 @@ pub struct Context {
     lists: DisplayLists,
     /// Client state: the vertex arrays.
     pub arrays: ClientArrays,
+    /// `glPushAttrib` and `glPushClientAttrib`.
+    pub attrib_stacks: AttribStacks,
     /// The rendering options of this run (from the environment).
     options: RenderOptions,
     /// `GL_RENDERER`: names the options that are not the default.
@@ -210,6 +213,7 @@ impl Context {
             reported: BTreeSet::new(),
             lists: DisplayLists::default(),
             arrays: ClientArrays::default(),
+            attrib_stacks: AttribStacks::default(),
             options,
             renderer: CString::new(renderer).unwrap_or_default(),
         }
