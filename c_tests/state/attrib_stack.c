@@ -207,6 +207,7 @@ static void set_state(int b)
     /* point, line */
     glPointSize(b ? 7.0f : 3.0f);
     glLineWidth(b ? 4.0f : 2.0f);
+    glLineStipple(b ? 5 : 2, b ? 0x0f0f : 0x3333);
     /* polygon */
     glCullFace(b ? GL_FRONT_AND_BACK : GL_FRONT);
     glFrontFace(b ? GL_CCW : GL_CW);
@@ -281,6 +282,8 @@ static void print_state(void)
     /* point, line, polygon */
     PF(GL_POINT_SIZE, 1);
     PF(GL_LINE_WIDTH, 1);
+    PI(GL_LINE_STIPPLE_PATTERN, 1);
+    PI(GL_LINE_STIPPLE_REPEAT, 1);
     PI(GL_CULL_FACE_MODE, 1);
     PI(GL_FRONT_FACE, 1);
     PI(GL_POLYGON_MODE, 2);

@@ -134,8 +134,9 @@ struct SavedServer {
     current: Option<(CurrentAttribs, RasterPos)>,
     /// `GL_POINT_BIT`: the point size.
     point_size: Option<f32>,
-    /// `GL_LINE_BIT`: the line width.
-    line_width: Option<f32>,
+    /// `GL_LINE_BIT`: the line width and the stipple's repeat count and
+    /// pattern.
+    line: Option<(f32, u32, u16)>,
     /// `GL_POLYGON_BIT`: front face, cull face mode, polygon modes.
     polygon: Option<(GLenum, GLenum, [GLenum; 2])>,
     /// `GL_LIGHTING_BIT`.
@@ -211,7 +212,10 @@ pub fn push_attrib(ctx: &mut Context, mask: GLbitfield) -> GlResult {
         capabilities,
         current: group(mask, GL_CURRENT_BIT, || (ctx.current, ctx.raster)),
         point_size: group(mask, GL_POINT_BIT, || s.polygon.point_size),
-        line_width: group(mask, GL_LINE_BIT, || s.polygon.line_width),
+        line: group(mask, GL_LINE_BIT, || {
+            let st = &s.polygon.line_stipple;
+            (s.polygon.line_width, st.factor, st.pattern)
+        }),
         polygon: group(mask, GL_POLYGON_BIT, || {
             (s.polygon.front_face, s.polygon.cull_face, s.polygon.mode)
         }),
@@ -271,8 +275,10 @@ pub fn pop_attrib(ctx: &mut Context) -> GlResult {
     if let Some(size) = saved.point_size {
         s.polygon.point_size = size;
     }
-    if let Some(width) = saved.line_width {
+    if let Some((width, factor, pattern)) = saved.line {
         s.polygon.line_width = width;
+        s.polygon.line_stipple.factor = factor;
+        s.polygon.line_stipple.pattern = pattern;
     }
     if let Some((front_face, cull_face, mode)) = saved.polygon {
         (s.polygon.front_face, s.polygon.cull_face, s.polygon.mode) = (front_face, cull_face, mode);
