@@ -78,6 +78,9 @@ int main(int argc, char **argv)
     show(f, "GALLIUM_DRIVER");
     show(f, "LD_LIBRARY_PATH");
     show(f, "SOFTGL_VERBOSE");
+    show(f, "SOFTGL_QUALITY");
+    show(f, "SOFTGL_SHADING");
+    show(f, "SOFTGL_SPECULAR");
     for (i = 1; i < argc; i++)
         fprintf(f, "arg=%s\n", argv[i]);
     fclose(f);
@@ -434,9 +437,165 @@ fn run_maps_its_options_onto_the_environment_and_collects_the_png() {
         .unwrap();
     assert!(out.status.success(), "{}", text(&out.stderr));
     let report = std::fs::read_to_string(dir.join("reporter.png")).unwrap();
-    for name in ["SOFTGL_FRAMES", "SOFTGL_SIZE", "SOFTGL_EVENTS", "SOFTGL_ALPHA"] {
+    for name in [
+        "SOFTGL_FRAMES",
+        "SOFTGL_SIZE",
+        "SOFTGL_EVENTS",
+        "SOFTGL_ALPHA",
+        "SOFTGL_QUALITY",
+        "SOFTGL_SHADING",
+        "SOFTGL_SPECULAR",
+    ] {
         assert_eq!(report_value(&report, name), "(unset)", "{name}");
     }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn quality_shading_and_specular_become_softgl_variables() {
+    let dir = scratch("modes");
+    let src = write(&dir, "reporter.c", REPORTER);
+    let run = |extra: &[&str]| {
+        let mut args = vec!["run", src.to_str().unwrap(), "-o", "r.png"];
+        args.extend_from_slice(extra);
+        let out = softgl(&args)
+            .current_dir(&dir)
+            .env_remove("SOFTGL_QUALITY")
+            .env_remove("SOFTGL_SHADING")
+            .env_remove("SOFTGL_SPECULAR")
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{extra:?}: {}", text(&out.stderr));
+        std::fs::read_to_string(dir.join("r.png")).unwrap()
+    };
+    let r = run(&["--quality", "exact", "--shading=phong", "--specular", "phong"]);
+    assert_eq!(report_value(&r, "SOFTGL_QUALITY"), "exact");
+    assert_eq!(report_value(&r, "SOFTGL_SHADING"), "phong");
+    assert_eq!(report_value(&r, "SOFTGL_SPECULAR"), "phong");
+    let r = run(&["--quality", "fast"]);
+    assert_eq!(report_value(&r, "SOFTGL_QUALITY"), "fast");
+    assert_eq!(report_value(&r, "SOFTGL_SHADING"), "(unset)");
+    assert_eq!(report_value(&r, "SOFTGL_SPECULAR"), "(unset)");
+    let r = run(&["--shading", "gouraud", "--specular", "blinn", "--quality", "conformant"]);
+    assert_eq!(report_value(&r, "SOFTGL_QUALITY"), "conformant");
+    assert_eq!(report_value(&r, "SOFTGL_SHADING"), "gouraud");
+    assert_eq!(report_value(&r, "SOFTGL_SPECULAR"), "blinn");
+
+    // demo passes them to every render, and says so in its count
+    let examples = dir.join("examples");
+    std::fs::create_dir(&examples).unwrap();
+    write(
+        &examples,
+        "alpha.c",
+        &format!("/* softgl-demo: --size 8x8 */\n{REPORTER}"),
+    );
+    let out_dir = dir.join("out");
+    let out = softgl(&[
+        "demo",
+        "--examples",
+        examples.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+        "--shading",
+        "phong",
+    ])
+    .env_remove("SOFTGL_QUALITY")
+    .output()
+    .unwrap();
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stdout).contains("rendered on softgl (shading phong), 1 PNGs"),
+        "{}",
+        text(&out.stdout)
+    );
+    let r = std::fs::read_to_string(out_dir.join("alpha.png")).unwrap();
+    assert_eq!(report_value(&r, "SOFTGL_SHADING"), "phong");
+    assert_eq!(report_value(&r, "SOFTGL_QUALITY"), "(unset)");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// An "OSMesa program" for `softgl diff --osmesa` that draws nothing: it
+/// writes a 1x1 PAM to argv[1] whose red is 255 when SOFTGL_QUALITY is
+/// `exact`, green 255 when SOFTGL_SHADING is `phong`, blue 255 when
+/// SOFTGL_SPECULAR is `phong`.
+const MODE_PICTURE: &str = r#"
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+static int is(const char *name, const char *value)
+{
+    const char *v = getenv(name);
+    return v && !strcmp(v, value) ? 255 : 0;
+}
+int main(int argc, char **argv)
+{
+    FILE *f;
+    if (argc < 2 || !(f = fopen(argv[1], "wb"))) return 9;
+    fprintf(f, "P7\nWIDTH 1\nHEIGHT 1\nDEPTH 4\nMAXVAL 255\nTUPLTYPE RGB_ALPHA\nENDHDR\n");
+    fputc(is("SOFTGL_QUALITY", "exact"), f);
+    fputc(is("SOFTGL_SHADING", "phong"), f);
+    fputc(is("SOFTGL_SPECULAR", "phong"), f);
+    fputc(255, f);
+    return fclose(f) ? 8 : 0;
+}
+"#;
+
+#[test]
+fn diff_gives_the_modes_to_the_softgl_run_only() {
+    if !Path::new("/usr/lib/x86_64-linux-gnu/libOSMesa.so.8").exists() {
+        panic!("Mesa's OSMesa is missing: apt-get install libosmesa6 libglu1-mesa");
+    }
+    let dir = scratch("diff-modes");
+    let src = write(&dir, "modes.c", MODE_PICTURE);
+    let out_dir = dir.join("out");
+    let diff = |extra: &[&str]| {
+        let mut args = vec!["diff", src.to_str().unwrap(), "--osmesa", "--json", "--out"];
+        args.push(out_dir.to_str().unwrap());
+        args.extend_from_slice(extra);
+        softgl(&args)
+            .env_remove("SOFTGL_QUALITY")
+            .env_remove("SOFTGL_SHADING")
+            .env_remove("SOFTGL_SPECULAR")
+            .output()
+            .unwrap()
+    };
+    let pixel = |name: &str| {
+        softgl::compare::read_image(&out_dir.join(name))
+            .unwrap()
+            .get_pixel(0, 0)
+            .0
+    };
+
+    let out = diff(&["--quality", "exact", "--specular", "phong"]);
+    let json = text(&out.stdout);
+    assert!(out.status.success(), "{json}{}", text(&out.stderr));
+    assert_eq!(pixel("softgl.png"), [255, 0, 255, 255], "softgl's run got both");
+    assert_eq!(pixel("mesa.png"), [0, 0, 0, 255], "Mesa's run got neither");
+    assert!(json.contains("\"max_diff\": 255"), "{json}");
+    assert!(json.contains("\"quality\": \"exact\""), "{json}");
+    assert!(json.contains("\"shading\": \"gouraud\""), "{json}");
+    assert!(json.contains("\"specular\": \"phong\""), "{json}");
+
+    // without them the two runs agree, and the text names no modes
+    let out = diff(&[]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert_eq!(pixel("softgl.png"), [0, 0, 0, 255]);
+    assert!(text(&out.stdout).contains("\"max_diff\": 0"), "{}", text(&out.stdout));
+    let mut args = vec![
+        "diff",
+        src.to_str().unwrap(),
+        "--osmesa",
+        "--out",
+        out_dir.to_str().unwrap(),
+    ];
+    args.extend(["--shading", "phong"]);
+    let out = softgl(&args).env_remove("SOFTGL_SHADING").output().unwrap();
+    assert!(
+        text(&out.stdout).starts_with("modes: softgl (shading phong) against Mesa llvmpipe, 1x1"),
+        "{}",
+        text(&out.stdout)
+    );
+    assert_eq!(pixel("softgl.png"), [0, 255, 0, 255]);
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -539,6 +698,29 @@ fn bad_options_are_usage_errors() {
         (vec!["run", "x.c", "--size", "big"], "bad --size `big`"),
         (vec!["run", "x.c", "--frames", "0"], "bad --frames `0`"),
         (vec!["run", "x.c", "--gl", "vulkan"], "unknown --gl `vulkan`"),
+        (
+            vec!["run", "x.c", "--quality", "best"],
+            "bad --quality `best`: use conformant, fast or exact",
+        ),
+        (
+            vec!["run", "x.c", "--shading", "flat"],
+            "bad --shading `flat`: use gouraud or phong",
+        ),
+        (
+            vec!["run", "x.c", "--specular=cook"],
+            "bad --specular `cook`: use blinn or phong",
+        ),
+        (vec!["run", "x.c", "--quality"], "--quality needs a value"),
+        (
+            vec!["run", "x.c", "--gl", "mesa", "--shading", "phong"],
+            "shading phong: these choose how softgl draws, and with --gl mesa Mesa draws",
+        ),
+        (vec!["demo", "--quality", "slow"], "bad --quality `slow`"),
+        (
+            vec!["demo", "--gl", "mesa-softpipe", "--quality", "exact"],
+            "with --gl mesa-softpipe Mesa draws",
+        ),
+        (vec!["diff", "x.c", "--specular", "ward"], "bad --specular `ward`"),
         (vec!["run", "x.c", "--bogus"], "unknown option --bogus"),
         (vec!["run"], "needs a C source"),
         (vec!["frobnicate"], "unknown command `frobnicate`"),
@@ -553,6 +735,13 @@ fn bad_options_are_usage_errors() {
     }
     let out = softgl(&["run", "--help"]).output().unwrap();
     assert!(out.status.success() && text(&out.stdout).contains("--frames SPEC"));
+    for command in ["run", "diff", "demo"] {
+        let out = softgl(&[command, "--help"]).output().unwrap();
+        let help = text(&out.stdout);
+        for flag in ["--quality MODE", "--shading MODE", "--specular MODE"] {
+            assert!(help.contains(flag), "softgl {command} --help lacks {flag}:\n{help}");
+        }
+    }
     let out = softgl(&["help", "demo"]).output().unwrap();
     assert!(out.status.success() && text(&out.stdout).contains("softgl-demo moved:"));
 }

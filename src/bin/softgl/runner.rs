@@ -72,6 +72,112 @@ impl Gl {
     }
 }
 
+/// softgl's rendering options, chosen per run by environment variables that
+/// softgl reads when a context is created. Unset ones keep softgl's default
+/// (`conformant`, `gouraud`, `blinn`: OpenGL's behaviour, as Mesa draws it).
+/// Only softgl reads them: they change nothing when Mesa draws.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Modes {
+    /// SOFTGL_QUALITY: fast, conformant or exact.
+    pub quality: Option<&'static str>,
+    /// SOFTGL_SHADING: gouraud (per vertex) or phong (per fragment).
+    pub shading: Option<&'static str>,
+    /// SOFTGL_SPECULAR: blinn (OpenGL's (n·h)^s) or phong ((v·r)^s).
+    pub specular: Option<&'static str>,
+}
+
+/// One of the mode options: its flag, its variable and the values it takes
+/// (the default first).
+pub struct ModeOption {
+    pub flag: &'static str,
+    pub variable: &'static str,
+    pub values: &'static [&'static str],
+}
+
+pub const QUALITY: ModeOption = ModeOption {
+    flag: "--quality",
+    variable: "SOFTGL_QUALITY",
+    values: &["conformant", "fast", "exact"],
+};
+pub const SHADING: ModeOption = ModeOption {
+    flag: "--shading",
+    variable: "SOFTGL_SHADING",
+    values: &["gouraud", "phong"],
+};
+pub const SPECULAR: ModeOption = ModeOption {
+    flag: "--specular",
+    variable: "SOFTGL_SPECULAR",
+    values: &["blinn", "phong"],
+};
+
+impl ModeOption {
+    /// The value as given, when it is one of the option's values.
+    pub fn parse(&self, value: &str) -> Result<&'static str> {
+        self.values.iter().copied().find(|v| *v == value).ok_or_else(|| {
+            Failure::usage(format!(
+                "bad {} `{value}`: use {}",
+                self.flag,
+                match self.values {
+                    [a, b] => format!("{a} or {b}"),
+                    [a, b, c] => format!("{a}, {b} or {c}"),
+                    other => other.join(", "),
+                }
+            ))
+        })
+    }
+}
+
+impl Modes {
+    /// Takes `--quality`, `--shading` or `--specular` off `args`;
+    /// `Ok(false)` when `name` is none of them.
+    pub fn take(&mut self, name: &str, args: &mut crate::args::Args) -> Result<bool> {
+        let (option, slot) = match name {
+            "--quality" => (&QUALITY, &mut self.quality),
+            "--shading" => (&SHADING, &mut self.shading),
+            "--specular" => (&SPECULAR, &mut self.specular),
+            _ => return Ok(false),
+        };
+        *slot = Some(option.parse(&args.value(name)?)?);
+        Ok(true)
+    }
+
+    /// The variables to set, for the options given.
+    pub fn variables(&self) -> Vec<(&'static str, &'static str)> {
+        [
+            (&QUALITY, self.quality),
+            (&SHADING, self.shading),
+            (&SPECULAR, self.specular),
+        ]
+        .into_iter()
+        .filter_map(|(o, v)| Some((o.variable, v?)))
+        .collect()
+    }
+
+    /// `quality exact, shading phong`, or None when no option is given.
+    pub fn describe(&self) -> Option<String> {
+        let words: Vec<String> = [
+            ("quality", self.quality),
+            ("shading", self.shading),
+            ("specular", self.specular),
+        ]
+        .into_iter()
+        .filter_map(|(k, v)| Some(format!("{k} {}", v?)))
+        .collect();
+        (!words.is_empty()).then(|| words.join(", "))
+    }
+
+    /// Fails when options are given for a run that Mesa draws.
+    pub fn check_for(&self, gl: Gl) -> Result<()> {
+        match (gl, self.describe()) {
+            (Gl::Mesa(_), Some(given)) => Err(Failure::usage(format!(
+                "{given}: these choose how softgl draws, and with --gl {} Mesa draws; drop them, or compare both with softgl diff",
+                gl.name()
+            ))),
+            _ => Ok(()),
+        }
+    }
+}
+
 /// A program ready to run: a binary built in a private folder, or one the
 /// user already had.
 pub struct Program {
@@ -167,6 +273,9 @@ pub struct RunOptions {
     pub capture_output: bool,
     /// Also asks GLUT for its details (SOFTGL_VERBOSE=1).
     pub verbose: bool,
+    /// softgl's quality, shading and specular modes (set only when softgl
+    /// draws).
+    pub modes: Modes,
     /// The folder the program runs in (default: the current one).
     pub cwd: Option<PathBuf>,
     /// Give the program the path of its image as its first argument (an
@@ -190,6 +299,7 @@ impl RunOptions {
             args: Vec::new(),
             capture_output: false,
             verbose: false,
+            modes: Modes::default(),
             cwd: None,
             output_arg: false,
         }
@@ -310,6 +420,11 @@ pub fn environment(install: &Install, gl: Gl, output: &Path, options: &RunOption
     }
     if options.verbose {
         env.push(("SOFTGL_VERBOSE".to_string(), OsString::from("1")));
+    }
+    if gl == Gl::Softgl {
+        for (k, v) in options.modes.variables() {
+            env.push((k.to_string(), OsString::from(v)));
+        }
     }
     if let Gl::Mesa(driver) = gl {
         let preload = format!("{MESA_OSMESA}:{MESA_GLU}");
@@ -525,5 +640,54 @@ mod tests {
         assert!(get("LD_LIBRARY_PATH").unwrap().starts_with("/x/lib"));
         let env = environment(&install, Gl::Softgl, Path::new("/t/o.png"), &options);
         assert!(!env.iter().any(|(k, _)| k == "LD_PRELOAD" || k == "GALLIUM_DRIVER"));
+    }
+
+    #[test]
+    fn modes_are_set_for_softgl_only() {
+        let install = Install {
+            libdir: PathBuf::from("/x/lib"),
+            include: None,
+        };
+        let mut options = RunOptions::new(PathBuf::from("o.png"));
+        options.modes = Modes {
+            quality: Some("exact"),
+            shading: None,
+            specular: Some("phong"),
+        };
+        let names = |gl| {
+            environment(&install, gl, Path::new("/t/o.png"), &options)
+                .into_iter()
+                .filter(|(k, _)| k.starts_with("SOFTGL_") && k != "SOFTGL_OUTPUT")
+                .map(|(k, v)| format!("{k}={}", v.to_string_lossy()))
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(names(Gl::Softgl), vec!["SOFTGL_QUALITY=exact", "SOFTGL_SPECULAR=phong"]);
+        assert!(names(Gl::Mesa(MesaDriver::Llvmpipe)).is_empty());
+        assert_eq!(
+            options.modes.describe().as_deref(),
+            Some("quality exact, specular phong")
+        );
+        assert!(options.modes.check_for(Gl::Softgl).is_ok());
+        assert_eq!(
+            options
+                .modes
+                .check_for(Gl::Mesa(MesaDriver::Softpipe))
+                .unwrap_err()
+                .status,
+            crate::error::exit::USAGE
+        );
+        assert!(Modes::default().check_for(Gl::Mesa(MesaDriver::Softpipe)).is_ok());
+    }
+
+    #[test]
+    fn mode_values_are_checked() {
+        assert_eq!(QUALITY.parse("fast").unwrap(), "fast");
+        assert_eq!(SHADING.parse("phong").unwrap(), "phong");
+        let e = QUALITY.parse("best").unwrap_err();
+        assert_eq!(e.message, "bad --quality `best`: use conformant, fast or exact");
+        assert_eq!(
+            SPECULAR.parse("Blinn").unwrap_err().message,
+            "bad --specular `Blinn`: use blinn or phong"
+        );
     }
 }

@@ -7,10 +7,11 @@ use crate::commands::run::RunFlags;
 use crate::compiler::{Compiler, Language};
 use crate::error::{Failure, Result, exit};
 use crate::locate::{CRATE_ROOT, Install};
-use crate::runner::{self, BuildOptions, Gl, Program};
+use crate::runner::{self, BuildOptions, Gl, Modes, Program};
 
 pub const HELP: &str = "\
-usage: softgl demo [--out DIR] [--gl NAME] [--examples DIR] [NAME ...]
+usage: softgl demo [--out DIR] [--gl NAME] [--examples DIR] [--quality MODE]
+                   [--shading MODE] [--specular MODE] [NAME ...]
 
 Builds and renders every C program in the examples folder (default: the
 examples_c/ of the softgl source tree; each runs in that folder) into DIR
@@ -29,6 +30,10 @@ options:
   --out DIR        where the PNGs go (created if needed)
   --gl NAME        softgl (default), mesa or mesa-softpipe
   --examples DIR   render the programs of another folder
+  --quality MODE   softgl's quality: conformant (default), fast or exact
+  --shading MODE   gouraud (default, per vertex) or phong (per fragment)
+  --specular MODE  blinn (default, OpenGL's (n.h)^s) or phong ((v.r)^s)
+                   (the three are softgl's own, see softgl run --help)
   --timeout SECS   default time limit per render (default 60)
   -v, --verbose    show compiler commands, environment and program output
   -h, --help       this help
@@ -112,6 +117,7 @@ struct DemoOptions {
     examples: PathBuf,
     timeout: Option<std::time::Duration>,
     verbose: bool,
+    modes: Modes,
     names: Vec<String>,
 }
 
@@ -122,6 +128,7 @@ pub fn main(mut args: Args) -> Result<i32> {
         examples: Path::new(CRATE_ROOT).join("examples_c"),
         timeout: None,
         verbose: false,
+        modes: Modes::default(),
         names: Vec::new(),
     };
     while let Some(arg) = args.next_arg()? {
@@ -133,6 +140,9 @@ pub fn main(mut args: Args) -> Result<i32> {
                 }
                 "--out" | "-o" => o.out = PathBuf::from(args.value(&name)?),
                 "--examples" => o.examples = PathBuf::from(args.value(&name)?),
+                "--quality" | "--shading" | "--specular" => {
+                    o.modes.take(&name, &mut args)?;
+                }
                 "--gl" | "--timeout" | "-v" | "--verbose" => {
                     let mut flags = RunFlags::default();
                     flags.take(&name, &mut args)?;
@@ -151,6 +161,7 @@ pub fn main(mut args: Args) -> Result<i32> {
         }
     }
 
+    o.modes.check_for(o.gl)?;
     let programs = find_programs(&o.examples, &o.names)?;
     // problems that would fail every program are reported once, up front
     let install = Install::locate()?;
@@ -190,8 +201,9 @@ pub fn main(mut args: Args) -> Result<i32> {
     } else {
         format!(" ({} failed: {})", failed.len(), failed.join(", "))
     };
+    let modes = o.modes.describe().map(|m| format!(" ({m})")).unwrap_or_default();
     println!(
-        "softgl demo: {rendered} of {total} programs rendered on {}{failures}, {png_count} PNGs in {}",
+        "softgl demo: {rendered} of {total} programs rendered on {}{modes}{failures}, {png_count} PNGs in {}",
         o.gl.name(),
         o.out.display()
     );
@@ -252,6 +264,7 @@ fn render_program(install: &Install, source: &Path, o: &DemoOptions) -> Result<V
         };
         let mut flags = render.flags.clone();
         flags.gl = Some(o.gl);
+        flags.modes = o.modes.clone();
         flags.verbose = o.verbose;
         if flags.timeout.is_none() {
             flags.timeout = o.timeout;

@@ -17,7 +17,7 @@ use crate::commands::demo;
 use crate::commands::run::RunFlags;
 use crate::error::{Failure, Result};
 use crate::locate::Install;
-use crate::runner::{self, BuildOptions, Gl, MesaDriver, Program};
+use crate::runner::{self, BuildOptions, Gl, MesaDriver, Modes, Program};
 use crate::tempdir::TempDir;
 
 pub const HELP: &str = "\
@@ -50,6 +50,12 @@ options:
                       -lOSMesa and must write its picture (PAM, PPM or PNG) to
                       the path it gets as its first argument
   --alpha             compare (and write) alpha too; default red, green, blue
+  --quality MODE      softgl's quality for the softgl run: conformant
+                      (default), fast or exact (Mesa's run is unchanged)
+  --shading MODE      gouraud (default) or phong (per-fragment lighting), for
+                      the softgl run
+  --specular MODE     blinn (default, OpenGL's) or phong ((v.r)^s), for the
+                      softgl run
   --timeout SECS      time limit of each run (default 60)
   --cflags \"FLAGS\"    extra compiler words
   --keep              keep the build folder
@@ -436,6 +442,7 @@ pub fn main(mut args: Args) -> Result<i32> {
         files: &files,
         tolerance: o.tolerance.as_ref(),
         verdict: &verdict,
+        modes: &o.setup.flags.modes,
     };
     if o.json {
         print!("{}", report.json());
@@ -622,6 +629,8 @@ struct Report<'a> {
     files: &'a [FrameFiles],
     tolerance: Option<&'a Tolerance>,
     verdict: &'a Verdict,
+    /// softgl's quality, shading and specular options for its run.
+    modes: &'a Modes,
 }
 
 fn count_and_share(count: u64, total: u64) -> String {
@@ -647,8 +656,9 @@ impl Report<'_> {
             .unwrap_or_default();
         let _ = writeln!(
             s,
-            "{}: softgl against Mesa {}{size}, {} compared, {} frame{}",
+            "{}: softgl{} against Mesa {}{size}, {} compared, {} frame{}",
             self.name,
+            self.modes.describe().map(|m| format!(" ({m})")).unwrap_or_default(),
             driver_name(self.driver),
             self.channels(),
             c.frames.len(),
@@ -747,6 +757,16 @@ impl Report<'_> {
         let mut s = String::from("{\n");
         let _ = writeln!(s, "  \"program\": {},", json_str(self.name));
         let _ = writeln!(s, "  \"driver\": {},", json_str(driver_name(self.driver)));
+        // softgl's run: the options given, else the defaults
+        let m = self.modes;
+        for (option, value) in [
+            (&runner::QUALITY, m.quality),
+            (&runner::SHADING, m.shading),
+            (&runner::SPECULAR, m.specular),
+        ] {
+            let key = option.variable.trim_start_matches("SOFTGL_").to_lowercase();
+            let _ = writeln!(s, "  \"{key}\": {},", json_str(value.unwrap_or(option.values[0])));
+        }
         let _ = writeln!(s, "  \"channels\": {},", json_str(&self.channels().to_lowercase()));
         let _ = writeln!(s, "  \"out\": {},", json_str(&self.out.display().to_string()));
         s.push_str("  \"frames\": [");

@@ -7,7 +7,7 @@ use std::time::Duration;
 use crate::args::{Arg, Args};
 use crate::error::{Failure, Result};
 use crate::locate::Install;
-use crate::runner::{self, BuildOptions, Gl, Program, RunOptions};
+use crate::runner::{self, BuildOptions, Gl, Modes, Program, RunOptions};
 
 pub const HELP: &str = "\
 usage: softgl run PROG.c [more.c ...] [options] [-- program args]
@@ -35,6 +35,16 @@ options:
   --alpha             write RGBA PNGs (default RGB)
   --gl NAME           softgl (default), mesa (Mesa's OSMesa with llvmpipe) or
                       mesa-softpipe; GLUT is softgl's either way
+  --quality MODE      how softgl computes (SOFTGL_QUALITY): conformant (the
+                      default: as Mesa draws, within the recorded tolerances),
+                      fast (single precision, cheapest watertight raster) or
+                      exact (double precision, unsnapped edges, correctly
+                      rounded colours)
+  --shading MODE      gouraud (the default: lighting per vertex, as OpenGL)
+                      or phong (lighting per fragment from interpolated
+                      eye-space normals and positions) (SOFTGL_SHADING)
+  --specular MODE     blinn (the default: OpenGL's (n.h)^s) or phong (the
+                      original (v.r)^s, r = 2(l.n)n - l) (SOFTGL_SPECULAR)
   --timeout SECS      kill the program after SECS seconds (default 60)
   --cflags \"FLAGS\"    extra compiler words, e.g. \"-DSLOW -O2 util.o\"
   --keep              keep the temporary build folder and say where it is
@@ -56,6 +66,8 @@ pub struct RunFlags {
     pub events: Option<String>,
     pub alpha: bool,
     pub gl: Option<Gl>,
+    /// --quality, --shading, --specular: for softgl only.
+    pub modes: Modes,
     pub timeout: Option<Duration>,
     pub cflags: Vec<String>,
     pub keep: bool,
@@ -82,6 +94,9 @@ impl RunFlags {
                     Some(Gl::parse(&v).ok_or_else(|| {
                         Failure::usage(format!("unknown --gl `{v}`: use softgl, mesa or mesa-softpipe"))
                     })?);
+            }
+            "--quality" | "--shading" | "--specular" => {
+                self.modes.take(name, args)?;
             }
             "--timeout" => self.timeout = Some(check_timeout(&args.value(name)?)?),
             "--cflags" => self.cflags.extend(crate::args::split_words(&args.value(name)?)?),
@@ -111,6 +126,7 @@ impl RunFlags {
         }
         o.args = self.program_args.clone();
         o.verbose = self.verbose;
+        o.modes = self.modes.clone();
         o
     }
 }
@@ -140,6 +156,7 @@ pub fn main(mut args: Args) -> Result<i32> {
             "softgl run needs a C source or a program (see softgl run --help)",
         ));
     }
+    flags.modes.check_for(flags.gl.unwrap_or(Gl::Softgl))?;
 
     let install = Install::locate()?;
     let program = if runner::are_sources(&inputs) {
