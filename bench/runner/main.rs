@@ -15,7 +15,11 @@
 //! either way). Runs are interleaved (every implementation once, then again)
 //! so that other work on the machine spreads over all of them.
 
+mod plot;
 mod process;
+mod toggles;
+mod trade;
+mod truth;
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -94,10 +98,14 @@ impl Impl {
     /// The environment that selects this implementation; `glu`: also
     /// preload Mesa's GLU (for the GLUT program).
     fn configure(self, cmd: &mut Command, glu: bool) {
+        // softgl's modes: the default unless a caller sets them (--trade)
         cmd.env_remove("LD_PRELOAD")
             .env_remove("GALLIUM_DRIVER")
             .env_remove("LP_NUM_THREADS")
-            .env_remove("LIBGL_ALWAYS_SOFTWARE");
+            .env_remove("LIBGL_ALWAYS_SOFTWARE")
+            .env_remove("SOFTGL_QUALITY")
+            .env_remove("SOFTGL_SHADING")
+            .env_remove("SOFTGL_SPECULAR");
         let preload = if glu {
             format!("{MESA_OSMESA}:{MESA_GLU}")
         } else {
@@ -274,8 +282,29 @@ fn locate() -> (PathBuf, PathBuf) {
     (libdir, Path::new(CRATE_ROOT).join("include"))
 }
 
+/// The libraries of a GLUT program, of an OSMesa benchmark, and of an
+/// OSMesa program of the C corpus (which uses GLU too).
+const GLUT_LIBS: &[&str] = &["-lglut", "-lGLU", "-lGL", "-lm"];
+const OSMESA_LIBS: &[&str] = &["-lOSMesa", "-lGL", "-lm"];
+const CORPUS_LIBS: &[&str] = &["-lOSMesa", "-lGLU", "-lGL", "-lm"];
+
+/// Fails when Mesa runs are asked for and Mesa's OSMesa (and, with `glu`,
+/// its GLU) is missing.
+fn check_mesa(impls: &[Impl], glu: bool) {
+    if impls.iter().any(|i| *i != Impl::Softgl) && !Path::new(MESA_OSMESA).exists() {
+        fail(format!(
+            "Mesa's {MESA_OSMESA} is missing: install the Debian package libosmesa6 (apt-get install libosmesa6)"
+        ));
+    }
+    if glu && !Path::new(MESA_GLU).exists() {
+        fail(format!(
+            "Mesa's {MESA_GLU} is missing: install the Debian package libglu1-mesa (apt-get install libglu1-mesa)"
+        ));
+    }
+}
+
 /// Compiles one program with -O2 against softgl's headers and libraries.
-fn build(source: &Path, exe: &Path, libdir: &Path, include: &Path, glut: bool) -> Result<(), String> {
+fn build(source: &Path, exe: &Path, libdir: &Path, include: &Path, libs: &[&str]) -> Result<(), String> {
     let cc = std::env::var("CC").unwrap_or_else(|_| "cc".to_string());
     let mut cmd = Command::new(&cc);
     cmd.args(["-O2", "-w"])
@@ -286,11 +315,7 @@ fn build(source: &Path, exe: &Path, libdir: &Path, include: &Path, glut: bool) -
         .arg(source)
         .arg(format!("-L{}", libdir.display()))
         .arg(format!("-Wl,-rpath,{}", libdir.display()));
-    if glut {
-        cmd.args(["-lglut", "-lGLU", "-lGL", "-lm"]);
-    } else {
-        cmd.args(["-lOSMesa", "-lGL", "-lm"]);
-    }
+    cmd.args(libs);
     let out = cmd.output().map_err(|e| format!("cannot run {cc}: {e}"))?;
     if out.status.success() {
         Ok(())
@@ -344,6 +369,31 @@ fn parse_frames(stdout: &str) -> (Vec<FrameTime>, Option<String>) {
         }
     }
     (frames, mode)
+}
+
+/// One run of a frame-timed program.
+struct TimedRun {
+    /// CPU ms of every frame but the first (which warms caches and, for
+    /// llvmpipe, compiles shaders).
+    cpu: Vec<f64>,
+    stdout: String,
+}
+
+/// Runs a frame-timed program to its end; a failure says why in a few words.
+fn timed_run(cmd: Command, timeout: Duration) -> Result<TimedRun, String> {
+    let m = process::run(cmd, timeout).map_err(|e| format!("cannot run: {e}"))?;
+    if !m.success() {
+        return Err(m.failure());
+    }
+    let (frames, _) = parse_frames(&m.stdout);
+    if frames.is_empty() {
+        return Err("printed no frame times".to_string());
+    }
+    let steady = if frames.len() > 1 { &frames[1..] } else { &frames[..] };
+    Ok(TimedRun {
+        cpu: steady.iter().map(|f| f.cpu).collect(),
+        stdout: m.stdout,
+    })
 }
 
 fn median(v: &[f64]) -> f64 {
@@ -442,18 +492,14 @@ fn mesa_version() -> String {
 
 fn main() {
     let words: Vec<String> = std::env::args().skip(1).collect();
+    match words.first().map(String::as_str) {
+        Some("--trade") => trade::main(&words[1..]),
+        Some("--toggles") => toggles::main(&words[1..]),
+        _ => {}
+    }
     let o = parse_args(&words);
     let (libdir, include) = locate();
-    if o.impls.iter().any(|i| *i != Impl::Softgl) && !Path::new(MESA_OSMESA).exists() {
-        fail(format!(
-            "Mesa's {MESA_OSMESA} is missing: install the Debian package libosmesa6 (apt-get install libosmesa6)"
-        ));
-    }
-    if o.scenes.iter().any(|s| s.process) && !Path::new(MESA_GLU).exists() {
-        fail(format!(
-            "Mesa's {MESA_GLU} is missing: install the Debian package libglu1-mesa (apt-get install libglu1-mesa)"
-        ));
-    }
+    check_mesa(&o.impls, o.scenes.iter().any(|s| s.process));
     if cfg!(debug_assertions) {
         eprintln!(
             "softgl-bench: note: this is a debug build, and so is the softgl it measures; use `cargo run --release --bin softgl-bench` for numbers"
@@ -470,7 +516,8 @@ fn main() {
         }
         let source = Path::new(CRATE_ROOT).join(scene.source);
         let exe = work.join(source.file_stem().unwrap());
-        if let Err(e) = build(&source, &exe, &libdir, &include, scene.process) {
+        let libs = if scene.process { GLUT_LIBS } else { OSMESA_LIBS };
+        if let Err(e) = build(&source, &exe, &libdir, &include, libs) {
             let _ = std::fs::remove_dir_all(&work);
             eprintln!("{e}");
             fail("a benchmark did not compile");
@@ -587,15 +634,22 @@ fn main() {
         );
         section.push_str(&tables);
         let _ = writeln!(section, "\n{END}");
-        let old = std::fs::read_to_string(path).unwrap_or_default();
-        let new = match (old.find(BEGIN), old.find(END)) {
-            (Some(b), Some(e)) if b < e => format!("{}{}{}", &old[..b], section.trim_end(), &old[e + END.len()..]),
-            _ => format!("{old}{}{section}", if old.is_empty() { "" } else { "\n" }),
-        };
-        std::fs::write(path, new).unwrap_or_else(|e| fail(format!("cannot write {}: {e}", path.display())));
+        write_section(path, BEGIN, END, &section);
         eprintln!("softgl-bench: tables written to {}", path.display());
     }
     std::process::exit(if failed { 1 } else { 0 });
+}
+
+/// Puts `section` (which starts with `begin` and ends with `end`) in place
+/// of the text between those markers in the file at `path`, or appends it
+/// when the file has no such markers.
+fn write_section(path: &Path, begin: &str, end: &str, section: &str) {
+    let old = std::fs::read_to_string(path).unwrap_or_default();
+    let new = match (old.find(begin), old.find(end)) {
+        (Some(b), Some(e)) if b < e => format!("{}{}{}", &old[..b], section.trim_end(), &old[e + end.len()..]),
+        _ => format!("{old}{}{section}", if old.is_empty() { "" } else { "\n" }),
+    };
+    std::fs::write(path, new).unwrap_or_else(|e| fail(format!("cannot write {}: {e}", path.display())));
 }
 
 /// The Markdown tables: ms per frame (wall and CPU), ratios, first frames,
