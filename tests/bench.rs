@@ -71,3 +71,127 @@ fn the_runner_builds_runs_and_writes_its_tables() {
     assert!(written.contains("nproc "), "{written}");
     assert!(written.contains(rows[0]), "{written}");
 }
+
+/// The cells of the Markdown table row that starts with `| {first} |`
+/// under the heading `heading`.
+fn table_row(markdown: &str, heading: &str, first: &str) -> Vec<String> {
+    let start = markdown
+        .find(heading)
+        .unwrap_or_else(|| panic!("no `{heading}` in:\n{markdown}"));
+    let prefix = format!("| {first} |");
+    let line = markdown[start..]
+        .lines()
+        .find(|l| l.starts_with(&prefix))
+        .unwrap_or_else(|| panic!("no row `{first}` under `{heading}`:\n{markdown}"));
+    line.split('|')
+        .map(|c| c.trim().to_string())
+        .filter(|c| !c.is_empty())
+        .collect()
+}
+
+#[test]
+fn the_trade_report_measures_the_lit_sphere_against_its_truth() {
+    if let Err(e) = support::mesa_available() {
+        panic!("{e}");
+    }
+    let dir = support::output_dir("bench-trade-smoke");
+    let doc = dir.join("trade.md");
+    let plot = dir.join("images").join("trade.svg");
+    let _ = std::fs::remove_file(&doc);
+    let _ = std::fs::remove_file(&plot);
+    std::fs::write(&doc, "# Trade\n\nprose kept\n").unwrap();
+    let out = Command::new(BENCH)
+        .args([
+            "--trade",
+            "--scenes",
+            "lit_sphere",
+            "--levels",
+            "1,6",
+            "--modes",
+            "conformant",
+            "--no-corpus",
+            "--no-toggles",
+            "--repeat",
+            "1",
+            "--frames",
+            "1",
+            "--write",
+            doc.to_str().unwrap(),
+        ])
+        .env_remove("SOFTGL_LIBDIR")
+        .output()
+        .expect("softgl-bench runs");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stdout}\n{stderr}");
+
+    // mean abs / max / PSNR against the true sphere, coarse then fine
+    let row = table_row(
+        &stdout,
+        "### Against the true sphere",
+        "**conformant/gouraud/blinn** (default)",
+    );
+    assert_eq!(row.len(), 3, "{row:?}");
+    let mean = |cell: &str| -> f64 { cell.split(" / ").next().unwrap().parse().unwrap() };
+    let (coarse, fine) = (mean(&row[1]), mean(&row[2]));
+    // 16 triangles, Gouraud: the facets and the interpolated highlight are
+    // far from the sphere; 16,384 triangles: within a fraction of a step
+    assert!(coarse > 5.0, "depth 1 is {coarse}/255 from the truth: {row:?}");
+    assert!(fine < 0.5, "depth 6 is {fine}/255 from the truth: {row:?}");
+    let max_fine: u32 = row[2].split(" / ").nth(1).unwrap().parse().unwrap();
+    assert!(max_fine <= 8, "{row:?}");
+    // Mesa's pictures are as close to the truth at depth 6
+    let llvmpipe = table_row(&stdout, "### Against the true sphere", "Mesa llvmpipe, 1 thread");
+    assert!(mean(&llvmpipe[2]) < 0.5, "{llvmpipe:?}");
+    // the silhouette ring left out shrinks with the facets
+    let left_out = |depth: u32| -> u64 {
+        let line = stdout
+            .lines()
+            .find(|l| l.starts_with(&format!("- lit_sphere-d{depth}: ")))
+            .unwrap_or_else(|| panic!("no line for depth {depth}:\n{stdout}"));
+        let after = line.split("left out: ").nth(1).unwrap();
+        after.split_whitespace().next().unwrap().parse().unwrap()
+    };
+    assert!(left_out(1) > 10 * left_out(6).max(1), "{stdout}");
+
+    let written = std::fs::read_to_string(&doc).unwrap();
+    assert!(written.starts_with("# Trade\n\nprose kept\n"), "{written}");
+    assert!(written.contains("<!-- softgl-bench trade: begin"), "{written}");
+    assert!(written.contains("![CPU time against the error of the lit sphere](images/trade.svg)"));
+    let svg = std::fs::read_to_string(&plot).unwrap();
+    assert!(
+        svg.starts_with("<svg") && svg.contains(">conformant<") && svg.contains(">llvmpipe<"),
+        "{svg}"
+    );
+}
+
+#[test]
+fn the_toggles_run_every_variant() {
+    let out = Command::new(BENCH)
+        .args(["--toggles", "--impls", "softgl", "--repeat", "1", "--frames", "2"])
+        .env_remove("SOFTGL_LIBDIR")
+        .output()
+        .expect("softgl-bench runs");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{stdout}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let rows: Vec<&str> = stdout
+        .lines()
+        .filter(|l| l.starts_with("| ") && !l.starts_with("| variant"))
+        .collect();
+    assert_eq!(rows.len(), 9, "{stdout}");
+    assert!(
+        rows[0].starts_with("| base |") && rows[0].ends_with("| 1.00× |"),
+        "{}",
+        rows[0]
+    );
+    for row in rows {
+        let cells: Vec<&str> = row.split('|').map(str::trim).filter(|c| !c.is_empty()).collect();
+        let value: f64 = cells[2].parse().unwrap_or(-1.0);
+        assert!(value > 0.0, "{row}");
+        assert!(cells[3].ends_with('×'), "{row}");
+    }
+}
