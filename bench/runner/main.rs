@@ -7,6 +7,9 @@
 //!
 //!     cargo run --release --bin softgl-bench -- --write docs/benchmarks.md
 //!
+//! `--toggles` (toggles.rs) and `--trade` (trade.rs, with truth.rs and
+//! plot.rs) are reports of their own, made from the same pieces.
+//!
 //! The programs are OSMesa programs linked against softgl's libOSMesa.so.8
 //! (softgl's libdir, next to this executable); Mesa runs preload Mesa's
 //! libOSMesa.so.8, which then provides every OSMesa and GL function. The
@@ -36,6 +39,8 @@ const END: &str = "<!-- softgl-bench results: end -->";
 
 const HELP: &str = "\
 usage: softgl-bench [options]
+       softgl-bench --toggles [options]   feature-toggle benchmarks (--toggles --help)
+       softgl-bench --trade [options]     speed versus accuracy per mode (--trade --help)
 
 Builds the benchmarks of bench/ and runs each on softgl, Mesa llvmpipe with
 LP_NUM_THREADS=1 and =2, and Mesa softpipe; prints ms per frame (median and
