@@ -875,3 +875,52 @@ fn examples_render_to_pngs_on_softgl() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn shading_phong_changes_only_the_smooth_sphere() {
+    let dir = scratch("sphere-modes");
+    let sphere = Path::new(CRATE_ROOT).join("examples_c/sphere.c");
+    let render = |name: &str, extra: &[&str]| {
+        let png = dir.join(format!("{name}.png"));
+        let mut args = vec!["run", sphere.to_str().unwrap(), "-o", png.to_str().unwrap()];
+        args.extend_from_slice(extra);
+        let out = softgl(&args)
+            .env_remove("SOFTGL_QUALITY")
+            .env_remove("SOFTGL_SHADING")
+            .env_remove("SOFTGL_SPECULAR")
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{extra:?}: {}", text(&out.stderr));
+        image::open(&png).unwrap().to_rgb8()
+    };
+    let default = render("default", &[]);
+    // naming the defaults is the default
+    let named = render(
+        "named",
+        &["--shading", "gouraud", "--specular", "blinn", "--quality", "conformant"],
+    );
+    assert!(default == named, "the default options changed the picture");
+    let phong = render("phong", &["--shading", "phong"]);
+    assert_eq!(phong.dimensions(), (500, 500));
+    // the spheres are centred at x = 88 (wire frame, unlit), 250 (flat) and
+    // 412 (smooth); per-pixel shading concerns only smooth lit polygons
+    let column_diff = |x0: u32, x1: u32| {
+        let (mut differing, mut max) = (0u32, 0u8);
+        for y in 0..500 {
+            for x in x0..x1 {
+                let (a, b) = (default.get_pixel(x, y).0, phong.get_pixel(x, y).0);
+                let d = (0..3).map(|k| a[k].abs_diff(b[k])).max().unwrap();
+                differing += u32::from(d > 0);
+                max = max.max(d);
+            }
+        }
+        (differing, max)
+    };
+    assert_eq!(column_diff(0, 169), (0, 0), "the wire frame changed");
+    assert_eq!(column_diff(169, 331), (0, 0), "the flat sphere changed");
+    let (differing, max) = column_diff(331, 500);
+    // depth 4: 256 facets per sphere; the highlight between vertices shows
+    assert!(differing > 1000, "only {differing} pixels of the smooth sphere changed");
+    assert!(max > 16, "the smooth sphere changed by at most {max}/255");
+    let _ = std::fs::remove_dir_all(&dir);
+}
