@@ -286,8 +286,11 @@ mod tests {
     #[test]
     fn ticks_are_round_and_cover_the_data() {
         let (t, lo, hi) = linear_ticks(0.0, 7.3);
-        assert_eq!(t, vec![0.0, 2.0, 4.0, 6.0, 8.0]);
+        assert_eq!(t, vec![0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]);
         assert_eq!((lo, hi), (0.0, 8.0));
+        let (t, lo, hi) = linear_ticks(0.0, 9.0);
+        assert_eq!(t, vec![0.0, 2.0, 4.0, 6.0, 8.0, 10.0]);
+        assert_eq!((lo, hi), (0.0, 10.0));
         let (t, _, _) = linear_ticks(0.0, 0.42);
         assert_eq!(t.len(), 6, "{t:?}"); // 0, 0.1, ... 0.5
         assert!((t[5] - 0.5).abs() < 1e-12);

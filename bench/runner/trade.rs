@@ -145,6 +145,39 @@ impl Mode {
         }
     }
 
+    /// What softgl's GL_RENDERER says in this mode (its options in
+    /// parentheses, none for the default): the check that the run really
+    /// drew in it.
+    fn renderer_words(self) -> Vec<&'static str> {
+        let mut words = Vec::new();
+        if self.quality != "conformant" {
+            words.push(self.quality);
+        }
+        if self.shading == "phong" {
+            words.push("per-pixel shading");
+        }
+        if self.specular == "phong" {
+            words.push("Phong specular");
+        }
+        words
+    }
+
+    /// Fails when the `# renderer` line of a run does not name this mode.
+    fn check_renderer(self, stdout: &str) -> Result<(), String> {
+        let renderer = stdout.lines().find_map(|l| l.strip_prefix("# renderer ")).unwrap_or("");
+        let words = self.renderer_words();
+        let named = if words.is_empty() {
+            !renderer.contains('(')
+        } else {
+            words.iter().all(|w| renderer.contains(w))
+        };
+        if named {
+            Ok(())
+        } else {
+            Err(format!("drew as `{renderer}`, not in mode {}", self.label()))
+        }
+    }
+
     fn configure(self, cmd: &mut Command) {
         cmd.env("SOFTGL_QUALITY", self.quality)
             .env("SOFTGL_SHADING", self.shading)
@@ -408,6 +441,12 @@ fn run_scenes(scenes: &[TradeScene], exes: &BTreeMap<&str, PathBuf>, o: &TradeOp
                 }
                 match timed_run(cmd, o.timeout) {
                     Ok(run) => {
+                        if let Subject::Softgl(m) = subject {
+                            if let Err(e) = m.check_renderer(&run.stdout) {
+                                cell.failure = Some(e);
+                                continue;
+                            }
+                        }
                         cell.cpu.extend(run.cpu);
                         if rep == 0 {
                             match compare::read_image(&image) {
