@@ -18,7 +18,11 @@
  *   -positional      the light positional (with attenuation), not directional
  *   -local-viewer    GL_LIGHT_MODEL_LOCAL_VIEWER on
  *
- * usage: toggles [switches] [-f FRAMES] [-o OUT.pam]
+ * and -arrays sends the same vertices with glDrawArrays from vertex arrays
+ * (colour, normal, vertex) instead of one call per attribute, so that the
+ * cost of the calls does not hide the cost of the state.
+ *
+ * usage: toggles [switches] [-arrays] [-f FRAMES] [-o OUT.pam]
  */
 #include "sphere.h"
 
@@ -27,8 +31,9 @@
 #define GRID 3
 
 static int lighting = 1, depth_test = 1, lights = 1, specular = 1, flat = 0, normalize = 0, positional = 0,
-           local_viewer = 0;
-static GLfloat *verts; /* one sphere: 4 faces x PER_FACE triangles x 3 vertices x xyz */
+           local_viewer = 0, arrays = 0;
+static GLfloat *verts;   /* one sphere: 4 faces x PER_FACE triangles x 3 vertices x xyz */
+static GLfloat *colours; /* a colour per vertex, from its normal */
 static size_t count;
 
 static void emit(const GLfloat *a, const GLfloat *b, const GLfloat *c)
@@ -77,9 +82,25 @@ static void setup(void)
     divide(bench_tetra[0], bench_tetra[3], bench_tetra[1], DEPTH);
     divide(bench_tetra[0], bench_tetra[1], bench_tetra[2], DEPTH);
     divide(bench_tetra[1], bench_tetra[3], bench_tetra[2], DEPTH);
+    colours = malloc(sizeof(GLfloat) * 3 * count);
+    if (!colours) {
+        fprintf(stderr, "toggles: out of memory\n");
+        exit(1);
+    }
+    for (i = 0; i < (int)(3 * count); i++)
+        colours[i] = 0.5f + 0.5f * verts[i];
+    if (arrays) {
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_NORMAL_ARRAY);
+        glEnableClientState(GL_COLOR_ARRAY);
+        glVertexPointer(3, GL_FLOAT, 0, verts);
+        glNormalPointer(GL_FLOAT, 0, verts);
+        glColorPointer(3, GL_FLOAT, 0, colours);
+    }
     printf("# triangles %lu\n", (unsigned long)(GRID * GRID * count / 3));
-    printf("# state lighting %d depth %d lights %d specular %d flat %d normalize %d positional %d local_viewer %d\n",
-           lighting, depth_test, lights, specular, flat, normalize, positional, local_viewer);
+    printf("# state lighting %d depth %d lights %d specular %d flat %d normalize %d positional %d local_viewer %d "
+           "arrays %d\n",
+           lighting, depth_test, lights, specular, flat, normalize, positional, local_viewer, arrays);
 
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
@@ -126,14 +147,16 @@ static void draw(int frame)
             glLoadIdentity();
             glTranslatef(1.7f * (gx - 1), 1.7f * (gy - 1), -6.5f);
             glRotatef(20.0f * (gx + GRID * gy), 0.3f, 1.0f, 0.1f);
+            if (arrays) {
+                glDrawArrays(GL_TRIANGLES, 0, (GLsizei)count);
+                continue;
+            }
             glBegin(GL_TRIANGLES);
             for (i = 0; i < count; i++) {
-                const GLfloat *v = verts + 3 * i;
                 /* a colour from the normal, for the unlit picture */
-                GLfloat c[3] = {0.5f + 0.5f * v[0], 0.5f + 0.5f * v[1], 0.5f + 0.5f * v[2]};
-                glColor3fv(c);
-                glNormal3fv(v);
-                glVertex3fv(v);
+                glColor3fv(colours + 3 * i);
+                glNormal3fv(verts + 3 * i);
+                glVertex3fv(verts + 3 * i);
             }
             glEnd();
         }
@@ -165,6 +188,8 @@ int main(int argc, char **argv)
             positional = 1;
         else if (!strcmp(a, "-local-viewer"))
             local_viewer = 1;
+        else if (!strcmp(a, "-arrays"))
+            arrays = 1;
         else if (!strcmp(a, "-lights") && i + 1 < argc) {
             lights = atoi(argv[++i]);
             if (lights < 1 || lights > 8) {

@@ -219,43 +219,77 @@ impl Plot<'_> {
             escape(self.y_label)
         );
 
-        // points, then labels moved down past labels already placed
-        let mut placed: Vec<(f64, f64, f64, f64)> = Vec::new();
-        for series in &self.series {
-            for (label, x, y) in &series.points {
-                if !x.is_finite() || !y.is_finite() || (self.log_x && *x <= 0.0) {
-                    continue;
-                }
-                let (cx, cy) = (px(*x), py(*y));
+        // the points first, then each label where it hides no point and no
+        // label placed before it: right of its point, left, above, below, or
+        // further away with a thin line to the point
+        let drawn: Vec<(&str, &str, f64, f64)> = self
+            .series
+            .iter()
+            .flat_map(|series| {
+                series
+                    .points
+                    .iter()
+                    .filter(|(_, x, y)| x.is_finite() && y.is_finite() && (!self.log_x || *x > 0.0))
+                    .map(move |(label, x, y)| (series.colour, label.as_str(), px(*x), py(*y)))
+            })
+            .collect();
+        // boxes as (left, top, right, bottom)
+        let mut taken: Vec<(f64, f64, f64, f64)> = drawn
+            .iter()
+            .map(|&(_, _, cx, cy)| (cx - 6.0, cy - 6.0, cx + 6.0, cy + 6.0))
+            .collect();
+        for &(colour, _, cx, cy) in &drawn {
+            let _ = writeln!(
+                s,
+                r##"<circle cx="{cx:.1}" cy="{cy:.1}" r="5" fill="{colour}" stroke="#222" stroke-width="0.6"/>"##
+            );
+        }
+        for &(_, label, cx, cy) in &drawn {
+            let w = 6.8 * label.chars().count() as f64;
+            let h = 12.0;
+            // (left, baseline) of the text
+            let mut candidates = vec![
+                (cx + 8.0, cy + 4.0),
+                (cx - 8.0 - w, cy + 4.0),
+                (cx - w / 2.0, cy - 9.0),
+                (cx - w / 2.0, cy + 18.0),
+                (cx + 7.0, cy - 7.0),
+                (cx + 7.0, cy + 15.0),
+                (cx - 7.0 - w, cy - 7.0),
+                (cx - 7.0 - w, cy + 15.0),
+            ];
+            for step in 1..8 {
+                let d = 14.0 * step as f64;
+                candidates.extend([
+                    (cx + 10.0, cy + 4.0 + d),
+                    (cx + 10.0, cy + 4.0 - d),
+                    (cx - 10.0 - w, cy + 4.0 + d),
+                    (cx - 10.0 - w, cy + 4.0 - d),
+                ]);
+            }
+            let fits = |&(lx, ly): &(f64, f64)| {
+                let b = (lx, ly - h + 2.0, lx + w, ly + 2.0);
+                b.0 >= LEFT + 2.0
+                    && b.2 <= LEFT + plot_w - 2.0
+                    && b.1 >= TOP + 2.0
+                    && b.3 <= TOP + plot_h - 2.0
+                    && !taken.iter().any(|t| b.0 < t.2 && t.0 < b.2 && b.1 < t.3 && t.1 < b.3)
+            };
+            let (lx, ly) = candidates.iter().copied().find(fits).unwrap_or(candidates[0]);
+            taken.push((lx, ly - h + 2.0, lx + w, ly + 2.0));
+            if (ly - 4.0 - cy).abs() > 14.0 {
+                let ex = if lx > cx { lx - 1.0 } else { lx + w + 1.0 };
                 let _ = writeln!(
                     s,
-                    r##"<circle cx="{cx:.1}" cy="{cy:.1}" r="5" fill="{}" stroke="#222" stroke-width="0.6"/>"##,
-                    series.colour
-                );
-                let w = 6.6 * label.chars().count() as f64;
-                // to the right of the point, or to its left near the right edge
-                let mut lx = cx + 8.0;
-                if lx + w > LEFT + plot_w {
-                    lx = cx - 8.0 - w;
-                }
-                let mut ly = cy + 4.0;
-                let overlaps = |ly: f64, placed: &[(f64, f64, f64, f64)]| {
-                    placed
-                        .iter()
-                        .any(|&(x, y, pw, ph)| lx < x + pw && x < lx + w && ly - 11.0 < y && y - ph < ly)
-                };
-                let mut tries = 0;
-                while overlaps(ly, &placed) && tries < 12 {
-                    ly += 13.0;
-                    tries += 1;
-                }
-                placed.push((lx, ly, w, 11.0));
-                let _ = writeln!(
-                    s,
-                    r##"<text x="{lx:.1}" y="{ly:.1}" fill="#222">{}</text>"##,
-                    escape(label)
+                    r##"<line x1="{cx:.1}" y1="{cy:.1}" x2="{ex:.1}" y2="{:.1}" stroke="#888" stroke-width="0.6"/>"##,
+                    ly - 4.0
                 );
             }
+            let _ = writeln!(
+                s,
+                r##"<text x="{lx:.1}" y="{ly:.1}" fill="#222">{}</text>"##,
+                escape(label)
+            );
         }
         // the legend, under the axis label
         for (i, series) in self.series.iter().enumerate() {

@@ -3,9 +3,10 @@
 //! drawn in its base state and with one feature switched at a time —
 //! lighting, depth test, the number of lights, a black specular colour,
 //! flat shading, GL_NORMALIZE, a positional light, the local viewer — on
-//! softgl and on llvmpipe with one thread. The table gives each variant's
-//! CPU time per frame and its ratio to the base state: a feature switched
-//! off should take its cost with it.
+//! softgl and on llvmpipe with one thread, each sent both in immediate mode
+//! (a call per attribute) and from vertex arrays (glDrawArrays). The table
+//! gives each variant's CPU time per frame and its ratio to the base state:
+//! a feature switched off should take its cost with it.
 //!
 //!     cargo run --release --bin softgl-bench -- --toggles --write docs/benchmarks.md
 
@@ -25,9 +26,9 @@ const HELP: &str = "\
 usage: softgl-bench --toggles [options]
 
 Runs bench/toggles.c (nine lit spheres, 147,456 triangles, 1024x1024) in its
-base state and with one feature switched at a time, on softgl and on Mesa
-llvmpipe with one thread, and prints the CPU ms per frame of each variant and
-its ratio to the base state.
+base state and with one feature switched at a time, in immediate mode and from
+vertex arrays, on softgl and on Mesa llvmpipe with one thread, and prints the
+CPU ms per frame of each variant and its ratio to the base state.
 
 options:
   --repeat N      runs of every variant on every implementation (default 3)
@@ -96,24 +97,27 @@ pub const VARIANTS: [Variant; 9] = [
     },
 ];
 
+/// How the vertices are sent: a call per attribute, or glDrawArrays.
+pub const SUBMISSIONS: [(&str, &[&str]); 2] = [("immediate", &[]), ("arrays", &["-arrays"])];
+
+/// (variant, implementation, submission)
+type Key = (usize, Impl, usize);
+
 /// The CPU ms per frame of every variant on every implementation.
 pub struct Toggles {
     pub impls: Vec<Impl>,
     pub repeat: usize,
-    pub cpu: BTreeMap<(usize, Impl), Vec<f64>>,
-    pub failures: BTreeMap<(usize, Impl), String>,
+    pub cpu: BTreeMap<Key, Vec<f64>>,
+    pub failures: BTreeMap<Key, String>,
 }
 
 impl Toggles {
     /// The median CPU ms of a variant, when it ran.
-    pub fn median(&self, variant: usize, imp: Impl) -> Option<f64> {
-        if self.failures.contains_key(&(variant, imp)) {
+    pub fn median(&self, key: Key) -> Option<f64> {
+        if self.failures.contains_key(&key) {
             return None;
         }
-        self.cpu
-            .get(&(variant, imp))
-            .filter(|v| !v.is_empty())
-            .map(|v| median(v))
+        self.cpu.get(&key).filter(|v| !v.is_empty()).map(|v| median(v))
     }
 }
 
@@ -140,24 +144,28 @@ pub fn measure(exe: &Path, impls: &[Impl], repeat: usize, frames: u32, timeout: 
     for rep in 0..repeat {
         for (vi, variant) in VARIANTS.iter().enumerate() {
             for &imp in impls {
-                if t.failures.contains_key(&(vi, imp)) {
-                    continue;
-                }
-                if progress {
-                    eprint!(
-                        "\rsoftgl-bench: toggles {}/{repeat}: {:<13} on {:<11}",
-                        rep + 1,
-                        variant.name,
-                        imp.name()
-                    );
-                }
-                let mut cmd = Command::new(exe);
-                imp.configure(&mut cmd, false);
-                cmd.args(variant.args).arg("-f").arg(frames.to_string());
-                match timed_run(cmd, timeout) {
-                    Ok(run) => t.cpu.entry((vi, imp)).or_default().extend(run.cpu),
-                    Err(e) => {
-                        t.failures.insert((vi, imp), e);
+                for (si, (submission, switch)) in SUBMISSIONS.iter().enumerate() {
+                    let key = (vi, imp, si);
+                    if t.failures.contains_key(&key) {
+                        continue;
+                    }
+                    if progress {
+                        eprint!(
+                            "\rsoftgl-bench: toggles {}/{repeat}: {:<13} {:<9} on {:<11}",
+                            rep + 1,
+                            variant.name,
+                            submission,
+                            imp.name()
+                        );
+                    }
+                    let mut cmd = Command::new(exe);
+                    imp.configure(&mut cmd, false);
+                    cmd.args(variant.args).args(*switch).arg("-f").arg(frames.to_string());
+                    match timed_run(cmd, timeout) {
+                        Ok(run) => t.cpu.entry(key).or_default().extend(run.cpu),
+                        Err(e) => {
+                            t.failures.insert(key, e);
+                        }
                     }
                 }
             }
@@ -175,22 +183,28 @@ pub fn table(t: &Toggles) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "CPU ms per frame (median over every frame but the first of {} runs) of bench/toggles.c, and the ratio to the base state on the same implementation (below 1: the variant is cheaper).\n",
+        "CPU ms per frame (median over every frame but the first of {} runs) of bench/toggles.c, and the ratio to the base state on the same implementation and the same submission (below 1: the variant is cheaper). Immediate: glColor3fv/glNormal3fv/glVertex3fv per vertex; arrays: the same vertices from vertex arrays with glDrawArrays.\n",
         t.repeat
     );
     s.push_str("| variant | what changes |");
     for imp in &t.impls {
-        let _ = write!(s, " {} | ×base |", imp.title());
+        for (submission, _) in SUBMISSIONS {
+            let _ = write!(s, " {}, {submission} | ×base |", imp.title());
+        }
     }
     s.push_str("\n|---|---|");
-    for _ in &t.impls {
+    for _ in 0..t.impls.len() * SUBMISSIONS.len() {
         s.push_str("---:|---:|");
     }
     s.push('\n');
     for (vi, variant) in VARIANTS.iter().enumerate() {
         let _ = write!(s, "| {} | {} |", variant.name, variant.change);
-        for &imp in &t.impls {
-            match (t.median(vi, imp), t.median(0, imp)) {
+        for key in t
+            .impls
+            .iter()
+            .flat_map(|&imp| (0..SUBMISSIONS.len()).map(move |si| (vi, imp, si)))
+        {
+            match (t.median(key), t.median((0, key.1, key.2))) {
                 (Some(v), Some(base)) if base > 0.0 => {
                     let _ = write!(s, " {} | {:.2}× |", ms(v), v / base);
                 }
@@ -198,10 +212,7 @@ pub fn table(t: &Toggles) -> String {
                     let _ = write!(s, " {} | – |", ms(v));
                 }
                 _ => {
-                    let why = t
-                        .failures
-                        .get(&(vi, imp))
-                        .map_or("–".to_string(), |e| format!("failed: {e}"));
+                    let why = t.failures.get(&key).map_or("–".to_string(), |e| format!("failed: {e}"));
                     let _ = write!(s, " {} | |", why.replace('|', "\\|"));
                 }
             }

@@ -846,7 +846,7 @@ impl Report<'_> {
         let _ = writeln!(s, "\n### Summary\n");
         let _ = writeln!(
             s,
-            "CPU time: median ms per frame{}, and the geometric mean over the scenes of the ratio to softgl's default. Error against the true sphere: mean absolute difference over red, green and blue of the pixels both pictures cover, in 1/255. Against Mesa: share of pixels off by more than 2/255, pooled over the scenes; corpus: programs of c_tests/render within their recorded tolerances.\n",
+            "CPU time: median ms per frame{}, and the geometric mean over the scenes of the ratio to softgl's default. Error against the true sphere: mean absolute difference over red, green and blue of the pixels both pictures cover, in 1/255. Against Mesa: share of pixels off by more than 2/255, the median over the scenes (on fill_rate the two Mesa drivers themselves are 98% apart: they split its four-coloured quads along different diagonals); corpus: programs of c_tests/render within their recorded tolerances.\n",
             finest.map_or(String::new(), |f| format!(" of {}", self.scenes[f].name))
         );
         s.push_str("| mode |");
@@ -857,7 +857,7 @@ impl Report<'_> {
         for &ti in &truth_scenes {
             let _ = write!(s, " vs true sphere, {} |", self.scenes[ti].name);
         }
-        s.push_str(" scenes vs llvmpipe >2/255 | scenes vs softpipe >2/255 |");
+        s.push_str(" scenes vs llvmpipe >2/255 (median) | scenes vs softpipe >2/255 (median) |");
         if self.corpus.is_some() {
             s.push_str(" corpus within tolerance (llvmpipe / softpipe) |");
         }
@@ -884,16 +884,16 @@ impl Report<'_> {
                 let _ = write!(s, " {} |", e.map_or("–".to_string(), |e| format!("{:.3}", e.mean_abs)));
             }
             for driver in MESA {
-                let mut p = Pooled::default();
-                for si in 0..self.scenes.len() {
-                    if let Some(m) = self.errors.mesa.get(&(si, subject, driver)) {
-                        p.add(m);
-                    }
-                }
+                let shares: Vec<f64> = (0..self.scenes.len())
+                    .filter_map(|si| self.errors.mesa.get(&(si, subject, driver)))
+                    .map(|m| 100.0 * m.share_over_2())
+                    .collect();
                 let cell = if subject == Subject::Mesa(driver) {
                     "(reference)".to_string()
+                } else if shares.is_empty() {
+                    "–".to_string()
                 } else {
-                    p.share()
+                    format!("{:.3}%", median(&shares))
                 };
                 let _ = write!(s, " {cell} |");
             }

@@ -37,11 +37,11 @@ options:
                       mesa-softpipe; GLUT is softgl's either way
   --quality MODE      how softgl computes (SOFTGL_QUALITY): conformant (the
                       default: as Mesa draws, within the recorded tolerances),
-                      fast (single precision, cheapest watertight raster) or
-                      exact (double precision, unsnapped edges, correctly
-                      rounded colours)
+                      fast (affine colours, quads as fans, approximate powers)
+                      or exact (double precision, edges on a 2^-32 pixel
+                      grid, colours interpolated in doubles, rounded once)
   --shading MODE      gouraud (the default: lighting per vertex, as OpenGL)
-                      or phong (lighting per fragment from interpolated
+                      or phong (lighting per pixel from interpolated
                       eye-space normals and positions) (SOFTGL_SHADING)
   --specular MODE     blinn (the default: OpenGL's (n.h)^s) or phong (the
                       original (v.r)^s, r = 2(l.n)n - l) (SOFTGL_SPECULAR)
