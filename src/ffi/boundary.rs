@@ -12,12 +12,13 @@ use std::thread::{self, ThreadId};
 use super::osmesa::osmesa_context as OsMesaContext;
 use crate::gl::{Context, GlError, GlResult};
 
-/// The calling thread's current context; released when the thread ends.
-struct CurrentSlot(Cell<*mut OsMesaContext>);
+/// Releases the thread's current context in the registry when the thread
+/// ends, so another thread can make it current.
+struct ReleaseAtThreadEnd;
 
-impl Drop for CurrentSlot {
+impl Drop for ReleaseAtThreadEnd {
     fn drop(&mut self) {
-        let p = self.0.get();
+        let p = CURRENT.with(Cell::get);
         if !p.is_null() {
             release_in_registry(p);
         }
@@ -25,7 +26,11 @@ impl Drop for CurrentSlot {
 }
 
 thread_local! {
-    static CURRENT: CurrentSlot = const { CurrentSlot(Cell::new(ptr::null_mut())) };
+    /// The calling thread's current context. It has no destructor, so it
+    /// stays readable while the process exits: a GL call from an `atexit`
+    /// handler runs after the thread-local destructors of the main thread.
+    static CURRENT: Cell<*mut OsMesaContext> = const { Cell::new(ptr::null_mut()) };
+    static RELEASE: ReleaseAtThreadEnd = const { ReleaseAtThreadEnd };
     /// Set while a call is inside softgl, so a re-entrant call (which would
     /// alias the context) is refused instead.
     static BUSY: Cell<bool> = const { Cell::new(false) };
@@ -78,8 +83,8 @@ pub fn unregister(ctx: *mut OsMesaContext) -> Result<(), HandleError> {
     reg.remove(i);
     drop(reg);
     CURRENT.with(|c| {
-        if c.0.get() == ctx {
-            c.0.set(ptr::null_mut());
+        if c.get() == ctx {
+            c.set(ptr::null_mut());
         }
     });
     Ok(())
@@ -95,7 +100,7 @@ fn release_in_registry(ctx: *mut OsMesaContext) {
 /// can be current on one thread at a time.
 pub fn set_current(ctx: *mut OsMesaContext) -> Result<(), HandleError> {
     let me = thread::current().id();
-    let old = CURRENT.with(|c| c.0.get());
+    let old = CURRENT.with(Cell::get);
     if !ctx.is_null() {
         let mut reg = registry();
         let r = reg
@@ -110,13 +115,16 @@ pub fn set_current(ctx: *mut OsMesaContext) -> Result<(), HandleError> {
     if !old.is_null() && old != ctx {
         release_in_registry(old);
     }
-    CURRENT.with(|c| c.0.set(ctx));
+    CURRENT.with(|c| c.set(ctx));
+    // Registers the release at thread end (not possible once the thread's
+    // destructors are running, when there is nothing left to release).
+    let _ = RELEASE.try_with(|_| ());
     Ok(())
 }
 
 /// The current context's handle (null when none).
 pub fn current_handle() -> *mut OsMesaContext {
-    CURRENT.with(|c| c.0.get())
+    CURRENT.with(Cell::get)
 }
 
 /// Runs `f` on the calling thread's current context; returns `default`

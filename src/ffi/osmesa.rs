@@ -227,10 +227,11 @@ pub extern "C" fn OSMesaMakeCurrent(
         if width < 1 || height < 1 || width > max || height > max {
             return GL_FALSE;
         }
+        let previous = boundary::current_handle();
         if boundary::set_current(ctx).is_err() {
             return GL_FALSE;
         }
-        with_current("OSMesaMakeCurrent", GL_FALSE, |os| {
+        let made = with_current("OSMesaMakeCurrent", GL_FALSE, |os| {
             if bytes_per_pixel(os.format, type_).is_none() {
                 return GL_FALSE;
             }
@@ -242,7 +243,12 @@ pub extern "C" fn OSMesaMakeCurrent(
             });
             os.gl.resize_drawable(width as usize, height as usize);
             GL_TRUE
-        })
+        });
+        if made == GL_FALSE {
+            // A refused call leaves the previous context current, as in Mesa.
+            let _ = boundary::set_current(previous);
+        }
+        made
     })
 }
 
@@ -255,6 +261,7 @@ pub extern "C" fn OSMesaGetCurrentContext() -> OSMesaContext {
 pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
     with_current("OSMesaPixelStore", (), |os| match pname {
         OSMESA_ROW_LENGTH if value >= 0 => os.row_length = value as usize,
+        OSMESA_ROW_LENGTH => os.gl.record_error(crate::gl::GlError::InvalidValue),
         OSMESA_Y_UP => os.y_up = value != 0,
         _ => os.gl.record_error(crate::gl::GlError::InvalidEnum),
     })

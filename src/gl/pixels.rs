@@ -155,17 +155,23 @@ pub fn layout(width: i32, height: i32, format: GLenum, ty: GLenum, modes: &Pixel
         width as usize
     };
     let a = modes.alignment as usize;
-    let row_bytes = group * row_pixels;
+    // In u128, so that no size a program can ask for overflows; a layout
+    // larger than the address space cannot describe the program's memory.
+    let row_bytes = group as u128 * row_pixels as u128;
     let stride = if size >= a {
         row_bytes
     } else {
-        row_bytes.div_ceil(a) * a
+        row_bytes.div_ceil(a as u128) * a as u128
     };
-    let offset = modes.skip_rows as usize * stride + modes.skip_pixels as usize * group;
+    let offset = modes.skip_rows as u128 * stride + modes.skip_pixels as u128 * group as u128;
     let total = if width == 0 || height == 0 {
         0
     } else {
-        offset + (height as usize - 1) * stride + width as usize * group
+        offset + (height as u128 - 1) * stride + width as u128 * group as u128
+    };
+    let fits = |v: u128| usize::try_from(v).ok().filter(|&v| v <= isize::MAX as usize);
+    let (Some(offset), Some(stride), Some(total)) = (fits(offset), fits(stride), fits(total)) else {
+        return Err(GlError::InvalidValue);
     };
     Ok(Layout {
         offset,
@@ -245,16 +251,17 @@ pub fn read(
     let l = check_read(fb, width, height, format, ty, modes)?;
     let (comps, _) = components(format)?;
     let color = fb.color(buffer);
-    for row in 0..height {
+    // Only the rows and columns inside the framebuffer are visited, so a
+    // huge rectangle costs no more than the framebuffer.
+    let inside = |origin: i32, len: i32, limit: usize| {
+        let first = (-i64::from(origin)).clamp(0, i64::from(len));
+        let end = (limit as i64 - i64::from(origin)).clamp(first, i64::from(len));
+        first as i32..end as i32
+    };
+    for row in inside(y, height, fb.height) {
         let fy = y as i64 + row as i64;
-        if fy < 0 || fy >= fb.height as i64 {
-            continue;
-        }
-        for col in 0..width {
+        for col in inside(x, width, fb.width) {
             let fx = x as i64 + col as i64;
-            if fx < 0 || fx >= fb.width as i64 {
-                continue;
-            }
             let idx = fy as usize * fb.width + fx as usize;
             let base = l.offset + row as usize * l.stride + col as usize * l.group;
             let rgba = color.get(idx).copied().unwrap_or(0).to_le_bytes();

@@ -4,13 +4,29 @@
 //!
 //! They exist so that programs link and run; each reports itself once on
 //! stderr ("... is not implemented yet; the call is ignored") and returns
-//! a neutral value. None of them raises a GL error.
+//! a neutral value. None of them raises a GL error of its own; those that
+//! are illegal between glBegin and glEnd raise GL_INVALID_OPERATION there,
+//! as every command does.
 
 use crate::abi::types::*;
 use crate::ffi::boundary::with_current;
+use crate::gl::GlError;
+
+/// The stand-ins the spec allows between glBegin and glEnd (§2.6.3).
+fn legal_between_begin_and_end(name: &str) -> bool {
+    name.starts_with("glEvalCoord")
+        || name.starts_with("glEvalPoint")
+        || matches!(name, "glArrayElement" | "glCallList" | "glCallLists")
+}
 
 fn ignored(name: &'static str) {
-    with_current(name, (), |os| os.gl.report_unimplemented(name));
+    with_current(name, (), |os| {
+        if os.gl.in_begin_end() && !legal_between_begin_and_end(name) {
+            os.gl.record_error(GlError::InvalidOperation);
+        } else {
+            os.gl.report_unimplemented(name);
+        }
+    });
 }
 
 #[unsafe(no_mangle)]
