@@ -1971,3 +1971,265 @@ fn every_export_enters_through_the_panic_containing_boundary() {
         unguarded.join("\n")
     );
 }
+
+// ---- GLUT before glutInit and before a window, against freeglut -------------
+
+/// The glut* prototypes of softgl's glut.h: name and C argument texts.
+fn glut_calls() -> Vec<(String, String)> {
+    let text = std::fs::read_to_string(support::crate_dir().join("include/GL/glut.h")).unwrap();
+    let mut out = Vec::new();
+    for line in text.lines() {
+        let line = line.trim();
+        let Some(open) = line.find('(') else { continue };
+        let head = &line[..open];
+        let Some(name) = head.split([' ', '*']).next_back() else {
+            continue;
+        };
+        if !name.starts_with("glut") || line.starts_with('#') || !line.ends_with(");") {
+            continue;
+        }
+        // Parameters split at top-level commas (callbacks have their own).
+        let params = &line[open + 1..line.len() - 2];
+        let mut args = Vec::new();
+        let (mut depth, mut start) = (0, 0);
+        let mut pieces = Vec::new();
+        for (i, c) in params.char_indices() {
+            match c {
+                '(' => depth += 1,
+                ')' => depth -= 1,
+                ',' if depth == 0 => {
+                    pieces.push(&params[start..i]);
+                    start = i + 1;
+                }
+                _ => {}
+            }
+        }
+        pieces.push(&params[start..]);
+        for p in pieces.iter().map(|p| p.trim()) {
+            args.push(if p == "void" || p.is_empty() {
+                continue;
+            } else if p.contains("(*") {
+                "(void *)callback".to_string()
+            } else if p.starts_with("const char") {
+                "\"wobbly\"".to_string()
+            } else if p.contains('*') {
+                "NULL".to_string()
+            } else {
+                "1".to_string()
+            });
+        }
+        if name == "glutInit" {
+            continue;
+        }
+        out.push((name.to_string(), format!("{name}({})", args.join(", "))));
+    }
+    out
+}
+
+/// `prog PHASE N`: calls the Nth function before glutInit (phase 0) or
+/// after glutInit with no window (phase 1), then reports that it returned.
+fn glut_sweep_program(calls: &[(String, String)]) -> String {
+    let mut c = String::from(
+        "#include <GL/freeglut.h>\n#include <stdio.h>\n#include <stdlib.h>\n\
+         static void callback(void) {}\n\
+         int main(int argc, char **argv)\n{\n    int phase = atoi(argv[1]), n = atoi(argv[2]);\n    \
+         if (phase == 1) glutInit(&argc, argv);\n    switch (n) {\n",
+    );
+    for (i, (_, call)) in calls.iter().enumerate() {
+        c.push_str(&format!("    case {i}: {call}; break;\n"));
+    }
+    c.push_str("    }\n    printf(\"returned\\n\");\n    return 0;\n}\n");
+    c
+}
+
+/// A private Xvfb for freeglut, stopped on drop.
+struct Xvfb {
+    child: std::process::Child,
+    display: String,
+}
+
+impl Xvfb {
+    fn start() -> Option<Xvfb> {
+        for n in 0..20 {
+            let number = 40 + (std::process::id() as usize + n * 7) % 500;
+            if Path::new(&format!("/tmp/.X11-unix/X{number}")).exists() {
+                continue;
+            }
+            let child = std::process::Command::new("Xvfb")
+                .arg(format!(":{number}"))
+                .args(["-screen", "0", "640x480x24", "-nolisten", "tcp"])
+                .stdout(std::process::Stdio::null())
+                .stderr(std::process::Stdio::null())
+                .spawn()
+                .ok()?;
+            let mut x = Xvfb {
+                child,
+                display: format!(":{number}"),
+            };
+            for _ in 0..200 {
+                if Path::new(&format!("/tmp/.X11-unix/X{number}")).exists() {
+                    return Some(x);
+                }
+                if x.child.try_wait().ok().flatten().is_some() {
+                    break;
+                }
+                std::thread::sleep(std::time::Duration::from_millis(25));
+            }
+        }
+        None
+    }
+}
+
+impl Drop for Xvfb {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+/// What a run showed: exit status, stdout and the first stderr line, with
+/// the implementation's name and the program path made neutral.
+fn glut_outcome(exe: &Path, phase: usize, n: usize, display: Option<&str>) -> String {
+    let mut cmd = std::process::Command::new(exe);
+    cmd.arg(phase.to_string()).arg(n.to_string());
+    cmd.env_remove("LD_PRELOAD");
+    cmd.env(
+        "SOFTGL_OUTPUT",
+        support::output_dir("errors_table").join("glut-sweep.png"),
+    );
+    match display {
+        Some(d) => cmd.env("DISPLAY", d),
+        None => cmd.env_remove("DISPLAY"),
+    };
+    let out = support::run_with_timeout(cmd, std::time::Duration::from_secs(20)).expect("runs");
+    let exe_text = exe.display().to_string();
+    // "softgl (PROG): ", "freeglut (PROG): ", "freeglut  " and "softgl: "
+    // all introduce the same message.
+    // softgl's own notice that no frame was written is not GLUT's business.
+    let first = out
+        .stderr
+        .lines()
+        .find(|l| !l.contains("presented no frame"))
+        .unwrap_or("")
+        .replace(&exe_text, "PROG");
+    let err = ["softgl", "freeglut"]
+        .iter()
+        .find_map(|name| first.strip_prefix(name))
+        .map_or(first.as_str(), |rest| {
+            let rest = rest.trim_start();
+            let rest = rest.strip_prefix("(PROG)").unwrap_or(rest);
+            rest.trim_start_matches(':').trim_start()
+        })
+        .to_string();
+    let status = if out.timed_out {
+        "timed out".to_string()
+    } else {
+        format!("{:?}", out.status)
+    };
+    format!("status {status}, stdout {:?}, stderr {err:?}", out.stdout.trim())
+}
+
+fn compile_glut(source: &Path, exe: &Path, softgl: bool) -> Result<(), String> {
+    let mut cmd = std::process::Command::new("cc");
+    cmd.args(["-w", "-o"]).arg(exe).arg(source);
+    if softgl {
+        let lib = support::softgl_libdir();
+        cmd.arg(format!("-I{}", support::crate_dir().join("include").display()))
+            .arg(format!("-L{}", lib.display()))
+            .arg(format!("-Wl,-rpath,{}", lib.display()));
+    }
+    cmd.args(["-lglut", "-lGLU", "-lGL", "-lm"]);
+    let out = support::run_with_timeout(cmd, std::time::Duration::from_secs(120)).map_err(|e| e.to_string())?;
+    if out.success() { Ok(()) } else { Err(out.stderr) }
+}
+
+#[test]
+fn glut_calls_before_glut_init_or_a_window_do_what_freeglut_does() {
+    let calls = glut_calls();
+    assert!(calls.len() > 70, "parsed {} glut functions", calls.len());
+    let dir = support::output_dir("errors_table");
+    let source = dir.join("glut_sweep.c");
+    std::fs::write(&source, glut_sweep_program(&calls)).unwrap();
+    let ours = dir.join("glut_sweep.softgl");
+    compile_glut(&source, &ours, true).unwrap_or_else(|e| panic!("softgl build: {e}"));
+    let freeglut = dir.join("glut_sweep.freeglut");
+    if !Path::new("/usr/include/GL/freeglut.h").exists() || compile_glut(&source, &freeglut, false).is_err() {
+        eprintln!("notice: freeglut is not installed; the comparison is skipped");
+        return;
+    }
+    let Some(x) = Xvfb::start() else {
+        eprintln!("notice: Xvfb could not start; the comparison is skipped");
+        return;
+    };
+    let jobs: Vec<(usize, usize)> = (0..2).flat_map(|p| (0..calls.len()).map(move |n| (p, n))).collect();
+    let results = support::parallel_map(&jobs, 2, |&(phase, n)| {
+        let a = glut_outcome(&ours, phase, n, None);
+        let mut b = glut_outcome(&freeglut, phase, n, Some(&x.display));
+        for _ in 0..3 {
+            // The X server can refuse a connection while others are closing.
+            if !b.contains("failed to open display") {
+                break;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(200));
+            b = glut_outcome(&freeglut, phase, n, Some(&x.display));
+        }
+        (phase, n, a, b)
+    });
+    let mut failures = Vec::new();
+    for (phase, n, a, b) in results {
+        if a != b
+            && !GLUT_DIFFERENCES
+                .iter()
+                .any(|(name, p, _)| *name == calls[n].0 && *p == phase)
+        {
+            let when = if phase == 0 {
+                "before glutInit"
+            } else {
+                "with no window"
+            };
+            failures.push(format!("{} {when}:\n  softgl:   {a}\n  freeglut: {b}", calls[n].1));
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "{} differences:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}
+
+/// Where softgl's GLUT deliberately differs from freeglut (name, phase, why).
+const GLUT_DIFFERENCES: &[(&str, usize, &str)] = &[
+    (
+        "glutLeaveFullScreen",
+        0,
+        "freeglut's message names glutFullScreen (its copy of the check); softgl names the function called",
+    ),
+    ("glutLeaveFullScreen", 1, "as before glutInit"),
+    (
+        "glutCreateSubWindow",
+        1,
+        "an unknown parent: both return 0; softgl also warns, freeglut is silent",
+    ),
+    ("glutSetMenu", 1, "an unknown menu: both ignore it; softgl also warns"),
+    (
+        "glutAddSubMenu",
+        1,
+        "an unknown submenu: both ignore it; softgl also warns",
+    ),
+    (
+        "glutChangeToSubMenu",
+        1,
+        "an unknown submenu: both ignore it; softgl also warns",
+    ),
+    (
+        "glutSetMenuData",
+        1,
+        "no current menu: freeglut dereferences it and crashes; softgl ignores the call",
+    ),
+    (
+        "glutGetMenuData",
+        1,
+        "no current menu: freeglut dereferences it and crashes; softgl returns NULL",
+    ),
+];

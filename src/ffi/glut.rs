@@ -495,7 +495,8 @@ pub extern "C" fn glutGetModifiers() -> c_int {
 pub extern "C" fn glutIgnoreKeyRepeat(ignore: c_int) {
     entry((), || {
         with(|g| {
-            g.require_init("glutIgnoreKeyRepeat")?;
+            // freeglut keeps this per window: it needs a current one.
+            g.window_mut("glutIgnoreKeyRepeat")?;
             g.ignore_key_repeat = ignore != 0;
             Ok(())
         })
@@ -538,6 +539,7 @@ pub extern "C" fn glutReportErrors() {
 #[unsafe(no_mangle)]
 pub extern "C" fn glutGetProcAddress(procName: *const c_char) -> GLUTproc {
     entry(None, || {
+        with(|g| g.require_init("glutGetProcAddress"))?;
         let Some(name) = text(procName) else {
             return Ok(None);
         };

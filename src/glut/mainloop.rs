@@ -65,7 +65,10 @@ pub fn main_loop_event() -> GlutResult<()> {
 /// glutExit: closes every window and forgets the session, as freeglut's
 /// deinitialisation does.
 pub fn glut_exit() -> GlutResult<()> {
-    with(|g| g.require_init("glutExit"))?;
+    // Before glutInit there is nothing to end (freeglut returns quietly).
+    if with(|g| g.require_init("glutExit")).is_err() {
+        return Ok(());
+    }
     frames::finish();
     deinitialize();
     Ok(())

@@ -141,6 +141,18 @@ pub struct Glut {
     at_exit_registered: bool,
 }
 
+/// The largest window side: GL_MAX_VIEWPORT_DIMS of softgl and of Mesa.
+pub const MAX_WINDOW_SIZE: i32 = crate::framebuffer::MAX_DIMENSION as i32;
+
+/// A window size no GL can draw into (it would also take gigabytes).
+pub fn too_large(w: i32, h: i32) -> bool {
+    w > MAX_WINDOW_SIZE || h > MAX_WINDOW_SIZE
+}
+
+fn too_large_message(function: &str, w: i32, h: i32) -> String {
+    format!("{function}({w}, {h}): larger than the largest window ({MAX_WINDOW_SIZE}x{MAX_WINDOW_SIZE}); ignored")
+}
+
 fn not_initialised(function: &str) -> GlutError {
     GlutError::new(format!(
         "ERROR:  Function <{function}> called without first calling 'glutInit'."
@@ -285,6 +297,10 @@ impl Glut {
     pub fn init_window_size(&mut self, w: i32, h: i32) {
         // freeglut ignores sizes that are not positive.
         if w > 0 && h > 0 {
+            if too_large(w, h) {
+                self.warn(too_large_message("glutInitWindowSize", w, h));
+                return;
+            }
             self.init.size = (w, h);
         }
     }
@@ -430,7 +446,7 @@ impl Glut {
     }
 
     pub fn get_window(&self) -> GlutResult<i32> {
-        self.require_init("glutGetWindow")?;
+        // 0 before glutInit too, as in freeglut.
         Ok(self.current.filter(|id| self.windows.contains_key(id)).unwrap_or(0))
     }
 
@@ -447,6 +463,11 @@ impl Glut {
     }
 
     pub fn reshape_window(&mut self, width: i32, height: i32) -> GlutResult<()> {
+        self.window_mut("glutReshapeWindow")?;
+        if too_large(width, height) {
+            self.warn(too_large_message("glutReshapeWindow", width, height));
+            return Ok(());
+        }
         let w = self.window_mut("glutReshapeWindow")?;
         w.pending_size = Some((width.max(1), height.max(1)));
         w.fullscreen = false;
@@ -509,11 +530,8 @@ impl Glut {
         };
         match self.windows.get_mut(&id) {
             Some(w) => w.needs_redisplay = true,
-            None if window.is_some() => {
-                return Err(GlutError::new(format!(
-                    "ERROR:  Function <{function}> called with invalid window ID {id}"
-                )));
-            }
+            // freeglut ignores an unknown window.
+            None if window.is_some() => {}
             None => return Err(no_window(function)),
         }
         Ok(())
@@ -750,6 +768,11 @@ impl Glut {
     }
 
     pub fn set_option(&mut self, what: i32, value: i32) -> GlutResult<()> {
+        self.require_init("glutSetOption")?;
+        if matches!(what, g::GLUT_INIT_WINDOW_WIDTH | g::GLUT_INIT_WINDOW_HEIGHT) && too_large(value, value) {
+            self.warn(too_large_message("glutSetOption", value, value));
+            return Ok(());
+        }
         let o = &mut self.options;
         match what {
             g::GLUT_INIT_WINDOW_X => self.init.position.0 = value,

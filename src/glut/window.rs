@@ -158,6 +158,10 @@ impl Surface {
     pub fn resize(&mut self, api: &Api, width: i32, height: i32) -> bool {
         let width = width.max(1);
         let height = height.max(1);
+        if super::state::too_large(width, height) {
+            // Refused before the buffer is allocated.
+            return false;
+        }
         let mut buffer = vec![0u8; width as usize * height as usize * 4].into_boxed_slice();
         if !api.make_current(self.ctx, &mut buffer, width, height) {
             return false;
