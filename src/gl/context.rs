@@ -224,6 +224,15 @@ impl Context {
                 height: h as i32,
             };
         }
+        if self.begin.is_some() {
+            // Made current with a new size between glBegin and glEnd: the
+            // rest of the primitive is drawn for the new size, never with
+            // the old size's rectangles (which no longer fit the buffers).
+            let d = Arc::new(self.compute_derived());
+            if let Some(b) = self.begin.as_mut() {
+                b.derived = d;
+            }
+        }
     }
 
     // ---- errors -------------------------------------------------------

@@ -67,6 +67,20 @@ impl ClipVolume {
     }
 }
 
+/// Puts a clipped vertex that rounding left outside the volume back on its
+/// boundary: with huge clip coordinates an intersection computed in f32
+/// can miss its plane by far more than the guard band (coordinates of
+/// 1e30 err by 1e23), and the rasterizer's fixed point must not see that.
+/// `None` when interpolation overflowed to a non-finite position.
+fn onto_volume(p: Vec4, gx: f32, gy: f32) -> Option<Vec4> {
+    if !p.is_finite() {
+        return None;
+    }
+    let w = p.w.max(W_MIN);
+    let (bx, by) = (gx * w, gy * w);
+    Some(Vec4::new(p.x.clamp(-bx, bx), p.y.clamp(-by, by), p.z.clamp(-w, w), w))
+}
+
 /// A clipped polygon: `v[..len]`, where `v[i].edge` says whether the edge
 /// from `v[i]` to the next vertex is a boundary edge (edges made by the
 /// clip planes are not).
@@ -116,6 +130,10 @@ pub fn clip_triangle(tri: &[Vertex; 3], volume: &ClipVolume) -> Option<ClippedPo
         }
         poly.v[..n].copy_from_slice(&scratch[..n]);
         poly.len = n;
+    }
+    let (gx, gy) = (volume.planes[3].coef.w, volume.planes[5].coef.w);
+    for v in &mut poly.v[..poly.len] {
+        v.clip = onto_volume(v.clip, gx, gy)?;
     }
     Some(poly)
 }
@@ -181,8 +199,10 @@ pub fn clip_line(a: &Vertex, b: &Vertex) -> Option<(Vertex, Vertex)> {
             return None;
         }
     }
-    let na = if t0 > 0.0 { a.lerp(b, t0) } else { *a };
-    let nb = if t1 < 1.0 { a.lerp(b, t1) } else { *b };
+    let mut na = if t0 > 0.0 { a.lerp(b, t0) } else { *a };
+    let mut nb = if t1 < 1.0 { a.lerp(b, t1) } else { *b };
+    na.clip = onto_volume(na.clip, 1.0, 1.0)?;
+    nb.clip = onto_volume(nb.clip, 1.0, 1.0)?;
     Some((na, nb))
 }
 

@@ -192,10 +192,10 @@ impl LightSetup {
             color += factor * term;
         }
 
-        let alpha = m.diffuse.w.clamp(0.0, 1.0);
+        let alpha = m.diffuse.w;
         Lit {
-            primary: color.clamp(Vec3::ZERO, Vec3::ONE).extend(alpha),
-            secondary: specular_sum.clamp(Vec3::ZERO, Vec3::ONE).extend(0.0),
+            primary: clamp_unit(color.extend(alpha)),
+            secondary: clamp_unit(specular_sum.extend(0.0)),
         }
     }
 }
@@ -286,4 +286,13 @@ mod tests {
         assert!((lit.secondary.x - 1.0).abs() < 1e-6);
         assert!((lit.primary.x - 0.8).abs() < 1e-6);
     }
+}
+
+/// Colour clamping (§2.14.8), before colours are interpolated: each
+/// component to [0, 1]. NaN (0 × ∞ from an attenuation of 1/0, or a NaN
+/// colour) becomes 1, as in llvmpipe.
+#[inline]
+pub fn clamp_unit(c: Vec4) -> Vec4 {
+    let f = |v: f32| if v.is_nan() { 1.0 } else { v.clamp(0.0, 1.0) };
+    Vec4::new(f(c.x), f(c.y), f(c.z), f(c.w))
 }

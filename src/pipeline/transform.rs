@@ -84,7 +84,7 @@ impl VertexSetup {
     pub fn process(&self, object: Vec4, current: &CurrentAttribs, lighting: &Lighting) -> Vertex {
         let clip = self.mvp * object;
         let (color, secondary) = match &self.lighting {
-            None => ([current.color; 2], [Vec4::ZERO; 2]),
+            None => ([super::light::clamp_unit(current.color); 2], [Vec4::ZERO; 2]),
             Some(light) => {
                 let eye = if light.needs_eye_position {
                     let e = self.modelview * object;

@@ -30,13 +30,15 @@ impl Rect {
     }
 
     pub fn intersect(&self, o: &Rect) -> Rect {
-        let x0 = self.x0.max(o.x0);
-        let y0 = self.y0.max(o.y0);
+        // An empty result stays within both (a scissor box beyond the
+        // window must not give an origin past the buffer's end).
+        let x1 = self.x1.min(o.x1);
+        let y1 = self.y1.min(o.y1);
         Rect {
-            x0,
-            y0,
-            x1: self.x1.min(o.x1).max(x0),
-            y1: self.y1.min(o.y1).max(y0),
+            x0: self.x0.max(o.x0).min(x1),
+            y0: self.y0.max(o.y0).min(y1),
+            x1,
+            y1,
         }
     }
 }
