@@ -600,3 +600,128 @@ fn colours_are_clamped_before_they_are_interpolated() {
     glFinish();
     assert_eq!(at(16, 16), [255, 0, 255], "∞ → 1, −∞ → 0, NaN → 1 (as llvmpipe)");
 }
+
+// ---- the misuse report -------------------------------------------------------
+
+/// Builds `c_tests/extremes/NAME.c` as a GLUT program against softgl.
+fn build_glut(name: &str) -> PathBuf {
+    let lib = support::softgl_libdir();
+    let exe = support::output_dir("extremes").join(name);
+    let mut cc = std::process::Command::new("cc");
+    cc.args(["-w", "-o"])
+        .arg(&exe)
+        .arg(program(name))
+        .arg(format!("-I{}", support::crate_dir().join("include").display()))
+        .arg(format!("-L{}", lib.display()))
+        .arg(format!("-Wl,-rpath,{}", lib.display()))
+        .args(["-lglut", "-lGLU", "-lGL", "-lm"]);
+    let built = support::run_with_timeout(cc, std::time::Duration::from_secs(120)).unwrap();
+    assert!(built.success(), "{}", built.stderr);
+    exe
+}
+
+fn run_sloppy(debug: Option<&str>) -> support::RunOutput {
+    let exe = build_glut("sloppy");
+    let mut cmd = std::process::Command::new(&exe);
+    cmd.env("SOFTGL_OUTPUT", support::output_dir("extremes").join("sloppy.png"))
+        .env("SOFTGL_EVENTS", "idle:2")
+        .env_remove("SOFTGL_DEBUG");
+    if let Some(v) = debug {
+        cmd.env("SOFTGL_DEBUG", v);
+    }
+    let out = support::run_with_timeout(cmd, std::time::Duration::from_secs(60)).unwrap();
+    assert!(out.success(), "{}", out.describe());
+    out
+}
+
+/// What the report must say about sloppy.c, one phrase per mistake.
+const SLOPPY_REPORT: &[&str] = &[
+    "softgl --check: 11 things in this program are probably a mistake:",
+    "glEnable was given a GL_ constant it does not accept (GL_INVALID_ENUM). It happened 3 times, first in frame 1",
+    "glPopMatrix found the projection matrix stack empty (GL_STACK_UNDERFLOW): more glPopMatrix than glPushMatrix calls. It happened 3 times",
+    "glTranslatef was called between glBegin and glEnd, where only glVertex, glColor, glNormal, glTexCoord, glMaterial and glEdgeFlag are allowed (GL_INVALID_OPERATION). It happened 3 times",
+    "Frame 1 ended with the modelview matrix stack 2 deep; it should be back at 1: a glPushMatrix has no matching glPopMatrix. It kept growing, to 4 by frame 3",
+    "A glBegin had no glEnd when frame 3 ended (once)",
+    "GL_LIGHTING was on while drawing (7 shapes, first in frame 1) but no light was enabled",
+    "normals had length 0.125 to 0.500 instead of 1 (21 vertices, first in frame 1): the modelview matrix scales them (glScale), and GL_NORMALIZE and GL_RESCALE_NORMAL are off",
+    "GL_DEPTH_TEST was on while drawing (7 shapes, first in frame 1), but the window has no depth buffer",
+    "glClearColor was called before any window or GL context existed (once): it did nothing",
+    "glEnable was called before any window or GL context existed (once)",
+    "glBlendFunc is not implemented in softgl yet (3 calls)",
+];
+
+/// The report with its line breaks undone.
+fn unwrapped(stderr: &str) -> String {
+    stderr.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+#[test]
+fn the_misuse_report_names_each_mistake_of_a_sloppy_program() {
+    let out = run_sloppy(Some("1"));
+    let text = unwrapped(&out.stderr);
+    for phrase in SLOPPY_REPORT {
+        assert!(text.contains(phrase), "missing: {phrase}\nreport:\n{}", out.stderr);
+    }
+    // GLUT's own GL calls (its glFinish after the unended glBegin) are not
+    // blamed on the program.
+    assert!(!text.contains("glFinish"), "{}", out.stderr);
+}
+
+#[test]
+fn the_misuse_report_is_off_by_default() {
+    for debug in [None, Some("0"), Some("")] {
+        let out = run_sloppy(debug);
+        assert!(!out.stderr.contains("softgl --check"), "{debug:?}: {}", out.stderr);
+    }
+}
+
+#[test]
+fn a_careful_program_gets_a_clean_report() {
+    // The lecture's cube: nothing to report.
+    let lib = support::softgl_libdir();
+    let exe = support::output_dir("extremes").join("cube_view");
+    let mut cc = std::process::Command::new("cc");
+    cc.args(["-w", "-o"])
+        .arg(&exe)
+        .arg(support::crate_dir().join("examples_c/cube_view.c"))
+        .arg(format!("-I{}", support::crate_dir().join("include").display()))
+        .arg(format!("-L{}", lib.display()))
+        .arg(format!("-Wl,-rpath,{}", lib.display()))
+        .args(["-lglut", "-lGLU", "-lGL", "-lm"]);
+    assert!(
+        support::run_with_timeout(cc, std::time::Duration::from_secs(120))
+            .unwrap()
+            .success()
+    );
+    let mut cmd = std::process::Command::new(&exe);
+    cmd.env("SOFTGL_OUTPUT", support::output_dir("extremes").join("cube_view.png"))
+        .env("SOFTGL_DEBUG", "1");
+    let out = support::run_with_timeout(cmd, std::time::Duration::from_secs(60)).unwrap();
+    assert!(out.success(), "{}", out.describe());
+    assert!(
+        out.stderr
+            .contains("softgl --check: nothing in this program looks like a mistake."),
+        "{}",
+        out.stderr
+    );
+}
+
+#[test]
+fn softgl_run_check_prints_the_report() {
+    let dir = support::output_dir("extremes").join("run-check");
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_softgl"))
+        .arg("run")
+        .arg(program("sloppy"))
+        .args(["--check", "--events", "idle:2", "-o"])
+        .arg(dir.join("sloppy.png"))
+        .env_remove("SOFTGL_DEBUG")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    let text = unwrapped(&err);
+    for phrase in SLOPPY_REPORT {
+        assert!(text.contains(phrase), "missing: {phrase}\n{err}");
+    }
+}

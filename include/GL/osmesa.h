@@ -112,6 +112,8 @@ void OSMesaPostprocess(OSMesaContext osmesa, const char *filter, GLuint enable_v
 
 void softglSwapBuffers(void);
 
+void softglEndFrame(void);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus

@@ -10,7 +10,7 @@ use std::sync::Mutex;
 use std::thread::{self, ThreadId};
 
 use super::osmesa::osmesa_context as OsMesaContext;
-use crate::gl::{Context, GlError, GlResult};
+use crate::gl::{Context, GlError, GlResult, diagnostics};
 
 /// Releases the thread's current context in the registry when the thread
 /// ends, so another thread can make it current.
@@ -131,6 +131,12 @@ pub fn current_handle() -> *mut OsMesaContext {
 /// when there is none, when called re-entrantly, or when `f` panics.
 pub fn with_current<R>(name: &'static str, default: R, f: impl FnOnce(&mut OsMesaContext) -> R) -> R {
     let p = current_handle();
+    if diagnostics::enabled() {
+        diagnostics::enter(name);
+        if p.is_null() {
+            diagnostics::no_context(name);
+        }
+    }
     if p.is_null() || BUSY.with(Cell::get) {
         return default;
     }
@@ -232,4 +238,11 @@ pub unsafe fn write_array<T: Copy>(p: *mut T, vals: &[T]) -> bool {
         unsafe { ptr::write_unaligned(p.add(i), *v) };
     }
     true
+}
+
+/// Registers `f` to run when the process exits (the misuse report).
+pub fn at_exit(f: extern "C" fn()) -> bool {
+    // SAFETY: `f` is a function of this library taking nothing; the library
+    // stays mapped until the process ends (libGL is not unloaded).
+    unsafe { libc::atexit(f) == 0 }
 }

@@ -127,6 +127,9 @@ fn create(format: GLenum, depth_bits: c_int, stencil_bits: c_int, double_buffere
     });
     let p = Box::into_raw(ctx);
     boundary::register(p);
+    if crate::gl::diagnostics::enabled() {
+        crate::gl::diagnostics::context_created();
+    }
     p
 }
 
@@ -376,4 +379,13 @@ pub extern "C" fn softglSwapBuffers() {
         os.gl.framebuffer_mut().swap();
         os.present();
     })
+}
+
+/// softgl only: GLUT says a frame has ended (a buffer swap, or the end of a
+/// single-buffered display), for the misuse report's per-frame checks.
+#[unsafe(no_mangle)]
+pub extern "C" fn softglEndFrame() {
+    if crate::gl::diagnostics::enabled() {
+        with_current("softglEndFrame", (), |os| crate::gl::diagnostics::frame_ended(&os.gl));
+    }
 }

@@ -239,6 +239,9 @@ impl Context {
 
     /// Records `e` unless an earlier error is still unread.
     pub fn record_error(&mut self, e: GlError) {
+        if super::diagnostics::enabled() {
+            super::diagnostics::gl_error(self, e);
+        }
         self.error.get_or_insert(e);
     }
 
@@ -250,6 +253,9 @@ impl Context {
     /// Says once per process-lifetime of this context that a feature is
     /// accepted but not implemented.
     pub fn report_unimplemented(&mut self, what: &'static str) {
+        if super::diagnostics::enabled() {
+            super::diagnostics::unimplemented(what);
+        }
         if self.reported.insert(what) {
             eprintln!("softgl: {what} is not implemented yet; the call is ignored");
         }
@@ -282,6 +288,9 @@ impl Context {
             assembler: Assembler::new(mode),
             derived,
         });
+        if super::diagnostics::enabled() {
+            super::diagnostics::on_begin(self);
+        }
         Ok(())
     }
 

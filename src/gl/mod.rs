@@ -3,6 +3,7 @@
 
 pub mod buffers;
 pub mod context;
+pub mod diagnostics;
 pub mod enable;
 pub mod error;
 pub mod get;

@@ -44,6 +44,7 @@ pub struct Api {
     destroy_context: Option<DestroyContextFn>,
     make_current: Option<MakeCurrentFn>,
     softgl_swap_buffers: Option<VoidFn>,
+    softgl_end_frame: Option<VoidFn>,
     viewport: Option<ViewportFn>,
     finish: Option<VoidFn>,
     flush: Option<VoidFn>,
@@ -79,7 +80,12 @@ fn object_of(p: *const c_void) -> Option<usize> {
 /// OSMesa implementation in use (under a Mesa reference run, softgl's own
 /// library is loaded too, yet its swap does not apply to Mesa's contexts).
 fn native_swap() -> Option<*const c_void> {
-    let swap = symbol("softglSwapBuffers")?;
+    native("softglSwapBuffers")
+}
+
+/// softgl's own function `name`, when softgl's OSMesa is the one in use.
+fn native(name: &str) -> Option<*const c_void> {
+    let swap = symbol(name)?;
     let osmesa = symbol("OSMesaCreateContextAttribs").or_else(|| symbol("OSMesaCreateContextExt"))?;
     match (object_of(swap), object_of(osmesa)) {
         (Some(a), Some(b)) if a == b => Some(swap),
@@ -88,6 +94,9 @@ fn native_swap() -> Option<*const c_void> {
         _ => None,
     }
 }
+
+/// GLUT's own GL calls are not the program's: the misuse report ignores them.
+use crate::gl::diagnostics::quietly as quiet;
 
 macro_rules! resolve {
     ($name:literal, $ty:ty) => {
@@ -109,6 +118,10 @@ impl Api {
             make_current: resolve!("OSMesaMakeCurrent", MakeCurrentFn),
             softgl_swap_buffers: native_swap().map(|p| {
                 // SAFETY: softglSwapBuffers is `void (void)`.
+                unsafe { std::mem::transmute::<*const c_void, VoidFn>(p) }
+            }),
+            softgl_end_frame: native("softglEndFrame").map(|p| {
+                // SAFETY: softglEndFrame is `void (void)`.
                 unsafe { std::mem::transmute::<*const c_void, VoidFn>(p) }
             }),
             viewport: resolve!("glViewport", ViewportFn),
@@ -196,32 +209,41 @@ impl Api {
         }
     }
 
+    /// Tells softgl's GL that a frame has ended (its misuse report checks
+    /// per frame); absent under Mesa.
+    pub fn end_frame(&self) {
+        if let Some(f) = self.softgl_end_frame {
+            // SAFETY: takes no arguments; acts on the current context.
+            quiet(|| unsafe { f() })
+        }
+    }
+
     /// softgl's back-to-front copy for its double-buffered contexts.
     pub fn softgl_swap_buffers(&self) {
         if let Some(f) = self.softgl_swap_buffers {
             // SAFETY: takes no arguments; acts on the current context.
-            unsafe { f() }
+            quiet(|| unsafe { f() })
         }
     }
 
     pub fn viewport(&self, x: i32, y: i32, w: i32, h: i32) {
         if let Some(f) = self.viewport {
             // SAFETY: plain integer arguments.
-            unsafe { f(x, y, w, h) }
+            quiet(|| unsafe { f(x, y, w, h) })
         }
     }
 
     pub fn finish(&self) {
         if let Some(f) = self.finish {
             // SAFETY: no arguments.
-            unsafe { f() }
+            quiet(|| unsafe { f() })
         }
     }
 
     pub fn flush(&self) {
         if let Some(f) = self.flush {
             // SAFETY: no arguments.
-            unsafe { f() }
+            quiet(|| unsafe { f() })
         }
     }
 
@@ -229,7 +251,7 @@ impl Api {
     pub fn get_error(&self) -> GLenum {
         match self.get_error {
             // SAFETY: no arguments.
-            Some(f) => unsafe { f() },
+            Some(f) => quiet(|| unsafe { f() }),
             None => 0,
         }
     }
@@ -240,7 +262,7 @@ impl Api {
         // Room for the largest GL state a single query writes (a matrix).
         let mut values = [0 as GLint; 16];
         // SAFETY: 16 integers cover every glGet result.
-        unsafe { f(pname, values.as_mut_ptr()) };
+        quiet(|| unsafe { f(pname, values.as_mut_ptr()) });
         Some(values[0])
     }
 
@@ -248,7 +270,7 @@ impl Api {
     pub fn get_string(&self, name: GLenum) -> Option<String> {
         let f = self.get_string?;
         // SAFETY: glGetString returns null or a static NUL-terminated string.
-        let p = unsafe { f(name) };
+        let p = quiet(|| unsafe { f(name) });
         if p.is_null() {
             return None;
         }
@@ -273,7 +295,7 @@ impl Api {
         (0..n.max(0) as c_uint)
             .filter_map(|i| {
                 // SAFETY: i < GL_NUM_EXTENSIONS; the result is null or static.
-                let p = unsafe { f(crate::abi::gl::GL_EXTENSIONS, i) };
+                let p = quiet(|| unsafe { f(crate::abi::gl::GL_EXTENSIONS, i) });
                 // SAFETY: non-null results are NUL-terminated.
                 (!p.is_null()).then(|| {
                     unsafe { CStr::from_ptr(p as *const c_char) }

@@ -543,6 +543,7 @@ impl Glut {
             return;
         }
         api().finish();
+        api().end_frame();
         let w = self.windows.get_mut(&id).expect("set_current found it");
         let (width, height) = w.surface.size();
         frames::record(width, height, w.surface.pixels());
@@ -602,6 +603,9 @@ impl Glut {
             let (width, height) = w.surface.size();
             frames::record(width, height, w.surface.pixels());
             w.last_frame_hash = hash;
+            if with_gl {
+                api().end_frame();
+            }
         }
     }
 

@@ -200,6 +200,15 @@ impl LightSetup {
     }
 }
 
+/// Colour clamping (§2.14.8), before colours are interpolated: each
+/// component to [0, 1]. NaN (0 × ∞ from an attenuation of 1/0, or a NaN
+/// colour) becomes 1, as in llvmpipe.
+#[inline]
+pub fn clamp_unit(c: Vec4) -> Vec4 {
+    let f = |v: f32| if v.is_nan() { 1.0 } else { v.clamp(0.0, 1.0) };
+    Vec4::new(f(c.x), f(c.y), f(c.z), f(c.w))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -288,11 +297,3 @@ mod tests {
     }
 }
 
-/// Colour clamping (§2.14.8), before colours are interpolated: each
-/// component to [0, 1]. NaN (0 × ∞ from an attenuation of 1/0, or a NaN
-/// colour) becomes 1, as in llvmpipe.
-#[inline]
-pub fn clamp_unit(c: Vec4) -> Vec4 {
-    let f = |v: f32| if v.is_nan() { 1.0 } else { v.clamp(0.0, 1.0) };
-    Vec4::new(f(c.x), f(c.y), f(c.z), f(c.w))
-}

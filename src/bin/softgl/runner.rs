@@ -167,6 +167,8 @@ pub struct RunOptions {
     pub capture_output: bool,
     /// Also asks GLUT for its details (SOFTGL_VERBOSE=1).
     pub verbose: bool,
+    /// The misuse report at exit (SOFTGL_DEBUG=1).
+    pub check: bool,
     /// The folder the program runs in (default: the current one).
     pub cwd: Option<PathBuf>,
 }
@@ -186,6 +188,7 @@ impl RunOptions {
             args: Vec::new(),
             capture_output: false,
             verbose: false,
+            check: false,
             cwd: None,
         }
     }
@@ -298,6 +301,9 @@ pub fn environment(install: &Install, gl: Gl, output: &Path, options: &RunOption
     }
     if options.verbose {
         env.push(("SOFTGL_VERBOSE".to_string(), OsString::from("1")));
+    }
+    if options.check {
+        env.push(("SOFTGL_DEBUG".to_string(), OsString::from("1")));
     }
     if let Gl::Mesa(driver) = gl {
         let preload = format!("{MESA_OSMESA}:{MESA_GLU}");

@@ -44,6 +44,9 @@ fn with_array<const N: usize>(name: &'static str, v: Option<[f32; N]>, f: fn(&'s
 
 pub fn vertex(name: &'static str, v: [f32; 4]) {
     command_anywhere(name, |ctx| {
+        if crate::gl::diagnostics::enabled() {
+            crate::gl::diagnostics::on_vertex(ctx);
+        }
         ctx.vertex(Vec4::from_array(v));
         Ok(())
     });

@@ -37,6 +37,9 @@ options:
                       mesa-softpipe; GLUT is softgl's either way
   --timeout SECS      kill the program after SECS seconds (default 60)
   --cflags \"FLAGS\"    extra compiler words, e.g. \"-DSLOW -O2 util.o\"
+  --check             when the program ends, list what it did that is probably
+                      a mistake (GL errors, unbalanced glPushMatrix, lighting
+                      without a light, ...; SOFTGL_DEBUG=1)
   --keep              keep the temporary build folder and say where it is
   -v, --verbose       show the compiler command and the environment, and
                       ask GLUT for details (SOFTGL_VERBOSE=1)
@@ -60,6 +63,7 @@ pub struct RunFlags {
     pub cflags: Vec<String>,
     pub keep: bool,
     pub verbose: bool,
+    pub check: bool,
     pub program_args: Vec<OsString>,
 }
 
@@ -93,6 +97,10 @@ impl RunFlags {
                 args.no_value(name)?;
                 self.verbose = true;
             }
+            "--check" => {
+                args.no_value(name)?;
+                self.check = true;
+            }
             _ => return Ok(false),
         }
         Ok(true)
@@ -111,6 +119,7 @@ impl RunFlags {
         }
         o.args = self.program_args.clone();
         o.verbose = self.verbose;
+        o.check = self.check;
         o
     }
 }
