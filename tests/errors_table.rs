@@ -334,7 +334,10 @@ macro_rules! null_arrays {
     };
 }
 
-const NULL_CRASHES_MESA: &str = "a null array: Mesa dereferences it (a crash); softgl raises GL_INVALID_VALUE";
+const NULL_CRASHES_MESA: &str =
+    "a null array: Mesa reads or writes through it (a crash); softgl raises GL_INVALID_VALUE";
+const MESA_IGNORES_NULL: &str =
+    "a null array: Mesa returns without an error (softgl raises GL_INVALID_VALUE, as for every null array)";
 const MESA_SCALAR_FORMS: &str =
     "glLightf/glMaterialf with a vector parameter: the spec says GL_INVALID_ENUM; Mesa accepts the first component";
 const MESA_MASKS_UNITS: &str = "a name that is no texture unit: the spec lists no error, softgl raises GL_INVALID_ENUM as glActiveTexture does; Mesa masks the unit number with & 7";
@@ -709,7 +712,7 @@ fn cases() -> Vec<Case> {
             GL_INVALID_VALUE,
             [draw_something()],
             glReadPixels(0, 0, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, null_mut()),
-            SoftglOnly(NULL_CRASHES_MESA)
+            MesaGives(GL_NO_ERROR, MESA_IGNORES_NULL)
         ),
         case!(
             GL_INVALID_VALUE,
@@ -959,14 +962,6 @@ fn cases() -> Vec<Case> {
         glRectiv(null(), iv(&[1, 1])),
         glRectfv(fv(&[0.0, 0.0]), null()),
         glRectdv(null(), null()),
-        glLoadMatrixf(null()),
-        glLoadMatrixd(null()),
-        glLoadTransposeMatrixf(null()),
-        glLoadTransposeMatrixd(null()),
-        glMultMatrixf(null()),
-        glMultMatrixd(null()),
-        glMultTransposeMatrixf(null()),
-        glMultTransposeMatrixd(null()),
         glLightfv(GL_LIGHT0, GL_AMBIENT, null()),
         glLightiv(GL_LIGHT0, GL_SPOT_CUTOFF, null()),
         glLightModelfv(GL_LIGHT_MODEL_AMBIENT, null()),
@@ -981,7 +976,63 @@ fn cases() -> Vec<Case> {
         glGetIntegerv(GL_VIEWPORT, null_mut()),
         glGetFloatv(GL_MODELVIEW_MATRIX, null_mut()),
         glGetDoublev(GL_PROJECTION_MATRIX, null_mut()),
-        glGetPointerv(GL_VERTEX_ARRAY_POINTER, null_mut()),
+    ]);
+    // Null arrays Mesa ignores without an error.
+    v.extend(vec![
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glLoadMatrixf(null()),
+            Flag::MesaGives(GL_NO_ERROR, MESA_IGNORES_NULL)
+        ),
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glLoadMatrixd(null()),
+            Flag::MesaGives(GL_NO_ERROR, MESA_IGNORES_NULL)
+        ),
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glLoadTransposeMatrixf(null()),
+            Flag::MesaGives(GL_NO_ERROR, MESA_IGNORES_NULL)
+        ),
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glLoadTransposeMatrixd(null()),
+            Flag::MesaGives(GL_NO_ERROR, MESA_IGNORES_NULL)
+        ),
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glMultMatrixf(null()),
+            Flag::MesaGives(GL_NO_ERROR, MESA_IGNORES_NULL)
+        ),
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glMultMatrixd(null()),
+            Flag::MesaGives(GL_NO_ERROR, MESA_IGNORES_NULL)
+        ),
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glMultTransposeMatrixf(null()),
+            Flag::MesaGives(GL_NO_ERROR, MESA_IGNORES_NULL)
+        ),
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glMultTransposeMatrixd(null()),
+            Flag::MesaGives(GL_NO_ERROR, MESA_IGNORES_NULL)
+        ),
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glGetPointerv(GL_VERTEX_ARRAY_POINTER, null_mut()),
+            Flag::MesaGives(GL_NO_ERROR, MESA_IGNORES_NULL)
+        ),
     ]);
     // A null array between glBegin and glEnd: the vertex is dropped.
     v.push(case!(
@@ -1446,6 +1497,11 @@ fn mesa_raises_the_same_codes_except_where_it_departs_from_the_spec() {
             println!("{}\n    {note}", case.describe());
         }
     }
+    println!(
+        "{} cases, {} of them run on Mesa",
+        cases.len(),
+        cases.iter().filter(|c| c.on_mesa()).count()
+    );
     let source = c_program_for(&cases);
     let mut failures = Vec::new();
     for target in [Target::Mesa(Driver::Llvmpipe), Target::Softgl] {

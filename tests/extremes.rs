@@ -138,7 +138,7 @@ fn scaled_coordinates_give_the_same_picture_and_translations_lose_what_floats_lo
 // ---- huge triangles and the guard band --------------------------------------
 
 #[test]
-fn huge_triangles_keep_their_edges_exact_through_the_guard_band() {
+fn huge_triangles_keep_their_edges_far_beyond_the_guard_band() {
     let ours = run_on("guard_band", Target::Softgl, &[]);
     let theirs = keyed(&run_on("guard_band", mesa(), &[]), 3);
     println!("line  H (viewport widths)  softgl  llvmpipe (pixels off the exact half-plane)");
@@ -146,15 +146,16 @@ fn huge_triangles_keep_their_edges_exact_through_the_guard_band() {
         let (h, diff) = (num(&l[2]), num(&l[3]));
         let m = num(&theirs[&l[..3].join(" ")][0]);
         println!("{}  {h:>8.0e}  {diff:>6} {m:>6}", l[1]);
-        // From H = 10 the triangle covers the viewport; up to 1e5 (vertices
-        // 3e6 pixels out, beyond the 2^19-pixel guard band, so clipped)
-        // the edge is exactly the small polygon's.
-        if (10.0..=1e5).contains(&h) {
-            assert_eq!(diff, 0.0, "H = {h}");
+        // From H = 10 the triangle covers the viewport. Beyond 1e4 its
+        // vertices are outside the 2^19-pixel guard band and it is clipped;
+        // the intersections, computed in f64, keep the edge where the f32
+        // vertices put it up to H = 1e18 (vertices 3e19 pixels out): at most
+        // a few pixel centres within rounding of the edge go the other way
+        // (llvmpipe, clipping in f32, is off by dozens from 1e6 and
+        // by thousands from 1e7).
+        if (10.0..=1e18).contains(&h) {
+            assert!(diff <= 4.0, "H = {h}: {diff} pixels off");
         }
-        // Beyond, a float vertex itself cannot hold the edge's position
-        // (ulp(1e7) is a viewport width); what is drawn stays bounded.
-        assert!(diff < 64.0 * 64.0 * 0.6, "H = {h}: {diff} pixels");
     }
 }
 

@@ -39,6 +39,16 @@ impl Plane {
     fn distance(&self, p: Vec4) -> f32 {
         self.coef.dot(p) - self.offset
     }
+
+    /// The distance in f64 (each product of two f32 values is exact).
+    fn distance_f64(&self, p: Vec4) -> f64 {
+        let c = self.coef;
+        f64::from(c.x) * f64::from(p.x)
+            + f64::from(c.y) * f64::from(p.y)
+            + f64::from(c.z) * f64::from(p.z)
+            + f64::from(c.w) * f64::from(p.w)
+            - f64::from(self.offset)
+    }
 }
 
 /// The planes a triangle is clipped against.
@@ -138,6 +148,18 @@ pub fn clip_triangle(tri: &[Vertex; 3], volume: &ClipVolume) -> Option<ClippedPo
     Some(poly)
 }
 
+/// Where the segment from `inside` to `outside` crosses `plane`, computed
+/// in f64 (products of f32 values are exact there).
+fn intersect(inside: Vec4, outside: Vec4, plane: &Plane) -> Vec4 {
+    let (d_in, d_out) = (plane.distance_f64(inside), plane.distance_f64(outside));
+    lerp_f64(inside, outside, d_in / (d_in - d_out))
+}
+
+fn lerp_f64(a: Vec4, b: Vec4, t: f64) -> Vec4 {
+    let l = |a: f32, b: f32| (f64::from(a) + (f64::from(b) - f64::from(a)) * t) as f32;
+    Vec4::new(l(a.x, b.x), l(a.y, b.y), l(a.z, b.z), l(a.w, b.w))
+}
+
 /// One Sutherland–Hodgman step; returns the vertex count written to `out`.
 fn clip_against(input: &[Vertex], plane: &Plane, out: &mut [Vertex; MAX_CLIPPED]) -> usize {
     let mut n = 0;
@@ -160,6 +182,9 @@ fn clip_against(input: &[Vertex], plane: &Plane, out: &mut [Vertex; MAX_CLIPPED]
             let (inside, outside, d_in, d_out) = if a_in { (a, b, da, db) } else { (b, a, db, da) };
             let t = d_in / (d_in - d_out);
             let mut v = inside.lerp(outside, t);
+            // The position in double: far-away vertices (1e6 viewports out)
+            // put the intersection in f32 pixels off its edge.
+            v.clip = intersect(inside.clip, outside.clip, plane);
             // Leaving: the new edge runs along the plane, not a boundary.
             // Entering: the rest of the edge a→b keeps a's flag.
             v.edge = if a_in { false } else { a.edge };
@@ -186,9 +211,11 @@ pub fn clip_line(a: &Vertex, b: &Vertex) -> Option<(Vertex, Vertex)> {
         Plane::new(0.0, 1.0, 0.0, 1.0),
         Plane::new(0.0, -1.0, 0.0, 1.0),
     ];
-    let (mut t0, mut t1) = (0.0f32, 1.0f32);
+    // In f64, as for triangles: far-away endpoints must not move the part
+    // of the segment that is drawn.
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
     for plane in &planes {
-        let (da, db) = (plane.distance(a.clip), plane.distance(b.clip));
+        let (da, db) = (plane.distance_f64(a.clip), plane.distance_f64(b.clip));
         match (da >= 0.0, db >= 0.0) {
             (true, true) => {}
             (false, false) => return None,
@@ -199,8 +226,13 @@ pub fn clip_line(a: &Vertex, b: &Vertex) -> Option<(Vertex, Vertex)> {
             return None;
         }
     }
-    let mut na = if t0 > 0.0 { a.lerp(b, t0) } else { *a };
-    let mut nb = if t1 < 1.0 { a.lerp(b, t1) } else { *b };
+    let at = |t: f64| {
+        let mut v = a.lerp(b, t as f32);
+        v.clip = lerp_f64(a.clip, b.clip, t);
+        v
+    };
+    let mut na = if t0 > 0.0 { at(t0) } else { *a };
+    let mut nb = if t1 < 1.0 { at(t1) } else { *b };
     na.clip = onto_volume(na.clip, 1.0, 1.0)?;
     nb.clip = onto_volume(nb.clip, 1.0, 1.0)?;
     Some((na, nb))

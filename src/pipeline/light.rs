@@ -296,4 +296,3 @@ mod tests {
         assert!((lit.primary.x - 0.8).abs() < 1e-6);
     }
 }
-
