@@ -726,3 +726,12 @@ fn softgl_run_check_prints_the_report() {
         assert!(text.contains(phrase), "missing: {phrase}\n{err}");
     }
 }
+
+#[test]
+fn gl_calls_from_an_atexit_handler_work() {
+    // The current-context slot used to be gone by then: the process aborted.
+    let ours = run_on("atexit_gl", Target::Softgl, &[]);
+    let theirs = run_on("atexit_gl", mesa(), &[]);
+    assert_eq!(ours, theirs);
+    assert_eq!(ours[1].join(" "), "at_exit pixel 0 255 0 error 0x0000");
+}

@@ -263,7 +263,11 @@ impl<'a> Input<'a> {
     }
 
     fn e(&mut self) -> GLenum {
-        if self.byte() < 230 { self.pick(ENUMS) } else { self.u32() }
+        if self.byte() < 230 {
+            self.pick(ENUMS)
+        } else {
+            self.u32()
+        }
     }
 
     fn f(&mut self) -> f32 {
@@ -577,7 +581,15 @@ impl Session {
         if self.surfaces.len() >= 3 {
             return;
         }
-        let format = inp.pick(&[OSMESA_RGBA, OSMESA_RGBA, OSMESA_BGRA, OSMESA_ARGB, OSMESA_RGB, OSMESA_BGR, OSMESA_RGB_565]);
+        let format = inp.pick(&[
+            OSMESA_RGBA,
+            OSMESA_RGBA,
+            OSMESA_BGRA,
+            OSMESA_ARGB,
+            OSMESA_RGB,
+            OSMESA_BGR,
+            OSMESA_RGB_565,
+        ]);
         let ctx = match inp.byte() % 4 {
             0 => OSMesaCreateContext(format, ptr::null_mut()),
             1 => OSMesaCreateContextExt(format, inp.i(), inp.i(), inp.i(), ptr::null_mut()),
@@ -612,11 +624,21 @@ impl Session {
         let Some(s) = self.surfaces.get_mut(i) else { return };
         let huge = inp.byte() < 10;
         let (w, h) = if huge {
-            (inp.pick(&[16385, i32::MAX, 1 << 20, 0, -1]), inp.pick(&[1, 16385, i32::MAX, -5]))
+            (
+                inp.pick(&[16385, i32::MAX, 1 << 20, 0, -1]),
+                inp.pick(&[1, 16385, i32::MAX, -5]),
+            )
         } else {
             (1 + inp.size().rem_euclid(MAX_SIDE), 1 + inp.size().rem_euclid(MAX_SIDE))
         };
-        let ty = inp.pick(&[GL_UNSIGNED_BYTE, GL_UNSIGNED_BYTE, GL_UNSIGNED_BYTE, GL_FLOAT, GL_UNSIGNED_SHORT_5_6_5, GL_INT]);
+        let ty = inp.pick(&[
+            GL_UNSIGNED_BYTE,
+            GL_UNSIGNED_BYTE,
+            GL_UNSIGNED_BYTE,
+            GL_FLOAT,
+            GL_UNSIGNED_SHORT_5_6_5,
+            GL_INT,
+        ]);
         // Room for the widest row length and the largest pixels, so any
         // size softgl accepts fits; a refused size gets the old buffer.
         let mut buffer = if huge {
@@ -742,7 +764,11 @@ impl Session {
                 4 => {
                     let pname = inp.pick(&[OSMESA_ROW_LENGTH, OSMESA_Y_UP, 0x1234]);
                     let v = inp.i();
-                    let v = if pname == OSMESA_ROW_LENGTH && v > MAX_ROW { -v } else { v };
+                    let v = if pname == OSMESA_ROW_LENGTH && v > MAX_ROW {
+                        -v
+                    } else {
+                        v
+                    };
                     OSMesaPixelStore(pname, v);
                     "OSMesaPixelStore"
                 }
@@ -889,7 +915,12 @@ impl Session {
                     "glClearDepth"
                 }
                 69..=71 => {
-                    let bits = [GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT, GL_STENCIL_BUFFER_BIT, GL_ACCUM_BUFFER_BIT];
+                    let bits = [
+                        GL_COLOR_BUFFER_BIT,
+                        GL_DEPTH_BUFFER_BIT,
+                        GL_STENCIL_BUFFER_BIT,
+                        GL_ACCUM_BUFFER_BIT,
+                    ];
                     let mut mask = 0;
                     let m = inp.byte();
                     for (k, b) in bits.iter().enumerate() {
@@ -1096,7 +1127,17 @@ impl Session {
                     "glGetPointerv"
                 }
                 133 | 134 => {
-                    gluLookAt(inp.d(), inp.d(), inp.d(), inp.d(), inp.d(), inp.d(), inp.d(), inp.d(), inp.d());
+                    gluLookAt(
+                        inp.d(),
+                        inp.d(),
+                        inp.d(),
+                        inp.d(),
+                        inp.d(),
+                        inp.d(),
+                        inp.d(),
+                        inp.d(),
+                        inp.d(),
+                    );
                     "gluLookAt"
                 }
                 135 | 136 => {
@@ -1114,12 +1155,32 @@ impl Session {
                 }
                 139 => {
                     let (mut x, mut y, mut z) = (0.0, 0.0, 0.0);
-                    gluProject(inp.d(), inp.d(), inp.d(), arr!(inp.dv::<16>()), arr!(inp.dv::<16>()), arr!(inp.iv::<4>()), &mut x, &mut y, &mut z);
+                    gluProject(
+                        inp.d(),
+                        inp.d(),
+                        inp.d(),
+                        arr!(inp.dv::<16>()),
+                        arr!(inp.dv::<16>()),
+                        arr!(inp.iv::<4>()),
+                        &mut x,
+                        &mut y,
+                        &mut z,
+                    );
                     "gluProject"
                 }
                 140 => {
                     let (mut x, mut y, mut z) = (0.0, 0.0, 0.0);
-                    gluUnProject(inp.d(), inp.d(), inp.d(), arr!(inp.dv::<16>()), arr!(inp.dv::<16>()), arr!(inp.iv::<4>()), &mut x, &mut y, &mut z);
+                    gluUnProject(
+                        inp.d(),
+                        inp.d(),
+                        inp.d(),
+                        arr!(inp.dv::<16>()),
+                        arr!(inp.dv::<16>()),
+                        arr!(inp.iv::<4>()),
+                        &mut x,
+                        &mut y,
+                        &mut z,
+                    );
                     "gluUnProject"
                 }
                 141 => {
@@ -1255,9 +1316,19 @@ impl Session {
                         3 => glEnable(GL_DEPTH_TEST),
                         4 => {
                             glEnable(GL_SCISSOR_TEST);
-                            glScissor(i32::from(inp.byte() % 40), i32::from(inp.byte() % 40), inp.size(), inp.size());
+                            glScissor(
+                                i32::from(inp.byte() % 40),
+                                i32::from(inp.byte() % 40),
+                                inp.size(),
+                                inp.size(),
+                            );
                         }
-                        5 => glViewport(i32::from(inp.byte() % 40) - 8, i32::from(inp.byte() % 40) - 8, inp.size(), inp.size()),
+                        5 => glViewport(
+                            i32::from(inp.byte() % 40) - 8,
+                            i32::from(inp.byte() % 40) - 8,
+                            inp.size(),
+                            inp.size(),
+                        ),
                         6 => glPolygonMode(GL_FRONT_AND_BACK, inp.pick(&[GL_POINT, GL_LINE, GL_FILL])),
                         _ => glLoadIdentity(),
                     }

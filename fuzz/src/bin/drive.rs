@@ -67,7 +67,11 @@ fn main() {
             "--replay-dir" => {
                 // Every saved input of a folder (the regression corpus).
                 let mut failed = 0;
-                let mut files: Vec<_> = std::fs::read_dir(value()).expect("a folder").flatten().map(|e| e.path()).collect();
+                let mut files: Vec<_> = std::fs::read_dir(value())
+                    .expect("a folder")
+                    .flatten()
+                    .map(|e| e.path())
+                    .collect();
                 files.sort();
                 for f in &files {
                     let data = std::fs::read(f).expect("readable");
