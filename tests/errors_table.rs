@@ -2289,3 +2289,86 @@ const GLUT_DIFFERENCES: &[(&str, usize, &str)] = &[
         "no current menu: freeglut dereferences it and crashes; softgl returns NULL",
     ),
 ];
+
+/// Values placed right before an inaccessible page: reading past them is a
+/// segmentation fault (a test for over-reads without AddressSanitizer).
+struct EndOfPage {
+    base: *mut libc::c_void,
+}
+
+const PAGE: usize = 4096;
+
+impl EndOfPage {
+    fn new() -> EndOfPage {
+        // SAFETY: a private anonymous mapping of two pages, the second made
+        // inaccessible; it is unmapped on drop.
+        unsafe {
+            let base = libc::mmap(
+                ptr::null_mut(),
+                2 * PAGE,
+                libc::PROT_READ | libc::PROT_WRITE,
+                libc::MAP_PRIVATE | libc::MAP_ANONYMOUS,
+                -1,
+                0,
+            );
+            assert_ne!(base, libc::MAP_FAILED);
+            assert_eq!(libc::mprotect(base.cast::<u8>().add(PAGE).cast(), PAGE, libc::PROT_NONE), 0);
+            EndOfPage { base }
+        }
+    }
+
+    /// `values` copied so that the last one ends the accessible page.
+    fn place<T: Copy>(&self, values: &[T]) -> *const T {
+        let bytes = std::mem::size_of_val(values);
+        // SAFETY: the copy ends exactly at the end of the first page.
+        unsafe {
+            let p = self.base.cast::<u8>().add(PAGE - bytes).cast::<T>();
+            ptr::copy_nonoverlapping(values.as_ptr(), p, values.len());
+            p
+        }
+    }
+}
+
+impl Drop for EndOfPage {
+    fn drop(&mut self) {
+        // SAFETY: the mapping made in `new`.
+        unsafe { libc::munmap(self.base, 2 * PAGE) };
+    }
+}
+
+#[test]
+fn the_attribute_list_is_read_no_further_than_its_terminating_zero() {
+    // Reading the list in pairs read one int past its 0 (found by the
+    // fuzzer under AddressSanitizer).
+    let guard = EndOfPage::new();
+    for list in [&[OSMESA_FORMAT, OSMESA_RGBA as i32, 0][..], &[0][..]] {
+        // SAFETY: a 0-terminated list.
+        let ctx = unsafe { OSMesaCreateContextAttribs(guard.place(list), ptr::null_mut()) };
+        assert!(!ctx.is_null());
+        OSMesaDestroyContext(ctx);
+    }
+}
+
+#[test]
+fn arrays_are_read_only_as_far_as_their_name_says() {
+    // glMaterialfv with a name it does not know read four values.
+    let _cur = Current::new(true, true, false);
+    let guard = EndOfPage::new();
+    // SAFETY: one value, which is all these calls may read.
+    unsafe {
+        glMaterialfv(GL_FRONT, 0x1234, guard.place(&[1.0f32]));
+        assert_eq!(glGetError(), GL_INVALID_ENUM);
+        glMaterialiv(GL_FRONT, 0x1234, guard.place(&[1i32]));
+        assert_eq!(glGetError(), GL_INVALID_ENUM);
+        glMaterialfv(GL_FRONT, GL_SHININESS, guard.place(&[5.0f32]));
+        glLightfv(GL_LIGHT0, GL_SPOT_CUTOFF, guard.place(&[45.0f32]));
+        glLightfv(GL_LIGHT0, 0x1234, guard.place(&[45.0f32]));
+        assert_eq!(glGetError(), GL_INVALID_ENUM);
+        glLightModelfv(GL_LIGHT_MODEL_TWO_SIDE, guard.place(&[1.0f32]));
+        glLightModelfv(0x1234, guard.place(&[1.0f32]));
+        assert_eq!(glGetError(), GL_INVALID_ENUM);
+        glLightiv(GL_LIGHT0, GL_SPOT_DIRECTION, guard.place(&[0i32, 0, -1]));
+        glMaterialfv(GL_BACK, GL_COLOR_INDEXES, guard.place(&[1.0f32, 2.0, 3.0]));
+    }
+    assert_eq!(glGetError(), GL_NO_ERROR);
+}

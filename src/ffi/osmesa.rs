@@ -165,16 +165,19 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
         let mut p = attribList;
         // Attribute lists are short; a bounded walk cannot run away.
         for _ in 0..64 {
-            // SAFETY: the list is (name, value) pairs ending with a 0 name, as
-            // the OSMesa API requires; a null list means no attributes.
-            let [name, value] = if p.is_null() {
-                [0, 0]
+            // SAFETY: the list is (name, value) pairs ending with a single 0
+            // name, as the OSMesa API requires (so the value is read only
+            // after a non-zero name); a null list means no attributes.
+            let [name] = if p.is_null() {
+                [0]
             } else {
-                unsafe { array::<c_int, 2>(p) }.unwrap_or([0, 0])
+                unsafe { array::<c_int, 1>(p) }.unwrap_or([0])
             };
             if name == 0 {
                 return create(format, depth, stencil, double);
             }
+            // SAFETY: a non-zero name is followed by its value.
+            let [value] = unsafe { array::<c_int, 1>(p.add(1)) }.unwrap_or([0]);
             match name {
                 OSMESA_FORMAT => format = value as GLenum,
                 OSMESA_DEPTH_BITS => depth = value,

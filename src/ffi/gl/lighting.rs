@@ -125,11 +125,14 @@ pub unsafe extern "C" fn glLightModeliv(pname: GLenum, params: *const GLint) {
     light_model("glLightModeliv", pname, f.as_deref());
 }
 
+/// How many values `glMaterial*v` reads: none for a name it does not know
+/// (the call fails with GL_INVALID_ENUM before it reads anything).
 fn material_count(pname: GLenum) -> usize {
     match pname {
         GL_SHININESS => 1,
         GL_COLOR_INDEXES => 3,
-        _ => 4,
+        GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION | GL_AMBIENT_AND_DIFFUSE => 4,
+        _ => 0,
     }
 }
 
@@ -160,7 +163,8 @@ pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *cons
         // SAFETY: glMaterialfv reads as many floats as pname takes; null is checked.
         4 => unsafe { array::<GLfloat, 4>(params) }.map(|a| a.to_vec()),
         3 => unsafe { array::<GLfloat, 3>(params) }.map(|a| a.to_vec()),
-        _ => unsafe { array::<GLfloat, 1>(params) }.map(|a| a.to_vec()),
+        1 => unsafe { array::<GLfloat, 1>(params) }.map(|a| a.to_vec()),
+        _ => Some(Vec::new()),
     };
     material("glMaterialfv", face, pname, v.as_deref());
 }
@@ -171,7 +175,8 @@ pub unsafe extern "C" fn glMaterialiv(face: GLenum, pname: GLenum, params: *cons
         // SAFETY: glMaterialiv reads as many ints as pname takes; null is checked.
         4 => unsafe { array::<GLint, 4>(params) }.map(|a| a.to_vec()),
         3 => unsafe { array::<GLint, 3>(params) }.map(|a| a.to_vec()),
-        _ => unsafe { array::<GLint, 1>(params) }.map(|a| a.to_vec()),
+        1 => unsafe { array::<GLint, 1>(params) }.map(|a| a.to_vec()),
+        _ => Some(Vec::new()),
     };
     let f = v.map(|v| from_ints(pname, &v));
     material("glMaterialiv", face, pname, f.as_deref());
