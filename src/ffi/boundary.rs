@@ -13,7 +13,7 @@ use super::osmesa::osmesa_context as OsMesaContext;
 use std::sync::Arc;
 
 use crate::gl::lists::{CommandFn, Compiled, run_command};
-use crate::gl::{Context, GlError, GlResult};
+use crate::gl::{Context, GlError, GlResult, diagnostics};
 
 /// The calling thread's current context, and whether a call is inside
 /// softgl right now: a re-entrant call, which would alias the context, is
@@ -24,13 +24,16 @@ struct CurrentSlot {
     busy: Cell<bool>,
 }
 
-/// Releases the thread's current context when the thread ends (a separate
-/// thread-local: having a destructor makes every access dearer).
+/// Releases the thread's current context in the registry when the thread
+/// ends, so another thread can make it current (a separate thread-local:
+/// having a destructor makes every access dearer). The slot itself keeps the
+/// context: the main thread's thread-local destructors run before the C
+/// program's `atexit` handlers, which may still draw.
 struct ReleaseAtExit;
 
 impl Drop for ReleaseAtExit {
     fn drop(&mut self) {
-        let p = CURRENT.with(|c| c.context.replace(ptr::null_mut()));
+        let p = CURRENT.with(|c| c.context.get());
         if !p.is_null() {
             release_in_registry(p);
         }
@@ -122,8 +125,10 @@ pub fn set_current(ctx: *mut OsMesaContext) -> Result<(), HandleError> {
         release_in_registry(old);
     }
     CURRENT.with(|c| c.context.set(ctx));
-    // Registers the release at thread exit (the first time only).
-    RELEASE_AT_EXIT.with(|_| ());
+    // Registers the release at thread exit (the first time only; not
+    // possible once the thread's destructors are running, when there is
+    // nothing left to release).
+    let _ = RELEASE_AT_EXIT.try_with(|_| ());
     Ok(())
 }
 
@@ -137,6 +142,12 @@ pub fn current_handle() -> *mut OsMesaContext {
 pub fn with_current<R>(name: &'static str, default: R, f: impl FnOnce(&mut OsMesaContext) -> R) -> R {
     CURRENT.with(|slot| {
         let p = slot.context.get();
+        if diagnostics::enabled() {
+            diagnostics::enter(name);
+            if p.is_null() {
+                diagnostics::no_context(name);
+            }
+        }
         if p.is_null() || slot.busy.get() {
             return default;
         }
@@ -273,4 +284,11 @@ pub unsafe fn write_array<T: Copy>(p: *mut T, vals: &[T]) -> bool {
         unsafe { ptr::write_unaligned(p.add(i), *v) };
     }
     true
+}
+
+/// Registers `f` to run when the process exits (the misuse report).
+pub fn at_exit(f: extern "C" fn()) -> bool {
+    // SAFETY: `f` is a function of this library taking nothing; the library
+    // stays mapped until the process ends (libGL is not unloaded).
+    unsafe { libc::atexit(f) == 0 }
 }

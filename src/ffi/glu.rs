@@ -315,21 +315,26 @@ pub unsafe extern "C" fn gluDeleteQuadric(quad: *mut GLUquadric) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn gluQuadricCallback(quad: *mut GLUquadric, which: GLenum, CallBackFunc: _GLUfuncptr) {
-    let outcome = with_quadric(quad, |q| {
-        if which == crate::abi::glu::GLU_ERROR {
-            q.error_callback = CallBackFunc.map(|f| {
-                // SAFETY: for GLU_ERROR the program passes a
-                // `void (*)(GLenum)` cast to _GLUfuncptr, as the GLU API
-                // defines; function pointers share one representation.
-                unsafe { std::mem::transmute::<unsafe extern "C" fn(), QuadricErrorFn>(f) }
-            });
-            None
-        } else {
-            Some(q.error_callback)
-        }
+    let outcome = contained("gluQuadricCallback", None, || {
+        with_quadric(quad, |q| quadric_callback(q, which, CallBackFunc))
     });
     if let Some(Some(callback)) = outcome {
         report_quadric_error(callback, QuadricError::InvalidEnum);
+    }
+}
+
+/// Sets the error callback, or returns the callback to report a bad `which`.
+fn quadric_callback(q: &mut GLUquadric, which: GLenum, func: _GLUfuncptr) -> Option<Option<QuadricErrorFn>> {
+    if which == crate::abi::glu::GLU_ERROR {
+        q.error_callback = func.map(|f| {
+            // SAFETY: for GLU_ERROR the program passes a
+            // `void (*)(GLenum)` cast to _GLUfuncptr, as the GLU API
+            // defines; function pointers share one representation.
+            unsafe { std::mem::transmute::<unsafe extern "C" fn(), QuadricErrorFn>(f) }
+        });
+        None
+    } else {
+        Some(q.error_callback)
     }
 }
 
@@ -405,6 +410,9 @@ pub extern "C" fn gluPartialDisk(
 // null, which every other GLU function accepts and ignores.
 
 fn ignored(name: &'static str) {
+    if crate::gl::diagnostics::enabled() {
+        crate::gl::diagnostics::unimplemented(name);
+    }
     static REPORTED: std::sync::Mutex<Vec<&'static str>> = std::sync::Mutex::new(Vec::new());
     let mut r = REPORTED.lock().unwrap_or_else(|p| p.into_inner());
     if !r.contains(&name) {

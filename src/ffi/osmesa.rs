@@ -130,6 +130,9 @@ fn create(format: GLenum, depth_bits: c_int, stencil_bits: c_int, double_buffere
     });
     let p = Box::into_raw(ctx);
     boundary::register(p);
+    if crate::gl::diagnostics::enabled() {
+        crate::gl::diagnostics::context_created();
+    }
     p
 }
 
@@ -165,16 +168,19 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
         let mut p = attribList;
         // Attribute lists are short; a bounded walk cannot run away.
         for _ in 0..64 {
-            // SAFETY: the list is (name, value) pairs ending with a 0 name, as
-            // the OSMesa API requires; a null list means no attributes.
-            let [name, value] = if p.is_null() {
-                [0, 0]
+            // SAFETY: the list is (name, value) pairs ending with a single 0
+            // name, as the OSMesa API requires (so the value is read only
+            // after a non-zero name); a null list means no attributes.
+            let [name] = if p.is_null() {
+                [0]
             } else {
-                unsafe { array::<c_int, 2>(p) }.unwrap_or([0, 0])
+                unsafe { array::<c_int, 1>(p) }.unwrap_or([0])
             };
             if name == 0 {
                 return create(format, depth, stencil, double);
             }
+            // SAFETY: a non-zero name is followed by its value.
+            let [value] = unsafe { array::<c_int, 1>(p.add(1)) }.unwrap_or([0]);
             match name {
                 OSMESA_FORMAT => format = value as GLenum,
                 OSMESA_DEPTH_BITS => depth = value,
@@ -230,10 +236,11 @@ pub extern "C" fn OSMesaMakeCurrent(
         if width < 1 || height < 1 || width > max || height > max {
             return GL_FALSE;
         }
+        let previous = boundary::current_handle();
         if boundary::set_current(ctx).is_err() {
             return GL_FALSE;
         }
-        with_current("OSMesaMakeCurrent", GL_FALSE, |os| {
+        let made = with_current("OSMesaMakeCurrent", GL_FALSE, |os| {
             if bytes_per_pixel(os.format, type_).is_none() {
                 return GL_FALSE;
             }
@@ -245,7 +252,12 @@ pub extern "C" fn OSMesaMakeCurrent(
             });
             os.gl.resize_drawable(width as usize, height as usize);
             GL_TRUE
-        })
+        });
+        if made == GL_FALSE {
+            // A refused call leaves the previous context current, as in Mesa.
+            let _ = boundary::set_current(previous);
+        }
+        made
     })
 }
 
@@ -258,6 +270,7 @@ pub extern "C" fn OSMesaGetCurrentContext() -> OSMesaContext {
 pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
     with_current("OSMesaPixelStore", (), |os| match pname {
         OSMESA_ROW_LENGTH if value >= 0 => os.row_length = value as usize,
+        OSMESA_ROW_LENGTH => os.gl.record_error(crate::gl::GlError::InvalidValue),
         OSMESA_Y_UP => os.y_up = value != 0,
         _ => os.gl.record_error(crate::gl::GlError::InvalidEnum),
     })
@@ -380,4 +393,13 @@ pub extern "C" fn softglSwapBuffers() {
         os.gl.framebuffer_mut().swap();
         os.present();
     })
+}
+
+/// softgl only: GLUT says a frame has ended (a buffer swap, or the end of a
+/// single-buffered display), for the misuse report's per-frame checks.
+#[unsafe(no_mangle)]
+pub extern "C" fn softglEndFrame() {
+    if crate::gl::diagnostics::enabled() {
+        with_current("softglEndFrame", (), |os| crate::gl::diagnostics::frame_ended(&os.gl));
+    }
 }

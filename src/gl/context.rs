@@ -291,12 +291,24 @@ impl Context {
                 height: h as i32,
             };
         }
+        if self.begin.is_some() {
+            // Made current with a new size between glBegin and glEnd: the
+            // rest of the primitive is drawn for the new size, never with
+            // the old size's rectangles (which no longer fit the buffers).
+            let d = Arc::new(self.compute_derived());
+            if let Some(b) = self.begin.as_mut() {
+                b.derived = d;
+            }
+        }
     }
 
     // ---- errors -------------------------------------------------------
 
     /// Records `e` unless an earlier error is still unread.
     pub fn record_error(&mut self, e: GlError) {
+        if super::diagnostics::enabled() {
+            super::diagnostics::gl_error(self, e);
+        }
         self.error.get_or_insert(e);
     }
 
@@ -308,6 +320,9 @@ impl Context {
     /// Says once per process-lifetime of this context that a feature is
     /// accepted but not implemented.
     pub fn report_unimplemented(&mut self, what: &'static str) {
+        if super::diagnostics::enabled() {
+            super::diagnostics::unimplemented(what);
+        }
         if self.reported.insert(what) {
             eprintln!("softgl: {what} is not implemented yet; the call is ignored");
         }
@@ -347,6 +362,9 @@ impl Context {
             assembler: Assembler::new(mode),
             derived,
         });
+        if super::diagnostics::enabled() {
+            super::diagnostics::on_begin(self);
+        }
         Ok(())
     }
 

@@ -5,6 +5,7 @@ pub mod arrays;
 pub mod attrib_stack;
 pub mod buffers;
 pub mod context;
+pub mod diagnostics;
 pub mod enable;
 pub mod error;
 pub mod get;

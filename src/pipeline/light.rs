@@ -278,10 +278,9 @@ impl LightSetup {
     #[inline]
     pub fn shade(&self, m: &Material, eye: Vec3, n: Vec3) -> Lit {
         let (color, specular) = self.equation::<f32>(m, eye, n);
-        let alpha = m.diffuse.w.clamp(0.0, 1.0);
         Lit {
-            primary: color.clamp(Vec3::ZERO, Vec3::ONE).extend(alpha),
-            secondary: specular.clamp(Vec3::ZERO, Vec3::ONE).extend(0.0),
+            primary: clamp_unit(color.extend(m.diffuse.w)),
+            secondary: clamp_unit(specular.extend(0.0)),
         }
     }
 
@@ -289,9 +288,9 @@ impl LightSetup {
     pub fn shade_f64(&self, m: &Material, eye: DVec3, n: DVec3) -> LitF64 {
         let (color, specular) = self.equation::<f64>(m, eye, n);
         LitF64 {
-            primary: color.clamp(DVec3::ZERO, DVec3::ONE),
-            alpha: f64::from(m.diffuse.w).clamp(0.0, 1.0),
-            secondary: specular.clamp(DVec3::ZERO, DVec3::ONE),
+            primary: color.map(clamp_unit_f64),
+            alpha: clamp_unit_f64(f64::from(m.diffuse.w)),
+            secondary: specular.map(clamp_unit_f64),
         }
     }
 
@@ -380,6 +379,21 @@ impl LightSetup {
         }
         (color, specular_sum)
     }
+}
+
+/// Colour clamping (§2.14.8), before colours are interpolated: each
+/// component to [0, 1]. NaN (0 × ∞ from an attenuation of 1/0, or a NaN
+/// colour) becomes 1, as in llvmpipe.
+#[inline]
+pub fn clamp_unit(c: Vec4) -> Vec4 {
+    let f = |v: f32| if v.is_nan() { 1.0 } else { v.clamp(0.0, 1.0) };
+    Vec4::new(f(c.x), f(c.y), f(c.z), f(c.w))
+}
+
+/// [`clamp_unit`] for one double-precision component.
+#[inline]
+fn clamp_unit_f64(v: f64) -> f64 {
+    if v.is_nan() { 1.0 } else { v.clamp(0.0, 1.0) }
 }
 
 #[cfg(test)]

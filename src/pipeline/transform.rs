@@ -220,7 +220,7 @@ impl VertexSetup {
         let clip = self.mvp * object;
         let mut eye_attribs = EyeAttribs::default();
         let (color, secondary) = match &self.lighting {
-            None => ([current.color; 2], [Vec4::ZERO; 2]),
+            None => ([super::light::clamp_unit(current.color); 2], [Vec4::ZERO; 2]),
             Some(light) => {
                 let eye = if light.needs_eye_position {
                     let e = self.modelview * object;

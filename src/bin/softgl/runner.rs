@@ -276,6 +276,8 @@ pub struct RunOptions {
     /// softgl's quality, shading and specular modes (set only when softgl
     /// draws).
     pub modes: Modes,
+    /// The misuse report at exit (SOFTGL_DEBUG=1).
+    pub check: bool,
     /// The folder the program runs in (default: the current one).
     pub cwd: Option<PathBuf>,
     /// Give the program the path of its image as its first argument (an
@@ -300,6 +302,7 @@ impl RunOptions {
             capture_output: false,
             verbose: false,
             modes: Modes::default(),
+            check: false,
             cwd: None,
             output_arg: false,
         }
@@ -425,6 +428,9 @@ pub fn environment(install: &Install, gl: Gl, output: &Path, options: &RunOption
         for (k, v) in options.modes.variables() {
             env.push((k.to_string(), OsString::from(v)));
         }
+    }
+    if options.check {
+        env.push(("SOFTGL_DEBUG".to_string(), OsString::from("1")));
     }
     if let Gl::Mesa(driver) = gl {
         let preload = format!("{MESA_OSMESA}:{MESA_GLU}");

@@ -47,6 +47,9 @@ options:
                       original (v.r)^s, r = 2(l.n)n - l) (SOFTGL_SPECULAR)
   --timeout SECS      kill the program after SECS seconds (default 60)
   --cflags \"FLAGS\"    extra compiler words, e.g. \"-DSLOW -O2 util.o\"
+  --check             when the program ends, list what it did that is probably
+                      a mistake (GL errors, unbalanced glPushMatrix, lighting
+                      without a light, ...; SOFTGL_DEBUG=1)
   --keep              keep the temporary build folder and say where it is
   -v, --verbose       show the compiler command and the environment, and
                       ask GLUT for details (SOFTGL_VERBOSE=1)
@@ -72,6 +75,7 @@ pub struct RunFlags {
     pub cflags: Vec<String>,
     pub keep: bool,
     pub verbose: bool,
+    pub check: bool,
     pub program_args: Vec<OsString>,
 }
 
@@ -108,6 +112,10 @@ impl RunFlags {
                 args.no_value(name)?;
                 self.verbose = true;
             }
+            "--check" => {
+                args.no_value(name)?;
+                self.check = true;
+            }
             _ => return Ok(false),
         }
         Ok(true)
@@ -127,6 +135,7 @@ impl RunFlags {
         o.args = self.program_args.clone();
         o.verbose = self.verbose;
         o.modes = self.modes.clone();
+        o.check = self.check;
         o
     }
 }
