@@ -33,13 +33,16 @@ use softgl::ffi::gl::attrib::{glBegin, glEdgeFlag, glEdgeFlagv, glEnd};
 use softgl::ffi::gl::attribs::*;
 use softgl::ffi::gl::framebuffer::*;
 use softgl::ffi::gl::lighting::*;
+use softgl::ffi::gl::lists::*;
 use softgl::ffi::gl::matrix::*;
 use softgl::ffi::gl::query::*;
+use softgl::ffi::gl::raster_pos::*;
+use softgl::ffi::gl::attrib_stack::*;
 use softgl::ffi::gl::state::*;
 use softgl::ffi::gl::unimplemented::*;
 use softgl::ffi::glu::*;
 use softgl::ffi::osmesa::*;
-use softgl::framebuffer::DEPTH_MAX;
+use softgl::framebuffer::DEPTH_FAR;
 
 // ---- decoding ---------------------------------------------------------------
 
@@ -479,7 +482,8 @@ fn frame() -> Option<Frame> {
         height: fb.height,
         front: fb.front.clone(),
         back: fb.back.clone(),
-        depth: fb.depth.clone(),
+        // Bit patterns: a NaN depth must compare unequal to nothing.
+        depth: fb.depth.iter().map(|d| d.to_bits()).collect(),
     })
 }
 
@@ -1406,8 +1410,14 @@ pub fn run(data: &[u8]) -> Result<usize, String> {
             if *ctx != OSMesaGetCurrentContext() {
                 continue;
             }
-            if let Some(d) = new.depth.iter().find(|&&d| d > DEPTH_MAX) {
-                return Err(format!("call {calls} ({what}): depth value {d:#x} beyond 24 bits"));
+            // Depth is stored as a whole number of 24-bit steps in an f32.
+            let bad = |&&bits: &&u32| {
+                let d = f32::from_bits(bits);
+                !(0.0..=DEPTH_FAR).contains(&d) || d.fract() != 0.0
+            };
+            if let Some(&d) = new.depth.iter().find(bad) {
+                let d = f32::from_bits(d);
+                return Err(format!("call {calls} ({what}): depth value {d} not a 24-bit step"));
             }
             let allowed = match what {
                 // A clear ignores the viewport; a swap copies everything.

@@ -196,8 +196,13 @@ impl VertexSetup {
     #[inline]
     fn window(&self, clip: Vec4) -> WindowPos {
         let c = clip;
-        let inside =
-            c.w > 0.0 && c.z.abs() <= c.w && c.x.abs() <= self.guard.0 * c.w && c.y.abs() <= self.guard.1 * c.w;
+        // A finite w, and the band's bounds kept finite (guard · w can
+        // overflow to ∞, which an infinite x would pass).
+        let inside = c.w > 0.0
+            && c.w < f32::INFINITY
+            && c.z.abs() <= c.w
+            && c.x.abs() <= (self.guard.0 * c.w).min(f32::MAX)
+            && c.y.abs() <= (self.guard.1 * c.w).min(f32::MAX);
         if !inside {
             return WindowPos::default();
         }
@@ -329,5 +334,37 @@ mod tests {
         let v = setup.process(Vec4::new(1.0, 2.0, 3.0, 1.0), &cur, &Lighting::default());
         assert_eq!(v.color, [cur.color; 2]);
         assert_eq!(v.clip, Vec4::new(1.0, 2.0, 3.0, 1.0));
+    }
+
+    #[test]
+    fn infinite_coordinates_go_to_the_clipper() {
+        // guard · w overflows to ∞ here; an infinite x must still count as
+        // outside the band (found by the fuzzer: ∞ reached the edge maths).
+        let setup = VertexSetup::new(
+            &Mat4::IDENTITY,
+            &Mat4::IDENTITY,
+            &Lighting::default(),
+            test_viewport(),
+            (1e3, 1e3),
+            &RenderOptions::default(),
+        );
+        let cur = CurrentAttribs::default();
+        for object in [
+            Vec4::new(f32::INFINITY, 0.0, 0.0, 1e38),
+            Vec4::new(0.0, f32::NEG_INFINITY, 0.0, 1e38),
+            Vec4::new(0.0, 0.0, f32::INFINITY, f32::INFINITY),
+            Vec4::new(0.0, 0.0, 0.0, f32::INFINITY),
+        ] {
+            assert!(
+                !setup.process(object, &cur, &Lighting::default()).window.inside,
+                "{object}"
+            );
+        }
+        assert!(
+            setup
+                .process(Vec4::new(1e38, 0.0, 0.0, 1e38), &cur, &Lighting::default())
+                .window
+                .inside
+        );
     }
 }

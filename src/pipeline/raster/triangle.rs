@@ -28,12 +28,13 @@ const HALF: i64 = ONE / 2;
 #[inline]
 pub fn snap_coordinate(v: f32) -> i64 {
     const MAGIC: f64 = 6_755_399_441_055_744.0;
-    let x = f64::from(v) * ONE as f64;
-    if x.abs() < 4.0e15 {
-        ((x + MAGIC) - MAGIC) as i64
-    } else {
-        x as i64
-    }
+    // Clipping keeps positions within about 2^20 pixels of the window; the
+    // clamp (2^22 pixels) never moves a vertex that got there, and keeps
+    // the edge arithmetic of anything that did not (∞, a clipping bug) from
+    // overflowing. NaN becomes 0.
+    const LIMIT: f64 = (1u64 << 30) as f64;
+    let x = (f64::from(v) * ONE as f64).clamp(-LIMIT, LIMIT);
+    ((x + MAGIC) - MAGIC) as i64
 }
 
 /// A vertex's snapped window position.
@@ -314,6 +315,19 @@ impl TriangleSetup {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn snapping_saturates_far_beyond_the_guard_band() {
+        let limit = 1i64 << 30;
+        assert_eq!(snap_coordinate(f32::INFINITY), limit);
+        assert_eq!(snap_coordinate(f32::NEG_INFINITY), -limit);
+        assert_eq!(snap_coordinate(f32::NAN), 0);
+        assert_eq!(snap_coordinate(1.5e6), 384_000_000);
+        assert_eq!(snap_coordinate(0.5 / 256.0), 0);
+        assert_eq!(snap_coordinate(1.5 / 256.0), 2);
+        let far = [(0, 0), (limit, 0), (-limit, limit)];
+        assert!(snapped_area(&far) > 0);
+    }
+
     use super::*;
 
     /// A small deterministic generator (no test dependency needed).
