@@ -54,7 +54,7 @@ options:
   --process-runs N  processes per repeat for the whole-process scene (default 10)
   --scenes LIST     comma-separated scenes (default all): lecture_sphere,
                     dense_sphere, fill_rate, gears, gears_lists,
-                    tiny_triangles, process_sphere
+                    tiny_triangles, calls, calls_lists, process_sphere
   --impls LIST      comma-separated implementations (default all): softgl,
                     llvmpipe-1, llvmpipe-2, softpipe
   --write FILE      also write the tables into FILE (between its marker
@@ -143,7 +143,7 @@ struct Scene {
     process: bool,
 }
 
-const SCENES: [Scene; 7] = [
+const SCENES: [Scene; 9] = [
     Scene {
         name: "lecture_sphere",
         about: "(a) the lecture's sphere: tetrahedron subdivided 5 times, wire/flat/smooth, 500×500",
@@ -184,6 +184,20 @@ const SCENES: [Scene; 7] = [
         about: "(e) one million tiny Gouraud triangles, 1024×1024",
         source: "bench/tiny_triangles.c",
         args: &[],
+        process: false,
+    },
+    Scene {
+        name: "calls",
+        about: "(g) two million calls a frame: glColor3f + glVertex3f, points outside the view volume, immediate mode",
+        source: "bench/calls.c",
+        args: &[],
+        process: false,
+    },
+    Scene {
+        name: "calls_lists",
+        about: "(g′) the same calls compiled into one display list, replayed by glCallList",
+        source: "bench/calls.c",
+        args: &["-l"],
         process: false,
     },
     Scene {

@@ -339,7 +339,11 @@ struct TradeScene {
 
 fn trade_scenes(o: &TradeOptions) -> Vec<TradeScene> {
     let mut v = Vec::new();
-    for s in SCENES.iter().filter(|s| !s.process && s.args.is_empty()) {
+    // (calls draws nothing: no picture to compare.)
+    for s in SCENES
+        .iter()
+        .filter(|s| !s.process && s.args.is_empty() && s.name != "calls")
+    {
         let text = std::fs::read_to_string(Path::new(CRATE_ROOT).join(s.source)).unwrap_or_default();
         v.push(TradeScene {
             name: s.name.to_string(),

@@ -393,8 +393,11 @@ impl Context {
         let Some(b) = begin.as_mut() else {
             return;
         };
-        let v = b.derived.vertex.process(object, current, &state.lighting);
-        b.assembler.push(v, &mut |p| dispatch(p, &b.derived, fb, scene, quads));
+        let setup = &b.derived.vertex;
+        b.assembler.push_with(
+            |slot| setup.process_into(object, current, &state.lighting, slot),
+            &mut |p| dispatch(p, &b.derived, fb, scene, quads),
+        );
     }
 
     /// `glColor`: also sets the material properties colour material tracks.

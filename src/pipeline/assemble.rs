@@ -135,11 +135,20 @@ impl Assembler {
 
     /// Takes one vertex; calls `emit` for each primitive it completes.
     pub fn push(&mut self, v: Vertex, emit: &mut impl FnMut(Primitive<'_>)) {
+        self.push_with(|slot| *slot = v, emit);
+    }
+
+    /// [`Self::push`] for a vertex `make` writes straight into its slot (a
+    /// vertex is large; copying it twice was a tenth of the time of a
+    /// vertex that is not rasterized).
+    #[inline]
+    pub fn push_with(&mut self, make: impl FnOnce(&mut Vertex), emit: &mut impl FnMut(Primitive<'_>)) {
         let i = self.count;
         self.count += 1;
-        self.ring[i % 4] = v;
+        let slot = &mut self.ring[i % 4];
+        make(slot);
         if i == 0 {
-            self.first = v;
+            self.first = *slot;
         }
         let ring = &self.ring;
         let at = |back: usize| &ring[(i + 4 - back) % 4]; // vertex i - back

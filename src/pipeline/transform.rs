@@ -219,8 +219,17 @@ impl VertexSetup {
 
     /// Transforms and lights one vertex.
     pub fn process(&self, object: Vec4, current: &CurrentAttribs, lighting: &Lighting) -> Vertex {
+        let mut v = Vertex::default();
+        self.process_into(object, current, lighting, &mut v);
+        v
+    }
+
+    /// [`Self::process`] into `out`, in place: a vertex is large, and
+    /// returning one costs a copy of it.
+    pub fn process_into(&self, object: Vec4, current: &CurrentAttribs, lighting: &Lighting, out: &mut Vertex) {
         if let Some(d) = &self.double {
-            return self.process_f64(d, object, current, lighting);
+            *out = self.process_f64(d, object, current, lighting);
+            return;
         }
         let clip = self.mvp * object;
         let mut eye_attribs = EyeAttribs::default();
@@ -255,15 +264,13 @@ impl VertexSetup {
                 ([front.primary, back.primary], [front.secondary, back.secondary])
             }
         };
-        Vertex {
-            clip,
-            color,
-            secondary,
-            texcoord: current.texcoord,
-            edge: current.edge_flag,
-            window: self.window(clip),
-            eye: eye_attribs,
-        }
+        out.clip = clip;
+        out.color = color;
+        out.secondary = secondary;
+        out.texcoord = current.texcoord;
+        out.edge = current.edge_flag;
+        out.window = self.window(clip);
+        out.eye = eye_attribs;
     }
 }
 
