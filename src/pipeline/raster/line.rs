@@ -98,8 +98,51 @@ impl Segment {
 
 /// Calls `emit(x, y)` for every fragment of the unit-width segment a→b
 /// whose major-axis coordinate is within `limit` (inclusive).
-pub fn diamond_exit(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, mut emit: impl FnMut(i64, i64)) {
+pub fn diamond_exit(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, emit: impl FnMut(i64, i64)) {
+    walk(a, b, limit, true, emit);
+}
+
+/// Pixels whose diamond test is decided in f64: the L1 distance from a
+/// centre to the segment is more than this far from ½ (the −(ε, ε²)
+/// perturbation moves it by about 6·10⁻⁸ pixel; f64 errors at 2^20 pixels
+/// are below 10⁻⁹). Closer ones, such as the exact ties of pixel-aligned
+/// lines, take the exact test.
+const CLEAR_MARGIN: f64 = 1e-5;
+
+/// The L1 distance from `c` to the segment a→b: the function is convex and
+/// piecewise linear along the segment, so its minimum is at an end or where
+/// x or y crosses the centre's.
+fn l1_distance(a: (f64, f64), b: (f64, f64), c: (f64, f64)) -> f64 {
+    let d = (b.0 - a.0, b.1 - a.1);
+    let f = |t: f64| (a.0 + d.0 * t - c.0).abs() + (a.1 + d.1 * t - c.1).abs();
+    let mut m = f(0.0).min(f(1.0));
+    for (dk, ck, ak) in [(d.0, c.0, a.0), (d.1, c.1, a.1)] {
+        if dk != 0.0 {
+            let t = (ck - ak) / dk;
+            if (0.0..=1.0).contains(&t) {
+                m = m.min(f(t));
+            }
+        }
+    }
+    m
+}
+
+/// [`diamond_exit`], deciding clear cases in f64 when `fast`, and every
+/// case exactly otherwise (what the tests compare it with).
+fn walk(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, fast: bool, mut emit: impl FnMut(i64, i64)) {
     let seg = Segment::new(a.0, a.1, b.0, b.1);
+    // The snapped endpoints, as the exact test sees them (unperturbed).
+    let snapped = |v: f32| (f64::from(v) * ONE as f64).round_ties_even() / ONE as f64;
+    let (af, bf) = ((snapped(a.0), snapped(a.1)), (snapped(b.0), snapped(b.1)));
+    let decide = |distance: f64, exact: &dyn Fn() -> bool| {
+        if fast && distance < 0.5 - CLEAR_MARGIN {
+            true
+        } else if fast && distance > 0.5 + CLEAR_MARGIN {
+            false
+        } else {
+            exact()
+        }
+    };
     let x_major = seg.d.0.abs() >= seg.d.1.abs();
     let centre = |px: i64, py: i64| {
         (
@@ -118,13 +161,44 @@ pub fn diamond_exit(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, mut
     if !m_lo.is_finite() || !m_hi.is_finite() || !na.is_finite() || !nb.is_finite() {
         return;
     }
-    let mut first = (m_lo - 1.0).floor() as i64;
-    let mut last = (m_hi + 1.0).floor() as i64;
+    // Columns whose diamond (open, one pixel wide along the major axis) can
+    // reach the segment; the exact walk also tries one more on each side.
+    let reach = if fast { 1e-3 } else { 1.0 };
+    let mut first = (m_lo - reach).floor() as i64;
+    let mut last = (m_hi + reach).floor() as i64;
     if let Some((lo, hi)) = limit {
         first = first.max(lo);
         last = last.min(hi);
     }
+    // Interior columns (the segment spans the whole diamond along the major
+    // axis) in f64: with |slope| ≤ 1 the segment meets the diamond of the
+    // pixel whose centre is within ½ of where it crosses the column's centre
+    // line, so one evaluation finds the fragment unless that crossing is
+    // near a pixel boundary (a tie the perturbation breaks).
+    let (maf, mbf, naf, nbf) = if x_major {
+        (af.0, bf.0, af.1, bf.1)
+    } else {
+        (af.1, bf.1, af.0, bf.0)
+    };
+    let (mlo_f, mhi_f) = (maf.min(mbf), maf.max(mbf));
+    let slope_f = if mbf != maf { (nbf - naf) / (mbf - maf) } else { 0.0 };
     for major in first..=last {
+        if fast {
+            let m0 = major as f64;
+            if mlo_f < m0 - CLEAR_MARGIN && mhi_f > m0 + 1.0 + CLEAR_MARGIN {
+                let n = naf + slope_f * (m0 + 0.5 - maf);
+                let floor = n.floor();
+                if n - floor > CLEAR_MARGIN && floor + 1.0 - n > CLEAR_MARGIN {
+                    let minor = floor as i64;
+                    if x_major {
+                        emit(major, minor);
+                    } else {
+                        emit(minor, major);
+                    }
+                    continue;
+                }
+            }
+        }
         let mc = major as f32 + 0.5;
         let t = if mb != ma { (mc - ma) / (mb - ma) } else { 0.0 };
         let minor_at = na + (nb - na) * t.clamp(0.0, 1.0);
@@ -132,7 +206,10 @@ pub fn diamond_exit(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, mut
         for minor in guess - 1..=guess + 1 {
             let (px, py) = if x_major { (major, minor) } else { (minor, major) };
             let c = centre(px, py);
-            if seg.meets(c) && !seg.contains_end(c) {
+            let cf = (px as f64 + 0.5, py as f64 + 0.5);
+            if decide(l1_distance(af, bf, cf), &|| seg.meets(c))
+                && !decide((bf.0 - cf.0).abs() + (bf.1 - cf.1).abs(), &|| seg.contains_end(c))
+            {
                 emit(px, py);
             }
         }
@@ -264,6 +341,35 @@ mod tests {
         diamond_exit(a, b, None, |x, y| v.push((x, y)));
         v.sort();
         v
+    }
+
+    #[test]
+    fn the_f64_shortcut_decides_as_the_exact_test() {
+        // Pixel-aligned, half-pixel, diagonal, 1/256-snapped and arbitrary
+        // segments: the same fragments with and without the shortcut.
+        let mut seed = 12345u64;
+        let mut next = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 33) as f32 / (1u64 << 31) as f32
+        };
+        let mut cases = Vec::new();
+        for i in 0..4000 {
+            let q = match i % 4 {
+                0 => 1.0,
+                1 => 2.0,
+                2 => 256.0,
+                _ => 1e6,
+            };
+            let mut v = || (next() * 40.0 * q).round() / q;
+            cases.push(((v(), v()), (v(), v())));
+        }
+        for (a, b) in cases {
+            let mut fast = Vec::new();
+            let mut exact = Vec::new();
+            walk(a, b, None, true, |x, y| fast.push((x, y)));
+            walk(a, b, None, false, |x, y| exact.push((x, y)));
+            assert_eq!(fast, exact, "{a:?} -> {b:?}");
+        }
     }
 
     #[test]
