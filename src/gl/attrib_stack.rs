@@ -6,7 +6,7 @@
 //! spec's state tables: [`CAPABILITY_GROUPS`] for the capabilities (every
 //! one is also in `GL_ENABLE_BIT`), [`SavedServer`] and [`SavedClient`] for
 //! the rest, one field per group. The matrix stacks belong to no group
-//! (`GL_TRANSFORM_BIT` holds only the matrix mode). Groups of features softgl
+//! (`GL_TRANSFORM_BIT` holds the matrix mode and the clip plane equations). Groups of features softgl
 //! does not implement (fog, textures, evaluators, accumulation, polygon
 //! stipple, multisampling) save only the capabilities softgl records for
 //! them.
@@ -19,6 +19,7 @@
 
 use super::arrays::ClientArrays;
 use super::buffers::{Hints, Viewport};
+use super::clip_plane::MAX_CLIP_PLANES;
 use super::context::Context;
 use super::enable;
 use super::error::{GlError, GlResult};
@@ -29,6 +30,7 @@ use super::raster_pos::RasterPos;
 use crate::abi::gl::*;
 use crate::abi::types::{GLbitfield, GLenum};
 use crate::pipeline::transform::CurrentAttribs;
+use glam::Vec4;
 
 /// `GL_MAX_ATTRIB_STACK_DEPTH` (Mesa's value).
 pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
@@ -137,8 +139,9 @@ struct SavedServer {
     /// `GL_LINE_BIT`: the line width and the stipple's repeat count and
     /// pattern.
     line: Option<(f32, u32, u16)>,
-    /// `GL_POLYGON_BIT`: front face, cull face mode, polygon modes.
-    polygon: Option<(GLenum, GLenum, [GLenum; 2])>,
+    /// `GL_POLYGON_BIT`: front face, cull face mode, polygon modes, the
+    /// polygon offset factor and units.
+    polygon: Option<(GLenum, GLenum, [GLenum; 2], (f32, f32))>,
     /// `GL_LIGHTING_BIT`.
     lighting: Option<Box<LightingGroup>>,
     /// `GL_DEPTH_BUFFER_BIT`: depth function, write mask, clear value.
@@ -147,8 +150,9 @@ struct SavedServer {
     stencil_clear: Option<i32>,
     /// `GL_VIEWPORT_BIT`: the viewport and the depth range.
     viewport: Option<Viewport>,
-    /// `GL_TRANSFORM_BIT`: the matrix mode.
-    matrix_mode: Option<MatrixMode>,
+    /// `GL_TRANSFORM_BIT`: the matrix mode and the clip plane equations
+    /// (in eye coordinates, as stored).
+    transform: Option<(MatrixMode, [Vec4; MAX_CLIP_PLANES])>,
     /// `GL_COLOR_BUFFER_BIT`: clear colour, colour write mask, draw buffer.
     color: Option<([f32; 4], [bool; 4], GLenum)>,
     /// `GL_HINT_BIT`: every hint.
@@ -217,7 +221,13 @@ pub fn push_attrib(ctx: &mut Context, mask: GLbitfield) -> GlResult {
             (s.polygon.line_width, st.factor, st.pattern)
         }),
         polygon: group(mask, GL_POLYGON_BIT, || {
-            (s.polygon.front_face, s.polygon.cull_face, s.polygon.mode)
+            let o = &s.polygon.offset;
+            (
+                s.polygon.front_face,
+                s.polygon.cull_face,
+                s.polygon.mode,
+                (o.factor, o.units),
+            )
         }),
         lighting: group(mask, GL_LIGHTING_BIT, || {
             Box::new(LightingGroup {
@@ -234,7 +244,7 @@ pub fn push_attrib(ctx: &mut Context, mask: GLbitfield) -> GlResult {
         }),
         stencil_clear: group(mask, GL_STENCIL_BUFFER_BIT, || s.stencil_clear),
         viewport: group(mask, GL_VIEWPORT_BIT, || s.viewport),
-        matrix_mode: group(mask, GL_TRANSFORM_BIT, || s.matrices.mode),
+        transform: group(mask, GL_TRANSFORM_BIT, || (s.matrices.mode, s.clip_planes.eye)),
         color: group(mask, GL_COLOR_BUFFER_BIT, || {
             (s.color.clear.to_array(), s.color.write_mask, s.color.draw_buffer)
         }),
@@ -280,8 +290,9 @@ pub fn pop_attrib(ctx: &mut Context) -> GlResult {
         s.polygon.line_stipple.factor = factor;
         s.polygon.line_stipple.pattern = pattern;
     }
-    if let Some((front_face, cull_face, mode)) = saved.polygon {
+    if let Some((front_face, cull_face, mode, (factor, units))) = saved.polygon {
         (s.polygon.front_face, s.polygon.cull_face, s.polygon.mode) = (front_face, cull_face, mode);
+        (s.polygon.offset.factor, s.polygon.offset.units) = (factor, units);
     }
     if let Some(g) = saved.lighting {
         let l = &mut s.lighting;
@@ -301,8 +312,9 @@ pub fn pop_attrib(ctx: &mut Context) -> GlResult {
     if let Some(viewport) = saved.viewport {
         s.viewport = viewport;
     }
-    if let Some(mode) = saved.matrix_mode {
+    if let Some((mode, planes)) = saved.transform {
         s.matrices.mode = mode;
+        s.clip_planes.eye = planes;
     }
     if let Some((clear, write_mask, draw_buffer)) = saved.color {
         s.color.clear = clear.into();
@@ -350,8 +362,6 @@ pub fn pop_client_attrib(ctx: &mut Context) -> GlResult {
 
 #[cfg(test)]
 mod tests {
-    use glam::Vec4;
-
     use super::*;
     use crate::framebuffer::BufferConfig;
 

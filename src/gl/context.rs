@@ -25,6 +25,7 @@ use glam::{Vec3, Vec4};
 use super::arrays::ClientArrays;
 use super::attrib_stack::AttribStacks;
 use super::buffers::{ColorState, DepthState, Hints, Scissor, Viewport};
+use super::clip_plane::ClipPlanes;
 use super::error::{GlError, GlResult, check_value};
 use super::lighting::Lighting;
 use super::lists::DisplayLists;
@@ -42,7 +43,7 @@ use crate::pipeline::light::LightSetup;
 use crate::pipeline::options::{Quality, RenderOptions, Shading};
 use crate::pipeline::per_pixel::{PerPixelSetup, PhongShader};
 use crate::pipeline::raster::scene::Scene;
-use crate::pipeline::raster::{CullMode, PolygonMode, RasterSetup, Rect, ViewportMap};
+use crate::pipeline::raster::{CullMode, OffsetSetup, PolygonMode, RasterSetup, Rect, ViewportMap};
 use crate::pipeline::transform::{CurrentAttribs, VertexSetup};
 
 /// `GL_RENDERER` with the default options.
@@ -59,6 +60,8 @@ pub struct State {
     pub viewport: Viewport,
     pub scissor: Scissor,
     pub polygon: PolygonState,
+    /// User clip planes (`glClipPlane`, `GL_CLIP_PLANEi`).
+    pub clip_planes: ClipPlanes,
     pub depth: DepthState,
     pub color: ColorState,
     pub stencil_clear: i32,
@@ -93,9 +96,11 @@ struct QuadBatch {
 /// buffer is of the same order).
 const MAX_BATCHED_QUADS: usize = 1024;
 
-fn outside_view_volume(v: &Vertex) -> bool {
+/// Outside the view volume or a user clip plane: the vertex needs clipping.
+fn outside_view_volume(v: &Vertex, derived: &Derived) -> bool {
     let c = v.clip;
     !(c.w > 0.0 && c.x.abs() <= c.w && c.y.abs() <= c.w && c.z.abs() <= c.w)
+        || !derived.vertex.user_planes.contains(v.eye_position)
 }
 
 /// Draws a primitive, or adds a quad to the batch.
@@ -113,7 +118,7 @@ fn dispatch(
                 clipped: false,
                 derived: Arc::clone(derived),
             });
-            b.clipped |= q.iter().any(|v| outside_view_volume(v));
+            b.clipped |= q.iter().any(|v| outside_view_volume(v, derived));
             b.quads.push(q.map(|v| *v));
             if b.quads.len() >= MAX_BATCHED_QUADS {
                 draw_quads(batch.take(), fb, scene);
@@ -194,6 +199,7 @@ impl Context {
                     height: 0,
                 },
                 polygon: PolygonState::default(),
+                clip_planes: ClipPlanes::default(),
                 depth: DepthState::default(),
                 color: ColorState::new(config.double_buffered),
                 stencil_clear: 0,
@@ -570,11 +576,16 @@ impl Context {
             flat_too: o.quality == Quality::Exact,
             phong,
         });
+        let user_planes = s.clip_planes.active();
         let raster = RasterSetup {
             viewport,
             viewport_rect,
             buffer_rect,
-            volume: ClipVolume::new(guard(viewport.ox, viewport.sx), guard(viewport.oy, viewport.sy)),
+            volume: ClipVolume::new(
+                guard(viewport.ox, viewport.sx),
+                guard(viewport.oy, viewport.sy),
+                user_planes,
+            ),
             guard: (guard(viewport.ox, viewport.sx), guard(viewport.oy, viewport.sy)),
             cull: if !p.cull_enabled {
                 CullMode::None
@@ -594,6 +605,15 @@ impl Context {
             line_width: rasterized_line_width(p.line_width),
             line_stipple: (p.line_stipple.enabled && p.line_stipple.pattern != 0xffff)
                 .then_some((p.line_stipple.pattern, p.line_stipple.factor)),
+            offset: (p.offset.fill || p.offset.line || p.offset.point).then_some(OffsetSetup {
+                factor: p.offset.factor,
+                // Measured on both Mesa drivers: one unit moves a polygon by
+                // two steps of the 24-bit depth buffer.
+                units: p.offset.units * 2.0,
+                fill: p.offset.fill,
+                line: p.offset.line,
+                point: p.offset.point,
+            }),
             fragment,
             perspective_color: o.quality != Quality::Fast,
             batch_quads: o.quality != Quality::Fast,
@@ -605,6 +625,7 @@ impl Context {
             &s.lighting,
             raster.viewport,
             raster.guard,
+            user_planes,
             o,
         );
         Derived { vertex, raster }

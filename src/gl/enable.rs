@@ -22,15 +22,6 @@ const NOT_IMPLEMENTED: &[(GLenum, &str)] = &[
     (GL_LINE_SMOOTH, "GL_LINE_SMOOTH"),
     (GL_POLYGON_SMOOTH, "GL_POLYGON_SMOOTH"),
     (GL_POLYGON_STIPPLE, "GL_POLYGON_STIPPLE"),
-    (GL_POLYGON_OFFSET_FILL, "GL_POLYGON_OFFSET_FILL"),
-    (GL_POLYGON_OFFSET_LINE, "GL_POLYGON_OFFSET_LINE"),
-    (GL_POLYGON_OFFSET_POINT, "GL_POLYGON_OFFSET_POINT"),
-    (GL_CLIP_PLANE0, "user clip planes"),
-    (GL_CLIP_PLANE1, "user clip planes"),
-    (GL_CLIP_PLANE2, "user clip planes"),
-    (GL_CLIP_PLANE3, "user clip planes"),
-    (GL_CLIP_PLANE4, "user clip planes"),
-    (GL_CLIP_PLANE5, "user clip planes"),
     (GL_TEXTURE_GEN_S, "texture coordinate generation"),
     (GL_TEXTURE_GEN_T, "texture coordinate generation"),
     (GL_TEXTURE_GEN_R, "texture coordinate generation"),
@@ -87,6 +78,10 @@ fn flag(ctx: &mut Context, cap: GLenum) -> Option<&mut bool> {
         GL_CULL_FACE => &mut s.polygon.cull_enabled,
         GL_SCISSOR_TEST => &mut s.scissor.enabled,
         GL_LINE_STIPPLE => &mut s.polygon.line_stipple.enabled,
+        GL_POLYGON_OFFSET_FILL => &mut s.polygon.offset.fill,
+        GL_POLYGON_OFFSET_LINE => &mut s.polygon.offset.line,
+        GL_POLYGON_OFFSET_POINT => &mut s.polygon.offset.point,
+        GL_CLIP_PLANE0..=GL_CLIP_PLANE5 => &mut s.clip_planes.enabled[(cap - GL_CLIP_PLANE0) as usize],
         _ => return None,
     })
 }
@@ -138,6 +133,10 @@ pub fn is_enabled(ctx: &Context, cap: GLenum) -> GlResult<bool> {
         GL_CULL_FACE => s.polygon.cull_enabled,
         GL_SCISSOR_TEST => s.scissor.enabled,
         GL_LINE_STIPPLE => s.polygon.line_stipple.enabled,
+        GL_POLYGON_OFFSET_FILL => s.polygon.offset.fill,
+        GL_POLYGON_OFFSET_LINE => s.polygon.offset.line,
+        GL_POLYGON_OFFSET_POINT => s.polygon.offset.point,
+        GL_CLIP_PLANE0..=GL_CLIP_PLANE5 => s.clip_planes.enabled[(cap - GL_CLIP_PLANE0) as usize],
         _ if SILENT.contains(&cap) || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap) => s.other_enables.contains(&cap),
         _ if CLIENT_STATE.contains(&cap) => {
             let a = super::arrays::ClientArrays::array_of(cap)?;
@@ -160,6 +159,11 @@ pub fn is_capability(cap: GLenum) -> bool {
                 | GL_CULL_FACE
                 | GL_SCISSOR_TEST
                 | GL_DITHER
+                | GL_POLYGON_OFFSET_FILL
+                | GL_POLYGON_OFFSET_LINE
+                | GL_POLYGON_OFFSET_POINT
+                | GL_CLIP_PLANE0
+                ..=GL_CLIP_PLANE5
     ) || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap)
         || CLIENT_STATE.contains(&cap)
 }

@@ -174,6 +174,8 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_CULL_FACE_MODE => Value::enums(&[p.cull_face]),
         GL_FRONT_FACE => Value::enums(&[p.front_face]),
         GL_POLYGON_MODE => Value::enums(&p.mode),
+        GL_POLYGON_OFFSET_FACTOR => Value::floats(&[p.offset.factor]),
+        GL_POLYGON_OFFSET_UNITS => Value::floats(&[p.offset.units]),
         GL_SUBPIXEL_BITS => Value::int(SUBPIXEL_BITS.into()),
         // Framebuffer.
         GL_DEPTH_FUNC => Value::enums(&[s.depth.func]),
@@ -223,10 +225,10 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_LINE_SMOOTH_HINT => Value::enums(&[s.hints.line_smooth]),
         GL_POLYGON_SMOOTH_HINT => Value::enums(&[s.hints.polygon_smooth]),
         GL_FOG_HINT => Value::enums(&[s.hints.fog]),
+        GL_MAX_CLIP_PLANES => Value::int(super::clip_plane::MAX_CLIP_PLANES as i64),
         // Implementation limits of features softgl does not have yet, with
         // the spec's minimums so programs that size arrays by them work.
         GL_MAX_TEXTURE_SIZE => Value::int(64),
-        GL_MAX_CLIP_PLANES => Value::int(6),
         GL_MAX_ATTRIB_STACK_DEPTH => Value::int(MAX_ATTRIB_STACK_DEPTH as i64),
         GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => Value::int(MAX_CLIENT_ATTRIB_STACK_DEPTH as i64),
         GL_MAX_NAME_STACK_DEPTH => Value::int(64),

@@ -4,6 +4,7 @@
 pub mod arrays;
 pub mod attrib_stack;
 pub mod buffers;
+pub mod clip_plane;
 pub mod context;
 pub mod diagnostics;
 pub mod enable;

@@ -1,5 +1,5 @@
 //! Point, line and polygon rasterization state (OpenGL 1.5 §3.3–3.5):
-//! sizes, widths, facing, culling and polygon mode.
+//! sizes, widths, facing, culling, polygon mode and polygon offset.
 
 use super::error::{GlResult, check_enum, check_value};
 use crate::abi::gl::*;
@@ -19,6 +19,19 @@ pub struct PolygonState {
     pub point_size: f32,
     pub line_width: f32,
     pub line_stipple: LineStipple,
+    pub offset: PolygonOffset,
+}
+
+/// `glPolygonOffset` and its three capabilities (§3.5.5).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PolygonOffset {
+    pub factor: f32,
+    pub units: f32,
+    /// `GL_POLYGON_OFFSET_FILL`, `_LINE`, `_POINT`: which polygon modes it
+    /// applies to.
+    pub fill: bool,
+    pub line: bool,
+    pub point: bool,
 }
 
 /// `glLineStipple` and `GL_LINE_STIPPLE` (§3.4.2).
@@ -44,6 +57,7 @@ impl Default for PolygonState {
                 factor: 1,
                 pattern: 0xffff,
             },
+            offset: PolygonOffset::default(),
         }
     }
 }

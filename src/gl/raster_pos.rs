@@ -4,7 +4,7 @@
 //! `glRasterPos` treats its argument like a vertex: modelview and
 //! projection, the clip test of a point (outside the view volume the raster
 //! position becomes invalid, and then bitmaps draw nothing and do not move
-//! it), the viewport. Its colour is the current colour, or the lit colour of
+//! it; so does a position outside an enabled user clip plane), the viewport. Its colour is the current colour, or the lit colour of
 //! the front face when lighting is on; its texture coordinates go through
 //! the texture matrix; its distance is the eye-space distance. An invalid
 //! raster position keeps its other values, as in Mesa. `glWindowPos` sets
@@ -19,7 +19,7 @@ use super::error::{GlError, GlResult};
 use crate::abi::types::GLenum;
 use crate::framebuffer::DEPTH_MAX;
 use crate::pipeline::bitmap::{self, BitmapImage};
-use crate::pipeline::clip::point_visible;
+use crate::pipeline::clip::point_vertex_visible;
 
 /// The raster position's secondary colour (OpenGL 2.1's name; Mesa answers
 /// it in every version).
@@ -61,7 +61,7 @@ pub fn raster_pos(ctx: &mut Context, object: Vec4) {
     let s = ctx.state();
     let m = &s.matrices;
     let v = derived.vertex.process(object, &ctx.current, &s.lighting);
-    if !point_visible(v.clip) {
+    if !point_vertex_visible(&v, &derived.vertex.user_planes) {
         ctx.raster.valid = false;
         return;
     }

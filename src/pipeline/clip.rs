@@ -7,18 +7,25 @@
 //! rounding differences along the viewport edges). Lines are clipped
 //! against the full view volume; points are kept or dropped whole.
 //!
+//! The enabled user clip planes come after the view volume's, in the same
+//! clipper: their distances are taken on the vertices' eye coordinates
+//! (which the transform stage computes only while a plane is enabled), and
+//! new vertices interpolate every attribute, eye coordinates included, as
+//! for the view volume's planes.
+//!
 //! New vertices are always computed from the inside vertex towards the
 //! outside one, so two triangles sharing an edge get the same point.
 
 use glam::Vec4;
 
 use super::Vertex;
+use crate::gl::clip_plane::{MAX_CLIP_PLANES, UserPlanes};
 
 /// Smallest w kept: geometry at or behind the eye plane is cut away.
 const W_MIN: f32 = 1.0e-20;
 
 /// The most vertices a clipped triangle can have (3 + one per plane).
-pub const MAX_CLIPPED: usize = 3 + 7;
+pub const MAX_CLIPPED: usize = 3 + 7 + MAX_CLIP_PLANES;
 
 /// A clip plane: a point p is inside when `dot(coef, p) - offset >= 0`.
 #[derive(Clone, Copy, Debug)]
@@ -55,12 +62,26 @@ impl Plane {
 #[derive(Clone, Copy, Debug)]
 pub struct ClipVolume {
     planes: [Plane; 7],
+    /// The enabled user clip planes, in eye coordinates.
+    pub user: UserPlanes,
+}
+
+/// A user clip plane's distance, on a vertex's eye coordinates.
+#[inline]
+fn user_distance(plane: Vec4, v: &Vertex) -> f32 {
+    plane.dot(v.eye_position)
+}
+
+fn user_distance_f64(plane: Vec4, v: &Vertex) -> f64 {
+    let (c, p) = (plane.as_dvec4(), v.eye_position.as_dvec4());
+    c.dot(p)
 }
 
 impl ClipVolume {
     /// `guard_x`, `guard_y`: the band's half-size in NDC units (≥ 1).
-    pub fn new(guard_x: f32, guard_y: f32) -> ClipVolume {
+    pub fn new(guard_x: f32, guard_y: f32, user: UserPlanes) -> ClipVolume {
         ClipVolume {
+            user,
             planes: [
                 Plane {
                     coef: Vec4::W,
@@ -111,7 +132,7 @@ pub fn clip_triangle(tri: &[Vertex; 3], volume: &ClipVolume) -> Option<ClippedPo
     if tri.iter().any(|v| !v.clip.is_finite()) {
         return None; // NaN or infinite positions: drop, never guess.
     }
-    let mut out_mask = 0u8;
+    let mut out_mask = 0u16;
     for (k, plane) in volume.planes.iter().enumerate() {
         let outside = tri.iter().filter(|v| plane.distance(v.clip) < 0.0).count();
         if outside == 3 {
@@ -119,6 +140,15 @@ pub fn clip_triangle(tri: &[Vertex; 3], volume: &ClipVolume) -> Option<ClippedPo
         }
         if outside > 0 {
             out_mask |= 1 << k;
+        }
+    }
+    for (k, plane) in volume.user.iter().enumerate() {
+        let outside = tri.iter().filter(|v| user_distance(*plane, v) < 0.0).count();
+        if outside == 3 {
+            return None;
+        }
+        if outside > 0 {
+            out_mask |= 1 << (7 + k);
         }
     }
     let mut poly = ClippedPolygon {
@@ -134,7 +164,28 @@ pub fn clip_triangle(tri: &[Vertex; 3], volume: &ClipVolume) -> Option<ClippedPo
         if out_mask & (1 << k) == 0 {
             continue;
         }
-        let n = clip_against(&poly.v[..poly.len], plane, &mut scratch);
+        let n = clip_against(
+            &poly.v[..poly.len],
+            |v| plane.distance(v.clip),
+            |a, b| crossing(plane.distance_f64(a.clip), plane.distance_f64(b.clip)),
+            &mut scratch,
+        );
+        if n < 3 {
+            return None;
+        }
+        poly.v[..n].copy_from_slice(&scratch[..n]);
+        poly.len = n;
+    }
+    for (k, &plane) in volume.user.iter().enumerate() {
+        if out_mask & (1 << (7 + k)) == 0 {
+            continue;
+        }
+        let n = clip_against(
+            &poly.v[..poly.len],
+            |v| user_distance(plane, v),
+            |a, b| crossing(user_distance_f64(plane, a), user_distance_f64(plane, b)),
+            &mut scratch,
+        );
         if n < 3 {
             return None;
         }
@@ -148,11 +199,11 @@ pub fn clip_triangle(tri: &[Vertex; 3], volume: &ClipVolume) -> Option<ClippedPo
     Some(poly)
 }
 
-/// Where the segment from `inside` to `outside` crosses `plane`, computed
-/// in f64 (products of f32 values are exact there).
-fn intersect(inside: Vec4, outside: Vec4, plane: &Plane) -> Vec4 {
-    let (d_in, d_out) = (plane.distance_f64(inside), plane.distance_f64(outside));
-    lerp_f64(inside, outside, d_in / (d_in - d_out))
+/// Where along the segment from the inside vertex (distance `d_in`) to the
+/// outside one (`d_out`) the plane is crossed; the distances are computed
+/// in f64, where products of f32 values are exact.
+fn crossing(d_in: f64, d_out: f64) -> f64 {
+    d_in / (d_in - d_out)
 }
 
 fn lerp_f64(a: Vec4, b: Vec4, t: f64) -> Vec4 {
@@ -160,8 +211,15 @@ fn lerp_f64(a: Vec4, b: Vec4, t: f64) -> Vec4 {
     Vec4::new(l(a.x, b.x), l(a.y, b.y), l(a.z, b.z), l(a.w, b.w))
 }
 
-/// One Sutherland–Hodgman step; returns the vertex count written to `out`.
-fn clip_against(input: &[Vertex], plane: &Plane, out: &mut [Vertex; MAX_CLIPPED]) -> usize {
+/// One Sutherland–Hodgman step against the plane whose signed distance is
+/// `distance` (inside where ≥ 0); `crossing_at(inside, outside)` is where
+/// an edge crosses it, in f64. Returns the vertex count written to `out`.
+fn clip_against(
+    input: &[Vertex],
+    distance: impl Fn(&Vertex) -> f32,
+    crossing_at: impl Fn(&Vertex, &Vertex) -> f64,
+    out: &mut [Vertex; MAX_CLIPPED],
+) -> usize {
     let mut n = 0;
     let mut push = |v: Vertex| {
         if n < MAX_CLIPPED {
@@ -172,7 +230,7 @@ fn clip_against(input: &[Vertex], plane: &Plane, out: &mut [Vertex; MAX_CLIPPED]
     for i in 0..input.len() {
         let a = &input[i];
         let b = &input[(i + 1) % input.len()];
-        let (da, db) = (plane.distance(a.clip), plane.distance(b.clip));
+        let (da, db) = (distance(a), distance(b));
         let (a_in, b_in) = (da >= 0.0, db >= 0.0);
         if a_in {
             push(*a);
@@ -183,8 +241,11 @@ fn clip_against(input: &[Vertex], plane: &Plane, out: &mut [Vertex; MAX_CLIPPED]
             let t = d_in / (d_in - d_out);
             let mut v = inside.lerp(outside, t);
             // The position in double: far-away vertices (1e6 viewports out)
-            // put the intersection in f32 pixels off its edge.
-            v.clip = intersect(inside.clip, outside.clip, plane);
+            // put the intersection in f32 pixels off its edge. The eye
+            // position too, which later user planes test.
+            let t64 = crossing_at(inside, outside);
+            v.clip = lerp_f64(inside.clip, outside.clip, t64);
+            v.eye_position = lerp_f64(inside.eye_position, outside.eye_position, t64);
             // Leaving: the new edge runs along the plane, not a boundary.
             // Entering: the rest of the edge a→b keeps a's flag.
             v.edge = if a_in { false } else { a.edge };
@@ -194,8 +255,9 @@ fn clip_against(input: &[Vertex], plane: &Plane, out: &mut [Vertex; MAX_CLIPPED]
     n
 }
 
-/// Clips a segment against the view volume; `None` when nothing is left.
-pub fn clip_line(a: &Vertex, b: &Vertex) -> Option<(Vertex, Vertex)> {
+/// Clips a segment against the view volume and the user clip planes;
+/// `None` when nothing is left.
+pub fn clip_line(a: &Vertex, b: &Vertex, user: &UserPlanes) -> Option<(Vertex, Vertex)> {
     if !a.clip.is_finite() || !b.clip.is_finite() {
         return None;
     }
@@ -226,9 +288,22 @@ pub fn clip_line(a: &Vertex, b: &Vertex) -> Option<(Vertex, Vertex)> {
             return None;
         }
     }
+    for &plane in user.iter() {
+        let (da, db) = (user_distance_f64(plane, a), user_distance_f64(plane, b));
+        match (da >= 0.0, db >= 0.0) {
+            (true, true) => {}
+            (false, false) => return None,
+            (true, false) => t1 = t1.min(da / (da - db)),
+            (false, true) => t0 = t0.max(da / (da - db)),
+        }
+        if t0 > t1 {
+            return None;
+        }
+    }
     let at = |t: f64| {
         let mut v = a.lerp(b, t as f32);
         v.clip = lerp_f64(a.clip, b.clip, t);
+        v.eye_position = lerp_f64(a.eye_position, b.eye_position, t);
         v
     };
     let mut na = if t0 > 0.0 { at(t0) } else { *a };
@@ -241,6 +316,12 @@ pub fn clip_line(a: &Vertex, b: &Vertex) -> Option<(Vertex, Vertex)> {
 /// Whether a point is inside the view volume (points are never split).
 pub fn point_visible(p: Vec4) -> bool {
     p.is_finite() && p.w > W_MIN && p.x.abs() <= p.w && p.y.abs() <= p.w && p.z.abs() <= p.w
+}
+
+/// Whether a point vertex is inside the view volume and every user clip
+/// plane.
+pub fn point_vertex_visible(v: &Vertex, user: &UserPlanes) -> bool {
+    point_visible(v.clip) && user.contains(v.eye_position)
 }
 
 #[cfg(test)]
@@ -258,7 +339,7 @@ mod tests {
     #[test]
     fn inside_triangle_is_untouched() {
         let t = [v(0.0, 0.0, 0.0, 1.0), v(1.0, 0.0, 0.0, 1.0), v(0.0, 1.0, 0.0, 1.0)];
-        let p = clip_triangle(&t, &ClipVolume::new(8.0, 8.0)).unwrap();
+        let p = clip_triangle(&t, &ClipVolume::new(8.0, 8.0, UserPlanes::default())).unwrap();
         assert_eq!(p.len, 3);
     }
 
@@ -266,7 +347,7 @@ mod tests {
     fn near_plane_cut_makes_a_quad_with_an_undrawn_edge() {
         // One vertex behind the near plane (z < -w).
         let t = [v(0.0, 0.0, 0.0, 1.0), v(1.0, 0.0, 0.0, 1.0), v(0.0, 1.0, -3.0, 1.0)];
-        let p = clip_triangle(&t, &ClipVolume::new(8.0, 8.0)).unwrap();
+        let p = clip_triangle(&t, &ClipVolume::new(8.0, 8.0, UserPlanes::default())).unwrap();
         assert_eq!(p.len, 4);
         for q in p.vertices() {
             assert!(q.clip.z >= -q.clip.w - 1e-6);
@@ -277,16 +358,16 @@ mod tests {
     #[test]
     fn behind_the_eye_is_dropped_and_nan_too() {
         let t = [v(0.0, 0.0, 0.0, -1.0), v(1.0, 0.0, 0.0, -1.0), v(0.0, 1.0, 0.0, -2.0)];
-        assert!(clip_triangle(&t, &ClipVolume::new(8.0, 8.0)).is_none());
+        assert!(clip_triangle(&t, &ClipVolume::new(8.0, 8.0, UserPlanes::default())).is_none());
         let n = [v(f32::NAN, 0.0, 0.0, 1.0), v(1.0, 0.0, 0.0, 1.0), v(0.0, 1.0, 0.0, 1.0)];
-        assert!(clip_triangle(&n, &ClipVolume::new(8.0, 8.0)).is_none());
+        assert!(clip_triangle(&n, &ClipVolume::new(8.0, 8.0, UserPlanes::default())).is_none());
     }
 
     #[test]
     fn line_is_cut_to_the_volume() {
-        let (a, b) = clip_line(&v(-3.0, 0.0, 0.0, 1.0), &v(0.5, 0.0, 0.0, 1.0)).unwrap();
+        let (a, b) = clip_line(&v(-3.0, 0.0, 0.0, 1.0), &v(0.5, 0.0, 0.0, 1.0), &UserPlanes::default()).unwrap();
         assert!((a.clip.x + 1.0).abs() < 1e-6);
         assert_eq!(b.clip.x, 0.5);
-        assert!(clip_line(&v(2.0, 0.0, 0.0, 1.0), &v(3.0, 0.0, 0.0, 1.0)).is_none());
+        assert!(clip_line(&v(2.0, 0.0, 0.0, 1.0), &v(3.0, 0.0, 0.0, 1.0), &UserPlanes::default()).is_none());
     }
 }

@@ -4,7 +4,8 @@
 //!    lighting of [`light`] (per vertex, at `glVertex` time);
 //! 2. [`assemble`]: vertices → points, lines and triangles, with the
 //!    provoking vertex of each (at `glVertex` time, so memory stays bounded);
-//! 3. [`clip`]: homogeneous clipping against the view volume;
+//! 3. [`clip`]: homogeneous clipping against the view volume and the user
+//!    clip planes;
 //! 4. [`raster`]: perspective division, viewport mapping, facing and
 //!    culling, and rasterization of points, lines and triangles into spans;
 //! 5. [`fragment`]: depth test, masks and the write into the framebuffer;
@@ -46,6 +47,9 @@ pub struct Vertex {
     pub window: WindowPos,
     /// What per-pixel shading interpolates (zero unless it is on).
     pub eye: EyeAttribs,
+    /// Homogeneous eye coordinates, what user clip planes test (zero unless
+    /// a plane is enabled).
+    pub eye_position: Vec4,
 }
 
 /// A vertex's eye-space position and normal (as the lighting equation would
@@ -100,6 +104,7 @@ impl Vertex {
             // New vertices come from clipping, which maps them itself.
             window: WindowPos::default(),
             eye: self.eye.lerp(&other.eye, t),
+            eye_position: self.eye_position.lerp(other.eye_position, t),
         }
     }
 }

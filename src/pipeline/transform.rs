@@ -9,6 +9,7 @@ use super::options::{Quality, RenderOptions, Shading};
 use super::raster::ViewportMap;
 use super::raster::triangle::snap_coordinate;
 use super::{EyeAttribs, Vertex, WindowPos};
+use crate::gl::clip_plane::UserPlanes;
 use crate::gl::lighting::Lighting;
 
 /// How eye-space normals are scaled before lighting.
@@ -39,6 +40,10 @@ pub struct VertexSetup {
     /// map vertices that need no clipping to the window once.
     pub viewport: ViewportMap,
     pub guard: (f32, f32),
+    /// The enabled user clip planes: when there are any, vertices carry
+    /// their eye position and those outside a plane are marked for
+    /// clipping.
+    pub user_planes: UserPlanes,
 }
 
 /// The transform in double precision.
@@ -78,6 +83,7 @@ impl VertexSetup {
         lighting: &Lighting,
         viewport: ViewportMap,
         guard: (f32, f32),
+        user_planes: UserPlanes,
         options: &RenderOptions,
     ) -> VertexSetup {
         let upper = Mat3::from_mat4(*modelview);
@@ -121,6 +127,7 @@ impl VertexSetup {
             double,
             viewport,
             guard,
+            user_planes,
         }
     }
 
@@ -181,7 +188,7 @@ impl VertexSetup {
                 ([front.0, back.0], [front.1, back.1])
             }
         };
-        Vertex {
+        let mut v = Vertex {
             clip,
             color,
             secondary,
@@ -189,7 +196,13 @@ impl VertexSetup {
             edge: current.edge_flag,
             window: self.window(clip),
             eye: eye_attribs,
+            eye_position: Vec4::ZERO,
+        };
+        if !self.user_planes.is_empty() {
+            v.eye_position = (d.modelview * o).as_vec4();
+            v.window.inside &= self.user_planes.contains(v.eye_position);
         }
+        v
     }
 
     /// The window position of a vertex that needs no clipping.
@@ -250,7 +263,7 @@ impl VertexSetup {
                 ([front.primary, back.primary], [front.secondary, back.secondary])
             }
         };
-        Vertex {
+        let mut v = Vertex {
             clip,
             color,
             secondary,
@@ -258,7 +271,14 @@ impl VertexSetup {
             edge: current.edge_flag,
             window: self.window(clip),
             eye: eye_attribs,
+            eye_position: Vec4::ZERO,
+        };
+        if !self.user_planes.is_empty() {
+            // Only paid for while a plane is enabled.
+            v.eye_position = self.modelview * object;
+            v.window.inside &= self.user_planes.contains(v.eye_position);
         }
+        v
     }
 }
 
@@ -288,6 +308,7 @@ mod tests {
             &Lighting::default(),
             test_viewport(),
             (1.0, 1.0),
+            UserPlanes::default(),
             &RenderOptions::default(),
         );
         let n = setup.normal_matrix * Vec3::new(1.0, 1.0, 0.0);
@@ -304,6 +325,7 @@ mod tests {
             &l,
             test_viewport(),
             (1.0, 1.0),
+            UserPlanes::default(),
             &RenderOptions::default(),
         );
         match setup.normal_scaling {
@@ -320,6 +342,7 @@ mod tests {
             &Lighting::default(),
             test_viewport(),
             (1.0, 1.0),
+            UserPlanes::default(),
             &RenderOptions::default(),
         );
         let cur = CurrentAttribs {

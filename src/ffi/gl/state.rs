@@ -1,12 +1,13 @@
 //! Entry points that set rasterization and per-fragment state: enables,
-//! viewport, depth, colour mask and buffers, polygon state, hints and pixel
-//! storage.
+//! viewport, depth, colour mask and buffers, polygon state and offset,
+//! user clip planes, hints and pixel storage.
 
 use glam::Vec4;
 
 use crate::abi::gl::*;
 use crate::abi::types::*;
-use crate::ffi::boundary::{command, command_immediate};
+use crate::ffi::boundary::{array, command, command_immediate, write_array};
+use crate::gl::clip_plane::plane_index;
 use crate::gl::error::check_value;
 use crate::gl::{GlError, enable};
 
@@ -185,4 +186,41 @@ pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
     // Rounded to the nearest integer, as Mesa does.
     let v = if param.is_finite() { param.round() as GLint } else { -1 };
     command_immediate("glPixelStoref", |ctx| ctx.state_mut().pixel.set(pname, v));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
+    command("glPolygonOffset", move |ctx| {
+        let o = &mut ctx.state_mut().polygon.offset;
+        (o.factor, o.units) = (factor, units);
+        Ok(())
+    });
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glClipPlane(plane: GLenum, equation: *const GLdouble) {
+    // SAFETY: glClipPlane reads four doubles; null is checked.
+    let eq = unsafe { array::<GLdouble, 4>(equation) };
+    command("glClipPlane", move |ctx| {
+        plane_index(plane)?;
+        let eq = eq.ok_or(GlError::InvalidValue)?;
+        // Transformed by the modelview current when it executes (also
+        // from a display list).
+        let mv = *ctx.state().matrices.modelview.top();
+        ctx.state_mut().clip_planes.set(plane, eq, &mv)
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) {
+    command_immediate("glGetClipPlane", |ctx| {
+        let eq = ctx.state().clip_planes.get(plane)?;
+        // SAFETY: the caller provides room for four doubles (the GL API);
+        // null is checked.
+        if unsafe { write_array(equation, &eq) } {
+            Ok(())
+        } else {
+            Err(GlError::InvalidValue)
+        }
+    });
 }

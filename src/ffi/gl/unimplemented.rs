@@ -54,12 +54,6 @@ pub extern "C" fn glLogicOp(opcode: GLenum) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
-    let _ = (factor, units);
-    ignored("glPolygonOffset");
-}
-
-#[unsafe(no_mangle)]
 pub extern "C" fn glPolygonStipple(mask: *const GLubyte) {
     let _ = (mask,);
     ignored("glPolygonStipple");
@@ -69,18 +63,6 @@ pub extern "C" fn glPolygonStipple(mask: *const GLubyte) {
 pub extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
     let _ = (mask,);
     ignored("glGetPolygonStipple");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glClipPlane(plane: GLenum, equation: *const GLdouble) {
-    let _ = (plane, equation);
-    ignored("glClipPlane");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) {
-    let _ = (plane, equation);
-    ignored("glGetClipPlane");
 }
 
 #[unsafe(no_mangle)]

@@ -10,11 +10,11 @@ pub mod triangle;
 use glam::Vec4;
 
 use super::assemble::{Primitive, QuadSplit, split_quad};
-use super::clip::{ClipVolume, clip_line, clip_triangle, point_visible};
+use super::clip::{ClipVolume, clip_line, clip_triangle, point_vertex_visible};
 use super::fragment::{DrawTargets, FragmentSetup, Shading, Span, Targets, pack_unit_color, select_span_fn};
 use super::per_pixel::{self, Colouring, PerPixelSetup};
 use super::{EyeAttribs, Vertex};
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::{DEPTH_MAX, Framebuffer};
 use scene::Scene;
 use triangle::TriangleSetup;
 
@@ -102,6 +102,60 @@ pub struct ViewportMap {
     pub sz: f32,
 }
 
+/// Polygon offset (OpenGL 1.5 §3.5.5) for the polygon modes it is enabled
+/// for: `factor · max(|∂z/∂x|, |∂z/∂y|) + units` added to the window depth
+/// of every vertex of a polygon, the result clamped to the depth range.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OffsetSetup {
+    pub factor: f32,
+    /// `units` times the minimum resolvable depth difference, in
+    /// depth-buffer units (Mesa's is 2 units of the 24-bit buffer).
+    pub units: f32,
+    /// Enabled for polygons drawn filled, as lines, as points.
+    pub fill: bool,
+    pub line: bool,
+    pub point: bool,
+}
+
+impl OffsetSetup {
+    fn applies(&self, mode: PolygonMode) -> bool {
+        match mode {
+            PolygonMode::Fill => self.fill,
+            PolygonMode::Line => self.line,
+            PolygonMode::Point => self.point,
+        }
+    }
+
+    /// The offset of a planar polygon with these window vertices: its
+    /// depth slopes come from its plane (Newell's method, in f64).
+    fn offset(&self, win: &[WinVertex]) -> f32 {
+        let (mut a, mut b, mut c) = (0.0f64, 0.0f64, 0.0f64);
+        for i in 0..win.len() {
+            let (p, q) = (&win[i], &win[(i + 1) % win.len()]);
+            let (px, py, pz) = (f64::from(p.x), f64::from(p.y), f64::from(p.z));
+            let (qx, qy, qz) = (f64::from(q.x), f64::from(q.y), f64::from(q.z));
+            a += (py - qy) * (pz + qz);
+            b += (pz - qz) * (px + qx);
+            c += (px - qx) * (py + qy);
+        }
+        let slope = if c != 0.0 {
+            (a / c).abs().max((b / c).abs())
+        } else {
+            0.0
+        };
+        let o = f64::from(self.factor) * slope + f64::from(self.units);
+        if o.is_finite() { o as f32 } else { 0.0 }
+    }
+
+    /// Moves the polygon's vertices by its offset.
+    fn apply(&self, win: &mut [WinVertex]) {
+        let o = self.offset(win);
+        for w in win {
+            w.z = (w.z + o).clamp(0.0, DEPTH_MAX as f32);
+        }
+    }
+}
+
 /// The rasterization work for the current state.
 #[derive(Clone, Debug)]
 pub struct RasterSetup {
@@ -124,6 +178,8 @@ pub struct RasterSetup {
     pub line_width: u32,
     /// The line stipple (pattern, repeat count) when enabled.
     pub line_stipple: Option<(u16, u32)>,
+    /// Polygon offset, when enabled for some polygon mode.
+    pub offset: Option<OffsetSetup>,
     pub fragment: FragmentSetup,
     /// Smooth colours perspective-correct (off in the `fast` mode).
     pub perspective_color: bool,
@@ -239,7 +295,7 @@ impl RasterSetup {
                 if *restart {
                     scene.stipple_counter = 0;
                 }
-                if let Some((a, b)) = clip_line(&v[0], &v[1]) {
+                if let Some((a, b)) = clip_line(&v[0], &v[1], &self.volume.user) {
                     let (wa, wb) = (self.to_window(&a, 0), self.to_window(&b, 0));
                     let flat = self.flat.then(|| self.flat_color(flat, 0));
                     self.line(&wa, &wb, flat, &self.buffer_rect, fb, &mut scene.stipple_counter);
@@ -255,7 +311,7 @@ impl RasterSetup {
     }
 
     fn point(&self, v: &Vertex, fb: &mut Framebuffer) {
-        if !point_visible(v.clip) {
+        if !point_vertex_visible(v, &self.volume.user) {
             return;
         }
         let w = self.to_window(v, 0);
@@ -393,6 +449,9 @@ impl RasterSetup {
                 w.secondary = v.secondary[1];
             }
         }
+        if let Some(o) = self.offset.filter(|o| o.fill) {
+            o.apply(&mut win);
+        }
         let flat_color = self.flat.then(|| self.flat_color(flat, side));
         if self.per_pixel_triangle([&win[0], &win[1], &win[2]], side, flat_color, fb, scene) {
             return;
@@ -466,7 +525,18 @@ impl RasterSetup {
         };
         let flat_color = self.flat.then(|| self.flat_color(flat, side));
 
-        match self.polygon_mode[usize::from(!front)] {
+        let mode = self.polygon_mode[usize::from(!front)];
+        let mut shifted = [WinVertex::default(); super::clip::MAX_CLIPPED];
+        let win: &[WinVertex] = match self.offset.filter(|o| o.applies(mode)) {
+            Some(o) => {
+                let s = &mut shifted[..win.len()];
+                s.copy_from_slice(win);
+                o.apply(s);
+                s
+            }
+            None => win,
+        };
+        match mode {
             PolygonMode::Fill => {
                 let shading = match flat_color {
                     Some(_) => Shading::Flat,
