@@ -404,6 +404,22 @@ fn cases() -> Vec<Case> {
         case!(GL_INVALID_ENUM, [], glEnable(GL_LIGHT0 + 8)),
         case!(GL_INVALID_ENUM, [], glDisable(0x1234)),
         case!(GL_INVALID_ENUM, [], glEnable(GL_FRONT)),
+        case!(GL_INVALID_ENUM, [], glEnable(GL_CLIP_PLANE0 + 8)),
+        case!(GL_INVALID_ENUM, [], glIsEnabled(GL_CLIP_PLANE0 + 8)),
+        // ---- user clip planes ----
+        case!(
+            GL_INVALID_ENUM,
+            [],
+            glClipPlane(GL_CLIP_PLANE0 + 8, dv(&[1.0, 0.0, 0.0, 0.0]))
+        ),
+        case!(
+            GL_INVALID_ENUM,
+            [],
+            glClipPlane(GL_CLIP_PLANE0 - 1, dv(&[1.0, 0.0, 0.0, 0.0]))
+        ),
+        case!(GL_INVALID_ENUM, [], glClipPlane(0x1234, dv(&[1.0, 0.0, 0.0, 0.0]))),
+        case!(GL_INVALID_ENUM, [], glGetClipPlane(GL_CLIP_PLANE0 + 8, out_d())),
+        case!(GL_INVALID_ENUM, [], glGetClipPlane(GL_LIGHT0, out_d())),
         // ---- viewport, scissor, depth ----
         case!(GL_INVALID_VALUE, [], glViewport(0, 0, -1, 10)),
         case!(GL_INVALID_VALUE, [], glViewport(0, 0, 10, -1)),
@@ -860,6 +876,9 @@ fn cases() -> Vec<Case> {
         glGetLightiv(GL_LIGHT0, GL_AMBIENT, out_i()),
         glGetMaterialfv(GL_FRONT, GL_AMBIENT, out_f()),
         glGetMaterialiv(GL_FRONT, GL_AMBIENT, out_i()),
+        glClipPlane(GL_CLIP_PLANE1, dv(&[0.0, 1.0, 0.0, 0.5])),
+        glGetClipPlane(GL_CLIP_PLANE1, out_d()),
+        glPolygonOffset(1.0, 1.0),
         glGetBooleanv(GL_LIGHTING, out_b()),
         glGetIntegerv(GL_VIEWPORT, out_i()),
         glGetFloatv(GL_MODELVIEW_MATRIX, out_f()),
@@ -972,6 +991,8 @@ fn cases() -> Vec<Case> {
         glGetLightiv(GL_LIGHT0, GL_AMBIENT, null_mut()),
         glGetMaterialfv(GL_FRONT, GL_AMBIENT, null_mut()),
         glGetMaterialiv(GL_FRONT, GL_AMBIENT, null_mut()),
+        glClipPlane(GL_CLIP_PLANE0, null()),
+        glGetClipPlane(GL_CLIP_PLANE0, null_mut()),
         glGetBooleanv(GL_LIGHTING, null_mut()),
         glGetIntegerv(GL_VIEWPORT, null_mut()),
         glGetFloatv(GL_MODELVIEW_MATRIX, null_mut()),
@@ -1142,6 +1163,7 @@ struct Snapshot {
     gets: BTreeMap<String, Result<Vec<u64>, GLenum>>,
     lights: Vec<Vec<u32>>,
     materials: Vec<Vec<u32>>,
+    clip_planes: Vec<Vec<u64>>,
     osmesa: Vec<i32>,
     caller_buffer: Vec<u8>,
     front: Vec<u32>,
@@ -1206,6 +1228,12 @@ fn snapshot(cur: &Current, enums: &[(String, GLenum)]) -> Snapshot {
             materials.push(out.iter().map(|f| f.to_bits()).collect());
         }
     }
+    let mut clip_planes = Vec::new();
+    for i in 0..8 {
+        let mut out = [f64::from_bits(UNWRITTEN); 4];
+        glGetClipPlane(GL_CLIP_PLANE0 + i, out.as_mut_ptr());
+        clip_planes.push(out.iter().map(|d| d.to_bits()).collect());
+    }
     let mut osmesa = Vec::new();
     for p in [
         OSMESA_WIDTH,
@@ -1231,6 +1259,7 @@ fn snapshot(cur: &Current, enums: &[(String, GLenum)]) -> Snapshot {
         gets,
         lights,
         materials,
+        clip_planes,
         osmesa,
         caller_buffer: cur.pixels(),
         front: fb.front.clone(),
@@ -2382,6 +2411,7 @@ fn arrays_are_read_only_as_far_as_their_name_says() {
         assert_eq!(glGetError(), GL_INVALID_ENUM);
         glLightiv(GL_LIGHT0, GL_SPOT_DIRECTION, guard.place(&[0i32, 0, -1]));
         glMaterialfv(GL_BACK, GL_COLOR_INDEXES, guard.place(&[1.0f32, 2.0, 3.0]));
+        glClipPlane(GL_CLIP_PLANE0, guard.place(&[1.0f64, 0.0, 0.0, 0.5]));
     }
     assert_eq!(glGetError(), GL_NO_ERROR);
 }

@@ -2255,6 +2255,12 @@ void glPixelStorei(GLenum pname, GLint param);
 
 void glPixelStoref(GLenum pname, GLfloat param);
 
+void glPolygonOffset(GLfloat factor, GLfloat units);
+
+void glClipPlane(GLenum plane, const GLdouble *equation);
+
+void glGetClipPlane(GLenum plane, GLdouble *equation);
+
 void glIndexMask(GLuint mask);
 
 void glAlphaFunc(GLenum func, GLclampf ref_);
@@ -2263,15 +2269,9 @@ void glBlendFunc(GLenum sfactor, GLenum dfactor);
 
 void glLogicOp(GLenum opcode);
 
-void glPolygonOffset(GLfloat factor, GLfloat units);
-
 void glPolygonStipple(const GLubyte *mask);
 
 void glGetPolygonStipple(GLubyte *mask);
-
-void glClipPlane(GLenum plane, const GLdouble *equation);
-
-void glGetClipPlane(GLenum plane, GLdouble *equation);
 
 GLint glRenderMode(GLenum mode);
 

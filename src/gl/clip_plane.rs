@@ -14,8 +14,13 @@ use super::error::{GlError, GlResult};
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
 
-/// `GL_MAX_CLIP_PLANES` (Mesa's value).
-pub const MAX_CLIP_PLANES: usize = 6;
+/// `GL_MAX_CLIP_PLANES`: Mesa 22.3 answers 8 on llvmpipe and softpipe (the
+/// spec's minimum is 6); planes 6 and 7 have no names in GL 1.x headers and
+/// are `GL_CLIP_PLANE0 + 6` and `+ 7`.
+pub const MAX_CLIP_PLANES: usize = 8;
+
+/// The last `GL_CLIP_PLANEi`.
+pub const GL_CLIP_PLANE_LAST: GLenum = GL_CLIP_PLANE0 + MAX_CLIP_PLANES as GLenum - 1;
 
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ClipPlanes {
@@ -110,7 +115,7 @@ mod tests {
         // A point keeps its side of the plane through the transform.
         let object = Vec4::new(0.3, -2.0, 0.25, 1.0);
         assert!((c.eye[2].dot(mv * object) - 0.25).abs() < 1e-6);
-        assert_eq!(c.set(GL_CLIP_PLANE0 + 6, [0.0; 4], &mv), Err(GlError::InvalidEnum));
+        assert_eq!(c.set(GL_CLIP_PLANE0 + 8, [0.0; 4], &mv), Err(GlError::InvalidEnum));
         assert_eq!(c.get(GL_CLIP_PLANE0 - 1), Err(GlError::InvalidEnum));
     }
 

@@ -1,5 +1,6 @@
 //! `glEnable`, `glDisable` and `glIsEnabled` (OpenGL 1.5 §2.13, §6.1.1).
 
+use super::clip_plane::GL_CLIP_PLANE_LAST;
 use super::context::Context;
 use super::error::{GlError, GlResult};
 use crate::abi::gl::*;
@@ -81,7 +82,7 @@ fn flag(ctx: &mut Context, cap: GLenum) -> Option<&mut bool> {
         GL_POLYGON_OFFSET_FILL => &mut s.polygon.offset.fill,
         GL_POLYGON_OFFSET_LINE => &mut s.polygon.offset.line,
         GL_POLYGON_OFFSET_POINT => &mut s.polygon.offset.point,
-        GL_CLIP_PLANE0..=GL_CLIP_PLANE5 => &mut s.clip_planes.enabled[(cap - GL_CLIP_PLANE0) as usize],
+        GL_CLIP_PLANE0..=GL_CLIP_PLANE_LAST => &mut s.clip_planes.enabled[(cap - GL_CLIP_PLANE0) as usize],
         _ => return None,
     })
 }
@@ -136,7 +137,7 @@ pub fn is_enabled(ctx: &Context, cap: GLenum) -> GlResult<bool> {
         GL_POLYGON_OFFSET_FILL => s.polygon.offset.fill,
         GL_POLYGON_OFFSET_LINE => s.polygon.offset.line,
         GL_POLYGON_OFFSET_POINT => s.polygon.offset.point,
-        GL_CLIP_PLANE0..=GL_CLIP_PLANE5 => s.clip_planes.enabled[(cap - GL_CLIP_PLANE0) as usize],
+        GL_CLIP_PLANE0..=GL_CLIP_PLANE_LAST => s.clip_planes.enabled[(cap - GL_CLIP_PLANE0) as usize],
         _ if SILENT.contains(&cap) || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap) => s.other_enables.contains(&cap),
         _ if CLIENT_STATE.contains(&cap) => {
             let a = super::arrays::ClientArrays::array_of(cap)?;
@@ -163,7 +164,7 @@ pub fn is_capability(cap: GLenum) -> bool {
                 | GL_POLYGON_OFFSET_LINE
                 | GL_POLYGON_OFFSET_POINT
                 | GL_CLIP_PLANE0
-                ..=GL_CLIP_PLANE5
+                ..=GL_CLIP_PLANE_LAST
     ) || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap)
         || CLIENT_STATE.contains(&cap)
 }

@@ -363,6 +363,58 @@ mod tests {
         assert!(clip_triangle(&n, &ClipVolume::new(8.0, 8.0, UserPlanes::default())).is_none());
     }
 
+    /// A vertex whose eye position is its clip position (an identity
+    /// projection), coloured by its x.
+    fn ve(x: f32, y: f32) -> Vertex {
+        let p = Vec4::new(x, y, 0.0, 1.0);
+        Vertex {
+            clip: p,
+            eye_position: p,
+            color: [Vec4::splat(x); 2],
+            edge: true,
+            ..Vertex::default()
+        }
+    }
+
+    fn planes(eqs: &[Vec4]) -> UserPlanes {
+        let mut u = UserPlanes::default();
+        for e in eqs {
+            u.planes[u.len] = *e;
+            u.len += 1;
+        }
+        u
+    }
+
+    #[test]
+    fn user_planes_cut_triangles_lines_and_points_in_eye_space() {
+        // x >= 0.25 in eye space.
+        let user = planes(&[Vec4::new(1.0, 0.0, 0.0, -0.25)]);
+        let volume = ClipVolume::new(8.0, 8.0, user);
+        let t = [ve(-0.5, -0.5), ve(0.5, -0.5), ve(0.5, 0.5)];
+        let p = clip_triangle(&t, &volume).unwrap();
+        assert_eq!(p.len, 4);
+        for q in p.vertices() {
+            assert!(q.eye_position.x >= 0.25 - 1e-6);
+            // Attributes interpolated with the position: colour = x.
+            assert!((q.color[0].x - q.clip.x).abs() < 1e-6, "{q:?}");
+        }
+        // The new edge runs along the plane: exactly one is not a boundary.
+        assert_eq!(p.vertices().iter().filter(|q| !q.edge).count(), 1);
+        // Wholly outside: nothing; without planes: untouched.
+        let out = [ve(-0.5, -0.5), ve(0.0, -0.5), ve(0.0, 0.5)];
+        assert!(clip_triangle(&out, &volume).is_none());
+        let none = ClipVolume::new(8.0, 8.0, UserPlanes::default());
+        assert_eq!(clip_triangle(&out, &none).unwrap().len, 3);
+
+        let (a, b) = clip_line(&ve(-1.0, 0.0), &ve(0.75, 0.0), &user).unwrap();
+        assert!((a.clip.x - 0.25).abs() < 1e-6 && (a.color[0].x - 0.25).abs() < 1e-6);
+        assert_eq!(b.clip.x, 0.75);
+        assert!(clip_line(&ve(-1.0, 0.0), &ve(0.2, 0.0), &user).is_none());
+
+        assert!(point_vertex_visible(&ve(0.3, 0.0), &user));
+        assert!(!point_vertex_visible(&ve(0.2, 0.0), &user));
+    }
+
     #[test]
     fn line_is_cut_to_the_volume() {
         let (a, b) = clip_line(&v(-3.0, 0.0, 0.0, 1.0), &v(0.5, 0.0, 0.0, 1.0), &UserPlanes::default()).unwrap();

@@ -599,3 +599,40 @@ impl RasterSetup {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn w(x: f32, y: f32, z: f32) -> WinVertex {
+        WinVertex {
+            x,
+            y,
+            z,
+            ..WinVertex::default()
+        }
+    }
+
+    #[test]
+    fn polygon_offset_is_factor_times_the_steeper_slope_plus_units() {
+        let o = OffsetSetup {
+            factor: 2.0,
+            units: 6.0,
+            fill: true,
+            line: false,
+            point: false,
+        };
+        // Flat: units only.
+        assert_eq!(o.offset(&[w(0.0, 0.0, 5.0), w(4.0, 0.0, 5.0), w(0.0, 4.0, 5.0)]), 6.0);
+        // z = 3x - y: the steeper slope is 3, either winding.
+        let tri = [w(0.0, 0.0, 0.0), w(4.0, 0.0, 12.0), w(0.0, 4.0, -4.0)];
+        assert!((o.offset(&tri) - 12.0).abs() < 1e-4);
+        let rev = [tri[2], tri[1], tri[0]];
+        assert!((o.offset(&rev) - 12.0).abs() < 1e-4);
+        // The result stays inside the depth buffer's range.
+        let mut near = [w(0.0, 0.0, 1.0), w(4.0, 0.0, 1.0), w(0.0, 4.0, 1.0)];
+        OffsetSetup { units: -100.0, ..o }.apply(&mut near);
+        assert!(near.iter().all(|v| v.z == 0.0));
+        assert!(o.applies(PolygonMode::Fill) && !o.applies(PolygonMode::Line));
+    }
+}
