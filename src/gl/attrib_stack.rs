@@ -6,10 +6,10 @@
 //! spec's state tables: [`CAPABILITY_GROUPS`] for the capabilities (every
 //! one is also in `GL_ENABLE_BIT`), [`SavedServer`] and [`SavedClient`] for
 //! the rest, one field per group. The matrix stacks belong to no group
-//! (`GL_TRANSFORM_BIT` holds the matrix mode and the clip plane equations). Groups of features softgl
-//! does not implement (fog, textures, evaluators, accumulation, polygon
-//! stipple, multisampling) save only the capabilities softgl records for
-//! them.
+//! (`GL_TRANSFORM_BIT` holds the matrix mode and the clip plane equations).
+//! Groups of features softgl does not implement (fog, textures, evaluators,
+//! accumulation, polygon stipple, multisampling) save only the capabilities
+//! softgl records for them.
 //!
 //! A pop restores the current values first, then the capabilities, then the
 //! rest, as Mesa does: re-enabling `GL_COLOR_MATERIAL` applies the restored

@@ -2,11 +2,12 @@
 //! and `glBitmap` (§3.7), which draws at it and moves it on.
 //!
 //! `glRasterPos` treats its argument like a vertex: modelview and
-//! projection, the clip test of a point (outside the view volume the raster
-//! position becomes invalid, and then bitmaps draw nothing and do not move
-//! it; so does a position outside an enabled user clip plane), the viewport. Its colour is the current colour, or the lit colour of
-//! the front face when lighting is on; its texture coordinates go through
-//! the texture matrix; its distance is the eye-space distance. An invalid
+//! projection, the clip test of a point (outside the view volume or an
+//! enabled user clip plane the raster position becomes invalid, and then
+//! bitmaps draw nothing and do not move it), the viewport. Its colour is the
+//! current colour, or the lit colour of the front face when lighting is on;
+//! its texture coordinates go through the texture matrix; its distance is
+//! the eye-space distance. An invalid
 //! raster position keeps its other values, as in Mesa. `glWindowPos` sets
 //! window coordinates directly (z clamped to [0, 1], then mapped to the depth
 //! range) with the current colour and texture coordinates, and is always

@@ -188,21 +188,31 @@ impl VertexSetup {
                 ([front.0, back.0], [front.1, back.1])
             }
         };
-        let mut v = Vertex {
+        let eye_position = if self.user_planes.is_empty() {
+            Vec4::ZERO
+        } else {
+            (d.modelview * o).as_vec4()
+        };
+        Vertex {
             clip,
             color,
             secondary,
             texcoord: current.texcoord,
             edge: current.edge_flag,
-            window: self.window(clip),
+            window: self.window_clipped(clip, eye_position),
             eye: eye_attribs,
-            eye_position: Vec4::ZERO,
-        };
-        if !self.user_planes.is_empty() {
-            v.eye_position = (d.modelview * o).as_vec4();
-            v.window.inside &= self.user_planes.contains(v.eye_position);
+            eye_position,
         }
-        v
+    }
+
+    /// [`Self::window`], for a vertex outside a user clip plane too.
+    #[inline]
+    fn window_clipped(&self, clip: Vec4, eye_position: Vec4) -> WindowPos {
+        let mut w = self.window(clip);
+        if !self.user_planes.is_empty() && !self.user_planes.contains(eye_position) {
+            w.inside = false;
+        }
+        w
     }
 
     /// The window position of a vertex that needs no clipping.
@@ -263,22 +273,22 @@ impl VertexSetup {
                 ([front.primary, back.primary], [front.secondary, back.secondary])
             }
         };
-        let mut v = Vertex {
+        // Only paid for while a plane is enabled.
+        let eye_position = if self.user_planes.is_empty() {
+            Vec4::ZERO
+        } else {
+            self.modelview * object
+        };
+        Vertex {
             clip,
             color,
             secondary,
             texcoord: current.texcoord,
             edge: current.edge_flag,
-            window: self.window(clip),
+            window: self.window_clipped(clip, eye_position),
             eye: eye_attribs,
-            eye_position: Vec4::ZERO,
-        };
-        if !self.user_planes.is_empty() {
-            // Only paid for while a plane is enabled.
-            v.eye_position = self.modelview * object;
-            v.window.inside &= self.user_planes.contains(v.eye_position);
+            eye_position,
         }
-        v
     }
 }
 
