@@ -125,6 +125,10 @@ struct LightingGroup {
     flat: bool,
 }
 
+/// `GL_POLYGON_BIT` besides its capabilities: front face, cull face mode,
+/// polygon modes, and the polygon offset factor and units.
+type PolygonGroup = (GLenum, GLenum, [GLenum; 2], (f32, f32));
+
 /// What one `glPushAttrib` saved: each group of its mask (`None` for the
 /// others).
 #[derive(Clone, Debug, Default)]
@@ -143,7 +147,7 @@ struct SavedServer {
     line: Option<(f32, u32, u16)>,
     /// `GL_POLYGON_BIT`: front face, cull face mode, polygon modes, the
     /// polygon offset factor and units.
-    polygon: Option<(GLenum, GLenum, [GLenum; 2], (f32, f32))>,
+    polygon: Option<PolygonGroup>,
     /// `GL_LIGHTING_BIT`.
     lighting: Option<Box<LightingGroup>>,
     /// `GL_DEPTH_BUFFER_BIT`: depth function, write mask, clear value.

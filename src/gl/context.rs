@@ -99,8 +99,8 @@ const MAX_BATCHED_QUADS: usize = 1024;
 /// Outside the view volume or a user clip plane: the vertex needs clipping.
 fn outside_view_volume(v: &Vertex, derived: &Derived) -> bool {
     let c = v.clip;
-    !(c.w > 0.0 && c.x.abs() <= c.w && c.y.abs() <= c.w && c.z.abs() <= c.w)
-        || !derived.vertex.user_planes.contains(v.eye_position)
+    let in_volume = c.w > 0.0 && c.x.abs() <= c.w && c.y.abs() <= c.w && c.z.abs() <= c.w;
+    !(in_volume && derived.vertex.user_planes.contains(v.eye_position))
 }
 
 /// Draws a primitive, or adds a quad to the batch.

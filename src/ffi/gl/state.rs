@@ -215,12 +215,17 @@ pub unsafe extern "C" fn glClipPlane(plane: GLenum, equation: *const GLdouble) {
 pub extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) {
     command_immediate("glGetClipPlane", |ctx| {
         let eq = ctx.state().clip_planes.get(plane)?;
-        // SAFETY: the caller provides room for four doubles (the GL API);
-        // null is checked.
-        if unsafe { write_array(equation, &eq) } {
-            Ok(())
-        } else {
-            Err(GlError::InvalidValue)
-        }
+        write_doubles(equation, &eq)
     });
+}
+
+/// Writes a query's doubles; `GL_INVALID_VALUE` for a null pointer.
+fn write_doubles(p: *mut GLdouble, values: &[f64]) -> crate::gl::GlResult {
+    // SAFETY: the caller of the query provides room for its values (the GL
+    // API); null is checked.
+    if unsafe { write_array(p, values) } {
+        Ok(())
+    } else {
+        Err(GlError::InvalidValue)
+    }
 }

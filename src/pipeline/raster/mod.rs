@@ -295,7 +295,7 @@ impl RasterSetup {
                 if *restart {
                     scene.stipple_counter = 0;
                 }
-                if let Some((a, b)) = clip_line(&v[0], &v[1], &self.volume.user) {
+                if let Some((a, b)) = clip_line(v[0], v[1], &self.volume.user) {
                     let (wa, wb) = (self.to_window(&a, 0), self.to_window(&b, 0));
                     let flat = self.flat.then(|| self.flat_color(flat, 0));
                     self.line(&wa, &wb, flat, &self.buffer_rect, fb, &mut scene.stipple_counter);
