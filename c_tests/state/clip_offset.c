@@ -5,7 +5,8 @@
  * list); glGetClipPlane; the enables and their glGet forms; polygon offset
  * values; the errors; and which attribute groups save what
  * (GL_TRANSFORM_BIT: equations and enables; GL_ENABLE_BIT: enables only;
- * GL_POLYGON_BIT: the offset values and enables). */
+ * GL_POLYGON_BIT: the offset values and enables); the raster position is
+ * made invalid by an enabled plane it is outside of. */
 #include "../common.h"
 
 static void show_plane(const char *what, GLenum plane)
@@ -47,8 +48,23 @@ int main(void)
     }
     show_offset("default");
 
-    /* Under the identity, then under a translation, rotation and scale. */
+    /* The raster position is clipped by enabled planes too. */
     glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    {
+        static const GLdouble right_half[4] = {1, 0, 0, 0};
+        glClipPlane(GL_CLIP_PLANE2, right_half);
+        glEnable(GL_CLIP_PLANE2);
+        glRasterPos2f(0.5f, 0.25f);
+        SHOW_GET(GL_CURRENT_RASTER_POSITION_VALID, 1);
+        glRasterPos2f(-0.5f, 0.25f);
+        SHOW_GET(GL_CURRENT_RASTER_POSITION_VALID, 1);
+        glDisable(GL_CLIP_PLANE2);
+        glRasterPos2f(-0.5f, 0.25f);
+        SHOW_GET(GL_CURRENT_RASTER_POSITION_VALID, 1);
+    }
+
+    /* Under the identity, then under a translation, rotation and scale. */
     glLoadIdentity();
     glClipPlane(GL_CLIP_PLANE0, a);
     show_plane("identity", GL_CLIP_PLANE0);
