@@ -27,6 +27,14 @@ fn enabling_colour_material_tracks_the_current_colour_at_once() {
     );
 }
 
+#[test]
+fn pop_attrib_restores_the_clip_plane_clipping_uses() {
+    assert_eq!(
+        output_of("clip_plane_pop"),
+        "mask 1000 lit 255 valid 1 plane 1\nmask 3000 lit 255 valid 1 plane 1\nmask ffffffff lit 255 valid 1 plane 1\n"
+    );
+}
+
 /// softgl's output of the state programs, as (name, value) lines.
 fn state_lines() -> Vec<(String, String)> {
     support::c_programs("state")
