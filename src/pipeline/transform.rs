@@ -9,6 +9,7 @@ use super::options::{Quality, RenderOptions, Shading};
 use super::raster::ViewportMap;
 use super::raster::triangle::snap_coordinate;
 use super::{EyeAttribs, Vertex, WindowPos};
+use crate::gl::clip_plane::UserPlanes;
 use crate::gl::lighting::Lighting;
 
 /// How eye-space normals are scaled before lighting.
@@ -39,6 +40,10 @@ pub struct VertexSetup {
     /// map vertices that need no clipping to the window once.
     pub viewport: ViewportMap,
     pub guard: (f32, f32),
+    /// The enabled user clip planes: when there are any, vertices carry
+    /// their eye position and those outside a plane are marked for
+    /// clipping.
+    pub user_planes: UserPlanes,
 }
 
 /// The transform in double precision.
@@ -78,6 +83,7 @@ impl VertexSetup {
         lighting: &Lighting,
         viewport: ViewportMap,
         guard: (f32, f32),
+        user_planes: UserPlanes,
         options: &RenderOptions,
     ) -> VertexSetup {
         let upper = Mat3::from_mat4(*modelview);
@@ -121,6 +127,7 @@ impl VertexSetup {
             double,
             viewport,
             guard,
+            user_planes,
         }
     }
 
@@ -145,7 +152,7 @@ impl VertexSetup {
         let clip = (d.mvp * o).as_vec4();
         let mut eye_attribs = EyeAttribs::default();
         let (color, secondary) = match &self.lighting {
-            None => ([current.color; 2], [Vec4::ZERO; 2]),
+            None => ([super::light::clamp_unit(current.color); 2], [Vec4::ZERO; 2]),
             Some(light) => {
                 let e = d.modelview * o;
                 let eye = if e.w != 0.0 && e.w != 1.0 {
@@ -181,15 +188,31 @@ impl VertexSetup {
                 ([front.0, back.0], [front.1, back.1])
             }
         };
+        let eye_position = if self.user_planes.is_empty() {
+            Vec4::ZERO
+        } else {
+            (d.modelview * o).as_vec4()
+        };
         Vertex {
             clip,
             color,
             secondary,
             texcoord: current.texcoord,
             edge: current.edge_flag,
-            window: self.window(clip),
+            window: self.window_clipped(clip, eye_position),
             eye: eye_attribs,
+            eye_position,
         }
+    }
+
+    /// [`Self::window`], for a vertex outside a user clip plane too.
+    #[inline]
+    fn window_clipped(&self, clip: Vec4, eye_position: Vec4) -> WindowPos {
+        let mut w = self.window(clip);
+        if !self.user_planes.is_empty() && !self.user_planes.contains(eye_position) {
+            w.inside = false;
+        }
+        w
     }
 
     /// The window position of a vertex that needs no clipping.
@@ -264,13 +287,20 @@ impl VertexSetup {
                 ([front.primary, back.primary], [front.secondary, back.secondary])
             }
         };
+        // Only paid for while a plane is enabled.
+        let eye_position = if self.user_planes.is_empty() {
+            Vec4::ZERO
+        } else {
+            self.modelview * object
+        };
         out.clip = clip;
         out.color = color;
         out.secondary = secondary;
         out.texcoord = current.texcoord;
         out.edge = current.edge_flag;
-        out.window = self.window(clip);
+        out.window = self.window_clipped(clip, eye_position);
         out.eye = eye_attribs;
+        out.eye_position = eye_position;
     }
 }
 
@@ -300,6 +330,7 @@ mod tests {
             &Lighting::default(),
             test_viewport(),
             (1.0, 1.0),
+            UserPlanes::default(),
             &RenderOptions::default(),
         );
         let n = setup.normal_matrix * Vec3::new(1.0, 1.0, 0.0);
@@ -316,6 +347,7 @@ mod tests {
             &l,
             test_viewport(),
             (1.0, 1.0),
+            UserPlanes::default(),
             &RenderOptions::default(),
         );
         match setup.normal_scaling {
@@ -332,6 +364,7 @@ mod tests {
             &Lighting::default(),
             test_viewport(),
             (1.0, 1.0),
+            UserPlanes::default(),
             &RenderOptions::default(),
         );
         let cur = CurrentAttribs {
@@ -353,6 +386,7 @@ mod tests {
             &Lighting::default(),
             test_viewport(),
             (1e3, 1e3),
+            UserPlanes::default(),
             &RenderOptions::default(),
         );
         let cur = CurrentAttribs::default();
