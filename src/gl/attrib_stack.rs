@@ -7,9 +7,8 @@
 //! one is also in `GL_ENABLE_BIT`), [`SavedServer`] and [`SavedClient`] for
 //! the rest, one field per group. The matrix stacks belong to no group
 //! (`GL_TRANSFORM_BIT` holds only the matrix mode). Groups of features softgl
-//! does not implement (fog, textures, evaluators, accumulation, polygon
-//! stipple, multisampling) save only the capabilities softgl records for
-//! them.
+//! does not implement (textures, evaluators, accumulation, polygon stipple,
+//! multisampling) save only the capabilities softgl records for them.
 //!
 //! A pop restores the current values first, then the capabilities, then the
 //! rest, as Mesa does: re-enabling `GL_COLOR_MATERIAL` applies the restored
@@ -22,6 +21,7 @@ use super::buffers::{Hints, Viewport};
 use super::context::Context;
 use super::enable;
 use super::error::{GlError, GlResult};
+use super::fragment_ops::{AlphaTest, BlendState, FogState};
 use super::lighting::{Faces, Light, LightModel, MAX_LIGHTS, Material};
 use super::matrix::MatrixMode;
 use super::pixels::PixelStore;
@@ -149,8 +149,12 @@ struct SavedServer {
     viewport: Option<Viewport>,
     /// `GL_TRANSFORM_BIT`: the matrix mode.
     matrix_mode: Option<MatrixMode>,
-    /// `GL_COLOR_BUFFER_BIT`: clear colour, colour write mask, draw buffer.
-    color: Option<([f32; 4], [bool; 4], GLenum)>,
+    /// `GL_COLOR_BUFFER_BIT`: clear colour, colour write mask, draw buffer;
+    /// the alpha test's function and reference, the blend factors,
+    /// equations and colour (their `enabled` flags are capabilities).
+    color: Option<([f32; 4], [bool; 4], GLenum, AlphaTest, BlendState)>,
+    /// `GL_FOG_BIT`: the fog parameters (`enabled` is a capability).
+    fog: Option<FogState>,
     /// `GL_HINT_BIT`: every hint.
     hints: Option<Hints>,
     /// `GL_LIST_BIT`: the list base.
@@ -236,8 +240,15 @@ pub fn push_attrib(ctx: &mut Context, mask: GLbitfield) -> GlResult {
         viewport: group(mask, GL_VIEWPORT_BIT, || s.viewport),
         matrix_mode: group(mask, GL_TRANSFORM_BIT, || s.matrices.mode),
         color: group(mask, GL_COLOR_BUFFER_BIT, || {
-            (s.color.clear.to_array(), s.color.write_mask, s.color.draw_buffer)
+            (
+                s.color.clear.to_array(),
+                s.color.write_mask,
+                s.color.draw_buffer,
+                s.alpha_test,
+                s.blend,
+            )
         }),
+        fog: group(mask, GL_FOG_BIT, || s.fog),
         hints: group(mask, GL_HINT_BIT, || s.hints.clone()),
         list_base: group(mask, GL_LIST_BIT, || ctx.lists().base),
         scissor: group(mask, GL_SCISSOR_BIT, || {
@@ -304,10 +315,24 @@ pub fn pop_attrib(ctx: &mut Context) -> GlResult {
     if let Some(mode) = saved.matrix_mode {
         s.matrices.mode = mode;
     }
-    if let Some((clear, write_mask, draw_buffer)) = saved.color {
+    if let Some((clear, write_mask, draw_buffer, alpha_test, blend)) = saved.color {
         s.color.clear = clear.into();
         s.color.write_mask = write_mask;
         s.color.draw_buffer = draw_buffer;
+        s.alpha_test = AlphaTest {
+            enabled: s.alpha_test.enabled,
+            ..alpha_test
+        };
+        s.blend = BlendState {
+            enabled: s.blend.enabled,
+            ..blend
+        };
+    }
+    if let Some(fog) = saved.fog {
+        s.fog = FogState {
+            enabled: s.fog.enabled,
+            ..fog
+        };
     }
     if let Some(hints) = saved.hints {
         s.hints = hints;

@@ -26,6 +26,7 @@ use super::arrays::ClientArrays;
 use super::attrib_stack::AttribStacks;
 use super::buffers::{ColorState, DepthState, Hints, Scissor, Viewport};
 use super::error::{GlError, GlResult, check_value};
+use super::fragment_ops::{AlphaTest, BlendState, FogState};
 use super::lighting::Lighting;
 use super::lists::DisplayLists;
 use super::matrix::MatrixState;
@@ -37,7 +38,8 @@ use crate::framebuffer::{BufferConfig, DEPTH_MAX, Framebuffer, MAX_DIMENSION};
 use crate::pipeline::Vertex;
 use crate::pipeline::assemble::{Assembler, Mode, Primitive, QuadSplit, split_quad};
 use crate::pipeline::clip::ClipVolume;
-use crate::pipeline::fragment::{DepthTest, DrawTargets, FragmentSetup};
+use crate::pipeline::color_ops::{BlendSetup, ColorOps, ColorParams};
+use crate::pipeline::fragment::{DepthTest, DrawTargets, FragmentSetup, pack_unit_color, to_byte};
 use crate::pipeline::light::LightSetup;
 use crate::pipeline::options::{Quality, RenderOptions, Shading};
 use crate::pipeline::per_pixel::{PerPixelSetup, PhongShader};
@@ -64,6 +66,9 @@ pub struct State {
     pub stencil_clear: i32,
     pub pixel: PixelStore,
     pub hints: Hints,
+    pub alpha_test: AlphaTest,
+    pub blend: BlendState,
+    pub fog: FogState,
     /// Capabilities softgl accepts but does not implement yet (blending,
     /// fog, textures, ...), so `glIsEnabled` answers truthfully.
     pub other_enables: BTreeSet<GLenum>,
@@ -199,6 +204,9 @@ impl Context {
                 stencil_clear: 0,
                 pixel: PixelStore::default(),
                 hints: Hints::default(),
+                alpha_test: AlphaTest::default(),
+                blend: BlendState::default(),
+                fog: FogState::default(),
                 other_enables,
             },
             derived: None,
@@ -550,6 +558,20 @@ impl Context {
                 s.color.packed_mask()
             },
             targets,
+            ops: ColorOps::new(ColorParams {
+                alpha_test: s
+                    .alpha_test
+                    .enabled
+                    .then(|| (s.alpha_test.func, to_byte(s.alpha_test.reference * 255.0))),
+                blend: s.blend.enabled.then(|| {
+                    let b = &s.blend;
+                    BlendSetup {
+                        rgb: (b.src_rgb, b.dst_rgb, b.equation_rgb),
+                        alpha: (b.src_alpha, b.dst_alpha, b.equation_alpha),
+                        constant: pack_unit_color(b.color),
+                    }
+                }),
+            }),
         };
         let lit = s.lighting.enabled;
         let o = &self.options;

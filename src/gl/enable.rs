@@ -8,9 +8,6 @@ use crate::abi::types::GLenum;
 /// Capabilities that exist in GL 1.x but that softgl does not implement yet:
 /// enabling one is remembered (and reported once), and drawing ignores it.
 const NOT_IMPLEMENTED: &[(GLenum, &str)] = &[
-    (GL_ALPHA_TEST, "GL_ALPHA_TEST"),
-    (GL_BLEND, "GL_BLEND"),
-    (GL_FOG, "GL_FOG"),
     (GL_TEXTURE_1D, "GL_TEXTURE_1D"),
     (GL_TEXTURE_2D, "GL_TEXTURE_2D"),
     (GL_TEXTURE_3D, "GL_TEXTURE_3D"),
@@ -87,6 +84,9 @@ fn flag(ctx: &mut Context, cap: GLenum) -> Option<&mut bool> {
         GL_CULL_FACE => &mut s.polygon.cull_enabled,
         GL_SCISSOR_TEST => &mut s.scissor.enabled,
         GL_LINE_STIPPLE => &mut s.polygon.line_stipple.enabled,
+        GL_ALPHA_TEST => &mut s.alpha_test.enabled,
+        GL_BLEND => &mut s.blend.enabled,
+        GL_FOG => &mut s.fog.enabled,
         _ => return None,
     })
 }
@@ -138,6 +138,9 @@ pub fn is_enabled(ctx: &Context, cap: GLenum) -> GlResult<bool> {
         GL_CULL_FACE => s.polygon.cull_enabled,
         GL_SCISSOR_TEST => s.scissor.enabled,
         GL_LINE_STIPPLE => s.polygon.line_stipple.enabled,
+        GL_ALPHA_TEST => s.alpha_test.enabled,
+        GL_BLEND => s.blend.enabled,
+        GL_FOG => s.fog.enabled,
         _ if SILENT.contains(&cap) || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap) => s.other_enables.contains(&cap),
         _ if CLIENT_STATE.contains(&cap) => {
             let a = super::arrays::ClientArrays::array_of(cap)?;
@@ -160,6 +163,9 @@ pub fn is_capability(cap: GLenum) -> bool {
                 | GL_CULL_FACE
                 | GL_SCISSOR_TEST
                 | GL_DITHER
+                | GL_ALPHA_TEST
+                | GL_BLEND
+                | GL_FOG
     ) || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap)
         || CLIENT_STATE.contains(&cap)
 }

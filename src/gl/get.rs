@@ -13,7 +13,9 @@ use super::matrix::{MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH, MAX_T
 use super::polygon::{MAX_LINE_WIDTH, MAX_POINT_SIZE};
 use super::raster_pos::GL_CURRENT_RASTER_SECONDARY_COLOR;
 use crate::abi::gl::*;
-use crate::abi::glext::GL_CURRENT_SECONDARY_COLOR;
+use crate::abi::glext::{
+    GL_BLEND_DST_ALPHA, GL_BLEND_DST_RGB, GL_BLEND_SRC_ALPHA, GL_BLEND_SRC_RGB, GL_CURRENT_SECONDARY_COLOR,
+};
 use crate::abi::types::GLenum;
 use crate::framebuffer::{DEPTH_BITS, MAX_DIMENSION};
 use crate::pipeline::raster::triangle::SUBPIXEL_BITS;
@@ -189,6 +191,21 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
             s.scissor.width.into(),
             s.scissor.height.into(),
         ]),
+        // Per-fragment operations.
+        GL_ALPHA_TEST_FUNC => Value::enums(&[s.alpha_test.func]),
+        GL_ALPHA_TEST_REF => Value::norm(&[s.alpha_test.reference]),
+        GL_BLEND_SRC | GL_BLEND_SRC_RGB => Value::enums(&[s.blend.src_rgb]),
+        GL_BLEND_DST | GL_BLEND_DST_RGB => Value::enums(&[s.blend.dst_rgb]),
+        GL_BLEND_SRC_ALPHA => Value::enums(&[s.blend.src_alpha]),
+        GL_BLEND_DST_ALPHA => Value::enums(&[s.blend.dst_alpha]),
+        GL_BLEND_EQUATION => Value::enums(&[s.blend.equation_rgb]),
+        GL_BLEND_COLOR => Value::norm(&s.blend.color.to_array()),
+        GL_FOG_MODE => Value::enums(&[s.fog.mode]),
+        GL_FOG_DENSITY => Value::floats(&[s.fog.density]),
+        GL_FOG_START => Value::floats(&[s.fog.start]),
+        GL_FOG_END => Value::floats(&[s.fog.end]),
+        GL_FOG_INDEX => Value::floats(&[0.0]),
+        GL_FOG_COLOR => Value::norm(&s.fog.color.to_array()),
         GL_STENCIL_CLEAR_VALUE => Value::int(s.stencil_clear.into()),
         GL_DOUBLEBUFFER => b(fb.config.double_buffered),
         GL_STEREO => b(false),

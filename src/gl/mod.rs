@@ -8,6 +8,7 @@ pub mod context;
 pub mod diagnostics;
 pub mod enable;
 pub mod error;
+pub mod fragment_ops;
 pub mod get;
 pub mod lighting;
 pub mod lists;

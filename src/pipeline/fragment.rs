@@ -1,5 +1,6 @@
-//! Per-fragment operations (OpenGL 1.5 §4.1): the depth test and depth
-//! write, the colour mask, and the write into the draw buffer(s).
+//! Per-fragment operations (OpenGL 1.5 §4.1): the alpha test, the depth
+//! test and depth write, blending, the colour mask, and the write into the
+//! draw buffer(s).
 //!
 //! The rasterizer hands over spans (one row, a run of pixels, with the
 //! start value and per-pixel step of each interpolant). The span function is
@@ -10,6 +11,7 @@
 use bytemuck::cast;
 use wide::{f32x8, i32x8, u32x8};
 
+use super::color_ops::ColorOps;
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
 use crate::framebuffer::DEPTH_FAR;
@@ -39,6 +41,9 @@ pub struct FragmentSetup {
     /// Bits of the packed RGBA colour that may change (`glColorMask`).
     pub color_mask: u32,
     pub targets: DrawTargets,
+    /// The alpha test and blending, `None` when both are off (then the
+    /// span functions neither test alpha nor read the colour buffer).
+    pub ops: Option<ColorOps>,
 }
 
 /// A value that changes linearly along a span: `start + step * i` at pixel
@@ -237,13 +242,15 @@ impl ToDepth for u32x8 {
 
 /// One chunk of [`LANES`] pixels starting `base` pixels into the span;
 /// lanes whose `valid` mask is zero (past the end of the span) are left
-/// alone.
+/// alone. With `POST`, the alpha test runs before the depth test (so a
+/// fragment it discards writes no depth) and blending after it.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(
+fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>(
     s: &Span,
     func: GLenum,
     mask: u32,
+    ops: Option<&ColorOps>,
     base: f32,
     valid: u32x8,
     color: &mut [u32; LANES],
@@ -251,6 +258,31 @@ fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(
     depth: &mut [f32; LANES],
 ) {
     let lane = f32x8::splat(base) + OFFSETS;
+    if POST && let Some(ops) = ops {
+        let c = shade_chunk::<SHADE>(s, lane);
+        let valid = match ops.alpha {
+            Some(test) => test(&ops.params, c, valid),
+            None => valid,
+        };
+        let pass = depth_chunk::<DEPTH, ZWRITE>(s, lane, func, valid, depth);
+        if mask == 0 || !pass.any() {
+            return;
+        }
+        let write = pass & u32x8::splat(mask);
+        let out = |dst: &mut [u32; LANES]| {
+            let old = u32x8::from(*dst);
+            let new = match ops.blend {
+                Some(blend) => blend(&ops.params, c, old),
+                None => c,
+            };
+            *dst = new.blend_bits(old, write).to_array();
+        };
+        out(color);
+        if let Some(c2) = color2 {
+            out(c2);
+        }
+        return;
+    }
     let pass = depth_chunk::<DEPTH, ZWRITE>(s, lane, func, valid, depth);
     if DEPTH != DEPTH_OFF && !pass.any() {
         return;
@@ -266,7 +298,12 @@ fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(
     }
 }
 
-fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(t: &mut Targets<'_>, f: &FragmentSetup, s: &Span) {
+fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>(
+    t: &mut Targets<'_>,
+    f: &FragmentSetup,
+    s: &Span,
+) {
+    let ops = f.ops.as_ref();
     let start = (s.y - t.y0) * t.width + s.x0;
     let n = s.x1 - s.x0;
     let mask = f.color_mask;
@@ -292,7 +329,7 @@ fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(t: &mut Targets<'_
         } else {
             &mut no_depth
         };
-        chunk::<SHADE, DEPTH, ZWRITE>(s, func, mask, (ci * LANES) as f32, all, c, c2, d);
+        chunk::<SHADE, DEPTH, ZWRITE, POST>(s, func, mask, ops, (ci * LANES) as f32, all, c, c2, d);
     }
     let rest = n - full * LANES;
     if rest > 0 {
@@ -316,10 +353,11 @@ fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(t: &mut Targets<'_
             }
         }
         let has2 = color2.is_some();
-        chunk::<SHADE, DEPTH, ZWRITE>(
+        chunk::<SHADE, DEPTH, ZWRITE, POST>(
             s,
             func,
             mask,
+            ops,
             at as f32,
             u32x8::from(valid),
             &mut c,
@@ -363,24 +401,33 @@ pub fn select_span_fn(f: &FragmentSetup, shading: Shading, secondary: bool) -> S
         ),
     };
     macro_rules! by_depth {
-        ($shade:expr) => {
+        ($shade:expr, $post:expr) => {
             match (depth, write) {
-                (DEPTH_OFF, _) => span::<{ $shade }, DEPTH_OFF, false>,
-                (DEPTH_LESS, true) => span::<{ $shade }, DEPTH_LESS, true>,
-                (DEPTH_LESS, false) => span::<{ $shade }, DEPTH_LESS, false>,
-                (DEPTH_LEQUAL, true) => span::<{ $shade }, DEPTH_LEQUAL, true>,
-                (DEPTH_LEQUAL, false) => span::<{ $shade }, DEPTH_LEQUAL, false>,
-                (_, true) => span::<{ $shade }, DEPTH_OTHER, true>,
-                (_, false) => span::<{ $shade }, DEPTH_OTHER, false>,
+                (DEPTH_OFF, _) => span::<{ $shade }, DEPTH_OFF, false, $post>,
+                (DEPTH_LESS, true) => span::<{ $shade }, DEPTH_LESS, true, $post>,
+                (DEPTH_LESS, false) => span::<{ $shade }, DEPTH_LESS, false, $post>,
+                (DEPTH_LEQUAL, true) => span::<{ $shade }, DEPTH_LEQUAL, true, $post>,
+                (DEPTH_LEQUAL, false) => span::<{ $shade }, DEPTH_LEQUAL, false, $post>,
+                (_, true) => span::<{ $shade }, DEPTH_OTHER, true, $post>,
+                (_, false) => span::<{ $shade }, DEPTH_OTHER, false, $post>,
             }
         };
     }
-    match shade {
-        0 => by_depth!(0),
-        SMOOTH => by_depth!(SMOOTH),
-        x if x == SMOOTH | SECONDARY => by_depth!(SMOOTH | SECONDARY),
-        x if x == SMOOTH | PERSPECTIVE => by_depth!(SMOOTH | PERSPECTIVE),
-        _ => by_depth!(SMOOTH | PERSPECTIVE | SECONDARY),
+    macro_rules! by_shade {
+        ($post:expr) => {
+            match shade {
+                0 => by_depth!(0, $post),
+                SMOOTH => by_depth!(SMOOTH, $post),
+                x if x == SMOOTH | SECONDARY => by_depth!(SMOOTH | SECONDARY, $post),
+                x if x == SMOOTH | PERSPECTIVE => by_depth!(SMOOTH | PERSPECTIVE, $post),
+                _ => by_depth!(SMOOTH | PERSPECTIVE | SECONDARY, $post),
+            }
+        };
+    }
+    if f.ops.is_some() {
+        by_shade!(true)
+    } else {
+        by_shade!(false)
     }
 }
 
@@ -441,6 +488,7 @@ mod tests {
             }),
             color_mask: !0,
             targets: DrawTargets::Front,
+            ops: None,
         };
         let mut color = [0u32; 4];
         let mut depth = [100.0, 100.0, 0.0, 100.0];
@@ -466,6 +514,7 @@ mod tests {
             }),
             color_mask: 0x0000_00ff,
             targets: DrawTargets::Front,
+            ops: None,
         };
         let mut color = [0x1122_3344u32];
         let mut depth = [9.0];

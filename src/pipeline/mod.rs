@@ -7,7 +7,8 @@
 //! 3. [`clip`]: homogeneous clipping against the view volume;
 //! 4. [`raster`]: perspective division, viewport mapping, facing and
 //!    culling, and rasterization of points, lines and triangles into spans;
-//! 5. [`fragment`]: depth test, masks and the write into the framebuffer;
+//! 5. [`fragment`]: alpha test, depth test, blending ([`color_ops`]), masks
+//!    and the write into the framebuffer;
 //!    [`per_pixel`]: the fragment path of the `exact` quality mode and of
 //!    per-pixel (Phong) shading, where attributes are evaluated per pixel.
 //!
@@ -19,6 +20,7 @@
 pub mod assemble;
 pub mod bitmap;
 pub mod clip;
+pub mod color_ops;
 pub mod fragment;
 pub mod light;
 pub mod options;

@@ -23,6 +23,7 @@
 use std::sync::Arc;
 
 use glam::{DVec3, DVec4, Vec3, Vec4};
+use wide::u32x8;
 
 use super::fragment::{FragmentSetup, Targets, to_byte};
 use super::light::LightSetup;
@@ -184,6 +185,7 @@ pub fn draw_triangle(
 
     let depth = frag.depth;
     let mask = frag.color_mask;
+    let ops = frag.ops.as_ref();
     let lens = w.map(|x| f64::from(x.eye.normal.length()));
     // Colours (with the secondary colour added) and the unlit colours, as
     // doubles.
@@ -225,44 +227,66 @@ pub fn draw_triangle(
         let row = (py as usize - targets.y0) * targets.width;
         for px in lo..=hi {
             let at = row + px as usize;
-            {
+            'pixel: {
                 let z = round_even(
                     (l[0] * f64::from(w[0].z) + l[1] * f64::from(w[1].z) + l[2] * f64::from(w[2].z))
                         .clamp(0.0, f64::from(DEPTH_FAR)),
                 ) as f32;
+                let shade = || {
+                    // Perspective-correct weights.
+                    let pw = [l[0] * inv_w[0], l[1] * inv_w[1], l[2] * inv_w[2]];
+                    let norm = 1.0 / (pw[0] + pw[1] + pw[2]);
+                    let pw = pw.map(|x| x * norm);
+                    let lerp = |a: &[DVec4; 3]| a[0] * pw[0] + a[1] * pw[1] + a[2] * pw[2];
+                    match &colouring {
+                        Colouring::Flat(c) => *c,
+                        Colouring::Smooth => pack_f64(lerp(&smooth).to_array()),
+                        Colouring::Phong(shader, side) => {
+                            let pos = lerp3(w.map(|x| x.eye.position), pw);
+                            let n = lerp3(w.map(|x| x.eye.normal), pw);
+                            let len = lens[0] * pw[0] + lens[1] * pw[1] + lens[2] * pw[2];
+                            let n = n.normalize_or_zero() * len;
+                            let n = if *side == 1 { -n } else { n };
+                            shader.shade(*side, pos, n, lerp(&base).to_array())
+                        }
+                    }
+                };
+                // The alpha test comes before the depth test.
+                let mut tested = None;
+                if let Some(o) = ops
+                    && let Some(test) = o.alpha
+                {
+                    let c = shade();
+                    if test(&o.params, u32x8::splat(c), u32x8::splat(!0)).to_array()[0] == 0 {
+                        break 'pixel;
+                    }
+                    tested = Some(c);
+                }
                 let pass = match depth {
                     None => true,
                     Some(d) => depth_passes(d.func, z, targets.depth[at]),
                 };
-                if pass {
-                    if let Some(d) = depth
-                        && d.write
-                    {
-                        targets.depth[at] = z;
-                    }
-                    if mask != 0 {
-                        // Perspective-correct weights.
-                        let pw = [l[0] * inv_w[0], l[1] * inv_w[1], l[2] * inv_w[2]];
-                        let norm = 1.0 / (pw[0] + pw[1] + pw[2]);
-                        let pw = pw.map(|x| x * norm);
-                        let lerp = |a: &[DVec4; 3]| a[0] * pw[0] + a[1] * pw[1] + a[2] * pw[2];
-                        let color = match &colouring {
-                            Colouring::Flat(c) => *c,
-                            Colouring::Smooth => pack_f64(lerp(&smooth).to_array()),
-                            Colouring::Phong(shader, side) => {
-                                let pos = lerp3(w.map(|x| x.eye.position), pw);
-                                let n = lerp3(w.map(|x| x.eye.normal), pw);
-                                let len = lens[0] * pw[0] + lens[1] * pw[1] + lens[2] * pw[2];
-                                let n = n.normalize_or_zero() * len;
-                                let n = if *side == 1 { -n } else { n };
-                                shader.shade(*side, pos, n, lerp(&base).to_array())
-                            }
+                if !pass {
+                    break 'pixel;
+                }
+                if let Some(d) = depth
+                    && d.write
+                {
+                    targets.depth[at] = z;
+                }
+                if mask != 0 {
+                    let color = tested.unwrap_or_else(shade);
+                    let blend = ops.and_then(|o| o.blend.map(|b| (o, b)));
+                    let write = |buf: &mut [u32]| {
+                        let c = match blend {
+                            Some((o, b)) => b(&o.params, u32x8::splat(color), u32x8::splat(buf[at])).to_array()[0],
+                            None => color,
                         };
-                        let write = |buf: &mut [u32]| buf[at] = (buf[at] & !mask) | (color & mask);
-                        write(targets.color);
-                        if let Some(c2) = targets.color2.as_deref_mut() {
-                            write(c2);
-                        }
+                        buf[at] = (buf[at] & !mask) | (c & mask);
+                    };
+                    write(targets.color);
+                    if let Some(c2) = targets.color2.as_deref_mut() {
+                        write(c2);
                     }
                 }
             }

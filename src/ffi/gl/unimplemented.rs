@@ -1,6 +1,6 @@
 //! GL 1.0–1.3 entry points softgl does not implement yet (textures,
 //! display lists, vertex arrays, evaluators, selection and feedback,
-//! pixel drawing, accumulation, fog, stencil and blending functions, ...).
+//! pixel drawing, accumulation, stencil and logic op functions, ...).
 //!
 //! They exist so that programs link and run; each reports itself once on
 //! stderr ("... is not implemented yet; the call is ignored") and returns
@@ -33,18 +33,6 @@ fn ignored(name: &'static str) {
 pub extern "C" fn glIndexMask(mask: GLuint) {
     let _ = (mask,);
     ignored("glIndexMask");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glAlphaFunc(func: GLenum, ref_: GLclampf) {
-    let _ = (func, ref_);
-    ignored("glAlphaFunc");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glBlendFunc(sfactor: GLenum, dfactor: GLenum) {
-    let _ = (sfactor, dfactor);
-    ignored("glBlendFunc");
 }
 
 #[unsafe(no_mangle)]
@@ -665,30 +653,6 @@ pub extern "C" fn glEvalMesh2(mode: GLenum, i1: GLint, i2: GLint, j1: GLint, j2:
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
-    let _ = (pname, param);
-    ignored("glFogf");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
-    let _ = (pname, param);
-    ignored("glFogi");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
-    let _ = (pname, params);
-    ignored("glFogfv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
-    let _ = (pname, params);
-    ignored("glFogiv");
-}
-
-#[unsafe(no_mangle)]
 pub extern "C" fn glFeedbackBuffer(size: GLsizei, type_: GLenum, buffer: *mut GLfloat) {
     let _ = (size, type_, buffer);
     ignored("glFeedbackBuffer");
@@ -858,18 +822,6 @@ pub extern "C" fn glGetColorTableParameterfv(target: GLenum, pname: GLenum, para
 pub extern "C" fn glGetColorTableParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
     let _ = (target, pname, params);
     ignored("glGetColorTableParameteriv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glBlendEquation(mode: GLenum) {
-    let _ = (mode,);
-    ignored("glBlendEquation");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glBlendColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
-    let _ = (red, green, blue, alpha);
-    ignored("glBlendColor");
 }
 
 #[unsafe(no_mangle)]

@@ -373,6 +373,7 @@ mod tests {
                         depth: None,
                         color_mask: !0,
                         targets: crate::pipeline::fragment::DrawTargets::Front,
+                        ops: None,
                     },
                     Shading::Flat,
                     false,
