@@ -36,6 +36,7 @@ use softgl::abi::osmesa::*;
 use softgl::abi::types::*;
 use softgl::ffi::gl::attrib::{glBegin, glEdgeFlagv, glEnd};
 use softgl::ffi::gl::attribs::*;
+use softgl::ffi::gl::fragment_ops::*;
 use softgl::ffi::gl::framebuffer::*;
 use softgl::ffi::gl::lighting::*;
 use softgl::ffi::gl::matrix::*;
@@ -342,6 +343,9 @@ const MESA_SCALAR_FORMS: &str =
     "glLightf/glMaterialf with a vector parameter: the spec says GL_INVALID_ENUM; Mesa accepts the first component";
 const MESA_MASKS_UNITS: &str = "a name that is no texture unit: the spec lists no error, softgl raises GL_INVALID_ENUM as glActiveTexture does; Mesa masks the unit number with & 7";
 const MESA_NAN: &str = "NaN: the spec's range checks (size <= 0, outside [0, 128], ...) do not say what NaN is; Mesa's comparisons let it through and store NaN, softgl refuses it with the range's GL_INVALID_VALUE";
+const MESA_DUAL_SOURCE: &str = "GL_SRC1_ALPHA is a factor of dual-source blending (GL 3.3), no GL 1.x factor: softgl raises GL_INVALID_ENUM; Mesa accepts it (ARB_blend_func_extended)";
+const MESA_FOG_SCALAR_COLOR: &str =
+    "glFogf/glFogi with GL_FOG_COLOR: the spec says GL_INVALID_ENUM; Mesa takes the value as the red component";
 const MESA_OSMESA_STORE: &str = "Mesa 22's gallium OSMesa prints a message and raises no GL error; softgl raises what the original OSMesa did (GL_INVALID_ENUM, GL_INVALID_VALUE)";
 const MESA_NO_BACK_CHECK: &str =
     "a single-buffered context has no back buffer: the spec says GL_INVALID_OPERATION; Mesa accepts it";
@@ -412,6 +416,47 @@ fn cases() -> Vec<Case> {
         case!(GL_INVALID_VALUE, [], glScissor(0, 0, 10, -1)),
         case!(GL_INVALID_ENUM, [], glDepthFunc(GL_NEVER - 1)),
         case!(GL_INVALID_ENUM, [], glDepthFunc(GL_ALWAYS + 1)),
+        // ---- alpha test, blending, fog ----
+        case!(GL_INVALID_ENUM, [], glAlphaFunc(0x1234, 0.5)),
+        case!(GL_INVALID_ENUM, [], glAlphaFunc(GL_NEVER - 1, 0.5)),
+        case!(GL_INVALID_ENUM, [], glBlendFunc(GL_SRC_ALPHA, 0x1234)),
+        case!(GL_INVALID_ENUM, [], glBlendFunc(GL_LESS, GL_ONE)),
+        case!(
+            GL_INVALID_ENUM,
+            [],
+            glBlendFunc(0x8589, GL_ONE),
+            MesaGives(GL_NO_ERROR, MESA_DUAL_SOURCE)
+        ),
+        case!(GL_INVALID_ENUM, [], glBlendEquation(0x0104)),
+        case!(GL_INVALID_ENUM, [], glBlendEquation(GL_LOGIC_OP)),
+        case!(GL_INVALID_VALUE, [], glFogf(GL_FOG_DENSITY, -1.0)),
+        case!(GL_INVALID_VALUE, [], glFogi(GL_FOG_DENSITY, -2)),
+        case!(GL_INVALID_VALUE, [], glFogfv(GL_FOG_DENSITY, fv(&[-0.5]))),
+        case!(GL_INVALID_VALUE, [], glFogiv(GL_FOG_DENSITY, iv(&[-1]))),
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glFogf(GL_FOG_DENSITY, NAN_F),
+            MesaGives(GL_NO_ERROR, MESA_NAN)
+        ),
+        case!(GL_INVALID_ENUM, [], glFogi(GL_FOG_MODE, 0x0201)),
+        case!(GL_INVALID_ENUM, [], glFogf(GL_FOG_MODE, 0.0)),
+        case!(GL_INVALID_ENUM, [], glFogfv(GL_FOG_MODE, fv(&[100.0]))),
+        case!(GL_INVALID_ENUM, [], glFogiv(GL_FOG_MODE, iv(&[0x1234]))),
+        case!(GL_INVALID_ENUM, [], glFogf(0x1234, 1.0)),
+        case!(GL_INVALID_ENUM, [], glFogiv(0x1234, iv(&[1]))),
+        case!(
+            GL_INVALID_ENUM,
+            [],
+            glFogf(GL_FOG_COLOR, 1.0),
+            MesaGives(GL_NO_ERROR, MESA_FOG_SCALAR_COLOR)
+        ),
+        case!(
+            GL_INVALID_ENUM,
+            [],
+            glFogi(GL_FOG_COLOR, 1),
+            MesaGives(GL_NO_ERROR, MESA_FOG_SCALAR_COLOR)
+        ),
         // ---- clear ----
         case!(GL_INVALID_VALUE, [draw_something()], glClear(0x0001)),
         case!(
@@ -825,6 +870,14 @@ fn cases() -> Vec<Case> {
         glDepthFunc(GL_GREATER),
         glDepthMask(GL_FALSE),
         glColorMask(GL_FALSE, GL_TRUE, GL_FALSE, GL_TRUE),
+        glAlphaFunc(GL_GREATER, 0.5),
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA),
+        glBlendEquation(GL_FUNC_SUBTRACT),
+        glBlendColor(0.5, 0.5, 0.5, 0.5),
+        glFogf(GL_FOG_DENSITY, 0.5),
+        glFogi(GL_FOG_MODE, 0x2601),
+        glFogfv(GL_FOG_COLOR, fv(&[0.5, 0.5, 0.5, 1.0])),
+        glFogiv(GL_FOG_START, iv(&[2])),
         glClearColor(1.0, 1.0, 1.0, 1.0),
         glClearDepth(0.5),
         glClearStencil(3),
@@ -966,6 +1019,8 @@ fn cases() -> Vec<Case> {
         glLightiv(GL_LIGHT0, GL_SPOT_CUTOFF, null()),
         glLightModelfv(GL_LIGHT_MODEL_AMBIENT, null()),
         glLightModeliv(GL_LIGHT_MODEL_TWO_SIDE, null()),
+        glFogfv(GL_FOG_COLOR, null()),
+        glFogiv(GL_FOG_DENSITY, null()),
         glMaterialfv(GL_FRONT, GL_DIFFUSE, null()),
         glMaterialiv(GL_FRONT, GL_SHININESS, null()),
         glGetLightfv(GL_LIGHT0, GL_AMBIENT, null_mut()),
@@ -1380,6 +1435,7 @@ fn the_table_covers_every_implemented_entry_point() {
     for file in [
         "attrib.rs",
         "attribs.rs",
+        "fragment_ops.rs",
         "framebuffer.rs",
         "lighting.rs",
         "matrix.rs",

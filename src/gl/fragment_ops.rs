@@ -165,6 +165,7 @@ impl FogState {
                 self.mode = mode;
             }
             GL_FOG_DENSITY => {
+                // NaN is refused too (Mesa stores it).
                 check_value(v[0] >= 0.0)?;
                 self.density = v[0];
             }
