@@ -38,7 +38,7 @@ use crate::framebuffer::{BufferConfig, DEPTH_MAX, Framebuffer, MAX_DIMENSION};
 use crate::pipeline::Vertex;
 use crate::pipeline::assemble::{Assembler, Mode, Primitive, QuadSplit, split_quad};
 use crate::pipeline::clip::ClipVolume;
-use crate::pipeline::color_ops::{BlendSetup, ColorOps, ColorParams};
+use crate::pipeline::color_ops::{BlendSetup, ColorOps, ColorParams, FogSetup};
 use crate::pipeline::fragment::{DepthTest, DrawTargets, FragmentSetup, pack_unit_color, to_byte};
 use crate::pipeline::light::LightSetup;
 use crate::pipeline::options::{Quality, RenderOptions, Shading};
@@ -571,6 +571,10 @@ impl Context {
                         constant: pack_unit_color(b.color),
                     }
                 }),
+                fog: s.fog.enabled.then(|| {
+                    let f = &s.fog;
+                    FogSetup::new(f.mode, f.density, f.start, f.end, f.color.truncate().to_array())
+                }),
             }),
         };
         let lit = s.lighting.enabled;
@@ -620,8 +624,9 @@ impl Context {
             perspective_color: o.quality != Quality::Fast,
             batch_quads: o.quality != Quality::Fast,
             per_pixel,
+            fog: s.fog.enabled,
         };
-        let vertex = VertexSetup::new(
+        let mut vertex = VertexSetup::new(
             s.matrices.modelview.top(),
             s.matrices.projection.top(),
             &s.lighting,
@@ -629,6 +634,7 @@ impl Context {
             raster.guard,
             o,
         );
+        vertex.fog = s.fog.enabled;
         Derived { vertex, raster }
     }
 }

@@ -149,6 +149,7 @@ pub fn bitmap(
             let fragment = bitmap::Fragment {
                 color: crate::pipeline::fragment::pack_unit_color(color),
                 depth: r.window.z * DEPTH_MAX as f32,
+                fog: r.distance,
             };
             bitmap::draw(raster, ctx.framebuffer_mut(), x as i64, y as i64, &image, fragment);
         }

@@ -65,6 +65,8 @@ pub struct Fragment {
     pub color: u32,
     /// Window depth in depth-buffer units.
     pub depth: f32,
+    /// The fog coordinate (the raster distance).
+    pub fog: f32,
 }
 
 /// Draws `image` with its lower left corner at window pixel (`x0`, `y0`).
@@ -78,6 +80,8 @@ pub fn draw(setup: &RasterSetup, fb: &mut Framebuffer, x0: i64, y0: i64, image: 
         ..Span::default()
     };
     span.z.start = frag.depth;
+    span.q.start = 1.0;
+    span.fog.start = frag.fog;
     for j in 0..image.height {
         let y = y0 + j as i64;
         if y < clip.y0 as i64 || y >= clip.y1 as i64 {

@@ -1,13 +1,21 @@
-//! The alpha test (OpenGL 1.5 §4.1.4) and blending (§4.1.8), eight
-//! fragments at a time, on packed RGBA8 colours.
+//! Fog (OpenGL 1.5 §3.10), the alpha test (§4.1.4) and blending (§4.1.8),
+//! eight fragments at a time, on packed RGBA8 colours.
 //!
-//! [`ColorOps::new`] picks, once per state change, the function that tests
-//! alpha (one per comparison) and the function that blends (specialised for
+//! [`ColorOps::new`] picks, once per state change, the function that fogs
+//! and tests alpha (one per fog mode and comparison) and the function that
+//! blends (specialised for
 //! the common `GL_SRC_ALPHA`, `GL_ONE_MINUS_SRC_ALPHA` and additive
 //! `GL_ONE`, `GL_ONE` cases, and a general one that selects each factor
 //! once per chunk of eight pixels). The span functions call them only when
 //! [`super::fragment::FragmentSetup::ops`] is set, so a context without
-//! alpha test or blending never reads its colour buffer.
+//! fog, alpha test or blending never reads its colour buffer, and vertices
+//! carry a fog coordinate only when fog is on.
+//!
+//! Fog. The fog coordinate is the absolute eye-space z of each vertex
+//! (Mesa's default, `GL_EYE_PLANE_ABSOLUTE_NV`), interpolated
+//! perspective-correct; the factor is computed per fragment from it,
+//! clamped to [0, 1], and mixes the RGB of the (already byte) fragment
+//! colour with the fog colour, rounded to nearest.
 //!
 //! Rounding. The fragment colour is first converted to bytes (§2.14.9),
 //! then each product of a colour and a factor, both bytes, is rounded to
@@ -22,7 +30,9 @@
 use std::fmt;
 
 use bytemuck::cast;
-use wide::{i32x8, u32x8};
+use wide::{f32x8, i32x8, u32x8};
+
+use super::fragment::{Lerp, Span};
 
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
@@ -34,6 +44,35 @@ pub struct ColorParams {
     /// (compared with the fragment's alpha byte).
     pub alpha_test: Option<(GLenum, u32)>,
     pub blend: Option<BlendSetup>,
+    pub fog: Option<FogSetup>,
+}
+
+/// Fog: the mode and its parameters, as `f32` bit patterns (so that
+/// setups compare exactly).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FogSetup {
+    pub mode: GLenum,
+    /// `GL_LINEAR`: end and 1 / (end − start) (1 when they are equal, as
+    /// Mesa has it); `GL_EXP`, `GL_EXP2`: the density, then unused.
+    pub a: u32,
+    pub b: u32,
+    /// The fog colour's RGB × 255.
+    pub color: [u32; 3],
+}
+
+impl FogSetup {
+    pub fn new(mode: GLenum, density: f32, start: f32, end: f32, color: [f32; 3]) -> FogSetup {
+        let (a, b) = match mode {
+            GL_LINEAR => (end, if end == start { 1.0 } else { 1.0 / (end - start) }),
+            _ => (density, 0.0),
+        };
+        FogSetup {
+            mode,
+            a: a.to_bits(),
+            b: b.to_bits(),
+            color: color.map(|c| (c * 255.0).to_bits()),
+        }
+    }
 }
 
 /// Blending: `(source factor, destination factor, equation)` for the RGB
@@ -45,8 +84,10 @@ pub struct BlendSetup {
     pub constant: u32,
 }
 
-/// The lanes of `valid` whose fragments pass the alpha test.
-pub type AlphaFn = fn(&ColorParams, u32x8, u32x8) -> u32x8;
+/// Fog and the alpha test of a chunk: from the span, the chunk's pixel
+/// offsets, its colours and its valid lanes, the fogged colours and the
+/// lanes that pass the alpha test.
+pub type FrontFn = fn(&ColorParams, &Span, f32x8, u32x8, u32x8) -> (u32x8, u32x8);
 /// The blended colours of source and destination colours.
 pub type BlendFn = fn(&ColorParams, u32x8, u32x8) -> u32x8;
 
@@ -54,7 +95,7 @@ pub type BlendFn = fn(&ColorParams, u32x8, u32x8) -> u32x8;
 #[derive(Clone, Copy)]
 pub struct ColorOps {
     pub params: ColorParams,
-    pub alpha: Option<AlphaFn>,
+    pub front: Option<FrontFn>,
     pub blend: Option<BlendFn>,
 }
 
@@ -77,20 +118,34 @@ impl fmt::Debug for ColorOps {
 impl ColorOps {
     /// The operations for `params`, `None` when there are none.
     pub fn new(params: ColorParams) -> Option<ColorOps> {
-        if params.alpha_test.is_none() && params.blend.is_none() {
+        if params.alpha_test.is_none() && params.blend.is_none() && params.fog.is_none() {
             return None;
         }
-        let alpha = params.alpha_test.map(|(func, _)| -> AlphaFn {
-            match func {
-                GL_NEVER => alpha_test::<GL_NEVER>,
-                GL_LESS => alpha_test::<GL_LESS>,
-                GL_EQUAL => alpha_test::<GL_EQUAL>,
-                GL_LEQUAL => alpha_test::<GL_LEQUAL>,
-                GL_GREATER => alpha_test::<GL_GREATER>,
-                GL_NOTEQUAL => alpha_test::<GL_NOTEQUAL>,
-                GL_GEQUAL => alpha_test::<GL_GEQUAL>,
-                _ => alpha_test::<GL_ALWAYS>,
-            }
+        let fog = params.fog.map_or(FOG_OFF, |f| match f.mode {
+            GL_LINEAR => FOG_LINEAR,
+            GL_EXP => FOG_EXP,
+            _ => FOG_EXP2,
+        });
+        macro_rules! by_func {
+            ($fog:expr) => {
+                match params.alpha_test.map(|(func, _)| func) {
+                    None => front::<$fog, NO_TEST> as FrontFn,
+                    Some(GL_NEVER) => front::<$fog, GL_NEVER>,
+                    Some(GL_LESS) => front::<$fog, GL_LESS>,
+                    Some(GL_EQUAL) => front::<$fog, GL_EQUAL>,
+                    Some(GL_LEQUAL) => front::<$fog, GL_LEQUAL>,
+                    Some(GL_GREATER) => front::<$fog, GL_GREATER>,
+                    Some(GL_NOTEQUAL) => front::<$fog, GL_NOTEQUAL>,
+                    Some(GL_GEQUAL) => front::<$fog, GL_GEQUAL>,
+                    Some(_) => front::<$fog, GL_ALWAYS>,
+                }
+            };
+        }
+        let front = (params.alpha_test.is_some() || params.fog.is_some()).then(|| match fog {
+            FOG_OFF => by_func!(FOG_OFF),
+            FOG_LINEAR => by_func!(FOG_LINEAR),
+            FOG_EXP => by_func!(FOG_EXP),
+            _ => by_func!(FOG_EXP2),
         });
         let blend = params.blend.map(|b| -> BlendFn {
             let over = (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_FUNC_ADD);
@@ -103,10 +158,63 @@ impl ColorOps {
                 blend_general
             }
         });
-        Some(ColorOps { params, alpha, blend })
+        Some(ColorOps { params, front, blend })
     }
 }
 
+const FOG_OFF: u8 = 0;
+const FOG_LINEAR: u8 = 1;
+const FOG_EXP: u8 = 2;
+const FOG_EXP2: u8 = 3;
+/// No alpha test (no GL function has this value).
+const NO_TEST: GLenum = 0;
+
+/// Fog, then the alpha test.
+fn front<const FOG: u8, const F: GLenum>(
+    p: &ColorParams,
+    s: &Span,
+    lane: f32x8,
+    c: u32x8,
+    valid: u32x8,
+) -> (u32x8, u32x8) {
+    let c = if FOG != FOG_OFF { fog::<FOG>(p, s, lane, c) } else { c };
+    if F == NO_TEST {
+        return (c, valid);
+    }
+    (c, alpha_test::<F>(p, c, valid))
+}
+
+#[inline(always)]
+fn fog<const FOG: u8>(p: &ColorParams, s: &Span, lane: f32x8, c: u32x8) -> u32x8 {
+    let Some(fog) = p.fog else { return c };
+    let at = |l: &Lerp| f32x8::splat(l.start) + f32x8::splat(l.step) * lane;
+    let z = at(&s.fog) / at(&s.q);
+    let (a, b) = (f32x8::splat(f32::from_bits(fog.a)), f32x8::splat(f32::from_bits(fog.b)));
+    let f = match FOG {
+        FOG_LINEAR => (a - z) * b,
+        FOG_EXP => (-(a * z)).exp(),
+        _ => {
+            let d = a * z;
+            (-(d * d)).exp()
+        }
+    };
+    // A NaN factor (an infinite coordinate) counts as no fog.
+    let f = f.fast_max(f32x8::ZERO).fast_min(f32x8::ONE);
+    let nf = f32x8::ONE - f;
+    let ch: i32x8 = cast(c);
+    let mut out = ch & i32x8::splat(0xff00_0000u32 as i32);
+    for (k, &fc) in fog.color.iter().enumerate() {
+        let v: f32x8 = ((ch >> (8 * k as i32)) & i32x8::splat(0xff)).round_float();
+        let mixed = (f * v + nf * f32x8::splat(f32::from_bits(fc)))
+            .fast_max(f32x8::ZERO)
+            .fast_min(f32x8::splat(255.0))
+            .fast_round_int();
+        out |= mixed << (8 * k as i32);
+    }
+    cast(out)
+}
+
+#[inline(always)]
 fn alpha_test<const F: GLenum>(p: &ColorParams, c: u32x8, valid: u32x8) -> u32x8 {
     let a: i32x8 = cast(c >> 24);
     let r = i32x8::splat(p.alpha_test.map_or(0, |(_, r)| r) as i32);
@@ -223,6 +331,7 @@ mod tests {
     fn blend(rgb: (GLenum, GLenum, GLenum)) -> ColorOps {
         ColorOps::new(ColorParams {
             alpha_test: None,
+            fog: None,
             blend: Some(BlendSetup {
                 rgb,
                 alpha: rgb,
@@ -315,6 +424,7 @@ mod tests {
             ColorOps::new(ColorParams {
                 alpha_test: Some((func, 0x80)),
                 blend: None,
+                fog: None,
             })
             .unwrap()
         };

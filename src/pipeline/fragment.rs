@@ -41,8 +41,8 @@ pub struct FragmentSetup {
     /// Bits of the packed RGBA colour that may change (`glColorMask`).
     pub color_mask: u32,
     pub targets: DrawTargets,
-    /// The alpha test and blending, `None` when both are off (then the
-    /// span functions neither test alpha nor read the colour buffer).
+    /// Fog, the alpha test and blending, `None` when all are off (then the
+    /// span functions neither fog, test alpha nor read the colour buffer).
     pub ops: Option<ColorOps>,
 }
 
@@ -75,6 +75,9 @@ pub struct Span {
     pub color: [Lerp; 4],
     /// Secondary RGB × 255, likewise.
     pub secondary: [Lerp; 3],
+    /// The fog coordinate (times 1/w like the colours; divided by `q`
+    /// whatever the shading), when fog is on.
+    pub fog: Lerp,
     /// The packed colour of a flat-shaded primitive.
     pub flat: u32,
 }
@@ -242,8 +245,8 @@ impl ToDepth for u32x8 {
 
 /// One chunk of [`LANES`] pixels starting `base` pixels into the span;
 /// lanes whose `valid` mask is zero (past the end of the span) are left
-/// alone. With `POST`, the alpha test runs before the depth test (so a
-/// fragment it discards writes no depth) and blending after it.
+/// alone. With `POST`, fog and the alpha test run before the depth test
+/// (so a fragment the test discards writes no depth) and blending after it.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>(
@@ -260,9 +263,9 @@ fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>
     let lane = f32x8::splat(base) + OFFSETS;
     if POST && let Some(ops) = ops {
         let c = shade_chunk::<SHADE>(s, lane);
-        let valid = match ops.alpha {
-            Some(test) => test(&ops.params, c, valid),
-            None => valid,
+        let (c, valid) = match ops.front {
+            Some(front) => front(&ops.params, s, lane, c, valid),
+            None => (c, valid),
         };
         let pass = depth_chunk::<DEPTH, ZWRITE>(s, lane, func, valid, depth);
         if mask == 0 || !pass.any() {

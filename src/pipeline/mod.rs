@@ -48,6 +48,8 @@ pub struct Vertex {
     pub window: WindowPos,
     /// What per-pixel shading interpolates (zero unless it is on).
     pub eye: EyeAttribs,
+    /// The fog coordinate, |z| in eye space (zero unless fog is on).
+    pub fog: f32,
 }
 
 /// A vertex's eye-space position and normal (as the lighting equation would
@@ -102,6 +104,7 @@ impl Vertex {
             // New vertices come from clipping, which maps them itself.
             window: WindowPos::default(),
             eye: self.eye.lerp(&other.eye, t),
+            fog: self.fog + (other.fog - self.fog) * t,
         }
     }
 }

@@ -23,9 +23,9 @@
 use std::sync::Arc;
 
 use glam::{DVec3, DVec4, Vec3, Vec4};
-use wide::u32x8;
+use wide::{f32x8, u32x8};
 
-use super::fragment::{FragmentSetup, Targets, to_byte};
+use super::fragment::{FragmentSetup, Lerp, Span, Targets, to_byte};
 use super::light::LightSetup;
 use super::raster::triangle::snap_coordinate;
 use super::raster::{Rect, WinVertex};
@@ -251,16 +251,28 @@ pub fn draw_triangle(
                         }
                     }
                 };
-                // The alpha test comes before the depth test.
+                // Fog and the alpha test come before the depth test.
                 let mut tested = None;
                 if let Some(o) = ops
-                    && let Some(test) = o.alpha
+                    && let Some(front) = o.front
                 {
-                    let c = shade();
-                    if test(&o.params, u32x8::splat(c), u32x8::splat(!0)).to_array()[0] == 0 {
+                    let pw = [l[0] * inv_w[0], l[1] * inv_w[1], l[2] * inv_w[2]];
+                    let norm = 1.0 / (pw[0] + pw[1] + pw[2]);
+                    let fog = (pw[0] * f64::from(w[0].fog) + pw[1] * f64::from(w[1].fog) + pw[2] * f64::from(w[2].fog))
+                        * norm;
+                    let s = Span {
+                        fog: Lerp {
+                            start: fog as f32,
+                            step: 0.0,
+                        },
+                        q: Lerp { start: 1.0, step: 0.0 },
+                        ..Span::default()
+                    };
+                    let (c, pass) = front(&o.params, &s, f32x8::ZERO, u32x8::splat(shade()), u32x8::splat(!0));
+                    if pass.to_array()[0] == 0 {
                         break 'pixel;
                     }
-                    tested = Some(c);
+                    tested = Some(c.to_array()[0]);
                 }
                 let pass = match depth {
                     None => true,

@@ -33,6 +33,8 @@ pub struct VertexSetup {
     pub lighting: Option<LightSetup>,
     /// Per-pixel shading is on: vertices also carry [`EyeAttribs`].
     pub per_pixel: bool,
+    /// Fog is on: vertices carry their fog coordinate, |z| in eye space.
+    pub fog: bool,
     /// The `exact` mode's double-precision matrices.
     pub double: Option<DoubleMatrices>,
     /// The viewport transform and the guard band (as in `RasterSetup`), to
@@ -118,6 +120,7 @@ impl VertexSetup {
             normal_scaling,
             lighting: lighting.enabled.then(|| LightSetup::new(lighting, options)),
             per_pixel: lighting.enabled && options.shading == Shading::Phong,
+            fog: false,
             double,
             viewport,
             guard,
@@ -189,6 +192,11 @@ impl VertexSetup {
             edge: current.edge_flag,
             window: self.window(clip),
             eye: eye_attribs,
+            fog: if self.fog {
+                (d.modelview.row(2).dot(o) as f32).abs()
+            } else {
+                0.0
+            },
         }
     }
 
@@ -258,6 +266,11 @@ impl VertexSetup {
             edge: current.edge_flag,
             window: self.window(clip),
             eye: eye_attribs,
+            fog: if self.fog {
+                self.modelview.row(2).dot(object).abs()
+            } else {
+                0.0
+            },
         }
     }
 }

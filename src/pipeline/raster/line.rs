@@ -222,8 +222,12 @@ pub fn draw(
                     s.secondary[k] = at(a.secondary[k], b.secondary[k]);
                 }
             }
-            s.q = Lerp { start: 1.0, step: 0.0 };
         }
+        // Colours and the fog coordinate are divided by q = 1: they are
+        // interpolated here already.
+        s.q = Lerp { start: 1.0, step: 0.0 };
+        let q = a.inv_w + (b.inv_w - a.inv_w) * t;
+        s.fog.start = (a.fog * a.inv_w + (b.fog * b.inv_w - a.fog * a.inv_w) * t) / q;
         for k in 0..w {
             let (x, y) = if x_major { (px, low + k) } else { (low + k, py) };
             if clip.contains(x, y) {

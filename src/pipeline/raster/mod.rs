@@ -73,6 +73,8 @@ pub struct WinVertex {
     pub color: Vec4,
     pub secondary: Vec4,
     pub eye: EyeAttribs,
+    /// The fog coordinate (zero unless fog is on).
+    pub fog: f32,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -133,6 +135,8 @@ pub struct RasterSetup {
     /// Triangles evaluated pixel by pixel (the `exact` mode, per-pixel
     /// shading); `None` normally.
     pub per_pixel: Option<PerPixelSetup>,
+    /// Fog is on: triangles set up the fog coordinate's plane.
+    pub fog: bool,
 }
 
 /// The colour buffers and depth buffer the fragment setup draws into.
@@ -170,6 +174,7 @@ impl RasterSetup {
             color: v.color[side],
             secondary: v.secondary[side],
             eye: v.eye,
+            fog: v.fog,
         }
     }
 
@@ -280,6 +285,8 @@ impl RasterSetup {
             ..Span::default()
         };
         s.z.start = w.z;
+        s.q.start = 1.0;
+        s.fog.start = w.fog;
         for y in y0..y1 {
             s.y = y;
             span_fn(&mut t, f, &s);
@@ -413,6 +420,7 @@ impl RasterSetup {
             &self.viewport_rect,
             span_fn,
             fragment,
+            self.fog,
         );
         if let Some(setup) = setup {
             scene.add(setup, fb);
@@ -489,6 +497,7 @@ impl RasterSetup {
                         &self.viewport_rect,
                         span_fn,
                         fragment,
+                        self.fog,
                     );
                     if let Some(setup) = setup {
                         scene.add(setup, fb);

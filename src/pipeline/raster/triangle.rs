@@ -160,6 +160,8 @@ pub struct TriangleSetup {
     q: Plane,
     color: [Plane; 4],
     secondary: [Plane; 3],
+    /// With fog: the 1/w plane and the fog coordinate's plane.
+    fog: Option<(Plane, Plane)>,
     shading: Shading,
     has_secondary: bool,
     flat: u32,
@@ -181,6 +183,7 @@ impl TriangleSetup {
         clip: &Rect,
         span_fn: SpanFn,
         fragment: u32,
+        fog: bool,
     ) -> Option<TriangleSetup> {
         let area = snapped_area(&p);
         if area == 0 {
@@ -241,12 +244,23 @@ impl TriangleSetup {
             q: Plane::default(),
             color: [Plane::default(); 4],
             secondary: [Plane::default(); 3],
+            fog: None,
             shading,
             has_secondary,
             flat,
             span_fn,
             fragment,
         };
+        if fog {
+            // Perspective-correct whatever the shading (a flat triangle's
+            // colour needs no q, its fog coordinate does).
+            let (q0, q1, q2) = if shading == Shading::Linear {
+                (1.0, 1.0, 1.0)
+            } else {
+                (w0.inv_w, w1.inv_w, w2.inv_w)
+            };
+            setup.fog = Some((plane(q0, q1, q2), plane(w0.fog * q0, w1.fog * q1, w2.fog * q2)));
+        }
         if shading != Shading::Flat {
             let (q0, q1, q2) = if shading == Shading::Perspective {
                 (w0.inv_w, w1.inv_w, w2.inv_w)
@@ -306,6 +320,10 @@ impl TriangleSetup {
                         s.secondary[k] = lerp(&self.secondary[k], lo, py);
                     }
                 }
+            }
+            if let Some((q, f)) = &self.fog {
+                s.q = lerp(q, lo, py);
+                s.fog = lerp(f, lo, py);
             }
             (self.span_fn)(targets, fragment, &s);
         }
@@ -379,6 +397,7 @@ mod tests {
                     false,
                 ),
                 0,
+                false,
             )
             .expect("covers pixels");
             for py in setup.rows.0..=setup.rows.1 {
