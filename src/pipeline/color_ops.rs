@@ -432,7 +432,9 @@ mod tests {
         let valid = u32x8::from([!0, !0, !0, !0, !0, !0, 0, 0]);
         let lanes = |func| {
             let o = ops(func);
-            (o.alpha.unwrap())(&o.params, c, valid)
+            let s = Span::default();
+            (o.front.unwrap())(&o.params, &s, f32x8::ZERO, c, valid)
+                .1
                 .to_array()
                 .map(|x| u8::from(x != 0))
         };
@@ -442,5 +444,42 @@ mod tests {
         assert_eq!(lanes(GL_NOTEQUAL), [1, 0, 1, 1, 1, 0, 0, 0]);
         assert_eq!(lanes(GL_NEVER), [0; 8]);
         assert_eq!(lanes(GL_ALWAYS), [1, 1, 1, 1, 1, 1, 0, 0]);
+    }
+
+    #[test]
+    fn fog_mixes_rgb_by_the_factor_of_each_mode() {
+        // Fog colour (1, 0.5, 0); fragments of colour (200, 100, 0, 7) at
+        // eye depths 0, 5, 10, 20 (q = 1).
+        let fogged = |mode, density| {
+            let o = ColorOps::new(ColorParams {
+                alpha_test: None,
+                blend: None,
+                fog: Some(FogSetup::new(mode, density, 0.0, 10.0, [1.0, 0.5, 0.0])),
+            })
+            .unwrap();
+            let s = Span {
+                q: Lerp { start: 1.0, step: 0.0 },
+                fog: Lerp { start: 0.0, step: 5.0 },
+                ..Span::default()
+            };
+            let lane = f32x8::from([0.0, 1.0, 2.0, 4.0, 0.0, 0.0, 0.0, 0.0]);
+            let (c, valid) = (o.front.unwrap())(&o.params, &s, lane, u32x8::splat(0x0700_64c8), u32x8::splat(!0));
+            assert_eq!(valid.to_array(), [!0; 8]);
+            c.to_array()
+        };
+        let rgb = |r: u32, g: u32, b: u32| 0x0700_0000 | b << 16 | g << 8 | r;
+        // Linear: f = (10 − z) / 10, clamped.
+        let l = fogged(GL_LINEAR, 1.0);
+        assert_eq!(
+            &l[..4],
+            &[rgb(200, 100, 0), rgb(228, 114, 0), rgb(255, 128, 0), rgb(255, 128, 0)]
+        );
+        // Exp: f = e^(−0.1·z): at z = 5, 0.6065·200 + 0.3935·255 = 221.65.
+        let e = fogged(GL_EXP, 0.1);
+        assert_eq!(e[0], rgb(200, 100, 0));
+        assert_eq!(e[1], rgb(222, 111, 0));
+        // Exp2: f = e^(−(0.1·z)²): at z = 10, 0.3679·200 + 0.6321·255 = 234.8.
+        let e2 = fogged(GL_EXP2, 0.1);
+        assert_eq!(e2[2], rgb(235, 117, 0));
     }
 }
