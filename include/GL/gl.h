@@ -52,9 +52,9 @@ typedef unsigned char GLubyte;
 
 typedef unsigned short GLushort;
 
-typedef double GLclampd;
-
 typedef float GLclampf;
+
+typedef double GLclampd;
 
 #define GL_FALSE 0
 
@@ -2019,6 +2019,22 @@ void glRectd(GLdouble x1, GLdouble y1, GLdouble x2, GLdouble y2);
 
 void glRectdv(const GLdouble *v1, const GLdouble *v2);
 
+void glAlphaFunc(GLenum func, GLclampf ref_);
+
+void glBlendFunc(GLenum sfactor, GLenum dfactor);
+
+void glBlendEquation(GLenum mode);
+
+void glBlendColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha);
+
+void glFogf(GLenum pname, GLfloat param);
+
+void glFogi(GLenum pname, GLint param);
+
+void glFogfv(GLenum pname, const GLfloat *params);
+
+void glFogiv(GLenum pname, const GLint *params);
+
 void glClear(GLbitfield mask);
 
 void glFlush(void);
@@ -2256,10 +2272,6 @@ void glPixelStorei(GLenum pname, GLint param);
 void glPixelStoref(GLenum pname, GLfloat param);
 
 void glIndexMask(GLuint mask);
-
-void glAlphaFunc(GLenum func, GLclampf ref_);
-
-void glBlendFunc(GLenum sfactor, GLenum dfactor);
 
 void glLogicOp(GLenum opcode);
 
@@ -2509,14 +2521,6 @@ void glEvalMesh1(GLenum mode, GLint i1, GLint i2);
 
 void glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2);
 
-void glFogf(GLenum pname, GLfloat param);
-
-void glFogi(GLenum pname, GLint param);
-
-void glFogfv(GLenum pname, const GLfloat *params);
-
-void glFogiv(GLenum pname, const GLint *params);
-
 void glFeedbackBuffer(GLsizei size, GLenum type_, GLfloat *buffer);
 
 void glPassThrough(GLfloat token);
@@ -2591,10 +2595,6 @@ void glGetColorTable(GLenum target, GLenum format, GLenum type_, GLvoid *table);
 void glGetColorTableParameterfv(GLenum target, GLenum pname, GLfloat *params);
 
 void glGetColorTableParameteriv(GLenum target, GLenum pname, GLint *params);
-
-void glBlendEquation(GLenum mode);
-
-void glBlendColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha);
 
 void glHistogram(GLenum target, GLsizei width, GLenum internalformat, GLboolean sink);
 

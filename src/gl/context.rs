@@ -69,8 +69,8 @@ pub struct State {
     pub alpha_test: AlphaTest,
     pub blend: BlendState,
     pub fog: FogState,
-    /// Capabilities softgl accepts but does not implement yet (blending,
-    /// fog, textures, ...), so `glIsEnabled` answers truthfully.
+    /// Capabilities softgl accepts but does not implement yet (textures,
+    /// stencil, logic ops, ...), so `glIsEnabled` answers truthfully.
     pub other_enables: BTreeSet<GLenum>,
 }
 
