@@ -661,7 +661,7 @@ const SLOPPY_REPORT: &[&str] = &[
     "GL_DEPTH_TEST was on while drawing (7 shapes, first in frame 1), but the window has no depth buffer",
     "glClearColor was called before any window or GL context existed (once): it did nothing",
     "glEnable was called before any window or GL context existed (once)",
-    "glBlendFunc is not implemented in softgl yet (3 calls)",
+    "glLogicOp is not implemented in softgl yet (3 calls)",
 ];
 
 /// The report with its line breaks undone.

@@ -35,7 +35,7 @@ void display()
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_LIGHTING);
     glEnable(GL_LIGHT0 + 8);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glLogicOp(GL_XOR);
 
     glMatrixMode(GL_MODELVIEW);
     glPushMatrix();

@@ -4,7 +4,9 @@
  * (CONSTANT_COLOR, ONE_MINUS_CONSTANT_COLOR), (CONSTANT_ALPHA,
  * ONE_MINUS_CONSTANT_ALPHA), (DST_COLOR, SRC_COLOR). A smooth destination
  * quad is drawn unblended, a smooth translucent source quad blended over
- * half of it. Alpha is compared. */
+ * half of it. A sixth row blends with (SRC_ALPHA, ONE_MINUS_SRC_ALPHA) under
+ * five colour masks (R; G and A; none; RGB; all): only unmasked channels
+ * take the blended value. Alpha is compared. */
 #include "../common.h"
 
 
@@ -37,10 +39,10 @@ int main(int argc, char **argv)
     static const float src[4][4] = {
         {0.3f, 0.7f, 0.6f, 0.2f}, {0.8f, 0.5f, 0.2f, 0.6f}, {0.9f, 0.7f, 0.4f, 1.0f}, {0.4f, 0.9f, 0.8f, 0.6f}};
     int i, j;
-    begin_test(argc, argv, 160, 160);
+    begin_test(argc, argv, 160, 192);
     glClearColor(0.2f, 0.2f, 0.3f, 0.4f);
     glClear(GL_COLOR_BUFFER_BIT);
-    pixel_projection(160, 160);
+    pixel_projection(160, 192);
     glBlendColor(0.2f, 0.5f, 0.8f, 0.35f);
     for (j = 0; j < 5; j++) {
         for (i = 0; i < 5; i++) {
@@ -52,6 +54,18 @@ int main(int argc, char **argv)
             glBlendFunc(pairs[i][0], pairs[i][1]);
             quad(x + 8, y + 8, x + 30, y + 30, src);
         }
+    }
+    glBlendEquation(GL_FUNC_ADD);
+    for (i = 0; i < 5; i++) {
+        static const GLboolean masks[5][4] = {{1, 0, 0, 0}, {0, 1, 0, 1}, {0, 0, 0, 0}, {1, 1, 1, 0}, {1, 1, 1, 1}};
+        float x = 32.0f * i, y = 160.0f;
+        glDisable(GL_BLEND);
+        quad(x + 2, y + 2, x + 24, y + 24, dst);
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        glColorMask(masks[i][0], masks[i][1], masks[i][2], masks[i][3]);
+        quad(x + 8, y + 8, x + 30, y + 30, src);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     }
     return end_test();
 }

@@ -62,6 +62,7 @@ int main(void)
 {
     static const GLint fog_icolor[4] = {0x7fffffff, 0x40000000, 0, -0x40000000};
     static const GLint fog_imode[1] = {GL_EXP2};
+    static const GLfloat fog_color2[4] = {0.9f, 0.8f, 0.7f, 0.6f};
     begin_state_test();
     show_all("defaults");
     set_all();
@@ -120,5 +121,19 @@ int main(void)
     glAlphaFunc(GL_LESS, 0.1f);
     glPopAttrib();
     show_all("GL_ENABLE_BIT popped (the alpha function stays changed)");
+
+    /* The commands compile into display lists and run when called. */
+    glNewList(1, GL_COMPILE);
+    glAlphaFunc(GL_NOTEQUAL, 0.25f);
+    glBlendFunc(GL_DST_COLOR, GL_ZERO);
+    glBlendEquation(GL_MIN);
+    glBlendColor(0.1f, 0.2f, 0.3f, 0.4f);
+    glFogi(GL_FOG_MODE, GL_EXP2);
+    glFogf(GL_FOG_DENSITY, 0.75f);
+    glFogfv(GL_FOG_COLOR, fog_color2);
+    glEndList();
+    show_all("after compiling a list (nothing changed yet)");
+    glCallList(1);
+    show_all("after calling it");
     return end_state_test();
 }

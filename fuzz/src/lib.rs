@@ -31,6 +31,7 @@ use softgl::abi::osmesa::*;
 use softgl::abi::types::*;
 use softgl::ffi::gl::attrib::{glBegin, glEdgeFlag, glEdgeFlagv, glEnd};
 use softgl::ffi::gl::attribs::*;
+use softgl::ffi::gl::fragment_ops::*;
 use softgl::ffi::gl::framebuffer::*;
 use softgl::ffi::gl::lighting::*;
 use softgl::ffi::gl::matrix::*;
