@@ -30,7 +30,7 @@
 use std::fmt;
 
 use bytemuck::cast;
-use wide::{f32x8, i32x8, u32x8};
+use wide::{f32x8, i32x8, u8x16, u8x32, u16x8, u32x8};
 
 use super::fragment::{Lerp, Span};
 
@@ -231,93 +231,122 @@ fn alpha_test<const F: GLenum>(p: &ColorParams, c: u32x8, valid: u32x8) -> u32x8
     cast::<i32x8, u32x8>(pass) & valid
 }
 
-/// round(a·b / 255) for a, b in 0..=255, exactly.
+/// round(a·b / 255) for a, b in 0..=255, exactly, on 16-bit lanes (no
+/// intermediate value exceeds 65407).
 #[inline(always)]
-fn mul_un8(a: i32x8, b: i32x8) -> i32x8 {
-    let t = a * b + i32x8::splat(128);
+fn mul_un8(a: u16x8, b: u16x8) -> u16x8 {
+    let t = a * b + u16x8::splat(128);
     (t + (t >> 8)) >> 8
 }
 
+/// round(x·y / 255) for every byte of two vectors of packed RGBA8 colours.
 #[inline(always)]
-fn channels(c: u32x8) -> [i32x8; 4] {
-    let c: i32x8 = cast(c);
-    let m = i32x8::splat(0xff);
-    [
-        c & m,
-        (c >> 8) & m,
-        (c >> 16) & m,
-        cast::<u32x8, i32x8>(cast::<i32x8, u32x8>(c) >> 24),
-    ]
+fn mul_bytes(x: u32x8, y: u32x8) -> u32x8 {
+    let x: [u8x16; 2] = cast(x);
+    let y: [u8x16; 2] = cast(y);
+    let m = |a: u8x16, b: u8x16| -> u8x16 {
+        let lo = mul_un8(u16x8::from_u8x16_low(a), u16x8::from_u8x16_low(b));
+        let hi = mul_un8(u16x8::from_u8x16_high(a), u16x8::from_u8x16_high(b));
+        u8x16::narrow_i16x8(cast(lo), cast(hi))
+    };
+    cast([m(x[0], y[0]), m(x[1], y[1])])
 }
 
 #[inline(always)]
-fn pack(ch: [i32x8; 4]) -> u32x8 {
-    cast(ch[0] | ch[1] << 8 | ch[2] << 16 | ch[3] << 24)
+fn bytes(c: u32x8) -> u8x32 {
+    cast(c)
+}
+
+#[inline(always)]
+fn packed(b: u8x32) -> u32x8 {
+    cast(b)
+}
+
+/// Each colour's alpha in all four of its bytes.
+#[inline(always)]
+fn alpha_everywhere(c: u32x8) -> u32x8 {
+    let a = c >> 24;
+    a | a << 8 | a << 16 | a << 24
 }
 
 /// `GL_SRC_ALPHA`, `GL_ONE_MINUS_SRC_ALPHA`, `GL_FUNC_ADD`: the
 /// transparency of course programs.
 fn blend_over(_: &ColorParams, src: u32x8, dst: u32x8) -> u32x8 {
-    let (s, d) = (channels(src), channels(dst));
-    let a = s[3];
-    let na = i32x8::splat(255) - a;
-    let max = i32x8::splat(255);
-    pack(std::array::from_fn(|c| (mul_un8(s[c], a) + mul_un8(d[c], na)).min(max)))
+    let a = alpha_everywhere(src);
+    packed(bytes(mul_bytes(src, a)).saturating_add(bytes(mul_bytes(dst, !a))))
 }
 
 /// `GL_ONE`, `GL_ONE`, `GL_FUNC_ADD`.
 fn blend_add(_: &ColorParams, src: u32x8, dst: u32x8) -> u32x8 {
-    let (s, d) = (channels(src), channels(dst));
-    let max = i32x8::splat(255);
-    pack(std::array::from_fn(|c| (s[c] + d[c]).min(max)))
+    packed(bytes(src).saturating_add(bytes(dst)))
 }
 
-/// The factor `f` for channel `c` (3 is alpha).
+/// The factor `f` for every channel, as packed bytes (1 − x is the byte's
+/// complement); for `GL_SRC_ALPHA_SATURATE` alpha's factor is 1.
 #[inline(always)]
-fn factor(f: GLenum, c: usize, s: &[i32x8; 4], d: &[i32x8; 4], k: &[i32x8; 4]) -> i32x8 {
-    let one = i32x8::splat(255);
+fn factor(f: GLenum, s: u32x8, d: u32x8, k: u32x8) -> u32x8 {
     match f {
-        GL_ZERO => i32x8::ZERO,
-        GL_ONE => one,
-        GL_SRC_COLOR => s[c],
-        GL_ONE_MINUS_SRC_COLOR => one - s[c],
-        GL_DST_COLOR => d[c],
-        GL_ONE_MINUS_DST_COLOR => one - d[c],
-        GL_SRC_ALPHA => s[3],
-        GL_ONE_MINUS_SRC_ALPHA => one - s[3],
-        GL_DST_ALPHA => d[3],
-        GL_ONE_MINUS_DST_ALPHA => one - d[3],
-        GL_SRC_ALPHA_SATURATE if c < 3 => s[3].min(one - d[3]),
-        GL_SRC_ALPHA_SATURATE => one,
-        GL_CONSTANT_COLOR => k[c],
-        GL_ONE_MINUS_CONSTANT_COLOR => one - k[c],
-        GL_CONSTANT_ALPHA => k[3],
-        _ => one - k[3],
+        GL_ZERO => u32x8::ZERO,
+        GL_ONE => u32x8::splat(!0),
+        GL_SRC_COLOR => s,
+        GL_ONE_MINUS_SRC_COLOR => !s,
+        GL_DST_COLOR => d,
+        GL_ONE_MINUS_DST_COLOR => !d,
+        GL_SRC_ALPHA => alpha_everywhere(s),
+        GL_ONE_MINUS_SRC_ALPHA => !alpha_everywhere(s),
+        GL_DST_ALPHA => alpha_everywhere(d),
+        GL_ONE_MINUS_DST_ALPHA => !alpha_everywhere(d),
+        GL_SRC_ALPHA_SATURATE => {
+            let m = bytes(alpha_everywhere(s)).min(bytes(!alpha_everywhere(d)));
+            packed(m) | u32x8::splat(0xff00_0000)
+        }
+        GL_CONSTANT_COLOR => k,
+        GL_ONE_MINUS_CONSTANT_COLOR => !k,
+        GL_CONSTANT_ALPHA => alpha_everywhere(k),
+        _ => !alpha_everywhere(k),
+    }
+}
+
+/// One equation on every channel.
+#[inline(always)]
+fn equation(eq: GLenum, s: u32x8, sf: u32x8, d: u32x8, df: u32x8) -> u32x8 {
+    match eq {
+        GL_MIN => packed(bytes(s).min(bytes(d))),
+        GL_MAX => packed(bytes(s).max(bytes(d))),
+        _ => {
+            let (st, dt) = (bytes(mul_bytes(s, sf)), bytes(mul_bytes(d, df)));
+            packed(match eq {
+                GL_FUNC_SUBTRACT => st.saturating_sub(dt),
+                GL_FUNC_REVERSE_SUBTRACT => dt.saturating_sub(st),
+                _ => st.saturating_add(dt),
+            })
+        }
     }
 }
 
 /// Any factors and equations: each factor is selected once per chunk.
 fn blend_general(p: &ColorParams, src: u32x8, dst: u32x8) -> u32x8 {
     let Some(b) = p.blend else { return src };
-    let (s, d) = (channels(src), channels(dst));
-    let k = channels(u32x8::splat(b.constant));
-    let max = i32x8::splat(255);
-    pack(std::array::from_fn(|c| {
-        let (sf, df, eq) = if c < 3 { b.rgb } else { b.alpha };
-        match eq {
-            GL_MIN => s[c].min(d[c]),
-            GL_MAX => s[c].max(d[c]),
-            _ => {
-                let st = mul_un8(s[c], factor(sf, c, &s, &d, &k));
-                let dt = mul_un8(d[c], factor(df, c, &s, &d, &k));
-                match eq {
-                    GL_FUNC_SUBTRACT => (st - dt).max(i32x8::ZERO),
-                    GL_FUNC_REVERSE_SUBTRACT => (dt - st).max(i32x8::ZERO),
-                    _ => (st + dt).min(max),
-                }
-            }
-        }
-    }))
+    let k = u32x8::splat(b.constant);
+    let rgb = equation(
+        b.rgb.2,
+        src,
+        factor(b.rgb.0, src, dst, k),
+        dst,
+        factor(b.rgb.1, src, dst, k),
+    );
+    if b.alpha == b.rgb {
+        return rgb;
+    }
+    let alpha = equation(
+        b.alpha.2,
+        src,
+        factor(b.alpha.0, src, dst, k),
+        dst,
+        factor(b.alpha.1, src, dst, k),
+    );
+    let a = u32x8::splat(0xff00_0000);
+    (rgb & !a) | (alpha & a)
 }
 
 #[cfg(test)]
@@ -343,11 +372,18 @@ mod tests {
 
     #[test]
     fn products_round_to_nearest_exactly() {
-        for a in 0..=255i32 {
-            for b in 0..=255i32 {
-                let want = ((a * b) as f64 / 255.0).round() as i32;
-                let got = mul_un8(i32x8::splat(a), i32x8::splat(b)).to_array()[0];
-                assert_eq!(got, want, "{a}·{b}");
+        for a in 0..=255u32 {
+            for b in 0..=255u32 {
+                let want = ((a * b) as f64 / 255.0).round() as u32;
+                // Each byte of the vectors, with different neighbours.
+                let x = u32x8::splat(a | (255 - a) << 8 | b << 16 | a << 24);
+                let y = u32x8::splat(b | b << 8 | a << 16 | 7 << 24);
+                let got = mul_bytes(x, y).to_array()[3];
+                assert_eq!(got & 0xff, want, "{a}·{b}");
+                assert_eq!(got >> 16 & 0xff, want, "{b}·{a}");
+                let other = ((((255 - a) * b) as f64) / 255.0).round() as u32;
+                assert_eq!(got >> 8 & 0xff, other, "{}·{b}", 255 - a);
+                assert_eq!(got >> 24, ((a * 7) as f64 / 255.0).round() as u32);
             }
         }
     }
