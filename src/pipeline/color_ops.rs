@@ -198,7 +198,7 @@ fn fog<const FOG: u8>(p: &ColorParams, s: &Span, lane: f32x8, c: u32x8) -> u32x8
             (-(d * d)).exp()
         }
     };
-    // A NaN factor (an infinite coordinate) counts as no fog.
+    // A NaN factor (from an infinite coordinate) becomes 0: all fog colour.
     let f = f.fast_max(f32x8::ZERO).fast_min(f32x8::ONE);
     let nf = f32x8::ONE - f;
     let ch: i32x8 = cast(c);
