@@ -121,6 +121,10 @@ struct LightingGroup {
     flat: bool,
 }
 
+/// `GL_COLOR_BUFFER_BIT`: clear colour, write mask, draw buffer, alpha
+/// test and blending.
+type ColorGroup = ([f32; 4], [bool; 4], GLenum, AlphaTest, BlendState);
+
 /// What one `glPushAttrib` saved: each group of its mask (`None` for the
 /// others).
 #[derive(Clone, Debug, Default)]
@@ -152,7 +156,7 @@ struct SavedServer {
     /// `GL_COLOR_BUFFER_BIT`: clear colour, colour write mask, draw buffer;
     /// the alpha test's function and reference, the blend factors,
     /// equations and colour (their `enabled` flags are capabilities).
-    color: Option<([f32; 4], [bool; 4], GLenum, AlphaTest, BlendState)>,
+    color: Option<ColorGroup>,
     /// `GL_FOG_BIT`: the fog parameters (`enabled` is a capability).
     fog: Option<FogState>,
     /// `GL_HINT_BIT`: every hint.
