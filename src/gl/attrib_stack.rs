@@ -7,7 +7,7 @@
 //! one is also in `GL_ENABLE_BIT`), [`SavedServer`] and [`SavedClient`] for
 //! the rest, one field per group. The matrix stacks belong to no group
 //! (`GL_TRANSFORM_BIT` holds the matrix mode and the clip plane equations).
-//! Groups of features softgl does not implement (fog, textures, evaluators,
+//! Groups of features softgl does not implement (textures, evaluators,
 //! accumulation, polygon stipple, multisampling) save only the capabilities
 //! softgl records for them.
 //!
@@ -23,6 +23,7 @@ use super::clip_plane::MAX_CLIP_PLANES;
 use super::context::Context;
 use super::enable;
 use super::error::{GlError, GlResult};
+use super::fragment_ops::{AlphaTest, BlendState, FogState};
 use super::lighting::{Faces, Light, LightModel, MAX_LIGHTS, Material};
 use super::matrix::MatrixMode;
 use super::pixels::PixelStore;
@@ -129,6 +130,10 @@ struct LightingGroup {
 /// polygon modes, and the polygon offset factor and units.
 type PolygonGroup = (GLenum, GLenum, [GLenum; 2], (f32, f32));
 
+/// `GL_COLOR_BUFFER_BIT`: clear colour, write mask, draw buffer, alpha
+/// test and blending.
+type ColorGroup = ([f32; 4], [bool; 4], GLenum, AlphaTest, BlendState);
+
 /// What one `glPushAttrib` saved: each group of its mask (`None` for the
 /// others).
 #[derive(Clone, Debug, Default)]
@@ -159,8 +164,12 @@ struct SavedServer {
     /// `GL_TRANSFORM_BIT`: the matrix mode and the clip plane equations
     /// (in eye coordinates, as stored).
     transform: Option<(MatrixMode, [Vec4; MAX_CLIP_PLANES])>,
-    /// `GL_COLOR_BUFFER_BIT`: clear colour, colour write mask, draw buffer.
-    color: Option<([f32; 4], [bool; 4], GLenum)>,
+    /// `GL_COLOR_BUFFER_BIT`: clear colour, colour write mask, draw buffer;
+    /// the alpha test's function and reference, the blend factors,
+    /// equations and colour (their `enabled` flags are capabilities).
+    color: Option<ColorGroup>,
+    /// `GL_FOG_BIT`: the fog parameters (`enabled` is a capability).
+    fog: Option<FogState>,
     /// `GL_HINT_BIT`: every hint.
     hints: Option<Hints>,
     /// `GL_LIST_BIT`: the list base.
@@ -252,8 +261,15 @@ pub fn push_attrib(ctx: &mut Context, mask: GLbitfield) -> GlResult {
         viewport: group(mask, GL_VIEWPORT_BIT, || s.viewport),
         transform: group(mask, GL_TRANSFORM_BIT, || (s.matrices.mode, s.clip_planes.eye)),
         color: group(mask, GL_COLOR_BUFFER_BIT, || {
-            (s.color.clear.to_array(), s.color.write_mask, s.color.draw_buffer)
+            (
+                s.color.clear.to_array(),
+                s.color.write_mask,
+                s.color.draw_buffer,
+                s.alpha_test,
+                s.blend,
+            )
         }),
+        fog: group(mask, GL_FOG_BIT, || s.fog),
         hints: group(mask, GL_HINT_BIT, || s.hints.clone()),
         list_base: group(mask, GL_LIST_BIT, || ctx.lists().base),
         scissor: group(mask, GL_SCISSOR_BIT, || {
@@ -322,10 +338,24 @@ pub fn pop_attrib(ctx: &mut Context) -> GlResult {
         s.matrices.mode = mode;
         s.clip_planes.eye = planes;
     }
-    if let Some((clear, write_mask, draw_buffer)) = saved.color {
+    if let Some((clear, write_mask, draw_buffer, alpha_test, blend)) = saved.color {
         s.color.clear = clear.into();
         s.color.write_mask = write_mask;
         s.color.draw_buffer = draw_buffer;
+        s.alpha_test = AlphaTest {
+            enabled: s.alpha_test.enabled,
+            ..alpha_test
+        };
+        s.blend = BlendState {
+            enabled: s.blend.enabled,
+            ..blend
+        };
+    }
+    if let Some(fog) = saved.fog {
+        s.fog = FogState {
+            enabled: s.fog.enabled,
+            ..fog
+        };
     }
     if let Some(hints) = saved.hints {
         s.hints = hints;

@@ -27,6 +27,7 @@ use super::attrib_stack::AttribStacks;
 use super::buffers::{ColorState, DepthState, Hints, Scissor, Viewport};
 use super::clip_plane::ClipPlanes;
 use super::error::{GlError, GlResult, check_value};
+use super::fragment_ops::{AlphaTest, BlendState, FogState};
 use super::lighting::Lighting;
 use super::lists::DisplayLists;
 use super::matrix::MatrixState;
@@ -38,7 +39,8 @@ use crate::framebuffer::{BufferConfig, DEPTH_MAX, Framebuffer, MAX_DIMENSION};
 use crate::pipeline::Vertex;
 use crate::pipeline::assemble::{Assembler, Mode, Primitive, QuadSplit, split_quad};
 use crate::pipeline::clip::ClipVolume;
-use crate::pipeline::fragment::{DepthTest, DrawTargets, FragmentSetup};
+use crate::pipeline::color_ops::{BlendSetup, ColorOps, ColorParams, FogSetup};
+use crate::pipeline::fragment::{DepthTest, DrawTargets, FragmentSetup, pack_unit_color, to_byte};
 use crate::pipeline::light::LightSetup;
 use crate::pipeline::options::{Quality, RenderOptions, Shading};
 use crate::pipeline::per_pixel::{PerPixelSetup, PhongShader};
@@ -67,8 +69,11 @@ pub struct State {
     pub stencil_clear: i32,
     pub pixel: PixelStore,
     pub hints: Hints,
-    /// Capabilities softgl accepts but does not implement yet (blending,
-    /// fog, textures, ...), so `glIsEnabled` answers truthfully.
+    pub alpha_test: AlphaTest,
+    pub blend: BlendState,
+    pub fog: FogState,
+    /// Capabilities softgl accepts but does not implement yet (textures,
+    /// stencil, logic ops, ...), so `glIsEnabled` answers truthfully.
     pub other_enables: BTreeSet<GLenum>,
 }
 
@@ -205,6 +210,9 @@ impl Context {
                 stencil_clear: 0,
                 pixel: PixelStore::default(),
                 hints: Hints::default(),
+                alpha_test: AlphaTest::default(),
+                blend: BlendState::default(),
+                fog: FogState::default(),
                 other_enables,
             },
             derived: None,
@@ -559,6 +567,24 @@ impl Context {
                 s.color.packed_mask()
             },
             targets,
+            ops: ColorOps::new(ColorParams {
+                alpha_test: s
+                    .alpha_test
+                    .enabled
+                    .then(|| (s.alpha_test.func, to_byte(s.alpha_test.reference * 255.0))),
+                blend: s.blend.enabled.then(|| {
+                    let b = &s.blend;
+                    BlendSetup {
+                        rgb: (b.src_rgb, b.dst_rgb, b.equation_rgb),
+                        alpha: (b.src_alpha, b.dst_alpha, b.equation_alpha),
+                        constant: pack_unit_color(b.color),
+                    }
+                }),
+                fog: s.fog.enabled.then(|| {
+                    let f = &s.fog;
+                    FogSetup::new(f.mode, f.density, f.start, f.end, f.color.truncate().to_array())
+                }),
+            }),
         };
         let lit = s.lighting.enabled;
         let o = &self.options;
@@ -621,8 +647,9 @@ impl Context {
             perspective_color: o.quality != Quality::Fast,
             batch_quads: o.quality != Quality::Fast,
             per_pixel,
+            fog: s.fog.enabled,
         };
-        let vertex = VertexSetup::new(
+        let mut vertex = VertexSetup::new(
             s.matrices.modelview.top(),
             s.matrices.projection.top(),
             &s.lighting,
@@ -631,6 +658,7 @@ impl Context {
             user_planes,
             o,
         );
+        vertex.fog = s.fog.enabled;
         Derived { vertex, raster }
     }
 }

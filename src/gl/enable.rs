@@ -9,9 +9,6 @@ use crate::abi::types::GLenum;
 /// Capabilities that exist in GL 1.x but that softgl does not implement yet:
 /// enabling one is remembered (and reported once), and drawing ignores it.
 const NOT_IMPLEMENTED: &[(GLenum, &str)] = &[
-    (GL_ALPHA_TEST, "GL_ALPHA_TEST"),
-    (GL_BLEND, "GL_BLEND"),
-    (GL_FOG, "GL_FOG"),
     (GL_TEXTURE_1D, "GL_TEXTURE_1D"),
     (GL_TEXTURE_2D, "GL_TEXTURE_2D"),
     (GL_TEXTURE_3D, "GL_TEXTURE_3D"),
@@ -83,6 +80,9 @@ fn flag(ctx: &mut Context, cap: GLenum) -> Option<&mut bool> {
         GL_POLYGON_OFFSET_LINE => &mut s.polygon.offset.line,
         GL_POLYGON_OFFSET_POINT => &mut s.polygon.offset.point,
         GL_CLIP_PLANE0..=GL_CLIP_PLANE_LAST => &mut s.clip_planes.enabled[(cap - GL_CLIP_PLANE0) as usize],
+        GL_ALPHA_TEST => &mut s.alpha_test.enabled,
+        GL_BLEND => &mut s.blend.enabled,
+        GL_FOG => &mut s.fog.enabled,
         _ => return None,
     })
 }
@@ -138,6 +138,9 @@ pub fn is_enabled(ctx: &Context, cap: GLenum) -> GlResult<bool> {
         GL_POLYGON_OFFSET_LINE => s.polygon.offset.line,
         GL_POLYGON_OFFSET_POINT => s.polygon.offset.point,
         GL_CLIP_PLANE0..=GL_CLIP_PLANE_LAST => s.clip_planes.enabled[(cap - GL_CLIP_PLANE0) as usize],
+        GL_ALPHA_TEST => s.alpha_test.enabled,
+        GL_BLEND => s.blend.enabled,
+        GL_FOG => s.fog.enabled,
         _ if SILENT.contains(&cap) || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap) => s.other_enables.contains(&cap),
         _ if CLIENT_STATE.contains(&cap) => {
             let a = super::arrays::ClientArrays::array_of(cap)?;
@@ -165,6 +168,9 @@ pub fn is_capability(cap: GLenum) -> bool {
                 | GL_POLYGON_OFFSET_POINT
                 | GL_CLIP_PLANE0
                 ..=GL_CLIP_PLANE_LAST
+                | GL_ALPHA_TEST
+                | GL_BLEND
+                | GL_FOG
     ) || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap)
         || CLIENT_STATE.contains(&cap)
 }

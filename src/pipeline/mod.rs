@@ -8,7 +8,8 @@
 //!    clip planes;
 //! 4. [`raster`]: perspective division, viewport mapping, facing and
 //!    culling, and rasterization of points, lines and triangles into spans;
-//! 5. [`fragment`]: depth test, masks and the write into the framebuffer;
+//! 5. [`fragment`]: alpha test, depth test, blending ([`color_ops`]), masks
+//!    and the write into the framebuffer;
 //!    [`per_pixel`]: the fragment path of the `exact` quality mode and of
 //!    per-pixel (Phong) shading, where attributes are evaluated per pixel.
 //!
@@ -20,6 +21,7 @@
 pub mod assemble;
 pub mod bitmap;
 pub mod clip;
+pub mod color_ops;
 pub mod fragment;
 pub mod light;
 pub mod options;
@@ -50,6 +52,8 @@ pub struct Vertex {
     /// Homogeneous eye coordinates, what user clip planes test (zero unless
     /// a plane is enabled).
     pub eye_position: Vec4,
+    /// The fog coordinate, |z| in eye space (zero unless fog is on).
+    pub fog: f32,
 }
 
 /// A vertex's eye-space position and normal (as the lighting equation would
@@ -105,6 +109,7 @@ impl Vertex {
             window: WindowPos::default(),
             eye: self.eye.lerp(&other.eye, t),
             eye_position: self.eye_position.lerp(other.eye_position, t),
+            fog: self.fog + (other.fog - self.fog) * t,
         }
     }
 }

@@ -34,6 +34,8 @@ pub struct VertexSetup {
     pub lighting: Option<LightSetup>,
     /// Per-pixel shading is on: vertices also carry [`EyeAttribs`].
     pub per_pixel: bool,
+    /// Fog is on: vertices carry their fog coordinate, |z| in eye space.
+    pub fog: bool,
     /// The `exact` mode's double-precision matrices.
     pub double: Option<DoubleMatrices>,
     /// The viewport transform and the guard band (as in `RasterSetup`), to
@@ -124,6 +126,7 @@ impl VertexSetup {
             normal_scaling,
             lighting: lighting.enabled.then(|| LightSetup::new(lighting, options)),
             per_pixel: lighting.enabled && options.shading == Shading::Phong,
+            fog: false,
             double,
             viewport,
             guard,
@@ -202,6 +205,11 @@ impl VertexSetup {
             window: self.window_clipped(clip, eye_position),
             eye: eye_attribs,
             eye_position,
+            fog: if self.fog {
+                (d.modelview.row(2).dot(o) as f32).abs()
+            } else {
+                0.0
+            },
         }
     }
 
@@ -301,6 +309,11 @@ impl VertexSetup {
         out.window = self.window_clipped(clip, eye_position);
         out.eye = eye_attribs;
         out.eye_position = eye_position;
+        out.fog = if self.fog {
+            self.modelview.row(2).dot(object).abs()
+        } else {
+            0.0
+        };
     }
 }
 
