@@ -80,8 +80,15 @@ int main(void)
     show_error("glLineStipple(-5)");
     glEnable(GL_LINE_STIPPLE);
     show_enabled("GL_LINE_STIPPLE", GL_LINE_STIPPLE);
+    SHOW_GET(GL_LINE_STIPPLE, 1);
     glDisable(GL_LINE_STIPPLE);
     show_enabled("GL_LINE_STIPPLE", GL_LINE_STIPPLE);
+    SHOW_GET(GL_LINE_STIPPLE, 1);
+    glEnable(GL_AUTO_NORMAL);
+    SHOW_GET(GL_AUTO_NORMAL, 1);
+    glDisable(GL_AUTO_NORMAL);
+    SHOW_GET(GL_AUTO_NORMAL, 1);
+    show_error("glGet of GL_LINE_STIPPLE and GL_AUTO_NORMAL");
     {
         GLfloat amb[4] = {0.5f, -0.5f, 2.0f, 1.0f};
         glLightModelfv(GL_LIGHT_MODEL_AMBIENT, amb);

@@ -162,7 +162,7 @@ pub fn is_capability(cap: GLenum) -> bool {
                 | GL_DEPTH_TEST
                 | GL_CULL_FACE
                 | GL_SCISSOR_TEST
-                | GL_DITHER
+                | GL_LINE_STIPPLE
                 | GL_POLYGON_OFFSET_FILL
                 | GL_POLYGON_OFFSET_LINE
                 | GL_POLYGON_OFFSET_POINT
@@ -171,6 +171,7 @@ pub fn is_capability(cap: GLenum) -> bool {
                 | GL_ALPHA_TEST
                 | GL_BLEND
                 | GL_FOG
-    ) || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap)
+    ) || SILENT.contains(&cap)
+        || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap)
         || CLIENT_STATE.contains(&cap)
 }
