@@ -12,7 +12,7 @@ use std::thread::{self, ThreadId};
 use super::osmesa::osmesa_context as OsMesaContext;
 use std::sync::Arc;
 
-use crate::gl::lists::{CommandFn, Compiled, run_command};
+use crate::gl::lists::{Compiled, Recorded, run_command, run_compiled};
 use crate::gl::{Context, GlError, GlResult, diagnostics};
 
 /// The calling thread's current context, and whether a call is inside
@@ -190,15 +190,36 @@ where
         match ctx.lists().compiling() {
             None => run_command(ctx, anywhere, &f),
             Some(execute) => {
-                let run: Arc<CommandFn> = Arc::new(f);
-                ctx.lists_mut().record(Compiled {
+                let recorded = Arc::new(Recorded {
                     name,
                     anywhere,
-                    run: Arc::clone(&run),
+                    run: Box::new(f),
                 });
+                ctx.lists_mut().record(Compiled::Command(Arc::clone(&recorded)));
                 if execute {
-                    run_command(ctx, anywhere, &*run);
+                    run_command(ctx, anywhere, &*recorded.run);
                 }
+            }
+        }
+    })
+}
+
+/// A per-vertex command (`glVertex`, `glColor`, `glNormal`, `glTexCoord`):
+/// legal anywhere, no errors of its own, compiled inline into a display
+/// list. `immediate` is what [`run_compiled`] does with `c()`, as a closure
+/// of its own so that each entry point's immediate path is direct code.
+#[inline]
+pub fn attribute(name: &'static str, c: impl FnOnce() -> Compiled, immediate: impl FnOnce(&mut Context)) {
+    with_current(name, (), |os| {
+        let ctx = &mut os.gl;
+        match ctx.lists().compiling() {
+            None => immediate(ctx),
+            Some(execute) => {
+                let c = c();
+                if execute {
+                    run_compiled(ctx, &c);
+                }
+                ctx.lists_mut().record(c);
             }
         }
     })

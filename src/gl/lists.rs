@@ -23,13 +23,51 @@ pub const MAX_LIST_NESTING: usize = 64;
 /// What a command does when it runs.
 pub type CommandFn = dyn Fn(&mut Context) -> GlResult + Send + Sync;
 
-/// One compiled command.
+/// One compiled command. The per-vertex commands, most of what a list
+/// holds, are stored inline and replayed without a call through a pointer
+/// (24 bytes each); every other command keeps the closure its entry point
+/// would have run.
 #[derive(Clone)]
-pub struct Compiled {
+pub enum Compiled {
+    /// `glVertex`.
+    Vertex([f32; 4]),
+    /// `glColor`.
+    Color([f32; 4]),
+    /// `glNormal`.
+    Normal([f32; 3]),
+    /// `glTexCoord`.
+    TexCoord([f32; 4]),
+    Command(Arc<Recorded>),
+}
+
+/// A compiled command other than the per-vertex ones.
+pub struct Recorded {
     pub name: &'static str,
     /// Allowed between `glBegin` and `glEnd`.
     pub anywhere: bool,
-    pub run: Arc<CommandFn>,
+    pub run: Box<CommandFn>,
+}
+
+/// `glVertex` (what the misuse report watches, then the vertex).
+#[inline(always)]
+pub fn run_vertex(ctx: &mut Context, v: [f32; 4]) {
+    if super::diagnostics::enabled() {
+        super::diagnostics::on_vertex(ctx);
+    }
+    ctx.vertex(glam::Vec4::from_array(v));
+}
+
+/// Runs a compiled command as its entry point would have (the per-vertex
+/// ones are legal anywhere and raise no error).
+#[inline]
+pub fn run_compiled(ctx: &mut Context, c: &Compiled) {
+    match c {
+        Compiled::Vertex(v) => run_vertex(ctx, *v),
+        Compiled::Color(c) => ctx.set_color(glam::Vec4::from_array(*c)),
+        Compiled::Normal(n) => ctx.set_normal(glam::Vec3::from_array(*n)),
+        Compiled::TexCoord(t) => ctx.set_texcoord(glam::Vec4::from_array(*t)),
+        Compiled::Command(r) => run_command(ctx, r.anywhere, &*r.run),
+    }
 }
 
 struct Compiling {
@@ -175,7 +213,7 @@ impl Context {
         };
         self.lists_mut().nesting += 1;
         for c in list.iter() {
-            run_command(self, c.anywhere, &*c.run);
+            run_compiled(self, c);
         }
         self.lists_mut().nesting -= 1;
     }

@@ -1,13 +1,13 @@
 //! `glBegin`/`glEnd`, `glEdgeFlag`, and the helpers behind the generated
 //! vertex-attribute entry points in `attribs.rs`.
 
-use glam::{Vec3, Vec4};
-
 use crate::abi::gl::*;
 use crate::abi::types::*;
 pub use crate::ffi::boundary::array;
-use crate::ffi::boundary::{command, command_anywhere};
+use crate::ffi::boundary::{attribute, command, command_anywhere};
 use crate::gl::GlError;
+use crate::gl::lists::{Compiled, run_vertex};
+use glam::{Vec3, Vec4};
 
 /// Signed integer colour/normal components map to [-1, 1]: (2c + 1)/(2^b − 1).
 pub fn snorm8(c: GLbyte) -> f32 {
@@ -43,43 +43,40 @@ fn with_array<const N: usize>(name: &'static str, v: Option<[f32; N]>, f: fn(&'s
 }
 
 pub fn vertex(name: &'static str, v: [f32; 4]) {
-    command_anywhere(name, move |ctx| {
-        if crate::gl::diagnostics::enabled() {
-            crate::gl::diagnostics::on_vertex(ctx);
-        }
-        ctx.vertex(Vec4::from_array(v));
-        Ok(())
-    });
+    attribute(name, || Compiled::Vertex(v), move |ctx| run_vertex(ctx, v));
 }
 pub fn vertexv(name: &'static str, v: Option<[f32; 4]>) {
     with_array(name, v, vertex);
 }
 
 pub fn color(name: &'static str, c: [f32; 4]) {
-    command_anywhere(name, move |ctx| {
-        ctx.set_color(Vec4::from_array(c));
-        Ok(())
-    });
+    attribute(
+        name,
+        || Compiled::Color(c),
+        move |ctx| ctx.set_color(Vec4::from_array(c)),
+    );
 }
 pub fn colorv(name: &'static str, c: Option<[f32; 4]>) {
     with_array(name, c, color);
 }
 
 pub fn normal(name: &'static str, n: [f32; 3]) {
-    command_anywhere(name, move |ctx| {
-        ctx.set_normal(Vec3::from_array(n));
-        Ok(())
-    });
+    attribute(
+        name,
+        || Compiled::Normal(n),
+        move |ctx| ctx.set_normal(Vec3::from_array(n)),
+    );
 }
 pub fn normalv(name: &'static str, n: Option<[f32; 3]>) {
     with_array(name, n, normal);
 }
 
 pub fn texcoord(name: &'static str, t: [f32; 4]) {
-    command_anywhere(name, move |ctx| {
-        ctx.set_texcoord(Vec4::from_array(t));
-        Ok(())
-    });
+    attribute(
+        name,
+        || Compiled::TexCoord(t),
+        move |ctx| ctx.set_texcoord(Vec4::from_array(t)),
+    );
 }
 pub fn texcoordv(name: &'static str, t: Option<[f32; 4]>) {
     with_array(name, t, texcoord);
