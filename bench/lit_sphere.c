@@ -28,36 +28,6 @@ static int depth = 4;
 static GLfloat *verts; /* 4 faces x 4^depth triangles x 3 vertices x xyz */
 static size_t count, per_face;
 
-static void emit(const GLfloat *a, const GLfloat *b, const GLfloat *c)
-{
-    memcpy(verts + count * 3, a, sizeof(GLfloat) * 3);
-    memcpy(verts + count * 3 + 3, b, sizeof(GLfloat) * 3);
-    memcpy(verts + count * 3 + 6, c, sizeof(GLfloat) * 3);
-    count += 3;
-}
-
-static void divide(const GLfloat *a, const GLfloat *b, const GLfloat *c, int m)
-{
-    bench_point v1, v2, v3;
-    int j;
-    if (m <= 0) {
-        emit(a, b, c);
-        return;
-    }
-    for (j = 0; j < 3; j++) {
-        v1[j] = a[j] + b[j];
-        v2[j] = a[j] + c[j];
-        v3[j] = b[j] + c[j];
-    }
-    bench_normalize(v1);
-    bench_normalize(v2);
-    bench_normalize(v3);
-    divide(a, v1, v2, m - 1);
-    divide(c, v2, v3, m - 1);
-    divide(b, v3, v1, m - 1);
-    divide(v1, v3, v2, m - 1);
-}
-
 static void param(const char *name, const GLfloat *v, int n)
 {
     int i;
@@ -120,10 +90,7 @@ static void setup(void)
         fprintf(stderr, "lit_sphere: out of memory\n");
         exit(1);
     }
-    divide(bench_tetra[0], bench_tetra[2], bench_tetra[3], depth);
-    divide(bench_tetra[0], bench_tetra[3], bench_tetra[1], depth);
-    divide(bench_tetra[0], bench_tetra[1], bench_tetra[2], depth);
-    divide(bench_tetra[1], bench_tetra[3], bench_tetra[2], depth);
+    count = bench_sphere(verts, depth);
     printf("# depth %d\n# triangles %lu\n", depth, (unsigned long)(count / 3));
 
     glMatrixMode(GL_PROJECTION);

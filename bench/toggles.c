@@ -36,36 +36,6 @@ static GLfloat *verts;   /* one sphere: 4 faces x PER_FACE triangles x 3 vertice
 static GLfloat *colours; /* a colour per vertex, from its normal */
 static size_t count;
 
-static void emit(const GLfloat *a, const GLfloat *b, const GLfloat *c)
-{
-    memcpy(verts + count * 3, a, sizeof(GLfloat) * 3);
-    memcpy(verts + count * 3 + 3, b, sizeof(GLfloat) * 3);
-    memcpy(verts + count * 3 + 6, c, sizeof(GLfloat) * 3);
-    count += 3;
-}
-
-static void divide(const GLfloat *a, const GLfloat *b, const GLfloat *c, int m)
-{
-    bench_point v1, v2, v3;
-    int j;
-    if (m <= 0) {
-        emit(a, b, c);
-        return;
-    }
-    for (j = 0; j < 3; j++) {
-        v1[j] = a[j] + b[j];
-        v2[j] = a[j] + c[j];
-        v3[j] = b[j] + c[j];
-    }
-    bench_normalize(v1);
-    bench_normalize(v2);
-    bench_normalize(v3);
-    divide(a, v1, v2, m - 1);
-    divide(c, v2, v3, m - 1);
-    divide(b, v3, v1, m - 1);
-    divide(v1, v3, v2, m - 1);
-}
-
 static void setup(void)
 {
     GLfloat white[] = {1.0f, 1.0f, 1.0f, 1.0f}, black[] = {0.0f, 0.0f, 0.0f, 1.0f};
@@ -78,10 +48,7 @@ static void setup(void)
         fprintf(stderr, "toggles: out of memory\n");
         exit(1);
     }
-    divide(bench_tetra[0], bench_tetra[2], bench_tetra[3], DEPTH);
-    divide(bench_tetra[0], bench_tetra[3], bench_tetra[1], DEPTH);
-    divide(bench_tetra[0], bench_tetra[1], bench_tetra[2], DEPTH);
-    divide(bench_tetra[1], bench_tetra[3], bench_tetra[2], DEPTH);
+    count = bench_sphere(verts, DEPTH);
     colours = malloc(sizeof(GLfloat) * 3 * count);
     if (!colours) {
         fprintf(stderr, "toggles: out of memory\n");
