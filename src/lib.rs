@@ -14,4 +14,5 @@ pub mod framebuffer;
 pub mod gl;
 pub mod glu;
 pub mod glut;
+pub mod jobs;
 pub mod pipeline;

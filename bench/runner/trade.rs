@@ -17,12 +17,12 @@
 //!
 //!     cargo run --release --bin softgl-bench -- --trade --write docs/trade.md
 
+use softgl::jobs::parallel_map;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Duration;
 
@@ -631,30 +631,6 @@ struct Corpus {
     allowances: BTreeMap<String, Allowance>,
     /// (program, mode) → against llvmpipe and against softpipe (RGBA).
     results: BTreeMap<(usize, Mode), Result<[Metrics; 2], String>>,
-}
-
-/// Runs `f` over `items` on `threads` threads, keeping the order.
-fn parallel_map<T: Sync, R: Send>(items: &[T], threads: usize, f: impl Fn(&T) -> R + Sync) -> Vec<R> {
-    let next = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<R>>> = Mutex::new((0..items.len()).map(|_| None).collect());
-    std::thread::scope(|s| {
-        for _ in 0..threads.clamp(1, items.len().max(1)) {
-            s.spawn(|| {
-                loop {
-                    let i = next.fetch_add(1, Ordering::Relaxed);
-                    let Some(item) = items.get(i) else { break };
-                    let r = f(item);
-                    results.lock().unwrap_or_else(|e| e.into_inner())[i] = Some(r);
-                }
-            });
-        }
-    });
-    results
-        .into_inner()
-        .unwrap_or_else(|e| e.into_inner())
-        .into_iter()
-        .map(|r| r.expect("every item ran"))
-        .collect()
 }
 
 fn run_corpus(o: &TradeOptions, libdir: &Path, include: &Path, work: &Path) -> Corpus {

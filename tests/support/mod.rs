@@ -15,6 +15,8 @@
 
 #![allow(dead_code)]
 
+#[allow(unused_imports)] // not every test binary uses it
+pub use softgl::jobs::parallel_map;
 use std::collections::HashMap;
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -345,31 +347,4 @@ pub fn c_programs(folder: &str) -> Vec<PathBuf> {
 /// A program's name: its file stem.
 pub fn program_name(path: &Path) -> String {
     path.file_stem().and_then(|s| s.to_str()).unwrap_or("?").to_string()
-}
-
-/// Runs `f` over `items` on a few threads (the machine is small), keeping the
-/// order of the results.
-pub fn parallel_map<T: Sync, R: Send>(items: &[T], threads: usize, f: impl Fn(&T) -> R + Sync) -> Vec<R> {
-    let next = std::sync::atomic::AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<R>>> = Mutex::new((0..items.len()).map(|_| None).collect());
-    std::thread::scope(|s| {
-        for _ in 0..threads.max(1) {
-            s.spawn(|| {
-                loop {
-                    let i = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
-                    if i >= items.len() {
-                        break;
-                    }
-                    let r = f(&items[i]);
-                    results.lock().unwrap()[i] = Some(r);
-                }
-            });
-        }
-    });
-    results
-        .into_inner()
-        .unwrap()
-        .into_iter()
-        .map(|r| r.expect("every item ran"))
-        .collect()
 }

@@ -7,10 +7,9 @@
 //! Every picture is made as `softgl diff` makes it: one build against softgl,
 //! run on softgl and with Mesa's OSMesa and GLU preloaded.
 
+use softgl::jobs::parallel_map;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use std::sync::Mutex;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use softgl::compare::{self, Metrics, Options, RgbaImage};
 
@@ -395,30 +394,6 @@ fn render_item(install: &Install, program: &Program, item: &Item, keep: bool) ->
         mesa_drivers: cmp(&llvmpipe, &softpipe)?,
         images: keep.then_some((softgl, llvmpipe)),
     })
-}
-
-/// Runs `f` over `items` on `threads` threads, keeping the order.
-fn parallel_map<T: Sync, R: Send>(items: &[T], threads: usize, f: impl Fn(&T) -> R + Sync) -> Vec<R> {
-    let next = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<R>>> = Mutex::new((0..items.len()).map(|_| None).collect());
-    std::thread::scope(|s| {
-        for _ in 0..threads.clamp(1, items.len().max(1)) {
-            s.spawn(|| {
-                loop {
-                    let i = next.fetch_add(1, Ordering::Relaxed);
-                    let Some(item) = items.get(i) else { break };
-                    let r = f(item);
-                    results.lock().unwrap_or_else(|e| e.into_inner())[i] = Some(r);
-                }
-            });
-        }
-    });
-    results
-        .into_inner()
-        .unwrap_or_else(|e| e.into_inner())
-        .into_iter()
-        .map(|r| r.expect("every item ran"))
-        .collect()
 }
 
 /// Grey gap between the pictures of a side-by-side image.
