@@ -372,6 +372,68 @@ impl Guarded {
     }
 }
 
+// ---- arrays at the end of a page ----------------------------------------------
+
+const PAGE: usize = 4096;
+
+/// Two-page mappings whose second page is inaccessible: an array placed at
+/// the end of the first makes any read past it a segmentation fault (a
+/// crash libFuzzer reports), on the stable toolchain without a sanitizer.
+struct EndOfPage {
+    maps: Vec<*mut u8>,
+    next: usize,
+}
+
+impl EndOfPage {
+    fn new(count: usize) -> EndOfPage {
+        let maps = (0..count)
+            .map(|_| {
+                // SAFETY: a private anonymous mapping of two pages, the
+                // second made inaccessible; unmapped on drop.
+                unsafe {
+                    let base = libc::mmap(
+                        ptr::null_mut(),
+                        2 * PAGE,
+                        libc::PROT_READ | libc::PROT_WRITE,
+                        libc::MAP_PRIVATE | libc::MAP_ANONYMOUS,
+                        -1,
+                        0,
+                    );
+                    assert_ne!(base, libc::MAP_FAILED, "mmap");
+                    let base = base.cast::<u8>();
+                    assert_eq!(libc::mprotect(base.add(PAGE).cast(), PAGE, libc::PROT_NONE), 0);
+                    base
+                }
+            })
+            .collect();
+        EndOfPage { maps, next: 0 }
+    }
+
+    /// Copies `values` to the end of the next mapping (round robin, so the
+    /// arrays of one call never share one).
+    fn place<T: Copy>(&mut self, values: &[T]) -> *const T {
+        let base = self.maps[self.next % self.maps.len()];
+        self.next += 1;
+        let bytes = std::mem::size_of_val(values);
+        assert!(bytes <= PAGE);
+        // SAFETY: the copy ends exactly at the end of the accessible page.
+        unsafe {
+            let p = base.add(PAGE - bytes).cast::<T>();
+            ptr::copy_nonoverlapping(values.as_ptr(), p, values.len());
+            p
+        }
+    }
+}
+
+impl Drop for EndOfPage {
+    fn drop(&mut self) {
+        for &m in &self.maps {
+            // SAFETY: the mappings made in `new`.
+            unsafe { libc::munmap(m.cast(), 2 * PAGE) };
+        }
+    }
+}
+
 // ---- panics -------------------------------------------------------------------
 
 static PANICS: Mutex<Vec<String>> = Mutex::new(Vec::new());
@@ -415,6 +477,8 @@ struct Surface {
 
 struct Session {
     surfaces: Vec<Surface>,
+    /// Where array arguments go.
+    pages: EndOfPage,
     /// A size OSMesaMakeCurrent should have refused.
     accepted_huge: Option<(i32, i32)>,
     /// A code glGetError should never return.
@@ -570,6 +634,7 @@ impl Session {
     fn new() -> Session {
         Session {
             surfaces: Vec::new(),
+            pages: EndOfPage::new(4),
             accepted_huge: None,
             bad_error: None,
             out: Guarded::new(OUT_BYTES),
@@ -605,8 +670,9 @@ impl Session {
                     i32::from(inp.byte() % 2),
                     0,
                 ];
-                // SAFETY: a 0-terminated attribute list.
-                unsafe { OSMesaCreateContextAttribs(attribs.as_ptr(), ptr::null_mut()) }
+                // SAFETY: a 0-terminated attribute list, ending at an
+                // inaccessible page.
+                unsafe { OSMesaCreateContextAttribs(self.pages.place(&attribs), ptr::null_mut()) }
             }
         };
         if !ctx.is_null() {
@@ -728,19 +794,17 @@ impl Session {
         let out_d: *mut f64 = self.out.ptr();
         let out_b: *mut u8 = self.out.ptr();
         let op = inp.byte();
-        // Arrays: pointers into boxes kept until the call returns, or null.
-        let mut keep: Vec<Box<dyn std::any::Any>> = Vec::new();
+        // Arrays: at the end of a page, or null.
         macro_rules! arr {
             ($a:expr) => {{
-                let a = Box::new($a);
-                let p = a.as_ptr();
-                keep.push(a);
-                if inp.null() { ptr::null() } else { p }
+                let a = $a;
+                if inp.null() { ptr::null() } else { self.pages.place(&a) }
             }};
         }
-        // SAFETY (for every call below): the arrays live in `keep` until
-        // the call returns, or are null, which softgl checks; outputs point
-        // into guarded buffers of 16 values.
+        // SAFETY (for every call below): the arrays end at an inaccessible
+        // page and stay there until the next call (four mappings in turn,
+        // at most three arrays per call), or are null, which softgl checks;
+        // outputs point into guarded buffers of 16 values.
         let name = unsafe {
             match op {
                 0 => {
@@ -1340,7 +1404,6 @@ impl Session {
                 }
             }
         };
-        drop(keep);
         name
     }
 }
