@@ -422,6 +422,20 @@ impl RasterSetup {
         self.polygon(&win[..n], &refs[..n], &flags[..n], flat, fb, scene);
     }
 
+    /// Facing and culling (§3.5.1): whether a polygon whose window-space
+    /// winding is `counter_clockwise` is front-facing, or `None` when it is
+    /// culled.
+    fn facing(&self, counter_clockwise: bool) -> Option<bool> {
+        let front = counter_clockwise == self.front_is_ccw;
+        let culled = match self.cull {
+            CullMode::None => false,
+            CullMode::Front => front,
+            CullMode::Back => !front,
+            CullMode::Both => true,
+        };
+        (!culled).then_some(front)
+    }
+
     /// The common case, a filled triangle needing no clipping: facing from
     /// the snapped positions, straight into the scene.
     fn filled_triangle(&self, tri: &[&Vertex; 3], flat: &Vertex, fb: &mut Framebuffer, scene: &mut Scene) {
@@ -439,16 +453,9 @@ impl RasterSetup {
         if area == 0 {
             return;
         }
-        let front = (area > 0) == self.front_is_ccw;
-        let culled = match self.cull {
-            CullMode::None => false,
-            CullMode::Front => front,
-            CullMode::Back => !front,
-            CullMode::Both => true,
-        };
-        if culled {
+        let Some(front) = self.facing(area > 0) else {
             return;
-        }
+        };
         let side = usize::from(self.two_side && !front);
         if side == 1 {
             for (w, v) in win.iter_mut().zip(tri) {
@@ -507,16 +514,9 @@ impl RasterSetup {
         if area == 0.0 || !area.is_finite() {
             return;
         }
-        let front = (area > 0.0) == self.front_is_ccw;
-        let culled = match self.cull {
-            CullMode::None => false,
-            CullMode::Front => front,
-            CullMode::Back => !front,
-            CullMode::Both => true,
-        };
-        if culled {
+        let Some(front) = self.facing(area > 0.0) else {
             return;
-        }
+        };
         let side = usize::from(self.two_side && !front);
         let mut back = [WinVertex::default(); super::clip::MAX_CLIPPED];
         let win: &[WinVertex] = if side == 1 {
