@@ -650,7 +650,9 @@ fn run_sloppy(debug: Option<&str>) -> support::RunOutput {
 
 /// What the report must say about sloppy.c, one phrase per mistake.
 const SLOPPY_REPORT: &[&str] = &[
-    "softgl --check: 11 things in this program are probably a mistake:",
+    "softgl --check: 10 things in this program are probably a mistake, and it uses 1 thing softgl does not implement yet:",
+    "Your program's mistakes (with any OpenGL):",
+    "What softgl does not implement yet (not mistakes of your program; a full OpenGL would draw them):",
     "glEnable was given a GL_ constant it does not accept (GL_INVALID_ENUM). It happened 3 times, first in frame 1",
     "glPopMatrix found the projection matrix stack empty (GL_STACK_UNDERFLOW): more glPopMatrix than glPushMatrix calls. It happened 3 times",
     "glTranslatef was called between glBegin and glEnd, where only glVertex, glColor, glNormal, glTexCoord, glMaterial and glEdgeFlag are allowed (GL_INVALID_OPERATION). It happened 3 times",
@@ -661,7 +663,7 @@ const SLOPPY_REPORT: &[&str] = &[
     "GL_DEPTH_TEST was on while drawing (7 shapes, first in frame 1), but the window has no depth buffer",
     "glClearColor was called before any window or GL context existed (once): it did nothing",
     "glEnable was called before any window or GL context existed (once)",
-    "glLogicOp is not implemented in softgl yet (3 calls)",
+    "glLogicOp is a function softgl does not implement yet (3 calls); each call was ignored",
 ];
 
 /// The report with its line breaks undone.

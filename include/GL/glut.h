@@ -726,6 +726,86 @@ int glutStrokeLength(void *font, const unsigned char *string);
 
 GLfloat glutStrokeHeight(void *font);
 
+void glutSetColor(int color, GLfloat red, GLfloat green, GLfloat blue);
+
+GLfloat glutGetColor(int color, int component);
+
+void glutCopyColormap(int window);
+
+void glutEstablishOverlay(void);
+
+void glutRemoveOverlay(void);
+
+void glutUseLayer(GLenum layer);
+
+void glutPostOverlayRedisplay(void);
+
+void glutPostWindowOverlayRedisplay(int window);
+
+void glutShowOverlay(void);
+
+void glutHideOverlay(void);
+
+int glutLayerGet(GLenum query);
+
+void glutOverlayDisplayFunc(void (*callback)(void));
+
+void glutSpaceballMotionFunc(void (*callback)(int, int, int));
+
+void glutSpaceballRotateFunc(void (*callback)(int, int, int));
+
+void glutSpaceballButtonFunc(void (*callback)(int, int));
+
+void glutButtonBoxFunc(void (*callback)(int, int));
+
+void glutDialsFunc(void (*callback)(int, int));
+
+void glutTabletMotionFunc(void (*callback)(int, int));
+
+void glutTabletButtonFunc(void (*callback)(int, int, int, int));
+
+void glutJoystickFunc(void (*callback)(unsigned int, int, int, int), int poll_interval);
+
+void glutForceJoystickFunc(void);
+
+void glutMultiEntryFunc(void (*callback)(int, int));
+
+void glutMultiButtonFunc(void (*callback)(int, int, int, int, int));
+
+void glutMultiMotionFunc(void (*callback)(int, int, int));
+
+void glutMultiPassiveFunc(void (*callback)(int, int, int));
+
+void glutInitContextFunc(void (*callback)(void));
+
+void glutAppStatusFunc(void (*callback)(int));
+
+void glutSetVertexAttribCoord3(GLint attrib);
+
+void glutSetVertexAttribNormal(GLint attrib);
+
+void glutSetVertexAttribTexCoord2(GLint attrib);
+
+int *glutGetModeValues(GLenum mode, int *size);
+
+int glutVideoResizeGet(GLenum query);
+
+void glutSetupVideoResizing(void);
+
+void glutStopVideoResizing(void);
+
+void glutVideoResize(int x, int y, int width, int height);
+
+void glutVideoPan(int x, int y, int width, int height);
+
+void glutGameModeString(const char *string);
+
+int glutEnterGameMode(void);
+
+void glutLeaveGameMode(void);
+
+int glutGameModeGet(GLenum query);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus

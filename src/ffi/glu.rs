@@ -410,9 +410,7 @@ pub extern "C" fn gluPartialDisk(
 // null, which every other GLU function accepts and ignores.
 
 fn ignored(name: &'static str) {
-    if crate::gl::diagnostics::enabled() {
-        crate::gl::diagnostics::unimplemented(name);
-    }
+    crate::gl::diagnostics::unimplemented(name);
     static REPORTED: std::sync::Mutex<Vec<&'static str>> = std::sync::Mutex::new(Vec::new());
     let mut r = REPORTED.lock().unwrap_or_else(|p| p.into_inner());
     if !r.contains(&name) {

@@ -308,7 +308,11 @@ pub extern "C" fn glutPostWindowRedisplay(window: c_int) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSwapBuffers() {
-    entry((), || with(|g| g.swap_buffers()))
+    entry((), || {
+        with(|g| g.swap_buffers())?;
+        glut::mainloop::after_swap();
+        Ok(())
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -1058,5 +1062,358 @@ pub extern "C" fn glutStrokeLength(font: *mut c_void, string: *const c_uchar) ->
 pub extern "C" fn glutStrokeHeight(font: *mut c_void) -> GLfloat {
     entry(0.0, || {
         Ok(stroke_font("glutStrokeHeight", font)?.map_or(0.0, |f| f.height))
+    })
+}
+
+// ---- freeglut functions for what a headless GLUT does not have ----------
+//
+// Colour-index colormaps, overlays, input devices other than keyboard and
+// mouse, video resizing, mobile-platform lifecycle callbacks and GL 2+
+// shader attribute locations for the shapes. Each behaves as freeglut 3.4
+// does on an X11 RGBA window without such devices: callbacks are accepted
+// but never called (glutDeviceGet reports no such device), queries answer
+// "not possible". Game mode makes a full-screen window.
+
+/// The check every one of them starts with (freeglut's
+/// FREEGLUT_EXIT_IF_NOT_INITIALISED).
+fn initialised(function: &'static str) -> GlutResult<()> {
+    with(|g| g.require_init(function))
+}
+
+/// glutSetColor: a window of softgl is RGBA, with no colormap to change
+/// (freeglut on an RGBA window changes nothing either).
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetColor(color: c_int, red: GLfloat, green: GLfloat, blue: GLfloat) {
+    let _ = (color, red, green, blue);
+    entry((), || initialised("glutSetColor"))
+}
+
+/// glutGetColor: -1 for every cell, as freeglut answers on an RGBA window.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutGetColor(color: c_int, component: c_int) -> GLfloat {
+    let _ = (color, component);
+    entry(-1.0, || initialised("glutGetColor").map(|()| -1.0))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutCopyColormap(window: c_int) {
+    let _ = window;
+    entry((), || initialised("glutCopyColormap"))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutEstablishOverlay() {
+    entry((), || initialised("glutEstablishOverlay"))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutRemoveOverlay() {
+    entry((), || initialised("glutRemoveOverlay"))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutUseLayer(layer: GLenum) {
+    let _ = layer;
+    entry((), || initialised("glutUseLayer"))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutPostOverlayRedisplay() {
+    entry((), || initialised("glutPostOverlayRedisplay"))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutPostWindowOverlayRedisplay(window: c_int) {
+    let _ = window;
+    entry((), || initialised("glutPostWindowOverlayRedisplay"))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutShowOverlay() {
+    entry((), || initialised("glutShowOverlay"))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutHideOverlay() {
+    entry((), || initialised("glutHideOverlay"))
+}
+
+/// glutLayerGet: no overlay is possible; the normal layer is in use.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutLayerGet(query: GLenum) -> c_int {
+    use crate::abi::glut as g;
+    entry(-1, || {
+        initialised("glutLayerGet")?;
+        Ok(match query as c_int {
+            g::GLUT_OVERLAY_POSSIBLE | g::GLUT_HAS_OVERLAY | g::GLUT_TRANSPARENT_INDEX => 0,
+            g::GLUT_LAYER_IN_USE => g::GLUT_NORMAL,
+            g::GLUT_NORMAL_DAMAGED => 0,
+            g::GLUT_OVERLAY_DAMAGED => -1,
+            other => {
+                with(|g| g.warn(format!("glutLayerGet(): missing enum handle {other}")));
+                -1
+            }
+        })
+    })
+}
+
+/// Registers a callback for a device a headless GLUT never has: accepted,
+/// never called.
+fn device_callback(function: &'static str) {
+    entry((), || initialised(function))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutOverlayDisplayFunc(callback: Option<unsafe extern "C" fn()>) {
+    let _ = callback;
+    device_callback("glutOverlayDisplayFunc");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSpaceballMotionFunc(callback: Option<unsafe extern "C" fn(c_int, c_int, c_int)>) {
+    let _ = callback;
+    device_callback("glutSpaceballMotionFunc");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSpaceballRotateFunc(callback: Option<unsafe extern "C" fn(c_int, c_int, c_int)>) {
+    let _ = callback;
+    device_callback("glutSpaceballRotateFunc");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSpaceballButtonFunc(callback: Option<unsafe extern "C" fn(c_int, c_int)>) {
+    let _ = callback;
+    device_callback("glutSpaceballButtonFunc");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutButtonBoxFunc(callback: Option<unsafe extern "C" fn(c_int, c_int)>) {
+    let _ = callback;
+    device_callback("glutButtonBoxFunc");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutDialsFunc(callback: Option<unsafe extern "C" fn(c_int, c_int)>) {
+    let _ = callback;
+    device_callback("glutDialsFunc");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutTabletMotionFunc(callback: Option<unsafe extern "C" fn(c_int, c_int)>) {
+    let _ = callback;
+    device_callback("glutTabletMotionFunc");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutTabletButtonFunc(callback: Option<unsafe extern "C" fn(c_int, c_int, c_int, c_int)>) {
+    let _ = callback;
+    device_callback("glutTabletButtonFunc");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutJoystickFunc(
+    callback: Option<unsafe extern "C" fn(c_uint, c_int, c_int, c_int)>,
+    poll_interval: c_int,
+) {
+    let _ = (callback, poll_interval);
+    device_callback("glutJoystickFunc");
+}
+
+/// glutForceJoystickFunc: there is no joystick to poll.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutForceJoystickFunc() {
+    device_callback("glutForceJoystickFunc");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMultiEntryFunc(callback: Option<unsafe extern "C" fn(c_int, c_int)>) {
+    let _ = callback;
+    device_callback("glutMultiEntryFunc");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMultiButtonFunc(callback: Option<unsafe extern "C" fn(c_int, c_int, c_int, c_int, c_int)>) {
+    let _ = callback;
+    device_callback("glutMultiButtonFunc");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMultiMotionFunc(callback: Option<unsafe extern "C" fn(c_int, c_int, c_int)>) {
+    let _ = callback;
+    device_callback("glutMultiMotionFunc");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutMultiPassiveFunc(callback: Option<unsafe extern "C" fn(c_int, c_int, c_int)>) {
+    let _ = callback;
+    device_callback("glutMultiPassiveFunc");
+}
+
+/// glutInitContextFunc and glutAppStatusFunc: the lifecycle callbacks of
+/// mobile platforms, which a desktop freeglut never calls either.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutInitContextFunc(callback: Option<unsafe extern "C" fn()>) {
+    let _ = callback;
+    device_callback("glutInitContextFunc");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutAppStatusFunc(callback: Option<unsafe extern "C" fn(c_int)>) {
+    let _ = callback;
+    device_callback("glutAppStatusFunc");
+}
+
+/// glutSetVertexAttrib*: attribute locations for the shapes under GL 2+
+/// shaders; softgl's shapes draw with fixed-function GL 1.x, which ignores
+/// them (as freeglut does while no location is set).
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetVertexAttribCoord3(attrib: GLint) {
+    let _ = attrib;
+    device_callback("glutSetVertexAttribCoord3");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetVertexAttribNormal(attrib: GLint) {
+    let _ = attrib;
+    device_callback("glutSetVertexAttribNormal");
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetVertexAttribTexCoord2(attrib: GLint) {
+    let _ = attrib;
+    device_callback("glutSetVertexAttribTexCoord2");
+}
+
+/// glutGetModeValues: no display mode has alternatives here (no
+/// multisampling, no aux buffers): `*size` = 0 and no array.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutGetModeValues(mode: GLenum, size: *mut c_int) -> *mut c_int {
+    let _ = mode;
+    entry(std::ptr::null_mut(), || {
+        initialised("glutGetModeValues")?;
+        if !size.is_null() {
+            // SAFETY: a non-null `size` points at the caller's int, as the
+            // freeglut API requires.
+            unsafe { size.write(0) };
+        }
+        Ok(std::ptr::null_mut())
+    })
+}
+
+/// glutVideoResizeGet: video resizing is not possible (0 for every query).
+#[unsafe(no_mangle)]
+pub extern "C" fn glutVideoResizeGet(query: GLenum) -> c_int {
+    let _ = query;
+    entry(0, || initialised("glutVideoResizeGet").map(|()| 0))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSetupVideoResizing() {
+    entry((), || initialised("glutSetupVideoResizing"))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutStopVideoResizing() {
+    entry((), || initialised("glutStopVideoResizing"))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutVideoResize(x: c_int, y: c_int, width: c_int, height: c_int) {
+    let _ = (x, y, width, height);
+    entry((), || initialised("glutVideoResize"))
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutVideoPan(x: c_int, y: c_int, width: c_int, height: c_int) {
+    let _ = (x, y, width, height);
+    entry((), || initialised("glutVideoPan"))
+}
+
+/// glutGameModeString: `[WxH][:BITS][@HZ]`.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutGameModeString(string: *const c_char) {
+    entry((), || {
+        initialised("glutGameModeString")?;
+        let spec = text(string).unwrap_or_default();
+        match glut::state::GameMode::parse(&spec) {
+            Some(mode) => with(|g| {
+                g.game_mode = glut::state::GameMode {
+                    window: g.game_mode.window,
+                    ..mode
+                }
+            }),
+            None => with(|g| {
+                g.warn(format!(
+                    "glutGameModeString(): `{spec}` is not [WxH][:BITS][@HZ]; ignored"
+                ))
+            }),
+        }
+        Ok(())
+    })
+}
+
+/// glutEnterGameMode: a window of the game mode's size (the screen's when
+/// none was asked for), drawn and captured like any other. (freeglut changes
+/// the screen's resolution for it, and refuses where it cannot, as on Xvfb;
+/// a headless screen has any size.)
+#[unsafe(no_mangle)]
+pub extern "C" fn glutEnterGameMode() -> c_int {
+    entry(0, || {
+        initialised("glutEnterGameMode")?;
+        if let Some(old) = with(|g| g.game_mode.window.take()) {
+            mainloop::destroy_window(old);
+        }
+        with(|g| {
+            let (w, h) = g
+                .game_mode
+                .size
+                .unwrap_or((glut::state::SCREEN_WIDTH, glut::state::SCREEN_HEIGHT));
+            let saved = g.init.size;
+            g.init_window_size(w, h);
+            let id = g.create_window("FREEGLUT");
+            g.init.size = saved;
+            let id = id?;
+            g.game_mode.window = Some(id);
+            Ok(id)
+        })
+    })
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glutLeaveGameMode() {
+    entry((), || {
+        initialised("glutLeaveGameMode")?;
+        if let Some(id) = with(|g| g.game_mode.window.take()) {
+            mainloop::destroy_window(id);
+        }
+        Ok(())
+    })
+}
+
+/// glutGameModeGet: what was asked for (-1 where nothing was), as freeglut.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutGameModeGet(query: GLenum) -> c_int {
+    use crate::abi::glut as g;
+    entry(-1, || {
+        initialised("glutGameModeGet")?;
+        with(|gl| {
+            let mode = gl.game_mode;
+            let active = mode.window.is_some_and(|id| gl.windows.contains_key(&id));
+            Ok(match query as c_int {
+                g::GLUT_GAME_MODE_ACTIVE => active as c_int,
+                g::GLUT_GAME_MODE_POSSIBLE => mode.size.is_some() as c_int,
+                g::GLUT_GAME_MODE_WIDTH => mode.size.map_or(-1, |s| s.0),
+                g::GLUT_GAME_MODE_HEIGHT => mode.size.map_or(-1, |s| s.1),
+                g::GLUT_GAME_MODE_PIXEL_DEPTH => mode.depth.unwrap_or(-1),
+                g::GLUT_GAME_MODE_REFRESH_RATE => mode.rate.unwrap_or(-1),
+                // the screen is never switched to another mode
+                g::GLUT_GAME_MODE_DISPLAY_CHANGED => 0,
+                other => {
+                    gl.warn(format!("glutGameModeGet(): missing enum handle {other}"));
+                    -1
+                }
+            })
+        })
     })
 }

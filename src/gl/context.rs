@@ -334,9 +334,7 @@ impl Context {
     /// Says once per process-lifetime of this context that a feature is
     /// accepted but not implemented.
     pub fn report_unimplemented(&mut self, what: &'static str) {
-        if super::diagnostics::enabled() {
-            super::diagnostics::unimplemented(what);
-        }
+        super::diagnostics::unimplemented(what);
         if self.reported.insert(what) {
             eprintln!("softgl: {what} is not implemented yet; the call is ignored");
         }

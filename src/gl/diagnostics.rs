@@ -147,7 +147,8 @@ struct Notes {
     any_context: bool,
     errors: BTreeMap<(&'static str, GLenum, &'static str), Seen>,
     before_context: BTreeMap<&'static str, u64>,
-    unimplemented: BTreeMap<&'static str, u64>,
+    /// (feature, the entry point that used it) → calls.
+    unimplemented: BTreeMap<(&'static str, &'static str), u64>,
     stacks: [StackNote; 3],
     open_begin: Seen,
     no_light: Seen,
@@ -215,12 +216,47 @@ pub fn gl_error(ctx: &Context, e: GlError) {
     });
 }
 
-/// A stand-in for something not implemented yet was called.
+/// A stand-in for something not implemented yet was called: counted for the
+/// report (when on), and named in `SOFTGL_UNIMPLEMENTED_FILE` (when set).
+/// `name` is a function (`glAccum`), an enum (`GL_TEXTURE_2D`) or a feature
+/// in words (`evaluators`).
 pub fn unimplemented(name: &'static str) {
     if quiet() {
         return;
     }
-    with_notes(|n| *n.unimplemented.entry(name).or_default() += 1);
+    unimplemented_file::note(name);
+    if enabled() {
+        with_notes(|n| *n.unimplemented.entry((name, entry())).or_default() += 1);
+    }
+}
+
+/// `SOFTGL_UNIMPLEMENTED_FILE=PATH`: every unimplemented feature the program
+/// uses is appended to PATH, one name a line, once per process (as it
+/// happens, so a crash later loses nothing). `softgl run --strict` reads it.
+mod unimplemented_file {
+    use std::collections::BTreeSet;
+    use std::io::Write as _;
+    use std::sync::{Mutex, OnceLock};
+
+    static PATH: OnceLock<Option<std::path::PathBuf>> = OnceLock::new();
+    static WRITTEN: Mutex<BTreeSet<&'static str>> = Mutex::new(BTreeSet::new());
+
+    pub fn note(name: &'static str) {
+        let path = PATH.get_or_init(|| {
+            std::env::var_os("SOFTGL_UNIMPLEMENTED_FILE")
+                .filter(|p| !p.is_empty())
+                .map(Into::into)
+        });
+        let Some(path) = path else { return };
+        let mut written = WRITTEN.lock().unwrap_or_else(|e| e.into_inner());
+        if !written.insert(name) {
+            return;
+        }
+        let file = std::fs::OpenOptions::new().create(true).append(true).open(path);
+        if let Ok(mut file) = file {
+            let _ = writeln!(file, "{name}");
+        }
+    }
 }
 
 /// The normal matrix's (inverse transpose of the modelview) effect on
@@ -445,30 +481,78 @@ pub fn report() -> Option<String> {
             times(*count)
         ));
     }
-    for (name, count) in &n.unimplemented {
-        items.push(format!(
-            "{name} is not implemented in softgl yet ({}); it was ignored, so the picture may differ \
-             from what a full OpenGL draws.",
-            if *count == 1 {
-                "1 call".to_string()
-            } else {
-                format!("{count} calls")
-            }
-        ));
+    let mistakes = items.len();
+    for (&(name, entry), &count) in &n.unimplemented {
+        items.push(unimplemented_words(name, entry, count));
     }
     if items.is_empty() {
         return None;
     }
-    let mut out = format!(
-        "softgl --check: {} {} in this program {} probably a mistake:\n",
-        items.len(),
-        if items.len() == 1 { "thing" } else { "things" },
-        if items.len() == 1 { "is" } else { "are" }
-    );
+    let missing = items.len() - mistakes;
+    let things = |n: usize| {
+        if n == 1 {
+            "1 thing".to_string()
+        } else {
+            format!("{n} things")
+        }
+    };
+    let mut out = match (mistakes, missing) {
+        (m, 0) => format!(
+            "softgl --check: {} in this program {} probably a mistake:\n",
+            things(m),
+            if m == 1 { "is" } else { "are" }
+        ),
+        (0, u) => format!(
+            "softgl --check: nothing in this program looks like a mistake, but it uses {} softgl does not implement yet:\n",
+            things(u)
+        ),
+        (m, u) => format!(
+            "softgl --check: {} in this program {} probably a mistake, and it uses {} softgl does not implement yet:\n",
+            things(m),
+            if m == 1 { "is" } else { "are" },
+            things(u)
+        ),
+    };
     for (i, item) in items.iter().enumerate() {
+        if i == 0 && mistakes > 0 {
+            out.push_str("\nYour program's mistakes (with any OpenGL):\n");
+        }
+        if i == mistakes {
+            out.push_str(
+                "\nWhat softgl does not implement yet (not mistakes of your program; a full OpenGL would draw them):\n",
+            );
+        }
         let _ = writeln!(out, "\n{:>2}. {}", i + 1, wrap(item, 76, 4));
     }
     Some(out)
+}
+
+/// One unimplemented feature in words: a function, an enum (and the entry
+/// point it was given to), or a feature named in words.
+fn unimplemented_words(name: &str, entry: &str, count: u64) -> String {
+    let calls = if count == 1 {
+        "1 call".to_string()
+    } else {
+        format!("{count} calls")
+    };
+    let ignored = "was ignored, so the picture may differ from what a full OpenGL draws.";
+    if name.starts_with("GL_") {
+        let given = if entry.is_empty() {
+            String::new()
+        } else {
+            format!("given to {entry}, ")
+        };
+        format!("{name} is an enum softgl does not implement yet ({given}{calls}); it {ignored}")
+    } else if name.starts_with("gl") || name.starts_with("OSMesa") {
+        format!("{name} is a function softgl does not implement yet ({calls}); each call {ignored}")
+    } else {
+        let by = if entry.is_empty() {
+            String::new()
+        } else {
+            format!(", by {entry}")
+        };
+        format!("{name}: softgl does not implement this yet (used in {calls}{by}); it {ignored}")
+    }
 }
 
 /// Wraps `text` at `width` columns, indenting continuation lines.

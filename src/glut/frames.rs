@@ -132,6 +132,16 @@ pub fn finish() {
     }
 }
 
+/// Whether every frame the selection names has been presented (`last` and
+/// `all`: any frame will do, since the program decides which is last).
+pub fn all_wanted_presented() -> bool {
+    let r = recorder();
+    match r.selection.highest() {
+        Some(h) => r.count >= h,
+        None => r.count > 0,
+    }
+}
+
 /// Whether writing a PNG failed (GLUT's own exit then uses status 1).
 pub fn write_failed() -> bool {
     recorder().write_failed

@@ -202,6 +202,7 @@ fn run_event(step: &Step) -> GlutResult<()> {
         }
         &Event::Modifiers(bits) => with(|g| g.input.modifiers = bits),
         &Event::Button { button, phase, at } => {
+            check_inside(step, win, at)?;
             let has_menu = with(|g| {
                 if let Some((x, y)) = at {
                     g.input.x = x;
@@ -254,6 +255,7 @@ fn run_event(step: &Step) -> GlutResult<()> {
         }
         Event::Drag { .. } => unreachable!("drags are expanded by next_event"),
         &Event::Wheel { direction, at } => {
+            check_inside(step, win, at)?;
             let has_wheel = with(|g| {
                 if let Some((x, y)) = at {
                     g.input.x = x;
@@ -349,6 +351,24 @@ fn run_event(step: &Step) -> GlutResult<()> {
         Event::Close => close_by_user(win)?,
     }
     Ok(())
+}
+
+/// A click or wheel notch must land in the window: outside it, a window
+/// system would give the event to another window, so the script is wrong.
+fn check_inside(step: &Step, win: i32, at: Option<(i32, i32)>) -> GlutResult<()> {
+    let Some((x, y)) = at else { return Ok(()) };
+    let size = with(|g| g.windows.get(&win).map(|w| (w.width, w.height)));
+    match size {
+        Some((width, height)) if x < 0 || y < 0 || x >= width || y >= height => Err(script_error(
+            step,
+            format!(
+                "{x},{y} is outside window {win}, which is {width}x{height} (positions go from 0,0 at the top left to {},{})",
+                width - 1,
+                height - 1
+            ),
+        )),
+        _ => Ok(()),
+    }
 }
 
 fn menu_on_button(g: &Glut, win: i32, button: i32) -> Option<i32> {
@@ -639,6 +659,9 @@ fn display(id: i32) -> GlutResult<()> {
             .display
             .ok_or_else(|| GlutError::new(format!("ERROR:  No display callback registered for window {id}")))?;
         g.set_current(id);
+        if g.in_display == 0 {
+            g.session.display_swaps = 0;
+        }
         g.in_display += 1;
         Ok(Some(Call::Void(f)))
     })?;
@@ -655,6 +678,51 @@ fn display(id: i32) -> GlutResult<()> {
         }
     });
     Ok(())
+}
+
+/// After glutSwapBuffers: a display callback that swaps a second time
+/// without returning draws in a loop of its own (`for (;;) { draw; swap; }`)
+/// and would never give the session back. When no scripted event is left
+/// (so the session would end as soon as it returned) and the frames asked
+/// for have been presented, the program ends here, as the session's end
+/// would end it: the frames are written and the status is 0. With events
+/// left, they can never run: that is said once, and the program runs on
+/// (until the tool's timeout).
+pub fn after_swap() {
+    let (looping, events_left) = with(|g| {
+        if g.in_display == 0 || !g.session.running {
+            return (false, 0);
+        }
+        g.session.display_swaps += 1;
+        let left = g.script.len() + g.session.idle_left as usize;
+        (g.session.display_swaps >= 2, left)
+    });
+    if !looping {
+        return;
+    }
+    if events_left > 0 {
+        with(|g| {
+            if !std::mem::replace(&mut g.session.loop_reported, true) {
+                g.warn(format!(
+                    "the display callback swapped buffers twice without returning: it draws in a loop, so the \
+                     {events_left} scripted event(s) left can never run and the program will not end by itself"
+                ));
+            }
+        });
+        return;
+    }
+    if !frames::all_wanted_presented() {
+        return;
+    }
+    if with(|g| g.config.verbose) {
+        eprintln!(
+            "softgl: the display callback draws in a loop (it swapped twice without returning) and no scripted \
+             event is left: the program ends after frame {}",
+            frames::count()
+        );
+    }
+    frames::finish();
+    std::process::exit(if frames::write_failed() { 1 } else { 0 })
 }
 
 /// Destroys a window and its subwindows (deepest first), each after its

@@ -106,6 +106,10 @@ pub fn report_error(e: GlutError) {
     if e.status == 2 {
         frames::abandon();
         eprintln!("softgl: {}", e.message);
+        // the softgl tool reports it as its own usage error
+        if let Some(path) = std::env::var_os("SOFTGL_USAGE_ERROR_FILE").filter(|p| !p.is_empty()) {
+            let _ = std::fs::write(path, &e.message);
+        }
         std::process::exit(2);
     }
     if let Some(h) = handler

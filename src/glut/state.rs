@@ -108,6 +108,48 @@ pub struct Session {
     pub ended: bool,
     /// glutMainLoopEvent calls since the end with no window left.
     pub calls_after_end: u32,
+    /// Buffer swaps in the display callback running now.
+    pub display_swaps: u32,
+    /// The display callback was seen looping with events left (said once).
+    pub loop_reported: bool,
+}
+
+/// Game mode: what glutGameModeString asked for (unset parts are -1 to
+/// glutGameModeGet, as in freeglut) and the window while it is on.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct GameMode {
+    pub size: Option<(i32, i32)>,
+    pub depth: Option<i32>,
+    pub rate: Option<i32>,
+    pub window: Option<i32>,
+}
+
+impl GameMode {
+    /// Reads `[WxH][:BITS][@HZ]`; `None` when it is none of that.
+    pub fn parse(spec: &str) -> Option<GameMode> {
+        let spec = spec.trim();
+        let (rest, rate) = match spec.split_once('@') {
+            Some((r, hz)) => (r, Some(hz.trim().parse().ok()?)),
+            None => (spec, None),
+        };
+        let (size, depth) = match rest.split_once(':') {
+            Some((s, bits)) => (s, Some(bits.trim().parse().ok()?)),
+            None => (rest, None),
+        };
+        let size = match size.trim() {
+            "" => None,
+            s => Some(super::config::parse_size(s)?),
+        };
+        if size.is_none() && depth.is_none() && rate.is_none() {
+            return None;
+        }
+        Some(GameMode {
+            size,
+            depth,
+            rate,
+            window: None,
+        })
+    }
 }
 
 #[derive(Default)]
@@ -121,6 +163,8 @@ pub struct Glut {
     last_window_id: i32,
     /// GLUT's current window; its context is the current GL context.
     pub current: Option<i32>,
+    /// glutGameModeString's request and glutEnterGameMode's window.
+    pub game_mode: GameMode,
     gl_current: Option<i32>,
     pub menus: Menus,
     pub idle: Option<VoidFn>,
