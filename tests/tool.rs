@@ -924,3 +924,415 @@ fn shading_phong_changes_only_the_smooth_sphere() {
     assert!(max > 16, "the smooth sphere changed by at most {max}/255");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+// ---- unimplemented features: run/diff/demo notes, --strict, --check -----------
+
+/// A GLUT program that uses two things softgl does not implement (an enum
+/// and a function) and makes one mistake of its own (a glPopMatrix too many).
+const USES_UNIMPLEMENTED: &str = r#"
+#include <GL/glut.h>
+static void display(void)
+{
+    glClearColor(0.0f, 0.5f, 1.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_COLOR_LOGIC_OP);
+    glAccum(GL_ACCUM, 0.5f);
+    glPopMatrix();
+    glutSwapBuffers();
+}
+int main(int argc, char **argv)
+{
+    glutInit(&argc, argv);
+    glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB);
+    glutInitWindowSize(32, 32);
+    glutCreateWindow("uses");
+    glutDisplayFunc(display);
+    glutMainLoop();
+    return 0;
+}
+"#;
+
+#[test]
+fn unimplemented_features_are_named_and_strict_fails_on_them() {
+    let dir = scratch("strict");
+    let src = write(&dir, "uses.c", USES_UNIMPLEMENTED);
+    let src = src.to_str().unwrap();
+
+    // without --strict: the PNG and status 0, with a note naming each
+    let out = softgl(&["run", src, "-o", "a.png"]).current_dir(&dir).output().unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("uses 2 things softgl does not implement yet: GL_COLOR_LOGIC_OP (an enum), glAccum (a function)"),
+        "{err}"
+    );
+    assert!(err.contains("--strict makes this an error"), "{err}");
+
+    // --strict: status 6, the list as the error, the PNG kept
+    std::fs::remove_file(dir.join("a.png")).unwrap();
+    let out = softgl(&["run", src, "-o", "a.png", "--strict"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(6), "{}", text(&out.stderr));
+    let last = last_error_line(&out);
+    assert!(last.starts_with("softgl: error: uses uses 2 things"), "{last}");
+    assert!(
+        last.contains("GL_COLOR_LOGIC_OP (an enum), glAccum (a function)"),
+        "{last}"
+    );
+    assert!(dir.join("a.png").is_file());
+
+    // demo --strict: that program fails, and the count says so
+    let examples = dir.join("examples");
+    std::fs::create_dir(&examples).unwrap();
+    std::fs::copy(dir.join("uses.c"), examples.join("uses.c")).unwrap();
+    let ex = examples.to_str().unwrap();
+    let out = softgl(&["demo", "--examples", ex, "--out", "demo", "--strict"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
+    assert!(text(&out.stdout).contains("FAIL  uses"), "{}", text(&out.stdout));
+    let out = softgl(&["demo", "--examples", ex, "--out", "demo"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn diff_shows_the_unimplemented_notices() {
+    if !Path::new("/usr/lib/x86_64-linux-gnu/libOSMesa.so.8").exists() {
+        eprintln!("notice: Mesa's OSMesa is missing; skipped");
+        return;
+    }
+    let dir = scratch("diff-strict");
+    let src = write(&dir, "uses.c", USES_UNIMPLEMENTED);
+    let src = src.to_str().unwrap();
+    let out = softgl(&["diff", src, "--out", "d"]).current_dir(&dir).output().unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let report = text(&out.stdout);
+    assert!(
+        report.contains("  not implemented: GL_COLOR_LOGIC_OP (an enum)\n"),
+        "{report}"
+    );
+    assert!(report.contains("  not implemented: glAccum (a function)\n"), "{report}");
+
+    let out = softgl(&["diff", src, "--out", "d", "--json", "--strict"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(6), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stdout).contains("\"unimplemented\": [\"GL_COLOR_LOGIC_OP\", \"glAccum\"],"),
+        "{}",
+        text(&out.stdout)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn check_separates_mistakes_from_what_softgl_lacks() {
+    let dir = scratch("check-words");
+    let src = write(&dir, "uses.c", USES_UNIMPLEMENTED);
+    let out = softgl(&["run", src.to_str().unwrap(), "-o", "a.png", "--check"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let err = text(&out.stderr);
+    let flat = err.split_whitespace().collect::<Vec<_>>().join(" ");
+    let mistakes = flat.find("Your program's mistakes").expect(&err);
+    let lacks = flat.find("What softgl does not implement yet").expect(&err);
+    let pop = flat
+        .find("glPopMatrix found the modelview matrix stack empty")
+        .expect(&err);
+    let logic = flat
+        .find("GL_COLOR_LOGIC_OP is an enum softgl does not implement yet (given to glEnable, 1 call)")
+        .expect(&err);
+    let accum = flat
+        .find("glAccum is a function softgl does not implement yet (1 call)")
+        .expect(&err);
+    assert!(mistakes < pop && pop < lacks && lacks < logic && lacks < accum, "{err}");
+    assert!(!flat.contains("GL_COLOR_LOGIC_OP is a function"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+// ---- a display callback that never returns ------------------------------------
+
+/// Draws frame after frame inside its display callback: red, green, then blue.
+const LOOPS_IN_DISPLAY: &str = r#"
+#include <GL/glut.h>
+static int n;
+static void display(void)
+{
+    for (;;) {
+        n++;
+        glClearColor(n == 1, n == 2, n >= 3, 1);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glutSwapBuffers();
+    }
+}
+int main(int argc, char **argv)
+{
+    glutInit(&argc, argv);
+    glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB);
+    glutInitWindowSize(16, 16);
+    glutCreateWindow("loop");
+    glutDisplayFunc(display);
+    glutMainLoop();
+    return 0;
+}
+"#;
+
+fn first_pixel(path: &Path) -> [u8; 3] {
+    let img = softgl::compare::read_image(path).unwrap();
+    let p = img.get_pixel(0, 0).0;
+    [p[0], p[1], p[2]]
+}
+
+#[test]
+fn a_program_looping_in_display_ends_once_its_frames_are_written() {
+    let dir = scratch("display-loop");
+    let src = write(&dir, "loop.c", LOOPS_IN_DISPLAY);
+    let src = src.to_str().unwrap();
+    let run = |extra: &[&str]| {
+        let mut args = vec!["run", src, "--timeout", "30"];
+        args.extend_from_slice(extra);
+        softgl(&args).current_dir(&dir).output().unwrap()
+    };
+    // the last frame: the newest when the loop is seen (the second swap)
+    let out = run(&["-o", "last.png"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    assert_eq!(first_pixel(&dir.join("last.png")), [0, 255, 0]);
+    let out = run(&["-o", "all/f.png", "--frames", "all"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    assert_eq!(text(&out.stdout), "all/f-0001.png\nall/f-0002.png\n");
+    // frames asked for by number: the program runs until the last is drawn
+    let out = run(&["-o", "some/f.png", "--frames", "1,4"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    assert_eq!(text(&out.stdout), "some/f-0001.png\nsome/f-0004.png\n");
+    assert_eq!(first_pixel(&dir.join("some/f-0004.png")), [0, 0, 255]);
+
+    // with events left it cannot end by itself: GLUT says why, then the timeout
+    let out = softgl(&["run", src, "--events", "key:x", "--timeout", "1"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("it draws in a loop, so the 1 scripted event(s) left can never run"),
+        "{err}"
+    );
+    assert!(last_error_line(&out).contains("did not finish within 1 s"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+// ---- event scripts --------------------------------------------------------
+
+/// A 40x30 window that draws once and counts clicks.
+const CLICKS: &str = r#"
+#include <GL/glut.h>
+static void display(void) { glClear(GL_COLOR_BUFFER_BIT); glutSwapBuffers(); }
+static void mouse(int b, int s, int x, int y) { (void)b; (void)s; (void)x; (void)y; }
+int main(int argc, char **argv)
+{
+    glutInit(&argc, argv);
+    glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB);
+    glutInitWindowSize(40, 30);
+    glutCreateWindow("clicks");
+    glutDisplayFunc(display);
+    glutMouseFunc(mouse);
+    glutMainLoop();
+    return 0;
+}
+"#;
+
+#[test]
+fn malformed_scripts_and_clicks_outside_are_usage_errors() {
+    let dir = scratch("scripts");
+    let src = write(&dir, "clicks.c", CLICKS);
+    let src = src.to_str().unwrap();
+    let run = |events: &str| {
+        softgl(&["run", src, "-o", "c.png", "--events", events])
+            .current_dir(&dir)
+            .output()
+            .unwrap()
+    };
+    let out = run("click:left:39,29");
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+
+    let out = run("key:a clik:left");
+    assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
+    let last = last_error_line(&out);
+    assert!(last.contains("token 2 `clik:left`: unknown event `clik`"), "{last}");
+
+    std::fs::write(dir.join("script.txt"), "key:a\nclick:left:10\n").unwrap();
+    let out = run("@script.txt");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        last_error_line(&out).contains("token 2 `click:left:10`"),
+        "{}",
+        last_error_line(&out)
+    );
+
+    // found while running: GLUT stops, and its message is the tool's error
+    for (events, place) in [
+        ("click:left:40,10", "40,10"),
+        ("wheel:up:5,-1", "5,-1"),
+        ("down:left:0,30", "0,30"),
+    ] {
+        let out = run(events);
+        assert_eq!(out.status.code(), Some(2), "{events}: {}", text(&out.stderr));
+        let last = last_error_line(&out);
+        assert!(
+            last.contains(&format!("{place} is outside window 1, which is 40x30")),
+            "{events}: {last}"
+        );
+        assert!(!last.contains("exited with status"), "{last}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+// ---- a program meant for softgl that loads the system's libraries ------------
+
+#[test]
+fn a_program_loading_the_system_gl_is_told() {
+    let dir = scratch("system-gl");
+    let src = write(&dir, "clicks.c", CLICKS);
+    if !Path::new("/usr/lib/x86_64-linux-gnu/libglut.so").exists() {
+        eprintln!("notice: freeglut3-dev is missing; skipped");
+        return;
+    }
+    // linked by hand "for softgl" from a tree that is not there: on its own
+    // it loads the system's libraries
+    let meant = dir.join("meant");
+    let status = Command::new("cc")
+        .arg("-o")
+        .arg(&meant)
+        .arg(&src)
+        .arg(format!("-L{}", libdir().display()))
+        .arg("-Wl,-rpath,/nonexistent/softgl/target/release/lib")
+        .args(["-lglut", "-lGL"])
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let out = softgl(&["run", meant.to_str().unwrap(), "-o", "m.png"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("run on its own, meant loads the system's libGL.so.1"),
+        "{err}"
+    );
+
+    // linked with a DT_RPATH to the system folder: softgl cannot come first
+    let pinned = dir.join("pinned");
+    let status = Command::new("cc")
+        .arg("-o")
+        .arg(&pinned)
+        .arg(&src)
+        .arg("-Wl,--disable-new-dtags,-rpath,/usr/lib/x86_64-linux-gnu")
+        .args(["-lglut", "-lGL"])
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let out = softgl(&["run", pinned.to_str().unwrap(), "-o", "p.png"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(4), "{}", text(&out.stderr));
+    let last = last_error_line(&out);
+    assert!(last.contains("pinned loads the system's libglut.so.3"), "{last}");
+    assert!(last.contains("softgl cc"), "{last}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+// ---- help and the docs ------------------------------------------------------
+
+#[test]
+fn help_has_pages_and_help_of_its_own() {
+    let out = softgl(&["help", "--help"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    assert!(text(&out.stdout).starts_with("usage: softgl help [TOPIC]"));
+    for topic in [
+        "run",
+        "cc",
+        "demo",
+        "diff",
+        "report",
+        "install",
+        "events",
+        "environment",
+        "check",
+        "exit",
+    ] {
+        let out = softgl(&["help", topic]).output().unwrap();
+        assert_eq!(out.status.code(), Some(0), "{topic}");
+        assert!(text(&out.stdout).len() > 200, "{topic}");
+    }
+    let out = softgl(&["install", "--help"]).output().unwrap();
+    assert_eq!(
+        text(&out.stdout),
+        text(&softgl(&["help", "install"]).output().unwrap().stdout)
+    );
+    let out = softgl(&["help", "nonsense"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+}
+
+#[test]
+fn the_docs_list_every_command_and_only_tools_the_project_has() {
+    let tool_md = std::fs::read_to_string(Path::new(CRATE_ROOT).join("docs/tool.md")).unwrap();
+    for command in ["run", "cc", "demo", "diff", "report", "install", "help"] {
+        assert!(
+            tool_md.contains(&format!("| `softgl {command}")),
+            "docs/tool.md lacks softgl {command}"
+        );
+        assert!(
+            tool_md.contains(&format!("## softgl {command}")),
+            "docs/tool.md has no section on {command}"
+        );
+    }
+    let examples_md = std::fs::read_to_string(Path::new(CRATE_ROOT).join("docs/examples.md")).unwrap();
+    for word in examples_md.split(|c: char| c.is_whitespace() || "`()".contains(c)) {
+        if let Some(tool) = word.strip_suffix("/run.sh").or_else(|| word.strip_suffix(".sh")) {
+            panic!("docs/examples.md names a script the project lacks: {tool}");
+        }
+    }
+    assert!(
+        !examples_md.contains("mesaref"),
+        "docs/examples.md names the mesaref tool"
+    );
+}
+
+#[test]
+fn docs_images_come_from_the_documented_command() {
+    // docs/images/regenerate.sh renders them with `softgl demo --main-only`;
+    // the same command reproduces the committed picture of an example
+    let script = std::fs::read_to_string(Path::new(CRATE_ROOT).join("docs/images/regenerate.sh")).unwrap();
+    assert!(script.contains("demo --main-only --out docs/images"), "{script}");
+    let dir = scratch("docs-images");
+    let out = softgl(&["demo", "--main-only", "--out", dir.to_str().unwrap(), "sphere"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(names, vec!["sphere.png"], "only the main render");
+    let ours = softgl::compare::read_image(&dir.join("sphere.png")).unwrap();
+    let committed = softgl::compare::read_image(&Path::new(CRATE_ROOT).join("docs/images/sphere.png")).unwrap();
+    let m = softgl::compare::compare(&committed, &ours, softgl::compare::Options::default()).unwrap();
+    assert!(
+        m.over_16 == 0 && m.over_2 * 1000 <= m.pixels,
+        "docs/images/sphere.png is stale ({} pixels off by > 2/255): run docs/images/regenerate.sh",
+        m.over_2
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

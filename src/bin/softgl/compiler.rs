@@ -48,28 +48,40 @@ pub struct Compiler {
 
 impl Compiler {
     /// $CC (or $CXX) when set, else gcc, else cc (g++, c++), from PATH.
+    ///
+    /// A compiler that is softgl itself is never chosen: `make CC="softgl cc"`
+    /// exports CC, and `softgl cc` running $CC would then run itself without
+    /// end. Such a $CC is skipped, and so is $CC altogether when softgl runs
+    /// the compiler for softgl (e.g. `CC="ccache softgl cc"`, whose inner
+    /// `softgl cc` must not run ccache again).
     pub fn find(language: Language) -> Result<Compiler> {
         let (var, defaults, _) = language.candidates();
         let noun = match language {
             Language::C => "C compiler",
             Language::Cxx => "C++ compiler",
         };
-        if let Some(value) = std::env::var_os(var).and_then(|v| v.into_string().ok()) {
+        let value = std::env::var_os(var).and_then(|v| v.into_string().ok());
+        if let Some(value) = value.filter(|_| crate::depth::current() == 0) {
             let mut words = value.split_whitespace().map(str::to_string);
             if let Some(first) = words.next() {
-                return match find_program(&first) {
-                    Some(program) => Ok(Compiler {
-                        program,
-                        leading_args: words.collect(),
-                    }),
-                    None => Err(Failure::setup(format!(
-                        "the {noun} {var}={value} was not found; set {var} to an installed compiler or unset it"
-                    ))),
-                };
+                match find_program(&first) {
+                    Some(program) if is_this_tool(&program) => {}
+                    Some(program) => {
+                        return Ok(Compiler {
+                            program,
+                            leading_args: words.collect(),
+                        });
+                    }
+                    None => {
+                        return Err(Failure::setup(format!(
+                            "the {noun} {var}={value} was not found; set {var} to an installed compiler or unset it"
+                        )));
+                    }
+                }
             }
         }
         for name in defaults {
-            if let Some(program) = find_program(name) {
+            if let Some(program) = find_program(name).filter(|p| !is_this_tool(p)) {
                 return Ok(Compiler {
                     program,
                     leading_args: Vec::new(),
@@ -86,9 +98,11 @@ impl Compiler {
         )))
     }
 
+    /// The compiler's command, marked as run by softgl (see `depth`).
     pub fn command(&self) -> Command {
         let mut cmd = Command::new(&self.program);
         cmd.args(&self.leading_args);
+        crate::depth::mark_child(&mut cmd);
         cmd
     }
 
@@ -260,6 +274,14 @@ pub fn find_program(name: &str) -> Option<PathBuf> {
     std::env::split_paths(&path)
         .map(|dir| dir.join(name))
         .find(|candidate| is_executable(candidate))
+}
+
+/// Whether `program` is this very softgl executable (by any link to it).
+fn is_this_tool(program: &Path) -> bool {
+    let Ok(me) = std::env::current_exe().and_then(std::fs::canonicalize) else {
+        return false;
+    };
+    std::fs::canonicalize(program).is_ok_and(|p| p == me)
 }
 
 pub fn is_executable(path: &Path) -> bool {

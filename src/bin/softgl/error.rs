@@ -13,6 +13,8 @@ pub mod exit {
     pub const COMPILE_FAILED: i32 = 3;
     /// Something softgl needs is missing: a compiler, its own libraries, Mesa.
     pub const SETUP: i32 = 4;
+    /// `--strict`: the program used something softgl does not implement.
+    pub const UNIMPLEMENTED: i32 = 6;
 }
 
 #[derive(Debug)]

@@ -7,7 +7,9 @@
 mod args;
 mod commands;
 mod compiler;
+mod depth;
 mod error;
+mod loader;
 mod locate;
 mod runner;
 mod tempdir;
@@ -17,7 +19,7 @@ use std::ffi::OsString;
 use args::Args;
 use error::Failure;
 
-const HELP: &str = "\
+pub const HELP: &str = "\
 softgl: legacy OpenGL 1.x (GL, GLU, headless GLUT, OSMesa) in software
 
 usage: softgl <command> [arguments]
@@ -32,11 +34,16 @@ commands:
                              write both pictures and a heat map, print metrics
   report [--out FILE]        a Markdown table of softgl against Mesa over
                              c_tests/render and examples_c
-  help [command]             this help, or a command's help
+  install --prefix DIR       copy softgl (tool, libraries, headers,
+                             pkg-config files) into DIR
+  help [TOPIC]               this help, a command's help, or a page: events,
+                             environment, check, exit
 
 `softgl <command> --help` shows a command's options. Environment:
-  SOFTGL_LIBDIR    softgl's library folder (default: <dir of softgl>/lib)
-  SOFTGL_INCLUDE   folder with GL/gl.h etc. (default: <source tree>/include)
+  SOFTGL_LIBDIR    softgl's library folder (default: <dir of softgl>/lib,
+                   or <dir of softgl>/../lib when installed)
+  SOFTGL_INCLUDE   folder with GL/gl.h etc. (default: the installed
+                   <prefix>/include, else <source tree>/include)
   CC, CXX          the compilers (default gcc then cc, g++ then c++)
 ";
 
@@ -53,6 +60,7 @@ fn main() {
 }
 
 fn dispatch(words: &mut Vec<OsString>) -> error::Result<i32> {
+    depth::check()?;
     if words.is_empty() {
         eprint!("{HELP}");
         return Ok(error::exit::USAGE);
@@ -65,17 +73,10 @@ fn dispatch(words: &mut Vec<OsString>) -> error::Result<i32> {
         "demo" => commands::demo::main(rest),
         "diff" => commands::diff::main(rest),
         "report" => commands::report::main(rest),
-        "help" | "-h" | "--help" => {
-            let topic = rest_first(rest);
-            match topic.as_deref() {
-                None => print!("{HELP}"),
-                Some("run") => print!("{}", commands::run::HELP),
-                Some("cc") => print!("{}", commands::cc::HELP),
-                Some("demo") => print!("{}", commands::demo::HELP),
-                Some("diff") => print!("{}", commands::diff::HELP),
-                Some("report") => print!("{}", commands::report::HELP),
-                Some(other) => return Err(unknown(other)),
-            }
+        "install" => commands::install::main(rest),
+        "help" => commands::help::main(rest),
+        "-h" | "--help" => {
+            print!("{HELP}");
             Ok(0)
         }
         "--version" | "-V" => {
@@ -86,12 +87,8 @@ fn dispatch(words: &mut Vec<OsString>) -> error::Result<i32> {
     }
 }
 
-fn rest_first(mut args: Args) -> Option<String> {
-    args.rest().first().map(|w| w.to_string_lossy().into_owned())
-}
-
 fn unknown(command: &str) -> Failure {
     Failure::usage(format!(
-        "unknown command `{command}`; the commands are run, cc, demo, diff, report and help (softgl --help)"
+        "unknown command `{command}`; the commands are run, cc, demo, diff, report, install and help (softgl --help)"
     ))
 }

@@ -184,8 +184,59 @@ pub struct Program {
     pub exe: PathBuf,
     /// The name PNGs are called after by default (`<stem>.png`).
     pub stem: String,
-    /// Holds the build folder alive while the program is used.
+    /// Holds the build folder alive while the program is used (none for a
+    /// program the user built).
     _build_dir: Option<TempDir>,
+}
+
+impl Program {
+    /// Checks which GL libraries a program the user built loads: an error
+    /// when it loads the system's even with softgl first on LD_LIBRARY_PATH
+    /// (it could not run on softgl), a note when it would load them on its
+    /// own although it asks for a run path (it was meant for a softgl that is
+    /// not there). Programs softgl built are linked to softgl and skipped.
+    fn check_loaded_libraries(&self, install: &Install, gl: Gl) -> Result<()> {
+        if self._build_dir.is_some() || gl != Gl::Softgl {
+            return Ok(());
+        }
+        let ours = prepend_path(install.libdir.as_os_str(), "LD_LIBRARY_PATH");
+        let Some(with_softgl) = crate::loader::gl_libraries(&self.exe, Some(&ours)) else {
+            return Ok(());
+        };
+        let foreign = crate::loader::not_softgl(&with_softgl, &install.libdir);
+        if !foreign.is_empty() {
+            return Err(Failure::setup(format!(
+                "{} loads the system's {} even with softgl's libraries first on LD_LIBRARY_PATH (it was linked with a DT_RPATH or a full path to them), so it cannot run on softgl: link it with `softgl cc` (or -L<softgl libdir> -Wl,-rpath,<softgl libdir>, as the README shows)",
+                self.stem,
+                crate::loader::describe(&foreign)
+            )));
+        }
+        let alone = crate::loader::gl_libraries(&self.exe, None).unwrap_or_default();
+        let foreign = crate::loader::not_softgl(&alone, &install.libdir);
+        if !foreign.is_empty() && has_run_path(&self.exe) {
+            eprintln!(
+                "softgl: note: run on its own, {} loads the system's {}, not softgl: its run path does not lead to softgl, so it would need a display (\"failed to open display\"). This run puts softgl first; to run it alone, build it with `softgl cc` or the README's absolute-path cc line",
+                self.stem,
+                crate::loader::describe(&foreign)
+            );
+        }
+        Ok(())
+    }
+}
+
+/// Whether the executable asks for a run path (DT_RUNPATH or DT_RPATH):
+/// then it was linked for libraries in a particular folder.
+fn has_run_path(exe: &Path) -> bool {
+    Command::new("readelf")
+        .arg("-d")
+        .arg(exe)
+        .stdin(Stdio::null())
+        .stderr(Stdio::null())
+        .output()
+        .is_ok_and(|out| {
+            let text = String::from_utf8_lossy(&out.stdout);
+            text.contains("(RUNPATH)") || text.contains("(RPATH)")
+        })
 }
 
 impl Program {
@@ -313,12 +364,96 @@ impl RunOptions {
 #[derive(Debug)]
 pub struct Outcome {
     pub pngs: Vec<PathBuf>,
+    /// What the program used that softgl does not implement (functions,
+    /// enums, features), in the order first used.
+    pub unimplemented: Vec<String>,
+}
+
+/// Where softgl's GLUT writes why it stopped the program with status 2 (a
+/// malformed SOFTGL_* setting or event script).
+const USAGE_ERROR_FILE: &str = "SOFTGL_USAGE_ERROR_FILE";
+
+/// Parses the event script (`@FILE`: the file, from `cwd`) with GLUT's own
+/// parser, so that a malformed one is a usage error before anything runs.
+/// A file that cannot be read here is left to GLUT, which says why.
+fn check_events(events: &str, cwd: Option<&Path>) -> Result<()> {
+    let text = match events.trim().strip_prefix('@') {
+        Some(file) => {
+            let path = cwd.map_or_else(|| PathBuf::from(file), |d| d.join(file));
+            match std::fs::read_to_string(&path) {
+                Ok(text) => text,
+                Err(_) => return Ok(()),
+            }
+        }
+        None => events.to_string(),
+    };
+    softgl::glut::script::parse(&text)
+        .map(|_| ())
+        .map_err(|e| Failure::usage(format!("bad event script (--events): {e}")))
+}
+
+/// The variable through which softgl names the unimplemented features a
+/// program used (see `gl::diagnostics`).
+const UNIMPLEMENTED_FILE: &str = "SOFTGL_UNIMPLEMENTED_FILE";
+
+/// One unimplemented feature as a reader should take it: an enum is not
+/// called, a function is.
+pub fn describe_unimplemented(name: &str) -> String {
+    if name.starts_with("GL_") {
+        format!("{name} (an enum)")
+    } else if name.starts_with("gl") || name.starts_with("OSMesa") {
+        format!("{name} (a function)")
+    } else {
+        name.to_string()
+    }
+}
+
+/// `A (a function), B (an enum)`.
+pub fn unimplemented_list(names: &[String]) -> String {
+    names
+        .iter()
+        .map(|n| describe_unimplemented(n))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The note (without --strict) or the failure (with it) for a run that
+/// used what softgl does not implement; `None` when it used nothing such.
+pub fn unimplemented_verdict(
+    name: &str,
+    names: &[String],
+    strict: bool,
+) -> Option<std::result::Result<String, Failure>> {
+    if names.is_empty() {
+        return None;
+    }
+    let count = match names.len() {
+        1 => "1 thing".to_string(),
+        n => format!("{n} things"),
+    };
+    let list = unimplemented_list(names);
+    Some(if strict {
+        Err(Failure::new(
+            crate::error::exit::UNIMPLEMENTED,
+            format!(
+                "{name} uses {count} softgl does not implement yet: {list}; the picture is not what a full OpenGL draws (--strict)"
+            ),
+        ))
+    } else {
+        Ok(format!(
+            "{name} uses {count} softgl does not implement yet: {list}; softgl ignored them, so the picture may differ from a full OpenGL's (--strict makes this an error)"
+        ))
+    })
 }
 
 /// Runs `program` on `options.gl` and returns the PNGs it wrote, or a
 /// failure saying why there are none (crash, exit status, timeout, no frame).
 pub fn run(install: &Install, program: &Program, options: &RunOptions) -> Result<Outcome> {
     options.gl.check_available()?;
+    if let Some(events) = &options.events {
+        check_events(events, options.cwd.as_deref())?;
+    }
+    program.check_loaded_libraries(install, options.gl)?;
     let work = TempDir::new("run")
         .map_err(|e| Failure::setup(format!("cannot create a temporary folder: {e}; check TMPDIR")))?;
     let frames_dir = work.path().join("frames");
@@ -331,6 +466,7 @@ pub fn run(install: &Install, program: &Program, options: &RunOptions) -> Result
         .unwrap_or_else(|| PathBuf::from(format!("{}.png", program.stem)));
 
     let mut cmd = Command::new(&program.exe);
+    crate::depth::mark_child(&mut cmd);
     if options.output_arg {
         cmd.arg(frames_dir.join(&file_name));
     }
@@ -340,6 +476,10 @@ pub fn run(install: &Install, program: &Program, options: &RunOptions) -> Result
     }
     let env = environment(install, options.gl, &frames_dir.join(&file_name), options);
     cmd.envs(env.iter().map(|(k, v)| (k, v)));
+    let unimplemented_path = work.path().join("unimplemented.txt");
+    cmd.env(UNIMPLEMENTED_FILE, &unimplemented_path);
+    let usage_error_path = work.path().join("usage-error.txt");
+    cmd.env(USAGE_ERROR_FILE, &usage_error_path);
     let log_path = work.path().join("output.log");
     if options.capture_output {
         let log = File::create(&log_path)
@@ -375,13 +515,21 @@ pub fn run(install: &Install, program: &Program, options: &RunOptions) -> Result
     let Some(status) = status else {
         return Err(with_log(
             Failure::program(format!(
-                "{name} did not finish within {} s and was killed{}; it may loop forever or wait for input: check its event script, or allow more with --timeout SECS",
+                "{name} did not finish within {} s and was killed{}; it may loop forever (for one, in a display callback that never returns while scripted events are left) or wait for input: check its event script, or allow more with --timeout SECS",
                 options.timeout.as_secs_f64(),
                 wrote(pngs.len())
             )),
             log(),
         ));
     };
+    // GLUT stopped the program over a bad setting or event script: a usage
+    // error of ours, with GLUT's message as the last line
+    if status.code() == Some(crate::error::exit::USAGE)
+        && let Ok(message) = std::fs::read_to_string(&usage_error_path)
+        && !message.trim().is_empty()
+    {
+        return Err(with_log(Failure::usage(message.trim().to_string()), log()));
+    }
     if let Some(failure) = status_failure(name, status, pngs.len()) {
         return Err(with_log(failure, log()));
     }
@@ -397,7 +545,13 @@ pub fn run(install: &Install, program: &Program, options: &RunOptions) -> Result
         };
         return Err(with_log(Failure::program(why), log()));
     }
-    Ok(Outcome { pngs })
+    let mut unimplemented: Vec<String> = Vec::new();
+    for line in std::fs::read_to_string(&unimplemented_path).unwrap_or_default().lines() {
+        if !line.is_empty() && !unimplemented.iter().any(|n| n == line) {
+            unimplemented.push(line.to_string());
+        }
+    }
+    Ok(Outcome { pngs, unimplemented })
 }
 
 /// The variables of the shared contract, the library path, and for Mesa the

@@ -35,6 +35,9 @@ options:
   --specular MODE  blinn (default, OpenGL's (n.h)^s) or phong ((v.r)^s)
                    (the three are softgl's own, see softgl run --help)
   --timeout SECS   default time limit per render (default 60)
+  --main-only      only <name>.png of each program (no extra renders)
+  --strict         a program that uses anything softgl does not implement
+                   yet fails (its PNGs are kept)
   -v, --verbose    show compiler commands, environment and program output
   -h, --help       this help
 ";
@@ -119,6 +122,10 @@ struct DemoOptions {
     verbose: bool,
     modes: Modes,
     names: Vec<String>,
+    /// A program that uses what softgl does not implement fails.
+    strict: bool,
+    /// Only `<name>.png` of each program, without the extra renders.
+    main_only: bool,
 }
 
 pub fn main(mut args: Args) -> Result<i32> {
@@ -130,6 +137,8 @@ pub fn main(mut args: Args) -> Result<i32> {
         verbose: false,
         modes: Modes::default(),
         names: Vec::new(),
+        strict: false,
+        main_only: false,
     };
     while let Some(arg) = args.next_arg()? {
         match arg {
@@ -140,6 +149,14 @@ pub fn main(mut args: Args) -> Result<i32> {
                 }
                 "--out" | "-o" => o.out = PathBuf::from(args.value(&name)?),
                 "--examples" => o.examples = PathBuf::from(args.value(&name)?),
+                "--strict" => {
+                    args.no_value(&name)?;
+                    o.strict = true;
+                }
+                "--main-only" => {
+                    args.no_value(&name)?;
+                    o.main_only = true;
+                }
                 "--quality" | "--shading" | "--specular" => {
                     o.modes.take(&name, &mut args)?;
                 }
@@ -257,7 +274,11 @@ fn render_program(install: &Install, source: &Path, o: &DemoOptions) -> Result<V
     };
     let program = Program::build(install, &[source.to_path_buf()], &build)?;
     let mut pngs = Vec::new();
+    let mut unimplemented: Vec<String> = Vec::new();
     for render in renders {
+        if o.main_only && render.suffix.is_some() {
+            continue;
+        }
         let file = match &render.suffix {
             None => format!("{}.png", program.stem),
             Some(s) => format!("{}-{s}.png", program.stem),
@@ -284,6 +305,16 @@ fn render_program(install: &Install, source: &Path, o: &DemoOptions) -> Result<V
             f
         })?;
         pngs.extend(outcome.pngs);
+        for name in outcome.unimplemented {
+            if !unimplemented.contains(&name) {
+                unimplemented.push(name);
+            }
+        }
+    }
+    match runner::unimplemented_verdict(&program.stem, &unimplemented, o.strict) {
+        Some(Ok(note)) => eprintln!("softgl: note: {note}"),
+        Some(Err(failure)) => return Err(failure),
+        None => {}
     }
     Ok(pngs)
 }

@@ -56,6 +56,8 @@ options:
                       the softgl run
   --specular MODE     blinn (default, OpenGL's) or phong ((v.r)^s), for the
                       softgl run
+  --strict            exit with status 6 when the program used anything
+                      softgl does not implement yet (listed either way)
   --timeout SECS      time limit of each run (default 60)
   --cflags \"FLAGS\"    extra compiler words
   --keep              keep the build folder
@@ -64,7 +66,8 @@ options:
 
 exit status: 0 the pictures were compared and the tolerance (if any) held;
 5 the tolerance did not hold, or the two runs drew frames of different sizes
-or different frames; 1 a run failed (crashed, exited non-zero, drew nothing);
+or different frames; 6 --strict and the program used what softgl does not
+implement; 1 a run failed (crashed, exited non-zero, drew nothing);
 2 bad usage; 3 compile failed; 4 something is missing (a compiler, softgl's
 libraries, Mesa's libosmesa6 or libglu1-mesa).
 ";
@@ -228,6 +231,17 @@ pub struct Frame {
 /// Runs `program` on `gl` and reads back every frame it wrote, in order.
 /// `work` is a private folder for the run's files.
 pub fn render(install: &Install, program: &Program, gl: Gl, setup: &Setup, work: &Path) -> Result<Vec<Frame>> {
+    render_noting(install, program, gl, setup, work).map(|(frames, _)| frames)
+}
+
+/// [`render`], and what the program used that softgl does not implement.
+pub fn render_noting(
+    install: &Install,
+    program: &Program,
+    gl: Gl,
+    setup: &Setup,
+    work: &Path,
+) -> Result<(Vec<Frame>, Vec<String>)> {
     let dir = work.join(gl.name());
     std::fs::create_dir_all(&dir).map_err(|e| Failure::setup(format!("cannot create {}: {e}", dir.display())))?;
     // the frame number is always in the name, so frames pair up by number
@@ -267,7 +281,7 @@ pub fn render(install: &Install, program: &Program, gl: Gl, setup: &Setup, work:
             frames.len()
         )));
     }
-    Ok(frames)
+    Ok((frames, outcome.unimplemented))
 }
 
 /// `frame-0012.png` → 12.
@@ -423,7 +437,7 @@ pub fn main(mut args: Args) -> Result<i32> {
 
     let work = TempDir::new("diff")
         .map_err(|e| Failure::setup(format!("cannot create a temporary folder: {e}; check TMPDIR")))?;
-    let softgl_frames = render(&install, &program, Gl::Softgl, &o.setup, work.path())?;
+    let (softgl_frames, unimplemented) = render_noting(&install, &program, Gl::Softgl, &o.setup, work.path())?;
     let mesa_frames = render(&install, &program, Gl::Mesa(o.driver), &o.setup, work.path())?;
     let options = if o.setup.flags.alpha {
         Options::with_alpha()
@@ -443,11 +457,15 @@ pub fn main(mut args: Args) -> Result<i32> {
         tolerance: o.tolerance.as_ref(),
         verdict: &verdict,
         modes: &o.setup.flags.modes,
+        unimplemented: &unimplemented,
     };
     if o.json {
         print!("{}", report.json());
     } else {
         print!("{}", report.text());
+    }
+    if let Some(Err(failure)) = runner::unimplemented_verdict(&name, &unimplemented, o.setup.flags.strict) {
+        return Err(failure);
     }
     Ok(if verdict.different() { DIFFERENT } else { 0 })
 }
@@ -631,6 +649,8 @@ struct Report<'a> {
     verdict: &'a Verdict,
     /// softgl's quality, shading and specular options for its run.
     modes: &'a Modes,
+    /// What the program used that softgl does not implement.
+    unimplemented: &'a [String],
 }
 
 fn count_and_share(count: u64, total: u64) -> String {
@@ -749,6 +769,16 @@ impl Report<'_> {
         if self.verdict.size_mismatch || self.verdict.unmatched {
             let _ = writeln!(s, "the two runs drew different frames or sizes");
         }
+        if !self.unimplemented.is_empty() {
+            let _ = writeln!(
+                s,
+                "softgl does not implement yet, and ignored ({}); where the program uses them the pictures may differ",
+                self.unimplemented.len()
+            );
+            for name in self.unimplemented {
+                let _ = writeln!(s, "  not implemented: {}", runner::describe_unimplemented(name));
+            }
+        }
         s
     }
 
@@ -816,6 +846,8 @@ impl Report<'_> {
         let nums = |v: &[u32]| format!("[{}]", list(v));
         let _ = writeln!(s, "  \"only_softgl\": {},", nums(&c.only_softgl));
         let _ = writeln!(s, "  \"only_mesa\": {},", nums(&c.only_mesa));
+        let names: Vec<String> = self.unimplemented.iter().map(|n| json_str(n)).collect();
+        let _ = writeln!(s, "  \"unimplemented\": [{}],", names.join(", "));
         let _ = writeln!(
             s,
             "  \"tolerance\": {},",

@@ -3,5 +3,7 @@
 pub mod cc;
 pub mod demo;
 pub mod diff;
+pub mod help;
+pub mod install;
 pub mod report;
 pub mod run;

@@ -47,17 +47,21 @@ options:
                       original (v.r)^s, r = 2(l.n)n - l) (SOFTGL_SPECULAR)
   --timeout SECS      kill the program after SECS seconds (default 60)
   --cflags \"FLAGS\"    extra compiler words, e.g. \"-DSLOW -O2 util.o\"
-  --check             when the program ends, list what it did that is probably
-                      a mistake (GL errors, unbalanced glPushMatrix, lighting
-                      without a light, ...; SOFTGL_DEBUG=1)
+  --check             when the program ends, list its mistakes (GL errors,
+                      unbalanced glPushMatrix, lighting without a light, ...)
+                      and, apart, what it used that softgl does not
+                      implement yet (SOFTGL_DEBUG=1; softgl help check)
+  --strict            fail (status 6) when the program used anything softgl
+                      does not implement yet, listing each; the PNGs are kept
   --keep              keep the temporary build folder and say where it is
   -v, --verbose       show the compiler command and the environment, and
                       ask GLUT for details (SOFTGL_VERBOSE=1)
   -h, --help          this help
 
 exit status: 0 PNGs written, 1 the program failed (crashed, exited non-zero,
-drew nothing, timed out), 2 bad usage, 3 compile failed, 4 setup problem
-(no compiler, softgl not built, Mesa missing).
+drew nothing, timed out), 2 bad usage (also a malformed event script), 3
+compile failed, 4 setup problem (no compiler, softgl not built, Mesa
+missing), 6 --strict and the program used what softgl does not implement.
 ";
 
 /// The options `run` shares with the `softgl-demo:` lines of examples.
@@ -76,6 +80,8 @@ pub struct RunFlags {
     pub keep: bool,
     pub verbose: bool,
     pub check: bool,
+    /// A use of anything softgl does not implement fails the command.
+    pub strict: bool,
     pub program_args: Vec<OsString>,
 }
 
@@ -115,6 +121,10 @@ impl RunFlags {
             "--check" => {
                 args.no_value(name)?;
                 self.check = true;
+            }
+            "--strict" => {
+                args.no_value(name)?;
+                self.strict = true;
             }
             _ => return Ok(false),
         }
@@ -196,6 +206,11 @@ pub fn main(mut args: Args) -> Result<i32> {
     let outcome = runner::run(&install, &program, &flags.run_options(output))?;
     for png in &outcome.pngs {
         println!("{}", png.display());
+    }
+    match runner::unimplemented_verdict(&program.stem, &outcome.unimplemented, flags.strict) {
+        Some(Ok(note)) => eprintln!("softgl: note: {note}"),
+        Some(Err(failure)) => return Err(failure),
+        None => {}
     }
     Ok(0)
 }
