@@ -2346,6 +2346,28 @@ fn glut_calls_before_glut_init_or_a_window_do_what_freeglut_does() {
 /// Where softgl's GLUT deliberately differs from freeglut (name, phase, why).
 const GLUT_DIFFERENCES: &[(&str, usize, &str)] = &[
     (
+        "glutSetColor",
+        1,
+        "no current window: freeglut dereferences it and crashes; softgl ignores the call",
+    ),
+    ("glutGetColor", 1, "as glutSetColor (softgl returns -1)"),
+    ("glutJoystickFunc", 1, "as glutSetColor"),
+    (
+        "glutGetModeValues",
+        1,
+        "a NULL size: freeglut writes through it and crashes; softgl returns NULL",
+    ),
+    (
+        "glutCopyColormap",
+        1,
+        "freeglut warns that it is not implemented on X11; softgl's warning does not name X11",
+    ),
+    (
+        "glutEnterGameMode",
+        1,
+        "freeglut cannot change Xvfb's screen mode and refuses; softgl's headless screen takes any size and opens the game-mode window",
+    ),
+    (
         "glutSolidSierpinskiSponge",
         1,
         "a NULL offset: freeglut dereferences it and crashes; softgl takes it as the origin",

@@ -1072,7 +1072,9 @@ pub extern "C" fn glutStrokeHeight(font: *mut c_void) -> GLfloat {
 // shader attribute locations for the shapes. Each behaves as freeglut 3.4
 // does on an X11 RGBA window without such devices: callbacks are accepted
 // but never called (glutDeviceGet reports no such device), queries answer
-// "not possible". Game mode makes a full-screen window.
+// "not possible". Game mode makes a window of the asked size. Like
+// freeglut, the overlay, video-resize and vertex-attribute functions do not
+// check for glutInit (tests/errors_table.rs compares them all with freeglut).
 
 /// The check every one of them starts with (freeglut's
 /// FREEGLUT_EXIT_IF_NOT_INITIALISED).
@@ -1095,47 +1097,53 @@ pub extern "C" fn glutGetColor(color: c_int, component: c_int) -> GLfloat {
     entry(-1.0, || initialised("glutGetColor").map(|()| -1.0))
 }
 
+/// glutCopyColormap: there are no colormaps to copy; says so, as freeglut
+/// does on X11.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutCopyColormap(window: c_int) {
     let _ = window;
-    entry((), || initialised("glutCopyColormap"))
+    entry((), || {
+        initialised("glutCopyColormap")?;
+        with(|g| g.warn("glutCopyColormap not implemented yet"));
+        Ok(())
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutEstablishOverlay() {
-    entry((), || initialised("glutEstablishOverlay"))
+    entry((), || Ok(()))
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutRemoveOverlay() {
-    entry((), || initialised("glutRemoveOverlay"))
+    entry((), || Ok(()))
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutUseLayer(layer: GLenum) {
     let _ = layer;
-    entry((), || initialised("glutUseLayer"))
+    entry((), || Ok(()))
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPostOverlayRedisplay() {
-    entry((), || initialised("glutPostOverlayRedisplay"))
+    entry((), || Ok(()))
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPostWindowOverlayRedisplay(window: c_int) {
     let _ = window;
-    entry((), || initialised("glutPostWindowOverlayRedisplay"))
+    entry((), || Ok(()))
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutShowOverlay() {
-    entry((), || initialised("glutShowOverlay"))
+    entry((), || Ok(()))
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutHideOverlay() {
-    entry((), || initialised("glutHideOverlay"))
+    entry((), || Ok(()))
 }
 
 /// glutLayerGet: no overlay is possible; the normal layer is in use.
@@ -1270,19 +1278,19 @@ pub extern "C" fn glutAppStatusFunc(callback: Option<unsafe extern "C" fn(c_int)
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSetVertexAttribCoord3(attrib: GLint) {
     let _ = attrib;
-    device_callback("glutSetVertexAttribCoord3");
+    entry((), || Ok(()));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSetVertexAttribNormal(attrib: GLint) {
     let _ = attrib;
-    device_callback("glutSetVertexAttribNormal");
+    entry((), || Ok(()));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSetVertexAttribTexCoord2(attrib: GLint) {
     let _ = attrib;
-    device_callback("glutSetVertexAttribTexCoord2");
+    entry((), || Ok(()));
 }
 
 /// glutGetModeValues: no display mode has alternatives here (no
@@ -1305,29 +1313,29 @@ pub extern "C" fn glutGetModeValues(mode: GLenum, size: *mut c_int) -> *mut c_in
 #[unsafe(no_mangle)]
 pub extern "C" fn glutVideoResizeGet(query: GLenum) -> c_int {
     let _ = query;
-    entry(0, || initialised("glutVideoResizeGet").map(|()| 0))
+    entry(0, || Ok(0))
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSetupVideoResizing() {
-    entry((), || initialised("glutSetupVideoResizing"))
+    entry((), || Ok(()))
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutStopVideoResizing() {
-    entry((), || initialised("glutStopVideoResizing"))
+    entry((), || Ok(()))
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutVideoResize(x: c_int, y: c_int, width: c_int, height: c_int) {
     let _ = (x, y, width, height);
-    entry((), || initialised("glutVideoResize"))
+    entry((), || Ok(()))
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutVideoPan(x: c_int, y: c_int, width: c_int, height: c_int) {
     let _ = (x, y, width, height);
-    entry((), || initialised("glutVideoPan"))
+    entry((), || Ok(()))
 }
 
 /// glutGameModeString: `[WxH][:BITS][@HZ]`.
@@ -1345,7 +1353,8 @@ pub extern "C" fn glutGameModeString(string: *const c_char) {
             }),
             None => with(|g| {
                 g.warn(format!(
-                    "glutGameModeString(): `{spec}` is not [WxH][:BITS][@HZ]; ignored"
+                    // freeglut's words
+                    "unable to parse game mode string `{spec}'"
                 ))
             }),
         }

@@ -680,7 +680,16 @@ fn display(id: i32) -> GlutResult<()> {
     Ok(())
 }
 
-/// After glutSwapBuffers: a display callback that swaps a second time
+/// Swaps in one display callback after which it is taken to draw in a loop
+/// of its own, when nothing is left to do but return (a second swap could
+/// still be a display that fills both buffers, and then returns: ending
+/// there loses nothing but its close callback).
+const LOOP_SWAPS_AT_END: u32 = 2;
+/// The same with scripted events left, which a loop keeps from ever
+/// running: only said, so it must be beyond doubt.
+const LOOP_SWAPS_WITH_EVENTS: u32 = 100;
+
+/// After glutSwapBuffers: a display callback that swaps again and again
 /// without returning draws in a loop of its own (`for (;;) { draw; swap; }`)
 /// and would never give the session back. When no scripted event is left
 /// (so the session would end as soon as it returned) and the frames asked
@@ -689,23 +698,26 @@ fn display(id: i32) -> GlutResult<()> {
 /// left, they can never run: that is said once, and the program runs on
 /// (until the tool's timeout).
 pub fn after_swap() {
-    let (looping, events_left) = with(|g| {
+    let (swaps, events_left) = with(|g| {
         if g.in_display == 0 || !g.session.running {
-            return (false, 0);
+            return (0, 0);
         }
-        g.session.display_swaps += 1;
+        g.session.display_swaps = g.session.display_swaps.saturating_add(1);
         let left = g.script.len() + g.session.idle_left as usize;
-        (g.session.display_swaps >= 2, left)
+        (g.session.display_swaps, left)
     });
-    if !looping {
+    if swaps < LOOP_SWAPS_AT_END {
         return;
     }
     if events_left > 0 {
+        if swaps < LOOP_SWAPS_WITH_EVENTS {
+            return;
+        }
         with(|g| {
             if !std::mem::replace(&mut g.session.loop_reported, true) {
                 g.warn(format!(
-                    "the display callback swapped buffers twice without returning: it draws in a loop, so the \
-                     {events_left} scripted event(s) left can never run and the program will not end by itself"
+                    "the display callback swapped buffers {swaps} times without returning: it draws in a loop, so \
+                     the {events_left} scripted event(s) left can never run and the program will not end by itself"
                 ));
             }
         });

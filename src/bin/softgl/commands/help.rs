@@ -80,9 +80,9 @@ lists on stderr:
     (an enum such as GL_TEXTURE_2D) or feature the program used that softgl
     ignores, so the picture may differ from a full OpenGL's.
 --strict (run, diff, demo) makes any use of an unimplemented feature fail:
-the command lists each one and exits with status 6, even when the pictures
-were written (they are kept). Without --strict, run and diff still name
-them in a note.
+run and diff list each one and exit with status 6, even when the pictures
+were written (they are kept); demo counts the program as failed. Without
+--strict, run, diff and demo still name them.
 ";
 
 const EXIT: &str = "\
@@ -96,7 +96,8 @@ exit statuses of softgl:
   4  something is missing: a compiler, softgl's libraries, Mesa; or softgl
      was started by softgl too deep (SOFTGL_TOOL_DEPTH)
   5  diff: the tolerance did not hold, or the runs drew different frames
-  6  --strict: the program used something softgl does not implement
+  6  run/diff --strict: the program used something softgl does not
+     implement (demo --strict counts such a program as failed: 1)
 softgl cc exits with the compiler's status.
 ";
 
