@@ -27,7 +27,9 @@ const LIBRARY_NAMES: &[&str] = &[
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-changed=src/ffi");
-    write_procs_table();
+    println!("cargo:rerun-if-changed=src/gl/api/functions.txt");
+    let exports = write_procs_table();
+    write_stand_ins(&exports);
     println!("cargo:rustc-cdylib-link-arg=-Wl,-soname,libGL.so.1");
 
     // OUT_DIR is <profile>/build/softgl-<hash>/out.
@@ -51,7 +53,7 @@ fn main() {
 
 /// Writes `$OUT_DIR/procs_table.rs`: every `extern "C"` function defined in
 /// `src/ffi/`, by name, for the GetProcAddress entry points.
-fn write_procs_table() {
+fn write_procs_table() -> Vec<(String, String)> {
     let mut entries = Vec::new();
     collect_exports(std::path::Path::new("src/ffi"), "crate::ffi", &mut entries);
     entries.sort();
@@ -64,6 +66,45 @@ fn write_procs_table() {
     }
     out.push_str("    ]\n}\n");
     let dest = PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR")).join("procs_table.rs");
+    std::fs::write(dest, out).expect("OUT_DIR is writable");
+    entries
+}
+
+/// Writes `$OUT_DIR/stand_ins.rs`: for every GL function of
+/// `src/gl/api/functions.txt` that softgl does not export, a stand-in that
+/// says so (see `src/ffi/stand_ins.rs`); and the names of the exports that
+/// are themselves stand-ins (those of `src/ffi/gl/unimplemented.rs`).
+fn write_stand_ins(exports: &[(String, String)]) {
+    let list = std::fs::read_to_string("src/gl/api/functions.txt").expect("src/gl/api/functions.txt is readable");
+    let exported: std::collections::HashSet<&str> = exports.iter().map(|e| e.0.as_str()).collect();
+    let mut missing: Vec<&str> = list
+        .lines()
+        .filter(|l| l.starts_with("gl"))
+        .filter(|n| !exported.contains(n))
+        .collect();
+    missing.sort_unstable();
+    missing.dedup();
+    let mut out = String::new();
+    for name in &missing {
+        out.push_str(&format!(
+            "extern \"C\" fn stand_in_{name}() -> usize {{\n    not_implemented(\"{name}\")\n}}\n"
+        ));
+    }
+    out.push_str("fn stand_in_table() -> Vec<(&'static str, usize)> {\n    vec![\n");
+    for name in &missing {
+        out.push_str(&format!(
+            "        (\"{name}\", stand_in_{name} as *const () as usize),\n"
+        ));
+    }
+    out.push_str("    ]\n}\n");
+    out.push_str("/// The exports of `src/ffi/gl/unimplemented.rs`.\npub const UNIMPLEMENTED_EXPORTS: &[&str] = &[\n");
+    for (name, module) in exports {
+        if module == "crate::ffi::gl::unimplemented" {
+            out.push_str(&format!("    \"{name}\",\n"));
+        }
+    }
+    out.push_str("];\n");
+    let dest = PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR")).join("stand_ins.rs");
     std::fs::write(dest, out).expect("OUT_DIR is writable");
 }
 

@@ -114,7 +114,13 @@ extern void *glutBitmapHelvetica18;
 #define GLUT_BITMAP_HELVETICA_18 ((void *)&glutBitmapHelvetica18)
 ";
 
-/// The OpenGL 1.4+ entry points softgl exports (src/ffi/glext.rs), declared
+/// The buffer-object types (`src/abi/glext_types.rs`), once: glext.h's
+/// prototypes can come before its body (gl.h includes glext.h after its own
+/// include guard, and glext.h includes gl.h).
+const PTR_TYPES: &str = "#ifndef SOFTGL_GL_PTR_TYPES\n#define SOFTGL_GL_PTR_TYPES 1\n#include <stdint.h>\n\
+typedef intptr_t GLsizeiptr;\ntypedef intptr_t GLintptr;\n#endif";
+
+/// The OpenGL 1.4+ entry points softgl exports (src/ffi/glext/), declared
 /// in glext.h only under GL_GLEXT_PROTOTYPES as Mesa's glext.h does (so that
 /// programs defining their own function pointers of the same names compile).
 fn glext_prototypes() -> String {
@@ -125,9 +131,18 @@ fn glext_prototypes() -> String {
     config.documentation = false;
     config.function.sort_by = Some(cbindgen::SortKey::None);
     config.export.item_types = vec![cbindgen::ItemType::Functions];
-    let bindings = cbindgen::Builder::new()
-        .with_config(config)
-        .with_src(root().join("src/ffi/glext.rs"))
+    let mut files: Vec<PathBuf> = std::fs::read_dir(root().join("src/ffi/glext"))
+        .expect("src/ffi/glext exists")
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|e| e == "rs") && !p.ends_with("mod.rs"))
+        .collect();
+    files.sort();
+    let mut builder = cbindgen::Builder::new().with_config(config);
+    for f in files {
+        builder = builder.with_src(f);
+    }
+    let bindings = builder
         .generate()
         .unwrap_or_else(|e| panic!("cbindgen failed for glext.h's prototypes: {e}"));
     let mut out = Vec::new();
@@ -136,7 +151,7 @@ fn glext_prototypes() -> String {
     // The trailer follows the include guard, so it has its own (and its own
     // C linkage for C++).
     format!(
-        "#if defined(GL_GLEXT_PROTOTYPES) && !defined(SOFTGL_GLEXT_PROTOTYPES)\n#define SOFTGL_GLEXT_PROTOTYPES 1\n\
+        "#if defined(GL_GLEXT_PROTOTYPES) && !defined(SOFTGL_GLEXT_PROTOTYPES)\n#define SOFTGL_GLEXT_PROTOTYPES 1\n{PTR_TYPES}\n\
          #ifdef __cplusplus\nextern \"C\" {{\n#endif\n\n{}\n\n#ifdef __cplusplus\n}}\n#endif\n#endif",
         text.trim()
     )
@@ -164,7 +179,7 @@ fn headers() -> Vec<(Header, Vec<String>)> {
                 guard: "__gl_glext_h_",
                 sources: &["src/abi/glext.rs"],
                 sys_includes: &["GL/gl.h"],
-                after_includes: "#define GL_VERSION_1_4 1\n#define GL_VERSION_1_5 1\n".to_string(),
+                after_includes: format!("{PTR_TYPES}\n#define GL_VERSION_1_4 1\n#define GL_VERSION_1_5 1\n"),
                 trailer: Some(glext_prototypes()),
                 force: &[],
             },

@@ -4,6 +4,12 @@
 #define __gl_glext_h_
 
 #include <GL/gl.h>
+#ifndef SOFTGL_GL_PTR_TYPES
+#define SOFTGL_GL_PTR_TYPES 1
+#include <stdint.h>
+typedef intptr_t GLsizeiptr;
+typedef intptr_t GLintptr;
+#endif
 #define GL_VERSION_1_4 1
 #define GL_VERSION_1_5 1
 
@@ -190,9 +196,102 @@
 
 #if defined(GL_GLEXT_PROTOTYPES) && !defined(SOFTGL_GLEXT_PROTOTYPES)
 #define SOFTGL_GLEXT_PROTOTYPES 1
+#ifndef SOFTGL_GL_PTR_TYPES
+#define SOFTGL_GL_PTR_TYPES 1
+#include <stdint.h>
+typedef intptr_t GLsizeiptr;
+typedef intptr_t GLintptr;
+#endif
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+void glBlendFuncSeparate(GLenum sfactorRGB,
+                         GLenum dfactorRGB,
+                         GLenum sfactorAlpha,
+                         GLenum dfactorAlpha);
+
+void glBlendFuncSeparateEXT(GLenum sfactorRGB,
+                            GLenum dfactorRGB,
+                            GLenum sfactorAlpha,
+                            GLenum dfactorAlpha);
+
+void glBlendFuncSeparateINGR(GLenum sfactorRGB,
+                             GLenum dfactorRGB,
+                             GLenum sfactorAlpha,
+                             GLenum dfactorAlpha);
+
+void glBlendEquationEXT(GLenum mode);
+
+void glBlendColorEXT(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha);
+
+void glGenBuffers(GLsizei n, GLuint *buffers);
+
+void glGenBuffersARB(GLsizei n, GLuint *buffers);
+
+void glDeleteBuffers(GLsizei n, const GLuint *buffers);
+
+void glDeleteBuffersARB(GLsizei n, const GLuint *buffers);
+
+void glBindBuffer(GLenum target, GLuint buffer);
+
+void glBindBufferARB(GLenum target, GLuint buffer);
+
+GLboolean glIsBuffer(GLuint buffer);
+
+GLboolean glIsBufferARB(GLuint buffer);
+
+void glBufferData(GLenum target, GLsizeiptr size, const void *data, GLenum usage);
+
+void glBufferDataARB(GLenum target, GLsizeiptr size, const void *data, GLenum usage);
+
+void glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const void *data);
+
+void glBufferSubDataARB(GLenum target, GLintptr offset, GLsizeiptr size, const void *data);
+
+void glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, void *data);
+
+void glGetBufferSubDataARB(GLenum target, GLintptr offset, GLsizeiptr size, void *data);
+
+void *glMapBuffer(GLenum target, GLenum access);
+
+void *glMapBufferARB(GLenum target, GLenum access);
+
+GLboolean glUnmapBuffer(GLenum target);
+
+GLboolean glUnmapBufferARB(GLenum target);
+
+void glGetBufferParameteriv(GLenum target, GLenum pname, GLint *params);
+
+void glGetBufferParameterivARB(GLenum target, GLenum pname, GLint *params);
+
+void glGetBufferPointerv(GLenum target, GLenum pname, void **params);
+
+void glGetBufferPointervARB(GLenum target, GLenum pname, void **params);
+
+void glMultiDrawArrays(GLenum mode, const GLint *first, const GLsizei *count, GLsizei primcount);
+
+void glMultiDrawArraysEXT(GLenum mode, const GLint *first, const GLsizei *count, GLsizei primcount);
+
+void glMultiDrawElements(GLenum mode,
+                         const GLsizei *count,
+                         GLenum type_,
+                         const void *const *indices,
+                         GLsizei primcount);
+
+void glMultiDrawElementsEXT(GLenum mode,
+                            const GLsizei *count,
+                            GLenum type_,
+                            const void *const *indices,
+                            GLsizei primcount);
+
+void glLoadTransposeMatrixfARB(const GLfloat *m);
+
+void glLoadTransposeMatrixdARB(const GLdouble *m);
+
+void glMultTransposeMatrixfARB(const GLfloat *m);
+
+void glMultTransposeMatrixdARB(const GLdouble *m);
 
 void glWindowPos2s(GLshort x, GLshort y);
 
@@ -257,6 +356,38 @@ void glWindowPos3ivARB(const GLint *v);
 void glWindowPos3fvARB(const GLfloat *v);
 
 void glWindowPos3dvARB(const GLdouble *v);
+
+void glWindowPos2sMESA(GLshort x, GLshort y);
+
+void glWindowPos2iMESA(GLint x, GLint y);
+
+void glWindowPos2fMESA(GLfloat x, GLfloat y);
+
+void glWindowPos2dMESA(GLdouble x, GLdouble y);
+
+void glWindowPos2svMESA(const GLshort *v);
+
+void glWindowPos2ivMESA(const GLint *v);
+
+void glWindowPos2fvMESA(const GLfloat *v);
+
+void glWindowPos2dvMESA(const GLdouble *v);
+
+void glWindowPos3sMESA(GLshort x, GLshort y, GLshort z);
+
+void glWindowPos3iMESA(GLint x, GLint y, GLint z);
+
+void glWindowPos3fMESA(GLfloat x, GLfloat y, GLfloat z);
+
+void glWindowPos3dMESA(GLdouble x, GLdouble y, GLdouble z);
+
+void glWindowPos3svMESA(const GLshort *v);
+
+void glWindowPos3ivMESA(const GLint *v);
+
+void glWindowPos3fvMESA(const GLfloat *v);
+
+void glWindowPos3dvMESA(const GLdouble *v);
 
 #ifdef __cplusplus
 }

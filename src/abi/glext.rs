@@ -5,6 +5,8 @@
 
 use super::types::GLenum;
 
+pub use super::glext_types::*;
+
 pub const GL_BLEND_DST_RGB: GLenum = 0x80C8;
 pub const GL_BLEND_SRC_RGB: GLenum = 0x80C9;
 pub const GL_BLEND_DST_ALPHA: GLenum = 0x80CA;

@@ -4,6 +4,7 @@
 
 pub mod gl;
 pub mod glext;
+pub mod glext_types;
 pub mod glu;
 pub mod glut;
 pub mod osmesa;

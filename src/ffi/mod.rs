@@ -13,3 +13,4 @@ pub mod glut;
 pub mod glx;
 pub mod osmesa;
 pub mod procs;
+pub mod stand_ins;

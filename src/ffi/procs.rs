@@ -31,13 +31,15 @@ pub fn names() -> impl Iterator<Item = &'static str> {
 
 /// The function a program asking for `name` should get: whichever the
 /// process's global symbol scope resolves first (so a reference run over
-/// Mesa gets Mesa's), else softgl's own.
+/// Mesa gets Mesa's), else softgl's own, else, for a GL 1.0-2.1 name softgl
+/// lacks, a stand-in that reports it (never null for a GL name).
 pub fn lookup_proc(name: &CStr) -> Option<unsafe extern "C" fn()> {
     // SAFETY: dlsym with RTLD_DEFAULT only reads the loaded objects' symbol
     // tables; `name` is NUL-terminated.
     let found = unsafe { libc::dlsym(libc::RTLD_DEFAULT, name.as_ptr()) };
     let addr = if found.is_null() {
-        lookup(name.to_str().ok()?)?
+        let name = name.to_str().ok()?;
+        lookup(name).or_else(|| super::stand_ins::lookup(name).map(|a| a as *const c_void))?
     } else {
         found.cast_const()
     };

@@ -15,8 +15,12 @@ pub struct ArrayPointer {
     pub ty: GLenum,
     /// Bytes from one element to the next as the program gave it (0: packed).
     pub stride: i32,
-    /// The client address (kept as an integer: GL does not own the memory).
+    /// The client address (kept as an integer: GL does not own the memory),
+    /// or the offset into `buffer`.
     pub pointer: usize,
+    /// The buffer object the array reads from (`GL_ARRAY_BUFFER`'s binding
+    /// when the pointer was set; 0 for client memory).
+    pub buffer: u32,
 }
 
 impl ArrayPointer {
@@ -27,6 +31,7 @@ impl ArrayPointer {
             ty,
             stride: 0,
             pointer: 0,
+            buffer: 0,
         }
     }
 
@@ -62,6 +67,10 @@ pub struct ClientArrays {
     pub texcoord: ArrayPointer,
     pub edge_flag: ArrayPointer,
     pub index: ArrayPointer,
+    /// `GL_ARRAY_BUFFER_BINDING`: the buffer `gl*Pointer` binds arrays to.
+    pub array_buffer: u32,
+    /// `GL_ELEMENT_ARRAY_BUFFER_BINDING`: where `glDrawElements` reads indices.
+    pub element_buffer: u32,
 }
 
 impl Default for ClientArrays {
@@ -73,6 +82,8 @@ impl Default for ClientArrays {
             texcoord: ArrayPointer::new(4, GL_FLOAT),
             edge_flag: ArrayPointer::new(1, GL_UNSIGNED_BYTE),
             index: ArrayPointer::new(1, GL_FLOAT),
+            array_buffer: 0,
+            element_buffer: 0,
         }
     }
 }
@@ -136,8 +147,9 @@ impl ClientArrays {
         check_value(sizes.contains(&size))?;
         check_enum(types.contains(&ty))?;
         check_value(stride >= 0)?;
+        let buffer = self.array_buffer;
         let p = self.get_mut(a);
-        (p.size, p.ty, p.stride, p.pointer) = (size, ty, stride, pointer);
+        (p.size, p.ty, p.stride, p.pointer, p.buffer) = (size, ty, stride, pointer, buffer);
         Ok(())
     }
 
@@ -152,6 +164,31 @@ impl ClientArrays {
             GL_INDEX_ARRAY => Array::Index,
             _ => return Err(GlError::InvalidEnum),
         })
+    }
+
+    pub fn all_mut(&mut self) -> [&mut ArrayPointer; 6] {
+        [
+            &mut self.vertex,
+            &mut self.normal,
+            &mut self.color,
+            &mut self.texcoord,
+            &mut self.edge_flag,
+            &mut self.index,
+        ]
+    }
+
+    /// A deleted buffer is unbound from everything that named it.
+    pub fn unbind_buffer(&mut self, name: u32) {
+        for b in [&mut self.array_buffer, &mut self.element_buffer] {
+            if *b == name {
+                *b = 0;
+            }
+        }
+        for p in self.all_mut() {
+            if p.buffer == name {
+                p.buffer = 0;
+            }
+        }
     }
 
     pub fn set_enabled(&mut self, cap: GLenum, on: bool) -> GlResult {
@@ -189,10 +226,11 @@ impl ClientArrays {
         let pv = pn + if n { 3 * f } else { 0 };
         let packed = pv + v as usize * f;
         let stride = if stride == 0 { packed as i32 } else { stride };
+        let buffer = self.array_buffer;
         let set = |p: &mut ArrayPointer, on: bool, size: i32, ty: GLenum, offset: usize| {
             p.enabled = on;
             if on {
-                (p.size, p.ty, p.stride, p.pointer) = (size, ty, stride, pointer + offset);
+                (p.size, p.ty, p.stride, p.pointer, p.buffer) = (size, ty, stride, pointer + offset, buffer);
             }
         };
         set(&mut self.texcoord, t > 0, t, GL_FLOAT, 0);

@@ -169,6 +169,8 @@ pub struct Context {
     lists: DisplayLists,
     /// Client state: the vertex arrays.
     pub arrays: ClientArrays,
+    /// Buffer objects (`glGenBuffers`, `glBufferData`, ...).
+    pub buffers: super::buffer_objects::BufferObjects,
     /// `glPushAttrib` and `glPushClientAttrib`.
     pub attrib_stacks: AttribStacks,
     /// The rendering options of this run (from the environment).
@@ -227,6 +229,7 @@ impl Context {
             reported: BTreeSet::new(),
             lists: DisplayLists::default(),
             arrays: ClientArrays::default(),
+            buffers: Default::default(),
             attrib_stacks: AttribStacks::default(),
             options,
             renderer: CString::new(renderer).unwrap_or_default(),

@@ -14,6 +14,7 @@
 //! * a glBegin without glEnd when a frame ends;
 //! * GL calls made before any context existed (before glutCreateWindow);
 //! * GL_DEPTH_TEST on without a depth buffer (no GLUT_DEPTH);
+//! * glEnable/glDisable of a client array (glEnableClientState's job);
 //! * calls to softgl's stand-ins for what it does not implement yet.
 //!
 //! A frame ends when GLUT says so (`softglEndFrame`, at each buffer swap or
@@ -153,6 +154,8 @@ struct Notes {
     no_light: Seen,
     normals: Option<NormalNote>,
     no_depth_buffer: Seen,
+    /// glEnable / glDisable (true / false) of a client array, by array.
+    client_array_enables: BTreeMap<(bool, GLenum), u64>,
     /// The normal matrix of the primitive being drawn (set at glBegin).
     normal_matrix: Option<Mat3>,
 }
@@ -221,6 +224,27 @@ pub fn unimplemented(name: &'static str) {
         return;
     }
     with_notes(|n| *n.unimplemented.entry(name).or_default() += 1);
+}
+
+/// `glEnable(GL_VERTEX_ARRAY)` and the like: accepted, but a mistake.
+pub fn client_array_enable(cap: GLenum, on: bool) {
+    if quiet() {
+        return;
+    }
+    with_notes(|n| *n.client_array_enables.entry((on, cap)).or_default() += 1);
+}
+
+/// The name of a client array capability.
+fn client_array_name(cap: GLenum) -> &'static str {
+    match cap {
+        GL_VERTEX_ARRAY => "GL_VERTEX_ARRAY",
+        GL_NORMAL_ARRAY => "GL_NORMAL_ARRAY",
+        GL_COLOR_ARRAY => "GL_COLOR_ARRAY",
+        GL_INDEX_ARRAY => "GL_INDEX_ARRAY",
+        GL_TEXTURE_COORD_ARRAY => "GL_TEXTURE_COORD_ARRAY",
+        GL_EDGE_FLAG_ARRAY => "GL_EDGE_FLAG_ARRAY",
+        _ => "a client array",
+    }
 }
 
 /// The normal matrix's (inverse transpose of the modelview) effect on
@@ -436,6 +460,20 @@ pub fn report() -> Option<String> {
              surfaces are not removed. Ask for one: glutInitDisplayMode(... | GLUT_DEPTH).",
             shapes(n.no_depth_buffer.count),
             in_frame(n.no_depth_buffer.first_frame, frames)
+        ));
+    }
+    for (&(on, cap), count) in &n.client_array_enables {
+        let (call, right) = if on {
+            ("glEnable", "glEnableClientState")
+        } else {
+            ("glDisable", "glDisableClientState")
+        };
+        let array = client_array_name(cap);
+        items.push(format!(
+            "{call}({array}) was called ({}): {array} is a client-side array, switched with \
+             {right}({array}). softgl, like most drivers, takes it as that, but by the OpenGL spec it \
+             is an error (GL_INVALID_ENUM) and another OpenGL may ignore it.",
+            times(*count)
         ));
     }
     for (name, count) in &n.before_context {

@@ -53,7 +53,8 @@ const NOT_IMPLEMENTED: &[(GLenum, &str)] = &[
 /// evaluators read (their commands report themselves when called).
 const SILENT: &[GLenum] = &[GL_DITHER, GL_AUTO_NORMAL];
 
-/// Client-side capabilities: valid for `glIsEnabled` only.
+/// Client-side capabilities: for `glIsEnabled`; `glEnable` switches them as
+/// `glEnableClientState` does (see [`set`]).
 const CLIENT_STATE: &[GLenum] = &[
     GL_VERTEX_ARRAY,
     GL_NORMAL_ARRAY,
@@ -101,6 +102,15 @@ pub fn set(ctx: &mut Context, cap: GLenum, on: bool) -> GlResult {
     if SILENT.contains(&cap) {
         set_other(ctx, cap, on);
         return Ok(());
+    }
+    if CLIENT_STATE.contains(&cap) {
+        // The spec makes this GL_INVALID_ENUM, but Mesa and the vendor
+        // drivers take it as glEnableClientState, and programs rely on it;
+        // --check lists it as a mistake.
+        if super::diagnostics::enabled() {
+            super::diagnostics::client_array_enable(cap, on);
+        }
+        return ctx.arrays.set_enabled(cap, on);
     }
     let Some(&(_, name)) = NOT_IMPLEMENTED.iter().find(|(c, _)| *c == cap) else {
         return Err(GlError::InvalidEnum);

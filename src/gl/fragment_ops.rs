@@ -101,6 +101,23 @@ impl BlendState {
         Ok(())
     }
 
+    /// `glBlendFuncSeparate` (OpenGL 1.4).
+    pub fn set_func_separate(
+        &mut self,
+        src_rgb: GLenum,
+        dst_rgb: GLenum,
+        src_alpha: GLenum,
+        dst_alpha: GLenum,
+    ) -> GlResult {
+        check_enum(
+            [src_rgb, dst_rgb, src_alpha, dst_alpha]
+                .into_iter()
+                .all(is_blend_factor),
+        )?;
+        (self.src_rgb, self.dst_rgb, self.src_alpha, self.dst_alpha) = (src_rgb, dst_rgb, src_alpha, dst_alpha);
+        Ok(())
+    }
+
     /// `glBlendEquation`.
     pub fn set_equation(&mut self, mode: GLenum) -> GlResult {
         check_enum(matches!(

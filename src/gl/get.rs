@@ -14,7 +14,10 @@ use super::polygon::{MAX_LINE_WIDTH, MAX_POINT_SIZE};
 use super::raster_pos::GL_CURRENT_RASTER_SECONDARY_COLOR;
 use crate::abi::gl::*;
 use crate::abi::glext::{
-    GL_BLEND_DST_ALPHA, GL_BLEND_DST_RGB, GL_BLEND_SRC_ALPHA, GL_BLEND_SRC_RGB, GL_CURRENT_SECONDARY_COLOR,
+    GL_ARRAY_BUFFER_BINDING, GL_BLEND_DST_ALPHA, GL_BLEND_DST_RGB, GL_BLEND_SRC_ALPHA, GL_BLEND_SRC_RGB,
+    GL_COLOR_ARRAY_BUFFER_BINDING, GL_CURRENT_SECONDARY_COLOR, GL_EDGE_FLAG_ARRAY_BUFFER_BINDING,
+    GL_ELEMENT_ARRAY_BUFFER_BINDING, GL_INDEX_ARRAY_BUFFER_BINDING, GL_NORMAL_ARRAY_BUFFER_BINDING,
+    GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING, GL_VERTEX_ARRAY_BUFFER_BINDING,
 };
 use crate::abi::types::GLenum;
 use crate::framebuffer::{DEPTH_BITS, MAX_DIMENSION};
@@ -216,6 +219,8 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => Value::int(8),
         GL_DEPTH_BITS => Value::int(if fb.config.depth { DEPTH_BITS.into() } else { 0 }),
         GL_STENCIL_BITS => Value::int(if fb.config.stencil { 8 } else { 0 }),
+        // No multisample buffers (GL 1.3 §3.2.1).
+        GL_SAMPLE_BUFFERS | GL_SAMPLES => Value::int(0),
         GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => Value::int(0),
         GL_INDEX_BITS | GL_AUX_BUFFERS => Value::int(0),
         GL_RENDER_MODE => Value::enums(&[GL_RENDER]),
@@ -261,6 +266,15 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_NAME_STACK_DEPTH => Value::int(0),
         // Vertex arrays.
         GL_VERTEX_ARRAY_SIZE => Value::int(ctx.arrays.vertex.size.into()),
+        // Buffer objects (OpenGL 1.5 §2.9).
+        GL_ARRAY_BUFFER_BINDING => Value::int(ctx.arrays.array_buffer.into()),
+        GL_ELEMENT_ARRAY_BUFFER_BINDING => Value::int(ctx.arrays.element_buffer.into()),
+        GL_VERTEX_ARRAY_BUFFER_BINDING => Value::int(ctx.arrays.vertex.buffer.into()),
+        GL_NORMAL_ARRAY_BUFFER_BINDING => Value::int(ctx.arrays.normal.buffer.into()),
+        GL_COLOR_ARRAY_BUFFER_BINDING => Value::int(ctx.arrays.color.buffer.into()),
+        GL_INDEX_ARRAY_BUFFER_BINDING => Value::int(ctx.arrays.index.buffer.into()),
+        GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING => Value::int(ctx.arrays.texcoord.buffer.into()),
+        GL_EDGE_FLAG_ARRAY_BUFFER_BINDING => Value::int(ctx.arrays.edge_flag.buffer.into()),
         GL_VERTEX_ARRAY_TYPE => Value::enums(&[ctx.arrays.vertex.ty]),
         GL_VERTEX_ARRAY_STRIDE => Value::int(ctx.arrays.vertex.stride.into()),
         GL_NORMAL_ARRAY_TYPE => Value::enums(&[ctx.arrays.normal.ty]),

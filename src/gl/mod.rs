@@ -3,6 +3,7 @@
 
 pub mod arrays;
 pub mod attrib_stack;
+pub mod buffer_objects;
 pub mod buffers;
 pub mod clip_plane;
 pub mod context;
@@ -17,6 +18,7 @@ pub mod matrix;
 pub mod pixels;
 pub mod polygon;
 pub mod raster_pos;
+pub mod version;
 
 pub use context::Context;
 pub use error::{GlError, GlResult};

@@ -7,7 +7,7 @@ use glam::{Vec3, Vec4};
 use crate::abi::gl::*;
 use crate::abi::types::*;
 use crate::ffi::boundary::{command, command_anywhere, command_immediate, with_current};
-use crate::gl::arrays::{Array, ArrayPointer, ClientArrays};
+use crate::gl::arrays::{Array, ArrayPointer};
 use crate::gl::{Context, GlError, GlResult};
 use crate::pipeline::assemble::Mode;
 
@@ -31,14 +31,78 @@ enum Scale {
     Normalized,
 }
 
-/// Reads component `k` of element `i` of `a`.
+/// An enabled array as a draw reads it: `array.pointer` is an address,
+/// and reads stop at `end` (the end of a buffer object's store; `usize::MAX`
+/// for client memory, whose extent only the program knows).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Source {
+    array: ArrayPointer,
+    end: usize,
+}
+
+/// The arrays of a draw, with buffer objects' offsets made addresses.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Sources {
+    vertex: Source,
+    normal: Source,
+    color: Source,
+    texcoord: Source,
+    edge_flag: Source,
+}
+
+/// The arrays `ctx` draws from now. An array in a buffer object reads its
+/// store, which must not be mapped (`GL_INVALID_OPERATION`, OpenGL 1.5
+/// §2.9.3). The addresses stay valid while the draw runs: drawing never
+/// changes a buffer object.
+pub(crate) fn sources(ctx: &Context) -> GlResult<Sources> {
+    let resolve = |a: &ArrayPointer| -> GlResult<Source> {
+        if !a.enabled || a.buffer == 0 {
+            return Ok(Source {
+                array: *a,
+                end: usize::MAX,
+            });
+        }
+        let b = ctx.buffers.bound(a.buffer)?;
+        if b.mapped.is_some() {
+            return Err(GlError::InvalidOperation);
+        }
+        let base = b.data.as_ptr() as usize;
+        let mut array = *a;
+        array.pointer = base.saturating_add(a.pointer);
+        Ok(Source {
+            array,
+            end: base + b.data.len(),
+        })
+    };
+    let a = &ctx.arrays;
+    Ok(Sources {
+        vertex: resolve(&a.vertex)?,
+        normal: resolve(&a.normal)?,
+        color: resolve(&a.color)?,
+        texcoord: resolve(&a.texcoord)?,
+        edge_flag: resolve(&a.edge_flag)?,
+    })
+}
+
+/// Reads component `k` of element `i` of `s` (0 past the end of a buffer
+/// object's store).
 ///
 /// # Safety
-/// `a.pointer` must address at least `i + 1` elements of `a`'s layout, as
-/// the program promised when it set the pointer and enabled the array.
-unsafe fn component(a: &ArrayPointer, i: usize, k: usize, scale: Scale) -> f32 {
-    let at = (a.pointer + i * a.step() + k * a.type_size()) as *const u8;
-    // SAFETY: per this function's contract; unaligned reads are allowed.
+/// Client memory at `s.array.pointer` must hold at least `i + 1` elements
+/// of the array's layout, as the program promised when it set the pointer
+/// and enabled the array; a buffer object's store must be alive.
+unsafe fn component(s: &Source, i: usize, k: usize, scale: Scale) -> f32 {
+    let a = &s.array;
+    let addr = i
+        .checked_mul(a.step())
+        .and_then(|o| o.checked_add(k * a.type_size()))
+        .and_then(|o| o.checked_add(a.pointer));
+    let Some(addr) = addr.filter(|at| at.checked_add(a.type_size()).is_some_and(|e| e <= s.end)) else {
+        return 0.0;
+    };
+    let at = addr as *const u8;
+    // SAFETY: per this function's contract, and inside the store for a
+    // buffer object (checked above); unaligned reads are allowed.
     unsafe {
         match (a.ty, scale) {
             (GL_FLOAT, _) => at.cast::<f32>().read_unaligned(),
@@ -64,16 +128,16 @@ unsafe fn component(a: &ArrayPointer, i: usize, k: usize, scale: Scale) -> f32 {
 ///
 /// # Safety
 /// Every enabled array must hold element `i` (see [`component`]).
-unsafe fn fetch(arrays: &ClientArrays, i: usize) -> Element {
-    let read4 = |a: &ArrayPointer, scale: Scale, fill: [f32; 4]| -> [f32; 4] {
+unsafe fn fetch(arrays: &Sources, i: usize) -> Element {
+    let read4 = |a: &Source, scale: Scale, fill: [f32; 4]| -> [f32; 4] {
         let mut v = fill;
-        for (k, c) in v.iter_mut().enumerate().take(a.size as usize) {
+        for (k, c) in v.iter_mut().enumerate().take(a.array.size as usize) {
             // SAFETY: the caller guarantees element i of this enabled array.
             *c = unsafe { component(a, i, k, scale) };
         }
         v
     };
-    let on = |a: &ArrayPointer| a.enabled && a.pointer != 0;
+    let on = |a: &Source| a.array.enabled && a.array.pointer != 0;
     let a = arrays;
     Element {
         vertex: on(&a.vertex).then(|| read4(&a.vertex, Scale::Direct, [0.0, 0.0, 0.0, 1.0])),
@@ -111,14 +175,16 @@ fn apply(ctx: &mut Context, e: &Element) {
 /// Draws `indices` of the enabled arrays as one `glBegin(mode)`/`glEnd`.
 /// While a display list is compiling, the elements are read now and the
 /// list keeps them; otherwise they are read as they are drawn.
-fn draw(name: &'static str, mode: GLenum, indices: Result<Vec<usize>, GlError>) {
+pub(crate) fn draw(name: &'static str, mode: GLenum, indices: Result<Vec<usize>, GlError>) {
     let compiling = with_current(name, false, |os| os.gl.lists().compiling().is_some());
     if compiling {
         let elements: Result<Vec<Element>, GlError> = indices.and_then(|idx| {
             with_current(name, Ok(Vec::new()), |os| {
+                // Buffer objects are read now too: the list keeps the values.
+                let src = sources(&os.gl)?;
                 // SAFETY: drawing these indices is the program's promise that
                 // the enabled arrays hold them (the GL API contract).
-                Ok(idx.iter().map(|&i| unsafe { fetch(&os.gl.arrays, i) }).collect())
+                Ok(idx.iter().map(|&i| unsafe { fetch(&src, i) }).collect())
             })
         });
         command(name, move |ctx| {
@@ -134,10 +200,11 @@ fn draw(name: &'static str, mode: GLenum, indices: Result<Vec<usize>, GlError>) 
         command_immediate(name, |ctx| {
             let indices = indices?;
             Mode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
-            let arrays = ctx.arrays;
+            let arrays = sources(ctx)?;
             ctx.begin(mode)?;
             for i in indices {
-                // SAFETY: as above.
+                // SAFETY: as above; `ctx.begin` and the vertices change no
+                // buffer object, so their stores stay where `sources` found them.
                 let e = unsafe { fetch(&arrays, i) };
                 apply(ctx, &e);
             }
@@ -146,7 +213,7 @@ fn draw(name: &'static str, mode: GLenum, indices: Result<Vec<usize>, GlError>) 
     }
 }
 
-fn check_mode(mode: GLenum) -> GlResult {
+pub(crate) fn check_mode(mode: GLenum) -> GlResult {
     Mode::from_gl(mode).map(|_| ()).ok_or(GlError::InvalidEnum)
 }
 
@@ -161,8 +228,15 @@ pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
     draw("glDrawArrays", mode, indices);
 }
 
-/// The indices of a `glDrawElements`, read from the program's memory.
-fn read_indices(count: GLsizei, type_: GLenum, indices: *const GLvoid) -> Result<Vec<usize>, GlError> {
+/// The indices of a `glDrawElements`: from the buffer bound to
+/// `GL_ELEMENT_ARRAY_BUFFER` (`indices` is an offset into it), else from the
+/// program's memory.
+pub(crate) fn read_indices(
+    name: &'static str,
+    count: GLsizei,
+    type_: GLenum,
+    indices: *const GLvoid,
+) -> Result<Vec<usize>, GlError> {
     if count < 0 {
         return Err(GlError::InvalidValue);
     }
@@ -175,13 +249,37 @@ fn read_indices(count: GLsizei, type_: GLenum, indices: *const GLvoid) -> Result
     if count == 0 {
         return Ok(Vec::new());
     }
+    let from_buffer = with_current(name, None, |os| {
+        let b = os.gl.arrays.element_buffer;
+        (b != 0).then(|| -> GlResult<Vec<usize>> {
+            let buf = os.gl.buffers.bound(b)?;
+            if buf.mapped.is_some() {
+                return Err(GlError::InvalidOperation);
+            }
+            // Indices past the end of the store: the program's mistake.
+            let range = (indices as usize)
+                .checked_add(count as usize * size)
+                .filter(|end| *end <= buf.data.len())
+                .map(|end| indices as usize..end)
+                .ok_or(GlError::InvalidOperation)?;
+            Ok(decode_indices(&buf.data[range], size))
+        })
+    });
+    if let Some(r) = from_buffer {
+        return r;
+    }
     if indices.is_null() {
         return Err(GlError::InvalidValue);
     }
     // SAFETY: glDrawElements reads `count` indices of `type_` from
     // `indices`, as the C API requires; null is checked above.
     let bytes = unsafe { std::slice::from_raw_parts(indices.cast::<u8>(), count as usize * size) };
-    Ok(match size {
+    Ok(decode_indices(bytes, size))
+}
+
+/// Indices of `size` bytes each, in the machine's byte order.
+fn decode_indices(bytes: &[u8], size: usize) -> Vec<usize> {
+    match size {
         1 => bytes.iter().map(|&b| usize::from(b)).collect(),
         2 => bytes
             .chunks_exact(2)
@@ -191,12 +289,12 @@ fn read_indices(count: GLsizei, type_: GLenum, indices: *const GLvoid) -> Result
             .chunks_exact(4)
             .map(|c| u32::from_ne_bytes([c[0], c[1], c[2], c[3]]) as usize)
             .collect(),
-    })
+    }
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, type_: GLenum, indices: *const GLvoid) {
-    let idx = check_mode(mode).and_then(|()| read_indices(count, type_, indices));
+    let idx = check_mode(mode).and_then(|()| read_indices("glDrawElements", count, type_, indices));
     draw("glDrawElements", mode, idx);
 }
 
@@ -213,7 +311,7 @@ pub extern "C" fn glDrawRangeElements(
         if end < start {
             return Err(GlError::InvalidValue);
         }
-        read_indices(count, type_, indices)
+        read_indices("glDrawRangeElements", count, type_, indices)
     });
     draw("glDrawRangeElements", mode, idx);
 }
@@ -222,9 +320,10 @@ pub extern "C" fn glDrawRangeElements(
 pub extern "C" fn glArrayElement(i: GLint) {
     // Read now (the element may be compiled into a list).
     let e = with_current("glArrayElement", None, |os| {
+        let src = sources(&os.gl).ok()?;
         // SAFETY: naming element i is the program's promise that the enabled
         // arrays hold it (the GL API contract).
-        (i >= 0).then(|| unsafe { fetch(&os.gl.arrays, i as usize) })
+        (i >= 0).then(|| unsafe { fetch(&src, i as usize) })
     });
     command_anywhere("glArrayElement", move |ctx| {
         if let Some(e) = &e {

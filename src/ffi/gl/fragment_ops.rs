@@ -20,17 +20,39 @@ pub extern "C" fn glBlendFunc(sfactor: GLenum, dfactor: GLenum) {
     });
 }
 
+pub(crate) fn blend_func_separate(
+    name: &'static str,
+    src_rgb: GLenum,
+    dst_rgb: GLenum,
+    src_alpha: GLenum,
+    dst_alpha: GLenum,
+) {
+    command(name, move |ctx| {
+        ctx.state_mut()
+            .blend
+            .set_func_separate(src_rgb, dst_rgb, src_alpha, dst_alpha)
+    });
+}
+
+pub(crate) fn blend_equation(name: &'static str, mode: GLenum) {
+    command(name, move |ctx| ctx.state_mut().blend.set_equation(mode));
+}
+
 #[unsafe(no_mangle)]
 pub extern "C" fn glBlendEquation(mode: GLenum) {
-    command("glBlendEquation", move |ctx| ctx.state_mut().blend.set_equation(mode));
+    blend_equation("glBlendEquation", mode);
+}
+
+pub(crate) fn blend_color(name: &'static str, c: Vec4) {
+    command(name, move |ctx| {
+        ctx.state_mut().blend.set_color(c);
+        Ok(())
+    });
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glBlendColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
-    command("glBlendColor", move |ctx| {
-        ctx.state_mut().blend.set_color(Vec4::new(red, green, blue, alpha));
-        Ok(())
-    });
+    blend_color("glBlendColor", Vec4::new(red, green, blue, alpha));
 }
 
 /// `values` is `None` for a null pointer.

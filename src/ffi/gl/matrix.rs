@@ -16,7 +16,7 @@ fn multiply(name: &'static str, m: GlResult<Mat4>) {
     });
 }
 
-fn load(name: &'static str, m: Option<[f32; 16]>, transpose: bool) {
+pub(crate) fn load(name: &'static str, m: Option<[f32; 16]>, transpose: bool) {
     command(name, move |ctx| {
         let m = Mat4::from_cols_array(&m.ok_or(GlError::InvalidValue)?);
         *ctx.state_mut().matrices.current().top_mut() = if transpose { m.transpose() } else { m };
@@ -24,7 +24,7 @@ fn load(name: &'static str, m: Option<[f32; 16]>, transpose: bool) {
     });
 }
 
-fn mult(name: &'static str, m: Option<[f32; 16]>, transpose: bool) {
+pub(crate) fn mult(name: &'static str, m: Option<[f32; 16]>, transpose: bool) {
     let m = m.ok_or(GlError::InvalidValue).map(|a| {
         let m = Mat4::from_cols_array(&a);
         if transpose { m.transpose() } else { m }
@@ -32,7 +32,7 @@ fn mult(name: &'static str, m: Option<[f32; 16]>, transpose: bool) {
     multiply(name, m);
 }
 
-fn doubles(m: Option<[GLdouble; 16]>) -> Option<[f32; 16]> {
+pub(crate) fn doubles(m: Option<[GLdouble; 16]>) -> Option<[f32; 16]> {
     m.map(|a| a.map(|v| v as f32))
 }
 

@@ -84,8 +84,22 @@ pub extern "C" fn glGetError() -> GLenum {
 
 /// What `glGetString` reports.
 pub const VENDOR: &std::ffi::CStr = c"softgl";
-pub const VERSION: &std::ffi::CStr = c"1.3 softgl 0.1.0";
-pub const EXTENSIONS: &std::ffi::CStr = c"GL_ARB_transpose_matrix GL_EXT_rescale_normal GL_EXT_separate_specular_color";
+
+/// `GL_VERSION`: the version `gl::version` computes from what softgl
+/// implements, and softgl's own.
+pub fn version() -> &'static std::ffi::CStr {
+    static S: std::sync::OnceLock<std::ffi::CString> = std::sync::OnceLock::new();
+    S.get_or_init(|| {
+        let v = crate::gl::version::version(crate::ffi::stand_ins::implemented);
+        std::ffi::CString::new(format!("{v} softgl {}", env!("CARGO_PKG_VERSION"))).expect("no NUL")
+    })
+}
+
+/// `GL_EXTENSIONS`: the names of `gl::version::EXTENSIONS`.
+pub fn extensions() -> &'static std::ffi::CStr {
+    static S: std::sync::OnceLock<std::ffi::CString> = std::sync::OnceLock::new();
+    S.get_or_init(|| std::ffi::CString::new(crate::gl::version::EXTENSIONS.join(" ")).expect("no NUL"))
+}
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
@@ -94,8 +108,8 @@ pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
         Ok(Some(match name {
             GL_VENDOR => VENDOR.as_ptr(),
             GL_RENDERER => ctx.renderer().as_ptr(),
-            GL_VERSION => VERSION.as_ptr(),
-            GL_EXTENSIONS => EXTENSIONS.as_ptr(),
+            GL_VERSION => version().as_ptr(),
+            GL_EXTENSIONS => extensions().as_ptr(),
             _ => return Err(GlError::InvalidEnum),
         }))
     });

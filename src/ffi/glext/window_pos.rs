@@ -1,7 +1,5 @@
-//! `glWindowPos` (OpenGL 1.4, and its `GL_ARB_window_pos` names): GL 1.4
-//! entry points, which Mesa's `gl.h` (1.3) does not declare. They are
-//! exported, and declared in softgl's `glext.h` under `GL_GLEXT_PROTOTYPES`
-//! as in Mesa's, so programs call them as they would with Mesa.
+//! `glWindowPos` (OpenGL 1.4), under its core, `GL_ARB_window_pos` and
+//! `GL_MESA_window_pos` names.
 //!
 //! The `v` forms read as many values as the C API says from a pointer the
 //! caller must provide (a null pointer is ignored); that is their safety
@@ -215,4 +213,100 @@ pub unsafe extern "C" fn glWindowPos3dvARB(v: *const GLdouble) {
     // SAFETY: glWindowPos3dvARB reads 3 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLdouble, 3>(v) };
     window_posv("glWindowPos3dvARB", a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32]));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos2sMESA(x: GLshort, y: GLshort) {
+    window_pos("glWindowPos2sMESA", [x as f32, y as f32, 0.0]);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos2iMESA(x: GLint, y: GLint) {
+    window_pos("glWindowPos2iMESA", [x as f32, y as f32, 0.0]);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos2fMESA(x: GLfloat, y: GLfloat) {
+    window_pos("glWindowPos2fMESA", [x, y, 0.0]);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos2dMESA(x: GLdouble, y: GLdouble) {
+    window_pos("glWindowPos2dMESA", [x as f32, y as f32, 0.0]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos2svMESA(v: *const GLshort) {
+    // SAFETY: glWindowPos2svMESA reads 2 values from v, as the C API requires; null is checked.
+    let a = unsafe { array::<GLshort, 2>(v) };
+    window_posv("glWindowPos2svMESA", a.map(|a| [a[0] as f32, a[1] as f32, 0.0]));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos2ivMESA(v: *const GLint) {
+    // SAFETY: glWindowPos2ivMESA reads 2 values from v, as the C API requires; null is checked.
+    let a = unsafe { array::<GLint, 2>(v) };
+    window_posv("glWindowPos2ivMESA", a.map(|a| [a[0] as f32, a[1] as f32, 0.0]));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos2fvMESA(v: *const GLfloat) {
+    // SAFETY: glWindowPos2fvMESA reads 2 values from v, as the C API requires; null is checked.
+    let a = unsafe { array::<GLfloat, 2>(v) };
+    window_posv("glWindowPos2fvMESA", a.map(|a| [a[0], a[1], 0.0]));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos2dvMESA(v: *const GLdouble) {
+    // SAFETY: glWindowPos2dvMESA reads 2 values from v, as the C API requires; null is checked.
+    let a = unsafe { array::<GLdouble, 2>(v) };
+    window_posv("glWindowPos2dvMESA", a.map(|a| [a[0] as f32, a[1] as f32, 0.0]));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos3sMESA(x: GLshort, y: GLshort, z: GLshort) {
+    window_pos("glWindowPos3sMESA", [x as f32, y as f32, z as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos3iMESA(x: GLint, y: GLint, z: GLint) {
+    window_pos("glWindowPos3iMESA", [x as f32, y as f32, z as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos3fMESA(x: GLfloat, y: GLfloat, z: GLfloat) {
+    window_pos("glWindowPos3fMESA", [x, y, z]);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos3dMESA(x: GLdouble, y: GLdouble, z: GLdouble) {
+    window_pos("glWindowPos3dMESA", [x as f32, y as f32, z as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos3svMESA(v: *const GLshort) {
+    // SAFETY: glWindowPos3svMESA reads 3 values from v, as the C API requires; null is checked.
+    let a = unsafe { array::<GLshort, 3>(v) };
+    window_posv("glWindowPos3svMESA", a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32]));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos3ivMESA(v: *const GLint) {
+    // SAFETY: glWindowPos3ivMESA reads 3 values from v, as the C API requires; null is checked.
+    let a = unsafe { array::<GLint, 3>(v) };
+    window_posv("glWindowPos3ivMESA", a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32]));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos3fvMESA(v: *const GLfloat) {
+    // SAFETY: glWindowPos3fvMESA reads 3 values from v, as the C API requires; null is checked.
+    let a = unsafe { array::<GLfloat, 3>(v) };
+    window_posv("glWindowPos3fvMESA", a.map(|a| [a[0], a[1], a[2]]));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos3dvMESA(v: *const GLdouble) {
+    // SAFETY: glWindowPos3dvMESA reads 3 values from v, as the C API requires; null is checked.
+    let a = unsafe { array::<GLdouble, 3>(v) };
+    window_posv("glWindowPos3dvMESA", a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32]));
 }

@@ -1,0 +1,10 @@
+//! OpenGL 1.4 and 1.5 entry points, and the extension names of GL 1.x
+//! functions, which Mesa's `gl.h` (1.3) does not declare. They are exported,
+//! and declared in softgl's `glext.h` under `GL_GLEXT_PROTOTYPES` as in
+//! Mesa's, so programs call them as they would with Mesa.
+
+pub mod blend;
+pub mod buffer_objects;
+pub mod multi_draw;
+pub mod transpose;
+pub mod window_pos;
