@@ -231,10 +231,16 @@ pub fn build(source: &Path, target: Target) -> Result<PathBuf, String> {
     let key = (source.to_path_buf(), target.build_kind());
     // One cell per program: concurrent callers wait for the one build.
     let cell = build_cache().lock().unwrap().entry(key).or_default().clone();
-    cell.get_or_init(|| compile(source, target)).clone()
+    cell.get_or_init(|| compile(source, target, &[])).clone()
 }
 
-fn compile(source: &Path, target: Target) -> Result<PathBuf, String> {
+/// Builds `source` for `target` with `extra` compiler arguments (more
+/// sources, macros, libraries) before softgl's or Mesa's libraries; not cached.
+pub fn build_with(source: &Path, target: Target, extra: &[&str]) -> Result<PathBuf, String> {
+    compile(source, target, extra)
+}
+
+fn compile(source: &Path, target: Target, extra: &[&str]) -> Result<PathBuf, String> {
     let stem = source
         .file_stem()
         .and_then(|s| s.to_str())
@@ -251,7 +257,7 @@ fn compile(source: &Path, target: Target) -> Result<PathBuf, String> {
     // process is running is never overwritten in place.
     let tmp = dir.join(format!("{stem}.tmp-{}", std::process::id()));
     let mut cmd = Command::new(compiler());
-    cmd.arg("-O1").arg("-w").arg("-o").arg(&tmp).arg(source);
+    cmd.arg("-O1").arg("-w").arg("-o").arg(&tmp).arg(source).args(extra);
     match target {
         Target::Softgl => {
             if let Some(inc) = softgl_include_dir() {
