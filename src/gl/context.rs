@@ -510,14 +510,13 @@ impl Context {
 
         let vp = &s.viewport;
         let (w, h) = (vp.width as f32, vp.height as f32);
-        let dmax = DEPTH_MAX as f32;
         let viewport = ViewportMap {
             ox: vp.x as f32 + w / 2.0,
             oy: vp.y as f32 + h / 2.0,
             sx: w / 2.0,
             sy: h / 2.0,
-            oz: ((vp.near + vp.far) / 2.0) as f32 * dmax,
-            sz: ((vp.far - vp.near) / 2.0) as f32 * dmax,
+            oz: ((vp.near + vp.far) / 2.0) as f32,
+            sz: ((vp.far - vp.near) / 2.0) as f32,
         };
         let full = Rect {
             x0: 0,

@@ -122,7 +122,93 @@ fn components(format: GLenum) -> GlResult<(&'static [Component], Source)> {
     })
 }
 
+/// A GL 1.2 packed pixel type (OpenGL 1.5 §3.6.4, Table 3.8): one value of
+/// `bytes` bytes per pixel holding every component, the first component of
+/// the format in the highest `bits[0]` bits (or, for a `_REV` type, the
+/// lowest).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Packed {
+    bytes: usize,
+    bits: [u32; 4],
+    rev: bool,
+    /// Whether the type packs three components (`GL_RGB` only) or four.
+    three: bool,
+}
+
+fn packed(ty: GLenum) -> Option<Packed> {
+    let p = |bytes, bits, rev, three| {
+        Some(Packed {
+            bytes,
+            bits,
+            rev,
+            three,
+        })
+    };
+    match ty {
+        GL_UNSIGNED_BYTE_3_3_2 => p(1, [3, 3, 2, 0], false, true),
+        GL_UNSIGNED_BYTE_2_3_3_REV => p(1, [3, 3, 2, 0], true, true),
+        GL_UNSIGNED_SHORT_5_6_5 => p(2, [5, 6, 5, 0], false, true),
+        GL_UNSIGNED_SHORT_5_6_5_REV => p(2, [5, 6, 5, 0], true, true),
+        GL_UNSIGNED_SHORT_4_4_4_4 => p(2, [4, 4, 4, 4], false, false),
+        GL_UNSIGNED_SHORT_4_4_4_4_REV => p(2, [4, 4, 4, 4], true, false),
+        GL_UNSIGNED_SHORT_5_5_5_1 => p(2, [5, 5, 5, 1], false, false),
+        GL_UNSIGNED_SHORT_1_5_5_5_REV => p(2, [5, 5, 5, 1], true, false),
+        GL_UNSIGNED_INT_8_8_8_8 => p(4, [8, 8, 8, 8], false, false),
+        GL_UNSIGNED_INT_8_8_8_8_REV => p(4, [8, 8, 8, 8], true, false),
+        GL_UNSIGNED_INT_10_10_10_2 => p(4, [10, 10, 10, 2], false, false),
+        GL_UNSIGNED_INT_2_10_10_10_REV => p(4, [10, 10, 10, 2], true, false),
+        _ => None,
+    }
+}
+
+/// A packed type needs a format with as many components
+/// (`GL_INVALID_OPERATION` otherwise).
+fn check_packed(format: GLenum, ty: GLenum) -> GlResult {
+    if let Some(p) = packed(ty) {
+        let ok = if p.three {
+            format == GL_RGB
+        } else {
+            matches!(format, GL_RGBA | GL_BGRA)
+        };
+        if !ok {
+            return Err(GlError::InvalidOperation);
+        }
+    }
+    Ok(())
+}
+
+/// An 8-bit colour channel as a `bits`-bit one, as Mesa converts it:
+/// rounded to nearest for fewer bits, the bits repeated for more (so 255
+/// stays all ones).
+fn convert_channel(byte: u8, bits: u32) -> u32 {
+    let b = u32::from(byte);
+    if bits <= 8 {
+        let max = (1u32 << bits) - 1;
+        (b * max + 127) / 255
+    } else {
+        (b << (bits - 8)) | (b >> (16 - bits))
+    }
+}
+
+/// Packs the pixel's 8-bit components (in the format's order).
+fn pack(p: &Packed, channels: &[u8]) -> u32 {
+    let n = channels.len();
+    let mut value = 0u32;
+    let mut shift = 0;
+    for k in 0..n {
+        // Non-_REV types put the first component highest: fill from the last.
+        let i = if p.rev { k } else { n - 1 - k };
+        let bits = p.bits[i];
+        value |= convert_channel(channels[i], bits) << shift;
+        shift += bits;
+    }
+    value
+}
+
 fn type_size(ty: GLenum) -> GlResult<usize> {
+    if let Some(p) = packed(ty) {
+        return Ok(p.bytes);
+    }
     Ok(match ty {
         GL_UNSIGNED_BYTE | GL_BYTE => 1,
         GL_UNSIGNED_SHORT | GL_SHORT => 2,
@@ -148,7 +234,9 @@ pub fn layout(width: i32, height: i32, format: GLenum, ty: GLenum, modes: &Pixel
     check_value(width >= 0 && height >= 0)?;
     let (comps, _) = components(format)?;
     let size = type_size(ty)?;
-    let group = comps.len() * size;
+    check_packed(format, ty)?;
+    // A packed type's one value is the whole group.
+    let group = if packed(ty).is_some() { size } else { comps.len() * size };
     let row_pixels = if modes.row_length > 0 {
         modes.row_length as usize
     } else {
@@ -265,6 +353,30 @@ pub fn read(
             let idx = fy as usize * fb.width + fx as usize;
             let base = l.offset + row as usize * l.stride + col as usize * l.group;
             let rgba = color.get(idx).copied().unwrap_or(0).to_le_bytes();
+            if let Some(p) = packed(ty) {
+                let channels: Vec<u8> = comps
+                    .iter()
+                    .map(|c| match c {
+                        Component::R => rgba[0],
+                        Component::G => rgba[1],
+                        Component::B => rgba[2],
+                        _ => rgba[3],
+                    })
+                    .collect();
+                let v = pack(&p, &channels).to_ne_bytes();
+                let bytes = if cfg!(target_endian = "little") {
+                    &v[..p.bytes]
+                } else {
+                    &v[4 - p.bytes..]
+                };
+                if base + p.bytes <= out.len() {
+                    out[base..base + p.bytes].copy_from_slice(bytes);
+                    if modes.swap_bytes {
+                        out[base..base + p.bytes].reverse();
+                    }
+                }
+                continue;
+            }
             for (k, c) in comps.iter().enumerate() {
                 let at = base + k * l.size;
                 let channel = |i: usize| f64::from(rgba[i]) / 255.0;

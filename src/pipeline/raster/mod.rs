@@ -33,10 +33,15 @@ impl ViewportMap {
     #[inline]
     pub fn map(&self, clip: Vec4) -> (f32, f32, f32, f32) {
         let inv_w = 1.0 / clip.w;
+        // Depth in the depth range's [0, 1] first, rounded to f32 as Mesa
+        // does, then scaled: a depth that rounds to the far plane is then
+        // exactly DEPTH_MAX and fails GL_LESS against a cleared 1.0 (scaling
+        // first leaves it half a unit short, which rounds down).
+        let z01 = self.oz + self.sz * (clip.z * inv_w);
         (
             self.ox + self.sx * (clip.x * inv_w),
             self.oy + self.sy * (clip.y * inv_w),
-            self.oz + self.sz * (clip.z * inv_w),
+            z01 * DEPTH_MAX as f32,
             inv_w,
         )
     }
@@ -100,6 +105,7 @@ pub struct ViewportMap {
     pub oy: f32,
     pub sx: f32,
     pub sy: f32,
+    /// Depth: centre and half-size of the depth range, in [0, 1].
     pub oz: f32,
     pub sz: f32,
 }
