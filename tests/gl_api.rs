@@ -110,3 +110,26 @@ fn the_version_promises_only_implemented_functions() {
         }
     }
 }
+
+#[test]
+fn enabling_a_client_array_with_gl_enable_works_and_is_reported() {
+    use softgl::ffi::gl::query::glIsEnabled;
+    use softgl::ffi::gl::state::{glDisable, glEnable};
+    softgl::gl::diagnostics::set_enabled(true);
+    with_context(|| {
+        glEnable(GL_NORMAL_ARRAY);
+        assert_eq!(glGetError(), GL_NO_ERROR);
+        assert_eq!(glIsEnabled(GL_NORMAL_ARRAY), GL_TRUE);
+        glDisable(GL_NORMAL_ARRAY);
+        assert_eq!(glIsEnabled(GL_NORMAL_ARRAY), GL_FALSE);
+        glEnable(0x1234);
+        assert_eq!(glGetError(), GL_INVALID_ENUM);
+    });
+    let report = softgl::gl::diagnostics::report().unwrap_or_default();
+    assert!(
+        report.contains("glEnable(GL_NORMAL_ARRAY) was called (once)")
+            && report.contains("glEnableClientState(GL_NORMAL_ARRAY)")
+            && report.contains("glDisable(GL_NORMAL_ARRAY)"),
+        "{report}"
+    );
+}
