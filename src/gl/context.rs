@@ -169,6 +169,8 @@ pub struct Context {
     lists: DisplayLists,
     /// Client state: the vertex arrays.
     pub arrays: ClientArrays,
+    /// Buffer objects (`glGenBuffers`, `glBufferData`, ...).
+    pub buffers: super::buffer_objects::BufferObjects,
     /// `glPushAttrib` and `glPushClientAttrib`.
     pub attrib_stacks: AttribStacks,
     /// The rendering options of this run (from the environment).
@@ -227,6 +229,7 @@ impl Context {
             reported: BTreeSet::new(),
             lists: DisplayLists::default(),
             arrays: ClientArrays::default(),
+            buffers: Default::default(),
             attrib_stacks: AttribStacks::default(),
             options,
             renderer: CString::new(renderer).unwrap_or_default(),
@@ -505,14 +508,13 @@ impl Context {
 
         let vp = &s.viewport;
         let (w, h) = (vp.width as f32, vp.height as f32);
-        let dmax = DEPTH_MAX as f32;
         let viewport = ViewportMap {
             ox: vp.x as f32 + w / 2.0,
             oy: vp.y as f32 + h / 2.0,
             sx: w / 2.0,
             sy: h / 2.0,
-            oz: ((vp.near + vp.far) / 2.0) as f32 * dmax,
-            sz: ((vp.far - vp.near) / 2.0) as f32 * dmax,
+            oz: ((vp.near + vp.far) / 2.0) as f32,
+            sz: ((vp.far - vp.near) / 2.0) as f32,
         };
         let full = Rect {
             x0: 0,
