@@ -422,8 +422,6 @@ void gluPartialDisk(struct GLUquadric *quad,
 
 void gluBeginCurve(struct GLUnurbs *nurb);
 
-void gluBeginPolygon(struct GLUtesselator *tess);
-
 void gluBeginSurface(struct GLUnurbs *nurb);
 
 void gluBeginTrim(struct GLUnurbs *nurb);
@@ -487,11 +485,7 @@ GLint gluBuild3DMipmaps(GLenum target,
 
 void gluDeleteNurbsRenderer(struct GLUnurbs *nurb);
 
-void gluDeleteTess(struct GLUtesselator *tess);
-
 void gluEndCurve(struct GLUnurbs *nurb);
-
-void gluEndPolygon(struct GLUtesselator *tess);
 
 void gluEndSurface(struct GLUnurbs *nurb);
 
@@ -499,18 +493,12 @@ void gluEndTrim(struct GLUnurbs *nurb);
 
 void gluGetNurbsProperty(struct GLUnurbs *nurb, GLenum property, GLfloat *data);
 
-void gluGetTessProperty(struct GLUtesselator *tess, GLenum which, GLdouble *data);
-
 void gluLoadSamplingMatrices(struct GLUnurbs *nurb,
                              const GLfloat *model,
                              const GLfloat *perspective,
                              const GLint *view);
 
 struct GLUnurbs *gluNewNurbsRenderer(void);
-
-struct GLUtesselator *gluNewTess(void);
-
-void gluNextContour(struct GLUtesselator *tess, GLenum type_);
 
 void gluNurbsCallback(struct GLUnurbs *nurb, GLenum which, _GLUfuncptr CallBackFunc);
 
@@ -552,21 +540,33 @@ GLint gluScaleImage(GLenum format,
                     GLenum typeOut,
                     GLvoid *dataOut);
 
-void gluTessBeginContour(struct GLUtesselator *tess);
+struct GLUtesselator *gluNewTess(void);
+
+void gluDeleteTess(struct GLUtesselator *tess);
+
+void gluTessCallback(struct GLUtesselator *tess, GLenum which, _GLUfuncptr CallBackFunc);
+
+void gluTessProperty(struct GLUtesselator *tess, GLenum which, GLdouble data);
+
+void gluGetTessProperty(struct GLUtesselator *tess, GLenum which, GLdouble *data);
+
+void gluTessNormal(struct GLUtesselator *tess, GLdouble valueX, GLdouble valueY, GLdouble valueZ);
 
 void gluTessBeginPolygon(struct GLUtesselator *tess, GLvoid *data);
 
-void gluTessCallback(struct GLUtesselator *tess, GLenum which, _GLUfuncptr CallBackFunc);
+void gluTessBeginContour(struct GLUtesselator *tess);
+
+void gluTessVertex(struct GLUtesselator *tess, GLdouble *location, GLvoid *data);
 
 void gluTessEndContour(struct GLUtesselator *tess);
 
 void gluTessEndPolygon(struct GLUtesselator *tess);
 
-void gluTessNormal(struct GLUtesselator *tess, GLdouble valueX, GLdouble valueY, GLdouble valueZ);
+void gluBeginPolygon(struct GLUtesselator *tess);
 
-void gluTessProperty(struct GLUtesselator *tess, GLenum which, GLdouble data);
+void gluNextContour(struct GLUtesselator *tess, GLenum type_);
 
-void gluTessVertex(struct GLUtesselator *tess, GLdouble *location, GLvoid *data);
+void gluEndPolygon(struct GLUtesselator *tess);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -9,6 +9,7 @@ use crate::abi::gl::*;
 use crate::abi::glu::GLU_INVALID_OPERATION;
 use crate::abi::types::*;
 use crate::glu::quadric::{self, Quadric, QuadricError, QuadricResult};
+use crate::glu::tess::{self, Tessellator};
 use crate::glu::{project, strings, viewing};
 use crate::glut::api::GlSink;
 
@@ -20,10 +21,6 @@ pub struct GLUquadric {
 }
 /// The `GLU_ERROR` callback, `void (*)(GLenum)`.
 type QuadricErrorFn = unsafe extern "C" fn(GLenum);
-/// `typedef struct GLUtesselator GLUtesselator;` (opaque to C).
-pub struct GLUtesselator {
-    _private: (),
-}
 /// `typedef struct GLUnurbs GLUnurbs;` (opaque to C).
 pub struct GLUnurbs {
     _private: (),
@@ -404,7 +401,7 @@ pub extern "C" fn gluPartialDisk(
     });
 }
 
-// ---- not implemented yet: tessellation, NURBS, mipmaps ----
+// ---- not implemented yet: NURBS, mipmaps ----
 //
 // Programs link and run; each reports itself once on stderr. gluNew* return
 // null, which every other GLU function accepts and ignores.
@@ -425,12 +422,6 @@ fn ignored(name: &'static str) {
 pub extern "C" fn gluBeginCurve(nurb: *mut GLUnurbs) {
     let _ = (nurb,);
     ignored("gluBeginCurve");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluBeginPolygon(tess: *mut GLUtesselator) {
-    let _ = (tess,);
-    ignored("gluBeginPolygon");
 }
 
 #[unsafe(no_mangle)]
@@ -574,21 +565,9 @@ pub extern "C" fn gluDeleteNurbsRenderer(nurb: *mut GLUnurbs) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn gluDeleteTess(tess: *mut GLUtesselator) {
-    let _ = (tess,);
-    ignored("gluDeleteTess");
-}
-
-#[unsafe(no_mangle)]
 pub extern "C" fn gluEndCurve(nurb: *mut GLUnurbs) {
     let _ = (nurb,);
     ignored("gluEndCurve");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluEndPolygon(tess: *mut GLUtesselator) {
-    let _ = (tess,);
-    ignored("gluEndPolygon");
 }
 
 #[unsafe(no_mangle)]
@@ -610,12 +589,6 @@ pub extern "C" fn gluGetNurbsProperty(nurb: *mut GLUnurbs, property: GLenum, dat
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn gluGetTessProperty(tess: *mut GLUtesselator, which: GLenum, data: *mut GLdouble) {
-    let _ = (tess, which, data);
-    ignored("gluGetTessProperty");
-}
-
-#[unsafe(no_mangle)]
 pub extern "C" fn gluLoadSamplingMatrices(
     nurb: *mut GLUnurbs,
     model: *const GLfloat,
@@ -630,18 +603,6 @@ pub extern "C" fn gluLoadSamplingMatrices(
 pub extern "C" fn gluNewNurbsRenderer() -> *mut GLUnurbs {
     ignored("gluNewNurbsRenderer");
     std::ptr::null_mut()
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluNewTess() -> *mut GLUtesselator {
-    ignored("gluNewTess");
-    std::ptr::null_mut()
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluNextContour(tess: *mut GLUtesselator, type_: GLenum) {
-    let _ = (tess, type_);
-    ignored("gluNextContour");
 }
 
 #[unsafe(no_mangle)]
@@ -725,50 +686,345 @@ pub extern "C" fn gluScaleImage(
     GLU_INVALID_OPERATION as GLint
 }
 
-#[unsafe(no_mangle)]
-pub extern "C" fn gluTessBeginContour(tess: *mut GLUtesselator) {
-    let _ = (tess,);
-    ignored("gluTessBeginContour");
+// ---- the tessellator ---------------------------------------------------------
+//
+// Handles are registered as quadrics are. A tessellator is marked busy while
+// one of its calls runs (the callbacks run then, and may call GLU): a call
+// on a busy tessellator, from a callback, is ignored instead of aliasing it.
+
+/// `typedef struct GLUtesselator GLUtesselator;` (opaque to C): the
+/// tessellator and the program's callbacks.
+pub struct GLUtesselator {
+    tess: Tessellator,
+    callbacks: TessCallbacks,
+    busy: bool,
+}
+
+type BeginFn = unsafe extern "C" fn(GLenum);
+type BeginDataFn = unsafe extern "C" fn(GLenum, *mut GLvoid);
+type EdgeFlagFn = unsafe extern "C" fn(GLboolean);
+type EdgeFlagDataFn = unsafe extern "C" fn(GLboolean, *mut GLvoid);
+type VertexFn = unsafe extern "C" fn(*mut GLvoid);
+type VertexDataFn = unsafe extern "C" fn(*mut GLvoid, *mut GLvoid);
+type EndFn = unsafe extern "C" fn();
+type EndDataFn = unsafe extern "C" fn(*mut GLvoid);
+type ErrorFn = unsafe extern "C" fn(GLenum);
+type ErrorDataFn = unsafe extern "C" fn(GLenum, *mut GLvoid);
+type CombineFn = unsafe extern "C" fn(*mut GLdouble, *mut *mut GLvoid, *mut GLfloat, *mut *mut GLvoid);
+type CombineDataFn = unsafe extern "C" fn(*mut GLdouble, *mut *mut GLvoid, *mut GLfloat, *mut *mut GLvoid, *mut GLvoid);
+
+/// The callbacks a program registered; a `_DATA` form, when set, is the
+/// one called (as in SGI's GLU).
+#[derive(Default)]
+struct TessCallbacks {
+    begin: Option<BeginFn>,
+    begin_data: Option<BeginDataFn>,
+    edge_flag: Option<EdgeFlagFn>,
+    edge_flag_data: Option<EdgeFlagDataFn>,
+    vertex: Option<VertexFn>,
+    vertex_data: Option<VertexDataFn>,
+    end: Option<EndFn>,
+    end_data: Option<EndDataFn>,
+    error: Option<ErrorFn>,
+    error_data: Option<ErrorDataFn>,
+    combine: Option<CombineFn>,
+    combine_data: Option<CombineDataFn>,
+    /// Set by the last edge-flag registration (of either form).
+    flag_boundary: bool,
+}
+
+fn as_ptr(p: usize) -> *mut GLvoid {
+    p as *mut GLvoid
+}
+
+// Every callback call below: the pointer was registered by the program for
+// this callback through gluTessCallback, with the signature GLU 1.3 defines
+// for it; the data pointers are the program's own, passed back unchanged.
+impl tess::Callbacks for TessCallbacks {
+    fn begin(&mut self, mode: GLenum, polygon: usize) {
+        if let Some(f) = self.begin_data {
+            // SAFETY: see above.
+            unsafe { f(mode, as_ptr(polygon)) }
+        } else if let Some(f) = self.begin {
+            // SAFETY: see above.
+            unsafe { f(mode) }
+        }
+    }
+    fn edge_flag(&mut self, boundary: bool, polygon: usize) {
+        let flag = GLboolean::from(boundary);
+        if let Some(f) = self.edge_flag_data {
+            // SAFETY: see above.
+            unsafe { f(flag, as_ptr(polygon)) }
+        } else if let Some(f) = self.edge_flag {
+            // SAFETY: see above.
+            unsafe { f(flag) }
+        }
+    }
+    fn vertex(&mut self, data: usize, polygon: usize) {
+        if let Some(f) = self.vertex_data {
+            // SAFETY: see above.
+            unsafe { f(as_ptr(data), as_ptr(polygon)) }
+        } else if let Some(f) = self.vertex {
+            // SAFETY: see above.
+            unsafe { f(as_ptr(data)) }
+        }
+    }
+    fn end(&mut self, polygon: usize) {
+        if let Some(f) = self.end_data {
+            // SAFETY: see above.
+            unsafe { f(as_ptr(polygon)) }
+        } else if let Some(f) = self.end {
+            // SAFETY: see above.
+            unsafe { f() }
+        }
+    }
+    fn error(&mut self, code: GLenum, polygon: usize) {
+        if let Some(f) = self.error_data {
+            // SAFETY: see above.
+            unsafe { f(code, as_ptr(polygon)) }
+        } else if let Some(f) = self.error {
+            // SAFETY: see above.
+            unsafe { f(code) }
+        }
+    }
+    fn combine(&mut self, coords: [f64; 3], data: [usize; 4], weights: [f32; 4], polygon: usize) -> usize {
+        // Copies, so that the callback may write to them.
+        let mut coords = coords;
+        let mut data = data.map(as_ptr);
+        let mut weights = weights;
+        let mut out: *mut GLvoid = std::ptr::null_mut();
+        let (c, d, w, o) = (
+            coords.as_mut_ptr(),
+            data.as_mut_ptr(),
+            weights.as_mut_ptr(),
+            &mut out as *mut _,
+        );
+        if let Some(f) = self.combine_data {
+            // SAFETY: see above.
+            unsafe { f(c, d, w, o, as_ptr(polygon)) }
+        } else if let Some(f) = self.combine {
+            // SAFETY: see above.
+            unsafe { f(c, d, w, o) }
+        }
+        out as usize
+    }
+    fn renders(&self) -> bool {
+        self.begin.is_some()
+            || self.begin_data.is_some()
+            || self.edge_flag.is_some()
+            || self.edge_flag_data.is_some()
+            || self.vertex.is_some()
+            || self.vertex_data.is_some()
+            || self.end.is_some()
+            || self.end_data.is_some()
+    }
+    fn flags_boundary(&self) -> bool {
+        self.flag_boundary
+    }
+}
+
+/// Casts a registered `_GLUfuncptr` back to the callback's real type.
+///
+/// # Safety
+/// `F` must be the function-pointer type the program's function has.
+unsafe fn callback_as<F: Copy>(f: _GLUfuncptr) -> Option<F> {
+    const { assert!(size_of::<F>() == size_of::<unsafe extern "C" fn()>()) };
+    // SAFETY: function pointers share one representation; the caller
+    // guarantees the type.
+    f.map(|f| unsafe { std::mem::transmute_copy::<unsafe extern "C" fn(), F>(&f) })
+}
+
+impl TessCallbacks {
+    /// Registers `f` for `which`; false for an unknown `which`.
+    fn set(&mut self, which: GLenum, f: _GLUfuncptr) -> bool {
+        use crate::abi::glu::*;
+        // SAFETY: GLU 1.3 defines each callback's signature by `which`;
+        // the program's pointer is cast back to it.
+        unsafe {
+            match which {
+                GLU_TESS_BEGIN => self.begin = callback_as(f),
+                GLU_TESS_BEGIN_DATA => self.begin_data = callback_as(f),
+                GLU_TESS_EDGE_FLAG => {
+                    self.edge_flag = callback_as(f);
+                    self.flag_boundary = f.is_some();
+                }
+                GLU_TESS_EDGE_FLAG_DATA => {
+                    self.edge_flag_data = callback_as(f);
+                    self.flag_boundary = f.is_some();
+                }
+                GLU_TESS_VERTEX => self.vertex = callback_as(f),
+                GLU_TESS_VERTEX_DATA => self.vertex_data = callback_as(f),
+                GLU_TESS_END => self.end = callback_as(f),
+                GLU_TESS_END_DATA => self.end_data = callback_as(f),
+                GLU_TESS_ERROR => self.error = callback_as(f),
+                GLU_TESS_ERROR_DATA => self.error_data = callback_as(f),
+                GLU_TESS_COMBINE => self.combine = callback_as(f),
+                GLU_TESS_COMBINE_DATA => self.combine_data = callback_as(f),
+                _ => return false,
+            }
+        }
+        true
+    }
+}
+
+static TESSELLATORS: std::sync::Mutex<Vec<usize>> = std::sync::Mutex::new(Vec::new());
+
+fn tess_registry() -> std::sync::MutexGuard<'static, Vec<usize>> {
+    TESSELLATORS.lock().unwrap_or_else(|p| p.into_inner())
+}
+
+/// Runs `f` on a live, idle tessellator (marked busy meanwhile, with the
+/// registry unlocked so that callbacks may use GLU); `None` otherwise. A
+/// panic inside leaves the tessellator reset to dormant.
+fn with_tess<R>(name: &'static str, t: *mut GLUtesselator, f: impl FnOnce(&mut GLUtesselator) -> R) -> Option<R> {
+    {
+        let registry = tess_registry();
+        if t.is_null() || !registry.contains(&(t as usize)) {
+            return None;
+        }
+        // SAFETY: a registered handle came from Box::into_raw in gluNewTess
+        // and is freed only after leaving the registry; `busy` is read and
+        // written with the registry locked.
+        let busy = unsafe { &mut (*t).busy };
+        if *busy {
+            return None;
+        }
+        *busy = true;
+    }
+    // SAFETY: as above; the busy mark keeps every other call (and
+    // gluDeleteTess) away from it until it is cleared.
+    let tess = unsafe { &mut *t };
+    let result = contained(name, None, || Some(f(tess)));
+    if result.is_none() {
+        tess.tess = Tessellator::new_with_settings_of(&tess.tess);
+    }
+    let _registry = tess_registry();
+    tess.busy = false;
+    result
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn gluTessBeginPolygon(tess: *mut GLUtesselator, data: *mut GLvoid) {
-    let _ = (tess, data);
-    ignored("gluTessBeginPolygon");
+pub extern "C" fn gluNewTess() -> *mut GLUtesselator {
+    contained("gluNewTess", std::ptr::null_mut(), || {
+        let t = Box::into_raw(Box::new(GLUtesselator {
+            tess: Tessellator::new(),
+            callbacks: TessCallbacks::default(),
+            busy: false,
+        }));
+        tess_registry().push(t as usize);
+        t
+    })
+}
+
+/// # Safety
+/// `tess` must not be used after this call (unknown handles are ignored).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluDeleteTess(tess: *mut GLUtesselator) {
+    // An unfinished polygon is reported and dropped first.
+    with_tess("gluDeleteTess", tess, |t| t.tess.finish_for_delete(&mut t.callbacks));
+    let mut registry = tess_registry();
+    if let Some(i) = registry.iter().position(|&p| p == tess as usize) {
+        // SAFETY: registered, so from Box::into_raw; not busy is checked
+        // with the registry locked.
+        if unsafe { (*tess).busy } {
+            return;
+        }
+        registry.swap_remove(i);
+        // SAFETY: unregistered now, so freed only once.
+        drop(unsafe { Box::from_raw(tess) });
+    }
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn gluTessCallback(tess: *mut GLUtesselator, which: GLenum, CallBackFunc: _GLUfuncptr) {
-    let _ = (tess, which, CallBackFunc);
-    ignored("gluTessCallback");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluTessEndContour(tess: *mut GLUtesselator) {
-    let _ = (tess,);
-    ignored("gluTessEndContour");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluTessEndPolygon(tess: *mut GLUtesselator) {
-    let _ = (tess,);
-    ignored("gluTessEndPolygon");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluTessNormal(tess: *mut GLUtesselator, valueX: GLdouble, valueY: GLdouble, valueZ: GLdouble) {
-    let _ = (tess, valueX, valueY, valueZ);
-    ignored("gluTessNormal");
+    with_tess("gluTessCallback", tess, |t| {
+        if !t.callbacks.set(which, CallBackFunc) {
+            t.tess.report(&mut t.callbacks, crate::abi::glu::GLU_INVALID_ENUM);
+        }
+    });
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn gluTessProperty(tess: *mut GLUtesselator, which: GLenum, data: GLdouble) {
-    let _ = (tess, which, data);
-    ignored("gluTessProperty");
+    with_tess("gluTessProperty", tess, |t| {
+        t.tess.set_property(&mut t.callbacks, which, data)
+    });
+}
+
+/// # Safety
+/// `data` must be null or point to room for one double.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluGetTessProperty(tess: *mut GLUtesselator, which: GLenum, data: *mut GLdouble) {
+    if let Some(v) = with_tess("gluGetTessProperty", tess, |t| t.tess.property(&mut t.callbacks, which)) {
+        // SAFETY: one double; null is skipped. An unknown property reads 0.
+        unsafe { write_array(data, &[v.unwrap_or(0.0)]) };
+    }
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn gluTessVertex(tess: *mut GLUtesselator, location: *mut GLdouble, data: *mut GLvoid) {
-    let _ = (tess, location, data);
-    ignored("gluTessVertex");
+pub extern "C" fn gluTessNormal(tess: *mut GLUtesselator, valueX: GLdouble, valueY: GLdouble, valueZ: GLdouble) {
+    with_tess("gluTessNormal", tess, |t| t.tess.set_normal([valueX, valueY, valueZ]));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluTessBeginPolygon(tess: *mut GLUtesselator, data: *mut GLvoid) {
+    with_tess("gluTessBeginPolygon", tess, |t| {
+        t.tess.begin_polygon(&mut t.callbacks, data as usize)
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluTessBeginContour(tess: *mut GLUtesselator) {
+    with_tess("gluTessBeginContour", tess, |t| t.tess.begin_contour(&mut t.callbacks));
+}
+
+/// # Safety
+/// `location` must be null or point to three doubles.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluTessVertex(tess: *mut GLUtesselator, location: *mut GLdouble, data: *mut GLvoid) {
+    // SAFETY: three doubles; a null location is ignored.
+    let Some(coords) = (unsafe { array::<GLdouble, 3>(location) }) else {
+        return;
+    };
+    with_tess("gluTessVertex", tess, |t| {
+        t.tess.vertex(&mut t.callbacks, coords, data as usize)
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluTessEndContour(tess: *mut GLUtesselator) {
+    with_tess("gluTessEndContour", tess, |t| t.tess.end_contour(&mut t.callbacks));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluTessEndPolygon(tess: *mut GLUtesselator) {
+    with_tess("gluTessEndPolygon", tess, |t| t.tess.end_polygon(&mut t.callbacks));
+}
+
+/// The GLU 1.0 interface: a polygon with one contour begun.
+#[unsafe(no_mangle)]
+pub extern "C" fn gluBeginPolygon(tess: *mut GLUtesselator) {
+    with_tess("gluBeginPolygon", tess, |t| {
+        t.tess.begin_polygon(&mut t.callbacks, 0);
+        t.tess.begin_contour(&mut t.callbacks);
+    });
+}
+
+/// The GLU 1.0 interface: ends a contour and begins the next (the type,
+/// GLU_EXTERIOR, GLU_INTERIOR and so on, is not needed by the winding rules).
+#[unsafe(no_mangle)]
+pub extern "C" fn gluNextContour(tess: *mut GLUtesselator, type_: GLenum) {
+    let _ = type_;
+    with_tess("gluNextContour", tess, |t| {
+        t.tess.end_contour(&mut t.callbacks);
+        t.tess.begin_contour(&mut t.callbacks);
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluEndPolygon(tess: *mut GLUtesselator) {
+    with_tess("gluEndPolygon", tess, |t| {
+        t.tess.end_contour(&mut t.callbacks);
+        t.tess.end_polygon(&mut t.callbacks);
+    });
 }

@@ -7,4 +7,5 @@
 pub mod project;
 pub mod quadric;
 pub mod strings;
+pub mod tess;
 pub mod viewing;
