@@ -86,3 +86,19 @@ fn first_difference_finds_the_line() {
     );
     assert!(first_difference("a\n", "a\nb\n").unwrap().contains("<end>"));
 }
+
+#[test]
+fn misuse_is_survived() {
+    let source = support::c_tests_dir().join("tess/robust.c");
+    let run = support::build_and_run(&source, Target::Softgl, &[]);
+    assert!(run.success(), "softgl run failed: {}", run.describe());
+    assert_eq!(
+        run.stdout,
+        "nulls ok\n\
+         nan and infinity: errors reported\n\
+         random 300: drawn\n\
+         random 1000 without combined vertices: errors reported\n\
+         re-entry: 8 vertices\n\
+         done\n"
+    );
+}

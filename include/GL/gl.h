@@ -2019,6 +2019,80 @@ void glRectd(GLdouble x1, GLdouble y1, GLdouble x2, GLdouble y2);
 
 void glRectdv(const GLdouble *v1, const GLdouble *v2);
 
+void glMap1f(GLenum target,
+             GLfloat u1,
+             GLfloat u2,
+             GLint stride,
+             GLint order,
+             const GLfloat *points);
+
+void glMap1d(GLenum target,
+             GLdouble u1,
+             GLdouble u2,
+             GLint stride,
+             GLint order,
+             const GLdouble *points);
+
+void glMap2f(GLenum target,
+             GLfloat u1,
+             GLfloat u2,
+             GLint ustride,
+             GLint uorder,
+             GLfloat v1,
+             GLfloat v2,
+             GLint vstride,
+             GLint vorder,
+             const GLfloat *points);
+
+void glMap2d(GLenum target,
+             GLdouble u1,
+             GLdouble u2,
+             GLint ustride,
+             GLint uorder,
+             GLdouble v1,
+             GLdouble v2,
+             GLint vstride,
+             GLint vorder,
+             const GLdouble *points);
+
+void glGetMapfv(GLenum target, GLenum query, GLfloat *v);
+
+void glGetMapdv(GLenum target, GLenum query, GLdouble *v);
+
+void glGetMapiv(GLenum target, GLenum query, GLint *v);
+
+void glEvalCoord1f(GLfloat u);
+
+void glEvalCoord1d(GLdouble u);
+
+void glEvalCoord1fv(const GLfloat *u);
+
+void glEvalCoord1dv(const GLdouble *u);
+
+void glEvalCoord2f(GLfloat u, GLfloat v);
+
+void glEvalCoord2d(GLdouble u, GLdouble v);
+
+void glEvalCoord2fv(const GLfloat *u);
+
+void glEvalCoord2dv(const GLdouble *u);
+
+void glMapGrid1f(GLint un, GLfloat u1, GLfloat u2);
+
+void glMapGrid1d(GLint un, GLdouble u1, GLdouble u2);
+
+void glMapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2);
+
+void glMapGrid2d(GLint un, GLdouble u1, GLdouble u2, GLint vn, GLdouble v1, GLdouble v2);
+
+void glEvalPoint1(GLint i);
+
+void glEvalPoint2(GLint i, GLint j);
+
+void glEvalMesh1(GLenum mode, GLint i1, GLint i2);
+
+void glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2);
+
 void glAlphaFunc(GLenum func, GLclampf ref_);
 
 void glBlendFunc(GLenum sfactor, GLenum dfactor);
@@ -2446,80 +2520,6 @@ void glCopyTexSubImage2D(GLenum target,
                          GLint y,
                          GLsizei width,
                          GLsizei height);
-
-void glMap1d(GLenum target,
-             GLdouble u1,
-             GLdouble u2,
-             GLint stride,
-             GLint order,
-             const GLdouble *points);
-
-void glMap1f(GLenum target,
-             GLfloat u1,
-             GLfloat u2,
-             GLint stride,
-             GLint order,
-             const GLfloat *points);
-
-void glMap2d(GLenum target,
-             GLdouble u1,
-             GLdouble u2,
-             GLint ustride,
-             GLint uorder,
-             GLdouble v1,
-             GLdouble v2,
-             GLint vstride,
-             GLint vorder,
-             const GLdouble *points);
-
-void glMap2f(GLenum target,
-             GLfloat u1,
-             GLfloat u2,
-             GLint ustride,
-             GLint uorder,
-             GLfloat v1,
-             GLfloat v2,
-             GLint vstride,
-             GLint vorder,
-             const GLfloat *points);
-
-void glGetMapdv(GLenum target, GLenum query, GLdouble *v);
-
-void glGetMapfv(GLenum target, GLenum query, GLfloat *v);
-
-void glGetMapiv(GLenum target, GLenum query, GLint *v);
-
-void glEvalCoord1d(GLdouble u);
-
-void glEvalCoord1f(GLfloat u);
-
-void glEvalCoord1dv(const GLdouble *u);
-
-void glEvalCoord1fv(const GLfloat *u);
-
-void glEvalCoord2d(GLdouble u, GLdouble v);
-
-void glEvalCoord2f(GLfloat u, GLfloat v);
-
-void glEvalCoord2dv(const GLdouble *u);
-
-void glEvalCoord2fv(const GLfloat *u);
-
-void glMapGrid1d(GLint un, GLdouble u1, GLdouble u2);
-
-void glMapGrid1f(GLint un, GLfloat u1, GLfloat u2);
-
-void glMapGrid2d(GLint un, GLdouble u1, GLdouble u2, GLint vn, GLdouble v1, GLdouble v2);
-
-void glMapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2);
-
-void glEvalPoint1(GLint i);
-
-void glEvalPoint2(GLint i, GLint j);
-
-void glEvalMesh1(GLenum mode, GLint i1, GLint i2);
-
-void glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2);
 
 void glFeedbackBuffer(GLsizei size, GLenum type_, GLfloat *buffer);
 

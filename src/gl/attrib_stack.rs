@@ -178,6 +178,9 @@ struct SavedServer {
     scissor: Option<[i32; 4]>,
     /// `GL_PIXEL_MODE_BIT`: the read buffer.
     read_buffer: Option<GLenum>,
+    /// `GL_EVAL_BIT`: the two evaluator grids (the map enables are
+    /// capabilities; the maps themselves are not saved).
+    eval_grids: Option<(super::eval::Grid, super::eval::Grid)>,
 }
 
 /// What one `glPushClientAttrib` saved.
@@ -277,6 +280,7 @@ pub fn push_attrib(ctx: &mut Context, mask: GLbitfield) -> GlResult {
             [b.x, b.y, b.width, b.height]
         }),
         read_buffer: group(mask, GL_PIXEL_MODE_BIT, || s.color.read_buffer),
+        eval_grids: group(mask, GL_EVAL_BIT, || (ctx.eval.grid1, ctx.eval.grid2)),
     };
     ctx.attrib_stacks.server.push(saved);
     Ok(())
@@ -366,6 +370,9 @@ pub fn pop_attrib(ctx: &mut Context) -> GlResult {
     }
     if let Some(read_buffer) = saved.read_buffer {
         s.color.read_buffer = read_buffer;
+    }
+    if let Some((grid1, grid2)) = saved.eval_grids {
+        (ctx.eval.grid1, ctx.eval.grid2) = (grid1, grid2);
     }
     Ok(())
 }

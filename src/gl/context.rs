@@ -171,6 +171,8 @@ pub struct Context {
     pub arrays: ClientArrays,
     /// `glPushAttrib` and `glPushClientAttrib`.
     pub attrib_stacks: AttribStacks,
+    /// Evaluator maps and grids.
+    pub eval: super::eval::EvalState,
     /// The rendering options of this run (from the environment).
     options: RenderOptions,
     /// `GL_RENDERER`: names the options that are not the default.
@@ -228,6 +230,7 @@ impl Context {
             lists: DisplayLists::default(),
             arrays: ClientArrays::default(),
             attrib_stacks: AttribStacks::default(),
+            eval: Default::default(),
             options,
             renderer: CString::new(renderer).unwrap_or_default(),
         }

@@ -24,34 +24,37 @@ const NOT_IMPLEMENTED: &[(GLenum, &str)] = &[
     (GL_TEXTURE_GEN_T, "texture coordinate generation"),
     (GL_TEXTURE_GEN_R, "texture coordinate generation"),
     (GL_TEXTURE_GEN_Q, "texture coordinate generation"),
-    (GL_MAP1_COLOR_4, "evaluators"),
-    (GL_MAP1_INDEX, "evaluators"),
-    (GL_MAP1_NORMAL, "evaluators"),
-    (GL_MAP1_TEXTURE_COORD_1, "evaluators"),
-    (GL_MAP1_TEXTURE_COORD_2, "evaluators"),
-    (GL_MAP1_TEXTURE_COORD_3, "evaluators"),
-    (GL_MAP1_TEXTURE_COORD_4, "evaluators"),
-    (GL_MAP1_VERTEX_3, "evaluators"),
-    (GL_MAP1_VERTEX_4, "evaluators"),
-    (GL_MAP2_COLOR_4, "evaluators"),
-    (GL_MAP2_INDEX, "evaluators"),
-    (GL_MAP2_NORMAL, "evaluators"),
-    (GL_MAP2_TEXTURE_COORD_1, "evaluators"),
-    (GL_MAP2_TEXTURE_COORD_2, "evaluators"),
-    (GL_MAP2_TEXTURE_COORD_3, "evaluators"),
-    (GL_MAP2_TEXTURE_COORD_4, "evaluators"),
-    (GL_MAP2_VERTEX_3, "evaluators"),
-    (GL_MAP2_VERTEX_4, "evaluators"),
     (GL_MULTISAMPLE, "GL_MULTISAMPLE"),
     (GL_SAMPLE_ALPHA_TO_COVERAGE, "GL_SAMPLE_ALPHA_TO_COVERAGE"),
     (GL_SAMPLE_ALPHA_TO_ONE, "GL_SAMPLE_ALPHA_TO_ONE"),
     (GL_SAMPLE_COVERAGE, "GL_SAMPLE_COVERAGE"),
 ];
 
-/// Capabilities remembered for `glIsEnabled` without a report: dithering
-/// (softgl's 8-bit colour needs none) and `GL_AUTO_NORMAL`, which only
-/// evaluators read (their commands report themselves when called).
-const SILENT: &[GLenum] = &[GL_DITHER, GL_AUTO_NORMAL];
+/// Capabilities kept in the set of other enables: dithering (softgl's
+/// 8-bit colour needs none), and the evaluator maps and `GL_AUTO_NORMAL`,
+/// which the evaluators read from it.
+const SILENT: &[GLenum] = &[
+    GL_DITHER,
+    GL_AUTO_NORMAL,
+    GL_MAP1_COLOR_4,
+    GL_MAP1_INDEX,
+    GL_MAP1_NORMAL,
+    GL_MAP1_TEXTURE_COORD_1,
+    GL_MAP1_TEXTURE_COORD_2,
+    GL_MAP1_TEXTURE_COORD_3,
+    GL_MAP1_TEXTURE_COORD_4,
+    GL_MAP1_VERTEX_3,
+    GL_MAP1_VERTEX_4,
+    GL_MAP2_COLOR_4,
+    GL_MAP2_INDEX,
+    GL_MAP2_NORMAL,
+    GL_MAP2_TEXTURE_COORD_1,
+    GL_MAP2_TEXTURE_COORD_2,
+    GL_MAP2_TEXTURE_COORD_3,
+    GL_MAP2_TEXTURE_COORD_4,
+    GL_MAP2_VERTEX_3,
+    GL_MAP2_VERTEX_4,
+];
 
 /// Client-side capabilities: valid for `glIsEnabled` only.
 const CLIENT_STATE: &[GLenum] = &[

@@ -9,6 +9,7 @@ pub mod context;
 pub mod diagnostics;
 pub mod enable;
 pub mod error;
+pub mod eval;
 pub mod fragment_ops;
 pub mod get;
 pub mod lighting;

@@ -4,6 +4,7 @@ pub mod arrays;
 pub mod attrib;
 pub mod attrib_stack;
 pub mod attribs;
+pub mod eval;
 pub mod fragment_ops;
 pub mod framebuffer;
 pub mod lighting;

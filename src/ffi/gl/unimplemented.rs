@@ -1,5 +1,5 @@
 //! GL 1.0–1.3 entry points softgl does not implement yet (textures,
-//! display lists, vertex arrays, evaluators, selection and feedback,
+//! display lists, vertex arrays, selection and feedback,
 //! pixel drawing, accumulation, stencil and logic op functions, ...).
 //!
 //! They exist so that programs link and run; each reports itself once on
@@ -14,9 +14,7 @@ use crate::gl::GlError;
 
 /// The stand-ins the spec allows between glBegin and glEnd (§2.6.3).
 fn legal_between_begin_and_end(name: &str) -> bool {
-    name.starts_with("glEvalCoord")
-        || name.starts_with("glEvalPoint")
-        || matches!(name, "glArrayElement" | "glCallList" | "glCallLists")
+    matches!(name, "glArrayElement" | "glCallList" | "glCallLists")
 }
 
 fn ignored(name: &'static str) {
@@ -458,180 +456,6 @@ pub extern "C" fn glCopyTexSubImage2D(
 ) {
     let _ = (target, level, xoffset, yoffset, x, y, width, height);
     ignored("glCopyTexSubImage2D");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glMap1d(
-    target: GLenum,
-    u1: GLdouble,
-    u2: GLdouble,
-    stride: GLint,
-    order: GLint,
-    points: *const GLdouble,
-) {
-    let _ = (target, u1, u2, stride, order, points);
-    ignored("glMap1d");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glMap1f(
-    target: GLenum,
-    u1: GLfloat,
-    u2: GLfloat,
-    stride: GLint,
-    order: GLint,
-    points: *const GLfloat,
-) {
-    let _ = (target, u1, u2, stride, order, points);
-    ignored("glMap1f");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glMap2d(
-    target: GLenum,
-    u1: GLdouble,
-    u2: GLdouble,
-    ustride: GLint,
-    uorder: GLint,
-    v1: GLdouble,
-    v2: GLdouble,
-    vstride: GLint,
-    vorder: GLint,
-    points: *const GLdouble,
-) {
-    let _ = (target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points);
-    ignored("glMap2d");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glMap2f(
-    target: GLenum,
-    u1: GLfloat,
-    u2: GLfloat,
-    ustride: GLint,
-    uorder: GLint,
-    v1: GLfloat,
-    v2: GLfloat,
-    vstride: GLint,
-    vorder: GLint,
-    points: *const GLfloat,
-) {
-    let _ = (target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points);
-    ignored("glMap2f");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glGetMapdv(target: GLenum, query: GLenum, v: *mut GLdouble) {
-    let _ = (target, query, v);
-    ignored("glGetMapdv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glGetMapfv(target: GLenum, query: GLenum, v: *mut GLfloat) {
-    let _ = (target, query, v);
-    ignored("glGetMapfv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glGetMapiv(target: GLenum, query: GLenum, v: *mut GLint) {
-    let _ = (target, query, v);
-    ignored("glGetMapiv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glEvalCoord1d(u: GLdouble) {
-    let _ = (u,);
-    ignored("glEvalCoord1d");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glEvalCoord1f(u: GLfloat) {
-    let _ = (u,);
-    ignored("glEvalCoord1f");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glEvalCoord1dv(u: *const GLdouble) {
-    let _ = (u,);
-    ignored("glEvalCoord1dv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glEvalCoord1fv(u: *const GLfloat) {
-    let _ = (u,);
-    ignored("glEvalCoord1fv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glEvalCoord2d(u: GLdouble, v: GLdouble) {
-    let _ = (u, v);
-    ignored("glEvalCoord2d");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glEvalCoord2f(u: GLfloat, v: GLfloat) {
-    let _ = (u, v);
-    ignored("glEvalCoord2f");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glEvalCoord2dv(u: *const GLdouble) {
-    let _ = (u,);
-    ignored("glEvalCoord2dv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glEvalCoord2fv(u: *const GLfloat) {
-    let _ = (u,);
-    ignored("glEvalCoord2fv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glMapGrid1d(un: GLint, u1: GLdouble, u2: GLdouble) {
-    let _ = (un, u1, u2);
-    ignored("glMapGrid1d");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glMapGrid1f(un: GLint, u1: GLfloat, u2: GLfloat) {
-    let _ = (un, u1, u2);
-    ignored("glMapGrid1f");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glMapGrid2d(un: GLint, u1: GLdouble, u2: GLdouble, vn: GLint, v1: GLdouble, v2: GLdouble) {
-    let _ = (un, u1, u2, vn, v1, v2);
-    ignored("glMapGrid2d");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glMapGrid2f(un: GLint, u1: GLfloat, u2: GLfloat, vn: GLint, v1: GLfloat, v2: GLfloat) {
-    let _ = (un, u1, u2, vn, v1, v2);
-    ignored("glMapGrid2f");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glEvalPoint1(i: GLint) {
-    let _ = (i,);
-    ignored("glEvalPoint1");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glEvalPoint2(i: GLint, j: GLint) {
-    let _ = (i, j);
-    ignored("glEvalPoint2");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glEvalMesh1(mode: GLenum, i1: GLint, i2: GLint) {
-    let _ = (mode, i1, i2);
-    ignored("glEvalMesh1");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glEvalMesh2(mode: GLenum, i1: GLint, i2: GLint, j1: GLint, j2: GLint) {
-    let _ = (mode, i1, i2, j1, j2);
-    ignored("glEvalMesh2");
 }
 
 #[unsafe(no_mangle)]
