@@ -173,6 +173,8 @@ pub struct Context {
     pub buffers: super::buffer_objects::BufferObjects,
     /// `glPushAttrib` and `glPushClientAttrib`.
     pub attrib_stacks: AttribStacks,
+    /// Evaluator maps and grids.
+    pub eval: super::eval::EvalState,
     /// The rendering options of this run (from the environment).
     options: RenderOptions,
     /// `GL_RENDERER`: names the options that are not the default.
@@ -231,6 +233,7 @@ impl Context {
             arrays: ClientArrays::default(),
             buffers: Default::default(),
             attrib_stacks: AttribStacks::default(),
+            eval: Default::default(),
             options,
             renderer: CString::new(renderer).unwrap_or_default(),
         }
