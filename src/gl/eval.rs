@@ -471,3 +471,90 @@ pub fn eval_mesh2(ctx: &mut Context, mode: GLenum, i: [i32; 2], j: [i32; 2]) -> 
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The Bernstein form written out: Σ C(n, i) tⁱ (1 − t)ⁿ⁻ⁱ Pᵢ.
+    fn bernstein(points: &[f32], t: f64) -> f64 {
+        let n = points.len() - 1;
+        let mut c = 1.0;
+        let mut sum = 0.0;
+        for (i, &p) in points.iter().enumerate() {
+            sum += c * t.powi(i as i32) * (1.0 - t).powi((n - i) as i32) * f64::from(p);
+            c = c * (n - i) as f64 / (i + 1) as f64;
+        }
+        sum
+    }
+
+    #[test]
+    fn horner_evaluation_is_the_bernstein_polynomial() {
+        let points = [0.5f32, -2.0, 3.0, 1.25, -0.75, 2.0];
+        for order in 1..=points.len() {
+            for step in 0..=10 {
+                let t = step as f32 / 10.0;
+                let got = bezier(&points, 1, 1, order, t)[0];
+                let want = bernstein(&points[..order], f64::from(t));
+                assert!(
+                    (f64::from(got) - want).abs() < 1e-5,
+                    "order {order} t {t}: {got} vs {want}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_surface_is_a_curve_of_curves_in_either_order() {
+        // A 2 × 3 patch of one component: P(i, j) = i + 10 j.
+        let points: Vec<f32> = (0..2).flat_map(|i| (0..3).map(move |j| (i + 10 * j) as f32)).collect();
+        let m = Map {
+            order: [2, 3],
+            domain: [0.0, 1.0, 0.0, 1.0],
+            points,
+        };
+        // Bilinear in i and quadratic in j with equally spaced control
+        // values: the patch is u + 20 v.
+        for (u, v) in [(0.0, 0.0), (0.25, 0.5), (1.0, 0.75), (0.6, 1.0)] {
+            let p = surface(&m, 1, u, v)[0];
+            assert!((p - (u + 20.0 * v)).abs() < 1e-5, "({u}, {v}): {p}");
+        }
+        let (du, dv) = derivatives(&m, 1, 0.3, 0.3);
+        assert!(du[0] > 0.0 && dv[0] > 0.0);
+        // 3 × 2: evaluated along v first; the patch is 2u + 10v.
+        let points: Vec<f32> = (0..3).flat_map(|i| (0..2).map(move |j| (i + 10 * j) as f32)).collect();
+        let m = Map {
+            order: [3, 2],
+            domain: [0.0, 1.0, 0.0, 1.0],
+            points,
+        };
+        for (u, v) in [(0.0, 0.0), (0.25, 0.5), (1.0, 0.75)] {
+            let p = surface(&m, 1, u, v)[0];
+            assert!((p - (2.0 * u + 10.0 * v)).abs() < 1e-5, "({u}, {v}): {p}");
+        }
+    }
+
+    #[test]
+    fn map_checks_follow_mesa() {
+        let ok = Axis {
+            lo: 0.0,
+            hi: 1.0,
+            stride: 3,
+            order: 4,
+        };
+        assert_eq!(check_axis(&ok), Ok(()));
+        assert_eq!(check_axis(&Axis { hi: 0.0, ..ok }), Err(GlError::InvalidValue));
+        assert_eq!(check_axis(&Axis { order: 0, ..ok }), Err(GlError::InvalidValue));
+        assert_eq!(check_axis(&Axis { order: 31, ..ok }), Err(GlError::InvalidValue));
+        assert_eq!(components(GL_MAP2_TEXTURE_COORD_2), 2);
+        assert_eq!(components(GL_MAP1_VERTEX_4), 4);
+        assert_eq!(components(0x1234), 0);
+        let mut s = EvalState::default();
+        assert_eq!(s.query(GL_MAP2_NORMAL, GL_COEFF), Ok(vec![0.0, 0.0, 1.0]));
+        assert_eq!(
+            s.set_map(0x1234, [1, 1], [0.0, 1.0, 0.0, 1.0], vec![0.0]),
+            Err(GlError::InvalidEnum)
+        );
+        assert_eq!(s.query(GL_MAP1_INDEX, 0x1234), Err(GlError::InvalidEnum));
+    }
+}
