@@ -244,17 +244,15 @@ fn check_program(source: &Path, tolerance: Option<&Tolerance>) -> Row {
         };
         let allowance = tolerance.and_then(|t| t.for_driver(d));
         match (&m, allowance) {
-            (Ok(m), Some(a)) => {
-                if 100.0 * m.share_over_2() > a.over_2_percent + 1e-9 || m.max_diff > a.max_diff {
-                    failures.push(format!(
-                        "vs {}: {:.3}% of pixels off by more than 2 (allowed {}%), largest difference {} (allowed {})",
-                        d.name(),
-                        100.0 * m.share_over_2(),
-                        a.over_2_percent,
-                        m.max_diff,
-                        a.max_diff
-                    ));
-                }
+            (Ok(m), Some(a)) if 100.0 * m.share_over_2() > a.over_2_percent + 1e-9 || m.max_diff > a.max_diff => {
+                failures.push(format!(
+                    "vs {}: {:.3}% of pixels off by more than 2 (allowed {}%), largest difference {} (allowed {})",
+                    d.name(),
+                    100.0 * m.share_over_2(),
+                    a.over_2_percent,
+                    m.max_diff,
+                    a.max_diff
+                ));
             }
             (Err(e), Some(_)) if softgl.is_ok() => failures.push(format!("vs {}: {e}", d.name())),
             _ => {}

@@ -278,10 +278,10 @@ fn every_declared_function_is_exported() {
             let line = line.trim_start();
             if let Some(open) = line.find('(') {
                 let head = &line[..open];
-                if head.contains("typedef") || head.starts_with('#') || head.contains(' ') == false {
+                if head.contains("typedef") || head.starts_with('#') || !head.contains(' ') {
                     continue;
                 }
-                let name = head.rsplit(|c: char| c == ' ' || c == '*').next().unwrap_or("");
+                let name = head.rsplit([' ', '*']).next().unwrap_or("");
                 if (name.starts_with("gl") || name.starts_with("OSMesa")) && !exported.contains(name) {
                     missing.push(name.to_string());
                 }

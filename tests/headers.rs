@@ -53,16 +53,18 @@ fn ffi_gl_sources() -> Vec<String> {
 }
 
 fn generate(h: &Header, extra_sources: &[String]) -> String {
-    let mut config = cbindgen::Config::default();
-    config.language = cbindgen::Language::C;
-    config.header = Some(PREAMBLE.to_string());
-    config.include_guard = Some(h.guard.to_string());
-    config.no_includes = true;
-    config.sys_includes = h.sys_includes.iter().map(|s| s.to_string()).collect();
-    config.after_includes = Some(h.after_includes.clone());
-    config.trailer = h.trailer.clone();
-    config.cpp_compat = true;
-    config.documentation = false;
+    let mut config = cbindgen::Config {
+        language: cbindgen::Language::C,
+        header: Some(PREAMBLE.to_string()),
+        include_guard: Some(h.guard.to_string()),
+        no_includes: true,
+        sys_includes: h.sys_includes.iter().map(|s| s.to_string()).collect(),
+        after_includes: Some(h.after_includes.clone()),
+        trailer: h.trailer.clone(),
+        cpp_compat: true,
+        documentation: false,
+        ..Default::default()
+    };
     config.export.include = h.force.iter().map(|s| s.to_string()).collect();
     // va_list comes from <stdarg.h>.
     config.export.exclude = vec!["va_list".to_string()];
@@ -118,11 +120,13 @@ extern void *glutBitmapHelvetica18;
 /// in glext.h only under GL_GLEXT_PROTOTYPES as Mesa's glext.h does (so that
 /// programs defining their own function pointers of the same names compile).
 fn glext_prototypes() -> String {
-    let mut config = cbindgen::Config::default();
-    config.language = cbindgen::Language::C;
-    config.no_includes = true;
-    config.cpp_compat = false;
-    config.documentation = false;
+    let mut config = cbindgen::Config {
+        language: cbindgen::Language::C,
+        no_includes: true,
+        cpp_compat: false,
+        documentation: false,
+        ..Default::default()
+    };
     config.function.sort_by = Some(cbindgen::SortKey::None);
     config.export.item_types = vec![cbindgen::ItemType::Functions];
     let bindings = cbindgen::Builder::new()

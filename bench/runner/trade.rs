@@ -445,11 +445,11 @@ fn run_scenes(scenes: &[TradeScene], exes: &BTreeMap<&str, PathBuf>, o: &TradeOp
                 }
                 match timed_run(cmd, o.timeout) {
                     Ok(run) => {
-                        if let Subject::Softgl(m) = subject {
-                            if let Err(e) = m.check_renderer(&run.stdout) {
-                                cell.failure = Some(e);
-                                continue;
-                            }
+                        if let Subject::Softgl(m) = subject
+                            && let Err(e) = m.check_renderer(&run.stdout)
+                        {
+                            cell.failure = Some(e);
+                            continue;
                         }
                         cell.cpu.extend(run.cpu);
                         if rep == 0 {
@@ -553,10 +553,10 @@ fn errors(scenes: &[TradeScene], cells: &Cells, modes: &[Mode]) -> Errors {
                 if subject == Subject::Mesa(Impl::Llvmpipe1) {
                     continue; // softpipe against llvmpipe is kept once
                 }
-                if let Some(reference) = image(si, Subject::Mesa(driver)) {
-                    if let Ok(m) = compare::compare(reference, img, Options::default()) {
-                        e.mesa.insert((si, subject, driver), m);
-                    }
+                if let Some(reference) = image(si, Subject::Mesa(driver))
+                    && let Ok(m) = compare::compare(reference, img, Options::default())
+                {
+                    e.mesa.insert((si, subject, driver), m);
                 }
             }
         }
@@ -763,10 +763,11 @@ fn time_ratio(scenes: &[TradeScene], cells: &Cells, subject: Subject) -> Option<
     for si in 0..scenes.len() {
         let t = cells.get(&(si, subject)).and_then(Cell::time);
         let base = cells.get(&(si, Subject::Softgl(Mode::DEFAULT))).and_then(Cell::time);
-        if let (Some(t), Some(b)) = (t, base) {
-            if t > 0.0 && b > 0.0 {
-                logs.push((t / b).ln());
-            }
+        if let (Some(t), Some(b)) = (t, base)
+            && t > 0.0
+            && b > 0.0
+        {
+            logs.push((t / b).ln());
         }
     }
     (!logs.is_empty()).then(|| ((logs.iter().sum::<f64>() / logs.len() as f64).exp(), logs.len()))

@@ -472,7 +472,7 @@ mod tests {
     fn the_scene_is_read_from_the_param_lines() {
         let s = parse_scene(PARAMS).unwrap();
         assert_eq!(s.viewport, [0, 0, 512, 512]);
-        assert_eq!(s.centre, [0.0, 0.0, -3.2000000000000002]);
+        assert_eq!(s.centre, [0.0, 0.0, -3.2]);
         assert_eq!(s.lighting.lights.len(), 1);
         assert_eq!(s.lighting.lights[0].position, [-1.0, 1.0, 1.5, 0.0]);
         assert!(s.lighting.local_viewer);

@@ -21,6 +21,8 @@ type Bool = c_int;
 /// `typedef void (*__GLXextFuncPtr)(void);`
 type GlxProc = Option<unsafe extern "C" fn()>;
 
+/// # Safety
+/// `procName` must be null or point to a NUL-terminated string.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glXGetProcAddress(procName: *const c_uchar) -> GlxProc {
     if procName.is_null() {
@@ -31,6 +33,8 @@ pub unsafe extern "C" fn glXGetProcAddress(procName: *const c_uchar) -> GlxProc 
     contained("glXGetProcAddress", None, || procs::lookup_proc(name))
 }
 
+/// # Safety
+/// `procName` must be null or point to a NUL-terminated string.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glXGetProcAddressARB(procName: *const c_uchar) -> GlxProc {
     // SAFETY: same contract as glXGetProcAddress.
@@ -160,8 +164,10 @@ pub extern "C" fn glXGetClientString(dpy: *mut Display, name: c_int) -> *const c
     c"softgl".as_ptr()
 }
 
+/// # Safety
+/// `nitems` must be null or have room for one `int`.
 #[unsafe(no_mangle)]
-pub extern "C" fn glXChooseFBConfig(
+pub unsafe extern "C" fn glXChooseFBConfig(
     dpy: *mut Display,
     screen: c_int,
     attribList: *const c_int,
@@ -175,9 +181,12 @@ pub extern "C" fn glXChooseFBConfig(
     ptr::null_mut()
 }
 
+/// # Safety
+/// `nelements` must be null or have room for one `int`.
 #[unsafe(no_mangle)]
-pub extern "C" fn glXGetFBConfigs(dpy: *mut Display, screen: c_int, nelements: *mut c_int) -> *mut GLXFBConfig {
-    glXChooseFBConfig(dpy, screen, ptr::null(), nelements)
+pub unsafe extern "C" fn glXGetFBConfigs(dpy: *mut Display, screen: c_int, nelements: *mut c_int) -> *mut GLXFBConfig {
+    // SAFETY: the caller's guarantee for `nelements` is the one needed for `nitems`.
+    unsafe { glXChooseFBConfig(dpy, screen, ptr::null(), nelements) }
 }
 
 #[unsafe(no_mangle)]

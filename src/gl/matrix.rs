@@ -109,7 +109,7 @@ impl MatrixState {
     /// Post-multiplies the current matrix: `C = C · m`.
     pub fn multiply(&mut self, m: &Mat4) {
         let top = self.current().top_mut();
-        *top = *top * *m;
+        *top *= *m;
     }
 }
 
@@ -146,7 +146,8 @@ pub fn rotation(angle_degrees: f32, x: f32, y: f32, z: f32) -> Mat4 {
         }
         _ => {
             let mag = (x * x + y * y + z * z).sqrt();
-            if !(mag > 1.0e-4) {
+            // NaN axes too give the identity.
+            if mag.is_nan() || mag <= 1.0e-4 {
                 return Mat4::IDENTITY;
             }
             let (x, y, z) = (x / mag, y / mag, z / mag);

@@ -132,6 +132,8 @@ pub extern "C" fn glEdgeFlag(flag: GLboolean) {
     });
 }
 
+/// # Safety
+/// `flag` must be null or point to one `GLboolean`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
     // SAFETY: glEdgeFlagv reads one GLboolean; null is checked.

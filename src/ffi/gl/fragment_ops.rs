@@ -52,6 +52,8 @@ pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
     fog("glFogi", pname, Some(vec![param as GLfloat; 4]), true);
 }
 
+/// # Safety
+/// `params` must be null or point to as many values as `pname` takes (4 for `GL_FOG_COLOR`, else 1).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
     let v = match fog_param_len(pname) {
@@ -63,6 +65,8 @@ pub unsafe extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
     fog("glFogfv", pname, v, false);
 }
 
+/// # Safety
+/// `params` must be null or point to as many values as `pname` takes (4 for `GL_FOG_COLOR`, else 1).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
     let v = match fog_param_len(pname) {

@@ -35,6 +35,8 @@ pub extern "C" fn glFinish() {
     flush("glFinish");
 }
 
+/// # Safety
+/// `pixels` must have room for the image as the pack modes lay it out.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glReadPixels(
     x: GLint,

@@ -51,6 +51,8 @@ pub extern "C" fn glLighti(light_: GLenum, pname: GLenum, param: GLint) {
     glLightf(light_, pname, param as GLfloat);
 }
 
+/// # Safety
+/// `params` must be null or point to as many values as `pname` takes (up to 4).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLightfv(light_: GLenum, pname: GLenum, params: *const GLfloat) {
     let v: Option<Vec<f32>> = match light_param_count(pname) {
@@ -63,6 +65,8 @@ pub unsafe extern "C" fn glLightfv(light_: GLenum, pname: GLenum, params: *const
     light("glLightfv", light_, pname, v);
 }
 
+/// # Safety
+/// `params` must be null or point to as many values as `pname` takes (up to 4).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLightiv(light_: GLenum, pname: GLenum, params: *const GLint) {
     let v: Option<Vec<GLint>> = match light_param_count(pname) {
@@ -100,6 +104,8 @@ pub extern "C" fn glLightModeli(pname: GLenum, param: GLint) {
     glLightModelf(pname, param as GLfloat);
 }
 
+/// # Safety
+/// `params` must be null or point to as many values as `pname` takes (up to 4).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLightModelfv(pname: GLenum, params: *const GLfloat) {
     let v = if light_model_count(pname) == 4 {
@@ -112,6 +118,8 @@ pub unsafe extern "C" fn glLightModelfv(pname: GLenum, params: *const GLfloat) {
     light_model("glLightModelfv", pname, v);
 }
 
+/// # Safety
+/// `params` must be null or point to as many values as `pname` takes (up to 4).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLightModeliv(pname: GLenum, params: *const GLint) {
     let v = if light_model_count(pname) == 4 {
@@ -157,6 +165,8 @@ pub extern "C" fn glMateriali(face: GLenum, pname: GLenum, param: GLint) {
     glMaterialf(face, pname, param as GLfloat);
 }
 
+/// # Safety
+/// `params` must be null or point to as many values as `pname` takes (up to 4).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *const GLfloat) {
     let v = match material_count(pname) {
@@ -169,6 +179,8 @@ pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *cons
     material("glMaterialfv", face, pname, v);
 }
 
+/// # Safety
+/// `params` must be null or point to as many values as `pname` takes (up to 4).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMaterialiv(face: GLenum, pname: GLenum, params: *const GLint) {
     let v = match material_count(pname) {

@@ -58,48 +58,64 @@ pub extern "C" fn glLoadIdentity() {
     });
 }
 
+/// # Safety
+/// `m` must be null or point to 16 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
     // SAFETY: glLoadMatrixf reads 16 floats; null is checked.
     load("glLoadMatrixf", unsafe { array(m) }, false);
 }
 
+/// # Safety
+/// `m` must be null or point to 16 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
     // SAFETY: glLoadMatrixd reads 16 doubles; null is checked.
     load("glLoadMatrixd", doubles(unsafe { array(m) }), false);
 }
 
+/// # Safety
+/// `m` must be null or point to 16 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLoadTransposeMatrixf(m: *const GLfloat) {
     // SAFETY: reads 16 floats; null is checked.
     load("glLoadTransposeMatrixf", unsafe { array(m) }, true);
 }
 
+/// # Safety
+/// `m` must be null or point to 16 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLoadTransposeMatrixd(m: *const GLdouble) {
     // SAFETY: reads 16 doubles; null is checked.
     load("glLoadTransposeMatrixd", doubles(unsafe { array(m) }), true);
 }
 
+/// # Safety
+/// `m` must be null or point to 16 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
     // SAFETY: reads 16 floats; null is checked.
     mult("glMultMatrixf", unsafe { array(m) }, false);
 }
 
+/// # Safety
+/// `m` must be null or point to 16 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
     // SAFETY: reads 16 doubles; null is checked.
     mult("glMultMatrixd", doubles(unsafe { array(m) }), false);
 }
 
+/// # Safety
+/// `m` must be null or point to 16 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultTransposeMatrixf(m: *const GLfloat) {
     // SAFETY: reads 16 floats; null is checked.
     mult("glMultTransposeMatrixf", unsafe { array(m) }, true);
 }
 
+/// # Safety
+/// `m` must be null or point to 16 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultTransposeMatrixd(m: *const GLdouble) {
     // SAFETY: reads 16 doubles; null is checked.

@@ -23,6 +23,8 @@ fn get_values<T: Copy>(name: &'static str, pname: GLenum, params: *mut T, conver
     });
 }
 
+/// # Safety
+/// `params` must be null or have room for every value `pname` returns (at most 16).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetBooleanv(pname: GLenum, params: *mut GLboolean) {
     get_values("glGetBooleanv", pname, params, |v| {
@@ -30,16 +32,22 @@ pub unsafe extern "C" fn glGetBooleanv(pname: GLenum, params: *mut GLboolean) {
     });
 }
 
+/// # Safety
+/// `params` must be null or have room for every value `pname` returns (at most 16).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetIntegerv(pname: GLenum, params: *mut GLint) {
     get_values("glGetIntegerv", pname, params, get::Value::as_ints);
 }
 
+/// # Safety
+/// `params` must be null or have room for every value `pname` returns (at most 16).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetFloatv(pname: GLenum, params: *mut GLfloat) {
     get_values("glGetFloatv", pname, params, get::Value::as_floats);
 }
 
+/// # Safety
+/// `params` must be null or have room for every value `pname` returns (at most 16).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetDoublev(pname: GLenum, params: *mut GLdouble) {
     get_values("glGetDoublev", pname, params, |v| v.values().to_vec());
@@ -47,6 +55,9 @@ pub unsafe extern "C" fn glGetDoublev(pname: GLenum, params: *mut GLdouble) {
 
 /// The vertex-array pointers (feedback and selection buffers read as null:
 /// softgl has no feedback or selection mode).
+///
+/// # Safety
+/// `params` must be null or have room for one pointer.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut GLvoid) {
     query("glGetPointerv", (), |ctx| {

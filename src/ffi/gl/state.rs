@@ -197,6 +197,8 @@ pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
     });
 }
 
+/// # Safety
+/// `equation` must be null or point to 4 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glClipPlane(plane: GLenum, equation: *const GLdouble) {
     // SAFETY: glClipPlane reads four doubles; null is checked.
