@@ -5,6 +5,7 @@
 //! A colour is a `u32` whose little-endian bytes are R, G, B, A. A depth is
 //! an integer in 0 ..= 2^24 − 1 held in an `f32` (exactly: f32 has 24 bits of
 //! mantissa), so the depth test compares without converting.
+#![forbid(unsafe_code)]
 
 /// The largest width or height softgl allocates (also `GL_MAX_VIEWPORT_DIMS`).
 pub const MAX_DIMENSION: usize = 16384;

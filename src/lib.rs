@@ -5,9 +5,14 @@
 //! The module map follows the data: a C call enters [`ffi`], changes state in
 //! [`gl`] (or feeds a vertex to the primitive being assembled); the stages in
 //! [`pipeline`] transform, light, clip and rasterize it into the
-//! [`framebuffer`]. [`glu`] and [`glut`] are clients of the GL above it.
+//! [`framebuffer`]. [`glu`] and [`glut`] are clients of the GL above it,
+//! calling it through [`client`].
+//!
+//! `unsafe` code lives in [`ffi`] (the C boundary) and [`client`] (calls
+//! through C function pointers) only; every other module forbids it.
 
 pub mod abi;
+pub mod client;
 pub mod compare;
 pub mod ffi;
 pub mod framebuffer;

@@ -1,6 +1,7 @@
 //! The C vocabulary: scalar types and enumerants, exactly as the system
 //! headers spell them. cbindgen writes `include/GL/*.h` from these files and
 //! from the `extern "C"` functions in [`crate::ffi`].
+#![forbid(unsafe_code)]
 
 pub mod gl;
 pub mod glext;

@@ -10,9 +10,8 @@ use std::sync::Mutex;
 use std::thread::{self, ThreadId};
 
 use super::osmesa::osmesa_context as OsMesaContext;
-use std::sync::Arc;
 
-use crate::gl::lists::{Compiled, Recorded, run_command, run_compiled};
+use crate::gl::lists::{Compiled, attribute_or_record, run_or_record};
 use crate::gl::{Context, GlError, GlResult, diagnostics};
 
 /// The calling thread's current context, and whether a call is inside
@@ -142,7 +141,7 @@ pub fn current_handle() -> *mut OsMesaContext {
 pub fn with_current<R>(name: &'static str, default: R, f: impl FnOnce(&mut OsMesaContext) -> R) -> R {
     CURRENT.with(|slot| {
         let p = slot.context.get();
-        if diagnostics::enabled() {
+        if report_on() {
             diagnostics::enter(name);
             if p.is_null() {
                 diagnostics::no_context(name);
@@ -180,49 +179,23 @@ pub fn contained<R>(name: &'static str, default: R, f: impl FnOnce() -> R) -> R 
     }
 }
 
-/// Runs a GL command, or records it while a display list is compiling.
+/// Runs a GL command, or records it while a display list is compiling
+/// (which the GL decides: [`run_or_record`]).
 fn compilable<F>(name: &'static str, anywhere: bool, f: F)
 where
     F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
 {
-    with_current(name, (), |os| {
-        let ctx = &mut os.gl;
-        match ctx.lists().compiling() {
-            None => run_command(ctx, anywhere, &f),
-            Some(execute) => {
-                let recorded = Arc::new(Recorded {
-                    name,
-                    anywhere,
-                    run: Box::new(f),
-                });
-                ctx.lists_mut().record(Compiled::Command(Arc::clone(&recorded)));
-                if execute {
-                    run_command(ctx, anywhere, &*recorded.run);
-                }
-            }
-        }
-    })
+    with_current(name, (), |os| run_or_record(&mut os.gl, name, anywhere, f))
 }
 
 /// A per-vertex command (`glVertex`, `glColor`, `glNormal`, `glTexCoord`):
 /// legal anywhere, no errors of its own, compiled inline into a display
-/// list. `immediate` is what [`run_compiled`] does with `c()`, as a closure
-/// of its own so that each entry point's immediate path is direct code.
+/// list ([`attribute_or_record`]). `immediate` is what the GL does with
+/// `c()`, as a closure of its own so that each entry point's immediate path
+/// is direct code.
 #[inline]
 pub fn attribute(name: &'static str, c: impl FnOnce() -> Compiled, immediate: impl FnOnce(&mut Context)) {
-    with_current(name, (), |os| {
-        let ctx = &mut os.gl;
-        match ctx.lists().compiling() {
-            None => immediate(ctx),
-            Some(execute) => {
-                let c = c();
-                if execute {
-                    run_compiled(ctx, &c);
-                }
-                ctx.lists_mut().record(c);
-            }
-        }
-    })
+    with_current(name, (), |os| attribute_or_record(&mut os.gl, c, immediate))
 }
 
 /// A GL command that is illegal between `glBegin` and `glEnd` (most are):
@@ -307,8 +280,19 @@ pub unsafe fn write_array<T: Copy>(p: *mut T, vals: &[T]) -> bool {
     true
 }
 
+/// Whether the misuse report is on ([`diagnostics::enabled`]); the first
+/// time it is, its printing is registered to run at process exit.
+#[inline]
+pub fn report_on() -> bool {
+    let on = diagnostics::enabled();
+    if on && diagnostics::take_print_at_exit() {
+        at_exit(diagnostics::print_at_exit);
+    }
+    on
+}
+
 /// Registers `f` to run when the process exits (the misuse report).
-pub fn at_exit(f: extern "C" fn()) -> bool {
+fn at_exit(f: extern "C" fn()) -> bool {
     // SAFETY: `f` is a function of this library taking nothing; the library
     // stays mapped until the process ends (libGL is not unloaded).
     unsafe { libc::atexit(f) == 0 }

@@ -1,16 +1,16 @@
-//! The GLU entry points.
+//! The GLU entry points. GLU is a client of the GL: it calls it through
+//! [`crate::client`], as a GLU library built on libGL does.
 
 use core::ffi::c_char;
 use std::ffi::CStr;
 
 use super::boundary::{array, contained, write_array};
-use super::gl::matrix::{glMultMatrixd, glMultMatrixf, glOrtho, glScalef, glTranslated, glTranslatef};
 use crate::abi::gl::*;
 use crate::abi::glu::GLU_INVALID_OPERATION;
 use crate::abi::types::*;
+use crate::client::{GlSink, gl};
 use crate::glu::quadric::{self, Quadric, QuadricError, QuadricResult};
 use crate::glu::{project, strings, viewing};
-use crate::glut::api::GlSink;
 
 /// `typedef struct GLUquadric GLUquadric;` (opaque to C): the drawing
 /// settings and the `GLU_ERROR` callback.
@@ -55,9 +55,8 @@ pub extern "C" fn gluLookAt(
         ))
     });
     if let Some(m) = m {
-        // SAFETY: `m` is 16 floats.
-        unsafe { glMultMatrixf(m.as_ptr()) };
-        glTranslated(-eyeX, -eyeY, -eyeZ);
+        gl().mult_matrix_f(&m);
+        gl().translate_d(-eyeX, -eyeY, -eyeZ);
     }
 }
 
@@ -66,16 +65,17 @@ pub extern "C" fn gluPerspective(fovy: GLdouble, aspect: GLdouble, zNear: GLdoub
     if let Some(m) = contained("gluPerspective", None, || {
         viewing::perspective(fovy, aspect, zNear, zFar)
     }) {
-        // SAFETY: `m` is 16 doubles.
-        unsafe { glMultMatrixd(m.as_ptr()) };
+        gl().mult_matrix_d(&m);
     }
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn gluOrtho2D(left: GLdouble, right: GLdouble, bottom: GLdouble, top: GLdouble) {
-    glOrtho(left, right, bottom, top, -1.0, 1.0);
+    gl().ortho(left, right, bottom, top, -1.0, 1.0);
 }
 
+/// # Safety
+/// `viewport` must be null or point to 4 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn gluPickMatrix(x: GLdouble, y: GLdouble, delX: GLdouble, delY: GLdouble, viewport: *mut GLint) {
     // SAFETY: the viewport is four ints; null is checked.
@@ -83,8 +83,8 @@ pub unsafe extern "C" fn gluPickMatrix(x: GLdouble, y: GLdouble, delX: GLdouble,
         return;
     };
     if let Some((t, s)) = contained("gluPickMatrix", None, || viewing::pick(x, y, delX, delY, vp)) {
-        glTranslatef(t[0], t[1], t[2]);
-        glScalef(s[0], s[1], s[2]);
+        gl().translate(t[0], t[1], t[2]);
+        gl().scale(s[0], s[1], s[2]);
     }
 }
 
@@ -101,6 +101,8 @@ unsafe fn read_matrices(
     unsafe { Some((array(model)?, array(proj)?, array(view)?)) }
 }
 
+/// # Safety
+/// `model` and `proj` must be null or point to 16 values, `view` to 4; each of `winX`, `winY`, `winZ` null or room for one.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn gluProject(
     objX: GLdouble,
@@ -131,6 +133,8 @@ pub unsafe extern "C" fn gluProject(
     }
 }
 
+/// # Safety
+/// `model` and `proj` must be null or point to 16 values, `view` to 4; each of `objX`, `objY`, `objZ` null or room for one.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn gluUnProject(
     winX: GLdouble,
@@ -163,6 +167,8 @@ pub unsafe extern "C" fn gluUnProject(
     }
 }
 
+/// # Safety
+/// `model` and `proj` must be null or point to 16 values, `view` to 4; each of `objX`, `objY`, `objZ`, `objW` null or room for one.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn gluUnProject4(
     winX: GLdouble,
@@ -216,6 +222,8 @@ pub extern "C" fn gluGetString(name: GLenum) -> *const GLubyte {
     }
 }
 
+/// # Safety
+/// Each pointer must be null or point to a NUL-terminated string.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn gluCheckExtension(extName: *const GLubyte, extString: *const GLubyte) -> GLboolean {
     if extName.is_null() || extString.is_null() {
@@ -410,7 +418,7 @@ pub extern "C" fn gluPartialDisk(
 // null, which every other GLU function accepts and ignores.
 
 fn ignored(name: &'static str) {
-    if crate::gl::diagnostics::enabled() {
+    if super::boundary::report_on() {
         crate::gl::diagnostics::unimplemented(name);
     }
     static REPORTED: std::sync::Mutex<Vec<&'static str>> = std::sync::Mutex::new(Vec::new());

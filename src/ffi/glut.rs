@@ -5,7 +5,6 @@
 //! GLUT in [`crate::glut`]. Errors are reported as freeglut does: a message
 //! and exit(1), or the program's glutInitErrorFunc handler.
 #![allow(non_snake_case)]
-#![allow(clippy::not_unsafe_ptr_arg_deref)]
 
 use core::ffi::{c_char, c_int, c_uchar, c_uint, c_void};
 use std::ffi::CStr;
@@ -39,7 +38,10 @@ fn entry<R>(default: R, f: impl FnOnce() -> GlutResult<R>) -> R {
 }
 
 /// A C string argument as Rust text (`None` for a null pointer).
-fn text(p: *const c_char) -> Option<String> {
+///
+/// # Safety
+/// `p` must be null or point to a NUL-terminated string.
+unsafe fn text(p: *const c_char) -> Option<String> {
     if p.is_null() {
         return None;
     }
@@ -55,8 +57,10 @@ fn null_callback(what: &str) -> GlutError {
 
 // ---- initialisation ---------------------------------------------------------
 
+/// # Safety
+/// `pargc` must be null or point to the program's `argc`, and `argv` be null or hold `*pargc` C strings (as `main` receives them).
 #[unsafe(no_mangle)]
-pub extern "C" fn glutInit(pargc: *mut c_int, argv: *mut *mut c_char) {
+pub unsafe extern "C" fn glutInit(pargc: *mut c_int, argv: *mut *mut c_char) {
     entry((), || {
         // SAFETY: a non-null pargc points to the program's argc.
         let argc = if pargc.is_null() {
@@ -69,7 +73,11 @@ pub extern "C" fn glutInit(pargc: *mut c_int, argv: *mut *mut c_char) {
             // SAFETY: argv holds argc entries (C's main guarantees argc+1).
             .map(|i| unsafe { *argv.add(i) })
             .collect();
-        let args: Vec<String> = pointers.iter().map(|&p| text(p).unwrap_or_default()).collect();
+        // SAFETY: argv's entries are the program's C strings (or null).
+        let args: Vec<String> = pointers
+            .iter()
+            .map(|&p| unsafe { text(p) }.unwrap_or_default())
+            .collect();
         let kept = with(|g| g.glut_init(&args))?;
         if argc > 0 {
             for (slot, &index) in kept.iter().enumerate() {
@@ -111,10 +119,13 @@ pub extern "C" fn glutInitDisplayMode(displayMode: c_uint) {
     })
 }
 
+/// # Safety
+/// `displayMode` must be null or a NUL-terminated string.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutInitDisplayString(displayMode: *const c_char) {
+pub unsafe extern "C" fn glutInitDisplayString(displayMode: *const c_char) {
     entry((), || {
-        let s = text(displayMode).unwrap_or_default();
+        // SAFETY: `displayMode` is null or a C string (this function's contract).
+        let s = unsafe { text(displayMode) }.unwrap_or_default();
         with(|g| g.init_display_string(&s));
         Ok(())
     })
@@ -194,10 +205,13 @@ pub extern "C" fn glutExit() {
 
 // ---- windows ----------------------------------------------------------------
 
+/// # Safety
+/// `title` must be null or a NUL-terminated string.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutCreateWindow(title: *const c_char) -> c_int {
+pub unsafe extern "C" fn glutCreateWindow(title: *const c_char) -> c_int {
     entry(0, || {
-        let title = text(title).unwrap_or_default();
+        // SAFETY: `title` is null or a C string (this function's contract).
+        let title = unsafe { text(title) }.unwrap_or_default();
         with(|g| g.create_window(&title))
     })
 }
@@ -226,18 +240,24 @@ pub extern "C" fn glutGetWindow() -> c_int {
     entry(0, || with(|g| g.get_window()))
 }
 
+/// # Safety
+/// `title` must be null or a NUL-terminated string.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutSetWindowTitle(title: *const c_char) {
+pub unsafe extern "C" fn glutSetWindowTitle(title: *const c_char) {
     entry((), || {
-        let title = text(title).unwrap_or_default();
+        // SAFETY: `title` is null or a C string (this function's contract).
+        let title = unsafe { text(title) }.unwrap_or_default();
         with(|g| g.set_title("glutSetWindowTitle", &title, false))
     })
 }
 
+/// # Safety
+/// `title` must be null or a NUL-terminated string.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutSetIconTitle(title: *const c_char) {
+pub unsafe extern "C" fn glutSetIconTitle(title: *const c_char) {
     entry((), || {
-        let title = text(title).unwrap_or_default();
+        // SAFETY: `title` is null or a C string (this function's contract).
+        let title = unsafe { text(title) }.unwrap_or_default();
         with(|g| g.set_title("glutSetIconTitle", &title, true))
     })
 }
@@ -522,10 +542,13 @@ pub extern "C" fn glutSetKeyRepeat(repeatMode: c_int) {
     })
 }
 
+/// # Safety
+/// `extension` must be null or a NUL-terminated string.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutExtensionSupported(extension: *const c_char) -> c_int {
+pub unsafe extern "C" fn glutExtensionSupported(extension: *const c_char) -> c_int {
     entry(0, || {
-        let name = text(extension).unwrap_or_default();
+        // SAFETY: `extension` is null or a C string (this function's contract).
+        let name = unsafe { text(extension) }.unwrap_or_default();
         with(|g| g.extension_supported(&name))
     })
 }
@@ -536,14 +559,18 @@ pub extern "C" fn glutReportErrors() {
 }
 
 /// The address of a GL, GLU, OSMesa or GLUT function, or NULL.
+///
+/// # Safety
+/// `procName` must be null or a NUL-terminated string.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutGetProcAddress(procName: *const c_char) -> GLUTproc {
+pub unsafe extern "C" fn glutGetProcAddress(procName: *const c_char) -> GLUTproc {
     entry(None, || {
         with(|g| g.require_init("glutGetProcAddress"))?;
-        let Some(name) = text(procName) else {
+        // SAFETY: `procName` is null or a C string (this function's contract).
+        let Some(name) = (unsafe { text(procName) }) else {
             return Ok(None);
         };
-        Ok(glut::api::symbol(&name).map(|p| {
+        Ok(crate::client::symbol(&name).map(|p| {
             // SAFETY: a non-null address of a function (GLUTproc is the
             // generic function-pointer type the caller casts back).
             unsafe { std::mem::transmute::<*const c_void, unsafe extern "C" fn()>(p) }
@@ -563,7 +590,7 @@ pub extern "C" fn glutDestroyMenu(menu: c_int) {
     entry((), || {
         let destroy = with(|g| g.destroy_menu(menu))?;
         if let Some(f) = destroy {
-            glut::callbacks::Call::Void(f).run();
+            crate::client::callbacks::Call::Void(f).run();
         }
         Ok(())
     })
@@ -579,34 +606,46 @@ pub extern "C" fn glutSetMenu(menu: c_int) {
     entry((), || with(|g| g.set_menu(menu)))
 }
 
+/// # Safety
+/// `label` must be null or a NUL-terminated string.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutAddMenuEntry(label: *const c_char, value: c_int) {
+pub unsafe extern "C" fn glutAddMenuEntry(label: *const c_char, value: c_int) {
     entry((), || {
-        let label = text(label).unwrap_or_default();
+        // SAFETY: `label` is null or a C string (this function's contract).
+        let label = unsafe { text(label) }.unwrap_or_default();
         with(|g| g.add_menu_entry("glutAddMenuEntry", &label, EntryKind::Value(value)))
     })
 }
 
+/// # Safety
+/// `label` must be null or a NUL-terminated string.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutAddSubMenu(label: *const c_char, subMenu: c_int) {
+pub unsafe extern "C" fn glutAddSubMenu(label: *const c_char, subMenu: c_int) {
     entry((), || {
-        let label = text(label).unwrap_or_default();
+        // SAFETY: `label` is null or a C string (this function's contract).
+        let label = unsafe { text(label) }.unwrap_or_default();
         with(|g| g.add_menu_entry("glutAddSubMenu", &label, EntryKind::SubMenu(subMenu)))
     })
 }
 
+/// # Safety
+/// `label` must be null or a NUL-terminated string.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutChangeToMenuEntry(item: c_int, label: *const c_char, value: c_int) {
+pub unsafe extern "C" fn glutChangeToMenuEntry(item: c_int, label: *const c_char, value: c_int) {
     entry((), || {
-        let label = text(label).unwrap_or_default();
+        // SAFETY: `label` is null or a C string (this function's contract).
+        let label = unsafe { text(label) }.unwrap_or_default();
         with(|g| g.change_menu_item("glutChangeToMenuEntry", item, &label, EntryKind::Value(value)))
     })
 }
 
+/// # Safety
+/// `label` must be null or a NUL-terminated string.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutChangeToSubMenu(item: c_int, label: *const c_char, value: c_int) {
+pub unsafe extern "C" fn glutChangeToSubMenu(item: c_int, label: *const c_char, value: c_int) {
     entry((), || {
-        let label = text(label).unwrap_or_default();
+        // SAFETY: `label` is null or a C string (this function's contract).
+        let label = unsafe { text(label) }.unwrap_or_default();
         with(|g| g.change_menu_item("glutChangeToSubMenu", item, &label, EntryKind::SubMenu(value)))
     })
 }
@@ -786,7 +825,10 @@ pub extern "C" fn glutWireRhombicDodecahedron() {
 
 /// Reads a sponge's offset (a null pointer is taken as the origin, where
 /// freeglut would crash).
-fn sponge_offset(offset: *mut f64) -> [f64; 3] {
+///
+/// # Safety
+/// `offset` must be null or point to three doubles.
+unsafe fn sponge_offset(offset: *mut f64) -> [f64; 3] {
     if offset.is_null() {
         return [0.0; 3];
     }
@@ -794,17 +836,23 @@ fn sponge_offset(offset: *mut f64) -> [f64; 3] {
     unsafe { std::ptr::read_unaligned(offset.cast::<[f64; 3]>()) }
 }
 
+/// # Safety
+/// `offset` must be null or point to three doubles.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutSolidSierpinskiSponge(num_levels: c_int, offset: *mut f64, scale: f64) {
-    let offset = sponge_offset(offset);
+pub unsafe extern "C" fn glutSolidSierpinskiSponge(num_levels: c_int, offset: *mut f64, scale: f64) {
+    // SAFETY: `offset` is null or three doubles (this function's contract).
+    let offset = unsafe { sponge_offset(offset) };
     draw_mesh("glutSolidSierpinskiSponge", || {
         shapes::sierpinski_sponge(num_levels, offset, scale, false)
     });
 }
 
+/// # Safety
+/// `offset` must be null or point to three doubles.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutWireSierpinskiSponge(num_levels: c_int, offset: *mut f64, scale: f64) {
-    let offset = sponge_offset(offset);
+pub unsafe extern "C" fn glutWireSierpinskiSponge(num_levels: c_int, offset: *mut f64, scale: f64) {
+    // SAFETY: `offset` is null or three doubles (this function's contract).
+    let offset = unsafe { sponge_offset(offset) };
     draw_mesh("glutWireSierpinskiSponge", || {
         shapes::sierpinski_sponge(num_levels, offset, scale, true)
     });
@@ -908,7 +956,7 @@ fn font_handles() -> &'static [(usize, FontId)] {
         let mut handles = Vec::new();
         for (name, address, id) in own {
             handles.push((address as usize, id));
-            if let Some(p) = glut::api::symbol(name) {
+            if let Some(p) = crate::client::symbol(name) {
                 handles.push((p as usize, id));
             }
         }
@@ -958,7 +1006,10 @@ fn stroke_font(function: &str, font: *mut c_void) -> GlutResult<Option<&'static 
 }
 
 /// A C string argument as bytes (empty for a null pointer).
-fn bytes<'a>(p: *const c_uchar) -> &'a [u8] {
+///
+/// # Safety
+/// `p` must be null or point to a NUL-terminated string that outlives `'a`.
+unsafe fn bytes<'a>(p: *const c_uchar) -> &'a [u8] {
     if p.is_null() {
         return &[];
     }
@@ -976,11 +1027,15 @@ pub extern "C" fn glutBitmapCharacter(font: *mut c_void, character: c_int) {
     })
 }
 
+/// # Safety
+/// `string` must be null or a NUL-terminated string.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutBitmapString(font: *mut c_void, string: *const c_uchar) {
+pub unsafe extern "C" fn glutBitmapString(font: *mut c_void, string: *const c_uchar) {
+    // SAFETY: `string` is null or a C string (this function's contract).
+    let string = unsafe { bytes(string) };
     entry((), || {
         if let Some(f) = bitmap_font("glutBitmapString", font)? {
-            fonts::bitmap_string(f, bytes(string));
+            fonts::bitmap_string(f, string);
         }
         Ok(())
     })
@@ -997,10 +1052,14 @@ pub extern "C" fn glutBitmapWidth(font: *mut c_void, character: c_int) -> c_int 
     })
 }
 
+/// # Safety
+/// `string` must be null or a NUL-terminated string.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutBitmapLength(font: *mut c_void, string: *const c_uchar) -> c_int {
+pub unsafe extern "C" fn glutBitmapLength(font: *mut c_void, string: *const c_uchar) -> c_int {
+    // SAFETY: `string` is null or a C string (this function's contract).
+    let string = unsafe { bytes(string) };
     entry(0, || {
-        Ok(bitmap_font("glutBitmapLength", font)?.map_or(0, |f| fonts::bitmap_length(f, bytes(string))))
+        Ok(bitmap_font("glutBitmapLength", font)?.map_or(0, |f| fonts::bitmap_length(f, string)))
     })
 }
 
@@ -1020,11 +1079,15 @@ pub extern "C" fn glutStrokeCharacter(font: *mut c_void, character: c_int) {
     })
 }
 
+/// # Safety
+/// `string` must be null or a NUL-terminated string.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutStrokeString(font: *mut c_void, string: *const c_uchar) {
+pub unsafe extern "C" fn glutStrokeString(font: *mut c_void, string: *const c_uchar) {
+    // SAFETY: `string` is null or a C string (this function's contract).
+    let string = unsafe { bytes(string) };
     entry((), || {
         if let Some(f) = stroke_font("glutStrokeString", font)? {
-            fonts::stroke_string(f, bytes(string));
+            fonts::stroke_string(f, string);
         }
         Ok(())
     })
@@ -1042,16 +1105,23 @@ pub extern "C" fn glutStrokeWidth(font: *mut c_void, character: c_int) -> c_int 
     fonts::round_width(glutStrokeWidthf(font, character))
 }
 
+/// # Safety
+/// `string` must be null or a NUL-terminated string.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutStrokeLengthf(font: *mut c_void, string: *const c_uchar) -> GLfloat {
+pub unsafe extern "C" fn glutStrokeLengthf(font: *mut c_void, string: *const c_uchar) -> GLfloat {
+    // SAFETY: `string` is null or a C string (this function's contract).
+    let string = unsafe { bytes(string) };
     entry(0.0, || {
-        Ok(stroke_font("glutStrokeLength", font)?.map_or(0.0, |f| fonts::stroke_length(f, bytes(string))))
+        Ok(stroke_font("glutStrokeLength", font)?.map_or(0.0, |f| fonts::stroke_length(f, string)))
     })
 }
 
+/// # Safety
+/// `string` must be null or a NUL-terminated string.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutStrokeLength(font: *mut c_void, string: *const c_uchar) -> c_int {
-    fonts::round_width(glutStrokeLengthf(font, string))
+pub unsafe extern "C" fn glutStrokeLength(font: *mut c_void, string: *const c_uchar) -> c_int {
+    // SAFETY: the same contract as this function's.
+    fonts::round_width(unsafe { glutStrokeLengthf(font, string) })
 }
 
 #[unsafe(no_mangle)]

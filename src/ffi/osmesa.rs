@@ -130,7 +130,7 @@ fn create(format: GLenum, depth_bits: c_int, stencil_bits: c_int, double_buffere
     });
     let p = Box::into_raw(ctx);
     boundary::register(p);
-    if crate::gl::diagnostics::enabled() {
+    if boundary::report_on() {
         crate::gl::diagnostics::context_created();
     }
     p
@@ -156,6 +156,8 @@ pub extern "C" fn OSMesaCreateContextExt(
     })
 }
 
+/// # Safety
+/// `attribList` must be null or point to a list of pairs ended by 0.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn OSMesaCreateContextAttribs(
     attribList: *const c_int,
@@ -197,6 +199,11 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
     })
 }
 
+// Safe for any handle: only one found in the registry is freed.
+#[expect(
+    clippy::not_unsafe_ptr_arg_deref,
+    reason = "the handle is checked against the registry first"
+)]
 #[unsafe(no_mangle)]
 pub extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
     contained("OSMesaDestroyContext", (), || {
@@ -276,6 +283,8 @@ pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
     })
 }
 
+/// # Safety
+/// `value` must be null or have room for one `GLint`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn OSMesaGetIntegerv(pname: GLint, value: *mut GLint) {
     let v = with_current("OSMesaGetIntegerv", None, |os| {
@@ -297,6 +306,8 @@ pub unsafe extern "C" fn OSMesaGetIntegerv(pname: GLint, value: *mut GLint) {
     }
 }
 
+/// # Safety
+/// Each out-parameter must be null or have room for one value.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn OSMesaGetDepthBuffer(
     c: OSMesaContext,
@@ -334,6 +345,8 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
     GLboolean::from(!p.is_null())
 }
 
+/// # Safety
+/// Each out-parameter must be null or have room for one value.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn OSMesaGetColorBuffer(
     c: OSMesaContext,
@@ -364,6 +377,8 @@ pub unsafe extern "C" fn OSMesaGetColorBuffer(
     GLboolean::from(!p.is_null())
 }
 
+/// # Safety
+/// `funcName` must be null or point to a NUL-terminated string.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn OSMesaGetProcAddress(funcName: *const c_char) -> OSMESAproc {
     if funcName.is_null() {
@@ -399,7 +414,7 @@ pub extern "C" fn softglSwapBuffers() {
 /// single-buffered display), for the misuse report's per-frame checks.
 #[unsafe(no_mangle)]
 pub extern "C" fn softglEndFrame() {
-    if crate::gl::diagnostics::enabled() {
+    if boundary::report_on() {
         with_current("softglEndFrame", (), |os| crate::gl::diagnostics::frame_ended(&os.gl));
     }
 }

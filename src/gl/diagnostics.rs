@@ -25,7 +25,7 @@
 use std::cell::Cell;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
-use std::sync::atomic::{AtomicU8, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU8, Ordering};
 use std::sync::{Mutex, MutexGuard};
 
 use glam::{Mat3, Vec3};
@@ -41,6 +41,10 @@ const OFF: u8 = 1;
 const ON: u8 = 2;
 
 static MODE: AtomicU8 = AtomicU8::new(UNKNOWN);
+
+/// Set when `SOFTGL_DEBUG` turned the report on, until the C boundary has
+/// arranged for [`print_at_exit`] to run when the process exits.
+static PRINT_AT_EXIT: AtomicBool = AtomicBool::new(false);
 
 /// Whether the misuse report is on (`SOFTGL_DEBUG` set to anything but
 /// empty or 0). Read once; the hooks call this first.
@@ -61,9 +65,15 @@ fn init() -> bool {
         .is_ok()
         && on
     {
-        crate::ffi::boundary::at_exit(print_at_exit);
+        PRINT_AT_EXIT.store(true, Ordering::Relaxed);
     }
     MODE.load(Ordering::Relaxed) == ON
+}
+
+/// Whether the report still needs [`print_at_exit`] registered (true once,
+/// after `SOFTGL_DEBUG` turned it on).
+pub fn take_print_at_exit() -> bool {
+    PRINT_AT_EXIT.load(Ordering::Relaxed) && PRINT_AT_EXIT.swap(false, Ordering::Relaxed)
 }
 
 /// Turns the report on or off for this process (tests).
@@ -490,7 +500,8 @@ fn wrap(text: &str, width: usize, indent: usize) -> String {
     out
 }
 
-extern "C" fn print_at_exit() {
+/// Prints the report (an `atexit` handler).
+pub extern "C" fn print_at_exit() {
     let _ = std::panic::catch_unwind(|| {
         let text = report().unwrap_or_else(|| "softgl --check: nothing in this program looks like a mistake.\n".into());
         eprint!("\n{text}");

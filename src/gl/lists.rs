@@ -97,6 +97,50 @@ pub fn run_command(ctx: &mut Context, anywhere: bool, f: &CommandFn) {
     }
 }
 
+/// A command as it arrives from its entry point: run now, or (while a list
+/// is being compiled) recorded, and run too under `GL_COMPILE_AND_EXECUTE`.
+pub fn run_or_record<F>(ctx: &mut Context, name: &'static str, anywhere: bool, f: F)
+where
+    F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
+{
+    match ctx.lists().compiling() {
+        None => run_command(ctx, anywhere, &f),
+        Some(execute) => {
+            let recorded = Arc::new(Recorded {
+                name,
+                anywhere,
+                run: Box::new(f),
+            });
+            ctx.lists_mut().record(Compiled::Command(Arc::clone(&recorded)));
+            if execute {
+                run_command(ctx, anywhere, &*recorded.run);
+            }
+        }
+    }
+}
+
+/// A per-vertex command as it arrives: `immediate` now, or (while a list is
+/// being compiled) `compiled()` recorded inline, and run too under
+/// `GL_COMPILE_AND_EXECUTE`. `immediate` does what [`run_compiled`] does with
+/// `compiled()`, as direct code.
+#[inline]
+pub fn attribute_or_record(
+    ctx: &mut Context,
+    compiled: impl FnOnce() -> Compiled,
+    immediate: impl FnOnce(&mut Context),
+) {
+    match ctx.lists().compiling() {
+        None => immediate(ctx),
+        Some(execute) => {
+            let c = compiled();
+            if execute {
+                run_compiled(ctx, &c);
+            }
+            ctx.lists_mut().record(c);
+        }
+    }
+}
+
 impl DisplayLists {
     /// `Some(execute_too)` while a list is being compiled.
     pub fn compiling(&self) -> Option<bool> {

@@ -1,5 +1,6 @@
 //! GL state, one file per state group (as Mesa's `main/` has it), and the
 //! commands that change it. [`context::Context`] holds it all.
+#![forbid(unsafe_code)]
 
 pub mod arrays;
 pub mod attrib_stack;

@@ -2,7 +2,8 @@
 //! behaviour, including its handling of degenerate input).
 //!
 //! The matrix functions compute a matrix here and hand it to the GL through
-//! its C entry points, as a GLU library built on libGL does.
+//! its C entry points ([`crate::client`]), as a GLU library built on libGL does.
+#![forbid(unsafe_code)]
 
 pub mod project;
 pub mod quadric;

@@ -24,7 +24,7 @@
 use crate::abi::gl::*;
 use crate::abi::glu::*;
 use crate::abi::types::GLenum;
-use crate::glut::api::Immediate;
+use crate::client::Immediate;
 
 /// SGI's cache size: at most 239 slices (and sphere stacks).
 const CACHE_SIZE: i32 = 240;

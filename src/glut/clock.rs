@@ -4,7 +4,7 @@
 //! that only the event script moves forward (`wait:MS`, and each `idle`
 //! tick), so every run of a program sees the same times.
 
-use super::callbacks::IntFn;
+use crate::client::callbacks::IntFn;
 
 /// How far one idle tick moves the clock, in milliseconds.
 pub const IDLE_TICK_MS: u64 = 10;
@@ -80,7 +80,7 @@ impl Clock {
 mod tests {
     use super::*;
 
-    unsafe extern "C" fn nothing(_: i32) {}
+    extern "C" fn nothing(_: i32) {}
 
     #[test]
     fn timers_fire_by_due_time_then_registration() {

@@ -16,7 +16,7 @@ use std::sync::OnceLock;
 
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
-use crate::glut::api::{GlSink, Immediate, gl};
+use crate::client::{GlSink, Immediate, gl};
 
 /// One bitmap glyph: its width (also its advance) and `height` rows of
 /// ⌈width/8⌉ bytes.

@@ -153,6 +153,17 @@ pub fn take_flush() -> bool {
     FLUSHED.swap(false, Ordering::Relaxed)
 }
 
+/// Runs GLUT's own glFlush or glFinish (`call`) so that it does not count as
+/// the program's: softgl's GL reports every flush here.
+pub fn own_flush(call: impl FnOnce()) {
+    let program_flushed = take_flush();
+    call();
+    take_flush();
+    if program_flushed {
+        note_flush();
+    }
+}
+
 fn write(r: &mut Recorder, frame: &Frame, several: bool) {
     let path = frame_path(&r.pattern, frame.number, several);
     match encode_png(frame, r.alpha, &path) {

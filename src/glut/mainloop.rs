@@ -11,12 +11,13 @@
 //! No GLUT lock is held while program code runs: each callback is fetched
 //! under the lock, run without it, and the state is looked at again after.
 
-use super::callbacks::Call;
 use super::clock::IDLE_TICK_MS;
 use super::script::{Event, Phase, Step};
 use super::state::Glut;
-use super::{GlutError, GlutResult, api::api, frames, with};
+use super::{GlutError, GlutResult, frames, with};
 use crate::abi::glut as g;
+use crate::client::api;
+use crate::client::callbacks::Call;
 
 /// Most timers one scripted event may fire (a timer that re-arms itself
 /// with a zero delay would otherwise never let the clock move on).

@@ -4,8 +4,8 @@
 
 use std::collections::BTreeMap;
 
-use super::callbacks::{IntFn, VoidFn};
 use super::script::MenuStep;
+use crate::client::callbacks::{IntFn, VoidFn};
 
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum EntryKind {

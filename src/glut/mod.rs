@@ -2,8 +2,9 @@
 //! deterministic main loop driven by an event script instead of a window
 //! system.
 //!
-//! - [`api`]: the GL/OSMesa functions GLUT calls, looked up by name.
-//! - [`callbacks`]: the program's callbacks and how they are called.
+//! GLUT calls the GL, OSMesa and the program's callbacks through
+//! [`crate::client`], the one place outside the C boundary with `unsafe`.
+//!
 //! - [`state`]: everything GLUT knows (windows, menus, options, input), and
 //!   the entry points that only change it.
 //! - [`window`], [`menu`]: windows (context + buffer) and menus.
@@ -13,9 +14,8 @@
 //!
 //! Locking: all state sits behind one mutex, which is never held while a
 //! program callback runs (callbacks call GLUT again).
+#![forbid(unsafe_code)]
 
-pub mod api;
-pub mod callbacks;
 pub mod clock;
 pub mod config;
 pub mod fonts;
@@ -77,7 +77,7 @@ pub fn with<R>(f: impl FnOnce(&mut Glut) -> R) -> R {
     };
     for w in warnings {
         if let Some(h) = handler
-            && callbacks::call_message_fn(h, &w)
+            && crate::client::callbacks::call_message_fn(h, &w)
         {
             continue;
         }
@@ -109,7 +109,7 @@ pub fn report_error(e: GlutError) {
         std::process::exit(2);
     }
     if let Some(h) = handler
-        && callbacks::call_message_fn(h, &e.message)
+        && crate::client::callbacks::call_message_fn(h, &e.message)
     {
         return;
     }

@@ -15,7 +15,7 @@
 
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
-use crate::glut::api::{GlSink, Immediate, gl};
+use crate::client::{GlSink, Immediate, gl};
 
 /// One draw call: a primitive over array elements.
 #[derive(Clone, Debug, PartialEq)]

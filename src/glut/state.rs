@@ -3,8 +3,6 @@
 
 use std::collections::{BTreeMap, VecDeque};
 
-use super::api::api;
-use super::callbacks::{Int3Fn, IntFn, MessageFn, VoidFn};
 use super::clock::Clock;
 use super::config::Config;
 use super::menu::{Entry, EntryKind, Menus};
@@ -13,6 +11,8 @@ use super::window::{ContextRequest, Surface, Window, WindowCallbacks};
 use super::{GlutError, GlutResult, frames, init};
 use crate::abi::gl;
 use crate::abi::glut as g;
+use crate::client::api;
+use crate::client::callbacks::{Int3Fn, IntFn, MessageFn, VoidFn};
 
 /// The screen a headless session pretends to have (as mesaref's Xvfb).
 pub const SCREEN_WIDTH: i32 = 1280;
@@ -286,7 +286,7 @@ impl Glut {
         self.script = script.into();
         self.config = config;
         if !self.at_exit_registered {
-            self.at_exit_registered = super::api::register_at_exit(super::at_exit);
+            self.at_exit_registered = crate::client::register_at_exit(super::at_exit);
         }
         Ok(options.kept)
     }
@@ -543,7 +543,7 @@ impl Glut {
         if !self.set_current(id) {
             return;
         }
-        api().finish();
+        frames::own_flush(|| api().finish());
         api().end_frame();
         let w = self.windows.get_mut(&id).expect("set_current found it");
         let (width, height) = w.surface.size();
@@ -562,14 +562,14 @@ impl Glut {
         }
         if !double {
             // Single-buffered: a flush, and a frame only outside display callbacks.
-            api().flush();
+            frames::own_flush(|| api().flush());
             if self.in_display == 0 {
                 self.capture(id);
             }
             return Ok(());
         }
         if native {
-            api().finish();
+            frames::own_flush(|| api().finish());
             api().softgl_swap_buffers();
         }
         self.capture(id);
@@ -596,7 +596,7 @@ impl Glut {
             if !self.set_current(id) {
                 return;
             }
-            api().finish();
+            frames::own_flush(|| api().finish());
         }
         let w = self.windows.get_mut(&id).expect("checked above");
         let hash = pixel_hash(w.surface.pixels());

@@ -3,9 +3,9 @@
 
 use core::ffi::c_int;
 
-use super::api::{Api, ContextHandle};
-use super::callbacks::{Int2Fn, Int3Fn, Int4Fn, IntFn, KeyFn, VoidFn};
 use crate::abi::glut as g;
+use crate::client::callbacks::{Int2Fn, Int3Fn, Int4Fn, IntFn, KeyFn, VoidFn};
+use crate::client::{Api, ContextHandle};
 
 // osmesa.h values (GLUT is a client of the OSMesa C API).
 const OSMESA_RGBA: c_int = 0x1908;

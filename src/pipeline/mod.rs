@@ -17,6 +17,7 @@
 //!
 //! Which work each stage does is chosen once per state change (the
 //! `*Setup` values), not tested per vertex or per pixel.
+#![forbid(unsafe_code)]
 
 pub mod assemble;
 pub mod bitmap;
