@@ -10,14 +10,15 @@
 //!
 //! `unsafe` code lives in [`ffi`] (the C boundary) and [`client`] (calls
 //! through C function pointers) only; every other module forbids it.
+//!
+//! Image comparison and the job pool, which only the `softgl` tool, the
+//! benchmarks and the tests use, are the `softgl-harness` crate (`harness/`).
 
 pub mod abi;
 pub mod client;
-pub mod compare;
 pub mod ffi;
 pub mod framebuffer;
 pub mod gl;
 pub mod glu;
 pub mod glut;
-pub mod jobs;
 pub mod pipeline;

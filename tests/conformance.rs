@@ -18,7 +18,7 @@
 
 mod support;
 
-use softgl::compare::{self, Metrics, Options, RgbaImage};
+use softgl_harness::compare::{self, Metrics, Options, RgbaImage};
 use std::collections::HashMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};

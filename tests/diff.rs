@@ -17,7 +17,7 @@ mod support;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use softgl::compare::{self, Options};
+use softgl_harness::compare::{self, Options};
 
 const SOFTGL: &str = env!("CARGO_BIN_EXE_softgl");
 

@@ -22,7 +22,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Duration;
 
-use softgl::compare::{self, Metrics, Options};
+use softgl_harness::compare::{self, Metrics, Options};
 
 const MESA_OSMESA: &str = "/usr/lib/x86_64-linux-gnu/libOSMesa.so.8";
 const MESA_GLU: &str = "/usr/lib/x86_64-linux-gnu/libGLU.so.1";

@@ -560,7 +560,7 @@ fn diff_gives_the_modes_to_the_softgl_run_only() {
             .unwrap()
     };
     let pixel = |name: &str| {
-        softgl::compare::read_image(&out_dir.join(name))
+        softgl_harness::compare::read_image(&out_dir.join(name))
             .unwrap()
             .get_pixel(0, 0)
             .0

@@ -17,7 +17,7 @@
 //!
 //!     cargo run --release --bin softgl-bench -- --trade --write docs/trade.md
 
-use softgl::jobs::parallel_map;
+use softgl_harness::jobs::parallel_map;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::io::IsTerminal;
@@ -26,7 +26,7 @@ use std::process::Command;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Duration;
 
-use softgl::compare::{self, Metrics, Options, RgbaImage};
+use softgl_harness::compare::{self, Metrics, Options, RgbaImage};
 
 use crate::plot::{Plot, Series};
 use crate::truth::{self, Specular};

@@ -16,7 +16,7 @@
 #![allow(dead_code)]
 
 #[allow(unused_imports)] // not every test binary uses it
-pub use softgl::jobs::parallel_map;
+pub use softgl_harness::jobs::parallel_map;
 use std::collections::HashMap;
 use std::io::Read;
 use std::path::{Path, PathBuf};

@@ -10,7 +10,7 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use softgl::compare::{self, Histogram, Metrics, Options, RgbaImage};
+use softgl_harness::compare::{self, Histogram, Metrics, Options, RgbaImage};
 
 use crate::args::{Arg, Args};
 use crate::commands::demo;

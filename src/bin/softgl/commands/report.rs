@@ -7,11 +7,11 @@
 //! Every picture is made as `softgl diff` makes it: one build against softgl,
 //! run on softgl and with Mesa's OSMesa and GLU preloaded.
 
-use softgl::jobs::parallel_map;
+use softgl_harness::jobs::parallel_map;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use softgl::compare::{self, Metrics, Options, RgbaImage};
+use softgl_harness::compare::{self, Metrics, Options, RgbaImage};
 
 use crate::args::{Arg, Args};
 use crate::commands::demo;

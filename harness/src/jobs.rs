@@ -1,7 +1,6 @@
 //! Running independent jobs on a few threads, for the tools and tests that
 //! render many programs (`softgl report`, `softgl-bench --trade`, the test
 //! suite). Not used by the GL itself, which renders on the calling thread.
-#![forbid(unsafe_code)]
 
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};

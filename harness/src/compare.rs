@@ -10,7 +10,6 @@
 //! Differences are measured per channel in 8-bit steps. By default only red,
 //! green and blue are compared (a window shows no alpha); [`Options::alpha`]
 //! includes the alpha channel.
-#![forbid(unsafe_code)]
 
 use std::fmt;
 use std::path::Path;
