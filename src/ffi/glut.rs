@@ -12,7 +12,8 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use crate::abi::types::{GLenum, GLint};
 use crate::glut::menu::EntryKind;
-use crate::glut::state::{FullScreen, MenuStatusKind};
+use crate::glut::menu::MenuStatusKind;
+use crate::glut::window::FullScreen;
 use crate::glut::{self, GlutError, GlutResult, mainloop, with};
 
 /// `va_list` as a parameter: on the platforms softgl supports it is passed

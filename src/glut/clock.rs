@@ -1,10 +1,12 @@
-//! The virtual clock and the timer queue.
+//! The virtual clock and the timer queue (glutTimerFunc, glutIdleFunc).
 //!
 //! Time in a headless session is a number of milliseconds since glutInit
 //! that only the event script moves forward (`wait:MS`, and each `idle`
 //! tick), so every run of a program sees the same times.
 
-use crate::client::callbacks::IntFn;
+use super::GlutResult;
+use super::state::Glut;
+use crate::client::callbacks::{IntFn, VoidFn};
 
 /// How far one idle tick moves the clock, in milliseconds.
 pub const IDLE_TICK_MS: u64 = 10;
@@ -73,6 +75,23 @@ impl Clock {
 
     pub fn clear_timers(&mut self) {
         self.timers.clear();
+    }
+}
+
+impl Glut {
+    pub fn add_timer(&mut self, ms: u32, f: Option<IntFn>, value: i32) -> GlutResult<()> {
+        self.require_init("glutTimerFunc")?;
+        match f {
+            Some(f) => self.clock.add_timer(ms, f, value),
+            None => self.warn("Fatal error in program.  NULL timer callback not permitted"),
+        }
+        Ok(())
+    }
+
+    pub fn set_idle(&mut self, f: Option<VoidFn>) -> GlutResult<()> {
+        self.require_init("glutIdleFunc")?;
+        self.idle = f;
+        Ok(())
     }
 }
 

@@ -543,7 +543,7 @@ fn resize_surface(g: &mut Glut, id: i32, width: i32, height: i32) -> bool {
         return false;
     }
     (w.width, w.height) = w.surface.size();
-    w.last_frame_hash = super::state::pixel_hash(w.surface.pixels());
+    w.last_frame_hash = super::present::pixel_hash(w.surface.pixels());
     // The resized context is current now.
     g.current = Some(id);
     g.set_current(id);

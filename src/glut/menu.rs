@@ -1,11 +1,13 @@
 //! Pop-up menus, headless: the structure the program builds (entries,
 //! submenus, attachments to mouse buttons), and the lookup a scripted
-//! `menu:` event uses to pick an entry.
+//! `menu:` event uses to pick an entry, and GLUT's menu entry points.
 
 use std::collections::BTreeMap;
 
+use super::GlutResult;
 use super::script::MenuStep;
-use crate::client::callbacks::{IntFn, VoidFn};
+use super::state::Glut;
+use crate::client::callbacks::{Int3Fn, IntFn, VoidFn};
 
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum EntryKind {
@@ -116,6 +118,181 @@ impl Menus {
             }
         }
         Err("an empty menu path".into())
+    }
+}
+
+// ---- GLUT's menu operations -------------------------------------------------
+
+/// Which menu-use callback (the GLUT 3 status one, or the older state one).
+#[derive(Clone, Copy, Debug)]
+pub enum MenuStatusKind {
+    Status,
+    State,
+}
+
+impl Glut {
+    pub fn create_menu(&mut self, callback: Option<IntFn>) -> GlutResult<i32> {
+        self.require_init("glutCreateMenu")?;
+        Ok(self.menus.create(callback))
+    }
+
+    pub fn get_menu(&self) -> GlutResult<i32> {
+        self.require_init("glutGetMenu")?;
+        Ok(self.menus.current.unwrap_or(0))
+    }
+
+    pub fn set_menu(&mut self, id: i32) -> GlutResult<()> {
+        self.require_init("glutSetMenu")?;
+        if self.menus.exists(id) {
+            self.menus.current = Some(id);
+        } else {
+            self.warn(format!("glutSetMenu(): menu ID {id} not found!"));
+        }
+        Ok(())
+    }
+
+    pub fn add_menu_entry(&mut self, function: &str, label: &str, kind: EntryKind) -> GlutResult<()> {
+        self.require_init(function)?;
+        if let EntryKind::SubMenu(sub) = kind
+            && !self.menus.exists(sub)
+        {
+            self.warn(format!("{function}(): submenu ID {sub} not found!"));
+            return Ok(());
+        }
+        if let Some(m) = self.menus.current_mut() {
+            m.entries.push(Entry {
+                label: label.to_owned(),
+                kind,
+            });
+        }
+        Ok(())
+    }
+
+    pub fn change_menu_item(&mut self, function: &str, item: i32, label: &str, kind: EntryKind) -> GlutResult<()> {
+        self.require_init(function)?;
+        if let EntryKind::SubMenu(sub) = kind
+            && !self.menus.exists(sub)
+        {
+            self.warn(format!("{function}(): submenu ID {sub} not found!"));
+            return Ok(());
+        }
+        if let Some(m) = self.menus.current_mut() {
+            match usize::try_from(item)
+                .ok()
+                .and_then(|i| i.checked_sub(1))
+                .and_then(|i| m.entries.get_mut(i))
+            {
+                Some(e) => {
+                    *e = Entry {
+                        label: label.to_owned(),
+                        kind,
+                    }
+                }
+                None => {
+                    let n = m.entries.len();
+                    self.warn(format!("{function}(): item {item} not found (the menu has {n} items)"));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    pub fn remove_menu_item(&mut self, item: i32) -> GlutResult<()> {
+        self.require_init("glutRemoveMenuItem")?;
+        if let Some(m) = self.menus.current_mut() {
+            match usize::try_from(item)
+                .ok()
+                .and_then(|i| i.checked_sub(1))
+                .filter(|&i| i < m.entries.len())
+            {
+                Some(i) => {
+                    m.entries.remove(i);
+                }
+                None => {
+                    let n = m.entries.len();
+                    self.warn(format!(
+                        "glutRemoveMenuItem(): item {item} not found (the menu has {n} items)"
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    pub fn attach_menu(&mut self, button: i32, attach: bool) -> GlutResult<()> {
+        let function = if attach { "glutAttachMenu" } else { "glutDetachMenu" };
+        self.require_init(function)?;
+        let menu = self.menus.current;
+        let Some(w) = self.current.and_then(|id| self.windows.get_mut(&id)) else {
+            return Ok(());
+        };
+        let Some(slot) = usize::try_from(button).ok().and_then(|b| w.menus.get_mut(b)) else {
+            return Ok(());
+        };
+        if attach {
+            if menu.is_some() {
+                *slot = menu;
+            }
+        } else {
+            *slot = None;
+        }
+        Ok(())
+    }
+
+    /// glutDestroyMenu: returns the menu's destroy callback to run.
+    pub fn destroy_menu(&mut self, id: i32) -> GlutResult<Option<VoidFn>> {
+        self.require_init("glutDestroyMenu")?;
+        let Some(menu) = self.menus.destroy(id) else {
+            return Ok(None);
+        };
+        for w in self.windows.values_mut() {
+            for slot in &mut w.menus {
+                if *slot == Some(id) {
+                    *slot = None;
+                }
+            }
+        }
+        Ok(menu.destroy_callback)
+    }
+
+    pub fn set_menu_data(&mut self, data: usize) -> GlutResult<()> {
+        self.require_init("glutSetMenuData")?;
+        if let Some(m) = self.menus.current_mut() {
+            m.user_data = data;
+        }
+        Ok(())
+    }
+
+    pub fn menu_data(&mut self) -> GlutResult<usize> {
+        self.require_init("glutGetMenuData")?;
+        Ok(self.menus.current_mut().map_or(0, |m| m.user_data))
+    }
+
+    pub fn set_menu_destroy_func(&mut self, f: Option<VoidFn>) -> GlutResult<()> {
+        self.require_init("glutMenuDestroyFunc")?;
+        if let Some(m) = self.menus.current_mut() {
+            m.destroy_callback = f;
+        }
+        Ok(())
+    }
+
+    pub fn set_menu_status(
+        &mut self,
+        status: Option<Int3Fn>,
+        state: Option<IntFn>,
+        which: MenuStatusKind,
+    ) -> GlutResult<()> {
+        match which {
+            MenuStatusKind::Status => {
+                self.require_init("glutMenuStatusFunc")?;
+                self.menu_status = status;
+            }
+            MenuStatusKind::State => {
+                self.require_init("glutMenuStateFunc")?;
+                self.menu_state = state;
+            }
+        }
+        Ok(())
     }
 }
 

@@ -5,11 +5,16 @@
 //! GLUT calls the GL, OSMesa and the program's callbacks through
 //! [`crate::client`], the one place outside the C boundary with `unsafe`.
 //!
-//! - [`state`]: everything GLUT knows (windows, menus, options, input), and
-//!   the entry points that only change it.
-//! - [`window`], [`menu`]: windows (context + buffer) and menus.
+//! - [`state`]: everything GLUT knows ([`Glut`]: windows, menus, options,
+//!   input, the session); the entry points that only read or change it are
+//!   `impl Glut` blocks in the module of their job:
+//! - [`settings`]: glutInit, the glutInit* settings and glutSetOption;
+//! - [`window`], [`menu`]: windows (context + buffer) and menus;
+//! - [`clock`]: the virtual clock, timers and the idle callback;
+//! - [`present`]: when a window's buffer becomes a frame (swaps, flushes);
+//! - [`query`]: glutGet, glutDeviceGet and the other questions.
 //! - [`mainloop`]: glutMainLoop / glutMainLoopEvent: runs the script.
-//! - [`script`], [`clock`]: the event script and the virtual clock.
+//! - [`script`]: the event script; [`init`]: glutInit's parsers.
 //! - [`frames`], [`config`]: presented frames, PNG output, environment.
 //!
 //! Locking: all state sits behind one mutex, which is never held while a
@@ -23,7 +28,10 @@ pub mod frames;
 pub mod init;
 pub mod mainloop;
 pub mod menu;
+pub mod present;
+pub mod query;
 pub mod script;
+pub mod settings;
 pub mod shapes;
 pub mod state;
 pub mod teapot;

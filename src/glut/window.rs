@@ -1,11 +1,16 @@
 //! Windows: an OSMesa context drawing into a GLUT-owned RGBA buffer, plus
-//! the geometry, visibility and callbacks GLUT keeps for it.
+//! the geometry, visibility and callbacks GLUT keeps for it, and GLUT's
+//! window entry points (create, destroy, select, title, reshape...).
 
 use core::ffi::c_int;
 
+use super::present::pixel_hash;
+use super::query::{SCREEN_HEIGHT, SCREEN_WIDTH};
+use super::state::{Glut, no_window, too_large, too_large_message};
+use super::{GlutError, GlutResult};
 use crate::abi::glut as g;
 use crate::client::callbacks::{Int2Fn, Int3Fn, Int4Fn, IntFn, KeyFn, VoidFn};
-use crate::client::{Api, ContextHandle};
+use crate::client::{Api, ContextHandle, api};
 
 // osmesa.h values (GLUT is a client of the OSMesa C API).
 const OSMESA_RGBA: c_int = 0x1908;
@@ -234,5 +239,293 @@ pub struct Window {
 impl Window {
     pub fn is_double(&self) -> bool {
         self.mode as c_int & g::GLUT_DOUBLE != 0
+    }
+}
+
+// ---- GLUT's window operations -----------------------------------------------
+
+/// Arguments of glutFullScreen / glutLeaveFullScreen / glutFullScreenToggle.
+#[derive(Clone, Copy, Debug)]
+pub enum FullScreen {
+    Enter,
+    Leave,
+    Toggle,
+}
+
+impl Glut {
+    /// The current window for callback setters: none (or before glutInit) is
+    /// an error before glutInit and silently ignored without a window.
+    fn callbacks_mut(&mut self, function: &str) -> GlutResult<Option<&mut WindowCallbacks>> {
+        self.require_init(function)?;
+        let Some(id) = self.current else {
+            return Ok(None);
+        };
+        Ok(self.windows.get_mut(&id).map(|w| &mut w.callbacks))
+    }
+
+    /// Changes a callback of the current window.
+    pub fn set_callback(&mut self, function: &str, set: impl FnOnce(&mut WindowCallbacks)) -> GlutResult<()> {
+        if let Some(cb) = self.callbacks_mut(function)? {
+            set(cb);
+        }
+        Ok(())
+    }
+
+    /// Makes `id` GLUT's current window and its context the current GL context.
+    pub fn set_current(&mut self, id: i32) -> bool {
+        let Some(w) = self.windows.get_mut(&id) else {
+            return false;
+        };
+        self.current = Some(id);
+        if self.gl_current != Some(id) {
+            if !w.surface.make_current(api()) {
+                return false;
+            }
+            self.gl_current = Some(id);
+        }
+        true
+    }
+
+    fn position_for_new_window(&self) -> (i32, i32) {
+        let (x, y) = self.init.position;
+        if self.options.allow_negative_position != 0 {
+            (x, y)
+        } else {
+            // An unset (-1,-1) position puts the window at the screen's corner.
+            (x.max(0), y.max(0))
+        }
+    }
+
+    fn open_window(
+        &mut self,
+        function: &str,
+        title: &str,
+        parent: Option<i32>,
+        geometry: (i32, i32, i32, i32),
+    ) -> GlutResult<i32> {
+        let mode = self.init.mode;
+        if mode as i32 & g::GLUT_INDEX != 0 {
+            return Err(GlutError::new(format!(
+                "ERROR:  Internal error <no colour-index visual: only RGBA (GLUT_RGBA) windows exist> in function {function}"
+            )));
+        }
+        let (x, y, w, h) = geometry;
+        let (w, h) = (w.max(1), h.max(1));
+        let surface = Surface::create(api(), mode, w, h, self.init.context)
+            .map_err(|e| GlutError::new(format!("ERROR:  {function}: {e}")))?;
+        self.last_window_id += 1;
+        let id = self.last_window_id;
+        let shown = parent.is_some() || !self.iconic;
+        let last_frame_hash = pixel_hash(surface.pixels());
+        self.windows.insert(
+            id,
+            Window {
+                id,
+                parent,
+                children: Vec::new(),
+                title: title.to_owned(),
+                icon_title: title.to_owned(),
+                x,
+                y,
+                width: w,
+                height: h,
+                mode,
+                surface,
+                callbacks: WindowCallbacks::default(),
+                mapped: false,
+                shown,
+                needs_redisplay: false,
+                pending_size: None,
+                pending_position: None,
+                pending_shown: None,
+                cursor: g::GLUT_CURSOR_INHERIT,
+                user_data: 0,
+                menus: [None; 3],
+                fullscreen: false,
+                saved_geometry: (x, y, w, h),
+                closing: false,
+                last_frame_hash,
+            },
+        );
+        if let Some(p) = parent
+            && let Some(pw) = self.windows.get_mut(&p)
+        {
+            pw.children.push(id);
+        }
+        // The new context is current (Surface::create made it so).
+        self.gl_current = Some(id);
+        self.current = Some(id);
+        Ok(id)
+    }
+
+    pub fn create_window(&mut self, title: &str) -> GlutResult<i32> {
+        self.require_init("glutCreateWindow")?;
+        let (x, y) = self.position_for_new_window();
+        let (w, h) = self.config.size.unwrap_or(self.init.size);
+        self.open_window("glutCreateWindow", title, None, (x, y, w, h))
+    }
+
+    pub fn create_sub_window(&mut self, parent: i32, x: i32, y: i32, w: i32, h: i32) -> GlutResult<i32> {
+        self.require_init("glutCreateSubWindow")?;
+        let Some(p) = self.windows.get(&parent) else {
+            self.warn(format!("glutCreateSubWindow(): parent window ID {parent} not found"));
+            return Ok(0);
+        };
+        // Negative values count from the parent's right/bottom edge, as in freeglut.
+        let (pw, ph) = (p.width, p.height);
+        let x = if x < 0 { (pw + x).max(0) } else { x };
+        let y = if y < 0 { (ph + y).max(0) } else { y };
+        let w = if w < 0 { (pw - x + w).max(1) } else { w };
+        let h = if h < 0 { (ph - y + h).max(1) } else { h };
+        let title = p.title.clone();
+        self.open_window("glutCreateSubWindow", &title, Some(parent), (x, y, w, h))
+    }
+
+    /// Removes a window whose close callback has run (children first is the
+    /// caller's job).
+    pub fn remove_window(&mut self, id: i32) {
+        let Some(w) = self.windows.remove(&id) else {
+            return;
+        };
+        if let Some(p) = w.parent
+            && let Some(pw) = self.windows.get_mut(&p)
+        {
+            pw.children.retain(|&c| c != id);
+        }
+        if self.gl_current == Some(id) {
+            api().release_current();
+            self.gl_current = None;
+        }
+        if self.current == Some(id) {
+            self.current = None;
+        }
+        w.surface.destroy(api());
+    }
+
+    pub fn set_window(&mut self, id: i32) -> GlutResult<()> {
+        self.require_init("glutSetWindow")?;
+        if !self.windows.contains_key(&id) {
+            self.warn(format!("glutSetWindow(): window ID {id} not found!"));
+            return Ok(());
+        }
+        if !self.set_current(id) {
+            self.warn(format!(
+                "glutSetWindow(): cannot make the context of window {id} current"
+            ));
+        }
+        Ok(())
+    }
+
+    pub fn get_window(&self) -> GlutResult<i32> {
+        // 0 before glutInit too, as in freeglut.
+        Ok(self.current.filter(|id| self.windows.contains_key(id)).unwrap_or(0))
+    }
+
+    pub fn set_title(&mut self, function: &str, title: &str, icon: bool) -> GlutResult<()> {
+        let w = self.window_mut(function)?;
+        if w.parent.is_none() {
+            if icon {
+                w.icon_title = title.to_owned();
+            } else {
+                w.title = title.to_owned();
+            }
+        }
+        Ok(())
+    }
+
+    pub fn reshape_window(&mut self, width: i32, height: i32) -> GlutResult<()> {
+        self.window_mut("glutReshapeWindow")?;
+        if too_large(width, height) {
+            self.warn(too_large_message("glutReshapeWindow", width, height));
+            return Ok(());
+        }
+        let w = self.window_mut("glutReshapeWindow")?;
+        w.pending_size = Some((width.max(1), height.max(1)));
+        w.fullscreen = false;
+        Ok(())
+    }
+
+    pub fn position_window(&mut self, x: i32, y: i32) -> GlutResult<()> {
+        let w = self.window_mut("glutPositionWindow")?;
+        w.pending_position = Some((x, y));
+        w.fullscreen = false;
+        Ok(())
+    }
+
+    pub fn full_screen(&mut self, function: &str, mode: FullScreen) -> GlutResult<()> {
+        let w = self.window_mut(function)?;
+        if w.parent.is_some() {
+            let id = w.id;
+            self.warn(format!("{function} called on a subwindow (window {id}), ignoring"));
+            return Ok(());
+        }
+        let enter = match mode {
+            FullScreen::Enter => true,
+            FullScreen::Leave => false,
+            FullScreen::Toggle => !w.fullscreen,
+        };
+        if enter == w.fullscreen {
+            return Ok(());
+        }
+        if enter {
+            let (x, y) = w.pending_position.unwrap_or((w.x, w.y));
+            let (width, height) = w.pending_size.unwrap_or((w.width, w.height));
+            w.saved_geometry = (x, y, width, height);
+            w.pending_position = Some((0, 0));
+            w.pending_size = Some((SCREEN_WIDTH, SCREEN_HEIGHT));
+        } else {
+            let (x, y, width, height) = w.saved_geometry;
+            w.pending_position = Some((x, y));
+            w.pending_size = Some((width, height));
+        }
+        w.fullscreen = enter;
+        Ok(())
+    }
+
+    pub fn show_window(&mut self, function: &str, shown: bool) -> GlutResult<()> {
+        let w = self.window_mut(function)?;
+        w.pending_shown = Some(shown);
+        Ok(())
+    }
+
+    pub fn post_redisplay(&mut self, window: Option<i32>) -> GlutResult<()> {
+        let function = if window.is_some() {
+            "glutPostWindowRedisplay"
+        } else {
+            "glutPostRedisplay"
+        };
+        self.require_init(function)?;
+        let id = match window {
+            Some(id) => id,
+            None => self.current.ok_or_else(|| no_window(function))?,
+        };
+        match self.windows.get_mut(&id) {
+            Some(w) => w.needs_redisplay = true,
+            // freeglut ignores an unknown window.
+            None if window.is_some() => {}
+            None => return Err(no_window(function)),
+        }
+        Ok(())
+    }
+
+    pub fn set_cursor(&mut self, cursor: i32) -> GlutResult<()> {
+        self.window_mut("glutSetCursor")?.cursor = cursor;
+        Ok(())
+    }
+
+    pub fn warp_pointer(&mut self, x: i32, y: i32) -> GlutResult<()> {
+        self.window_mut("glutWarpPointer")?;
+        self.input.x = x;
+        self.input.y = y;
+        Ok(())
+    }
+
+    pub fn set_window_data(&mut self, data: usize) -> GlutResult<()> {
+        self.window_mut("glutSetWindowData")?.user_data = data;
+        Ok(())
+    }
+
+    pub fn window_data(&mut self) -> GlutResult<usize> {
+        Ok(self.window_mut("glutGetWindowData")?.user_data)
     }
 }
