@@ -11,12 +11,13 @@
 //! No GLUT lock is held while program code runs: each callback is fetched
 //! under the lock, run without it, and the state is looked at again after.
 
-use super::callbacks::Call;
 use super::clock::IDLE_TICK_MS;
 use super::script::{Event, Phase, Step};
 use super::state::Glut;
-use super::{GlutError, GlutResult, api::api, frames, with};
+use super::{GlutError, GlutResult, frames, with};
 use crate::abi::glut as g;
+use crate::client::api;
+use crate::client::callbacks::Call;
 
 /// Most timers one scripted event may fire (a timer that re-arms itself
 /// with a zero delay would otherwise never let the clock move on).
@@ -562,7 +563,7 @@ fn resize_surface(g: &mut Glut, id: i32, width: i32, height: i32) -> bool {
         return false;
     }
     (w.width, w.height) = w.surface.size();
-    w.last_frame_hash = super::state::pixel_hash(w.surface.pixels());
+    w.last_frame_hash = super::present::pixel_hash(w.surface.pixels());
     // The resized context is current now.
     g.current = Some(id);
     g.set_current(id);

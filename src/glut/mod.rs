@@ -2,20 +2,25 @@
 //! deterministic main loop driven by an event script instead of a window
 //! system.
 //!
-//! - [`api`]: the GL/OSMesa functions GLUT calls, looked up by name.
-//! - [`callbacks`]: the program's callbacks and how they are called.
-//! - [`state`]: everything GLUT knows (windows, menus, options, input), and
-//!   the entry points that only change it.
-//! - [`window`], [`menu`]: windows (context + buffer) and menus.
+//! GLUT calls the GL, OSMesa and the program's callbacks through
+//! [`crate::client`], the one place outside the C boundary with `unsafe`.
+//!
+//! - [`state`]: everything GLUT knows ([`Glut`]: windows, menus, options,
+//!   input, the session); the entry points that only read or change it are
+//!   `impl Glut` blocks in the module of their job:
+//! - [`settings`]: glutInit, the glutInit* settings and glutSetOption;
+//! - [`window`], [`menu`]: windows (context + buffer) and menus;
+//! - [`clock`]: the virtual clock, timers and the idle callback;
+//! - [`present`]: when a window's buffer becomes a frame (swaps, flushes);
+//! - [`query`]: glutGet, glutDeviceGet and the other questions.
 //! - [`mainloop`]: glutMainLoop / glutMainLoopEvent: runs the script.
-//! - [`script`], [`clock`]: the event script and the virtual clock.
+//! - [`script`]: the event script; [`init`]: glutInit's parsers.
 //! - [`frames`], [`config`]: presented frames, PNG output, environment.
 //!
 //! Locking: all state sits behind one mutex, which is never held while a
 //! program callback runs (callbacks call GLUT again).
+#![forbid(unsafe_code)]
 
-pub mod api;
-pub mod callbacks;
 pub mod clock;
 pub mod config;
 pub mod fonts;
@@ -23,7 +28,10 @@ pub mod frames;
 pub mod init;
 pub mod mainloop;
 pub mod menu;
+pub mod present;
+pub mod query;
 pub mod script;
+pub mod settings;
 pub mod shapes;
 pub mod state;
 pub mod teapot;
@@ -77,7 +85,7 @@ pub fn with<R>(f: impl FnOnce(&mut Glut) -> R) -> R {
     };
     for w in warnings {
         if let Some(h) = handler
-            && callbacks::call_message_fn(h, &w)
+            && crate::client::callbacks::call_message_fn(h, &w)
         {
             continue;
         }
@@ -113,7 +121,7 @@ pub fn report_error(e: GlutError) {
         std::process::exit(2);
     }
     if let Some(h) = handler
-        && callbacks::call_message_fn(h, &e.message)
+        && crate::client::callbacks::call_message_fn(h, &e.message)
     {
         return;
     }
