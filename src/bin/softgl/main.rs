@@ -32,6 +32,9 @@ commands:
                              write both pictures and a heat map, print metrics
   report [--out FILE]        a Markdown table of softgl against Mesa over
                              c_tests/render and examples_c
+  grade --reference SOL.c SUBMISSIONS...
+                             build and run a class's programs contained,
+                             compare them with the solution, write a report
   help [command]             this help, or a command's help
 
 `softgl <command> --help` shows a command's options. Environment:
@@ -65,6 +68,9 @@ fn dispatch(words: &mut Vec<OsString>) -> error::Result<i32> {
         "demo" => commands::demo::main(rest),
         "diff" => commands::diff::main(rest),
         "report" => commands::report::main(rest),
+        "grade" => commands::grade::main(rest),
+        // internal: how grade starts a contained program
+        "__sandbox" => commands::grade::sandbox::helper_main(rest),
         "help" | "-h" | "--help" => {
             let topic = rest_first(rest);
             match topic.as_deref() {
@@ -74,6 +80,7 @@ fn dispatch(words: &mut Vec<OsString>) -> error::Result<i32> {
                 Some("demo") => print!("{}", commands::demo::HELP),
                 Some("diff") => print!("{}", commands::diff::HELP),
                 Some("report") => print!("{}", commands::report::HELP),
+                Some("grade") => print!("{}", commands::grade::HELP),
                 Some(other) => return Err(unknown(other)),
             }
             Ok(0)
@@ -92,6 +99,6 @@ fn rest_first(mut args: Args) -> Option<String> {
 
 fn unknown(command: &str) -> Failure {
     Failure::usage(format!(
-        "unknown command `{command}`; the commands are run, cc, demo, diff, report and help (softgl --help)"
+        "unknown command `{command}`; the commands are run, cc, demo, diff, report, grade and help (softgl --help)"
     ))
 }

@@ -3,5 +3,6 @@
 pub mod cc;
 pub mod demo;
 pub mod diff;
+pub mod grade;
 pub mod report;
 pub mod run;

@@ -1,0 +1,2 @@
+void draw(void);
+void key(unsigned char k, int x, int y);

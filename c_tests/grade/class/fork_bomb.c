@@ -1,0 +1,6 @@
+/* Forks without end: every process keeps forking. */
+#include <unistd.h>
+int main(void) {
+    for (;;)
+        fork();
+}
