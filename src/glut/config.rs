@@ -1,6 +1,6 @@
 //! The environment variables that drive an unchanged GLUT program
 //! (`SOFTGL_OUTPUT`, `SOFTGL_FRAMES`, `SOFTGL_EVENTS`, `SOFTGL_SIZE`,
-//! `SOFTGL_ALPHA`, `SOFTGL_VERBOSE`), read once at glutInit.
+//! `SOFTGL_ALPHA`, `SOFTGL_VERBOSE`, `SOFTGL_SHEET`), read once at glutInit.
 
 /// Which frames are written (`SOFTGL_FRAMES`).
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -151,6 +151,8 @@ pub struct Config {
     pub size: Option<(i32, i32)>,
     pub alpha: bool,
     pub verbose: bool,
+    /// `SOFTGL_SHEET`: where the contact sheet of the frames goes.
+    pub sheet: Option<String>,
 }
 
 impl Default for Config {
@@ -162,6 +164,7 @@ impl Default for Config {
             size: None,
             alpha: false,
             verbose: false,
+            sheet: None,
         }
     }
 }
@@ -203,6 +206,7 @@ impl Config {
             size,
             alpha: flag("SOFTGL_ALPHA"),
             verbose: flag("SOFTGL_VERBOSE"),
+            sheet: std::env::var("SOFTGL_SHEET").ok().filter(|s| !s.is_empty()),
         })
     }
 }

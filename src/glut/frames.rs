@@ -5,11 +5,22 @@
 //! are drawn; `last` is kept in memory and written when the session ends
 //! (glutMainLoop returning, or the process exiting: an atexit handler covers
 //! programs that call exit() from a callback).
+//!
+//! An output ending in `.gif` or `.apng` is one animated file of every
+//! frame (or those `SOFTGL_FRAMES` lists), and `SOFTGL_SHEET` names a PNG
+//! contact sheet of the frames; both are kept in memory, up to
+//! [`KEEP_LIMIT`] bytes, and written when the session ends (`animation`).
 
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, Ordering};
 
+use super::animation::{self, Format, Timed};
 use super::config::{FrameSelection, frame_path};
+
+/// The most pixel bytes kept for an animation or a contact sheet; frames
+/// beyond it are left out (with a message), so that a program drawing
+/// without end cannot use up the memory.
+pub const KEEP_LIMIT: usize = 512 << 20;
 
 /// A copy of a window's colour buffer: RGBA bytes, bottom row first (as
 /// OSMesa lays out its buffer).
@@ -28,6 +39,14 @@ struct Recorder {
     count: u32,
     last: Option<Frame>,
     last_written: Option<u32>,
+    /// `Some` when the output is one animated file.
+    animation: Option<Format>,
+    /// Where the contact sheet goes (`SOFTGL_SHEET`).
+    sheet: Option<String>,
+    /// The frames of the animation or the sheet, with their times.
+    kept: Vec<Timed>,
+    kept_bytes: usize,
+    kept_full: bool,
     /// The run is being abandoned (bad event script): write nothing more.
     abandoned: bool,
     write_failed: bool,
@@ -42,6 +61,11 @@ static RECORDER: Mutex<Recorder> = Mutex::new(Recorder {
     count: 0,
     last: None,
     last_written: None,
+    animation: None,
+    sheet: None,
+    kept: Vec::new(),
+    kept_bytes: 0,
+    kept_full: false,
     abandoned: false,
     write_failed: false,
     reported: false,
@@ -54,14 +78,36 @@ fn recorder() -> std::sync::MutexGuard<'static, Recorder> {
     RECORDER.lock().unwrap_or_else(|e| e.into_inner())
 }
 
+/// Where the frames go, as the environment says; read by glutInit.
+pub struct Destination {
+    pub selection: FrameSelection,
+    pub output: Option<String>,
+    pub sheet: Option<String>,
+    pub alpha: bool,
+    pub verbose: bool,
+}
+
 /// Sets where and which frames go; called by glutInit.
-pub fn configure(selection: FrameSelection, output: Option<String>, program: &str, alpha: bool, verbose: bool) {
+pub fn configure(d: Destination, program: &str) {
+    let Destination {
+        selection,
+        output,
+        sheet,
+        alpha,
+        verbose,
+    } = d;
     let mut r = recorder();
-    r.selection = selection;
     r.pattern = output.unwrap_or_else(|| {
         let base = program.rsplit('/').next().filter(|b| !b.is_empty()).unwrap_or("softgl");
         format!("{base}.png")
     });
+    r.animation = Format::of(&r.pattern);
+    // an animation holds every frame unless a list or `first` says otherwise
+    r.selection = match (r.animation, selection) {
+        (Some(_), FrameSelection::Last) => FrameSelection::All,
+        (_, s) => s,
+    };
+    r.sheet = sheet;
     r.alpha = alpha;
     r.verbose = verbose;
 }
@@ -71,8 +117,9 @@ pub fn count() -> u32 {
     recorder().count
 }
 
-/// Records a presented frame (the window's whole buffer).
-pub fn record(width: i32, height: i32, rgba: &[u8]) {
+/// Records a presented frame (the window's whole buffer), presented at
+/// `at_ms` on the virtual clock.
+pub fn record(width: i32, height: i32, rgba: &[u8], at_ms: u64) {
     let mut r = recorder();
     if r.abandoned || width <= 0 || height <= 0 {
         return;
@@ -88,11 +135,48 @@ pub fn record(width: i32, height: i32, rgba: &[u8]) {
         height: height as u32,
         rgba: pixels.to_vec(),
     };
-    if r.selection.selects(frame.number) {
+    let selected = r.selection.selects(frame.number);
+    if r.animation.is_some() {
+        if selected {
+            keep(&mut r, &frame, at_ms);
+        }
+        return;
+    }
+    if r.sheet.is_some() {
+        keep(&mut r, &frame, at_ms);
+    }
+    if selected {
         let several = r.selection.several();
         write(&mut r, &frame, several);
     }
     r.last = Some(frame);
+}
+
+/// Keeps a copy of the frame for the animation or the sheet, within
+/// [`KEEP_LIMIT`].
+fn keep(r: &mut Recorder, frame: &Frame, at_ms: u64) {
+    if r.kept_bytes + frame.rgba.len() > KEEP_LIMIT {
+        if !r.kept_full {
+            r.kept_full = true;
+            eprintln!(
+                "softgl: kept {} frames for the animation or contact sheet ({} MiB); frame {} and later are left out",
+                r.kept.len(),
+                KEEP_LIMIT >> 20,
+                frame.number
+            );
+        }
+        return;
+    }
+    r.kept_bytes += frame.rgba.len();
+    r.kept.push(Timed {
+        frame: Frame {
+            number: frame.number,
+            width: frame.width,
+            height: frame.height,
+            rgba: frame.rgba.clone(),
+        },
+        at_ms,
+    });
 }
 
 /// Writes what is still unwritten (`last`) and reports selected frames that
@@ -108,6 +192,7 @@ pub fn finish() {
     if r.abandoned || r.pattern.is_empty() {
         return;
     }
+    write_kept(&mut r);
     if r.selection == FrameSelection::Last
         && let Some(last) = r.last.take()
     {
@@ -151,6 +236,37 @@ pub fn note_flush() {
 /// Whether the program flushed since the last call.
 pub fn take_flush() -> bool {
     FLUSHED.swap(false, Ordering::Relaxed)
+}
+
+/// Writes the animation and the contact sheet (once: the frames are
+/// dropped after).
+fn write_kept(r: &mut Recorder) {
+    let kept = std::mem::take(&mut r.kept);
+    if kept.is_empty() {
+        return;
+    }
+    if let Some(format) = r.animation {
+        let path = r.pattern.clone();
+        match animation::write(format, &kept, r.alpha, &path) {
+            Ok(()) if r.verbose => eprintln!("softgl: wrote {path} ({} frames)", kept.len()),
+            Ok(()) => {}
+            Err(e) => {
+                r.write_failed = true;
+                eprintln!("softgl: cannot write the animation {path}: {e}");
+            }
+        }
+    }
+    if let Some(path) = r.sheet.clone() {
+        let frames: Vec<Frame> = kept.into_iter().map(|t| t.frame).collect();
+        match animation::write_sheet(&frames, &path) {
+            Ok(()) if r.verbose => eprintln!("softgl: wrote the contact sheet {path} ({} frames)", frames.len()),
+            Ok(()) => {}
+            Err(e) => {
+                r.write_failed = true;
+                eprintln!("softgl: cannot write the contact sheet {path}: {e}");
+            }
+        }
+    }
 }
 
 fn write(r: &mut Recorder, frame: &Frame, several: bool) {

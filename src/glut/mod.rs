@@ -14,6 +14,7 @@
 //! Locking: all state sits behind one mutex, which is never held while a
 //! program callback runs (callbacks call GLUT again).
 
+pub mod animation;
 pub mod api;
 pub mod callbacks;
 pub mod clock;

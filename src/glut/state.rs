@@ -277,11 +277,14 @@ impl Glut {
             }
         }
         frames::configure(
-            config.frames.clone(),
-            config.output.clone(),
+            frames::Destination {
+                selection: config.frames.clone(),
+                output: config.output.clone(),
+                sheet: config.sheet.clone(),
+                alpha: config.alpha,
+                verbose: config.verbose,
+            },
             &self.program,
-            config.alpha,
-            config.verbose,
         );
         self.script = script.into();
         self.config = config;
@@ -547,7 +550,7 @@ impl Glut {
         api().end_frame();
         let w = self.windows.get_mut(&id).expect("set_current found it");
         let (width, height) = w.surface.size();
-        frames::record(width, height, w.surface.pixels());
+        frames::record(width, height, w.surface.pixels(), self.clock.now());
         w.last_frame_hash = pixel_hash(w.surface.pixels());
         // Flushes before this point belong to this frame.
         frames::take_flush();
@@ -602,7 +605,7 @@ impl Glut {
         let hash = pixel_hash(w.surface.pixels());
         if flushed || hash != w.last_frame_hash {
             let (width, height) = w.surface.size();
-            frames::record(width, height, w.surface.pixels());
+            frames::record(width, height, w.surface.pixels(), self.clock.now());
             w.last_frame_hash = hash;
             if with_gl {
                 api().end_frame();

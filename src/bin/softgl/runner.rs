@@ -280,6 +280,8 @@ pub struct RunOptions {
     pub check: bool,
     /// The folder the program runs in (default: the current one).
     pub cwd: Option<PathBuf>,
+    /// SOFTGL_SHEET: a PNG contact sheet of the frames, written there.
+    pub sheet: Option<PathBuf>,
     /// Give the program the path of its image as its first argument (an
     /// OSMesa program that writes its own picture) instead of relying on
     /// GLUT's SOFTGL_OUTPUT alone.
@@ -304,6 +306,7 @@ impl RunOptions {
             modes: Modes::default(),
             check: false,
             cwd: None,
+            sheet: None,
             output_arg: false,
         }
     }
@@ -431,6 +434,9 @@ pub fn environment(install: &Install, gl: Gl, output: &Path, options: &RunOption
     }
     if options.check {
         env.push(("SOFTGL_DEBUG".to_string(), OsString::from("1")));
+    }
+    if let Some(sheet) = &options.sheet {
+        env.push(("SOFTGL_SHEET".to_string(), sheet.as_os_str().to_owned()));
     }
     if let Gl::Mesa(driver) = gl {
         let preload = format!("{MESA_OSMESA}:{MESA_GLU}");

@@ -24,7 +24,10 @@ options:
                       `%04d` in the name is replaced by the frame number; with
                       several frames and no such pattern, -NNNN is inserted
                       before the extension. A folder (ending in /) gets
-                      <program name>.png inside it.
+                      <program name>.png inside it. A name ending in .gif
+                      or .apng is one animated file of every frame (or
+                      those --frames lists), each shown for as long as the
+                      virtual clock says (100 ms when it did not move)
   --frames SPEC       which frames to write: last (default), first, all, or a
                       list such as 1,3,5-7 (frames count from 1)
   --size WxH          force the initial window size
@@ -32,6 +35,8 @@ options:
                       reshape and display (SOFTGL_EVENTS), e.g.
                       \"key:x special:UP click:left:10,20 idle:30\", or
                       @FILE to read them from a file
+  --sheet PNG         also write a contact sheet: every frame, small, in a
+                      grid (SOFTGL_SHEET)
   --alpha             write RGBA PNGs (default RGB)
   --gl NAME           softgl (default), mesa (Mesa's OSMesa with llvmpipe) or
                       mesa-softpipe; GLUT is softgl's either way
@@ -76,6 +81,7 @@ pub struct RunFlags {
     pub keep: bool,
     pub verbose: bool,
     pub check: bool,
+    pub sheet: Option<PathBuf>,
     pub program_args: Vec<OsString>,
 }
 
@@ -116,6 +122,7 @@ impl RunFlags {
                 args.no_value(name)?;
                 self.check = true;
             }
+            "--sheet" => self.sheet = Some(PathBuf::from(args.value(name)?)),
             _ => return Ok(false),
         }
         Ok(true)
@@ -136,6 +143,10 @@ impl RunFlags {
         o.verbose = self.verbose;
         o.modes = self.modes.clone();
         o.check = self.check;
+        o.sheet = self
+            .sheet
+            .as_ref()
+            .map(|p| std::path::absolute(p).unwrap_or_else(|_| p.clone()));
         o
     }
 }
