@@ -1,5 +1,5 @@
 //! `softgl grade` on a small class (c_tests/grade/): a correct submission
-//! (a file and a folder of two files), a wrong colour, one that does not
+//! (a file, a folder of two files, a folder with a Makefile), a wrong colour, one that does not
 //! compile, one that segfaults, one that loops forever, one that never
 //! draws, a fork bomb and a memory hog. Each must get its status, the
 //! limits must hold (the fork bomb stays within its process cap), the HTML
@@ -154,6 +154,7 @@ fn grade_args(out: &Path) -> Vec<String> {
         &PROCESSES.to_string(),
         "--jobs",
         "2",
+        "--sheet",
         "--out",
         &out.to_string_lossy(),
     ]
@@ -196,6 +197,7 @@ fn each_submission_gets_its_status() {
     let expected = [
         ("correct.c", "match"),
         ("folder_ok", "match"),
+        ("make_ok", "match"),
         ("wrong_colour.c", "differs"),
         ("not_compiling.c", "compile-error"),
         ("segfault.c", "crash"),
@@ -226,6 +228,12 @@ fn each_submission_gets_its_status() {
         assert!(out.join(e["compile_log"].as_str().unwrap()).is_file(), "{e}");
     }
     assert_eq!(by_name["wrong_colour.c"]["heat_maps"].as_array().unwrap().len(), 1);
+    // --sheet: a contact sheet per run that drew
+    let sheet = by_name["correct.c"]["sheet"].as_str().expect("a sheet");
+    assert!(out.join(sheet).is_file());
+    // the Makefile was used: its own link line is in the compile log
+    let make_log = std::fs::read_to_string(out.join(by_name["make_ok"]["compile_log"].as_str().unwrap())).unwrap();
+    assert!(make_log.contains("-o hw1 main.o"), "{make_log}");
     assert!(
         std::fs::read_to_string(out.join(by_name["not_compiling.c"]["compile_log"].as_str().unwrap()))
             .unwrap()

@@ -8,6 +8,7 @@ pub mod report_html;
 pub mod results;
 pub mod sandbox;
 
+use std::ffi::OsString;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -62,6 +63,8 @@ options:
   --shard I/N         grade only the I-th of N shares of the submissions
                       (by sorted name; I counts from 1)
   --merge DIR ...     combine the --out folders of shards into --out
+  --sheet             also make a contact sheet of each run's frames (every
+                      presented frame, small, in a grid) for the report
   --cflags \"FLAGS\"    extra compiler words for every build
   -h, --help          this help
 
@@ -102,6 +105,7 @@ pub fn main(mut args: Args) -> Result<i32> {
         cflags: Vec::new(),
     };
     let mut merging = false;
+    let mut sheet = false;
     while let Some(arg) = args.next_arg()? {
         match arg {
             Arg::Option(name) if name == "-h" || name == "--help" => {
@@ -109,9 +113,10 @@ pub fn main(mut args: Args) -> Result<i32> {
                 return Ok(0);
             }
             Arg::Option(name) => {
-                let value = if name == "--merge" {
-                    merging = true;
+                let value = if name == "--merge" || name == "--sheet" {
                     args.no_value(&name)?;
+                    merging |= name == "--merge";
+                    sheet |= name == "--sheet";
                     continue;
                 } else {
                     args.value(&name)?
@@ -155,6 +160,7 @@ pub fn main(mut args: Args) -> Result<i32> {
         }
         return results::merge(&g.merge, &g.out);
     }
+    g.settings.sheet = sheet;
     if !g.cpu_given {
         g.limits.cpu_seconds = g.timeout.as_secs_f64().ceil().max(1.0) as u64;
     }
@@ -313,7 +319,7 @@ fn grade(g: Grading) -> Result<i32> {
         shard: g.shard.map(|(i, n)| format!("{i}/{n}")),
         ..g.settings.clone()
     };
-    results::write_all(&g.out, &settings, &run.frames, &entries)?;
+    results::write_all(&g.out, &settings, &run.frames, run.sheet.as_deref(), &entries)?;
     let counts = results::count_statuses(&entries);
     println!("{}: {counts}", g.out.join("index.html").display());
     Ok(0)
@@ -335,6 +341,8 @@ struct Run {
     message: String,
     /// The frames, relative to the --out folder.
     frames: Vec<String>,
+    /// The contact sheet (with --sheet), relative to the --out folder.
+    sheet: Option<String>,
     processes_peak: Option<u64>,
 }
 
@@ -345,6 +353,9 @@ impl Context<'_> {
         let _ = std::fs::create_dir_all(out_dir);
         let scratch = self.work.join(&sub.folder);
         let _ = std::fs::remove_dir_all(&scratch);
+        if let Some(makefile) = makefile_of(&sub.path) {
+            return self.make(sub, &makefile, &scratch, out_dir);
+        }
         let result = (|| -> std::result::Result<PathBuf, String> {
             std::fs::create_dir_all(&scratch).map_err(|e| format!("cannot create {}: {e}", scratch.display()))?;
             let sources = sources_of(&sub.path)?;
@@ -374,6 +385,68 @@ impl Context<'_> {
         result
     }
 
+    /// Builds a folder with a Makefile: `make CC="cc <softgl's flags>"` on a copy of
+    /// it, contained like a run (a Makefile is the student's code too); the
+    /// program is the executable it made (the one named like the folder,
+    /// else the first by name).
+    fn make(
+        &self,
+        sub: &Submission,
+        makefile: &Path,
+        scratch: &Path,
+        out_dir: &Path,
+    ) -> std::result::Result<PathBuf, String> {
+        let log = out_dir.join("compile.log");
+        let fail = |why: String| {
+            let mut text = std::fs::read_to_string(&log).unwrap_or_default();
+            text.push_str(&why);
+            text.push('\n');
+            let _ = std::fs::write(&log, &text);
+            Err(text)
+        };
+        let src = scratch.join("src");
+        if let Err(e) = copy_folder(&sub.path, &src).and_then(|()| {
+            // make runs as the sandbox's user, and writes here
+            self.sandbox.hand_over(&src)?;
+            std::fs::read_dir(&src)?.try_for_each(|f| self.sandbox.hand_over(&f?.path()))
+        }) {
+            return fail(format!("cannot copy {}: {e}", sub.path.display()));
+        }
+        let Some(make) = compiler::find_program("make") else {
+            return fail("the folder has a Makefile, but make is not installed (apt-get install make)".into());
+        };
+        let before = executables(&src);
+        // what `softgl cc` would run, spelled out: make also exports CC to
+        // the recipes' environment, where `softgl cc` would find itself
+        let cc = match compiler::Compiler::find(Language::C) {
+            Ok(c) => c,
+            Err(f) => return fail(f.message),
+        };
+        let mut words = vec![cc.name()];
+        words.extend(self.install.include_flags());
+        words.extend(self.install.link_flags());
+        let args = [
+            OsString::from("-f"),
+            makefile.file_name().unwrap_or_default().to_owned(),
+            OsString::from(format!("CC={}", words.join(" "))),
+        ];
+        let ran = self
+            .sandbox
+            .run(&make, &args, &[], &src, &log, MAKE_TIMEOUT)
+            .map_err(|e| format!("cannot start make: {e}"))?;
+        match ran.status {
+            Some(s) if s.success() => {}
+            Some(s) => return fail(format!("make failed ({s})")),
+            None => return fail(format!("make did not finish within {} s", MAKE_TIMEOUT.as_secs())),
+        }
+        let made: Vec<PathBuf> = executables(&src).into_iter().filter(|p| !before.contains(p)).collect();
+        let named = made.iter().find(|p| p.file_name().is_some_and(|n| *n == *sub.folder));
+        match named.or(made.first()) {
+            Some(exe) => Ok(exe.clone()),
+            None => fail("make succeeded but made no executable".into()),
+        }
+    }
+
     /// Runs a built program contained, in a folder of its own; the frames
     /// it wrote are moved to `out_dir`.
     fn execute(&self, sub: &Submission, exe: &Path, out_dir: &Path) -> Run {
@@ -381,6 +454,7 @@ impl Context<'_> {
             status: Some(status),
             message,
             frames: Vec::new(),
+            sheet: None,
             processes_peak: None,
         };
         let run_dir = self.work.join(&sub.folder).join("run");
@@ -393,6 +467,9 @@ impl Context<'_> {
         options.events = s.events.clone();
         options.size = s.size.clone();
         options.check = true;
+        if s.sheet {
+            options.sheet = Some(run_dir.join("sheet.png"));
+        }
         let env = runner::environment(self.install, Gl::Softgl, &run_dir.join("frame.png"), &options);
         let log = out_dir.join("run.log");
         let ran = match self.sandbox.run(exe, &[], &env, &run_dir, &log, self.grading.timeout) {
@@ -415,6 +492,9 @@ impl Context<'_> {
                 frames.push(relative(self.out, &to));
             }
         }
+        let sheet = out_dir.join("sheet.png");
+        let sheet =
+            (s.sheet && std::fs::copy(run_dir.join("sheet.png"), &sheet).is_ok()).then(|| relative(self.out, &sheet));
         let (status, message) = match ran.status {
             None => (
                 Some(Status::Timeout),
@@ -449,6 +529,7 @@ impl Context<'_> {
             status,
             message,
             frames,
+            sheet,
             processes_peak: ran.processes_peak,
         }
     }
@@ -470,6 +551,7 @@ impl Context<'_> {
         let run = self.execute(sub, &exe, &out_dir);
         let _ = std::fs::remove_dir_all(self.work.join(&sub.folder));
         entry.frames = run.frames;
+        entry.sheet = run.sheet;
         entry.processes_peak = run.processes_peak;
         entry.message = run.message;
         match run.status {
@@ -556,6 +638,42 @@ fn sources_of(path: &Path) -> std::result::Result<Vec<PathBuf>, String> {
         return Err(format!("{} holds no C or C++ sources\n", path.display()));
     }
     Ok(sources)
+}
+
+/// How long `make` may take for a submission with a Makefile.
+const MAKE_TIMEOUT: Duration = Duration::from_secs(120);
+
+/// The Makefile of a folder submission, if it has one.
+fn makefile_of(path: &Path) -> Option<PathBuf> {
+    if !path.is_dir() {
+        return None;
+    }
+    ["GNUmakefile", "makefile", "Makefile"]
+        .iter()
+        .map(|n| path.join(n))
+        .find(|p| p.is_file())
+}
+
+/// Copies the files of a folder (not its subfolders) into `to`.
+fn copy_folder(from: &Path, to: &Path) -> std::io::Result<()> {
+    std::fs::create_dir_all(to)?;
+    for entry in std::fs::read_dir(from)? {
+        let path = entry?.path();
+        if path.is_file() {
+            std::fs::copy(&path, to.join(path.file_name().expect("files have names")))?;
+        }
+    }
+    Ok(())
+}
+
+/// The executable files in a folder, sorted.
+fn executables(dir: &Path) -> Vec<PathBuf> {
+    let mut found: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map(|d| d.filter_map(|e| e.ok().map(|e| e.path())).collect())
+        .unwrap_or_default();
+    found.retain(|p| compiler::is_executable(p));
+    found.sort();
+    found
 }
 
 /// Whether the helper, not the program, wrote the log's last line.

@@ -75,7 +75,13 @@ const SCRIPT: &str = "
 ";
 
 /// The whole page.
-pub fn page(out: &Path, settings: &Settings, reference_frames: &[String], entries: &[Entry]) -> String {
+pub fn page(
+    out: &Path,
+    settings: &Settings,
+    reference_frames: &[String],
+    reference_sheet: Option<&str>,
+    entries: &[Entry],
+) -> String {
     let mut h = String::new();
     let _ = write!(
         h,
@@ -113,6 +119,11 @@ pub fn page(out: &Path, settings: &Settings, reference_frames: &[String], entrie
         "<p>Statuses: {}. <i>bad</i>: share of pixels off by more than 2/255 (worst frame); <i>max</i>: largest difference. Each frame: reference, submission, heat map (grey 1–2/255, blue 3–16, red to yellow more). Click a column heading to sort.</p>",
         STATUSES.iter().map(|s| s.name()).collect::<Vec<_>>().join(", ")
     );
+    if let Some(sheet) = reference_sheet {
+        h.push_str("<p>The reference's frames: ");
+        image_link(&mut h, out, sheet, "contact sheet of the reference");
+        h.push_str("</p>\n");
+    }
     h.push_str(
         "<table id=\"results\">\n<thead><tr><th data-key=\"submission\">submission</th><th data-key=\"status\">status</th>\
          <th data-key=\"bad\">bad</th><th data-key=\"max\">max</th><th data-key=\"message\">why</th>\
@@ -165,6 +176,9 @@ fn row(h: &mut String, out: &Path, reference_frames: &[String], e: &Entry) {
     }
     if e.frames.len() > SHOWN_FRAMES {
         let _ = write!(h, "<span>and {} more</span>", e.frames.len() - SHOWN_FRAMES);
+    }
+    if let Some(sheet) = &e.sheet {
+        image_link(h, out, sheet, "contact sheet of every frame");
     }
     h.push_str("</div></td><td>");
     log(h, out, "compile", &e.compile_log);

@@ -63,6 +63,8 @@ pub struct Entry {
     pub max: Option<u8>,
     pub frames: Vec<String>,
     pub heat_maps: Vec<String>,
+    /// The contact sheet of its frames (with --sheet).
+    pub sheet: Option<String>,
     pub compile_log: String,
     pub run_log: Option<String>,
     /// Why the status, in a line (empty for a match).
@@ -81,6 +83,7 @@ impl Entry {
             max: None,
             frames: Vec::new(),
             heat_maps: Vec::new(),
+            sheet: None,
             compile_log: format!("{folder}/compile.log"),
             run_log: None,
             message: String::new(),
@@ -96,6 +99,7 @@ impl Entry {
             "max": self.max,
             "frames": self.frames,
             "heat_maps": self.heat_maps,
+            "sheet": self.sheet,
             "folder": self.folder,
             "compile_log": self.compile_log,
             "run_log": self.run_log,
@@ -121,6 +125,7 @@ impl Entry {
             max: v.get("max").and_then(Value::as_u64).map(|m| m.min(255) as u8),
             frames: list("frames")?,
             heat_maps: list("heat_maps")?,
+            sheet: text("sheet"),
             compile_log: text("compile_log")?,
             run_log: text("run_log"),
             message: text("message").unwrap_or_default(),
@@ -137,6 +142,8 @@ pub struct Settings {
     pub frames: String,
     pub size: Option<String>,
     pub tolerance: String,
+    /// Whether each run made a contact sheet.
+    pub sheet: bool,
     /// `I/N` for a shard, `None` for a whole (or merged) grading.
     pub shard: Option<String>,
 }
@@ -149,25 +156,28 @@ impl Default for Settings {
             frames: "last".to_string(),
             size: None,
             tolerance: DEFAULT_TOLERANCE.to_string(),
+            sheet: false,
             shard: None,
         }
     }
 }
 
 impl Settings {
-    fn to_json(&self, reference_frames: &[String]) -> Value {
+    fn to_json(&self, reference_frames: &[String], reference_sheet: Option<&str>) -> Value {
         json!({
             "reference": self.reference,
             "events": self.events,
             "frames": self.frames,
             "size": self.size,
             "tolerance": self.tolerance,
+            "sheet": self.sheet,
             "shard": self.shard,
             "reference_frames": reference_frames,
+            "reference_sheet": reference_sheet,
         })
     }
 
-    fn from_json(v: &Value) -> Option<(Settings, Vec<String>)> {
+    fn from_json(v: &Value) -> Option<(Settings, Vec<String>, Option<String>)> {
         let text = |k: &str| v.get(k).and_then(Value::as_str).map(str::to_string);
         let frames = v
             .get("reference_frames")?
@@ -182,15 +192,23 @@ impl Settings {
                 frames: text("frames")?,
                 size: text("size"),
                 tolerance: text("tolerance")?,
+                sheet: v.get("sheet").and_then(Value::as_bool).unwrap_or(false),
                 shard: text("shard"),
             },
             frames,
+            text("reference_sheet"),
         ))
     }
 }
 
 /// Writes results.json, results.csv, grading.json and index.html.
-pub fn write_all(out: &Path, settings: &Settings, reference_frames: &[String], entries: &[Entry]) -> Result<()> {
+pub fn write_all(
+    out: &Path,
+    settings: &Settings,
+    reference_frames: &[String],
+    reference_sheet: Option<&str>,
+    entries: &[Entry],
+) -> Result<()> {
     let write = |name: &str, text: String| {
         let path = out.join(name);
         std::fs::write(&path, text).map_err(|e| Failure::setup(format!("cannot write {}: {e}", path.display())))
@@ -198,10 +216,13 @@ pub fn write_all(out: &Path, settings: &Settings, reference_frames: &[String], e
     let list: Vec<Value> = entries.iter().map(Entry::to_json).collect();
     write("results.json", pretty(&Value::Array(list)))?;
     write("results.csv", csv(entries))?;
-    write("grading.json", pretty(&settings.to_json(reference_frames)))?;
+    write(
+        "grading.json",
+        pretty(&settings.to_json(reference_frames, reference_sheet)),
+    )?;
     write(
         "index.html",
-        super::report_html::page(out, settings, reference_frames, entries),
+        super::report_html::page(out, settings, reference_frames, reference_sheet, entries),
     )
 }
 
@@ -266,10 +287,10 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<i32> {
         })?;
         serde_json::from_str(&text).map_err(|e| Failure::usage(format!("{} is not valid JSON: {e}", path.display())))
     };
-    let mut merged: Option<(Settings, Vec<String>)> = None;
+    let mut merged: Option<(Settings, Vec<String>, Option<String>)> = None;
     let mut entries: Vec<Entry> = Vec::new();
     for dir in dirs {
-        let (mut settings, frames) = Settings::from_json(&read(dir.join("grading.json"))?).ok_or_else(|| {
+        let (mut settings, frames, sheet) = Settings::from_json(&read(dir.join("grading.json"))?).ok_or_else(|| {
             Failure::usage(format!(
                 "{} is not a grading's settings",
                 dir.join("grading.json").display()
@@ -279,9 +300,9 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<i32> {
         match &merged {
             None => {
                 copy_tree(&dir.join("reference"), &out.join("reference"))?;
-                merged = Some((settings, frames));
+                merged = Some((settings, frames, sheet));
             }
-            Some(first) if *first != (settings.clone(), frames) => {
+            Some(first) if *first != (settings.clone(), frames, sheet) => {
                 return Err(Failure::usage(format!(
                     "{} was graded with other settings than {} (reference, events, frames, size or tolerance differ); merge only shards of one grading",
                     dir.display(),
@@ -308,9 +329,9 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<i32> {
             entries.push(e);
         }
     }
-    let (settings, frames) = merged.expect("at least one folder");
+    let (settings, frames, sheet) = merged.expect("at least one folder");
     entries.sort_by(|a, b| a.submission.cmp(&b.submission));
-    write_all(out, &settings, &frames, &entries)?;
+    write_all(out, &settings, &frames, sheet.as_deref(), &entries)?;
     println!("{}: {}", out.join("index.html").display(), count_statuses(&entries));
     Ok(0)
 }
