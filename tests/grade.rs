@@ -15,7 +15,7 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
-use std::sync::OnceLock;
+use std::sync::{Mutex, OnceLock};
 use std::time::{Duration, Instant};
 
 const SOFTGL: &str = env!("CARGO_BIN_EXE_softgl");
@@ -95,6 +95,11 @@ struct Graded {
 /// `softgl ARGS` inside the test's caps; stdout and stderr go to files in
 /// `dir` (not pipes, which a stray process could hold open).
 fn guarded(name: &str, dir: &Path, args: &[String]) -> Graded {
+    guarded_as(name, dir, &[], args)
+}
+
+/// The same, with softgl started through `prefix` (e.g. setpriv).
+fn guarded_as(name: &str, dir: &Path, prefix: &[&str], args: &[String]) -> Graded {
     let group = guard_group(name);
     let mut cmd = Command::new("sh");
     cmd.arg("-c")
@@ -103,6 +108,7 @@ fn guarded(name: &str, dir: &Path, args: &[String]) -> Graded {
 exec prlimit --as=4294967296 --nproc=4000 -- "$@""#,
         )
         .arg("sh")
+        .args(prefix)
         .arg(SOFTGL)
         .args(args)
         .env("GUARD", group.as_deref().unwrap_or(Path::new("")))
@@ -165,10 +171,20 @@ fn grade_args(out: &Path) -> Vec<String> {
     args
 }
 
+/// Held while a grading runs programs as nobody: RLIMIT_NPROC counts all
+/// of nobody's processes, so a fork bomb of one grading would starve a
+/// grading that relies on it.
+static AS_NOBODY: Mutex<()> = Mutex::new(());
+
+fn nobody_lock() -> std::sync::MutexGuard<'static, ()> {
+    AS_NOBODY.lock().unwrap_or_else(|e| e.into_inner())
+}
+
 /// The whole class graded once, shared by the tests.
 fn whole() -> &'static (PathBuf, Graded) {
     static WHOLE: OnceLock<(PathBuf, Graded)> = OnceLock::new();
     WHOLE.get_or_init(|| {
+        let _nobody = nobody_lock();
         let dir = scratch("whole");
         let out = dir.join("out");
         let graded = guarded("whole", &dir, &grade_args(&out));
@@ -336,6 +352,7 @@ fn the_report_loads_in_chromium_with_a_row_per_submission() {
 fn shards_merged_equal_one_grading() {
     let (whole_out, _) = whole();
     let dir = scratch("shards");
+    let _nobody = nobody_lock();
     let mut shard_outs = Vec::new();
     for i in 1..=2 {
         let out = dir.join(format!("shard{i}"));
@@ -409,4 +426,67 @@ fn bad_command_lines_are_refused() {
         ],
     );
     assert_eq!(g.status, Some(2), "{}", g.stderr);
+}
+
+/// Without a writable cgroup (here: softgl running as nobody, who cannot
+/// write the cgroup tree) the fork bomb is held by RLIMIT_NPROC instead.
+/// Only where the test runs as root, which can start softgl as nobody.
+#[test]
+fn without_a_cgroup_rlimit_nproc_holds_the_fork_bomb() {
+    if !std::fs::read_to_string("/proc/self/status")
+        .unwrap()
+        .lines()
+        .any(|l| l.starts_with("Uid:") && l.split_whitespace().nth(1) == Some("0"))
+    {
+        eprintln!("not root: softgl cannot be started as nobody here; skipped");
+        return;
+    }
+    let dir = scratch("nobody");
+    let _nobody = nobody_lock();
+    std::os::unix::fs::chown(&dir, Some(65534), Some(65534)).unwrap();
+    let out = dir.join("out");
+    let class = class_dir().join("class");
+    let args: Vec<String> = [
+        "grade",
+        "--reference",
+        &class_dir().join("solution.c").to_string_lossy(),
+        "--events",
+        "key:g",
+        "--timeout",
+        "3",
+        "--processes",
+        &PROCESSES.to_string(),
+        "--out",
+        &out.to_string_lossy(),
+        &class.join("fork_bomb.c").to_string_lossy(),
+        &class.join("correct.c").to_string_lossy(),
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    let prefix = ["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"];
+    let graded = guarded_as("nobody", &dir, &prefix, &args);
+    assert_eq!(graded.status, Some(0), "{}", graded.stderr);
+    assert!(graded.stderr.contains("by RLIMIT_NPROC"), "{}", graded.stderr);
+    let statuses: Vec<(String, String)> = results(&out)
+        .iter()
+        .map(|e| {
+            (
+                e["submission"].as_str().unwrap().into(),
+                e["status"].as_str().unwrap().into(),
+            )
+        })
+        .collect();
+    assert_eq!(
+        statuses,
+        [
+            ("correct.c".into(), "match".into()),
+            ("fork_bomb.c".into(), "timeout".into())
+        ]
+    );
+    assert!(
+        graded.leftover.is_empty(),
+        "processes left behind: {:?}",
+        graded.leftover
+    );
 }

@@ -190,8 +190,14 @@ impl Sandbox {
             }
             std::thread::sleep(Duration::from_millis(20));
         };
-        // what the program left running (background children) goes too
-        let _ = killpg(pgid, Signal::SIGKILL);
+        // what the program left running (background children) goes too;
+        // again until none is left, in case one was forking meanwhile
+        for _ in 0..100 {
+            if killpg(pgid, Signal::SIGKILL).is_err() {
+                break;
+            }
+            std::thread::sleep(Duration::from_millis(5));
+        }
         let processes_peak = group.as_deref().and_then(|g| {
             empty_group(g);
             let peak = std::fs::read_to_string(g.join("pids.peak"))
