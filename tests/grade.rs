@@ -1,7 +1,8 @@
 //! `softgl grade` on a small class (c_tests/grade/): a correct submission
 //! (a file, a folder of two files, a folder with a Makefile), a wrong colour, one that does not
 //! compile, one that segfaults, one that loops forever, one that never
-//! draws, a fork bomb and a memory hog. Each must get its status, the
+//! draws, a fork bomb, a memory hog and one that makes the compiler read
+//! /dev/zero. Each must get its status, the
 //! limits must hold (the fork bomb stays within its process cap), the HTML
 //! report must load in headless chromium with one row per submission, and
 //! two shards merged must equal one whole grading.
@@ -216,6 +217,8 @@ fn each_submission_gets_its_status() {
         ("make_ok", "match"),
         ("wrong_colour.c", "differs"),
         ("not_compiling.c", "compile-error"),
+        // the compiler runs within the limits too: out of memory
+        ("compiler_hog.c", "compile-error"),
         ("segfault.c", "crash"),
         ("loops_forever.c", "timeout"),
         ("never_draws.c", "no-frame"),
@@ -247,6 +250,9 @@ fn each_submission_gets_its_status() {
     // --sheet: a contact sheet per run that drew
     let sheet = by_name["correct.c"]["sheet"].as_str().expect("a sheet");
     assert!(out.join(sheet).is_file());
+    let hog_log =
+        std::fs::read_to_string(out.join(by_name["compiler_hog.c"]["compile_log"].as_str().unwrap())).unwrap();
+    assert!(hog_log.contains("out of memory"), "{hog_log}");
     // the Makefile was used: its own link line is in the compile log
     let make_log = std::fs::read_to_string(out.join(by_name["make_ok"]["compile_log"].as_str().unwrap())).unwrap();
     assert!(make_log.contains("-o hw1 main.o"), "{make_log}");
@@ -383,18 +389,36 @@ fn shards_merged_equal_one_grading() {
         v
     };
     assert_eq!(strip(results(&merged)), strip(results(whole_out)));
-    for file in ["results.csv", "index.html", "grading.json"] {
+    for file in ["results.csv", "grading.json"] {
         assert_eq!(
             std::fs::read_to_string(merged.join(file)).unwrap(),
             std::fs::read_to_string(whole_out.join(file)).unwrap(),
             "{file}"
         );
     }
+    // the page too, but for the logs shown in it: they are the compiler's
+    // and the programs' own words, which may vary (cc1 says how much it had
+    // allocated when it ran out of memory)
+    let page = |dir: &Path| without_logs(&std::fs::read_to_string(dir.join("index.html")).unwrap());
+    assert_eq!(page(&merged), page(whole_out));
     for e in results(&merged) {
         for f in e["frames"].as_array().unwrap() {
             assert!(merged.join(f.as_str().unwrap()).is_file(), "{e}");
         }
     }
+}
+
+/// The page with the text of every `<pre>` (the logs) left out.
+fn without_logs(html: &str) -> String {
+    let mut out = String::new();
+    let mut rest = html;
+    while let Some(start) = rest.find("<pre>") {
+        out.push_str(&rest[..start + 5]);
+        rest = &rest[start..];
+        rest = rest.find("</pre>").map_or("", |end| &rest[end..]);
+    }
+    out.push_str(rest);
+    out
 }
 
 #[test]

@@ -69,8 +69,9 @@ fn dispatch(words: &mut Vec<OsString>) -> error::Result<i32> {
         "diff" => commands::diff::main(rest),
         "report" => commands::report::main(rest),
         "grade" => commands::grade::main(rest),
-        // internal: how grade starts a contained program
+        // internal: how grade starts a contained program and compiles one
         "__sandbox" => commands::grade::sandbox::helper_main(rest),
+        "__build" => commands::grade::build_main(rest),
         "help" | "-h" | "--help" => {
             let topic = rest_first(rest);
             match topic.as_deref() {

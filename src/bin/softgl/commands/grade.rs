@@ -356,33 +356,62 @@ impl Context<'_> {
         if let Some(makefile) = makefile_of(&sub.path) {
             return self.make(sub, &makefile, &scratch, out_dir);
         }
-        let result = (|| -> std::result::Result<PathBuf, String> {
-            std::fs::create_dir_all(&scratch).map_err(|e| format!("cannot create {}: {e}", scratch.display()))?;
-            let sources = sources_of(&sub.path)?;
-            let exe = scratch.join("program");
-            compiler::build(
-                self.install,
-                &BuildRequest {
-                    sources: &sources,
-                    output: &exe,
-                    extra: &self.grading.cflags,
-                    verbose: false,
-                },
-            )
-            .map_err(|f| {
-                let mut log = f.detail.unwrap_or_default();
-                log.push_str(&f.message);
-                log.push('\n');
-                log
-            })?;
-            Ok(exe)
-        })();
-        let log = match &result {
-            Ok(_) => "compiled\n".to_string(),
-            Err(log) => log.clone(),
+        let log = out_dir.join("compile.log");
+        let fail = |why: String| {
+            let mut text = std::fs::read_to_string(&log).unwrap_or_default();
+            text.push_str(&why);
+            text.push('\n');
+            let _ = std::fs::write(&log, &text);
+            Err(text)
         };
-        let _ = std::fs::write(out_dir.join("compile.log"), log);
-        result
+        // the compiler runs contained too, on a copy the sandbox's user can
+        // read and write: a source can make a compiler loop or eat memory
+        let src = scratch.join("src");
+        let copied = if sub.path.is_dir() {
+            copy_folder(&sub.path, &src)
+        } else {
+            std::fs::create_dir_all(&src).and_then(|()| {
+                let name = sub.path.file_name().unwrap_or_default();
+                std::fs::copy(&sub.path, src.join(name)).map(drop)
+            })
+        };
+        if let Err(e) = copied.and_then(|()| self.hand_over_all(&src)) {
+            return fail(format!("cannot copy {}: {e}", sub.path.display()));
+        }
+        let sources = match sources_of(&src) {
+            Ok(s) => s,
+            Err(why) => return fail(why.replace(&src.display().to_string(), &sub.path.display().to_string())),
+        };
+        let exe = src.join("program");
+        let mut args = vec![OsString::from("__build"), OsString::from("-o"), exe.clone().into()];
+        args.extend(
+            self.grading
+                .cflags
+                .iter()
+                .map(|w| OsString::from(format!("--cflag={w}"))),
+        );
+        args.push(OsString::from("--"));
+        // names relative to the folder, so that messages say `hw1.c:4:` only
+        args.extend(sources.iter().filter_map(|s| s.file_name()).map(OsString::from));
+        let helper = std::env::current_exe().map_err(|e| e.to_string())?;
+        let ran = match self.sandbox.run(&helper, &args, &[], &src, &log, BUILD_TIMEOUT) {
+            Ok(ran) => ran,
+            Err(e) => return fail(format!("cannot start the compiler: {e}")),
+        };
+        match ran.status {
+            Some(s) if s.success() && exe.is_file() => {
+                let _ = std::fs::write(&log, "compiled\n");
+                Ok(exe)
+            }
+            Some(s) => fail(format!("the build failed ({s})")),
+            None => fail(format!("the build did not finish within {} s", BUILD_TIMEOUT.as_secs())),
+        }
+    }
+
+    /// Hands a folder and its files to the sandbox's user.
+    fn hand_over_all(&self, dir: &Path) -> std::io::Result<()> {
+        self.sandbox.hand_over(dir)?;
+        std::fs::read_dir(dir)?.try_for_each(|f| self.sandbox.hand_over(&f?.path()))
     }
 
     /// Builds a folder with a Makefile: `make CC="cc <softgl's flags>"` on a copy of
@@ -405,11 +434,8 @@ impl Context<'_> {
             Err(text)
         };
         let src = scratch.join("src");
-        if let Err(e) = copy_folder(&sub.path, &src).and_then(|()| {
-            // make runs as the sandbox's user, and writes here
-            self.sandbox.hand_over(&src)?;
-            std::fs::read_dir(&src)?.try_for_each(|f| self.sandbox.hand_over(&f?.path()))
-        }) {
+        // make runs as the sandbox's user, and writes here
+        if let Err(e) = copy_folder(&sub.path, &src).and_then(|()| self.hand_over_all(&src)) {
             return fail(format!("cannot copy {}: {e}", sub.path.display()));
         }
         let Some(make) = compiler::find_program("make") else {
@@ -432,12 +458,12 @@ impl Context<'_> {
         ];
         let ran = self
             .sandbox
-            .run(&make, &args, &[], &src, &log, MAKE_TIMEOUT)
+            .run(&make, &args, &[], &src, &log, BUILD_TIMEOUT)
             .map_err(|e| format!("cannot start make: {e}"))?;
         match ran.status {
             Some(s) if s.success() => {}
             Some(s) => return fail(format!("make failed ({s})")),
-            None => return fail(format!("make did not finish within {} s", MAKE_TIMEOUT.as_secs())),
+            None => return fail(format!("make did not finish within {} s", BUILD_TIMEOUT.as_secs())),
         }
         let made: Vec<PathBuf> = executables(&src).into_iter().filter(|p| !before.contains(p)).collect();
         let named = made.iter().find(|p| p.file_name().is_some_and(|n| *n == *sub.folder));
@@ -640,8 +666,41 @@ fn sources_of(path: &Path) -> std::result::Result<Vec<PathBuf>, String> {
     Ok(sources)
 }
 
-/// How long `make` may take for a submission with a Makefile.
-const MAKE_TIMEOUT: Duration = Duration::from_secs(120);
+/// How long building a submission (compiling, or its `make`) may take.
+const BUILD_TIMEOUT: Duration = Duration::from_secs(120);
+
+/// `softgl __build -o EXE [--cflag=WORD ...] -- SOURCES...`: how grade
+/// compiles a submission inside the sandbox (the tool's usual build, with
+/// its -std fallback). Internal; the exit status is 3 when it fails.
+pub fn build_main(mut args: Args) -> Result<i32> {
+    let mut output: Option<PathBuf> = None;
+    let mut cflags: Vec<String> = Vec::new();
+    let mut sources: Vec<PathBuf> = Vec::new();
+    while let Some(arg) = args.next_arg()? {
+        match arg {
+            Arg::Option(name) if name == "-o" => output = Some(PathBuf::from(args.value(&name)?)),
+            Arg::Option(name) if name == "--cflag" => cflags.push(args.value(&name)?),
+            Arg::Option(name) => return Err(Failure::usage(format!("__build: unknown option {name}"))),
+            Arg::Positional(p) => sources.push(PathBuf::from(p)),
+            Arg::Rest => sources.extend(args.rest().into_iter().map(PathBuf::from)),
+        }
+    }
+    let output = output.ok_or_else(|| Failure::usage("__build: -o is missing"))?;
+    if sources.is_empty() {
+        return Err(Failure::usage("__build: no sources"));
+    }
+    let install = Install::locate()?;
+    compiler::build(
+        &install,
+        &BuildRequest {
+            sources: &sources,
+            output: &output,
+            extra: &cflags,
+            verbose: false,
+        },
+    )?;
+    Ok(0)
+}
 
 /// The Makefile of a folder submission, if it has one.
 fn makefile_of(path: &Path) -> Option<PathBuf> {

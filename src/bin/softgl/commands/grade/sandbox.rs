@@ -13,7 +13,8 @@
 //! the machine has a writable pids cgroup (v1 `/sys/fs/cgroup/pids` or a v2
 //! hierarchy with the pids controller) each run gets its own group with
 //! `pids.max`; without one, runs as root drop to `nobody`, where
-//! `RLIMIT_NPROC` applies again.
+//! `RLIMIT_NPROC` applies again. It counts all the user's processes, so it is
+//! set to the number the user has when the run starts plus the limit.
 
 use std::ffi::OsString;
 use std::fs::File;
@@ -111,7 +112,10 @@ impl Sandbox {
         let l = &self.limits;
         let processes = match &self.cgroup {
             Some(dir) => format!("at most {} processes by the pids cgroup {}", l.processes, dir.display()),
-            None => format!("at most {} processes by RLIMIT_NPROC", l.processes),
+            None => format!(
+                "at most {} processes more than the user has by RLIMIT_NPROC",
+                l.processes
+            ),
         };
         let user = match self.user {
             Some(u) => format!(", run as uid {} gid {} (nobody)", u.uid, u.gid),
@@ -289,6 +293,31 @@ fn empty_group(group: &Path) {
     }
 }
 
+/// The processes and threads user `uid` has, from /proc.
+fn tasks_of(uid: u32) -> u64 {
+    let Ok(dir) = std::fs::read_dir("/proc") else {
+        return 0;
+    };
+    let mut tasks = 0;
+    for entry in dir.flatten() {
+        if !entry.file_name().to_string_lossy().bytes().all(|b| b.is_ascii_digit()) {
+            continue;
+        }
+        let status = std::fs::read_to_string(entry.path().join("status")).unwrap_or_default();
+        let field = |name: &str| {
+            status
+                .lines()
+                .find_map(|l| l.strip_prefix(name))
+                .and_then(|v| v.split_whitespace().next())
+                .and_then(|v| v.parse::<u64>().ok())
+        };
+        if field("Uid:") == Some(u64::from(uid)) {
+            tasks += field("Threads:").unwrap_or(1);
+        }
+    }
+    tasks
+}
+
 /// `softgl __sandbox [limits] -- PROGRAM ARGS...`: join the cgroup, set the
 /// limits, drop to the given user and become the program. Internal to
 /// `softgl grade`; exits 126 when the limits cannot be set.
@@ -298,6 +327,7 @@ pub fn helper_main(mut args: Args) -> Result<i32> {
     let mut uid: Option<u32> = None;
     let mut gid: Option<u32> = None;
     let mut command: Vec<OsString> = Vec::new();
+    let mut processes: Option<u64> = None;
     let number = |name: &str, value: String| {
         value
             .parse::<u64>()
@@ -312,7 +342,7 @@ pub fn helper_main(mut args: Args) -> Result<i32> {
                     "--cpu" => limits.push((Resource::RLIMIT_CPU, number(&name, value)?)),
                     "--memory" => limits.push((Resource::RLIMIT_AS, number(&name, value)?)),
                     "--file-size" => limits.push((Resource::RLIMIT_FSIZE, number(&name, value)?)),
-                    "--processes" => limits.push((Resource::RLIMIT_NPROC, number(&name, value)?)),
+                    "--processes" => processes = Some(number(&name, value)?),
                     "--uid" => uid = Some(number(&name, value)? as u32),
                     "--gid" => gid = Some(number(&name, value)? as u32),
                     _ => return Err(Failure::usage(format!("__sandbox: unknown option {name}"))),
@@ -333,6 +363,12 @@ pub fn helper_main(mut args: Args) -> Result<i32> {
         && let Err(e) = std::fs::write(group.join("cgroup.procs"), std::process::id().to_string())
     {
         return refuse(format!("cannot join the cgroup {}: {e}", group.display()));
+    }
+    // RLIMIT_NPROC counts every process and thread of the user, so the
+    // run may have `processes` more than the user has now
+    if let Some(n) = processes {
+        let uid = uid.unwrap_or_else(|| nix::unistd::getuid().as_raw());
+        limits.push((Resource::RLIMIT_NPROC, tasks_of(uid).saturating_add(n)));
     }
     for (resource, value) in limits {
         // CPU: SIGXCPU at the limit, SIGKILL a second later
