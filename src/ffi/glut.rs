@@ -1410,11 +1410,15 @@ pub extern "C" fn glutVideoPan(x: c_int, y: c_int, width: c_int, height: c_int) 
 }
 
 /// glutGameModeString: `[WxH][:BITS][@HZ]`.
+///
+/// # Safety
+/// `string` must be null or a NUL-terminated string.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutGameModeString(string: *const c_char) {
+pub unsafe extern "C" fn glutGameModeString(string: *const c_char) {
     entry((), || {
         initialised("glutGameModeString")?;
-        let spec = text(string).unwrap_or_default();
+        // SAFETY: `string` is null or a C string (this function's contract).
+        let spec = unsafe { text(string) }.unwrap_or_default();
         match glut::state::GameMode::parse(&spec) {
             Some(mode) => with(|g| {
                 g.game_mode = glut::state::GameMode {
@@ -1448,7 +1452,7 @@ pub extern "C" fn glutEnterGameMode() -> c_int {
             let (w, h) = g
                 .game_mode
                 .size
-                .unwrap_or((glut::state::SCREEN_WIDTH, glut::state::SCREEN_HEIGHT));
+                .unwrap_or((glut::query::SCREEN_WIDTH, glut::query::SCREEN_HEIGHT));
             let saved = g.init.size;
             g.init_window_size(w, h);
             let id = g.create_window("FREEGLUT");

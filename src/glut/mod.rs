@@ -21,6 +21,7 @@
 //! program callback runs (callbacks call GLUT again).
 #![forbid(unsafe_code)]
 
+pub mod animation;
 pub mod clock;
 pub mod config;
 pub mod fonts;

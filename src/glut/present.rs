@@ -15,7 +15,7 @@ impl Glut {
         api().end_frame();
         let w = self.windows.get_mut(&id).expect("set_current found it");
         let (width, height) = w.surface.size();
-        frames::record(width, height, w.surface.pixels());
+        frames::record(width, height, w.surface.pixels(), self.clock.now());
         w.last_frame_hash = pixel_hash(w.surface.pixels());
         // Flushes before this point belong to this frame.
         frames::take_flush();
@@ -70,7 +70,7 @@ impl Glut {
         let hash = pixel_hash(w.surface.pixels());
         if flushed || hash != w.last_frame_hash {
             let (width, height) = w.surface.size();
-            frames::record(width, height, w.surface.pixels());
+            frames::record(width, height, w.surface.pixels(), self.clock.now());
             w.last_frame_hash = hash;
             if with_gl {
                 api().end_frame();

@@ -122,11 +122,14 @@ impl Glut {
             }
         }
         frames::configure(
-            config.frames.clone(),
-            config.output.clone(),
+            frames::Destination {
+                selection: config.frames.clone(),
+                output: config.output.clone(),
+                sheet: config.sheet.clone(),
+                alpha: config.alpha,
+                verbose: config.verbose,
+            },
             &self.program,
-            config.alpha,
-            config.verbose,
         );
         self.script = script.into();
         self.config = config;

@@ -34,6 +34,9 @@ commands:
                              write both pictures and a heat map, print metrics
   report [--out FILE]        a Markdown table of softgl against Mesa over
                              c_tests/render and examples_c
+  grade --reference SOL.c SUBMISSIONS...
+                             build and run a class's programs contained,
+                             compare them with the solution, write a report
   install --prefix DIR       copy softgl (tool, libraries, headers,
                              pkg-config files) into DIR
   help [TOPIC]               this help, a command's help, or a page: events,
@@ -73,6 +76,10 @@ fn dispatch(words: &mut Vec<OsString>) -> error::Result<i32> {
         "demo" => commands::demo::main(rest),
         "diff" => commands::diff::main(rest),
         "report" => commands::report::main(rest),
+        "grade" => commands::grade::main(rest),
+        // internal: how grade starts a contained program and compiles one
+        "__sandbox" => commands::grade::sandbox::helper_main(rest),
+        "__build" => commands::grade::build_main(rest),
         "install" => commands::install::main(rest),
         "help" => commands::help::main(rest),
         "-h" | "--help" => {
@@ -89,6 +96,6 @@ fn dispatch(words: &mut Vec<OsString>) -> error::Result<i32> {
 
 fn unknown(command: &str) -> Failure {
     Failure::usage(format!(
-        "unknown command `{command}`; the commands are run, cc, demo, diff, report, install and help (softgl --help)"
+        "unknown command `{command}`; the commands are run, cc, demo, diff, report, grade, install and help (softgl --help)"
     ))
 }

@@ -9,7 +9,7 @@ pub const HELP: &str = "\
 usage: softgl help [TOPIC]
 
 Shows the overview (no TOPIC), a command's help (run, cc, demo, diff,
-report, install, help), or one of these pages:
+report, grade, install, help), or one of these pages:
   events        the event script of --events / SOFTGL_EVENTS
   environment   the variables softgl and its GLUT read
   check         --check and --strict: mistakes and unimplemented features
@@ -112,6 +112,7 @@ pub fn main(mut args: Args) -> Result<i32> {
         Some("demo") => commands::demo::HELP,
         Some("diff") => commands::diff::HELP,
         Some("report") => commands::report::HELP,
+        Some("grade") => commands::grade::HELP,
         Some("install") => commands::install::HELP,
         Some("events") => EVENTS,
         Some("environment" | "env") => ENVIRONMENT,
@@ -119,7 +120,7 @@ pub fn main(mut args: Args) -> Result<i32> {
         Some("exit" | "status") => EXIT,
         Some(other) => {
             return Err(Failure::usage(format!(
-                "no help on `{other}`; the topics are run, cc, demo, diff, report, install, help, events, environment, check and exit"
+                "no help on `{other}`; the topics are run, cc, demo, diff, report, grade, install, help, events, environment, check and exit"
             )));
         }
     };
