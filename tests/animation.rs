@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use image::AnimationDecoder;
-use softgl::compare::{self, RgbaImage};
+use softgl_harness::compare::{self, RgbaImage};
 
 const SOFTGL: &str = env!("CARGO_BIN_EXE_softgl");
 const CRATE_ROOT: &str = env!("CARGO_MANIFEST_DIR");

@@ -161,7 +161,7 @@ int main(int argc, char **argv)
         .unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     assert_eq!(String::from_utf8_lossy(&out.stdout), "1 1 320x200 24 60\ng.png\n");
-    let png = softgl::compare::read_image(&dir.join("g.png")).unwrap();
+    let png = softgl_harness::compare::read_image(&dir.join("g.png")).unwrap();
     assert_eq!((png.width(), png.height()), (320, 200));
     let _ = std::fs::remove_dir_all(&dir);
 }

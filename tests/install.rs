@@ -147,7 +147,7 @@ fn a_course_program_builds_with_pkg_config_from_another_folder() {
     // it loads softgl from the prefix by its run path, and draws
     let out = clean(work.join("sphere")).current_dir(&work).output().unwrap();
     assert!(out.status.success(), "{}", text(&out.stderr));
-    let png = softgl::compare::read_image(&work.join("sphere.png")).unwrap();
+    let png = softgl_harness::compare::read_image(&work.join("sphere.png")).unwrap();
     assert!(
         png.pixels().any(|p| p.0[0] != png.get_pixel(0, 0).0[0]),
         "the sphere was drawn"

@@ -13,7 +13,7 @@ mod support;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use softgl::compare::{self, Options};
+use softgl_harness::compare::{self, Options};
 use support::{Driver, Target};
 
 fn loaders_dir() -> PathBuf {

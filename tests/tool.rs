@@ -1088,7 +1088,7 @@ int main(int argc, char **argv)
 "#;
 
 fn first_pixel(path: &Path) -> [u8; 3] {
-    let img = softgl::compare::read_image(path).unwrap();
+    let img = softgl_harness::compare::read_image(path).unwrap();
     let p = img.get_pixel(0, 0).0;
     [p[0], p[1], p[2]]
 }
@@ -1326,9 +1326,9 @@ fn docs_images_come_from_the_documented_command() {
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
     assert_eq!(names, vec!["sphere.png"], "only the main render");
-    let ours = softgl::compare::read_image(&dir.join("sphere.png")).unwrap();
-    let committed = softgl::compare::read_image(&Path::new(CRATE_ROOT).join("docs/images/sphere.png")).unwrap();
-    let m = softgl::compare::compare(&committed, &ours, softgl::compare::Options::default()).unwrap();
+    let ours = softgl_harness::compare::read_image(&dir.join("sphere.png")).unwrap();
+    let committed = softgl_harness::compare::read_image(&Path::new(CRATE_ROOT).join("docs/images/sphere.png")).unwrap();
+    let m = softgl_harness::compare::compare(&committed, &ours, softgl_harness::compare::Options::default()).unwrap();
     assert!(
         m.over_16 == 0 && m.over_2 * 1000 <= m.pixels,
         "docs/images/sphere.png is stale ({} pixels off by > 2/255): run docs/images/regenerate.sh",

@@ -13,7 +13,7 @@ use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use softgl::compare::{self, Options, RgbaImage};
+use softgl_harness::compare::{self, Options, RgbaImage};
 
 use crate::args::{Arg, Args};
 use crate::commands::diff::Tolerance;
@@ -307,7 +307,7 @@ fn grade(g: Grading) -> Result<i32> {
         .map_err(|e| Failure::program(format!("cannot read the reference's frame: {e}")))?;
 
     let progress = Progress::new(subs.len());
-    let entries = softgl::jobs::parallel_map(&subs, g.jobs, |s| {
+    let entries = softgl_harness::jobs::parallel_map(&subs, g.jobs, |s| {
         let entry = ctx.grade_one(s, &run.frames, &reference_frames);
         progress.done(&entry);
         entry

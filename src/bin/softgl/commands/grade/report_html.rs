@@ -10,7 +10,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use image::ImageEncoder;
-use softgl::compare::{self, RgbaImage};
+use softgl_harness::compare::{self, RgbaImage};
 
 use super::results::{Entry, STATUSES, Settings, count_statuses};
 
