@@ -2277,6 +2277,68 @@ void glClipPlane(GLenum plane, const GLdouble *equation);
 
 void glGetClipPlane(GLenum plane, GLdouble *equation);
 
+void glGenTextures(GLsizei n, GLuint *textures);
+
+void glDeleteTextures(GLsizei n, const GLuint *textures);
+
+void glBindTexture(GLenum target, GLuint texture);
+
+GLboolean glIsTexture(GLuint texture);
+
+void glPrioritizeTextures(GLsizei n, const GLuint *textures, const GLclampf *priorities);
+
+GLboolean glAreTexturesResident(GLsizei n, const GLuint *textures, GLboolean *residences);
+
+void glTexImage2D(GLenum target,
+                  GLint level,
+                  GLint internalFormat,
+                  GLsizei width,
+                  GLsizei height,
+                  GLint border,
+                  GLenum format,
+                  GLenum type_,
+                  const GLvoid *pixels);
+
+void glTexSubImage2D(GLenum target,
+                     GLint level,
+                     GLint xoffset,
+                     GLint yoffset,
+                     GLsizei width,
+                     GLsizei height,
+                     GLenum format,
+                     GLenum type_,
+                     const GLvoid *pixels);
+
+void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type_, GLvoid *pixels);
+
+void glTexParameterf(GLenum target, GLenum pname, GLfloat param);
+
+void glTexParameteri(GLenum target, GLenum pname, GLint param);
+
+void glTexParameterfv(GLenum target, GLenum pname, const GLfloat *params);
+
+void glTexParameteriv(GLenum target, GLenum pname, const GLint *params);
+
+void glGetTexParameterfv(GLenum target, GLenum pname, GLfloat *params);
+
+void glGetTexParameteriv(GLenum target, GLenum pname, GLint *params);
+
+void glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint *params);
+
+void glGetTexLevelParameterfv(GLenum target, GLint level, GLenum pname, GLfloat *params);
+
+void glTexEnvf(GLenum target, GLenum pname, GLfloat param);
+
+void glTexEnvi(GLenum target, GLenum pname, GLint param);
+
+void glTexEnvfv(GLenum target, GLenum pname, const GLfloat *params);
+
+void glTexEnviv(GLenum target, GLenum pname, const GLint *params);
+
+void glGetTexEnvfv(GLenum target, GLenum pname, GLfloat *params);
+
+void glGetTexEnviv(GLenum target, GLenum pname, GLint *params);
+
 void glIndexMask(GLuint mask);
 
 void glLogicOp(GLenum opcode);
@@ -2335,34 +2397,6 @@ void glGetTexGenfv(GLenum coord, GLenum pname, GLfloat *params);
 
 void glGetTexGeniv(GLenum coord, GLenum pname, GLint *params);
 
-void glTexEnvf(GLenum target, GLenum pname, GLfloat param);
-
-void glTexEnvi(GLenum target, GLenum pname, GLint param);
-
-void glTexEnvfv(GLenum target, GLenum pname, const GLfloat *params);
-
-void glTexEnviv(GLenum target, GLenum pname, const GLint *params);
-
-void glGetTexEnvfv(GLenum target, GLenum pname, GLfloat *params);
-
-void glGetTexEnviv(GLenum target, GLenum pname, GLint *params);
-
-void glTexParameterf(GLenum target, GLenum pname, GLfloat param);
-
-void glTexParameteri(GLenum target, GLenum pname, GLint param);
-
-void glTexParameterfv(GLenum target, GLenum pname, const GLfloat *params);
-
-void glTexParameteriv(GLenum target, GLenum pname, const GLint *params);
-
-void glGetTexParameterfv(GLenum target, GLenum pname, GLfloat *params);
-
-void glGetTexParameteriv(GLenum target, GLenum pname, GLint *params);
-
-void glGetTexLevelParameterfv(GLenum target, GLint level, GLenum pname, GLfloat *params);
-
-void glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint *params);
-
 void glTexImage1D(GLenum target,
                   GLint level,
                   GLint internalFormat,
@@ -2372,44 +2406,10 @@ void glTexImage1D(GLenum target,
                   GLenum type_,
                   const GLvoid *pixels);
 
-void glTexImage2D(GLenum target,
-                  GLint level,
-                  GLint internalFormat,
-                  GLsizei width,
-                  GLsizei height,
-                  GLint border,
-                  GLenum format,
-                  GLenum type_,
-                  const GLvoid *pixels);
-
-void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type_, GLvoid *pixels);
-
-void glGenTextures(GLsizei n, GLuint *textures);
-
-void glDeleteTextures(GLsizei n, const GLuint *textures);
-
-void glBindTexture(GLenum target, GLuint texture);
-
-void glPrioritizeTextures(GLsizei n, const GLuint *textures, const GLclampf *priorities);
-
-GLboolean glAreTexturesResident(GLsizei n, const GLuint *textures, GLboolean *residences);
-
-GLboolean glIsTexture(GLuint texture);
-
 void glTexSubImage1D(GLenum target,
                      GLint level,
                      GLint xoffset,
                      GLsizei width,
-                     GLenum format,
-                     GLenum type_,
-                     const GLvoid *pixels);
-
-void glTexSubImage2D(GLenum target,
-                     GLint level,
-                     GLint xoffset,
-                     GLint yoffset,
-                     GLsizei width,
-                     GLsizei height,
                      GLenum format,
                      GLenum type_,
                      const GLvoid *pixels);

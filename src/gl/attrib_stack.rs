@@ -7,9 +7,9 @@
 //! one is also in `GL_ENABLE_BIT`), [`SavedServer`] and [`SavedClient`] for
 //! the rest, one field per group. The matrix stacks belong to no group
 //! (`GL_TRANSFORM_BIT` holds the matrix mode and the clip plane equations).
-//! Groups of features softgl does not implement (textures, evaluators,
-//! accumulation, polygon stipple, multisampling) save only the capabilities
-//! softgl records for them.
+//! Groups of features softgl does not implement (evaluators, accumulation,
+//! polygon stipple, multisampling) save only the capabilities softgl
+//! records for them.
 //!
 //! A pop restores the current values first, then the capabilities, then the
 //! rest, as Mesa does: re-enabling `GL_COLOR_MATERIAL` applies the restored
@@ -28,6 +28,7 @@ use super::lighting::{Faces, Light, LightModel, MAX_LIGHTS, Material};
 use super::matrix::MatrixMode;
 use super::pixels::PixelStore;
 use super::raster_pos::RasterPos;
+use super::texture::{Params, TexEnv};
 use crate::abi::gl::*;
 use crate::abi::types::{GLbitfield, GLenum};
 use crate::pipeline::transform::CurrentAttribs;
@@ -178,6 +179,9 @@ struct SavedServer {
     scissor: Option<[i32; 4]>,
     /// `GL_PIXEL_MODE_BIT`: the read buffer.
     read_buffer: Option<GLenum>,
+    /// `GL_TEXTURE_BIT`: the 2D binding, the texture environment, and the
+    /// bound object's parameters.
+    texture: Option<(u32, TexEnv, Params)>,
 }
 
 /// What one `glPushClientAttrib` saved.
@@ -277,6 +281,10 @@ pub fn push_attrib(ctx: &mut Context, mask: GLbitfield) -> GlResult {
             [b.x, b.y, b.width, b.height]
         }),
         read_buffer: group(mask, GL_PIXEL_MODE_BIT, || s.color.read_buffer),
+        texture: group(mask, GL_TEXTURE_BIT, || {
+            let t = &s.texture;
+            (t.bound_2d, t.env, t.bound().params)
+        }),
     };
     ctx.attrib_stacks.server.push(saved);
     Ok(())
@@ -324,6 +332,13 @@ pub fn pop_attrib(ctx: &mut Context) -> GlResult {
         l.color_material.faces = g.color_material_faces;
         l.color_material.mode = g.color_material_mode;
         l.flat = g.flat;
+    }
+    if let Some((bound, env, params)) = saved.texture {
+        // A texture deleted since the push is not brought back.
+        let t = &mut s.texture;
+        t.bind(if bound == 0 || t.is_texture(bound) { bound } else { 0 });
+        t.env = env;
+        t.bound_mut().params = params;
     }
     if let Some((func, write_mask, clear)) = saved.depth {
         (s.depth.func, s.depth.write_mask, s.depth.clear) = (func, write_mask, clear);

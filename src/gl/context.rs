@@ -33,6 +33,7 @@ use super::lists::DisplayLists;
 use super::matrix::MatrixState;
 use super::pixels::PixelStore;
 use super::polygon::{PolygonState, rasterized_line_width, rasterized_point_size};
+use super::texture::TextureState;
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
 use crate::framebuffer::{BufferConfig, DEPTH_MAX, Framebuffer, MAX_DIMENSION};
@@ -40,12 +41,13 @@ use crate::pipeline::Vertex;
 use crate::pipeline::assemble::{Assembler, Mode, Primitive, QuadSplit, split_quad};
 use crate::pipeline::clip::ClipVolume;
 use crate::pipeline::color_ops::{BlendSetup, ColorOps, ColorParams, FogSetup};
-use crate::pipeline::fragment::{DepthTest, DrawTargets, FragmentSetup, pack_unit_color, to_byte};
+use crate::pipeline::fragment::{DepthTest, DrawTargets, FragmentSetup, SharedTexture, pack_unit_color, to_byte};
 use crate::pipeline::light::LightSetup;
 use crate::pipeline::options::{Quality, RenderOptions, Shading};
 use crate::pipeline::per_pixel::{PerPixelSetup, PhongShader};
 use crate::pipeline::raster::scene::Scene;
 use crate::pipeline::raster::{CullMode, OffsetSetup, PolygonMode, RasterSetup, Rect, ViewportMap};
+use crate::pipeline::texture::TextureStage;
 use crate::pipeline::transform::{CurrentAttribs, VertexSetup};
 
 /// `GL_RENDERER` with the default options.
@@ -72,6 +74,7 @@ pub struct State {
     pub alpha_test: AlphaTest,
     pub blend: BlendState,
     pub fog: FogState,
+    pub texture: TextureState,
     /// Capabilities softgl accepts but does not implement yet (textures,
     /// stencil, logic ops, ...), so `glIsEnabled` answers truthfully.
     pub other_enables: BTreeSet<GLenum>,
@@ -213,6 +216,7 @@ impl Context {
                 alpha_test: AlphaTest::default(),
                 blend: BlendState::default(),
                 fog: FogState::default(),
+                texture: TextureState::default(),
                 other_enables,
             },
             derived: None,
@@ -556,7 +560,15 @@ impl Context {
             GL_LEFT if double => DrawTargets::FrontAndBack,
             _ => DrawTargets::Front,
         };
+        let t = &s.texture;
+        let texture = t
+            .enabled_2d
+            .then(|| TextureStage::new(t.bound(), t.env.mode, t.env.color, t.env.lod_bias))
+            .flatten()
+            .map(|stage| SharedTexture(Arc::new(stage)));
+        let textured = texture.is_some();
         let fragment = FragmentSetup {
+            texture,
             depth: (s.depth.test && self.fb.config.depth).then_some(DepthTest {
                 func: s.depth.func,
                 write: s.depth.write_mask,
@@ -659,6 +671,8 @@ impl Context {
             o,
         );
         vertex.fog = s.fog.enabled;
+        let texture_matrix = *s.matrices.texture.top();
+        vertex.texture_matrix = (textured && texture_matrix != glam::Mat4::IDENTITY).then_some(texture_matrix);
         Derived { vertex, raster }
     }
 }

@@ -10,7 +10,6 @@ use crate::abi::types::GLenum;
 /// enabling one is remembered (and reported once), and drawing ignores it.
 const NOT_IMPLEMENTED: &[(GLenum, &str)] = &[
     (GL_TEXTURE_1D, "GL_TEXTURE_1D"),
-    (GL_TEXTURE_2D, "GL_TEXTURE_2D"),
     (GL_TEXTURE_3D, "GL_TEXTURE_3D"),
     (GL_TEXTURE_CUBE_MAP, "GL_TEXTURE_CUBE_MAP"),
     (GL_STENCIL_TEST, "GL_STENCIL_TEST"),
@@ -83,6 +82,7 @@ fn flag(ctx: &mut Context, cap: GLenum) -> Option<&mut bool> {
         GL_ALPHA_TEST => &mut s.alpha_test.enabled,
         GL_BLEND => &mut s.blend.enabled,
         GL_FOG => &mut s.fog.enabled,
+        GL_TEXTURE_2D => &mut s.texture.enabled_2d,
         _ => return None,
     })
 }
@@ -141,6 +141,7 @@ pub fn is_enabled(ctx: &Context, cap: GLenum) -> GlResult<bool> {
         GL_ALPHA_TEST => s.alpha_test.enabled,
         GL_BLEND => s.blend.enabled,
         GL_FOG => s.fog.enabled,
+        GL_TEXTURE_2D => s.texture.enabled_2d,
         _ if SILENT.contains(&cap) || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap) => s.other_enables.contains(&cap),
         _ if CLIENT_STATE.contains(&cap) => {
             let a = super::arrays::ClientArrays::array_of(cap)?;
@@ -171,6 +172,7 @@ pub fn is_capability(cap: GLenum) -> bool {
                 | GL_ALPHA_TEST
                 | GL_BLEND
                 | GL_FOG
+                | GL_TEXTURE_2D
     ) || SILENT.contains(&cap)
         || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap)
         || CLIENT_STATE.contains(&cap)

@@ -243,9 +243,11 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_POLYGON_SMOOTH_HINT => Value::enums(&[s.hints.polygon_smooth]),
         GL_FOG_HINT => Value::enums(&[s.hints.fog]),
         GL_MAX_CLIP_PLANES => Value::int(super::clip_plane::MAX_CLIP_PLANES as i64),
+        GL_MAX_TEXTURE_SIZE => Value::int(super::texture::MAX_TEXTURE_SIZE as i64),
+        GL_TEXTURE_BINDING_2D => Value::int(s.texture.bound_2d.into()),
+        crate::abi::glext::GL_MAX_TEXTURE_LOD_BIAS => Value::floats(&[super::texture::MAX_LOD_BIAS]),
         // Implementation limits of features softgl does not have yet, with
         // the spec's minimums so programs that size arrays by them work.
-        GL_MAX_TEXTURE_SIZE => Value::int(64),
         GL_MAX_ATTRIB_STACK_DEPTH => Value::int(MAX_ATTRIB_STACK_DEPTH as i64),
         GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => Value::int(MAX_CLIENT_ATTRIB_STACK_DEPTH as i64),
         GL_MAX_NAME_STACK_DEPTH => Value::int(64),

@@ -17,6 +17,7 @@ pub mod matrix;
 pub mod pixels;
 pub mod polygon;
 pub mod raster_pos;
+pub mod texture;
 
 pub use context::Context;
 pub use error::{GlError, GlResult};

@@ -8,10 +8,13 @@
 //! specialised at compile time for the shading and depth modes, so the
 //! per-pixel loop has no state tests and no dynamic dispatch.
 
+use std::sync::Arc;
+
 use bytemuck::cast;
 use wide::{f32x8, i32x8, u32x8};
 
 use super::color_ops::ColorOps;
+use super::texture::TextureStage;
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
 use crate::framebuffer::DEPTH_FAR;
@@ -33,7 +36,20 @@ pub enum DrawTargets {
     FrontAndBack,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// The texture stage a fragment setup shares; setups compare equal when
+/// they share the same one.
+#[derive(Clone, Debug)]
+pub struct SharedTexture(pub Arc<TextureStage>);
+
+impl PartialEq for SharedTexture {
+    fn eq(&self, o: &SharedTexture) -> bool {
+        Arc::ptr_eq(&self.0, &o.0)
+    }
+}
+
+impl Eq for SharedTexture {}
+
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub struct FragmentSetup {
     /// `None` when the test is disabled or there is no depth buffer: then
     /// depth is neither read nor written.
@@ -44,6 +60,8 @@ pub struct FragmentSetup {
     /// Fog, the alpha test and blending, `None` when all are off (then the
     /// span functions neither fog, test alpha nor read the colour buffer).
     pub ops: Option<ColorOps>,
+    /// Texturing (before fog, §3.8.13), `None` when it is off.
+    pub texture: Option<SharedTexture>,
 }
 
 /// A value that changes linearly along a span: `start + step * i` at pixel
@@ -80,6 +98,11 @@ pub struct Span {
     pub fog: Lerp,
     /// The packed colour of a flat-shaded primitive.
     pub flat: u32,
+    /// Texture coordinates s, t and q, each over w, when texturing is on
+    /// (divided by the q lerp per fragment), and their steps per row, for
+    /// the level of detail.
+    pub tex: [Lerp; 3],
+    pub tex_dy: [f32; 3],
 }
 
 /// How a span's colour is produced.
@@ -179,6 +202,76 @@ fn shade_chunk<const SHADE: u8>(s: &Span, lane: f32x8) -> u32x8 {
     cast(out)
 }
 
+/// Shades a chunk through the texture stage: the primary colour (without
+/// rounding), the texture environment, then the secondary colour
+/// (§3.9: added after texturing).
+#[inline(never)]
+fn textured_chunk<const SHADE: u8>(tex: &TextureStage, s: &Span, lane: f32x8) -> u32x8 {
+    let mut primary = [[0.0f32; LANES]; 4];
+    let mut secondary = [[0.0f32; LANES]; 3];
+    if SHADE & SMOOTH == 0 {
+        let b = s.flat.to_le_bytes();
+        for c in 0..4 {
+            primary[c] = [f32::from(b[c]); LANES];
+        }
+    } else {
+        let inv_q = if SHADE & PERSPECTIVE != 0 {
+            f32x8::ONE / lerp8(&s.q, lane)
+        } else {
+            f32x8::ONE
+        };
+        for c in 0..4 {
+            primary[c] = (lerp8(&s.color[c], lane) * inv_q).to_array();
+        }
+        if SHADE & SECONDARY != 0 {
+            for c in 0..3 {
+                secondary[c] = (lerp8(&s.secondary[c], lane) * inv_q).to_array();
+            }
+        }
+    }
+    let lanes = lane.to_array();
+    let (w, h) = tex.size();
+    // λ is shared by each 2×2 quad of pixels (as llvmpipe computes it),
+    // from the differences of the coordinates across the quad.
+    let coords = |dx: f32, dy: f32| {
+        let at = |l: &Lerp, step_y: f32| l.at(dx) + step_y * dy;
+        let q = at(&s.tex[2], s.tex_dy[2]);
+        (at(&s.tex[0], s.tex_dy[0]) / q, at(&s.tex[1], s.tex_dy[1]) / q)
+    };
+    let row_in_quad = (s.y & 1) as f32;
+    let mut out = [0u32; LANES];
+    let mut quad_lod = (f32::NAN, 0.0f32);
+    for k in 0..LANES {
+        let i = lanes[k];
+        let (u, v) = coords(i, 0.0);
+        let lambda = if tex.needs_lod() {
+            // The quad's left column, relative to the span's start.
+            let left = i - ((s.x0 as f32 + i) as usize & 1) as f32;
+            if quad_lod.0 != left {
+                // Its upper row is llvmpipe's first (y runs down there).
+                let (u0, v0) = coords(left, 1.0 - row_in_quad);
+                let (ux, vx) = coords(left + 1.0, 1.0 - row_in_quad);
+                let (uy, vy) = coords(left, -row_in_quad);
+                let rho2 = super::texture::rho_squared(ux - u0, vx - v0, uy - u0, vy - v0, (w, h));
+                quad_lod = (left, tex.lambda(rho2));
+            }
+            quad_lod.1
+        } else {
+            0.0
+        };
+        let texel = tex.sample(u, v, lambda);
+        let cf = [primary[0][k], primary[1][k], primary[2][k], primary[3][k]];
+        let c = tex.combine(cf.map(|v| v.clamp(0.0, 255.0)), texel);
+        let mut packed = 0;
+        for (ch, v) in c.iter().enumerate() {
+            let v = if ch < 3 { v + secondary[ch][k] } else { *v };
+            packed |= to_byte(v) << (8 * ch);
+        }
+        out[k] = packed;
+    }
+    u32x8::from(out)
+}
+
 /// The depth test of a chunk: the lanes that pass (all ones) among `valid`;
 /// `depth` receives their new depths when the test writes depth.
 #[inline(always)]
@@ -254,6 +347,7 @@ fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>
     func: GLenum,
     mask: u32,
     ops: Option<&ColorOps>,
+    tex: Option<&TextureStage>,
     base: f32,
     valid: u32x8,
     color: &mut [u32; LANES],
@@ -261,8 +355,12 @@ fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>
     depth: &mut [f32; LANES],
 ) {
     let lane = f32x8::splat(base) + OFFSETS;
+    let shade = |s: &Span, lane: f32x8| match tex {
+        Some(t) => textured_chunk::<SHADE>(t, s, lane),
+        None => shade_chunk::<SHADE>(s, lane),
+    };
     if POST && let Some(ops) = ops {
-        let c = shade_chunk::<SHADE>(s, lane);
+        let c = shade(s, lane);
         let (c, valid) = match ops.front {
             Some(front) => front(&ops.params, s, lane, c, valid),
             None => (c, valid),
@@ -293,7 +391,7 @@ fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>
     if mask == 0 {
         return;
     }
-    let c = shade_chunk::<SHADE>(s, lane);
+    let c = shade(s, lane);
     let write = pass & u32x8::splat(mask);
     *color = c.blend_bits(u32x8::from(*color), write).to_array();
     if let Some(c2) = color2 {
@@ -307,6 +405,7 @@ fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>(
     s: &Span,
 ) {
     let ops = f.ops.as_ref();
+    let tex = f.texture.as_ref().map(|t| &*t.0);
     let start = (s.y - t.y0) * t.width + s.x0;
     let n = s.x1 - s.x0;
     let mask = f.color_mask;
@@ -332,7 +431,7 @@ fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>(
         } else {
             &mut no_depth
         };
-        chunk::<SHADE, DEPTH, ZWRITE, POST>(s, func, mask, ops, (ci * LANES) as f32, all, c, c2, d);
+        chunk::<SHADE, DEPTH, ZWRITE, POST>(s, func, mask, ops, tex, (ci * LANES) as f32, all, c, c2, d);
     }
     let rest = n - full * LANES;
     if rest > 0 {
@@ -361,6 +460,7 @@ fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>(
             func,
             mask,
             ops,
+            tex,
             at as f32,
             u32x8::from(valid),
             &mut c,
@@ -492,6 +592,7 @@ mod tests {
             color_mask: !0,
             targets: DrawTargets::Front,
             ops: None,
+            texture: None,
         };
         let mut color = [0u32; 4];
         let mut depth = [100.0, 100.0, 0.0, 100.0];
@@ -518,6 +619,7 @@ mod tests {
             color_mask: 0x0000_00ff,
             targets: DrawTargets::Front,
             ops: None,
+            texture: None,
         };
         let mut color = [0x1122_3344u32];
         let mut depth = [9.0];

@@ -27,6 +27,7 @@ pub mod light;
 pub mod options;
 pub mod per_pixel;
 pub mod raster;
+pub mod texture;
 pub mod transform;
 
 use glam::{Vec3, Vec4};

@@ -46,6 +46,8 @@ pub struct VertexSetup {
     /// their eye position and those outside a plane are marked for
     /// clipping.
     pub user_planes: UserPlanes,
+    /// The texture matrix, when texturing is on and it is not the identity.
+    pub texture_matrix: Option<Mat4>,
 }
 
 /// The transform in double precision.
@@ -131,6 +133,17 @@ impl VertexSetup {
             viewport,
             guard,
             user_planes,
+            texture_matrix: None,
+        }
+    }
+
+    /// The vertex's texture coordinates: the current ones through the
+    /// texture matrix.
+    #[inline]
+    fn texcoord(&self, current: &CurrentAttribs) -> Vec4 {
+        match &self.texture_matrix {
+            Some(m) => *m * current.texcoord,
+            None => current.texcoord,
         }
     }
 
@@ -200,7 +213,7 @@ impl VertexSetup {
             clip,
             color,
             secondary,
-            texcoord: current.texcoord,
+            texcoord: self.texcoord(current),
             edge: current.edge_flag,
             window: self.window_clipped(clip, eye_position),
             eye: eye_attribs,
@@ -304,7 +317,7 @@ impl VertexSetup {
         out.clip = clip;
         out.color = color;
         out.secondary = secondary;
-        out.texcoord = current.texcoord;
+        out.texcoord = self.texcoord(current);
         out.edge = current.edge_flag;
         out.window = self.window_clipped(clip, eye_position);
         out.eye = eye_attribs;

@@ -12,4 +12,5 @@ pub mod matrix;
 pub mod query;
 pub mod raster_pos;
 pub mod state;
+pub mod texture;
 pub mod unimplemented;

@@ -205,90 +205,6 @@ pub extern "C" fn glGetTexGeniv(coord: GLenum, pname: GLenum, params: *mut GLint
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexEnvf(target: GLenum, pname: GLenum, param: GLfloat) {
-    let _ = (target, pname, param);
-    ignored("glTexEnvf");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glTexEnvi(target: GLenum, pname: GLenum, param: GLint) {
-    let _ = (target, pname, param);
-    ignored("glTexEnvi");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glTexEnvfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
-    let _ = (target, pname, params);
-    ignored("glTexEnvfv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glTexEnviv(target: GLenum, pname: GLenum, params: *const GLint) {
-    let _ = (target, pname, params);
-    ignored("glTexEnviv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glGetTexEnvfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
-    let _ = (target, pname, params);
-    ignored("glGetTexEnvfv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glGetTexEnviv(target: GLenum, pname: GLenum, params: *mut GLint) {
-    let _ = (target, pname, params);
-    ignored("glGetTexEnviv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat) {
-    let _ = (target, pname, param);
-    ignored("glTexParameterf");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) {
-    let _ = (target, pname, param);
-    ignored("glTexParameteri");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glTexParameterfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
-    let _ = (target, pname, params);
-    ignored("glTexParameterfv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glTexParameteriv(target: GLenum, pname: GLenum, params: *const GLint) {
-    let _ = (target, pname, params);
-    ignored("glTexParameteriv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glGetTexParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
-    let _ = (target, pname, params);
-    ignored("glGetTexParameterfv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glGetTexParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
-    let _ = (target, pname, params);
-    ignored("glGetTexParameteriv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glGetTexLevelParameterfv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLfloat) {
-    let _ = (target, level, pname, params);
-    ignored("glGetTexLevelParameterfv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glGetTexLevelParameteriv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLint) {
-    let _ = (target, level, pname, params);
-    ignored("glGetTexLevelParameteriv");
-}
-
-#[unsafe(no_mangle)]
 pub extern "C" fn glTexImage1D(
     target: GLenum,
     level: GLint,
@@ -304,76 +220,6 @@ pub extern "C" fn glTexImage1D(
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexImage2D(
-    target: GLenum,
-    level: GLint,
-    internalFormat: GLint,
-    width: GLsizei,
-    height: GLsizei,
-    border: GLint,
-    format: GLenum,
-    type_: GLenum,
-    pixels: *const GLvoid,
-) {
-    let _ = (
-        target,
-        level,
-        internalFormat,
-        width,
-        height,
-        border,
-        format,
-        type_,
-        pixels,
-    );
-    ignored("glTexImage2D");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLenum, type_: GLenum, pixels: *mut GLvoid) {
-    let _ = (target, level, format, type_, pixels);
-    ignored("glGetTexImage");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glGenTextures(n: GLsizei, textures: *mut GLuint) {
-    let _ = (n, textures);
-    ignored("glGenTextures");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glDeleteTextures(n: GLsizei, textures: *const GLuint) {
-    let _ = (n, textures);
-    ignored("glDeleteTextures");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glBindTexture(target: GLenum, texture: GLuint) {
-    let _ = (target, texture);
-    ignored("glBindTexture");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuint, priorities: *const GLclampf) {
-    let _ = (n, textures, priorities);
-    ignored("glPrioritizeTextures");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glAreTexturesResident(n: GLsizei, textures: *const GLuint, residences: *mut GLboolean) -> GLboolean {
-    let _ = (n, textures, residences);
-    ignored("glAreTexturesResident");
-    0
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glIsTexture(texture: GLuint) -> GLboolean {
-    let _ = (texture,);
-    ignored("glIsTexture");
-    0
-}
-
-#[unsafe(no_mangle)]
 pub extern "C" fn glTexSubImage1D(
     target: GLenum,
     level: GLint,
@@ -385,22 +231,6 @@ pub extern "C" fn glTexSubImage1D(
 ) {
     let _ = (target, level, xoffset, width, format, type_, pixels);
     ignored("glTexSubImage1D");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glTexSubImage2D(
-    target: GLenum,
-    level: GLint,
-    xoffset: GLint,
-    yoffset: GLint,
-    width: GLsizei,
-    height: GLsizei,
-    format: GLenum,
-    type_: GLenum,
-    pixels: *const GLvoid,
-) {
-    let _ = (target, level, xoffset, yoffset, width, height, format, type_, pixels);
-    ignored("glTexSubImage2D");
 }
 
 #[unsafe(no_mangle)]

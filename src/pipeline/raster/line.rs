@@ -305,6 +305,19 @@ pub fn draw(
         s.q = Lerp { start: 1.0, step: 0.0 };
         let q = a.inv_w + (b.inv_w - a.inv_w) * t;
         s.fog.start = (a.fog * a.inv_w + (b.fog * b.inv_w - a.fog * a.inv_w) * t) / q;
+        if frag.texture.is_some() {
+            // s/w, t/w, q/w at the fragment, and their change per pixel
+            // in x and y (for the level of detail).
+            let (dtdx, dtdy) = if len2 > 0.0 { (dx / len2, dy / len2) } else { (0.0, 0.0) };
+            for (k, c) in [0, 1, 3].into_iter().enumerate() {
+                let (ta, tb) = (a.tex[c] * a.inv_w, b.tex[c] * b.inv_w);
+                s.tex[k] = Lerp {
+                    start: ta + (tb - ta) * t,
+                    step: (tb - ta) * dtdx,
+                };
+                s.tex_dy[k] = (tb - ta) * dtdy;
+            }
+        }
         for k in 0..w {
             let (x, y) = if x_major { (px, low + k) } else { (low + k, py) };
             if clip.contains(x, y) {

@@ -11,7 +11,7 @@ use glam::Vec4;
 
 use super::assemble::{Primitive, QuadSplit, split_quad};
 use super::clip::{ClipVolume, clip_line, clip_triangle, point_vertex_visible};
-use super::fragment::{DrawTargets, FragmentSetup, Shading, Span, Targets, pack_unit_color, select_span_fn};
+use super::fragment::{DrawTargets, FragmentSetup, Lerp, Shading, Span, Targets, pack_unit_color, select_span_fn};
 use super::per_pixel::{self, Colouring, PerPixelSetup};
 use super::{EyeAttribs, Vertex};
 use crate::framebuffer::{DEPTH_MAX, Framebuffer};
@@ -75,6 +75,8 @@ pub struct WinVertex {
     pub eye: EyeAttribs,
     /// The fog coordinate (zero unless fog is on).
     pub fog: f32,
+    /// Texture coordinates (s, t, r, q).
+    pub tex: Vec4,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -231,6 +233,7 @@ impl RasterSetup {
             secondary: v.secondary[side],
             eye: v.eye,
             fog: v.fog,
+            tex: v.texcoord,
         }
     }
 
@@ -343,6 +346,8 @@ impl RasterSetup {
         s.z.start = w.z;
         s.q.start = 1.0;
         s.fog.start = w.fog;
+        // A point's fragments all take its texture coordinates.
+        s.tex = [w.tex.x, w.tex.y, w.tex.w].map(|start| Lerp { start, step: 0.0 });
         for y in y0..y1 {
             s.y = y;
             span_fn(&mut t, f, &s);
@@ -487,6 +492,7 @@ impl RasterSetup {
             span_fn,
             fragment,
             self.fog,
+            self.fragment.texture.is_some(),
         );
         if let Some(setup) = setup {
             scene.add(setup, fb);
@@ -568,6 +574,7 @@ impl RasterSetup {
                         span_fn,
                         fragment,
                         self.fog,
+                        self.fragment.texture.is_some(),
                     );
                     if let Some(setup) = setup {
                         scene.add(setup, fb);

@@ -40,7 +40,7 @@ impl Scene {
     /// The fragment state's index, reusing the last one when unchanged.
     pub fn fragment_index(&mut self, f: &FragmentSetup) -> u32 {
         if self.fragments.last() != Some(f) {
-            self.fragments.push(*f);
+            self.fragments.push(f.clone());
         }
         (self.fragments.len() - 1) as u32
     }

@@ -163,6 +163,8 @@ pub struct TriangleSetup {
     secondary: [Plane; 3],
     /// With fog: the 1/w plane and the fog coordinate's plane.
     fog: Option<(Plane, Plane)>,
+    /// With texturing: the planes of s/w, t/w and q/w.
+    tex: Option<[Plane; 3]>,
     shading: Shading,
     has_secondary: bool,
     flat: u32,
@@ -185,6 +187,7 @@ impl TriangleSetup {
         span_fn: SpanFn,
         fragment: u32,
         fog: bool,
+        textured: bool,
     ) -> Option<TriangleSetup> {
         let area = snapped_area(&p);
         if area == 0 {
@@ -246,6 +249,7 @@ impl TriangleSetup {
             color: [Plane::default(); 4],
             secondary: [Plane::default(); 3],
             fog: None,
+            tex: None,
             shading,
             has_secondary,
             flat,
@@ -261,6 +265,12 @@ impl TriangleSetup {
                 (w0.inv_w, w1.inv_w, w2.inv_w)
             };
             setup.fog = Some((plane(q0, q1, q2), plane(w0.fog * q0, w1.fog * q1, w2.fog * q2)));
+        }
+        if textured {
+            // Always perspective-correct (§3.8: coordinates over w).
+            let (q0, q1, q2) = (w0.inv_w, w1.inv_w, w2.inv_w);
+            let at = |k: usize| plane(w0.tex[k] * q0, w1.tex[k] * q1, w2.tex[k] * q2);
+            setup.tex = Some([at(0), at(1), at(3)]);
         }
         if shading != Shading::Flat {
             let (q0, q1, q2) = if shading == Shading::Perspective {
@@ -325,6 +335,12 @@ impl TriangleSetup {
             if let Some((q, f)) = &self.fog {
                 s.q = lerp(q, lo, py);
                 s.fog = lerp(f, lo, py);
+            }
+            if let Some(t) = &self.tex {
+                for k in 0..3 {
+                    s.tex[k] = lerp(&t[k], lo, py);
+                    s.tex_dy[k] = t[k].dy;
+                }
             }
             (self.span_fn)(targets, fragment, &s);
         }
@@ -406,11 +422,13 @@ mod tests {
                         color_mask: !0,
                         targets: crate::pipeline::fragment::DrawTargets::Front,
                         ops: None,
+                        texture: None,
                     },
                     Shading::Flat,
                     false,
                 ),
                 0,
+                false,
                 false,
             )
             .expect("covers pixels");

@@ -1,0 +1,477 @@
+//! Texture state (OpenGL 1.5 §3.8): texture objects and their images and
+//! parameters, the bindings, and the texture environment.
+//!
+//! Objects are shared (`Arc`) with the derived setups that sample them and
+//! copied on write, so a setup keeps the images it was made with.
+//! softgl has one texture unit and two-dimensional textures so far.
+
+pub mod commands;
+pub mod image;
+
+use std::collections::BTreeMap;
+use std::sync::Arc;
+
+use glam::Vec4;
+
+use super::error::{GlError, GlResult, check_enum, check_value};
+use crate::abi::gl::*;
+use crate::abi::glext::{GL_GENERATE_MIPMAP, GL_MIRRORED_REPEAT, GL_TEXTURE_LOD_BIAS};
+use crate::abi::types::GLenum;
+pub use image::{BaseFormat, TexImage};
+
+/// `GL_MAX_TEXTURE_SIZE`, as Mesa's llvmpipe and softpipe (15 levels).
+pub const MAX_TEXTURE_SIZE: usize = 1 << (MAX_LEVELS - 1);
+/// Mipmap levels of the largest texture.
+pub const MAX_LEVELS: usize = 15;
+/// `GL_MAX_TEXTURE_LOD_BIAS` (Mesa's).
+pub const MAX_LOD_BIAS: f32 = 16.0;
+
+/// A texture object's sampling parameters (table 3.19).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params {
+    pub min_filter: GLenum,
+    pub mag_filter: GLenum,
+    pub wrap_s: GLenum,
+    pub wrap_t: GLenum,
+    pub wrap_r: GLenum,
+    pub border_color: Vec4,
+    pub priority: f32,
+    pub min_lod: f32,
+    pub max_lod: f32,
+    pub base_level: i32,
+    pub max_level: i32,
+    pub lod_bias: f32,
+    pub generate_mipmap: bool,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Params {
+            min_filter: GL_NEAREST_MIPMAP_LINEAR,
+            mag_filter: GL_LINEAR,
+            wrap_s: GL_REPEAT,
+            wrap_t: GL_REPEAT,
+            wrap_r: GL_REPEAT,
+            border_color: Vec4::ZERO,
+            priority: 1.0,
+            min_lod: -1000.0,
+            max_lod: 1000.0,
+            base_level: 0,
+            max_level: 1000,
+            lod_bias: 0.0,
+            generate_mipmap: false,
+        }
+    }
+}
+
+/// Values of a `glTexParameter` pname, and how many it takes.
+pub fn param_len(pname: GLenum) -> Option<usize> {
+    match pname {
+        GL_TEXTURE_BORDER_COLOR => Some(4),
+        GL_TEXTURE_MIN_FILTER
+        | GL_TEXTURE_MAG_FILTER
+        | GL_TEXTURE_WRAP_S
+        | GL_TEXTURE_WRAP_T
+        | GL_TEXTURE_WRAP_R
+        | GL_TEXTURE_PRIORITY
+        | GL_TEXTURE_MIN_LOD
+        | GL_TEXTURE_MAX_LOD
+        | GL_TEXTURE_BASE_LEVEL
+        | GL_TEXTURE_MAX_LEVEL
+        | GL_TEXTURE_LOD_BIAS
+        | GL_GENERATE_MIPMAP => Some(1),
+        _ => None,
+    }
+}
+
+fn is_wrap(v: GLenum) -> bool {
+    matches!(
+        v,
+        GL_REPEAT | GL_CLAMP | GL_CLAMP_TO_EDGE | GL_CLAMP_TO_BORDER | GL_MIRRORED_REPEAT
+    )
+}
+
+impl Params {
+    /// `glTexParameter`: `v` holds the values (as floats; enums exactly).
+    pub fn set(&mut self, pname: GLenum, v: &[f32]) -> GlResult {
+        let e = v[0] as GLenum;
+        match pname {
+            GL_TEXTURE_MIN_FILTER => {
+                check_enum(matches!(
+                    e,
+                    GL_NEAREST
+                        | GL_LINEAR
+                        | GL_NEAREST_MIPMAP_NEAREST
+                        | GL_LINEAR_MIPMAP_NEAREST
+                        | GL_NEAREST_MIPMAP_LINEAR
+                        | GL_LINEAR_MIPMAP_LINEAR
+                ))?;
+                self.min_filter = e;
+            }
+            GL_TEXTURE_MAG_FILTER => {
+                check_enum(matches!(e, GL_NEAREST | GL_LINEAR))?;
+                self.mag_filter = e;
+            }
+            GL_TEXTURE_WRAP_S | GL_TEXTURE_WRAP_T | GL_TEXTURE_WRAP_R => {
+                check_enum(is_wrap(e))?;
+                match pname {
+                    GL_TEXTURE_WRAP_S => self.wrap_s = e,
+                    GL_TEXTURE_WRAP_T => self.wrap_t = e,
+                    _ => self.wrap_r = e,
+                }
+            }
+            GL_TEXTURE_BORDER_COLOR => {
+                self.border_color = Vec4::from_slice(&v[..4]).clamp(Vec4::ZERO, Vec4::ONE);
+            }
+            GL_TEXTURE_PRIORITY => self.priority = v[0].clamp(0.0, 1.0),
+            GL_TEXTURE_MIN_LOD => self.min_lod = v[0],
+            GL_TEXTURE_MAX_LOD => self.max_lod = v[0],
+            GL_TEXTURE_BASE_LEVEL => {
+                check_value(v[0] >= 0.0)?;
+                self.base_level = v[0] as i32;
+            }
+            GL_TEXTURE_MAX_LEVEL => {
+                check_value(v[0] >= 0.0)?;
+                self.max_level = v[0] as i32;
+            }
+            GL_TEXTURE_LOD_BIAS => self.lod_bias = v[0],
+            GL_GENERATE_MIPMAP => self.generate_mipmap = v[0] != 0.0,
+            _ => return Err(GlError::InvalidEnum),
+        }
+        Ok(())
+    }
+
+    /// `glGetTexParameter`: the values and whether they are enums.
+    pub fn get(&self, pname: GLenum, resident: bool) -> GlResult<(Vec<f32>, bool)> {
+        let e = |v: GLenum| Ok((vec![v as f32], true));
+        let f = |v: f32| Ok((vec![v], false));
+        match pname {
+            GL_TEXTURE_MIN_FILTER => e(self.min_filter),
+            GL_TEXTURE_MAG_FILTER => e(self.mag_filter),
+            GL_TEXTURE_WRAP_S => e(self.wrap_s),
+            GL_TEXTURE_WRAP_T => e(self.wrap_t),
+            GL_TEXTURE_WRAP_R => e(self.wrap_r),
+            GL_TEXTURE_BORDER_COLOR => Ok((self.border_color.to_array().to_vec(), false)),
+            GL_TEXTURE_PRIORITY => f(self.priority),
+            GL_TEXTURE_RESIDENT => f(f32::from(u8::from(resident))),
+            GL_TEXTURE_MIN_LOD => f(self.min_lod),
+            GL_TEXTURE_MAX_LOD => f(self.max_lod),
+            GL_TEXTURE_BASE_LEVEL => f(self.base_level as f32),
+            GL_TEXTURE_MAX_LEVEL => f(self.max_level as f32),
+            GL_TEXTURE_LOD_BIAS => f(self.lod_bias),
+            GL_GENERATE_MIPMAP => f(f32::from(u8::from(self.generate_mipmap))),
+            _ => Err(GlError::InvalidEnum),
+        }
+    }
+}
+
+/// A texture object (§3.8.12).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TextureObject {
+    pub params: Params,
+    /// Mipmap levels, by level number.
+    pub levels: Vec<Option<TexImage>>,
+}
+
+impl TextureObject {
+    pub fn level(&self, level: usize) -> Option<&TexImage> {
+        self.levels.get(level).and_then(Option::as_ref)
+    }
+
+    pub fn set_level(&mut self, level: usize, image: Option<TexImage>) {
+        if self.levels.len() <= level {
+            self.levels.resize(level + 1, None);
+        }
+        self.levels[level] = image;
+    }
+
+    /// The levels sampling uses, from the base level down to the last one
+    /// of the mipmap chain (§3.8.10), or `None` when the texture is not
+    /// complete for its filter (then texturing is as if disabled).
+    pub fn complete_levels(&self) -> Option<Vec<&TexImage>> {
+        let p = &self.params;
+        let base = usize::try_from(p.base_level).ok()?;
+        let first = self.level(base)?;
+        if first.width == 0 || first.height == 0 {
+            return None;
+        }
+        let mipmapped = !matches!(p.min_filter, GL_NEAREST | GL_LINEAR);
+        if !mipmapped {
+            return Some(vec![first]);
+        }
+        if p.max_level < p.base_level {
+            return None;
+        }
+        let mut chain = vec![first];
+        let (mut w, mut h) = (first.width, first.height);
+        let last = (p.max_level as usize).min(MAX_LEVELS + base);
+        let mut level = base;
+        while (w > 1 || h > 1) && level < last {
+            level += 1;
+            w = (w / 2).max(1);
+            h = (h / 2).max(1);
+            let img = self.level(level)?;
+            if img.width != w || img.height != h || img.base != first.base {
+                return None;
+            }
+            chain.push(img);
+        }
+        Some(chain)
+    }
+
+    /// `GL_GENERATE_MIPMAP`: rebuilds the levels below `base` by 2×2 box
+    /// filtering (each level from the one above, as Mesa does).
+    pub fn generate_mipmaps(&mut self, base: usize) -> GlResult {
+        let Some(top) = self.level(base).cloned() else {
+            return Ok(());
+        };
+        let mut prev = top;
+        let mut level = base;
+        while (prev.width > 1 || prev.height > 1) && level < MAX_LEVELS - 1 {
+            level += 1;
+            let next = downsample(&prev)?;
+            self.set_level(level, Some(next.clone()));
+            prev = next;
+        }
+        Ok(())
+    }
+}
+
+/// The next smaller mipmap level by averaging 2×2 (or 2×1) blocks.
+pub fn downsample(src: &TexImage) -> GlResult<TexImage> {
+    let (w, h) = ((src.width / 2).max(1), (src.height / 2).max(1));
+    let mut out = TexImage::filled(w, h, src.internal_format, src.base, 0, [0; 4])?;
+    let (sx, sy) = (usize::from(src.width > 1), usize::from(src.height > 1));
+    let texels = Arc::make_mut(&mut out.texels);
+    for y in 0..h {
+        for x in 0..w {
+            let at = |dx: usize, dy: usize| src.texels[(2 * y * sy + dy) * src.width + 2 * x * sx + dx];
+            let block = [at(0, 0), at(sx, 0), at(0, sy), at(sx, sy)];
+            let mut t = [0u8; 4];
+            for (k, c) in t.iter_mut().enumerate() {
+                let sum: u32 = block.iter().map(|b| u32::from(b[k])).sum();
+                // Rounded to nearest: the four values' mean.
+                *c = ((sum + 2) / 4) as u8;
+            }
+            texels[y * w + x] = t;
+        }
+    }
+    Ok(out)
+}
+
+/// The texture environment (§3.8.13) of a unit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TexEnv {
+    pub mode: GLenum,
+    pub color: Vec4,
+    pub lod_bias: f32,
+}
+
+impl Default for TexEnv {
+    fn default() -> Self {
+        TexEnv {
+            mode: GL_MODULATE,
+            color: Vec4::ZERO,
+            lod_bias: 0.0,
+        }
+    }
+}
+
+/// All texture state.
+#[derive(Clone, Debug, Default)]
+pub struct TextureState {
+    /// `GL_TEXTURE_2D` is enabled.
+    pub enabled_2d: bool,
+    /// The object bound to `GL_TEXTURE_2D` (0: the default texture).
+    pub bound_2d: u32,
+    /// The default two-dimensional texture, object 0.
+    pub default_2d: Arc<TextureObject>,
+    /// Named objects; a name is in use once bound (`glGenTextures` only
+    /// reserves it).
+    pub objects: BTreeMap<u32, Arc<TextureObject>>,
+    /// Names returned by `glGenTextures` and not yet deleted.
+    pub reserved: std::collections::BTreeSet<u32>,
+    /// The level parameters of `GL_PROXY_TEXTURE_2D`.
+    pub proxy_2d: TextureObject,
+    pub env: TexEnv,
+}
+
+impl TextureState {
+    /// The object bound to `GL_TEXTURE_2D`.
+    pub fn bound(&self) -> &Arc<TextureObject> {
+        match self.bound_2d {
+            0 => &self.default_2d,
+            n => self.objects.get(&n).unwrap_or(&self.default_2d),
+        }
+    }
+
+    /// The bound object, for changing (copied if a setup still shares it).
+    pub fn bound_mut(&mut self) -> &mut TextureObject {
+        let n = self.bound_2d;
+        let obj = match n {
+            0 => &mut self.default_2d,
+            n => self.objects.entry(n).or_default(),
+        };
+        Arc::make_mut(obj)
+    }
+
+    /// `glGenTextures`: the `n` lowest unused names.
+    pub fn gen_names(&mut self, n: usize) -> Vec<u32> {
+        let mut names = Vec::with_capacity(n.min(1 << 16));
+        let mut next = 1u32;
+        while names.len() < n {
+            if !self.objects.contains_key(&next) && !self.reserved.contains(&next) {
+                names.push(next);
+                self.reserved.insert(next);
+            }
+            match next.checked_add(1) {
+                Some(v) => next = v,
+                None => break,
+            }
+        }
+        names
+    }
+
+    /// `glBindTexture(GL_TEXTURE_2D, name)`.
+    pub fn bind(&mut self, name: u32) {
+        if name != 0 {
+            self.objects.entry(name).or_default();
+            self.reserved.remove(&name);
+        }
+        self.bound_2d = name;
+    }
+
+    /// `glDeleteTextures`: a bound texture reverts to the default one.
+    pub fn delete(&mut self, names: &[u32]) {
+        for &n in names {
+            if n == 0 {
+                continue;
+            }
+            self.objects.remove(&n);
+            self.reserved.remove(&n);
+            if self.bound_2d == n {
+                self.bound_2d = 0;
+            }
+        }
+    }
+
+    /// `glIsTexture`: a name bound at least once and not deleted.
+    pub fn is_texture(&self, name: u32) -> bool {
+        name != 0 && self.objects.contains_key(&name)
+    }
+
+    /// `glPrioritizeTextures` (names not in use are ignored).
+    pub fn prioritize(&mut self, names: &[u32], priorities: &[f32]) {
+        for (n, p) in names.iter().zip(priorities) {
+            if let Some(o) = self.objects.get_mut(n) {
+                Arc::make_mut(o).params.priority = p.clamp(0.0, 1.0);
+            }
+        }
+    }
+
+    /// `glTexEnv` for `GL_TEXTURE_ENV` and `GL_TEXTURE_FILTER_CONTROL`.
+    pub fn set_env(&mut self, target: GLenum, pname: GLenum, v: &[f32]) -> GlResult {
+        use crate::abi::glext::GL_TEXTURE_FILTER_CONTROL;
+        match (target, pname) {
+            (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => {
+                let m = v[0] as GLenum;
+                check_enum(matches!(m, GL_MODULATE | GL_DECAL | GL_BLEND | GL_REPLACE | GL_ADD))?;
+                self.env.mode = m;
+            }
+            (GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR) => {
+                self.env.color = Vec4::from_slice(&v[..4]).clamp(Vec4::ZERO, Vec4::ONE);
+            }
+            (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => {
+                self.env.lod_bias = v[0].clamp(-MAX_LOD_BIAS, MAX_LOD_BIAS);
+            }
+            (GL_TEXTURE_ENV | GL_TEXTURE_FILTER_CONTROL, _) => return Err(GlError::InvalidEnum),
+            _ => return Err(GlError::InvalidEnum),
+        }
+        Ok(())
+    }
+
+    /// `glGetTexEnv`: the values and whether they are enums.
+    pub fn get_env(&self, target: GLenum, pname: GLenum) -> GlResult<(Vec<f32>, bool)> {
+        use crate::abi::glext::GL_TEXTURE_FILTER_CONTROL;
+        match (target, pname) {
+            (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => Ok((vec![self.env.mode as f32], true)),
+            (GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR) => Ok((self.env.color.to_array().to_vec(), false)),
+            (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => Ok((vec![self.env.lod_bias], false)),
+            _ => Err(GlError::InvalidEnum),
+        }
+    }
+}
+
+/// Values a `glTexEnv` pname takes.
+pub fn env_param_len(pname: GLenum) -> Option<usize> {
+    match pname {
+        GL_TEXTURE_ENV_COLOR => Some(4),
+        GL_TEXTURE_ENV_MODE | GL_TEXTURE_LOD_BIAS => Some(1),
+        _ => None,
+    }
+}
+
+/// The number of mipmap levels a dimension of `size` texels has.
+pub fn max_level_for(size: usize) -> usize {
+    (usize::BITS - size.max(1).leading_zeros()) as usize - 1
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn img(w: usize, h: usize) -> TexImage {
+        TexImage::filled(w, h, 4, BaseFormat::Rgba, 0, [10, 20, 30, 40]).unwrap()
+    }
+
+    #[test]
+    fn completeness_follows_the_filter_and_the_chain() {
+        let mut t = TextureObject::default();
+        t.set_level(0, Some(img(4, 2)));
+        // The default min filter uses mipmaps: incomplete without them.
+        assert!(t.complete_levels().is_none());
+        t.params.min_filter = GL_LINEAR;
+        assert_eq!(t.complete_levels().unwrap().len(), 1);
+        t.params.min_filter = GL_LINEAR_MIPMAP_LINEAR;
+        t.set_level(1, Some(img(2, 1)));
+        t.set_level(2, Some(img(1, 1)));
+        assert_eq!(t.complete_levels().unwrap().len(), 3);
+        t.params.max_level = 1;
+        assert_eq!(t.complete_levels().unwrap().len(), 2);
+        t.set_level(1, Some(img(3, 1)));
+        assert!(t.complete_levels().is_none());
+    }
+
+    #[test]
+    fn generated_mipmaps_average_blocks() {
+        let mut t = TextureObject::default();
+        let mut top = img(2, 2);
+        top.texels = Arc::new(vec![[0; 4], [255; 4], [255; 4], [255; 4]]);
+        t.set_level(0, Some(top));
+        t.generate_mipmaps(0).unwrap();
+        let l1 = t.level(1).unwrap();
+        assert_eq!((l1.width, l1.height), (1, 1));
+        assert_eq!(l1.texels[0], [191; 4]);
+    }
+
+    #[test]
+    fn names_and_params() {
+        let mut s = TextureState::default();
+        assert_eq!(s.gen_names(2), vec![1, 2]);
+        assert!(!s.is_texture(1));
+        s.bind(1);
+        assert!(s.is_texture(1));
+        assert_eq!(s.gen_names(1), vec![3]);
+        s.delete(&[1]);
+        assert_eq!(s.bound_2d, 0);
+        let mut p = Params::default();
+        assert_eq!(
+            p.set(GL_TEXTURE_MAG_FILTER, &[GL_NEAREST_MIPMAP_NEAREST as f32]),
+            Err(GlError::InvalidEnum)
+        );
+        assert_eq!(p.set(GL_TEXTURE_BASE_LEVEL, &[-1.0]), Err(GlError::InvalidValue));
+        p.set(GL_TEXTURE_WRAP_S, &[GL_CLAMP_TO_EDGE as f32]).unwrap();
+        assert_eq!(p.get(GL_TEXTURE_WRAP_S, true).unwrap().0, vec![GL_CLAMP_TO_EDGE as f32]);
+        assert_eq!(max_level_for(MAX_TEXTURE_SIZE), MAX_LEVELS - 1);
+    }
+}
