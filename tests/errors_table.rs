@@ -42,6 +42,7 @@ use softgl::ffi::gl::lighting::*;
 use softgl::ffi::gl::matrix::*;
 use softgl::ffi::gl::query::*;
 use softgl::ffi::gl::state::*;
+use softgl::ffi::gl::texture::*;
 use softgl::ffi::glu::*;
 use softgl::ffi::osmesa::*;
 use support::{Driver, Target};
@@ -473,6 +474,77 @@ fn cases() -> Vec<Case> {
             glFogi(GL_FOG_COLOR, 1),
             MesaGives(GL_NO_ERROR, MESA_FOG_SCALAR_COLOR)
         ),
+        // ---- textures ----
+        case!(GL_INVALID_ENUM, [], glBindTexture(0x1234, 1)),
+        case!(GL_INVALID_VALUE, [], glGenTextures(-1, null_mut())),
+        case!(GL_INVALID_VALUE, [], glDeleteTextures(-1, null())),
+        case!(
+            GL_INVALID_ENUM,
+            [],
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, 0x2703)
+        ),
+        case!(
+            GL_INVALID_ENUM,
+            [],
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, 0x2601)
+        ),
+        case!(GL_INVALID_ENUM, [], glTexParameterf(GL_TEXTURE_2D, 0x1234, 1.0)),
+        case!(
+            GL_INVALID_ENUM,
+            [],
+            glTexParameteri(0x1234, GL_TEXTURE_MIN_FILTER, 0x2601)
+        ),
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, -1)
+        ),
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glTexImage2D(GL_TEXTURE_2D, -1, 0x1908, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, null())
+        ),
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glTexImage2D(GL_TEXTURE_2D, 0, 0x1908, 1, 1, 2, GL_RGBA, GL_UNSIGNED_BYTE, null())
+        ),
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glTexImage2D(GL_TEXTURE_2D, 0, 5, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, null())
+        ),
+        case!(
+            GL_INVALID_ENUM,
+            [],
+            glTexImage2D(GL_TEXTURE_2D, 0, 0x1908, 1, 1, 0, GL_RGBA, 0x1234, null())
+        ),
+        case!(
+            GL_INVALID_OPERATION,
+            [],
+            glTexImage2D(
+                GL_TEXTURE_2D,
+                0,
+                0x1908,
+                1,
+                1,
+                0,
+                GL_RGBA,
+                GL_UNSIGNED_SHORT_5_6_5,
+                null()
+            )
+        ),
+        case!(
+            GL_INVALID_OPERATION,
+            [],
+            glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, null())
+        ),
+        case!(
+            GL_INVALID_ENUM,
+            [],
+            glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, 0x2601)
+        ),
+        case!(GL_INVALID_ENUM, [], glTexEnvf(GL_TEXTURE_ENV, 0x1234, 1.0)),
         // ---- clear ----
         case!(GL_INVALID_VALUE, [draw_something()], glClear(0x0001)),
         case!(

@@ -301,7 +301,7 @@ impl Transfer {
     }
 
     /// The pixel at (`col`, `row`) of the client image as RGBA (missing
-    /// colour components 0, alpha 1; luminance and depth in R).
+    /// colour components 0, alpha 1; depth in R).
     fn pixel(&self, data: &[u8], col: usize, row: usize) -> [f32; 4] {
         let at = self.offset + row * self.stride + col * self.group;
         let comps = channels(self.format).unwrap_or(&[]);
@@ -337,7 +337,9 @@ impl Transfer {
         let mut rgba = [0.0, 0.0, 0.0, 1.0];
         for (k, c) in comps.iter().enumerate() {
             match c {
-                Channel::R | Channel::L | Channel::Depth => rgba[0] = values[k],
+                // Luminance becomes R = G = B (§3.6.4, conversion to RGB).
+                Channel::L => rgba[..3].fill(values[k]),
+                Channel::R | Channel::Depth => rgba[0] = values[k],
                 Channel::G => rgba[1] = values[k],
                 Channel::B => rgba[2] = values[k],
                 Channel::A => rgba[3] = values[k],
@@ -470,7 +472,7 @@ mod tests {
             ..m
         };
         let data: Vec<u8> = (0..12).collect();
-        // Rows of 3 luminance-alpha... here luminance: row 1, column 1 → byte 4.
+        // Rows of 3 bytes of luminance: row 1, column 1 is byte 4.
         assert_eq!(
             unpack(1, 1, GL_LUMINANCE, GL_UNSIGNED_BYTE, &skip, &data),
             vec![[4, 4, 4, 255]]
