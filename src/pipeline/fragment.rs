@@ -211,8 +211,8 @@ fn textured_chunk<const SHADE: u8>(tex: &TextureStage, s: &Span, lane: f32x8) ->
     let mut secondary = [[0.0f32; LANES]; 3];
     if SHADE & SMOOTH == 0 {
         let b = s.flat.to_le_bytes();
-        for c in 0..4 {
-            primary[c] = [f32::from(b[c]); LANES];
+        for (p, b) in primary.iter_mut().zip(b) {
+            *p = [f32::from(b); LANES];
         }
     } else {
         let inv_q = if SHADE & PERSPECTIVE != 0 {
@@ -220,12 +220,12 @@ fn textured_chunk<const SHADE: u8>(tex: &TextureStage, s: &Span, lane: f32x8) ->
         } else {
             f32x8::ONE
         };
-        for c in 0..4 {
-            primary[c] = (lerp8(&s.color[c], lane) * inv_q).to_array();
+        for (p, l) in primary.iter_mut().zip(&s.color) {
+            *p = (lerp8(l, lane) * inv_q).to_array();
         }
         if SHADE & SECONDARY != 0 {
-            for c in 0..3 {
-                secondary[c] = (lerp8(&s.secondary[c], lane) * inv_q).to_array();
+            for (p, l) in secondary.iter_mut().zip(&s.secondary) {
+                *p = (lerp8(l, lane) * inv_q).to_array();
             }
         }
     }

@@ -121,7 +121,7 @@ impl TextureStage {
     /// level of detail `lambda` (from [`Self::lambda`]).
     pub fn sample(&self, s: f32, t: f32, lambda: f32) -> [f32; 4] {
         // λ ≤ 0 magnifies (c = 0, as Mesa's drivers choose it).
-        if !(lambda > 0.0) {
+        if lambda.is_nan() || lambda <= 0.0 {
             return self.sample_level(0, self.mag_filter, s, t);
         }
         let last = self.levels.len() - 1;
@@ -321,8 +321,11 @@ fn mirror(s: f32) -> f32 {
 /// them): llvmpipe's `fast_log2`, which its level of detail uses.
 #[inline]
 fn fast_log2(x: f32) -> f32 {
-    if !(x > 0.0) || !x.is_finite() {
-        return if x > 0.0 { f32::INFINITY } else { f32::NEG_INFINITY };
+    if x.is_nan() || x <= 0.0 {
+        return f32::NEG_INFINITY;
+    }
+    if x.is_infinite() {
+        return f32::INFINITY;
     }
     let bits = x.to_bits();
     let exponent = ((bits >> 23) & 0xff) as i32 - 127;

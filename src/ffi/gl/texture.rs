@@ -62,8 +62,10 @@ fn client_image(
     Ok((t, Some(bytes)))
 }
 
+/// # Safety
+/// Pointer arguments must be null or valid as the GL API describes them.
 #[unsafe(no_mangle)]
-pub extern "C" fn glGenTextures(n: GLsizei, textures: *mut GLuint) {
+pub unsafe extern "C" fn glGenTextures(n: GLsizei, textures: *mut GLuint) {
     command_immediate("glGenTextures", |ctx| {
         let n = usize::try_from(n).map_err(|_| GlError::InvalidValue)?;
         if n == 0 || textures.is_null() {
@@ -88,8 +90,10 @@ unsafe fn names<T: Copy>(n: usize, p: *const T) -> Vec<T> {
     unsafe { std::slice::from_raw_parts(p, n) }.to_vec()
 }
 
+/// # Safety
+/// Pointer arguments must be null or valid as the GL API describes them.
 #[unsafe(no_mangle)]
-pub extern "C" fn glDeleteTextures(n: GLsizei, textures: *const GLuint) {
+pub unsafe extern "C" fn glDeleteTextures(n: GLsizei, textures: *const GLuint) {
     command_immediate("glDeleteTextures", |ctx| {
         let n = usize::try_from(n).map_err(|_| GlError::InvalidValue)?;
         // SAFETY: the GL API requires `n` names at `textures`.
@@ -121,8 +125,10 @@ pub extern "C" fn glIsTexture(texture: GLuint) -> GLboolean {
     })
 }
 
+/// # Safety
+/// Pointer arguments must be null or valid as the GL API describes them.
 #[unsafe(no_mangle)]
-pub extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuint, priorities: *const GLclampf) {
+pub unsafe extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuint, priorities: *const GLclampf) {
     let Ok(count) = usize::try_from(n) else {
         command("glPrioritizeTextures", |_| Err(GlError::InvalidValue));
         return;
@@ -135,8 +141,14 @@ pub extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuint, prio
     });
 }
 
+/// # Safety
+/// Pointer arguments must be null or valid as the GL API describes them.
 #[unsafe(no_mangle)]
-pub extern "C" fn glAreTexturesResident(n: GLsizei, textures: *const GLuint, residences: *mut GLboolean) -> GLboolean {
+pub unsafe extern "C" fn glAreTexturesResident(
+    n: GLsizei,
+    textures: *const GLuint,
+    residences: *mut GLboolean,
+) -> GLboolean {
     query("glAreTexturesResident", GL_FALSE as GLboolean, |ctx| {
         let n = usize::try_from(n).map_err(|_| GlError::InvalidValue)?;
         // SAFETY: the GL API requires `n` names at `textures`.
@@ -152,8 +164,10 @@ pub extern "C" fn glAreTexturesResident(n: GLsizei, textures: *const GLuint, res
     })
 }
 
+/// # Safety
+/// Pointer arguments must be null or valid as the GL API describes them.
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexImage2D(
+pub unsafe extern "C" fn glTexImage2D(
     target: GLenum,
     level: GLint,
     internalFormat: GLint,
@@ -170,6 +184,8 @@ pub extern "C" fn glTexImage2D(
     });
 }
 
+/// # Safety
+/// Pointer arguments must be null or valid as the GL API describes them.
 #[unsafe(no_mangle)]
 #[allow(clippy::too_many_arguments)]
 pub extern "C" fn glTexSubImage2D(
@@ -189,8 +205,16 @@ pub extern "C" fn glTexSubImage2D(
     });
 }
 
+/// # Safety
+/// Pointer arguments must be null or valid as the GL API describes them.
 #[unsafe(no_mangle)]
-pub extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLenum, type_: GLenum, pixels: *mut GLvoid) {
+pub unsafe extern "C" fn glGetTexImage(
+    target: GLenum,
+    level: GLint,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *mut GLvoid,
+) {
     command_immediate("glGetTexImage", |ctx| {
         let (w, h) = commands::level_size(ctx, level);
         let modes = ctx.state().pixel.pack;
@@ -227,6 +251,8 @@ pub extern "C" fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) {
     tex_parameter("glTexParameteri", target, pname, Some(v.unwrap_or_default()));
 }
 
+/// # Safety
+/// Pointer arguments must be null or valid as the GL API describes them.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glTexParameterfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
     let v = match param_len(pname) {
@@ -237,6 +263,8 @@ pub unsafe extern "C" fn glTexParameterfv(target: GLenum, pname: GLenum, params:
     tex_parameter("glTexParameterfv", target, pname, v);
 }
 
+/// # Safety
+/// Pointer arguments must be null or valid as the GL API describes them.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glTexParameteriv(target: GLenum, pname: GLenum, params: *const GLint) {
     let v = match param_len(pname) {
@@ -288,24 +316,30 @@ fn write_ints(params: *mut GLint, pname: GLenum, v: &[f32], is_enum: bool) -> cr
     }
 }
 
+/// # Safety
+/// Pointer arguments must be null or valid as the GL API describes them.
 #[unsafe(no_mangle)]
-pub extern "C" fn glGetTexParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+pub unsafe extern "C" fn glGetTexParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
     command_immediate("glGetTexParameterfv", |ctx| {
         let (v, _) = commands::get_tex_parameter(ctx, target, pname)?;
         write_floats(params, &v)
     });
 }
 
+/// # Safety
+/// Pointer arguments must be null or valid as the GL API describes them.
 #[unsafe(no_mangle)]
-pub extern "C" fn glGetTexParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
+pub unsafe extern "C" fn glGetTexParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
     command_immediate("glGetTexParameteriv", |ctx| {
         let (v, is_enum) = commands::get_tex_parameter(ctx, target, pname)?;
         write_ints(params, pname, &v, is_enum)
     });
 }
 
+/// # Safety
+/// Pointer arguments must be null or valid as the GL API describes them.
 #[unsafe(no_mangle)]
-pub extern "C" fn glGetTexLevelParameteriv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLint) {
+pub unsafe extern "C" fn glGetTexLevelParameteriv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLint) {
     command_immediate("glGetTexLevelParameteriv", |ctx| {
         let v = commands::get_tex_level_parameter(ctx, target, level, pname)?;
         // SAFETY: one value is written; null is checked.
@@ -317,8 +351,10 @@ pub extern "C" fn glGetTexLevelParameteriv(target: GLenum, level: GLint, pname: 
     });
 }
 
+/// # Safety
+/// Pointer arguments must be null or valid as the GL API describes them.
 #[unsafe(no_mangle)]
-pub extern "C" fn glGetTexLevelParameterfv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLfloat) {
+pub unsafe extern "C" fn glGetTexLevelParameterfv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLfloat) {
     command_immediate("glGetTexLevelParameterfv", |ctx| {
         let v = commands::get_tex_level_parameter(ctx, target, level, pname)?;
         write_floats(params, &[v as f32])
@@ -347,6 +383,8 @@ pub extern "C" fn glTexEnvi(target: GLenum, pname: GLenum, param: GLint) {
     tex_env("glTexEnvi", target, pname, Some(v.unwrap_or_default()));
 }
 
+/// # Safety
+/// Pointer arguments must be null or valid as the GL API describes them.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glTexEnvfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
     let v = match env_param_len(pname) {
@@ -357,6 +395,8 @@ pub unsafe extern "C" fn glTexEnvfv(target: GLenum, pname: GLenum, params: *cons
     tex_env("glTexEnvfv", target, pname, v);
 }
 
+/// # Safety
+/// Pointer arguments must be null or valid as the GL API describes them.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glTexEnviv(target: GLenum, pname: GLenum, params: *const GLint) {
     let v = match env_param_len(pname) {
@@ -371,16 +411,20 @@ pub unsafe extern "C" fn glTexEnviv(target: GLenum, pname: GLenum, params: *cons
     tex_env("glTexEnviv", target, pname, v);
 }
 
+/// # Safety
+/// Pointer arguments must be null or valid as the GL API describes them.
 #[unsafe(no_mangle)]
-pub extern "C" fn glGetTexEnvfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+pub unsafe extern "C" fn glGetTexEnvfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
     command_immediate("glGetTexEnvfv", |ctx| {
         let (v, _) = ctx.state().texture.get_env(target, pname)?;
         write_floats(params, &v)
     });
 }
 
+/// # Safety
+/// Pointer arguments must be null or valid as the GL API describes them.
 #[unsafe(no_mangle)]
-pub extern "C" fn glGetTexEnviv(target: GLenum, pname: GLenum, params: *mut GLint) {
+pub unsafe extern "C" fn glGetTexEnviv(target: GLenum, pname: GLenum, params: *mut GLint) {
     command_immediate("glGetTexEnviv", |ctx| {
         let (v, is_enum) = ctx.state().texture.get_env(target, pname)?;
         write_ints(params, pname, &v, is_enum)

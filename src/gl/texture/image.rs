@@ -330,8 +330,8 @@ impl Transfer {
                 values[k] = if p.rev { fields[n - 1 - k] } else { fields[k] };
             }
         } else {
-            for k in 0..comps.len() {
-                values[k] = self.element(data, at + k * self.element);
+            for (k, v) in values.iter_mut().enumerate().take(comps.len()) {
+                *v = self.element(data, at + k * self.element);
             }
         }
         let mut rgba = [0.0, 0.0, 0.0, 1.0];

@@ -337,9 +337,9 @@ impl TriangleSetup {
                 s.fog = lerp(f, lo, py);
             }
             if let Some(t) = &self.tex {
-                for k in 0..3 {
-                    s.tex[k] = lerp(&t[k], lo, py);
-                    s.tex_dy[k] = t[k].dy;
+                for (k, plane) in t.iter().enumerate() {
+                    s.tex[k] = lerp(plane, lo, py);
+                    s.tex_dy[k] = plane.dy;
                 }
             }
             (self.span_fn)(targets, fragment, &s);
