@@ -20,6 +20,7 @@ pub mod matrix;
 pub mod pixels;
 pub mod polygon;
 pub mod raster_pos;
+pub mod texture;
 pub mod version;
 
 pub use context::Context;
