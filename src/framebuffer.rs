@@ -14,9 +14,12 @@ pub const DEPTH_MAX: u32 = (1 << DEPTH_BITS) - 1;
 /// [`DEPTH_MAX`] as stored.
 pub const DEPTH_FAR: f32 = DEPTH_MAX as f32;
 
-/// What a context was asked to have, besides the front colour buffer.
+/// What a context was asked to have, besides the front RGB colour buffer.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct BufferConfig {
+    /// Without alpha, colour buffers hold alpha 255 (1.0) and never change
+    /// it: the context masks alpha writes off.
+    pub alpha: bool,
     pub double_buffered: bool,
     pub depth: bool,
     pub stencil: bool,
@@ -82,9 +85,10 @@ impl Framebuffer {
             new
         }
         let (was, now) = ((old_w, old_h), (width, height));
-        self.front = keep(&self.front, 0, was, now);
+        let fill = self.empty_color();
+        self.front = keep(&self.front, fill, was, now);
         if self.config.double_buffered {
-            self.back = keep(&self.back, 0, was, now);
+            self.back = keep(&self.back, fill, was, now);
         }
         if self.config.depth {
             self.depth = keep(&self.depth, DEPTH_FAR, was, now);
@@ -120,6 +124,16 @@ impl Framebuffer {
     pub fn has_depth(&self) -> bool {
         self.config.depth
     }
+
+    /// A new pixel: zero, with alpha 1.0 when the buffer has no alpha.
+    fn empty_color(&self) -> u32 {
+        if self.config.alpha { 0 } else { pack_rgba(0, 0, 0, 255) }
+    }
+
+    /// The colour bits a write may change (alpha only if there is alpha).
+    pub fn writable_color_bits(&self) -> u32 {
+        if self.config.alpha { !0 } else { 0x00ff_ffff }
+    }
 }
 
 #[cfg(test)]
@@ -129,6 +143,7 @@ mod tests {
     #[test]
     fn resize_keeps_overlap_and_clears_new_depth_to_far() {
         let mut fb = Framebuffer::new(BufferConfig {
+            alpha: true,
             double_buffered: false,
             depth: true,
             stencil: false,
@@ -147,5 +162,13 @@ mod tests {
         fb.resize(1, 1);
         fb.color_mut(ColorBuffer::Back)[0] = 9;
         assert_eq!(fb.color(ColorBuffer::Front)[0], 9);
+    }
+
+    #[test]
+    fn without_alpha_new_pixels_have_alpha_one() {
+        let mut fb = Framebuffer::new(BufferConfig::default());
+        fb.resize(1, 1);
+        assert_eq!(fb.front, vec![pack_rgba(0, 0, 0, 255)]);
+        assert_eq!(fb.writable_color_bits() & pack_rgba(0, 0, 0, 255), 0);
     }
 }

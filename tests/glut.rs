@@ -488,15 +488,18 @@ fn frame_lists_patterns_first_and_last() {
 
 #[test]
 fn alpha_is_kept_only_on_request() {
-    each_mode("frames-alpha", "frames", |_mode, dir, run| {
-        // Frame 2 clears to green with alpha 0.5.
+    each_mode("frames-alpha", "frames", |mode, dir, run| {
+        // Frame 2 clears to green with alpha 0.5; the window has no
+        // GLUT_ALPHA, so softgl's keeps alpha 1 (as freeglut + Mesa), while
+        // Mesa's OSMESA_RGBA context stores the 0.5.
         let r = run(&["double"], &[("SOFTGL_ALPHA", "1"), ("SOFTGL_EVENTS", "redisplay")]);
         r.assert_status(0, "alpha");
         let png = Png::open(&dir.join("frames.png"));
         assert_eq!(png.channels, 4);
         let top_right = png.pixel(39, 0);
         assert_eq!(top_right[..3], GREEN);
-        assert!((127..=128).contains(&top_right[3]), "alpha {}", top_right[3]);
+        let alpha = if mode == Mode::Mesa { 127..=128 } else { 255..=255 };
+        assert!(alpha.contains(&top_right[3]), "alpha {}", top_right[3]);
         assert_eq!(png.pixel(0, 29), [255, 255, 255, 255]);
     });
 }
@@ -782,7 +785,12 @@ fn glut_init_takes_its_options_and_answers_queries() {
             "argc 3: [prog] [keep] [last] end NULL".into(),
             format!("init 5 6 64 32 mode {mode_bits}"),
             "window 5,6 64x32".into(),
-            "buffer 32 rgb 8 8 8 alpha 8 depth 24 stencil 8 accum 0 double 1 rgba 1".into(),
+            // No GLUT_ALPHA: no alpha bits, except over Mesa's OSMESA_RGBA.
+            if mode == Mode::Mesa {
+                "buffer 32 rgb 8 8 8 alpha 8 depth 24 stencil 8 accum 0 double 1 rgba 1".into()
+            } else {
+                "buffer 24 rgb 8 8 8 alpha 0 depth 24 stencil 8 accum 0 double 1 rgba 1".into()
+            },
             "screen 1280x1024 possible 1 version 30400 state 1 action 0".into(),
             "devices keyboard 1 mouse 1 buttons 3 tablet 0".into(),
             "ignore repeat 1".into(),
@@ -969,5 +977,44 @@ fn frames_match_freeglut_on_xvfb() {
                 mode.name()
             );
         }
+    }
+}
+
+#[test]
+fn destination_alpha_matches_freeglut_on_xvfb() {
+    let Some(tool) = mesaref_tool() else { return };
+    // dst_alpha.c encodes in its frame what blending with GL_DST_ALPHA,
+    // glReadPixels and GL_ALPHA_BITS see, without and with GLUT_ALPHA.
+    let mut references = Vec::new();
+    for args in [&[][..], &["alpha"][..]] {
+        let Some(expected) = mesaref(&tool, "dst_alpha", args, &[]) else {
+            return;
+        };
+        for mode in modes() {
+            // Mesa's OSMESA_RGBA context always has alpha, so over Mesa
+            // only the GLUT_ALPHA window is comparable.
+            if mode == Mode::Mesa && args.is_empty() {
+                continue;
+            }
+            let exe = build("dst_alpha", mode);
+            let dir = work_dir(&format!("dst-alpha-{}", args.len()), mode);
+            let r = run(&exe, mode, &dir, args, &[("SOFTGL_FRAMES", "first")]);
+            r.assert_status(0, mode.name());
+            let ours = Png::open(&dir.join("dst_alpha.png"));
+            assert_eq!((ours.width, ours.height), (expected.width, expected.height));
+            for (x, y) in [(16, 32), (48, 16), (48, 48)] {
+                let (a, b) = (&ours.pixel(x, y)[..3], &expected.pixel(x, y)[..3]);
+                assert!(
+                    a.iter().zip(b).all(|(p, q)| p.abs_diff(*q) <= 2),
+                    "{args:?} in {} mode at ({x}, {y}): {a:?}, freeglut + Mesa {b:?}",
+                    mode.name()
+                );
+            }
+        }
+        references.push(expected);
+    }
+    // The two windows must look different, or the comparison proves nothing.
+    for (x, y) in [(16, 32), (48, 16), (48, 48)] {
+        assert_ne!(references[0].pixel(x, y), references[1].pixel(x, y), "({x}, {y})");
     }
 }

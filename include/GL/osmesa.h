@@ -46,6 +46,8 @@
 
 #define SOFTGL_OSMESA_DOUBLE_BUFFER 21319
 
+#define SOFTGL_OSMESA_NO_ALPHA 21320
+
 typedef struct osmesa_context osmesa_context;
 
 typedef struct osmesa_context *OSMesaContext;

@@ -40,3 +40,8 @@ pub const OSMESA_CONTEXT_MINOR_VERSION: c_int = 0x37;
 /// back buffer (the caller's buffer is then the front buffer, updated by
 /// `softglSwapBuffers`). Mesa rejects it, so callers can tell the two apart.
 pub const SOFTGL_OSMESA_DOUBLE_BUFFER: c_int = 0x5347;
+
+/// softgl only: `OSMesaCreateContextAttribs` attribute; a non-zero value
+/// makes a colour buffer without alpha (`GL_ALPHA_BITS` 0, destination alpha
+/// reads as 1, alpha writes are dropped), as a window visual without alpha.
+pub const SOFTGL_OSMESA_NO_ALPHA: c_int = 0x5348;

@@ -108,7 +108,27 @@ impl osmesa_context {
     }
 }
 
-fn create(format: GLenum, depth_bits: c_int, stencil_bits: c_int, double_buffered: bool) -> OSMesaContext {
+/// What `OSMesaCreateContext*` asked for besides the format.
+#[derive(Clone, Copy)]
+struct Request {
+    depth_bits: c_int,
+    stencil_bits: c_int,
+    double_buffered: bool,
+    no_alpha: bool,
+}
+
+impl Request {
+    fn new(depth_bits: c_int, stencil_bits: c_int) -> Self {
+        Request {
+            depth_bits,
+            stencil_bits,
+            double_buffered: false,
+            no_alpha: false,
+        }
+    }
+}
+
+fn create(format: GLenum, r: Request) -> OSMesaContext {
     if !matches!(
         format,
         OSMESA_RGBA | OSMESA_BGRA | OSMESA_ARGB | OSMESA_RGB | OSMESA_BGR | OSMESA_RGB_565
@@ -116,9 +136,10 @@ fn create(format: GLenum, depth_bits: c_int, stencil_bits: c_int, double_buffere
         return ptr::null_mut();
     }
     let config = BufferConfig {
-        double_buffered,
-        depth: depth_bits > 0,
-        stencil: stencil_bits > 0,
+        alpha: !r.no_alpha,
+        double_buffered: r.double_buffered,
+        depth: r.depth_bits > 0,
+        stencil: r.stencil_bits > 0,
     };
     let ctx = Box::new(osmesa_context {
         gl: Context::new(config),
@@ -139,7 +160,9 @@ fn create(format: GLenum, depth_bits: c_int, stencil_bits: c_int, double_buffere
 #[unsafe(no_mangle)]
 pub extern "C" fn OSMesaCreateContext(format: GLenum, sharelist: OSMesaContext) -> OSMesaContext {
     let _ = sharelist;
-    contained("OSMesaCreateContext", ptr::null_mut(), || create(format, 16, 8, false))
+    contained("OSMesaCreateContext", ptr::null_mut(), || {
+        create(format, Request::new(16, 8))
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -152,7 +175,7 @@ pub extern "C" fn OSMesaCreateContextExt(
 ) -> OSMesaContext {
     let _ = (accumBits, sharelist);
     contained("OSMesaCreateContextExt", ptr::null_mut(), || {
-        create(format, depthBits, stencilBits, false)
+        create(format, Request::new(depthBits, stencilBits))
     })
 }
 
@@ -164,7 +187,7 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
     let _ = sharelist;
     contained("OSMesaCreateContextAttribs", ptr::null_mut(), || {
         // Mesa's defaults: RGBA, no depth, stencil or accumulation buffer.
-        let (mut format, mut depth, mut stencil, mut double) = (OSMESA_RGBA, 0, 0, false);
+        let (mut format, mut request) = (OSMESA_RGBA, Request::new(0, 0));
         let mut p = attribList;
         // Attribute lists are short; a bounded walk cannot run away.
         for _ in 0..64 {
@@ -177,17 +200,18 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
                 unsafe { array::<c_int, 1>(p) }.unwrap_or([0])
             };
             if name == 0 {
-                return create(format, depth, stencil, double);
+                return create(format, request);
             }
             // SAFETY: a non-zero name is followed by its value.
             let [value] = unsafe { array::<c_int, 1>(p.add(1)) }.unwrap_or([0]);
             match name {
                 OSMESA_FORMAT => format = value as GLenum,
-                OSMESA_DEPTH_BITS => depth = value,
-                OSMESA_STENCIL_BITS => stencil = value,
+                OSMESA_DEPTH_BITS => request.depth_bits = value,
+                OSMESA_STENCIL_BITS => request.stencil_bits = value,
                 OSMESA_ACCUM_BITS | OSMESA_CONTEXT_MAJOR_VERSION | OSMESA_CONTEXT_MINOR_VERSION => {}
                 OSMESA_PROFILE if value == OSMESA_COMPAT_PROFILE => {}
-                SOFTGL_OSMESA_DOUBLE_BUFFER => double = value != 0,
+                SOFTGL_OSMESA_DOUBLE_BUFFER => request.double_buffered = value != 0,
+                SOFTGL_OSMESA_NO_ALPHA => request.no_alpha = value != 0,
                 _ => return ptr::null_mut(),
             }
             // SAFETY: the list continues until its 0 name.

@@ -403,6 +403,7 @@ mod tests {
 
     fn context() -> Context {
         let mut ctx = Context::new(BufferConfig {
+            alpha: true,
             double_buffered: false,
             depth: true,
             stencil: false,

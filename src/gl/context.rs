@@ -566,7 +566,7 @@ impl Context {
             color_mask: if targets == DrawTargets::None {
                 0
             } else {
-                s.color.packed_mask()
+                s.color.packed_mask() & self.fb.writable_color_bits()
             },
             targets,
             ops: ColorOps::new(ColorParams {

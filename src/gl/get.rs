@@ -216,7 +216,8 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_STEREO => b(false),
         GL_RGBA_MODE => b(true),
         GL_INDEX_MODE => b(false),
-        GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => Value::int(8),
+        GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS => Value::int(8),
+        GL_ALPHA_BITS => Value::int(if fb.config.alpha { 8 } else { 0 }),
         GL_DEPTH_BITS => Value::int(if fb.config.depth { DEPTH_BITS.into() } else { 0 }),
         GL_STENCIL_BITS => Value::int(if fb.config.stencil { 8 } else { 0 }),
         // No multisample buffers (GL 1.3 §3.2.1).

@@ -20,6 +20,8 @@ const OSMESA_CONTEXT_MAJOR_VERSION: c_int = 0x36;
 const OSMESA_CONTEXT_MINOR_VERSION: c_int = 0x37;
 /// softgl's private attribute: the context gets its own back buffer.
 const SOFTGL_OSMESA_DOUBLE_BUFFER: c_int = 0x5347;
+/// softgl's private attribute: the colour buffer has no alpha.
+const SOFTGL_OSMESA_NO_ALPHA: c_int = 0x5348;
 
 /// The per-window callbacks (glutDisplayFunc ... glutCloseFunc).
 #[derive(Clone, Copy, Default, Debug)]
@@ -58,6 +60,8 @@ pub struct Surface {
     height: i32,
     /// softgl gave the context its own back buffer; glutSwapBuffers copies it.
     pub native_double: bool,
+    /// The context has no alpha: its pixels always have alpha 255.
+    no_alpha: bool,
 }
 
 impl Surface {
@@ -77,6 +81,10 @@ impl Surface {
         let stencil = if mode & g::GLUT_STENCIL != 0 { 8 } else { 0 };
         let accum = if mode & g::GLUT_ACCUM != 0 { 16 } else { 0 };
         let want_double = mode & g::GLUT_DOUBLE != 0;
+        // A window without GLUT_ALPHA has no destination alpha (as an X visual
+        // without alpha). Only softgl's OSMesa (the one with a native swap)
+        // knows the attribute; Mesa's OSMESA_RGBA context keeps its alpha.
+        let no_alpha = mode & g::GLUT_ALPHA == 0 && api.has_native_swap();
 
         let mut found = None;
         if api.has_create_attribs() {
@@ -122,6 +130,9 @@ impl Surface {
                 if double {
                     attribs.extend([SOFTGL_OSMESA_DOUBLE_BUFFER, 1]);
                 }
+                if no_alpha {
+                    attribs.extend([SOFTGL_OSMESA_NO_ALPHA, 1]);
+                }
                 attribs.push(0);
                 if let Some(ctx) = api.create_context_attribs(&attribs) {
                     found = Some((ctx, double));
@@ -145,6 +156,7 @@ impl Surface {
             width: 0,
             height: 0,
             native_double,
+            no_alpha,
         };
         if !surface.resize(api, width, height) {
             api.destroy_context(ctx);
@@ -162,7 +174,10 @@ impl Surface {
             // Refused before the buffer is allocated.
             return false;
         }
-        let mut buffer = vec![0u8; width as usize * height as usize * 4].into_boxed_slice();
+        // Start as the context's own new pixels, so that a first flush of
+        // untouched pixels does not count as a changed (new) frame.
+        let empty = [0, 0, 0, if self.no_alpha { 255 } else { 0 }];
+        let mut buffer = empty.repeat(width as usize * height as usize).into_boxed_slice();
         if !api.make_current(self.ctx, &mut buffer, width, height) {
             return false;
         }
