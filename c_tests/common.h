@@ -73,6 +73,28 @@ static void begin_state_test(void)
     }
 }
 
+/* begin_test with a 16-bit accumulation buffer as well. */
+static void begin_accum_test(int argc, char **argv, int w, int h)
+{
+    if (argc < 2) {
+        fprintf(stderr, "usage: %s OUTPUT.pam\n", argv[0]);
+        exit(2);
+    }
+    test_output = argv[1];
+    test_ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 16, NULL);
+    if (!test_ctx) {
+        fprintf(stderr, "OSMesaCreateContextExt failed\n");
+        exit(1);
+    }
+    test_width = w;
+    test_height = h;
+    test_buffer = calloc((size_t)w * h, 4);
+    if (!test_buffer || !OSMesaMakeCurrent(test_ctx, test_buffer, GL_UNSIGNED_BYTE, w, h)) {
+        fprintf(stderr, "OSMesaMakeCurrent failed\n");
+        exit(1);
+    }
+}
+
 /* Writes w x h RGBA pixels, given bottom row first (as GL stores them), to a
  * PAM file with the top row first. */
 static int write_pam(const char *path, int w, int h, const GLubyte *rgba)

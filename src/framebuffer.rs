@@ -1,5 +1,7 @@
 //! Colour and depth storage of one drawable: front and (optionally) back
-//! RGBA8 colour buffers, a 24-bit depth buffer and an 8-bit stencil buffer.
+//! RGBA8 colour buffers, a 24-bit depth buffer, an 8-bit stencil buffer and
+//! an accumulation buffer of four signed 16-bit components (each of the last
+//! three allocated only when asked for).
 //!
 //! Rows are stored bottom-up (row 0 is window y = 0), as GL addresses them.
 //! A colour is a `u32` whose little-endian bytes are R, G, B, A. A depth is
@@ -13,6 +15,11 @@ pub const DEPTH_BITS: u32 = 24;
 pub const DEPTH_MAX: u32 = (1 << DEPTH_BITS) - 1;
 /// [`DEPTH_MAX`] as stored.
 pub const DEPTH_FAR: f32 = DEPTH_MAX as f32;
+/// Bits per accumulation-buffer component (signed: −1 ..= 1 is
+/// −[`ACCUM_ONE`] ..= [`ACCUM_ONE`]).
+pub const ACCUM_BITS: u32 = 16;
+/// The stored value of 1.0 in the accumulation buffer.
+pub const ACCUM_ONE: f32 = 32767.0;
 
 /// What a context was asked to have, besides the front colour buffer.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -20,6 +27,8 @@ pub struct BufferConfig {
     pub double_buffered: bool,
     pub depth: bool,
     pub stencil: bool,
+    /// An accumulation buffer ([`ACCUM_BITS`] per component).
+    pub accum: bool,
 }
 
 /// Which colour buffer a read or draw addresses.
@@ -38,6 +47,8 @@ pub struct Framebuffer {
     pub back: Vec<u32>,
     pub depth: Vec<f32>,
     pub stencil: Vec<u8>,
+    /// RGBA, each component a signed fraction of [`ACCUM_ONE`].
+    pub accum: Vec<[i16; 4]>,
 }
 
 /// Packs a colour with components already in 0..=255.
@@ -58,6 +69,7 @@ impl Framebuffer {
             back: Vec::new(),
             depth: Vec::new(),
             stencil: Vec::new(),
+            accum: Vec::new(),
         }
     }
 
@@ -91,6 +103,9 @@ impl Framebuffer {
         }
         if self.config.stencil {
             self.stencil = vec![0; width * height];
+        }
+        if self.config.accum {
+            self.accum = keep(&self.accum, [0; 4], was, now);
         }
         self.width = width;
         self.height = height;
@@ -132,6 +147,7 @@ mod tests {
             double_buffered: false,
             depth: true,
             stencil: false,
+            accum: false,
         });
         fb.resize(2, 2);
         fb.front.copy_from_slice(&[1, 2, 3, 4]);
@@ -139,6 +155,19 @@ mod tests {
         fb.resize(3, 1);
         assert_eq!(fb.front, vec![1, 2, 0]);
         assert_eq!(fb.depth, vec![7.0, 7.0, DEPTH_FAR]);
+        assert!(fb.accum.is_empty(), "no accumulation plane unless asked for");
+    }
+
+    #[test]
+    fn accumulation_plane_only_when_requested_and_kept_on_resize() {
+        let mut fb = Framebuffer::new(BufferConfig {
+            accum: true,
+            ..BufferConfig::default()
+        });
+        fb.resize(2, 1);
+        fb.accum[1] = [1, -2, 3, -4];
+        fb.resize(2, 2);
+        assert_eq!(fb.accum, vec![[0; 4], [1, -2, 3, -4], [0; 4], [0; 4]]);
     }
 
     #[test]

@@ -481,6 +481,12 @@ fn cases() -> Vec<Case> {
             glClear(GL_COLOR_BUFFER_BIT | 0x80000000)
         ),
         case!(GL_INVALID_VALUE, [draw_something()], glClear(0xFFFFFFFF)),
+        // ---- accumulation (these contexts have no accumulation buffer) ----
+        case!(GL_INVALID_OPERATION, [draw_something()], glAccum(GL_RETURN, 1.0)),
+        case!(GL_INVALID_OPERATION, [draw_something()], glAccum(GL_LOAD, 1.0)),
+        case!(GL_INVALID_ENUM, [draw_something()], glAccum(0x1234, 1.0)),
+        case!(GL_INVALID_ENUM, [], glAccum(GL_ACCUM_BUFFER_BIT, 1.0)),
+        case!(GL_INVALID_OPERATION, [], glAccum(GL_ADD, 0.5), Inside),
         // ---- draw and read buffers ----
         case!(GL_INVALID_ENUM, [], glDrawBuffer(0x1234)),
         case!(GL_INVALID_ENUM, [], glDrawBuffer(GL_TEXTURE_2D)),
@@ -900,6 +906,7 @@ fn cases() -> Vec<Case> {
         glClearIndex(2.0),
         glClearAccum(0.5, 0.5, 0.5, 0.5),
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT),
+        glClear(GL_ACCUM_BUFFER_BIT),
         glDrawBuffer(GL_FRONT_AND_BACK),
         glReadBuffer(GL_FRONT),
         glShadeModel(GL_FLAT),

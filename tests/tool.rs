@@ -936,7 +936,7 @@ static void display(void)
     glClearColor(0.0f, 0.5f, 1.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     glEnable(GL_COLOR_LOGIC_OP);
-    glAccum(GL_ACCUM, 0.5f);
+    glLogicOp(GL_XOR);
     glPopMatrix();
     glutSwapBuffers();
 }
@@ -963,7 +963,9 @@ fn unimplemented_features_are_named_and_strict_fails_on_them() {
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let err = text(&out.stderr);
     assert!(
-        err.contains("uses 2 things softgl does not implement yet: GL_COLOR_LOGIC_OP (an enum), glAccum (a function)"),
+        err.contains(
+            "uses 2 things softgl does not implement yet: GL_COLOR_LOGIC_OP (an enum), glLogicOp (a function)"
+        ),
         "{err}"
     );
     assert!(err.contains("--strict makes this an error"), "{err}");
@@ -978,7 +980,7 @@ fn unimplemented_features_are_named_and_strict_fails_on_them() {
     let last = last_error_line(&out);
     assert!(last.starts_with("softgl: error: uses uses 2 things"), "{last}");
     assert!(
-        last.contains("GL_COLOR_LOGIC_OP (an enum), glAccum (a function)"),
+        last.contains("GL_COLOR_LOGIC_OP (an enum), glLogicOp (a function)"),
         "{last}"
     );
     assert!(dir.join("a.png").is_file());
@@ -1018,7 +1020,10 @@ fn diff_shows_the_unimplemented_notices() {
         report.contains("  not implemented: GL_COLOR_LOGIC_OP (an enum)\n"),
         "{report}"
     );
-    assert!(report.contains("  not implemented: glAccum (a function)\n"), "{report}");
+    assert!(
+        report.contains("  not implemented: glLogicOp (a function)\n"),
+        "{report}"
+    );
 
     let out = softgl(&["diff", src, "--out", "d", "--json", "--strict"])
         .current_dir(&dir)
@@ -1026,7 +1031,7 @@ fn diff_shows_the_unimplemented_notices() {
         .unwrap();
     assert_eq!(out.status.code(), Some(6), "{}", text(&out.stderr));
     assert!(
-        text(&out.stdout).contains("\"unimplemented\": [\"GL_COLOR_LOGIC_OP\", \"glAccum\"],"),
+        text(&out.stdout).contains("\"unimplemented\": [\"GL_COLOR_LOGIC_OP\", \"glLogicOp\"],"),
         "{}",
         text(&out.stdout)
     );
@@ -1052,10 +1057,13 @@ fn check_separates_mistakes_from_what_softgl_lacks() {
     let logic = flat
         .find("GL_COLOR_LOGIC_OP is an enum softgl does not implement yet (given to glEnable, 1 call)")
         .expect(&err);
-    let accum = flat
-        .find("glAccum is a function softgl does not implement yet (1 call)")
+    let logic_op = flat
+        .find("glLogicOp is a function softgl does not implement yet (1 call)")
         .expect(&err);
-    assert!(mistakes < pop && pop < lacks && lacks < logic && lacks < accum, "{err}");
+    assert!(
+        mistakes < pop && pop < lacks && lacks < logic && lacks < logic_op,
+        "{err}"
+    );
     assert!(!flat.contains("GL_COLOR_LOGIC_OP is a function"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }

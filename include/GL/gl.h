@@ -2247,6 +2247,8 @@ void glClearIndex(GLfloat c);
 
 void glClearAccum(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha);
 
+void glAccum(GLenum op, GLfloat value);
+
 void glDrawBuffer(GLenum mode);
 
 void glReadBuffer(GLenum mode);
@@ -2286,8 +2288,6 @@ void glPolygonStipple(const GLubyte *mask);
 void glGetPolygonStipple(GLubyte *mask);
 
 GLint glRenderMode(GLenum mode);
-
-void glAccum(GLenum op, GLfloat value);
 
 void glPixelZoom(GLfloat xfactor, GLfloat yfactor);
 

@@ -108,7 +108,16 @@ impl osmesa_context {
     }
 }
 
-fn create(format: GLenum, depth_bits: c_int, stencil_bits: c_int, double_buffered: bool) -> OSMesaContext {
+/// The buffers asked for by bit counts (any positive count gets softgl's one
+/// size of that buffer).
+#[derive(Clone, Copy)]
+struct Bits {
+    depth: c_int,
+    stencil: c_int,
+    accum: c_int,
+}
+
+fn create(format: GLenum, bits: Bits, double_buffered: bool) -> OSMesaContext {
     if !matches!(
         format,
         OSMESA_RGBA | OSMESA_BGRA | OSMESA_ARGB | OSMESA_RGB | OSMESA_BGR | OSMESA_RGB_565
@@ -117,8 +126,9 @@ fn create(format: GLenum, depth_bits: c_int, stencil_bits: c_int, double_buffere
     }
     let config = BufferConfig {
         double_buffered,
-        depth: depth_bits > 0,
-        stencil: stencil_bits > 0,
+        depth: bits.depth > 0,
+        stencil: bits.stencil > 0,
+        accum: bits.accum > 0,
     };
     let ctx = Box::new(osmesa_context {
         gl: Context::new(config),
@@ -139,7 +149,15 @@ fn create(format: GLenum, depth_bits: c_int, stencil_bits: c_int, double_buffere
 #[unsafe(no_mangle)]
 pub extern "C" fn OSMesaCreateContext(format: GLenum, sharelist: OSMesaContext) -> OSMesaContext {
     let _ = sharelist;
-    contained("OSMesaCreateContext", ptr::null_mut(), || create(format, 16, 8, false))
+    contained("OSMesaCreateContext", ptr::null_mut(), || {
+        // No accumulation buffer, as Mesa's OSMesaCreateContext.
+        let bits = Bits {
+            depth: 16,
+            stencil: 8,
+            accum: 0,
+        };
+        create(format, bits, false)
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -150,9 +168,14 @@ pub extern "C" fn OSMesaCreateContextExt(
     accumBits: GLint,
     sharelist: OSMesaContext,
 ) -> OSMesaContext {
-    let _ = (accumBits, sharelist);
+    let _ = sharelist;
     contained("OSMesaCreateContextExt", ptr::null_mut(), || {
-        create(format, depthBits, stencilBits, false)
+        let bits = Bits {
+            depth: depthBits,
+            stencil: stencilBits,
+            accum: accumBits,
+        };
+        create(format, bits, false)
     })
 }
 
@@ -164,7 +187,12 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
     let _ = sharelist;
     contained("OSMesaCreateContextAttribs", ptr::null_mut(), || {
         // Mesa's defaults: RGBA, no depth, stencil or accumulation buffer.
-        let (mut format, mut depth, mut stencil, mut double) = (OSMESA_RGBA, 0, 0, false);
+        let (mut format, mut double) = (OSMESA_RGBA, false);
+        let mut bits = Bits {
+            depth: 0,
+            stencil: 0,
+            accum: 0,
+        };
         let mut p = attribList;
         // Attribute lists are short; a bounded walk cannot run away.
         for _ in 0..64 {
@@ -177,15 +205,16 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
                 unsafe { array::<c_int, 1>(p) }.unwrap_or([0])
             };
             if name == 0 {
-                return create(format, depth, stencil, double);
+                return create(format, bits, double);
             }
             // SAFETY: a non-zero name is followed by its value.
             let [value] = unsafe { array::<c_int, 1>(p.add(1)) }.unwrap_or([0]);
             match name {
                 OSMESA_FORMAT => format = value as GLenum,
-                OSMESA_DEPTH_BITS => depth = value,
-                OSMESA_STENCIL_BITS => stencil = value,
-                OSMESA_ACCUM_BITS | OSMESA_CONTEXT_MAJOR_VERSION | OSMESA_CONTEXT_MINOR_VERSION => {}
+                OSMESA_DEPTH_BITS => bits.depth = value,
+                OSMESA_STENCIL_BITS => bits.stencil = value,
+                OSMESA_ACCUM_BITS => bits.accum = value,
+                OSMESA_CONTEXT_MAJOR_VERSION | OSMESA_CONTEXT_MINOR_VERSION => {}
                 OSMESA_PROFILE if value == OSMESA_COMPAT_PROFILE => {}
                 SOFTGL_OSMESA_DOUBLE_BUFFER => double = value != 0,
                 _ => return ptr::null_mut(),

@@ -8,7 +8,7 @@
 //! the rest, one field per group. The matrix stacks belong to no group
 //! (`GL_TRANSFORM_BIT` holds the matrix mode and the clip plane equations).
 //! Groups of features softgl does not implement (textures, evaluators,
-//! accumulation, polygon stipple, multisampling) save only the capabilities
+//! polygon stipple, multisampling) save only the capabilities
 //! softgl records for them.
 //!
 //! A pop restores the current values first, then the capabilities, then the
@@ -159,6 +159,8 @@ struct SavedServer {
     depth: Option<(GLenum, bool, f64)>,
     /// `GL_STENCIL_BUFFER_BIT`: the stencil clear value.
     stencil_clear: Option<i32>,
+    /// `GL_ACCUM_BUFFER_BIT`: the accumulation clear value.
+    accum_clear: Option<[f32; 4]>,
     /// `GL_VIEWPORT_BIT`: the viewport and the depth range.
     viewport: Option<Viewport>,
     /// `GL_TRANSFORM_BIT`: the matrix mode and the clip plane equations
@@ -258,6 +260,7 @@ pub fn push_attrib(ctx: &mut Context, mask: GLbitfield) -> GlResult {
             (s.depth.func, s.depth.write_mask, s.depth.clear)
         }),
         stencil_clear: group(mask, GL_STENCIL_BUFFER_BIT, || s.stencil_clear),
+        accum_clear: group(mask, GL_ACCUM_BUFFER_BIT, || s.accum.clear),
         viewport: group(mask, GL_VIEWPORT_BIT, || s.viewport),
         transform: group(mask, GL_TRANSFORM_BIT, || (s.matrices.mode, s.clip_planes.eye)),
         color: group(mask, GL_COLOR_BUFFER_BIT, || {
@@ -330,6 +333,9 @@ pub fn pop_attrib(ctx: &mut Context) -> GlResult {
     }
     if let Some(clear) = saved.stencil_clear {
         s.stencil_clear = clear;
+    }
+    if let Some(clear) = saved.accum_clear {
+        s.accum.clear = clear;
     }
     if let Some(viewport) = saved.viewport {
         s.viewport = viewport;
@@ -406,6 +412,7 @@ mod tests {
             double_buffered: false,
             depth: true,
             stencil: false,
+            accum: true,
         });
         ctx.resize_drawable(8, 8);
         ctx

@@ -22,6 +22,7 @@ use std::sync::Arc;
 
 use glam::{Vec3, Vec4};
 
+use super::accum::{self, AccumState};
 use super::arrays::ClientArrays;
 use super::attrib_stack::AttribStacks;
 use super::buffers::{ColorState, DepthState, Hints, Scissor, Viewport};
@@ -67,6 +68,8 @@ pub struct State {
     pub depth: DepthState,
     pub color: ColorState,
     pub stencil_clear: i32,
+    /// `glClearAccum`'s value.
+    pub accum: AccumState,
     pub pixel: PixelStore,
     pub hints: Hints,
     pub alpha_test: AlphaTest,
@@ -208,6 +211,7 @@ impl Context {
                 depth: DepthState::default(),
                 color: ColorState::new(config.double_buffered),
                 stencil_clear: 0,
+                accum: AccumState::default(),
                 pixel: PixelStore::default(),
                 hints: Hints::default(),
                 alpha_test: AlphaTest::default(),
@@ -493,7 +497,7 @@ impl Context {
             }
         }
         if mask & GL_ACCUM_BUFFER_BIT != 0 {
-            self.report_unimplemented("the accumulation buffer");
+            accum::clear(fb, rect, s.accum.clear);
         }
         Ok(())
     }

@@ -17,7 +17,7 @@ use crate::abi::glext::{
     GL_BLEND_DST_ALPHA, GL_BLEND_DST_RGB, GL_BLEND_SRC_ALPHA, GL_BLEND_SRC_RGB, GL_CURRENT_SECONDARY_COLOR,
 };
 use crate::abi::types::GLenum;
-use crate::framebuffer::{DEPTH_BITS, MAX_DIMENSION};
+use crate::framebuffer::{ACCUM_BITS, DEPTH_BITS, MAX_DIMENSION};
 use crate::pipeline::raster::triangle::SUBPIXEL_BITS;
 
 /// How a value converts to the other query types.
@@ -216,7 +216,10 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => Value::int(8),
         GL_DEPTH_BITS => Value::int(if fb.config.depth { DEPTH_BITS.into() } else { 0 }),
         GL_STENCIL_BITS => Value::int(if fb.config.stencil { 8 } else { 0 }),
-        GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => Value::int(0),
+        GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
+            Value::int(if fb.config.accum { ACCUM_BITS.into() } else { 0 })
+        }
+        GL_ACCUM_CLEAR_VALUE => Value::norm(&s.accum.clear),
         GL_INDEX_BITS | GL_AUX_BUFFERS => Value::int(0),
         GL_RENDER_MODE => Value::enums(&[GL_RENDER]),
         // Pixel storage.

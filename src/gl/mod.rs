@@ -1,6 +1,7 @@
 //! GL state, one file per state group (as Mesa's `main/` has it), and the
 //! commands that change it. [`context::Context`] holds it all.
 
+pub mod accum;
 pub mod arrays;
 pub mod attrib_stack;
 pub mod buffers;

@@ -100,11 +100,15 @@ pub extern "C" fn glClearIndex(c: GLfloat) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glClearAccum(red: GLfloat, green: GLfloat, blue: GLfloat, alpha: GLfloat) {
-    let _ = (red, green, blue, alpha);
     command("glClearAccum", move |ctx| {
-        ctx.report_unimplemented("the accumulation buffer");
+        ctx.state_mut().accum.set_clear([red, green, blue, alpha]);
         Ok(())
     });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
+    command("glAccum", move |ctx| crate::gl::accum::accum(ctx, op, value));
 }
 
 #[unsafe(no_mangle)]

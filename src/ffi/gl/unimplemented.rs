@@ -1,6 +1,6 @@
 //! GL 1.0–1.3 entry points softgl does not implement yet (textures,
 //! display lists, vertex arrays, evaluators, selection and feedback,
-//! pixel drawing, accumulation, stencil and logic op functions, ...).
+//! pixel drawing, stencil and logic op functions, ...).
 //!
 //! They exist so that programs link and run; each reports itself once on
 //! stderr ("... is not implemented yet; the call is ignored") and returns
@@ -58,12 +58,6 @@ pub extern "C" fn glRenderMode(mode: GLenum) -> GLint {
     let _ = (mode,);
     ignored("glRenderMode");
     0
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
-    let _ = (op, value);
-    ignored("glAccum");
 }
 
 #[unsafe(no_mangle)]
