@@ -108,20 +108,23 @@ impl osmesa_context {
     }
 }
 
-/// What `OSMesaCreateContext*` asked for besides the format.
+/// What `OSMesaCreateContext*` asked for besides the format (any positive
+/// bit count gets softgl's one size of that buffer).
 #[derive(Clone, Copy)]
 struct Request {
     depth_bits: c_int,
     stencil_bits: c_int,
+    accum_bits: c_int,
     double_buffered: bool,
     no_alpha: bool,
 }
 
 impl Request {
-    fn new(depth_bits: c_int, stencil_bits: c_int) -> Self {
+    fn new(depth_bits: c_int, stencil_bits: c_int, accum_bits: c_int) -> Self {
         Request {
             depth_bits,
             stencil_bits,
+            accum_bits,
             double_buffered: false,
             no_alpha: false,
         }
@@ -140,6 +143,7 @@ fn create(format: GLenum, r: Request) -> OSMesaContext {
         double_buffered: r.double_buffered,
         depth: r.depth_bits > 0,
         stencil: r.stencil_bits > 0,
+        accum: r.accum_bits > 0,
     };
     let ctx = Box::new(osmesa_context {
         gl: Context::new(config),
@@ -161,7 +165,8 @@ fn create(format: GLenum, r: Request) -> OSMesaContext {
 pub extern "C" fn OSMesaCreateContext(format: GLenum, sharelist: OSMesaContext) -> OSMesaContext {
     let _ = sharelist;
     contained("OSMesaCreateContext", ptr::null_mut(), || {
-        create(format, Request::new(16, 8))
+        // No accumulation buffer, as Mesa's OSMesaCreateContext.
+        create(format, Request::new(16, 8, 0))
     })
 }
 
@@ -173,9 +178,9 @@ pub extern "C" fn OSMesaCreateContextExt(
     accumBits: GLint,
     sharelist: OSMesaContext,
 ) -> OSMesaContext {
-    let _ = (accumBits, sharelist);
+    let _ = sharelist;
     contained("OSMesaCreateContextExt", ptr::null_mut(), || {
-        create(format, Request::new(depthBits, stencilBits))
+        create(format, Request::new(depthBits, stencilBits, accumBits))
     })
 }
 
@@ -189,7 +194,7 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
     let _ = sharelist;
     contained("OSMesaCreateContextAttribs", ptr::null_mut(), || {
         // Mesa's defaults: RGBA, no depth, stencil or accumulation buffer.
-        let (mut format, mut request) = (OSMESA_RGBA, Request::new(0, 0));
+        let (mut format, mut request) = (OSMESA_RGBA, Request::new(0, 0, 0));
         let mut p = attribList;
         // Attribute lists are short; a bounded walk cannot run away.
         for _ in 0..64 {
@@ -210,7 +215,8 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
                 OSMESA_FORMAT => format = value as GLenum,
                 OSMESA_DEPTH_BITS => request.depth_bits = value,
                 OSMESA_STENCIL_BITS => request.stencil_bits = value,
-                OSMESA_ACCUM_BITS | OSMESA_CONTEXT_MAJOR_VERSION | OSMESA_CONTEXT_MINOR_VERSION => {}
+                OSMESA_ACCUM_BITS => request.accum_bits = value,
+                OSMESA_CONTEXT_MAJOR_VERSION | OSMESA_CONTEXT_MINOR_VERSION => {}
                 OSMESA_PROFILE if value == OSMESA_COMPAT_PROFILE => {}
                 SOFTGL_OSMESA_DOUBLE_BUFFER => request.double_buffered = value != 0,
                 SOFTGL_OSMESA_NO_ALPHA => request.no_alpha = value != 0,

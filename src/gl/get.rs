@@ -20,7 +20,7 @@ use crate::abi::glext::{
     GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING, GL_VERTEX_ARRAY_BUFFER_BINDING,
 };
 use crate::abi::types::GLenum;
-use crate::framebuffer::{DEPTH_BITS, MAX_DIMENSION};
+use crate::framebuffer::{ACCUM_BITS, DEPTH_BITS, MAX_DIMENSION};
 use crate::pipeline::raster::triangle::SUBPIXEL_BITS;
 
 /// How a value converts to the other query types.
@@ -222,7 +222,10 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_STENCIL_BITS => Value::int(if fb.config.stencil { 8 } else { 0 }),
         // No multisample buffers (GL 1.3 §3.2.1).
         GL_SAMPLE_BUFFERS | GL_SAMPLES => Value::int(0),
-        GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => Value::int(0),
+        GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
+            Value::int(if fb.config.accum { ACCUM_BITS.into() } else { 0 })
+        }
+        GL_ACCUM_CLEAR_VALUE => Value::norm(&s.accum.clear),
         GL_INDEX_BITS | GL_AUX_BUFFERS => Value::int(0),
         GL_RENDER_MODE => Value::enums(&[GL_RENDER]),
         // Pixel storage.

@@ -2,6 +2,7 @@
 //! commands that change it. [`context::Context`] holds it all.
 #![forbid(unsafe_code)]
 
+pub mod accum;
 pub mod arrays;
 pub mod attrib_stack;
 pub mod buffer_objects;
