@@ -140,6 +140,11 @@ fn collect_exports(dir: &std::path::Path, module: &str, out: &mut Vec<(String, S
                 exported = true;
                 continue;
             }
+            // Other attributes (`#[allow(...)]`) and comments may stand
+            // between `#[unsafe(no_mangle)]` and the function.
+            if exported && (line.starts_with("#[") || line.starts_with("//")) {
+                continue;
+            }
             if exported {
                 for prefix in ["pub extern \"C\" fn ", "pub unsafe extern \"C\" fn "] {
                     if let Some(rest) = line.strip_prefix(prefix) {
