@@ -151,6 +151,7 @@ mod tests {
 
     fn context(accum: bool) -> Context {
         let mut ctx = Context::new(BufferConfig {
+            alpha: true,
             accum,
             ..BufferConfig::default()
         });
