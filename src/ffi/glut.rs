@@ -1366,8 +1366,11 @@ pub extern "C" fn glutSetVertexAttribTexCoord2(attrib: GLint) {
 
 /// glutGetModeValues: no display mode has alternatives here (no
 /// multisampling, no aux buffers): `*size` = 0 and no array.
+///
+/// # Safety
+/// `size` must be null or point to a writable `int`.
 #[unsafe(no_mangle)]
-pub extern "C" fn glutGetModeValues(mode: GLenum, size: *mut c_int) -> *mut c_int {
+pub unsafe extern "C" fn glutGetModeValues(mode: GLenum, size: *mut c_int) -> *mut c_int {
     let _ = mode;
     entry(std::ptr::null_mut(), || {
         initialised("glutGetModeValues")?;

@@ -167,12 +167,12 @@ impl Assembler {
             }),
             Mode::Triangles if i % 3 == 2 => emit(triangle([p1, p0, v], v, [p1.edge, p0.edge, v.edge])),
             Mode::TriangleStrip if i >= 2 => {
-                let order = if i % 2 == 0 { [p1, p0, v] } else { [p0, p1, v] };
+                let order = if i.is_multiple_of(2) { [p1, p0, v] } else { [p0, p1, v] };
                 emit(triangle(order, v, [true; 3]));
             }
             Mode::TriangleFan if i >= 2 => emit(triangle([&self.first, p0, v], v, [true; 3])),
             Mode::Quads if i % 4 == 3 => emit(Primitive::Quad([p2, p1, p0, v])),
-            Mode::QuadStrip if i >= 3 && i % 2 == 1 => {
+            Mode::QuadStrip if i >= 3 && !i.is_multiple_of(2) => {
                 // Quad (2k, 2k+1, 2k+3, 2k+2) as a fan from 2k; flat colour from 2k+3.
                 emit(triangle([p2, p1, v], v, [true, true, false]));
                 emit(triangle([p2, v, p0], v, [false, true, true]));

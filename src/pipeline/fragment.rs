@@ -450,8 +450,8 @@ fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>(
             }
         }
         if let Some(src) = color2.as_deref() {
-            for k in 0..rest {
-                c2[k] = src[at + k];
+            for (d, s) in c2[..rest].iter_mut().zip(&src[at..]) {
+                *d = *s;
             }
         }
         let has2 = color2.is_some();
@@ -473,9 +473,9 @@ fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>(
                 depth[at + k] = d[k];
             }
         }
-        if let Some(dst) = color2.as_deref_mut() {
-            for k in 0..rest {
-                dst[at + k] = c2[k];
+        if let Some(dst) = color2 {
+            for (d, s) in dst[at..].iter_mut().zip(&c2[..rest]) {
+                *d = *s;
             }
         }
     }

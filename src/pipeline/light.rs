@@ -402,8 +402,10 @@ mod tests {
     use crate::gl::lighting::Lighting;
 
     fn one_light() -> Lighting {
-        let mut l = Lighting::default();
-        l.enabled = true;
+        let mut l = Lighting {
+            enabled: true,
+            ..Lighting::default()
+        };
         l.lights[0].enabled = true;
         l.model.ambient = Vec4::new(0.0, 0.0, 0.0, 1.0);
         l

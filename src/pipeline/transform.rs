@@ -365,8 +365,10 @@ mod tests {
 
     #[test]
     fn rescale_factor_undoes_uniform_scale() {
-        let mut l = Lighting::default();
-        l.rescale_normal = true;
+        let l = Lighting {
+            rescale_normal: true,
+            ..Lighting::default()
+        };
         let setup = VertexSetup::new(
             &Mat4::from_scale(Vec3::splat(4.0)),
             &Mat4::IDENTITY,

@@ -31,7 +31,7 @@ pub fn clipped_square(x: f32, y: f32, size: u32, clip: &Rect) -> Option<(usize, 
     let y0 = y0.max(clip.y0 as i64);
     let x1 = x1.min(clip.x1 as i64);
     let y1 = y1.min(clip.y1 as i64);
-    (x0 < x1 && y0 < y1).then(|| (x0 as usize, y0 as usize, x1 as usize, y1 as usize))
+    (x0 < x1 && y0 < y1).then_some((x0 as usize, y0 as usize, x1 as usize, y1 as usize))
 }
 
 #[cfg(test)]
