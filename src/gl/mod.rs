@@ -9,6 +9,7 @@ pub mod buffer_objects;
 pub mod buffers;
 pub mod clip_plane;
 pub mod context;
+pub mod derive;
 pub mod diagnostics;
 pub mod enable;
 pub mod error;

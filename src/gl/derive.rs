@@ -1,0 +1,200 @@
+//! The derived setups: what the pipeline stages do, computed from the GL
+//! state and the drawable. [`Context`](super::Context) caches the result
+//! until a state change drops it.
+
+use std::sync::Arc;
+
+use super::context::State;
+use super::polygon::{rasterized_line_width, rasterized_point_size};
+use crate::abi::gl::*;
+use crate::abi::types::GLenum;
+use crate::framebuffer::Framebuffer;
+use crate::pipeline::clip::ClipVolume;
+use crate::pipeline::color_ops::{BlendSetup, ColorOps, ColorParams, FogSetup};
+use crate::pipeline::fragment::{DepthTest, DrawTargets, FragmentSetup, SharedTexture, pack_unit_color, to_byte};
+use crate::pipeline::light::LightSetup;
+use crate::pipeline::options::{Quality, RenderOptions, Shading};
+use crate::pipeline::per_pixel::{PerPixelSetup, PhongShader};
+use crate::pipeline::raster::{CullMode, OffsetSetup, PolygonMode, RasterSetup, Rect, ViewportMap};
+use crate::pipeline::texture::TextureStage;
+use crate::pipeline::transform::VertexSetup;
+
+/// Half-size of the clipping guard band, in pixels.
+const GUARD_BAND_PIXELS: f32 = (1 << 19) as f32;
+
+/// Setups derived from [`State`]: what the pipeline stages do.
+#[derive(Debug)]
+pub struct Derived {
+    pub vertex: VertexSetup,
+    pub raster: RasterSetup,
+}
+
+/// The setups for `state` drawing into `fb` with `options`.
+pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Derived {
+    let s = state;
+
+    let vp = &s.viewport;
+    let (w, h) = (vp.width as f32, vp.height as f32);
+    let viewport = ViewportMap {
+        ox: vp.x as f32 + w / 2.0,
+        oy: vp.y as f32 + h / 2.0,
+        sx: w / 2.0,
+        sy: h / 2.0,
+        oz: ((vp.near + vp.far) / 2.0) as f32,
+        sz: ((vp.far - vp.near) / 2.0) as f32,
+    };
+    let full = Rect {
+        x0: 0,
+        y0: 0,
+        x1: fb.width,
+        y1: fb.height,
+    };
+    let clamp_rect = |x: i32, y: i32, w: i32, h: i32| {
+        let x0 = x.max(0) as usize;
+        let y0 = y.max(0) as usize;
+        let x1 = (i64::from(x) + i64::from(w)).clamp(0, i64::from(i32::MAX)) as usize;
+        let y1 = (i64::from(y) + i64::from(h)).clamp(0, i64::from(i32::MAX)) as usize;
+        Rect {
+            x0,
+            y0,
+            x1: x1.max(x0),
+            y1: y1.max(y0),
+        }
+    };
+    let buffer_rect = if s.scissor.enabled {
+        full.intersect(&clamp_rect(s.scissor.x, s.scissor.y, s.scissor.width, s.scissor.height))
+    } else {
+        full
+    };
+    let viewport_rect = buffer_rect.intersect(&clamp_rect(vp.x, vp.y, vp.width, vp.height));
+    let guard = |o: f32, half: f32| ((GUARD_BAND_PIXELS - o.abs()) / half.max(0.5)).max(1.0);
+
+    let p = &s.polygon;
+    let mode = |m: GLenum| match m {
+        GL_POINT => PolygonMode::Point,
+        GL_LINE => PolygonMode::Line,
+        _ => PolygonMode::Fill,
+    };
+    let double = fb.config.double_buffered;
+    let targets = match s.color.draw_buffer {
+        GL_NONE => DrawTargets::None,
+        GL_BACK | GL_BACK_LEFT => DrawTargets::Back,
+        GL_FRONT_AND_BACK => DrawTargets::FrontAndBack,
+        GL_LEFT if double => DrawTargets::FrontAndBack,
+        _ => DrawTargets::Front,
+    };
+    let t = &s.texture;
+    let texture = t
+        .enabled_2d
+        .then(|| TextureStage::new(t.bound(), t.env.mode, t.env.color, t.env.lod_bias))
+        .flatten()
+        .map(|stage| SharedTexture(Arc::new(stage)));
+    let textured = texture.is_some();
+    let fragment = FragmentSetup {
+        texture,
+        depth: (s.depth.test && fb.config.depth).then_some(DepthTest {
+            func: s.depth.func,
+            write: s.depth.write_mask,
+        }),
+        color_mask: if targets == DrawTargets::None {
+            0
+        } else {
+            s.color.packed_mask() & fb.writable_color_bits()
+        },
+        targets,
+        ops: ColorOps::new(ColorParams {
+            alpha_test: s
+                .alpha_test
+                .enabled
+                .then(|| (s.alpha_test.func, to_byte(s.alpha_test.reference * 255.0))),
+            blend: s.blend.enabled.then(|| {
+                let b = &s.blend;
+                BlendSetup {
+                    rgb: (b.src_rgb, b.dst_rgb, b.equation_rgb),
+                    alpha: (b.src_alpha, b.dst_alpha, b.equation_alpha),
+                    constant: pack_unit_color(b.color),
+                }
+            }),
+            fog: s.fog.enabled.then(|| {
+                let f = &s.fog;
+                FogSetup::new(f.mode, f.density, f.start, f.end, f.color.truncate().to_array())
+            }),
+        }),
+    };
+    let lit = s.lighting.enabled;
+    let o = options;
+    let phong = (lit && o.shading == Shading::Phong).then(|| {
+        let cm = &s.lighting.color_material;
+        let faces = cm.faces.indices();
+        Arc::new(PhongShader {
+            light: LightSetup::new(&s.lighting, o),
+            material: s.lighting.material,
+            color_material: cm
+                .enabled
+                .then(|| (cm.tracked(), [faces.contains(&0), faces.contains(&1)])),
+            double: o.quality == Quality::Exact,
+        })
+    });
+    let per_pixel = (o.quality == Quality::Exact || phong.is_some()).then(|| PerPixelSetup {
+        subpixel_bits: if o.quality == Quality::Exact { 32 } else { 8 },
+        flat_too: o.quality == Quality::Exact,
+        phong,
+    });
+    let user_planes = s.clip_planes.active();
+    let raster = RasterSetup {
+        viewport,
+        viewport_rect,
+        buffer_rect,
+        volume: ClipVolume::new(
+            guard(viewport.ox, viewport.sx),
+            guard(viewport.oy, viewport.sy),
+            user_planes,
+        ),
+        guard: (guard(viewport.ox, viewport.sx), guard(viewport.oy, viewport.sy)),
+        cull: if !p.cull_enabled {
+            CullMode::None
+        } else {
+            match p.cull_face {
+                GL_FRONT => CullMode::Front,
+                GL_BACK => CullMode::Back,
+                _ => CullMode::Both,
+            }
+        },
+        front_is_ccw: p.front_face == GL_CCW,
+        polygon_mode: [mode(p.mode[0]), mode(p.mode[1])],
+        flat: s.lighting.flat,
+        two_side: lit && s.lighting.model.two_side,
+        secondary: lit && s.lighting.model.separate_specular,
+        point_size: rasterized_point_size(p.point_size),
+        line_width: rasterized_line_width(p.line_width),
+        line_stipple: (p.line_stipple.enabled && p.line_stipple.pattern != 0xffff)
+            .then_some((p.line_stipple.pattern, p.line_stipple.factor)),
+        offset: (p.offset.fill || p.offset.line || p.offset.point).then_some(OffsetSetup {
+            factor: p.offset.factor,
+            // Measured on both Mesa drivers: one unit moves a polygon by
+            // two steps of the 24-bit depth buffer.
+            units: p.offset.units * 2.0,
+            fill: p.offset.fill,
+            line: p.offset.line,
+            point: p.offset.point,
+        }),
+        fragment,
+        perspective_color: o.quality != Quality::Fast,
+        batch_quads: o.quality != Quality::Fast,
+        per_pixel,
+        fog: s.fog.enabled,
+    };
+    let mut vertex = VertexSetup::new(
+        s.matrices.modelview.top(),
+        s.matrices.projection.top(),
+        &s.lighting,
+        raster.viewport,
+        raster.guard,
+        user_planes,
+        o,
+    );
+    vertex.fog = s.fog.enabled;
+    let texture_matrix = *s.matrices.texture.top();
+    vertex.texture_matrix = (textured && texture_matrix != glam::Mat4::IDENTITY).then_some(texture_matrix);
+    Derived { vertex, raster }
+}
