@@ -13,7 +13,7 @@ use crate::pipeline::clip::ClipVolume;
 use crate::pipeline::color_ops::{BlendSetup, ColorOps, ColorParams, FogSetup};
 use crate::pipeline::fragment::{DepthTest, DrawTargets, FragmentSetup, SharedTexture, pack_unit_color, to_byte};
 use crate::pipeline::light::LightSetup;
-use crate::pipeline::options::{Quality, RenderOptions, Shading};
+use crate::pipeline::options::{LightingMode, Quality, RenderOptions};
 use crate::pipeline::per_pixel::{PerPixelSetup, PhongShader};
 use crate::pipeline::raster::{CullMode, OffsetSetup, PolygonMode, RasterSetup, Rect, ViewportMap};
 use crate::pipeline::texture::TextureStage;
@@ -123,7 +123,7 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
     };
     let lit = s.lighting.enabled;
     let o = options;
-    let phong = (lit && o.shading == Shading::Phong).then(|| {
+    let phong = (lit && o.shading == LightingMode::Phong).then(|| {
         let cm = &s.lighting.color_material;
         let faces = cm.faces.indices();
         Arc::new(PhongShader {

@@ -21,7 +21,7 @@ use crate::abi::glext::{
 };
 use crate::abi::types::GLenum;
 use crate::framebuffer::{ACCUM_BITS, DEPTH_BITS, MAX_DIMENSION};
-use crate::pipeline::raster::triangle::SUBPIXEL_BITS;
+use crate::pipeline::snap::SUBPIXEL_BITS;
 
 /// How a value converts to the other query types.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

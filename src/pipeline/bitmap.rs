@@ -6,7 +6,7 @@
 //!
 //! Runs of set bits in a row become spans for the fragment stage.
 
-use super::fragment::{Shading, Span, select_span_fn};
+use super::fragment::{Span, SpanInterpolation, select_span_fn};
 use super::raster::{RasterSetup, targets};
 use crate::framebuffer::Framebuffer;
 use crate::gl::pixels::PixelLayout;
@@ -73,7 +73,7 @@ pub struct Fragment {
 pub fn draw(setup: &RasterSetup, fb: &mut Framebuffer, x0: i64, y0: i64, image: &BitmapImage<'_>, frag: Fragment) {
     let f = &setup.fragment;
     let clip = setup.buffer_rect;
-    let span_fn = select_span_fn(f, Shading::Flat, false);
+    let span_fn = select_span_fn(f, SpanInterpolation::Flat, false);
     let mut t = targets(fb, f.targets);
     let mut span = Span {
         flat: frag.color,

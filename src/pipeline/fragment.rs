@@ -107,7 +107,7 @@ pub struct Span {
 
 /// How a span's colour is produced.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Shading {
+pub enum SpanInterpolation {
     Flat,
     /// Affine interpolation (all vertices have the same w).
     Linear,
@@ -482,12 +482,12 @@ fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>(
 }
 
 /// The span function for a primitive's shading under the fragment state.
-pub fn select_span_fn(f: &FragmentSetup, shading: Shading, secondary: bool) -> SpanFn {
+pub fn select_span_fn(f: &FragmentSetup, shading: SpanInterpolation, secondary: bool) -> SpanFn {
     let shade = match shading {
-        Shading::Flat => 0,
-        Shading::Linear => SMOOTH,
-        Shading::Perspective => SMOOTH | PERSPECTIVE,
-    } | if secondary && shading != Shading::Flat {
+        SpanInterpolation::Flat => 0,
+        SpanInterpolation::Linear => SMOOTH,
+        SpanInterpolation::Perspective => SMOOTH | PERSPECTIVE,
+    } | if secondary && shading != SpanInterpolation::Flat {
         SECONDARY
     } else {
         0
@@ -571,7 +571,7 @@ mod tests {
         assert_eq!(to_byte(f32::NAN), 0);
     }
 
-    fn run(f: FragmentSetup, shading: Shading, span_: Span, color: &mut [u32], depth: &mut [f32]) {
+    fn run(f: FragmentSetup, shading: SpanInterpolation, span_: Span, color: &mut [u32], depth: &mut [f32]) {
         let mut t = Targets {
             width: color.len(),
             y0: 0,
@@ -604,7 +604,7 @@ mod tests {
             flat: 7,
             ..Span::default()
         };
-        run(f, Shading::Flat, s, &mut color, &mut depth);
+        run(f, SpanInterpolation::Flat, s, &mut color, &mut depth);
         assert_eq!(color, [7, 7, 0, 7]);
         assert_eq!(depth, [50.0, 50.0, 0.0, 50.0]);
     }
@@ -630,7 +630,7 @@ mod tests {
             flat: 0xaabb_ccdd,
             ..Span::default()
         };
-        run(f, Shading::Flat, s, &mut color, &mut depth);
+        run(f, SpanInterpolation::Flat, s, &mut color, &mut depth);
         assert_eq!(color, [0x1122_33dd]);
         assert_eq!(depth, [9.0]);
     }

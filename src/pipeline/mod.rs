@@ -28,6 +28,7 @@ pub mod light;
 pub mod options;
 pub mod per_pixel;
 pub mod raster;
+pub mod snap;
 pub mod texture;
 pub mod transform;
 

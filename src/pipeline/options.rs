@@ -27,7 +27,7 @@ pub enum Quality {
 
 /// Where the lighting equation is evaluated for smooth-shaded polygons.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum Shading {
+pub enum LightingMode {
     /// Per vertex, colours interpolated (OpenGL's smooth shading).
     #[default]
     Gouraud,
@@ -48,7 +48,7 @@ pub enum Specular {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct RenderOptions {
     pub quality: Quality,
-    pub shading: Shading,
+    pub shading: LightingMode,
     pub specular: Specular,
 }
 
@@ -75,7 +75,7 @@ impl RenderOptions {
         RenderOptions {
             quality: [Quality::Conformant, Quality::Fast, Quality::Exact]
                 [read("SOFTGL_QUALITY", &["conformant", "fast", "exact"])],
-            shading: [Shading::Gouraud, Shading::Phong][read("SOFTGL_SHADING", &["gouraud", "phong"])],
+            shading: [LightingMode::Gouraud, LightingMode::Phong][read("SOFTGL_SHADING", &["gouraud", "phong"])],
             specular: [Specular::Blinn, Specular::Phong][read("SOFTGL_SPECULAR", &["blinn", "phong"])],
         }
     }
@@ -89,7 +89,7 @@ impl RenderOptions {
             Quality::Exact => parts.push("exact"),
             Quality::Conformant => {}
         }
-        if self.shading == Shading::Phong {
+        if self.shading == LightingMode::Phong {
             parts.push("per-pixel shading");
         }
         if self.specular == Specular::Phong {

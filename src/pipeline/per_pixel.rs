@@ -27,8 +27,8 @@ use wide::{f32x8, u32x8};
 
 use super::fragment::{FragmentSetup, Lerp, Span, Targets, to_byte};
 use super::light::LightSetup;
-use super::raster::triangle::snap_coordinate;
 use super::raster::{Rect, WinVertex};
+use super::snap::snap_coordinate;
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
 use crate::framebuffer::DEPTH_FAR;
@@ -68,7 +68,7 @@ impl PerPixelSetup {
 }
 
 /// How a triangle's pixels get their colour.
-pub enum Colouring<'a> {
+pub enum ColorSource<'a> {
     /// One packed colour.
     Flat(u32),
     /// The vertices' colours, interpolated.
@@ -124,7 +124,7 @@ fn pack_f64(c: [f64; 4]) -> u32 {
 pub fn draw_triangle(
     setup: &PerPixelSetup,
     v: [&WinVertex; 3],
-    colouring: Colouring<'_>,
+    color_source: ColorSource<'_>,
     secondary: bool,
     perspective: bool,
     clip: &Rect,
@@ -238,10 +238,10 @@ pub fn draw_triangle(
                     let norm = 1.0 / (pw[0] + pw[1] + pw[2]);
                     let pw = pw.map(|x| x * norm);
                     let lerp = |a: &[DVec4; 3]| a[0] * pw[0] + a[1] * pw[1] + a[2] * pw[2];
-                    match &colouring {
-                        Colouring::Flat(c) => *c,
-                        Colouring::Smooth => pack_f64(lerp(&smooth).to_array()),
-                        Colouring::Phong(shader, side) => {
+                    match &color_source {
+                        ColorSource::Flat(c) => *c,
+                        ColorSource::Smooth => pack_f64(lerp(&smooth).to_array()),
+                        ColorSource::Phong(shader, side) => {
                             let pos = lerp3(w.map(|x| x.eye.position), pw);
                             let n = lerp3(w.map(|x| x.eye.normal), pw);
                             let len = lens[0] * pw[0] + lens[1] * pw[1] + lens[2] * pw[2];

@@ -5,9 +5,9 @@
 use glam::{DMat3, DMat4, DVec3, Mat3, Mat4, Vec3, Vec4, Vec4Swizzles};
 
 use super::light::LightSetup;
-use super::options::{Quality, RenderOptions, Shading};
+use super::options::{LightingMode, Quality, RenderOptions};
 use super::raster::ViewportMap;
-use super::raster::triangle::snap_coordinate;
+use super::snap::snap_coordinate;
 use super::{EyeAttribs, Vertex, WindowPos};
 use crate::gl::clip_plane::UserPlanes;
 use crate::gl::lighting::Lighting;
@@ -127,7 +127,7 @@ impl VertexSetup {
             normal_matrix: inverse.transpose(),
             normal_scaling,
             lighting: lighting.enabled.then(|| LightSetup::new(lighting, options)),
-            per_pixel: lighting.enabled && options.shading == Shading::Phong,
+            per_pixel: lighting.enabled && options.shading == LightingMode::Phong,
             fog: false,
             double,
             viewport,

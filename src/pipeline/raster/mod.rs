@@ -11,8 +11,10 @@ use glam::Vec4;
 
 use super::assemble::{Primitive, QuadSplit, split_quad};
 use super::clip::{ClipVolume, clip_line, clip_triangle, point_vertex_visible};
-use super::fragment::{DrawTargets, FragmentSetup, Lerp, Shading, Span, Targets, pack_unit_color, select_span_fn};
-use super::per_pixel::{self, Colouring, PerPixelSetup};
+use super::fragment::{
+    DrawTargets, FragmentSetup, Lerp, Span, SpanInterpolation, Targets, pack_unit_color, select_span_fn,
+};
+use super::per_pixel::{self, ColorSource, PerPixelSetup};
 use super::{EyeAttribs, Vertex};
 use crate::framebuffer::{DEPTH_MAX, Framebuffer};
 use scene::Scene;
@@ -244,11 +246,11 @@ impl RasterSetup {
     }
 
     /// How a smooth triangle with these vertices interpolates colour.
-    fn smooth_shading(&self, win: &[WinVertex]) -> Shading {
+    fn smooth_shading(&self, win: &[WinVertex]) -> SpanInterpolation {
         if !self.perspective_color || win.iter().all(|w| w.inv_w == win[0].inv_w) {
-            Shading::Linear
+            SpanInterpolation::Linear
         } else {
-            Shading::Perspective
+            SpanInterpolation::Perspective
         }
     }
 
@@ -267,17 +269,17 @@ impl RasterSetup {
             return false;
         }
         scene.flush(fb);
-        let colouring = match (flat_color, &pp.phong) {
-            (Some(c), _) => Colouring::Flat(c),
-            (None, Some(shader)) => Colouring::Phong(shader, side),
-            (None, None) => Colouring::Smooth,
+        let color_source = match (flat_color, &pp.phong) {
+            (Some(c), _) => ColorSource::Flat(c),
+            (None, Some(shader)) => ColorSource::Phong(shader, side),
+            (None, None) => ColorSource::Smooth,
         };
         let f = &self.fragment;
         let mut t = targets(fb, f.targets);
         per_pixel::draw_triangle(
             pp,
             tri,
-            colouring,
+            color_source,
             self.secondary,
             self.perspective_color,
             &self.viewport_rect,
@@ -341,7 +343,7 @@ impl RasterSetup {
             c += w.secondary.truncate().extend(0.0);
         }
         let f = &self.fragment;
-        let span_fn = select_span_fn(f, Shading::Flat, false);
+        let span_fn = select_span_fn(f, SpanInterpolation::Flat, false);
         let mut t = targets(fb, f.targets);
         let mut s = Span {
             x0,
@@ -371,7 +373,11 @@ impl RasterSetup {
         stipple_counter: &mut u32,
     ) {
         let f = &self.fragment;
-        let shading = if flat.is_some() { Shading::Flat } else { Shading::Linear };
+        let shading = if flat.is_some() {
+            SpanInterpolation::Flat
+        } else {
+            SpanInterpolation::Linear
+        };
         let span_fn = select_span_fn(f, shading, self.secondary);
         let mut t = targets(fb, f.targets);
         let stipple = self.line_stipple.map(|(pattern, factor)| line::Stipple {
@@ -482,7 +488,7 @@ impl RasterSetup {
             return;
         }
         let shading = match flat_color {
-            Some(_) => Shading::Flat,
+            Some(_) => SpanInterpolation::Flat,
             None => self.smooth_shading(&win),
         };
         let f = &self.fragment;
@@ -559,7 +565,7 @@ impl RasterSetup {
         match mode {
             PolygonMode::Fill => {
                 let shading = match flat_color {
-                    Some(_) => Shading::Flat,
+                    Some(_) => SpanInterpolation::Flat,
                     None => self.smooth_shading(win),
                 };
                 let f = &self.fragment;

@@ -15,27 +15,11 @@
 //! (see `scene`) and shaded band by band.
 
 use super::{Rect, WinVertex};
-use crate::pipeline::fragment::{FragmentSetup, Lerp, Shading, Span, SpanFn, Targets};
+use crate::pipeline::fragment::{FragmentSetup, Lerp, Span, SpanFn, SpanInterpolation, Targets};
+use crate::pipeline::snap::{SUBPIXEL_BITS, snap_coordinate};
 
-/// Sub-pixel precision: 8 bits, as llvmpipe.
-pub const SUBPIXEL_BITS: u32 = 8;
 const ONE: i64 = 1 << SUBPIXEL_BITS;
 const HALF: i64 = ONE / 2;
-
-/// A window coordinate in 1/256 pixels, rounded to nearest with ties to
-/// even as llvmpipe's snapping does (adding 1.5·2^52 rounds an f64 to an
-/// integer in one instruction; window coordinates are far below 2^51).
-#[inline]
-pub fn snap_coordinate(v: f32) -> i64 {
-    const MAGIC: f64 = 6_755_399_441_055_744.0;
-    // Clipping keeps positions within about 2^20 pixels of the window; the
-    // clamp (2^22 pixels) never moves a vertex that got there, and keeps
-    // the edge arithmetic of anything that did not (∞, a clipping bug) from
-    // overflowing. NaN becomes 0.
-    const LIMIT: f64 = (1u64 << 30) as f64;
-    let x = (f64::from(v) * ONE as f64).clamp(-LIMIT, LIMIT);
-    ((x + MAGIC) - MAGIC) as i64
-}
 
 /// A vertex's snapped window position.
 #[inline]
@@ -165,7 +149,7 @@ pub struct TriangleSetup {
     fog: Option<(Plane, Plane)>,
     /// With texturing: the planes of s/w, t/w and q/w.
     tex: Option<[Plane; 3]>,
-    shading: Shading,
+    shading: SpanInterpolation,
     has_secondary: bool,
     flat: u32,
     span_fn: SpanFn,
@@ -180,7 +164,7 @@ impl TriangleSetup {
     pub fn new(
         v: [&WinVertex; 3],
         p: [(i64, i64); 3],
-        shading: Shading,
+        shading: SpanInterpolation,
         has_secondary: bool,
         flat: u32,
         clip: &Rect,
@@ -259,7 +243,7 @@ impl TriangleSetup {
         if fog {
             // Perspective-correct whatever the shading (a flat triangle's
             // colour needs no q, its fog coordinate does).
-            let (q0, q1, q2) = if shading == Shading::Linear {
+            let (q0, q1, q2) = if shading == SpanInterpolation::Linear {
                 (1.0, 1.0, 1.0)
             } else {
                 (w0.inv_w, w1.inv_w, w2.inv_w)
@@ -272,8 +256,8 @@ impl TriangleSetup {
             let at = |k: usize| plane(w0.tex[k] * q0, w1.tex[k] * q1, w2.tex[k] * q2);
             setup.tex = Some([at(0), at(1), at(3)]);
         }
-        if shading != Shading::Flat {
-            let (q0, q1, q2) = if shading == Shading::Perspective {
+        if shading != SpanInterpolation::Flat {
+            let (q0, q1, q2) = if shading == SpanInterpolation::Perspective {
                 (w0.inv_w, w1.inv_w, w2.inv_w)
             } else {
                 (1.0, 1.0, 1.0)
@@ -321,7 +305,7 @@ impl TriangleSetup {
                 ..Span::default()
             };
             s.z = lerp(&self.z, lo, py);
-            if self.shading != Shading::Flat {
+            if self.shading != SpanInterpolation::Flat {
                 s.q = lerp(&self.q, lo, py);
                 for k in 0..4 {
                     s.color[k] = lerp(&self.color[k], lo, py);
@@ -412,7 +396,7 @@ mod tests {
             let setup = TriangleSetup::new(
                 tri,
                 p,
-                Shading::Flat,
+                SpanInterpolation::Flat,
                 false,
                 0,
                 &clip,
@@ -424,7 +408,7 @@ mod tests {
                         ops: None,
                         texture: None,
                     },
-                    Shading::Flat,
+                    SpanInterpolation::Flat,
                     false,
                 ),
                 0,
