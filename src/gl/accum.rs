@@ -150,8 +150,10 @@ mod tests {
     use crate::framebuffer::BufferConfig;
 
     fn context(accum: bool) -> Context {
+        // With destination alpha, so that alpha goes through the buffer too.
         let mut ctx = Context::new(BufferConfig {
             accum,
+            alpha: true,
             ..BufferConfig::default()
         });
         ctx.resize_drawable(2, 1);
