@@ -55,7 +55,7 @@ options:
                       0.5% of the pixels off by more than 2/255); see
                       softgl diff --help
   --timeout SECS      wall-clock limit of each run (default 10)
-  --cpu SECS          CPU-time limit of each run (default: the timeout)
+  --cpu SECS          CPU-time limit of each run (default: the timeout + 1 s)
   --memory MIB        address-space limit of each run (default 2048)
   --file-size MIB     largest file a run may write (default 64)
   --processes N       processes (and threads) a run may have (default 64)
@@ -162,7 +162,10 @@ pub fn main(mut args: Args) -> Result<i32> {
     }
     g.settings.sheet = sheet;
     if !g.cpu_given {
-        g.limits.cpu_seconds = g.timeout.as_secs_f64().ceil().max(1.0) as u64;
+        // A second past the wall clock: a single-threaded program uses no
+        // more CPU time than wall time, so a loop always ends the same way
+        // (a wall-clock timeout), however loaded the machine is.
+        g.limits.cpu_seconds = g.timeout.as_secs_f64().ceil().max(1.0) as u64 + 1;
     }
     grade(g)
 }
