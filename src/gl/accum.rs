@@ -154,7 +154,6 @@ mod tests {
         let mut ctx = Context::new(BufferConfig {
             alpha: true,
             accum,
-            alpha: true,
             ..BufferConfig::default()
         });
         ctx.resize_drawable(2, 1);
