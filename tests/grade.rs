@@ -5,7 +5,8 @@
 //! /dev/zero. Each must get its status, the
 //! limits must hold (the fork bomb stays within its process cap), the HTML
 //! report must load in headless chromium with one row per submission, and
-//! two shards merged must equal one whole grading.
+//! two shards merged must equal one whole grading, and `--animation` must
+//! write each run's every presented frame into one GIF or APNG.
 //!
 //! Every grading runs inside caps of the test's own, which hold even if
 //! grade's containment failed: a pids cgroup of at most 200 processes (where
@@ -18,6 +19,8 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::{Mutex, OnceLock};
 use std::time::{Duration, Instant};
+
+use softgl_harness::compare;
 
 const SOFTGL: &str = env!("CARGO_BIN_EXE_softgl");
 const CRATE_ROOT: &str = env!("CARGO_MANIFEST_DIR");
@@ -162,6 +165,8 @@ fn grade_args(out: &Path) -> Vec<String> {
         "--jobs",
         "2",
         "--sheet",
+        "--animation",
+        "gif",
         "--out",
         &out.to_string_lossy(),
     ]
@@ -192,6 +197,25 @@ fn whole() -> &'static (PathBuf, Graded) {
         assert_eq!(graded.status, Some(0), "softgl grade failed:\n{}", graded.stderr);
         (out, graded)
     })
+}
+
+/// The frames of an animated GIF or APNG, decoded.
+fn animation_frames(path: &Path) -> Vec<compare::RgbaImage> {
+    use image::AnimationDecoder;
+    let file = std::io::BufReader::new(std::fs::File::open(path).unwrap());
+    let frames = if path.extension().is_some_and(|e| e == "gif") {
+        image::codecs::gif::GifDecoder::new(file).unwrap().into_frames()
+    } else {
+        let png = image::codecs::png::PngDecoder::new(file).unwrap();
+        assert!(png.is_apng().unwrap(), "{} is animated", path.display());
+        png.apng().unwrap().into_frames()
+    };
+    frames
+        .collect_frames()
+        .unwrap()
+        .into_iter()
+        .map(image::Frame::into_buffer)
+        .collect()
 }
 
 fn results(out: &Path) -> Vec<serde_json::Value> {
@@ -250,6 +274,26 @@ fn each_submission_gets_its_status() {
     // --sheet: a contact sheet per run that drew
     let sheet = by_name["correct.c"]["sheet"].as_str().expect("a sheet");
     assert!(out.join(sheet).is_file());
+    // --animation gif: both presented frames (red, then green after `g`),
+    // the last one as the frame compared
+    let gif = out.join(by_name["correct.c"]["animation"].as_str().expect("an animation"));
+    let frames = animation_frames(&gif);
+    assert_eq!(frames.len(), 2, "one frame per presented frame");
+    let last = compare::read_image(&out.join(by_name["correct.c"]["frames"][0].as_str().unwrap())).unwrap();
+    let m = compare::compare(&last, &frames[1], compare::Options::default()).unwrap();
+    assert!(
+        m.max_diff <= 8,
+        "the GIF's last frame is the last PNG (palette rounding aside): {m:?}"
+    );
+    let first = compare::compare(&last, &frames[0], compare::Options::default()).unwrap();
+    assert!(first.max_diff > 200, "the first frame is still red");
+    assert!(by_name["never_draws.c"]["animation"].is_null());
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(
+        html.contains("<a class=\"animation\" href=\"submissions/correct.c/animation.gif\""),
+        "the report links the animation"
+    );
+    assert!(html.contains("href=\"reference/animation.gif\""), "and the reference's");
     let hog_log =
         std::fs::read_to_string(out.join(by_name["compiler_hog.c"]["compile_log"].as_str().unwrap())).unwrap();
     assert!(hog_log.contains("out of memory"), "{hog_log}");
@@ -352,6 +396,54 @@ fn the_report_loads_in_chromium_with_a_row_per_submission() {
     // thumbnails are embedded: the reference's once, each row's own
     assert!(dom.contains("data:image/png;base64,"));
     assert!(rows[0].matches("<img").count() >= 2, "frame and heat map: {}", rows[0]);
+}
+
+#[test]
+fn an_apng_has_every_presented_frame_beside_the_compared_pngs() {
+    let dir = scratch("apng");
+    let out = dir.join("out");
+    let correct = class_dir().join("class/correct.c");
+    let args: Vec<String> = [
+        "grade",
+        "--reference",
+        &class_dir().join("solution.c").to_string_lossy(),
+        "--events",
+        "key:g",
+        "--frames",
+        "all",
+        "--animation",
+        "apng",
+        "--timeout",
+        "10",
+        "--out",
+        &out.to_string_lossy(),
+        &correct.to_string_lossy(),
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    let graded = {
+        let _nobody = nobody_lock();
+        guarded("apng", &dir, &args)
+    };
+    assert_eq!(graded.status, Some(0), "softgl grade failed:\n{}", graded.stderr);
+    let entry = results(&out).remove(0);
+    assert_eq!(entry["status"], "match", "{entry}");
+    let pngs = entry["frames"].as_array().unwrap();
+    assert_eq!(pngs.len(), 2, "{entry}");
+    // lossless: each APNG frame is its PNG, pixel for pixel
+    let apng = out.join(entry["animation"].as_str().expect("an animation"));
+    let frames = animation_frames(&apng);
+    assert_eq!(frames.len(), pngs.len(), "one frame per presented frame");
+    for (png, frame) in pngs.iter().zip(&frames) {
+        let want = compare::read_image(&out.join(png.as_str().unwrap())).unwrap();
+        assert_eq!(&want, frame, "{png}");
+    }
+    assert_ne!(frames[0], frames[1], "the key press changed the picture");
+    let settings: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("grading.json")).unwrap()).unwrap();
+    assert_eq!(settings["animation"], "apng");
+    assert!(out.join(settings["reference_animation"].as_str().unwrap()).is_file());
 }
 
 #[test]

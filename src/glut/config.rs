@@ -1,6 +1,9 @@
 //! The environment variables that drive an unchanged GLUT program
 //! (`SOFTGL_OUTPUT`, `SOFTGL_FRAMES`, `SOFTGL_EVENTS`, `SOFTGL_SIZE`,
-//! `SOFTGL_ALPHA`, `SOFTGL_VERBOSE`, `SOFTGL_SHEET`), read once at glutInit.
+//! `SOFTGL_ALPHA`, `SOFTGL_VERBOSE`, `SOFTGL_SHEET`, `SOFTGL_ANIMATION`),
+//! read once at glutInit.
+
+use super::animation::Format;
 
 /// Which frames are written (`SOFTGL_FRAMES`).
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -153,6 +156,9 @@ pub struct Config {
     pub verbose: bool,
     /// `SOFTGL_SHEET`: where the contact sheet of the frames goes.
     pub sheet: Option<String>,
+    /// `SOFTGL_ANIMATION`: a `.gif` or `.apng` of every presented frame,
+    /// written besides the PNG frames.
+    pub animation: Option<String>,
 }
 
 impl Default for Config {
@@ -165,6 +171,7 @@ impl Default for Config {
             alpha: false,
             verbose: false,
             sheet: None,
+            animation: None,
         }
     }
 }
@@ -199,6 +206,12 @@ impl Config {
             },
             Err(_) => String::new(),
         };
+        let animation = std::env::var("SOFTGL_ANIMATION").ok().filter(|s| !s.is_empty());
+        if let Some(path) = &animation
+            && Format::of(path).is_none()
+        {
+            return Err(format!("SOFTGL_ANIMATION: `{path}` must end in .gif or .apng"));
+        }
         Ok(Config {
             output,
             frames,
@@ -207,6 +220,7 @@ impl Config {
             alpha: flag("SOFTGL_ALPHA"),
             verbose: flag("SOFTGL_VERBOSE"),
             sheet: std::env::var("SOFTGL_SHEET").ok().filter(|s| !s.is_empty()),
+            animation,
         })
     }
 }

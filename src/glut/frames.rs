@@ -10,6 +10,9 @@
 //! frame (or those `SOFTGL_FRAMES` lists), and `SOFTGL_SHEET` names a PNG
 //! contact sheet of the frames; both are kept in memory, up to
 //! [`KEEP_LIMIT`] bytes, and written when the session ends (`animation`).
+//! `SOFTGL_ANIMATION` names a second animated file of every presented
+//! frame, written besides the PNG frames (so that `softgl grade` can compare
+//! the PNGs and still show the animation).
 
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -43,6 +46,8 @@ struct Recorder {
     animation: Option<Format>,
     /// Where the contact sheet goes (`SOFTGL_SHEET`).
     sheet: Option<String>,
+    /// The animated file written besides the PNGs (`SOFTGL_ANIMATION`).
+    side_animation: Option<(Format, String)>,
     /// The frames of the animation or the sheet, with their times.
     kept: Vec<Timed>,
     kept_bytes: usize,
@@ -63,6 +68,7 @@ static RECORDER: Mutex<Recorder> = Mutex::new(Recorder {
     last_written: None,
     animation: None,
     sheet: None,
+    side_animation: None,
     kept: Vec::new(),
     kept_bytes: 0,
     kept_full: false,
@@ -83,6 +89,8 @@ pub struct Destination {
     pub selection: FrameSelection,
     pub output: Option<String>,
     pub sheet: Option<String>,
+    /// `SOFTGL_ANIMATION`: checked to end in `.gif` or `.apng`.
+    pub animation: Option<String>,
     pub alpha: bool,
     pub verbose: bool,
 }
@@ -93,6 +101,7 @@ pub fn configure(d: Destination, program: &str) {
         selection,
         output,
         sheet,
+        animation,
         alpha,
         verbose,
     } = d;
@@ -108,6 +117,7 @@ pub fn configure(d: Destination, program: &str) {
         (_, s) => s,
     };
     r.sheet = sheet;
+    r.side_animation = animation.and_then(|path| Some((Format::of(&path)?, path)));
     r.alpha = alpha;
     r.verbose = verbose;
 }
@@ -142,7 +152,7 @@ pub fn record(width: i32, height: i32, rgba: &[u8], at_ms: u64) {
         }
         return;
     }
-    if r.sheet.is_some() {
+    if r.sheet.is_some() || r.side_animation.is_some() {
         keep(&mut r, &frame, at_ms);
     }
     if selected {
@@ -266,8 +276,11 @@ fn write_kept(r: &mut Recorder) {
     if kept.is_empty() {
         return;
     }
-    if let Some(format) = r.animation {
-        let path = r.pattern.clone();
+    let animated = match (r.animation, &r.side_animation) {
+        (Some(format), _) => Some((format, r.pattern.clone())),
+        (None, side) => side.clone(),
+    };
+    if let Some((format, path)) = animated {
         match animation::write(format, &kept, r.alpha, &path) {
             Ok(()) if r.verbose => eprintln!("softgl: wrote {path} ({} frames)", kept.len()),
             Ok(()) => {}

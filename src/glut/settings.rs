@@ -126,6 +126,7 @@ impl Glut {
                 selection: config.frames.clone(),
                 output: config.output.clone(),
                 sheet: config.sheet.clone(),
+                animation: config.animation.clone(),
                 alpha: config.alpha,
                 verbose: config.verbose,
             },

@@ -333,6 +333,9 @@ pub struct RunOptions {
     pub cwd: Option<PathBuf>,
     /// SOFTGL_SHEET: a PNG contact sheet of the frames, written there.
     pub sheet: Option<PathBuf>,
+    /// SOFTGL_ANIMATION: a .gif or .apng of every frame, written there
+    /// besides the PNG frames.
+    pub animation: Option<PathBuf>,
     /// Give the program the path of its image as its first argument (an
     /// OSMesa program that writes its own picture) instead of relying on
     /// GLUT's SOFTGL_OUTPUT alone.
@@ -358,6 +361,7 @@ impl RunOptions {
             check: false,
             cwd: None,
             sheet: None,
+            animation: None,
             output_arg: false,
         }
     }
@@ -591,6 +595,9 @@ pub fn environment(install: &Install, gl: Gl, output: &Path, options: &RunOption
     }
     if let Some(sheet) = &options.sheet {
         env.push(("SOFTGL_SHEET".to_string(), sheet.as_os_str().to_owned()));
+    }
+    if let Some(animation) = &options.animation {
+        env.push(("SOFTGL_ANIMATION".to_string(), animation.as_os_str().to_owned()));
     }
     if let Gl::Mesa(driver) = gl {
         let preload = format!("{MESA_OSMESA}:{MESA_GLU}");

@@ -65,6 +65,8 @@ options:
   --merge DIR ...     combine the --out folders of shards into --out
   --sheet             also make a contact sheet of each run's frames (every
                       presented frame, small, in a grid) for the report
+  --animation FORMAT  also write every presented frame of each run as one
+                      animated file, gif or apng, shown in the report
   --cflags \"FLAGS\"    extra compiler words for every build
   -h, --help          this help
 
@@ -141,6 +143,7 @@ pub fn main(mut args: Args) -> Result<i32> {
                     "--processes" => g.limits.processes = whole(&name, &value)?,
                     "--jobs" | "-j" => g.jobs = whole(&name, &value)? as usize,
                     "--shard" => g.shard = Some(parse_shard(&value)?),
+                    "--animation" => g.settings.animation = Some(animation_format(&value)?),
                     "--cflags" => g.cflags.extend(crate::args::split_words(&value)?),
                     _ => {
                         return Err(Failure::usage(format!(
@@ -165,6 +168,15 @@ pub fn main(mut args: Args) -> Result<i32> {
         g.limits.cpu_seconds = g.timeout.as_secs_f64().ceil().max(1.0) as u64;
     }
     grade(g)
+}
+
+/// `gif` or `apng`, the extension of each run's animated file.
+fn animation_format(value: &str) -> Result<String> {
+    let lower = value.to_ascii_lowercase();
+    match lower.as_str() {
+        "gif" | "apng" => Ok(lower),
+        _ => Err(Failure::usage(format!("bad --animation `{value}`: use gif or apng"))),
+    }
 }
 
 fn positive(name: &str, value: &str) -> Result<f64> {
@@ -319,7 +331,12 @@ fn grade(g: Grading) -> Result<i32> {
         shard: g.shard.map(|(i, n)| format!("{i}/{n}")),
         ..g.settings.clone()
     };
-    results::write_all(&g.out, &settings, &run.frames, run.sheet.as_deref(), &entries)?;
+    let reference_files = results::ReferenceFiles {
+        frames: run.frames.clone(),
+        sheet: run.sheet.clone(),
+        animation: run.animation.clone(),
+    };
+    results::write_all(&g.out, &settings, &reference_files, &entries)?;
     let counts = results::count_statuses(&entries);
     println!("{}: {counts}", g.out.join("index.html").display());
     Ok(0)
@@ -343,6 +360,8 @@ struct Run {
     frames: Vec<String>,
     /// The contact sheet (with --sheet), relative to the --out folder.
     sheet: Option<String>,
+    /// The animated file (with --animation), relative to the --out folder.
+    animation: Option<String>,
     processes_peak: Option<u64>,
 }
 
@@ -481,6 +500,7 @@ impl Context<'_> {
             message,
             frames: Vec::new(),
             sheet: None,
+            animation: None,
             processes_peak: None,
         };
         let run_dir = self.work.join(&sub.folder).join("run");
@@ -495,6 +515,10 @@ impl Context<'_> {
         options.check = true;
         if s.sheet {
             options.sheet = Some(run_dir.join("sheet.png"));
+        }
+        let animation_name = s.animation.as_ref().map(|ext| format!("animation.{ext}"));
+        if let Some(name) = &animation_name {
+            options.animation = Some(run_dir.join(name));
         }
         let env = runner::environment(self.install, Gl::Softgl, &run_dir.join("frame.png"), &options);
         let log = out_dir.join("run.log");
@@ -521,6 +545,12 @@ impl Context<'_> {
         let sheet = out_dir.join("sheet.png");
         let sheet =
             (s.sheet && std::fs::copy(run_dir.join("sheet.png"), &sheet).is_ok()).then(|| relative(self.out, &sheet));
+        let animation = animation_name.and_then(|name| {
+            let to = out_dir.join(&name);
+            std::fs::copy(run_dir.join(&name), &to)
+                .ok()
+                .map(|_| relative(self.out, &to))
+        });
         let (status, message) = match ran.status {
             None => (
                 Some(Status::Timeout),
@@ -556,6 +586,7 @@ impl Context<'_> {
             message,
             frames,
             sheet,
+            animation,
             processes_peak: ran.processes_peak,
         }
     }
@@ -578,6 +609,7 @@ impl Context<'_> {
         let _ = std::fs::remove_dir_all(self.work.join(&sub.folder));
         entry.frames = run.frames;
         entry.sheet = run.sheet;
+        entry.animation = run.animation;
         entry.processes_peak = run.processes_peak;
         entry.message = run.message;
         match run.status {

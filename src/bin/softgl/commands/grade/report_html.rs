@@ -12,7 +12,7 @@ use std::path::Path;
 use image::ImageEncoder;
 use softgl_harness::compare::{self, RgbaImage};
 
-use super::results::{Entry, STATUSES, Settings, count_statuses};
+use super::results::{Entry, ReferenceFiles, STATUSES, Settings, count_statuses};
 
 /// Thumbnails are at most this wide and high.
 const THUMB: u32 = 120;
@@ -75,13 +75,8 @@ const SCRIPT: &str = "
 ";
 
 /// The whole page.
-pub fn page(
-    out: &Path,
-    settings: &Settings,
-    reference_frames: &[String],
-    reference_sheet: Option<&str>,
-    entries: &[Entry],
-) -> String {
+pub fn page(out: &Path, settings: &Settings, reference: &ReferenceFiles, entries: &[Entry]) -> String {
+    let reference_frames = &reference.frames;
     let mut h = String::new();
     let _ = write!(
         h,
@@ -119,9 +114,14 @@ pub fn page(
         "<p>Statuses: {}. <i>bad</i>: share of pixels off by more than 2/255 (worst frame); <i>max</i>: largest difference. Each frame: reference, submission, heat map (grey 1–2/255, blue 3–16, red to yellow more). Click a column heading to sort.</p>",
         STATUSES.iter().map(|s| s.name()).collect::<Vec<_>>().join(", ")
     );
-    if let Some(sheet) = reference_sheet {
+    if let Some(sheet) = &reference.sheet {
         h.push_str("<p>The reference's frames: ");
         image_link(&mut h, out, sheet, "contact sheet of the reference");
+        h.push_str("</p>\n");
+    }
+    if let Some(animation) = &reference.animation {
+        h.push_str("<p>The reference, animated: ");
+        animation_link(&mut h, out, animation, "animation of the reference");
         h.push_str("</p>\n");
     }
     h.push_str(
@@ -180,6 +180,9 @@ fn row(h: &mut String, out: &Path, reference_frames: &[String], e: &Entry) {
     if let Some(sheet) = &e.sheet {
         image_link(h, out, sheet, "contact sheet of every frame");
     }
+    if let Some(animation) = &e.animation {
+        animation_link(h, out, animation, "animation of every frame");
+    }
     h.push_str("</div></td><td>");
     log(h, out, "compile", &e.compile_log);
     if let Some(run) = &e.run_log {
@@ -194,6 +197,29 @@ fn image_link(h: &mut String, out: &Path, path: &str, title: &str) {
         None => format!("({title} unreadable)"),
     };
     let _ = write!(h, "<a href=\"{}\" title=\"{title}\">{img}</a>", esc(path));
+}
+
+/// An animated GIF or APNG, shown by the browser itself from its file
+/// beside the page (inlining every frame would make the page huge), at
+/// the size of a thumbnail.
+fn animation_link(h: &mut String, out: &Path, path: &str, title: &str) {
+    // by content: the decoder does not know `.apng`
+    let dimensions = image::ImageReader::open(out.join(path))
+        .and_then(image::ImageReader::with_guessed_format)
+        .ok()
+        .and_then(|r| r.into_dimensions().ok());
+    let (w, hgt) = dimensions
+        .map(|(w, hgt)| {
+            let scale = (f64::from(THUMB) / f64::from(w.max(hgt))).min(1.0);
+            let side = |v: u32| ((f64::from(v) * scale).round() as u32).max(1);
+            (side(w), side(hgt))
+        })
+        .unwrap_or((THUMB, THUMB));
+    let _ = write!(
+        h,
+        "<a class=\"animation\" href=\"{0}\" title=\"{title}\"><img src=\"{0}\" width=\"{w}\" height=\"{hgt}\" alt=\"{title}\"></a>",
+        esc(path)
+    );
 }
 
 /// A log in a collapsed block: its end, and a link to the whole file.

@@ -65,6 +65,8 @@ pub struct Entry {
     pub heat_maps: Vec<String>,
     /// The contact sheet of its frames (with --sheet).
     pub sheet: Option<String>,
+    /// Every presented frame in one GIF or APNG (with --animation).
+    pub animation: Option<String>,
     pub compile_log: String,
     pub run_log: Option<String>,
     /// Why the status, in a line (empty for a match).
@@ -84,6 +86,7 @@ impl Entry {
             frames: Vec::new(),
             heat_maps: Vec::new(),
             sheet: None,
+            animation: None,
             compile_log: format!("{folder}/compile.log"),
             run_log: None,
             message: String::new(),
@@ -100,6 +103,7 @@ impl Entry {
             "frames": self.frames,
             "heat_maps": self.heat_maps,
             "sheet": self.sheet,
+            "animation": self.animation,
             "folder": self.folder,
             "compile_log": self.compile_log,
             "run_log": self.run_log,
@@ -126,6 +130,7 @@ impl Entry {
             frames: list("frames")?,
             heat_maps: list("heat_maps")?,
             sheet: text("sheet"),
+            animation: text("animation"),
             compile_log: text("compile_log")?,
             run_log: text("run_log"),
             message: text("message").unwrap_or_default(),
@@ -144,6 +149,8 @@ pub struct Settings {
     pub tolerance: String,
     /// Whether each run made a contact sheet.
     pub sheet: bool,
+    /// The format of each run's animated file (`gif` or `apng`), if any.
+    pub animation: Option<String>,
     /// `I/N` for a shard, `None` for a whole (or merged) grading.
     pub shard: Option<String>,
 }
@@ -157,13 +164,14 @@ impl Default for Settings {
             size: None,
             tolerance: DEFAULT_TOLERANCE.to_string(),
             sheet: false,
+            animation: None,
             shard: None,
         }
     }
 }
 
 impl Settings {
-    fn to_json(&self, reference_frames: &[String], reference_sheet: Option<&str>) -> Value {
+    fn to_json(&self, reference: &ReferenceFiles) -> Value {
         json!({
             "reference": self.reference,
             "events": self.events,
@@ -171,13 +179,15 @@ impl Settings {
             "size": self.size,
             "tolerance": self.tolerance,
             "sheet": self.sheet,
+            "animation": self.animation,
             "shard": self.shard,
-            "reference_frames": reference_frames,
-            "reference_sheet": reference_sheet,
+            "reference_frames": reference.frames,
+            "reference_sheet": reference.sheet,
+            "reference_animation": reference.animation,
         })
     }
 
-    fn from_json(v: &Value) -> Option<(Settings, Vec<String>, Option<String>)> {
+    fn from_json(v: &Value) -> Option<(Settings, ReferenceFiles)> {
         let text = |k: &str| v.get(k).and_then(Value::as_str).map(str::to_string);
         let frames = v
             .get("reference_frames")?
@@ -193,22 +203,28 @@ impl Settings {
                 size: text("size"),
                 tolerance: text("tolerance")?,
                 sheet: v.get("sheet").and_then(Value::as_bool).unwrap_or(false),
+                animation: text("animation"),
                 shard: text("shard"),
             },
-            frames,
-            text("reference_sheet"),
+            ReferenceFiles {
+                frames,
+                sheet: text("reference_sheet"),
+                animation: text("reference_animation"),
+            },
         ))
     }
 }
 
+/// The reference's files, relative to the output folder.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ReferenceFiles {
+    pub frames: Vec<String>,
+    pub sheet: Option<String>,
+    pub animation: Option<String>,
+}
+
 /// Writes results.json, results.csv, grading.json and index.html.
-pub fn write_all(
-    out: &Path,
-    settings: &Settings,
-    reference_frames: &[String],
-    reference_sheet: Option<&str>,
-    entries: &[Entry],
-) -> Result<()> {
+pub fn write_all(out: &Path, settings: &Settings, reference: &ReferenceFiles, entries: &[Entry]) -> Result<()> {
     let write = |name: &str, text: String| {
         let path = out.join(name);
         std::fs::write(&path, text).map_err(|e| Failure::setup(format!("cannot write {}: {e}", path.display())))
@@ -216,13 +232,10 @@ pub fn write_all(
     let list: Vec<Value> = entries.iter().map(Entry::to_json).collect();
     write("results.json", pretty(&Value::Array(list)))?;
     write("results.csv", csv(entries))?;
-    write(
-        "grading.json",
-        pretty(&settings.to_json(reference_frames, reference_sheet)),
-    )?;
+    write("grading.json", pretty(&settings.to_json(reference)))?;
     write(
         "index.html",
-        super::report_html::page(out, settings, reference_frames, reference_sheet, entries),
+        super::report_html::page(out, settings, reference, entries),
     )
 }
 
@@ -287,10 +300,10 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<i32> {
         })?;
         serde_json::from_str(&text).map_err(|e| Failure::usage(format!("{} is not valid JSON: {e}", path.display())))
     };
-    let mut merged: Option<(Settings, Vec<String>, Option<String>)> = None;
+    let mut merged: Option<(Settings, ReferenceFiles)> = None;
     let mut entries: Vec<Entry> = Vec::new();
     for dir in dirs {
-        let (mut settings, frames, sheet) = Settings::from_json(&read(dir.join("grading.json"))?).ok_or_else(|| {
+        let (mut settings, reference) = Settings::from_json(&read(dir.join("grading.json"))?).ok_or_else(|| {
             Failure::usage(format!(
                 "{} is not a grading's settings",
                 dir.join("grading.json").display()
@@ -300,9 +313,9 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<i32> {
         match &merged {
             None => {
                 copy_tree(&dir.join("reference"), &out.join("reference"))?;
-                merged = Some((settings, frames, sheet));
+                merged = Some((settings, reference));
             }
-            Some(first) if *first != (settings.clone(), frames, sheet) => {
+            Some(first) if *first != (settings.clone(), reference) => {
                 return Err(Failure::usage(format!(
                     "{} was graded with other settings than {} (reference, events, frames, size or tolerance differ); merge only shards of one grading",
                     dir.display(),
@@ -329,9 +342,9 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<i32> {
             entries.push(e);
         }
     }
-    let (settings, frames, sheet) = merged.expect("at least one folder");
+    let (settings, reference) = merged.expect("at least one folder");
     entries.sort_by(|a, b| a.submission.cmp(&b.submission));
-    write_all(out, &settings, &frames, sheet.as_deref(), &entries)?;
+    write_all(out, &settings, &reference, &entries)?;
     println!("{}: {}", out.join("index.html").display(), count_statuses(&entries));
     Ok(0)
 }
