@@ -1,6 +1,7 @@
 //! Animated output: `softgl run -o x.gif` / `x.apng` writes every presented
 //! frame into one file, each shown for as long as the virtual clock says,
-//! and `--sheet` a contact sheet of the frames. Checked by decoding the
+//! `--sheet` a contact sheet of the frames, and `SOFTGL_ANIMATION` an
+//! animated file beside the PNG frames. Checked by decoding the
 //! files and comparing each frame with the PNGs `--frames all` writes.
 
 use std::path::{Path, PathBuf};
@@ -134,4 +135,42 @@ fn the_contact_sheet_shows_every_frame_in_a_grid() {
         let m = compare::compare(png, &cell, Default::default()).unwrap();
         assert!(m.identical(), "cell {}: {m}", i + 1);
     }
+}
+
+#[test]
+fn softgl_animation_is_written_beside_the_png_frames() {
+    let dir = scratch("side");
+    let program = Path::new(CRATE_ROOT).join("c_tests/glut/spin.c");
+    let run_with = |animation: &str| {
+        Command::new(SOFTGL)
+            .arg("run")
+            .arg(&program)
+            .args(["--size", "80x60", "--events", EVENTS, "--timeout", "60"])
+            .args(["--frames", "all", "-o", "png/f-%04d.png"])
+            .current_dir(&dir)
+            .env("SOFTGL_ANIMATION", animation)
+            .env_remove("SOFTGL_LIBDIR")
+            .env_remove("SOFTGL_INCLUDE")
+            .output()
+            .unwrap()
+    };
+    let out = run_with("side.apng");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    // the PNGs are written as without it
+    let mut names: Vec<PathBuf> = std::fs::read_dir(dir.join("png"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    names.sort();
+    let pngs: Vec<RgbaImage> = names.iter().map(|p| compare::read_image(p).unwrap()).collect();
+    let file = std::fs::File::open(dir.join("side.apng")).unwrap();
+    let decoder = image::codecs::png::PngDecoder::new(std::io::BufReader::new(file)).unwrap();
+    assert!(decoder.is_apng().unwrap());
+    let frames = decoder.apng().unwrap().into_frames().collect_frames().unwrap();
+    check(&decoded(frames), &pngs, true);
+    // a path that names no animated format is refused
+    let bad = run_with("side.png");
+    assert_eq!(bad.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&bad.stderr);
+    assert!(stderr.contains("SOFTGL_ANIMATION"), "{stderr}");
 }
