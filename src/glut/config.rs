@@ -157,7 +157,7 @@ pub struct Config {
     /// `SOFTGL_SHEET`: where the contact sheet of the frames goes.
     pub sheet: Option<String>,
     /// `SOFTGL_ANIMATION`: a `.gif` or `.apng` of every presented frame,
-    /// written besides the PNG frames.
+    /// written beside the PNG frames.
     pub animation: Option<String>,
 }
 

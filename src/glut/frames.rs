@@ -11,7 +11,7 @@
 //! contact sheet of the frames; both are kept in memory, up to
 //! [`KEEP_LIMIT`] bytes, and written when the session ends (`animation`).
 //! `SOFTGL_ANIMATION` names a second animated file of every presented
-//! frame, written besides the PNG frames (so that `softgl grade` can compare
+//! frame, written beside the PNG frames (so that `softgl grade` can compare
 //! the PNGs and still show the animation).
 
 use std::sync::Mutex;
@@ -46,7 +46,7 @@ struct Recorder {
     animation: Option<Format>,
     /// Where the contact sheet goes (`SOFTGL_SHEET`).
     sheet: Option<String>,
-    /// The animated file written besides the PNGs (`SOFTGL_ANIMATION`).
+    /// The animated file written beside the PNGs (`SOFTGL_ANIMATION`).
     side_animation: Option<(Format, String)>,
     /// The frames of the animation or the sheet, with their times.
     kept: Vec<Timed>,

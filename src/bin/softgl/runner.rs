@@ -334,7 +334,7 @@ pub struct RunOptions {
     /// SOFTGL_SHEET: a PNG contact sheet of the frames, written there.
     pub sheet: Option<PathBuf>,
     /// SOFTGL_ANIMATION: a .gif or .apng of every frame, written there
-    /// besides the PNG frames.
+    /// beside the PNG frames.
     pub animation: Option<PathBuf>,
     /// Give the program the path of its image as its first argument (an
     /// OSMesa program that writes its own picture) instead of relying on
