@@ -8,12 +8,14 @@
 //!    clip planes;
 //! 4. [`raster`]: perspective division, viewport mapping, facing and
 //!    culling, and rasterization of points, lines and triangles into spans;
-//! 5. [`fragment`]: alpha test, depth test, blending ([`color_ops`]), masks
-//!    and the write into the framebuffer;
+//! 5. [`fragment`]: texturing ([`texture`]: sampling and the texture
+//!    environment), fog, alpha test, depth test, blending ([`color_ops`]),
+//!    masks and the write into the framebuffer;
 //!    [`per_pixel`]: the fragment path of the `exact` quality mode and of
 //!    per-pixel (Phong) shading, where attributes are evaluated per pixel.
 //!
-//! [`options`] holds the rendering options beyond fixed-function GL.
+//! [`options`] holds the rendering options beyond fixed-function GL;
+//! [`snap`] the sub-pixel grid that transform and rasterization share.
 //!
 //! Which work each stage does is chosen once per state change (the
 //! `*Setup` values), not tested per vertex or per pixel.
