@@ -34,16 +34,11 @@ static GLubyte *test_buffer;
 static int test_width, test_height;
 static const char *test_output;
 
-/* Creates an RGBA context with a 24-bit depth buffer and makes it current on
- * a w x h buffer. The viewport is the whole buffer. */
-static void begin_test(int argc, char **argv, int w, int h)
+/* Creates an RGBA context with a 24-bit depth buffer (and `accum_bits` of
+ * accumulation buffer) and makes it current on a w x h buffer. */
+static void make_test_context(int w, int h, int accum_bits)
 {
-    if (argc < 2) {
-        fprintf(stderr, "usage: %s OUTPUT.pam\n", argv[0]);
-        exit(2);
-    }
-    test_output = argv[1];
-    test_ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    test_ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, accum_bits, NULL);
     if (!test_ctx) {
         fprintf(stderr, "OSMesaCreateContextExt failed\n");
         exit(1);
@@ -55,44 +50,37 @@ static void begin_test(int argc, char **argv, int w, int h)
         fprintf(stderr, "OSMesaMakeCurrent failed\n");
         exit(1);
     }
+}
+
+/* Reads the output path from the command line. */
+static void take_output_path(int argc, char **argv)
+{
+    if (argc < 2) {
+        fprintf(stderr, "usage: %s OUTPUT.pam\n", argv[0]);
+        exit(2);
+    }
+    test_output = argv[1];
+}
+
+/* The context of a rendering test: w x h, depth, no accumulation buffer.
+ * The viewport is the whole buffer. */
+static void begin_test(int argc, char **argv, int w, int h)
+{
+    take_output_path(argc, argv);
+    make_test_context(w, h, 0);
 }
 
 /* Creates the context for a program that only prints state (a tiny buffer). */
 static void begin_state_test(void)
 {
-    test_ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
-    if (!test_ctx) {
-        fprintf(stderr, "OSMesaCreateContextExt failed\n");
-        exit(1);
-    }
-    test_width = test_height = 16;
-    test_buffer = calloc(16 * 16, 4);
-    if (!test_buffer || !OSMesaMakeCurrent(test_ctx, test_buffer, GL_UNSIGNED_BYTE, 16, 16)) {
-        fprintf(stderr, "OSMesaMakeCurrent failed\n");
-        exit(1);
-    }
+    make_test_context(16, 16, 0);
 }
 
 /* begin_test with a 16-bit accumulation buffer as well. */
 static void begin_accum_test(int argc, char **argv, int w, int h)
 {
-    if (argc < 2) {
-        fprintf(stderr, "usage: %s OUTPUT.pam\n", argv[0]);
-        exit(2);
-    }
-    test_output = argv[1];
-    test_ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 16, NULL);
-    if (!test_ctx) {
-        fprintf(stderr, "OSMesaCreateContextExt failed\n");
-        exit(1);
-    }
-    test_width = w;
-    test_height = h;
-    test_buffer = calloc((size_t)w * h, 4);
-    if (!test_buffer || !OSMesaMakeCurrent(test_ctx, test_buffer, GL_UNSIGNED_BYTE, w, h)) {
-        fprintf(stderr, "OSMesaMakeCurrent failed\n");
-        exit(1);
-    }
+    take_output_path(argc, argv);
+    make_test_context(w, h, 16);
 }
 
 /* Writes w x h RGBA pixels, given bottom row first (as GL stores them), to a
