@@ -229,30 +229,36 @@ pub struct Layout {
     pub total: usize,
 }
 
-/// The memory layout of a transfer, per the storage modes.
-pub fn layout(width: i32, height: i32, format: GLenum, ty: GLenum, modes: &PixelLayout) -> GlResult<Layout> {
-    check_value(width >= 0 && height >= 0)?;
-    let (comps, _) = components(format)?;
-    let size = type_size(ty)?;
-    check_packed(format, ty)?;
-    // A packed type's one value is the whole group.
-    let group = if packed(ty).is_some() { size } else { comps.len() * size };
+/// Where a `width` x `height` image of `group`-byte pixels made of
+/// `element`-byte values lies in client memory, per the storage modes: the
+/// first byte, the row stride, and the bytes touched (0 for an empty image).
+/// Shared by every pack and unpack (glReadPixels, glTexImage, ...).
+#[derive(Clone, Copy, Debug)]
+pub struct Extent {
+    pub offset: usize,
+    pub stride: usize,
+    pub total: usize,
+}
+
+/// The [`Extent`] of an image; `GL_INVALID_VALUE` when it could not fit in
+/// the address space.
+pub fn extent(width: i32, height: i32, group: usize, element: usize, modes: &PixelLayout) -> GlResult<Extent> {
     let row_pixels = if modes.row_length > 0 {
-        modes.row_length as usize
+        modes.row_length as u128
     } else {
-        width as usize
+        width.max(0) as u128
     };
-    let a = modes.alignment as usize;
+    let a = modes.alignment.max(1) as u128;
     // In u128, so that no size a program can ask for overflows; a layout
     // larger than the address space cannot describe the program's memory.
-    let row_bytes = group as u128 * row_pixels as u128;
-    let stride = if size >= a {
+    let row_bytes = group as u128 * row_pixels;
+    let stride = if element as u128 >= a {
         row_bytes
     } else {
-        row_bytes.div_ceil(a as u128) * a as u128
+        row_bytes.div_ceil(a) * a
     };
-    let offset = modes.skip_rows as u128 * stride + modes.skip_pixels as u128 * group as u128;
-    let total = if width == 0 || height == 0 {
+    let offset = modes.skip_rows.max(0) as u128 * stride + modes.skip_pixels.max(0) as u128 * group as u128;
+    let total = if width <= 0 || height <= 0 {
         0
     } else {
         offset + (height as u128 - 1) * stride + width as u128 * group as u128
@@ -261,6 +267,18 @@ pub fn layout(width: i32, height: i32, format: GLenum, ty: GLenum, modes: &Pixel
     let (Some(offset), Some(stride), Some(total)) = (fits(offset), fits(stride), fits(total)) else {
         return Err(GlError::InvalidValue);
     };
+    Ok(Extent { offset, stride, total })
+}
+
+/// The memory layout of a transfer, per the storage modes.
+pub fn layout(width: i32, height: i32, format: GLenum, ty: GLenum, modes: &PixelLayout) -> GlResult<Layout> {
+    check_value(width >= 0 && height >= 0)?;
+    let (comps, _) = components(format)?;
+    let size = type_size(ty)?;
+    check_packed(format, ty)?;
+    // A packed type's one value is the whole group.
+    let group = if packed(ty).is_some() { size } else { comps.len() * size };
+    let Extent { offset, stride, total } = extent(width, height, group, size, modes)?;
     Ok(Layout {
         offset,
         stride,

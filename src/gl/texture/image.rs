@@ -13,7 +13,7 @@ use crate::abi::gl::*;
 use crate::abi::glext::{GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT32};
 use crate::abi::types::GLenum;
 use crate::gl::error::{GlError, GlResult, check_value};
-use crate::gl::pixels::PixelLayout;
+use crate::gl::pixels::{Extent, PixelLayout, extent};
 
 /// The base internal formats (table 3.15).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -237,28 +237,7 @@ pub fn transfer(width: i32, height: i32, format: GLenum, ty: GLenum, modes: &Pix
             (e * comps.len(), e)
         }
     };
-    let row_pixels = if modes.row_length > 0 {
-        modes.row_length as u128
-    } else {
-        width as u128
-    };
-    let a = modes.alignment.max(1) as u128;
-    let row_bytes = group as u128 * row_pixels;
-    let stride = if element as u128 >= a {
-        row_bytes
-    } else {
-        row_bytes.div_ceil(a) * a
-    };
-    let offset = modes.skip_rows.max(0) as u128 * stride + modes.skip_pixels.max(0) as u128 * group as u128;
-    let total = if width == 0 || height == 0 {
-        0
-    } else {
-        offset + (height as u128 - 1) * stride + width as u128 * group as u128
-    };
-    let fits = |v: u128| usize::try_from(v).ok().filter(|&v| v <= isize::MAX as usize);
-    let (Some(offset), Some(stride), Some(total)) = (fits(offset), fits(stride), fits(total)) else {
-        return Err(GlError::InvalidValue);
-    };
+    let Extent { offset, stride, total } = extent(width, height, group, element, modes)?;
     Ok(Transfer {
         format,
         ty,
