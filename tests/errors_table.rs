@@ -32,6 +32,9 @@ use std::path::Path;
 use std::ptr;
 
 use softgl::abi::gl::*;
+use softgl::abi::glext::{
+    GL_POINT_DISTANCE_ATTENUATION, GL_POINT_FADE_THRESHOLD_SIZE, GL_POINT_SIZE_MAX, GL_POINT_SIZE_MIN,
+};
 use softgl::abi::osmesa::*;
 use softgl::abi::types::*;
 use softgl::ffi::gl::attrib::{glBegin, glEdgeFlagv, glEnd};
@@ -43,6 +46,7 @@ use softgl::ffi::gl::matrix::*;
 use softgl::ffi::gl::query::*;
 use softgl::ffi::gl::state::*;
 use softgl::ffi::gl::texture::*;
+use softgl::ffi::glext::point_params::*;
 use softgl::ffi::glu::*;
 use softgl::ffi::osmesa::*;
 use support::{Driver, Target};
@@ -184,6 +188,15 @@ const C_PRELUDE: &str = r#"
 #define null_mut() NULL
 #define NAN_F ((float)NAN)
 #define INF_F ((float)INFINITY)
+/* GL 1.4 functions as a program loads them (some of Mesa's directly linked
+ * extension names do nothing). */
+#define PROC(type, name) ((type)OSMesaGetProcAddress(#name))
+#define glPointParameterf(p, v) PROC(void (*)(GLenum, GLfloat), glPointParameterf)(p, v)
+#define glPointParameterfARB(p, v) PROC(void (*)(GLenum, GLfloat), glPointParameterfARB)(p, v)
+#define glPointParameteri(p, v) PROC(void (*)(GLenum, GLint), glPointParameteri)(p, v)
+#define glPointParameterfv(p, v) PROC(void (*)(GLenum, const GLfloat *), glPointParameterfv)(p, v)
+#define glPointParameterfvEXT(p, v) PROC(void (*)(GLenum, const GLfloat *), glPointParameterfvEXT)(p, v)
+#define glPointParameteriv(p, v) PROC(void (*)(GLenum, const GLint *), glPointParameteriv)(p, v)
 static GLfloat scratch_f[64];
 static GLint scratch_i[64];
 static GLdouble scratch_d[64];
@@ -342,6 +355,7 @@ const MESA_IGNORES_NULL: &str =
     "a null array: Mesa returns without an error (softgl raises GL_INVALID_VALUE, as for every null array)";
 const MESA_SCALAR_FORMS: &str =
     "glLightf/glMaterialf with a vector parameter: the spec says GL_INVALID_ENUM; Mesa accepts the first component";
+const MESA_SCALAR_POINT_PARAMETER: &str = "glPointParameterf(GL_POINT_DISTANCE_ATTENUATION): the spec names only the three sizes for the scalar forms, softgl raises GL_INVALID_ENUM; Mesa sets the coefficients to (param, 0, 0)";
 const MESA_MASKS_UNITS: &str = "a name that is no texture unit: the spec lists no error, softgl raises GL_INVALID_ENUM as glActiveTexture does; Mesa masks the unit number with & 7";
 const MESA_NAN: &str = "NaN: the spec's range checks (size <= 0, outside [0, 128], ...) do not say what NaN is; Mesa's comparisons let it through and store NaN, softgl refuses it with the range's GL_INVALID_VALUE";
 const MESA_DUAL_SOURCE: &str = "GL_SRC1_ALPHA is a factor of dual-source blending (GL 3.3), no GL 1.x factor: softgl raises GL_INVALID_ENUM; Mesa accepts it (ARB_blend_func_extended)";
@@ -624,6 +638,24 @@ fn cases() -> Vec<Case> {
             MesaGives(GL_NO_ERROR, MESA_NAN)
         ),
         case!(GL_INVALID_VALUE, [], glPointSize(-INF_F)),
+        case!(GL_INVALID_VALUE, [], glPointParameterf(GL_POINT_SIZE_MIN, -1.0)),
+        case!(GL_INVALID_VALUE, [], glPointParameterfARB(GL_POINT_SIZE_MAX, -0.5)),
+        case!(GL_INVALID_VALUE, [], glPointParameteri(GL_POINT_SIZE_MIN, -3)),
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glPointParameterfv(GL_POINT_FADE_THRESHOLD_SIZE, fv(&[-2.0]))
+        ),
+        case!(GL_INVALID_VALUE, [], glPointParameteriv(GL_POINT_SIZE_MAX, iv(&[-1]))),
+        case!(GL_INVALID_ENUM, [], glPointParameterf(GL_POINT_SIZE, 1.0)),
+        case!(GL_INVALID_ENUM, [], glPointParameterfvEXT(0x1234, fv(&[1.0, 0.0, 0.0]))),
+        case!(GL_INVALID_ENUM, [], glPointParameteriv(GL_LINE_WIDTH, iv(&[1]))),
+        case!(
+            GL_INVALID_ENUM,
+            [],
+            glPointParameterf(GL_POINT_DISTANCE_ATTENUATION, 2.0),
+            MesaGives(GL_NO_ERROR, MESA_SCALAR_POINT_PARAMETER)
+        ),
         case!(GL_INVALID_VALUE, [], glLineWidth(0.0)),
         case!(GL_INVALID_VALUE, [], glLineWidth(-3.0)),
         case!(
@@ -1022,6 +1054,7 @@ fn cases() -> Vec<Case> {
 
     // Null arrays.
     v.extend(null_arrays![
+        glPointParameterfv(GL_POINT_SIZE_MIN, null()),
         glVertex2sv(null()),
         glVertex2iv(null()),
         glVertex2fv(null()),

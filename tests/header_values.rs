@@ -178,7 +178,14 @@ fn system_prototypes(header: &str, stop_at: Option<&str>) -> Vec<(String, String
 
 #[test]
 fn prototypes_match_the_system_headers() {
-    for h in ["gl.h", "glu.h", "osmesa.h", "freeglut_std.h", "freeglut_ext.h"] {
+    for h in [
+        "gl.h",
+        "glu.h",
+        "osmesa.h",
+        "freeglut_std.h",
+        "freeglut_ext.h",
+        "freeglut_ucall.h",
+    ] {
         require_system_header(h);
     }
     let mut decls = system_prototypes("gl.h", Some("#ifndef GL_MESA_packed_depth_stencil"));
@@ -186,9 +193,11 @@ fn prototypes_match_the_system_headers() {
     decls.extend(system_prototypes("osmesa.h", None));
     decls.extend(system_prototypes("freeglut_std.h", None));
     decls.extend(system_prototypes("freeglut_ext.h", None));
+    decls.extend(system_prototypes("freeglut_ucall.h", None));
     assert!(decls.len() > 400, "only {} prototypes found", decls.len());
     let mut src =
         String::from("#include <GL/gl.h>\n#include <GL/glu.h>\n#include <GL/osmesa.h>\n#include <GL/freeglut.h>\n");
+    src.push_str("#include <GL/freeglut_ucall.h>\n");
     src.push_str("#undef GLAPI\n#define GLAPI extern\n");
     for (_, d) in &decls {
         src.push_str(d);

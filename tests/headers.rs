@@ -217,6 +217,18 @@ fn headers() -> Vec<(Header, Vec<String>)> {
         ),
         (
             Header {
+                file: "freeglut_ucall.h",
+                guard: "__FREEGLUT_UCALL_H__",
+                sources: &["src/ffi/glut_ucall.rs"],
+                sys_includes: &["stdarg.h", "GL/glut.h"],
+                after_includes: String::new(),
+                trailer: None,
+                force: &[],
+            },
+            vec![],
+        ),
+        (
+            Header {
                 file: "osmesa.h",
                 guard: "OSMESA_H",
                 sources: &["src/abi/osmesa.rs", "src/ffi/osmesa.rs"],

@@ -1139,6 +1139,72 @@ fn a_program_looping_in_display_ends_once_its_frames_are_written() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// A single-buffered program that draws in a loop inside its display
+/// callback, ending each picture with glFlush (or glFinish) and never
+/// returning: red, green, then blue from the tenth picture on.
+const FLUSHES_IN_DISPLAY: &str = r#"
+#include <GL/glut.h>
+static void display(void)
+{
+    int n = 0;
+    for (;;) {
+        n++;
+        glClearColor(n < 9, n == 9, n >= 10, 1);
+        glClear(GL_COLOR_BUFFER_BIT);
+        if (n % 2)
+            glFlush();
+        else
+            glFinish();
+    }
+}
+int main(int argc, char **argv)
+{
+    glutInit(&argc, argv);
+    glutInitDisplayMode(GLUT_SINGLE | GLUT_RGB);
+    glutInitWindowSize(16, 16);
+    glutCreateWindow("loop");
+    glutDisplayFunc(display);
+    glutMainLoop();
+    return 0;
+}
+"#;
+
+#[test]
+fn a_single_buffered_program_flushing_in_a_display_loop_ends_too() {
+    let dir = scratch("flush-loop");
+    let src = write(&dir, "loop.c", FLUSHES_IN_DISPLAY);
+    let src = src.to_str().unwrap();
+    let run = |extra: &[&str]| {
+        let mut args = vec!["run", src, "--timeout", "30"];
+        args.extend_from_slice(extra);
+        softgl(&args).current_dir(&dir).output().unwrap()
+    };
+    // The loop is seen at the eighth flush, which is the first frame.
+    let out = run(&["-o", "last.png"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    assert_eq!(first_pixel(&dir.join("last.png")), [255, 0, 0]);
+    // Frames asked for by number: each flush after that is one.
+    let out = run(&["-o", "some/f.png", "--frames", "2,3"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    assert_eq!(text(&out.stdout), "some/f-0002.png\nsome/f-0003.png\n");
+    assert_eq!(first_pixel(&dir.join("some/f-0002.png")), [0, 255, 0]);
+    assert_eq!(first_pixel(&dir.join("some/f-0003.png")), [0, 0, 255]);
+
+    // With events left it cannot end by itself: GLUT says why, then the timeout.
+    let out = softgl(&["run", src, "--events", "key:x", "--timeout", "1"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("the display callback flushed 100 times without returning"),
+        "{err}"
+    );
+    assert!(last_error_line(&out).contains("did not finish within 1 s"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 // ---- event scripts --------------------------------------------------------
 
 /// A 40x30 window that draws once and counts clicks.

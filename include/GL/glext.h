@@ -285,6 +285,22 @@ void glMultiDrawElementsEXT(GLenum mode,
                             const void *const *indices,
                             GLsizei primcount);
 
+void glPointParameterf(GLenum pname, GLfloat param);
+
+void glPointParameterfv(GLenum pname, const GLfloat *params);
+
+void glPointParameterfARB(GLenum pname, GLfloat param);
+
+void glPointParameterfvARB(GLenum pname, const GLfloat *params);
+
+void glPointParameterfEXT(GLenum pname, GLfloat param);
+
+void glPointParameterfvEXT(GLenum pname, const GLfloat *params);
+
+void glPointParameteri(GLenum pname, GLint param);
+
+void glPointParameteriv(GLenum pname, const GLint *params);
+
 void glLoadTransposeMatrixfARB(const GLfloat *m);
 
 void glLoadTransposeMatrixdARB(const GLdouble *m);
@@ -388,6 +404,22 @@ void glWindowPos3ivMESA(const GLint *v);
 void glWindowPos3fvMESA(const GLfloat *v);
 
 void glWindowPos3dvMESA(const GLdouble *v);
+
+void glWindowPos4sMESA(GLshort x, GLshort y, GLshort z, GLshort w);
+
+void glWindowPos4iMESA(GLint x, GLint y, GLint z, GLint w);
+
+void glWindowPos4fMESA(GLfloat x, GLfloat y, GLfloat z, GLfloat w);
+
+void glWindowPos4dMESA(GLdouble x, GLdouble y, GLdouble z, GLdouble w);
+
+void glWindowPos4svMESA(const GLshort *v);
+
+void glWindowPos4ivMESA(const GLint *v);
+
+void glWindowPos4fvMESA(const GLfloat *v);
+
+void glWindowPos4dvMESA(const GLdouble *v);
 
 #ifdef __cplusplus
 }

@@ -24,7 +24,7 @@ pub type va_list = *mut c_void;
 pub type GLUTproc = Option<unsafe extern "C" fn()>;
 
 /// The boundary every entry point goes through.
-fn entry<R>(default: R, f: impl FnOnce() -> GlutResult<R>) -> R {
+pub(super) fn entry<R>(default: R, f: impl FnOnce() -> GlutResult<R>) -> R {
     match catch_unwind(AssertUnwindSafe(f)) {
         Ok(Ok(v)) => v,
         Ok(Err(e)) => {
@@ -50,7 +50,7 @@ unsafe fn text(p: *const c_char) -> Option<String> {
     Some(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
 }
 
-fn null_callback(what: &str) -> GlutError {
+pub(super) fn null_callback(what: &str) -> GlutError {
     GlutError::new(format!(
         "Fatal error in program.  NULL {what} callback not permitted in GLUT 3.0+ or freeglut 2.0.1+"
     ))
@@ -163,7 +163,7 @@ pub extern "C" fn glutInitContextProfile(profile: c_int) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitErrorFunc(callback: Option<unsafe extern "C" fn(fmt: *const c_char, ap: va_list)>) {
     entry((), || {
-        with(|g| g.error_fn = callback);
+        with(|g| g.error_fn = callback.map(Into::into));
         Ok(())
     })
 }
@@ -172,7 +172,7 @@ pub extern "C" fn glutInitErrorFunc(callback: Option<unsafe extern "C" fn(fmt: *
 #[unsafe(no_mangle)]
 pub extern "C" fn glutInitWarningFunc(callback: Option<unsafe extern "C" fn(fmt: *const c_char, ap: va_list)>) {
     entry((), || {
-        with(|g| g.warning_fn = callback);
+        with(|g| g.warning_fn = callback.map(Into::into));
         Ok(())
     })
 }
@@ -368,7 +368,7 @@ pub extern "C" fn glutDisplayFunc(callback: Option<unsafe extern "C" fn()>) {
             if callback.is_none() {
                 return Err(null_callback("display"));
             }
-            g.set_callback("glutDisplayFunc", |c| c.display = callback)
+            g.set_callback("glutDisplayFunc", |c| c.display = callback.map(Into::into))
         })
     })
 }
@@ -376,100 +376,106 @@ pub extern "C" fn glutDisplayFunc(callback: Option<unsafe extern "C" fn()>) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glutReshapeFunc(callback: Option<unsafe extern "C" fn(c_int, c_int)>) {
     entry((), || {
-        with(|g| g.set_callback("glutReshapeFunc", |c| c.reshape = callback))
+        with(|g| g.set_callback("glutReshapeFunc", |c| c.reshape = callback.map(Into::into)))
     })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutKeyboardFunc(callback: Option<unsafe extern "C" fn(c_uchar, c_int, c_int)>) {
     entry((), || {
-        with(|g| g.set_callback("glutKeyboardFunc", |c| c.keyboard = callback))
+        with(|g| g.set_callback("glutKeyboardFunc", |c| c.keyboard = callback.map(Into::into)))
     })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutKeyboardUpFunc(callback: Option<unsafe extern "C" fn(c_uchar, c_int, c_int)>) {
     entry((), || {
-        with(|g| g.set_callback("glutKeyboardUpFunc", |c| c.keyboard_up = callback))
+        with(|g| g.set_callback("glutKeyboardUpFunc", |c| c.keyboard_up = callback.map(Into::into)))
     })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSpecialFunc(callback: Option<unsafe extern "C" fn(c_int, c_int, c_int)>) {
     entry((), || {
-        with(|g| g.set_callback("glutSpecialFunc", |c| c.special = callback))
+        with(|g| g.set_callback("glutSpecialFunc", |c| c.special = callback.map(Into::into)))
     })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutSpecialUpFunc(callback: Option<unsafe extern "C" fn(c_int, c_int, c_int)>) {
     entry((), || {
-        with(|g| g.set_callback("glutSpecialUpFunc", |c| c.special_up = callback))
+        with(|g| g.set_callback("glutSpecialUpFunc", |c| c.special_up = callback.map(Into::into)))
     })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMouseFunc(callback: Option<unsafe extern "C" fn(c_int, c_int, c_int, c_int)>) {
-    entry((), || with(|g| g.set_callback("glutMouseFunc", |c| c.mouse = callback)))
+    entry((), || {
+        with(|g| g.set_callback("glutMouseFunc", |c| c.mouse = callback.map(Into::into)))
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMotionFunc(callback: Option<unsafe extern "C" fn(c_int, c_int)>) {
     entry((), || {
-        with(|g| g.set_callback("glutMotionFunc", |c| c.motion = callback))
+        with(|g| g.set_callback("glutMotionFunc", |c| c.motion = callback.map(Into::into)))
     })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPassiveMotionFunc(callback: Option<unsafe extern "C" fn(c_int, c_int)>) {
     entry((), || {
-        with(|g| g.set_callback("glutPassiveMotionFunc", |c| c.passive_motion = callback))
+        with(|g| g.set_callback("glutPassiveMotionFunc", |c| c.passive_motion = callback.map(Into::into)))
     })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutEntryFunc(callback: Option<unsafe extern "C" fn(c_int)>) {
-    entry((), || with(|g| g.set_callback("glutEntryFunc", |c| c.entry = callback)))
+    entry((), || {
+        with(|g| g.set_callback("glutEntryFunc", |c| c.entry = callback.map(Into::into)))
+    })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutVisibilityFunc(callback: Option<unsafe extern "C" fn(c_int)>) {
     entry((), || {
-        with(|g| g.set_callback("glutVisibilityFunc", |c| c.visibility = callback))
+        with(|g| g.set_callback("glutVisibilityFunc", |c| c.visibility = callback.map(Into::into)))
     })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWindowStatusFunc(callback: Option<unsafe extern "C" fn(c_int)>) {
     entry((), || {
-        with(|g| g.set_callback("glutWindowStatusFunc", |c| c.window_status = callback))
+        with(|g| g.set_callback("glutWindowStatusFunc", |c| c.window_status = callback.map(Into::into)))
     })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutCloseFunc(callback: Option<unsafe extern "C" fn()>) {
-    entry((), || with(|g| g.set_callback("glutCloseFunc", |c| c.close = callback)))
+    entry((), || {
+        with(|g| g.set_callback("glutCloseFunc", |c| c.close = callback.map(Into::into)))
+    })
 }
 
 /// The older name of glutCloseFunc.
 #[unsafe(no_mangle)]
 pub extern "C" fn glutWMCloseFunc(callback: Option<unsafe extern "C" fn()>) {
     entry((), || {
-        with(|g| g.set_callback("glutWMCloseFunc", |c| c.close = callback))
+        with(|g| g.set_callback("glutWMCloseFunc", |c| c.close = callback.map(Into::into)))
     })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMouseWheelFunc(callback: Option<unsafe extern "C" fn(c_int, c_int, c_int, c_int)>) {
     entry((), || {
-        with(|g| g.set_callback("glutMouseWheelFunc", |c| c.mouse_wheel = callback))
+        with(|g| g.set_callback("glutMouseWheelFunc", |c| c.mouse_wheel = callback.map(Into::into)))
     })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutPositionFunc(callback: Option<unsafe extern "C" fn(c_int, c_int)>) {
     entry((), || {
-        with(|g| g.set_callback("glutPositionFunc", |c| c.position = callback))
+        with(|g| g.set_callback("glutPositionFunc", |c| c.position = callback.map(Into::into)))
     })
 }
 
@@ -477,25 +483,25 @@ pub extern "C" fn glutPositionFunc(callback: Option<unsafe extern "C" fn(c_int, 
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutIdleFunc(callback: Option<unsafe extern "C" fn()>) {
-    entry((), || with(|g| g.set_idle(callback)))
+    entry((), || with(|g| g.set_idle(callback.map(Into::into))))
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutTimerFunc(time: c_uint, callback: Option<unsafe extern "C" fn(c_int)>, value: c_int) {
-    entry((), || with(|g| g.add_timer(time, callback, value)))
+    entry((), || with(|g| g.add_timer(time, callback.map(Into::into), value)))
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMenuStatusFunc(callback: Option<unsafe extern "C" fn(c_int, c_int, c_int)>) {
     entry((), || {
-        with(|g| g.set_menu_status(callback, None, MenuStatusKind::Status))
+        with(|g| g.set_menu_status(callback.map(Into::into), None, MenuStatusKind::Status))
     })
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMenuStateFunc(callback: Option<unsafe extern "C" fn(c_int)>) {
     entry((), || {
-        with(|g| g.set_menu_status(None, callback, MenuStatusKind::State))
+        with(|g| g.set_menu_status(None, callback.map(Into::into), MenuStatusKind::State))
     })
 }
 
@@ -587,7 +593,7 @@ pub unsafe extern "C" fn glutGetProcAddress(procName: *const c_char) -> GLUTproc
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutCreateMenu(callback: Option<unsafe extern "C" fn(c_int)>) -> c_int {
-    entry(0, || with(|g| g.create_menu(callback)))
+    entry(0, || with(|g| g.create_menu(callback.map(Into::into))))
 }
 
 #[unsafe(no_mangle)]
@@ -684,7 +690,7 @@ pub extern "C" fn glutGetMenuData() -> *mut c_void {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glutMenuDestroyFunc(callback: Option<unsafe extern "C" fn()>) {
-    entry((), || with(|g| g.set_menu_destroy_func(callback)))
+    entry((), || with(|g| g.set_menu_destroy_func(callback.map(Into::into))))
 }
 
 /// Menus are never drawn headless, so their font does not matter.
@@ -1238,7 +1244,7 @@ pub extern "C" fn glutLayerGet(query: GLenum) -> c_int {
 
 /// Registers a callback for a device a headless GLUT never has: accepted,
 /// never called.
-fn device_callback(function: &'static str) {
+pub(super) fn device_callback(function: &'static str) {
     entry((), || initialised(function))
 }
 

@@ -10,6 +10,7 @@ pub mod gl;
 pub mod glext;
 pub mod glu;
 pub mod glut;
+pub mod glut_ucall;
 pub mod glx;
 pub mod osmesa;
 pub mod procs;

@@ -145,8 +145,8 @@ struct SavedServer {
     /// texture coordinates and edge flag; the raster position with its
     /// validity, colour, secondary colour, distance and texture coordinates.
     current: Option<(CurrentAttribs, RasterPos)>,
-    /// `GL_POINT_BIT`: the point size.
-    point_size: Option<f32>,
+    /// `GL_POINT_BIT`: the point size and the point parameters.
+    point_size: Option<(f32, crate::gl::point::PointParams)>,
     /// `GL_LINE_BIT`: the line width and the stipple's repeat count and
     /// pattern.
     line: Option<(f32, u32, u16)>,
@@ -238,7 +238,7 @@ pub fn push_attrib(ctx: &mut Context, mask: GLbitfield) -> GlResult {
     let saved = SavedServer {
         capabilities,
         current: group(mask, GL_CURRENT_BIT, || (ctx.current, ctx.raster)),
-        point_size: group(mask, GL_POINT_BIT, || s.polygon.point_size),
+        point_size: group(mask, GL_POINT_BIT, || (s.polygon.point_size, s.point)),
         line: group(mask, GL_LINE_BIT, || {
             let st = &s.polygon.line_stipple;
             (s.polygon.line_width, st.factor, st.pattern)
@@ -318,8 +318,9 @@ pub fn pop_attrib(ctx: &mut Context) -> GlResult {
     }
 
     let s = ctx.state_mut();
-    if let Some(size) = saved.point_size {
+    if let Some((size, params)) = saved.point_size {
         s.polygon.point_size = size;
+        s.point = params;
     }
     if let Some((width, factor, pattern)) = saved.line {
         s.polygon.line_width = width;

@@ -34,6 +34,7 @@ use super::lighting::Lighting;
 use super::lists::DisplayLists;
 use super::matrix::MatrixState;
 use super::pixels::PixelStore;
+use super::point::PointParams;
 use super::polygon::PolygonState;
 use super::texture::TextureState;
 use crate::abi::gl::*;
@@ -58,6 +59,8 @@ pub struct State {
     pub viewport: Viewport,
     pub scissor: Scissor,
     pub polygon: PolygonState,
+    /// `glPointParameter`: the derived point size's bounds and attenuation.
+    pub point: PointParams,
     /// User clip planes (`glClipPlane`, `GL_CLIP_PLANEi`).
     pub clip_planes: ClipPlanes,
     pub depth: DepthState,
@@ -200,6 +203,7 @@ impl Context {
                     height: 0,
                 },
                 polygon: PolygonState::default(),
+                point: PointParams::default(),
                 clip_planes: ClipPlanes::default(),
                 depth: DepthState::default(),
                 color: ColorState::new(config.double_buffered),

@@ -165,8 +165,16 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
         flat: s.lighting.flat,
         two_side: lit && s.lighting.model.two_side,
         secondary: lit && s.lighting.model.separate_specular,
-        point_size: rasterized_point_size(p.point_size),
+        point_size: rasterized_point_size(s.point.clamped(p.point_size)),
+        point_clamp: s
+            .point
+            .attenuation_setup(p.point_size)
+            .map(|_| [s.point.size_min, s.point.size_max]),
         line_width: rasterized_line_width(p.line_width),
+        line_smooth: s
+            .other_enables
+            .contains(&GL_LINE_SMOOTH)
+            .then(|| p.line_width.min(super::polygon::MAX_LINE_WIDTH)),
         line_stipple: (p.line_stipple.enabled && p.line_stipple.pattern != 0xffff)
             .then_some((p.line_stipple.pattern, p.line_stipple.factor)),
         offset: (p.offset.fill || p.offset.line || p.offset.point).then_some(OffsetSetup {
@@ -194,6 +202,7 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
         o,
     );
     vertex.fog = s.fog.enabled;
+    vertex.point = s.point.attenuation_setup(p.point_size);
     let texture_matrix = *s.matrices.texture.top();
     vertex.texture_matrix = (textured && texture_matrix != glam::Mat4::IDENTITY).then_some(texture_matrix);
     Derived { vertex, raster }

@@ -16,24 +16,27 @@ const NOT_IMPLEMENTED: &[(GLenum, &str)] = &[
     (GL_INDEX_LOGIC_OP, "GL_INDEX_LOGIC_OP"),
     (GL_COLOR_LOGIC_OP, "GL_COLOR_LOGIC_OP"),
     (GL_POINT_SMOOTH, "GL_POINT_SMOOTH"),
-    (GL_LINE_SMOOTH, "GL_LINE_SMOOTH"),
-    (GL_POLYGON_SMOOTH, "GL_POLYGON_SMOOTH"),
     (GL_POLYGON_STIPPLE, "GL_POLYGON_STIPPLE"),
     (GL_TEXTURE_GEN_S, "texture coordinate generation"),
     (GL_TEXTURE_GEN_T, "texture coordinate generation"),
     (GL_TEXTURE_GEN_R, "texture coordinate generation"),
     (GL_TEXTURE_GEN_Q, "texture coordinate generation"),
-    (GL_MULTISAMPLE, "GL_MULTISAMPLE"),
-    (GL_SAMPLE_ALPHA_TO_COVERAGE, "GL_SAMPLE_ALPHA_TO_COVERAGE"),
-    (GL_SAMPLE_ALPHA_TO_ONE, "GL_SAMPLE_ALPHA_TO_ONE"),
-    (GL_SAMPLE_COVERAGE, "GL_SAMPLE_COVERAGE"),
 ];
 
 /// Capabilities kept in the set of other enables: dithering (softgl's
-/// 8-bit colour needs none), and the evaluator maps and `GL_AUTO_NORMAL`,
-/// which the evaluators read from it.
+/// 8-bit colour needs none); `GL_LINE_SMOOTH`, which the rasterizer reads
+/// from it; `GL_POLYGON_SMOOTH`, which both Mesa drivers ignore (so does
+/// softgl: docs/antialiasing.md); the multisample capabilities, which
+/// without sample buffers (softgl has none) change nothing (§3.2.1); and the
+/// evaluator maps and `GL_AUTO_NORMAL`, which the evaluators read from it.
 const SILENT: &[GLenum] = &[
     GL_DITHER,
+    GL_LINE_SMOOTH,
+    GL_POLYGON_SMOOTH,
+    GL_MULTISAMPLE,
+    GL_SAMPLE_ALPHA_TO_COVERAGE,
+    GL_SAMPLE_ALPHA_TO_ONE,
+    GL_SAMPLE_COVERAGE,
     GL_AUTO_NORMAL,
     GL_MAP1_COLOR_4,
     GL_MAP1_INDEX,

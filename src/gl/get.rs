@@ -17,6 +17,7 @@ use crate::abi::glext::{
     GL_ARRAY_BUFFER_BINDING, GL_BLEND_DST_ALPHA, GL_BLEND_DST_RGB, GL_BLEND_SRC_ALPHA, GL_BLEND_SRC_RGB,
     GL_COLOR_ARRAY_BUFFER_BINDING, GL_CURRENT_SECONDARY_COLOR, GL_EDGE_FLAG_ARRAY_BUFFER_BINDING,
     GL_ELEMENT_ARRAY_BUFFER_BINDING, GL_INDEX_ARRAY_BUFFER_BINDING, GL_NORMAL_ARRAY_BUFFER_BINDING,
+    GL_POINT_DISTANCE_ATTENUATION, GL_POINT_FADE_THRESHOLD_SIZE, GL_POINT_SIZE_MAX, GL_POINT_SIZE_MIN,
     GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING, GL_VERTEX_ARRAY_BUFFER_BINDING,
 };
 use crate::abi::types::GLenum;
@@ -171,6 +172,10 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_POINT_SIZE => Value::floats(&[p.point_size]),
         GL_POINT_SIZE_RANGE | GL_ALIASED_POINT_SIZE_RANGE => Value::floats(&[1.0, MAX_POINT_SIZE]),
         GL_POINT_SIZE_GRANULARITY => Value::floats(&[1.0]),
+        GL_POINT_SIZE_MIN => Value::floats(&[s.point.size_min]),
+        GL_POINT_SIZE_MAX => Value::floats(&[s.point.size_max]),
+        GL_POINT_FADE_THRESHOLD_SIZE => Value::floats(&[s.point.fade_threshold]),
+        GL_POINT_DISTANCE_ATTENUATION => Value::floats(&s.point.attenuation),
         GL_LINE_WIDTH => Value::floats(&[p.line_width]),
         GL_LINE_WIDTH_RANGE | GL_ALIASED_LINE_WIDTH_RANGE => Value::floats(&[1.0, MAX_LINE_WIDTH]),
         GL_LINE_WIDTH_GRANULARITY => Value::floats(&[1.0]),

@@ -20,6 +20,7 @@ pub mod lighting;
 pub mod lists;
 pub mod matrix;
 pub mod pixels;
+pub mod point;
 pub mod polygon;
 pub mod raster_pos;
 pub mod texture;

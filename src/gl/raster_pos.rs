@@ -97,10 +97,16 @@ pub fn raster_pos(ctx: &mut Context, object: Vec4) {
 
 /// `glWindowPos{23}{sifd}{v}`.
 pub fn window_pos(ctx: &mut Context, x: f32, y: f32, z: f32) {
+    window_pos4(ctx, [x, y, z, 1.0]);
+}
+
+/// `glWindowPos4{sifd}{v}MESA`: as `glWindowPos3`, with the raster
+/// position's w given (Mesa stores it as it is).
+pub fn window_pos4(ctx: &mut Context, [x, y, z, w]: [f32; 4]) {
     let vp = &ctx.state().viewport;
     let z = f64::from(z.clamp(0.0, 1.0));
     ctx.raster = RasterPos {
-        window: Vec4::new(x, y, (vp.near + z * (vp.far - vp.near)) as f32, 1.0),
+        window: Vec4::new(x, y, (vp.near + z * (vp.far - vp.near)) as f32, w),
         valid: true,
         color: clamp_color(ctx.current.color),
         secondary: clamp_color(ctx.current.secondary_color),

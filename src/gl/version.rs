@@ -7,6 +7,7 @@
 
 /// The extensions softgl implements completely, as `GL_EXTENSIONS` lists them.
 pub const EXTENSIONS: &[&str] = &[
+    "GL_ARB_point_parameters",
     "GL_ARB_transpose_matrix",
     "GL_ARB_window_pos",
     "GL_ARB_vertex_buffer_object",
@@ -15,8 +16,10 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_EXT_blend_minmax",
     "GL_EXT_blend_subtract",
     "GL_EXT_multi_draw_arrays",
+    "GL_EXT_point_parameters",
     "GL_EXT_rescale_normal",
     "GL_EXT_separate_specular_color",
+    "GL_MESA_window_pos",
 ];
 
 /// The lowest version softgl reports even where its API is not complete:

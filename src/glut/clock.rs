@@ -6,7 +6,7 @@
 
 use super::GlutResult;
 use super::state::Glut;
-use crate::client::callbacks::{IntFn, VoidFn};
+use crate::client::callbacks::{IntCb, VoidCb};
 
 /// How far one idle tick moves the clock, in milliseconds.
 pub const IDLE_TICK_MS: u64 = 10;
@@ -17,7 +17,7 @@ pub struct Timer {
     pub due: u64,
     /// Registration order: timers due at the same time fire in this order.
     pub seq: u64,
-    pub callback: IntFn,
+    pub callback: IntCb,
     pub value: i32,
 }
 
@@ -39,7 +39,7 @@ impl Clock {
         self.now.min(i32::MAX as u64) as i32
     }
 
-    pub fn add_timer(&mut self, delay_ms: u32, callback: IntFn, value: i32) {
+    pub fn add_timer(&mut self, delay_ms: u32, callback: IntCb, value: i32) {
         let seq = self.next_seq;
         self.next_seq += 1;
         self.timers.push(Timer {
@@ -79,7 +79,7 @@ impl Clock {
 }
 
 impl Glut {
-    pub fn add_timer(&mut self, ms: u32, f: Option<IntFn>, value: i32) -> GlutResult<()> {
+    pub fn add_timer(&mut self, ms: u32, f: Option<IntCb>, value: i32) -> GlutResult<()> {
         self.require_init("glutTimerFunc")?;
         match f {
             Some(f) => self.clock.add_timer(ms, f, value),
@@ -88,7 +88,7 @@ impl Glut {
         Ok(())
     }
 
-    pub fn set_idle(&mut self, f: Option<VoidFn>) -> GlutResult<()> {
+    pub fn set_idle(&mut self, f: Option<VoidCb>) -> GlutResult<()> {
         self.require_init("glutIdleFunc")?;
         self.idle = f;
         Ok(())
@@ -99,7 +99,9 @@ impl Glut {
 mod tests {
     use super::*;
 
-    extern "C" fn nothing(_: i32) {}
+    extern "C" fn nothing_fn(_: i32) {}
+    #[allow(non_upper_case_globals)]
+    const nothing: IntCb = crate::client::callbacks::Handler::Plain(nothing_fn);
 
     #[test]
     fn timers_fire_by_due_time_then_registration() {

@@ -258,11 +258,22 @@ pub fn take_flush() -> bool {
     FLUSHED.swap(false, Ordering::Relaxed)
 }
 
+/// GLUT's own glFlush or glFinish is running (see [`own_flush`]).
+static OWN_FLUSH: AtomicBool = AtomicBool::new(false);
+
+/// Whether the flush now running is GLUT's own (GLUT may hold its state
+/// lock then, so the flush must not look at GLUT state).
+pub fn in_own_flush() -> bool {
+    OWN_FLUSH.load(Ordering::Relaxed)
+}
+
 /// Runs GLUT's own glFlush or glFinish (`call`) so that it does not count as
 /// the program's: softgl's GL reports every flush here.
 pub fn own_flush(call: impl FnOnce()) {
     let program_flushed = take_flush();
+    let nested = OWN_FLUSH.swap(true, Ordering::Relaxed);
     call();
+    OWN_FLUSH.store(nested, Ordering::Relaxed);
     take_flush();
     if program_flushed {
         note_flush();

@@ -662,6 +662,7 @@ fn display(id: i32) -> GlutResult<()> {
         g.set_current(id);
         if g.in_display == 0 {
             g.session.display_swaps = 0;
+            g.session.display_flushes = 0;
         }
         g.in_display += 1;
         Ok(Some(Call::Void(f)))
@@ -691,33 +692,73 @@ const LOOP_SWAPS_AT_END: u32 = 2;
 const LOOP_SWAPS_WITH_EVENTS: u32 = 100;
 
 /// After glutSwapBuffers: a display callback that swaps again and again
-/// without returning draws in a loop of its own (`for (;;) { draw; swap; }`)
-/// and would never give the session back. When no scripted event is left
-/// (so the session would end as soon as it returned) and the frames asked
-/// for have been presented, the program ends here, as the session's end
-/// would end it: the frames are written and the status is 0. With events
-/// left, they can never run: that is said once, and the program runs on
-/// (until the tool's timeout).
+/// without returning draws in a loop of its own (`for (;;) { draw; swap; }`);
+/// see [`end_display_loop`].
 pub fn after_swap() {
-    let (swaps, events_left) = with(|g| {
+    let swaps = with(|g| {
         if g.in_display == 0 || !g.session.running {
-            return (0, 0);
+            return 0;
         }
         g.session.display_swaps = g.session.display_swaps.saturating_add(1);
-        let left = g.script.len() + g.session.idle_left as usize;
-        (g.session.display_swaps, left)
+        g.session.display_swaps
     });
-    if swaps < LOOP_SWAPS_AT_END {
+    if swaps >= LOOP_SWAPS_AT_END {
+        end_display_loop("swapped buffers", swaps);
+    }
+}
+
+/// Program flushes in one single-buffered display callback after which it
+/// is taken to draw in a loop of its own (`for (;;) { draw; glFlush(); }`).
+/// Higher than for swaps: a display that flushes after each of a few
+/// objects and then returns is common, and ending it early would lose
+/// what it draws after.
+const LOOP_FLUSHES: u32 = 8;
+
+/// After the program's glFlush/glFinish: in a single-buffered window, a
+/// display callback that has flushed [`LOOP_FLUSHES`] times without
+/// returning draws in a loop. From then on each flush is a frame (as each
+/// swap is in a double-buffered window), and the program ends as
+/// [`after_swap`] ends one that swaps in a loop.
+pub fn after_flush() {
+    if frames::in_own_flush() {
         return;
     }
+    let flushes = with(|g| {
+        let window = g.current?;
+        let single = g.windows.get(&window).is_some_and(|w| !w.is_double());
+        if g.in_display == 0 || !g.session.running || !single {
+            return None;
+        }
+        g.session.display_flushes = g.session.display_flushes.saturating_add(1);
+        let n = g.session.display_flushes;
+        if n >= LOOP_FLUSHES {
+            g.capture(window);
+        }
+        Some(n)
+    });
+    if let Some(n) = flushes.filter(|&n| n >= LOOP_FLUSHES) {
+        end_display_loop("flushed", n);
+    }
+}
+
+/// A display callback that presented `count` frames without returning
+/// (`what`: how it presents them) draws in a loop of its own and would
+/// never give the session back. When no scripted event is left (so the
+/// session would end as soon as it returned) and the frames asked for have
+/// been presented, the program ends here, as the session's end would end
+/// it: the frames are written and the status is 0. With events left, they
+/// can never run: that is said once, and the program runs on (until the
+/// tool's timeout).
+fn end_display_loop(what: &str, count: u32) {
+    let events_left = with(|g| g.script.len() + g.session.idle_left as usize);
     if events_left > 0 {
-        if swaps < LOOP_SWAPS_WITH_EVENTS {
+        if count < LOOP_SWAPS_WITH_EVENTS {
             return;
         }
         with(|g| {
             if !std::mem::replace(&mut g.session.loop_reported, true) {
                 g.warn(format!(
-                    "the display callback swapped buffers {swaps} times without returning: it draws in a loop, so \
+                    "the display callback {what} {count} times without returning: it draws in a loop, so \
                      the {events_left} scripted event(s) left can never run and the program will not end by itself"
                 ));
             }
@@ -729,7 +770,7 @@ pub fn after_swap() {
     }
     if with(|g| g.config.verbose) {
         eprintln!(
-            "softgl: the display callback draws in a loop (it swapped twice without returning) and no scripted \
+            "softgl: the display callback draws in a loop ({what} without returning) and no scripted \
              event is left: the program ends after frame {}",
             frames::count()
         );

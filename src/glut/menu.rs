@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 use super::GlutResult;
 use super::script::MenuStep;
 use super::state::Glut;
-use crate::client::callbacks::{Int3Fn, IntFn, VoidFn};
+use crate::client::callbacks::{Int3Cb, IntCb, VoidCb};
 
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum EntryKind {
@@ -25,10 +25,10 @@ pub struct Entry {
 
 pub struct Menu {
     pub id: i32,
-    pub callback: Option<IntFn>,
+    pub callback: Option<IntCb>,
     pub entries: Vec<Entry>,
     pub user_data: usize,
-    pub destroy_callback: Option<VoidFn>,
+    pub destroy_callback: Option<VoidCb>,
 }
 
 #[derive(Default)]
@@ -40,7 +40,7 @@ pub struct Menus {
 
 impl Menus {
     /// glutCreateMenu: ids count from 1; the new menu becomes current.
-    pub fn create(&mut self, callback: Option<IntFn>) -> i32 {
+    pub fn create(&mut self, callback: Option<IntCb>) -> i32 {
         self.last_id += 1;
         let id = self.last_id;
         self.menus.insert(
@@ -131,7 +131,7 @@ pub enum MenuStatusKind {
 }
 
 impl Glut {
-    pub fn create_menu(&mut self, callback: Option<IntFn>) -> GlutResult<i32> {
+    pub fn create_menu(&mut self, callback: Option<IntCb>) -> GlutResult<i32> {
         self.require_init("glutCreateMenu")?;
         Ok(self.menus.create(callback))
     }
@@ -240,7 +240,7 @@ impl Glut {
     }
 
     /// glutDestroyMenu: returns the menu's destroy callback to run.
-    pub fn destroy_menu(&mut self, id: i32) -> GlutResult<Option<VoidFn>> {
+    pub fn destroy_menu(&mut self, id: i32) -> GlutResult<Option<VoidCb>> {
         self.require_init("glutDestroyMenu")?;
         let Some(menu) = self.menus.destroy(id) else {
             return Ok(None);
@@ -268,7 +268,7 @@ impl Glut {
         Ok(self.menus.current_mut().map_or(0, |m| m.user_data))
     }
 
-    pub fn set_menu_destroy_func(&mut self, f: Option<VoidFn>) -> GlutResult<()> {
+    pub fn set_menu_destroy_func(&mut self, f: Option<VoidCb>) -> GlutResult<()> {
         self.require_init("glutMenuDestroyFunc")?;
         if let Some(m) = self.menus.current_mut() {
             m.destroy_callback = f;
@@ -278,8 +278,8 @@ impl Glut {
 
     pub fn set_menu_status(
         &mut self,
-        status: Option<Int3Fn>,
-        state: Option<IntFn>,
+        status: Option<Int3Cb>,
+        state: Option<IntCb>,
         which: MenuStatusKind,
     ) -> GlutResult<()> {
         match which {

@@ -13,7 +13,7 @@ use super::script::Step;
 use super::settings::{InitSettings, Options};
 use super::window::Window;
 use super::{GlutError, GlutResult};
-use crate::client::callbacks::{Int3Fn, IntFn, MessageFn, VoidFn};
+use crate::client::callbacks::{Int3Cb, IntCb, MessageCb, VoidCb};
 
 /// The scripted user's pointer and keys.
 #[derive(Clone, Copy, Debug, Default)]
@@ -44,6 +44,9 @@ pub struct Session {
     pub calls_after_end: u32,
     /// Buffer swaps in the display callback running now.
     pub display_swaps: u32,
+    /// The program's glFlush/glFinish calls in the single-buffered display
+    /// callback running now.
+    pub display_flushes: u32,
     /// The display callback was seen looping with events left (said once).
     pub loop_reported: bool,
 }
@@ -101,9 +104,9 @@ pub struct Glut {
     pub game_mode: GameMode,
     pub(super) gl_current: Option<i32>,
     pub menus: Menus,
-    pub idle: Option<VoidFn>,
-    pub menu_status: Option<Int3Fn>,
-    pub menu_state: Option<IntFn>,
+    pub idle: Option<VoidCb>,
+    pub menu_status: Option<Int3Cb>,
+    pub menu_state: Option<IntCb>,
     pub clock: Clock,
     pub script: VecDeque<Step>,
     pub session: Session,
@@ -111,8 +114,8 @@ pub struct Glut {
     pub warnings: Vec<String>,
     pub key_repeat: i32,
     pub ignore_key_repeat: bool,
-    pub error_fn: Option<MessageFn>,
-    pub warning_fn: Option<MessageFn>,
+    pub error_fn: Option<MessageCb>,
+    pub warning_fn: Option<MessageCb>,
     /// Depth of display callbacks running (a single-buffered frame ends with the outermost).
     pub in_display: u32,
     pub gldebug: bool,

@@ -9,7 +9,7 @@ use super::query::{SCREEN_HEIGHT, SCREEN_WIDTH};
 use super::state::{Glut, no_window, too_large, too_large_message};
 use super::{GlutError, GlutResult};
 use crate::abi::glut as g;
-use crate::client::callbacks::{Int2Fn, Int3Fn, Int4Fn, IntFn, KeyFn, VoidFn};
+use crate::client::callbacks::{Int2Cb, Int3Cb, Int4Cb, IntCb, KeyCb, VoidCb};
 use crate::client::{Api, ContextHandle, api};
 
 // osmesa.h values (GLUT is a client of the OSMesa C API).
@@ -31,21 +31,21 @@ const SOFTGL_OSMESA_NO_ALPHA: c_int = 0x5348;
 /// The per-window callbacks (glutDisplayFunc ... glutCloseFunc).
 #[derive(Clone, Copy, Default, Debug)]
 pub struct WindowCallbacks {
-    pub display: Option<VoidFn>,
-    pub reshape: Option<Int2Fn>,
-    pub keyboard: Option<KeyFn>,
-    pub keyboard_up: Option<KeyFn>,
-    pub special: Option<Int3Fn>,
-    pub special_up: Option<Int3Fn>,
-    pub mouse: Option<Int4Fn>,
-    pub motion: Option<Int2Fn>,
-    pub passive_motion: Option<Int2Fn>,
-    pub entry: Option<IntFn>,
-    pub visibility: Option<IntFn>,
-    pub window_status: Option<IntFn>,
-    pub close: Option<VoidFn>,
-    pub mouse_wheel: Option<Int4Fn>,
-    pub position: Option<Int2Fn>,
+    pub display: Option<VoidCb>,
+    pub reshape: Option<Int2Cb>,
+    pub keyboard: Option<KeyCb>,
+    pub keyboard_up: Option<KeyCb>,
+    pub special: Option<Int3Cb>,
+    pub special_up: Option<Int3Cb>,
+    pub mouse: Option<Int4Cb>,
+    pub motion: Option<Int2Cb>,
+    pub passive_motion: Option<Int2Cb>,
+    pub entry: Option<IntCb>,
+    pub visibility: Option<IntCb>,
+    pub window_status: Option<IntCb>,
+    pub close: Option<VoidCb>,
+    pub mouse_wheel: Option<Int4Cb>,
+    pub position: Option<Int2Cb>,
 }
 
 /// What the program asked of the context (glutInitContext*).

@@ -59,6 +59,9 @@ pub struct Vertex {
     pub eye_position: Vec4,
     /// The fog coordinate, |z| in eye space (zero unless fog is on).
     pub fog: f32,
+    /// The derived point size of §3.3 (zero unless point attenuation is
+    /// on: then every point has the state's size).
+    pub point_size: f32,
 }
 
 /// A vertex's eye-space position and normal (as the lighting equation would
@@ -115,6 +118,7 @@ impl Vertex {
             eye: self.eye.lerp(&other.eye, t),
             eye_position: self.eye_position.lerp(other.eye_position, t),
             fog: self.fog + (other.fog - self.fog) * t,
+            point_size: self.point_size + (other.point_size - self.point_size) * t,
         }
     }
 }

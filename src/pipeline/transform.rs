@@ -48,6 +48,40 @@ pub struct VertexSetup {
     pub user_planes: UserPlanes,
     /// The texture matrix, when texturing is on and it is not the identity.
     pub texture_matrix: Option<Mat4>,
+    /// Point size attenuation (`GL_POINT_DISTANCE_ATTENUATION`), when it
+    /// is not the default constant 1: vertices carry their derived size.
+    pub point: Option<PointAttenuation>,
+}
+
+/// The derived point size of §3.3: size · sqrt(1 / (a + b·d + c·d²)),
+/// d the eye-space distance from the eye to the vertex.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PointAttenuation {
+    /// `glPointSize`'s size.
+    pub size: f32,
+    /// (a, b, c).
+    pub coefficients: [f32; 3],
+}
+
+impl PointAttenuation {
+    /// The derived size at eye position `eye` (homogeneous). A factor
+    /// that is not positive leaves the size as it is (as in Mesa, whose
+    /// reciprocal square root of it would be meaningless).
+    pub fn size_at(&self, eye: Vec4) -> f32 {
+        let e = if eye.w != 0.0 && eye.w != 1.0 {
+            eye.xyz() / eye.w
+        } else {
+            eye.xyz()
+        };
+        let d = e.length();
+        let [a, b, c] = self.coefficients;
+        let q = a + d * (b + d * c);
+        if q > 0.0 && q.is_finite() {
+            self.size * (1.0 / q).sqrt()
+        } else {
+            self.size
+        }
+    }
 }
 
 /// The transform in double precision.
@@ -134,6 +168,7 @@ impl VertexSetup {
             guard,
             user_planes,
             texture_matrix: None,
+            point: None,
         }
     }
 
@@ -223,6 +258,7 @@ impl VertexSetup {
             } else {
                 0.0
             },
+            point_size: self.point.map_or(0.0, |p| p.size_at((d.modelview * o).as_vec4())),
         }
     }
 
@@ -327,6 +363,7 @@ impl VertexSetup {
         } else {
             0.0
         };
+        out.point_size = self.point.map_or(0.0, |p| p.size_at(self.modelview * object));
     }
 }
 

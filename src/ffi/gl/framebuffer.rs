@@ -23,6 +23,9 @@ fn flush(name: &'static str) {
             crate::glut::frames::note_flush();
         }
     });
+    // A single-buffered display callback that flushes in a loop of its own
+    // ends the program like one that swaps in a loop (outside the GL lock).
+    crate::glut::mainloop::after_flush();
 }
 
 #[unsafe(no_mangle)]

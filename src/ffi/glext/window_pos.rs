@@ -1,5 +1,6 @@
 //! `glWindowPos` (OpenGL 1.4), under its core, `GL_ARB_window_pos` and
-//! `GL_MESA_window_pos` names.
+//! `GL_MESA_window_pos` names, and `GL_MESA_window_pos`'s `glWindowPos4*MESA`,
+//! which sets the raster position's w as well.
 //!
 //! The `v` forms read as many values as the C API says from a pointer the
 //! caller must provide (a null pointer is ignored); that is their safety
@@ -20,6 +21,20 @@ fn window_pos(name: &'static str, v: [f32; 3]) {
 fn window_posv(name: &'static str, v: Option<[f32; 3]>) {
     if let Some(v) = v {
         window_pos(name, v);
+    }
+}
+
+/// `glWindowPos4*MESA`: the raster position's w too.
+fn window_pos4(name: &'static str, v: [f32; 4]) {
+    command(name, move |ctx| {
+        raster_pos::window_pos4(ctx, v);
+        Ok(())
+    });
+}
+
+fn window_pos4v(name: &'static str, v: Option<[f32; 4]>) {
+    if let Some(v) = v {
+        window_pos4(name, v);
     }
 }
 
@@ -309,4 +324,61 @@ pub unsafe extern "C" fn glWindowPos3dvMESA(v: *const GLdouble) {
     // SAFETY: glWindowPos3dvMESA reads 3 values from v, as the C API requires; null is checked.
     let a = unsafe { array::<GLdouble, 3>(v) };
     window_posv("glWindowPos3dvMESA", a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32]));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos4sMESA(x: GLshort, y: GLshort, z: GLshort, w: GLshort) {
+    window_pos4("glWindowPos4sMESA", [x as f32, y as f32, z as f32, w as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos4iMESA(x: GLint, y: GLint, z: GLint, w: GLint) {
+    window_pos4("glWindowPos4iMESA", [x as f32, y as f32, z as f32, w as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos4fMESA(x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
+    window_pos4("glWindowPos4fMESA", [x, y, z, w]);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glWindowPos4dMESA(x: GLdouble, y: GLdouble, z: GLdouble, w: GLdouble) {
+    window_pos4("glWindowPos4dMESA", [x as f32, y as f32, z as f32, w as f32]);
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos4svMESA(v: *const GLshort) {
+    // SAFETY: glWindowPos4svMESA reads 4 values from v, as the C API requires; null is checked.
+    let a = unsafe { array::<GLshort, 4>(v) };
+    window_pos4v(
+        "glWindowPos4svMESA",
+        a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, a[3] as f32]),
+    );
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos4ivMESA(v: *const GLint) {
+    // SAFETY: glWindowPos4ivMESA reads 4 values from v, as the C API requires; null is checked.
+    let a = unsafe { array::<GLint, 4>(v) };
+    window_pos4v(
+        "glWindowPos4ivMESA",
+        a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, a[3] as f32]),
+    );
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos4fvMESA(v: *const GLfloat) {
+    // SAFETY: glWindowPos4fvMESA reads 4 values from v, as the C API requires; null is checked.
+    let a = unsafe { array::<GLfloat, 4>(v) };
+    window_pos4v("glWindowPos4fvMESA", a.map(|a| [a[0], a[1], a[2], a[3]]));
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glWindowPos4dvMESA(v: *const GLdouble) {
+    // SAFETY: glWindowPos4dvMESA reads 4 values from v, as the C API requires; null is checked.
+    let a = unsafe { array::<GLdouble, 4>(v) };
+    window_pos4v(
+        "glWindowPos4dvMESA",
+        a.map(|a| [a[0] as f32, a[1] as f32, a[2] as f32, a[3] as f32]),
+    );
 }

@@ -5,6 +5,7 @@
 pub mod line;
 pub mod point;
 pub mod scene;
+pub mod smooth;
 pub mod triangle;
 
 use glam::Vec4;
@@ -187,7 +188,12 @@ pub struct RasterSetup {
     pub two_side: bool,
     pub secondary: bool,
     pub point_size: u32,
+    /// Points take their vertex's derived size (point attenuation),
+    /// clamped to these [min, max] bounds; `None`: all are `point_size`.
+    pub point_clamp: Option<[f32; 2]>,
     pub line_width: u32,
+    /// `GL_LINE_SMOOTH`: lines are antialiased, with this width.
+    pub line_smooth: Option<f32>,
     /// The line stipple (pattern, repeat count) when enabled.
     pub line_stipple: Option<(u16, u32)>,
     /// Polygon offset, when enabled for some polygon mode.
@@ -331,11 +337,19 @@ impl RasterSetup {
             return;
         }
         let w = self.to_window(v, 0);
-        self.point_at(&w, &self.buffer_rect, fb);
+        self.point_at(&w, self.point_size_of(v), &self.buffer_rect, fb);
     }
 
-    fn point_at(&self, w: &WinVertex, clip: &Rect, fb: &mut Framebuffer) {
-        let Some((x0, y0, x1, y1)) = point::clipped_square(w.x, w.y, self.point_size, clip) else {
+    /// The size a point at vertex `v` is rasterized at.
+    fn point_size_of(&self, v: &Vertex) -> u32 {
+        match self.point_clamp {
+            Some([min, max]) => crate::gl::polygon::rasterized_point_size(v.point_size.max(min).min(max)),
+            None => self.point_size,
+        }
+    }
+
+    fn point_at(&self, w: &WinVertex, size: u32, clip: &Rect, fb: &mut Framebuffer) {
+        let Some((x0, y0, x1, y1)) = point::clipped_square(w.x, w.y, size, clip) else {
             return;
         };
         let mut c = w.color;
@@ -378,8 +392,14 @@ impl RasterSetup {
         } else {
             SpanInterpolation::Linear
         };
-        let span_fn = select_span_fn(f, shading, self.secondary);
         let mut t = targets(fb, f.targets);
+        if let Some(width) = self.line_smooth {
+            // Coverage goes into each fragment's own colour.
+            let span_fn = select_span_fn(f, SpanInterpolation::Flat, false);
+            smooth::draw(a, b, width, flat, self.secondary, clip, f, span_fn, &mut t);
+            return;
+        }
+        let span_fn = select_span_fn(f, shading, self.secondary);
         let stipple = self.line_stipple.map(|(pattern, factor)| line::Stipple {
             pattern,
             factor,
@@ -620,7 +640,7 @@ impl RasterSetup {
                             w.color = Vec4::new(b[0] as f32, b[1] as f32, b[2] as f32, b[3] as f32) / 255.0;
                             w.secondary = Vec4::ZERO;
                         }
-                        self.point_at(&w, &self.viewport_rect, fb);
+                        self.point_at(&w, self.point_size_of(verts[i]), &self.viewport_rect, fb);
                     }
                 }
             }
