@@ -2295,6 +2295,22 @@ void glBitmap(GLsizei width,
               GLfloat ymove,
               const GLubyte *bitmap);
 
+GLint glRenderMode(GLenum mode);
+
+void glSelectBuffer(GLsizei size, GLuint *buffer);
+
+void glFeedbackBuffer(GLsizei size, GLenum type_, GLfloat *buffer);
+
+void glInitNames(void);
+
+void glLoadName(GLuint name);
+
+void glPushName(GLuint name);
+
+void glPopName(void);
+
+void glPassThrough(GLfloat token);
+
 void glEnable(GLenum cap);
 
 void glDisable(GLenum cap);
@@ -2423,8 +2439,6 @@ void glPolygonStipple(const GLubyte *mask);
 
 void glGetPolygonStipple(GLubyte *mask);
 
-GLint glRenderMode(GLenum mode);
-
 void glPixelZoom(GLfloat xfactor, GLfloat yfactor);
 
 void glPixelTransferf(GLenum pname, GLfloat param);
@@ -2520,20 +2534,6 @@ void glCopyTexSubImage2D(GLenum target,
                          GLint y,
                          GLsizei width,
                          GLsizei height);
-
-void glFeedbackBuffer(GLsizei size, GLenum type_, GLfloat *buffer);
-
-void glPassThrough(GLfloat token);
-
-void glSelectBuffer(GLsizei size, GLuint *buffer);
-
-void glInitNames(void);
-
-void glLoadName(GLuint name);
-
-void glPushName(GLuint name);
-
-void glPopName(void);
 
 void glTexImage3D(GLenum target,
                   GLint level,

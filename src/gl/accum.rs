@@ -61,6 +61,10 @@ pub fn accum(ctx: &mut Context, op: GLenum, value: f32) -> GlResult {
     if !ctx.framebuffer().config.accum {
         return Err(GlError::InvalidOperation);
     }
+    if ctx.render_mode.mode != super::select::RenderMode::Render {
+        // Selection and feedback touch no buffer (as in Mesa).
+        return Ok(());
+    }
     // Pending quads are drawn first: they come before in command order.
     ctx.flush_batch();
     let derived = ctx.raster_setup();

@@ -35,6 +35,7 @@ use super::lists::DisplayLists;
 use super::matrix::MatrixState;
 use super::pixels::PixelStore;
 use super::polygon::PolygonState;
+use super::select::{RenderMode, RenderModeState};
 use super::texture::TextureState;
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
@@ -45,6 +46,7 @@ use crate::pipeline::fragment::DrawTargets;
 use crate::pipeline::options::RenderOptions;
 use crate::pipeline::raster::PolygonMode;
 use crate::pipeline::raster::scene::Scene;
+use crate::pipeline::sink::{self, SinkFeeder};
 use crate::pipeline::transform::CurrentAttribs;
 
 /// `GL_RENDERER` with the default options.
@@ -100,14 +102,31 @@ fn outside_view_volume(v: &Vertex, derived: &Derived) -> bool {
     !(in_volume && derived.vertex.user_planes.contains(v.eye_position))
 }
 
-/// Draws a primitive, or adds a quad to the batch.
-fn dispatch(
-    p: Primitive<'_>,
-    derived: &Arc<Derived>,
-    fb: &mut Framebuffer,
-    scene: &mut Scene,
-    batch: &mut Option<QuadBatch>,
-) {
+/// Where a primitive goes: the rasterizer, or selection or feedback.
+struct Targets<'a> {
+    fb: &'a mut Framebuffer,
+    scene: &'a mut Scene,
+    batch: &'a mut Option<QuadBatch>,
+    render: &'a mut RenderModeState,
+}
+
+/// Draws a primitive, adds a quad to the batch, or (while the render mode
+/// is not `GL_RENDER`) sends it to selection or feedback.
+fn dispatch(p: Primitive<'_>, derived: &Arc<Derived>, t: &mut Targets<'_>) {
+    if t.render.mode != RenderMode::Render {
+        let mut reset = std::mem::take(&mut t.render.feedback.line_reset);
+        sink::send(
+            &p,
+            &derived.raster,
+            &mut SinkFeeder {
+                sink: &mut *t.render,
+                reset: &mut reset,
+            },
+        );
+        t.render.feedback.line_reset = reset;
+        return;
+    }
+    let (fb, scene, batch) = (&mut *t.fb, &mut *t.scene, &mut *t.batch);
     match p {
         Primitive::Quad(q) if derived.raster.batch_quads => {
             let b = batch.get_or_insert_with(|| QuadBatch {
@@ -169,6 +188,8 @@ pub struct Context {
     pub eval: super::eval::EvalState,
     /// The rendering options of this run (from the environment).
     options: RenderOptions,
+    /// `glRenderMode`: rendering, selection or feedback.
+    pub render_mode: RenderModeState,
     /// `GL_RENDERER`: names the options that are not the default.
     renderer: CString,
 }
@@ -229,6 +250,7 @@ impl Context {
             attrib_stacks: AttribStacks::default(),
             eval: Default::default(),
             options,
+            render_mode: RenderModeState::default(),
             renderer: CString::new(renderer).unwrap_or_default(),
         }
     }
@@ -370,6 +392,7 @@ impl Context {
         }
         let derived = self.derived();
         self.scene.stipple_counter = 0;
+        self.render_mode.feedback.line_reset = true;
         self.begin = Some(Begin {
             assembler: Assembler::new(mode),
             derived,
@@ -385,8 +408,20 @@ impl Context {
         let Some(mut b) = self.begin.take() else {
             return Err(GlError::InvalidOperation);
         };
-        let Context { fb, scene, quads, .. } = self;
-        b.assembler.finish(&mut |p| dispatch(p, &b.derived, fb, scene, quads));
+        let Context {
+            fb,
+            scene,
+            quads,
+            render_mode,
+            ..
+        } = self;
+        let mut t = Targets {
+            fb,
+            scene,
+            batch: quads,
+            render: render_mode,
+        };
+        b.assembler.finish(&mut |p| dispatch(p, &b.derived, &mut t));
         Ok(())
     }
 
@@ -400,15 +435,22 @@ impl Context {
             fb,
             scene,
             quads,
+            render_mode,
             ..
         } = self;
         let Some(b) = begin.as_mut() else {
             return;
         };
         let setup = &b.derived.vertex;
+        let mut t = Targets {
+            fb,
+            scene,
+            batch: quads,
+            render: render_mode,
+        };
         b.assembler.push_with(
             |slot| setup.process_into(object, current, &state.lighting, slot),
-            &mut |p| dispatch(p, &b.derived, fb, scene, quads),
+            &mut |p| dispatch(p, &b.derived, &mut t),
         );
     }
 
@@ -446,6 +488,10 @@ impl Context {
     pub fn clear(&mut self, mask: u32) -> GlResult {
         let known = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
         check_value(mask & !known == 0)?;
+        if self.render_mode.mode != RenderMode::Render {
+            // Selection and feedback write no pixels (as in Mesa).
+            return Ok(());
+        }
         self.flush_batch();
         let raster = self.derived().raster.clone();
         let rect = raster.buffer_rect;

@@ -227,7 +227,10 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         }
         GL_ACCUM_CLEAR_VALUE => Value::norm(&s.accum.clear),
         GL_INDEX_BITS | GL_AUX_BUFFERS => Value::int(0),
-        GL_RENDER_MODE => Value::enums(&[GL_RENDER]),
+        GL_RENDER_MODE => Value::enums(&[ctx.render_mode.mode.to_gl()]),
+        GL_SELECTION_BUFFER_SIZE => Value::int(ctx.render_mode.select.size as i64),
+        GL_FEEDBACK_BUFFER_SIZE => Value::int(ctx.render_mode.feedback.size as i64),
+        GL_FEEDBACK_BUFFER_TYPE => Value::enums(&[ctx.render_mode.feedback.ty.gl]),
         // Pixel storage.
         GL_PACK_SWAP_BYTES => b(s.pixel.pack.swap_bytes),
         GL_PACK_LSB_FIRST => b(s.pixel.pack.lsb_first),
@@ -259,7 +262,7 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         // the spec's minimums so programs that size arrays by them work.
         GL_MAX_ATTRIB_STACK_DEPTH => Value::int(MAX_ATTRIB_STACK_DEPTH as i64),
         GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => Value::int(MAX_CLIENT_ATTRIB_STACK_DEPTH as i64),
-        GL_MAX_NAME_STACK_DEPTH => Value::int(64),
+        GL_MAX_NAME_STACK_DEPTH => Value::int(super::select::MAX_NAME_STACK_DEPTH as i64),
         GL_MAX_LIST_NESTING => Value::int(super::lists::MAX_LIST_NESTING as i64),
         GL_LIST_BASE => Value::int(ctx.lists().base.into()),
         GL_LIST_INDEX => Value::int(ctx.lists().current().0.into()),
@@ -273,7 +276,7 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_MAX_TEXTURE_UNITS => Value::int(1),
         GL_ATTRIB_STACK_DEPTH => Value::int(ctx.attrib_stacks.server_depth() as i64),
         GL_CLIENT_ATTRIB_STACK_DEPTH => Value::int(ctx.attrib_stacks.client_depth() as i64),
-        GL_NAME_STACK_DEPTH => Value::int(0),
+        GL_NAME_STACK_DEPTH => Value::int(ctx.render_mode.select.names.len() as i64),
         // Vertex arrays.
         GL_VERTEX_ARRAY_SIZE => Value::int(ctx.arrays.vertex.size.into()),
         // Buffer objects (OpenGL 1.5 §2.9).

@@ -17,6 +17,8 @@ use glam::{Vec3, Vec4, Vec4Swizzles};
 
 use super::context::Context;
 use super::error::{GlError, GlResult};
+use super::select::{RenderMode, raster_rectangle_outside_render};
+use crate::abi::gl::GL_BITMAP_TOKEN;
 use crate::abi::types::GLenum;
 use crate::framebuffer::DEPTH_MAX;
 use crate::pipeline::bitmap::{self, BitmapImage};
@@ -93,6 +95,10 @@ pub fn raster_pos(ctx: &mut Context, object: Vec4) {
         texcoord: *m.texture.top() * ctx.current.texcoord,
     };
     ctx.raster = raster;
+    if ctx.render_mode.mode == RenderMode::Select {
+        // A valid raster position is a hit (§5.2).
+        ctx.render_mode.select.hit(raster.window.z);
+    }
 }
 
 /// `glWindowPos{23}{sifd}{v}`.
@@ -136,6 +142,11 @@ pub fn bitmap(
         return Ok(());
     }
     let r = ctx.raster;
+    if raster_rectangle_outside_render(ctx, GL_BITMAP_TOKEN) {
+        // Selection and feedback: a hit or a token, no fragments.
+        ctx.raster.window += Vec3::new(xmove, ymove, 0.0).extend(0.0);
+        return Ok(());
+    }
     if let Some(image) = image.filter(|_| width > 0 && height > 0) {
         let x = (r.window.x + BITMAP_EPSILON - xorig).floor();
         let y = (r.window.y + BITMAP_EPSILON - yorig).floor();

@@ -72,6 +72,20 @@ pub enum Primitive<'a> {
     },
     /// An independent quad of `GL_QUADS`, not yet split.
     Quad([&'a Vertex; 4]),
+    /// A quad of `GL_QUAD_STRIP`, (v2k, v2k+1, v2k+3, v2k+2), not yet
+    /// split; its flat colour is v2k+3's and all its outer edges are
+    /// boundary edges.
+    StripQuad([&'a Vertex; 4]),
+}
+
+/// The two triangles the rasterizer draws for a quad of a strip: a fan
+/// from v2k, flat colour from v2k+3.
+pub fn split_strip_quad<'a>(q: &[&'a Vertex; 4]) -> [Primitive<'a>; 2] {
+    let [q0, q1, q2, q3] = *q;
+    [
+        triangle([q0, q1, q2], q2, [true, true, false]),
+        triangle([q0, q2, q3], q2, [false, true, true]),
+    ]
 }
 
 /// How a quad (q0, q1, q2, q3) becomes two triangles.
@@ -173,9 +187,8 @@ impl Assembler {
             Mode::TriangleFan if i >= 2 => emit(triangle([&self.first, p0, v], v, [true; 3])),
             Mode::Quads if i % 4 == 3 => emit(Primitive::Quad([p2, p1, p0, v])),
             Mode::QuadStrip if i >= 3 && !i.is_multiple_of(2) => {
-                // Quad (2k, 2k+1, 2k+3, 2k+2) as a fan from 2k; flat colour from 2k+3.
-                emit(triangle([p2, p1, v], v, [true, true, false]));
-                emit(triangle([p2, v, p0], v, [false, true, true]));
+                // Quad (2k, 2k+1, 2k+3, 2k+2); flat colour from 2k+3.
+                emit(Primitive::StripQuad([p2, p1, v, p0]));
             }
             Mode::Polygon if i >= 2 => {
                 if let Some((_, first_edge)) = self.pending.take() {
@@ -245,6 +258,11 @@ mod tests {
             // Quads are checked split with the fan here.
             Primitive::Quad(q) => {
                 for t in split_quad(&q, QuadSplit::Fan) {
+                    record(t, out);
+                }
+            }
+            Primitive::StripQuad(q) => {
+                for t in split_strip_quad(&q) {
                     record(t, out);
                 }
             }

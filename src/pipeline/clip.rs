@@ -96,6 +96,35 @@ impl ClipVolume {
             ],
         }
     }
+
+    /// The exact view volume with no guard band, its planes in Mesa's
+    /// order (right, left, top, bottom, near, far; w > 0 last, which only
+    /// matters at w = 0): what selection and feedback see, where the order
+    /// decides at which vertex a clipped polygon starts.
+    pub fn exact(user: UserPlanes) -> ClipVolume {
+        ClipVolume {
+            user,
+            planes: [
+                Plane::new(-1.0, 0.0, 0.0, 1.0),
+                Plane::new(1.0, 0.0, 0.0, 1.0),
+                Plane::new(0.0, -1.0, 0.0, 1.0),
+                Plane::new(0.0, 1.0, 0.0, 1.0),
+                Plane::new(0.0, 0.0, 1.0, 1.0),
+                Plane::new(0.0, 0.0, -1.0, 1.0),
+                Plane {
+                    coef: Vec4::W,
+                    offset: W_MIN,
+                },
+            ],
+        }
+    }
+
+    /// The guard band's half-size in NDC units, x and y.
+    fn guard(&self) -> (f32, f32) {
+        let x = self.planes.iter().find(|p| p.coef.x != 0.0).map_or(1.0, |p| p.coef.w);
+        let y = self.planes.iter().find(|p| p.coef.y != 0.0).map_or(1.0, |p| p.coef.w);
+        (x, y)
+    }
 }
 
 /// Puts a clipped vertex that rounding left outside the volume back on its
@@ -118,6 +147,8 @@ fn onto_volume(p: Vec4, gx: f32, gy: f32) -> Option<Vec4> {
 pub struct ClippedPolygon {
     pub v: [Vertex; MAX_CLIPPED],
     pub len: usize,
+    /// Some plane cut the triangle (otherwise `v` is the triangle itself).
+    pub clipped: bool,
 }
 
 impl ClippedPolygon {
@@ -154,6 +185,7 @@ pub fn clip_triangle(tri: &[Vertex; 3], volume: &ClipVolume) -> Option<ClippedPo
     let mut poly = ClippedPolygon {
         v: [Vertex::default(); MAX_CLIPPED],
         len: 3,
+        clipped: out_mask != 0,
     };
     poly.v[..3].copy_from_slice(tri);
     if out_mask == 0 {
@@ -168,6 +200,7 @@ pub fn clip_triangle(tri: &[Vertex; 3], volume: &ClipVolume) -> Option<ClippedPo
             &poly.v[..poly.len],
             |v| plane.distance(v.clip),
             |a, b| crossing(plane.distance_f64(a.clip), plane.distance_f64(b.clip)),
+            false,
             &mut scratch,
         );
         if n < 3 {
@@ -184,6 +217,7 @@ pub fn clip_triangle(tri: &[Vertex; 3], volume: &ClipVolume) -> Option<ClippedPo
             &poly.v[..poly.len],
             |v| user_distance(plane, v),
             |a, b| crossing(user_distance_f64(plane, a), user_distance_f64(plane, b)),
+            true,
             &mut scratch,
         );
         if n < 3 {
@@ -192,7 +226,7 @@ pub fn clip_triangle(tri: &[Vertex; 3], volume: &ClipVolume) -> Option<ClippedPo
         poly.v[..n].copy_from_slice(&scratch[..n]);
         poly.len = n;
     }
-    let (gx, gy) = (volume.planes[3].coef.w, volume.planes[5].coef.w);
+    let (gx, gy) = volume.guard();
     for v in &mut poly.v[..poly.len] {
         v.clip = onto_volume(v.clip, gx, gy)?;
     }
@@ -213,11 +247,16 @@ fn lerp_f64(a: Vec4, b: Vec4, t: f64) -> Vec4 {
 
 /// One Sutherland–Hodgman step against the plane whose signed distance is
 /// `distance` (inside where ≥ 0); `crossing_at(inside, outside)` is where
-/// an edge crosses it, in f64. Returns the vertex count written to `out`.
+/// an edge crosses it, in f64. `boundary_on_plane`: whether the new edge
+/// along the plane is a boundary edge (drawn in polygon mode `GL_LINE`):
+/// yes for a user clip plane, no for the view volume's, as both Mesa
+/// drivers (and other vendors' drivers) do. Returns the vertex count
+/// written to `out`.
 fn clip_against(
     input: &[Vertex],
     distance: impl Fn(&Vertex) -> f32,
     crossing_at: impl Fn(&Vertex, &Vertex) -> f64,
+    boundary_on_plane: bool,
     out: &mut [Vertex; MAX_CLIPPED],
 ) -> usize {
     let mut n = 0;
@@ -246,9 +285,9 @@ fn clip_against(
             let t64 = crossing_at(inside, outside);
             v.clip = lerp_f64(inside.clip, outside.clip, t64);
             v.eye_position = lerp_f64(inside.eye_position, outside.eye_position, t64);
-            // Leaving: the new edge runs along the plane, not a boundary.
-            // Entering: the rest of the edge a→b keeps a's flag.
-            v.edge = if a_in { false } else { a.edge };
+            // Leaving: the new edge runs along the plane. Entering: the
+            // rest of the edge a→b keeps a's flag.
+            v.edge = if a_in { boundary_on_plane } else { a.edge };
             push(v);
         }
     }
@@ -398,8 +437,8 @@ mod tests {
             // Attributes interpolated with the position: colour = x.
             assert!((q.color[0].x - q.clip.x).abs() < 1e-6, "{q:?}");
         }
-        // The new edge runs along the plane: exactly one is not a boundary.
-        assert_eq!(p.vertices().iter().filter(|q| !q.edge).count(), 1);
+        // The new edge runs along a user plane: it is a boundary too.
+        assert!(p.vertices().iter().all(|q| q.edge));
         // Wholly outside: nothing; without planes: untouched.
         let out = [ve(-0.5, -0.5), ve(0.0, -0.5), ve(0.0, 0.5)];
         assert!(clip_triangle(&out, &volume).is_none());

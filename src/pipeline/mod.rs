@@ -6,9 +6,11 @@
 //!    provoking vertex of each (at `glVertex` time, so memory stays bounded);
 //! 3. [`clip`]: homogeneous clipping against the view volume and the user
 //!    clip planes;
-//! 4. [`raster`]: perspective division, viewport mapping, facing and
+//! 4. [`sink`]: where clipped primitives go — the rasterizer, or selection
+//!    and feedback while the render mode is not `GL_RENDER`;
+//! 5. [`raster`]: perspective division, viewport mapping, facing and
 //!    culling, and rasterization of points, lines and triangles into spans;
-//! 5. [`fragment`]: texturing ([`texture`]: sampling and the texture
+//! 6. [`fragment`]: texturing ([`texture`]: sampling and the texture
 //!    environment), fog, alpha test, depth test, blending ([`color_ops`]),
 //!    masks and the write into the framebuffer;
 //!    [`per_pixel`]: the fragment path of the `exact` quality mode and of
@@ -30,6 +32,7 @@ pub mod light;
 pub mod options;
 pub mod per_pixel;
 pub mod raster;
+pub mod sink;
 pub mod snap;
 pub mod texture;
 pub mod transform;

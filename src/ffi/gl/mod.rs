@@ -12,6 +12,7 @@ pub mod lists;
 pub mod matrix;
 pub mod query;
 pub mod raster_pos;
+pub mod select;
 pub mod state;
 pub mod texture;
 pub mod unimplemented;

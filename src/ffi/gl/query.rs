@@ -69,7 +69,8 @@ pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut GLvoid) 
             GL_INDEX_ARRAY_POINTER => a.index.pointer,
             GL_TEXTURE_COORD_ARRAY_POINTER => a.texcoord.pointer,
             GL_EDGE_FLAG_ARRAY_POINTER => a.edge_flag.pointer,
-            GL_FEEDBACK_BUFFER_POINTER | GL_SELECTION_BUFFER_POINTER => 0,
+            GL_FEEDBACK_BUFFER_POINTER => ctx.render_mode.feedback.pointer,
+            GL_SELECTION_BUFFER_POINTER => ctx.render_mode.select.pointer,
             _ => return Err(GlError::InvalidEnum),
         };
         // SAFETY: one pointer is written; null is checked.

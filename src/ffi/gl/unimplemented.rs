@@ -1,5 +1,5 @@
 //! GL 1.0–1.3 entry points softgl does not implement yet (textures,
-//! display lists, vertex arrays, selection and feedback,
+//! display lists, vertex arrays,
 //! pixel drawing, stencil and logic op functions, ...).
 //!
 //! They exist so that programs link and run; each reports itself once on
@@ -49,13 +49,6 @@ pub extern "C" fn glPolygonStipple(mask: *const GLubyte) {
 pub extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
     let _ = (mask,);
     ignored("glGetPolygonStipple");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glRenderMode(mode: GLenum) -> GLint {
-    let _ = (mode,);
-    ignored("glRenderMode");
-    0
 }
 
 #[unsafe(no_mangle)]
@@ -280,46 +273,6 @@ pub extern "C" fn glCopyTexSubImage2D(
 ) {
     let _ = (target, level, xoffset, yoffset, x, y, width, height);
     ignored("glCopyTexSubImage2D");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glFeedbackBuffer(size: GLsizei, type_: GLenum, buffer: *mut GLfloat) {
-    let _ = (size, type_, buffer);
-    ignored("glFeedbackBuffer");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glPassThrough(token: GLfloat) {
-    let _ = (token,);
-    ignored("glPassThrough");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glSelectBuffer(size: GLsizei, buffer: *mut GLuint) {
-    let _ = (size, buffer);
-    ignored("glSelectBuffer");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glInitNames() {
-    ignored("glInitNames");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glLoadName(name: GLuint) {
-    let _ = (name,);
-    ignored("glLoadName");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glPushName(name: GLuint) {
-    let _ = (name,);
-    ignored("glPushName");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glPopName() {
-    ignored("glPopName");
 }
 
 #[unsafe(no_mangle)]

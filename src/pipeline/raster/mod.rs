@@ -9,7 +9,7 @@ pub mod triangle;
 
 use glam::Vec4;
 
-use super::assemble::{Primitive, QuadSplit, split_quad};
+use super::assemble::{Primitive, QuadSplit, split_quad, split_strip_quad};
 use super::clip::{ClipVolume, clip_line, clip_triangle, point_vertex_visible};
 use super::fragment::{
     DrawTargets, FragmentSetup, Lerp, Span, SpanInterpolation, Targets, pack_unit_color, select_span_fn,
@@ -323,6 +323,11 @@ impl RasterSetup {
                     self.draw(&t, fb, scene);
                 }
             }
+            Primitive::StripQuad(q) => {
+                for t in split_strip_quad(q) {
+                    self.draw(&t, fb, scene);
+                }
+            }
         }
     }
 
@@ -442,7 +447,7 @@ impl RasterSetup {
     /// Facing and culling (§3.5.1): whether a polygon whose window-space
     /// winding is `counter_clockwise` is front-facing, or `None` when it is
     /// culled.
-    fn facing(&self, counter_clockwise: bool) -> Option<bool> {
+    pub(crate) fn facing(&self, counter_clockwise: bool) -> Option<bool> {
         let front = counter_clockwise == self.front_is_ccw;
         let culled = match self.cull {
             CullMode::None => false,
