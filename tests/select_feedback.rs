@@ -9,8 +9,9 @@ mod support;
 use std::path::Path;
 use support::{Driver, Target};
 
-/// softpipe crashes (SIGSEGV) in feedback mode with a user clip plane
-/// enabled; this program is compared with llvmpipe only.
+/// softpipe crashes (SIGSEGV, in its LLVM vertex path: with
+/// `DRAW_USE_LLVM=0` it prints what llvmpipe prints) in feedback mode with a
+/// user clip plane enabled; this program is compared with llvmpipe only.
 const LLVMPIPE_ONLY: &[&str] = &["feedback_clip"];
 
 /// The line stipple restarts at every `GL_LINES` segment and at the first
