@@ -23,6 +23,7 @@ pub mod pixels;
 pub mod point;
 pub mod polygon;
 pub mod raster_pos;
+pub mod select;
 pub mod texture;
 pub mod version;
 
