@@ -40,6 +40,7 @@ use softgl::ffi::gl::fragment_ops::*;
 use softgl::ffi::gl::framebuffer::*;
 use softgl::ffi::gl::lighting::*;
 use softgl::ffi::gl::matrix::*;
+use softgl::ffi::gl::pixels::*;
 use softgl::ffi::gl::query::*;
 use softgl::ffi::gl::state::*;
 use softgl::ffi::gl::texture::*;
@@ -847,6 +848,81 @@ fn cases() -> Vec<Case> {
             [draw_something()],
             glReadPixels(0, 0, 1, 1, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, out_px())
         ),
+        case!(
+            GL_INVALID_OPERATION,
+            [draw_something()],
+            glReadPixels(0, 0, 1, 1, GL_RGB, GL_UNSIGNED_INT_8_8_8_8, out_px())
+        ),
+        // ---- drawing and copying pixels, pixel transfer ----
+        case!(
+            GL_INVALID_VALUE,
+            [draw_something()],
+            glDrawPixels(-1, 1, GL_RGBA, GL_UNSIGNED_BYTE, out_px())
+        ),
+        case!(
+            GL_INVALID_ENUM,
+            [draw_something()],
+            glDrawPixels(1, 1, 0x1234, GL_UNSIGNED_BYTE, out_px())
+        ),
+        case!(
+            GL_INVALID_ENUM,
+            [draw_something()],
+            glDrawPixels(1, 1, GL_RGBA, 0x1234, out_px())
+        ),
+        case!(
+            GL_INVALID_ENUM,
+            [draw_something()],
+            glDrawPixels(1, 1, GL_RGBA, GL_BITMAP, out_px())
+        ),
+        case!(
+            GL_INVALID_OPERATION,
+            [draw_something()],
+            glDrawPixels(1, 1, GL_RGB, GL_UNSIGNED_SHORT_4_4_4_4, out_px())
+        ),
+        case!(
+            GL_INVALID_OPERATION,
+            [draw_something()],
+            glDrawPixels(1, 1, GL_BGR, GL_UNSIGNED_BYTE_3_3_2, out_px())
+        ),
+        case!(
+            GL_INVALID_OPERATION,
+            [draw_something()],
+            glDrawPixels(1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, out_px()),
+            NoDepth
+        ),
+        case!(
+            GL_INVALID_OPERATION,
+            [draw_something()],
+            glDrawPixels(1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, out_px()),
+            NoStencil
+        ),
+        case!(
+            GL_INVALID_VALUE,
+            [draw_something()],
+            glCopyPixels(0, 0, -1, 1, GL_COLOR)
+        ),
+        case!(GL_INVALID_ENUM, [draw_something()], glCopyPixels(0, 0, 1, 1, GL_RGBA)),
+        case!(
+            GL_INVALID_OPERATION,
+            [draw_something()],
+            glCopyPixels(0, 0, 1, 1, GL_DEPTH),
+            NoDepth
+        ),
+        case!(GL_INVALID_ENUM, [], glPixelTransferf(0x1234, 1.0)),
+        case!(GL_INVALID_ENUM, [], glPixelTransferi(GL_ZOOM_X, 1)),
+        case!(GL_INVALID_ENUM, [], glPixelMapfv(0x1234, 1, fv(&[0.5]))),
+        case!(GL_INVALID_VALUE, [], glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 0, fv(&[0.5]))),
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 3, fv(&[0.5, 0.5, 0.5]))
+        ),
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glPixelMapfv(GL_PIXEL_MAP_S_TO_S, 3, fv(&[0.5, 0.5, 0.5]))
+        ),
+        case!(GL_INVALID_ENUM, [], glGetPixelMapfv(0x1234, out_f())),
         case!(
             GL_INVALID_VALUE,
             [draw_something()],

@@ -26,6 +26,7 @@ use super::fragment_ops::{AlphaTest, BlendState, FogState};
 use super::lighting::{Faces, Light, LightModel, MAX_LIGHTS, Material};
 use super::matrix::MatrixMode;
 use super::pixels::PixelStore;
+use super::pixels::transfer::PixelMode;
 use super::raster_pos::RasterPos;
 use super::texture::{Params, TexEnv};
 use crate::abi::gl::*;
@@ -178,8 +179,9 @@ struct SavedServer {
     list_base: Option<u32>,
     /// `GL_SCISSOR_BIT`: the scissor box.
     scissor: Option<[i32; 4]>,
-    /// `GL_PIXEL_MODE_BIT`: the read buffer.
+    /// `GL_PIXEL_MODE_BIT`: the read buffer, and pixel transfer and zoom.
     read_buffer: Option<GLenum>,
+    pixel_mode: Option<PixelMode>,
     /// `GL_EVAL_BIT`: the two evaluator grids (the map enables are
     /// capabilities; the maps themselves are not saved).
     eval_grids: Option<(super::eval::Grid, super::eval::Grid)>,
@@ -286,6 +288,7 @@ pub fn push_attrib(ctx: &mut Context, mask: GLbitfield) -> GlResult {
             [b.x, b.y, b.width, b.height]
         }),
         read_buffer: group(mask, GL_PIXEL_MODE_BIT, || s.color.read_buffer),
+        pixel_mode: group(mask, GL_PIXEL_MODE_BIT, || s.pixel_mode),
         eval_grids: group(mask, GL_EVAL_BIT, || (ctx.eval.grid1, ctx.eval.grid2)),
         texture: group(mask, GL_TEXTURE_BIT, || {
             let t = &s.texture;
@@ -390,6 +393,9 @@ pub fn pop_attrib(ctx: &mut Context) -> GlResult {
     }
     if let Some(read_buffer) = saved.read_buffer {
         s.color.read_buffer = read_buffer;
+    }
+    if let Some(pixel_mode) = saved.pixel_mode {
+        s.pixel_mode = pixel_mode;
     }
     if let Some((grid1, grid2)) = saved.eval_grids {
         (ctx.eval.grid1, ctx.eval.grid2) = (grid1, grid2);

@@ -34,6 +34,7 @@ use super::lighting::Lighting;
 use super::lists::DisplayLists;
 use super::matrix::MatrixState;
 use super::pixels::PixelStore;
+use super::pixels::transfer::{PixelMaps, PixelMode};
 use super::polygon::PolygonState;
 use super::texture::TextureState;
 use crate::abi::gl::*;
@@ -66,6 +67,10 @@ pub struct State {
     /// `glClearAccum`'s value.
     pub accum: AccumState,
     pub pixel: PixelStore,
+    /// `glPixelTransfer` and `glPixelZoom` (`GL_PIXEL_MODE_BIT`).
+    pub pixel_mode: PixelMode,
+    /// The `glPixelMap` tables (in no attribute group).
+    pub pixel_maps: Arc<PixelMaps>,
     pub hints: Hints,
     pub alpha_test: AlphaTest,
     pub blend: BlendState,
@@ -206,6 +211,8 @@ impl Context {
                 stencil_clear: 0,
                 accum: AccumState::default(),
                 pixel: PixelStore::default(),
+                pixel_mode: PixelMode::default(),
+                pixel_maps: Arc::default(),
                 hints: Hints::default(),
                 alpha_test: AlphaTest::default(),
                 blend: BlendState::default(),

@@ -228,6 +228,26 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_ACCUM_CLEAR_VALUE => Value::norm(&s.accum.clear),
         GL_INDEX_BITS | GL_AUX_BUFFERS => Value::int(0),
         GL_RENDER_MODE => Value::enums(&[GL_RENDER]),
+        // Pixel transfer and zoom (§3.6.3, §3.6.5).
+        GL_MAP_COLOR => b(s.pixel_mode.map_color),
+        GL_MAP_STENCIL => b(s.pixel_mode.map_stencil),
+        GL_INDEX_SHIFT => Value::int(s.pixel_mode.index_shift.into()),
+        GL_INDEX_OFFSET => Value::int(s.pixel_mode.index_offset.into()),
+        GL_RED_SCALE => Value::floats(&[s.pixel_mode.scale[0]]),
+        GL_GREEN_SCALE => Value::floats(&[s.pixel_mode.scale[1]]),
+        GL_BLUE_SCALE => Value::floats(&[s.pixel_mode.scale[2]]),
+        GL_ALPHA_SCALE => Value::floats(&[s.pixel_mode.scale[3]]),
+        GL_RED_BIAS => Value::floats(&[s.pixel_mode.bias[0]]),
+        GL_GREEN_BIAS => Value::floats(&[s.pixel_mode.bias[1]]),
+        GL_BLUE_BIAS => Value::floats(&[s.pixel_mode.bias[2]]),
+        GL_ALPHA_BIAS => Value::floats(&[s.pixel_mode.bias[3]]),
+        GL_DEPTH_SCALE => Value::floats(&[s.pixel_mode.depth_scale]),
+        GL_DEPTH_BIAS => Value::floats(&[s.pixel_mode.depth_bias]),
+        GL_ZOOM_X => Value::floats(&[s.pixel_mode.zoom[0]]),
+        GL_ZOOM_Y => Value::floats(&[s.pixel_mode.zoom[1]]),
+        GL_PIXEL_MAP_I_TO_I_SIZE..=GL_PIXEL_MAP_A_TO_A_SIZE => {
+            Value::int(s.pixel_maps.get((pname - GL_PIXEL_MAP_I_TO_I_SIZE) as usize).len() as i64)
+        }
         // Pixel storage.
         GL_PACK_SWAP_BYTES => b(s.pixel.pack.swap_bytes),
         GL_PACK_LSB_FIRST => b(s.pixel.pack.lsb_first),
@@ -269,7 +289,7 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_MAP1_GRID_SEGMENTS => Value::int(ctx.eval.grid1.segments[0].into()),
         GL_MAP2_GRID_DOMAIN => Value::floats(&ctx.eval.grid2.domain),
         GL_MAP2_GRID_SEGMENTS => Value::ints(&ctx.eval.grid2.segments.map(i64::from)),
-        GL_MAX_PIXEL_MAP_TABLE => Value::int(32),
+        GL_MAX_PIXEL_MAP_TABLE => Value::int(super::pixels::transfer::MAX_PIXEL_MAP_TABLE as i64),
         GL_MAX_TEXTURE_UNITS => Value::int(1),
         GL_ATTRIB_STACK_DEPTH => Value::int(ctx.attrib_stacks.server_depth() as i64),
         GL_CLIENT_ATTRIB_STACK_DEPTH => Value::int(ctx.attrib_stacks.client_depth() as i64),

@@ -7,7 +7,8 @@
 //! 3. [`clip`]: homogeneous clipping against the view volume and the user
 //!    clip planes;
 //! 4. [`raster`]: perspective division, viewport mapping, facing and
-//!    culling, and rasterization of points, lines and triangles into spans;
+//!    culling, and rasterization of points, lines and triangles into spans
+//!    (bitmaps: [`bitmap`]; glDrawPixels/glCopyPixels images: [`pixel_rect`]);
 //! 5. [`fragment`]: texturing ([`texture`]: sampling and the texture
 //!    environment), fog, alpha test, depth test, blending ([`color_ops`]),
 //!    masks and the write into the framebuffer;
@@ -29,6 +30,7 @@ pub mod fragment;
 pub mod light;
 pub mod options;
 pub mod per_pixel;
+pub mod pixel_rect;
 pub mod raster;
 pub mod snap;
 pub mod texture;

@@ -1,10 +1,8 @@
 //! Entry points that touch the framebuffer: clearing, flushing (which
 //! brings an OSMesa caller's buffer up to date) and reading pixels back.
 
-use crate::abi::gl::*;
 use crate::abi::types::*;
 use crate::ffi::boundary::{command, command_immediate, with_current};
-use crate::framebuffer::ColorBuffer;
 use crate::gl::{GlError, pixels};
 
 #[unsafe(no_mangle)]
@@ -50,31 +48,19 @@ pub unsafe extern "C" fn glReadPixels(
     command_immediate("glReadPixels", |ctx| {
         ctx.flush_batch();
         let modes = ctx.state().pixel.pack;
-        let layout = pixels::check_read(ctx.framebuffer(), width, height, format, type_, &modes)?;
-        if layout.total == 0 {
+        let image = pixels::check_read(ctx.framebuffer(), width, height, format, type_, &modes)?;
+        if image.total == 0 {
             return Ok(());
         }
         if pixels.is_null() {
             return Err(GlError::InvalidValue);
         }
         // SAFETY: the GL API requires `pixels` to have room for the image
-        // as the pack modes lay it out, which is `layout.total` bytes.
-        let out = unsafe { std::slice::from_raw_parts_mut(pixels.cast::<u8>(), layout.total) };
-        let buffer = match ctx.state().color.read_buffer {
-            GL_BACK | GL_BACK_LEFT => ColorBuffer::Back,
-            _ => ColorBuffer::Front,
-        };
-        pixels::read(
-            ctx.framebuffer(),
-            buffer,
-            x,
-            y,
-            width,
-            height,
-            format,
-            type_,
-            &modes,
-            out,
-        )
+        // as the pack modes lay it out, which is `image.total` bytes.
+        let out = unsafe { std::slice::from_raw_parts_mut(pixels.cast::<u8>(), image.total) };
+        let buffer = pixels::rect::read_buffer(ctx);
+        let ops = pixels::rect::transfer_ops(ctx);
+        pixels::read(ctx.framebuffer(), buffer, x, y, &image, &ops, out);
+        Ok(())
     });
 }

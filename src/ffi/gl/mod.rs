@@ -10,6 +10,7 @@ pub mod framebuffer;
 pub mod lighting;
 pub mod lists;
 pub mod matrix;
+pub mod pixels;
 pub mod query;
 pub mod raster_pos;
 pub mod state;

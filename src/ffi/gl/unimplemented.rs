@@ -1,6 +1,6 @@
 //! GL 1.0–1.3 entry points softgl does not implement yet (textures,
 //! display lists, vertex arrays, selection and feedback,
-//! pixel drawing, stencil and logic op functions, ...).
+//! stencil and logic op functions, ...).
 //!
 //! They exist so that programs link and run; each reports itself once on
 //! stderr ("... is not implemented yet; the call is ignored") and returns
@@ -56,72 +56,6 @@ pub extern "C" fn glRenderMode(mode: GLenum) -> GLint {
     let _ = (mode,);
     ignored("glRenderMode");
     0
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glPixelZoom(xfactor: GLfloat, yfactor: GLfloat) {
-    let _ = (xfactor, yfactor);
-    ignored("glPixelZoom");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glPixelTransferf(pname: GLenum, param: GLfloat) {
-    let _ = (pname, param);
-    ignored("glPixelTransferf");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glPixelTransferi(pname: GLenum, param: GLint) {
-    let _ = (pname, param);
-    ignored("glPixelTransferi");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glPixelMapfv(map: GLenum, mapsize: GLsizei, values: *const GLfloat) {
-    let _ = (map, mapsize, values);
-    ignored("glPixelMapfv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glPixelMapuiv(map: GLenum, mapsize: GLsizei, values: *const GLuint) {
-    let _ = (map, mapsize, values);
-    ignored("glPixelMapuiv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glPixelMapusv(map: GLenum, mapsize: GLsizei, values: *const GLushort) {
-    let _ = (map, mapsize, values);
-    ignored("glPixelMapusv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glGetPixelMapfv(map: GLenum, values: *mut GLfloat) {
-    let _ = (map, values);
-    ignored("glGetPixelMapfv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glGetPixelMapuiv(map: GLenum, values: *mut GLuint) {
-    let _ = (map, values);
-    ignored("glGetPixelMapuiv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glGetPixelMapusv(map: GLenum, values: *mut GLushort) {
-    let _ = (map, values);
-    ignored("glGetPixelMapusv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glDrawPixels(width: GLsizei, height: GLsizei, format: GLenum, type_: GLenum, pixels: *const GLvoid) {
-    let _ = (width, height, format, type_, pixels);
-    ignored("glDrawPixels");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glCopyPixels(x: GLint, y: GLint, width: GLsizei, height: GLsizei, type_: GLenum) {
-    let _ = (x, y, width, height, type_);
-    ignored("glCopyPixels");
 }
 
 #[unsafe(no_mangle)]

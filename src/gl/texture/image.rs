@@ -13,7 +13,11 @@ use crate::abi::gl::*;
 use crate::abi::glext::{GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT32};
 use crate::abi::types::GLenum;
 use crate::gl::error::{GlError, GlResult, check_value};
-use crate::gl::pixels::{Extent, PixelLayout, extent};
+use crate::gl::pixels::ClientImage;
+use crate::gl::pixels::PixelLayout;
+use crate::gl::pixels::format::{Component, Kind, components};
+use crate::gl::pixels::pack::ColorSource;
+use crate::gl::pixels::transfer::TransferOps;
 
 /// The base internal formats (table 3.15).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -129,126 +133,33 @@ impl TexImage {
     }
 }
 
-/// The components of a client pixel format, in memory order.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Channel {
-    R,
-    G,
-    B,
-    A,
-    L,
-    Depth,
-}
-
-fn channels(format: GLenum) -> GlResult<&'static [Channel]> {
-    use Channel::*;
-    Ok(match format {
-        GL_RGBA => &[R, G, B, A],
-        GL_BGRA => &[B, G, R, A],
-        GL_RGB => &[R, G, B],
-        GL_BGR => &[B, G, R],
-        GL_RED => &[R],
-        GL_GREEN => &[G],
-        GL_BLUE => &[B],
-        GL_ALPHA => &[A],
-        GL_LUMINANCE => &[L],
-        GL_LUMINANCE_ALPHA => &[L, A],
-        GL_DEPTH_COMPONENT => &[Depth],
-        _ => return Err(GlError::InvalidEnum),
-    })
-}
-
-/// A packed type's bit fields, most significant first, in the order the
-/// format's components take them (reversed for the `_REV` types).
-struct Packed {
-    bytes: usize,
-    /// Field widths from the most significant bit down.
-    widths: &'static [u32],
-    rev: bool,
-}
-
-fn packed(ty: GLenum) -> Option<Packed> {
-    let p = |bytes, widths, rev| Some(Packed { bytes, widths, rev });
-    match ty {
-        GL_UNSIGNED_BYTE_3_3_2 => p(1, &[3, 3, 2], false),
-        GL_UNSIGNED_BYTE_2_3_3_REV => p(1, &[2, 3, 3], true),
-        GL_UNSIGNED_SHORT_5_6_5 => p(2, &[5, 6, 5], false),
-        GL_UNSIGNED_SHORT_5_6_5_REV => p(2, &[5, 6, 5], true),
-        GL_UNSIGNED_SHORT_4_4_4_4 => p(2, &[4, 4, 4, 4], false),
-        GL_UNSIGNED_SHORT_4_4_4_4_REV => p(2, &[4, 4, 4, 4], true),
-        GL_UNSIGNED_SHORT_5_5_5_1 => p(2, &[5, 5, 5, 1], false),
-        GL_UNSIGNED_SHORT_1_5_5_5_REV => p(2, &[1, 5, 5, 5], true),
-        GL_UNSIGNED_INT_8_8_8_8 => p(4, &[8, 8, 8, 8], false),
-        GL_UNSIGNED_INT_8_8_8_8_REV => p(4, &[8, 8, 8, 8], true),
-        GL_UNSIGNED_INT_10_10_10_2 => p(4, &[10, 10, 10, 2], false),
-        GL_UNSIGNED_INT_2_10_10_10_REV => p(4, &[2, 10, 10, 10], true),
-        _ => None,
-    }
-}
-
-/// The size in bytes of one element of a non-packed type.
-fn element_size(ty: GLenum) -> GlResult<usize> {
-    Ok(match ty {
-        GL_UNSIGNED_BYTE | GL_BYTE => 1,
-        GL_UNSIGNED_SHORT | GL_SHORT => 2,
-        GL_UNSIGNED_INT | GL_INT | GL_FLOAT => 4,
-        _ => return Err(GlError::InvalidEnum),
-    })
-}
-
-/// A checked client image description: what unpacking reads.
+/// A checked client image for a texture command: the shared client image
+/// of [`crate::gl::pixels`], restricted to colour and depth formats.
 #[derive(Clone, Copy, Debug)]
 pub struct Transfer {
     pub format: GLenum,
     pub ty: GLenum,
-    /// Bytes per pixel group.
-    group: usize,
-    /// Bytes per element (for byte swapping and alignment).
-    element: usize,
-    /// Where the first pixel starts and the distance between rows.
-    offset: usize,
-    stride: usize,
     /// Bytes a `width × height` transfer reads (0 for an empty one).
     pub total: usize,
-    width: usize,
-    height: usize,
-    swap: bool,
+    image: ClientImage,
 }
 
-/// Validates a format/type pair (`GL_INVALID_ENUM` for unknown values,
-/// `GL_INVALID_OPERATION` for a packed type whose component count does
-/// not match the format) and lays out a `width × height` transfer.
+/// Validates a format/type pair (`GL_INVALID_ENUM` for unknown values and
+/// for index formats, `GL_INVALID_OPERATION` for a packed type whose
+/// component count does not match the format) and lays out a
+/// `width × height` transfer.
 pub fn transfer(width: i32, height: i32, format: GLenum, ty: GLenum, modes: &PixelLayout) -> GlResult<Transfer> {
     check_value(width >= 0 && height >= 0)?;
-    let comps = channels(format)?;
-    let (group, element) = match packed(ty) {
-        Some(p) => {
-            let fits = match p.widths.len() {
-                3 => matches!(format, GL_RGB | GL_BGR),
-                _ => matches!(format, GL_RGBA | GL_BGRA),
-            };
-            if !fits {
-                return Err(GlError::InvalidOperation);
-            }
-            (p.bytes, p.bytes)
-        }
-        None => {
-            let e = element_size(ty)?;
-            (e * comps.len(), e)
-        }
-    };
-    let Extent { offset, stride, total } = extent(width, height, group, element, modes)?;
+    let (_, kind) = components(format)?;
+    if !matches!(kind, Kind::Color | Kind::Depth) {
+        return Err(GlError::InvalidEnum);
+    }
+    let image = ClientImage::new(width, height, format, ty, modes)?;
     Ok(Transfer {
         format,
         ty,
-        group,
-        element,
-        offset,
-        stride,
-        total,
-        width: width as usize,
-        height: height as usize,
-        swap: modes.swap_bytes,
+        total: image.total,
+        image,
     })
 }
 
@@ -258,91 +169,56 @@ impl Transfer {
         self.format == GL_DEPTH_COMPONENT
     }
 
-    /// Reads element `k` of the pixel group at `at` as a value in [0, 1]
-    /// (signed types by the spec's (2c + 1)/(2^b − 1), clamped).
-    fn element(&self, data: &[u8], at: usize) -> f32 {
-        let mut b = [0u8; 4];
-        let n = self.element;
-        b[..n].copy_from_slice(&data[at..at + n]);
-        if self.swap {
-            b[..n].reverse();
-        }
-        let v = match self.ty {
-            GL_UNSIGNED_BYTE => f64::from(b[0]) / 255.0,
-            GL_BYTE => (2.0 * f64::from(b[0] as i8) + 1.0) / 255.0,
-            GL_UNSIGNED_SHORT => f64::from(u16::from_ne_bytes([b[0], b[1]])) / 65535.0,
-            GL_SHORT => (2.0 * f64::from(i16::from_ne_bytes([b[0], b[1]])) + 1.0) / 65535.0,
-            GL_UNSIGNED_INT => f64::from(u32::from_ne_bytes(b)) / 4294967295.0,
-            GL_INT => (2.0 * f64::from(i32::from_ne_bytes(b)) + 1.0) / 4294967295.0,
-            _ => f64::from(f32::from_ne_bytes(b)),
-        };
-        if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) as f32 }
-    }
-
-    /// The pixel at (`col`, `row`) of the client image as RGBA (missing
-    /// colour components 0, alpha 1; depth in R).
-    fn pixel(&self, data: &[u8], col: usize, row: usize) -> [f32; 4] {
-        let at = self.offset + row * self.stride + col * self.group;
-        let comps = channels(self.format).unwrap_or(&[]);
-        let mut values = [0.0f32; 4];
-        if let Some(p) = packed(self.ty) {
-            let mut b = [0u8; 4];
-            b[..p.bytes].copy_from_slice(&data[at..at + p.bytes]);
-            if self.swap {
-                b[..p.bytes].reverse();
-            }
-            let word = match p.bytes {
-                1 => u32::from(b[0]),
-                2 => u32::from(u16::from_ne_bytes([b[0], b[1]])),
-                _ => u32::from_ne_bytes(b),
-            };
-            // Fields from the most significant down; the _REV types give
-            // the first component the least significant field.
-            let mut shift = 8 * p.bytes as u32;
-            let mut fields = [0.0f32; 4];
-            for (i, &w) in p.widths.iter().enumerate() {
-                shift -= w;
-                fields[i] = ((word >> shift) & ((1 << w) - 1)) as f32 / ((1u32 << w) - 1) as f32;
-            }
-            let n = p.widths.len();
-            for k in 0..n {
-                values[k] = if p.rev { fields[n - 1 - k] } else { fields[k] };
-            }
-        } else {
-            for (k, v) in values.iter_mut().enumerate().take(comps.len()) {
-                *v = self.element(data, at + k * self.element);
-            }
-        }
-        let mut rgba = [0.0, 0.0, 0.0, 1.0];
-        for (k, c) in comps.iter().enumerate() {
-            match c {
-                // Luminance becomes R = G = B (§3.6.4, conversion to RGB).
-                Channel::L => rgba[..3].fill(values[k]),
-                Channel::R | Channel::Depth => rgba[0] = values[k],
-                Channel::G => rgba[1] = values[k],
-                Channel::B => rgba[2] = values[k],
-                Channel::A => rgba[3] = values[k],
-            }
-        }
-        rgba
-    }
-
     /// Unpacks the client image into texels of `base` format, `data`
     /// holding at least [`Self::total`] bytes. Writes the `width × height`
     /// block at (`x0`, `y0`) of `dest`.
     /// Texels outside `dest` (a stripped border) are dropped.
     pub fn unpack_into(&self, data: &[u8], base: BaseFormat, dest: &mut TexImage, x0: i64, y0: i64) {
+        self.unpack_with(None, data, base, dest, x0, y0);
+    }
+
+    /// [`Self::unpack_into`] through the pixel-transfer operations `ops`
+    /// (§3.8.1: texture images are unpacked as glDrawPixels unpacks).
+    pub fn unpack_with(
+        &self,
+        ops: Option<&TransferOps>,
+        data: &[u8],
+        base: BaseFormat,
+        dest: &mut TexImage,
+        x0: i64,
+        y0: i64,
+    ) {
         if data.len() < self.total {
             return;
         }
         let (width, height) = (dest.width as i64, dest.height as i64);
         let texels = Arc::make_mut(&mut dest.texels);
-        for row in 0..self.height {
-            for col in 0..self.width {
-                let (x, y) = (x0 + col as i64, y0 + row as i64);
-                if (0..width).contains(&x) && (0..height).contains(&y) {
-                    let c = base.expand(self.pixel(data, col, row));
-                    texels[(y * width + x) as usize] = c.map(unit_to_byte);
+        let mut colors = Vec::new();
+        let mut depths = Vec::new();
+        for row in 0..self.image.height {
+            let y = y0 + row as i64;
+            if !(0..height).contains(&y) {
+                continue;
+            }
+            if self.is_depth() {
+                self.image.unpack_depths(data, row, &mut depths);
+                match ops {
+                    Some(ops) => ops.depths(&mut depths),
+                    None => depths.iter_mut().for_each(|d| *d = d.clamp(0.0, 1.0)),
+                }
+                colors.clear();
+                colors.extend(depths.iter().map(|&d| [d, 0.0, 0.0, 1.0]));
+            } else {
+                self.image.unpack_colors(data, row, &mut colors);
+                match ops {
+                    Some(ops) => ops.colors(&mut colors),
+                    None => colors.iter_mut().for_each(|c| *c = c.map(|v| v.clamp(0.0, 1.0))),
+                }
+            }
+            for (col, c) in colors.iter().enumerate() {
+                let x = x0 + col as i64;
+                if (0..width).contains(&x) {
+                    texels[(y * width + x) as usize] = base.expand(*c).map(unit_to_byte);
                 }
             }
         }
@@ -356,64 +232,32 @@ impl Transfer {
         if out.len() < self.total {
             return;
         }
-        let comps = channels(self.format).unwrap_or(&[]);
-        for row in 0..self.height.min(image.height) {
-            for col in 0..self.width.min(image.width) {
-                let t = image.texels[row * image.width + col].map(|b| f32::from(b) / 255.0);
-                let value = |c: &Channel| match c {
-                    Channel::R | Channel::L | Channel::Depth => t[0],
-                    Channel::G => t[1],
-                    Channel::B => t[2],
-                    Channel::A => t[3],
-                };
-                let at = self.offset + row * self.stride + col * self.group;
-                if let Some(p) = packed(self.ty) {
-                    let n = p.widths.len();
-                    let mut word = 0u32;
-                    let mut shift = 8 * p.bytes as u32;
-                    for (i, &w) in p.widths.iter().enumerate() {
-                        shift -= w;
-                        let k = if p.rev { n - 1 - i } else { i };
-                        let max = ((1u32 << w) - 1) as f32;
-                        word |= ((value(&comps[k]) * max).round() as u32) << shift;
-                    }
-                    let mut b = word.to_ne_bytes();
-                    let bytes: &mut [u8] = match p.bytes {
-                        1 => {
-                            b[0] = word as u8;
-                            &mut b[..1]
-                        }
-                        2 => {
-                            let h = (word as u16).to_ne_bytes();
-                            b[..2].copy_from_slice(&h);
-                            &mut b[..2]
-                        }
-                        _ => &mut b[..],
-                    };
-                    if self.swap {
-                        bytes.reverse();
-                    }
-                    out[at..at + bytes.len()].copy_from_slice(bytes);
-                    continue;
-                }
-                for (k, c) in comps.iter().enumerate() {
-                    let v = f64::from(value(c));
-                    let mut b: Vec<u8> = match self.ty {
-                        GL_UNSIGNED_BYTE => vec![(v * 255.0).round() as u8],
-                        GL_BYTE => vec![(v * 127.0).round() as i8 as u8],
-                        GL_UNSIGNED_SHORT => ((v * 65535.0).round() as u16).to_ne_bytes().to_vec(),
-                        GL_SHORT => ((v * 32767.0).round() as i16).to_ne_bytes().to_vec(),
-                        GL_UNSIGNED_INT => ((v * 4294967295.0).round() as u32).to_ne_bytes().to_vec(),
-                        GL_INT => ((v * 2147483647.0).round() as i32).to_ne_bytes().to_vec(),
-                        _ => (v as f32).to_ne_bytes().to_vec(),
-                    };
-                    if self.swap {
-                        b.reverse();
-                    }
-                    let o = at + k * self.element;
-                    out[o..o + b.len()].copy_from_slice(&b);
-                }
+        // A luminance or intensity texel read as luminance is its L alone
+        // (Mesa rebases it to (L, 0, 0, A) before summing R + G + B).
+        let rebase = self.image.format.components.contains(&Component::L)
+            && matches!(
+                image.base,
+                BaseFormat::Luminance | BaseFormat::LuminanceAlpha | BaseFormat::Intensity | BaseFormat::Depth
+            );
+        let mut row_colors = Vec::new();
+        let mut depths = Vec::new();
+        for row in 0..self.image.height.min(image.height) {
+            let texels = &image.texels[row * image.width..][..self.image.width.min(image.width)];
+            if self.is_depth() {
+                depths.clear();
+                depths.extend(texels.iter().map(|t| f64::from(t[0]) / 255.0));
+                self.image.pack_depths(row, 0, &depths, out);
+                continue;
             }
+            row_colors.clear();
+            row_colors.extend(texels.iter().map(|t| {
+                let mut c = t.map(|b| f32::from(b) / 255.0);
+                if rebase {
+                    (c[1], c[2]) = (0.0, 0.0);
+                }
+                c
+            }));
+            self.image.pack_colors(row, 0, &row_colors, ColorSource::Bytes, out);
         }
     }
 }

@@ -1,0 +1,247 @@
+//! `glDrawPixels` (OpenGL 1.5 §3.6.4), `glCopyPixels` (§4.3.3),
+//! `glPixelZoom`, `glPixelTransfer` and `glPixelMap` (§3.6.3, §3.6.5).
+//!
+//! Both draw at the current raster position (nothing while it is
+//! invalid): the image is unpacked ([`super::unpack`]) or read from the
+//! framebuffer, goes through pixel transfer ([`super::transfer`]) and
+//! becomes fragments ([`crate::pipeline::pixel_rect`]).
+
+use std::sync::Arc;
+
+use super::client::ClientImage;
+use super::format::Kind;
+use super::transfer::{self, TransferOps};
+use super::{Rows, inside, read_row};
+use crate::abi::gl::*;
+use crate::abi::types::GLenum;
+use crate::framebuffer::{ColorBuffer, DEPTH_MAX, Framebuffer};
+use crate::gl::context::Context;
+use crate::gl::error::{GlError, GlResult, check_value};
+use crate::pipeline::fragment::pack_unit_color;
+use crate::pipeline::pixel_rect::{self, Coverage, Fragment, Placement};
+
+/// The colour buffer `glReadPixels` and `glCopyPixels` read.
+pub fn read_buffer(ctx: &Context) -> ColorBuffer {
+    match ctx.state().color.read_buffer {
+        GL_BACK | GL_BACK_LEFT => ColorBuffer::Back,
+        _ => ColorBuffer::Front,
+    }
+}
+
+/// The pixel-transfer operations of the current state.
+pub fn transfer_ops(ctx: &Context) -> TransferOps {
+    let s = ctx.state();
+    TransferOps {
+        mode: s.pixel_mode,
+        maps: Arc::clone(&s.pixel_maps),
+    }
+}
+
+/// Depth and stencil images need those buffers (`GL_INVALID_OPERATION`).
+fn check_buffers(fb: &Framebuffer, kind: Kind) -> GlResult {
+    match kind {
+        Kind::Depth if !fb.config.depth => Err(GlError::InvalidOperation),
+        Kind::Stencil if !fb.config.stencil => Err(GlError::InvalidOperation),
+        _ => Ok(()),
+    }
+}
+
+/// `glPixelZoom`.
+pub fn pixel_zoom(ctx: &mut Context, x: f32, y: f32) {
+    if ctx.state().pixel_mode.zoom != [x, y] {
+        ctx.state_mut().pixel_mode.zoom = [x, y];
+    }
+}
+
+/// `glPixelTransfer{if}`.
+pub fn pixel_transfer(ctx: &mut Context, pname: GLenum, value: f32) -> GlResult {
+    let mut mode = ctx.state().pixel_mode;
+    transfer::set_transfer(&mut mode, pname, value)?;
+    if mode != ctx.state().pixel_mode {
+        ctx.state_mut().pixel_mode = mode;
+    }
+    Ok(())
+}
+
+/// `glPixelMap{fv,uiv,usv}`, the values already as floats.
+pub fn pixel_map(ctx: &mut Context, map: GLenum, values: &[f32]) -> GlResult {
+    transfer::set_map(&mut ctx.state_mut().pixel_maps, map, values)
+}
+
+/// What the fragments of an image take from the raster position.
+fn fragment(ctx: &Context) -> Fragment {
+    let r = &ctx.raster;
+    Fragment {
+        depth: r.window.z * DEPTH_MAX as f32,
+        color: pack_unit_color(r.color),
+        fog: r.distance,
+        tex: [r.texcoord.x, r.texcoord.y, r.texcoord.w],
+    }
+}
+
+/// The placement of a `width × height` image whose lower left corner is
+/// `offset` groups from the raster position, which Mesa rounds to the
+/// nearest pixel corner (ties to even) first.
+fn placement(ctx: &Context, width: usize, height: usize, offset: (usize, usize)) -> Placement {
+    let zoom = ctx.state().pixel_mode.zoom;
+    let w = ctx.raster.window;
+    Placement {
+        x: w.x.round_ties_even() + offset.0 as f32 * zoom[0],
+        y: w.y.round_ties_even() + offset.1 as f32 * zoom[1],
+        zoom,
+        width,
+        height,
+    }
+}
+
+/// A `glDrawPixels` image as read from client memory at call time.
+#[derive(Clone, Debug)]
+pub struct DrawImage {
+    pub image: ClientImage,
+    /// `None` for a null pointer or an empty image: nothing is drawn.
+    pub data: Option<Vec<u8>>,
+}
+
+/// `glDrawPixels`; `image` is the call's client image or the error its
+/// arguments raise.
+pub fn draw_pixels(ctx: &mut Context, image: &GlResult<DrawImage>) -> GlResult {
+    let DrawImage { image, data } = image.as_ref().map_err(|e| *e)?;
+    let kind = image.format.kind;
+    check_buffers(ctx.framebuffer(), kind)?;
+    let Some(data) = data.as_deref().filter(|d| d.len() >= image.total) else {
+        return Ok(());
+    };
+    if !ctx.raster.valid || image.width == 0 || image.height == 0 {
+        return Ok(());
+    }
+    ctx.flush_batch();
+    let ops = transfer_ops(ctx);
+    let frag = fragment(ctx);
+    let place = placement(ctx, image.width, image.height, (0, 0));
+    let derived = ctx.raster_setup();
+    let setup = &derived.raster;
+    let cover = pixel_rect::coverage(setup, &place);
+    let fb = ctx.framebuffer_mut();
+    let mut colors = Vec::new();
+    let mut depths = Vec::new();
+    let mut indices = Vec::new();
+    match kind {
+        Kind::Color | Kind::Index => pixel_rect::draw(setup, fb, &cover, frag, false, |j, out| {
+            if kind == Kind::Index {
+                image.unpack_indices(data, j, &mut indices);
+                ops.index_colors(&indices, &mut colors);
+            } else {
+                image.unpack_colors(data, j, &mut colors);
+                ops.colors(&mut colors);
+            }
+            out.colors.clear();
+            out.colors
+                .extend(colors.iter().map(|c| pack_unit_color(glam::Vec4::from_array(*c))));
+        }),
+        Kind::Depth => pixel_rect::draw(setup, fb, &cover, frag, true, |j, out| {
+            image.unpack_depths(data, j, &mut depths);
+            ops.depths(&mut depths);
+            out.depths.clear();
+            out.depths.extend(depths.iter().map(|d| d * DEPTH_MAX as f32));
+        }),
+        Kind::Stencil => pixel_rect::draw_stencil(fb, &cover, |j, out| {
+            image.unpack_indices(data, j, &mut indices);
+            ops.stencil(&mut indices);
+            out.clear();
+            out.extend(indices.iter().map(|&s| s as u8));
+        }),
+    }
+    Ok(())
+}
+
+/// `glCopyPixels`: the framebuffer's `width × height` rectangle at
+/// (`x`, `y`) drawn at the raster position. The source is read whole
+/// before anything is drawn, so overlapping rectangles copy correctly;
+/// source pixels outside the framebuffer are not drawn.
+pub fn copy_pixels(ctx: &mut Context, x: i32, y: i32, width: i32, height: i32, ty: GLenum) -> GlResult {
+    check_value(width >= 0 && height >= 0)?;
+    let kind = match ty {
+        GL_COLOR => Kind::Color,
+        GL_DEPTH => Kind::Depth,
+        GL_STENCIL => Kind::Stencil,
+        _ => return Err(GlError::InvalidEnum),
+    };
+    check_buffers(ctx.framebuffer(), kind)?;
+    if !ctx.raster.valid {
+        return Ok(());
+    }
+    ctx.flush_batch();
+    let fb = ctx.framebuffer();
+    let cols = inside(x, width as usize, fb.width);
+    let rows = inside(y, height as usize, fb.height);
+    if cols.is_empty() || rows.is_empty() {
+        return Ok(());
+    }
+    let ops = transfer_ops(ctx);
+    let buffer = read_buffer(ctx);
+    let (w, h) = (cols.len(), rows.len());
+    let x0 = x + cols.start as i32;
+    // The source, read whole: colours packed, depths in buffer units,
+    // stencil values.
+    let mut source = Rows::default();
+    let mut colors = Vec::new();
+    let mut depths = Vec::new();
+    let mut stencil = Vec::new();
+    let color_ops = (!ops.colors_unchanged()).then_some(&ops);
+    let depth_ops = (ops.mode.depth_scale != 1.0 || ops.mode.depth_bias != 0.0).then_some(&ops);
+    for r in rows.clone() {
+        let fy = (i64::from(y) + r as i64) as usize;
+        match kind {
+            Kind::Color | Kind::Index => {
+                let start = fy * fb.width + x0 as usize;
+                match color_ops {
+                    None => colors.extend_from_slice(&fb.color(buffer)[start..start + w]),
+                    Some(ops) => {
+                        read_row(fb, buffer, kind, x0, fy, 0..w, Some(ops), &mut source);
+                        colors.extend(
+                            source
+                                .colors
+                                .iter()
+                                .map(|c| pack_unit_color(glam::Vec4::from_array(*c))),
+                        );
+                    }
+                }
+            }
+            Kind::Depth => {
+                let start = fy * fb.width + x0 as usize;
+                match depth_ops {
+                    None => depths.extend_from_slice(&fb.depth[start..start + w]),
+                    Some(ops) => {
+                        read_row(fb, buffer, kind, x0, fy, 0..w, Some(ops), &mut source);
+                        depths.extend(source.depths.iter().map(|d| d * DEPTH_MAX as f32));
+                    }
+                }
+            }
+            Kind::Stencil => {
+                read_row(fb, buffer, kind, x0, fy, 0..w, Some(&ops), &mut source);
+                stencil.extend(source.indices.iter().map(|&s| s as u8));
+            }
+        }
+    }
+    let frag = fragment(ctx);
+    let place = placement(ctx, w, h, (cols.start, rows.start));
+    let derived = ctx.raster_setup();
+    let setup = &derived.raster;
+    let cover: Coverage = pixel_rect::coverage(setup, &place);
+    let fb = ctx.framebuffer_mut();
+    let row_of = |v: &[u32], j: usize| v[j * w..(j + 1) * w].to_vec();
+    match kind {
+        Kind::Color | Kind::Index => pixel_rect::draw(setup, fb, &cover, frag, false, |j, out| {
+            out.colors = row_of(&colors, j);
+        }),
+        Kind::Depth => pixel_rect::draw(setup, fb, &cover, frag, true, |j, out| {
+            out.depths.clear();
+            out.depths.extend_from_slice(&depths[j * w..(j + 1) * w]);
+        }),
+        Kind::Stencil => pixel_rect::draw_stencil(fb, &cover, |j, out| {
+            out.clear();
+            out.extend_from_slice(&stencil[j * w..(j + 1) * w]);
+        }),
+    }
+    Ok(())
+}
