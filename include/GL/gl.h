@@ -2223,6 +2223,28 @@ void glFrustum(GLdouble left,
                GLdouble zNear,
                GLdouble zFar);
 
+void glPixelZoom(GLfloat xfactor, GLfloat yfactor);
+
+void glPixelTransferf(GLenum pname, GLfloat param);
+
+void glPixelTransferi(GLenum pname, GLint param);
+
+void glPixelMapfv(GLenum map, GLsizei mapsize, const GLfloat *values);
+
+void glPixelMapuiv(GLenum map, GLsizei mapsize, const GLuint *values);
+
+void glPixelMapusv(GLenum map, GLsizei mapsize, const GLushort *values);
+
+void glGetPixelMapfv(GLenum map, GLfloat *values);
+
+void glGetPixelMapuiv(GLenum map, GLuint *values);
+
+void glGetPixelMapusv(GLenum map, GLushort *values);
+
+void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type_, const GLvoid *pixels);
+
+void glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type_);
+
 void glGetBooleanv(GLenum pname, GLboolean *params);
 
 void glGetIntegerv(GLenum pname, GLint *params);
@@ -2424,28 +2446,6 @@ void glPolygonStipple(const GLubyte *mask);
 void glGetPolygonStipple(GLubyte *mask);
 
 GLint glRenderMode(GLenum mode);
-
-void glPixelZoom(GLfloat xfactor, GLfloat yfactor);
-
-void glPixelTransferf(GLenum pname, GLfloat param);
-
-void glPixelTransferi(GLenum pname, GLint param);
-
-void glPixelMapfv(GLenum map, GLsizei mapsize, const GLfloat *values);
-
-void glPixelMapuiv(GLenum map, GLsizei mapsize, const GLuint *values);
-
-void glPixelMapusv(GLenum map, GLsizei mapsize, const GLushort *values);
-
-void glGetPixelMapfv(GLenum map, GLfloat *values);
-
-void glGetPixelMapuiv(GLenum map, GLuint *values);
-
-void glGetPixelMapusv(GLenum map, GLushort *values);
-
-void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type_, const GLvoid *pixels);
-
-void glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type_);
 
 void glStencilFunc(GLenum func, GLint ref_, GLuint mask);
 
