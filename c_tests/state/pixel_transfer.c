@@ -209,6 +209,27 @@ int main(void)
     glPixelTransferf(GL_ALPHA_BIAS, 0);
     glPixelTransferf(GL_DEPTH_SCALE, 1);
     glPixelTransferf(GL_DEPTH_BIAS, 0);
+    /* glTexImage2D goes through pixel transfer; glGetTexImage does not. */
+    {
+        GLubyte tex[8] = {200, 100, 50, 255, 10, 20, 30, 40};
+        GLubyte out[8];
+        GLuint name;
+        int i;
+        glGenTextures(1, &name);
+        glBindTexture(GL_TEXTURE_2D, name);
+        glPixelTransferf(GL_RED_SCALE, 0.5f);
+        glPixelTransferf(GL_ALPHA_BIAS, -0.25f);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, tex);
+        glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out);
+        printf("teximage.transfer");
+        for (i = 0; i < 8; i++)
+            printf(" %d", out[i]);
+        printf("\n");
+        show_error("teximage.transfer");
+        glPixelTransferf(GL_RED_SCALE, 1);
+        glPixelTransferf(GL_ALPHA_BIAS, 0);
+        glDeleteTextures(1, &name);
+    }
     glMatrixMode(GL_PROJECTION);
     glOrtho(0, 16, 0, 16, -1, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

@@ -245,3 +245,126 @@ pub fn copy_pixels(ctx: &mut Context, x: i32, y: i32, width: i32, height: i32, t
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::framebuffer::BufferConfig;
+    use crate::gl::pixels::PixelLayout;
+
+    fn context(w: usize, h: usize) -> Context {
+        let mut ctx = Context::new(BufferConfig {
+            alpha: true,
+            stencil: true,
+            ..BufferConfig::default()
+        });
+        ctx.resize_drawable(w, h);
+        ctx
+    }
+
+    fn image(w: i32, h: i32, format: GLenum, ty: GLenum, data: &[u8], modes: PixelLayout) -> GlResult<DrawImage> {
+        Ok(DrawImage {
+            image: ClientImage::new(w, h, format, ty, &modes)?,
+            data: Some(data.to_vec()),
+        })
+    }
+
+    fn reds(ctx: &Context) -> Vec<u8> {
+        ctx.framebuffer().front.iter().map(|c| c.to_le_bytes()[0]).collect()
+    }
+
+    #[test]
+    fn stencil_images_take_shift_offset_and_zoom() {
+        let mut ctx = context(4, 1);
+        pixel_transfer(&mut ctx, GL_INDEX_OFFSET, 1.0).unwrap();
+        pixel_zoom(&mut ctx, 2.0, 1.0);
+        let img = image(
+            2,
+            1,
+            GL_STENCIL_INDEX,
+            GL_UNSIGNED_BYTE,
+            &[3, 7],
+            PixelLayout::default(),
+        );
+        draw_pixels(&mut ctx, &img).unwrap();
+        assert_eq!(ctx.framebuffer().stencil, vec![4, 4, 8, 8]);
+    }
+
+    #[test]
+    fn overlapping_stencil_copies_read_the_source_first() {
+        let mut ctx = context(4, 1);
+        ctx.framebuffer_mut().stencil.copy_from_slice(&[1, 2, 3, 4]);
+        ctx.raster.window.x = 1.0;
+        copy_pixels(&mut ctx, 0, 0, 3, 1, GL_STENCIL).unwrap();
+        assert_eq!(ctx.framebuffer().stencil, vec![1, 1, 2, 3]);
+        // Without a stencil buffer the copy is an error.
+        let mut plain = Context::new(BufferConfig::default());
+        plain.resize_drawable(1, 1);
+        assert_eq!(
+            copy_pixels(&mut plain, 0, 0, 1, 1, GL_STENCIL),
+            Err(GlError::InvalidOperation)
+        );
+    }
+
+    #[test]
+    fn colour_indices_shift_and_offset_and_bitmaps_read_lsb_first() {
+        let mut ctx = context(4, 1);
+        pixel_map(&mut ctx, GL_PIXEL_MAP_I_TO_R, &[0.0, 1.0]).unwrap();
+        let lsb = PixelLayout {
+            lsb_first: true,
+            ..PixelLayout::default()
+        };
+        // Bits 0 and 2 set: indices 1, 0, 1, 0 from the least significant.
+        let img = image(4, 1, GL_COLOR_INDEX, GL_BITMAP, &[0b0000_0101], lsb);
+        draw_pixels(&mut ctx, &img).unwrap();
+        assert_eq!(reds(&ctx), vec![255, 0, 255, 0]);
+        // (0 << 1) + 1 = 1 and (1 << 1) + 1 = 3, masked to the map's size: 1.
+        pixel_transfer(&mut ctx, GL_INDEX_SHIFT, 1.0).unwrap();
+        pixel_transfer(&mut ctx, GL_INDEX_OFFSET, 1.0).unwrap();
+        let img = image(2, 1, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, &[0, 1], PixelLayout::default());
+        draw_pixels(&mut ctx, &img).unwrap();
+        assert_eq!(reds(&ctx), vec![255, 255, 255, 0]);
+    }
+
+    #[test]
+    fn map_color_looks_every_component_up() {
+        let mut ctx = context(1, 1);
+        pixel_map(&mut ctx, GL_PIXEL_MAP_R_TO_R, &[0.0, 0.2]).unwrap();
+        pixel_map(&mut ctx, GL_PIXEL_MAP_G_TO_G, &[0.0, 0.4]).unwrap();
+        pixel_map(&mut ctx, GL_PIXEL_MAP_B_TO_B, &[1.0, 0.6]).unwrap();
+        pixel_map(&mut ctx, GL_PIXEL_MAP_A_TO_A, &[0.8, 0.0]).unwrap();
+        pixel_transfer(&mut ctx, GL_MAP_COLOR, 1.0).unwrap();
+        let img = image(
+            1,
+            1,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            &[255, 255, 255, 0],
+            PixelLayout::default(),
+        );
+        draw_pixels(&mut ctx, &img).unwrap();
+        assert_eq!(ctx.framebuffer().front[0].to_le_bytes(), [51, 102, 153, 204]);
+    }
+
+    #[test]
+    fn nothing_is_drawn_at_an_invalid_raster_position_and_positions_round() {
+        let mut ctx = context(3, 1);
+        let img = image(
+            1,
+            1,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            &[200, 0, 0, 255],
+            PixelLayout::default(),
+        );
+        ctx.raster.valid = false;
+        draw_pixels(&mut ctx, &img).unwrap();
+        assert_eq!(reds(&ctx), vec![0, 0, 0]);
+        ctx.raster.valid = true;
+        // 1.5 rounds to 2 (ties to even), 0.4 to 0.
+        ctx.raster.window.x = 1.5;
+        ctx.raster.window.y = 0.4;
+        draw_pixels(&mut ctx, &img).unwrap();
+        assert_eq!(reds(&ctx), vec![0, 0, 200]);
+    }
+}

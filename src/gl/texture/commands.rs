@@ -97,7 +97,8 @@ pub fn tex_image_2d(
     }
     let mut full = TexImage::filled(width as usize, height as usize, internal, base, border, [0, 0, 0, 255])?;
     if let Some(bytes) = data {
-        transfer.unpack_into(bytes, base, &mut full, 0, 0);
+        let ops = crate::gl::pixels::rect::transfer_ops(ctx);
+        transfer.unpack_with(Some(&ops), bytes, base, &mut full, 0, 0);
     }
     let img = if border == 0 {
         full
@@ -154,12 +155,13 @@ pub fn tex_sub_image_2d(
         return Err(GlError::InvalidOperation);
     }
     let Some(bytes) = data else { return Ok(()) };
+    let ops = crate::gl::pixels::rect::transfer_ops(ctx);
     let t = ctx.state_mut().texture.bound_mut();
     let Some(img) = t.levels.get_mut(level).and_then(Option::as_mut) else {
         return Ok(());
     };
     let base = img.base;
-    transfer.unpack_into(bytes, base, img, x, y);
+    transfer.unpack_with(Some(&ops), bytes, base, img, x, y);
     generate_if_asked(t, level)
 }
 
