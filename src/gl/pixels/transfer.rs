@@ -170,12 +170,12 @@ impl TransferOps {
         }
         let m = &self.mode;
         for c in row.iter_mut() {
-            for k in 0..4 {
-                let mut v = c[k] * m.scale[k] + m.bias[k];
+            for (k, x) in c.iter_mut().enumerate() {
+                let mut v = *x * m.scale[k] + m.bias[k];
                 if m.map_color {
                     v = lookup(self.maps.get(6 + k), v);
                 }
-                c[k] = if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) };
+                *x = if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) };
             }
         }
     }
