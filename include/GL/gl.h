@@ -2223,6 +2223,28 @@ void glFrustum(GLdouble left,
                GLdouble zNear,
                GLdouble zFar);
 
+void glPixelZoom(GLfloat xfactor, GLfloat yfactor);
+
+void glPixelTransferf(GLenum pname, GLfloat param);
+
+void glPixelTransferi(GLenum pname, GLint param);
+
+void glPixelMapfv(GLenum map, GLsizei mapsize, const GLfloat *values);
+
+void glPixelMapuiv(GLenum map, GLsizei mapsize, const GLuint *values);
+
+void glPixelMapusv(GLenum map, GLsizei mapsize, const GLushort *values);
+
+void glGetPixelMapfv(GLenum map, GLfloat *values);
+
+void glGetPixelMapuiv(GLenum map, GLuint *values);
+
+void glGetPixelMapusv(GLenum map, GLushort *values);
+
+void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type_, const GLvoid *pixels);
+
+void glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type_);
+
 void glGetBooleanv(GLenum pname, GLboolean *params);
 
 void glGetIntegerv(GLenum pname, GLint *params);
@@ -2294,22 +2316,6 @@ void glBitmap(GLsizei width,
               GLfloat xmove,
               GLfloat ymove,
               const GLubyte *bitmap);
-
-GLint glRenderMode(GLenum mode);
-
-void glSelectBuffer(GLsizei size, GLuint *buffer);
-
-void glFeedbackBuffer(GLsizei size, GLenum type_, GLfloat *buffer);
-
-void glInitNames(void);
-
-void glLoadName(GLuint name);
-
-void glPushName(GLuint name);
-
-void glPopName(void);
-
-void glPassThrough(GLfloat token);
 
 void glEnable(GLenum cap);
 
@@ -2439,27 +2445,7 @@ void glPolygonStipple(const GLubyte *mask);
 
 void glGetPolygonStipple(GLubyte *mask);
 
-void glPixelZoom(GLfloat xfactor, GLfloat yfactor);
-
-void glPixelTransferf(GLenum pname, GLfloat param);
-
-void glPixelTransferi(GLenum pname, GLint param);
-
-void glPixelMapfv(GLenum map, GLsizei mapsize, const GLfloat *values);
-
-void glPixelMapuiv(GLenum map, GLsizei mapsize, const GLuint *values);
-
-void glPixelMapusv(GLenum map, GLsizei mapsize, const GLushort *values);
-
-void glGetPixelMapfv(GLenum map, GLfloat *values);
-
-void glGetPixelMapuiv(GLenum map, GLuint *values);
-
-void glGetPixelMapusv(GLenum map, GLushort *values);
-
-void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type_, const GLvoid *pixels);
-
-void glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type_);
+GLint glRenderMode(GLenum mode);
 
 void glStencilFunc(GLenum func, GLint ref_, GLuint mask);
 
@@ -2534,6 +2520,20 @@ void glCopyTexSubImage2D(GLenum target,
                          GLint y,
                          GLsizei width,
                          GLsizei height);
+
+void glFeedbackBuffer(GLsizei size, GLenum type_, GLfloat *buffer);
+
+void glPassThrough(GLfloat token);
+
+void glSelectBuffer(GLsizei size, GLuint *buffer);
+
+void glInitNames(void);
+
+void glLoadName(GLuint name);
+
+void glPushName(GLuint name);
+
+void glPopName(void);
 
 void glTexImage3D(GLenum target,
                   GLint level,

@@ -9,7 +9,8 @@
 //! 4. [`sink`]: where clipped primitives go — the rasterizer, or selection
 //!    and feedback while the render mode is not `GL_RENDER`;
 //! 5. [`raster`]: perspective division, viewport mapping, facing and
-//!    culling, and rasterization of points, lines and triangles into spans;
+//!    culling, and rasterization of points, lines and triangles into spans
+//!    (bitmaps: [`bitmap`]; glDrawPixels/glCopyPixels images: [`pixel_rect`]);
 //! 6. [`fragment`]: texturing ([`texture`]: sampling and the texture
 //!    environment), fog, alpha test, depth test, blending ([`color_ops`]),
 //!    masks and the write into the framebuffer;
@@ -31,6 +32,7 @@ pub mod fragment;
 pub mod light;
 pub mod options;
 pub mod per_pixel;
+pub mod pixel_rect;
 pub mod raster;
 pub mod sink;
 pub mod snap;
