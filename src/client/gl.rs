@@ -21,6 +21,8 @@ type Double3Fn = unsafe extern "C" fn(GLdouble, GLdouble, GLdouble);
 type Double6Fn = unsafe extern "C" fn(GLdouble, GLdouble, GLdouble, GLdouble, GLdouble, GLdouble);
 type MatrixfFn = unsafe extern "C" fn(*const GLfloat);
 type MatrixdFn = unsafe extern "C" fn(*const GLdouble);
+type GetIntegervFn = unsafe extern "C" fn(GLenum, *mut GLint);
+type Enum2Fn = unsafe extern "C" fn(GLenum, GLenum);
 
 /// The GL functions GLU and GLUT shapes and fonts draw with.
 pub struct Gl {
@@ -43,6 +45,11 @@ pub struct Gl {
     push_client_attrib: Option<BitfieldFn>,
     pop_client_attrib: Option<VoidFn>,
     bitmap: Option<BitmapFn>,
+    vertex4f: Option<Float4Fn>,
+    get_integerv: Option<GetIntegervFn>,
+    polygon_mode: Option<Enum2Fn>,
+    push_attrib: Option<BitfieldFn>,
+    pop_attrib: Option<VoidFn>,
 }
 
 impl Gl {
@@ -67,6 +74,11 @@ impl Gl {
             push_client_attrib: resolve!("glPushClientAttrib", BitfieldFn),
             pop_client_attrib: resolve!("glPopClientAttrib", VoidFn),
             bitmap: resolve!("glBitmap", BitmapFn),
+            vertex4f: resolve!("glVertex4f", Float4Fn),
+            get_integerv: resolve!("glGetIntegerv", GetIntegervFn),
+            polygon_mode: resolve!("glPolygonMode", Enum2Fn),
+            push_attrib: resolve!("glPushAttrib", BitfieldFn),
+            pop_attrib: resolve!("glPopAttrib", VoidFn),
         }
     }
 
@@ -129,6 +141,64 @@ impl Gl {
         // SAFETY: 16 floats cover every glGet result.
         unsafe { f(pname, v.as_mut_ptr()) };
         Some([v[0], v[1], v[2], v[3]])
+    }
+
+    /// `glGetFloatv` of a matrix.
+    pub fn get_matrix(&self, pname: GLenum) -> Option<[f32; 16]> {
+        let f = self.get_floatv?;
+        let mut v = [0.0f32; 16];
+        // SAFETY: 16 floats cover every glGet result.
+        unsafe { f(pname, v.as_mut_ptr()) };
+        Some(v)
+    }
+
+    /// `glGetIntegerv` of a state with up to four values.
+    pub fn get_integer4(&self, pname: GLenum) -> Option<[i32; 4]> {
+        let f = self.get_integerv?;
+        let mut v = [0i32; 16];
+        // SAFETY: 16 ints cover every glGet result.
+        unsafe { f(pname, v.as_mut_ptr()) };
+        Some([v[0], v[1], v[2], v[3]])
+    }
+
+    /// `glVertex4f`.
+    pub fn vertex4(&self, v: [f32; 4]) {
+        if let Some(f) = self.vertex4f {
+            // SAFETY: plain float arguments.
+            unsafe { f(v[0], v[1], v[2], v[3]) }
+        }
+    }
+
+    /// `glTexCoord4f`.
+    pub fn tex_coord4(&self, t: [f32; 4]) {
+        if let Some(f) = self.tex_coord4f {
+            // SAFETY: plain float arguments.
+            unsafe { f(t[0], t[1], t[2], t[3]) }
+        }
+    }
+
+    /// `glPolygonMode`.
+    pub fn polygon_mode(&self, face: GLenum, mode: GLenum) {
+        if let Some(f) = self.polygon_mode {
+            // SAFETY: plain enum arguments.
+            unsafe { f(face, mode) }
+        }
+    }
+
+    /// `glPushAttrib`.
+    pub fn push_attrib(&self, mask: GLbitfield) {
+        if let Some(f) = self.push_attrib {
+            // SAFETY: plain bitfield argument.
+            unsafe { f(mask) }
+        }
+    }
+
+    /// `glPopAttrib`.
+    pub fn pop_attrib(&self) {
+        if let Some(f) = self.pop_attrib {
+            // SAFETY: no arguments.
+            unsafe { f() }
+        }
     }
 
     /// Sets the current normal and texture coordinates (restoring them).

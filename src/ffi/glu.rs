@@ -21,9 +21,12 @@ pub struct GLUquadric {
 }
 /// The `GLU_ERROR` callback, `void (*)(GLenum)`.
 type QuadricErrorFn = unsafe extern "C" fn(GLenum);
-/// `typedef struct GLUnurbs GLUnurbs;` (opaque to C).
+/// `typedef struct GLUnurbs GLUnurbs;` (opaque to C): the NURBS object
+/// and the program's callbacks.
 pub struct GLUnurbs {
-    _private: (),
+    pub(crate) nurbs: crate::glu::nurbs::Nurbs,
+    pub(crate) callbacks: super::glu_nurbs::NurbsCallbacks,
+    pub(crate) busy: bool,
 }
 pub type GLUquadricObj = GLUquadric;
 pub type GLUtesselatorObj = GLUtesselator;
@@ -409,7 +412,7 @@ pub extern "C" fn gluPartialDisk(
     });
 }
 
-// ---- not implemented yet: NURBS, mipmaps ----
+// ---- not implemented yet: mipmaps ----
 //
 // Programs link and run; each reports itself once on stderr. gluNew* return
 // null, which every other GLU function accepts and ignores.
@@ -425,24 +428,6 @@ fn ignored(name: &'static str) {
         r.push(name);
         eprintln!("softgl: {name} is not implemented yet; the call is ignored");
     }
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluBeginCurve(nurb: *mut GLUnurbs) {
-    let _ = (nurb,);
-    ignored("gluBeginCurve");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluBeginSurface(nurb: *mut GLUnurbs) {
-    let _ = (nurb,);
-    ignored("gluBeginSurface");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluBeginTrim(nurb: *mut GLUnurbs) {
-    let _ = (nurb,);
-    ignored("gluBeginTrim");
 }
 
 #[unsafe(no_mangle)]
@@ -565,117 +550,6 @@ pub extern "C" fn gluBuild3DMipmaps(
     let _ = (target, internalFormat, width, height, depth, format, type_, data);
     ignored("gluBuild3DMipmaps");
     GLU_INVALID_OPERATION as GLint
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluDeleteNurbsRenderer(nurb: *mut GLUnurbs) {
-    let _ = (nurb,);
-    ignored("gluDeleteNurbsRenderer");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluEndCurve(nurb: *mut GLUnurbs) {
-    let _ = (nurb,);
-    ignored("gluEndCurve");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluEndSurface(nurb: *mut GLUnurbs) {
-    let _ = (nurb,);
-    ignored("gluEndSurface");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluEndTrim(nurb: *mut GLUnurbs) {
-    let _ = (nurb,);
-    ignored("gluEndTrim");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluGetNurbsProperty(nurb: *mut GLUnurbs, property: GLenum, data: *mut GLfloat) {
-    let _ = (nurb, property, data);
-    ignored("gluGetNurbsProperty");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluLoadSamplingMatrices(
-    nurb: *mut GLUnurbs,
-    model: *const GLfloat,
-    perspective: *const GLfloat,
-    view: *const GLint,
-) {
-    let _ = (nurb, model, perspective, view);
-    ignored("gluLoadSamplingMatrices");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluNewNurbsRenderer() -> *mut GLUnurbs {
-    ignored("gluNewNurbsRenderer");
-    std::ptr::null_mut()
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluNurbsCallback(nurb: *mut GLUnurbs, which: GLenum, CallBackFunc: _GLUfuncptr) {
-    let _ = (nurb, which, CallBackFunc);
-    ignored("gluNurbsCallback");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluNurbsCallbackData(nurb: *mut GLUnurbs, userData: *mut GLvoid) {
-    let _ = (nurb, userData);
-    ignored("gluNurbsCallbackData");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluNurbsCallbackDataEXT(nurb: *mut GLUnurbs, userData: *mut GLvoid) {
-    let _ = (nurb, userData);
-    ignored("gluNurbsCallbackDataEXT");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluNurbsCurve(
-    nurb: *mut GLUnurbs,
-    knotCount: GLint,
-    knots: *mut GLfloat,
-    stride: GLint,
-    control: *mut GLfloat,
-    order: GLint,
-    type_: GLenum,
-) {
-    let _ = (nurb, knotCount, knots, stride, control, order, type_);
-    ignored("gluNurbsCurve");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluNurbsProperty(nurb: *mut GLUnurbs, property: GLenum, value: GLfloat) {
-    let _ = (nurb, property, value);
-    ignored("gluNurbsProperty");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluNurbsSurface(
-    nurb: *mut GLUnurbs,
-    sKnotCount: GLint,
-    sKnots: *mut GLfloat,
-    tKnotCount: GLint,
-    tKnots: *mut GLfloat,
-    sStride: GLint,
-    tStride: GLint,
-    control: *mut GLfloat,
-    sOrder: GLint,
-    tOrder: GLint,
-    type_: GLenum,
-) {
-    let _ = (
-        nurb, sKnotCount, sKnots, tKnotCount, tKnots, sStride, tStride, control, sOrder, tOrder, type_,
-    );
-    ignored("gluNurbsSurface");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluPwlCurve(nurb: *mut GLUnurbs, count: GLint, data: *mut GLfloat, stride: GLint, type_: GLenum) {
-    let _ = (nurb, count, data, stride, type_);
-    ignored("gluPwlCurve");
 }
 
 #[unsafe(no_mangle)]
@@ -1036,4 +910,205 @@ pub extern "C" fn gluEndPolygon(tess: *mut GLUtesselator) {
         t.tess.end_contour(&mut t.callbacks);
         t.tess.end_polygon(&mut t.callbacks);
     });
+}
+
+// ---- NURBS -------------------------------------------------------------------
+//
+// The objects, callbacks and client-memory reads are in glu_nurbs.rs; the
+// curves and surfaces themselves in crate::glu::nurbs.
+
+use super::glu_nurbs::{MAX_COUNT, read_floats, read_points, with_nurbs, with_sink};
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluNewNurbsRenderer() -> *mut GLUnurbs {
+    contained("gluNewNurbsRenderer", std::ptr::null_mut(), super::glu_nurbs::new_nurbs)
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluDeleteNurbsRenderer(nurb: *mut GLUnurbs) {
+    super::glu_nurbs::delete_nurbs(nurb);
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluBeginCurve(nurb: *mut GLUnurbs) {
+    with_sink("gluBeginCurve", nurb, |n, s| n.begin_curve(s));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluEndCurve(nurb: *mut GLUnurbs) {
+    with_sink("gluEndCurve", nurb, |n, s| n.end_curve(s));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluBeginSurface(nurb: *mut GLUnurbs) {
+    with_sink("gluBeginSurface", nurb, |n, s| n.begin_surface(s));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluEndSurface(nurb: *mut GLUnurbs) {
+    with_sink("gluEndSurface", nurb, |n, s| n.end_surface(s));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluBeginTrim(nurb: *mut GLUnurbs) {
+    with_sink("gluBeginTrim", nurb, |n, s| n.begin_trim(s));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluEndTrim(nurb: *mut GLUnurbs) {
+    with_sink("gluEndTrim", nurb, |n, s| n.end_trim(s));
+}
+
+/// The knots of a curve or surface call; `Err` with the GLU error to
+/// report for an unreadable or oversized vector.
+///
+/// # Safety
+/// `knots` must be null or point to `count` floats.
+unsafe fn knot_vector(knots: *const GLfloat, count: GLint) -> Result<Vec<f32>, GLenum> {
+    let count = count.max(0) as usize;
+    if count > MAX_COUNT {
+        return Err(crate::abi::glu::GLU_OUT_OF_MEMORY);
+    }
+    if count == 0 {
+        return Ok(Vec::new());
+    }
+    // SAFETY: per this function's contract.
+    unsafe { read_floats(knots, count) }.ok_or(crate::abi::glu::GLU_NURBS_ERROR36)
+}
+
+/// # Safety
+/// `knots` must point to `knotCount` floats and `control` to the control
+/// points the knots and order imply, `stride` floats apart.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluNurbsCurve(
+    nurb: *mut GLUnurbs,
+    knotCount: GLint,
+    knots: *mut GLfloat,
+    stride: GLint,
+    control: *mut GLfloat,
+    order: GLint,
+    type_: GLenum,
+) {
+    // SAFETY: the program passes knotCount knots.
+    let knot_list = unsafe { knot_vector(knots, knotCount) };
+    with_sink("gluNurbsCurve", nurb, |n, s| match knot_list {
+        Err(code) => s.error(code),
+        Ok(k) => n.nurbs_curve(s, &k, stride, order, type_, &mut |count, dim| {
+            // SAFETY: the control points the knot vector implies.
+            unsafe { read_points(control, [count, 1], [stride.max(0) as usize, 0], dim) }
+        }),
+    });
+}
+
+/// # Safety
+/// The knot arrays must hold their counts of floats and `control` the
+/// control points they imply, `sStride` and `tStride` floats apart.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluNurbsSurface(
+    nurb: *mut GLUnurbs,
+    sKnotCount: GLint,
+    sKnots: *mut GLfloat,
+    tKnotCount: GLint,
+    tKnots: *mut GLfloat,
+    sStride: GLint,
+    tStride: GLint,
+    control: *mut GLfloat,
+    sOrder: GLint,
+    tOrder: GLint,
+    type_: GLenum,
+) {
+    // SAFETY: the program passes the counts of knots it names.
+    let (s_list, t_list) = unsafe { (knot_vector(sKnots, sKnotCount), knot_vector(tKnots, tKnotCount)) };
+    with_sink("gluNurbsSurface", nurb, |n, s| match (s_list, t_list) {
+        (Err(code), _) | (_, Err(code)) => s.error(code),
+        (Ok(sk), Ok(tk)) => n.nurbs_surface(
+            s,
+            &sk,
+            &tk,
+            [sStride, tStride],
+            [sOrder, tOrder],
+            type_,
+            &mut |ns, nt, dim| {
+                let strides = [sStride.max(0) as usize, tStride.max(0) as usize];
+                // SAFETY: the control points the knot vectors imply.
+                unsafe { read_points(control, [ns, nt], strides, dim) }
+            },
+        ),
+    });
+}
+
+/// # Safety
+/// `data` must point to `count` points, `stride` floats apart.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluPwlCurve(
+    nurb: *mut GLUnurbs,
+    count: GLint,
+    data: *mut GLfloat,
+    stride: GLint,
+    type_: GLenum,
+) {
+    with_sink("gluPwlCurve", nurb, |n, s| {
+        n.pwl_curve(s, count, stride, type_, &mut |count, dim| {
+            // SAFETY: the program passes `count` points.
+            unsafe { read_points(data, [count, 1], [stride.max(0) as usize, 0], dim) }
+        })
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluNurbsProperty(nurb: *mut GLUnurbs, property: GLenum, value: GLfloat) {
+    with_sink("gluNurbsProperty", nurb, |n, s| n.set_property(s, property, value));
+}
+
+/// # Safety
+/// `data` must be null or point to room for one float.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluGetNurbsProperty(nurb: *mut GLUnurbs, property: GLenum, data: *mut GLfloat) {
+    if let Some(Some(v)) = with_sink("gluGetNurbsProperty", nurb, |n, s| n.property(s, property)) {
+        // SAFETY: one float; null is skipped.
+        unsafe { write_array(data, &[v]) };
+    }
+}
+
+/// # Safety
+/// `model` and `perspective` must be null or point to 16 floats, `view` to 4 ints.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluLoadSamplingMatrices(
+    nurb: *mut GLUnurbs,
+    model: *const GLfloat,
+    perspective: *const GLfloat,
+    view: *const GLint,
+) {
+    // SAFETY: 16 + 16 floats and 4 ints; nulls are checked.
+    let matrices = unsafe {
+        (
+            array::<GLfloat, 16>(model),
+            array::<GLfloat, 16>(perspective),
+            array::<GLint, 4>(view),
+        )
+    };
+    if let (Some(m), Some(p), Some(v)) = matrices {
+        with_nurbs("gluLoadSamplingMatrices", nurb, |n, _| {
+            n.load_sampling_matrices(&m, &p, v)
+        });
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluNurbsCallback(nurb: *mut GLUnurbs, which: GLenum, CallBackFunc: _GLUfuncptr) {
+    with_nurbs("gluNurbsCallback", nurb, |_, c| {
+        if !c.set(which, CallBackFunc) {
+            c.report(crate::abi::glu::GLU_INVALID_ENUM);
+        }
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluNurbsCallbackData(nurb: *mut GLUnurbs, userData: *mut GLvoid) {
+    with_nurbs("gluNurbsCallbackData", nurb, |_, c| c.set_user_data(userData));
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn gluNurbsCallbackDataEXT(nurb: *mut GLUnurbs, userData: *mut GLvoid) {
+    with_nurbs("gluNurbsCallbackDataEXT", nurb, |_, c| c.set_user_data(userData));
 }

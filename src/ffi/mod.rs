@@ -9,6 +9,7 @@ pub mod boundary;
 pub mod gl;
 pub mod glext;
 pub mod glu;
+pub mod glu_nurbs;
 pub mod glut;
 pub mod glx;
 pub mod osmesa;

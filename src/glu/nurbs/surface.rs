@@ -1,0 +1,647 @@
+//! NURBS surfaces: Bezier patches, sampled on a grid per patch.
+//!
+//! Untrimmed surfaces are quad strips per grid column (or row), in SGI's
+//! order; with `GLU_DOMAIN_DISTANCE` the grid and the strips are exactly
+//! SGI's. Trimmed surfaces keep the grid cells inside the trimming loops
+//! and cut the cells the loops cross with the GLU tessellator (the shape is
+//! SGI's; its triangulation along the trim curves is not).
+
+use super::sampling::{self, Matrix, Sampling};
+use super::{
+    BezierCurve, CurveMap, Kind, MAX_STEPS, Ranged, Sink, SurfaceMap, TrimPiece, breakpoint_intervals, bspline,
+};
+use crate::abi::gl::{GL_LINE_STRIP, GL_QUAD_STRIP, GL_TRIANGLES};
+use crate::abi::glu::*;
+use crate::abi::types::GLenum;
+use crate::glu::tess::{self, Tessellator};
+
+pub struct Settings<'a> {
+    pub sampling: &'a Sampling,
+    pub domain_rate: [f32; 2],
+    pub display: GLenum,
+    pub cull: Option<&'a Matrix>,
+}
+
+/// One Bezier patch of a surface map.
+#[derive(Clone, Debug)]
+struct Patch {
+    range: [[f32; 2]; 2],
+    order: [usize; 2],
+    dim: usize,
+    rational: bool,
+    /// s-major: `points[(i * t_order + j) * dim + c]`.
+    points: Vec<f32>,
+}
+
+impl Ranged for bspline::Span {
+    fn range(&self) -> [f32; 2] {
+        [self.from, self.to]
+    }
+}
+
+impl Patch {
+    /// Every patch of a map, s outer.
+    fn all(map: &SurfaceMap) -> Vec<Patch> {
+        let dim = map.ty.dim;
+        let [ns, nt] = [map.knots[0].len() - map.order[0], map.knots[1].len() - map.order[1]];
+        let points: Vec<f64> = map.points.iter().map(|&p| f64::from(p)).collect();
+        let s_spans = bspline::spans(&map.knots[0], map.order[0]);
+        let t_spans = bspline::spans(&map.knots[1], map.order[1]);
+        let mut out = Vec::new();
+        for s in &s_spans {
+            for t in &t_spans {
+                // Along t for every s row (a row is then one point of
+                // t_order × dim coordinates), then along s.
+                let rows: Vec<f64> = (0..ns)
+                    .flat_map(|i| {
+                        let row = &points[i * nt * dim..(i + 1) * nt * dim];
+                        bspline::bezier_points(&map.knots[1], map.order[1], row, dim, *t)
+                    })
+                    .collect();
+                let wide = map.order[1] * dim;
+                let patch = bspline::bezier_points(&map.knots[0], map.order[0], &rows, wide, *s);
+                out.push(Patch {
+                    range: [[s.from, s.to], [t.from, t.to]],
+                    order: map.order,
+                    dim,
+                    rational: map.ty.rational,
+                    points: patch.into_iter().map(|p| p as f32).collect(),
+                });
+            }
+        }
+        out
+    }
+
+    fn covers(&self, s: [f32; 2], t: [f32; 2]) -> bool {
+        self.range[0][0] <= s[0] && s[1] <= self.range[0][1] && self.range[1][0] <= t[0] && t[1] <= self.range[1][1]
+    }
+
+    /// The value and its partial derivatives in u and v at (u, v).
+    fn eval(&self, u: f32, v: f32, derivatives: bool) -> (Vec<f32>, Vec<f32>, Vec<f32>) {
+        let [so, to] = self.order;
+        let local = |x: f32, r: [f32; 2]| (x - r[0]) / (r[1] - r[0]);
+        let (bu, du) = bspline::bernstein_with_derivative(so, local(u, self.range[0]));
+        let (bv, dv) = bspline::bernstein_with_derivative(to, local(v, self.range[1]));
+        let mut p = vec![0.0f32; self.dim];
+        let mut pu = vec![0.0f32; self.dim];
+        let mut pv = vec![0.0f32; self.dim];
+        for c in 0..self.dim {
+            for i in 0..so {
+                let (mut row, mut row_dv) = (0.0f32, 0.0f32);
+                for j in 0..to {
+                    let x = self.points[(i * to + j) * self.dim + c];
+                    row += bv[j] * x;
+                    row_dv += dv[j] * x;
+                }
+                p[c] += bu[i] * row;
+                if derivatives {
+                    pu[c] += du[i] * row;
+                    pv[c] += bu[i] * row_dv;
+                }
+            }
+        }
+        (p, pu, pv)
+    }
+}
+
+/// The unit normal du × dv (left as is when zero).
+fn normal(du: &[f32], dv: &[f32]) -> [f32; 3] {
+    let n = [
+        du[1] * dv[2] - du[2] * dv[1],
+        du[2] * dv[0] - du[0] * dv[2],
+        du[0] * dv[1] - du[1] * dv[0],
+    ];
+    let mag = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+    if mag > 0.0 { n.map(|x| x / mag) } else { n }
+}
+
+/// The derivatives of x/w, y/w, z/w from those of a homogeneous point.
+fn first_partials(p: &[f32], d: &mut [f32]) {
+    for c in 0..3 {
+        d[c] = d[c] * p[3] - d[3] * p[c];
+    }
+}
+
+const NEAR_ZERO: f32 = 0.000001;
+const NUDGE: f32 = 0.001;
+
+/// The maps of one patch interval, with what is to be sent.
+struct PatchMaps<'a> {
+    vertex: &'a Patch,
+    normal: Option<&'a Patch>,
+    color: Option<&'a Patch>,
+    tex: Option<&'a Patch>,
+    auto_normal: bool,
+}
+
+impl PatchMaps<'_> {
+    /// Sends one surface point as SGI's evaluator does.
+    fn emit(&self, sink: &mut dyn Sink, u: f32, v: f32) {
+        if let Some(t) = self.tex {
+            sink.tex_coord(&t.eval(u, v, false).0);
+        }
+        if let Some(c) = self.color {
+            sink.color(&c.eval(u, v, false).0);
+        }
+        let vx = self.vertex;
+        let (mut p, mut du, mut dv);
+        if let Some(n) = self.normal {
+            let n = n.eval(u, v, false).0;
+            sink.normal([n[0], n[1], n[2]]);
+            p = vx.eval(u, v, false).0;
+        } else if self.auto_normal {
+            (p, du, dv) = vx.eval(u, v, true);
+            let rational = vx.dim == 4;
+            if rational {
+                first_partials(&p, &mut du);
+                first_partials(&p, &mut dv);
+            }
+            let tiny = |d: &[f32]| d[..3].iter().all(|x| x.abs() <= NEAR_ZERO);
+            // A degenerate edge: take the missing derivative a little
+            // inside the patch (as SGI does).
+            if tiny(&dv) {
+                let [u1, u2] = vx.range[0];
+                let nudged = if u - NUDGE * (u2 - u1) < u1 {
+                    u + NUDGE * (u2 - u1)
+                } else {
+                    u - NUDGE * (u2 - u1)
+                };
+                dv = vx.eval(nudged, v, true).2;
+                if rational {
+                    first_partials(&p, &mut du);
+                    first_partials(&p, &mut dv);
+                }
+            } else if tiny(&du) {
+                let [v1, v2] = vx.range[1];
+                let nudged = if v - NUDGE * (v2 - v1) < v1 {
+                    v + NUDGE * (v2 - v1)
+                } else {
+                    v - NUDGE * (v2 - v1)
+                };
+                du = vx.eval(u, nudged, true).1;
+                if rational {
+                    first_partials(&p, &mut du);
+                    first_partials(&p, &mut dv);
+                }
+            }
+            sink.normal(normal(&du, &dv));
+        } else {
+            p = vx.eval(u, v, false).0;
+        }
+        if vx.dim == 4 {
+            for c in 0..3 {
+                p[c] /= p[3];
+            }
+        }
+        sink.vertex(&[p[0], p[1], p[2], u, v]);
+    }
+}
+
+/// A grid over one patch: `n[0]` steps from `u[0]` to `u[1]`, `n[1]` steps
+/// from `v[0]` to `v[1]` (SGI gives v from the top down).
+struct Grid {
+    u: [f32; 2],
+    v: [f32; 2],
+    n: [usize; 2],
+}
+
+impl Grid {
+    fn at(from: f32, to: f32, n: usize, i: usize) -> f32 {
+        if i == n {
+            to
+        } else {
+            from + i as f32 * ((to - from) / n as f32)
+        }
+    }
+    fn u(&self, i: usize) -> f32 {
+        Grid::at(self.u[0], self.u[1], self.n[0], i)
+    }
+    fn v(&self, j: usize) -> f32 {
+        Grid::at(self.v[0], self.v[1], self.n[1], j)
+    }
+
+    /// SGI's `inEvalMesh2`: quad strips along the longer direction's
+    /// columns, walking the other direction from its last grid line.
+    fn mesh(&self, sink: &mut dyn Sink, maps: &PatchMaps) {
+        let [nu, nv] = self.n;
+        if nu == 0 || nv == 0 {
+            return;
+        }
+        if nu >= nv {
+            for i in 0..nu {
+                let (u1, u2) = (self.u(i), self.u(i + 1));
+                sink.begin(GL_QUAD_STRIP);
+                for j in (0..=nv).rev() {
+                    let v = self.v(j);
+                    maps.emit(sink, u1, v);
+                    maps.emit(sink, u2, v);
+                }
+                sink.end();
+            }
+        } else {
+            for i in 0..nv {
+                let (v1, v2) = (self.v(i), self.v(i + 1));
+                sink.begin(GL_QUAD_STRIP);
+                for j in (0..=nu).rev() {
+                    let u = self.u(j);
+                    maps.emit(sink, u, v2);
+                    maps.emit(sink, u, v1);
+                }
+                sink.end();
+            }
+        }
+    }
+
+    /// The patch's border as line strips (`GLU_OUTLINE_PATCH`).
+    fn outline(&self, sink: &mut dyn Sink, maps: &PatchMaps) {
+        let [nu, nv] = self.n;
+        let sides: [(Box<dyn Fn(usize) -> (f32, f32)>, usize); 4] = [
+            (Box::new(|i| (self.u(i), self.v[1])), nu),
+            (Box::new(|j| (self.u[1], self.v(nv - j))), nv),
+            (Box::new(|i| (self.u(nu - i), self.v[0])), nu),
+            (Box::new(|j| (self.u[0], self.v(j))), nv),
+        ];
+        for (point, n) in sides {
+            sink.begin(GL_LINE_STRIP);
+            for i in 0..=n {
+                let (u, v) = point(i);
+                maps.emit(sink, u, v);
+            }
+            sink.end();
+        }
+    }
+}
+
+/// Draws a surface: every patch interval, s outer, t inner.
+pub fn draw(sink: &mut dyn Sink, settings: &Settings, maps: &[SurfaceMap], trims: &[Vec<TrimPiece>]) {
+    let patches: Vec<Vec<Patch>> = maps.iter().map(Patch::all).collect();
+    let spans = |m: &SurfaceMap, p: usize| bspline::spans(&m.knots[p], m.order[p]);
+    let s_lists: Vec<Vec<bspline::Span>> = maps.iter().map(|m| spans(m, 0)).collect();
+    let t_lists: Vec<Vec<bspline::Span>> = maps.iter().map(|m| spans(m, 1)).collect();
+    let s_intervals = breakpoint_intervals(&s_lists.iter().map(|l| l.as_slice()).collect::<Vec<_>>());
+    let t_intervals = breakpoint_intervals(&t_lists.iter().map(|l| l.as_slice()).collect::<Vec<_>>());
+    let find = |kind: Kind, s: [f32; 2], t: [f32; 2]| {
+        maps.iter()
+            .zip(&patches)
+            .rev()
+            .find(|(m, _)| m.ty.kind == kind)
+            .and_then(|(_, list)| list.iter().find(|p| p.covers(s, t)))
+    };
+    let auto_normal = maps.iter().all(|m| m.ty.kind != Kind::Normal) && sink.wants_normals();
+    let loops = trim_loops(trims);
+    let outline = settings.display == GLU_OUTLINE_PATCH;
+    let polygons = settings.display == GLU_OUTLINE_POLYGON;
+    if polygons {
+        sink.outline_polygons(true);
+    }
+    for &s in &s_intervals {
+        for &t in &t_intervals {
+            let Some(vertex) = find(Kind::Vertex, s, t) else {
+                continue;
+            };
+            let pm = PatchMaps {
+                vertex,
+                normal: find(Kind::Normal, s, t),
+                color: find(Kind::Color, s, t),
+                tex: find(Kind::TexCoord, s, t),
+                auto_normal,
+            };
+            if let Some(m) = settings.cull
+                && patch_culled(m, vertex)
+            {
+                continue;
+            }
+            let n = steps(settings, vertex, s, t, loops.is_empty() && !outline);
+            let grid = Grid {
+                u: s,
+                v: [t[1], t[0]],
+                n,
+            };
+            if outline {
+                if loops.is_empty() {
+                    grid.outline(sink, &pm);
+                } else {
+                    outline_loops(sink, &pm, &loops, s, t);
+                }
+            } else if loops.is_empty() {
+                grid.mesh(sink, &pm);
+            } else {
+                trimmed(sink, &pm, &loops, s, t, n);
+            }
+        }
+    }
+    if polygons {
+        sink.outline_polygons(false);
+    }
+}
+
+/// Whether every control point of a patch is outside one clip plane.
+fn patch_culled(m: &Matrix, p: &Patch) -> bool {
+    let clip = sampling::transform(m, &p.points, p.dim, p.rational);
+    (0..6).any(|plane| {
+        clip.iter().all(|c| {
+            let (x, w) = (c[plane / 2], c[3]);
+            if plane % 2 == 0 { x < -w } else { x > w }
+        })
+    })
+}
+
+/// The grid steps of one patch interval.
+fn steps(settings: &Settings, vertex: &Patch, s: [f32; 2], t: [f32; 2], untrimmed_domain: bool) -> [usize; 2] {
+    let range = [s[1] - s[0], t[1] - t[0]];
+    if untrimmed_domain && settings.sampling.method == sampling::Method::DomainDistance {
+        // SGI's untrimmed domain-distance path: truncated, at least 1.
+        return std::array::from_fn(|k| {
+            let n = (settings.domain_rate[k] * range[k]) as i32;
+            n.clamp(1, MAX_STEPS as i32) as usize
+        });
+    }
+    let spts = sampling::transform(&settings.sampling.matrix, &vertex.points, vertex.dim, vertex.rational);
+    let step = sampling::patch_steps(settings.sampling, &spts, vertex.order[0], vertex.order[1], range);
+    std::array::from_fn(|k| {
+        let n = if step[k] > 0.0 {
+            (range[k] / step[k]).ceil()
+        } else {
+            MAX_STEPS
+        };
+        n.clamp(1.0, MAX_STEPS) as usize
+    })
+}
+
+/// The trimming loops as closed polylines in the parameter plane (NURBS
+/// trim curves sampled finely).
+fn trim_loops(trims: &[Vec<TrimPiece>]) -> Vec<Vec<[f32; 2]>> {
+    trims
+        .iter()
+        .map(|pieces| {
+            let mut points: Vec<[f32; 2]> = Vec::new();
+            for piece in pieces {
+                match piece {
+                    TrimPiece::Pwl(p) => points.extend_from_slice(p),
+                    TrimPiece::Nurbs(map) => points.extend(sample_trim_curve(map)),
+                }
+            }
+            points.dedup();
+            if points.len() > 1 && points.first() == points.last() {
+                points.pop();
+            }
+            points
+        })
+        .filter(|l| l.len() >= 3)
+        .collect()
+}
+
+fn sample_trim_curve(map: &CurveMap) -> Vec<[f32; 2]> {
+    let steps = if map.order <= 2 { 1 } else { 16 * (map.order - 2) };
+    let mut out = Vec::new();
+    for span in BezierCurve::all(map) {
+        for i in 0..=steps {
+            let u = Grid::at(span.from, span.to, steps, i);
+            let p = span.eval(u);
+            let w = if span.rational { p[2] } else { 1.0 };
+            out.push([p[0] / w, p[1] / w]);
+        }
+    }
+    out
+}
+
+/// The winding number of the loops around a point.
+fn winding(loops: &[Vec<[f32; 2]>], p: [f32; 2]) -> i32 {
+    let mut w = 0;
+    for l in loops {
+        for (k, a) in l.iter().enumerate() {
+            let b = l[(k + 1) % l.len()];
+            let side = (b[0] - a[0]) * (p[1] - a[1]) - (p[0] - a[0]) * (b[1] - a[1]);
+            if a[1] <= p[1] {
+                if b[1] > p[1] && side > 0.0 {
+                    w += 1;
+                }
+            } else if b[1] <= p[1] && side < 0.0 {
+                w -= 1;
+            }
+        }
+    }
+    w
+}
+
+/// Clips a closed polygon to a rectangle (Sutherland–Hodgman): inside the
+/// rectangle the winding numbers are kept.
+fn clip_to_rect(polygon: &[[f32; 2]], lo: [f32; 2], hi: [f32; 2]) -> Vec<[f32; 2]> {
+    let mut out = polygon.to_vec();
+    for axis in 0..2 {
+        for (bound, keep_below) in [(lo[axis], false), (hi[axis], true)] {
+            let inside = |p: &[f32; 2]| if keep_below { p[axis] <= bound } else { p[axis] >= bound };
+            let input = std::mem::take(&mut out);
+            for (k, a) in input.iter().enumerate() {
+                let b = input[(k + 1) % input.len()];
+                let cut = |a: &[f32; 2], b: &[f32; 2]| {
+                    let f = (bound - a[axis]) / (b[axis] - a[axis]);
+                    let mut p = [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])];
+                    p[axis] = bound;
+                    p
+                };
+                match (inside(a), inside(&b)) {
+                    (true, true) => out.push(b),
+                    (true, false) => out.push(cut(a, &b)),
+                    (false, true) => {
+                        out.push(cut(a, &b));
+                        out.push(b);
+                    }
+                    (false, false) => {}
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Triangles of the part of a cell inside the loops, from the tessellator
+/// (positive winding, separate triangles).
+#[derive(Default)]
+struct CellTriangles {
+    coords: Vec<[f32; 2]>,
+    triangles: Vec<usize>,
+}
+
+impl tess::Callbacks for CellTriangles {
+    fn begin(&mut self, _mode: GLenum, _polygon: usize) {}
+    fn edge_flag(&mut self, _boundary: bool, _polygon: usize) {}
+    fn vertex(&mut self, data: usize, _polygon: usize) {
+        if data > 0 {
+            self.triangles.push(data - 1);
+        }
+    }
+    fn end(&mut self, _polygon: usize) {}
+    fn error(&mut self, _code: GLenum, _polygon: usize) {}
+    fn combine(&mut self, coords: [f64; 3], _data: [usize; 4], _weights: [f32; 4], _polygon: usize) -> usize {
+        self.coords.push([coords[0] as f32, coords[1] as f32]);
+        self.coords.len()
+    }
+    fn renders(&self) -> bool {
+        true
+    }
+    fn flags_boundary(&self) -> bool {
+        true
+    }
+}
+
+fn tessellate_cell(loops: &[Vec<[f32; 2]>], lo: [f32; 2], hi: [f32; 2]) -> CellTriangles {
+    let mut out = CellTriangles::default();
+    let mut t = Tessellator::new();
+    t.set_property(&mut out, GLU_TESS_WINDING_RULE, f64::from(GLU_TESS_WINDING_POSITIVE));
+    t.set_normal([0.0, 0.0, 1.0]);
+    t.begin_polygon(&mut out, 0);
+    for l in loops {
+        let clipped = clip_to_rect(l, lo, hi);
+        if clipped.len() < 3 {
+            continue;
+        }
+        t.begin_contour(&mut out);
+        for p in clipped {
+            out.coords.push(p);
+            let data = out.coords.len();
+            t.vertex(&mut out, [f64::from(p[0]), f64::from(p[1]), 0.0], data);
+        }
+        t.end_contour(&mut out);
+    }
+    t.end_polygon(&mut out);
+    if out.triangles.len() % 3 != 0 {
+        out.triangles.clear();
+    }
+    out
+}
+
+/// A trimmed patch: inside cells as quad strips per column, cells the
+/// loops cross as triangles.
+fn trimmed(sink: &mut dyn Sink, maps: &PatchMaps, loops: &[Vec<[f32; 2]>], s: [f32; 2], t: [f32; 2], n: [usize; 2]) {
+    let [nu, nv] = n;
+    let u_at = |i: usize| Grid::at(s[0], s[1], nu, i);
+    let v_at = |j: usize| Grid::at(t[0], t[1], nv, j);
+    // Cells a loop edge's bounding box touches.
+    let mut crossed = vec![false; nu * nv];
+    let cell_of = |x: f32, from: f32, to: f32, n: usize| ((x - from) / (to - from) * n as f32).floor();
+    for l in loops {
+        for (k, a) in l.iter().enumerate() {
+            let b = l[(k + 1) % l.len()];
+            let iu = [
+                cell_of(a[0].min(b[0]), s[0], s[1], nu),
+                cell_of(a[0].max(b[0]), s[0], s[1], nu),
+            ];
+            let iv = [
+                cell_of(a[1].min(b[1]), t[0], t[1], nv),
+                cell_of(a[1].max(b[1]), t[0], t[1], nv),
+            ];
+            if iu[1] < 0.0 || iv[1] < 0.0 || iu[0] >= nu as f32 || iv[0] >= nv as f32 {
+                continue;
+            }
+            let clamp = |x: f32, n: usize| x.clamp(0.0, (n - 1) as f32) as usize;
+            for i in clamp(iu[0], nu)..=clamp(iu[1], nu) {
+                for j in clamp(iv[0], nv)..=clamp(iv[1], nv) {
+                    crossed[i * nv + j] = true;
+                }
+            }
+        }
+    }
+    let inside = |i: usize, j: usize| {
+        !crossed[i * nv + j] && winding(loops, [(u_at(i) + u_at(i + 1)) * 0.5, (v_at(j) + v_at(j + 1)) * 0.5]) > 0
+    };
+    for i in 0..nu {
+        let mut j = 0;
+        while j < nv {
+            if !inside(i, j) {
+                j += 1;
+                continue;
+            }
+            let start = j;
+            while j < nv && inside(i, j) {
+                j += 1;
+            }
+            sink.begin(GL_QUAD_STRIP);
+            for k in start..=j {
+                maps.emit(sink, u_at(i), v_at(k));
+                maps.emit(sink, u_at(i + 1), v_at(k));
+            }
+            sink.end();
+        }
+    }
+    let mut begun = false;
+    for i in 0..nu {
+        for j in 0..nv {
+            if !crossed[i * nv + j] {
+                continue;
+            }
+            let cell = tessellate_cell(loops, [u_at(i), v_at(j)], [u_at(i + 1), v_at(j + 1)]);
+            for &k in &cell.triangles {
+                if !begun {
+                    sink.begin(GL_TRIANGLES);
+                    begun = true;
+                }
+                let [u, v] = cell.coords[k];
+                maps.emit(sink, u, v);
+            }
+        }
+    }
+    if begun {
+        sink.end();
+    }
+}
+
+/// The trimming loops inside one patch as line strips (`GLU_OUTLINE_PATCH`).
+fn outline_loops(sink: &mut dyn Sink, maps: &PatchMaps, loops: &[Vec<[f32; 2]>], s: [f32; 2], t: [f32; 2]) {
+    for l in loops {
+        let clipped = clip_to_rect(l, [s[0], t[0]], [s[1], t[1]]);
+        if clipped.len() < 2 {
+            continue;
+        }
+        sink.begin(GL_LINE_STRIP);
+        for p in clipped.iter().chain(clipped.first()) {
+            maps.emit(sink, p[0], p[1]);
+        }
+        sink.end();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn winding_of_a_square_with_a_hole() {
+        let outer = vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+        let hole = vec![[0.3, 0.3], [0.3, 0.7], [0.7, 0.7], [0.7, 0.3]];
+        let loops = vec![outer, hole];
+        assert_eq!(winding(&loops, [0.1, 0.1]), 1);
+        assert_eq!(winding(&loops, [0.5, 0.5]), 0);
+        assert_eq!(winding(&loops, [1.5, 0.5]), 0);
+    }
+
+    #[test]
+    fn clipping_keeps_the_part_inside() {
+        let square = [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]];
+        let c = clip_to_rect(&square, [1.0, 1.0], [3.0, 3.0]);
+        let area: f32 = (0..c.len())
+            .map(|k| {
+                let (a, b) = (c[k], c[(k + 1) % c.len()]);
+                a[0] * b[1] - b[0] * a[1]
+            })
+            .sum::<f32>()
+            / 2.0;
+        assert!((area - 1.0).abs() < 1e-6, "{c:?}");
+    }
+
+    #[test]
+    fn a_cell_half_inside_gives_half_its_area() {
+        let triangle = vec![vec![[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]];
+        let cell = tessellate_cell(&triangle, [0.0, 0.0], [1.0, 1.0]);
+        assert_eq!(cell.triangles.len() % 3, 0);
+        let area: f32 = cell
+            .triangles
+            .chunks(3)
+            .map(|t| {
+                let [a, b, c] = [cell.coords[t[0]], cell.coords[t[1]], cell.coords[t[2]]];
+                ((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1])).abs() / 2.0
+            })
+            .sum();
+        assert!((area - 0.5).abs() < 1e-6, "{area}");
+    }
+}
