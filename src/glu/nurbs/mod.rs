@@ -526,35 +526,26 @@ impl Nurbs {
     /// Samples and draws a curve: a line strip per Bezier span (or per
     /// piece of a span SGI's sampling subdivides).
     fn draw_curve(&self, sink: &mut dyn Sink, maps: &[CurveMap]) {
-        let Some(vertex) = maps.iter().find(|m| m.ty.kind == Kind::Vertex) else {
-            return nurbs_error(sink, 8);
-        };
-        if self.culled(&vertex.points, vertex.ty) {
+        let vertex_index = maps.iter().position(|m| m.ty.kind == Kind::Vertex);
+        if let Some(v) = vertex_index
+            && self.culled(&maps[v].points, maps[v].ty)
+        {
             return;
         }
         let spans: Vec<Vec<BezierCurve>> = maps.iter().map(BezierCurve::all).collect();
         let lists: Vec<&[BezierCurve]> = spans.iter().map(|v| v.as_slice()).collect();
-        let vertex_index = maps.iter().position(|m| m.ty.kind == Kind::Vertex).unwrap_or(0);
         for [from, to] in breakpoint_intervals(&lists) {
-            let Some(v) = containing(&spans[vertex_index], from, to) else {
-                continue;
-            };
-            let mut spts = sampling::transform(&self.sampling.matrix, &v.points, v.dim, v.rational);
-            // The span may be wider than this interval (other maps' knots).
-            let range = v.to - v.from;
-            if v.from != from {
-                spts = {
-                    let mut upper = spts;
-                    sampling::subdivide(&mut upper, (from - v.from) / range);
-                    upper
-                };
-            }
-            if v.to != to {
-                let r = v.to - from;
-                spts = sampling::subdivide(&mut spts, (to - from) / r);
-            }
             let mut pieces = Vec::new();
-            self.split_curve(spts, from, to, MAX_SUBDIVISIONS, &mut pieces);
+            match vertex_index.and_then(|v| containing(&spans[v], from, to)) {
+                Some(v) => {
+                    let spts = sampling::transform(&self.sampling.matrix, &v.points, v.dim, v.rational);
+                    let spts = restrict(spts, [v.from, v.to], [from, to]);
+                    self.split_curve(spts, from, to, MAX_SUBDIVISIONS, &mut pieces);
+                }
+                // Maps other than the vertex map are not sampled: one step
+                // the span long, so SGI's count is 1 + 1.
+                None => pieces.push((from, to, 2)),
+            }
             let eval: Vec<&BezierCurve> = spans.iter().filter_map(|s| containing(s, from, to)).collect();
             for (u0, u1, n) in pieces {
                 emit_curve_piece(sink, &eval, maps, u0, u1, n);
@@ -603,6 +594,7 @@ impl Nurbs {
             domain_rate: self.domain_rate,
             display: self.display,
             cull: self.culling.then_some(&self.cull_matrix),
+            last_patch_first: self.tessellator,
         };
         surface::draw(sink, &settings, maps, trims);
     }
@@ -693,6 +685,18 @@ pub fn breakpoint_intervals<T: Ranged>(lists: &[&[T]]) -> Vec<[f32; 2]> {
     points.sort_by(f32::total_cmp);
     points.dedup();
     points.windows(2).map(|w| [w[0], w[1]]).collect()
+}
+
+/// A span's control points cut down from `span` to `part` (when other
+/// maps' knots split it).
+fn restrict(mut points: Vec<HPoint>, span: [f32; 2], part: [f32; 2]) -> Vec<HPoint> {
+    if span[0] != part[0] {
+        sampling::subdivide(&mut points, (part[0] - span[0]) / (span[1] - span[0]));
+    }
+    if span[1] != part[1] {
+        points = sampling::subdivide(&mut points, (part[1] - part[0]) / (span[1] - part[0]));
+    }
+    points
 }
 
 /// One line strip of `steps` segments over `[u0, u1]`: at each point the

@@ -20,6 +20,8 @@ pub struct Settings<'a> {
     pub domain_rate: [f32; 2],
     pub display: GLenum,
     pub cull: Option<&'a Matrix>,
+    /// In tessellator mode SGI hands the patches over last first.
+    pub last_patch_first: bool,
 }
 
 /// One Bezier patch of a surface map.
@@ -294,8 +296,15 @@ pub fn draw(sink: &mut dyn Sink, settings: &Settings, maps: &[SurfaceMap], trims
     if polygons {
         sink.outline_polygons(true);
     }
-    for &s in &s_intervals {
-        for &t in &t_intervals {
+    let mut intervals: Vec<([f32; 2], [f32; 2])> = s_intervals
+        .iter()
+        .flat_map(|&s| t_intervals.iter().map(move |&t| (s, t)))
+        .collect();
+    if settings.last_patch_first {
+        intervals.reverse();
+    }
+    for (s, t) in intervals {
+        {
             let Some(vertex) = find(Kind::Vertex, s, t) else {
                 continue;
             };

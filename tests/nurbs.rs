@@ -1,0 +1,102 @@
+//! GLU NURBS against SGI's: `c_tests/nurbs/trace.c` prints every
+//! tessellator-mode callback (primitives, vertices, normals, colours,
+//! texture coordinates, errors) for curves of several orders and knot
+//! vectors under every sampling method and tolerance, and for untrimmed
+//! surfaces with domain-distance sampling; built against the system's GLU
+//! (SGI's sample implementation, as Mesa ships it) and against softgl's,
+//! the two traces must be identical line for line. The values are printed
+//! to three decimals (both evaluate in single precision, in a different
+//! order).
+
+mod support;
+
+use support::{Driver, Target};
+
+fn trace(target: Target) -> String {
+    let source = support::c_tests_dir().join("nurbs/trace.c");
+    let run = support::build_and_run(&source, target, &[]);
+    assert!(run.success(), "{} run failed: {}", target.name(), run.describe());
+    run.stdout
+}
+
+/// The first differing line, with the case it belongs to.
+fn first_difference(expected: &str, actual: &str) -> Option<String> {
+    let (mut e, mut a) = (expected.lines(), actual.lines());
+    let mut title = String::new();
+    for n in 1.. {
+        match (e.next(), a.next()) {
+            (None, None) => return None,
+            (x, y) if x == y => {
+                if let Some(l) = x.filter(|l| !l.starts_with("  ")) {
+                    title = l.to_string();
+                }
+            }
+            (x, y) => {
+                return Some(format!(
+                    "line {n} (in \"{title}\"): SGI GLU prints {:?}, softgl {:?}",
+                    x.unwrap_or("<end>"),
+                    y.unwrap_or("<end>")
+                ));
+            }
+        }
+    }
+    unreachable!()
+}
+
+#[test]
+fn trace_matches_sgi_glu() {
+    if let Err(e) = support::mesa_available() {
+        panic!("{e}");
+    }
+    let sgi = trace(Target::Mesa(Driver::Llvmpipe));
+    let softgl = trace(Target::Softgl);
+    // The reference exercises what the trace is meant to cover.
+    for needed in [
+        "  begin 3\n", // GL_LINE_STRIP
+        "  begin 8\n", // GL_QUAD_STRIP
+        "    n ",
+        "    c ",
+        "    t ",
+        "begin_data 8",
+        "    vd ",
+        "error 100251", // order
+        "error 100252", // too few knots
+        "error 100253", // empty knot range
+        "error 100254", // decreasing knots
+        "error 100255", // multiplicity
+        "error 100256", // gluBeginCurve twice
+        "error 100257", // gluEndCurve alone
+        "error 100259", // an empty curve
+        "error 100262", // gluEndSurface inside a trim
+        "error 100263", // gluEndSurface alone
+        "error 100265", // gluBeginTrim outside a surface
+        "error 100266", // gluBeginTrim twice
+        "error 100267", // gluEndTrim alone
+        "error 100268", // an empty trim
+        "error 100269", // gluPwlCurve outside a trim
+        "error 100272", // a vertex map as a trim
+        "error 100277", // gluBeginSurface twice
+        "error 100283", // negative count
+        "error 100284", // negative stride
+        "error 100285", // unknown type
+        "error 100286", // null control points
+        "error 100900", // GLU_INVALID_ENUM
+        "error 100901", // GLU_INVALID_VALUE
+    ] {
+        assert!(sgi.contains(needed), "the reference trace lacks {needed:?}");
+    }
+    if let Some(d) = first_difference(&sgi, &softgl) {
+        panic!("{d}");
+    }
+}
+
+#[test]
+fn first_difference_finds_the_line() {
+    assert_eq!(first_difference("a\n  x\n", "a\n  x\n"), None);
+    let d = first_difference("a\n  x\nb\n  y\n", "a\n  x\nb\n  z\n").unwrap();
+    assert!(
+        d.contains("line 4") && d.contains("\"b\"") && d.contains("\"  z\""),
+        "{d}"
+    );
+    assert!(first_difference("a\n", "a\nb\n").unwrap().contains("<end>"));
+}
