@@ -420,12 +420,6 @@ void gluPartialDisk(struct GLUquadric *quad,
                     GLdouble start,
                     GLdouble sweep);
 
-void gluBeginCurve(struct GLUnurbs *nurb);
-
-void gluBeginSurface(struct GLUnurbs *nurb);
-
-void gluBeginTrim(struct GLUnurbs *nurb);
-
 GLint gluBuild1DMipmapLevels(GLenum target,
                              GLint internalFormat,
                              GLsizei width,
@@ -483,53 +477,6 @@ GLint gluBuild3DMipmaps(GLenum target,
                         GLenum type_,
                         const GLvoid *data);
 
-void gluDeleteNurbsRenderer(struct GLUnurbs *nurb);
-
-void gluEndCurve(struct GLUnurbs *nurb);
-
-void gluEndSurface(struct GLUnurbs *nurb);
-
-void gluEndTrim(struct GLUnurbs *nurb);
-
-void gluGetNurbsProperty(struct GLUnurbs *nurb, GLenum property, GLfloat *data);
-
-void gluLoadSamplingMatrices(struct GLUnurbs *nurb,
-                             const GLfloat *model,
-                             const GLfloat *perspective,
-                             const GLint *view);
-
-struct GLUnurbs *gluNewNurbsRenderer(void);
-
-void gluNurbsCallback(struct GLUnurbs *nurb, GLenum which, _GLUfuncptr CallBackFunc);
-
-void gluNurbsCallbackData(struct GLUnurbs *nurb, GLvoid *userData);
-
-void gluNurbsCallbackDataEXT(struct GLUnurbs *nurb, GLvoid *userData);
-
-void gluNurbsCurve(struct GLUnurbs *nurb,
-                   GLint knotCount,
-                   GLfloat *knots,
-                   GLint stride,
-                   GLfloat *control,
-                   GLint order,
-                   GLenum type_);
-
-void gluNurbsProperty(struct GLUnurbs *nurb, GLenum property, GLfloat value);
-
-void gluNurbsSurface(struct GLUnurbs *nurb,
-                     GLint sKnotCount,
-                     GLfloat *sKnots,
-                     GLint tKnotCount,
-                     GLfloat *tKnots,
-                     GLint sStride,
-                     GLint tStride,
-                     GLfloat *control,
-                     GLint sOrder,
-                     GLint tOrder,
-                     GLenum type_);
-
-void gluPwlCurve(struct GLUnurbs *nurb, GLint count, GLfloat *data, GLint stride, GLenum type_);
-
 GLint gluScaleImage(GLenum format,
                     GLsizei wIn,
                     GLsizei hIn,
@@ -567,6 +514,59 @@ void gluBeginPolygon(struct GLUtesselator *tess);
 void gluNextContour(struct GLUtesselator *tess, GLenum type_);
 
 void gluEndPolygon(struct GLUtesselator *tess);
+
+struct GLUnurbs *gluNewNurbsRenderer(void);
+
+void gluDeleteNurbsRenderer(struct GLUnurbs *nurb);
+
+void gluBeginCurve(struct GLUnurbs *nurb);
+
+void gluEndCurve(struct GLUnurbs *nurb);
+
+void gluBeginSurface(struct GLUnurbs *nurb);
+
+void gluEndSurface(struct GLUnurbs *nurb);
+
+void gluBeginTrim(struct GLUnurbs *nurb);
+
+void gluEndTrim(struct GLUnurbs *nurb);
+
+void gluNurbsCurve(struct GLUnurbs *nurb,
+                   GLint knotCount,
+                   GLfloat *knots,
+                   GLint stride,
+                   GLfloat *control,
+                   GLint order,
+                   GLenum type_);
+
+void gluNurbsSurface(struct GLUnurbs *nurb,
+                     GLint sKnotCount,
+                     GLfloat *sKnots,
+                     GLint tKnotCount,
+                     GLfloat *tKnots,
+                     GLint sStride,
+                     GLint tStride,
+                     GLfloat *control,
+                     GLint sOrder,
+                     GLint tOrder,
+                     GLenum type_);
+
+void gluPwlCurve(struct GLUnurbs *nurb, GLint count, GLfloat *data, GLint stride, GLenum type_);
+
+void gluNurbsProperty(struct GLUnurbs *nurb, GLenum property, GLfloat value);
+
+void gluGetNurbsProperty(struct GLUnurbs *nurb, GLenum property, GLfloat *data);
+
+void gluLoadSamplingMatrices(struct GLUnurbs *nurb,
+                             const GLfloat *model,
+                             const GLfloat *perspective,
+                             const GLint *view);
+
+void gluNurbsCallback(struct GLUnurbs *nurb, GLenum which, _GLUfuncptr CallBackFunc);
+
+void gluNurbsCallbackData(struct GLUnurbs *nurb, GLvoid *userData);
+
+void gluNurbsCallbackDataEXT(struct GLUnurbs *nurb, GLvoid *userData);
 
 #ifdef __cplusplus
 }  // extern "C"

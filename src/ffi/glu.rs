@@ -24,9 +24,9 @@ type QuadricErrorFn = unsafe extern "C" fn(GLenum);
 /// `typedef struct GLUnurbs GLUnurbs;` (opaque to C): the NURBS object
 /// and the program's callbacks.
 pub struct GLUnurbs {
-    pub(crate) nurbs: crate::glu::nurbs::Nurbs,
-    pub(crate) callbacks: super::glu_nurbs::NurbsCallbacks,
-    pub(crate) busy: bool,
+    pub(super) nurbs: crate::glu::nurbs::Nurbs,
+    pub(super) callbacks: super::glu_nurbs::NurbsCallbacks,
+    pub(super) busy: bool,
 }
 pub type GLUquadricObj = GLUquadric;
 pub type GLUtesselatorObj = GLUtesselator;

@@ -26,7 +26,7 @@ type ErrorFn = unsafe extern "C" fn(GLenum);
 /// The callbacks a program registered; a `_DATA` form, when set, is the
 /// one called (as in SGI's GLU).
 #[derive(Default)]
-pub struct NurbsCallbacks {
+pub(super) struct NurbsCallbacks {
     begin: Option<BeginFn>,
     begin_data: Option<BeginDataFn>,
     vertex: Option<FloatsFn>,
@@ -56,7 +56,7 @@ unsafe fn callback_as<F: Copy>(f: _GLUfuncptr) -> Option<F> {
 
 impl NurbsCallbacks {
     /// Registers `f` for `which`; false for an unknown `which`.
-    pub fn set(&mut self, which: GLenum, f: _GLUfuncptr) -> bool {
+    pub(super) fn set(&mut self, which: GLenum, f: _GLUfuncptr) -> bool {
         // SAFETY: GLU 1.3 defines each callback's signature by `which`;
         // the program's pointer is cast back to it.
         unsafe {
@@ -80,11 +80,11 @@ impl NurbsCallbacks {
         true
     }
 
-    pub fn set_user_data(&mut self, data: *mut GLvoid) {
+    pub(super) fn set_user_data(&mut self, data: *mut GLvoid) {
         self.user_data = data as usize;
     }
 
-    pub fn report(&self, code: GLenum) {
+    pub(super) fn report(&self, code: GLenum) {
         if let Some(f) = self.error {
             // SAFETY: registered for GLU_NURBS_ERROR as `void (*)(GLenum)`.
             unsafe { f(code) }
@@ -212,7 +212,7 @@ fn registry() -> std::sync::MutexGuard<'static, Vec<usize>> {
     NURBS.lock().unwrap_or_else(|p| p.into_inner())
 }
 
-pub fn new_nurbs() -> *mut GLUnurbs {
+pub(super) fn new_nurbs() -> *mut GLUnurbs {
     let n = Box::into_raw(Box::new(GLUnurbs {
         nurbs: Nurbs::default(),
         callbacks: NurbsCallbacks::default(),
@@ -223,7 +223,7 @@ pub fn new_nurbs() -> *mut GLUnurbs {
 }
 
 /// Frees a registered, idle NURBS object (unknown handles are ignored).
-pub fn delete_nurbs(n: *mut GLUnurbs) {
+pub(super) fn delete_nurbs(n: *mut GLUnurbs) {
     let mut r = registry();
     if let Some(i) = r.iter().position(|&p| p == n as usize) {
         // SAFETY: registered, so from Box::into_raw in new_nurbs; `busy`
@@ -240,7 +240,7 @@ pub fn delete_nurbs(n: *mut GLUnurbs) {
 /// Runs `f` on a live, idle NURBS object (busy meanwhile, the registry
 /// unlocked so that callbacks may use GLU); a panic inside leaves the
 /// object's state reset.
-pub fn with_nurbs<R>(
+pub(super) fn with_nurbs<R>(
     name: &'static str,
     n: *mut GLUnurbs,
     f: impl FnOnce(&mut Nurbs, &mut NurbsCallbacks) -> R,
@@ -270,7 +270,11 @@ pub fn with_nurbs<R>(
 }
 
 /// Runs a drawing or state call with the sink its mode needs.
-pub fn with_sink<R>(name: &'static str, n: *mut GLUnurbs, f: impl FnOnce(&mut Nurbs, &mut dyn Sink) -> R) -> Option<R> {
+pub(super) fn with_sink<R>(
+    name: &'static str,
+    n: *mut GLUnurbs,
+    f: impl FnOnce(&mut Nurbs, &mut dyn Sink) -> R,
+) -> Option<R> {
     with_nurbs(name, n, |nurbs, callbacks| {
         let mut sink = CallSink {
             callbacks,
@@ -282,13 +286,13 @@ pub fn with_sink<R>(name: &'static str, n: *mut GLUnurbs, f: impl FnOnce(&mut Nu
 
 /// The most knots or control points one call may pass (larger counts are
 /// refused as out of memory instead of being allocated).
-pub const MAX_COUNT: usize = 1 << 20;
+pub(super) const MAX_COUNT: usize = 1 << 20;
 
 /// Reads `count` floats from client memory; `None` for a null pointer.
 ///
 /// # Safety
 /// `p` must be null or point to `count` floats.
-pub unsafe fn read_floats(p: *const GLfloat, count: usize) -> Option<Vec<f32>> {
+pub(super) unsafe fn read_floats(p: *const GLfloat, count: usize) -> Option<Vec<f32>> {
     if p.is_null() {
         return None;
     }
@@ -301,7 +305,12 @@ pub unsafe fn read_floats(p: *const GLfloat, count: usize) -> Option<Vec<f32>> {
 ///
 /// # Safety
 /// `p` must be null or point to the whole strided grid.
-pub unsafe fn read_points(p: *const GLfloat, counts: [usize; 2], strides: [usize; 2], dim: usize) -> Option<Vec<f32>> {
+pub(super) unsafe fn read_points(
+    p: *const GLfloat,
+    counts: [usize; 2],
+    strides: [usize; 2],
+    dim: usize,
+) -> Option<Vec<f32>> {
     if p.is_null() || counts[0].saturating_mul(counts[1]).saturating_mul(dim) > MAX_COUNT {
         return None;
     }

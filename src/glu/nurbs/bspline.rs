@@ -137,7 +137,7 @@ mod tests {
         assert_eq!(validate(&[0.0, 1.0], 0), Err(1));
         assert_eq!(validate(&[0.0, 0.0, 1.0], 2), Err(2));
         assert_eq!(validate(&[0.0, 0.0, 0.0, 0.0], 2), Err(3));
-        assert_eq!(validate(&[0.0, 0.5, 0.2, 1.0], 2), Err(4));
+        assert_eq!(validate(&[0.0, 0.0, 1.0, 0.5, 2.0, 2.0], 2), Err(4));
         assert_eq!(validate(&[0.0, 0.0, 0.0, 1.0, 1.0, 1.0], 2), Err(5));
     }
 

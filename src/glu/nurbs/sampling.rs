@@ -95,8 +95,9 @@ fn partial_velocity(points: &[[f32; 3]], partial: usize, range: f32) -> f32 {
     let mut d = points.to_vec();
     for t in 0..partial {
         for j in 0..n.saturating_sub(t + 1) {
-            for k in 0..3 {
-                d[j][k] = d[j + 1][k] - d[j][k];
+            let next = d[j + 1];
+            for (x, y) in d[j].iter_mut().zip(next) {
+                *x = y - *x;
             }
         }
     }
@@ -150,8 +151,9 @@ pub fn subdivide(points: &mut [HPoint], v: f32) -> Vec<HPoint> {
     for level in 0..n {
         lower.push(points[0]);
         for i in 0..n - 1 - level {
-            for c in 0..4 {
-                points[i][c] = points[i][c] * mv + points[i + 1][c] * v;
+            let next = points[i + 1];
+            for (x, y) in points[i].iter_mut().zip(next) {
+                *x = *x * mv + y * v;
             }
         }
     }
@@ -185,11 +187,12 @@ pub fn patch_steps(s: &Sampling, points: &[HPoint], s_order: usize, t_order: usi
             };
             let parametric = matches!(s.method, Method::ParametricError | Method::ObjectParametricError);
             let (ss, tt) = if parametric {
-                let t2 = s.parametric_tolerance;
-                let (ss, tt) = (along_s(2), along_t(2));
-                (
-                    if ss > 0.0 { (8.0 * t2 / ss).sqrt() } else { range[0] },
-                    if tt > 0.0 { (8.0 * t2 / tt).sqrt() } else { range[1] },
+                parametric_steps(
+                    s.parametric_tolerance,
+                    along_s(2),
+                    mixed_velocity(&p, s_order, t_order, range),
+                    along_t(2),
+                    range,
                 )
             } else {
                 let t1 = s.pixel_tolerance;
@@ -202,6 +205,52 @@ pub fn patch_steps(s: &Sampling, points: &[HPoint], s_order: usize, t_order: usi
             };
             [ss.min(range[0]), tt.min(range[1])]
         }
+    }
+}
+
+/// The largest magnitude of the mixed (s, t) derivative of a patch.
+fn mixed_velocity(p: &[[f32; 3]], s_order: usize, t_order: usize, range: [f32; 2]) -> f32 {
+    if s_order < 2 || t_order < 2 {
+        return 0.0;
+    }
+    let at = |i: usize, j: usize| p[i * t_order + j];
+    let mut max = 0.0f32;
+    for i in 0..s_order - 1 {
+        for j in 0..t_order - 1 {
+            let d: [f32; 3] = std::array::from_fn(|k| {
+                let ds0 = at(i + 1, j)[k] - at(i, j)[k];
+                let ds1 = at(i + 1, j + 1)[k] - at(i, j + 1)[k];
+                ds1 - ds0
+            });
+            max = max.max(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        }
+    }
+    let factor = (s_order - 1) as f32 / range[0] * ((t_order - 1) as f32 / range[1]);
+    factor * max.sqrt()
+}
+
+/// SGI's parametric-error step sizes from the second derivatives `ss`,
+/// `tt` and the mixed one `st`: the largest steps whose bilinear
+/// interpolation stays within `t2` of the patch.
+fn parametric_steps(t2: f32, ss: f32, st: f32, tt: f32, range: [f32; 2]) -> (f32, f32) {
+    let (ss, st, tt) = (ss.abs(), st.abs(), tt.abs());
+    if ss != 0.0 && tt != 0.0 {
+        let ttq = ss.sqrt();
+        let ssq = tt.sqrt();
+        let ds = (4.0 * t2 * ttq / (ss * ttq + st * ssq)).sqrt();
+        let dt = (4.0 * t2 * ssq / (tt * ssq + st * ttq)).sqrt();
+        (ds, dt)
+    } else if ss != 0.0 {
+        let x = range[1] * st;
+        ((((x * x + 8.0 * t2 * ss).sqrt()) - x) / ss, range[1])
+    } else if tt != 0.0 {
+        let x = range[0] * st;
+        (range[0], (((x * x + 8.0 * t2 * tt).sqrt()) - x) / tt)
+    } else if 4.0 * t2 > st * range[0] * range[1] {
+        (range[0], range[1])
+    } else {
+        let area = 4.0 * t2 / st;
+        ((area * range[0] / range[1]).sqrt(), (area * range[1] / range[0]).sqrt())
     }
 }
 

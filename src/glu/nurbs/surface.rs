@@ -10,7 +10,7 @@ use super::sampling::{self, Matrix, Sampling};
 use super::{
     BezierCurve, CurveMap, Kind, MAX_STEPS, Ranged, Sink, SurfaceMap, TrimPiece, breakpoint_intervals, bspline,
 };
-use crate::abi::gl::{GL_LINE_STRIP, GL_QUAD_STRIP, GL_TRIANGLES};
+use crate::abi::gl::{GL_LINE_STRIP, GL_QUAD_STRIP, GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP, GL_TRIANGLES};
 use crate::abi::glu::*;
 use crate::abi::types::GLenum;
 use crate::glu::tess::{self, Tessellator};
@@ -257,20 +257,18 @@ impl Grid {
     /// The patch's border as line strips (`GLU_OUTLINE_PATCH`).
     fn outline(&self, sink: &mut dyn Sink, maps: &PatchMaps) {
         let [nu, nv] = self.n;
-        let sides: [(Box<dyn Fn(usize) -> (f32, f32)>, usize); 4] = [
-            (Box::new(|i| (self.u(i), self.v[1])), nu),
-            (Box::new(|j| (self.u[1], self.v(nv - j))), nv),
-            (Box::new(|i| (self.u(nu - i), self.v[0])), nu),
-            (Box::new(|j| (self.u[0], self.v(j))), nv),
-        ];
-        for (point, n) in sides {
+        let side = |sink: &mut dyn Sink, n: usize, point: &dyn Fn(usize) -> (f32, f32)| {
             sink.begin(GL_LINE_STRIP);
             for i in 0..=n {
                 let (u, v) = point(i);
                 maps.emit(sink, u, v);
             }
             sink.end();
-        }
+        };
+        side(sink, nu, &|i| (self.u(i), self.v[1]));
+        side(sink, nv, &|j| (self.u[1], self.v(nv - j)));
+        side(sink, nu, &|i| (self.u(nu - i), self.v[0]));
+        side(sink, nv, &|j| (self.u[0], self.v(j)));
     }
 }
 
@@ -470,17 +468,37 @@ fn clip_to_rect(polygon: &[[f32; 2]], lo: [f32; 2], hi: [f32; 2]) -> Vec<[f32; 2
 struct CellTriangles {
     coords: Vec<[f32; 2]>,
     triangles: Vec<usize>,
+    /// The primitive being received and its vertices.
+    mode: GLenum,
+    primitive: Vec<usize>,
 }
 
 impl tess::Callbacks for CellTriangles {
-    fn begin(&mut self, _mode: GLenum, _polygon: usize) {}
+    fn begin(&mut self, mode: GLenum, _polygon: usize) {
+        self.mode = mode;
+        self.primitive.clear();
+    }
     fn edge_flag(&mut self, _boundary: bool, _polygon: usize) {}
     fn vertex(&mut self, data: usize, _polygon: usize) {
         if data > 0 {
-            self.triangles.push(data - 1);
+            self.primitive.push(data - 1);
         }
     }
-    fn end(&mut self, _polygon: usize) {}
+    fn end(&mut self, _polygon: usize) {
+        // Fans and strips (a convex contour comes back as one fan) as
+        // separate triangles.
+        let p = std::mem::take(&mut self.primitive);
+        for k in 2..p.len() {
+            let triangle = match self.mode {
+                GL_TRIANGLE_FAN => [p[0], p[k - 1], p[k]],
+                GL_TRIANGLE_STRIP if k % 2 == 1 => [p[k - 1], p[k - 2], p[k]],
+                GL_TRIANGLE_STRIP => [p[k - 2], p[k - 1], p[k]],
+                _ if k % 3 == 2 => [p[k - 2], p[k - 1], p[k]],
+                _ => continue,
+            };
+            self.triangles.extend(triangle);
+        }
+    }
     fn error(&mut self, _code: GLenum, _polygon: usize) {}
     fn combine(&mut self, coords: [f64; 3], _data: [usize; 4], _weights: [f32; 4], _polygon: usize) -> usize {
         self.coords.push([coords[0] as f32, coords[1] as f32]);
@@ -514,9 +532,6 @@ fn tessellate_cell(loops: &[Vec<[f32; 2]>], lo: [f32; 2], hi: [f32; 2]) -> CellT
         t.end_contour(&mut out);
     }
     t.end_polygon(&mut out);
-    if out.triangles.len() % 3 != 0 {
-        out.triangles.clear();
-    }
     out
 }
 
