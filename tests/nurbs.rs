@@ -100,3 +100,19 @@ fn first_difference_finds_the_line() {
     );
     assert!(first_difference("a\n", "a\nb\n").unwrap().contains("<end>"));
 }
+
+#[test]
+fn misuse_is_survived() {
+    let source = support::c_tests_dir().join("nurbs/robust.c");
+    let run = support::build_and_run(&source, Target::Softgl, &[]);
+    assert!(run.success(), "softgl run failed: {}", run.describe());
+    assert_eq!(
+        run.stdout,
+        "nulls ok -1\n\
+         bad arguments: 2 errors, 0 vertices\n\
+         tiny tolerance: bounded\n\
+         re-entry: 6 vertices\n\
+         tolerance unchanged: 1e-30\n\
+         done\n"
+    );
+}
