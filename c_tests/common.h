@@ -30,6 +30,8 @@
 #endif
 
 static OSMesaContext test_ctx;
+/* Stencil bits of the test context (begin_stencil_test sets 8). */
+static int test_stencil_bits;
 static GLubyte *test_buffer;
 static int test_width, test_height;
 static const char *test_output;
@@ -38,7 +40,7 @@ static const char *test_output;
  * accumulation buffer) and makes it current on a w x h buffer. */
 static void make_test_context(int w, int h, int accum_bits)
 {
-    test_ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, accum_bits, NULL);
+    test_ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, test_stencil_bits, accum_bits, NULL);
     if (!test_ctx) {
         fprintf(stderr, "OSMesaCreateContextExt failed\n");
         exit(1);
@@ -81,6 +83,14 @@ static void begin_accum_test(int argc, char **argv, int w, int h)
 {
     take_output_path(argc, argv);
     make_test_context(w, h, 16);
+}
+
+/* begin_test with an 8-bit stencil buffer as well. */
+static void begin_stencil_test(int argc, char **argv, int w, int h)
+{
+    take_output_path(argc, argv);
+    test_stencil_bits = 8;
+    make_test_context(w, h, 0);
 }
 
 /* Writes w x h RGBA pixels, given bottom row first (as GL stores them), to a

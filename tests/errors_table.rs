@@ -42,6 +42,7 @@ use softgl::ffi::gl::lighting::*;
 use softgl::ffi::gl::matrix::*;
 use softgl::ffi::gl::query::*;
 use softgl::ffi::gl::state::*;
+use softgl::ffi::gl::stencil::*;
 use softgl::ffi::gl::texture::*;
 use softgl::ffi::glu::*;
 use softgl::ffi::osmesa::*;
@@ -112,6 +113,10 @@ fn out_p() -> *mut *mut GLvoid {
     SCRATCH.with(|s| s.p.get().cast())
 }
 fn out_px() -> *mut GLvoid {
+    SCRATCH.with(|s| s.px.get().cast())
+}
+/// The same buffer as bytes (a polygon stipple's 128 fit).
+fn out_ub() -> *mut u8 {
     SCRATCH.with(|s| s.px.get().cast())
 }
 
@@ -196,6 +201,7 @@ static GLubyte scratch_px[16 * 16 * 16];
 #define out_b() scratch_b
 #define out_p() scratch_p
 #define out_px() ((GLvoid *)scratch_px)
+#define out_ub() scratch_px
 static void push_n(int n) { for (int i = 0; i < n; i++) glPushMatrix(); }
 static void draw_something(void)
 {
@@ -456,6 +462,14 @@ fn cases() -> Vec<Case> {
             glFogf(GL_FOG_DENSITY, NAN_F),
             MesaGives(GL_NO_ERROR, MESA_NAN)
         ),
+        // ---- stencil, logic op ----
+        case!(GL_INVALID_ENUM, [], glStencilFunc(GL_NEVER - 1, 0, 0xff)),
+        case!(GL_INVALID_ENUM, [], glStencilFunc(GL_KEEP, 1, 0xff)),
+        case!(GL_INVALID_ENUM, [], glStencilOp(GL_KEEP, GL_KEEP, GL_LESS)),
+        case!(GL_INVALID_ENUM, [], glStencilOp(0x1234, GL_KEEP, GL_KEEP)),
+        case!(GL_INVALID_ENUM, [], glStencilOp(GL_KEEP, GL_ALWAYS, GL_KEEP)),
+        case!(GL_INVALID_ENUM, [], glLogicOp(GL_SET + 1)),
+        case!(GL_INVALID_ENUM, [], glLogicOp(GL_CLEAR - 1)),
         case!(GL_INVALID_ENUM, [], glFogi(GL_FOG_MODE, 0x0201)),
         case!(GL_INVALID_ENUM, [], glFogf(GL_FOG_MODE, 0.0)),
         case!(GL_INVALID_ENUM, [], glFogfv(GL_FOG_MODE, fv(&[100.0]))),
@@ -975,6 +989,12 @@ fn cases() -> Vec<Case> {
         glClearColor(1.0, 1.0, 1.0, 1.0),
         glClearDepth(0.5),
         glClearStencil(3),
+        glStencilFunc(GL_GEQUAL, 3, 0x0f),
+        glStencilOp(GL_INCR, GL_DECR, GL_INVERT),
+        glStencilMask(0x3c),
+        glLogicOp(GL_XOR),
+        glPolygonStipple(out_ub()),
+        glGetPolygonStipple(out_ub()),
         glClearIndex(2.0),
         glClearAccum(0.5, 0.5, 0.5, 0.5),
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT),
@@ -1549,6 +1569,7 @@ fn the_table_covers_every_implemented_entry_point() {
         "matrix.rs",
         "query.rs",
         "state.rs",
+        "stencil.rs",
     ] {
         let text = std::fs::read_to_string(support::crate_dir().join("src/ffi/gl").join(file)).unwrap();
         implemented.extend(exported_names(&text));

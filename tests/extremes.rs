@@ -663,7 +663,7 @@ const SLOPPY_REPORT: &[&str] = &[
     "GL_DEPTH_TEST was on while drawing (7 shapes, first in frame 1), but the window has no depth buffer",
     "glClearColor was called before any window or GL context existed (once): it did nothing",
     "glEnable was called before any window or GL context existed (once)",
-    "glLogicOp is a function softgl does not implement yet (3 calls); each call was ignored",
+    "glHistogram is a function softgl does not implement yet (3 calls); each call was ignored",
 ];
 
 /// The report with its line breaks undone.

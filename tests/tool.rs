@@ -927,16 +927,17 @@ fn shading_phong_changes_only_the_smooth_sphere() {
 
 // ---- unimplemented features: run/diff/demo notes, --strict, --check -----------
 
-/// A GLUT program that uses two things softgl does not implement (an enum
-/// and a function) and makes one mistake of its own (a glPopMatrix too many).
+/// A GLUT program that uses two things softgl does not implement (two
+/// functions of the imaging subset) and makes one mistake of its own (a
+/// glPopMatrix too many).
 const USES_UNIMPLEMENTED: &str = r#"
 #include <GL/glut.h>
 static void display(void)
 {
     glClearColor(0.0f, 0.5f, 1.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
-    glEnable(GL_COLOR_LOGIC_OP);
-    glLogicOp(GL_XOR);
+    glColorTable(GL_COLOR_TABLE, GL_RGB, 2, GL_RGB, GL_UNSIGNED_BYTE, 0);
+    glHistogram(GL_HISTOGRAM, 256, GL_RGB, GL_FALSE);
     glPopMatrix();
     glutSwapBuffers();
 }
@@ -964,7 +965,7 @@ fn unimplemented_features_are_named_and_strict_fails_on_them() {
     let err = text(&out.stderr);
     assert!(
         err.contains(
-            "uses 2 things softgl does not implement yet: GL_COLOR_LOGIC_OP (an enum), glLogicOp (a function)"
+            "uses 2 things softgl does not implement yet: glColorTable (a function), glHistogram (a function)"
         ),
         "{err}"
     );
@@ -980,7 +981,7 @@ fn unimplemented_features_are_named_and_strict_fails_on_them() {
     let last = last_error_line(&out);
     assert!(last.starts_with("softgl: error: uses uses 2 things"), "{last}");
     assert!(
-        last.contains("GL_COLOR_LOGIC_OP (an enum), glLogicOp (a function)"),
+        last.contains("glColorTable (a function), glHistogram (a function)"),
         "{last}"
     );
     assert!(dir.join("a.png").is_file());
@@ -1017,11 +1018,11 @@ fn diff_shows_the_unimplemented_notices() {
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let report = text(&out.stdout);
     assert!(
-        report.contains("  not implemented: GL_COLOR_LOGIC_OP (an enum)\n"),
+        report.contains("  not implemented: glColorTable (a function)\n"),
         "{report}"
     );
     assert!(
-        report.contains("  not implemented: glLogicOp (a function)\n"),
+        report.contains("  not implemented: glHistogram (a function)\n"),
         "{report}"
     );
 
@@ -1031,7 +1032,7 @@ fn diff_shows_the_unimplemented_notices() {
         .unwrap();
     assert_eq!(out.status.code(), Some(6), "{}", text(&out.stderr));
     assert!(
-        text(&out.stdout).contains("\"unimplemented\": [\"GL_COLOR_LOGIC_OP\", \"glLogicOp\"],"),
+        text(&out.stdout).contains("\"unimplemented\": [\"glColorTable\", \"glHistogram\"],"),
         "{}",
         text(&out.stdout)
     );
@@ -1054,17 +1055,17 @@ fn check_separates_mistakes_from_what_softgl_lacks() {
     let pop = flat
         .find("glPopMatrix found the modelview matrix stack empty")
         .expect(&err);
-    let logic = flat
-        .find("GL_COLOR_LOGIC_OP is an enum softgl does not implement yet (given to glEnable, 1 call)")
+    let table = flat
+        .find("glColorTable is a function softgl does not implement yet (1 call)")
         .expect(&err);
-    let logic_op = flat
-        .find("glLogicOp is a function softgl does not implement yet (1 call)")
+    let histogram = flat
+        .find("glHistogram is a function softgl does not implement yet (1 call)")
         .expect(&err);
     assert!(
-        mistakes < pop && pop < lacks && lacks < logic && lacks < logic_op,
+        mistakes < pop && pop < lacks && lacks < table && lacks < histogram,
         "{err}"
     );
-    assert!(!flat.contains("GL_COLOR_LOGIC_OP is a function"), "{err}");
+    assert!(!flat.contains("glHistogram is an enum"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -35,7 +35,7 @@ void display()
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_LIGHTING);
     glEnable(GL_LIGHT0 + 8);
-    glLogicOp(GL_XOR);
+    glHistogram(GL_HISTOGRAM, 256, GL_RGB, GL_FALSE);
 
     glMatrixMode(GL_MODELVIEW);
     glPushMatrix();

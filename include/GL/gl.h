@@ -2353,6 +2353,18 @@ void glClipPlane(GLenum plane, const GLdouble *equation);
 
 void glGetClipPlane(GLenum plane, GLdouble *equation);
 
+void glStencilFunc(GLenum func, GLint ref_, GLuint mask);
+
+void glStencilOp(GLenum fail, GLenum zfail, GLenum zpass);
+
+void glStencilMask(GLuint mask);
+
+void glLogicOp(GLenum opcode);
+
+void glPolygonStipple(const GLubyte *mask);
+
+void glGetPolygonStipple(GLubyte *mask);
+
 void glGenTextures(GLsizei n, GLuint *textures);
 
 void glDeleteTextures(GLsizei n, const GLuint *textures);
@@ -2417,12 +2429,6 @@ void glGetTexEnviv(GLenum target, GLenum pname, GLint *params);
 
 void glIndexMask(GLuint mask);
 
-void glLogicOp(GLenum opcode);
-
-void glPolygonStipple(const GLubyte *mask);
-
-void glGetPolygonStipple(GLubyte *mask);
-
 GLint glRenderMode(GLenum mode);
 
 void glPixelZoom(GLfloat xfactor, GLfloat yfactor);
@@ -2446,12 +2452,6 @@ void glGetPixelMapusv(GLenum map, GLushort *values);
 void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type_, const GLvoid *pixels);
 
 void glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type_);
-
-void glStencilFunc(GLenum func, GLint ref_, GLuint mask);
-
-void glStencilMask(GLuint mask);
-
-void glStencilOp(GLenum fail, GLenum zfail, GLenum zpass);
 
 void glTexGend(GLenum coord, GLenum pname, GLdouble param);
 

@@ -285,6 +285,38 @@ void glMultiDrawElementsEXT(GLenum mode,
                             const void *const *indices,
                             GLsizei primcount);
 
+void glGenQueries(GLsizei n, GLuint *ids);
+
+void glGenQueriesARB(GLsizei n, GLuint *ids);
+
+void glDeleteQueries(GLsizei n, const GLuint *ids);
+
+void glDeleteQueriesARB(GLsizei n, const GLuint *ids);
+
+GLboolean glIsQuery(GLuint id);
+
+GLboolean glIsQueryARB(GLuint id);
+
+void glBeginQuery(GLenum target, GLuint id);
+
+void glBeginQueryARB(GLenum target, GLuint id);
+
+void glEndQuery(GLenum target);
+
+void glEndQueryARB(GLenum target);
+
+void glGetQueryiv(GLenum target, GLenum pname, GLint *params);
+
+void glGetQueryivARB(GLenum target, GLenum pname, GLint *params);
+
+void glGetQueryObjectiv(GLuint id, GLenum pname, GLint *params);
+
+void glGetQueryObjectivARB(GLuint id, GLenum pname, GLint *params);
+
+void glGetQueryObjectuiv(GLuint id, GLenum pname, GLuint *params);
+
+void glGetQueryObjectuivARB(GLuint id, GLenum pname, GLuint *params);
+
 void glLoadTransposeMatrixfARB(const GLfloat *m);
 
 void glLoadTransposeMatrixdARB(const GLdouble *m);

@@ -27,6 +27,7 @@ use super::lighting::{Faces, Light, LightModel, MAX_LIGHTS, Material};
 use super::matrix::MatrixMode;
 use super::pixels::PixelStore;
 use super::raster_pos::RasterPos;
+use super::stencil::StencilState;
 use super::texture::{Params, TexEnv};
 use crate::abi::gl::*;
 use crate::abi::types::{GLbitfield, GLenum};
@@ -159,6 +160,13 @@ struct SavedServer {
     depth: Option<(GLenum, bool, f64)>,
     /// `GL_STENCIL_BUFFER_BIT`: the stencil clear value.
     stencil_clear: Option<i32>,
+    /// `GL_STENCIL_BUFFER_BIT`: the test's function, reference, masks and
+    /// operations (`enabled` is a capability).
+    stencil: Option<StencilState>,
+    /// `GL_COLOR_BUFFER_BIT`: the logic op.
+    logic_op: Option<GLenum>,
+    /// `GL_POLYGON_STIPPLE_BIT`: the pattern.
+    polygon_stipple: Option<[u32; 32]>,
     /// `GL_ACCUM_BUFFER_BIT`: the accumulation clear value.
     accum_clear: Option<[f32; 4]>,
     /// `GL_VIEWPORT_BIT`: the viewport and the depth range.
@@ -266,6 +274,9 @@ pub fn push_attrib(ctx: &mut Context, mask: GLbitfield) -> GlResult {
             (s.depth.func, s.depth.write_mask, s.depth.clear)
         }),
         stencil_clear: group(mask, GL_STENCIL_BUFFER_BIT, || s.stencil_clear),
+        stencil: group(mask, GL_STENCIL_BUFFER_BIT, || s.stencil),
+        logic_op: group(mask, GL_COLOR_BUFFER_BIT, || s.logic_op.mode),
+        polygon_stipple: group(mask, GL_POLYGON_STIPPLE_BIT, || s.polygon_stipple.rows),
         accum_clear: group(mask, GL_ACCUM_BUFFER_BIT, || s.accum.clear),
         viewport: group(mask, GL_VIEWPORT_BIT, || s.viewport),
         transform: group(mask, GL_TRANSFORM_BIT, || (s.matrices.mode, s.clip_planes.eye)),
@@ -351,6 +362,18 @@ pub fn pop_attrib(ctx: &mut Context) -> GlResult {
     }
     if let Some(clear) = saved.stencil_clear {
         s.stencil_clear = clear;
+    }
+    if let Some(stencil) = saved.stencil {
+        s.stencil = StencilState {
+            enabled: s.stencil.enabled,
+            ..stencil
+        };
+    }
+    if let Some(mode) = saved.logic_op {
+        s.logic_op.mode = mode;
+    }
+    if let Some(rows) = saved.polygon_stipple {
+        s.polygon_stipple.rows = rows;
     }
     if let Some(clear) = saved.accum_clear {
         s.accum.clear = clear;

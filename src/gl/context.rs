@@ -71,6 +71,12 @@ pub struct State {
     pub blend: BlendState,
     pub fog: FogState,
     pub texture: TextureState,
+    /// The stencil test, the logic op and the polygon stipple.
+    pub stencil: super::stencil::StencilState,
+    pub logic_op: super::stencil::LogicOpState,
+    pub polygon_stipple: super::stencil::PolygonStipple,
+    /// The occlusion query being counted, if any.
+    pub occlusion: Option<super::occlusion::ActiveQuery>,
     /// Capabilities softgl accepts but does not implement yet (textures,
     /// stencil, logic ops, ...), so `glIsEnabled` answers truthfully.
     pub other_enables: BTreeSet<GLenum>,
@@ -163,6 +169,8 @@ pub struct Context {
     pub arrays: ClientArrays,
     /// Buffer objects (`glGenBuffers`, `glBufferData`, ...).
     pub buffers: super::buffer_objects::BufferObjects,
+    /// Occlusion query objects.
+    pub queries: super::occlusion::QueryObjects,
     /// `glPushAttrib` and `glPushClientAttrib`.
     pub attrib_stacks: AttribStacks,
     /// Evaluator maps and grids.
@@ -211,6 +219,10 @@ impl Context {
                 blend: BlendState::default(),
                 fog: FogState::default(),
                 texture: TextureState::default(),
+                stencil: Default::default(),
+                logic_op: Default::default(),
+                polygon_stipple: Default::default(),
+                occlusion: None,
                 other_enables,
             },
             derived: None,
@@ -226,6 +238,7 @@ impl Context {
             lists: DisplayLists::default(),
             arrays: ClientArrays::default(),
             buffers: Default::default(),
+            queries: Default::default(),
             attrib_stacks: AttribStacks::default(),
             eval: Default::default(),
             options,
@@ -487,9 +500,13 @@ impl Context {
             }
         }
         if mask & GL_STENCIL_BUFFER_BIT != 0 && fb.config.stencil {
+            // Only the bits of the stencil write mask change.
             let v = s.stencil_clear as u8;
+            let keep = !(s.stencil.write_mask as u8);
             for y in rect.y0..rect.y1 {
-                fb.stencil[y * width + rect.x0..y * width + rect.x1].fill(v);
+                for p in &mut fb.stencil[y * width + rect.x0..y * width + rect.x1] {
+                    *p = (*p & keep) | (v & !keep);
+                }
             }
         }
         if mask & GL_ACCUM_BUFFER_BIT != 0 {

@@ -12,6 +12,7 @@ use crate::framebuffer::Framebuffer;
 use crate::pipeline::clip::ClipVolume;
 use crate::pipeline::color_ops::{BlendSetup, ColorOps, ColorParams, FogSetup};
 use crate::pipeline::fragment::{DepthTest, DrawTargets, FragmentSetup, SharedTexture, pack_unit_color, to_byte};
+use crate::pipeline::fragment_stages::StencilSetup;
 use crate::pipeline::light::LightSetup;
 use crate::pipeline::options::{LightingMode, Quality, RenderOptions};
 use crate::pipeline::per_pixel::{PerPixelSetup, PhongShader};
@@ -107,7 +108,8 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
                 .alpha_test
                 .enabled
                 .then(|| (s.alpha_test.func, to_byte(s.alpha_test.reference * 255.0))),
-            blend: s.blend.enabled.then(|| {
+            // The logic op replaces blending (§4.1.10).
+            blend: (s.blend.enabled && !s.logic_op.enabled).then(|| {
                 let b = &s.blend;
                 BlendSetup {
                     rgb: (b.src_rgb, b.dst_rgb, b.equation_rgb),
@@ -120,6 +122,23 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
                 FogSetup::new(f.mode, f.density, f.start, f.end, f.color.truncate().to_array())
             }),
         }),
+        stencil: (s.stencil.enabled && fb.config.stencil).then(|| {
+            let st = &s.stencil;
+            StencilSetup {
+                func: st.func,
+                reference: st.clamped_reference() as u8,
+                value_mask: st.value_mask as u8,
+                write_mask: st.write_mask as u8,
+                ops: st.ops,
+            }
+        }),
+        logic_op: s.logic_op.enabled.then_some(s.logic_op.mode),
+        stipple: None,
+        samples: s.occlusion.as_ref().map(|q| q.counter.clone()),
+    };
+    let fill_fragment = FragmentSetup {
+        stipple: s.polygon_stipple.enabled.then(|| Arc::new(s.polygon_stipple.rows)),
+        ..fragment.clone()
     };
     let lit = s.lighting.enabled;
     let o = options;
@@ -179,6 +198,7 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
             point: p.offset.point,
         }),
         fragment,
+        fill_fragment,
         perspective_color: o.quality != Quality::Fast,
         batch_quads: o.quality != Quality::Fast,
         per_pixel,

@@ -12,13 +12,9 @@ const NOT_IMPLEMENTED: &[(GLenum, &str)] = &[
     (GL_TEXTURE_1D, "GL_TEXTURE_1D"),
     (GL_TEXTURE_3D, "GL_TEXTURE_3D"),
     (GL_TEXTURE_CUBE_MAP, "GL_TEXTURE_CUBE_MAP"),
-    (GL_STENCIL_TEST, "GL_STENCIL_TEST"),
-    (GL_INDEX_LOGIC_OP, "GL_INDEX_LOGIC_OP"),
-    (GL_COLOR_LOGIC_OP, "GL_COLOR_LOGIC_OP"),
     (GL_POINT_SMOOTH, "GL_POINT_SMOOTH"),
     (GL_LINE_SMOOTH, "GL_LINE_SMOOTH"),
     (GL_POLYGON_SMOOTH, "GL_POLYGON_SMOOTH"),
-    (GL_POLYGON_STIPPLE, "GL_POLYGON_STIPPLE"),
     (GL_TEXTURE_GEN_S, "texture coordinate generation"),
     (GL_TEXTURE_GEN_T, "texture coordinate generation"),
     (GL_TEXTURE_GEN_R, "texture coordinate generation"),
@@ -30,10 +26,12 @@ const NOT_IMPLEMENTED: &[(GLenum, &str)] = &[
 ];
 
 /// Capabilities kept in the set of other enables: dithering (softgl's
-/// 8-bit colour needs none), and the evaluator maps and `GL_AUTO_NORMAL`,
+/// 8-bit colour needs none), the index logic op (there is no colour-index
+/// visual), and the evaluator maps and `GL_AUTO_NORMAL`,
 /// which the evaluators read from it.
 const SILENT: &[GLenum] = &[
     GL_DITHER,
+    GL_INDEX_LOGIC_OP,
     GL_AUTO_NORMAL,
     GL_MAP1_COLOR_4,
     GL_MAP1_INDEX,
@@ -87,6 +85,9 @@ fn flag(ctx: &mut Context, cap: GLenum) -> Option<&mut bool> {
         GL_BLEND => &mut s.blend.enabled,
         GL_FOG => &mut s.fog.enabled,
         GL_TEXTURE_2D => &mut s.texture.enabled_2d,
+        GL_STENCIL_TEST => &mut s.stencil.enabled,
+        GL_COLOR_LOGIC_OP => &mut s.logic_op.enabled,
+        GL_POLYGON_STIPPLE => &mut s.polygon_stipple.enabled,
         _ => return None,
     })
 }
@@ -155,6 +156,9 @@ pub fn is_enabled(ctx: &Context, cap: GLenum) -> GlResult<bool> {
         GL_BLEND => s.blend.enabled,
         GL_FOG => s.fog.enabled,
         GL_TEXTURE_2D => s.texture.enabled_2d,
+        GL_STENCIL_TEST => s.stencil.enabled,
+        GL_COLOR_LOGIC_OP => s.logic_op.enabled,
+        GL_POLYGON_STIPPLE => s.polygon_stipple.enabled,
         _ if SILENT.contains(&cap) || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap) => s.other_enables.contains(&cap),
         _ if CLIENT_STATE.contains(&cap) => {
             let a = super::arrays::ClientArrays::array_of(cap)?;
@@ -186,6 +190,9 @@ pub fn is_capability(cap: GLenum) -> bool {
                 | GL_BLEND
                 | GL_FOG
                 | GL_TEXTURE_2D
+                | GL_STENCIL_TEST
+                | GL_COLOR_LOGIC_OP
+                | GL_POLYGON_STIPPLE
     ) || SILENT.contains(&cap)
         || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap)
         || CLIENT_STATE.contains(&cap)

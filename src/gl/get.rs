@@ -212,6 +212,20 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_FOG_INDEX => Value::floats(&[0.0]),
         GL_FOG_COLOR => Value::norm(&s.fog.color.to_array()),
         GL_STENCIL_CLEAR_VALUE => Value::int(s.stencil_clear.into()),
+        GL_STENCIL_FUNC => Value::enums(&[s.stencil.func]),
+        // Clamped to the buffer's range, which is 0 without a buffer (Mesa).
+        GL_STENCIL_REF => Value::int(if fb.config.stencil {
+            s.stencil.clamped_reference().into()
+        } else {
+            0
+        }),
+        // The masks as given, as signed integers (as Mesa has them).
+        GL_STENCIL_VALUE_MASK => Value::int((s.stencil.value_mask as i32).into()),
+        GL_STENCIL_WRITEMASK => Value::int((s.stencil.write_mask as i32).into()),
+        GL_STENCIL_FAIL => Value::enums(&[s.stencil.ops[0]]),
+        GL_STENCIL_PASS_DEPTH_FAIL => Value::enums(&[s.stencil.ops[1]]),
+        GL_STENCIL_PASS_DEPTH_PASS => Value::enums(&[s.stencil.ops[2]]),
+        GL_LOGIC_OP_MODE => Value::enums(&[s.logic_op.mode]),
         GL_DOUBLEBUFFER => b(fb.config.double_buffered),
         GL_STEREO => b(false),
         GL_RGBA_MODE => b(true),

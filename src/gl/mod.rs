@@ -19,9 +19,11 @@ pub mod get;
 pub mod lighting;
 pub mod lists;
 pub mod matrix;
+pub mod occlusion;
 pub mod pixels;
 pub mod polygon;
 pub mod raster_pos;
+pub mod stencil;
 pub mod texture;
 pub mod version;
 

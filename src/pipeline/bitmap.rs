@@ -58,6 +58,29 @@ impl BitmapImage<'_> {
     }
 }
 
+/// Writes a `width` × `height` bitmap into `out` as `layout` (pack modes)
+/// places it: `bit(i, j)` is column `i` of row `j`; other bits of `out` keep
+/// their values.
+pub fn pack_bits(
+    layout: &PixelLayout,
+    width: usize,
+    height: usize,
+    out: &mut [u8],
+    bit: impl Fn(usize, usize) -> bool,
+) {
+    let stride = row_stride(layout, width);
+    for j in 0..height {
+        for i in 0..width {
+            let column = layout.skip_pixels.max(0) as usize + i;
+            let index = stride * (layout.skip_rows.max(0) as usize + j) + column / 8;
+            let shift = if layout.lsb_first { column % 8 } else { 7 - column % 8 };
+            if let Some(byte) = out.get_mut(index) {
+                *byte = (*byte & !(1 << shift)) | u8::from(bit(i, j)) << shift;
+            }
+        }
+    }
+}
+
 /// What every fragment of a bitmap carries.
 #[derive(Clone, Copy, Debug)]
 pub struct Fragment {

@@ -6,7 +6,11 @@
 //! start value and per-pixel step of each interpolant). The span function is
 //! chosen once per primitive from the state ([`select_span_fn`]): it is
 //! specialised at compile time for the shading and depth modes, so the
-//! per-pixel loop has no state tests and no dynamic dispatch.
+//! per-pixel loop has no state tests and no dynamic dispatch. States with a
+//! stencil test, a logic op, a polygon stipple or an occlusion query take
+//! the stage list of [`super::fragment_stages`] (the spec's order in one
+//! place); the others a fused chunk with the same order, which never reads
+//! the stencil plane.
 
 use std::sync::Arc;
 
@@ -14,10 +18,12 @@ use bytemuck::cast;
 use wide::{f32x8, i32x8, u32x8};
 
 use super::color_ops::ColorOps;
+use super::fragment_stages::{self, StencilSetup};
 use super::texture::TextureStage;
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
 use crate::framebuffer::DEPTH_FAR;
+use crate::gl::occlusion::SampleCounter;
 
 /// The depth test as the state configures it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -62,6 +68,22 @@ pub struct FragmentSetup {
     pub ops: Option<ColorOps>,
     /// Texturing (before fog, §3.8.13), `None` when it is off.
     pub texture: Option<SharedTexture>,
+    /// The stencil test, `None` when it is off or there is no stencil buffer.
+    pub stencil: Option<StencilSetup>,
+    /// The logic op (`GL_COLOR_LOGIC_OP`), which replaces blending.
+    pub logic_op: Option<GLenum>,
+    /// The polygon stipple's rows (bit `x mod 32` of row `y mod 32`), for
+    /// filled polygons only.
+    pub stipple: Option<Arc<[u32; 32]>>,
+    /// The active occlusion query's count of fragments passing the tests.
+    pub samples: Option<SampleCounter>,
+}
+
+impl FragmentSetup {
+    /// Whether the state needs the stage list rather than the fused chunk.
+    fn staged(&self) -> bool {
+        self.stencil.is_some() || self.logic_op.is_some() || self.stipple.is_some() || self.samples.is_some()
+    }
 }
 
 /// A value that changes linearly along a span: `start + step * i` at pixel
@@ -125,6 +147,8 @@ pub struct Targets<'a> {
     /// The second buffer of `GL_FRONT_AND_BACK`.
     pub color2: Option<&'a mut [u32]>,
     pub depth: &'a mut [f32],
+    /// Empty when the drawable has no stencil buffer.
+    pub stencil: &'a mut [u8],
 }
 
 pub type SpanFn = fn(&mut Targets<'_>, &FragmentSetup, &Span);
@@ -149,14 +173,14 @@ const SMOOTH: u8 = 1;
 const PERSPECTIVE: u8 = 2;
 const SECONDARY: u8 = 4;
 
-const DEPTH_OFF: u8 = 0;
+pub(super) const DEPTH_OFF: u8 = 0;
 const DEPTH_LESS: u8 = 1;
 const DEPTH_LEQUAL: u8 = 2;
-const DEPTH_OTHER: u8 = 3;
+pub(super) const DEPTH_OTHER: u8 = 3;
 
 /// Pixels shaded together: the loops over a chunk's lanes have no branches,
 /// so the compiler turns them into vector code.
-const LANES: usize = 8;
+pub(super) const LANES: usize = 8;
 
 /// A chunk's pixel offsets within it.
 const OFFSETS: f32x8 = f32x8::new([0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]);
@@ -275,7 +299,7 @@ fn textured_chunk<const SHADE: u8>(tex: &TextureStage, s: &Span, lane: f32x8) ->
 /// The depth test of a chunk: the lanes that pass (all ones) among `valid`;
 /// `depth` receives their new depths when the test writes depth.
 #[inline(always)]
-fn depth_chunk<const DEPTH: u8, const ZWRITE: bool>(
+pub(super) fn depth_chunk<const DEPTH: u8, const ZWRITE: bool>(
     s: &Span,
     lane: f32x8,
     func: GLenum,
@@ -355,10 +379,7 @@ fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>
     depth: &mut [f32; LANES],
 ) {
     let lane = f32x8::splat(base) + OFFSETS;
-    let shade = |s: &Span, lane: f32x8| match tex {
-        Some(t) => textured_chunk::<SHADE>(t, s, lane),
-        None => shade_chunk::<SHADE>(s, lane),
-    };
+    let shade = |s: &Span, lane: f32x8| shade_or_texture::<SHADE>(tex, s, lane);
     if POST && let Some(ops) = ops {
         let c = shade(s, lane);
         let (c, valid) = match ops.front {
@@ -396,6 +417,27 @@ fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>
     *color = c.blend_bits(u32x8::from(*color), write).to_array();
     if let Some(c2) = color2 {
         *c2 = c.blend_bits(u32x8::from(*c2), write).to_array();
+    }
+}
+
+/// The colours of a chunk, textured or not.
+#[inline(always)]
+fn shade_or_texture<const SHADE: u8>(tex: Option<&TextureStage>, s: &Span, lane: f32x8) -> u32x8 {
+    match tex {
+        Some(t) => textured_chunk::<SHADE>(t, s, lane),
+        None => shade_chunk::<SHADE>(s, lane),
+    }
+}
+
+/// A span through the stage list, a chunk at a time.
+fn span_staged<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(t: &mut Targets<'_>, f: &FragmentSetup, s: &Span) {
+    let tex = f.texture.as_ref().map(|t| &*t.0);
+    let n = s.x1 - s.x0;
+    for offset in (0..n).step_by(LANES) {
+        let len = (n - offset).min(LANES);
+        fragment_stages::run_chunk::<DEPTH, ZWRITE>(t, f, s, offset, len, |lane| {
+            shade_or_texture::<SHADE>(tex, s, lane)
+        });
     }
 }
 
@@ -504,6 +546,13 @@ pub fn select_span_fn(f: &FragmentSetup, shading: SpanInterpolation, secondary: 
         ),
     };
     macro_rules! by_depth {
+        ($shade:expr, staged) => {
+            match (depth, write) {
+                (DEPTH_OFF, _) => span_staged::<{ $shade }, DEPTH_OFF, false>,
+                (_, true) => span_staged::<{ $shade }, DEPTH_OTHER, true>,
+                (_, false) => span_staged::<{ $shade }, DEPTH_OTHER, false>,
+            }
+        };
         ($shade:expr, $post:expr) => {
             match (depth, write) {
                 (DEPTH_OFF, _) => span::<{ $shade }, DEPTH_OFF, false, $post>,
@@ -517,7 +566,7 @@ pub fn select_span_fn(f: &FragmentSetup, shading: SpanInterpolation, secondary: 
         };
     }
     macro_rules! by_shade {
-        ($post:expr) => {
+        ($post:tt) => {
             match shade {
                 0 => by_depth!(0, $post),
                 SMOOTH => by_depth!(SMOOTH, $post),
@@ -527,7 +576,9 @@ pub fn select_span_fn(f: &FragmentSetup, shading: SpanInterpolation, secondary: 
             }
         };
     }
-    if f.ops.is_some() {
+    if f.staged() {
+        by_shade!(staged)
+    } else if f.ops.is_some() {
         by_shade!(true)
     } else {
         by_shade!(false)
@@ -578,6 +629,7 @@ mod tests {
             color,
             color2: None,
             depth,
+            stencil: &mut [],
         };
         select_span_fn(&f, shading, false)(&mut t, &f, &span_);
     }
@@ -593,6 +645,10 @@ mod tests {
             targets: DrawTargets::Front,
             ops: None,
             texture: None,
+            stencil: None,
+            logic_op: None,
+            stipple: None,
+            samples: None,
         };
         let mut color = [0u32; 4];
         let mut depth = [100.0, 100.0, 0.0, 100.0];
@@ -620,6 +676,10 @@ mod tests {
             targets: DrawTargets::Front,
             ops: None,
             texture: None,
+            stencil: None,
+            logic_op: None,
+            stipple: None,
+            samples: None,
         };
         let mut color = [0x1122_3344u32];
         let mut depth = [9.0];

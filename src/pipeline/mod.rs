@@ -26,6 +26,7 @@ pub mod bitmap;
 pub mod clip;
 pub mod color_ops;
 pub mod fragment;
+pub mod fragment_stages;
 pub mod light;
 pub mod options;
 pub mod per_pixel;

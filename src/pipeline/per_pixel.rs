@@ -23,14 +23,12 @@
 use std::sync::Arc;
 
 use glam::{DVec3, DVec4, Vec3, Vec4};
-use wide::{f32x8, u32x8};
 
 use super::fragment::{FragmentSetup, Lerp, Span, Targets, to_byte};
+use super::fragment_stages;
 use super::light::LightSetup;
 use super::raster::{Rect, WinVertex};
 use super::snap::snap_coordinate;
-use crate::abi::gl::*;
-use crate::abi::types::GLenum;
 use crate::framebuffer::DEPTH_FAR;
 use crate::gl::lighting::{Material, set_props};
 
@@ -84,19 +82,6 @@ fn snap(v: f32, bits: u32) -> i128 {
         i128::from(snap_coordinate(v))
     } else {
         (f64::from(v) * 2f64.powi(bits as i32)).round_ties_even() as i128
-    }
-}
-
-fn depth_passes(func: GLenum, z: f32, stored: f32) -> bool {
-    match func {
-        GL_NEVER => false,
-        GL_LESS => z < stored,
-        GL_EQUAL => z == stored,
-        GL_LEQUAL => z <= stored,
-        GL_GREATER => z > stored,
-        GL_NOTEQUAL => z != stored,
-        GL_GEQUAL => z >= stored,
-        _ => true,
     }
 }
 
@@ -183,9 +168,6 @@ pub fn draw_triangle(
     let w = opposite.map(|i| v[i]);
     let inv_w = w.map(|x| if perspective { f64::from(x.inv_w) } else { 1.0 });
 
-    let depth = frag.depth;
-    let mask = frag.color_mask;
-    let ops = frag.ops.as_ref();
     let lens = w.map(|x| f64::from(x.eye.normal.length()));
     // Colours (with the secondary colour added) and the unlit colours, as
     // doubles.
@@ -224,10 +206,8 @@ pub fn draw_triangle(
         // (in double precision: the drift over a row is ~1e-13).
         let mut l: [f64; 3] = std::array::from_fn(|k| (start[k] + (-edges[k].dy * one) * lo) as f64 * inv_area);
         let step: [f64; 3] = std::array::from_fn(|k| (-edges[k].dy * one) as f64 * inv_area);
-        let row = (py as usize - targets.y0) * targets.width;
         for px in lo..=hi {
-            let at = row + px as usize;
-            'pixel: {
+            {
                 let z = round_even(
                     (l[0] * f64::from(w[0].z) + l[1] * f64::from(w[1].z) + l[2] * f64::from(w[2].z))
                         .clamp(0.0, f64::from(DEPTH_FAR)),
@@ -251,56 +231,24 @@ pub fn draw_triangle(
                         }
                     }
                 };
-                // Fog and the alpha test come before the depth test.
-                let mut tested = None;
-                if let Some(o) = ops
-                    && let Some(front) = o.front
-                {
-                    let pw = [l[0] * inv_w[0], l[1] * inv_w[1], l[2] * inv_w[2]];
-                    let norm = 1.0 / (pw[0] + pw[1] + pw[2]);
-                    let fog = (pw[0] * f64::from(w[0].fog) + pw[1] * f64::from(w[1].fog) + pw[2] * f64::from(w[2].fog))
-                        * norm;
-                    let s = Span {
-                        fog: Lerp {
-                            start: fog as f32,
-                            step: 0.0,
-                        },
-                        q: Lerp { start: 1.0, step: 0.0 },
-                        ..Span::default()
-                    };
-                    let (c, pass) = front(&o.params, &s, f32x8::ZERO, u32x8::splat(shade()), u32x8::splat(!0));
-                    if pass.to_array()[0] == 0 {
-                        break 'pixel;
-                    }
-                    tested = Some(c.to_array()[0]);
-                }
-                let pass = match depth {
-                    None => true,
-                    Some(d) => depth_passes(d.func, z, targets.depth[at]),
+                // The fog coordinate, perspective-correct.
+                let pw = [l[0] * inv_w[0], l[1] * inv_w[1], l[2] * inv_w[2]];
+                let norm = 1.0 / (pw[0] + pw[1] + pw[2]);
+                let fog =
+                    (pw[0] * f64::from(w[0].fog) + pw[1] * f64::from(w[1].fog) + pw[2] * f64::from(w[2].fog)) * norm;
+                let s = Span {
+                    y: py as usize,
+                    x0: px as usize,
+                    x1: px as usize + 1,
+                    z: Lerp { start: z, step: 0.0 },
+                    fog: Lerp {
+                        start: fog as f32,
+                        step: 0.0,
+                    },
+                    q: Lerp { start: 1.0, step: 0.0 },
+                    ..Span::default()
                 };
-                if !pass {
-                    break 'pixel;
-                }
-                if let Some(d) = depth
-                    && d.write
-                {
-                    targets.depth[at] = z;
-                }
-                if mask != 0 {
-                    let color = tested.unwrap_or_else(shade);
-                    let blend = ops.and_then(|o| o.blend.map(|b| (o, b)));
-                    let write = |buf: &mut [u32]| {
-                        let c = match blend {
-                            Some((o, b)) => b(&o.params, u32x8::splat(color), u32x8::splat(buf[at])).to_array()[0],
-                            None => color,
-                        };
-                        buf[at] = (buf[at] & !mask) | (c & mask);
-                    };
-                    write(targets.color);
-                    if let Some(c2) = targets.color2.as_deref_mut() {
-                        write(c2);
-                    }
-                }
+                fragment_stages::run_one(targets, frag, &s, shade);
             }
             for k in 0..3 {
                 l[k] += step[k];

@@ -13,5 +13,6 @@ pub mod matrix;
 pub mod query;
 pub mod raster_pos;
 pub mod state;
+pub mod stencil;
 pub mod texture;
 pub mod unimplemented;

@@ -1,6 +1,6 @@
 //! GL 1.0–1.3 entry points softgl does not implement yet (textures,
 //! display lists, vertex arrays, selection and feedback,
-//! pixel drawing, stencil and logic op functions, ...).
+//! pixel drawing, ...).
 //!
 //! They exist so that programs link and run; each reports itself once on
 //! stderr ("... is not implemented yet; the call is ignored") and returns
@@ -31,24 +31,6 @@ fn ignored(name: &'static str) {
 pub extern "C" fn glIndexMask(mask: GLuint) {
     let _ = (mask,);
     ignored("glIndexMask");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glLogicOp(opcode: GLenum) {
-    let _ = (opcode,);
-    ignored("glLogicOp");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glPolygonStipple(mask: *const GLubyte) {
-    let _ = (mask,);
-    ignored("glPolygonStipple");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
-    let _ = (mask,);
-    ignored("glGetPolygonStipple");
 }
 
 #[unsafe(no_mangle)]
@@ -122,24 +104,6 @@ pub extern "C" fn glDrawPixels(width: GLsizei, height: GLsizei, format: GLenum, 
 pub extern "C" fn glCopyPixels(x: GLint, y: GLint, width: GLsizei, height: GLsizei, type_: GLenum) {
     let _ = (x, y, width, height, type_);
     ignored("glCopyPixels");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glStencilFunc(func: GLenum, ref_: GLint, mask: GLuint) {
-    let _ = (func, ref_, mask);
-    ignored("glStencilFunc");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glStencilMask(mask: GLuint) {
-    let _ = (mask,);
-    ignored("glStencilMask");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glStencilOp(fail: GLenum, zfail: GLenum, zpass: GLenum) {
-    let _ = (fail, zfail, zpass);
-    ignored("glStencilOp");
 }
 
 #[unsafe(no_mangle)]

@@ -193,6 +193,9 @@ pub struct RasterSetup {
     /// Polygon offset, when enabled for some polygon mode.
     pub offset: Option<OffsetSetup>,
     pub fragment: FragmentSetup,
+    /// The fragment setup of filled polygons: `fragment` with the polygon
+    /// stipple (which applies to them alone).
+    pub fill_fragment: FragmentSetup,
     /// Smooth colours perspective-correct (off in the `fast` mode).
     pub perspective_color: bool,
     /// Quads are held back in batches so that they split as llvmpipe
@@ -213,6 +216,7 @@ pub(crate) fn targets<'a>(fb: &'a mut Framebuffer, which: DrawTargets) -> Target
         front,
         back,
         depth,
+        stencil,
         ..
     } = fb;
     let (color, color2) = match which {
@@ -226,6 +230,7 @@ pub(crate) fn targets<'a>(fb: &'a mut Framebuffer, which: DrawTargets) -> Target
         color,
         color2,
         depth,
+        stencil,
     }
 }
 
@@ -274,7 +279,7 @@ impl RasterSetup {
             (None, Some(shader)) => ColorSource::Phong(shader, side),
             (None, None) => ColorSource::Smooth,
         };
-        let f = &self.fragment;
+        let f = &self.fill_fragment;
         let mut t = targets(fb, f.targets);
         per_pixel::draw_triangle(
             pp,
@@ -491,7 +496,7 @@ impl RasterSetup {
             Some(_) => SpanInterpolation::Flat,
             None => self.smooth_shading(&win),
         };
-        let f = &self.fragment;
+        let f = &self.fill_fragment;
         let span_fn = select_span_fn(f, shading, self.secondary);
         let fragment = scene.fragment_index(f);
         let setup = TriangleSetup::new(
@@ -568,7 +573,7 @@ impl RasterSetup {
                     Some(_) => SpanInterpolation::Flat,
                     None => self.smooth_shading(win),
                 };
-                let f = &self.fragment;
+                let f = &self.fill_fragment;
                 let span_fn = select_span_fn(f, shading, self.secondary);
                 let fragment = scene.fragment_index(f);
                 for i in 1..win.len() - 1 {

@@ -73,7 +73,13 @@ impl Scene {
         }
         let (width, height, h) = (fb.width, fb.height, self.band_height);
         let double = fb.config.double_buffered;
-        let Framebuffer { front, back, depth, .. } = fb;
+        let Framebuffer {
+            front,
+            back,
+            depth,
+            stencil,
+            ..
+        } = fb;
         for (b, list) in self.bands.iter_mut().enumerate() {
             if list.is_empty() {
                 continue;
@@ -84,6 +90,7 @@ impl Scene {
             let band_of =
                 |len: usize| -> std::ops::Range<usize> { if len >= range.end { range.clone() } else { 0..0 } };
             let (fr, br, dr) = (band_of(front.len()), band_of(back.len()), band_of(depth.len()));
+            let sr = band_of(stencil.len());
             for &i in list.iter() {
                 let tri = &self.triangles[i as usize];
                 let frag = &self.fragments[tri.fragment as usize];
@@ -98,6 +105,7 @@ impl Scene {
                     color,
                     color2,
                     depth: &mut depth[dr.clone()],
+                    stencil: &mut stencil[sr.clone()],
                 };
                 tri.shade_rows(y0 as i32, y1 as i32, &mut t, frag);
             }
