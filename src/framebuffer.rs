@@ -107,7 +107,7 @@ impl Framebuffer {
             self.depth = keep(&self.depth, DEPTH_FAR, was, now);
         }
         if self.config.stencil {
-            self.stencil = vec![0; width * height];
+            self.stencil = keep(&self.stencil, 0, was, now);
         }
         if self.config.accum {
             self.accum = keep(&self.accum, [0; 4], was, now);
@@ -139,6 +139,24 @@ impl Framebuffer {
 
     pub fn has_depth(&self) -> bool {
         self.config.depth
+    }
+
+    /// Writes stencil values from window (`x`, `y`) rightwards through the
+    /// stencil write mask (for pixel rectangles, `glDrawPixels` of
+    /// `GL_STENCIL_INDEX`); what lies outside the buffer is dropped. Does
+    /// nothing without a stencil buffer.
+    pub fn write_stencil(&mut self, x: i64, y: i64, values: &[u8], write_mask: u8) {
+        if !self.config.stencil || y < 0 || y >= self.height as i64 {
+            return;
+        }
+        let row = y as usize * self.width;
+        for (i, &v) in values.iter().enumerate() {
+            let px = x + i as i64;
+            if (0..self.width as i64).contains(&px) {
+                let s = &mut self.stencil[row + px as usize];
+                *s = (*s & !write_mask) | (v & write_mask);
+            }
+        }
     }
 
     /// A new pixel: zero, with alpha 1.0 when the buffer has no alpha.
@@ -184,6 +202,20 @@ mod tests {
         fb.accum[1] = [1, -2, 3, -4];
         fb.resize(2, 2);
         assert_eq!(fb.accum, vec![[0; 4], [1, -2, 3, -4], [0; 4], [0; 4]]);
+    }
+
+    #[test]
+    fn stencil_writes_are_masked_and_clipped() {
+        let mut fb = Framebuffer::new(BufferConfig {
+            stencil: true,
+            ..BufferConfig::default()
+        });
+        fb.resize(3, 2);
+        fb.stencil.fill(0xf0);
+        fb.write_stencil(-1, 1, &[1, 2, 3, 4, 5], 0x0f);
+        assert_eq!(fb.stencil, vec![0xf0, 0xf0, 0xf0, 0xf2, 0xf3, 0xf4]);
+        fb.write_stencil(0, 2, &[9], 0xff);
+        assert_eq!(fb.stencil[..3], [0xf0; 3]);
     }
 
     #[test]

@@ -7,6 +7,7 @@
 
 /// The extensions softgl implements completely, as `GL_EXTENSIONS` lists them.
 pub const EXTENSIONS: &[&str] = &[
+    "GL_ARB_occlusion_query",
     "GL_ARB_transpose_matrix",
     "GL_ARB_window_pos",
     "GL_ARB_vertex_buffer_object",
@@ -17,6 +18,7 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_EXT_multi_draw_arrays",
     "GL_EXT_rescale_normal",
     "GL_EXT_separate_specular_color",
+    "GL_EXT_stencil_wrap",
 ];
 
 /// The lowest version softgl reports even where its API is not complete:

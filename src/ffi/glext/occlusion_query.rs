@@ -1,6 +1,7 @@
 //! Occlusion queries (OpenGL 1.5 §4.1.6), under their core and
-//! `GL_ARB_occlusion_query` names. None is compiled into a display list;
-//! all are illegal between glBegin and glEnd.
+//! `GL_ARB_occlusion_query` names. `glBeginQuery` and `glEndQuery` compile
+//! into display lists (as in Mesa); the others execute at once (§5.4). All
+//! are illegal between glBegin and glEnd.
 //!
 //! The pointer arguments are read or written for as many values as the C
 //! API says (null pointers are checked); that is their safety contract.
@@ -8,7 +9,7 @@
 
 use crate::abi::gl::GL_FALSE;
 use crate::abi::types::*;
-use crate::ffi::boundary::{command_immediate, query};
+use crate::ffi::boundary::{command, command_immediate, query};
 use crate::gl::GlError;
 use crate::gl::occlusion;
 
@@ -45,11 +46,11 @@ fn is_query(name: &'static str, id: GLuint) -> GLboolean {
 }
 
 fn begin_query(name: &'static str, target: GLenum, id: GLuint) {
-    command_immediate(name, |ctx| occlusion::begin(ctx, target, id));
+    command(name, move |ctx| occlusion::begin(ctx, target, id));
 }
 
 fn end_query(name: &'static str, target: GLenum) {
-    command_immediate(name, |ctx| occlusion::end(ctx, target));
+    command(name, move |ctx| occlusion::end(ctx, target));
 }
 
 fn get_queryiv(name: &'static str, target: GLenum, pname: GLenum, params: *mut GLint) {
