@@ -2223,28 +2223,6 @@ void glFrustum(GLdouble left,
                GLdouble zNear,
                GLdouble zFar);
 
-void glPixelZoom(GLfloat xfactor, GLfloat yfactor);
-
-void glPixelTransferf(GLenum pname, GLfloat param);
-
-void glPixelTransferi(GLenum pname, GLint param);
-
-void glPixelMapfv(GLenum map, GLsizei mapsize, const GLfloat *values);
-
-void glPixelMapuiv(GLenum map, GLsizei mapsize, const GLuint *values);
-
-void glPixelMapusv(GLenum map, GLsizei mapsize, const GLushort *values);
-
-void glGetPixelMapfv(GLenum map, GLfloat *values);
-
-void glGetPixelMapuiv(GLenum map, GLuint *values);
-
-void glGetPixelMapusv(GLenum map, GLushort *values);
-
-void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type_, const GLvoid *pixels);
-
-void glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type_);
-
 void glGetBooleanv(GLenum pname, GLboolean *params);
 
 void glGetIntegerv(GLenum pname, GLint *params);
@@ -2375,6 +2353,18 @@ void glClipPlane(GLenum plane, const GLdouble *equation);
 
 void glGetClipPlane(GLenum plane, GLdouble *equation);
 
+void glStencilFunc(GLenum func, GLint ref_, GLuint mask);
+
+void glStencilOp(GLenum fail, GLenum zfail, GLenum zpass);
+
+void glStencilMask(GLuint mask);
+
+void glLogicOp(GLenum opcode);
+
+void glPolygonStipple(const GLubyte *mask);
+
+void glGetPolygonStipple(GLubyte *mask);
+
 void glGenTextures(GLsizei n, GLuint *textures);
 
 void glDeleteTextures(GLsizei n, const GLuint *textures);
@@ -2439,19 +2429,29 @@ void glGetTexEnviv(GLenum target, GLenum pname, GLint *params);
 
 void glIndexMask(GLuint mask);
 
-void glLogicOp(GLenum opcode);
-
-void glPolygonStipple(const GLubyte *mask);
-
-void glGetPolygonStipple(GLubyte *mask);
-
 GLint glRenderMode(GLenum mode);
 
-void glStencilFunc(GLenum func, GLint ref_, GLuint mask);
+void glPixelZoom(GLfloat xfactor, GLfloat yfactor);
 
-void glStencilMask(GLuint mask);
+void glPixelTransferf(GLenum pname, GLfloat param);
 
-void glStencilOp(GLenum fail, GLenum zfail, GLenum zpass);
+void glPixelTransferi(GLenum pname, GLint param);
+
+void glPixelMapfv(GLenum map, GLsizei mapsize, const GLfloat *values);
+
+void glPixelMapuiv(GLenum map, GLsizei mapsize, const GLuint *values);
+
+void glPixelMapusv(GLenum map, GLsizei mapsize, const GLushort *values);
+
+void glGetPixelMapfv(GLenum map, GLfloat *values);
+
+void glGetPixelMapuiv(GLenum map, GLuint *values);
+
+void glGetPixelMapusv(GLenum map, GLushort *values);
+
+void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type_, const GLvoid *pixels);
+
+void glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type_);
 
 void glTexGend(GLenum coord, GLenum pname, GLdouble param);
 

@@ -285,21 +285,37 @@ void glMultiDrawElementsEXT(GLenum mode,
                             const void *const *indices,
                             GLsizei primcount);
 
-void glPointParameterf(GLenum pname, GLfloat param);
+void glGenQueries(GLsizei n, GLuint *ids);
 
-void glPointParameterfv(GLenum pname, const GLfloat *params);
+void glGenQueriesARB(GLsizei n, GLuint *ids);
 
-void glPointParameterfARB(GLenum pname, GLfloat param);
+void glDeleteQueries(GLsizei n, const GLuint *ids);
 
-void glPointParameterfvARB(GLenum pname, const GLfloat *params);
+void glDeleteQueriesARB(GLsizei n, const GLuint *ids);
 
-void glPointParameterfEXT(GLenum pname, GLfloat param);
+GLboolean glIsQuery(GLuint id);
 
-void glPointParameterfvEXT(GLenum pname, const GLfloat *params);
+GLboolean glIsQueryARB(GLuint id);
 
-void glPointParameteri(GLenum pname, GLint param);
+void glBeginQuery(GLenum target, GLuint id);
 
-void glPointParameteriv(GLenum pname, const GLint *params);
+void glBeginQueryARB(GLenum target, GLuint id);
+
+void glEndQuery(GLenum target);
+
+void glEndQueryARB(GLenum target);
+
+void glGetQueryiv(GLenum target, GLenum pname, GLint *params);
+
+void glGetQueryivARB(GLenum target, GLenum pname, GLint *params);
+
+void glGetQueryObjectiv(GLuint id, GLenum pname, GLint *params);
+
+void glGetQueryObjectivARB(GLuint id, GLenum pname, GLint *params);
+
+void glGetQueryObjectuiv(GLuint id, GLenum pname, GLuint *params);
+
+void glGetQueryObjectuivARB(GLuint id, GLenum pname, GLuint *params);
 
 void glLoadTransposeMatrixfARB(const GLfloat *m);
 
@@ -404,22 +420,6 @@ void glWindowPos3ivMESA(const GLint *v);
 void glWindowPos3fvMESA(const GLfloat *v);
 
 void glWindowPos3dvMESA(const GLdouble *v);
-
-void glWindowPos4sMESA(GLshort x, GLshort y, GLshort z, GLshort w);
-
-void glWindowPos4iMESA(GLint x, GLint y, GLint z, GLint w);
-
-void glWindowPos4fMESA(GLfloat x, GLfloat y, GLfloat z, GLfloat w);
-
-void glWindowPos4dMESA(GLdouble x, GLdouble y, GLdouble z, GLdouble w);
-
-void glWindowPos4svMESA(const GLshort *v);
-
-void glWindowPos4ivMESA(const GLint *v);
-
-void glWindowPos4fvMESA(const GLfloat *v);
-
-void glWindowPos4dvMESA(const GLdouble *v);
 
 #ifdef __cplusplus
 }

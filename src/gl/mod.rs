@@ -19,11 +19,13 @@ pub mod get;
 pub mod lighting;
 pub mod lists;
 pub mod matrix;
+pub mod occlusion;
 pub mod pixels;
 pub mod point;
 pub mod polygon;
 pub mod raster_pos;
 pub mod select;
+pub mod stencil;
 pub mod texture;
 pub mod version;
 

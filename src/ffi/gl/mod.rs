@@ -15,5 +15,6 @@ pub mod query;
 pub mod raster_pos;
 pub mod select;
 pub mod state;
+pub mod stencil;
 pub mod texture;
 pub mod unimplemented;
