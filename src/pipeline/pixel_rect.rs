@@ -147,10 +147,8 @@ pub fn draw(
 
 /// Writes a stencil image: `row(j, values)` fills image row `j`. Stencil
 /// values go straight to the stencil buffer (within the window and the
-/// scissor box).
-// TODO: apply the stencil write mask once the stencil state
-// (glStencilMask) exists; every bit is written until then.
-pub fn draw_stencil(fb: &mut Framebuffer, cover: &Coverage, mut row: impl FnMut(usize, &mut Vec<u8>)) {
+/// scissor box), changing only the bits of the stencil write mask.
+pub fn draw_stencil(fb: &mut Framebuffer, cover: &Coverage, write_mask: u8, mut row: impl FnMut(usize, &mut Vec<u8>)) {
     let width = fb.width;
     let mut values = Vec::new();
     let mut current = None;
@@ -161,7 +159,7 @@ pub fn draw_stencil(fb: &mut Framebuffer, cover: &Coverage, mut row: impl FnMut(
         }
         for &(x, i) in &cover.columns {
             if let (Some(dst), Some(&v)) = (fb.stencil.get_mut(y * width + x), values.get(i)) {
-                *dst = v;
+                *dst = (*dst & !write_mask) | (v & write_mask);
             }
         }
     }

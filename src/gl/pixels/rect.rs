@@ -126,6 +126,7 @@ pub fn draw_pixels(ctx: &mut Context, image: &GlResult<DrawImage>) -> GlResult {
     let derived = ctx.raster_setup();
     let setup = &derived.raster;
     let cover = pixel_rect::coverage(setup, &place);
+    let stencil_mask = ctx.state().stencil.write_mask as u8;
     let fb = ctx.framebuffer_mut();
     let mut colors = Vec::new();
     let mut depths = Vec::new();
@@ -149,7 +150,7 @@ pub fn draw_pixels(ctx: &mut Context, image: &GlResult<DrawImage>) -> GlResult {
             out.depths.clear();
             out.depths.extend(depths.iter().map(|d| d * DEPTH_MAX as f32));
         }),
-        Kind::Stencil => pixel_rect::draw_stencil(fb, &cover, |j, out| {
+        Kind::Stencil => pixel_rect::draw_stencil(fb, &cover, stencil_mask, |j, out| {
             image.unpack_indices(data, j, &mut indices);
             ops.stencil(&mut indices);
             out.clear();
@@ -236,6 +237,7 @@ pub fn copy_pixels(ctx: &mut Context, x: i32, y: i32, width: i32, height: i32, t
     let derived = ctx.raster_setup();
     let setup = &derived.raster;
     let cover: Coverage = pixel_rect::coverage(setup, &place);
+    let stencil_mask = ctx.state().stencil.write_mask as u8;
     let fb = ctx.framebuffer_mut();
     let row_of = |v: &[u32], j: usize| v[j * w..(j + 1) * w].to_vec();
     match kind {
@@ -246,7 +248,7 @@ pub fn copy_pixels(ctx: &mut Context, x: i32, y: i32, width: i32, height: i32, t
             out.depths.clear();
             out.depths.extend_from_slice(&depths[j * w..(j + 1) * w]);
         }),
-        Kind::Stencil => pixel_rect::draw_stencil(fb, &cover, |j, out| {
+        Kind::Stencil => pixel_rect::draw_stencil(fb, &cover, stencil_mask, |j, out| {
             out.clear();
             out.extend_from_slice(&stencil[j * w..(j + 1) * w]);
         }),
