@@ -206,6 +206,86 @@ typedef intptr_t GLintptr;
 extern "C" {
 #endif
 
+void glSecondaryColor3b(GLbyte x, GLbyte y, GLbyte z);
+
+void glSecondaryColor3bEXT(GLbyte x, GLbyte y, GLbyte z);
+
+void glSecondaryColor3bv(const GLbyte *v);
+
+void glSecondaryColor3bvEXT(const GLbyte *v);
+
+void glSecondaryColor3s(GLshort x, GLshort y, GLshort z);
+
+void glSecondaryColor3sEXT(GLshort x, GLshort y, GLshort z);
+
+void glSecondaryColor3sv(const GLshort *v);
+
+void glSecondaryColor3svEXT(const GLshort *v);
+
+void glSecondaryColor3i(GLint x, GLint y, GLint z);
+
+void glSecondaryColor3iEXT(GLint x, GLint y, GLint z);
+
+void glSecondaryColor3iv(const GLint *v);
+
+void glSecondaryColor3ivEXT(const GLint *v);
+
+void glSecondaryColor3f(GLfloat x, GLfloat y, GLfloat z);
+
+void glSecondaryColor3fEXT(GLfloat x, GLfloat y, GLfloat z);
+
+void glSecondaryColor3fv(const GLfloat *v);
+
+void glSecondaryColor3fvEXT(const GLfloat *v);
+
+void glSecondaryColor3d(GLdouble x, GLdouble y, GLdouble z);
+
+void glSecondaryColor3dEXT(GLdouble x, GLdouble y, GLdouble z);
+
+void glSecondaryColor3dv(const GLdouble *v);
+
+void glSecondaryColor3dvEXT(const GLdouble *v);
+
+void glSecondaryColor3ub(GLubyte x, GLubyte y, GLubyte z);
+
+void glSecondaryColor3ubEXT(GLubyte x, GLubyte y, GLubyte z);
+
+void glSecondaryColor3ubv(const GLubyte *v);
+
+void glSecondaryColor3ubvEXT(const GLubyte *v);
+
+void glSecondaryColor3us(GLushort x, GLushort y, GLushort z);
+
+void glSecondaryColor3usEXT(GLushort x, GLushort y, GLushort z);
+
+void glSecondaryColor3usv(const GLushort *v);
+
+void glSecondaryColor3usvEXT(const GLushort *v);
+
+void glSecondaryColor3ui(GLuint x, GLuint y, GLuint z);
+
+void glSecondaryColor3uiEXT(GLuint x, GLuint y, GLuint z);
+
+void glSecondaryColor3uiv(const GLuint *v);
+
+void glSecondaryColor3uivEXT(const GLuint *v);
+
+void glFogCoordf(GLfloat x);
+
+void glFogCoordfEXT(GLfloat x);
+
+void glFogCoordfv(const GLfloat *v);
+
+void glFogCoordfvEXT(const GLfloat *v);
+
+void glFogCoordd(GLdouble x);
+
+void glFogCoorddEXT(GLdouble x);
+
+void glFogCoorddv(const GLdouble *v);
+
+void glFogCoorddvEXT(const GLdouble *v);
+
 void glBlendFuncSeparate(GLenum sfactorRGB,
                          GLenum dfactorRGB,
                          GLenum sfactorAlpha,
@@ -268,6 +348,14 @@ void glGetBufferParameterivARB(GLenum target, GLenum pname, GLint *params);
 void glGetBufferPointerv(GLenum target, GLenum pname, void **params);
 
 void glGetBufferPointervARB(GLenum target, GLenum pname, void **params);
+
+void glSecondaryColorPointer(GLint size, GLenum type_, GLsizei stride, const GLvoid *ptr);
+
+void glSecondaryColorPointerEXT(GLint size, GLenum type_, GLsizei stride, const GLvoid *ptr);
+
+void glFogCoordPointer(GLenum type_, GLsizei stride, const GLvoid *ptr);
+
+void glFogCoordPointerEXT(GLenum type_, GLsizei stride, const GLvoid *ptr);
 
 void glMultiDrawArrays(GLenum mode, const GLint *first, const GLsizei *count, GLsizei primcount);
 

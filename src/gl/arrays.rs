@@ -4,6 +4,7 @@
 
 use super::error::{GlError, GlResult, check_enum, check_value};
 use crate::abi::gl::*;
+use crate::abi::glext::{GL_FOG_COORDINATE_ARRAY, GL_SECONDARY_COLOR_ARRAY};
 use crate::abi::types::GLenum;
 
 /// One array: where it is and how its elements are laid out.
@@ -67,6 +68,10 @@ pub struct ClientArrays {
     pub texcoord: ArrayPointer,
     pub edge_flag: ArrayPointer,
     pub index: ArrayPointer,
+    /// `glSecondaryColorPointer` (GL 1.4).
+    pub secondary_color: ArrayPointer,
+    /// `glFogCoordPointer` (GL 1.4).
+    pub fog_coord: ArrayPointer,
     /// `GL_ARRAY_BUFFER_BINDING`: the buffer `gl*Pointer` binds arrays to.
     pub array_buffer: u32,
     /// `GL_ELEMENT_ARRAY_BUFFER_BINDING`: where `glDrawElements` reads indices.
@@ -82,6 +87,8 @@ impl Default for ClientArrays {
             texcoord: ArrayPointer::new(4, GL_FLOAT),
             edge_flag: ArrayPointer::new(1, GL_UNSIGNED_BYTE),
             index: ArrayPointer::new(1, GL_FLOAT),
+            secondary_color: ArrayPointer::new(3, GL_FLOAT),
+            fog_coord: ArrayPointer::new(1, GL_FLOAT),
             array_buffer: 0,
             element_buffer: 0,
         }
@@ -97,6 +104,8 @@ pub enum Array {
     TexCoord,
     EdgeFlag,
     Index,
+    SecondaryColor,
+    FogCoord,
 }
 
 impl ClientArrays {
@@ -108,6 +117,8 @@ impl ClientArrays {
             Array::TexCoord => &self.texcoord,
             Array::EdgeFlag => &self.edge_flag,
             Array::Index => &self.index,
+            Array::SecondaryColor => &self.secondary_color,
+            Array::FogCoord => &self.fog_coord,
         }
     }
 
@@ -119,27 +130,29 @@ impl ClientArrays {
             Array::TexCoord => &mut self.texcoord,
             Array::EdgeFlag => &mut self.edge_flag,
             Array::Index => &mut self.index,
+            Array::SecondaryColor => &mut self.secondary_color,
+            Array::FogCoord => &mut self.fog_coord,
         }
     }
 
     /// `gl*Pointer`: validates the size and type as §2.8's table does.
     pub fn set_pointer(&mut self, a: Array, size: i32, ty: GLenum, stride: i32, pointer: usize) -> GlResult {
+        const COLOR_TYPES: &[GLenum] = &[
+            GL_BYTE,
+            GL_UNSIGNED_BYTE,
+            GL_SHORT,
+            GL_UNSIGNED_SHORT,
+            GL_INT,
+            GL_UNSIGNED_INT,
+            GL_FLOAT,
+            GL_DOUBLE,
+        ];
         let (sizes, types): (&[i32], &[GLenum]) = match a {
             Array::Vertex => (&[2, 3, 4], &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
             Array::Normal => (&[3], &[GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
-            Array::Color => (
-                &[3, 4],
-                &[
-                    GL_BYTE,
-                    GL_UNSIGNED_BYTE,
-                    GL_SHORT,
-                    GL_UNSIGNED_SHORT,
-                    GL_INT,
-                    GL_UNSIGNED_INT,
-                    GL_FLOAT,
-                    GL_DOUBLE,
-                ],
-            ),
+            Array::Color => (&[3, 4], COLOR_TYPES),
+            Array::SecondaryColor => (&[3], COLOR_TYPES),
+            Array::FogCoord => (&[1], &[GL_FLOAT, GL_DOUBLE]),
             Array::TexCoord => (&[1, 2, 3, 4], &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
             Array::EdgeFlag => (&[1], &[GL_UNSIGNED_BYTE]),
             Array::Index => (&[1], &[GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
@@ -162,11 +175,13 @@ impl ClientArrays {
             GL_TEXTURE_COORD_ARRAY => Array::TexCoord,
             GL_EDGE_FLAG_ARRAY => Array::EdgeFlag,
             GL_INDEX_ARRAY => Array::Index,
+            GL_SECONDARY_COLOR_ARRAY => Array::SecondaryColor,
+            GL_FOG_COORDINATE_ARRAY => Array::FogCoord,
             _ => return Err(GlError::InvalidEnum),
         })
     }
 
-    pub fn all_mut(&mut self) -> [&mut ArrayPointer; 6] {
+    pub fn all_mut(&mut self) -> [&mut ArrayPointer; 8] {
         [
             &mut self.vertex,
             &mut self.normal,
@@ -174,6 +189,8 @@ impl ClientArrays {
             &mut self.texcoord,
             &mut self.edge_flag,
             &mut self.index,
+            &mut self.secondary_color,
+            &mut self.fog_coord,
         ]
     }
 
@@ -240,6 +257,9 @@ impl ClientArrays {
         set(&mut self.vertex, true, v, GL_FLOAT, pv);
         self.edge_flag.enabled = false;
         self.index.enabled = false;
+        // The secondary colour and fog coordinate arrays are left alone, as
+        // Mesa leaves them (GL 1.4's list of the arrays it disables does
+        // not name them).
         Ok(())
     }
 }

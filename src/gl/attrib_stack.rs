@@ -29,6 +29,7 @@ use super::pixels::PixelStore;
 use super::raster_pos::RasterPos;
 use super::texture::{Params, TexEnv};
 use crate::abi::gl::*;
+use crate::abi::glext::GL_COLOR_SUM;
 use crate::abi::types::{GLbitfield, GLenum};
 use crate::pipeline::transform::CurrentAttribs;
 use glam::Vec4;
@@ -79,6 +80,7 @@ pub const CAPABILITY_GROUPS: &[(GLenum, GLbitfield)] = &[
     (GL_CLIP_PLANE0 + 7, GL_TRANSFORM_BIT),
     (GL_SCISSOR_TEST, GL_SCISSOR_BIT),
     (GL_FOG, GL_FOG_BIT),
+    (GL_COLOR_SUM, GL_FOG_BIT),
     (GL_TEXTURE_1D, GL_TEXTURE_BIT),
     (GL_TEXTURE_2D, GL_TEXTURE_BIT),
     (GL_TEXTURE_3D, GL_TEXTURE_BIT),
@@ -378,6 +380,7 @@ pub fn pop_attrib(ctx: &mut Context) -> GlResult {
     if let Some(fog) = saved.fog {
         s.fog = FogState {
             enabled: s.fog.enabled,
+            color_sum: s.fog.color_sum,
             ..fog
         };
     }
@@ -450,6 +453,8 @@ mod tests {
             GL_INDEX_ARRAY,
             GL_TEXTURE_COORD_ARRAY,
             GL_EDGE_FLAG_ARRAY,
+            crate::abi::glext::GL_SECONDARY_COLOR_ARRAY,
+            crate::abi::glext::GL_FOG_COORDINATE_ARRAY,
         ];
         for cap in 0..0x10000 {
             if enable::is_capability(cap) && !client.contains(&cap) {
@@ -496,6 +501,28 @@ mod tests {
         assert_eq!(ctx.state().polygon.line_width, 2.0);
         assert_eq!(enable::is_enabled(&ctx, GL_LINE_STIPPLE), Ok(true));
         assert_eq!(ctx.state().polygon.point_size, 6.0);
+    }
+
+    #[test]
+    fn fog_bit_restores_the_coordinate_source_and_colour_sum() {
+        // Both are in the fog group of the spec's state tables (§6.2);
+        // GL_COLOR_SUM is a capability of GL_ENABLE_BIT too.
+        use crate::abi::glext::{GL_FOG_COORDINATE, GL_FRAGMENT_DEPTH};
+        let mut ctx = context();
+        ctx.state_mut().fog.coord_source = GL_FOG_COORDINATE;
+        enable::set(&mut ctx, GL_COLOR_SUM, true).unwrap();
+        push_attrib(&mut ctx, GL_FOG_BIT).unwrap();
+        ctx.state_mut().fog.coord_source = GL_FRAGMENT_DEPTH;
+        enable::set(&mut ctx, GL_COLOR_SUM, false).unwrap();
+        pop_attrib(&mut ctx).unwrap();
+        assert_eq!(ctx.state().fog.coord_source, GL_FOG_COORDINATE);
+        assert!(ctx.state().fog.color_sum);
+        push_attrib(&mut ctx, GL_ENABLE_BIT).unwrap();
+        ctx.state_mut().fog.coord_source = GL_FRAGMENT_DEPTH;
+        enable::set(&mut ctx, GL_COLOR_SUM, false).unwrap();
+        pop_attrib(&mut ctx).unwrap();
+        assert_eq!(ctx.state().fog.coord_source, GL_FRAGMENT_DEPTH);
+        assert!(ctx.state().fog.color_sum);
     }
 
     #[test]

@@ -426,6 +426,14 @@ impl Context {
         self.current.texcoord = t;
     }
 
+    pub fn set_secondary_color(&mut self, c: Vec4) {
+        self.current.secondary_color = c;
+    }
+
+    pub fn set_fog_coord(&mut self, f: f32) {
+        self.current.fog_coord = f;
+    }
+
     pub fn set_edge_flag(&mut self, flag: bool) {
         self.current.edge_flag = flag;
     }

@@ -164,7 +164,13 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
         polygon_mode: [mode(p.mode[0]), mode(p.mode[1])],
         flat: s.lighting.flat,
         two_side: lit && s.lighting.model.two_side,
-        secondary: lit && s.lighting.model.separate_specular,
+        // Lit, the secondary colour is the separate specular term; unlit,
+        // the current secondary colour under GL_COLOR_SUM (§3.9).
+        secondary: if lit {
+            s.lighting.model.separate_specular
+        } else {
+            s.fog.color_sum
+        },
         point_size: rasterized_point_size(p.point_size),
         line_width: rasterized_line_width(p.line_width),
         line_stipple: (p.line_stipple.enabled && p.line_stipple.pattern != 0xffff)
@@ -194,6 +200,8 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
         o,
     );
     vertex.fog = s.fog.enabled;
+    vertex.fog_from_coord = s.fog.coord_source == crate::abi::glext::GL_FOG_COORDINATE;
+    vertex.color_sum = !lit && s.fog.color_sum;
     let texture_matrix = *s.matrices.texture.top();
     vertex.texture_matrix = (textured && texture_matrix != glam::Mat4::IDENTITY).then_some(texture_matrix);
     Derived { vertex, raster }

@@ -4,6 +4,7 @@ use super::clip_plane::GL_CLIP_PLANE_LAST;
 use super::context::Context;
 use super::error::{GlError, GlResult};
 use crate::abi::gl::*;
+use crate::abi::glext::{GL_COLOR_SUM, GL_FOG_COORDINATE_ARRAY, GL_SECONDARY_COLOR_ARRAY};
 use crate::abi::types::GLenum;
 
 /// Capabilities that exist in GL 1.x but that softgl does not implement yet:
@@ -64,6 +65,8 @@ const CLIENT_STATE: &[GLenum] = &[
     GL_INDEX_ARRAY,
     GL_TEXTURE_COORD_ARRAY,
     GL_EDGE_FLAG_ARRAY,
+    GL_SECONDARY_COLOR_ARRAY,
+    GL_FOG_COORDINATE_ARRAY,
 ];
 
 /// The boolean a server capability lives in, if softgl implements it.
@@ -86,6 +89,7 @@ fn flag(ctx: &mut Context, cap: GLenum) -> Option<&mut bool> {
         GL_ALPHA_TEST => &mut s.alpha_test.enabled,
         GL_BLEND => &mut s.blend.enabled,
         GL_FOG => &mut s.fog.enabled,
+        GL_COLOR_SUM => &mut s.fog.color_sum,
         GL_TEXTURE_2D => &mut s.texture.enabled_2d,
         _ => return None,
     })
@@ -154,6 +158,7 @@ pub fn is_enabled(ctx: &Context, cap: GLenum) -> GlResult<bool> {
         GL_ALPHA_TEST => s.alpha_test.enabled,
         GL_BLEND => s.blend.enabled,
         GL_FOG => s.fog.enabled,
+        GL_COLOR_SUM => s.fog.color_sum,
         GL_TEXTURE_2D => s.texture.enabled_2d,
         _ if SILENT.contains(&cap) || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap) => s.other_enables.contains(&cap),
         _ if CLIENT_STATE.contains(&cap) => {
@@ -185,6 +190,7 @@ pub fn is_capability(cap: GLenum) -> bool {
                 | GL_ALPHA_TEST
                 | GL_BLEND
                 | GL_FOG
+                | GL_COLOR_SUM
                 | GL_TEXTURE_2D
     ) || SILENT.contains(&cap)
         || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap)

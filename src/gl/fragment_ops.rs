@@ -6,6 +6,7 @@ use glam::Vec4;
 
 use super::error::{GlError, GlResult, check_enum, check_value};
 use crate::abi::gl::*;
+use crate::abi::glext::{GL_FOG_COORDINATE, GL_FOG_COORDINATE_SOURCE, GL_FRAGMENT_DEPTH};
 use crate::abi::types::GLenum;
 
 /// `glAlphaFunc`.
@@ -144,6 +145,12 @@ pub struct FogState {
     pub end: f32,
     /// Clamped to [0, 1].
     pub color: Vec4,
+    /// `GL_FOG_COORDINATE_SOURCE` (GL 1.4): `GL_FRAGMENT_DEPTH` or
+    /// `GL_FOG_COORDINATE` (the current fog coordinate of each vertex).
+    pub coord_source: GLenum,
+    /// `GL_COLOR_SUM` (a capability of the fog group, §3.9): adds the
+    /// secondary colour when lighting is off.
+    pub color_sum: bool,
 }
 
 impl Default for FogState {
@@ -155,6 +162,8 @@ impl Default for FogState {
             start: 0.0,
             end: 1.0,
             color: Vec4::ZERO,
+            coord_source: GL_FRAGMENT_DEPTH,
+            color_sum: false,
         }
     }
 }
@@ -163,7 +172,7 @@ impl Default for FogState {
 /// `glFog` does not know.
 pub fn fog_param_len(pname: GLenum) -> Option<usize> {
     match pname {
-        GL_FOG_MODE | GL_FOG_DENSITY | GL_FOG_START | GL_FOG_END | GL_FOG_INDEX => Some(1),
+        GL_FOG_MODE | GL_FOG_DENSITY | GL_FOG_START | GL_FOG_END | GL_FOG_INDEX | GL_FOG_COORDINATE_SOURCE => Some(1),
         GL_FOG_COLOR => Some(4),
         _ => None,
     }
@@ -185,6 +194,11 @@ impl FogState {
                 // NaN is refused too (Mesa stores it).
                 check_value(v[0] >= 0.0)?;
                 self.density = v[0];
+            }
+            GL_FOG_COORDINATE_SOURCE => {
+                let source = v[0] as GLenum;
+                check_enum(v[0] >= 0.0 && matches!(source, GL_FRAGMENT_DEPTH | GL_FOG_COORDINATE))?;
+                self.coord_source = source;
             }
             GL_FOG_START => self.start = v[0],
             GL_FOG_END => self.end = v[0],

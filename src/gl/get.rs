@@ -19,6 +19,11 @@ use crate::abi::glext::{
     GL_ELEMENT_ARRAY_BUFFER_BINDING, GL_INDEX_ARRAY_BUFFER_BINDING, GL_NORMAL_ARRAY_BUFFER_BINDING,
     GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING, GL_VERTEX_ARRAY_BUFFER_BINDING,
 };
+use crate::abi::glext::{
+    GL_CURRENT_FOG_COORDINATE, GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING, GL_FOG_COORDINATE_ARRAY_STRIDE,
+    GL_FOG_COORDINATE_ARRAY_TYPE, GL_FOG_COORDINATE_SOURCE, GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING,
+    GL_SECONDARY_COLOR_ARRAY_SIZE, GL_SECONDARY_COLOR_ARRAY_STRIDE, GL_SECONDARY_COLOR_ARRAY_TYPE,
+};
 use crate::abi::types::GLenum;
 use crate::framebuffer::{ACCUM_BITS, DEPTH_BITS, MAX_DIMENSION};
 use crate::pipeline::snap::SUBPIXEL_BITS;
@@ -126,6 +131,7 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         // Current values.
         GL_CURRENT_COLOR => Value::norm(&cur.color.to_array()),
         GL_CURRENT_SECONDARY_COLOR => Value::norm(&cur.secondary_color.to_array()),
+        GL_CURRENT_FOG_COORDINATE => Value::floats(&[cur.fog_coord]),
         GL_CURRENT_NORMAL => Value::norm(&cur.normal.to_array()),
         GL_CURRENT_TEXTURE_COORDS => Value::floats(&cur.texcoord.to_array()),
         GL_CURRENT_INDEX => Value::floats(&[1.0]),
@@ -211,6 +217,7 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_FOG_END => Value::floats(&[s.fog.end]),
         GL_FOG_INDEX => Value::floats(&[0.0]),
         GL_FOG_COLOR => Value::norm(&s.fog.color.to_array()),
+        GL_FOG_COORDINATE_SOURCE => Value::enums(&[s.fog.coord_source]),
         GL_STENCIL_CLEAR_VALUE => Value::int(s.stencil_clear.into()),
         GL_DOUBLEBUFFER => b(fb.config.double_buffered),
         GL_STEREO => b(false),
@@ -285,6 +292,13 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_INDEX_ARRAY_BUFFER_BINDING => Value::int(ctx.arrays.index.buffer.into()),
         GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING => Value::int(ctx.arrays.texcoord.buffer.into()),
         GL_EDGE_FLAG_ARRAY_BUFFER_BINDING => Value::int(ctx.arrays.edge_flag.buffer.into()),
+        GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING => Value::int(ctx.arrays.secondary_color.buffer.into()),
+        GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING => Value::int(ctx.arrays.fog_coord.buffer.into()),
+        GL_SECONDARY_COLOR_ARRAY_SIZE => Value::int(ctx.arrays.secondary_color.size.into()),
+        GL_SECONDARY_COLOR_ARRAY_TYPE => Value::enums(&[ctx.arrays.secondary_color.ty]),
+        GL_SECONDARY_COLOR_ARRAY_STRIDE => Value::int(ctx.arrays.secondary_color.stride.into()),
+        GL_FOG_COORDINATE_ARRAY_TYPE => Value::enums(&[ctx.arrays.fog_coord.ty]),
+        GL_FOG_COORDINATE_ARRAY_STRIDE => Value::int(ctx.arrays.fog_coord.stride.into()),
         GL_VERTEX_ARRAY_TYPE => Value::enums(&[ctx.arrays.vertex.ty]),
         GL_VERTEX_ARRAY_STRIDE => Value::int(ctx.arrays.vertex.stride.into()),
         GL_NORMAL_ARRAY_TYPE => Value::enums(&[ctx.arrays.normal.ty]),

@@ -14,8 +14,10 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_EXT_blend_func_separate",
     "GL_EXT_blend_minmax",
     "GL_EXT_blend_subtract",
+    "GL_EXT_fog_coord",
     "GL_EXT_multi_draw_arrays",
     "GL_EXT_rescale_normal",
+    "GL_EXT_secondary_color",
     "GL_EXT_separate_specular_color",
 ];
 

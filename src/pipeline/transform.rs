@@ -34,8 +34,17 @@ pub struct VertexSetup {
     pub lighting: Option<LightSetup>,
     /// Per-pixel shading is on: vertices also carry [`EyeAttribs`].
     pub per_pixel: bool,
-    /// Fog is on: vertices carry their fog coordinate, |z| in eye space.
+    /// Fog is on: vertices carry their fog coordinate, |z| in eye space
+    /// or, with `fog_from_coord`, the current `glFogCoord`.
     pub fog: bool,
+    /// `GL_FOG_COORDINATE_SOURCE` is `GL_FOG_COORDINATE`. The vertex then
+    /// carries |glFogCoord|: both Mesa drivers take the absolute value per
+    /// vertex, before interpolation (the spec names the coordinate itself;
+    /// the two differ only for negative coordinates).
+    pub fog_from_coord: bool,
+    /// Lighting is off and `GL_COLOR_SUM` is on: vertices carry the current
+    /// secondary colour (§3.9).
+    pub color_sum: bool,
     /// The `exact` mode's double-precision matrices.
     pub double: Option<DoubleMatrices>,
     /// The viewport transform and the guard band (as in `RasterSetup`), to
@@ -65,6 +74,8 @@ pub struct CurrentAttribs {
     pub secondary_color: Vec4,
     pub normal: Vec3,
     pub texcoord: Vec4,
+    /// `glFogCoord` (GL 1.4).
+    pub fog_coord: f32,
     pub edge_flag: bool,
 }
 
@@ -75,6 +86,7 @@ impl Default for CurrentAttribs {
             secondary_color: Vec4::new(0.0, 0.0, 0.0, 1.0),
             normal: Vec3::Z,
             texcoord: Vec4::new(0.0, 0.0, 0.0, 1.0),
+            fog_coord: 0.0,
             edge_flag: true,
         }
     }
@@ -129,6 +141,8 @@ impl VertexSetup {
             lighting: lighting.enabled.then(|| LightSetup::new(lighting, options)),
             per_pixel: lighting.enabled && options.shading == LightingMode::Phong,
             fog: false,
+            fog_from_coord: false,
+            color_sum: false,
             double,
             viewport,
             guard,
@@ -144,6 +158,17 @@ impl VertexSetup {
         match &self.texture_matrix {
             Some(m) => *m * current.texcoord,
             None => current.texcoord,
+        }
+    }
+
+    /// The secondary colour of an unlit vertex: the current one under
+    /// `GL_COLOR_SUM`, clamped (§2.14.6), else zero.
+    #[inline]
+    fn unlit_secondary(&self, current: &CurrentAttribs) -> Vec4 {
+        if self.color_sum {
+            super::light::clamp_unit(current.secondary_color)
+        } else {
+            Vec4::ZERO
         }
     }
 
@@ -168,7 +193,10 @@ impl VertexSetup {
         let clip = (d.mvp * o).as_vec4();
         let mut eye_attribs = EyeAttribs::default();
         let (color, secondary) = match &self.lighting {
-            None => ([super::light::clamp_unit(current.color); 2], [Vec4::ZERO; 2]),
+            None => (
+                [super::light::clamp_unit(current.color); 2],
+                [self.unlit_secondary(current); 2],
+            ),
             Some(light) => {
                 let e = d.modelview * o;
                 let eye = if e.w != 0.0 && e.w != 1.0 {
@@ -218,10 +246,12 @@ impl VertexSetup {
             window: self.window_clipped(clip, eye_position),
             eye: eye_attribs,
             eye_position,
-            fog: if self.fog {
-                (d.modelview.row(2).dot(o) as f32).abs()
-            } else {
+            fog: if !self.fog {
                 0.0
+            } else if self.fog_from_coord {
+                current.fog_coord.abs()
+            } else {
+                (d.modelview.row(2).dot(o) as f32).abs()
             },
         }
     }
@@ -278,7 +308,10 @@ impl VertexSetup {
         let clip = self.mvp * object;
         let mut eye_attribs = EyeAttribs::default();
         let (color, secondary) = match &self.lighting {
-            None => ([super::light::clamp_unit(current.color); 2], [Vec4::ZERO; 2]),
+            None => (
+                [super::light::clamp_unit(current.color); 2],
+                [self.unlit_secondary(current); 2],
+            ),
             Some(light) => {
                 let eye = if light.needs_eye_position {
                     let e = self.modelview * object;
@@ -322,10 +355,12 @@ impl VertexSetup {
         out.window = self.window_clipped(clip, eye_position);
         out.eye = eye_attribs;
         out.eye_position = eye_position;
-        out.fog = if self.fog {
-            self.modelview.row(2).dot(object).abs()
-        } else {
+        out.fog = if !self.fog {
             0.0
+        } else if self.fog_from_coord {
+            current.fog_coord.abs()
+        } else {
+            self.modelview.row(2).dot(object).abs()
         };
     }
 }

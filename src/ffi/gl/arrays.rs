@@ -19,6 +19,8 @@ struct Element {
     normal: Option<[f32; 3]>,
     color: Option<[f32; 4]>,
     texcoord: Option<[f32; 4]>,
+    secondary_color: Option<[f32; 4]>,
+    fog_coord: Option<f32>,
     edge: Option<bool>,
 }
 
@@ -48,6 +50,8 @@ pub(crate) struct Sources {
     color: Source,
     texcoord: Source,
     edge_flag: Source,
+    secondary_color: Source,
+    fog_coord: Source,
 }
 
 /// The arrays `ctx` draws from now. An array in a buffer object reads its
@@ -81,6 +85,8 @@ pub(crate) fn sources(ctx: &Context) -> GlResult<Sources> {
         color: resolve(&a.color)?,
         texcoord: resolve(&a.texcoord)?,
         edge_flag: resolve(&a.edge_flag)?,
+        secondary_color: resolve(&a.secondary_color)?,
+        fog_coord: resolve(&a.fog_coord)?,
     })
 }
 
@@ -147,6 +153,9 @@ unsafe fn fetch(arrays: &Sources, i: usize) -> Element {
         }),
         color: on(&a.color).then(|| read4(&a.color, Scale::Normalized, [0.0, 0.0, 0.0, 1.0])),
         texcoord: on(&a.texcoord).then(|| read4(&a.texcoord, Scale::Direct, [0.0, 0.0, 0.0, 1.0])),
+        secondary_color: on(&a.secondary_color)
+            .then(|| read4(&a.secondary_color, Scale::Normalized, [0.0, 0.0, 0.0, 1.0])),
+        fog_coord: on(&a.fog_coord).then(|| read4(&a.fog_coord, Scale::Direct, [0.0; 4])[0]),
         // SAFETY: as above; edge flags are one GLboolean each.
         edge: on(&a.edge_flag).then(|| unsafe { component(&a.edge_flag, i, 0, Scale::Direct) } != 0.0),
     }
@@ -160,6 +169,12 @@ fn apply(ctx: &mut Context, e: &Element) {
     }
     if let Some(t) = e.texcoord {
         ctx.set_texcoord(Vec4::from_array(t));
+    }
+    if let Some(c) = e.secondary_color {
+        ctx.set_secondary_color(Vec4::from_array(c));
+    }
+    if let Some(f) = e.fog_coord {
+        ctx.set_fog_coord(f);
     }
     if let Some(c) = e.color {
         ctx.set_color(Vec4::from_array(c));
@@ -333,7 +348,14 @@ pub extern "C" fn glArrayElement(i: GLint) {
     });
 }
 
-fn pointer(name: &'static str, array: Array, size: GLint, type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
+pub(crate) fn pointer(
+    name: &'static str,
+    array: Array,
+    size: GLint,
+    type_: GLenum,
+    stride: GLsizei,
+    ptr: *const GLvoid,
+) {
     command_immediate(name, |ctx| {
         ctx.arrays.set_pointer(array, size, type_, stride, ptr as usize)
     });

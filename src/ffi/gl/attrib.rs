@@ -98,6 +98,29 @@ pub fn texcoord_unitv(name: &'static str, target: GLenum, t: Option<[f32; 4]>) {
     }
 }
 
+/// `glSecondaryColor` (GL 1.4): alpha stays 1, as the current secondary
+/// colour's alpha is defined to be.
+pub fn secondary_color(name: &'static str, c: [f32; 3]) {
+    command_anywhere(name, move |ctx| {
+        ctx.set_secondary_color(Vec4::new(c[0], c[1], c[2], 1.0));
+        Ok(())
+    });
+}
+pub fn secondary_colorv(name: &'static str, c: Option<[f32; 3]>) {
+    with_array(name, c, secondary_color);
+}
+
+/// `glFogCoord` (GL 1.4).
+pub fn fog_coord(name: &'static str, f: [f32; 1]) {
+    command_anywhere(name, move |ctx| {
+        ctx.set_fog_coord(f[0]);
+        Ok(())
+    });
+}
+pub fn fog_coordv(name: &'static str, f: Option<[f32; 1]>) {
+    with_array(name, f, fog_coord);
+}
+
 /// `glIndex`: colour-index mode does not exist in softgl's RGBA contexts;
 /// the current index has no effect on drawing.
 pub fn index(name: &'static str, _i: [f32; 1]) {

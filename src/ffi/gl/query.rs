@@ -69,6 +69,8 @@ pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut GLvoid) 
             GL_INDEX_ARRAY_POINTER => a.index.pointer,
             GL_TEXTURE_COORD_ARRAY_POINTER => a.texcoord.pointer,
             GL_EDGE_FLAG_ARRAY_POINTER => a.edge_flag.pointer,
+            crate::abi::glext::GL_SECONDARY_COLOR_ARRAY_POINTER => a.secondary_color.pointer,
+            crate::abi::glext::GL_FOG_COORDINATE_ARRAY_POINTER => a.fog_coord.pointer,
             GL_FEEDBACK_BUFFER_POINTER | GL_SELECTION_BUFFER_POINTER => 0,
             _ => return Err(GlError::InvalidEnum),
         };

@@ -3,8 +3,10 @@
 //! and declared in softgl's `glext.h` under `GL_GLEXT_PROTOTYPES` as in
 //! Mesa's, so programs call them as they would with Mesa.
 
+pub mod attribs;
 pub mod blend;
 pub mod buffer_objects;
+pub mod fog_secondary;
 pub mod multi_draw;
 pub mod transpose;
 pub mod window_pos;
