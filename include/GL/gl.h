@@ -2353,6 +2353,24 @@ void glClipPlane(GLenum plane, const GLdouble *equation);
 
 void glGetClipPlane(GLenum plane, GLdouble *equation);
 
+void glTexGeni(GLenum coord, GLenum pname, GLint param);
+
+void glTexGenf(GLenum coord, GLenum pname, GLfloat param);
+
+void glTexGend(GLenum coord, GLenum pname, GLdouble param);
+
+void glTexGeniv(GLenum coord, GLenum pname, const GLint *params);
+
+void glTexGenfv(GLenum coord, GLenum pname, const GLfloat *params);
+
+void glTexGendv(GLenum coord, GLenum pname, const GLdouble *params);
+
+void glGetTexGeniv(GLenum coord, GLenum pname, GLint *params);
+
+void glGetTexGenfv(GLenum coord, GLenum pname, GLfloat *params);
+
+void glGetTexGendv(GLenum coord, GLenum pname, GLdouble *params);
+
 void glGenTextures(GLsizei n, GLuint *textures);
 
 void glDeleteTextures(GLsizei n, const GLuint *textures);
@@ -2452,24 +2470,6 @@ void glStencilFunc(GLenum func, GLint ref_, GLuint mask);
 void glStencilMask(GLuint mask);
 
 void glStencilOp(GLenum fail, GLenum zfail, GLenum zpass);
-
-void glTexGend(GLenum coord, GLenum pname, GLdouble param);
-
-void glTexGenf(GLenum coord, GLenum pname, GLfloat param);
-
-void glTexGeni(GLenum coord, GLenum pname, GLint param);
-
-void glTexGendv(GLenum coord, GLenum pname, const GLdouble *params);
-
-void glTexGenfv(GLenum coord, GLenum pname, const GLfloat *params);
-
-void glTexGeniv(GLenum coord, GLenum pname, const GLint *params);
-
-void glGetTexGendv(GLenum coord, GLenum pname, GLdouble *params);
-
-void glGetTexGenfv(GLenum coord, GLenum pname, GLfloat *params);
-
-void glGetTexGeniv(GLenum coord, GLenum pname, GLint *params);
 
 void glTexImage1D(GLenum target,
                   GLint level,

@@ -188,6 +188,9 @@ struct SavedServer {
     /// `GL_TEXTURE_BIT`: the 2D binding, the texture environment, and the
     /// bound object's parameters.
     texture: Option<(u32, TexEnv, Params)>,
+    /// `GL_TEXTURE_BIT`: the texture coordinate generation's modes and
+    /// planes (the enables are capabilities).
+    texgen: Option<super::texgen::TexGen>,
 }
 
 /// What one `glPushClientAttrib` saved.
@@ -289,6 +292,7 @@ pub fn push_attrib(ctx: &mut Context, mask: GLbitfield) -> GlResult {
         }),
         read_buffer: group(mask, GL_PIXEL_MODE_BIT, || s.color.read_buffer),
         eval_grids: group(mask, GL_EVAL_BIT, || (ctx.eval.grid1, ctx.eval.grid2)),
+        texgen: group(mask, GL_TEXTURE_BIT, || s.texgen),
         texture: group(mask, GL_TEXTURE_BIT, || {
             let t = &s.texture;
             (t.bound_2d, t.env, t.bound().params)
@@ -376,6 +380,12 @@ pub fn pop_attrib(ctx: &mut Context) -> GlResult {
             enabled: s.blend.enabled,
             ..blend
         };
+    }
+    if let Some(mut texgen) = saved.texgen {
+        for (c, now) in texgen.coords.iter_mut().zip(s.texgen.coords) {
+            c.enabled = now.enabled;
+        }
+        s.texgen = texgen;
     }
     if let Some(fog) = saved.fog {
         s.fog = FogState {

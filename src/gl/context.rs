@@ -71,6 +71,8 @@ pub struct State {
     pub blend: BlendState,
     pub fog: FogState,
     pub texture: TextureState,
+    /// `glTexGen`.
+    pub texgen: super::texgen::TexGen,
     /// Capabilities softgl accepts but does not implement yet (textures,
     /// stencil, logic ops, ...), so `glIsEnabled` answers truthfully.
     pub other_enables: BTreeSet<GLenum>,
@@ -211,6 +213,7 @@ impl Context {
                 blend: BlendState::default(),
                 fog: FogState::default(),
                 texture: TextureState::default(),
+                texgen: Default::default(),
                 other_enables,
             },
             derived: None,

@@ -88,6 +88,10 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
         .enabled_2d
         .then(|| TextureStage::new(t.bound(), t.env.mode, t.env.color, t.env.lod_bias))
         .flatten()
+        .map(|stage| match t.env.mode {
+            GL_COMBINE => stage.with_combine(&t.env.combine),
+            _ => stage,
+        })
         .map(|stage| SharedTexture(Arc::new(stage)));
     let textured = texture.is_some();
     let fragment = FragmentSetup {
@@ -204,5 +208,8 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
     vertex.color_sum = !lit && s.fog.color_sum;
     let texture_matrix = *s.matrices.texture.top();
     vertex.texture_matrix = (textured && texture_matrix != glam::Mat4::IDENTITY).then_some(texture_matrix);
+    vertex.texgen = textured
+        .then(|| crate::pipeline::texgen::TexGenSetup::new(&s.texgen))
+        .flatten();
     Derived { vertex, raster }
 }

@@ -20,10 +20,6 @@ const NOT_IMPLEMENTED: &[(GLenum, &str)] = &[
     (GL_LINE_SMOOTH, "GL_LINE_SMOOTH"),
     (GL_POLYGON_SMOOTH, "GL_POLYGON_SMOOTH"),
     (GL_POLYGON_STIPPLE, "GL_POLYGON_STIPPLE"),
-    (GL_TEXTURE_GEN_S, "texture coordinate generation"),
-    (GL_TEXTURE_GEN_T, "texture coordinate generation"),
-    (GL_TEXTURE_GEN_R, "texture coordinate generation"),
-    (GL_TEXTURE_GEN_Q, "texture coordinate generation"),
     (GL_MULTISAMPLE, "GL_MULTISAMPLE"),
     (GL_SAMPLE_ALPHA_TO_COVERAGE, "GL_SAMPLE_ALPHA_TO_COVERAGE"),
     (GL_SAMPLE_ALPHA_TO_ONE, "GL_SAMPLE_ALPHA_TO_ONE"),
@@ -90,6 +86,7 @@ fn flag(ctx: &mut Context, cap: GLenum) -> Option<&mut bool> {
         GL_BLEND => &mut s.blend.enabled,
         GL_FOG => &mut s.fog.enabled,
         GL_COLOR_SUM => &mut s.fog.color_sum,
+        GL_TEXTURE_GEN_S..=GL_TEXTURE_GEN_Q => &mut s.texgen.coords[(cap - GL_TEXTURE_GEN_S) as usize].enabled,
         GL_TEXTURE_2D => &mut s.texture.enabled_2d,
         _ => return None,
     })
@@ -159,6 +156,7 @@ pub fn is_enabled(ctx: &Context, cap: GLenum) -> GlResult<bool> {
         GL_BLEND => s.blend.enabled,
         GL_FOG => s.fog.enabled,
         GL_COLOR_SUM => s.fog.color_sum,
+        GL_TEXTURE_GEN_S..=GL_TEXTURE_GEN_Q => s.texgen.coords[(cap - GL_TEXTURE_GEN_S) as usize].enabled,
         GL_TEXTURE_2D => s.texture.enabled_2d,
         _ if SILENT.contains(&cap) || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap) => s.other_enables.contains(&cap),
         _ if CLIENT_STATE.contains(&cap) => {
@@ -191,6 +189,8 @@ pub fn is_capability(cap: GLenum) -> bool {
                 | GL_BLEND
                 | GL_FOG
                 | GL_COLOR_SUM
+                | GL_TEXTURE_GEN_S
+                ..=GL_TEXTURE_GEN_Q
                 | GL_TEXTURE_2D
     ) || SILENT.contains(&cap)
         || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap)

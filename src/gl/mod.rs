@@ -22,6 +22,7 @@ pub mod matrix;
 pub mod pixels;
 pub mod polygon;
 pub mod raster_pos;
+pub mod texgen;
 pub mod texture;
 pub mod version;
 

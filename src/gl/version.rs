@@ -7,6 +7,9 @@
 
 /// The extensions softgl implements completely, as `GL_EXTENSIONS` lists them.
 pub const EXTENSIONS: &[&str] = &[
+    "GL_ARB_texture_env_add",
+    "GL_ARB_texture_env_combine",
+    "GL_ARB_texture_env_dot3",
     "GL_ARB_transpose_matrix",
     "GL_ARB_window_pos",
     "GL_ARB_vertex_buffer_object",
@@ -19,6 +22,7 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_EXT_rescale_normal",
     "GL_EXT_secondary_color",
     "GL_EXT_separate_specular_color",
+    "GL_EXT_texture_env_add",
 ];
 
 /// The lowest version softgl reports even where its API is not complete:

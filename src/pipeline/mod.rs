@@ -25,12 +25,14 @@ pub mod assemble;
 pub mod bitmap;
 pub mod clip;
 pub mod color_ops;
+pub mod combine;
 pub mod fragment;
 pub mod light;
 pub mod options;
 pub mod per_pixel;
 pub mod raster;
 pub mod snap;
+pub mod texgen;
 pub mod texture;
 pub mod transform;
 

@@ -11,9 +11,11 @@ use std::sync::Arc;
 
 use glam::Vec4;
 
+use super::combine::{CombineSetup, Inputs};
 use crate::abi::gl::*;
 use crate::abi::glext::GL_MIRRORED_REPEAT;
 use crate::abi::types::GLenum;
+use crate::gl::texture::combine::Combine;
 use crate::gl::texture::{BaseFormat, TextureObject};
 
 /// One mipmap level as sampling reads it.
@@ -33,6 +35,8 @@ enum Env {
     Decal,
     Blend,
     Add,
+    /// `GL_COMBINE`, by the stage's `combine`.
+    Combine,
 }
 
 /// Everything sampling and the environment need, for the current state.
@@ -54,6 +58,8 @@ pub struct TextureStage {
     env: Env,
     /// The environment colour × 255.
     env_color: [f32; 4],
+    /// The combiner, with `Env::Combine`.
+    combiner: Option<CombineSetup>,
 }
 
 impl TextureStage {
@@ -91,7 +97,16 @@ impl TextureStage {
             adjusted: p.lod_bias + unit_bias != 0.0 || p.min_lod > 0.0 || p.max_lod < (levels_len - 1) as f32,
             env,
             env_color: (env_color * 255.0).to_array(),
+            combiner: None,
         })
+    }
+
+    /// The stage with the `GL_COMBINE` environment `c` (in place of the
+    /// mode given to [`Self::new`]).
+    pub fn with_combine(mut self, c: &Combine) -> TextureStage {
+        self.env = Env::Combine;
+        self.combiner = Some(CombineSetup::new(c));
+        self
     }
 
     /// Whether sampling ever needs the level of detail (a texture whose
@@ -193,6 +208,20 @@ impl TextureStage {
         let mul = |a: f32, b: f32| a * b / 255.0;
         let mut out = cf;
         match self.env {
+            Env::Combine => {
+                let unit = |c: [f32; 4]| c.map(|v| v / 255.0);
+                let previous = unit(cf);
+                let inputs = Inputs {
+                    texture: unit(ct),
+                    constant: unit(self.env_color),
+                    // One unit: the previous stage's colour is the primary one.
+                    primary: previous,
+                    previous,
+                };
+                if let Some(c) = &self.combiner {
+                    out = c.apply(&inputs).map(|v| v * 255.0);
+                }
+            }
             Env::Replace => {
                 if has_color {
                     out[..3].copy_from_slice(&ct[..3]);

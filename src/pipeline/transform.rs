@@ -8,6 +8,7 @@ use super::light::LightSetup;
 use super::options::{LightingMode, Quality, RenderOptions};
 use super::raster::ViewportMap;
 use super::snap::snap_coordinate;
+use super::texgen::TexGenSetup;
 use super::{EyeAttribs, Vertex, WindowPos};
 use crate::gl::clip_plane::UserPlanes;
 use crate::gl::lighting::Lighting;
@@ -57,6 +58,9 @@ pub struct VertexSetup {
     pub user_planes: UserPlanes,
     /// The texture matrix, when texturing is on and it is not the identity.
     pub texture_matrix: Option<Mat4>,
+    /// Texture coordinate generation, when texturing is on and a
+    /// coordinate is generated.
+    pub texgen: Option<TexGenSetup>,
 }
 
 /// The transform in double precision.
@@ -148,16 +152,33 @@ impl VertexSetup {
             guard,
             user_planes,
             texture_matrix: None,
+            texgen: None,
         }
     }
 
-    /// The vertex's texture coordinates: the current ones through the
-    /// texture matrix.
+    /// The vertex's texture coordinates: the current ones, or those
+    /// generated from `object` (§2.11.4), through the texture matrix.
     #[inline]
-    fn texcoord(&self, current: &CurrentAttribs) -> Vec4 {
-        match &self.texture_matrix {
-            Some(m) => *m * current.texcoord,
+    fn texcoord(&self, current: &CurrentAttribs, object: Vec4) -> Vec4 {
+        let t = match &self.texgen {
+            Some(g) => {
+                let eye = if g.needs_eye {
+                    self.modelview * object
+                } else {
+                    Vec4::ZERO
+                };
+                let normal = if g.needs_normal {
+                    self.eye_normal(current.normal)
+                } else {
+                    Vec3::ZERO
+                };
+                g.apply(current.texcoord, object, eye, normal)
+            }
             None => current.texcoord,
+        };
+        match &self.texture_matrix {
+            Some(m) => *m * t,
+            None => t,
         }
     }
 
@@ -241,7 +262,7 @@ impl VertexSetup {
             clip,
             color,
             secondary,
-            texcoord: self.texcoord(current),
+            texcoord: self.texcoord(current, object),
             edge: current.edge_flag,
             window: self.window_clipped(clip, eye_position),
             eye: eye_attribs,
@@ -350,7 +371,7 @@ impl VertexSetup {
         out.clip = clip;
         out.color = color;
         out.secondary = secondary;
-        out.texcoord = self.texcoord(current);
+        out.texcoord = self.texcoord(current, object);
         out.edge = current.edge_flag;
         out.window = self.window_clipped(clip, eye_position);
         out.eye = eye_attribs;

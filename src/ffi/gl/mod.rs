@@ -13,5 +13,6 @@ pub mod matrix;
 pub mod query;
 pub mod raster_pos;
 pub mod state;
+pub mod texgen;
 pub mod texture;
 pub mod unimplemented;

@@ -143,60 +143,6 @@ pub extern "C" fn glStencilOp(fail: GLenum, zfail: GLenum, zpass: GLenum) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexGend(coord: GLenum, pname: GLenum, param: GLdouble) {
-    let _ = (coord, pname, param);
-    ignored("glTexGend");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glTexGenf(coord: GLenum, pname: GLenum, param: GLfloat) {
-    let _ = (coord, pname, param);
-    ignored("glTexGenf");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glTexGeni(coord: GLenum, pname: GLenum, param: GLint) {
-    let _ = (coord, pname, param);
-    ignored("glTexGeni");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glTexGendv(coord: GLenum, pname: GLenum, params: *const GLdouble) {
-    let _ = (coord, pname, params);
-    ignored("glTexGendv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glTexGenfv(coord: GLenum, pname: GLenum, params: *const GLfloat) {
-    let _ = (coord, pname, params);
-    ignored("glTexGenfv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glTexGeniv(coord: GLenum, pname: GLenum, params: *const GLint) {
-    let _ = (coord, pname, params);
-    ignored("glTexGeniv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glGetTexGendv(coord: GLenum, pname: GLenum, params: *mut GLdouble) {
-    let _ = (coord, pname, params);
-    ignored("glGetTexGendv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glGetTexGenfv(coord: GLenum, pname: GLenum, params: *mut GLfloat) {
-    let _ = (coord, pname, params);
-    ignored("glGetTexGenfv");
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glGetTexGeniv(coord: GLenum, pname: GLenum, params: *mut GLint) {
-    let _ = (coord, pname, params);
-    ignored("glGetTexGeniv");
-}
-
-#[unsafe(no_mangle)]
 pub extern "C" fn glTexImage1D(
     target: GLenum,
     level: GLint,

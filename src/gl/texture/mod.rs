@@ -5,6 +5,7 @@
 //! copied on write, so a setup keeps the images it was made with.
 //! softgl has one texture unit and two-dimensional textures so far.
 
+pub mod combine;
 pub mod commands;
 pub mod image;
 
@@ -265,6 +266,8 @@ pub struct TexEnv {
     pub mode: GLenum,
     pub color: Vec4,
     pub lod_bias: f32,
+    /// What `GL_COMBINE` does.
+    pub combine: combine::Combine,
 }
 
 impl Default for TexEnv {
@@ -273,6 +276,7 @@ impl Default for TexEnv {
             mode: GL_MODULATE,
             color: Vec4::ZERO,
             lod_bias: 0.0,
+            combine: combine::Combine::default(),
         }
     }
 }
@@ -375,9 +379,13 @@ impl TextureState {
         match (target, pname) {
             (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => {
                 let m = v[0] as GLenum;
-                check_enum(matches!(m, GL_MODULATE | GL_DECAL | GL_BLEND | GL_REPLACE | GL_ADD))?;
+                check_enum(matches!(
+                    m,
+                    GL_MODULATE | GL_DECAL | GL_BLEND | GL_REPLACE | GL_ADD | GL_COMBINE
+                ))?;
                 self.env.mode = m;
             }
+            (GL_TEXTURE_ENV, p) if combine::is_combine_param(p) => self.env.combine.set(p, v[0], 1)?,
             (GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR) => {
                 self.env.color = Vec4::from_slice(&v[..4]).clamp(Vec4::ZERO, Vec4::ONE);
             }
@@ -397,6 +405,10 @@ impl TextureState {
             (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => Ok((vec![self.env.mode as f32], true)),
             (GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR) => Ok((self.env.color.to_array().to_vec(), false)),
             (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => Ok((vec![self.env.lod_bias], false)),
+            (GL_TEXTURE_ENV, p) => match self.env.combine.get(p) {
+                Some((v, is_enum)) => Ok((vec![v], is_enum)),
+                None => Err(GlError::InvalidEnum),
+            },
             _ => Err(GlError::InvalidEnum),
         }
     }
@@ -407,6 +419,7 @@ pub fn env_param_len(pname: GLenum) -> Option<usize> {
     match pname {
         GL_TEXTURE_ENV_COLOR => Some(4),
         GL_TEXTURE_ENV_MODE | GL_TEXTURE_LOD_BIAS => Some(1),
+        p if combine::is_combine_param(p) => Some(1),
         _ => None,
     }
 }
