@@ -2353,17 +2353,23 @@ void glClipPlane(GLenum plane, const GLdouble *equation);
 
 void glGetClipPlane(GLenum plane, GLdouble *equation);
 
-void glStencilFunc(GLenum func, GLint ref_, GLuint mask);
+void glTexGeni(GLenum coord, GLenum pname, GLint param);
 
-void glStencilOp(GLenum fail, GLenum zfail, GLenum zpass);
+void glTexGenf(GLenum coord, GLenum pname, GLfloat param);
 
-void glStencilMask(GLuint mask);
+void glTexGend(GLenum coord, GLenum pname, GLdouble param);
 
-void glLogicOp(GLenum opcode);
+void glTexGeniv(GLenum coord, GLenum pname, const GLint *params);
 
-void glPolygonStipple(const GLubyte *mask);
+void glTexGenfv(GLenum coord, GLenum pname, const GLfloat *params);
 
-void glGetPolygonStipple(GLubyte *mask);
+void glTexGendv(GLenum coord, GLenum pname, const GLdouble *params);
+
+void glGetTexGeniv(GLenum coord, GLenum pname, GLint *params);
+
+void glGetTexGenfv(GLenum coord, GLenum pname, GLfloat *params);
+
+void glGetTexGendv(GLenum coord, GLenum pname, GLdouble *params);
 
 void glGenTextures(GLsizei n, GLuint *textures);
 
@@ -2429,6 +2435,12 @@ void glGetTexEnviv(GLenum target, GLenum pname, GLint *params);
 
 void glIndexMask(GLuint mask);
 
+void glLogicOp(GLenum opcode);
+
+void glPolygonStipple(const GLubyte *mask);
+
+void glGetPolygonStipple(GLubyte *mask);
+
 GLint glRenderMode(GLenum mode);
 
 void glPixelZoom(GLfloat xfactor, GLfloat yfactor);
@@ -2453,23 +2465,11 @@ void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type_, co
 
 void glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type_);
 
-void glTexGend(GLenum coord, GLenum pname, GLdouble param);
+void glStencilFunc(GLenum func, GLint ref_, GLuint mask);
 
-void glTexGenf(GLenum coord, GLenum pname, GLfloat param);
+void glStencilMask(GLuint mask);
 
-void glTexGeni(GLenum coord, GLenum pname, GLint param);
-
-void glTexGendv(GLenum coord, GLenum pname, const GLdouble *params);
-
-void glTexGenfv(GLenum coord, GLenum pname, const GLfloat *params);
-
-void glTexGeniv(GLenum coord, GLenum pname, const GLint *params);
-
-void glGetTexGendv(GLenum coord, GLenum pname, GLdouble *params);
-
-void glGetTexGenfv(GLenum coord, GLenum pname, GLfloat *params);
-
-void glGetTexGeniv(GLenum coord, GLenum pname, GLint *params);
+void glStencilOp(GLenum fail, GLenum zfail, GLenum zpass);
 
 void glTexImage1D(GLenum target,
                   GLint level,

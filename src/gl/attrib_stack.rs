@@ -31,6 +31,7 @@ use super::raster_pos::RasterPos;
 use super::stencil::StencilState;
 use super::texture::{Params, TexEnv};
 use crate::abi::gl::*;
+use crate::abi::glext::GL_COLOR_SUM;
 use crate::abi::types::{GLbitfield, GLenum};
 use crate::pipeline::transform::CurrentAttribs;
 use glam::Vec4;
@@ -81,6 +82,7 @@ pub const CAPABILITY_GROUPS: &[(GLenum, GLbitfield)] = &[
     (GL_CLIP_PLANE0 + 7, GL_TRANSFORM_BIT),
     (GL_SCISSOR_TEST, GL_SCISSOR_BIT),
     (GL_FOG, GL_FOG_BIT),
+    (GL_COLOR_SUM, GL_FOG_BIT),
     (GL_TEXTURE_1D, GL_TEXTURE_BIT),
     (GL_TEXTURE_2D, GL_TEXTURE_BIT),
     (GL_TEXTURE_3D, GL_TEXTURE_BIT),
@@ -196,6 +198,9 @@ struct SavedServer {
     /// `GL_TEXTURE_BIT`: the 2D binding, the texture environment, and the
     /// bound object's parameters.
     texture: Option<(u32, TexEnv, Params)>,
+    /// `GL_TEXTURE_BIT`: the texture coordinate generation's modes and
+    /// planes (the enables are capabilities).
+    texgen: Option<super::texgen::TexGen>,
 }
 
 /// What one `glPushClientAttrib` saved.
@@ -301,6 +306,7 @@ pub fn push_attrib(ctx: &mut Context, mask: GLbitfield) -> GlResult {
         read_buffer: group(mask, GL_PIXEL_MODE_BIT, || s.color.read_buffer),
         pixel_mode: group(mask, GL_PIXEL_MODE_BIT, || s.pixel_mode),
         eval_grids: group(mask, GL_EVAL_BIT, || (ctx.eval.grid1, ctx.eval.grid2)),
+        texgen: group(mask, GL_TEXTURE_BIT, || s.texgen),
         texture: group(mask, GL_TEXTURE_BIT, || {
             let t = &s.texture;
             (t.bound_2d, t.env, t.bound().params)
@@ -402,9 +408,16 @@ pub fn pop_attrib(ctx: &mut Context) -> GlResult {
             ..blend
         };
     }
+    if let Some(mut texgen) = saved.texgen {
+        for (c, now) in texgen.coords.iter_mut().zip(s.texgen.coords) {
+            c.enabled = now.enabled;
+        }
+        s.texgen = texgen;
+    }
     if let Some(fog) = saved.fog {
         s.fog = FogState {
             enabled: s.fog.enabled,
+            color_sum: s.fog.color_sum,
             ..fog
         };
     }
@@ -480,6 +493,8 @@ mod tests {
             GL_INDEX_ARRAY,
             GL_TEXTURE_COORD_ARRAY,
             GL_EDGE_FLAG_ARRAY,
+            crate::abi::glext::GL_SECONDARY_COLOR_ARRAY,
+            crate::abi::glext::GL_FOG_COORDINATE_ARRAY,
         ];
         for cap in 0..0x10000 {
             if enable::is_capability(cap) && !client.contains(&cap) {
@@ -526,6 +541,28 @@ mod tests {
         assert_eq!(ctx.state().polygon.line_width, 2.0);
         assert_eq!(enable::is_enabled(&ctx, GL_LINE_STIPPLE), Ok(true));
         assert_eq!(ctx.state().polygon.point_size, 6.0);
+    }
+
+    #[test]
+    fn fog_bit_restores_the_coordinate_source_and_colour_sum() {
+        // Both are in the fog group of the spec's state tables (§6.2);
+        // GL_COLOR_SUM is a capability of GL_ENABLE_BIT too.
+        use crate::abi::glext::{GL_FOG_COORDINATE, GL_FRAGMENT_DEPTH};
+        let mut ctx = context();
+        ctx.state_mut().fog.coord_source = GL_FOG_COORDINATE;
+        enable::set(&mut ctx, GL_COLOR_SUM, true).unwrap();
+        push_attrib(&mut ctx, GL_FOG_BIT).unwrap();
+        ctx.state_mut().fog.coord_source = GL_FRAGMENT_DEPTH;
+        enable::set(&mut ctx, GL_COLOR_SUM, false).unwrap();
+        pop_attrib(&mut ctx).unwrap();
+        assert_eq!(ctx.state().fog.coord_source, GL_FOG_COORDINATE);
+        assert!(ctx.state().fog.color_sum);
+        push_attrib(&mut ctx, GL_ENABLE_BIT).unwrap();
+        ctx.state_mut().fog.coord_source = GL_FRAGMENT_DEPTH;
+        enable::set(&mut ctx, GL_COLOR_SUM, false).unwrap();
+        pop_attrib(&mut ctx).unwrap();
+        assert_eq!(ctx.state().fog.coord_source, GL_FRAGMENT_DEPTH);
+        assert!(ctx.state().fog.color_sum);
     }
 
     #[test]

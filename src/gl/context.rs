@@ -87,6 +87,8 @@ pub struct State {
     pub polygon_stipple: super::stencil::PolygonStipple,
     /// The occlusion query being counted, if any.
     pub occlusion: Option<super::occlusion::ActiveQuery>,
+    /// `glTexGen`.
+    pub texgen: super::texgen::TexGen,
     /// Capabilities softgl accepts but does not implement yet (textures,
     /// stencil, logic ops, ...), so `glIsEnabled` answers truthfully.
     pub other_enables: BTreeSet<GLenum>,
@@ -255,6 +257,7 @@ impl Context {
                 logic_op: Default::default(),
                 polygon_stipple: Default::default(),
                 occlusion: None,
+                texgen: Default::default(),
                 other_enables,
             },
             derived: None,
@@ -490,6 +493,14 @@ impl Context {
 
     pub fn set_texcoord(&mut self, t: Vec4) {
         self.current.texcoord = t;
+    }
+
+    pub fn set_secondary_color(&mut self, c: Vec4) {
+        self.current.secondary_color = c;
+    }
+
+    pub fn set_fog_coord(&mut self, f: f32) {
+        self.current.fog_coord = f;
     }
 
     pub fn set_edge_flag(&mut self, flag: bool) {

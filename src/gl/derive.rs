@@ -89,6 +89,10 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
         .enabled_2d
         .then(|| TextureStage::new(t.bound(), t.env.mode, t.env.color, t.env.lod_bias))
         .flatten()
+        .map(|stage| match t.env.mode {
+            GL_COMBINE => stage.with_combine(&t.env.combine),
+            _ => stage,
+        })
         .map(|stage| SharedTexture(Arc::new(stage)));
     let textured = texture.is_some();
     let fragment = FragmentSetup {
@@ -183,7 +187,13 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
         polygon_mode: [mode(p.mode[0]), mode(p.mode[1])],
         flat: s.lighting.flat,
         two_side: lit && s.lighting.model.two_side,
-        secondary: lit && s.lighting.model.separate_specular,
+        // Lit, the secondary colour is the separate specular term; unlit,
+        // the current secondary colour under GL_COLOR_SUM (§3.9).
+        secondary: if lit {
+            s.lighting.model.separate_specular
+        } else {
+            s.fog.color_sum
+        },
         point_size: rasterized_point_size(s.point.clamped(p.point_size)),
         point_clamp: s
             .point
@@ -223,7 +233,12 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
     );
     vertex.fog = s.fog.enabled;
     vertex.point = s.point.attenuation_setup(p.point_size);
+    vertex.fog_from_coord = s.fog.coord_source == crate::abi::glext::GL_FOG_COORDINATE;
+    vertex.color_sum = !lit && s.fog.color_sum;
     let texture_matrix = *s.matrices.texture.top();
     vertex.texture_matrix = (textured && texture_matrix != glam::Mat4::IDENTITY).then_some(texture_matrix);
+    vertex.texgen = textured
+        .then(|| crate::pipeline::texgen::TexGenSetup::new(&s.texgen))
+        .flatten();
     Derived { vertex, raster }
 }

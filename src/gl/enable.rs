@@ -4,6 +4,7 @@ use super::clip_plane::GL_CLIP_PLANE_LAST;
 use super::context::Context;
 use super::error::{GlError, GlResult};
 use crate::abi::gl::*;
+use crate::abi::glext::{GL_COLOR_SUM, GL_FOG_COORDINATE_ARRAY, GL_SECONDARY_COLOR_ARRAY};
 use crate::abi::types::GLenum;
 
 /// Capabilities that exist in GL 1.x but that softgl does not implement yet:
@@ -13,10 +14,6 @@ const NOT_IMPLEMENTED: &[(GLenum, &str)] = &[
     (GL_TEXTURE_3D, "GL_TEXTURE_3D"),
     (GL_TEXTURE_CUBE_MAP, "GL_TEXTURE_CUBE_MAP"),
     (GL_POINT_SMOOTH, "GL_POINT_SMOOTH"),
-    (GL_TEXTURE_GEN_S, "texture coordinate generation"),
-    (GL_TEXTURE_GEN_T, "texture coordinate generation"),
-    (GL_TEXTURE_GEN_R, "texture coordinate generation"),
-    (GL_TEXTURE_GEN_Q, "texture coordinate generation"),
 ];
 
 /// Capabilities kept in the set of other enables: dithering (softgl's
@@ -65,6 +62,8 @@ const CLIENT_STATE: &[GLenum] = &[
     GL_INDEX_ARRAY,
     GL_TEXTURE_COORD_ARRAY,
     GL_EDGE_FLAG_ARRAY,
+    GL_SECONDARY_COLOR_ARRAY,
+    GL_FOG_COORDINATE_ARRAY,
 ];
 
 /// The boolean a server capability lives in, if softgl implements it.
@@ -87,6 +86,8 @@ fn flag(ctx: &mut Context, cap: GLenum) -> Option<&mut bool> {
         GL_ALPHA_TEST => &mut s.alpha_test.enabled,
         GL_BLEND => &mut s.blend.enabled,
         GL_FOG => &mut s.fog.enabled,
+        GL_COLOR_SUM => &mut s.fog.color_sum,
+        GL_TEXTURE_GEN_S..=GL_TEXTURE_GEN_Q => &mut s.texgen.coords[(cap - GL_TEXTURE_GEN_S) as usize].enabled,
         GL_TEXTURE_2D => &mut s.texture.enabled_2d,
         GL_STENCIL_TEST => &mut s.stencil.enabled,
         GL_COLOR_LOGIC_OP => &mut s.logic_op.enabled,
@@ -158,6 +159,8 @@ pub fn is_enabled(ctx: &Context, cap: GLenum) -> GlResult<bool> {
         GL_ALPHA_TEST => s.alpha_test.enabled,
         GL_BLEND => s.blend.enabled,
         GL_FOG => s.fog.enabled,
+        GL_COLOR_SUM => s.fog.color_sum,
+        GL_TEXTURE_GEN_S..=GL_TEXTURE_GEN_Q => s.texgen.coords[(cap - GL_TEXTURE_GEN_S) as usize].enabled,
         GL_TEXTURE_2D => s.texture.enabled_2d,
         GL_STENCIL_TEST => s.stencil.enabled,
         GL_COLOR_LOGIC_OP => s.logic_op.enabled,
@@ -192,6 +195,9 @@ pub fn is_capability(cap: GLenum) -> bool {
                 | GL_ALPHA_TEST
                 | GL_BLEND
                 | GL_FOG
+                | GL_COLOR_SUM
+                | GL_TEXTURE_GEN_S
+                ..=GL_TEXTURE_GEN_Q
                 | GL_TEXTURE_2D
                 | GL_STENCIL_TEST
                 | GL_COLOR_LOGIC_OP

@@ -26,6 +26,7 @@ pub mod polygon;
 pub mod raster_pos;
 pub mod select;
 pub mod stencil;
+pub mod texgen;
 pub mod texture;
 pub mod version;
 

@@ -9,6 +9,9 @@
 pub const EXTENSIONS: &[&str] = &[
     "GL_ARB_point_parameters",
     "GL_ARB_occlusion_query",
+    "GL_ARB_texture_env_add",
+    "GL_ARB_texture_env_combine",
+    "GL_ARB_texture_env_dot3",
     "GL_ARB_transpose_matrix",
     "GL_ARB_window_pos",
     "GL_ARB_vertex_buffer_object",
@@ -16,12 +19,15 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_EXT_blend_func_separate",
     "GL_EXT_blend_minmax",
     "GL_EXT_blend_subtract",
+    "GL_EXT_fog_coord",
     "GL_EXT_multi_draw_arrays",
     "GL_EXT_point_parameters",
     "GL_EXT_rescale_normal",
+    "GL_EXT_secondary_color",
     "GL_EXT_separate_specular_color",
     "GL_MESA_window_pos",
     "GL_EXT_stencil_wrap",
+    "GL_EXT_texture_env_add",
 ];
 
 /// The lowest version softgl reports even where its API is not complete:

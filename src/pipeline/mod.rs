@@ -28,6 +28,7 @@ pub mod assemble;
 pub mod bitmap;
 pub mod clip;
 pub mod color_ops;
+pub mod combine;
 pub mod fragment;
 pub mod fragment_stages;
 pub mod light;
@@ -37,6 +38,7 @@ pub mod pixel_rect;
 pub mod raster;
 pub mod sink;
 pub mod snap;
+pub mod texgen;
 pub mod texture;
 pub mod transform;
 

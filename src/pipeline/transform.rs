@@ -8,6 +8,7 @@ use super::light::LightSetup;
 use super::options::{LightingMode, Quality, RenderOptions};
 use super::raster::ViewportMap;
 use super::snap::snap_coordinate;
+use super::texgen::TexGenSetup;
 use super::{EyeAttribs, Vertex, WindowPos};
 use crate::gl::clip_plane::UserPlanes;
 use crate::gl::lighting::Lighting;
@@ -34,8 +35,17 @@ pub struct VertexSetup {
     pub lighting: Option<LightSetup>,
     /// Per-pixel shading is on: vertices also carry [`EyeAttribs`].
     pub per_pixel: bool,
-    /// Fog is on: vertices carry their fog coordinate, |z| in eye space.
+    /// Fog is on: vertices carry their fog coordinate, |z| in eye space
+    /// or, with `fog_from_coord`, the current `glFogCoord`.
     pub fog: bool,
+    /// `GL_FOG_COORDINATE_SOURCE` is `GL_FOG_COORDINATE`. The vertex then
+    /// carries |glFogCoord|: both Mesa drivers take the absolute value per
+    /// vertex, before interpolation (the spec names the coordinate itself;
+    /// the two differ only for negative coordinates).
+    pub fog_from_coord: bool,
+    /// Lighting is off and `GL_COLOR_SUM` is on: vertices carry the current
+    /// secondary colour (§3.9).
+    pub color_sum: bool,
     /// The `exact` mode's double-precision matrices.
     pub double: Option<DoubleMatrices>,
     /// The viewport transform and the guard band (as in `RasterSetup`), to
@@ -48,6 +58,9 @@ pub struct VertexSetup {
     pub user_planes: UserPlanes,
     /// The texture matrix, when texturing is on and it is not the identity.
     pub texture_matrix: Option<Mat4>,
+    /// Texture coordinate generation, when texturing is on and a
+    /// coordinate is generated.
+    pub texgen: Option<TexGenSetup>,
     /// Point size attenuation (`GL_POINT_DISTANCE_ATTENUATION`), when it
     /// is not the default constant 1: vertices carry their derived size.
     pub point: Option<PointAttenuation>,
@@ -99,6 +112,8 @@ pub struct CurrentAttribs {
     pub secondary_color: Vec4,
     pub normal: Vec3,
     pub texcoord: Vec4,
+    /// `glFogCoord` (GL 1.4).
+    pub fog_coord: f32,
     pub edge_flag: bool,
 }
 
@@ -109,6 +124,7 @@ impl Default for CurrentAttribs {
             secondary_color: Vec4::new(0.0, 0.0, 0.0, 1.0),
             normal: Vec3::Z,
             texcoord: Vec4::new(0.0, 0.0, 0.0, 1.0),
+            fog_coord: 0.0,
             edge_flag: true,
         }
     }
@@ -163,22 +179,52 @@ impl VertexSetup {
             lighting: lighting.enabled.then(|| LightSetup::new(lighting, options)),
             per_pixel: lighting.enabled && options.shading == LightingMode::Phong,
             fog: false,
+            fog_from_coord: false,
+            color_sum: false,
             double,
             viewport,
             guard,
             user_planes,
             texture_matrix: None,
             point: None,
+            texgen: None,
         }
     }
 
-    /// The vertex's texture coordinates: the current ones through the
-    /// texture matrix.
+    /// The vertex's texture coordinates: the current ones, or those
+    /// generated from `object` (§2.11.4), through the texture matrix.
     #[inline]
-    fn texcoord(&self, current: &CurrentAttribs) -> Vec4 {
-        match &self.texture_matrix {
-            Some(m) => *m * current.texcoord,
+    fn texcoord(&self, current: &CurrentAttribs, object: Vec4) -> Vec4 {
+        let t = match &self.texgen {
+            Some(g) => {
+                let eye = if g.needs_eye {
+                    self.modelview * object
+                } else {
+                    Vec4::ZERO
+                };
+                let normal = if g.needs_normal {
+                    self.eye_normal(current.normal)
+                } else {
+                    Vec3::ZERO
+                };
+                g.apply(current.texcoord, object, eye, normal)
+            }
             None => current.texcoord,
+        };
+        match &self.texture_matrix {
+            Some(m) => *m * t,
+            None => t,
+        }
+    }
+
+    /// The secondary colour of an unlit vertex: the current one under
+    /// `GL_COLOR_SUM`, clamped (§2.14.6), else zero.
+    #[inline]
+    fn unlit_secondary(&self, current: &CurrentAttribs) -> Vec4 {
+        if self.color_sum {
+            super::light::clamp_unit(current.secondary_color)
+        } else {
+            Vec4::ZERO
         }
     }
 
@@ -203,7 +249,10 @@ impl VertexSetup {
         let clip = (d.mvp * o).as_vec4();
         let mut eye_attribs = EyeAttribs::default();
         let (color, secondary) = match &self.lighting {
-            None => ([super::light::clamp_unit(current.color); 2], [Vec4::ZERO; 2]),
+            None => (
+                [super::light::clamp_unit(current.color); 2],
+                [self.unlit_secondary(current); 2],
+            ),
             Some(light) => {
                 let e = d.modelview * o;
                 let eye = if e.w != 0.0 && e.w != 1.0 {
@@ -248,15 +297,17 @@ impl VertexSetup {
             clip,
             color,
             secondary,
-            texcoord: self.texcoord(current),
+            texcoord: self.texcoord(current, object),
             edge: current.edge_flag,
             window: self.window_clipped(clip, eye_position),
             eye: eye_attribs,
             eye_position,
-            fog: if self.fog {
-                (d.modelview.row(2).dot(o) as f32).abs()
-            } else {
+            fog: if !self.fog {
                 0.0
+            } else if self.fog_from_coord {
+                current.fog_coord.abs()
+            } else {
+                (d.modelview.row(2).dot(o) as f32).abs()
             },
             point_size: self.point.map_or(0.0, |p| p.size_at((d.modelview * o).as_vec4())),
         }
@@ -314,7 +365,10 @@ impl VertexSetup {
         let clip = self.mvp * object;
         let mut eye_attribs = EyeAttribs::default();
         let (color, secondary) = match &self.lighting {
-            None => ([super::light::clamp_unit(current.color); 2], [Vec4::ZERO; 2]),
+            None => (
+                [super::light::clamp_unit(current.color); 2],
+                [self.unlit_secondary(current); 2],
+            ),
             Some(light) => {
                 let eye = if light.needs_eye_position {
                     let e = self.modelview * object;
@@ -353,15 +407,17 @@ impl VertexSetup {
         out.clip = clip;
         out.color = color;
         out.secondary = secondary;
-        out.texcoord = self.texcoord(current);
+        out.texcoord = self.texcoord(current, object);
         out.edge = current.edge_flag;
         out.window = self.window_clipped(clip, eye_position);
         out.eye = eye_attribs;
         out.eye_position = eye_position;
-        out.fog = if self.fog {
-            self.modelview.row(2).dot(object).abs()
-        } else {
+        out.fog = if !self.fog {
             0.0
+        } else if self.fog_from_coord {
+            current.fog_coord.abs()
+        } else {
+            self.modelview.row(2).dot(object).abs()
         };
         out.point_size = self.point.map_or(0.0, |p| p.size_at(self.modelview * object));
     }

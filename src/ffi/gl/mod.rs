@@ -16,5 +16,6 @@ pub mod raster_pos;
 pub mod select;
 pub mod state;
 pub mod stencil;
+pub mod texgen;
 pub mod texture;
 pub mod unimplemented;

@@ -71,6 +71,8 @@ pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut GLvoid) 
             GL_EDGE_FLAG_ARRAY_POINTER => a.edge_flag.pointer,
             GL_FEEDBACK_BUFFER_POINTER => ctx.render_mode.feedback.pointer,
             GL_SELECTION_BUFFER_POINTER => ctx.render_mode.select.pointer,
+            crate::abi::glext::GL_SECONDARY_COLOR_ARRAY_POINTER => a.secondary_color.pointer,
+            crate::abi::glext::GL_FOG_COORDINATE_ARRAY_POINTER => a.fog_coord.pointer,
             _ => return Err(GlError::InvalidEnum),
         };
         // SAFETY: one pointer is written; null is checked.
