@@ -43,6 +43,7 @@ use softgl::ffi::gl::matrix::*;
 use softgl::ffi::gl::query::*;
 use softgl::ffi::gl::state::*;
 use softgl::ffi::gl::texture::*;
+use softgl::ffi::gl::texture_targets::*;
 use softgl::ffi::glu::*;
 use softgl::ffi::osmesa::*;
 use support::{Driver, Target};
@@ -545,6 +546,125 @@ fn cases() -> Vec<Case> {
             glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, 0x2601)
         ),
         case!(GL_INVALID_ENUM, [], glTexEnvf(GL_TEXTURE_ENV, 0x1234, 1.0)),
+        case!(GL_INVALID_ENUM, [], glBindTexture(GL_TEXTURE_CUBE_MAP_POSITIVE_X, 1)),
+        case!(
+            GL_INVALID_ENUM,
+            [],
+            glTexImage1D(GL_TEXTURE_2D, 0, 0x1908, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, null())
+        ),
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glTexImage1D(GL_TEXTURE_1D, 0, 0x1908, -1, 0, GL_RGBA, GL_UNSIGNED_BYTE, null())
+        ),
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glTexImage3D(GL_TEXTURE_3D, 0, 0x1908, 1, 1, 1, 2, GL_RGBA, GL_UNSIGNED_BYTE, null())
+        ),
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glTexImage3D(GL_TEXTURE_3D, 12, 0x1908, 1, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, null())
+        ),
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glTexImage3D(
+                GL_TEXTURE_3D,
+                0,
+                0x1908,
+                4096,
+                1,
+                1,
+                0,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                null()
+            )
+        ),
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glTexImage2D(
+                GL_TEXTURE_CUBE_MAP_POSITIVE_X,
+                0,
+                0x1908,
+                2,
+                1,
+                0,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                null()
+            )
+        ),
+        case!(
+            GL_INVALID_ENUM,
+            [],
+            glTexImage2D(
+                GL_TEXTURE_CUBE_MAP,
+                0,
+                0x1908,
+                1,
+                1,
+                0,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                null()
+            )
+        ),
+        case!(
+            GL_INVALID_OPERATION,
+            [],
+            glTexSubImage1D(GL_TEXTURE_1D, 0, 0, 1, GL_RGBA, GL_UNSIGNED_BYTE, null())
+        ),
+        case!(
+            GL_INVALID_OPERATION,
+            [],
+            glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, null())
+        ),
+        case!(
+            GL_INVALID_ENUM,
+            [],
+            glCopyTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 0, 0, 1, 1, 0)
+        ),
+        case!(
+            GL_INVALID_ENUM,
+            [],
+            glCopyTexImage2D(GL_TEXTURE_2D, 0, 0x1234, 0, 0, 1, 1, 0)
+        ),
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 1, 1, 2)
+        ),
+        case!(
+            GL_INVALID_VALUE,
+            [],
+            glCopyTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 0, 0, -1, 0)
+        ),
+        case!(GL_INVALID_ENUM, [], glCopyTexSubImage1D(GL_TEXTURE_2D, 0, 0, 0, 0, 1)),
+        case!(
+            GL_INVALID_OPERATION,
+            [],
+            glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, 1, 1)
+        ),
+        case!(
+            GL_INVALID_OPERATION,
+            [],
+            glCopyTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 0, 0, 1, 1)
+        ),
+        case!(GL_INVALID_ENUM, [], glTexParameteri(GL_TEXTURE_3D, 0x884C, 0x0203)),
+        case!(
+            GL_INVALID_ENUM,
+            [],
+            glTexParameteri(GL_TEXTURE_CUBE_MAP, 0x884B, 0x1907)
+        ),
+        case!(
+            GL_INVALID_ENUM,
+            [],
+            glGetTexLevelParameteriv(GL_TEXTURE_CUBE_MAP, 0, GL_TEXTURE_WIDTH, null_mut())
+        ),
         // ---- clear ----
         case!(GL_INVALID_VALUE, [draw_something()], glClear(0x0001)),
         case!(

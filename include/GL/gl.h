@@ -2415,6 +2415,89 @@ void glGetTexEnvfv(GLenum target, GLenum pname, GLfloat *params);
 
 void glGetTexEnviv(GLenum target, GLenum pname, GLint *params);
 
+void glTexImage1D(GLenum target,
+                  GLint level,
+                  GLint internalFormat,
+                  GLsizei width,
+                  GLint border,
+                  GLenum format,
+                  GLenum type_,
+                  const GLvoid *pixels);
+
+void glTexSubImage1D(GLenum target,
+                     GLint level,
+                     GLint xoffset,
+                     GLsizei width,
+                     GLenum format,
+                     GLenum type_,
+                     const GLvoid *pixels);
+
+void glTexImage3D(GLenum target,
+                  GLint level,
+                  GLint internalFormat,
+                  GLsizei width,
+                  GLsizei height,
+                  GLsizei depth,
+                  GLint border,
+                  GLenum format,
+                  GLenum type_,
+                  const GLvoid *pixels);
+
+void glTexSubImage3D(GLenum target,
+                     GLint level,
+                     GLint xoffset,
+                     GLint yoffset,
+                     GLint zoffset,
+                     GLsizei width,
+                     GLsizei height,
+                     GLsizei depth,
+                     GLenum format,
+                     GLenum type_,
+                     const GLvoid *pixels);
+
+void glCopyTexImage1D(GLenum target,
+                      GLint level,
+                      GLenum internalformat,
+                      GLint x,
+                      GLint y,
+                      GLsizei width,
+                      GLint border);
+
+void glCopyTexImage2D(GLenum target,
+                      GLint level,
+                      GLenum internalformat,
+                      GLint x,
+                      GLint y,
+                      GLsizei width,
+                      GLsizei height,
+                      GLint border);
+
+void glCopyTexSubImage1D(GLenum target,
+                         GLint level,
+                         GLint xoffset,
+                         GLint x,
+                         GLint y,
+                         GLsizei width);
+
+void glCopyTexSubImage2D(GLenum target,
+                         GLint level,
+                         GLint xoffset,
+                         GLint yoffset,
+                         GLint x,
+                         GLint y,
+                         GLsizei width,
+                         GLsizei height);
+
+void glCopyTexSubImage3D(GLenum target,
+                         GLint level,
+                         GLint xoffset,
+                         GLint yoffset,
+                         GLint zoffset,
+                         GLint x,
+                         GLint y,
+                         GLsizei width,
+                         GLsizei height);
+
 void glIndexMask(GLuint mask);
 
 void glLogicOp(GLenum opcode);
@@ -2471,56 +2554,6 @@ void glGetTexGenfv(GLenum coord, GLenum pname, GLfloat *params);
 
 void glGetTexGeniv(GLenum coord, GLenum pname, GLint *params);
 
-void glTexImage1D(GLenum target,
-                  GLint level,
-                  GLint internalFormat,
-                  GLsizei width,
-                  GLint border,
-                  GLenum format,
-                  GLenum type_,
-                  const GLvoid *pixels);
-
-void glTexSubImage1D(GLenum target,
-                     GLint level,
-                     GLint xoffset,
-                     GLsizei width,
-                     GLenum format,
-                     GLenum type_,
-                     const GLvoid *pixels);
-
-void glCopyTexImage1D(GLenum target,
-                      GLint level,
-                      GLenum internalformat,
-                      GLint x,
-                      GLint y,
-                      GLsizei width,
-                      GLint border);
-
-void glCopyTexImage2D(GLenum target,
-                      GLint level,
-                      GLenum internalformat,
-                      GLint x,
-                      GLint y,
-                      GLsizei width,
-                      GLsizei height,
-                      GLint border);
-
-void glCopyTexSubImage1D(GLenum target,
-                         GLint level,
-                         GLint xoffset,
-                         GLint x,
-                         GLint y,
-                         GLsizei width);
-
-void glCopyTexSubImage2D(GLenum target,
-                         GLint level,
-                         GLint xoffset,
-                         GLint yoffset,
-                         GLint x,
-                         GLint y,
-                         GLsizei width,
-                         GLsizei height);
-
 void glFeedbackBuffer(GLsizei size, GLenum type_, GLfloat *buffer);
 
 void glPassThrough(GLfloat token);
@@ -2534,39 +2567,6 @@ void glLoadName(GLuint name);
 void glPushName(GLuint name);
 
 void glPopName(void);
-
-void glTexImage3D(GLenum target,
-                  GLint level,
-                  GLint internalFormat,
-                  GLsizei width,
-                  GLsizei height,
-                  GLsizei depth,
-                  GLint border,
-                  GLenum format,
-                  GLenum type_,
-                  const GLvoid *pixels);
-
-void glTexSubImage3D(GLenum target,
-                     GLint level,
-                     GLint xoffset,
-                     GLint yoffset,
-                     GLint zoffset,
-                     GLsizei width,
-                     GLsizei height,
-                     GLsizei depth,
-                     GLenum format,
-                     GLenum type_,
-                     const GLvoid *pixels);
-
-void glCopyTexSubImage3D(GLenum target,
-                         GLint level,
-                         GLint xoffset,
-                         GLint yoffset,
-                         GLint zoffset,
-                         GLint x,
-                         GLint y,
-                         GLsizei width,
-                         GLsizei height);
 
 void glColorTable(GLenum target,
                   GLenum internalformat,

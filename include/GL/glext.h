@@ -285,6 +285,39 @@ void glMultiDrawElementsEXT(GLenum mode,
                             const void *const *indices,
                             GLsizei primcount);
 
+void glTexImage3DEXT(GLenum target,
+                     GLint level,
+                     GLenum internalFormat,
+                     GLsizei width,
+                     GLsizei height,
+                     GLsizei depth,
+                     GLint border,
+                     GLenum format,
+                     GLenum type_,
+                     const GLvoid *pixels);
+
+void glTexSubImage3DEXT(GLenum target,
+                        GLint level,
+                        GLint xoffset,
+                        GLint yoffset,
+                        GLint zoffset,
+                        GLsizei width,
+                        GLsizei height,
+                        GLsizei depth,
+                        GLenum format,
+                        GLenum type_,
+                        const GLvoid *pixels);
+
+void glCopyTexSubImage3DEXT(GLenum target,
+                            GLint level,
+                            GLint xoffset,
+                            GLint yoffset,
+                            GLint zoffset,
+                            GLint x,
+                            GLint y,
+                            GLsizei width,
+                            GLsizei height);
+
 void glLoadTransposeMatrixfARB(const GLfloat *m);
 
 void glLoadTransposeMatrixdARB(const GLdouble *m);

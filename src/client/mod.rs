@@ -22,6 +22,7 @@ use core::ffi::c_void;
 pub mod callbacks;
 pub mod gl;
 pub mod osmesa;
+pub mod texture;
 
 pub use gl::{GlSink, Immediate, gl};
 pub use osmesa::{Api, ContextHandle, api};

@@ -6,9 +6,11 @@ use std::ffi::CStr;
 
 use super::boundary::{array, contained, write_array};
 use crate::abi::gl::*;
-use crate::abi::glu::GLU_INVALID_OPERATION;
+use crate::abi::glu::{GLU_INVALID_OPERATION, GLU_OUT_OF_MEMORY};
 use crate::abi::types::*;
+use crate::client::texture::tex_gl;
 use crate::client::{GlSink, gl};
+use crate::glu::mipmap::{self, Build, TexSink};
 use crate::glu::quadric::{self, Quadric, QuadricError, QuadricResult};
 use crate::glu::tess::{self, Tessellator};
 use crate::glu::{project, strings, viewing};
@@ -445,8 +447,10 @@ pub extern "C" fn gluBeginTrim(nurb: *mut GLUnurbs) {
     ignored("gluBeginTrim");
 }
 
+/// # Safety
+/// `data` must be null or hold the image as the unpack modes lay it out.
 #[unsafe(no_mangle)]
-pub extern "C" fn gluBuild1DMipmapLevels(
+pub unsafe extern "C" fn gluBuild1DMipmapLevels(
     target: GLenum,
     internalFormat: GLint,
     width: GLsizei,
@@ -457,56 +461,82 @@ pub extern "C" fn gluBuild1DMipmapLevels(
     max: GLint,
     data: *const GLvoid,
 ) -> GLint {
-    let _ = (target, internalFormat, width, format, type_, level, base, max, data);
-    ignored("gluBuild1DMipmapLevels");
-    GLU_INVALID_OPERATION as GLint
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluBuild1DMipmaps(
-    target: GLenum,
-    internalFormat: GLint,
-    width: GLsizei,
-    format: GLenum,
-    type_: GLenum,
-    data: *const GLvoid,
-) -> GLint {
-    let _ = (target, internalFormat, width, format, type_, data);
-    ignored("gluBuild1DMipmaps");
-    GLU_INVALID_OPERATION as GLint
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn gluBuild2DMipmapLevels(
-    target: GLenum,
-    internalFormat: GLint,
-    width: GLsizei,
-    height: GLsizei,
-    format: GLenum,
-    type_: GLenum,
-    level: GLint,
-    base: GLint,
-    max: GLint,
-    data: *const GLvoid,
-) -> GLint {
-    let _ = (
+    let b = Build {
         target,
-        internalFormat,
-        width,
-        height,
+        internal: internalFormat,
         format,
-        type_,
-        level,
+        ty: type_,
+        user_level: level,
         base,
         max,
-        data,
-    );
-    ignored("gluBuild2DMipmapLevels");
-    GLU_INVALID_OPERATION as GLint
+    };
+    // SAFETY: the image is read as GLU reads it; null is an empty image.
+    let image = unsafe { mipmap_source(width, 1, format, type_, data) };
+    mipmap_result("gluBuild1DMipmapLevels", || {
+        mipmap::build_1d_levels(tex_gl(), &b, width, image)
+    })
 }
 
+/// # Safety
+/// `data` must be null or hold the image as the unpack modes lay it out.
 #[unsafe(no_mangle)]
-pub extern "C" fn gluBuild2DMipmaps(
+pub unsafe extern "C" fn gluBuild1DMipmaps(
+    target: GLenum,
+    internalFormat: GLint,
+    width: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    data: *const GLvoid,
+) -> GLint {
+    let b = Build {
+        target,
+        internal: internalFormat,
+        format,
+        ty: type_,
+        user_level: 0,
+        base: 0,
+        max: 0,
+    };
+    // SAFETY: the image is read as GLU reads it; null is an empty image.
+    let image = unsafe { mipmap_source(width, 1, format, type_, data) };
+    mipmap_result("gluBuild1DMipmaps", || mipmap::build_1d(tex_gl(), &b, width, image))
+}
+
+/// # Safety
+/// `data` must be null or hold the image as the unpack modes lay it out.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluBuild2DMipmapLevels(
+    target: GLenum,
+    internalFormat: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    level: GLint,
+    base: GLint,
+    max: GLint,
+    data: *const GLvoid,
+) -> GLint {
+    let b = Build {
+        target,
+        internal: internalFormat,
+        format,
+        ty: type_,
+        user_level: level,
+        base,
+        max,
+    };
+    // SAFETY: the image is read as GLU reads it; null is an empty image.
+    let image = unsafe { mipmap_source(width, height, format, type_, data) };
+    mipmap_result("gluBuild2DMipmapLevels", || {
+        mipmap::build_2d_levels(tex_gl(), &b, (width, height), image)
+    })
+}
+
+/// # Safety
+/// `data` must be null or hold the image as the unpack modes lay it out.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gluBuild2DMipmaps(
     target: GLenum,
     internalFormat: GLint,
     width: GLsizei,
@@ -515,9 +545,20 @@ pub extern "C" fn gluBuild2DMipmaps(
     type_: GLenum,
     data: *const GLvoid,
 ) -> GLint {
-    let _ = (target, internalFormat, width, height, format, type_, data);
-    ignored("gluBuild2DMipmaps");
-    GLU_INVALID_OPERATION as GLint
+    let b = Build {
+        target,
+        internal: internalFormat,
+        format,
+        ty: type_,
+        user_level: 0,
+        base: 0,
+        max: 0,
+    };
+    // SAFETY: the image is read as GLU reads it; null is an empty image.
+    let image = unsafe { mipmap_source(width, height, format, type_, data) };
+    mipmap_result("gluBuild2DMipmaps", || {
+        mipmap::build_2d(tex_gl(), &b, (width, height), image)
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -678,8 +719,11 @@ pub extern "C" fn gluPwlCurve(nurb: *mut GLUnurbs, count: GLint, data: *mut GLfl
     ignored("gluPwlCurve");
 }
 
+/// # Safety
+/// `dataIn` must be null or hold the input image as the unpack modes lay it
+/// out, `dataOut` null or have room for the output under the pack modes.
 #[unsafe(no_mangle)]
-pub extern "C" fn gluScaleImage(
+pub unsafe extern "C" fn gluScaleImage(
     format: GLenum,
     wIn: GLsizei,
     hIn: GLsizei,
@@ -690,9 +734,56 @@ pub extern "C" fn gluScaleImage(
     typeOut: GLenum,
     dataOut: *mut GLvoid,
 ) -> GLint {
-    let _ = (format, wIn, hIn, typeIn, dataIn, wOut, hOut, typeOut, dataOut);
-    ignored("gluScaleImage");
-    GLU_INVALID_OPERATION as GLint
+    // SAFETY: the input is read as GLU reads it; null is an empty image.
+    let input = unsafe { mipmap_source(wIn, hIn, format, typeIn, dataIn) };
+    let out_len = mipmap::image_extent(wOut, hOut, format, typeOut, &tex_gl().pack_modes()).unwrap_or(0);
+    let output: &mut [u8] = if dataOut.is_null() || out_len == 0 {
+        &mut []
+    } else {
+        // SAFETY: the caller provides room for the output image as the pack
+        // modes lay it out, which is `out_len` bytes.
+        unsafe { std::slice::from_raw_parts_mut(dataOut.cast::<u8>(), out_len) }
+    };
+    mipmap_result("gluScaleImage", || {
+        mipmap::scale_image(
+            tex_gl(),
+            format,
+            (wIn, hIn),
+            typeIn,
+            input,
+            (wOut, hOut),
+            typeOut,
+            output,
+        )
+    })
+}
+
+/// The client image a builder reads: as many bytes as the unpack modes
+/// make of a `width × height` image (none for a null pointer).
+///
+/// # Safety
+/// `data` must be null or point to that many readable bytes.
+unsafe fn mipmap_source<'a>(
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    data: *const GLvoid,
+) -> &'a [u8] {
+    let len = mipmap::image_extent(width, height, format, ty, &tex_gl().unpack_modes()).unwrap_or(0);
+    if data.is_null() || len == 0 {
+        return &[];
+    }
+    // SAFETY: the caller guarantees `len` readable bytes at `data`.
+    unsafe { std::slice::from_raw_parts(data.cast::<u8>(), len) }
+}
+
+/// A builder's result as GLU returns it: 0, or the GLU error code.
+fn mipmap_result(name: &'static str, f: impl FnOnce() -> mipmap::GluResult) -> GLint {
+    match contained(name, Err(GLU_OUT_OF_MEMORY), f) {
+        Ok(()) => 0,
+        Err(e) => e as GLint,
+    }
 }
 
 // ---- the tessellator ---------------------------------------------------------

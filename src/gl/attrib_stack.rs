@@ -27,7 +27,7 @@ use super::lighting::{Faces, Light, LightModel, MAX_LIGHTS, Material};
 use super::matrix::MatrixMode;
 use super::pixels::PixelStore;
 use super::raster_pos::RasterPos;
-use super::texture::{Params, TexEnv};
+use super::texture::{Params, Target, TexEnv};
 use crate::abi::gl::*;
 use crate::abi::types::{GLbitfield, GLenum};
 use crate::pipeline::transform::CurrentAttribs;
@@ -185,7 +185,7 @@ struct SavedServer {
     eval_grids: Option<(super::eval::Grid, super::eval::Grid)>,
     /// `GL_TEXTURE_BIT`: the 2D binding, the texture environment, and the
     /// bound object's parameters.
-    texture: Option<(u32, TexEnv, Params)>,
+    texture: Option<([u32; 4], TexEnv, [Params; 4])>,
 }
 
 /// What one `glPushClientAttrib` saved.
@@ -289,7 +289,8 @@ pub fn push_attrib(ctx: &mut Context, mask: GLbitfield) -> GlResult {
         eval_grids: group(mask, GL_EVAL_BIT, || (ctx.eval.grid1, ctx.eval.grid2)),
         texture: group(mask, GL_TEXTURE_BIT, || {
             let t = &s.texture;
-            (t.bound_2d, t.env, t.bound().params)
+            let params = Target::ALL.map(|target| t.bound(target).params);
+            (t.bound, t.env, params)
         }),
     };
     ctx.attrib_stacks.server.push(saved);
@@ -342,9 +343,16 @@ pub fn pop_attrib(ctx: &mut Context) -> GlResult {
     if let Some((bound, env, params)) = saved.texture {
         // A texture deleted since the push is not brought back.
         let t = &mut s.texture;
-        t.bind(if bound == 0 || t.is_texture(bound) { bound } else { 0 });
+        for target in Target::ALL {
+            let name = bound[target.index()];
+            let name = if name == 0 || t.is_texture(name) { name } else { 0 };
+            // The name was bound to this target before, so this succeeds.
+            let _ = t.bind(target, name);
+            if t.bound(target).params != params[target.index()] {
+                t.bound_mut(target).params = params[target.index()];
+            }
+        }
         t.env = env;
-        t.bound_mut().params = params;
     }
     if let Some((func, write_mask, clear)) = saved.depth {
         (s.depth.func, s.depth.write_mask, s.depth.clear) = (func, write_mask, clear);

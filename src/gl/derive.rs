@@ -85,9 +85,8 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
     };
     let t = &s.texture;
     let texture = t
-        .enabled_2d
-        .then(|| TextureStage::new(t.bound(), t.env.mode, t.env.color, t.env.lod_bias))
-        .flatten()
+        .active()
+        .and_then(|(target, obj)| TextureStage::new(target, obj, t.env.mode, t.env.color, t.env.lod_bias))
         .map(|stage| SharedTexture(Arc::new(stage)));
     let textured = texture.is_some();
     let fragment = FragmentSetup {

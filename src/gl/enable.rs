@@ -9,9 +9,6 @@ use crate::abi::types::GLenum;
 /// Capabilities that exist in GL 1.x but that softgl does not implement yet:
 /// enabling one is remembered (and reported once), and drawing ignores it.
 const NOT_IMPLEMENTED: &[(GLenum, &str)] = &[
-    (GL_TEXTURE_1D, "GL_TEXTURE_1D"),
-    (GL_TEXTURE_3D, "GL_TEXTURE_3D"),
-    (GL_TEXTURE_CUBE_MAP, "GL_TEXTURE_CUBE_MAP"),
     (GL_STENCIL_TEST, "GL_STENCIL_TEST"),
     (GL_INDEX_LOGIC_OP, "GL_INDEX_LOGIC_OP"),
     (GL_COLOR_LOGIC_OP, "GL_COLOR_LOGIC_OP"),
@@ -86,7 +83,10 @@ fn flag(ctx: &mut Context, cap: GLenum) -> Option<&mut bool> {
         GL_ALPHA_TEST => &mut s.alpha_test.enabled,
         GL_BLEND => &mut s.blend.enabled,
         GL_FOG => &mut s.fog.enabled,
-        GL_TEXTURE_2D => &mut s.texture.enabled_2d,
+        GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP => {
+            let t = super::texture::Target::of(cap)?;
+            &mut s.texture.enabled[t.index()]
+        }
         _ => return None,
     })
 }
@@ -154,7 +154,9 @@ pub fn is_enabled(ctx: &Context, cap: GLenum) -> GlResult<bool> {
         GL_ALPHA_TEST => s.alpha_test.enabled,
         GL_BLEND => s.blend.enabled,
         GL_FOG => s.fog.enabled,
-        GL_TEXTURE_2D => s.texture.enabled_2d,
+        GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP => {
+            super::texture::Target::of(cap).is_some_and(|t| s.texture.enabled[t.index()])
+        }
         _ if SILENT.contains(&cap) || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap) => s.other_enables.contains(&cap),
         _ if CLIENT_STATE.contains(&cap) => {
             let a = super::arrays::ClientArrays::array_of(cap)?;
@@ -185,7 +187,10 @@ pub fn is_capability(cap: GLenum) -> bool {
                 | GL_ALPHA_TEST
                 | GL_BLEND
                 | GL_FOG
+                | GL_TEXTURE_1D
                 | GL_TEXTURE_2D
+                | GL_TEXTURE_3D
+                | GL_TEXTURE_CUBE_MAP
     ) || SILENT.contains(&cap)
         || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap)
         || CLIENT_STATE.contains(&cap)

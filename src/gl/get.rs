@@ -253,7 +253,12 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_FOG_HINT => Value::enums(&[s.hints.fog]),
         GL_MAX_CLIP_PLANES => Value::int(super::clip_plane::MAX_CLIP_PLANES as i64),
         GL_MAX_TEXTURE_SIZE => Value::int(super::texture::MAX_TEXTURE_SIZE as i64),
-        GL_TEXTURE_BINDING_2D => Value::int(s.texture.bound_2d.into()),
+        GL_TEXTURE_BINDING_1D => Value::int(s.texture.bound[0].into()),
+        GL_TEXTURE_BINDING_2D => Value::int(s.texture.bound[1].into()),
+        GL_TEXTURE_BINDING_3D => Value::int(s.texture.bound[2].into()),
+        GL_TEXTURE_BINDING_CUBE_MAP => Value::int(s.texture.bound[3].into()),
+        GL_MAX_3D_TEXTURE_SIZE => Value::int(super::texture::targets::MAX_3D_TEXTURE_SIZE as i64),
+        GL_MAX_CUBE_MAP_TEXTURE_SIZE => Value::int(super::texture::MAX_TEXTURE_SIZE as i64),
         crate::abi::glext::GL_MAX_TEXTURE_LOD_BIAS => Value::floats(&[super::texture::MAX_LOD_BIAS]),
         // Implementation limits of features softgl does not have yet, with
         // the spec's minimums so programs that size arrays by them work.

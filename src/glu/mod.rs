@@ -5,6 +5,7 @@
 //! its C entry points ([`crate::client`]), as a GLU library built on libGL does.
 #![forbid(unsafe_code)]
 
+pub mod mipmap;
 pub mod project;
 pub mod quadric;
 pub mod strings;

@@ -98,11 +98,11 @@ pub struct Span {
     pub fog: Lerp,
     /// The packed colour of a flat-shaded primitive.
     pub flat: u32,
-    /// Texture coordinates s, t and q, each over w, when texturing is on
+    /// Texture coordinates s, t, q and r, each over w, when texturing is on
     /// (divided by the q lerp per fragment), and their steps per row, for
     /// the level of detail.
-    pub tex: [Lerp; 3],
-    pub tex_dy: [f32; 3],
+    pub tex: [Lerp; 4],
+    pub tex_dy: [f32; 4],
 }
 
 /// How a span's colour is produced.
@@ -230,36 +230,38 @@ fn textured_chunk<const SHADE: u8>(tex: &TextureStage, s: &Span, lane: f32x8) ->
         }
     }
     let lanes = lane.to_array();
-    let (w, h) = tex.size();
+    let size = tex.size();
     // λ is shared by each 2×2 quad of pixels (as llvmpipe computes it),
     // from the differences of the coordinates across the quad.
     let coords = |dx: f32, dy: f32| {
         let at = |l: &Lerp, step_y: f32| l.at(dx) + step_y * dy;
         let q = at(&s.tex[2], s.tex_dy[2]);
-        (at(&s.tex[0], s.tex_dy[0]) / q, at(&s.tex[1], s.tex_dy[1]) / q)
+        let r = at(&s.tex[3], s.tex_dy[3]);
+        [at(&s.tex[0], s.tex_dy[0]) / q, at(&s.tex[1], s.tex_dy[1]) / q, r / q]
     };
     let row_in_quad = (s.y & 1) as f32;
     let mut out = [0u32; LANES];
     let mut quad_lod = (f32::NAN, 0.0f32);
     for k in 0..LANES {
         let i = lanes[k];
-        let (u, v) = coords(i, 0.0);
+        let c = coords(i, 0.0);
         let lambda = if tex.needs_lod() {
             // The quad's left column, relative to the span's start.
             let left = i - ((s.x0 as f32 + i) as usize & 1) as f32;
             if quad_lod.0 != left {
                 // Its upper row is llvmpipe's first (y runs down there).
-                let (u0, v0) = coords(left, 1.0 - row_in_quad);
-                let (ux, vx) = coords(left + 1.0, 1.0 - row_in_quad);
-                let (uy, vy) = coords(left, -row_in_quad);
-                let rho2 = super::texture::rho_squared(ux - u0, vx - v0, uy - u0, vy - v0, (w, h));
+                let p0 = tex.lod_coords(coords(left, 1.0 - row_in_quad));
+                let px = tex.lod_coords(coords(left + 1.0, 1.0 - row_in_quad));
+                let py = tex.lod_coords(coords(left, -row_in_quad));
+                let d = |a: [f32; 3]| std::array::from_fn(|k| a[k] - p0[k]);
+                let rho2 = super::texture::rho_squared(d(px), d(py), size);
                 quad_lod = (left, tex.lambda(rho2));
             }
             quad_lod.1
         } else {
             0.0
         };
-        let texel = tex.sample(u, v, lambda);
+        let texel = tex.sample(c, lambda);
         let cf = [primary[0][k], primary[1][k], primary[2][k], primary[3][k]];
         let c = tex.combine(cf.map(|v| v.clamp(0.0, 255.0)), texel);
         let mut packed = 0;

@@ -12,16 +12,26 @@ use std::sync::Arc;
 use glam::Vec4;
 
 use crate::abi::gl::*;
-use crate::abi::glext::GL_MIRRORED_REPEAT;
+use crate::abi::glext::{GL_COMPARE_R_TO_TEXTURE, GL_MIRRORED_REPEAT};
 use crate::abi::types::GLenum;
-use crate::gl::texture::{BaseFormat, TextureObject};
+use crate::gl::texture::formats::decode_depth;
+use crate::gl::texture::targets::cube_face;
+use crate::gl::texture::{BaseFormat, Target, TexImage, TextureObject};
 
 /// One mipmap level as sampling reads it.
 #[derive(Clone, Debug)]
 struct Level {
-    width: usize,
-    height: usize,
+    size: [usize; 3],
     texels: Arc<Vec<[u8; 4]>>,
+}
+
+impl Level {
+    fn of(img: &TexImage) -> Level {
+        Level {
+            size: img.size(),
+            texels: Arc::clone(&img.texels),
+        }
+    }
 }
 
 /// How the texel and fragment colours combine (table 3.22), with the
@@ -38,11 +48,15 @@ enum Env {
 /// Everything sampling and the environment need, for the current state.
 #[derive(Clone, Debug)]
 pub struct TextureStage {
-    levels: Vec<Level>,
+    target: Target,
+    /// The mipmap chain from the base level, per face (six for a cube map).
+    faces: Vec<Vec<Level>>,
+    /// The base format the environment sees (a depth texture's by its
+    /// `GL_DEPTH_TEXTURE_MODE`).
     base: BaseFormat,
     min_filter: GLenum,
     mag_filter: GLenum,
-    wrap: [GLenum; 2],
+    wrap: [GLenum; 3],
     /// The border colour × 255.
     border: [f32; 4],
     min_lod: f32,
@@ -51,26 +65,39 @@ pub struct TextureStage {
     bias: f32,
     /// A bias or a LOD clamp applies.
     adjusted: bool,
+    /// Depth textures: the comparison function, when `GL_TEXTURE_COMPARE_MODE`
+    /// is `GL_COMPARE_R_TO_TEXTURE`.
+    compare: Option<GLenum>,
+    /// A depth texture: its values are returned as this base format.
+    depth: bool,
     env: Env,
     /// The environment colour × 255.
     env_color: [f32; 4],
 }
 
 impl TextureStage {
-    /// The stage for `object` under `env_mode`, or `None` when the texture
-    /// is not complete (texturing is then as if disabled, §3.8.10).
-    pub fn new(object: &TextureObject, env_mode: GLenum, env_color: Vec4, unit_bias: f32) -> Option<TextureStage> {
-        let chain = object.complete_levels()?;
+    /// The stage for `object` bound to `target` under `env_mode`, or `None`
+    /// when the texture is not complete (texturing is then as if disabled,
+    /// §3.8.10).
+    pub fn new(
+        target: Target,
+        object: &TextureObject,
+        env_mode: GLenum,
+        env_color: Vec4,
+        unit_bias: f32,
+    ) -> Option<TextureStage> {
+        let chains = if target == Target::Cube {
+            object.cube_chains()?
+        } else {
+            vec![object.complete_levels()?]
+        };
         let p = &object.params;
-        let levels = chain
+        let first = chains[0][0];
+        let faces: Vec<Vec<Level>> = chains
             .iter()
-            .map(|img| Level {
-                width: img.width,
-                height: img.height,
-                texels: Arc::clone(&img.texels),
-            })
-            .collect::<Vec<_>>();
-        let levels_len = levels.len();
+            .map(|c| c.iter().map(|i| Level::of(i)).collect())
+            .collect();
+        let levels_len = faces[0].len();
         let env = match env_mode {
             GL_REPLACE => Env::Replace,
             GL_DECAL => Env::Decal,
@@ -78,17 +105,30 @@ impl TextureStage {
             GL_ADD => Env::Add,
             _ => Env::Modulate,
         };
+        let depth = first.base == BaseFormat::Depth;
+        let base = if depth {
+            match p.depth_mode {
+                GL_INTENSITY => BaseFormat::Intensity,
+                GL_ALPHA => BaseFormat::Alpha,
+                _ => BaseFormat::Luminance,
+            }
+        } else {
+            first.base
+        };
         Some(TextureStage {
-            base: chain[0].base,
-            levels,
+            target,
+            faces,
+            base,
             min_filter: p.min_filter,
             mag_filter: p.mag_filter,
-            wrap: [p.wrap_s, p.wrap_t],
+            wrap: [p.wrap_s, p.wrap_t, p.wrap_r],
             border: (p.border_color * 255.0).to_array(),
             min_lod: p.min_lod,
             max_lod: p.max_lod,
             bias: p.lod_bias + unit_bias,
             adjusted: p.lod_bias + unit_bias != 0.0 || p.min_lod > 0.0 || p.max_lod < (levels_len - 1) as f32,
+            compare: (depth && p.compare_mode == GL_COMPARE_R_TO_TEXTURE).then_some(p.compare_func),
+            depth,
             env,
             env_color: (env_color * 255.0).to_array(),
         })
@@ -117,16 +157,48 @@ impl TextureStage {
         matches!(self.min_filter, GL_NEAREST_MIPMAP_LINEAR | GL_LINEAR_MIPMAP_LINEAR)
     }
 
-    /// The texel colour (× 255) at texture coordinates (`s`, `t`) with
-    /// level of detail `lambda` (from [`Self::lambda`]).
-    pub fn sample(&self, s: f32, t: f32, lambda: f32) -> [f32; 4] {
+    /// The coordinates the level of detail is measured in: a cube map's
+    /// face coordinates (on the face of the major axis), else (s, t, r).
+    pub fn lod_coords(&self, c: [f32; 3]) -> [f32; 3] {
+        if self.target == Target::Cube {
+            let (_, s, t) = cube_face(c[0], c[1], c[2]);
+            [s, t, 0.0]
+        } else {
+            c
+        }
+    }
+
+    /// The texel colour (× 255) at texture coordinates `c` = (s, t, r)
+    /// with level of detail `lambda` (from [`Self::lambda`]).
+    pub fn sample(&self, c: [f32; 3], lambda: f32) -> [f32; 4] {
+        let (chain, c) = if self.target == Target::Cube {
+            let (face, s, t) = cube_face(c[0], c[1], c[2]);
+            (&self.faces[face], [s, t, c[2]])
+        } else {
+            (&self.faces[0], c)
+        };
+        let v = self.sample_chain(chain, c, lambda);
+        if self.depth { self.depth_value(v[0]) } else { v }
+    }
+
+    /// A depth texture's value (or comparison result) × 255 as the texel
+    /// `GL_DEPTH_TEXTURE_MODE` makes of it.
+    fn depth_value(&self, d: f32) -> [f32; 4] {
+        match self.base {
+            BaseFormat::Intensity => [d; 4],
+            BaseFormat::Alpha => [0.0, 0.0, 0.0, d],
+            _ => [d, d, d, 255.0],
+        }
+    }
+
+    fn sample_chain(&self, chain: &[Level], c: [f32; 3], lambda: f32) -> [f32; 4] {
         // λ ≤ 0 magnifies (c = 0, as Mesa's drivers choose it).
         if lambda.is_nan() || lambda <= 0.0 {
-            return self.sample_level(0, self.mag_filter, s, t);
+            return self.sample_level(&chain[0], self.mag_filter, c);
         }
-        let last = self.levels.len() - 1;
+        let last = chain.len() - 1;
         match self.min_filter {
-            GL_NEAREST | GL_LINEAR => self.sample_level(0, self.min_filter, s, t),
+            GL_NEAREST | GL_LINEAR => self.sample_level(&chain[0], self.min_filter, c),
             GL_NEAREST_MIPMAP_NEAREST | GL_LINEAR_MIPMAP_NEAREST => {
                 let filter = if self.min_filter == GL_NEAREST_MIPMAP_NEAREST {
                     GL_NEAREST
@@ -135,7 +207,7 @@ impl TextureStage {
                 };
                 // The nearest level: λ rounded.
                 let d = (lambda + 0.5).floor().max(0.0) as usize;
-                self.sample_level(d.min(last), filter, s, t)
+                self.sample_level(&chain[d.min(last)], filter, c)
             }
             _ => {
                 let filter = if self.min_filter == GL_NEAREST_MIPMAP_LINEAR {
@@ -146,42 +218,73 @@ impl TextureStage {
                 let d = lambda.floor();
                 let lo = d as usize;
                 if lo >= last {
-                    return self.sample_level(last, filter, s, t);
+                    return self.sample_level(&chain[last], filter, c);
                 }
                 let f = lambda - d;
-                let a = self.sample_level(lo, filter, s, t);
-                let b = self.sample_level(lo + 1, filter, s, t);
+                let a = self.sample_level(&chain[lo], filter, c);
+                let b = self.sample_level(&chain[lo + 1], filter, c);
                 std::array::from_fn(|k| a[k] + (b[k] - a[k]) * f)
             }
         }
     }
 
-    fn texel(&self, level: &Level, i: Option<usize>, j: Option<usize>) -> [f32; 4] {
-        match (i, j) {
-            (Some(i), Some(j)) => level.texels[j * level.width + i].map(f32::from),
+    /// The texel at `at` (`None` coordinates: the border), or for a depth
+    /// comparison 255 where the reference `r` passes against it, else 0.
+    fn texel(&self, level: &Level, at: [Option<usize>; 3], r: f32) -> [f32; 4] {
+        let t = match at {
+            [Some(i), Some(j), Some(k)] => {
+                let t = level.texels[(k * level.size[1] + j) * level.size[0] + i];
+                if self.depth {
+                    [decode_depth(t) * 255.0; 4]
+                } else {
+                    t.map(f32::from)
+                }
+            }
             _ => self.border,
+        };
+        match self.compare {
+            Some(func) => {
+                let pass = compare(func, r.clamp(0.0, 1.0), t[0] / 255.0);
+                [if pass { 255.0 } else { 0.0 }; 4]
+            }
+            None => t,
         }
     }
 
-    fn sample_level(&self, index: usize, filter: GLenum, s: f32, t: f32) -> [f32; 4] {
-        let level = &self.levels[index];
-        let (w, h) = (level.width, level.height);
+    fn sample_level(&self, level: &Level, filter: GLenum, c: [f32; 3]) -> [f32; 4] {
+        let dims = self.target.dims();
+        let r = c[2];
         if filter == GL_NEAREST {
-            let i = wrap_nearest(self.wrap[0], s, w);
-            let j = wrap_nearest(self.wrap[1], t, h);
-            return self.texel(level, i, j);
+            let mut at = [Some(0); 3];
+            for k in 0..dims {
+                at[k] = wrap_nearest(self.wrap[k], c[k], level.size[k]);
+            }
+            return self.texel(level, at, r);
         }
-        let (i0, i1, a) = wrap_linear(self.wrap[0], s, w);
-        let (j0, j1, b) = wrap_linear(self.wrap[1], t, h);
-        let t00 = self.texel(level, i0, j0);
-        let t10 = self.texel(level, i1, j0);
-        let t01 = self.texel(level, i0, j1);
-        let t11 = self.texel(level, i1, j1);
-        std::array::from_fn(|k| {
-            let lo = t00[k] + (t10[k] - t00[k]) * a;
-            let hi = t01[k] + (t11[k] - t01[k]) * a;
-            lo + (hi - lo) * b
-        })
+        let mut lo = [Some(0); 3];
+        let mut hi = [Some(0); 3];
+        let mut w = [0.0f32; 3];
+        for k in 0..dims {
+            (lo[k], hi[k], w[k]) = wrap_linear(self.wrap[k], c[k], level.size[k]);
+        }
+        let [a, b, g] = w;
+        let bilinear = |z: Option<usize>| {
+            let t00 = self.texel(level, [lo[0], lo[1], z], r);
+            let t10 = self.texel(level, [hi[0], lo[1], z], r);
+            let t01 = self.texel(level, [lo[0], hi[1], z], r);
+            let t11 = self.texel(level, [hi[0], hi[1], z], r);
+            std::array::from_fn::<f32, 4, _>(|k| {
+                let lo = t00[k] + (t10[k] - t00[k]) * a;
+                let hi = t01[k] + (t11[k] - t01[k]) * a;
+                lo + (hi - lo) * b
+            })
+        };
+        let near = bilinear(lo[2]);
+        if dims < 3 {
+            return near;
+        }
+        let far = bilinear(hi[2]);
+        std::array::from_fn(|k| near[k] + (far[k] - near[k]) * g)
     }
 
     /// The texture environment: the fragment colour `cf` (× 255) combined
@@ -334,19 +437,40 @@ fn fast_log2(x: f32) -> f32 {
 }
 
 /// The squared scale factor ρ² from the derivatives of the normalized
-/// texture coordinates along x and y (§3.8.8, the larger of the two axes'
-/// lengths in texels), as llvmpipe computes it by default.
+/// texture coordinates along x (`dx`) and y (`dy`) (§3.8.8, the larger of
+/// the two axes' lengths in texels), as llvmpipe computes it by default.
 #[inline]
-pub fn rho_squared(dsdx: f32, dtdx: f32, dsdy: f32, dtdy: f32, size: (f32, f32)) -> f32 {
-    let (sx, tx, sy, ty) = (dsdx * size.0, dtdx * size.1, dsdy * size.0, dtdy * size.1);
-    let r = (sx * sx + tx * tx).max(sy * sy + ty * ty);
+pub fn rho_squared(dx: [f32; 3], dy: [f32; 3], size: [f32; 3]) -> f32 {
+    let len2 = |d: [f32; 3]| {
+        let v = [d[0] * size[0], d[1] * size[1], d[2] * size[2]];
+        v[0] * v[0] + v[1] * v[1] + v[2] * v[2]
+    };
+    let r = len2(dx).max(len2(dy));
     if r.is_finite() { r } else { 0.0 }
 }
 
 impl TextureStage {
-    /// The base level's size, to scale coordinates into texels for λ.
-    pub fn size(&self) -> (f32, f32) {
-        (self.levels[0].width as f32, self.levels[0].height as f32)
+    /// The base level's size, to scale coordinates into texels for λ
+    /// (0 along the dimensions the target does not have).
+    pub fn size(&self) -> [f32; 3] {
+        let s = self.faces[0][0].size;
+        let dims = self.target.dims();
+        std::array::from_fn(|k| if k < dims { s[k] as f32 } else { 0.0 })
+    }
+}
+
+/// The depth comparison `func` of reference `r` against the texture's
+/// depth `d` (§3.8.14: the result is 1 where `r func d` holds).
+fn compare(func: GLenum, r: f32, d: f32) -> bool {
+    match func {
+        GL_LEQUAL => r <= d,
+        GL_GEQUAL => r >= d,
+        GL_LESS => r < d,
+        GL_GREATER => r > d,
+        GL_EQUAL => r == d,
+        GL_NOTEQUAL => r != d,
+        GL_ALWAYS => true,
+        _ => false,
     }
 }
 
@@ -365,21 +489,21 @@ mod tests {
         o.params.wrap_s = wrap;
         o.params.wrap_t = wrap;
         o.params.border_color = Vec4::new(0.0, 0.0, 1.0, 1.0);
-        TextureStage::new(&o, GL_REPLACE, Vec4::ZERO, 0.0).unwrap()
+        TextureStage::new(Target::D2, &o, GL_REPLACE, Vec4::ZERO, 0.0).unwrap()
     }
 
     #[test]
     fn linear_filtering_blends_neighbours_and_wraps() {
         let t = stage(2, 1, vec![[0; 4], [200; 4]], GL_LINEAR, GL_LINEAR, GL_REPEAT);
         // Halfway between the two texel centres.
-        assert_eq!(t.sample(0.5, 0.5, 0.0)[0], 100.0);
+        assert_eq!(t.sample([0.5, 0.5, 0.5], 0.0)[0], 100.0);
         // At s = 0 REPEAT blends the last texel with the first.
-        assert_eq!(t.sample(0.0, 0.5, 0.0)[0], 100.0);
+        assert_eq!(t.sample([0.0, 0.5, 0.5], 0.0)[0], 100.0);
         let e = stage(2, 1, vec![[0; 4], [200; 4]], GL_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE);
-        assert_eq!(e.sample(0.0, 0.5, 0.0)[0], 0.0);
+        assert_eq!(e.sample([0.0, 0.5, 0.5], 0.0)[0], 0.0);
         // CLAMP blends the edge texel with the border colour.
         let c = stage(2, 1, vec![[0; 4], [200; 4]], GL_LINEAR, GL_LINEAR, GL_CLAMP);
-        assert_eq!(c.sample(1.0, 0.5, 0.0), [100.0, 100.0, 227.5, 227.5]);
+        assert_eq!(c.sample([1.0, 0.5, 0.5], 0.0), [100.0, 100.0, 227.5, 227.5]);
     }
 
     #[test]
@@ -394,16 +518,22 @@ mod tests {
                 wrap,
             )
         };
-        assert_eq!(t(GL_REPEAT).sample(1.1, 0.5, 0.0)[0], 0.0);
-        assert_eq!(t(GL_MIRRORED_REPEAT).sample(1.1, 0.5, 0.0)[0], 30.0);
-        assert_eq!(t(GL_CLAMP_TO_EDGE).sample(-3.0, 0.5, 0.0)[0], 0.0);
-        assert_eq!(t(GL_CLAMP_TO_BORDER).sample(-0.1, 0.5, 0.0), [0.0, 0.0, 255.0, 255.0]);
+        assert_eq!(t(GL_REPEAT).sample([1.1, 0.5, 0.5], 0.0)[0], 0.0);
+        assert_eq!(t(GL_MIRRORED_REPEAT).sample([1.1, 0.5, 0.5], 0.0)[0], 30.0);
+        assert_eq!(t(GL_CLAMP_TO_EDGE).sample([-3.0, 0.5, 0.5], 0.0)[0], 0.0);
+        assert_eq!(
+            t(GL_CLAMP_TO_BORDER).sample([-0.1, 0.5, 0.5], 0.0),
+            [0.0, 0.0, 255.0, 255.0]
+        );
     }
 
     #[test]
     fn rho_is_the_longer_axis_and_fast_log2_is_piecewise_linear() {
-        assert_eq!(rho_squared(0.25, 0.0, 0.0, 0.125, (16.0, 16.0)), 16.0);
-        assert_eq!(rho_squared(0.25, 0.5, 0.0, 0.0, (8.0, 4.0)), 8.0);
+        assert_eq!(
+            rho_squared([0.25, 0.0, 0.0], [0.0, 0.125, 0.0], [16.0, 16.0, 0.0]),
+            16.0
+        );
+        assert_eq!(rho_squared([0.25, 0.5, 0.0], [0.0; 3], [8.0, 4.0, 0.0]), 8.0);
         assert_eq!(fast_log2(8.0), 3.0);
         assert_eq!(fast_log2(12.0), 3.5);
         assert_eq!(fast_log2(0.75), -0.5);

@@ -14,4 +14,5 @@ pub mod query;
 pub mod raster_pos;
 pub mod state;
 pub mod texture;
+pub mod texture_targets;
 pub mod unimplemented;

@@ -8,7 +8,7 @@ use crate::gl::GlError;
 use crate::gl::get::{Kind, Value};
 use crate::gl::texture::commands::{self, ClientImage};
 use crate::gl::texture::image::transfer;
-use crate::gl::texture::{env_param_len, param_len};
+use crate::gl::texture::{Target, env_param_len, param_len};
 
 /// Integer colour components map [-1, 1] to the whole integer range.
 fn int_to_unit(i: GLint) -> f32 {
@@ -105,16 +105,9 @@ pub unsafe extern "C" fn glDeleteTextures(n: GLsizei, textures: *const GLuint) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glBindTexture(target: GLenum, texture: GLuint) {
-    command("glBindTexture", move |ctx| match target {
-        GL_TEXTURE_2D => {
-            ctx.state_mut().texture.bind(texture);
-            Ok(())
-        }
-        GL_TEXTURE_1D | GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP => {
-            ctx.report_unimplemented("textures other than two-dimensional ones");
-            Ok(())
-        }
-        _ => Err(GlError::InvalidEnum),
+    command("glBindTexture", move |ctx| {
+        let t = Target::of(target).ok_or(GlError::InvalidEnum)?;
+        ctx.state_mut().texture.bind(t, texture)
     });
 }
 
@@ -179,8 +172,9 @@ pub unsafe extern "C" fn glTexImage2D(
     pixels: *const GLvoid,
 ) {
     let image = client_image("glTexImage2D", width, height, format, type_, pixels);
+    let size = [width, height, 1];
     command("glTexImage2D", move |ctx| {
-        commands::tex_image_2d(ctx, target, level, internalFormat, width, height, border, &image)
+        commands::tex_image(ctx, 2, target, level, internalFormat, size, border, 0, &image)
     });
 }
 
@@ -201,7 +195,8 @@ pub extern "C" fn glTexSubImage2D(
 ) {
     let image = client_image("glTexSubImage2D", width, height, format, type_, pixels);
     command("glTexSubImage2D", move |ctx| {
-        commands::tex_sub_image_2d(ctx, target, level, xoffset, yoffset, width, height, &image)
+        let size = [width, height, 1];
+        commands::tex_sub_image(ctx, 2, target, level, [xoffset, yoffset, 0], size, 0, &image)
     });
 }
 
@@ -216,9 +211,10 @@ pub unsafe extern "C" fn glGetTexImage(
     pixels: *mut GLvoid,
 ) {
     command_immediate("glGetTexImage", |ctx| {
-        let (w, h) = commands::level_size(ctx, level);
+        // A 3D level is packed as one image of its slices.
+        let [w, h, d] = commands::level_size(ctx, target, level);
         let modes = ctx.state().pixel.pack;
-        let t = transfer(w, h, format, type_, &modes)?;
+        let t = transfer(w, h * d, format, type_, &modes)?;
         if t.total == 0 || pixels.is_null() {
             return commands::get_tex_image(ctx, target, level, &t, &mut []);
         }

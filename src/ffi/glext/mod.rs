@@ -6,5 +6,6 @@
 pub mod blend;
 pub mod buffer_objects;
 pub mod multi_draw;
+pub mod texture3d;
 pub mod transpose;
 pub mod window_pos;

@@ -1,78 +1,79 @@
 //! The texture commands on a context: argument checks in the order and
-//! with the errors Mesa raises, then the state change.
+//! with the errors Mesa raises, then the state change. One set of
+//! functions serves the 1D, 2D, 3D and cube map forms (`dims` is the
+//! command's dimension: `glTexImage1D` is 1).
 
 use std::sync::Arc;
 
+use super::TextureObject;
+use super::formats::{decode_depth, encode_depth, quantize};
 use super::image::{BaseFormat, TexImage, Transfer};
-use super::{MAX_LEVELS, MAX_TEXTURE_SIZE, TextureObject};
+use super::targets::{ImageTarget, MAX_IMAGE_BYTES, Target, image_target, stored_bytes};
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
 use crate::gl::context::Context;
 use crate::gl::error::{GlError, GlResult, check_value};
 
 /// Client pixel data read at call time (display lists keep a copy, as GL
-/// unpacks when a command is compiled): its layout, and the bytes (`None`
-/// for a null pointer), or the format/type error.
+/// unpacks when a command is compiled): its layout as rows of the image
+/// (a 3D image's slices one after another, `rows_per_image` apart), and
+/// the bytes (`None` for a null pointer), or the format/type error.
 pub type ClientImage = GlResult<(Transfer, Option<Vec<u8>>)>;
 
-/// Targets softgl accepts but has no textures for yet.
-fn unimplemented_target(target: GLenum) -> Option<&'static str> {
-    match target {
-        GL_TEXTURE_1D | GL_PROXY_TEXTURE_1D => Some("one-dimensional textures"),
-        GL_TEXTURE_3D | GL_PROXY_TEXTURE_3D => Some("three-dimensional textures"),
-        GL_TEXTURE_CUBE_MAP
-        | GL_PROXY_TEXTURE_CUBE_MAP
-        | GL_TEXTURE_CUBE_MAP_POSITIVE_X..=GL_TEXTURE_CUBE_MAP_NEGATIVE_Z => Some("cube map textures"),
-        _ => None,
+/// Rows between the slices of a client 3D image (`GL_UNPACK_IMAGE_HEIGHT`,
+/// or the height when it is 0).
+pub fn rows_per_image(image_height: i32, height: i32) -> usize {
+    if image_height > 0 {
+        image_height as usize
+    } else {
+        height.max(0) as usize
     }
 }
 
-/// `target` names the 2D texture (for parameters): else reports or errs.
-fn check_2d(ctx: &mut Context, target: GLenum) -> GlResult<bool> {
-    if target == GL_TEXTURE_2D {
-        return Ok(true);
-    }
-    if let Some(what) = unimplemented_target(target) {
-        ctx.report_unimplemented(what);
-        return Ok(false);
-    }
-    Err(GlError::InvalidEnum)
-}
-
-fn check_level(level: i32) -> GlResult<usize> {
-    check_value((0..MAX_LEVELS as i32).contains(&level))?;
+fn check_level(target: Target, level: i32) -> GlResult<usize> {
+    check_value((0..target.max_levels() as i32).contains(&level))?;
     Ok(level as usize)
 }
 
-/// `glTexImage2D`.
+/// The interior size of an image given with a border: every dimension the
+/// command has (the others are 1).
+fn interior(dims: usize, size: [i32; 3], border: i32) -> [i64; 3] {
+    std::array::from_fn(|k| {
+        if k < dims {
+            i64::from(size[k]) - 2 * i64::from(border)
+        } else {
+            1
+        }
+    })
+}
+
+/// `glTexImage1D/2D/3D` (`size` is [width, height, depth] with the border;
+/// the dimensions past `dims` are ignored).
 #[allow(clippy::too_many_arguments)]
-pub fn tex_image_2d(
+pub fn tex_image(
     ctx: &mut Context,
+    dims: usize,
     target: GLenum,
     level: i32,
     internal: i32,
-    width: i32,
-    height: i32,
+    size: [i32; 3],
     border: i32,
+    rows_per_image: usize,
     image: &ClientImage,
 ) -> GlResult {
-    let proxy = match target {
-        GL_TEXTURE_2D => false,
-        GL_PROXY_TEXTURE_2D => true,
-        _ => {
-            if let Some(what) = unimplemented_target(target) {
-                ctx.report_unimplemented(what);
-                return Ok(());
-            }
-            return Err(GlError::InvalidEnum);
-        }
-    };
-    let level = check_level(level)?;
+    let t = image_target(target, dims, true)?;
+    let level = check_level(t.target, level)?;
     check_value(border == 0 || border == 1)?;
-    check_value(width >= 2 * border && height >= 2 * border)?;
-    let max = (MAX_TEXTURE_SIZE >> level) as i64;
-    let too_big = i64::from(width - 2 * border) > max || i64::from(height - 2 * border) > max;
-    if too_big && !proxy {
+    let inner = interior(dims, size, border);
+    check_value(inner.iter().all(|&n| n >= 0))?;
+    // A cube face must be square (a proxy records the failure, as Mesa).
+    let not_square = t.target == Target::Cube && size[0] != size[1];
+    if not_square && !t.proxy {
+        return Err(GlError::InvalidValue);
+    }
+    let max = (t.target.max_size() >> level).max(1) as i64;
+    let too_big = not_square || inner.iter().take(dims).any(|&n| n > max);
+    if too_big && !t.proxy {
         return Err(GlError::InvalidValue);
     }
     let base = BaseFormat::of_internal(internal).ok_or(GlError::InvalidValue)?;
@@ -80,131 +81,239 @@ pub fn tex_image_2d(
     if transfer.is_depth() != (base == BaseFormat::Depth) {
         return Err(GlError::InvalidOperation);
     }
-    let (w, h) = ((width - 2 * border) as usize, (height - 2 * border) as usize);
-    if proxy {
+    if base == BaseFormat::Depth && t.target == Target::D3 {
+        return Err(GlError::InvalidOperation);
+    }
+    let inner = inner.map(|n| n as usize);
+    let texels = inner.iter().map(|&n| n as u64).product::<u64>();
+    let too_much = texels.saturating_mul(stored_bytes(internal, base)) > MAX_IMAGE_BYTES;
+    if t.proxy {
         // The proxy records the level's parameters, all zero when the
         // texture could not be made; it holds no texels.
-        let img = (!too_big).then(|| TexImage {
-            width: w,
-            height: h,
+        let img = (!too_big && !too_much).then(|| TexImage {
+            width: inner[0],
+            height: inner[1],
+            depth: inner[2],
             internal_format: internal,
             base,
             border,
             texels: Arc::new(Vec::new()),
         });
-        ctx.state_mut().texture.proxy_2d.set_level(level, img);
+        ctx.state_mut().texture.proxies[t.target.index()].set_face_level(0, level, img);
         return Ok(());
     }
-    let mut full = TexImage::filled(width as usize, height as usize, internal, base, border, [0, 0, 0, 255])?;
-    if let Some(bytes) = data {
-        transfer.unpack_into(bytes, base, &mut full, 0, 0);
+    if too_much {
+        return Err(GlError::OutOfMemory);
     }
-    let img = if border == 0 {
-        full
+    let full: [usize; 3] = std::array::from_fn(|k| if k < dims { size[k] as usize } else { 1 });
+    let mut img = TexImage::volume(full, internal, base, border, [0, 0, 0, 255])?;
+    if let Some(bytes) = data {
+        unpack_block(transfer, bytes, &mut img, [0, 0, 0], full, rows_per_image)?;
+    }
+    // Mesa's drivers strip the border and keep the interior alone, which
+    // the level parameters then describe (border 0).
+    let mut img = if border == 0 {
+        img
     } else {
-        // Mesa's drivers strip the border and sample the interior alone.
-        let mut inner = TexImage::filled(w, h, internal, base, border, [0; 4])?;
-        let texels = Arc::make_mut(&mut inner.texels);
-        for y in 0..h {
-            let from = (y + 1) * full.width + 1;
-            texels[y * w..(y + 1) * w].copy_from_slice(&full.texels[from..from + w]);
-        }
-        inner
+        strip_border(&img, dims, inner)?
     };
-    let t = ctx.state_mut().texture.bound_mut();
-    t.set_level(level, Some(img));
-    generate_if_asked(t, level)
+    img.border = 0;
+    quantize(&mut img);
+    let obj = ctx.state_mut().texture.bound_mut(t.target);
+    obj.set_face_level(t.face, level, Some(img));
+    generate_if_asked(obj, t.face, level)
 }
 
-fn generate_if_asked(t: &mut TextureObject, level: usize) -> GlResult {
-    if t.params.generate_mipmap && level as i32 == t.params.base_level {
-        t.generate_mipmaps(level)?;
+/// The interior of `img` (its border, one texel along each of the `dims`
+/// dimensions, removed).
+fn strip_border(img: &TexImage, dims: usize, inner: [usize; 3]) -> GlResult<TexImage> {
+    let mut out = TexImage::volume(inner, img.internal_format, img.base, img.border, [0; 4])?;
+    let texels = Arc::make_mut(&mut out.texels);
+    let b = |k: usize| usize::from(k < dims);
+    let mut o = 0;
+    for z in 0..inner[2] {
+        for y in 0..inner[1] {
+            for x in 0..inner[0] {
+                texels[o] = img.at(x + b(0), y + b(1), z + b(2));
+                o += 1;
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Unpacks the client block of `size` texels into `dest` at `offset`
+/// (texels outside `dest` are dropped). A 3D block's slices are
+/// `rows_per_image` rows apart in the client's data.
+fn unpack_block(
+    transfer: &Transfer,
+    bytes: &[u8],
+    dest: &mut TexImage,
+    offset: [i64; 3],
+    size: [usize; 3],
+    rows_per_image: usize,
+) -> GlResult {
+    let depth_texels = dest.base == BaseFormat::Depth;
+    if size[2] <= 1 && dest.depth == 1 && !depth_texels {
+        // One slice of colour: straight into the image.
+        let base = dest.base;
+        transfer.unpack_into(bytes, base, dest, offset[0], offset[1]);
+        return Ok(());
+    }
+    // The slices as one tall image of every row the transfer covers (depth
+    // values then become depth texels).
+    let rows = transfer_rows(size, rows_per_image);
+    let mut tall = TexImage::filled(size[0], rows, dest.internal_format, dest.base, 0, [0, 0, 0, 255])?;
+    transfer.unpack_into(bytes, dest.base, &mut tall, 0, 0);
+    let [w, h, d] = dest.size().map(|n| n as i64);
+    let texels = Arc::make_mut(&mut dest.texels);
+    for z in 0..size[2] {
+        for y in 0..size[1] {
+            for x in 0..size[0] {
+                let (dx, dy, dz) = (offset[0] + x as i64, offset[1] + y as i64, offset[2] + z as i64);
+                if (0..w).contains(&dx) && (0..h).contains(&dy) && (0..d).contains(&dz) {
+                    let t = tall.texels[(z * rows_per_image + y) * size[0] + x];
+                    let t = if depth_texels {
+                        encode_depth(f64::from(t[0]) / 255.0)
+                    } else {
+                        t
+                    };
+                    texels[((dz * h + dy) * w + dx) as usize] = t;
+                }
+            }
+        }
     }
     Ok(())
 }
 
-/// `glTexSubImage2D`.
-#[allow(clippy::too_many_arguments)]
-pub fn tex_sub_image_2d(
-    ctx: &mut Context,
+/// The client rows a `size` block spans (its slices `rows_per_image` apart).
+pub fn transfer_rows(size: [usize; 3], rows_per_image: usize) -> usize {
+    if size[2] == 0 || size[1] == 0 {
+        0
+    } else {
+        (size[2] - 1) * rows_per_image + size[1]
+    }
+}
+
+fn generate_if_asked(t: &mut TextureObject, face: usize, level: usize) -> GlResult {
+    if t.params.generate_mipmap && level as i32 == t.params.base_level {
+        t.generate_mipmaps(face, level)?;
+    }
+    Ok(())
+}
+
+/// The image a sub-image command changes, after its checks: the target,
+/// the level, and the offset of the block in the stored (border-stripped)
+/// image. `GL_INVALID_VALUE` when the block does not fit.
+fn sub_image_target(
+    ctx: &Context,
+    dims: usize,
     target: GLenum,
     level: i32,
-    xoffset: i32,
-    yoffset: i32,
-    width: i32,
-    height: i32,
+    offset: [i32; 3],
+    size: [i32; 3],
+) -> GlResult<(ImageTarget, usize, [i64; 3])> {
+    let t = image_target(target, dims, false)?;
+    let level = check_level(t.target, level)?;
+    check_value(size.iter().take(dims).all(|&n| n >= 0))?;
+    let img = ctx
+        .state()
+        .texture
+        .bound(t.target)
+        .face_level(t.face, level)
+        .ok_or(GlError::InvalidOperation)?;
+    let b = i64::from(img.border);
+    let stored = img.size();
+    let mut at = [0i64; 3];
+    for k in 0..dims {
+        let (o, n) = (i64::from(offset[k]), i64::from(size[k]));
+        check_value(o >= -b && o + n <= stored[k] as i64 + b)?;
+        at[k] = o;
+    }
+    Ok((t, level, at))
+}
+
+/// `glTexSubImage1D/2D/3D`.
+#[allow(clippy::too_many_arguments)]
+pub fn tex_sub_image(
+    ctx: &mut Context,
+    dims: usize,
+    target: GLenum,
+    level: i32,
+    offset: [i32; 3],
+    size: [i32; 3],
+    rows_per_image: usize,
     image: &ClientImage,
 ) -> GlResult {
-    if !check_2d(ctx, target)? {
-        return Ok(());
-    }
-    let level = check_level(level)?;
-    check_value(width >= 0 && height >= 0)?;
+    let (t, level, at) = sub_image_target(ctx, dims, target, level, offset, size)?;
     let (transfer, data) = image.as_ref().map_err(|e| *e)?;
-    let t = ctx.state().texture.bound();
-    let img = t.level(level).ok_or(GlError::InvalidOperation)?;
-    let b = i64::from(img.border);
-    let (x, y) = (i64::from(xoffset), i64::from(yoffset));
-    let fits = x >= -b
-        && y >= -b
-        && x + i64::from(width) <= img.width as i64 + b
-        && y + i64::from(height) <= img.height as i64 + b;
-    check_value(fits)?;
-    if transfer.is_depth() != (img.base == BaseFormat::Depth) {
+    let base = ctx
+        .state()
+        .texture
+        .bound(t.target)
+        .face_level(t.face, level)
+        .map(|i| i.base);
+    if transfer.is_depth() != (base == Some(BaseFormat::Depth)) {
         return Err(GlError::InvalidOperation);
     }
     let Some(bytes) = data else { return Ok(()) };
-    let t = ctx.state_mut().texture.bound_mut();
-    let Some(img) = t.levels.get_mut(level).and_then(Option::as_mut) else {
+    let block: [usize; 3] = std::array::from_fn(|k| if k < dims { size[k].max(0) as usize } else { 1 });
+    let obj = ctx.state_mut().texture.bound_mut(t.target);
+    let Some(img) = obj.faces[t.face].get_mut(level).and_then(Option::as_mut) else {
         return Ok(());
     };
-    let base = img.base;
-    transfer.unpack_into(bytes, base, img, x, y);
-    generate_if_asked(t, level)
+    unpack_block(transfer, bytes, img, at, block, rows_per_image)?;
+    quantize(img);
+    generate_if_asked(obj, t.face, level)
 }
 
 /// `glTexParameter*`.
 pub fn tex_parameter(ctx: &mut Context, target: GLenum, pname: GLenum, v: &[f32]) -> GlResult {
-    if !check_2d(ctx, target)? {
-        return Ok(());
-    }
+    let t = Target::of(target).ok_or(GlError::InvalidEnum)?;
     super::param_len(pname).ok_or(GlError::InvalidEnum)?;
     // Validated on a copy, so a bad value changes nothing.
-    let mut p = ctx.state().texture.bound().params;
+    let mut p = ctx.state().texture.bound(t).params;
     p.set(pname, v)?;
-    if p != ctx.state().texture.bound().params {
-        ctx.state_mut().texture.bound_mut().params = p;
+    if p != ctx.state().texture.bound(t).params {
+        ctx.state_mut().texture.bound_mut(t).params = p;
     }
     Ok(())
 }
 
 /// `glGetTexParameter*`: the values and whether they are enums.
 pub fn get_tex_parameter(ctx: &mut Context, target: GLenum, pname: GLenum) -> GlResult<(Vec<f32>, bool)> {
-    if target != GL_TEXTURE_2D {
-        return Err(GlError::InvalidEnum);
-    }
-    ctx.state().texture.bound().params.get(pname, true)
+    let t = Target::of(target).ok_or(GlError::InvalidEnum)?;
+    ctx.state().texture.bound(t).params.get(pname, true)
 }
 
-/// `glGetTexLevelParameter*` for the 2D texture and its proxy.
+/// The image target of a level query or `glGetTexImage`: any 1D, 2D or 3D
+/// image target (a cube face, not the cube map itself).
+fn query_target(target: GLenum, proxy_ok: bool) -> GlResult<ImageTarget> {
+    (1..=3)
+        .find_map(|dims| image_target(target, dims, proxy_ok).ok())
+        .ok_or(GlError::InvalidEnum)
+}
+
+/// `glGetTexLevelParameter*` for every image target and proxy.
 pub fn get_tex_level_parameter(ctx: &mut Context, target: GLenum, level: i32, pname: GLenum) -> GlResult<i32> {
-    let t = &ctx.state().texture;
-    let obj = match target {
-        GL_TEXTURE_2D => &**t.bound(),
-        GL_PROXY_TEXTURE_2D => &t.proxy_2d,
-        _ => return Err(GlError::InvalidEnum),
+    let t = query_target(target, true)?;
+    let level = check_level(t.target, level)?;
+    let img = ctx.state().texture.image_object(t).face_level(t.face, level);
+    let sizes = img.map_or([0; 7], |i| super::formats::component_bits(i.internal_format, i.base));
+    let border = img.map_or(0, |i| i.border as usize);
+    let dim = |k: usize| {
+        img.map_or(0, |i| {
+            let with_border = k < t.target.dims();
+            (i.size()[k] + if with_border { 2 * border } else { 0 }) as i32
+        })
     };
-    let level = check_level(level)?;
-    let img = obj.level(level);
-    let sizes = img.map_or([0; 7], |i| i.base.sizes());
-    let dim = |f: fn(&TexImage) -> usize| img.map_or(0, |i| (f(i) + 2 * i.border as usize) as i32);
     Ok(match pname {
-        GL_TEXTURE_WIDTH => dim(|i| i.width),
-        GL_TEXTURE_HEIGHT => dim(|i| i.height),
-        GL_TEXTURE_DEPTH => i32::from(img.is_some()),
+        GL_TEXTURE_WIDTH => dim(0),
+        GL_TEXTURE_HEIGHT => dim(1),
+        GL_TEXTURE_DEPTH => dim(2),
         // Mesa reports GL_RGBA for a level without an image.
         GL_TEXTURE_INTERNAL_FORMAT => img.map_or(GL_RGBA as i32, |i| i.internal_format),
-        GL_TEXTURE_BORDER => img.map_or(0, |i| i.border),
+        GL_TEXTURE_BORDER => border as i32,
         GL_TEXTURE_RED_SIZE => sizes[0],
         GL_TEXTURE_GREEN_SIZE => sizes[1],
         GL_TEXTURE_BLUE_SIZE => sizes[2],
@@ -217,31 +326,67 @@ pub fn get_tex_level_parameter(ctx: &mut Context, target: GLenum, level: i32, pn
     })
 }
 
-/// `glGetTexImage` into `out` (the pack layout's bytes).
+/// `glGetTexImage` into `out` (the pack layout's bytes, for the level as
+/// one tall image of its slices).
 pub fn get_tex_image(ctx: &mut Context, target: GLenum, level: i32, transfer: &Transfer, out: &mut [u8]) -> GlResult {
-    if target != GL_TEXTURE_2D {
-        return Err(GlError::InvalidEnum);
-    }
-    let level = check_level(level)?;
-    let Some(img) = ctx.state().texture.bound().level(level) else {
+    let t = query_target(target, false)?;
+    let level = check_level(t.target, level)?;
+    let Some(img) = ctx.state().texture.bound(t.target).face_level(t.face, level) else {
         return Ok(());
     };
     if transfer.is_depth() != (img.base == BaseFormat::Depth) {
         return Err(GlError::InvalidOperation);
     }
-    transfer.pack_from(img, out);
+    // The components as table 6.1 returns them (luminance and intensity in
+    // red, green and blue 0), the slices one after another as one image.
+    let mut image = img.clone();
+    image.height = img.height * img.depth;
+    image.depth = 1;
+    // Depth texels are read back with 8 bits.
+    let keep = match img.base {
+        BaseFormat::Luminance | BaseFormat::Intensity | BaseFormat::LuminanceAlpha | BaseFormat::Depth => {
+            Some(img.base)
+        }
+        _ => None,
+    };
+    if let Some(base) = keep {
+        for t in Arc::make_mut(&mut image.texels).iter_mut() {
+            let a = if base == BaseFormat::LuminanceAlpha { t[3] } else { 255 };
+            let r = if base == BaseFormat::Depth {
+                super::image::unit_to_byte(decode_depth(*t))
+            } else {
+                t[0]
+            };
+            *t = [r, 0, 0, a];
+        }
+    }
+    transfer.pack_from(&image, out);
     Ok(())
 }
 
-/// The size of level `level` of the bound 2D texture, for laying out
-/// `glGetTexImage` (zero when it has no image).
-pub fn level_size(ctx: &Context, level: i32) -> (i32, i32) {
-    let Ok(level) = usize::try_from(level) else {
-        return (0, 0);
+/// The size of a level of the texture `target` names, for laying out
+/// `glGetTexImage` (zero when it has no image, or the target is not one).
+pub fn level_size(ctx: &Context, target: GLenum, level: i32) -> [i32; 3] {
+    let (Ok(t), Ok(level)) = (query_target(target, false), usize::try_from(level)) else {
+        return [0; 3];
     };
     ctx.state()
         .texture
-        .bound()
-        .level(level)
-        .map_or((0, 0), |i| (i.width as i32, i.height as i32))
+        .bound(t.target)
+        .face_level(t.face, level)
+        .map_or([0; 3], |i| i.size().map(|n| n as i32))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rows_of_a_volume() {
+        assert_eq!(transfer_rows([4, 3, 2], 3), 6);
+        assert_eq!(transfer_rows([4, 3, 2], 5), 8);
+        assert_eq!(transfer_rows([4, 0, 2], 5), 0);
+        assert_eq!(rows_per_image(0, 7), 7);
+        assert_eq!(rows_per_image(9, 7), 9);
+    }
 }

@@ -75,7 +75,7 @@ impl BaseFormat {
     }
 
     /// RGBA as a lookup returns it, from the source colour.
-    fn expand(self, c: [f32; 4]) -> [f32; 4] {
+    pub fn expand(self, c: [f32; 4]) -> [f32; 4] {
         use BaseFormat::*;
         let [r, g, b, a] = c;
         match self {
@@ -94,12 +94,15 @@ impl BaseFormat {
 pub struct TexImage {
     pub width: usize,
     pub height: usize,
+    /// Slices of a three-dimensional image (1 otherwise).
+    pub depth: usize,
     /// The `internalformat` argument, as `GL_TEXTURE_INTERNAL_FORMAT` reports it.
     pub internal_format: i32,
     pub base: BaseFormat,
     /// The border width the image was specified with (0 or 1).
     pub border: i32,
-    /// Row by row from the bottom, `width × height` RGBA texels.
+    /// Row by row from the bottom (slice by slice), `width × height ×
+    /// depth` RGBA texels.
     /// Shared with the setups that sample it; copied on write.
     pub texels: Arc<Vec<[u8; 4]>>,
 }
@@ -121,6 +124,7 @@ impl TexImage {
         Ok(TexImage {
             width,
             height,
+            depth: 1,
             internal_format,
             base,
             border,

@@ -3,10 +3,13 @@
 //!
 //! Objects are shared (`Arc`) with the derived setups that sample them and
 //! copied on write, so a setup keeps the images it was made with.
-//! softgl has one texture unit and two-dimensional textures so far.
+//! softgl has one texture unit; its targets are in [`targets`].
 
 pub mod commands;
+pub mod copy;
+pub mod formats;
 pub mod image;
+pub mod targets;
 
 use std::collections::BTreeMap;
 use std::sync::Arc;
@@ -15,9 +18,13 @@ use glam::Vec4;
 
 use super::error::{GlError, GlResult, check_enum, check_value};
 use crate::abi::gl::*;
-use crate::abi::glext::{GL_GENERATE_MIPMAP, GL_MIRRORED_REPEAT, GL_TEXTURE_LOD_BIAS};
+use crate::abi::glext::{
+    GL_COMPARE_R_TO_TEXTURE, GL_DEPTH_TEXTURE_MODE, GL_GENERATE_MIPMAP, GL_MIRRORED_REPEAT, GL_TEXTURE_COMPARE_FUNC,
+    GL_TEXTURE_COMPARE_MODE, GL_TEXTURE_LOD_BIAS,
+};
 use crate::abi::types::GLenum;
 pub use image::{BaseFormat, TexImage};
+pub use targets::{ImageTarget, Target};
 
 /// `GL_MAX_TEXTURE_SIZE`, as Mesa's llvmpipe and softpipe (15 levels).
 pub const MAX_TEXTURE_SIZE: usize = 1 << (MAX_LEVELS - 1);
@@ -42,6 +49,11 @@ pub struct Params {
     pub max_level: i32,
     pub lod_bias: f32,
     pub generate_mipmap: bool,
+    /// `GL_TEXTURE_COMPARE_MODE`: `GL_NONE` or `GL_COMPARE_R_TO_TEXTURE`.
+    pub compare_mode: GLenum,
+    pub compare_func: GLenum,
+    /// `GL_DEPTH_TEXTURE_MODE`: how a depth value is returned.
+    pub depth_mode: GLenum,
 }
 
 impl Default for Params {
@@ -60,6 +72,9 @@ impl Default for Params {
             max_level: 1000,
             lod_bias: 0.0,
             generate_mipmap: false,
+            compare_mode: GL_NONE,
+            compare_func: GL_LEQUAL,
+            depth_mode: GL_LUMINANCE,
         }
     }
 }
@@ -79,7 +94,10 @@ pub fn param_len(pname: GLenum) -> Option<usize> {
         | GL_TEXTURE_BASE_LEVEL
         | GL_TEXTURE_MAX_LEVEL
         | GL_TEXTURE_LOD_BIAS
-        | GL_GENERATE_MIPMAP => Some(1),
+        | GL_GENERATE_MIPMAP
+        | GL_TEXTURE_COMPARE_MODE
+        | GL_TEXTURE_COMPARE_FUNC
+        | GL_DEPTH_TEXTURE_MODE => Some(1),
         _ => None,
     }
 }
@@ -136,6 +154,18 @@ impl Params {
             }
             GL_TEXTURE_LOD_BIAS => self.lod_bias = v[0],
             GL_GENERATE_MIPMAP => self.generate_mipmap = v[0] != 0.0,
+            GL_TEXTURE_COMPARE_MODE => {
+                check_enum(matches!(e, GL_NONE | GL_COMPARE_R_TO_TEXTURE))?;
+                self.compare_mode = e;
+            }
+            GL_TEXTURE_COMPARE_FUNC => {
+                check_enum((GL_NEVER..=GL_ALWAYS).contains(&e))?;
+                self.compare_func = e;
+            }
+            GL_DEPTH_TEXTURE_MODE => {
+                check_enum(matches!(e, GL_LUMINANCE | GL_INTENSITY | GL_ALPHA))?;
+                self.depth_mode = e;
+            }
             _ => return Err(GlError::InvalidEnum),
         }
         Ok(())
@@ -160,6 +190,9 @@ impl Params {
             GL_TEXTURE_MAX_LEVEL => f(self.max_level as f32),
             GL_TEXTURE_LOD_BIAS => f(self.lod_bias),
             GL_GENERATE_MIPMAP => f(f32::from(u8::from(self.generate_mipmap))),
+            GL_TEXTURE_COMPARE_MODE => e(self.compare_mode),
+            GL_TEXTURE_COMPARE_FUNC => e(self.compare_func),
+            GL_DEPTH_TEXTURE_MODE => e(self.depth_mode),
             _ => Err(GlError::InvalidEnum),
         }
     }
@@ -169,30 +202,43 @@ impl Params {
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct TextureObject {
     pub params: Params,
-    /// Mipmap levels, by level number.
-    pub levels: Vec<Option<TexImage>>,
+    /// The target the object was first bound to (`None` before).
+    pub target: Option<Target>,
+    /// Mipmap levels by level number, per face (only a cube map has six).
+    pub faces: [Vec<Option<TexImage>>; 6],
 }
 
 impl TextureObject {
+    /// Level `level` of the first face.
     pub fn level(&self, level: usize) -> Option<&TexImage> {
-        self.levels.get(level).and_then(Option::as_ref)
+        self.face_level(0, level)
+    }
+
+    pub fn face_level(&self, face: usize, level: usize) -> Option<&TexImage> {
+        self.faces.get(face)?.get(level).and_then(Option::as_ref)
     }
 
     pub fn set_level(&mut self, level: usize, image: Option<TexImage>) {
-        if self.levels.len() <= level {
-            self.levels.resize(level + 1, None);
-        }
-        self.levels[level] = image;
+        self.set_face_level(0, level, image);
     }
 
-    /// The levels sampling uses, from the base level down to the last one
-    /// of the mipmap chain (§3.8.10), or `None` when the texture is not
-    /// complete for its filter (then texturing is as if disabled).
-    pub fn complete_levels(&self) -> Option<Vec<&TexImage>> {
+    pub fn set_face_level(&mut self, face: usize, level: usize, image: Option<TexImage>) {
+        let levels = &mut self.faces[face];
+        if levels.len() <= level {
+            levels.resize(level + 1, None);
+        }
+        levels[level] = image;
+    }
+
+    /// The levels of `face` that sampling uses, from the base level down
+    /// to the last one of the mipmap chain (§3.8.10), or `None` when the
+    /// texture is not complete for its filter (then texturing is as if
+    /// disabled).
+    pub fn face_chain(&self, face: usize) -> Option<Vec<&TexImage>> {
         let p = &self.params;
         let base = usize::try_from(p.base_level).ok()?;
-        let first = self.level(base)?;
-        if first.width == 0 || first.height == 0 {
+        let first = self.face_level(face, base)?;
+        if first.width == 0 || first.height == 0 || first.depth == 0 {
             return None;
         }
         let mipmapped = !matches!(p.min_filter, GL_NEAREST | GL_LINEAR);
@@ -203,15 +249,14 @@ impl TextureObject {
             return None;
         }
         let mut chain = vec![first];
-        let (mut w, mut h) = (first.width, first.height);
+        let mut size = first.size();
         let last = (p.max_level as usize).min(MAX_LEVELS + base);
         let mut level = base;
-        while (w > 1 || h > 1) && level < last {
+        while size.iter().any(|&n| n > 1) && level < last {
             level += 1;
-            w = (w / 2).max(1);
-            h = (h / 2).max(1);
-            let img = self.level(level)?;
-            if img.width != w || img.height != h || img.base != first.base {
+            size = size.map(|n| (n / 2).max(1));
+            let img = self.face_level(face, level)?;
+            if img.size() != size || img.base != first.base || img.internal_format != first.internal_format {
                 return None;
             }
             chain.push(img);
@@ -219,41 +264,77 @@ impl TextureObject {
         Some(chain)
     }
 
-    /// `GL_GENERATE_MIPMAP`: rebuilds the levels below `base` by 2×2 box
-    /// filtering (each level from the one above, as Mesa does).
-    pub fn generate_mipmaps(&mut self, base: usize) -> GlResult {
-        let Some(top) = self.level(base).cloned() else {
+    /// The chain of the first face ([`Self::face_chain`]).
+    pub fn complete_levels(&self) -> Option<Vec<&TexImage>> {
+        self.face_chain(0)
+    }
+
+    /// A cube map's six chains, when it is cube complete (§3.8.10: square
+    /// faces of one size and format, each complete).
+    pub fn cube_chains(&self) -> Option<Vec<Vec<&TexImage>>> {
+        let chains = (0..6).map(|f| self.face_chain(f)).collect::<Option<Vec<_>>>()?;
+        let first = chains[0][0];
+        let same = chains.iter().all(|c| {
+            let i = c[0];
+            i.width == i.height && i.size() == first.size() && i.internal_format == first.internal_format
+        });
+        same.then_some(chains)
+    }
+
+    /// `GL_GENERATE_MIPMAP`: rebuilds the levels of `face` below `base` by
+    /// box filtering (each level from the one above, as Mesa does).
+    pub fn generate_mipmaps(&mut self, face: usize, base: usize) -> GlResult {
+        let Some(top) = self.face_level(face, base).cloned() else {
             return Ok(());
         };
         let mut prev = top;
         let mut level = base;
-        while (prev.width > 1 || prev.height > 1) && level < MAX_LEVELS - 1 {
+        while prev.size().iter().any(|&n| n > 1) && level < MAX_LEVELS - 1 {
             level += 1;
-            let next = downsample(&prev)?;
-            self.set_level(level, Some(next.clone()));
+            let mut next = downsample(&prev)?;
+            formats::quantize(&mut next);
+            self.set_face_level(face, level, Some(next.clone()));
             prev = next;
         }
         Ok(())
     }
 }
 
-/// The next smaller mipmap level by averaging 2×2 (or 2×1) blocks.
+/// The next smaller mipmap level: each texel the rounded mean of a 2×2×2
+/// block (fewer along a dimension of one texel).
 pub fn downsample(src: &TexImage) -> GlResult<TexImage> {
-    let (w, h) = ((src.width / 2).max(1), (src.height / 2).max(1));
-    let mut out = TexImage::filled(w, h, src.internal_format, src.base, 0, [0; 4])?;
-    let (sx, sy) = (usize::from(src.width > 1), usize::from(src.height > 1));
+    let size = src.size().map(|n| (n / 2).max(1));
+    let mut out = TexImage::volume(size, src.internal_format, src.base, 0, [0; 4])?;
+    // Whether each dimension halves (else its one texel is taken once).
+    let step = src.size().map(|n| usize::from(n > 1));
     let texels = Arc::make_mut(&mut out.texels);
-    for y in 0..h {
-        for x in 0..w {
-            let at = |dx: usize, dy: usize| src.texels[(2 * y * sy + dy) * src.width + 2 * x * sx + dx];
-            let block = [at(0, 0), at(sx, 0), at(0, sy), at(sx, sy)];
-            let mut t = [0u8; 4];
-            for (k, c) in t.iter_mut().enumerate() {
-                let sum: u32 = block.iter().map(|b| u32::from(b[k])).sum();
-                // Rounded to nearest: the four values' mean.
-                *c = ((sum + 2) / 4) as u8;
+    let mut o = 0;
+    for z in 0..size[2] {
+        for y in 0..size[1] {
+            for x in 0..size[0] {
+                let mut sum = [0u32; 4];
+                let mut depth_sum = 0.0f64;
+                let mut n = 0;
+                for dz in 0..=step[2] {
+                    for dy in 0..=step[1] {
+                        for dx in 0..=step[0] {
+                            let t = src.at(2 * x * step[0] + dx, 2 * y * step[1] + dy, 2 * z * step[2] + dz);
+                            for (s, v) in sum.iter_mut().zip(t) {
+                                *s += u32::from(v);
+                            }
+                            depth_sum += f64::from(formats::decode_depth(t));
+                            n += 1;
+                        }
+                    }
+                }
+                // Rounded to nearest: the values' mean.
+                texels[o] = if src.base == BaseFormat::Depth {
+                    formats::encode_depth(depth_sum / f64::from(n))
+                } else {
+                    sum.map(|s| ((s + n / 2) / n) as u8)
+                };
+                o += 1;
             }
-            texels[y * w + x] = t;
         }
     }
     Ok(out)
@@ -280,39 +361,64 @@ impl Default for TexEnv {
 /// All texture state.
 #[derive(Clone, Debug, Default)]
 pub struct TextureState {
-    /// `GL_TEXTURE_2D` is enabled.
-    pub enabled_2d: bool,
-    /// The object bound to `GL_TEXTURE_2D` (0: the default texture).
-    pub bound_2d: u32,
-    /// The default two-dimensional texture, object 0.
-    pub default_2d: Arc<TextureObject>,
+    /// `GL_TEXTURE_1D`, `_2D`, `_3D`, `_CUBE_MAP` enabled (by [`Target::index`]).
+    pub enabled: [bool; 4],
+    /// The object bound to each target (0: the default texture).
+    pub bound: [u32; 4],
+    /// The default textures, object 0 of each target.
+    pub defaults: [Arc<TextureObject>; 4],
     /// Named objects; a name is in use once bound (`glGenTextures` only
     /// reserves it).
     pub objects: BTreeMap<u32, Arc<TextureObject>>,
     /// Names returned by `glGenTextures` and not yet deleted.
     pub reserved: std::collections::BTreeSet<u32>,
-    /// The level parameters of `GL_PROXY_TEXTURE_2D`.
-    pub proxy_2d: TextureObject,
+    /// The level parameters of each proxy target.
+    pub proxies: [TextureObject; 4],
     pub env: TexEnv,
 }
 
 impl TextureState {
-    /// The object bound to `GL_TEXTURE_2D`.
-    pub fn bound(&self) -> &Arc<TextureObject> {
-        match self.bound_2d {
-            0 => &self.default_2d,
-            n => self.objects.get(&n).unwrap_or(&self.default_2d),
+    /// The object bound to `target`.
+    pub fn bound(&self, target: Target) -> &Arc<TextureObject> {
+        let default = &self.defaults[target.index()];
+        match self.bound[target.index()] {
+            0 => default,
+            n => self.objects.get(&n).unwrap_or(default),
         }
     }
 
     /// The bound object, for changing (copied if a setup still shares it).
-    pub fn bound_mut(&mut self) -> &mut TextureObject {
-        let n = self.bound_2d;
-        let obj = match n {
-            0 => &mut self.default_2d,
+    pub fn bound_mut(&mut self, target: Target) -> &mut TextureObject {
+        let obj = match self.bound[target.index()] {
+            0 => &mut self.defaults[target.index()],
             n => self.objects.entry(n).or_default(),
         };
         Arc::make_mut(obj)
+    }
+
+    /// The object whose images an image command with `t` changes.
+    pub fn image_object_mut(&mut self, t: ImageTarget) -> &mut TextureObject {
+        if t.proxy {
+            &mut self.proxies[t.target.index()]
+        } else {
+            self.bound_mut(t.target)
+        }
+    }
+
+    /// The object an image query with `t` reads.
+    pub fn image_object(&self, t: ImageTarget) -> &TextureObject {
+        if t.proxy {
+            &self.proxies[t.target.index()]
+        } else {
+            self.bound(t.target)
+        }
+    }
+
+    /// The enabled target that texturing uses (cube map over 3D over 2D
+    /// over 1D, §3.8.16) and its object.
+    pub fn active(&self) -> Option<(Target, &Arc<TextureObject>)> {
+        let t = Target::ALL.into_iter().rev().find(|t| self.enabled[t.index()])?;
+        Some((t, self.bound(t)))
     }
 
     /// `glGenTextures`: the `n` lowest unused names.
@@ -332,13 +438,20 @@ impl TextureState {
         names
     }
 
-    /// `glBindTexture(GL_TEXTURE_2D, name)`.
-    pub fn bind(&mut self, name: u32) {
+    /// `glBindTexture`: `GL_INVALID_OPERATION` for an object made for
+    /// another target.
+    pub fn bind(&mut self, target: Target, name: u32) -> GlResult {
         if name != 0 {
-            self.objects.entry(name).or_default();
+            let obj = self.objects.entry(name).or_default();
+            match obj.target {
+                Some(t) if t != target => return Err(GlError::InvalidOperation),
+                Some(_) => {}
+                None => Arc::make_mut(obj).target = Some(target),
+            }
             self.reserved.remove(&name);
         }
-        self.bound_2d = name;
+        self.bound[target.index()] = name;
+        Ok(())
     }
 
     /// `glDeleteTextures`: a bound texture reverts to the default one.
@@ -349,8 +462,8 @@ impl TextureState {
             }
             self.objects.remove(&n);
             self.reserved.remove(&n);
-            if self.bound_2d == n {
-                self.bound_2d = 0;
+            for b in self.bound.iter_mut().filter(|b| **b == n) {
+                *b = 0;
             }
         }
     }
@@ -448,7 +561,7 @@ mod tests {
         let mut top = img(2, 2);
         top.texels = Arc::new(vec![[0; 4], [255; 4], [255; 4], [255; 4]]);
         t.set_level(0, Some(top));
-        t.generate_mipmaps(0).unwrap();
+        t.generate_mipmaps(0, 0).unwrap();
         let l1 = t.level(1).unwrap();
         assert_eq!((l1.width, l1.height), (1, 1));
         assert_eq!(l1.texels[0], [191; 4]);
@@ -459,11 +572,12 @@ mod tests {
         let mut s = TextureState::default();
         assert_eq!(s.gen_names(2), vec![1, 2]);
         assert!(!s.is_texture(1));
-        s.bind(1);
+        s.bind(Target::D2, 1).unwrap();
         assert!(s.is_texture(1));
+        assert_eq!(s.bind(Target::D3, 1), Err(GlError::InvalidOperation));
         assert_eq!(s.gen_names(1), vec![3]);
         s.delete(&[1]);
-        assert_eq!(s.bound_2d, 0);
+        assert_eq!(s.bound[Target::D2.index()], 0);
         let mut p = Params::default();
         assert_eq!(
             p.set(GL_TEXTURE_MAG_FILTER, &[GL_NEAREST_MIPMAP_NEAREST as f32]),

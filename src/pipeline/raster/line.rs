@@ -309,7 +309,7 @@ pub fn draw(
             // s/w, t/w, q/w at the fragment, and their change per pixel
             // in x and y (for the level of detail).
             let (dtdx, dtdy) = if len2 > 0.0 { (dx / len2, dy / len2) } else { (0.0, 0.0) };
-            for (k, c) in [0, 1, 3].into_iter().enumerate() {
+            for (k, c) in [0, 1, 3, 2].into_iter().enumerate() {
                 let (ta, tb) = (a.tex[c] * a.inv_w, b.tex[c] * b.inv_w);
                 s.tex[k] = Lerp {
                     start: ta + (tb - ta) * t,

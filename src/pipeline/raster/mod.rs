@@ -355,7 +355,7 @@ impl RasterSetup {
         s.q.start = 1.0;
         s.fog.start = w.fog;
         // A point's fragments all take its texture coordinates.
-        s.tex = [w.tex.x, w.tex.y, w.tex.w].map(|start| Lerp { start, step: 0.0 });
+        s.tex = [w.tex.x, w.tex.y, w.tex.w, w.tex.z].map(|start| Lerp { start, step: 0.0 });
         for y in y0..y1 {
             s.y = y;
             span_fn(&mut t, f, &s);

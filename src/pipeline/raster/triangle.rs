@@ -147,8 +147,8 @@ pub struct TriangleSetup {
     secondary: [Plane; 3],
     /// With fog: the 1/w plane and the fog coordinate's plane.
     fog: Option<(Plane, Plane)>,
-    /// With texturing: the planes of s/w, t/w and q/w.
-    tex: Option<[Plane; 3]>,
+    /// With texturing: the planes of s/w, t/w, q/w and r/w.
+    tex: Option<[Plane; 4]>,
     shading: SpanInterpolation,
     has_secondary: bool,
     flat: u32,
@@ -254,7 +254,7 @@ impl TriangleSetup {
             // Always perspective-correct (§3.8: coordinates over w).
             let (q0, q1, q2) = (w0.inv_w, w1.inv_w, w2.inv_w);
             let at = |k: usize| plane(w0.tex[k] * q0, w1.tex[k] * q1, w2.tex[k] * q2);
-            setup.tex = Some([at(0), at(1), at(3)]);
+            setup.tex = Some([at(0), at(1), at(3), at(2)]);
         }
         if shading != SpanInterpolation::Flat {
             let (q0, q1, q2) = if shading == SpanInterpolation::Perspective {
