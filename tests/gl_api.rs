@@ -95,12 +95,16 @@ fn the_version_promises_only_implemented_functions() {
             }
         }
     }
-    // The next version is not complete (else it would be reported).
+    // The next version is not complete with the versions before it (else
+    // it would be reported; its own functions alone may all be there).
     if let Some(next) = ["1.2", "1.3", "1.4", "1.5", "2.0", "2.1"]
         .iter()
         .find(|v| **v > number.as_str())
     {
-        assert!(version::functions(next).iter().any(|f| !stand_ins::implemented(f)));
+        let missing = version::versions_up_to(next)
+            .flat_map(version::functions)
+            .any(|f| !stand_ins::implemented(f));
+        assert!(missing, "GL {next} is complete but GL_VERSION says {number}");
     }
     let listed: Vec<&str> = extensions.split(' ').collect();
     assert_eq!(listed, version::EXTENSIONS);

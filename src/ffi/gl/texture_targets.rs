@@ -8,11 +8,13 @@ use crate::gl::texture::commands::{self, ClientImage, rows_per_image, transfer_r
 use crate::gl::texture::copy;
 use crate::gl::texture::image::transfer;
 
-/// Reads a 3D client image at call time with the current unpack modes:
-/// its slices as one tall image of `GL_UNPACK_IMAGE_HEIGHT`-row slices
-/// (skipped images become skipped rows). Also returns the rows per slice.
+/// Reads a client image at call time with the current unpack modes: a 3D
+/// image's slices as one tall image of `GL_UNPACK_IMAGE_HEIGHT`-row slices
+/// (skipped images become skipped rows; a 1D image, `dims` 1, has
+/// neither). Also returns the rows per slice.
 fn client_volume(
     name: &'static str,
+    dims: usize,
     size: [GLsizei; 3],
     format: GLenum,
     ty: GLenum,
@@ -21,6 +23,10 @@ fn client_volume(
     let Some(mut modes) = with_current(name, None, |os| Some(os.gl.state().pixel.unpack)) else {
         return (Err(GlError::InvalidOperation), 0);
     };
+    if dims < 3 {
+        modes.image_height = 0;
+        modes.skip_images = 0;
+    }
     let [w, h, d] = size.map(|n| n.max(0));
     let per_image = rows_per_image(modes.image_height, h);
     let rows = transfer_rows([w as usize, h as usize, d as usize], per_image);
@@ -54,7 +60,7 @@ pub unsafe extern "C" fn glTexImage1D(
     type_: GLenum,
     pixels: *const GLvoid,
 ) {
-    let (image, rows) = client_volume("glTexImage1D", [width, 1, 1], format, type_, pixels);
+    let (image, rows) = client_volume("glTexImage1D", 1, [width, 1, 1], format, type_, pixels);
     command("glTexImage1D", move |ctx| {
         commands::tex_image(
             ctx,
@@ -82,7 +88,7 @@ pub unsafe extern "C" fn glTexSubImage1D(
     type_: GLenum,
     pixels: *const GLvoid,
 ) {
-    let (image, rows) = client_volume("glTexSubImage1D", [width, 1, 1], format, type_, pixels);
+    let (image, rows) = client_volume("glTexSubImage1D", 1, [width, 1, 1], format, type_, pixels);
     command("glTexSubImage1D", move |ctx| {
         commands::tex_sub_image(ctx, 1, target, level, [xoffset, 0, 0], [width, 1, 1], rows, &image)
     });
@@ -104,7 +110,7 @@ pub unsafe extern "C" fn glTexImage3D(
     pixels: *const GLvoid,
 ) {
     let size = [width, height, depth];
-    let (image, rows) = client_volume("glTexImage3D", size, format, type_, pixels);
+    let (image, rows) = client_volume("glTexImage3D", 3, size, format, type_, pixels);
     command("glTexImage3D", move |ctx| {
         commands::tex_image(ctx, 3, target, level, internalFormat, size, border, rows, &image)
     });
@@ -127,7 +133,7 @@ pub unsafe extern "C" fn glTexSubImage3D(
     pixels: *const GLvoid,
 ) {
     let size = [width, height, depth];
-    let (image, rows) = client_volume("glTexSubImage3D", size, format, type_, pixels);
+    let (image, rows) = client_volume("glTexSubImage3D", 3, size, format, type_, pixels);
     command("glTexSubImage3D", move |ctx| {
         commands::tex_sub_image(ctx, 3, target, level, [xoffset, yoffset, zoffset], size, rows, &image)
     });
