@@ -2353,24 +2353,6 @@ void glClipPlane(GLenum plane, const GLdouble *equation);
 
 void glGetClipPlane(GLenum plane, GLdouble *equation);
 
-void glTexGeni(GLenum coord, GLenum pname, GLint param);
-
-void glTexGenf(GLenum coord, GLenum pname, GLfloat param);
-
-void glTexGend(GLenum coord, GLenum pname, GLdouble param);
-
-void glTexGeniv(GLenum coord, GLenum pname, const GLint *params);
-
-void glTexGenfv(GLenum coord, GLenum pname, const GLfloat *params);
-
-void glTexGendv(GLenum coord, GLenum pname, const GLdouble *params);
-
-void glGetTexGeniv(GLenum coord, GLenum pname, GLint *params);
-
-void glGetTexGenfv(GLenum coord, GLenum pname, GLfloat *params);
-
-void glGetTexGendv(GLenum coord, GLenum pname, GLdouble *params);
-
 void glGenTextures(GLsizei n, GLuint *textures);
 
 void glDeleteTextures(GLsizei n, const GLuint *textures);
@@ -2433,6 +2415,89 @@ void glGetTexEnvfv(GLenum target, GLenum pname, GLfloat *params);
 
 void glGetTexEnviv(GLenum target, GLenum pname, GLint *params);
 
+void glTexImage1D(GLenum target,
+                  GLint level,
+                  GLint internalFormat,
+                  GLsizei width,
+                  GLint border,
+                  GLenum format,
+                  GLenum type_,
+                  const GLvoid *pixels);
+
+void glTexSubImage1D(GLenum target,
+                     GLint level,
+                     GLint xoffset,
+                     GLsizei width,
+                     GLenum format,
+                     GLenum type_,
+                     const GLvoid *pixels);
+
+void glTexImage3D(GLenum target,
+                  GLint level,
+                  GLint internalFormat,
+                  GLsizei width,
+                  GLsizei height,
+                  GLsizei depth,
+                  GLint border,
+                  GLenum format,
+                  GLenum type_,
+                  const GLvoid *pixels);
+
+void glTexSubImage3D(GLenum target,
+                     GLint level,
+                     GLint xoffset,
+                     GLint yoffset,
+                     GLint zoffset,
+                     GLsizei width,
+                     GLsizei height,
+                     GLsizei depth,
+                     GLenum format,
+                     GLenum type_,
+                     const GLvoid *pixels);
+
+void glCopyTexImage1D(GLenum target,
+                      GLint level,
+                      GLenum internalformat,
+                      GLint x,
+                      GLint y,
+                      GLsizei width,
+                      GLint border);
+
+void glCopyTexImage2D(GLenum target,
+                      GLint level,
+                      GLenum internalformat,
+                      GLint x,
+                      GLint y,
+                      GLsizei width,
+                      GLsizei height,
+                      GLint border);
+
+void glCopyTexSubImage1D(GLenum target,
+                         GLint level,
+                         GLint xoffset,
+                         GLint x,
+                         GLint y,
+                         GLsizei width);
+
+void glCopyTexSubImage2D(GLenum target,
+                         GLint level,
+                         GLint xoffset,
+                         GLint yoffset,
+                         GLint x,
+                         GLint y,
+                         GLsizei width,
+                         GLsizei height);
+
+void glCopyTexSubImage3D(GLenum target,
+                         GLint level,
+                         GLint xoffset,
+                         GLint yoffset,
+                         GLint zoffset,
+                         GLint x,
+                         GLint y,
+                         GLsizei width,
+                         GLsizei height);
+
 void glIndexMask(GLuint mask);
 
 void glLogicOp(GLenum opcode);
@@ -2471,55 +2536,23 @@ void glStencilMask(GLuint mask);
 
 void glStencilOp(GLenum fail, GLenum zfail, GLenum zpass);
 
-void glTexImage1D(GLenum target,
-                  GLint level,
-                  GLint internalFormat,
-                  GLsizei width,
-                  GLint border,
-                  GLenum format,
-                  GLenum type_,
-                  const GLvoid *pixels);
+void glTexGend(GLenum coord, GLenum pname, GLdouble param);
 
-void glTexSubImage1D(GLenum target,
-                     GLint level,
-                     GLint xoffset,
-                     GLsizei width,
-                     GLenum format,
-                     GLenum type_,
-                     const GLvoid *pixels);
+void glTexGenf(GLenum coord, GLenum pname, GLfloat param);
 
-void glCopyTexImage1D(GLenum target,
-                      GLint level,
-                      GLenum internalformat,
-                      GLint x,
-                      GLint y,
-                      GLsizei width,
-                      GLint border);
+void glTexGeni(GLenum coord, GLenum pname, GLint param);
 
-void glCopyTexImage2D(GLenum target,
-                      GLint level,
-                      GLenum internalformat,
-                      GLint x,
-                      GLint y,
-                      GLsizei width,
-                      GLsizei height,
-                      GLint border);
+void glTexGendv(GLenum coord, GLenum pname, const GLdouble *params);
 
-void glCopyTexSubImage1D(GLenum target,
-                         GLint level,
-                         GLint xoffset,
-                         GLint x,
-                         GLint y,
-                         GLsizei width);
+void glTexGenfv(GLenum coord, GLenum pname, const GLfloat *params);
 
-void glCopyTexSubImage2D(GLenum target,
-                         GLint level,
-                         GLint xoffset,
-                         GLint yoffset,
-                         GLint x,
-                         GLint y,
-                         GLsizei width,
-                         GLsizei height);
+void glTexGeniv(GLenum coord, GLenum pname, const GLint *params);
+
+void glGetTexGendv(GLenum coord, GLenum pname, GLdouble *params);
+
+void glGetTexGenfv(GLenum coord, GLenum pname, GLfloat *params);
+
+void glGetTexGeniv(GLenum coord, GLenum pname, GLint *params);
 
 void glFeedbackBuffer(GLsizei size, GLenum type_, GLfloat *buffer);
 
@@ -2534,39 +2567,6 @@ void glLoadName(GLuint name);
 void glPushName(GLuint name);
 
 void glPopName(void);
-
-void glTexImage3D(GLenum target,
-                  GLint level,
-                  GLint internalFormat,
-                  GLsizei width,
-                  GLsizei height,
-                  GLsizei depth,
-                  GLint border,
-                  GLenum format,
-                  GLenum type_,
-                  const GLvoid *pixels);
-
-void glTexSubImage3D(GLenum target,
-                     GLint level,
-                     GLint xoffset,
-                     GLint yoffset,
-                     GLint zoffset,
-                     GLsizei width,
-                     GLsizei height,
-                     GLsizei depth,
-                     GLenum format,
-                     GLenum type_,
-                     const GLvoid *pixels);
-
-void glCopyTexSubImage3D(GLenum target,
-                         GLint level,
-                         GLint xoffset,
-                         GLint yoffset,
-                         GLint zoffset,
-                         GLint x,
-                         GLint y,
-                         GLsizei width,
-                         GLsizei height);
 
 void glColorTable(GLenum target,
                   GLenum internalformat,

@@ -29,7 +29,7 @@ use super::pixels::PixelStore;
 use super::pixels::transfer::PixelMode;
 use super::raster_pos::RasterPos;
 use super::stencil::StencilState;
-use super::texture::{Params, TexEnv};
+use super::texture::{Params, Target, TexEnv};
 use crate::abi::gl::*;
 use crate::abi::glext::GL_COLOR_SUM;
 use crate::abi::types::{GLbitfield, GLenum};
@@ -197,7 +197,7 @@ struct SavedServer {
     eval_grids: Option<(super::eval::Grid, super::eval::Grid)>,
     /// `GL_TEXTURE_BIT`: the 2D binding, the texture environment, and the
     /// bound object's parameters.
-    texture: Option<(u32, TexEnv, Params)>,
+    texture: Option<([u32; 4], TexEnv, [Params; 4])>,
     /// `GL_TEXTURE_BIT`: the texture coordinate generation's modes and
     /// planes (the enables are capabilities).
     texgen: Option<super::texgen::TexGen>,
@@ -309,7 +309,8 @@ pub fn push_attrib(ctx: &mut Context, mask: GLbitfield) -> GlResult {
         texgen: group(mask, GL_TEXTURE_BIT, || s.texgen),
         texture: group(mask, GL_TEXTURE_BIT, || {
             let t = &s.texture;
-            (t.bound_2d, t.env, t.bound().params)
+            let params = Target::ALL.map(|target| t.bound(target).params);
+            (t.bound, t.env, params)
         }),
     };
     ctx.attrib_stacks.server.push(saved);
@@ -363,9 +364,16 @@ pub fn pop_attrib(ctx: &mut Context) -> GlResult {
     if let Some((bound, env, params)) = saved.texture {
         // A texture deleted since the push is not brought back.
         let t = &mut s.texture;
-        t.bind(if bound == 0 || t.is_texture(bound) { bound } else { 0 });
+        for target in Target::ALL {
+            let name = bound[target.index()];
+            let name = if name == 0 || t.is_texture(name) { name } else { 0 };
+            // The name was bound to this target before, so this succeeds.
+            let _ = t.bind(target, name);
+            if t.bound(target).params != params[target.index()] {
+                t.bound_mut(target).params = params[target.index()];
+            }
+        }
         t.env = env;
-        t.bound_mut().params = params;
     }
     if let Some((func, write_mask, clear)) = saved.depth {
         (s.depth.func, s.depth.write_mask, s.depth.clear) = (func, write_mask, clear);

@@ -86,9 +86,8 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
     };
     let t = &s.texture;
     let texture = t
-        .enabled_2d
-        .then(|| TextureStage::new(t.bound(), t.env.mode, t.env.color, t.env.lod_bias))
-        .flatten()
+        .active()
+        .and_then(|(target, obj)| TextureStage::new(target, obj, t.env.mode, t.env.color, t.env.lod_bias))
         .map(|stage| match t.env.mode {
             GL_COMBINE => stage.with_combine(&t.env.combine),
             _ => stage,

@@ -10,9 +10,6 @@ use crate::abi::types::GLenum;
 /// Capabilities that exist in GL 1.x but that softgl does not implement yet:
 /// enabling one is remembered (and reported once), and drawing ignores it.
 const NOT_IMPLEMENTED: &[(GLenum, &str)] = &[
-    (GL_TEXTURE_1D, "GL_TEXTURE_1D"),
-    (GL_TEXTURE_3D, "GL_TEXTURE_3D"),
-    (GL_TEXTURE_CUBE_MAP, "GL_TEXTURE_CUBE_MAP"),
     (GL_POINT_SMOOTH, "GL_POINT_SMOOTH"),
 ];
 
@@ -88,10 +85,13 @@ fn flag(ctx: &mut Context, cap: GLenum) -> Option<&mut bool> {
         GL_FOG => &mut s.fog.enabled,
         GL_COLOR_SUM => &mut s.fog.color_sum,
         GL_TEXTURE_GEN_S..=GL_TEXTURE_GEN_Q => &mut s.texgen.coords[(cap - GL_TEXTURE_GEN_S) as usize].enabled,
-        GL_TEXTURE_2D => &mut s.texture.enabled_2d,
         GL_STENCIL_TEST => &mut s.stencil.enabled,
         GL_COLOR_LOGIC_OP => &mut s.logic_op.enabled,
         GL_POLYGON_STIPPLE => &mut s.polygon_stipple.enabled,
+        GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP => {
+            let t = super::texture::Target::of(cap)?;
+            &mut s.texture.enabled[t.index()]
+        }
         _ => return None,
     })
 }
@@ -161,10 +161,12 @@ pub fn is_enabled(ctx: &Context, cap: GLenum) -> GlResult<bool> {
         GL_FOG => s.fog.enabled,
         GL_COLOR_SUM => s.fog.color_sum,
         GL_TEXTURE_GEN_S..=GL_TEXTURE_GEN_Q => s.texgen.coords[(cap - GL_TEXTURE_GEN_S) as usize].enabled,
-        GL_TEXTURE_2D => s.texture.enabled_2d,
         GL_STENCIL_TEST => s.stencil.enabled,
         GL_COLOR_LOGIC_OP => s.logic_op.enabled,
         GL_POLYGON_STIPPLE => s.polygon_stipple.enabled,
+        GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP => {
+            super::texture::Target::of(cap).is_some_and(|t| s.texture.enabled[t.index()])
+        }
         _ if SILENT.contains(&cap) || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap) => s.other_enables.contains(&cap),
         _ if CLIENT_STATE.contains(&cap) => {
             let a = super::arrays::ClientArrays::array_of(cap)?;
@@ -198,10 +200,13 @@ pub fn is_capability(cap: GLenum) -> bool {
                 | GL_COLOR_SUM
                 | GL_TEXTURE_GEN_S
                 ..=GL_TEXTURE_GEN_Q
-                | GL_TEXTURE_2D
                 | GL_STENCIL_TEST
                 | GL_COLOR_LOGIC_OP
                 | GL_POLYGON_STIPPLE
+                | GL_TEXTURE_1D
+                | GL_TEXTURE_2D
+                | GL_TEXTURE_3D
+                | GL_TEXTURE_CUBE_MAP
     ) || SILENT.contains(&cap)
         || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap)
         || CLIENT_STATE.contains(&cap)

@@ -6,6 +6,7 @@
 #![forbid(unsafe_code)]
 
 pub mod nurbs;
+pub mod mipmap;
 pub mod project;
 pub mod quadric;
 pub mod strings;

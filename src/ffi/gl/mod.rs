@@ -18,4 +18,5 @@ pub mod state;
 pub mod stencil;
 pub mod texgen;
 pub mod texture;
+pub mod texture_targets;
 pub mod unimplemented;

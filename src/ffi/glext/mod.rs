@@ -10,5 +10,6 @@ pub mod fog_secondary;
 pub mod multi_draw;
 pub mod point_params;
 pub mod occlusion_query;
+pub mod texture3d;
 pub mod transpose;
 pub mod window_pos;

@@ -169,7 +169,7 @@ pub fn draw(
             s.q.start = 1.0;
             s.fog.start = a.fog + (b.fog - a.fog) * k;
             let tex = a.tex.lerp(b.tex, k);
-            s.tex = [tex.x, tex.y, tex.w].map(|start| Lerp { start, step: 0.0 });
+            s.tex = [tex.x, tex.y, tex.w, tex.z].map(|start| Lerp { start, step: 0.0 });
             span_fn(t, f, &s);
         }
     }
