@@ -2223,6 +2223,28 @@ void glFrustum(GLdouble left,
                GLdouble zNear,
                GLdouble zFar);
 
+void glPixelZoom(GLfloat xfactor, GLfloat yfactor);
+
+void glPixelTransferf(GLenum pname, GLfloat param);
+
+void glPixelTransferi(GLenum pname, GLint param);
+
+void glPixelMapfv(GLenum map, GLsizei mapsize, const GLfloat *values);
+
+void glPixelMapuiv(GLenum map, GLsizei mapsize, const GLuint *values);
+
+void glPixelMapusv(GLenum map, GLsizei mapsize, const GLushort *values);
+
+void glGetPixelMapfv(GLenum map, GLfloat *values);
+
+void glGetPixelMapuiv(GLenum map, GLuint *values);
+
+void glGetPixelMapusv(GLenum map, GLushort *values);
+
+void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type_, const GLvoid *pixels);
+
+void glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type_);
+
 void glGetBooleanv(GLenum pname, GLboolean *params);
 
 void glGetIntegerv(GLenum pname, GLint *params);
@@ -2295,6 +2317,22 @@ void glBitmap(GLsizei width,
               GLfloat ymove,
               const GLubyte *bitmap);
 
+GLint glRenderMode(GLenum mode);
+
+void glSelectBuffer(GLsizei size, GLuint *buffer);
+
+void glFeedbackBuffer(GLsizei size, GLenum type_, GLfloat *buffer);
+
+void glInitNames(void);
+
+void glLoadName(GLuint name);
+
+void glPushName(GLuint name);
+
+void glPopName(void);
+
+void glPassThrough(GLfloat token);
+
 void glEnable(GLenum cap);
 
 void glDisable(GLenum cap);
@@ -2352,6 +2390,36 @@ void glPolygonOffset(GLfloat factor, GLfloat units);
 void glClipPlane(GLenum plane, const GLdouble *equation);
 
 void glGetClipPlane(GLenum plane, GLdouble *equation);
+
+void glStencilFunc(GLenum func, GLint ref_, GLuint mask);
+
+void glStencilOp(GLenum fail, GLenum zfail, GLenum zpass);
+
+void glStencilMask(GLuint mask);
+
+void glLogicOp(GLenum opcode);
+
+void glPolygonStipple(const GLubyte *mask);
+
+void glGetPolygonStipple(GLubyte *mask);
+
+void glTexGeni(GLenum coord, GLenum pname, GLint param);
+
+void glTexGenf(GLenum coord, GLenum pname, GLfloat param);
+
+void glTexGend(GLenum coord, GLenum pname, GLdouble param);
+
+void glTexGeniv(GLenum coord, GLenum pname, const GLint *params);
+
+void glTexGenfv(GLenum coord, GLenum pname, const GLfloat *params);
+
+void glTexGendv(GLenum coord, GLenum pname, const GLdouble *params);
+
+void glGetTexGeniv(GLenum coord, GLenum pname, GLint *params);
+
+void glGetTexGenfv(GLenum coord, GLenum pname, GLfloat *params);
+
+void glGetTexGendv(GLenum coord, GLenum pname, GLdouble *params);
 
 void glGenTextures(GLsizei n, GLuint *textures);
 
@@ -2499,74 +2567,6 @@ void glCopyTexSubImage3D(GLenum target,
                          GLsizei height);
 
 void glIndexMask(GLuint mask);
-
-void glLogicOp(GLenum opcode);
-
-void glPolygonStipple(const GLubyte *mask);
-
-void glGetPolygonStipple(GLubyte *mask);
-
-GLint glRenderMode(GLenum mode);
-
-void glPixelZoom(GLfloat xfactor, GLfloat yfactor);
-
-void glPixelTransferf(GLenum pname, GLfloat param);
-
-void glPixelTransferi(GLenum pname, GLint param);
-
-void glPixelMapfv(GLenum map, GLsizei mapsize, const GLfloat *values);
-
-void glPixelMapuiv(GLenum map, GLsizei mapsize, const GLuint *values);
-
-void glPixelMapusv(GLenum map, GLsizei mapsize, const GLushort *values);
-
-void glGetPixelMapfv(GLenum map, GLfloat *values);
-
-void glGetPixelMapuiv(GLenum map, GLuint *values);
-
-void glGetPixelMapusv(GLenum map, GLushort *values);
-
-void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type_, const GLvoid *pixels);
-
-void glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type_);
-
-void glStencilFunc(GLenum func, GLint ref_, GLuint mask);
-
-void glStencilMask(GLuint mask);
-
-void glStencilOp(GLenum fail, GLenum zfail, GLenum zpass);
-
-void glTexGend(GLenum coord, GLenum pname, GLdouble param);
-
-void glTexGenf(GLenum coord, GLenum pname, GLfloat param);
-
-void glTexGeni(GLenum coord, GLenum pname, GLint param);
-
-void glTexGendv(GLenum coord, GLenum pname, const GLdouble *params);
-
-void glTexGenfv(GLenum coord, GLenum pname, const GLfloat *params);
-
-void glTexGeniv(GLenum coord, GLenum pname, const GLint *params);
-
-void glGetTexGendv(GLenum coord, GLenum pname, GLdouble *params);
-
-void glGetTexGenfv(GLenum coord, GLenum pname, GLfloat *params);
-
-void glGetTexGeniv(GLenum coord, GLenum pname, GLint *params);
-
-void glFeedbackBuffer(GLsizei size, GLenum type_, GLfloat *buffer);
-
-void glPassThrough(GLfloat token);
-
-void glSelectBuffer(GLsizei size, GLuint *buffer);
-
-void glInitNames(void);
-
-void glLoadName(GLuint name);
-
-void glPushName(GLuint name);
-
-void glPopName(void);
 
 void glColorTable(GLenum target,
                   GLenum internalformat,

@@ -206,6 +206,86 @@ typedef intptr_t GLintptr;
 extern "C" {
 #endif
 
+void glSecondaryColor3b(GLbyte x, GLbyte y, GLbyte z);
+
+void glSecondaryColor3bEXT(GLbyte x, GLbyte y, GLbyte z);
+
+void glSecondaryColor3bv(const GLbyte *v);
+
+void glSecondaryColor3bvEXT(const GLbyte *v);
+
+void glSecondaryColor3s(GLshort x, GLshort y, GLshort z);
+
+void glSecondaryColor3sEXT(GLshort x, GLshort y, GLshort z);
+
+void glSecondaryColor3sv(const GLshort *v);
+
+void glSecondaryColor3svEXT(const GLshort *v);
+
+void glSecondaryColor3i(GLint x, GLint y, GLint z);
+
+void glSecondaryColor3iEXT(GLint x, GLint y, GLint z);
+
+void glSecondaryColor3iv(const GLint *v);
+
+void glSecondaryColor3ivEXT(const GLint *v);
+
+void glSecondaryColor3f(GLfloat x, GLfloat y, GLfloat z);
+
+void glSecondaryColor3fEXT(GLfloat x, GLfloat y, GLfloat z);
+
+void glSecondaryColor3fv(const GLfloat *v);
+
+void glSecondaryColor3fvEXT(const GLfloat *v);
+
+void glSecondaryColor3d(GLdouble x, GLdouble y, GLdouble z);
+
+void glSecondaryColor3dEXT(GLdouble x, GLdouble y, GLdouble z);
+
+void glSecondaryColor3dv(const GLdouble *v);
+
+void glSecondaryColor3dvEXT(const GLdouble *v);
+
+void glSecondaryColor3ub(GLubyte x, GLubyte y, GLubyte z);
+
+void glSecondaryColor3ubEXT(GLubyte x, GLubyte y, GLubyte z);
+
+void glSecondaryColor3ubv(const GLubyte *v);
+
+void glSecondaryColor3ubvEXT(const GLubyte *v);
+
+void glSecondaryColor3us(GLushort x, GLushort y, GLushort z);
+
+void glSecondaryColor3usEXT(GLushort x, GLushort y, GLushort z);
+
+void glSecondaryColor3usv(const GLushort *v);
+
+void glSecondaryColor3usvEXT(const GLushort *v);
+
+void glSecondaryColor3ui(GLuint x, GLuint y, GLuint z);
+
+void glSecondaryColor3uiEXT(GLuint x, GLuint y, GLuint z);
+
+void glSecondaryColor3uiv(const GLuint *v);
+
+void glSecondaryColor3uivEXT(const GLuint *v);
+
+void glFogCoordf(GLfloat x);
+
+void glFogCoordfEXT(GLfloat x);
+
+void glFogCoordfv(const GLfloat *v);
+
+void glFogCoordfvEXT(const GLfloat *v);
+
+void glFogCoordd(GLdouble x);
+
+void glFogCoorddEXT(GLdouble x);
+
+void glFogCoorddv(const GLdouble *v);
+
+void glFogCoorddvEXT(const GLdouble *v);
+
 void glBlendFuncSeparate(GLenum sfactorRGB,
                          GLenum dfactorRGB,
                          GLenum sfactorAlpha,
@@ -269,6 +349,14 @@ void glGetBufferPointerv(GLenum target, GLenum pname, void **params);
 
 void glGetBufferPointervARB(GLenum target, GLenum pname, void **params);
 
+void glSecondaryColorPointer(GLint size, GLenum type_, GLsizei stride, const GLvoid *ptr);
+
+void glSecondaryColorPointerEXT(GLint size, GLenum type_, GLsizei stride, const GLvoid *ptr);
+
+void glFogCoordPointer(GLenum type_, GLsizei stride, const GLvoid *ptr);
+
+void glFogCoordPointerEXT(GLenum type_, GLsizei stride, const GLvoid *ptr);
+
 void glMultiDrawArrays(GLenum mode, const GLint *first, const GLsizei *count, GLsizei primcount);
 
 void glMultiDrawArraysEXT(GLenum mode, const GLint *first, const GLsizei *count, GLsizei primcount);
@@ -284,6 +372,54 @@ void glMultiDrawElementsEXT(GLenum mode,
                             GLenum type_,
                             const void *const *indices,
                             GLsizei primcount);
+
+void glGenQueries(GLsizei n, GLuint *ids);
+
+void glGenQueriesARB(GLsizei n, GLuint *ids);
+
+void glDeleteQueries(GLsizei n, const GLuint *ids);
+
+void glDeleteQueriesARB(GLsizei n, const GLuint *ids);
+
+GLboolean glIsQuery(GLuint id);
+
+GLboolean glIsQueryARB(GLuint id);
+
+void glBeginQuery(GLenum target, GLuint id);
+
+void glBeginQueryARB(GLenum target, GLuint id);
+
+void glEndQuery(GLenum target);
+
+void glEndQueryARB(GLenum target);
+
+void glGetQueryiv(GLenum target, GLenum pname, GLint *params);
+
+void glGetQueryivARB(GLenum target, GLenum pname, GLint *params);
+
+void glGetQueryObjectiv(GLuint id, GLenum pname, GLint *params);
+
+void glGetQueryObjectivARB(GLuint id, GLenum pname, GLint *params);
+
+void glGetQueryObjectuiv(GLuint id, GLenum pname, GLuint *params);
+
+void glGetQueryObjectuivARB(GLuint id, GLenum pname, GLuint *params);
+
+void glPointParameterf(GLenum pname, GLfloat param);
+
+void glPointParameterfv(GLenum pname, const GLfloat *params);
+
+void glPointParameterfARB(GLenum pname, GLfloat param);
+
+void glPointParameterfvARB(GLenum pname, const GLfloat *params);
+
+void glPointParameterfEXT(GLenum pname, GLfloat param);
+
+void glPointParameterfvEXT(GLenum pname, const GLfloat *params);
+
+void glPointParameteri(GLenum pname, GLint param);
+
+void glPointParameteriv(GLenum pname, const GLint *params);
 
 void glTexImage3DEXT(GLenum target,
                      GLint level,
@@ -421,6 +557,22 @@ void glWindowPos3ivMESA(const GLint *v);
 void glWindowPos3fvMESA(const GLfloat *v);
 
 void glWindowPos3dvMESA(const GLdouble *v);
+
+void glWindowPos4sMESA(GLshort x, GLshort y, GLshort z, GLshort w);
+
+void glWindowPos4iMESA(GLint x, GLint y, GLint z, GLint w);
+
+void glWindowPos4fMESA(GLfloat x, GLfloat y, GLfloat z, GLfloat w);
+
+void glWindowPos4dMESA(GLdouble x, GLdouble y, GLdouble z, GLdouble w);
+
+void glWindowPos4svMESA(const GLshort *v);
+
+void glWindowPos4ivMESA(const GLint *v);
+
+void glWindowPos4fvMESA(const GLfloat *v);
+
+void glWindowPos4dvMESA(const GLdouble *v);
 
 #ifdef __cplusplus
 }
