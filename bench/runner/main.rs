@@ -42,8 +42,9 @@ usage: softgl-bench [options]
        softgl-bench --toggles [options]   feature-toggle benchmarks (--toggles --help)
        softgl-bench --trade [options]     speed versus accuracy per mode (--trade --help)
 
-Builds the benchmarks of bench/ and runs each on softgl, Mesa llvmpipe with
-LP_NUM_THREADS=1 and =2, and Mesa softpipe; prints ms per frame (median and
+Builds the benchmarks of bench/ and runs each on softgl (its default
+threads, and SOFTGL_THREADS=1), Mesa llvmpipe with LP_NUM_THREADS=1 and =2,
+and Mesa softpipe; prints ms per frame (median and
 min-max over every frame but the first of every run), the ratio to llvmpipe
 with one thread, the first frame, and the peak memory of the runs.
 
@@ -56,7 +57,7 @@ options:
                     dense_sphere, fill_rate, gears, gears_lists,
                     tiny_triangles, calls, calls_lists, process_sphere
   --impls LIST      comma-separated implementations (default all): softgl,
-                    llvmpipe-1, llvmpipe-2, softpipe
+                    softgl-1, llvmpipe-1, llvmpipe-2, softpipe
   --write FILE      also write the tables into FILE (between its marker
                     comments; appended when it has none)
   --timeout SECS    time limit of one run (default 600)
@@ -69,18 +70,27 @@ when every run worked, 1 when one failed, 2 for bad usage.
 /// An implementation the programs run on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 enum Impl {
+    /// With its default threads (one per core).
     Softgl,
+    Softgl1,
     Llvmpipe1,
     Llvmpipe2,
     Softpipe,
 }
 
-const IMPLS: [Impl; 4] = [Impl::Softgl, Impl::Llvmpipe1, Impl::Llvmpipe2, Impl::Softpipe];
+const IMPLS: [Impl; 5] = [
+    Impl::Softgl,
+    Impl::Softgl1,
+    Impl::Llvmpipe1,
+    Impl::Llvmpipe2,
+    Impl::Softpipe,
+];
 
 impl Impl {
     fn name(self) -> &'static str {
         match self {
             Impl::Softgl => "softgl",
+            Impl::Softgl1 => "softgl-1",
             Impl::Llvmpipe1 => "llvmpipe-1",
             Impl::Llvmpipe2 => "llvmpipe-2",
             Impl::Softpipe => "softpipe",
@@ -90,10 +100,15 @@ impl Impl {
     fn title(self) -> &'static str {
         match self {
             Impl::Softgl => "softgl",
+            Impl::Softgl1 => "softgl, 1 thread",
             Impl::Llvmpipe1 => "llvmpipe, 1 thread",
             Impl::Llvmpipe2 => "llvmpipe, 2 threads",
             Impl::Softpipe => "softpipe",
         }
+    }
+
+    fn is_softgl(self) -> bool {
+        matches!(self, Impl::Softgl | Impl::Softgl1)
     }
 
     fn parse(name: &str) -> Option<Impl> {
@@ -110,7 +125,9 @@ impl Impl {
             .env_remove("LIBGL_ALWAYS_SOFTWARE")
             .env_remove("SOFTGL_QUALITY")
             .env_remove("SOFTGL_SHADING")
-            .env_remove("SOFTGL_SPECULAR");
+            .env_remove("SOFTGL_SPECULAR")
+            .env_remove("SOFTGL_THREADS")
+            .env_remove("SOFTGL_THREAD_WORK");
         let preload = if glu {
             format!("{MESA_OSMESA}:{MESA_GLU}")
         } else {
@@ -118,6 +135,9 @@ impl Impl {
         };
         match self {
             Impl::Softgl => {}
+            Impl::Softgl1 => {
+                cmd.env("SOFTGL_THREADS", "1");
+            }
             Impl::Llvmpipe1 | Impl::Llvmpipe2 => {
                 cmd.env("LD_PRELOAD", preload)
                     .env("GALLIUM_DRIVER", "llvmpipe")
@@ -310,7 +330,7 @@ const CORPUS_LIBS: &[&str] = &["-lOSMesa", "-lGLU", "-lGL", "-lm"];
 /// Fails when Mesa runs are asked for and Mesa's OSMesa (and, with `glu`,
 /// its GLU) is missing.
 fn check_mesa(impls: &[Impl], glu: bool) {
-    if impls.iter().any(|i| *i != Impl::Softgl) && !Path::new(MESA_OSMESA).exists() {
+    if impls.iter().any(|i| !i.is_softgl()) && !Path::new(MESA_OSMESA).exists() {
         fail(format!(
             "Mesa's {MESA_OSMESA} is missing: install the Debian package libosmesa6 (apt-get install libosmesa6)"
         ));

@@ -276,6 +276,14 @@ impl TriangleSetup {
         Some(setup)
     }
 
+    /// The pixels of its bounding box within the clip rect: a bound on its
+    /// fragments, by which the scene weighs its work.
+    pub fn bounding_pixels(&self) -> u64 {
+        let rows = (self.rows.1 - self.rows.0 + 1) as u64;
+        let cols = (self.cols.1 - self.cols.0 + 1) as u64;
+        rows * cols
+    }
+
     /// Shades rows `y0..y1` (clipped to the triangle's own rows).
     pub fn shade_rows(&self, y0: i32, y1: i32, targets: &mut Targets<'_>, fragment: &FragmentSetup) {
         let lerp = |pl: &Plane, x: i32, y: i32| Lerp {

@@ -58,6 +58,10 @@ Read by the GL when a context is created:
   SOFTGL_SHADING  gouraud (default), phong (--shading)
   SOFTGL_SPECULAR blinn (default), phong (--specular)
   SOFTGL_DEBUG    1: the misuse report at exit (--check)
+  SOFTGL_THREADS  threads that shade triangles (default: one per core;
+                  1: none started); the pictures are the same for any
+  SOFTGL_THREAD_WORK  least work (pixels) a flush needs to use them
+                  (default 65536; 0: always)
 Read by the tool:
   SOFTGL_LIBDIR   softgl's libraries (default: <dir of softgl>/lib, or
                   <dir of softgl>/../lib when installed)

@@ -1,0 +1,115 @@
+//! Shading the binned scene on several threads changes no byte of the
+//! output: every rendering program of the conformance corpus (blending,
+//! depth, textures, line stipple, fog, ...) and the large benchmark scenes
+//! are rendered with `SOFTGL_THREADS` 1, 2 and 3 and their images compared
+//! byte for byte.
+//!
+//! The corpus programs are small, so their flushes would stay below the
+//! work at which threads start; `SOFTGL_THREAD_WORK=0` puts every flush on
+//! the threads. The benchmark scenes run with the default threshold.
+
+mod support;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Duration;
+
+use support::Target;
+
+const THREAD_COUNTS: [usize; 3] = [1, 2, 3];
+
+/// Runs `exe` on softgl with `threads` threads, writing `out`; `extra`
+/// arguments before it. Returns the image's bytes.
+fn render(exe: &Path, args: &[&str], out: &Path, threads: usize, min_work: Option<u64>) -> Result<Vec<u8>, String> {
+    let _ = std::fs::remove_file(out);
+    let mut cmd = Command::new(exe);
+    cmd.args(args).arg(out);
+    // The default rendering options, whatever the caller's are.
+    cmd.env_remove("LD_PRELOAD")
+        .env_remove("GALLIUM_DRIVER")
+        .env_remove("SOFTGL_QUALITY")
+        .env_remove("SOFTGL_SHADING")
+        .env_remove("SOFTGL_SPECULAR")
+        .env("SOFTGL_THREADS", threads.to_string());
+    match min_work {
+        Some(w) => cmd.env("SOFTGL_THREAD_WORK", w.to_string()),
+        None => cmd.env_remove("SOFTGL_THREAD_WORK"),
+    };
+    let run = support::run_with_timeout(cmd, Duration::from_secs(120)).map_err(|e| e.to_string())?;
+    if !run.success() {
+        return Err(format!("{threads} threads: {}", run.describe()));
+    }
+    std::fs::read(out).map_err(|e| format!("{threads} threads: {}: {e}", out.display()))
+}
+
+/// Renders `source` with each thread count; a problem per mismatch.
+fn compare_thread_counts(source: &Path, args: &[&str], min_work: Option<u64>) -> Vec<String> {
+    let name = [support::program_name(source)]
+        .into_iter()
+        .chain(
+            args.iter()
+                .filter(|a| **a != "-o")
+                .map(|a| a.trim_start_matches('-').to_string()),
+        )
+        .collect::<Vec<_>>()
+        .join("_");
+    let exe = match support::build(source, Target::Softgl) {
+        Ok(exe) => exe,
+        Err(e) => return vec![format!("{name}: {e}")],
+    };
+    let dir = support::output_dir("threads");
+    std::fs::create_dir_all(&dir).expect("can create target/threads");
+    let mut images: Vec<(usize, Vec<u8>)> = Vec::new();
+    let mut problems = Vec::new();
+    for threads in THREAD_COUNTS {
+        let out = dir.join(format!("{name}.{threads}.pam"));
+        match render(&exe, args, &out, threads, min_work) {
+            Ok(bytes) => images.push((threads, bytes)),
+            Err(e) => problems.push(format!("{name}: {e}")),
+        }
+    }
+    if let Some((_, first)) = images.first() {
+        if first.is_empty() {
+            problems.push(format!("{name}: empty image"));
+        }
+        for (threads, bytes) in &images[1..] {
+            if bytes != first {
+                let differing = bytes.iter().zip(first).filter(|(a, b)| a != b).count();
+                problems.push(format!(
+                    "{name}: {threads} threads differ from 1 thread in {differing} bytes (sizes {} and {})",
+                    bytes.len(),
+                    first.len()
+                ));
+            }
+        }
+    }
+    problems
+}
+
+fn report(problems: Vec<String>) {
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+#[test]
+fn corpus_images_are_the_same_for_any_thread_count() {
+    let programs = support::c_programs("render");
+    assert!(programs.len() > 50, "the corpus is missing");
+    let results = support::parallel_map(&programs, 2, |p| compare_thread_counts(p, &[], Some(0)));
+    report(results.into_iter().flatten().collect());
+}
+
+#[test]
+fn benchmark_scenes_are_the_same_for_any_thread_count() {
+    let bench = support::crate_dir().join("bench");
+    // Scenes with many triangles over large buffers: gears (lit, depth),
+    // tiny triangles (flushes by a full scene), the dense sphere.
+    let scenes: [(&str, &[&str]); 4] = [
+        ("gears.c", &["-f", "2", "-o"]),
+        ("gears.c", &["-f", "2", "-l", "-o"]),
+        ("tiny_triangles.c", &["-f", "1", "-o"]),
+        ("dense_sphere.c", &["-f", "1", "-o"]),
+    ];
+    let sources: Vec<(PathBuf, &[&str])> = scenes.iter().map(|(s, a)| (bench.join(s), *a)).collect();
+    let results = support::parallel_map(&sources, 2, |(p, args)| compare_thread_counts(p, args, None));
+    report(results.into_iter().flatten().collect());
+}
