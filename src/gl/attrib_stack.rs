@@ -298,8 +298,8 @@ pub fn push_attrib(ctx: &mut Context, mask: GLbitfield) -> GlResult {
 
 /// `glPopAttrib`.
 pub fn pop_attrib(ctx: &mut Context) -> GlResult {
-    // What is held back is drawn under the state it was given with.
-    ctx.flush_batch();
+    // Held-back quads end their batch under the state they were given with.
+    ctx.end_quad_batch();
     let saved = ctx.attrib_stacks.server.pop().ok_or(GlError::StackUnderflow)?;
 
     if let Some((current, raster)) = saved.current {
@@ -412,7 +412,7 @@ pub fn push_client_attrib(ctx: &mut Context, mask: GLbitfield) -> GlResult {
 
 /// `glPopClientAttrib`.
 pub fn pop_client_attrib(ctx: &mut Context) -> GlResult {
-    ctx.flush_batch();
+    ctx.end_quad_batch();
     let saved = ctx.attrib_stacks.client.pop().ok_or(GlError::StackUnderflow)?;
     if let Some(pixel_store) = saved.pixel_store {
         ctx.state_mut().pixel = pixel_store;

@@ -3,9 +3,13 @@
 //!
 //! State lives in [`State`]; anything that derived setups depend on is
 //! changed through [`Context::state_mut`], which drops the cached
-//! [`Derived`] setups so the next `glBegin` recomputes them. Current vertex
-//! attributes and materials (which may change between `glBegin` and
-//! `glEnd`) are read per vertex and never invalidate anything.
+//! [`Derived`] setups so the next `glBegin` recomputes them, or through
+//! [`Context::update`] and [`Context::change_state`], which drop them only
+//! when the value changed, or [`Context::matrices_mut`], after which only
+//! the transform is recomputed. Current vertex attributes and materials
+//! (which may change between `glBegin` and `glEnd`) are read per vertex and
+//! never invalidate anything. No state change flushes the binned scene: each
+//! binned triangle keeps the fragment state it was drawn with.
 //!
 //! Independent quads are held back in a batch until something ends it (a
 //! state change, another primitive type, a clear, a flush or read-back),
@@ -27,12 +31,12 @@ use super::arrays::ClientArrays;
 use super::attrib_stack::AttribStacks;
 use super::buffers::{ColorState, DepthState, Hints, Scissor, Viewport};
 use super::clip_plane::ClipPlanes;
-use super::derive::{Derived, derive};
+use super::derive::{Derived, derive, with_new_matrices};
 use super::error::{GlError, GlResult, check_value};
 use super::fragment_ops::{AlphaTest, BlendState, FogState};
 use super::lighting::Lighting;
 use super::lists::DisplayLists;
-use super::matrix::MatrixState;
+use super::matrix::{MatrixMode, MatrixState};
 use super::pixels::PixelStore;
 use super::polygon::PolygonState;
 use super::texture::TextureState;
@@ -143,7 +147,10 @@ fn draw_quads(batch: Option<QuadBatch>, fb: &mut Framebuffer, scene: &mut Scene)
 
 pub struct Context {
     state: State,
+    /// The setups last derived; `None` when they must be derived afresh.
     derived: Option<Arc<Derived>>,
+    /// Only the current matrices changed since `derived` was computed.
+    matrices_changed: bool,
     error: Option<GlError>,
     pub current: CurrentAttribs,
     /// The current raster position (`glRasterPos`, `glWindowPos`, `glBitmap`).
@@ -214,6 +221,7 @@ impl Context {
                 other_enables,
             },
             derived: None,
+            matrices_changed: false,
             error: None,
             current: CurrentAttribs::default(),
             raster: Default::default(),
@@ -248,15 +256,70 @@ impl Context {
     /// Mutable state; the derived setups are recomputed before the next
     /// primitive.
     pub fn state_mut(&mut self) -> &mut State {
-        self.flush_batch();
+        self.end_quad_batch();
         self.derived = None;
         &mut self.state
+    }
+
+    /// Changes the state through `f`, which returns its result and whether
+    /// it changed anything: only then are the derived setups recomputed.
+    pub fn change_state<R>(&mut self, f: impl FnOnce(&mut State) -> (R, bool)) -> R {
+        self.end_quad_batch();
+        let (result, changed) = f(&mut self.state);
+        if changed {
+            self.derived = None;
+        }
+        result
+    }
+
+    /// Changes one group of the state (`group` picks it) through `f`; a
+    /// setter that sets what is already there costs no new setups.
+    pub fn update<T: Clone + PartialEq>(
+        &mut self,
+        group: impl Fn(&mut State) -> &mut T,
+        f: impl FnOnce(&mut T) -> GlResult,
+    ) -> GlResult {
+        self.change_state(|s| {
+            let target = group(s);
+            let before = target.clone();
+            let result = f(target);
+            let changed = *target != before;
+            (result, changed)
+        })
+    }
+
+    /// The matrix stacks, for a command on the current stack (all but
+    /// `glMatrixMode`): when the current matrix changes only the transform
+    /// is recomputed; `glPushMatrix`, or a `glPopMatrix` back to the same
+    /// matrix, recomputes nothing.
+    pub fn matrices_mut<R>(&mut self, f: impl FnOnce(&mut MatrixState) -> R) -> R {
+        self.end_quad_batch();
+        let m = &mut self.state.matrices;
+        let before = (m.mode, *m.current().top());
+        let result = f(&mut *m);
+        if (m.mode, *m.current().top()) != before {
+            self.matrices_changed = true;
+        }
+        result
+    }
+
+    /// `glMatrixMode`: which stack later matrix commands change (no setup
+    /// depends on it).
+    pub fn set_matrix_mode(&mut self, mode: MatrixMode) {
+        self.end_quad_batch();
+        self.state.matrices.mode = mode;
+    }
+
+    /// Draws the held-back quads (a state change ends their batch, as it
+    /// ends llvmpipe's).
+    pub fn end_quad_batch(&mut self) {
+        draw_quads(self.quads.take(), &mut self.fb, &mut self.scene);
     }
 
     /// Draws everything held back (batched quads, binned triangles): call
     /// before the framebuffer is read or written otherwise.
     pub fn flush_batch(&mut self) {
-        draw_quads(self.quads.take(), &mut self.fb, &mut self.scene);
+        self.end_quad_batch();
         self.scene.flush(&mut self.fb);
     }
 
@@ -276,11 +339,16 @@ impl Context {
         &mut self.lists
     }
 
+    /// The framebuffer, for its size and configuration; its pixels lag
+    /// behind the binned triangles until [`Self::flush_batch`].
     pub fn framebuffer(&self) -> &Framebuffer {
         &self.fb
     }
 
+    /// The framebuffer, up to date (the binned triangles drawn), to read or
+    /// write its pixels.
     pub fn framebuffer_mut(&mut self) -> &mut Framebuffer {
+        self.flush_batch();
         &mut self.fb
     }
 
@@ -347,9 +415,15 @@ impl Context {
     }
 
     fn derived(&mut self) -> Arc<Derived> {
-        if self.derived.is_none() {
-            self.derived = Some(Arc::new(derive(&self.state, &self.fb, &self.options)));
+        let fresh = match &self.derived {
+            None => Some(derive(&self.state, &self.fb, &self.options)),
+            Some(old) if self.matrices_changed => Some(with_new_matrices(old, &self.state, &self.options)),
+            Some(_) => None,
+        };
+        if let Some(d) = fresh {
+            self.derived = Some(Arc::new(d));
         }
+        self.matrices_changed = false;
         Arc::clone(self.derived.as_ref().expect("just computed"))
     }
 
@@ -366,7 +440,7 @@ impl Context {
         }
         let mode = Mode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
         if mode != Mode::Quads {
-            self.flush_batch();
+            self.end_quad_batch();
         }
         let derived = self.derived();
         self.scene.stipple_counter = 0;

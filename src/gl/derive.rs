@@ -1,6 +1,7 @@
 //! The derived setups: what the pipeline stages do, computed from the GL
 //! state and the drawable. [`Context`](super::Context) caches the result
-//! until a state change drops it.
+//! until a state change drops it; a change of the current matrices alone
+//! recomputes only the transform ([`with_new_matrices`]).
 
 use std::sync::Arc;
 
@@ -194,7 +195,92 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
         o,
     );
     vertex.fog = s.fog.enabled;
-    let texture_matrix = *s.matrices.texture.top();
-    vertex.texture_matrix = (textured && texture_matrix != glam::Mat4::IDENTITY).then_some(texture_matrix);
+    vertex.texture_matrix = texture_matrix(s, textured);
     Derived { vertex, raster }
+}
+
+/// The texture matrix the vertex stage applies: none when texturing is off
+/// or it is the identity.
+fn texture_matrix(s: &State, textured: bool) -> Option<glam::Mat4> {
+    let m = *s.matrices.texture.top();
+    (textured && m != glam::Mat4::IDENTITY).then_some(m)
+}
+
+/// `old` brought up to date when only the current matrices of `state`
+/// changed: the rasterization, fragment and lighting set-ups are kept.
+pub fn with_new_matrices(old: &Derived, state: &State, options: &RenderOptions) -> Derived {
+    let m = &state.matrices;
+    let mut vertex = old.vertex.clone();
+    vertex.set_matrices(m.modelview.top(), m.projection.top(), &state.lighting, options);
+    vertex.texture_matrix = texture_matrix(state, old.raster.fragment.texture.is_some());
+    Derived {
+        vertex,
+        raster: old.raster.clone(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::sync::Arc;
+
+    use super::super::context::Context;
+    use super::super::enable;
+    use super::super::matrix::{MatrixMode, rotation};
+    use crate::abi::gl::*;
+    use crate::framebuffer::BufferConfig;
+    use crate::pipeline::options::RenderOptions;
+
+    fn context() -> Context {
+        let mut ctx = Context::with_options(
+            BufferConfig {
+                depth: true,
+                ..BufferConfig::default()
+            },
+            RenderOptions::default(),
+        );
+        ctx.resize_drawable(8, 8);
+        ctx
+    }
+
+    #[test]
+    fn commands_that_change_nothing_keep_the_setups() {
+        let mut ctx = context();
+        enable::set(&mut ctx, GL_LIGHTING, true).unwrap();
+        let before = ctx.raster_setup();
+        ctx.set_matrix_mode(MatrixMode::Projection);
+        ctx.matrices_mut(|m| m.current().push()).unwrap();
+        ctx.matrices_mut(|m| m.current().pop()).unwrap();
+        ctx.set_matrix_mode(MatrixMode::Modelview);
+        enable::set(&mut ctx, GL_LIGHTING, true).unwrap();
+        ctx.update(|s| &mut s.depth, |d| d.set_func(GL_LESS)).unwrap();
+        ctx.set_color(glam::Vec4::new(0.5, 0.25, 1.0, 1.0));
+        ctx.set_normal(glam::Vec3::Y);
+        assert!(Arc::ptr_eq(&before, &ctx.raster_setup()), "the setups were rebuilt");
+        ctx.update(|s| &mut s.depth, |d| d.set_func(GL_LEQUAL)).unwrap();
+        assert!(!Arc::ptr_eq(&before, &ctx.raster_setup()), "a real change must rebuild");
+    }
+
+    #[test]
+    fn a_matrix_change_recomputes_the_transform_only() {
+        let mut ctx = context();
+        enable::set(&mut ctx, GL_LIGHTING, true).unwrap();
+        let before = ctx.raster_setup();
+        let r = rotation(30.0, 0.0, 0.0, 1.0);
+        ctx.matrices_mut(|m| m.multiply(&r));
+        let after = ctx.raster_setup();
+        assert!(!Arc::ptr_eq(&before, &after));
+        // The same as deriving everything afresh.
+        let fresh = super::derive(ctx.state(), ctx.framebuffer(), ctx.options());
+        assert_eq!(after.vertex.mvp, fresh.vertex.mvp);
+        assert_eq!(after.vertex.normal_matrix, fresh.vertex.normal_matrix);
+        assert_eq!(after.vertex.mvp, r);
+        assert_eq!(after.raster.fragment, before.raster.fragment);
+        // A pop back to the old matrix after a push and a change.
+        ctx.matrices_mut(|m| m.current().push()).unwrap();
+        ctx.matrices_mut(|m| m.multiply(&r));
+        let rotated_twice = ctx.raster_setup();
+        assert_eq!(rotated_twice.vertex.mvp, r * r);
+        ctx.matrices_mut(|m| m.current().pop()).unwrap();
+        assert_eq!(ctx.raster_setup().vertex.mvp, r);
+    }
 }

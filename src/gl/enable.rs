@@ -1,7 +1,7 @@
 //! `glEnable`, `glDisable` and `glIsEnabled` (OpenGL 1.5 §2.13, §6.1.1).
 
 use super::clip_plane::GL_CLIP_PLANE_LAST;
-use super::context::Context;
+use super::context::{Context, State};
 use super::error::{GlError, GlResult};
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
@@ -67,8 +67,7 @@ const CLIENT_STATE: &[GLenum] = &[
 ];
 
 /// The boolean a server capability lives in, if softgl implements it.
-fn flag(ctx: &mut Context, cap: GLenum) -> Option<&mut bool> {
-    let s = ctx.state_mut();
+fn flag(s: &mut State, cap: GLenum) -> Option<&mut bool> {
     Some(match cap {
         GL_LIGHTING => &mut s.lighting.enabled,
         GL_LIGHT0..=GL_LIGHT7 => &mut s.lighting.lights[(cap - GL_LIGHT0) as usize].enabled,
@@ -93,8 +92,16 @@ fn flag(ctx: &mut Context, cap: GLenum) -> Option<&mut bool> {
 
 /// `glEnable` / `glDisable`.
 pub fn set(ctx: &mut Context, cap: GLenum, on: bool) -> GlResult {
-    if let Some(f) = flag(ctx, cap) {
-        *f = on;
+    // Setting a capability to what it is changes nothing derived.
+    let known = ctx.change_state(|s| match flag(s, cap) {
+        Some(f) => {
+            let changed = *f != on;
+            *f = on;
+            (true, changed)
+        }
+        None => (false, false),
+    });
+    if known {
         if cap == GL_COLOR_MATERIAL && on {
             // Enabling colour material applies the current colour at once.
             let c = ctx.current.color;

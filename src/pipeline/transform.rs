@@ -90,6 +90,27 @@ impl VertexSetup {
         user_planes: UserPlanes,
         options: &RenderOptions,
     ) -> VertexSetup {
+        let mut setup = VertexSetup {
+            mvp: Mat4::IDENTITY,
+            modelview: Mat4::IDENTITY,
+            normal_matrix: Mat3::IDENTITY,
+            normal_scaling: NormalScaling::None,
+            lighting: lighting.enabled.then(|| LightSetup::new(lighting, options)),
+            per_pixel: lighting.enabled && options.shading == LightingMode::Phong,
+            fog: false,
+            double: None,
+            viewport,
+            guard,
+            user_planes,
+            texture_matrix: None,
+        };
+        setup.set_matrices(modelview, projection, lighting, options);
+        setup
+    }
+
+    /// Recomputes what depends on the modelview and projection matrices
+    /// (the lighting's set-up is in eye space and does not).
+    pub fn set_matrices(&mut self, modelview: &Mat4, projection: &Mat4, lighting: &Lighting, options: &RenderOptions) {
         let upper = Mat3::from_mat4(*modelview);
         // A singular modelview has no inverse; keep normals as they are then.
         let inverse = if upper.determinant() != 0.0 {
@@ -121,20 +142,11 @@ impl VertexSetup {
                 normal_matrix: inverse.transpose(),
             }
         });
-        VertexSetup {
-            mvp: *projection * *modelview,
-            modelview: *modelview,
-            normal_matrix: inverse.transpose(),
-            normal_scaling,
-            lighting: lighting.enabled.then(|| LightSetup::new(lighting, options)),
-            per_pixel: lighting.enabled && options.shading == LightingMode::Phong,
-            fog: false,
-            double,
-            viewport,
-            guard,
-            user_planes,
-            texture_matrix: None,
-        }
+        self.mvp = *projection * *modelview;
+        self.modelview = *modelview;
+        self.normal_matrix = inverse.transpose();
+        self.normal_scaling = normal_scaling;
+        self.double = double;
     }
 
     /// The vertex's texture coordinates: the current ones through the

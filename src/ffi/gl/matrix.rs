@@ -11,7 +11,7 @@ use crate::gl::{GlError, GlResult};
 fn multiply(name: &'static str, m: GlResult<Mat4>) {
     command(name, move |ctx| {
         let m = m?;
-        ctx.state_mut().matrices.multiply(&m);
+        ctx.matrices_mut(|s| s.multiply(&m));
         Ok(())
     });
 }
@@ -19,7 +19,7 @@ fn multiply(name: &'static str, m: GlResult<Mat4>) {
 pub(crate) fn load(name: &'static str, m: Option<[f32; 16]>, transpose: bool) {
     command(name, move |ctx| {
         let m = Mat4::from_cols_array(&m.ok_or(GlError::InvalidValue)?);
-        *ctx.state_mut().matrices.current().top_mut() = if transpose { m.transpose() } else { m };
+        ctx.matrices_mut(|s| *s.current().top_mut() = if transpose { m.transpose() } else { m });
         Ok(())
     });
 }
@@ -45,7 +45,7 @@ pub extern "C" fn glMatrixMode(mode: GLenum) {
             GL_TEXTURE => MatrixMode::Texture,
             _ => return Err(GlError::InvalidEnum),
         };
-        ctx.state_mut().matrices.mode = mode;
+        ctx.set_matrix_mode(mode);
         Ok(())
     });
 }
@@ -53,7 +53,7 @@ pub extern "C" fn glMatrixMode(mode: GLenum) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glLoadIdentity() {
     command("glLoadIdentity", move |ctx| {
-        *ctx.state_mut().matrices.current().top_mut() = Mat4::IDENTITY;
+        ctx.matrices_mut(|s| *s.current().top_mut() = Mat4::IDENTITY);
         Ok(())
     });
 }
@@ -124,12 +124,12 @@ pub unsafe extern "C" fn glMultTransposeMatrixd(m: *const GLdouble) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glPushMatrix() {
-    command("glPushMatrix", move |ctx| ctx.state_mut().matrices.current().push());
+    command("glPushMatrix", move |ctx| ctx.matrices_mut(|s| s.current().push()));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glPopMatrix() {
-    command("glPopMatrix", move |ctx| ctx.state_mut().matrices.current().pop());
+    command("glPopMatrix", move |ctx| ctx.matrices_mut(|s| s.current().pop()));
 }
 
 #[unsafe(no_mangle)]

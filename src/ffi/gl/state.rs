@@ -24,15 +24,20 @@ pub extern "C" fn glDisable(cap: GLenum) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glViewport(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
     command("glViewport", move |ctx| {
-        ctx.state_mut().viewport.set(x, y, width, height)
+        ctx.update(|s| &mut s.viewport, |v| v.set(x, y, width, height))
     });
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glDepthRange(near_val: GLclampd, far_val: GLclampd) {
     command("glDepthRange", move |ctx| {
-        ctx.state_mut().viewport.set_depth_range(near_val, far_val);
-        Ok(())
+        ctx.update(
+            |s| &mut s.viewport,
+            |v| {
+                v.set_depth_range(near_val, far_val);
+                Ok(())
+            },
+        )
     });
 }
 
@@ -40,22 +45,33 @@ pub extern "C" fn glDepthRange(near_val: GLclampd, far_val: GLclampd) {
 pub extern "C" fn glScissor(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
     command("glScissor", move |ctx| {
         check_value(width >= 0 && height >= 0)?;
-        let s = &mut ctx.state_mut().scissor;
-        (s.x, s.y, s.width, s.height) = (x, y, width, height);
-        Ok(())
+        ctx.update(
+            |s| &mut s.scissor,
+            |s| {
+                (s.x, s.y, s.width, s.height) = (x, y, width, height);
+                Ok(())
+            },
+        )
     });
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glDepthFunc(func: GLenum) {
-    command("glDepthFunc", move |ctx| ctx.state_mut().depth.set_func(func));
+    command("glDepthFunc", move |ctx| {
+        ctx.update(|s| &mut s.depth, |d| d.set_func(func))
+    });
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glDepthMask(flag: GLboolean) {
     command("glDepthMask", move |ctx| {
-        ctx.state_mut().depth.write_mask = flag != GL_FALSE;
-        Ok(())
+        ctx.update(
+            |s| &mut s.depth.write_mask,
+            |m| {
+                *m = flag != GL_FALSE;
+                Ok(())
+            },
+        )
     });
 }
 
@@ -70,16 +86,26 @@ pub extern "C" fn glColorMask(red: GLboolean, green: GLboolean, blue: GLboolean,
 #[unsafe(no_mangle)]
 pub extern "C" fn glClearColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
     command("glClearColor", move |ctx| {
-        ctx.state_mut().color.set_clear(Vec4::new(red, green, blue, alpha));
-        Ok(())
+        ctx.update(
+            |s| &mut s.color,
+            |c| {
+                c.set_clear(Vec4::new(red, green, blue, alpha));
+                Ok(())
+            },
+        )
     });
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glClearDepth(depth: GLclampd) {
     command("glClearDepth", move |ctx| {
-        ctx.state_mut().depth.set_clear(depth);
-        Ok(())
+        ctx.update(
+            |s| &mut s.depth,
+            |d| {
+                d.set_clear(depth);
+                Ok(())
+            },
+        )
     });
 }
 
@@ -115,7 +141,7 @@ pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
 pub extern "C" fn glDrawBuffer(mode: GLenum) {
     command("glDrawBuffer", move |ctx| {
         let double = ctx.framebuffer().config.double_buffered;
-        ctx.state_mut().color.set_draw_buffer(mode, double)
+        ctx.update(|s| &mut s.color, |c| c.set_draw_buffer(mode, double))
     });
 }
 
@@ -135,19 +161,28 @@ pub extern "C" fn glShadeModel(mode: GLenum) {
             GL_SMOOTH => false,
             _ => return Err(GlError::InvalidEnum),
         };
-        ctx.state_mut().lighting.flat = flat;
-        Ok(())
+        ctx.update(
+            |s| &mut s.lighting.flat,
+            |f| {
+                *f = flat;
+                Ok(())
+            },
+        )
     });
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glFrontFace(mode: GLenum) {
-    command("glFrontFace", move |ctx| ctx.state_mut().polygon.set_front_face(mode));
+    command("glFrontFace", move |ctx| {
+        ctx.update(|s| &mut s.polygon, |p| p.set_front_face(mode))
+    });
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glCullFace(mode: GLenum) {
-    command("glCullFace", move |ctx| ctx.state_mut().polygon.set_cull_face(mode));
+    command("glCullFace", move |ctx| {
+        ctx.update(|s| &mut s.polygon, |p| p.set_cull_face(mode))
+    });
 }
 
 #[unsafe(no_mangle)]
