@@ -68,41 +68,54 @@ impl osmesa_context {
         let fb = self.gl.framebuffer();
         let (w, h) = (b.width.min(fb.width), b.height.min(fb.height));
         let stride = self.row_length.max(b.width) * bpp;
-        let mut row = vec![0u8; w * bpp];
+        // RGBA bytes are the buffer's own layout (a colour's little-endian
+        // bytes are R, G, B, A): rows are copied as they are.
+        let same_layout = self.format == OSMESA_RGBA && b.ty == GL_UNSIGNED_BYTE && cfg!(target_endian = "little");
+        let mut row = if same_layout { Vec::new() } else { vec![0u8; w * bpp] };
         for y in 0..h {
             let src = &fb.front[y * fb.width..y * fb.width + w];
-            for (x, &px) in src.iter().enumerate() {
-                let [r, g, bl, a] = px.to_le_bytes();
-                let out = &mut row[x * bpp..(x + 1) * bpp];
-                match (self.format, b.ty) {
-                    (OSMESA_RGBA, GL_UNSIGNED_BYTE) => out.copy_from_slice(&[r, g, bl, a]),
-                    (OSMESA_BGRA, GL_UNSIGNED_BYTE) => out.copy_from_slice(&[bl, g, r, a]),
-                    (OSMESA_ARGB, GL_UNSIGNED_BYTE) => out.copy_from_slice(&[a, r, g, bl]),
-                    (OSMESA_RGB, _) => out.copy_from_slice(&[r, g, bl]),
-                    (OSMESA_BGR, _) => out.copy_from_slice(&[bl, g, r]),
-                    (OSMESA_RGB_565, _) => {
-                        let v = (u16::from(r) >> 3) << 11 | (u16::from(g) >> 2) << 5 | u16::from(bl) >> 3;
-                        out.copy_from_slice(&v.to_ne_bytes());
-                    }
-                    (format, _) => {
-                        let c = [r, g, bl, a].map(|c| f32::from(c) / 255.0);
-                        let ordered = match format {
-                            OSMESA_BGRA => [c[2], c[1], c[0], c[3]],
-                            OSMESA_ARGB => [c[3], c[0], c[1], c[2]],
-                            _ => c,
-                        };
-                        for (k, v) in ordered.iter().enumerate() {
-                            out[k * 4..k * 4 + 4].copy_from_slice(&v.to_ne_bytes());
-                        }
-                    }
-                }
-            }
             let dest_row = if self.y_up { y } else { b.height - 1 - y };
+            let bytes: &[u8] = if same_layout {
+                bytemuck::cast_slice(src)
+            } else {
+                self.convert_row(src, bpp, b.ty, &mut row);
+                &row
+            };
             // SAFETY: OSMesaMakeCurrent's contract: the buffer holds `height`
             // rows of `stride` bytes (row length ≥ width); dest_row < height
             // and the row written is w·bpp ≤ stride bytes.
             unsafe {
-                ptr::copy_nonoverlapping(row.as_ptr(), (b.addr as *mut u8).add(dest_row * stride), row.len());
+                ptr::copy_nonoverlapping(bytes.as_ptr(), (b.addr as *mut u8).add(dest_row * stride), bytes.len());
+            }
+        }
+    }
+
+    /// One row of colours in the caller's format and type.
+    fn convert_row(&self, src: &[u32], bpp: usize, ty: GLenum, row: &mut [u8]) {
+        for (x, &px) in src.iter().enumerate() {
+            let [r, g, bl, a] = px.to_le_bytes();
+            let out = &mut row[x * bpp..(x + 1) * bpp];
+            match (self.format, ty) {
+                (OSMESA_RGBA, GL_UNSIGNED_BYTE) => out.copy_from_slice(&[r, g, bl, a]),
+                (OSMESA_BGRA, GL_UNSIGNED_BYTE) => out.copy_from_slice(&[bl, g, r, a]),
+                (OSMESA_ARGB, GL_UNSIGNED_BYTE) => out.copy_from_slice(&[a, r, g, bl]),
+                (OSMESA_RGB, _) => out.copy_from_slice(&[r, g, bl]),
+                (OSMESA_BGR, _) => out.copy_from_slice(&[bl, g, r]),
+                (OSMESA_RGB_565, _) => {
+                    let v = (u16::from(r) >> 3) << 11 | (u16::from(g) >> 2) << 5 | u16::from(bl) >> 3;
+                    out.copy_from_slice(&v.to_ne_bytes());
+                }
+                (format, _) => {
+                    let c = [r, g, bl, a].map(|c| f32::from(c) / 255.0);
+                    let ordered = match format {
+                        OSMESA_BGRA => [c[2], c[1], c[0], c[3]],
+                        OSMESA_ARGB => [c[3], c[0], c[1], c[2]],
+                        _ => c,
+                    };
+                    for (k, v) in ordered.iter().enumerate() {
+                        out[k * 4..k * 4 + 4].copy_from_slice(&v.to_ne_bytes());
+                    }
+                }
             }
         }
     }
