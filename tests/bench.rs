@@ -47,7 +47,8 @@ fn the_runner_builds_runs_and_writes_its_tables() {
     );
     for row in [rows[0], rows[1], rows[3], rows[4]] {
         let cells: Vec<&str> = row.split('|').map(str::trim).filter(|c| !c.is_empty()).collect();
-        assert_eq!(cells.len(), 5, "{row}");
+        // the scene, softgl (default threads and one), llvmpipe (1 and 2), softpipe
+        assert_eq!(cells.len(), 6, "{row}");
         for c in &cells[1..] {
             let value: f64 = c.split_whitespace().next().unwrap().parse().unwrap_or(-1.0);
             assert!(value > 0.0, "{c} in {row}");
