@@ -2357,6 +2357,8 @@ void glClearStencil(GLint s);
 
 void glClearIndex(GLfloat c);
 
+void glIndexMask(GLuint mask);
+
 void glClearAccum(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha);
 
 void glAccum(GLenum op, GLfloat value);
@@ -2565,8 +2567,6 @@ void glCopyTexSubImage3D(GLenum target,
                          GLint y,
                          GLsizei width,
                          GLsizei height);
-
-void glIndexMask(GLuint mask);
 
 void glColorTable(GLenum target,
                   GLenum internalformat,

@@ -9,9 +9,7 @@ use crate::abi::types::GLenum;
 
 /// Capabilities that exist in GL 1.x but that softgl does not implement yet:
 /// enabling one is remembered (and reported once), and drawing ignores it.
-const NOT_IMPLEMENTED: &[(GLenum, &str)] = &[
-    (GL_POINT_SMOOTH, "GL_POINT_SMOOTH"),
-];
+const NOT_IMPLEMENTED: &[(GLenum, &str)] = &[(GL_POINT_SMOOTH, "GL_POINT_SMOOTH")];
 
 /// Capabilities kept in the set of other enables: dithering (softgl's
 /// 8-bit colour needs none); `GL_LINE_SMOOTH`, which the rasterizer reads

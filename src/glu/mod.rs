@@ -5,8 +5,8 @@
 //! its C entry points ([`crate::client`]), as a GLU library built on libGL does.
 #![forbid(unsafe_code)]
 
-pub mod nurbs;
 pub mod mipmap;
+pub mod nurbs;
 pub mod project;
 pub mod quadric;
 pub mod strings;

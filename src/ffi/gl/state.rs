@@ -124,6 +124,15 @@ pub extern "C" fn glClearIndex(c: GLfloat) {
     command("glClearIndex", move |_| Ok(()));
 }
 
+/// The colour-index write mask: softgl's visuals are all RGBA, so there is
+/// no index buffer for it to mask (as `glClearIndex` and `glIndex*`, it is
+/// accepted and changes nothing).
+#[unsafe(no_mangle)]
+pub extern "C" fn glIndexMask(mask: GLuint) {
+    let _ = mask;
+    command("glIndexMask", move |_| Ok(()));
+}
+
 #[unsafe(no_mangle)]
 pub extern "C" fn glClearAccum(red: GLfloat, green: GLfloat, blue: GLfloat, alpha: GLfloat) {
     command("glClearAccum", move |ctx| {

@@ -27,12 +27,6 @@ fn ignored(name: &'static str) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glIndexMask(mask: GLuint) {
-    let _ = (mask,);
-    ignored("glIndexMask");
-}
-
-#[unsafe(no_mangle)]
 pub extern "C" fn glColorTable(
     target: GLenum,
     internalformat: GLenum,
