@@ -12,44 +12,13 @@ mod support;
 
 use support::{Driver, Target};
 
-fn trace(target: Target) -> String {
-    let source = support::c_tests_dir().join("nurbs/trace.c");
-    let run = support::build_and_run(&source, target, &[]);
-    assert!(run.success(), "{} run failed: {}", target.name(), run.describe());
-    run.stdout
-}
-
-/// The first differing line, with the case it belongs to.
-fn first_difference(expected: &str, actual: &str) -> Option<String> {
-    let (mut e, mut a) = (expected.lines(), actual.lines());
-    let mut title = String::new();
-    for n in 1.. {
-        match (e.next(), a.next()) {
-            (None, None) => return None,
-            (x, y) if x == y => {
-                if let Some(l) = x.filter(|l| !l.starts_with("  ")) {
-                    title = l.to_string();
-                }
-            }
-            (x, y) => {
-                return Some(format!(
-                    "line {n} (in \"{title}\"): SGI GLU prints {:?}, softgl {:?}",
-                    x.unwrap_or("<end>"),
-                    y.unwrap_or("<end>")
-                ));
-            }
-        }
-    }
-    unreachable!()
-}
-
 #[test]
 fn trace_matches_sgi_glu() {
     if let Err(e) = support::mesa_available() {
         panic!("{e}");
     }
-    let sgi = trace(Target::Mesa(Driver::Llvmpipe));
-    let softgl = trace(Target::Softgl);
+    let sgi = support::glu_trace("nurbs/trace.c", Target::Mesa(Driver::Llvmpipe));
+    let softgl = support::glu_trace("nurbs/trace.c", Target::Softgl);
     // The reference exercises what the trace is meant to cover.
     for needed in [
         "  begin 3\n", // GL_LINE_STRIP
@@ -85,20 +54,9 @@ fn trace_matches_sgi_glu() {
     ] {
         assert!(sgi.contains(needed), "the reference trace lacks {needed:?}");
     }
-    if let Some(d) = first_difference(&sgi, &softgl) {
+    if let Some(d) = support::first_trace_difference(&sgi, &softgl) {
         panic!("{d}");
     }
-}
-
-#[test]
-fn first_difference_finds_the_line() {
-    assert_eq!(first_difference("a\n  x\n", "a\n  x\n"), None);
-    let d = first_difference("a\n  x\nb\n  y\n", "a\n  x\nb\n  z\n").unwrap();
-    assert!(
-        d.contains("line 4") && d.contains("\"b\"") && d.contains("\"  z\""),
-        "{d}"
-    );
-    assert!(first_difference("a\n", "a\nb\n").unwrap().contains("<end>"));
 }
 
 #[test]

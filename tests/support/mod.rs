@@ -354,3 +354,37 @@ pub fn c_programs(folder: &str) -> Vec<PathBuf> {
 pub fn program_name(path: &Path) -> String {
     path.file_stem().and_then(|s| s.to_str()).unwrap_or("?").to_string()
 }
+
+/// The output of a GLU trace program (`c_tests/<path>`) built for `target`:
+/// the tessellator's and NURBS' callback traces compared with SGI's GLU.
+pub fn glu_trace(path: &str, target: Target) -> String {
+    let source = c_tests_dir().join(path);
+    let run = build_and_run(&source, target, &[]);
+    assert!(run.success(), "{} run failed: {}", target.name(), run.describe());
+    run.stdout
+}
+
+/// The first line where two traces differ, with the case it belongs to (the
+/// last line before it that is not indented).
+pub fn first_trace_difference(expected: &str, actual: &str) -> Option<String> {
+    let (mut e, mut a) = (expected.lines(), actual.lines());
+    let mut title = "";
+    for n in 1.. {
+        match (e.next(), a.next()) {
+            (None, None) => return None,
+            (x, y) if x == y => {
+                if let Some(l) = x.filter(|l| !l.starts_with(' ')) {
+                    title = l;
+                }
+            }
+            (x, y) => {
+                return Some(format!(
+                    "line {n} (in \"{title}\"): SGI GLU prints {:?}, softgl {:?}",
+                    x.unwrap_or("<end>"),
+                    y.unwrap_or("<end>")
+                ));
+            }
+        }
+    }
+    unreachable!()
+}
