@@ -1,8 +1,9 @@
 //! GLU's image scaling and mipmap builders against SGI's:
 //! `c_tests/glu/mipmap.c` prints the bytes `gluScaleImage` writes and the
 //! levels `gluBuild1DMipmaps`, `gluBuild2DMipmaps` and the `*MipmapLevels`
-//! forms upload (read back from the texture), for many sizes, formats,
-//! types and pixel-store modes, and the error codes of bad arguments.
+//! forms (1D, 2D and 3D) upload (read back from the texture), for many
+//! sizes, formats, types and pixel-store modes, and the error codes of bad
+//! arguments.
 //! Built against the system's GLU (SGI's sample implementation, as Mesa
 //! ships it) over Mesa and against softgl, the two listings must be
 //! identical byte for byte.
@@ -35,6 +36,10 @@ fn builders_match_sgi_glu() {
         "  level 3 1x1 ",
         "build2dlevels 1908 1401 4x4 0 2 1: 100901",
         "build1d 1908 1401 13: 0",
+        "build3dlevels 1908 1401 2x8x4 0 0 3: 0",
+        "  level 3 1x1x1 ",
+        "build3dlevels 1908 8033 4x4x2 0 0 2: 0",
+        "build3dlevels errors 100901 100900 100900 100904 100901 100901",
         "scale errors 100901 0 100900 100904 100904",
         "build2d errors 100901 100900 100900 100900 100904",
         "unpack alignment restored 4",

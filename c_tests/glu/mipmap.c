@@ -2,7 +2,8 @@
  * gluScaleImage writes for many sizes, formats and types (up and down,
  * non-power-of-two, with pack and unpack modes), the levels
  * gluBuild2DMipmaps / gluBuild2DMipmapLevels and gluBuild1DMipmaps /
- * gluBuild1DMipmapLevels upload (read back with glGetTexImage), and the
+ * gluBuild1DMipmapLevels and gluBuild3DMipmapLevels upload (read back
+ * with glGetTexImage), and the
  * error codes of bad arguments. Built against SGI's GLU (the system's,
  * over Mesa) and against softgl's, the two listings must be identical. */
 #include "../common.h"
@@ -148,6 +149,47 @@ static void build1d(GLenum format, GLenum type, int w)
     show_levels(GL_TEXTURE_1D, format, type);
 }
 
+/* The levels of the bound 3D texture, as show_levels prints them. */
+static void show_levels_3d(GLenum format, GLenum type)
+{
+    int level;
+    for (level = 0; level < 16; level++) {
+        GLint w = 0, h = 0, d = 0;
+        size_t n;
+        glGetTexLevelParameteriv(GL_TEXTURE_3D, level, GL_TEXTURE_WIDTH, &w);
+        glGetTexLevelParameteriv(GL_TEXTURE_3D, level, GL_TEXTURE_HEIGHT, &h);
+        glGetTexLevelParameteriv(GL_TEXTURE_3D, level, GL_TEXTURE_DEPTH, &d);
+        if (w == 0)
+            break;
+        memset(output, 0, sizeof output);
+        printf("  level %d %dx%dx%d ", level, w, h, d);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        if (is_packed(type)) {
+            glGetTexImage(GL_TEXTURE_3D, level, format, type, output);
+            n = (size_t)w * h * d * bytes_per_pixel(format, type);
+        } else {
+            glGetTexImage(GL_TEXTURE_3D, level, GL_RGBA, GL_UNSIGNED_BYTE, output);
+            n = (size_t)w * h * d * 4;
+        }
+        glPixelStorei(GL_PACK_ALIGNMENT, 4);
+        print_bytes(output, n);
+    }
+}
+
+static void build3d_levels(GLenum format, GLenum type, int w, int h, int d, int user, int base, int max)
+{
+    GLint r;
+    size_t n = (size_t)w * (h + 2) * (d + 1) * bytes_per_pixel(format, type) + 64;
+    if (type == GL_FLOAT)
+        fill_floats(n / 4);
+    else
+        fill_input(n);
+    fresh_texture(GL_TEXTURE_3D);
+    r = gluBuild3DMipmapLevels(GL_TEXTURE_3D, GL_RGBA8, w, h, d, format, type, user, base, max, input);
+    printf("build3dlevels %04x %04x %dx%dx%d %d %d %d: %d\n", format, type, w, h, d, user, base, max, r);
+    show_levels_3d(format, type);
+}
+
 int main(void)
 {
     static const GLenum plain[] = {GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT,
@@ -247,6 +289,41 @@ int main(void)
     printf("build1d errors %d %d\n",
            gluBuild1DMipmaps(GL_TEXTURE_1D, GL_RGBA, 0, GL_RGBA, GL_UNSIGNED_BYTE, input),
            gluBuild1DMipmapLevels(GL_TEXTURE_1D, GL_RGBA, 6, GL_RGBA, GL_UNSIGNED_BYTE, 0, 0, 1, input));
+
+    /* 3D levels: full blocks, slices where a dimension is 1, unequal and
+     * non-power-of-two sizes, plain and packed types, unpack modes. Rows
+     * of the smaller levels stay 4-byte multiples (or the alignment is 1):
+     * SGI uploads them under the caller's alignment. Byte-swapped data
+     * and odd widths above a depth of 1 are left out too: SGI's 3D halving
+     * reads swapped elements in native order on little-endian machines,
+     * and an odd width shifts its later blocks by a texel. */
+    build3d_levels(GL_RGBA, GL_UNSIGNED_BYTE, 4, 4, 4, 0, 0, 2);
+    build3d_levels(GL_RGBA, GL_UNSIGNED_BYTE, 2, 8, 4, 0, 0, 3);
+    build3d_levels(GL_RGBA, GL_UNSIGNED_BYTE, 1, 1, 8, 0, 0, 3);
+    build3d_levels(GL_RGBA, GL_UNSIGNED_BYTE, 6, 4, 2, 0, 0, 1);
+    build3d_levels(GL_RGBA, GL_SHORT, 1, 4, 4, 0, 0, 2);
+    build3d_levels(GL_RGBA, GL_FLOAT, 4, 2, 8, 1, 1, 3);
+    build3d_levels(GL_RGBA, GL_UNSIGNED_INT, 2, 2, 2, 0, 0, 1);
+    build3d_levels(GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE, 4, 2, 2, 0, 0, 2);
+    build3d_levels(GL_RGBA, GL_UNSIGNED_SHORT_4_4_4_4, 4, 4, 2, 0, 0, 2);
+    build3d_levels(GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, 4, 2, 4, 0, 1, 2);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    build3d_levels(GL_LUMINANCE, GL_UNSIGNED_BYTE, 8, 1, 4, 0, 0, 3);
+    build3d_levels(GL_LUMINANCE, GL_INT, 2, 2, 4, 0, 0, 2);
+    build3d_levels(GL_RGB, GL_UNSIGNED_SHORT_5_6_5, 2, 2, 4, 0, 0, 2);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glPixelStorei(GL_UNPACK_SKIP_IMAGES, 1);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 1);
+    build3d_levels(GL_RGBA, GL_UNSIGNED_BYTE, 2, 2, 4, 0, 0, 2);
+    glPixelStorei(GL_UNPACK_SKIP_IMAGES, 0);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    printf("build3dlevels errors %d %d %d %d %d %d\n",
+           gluBuild3DMipmapLevels(GL_TEXTURE_3D, GL_RGBA, 4, 0, 4, GL_RGBA, GL_UNSIGNED_BYTE, 0, 0, 0, input),
+           gluBuild3DMipmapLevels(GL_TEXTURE_3D, GL_RGBA, 4, 4, 4, GL_COLOR_INDEX, GL_BITMAP, 0, 0, 0, input),
+           gluBuild3DMipmapLevels(GL_TEXTURE_3D, GL_RGBA, 4, 4, 4, 0x1234, GL_UNSIGNED_BYTE, 0, 0, 0, input),
+           gluBuild3DMipmapLevels(GL_TEXTURE_3D, GL_RGBA, 4, 4, 4, GL_RGB, GL_UNSIGNED_SHORT_4_4_4_4, 0, 0, 0, input),
+           gluBuild3DMipmapLevels(GL_TEXTURE_3D, GL_RGBA, 4, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, 0, 0, 3, input),
+           gluBuild3DMipmapLevels(GL_TEXTURE_3D, GL_RGBA, 3, 5, 6, GL_RGBA, GL_UNSIGNED_BYTE, 0, 0, 0, input));
     printf("gl error %d\n", (int)glGetError());
     return 0;
 }

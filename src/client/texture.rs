@@ -1,5 +1,5 @@
 //! The GL calls of GLU's mipmap builders: the pixel-store queries and
-//! settings, `glTexImage1D`/`glTexImage2D` and the proxy query that picks
+//! settings, `glTexImage1D`/`glTexImage2D`/`glTexImage3D` and the proxy query that picks
 //! the largest size that fits, looked up like the rest of [`super::gl`].
 
 use core::ffi::c_void;
@@ -14,6 +14,8 @@ type GetIntegervFn = unsafe extern "C" fn(GLenum, *mut GLint);
 type PixelStoreiFn = unsafe extern "C" fn(GLenum, GLint);
 type TexImage1DFn = unsafe extern "C" fn(GLenum, GLint, GLint, GLsizei, GLint, GLenum, GLenum, *const c_void);
 type TexImage2DFn = unsafe extern "C" fn(GLenum, GLint, GLint, GLsizei, GLsizei, GLint, GLenum, GLenum, *const c_void);
+type TexImage3DFn =
+    unsafe extern "C" fn(GLenum, GLint, GLint, GLsizei, GLsizei, GLsizei, GLint, GLenum, GLenum, *const c_void);
 type GetTexLevelParameterivFn = unsafe extern "C" fn(GLenum, GLint, GLenum, *mut GLint);
 
 /// The texture functions GLU calls.
@@ -22,6 +24,7 @@ pub struct TexGl {
     pixel_storei: Option<PixelStoreiFn>,
     tex_image_1d: Option<TexImage1DFn>,
     tex_image_2d: Option<TexImage2DFn>,
+    tex_image_3d: Option<TexImage3DFn>,
     get_tex_level_parameteriv: Option<GetTexLevelParameterivFn>,
 }
 
@@ -32,6 +35,7 @@ impl TexGl {
             pixel_storei: resolve!("glPixelStorei", PixelStoreiFn),
             tex_image_1d: resolve!("glTexImage1D", TexImage1DFn),
             tex_image_2d: resolve!("glTexImage2D", TexImage2DFn),
+            tex_image_3d: resolve!("glTexImage3D", TexImage3DFn),
             get_tex_level_parameteriv: resolve!("glGetTexLevelParameteriv", GetTexLevelParameterivFn),
         }
     }
@@ -62,6 +66,8 @@ impl TexGl {
             skip_pixels: q(GL_UNPACK_SKIP_PIXELS, GL_PACK_SKIP_PIXELS),
             lsb_first: q(GL_UNPACK_LSB_FIRST, GL_PACK_LSB_FIRST) != 0,
             swap_bytes: q(GL_UNPACK_SWAP_BYTES, GL_PACK_SWAP_BYTES) != 0,
+            skip_images: q(GL_UNPACK_SKIP_IMAGES, GL_PACK_SKIP_IMAGES),
+            image_height: q(GL_UNPACK_IMAGE_HEIGHT, GL_PACK_IMAGE_HEIGHT),
         }
     }
 
@@ -91,6 +97,8 @@ impl TexSink for TexGl {
         self.store(GL_UNPACK_SKIP_ROWS, m.skip_rows);
         self.store(GL_UNPACK_SKIP_PIXELS, m.skip_pixels);
         self.store(GL_UNPACK_SWAP_BYTES, i32::from(m.swap_bytes));
+        self.store(GL_UNPACK_SKIP_IMAGES, m.skip_images);
+        self.store(GL_UNPACK_IMAGE_HEIGHT, m.image_height);
     }
 
     fn tex_image(
@@ -118,6 +126,29 @@ impl TexSink for TexGl {
         } else if let Some(f) = self.tex_image_2d {
             // SAFETY: as above, `size.1` tightly packed rows.
             unsafe { f(target, level, internal, size.0, size.1, 0, format, ty, ptr) }
+        }
+    }
+
+    fn tex_image_3d(
+        &self,
+        target: GLenum,
+        level: i32,
+        internal: i32,
+        size: (i32, i32, i32),
+        format: GLenum,
+        ty: GLenum,
+        data: &[u8],
+    ) {
+        let ptr = if data.is_empty() {
+            std::ptr::null()
+        } else {
+            data.as_ptr().cast::<c_void>()
+        };
+        if let Some(f) = self.tex_image_3d {
+            // SAFETY: the caller set the unpack modes so that the GL reads
+            // `size.2` tightly packed images of `size.1` rows, which `data`
+            // holds (or null).
+            unsafe { f(target, level, internal, size.0, size.1, size.2, 0, format, ty, ptr) }
         }
     }
 

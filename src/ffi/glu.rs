@@ -546,8 +546,10 @@ pub unsafe extern "C" fn gluBuild2DMipmaps(
     })
 }
 
+/// # Safety
+/// `data` must be null or hold the volume as the unpack modes lay it out.
 #[unsafe(no_mangle)]
-pub extern "C" fn gluBuild3DMipmapLevels(
+pub unsafe extern "C" fn gluBuild3DMipmapLevels(
     target: GLenum,
     internalFormat: GLint,
     width: GLsizei,
@@ -560,21 +562,26 @@ pub extern "C" fn gluBuild3DMipmapLevels(
     max: GLint,
     data: *const GLvoid,
 ) -> GLint {
-    let _ = (
+    let b = Build {
         target,
-        internalFormat,
-        width,
-        height,
-        depth,
+        internal: internalFormat,
         format,
-        type_,
-        level,
+        ty: type_,
+        user_level: level,
         base,
         max,
-        data,
-    );
-    ignored("gluBuild3DMipmapLevels");
-    GLU_INVALID_OPERATION as GLint
+    };
+    let size = (width, height, depth);
+    let len = mipmap::volume_extent(size, format, type_, &tex_gl().unpack_modes()).unwrap_or(0);
+    let image: &[u8] = if data.is_null() || len == 0 {
+        &[]
+    } else {
+        // SAFETY: the caller guarantees the volume's bytes at `data`.
+        unsafe { std::slice::from_raw_parts(data.cast::<u8>(), len) }
+    };
+    mipmap_result("gluBuild3DMipmapLevels", || {
+        mipmap::build_3d_levels(tex_gl(), &b, size, image)
+    })
 }
 
 #[unsafe(no_mangle)]

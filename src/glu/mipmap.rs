@@ -1,6 +1,7 @@
 //! GLU's image scaling and mipmap builders, with SGI GLU 1.3's arithmetic:
 //! `gluScaleImage`, `gluBuild1DMipmaps`, `gluBuild2DMipmaps`,
-//! `gluBuild1DMipmapLevels` and `gluBuild2DMipmapLevels`.
+//! `gluBuild1DMipmapLevels`, `gluBuild2DMipmapLevels` and
+//! `gluBuild3DMipmapLevels`.
 //!
 //! SGI's GLU has two filters, and both are reproduced to the bit so that
 //! the levels a program gets are the ones it gets from Mesa's libGLU:
@@ -11,7 +12,9 @@
 //! - the **typed path** (the 2D builders): a non-power-of-two image is
 //!   box-filtered in its own type (truncated, clamped at the edges), and
 //!   each smaller level is the mean of 2×2 (or 2×1) texels of the one
-//!   above, uploaded in the client's format and type.
+//!   above, uploaded in the client's format and type; the 3D builder
+//!   averages 2×2×2 blocks (fewer along dimensions that reached 1) in
+//!   double precision (single for packed types), truncated.
 //!
 //! Sizes: `gluBuild*Mipmaps` rescale to the nearest power of two (SGI's
 //! rounding: 3·2ⁿ⁻¹ and above goes up) that the GL's proxy texture accepts.
@@ -36,6 +39,8 @@ pub struct StoreModes {
     pub skip_pixels: i32,
     pub lsb_first: bool,
     pub swap_bytes: bool,
+    pub skip_images: i32,
+    pub image_height: i32,
 }
 
 impl Default for StoreModes {
@@ -47,6 +52,8 @@ impl Default for StoreModes {
             skip_pixels: 0,
             lsb_first: false,
             swap_bytes: false,
+            skip_images: 0,
+            image_height: 0,
         }
     }
 }
@@ -66,6 +73,18 @@ pub trait TexSink {
         level: i32,
         internal: i32,
         size: (i32, i32),
+        format: GLenum,
+        ty: GLenum,
+        data: &[u8],
+    );
+    /// `glTexImage3D`, with the unpack modes set as for [`Self::tex_image`].
+    #[allow(clippy::too_many_arguments)]
+    fn tex_image_3d(
+        &self,
+        target: GLenum,
+        level: i32,
+        internal: i32,
+        size: (i32, i32, i32),
         format: GLenum,
         ty: GLenum,
         data: &[u8],
@@ -295,6 +314,19 @@ pub fn image_extent(width: i32, height: i32, format: GLenum, ty: GLenum, m: &Sto
     };
     let total = l.start as u64 + (h - 1) * l.row as u64 + last_row;
     usize::try_from(total).ok().filter(|&n| n <= isize::MAX as usize)
+}
+
+/// The bytes a client volume of `width × height × depth` occupies under
+/// the unpack modes `m` (image height and skipped images included).
+pub fn volume_extent(size: (i32, i32, i32), format: GLenum, ty: GLenum, m: &StoreModes) -> Option<usize> {
+    let (w, h, d) = size;
+    if w <= 0 || h <= 0 || d <= 0 {
+        return Some(0);
+    }
+    let per_image = i64::from(if m.image_height > 0 { m.image_height } else { h });
+    // The volume read as one tall image: whole images before the last.
+    let rows = (i64::from(m.skip_images.max(0)) + i64::from(d) - 1) * per_image + i64::from(h);
+    image_extent(w, i32::try_from(rows).ok()?, format, ty, m)
 }
 
 /// A zeroed scratch buffer of `n` elements, or `GLU_OUT_OF_MEMORY`.
@@ -1220,6 +1252,166 @@ fn build_2d_core(gl: &dyn TexSink, b: &Build, size: (i32, i32), fit: (i32, i32),
     Ok(())
 }
 
+/// A client volume in memory: a [`Source`] plus the distance between
+/// images.
+#[derive(Clone, Copy)]
+struct Volume<'a> {
+    data: &'a [u8],
+    start: usize,
+    row: usize,
+    image: usize,
+    swap: bool,
+}
+
+/// SGI's `halveImage3D` / `halveImagePackedPixel3D` (and their slice
+/// forms): the next level of a `w × h × d` volume, `d` > 1, each texel the
+/// mean of the 2×2×2 block above it (2×2 or 2 where the width or height is
+/// already 1), summed in x, then y, then z order and truncated; tightly
+/// packed. A single image (`d` = 1) is halved as the 2D builders do.
+fn halve_3d(px: &Pixels, size: (usize, usize, usize), v: Volume) -> GluResult<Vec<u8>> {
+    let (w, h, d) = size;
+    if d == 1 {
+        let src = Source {
+            data: v.data,
+            start: v.start,
+            row: v.row,
+            swap: v.swap,
+        };
+        return halve_typed(px, w, h, src);
+    }
+    let group = px.group();
+    let (nw, nh, nd) = ((w / 2).max(1), (h / 2).max(1), d / 2);
+    // The block's corners, in SGI's summation order.
+    let (sx, sy) = (if w > 1 { 2 } else { 1 }, if h > 1 { 2 } else { 1 });
+    let mut corners = Vec::with_capacity(8);
+    for z in 0..2 {
+        for y in 0..sy {
+            for x in 0..sx {
+                corners.push(z * v.image + y * v.row + x * group);
+            }
+        }
+    }
+    let n = corners.len();
+    let mut out = scratch::<u8>(nw * nh * nd * group)?;
+    let mut at = 0;
+    for z in 0..nd {
+        for y in 0..nh {
+            for x in 0..nw {
+                let base = v.start + 2 * z * v.image + sy * y * v.row + sx * x * group;
+                match px.ty {
+                    Type::Packed(p) => {
+                        // Packed fields are averaged in single precision.
+                        let mut totals = [0.0f32; 4];
+                        for &c in &corners {
+                            let one = p.extract(v.data, base + c, v.swap);
+                            for (t, x) in totals.iter_mut().zip(one) {
+                                *t += x;
+                            }
+                        }
+                        for t in &mut totals {
+                            *t /= n as f32;
+                        }
+                        p.put(&mut out, at, p.shove(&totals), false);
+                    }
+                    Type::Plain(e) => {
+                        for k in 0..px.n {
+                            let sum: f64 = corners
+                                .iter()
+                                .map(|&c| element(v.data, base + c + k * e.size(), e, v.swap))
+                                .sum();
+                            put_element(&mut out, at + k * e.size(), e, sum / n as f64);
+                        }
+                    }
+                    Type::Bitmap => {}
+                }
+                at += group;
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// `gluBuild3DMipmapLevels`.
+pub fn build_3d_levels(gl: &dyn TexSink, b: &Build, size: (i32, i32, i32), data: &[u8]) -> GluResult {
+    let ty = check_args(b.format, b.ty)?;
+    if size.0 < 1 || size.1 < 1 || size.2 < 1 {
+        return Err(GLU_INVALID_VALUE);
+    }
+    if ty == Type::Bitmap {
+        return Err(GLU_INVALID_ENUM);
+    }
+    let log = exact_log2(size.0).max(exact_log2(size.1)).max(exact_log2(size.2));
+    check_levels(b, log)?;
+    build_3d_core(gl, b, size, ty, data)
+}
+
+/// SGI's `gluBuild3DMipmapLevelsCore` for an image used at its own size:
+/// level `user_level` is the client's volume, each further one the
+/// halving of the one before, down to 1×1×1.
+fn build_3d_core(gl: &dyn TexSink, b: &Build, size: (i32, i32, i32), ty: Type, data: &[u8]) -> GluResult {
+    let px = Pixels::new(b.format, ty);
+    let group = px.group();
+    let modes = gl.unpack_modes();
+    let l = layout(size.0 as usize, b.format, ty, &modes);
+    let (mut w, mut h, mut d) = (size.0 as usize, size.1 as usize, size.2 as usize);
+    let per_image = if modes.image_height > 0 {
+        modes.image_height as usize
+    } else {
+        h
+    };
+    let user = Volume {
+        data,
+        start: l.start + modes.skip_images.max(0) as usize * per_image * l.row,
+        row: l.row,
+        image: per_image * l.row,
+        swap: l.swap,
+    };
+    let levels = exact_log2(size.0).max(exact_log2(size.1)).max(exact_log2(size.2)) + b.user_level;
+    let _restore = Restore { gl, modes };
+    tight(gl);
+    let upload = |level: i32, dims: (usize, usize, usize), bytes: &[u8]| {
+        if b.wanted(level) {
+            let dims = (dims.0 as i32, dims.1 as i32, dims.2 as i32);
+            gl.tex_image_3d(b.target, level, b.internal, dims, b.format, b.ty, bytes);
+        }
+    };
+    let mut level = b.user_level;
+    if b.wanted(level) {
+        // The client's volume, tightly packed in native byte order.
+        let mut copy = scratch::<u8>(w * h * d * group)?;
+        for (i, dst) in copy.chunks_exact_mut(w * group).enumerate() {
+            let from = user.start + (i / h) * user.image + (i % h) * user.row;
+            if let Some(src) = data.get(from..from + w * group) {
+                dst.copy_from_slice(src);
+            }
+        }
+        if user.swap {
+            swap_elements(&mut copy, px.elem);
+        }
+        upload(level, (w, h, d), &copy);
+    }
+    let mut image = Vec::new();
+    while level < levels {
+        let src = if level == b.user_level {
+            user
+        } else {
+            Volume {
+                data: &image,
+                start: 0,
+                row: w * group,
+                image: w * h * group,
+                swap: false,
+            }
+        };
+        let next = halve_3d(&px, (w, h, d), src)?;
+        (w, h, d) = ((w / 2).max(1), (h / 2).max(1), (d / 2).max(1));
+        image = next;
+        level += 1;
+        upload(level, (w, h, d), &image);
+    }
+    Ok(())
+}
+
 /// Reverses the bytes of each `elem`-byte element (the GL is then told
 /// the data is in native order).
 fn swap_elements(data: &mut [u8], elem: usize) {
@@ -1260,6 +1452,21 @@ mod tests {
             } else {
                 self.uploads.borrow_mut().push((level, size.0, size.1, data.to_vec()));
             }
+        }
+        fn tex_image_3d(
+            &self,
+            _: GLenum,
+            level: i32,
+            _: i32,
+            size: (i32, i32, i32),
+            _: GLenum,
+            _: GLenum,
+            data: &[u8],
+        ) {
+            // Recorded with the images stacked as rows.
+            self.uploads
+                .borrow_mut()
+                .push((level, size.0, size.1 * size.2, data.to_vec()));
         }
         fn proxy_width(&self, _: GLenum) -> i32 {
             *self.proxy.borrow()
@@ -1337,6 +1544,36 @@ mod tests {
         let levels = Build { max: 1, ..rgba_ubyte() };
         assert_eq!(build_2d_levels(&gl, &levels, (6, 4), &data), Ok(()));
         assert_eq!(build_2d_levels(&gl, &levels, (6, 5), &data), Err(GLU_INVALID_VALUE));
+    }
+
+    #[test]
+    fn volumes_halve_by_truncated_means_of_blocks() {
+        let gl = recorder(1024);
+        let b = Build {
+            target: GL_TEXTURE_3D,
+            format: GL_LUMINANCE,
+            max: 2,
+            ..rgba_ubyte()
+        };
+        // 4×1×2 luminance: the height is already 1, so 2×1×2 blocks.
+        let data = [0u8, 1, 10, 20, 2, 4, 30, 41];
+        build_3d_levels(&gl, &b, (4, 1, 2), &data).unwrap();
+        let up = gl.uploads.borrow();
+        let got: Vec<(i32, i32, i32, Vec<u8>)> = up.iter().cloned().collect();
+        // (0+1+2+4)/4 = 1.75 → 1, (10+20+30+41)/4 = 25.25 → 25; then the
+        // 2×1×1 image halves as a row: (1 + 25) / 2 = 13.
+        assert_eq!(got[1], (1, 2, 1, vec![1, 25]));
+        assert_eq!(got[2], (2, 1, 1, vec![13]));
+        assert_eq!(got.len(), 3);
+        drop(up);
+        let bitmap = Build { ty: GL_BITMAP, ..b };
+        assert_eq!(build_3d_levels(&gl, &bitmap, (4, 1, 2), &data), Err(GLU_INVALID_ENUM));
+        assert_eq!(build_3d_levels(&gl, &b, (4, 0, 2), &data), Err(GLU_INVALID_VALUE));
+        let too_many = Build { max: 3, ..b };
+        assert_eq!(
+            build_3d_levels(&gl, &too_many, (4, 1, 2), &data),
+            Err(GLU_INVALID_VALUE)
+        );
     }
 
     #[test]
