@@ -1126,18 +1126,25 @@ fn a_program_looping_in_display_ends_once_its_frames_are_written() {
     assert_eq!(first_pixel(&dir.join("some/f-0004.png")), [0, 0, 255]);
 
     // with events left it cannot end by itself: GLUT says why, then the timeout
+    events_left_run_to_the_timeout(
+        &dir,
+        src,
+        "it draws in a loop, so the 1 scripted event(s) left can never run",
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A program looping in its display callback, given an event it can never
+/// reach: GLUT says `why` on stderr, then the run ends at its 1 s timeout.
+fn events_left_run_to_the_timeout(dir: &Path, src: &str, why: &str) {
     let out = softgl(&["run", src, "--events", "key:x", "--timeout", "1"])
-        .current_dir(&dir)
+        .current_dir(dir)
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(1));
     let err = text(&out.stderr);
-    assert!(
-        err.contains("it draws in a loop, so the 1 scripted event(s) left can never run"),
-        "{err}"
-    );
+    assert!(err.contains(why), "{err}");
     assert!(last_error_line(&out).contains("did not finish within 1 s"), "{err}");
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A single-buffered program that draws in a loop inside its display
@@ -1192,17 +1199,7 @@ fn a_single_buffered_program_flushing_in_a_display_loop_ends_too() {
     assert_eq!(first_pixel(&dir.join("some/f-0003.png")), [0, 0, 255]);
 
     // With events left it cannot end by itself: GLUT says why, then the timeout.
-    let out = softgl(&["run", src, "--events", "key:x", "--timeout", "1"])
-        .current_dir(&dir)
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(1));
-    let err = text(&out.stderr);
-    assert!(
-        err.contains("the display callback flushed 100 times without returning"),
-        "{err}"
-    );
-    assert!(last_error_line(&out).contains("did not finish within 1 s"), "{err}");
+    events_left_run_to_the_timeout(&dir, src, "the display callback flushed 100 times without returning");
     let _ = std::fs::remove_dir_all(&dir);
 }
 
