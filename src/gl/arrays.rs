@@ -3,6 +3,7 @@
 //! (`ffi::gl::arrays`); this module only keeps what the program declared.
 
 use super::error::{GlError, GlResult, check_enum, check_value};
+use super::texture::MAX_UNITS;
 use crate::abi::gl::*;
 use crate::abi::glext::{GL_FOG_COORDINATE_ARRAY, GL_SECONDARY_COLOR_ARRAY};
 use crate::abi::types::GLenum;
@@ -65,7 +66,11 @@ pub struct ClientArrays {
     pub vertex: ArrayPointer,
     pub normal: ArrayPointer,
     pub color: ArrayPointer,
-    pub texcoord: ArrayPointer,
+    /// The texture coordinate array of each unit.
+    pub texcoord: [ArrayPointer; MAX_UNITS],
+    /// `GL_CLIENT_ACTIVE_TEXTURE`, as an index: the unit whose texture
+    /// coordinate array `glTexCoordPointer` and the client state name.
+    pub client_unit: usize,
     pub edge_flag: ArrayPointer,
     pub index: ArrayPointer,
     /// `glSecondaryColorPointer` (GL 1.4).
@@ -84,7 +89,8 @@ impl Default for ClientArrays {
             vertex: ArrayPointer::new(4, GL_FLOAT),
             normal: ArrayPointer::new(3, GL_FLOAT),
             color: ArrayPointer::new(4, GL_FLOAT),
-            texcoord: ArrayPointer::new(4, GL_FLOAT),
+            texcoord: [ArrayPointer::new(4, GL_FLOAT); MAX_UNITS],
+            client_unit: 0,
             edge_flag: ArrayPointer::new(1, GL_UNSIGNED_BYTE),
             index: ArrayPointer::new(1, GL_FLOAT),
             secondary_color: ArrayPointer::new(3, GL_FLOAT),
@@ -114,7 +120,7 @@ impl ClientArrays {
             Array::Vertex => &self.vertex,
             Array::Normal => &self.normal,
             Array::Color => &self.color,
-            Array::TexCoord => &self.texcoord,
+            Array::TexCoord => &self.texcoord[self.client_unit],
             Array::EdgeFlag => &self.edge_flag,
             Array::Index => &self.index,
             Array::SecondaryColor => &self.secondary_color,
@@ -127,7 +133,7 @@ impl ClientArrays {
             Array::Vertex => &mut self.vertex,
             Array::Normal => &mut self.normal,
             Array::Color => &mut self.color,
-            Array::TexCoord => &mut self.texcoord,
+            Array::TexCoord => &mut self.texcoord[self.client_unit],
             Array::EdgeFlag => &mut self.edge_flag,
             Array::Index => &mut self.index,
             Array::SecondaryColor => &mut self.secondary_color,
@@ -181,17 +187,18 @@ impl ClientArrays {
         })
     }
 
-    pub fn all_mut(&mut self) -> [&mut ArrayPointer; 8] {
+    pub fn all_mut(&mut self) -> impl Iterator<Item = &mut ArrayPointer> {
         [
             &mut self.vertex,
             &mut self.normal,
             &mut self.color,
-            &mut self.texcoord,
             &mut self.edge_flag,
             &mut self.index,
             &mut self.secondary_color,
             &mut self.fog_coord,
         ]
+        .into_iter()
+        .chain(self.texcoord.iter_mut())
     }
 
     /// A deleted buffer is unbound from everything that named it.
@@ -250,7 +257,8 @@ impl ClientArrays {
                 (p.size, p.ty, p.stride, p.pointer, p.buffer) = (size, ty, stride, pointer + offset, buffer);
             }
         };
-        set(&mut self.texcoord, t > 0, t, GL_FLOAT, 0);
+        // The texture coordinates are the client active unit's (§2.8).
+        set(&mut self.texcoord[self.client_unit], t > 0, t, GL_FLOAT, 0);
         let (cs, ct) = c.unwrap_or((4, GL_FLOAT));
         set(&mut self.color, c.is_some(), cs, ct, pc);
         set(&mut self.normal, n, 3, GL_FLOAT, pn);
@@ -292,7 +300,7 @@ mod tests {
         let mut a = ClientArrays::default();
         a.interleaved(GL_T2F_C4UB_V3F, 0, 1000).unwrap();
         assert_eq!(
-            (a.texcoord.pointer, a.color.pointer, a.vertex.pointer),
+            (a.texcoord[0].pointer, a.color.pointer, a.vertex.pointer),
             (1000, 1008, 1012)
         );
         assert_eq!(a.vertex.stride, 24);

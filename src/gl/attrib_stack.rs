@@ -29,7 +29,7 @@ use super::pixels::PixelStore;
 use super::pixels::transfer::PixelMode;
 use super::raster_pos::RasterPos;
 use super::stencil::StencilState;
-use super::texture::{Params, Target, TexEnv};
+use super::texture::{MAX_UNITS, Params, Target, TexEnv};
 use crate::abi::gl::*;
 use crate::abi::glext::GL_COLOR_SUM;
 use crate::abi::types::{GLbitfield, GLenum};
@@ -195,12 +195,30 @@ struct SavedServer {
     /// `GL_EVAL_BIT`: the two evaluator grids (the map enables are
     /// capabilities; the maps themselves are not saved).
     eval_grids: Option<(super::eval::Grid, super::eval::Grid)>,
-    /// `GL_TEXTURE_BIT`: the 2D binding, the texture environment, and the
-    /// bound object's parameters.
-    texture: Option<([u32; 4], TexEnv, [Params; 4])>,
-    /// `GL_TEXTURE_BIT`: the texture coordinate generation's modes and
-    /// planes (the enables are capabilities).
-    texgen: Option<super::texgen::TexGen>,
+    /// `GL_TEXTURE_BIT`: the active unit, and per unit the bindings, the
+    /// texture environment and the bound objects' parameters.
+    texture: Option<(usize, Box<[UnitTextures; MAX_UNITS]>)>,
+    /// `GL_TEXTURE_BIT`: each unit's texture coordinate generation modes
+    /// and planes.
+    texgen: Option<Box<[super::texgen::TexGen; MAX_UNITS]>>,
+    /// `GL_ENABLE_BIT` or `GL_TEXTURE_BIT`: each unit's texture target and
+    /// texgen enables (per-unit capabilities, which `capabilities` leaves
+    /// out).
+    unit_enables: Option<[UnitEnables; MAX_UNITS]>,
+}
+
+/// A unit's bindings, environment and its bound objects' parameters.
+type UnitTextures = ([u32; 4], TexEnv, [Params; 4]);
+
+/// A unit's target enables and texgen S/T/R/Q enables.
+type UnitEnables = ([bool; 4], [bool; 4]);
+
+/// The capabilities that exist once per texture unit.
+fn per_unit_capability(cap: GLenum) -> bool {
+    matches!(
+        cap,
+        GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP | GL_TEXTURE_GEN_S..=GL_TEXTURE_GEN_Q
+    )
 }
 
 /// What one `glPushClientAttrib` saved.
@@ -244,7 +262,7 @@ pub fn push_attrib(ctx: &mut Context, mask: GLbitfield) -> GlResult {
     }
     let mut capabilities = Vec::new();
     for &(cap, bit) in CAPABILITY_GROUPS {
-        if mask & (bit | GL_ENABLE_BIT) != 0 {
+        if mask & (bit | GL_ENABLE_BIT) != 0 && !per_unit_capability(cap) {
             capabilities.push((cap, enable::is_enabled(ctx, cap)?));
         }
     }
@@ -306,11 +324,17 @@ pub fn push_attrib(ctx: &mut Context, mask: GLbitfield) -> GlResult {
         read_buffer: group(mask, GL_PIXEL_MODE_BIT, || s.color.read_buffer),
         pixel_mode: group(mask, GL_PIXEL_MODE_BIT, || s.pixel_mode),
         eval_grids: group(mask, GL_EVAL_BIT, || (ctx.eval.grid1, ctx.eval.grid2)),
-        texgen: group(mask, GL_TEXTURE_BIT, || s.texgen),
+        texgen: group(mask, GL_TEXTURE_BIT, || Box::new(s.texgen)),
         texture: group(mask, GL_TEXTURE_BIT, || {
             let t = &s.texture;
-            let params = Target::ALL.map(|target| t.bound(target).params);
-            (t.bound, t.env, params)
+            let units = std::array::from_fn(|u| {
+                let params = Target::ALL.map(|target| t.bound_in(u, target).params);
+                (t.units[u].bound, t.units[u].env, params)
+            });
+            (t.active_unit, Box::new(units))
+        }),
+        unit_enables: group(mask, GL_ENABLE_BIT | GL_TEXTURE_BIT, || {
+            std::array::from_fn(|u| (s.texture.units[u].enabled, s.texgen[u].coords.map(|c| c.enabled)))
         }),
     };
     ctx.attrib_stacks.server.push(saved);
@@ -361,19 +385,32 @@ pub fn pop_attrib(ctx: &mut Context) -> GlResult {
         l.color_material.mode = g.color_material_mode;
         l.flat = g.flat;
     }
-    if let Some((bound, env, params)) = saved.texture {
+    if let Some((active, units)) = saved.texture {
         // A texture deleted since the push is not brought back.
         let t = &mut s.texture;
-        for target in Target::ALL {
-            let name = bound[target.index()];
-            let name = if name == 0 || t.is_texture(name) { name } else { 0 };
-            // The name was bound to this target before, so this succeeds.
-            let _ = t.bind(target, name);
-            if t.bound(target).params != params[target.index()] {
-                t.bound_mut(target).params = params[target.index()];
+        for (u, (bound, env, params)) in units.iter().enumerate() {
+            t.active_unit = u;
+            for target in Target::ALL {
+                let name = bound[target.index()];
+                let name = if name == 0 || t.is_texture(name) { name } else { 0 };
+                // The name was bound to this target before, so this succeeds.
+                let _ = t.bind(target, name);
+                if t.bound(target).params != params[target.index()] {
+                    t.bound_mut(target).params = params[target.index()];
+                }
+            }
+            t.units[u].env = *env;
+        }
+        t.active_unit = active;
+        s.matrices.texture_unit = active;
+    }
+    if let Some(enables) = saved.unit_enables {
+        for (u, (targets, generated)) in enables.into_iter().enumerate() {
+            s.texture.units[u].enabled = targets;
+            for (c, on) in s.texgen[u].coords.iter_mut().zip(generated) {
+                c.enabled = on;
             }
         }
-        t.env = env;
     }
     if let Some((func, write_mask, clear)) = saved.depth {
         (s.depth.func, s.depth.write_mask, s.depth.clear) = (func, write_mask, clear);
@@ -417,10 +454,13 @@ pub fn pop_attrib(ctx: &mut Context) -> GlResult {
         };
     }
     if let Some(mut texgen) = saved.texgen {
-        for (c, now) in texgen.coords.iter_mut().zip(s.texgen.coords) {
-            c.enabled = now.enabled;
+        // The enables were restored with the other per-unit ones.
+        for (g, now) in texgen.iter_mut().zip(&s.texgen) {
+            for (c, now) in g.coords.iter_mut().zip(now.coords) {
+                c.enabled = now.enabled;
+            }
         }
-        s.texgen = texgen;
+        s.texgen = *texgen;
     }
     if let Some(fog) = saved.fog {
         s.fog = FogState {

@@ -91,8 +91,10 @@ pub struct State {
     pub polygon_stipple: super::stencil::PolygonStipple,
     /// The occlusion query being counted, if any.
     pub occlusion: Option<super::occlusion::ActiveQuery>,
-    /// `glTexGen`.
-    pub texgen: super::texgen::TexGen,
+    /// `glSampleCoverage` (`GL_MULTISAMPLE_BIT`).
+    pub sample_coverage: super::multisample::SampleCoverage,
+    /// `glTexGen`, per texture unit.
+    pub texgen: [super::texgen::TexGen; super::texture::MAX_UNITS],
     /// Capabilities softgl accepts but does not implement yet (textures,
     /// stencil, logic ops, ...), so `glIsEnabled` answers truthfully.
     pub other_enables: BTreeSet<GLenum>,
@@ -265,6 +267,7 @@ impl Context {
                 polygon_stipple: Default::default(),
                 occlusion: None,
                 texgen: Default::default(),
+                sample_coverage: Default::default(),
                 other_enables,
             },
             derived: None,
@@ -565,8 +568,24 @@ impl Context {
         self.current.normal = n;
     }
 
+    /// `glTexCoord`: unit 0's coordinates.
     pub fn set_texcoord(&mut self, t: Vec4) {
-        self.current.texcoord = t;
+        self.current.texcoord[0] = t;
+    }
+
+    /// `glMultiTexCoord` for unit `unit` (< `MAX_UNITS`).
+    pub fn set_unit_texcoord(&mut self, unit: usize, t: Vec4) {
+        self.current.texcoord[unit] = t;
+    }
+
+    /// `glActiveTexture`: the unit that texture state commands, the
+    /// `GL_TEXTURE` matrix mode and their queries act on.
+    pub fn set_active_texture(&mut self, unit: usize) {
+        if self.state.texture.active_unit != unit {
+            // No derived setup depends on which unit is active.
+            self.state.texture.active_unit = unit;
+            self.state.matrices.texture_unit = unit;
+        }
     }
 
     pub fn set_secondary_color(&mut self, c: Vec4) {

@@ -12,14 +12,17 @@ use crate::abi::types::GLenum;
 use crate::framebuffer::Framebuffer;
 use crate::pipeline::clip::ClipVolume;
 use crate::pipeline::color_ops::{BlendSetup, ColorOps, ColorParams, FogSetup};
+use crate::pipeline::combine::UnitSlots;
 use crate::pipeline::fragment::{DepthTest, DrawTargets, FragmentSetup, SharedTexture, pack_unit_color, to_byte};
 use crate::pipeline::fragment_stages::StencilSetup;
 use crate::pipeline::light::LightSetup;
 use crate::pipeline::options::{LightingMode, Quality, RenderOptions};
 use crate::pipeline::per_pixel::{PerPixelSetup, PhongShader};
 use crate::pipeline::raster::{CullMode, OffsetSetup, PolygonMode, RasterSetup, Rect, ViewportMap};
+use crate::pipeline::texgen::TexGenSetup;
 use crate::pipeline::texture::TextureStage;
 use crate::pipeline::transform::VertexSetup;
+use crate::pipeline::varyings::{MAX_UNITS, live_units};
 
 /// Half-size of the clipping guard band, in pixels.
 const GUARD_BAND_PIXELS: f32 = (1 << 19) as f32;
@@ -85,16 +88,7 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
         GL_LEFT if double => DrawTargets::FrontAndBack,
         _ => DrawTargets::Front,
     };
-    let t = &s.texture;
-    let texture = t
-        .active()
-        .and_then(|(target, obj)| TextureStage::new(target, obj, t.env.mode, t.env.color, t.env.lod_bias))
-        .map(|stage| match t.env.mode {
-            GL_COMBINE => stage.with_combine(&t.env.combine),
-            _ => stage,
-        })
-        .map(|stage| SharedTexture(Arc::new(stage)));
-    let textured = texture.is_some();
+    let texture = texture_stages(s);
     let fragment = FragmentSetup {
         texture,
         depth: (s.depth.test && fb.config.depth).then_some(DepthTest {
@@ -235,18 +229,62 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
     vertex.point = s.point.attenuation_setup(p.point_size);
     vertex.fog_from_coord = s.fog.coord_source == crate::abi::glext::GL_FOG_COORDINATE;
     vertex.color_sum = !lit && s.fog.color_sum;
-    vertex.texture_matrix = texture_matrix(s, textured);
-    vertex.texgen = textured
-        .then(|| crate::pipeline::texgen::TexGenSetup::new(&s.texgen))
-        .flatten();
+    // Unit 0's coordinates always travel (feedback reports them).
+    let textured = textured_units(&raster);
+    vertex.tex_mask = textured | 1;
+    for u in live_units(textured) {
+        vertex.tex_units[u].texgen = TexGenSetup::new(&s.texgen[u]);
+    }
+    set_texture_matrices(&mut vertex, s, textured);
     Derived { vertex, raster }
 }
 
-/// The texture matrix the vertex stage applies: none when texturing is off
-/// or it is the identity.
-fn texture_matrix(s: &State, textured: bool) -> Option<glam::Mat4> {
-    let m = *s.matrices.texture.top();
-    (textured && m != glam::Mat4::IDENTITY).then_some(m)
+/// The texture stages of the units that texture (enabled, with a complete
+/// texture), in unit order; `None` when none does.
+fn texture_stages(s: &State) -> Option<SharedTexture> {
+    let t = &s.texture;
+    let stages: Vec<(usize, TextureStage)> = (0..MAX_UNITS)
+        .filter_map(|u| {
+            let (target, obj) = t.unit_texture(u)?;
+            let env = &t.units[u].env;
+            let stage = TextureStage::new(target, obj, env.mode, env.color, env.lod_bias)?;
+            Some((u, stage.for_unit(u)))
+        })
+        .collect();
+    if stages.is_empty() {
+        return None;
+    }
+    // Each textured unit's slot, for the crossbar's GL_TEXTUREn sources.
+    let mut slots = [None; MAX_UNITS];
+    for (slot, (u, _)) in stages.iter().enumerate() {
+        slots[*u] = Some(slot);
+    }
+    let stages: Vec<TextureStage> = stages
+        .into_iter()
+        .map(|(u, stage)| match t.units[u].env.mode {
+            GL_COMBINE => stage.with_combine(&t.units[u].env.combine, &UnitSlots { slots: &slots, own: u }),
+            _ => stage,
+        })
+        .collect();
+    Some(SharedTexture(stages.into()))
+}
+
+/// The texture matrices the vertex stage applies: those of the textured
+/// units that are not the identity.
+fn set_texture_matrices(vertex: &mut VertexSetup, s: &State, textured: u8) {
+    for u in 0..MAX_UNITS {
+        let m = *s.matrices.texture[u].top();
+        vertex.tex_units[u].matrix = (textured & (1 << u) != 0 && m != glam::Mat4::IDENTITY).then_some(m);
+    }
+}
+
+/// The units `setup` textures with.
+fn textured_units(raster: &RasterSetup) -> u8 {
+    raster
+        .fragment
+        .texture
+        .as_ref()
+        .map_or(0, |t| t.0.iter().fold(0, |m, st| m | 1 << st.unit()))
 }
 
 /// `old` brought up to date when only the current matrices of `state`
@@ -255,7 +293,7 @@ pub fn with_new_matrices(old: &Derived, state: &State, options: &RenderOptions) 
     let m = &state.matrices;
     let mut vertex = old.vertex.clone();
     vertex.set_matrices(m.modelview.top(), m.projection.top(), &state.lighting, options);
-    vertex.texture_matrix = texture_matrix(state, old.raster.fragment.texture.is_some());
+    set_texture_matrices(&mut vertex, state, textured_units(&old.raster));
     Derived {
         vertex,
         raster: old.raster.clone(),

@@ -81,13 +81,15 @@ fn flag(s: &mut State, cap: GLenum) -> Option<&mut bool> {
         GL_BLEND => &mut s.blend.enabled,
         GL_FOG => &mut s.fog.enabled,
         GL_COLOR_SUM => &mut s.fog.color_sum,
-        GL_TEXTURE_GEN_S..=GL_TEXTURE_GEN_Q => &mut s.texgen.coords[(cap - GL_TEXTURE_GEN_S) as usize].enabled,
+        GL_TEXTURE_GEN_S..=GL_TEXTURE_GEN_Q => {
+            &mut s.texgen[s.texture.active_unit].coords[(cap - GL_TEXTURE_GEN_S) as usize].enabled
+        }
         GL_STENCIL_TEST => &mut s.stencil.enabled,
         GL_COLOR_LOGIC_OP => &mut s.logic_op.enabled,
         GL_POLYGON_STIPPLE => &mut s.polygon_stipple.enabled,
         GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP => {
             let t = super::texture::Target::of(cap)?;
-            &mut s.texture.enabled[t.index()]
+            &mut s.texture.unit_mut().enabled[t.index()]
         }
         _ => return None,
     })
@@ -165,12 +167,14 @@ pub fn is_enabled(ctx: &Context, cap: GLenum) -> GlResult<bool> {
         GL_BLEND => s.blend.enabled,
         GL_FOG => s.fog.enabled,
         GL_COLOR_SUM => s.fog.color_sum,
-        GL_TEXTURE_GEN_S..=GL_TEXTURE_GEN_Q => s.texgen.coords[(cap - GL_TEXTURE_GEN_S) as usize].enabled,
+        GL_TEXTURE_GEN_S..=GL_TEXTURE_GEN_Q => {
+            s.texgen[s.texture.active_unit].coords[(cap - GL_TEXTURE_GEN_S) as usize].enabled
+        }
         GL_STENCIL_TEST => s.stencil.enabled,
         GL_COLOR_LOGIC_OP => s.logic_op.enabled,
         GL_POLYGON_STIPPLE => s.polygon_stipple.enabled,
         GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP => {
-            super::texture::Target::of(cap).is_some_and(|t| s.texture.enabled[t.index()])
+            super::texture::Target::of(cap).is_some_and(|t| s.texture.unit().enabled[t.index()])
         }
         _ if SILENT.contains(&cap) || NOT_IMPLEMENTED.iter().any(|(c, _)| *c == cap) => s.other_enables.contains(&cap),
         _ if CLIENT_STATE.contains(&cap) => {

@@ -74,7 +74,11 @@ pub struct MatrixState {
     pub mode: MatrixMode,
     pub modelview: MatrixStack,
     pub projection: MatrixStack,
-    pub texture: MatrixStack,
+    /// One texture matrix stack per texture unit.
+    pub texture: [MatrixStack; crate::gl::texture::MAX_UNITS],
+    /// The active texture unit (`glActiveTexture`), whose stack
+    /// `GL_TEXTURE` mode selects; kept equal to the texture state's.
+    pub texture_unit: usize,
 }
 
 impl Default for MatrixState {
@@ -83,7 +87,8 @@ impl Default for MatrixState {
             mode: MatrixMode::Modelview,
             modelview: MatrixStack::new(MAX_MODELVIEW_STACK_DEPTH),
             projection: MatrixStack::new(MAX_PROJECTION_STACK_DEPTH),
-            texture: MatrixStack::new(MAX_TEXTURE_STACK_DEPTH),
+            texture: std::array::from_fn(|_| MatrixStack::new(MAX_TEXTURE_STACK_DEPTH)),
+            texture_unit: 0,
         }
     }
 }
@@ -93,7 +98,7 @@ impl MatrixState {
         match mode {
             MatrixMode::Modelview => &self.modelview,
             MatrixMode::Projection => &self.projection,
-            MatrixMode::Texture => &self.texture,
+            MatrixMode::Texture => &self.texture[self.texture_unit],
         }
     }
 
@@ -102,7 +107,7 @@ impl MatrixState {
         match self.mode {
             MatrixMode::Modelview => &mut self.modelview,
             MatrixMode::Projection => &mut self.projection,
-            MatrixMode::Texture => &mut self.texture,
+            MatrixMode::Texture => &mut self.texture[self.texture_unit],
         }
     }
 

@@ -19,6 +19,7 @@ pub mod get;
 pub mod lighting;
 pub mod lists;
 pub mod matrix;
+pub mod multisample;
 pub mod occlusion;
 pub mod pixels;
 pub mod point;

@@ -13,6 +13,7 @@
 //! range) with the current colour and texture coordinates, and is always
 //! valid.
 
+use super::texture::MAX_UNITS;
 use glam::{Vec3, Vec4, Vec4Swizzles};
 
 use super::context::Context;
@@ -37,7 +38,9 @@ pub struct RasterPos {
     pub color: Vec4,
     pub secondary: Vec4,
     pub distance: f32,
-    pub texcoord: Vec4,
+    /// Per texture unit (`GL_CURRENT_RASTER_TEXTURE_COORDS` reads the
+    /// active unit's).
+    pub texcoord: [Vec4; MAX_UNITS],
 }
 
 impl Default for RasterPos {
@@ -48,7 +51,7 @@ impl Default for RasterPos {
             color: Vec4::ONE,
             secondary: Vec4::new(0.0, 0.0, 0.0, 1.0),
             distance: 0.0,
-            texcoord: Vec4::new(0.0, 0.0, 0.0, 1.0),
+            texcoord: [Vec4::new(0.0, 0.0, 0.0, 1.0); MAX_UNITS],
         }
     }
 }
@@ -92,7 +95,8 @@ pub fn raster_pos(ctx: &mut Context, object: Vec4) {
             clamp_color(ctx.current.secondary_color)
         },
         distance: eye.xyz().length(),
-        texcoord: *m.texture.top() * ctx.current.texcoord,
+        // Each unit's current coordinates through its texture matrix.
+        texcoord: std::array::from_fn(|u| *m.texture[u].top() * ctx.current.texcoord[u]),
     };
     ctx.raster = raster;
     if ctx.render_mode.mode == RenderMode::Select {

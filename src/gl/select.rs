@@ -369,7 +369,8 @@ pub fn raster_rectangle_outside_render(ctx: &mut super::Context, token: GLenum) 
     }
     let r = ctx.raster;
     if r.valid {
-        ctx.render_mode.raster_rectangle(token, r.window, r.color, r.texcoord);
+        ctx.render_mode
+            .raster_rectangle(token, r.window, r.color, r.texcoord[0]);
     }
     true
 }

@@ -14,10 +14,17 @@ use crate::gl::texture::combine::{Combine, CombineHalf};
 /// A combiner source, resolved once per state.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Source {
+    /// The unit's own texel.
     Texture,
     Constant,
     Primary,
     Previous,
+    /// `GL_TEXTUREn` of another textured unit (the crossbar): its texel, by
+    /// its slot among the textured units.
+    Unit(usize),
+    /// `GL_TEXTUREn` of a unit that does not texture: (0, 0, 0, 0), as
+    /// Mesa's fixed-function fragment program reads such a unit.
+    Zero,
 }
 
 /// One half of the combiner, ready to run.
@@ -36,34 +43,53 @@ pub struct CombineSetup {
     alpha: Half,
 }
 
-/// The colours a combiner reads, each RGBA in [0, 1].
-pub struct Inputs {
+/// The colours a combiner reads, each RGBA in [0, 1] (the textured units'
+/// texels × 255, by slot).
+pub struct Inputs<'a> {
     pub texture: [f32; 4],
     pub constant: [f32; 4],
     pub primary: [f32; 4],
     pub previous: [f32; 4],
+    pub texels: &'a [[f32; 4]],
 }
 
-impl Inputs {
+impl Inputs<'_> {
     fn of(&self, s: Source) -> [f32; 4] {
         match s {
             Source::Texture => self.texture,
             Source::Constant => self.constant,
             Source::Primary => self.primary,
             Source::Previous => self.previous,
+            Source::Unit(slot) => self.texels[slot].map(|v| v / 255.0),
+            Source::Zero => [0.0; 4],
         }
     }
 }
 
-fn resolve(h: &CombineHalf) -> Half {
+/// Where the textured units' texels are: `slots[n]` is unit n's slot, and
+/// `own` the unit whose combiner this is.
+pub struct UnitSlots<'a> {
+    pub slots: &'a [Option<usize>],
+    pub own: usize,
+}
+
+fn resolve(h: &CombineHalf, units: &UnitSlots<'_>) -> Half {
     Half {
         function: h.function,
         sources: h.sources.map(|s| match s {
             GL_CONSTANT => Source::Constant,
             GL_PRIMARY_COLOR => Source::Primary,
             GL_PREVIOUS => Source::Previous,
-            // GL_TEXTURE, and GL_TEXTURE0 (the one unit's texel).
-            _ => Source::Texture,
+            GL_TEXTURE => Source::Texture,
+            // GL_TEXTUREn (validated by glTexEnv).
+            s => {
+                let n = (s - GL_TEXTURE0) as usize;
+                if n == units.own {
+                    Source::Texture
+                } else {
+                    units.slots.get(n).copied().flatten().map_or(Source::Zero, Source::Unit)
+                }
+            }
         }),
         operands: h.operands,
         scale: h.scale,
@@ -71,10 +97,10 @@ fn resolve(h: &CombineHalf) -> Half {
 }
 
 impl CombineSetup {
-    pub fn new(c: &Combine) -> CombineSetup {
+    pub fn new(c: &Combine, units: &UnitSlots<'_>) -> CombineSetup {
         CombineSetup {
-            rgb: resolve(&c.rgb),
-            alpha: resolve(&c.alpha),
+            rgb: resolve(&c.rgb, units),
+            alpha: resolve(&c.alpha, units),
         }
     }
 
@@ -154,21 +180,30 @@ fn function(f: GLenum, a: [f32; 3]) -> f32 {
 mod tests {
     use super::*;
 
-    fn inputs() -> Inputs {
+    const TEXELS: [[f32; 4]; 2] = [[255.0, 127.5, 63.75, 127.5], [0.0, 51.0, 255.0, 255.0]];
+
+    fn inputs() -> Inputs<'static> {
         Inputs {
             texture: [1.0, 0.5, 0.25, 0.5],
             constant: [0.0, 0.0, 1.0, 0.25],
             primary: [0.5, 0.5, 0.5, 1.0],
             previous: [0.5, 0.5, 0.5, 1.0],
+            texels: &TEXELS,
         }
     }
+
+    /// Unit 0 combining, units 0 and 2 textured (slots 0 and 1).
+    const UNITS: UnitSlots<'static> = UnitSlots {
+        slots: &[Some(0), None, Some(1)],
+        own: 0,
+    };
 
     fn run(set: &[(GLenum, GLenum)]) -> [f32; 4] {
         let mut c = Combine::default();
         for &(p, v) in set {
-            c.set(p, v as f32, 1).unwrap();
+            c.set(p, v as f32, 8).unwrap();
         }
-        CombineSetup::new(&c).apply(&inputs())
+        CombineSetup::new(&c, &UNITS).apply(&inputs())
     }
 
     #[test]
@@ -186,7 +221,7 @@ mod tests {
         c.set(GL_COMBINE_RGB, GL_REPLACE as f32, 1).unwrap();
         c.set(GL_OPERAND0_RGB, GL_ONE_MINUS_SRC_COLOR as f32, 1).unwrap();
         c.set(GL_RGB_SCALE, 2.0, 1).unwrap();
-        assert_eq!(CombineSetup::new(&c).apply(&inputs()), [0.0, 1.0, 1.0, 0.5]);
+        assert_eq!(CombineSetup::new(&c, &UNITS).apply(&inputs()), [0.0, 1.0, 1.0, 0.5]);
     }
 
     #[test]
@@ -198,5 +233,15 @@ mod tests {
             run(&[(GL_COMBINE_RGB, GL_DOT3_RGBA), (GL_SOURCE1_RGB, GL_TEXTURE)]),
             [1.0; 4]
         );
+    }
+
+    #[test]
+    fn crossbar_sources_read_other_units() {
+        // GL_TEXTURE2 is slot 1's texel; GL_TEXTURE0 the unit's own; a unit
+        // that does not texture reads as zero.
+        let replace = |src: GLenum| run(&[(GL_COMBINE_RGB, GL_REPLACE), (GL_SOURCE0_RGB, src)]);
+        assert_eq!(replace(GL_TEXTURE2), [0.0, 0.2, 1.0, 0.5]);
+        assert_eq!(replace(GL_TEXTURE0), [1.0, 0.5, 0.25, 0.5]);
+        assert_eq!(replace(GL_TEXTURE1), [0.0, 0.0, 0.0, 0.5]);
     }
 }

@@ -20,6 +20,7 @@ use wide::{f32x8, i32x8, u32x8};
 use super::color_ops::ColorOps;
 use super::fragment_stages::{self, StencilSetup};
 use super::texture::TextureStage;
+use super::varyings::MAX_UNITS;
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
 use crate::framebuffer::DEPTH_FAR;
@@ -42,10 +43,11 @@ pub enum DrawTargets {
     FrontAndBack,
 }
 
-/// The texture stage a fragment setup shares; setups compare equal when
-/// they share the same one.
+/// The texture stages a fragment setup shares, one per textured unit in
+/// unit order (a unit's slot is its index here); setups compare equal when
+/// they share the same ones.
 #[derive(Clone, Debug)]
-pub struct SharedTexture(pub Arc<TextureStage>);
+pub struct SharedTexture(pub Arc<[TextureStage]>);
 
 impl PartialEq for SharedTexture {
     fn eq(&self, o: &SharedTexture) -> bool {
@@ -66,7 +68,7 @@ pub struct FragmentSetup {
     /// Fog, the alpha test and blending, `None` when all are off (then the
     /// span functions neither fog, test alpha nor read the colour buffer).
     pub ops: Option<ColorOps>,
-    /// Texturing (before fog, §3.8.13), `None` when it is off.
+    /// Texturing (before fog, §3.8.13), `None` when no unit textures.
     pub texture: Option<SharedTexture>,
     /// The stencil test, `None` when it is off or there is no stencil buffer.
     pub stencil: Option<StencilSetup>,
@@ -120,11 +122,12 @@ pub struct Span {
     pub fog: Lerp,
     /// The packed colour of a flat-shaded primitive.
     pub flat: u32,
-    /// Texture coordinates s, t, q and r, each over w, when texturing is on
-    /// (divided by the q lerp per fragment), and their steps per row, for
-    /// the level of detail.
-    pub tex: [Lerp; 4],
-    pub tex_dy: [f32; 4],
+    /// Texture coordinates s, t, q and r, each over w, per textured unit
+    /// (by slot: see [`SharedTexture`]) when texturing is on (divided by
+    /// the q lerp per fragment), and their steps per row, for the level of
+    /// detail.
+    pub tex: [[Lerp; 4]; MAX_UNITS],
+    pub tex_dy: [[f32; 4]; MAX_UNITS],
 }
 
 /// How a span's colour is produced.
@@ -230,7 +233,7 @@ fn shade_chunk<const SHADE: u8>(s: &Span, lane: f32x8) -> u32x8 {
 /// rounding), the texture environment, then the secondary colour
 /// (§3.9: added after texturing).
 #[inline(never)]
-fn textured_chunk<const SHADE: u8>(tex: &TextureStage, s: &Span, lane: f32x8) -> u32x8 {
+fn textured_chunk<const SHADE: u8>(tex: &[TextureStage], s: &Span, lane: f32x8) -> u32x8 {
     let mut primary = [[0.0f32; LANES]; 4];
     let mut secondary = [[0.0f32; LANES]; 3];
     if SHADE & SMOOTH == 0 {
@@ -254,17 +257,50 @@ fn textured_chunk<const SHADE: u8>(tex: &TextureStage, s: &Span, lane: f32x8) ->
         }
     }
     let lanes = lane.to_array();
+    // Each unit's texels first (a combiner may read any unit's), then the
+    // environments in unit order, each taking the previous one's colour.
+    let mut texels = [[[0.0f32; 4]; MAX_UNITS]; LANES];
+    for (slot, stage) in tex.iter().enumerate() {
+        sample_chunk(stage, s, slot, &lanes, &mut texels);
+    }
+    let mut out = [0u32; LANES];
+    for k in 0..LANES {
+        let cf = [primary[0][k], primary[1][k], primary[2][k], primary[3][k]].map(|v| v.clamp(0.0, 255.0));
+        let texels = &texels[k][..tex.len()];
+        let mut c = cf;
+        for (stage, texel) in tex.iter().zip(texels) {
+            c = stage.combine(c, *texel, cf, texels).map(|v| v.clamp(0.0, 255.0));
+        }
+        let mut packed = 0;
+        for (ch, v) in c.iter().enumerate() {
+            let v = if ch < 3 { v + secondary[ch][k] } else { *v };
+            packed |= to_byte(v) << (8 * ch);
+        }
+        out[k] = packed;
+    }
+    u32x8::from(out)
+}
+
+/// The texels (× 255) of unit slot `slot` for the lanes of a chunk, into
+/// `texels[lane][slot]`.
+#[inline(always)]
+fn sample_chunk(
+    tex: &TextureStage,
+    s: &Span,
+    slot: usize,
+    lanes: &[f32; LANES],
+    texels: &mut [[[f32; 4]; MAX_UNITS]; LANES],
+) {
     let size = tex.size();
+    let (l, dy) = (&s.tex[slot], &s.tex_dy[slot]);
     // λ is shared by each 2×2 quad of pixels (as llvmpipe computes it),
     // from the differences of the coordinates across the quad.
-    let coords = |dx: f32, dy: f32| {
-        let at = |l: &Lerp, step_y: f32| l.at(dx) + step_y * dy;
-        let q = at(&s.tex[2], s.tex_dy[2]);
-        let r = at(&s.tex[3], s.tex_dy[3]);
-        [at(&s.tex[0], s.tex_dy[0]) / q, at(&s.tex[1], s.tex_dy[1]) / q, r / q]
+    let coords = |dx: f32, d: f32| {
+        let at = |k: usize| l[k].at(dx) + dy[k] * d;
+        let q = at(2);
+        [at(0) / q, at(1) / q, at(3) / q]
     };
     let row_in_quad = (s.y & 1) as f32;
-    let mut out = [0u32; LANES];
     let mut quad_lod = (f32::NAN, 0.0f32);
     for k in 0..LANES {
         let i = lanes[k];
@@ -285,17 +321,8 @@ fn textured_chunk<const SHADE: u8>(tex: &TextureStage, s: &Span, lane: f32x8) ->
         } else {
             0.0
         };
-        let texel = tex.sample(c, lambda);
-        let cf = [primary[0][k], primary[1][k], primary[2][k], primary[3][k]];
-        let c = tex.combine(cf.map(|v| v.clamp(0.0, 255.0)), texel);
-        let mut packed = 0;
-        for (ch, v) in c.iter().enumerate() {
-            let v = if ch < 3 { v + secondary[ch][k] } else { *v };
-            packed |= to_byte(v) << (8 * ch);
-        }
-        out[k] = packed;
+        texels[k][slot] = tex.sample(c, lambda);
     }
-    u32x8::from(out)
 }
 
 /// The depth test of a chunk: the lanes that pass (all ones) among `valid`;
@@ -373,7 +400,7 @@ fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>
     func: GLenum,
     mask: u32,
     ops: Option<&ColorOps>,
-    tex: Option<&TextureStage>,
+    tex: Option<&[TextureStage]>,
     base: f32,
     valid: u32x8,
     color: &mut [u32; LANES],
@@ -424,7 +451,7 @@ fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>
 
 /// The colours of a chunk, textured or not.
 #[inline(always)]
-fn shade_or_texture<const SHADE: u8>(tex: Option<&TextureStage>, s: &Span, lane: f32x8) -> u32x8 {
+fn shade_or_texture<const SHADE: u8>(tex: Option<&[TextureStage]>, s: &Span, lane: f32x8) -> u32x8 {
     match tex {
         Some(t) => textured_chunk::<SHADE>(t, s, lane),
         None => shade_chunk::<SHADE>(s, lane),

@@ -41,6 +41,7 @@ pub mod snap;
 pub mod texgen;
 pub mod texture;
 pub mod transform;
+pub mod varyings;
 
 use glam::{Vec3, Vec4};
 
@@ -54,7 +55,9 @@ pub struct Vertex {
     pub color: [Vec4; 2],
     /// Secondary (separate specular) colours, zero unless that mode is on.
     pub secondary: [Vec4; 2],
-    pub texcoord: Vec4,
+    /// Texture coordinates per unit (those of the units texturing uses, and
+    /// unit 0's, which feedback reports).
+    pub texcoord: varyings::TexCoords,
     /// The edge flag: whether the polygon edge starting here is a boundary.
     pub edge: bool,
     /// Where the vertex lands in the window, worked out once per vertex (a
@@ -119,7 +122,7 @@ impl Vertex {
                 self.secondary[0].lerp(other.secondary[0], t),
                 self.secondary[1].lerp(other.secondary[1], t),
             ],
-            texcoord: self.texcoord.lerp(other.texcoord, t),
+            texcoord: self.texcoord.lerp(&other.texcoord, t),
             edge: self.edge,
             // New vertices come from clipping, which maps them itself.
             window: WindowPos::default(),

@@ -105,8 +105,11 @@ pub fn draw(
     let mut span = Span::default();
     span.q.start = 1.0;
     span.fog.start = frag.fog;
-    for (s, &l) in span.tex.iter_mut().zip(&frag.tex) {
-        *s = Lerp { start: l, step: 0.0 };
+    // Every textured unit samples at the raster position's coordinates.
+    for unit in span.tex.iter_mut() {
+        for (s, &l) in unit.iter_mut().zip(&frag.tex) {
+            *s = Lerp { start: l, step: 0.0 };
+        }
     }
     let mut values = RowValues::default();
     let mut current = None;

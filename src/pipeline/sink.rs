@@ -29,6 +29,7 @@ pub struct SinkVertex {
     pub window: Vec4,
     /// The colour after lighting, of the face drawn.
     pub color: Vec4,
+    /// Texture unit 0's coordinates.
     pub texcoord: Vec4,
 }
 
@@ -71,7 +72,8 @@ fn sink_vertex(setup: &RasterSetup, v: &Vertex, side: usize, flat: Option<&Verte
     SinkVertex {
         window: window(setup, v.clip),
         color: color.clamp(Vec4::ZERO, Vec4::ONE),
-        texcoord: v.texcoord,
+        // Feedback reports unit 0's coordinates.
+        texcoord: v.texcoord.units[0],
     }
 }
 

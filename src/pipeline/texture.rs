@@ -11,7 +11,7 @@ use std::sync::Arc;
 
 use glam::Vec4;
 
-use super::combine::{CombineSetup, Inputs};
+use super::combine::{CombineSetup, Inputs, UnitSlots};
 use crate::abi::gl::*;
 use crate::abi::glext::{GL_COMPARE_R_TO_TEXTURE, GL_MIRRORED_REPEAT};
 use crate::abi::types::GLenum;
@@ -52,6 +52,8 @@ enum Env {
 /// Everything sampling and the environment need, for the current state.
 #[derive(Clone, Debug)]
 pub struct TextureStage {
+    /// The texture unit (0-based) whose stage this is.
+    unit: usize,
     target: Target,
     /// The mipmap chain from the base level, per face (six for a cube map).
     faces: Vec<Vec<Level>>,
@@ -122,6 +124,7 @@ impl TextureStage {
             first.base
         };
         Some(TextureStage {
+            unit: 0,
             target,
             faces,
             base,
@@ -142,11 +145,23 @@ impl TextureStage {
     }
 
     /// The stage with the `GL_COMBINE` environment `c` (in place of the
-    /// mode given to [`Self::new`]).
-    pub fn with_combine(mut self, c: &Combine) -> TextureStage {
+    /// mode given to [`Self::new`]); `units` says where the other textured
+    /// units' texels are, for the crossbar's sources.
+    pub fn with_combine(mut self, c: &Combine, units: &UnitSlots<'_>) -> TextureStage {
         self.env = Env::Combine;
-        self.combiner = Some(CombineSetup::new(c));
+        self.combiner = Some(CombineSetup::new(c, units));
         self
+    }
+
+    /// The stage as texture unit `unit`'s.
+    pub fn for_unit(mut self, unit: usize) -> TextureStage {
+        self.unit = unit;
+        self
+    }
+
+    /// The texture unit whose coordinates the stage samples at.
+    pub fn unit(&self) -> usize {
+        self.unit
     }
 
     /// Whether sampling ever needs the level of detail (a texture whose
@@ -302,9 +317,11 @@ impl TextureStage {
         std::array::from_fn(|k| near[k] + (far[k] - near[k]) * g)
     }
 
-    /// The texture environment: the fragment colour `cf` (× 255) combined
-    /// with the texel `ct` (× 255).
-    pub fn combine(&self, cf: [f32; 4], ct: [f32; 4]) -> [f32; 4] {
+    /// The texture environment (§3.8.13): the colour `cf` (× 255) from the
+    /// previous unit (the primary colour for the first) combined with the
+    /// texel `ct` (× 255). `GL_COMBINE` may also read the fragment's
+    /// `primary` colour and every textured unit's texel (`texels`, by slot).
+    pub fn combine(&self, cf: [f32; 4], ct: [f32; 4], primary: [f32; 4], texels: &[[f32; 4]]) -> [f32; 4] {
         use BaseFormat::*;
         let has_color = self.base != Alpha;
         let has_alpha = matches!(self.base, Alpha | LuminanceAlpha | Intensity | Rgba);
@@ -313,13 +330,12 @@ impl TextureStage {
         match self.env {
             Env::Combine => {
                 let unit = |c: [f32; 4]| c.map(|v| v / 255.0);
-                let previous = unit(cf);
                 let inputs = Inputs {
                     texture: unit(ct),
                     constant: unit(self.env_color),
-                    // One unit: the previous stage's colour is the primary one.
-                    primary: previous,
-                    previous,
+                    primary: unit(primary),
+                    previous: unit(cf),
+                    texels,
                 };
                 if let Some(c) = &self.combiner {
                     out = c.apply(&inputs).map(|v| v * 255.0);

@@ -9,9 +9,11 @@ use super::options::{LightingMode, Quality, RenderOptions};
 use super::raster::ViewportMap;
 use super::snap::snap_coordinate;
 use super::texgen::TexGenSetup;
+use super::varyings::{TexCoords, live_units};
 use super::{EyeAttribs, Vertex, WindowPos};
 use crate::gl::clip_plane::UserPlanes;
 use crate::gl::lighting::Lighting;
+use crate::gl::texture::MAX_UNITS;
 
 /// How eye-space normals are scaled before lighting.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -56,14 +58,25 @@ pub struct VertexSetup {
     /// their eye position and those outside a plane are marked for
     /// clipping.
     pub user_planes: UserPlanes,
-    /// The texture matrix, when texturing is on and it is not the identity.
-    pub texture_matrix: Option<Mat4>,
-    /// Texture coordinate generation, when texturing is on and a
-    /// coordinate is generated.
-    pub texgen: Option<TexGenSetup>,
+    /// Per texture unit: how its coordinates are made.
+    pub tex_units: [UnitCoords; MAX_UNITS],
+    /// The units whose coordinates vertices carry ([`Vertex::texcoord`]):
+    /// the textured ones, and unit 0.
+    pub tex_mask: u8,
     /// Point size attenuation (`GL_POINT_DISTANCE_ATTENUATION`), when it
     /// is not the default constant 1: vertices carry their derived size.
     pub point: Option<PointAttenuation>,
+}
+
+/// How a texture unit's coordinates are made from the current ones.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct UnitCoords {
+    /// Texture coordinate generation, when the unit textures and a
+    /// coordinate is generated.
+    pub texgen: Option<TexGenSetup>,
+    /// The unit's texture matrix, when it textures and the matrix is not
+    /// the identity.
+    pub matrix: Option<Mat4>,
 }
 
 /// The derived point size of §3.3: size · sqrt(1 / (a + b·d + c·d²)),
@@ -111,7 +124,8 @@ pub struct CurrentAttribs {
     pub color: Vec4,
     pub secondary_color: Vec4,
     pub normal: Vec3,
-    pub texcoord: Vec4,
+    /// The texture coordinates of each unit (`glMultiTexCoord`).
+    pub texcoord: [Vec4; MAX_UNITS],
     /// `glFogCoord` (GL 1.4).
     pub fog_coord: f32,
     pub edge_flag: bool,
@@ -123,7 +137,7 @@ impl Default for CurrentAttribs {
             color: Vec4::ONE,
             secondary_color: Vec4::new(0.0, 0.0, 0.0, 1.0),
             normal: Vec3::Z,
-            texcoord: Vec4::new(0.0, 0.0, 0.0, 1.0),
+            texcoord: [Vec4::new(0.0, 0.0, 0.0, 1.0); MAX_UNITS],
             fog_coord: 0.0,
             edge_flag: true,
         }
@@ -154,9 +168,9 @@ impl VertexSetup {
             viewport,
             guard,
             user_planes,
-            texture_matrix: None,
+            tex_units: [UnitCoords::default(); MAX_UNITS],
+            tex_mask: 1,
             point: None,
-            texgen: None,
         };
         setup.set_matrices(modelview, projection, lighting, options);
         setup
@@ -203,29 +217,34 @@ impl VertexSetup {
         self.double = double;
     }
 
-    /// The vertex's texture coordinates: the current ones, or those
-    /// generated from `object` (§2.11.4), through the texture matrix.
+    /// The vertex's texture coordinates of each unit it carries into
+    /// `out`: the current ones, or those generated from `object`
+    /// (§2.11.4), through the unit's texture matrix.
     #[inline]
-    fn texcoord(&self, current: &CurrentAttribs, object: Vec4) -> Vec4 {
-        let t = match &self.texgen {
-            Some(g) => {
-                let eye = if g.needs_eye {
-                    self.modelview * object
-                } else {
-                    Vec4::ZERO
-                };
-                let normal = if g.needs_normal {
-                    self.eye_normal(current.normal)
-                } else {
-                    Vec3::ZERO
-                };
-                g.apply(current.texcoord, object, eye, normal)
-            }
-            None => current.texcoord,
-        };
-        match &self.texture_matrix {
-            Some(m) => *m * t,
-            None => t,
+    fn texcoords(&self, current: &CurrentAttribs, object: Vec4, out: &mut TexCoords) {
+        out.mask = self.tex_mask;
+        for u in live_units(self.tex_mask) {
+            let setup = &self.tex_units[u];
+            let t = match &setup.texgen {
+                Some(g) => {
+                    let eye = if g.needs_eye {
+                        self.modelview * object
+                    } else {
+                        Vec4::ZERO
+                    };
+                    let normal = if g.needs_normal {
+                        self.eye_normal(current.normal)
+                    } else {
+                        Vec3::ZERO
+                    };
+                    g.apply(current.texcoord[u], object, eye, normal)
+                }
+                None => current.texcoord[u],
+            };
+            out.units[u] = match &setup.matrix {
+                Some(m) => *m * t,
+                None => t,
+            };
         }
     }
 
@@ -305,11 +324,13 @@ impl VertexSetup {
         } else {
             (d.modelview * o).as_vec4()
         };
+        let mut texcoord = TexCoords::default();
+        self.texcoords(current, object, &mut texcoord);
         Vertex {
             clip,
             color,
             secondary,
-            texcoord: self.texcoord(current, object),
+            texcoord,
             edge: current.edge_flag,
             window: self.window_clipped(clip, eye_position),
             eye: eye_attribs,
@@ -419,7 +440,7 @@ impl VertexSetup {
         out.clip = clip;
         out.color = color;
         out.secondary = secondary;
-        out.texcoord = self.texcoord(current, object);
+        self.texcoords(current, object, &mut out.texcoord);
         out.edge = current.edge_flag;
         out.window = self.window_clipped(clip, eye_position);
         out.eye = eye_attribs;

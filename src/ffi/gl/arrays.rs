@@ -8,6 +8,7 @@ use crate::abi::gl::*;
 use crate::abi::types::*;
 use crate::ffi::boundary::{command, command_anywhere, command_immediate, with_current};
 use crate::gl::arrays::{Array, ArrayPointer};
+use crate::gl::texture::MAX_UNITS;
 use crate::gl::{Context, GlError, GlResult};
 use crate::pipeline::assemble::Mode;
 
@@ -18,7 +19,8 @@ struct Element {
     vertex: Option<[f32; 4]>,
     normal: Option<[f32; 3]>,
     color: Option<[f32; 4]>,
-    texcoord: Option<[f32; 4]>,
+    /// Per texture unit.
+    texcoord: [Option<[f32; 4]>; MAX_UNITS],
     secondary_color: Option<[f32; 4]>,
     fog_coord: Option<f32>,
     edge: Option<bool>,
@@ -48,7 +50,9 @@ pub(crate) struct Sources {
     vertex: Source,
     normal: Source,
     color: Source,
-    texcoord: Source,
+    texcoord: [Source; MAX_UNITS],
+    /// The units whose texture coordinate array is enabled (bit per unit).
+    texcoord_units: u32,
     edge_flag: Source,
     secondary_color: Source,
     fog_coord: Source,
@@ -79,11 +83,21 @@ pub(crate) fn sources(ctx: &Context) -> GlResult<Sources> {
         })
     };
     let a = &ctx.arrays;
+    let mut texcoord = [resolve(&a.texcoord[0])?; MAX_UNITS];
+    for (t, array) in texcoord.iter_mut().zip(&a.texcoord).skip(1) {
+        *t = resolve(array)?;
+    }
     Ok(Sources {
         vertex: resolve(&a.vertex)?,
         normal: resolve(&a.normal)?,
         color: resolve(&a.color)?,
-        texcoord: resolve(&a.texcoord)?,
+        texcoord,
+        texcoord_units: a
+            .texcoord
+            .iter()
+            .enumerate()
+            .filter(|(_, t)| t.enabled && t.pointer != 0)
+            .fold(0, |m, (u, _)| m | 1 << u),
         edge_flag: resolve(&a.edge_flag)?,
         secondary_color: resolve(&a.secondary_color)?,
         fog_coord: resolve(&a.fog_coord)?,
@@ -152,7 +166,9 @@ unsafe fn fetch(arrays: &Sources, i: usize) -> Element {
             [n[0], n[1], n[2]]
         }),
         color: on(&a.color).then(|| read4(&a.color, Scale::Normalized, [0.0, 0.0, 0.0, 1.0])),
-        texcoord: on(&a.texcoord).then(|| read4(&a.texcoord, Scale::Direct, [0.0, 0.0, 0.0, 1.0])),
+        texcoord: std::array::from_fn(|u| {
+            (a.texcoord_units & 1 << u != 0).then(|| read4(&a.texcoord[u], Scale::Direct, [0.0, 0.0, 0.0, 1.0]))
+        }),
         secondary_color: on(&a.secondary_color)
             .then(|| read4(&a.secondary_color, Scale::Normalized, [0.0, 0.0, 0.0, 1.0])),
         fog_coord: on(&a.fog_coord).then(|| read4(&a.fog_coord, Scale::Direct, [0.0; 4])[0]),
@@ -167,8 +183,10 @@ fn apply(ctx: &mut Context, e: &Element) {
     if let Some(f) = e.edge {
         ctx.set_edge_flag(f);
     }
-    if let Some(t) = e.texcoord {
-        ctx.set_texcoord(Vec4::from_array(t));
+    for (u, t) in e.texcoord.iter().enumerate() {
+        if let Some(t) = t {
+            ctx.set_unit_texcoord(u, Vec4::from_array(*t));
+        }
     }
     if let Some(c) = e.secondary_color {
         ctx.set_secondary_color(Vec4::from_array(c));

@@ -82,13 +82,19 @@ pub fn texcoordv(name: &'static str, t: Option<[f32; 4]>) {
     with_array(name, t, texcoord);
 }
 
-/// `glMultiTexCoord`: softgl has one texture unit; coordinates for the
-/// other units that exist in the enum range are accepted and dropped.
+/// `glMultiTexCoord`: unit 0's coordinates are `glTexCoord`'s (recorded
+/// inline in a list); the other units' are recorded as commands. Units past
+/// `GL_MAX_TEXTURE_UNITS` in the enum range are accepted and dropped (no
+/// error, as in Mesa); other targets raise `GL_INVALID_ENUM`.
 pub fn texcoord_unit(name: &'static str, target: GLenum, t: [f32; 4]) {
-    match target {
-        GL_TEXTURE0 => texcoord(name, t),
-        GL_TEXTURE1..=GL_TEXTURE31 => {}
-        _ => command_anywhere(name, move |_| Err(GlError::InvalidEnum)),
+    match crate::gl::texture::unit_index(target) {
+        Ok(0) => texcoord(name, t),
+        Ok(unit) => command_anywhere(name, move |ctx| {
+            ctx.set_unit_texcoord(unit, Vec4::from_array(t));
+            Ok(())
+        }),
+        Err(_) if (GL_TEXTURE0..=GL_TEXTURE31).contains(&target) => {}
+        Err(e) => command_anywhere(name, move |_| Err(e)),
     }
 }
 pub fn texcoord_unitv(name: &'static str, target: GLenum, t: Option<[f32; 4]>) {

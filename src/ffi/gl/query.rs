@@ -67,7 +67,7 @@ pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut GLvoid) 
             GL_NORMAL_ARRAY_POINTER => a.normal.pointer,
             GL_COLOR_ARRAY_POINTER => a.color.pointer,
             GL_INDEX_ARRAY_POINTER => a.index.pointer,
-            GL_TEXTURE_COORD_ARRAY_POINTER => a.texcoord.pointer,
+            GL_TEXTURE_COORD_ARRAY_POINTER => a.texcoord[a.client_unit].pointer,
             GL_EDGE_FLAG_ARRAY_POINTER => a.edge_flag.pointer,
             GL_FEEDBACK_BUFFER_POINTER => ctx.render_mode.feedback.pointer,
             GL_SELECTION_BUFFER_POINTER => ctx.render_mode.select.pointer,

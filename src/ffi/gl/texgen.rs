@@ -12,7 +12,8 @@ fn tex_gen(name: &'static str, coord: GLenum, pname: GLenum, values: Option<Vec<
         param_len(pname).ok_or(GlError::InvalidEnum)?;
         let v = values.as_deref().ok_or(GlError::InvalidValue)?;
         let modelview = *ctx.state().matrices.modelview.top();
-        ctx.state_mut().texgen.set(coord, pname, v, &modelview)
+        let s = ctx.state_mut();
+        s.texgen[s.texture.active_unit].set(coord, pname, v, &modelview)
     });
 }
 
@@ -76,7 +77,8 @@ pub unsafe extern "C" fn glTexGendv(coord: GLenum, pname: GLenum, params: *const
 /// `glGetTexGen*v`: the values converted by `convert` written to `params`.
 fn get_tex_gen<T: Copy>(name: &'static str, coord: GLenum, pname: GLenum, params: *mut T, convert: fn(f64) -> T) {
     query(name, (), |ctx| {
-        let (v, _) = ctx.state().texgen.get(coord, pname)?;
+        let s = ctx.state();
+        let (v, _) = s.texgen[s.texture.active_unit].get(coord, pname)?;
         let out: Vec<T> = v.into_iter().map(convert).collect();
         // SAFETY: `params` has room for the values of `pname`, as the C API
         // requires of the caller; null is checked.

@@ -298,6 +298,23 @@ fn query_target(target: GLenum, proxy_ok: bool) -> GlResult<ImageTarget> {
         .ok_or(GlError::InvalidEnum)
 }
 
+/// `glCompressedTexImage*` and `glCompressedTexSubImage*` (§3.8.3): softgl
+/// has no compressed internal formats (`GL_NUM_COMPRESSED_TEXTURE_FORMATS`
+/// is 0), so no format these take is one they accept: a bad target or any
+/// format is `GL_INVALID_ENUM`.
+pub fn compressed_tex_image(dims: usize, target: GLenum) -> GlResult {
+    image_target(target, dims, true)?;
+    Err(GlError::InvalidEnum)
+}
+
+/// `glGetCompressedTexImage`: no image is ever compressed, so a level is
+/// `GL_INVALID_OPERATION` (after the target and level checks).
+pub fn get_compressed_tex_image(target: GLenum, level: i32) -> GlResult {
+    let t = query_target(target, false)?;
+    check_level(t.target, level)?;
+    Err(GlError::InvalidOperation)
+}
+
 /// `glGetTexLevelParameter*` for every image target and proxy.
 pub fn get_tex_level_parameter(ctx: &mut Context, target: GLenum, level: i32, pname: GLenum) -> GlResult<i32> {
     let t = query_target(target, true)?;

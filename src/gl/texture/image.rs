@@ -45,6 +45,15 @@ impl BaseFormat {
             2 => LuminanceAlpha,
             3 => Rgb,
             4 => Rgba,
+            // The generic compressed formats (GL 1.3 §3.8.1) name their
+            // base format; softgl has no compressed formats and stores them
+            // uncompressed, which the spec allows.
+            GL_COMPRESSED_ALPHA => Alpha,
+            GL_COMPRESSED_LUMINANCE => Luminance,
+            GL_COMPRESSED_LUMINANCE_ALPHA => LuminanceAlpha,
+            GL_COMPRESSED_INTENSITY => Intensity,
+            GL_COMPRESSED_RGB => Rgb,
+            GL_COMPRESSED_RGBA => Rgba,
             GL_ALPHA | GL_ALPHA4 | GL_ALPHA8 | GL_ALPHA12 | GL_ALPHA16 => Alpha,
             GL_LUMINANCE | GL_LUMINANCE4 | GL_LUMINANCE8 | GL_LUMINANCE12 | GL_LUMINANCE16 => Luminance,
             GL_LUMINANCE_ALPHA

@@ -3,7 +3,9 @@
 //!
 //! Objects are shared (`Arc`) with the derived setups that sample them and
 //! copied on write, so a setup keeps the images it was made with.
-//! softgl has one texture unit; its targets are in [`targets`].
+//! There are [`MAX_UNITS`] texture units (§2.7, §3.8.16); each has its own
+//! bindings, enables and environment ([`TexUnit`]), and the commands act on
+//! the active one (`glActiveTexture`). The targets are in [`targets`].
 
 pub mod combine;
 pub mod commands;
@@ -33,6 +35,18 @@ pub const MAX_TEXTURE_SIZE: usize = 1 << (MAX_LEVELS - 1);
 pub const MAX_LEVELS: usize = 15;
 /// `GL_MAX_TEXTURE_LOD_BIAS` (Mesa's).
 pub const MAX_LOD_BIAS: f32 = 16.0;
+/// `GL_MAX_TEXTURE_UNITS`: llvmpipe's fixed-function units (measured
+/// through OSMesa: 8).
+pub const MAX_UNITS: usize = 8;
+
+/// The unit `GL_TEXTUREi` names, or `GL_INVALID_ENUM` past the last unit.
+pub fn unit_index(texture: GLenum) -> GlResult<usize> {
+    texture
+        .checked_sub(GL_TEXTURE0)
+        .map(|i| i as usize)
+        .filter(|&i| i < MAX_UNITS)
+        .ok_or(GlError::InvalidEnum)
+}
 
 /// A texture object's sampling parameters (table 3.19).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -362,13 +376,30 @@ impl Default for TexEnv {
     }
 }
 
-/// All texture state.
-#[derive(Clone, Debug, Default)]
-pub struct TextureState {
+/// The state of one texture unit (table 6.18–6.20, per unit).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TexUnit {
     /// `GL_TEXTURE_1D`, `_2D`, `_3D`, `_CUBE_MAP` enabled (by [`Target::index`]).
     pub enabled: [bool; 4],
     /// The object bound to each target (0: the default texture).
     pub bound: [u32; 4],
+    pub env: TexEnv,
+}
+
+impl TexUnit {
+    /// The enabled target that texturing uses (cube map over 3D over 2D
+    /// over 1D, §3.8.16).
+    pub fn target(&self) -> Option<Target> {
+        Target::ALL.into_iter().rev().find(|t| self.enabled[t.index()])
+    }
+}
+
+/// All texture state.
+#[derive(Clone, Debug, Default)]
+pub struct TextureState {
+    pub units: [TexUnit; MAX_UNITS],
+    /// `GL_ACTIVE_TEXTURE`, as an index: the unit commands act on.
+    pub active_unit: usize,
     /// The default textures, object 0 of each target.
     pub defaults: [Arc<TextureObject>; 4],
     /// Named objects; a name is in use once bound (`glGenTextures` only
@@ -378,14 +409,27 @@ pub struct TextureState {
     pub reserved: std::collections::BTreeSet<u32>,
     /// The level parameters of each proxy target.
     pub proxies: [TextureObject; 4],
-    pub env: TexEnv,
 }
 
 impl TextureState {
-    /// The object bound to `target`.
+    /// The active unit.
+    pub fn unit(&self) -> &TexUnit {
+        &self.units[self.active_unit]
+    }
+
+    pub fn unit_mut(&mut self) -> &mut TexUnit {
+        &mut self.units[self.active_unit]
+    }
+
+    /// The object bound to `target` of the active unit.
     pub fn bound(&self, target: Target) -> &Arc<TextureObject> {
+        self.bound_in(self.active_unit, target)
+    }
+
+    /// The object bound to `target` of unit `unit`.
+    pub fn bound_in(&self, unit: usize, target: Target) -> &Arc<TextureObject> {
         let default = &self.defaults[target.index()];
-        match self.bound[target.index()] {
+        match self.units[unit].bound[target.index()] {
             0 => default,
             n => self.objects.get(&n).unwrap_or(default),
         }
@@ -393,7 +437,7 @@ impl TextureState {
 
     /// The bound object, for changing (copied if a setup still shares it).
     pub fn bound_mut(&mut self, target: Target) -> &mut TextureObject {
-        let obj = match self.bound[target.index()] {
+        let obj = match self.unit().bound[target.index()] {
             0 => &mut self.defaults[target.index()],
             n => self.objects.entry(n).or_default(),
         };
@@ -418,11 +462,10 @@ impl TextureState {
         }
     }
 
-    /// The enabled target that texturing uses (cube map over 3D over 2D
-    /// over 1D, §3.8.16) and its object.
-    pub fn active(&self) -> Option<(Target, &Arc<TextureObject>)> {
-        let t = Target::ALL.into_iter().rev().find(|t| self.enabled[t.index()])?;
-        Some((t, self.bound(t)))
+    /// The target unit `unit` textures with and its object.
+    pub fn unit_texture(&self, unit: usize) -> Option<(Target, &Arc<TextureObject>)> {
+        let t = self.units[unit].target()?;
+        Some((t, self.bound_in(unit, t)))
     }
 
     /// `glGenTextures`: the `n` lowest unused names.
@@ -454,11 +497,12 @@ impl TextureState {
             }
             self.reserved.remove(&name);
         }
-        self.bound[target.index()] = name;
+        self.unit_mut().bound[target.index()] = name;
         Ok(())
     }
 
-    /// `glDeleteTextures`: a bound texture reverts to the default one.
+    /// `glDeleteTextures`: a bound texture reverts to the default one, in
+    /// every unit.
     pub fn delete(&mut self, names: &[u32]) {
         for &n in names {
             if n == 0 {
@@ -466,8 +510,10 @@ impl TextureState {
             }
             self.objects.remove(&n);
             self.reserved.remove(&n);
-            for b in self.bound.iter_mut().filter(|b| **b == n) {
-                *b = 0;
+            for unit in &mut self.units {
+                for b in unit.bound.iter_mut().filter(|b| **b == n) {
+                    *b = 0;
+                }
             }
         }
     }
@@ -486,9 +532,11 @@ impl TextureState {
         }
     }
 
-    /// `glTexEnv` for `GL_TEXTURE_ENV` and `GL_TEXTURE_FILTER_CONTROL`.
+    /// `glTexEnv` for `GL_TEXTURE_ENV` and `GL_TEXTURE_FILTER_CONTROL`, of
+    /// the active unit.
     pub fn set_env(&mut self, target: GLenum, pname: GLenum, v: &[f32]) -> GlResult {
         use crate::abi::glext::GL_TEXTURE_FILTER_CONTROL;
+        let env = &mut self.units[self.active_unit].env;
         match (target, pname) {
             (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => {
                 let m = v[0] as GLenum;
@@ -496,14 +544,14 @@ impl TextureState {
                     m,
                     GL_MODULATE | GL_DECAL | GL_BLEND | GL_REPLACE | GL_ADD | GL_COMBINE
                 ))?;
-                self.env.mode = m;
+                env.mode = m;
             }
-            (GL_TEXTURE_ENV, p) if combine::is_combine_param(p) => self.env.combine.set(p, v[0], 1)?,
+            (GL_TEXTURE_ENV, p) if combine::is_combine_param(p) => env.combine.set(p, v[0], MAX_UNITS as u32)?,
             (GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR) => {
-                self.env.color = Vec4::from_slice(&v[..4]).clamp(Vec4::ZERO, Vec4::ONE);
+                env.color = Vec4::from_slice(&v[..4]).clamp(Vec4::ZERO, Vec4::ONE);
             }
             (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => {
-                self.env.lod_bias = v[0].clamp(-MAX_LOD_BIAS, MAX_LOD_BIAS);
+                env.lod_bias = v[0].clamp(-MAX_LOD_BIAS, MAX_LOD_BIAS);
             }
             (GL_TEXTURE_ENV | GL_TEXTURE_FILTER_CONTROL, _) => return Err(GlError::InvalidEnum),
             _ => return Err(GlError::InvalidEnum),
@@ -511,14 +559,15 @@ impl TextureState {
         Ok(())
     }
 
-    /// `glGetTexEnv`: the values and whether they are enums.
+    /// `glGetTexEnv` of the active unit: the values and whether they are enums.
     pub fn get_env(&self, target: GLenum, pname: GLenum) -> GlResult<(Vec<f32>, bool)> {
         use crate::abi::glext::GL_TEXTURE_FILTER_CONTROL;
+        let env = &self.unit().env;
         match (target, pname) {
-            (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => Ok((vec![self.env.mode as f32], true)),
-            (GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR) => Ok((self.env.color.to_array().to_vec(), false)),
-            (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => Ok((vec![self.env.lod_bias], false)),
-            (GL_TEXTURE_ENV, p) => match self.env.combine.get(p) {
+            (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => Ok((vec![env.mode as f32], true)),
+            (GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR) => Ok((env.color.to_array().to_vec(), false)),
+            (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => Ok((vec![env.lod_bias], false)),
+            (GL_TEXTURE_ENV, p) => match env.combine.get(p) {
                 Some((v, is_enum)) => Ok((vec![v], is_enum)),
                 None => Err(GlError::InvalidEnum),
             },
@@ -590,7 +639,7 @@ mod tests {
         assert_eq!(s.bind(Target::D3, 1), Err(GlError::InvalidOperation));
         assert_eq!(s.gen_names(1), vec![3]);
         s.delete(&[1]);
-        assert_eq!(s.bound[Target::D2.index()], 0);
+        assert_eq!(s.unit().bound[Target::D2.index()], 0);
         let mut p = Params::default();
         assert_eq!(
             p.set(GL_TEXTURE_MAG_FILTER, &[GL_NEAREST_MIPMAP_NEAREST as f32]),

@@ -305,17 +305,18 @@ pub fn draw(
         s.q = Lerp { start: 1.0, step: 0.0 };
         let q = a.inv_w + (b.inv_w - a.inv_w) * t;
         s.fog.start = (a.fog * a.inv_w + (b.fog * b.inv_w - a.fog * a.inv_w) * t) / q;
-        if frag.texture.is_some() {
-            // s/w, t/w, q/w at the fragment, and their change per pixel
-            // in x and y (for the level of detail).
+        // Per textured unit: s/w, t/w, q/w at the fragment, and their
+        // change per pixel in x and y (for the level of detail).
+        for (slot, stage) in frag.texture.iter().flat_map(|t| t.0.iter()).enumerate() {
+            let (ua, ub) = (a.tex.units[stage.unit()], b.tex.units[stage.unit()]);
             let (dtdx, dtdy) = if len2 > 0.0 { (dx / len2, dy / len2) } else { (0.0, 0.0) };
             for (k, c) in [0, 1, 3, 2].into_iter().enumerate() {
-                let (ta, tb) = (a.tex[c] * a.inv_w, b.tex[c] * b.inv_w);
-                s.tex[k] = Lerp {
+                let (ta, tb) = (ua[c] * a.inv_w, ub[c] * b.inv_w);
+                s.tex[slot][k] = Lerp {
                     start: ta + (tb - ta) * t,
                     step: (tb - ta) * dtdx,
                 };
-                s.tex_dy[k] = (tb - ta) * dtdy;
+                s.tex_dy[slot][k] = (tb - ta) * dtdy;
             }
         }
         for k in 0..w {

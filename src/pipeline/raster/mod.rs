@@ -16,6 +16,7 @@ use super::fragment::{
     DrawTargets, FragmentSetup, Lerp, Span, SpanInterpolation, Targets, pack_unit_color, select_span_fn,
 };
 use super::per_pixel::{self, ColorSource, PerPixelSetup};
+use super::varyings::TexCoords;
 use super::{EyeAttribs, Vertex};
 use crate::framebuffer::{DEPTH_MAX, Framebuffer};
 use scene::Scene;
@@ -83,8 +84,8 @@ pub struct WinVertex {
     pub eye: EyeAttribs,
     /// The fog coordinate (zero unless fog is on).
     pub fog: f32,
-    /// Texture coordinates (s, t, r, q).
-    pub tex: Vec4,
+    /// Texture coordinates (s, t, r, q) per unit.
+    pub tex: TexCoords,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -212,6 +213,12 @@ pub struct RasterSetup {
     pub per_pixel: Option<PerPixelSetup>,
     /// Fog is on: triangles set up the fog coordinate's plane.
     pub fog: bool,
+}
+
+/// Texture coordinates (s, t, r, q) as a span's constant (s, t, q, r)
+/// lerps: a point's, or one fragment's of a smooth line.
+pub(crate) fn constant_tex(t: Vec4) -> [Lerp; 4] {
+    [t.x, t.y, t.w, t.z].map(|start| Lerp { start, step: 0.0 })
 }
 
 /// The colour buffers and depth buffer the fragment setup draws into.
@@ -379,7 +386,9 @@ impl RasterSetup {
         s.q.start = 1.0;
         s.fog.start = w.fog;
         // A point's fragments all take its texture coordinates.
-        s.tex = [w.tex.x, w.tex.y, w.tex.w, w.tex.z].map(|start| Lerp { start, step: 0.0 });
+        for (slot, stage) in f.texture.iter().flat_map(|t| t.0.iter()).enumerate() {
+            s.tex[slot] = constant_tex(w.tex.units[stage.unit()]);
+        }
         for y in y0..y1 {
             s.y = y;
             span_fn(&mut t, f, &s);
@@ -534,7 +543,7 @@ impl RasterSetup {
             span_fn,
             fragment,
             self.fog,
-            self.fragment.texture.is_some(),
+            f.texture.as_ref().map(|t| &*t.0),
         );
         if let Some(setup) = setup {
             scene.add(setup, fb);
@@ -616,7 +625,7 @@ impl RasterSetup {
                         span_fn,
                         fragment,
                         self.fog,
-                        self.fragment.texture.is_some(),
+                        f.texture.as_ref().map(|t| &*t.0),
                     );
                     if let Some(setup) = setup {
                         scene.add(setup, fb);

@@ -19,7 +19,7 @@
 use glam::Vec4;
 
 use super::{Rect, WinVertex};
-use crate::pipeline::fragment::{FragmentSetup, Lerp, Span, SpanFn, Targets, pack_unit_color};
+use crate::pipeline::fragment::{FragmentSetup, Span, SpanFn, Targets, pack_unit_color};
 
 /// The rectangle of a smooth segment, in window coordinates around its
 /// midpoint.
@@ -168,8 +168,10 @@ pub fn draw(
             s.z.start = a.z + (b.z - a.z) * k;
             s.q.start = 1.0;
             s.fog.start = a.fog + (b.fog - a.fog) * k;
-            let tex = a.tex.lerp(b.tex, k);
-            s.tex = [tex.x, tex.y, tex.w, tex.z].map(|start| Lerp { start, step: 0.0 });
+            for (slot, stage) in f.texture.iter().flat_map(|t| t.0.iter()).enumerate() {
+                let u = stage.unit();
+                s.tex[slot] = super::constant_tex(a.tex.units[u].lerp(b.tex.units[u], k));
+            }
             span_fn(t, f, &s);
         }
     }

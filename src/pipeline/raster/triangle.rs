@@ -17,6 +17,7 @@
 use super::{Rect, WinVertex};
 use crate::pipeline::fragment::{FragmentSetup, Lerp, Span, SpanFn, SpanInterpolation, Targets};
 use crate::pipeline::snap::{SUBPIXEL_BITS, snap_coordinate};
+use crate::pipeline::texture::TextureStage;
 
 const ONE: i64 = 1 << SUBPIXEL_BITS;
 const HALF: i64 = ONE / 2;
@@ -41,6 +42,21 @@ struct Plane {
     base: f32,
     dx: f32,
     dy: f32,
+}
+
+/// The texture coordinate planes of the textured units: the first unit's
+/// inline (one textured unit, the common case, allocates nothing), the
+/// others' boxed.
+#[derive(Clone, Debug, Default)]
+struct TexPlanes {
+    first: Option<[Plane; 4]>,
+    rest: Option<Box<[[Plane; 4]]>>,
+}
+
+impl TexPlanes {
+    fn iter(&self) -> impl Iterator<Item = &[Plane; 4]> {
+        self.first.iter().chain(self.rest.iter().flat_map(|r| r.iter()))
+    }
 }
 
 /// The edge from `a` to `b` of a counter-clockwise triangle, in fixed point.
@@ -147,8 +163,9 @@ pub struct TriangleSetup {
     secondary: [Plane; 3],
     /// With fog: the 1/w plane and the fog coordinate's plane.
     fog: Option<(Plane, Plane)>,
-    /// With texturing: the planes of s/w, t/w, q/w and r/w.
-    tex: Option<[Plane; 4]>,
+    /// With texturing: the planes of s/w, t/w, q/w and r/w per textured
+    /// unit, by slot.
+    tex: TexPlanes,
     shading: SpanInterpolation,
     has_secondary: bool,
     flat: u32,
@@ -171,7 +188,7 @@ impl TriangleSetup {
         span_fn: SpanFn,
         fragment: u32,
         fog: bool,
-        textured: bool,
+        textures: Option<&[TextureStage]>,
     ) -> Option<TriangleSetup> {
         let area = snapped_area(&p);
         if area == 0 {
@@ -233,7 +250,7 @@ impl TriangleSetup {
             color: [Plane::default(); 4],
             secondary: [Plane::default(); 3],
             fog: None,
-            tex: None,
+            tex: TexPlanes::default(),
             shading,
             has_secondary,
             flat,
@@ -250,11 +267,18 @@ impl TriangleSetup {
             };
             setup.fog = Some((plane(q0, q1, q2), plane(w0.fog * q0, w1.fog * q1, w2.fog * q2)));
         }
-        if textured {
+        if let Some(stages) = textures {
             // Always perspective-correct (§3.8: coordinates over w).
             let (q0, q1, q2) = (w0.inv_w, w1.inv_w, w2.inv_w);
-            let at = |k: usize| plane(w0.tex[k] * q0, w1.tex[k] * q1, w2.tex[k] * q2);
-            setup.tex = Some([at(0), at(1), at(3), at(2)]);
+            let planes = |u: usize| {
+                let (t0, t1, t2) = (w0.tex.units[u], w1.tex.units[u], w2.tex.units[u]);
+                let at = |k: usize| plane(t0[k] * q0, t1[k] * q1, t2[k] * q2);
+                [at(0), at(1), at(3), at(2)]
+            };
+            setup.tex.first = stages.first().map(|s| planes(s.unit()));
+            if stages.len() > 1 {
+                setup.tex.rest = Some(stages[1..].iter().map(|s| planes(s.unit())).collect());
+            }
         }
         if shading != SpanInterpolation::Flat {
             let (q0, q1, q2) = if shading == SpanInterpolation::Perspective {
@@ -328,10 +352,10 @@ impl TriangleSetup {
                 s.q = lerp(q, lo, py);
                 s.fog = lerp(f, lo, py);
             }
-            if let Some(t) = &self.tex {
+            for (slot, t) in self.tex.iter().enumerate() {
                 for (k, plane) in t.iter().enumerate() {
-                    s.tex[k] = lerp(plane, lo, py);
-                    s.tex_dy[k] = plane.dy;
+                    s.tex[slot][k] = lerp(plane, lo, py);
+                    s.tex_dy[slot][k] = plane.dy;
                 }
             }
             (self.span_fn)(targets, fragment, &s);
@@ -425,7 +449,7 @@ mod tests {
                 ),
                 0,
                 false,
-                false,
+                None,
             )
             .expect("covers pixels");
             for py in setup.rows.0..=setup.rows.1 {
