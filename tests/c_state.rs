@@ -81,6 +81,26 @@ const ALLOWED_TO_DIFFER: &[(&str, &str)] = &[
         "Mesa applies a colour still pending from before glPopAttrib after it has restored the current values; the spec restores them",
     ),
     (
+        "pending.current.unit2.texcoords",
+        "as pending.current_enable.GL_CURRENT_COLOR, for a pending glMultiTexCoord and GL_CURRENT_BIT",
+    ),
+    (
+        "GL_NUM_COMPRESSED_TEXTURE_FORMATS.i",
+        "softgl has no compressed texture formats (GL 1.3 allows none); Mesa has 12",
+    ),
+    ("GL_NUM_COMPRESSED_TEXTURE_FORMATS.f", "as GL_NUM_COMPRESSED_TEXTURE_FORMATS.i"),
+    ("GL_NUM_COMPRESSED_TEXTURE_FORMATS.d", "as GL_NUM_COMPRESSED_TEXTURE_FORMATS.i"),
+    ("GL_NUM_COMPRESSED_TEXTURE_FORMATS.b", "as GL_NUM_COMPRESSED_TEXTURE_FORMATS.i"),
+    (
+        "glActiveTexture(GL_TEXTURE8)",
+        "softgl has GL_MAX_TEXTURE_UNITS (8) units, so GL_TEXTURE8 is GL_INVALID_ENUM (§2.7); Mesa accepts units up to its shader image units",
+    ),
+    ("glActiveTexture(GL_TEXTURE0+32)", "as glActiveTexture(GL_TEXTURE8)"),
+    (
+        "glMultiTexCoord2f(GL_TEXTURE0+32)",
+        "not a texture unit name: softgl raises GL_INVALID_ENUM; Mesa takes the name's low three bits as a unit",
+    ),
+    (
         "pending.lighting.front.diffuse",
         "as pending.current_enable.GL_CURRENT_COLOR, for a pending glMaterial and GL_LIGHTING_BIT",
     ),

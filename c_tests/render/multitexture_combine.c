@@ -58,7 +58,7 @@ static void quad(void)
     static const float rgba[4][4] = {{0.9f, 0.2f, 0.3f, 1.0f}, {0.2f, 0.8f, 0.4f, 0.6f},
                                      {0.3f, 0.3f, 0.9f, 0.2f}, {0.7f, 0.7f, 0.2f, 0.8f}};
     int k;
-    glBegin(GL_QUADS);
+    glBegin(GL_TRIANGLE_FAN);
     for (k = 0; k < 4; k++) {
         glColor4fv(rgba[k]);
         glMultiTexCoord2f(GL_TEXTURE0, st[k][0], st[k][1]);

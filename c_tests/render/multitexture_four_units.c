@@ -8,12 +8,12 @@
 
 static GLuint texture_2d(int size, int kind, GLenum format)
 {
-    GLubyte data[32][32][4];
+    GLubyte data[32 * 32 * 4];
     GLuint t;
     int i, j;
     for (j = 0; j < size; j++)
         for (i = 0; i < size; i++) {
-            GLubyte *p = data[j][i];
+            GLubyte *p = &data[4 * (j * size + i)];
             if (kind == 0) {
                 int on = ((i / 4) ^ (j / 4)) & 1;
                 p[0] = on ? 250 : 30;
@@ -46,7 +46,7 @@ static GLuint texture_2d(int size, int kind, GLenum format)
 
 static void quad(void)
 {
-    glBegin(GL_QUADS);
+    glBegin(GL_TRIANGLE_FAN);
     glColor3f(0.9f, 0.6f, 0.4f);
     glMultiTexCoord2f(GL_TEXTURE0, 0, 0);
     glMultiTexCoord1f(GL_TEXTURE1, 0);

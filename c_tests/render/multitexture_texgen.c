@@ -40,7 +40,7 @@ static void quad(void)
     static const float xy[4][2] = {{-0.8f, -0.8f}, {0.8f, -0.8f}, {0.8f, 0.8f}, {-0.8f, 0.8f}};
     static const float st[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
     int k;
-    glBegin(GL_QUADS);
+    glBegin(GL_TRIANGLE_FAN);
     for (k = 0; k < 4; k++) {
         glMultiTexCoord2f(GL_TEXTURE0, st[k][0], st[k][1]);
         /* Replaced by texgen on unit 1. */

@@ -10,12 +10,12 @@
 
 static GLuint make_texture(GLenum format, int size, int kind)
 {
-    GLubyte data[16][16][4];
+    GLubyte data[16 * 16 * 4];
     GLuint t;
     int i, j;
     for (j = 0; j < size; j++)
         for (i = 0; i < size; i++) {
-            GLubyte *p = data[j][i];
+            GLubyte *p = &data[4 * (j * size + i)];
             switch (kind) {
             case 0: /* a checker */
                 p[0] = ((i ^ j) & 1) ? 230 : 40;
@@ -55,7 +55,7 @@ static void quad(float s)
     static const float st[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
     static const float rgb[4][3] = {{1, 0.3f, 0.3f}, {0.3f, 1, 0.3f}, {0.3f, 0.3f, 1}, {1, 1, 1}};
     int k;
-    glBegin(GL_QUADS);
+    glBegin(GL_TRIANGLE_FAN);
     for (k = 0; k < 4; k++) {
         glColor3fv(rgb[k]);
         glMultiTexCoord2f(GL_TEXTURE0, st[k][0], st[k][1]);

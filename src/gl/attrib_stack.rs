@@ -192,6 +192,8 @@ struct SavedServer {
     /// `GL_PIXEL_MODE_BIT`: the read buffer, and pixel transfer and zoom.
     read_buffer: Option<GLenum>,
     pixel_mode: Option<PixelMode>,
+    /// `GL_MULTISAMPLE_BIT`: the sample coverage value and invert flag.
+    sample_coverage: Option<crate::gl::multisample::SampleCoverage>,
     /// `GL_EVAL_BIT`: the two evaluator grids (the map enables are
     /// capabilities; the maps themselves are not saved).
     eval_grids: Option<(super::eval::Grid, super::eval::Grid)>,
@@ -323,6 +325,7 @@ pub fn push_attrib(ctx: &mut Context, mask: GLbitfield) -> GlResult {
         }),
         read_buffer: group(mask, GL_PIXEL_MODE_BIT, || s.color.read_buffer),
         pixel_mode: group(mask, GL_PIXEL_MODE_BIT, || s.pixel_mode),
+        sample_coverage: group(mask, GL_MULTISAMPLE_BIT, || s.sample_coverage),
         eval_grids: group(mask, GL_EVAL_BIT, || (ctx.eval.grid1, ctx.eval.grid2)),
         texgen: group(mask, GL_TEXTURE_BIT, || Box::new(s.texgen)),
         texture: group(mask, GL_TEXTURE_BIT, || {
@@ -481,6 +484,9 @@ pub fn pop_attrib(ctx: &mut Context) -> GlResult {
     }
     if let Some(pixel_mode) = saved.pixel_mode {
         s.pixel_mode = pixel_mode;
+    }
+    if let Some(coverage) = saved.sample_coverage {
+        s.sample_coverage = coverage;
     }
     if let Some((grid1, grid2)) = saved.eval_grids {
         (ctx.eval.grid1, ctx.eval.grid2) = (grid1, grid2);

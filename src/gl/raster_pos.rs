@@ -14,6 +14,8 @@
 //! valid.
 
 use super::texture::MAX_UNITS;
+use crate::pipeline::texgen::TexGenSetup;
+use crate::pipeline::transform::UnitCoords;
 use glam::{Vec3, Vec4, Vec4Swizzles};
 
 use super::context::Context;
@@ -95,8 +97,17 @@ pub fn raster_pos(ctx: &mut Context, object: Vec4) {
             clamp_color(ctx.current.secondary_color)
         },
         distance: eye.xyz().length(),
-        // Each unit's current coordinates through its texture matrix.
-        texcoord: std::array::from_fn(|u| *m.texture[u].top() * ctx.current.texcoord[u]),
+        // Each unit's current coordinates, generated ones put in, through
+        // its texture matrix (whether or not the unit textures, as Mesa).
+        texcoord: std::array::from_fn(|u| {
+            let unit = UnitCoords {
+                texgen: TexGenSetup::new(&s.texgen[u]),
+                matrix: Some(*m.texture[u].top()),
+            };
+            derived
+                .vertex
+                .unit_texcoord(&unit, ctx.current.texcoord[u], &ctx.current, object)
+        }),
     };
     ctx.raster = raster;
     if ctx.render_mode.mode == RenderMode::Select {

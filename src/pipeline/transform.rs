@@ -224,27 +224,33 @@ impl VertexSetup {
     fn texcoords(&self, current: &CurrentAttribs, object: Vec4, out: &mut TexCoords) {
         out.mask = self.tex_mask;
         for u in live_units(self.tex_mask) {
-            let setup = &self.tex_units[u];
-            let t = match &setup.texgen {
-                Some(g) => {
-                    let eye = if g.needs_eye {
-                        self.modelview * object
-                    } else {
-                        Vec4::ZERO
-                    };
-                    let normal = if g.needs_normal {
-                        self.eye_normal(current.normal)
-                    } else {
-                        Vec3::ZERO
-                    };
-                    g.apply(current.texcoord[u], object, eye, normal)
-                }
-                None => current.texcoord[u],
-            };
-            out.units[u] = match &setup.matrix {
-                Some(m) => *m * t,
-                None => t,
-            };
+            out.units[u] = self.unit_texcoord(&self.tex_units[u], current.texcoord[u], current, object);
+        }
+    }
+
+    /// One unit's coordinates made from `t` as `setup` says: generated
+    /// coordinates put in, then the texture matrix.
+    #[inline]
+    pub fn unit_texcoord(&self, setup: &UnitCoords, t: Vec4, current: &CurrentAttribs, object: Vec4) -> Vec4 {
+        let t = match &setup.texgen {
+            Some(g) => {
+                let eye = if g.needs_eye {
+                    self.modelview * object
+                } else {
+                    Vec4::ZERO
+                };
+                let normal = if g.needs_normal {
+                    self.eye_normal(current.normal)
+                } else {
+                    Vec3::ZERO
+                };
+                g.apply(t, object, eye, normal)
+            }
+            None => t,
+        };
+        match &setup.matrix {
+            Some(m) => *m * t,
+            None => t,
         }
     }
 
