@@ -15,10 +15,6 @@ const ALLOWED_TO_DIFFER: &[(&str, &str)] = &[
         "GL_VERSION",
         "names the implementation; only its format is checked (GL_VERSION.format)",
     ),
-    (
-        "GL_VERSION.at_least_1_3",
-        "softgl reports the highest version whose whole API it implements (src/gl/version.rs), below Mesa's until texturing and the rest of GL 1.0-1.3 are in",
-    ),
     ("GL_VENDOR", "names the implementation"),
     ("GL_RENDERER", "names the implementation and driver"),
     (

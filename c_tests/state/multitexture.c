@@ -7,7 +7,8 @@
  * unit, and the active unit), GL_ENABLE_BIT (every unit's enables),
  * GL_CURRENT_BIT and glPush/PopClientAttrib; display lists recording
  * glActiveTexture and glMultiTexCoord; glSampleCoverage; the
- * compressed-texture commands; and the errors of a bad unit. */
+ * compressed-texture commands; the GL 1.3 and 1.4 texture hints; and the
+ * errors of a bad unit. */
 #include "../common.h"
 
 static void show_unit(int u)
@@ -228,6 +229,15 @@ int main(void)
     SHOW_GET(GL_SAMPLE_COVERAGE_INVERT, 1);
     glSampleCoverage(-1.0f, GL_FALSE);
     SHOW_GET(GL_SAMPLE_COVERAGE_VALUE, 1);
+
+    printf("-- hints\n");
+    SHOW_GET(GL_TEXTURE_COMPRESSION_HINT, 1);
+    SHOW_GET(GL_GENERATE_MIPMAP_HINT, 1);
+    glHint(GL_TEXTURE_COMPRESSION_HINT, GL_NICEST);
+    glHint(GL_GENERATE_MIPMAP_HINT, GL_FASTEST);
+    show_error("glHint");
+    SHOW_GET(GL_TEXTURE_COMPRESSION_HINT, 1);
+    SHOW_GET(GL_GENERATE_MIPMAP_HINT, 1);
 
     printf("-- compressed textures\n");
     glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, 16, buf);

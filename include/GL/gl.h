@@ -2223,6 +2223,8 @@ void glFrustum(GLdouble left,
                GLdouble zNear,
                GLdouble zFar);
 
+void glSampleCoverage(GLclampf value, GLboolean invert);
+
 void glPixelZoom(GLfloat xfactor, GLfloat yfactor);
 
 void glPixelTransferf(GLenum pname, GLfloat param);
@@ -2568,6 +2570,73 @@ void glCopyTexSubImage3D(GLenum target,
                          GLsizei width,
                          GLsizei height);
 
+void glActiveTexture(GLenum texture);
+
+void glActiveTextureARB(GLenum texture);
+
+void glClientActiveTexture(GLenum texture);
+
+void glClientActiveTextureARB(GLenum texture);
+
+void glCompressedTexImage1D(GLenum target,
+                            GLint level,
+                            GLenum internalformat,
+                            GLsizei width,
+                            GLint border,
+                            GLsizei imageSize,
+                            const GLvoid *data);
+
+void glCompressedTexImage2D(GLenum target,
+                            GLint level,
+                            GLenum internalformat,
+                            GLsizei width,
+                            GLsizei height,
+                            GLint border,
+                            GLsizei imageSize,
+                            const GLvoid *data);
+
+void glCompressedTexImage3D(GLenum target,
+                            GLint level,
+                            GLenum internalformat,
+                            GLsizei width,
+                            GLsizei height,
+                            GLsizei depth,
+                            GLint border,
+                            GLsizei imageSize,
+                            const GLvoid *data);
+
+void glCompressedTexSubImage1D(GLenum target,
+                               GLint level,
+                               GLint xoffset,
+                               GLsizei width,
+                               GLenum format,
+                               GLsizei imageSize,
+                               const GLvoid *data);
+
+void glCompressedTexSubImage2D(GLenum target,
+                               GLint level,
+                               GLint xoffset,
+                               GLint yoffset,
+                               GLsizei width,
+                               GLsizei height,
+                               GLenum format,
+                               GLsizei imageSize,
+                               const GLvoid *data);
+
+void glCompressedTexSubImage3D(GLenum target,
+                               GLint level,
+                               GLint xoffset,
+                               GLint yoffset,
+                               GLint zoffset,
+                               GLsizei width,
+                               GLsizei height,
+                               GLsizei depth,
+                               GLenum format,
+                               GLsizei imageSize,
+                               const GLvoid *data);
+
+void glGetCompressedTexImage(GLenum target, GLint lod, GLvoid *img);
+
 void glColorTable(GLenum target,
                   GLenum internalformat,
                   GLsizei width,
@@ -2673,75 +2742,6 @@ void glGetSeparableFilter(GLenum target,
                           GLvoid *row,
                           GLvoid *column,
                           GLvoid *span);
-
-void glActiveTexture(GLenum texture);
-
-void glClientActiveTexture(GLenum texture);
-
-void glCompressedTexImage1D(GLenum target,
-                            GLint level,
-                            GLenum internalformat,
-                            GLsizei width,
-                            GLint border,
-                            GLsizei imageSize,
-                            const GLvoid *data);
-
-void glCompressedTexImage2D(GLenum target,
-                            GLint level,
-                            GLenum internalformat,
-                            GLsizei width,
-                            GLsizei height,
-                            GLint border,
-                            GLsizei imageSize,
-                            const GLvoid *data);
-
-void glCompressedTexImage3D(GLenum target,
-                            GLint level,
-                            GLenum internalformat,
-                            GLsizei width,
-                            GLsizei height,
-                            GLsizei depth,
-                            GLint border,
-                            GLsizei imageSize,
-                            const GLvoid *data);
-
-void glCompressedTexSubImage1D(GLenum target,
-                               GLint level,
-                               GLint xoffset,
-                               GLsizei width,
-                               GLenum format,
-                               GLsizei imageSize,
-                               const GLvoid *data);
-
-void glCompressedTexSubImage2D(GLenum target,
-                               GLint level,
-                               GLint xoffset,
-                               GLint yoffset,
-                               GLsizei width,
-                               GLsizei height,
-                               GLenum format,
-                               GLsizei imageSize,
-                               const GLvoid *data);
-
-void glCompressedTexSubImage3D(GLenum target,
-                               GLint level,
-                               GLint xoffset,
-                               GLint yoffset,
-                               GLint zoffset,
-                               GLsizei width,
-                               GLsizei height,
-                               GLsizei depth,
-                               GLenum format,
-                               GLsizei imageSize,
-                               const GLvoid *data);
-
-void glGetCompressedTexImage(GLenum target, GLint lod, GLvoid *img);
-
-void glSampleCoverage(GLclampf value, GLboolean invert);
-
-void glActiveTextureARB(GLenum texture);
-
-void glClientActiveTextureARB(GLenum texture);
 
 #ifdef __cplusplus
 }  // extern "C"

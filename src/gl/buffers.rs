@@ -176,6 +176,10 @@ pub struct Hints {
     pub line_smooth: GLenum,
     pub polygon_smooth: GLenum,
     pub fog: GLenum,
+    /// `GL_TEXTURE_COMPRESSION_HINT` (GL 1.3; softgl compresses nothing).
+    pub texture_compression: GLenum,
+    /// `GL_GENERATE_MIPMAP_HINT` (GL 1.4).
+    pub generate_mipmap: GLenum,
 }
 
 impl Default for Hints {
@@ -186,6 +190,8 @@ impl Default for Hints {
             line_smooth: GL_DONT_CARE,
             polygon_smooth: GL_DONT_CARE,
             fog: GL_DONT_CARE,
+            texture_compression: GL_DONT_CARE,
+            generate_mipmap: GL_DONT_CARE,
         }
     }
 }
@@ -198,6 +204,8 @@ impl Hints {
             GL_LINE_SMOOTH_HINT => &mut self.line_smooth,
             GL_POLYGON_SMOOTH_HINT => &mut self.polygon_smooth,
             GL_FOG_HINT => &mut self.fog,
+            GL_TEXTURE_COMPRESSION_HINT => &mut self.texture_compression,
+            crate::abi::glext::GL_GENERATE_MIPMAP_HINT => &mut self.generate_mipmap,
             _ => return None,
         })
     }

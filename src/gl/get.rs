@@ -303,6 +303,8 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_LINE_SMOOTH_HINT => Value::enums(&[s.hints.line_smooth]),
         GL_POLYGON_SMOOTH_HINT => Value::enums(&[s.hints.polygon_smooth]),
         GL_FOG_HINT => Value::enums(&[s.hints.fog]),
+        GL_TEXTURE_COMPRESSION_HINT => Value::enums(&[s.hints.texture_compression]),
+        crate::abi::glext::GL_GENERATE_MIPMAP_HINT => Value::enums(&[s.hints.generate_mipmap]),
         GL_MAX_CLIP_PLANES => Value::int(super::clip_plane::MAX_CLIP_PLANES as i64),
         GL_MAX_TEXTURE_SIZE => Value::int(super::texture::MAX_TEXTURE_SIZE as i64),
         GL_TEXTURE_BINDING_1D => Value::int(s.texture.unit().bound[0].into()),

@@ -7,10 +7,13 @@
 
 /// The extensions softgl implements completely, as `GL_EXTENSIONS` lists them.
 pub const EXTENSIONS: &[&str] = &[
+    "GL_ARB_multitexture",
     "GL_ARB_point_parameters",
     "GL_ARB_occlusion_query",
     "GL_ARB_texture_env_add",
     "GL_ARB_texture_env_combine",
+    "GL_ARB_texture_cube_map",
+    "GL_ARB_texture_env_crossbar",
     "GL_ARB_texture_env_dot3",
     "GL_ARB_transpose_matrix",
     "GL_ARB_window_pos",
