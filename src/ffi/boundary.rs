@@ -7,6 +7,7 @@ use std::cell::Cell;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::ptr;
 use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, AtomicPtr, AtomicUsize, Ordering};
 use std::thread::{self, ThreadId};
 
 use super::osmesa::osmesa_context as OsMesaContext;
@@ -20,7 +21,7 @@ use crate::gl::{Context, GlError, GlResult, diagnostics};
 /// looks it up once and cheaply.
 struct CurrentSlot {
     context: Cell<*mut OsMesaContext>,
-    busy: Cell<bool>,
+    busy: AtomicBool,
 }
 
 /// Releases the thread's current context in the registry when the thread
@@ -36,11 +37,12 @@ impl Drop for ReleaseAtExit {
         if !p.is_null() {
             release_in_registry(p);
         }
+        fast::release();
     }
 }
 
 thread_local! {
-    static CURRENT: CurrentSlot = const { CurrentSlot { context: Cell::new(ptr::null_mut()), busy: Cell::new(false) } };
+    static CURRENT: CurrentSlot = const { CurrentSlot { context: Cell::new(ptr::null_mut()), busy: AtomicBool::new(false) } };
     static RELEASE_AT_EXIT: ReleaseAtExit = const { ReleaseAtExit };
 }
 
@@ -93,6 +95,7 @@ pub fn unregister(ctx: *mut OsMesaContext) -> Result<(), HandleError> {
     CURRENT.with(|c| {
         if c.context.get() == ctx {
             c.context.set(ptr::null_mut());
+            fast::mirror(ptr::null_mut());
         }
     });
     Ok(())
@@ -126,8 +129,11 @@ pub fn set_current(ctx: *mut OsMesaContext) -> Result<(), HandleError> {
     CURRENT.with(|c| c.context.set(ctx));
     // Registers the release at thread exit (the first time only; not
     // possible once the thread's destructors are running, when there is
-    // nothing left to release).
-    let _ = RELEASE_AT_EXIT.try_with(|_| ());
+    // nothing left to release). The fast slot is only for a thread whose
+    // exit will release it.
+    if RELEASE_AT_EXIT.try_with(|_| ()).is_ok() && !CURRENT.with(|c| c.busy.load(Ordering::Relaxed)) {
+        fast::mirror(ctx);
+    }
     Ok(())
 }
 
@@ -138,34 +144,167 @@ pub fn current_handle() -> *mut OsMesaContext {
 
 /// Runs `f` on the calling thread's current context; returns `default`
 /// when there is none, when called re-entrantly, or when `f` panics.
+#[inline]
 pub fn with_current<R>(name: &'static str, default: R, f: impl FnOnce(&mut OsMesaContext) -> R) -> R {
-    CURRENT.with(|slot| {
-        let p = slot.context.get();
-        if report_on() {
-            diagnostics::enter(name);
-            if p.is_null() {
-                diagnostics::no_context(name);
+    if let Some((p, busy)) = fast::lookup() {
+        return enter(name, p, busy, default, f);
+    }
+    CURRENT.with(|slot| enter(name, slot.context.get(), &slot.busy, default, f))
+}
+
+/// [`with_current`] once the context `p` (null when none) and the thread's
+/// re-entry flag are found.
+#[inline(always)]
+fn enter<R>(
+    name: &'static str,
+    p: *mut OsMesaContext,
+    busy: &AtomicBool,
+    default: R,
+    f: impl FnOnce(&mut OsMesaContext) -> R,
+) -> R {
+    if report_on() {
+        diagnostics::enter(name);
+        if p.is_null() {
+            diagnostics::no_context(name);
+        }
+    }
+    // The flag is only ever touched by this thread (it is this thread's
+    // slot, or the fast slot this thread owns): relaxed is enough.
+    if p.is_null() || busy.load(Ordering::Relaxed) {
+        return default;
+    }
+    busy.store(true, Ordering::Relaxed);
+    // SAFETY: `p` came from Box::into_raw in OSMesaCreateContext* and is
+    // registered as current on this thread, so no other thread uses it and
+    // OSMesaDestroyContext clears it from this thread (and from the fast
+    // slot) before freeing it; the busy flag makes this the only reference
+    // for the duration of `f`.
+    let ctx = unsafe { &mut *p };
+    let result = catch_unwind(AssertUnwindSafe(|| f(ctx)));
+    busy.store(false, Ordering::Relaxed);
+    match result {
+        Ok(r) => r,
+        Err(_) => {
+            eprintln!("softgl: internal error in {name}; the call was ignored");
+            default
+        }
+    }
+}
+
+/// The current context of one thread kept outside thread-local storage.
+///
+/// In a shared library every thread-local access is a call into the
+/// dynamic loader (`__tls_get_addr`), which was a sixth of the time of a
+/// `glVertex`. The first thread to make a context current owns this slot
+/// until it exits; it recognises itself by its thread pointer (one
+/// register read), and finds its context and re-entry flag in statics.
+/// Other threads take the thread-local path. While a thread owns the slot,
+/// `CONTEXT` equals that thread's [`CurrentSlot::context`] and only that
+/// thread writes `CONTEXT` and `BUSY`, so their loads and stores need no
+/// ordering beyond this thread's own program order.
+mod fast {
+    use super::*;
+
+    /// The owner's thread pointer; 0 while no thread owns the slot.
+    static OWNER: AtomicUsize = AtomicUsize::new(0);
+    static CONTEXT: AtomicPtr<OsMesaContext> = AtomicPtr::new(ptr::null_mut());
+    static BUSY: AtomicBool = AtomicBool::new(false);
+
+    /// The calling thread's thread pointer: distinct for every live thread,
+    /// 0 where softgl does not know how to read it (no fast slot then).
+    #[inline(always)]
+    fn thread_pointer() -> usize {
+        #[cfg(all(target_arch = "x86_64", target_os = "linux"))]
+        {
+            let tp: usize;
+            // SAFETY: on x86-64 Linux the fs base is the thread pointer, and
+            // the ELF TLS ABI (variant II) puts the thread pointer itself in
+            // the first word it points at: one always-mapped word of this
+            // thread's control block is read, nothing is written.
+            unsafe {
+                std::arch::asm!("mov {}, qword ptr fs:[0]", out(reg) tp, options(nostack, readonly, preserves_flags, pure));
+            }
+            tp
+        }
+        #[cfg(all(target_arch = "aarch64", target_os = "linux"))]
+        {
+            let tp: usize;
+            // SAFETY: reads this thread's thread-pointer register; no memory
+            // is touched.
+            unsafe {
+                std::arch::asm!("mrs {}, tpidr_el0", out(reg) tp, options(nostack, nomem, preserves_flags, pure));
+            }
+            tp
+        }
+        #[cfg(not(all(any(target_arch = "x86_64", target_arch = "aarch64"), target_os = "linux")))]
+        {
+            0
+        }
+    }
+
+    /// The owner's context and re-entry flag, when the calling thread owns
+    /// the slot.
+    #[inline(always)]
+    pub fn lookup() -> Option<(*mut OsMesaContext, &'static AtomicBool)> {
+        let me = thread_pointer();
+        // Only this thread stores its own pointer into OWNER, so reading it
+        // back means this thread owns the slot.
+        (me != 0 && OWNER.load(Ordering::Relaxed) == me).then(|| (CONTEXT.load(Ordering::Relaxed), &BUSY))
+    }
+
+    /// Called when the calling thread's current context becomes `ctx`:
+    /// keeps the slot equal to it when this thread owns the slot, and
+    /// takes the slot for a context when no thread owns it.
+    pub fn mirror(ctx: *mut OsMesaContext) {
+        let me = thread_pointer();
+        if me == 0 {
+            return;
+        }
+        let owner = OWNER.load(Ordering::Acquire);
+        if owner == me {
+            CONTEXT.store(ctx, Ordering::Relaxed);
+        } else if owner == 0
+            && !ctx.is_null()
+            && OWNER
+                .compare_exchange(0, me, Ordering::AcqRel, Ordering::Acquire)
+                .is_ok()
+        {
+            CONTEXT.store(ctx, Ordering::Relaxed);
+            BUSY.store(false, Ordering::Relaxed);
+            forget_in_forked_children();
+        }
+    }
+
+    /// Gives the slot up when its owner's thread ends, so that a later
+    /// thread with the same thread pointer does not find this context.
+    pub fn release() {
+        let me = thread_pointer();
+        if me != 0 && OWNER.load(Ordering::Relaxed) == me {
+            CONTEXT.store(ptr::null_mut(), Ordering::Relaxed);
+            OWNER.store(0, Ordering::Release);
+        }
+    }
+
+    /// A child of `fork` has only the forking thread: when another thread
+    /// owned the slot, its thread pointer may be reused by the child's
+    /// next thread, so the child drops the slot.
+    fn forget_in_forked_children() {
+        static REGISTERED: std::sync::Once = std::sync::Once::new();
+        extern "C" fn in_child() {
+            let me = thread_pointer();
+            if OWNER.load(Ordering::Relaxed) != me {
+                CONTEXT.store(ptr::null_mut(), Ordering::Relaxed);
+                OWNER.store(0, Ordering::Release);
             }
         }
-        if p.is_null() || slot.busy.get() {
-            return default;
-        }
-        slot.busy.set(true);
-        // SAFETY: `p` came from Box::into_raw in OSMesaCreateContext* and is
-        // registered as current on this thread, so no other thread uses it and
-        // OSMesaDestroyContext clears it from this thread before freeing it; the
-        // busy flag makes this the only reference for the duration of `f`.
-        let ctx = unsafe { &mut *p };
-        let result = catch_unwind(AssertUnwindSafe(|| f(ctx)));
-        slot.busy.set(false);
-        match result {
-            Ok(r) => r,
-            Err(_) => {
-                eprintln!("softgl: internal error in {name}; the call was ignored");
-                default
+        REGISTERED.call_once(|| {
+            // SAFETY: registers a function of this library taking nothing, run
+            // in the child after fork (the library stays mapped).
+            unsafe {
+                libc::pthread_atfork(None, None, Some(in_child));
             }
-        }
-    })
+        });
+    }
 }
 
 /// Runs `f` with panics contained (for entry points that need no context).
