@@ -24,20 +24,50 @@ pub const MAX_LIST_NESTING: usize = 64;
 pub type CommandFn = dyn Fn(&mut Context) -> GlResult + Send + Sync;
 
 /// One compiled command. The per-vertex commands, most of what a list
-/// holds, are stored inline and replayed without a call through a pointer
-/// (24 bytes each); every other command keeps the closure its entry point
-/// would have run.
+/// holds, are stored inline and replayed without a call through a pointer;
+/// every other command keeps the closure its entry point would have run.
+/// A command is 16 bytes (a list of two million calls is 32 MB): the
+/// per-vertex forms inline keep three components, the fourth being the
+/// default one (w = 1, alpha = 1, q = 1); the rare ones with another fourth
+/// component are stored out of line.
 #[derive(Clone)]
 pub enum Compiled {
-    /// `glVertex`.
-    Vertex([f32; 4]),
-    /// `glColor`.
-    Color([f32; 4]),
+    /// `glVertex` with w = 1.
+    Vertex([f32; 3]),
+    /// `glColor` with alpha = 1.
+    Color([f32; 3]),
     /// `glNormal`.
     Normal([f32; 3]),
-    /// `glTexCoord`.
-    TexCoord([f32; 4]),
+    /// `glTexCoord` with q = 1.
+    TexCoord([f32; 3]),
+    /// `glVertex`, `glColor` or `glTexCoord` with any fourth component.
+    Wide(Box<(Attribute, [f32; 4])>),
     Command(Arc<Recorded>),
+}
+
+/// Which per-vertex command a [`Compiled::Wide`] is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Attribute {
+    Vertex,
+    Color,
+    TexCoord,
+}
+
+impl Compiled {
+    /// The compiled form of a per-vertex command: inline when its fourth
+    /// component is 1.
+    pub fn attribute(a: Attribute, v: [f32; 4]) -> Compiled {
+        let [x, y, z, w] = v;
+        // Compared by bits: -0.0 or a NaN must be replayed as given.
+        if w.to_bits() != 1.0f32.to_bits() {
+            return Compiled::Wide(Box::new((a, v)));
+        }
+        match a {
+            Attribute::Vertex => Compiled::Vertex([x, y, z]),
+            Attribute::Color => Compiled::Color([x, y, z]),
+            Attribute::TexCoord => Compiled::TexCoord([x, y, z]),
+        }
+    }
 }
 
 /// A compiled command other than the per-vertex ones.
@@ -62,10 +92,15 @@ pub fn run_vertex(ctx: &mut Context, v: [f32; 4]) {
 #[inline]
 pub fn run_compiled(ctx: &mut Context, c: &Compiled) {
     match c {
-        Compiled::Vertex(v) => run_vertex(ctx, *v),
-        Compiled::Color(c) => ctx.set_color(glam::Vec4::from_array(*c)),
+        Compiled::Vertex([x, y, z]) => run_vertex(ctx, [*x, *y, *z, 1.0]),
+        Compiled::Color([r, g, b]) => ctx.set_color(glam::Vec4::new(*r, *g, *b, 1.0)),
         Compiled::Normal(n) => ctx.set_normal(glam::Vec3::from_array(*n)),
-        Compiled::TexCoord(t) => ctx.set_texcoord(glam::Vec4::from_array(*t)),
+        Compiled::TexCoord([s, t, r]) => ctx.set_texcoord(glam::Vec4::new(*s, *t, *r, 1.0)),
+        Compiled::Wide(w) => match **w {
+            (Attribute::Vertex, v) => run_vertex(ctx, v),
+            (Attribute::Color, c) => ctx.set_color(glam::Vec4::from_array(c)),
+            (Attribute::TexCoord, t) => ctx.set_texcoord(glam::Vec4::from_array(t)),
+        },
         Compiled::Command(r) => run_command(ctx, r.anywhere, &*r.run),
     }
 }
@@ -78,7 +113,7 @@ struct Compiling {
 
 #[derive(Default)]
 pub struct DisplayLists {
-    lists: BTreeMap<u32, Arc<[Compiled]>>,
+    lists: BTreeMap<u32, Arc<Vec<Compiled>>>,
     compiling: Option<Compiling>,
     pub base: u32,
     nesting: usize,
@@ -183,7 +218,7 @@ impl DisplayLists {
             // The first used name in first..=last, if any.
             match self.lists.range(first..=last).next().map(|(k, _)| *k) {
                 None => {
-                    let empty: Arc<[Compiled]> = Arc::new([]);
+                    let empty = Arc::new(Vec::new());
                     for id in first..=last {
                         self.lists.insert(id, Arc::clone(&empty));
                     }
@@ -235,12 +270,15 @@ impl DisplayLists {
 
     /// `glEndList`: the list replaces any earlier one of that name.
     pub fn end_list(&mut self) -> GlResult {
-        let c = self.compiling.take().ok_or(GlError::InvalidOperation)?;
-        self.lists.insert(c.id, c.commands.into());
+        let mut c = self.compiling.take().ok_or(GlError::InvalidOperation)?;
+        // Kept in its own allocation (an `Arc<[_]>` would copy it, doubling
+        // the peak memory of a long list); the spare capacity is returned.
+        c.commands.shrink_to_fit();
+        self.lists.insert(c.id, Arc::new(c.commands));
         Ok(())
     }
 
-    fn get(&self, id: u32) -> Option<Arc<[Compiled]>> {
+    fn get(&self, id: u32) -> Option<Arc<Vec<Compiled>>> {
         self.lists.get(&id).cloned()
     }
 }
@@ -266,6 +304,28 @@ impl Context {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_compiled_command_is_16_bytes() {
+        assert_eq!(std::mem::size_of::<Compiled>(), 16);
+    }
+
+    #[test]
+    fn per_vertex_commands_keep_a_fourth_component_that_is_not_one() {
+        assert!(matches!(
+            Compiled::attribute(Attribute::Vertex, [1.0, 2.0, 3.0, 1.0]),
+            Compiled::Vertex([1.0, 2.0, 3.0])
+        ));
+        for w in [0.5, -1.0, 0.0, -0.0, f32::NAN] {
+            match Compiled::attribute(Attribute::Color, [0.25, 0.5, 0.75, w]) {
+                Compiled::Wide(b) => {
+                    assert_eq!(b.0, Attribute::Color);
+                    assert_eq!(b.1[3].to_bits(), w.to_bits());
+                }
+                _ => panic!("alpha {w} must be kept"),
+            }
+        }
+    }
 
     #[test]
     fn gen_lists_finds_free_ranges() {

@@ -6,7 +6,7 @@ use crate::abi::types::*;
 pub use crate::ffi::boundary::array;
 use crate::ffi::boundary::{attribute, command, command_anywhere};
 use crate::gl::GlError;
-use crate::gl::lists::{Compiled, run_vertex};
+use crate::gl::lists::{Attribute, Compiled, run_vertex};
 use glam::{Vec3, Vec4};
 
 /// Signed integer colour/normal components map to [-1, 1]: (2c + 1)/(2^b − 1).
@@ -43,7 +43,11 @@ fn with_array<const N: usize>(name: &'static str, v: Option<[f32; N]>, f: fn(&'s
 }
 
 pub fn vertex(name: &'static str, v: [f32; 4]) {
-    attribute(name, || Compiled::Vertex(v), move |ctx| run_vertex(ctx, v));
+    attribute(
+        name,
+        || Compiled::attribute(Attribute::Vertex, v),
+        move |ctx| run_vertex(ctx, v),
+    );
 }
 pub fn vertexv(name: &'static str, v: Option<[f32; 4]>) {
     with_array(name, v, vertex);
@@ -52,7 +56,7 @@ pub fn vertexv(name: &'static str, v: Option<[f32; 4]>) {
 pub fn color(name: &'static str, c: [f32; 4]) {
     attribute(
         name,
-        || Compiled::Color(c),
+        || Compiled::attribute(Attribute::Color, c),
         move |ctx| ctx.set_color(Vec4::from_array(c)),
     );
 }
@@ -74,7 +78,7 @@ pub fn normalv(name: &'static str, n: Option<[f32; 3]>) {
 pub fn texcoord(name: &'static str, t: [f32; 4]) {
     attribute(
         name,
-        || Compiled::TexCoord(t),
+        || Compiled::attribute(Attribute::TexCoord, t),
         move |ctx| ctx.set_texcoord(Vec4::from_array(t)),
     );
 }
