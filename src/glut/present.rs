@@ -80,9 +80,37 @@ impl Glut {
 }
 
 /// A digest of a window's pixels, to notice drawing outside display callbacks.
+/// A multiply–rotate hash of 8-byte words (a window is hashed at creation and
+/// at every present, so SipHash's cost showed in the start-up time): each
+/// step is a bijection of the running value for a fixed word, so a frame
+/// that differs from the last in any one word always has another digest.
 pub fn pixel_hash(pixels: &[u8]) -> u64 {
-    use std::hash::{Hash, Hasher};
-    let mut h = std::hash::DefaultHasher::new();
-    pixels.hash(&mut h);
-    h.finish()
+    const K: u64 = 0x517c_c1b7_2722_0a95;
+    let step = |h: u64, word: u64| (h.rotate_left(5) ^ word).wrapping_mul(K);
+    let words = pixels.chunks_exact(8);
+    let tail = words.remainder();
+    let mut h = words.fold(pixels.len() as u64, |h, w| {
+        step(h, u64::from_le_bytes(w.try_into().expect("8 bytes")))
+    });
+    for &b in tail {
+        h = step(h, u64::from(b));
+    }
+    h
+}
+
+#[cfg(test)]
+mod tests {
+    use super::pixel_hash;
+
+    #[test]
+    fn any_changed_pixel_changes_the_digest() {
+        let base: Vec<u8> = (0..4 * 37).map(|i| (i * 7) as u8).collect();
+        let h = pixel_hash(&base);
+        for i in 0..base.len() {
+            let mut changed = base.clone();
+            changed[i] ^= 1;
+            assert_ne!(pixel_hash(&changed), h, "byte {i}");
+        }
+        assert_ne!(pixel_hash(&base[..base.len() - 4]), h);
+    }
 }
