@@ -774,6 +774,38 @@ fn tables(o: &Options, results: &BTreeMap<(usize, Impl), Samples>) -> String {
         }
     }
 
+    if o.impls.contains(&Impl::Softgl) && o.impls.contains(&Impl::Llvmpipe2) {
+        let _ = writeln!(
+            s,
+            "\n**softgl against llvmpipe with its default threads** (2, one per core), the measures of issue 12: the ratio of the median wall times and of the median CPU times, and of the peak memory (targets: wall at most 0.5×, process_sphere at most 0.15×, memory at most 0.5×); and **thread scaling**, softgl's median wall time with one thread over that with its default threads (above 1: the threads shorten the frame).\n"
+        );
+        let _ = writeln!(
+            s,
+            "| scene | wall | CPU | peak memory | thread scaling (1 thread / default) |\n|---|---:|---:|---:|---:|"
+        );
+        let peak = |x: &Samples| x.rss.iter().max().copied().unwrap_or(0) as f64;
+        for (si, scene) in o.scenes.iter().enumerate() {
+            let ratio = |a: f64, b: f64| {
+                if a > 0.0 && b > 0.0 {
+                    format!("{:.2}×", a / b)
+                } else {
+                    "–".to_string()
+                }
+            };
+            let (mut wall, mut cpu, mut mem, mut scaling) =
+                ("–".to_string(), "–".to_string(), "–".to_string(), "–".to_string());
+            if let (Some(x), Some(l)) = (ok(si, Impl::Softgl), ok(si, Impl::Llvmpipe2)) {
+                wall = ratio(median(&x.steady), median(&l.steady));
+                cpu = ratio(median(&x.cpu), median(&l.cpu));
+                mem = ratio(peak(x), peak(l));
+            }
+            if let (Some(x), Some(one)) = (ok(si, Impl::Softgl), ok(si, Impl::Softgl1)) {
+                scaling = ratio(median(&one.steady), median(&x.steady));
+            }
+            let _ = writeln!(s, "| {} | {wall} | {cpu} | {mem} | {scaling} |", scene.name);
+        }
+    }
+
     let _ = writeln!(
         s,
         "\n**First frame** of a run, median wall ms (llvmpipe compiles its shaders for the state it meets; caches and pages are cold).\n"
