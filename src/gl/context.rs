@@ -101,6 +101,29 @@ pub struct State {
 struct Begin {
     assembler: Assembler,
     derived: Arc<Derived>,
+    /// The vertices of a `glDrawElements` processed so far.
+    elements: Option<Box<ElementCache>>,
+}
+
+/// Slots of [`ElementCache`]: more than the vertices a strip or a mesh of
+/// quads shares between neighbouring primitives.
+const ELEMENT_CACHE: usize = 64;
+
+/// Processed vertices of the current `glDrawElements` by element index,
+/// direct-mapped (as a GPU's post-transform cache): a vertex that several
+/// primitives share is transformed and lit once. Within one draw the state
+/// is fixed and an element sets the same attributes each time, so its
+/// vertex is the same each time.
+struct ElementCache {
+    slots: Box<[(usize, Vertex)]>,
+}
+
+impl ElementCache {
+    fn new() -> Box<ElementCache> {
+        Box::new(ElementCache {
+            slots: vec![(usize::MAX, Vertex::default()); ELEMENT_CACHE].into_boxed_slice(),
+        })
+    }
 }
 
 /// Quads whose split is decided when the batch ends.
@@ -186,6 +209,8 @@ pub struct Context {
     derived: Option<Arc<Derived>>,
     /// Only the current matrices changed since `derived` was computed.
     matrices_changed: bool,
+    /// How many times `derived` has been computed.
+    derivations: u64,
     error: Option<GlError>,
     pub current: CurrentAttribs,
     /// The current raster position (`glRasterPos`, `glWindowPos`, `glBitmap`).
@@ -269,6 +294,7 @@ impl Context {
             },
             derived: None,
             matrices_changed: false,
+            derivations: 0,
             error: None,
             current: CurrentAttribs::default(),
             raster: Default::default(),
@@ -308,6 +334,20 @@ impl Context {
         self.end_quad_batch();
         self.derived = None;
         &mut self.state
+    }
+
+    /// State that no derived setup reads (clear values, hints, pixel
+    /// storage, the read buffer): changing it keeps every setup. Keep in
+    /// step with [`derive`](super::derive::derive), which must not read
+    /// what is changed through here.
+    pub fn underived_mut(&mut self) -> &mut State {
+        &mut self.state
+    }
+
+    /// How many times the setups have been derived (afresh or for new
+    /// matrices), for the tests that check which commands cost a rebuild.
+    pub fn derivations(&self) -> u64 {
+        self.derivations
     }
 
     /// Changes the state through `f`, which returns its result and whether
@@ -471,6 +511,7 @@ impl Context {
         };
         if let Some(d) = fresh {
             self.derived = Some(Arc::new(d));
+            self.derivations += 1;
         }
         self.matrices_changed = false;
         Arc::clone(self.derived.as_ref().expect("just computed"))
@@ -497,6 +538,7 @@ impl Context {
         self.begin = Some(Begin {
             assembler: Assembler::new(mode),
             derived,
+            elements: None,
         });
         if super::diagnostics::enabled() {
             super::diagnostics::on_begin(self);
@@ -551,6 +593,44 @@ impl Context {
         };
         b.assembler.push_with(
             |slot| setup.process_into(object, current, &state.lighting, slot),
+            &mut |p| dispatch(p, &b.derived, &mut t),
+        );
+    }
+
+    /// The vertex of element `index` of a `glDrawElements` (its attributes
+    /// already set): processed once however many primitives share it.
+    pub fn element_vertex(&mut self, object: Vec4, index: usize) {
+        let Context {
+            begin,
+            current,
+            state,
+            fb,
+            scene,
+            quads,
+            render_mode,
+            ..
+        } = self;
+        let Some(b) = begin.as_mut() else {
+            return;
+        };
+        let cache = b.elements.get_or_insert_with(ElementCache::new);
+        let setup = &b.derived.vertex;
+        let mut t = Targets {
+            fb,
+            scene,
+            batch: quads,
+            render: render_mode,
+        };
+        b.assembler.push_with(
+            |slot| {
+                let entry = &mut cache.slots[index % ELEMENT_CACHE];
+                if entry.0 == index {
+                    *slot = entry.1;
+                } else {
+                    setup.process_into(object, current, &state.lighting, slot);
+                    *entry = (index, *slot);
+                }
+            },
             &mut |p| dispatch(p, &b.derived, &mut t),
         );
     }

@@ -326,4 +326,86 @@ mod tests {
         ctx.matrices_mut(|m| m.current().pop()).unwrap();
         assert_eq!(ctx.raster_setup().vertex.mvp, r);
     }
+
+    /// Each setter through the C entry points: how many times the setups
+    /// are derived again when it is followed by a primitive (0 when it sets
+    /// what is already there or what no setup reads, 1 for a real change;
+    /// a matrix change counts as one, as it recomputes the transform).
+    #[test]
+    fn setters_rebuild_only_when_they_change_what_the_setups_read() {
+        use crate::abi::osmesa::OSMESA_RGBA;
+        use crate::ffi::boundary::with_current;
+        use crate::ffi::gl::attrib::{glBegin, glEnd};
+        use crate::ffi::gl::attribs::{glColor3f, glVertex3f};
+        use crate::ffi::gl::lighting::{glLightModelf, glLightf, glMaterialf};
+        use crate::ffi::gl::matrix::{glMatrixMode, glPopMatrix, glPushMatrix, glTranslatef};
+        use crate::ffi::gl::state::*;
+        use crate::ffi::osmesa::{OSMesaCreateContextExt, OSMesaDestroyContext, OSMesaMakeCurrent};
+
+        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 16, std::ptr::null_mut());
+        let mut buffer = vec![0u8; 8 * 8 * 4];
+        assert_eq!(
+            OSMesaMakeCurrent(ctx, buffer.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 8, 8),
+            GL_TRUE
+        );
+        let draw = || {
+            glBegin(GL_POINTS);
+            glVertex3f(0.0, 0.0, 0.0);
+            glEnd();
+        };
+        let derivations = || with_current("test", 0, |os| os.gl.derivations());
+        glEnable(GL_LIGHTING);
+        glEnable(GL_LIGHT0);
+        draw();
+        let cases: &[(&str, &dyn Fn(), u64)] = &[
+            ("glHint", &|| glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_NICEST), 0),
+            ("glPixelStorei", &|| glPixelStorei(GL_UNPACK_ALIGNMENT, 1), 0),
+            ("glClearStencil", &|| glClearStencil(3), 0),
+            ("glClearAccum", &|| glClearAccum(0.5, 0.5, 0.5, 0.5), 0),
+            ("glReadBuffer", &|| glReadBuffer(GL_FRONT), 0),
+            ("glColorMask, unchanged", &|| glColorMask(1, 1, 1, 1), 0),
+            ("glColorMask", &|| glColorMask(1, 0, 1, 1), 1),
+            ("glPointSize, unchanged", &|| glPointSize(1.0), 0),
+            ("glPointSize", &|| glPointSize(3.0), 1),
+            ("glLineWidth, unchanged", &|| glLineWidth(1.0), 0),
+            ("glLineStipple, unchanged", &|| glLineStipple(1, 0xffff), 0),
+            (
+                "glPolygonMode, unchanged",
+                &|| glPolygonMode(GL_FRONT_AND_BACK, GL_FILL),
+                0,
+            ),
+            ("glPolygonMode", &|| glPolygonMode(GL_FRONT_AND_BACK, GL_LINE), 1),
+            ("glPolygonOffset, unchanged", &|| glPolygonOffset(0.0, 0.0), 0),
+            ("glDepthFunc, unchanged", &|| glDepthFunc(GL_LESS), 0),
+            ("glEnable of an enabled capability", &|| glEnable(GL_DITHER), 0),
+            ("glEnable(GL_LIGHTING), enabled", &|| glEnable(GL_LIGHTING), 0),
+            ("glLightf, unchanged", &|| glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 0.0), 0),
+            ("glLightf", &|| glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 2.0), 1),
+            (
+                "glLightModelf, unchanged",
+                &|| glLightModelf(GL_LIGHT_MODEL_TWO_SIDE, 0.0),
+                0,
+            ),
+            ("glMaterialf", &|| glMaterialf(GL_FRONT, GL_SHININESS, 10.0), 0),
+            ("glColor3f", &|| glColor3f(0.5, 0.25, 1.0), 0),
+            ("glMatrixMode", &|| glMatrixMode(GL_PROJECTION), 0),
+            (
+                "glPushMatrix and glPopMatrix",
+                &|| {
+                    glPushMatrix();
+                    glPopMatrix();
+                },
+                0,
+            ),
+            ("glTranslatef", &|| glTranslatef(1.0, 0.0, 0.0), 1),
+        ];
+        for (name, set, expected) in cases {
+            let before = derivations();
+            set();
+            draw();
+            assert_eq!(derivations() - before, *expected, "{name}");
+        }
+        OSMesaMakeCurrent(std::ptr::null_mut(), std::ptr::null_mut(), GL_UNSIGNED_BYTE, 0, 0);
+        OSMesaDestroyContext(ctx);
+    }
 }

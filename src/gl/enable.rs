@@ -136,12 +136,11 @@ pub fn set(ctx: &mut Context, cap: GLenum, on: bool) -> GlResult {
 }
 
 fn set_other(ctx: &mut Context, cap: GLenum, on: bool) {
-    let set = &mut ctx.state_mut().other_enables;
-    if on {
-        set.insert(cap);
-    } else {
-        set.remove(&cap);
-    }
+    ctx.change_state(|s| {
+        let set = &mut s.other_enables;
+        let changed = if on { set.insert(cap) } else { set.remove(&cap) };
+        ((), changed)
+    });
 }
 
 /// `glIsEnabled`.

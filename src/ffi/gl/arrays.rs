@@ -164,6 +164,14 @@ unsafe fn fetch(arrays: &Sources, i: usize) -> Element {
 /// What `glArrayElement` does with an element: the attributes, then the
 /// vertex (which ends it).
 fn apply(ctx: &mut Context, e: &Element) {
+    apply_attributes(ctx, e);
+    if let Some(v) = e.vertex {
+        ctx.vertex(Vec4::from_array(v));
+    }
+}
+
+/// The attributes of an element, without its vertex.
+fn apply_attributes(ctx: &mut Context, e: &Element) {
     if let Some(f) = e.edge {
         ctx.set_edge_flag(f);
     }
@@ -181,9 +189,6 @@ fn apply(ctx: &mut Context, e: &Element) {
     }
     if let Some(n) = e.normal {
         ctx.set_normal(Vec3::from_array(n));
-    }
-    if let Some(v) = e.vertex {
-        ctx.vertex(Vec4::from_array(v));
     }
 }
 
@@ -216,12 +221,22 @@ pub(crate) fn draw(name: &'static str, mode: GLenum, indices: Result<Vec<usize>,
             let indices = indices?;
             Mode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
             let arrays = sources(ctx)?;
+            // Indices that repeat (glDrawElements of a mesh) reuse the
+            // vertices already processed; consecutive ones (glDrawArrays)
+            // cannot.
+            let shared = indices.windows(2).any(|w| w[1] != w[0].wrapping_add(1));
             ctx.begin(mode)?;
             for i in indices {
                 // SAFETY: as above; `ctx.begin` and the vertices change no
                 // buffer object, so their stores stay where `sources` found them.
                 let e = unsafe { fetch(&arrays, i) };
-                apply(ctx, &e);
+                match e.vertex {
+                    Some(v) if shared => {
+                        apply_attributes(ctx, &e);
+                        ctx.element_vertex(Vec4::from_array(v), i);
+                    }
+                    _ => apply(ctx, &e),
+                }
             }
             ctx.end()
         });

@@ -25,7 +25,7 @@ fn light(name: &'static str, light: GLenum, pname: GLenum, values: Option<Vec<f3
         light_param_count(pname)?;
         let v = values.as_deref().ok_or(GlError::InvalidValue)?;
         let mv = *ctx.state().matrices.modelview.top();
-        ctx.state_mut().lighting.set_light(light, pname, v, &mv)
+        ctx.update(|s| &mut s.lighting, |l| l.set_light(light, pname, v, &mv))
     });
 }
 
@@ -83,7 +83,7 @@ pub unsafe extern "C" fn glLightiv(light_: GLenum, pname: GLenum, params: *const
 fn light_model(name: &'static str, pname: GLenum, values: Option<Vec<f32>>) {
     command(name, move |ctx| {
         let v = values.as_deref().ok_or(GlError::InvalidValue)?;
-        ctx.state_mut().lighting.set_light_model(pname, v)
+        ctx.update(|s| &mut s.lighting, |l| l.set_light_model(pname, v))
     });
 }
 

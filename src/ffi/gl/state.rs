@@ -78,8 +78,13 @@ pub extern "C" fn glDepthMask(flag: GLboolean) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColorMask(red: GLboolean, green: GLboolean, blue: GLboolean, alpha: GLboolean) {
     command("glColorMask", move |ctx| {
-        ctx.state_mut().color.write_mask = [red, green, blue, alpha].map(|b| b != GL_FALSE);
-        Ok(())
+        ctx.update(
+            |s| &mut s.color.write_mask,
+            |m| {
+                *m = [red, green, blue, alpha].map(|b| b != GL_FALSE);
+                Ok(())
+            },
+        )
     });
 }
 
@@ -112,7 +117,7 @@ pub extern "C" fn glClearDepth(depth: GLclampd) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glClearStencil(s: GLint) {
     command("glClearStencil", move |ctx| {
-        ctx.state_mut().stencil_clear = s;
+        ctx.underived_mut().stencil_clear = s;
         Ok(())
     });
 }
@@ -136,7 +141,7 @@ pub extern "C" fn glIndexMask(mask: GLuint) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glClearAccum(red: GLfloat, green: GLfloat, blue: GLfloat, alpha: GLfloat) {
     command("glClearAccum", move |ctx| {
-        ctx.state_mut().accum.set_clear([red, green, blue, alpha]);
+        ctx.underived_mut().accum.set_clear([red, green, blue, alpha]);
         Ok(())
     });
 }
@@ -158,7 +163,7 @@ pub extern "C" fn glDrawBuffer(mode: GLenum) {
 pub extern "C" fn glReadBuffer(mode: GLenum) {
     command("glReadBuffer", move |ctx| {
         let double = ctx.framebuffer().config.double_buffered;
-        ctx.state_mut().color.set_read_buffer(mode, double)
+        ctx.underived_mut().color.set_read_buffer(mode, double)
     });
 }
 
@@ -197,51 +202,64 @@ pub extern "C" fn glCullFace(mode: GLenum) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
     command("glPolygonMode", move |ctx| {
-        ctx.state_mut().polygon.set_polygon_mode(face, mode)
+        ctx.update(|s| &mut s.polygon, |p| p.set_polygon_mode(face, mode))
     });
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glPointSize(size: GLfloat) {
-    command("glPointSize", move |ctx| ctx.state_mut().polygon.set_point_size(size));
+    command("glPointSize", move |ctx| {
+        ctx.update(|s| &mut s.polygon, |p| p.set_point_size(size))
+    });
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glLineWidth(width: GLfloat) {
-    command("glLineWidth", move |ctx| ctx.state_mut().polygon.set_line_width(width));
+    command("glLineWidth", move |ctx| {
+        ctx.update(|s| &mut s.polygon, |p| p.set_line_width(width))
+    });
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
     command("glLineStipple", move |ctx| {
-        ctx.state_mut().polygon.set_line_stipple(factor, pattern);
-        Ok(())
+        ctx.update(
+            |s| &mut s.polygon,
+            |p| {
+                p.set_line_stipple(factor, pattern);
+                Ok(())
+            },
+        )
     });
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
-    command("glHint", move |ctx| ctx.state_mut().hints.set(target, mode));
+    command("glHint", move |ctx| ctx.underived_mut().hints.set(target, mode));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glPixelStorei(pname: GLenum, param: GLint) {
-    command_immediate("glPixelStorei", |ctx| ctx.state_mut().pixel.set(pname, param));
+    command_immediate("glPixelStorei", |ctx| ctx.underived_mut().pixel.set(pname, param));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
     // Rounded to the nearest integer, as Mesa does.
     let v = if param.is_finite() { param.round() as GLint } else { -1 };
-    command_immediate("glPixelStoref", |ctx| ctx.state_mut().pixel.set(pname, v));
+    command_immediate("glPixelStoref", |ctx| ctx.underived_mut().pixel.set(pname, v));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
     command("glPolygonOffset", move |ctx| {
-        let o = &mut ctx.state_mut().polygon.offset;
-        (o.factor, o.units) = (factor, units);
-        Ok(())
+        ctx.update(
+            |s| &mut s.polygon.offset,
+            |o| {
+                (o.factor, o.units) = (factor, units);
+                Ok(())
+            },
+        )
     });
 }
 
