@@ -42,10 +42,10 @@ fn the_runner_builds_runs_and_writes_its_tables() {
     let rows: Vec<&str> = stdout.lines().filter(|l| l.starts_with("| lecture_sphere |")).collect();
     assert_eq!(
         rows.len(),
-        5,
-        "wall, CPU, ratio, first frame and memory rows:\n{stdout}"
+        6,
+        "wall, CPU, ratio, against llvmpipe's default threads, first frame and memory rows:\n{stdout}"
     );
-    for row in [rows[0], rows[1], rows[3], rows[4]] {
+    for row in [rows[0], rows[1], rows[4], rows[5]] {
         let cells: Vec<&str> = row.split('|').map(str::trim).filter(|c| !c.is_empty()).collect();
         // the scene, softgl (default threads and one), llvmpipe (1 and 2), softpipe
         assert_eq!(cells.len(), 6, "{row}");
@@ -56,6 +56,14 @@ fn the_runner_builds_runs_and_writes_its_tables() {
     }
     // the ratio of llvmpipe with one thread to itself
     assert!(rows[2].contains("| 1.00× / 1.00× |"), "{}", rows[2]);
+    // wall, CPU and memory against llvmpipe with 2 threads, and thread
+    // scaling: four ratios
+    let ratios: Vec<&str> = rows[3].split('|').map(str::trim).filter(|c| !c.is_empty()).collect();
+    assert_eq!(ratios.len(), 5, "{}", rows[3]);
+    for c in &ratios[1..] {
+        let value: f64 = c.trim_end_matches('×').parse().unwrap_or(-1.0);
+        assert!(value > 0.0, "{c} in {}", rows[3]);
+    }
     // softgl has no display lists yet and says so; Mesa uses them
     let lists = stdout.lines().find(|l| l.starts_with("| gears_lists |")).unwrap();
     assert!(lists.contains("[lists]"), "{lists}");

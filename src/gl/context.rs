@@ -154,12 +154,14 @@ struct Targets<'a> {
 }
 
 /// Draws a primitive, adds a quad to the batch, or (while the render mode
-/// is not `GL_RENDER`) sends it to selection or feedback.
-fn dispatch(p: Primitive<'_>, derived: &Arc<Derived>, t: &mut Targets<'_>) {
+/// is not `GL_RENDER`) sends it to selection or feedback. By reference:
+/// taken by value, it was copied once more for the rasterizer, a load of
+/// the bytes just stored that stalled (a tenth of a vertex's time).
+fn dispatch(p: &Primitive<'_>, derived: &Arc<Derived>, t: &mut Targets<'_>) {
     if t.render.mode != RenderMode::Render {
         let mut reset = std::mem::take(&mut t.render.feedback.line_reset);
         sink::send(
-            &p,
+            p,
             &derived.raster,
             &mut SinkFeeder {
                 sink: &mut *t.render,
@@ -183,7 +185,7 @@ fn dispatch(p: Primitive<'_>, derived: &Arc<Derived>, t: &mut Targets<'_>) {
                 draw_quads(batch.take(), fb, scene);
             }
         }
-        other => derived.raster.draw(&other, fb, scene),
+        other => derived.raster.draw(other, fb, scene),
     }
 }
 
@@ -564,7 +566,7 @@ impl Context {
             batch: quads,
             render: render_mode,
         };
-        b.assembler.finish(&mut |p| dispatch(p, &b.derived, &mut t));
+        b.assembler.finish(&mut |p| dispatch(&p, &b.derived, &mut t));
         Ok(())
     }
 
@@ -593,7 +595,7 @@ impl Context {
         };
         b.assembler.push_with(
             |slot| setup.process_into(object, current, &state.lighting, slot),
-            &mut |p| dispatch(p, &b.derived, &mut t),
+            &mut |p| dispatch(&p, &b.derived, &mut t),
         );
     }
 
@@ -631,7 +633,7 @@ impl Context {
                     *entry = (index, *slot);
                 }
             },
-            &mut |p| dispatch(p, &b.derived, &mut t),
+            &mut |p| dispatch(&p, &b.derived, &mut t),
         );
     }
 

@@ -349,19 +349,38 @@ pub fn top_down_pixels(frame: &Frame, alpha: bool) -> Vec<u8> {
     out
 }
 
+/// Writes the frame as PNG, row by row from the top (no flipped copy of the
+/// frame) with fdeflate's fast compression: writing the PNG is a good part
+/// of a course program's time from start to PNG.
 fn encode_png(frame: &Frame, alpha: bool, path: &str) -> Result<(), String> {
-    use image::ImageEncoder;
-    let pixels = top_down_pixels(frame, alpha);
+    use std::io::Write;
+    let err = |e: png::EncodingError| e.to_string();
     let file = std::fs::File::create(path).map_err(|e| e.to_string())?;
-    let encoder = image::codecs::png::PngEncoder::new(std::io::BufWriter::new(file));
-    let color = if alpha {
-        image::ExtendedColorType::Rgba8
+    let mut encoder = png::Encoder::new(std::io::BufWriter::new(file), frame.width, frame.height);
+    encoder.set_color(if alpha {
+        png::ColorType::Rgba
     } else {
-        image::ExtendedColorType::Rgb8
-    };
-    encoder
-        .write_image(&pixels, frame.width, frame.height, color)
-        .map_err(|e| e.to_string())
+        png::ColorType::Rgb
+    });
+    encoder.set_depth(png::BitDepth::Eight);
+    encoder.set_compression(png::Compression::Fast);
+    let mut writer = encoder.write_header().map_err(err)?;
+    let mut stream = writer.stream_writer().map_err(err)?;
+    let w = frame.width as usize;
+    let mut rgb = Vec::with_capacity(w * 3);
+    for row in frame.rgba.chunks_exact(w * 4).rev() {
+        let bytes = if alpha {
+            row
+        } else {
+            rgb.clear();
+            for px in row.chunks_exact(4) {
+                rgb.extend_from_slice(&px[..3]);
+            }
+            &rgb[..]
+        };
+        stream.write_all(bytes).map_err(|e| e.to_string())?;
+    }
+    stream.finish().map_err(err)
 }
 
 #[cfg(test)]

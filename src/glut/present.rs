@@ -80,18 +80,25 @@ impl Glut {
 }
 
 /// A digest of a window's pixels, to notice drawing outside display callbacks.
-/// A multiply–rotate hash of 8-byte words (a window is hashed at creation and
-/// at every present, so SipHash's cost showed in the start-up time): each
-/// step is a bijection of the running value for a fixed word, so a frame
-/// that differs from the last in any one word always has another digest.
+/// A multiply–rotate hash of 8-byte words in four independent lanes (a
+/// window is hashed at creation and at every present, so SipHash's cost
+/// showed in the start-up time, and one serial lane still did): each step
+/// is a bijection of its lane for a fixed word, and the lanes are folded
+/// the same way, so a frame that differs from the last in any one word
+/// always has another digest.
 pub fn pixel_hash(pixels: &[u8]) -> u64 {
     const K: u64 = 0x517c_c1b7_2722_0a95;
     let step = |h: u64, word: u64| (h.rotate_left(5) ^ word).wrapping_mul(K);
-    let words = pixels.chunks_exact(8);
-    let tail = words.remainder();
-    let mut h = words.fold(pixels.len() as u64, |h, w| {
-        step(h, u64::from_le_bytes(w.try_into().expect("8 bytes")))
-    });
+    let word = |b: &[u8]| u64::from_le_bytes(b.try_into().expect("8 bytes"));
+    let blocks = pixels.chunks_exact(32);
+    let tail = blocks.remainder();
+    let mut lanes = [pixels.len() as u64, 1, 2, 3];
+    for block in blocks {
+        for (lane, w) in lanes.iter_mut().zip(block.chunks_exact(8)) {
+            *lane = step(*lane, word(w));
+        }
+    }
+    let mut h = lanes.into_iter().fold(0, step);
     for &b in tail {
         h = step(h, u64::from(b));
     }
@@ -104,7 +111,7 @@ mod tests {
 
     #[test]
     fn any_changed_pixel_changes_the_digest() {
-        let base: Vec<u8> = (0..4 * 37).map(|i| (i * 7) as u8).collect();
+        let base: Vec<u8> = (0..4 * 37 + 3).map(|i| (i * 7) as u8).collect();
         let h = pixel_hash(&base);
         for i in 0..base.len() {
             let mut changed = base.clone();

@@ -274,8 +274,10 @@ impl LightSetup {
 
     /// Lights one face: `eye` is the eye-space position (only read when
     /// [`Self::needs_eye_position`]), `n` the eye-space normal as the
-    /// equation should see it (already negated for a back face).
-    #[inline]
+    /// equation should see it (already negated for a back face). Always
+    /// inlined into the vertex stage, for the reason
+    /// `VertexSetup::window_clipped` is.
+    #[inline(always)]
     pub fn shade(&self, m: &Material, eye: Vec3, n: Vec3) -> Lit {
         let (color, specular) = self.equation::<f32>(m, eye, n);
         Lit {

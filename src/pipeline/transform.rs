@@ -325,8 +325,11 @@ impl VertexSetup {
         }
     }
 
-    /// [`Self::window`], for a vertex outside a user clip plane too.
-    #[inline]
+    /// [`Self::window`], for a vertex outside a user clip plane too. Always
+    /// inlined, as is [`Self::window`]: returned through the stack, the
+    /// position was read back before its stores could forward (a third of
+    /// `process_into`'s time in the lit scenes).
+    #[inline(always)]
     fn window_clipped(&self, clip: Vec4, eye_position: Vec4) -> WindowPos {
         let mut w = self.window(clip);
         if !self.user_planes.is_empty() && !self.user_planes.contains(eye_position) {
@@ -336,7 +339,7 @@ impl VertexSetup {
     }
 
     /// The window position of a vertex that needs no clipping.
-    #[inline]
+    #[inline(always)]
     fn window(&self, clip: Vec4) -> WindowPos {
         let c = clip;
         // A finite w, and the band's bounds kept finite (guard · w can
