@@ -199,6 +199,10 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
             .point
             .attenuation_setup(p.point_size)
             .map(|_| [s.point.size_min, s.point.size_max]),
+        point_smooth: s
+            .other_enables
+            .contains(&GL_POINT_SMOOTH)
+            .then(|| s.point.clamped(p.point_size).min(super::polygon::MAX_POINT_SIZE)),
         line_width: rasterized_line_width(p.line_width),
         line_smooth: s
             .other_enables

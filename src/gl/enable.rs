@@ -9,11 +9,11 @@ use crate::abi::types::GLenum;
 
 /// Capabilities that exist in GL 1.x but that softgl does not implement yet:
 /// enabling one is remembered (and reported once), and drawing ignores it.
-const NOT_IMPLEMENTED: &[(GLenum, &str)] = &[(GL_POINT_SMOOTH, "GL_POINT_SMOOTH")];
+const NOT_IMPLEMENTED: &[(GLenum, &str)] = &[];
 
 /// Capabilities kept in the set of other enables: dithering (softgl's
-/// 8-bit colour needs none); `GL_LINE_SMOOTH`, which the rasterizer reads
-/// from it; `GL_POLYGON_SMOOTH`, which both Mesa drivers ignore (so does
+/// 8-bit colour needs none); `GL_POINT_SMOOTH` and `GL_LINE_SMOOTH`, which
+/// the rasterizer reads from it; `GL_POLYGON_SMOOTH`, which both Mesa drivers ignore (so does
 /// softgl: docs/antialiasing.md); the index logic op (there is no
 /// colour-index visual); the multisample capabilities, which
 /// without sample buffers (softgl has none) change nothing (§3.2.1); and the
@@ -21,6 +21,7 @@ const NOT_IMPLEMENTED: &[(GLenum, &str)] = &[(GL_POINT_SMOOTH, "GL_POINT_SMOOTH"
 const SILENT: &[GLenum] = &[
     GL_DITHER,
     GL_INDEX_LOGIC_OP,
+    GL_POINT_SMOOTH,
     GL_LINE_SMOOTH,
     GL_POLYGON_SMOOTH,
     GL_MULTISAMPLE,

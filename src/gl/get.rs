@@ -177,7 +177,7 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         // Rasterization.
         GL_POINT_SIZE => Value::floats(&[p.point_size]),
         GL_POINT_SIZE_RANGE | GL_ALIASED_POINT_SIZE_RANGE => Value::floats(&[1.0, MAX_POINT_SIZE]),
-        GL_POINT_SIZE_GRANULARITY => Value::floats(&[1.0]),
+        GL_POINT_SIZE_GRANULARITY => Value::floats(&[0.1]),
         GL_POINT_SIZE_MIN => Value::floats(&[s.point.size_min]),
         GL_POINT_SIZE_MAX => Value::floats(&[s.point.size_max]),
         GL_POINT_FADE_THRESHOLD_SIZE => Value::floats(&[s.point.fade_threshold]),

@@ -191,6 +191,9 @@ pub struct RasterSetup {
     /// Points take their vertex's derived size (point attenuation),
     /// clamped to these [min, max] bounds; `None`: all are `point_size`.
     pub point_clamp: Option<[f32; 2]>,
+    /// `GL_POINT_SMOOTH`: points are drawn smooth, at this size (clamped,
+    /// unrounded) unless attenuation gives each its own.
+    pub point_smooth: Option<f32>,
     pub line_width: u32,
     /// `GL_LINE_SMOOTH`: lines are antialiased, with this width.
     pub line_smooth: Option<f32>,
@@ -347,7 +350,7 @@ impl RasterSetup {
             return;
         }
         let w = self.to_window(v, 0);
-        self.point_at(&w, self.point_size_of(v), &self.buffer_rect, fb);
+        self.point_at(&w, v, &self.buffer_rect, fb);
     }
 
     /// The size a point at vertex `v` is rasterized at.
@@ -358,7 +361,22 @@ impl RasterSetup {
         }
     }
 
-    fn point_at(&self, w: &WinVertex, size: u32, clip: &Rect, fb: &mut Framebuffer) {
+    /// The radius of a smooth point at vertex `v` (see [`point::SmoothPoint`]).
+    fn smooth_point_radius(&self, v: &Vertex, size: f32) -> f32 {
+        match self.point_clamp {
+            // Mesa's stage takes half the derived size as it is.
+            Some([min, max]) => 0.5 * v.point_size.max(min).min(max),
+            None => point::SmoothPoint::radius_of_size(size),
+        }
+    }
+
+    /// Draws the point of vertex `v` at window position `w`.
+    fn point_at(&self, w: &WinVertex, v: &Vertex, clip: &Rect, fb: &mut Framebuffer) {
+        if let Some(size) = self.point_smooth {
+            self.smooth_point_at(w, self.smooth_point_radius(v, size), clip, fb);
+            return;
+        }
+        let size = self.point_size_of(v);
         let Some((x0, y0, x1, y1)) = point::clipped_square(w.x, w.y, size, clip) else {
             return;
         };
@@ -383,6 +401,39 @@ impl RasterSetup {
         for y in y0..y1 {
             s.y = y;
             span_fn(&mut t, f, &s);
+        }
+    }
+
+    /// A smooth point: each fragment's alpha takes the point's factor (the
+    /// colour sum first, as Mesa applies the factor to the shader's result).
+    fn smooth_point_at(&self, w: &WinVertex, radius: f32, clip: &Rect, fb: &mut Framebuffer) {
+        let Some(p) = point::SmoothPoint::new(w.x, w.y, radius) else {
+            return;
+        };
+        let Some((x0, y0, x1, y1)) = p.bounds(clip) else {
+            return;
+        };
+        let mut c = w.color;
+        if self.secondary {
+            c += w.secondary.truncate().extend(0.0);
+        }
+        let f = &self.fragment;
+        let span_fn = select_span_fn(f, SpanInterpolation::Flat, false);
+        let mut t = targets(fb, f.targets);
+        let mut s = Span::default();
+        s.z.start = w.z;
+        s.q.start = 1.0;
+        s.fog.start = w.fog;
+        s.tex = [w.tex.x, w.tex.y, w.tex.w, w.tex.z].map(|start| Lerp { start, step: 0.0 });
+        for y in y0..y1 {
+            s.y = y;
+            for x in x0..x1 {
+                let Some(factor) = p.alpha_factor(x, y) else { continue };
+                s.x0 = x;
+                s.x1 = x + 1;
+                s.flat = pack_unit_color(c.truncate().extend(c.w * factor));
+                span_fn(&mut t, f, &s);
+            }
         }
     }
 
@@ -650,7 +701,7 @@ impl RasterSetup {
                             w.color = Vec4::new(b[0] as f32, b[1] as f32, b[2] as f32, b[3] as f32) / 255.0;
                             w.secondary = Vec4::ZERO;
                         }
-                        self.point_at(&w, self.point_size_of(verts[i]), &self.viewport_rect, fb);
+                        self.point_at(&w, verts[i], &self.viewport_rect, fb);
                     }
                 }
             }
