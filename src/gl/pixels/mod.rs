@@ -258,16 +258,17 @@ pub fn read(
             Kind::Depth => {
                 let start = fy * fb.width + x0 as usize;
                 depths.clear();
+                let m = &ops.mode;
+                let scaled = m.depth_scale != 1.0 || m.depth_bias != 0.0;
                 depths.extend(range.map(|c| {
                     let d = f64::from(fb.depth.get(start + c).copied().unwrap_or(0.0)) / f64::from(DEPTH_MAX);
-                    let m = &ops.mode;
-                    if m.depth_scale == 1.0 && m.depth_bias == 0.0 {
-                        d
-                    } else {
+                    if scaled {
                         f64::from(d as f32 * m.depth_scale + m.depth_bias)
+                    } else {
+                        d
                     }
                 }));
-                image.pack_depths(row, first, &depths, out);
+                image.pack_depths(row, first, &depths, scaled, out);
             }
             Kind::Stencil => {
                 read_row(fb, buffer, kind, x0, fy, range, Some(ops), &mut rows);

@@ -5,6 +5,7 @@
 use super::client::ClientImage;
 use super::format::{Component, Storage};
 use crate::abi::gl::*;
+use crate::framebuffer::DEPTH_MAX;
 
 /// Where the colours being packed came from, which decides how they widen
 /// to fields of more than 8 bits.
@@ -104,15 +105,40 @@ impl ClientImage {
         }
     }
 
-    /// Packs depths (in [0, 1]) into row `row` from column `first` on.
-    pub fn pack_depths(&self, row: usize, first: usize, depths: &[f64], out: &mut [u8]) {
+    /// Packs depths (in [0, 1]) into row `row` from column `first` on;
+    /// `scaled`: the depths went through `GL_DEPTH_SCALE`/`BIAS` (in
+    /// single precision) rather than straight from the buffer.
+    ///
+    /// Table 4.7 gives no rounding; softgl converts as llvmpipe does. The
+    /// depth is taken as a single-precision float and truncated for
+    /// `GL_UNSIGNED_BYTE`, and for the signed types with ((2^b − 1)·f − 1)/2;
+    /// `GL_UNSIGNED_SHORT` takes the top 16 of the 24-bit depth's bits;
+    /// `GL_UNSIGNED_INT` the 24 bits repeated from the buffer, f·(2^32 − 1)
+    /// truncated after scale and bias; `GL_FLOAT` the value.
+    pub fn pack_depths(&self, row: usize, first: usize, depths: &[f64], scaled: bool, out: &mut [u8]) {
         for (col, &d) in (first..self.width).zip(depths) {
-            self.write_unit(out, self.at(col, row), d.clamp(0.0, 1.0));
+            let d = d.clamp(0.0, 1.0);
+            let f = d as f32;
+            let at = self.at(col, row);
+            let word = match self.format.ty {
+                GL_UNSIGNED_BYTE => (f * 255.0) as u8 as u32,
+                GL_BYTE => ((((255.0 * f) as i32) - 1) / 2) as u8 as u32,
+                GL_UNSIGNED_SHORT => ((d * f64::from(DEPTH_MAX)).round() as u32) >> 8,
+                GL_SHORT => ((((65535.0 * f) as i32) - 1) / 2) as u16 as u32,
+                GL_UNSIGNED_INT if scaled => (f64::from(f) * 4294967295.0) as u32,
+                GL_INT => (2147483647.0 * f64::from(f)) as i32 as u32,
+                _ => {
+                    self.write_unit(out, at, d);
+                    continue;
+                }
+            };
+            self.write_word(out, at, self.element, word);
         }
     }
 
     /// Packs colour or stencil indices into row `row` from column `first`
-    /// on: integer types take the value's low bits, floats the value,
+    /// on: integer types take the value masked as table 4.6 says (the bits
+    /// of the type, less the sign bit for signed types), floats the value,
     /// `GL_BITMAP` its lowest bit.
     pub fn pack_indices(&self, row: usize, first: usize, indices: &[i64], out: &mut [u8]) {
         for (col, &v) in (first..self.width).zip(indices) {
@@ -125,6 +151,9 @@ impl ClientImage {
             }
             let word = match self.format.ty {
                 GL_FLOAT => (v as f32).to_bits(),
+                GL_BYTE => (v & 0x7f) as u32,
+                GL_SHORT => (v & 0x7fff) as u32,
+                GL_INT => (v & 0x7fff_ffff) as u32,
                 _ => v as u32,
             };
             self.write_word(out, self.at(col, row), self.element, word);
@@ -164,6 +193,11 @@ mod tests {
         let mut out = vec![0u8; img.total];
         img.pack_indices(0, 0, &[258, 7], &mut out);
         assert_eq!(out, vec![2, 7]);
+        // Signed types drop the sign bit too (table 4.6).
+        let img = ClientImage::new(2, 1, GL_STENCIL_INDEX, GL_BYTE, &PixelLayout::default()).unwrap();
+        let mut out = vec![0u8; img.total];
+        img.pack_indices(0, 0, &[200, -2], &mut out);
+        assert_eq!(out, vec![72, 126]);
         let img = ClientImage::new(3, 1, GL_STENCIL_INDEX, GL_BITMAP, &PixelLayout::default()).unwrap();
         let mut out = vec![0xffu8; img.total];
         img.pack_indices(0, 0, &[1, 0, 1], &mut out);

@@ -250,7 +250,7 @@ impl Transfer {
             if self.is_depth() {
                 depths.clear();
                 depths.extend(texels.iter().map(|t| f64::from(t[0]) / 255.0));
-                self.image.pack_depths(row, 0, &depths, out);
+                self.image.pack_depths(row, 0, &depths, false, out);
                 continue;
             }
             row_colors.clear();
