@@ -91,7 +91,13 @@ pub fn raster_pos(ctx: &mut Context, object: Vec4) {
         } else {
             clamp_color(ctx.current.secondary_color)
         },
-        distance: eye.xyz().length(),
+        // §2.13: the current fog coordinate when it is the fog source
+        // (as it is, sign included, as in Mesa), else the eye distance.
+        distance: if s.fog.coord_source == crate::abi::glext::GL_FOG_COORDINATE {
+            ctx.current.fog_coord
+        } else {
+            eye.xyz().length()
+        },
         texcoord: *m.texture.top() * ctx.current.texcoord,
     };
     ctx.raster = raster;
