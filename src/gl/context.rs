@@ -443,6 +443,14 @@ impl Context {
         self.error.get_or_insert(e);
     }
 
+    /// Records the error an unimplemented feature raises where Mesa's
+    /// stub raises one: the program gets it from `glGetError`, but
+    /// `--check` does not count it as the program's mistake (the feature is
+    /// reported as unimplemented instead).
+    pub fn record_unimplemented_error(&mut self, e: GlError) {
+        self.error.get_or_insert(e);
+    }
+
     /// `glGetError`.
     pub fn take_error(&mut self) -> GLenum {
         self.error.take().map_or(GL_NO_ERROR, GlError::code)

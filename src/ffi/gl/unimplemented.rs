@@ -5,7 +5,8 @@
 //! stderr ("... is not implemented yet; the call is ignored") and returns
 //! a neutral value. None of them raises a GL error of its own; those that
 //! are illegal between glBegin and glEnd raise GL_INVALID_OPERATION there,
-//! as every command does.
+//! as every command does. The imaging entry points are the exception: they
+//! raise GL_INVALID_OPERATION always, as Mesa's do (see [`imaging`]).
 
 use crate::abi::types::*;
 use crate::ffi::boundary::with_current;
@@ -26,6 +27,25 @@ fn ignored(name: &'static str) {
     });
 }
 
+/// The ARB_imaging entry points (colour tables, convolution, histogram,
+/// minmax). softgl, like Mesa 22.3, does not expose the imaging subset
+/// (GL_EXTENSIONS lists neither it nor the EXT/SGI extensions it came
+/// from), and does what Mesa's stubs do: every call, whatever its
+/// arguments, raises GL_INVALID_OPERATION and writes nothing
+/// (`c_tests/state/imaging.c`; docs/pixels.md). Each is still reported as
+/// not implemented, as a full OpenGL would draw with it.
+fn imaging(name: &'static str) {
+    with_current(name, (), |os| {
+        if os.gl.in_begin_end() {
+            // A mistake of the program's with any OpenGL.
+            os.gl.record_error(GlError::InvalidOperation);
+        } else {
+            os.gl.report_unimplemented(name);
+            os.gl.record_unimplemented_error(GlError::InvalidOperation);
+        }
+    });
+}
+
 #[unsafe(no_mangle)]
 pub extern "C" fn glColorTable(
     target: GLenum,
@@ -36,7 +56,7 @@ pub extern "C" fn glColorTable(
     table: *const GLvoid,
 ) {
     let _ = (target, internalformat, width, format, type_, table);
-    ignored("glColorTable");
+    imaging("glColorTable");
 }
 
 #[unsafe(no_mangle)]
@@ -49,109 +69,109 @@ pub extern "C" fn glColorSubTable(
     data: *const GLvoid,
 ) {
     let _ = (target, start, count, format, type_, data);
-    ignored("glColorSubTable");
+    imaging("glColorSubTable");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glColorTableParameteriv(target: GLenum, pname: GLenum, params: *const GLint) {
     let _ = (target, pname, params);
-    ignored("glColorTableParameteriv");
+    imaging("glColorTableParameteriv");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glColorTableParameterfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
     let _ = (target, pname, params);
-    ignored("glColorTableParameterfv");
+    imaging("glColorTableParameterfv");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glCopyColorSubTable(target: GLenum, start: GLsizei, x: GLint, y: GLint, width: GLsizei) {
     let _ = (target, start, x, y, width);
-    ignored("glCopyColorSubTable");
+    imaging("glCopyColorSubTable");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glCopyColorTable(target: GLenum, internalformat: GLenum, x: GLint, y: GLint, width: GLsizei) {
     let _ = (target, internalformat, x, y, width);
-    ignored("glCopyColorTable");
+    imaging("glCopyColorTable");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glGetColorTable(target: GLenum, format: GLenum, type_: GLenum, table: *mut GLvoid) {
     let _ = (target, format, type_, table);
-    ignored("glGetColorTable");
+    imaging("glGetColorTable");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glGetColorTableParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
     let _ = (target, pname, params);
-    ignored("glGetColorTableParameterfv");
+    imaging("glGetColorTableParameterfv");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glGetColorTableParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
     let _ = (target, pname, params);
-    ignored("glGetColorTableParameteriv");
+    imaging("glGetColorTableParameteriv");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glHistogram(target: GLenum, width: GLsizei, internalformat: GLenum, sink: GLboolean) {
     let _ = (target, width, internalformat, sink);
-    ignored("glHistogram");
+    imaging("glHistogram");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glResetHistogram(target: GLenum) {
     let _ = (target,);
-    ignored("glResetHistogram");
+    imaging("glResetHistogram");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glGetHistogram(target: GLenum, reset: GLboolean, format: GLenum, type_: GLenum, values: *mut GLvoid) {
     let _ = (target, reset, format, type_, values);
-    ignored("glGetHistogram");
+    imaging("glGetHistogram");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glGetHistogramParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
     let _ = (target, pname, params);
-    ignored("glGetHistogramParameterfv");
+    imaging("glGetHistogramParameterfv");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glGetHistogramParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
     let _ = (target, pname, params);
-    ignored("glGetHistogramParameteriv");
+    imaging("glGetHistogramParameteriv");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glMinmax(target: GLenum, internalformat: GLenum, sink: GLboolean) {
     let _ = (target, internalformat, sink);
-    ignored("glMinmax");
+    imaging("glMinmax");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glResetMinmax(target: GLenum) {
     let _ = (target,);
-    ignored("glResetMinmax");
+    imaging("glResetMinmax");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glGetMinmax(target: GLenum, reset: GLboolean, format: GLenum, types: GLenum, values: *mut GLvoid) {
     let _ = (target, reset, format, types, values);
-    ignored("glGetMinmax");
+    imaging("glGetMinmax");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glGetMinmaxParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
     let _ = (target, pname, params);
-    ignored("glGetMinmaxParameterfv");
+    imaging("glGetMinmaxParameterfv");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glGetMinmaxParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
     let _ = (target, pname, params);
-    ignored("glGetMinmaxParameteriv");
+    imaging("glGetMinmaxParameteriv");
 }
 
 #[unsafe(no_mangle)]
@@ -164,7 +184,7 @@ pub extern "C" fn glConvolutionFilter1D(
     image: *const GLvoid,
 ) {
     let _ = (target, internalformat, width, format, type_, image);
-    ignored("glConvolutionFilter1D");
+    imaging("glConvolutionFilter1D");
 }
 
 #[unsafe(no_mangle)]
@@ -178,31 +198,31 @@ pub extern "C" fn glConvolutionFilter2D(
     image: *const GLvoid,
 ) {
     let _ = (target, internalformat, width, height, format, type_, image);
-    ignored("glConvolutionFilter2D");
+    imaging("glConvolutionFilter2D");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glConvolutionParameterf(target: GLenum, pname: GLenum, params: GLfloat) {
     let _ = (target, pname, params);
-    ignored("glConvolutionParameterf");
+    imaging("glConvolutionParameterf");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glConvolutionParameterfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
     let _ = (target, pname, params);
-    ignored("glConvolutionParameterfv");
+    imaging("glConvolutionParameterfv");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glConvolutionParameteri(target: GLenum, pname: GLenum, params: GLint) {
     let _ = (target, pname, params);
-    ignored("glConvolutionParameteri");
+    imaging("glConvolutionParameteri");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glConvolutionParameteriv(target: GLenum, pname: GLenum, params: *const GLint) {
     let _ = (target, pname, params);
-    ignored("glConvolutionParameteriv");
+    imaging("glConvolutionParameteriv");
 }
 
 #[unsafe(no_mangle)]
@@ -214,7 +234,7 @@ pub extern "C" fn glCopyConvolutionFilter1D(
     width: GLsizei,
 ) {
     let _ = (target, internalformat, x, y, width);
-    ignored("glCopyConvolutionFilter1D");
+    imaging("glCopyConvolutionFilter1D");
 }
 
 #[unsafe(no_mangle)]
@@ -227,25 +247,25 @@ pub extern "C" fn glCopyConvolutionFilter2D(
     height: GLsizei,
 ) {
     let _ = (target, internalformat, x, y, width, height);
-    ignored("glCopyConvolutionFilter2D");
+    imaging("glCopyConvolutionFilter2D");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glGetConvolutionFilter(target: GLenum, format: GLenum, type_: GLenum, image: *mut GLvoid) {
     let _ = (target, format, type_, image);
-    ignored("glGetConvolutionFilter");
+    imaging("glGetConvolutionFilter");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glGetConvolutionParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
     let _ = (target, pname, params);
-    ignored("glGetConvolutionParameterfv");
+    imaging("glGetConvolutionParameterfv");
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glGetConvolutionParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
     let _ = (target, pname, params);
-    ignored("glGetConvolutionParameteriv");
+    imaging("glGetConvolutionParameteriv");
 }
 
 #[unsafe(no_mangle)]
@@ -260,7 +280,7 @@ pub extern "C" fn glSeparableFilter2D(
     column: *const GLvoid,
 ) {
     let _ = (target, internalformat, width, height, format, type_, row, column);
-    ignored("glSeparableFilter2D");
+    imaging("glSeparableFilter2D");
 }
 
 #[unsafe(no_mangle)]
@@ -273,7 +293,7 @@ pub extern "C" fn glGetSeparableFilter(
     span: *mut GLvoid,
 ) {
     let _ = (target, format, type_, row, column, span);
-    ignored("glGetSeparableFilter");
+    imaging("glGetSeparableFilter");
 }
 
 #[unsafe(no_mangle)]
