@@ -160,12 +160,29 @@ pub fn draw_pixels(ctx: &mut Context, image: &GlResult<DrawImage>) -> GlResult {
     Ok(())
 }
 
+/// `GL_DEPTH_STENCIL` (EXT_packed_depth_stencil, GL 3.0).
+const GL_DEPTH_STENCIL: GLenum = 0x84F9;
+
 /// `glCopyPixels`: the framebuffer's `width × height` rectangle at
 /// (`x`, `y`) drawn at the raster position. The source is read whole
 /// before anything is drawn, so overlapping rectangles copy correctly;
 /// source pixels outside the framebuffer are not drawn.
 pub fn copy_pixels(ctx: &mut Context, x: i32, y: i32, width: i32, height: i32, ty: GLenum) -> GlResult {
     check_value(width >= 0 && height >= 0)?;
+    if ty == GL_DEPTH_STENCIL {
+        // EXT_packed_depth_stencil's copy of both, which Mesa accepts (and
+        // programs use) though softgl lists no such extension: the depth
+        // copy, then the stencil copy.
+        let fb = ctx.framebuffer();
+        check_buffers(fb, Kind::Depth)?;
+        check_buffers(fb, Kind::Stencil)?;
+        // Selection and feedback see one command.
+        if raster_rectangle_outside_render(ctx, GL_COPY_PIXEL_TOKEN) {
+            return Ok(());
+        }
+        copy_pixels(ctx, x, y, width, height, GL_DEPTH)?;
+        return copy_pixels(ctx, x, y, width, height, GL_STENCIL);
+    }
     let kind = match ty {
         GL_COLOR => Kind::Color,
         GL_DEPTH => Kind::Depth,
@@ -298,6 +315,25 @@ mod tests {
         );
         draw_pixels(&mut ctx, &img).unwrap();
         assert_eq!(ctx.framebuffer().stencil, vec![4, 4, 8, 8]);
+    }
+
+    #[test]
+    fn depth_stencil_copies_copy_both() {
+        let mut ctx = Context::new(BufferConfig {
+            depth: true,
+            stencil: true,
+            ..BufferConfig::default()
+        });
+        ctx.resize_drawable(2, 2);
+        ctx.framebuffer_mut().stencil.copy_from_slice(&[1, 2, 3, 4]);
+        let d = [10.0, 20.0, 30.0, 40.0];
+        ctx.framebuffer_mut().depth.copy_from_slice(&d);
+        ctx.state_mut().depth.test = true;
+        ctx.state_mut().depth.func = GL_ALWAYS;
+        crate::gl::raster_pos::window_pos(&mut ctx, 1.0, 0.0, 0.0);
+        copy_pixels(&mut ctx, 0, 0, 1, 2, GL_DEPTH_STENCIL).unwrap();
+        assert_eq!(ctx.framebuffer().stencil, vec![1, 1, 3, 3]);
+        assert_eq!(ctx.framebuffer().depth, vec![10.0, 10.0, 30.0, 30.0]);
     }
 
     #[test]

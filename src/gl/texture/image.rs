@@ -149,13 +149,14 @@ pub struct Transfer {
 }
 
 /// Validates a format/type pair (`GL_INVALID_ENUM` for unknown values and
-/// for index formats, `GL_INVALID_OPERATION` for a packed type whose
+/// for stencil indices, `GL_INVALID_OPERATION` for a packed type whose
 /// component count does not match the format) and lays out a
-/// `width × height` transfer.
+/// `width × height` transfer. Colour indices are accepted (texture images
+/// take them through the I_TO_* maps, §3.8.1); `glGetTexImage` refuses them.
 pub fn transfer(width: i32, height: i32, format: GLenum, ty: GLenum, modes: &PixelLayout) -> GlResult<Transfer> {
     check_value(width >= 0 && height >= 0)?;
     let (_, kind) = components(format)?;
-    if !matches!(kind, Kind::Color | Kind::Depth) {
+    if !matches!(kind, Kind::Color | Kind::Depth | Kind::Index) {
         return Err(GlError::InvalidEnum);
     }
     let image = ClientImage::new(width, height, format, ty, modes)?;
@@ -171,6 +172,11 @@ impl Transfer {
     /// Whether the client format carries depth rather than colour.
     pub fn is_depth(&self) -> bool {
         self.format == GL_DEPTH_COMPONENT
+    }
+
+    /// Whether the client format holds colour indices.
+    pub fn is_index(&self) -> bool {
+        self.format == GL_COLOR_INDEX
     }
 
     /// Unpacks the client image into texels of `base` format, `data`
@@ -199,6 +205,7 @@ impl Transfer {
         let texels = Arc::make_mut(&mut dest.texels);
         let mut colors = Vec::new();
         let mut depths = Vec::new();
+        let mut indices = Vec::new();
         for row in 0..self.image.height {
             let y = y0 + row as i64;
             if !(0..height).contains(&y) {
@@ -212,6 +219,22 @@ impl Transfer {
                 }
                 colors.clear();
                 colors.extend(depths.iter().map(|&d| [d, 0.0, 0.0, 1.0]));
+            } else if self.is_index() {
+                // Shift, offset and the I_TO_* maps, as glDrawPixels does
+                // (without transfer operations, the default maps).
+                self.image.unpack_indices(data, row, &mut indices);
+                let default_ops;
+                let ops = match ops {
+                    Some(ops) => ops,
+                    None => {
+                        default_ops = TransferOps {
+                            mode: Default::default(),
+                            maps: Default::default(),
+                        };
+                        &default_ops
+                    }
+                };
+                ops.index_colors(&indices, &mut colors);
             } else {
                 self.image.unpack_colors(data, row, &mut colors);
                 match ops {
