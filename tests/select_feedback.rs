@@ -41,6 +41,36 @@ fn flat_section(line: &str) -> bool {
 const MESA_FAR_CLIPPED: &str = "4294967040";
 const SOFTGL_FAR_CLIPPED: &str = "4294967295";
 
+/// Polygon offset moves the depth of a polygon's fragments (§3.5.5), not
+/// the window coordinates feedback and selection report (the
+/// glPolygonOffset manual: it has "no effect on depth coordinates placed in
+/// the feedback buffer" and "no effect on selection"). Mesa 22.3 adds the
+/// factor · slope term (not the units) to the depths it feeds back and to
+/// the hit depths. A section `offset.MODE.VARIANT` (suffixes such as
+/// `.select` kept) is the scene of section `MODE` with offset on: softgl's
+/// line must be Mesa's line of `MODE` at the same place, and Mesa's own
+/// line may differ from that one only in its depths.
+fn offset_reference(section: &str) -> Option<String> {
+    let rest = section.strip_prefix("offset.")?;
+    let (mode, rest) = rest.split_once('.')?;
+    let suffix = rest.find('.').map_or("", |i| &rest[i..]);
+    Some(format!("{mode}{suffix}"))
+}
+
+/// Whether `line` differs from `reference` only in its depths: a feedback
+/// vertex's third value, a hit record's two depths.
+fn differs_in_depth_only(line: &str, reference: &str) -> bool {
+    let (a, b): (Vec<&str>, Vec<&str>) = (numbers(line), numbers(reference));
+    let depth: Vec<usize> = if a.first() == Some(&"names") {
+        (0..a.len()).filter(|&i| (i >= 1 && a[i - 1] == "z") || (i >= 2 && a[i - 2] == "z")).collect()
+    } else if token_of(line).is_none() && a.len() >= 3 && !line.contains(".count") {
+        vec![2]
+    } else {
+        vec![]
+    };
+    a.len() == b.len() && (0..a.len()).all(|i| a[i] == b[i] || depth.contains(&i))
+}
+
 fn token_of(line: &str) -> Option<&str> {
     let mut words = line.split_whitespace();
     let _section = words.next()?;
@@ -64,7 +94,23 @@ fn differences(mesa: &str, softgl: &str) -> Vec<String> {
     }
     let mut resets = Resets::None;
     let mut flat_colors: Option<Vec<String>> = None;
+    // Mesa's lines by section, and how many of each section came so far.
+    let mut sections: std::collections::HashMap<&str, Vec<&str>> = std::collections::HashMap::new();
+    for line in &m {
+        let section = line.split_whitespace().next().unwrap_or("");
+        sections.entry(section).or_default().push(line);
+    }
+    let mut seen: std::collections::HashMap<&str, usize> = std::collections::HashMap::new();
     for (i, (a, b)) in m.iter().zip(&s).enumerate() {
+        let section = a.split_whitespace().next().unwrap_or("");
+        let place = *seen.entry(section).and_modify(|n| *n += 1).or_insert(0);
+        let offset_line = offset_reference(section).map(|r| {
+            let reference = sections
+                .get(r.as_str())
+                .and_then(|lines| lines.get(place))
+                .map(|l| l.replacen(&r, section, 1));
+            reference.is_some_and(|r| r == *b && differs_in_depth_only(a, &r))
+        });
         let token = token_of(a);
         if let Some(t) = token {
             flat_colors = None;
@@ -80,7 +126,9 @@ fn differences(mesa: &str, softgl: &str) -> Vec<String> {
                 _ => resets = Resets::None,
             }
         }
-        let explained = if token.is_none() && flat_section(a) {
+        let explained = if let Some(explained) = offset_line {
+            explained
+        } else if token.is_none() && flat_section(a) {
             // A vertex: position as Mesa's, colour as the primitive's first
             // (checked even where softgl's line equals Mesa's).
             let (na, nb) = (numbers(a), numbers(b));
@@ -181,4 +229,12 @@ fn the_rules_explain_only_what_they_name() {
         differences(flat, "flat.x POLYGON 3\nflat.x   1 2 9 1 1\nflat.x   4 5 6 1 1\n").len(),
         1
     );
+    // Offset sections: softgl's depths must be those without offset, and
+    // Mesa's lines may differ from those only in depth.
+    let mesa = "f   1 2 3\nf.select names 1 z 5 6 : 1\noffset.f.x   1 2 4\noffset.f.x.select names 1 z 7 8 : 1\n";
+    let same = "f   1 2 3\nf.select names 1 z 5 6 : 1\noffset.f.x   1 2 3\noffset.f.x.select names 1 z 5 6 : 1\n";
+    assert!(differences(mesa, same).is_empty());
+    assert_eq!(differences(mesa, &same.replace("x   1 2 3", "x   1 2 4")).len(), 1);
+    assert_eq!(differences(mesa, &same.replace("z 5 6 : 1\n", "z 5 6 : 2\n")).len(), 2);
+    assert_eq!(differences(&mesa.replace("x   1 2 4", "x   9 2 4"), same).len(), 1);
 }
