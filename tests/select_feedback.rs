@@ -62,7 +62,9 @@ fn offset_reference(section: &str) -> Option<String> {
 fn differs_in_depth_only(line: &str, reference: &str) -> bool {
     let (a, b): (Vec<&str>, Vec<&str>) = (numbers(line), numbers(reference));
     let depth: Vec<usize> = if a.first() == Some(&"names") {
-        (0..a.len()).filter(|&i| (i >= 1 && a[i - 1] == "z") || (i >= 2 && a[i - 2] == "z")).collect()
+        (0..a.len())
+            .filter(|&i| (i >= 1 && a[i - 1] == "z") || (i >= 2 && a[i - 2] == "z"))
+            .collect()
     } else if token_of(line).is_none() && a.len() >= 3 && !line.contains(".count") {
         vec![2]
     } else {

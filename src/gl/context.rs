@@ -52,7 +52,7 @@ use crate::pipeline::fragment::DrawTargets;
 use crate::pipeline::options::RenderOptions;
 use crate::pipeline::raster::PolygonMode;
 use crate::pipeline::raster::scene::Scene;
-use crate::pipeline::sink::{self, SinkFeeder};
+use crate::pipeline::sink;
 use crate::pipeline::transform::CurrentAttribs;
 
 /// `GL_RENDERER` with the default options.
@@ -134,16 +134,7 @@ struct Targets<'a> {
 /// is not `GL_RENDER`) sends it to selection or feedback.
 fn dispatch(p: Primitive<'_>, derived: &Arc<Derived>, t: &mut Targets<'_>) {
     if t.render.mode != RenderMode::Render {
-        let mut reset = std::mem::take(&mut t.render.feedback.line_reset);
-        sink::send(
-            &p,
-            &derived.raster,
-            &mut SinkFeeder {
-                sink: &mut *t.render,
-                reset: &mut reset,
-            },
-        );
-        t.render.feedback.line_reset = reset;
+        sink::send(&p, &derived.raster, &mut *t.render);
         return;
     }
     let (fb, scene, batch) = (&mut *t.fb, &mut *t.scene, &mut *t.batch);

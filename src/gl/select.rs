@@ -15,7 +15,9 @@ use glam::Vec4;
 use super::error::{GlError, GlResult};
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
-use crate::pipeline::sink::{Sink, SinkVertex};
+use crate::pipeline::Vertex;
+use crate::pipeline::raster::RasterSetup;
+use crate::pipeline::sink::{self, Face, Order, Sink, SinkVertex};
 
 /// `GL_MAX_NAME_STACK_DEPTH` (Mesa's).
 pub const MAX_NAME_STACK_DEPTH: usize = 64;
@@ -374,9 +376,8 @@ pub fn raster_rectangle_outside_render(ctx: &mut super::Context, token: GLenum) 
     true
 }
 
-/// Selection and feedback as the sinks of clipped primitives.
-impl Sink for RenderModeState {
-    fn point(&mut self, v: &SinkVertex) {
+impl RenderModeState {
+    fn point_of(&mut self, v: &SinkVertex) {
         match self.mode {
             RenderMode::Render => {}
             RenderMode::Select => self.select.hit(v.window.z),
@@ -387,7 +388,7 @@ impl Sink for RenderModeState {
         }
     }
 
-    fn line(&mut self, a: &SinkVertex, b: &SinkVertex, reset: bool) {
+    fn line_of(&mut self, a: &SinkVertex, b: &SinkVertex, reset: bool) {
         match self.mode {
             RenderMode::Render => {}
             RenderMode::Select => {
@@ -403,7 +404,7 @@ impl Sink for RenderModeState {
         }
     }
 
-    fn triangle(&mut self, v: [&SinkVertex; 3]) {
+    fn triangle_of(&mut self, v: [&SinkVertex; 3]) {
         match self.mode {
             RenderMode::Render => {}
             RenderMode::Select => {
@@ -418,6 +419,48 @@ impl Sink for RenderModeState {
                     self.feedback.vertex(p);
                 }
             }
+        }
+    }
+}
+
+/// Selection and feedback as the sinks of clipped primitives, in the order
+/// Mesa's feedback reports them.
+impl Sink for RenderModeState {
+    type Win = SinkVertex;
+    const ORDER: Order = Order::Draw;
+
+    fn window(&self, setup: &RasterSetup, v: &Vertex) -> SinkVertex {
+        SinkVertex {
+            window: sink::window(setup, v.clip),
+            color: v.color[0].clamp(Vec4::ZERO, Vec4::ONE),
+            texcoord: v.texcoord,
+        }
+    }
+
+    fn xy(w: &SinkVertex) -> (f32, f32) {
+        (w.window.x, w.window.y)
+    }
+
+    fn shade(&self, w: &mut SinkVertex, v: &Vertex, face: Face<'_>) {
+        w.color = face.flat.unwrap_or(v).color[face.side].clamp(Vec4::ZERO, Vec4::ONE);
+    }
+
+    fn restart_stipple(&mut self) {
+        self.feedback.line_reset = true;
+    }
+
+    fn point(&mut self, _setup: &RasterSetup, w: &SinkVertex, _v: &Vertex, _outline: Option<Face<'_>>) {
+        self.point_of(w);
+    }
+
+    fn line(&mut self, _setup: &RasterSetup, a: &SinkVertex, b: &SinkVertex, _face: Face<'_>, _outline: bool) {
+        let reset = std::mem::take(&mut self.feedback.line_reset);
+        self.line_of(a, b, reset);
+    }
+
+    fn fill(&mut self, _setup: &RasterSetup, win: &[SinkVertex], _face: Face<'_>, clipped: bool) {
+        for [i, j, k] in sink::draw_order_fan(win.len(), clipped) {
+            self.triangle_of([&win[i], &win[j], &win[k]]);
         }
     }
 }

@@ -1,23 +1,22 @@
-//! Where assembled primitives go after clipping: assemble → clip → sink.
+//! Where assembled primitives go: assemble → clip → sink.
 //!
-//! The rasterizer is one sink (its own clipping, facing, culling and
-//! polygon mode are in [`super::raster`]); selection and feedback
-//! (`gl::select`) are the others, fed by [`send`]: it clips a primitive
-//! against the exact view volume and the user clip planes, works out
-//! facing, culling, two-sided colour and polygon mode (§3.5.4–3.5.5,
-//! before the sink sees a polygon, as §5.3 asks), and hands the sink points,
-//! lines and triangles in window coordinates.
+//! [`send`] is the one path every primitive takes: it clips the primitive
+//! (points by the view volume, lines and polygons against it and the user
+//! clip planes), works out a polygon's facing, culling, two-sided colour and
+//! polygon mode (§3.5.1, §3.5.4–3.5.5) and hands a [`Sink`] points, lines
+//! and filled convex polygons in window coordinates. The sinks are the
+//! rasterizer (`raster::Rasterizer`), and selection and feedback
+//! (`gl::select`), which §5.3 asks to see primitives after clipping, facing
+//! and polygon mode, as the rasterizer would get them.
 //!
-//! Polygons reach the sink as triangles with their provoking vertex last,
-//! split and ordered as Mesa's draw module splits them, so that feedback
-//! buffers read like Mesa's: quads along the (q0, q1, q3) + (q1, q2, q3)
-//! diagonal, polygons as fans, a clipped polygon as the fan
-//! (p[i−1], p[i], p[0]).
+//! The two kinds of sink differ in the order they want things in
+//! ([`Order`]): the rasterizer gets primitives as llvmpipe's rasterizer
+//! does, feedback and selection as Mesa's feedback reports them.
 
 use glam::Vec4;
 
 use super::Vertex;
-use super::assemble::{Primitive, QuadSplit, split_quad};
+use super::assemble::{Primitive, QuadSplit, split_quad, split_strip_quad};
 use super::clip::{ClipVolume, MAX_CLIPPED, clip_line, clip_triangle, point_vertex_visible};
 use super::raster::{PolygonMode, RasterSetup};
 
@@ -32,30 +31,78 @@ pub struct SinkVertex {
     pub texcoord: Vec4,
 }
 
+/// How a sink wants primitives split, clipped and ordered.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Order {
+    /// The rasterizer's: clipping against the guard band (skipped for a
+    /// triangle inside it), primitives in the order they came, quads split
+    /// as `split_quad`'s fan and `split_strip_quad`, a clipped polygon as the
+    /// fan from its first vertex, zero-area polygons dropped.
+    Setup,
+    /// Mesa's feedback's: clipping against the exact view volume, a
+    /// triangle's provoking vertex last, quads along the (q0, q1, q3) +
+    /// (q1, q2, q3) diagonal, a clipped polygon as the fan
+    /// (p[i−1], p[i], p[0]), an unclipped triangle's outline from the edge
+    /// into its first vertex.
+    Draw,
+}
+
+/// The face of a polygon being drawn (or a line's shading).
+#[derive(Clone, Copy, Debug)]
+pub struct Face<'v> {
+    /// 0: the front colours, 1: the back colours (two-sided lighting).
+    pub side: usize,
+    /// The provoking vertex, under flat shading.
+    pub flat: Option<&'v Vertex>,
+}
+
 /// A consumer of clipped primitives in window coordinates.
 pub trait Sink {
-    fn point(&mut self, v: &SinkVertex);
-    /// A segment; `reset`: the line stipple restarts at it.
-    fn line(&mut self, a: &SinkVertex, b: &SinkVertex, reset: bool);
-    fn triangle(&mut self, v: [&SinkVertex; 3]);
-}
-
-/// Feeds primitives to a [`Sink`], keeping the line stipple's reset.
-pub struct SinkFeeder<'s, S: Sink> {
-    pub sink: &'s mut S,
-    /// The next segment restarts the stipple (glBegin, `GL_LINES`, each
-    /// polygon outline).
-    pub reset: &'s mut bool,
-}
-
-impl<S: Sink> SinkFeeder<'_, S> {
-    fn line(&mut self, a: &SinkVertex, b: &SinkVertex) {
-        self.sink.line(a, b, std::mem::take(self.reset));
+    /// The sink's vertex in window coordinates.
+    type Win: Copy + Default;
+    const ORDER: Order;
+    /// `v` in window coordinates, with its front colours.
+    fn window(&self, setup: &RasterSetup, v: &Vertex) -> Self::Win;
+    /// The window x and y of `w`.
+    fn xy(w: &Self::Win) -> (f32, f32);
+    /// Twice the signed window area of a polygon, positive when counter-
+    /// clockwise; `None` when it is not drawn at all. `unclipped_fill`: an
+    /// unclipped triangle under `GL_FILL` for both faces.
+    #[inline]
+    fn area(&mut self, win: &[Self::Win], unclipped_fill: bool) -> Option<f64> {
+        let _ = unclipped_fill;
+        let area = signed_area(win, Self::xy);
+        area.is_finite().then_some(area)
     }
+    /// Gives `w` (the window vertex of `v`) the colours of `face`.
+    fn shade(&self, w: &mut Self::Win, v: &Vertex, face: Face<'_>);
+    /// Polygon offset for a polygon drawn in `mode` (the rasterizer's; it
+    /// moves fragment depths, which feedback and selection never see).
+    fn offset(&self, _setup: &RasterSetup, _mode: PolygonMode, _win: &mut [Self::Win]) {}
+    /// The line stipple restarts at the next segment.
+    fn restart_stipple(&mut self);
+    /// A point: a `GL_POINTS` vertex (`outline` `None`) or a vertex of a
+    /// polygon drawn as points.
+    fn point(&mut self, setup: &RasterSetup, w: &Self::Win, v: &Vertex, outline: Option<Face<'_>>);
+    /// A segment of a line primitive, or (`outline`) an edge of a polygon
+    /// drawn as lines.
+    fn line(&mut self, setup: &RasterSetup, a: &Self::Win, b: &Self::Win, face: Face<'_>, outline: bool);
+    /// A filled convex polygon (a triangle unless clipped).
+    fn fill(&mut self, setup: &RasterSetup, win: &[Self::Win], face: Face<'_>, clipped: bool);
+}
+
+/// Twice the signed area of a polygon (§3.5.1), in f64.
+pub fn signed_area<W>(win: &[W], xy: impl Fn(&W) -> (f32, f32)) -> f64 {
+    let mut area = 0.0f64;
+    for i in 0..win.len() {
+        let ((ax, ay), (bx, by)) = (xy(&win[i]), xy(&win[(i + 1) % win.len()]));
+        area += f64::from(ax) * f64::from(by) - f64::from(bx) * f64::from(ay);
+    }
+    area
 }
 
 /// The window position of a clip-space point, depth in [0, 1].
-fn window(setup: &RasterSetup, clip: Vec4) -> Vec4 {
+pub fn window(setup: &RasterSetup, clip: Vec4) -> Vec4 {
     let vp = &setup.viewport;
     let inv_w = 1.0 / clip.w;
     Vec4::new(
@@ -66,155 +113,223 @@ fn window(setup: &RasterSetup, clip: Vec4) -> Vec4 {
     )
 }
 
-fn sink_vertex(setup: &RasterSetup, v: &Vertex, side: usize, flat: Option<&Vertex>) -> SinkVertex {
-    let color = flat.unwrap_or(v).color[side];
-    SinkVertex {
-        window: window(setup, v.clip),
-        color: color.clamp(Vec4::ZERO, Vec4::ONE),
-        texcoord: v.texcoord,
-    }
+/// The triangles of a filled polygon of `n` vertices in `Order::Draw`:
+/// an unclipped triangle as it came, a clipped polygon as the fan
+/// (p[i−1], p[i], p[0]).
+pub fn draw_order_fan(n: usize, clipped: bool) -> impl Iterator<Item = [usize; 3]> {
+    (2..n).map(move |i| if clipped { [i - 1, i, 0] } else { [0, i - 1, i] })
 }
 
 /// Sends one assembled primitive through clipping, facing, culling and
 /// polygon mode to the sink.
-pub fn send<S: Sink>(prim: &Primitive<'_>, setup: &RasterSetup, feeder: &mut SinkFeeder<'_, S>) {
-    let flat_of = |v: &'_ Vertex| -> Option<Vertex> { setup.flat.then_some(*v) };
+pub fn send<S: Sink>(prim: &Primitive<'_>, setup: &RasterSetup, sink: &mut S) {
+    let draw_order = S::ORDER == Order::Draw;
     match prim {
         Primitive::Point(v) => {
             if point_vertex_visible(v, &setup.volume.user) {
-                feeder.sink.point(&sink_vertex(setup, v, 0, None));
+                let w = sink.window(setup, v);
+                sink.point(setup, &w, v, None);
             }
         }
         Primitive::Line { v, flat, restart } => {
             if *restart {
-                *feeder.reset = true;
+                sink.restart_stipple();
             }
             if let Some((a, b)) = clip_line(v[0], v[1], &setup.volume.user) {
-                let flat = flat_of(flat);
-                let (a, b) = (
-                    sink_vertex(setup, &a, 0, flat.as_ref()),
-                    sink_vertex(setup, &b, 0, flat.as_ref()),
-                );
-                feeder.line(&a, &b);
+                let face = Face {
+                    side: 0,
+                    flat: setup.flat.then_some(*flat),
+                };
+                let (mut wa, mut wb) = (sink.window(setup, &a), sink.window(setup, &b));
+                sink.shade(&mut wa, &a, face);
+                sink.shade(&mut wb, &b, face);
+                sink.line(setup, &wa, &wb, face, false);
             }
         }
         Primitive::Triangle { v, flat, edges } => {
-            // The provoking vertex last, as Mesa orders a polygon's fan.
-            let (v, edges) = if std::ptr::eq(*flat, v[0]) {
+            // Feedback: the provoking vertex last, as Mesa orders a
+            // polygon's fan.
+            let (v, edges) = if draw_order && std::ptr::eq(*flat, v[0]) {
                 ([v[1], v[2], v[0]], [edges[1], edges[2], edges[0]])
             } else {
                 (*v, *edges)
             };
-            *feeder.reset = true;
-            triangle(setup, v, edges, flat, feeder);
+            triangle(setup, v, edges, flat, true, sink);
         }
         Primitive::Quad(q) => {
-            *feeder.reset = true;
-            for t in split_quad(q, QuadSplit::OtherDiagonal) {
+            let split = if draw_order {
+                QuadSplit::OtherDiagonal
+            } else {
+                QuadSplit::Fan
+            };
+            for (i, t) in split_quad(q, split).iter().enumerate() {
                 if let Primitive::Triangle { v, flat, edges } = t {
-                    triangle(setup, v, edges, flat, feeder);
+                    // Feedback restarts the stipple once per quad.
+                    triangle(setup, *v, *edges, flat, i == 0 || !draw_order, sink);
                 }
             }
         }
-        Primitive::StripQuad(q) => {
+        Primitive::StripQuad(q) if draw_order => {
             // Mesa splits the quad (v2k, v2k+1, v2k+3, v2k+2) of a strip
             // into (v2k+2, v2k, v2k+3) + (v2k, v2k+1, v2k+3); a strip's
             // outer edges are all boundary edges.
-            *feeder.reset = true;
             let [a, b, c, d] = *q;
-            triangle(setup, [d, a, c], [true, false, true], c, feeder);
-            triangle(setup, [a, b, c], [true, true, false], c, feeder);
+            triangle(setup, [d, a, c], [true, false, true], c, true, sink);
+            triangle(setup, [a, b, c], [true, true, false], c, false, sink);
+        }
+        Primitive::StripQuad(q) => {
+            for t in split_strip_quad(q) {
+                send(&t, setup, sink);
+            }
         }
     }
 }
 
-/// A triangle whose provoking vertex is `v[2]` (`flat`), `edges[i]` the
-/// boundary flag of the edge from `v[i]`.
+/// A triangle, `edges[i]` the boundary flag of the edge from `v[i]`, its
+/// provoking vertex `flat`; `outline_starts`: drawn as lines, its outline
+/// restarts the stipple.
+#[inline(always)]
 fn triangle<S: Sink>(
     setup: &RasterSetup,
     v: [&Vertex; 3],
     edges: [bool; 3],
     flat: &Vertex,
-    feeder: &mut SinkFeeder<'_, S>,
+    outline_starts: bool,
+    sink: &mut S,
 ) {
+    if S::ORDER == Order::Setup && v.iter().all(|v| v.window.inside) {
+        // Inside the near and far planes and the guard band (the transform
+        // stage found out): no clipping.
+        let mut win = [
+            sink.window(setup, v[0]),
+            sink.window(setup, v[1]),
+            sink.window(setup, v[2]),
+        ];
+        let unclipped_fill = setup.polygon_mode == [PolygonMode::Fill; 2];
+        let polygon = Polygon {
+            verts: &v,
+            edges: &edges,
+            flat,
+            clipped: false,
+            unclipped_fill,
+            outline_starts,
+        };
+        polygon.send(setup, &mut win, sink);
+        return;
+    }
+    let exact;
+    let volume = match S::ORDER {
+        Order::Setup => &setup.volume,
+        Order::Draw => {
+            exact = ClipVolume::exact(setup.volume.user);
+            &exact
+        }
+    };
     let mut owned = [*v[0], *v[1], *v[2]];
     for (o, e) in owned.iter_mut().zip(edges) {
         o.edge = e;
     }
-    let volume = ClipVolume::exact(setup.volume.user);
-    let Some(poly) = clip_triangle(&owned, &volume) else {
+    let Some(poly) = clip_triangle(&owned, volume) else {
         return;
     };
     let p = poly.vertices();
-    let win: Vec<Vec4> = p.iter().map(|q| window(setup, q.clip)).collect();
-    // Facing from the window-space area of the clipped polygon (§3.5.1).
-    let mut area = 0.0f64;
-    for i in 0..win.len() {
-        let (a, b) = (win[i], win[(i + 1) % win.len()]);
-        area += f64::from(a.x) * f64::from(b.y) - f64::from(b.x) * f64::from(a.y);
-    }
-    if !area.is_finite() {
-        return;
-    }
-    let Some(front) = setup.facing(area > 0.0) else {
-        return;
-    };
-    let side = usize::from(setup.two_side && !front);
-    let flat = setup.flat.then_some(flat);
-    let sv: Vec<SinkVertex> = p.iter().map(|q| sink_vertex(setup, q, side, flat)).collect();
-    let n = sv.len();
+    let n = p.len();
     debug_assert!(n <= MAX_CLIPPED);
-    let mode = setup.polygon_mode[usize::from(!front)];
-    if !poly.clipped {
-        // The triangle as it came: edges in Mesa's order, the one into the
-        // first vertex first.
+    let mut win = [S::Win::default(); MAX_CLIPPED];
+    let mut refs = [&p[0]; MAX_CLIPPED];
+    let mut flags = [false; MAX_CLIPPED];
+    for (i, q) in p.iter().enumerate() {
+        win[i] = sink.window(setup, q);
+        refs[i] = q;
+        flags[i] = q.edge;
+    }
+    let polygon = Polygon {
+        verts: &refs[..n],
+        edges: &flags[..n],
+        flat,
+        clipped: poly.clipped,
+        unclipped_fill: false,
+        outline_starts: outline_starts || (S::ORDER == Order::Draw && poly.clipped),
+    };
+    polygon.send(setup, &mut win[..n], sink);
+}
+
+/// A convex polygon after clipping.
+struct Polygon<'p> {
+    verts: &'p [&'p Vertex],
+    /// Which edges (from each vertex) are boundary edges.
+    edges: &'p [bool],
+    /// The provoking vertex.
+    flat: &'p Vertex,
+    /// Clipping cut the triangle it came from.
+    clipped: bool,
+    /// An unclipped triangle under `GL_FILL` for both faces.
+    unclipped_fill: bool,
+    /// Drawn as lines, its outline restarts the stipple.
+    outline_starts: bool,
+}
+
+impl Polygon<'_> {
+    /// Facing, culling, two-sided colour, polygon mode and offset, then
+    /// the sink; `win` are the window vertices of `verts`.
+    #[inline(always)]
+    fn send<S: Sink>(&self, setup: &RasterSetup, win: &mut [S::Win], sink: &mut S) {
+        let Some(area) = sink.area(win, self.unclipped_fill) else {
+            return;
+        };
+        let Some(front) = setup.facing(area > 0.0) else {
+            return;
+        };
+        let face = Face {
+            side: usize::from(setup.two_side && !front),
+            flat: setup.flat.then_some(self.flat),
+        };
+        for (w, v) in win.iter_mut().zip(self.verts) {
+            sink.shade(w, v, face);
+        }
+        let mode = setup.polygon_mode[usize::from(!front)];
+        sink.offset(setup, mode, win);
+        let n = win.len();
+        // Feedback reports an unclipped triangle as it came: its outline
+        // from the edge into its first vertex.
+        let as_it_came = S::ORDER == Order::Draw && !self.clipped;
         match mode {
-            PolygonMode::Fill => feeder.sink.triangle([&sv[0], &sv[1], &sv[2]]),
+            PolygonMode::Fill => sink.fill(setup, win, face, self.clipped),
             PolygonMode::Line => {
-                for i in [2, 0, 1] {
-                    if p[i].edge {
-                        feeder.line(&sv[i], &sv[(i + 1) % 3]);
+                if self.outline_starts {
+                    sink.restart_stipple();
+                }
+                let first = if as_it_came { n - 1 } else { 0 };
+                for i in (0..n).map(|k| (first + k) % n) {
+                    if self.edges[i] {
+                        sink.line(setup, &win[i], &win[(i + 1) % n], face, true);
+                    }
+                }
+            }
+            PolygonMode::Point if S::ORDER == Order::Draw && self.clipped => {
+                // The fan's vertices in the order its triangles name them.
+                for i in 2..n {
+                    self.point(setup, win, i - 1, face, sink);
+                    if i == n - 1 {
+                        self.point(setup, win, i, face, sink);
+                    }
+                    if i == 2 {
+                        self.point(setup, win, 0, face, sink);
                     }
                 }
             }
             PolygonMode::Point => {
-                for i in 0..3 {
-                    if p[i].edge {
-                        feeder.sink.point(&sv[i]);
-                    }
+                for i in 0..n {
+                    self.point(setup, win, i, face, sink);
                 }
             }
         }
-        return;
     }
-    // Mesa restarts the stipple at every clipped triangle's outline.
-    *feeder.reset = true;
-    match mode {
-        PolygonMode::Fill => {
-            for i in 2..n {
-                feeder.sink.triangle([&sv[i - 1], &sv[i], &sv[0]]);
-            }
-        }
-        PolygonMode::Line => {
-            for i in 0..n {
-                if p[i].edge {
-                    feeder.line(&sv[i], &sv[(i + 1) % n]);
-                }
-            }
-        }
-        PolygonMode::Point => {
-            // The fan's vertices in the order its triangles name them.
-            for i in 2..n {
-                if p[i - 1].edge {
-                    feeder.sink.point(&sv[i - 1]);
-                }
-                if i == n - 1 && p[i].edge {
-                    feeder.sink.point(&sv[i]);
-                }
-                if i == 2 && p[0].edge {
-                    feeder.sink.point(&sv[0]);
-                }
-            }
+
+    /// Vertex `i` drawn as a point, when it starts a boundary edge.
+    fn point<S: Sink>(&self, setup: &RasterSetup, win: &[S::Win], i: usize, face: Face<'_>, sink: &mut S) {
+        if self.edges[i] {
+            sink.point(setup, &win[i], self.verts[i], Some(face));
         }
     }
 }

@@ -10,12 +10,13 @@ pub mod triangle;
 
 use glam::Vec4;
 
-use super::assemble::{Primitive, QuadSplit, split_quad, split_strip_quad};
-use super::clip::{ClipVolume, clip_line, clip_triangle, point_vertex_visible};
+use super::assemble::Primitive;
+use super::clip::ClipVolume;
 use super::fragment::{
     DrawTargets, FragmentSetup, Lerp, Span, SpanInterpolation, Targets, pack_unit_color, select_span_fn,
 };
 use super::per_pixel::{self, ColorSource, PerPixelSetup};
+use super::sink::{self, Face, Order, Sink};
 use super::{EyeAttribs, Vertex};
 use crate::framebuffer::{DEPTH_MAX, Framebuffer};
 use scene::Scene;
@@ -309,45 +310,19 @@ impl RasterSetup {
         pack_unit_color(c)
     }
 
-    /// Rasterizes a primitive: triangles are binned in `scene`; points and
-    /// lines are drawn at once, after the scene is flushed.
+    /// Rasterizes a primitive through clipping, facing, culling and
+    /// polygon mode (`sink::send`): triangles are binned in `scene`; points
+    /// and lines are drawn at once, after the scene is flushed.
     pub fn draw(&self, prim: &Primitive<'_>, fb: &mut Framebuffer, scene: &mut Scene) {
-        match prim {
-            Primitive::Point(v) => {
-                scene.flush(fb);
-                self.point(v, fb);
-            }
-            Primitive::Line { v, flat, restart } => {
-                scene.flush(fb);
-                if *restart {
-                    scene.stipple_counter = 0;
-                }
-                if let Some((a, b)) = clip_line(v[0], v[1], &self.volume.user) {
-                    let (wa, wb) = (self.to_window(&a, 0), self.to_window(&b, 0));
-                    let flat = self.flat.then(|| self.flat_color(flat, 0));
-                    self.line(&wa, &wb, flat, &self.buffer_rect, fb, &mut scene.stipple_counter);
-                }
-            }
-            Primitive::Triangle { v, flat, edges } => self.triangle(v, *edges, flat, fb, scene),
-            Primitive::Quad(q) => {
-                for t in split_quad(q, QuadSplit::Fan) {
-                    self.draw(&t, fb, scene);
-                }
-            }
-            Primitive::StripQuad(q) => {
-                for t in split_strip_quad(q) {
-                    self.draw(&t, fb, scene);
-                }
-            }
-        }
-    }
-
-    fn point(&self, v: &Vertex, fb: &mut Framebuffer) {
-        if !point_vertex_visible(v, &self.volume.user) {
-            return;
-        }
-        let w = self.to_window(v, 0);
-        self.point_at(&w, self.point_size_of(v), &self.buffer_rect, fb);
+        sink::send(
+            prim,
+            self,
+            &mut Rasterizer {
+                fb,
+                scene,
+                snapped: None,
+            },
+        );
     }
 
     /// The size a point at vertex `v` is rasterized at.
@@ -429,46 +404,6 @@ impl RasterSetup {
         );
     }
 
-    /// Whether a triangle needs no clipping: all vertices inside the near
-    /// and far planes and the guard band (the transform stage found out).
-    fn inside_clip_volume(&self, tri: &[&Vertex; 3]) -> bool {
-        tri.iter().all(|v| v.window.inside)
-    }
-
-    fn triangle(&self, tri: &[&Vertex; 3], edges: [bool; 3], flat: &Vertex, fb: &mut Framebuffer, scene: &mut Scene) {
-        if self.polygon_mode == [PolygonMode::Fill; 2] && self.inside_clip_volume(tri) {
-            self.filled_triangle(tri, flat, fb, scene);
-            return;
-        }
-        if self.inside_clip_volume(tri) {
-            let win = [
-                self.to_window(tri[0], 0),
-                self.to_window(tri[1], 0),
-                self.to_window(tri[2], 0),
-            ];
-            self.polygon(&win, tri, &edges, flat, fb, scene);
-            return;
-        }
-        let mut owned = [*tri[0], *tri[1], *tri[2]];
-        for (v, e) in owned.iter_mut().zip(edges) {
-            v.edge = e;
-        }
-        let Some(poly) = clip_triangle(&owned, &self.volume) else {
-            return;
-        };
-        let verts = poly.vertices();
-        let n = verts.len();
-        let mut win = [WinVertex::default(); super::clip::MAX_CLIPPED];
-        let mut refs = [&verts[0]; super::clip::MAX_CLIPPED];
-        let mut flags = [false; super::clip::MAX_CLIPPED];
-        for (i, v) in verts.iter().enumerate() {
-            win[i] = self.to_window(v, 0);
-            refs[i] = v;
-            flags[i] = v.edge;
-        }
-        self.polygon(&win[..n], &refs[..n], &flags[..n], flat, fb, scene);
-    }
-
     /// Facing and culling (§3.5.1): whether a polygon whose window-space
     /// winding is `counter_clockwise` is front-facing, or `None` when it is
     /// culled.
@@ -482,177 +417,134 @@ impl RasterSetup {
         };
         (!culled).then_some(front)
     }
+}
 
-    /// The common case, a filled triangle needing no clipping: facing from
-    /// the snapped positions, straight into the scene.
-    fn filled_triangle(&self, tri: &[&Vertex; 3], flat: &Vertex, fb: &mut Framebuffer, scene: &mut Scene) {
-        let mut win = [
-            self.to_window(tri[0], 0),
-            self.to_window(tri[1], 0),
-            self.to_window(tri[2], 0),
-        ];
-        let p = [
-            triangle::snap_position(&win[0]),
-            triangle::snap_position(&win[1]),
-            triangle::snap_position(&win[2]),
-        ];
-        let area = triangle::snapped_area(&p);
-        if area == 0 {
-            return;
-        }
-        let Some(front) = self.facing(area > 0) else {
-            return;
+/// The rasterizer as the sink of clipped primitives.
+pub struct Rasterizer<'a> {
+    pub fb: &'a mut Framebuffer,
+    pub scene: &'a mut Scene,
+    /// The snapped positions an unclipped filled triangle's facing came
+    /// from, for its setup.
+    snapped: Option<[(i64, i64); 3]>,
+}
+
+impl Sink for Rasterizer<'_> {
+    type Win = WinVertex;
+    const ORDER: Order = Order::Setup;
+
+    #[inline(always)]
+    fn window(&self, setup: &RasterSetup, v: &Vertex) -> WinVertex {
+        setup.to_window(v, 0)
+    }
+
+    #[inline(always)]
+    fn xy(w: &WinVertex) -> (f32, f32) {
+        (w.x, w.y)
+    }
+
+    /// An unclipped filled triangle faces as its snapped positions do (as
+    /// llvmpipe sets it up); others by their window area. Zero-area
+    /// polygons draw nothing.
+    #[inline(always)]
+    fn area(&mut self, win: &[WinVertex], unclipped_fill: bool) -> Option<f64> {
+        self.snapped = unclipped_fill.then(|| {
+            [
+                triangle::snap_position(&win[0]),
+                triangle::snap_position(&win[1]),
+                triangle::snap_position(&win[2]),
+            ]
+        });
+        let area = match &self.snapped {
+            Some(p) => triangle::snapped_area(p) as f64,
+            None => sink::signed_area(win, Self::xy),
         };
-        let side = usize::from(self.two_side && !front);
-        if side == 1 {
-            for (w, v) in win.iter_mut().zip(tri) {
-                w.color = v.color[1];
-                w.secondary = v.secondary[1];
-            }
-        }
-        if let Some(o) = self.offset.filter(|o| o.fill) {
-            o.apply(&mut win);
-        }
-        let flat_color = self.flat.then(|| self.flat_color(flat, side));
-        if self.per_pixel_triangle([&win[0], &win[1], &win[2]], side, flat_color, fb, scene) {
-            return;
-        }
-        let shading = match flat_color {
-            Some(_) => SpanInterpolation::Flat,
-            None => self.smooth_shading(&win),
-        };
-        let f = &self.fill_fragment;
-        let span_fn = select_span_fn(f, shading, self.secondary);
-        let fragment = scene.fragment_index(f);
-        let setup = TriangleSetup::new(
-            [&win[0], &win[1], &win[2]],
-            p,
-            shading,
-            self.secondary,
-            flat_color.unwrap_or(0),
-            &self.viewport_rect,
-            span_fn,
-            fragment,
-            self.fog,
-            self.fragment.texture.is_some(),
-        );
-        if let Some(setup) = setup {
-            scene.add(setup, fb);
+        (area != 0.0 && area.is_finite()).then_some(area)
+    }
+
+    #[inline(always)]
+    fn shade(&self, w: &mut WinVertex, v: &Vertex, face: Face<'_>) {
+        if face.side == 1 {
+            w.color = v.color[1];
+            w.secondary = v.secondary[1];
         }
     }
 
-    /// Facing, culling and polygon mode for a (clipped) convex polygon in
-    /// window coordinates; `verts` carry its back colours, `edges` which of
-    /// its edges are boundary edges.
-    fn polygon(
-        &self,
-        win: &[WinVertex],
-        verts: &[&Vertex],
-        edges: &[bool],
-        flat: &Vertex,
-        fb: &mut Framebuffer,
-        scene: &mut Scene,
-    ) {
-        // Facing from the signed area of the polygon (§3.5.1).
-        let mut area = 0.0f64;
-        for i in 0..win.len() {
-            let (p, q) = (&win[i], &win[(i + 1) % win.len()]);
-            area += f64::from(p.x) * f64::from(q.y) - f64::from(q.x) * f64::from(p.y);
+    #[inline(always)]
+    fn offset(&self, setup: &RasterSetup, mode: PolygonMode, win: &mut [WinVertex]) {
+        if let Some(o) = setup.offset.filter(|o| o.applies(mode)) {
+            o.apply(win);
         }
-        if area == 0.0 || !area.is_finite() {
-            return;
-        }
-        let Some(front) = self.facing(area > 0.0) else {
-            return;
-        };
-        let side = usize::from(self.two_side && !front);
-        let mut back = [WinVertex::default(); super::clip::MAX_CLIPPED];
-        let win: &[WinVertex] = if side == 1 {
-            for ((b, w), v) in back.iter_mut().zip(win).zip(verts) {
-                *b = WinVertex {
-                    color: v.color[1],
-                    secondary: v.secondary[1],
-                    ..*w
-                };
-            }
-            &back[..win.len()]
-        } else {
-            win
-        };
-        let flat_color = self.flat.then(|| self.flat_color(flat, side));
+    }
 
-        let mode = self.polygon_mode[usize::from(!front)];
-        let mut shifted = [WinVertex::default(); super::clip::MAX_CLIPPED];
-        let win: &[WinVertex] = match self.offset.filter(|o| o.applies(mode)) {
-            Some(o) => {
-                let s = &mut shifted[..win.len()];
-                s.copy_from_slice(win);
-                o.apply(s);
-                s
-            }
-            None => win,
+    fn restart_stipple(&mut self) {
+        self.scene.stipple_counter = 0;
+    }
+
+    /// `GL_POINTS` are clipped by the framebuffer, a polygon's points by the
+    /// viewport.
+    fn point(&mut self, setup: &RasterSetup, w: &WinVertex, v: &Vertex, outline: Option<Face<'_>>) {
+        self.scene.flush(self.fb);
+        let size = setup.point_size_of(v);
+        let Some(face) = outline else {
+            setup.point_at(w, size, &setup.buffer_rect, self.fb);
+            return;
         };
-        match mode {
-            PolygonMode::Fill => {
-                let shading = match flat_color {
-                    Some(_) => SpanInterpolation::Flat,
-                    None => self.smooth_shading(win),
-                };
-                let f = &self.fill_fragment;
-                let span_fn = select_span_fn(f, shading, self.secondary);
-                let fragment = scene.fragment_index(f);
-                for i in 1..win.len() - 1 {
-                    let tri = [&win[0], &win[i], &win[i + 1]];
-                    if self.per_pixel_triangle(tri, side, flat_color, fb, scene) {
-                        continue;
-                    }
-                    let setup = TriangleSetup::new(
-                        tri,
-                        tri.map(triangle::snap_position),
-                        shading,
-                        self.secondary,
-                        flat_color.unwrap_or(0),
-                        &self.viewport_rect,
-                        span_fn,
-                        fragment,
-                        self.fog,
-                        self.fragment.texture.is_some(),
-                    );
-                    if let Some(setup) = setup {
-                        scene.add(setup, fb);
-                    }
-                }
+        let mut w = *w;
+        if let Some(flat) = face.flat {
+            let b = setup.flat_color(flat, face.side).to_le_bytes();
+            w.color = Vec4::new(b[0] as f32, b[1] as f32, b[2] as f32, b[3] as f32) / 255.0;
+            w.secondary = Vec4::ZERO;
+        }
+        setup.point_at(&w, size, &setup.viewport_rect, self.fb);
+    }
+
+    /// Line primitives are clipped by the framebuffer, a polygon's edges by
+    /// the viewport.
+    fn line(&mut self, setup: &RasterSetup, a: &WinVertex, b: &WinVertex, face: Face<'_>, outline: bool) {
+        self.scene.flush(self.fb);
+        let flat = face.flat.map(|f| setup.flat_color(f, face.side));
+        let clip = if outline {
+            &setup.viewport_rect
+        } else {
+            &setup.buffer_rect
+        };
+        setup.line(a, b, flat, clip, self.fb, &mut self.scene.stipple_counter);
+    }
+
+    /// The polygon as a fan from its first vertex, each triangle binned in
+    /// the scene (or drawn by the per-pixel path).
+    #[inline(always)]
+    fn fill(&mut self, setup: &RasterSetup, win: &[WinVertex], face: Face<'_>, _clipped: bool) {
+        let snapped = self.snapped.take();
+        let side = face.side;
+        let flat_color = face.flat.map(|f| setup.flat_color(f, side));
+        let shading = match flat_color {
+            Some(_) => SpanInterpolation::Flat,
+            None => setup.smooth_shading(win),
+        };
+        let f = &setup.fill_fragment;
+        let span_fn = select_span_fn(f, shading, setup.secondary);
+        let mut fragment = None;
+        for i in 1..win.len() - 1 {
+            let tri = [&win[0], &win[i], &win[i + 1]];
+            if setup.per_pixel_triangle(tri, side, flat_color, self.fb, self.scene) {
+                continue;
             }
-            PolygonMode::Line => {
-                scene.flush(fb);
-                // The stipple runs on around a polygon's outline.
-                scene.stipple_counter = 0;
-                for i in 0..win.len() {
-                    if edges[i] {
-                        self.line(
-                            &win[i],
-                            &win[(i + 1) % win.len()],
-                            flat_color,
-                            &self.viewport_rect,
-                            fb,
-                            &mut scene.stipple_counter,
-                        );
-                    }
-                }
-            }
-            PolygonMode::Point => {
-                scene.flush(fb);
-                for i in 0..win.len() {
-                    if edges[i] {
-                        let mut w = win[i];
-                        if let Some(c) = flat_color {
-                            let b = c.to_le_bytes();
-                            w.color = Vec4::new(b[0] as f32, b[1] as f32, b[2] as f32, b[3] as f32) / 255.0;
-                            w.secondary = Vec4::ZERO;
-                        }
-                        self.point_at(&w, self.point_size_of(verts[i]), &self.viewport_rect, fb);
-                    }
-                }
+            let fragment = *fragment.get_or_insert_with(|| self.scene.fragment_index(f));
+            let tri_setup = TriangleSetup::new(
+                tri,
+                snapped.unwrap_or_else(|| tri.map(triangle::snap_position)),
+                shading,
+                setup.secondary,
+                flat_color.unwrap_or(0),
+                &setup.viewport_rect,
+                span_fn,
+                fragment,
+                setup.fog,
+                setup.fragment.texture.is_some(),
+            );
+            if let Some(t) = tri_setup {
+                self.scene.add(t, self.fb);
             }
         }
     }
