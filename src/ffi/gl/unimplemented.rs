@@ -2,30 +2,12 @@
 //! tables, histograms, minmax, convolution).
 //!
 //! They exist so that programs link and run; each reports itself once on
-//! stderr ("... is not implemented yet; the call is ignored") and returns
-//! a neutral value. None of them raises a GL error of its own; those that
-//! are illegal between glBegin and glEnd raise GL_INVALID_OPERATION there,
-//! as every command does. The imaging entry points are the exception: they
-//! raise GL_INVALID_OPERATION always, as Mesa's do (see [`imaging`]).
+//! stderr as not implemented and raises GL_INVALID_OPERATION, as Mesa's
+//! do (see [`imaging`]).
 
 use crate::abi::types::*;
 use crate::ffi::boundary::with_current;
 use crate::gl::GlError;
-
-/// The stand-ins the spec allows between glBegin and glEnd (§2.6.3).
-fn legal_between_begin_and_end(name: &str) -> bool {
-    matches!(name, "glArrayElement" | "glCallList" | "glCallLists")
-}
-
-fn ignored(name: &'static str) {
-    with_current(name, (), |os| {
-        if os.gl.in_begin_end() && !legal_between_begin_and_end(name) {
-            os.gl.record_error(GlError::InvalidOperation);
-        } else {
-            os.gl.report_unimplemented(name);
-        }
-    });
-}
 
 /// The ARB_imaging entry points (colour tables, convolution, histogram,
 /// minmax). softgl, like Mesa 22.3, does not expose the imaging subset
