@@ -100,13 +100,42 @@ pub extern "C" fn glGetError() -> GLenum {
 pub const VENDOR: &std::ffi::CStr = c"softgl";
 
 /// `GL_VERSION`: the version `gl::version` computes from what softgl
-/// implements, and softgl's own.
+/// implements, and softgl's own; or, as a testing aid,
+/// `SOFTGL_GL_VERSION_OVERRIDE` (see [`version_override`]).
 pub fn version() -> &'static std::ffi::CStr {
     static S: std::sync::OnceLock<std::ffi::CString> = std::sync::OnceLock::new();
     S.get_or_init(|| {
-        let v = crate::gl::version::version(crate::ffi::stand_ins::implemented);
+        let env = std::env::var("SOFTGL_GL_VERSION_OVERRIDE").ok();
+        let v = version_override(env.as_deref())
+            .unwrap_or_else(|| crate::gl::version::version(crate::ffi::stand_ins::implemented));
         std::ffi::CString::new(format!("{v} softgl {}", env!("CARGO_PKG_VERSION"))).expect("no NUL")
     })
+}
+
+/// The version `SOFTGL_GL_VERSION_OVERRIDE` asks `GL_VERSION` to report
+/// (like Mesa's `MESA_GL_VERSION_OVERRIDE`): `major.minor`, anything else
+/// ignored. It changes only the string, never what softgl implements: a way
+/// to run a test suite's version-gated tests before the version is complete.
+pub fn version_override(value: Option<&str>) -> Option<&str> {
+    let v = value?.trim();
+    let (major, minor) = v.split_once('.')?;
+    let digits = |s: &str| !s.is_empty() && s.len() <= 2 && s.bytes().all(|b| b.is_ascii_digit());
+    (digits(major) && digits(minor)).then_some(v)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::version_override;
+
+    #[test]
+    fn version_override_takes_only_major_dot_minor() {
+        assert_eq!(version_override(Some("1.5")), Some("1.5"));
+        assert_eq!(version_override(Some(" 2.1 ")), Some("2.1"));
+        assert_eq!(version_override(None), None);
+        for bad in ["", "1", "1.", ".5", "1.5x", "one.five", "1.5 softgl"] {
+            assert_eq!(version_override(Some(bad)), None, "{bad:?}");
+        }
+    }
 }
 
 /// `GL_EXTENSIONS`: the names of `gl::version::EXTENSIONS`.
