@@ -176,6 +176,8 @@ pub struct Hints {
     pub line_smooth: GLenum,
     pub polygon_smooth: GLenum,
     pub fog: GLenum,
+    /// `GL_GENERATE_MIPMAP_HINT` (OpenGL 1.4, SGIS_generate_mipmap).
+    pub generate_mipmap: GLenum,
 }
 
 impl Default for Hints {
@@ -186,6 +188,7 @@ impl Default for Hints {
             line_smooth: GL_DONT_CARE,
             polygon_smooth: GL_DONT_CARE,
             fog: GL_DONT_CARE,
+            generate_mipmap: GL_DONT_CARE,
         }
     }
 }
@@ -198,6 +201,7 @@ impl Hints {
             GL_LINE_SMOOTH_HINT => &mut self.line_smooth,
             GL_POLYGON_SMOOTH_HINT => &mut self.polygon_smooth,
             GL_FOG_HINT => &mut self.fog,
+            crate::abi::glext::GL_GENERATE_MIPMAP_HINT => &mut self.generate_mipmap,
             _ => return None,
         })
     }

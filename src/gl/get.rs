@@ -29,6 +29,10 @@ use crate::abi::types::GLenum;
 use crate::framebuffer::{ACCUM_BITS, DEPTH_BITS, MAX_DIMENSION};
 use crate::pipeline::snap::SUBPIXEL_BITS;
 
+/// `OES_read_format`'s queries (from OpenGL ES 1.0; core in ES 2.0 and GL 4.1).
+const GL_IMPLEMENTATION_COLOR_READ_TYPE_OES: GLenum = 0x8B9A;
+const GL_IMPLEMENTATION_COLOR_READ_FORMAT_OES: GLenum = 0x8B9B;
+
 /// How a value converts to the other query types.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
@@ -300,6 +304,7 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_LINE_SMOOTH_HINT => Value::enums(&[s.hints.line_smooth]),
         GL_POLYGON_SMOOTH_HINT => Value::enums(&[s.hints.polygon_smooth]),
         GL_FOG_HINT => Value::enums(&[s.hints.fog]),
+        crate::abi::glext::GL_GENERATE_MIPMAP_HINT => Value::enums(&[s.hints.generate_mipmap]),
         GL_MAX_CLIP_PLANES => Value::int(super::clip_plane::MAX_CLIP_PLANES as i64),
         GL_MAX_TEXTURE_SIZE => Value::int(super::texture::MAX_TEXTURE_SIZE as i64),
         GL_TEXTURE_BINDING_1D => Value::int(s.texture.bound[0].into()),
@@ -309,6 +314,10 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_MAX_3D_TEXTURE_SIZE => Value::int(super::texture::targets::MAX_3D_TEXTURE_SIZE as i64),
         GL_MAX_CUBE_MAP_TEXTURE_SIZE => Value::int(super::texture::MAX_TEXTURE_SIZE as i64),
         crate::abi::glext::GL_MAX_TEXTURE_LOD_BIAS => Value::floats(&[super::texture::MAX_LOD_BIAS]),
+        // OES_read_format: the colour buffer's own layout, bytes R, G, B, A
+        // (what llvmpipe reports for an RGBA or RGB buffer).
+        GL_IMPLEMENTATION_COLOR_READ_FORMAT_OES => Value::enums(&[GL_RGBA]),
+        GL_IMPLEMENTATION_COLOR_READ_TYPE_OES => Value::enums(&[GL_UNSIGNED_BYTE]),
         // Implementation limits of features softgl does not have yet, with
         // the spec's minimums so programs that size arrays by them work.
         GL_MAX_ATTRIB_STACK_DEPTH => Value::int(MAX_ATTRIB_STACK_DEPTH as i64),

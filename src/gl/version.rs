@@ -28,6 +28,28 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_MESA_window_pos",
     "GL_EXT_stencil_wrap",
     "GL_EXT_texture_env_add",
+    // GL 1.x-era extensions Mesa lists too, each whole in softgl: depth
+    // textures and their comparison (every function), wrap modes, square
+    // blend factors, BGRA and packed pixel types, mipmap generation, LOD
+    // clamps and bias, 3D textures, the EXT vertex-array entry points.
+    "GL_ARB_depth_texture",
+    "GL_ARB_shadow",
+    "GL_EXT_shadow_funcs",
+    "GL_ARB_texture_border_clamp",
+    "GL_SGIS_texture_border_clamp",
+    "GL_SGIS_texture_edge_clamp",
+    "GL_EXT_texture_edge_clamp",
+    "GL_ARB_texture_mirrored_repeat",
+    "GL_IBM_texture_mirrored_repeat",
+    "GL_NV_blend_square",
+    "GL_EXT_bgra",
+    "GL_EXT_packed_pixels",
+    "GL_SGIS_generate_mipmap",
+    "GL_SGIS_texture_lod",
+    "GL_EXT_texture_lod_bias",
+    "GL_EXT_texture3D",
+    "GL_EXT_vertex_array",
+    "GL_OES_read_format",
 ];
 
 /// The lowest version softgl reports even where its API is not complete:

@@ -128,7 +128,14 @@ impl TextureStage {
             min_filter: p.min_filter,
             mag_filter: p.mag_filter,
             wrap: [p.wrap_s, p.wrap_t, p.wrap_r],
-            border: (p.border_color * 255.0).to_array(),
+            // The border colour takes the texture's base format (table
+            // 3.15), as a texel does; a depth border is its red.
+            border: if depth {
+                p.border_color.to_array()
+            } else {
+                first.base.expand(p.border_color.to_array())
+            }
+            .map(|c| c * 255.0),
             min_lod: p.min_lod,
             max_lod: p.max_lod,
             bias: p.lod_bias + unit_bias,

@@ -216,6 +216,11 @@ pub(crate) fn draw(name: &'static str, mode: GLenum, indices: Result<Vec<usize>,
             let indices = indices?;
             Mode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
             let arrays = sources(ctx)?;
+            // The current values the arrays set are indeterminate after the
+            // draw (OpenGL 1.5 §2.8); Mesa leaves them (and the materials
+            // GL_COLOR_MATERIAL tracks) as they were before it, so softgl
+            // does too. A display list's copy of the draw does set them.
+            let (current, material) = (ctx.current, ctx.state().lighting.material);
             ctx.begin(mode)?;
             for i in indices {
                 // SAFETY: as above; `ctx.begin` and the vertices change no
@@ -223,7 +228,10 @@ pub(crate) fn draw(name: &'static str, mode: GLenum, indices: Result<Vec<usize>,
                 let e = unsafe { fetch(&arrays, i) };
                 apply(ctx, &e);
             }
-            ctx.end()
+            let ended = ctx.end();
+            ctx.current = current;
+            ctx.state_mut().lighting.material = material;
+            ended
         });
     }
 }

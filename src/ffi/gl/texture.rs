@@ -215,6 +215,7 @@ pub unsafe extern "C" fn glGetTexImage(
         let [w, h, d] = commands::level_size(ctx, target, level);
         let modes = ctx.state().pixel.pack;
         let t = transfer(w, h * d, format, type_, &modes)?;
+        t.check_pack()?;
         if t.total == 0 || pixels.is_null() {
             return commands::get_tex_image(ctx, target, level, &t, &mut []);
         }

@@ -12,4 +12,5 @@ pub mod occlusion_query;
 pub mod point_params;
 pub mod texture3d;
 pub mod transpose;
+pub mod vertex_array;
 pub mod window_pos;

@@ -55,13 +55,13 @@ unsafe fn multi_draw_arrays(
         Ok(a) => a,
         Err(e) => return fail(name, e),
     };
+    // A negative first or count anywhere makes the whole command an
+    // error with no effect (none of its primitives is drawn), as in Mesa.
+    if first.iter().chain(&count).any(|&v| v < 0) {
+        return fail(name, GlError::InvalidValue);
+    }
     for (f, c) in first.into_iter().zip(count) {
-        let indices = if f < 0 || c < 0 {
-            Err(GlError::InvalidValue)
-        } else {
-            Ok((f as usize..f as usize + c as usize).collect())
-        };
-        draw(name, mode, indices);
+        draw(name, mode, Ok((f as usize..f as usize + c as usize).collect()));
     }
 }
 
@@ -83,6 +83,9 @@ unsafe fn multi_draw_elements(
         Ok(a) => a,
         Err(e) => return fail(name, e),
     };
+    if count.iter().any(|&c| c < 0) {
+        return fail(name, GlError::InvalidValue);
+    }
     for (c, p) in count.into_iter().zip(indices) {
         draw(name, mode, read_indices(name, c, type_, p));
     }

@@ -298,6 +298,9 @@ fn query_target(target: GLenum, proxy_ok: bool) -> GlResult<ImageTarget> {
         .ok_or(GlError::InvalidEnum)
 }
 
+/// `GL_TEXTURE_STENCIL_SIZE` (EXT_packed_depth_stencil, OpenGL 3.0).
+const GL_TEXTURE_STENCIL_SIZE: GLenum = 0x88F1;
+
 /// `glGetTexLevelParameter*` for every image target and proxy.
 pub fn get_tex_level_parameter(ctx: &mut Context, target: GLenum, level: i32, pname: GLenum) -> GlResult<i32> {
     let t = query_target(target, true)?;
@@ -325,6 +328,8 @@ pub fn get_tex_level_parameter(ctx: &mut Context, target: GLenum, level: i32, pn
         GL_TEXTURE_LUMINANCE_SIZE => sizes[4],
         GL_TEXTURE_INTENSITY_SIZE => sizes[5],
         crate::abi::glext::GL_TEXTURE_DEPTH_SIZE => sizes[6],
+        // No internal format softgl takes has stencil.
+        GL_TEXTURE_STENCIL_SIZE => 0,
         GL_TEXTURE_COMPRESSED => 0,
         _ => return Err(GlError::InvalidEnum),
     })

@@ -90,7 +90,11 @@ pub fn copy_tex_image(
     let max = (t.target.max_size() >> level).max(1) as i64;
     check_value(w <= max && h <= max)?;
     // An unknown internal format is GL_INVALID_ENUM here (Mesa's choice;
-    // glTexImage makes it GL_INVALID_VALUE).
+    // glTexImage makes it GL_INVALID_VALUE), and so are 1-4: OpenGL 1.1
+    // §3.8 does not accept the 1.0 component counts for copies.
+    if (1..=4).contains(&internal) {
+        return Err(GlError::InvalidEnum);
+    }
     let base = BaseFormat::of_internal(internal).ok_or(GlError::InvalidEnum)?;
     check_source(ctx, base)?;
     if (w * h) as u64 * stored_bytes(internal, base) > MAX_IMAGE_BYTES {

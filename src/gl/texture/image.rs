@@ -45,6 +45,14 @@ impl BaseFormat {
             2 => LuminanceAlpha,
             3 => Rgb,
             4 => Rgba,
+            // The generic compressed formats (OpenGL 1.3 §3.8.1) may be
+            // stored uncompressed: softgl stores them as their base format.
+            GL_COMPRESSED_ALPHA => Alpha,
+            GL_COMPRESSED_LUMINANCE => Luminance,
+            GL_COMPRESSED_LUMINANCE_ALPHA => LuminanceAlpha,
+            GL_COMPRESSED_INTENSITY => Intensity,
+            GL_COMPRESSED_RGB => Rgb,
+            GL_COMPRESSED_RGBA => Rgba,
             GL_ALPHA | GL_ALPHA4 | GL_ALPHA8 | GL_ALPHA12 | GL_ALPHA16 => Alpha,
             GL_LUMINANCE | GL_LUMINANCE4 | GL_LUMINANCE8 | GL_LUMINANCE12 | GL_LUMINANCE16 => Luminance,
             GL_LUMINANCE_ALPHA
@@ -149,13 +157,14 @@ pub struct Transfer {
 }
 
 /// Validates a format/type pair (`GL_INVALID_ENUM` for unknown values and
-/// for index formats, `GL_INVALID_OPERATION` for a packed type whose
+/// for `GL_STENCIL_INDEX`, `GL_INVALID_OPERATION` for a packed type whose
 /// component count does not match the format) and lays out a
-/// `width × height` transfer.
+/// `width × height` transfer. `GL_COLOR_INDEX` is a source of texture
+/// images (§3.8.1), never a destination: see [`Transfer::check_pack`].
 pub fn transfer(width: i32, height: i32, format: GLenum, ty: GLenum, modes: &PixelLayout) -> GlResult<Transfer> {
     check_value(width >= 0 && height >= 0)?;
     let (_, kind) = components(format)?;
-    if !matches!(kind, Kind::Color | Kind::Depth) {
+    if !matches!(kind, Kind::Color | Kind::Depth | Kind::Index) {
         return Err(GlError::InvalidEnum);
     }
     let image = ClientImage::new(width, height, format, ty, modes)?;
@@ -171,6 +180,15 @@ impl Transfer {
     /// Whether the client format carries depth rather than colour.
     pub fn is_depth(&self) -> bool {
         self.format == GL_DEPTH_COMPONENT
+    }
+
+    /// `glGetTexImage` returns colours or depths, not colour indices
+    /// (§6.1.4: `GL_INVALID_ENUM`).
+    pub fn check_pack(&self) -> GlResult {
+        if self.format == GL_COLOR_INDEX {
+            return Err(GlError::InvalidEnum);
+        }
+        Ok(())
     }
 
     /// Unpacks the client image into texels of `base` format, `data`
@@ -199,12 +217,28 @@ impl Transfer {
         let texels = Arc::make_mut(&mut dest.texels);
         let mut colors = Vec::new();
         let mut depths = Vec::new();
+        let mut indices = Vec::new();
         for row in 0..self.image.height {
             let y = y0 + row as i64;
             if !(0..height).contains(&y) {
                 continue;
             }
-            if self.is_depth() {
+            if self.format == GL_COLOR_INDEX {
+                // Indices become RGBA through the I_TO_* maps (§3.6.5).
+                self.image.unpack_indices(data, row, &mut indices);
+                let defaults;
+                let ops = match ops {
+                    Some(ops) => ops,
+                    None => {
+                        defaults = TransferOps {
+                            mode: Default::default(),
+                            maps: Default::default(),
+                        };
+                        &defaults
+                    }
+                };
+                ops.index_colors(&indices, &mut colors);
+            } else if self.is_depth() {
                 self.image.unpack_depths(data, row, &mut depths);
                 match ops {
                     Some(ops) => ops.depths(&mut depths),
@@ -236,13 +270,9 @@ impl Transfer {
         if out.len() < self.total {
             return;
         }
-        // A luminance or intensity texel read as luminance is its L alone
-        // (Mesa rebases it to (L, 0, 0, A) before summing R + G + B).
-        let rebase = self.image.format.components.contains(&Component::L)
-            && matches!(
-                image.base,
-                BaseFormat::Luminance | BaseFormat::LuminanceAlpha | BaseFormat::Intensity | BaseFormat::Depth
-            );
+        // glGetTexImage's luminance is red alone (table 6.1 takes L from R,
+        // for every base format), unlike glReadPixels' R + G + B.
+        let rebase = self.image.format.components.contains(&Component::L);
         let mut row_colors = Vec::new();
         let mut depths = Vec::new();
         for row in 0..self.image.height.min(image.height) {
