@@ -11,7 +11,8 @@ use crate::abi::types::GLenum;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ArrayPointer {
     pub enabled: bool,
-    /// Components per element.
+    /// Components per element, or `GL_BGRA` (EXT_vertex_array_bgra: four
+    /// unsigned bytes B, G, R, A; see [`Self::components`]).
     pub size: i32,
     pub ty: GLenum,
     /// Bytes from one element to the next as the program gave it (0: packed).
@@ -41,12 +42,22 @@ impl ArrayPointer {
         type_size(self.ty)
     }
 
+    /// Components an element holds in memory.
+    pub fn components(&self) -> usize {
+        if self.is_bgra() { 4 } else { self.size as usize }
+    }
+
+    /// Whether the components are in B, G, R, A order.
+    pub fn is_bgra(&self) -> bool {
+        self.size == GL_BGRA as i32
+    }
+
     /// The distance between elements in bytes.
     pub fn step(&self) -> usize {
         if self.stride > 0 {
             self.stride as usize
         } else {
-            self.size as usize * self.type_size()
+            self.components() * self.type_size()
         }
     }
 }
@@ -157,8 +168,13 @@ impl ClientArrays {
             Array::EdgeFlag => (&[1], &[GL_UNSIGNED_BYTE]),
             Array::Index => (&[1], &[GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
         };
-        check_value(sizes.contains(&size))?;
+        let bgra = size == GL_BGRA as i32 && matches!(a, Array::Color | Array::SecondaryColor);
+        check_value(bgra || sizes.contains(&size))?;
         check_enum(types.contains(&ty))?;
+        // EXT_vertex_array_bgra: B, G, R, A bytes only.
+        if bgra && ty != GL_UNSIGNED_BYTE {
+            return Err(GlError::InvalidOperation);
+        }
         check_value(stride >= 0)?;
         let buffer = self.array_buffer;
         let p = self.get_mut(a);

@@ -31,7 +31,8 @@ pub const EXTENSIONS: &[&str] = &[
     // GL 1.x-era extensions Mesa lists too, each whole in softgl: depth
     // textures and their comparison (every function), wrap modes, square
     // blend factors, BGRA and packed pixel types, mipmap generation, LOD
-    // clamps and bias, 3D textures, the EXT vertex-array entry points.
+    // clamps and bias, 3D textures, the EXT vertex-array entry points and
+    // BGRA colour arrays, the implementation's read format.
     "GL_ARB_depth_texture",
     "GL_ARB_shadow",
     "GL_EXT_shadow_funcs",
@@ -49,6 +50,7 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_EXT_texture_lod_bias",
     "GL_EXT_texture3D",
     "GL_EXT_vertex_array",
+    "GL_EXT_vertex_array_bgra",
     "GL_OES_read_format",
 ];
 

@@ -137,6 +137,11 @@ unsafe fn component(s: &Source, i: usize, k: usize, scale: Scale) -> f32 {
 unsafe fn fetch(arrays: &Sources, i: usize) -> Element {
     let read4 = |a: &Source, scale: Scale, fill: [f32; 4]| -> [f32; 4] {
         let mut v = fill;
+        if a.array.is_bgra() {
+            // SAFETY: as below.
+            let [b, g, r, alpha] = std::array::from_fn(|k| unsafe { component(a, i, k, scale) });
+            return [r, g, b, alpha];
+        }
         for (k, c) in v.iter_mut().enumerate().take(a.array.size as usize) {
             // SAFETY: the caller guarantees element i of this enabled array.
             *c = unsafe { component(a, i, k, scale) };

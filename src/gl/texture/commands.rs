@@ -6,7 +6,7 @@
 use std::sync::Arc;
 
 use super::TextureObject;
-use super::formats::{decode_depth, encode_depth, quantize};
+use super::formats::quantize;
 use super::image::{BaseFormat, TexImage, Transfer};
 use super::targets::{ImageTarget, MAX_IMAGE_BYTES, Target, image_target, stored_bytes};
 use crate::abi::gl::*;
@@ -156,15 +156,13 @@ fn unpack_block(
     size: [usize; 3],
     rows_per_image: usize,
 ) -> GlResult {
-    let depth_texels = dest.base == BaseFormat::Depth;
-    if size[2] <= 1 && dest.depth == 1 && !depth_texels {
-        // One slice of colour: straight into the image.
+    if size[2] <= 1 && dest.depth == 1 {
+        // One slice: straight into the image.
         let base = dest.base;
         transfer.unpack_with(Some(ops), bytes, base, dest, offset[0], offset[1]);
         return Ok(());
     }
-    // The slices as one tall image of every row the transfer covers (depth
-    // values then become depth texels).
+    // The slices as one tall image of every row the transfer covers.
     let rows = transfer_rows(size, rows_per_image);
     let mut tall = TexImage::filled(size[0], rows, dest.internal_format, dest.base, 0, [0, 0, 0, 255])?;
     transfer.unpack_with(Some(ops), bytes, dest.base, &mut tall, 0, 0);
@@ -175,13 +173,7 @@ fn unpack_block(
             for x in 0..size[0] {
                 let (dx, dy, dz) = (offset[0] + x as i64, offset[1] + y as i64, offset[2] + z as i64);
                 if (0..w).contains(&dx) && (0..h).contains(&dy) && (0..d).contains(&dz) {
-                    let t = tall.texels[(z * rows_per_image + y) * size[0] + x];
-                    let t = if depth_texels {
-                        encode_depth(f64::from(t[0]) / 255.0)
-                    } else {
-                        t
-                    };
-                    texels[((dz * h + dy) * w + dx) as usize] = t;
+                    texels[((dz * h + dy) * w + dx) as usize] = tall.texels[(z * rows_per_image + y) * size[0] + x];
                 }
             }
         }
@@ -351,22 +343,15 @@ pub fn get_tex_image(ctx: &mut Context, target: GLenum, level: i32, transfer: &T
     let mut image = img.clone();
     image.height = img.height * img.depth;
     image.depth = 1;
-    // Depth texels are read back with 8 bits.
+    // Depth texels stay as they are: packed with their 24 bits.
     let keep = match img.base {
-        BaseFormat::Luminance | BaseFormat::Intensity | BaseFormat::LuminanceAlpha | BaseFormat::Depth => {
-            Some(img.base)
-        }
+        BaseFormat::Luminance | BaseFormat::Intensity | BaseFormat::LuminanceAlpha => Some(img.base),
         _ => None,
     };
     if let Some(base) = keep {
         for t in Arc::make_mut(&mut image.texels).iter_mut() {
             let a = if base == BaseFormat::LuminanceAlpha { t[3] } else { 255 };
-            let r = if base == BaseFormat::Depth {
-                super::image::unit_to_byte(decode_depth(*t))
-            } else {
-                t[0]
-            };
-            *t = [r, 0, 0, a];
+            *t = [t[0], 0, 0, a];
         }
     }
     transfer.pack_from(&image, out);

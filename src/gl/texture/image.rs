@@ -86,6 +86,21 @@ impl BaseFormat {
         }
     }
 
+    /// [`Self::expand`] of a colour given as bytes (exact: the expansion
+    /// only copies components and sets 0 or 1).
+    pub fn expand_bytes(self, c: [u8; 4]) -> [u8; 4] {
+        use BaseFormat::*;
+        let [r, g, b, a] = c;
+        match self {
+            Alpha => [0, 0, 0, a],
+            Luminance | Depth => [r, r, r, 255],
+            LuminanceAlpha => [r, r, r, a],
+            Intensity => [r, r, r, r],
+            Rgb => [r, g, b, 255],
+            Rgba => [r, g, b, a],
+        }
+    }
+
     /// RGBA as a lookup returns it, from the source colour.
     pub fn expand(self, c: [f32; 4]) -> [f32; 4] {
         use BaseFormat::*;
@@ -182,6 +197,15 @@ impl Transfer {
         self.format == GL_DEPTH_COMPONENT
     }
 
+    /// Whether unpacking needs no arithmetic: `GL_RGBA` bytes into a
+    /// colour image, with no pixel-transfer operation changing colours.
+    fn is_plain_rgba8(&self, ops: Option<&TransferOps>, base: BaseFormat) -> bool {
+        self.format == GL_RGBA
+            && self.ty == GL_UNSIGNED_BYTE
+            && base != BaseFormat::Depth
+            && ops.is_none_or(TransferOps::colors_unchanged)
+    }
+
     /// `glGetTexImage` returns colours or depths, not colour indices
     /// (§6.1.4: `GL_INVALID_ENUM`).
     pub fn check_pack(&self) -> GlResult {
@@ -215,6 +239,30 @@ impl Transfer {
         }
         let (width, height) = (dest.width as i64, dest.height as i64);
         let texels = Arc::make_mut(&mut dest.texels);
+        if self.is_plain_rgba8(ops, base) {
+            // The bytes are the texels, rearranged for the base format
+            // without a round trip through floats (what makes streaming
+            // large textures about as fast as a copy).
+            for row in 0..self.image.height {
+                let y = y0 + row as i64;
+                let (first, last) = (x0.max(0), (x0 + self.image.width as i64).min(width));
+                if !(0..height).contains(&y) || first >= last {
+                    continue;
+                }
+                let from = self.image.at((first - x0) as usize, row);
+                let n = (last - first) as usize;
+                let (Some(src), Some(dst)) = (
+                    data.get(from..from + 4 * n),
+                    texels.get_mut((y * width + first) as usize..(y * width + first) as usize + n),
+                ) else {
+                    continue;
+                };
+                for (t, s) in dst.iter_mut().zip(src.chunks_exact(4)) {
+                    *t = base.expand_bytes([s[0], s[1], s[2], s[3]]);
+                }
+            }
+            return;
+        }
         let mut colors = Vec::new();
         let mut depths = Vec::new();
         let mut indices = Vec::new();
@@ -243,6 +291,16 @@ impl Transfer {
                 match ops {
                     Some(ops) => ops.depths(&mut depths),
                     None => depths.iter_mut().for_each(|d| *d = d.clamp(0.0, 1.0)),
+                }
+                if base == BaseFormat::Depth {
+                    // Depth texels keep 24 bits (see `formats::encode_depth`).
+                    for (col, &d) in depths.iter().enumerate() {
+                        let x = x0 + col as i64;
+                        if (0..width).contains(&x) {
+                            texels[(y * width + x) as usize] = super::formats::encode_depth(f64::from(d));
+                        }
+                    }
+                    continue;
                 }
                 colors.clear();
                 colors.extend(depths.iter().map(|&d| [d, 0.0, 0.0, 1.0]));
@@ -279,7 +337,7 @@ impl Transfer {
             let texels = &image.texels[row * image.width..][..self.image.width.min(image.width)];
             if self.is_depth() {
                 depths.clear();
-                depths.extend(texels.iter().map(|t| f64::from(t[0]) / 255.0));
+                depths.extend(texels.iter().map(|t| f64::from(super::formats::decode_depth(*t))));
                 self.image.pack_depths(row, 0, &depths, out);
                 continue;
             }
@@ -310,6 +368,60 @@ mod tests {
         let mut img = TexImage::filled(w as usize, h as usize, 4, BaseFormat::Rgba, 0, [9; 4]).unwrap();
         t.unpack_into(data, BaseFormat::Rgba, &mut img, 0, 0);
         img.texels.to_vec()
+    }
+
+    #[test]
+    fn rgba_bytes_unpack_as_the_float_path_does() {
+        // RGBA bytes take the copying path; the same bytes as unsigned
+        // shorts (each byte b as b·257) take the float path: both must give
+        // the same texels for every base format.
+        let bytes: Vec<u8> = (0..64u32).map(|i| (i * 37 % 256) as u8).collect();
+        let shorts: Vec<u8> = bytes.iter().flat_map(|&b| (u16::from(b) * 257).to_ne_bytes()).collect();
+        let m = PixelLayout {
+            alignment: 1,
+            ..PixelLayout::default()
+        };
+        for base in [
+            BaseFormat::Alpha,
+            BaseFormat::Luminance,
+            BaseFormat::LuminanceAlpha,
+            BaseFormat::Intensity,
+            BaseFormat::Rgb,
+            BaseFormat::Rgba,
+        ] {
+            let run = |ty, data: &[u8]| {
+                let t = transfer(4, 4, GL_RGBA, ty, &m).unwrap();
+                let mut img = TexImage::filled(4, 4, 4, base, 0, [9; 4]).unwrap();
+                t.unpack_into(data, base, &mut img, 0, 0);
+                img.texels.to_vec()
+            };
+            assert_eq!(
+                run(GL_UNSIGNED_BYTE, &bytes),
+                run(GL_UNSIGNED_SHORT, &shorts),
+                "{base:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn color_index_images_go_through_the_index_maps() {
+        // Indices 0 and 1 (GL_BITMAP bits, most significant first) through
+        // the default maps (one entry, 0) and through 2-entry maps.
+        let t = transfer(2, 1, GL_COLOR_INDEX, GL_BITMAP, &PixelLayout::default()).unwrap();
+        let mut img = TexImage::filled(2, 1, 4, BaseFormat::Rgba, 0, [9; 4]).unwrap();
+        t.unpack_into(&[0b0100_0000], BaseFormat::Rgba, &mut img, 0, 0);
+        assert_eq!(img.texels.to_vec(), vec![[0, 0, 0, 0]; 2]);
+        let mut maps = Arc::new(crate::gl::pixels::transfer::PixelMaps::default());
+        for (map, v) in [(GL_PIXEL_MAP_I_TO_R, [0.0, 1.0]), (GL_PIXEL_MAP_I_TO_A, [1.0, 0.5])] {
+            crate::gl::pixels::transfer::set_map(&mut maps, map, &v).unwrap();
+        }
+        let ops = TransferOps {
+            mode: Default::default(),
+            maps,
+        };
+        t.unpack_with(Some(&ops), &[0b0100_0000], BaseFormat::Rgba, &mut img, 0, 0);
+        assert_eq!(img.texels.to_vec(), vec![[0, 0, 0, 255], [255, 0, 0, 128]]);
+        assert_eq!(t.check_pack(), Err(GlError::InvalidEnum));
     }
 
     #[test]
