@@ -84,6 +84,10 @@ const ALLOWED_TO_DIFFER: &[(&str, &str)] = &[
         "pending.lighting.front.diffuse",
         "as pending.current_enable.GL_CURRENT_COLOR, for a pending glMaterial and GL_LIGHTING_BIT",
     ),
+    (
+        "color_index.getteximage",
+        "glGetTexImage(GL_COLOR_INDEX): the spec's formats for it are colour and depth ones only (GL_INVALID_ENUM, softgl); Mesa raises nothing",
+    ),
 ];
 
 fn name_of(line: &str) -> &str {

@@ -16,7 +16,30 @@ pub struct Buffer {
     pub usage: GLenum,
     /// The access it is mapped with (`glMapBuffer`), if mapped.
     pub mapped: Option<GLenum>,
+    /// The mapped bytes and `glMapBufferRange`'s access bits (the whole
+    /// store and read/write bits for `glMapBuffer`), while mapped.
+    pub map_range: MapRange,
 }
+
+/// What `glMapBufferRange` (ARB_map_buffer_range) mapped.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct MapRange {
+    pub offset: usize,
+    pub length: usize,
+    /// `GL_BUFFER_ACCESS_FLAGS`: the `GL_MAP_*_BIT`s.
+    pub flags: u32,
+}
+
+/// ARB_map_buffer_range's access bits and queries.
+pub const GL_MAP_READ_BIT: u32 = 0x0001;
+pub const GL_MAP_WRITE_BIT: u32 = 0x0002;
+pub const GL_MAP_INVALIDATE_RANGE_BIT: u32 = 0x0004;
+pub const GL_MAP_INVALIDATE_BUFFER_BIT: u32 = 0x0008;
+pub const GL_MAP_FLUSH_EXPLICIT_BIT: u32 = 0x0010;
+pub const GL_MAP_UNSYNCHRONIZED_BIT: u32 = 0x0020;
+pub const GL_BUFFER_ACCESS_FLAGS: GLenum = 0x911F;
+pub const GL_BUFFER_MAP_LENGTH: GLenum = 0x9120;
+pub const GL_BUFFER_MAP_OFFSET: GLenum = 0x9121;
 
 impl Default for Buffer {
     /// A new buffer: empty, `GL_STATIC_DRAW`, not mapped (OpenGL 1.5 Table 2.6).
@@ -25,6 +48,7 @@ impl Default for Buffer {
             data: Vec::new(),
             usage: GL_STATIC_DRAW,
             mapped: None,
+            map_range: MapRange::default(),
         }
     }
 }
@@ -132,6 +156,7 @@ impl Buffer {
         self.data = store;
         self.usage = usage;
         self.mapped = None;
+        self.map_range = MapRange::default();
         Ok(())
     }
 
@@ -156,19 +181,73 @@ impl Buffer {
             return Err(GlError::InvalidOperation);
         }
         self.mapped = Some(access);
+        let flags = match access {
+            GL_READ_ONLY => GL_MAP_READ_BIT,
+            GL_WRITE_ONLY => GL_MAP_WRITE_BIT,
+            _ => GL_MAP_READ_BIT | GL_MAP_WRITE_BIT,
+        };
+        self.map_range = MapRange { offset: 0, length: self.data.len(), flags };
         Ok(self.data.as_mut_ptr())
+    }
+
+    /// `glMapBufferRange` (ARB_map_buffer_range, OpenGL 3.0 §2.9.3):
+    /// `length` bytes from `offset`. The store is the mapping, so the
+    /// invalidate and unsynchronized bits change nothing softgl does (the
+    /// old contents stay, as the spec allows).
+    pub fn map_range(&mut self, offset: isize, length: isize, flags: u32) -> GlResult<*mut u8> {
+        const ALL: u32 = GL_MAP_READ_BIT
+            | GL_MAP_WRITE_BIT
+            | GL_MAP_INVALIDATE_RANGE_BIT
+            | GL_MAP_INVALIDATE_BUFFER_BIT
+            | GL_MAP_FLUSH_EXPLICIT_BIT
+            | GL_MAP_UNSYNCHRONIZED_BIT;
+        check_value(offset >= 0 && length >= 0 && flags & !ALL == 0)?;
+        let (offset, length) = (offset as usize, length as usize);
+        check_value(offset.checked_add(length).is_some_and(|end| end <= self.data.len()))?;
+        let read = flags & GL_MAP_READ_BIT != 0;
+        let write = flags & GL_MAP_WRITE_BIT != 0;
+        let not_with_read = GL_MAP_INVALIDATE_RANGE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT | GL_MAP_UNSYNCHRONIZED_BIT;
+        let bad = length == 0
+            || self.mapped.is_some()
+            || !(read || write)
+            || (read && flags & not_with_read != 0)
+            || (flags & GL_MAP_FLUSH_EXPLICIT_BIT != 0 && !write);
+        if bad {
+            return Err(GlError::InvalidOperation);
+        }
+        self.mapped = Some(match (read, write) {
+            (true, true) => GL_READ_WRITE,
+            (true, false) => GL_READ_ONLY,
+            _ => GL_WRITE_ONLY,
+        });
+        self.map_range = MapRange { offset, length, flags };
+        Ok(self.data[offset..].as_mut_ptr())
+    }
+
+    /// `glFlushMappedBufferRange`: a range inside the mapping of a buffer
+    /// mapped with `GL_MAP_FLUSH_EXPLICIT_BIT`. The program wrote the store
+    /// itself, so there is nothing more to do.
+    pub fn flush_range(&self, offset: isize, length: isize) -> GlResult {
+        check_value(offset >= 0 && length >= 0)?;
+        let explicit = self.mapped.is_some() && self.map_range.flags & GL_MAP_FLUSH_EXPLICIT_BIT != 0;
+        if !explicit {
+            return Err(GlError::InvalidOperation);
+        }
+        let end = (offset as usize).checked_add(length as usize);
+        check_value(end.is_some_and(|e| e <= self.map_range.length))
     }
 
     /// `glUnmapBuffer` (`GL_INVALID_OPERATION` when not mapped).
     pub fn unmap(&mut self) -> GlResult<bool> {
         self.mapped.take().ok_or(GlError::InvalidOperation)?;
+        self.map_range = MapRange::default();
         Ok(true)
     }
 
     /// `GL_BUFFER_MAP_POINTER`: null when not mapped.
     pub fn map_pointer(&self) -> usize {
         if self.mapped.is_some() {
-            self.data.as_ptr() as usize
+            self.data.as_ptr() as usize + self.map_range.offset
         } else {
             0
         }
@@ -181,6 +260,9 @@ impl Buffer {
             GL_BUFFER_USAGE => self.usage as i32,
             GL_BUFFER_ACCESS => self.mapped.unwrap_or(GL_READ_WRITE) as i32,
             GL_BUFFER_MAPPED => i32::from(self.mapped.is_some()),
+            GL_BUFFER_ACCESS_FLAGS => self.map_range.flags as i32,
+            GL_BUFFER_MAP_OFFSET => self.map_range.offset.min(i32::MAX as usize) as i32,
+            GL_BUFFER_MAP_LENGTH => self.map_range.length.min(i32::MAX as usize) as i32,
             _ => return Err(GlError::InvalidEnum),
         })
     }
@@ -210,6 +292,35 @@ mod tests {
         assert_eq!(buf.unmap(), Ok(true));
         assert_eq!(buf.unmap(), Err(GlError::InvalidOperation));
         assert!(b.delete(7) && !b.is_buffer(7));
+    }
+
+    #[test]
+    fn map_range_checks_its_bits_and_range() {
+        let mut buf = Buffer::default();
+        buf.set_data(8, Some(&[0, 1, 2, 3, 4, 5, 6, 7]), GL_STATIC_DRAW).unwrap();
+        let (r, w) = (GL_MAP_READ_BIT, GL_MAP_WRITE_BIT);
+        assert_eq!(buf.map_range(-1, 2, r), Err(GlError::InvalidValue));
+        assert_eq!(buf.map_range(4, 5, r), Err(GlError::InvalidValue));
+        assert_eq!(buf.map_range(0, 2, 0x40), Err(GlError::InvalidValue));
+        assert_eq!(buf.map_range(0, 0, r), Err(GlError::InvalidOperation));
+        assert_eq!(buf.map_range(0, 2, 0), Err(GlError::InvalidOperation));
+        assert_eq!(buf.map_range(0, 2, r | GL_MAP_UNSYNCHRONIZED_BIT), Err(GlError::InvalidOperation));
+        assert_eq!(buf.map_range(0, 2, r | GL_MAP_FLUSH_EXPLICIT_BIT), Err(GlError::InvalidOperation));
+        assert_eq!(buf.flush_range(0, 1), Err(GlError::InvalidOperation));
+        let p = buf.map_range(3, 4, w | GL_MAP_FLUSH_EXPLICIT_BIT).unwrap();
+        assert_eq!(p as usize, buf.data.as_ptr() as usize + 3);
+        assert_eq!(buf.map_pointer(), p as usize);
+        assert_eq!(buf.parameter(GL_BUFFER_MAP_OFFSET), Ok(3));
+        assert_eq!(buf.parameter(GL_BUFFER_MAP_LENGTH), Ok(4));
+        assert_eq!(buf.parameter(GL_BUFFER_ACCESS), Ok(GL_WRITE_ONLY as i32));
+        assert_eq!(buf.flush_range(1, 3), Ok(()));
+        assert_eq!(buf.flush_range(1, 4), Err(GlError::InvalidValue));
+        assert_eq!(buf.map_range(0, 1, r), Err(GlError::InvalidOperation));
+        assert_eq!(buf.unmap(), Ok(true));
+        assert_eq!(buf.parameter(GL_BUFFER_ACCESS_FLAGS), Ok(0));
+        buf.map(GL_READ_WRITE).unwrap();
+        assert_eq!(buf.parameter(GL_BUFFER_ACCESS_FLAGS), Ok((r | w) as i32));
+        assert_eq!(buf.parameter(GL_BUFFER_MAP_LENGTH), Ok(8));
     }
 
     const GL_ZERO_USAGE: GLenum = 0;

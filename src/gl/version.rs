@@ -52,6 +52,7 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_EXT_vertex_array",
     "GL_EXT_vertex_array_bgra",
     "GL_OES_read_format",
+    "GL_ARB_map_buffer_range",
 ];
 
 /// The lowest version softgl reports even where its API is not complete:
@@ -67,12 +68,16 @@ const VERSIONS: &[&str] = &["1.0", "1.1", "1.2", "1.3", "1.4", "1.5", "2.0", "2.
 /// version and extension (written by `api/generate.py`).
 const FUNCTIONS: &str = include_str!("api/functions.txt");
 
+/// The functions of the other extensions listed (by hand).
+const EXTENSION_FUNCTIONS: &str = include_str!("api/extension_functions.txt");
+
 /// The functions of the version (`"1.4"`) or extension
 /// (`"GL_EXT_blend_minmax"`) `group`; empty for one with none.
 pub fn functions(group: &str) -> Vec<&'static str> {
     let mut in_group = false;
     let mut out = Vec::new();
-    for line in FUNCTIONS.lines().filter(|l| !l.starts_with('#')) {
+    let lines = FUNCTIONS.lines().chain(EXTENSION_FUNCTIONS.lines());
+    for line in lines.filter(|l| !l.starts_with('#')) {
         if let Some(g) = line
             .strip_prefix("version ")
             .or_else(|| line.strip_prefix("extension "))
@@ -122,6 +127,7 @@ mod tests {
         assert!(!functions("1.1").contains(&"glBegin"));
         assert_eq!(functions("GL_EXT_blend_minmax"), ["glBlendEquationEXT"]);
         assert!(functions("GL_EXT_blend_subtract").is_empty());
+        assert_eq!(functions("GL_ARB_map_buffer_range"), ["glFlushMappedBufferRange", "glMapBufferRange"]);
         assert!(all_functions().len() > 700);
     }
 

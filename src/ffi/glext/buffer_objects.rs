@@ -129,6 +129,20 @@ fn map_buffer(name: &'static str, target: GLenum, access: GLenum) -> *mut c_void
     p as *mut c_void
 }
 
+/// `glMapBufferRange` (ARB_map_buffer_range): null on an error.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMapBufferRange(target: GLenum, offset: GLintptr, length: GLsizeiptr, access: GLbitfield) -> *mut c_void {
+    let p = query("glMapBufferRange", 0usize, |ctx| {
+        Ok(bound(ctx, target)?.map_range(offset, length, access)? as usize)
+    });
+    p as *mut c_void
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glFlushMappedBufferRange(target: GLenum, offset: GLintptr, length: GLsizeiptr) {
+    command_immediate("glFlushMappedBufferRange", |ctx| bound(ctx, target)?.flush_range(offset, length));
+}
+
 fn unmap_buffer(name: &'static str, target: GLenum) -> GLboolean {
     query(name, GL_FALSE, |ctx| Ok(GLboolean::from(bound(ctx, target)?.unmap()?)))
 }
