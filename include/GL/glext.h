@@ -305,6 +305,10 @@ void glBlendEquationEXT(GLenum mode);
 
 void glBlendColorEXT(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha);
 
+void *glMapBufferRange(GLenum target, GLintptr offset, GLsizeiptr length, GLbitfield access);
+
+void glFlushMappedBufferRange(GLenum target, GLintptr offset, GLsizeiptr length);
+
 void glGenBuffers(GLsizei n, GLuint *buffers);
 
 void glGenBuffersARB(GLsizei n, GLuint *buffers);
@@ -461,6 +465,28 @@ void glLoadTransposeMatrixdARB(const GLdouble *m);
 void glMultTransposeMatrixfARB(const GLfloat *m);
 
 void glMultTransposeMatrixdARB(const GLdouble *m);
+
+void glArrayElementEXT(GLint i);
+
+void glDrawArraysEXT(GLenum mode, GLint first, GLsizei count);
+
+void glVertexPointerEXT(GLint size, GLenum type_, GLsizei stride, GLsizei count, const GLvoid *ptr);
+
+void glNormalPointerEXT(GLenum type_, GLsizei stride, GLsizei count, const GLvoid *ptr);
+
+void glColorPointerEXT(GLint size, GLenum type_, GLsizei stride, GLsizei count, const GLvoid *ptr);
+
+void glIndexPointerEXT(GLenum type_, GLsizei stride, GLsizei count, const GLvoid *ptr);
+
+void glTexCoordPointerEXT(GLint size,
+                          GLenum type_,
+                          GLsizei stride,
+                          GLsizei count,
+                          const GLvoid *ptr);
+
+void glEdgeFlagPointerEXT(GLsizei stride, GLsizei count, const GLboolean *ptr);
+
+void glGetPointervEXT(GLenum pname, GLvoid **params);
 
 void glWindowPos2s(GLshort x, GLshort y);
 

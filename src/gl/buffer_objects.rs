@@ -186,7 +186,11 @@ impl Buffer {
             GL_WRITE_ONLY => GL_MAP_WRITE_BIT,
             _ => GL_MAP_READ_BIT | GL_MAP_WRITE_BIT,
         };
-        self.map_range = MapRange { offset: 0, length: self.data.len(), flags };
+        self.map_range = MapRange {
+            offset: 0,
+            length: self.data.len(),
+            flags,
+        };
         Ok(self.data.as_mut_ptr())
     }
 
@@ -297,15 +301,22 @@ mod tests {
     #[test]
     fn map_range_checks_its_bits_and_range() {
         let mut buf = Buffer::default();
-        buf.set_data(8, Some(&[0, 1, 2, 3, 4, 5, 6, 7]), GL_STATIC_DRAW).unwrap();
+        buf.set_data(8, Some(&[0, 1, 2, 3, 4, 5, 6, 7]), GL_STATIC_DRAW)
+            .unwrap();
         let (r, w) = (GL_MAP_READ_BIT, GL_MAP_WRITE_BIT);
         assert_eq!(buf.map_range(-1, 2, r), Err(GlError::InvalidValue));
         assert_eq!(buf.map_range(4, 5, r), Err(GlError::InvalidValue));
         assert_eq!(buf.map_range(0, 2, 0x40), Err(GlError::InvalidValue));
         assert_eq!(buf.map_range(0, 0, r), Err(GlError::InvalidOperation));
         assert_eq!(buf.map_range(0, 2, 0), Err(GlError::InvalidOperation));
-        assert_eq!(buf.map_range(0, 2, r | GL_MAP_UNSYNCHRONIZED_BIT), Err(GlError::InvalidOperation));
-        assert_eq!(buf.map_range(0, 2, r | GL_MAP_FLUSH_EXPLICIT_BIT), Err(GlError::InvalidOperation));
+        assert_eq!(
+            buf.map_range(0, 2, r | GL_MAP_UNSYNCHRONIZED_BIT),
+            Err(GlError::InvalidOperation)
+        );
+        assert_eq!(
+            buf.map_range(0, 2, r | GL_MAP_FLUSH_EXPLICIT_BIT),
+            Err(GlError::InvalidOperation)
+        );
         assert_eq!(buf.flush_range(0, 1), Err(GlError::InvalidOperation));
         let p = buf.map_range(3, 4, w | GL_MAP_FLUSH_EXPLICIT_BIT).unwrap();
         assert_eq!(p as usize, buf.data.as_ptr() as usize + 3);

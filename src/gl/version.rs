@@ -127,7 +127,10 @@ mod tests {
         assert!(!functions("1.1").contains(&"glBegin"));
         assert_eq!(functions("GL_EXT_blend_minmax"), ["glBlendEquationEXT"]);
         assert!(functions("GL_EXT_blend_subtract").is_empty());
-        assert_eq!(functions("GL_ARB_map_buffer_range"), ["glFlushMappedBufferRange", "glMapBufferRange"]);
+        assert_eq!(
+            functions("GL_ARB_map_buffer_range"),
+            ["glFlushMappedBufferRange", "glMapBufferRange"]
+        );
         assert!(all_functions().len() > 700);
     }
 

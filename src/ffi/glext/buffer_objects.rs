@@ -131,7 +131,12 @@ fn map_buffer(name: &'static str, target: GLenum, access: GLenum) -> *mut c_void
 
 /// `glMapBufferRange` (ARB_map_buffer_range): null on an error.
 #[unsafe(no_mangle)]
-pub extern "C" fn glMapBufferRange(target: GLenum, offset: GLintptr, length: GLsizeiptr, access: GLbitfield) -> *mut c_void {
+pub extern "C" fn glMapBufferRange(
+    target: GLenum,
+    offset: GLintptr,
+    length: GLsizeiptr,
+    access: GLbitfield,
+) -> *mut c_void {
     let p = query("glMapBufferRange", 0usize, |ctx| {
         Ok(bound(ctx, target)?.map_range(offset, length, access)? as usize)
     });
@@ -140,7 +145,9 @@ pub extern "C" fn glMapBufferRange(target: GLenum, offset: GLintptr, length: GLs
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glFlushMappedBufferRange(target: GLenum, offset: GLintptr, length: GLsizeiptr) {
-    command_immediate("glFlushMappedBufferRange", |ctx| bound(ctx, target)?.flush_range(offset, length));
+    command_immediate("glFlushMappedBufferRange", |ctx| {
+        bound(ctx, target)?.flush_range(offset, length)
+    });
 }
 
 fn unmap_buffer(name: &'static str, target: GLenum) -> GLboolean {

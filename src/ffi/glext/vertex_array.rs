@@ -1,7 +1,7 @@
 //! `EXT_vertex_array`: the extension's names of the GL 1.1 vertex-array
 //! commands. Its pointer commands take one more argument, `count` (how
 //! many elements the program promises are static); like Mesa, softgl reads
-//! the arrays at draw time whatever it says, so it is ignored.
+//! the arrays at draw time whatever it says, so it is ignored (`let _`).
 
 use crate::abi::types::*;
 use crate::ffi::gl::arrays::{
@@ -21,22 +21,26 @@ pub extern "C" fn glDrawArraysEXT(mode: GLenum, first: GLint, count: GLsizei) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glVertexPointerEXT(size: GLint, type_: GLenum, stride: GLsizei, _count: GLsizei, ptr: *const GLvoid) {
+pub extern "C" fn glVertexPointerEXT(size: GLint, type_: GLenum, stride: GLsizei, count: GLsizei, ptr: *const GLvoid) {
+    let _ = count;
     glVertexPointer(size, type_, stride, ptr);
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glNormalPointerEXT(type_: GLenum, stride: GLsizei, _count: GLsizei, ptr: *const GLvoid) {
+pub extern "C" fn glNormalPointerEXT(type_: GLenum, stride: GLsizei, count: GLsizei, ptr: *const GLvoid) {
+    let _ = count;
     glNormalPointer(type_, stride, ptr);
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glColorPointerEXT(size: GLint, type_: GLenum, stride: GLsizei, _count: GLsizei, ptr: *const GLvoid) {
+pub extern "C" fn glColorPointerEXT(size: GLint, type_: GLenum, stride: GLsizei, count: GLsizei, ptr: *const GLvoid) {
+    let _ = count;
     glColorPointer(size, type_, stride, ptr);
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glIndexPointerEXT(type_: GLenum, stride: GLsizei, _count: GLsizei, ptr: *const GLvoid) {
+pub extern "C" fn glIndexPointerEXT(type_: GLenum, stride: GLsizei, count: GLsizei, ptr: *const GLvoid) {
+    let _ = count;
     glIndexPointer(type_, stride, ptr);
 }
 
@@ -45,14 +49,16 @@ pub extern "C" fn glTexCoordPointerEXT(
     size: GLint,
     type_: GLenum,
     stride: GLsizei,
-    _count: GLsizei,
+    count: GLsizei,
     ptr: *const GLvoid,
 ) {
+    let _ = count;
     glTexCoordPointer(size, type_, stride, ptr);
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glEdgeFlagPointerEXT(stride: GLsizei, _count: GLsizei, ptr: *const GLboolean) {
+pub extern "C" fn glEdgeFlagPointerEXT(stride: GLsizei, count: GLsizei, ptr: *const GLboolean) {
+    let _ = count;
     glEdgeFlagPointer(stride, ptr.cast());
 }
 
