@@ -175,7 +175,7 @@ static const GLfloat quad[8] = {-1, -1, 1, -1, 1, 1, -1, 1};
 
 static void arrays(void)
 {
-    static const GLubyte colors[16] = {10, 20, 30, 40, 10, 20, 30, 40, 10, 20, 30, 40, 10, 20, 30, 40};
+    static const GLubyte colors[16] = {10, 20, 30, 40, 10, 20, 30, 40, 10, 20, 30, 40, 200, 100, 50, 25};
     static const GLint first[2] = {0, 0};
     static const GLsizei count[2] = {4, -1};
     GLint size = 0;
@@ -191,15 +191,42 @@ static void arrays(void)
     glEnableClientState(GL_COLOR_ARRAY);
     glColorPointer(4, GL_UNSIGNED_BYTE, 0, colors);
     glDrawArrays(GL_QUADS, 0, 4);
-    show_pixel("drawarrays.color_array.pixel", 8, 8);
+    show_pixel("drawarrays.color_array.pixel", 12, 3);
     SHOW_GET_APPROX(GL_CURRENT_COLOR, 4);
+    /* Nor the materials GL_COLOR_MATERIAL tracks, nor from a display list;
+     * glArrayElement sets both, as glColor does. */
+    {
+        GLfloat m[4];
+        GLuint list = glGenLists(1);
+        glEnable(GL_COLOR_MATERIAL);
+        glColor4f(0.25f, 0.5f, 0.75f, 1.0f);
+        glDrawArrays(GL_QUADS, 0, 4);
+        glGetMaterialfv(GL_FRONT, GL_DIFFUSE, m);
+        print_floats("drawarrays.color_material.diffuse", m, 4);
+        glNewList(list, GL_COMPILE);
+        glDrawArrays(GL_QUADS, 0, 4);
+        glEndList();
+        glCallList(list);
+        SHOW_GET_APPROX(GL_CURRENT_COLOR, 4);
+        glGetMaterialfv(GL_FRONT, GL_DIFFUSE, m);
+        print_floats("calllist.color_material.diffuse", m, 4);
+        glBegin(GL_POINTS);
+        glArrayElement(3);
+        glEnd();
+        SHOW_GET_APPROX(GL_CURRENT_COLOR, 4);
+        glGetMaterialfv(GL_FRONT, GL_DIFFUSE, m);
+        print_floats("arrayelement.color_material.diffuse", m, 4);
+        glDisable(GL_COLOR_MATERIAL);
+        glDeleteLists(list, 1);
+        show_error("color_material");
+    }
     /* BGRA colours: bytes B, G, R, A. */
     glColorPointer(GL_BGRA, GL_UNSIGNED_BYTE, 0, colors);
     show_error("colorpointer.bgra");
     glGetIntegerv(GL_COLOR_ARRAY_SIZE, &size);
     printf("colorpointer.bgra.size 0x%04x\n", size);
     glDrawArrays(GL_QUADS, 0, 4);
-    show_pixel("colorpointer.bgra.pixel", 8, 8);
+    show_pixel("colorpointer.bgra.pixel", 12, 3);
     glColorPointer(GL_BGRA, GL_FLOAT, 0, colors);
     show_error("colorpointer.bgra_float");
     glColorPointer(GL_BGRA, GL_UNSIGNED_BYTE, 0, colors);
@@ -211,7 +238,7 @@ static void arrays(void)
     glColorPointerEXT(3, GL_UNSIGNED_BYTE, 4, 4, colors);
     glVertexPointerEXT(2, GL_FLOAT, 0, 4, quad);
     glDrawArraysEXT(GL_QUADS, 0, 4);
-    show_pixel("colorpointerext.pixel", 8, 8);
+    show_pixel("colorpointerext.pixel", 12, 3);
     glGetIntegerv(GL_COLOR_ARRAY_STRIDE, &size);
     printf("colorpointerext.stride %d\n", size);
     show_error("vertex_array_ext");

@@ -195,6 +195,23 @@ fn apply(ctx: &mut Context, e: &Element) {
 /// Draws `indices` of the enabled arrays as one `glBegin(mode)`/`glEnd`.
 /// While a display list is compiling, the elements are read now and the
 /// list keeps them; otherwise they are read as they are drawn.
+/// Runs the draw `f` and puts back the current values and materials it
+/// changed: after glDrawArrays / glDrawElements the values of the enabled
+/// arrays are indeterminate (OpenGL 1.5 §2.8), and Mesa leaves them (and
+/// the materials GL_COLOR_MATERIAL tracks) as they were before the draw,
+/// from a display list too. (glArrayElement does set them, as glColor.)
+fn keeping_current(ctx: &mut Context, f: impl FnOnce(&mut Context) -> GlResult) -> GlResult {
+    let (current, material) = (ctx.current, ctx.state().lighting.material);
+    let result = f(ctx);
+    ctx.current = current;
+    // Only a tracked colour changes the materials; restoring them is a
+    // state change (which ends a batch of quads), so only then.
+    if ctx.state().lighting.material != material {
+        ctx.state_mut().lighting.material = material;
+    }
+    result
+}
+
 pub(crate) fn draw(name: &'static str, mode: GLenum, indices: Result<Vec<usize>, GlError>) {
     let compiling = with_current(name, false, |os| os.gl.lists().compiling().is_some());
     if compiling {
@@ -210,33 +227,29 @@ pub(crate) fn draw(name: &'static str, mode: GLenum, indices: Result<Vec<usize>,
         command(name, move |ctx| {
             let elements = elements.as_ref().map_err(|e| *e)?;
             Mode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
-            ctx.begin(mode)?;
-            for e in elements {
-                apply(ctx, e);
-            }
-            ctx.end()
+            keeping_current(ctx, |ctx| {
+                ctx.begin(mode)?;
+                for e in elements {
+                    apply(ctx, e);
+                }
+                ctx.end()
+            })
         });
     } else {
         command_immediate(name, |ctx| {
             let indices = indices?;
             Mode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
             let arrays = sources(ctx)?;
-            // The current values the arrays set are indeterminate after the
-            // draw (OpenGL 1.5 §2.8); Mesa leaves them (and the materials
-            // GL_COLOR_MATERIAL tracks) as they were before it, so softgl
-            // does too. A display list's copy of the draw does set them.
-            let (current, material) = (ctx.current, ctx.state().lighting.material);
-            ctx.begin(mode)?;
-            for i in indices {
-                // SAFETY: as above; `ctx.begin` and the vertices change no
-                // buffer object, so their stores stay where `sources` found them.
-                let e = unsafe { fetch(&arrays, i) };
-                apply(ctx, &e);
-            }
-            let ended = ctx.end();
-            ctx.current = current;
-            ctx.state_mut().lighting.material = material;
-            ended
+            keeping_current(ctx, |ctx| {
+                ctx.begin(mode)?;
+                for i in indices {
+                    // SAFETY: as above; `ctx.begin` and the vertices change no
+                    // buffer object, so their stores stay where `sources` found them.
+                    let e = unsafe { fetch(&arrays, i) };
+                    apply(ctx, &e);
+                }
+                ctx.end()
+            })
         });
     }
 }
