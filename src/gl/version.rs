@@ -31,6 +31,31 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_MESA_window_pos",
     "GL_EXT_stencil_wrap",
     "GL_EXT_texture_env_add",
+    // GL 1.x-era extensions Mesa lists too, each whole in softgl: depth
+    // textures and their comparison (every function), wrap modes, square
+    // blend factors, BGRA and packed pixel types, mipmap generation, LOD
+    // clamps and bias, 3D textures, the EXT vertex-array entry points and
+    // BGRA colour arrays, the implementation's read format.
+    "GL_ARB_depth_texture",
+    "GL_ARB_shadow",
+    "GL_EXT_shadow_funcs",
+    "GL_ARB_texture_border_clamp",
+    "GL_SGIS_texture_border_clamp",
+    "GL_SGIS_texture_edge_clamp",
+    "GL_EXT_texture_edge_clamp",
+    "GL_ARB_texture_mirrored_repeat",
+    "GL_IBM_texture_mirrored_repeat",
+    "GL_NV_blend_square",
+    "GL_EXT_bgra",
+    "GL_EXT_packed_pixels",
+    "GL_SGIS_generate_mipmap",
+    "GL_SGIS_texture_lod",
+    "GL_EXT_texture_lod_bias",
+    "GL_EXT_texture3D",
+    "GL_EXT_vertex_array",
+    "GL_EXT_vertex_array_bgra",
+    "GL_OES_read_format",
+    "GL_ARB_map_buffer_range",
 ];
 
 /// The lowest version softgl reports even where its API is not complete:
@@ -46,12 +71,16 @@ const VERSIONS: &[&str] = &["1.0", "1.1", "1.2", "1.3", "1.4", "1.5", "2.0", "2.
 /// version and extension (written by `api/generate.py`).
 const FUNCTIONS: &str = include_str!("api/functions.txt");
 
+/// The functions of the other extensions listed (by hand).
+const EXTENSION_FUNCTIONS: &str = include_str!("api/extension_functions.txt");
+
 /// The functions of the version (`"1.4"`) or extension
 /// (`"GL_EXT_blend_minmax"`) `group`; empty for one with none.
 pub fn functions(group: &str) -> Vec<&'static str> {
     let mut in_group = false;
     let mut out = Vec::new();
-    for line in FUNCTIONS.lines().filter(|l| !l.starts_with('#')) {
+    let lines = FUNCTIONS.lines().chain(EXTENSION_FUNCTIONS.lines());
+    for line in lines.filter(|l| !l.starts_with('#')) {
         if let Some(g) = line
             .strip_prefix("version ")
             .or_else(|| line.strip_prefix("extension "))
@@ -101,6 +130,10 @@ mod tests {
         assert!(!functions("1.1").contains(&"glBegin"));
         assert_eq!(functions("GL_EXT_blend_minmax"), ["glBlendEquationEXT"]);
         assert!(functions("GL_EXT_blend_subtract").is_empty());
+        assert_eq!(
+            functions("GL_ARB_map_buffer_range"),
+            ["glFlushMappedBufferRange", "glMapBufferRange"]
+        );
         assert!(all_functions().len() > 700);
     }
 

@@ -151,6 +151,11 @@ unsafe fn component(s: &Source, i: usize, k: usize, scale: Scale) -> f32 {
 unsafe fn fetch(arrays: &Sources, i: usize) -> Element {
     let read4 = |a: &Source, scale: Scale, fill: [f32; 4]| -> [f32; 4] {
         let mut v = fill;
+        if a.array.is_bgra() {
+            // SAFETY: as below.
+            let [b, g, r, alpha] = std::array::from_fn(|k| unsafe { component(a, i, k, scale) });
+            return [r, g, b, alpha];
+        }
         for (k, c) in v.iter_mut().enumerate().take(a.array.size as usize) {
             // SAFETY: the caller guarantees element i of this enabled array.
             *c = unsafe { component(a, i, k, scale) };
@@ -213,6 +218,23 @@ fn apply_attributes(ctx: &mut Context, e: &Element) {
 /// Draws `indices` of the enabled arrays as one `glBegin(mode)`/`glEnd`.
 /// While a display list is compiling, the elements are read now and the
 /// list keeps them; otherwise they are read as they are drawn.
+/// Runs the draw `f` and puts back the current values and materials it
+/// changed: after glDrawArrays / glDrawElements the values of the enabled
+/// arrays are indeterminate (OpenGL 1.5 §2.8), and Mesa leaves them (and
+/// the materials GL_COLOR_MATERIAL tracks) as they were before the draw,
+/// from a display list too. (glArrayElement does set them, as glColor.)
+fn keeping_current(ctx: &mut Context, f: impl FnOnce(&mut Context) -> GlResult) -> GlResult {
+    let (current, material) = (ctx.current, ctx.state().lighting.material);
+    let result = f(ctx);
+    ctx.current = current;
+    // Only a tracked colour changes the materials; restoring them is a
+    // state change (which ends a batch of quads), so only then.
+    if ctx.state().lighting.material != material {
+        ctx.state_mut().lighting.material = material;
+    }
+    result
+}
+
 pub(crate) fn draw(name: &'static str, mode: GLenum, indices: Result<Vec<usize>, GlError>) {
     let compiling = with_current(name, false, |os| os.gl.lists().compiling().is_some());
     if compiling {
@@ -228,11 +250,13 @@ pub(crate) fn draw(name: &'static str, mode: GLenum, indices: Result<Vec<usize>,
         command(name, move |ctx| {
             let elements = elements.as_ref().map_err(|e| *e)?;
             Mode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
-            ctx.begin(mode)?;
-            for e in elements {
-                apply(ctx, e);
-            }
-            ctx.end()
+            keeping_current(ctx, |ctx| {
+                ctx.begin(mode)?;
+                for e in elements {
+                    apply(ctx, e);
+                }
+                ctx.end()
+            })
         });
     } else {
         command_immediate(name, |ctx| {
@@ -243,20 +267,22 @@ pub(crate) fn draw(name: &'static str, mode: GLenum, indices: Result<Vec<usize>,
             // vertices already processed; consecutive ones (glDrawArrays)
             // cannot.
             let shared = indices.windows(2).any(|w| w[1] != w[0].wrapping_add(1));
-            ctx.begin(mode)?;
-            for i in indices {
-                // SAFETY: as above; `ctx.begin` and the vertices change no
-                // buffer object, so their stores stay where `sources` found them.
-                let e = unsafe { fetch(&arrays, i) };
-                match e.vertex {
-                    Some(v) if shared => {
-                        apply_attributes(ctx, &e);
-                        ctx.element_vertex(Vec4::from_array(v), i);
+            keeping_current(ctx, |ctx| {
+                ctx.begin(mode)?;
+                for i in indices {
+                    // SAFETY: as above; `ctx.begin` and the vertices change no
+                    // buffer object, so their stores stay where `sources` found them.
+                    let e = unsafe { fetch(&arrays, i) };
+                    match e.vertex {
+                        Some(v) if shared => {
+                            apply_attributes(ctx, &e);
+                            ctx.element_vertex(Vec4::from_array(v), i);
+                        }
+                        _ => apply(ctx, &e),
                     }
-                    _ => apply(ctx, &e),
                 }
-            }
-            ctx.end()
+                ctx.end()
+            })
         });
     }
 }
