@@ -151,7 +151,18 @@ fn mesa_drivers_agree_except_known_lines() {
     // llvmpipe and softpipe share Mesa's state code; where they differ the
     // difference must be a known one (driver name, limits, sub-pixel bits).
     require_mesa();
-    let known = ["GL_SUBPIXEL_BITS.i", "GL_SUBPIXEL_BITS.f", "GL_SUBPIXEL_BITS.d"];
+    let known = [
+        "GL_SUBPIXEL_BITS.i",
+        "GL_SUBPIXEL_BITS.f",
+        "GL_SUBPIXEL_BITS.d",
+        // Depth read back as integers: llvmpipe converts from the 24-bit
+        // value, softpipe through a float (docs/pixels.md).
+        "read.depth.us",
+        "read.depth.ui",
+        "read.depth.i",
+        "read.depth.scale.5.bias.25.ui",
+        "read.depth.scale.5.bias.25.i",
+    ];
     let mut problems = Vec::new();
     for p in support::c_programs("state") {
         let a = run_program(&p, Target::Mesa(Driver::Llvmpipe)).unwrap_or_else(|e| panic!("{e}"));
