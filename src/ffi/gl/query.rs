@@ -123,21 +123,6 @@ pub fn version_override(value: Option<&str>) -> Option<&str> {
     (digits(major) && digits(minor)).then_some(v)
 }
 
-#[cfg(test)]
-mod tests {
-    use super::version_override;
-
-    #[test]
-    fn version_override_takes_only_major_dot_minor() {
-        assert_eq!(version_override(Some("1.5")), Some("1.5"));
-        assert_eq!(version_override(Some(" 2.1 ")), Some("2.1"));
-        assert_eq!(version_override(None), None);
-        for bad in ["", "1", "1.", ".5", "1.5x", "one.five", "1.5 softgl"] {
-            assert_eq!(version_override(Some(bad)), None, "{bad:?}");
-        }
-    }
-}
-
 /// `GL_EXTENSIONS`: the names of `gl::version::EXTENSIONS`.
 pub fn extensions() -> &'static std::ffi::CStr {
     static S: std::sync::OnceLock<std::ffi::CString> = std::sync::OnceLock::new();
@@ -157,4 +142,19 @@ pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
         }))
     });
     s.map_or(ptr::null(), |s| s.cast())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::version_override;
+
+    #[test]
+    fn version_override_takes_only_major_dot_minor() {
+        assert_eq!(version_override(Some("1.5")), Some("1.5"));
+        assert_eq!(version_override(Some(" 2.1 ")), Some("2.1"));
+        assert_eq!(version_override(None), None);
+        for bad in ["", "1", "1.", ".5", "1.5x", "one.five", "1.5 softgl"] {
+            assert_eq!(version_override(Some(bad)), None, "{bad:?}");
+        }
+    }
 }
