@@ -175,7 +175,9 @@ static const GLfloat quad[8] = {-1, -1, 1, -1, 1, 1, -1, 1};
 
 static void arrays(void)
 {
-    static const GLubyte colors[16] = {10, 20, 30, 40, 10, 20, 30, 40, 10, 20, 30, 40, 200, 100, 50, 25};
+    /* One colour at every vertex (the drivers split quads differently). */
+    static const GLubyte colors[16] = {10, 20, 30, 40, 10, 20, 30, 40, 10, 20, 30, 40, 10, 20, 30, 40};
+    static const GLubyte fourth[16] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 200, 100, 50, 25};
     static const GLint first[2] = {0, 0};
     static const GLsizei count[2] = {4, -1};
     GLint size = 0;
@@ -210,9 +212,11 @@ static void arrays(void)
         SHOW_GET_APPROX(GL_CURRENT_COLOR, 4);
         glGetMaterialfv(GL_FRONT, GL_DIFFUSE, m);
         print_floats("calllist.color_material.diffuse", m, 4);
+        glColorPointer(4, GL_UNSIGNED_BYTE, 0, fourth);
         glBegin(GL_POINTS);
         glArrayElement(3);
         glEnd();
+        glColorPointer(4, GL_UNSIGNED_BYTE, 0, colors);
         SHOW_GET_APPROX(GL_CURRENT_COLOR, 4);
         glGetMaterialfv(GL_FRONT, GL_DIFFUSE, m);
         print_floats("arrayelement.color_material.diffuse", m, 4);
