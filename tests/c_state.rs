@@ -84,9 +84,18 @@ const ALLOWED_TO_DIFFER: &[(&str, &str)] = &[
         "GL_NUM_COMPRESSED_TEXTURE_FORMATS.i",
         "softgl has no compressed texture formats (GL 1.3 allows none); Mesa has 12",
     ),
-    ("GL_NUM_COMPRESSED_TEXTURE_FORMATS.f", "as GL_NUM_COMPRESSED_TEXTURE_FORMATS.i"),
-    ("GL_NUM_COMPRESSED_TEXTURE_FORMATS.d", "as GL_NUM_COMPRESSED_TEXTURE_FORMATS.i"),
-    ("GL_NUM_COMPRESSED_TEXTURE_FORMATS.b", "as GL_NUM_COMPRESSED_TEXTURE_FORMATS.i"),
+    (
+        "GL_NUM_COMPRESSED_TEXTURE_FORMATS.f",
+        "as GL_NUM_COMPRESSED_TEXTURE_FORMATS.i",
+    ),
+    (
+        "GL_NUM_COMPRESSED_TEXTURE_FORMATS.d",
+        "as GL_NUM_COMPRESSED_TEXTURE_FORMATS.i",
+    ),
+    (
+        "GL_NUM_COMPRESSED_TEXTURE_FORMATS.b",
+        "as GL_NUM_COMPRESSED_TEXTURE_FORMATS.i",
+    ),
     (
         "glActiveTexture(GL_TEXTURE8)",
         "softgl has GL_MAX_TEXTURE_UNITS (8) units, so GL_TEXTURE8 is GL_INVALID_ENUM (§2.7); Mesa accepts units up to its shader image units",

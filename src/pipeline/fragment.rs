@@ -257,40 +257,49 @@ fn textured_chunk<const SHADE: u8>(tex: &[TextureStage], s: &Span, lane: f32x8) 
         }
     }
     let lanes = lane.to_array();
-    // Each unit's texels first (a combiner may read any unit's), then the
-    // environments in unit order, each taking the previous one's colour.
-    let mut texels = [[[0.0f32; 4]; MAX_UNITS]; LANES];
-    for (slot, stage) in tex.iter().enumerate() {
-        sample_chunk(stage, s, slot, &lanes, &mut texels);
-    }
-    let mut out = [0u32; LANES];
-    for k in 0..LANES {
-        let cf = [primary[0][k], primary[1][k], primary[2][k], primary[3][k]].map(|v| v.clamp(0.0, 255.0));
-        let texels = &texels[k][..tex.len()];
-        let mut c = cf;
-        for (stage, texel) in tex.iter().zip(texels) {
-            c = stage.combine(c, *texel, cf, texels).map(|v| v.clamp(0.0, 255.0));
-        }
+    let pack = |c: [f32; 4], k: usize| {
         let mut packed = 0;
         for (ch, v) in c.iter().enumerate() {
             let v = if ch < 3 { v + secondary[ch][k] } else { *v };
             packed |= to_byte(v) << (8 * ch);
         }
-        out[k] = packed;
+        packed
+    };
+    let primary_at =
+        |k: usize| [primary[0][k], primary[1][k], primary[2][k], primary[3][k]].map(|v| v.clamp(0.0, 255.0));
+    let mut out = [0u32; LANES];
+    if let [stage] = tex {
+        // One unit, the common case: no per-unit texel table.
+        let mut texels = [[0.0f32; 4]; LANES];
+        sample_chunk(stage, s, 0, &lanes, |k, t| texels[k] = t);
+        for (k, o) in out.iter_mut().enumerate() {
+            let cf = primary_at(k);
+            *o = pack(stage.combine(cf, texels[k], cf, &texels[k..=k]), k);
+        }
+        return u32x8::from(out);
+    }
+    // Each unit's texels first (a combiner may read any unit's), then the
+    // environments in unit order, each taking the previous one's colour.
+    let mut texels = [[[0.0f32; 4]; MAX_UNITS]; LANES];
+    for (slot, stage) in tex.iter().enumerate() {
+        sample_chunk(stage, s, slot, &lanes, |k, t| texels[k][slot] = t);
+    }
+    for (k, o) in out.iter_mut().enumerate() {
+        let cf = primary_at(k);
+        let texels = &texels[k][..tex.len()];
+        let mut c = cf;
+        for (stage, texel) in tex.iter().zip(texels) {
+            c = stage.combine(c, *texel, cf, texels).map(|v| v.clamp(0.0, 255.0));
+        }
+        *o = pack(c, k);
     }
     u32x8::from(out)
 }
 
-/// The texels (× 255) of unit slot `slot` for the lanes of a chunk, into
-/// `texels[lane][slot]`.
+/// The texels (× 255) of unit slot `slot` for the lanes of a chunk, each
+/// given to `put` with its lane.
 #[inline(always)]
-fn sample_chunk(
-    tex: &TextureStage,
-    s: &Span,
-    slot: usize,
-    lanes: &[f32; LANES],
-    texels: &mut [[[f32; 4]; MAX_UNITS]; LANES],
-) {
+fn sample_chunk(tex: &TextureStage, s: &Span, slot: usize, lanes: &[f32; LANES], mut put: impl FnMut(usize, [f32; 4])) {
     let size = tex.size();
     let (l, dy) = (&s.tex[slot], &s.tex_dy[slot]);
     // λ is shared by each 2×2 quad of pixels (as llvmpipe computes it),
@@ -321,7 +330,7 @@ fn sample_chunk(
         } else {
             0.0
         };
-        texels[k][slot] = tex.sample(c, lambda);
+        put(k, tex.sample(c, lambda));
     }
 }
 

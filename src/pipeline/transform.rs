@@ -220,9 +220,14 @@ impl VertexSetup {
     /// The vertex's texture coordinates of each unit it carries into
     /// `out`: the current ones, or those generated from `object`
     /// (§2.11.4), through the unit's texture matrix.
-    #[inline]
+    #[inline(always)]
     fn texcoords(&self, current: &CurrentAttribs, object: Vec4, out: &mut TexCoords) {
         out.mask = self.tex_mask;
+        if self.tex_mask == 1 && self.tex_units[0] == UnitCoords::default() {
+            // No unit textures: unit 0's coordinates as they are (for feedback).
+            out.units[0] = current.texcoord[0];
+            return;
+        }
         for u in live_units(self.tex_mask) {
             out.units[u] = self.unit_texcoord(&self.tex_units[u], current.texcoord[u], current, object);
         }

@@ -27,21 +27,19 @@ impl TexCoords {
         }
         out
     }
-
-    /// Copies the live units of `src` (the others are left as they are).
-    #[inline]
-    pub fn copy_live(&mut self, src: &TexCoords) {
-        self.mask = src.mask;
-        for u in live_units(src.mask) {
-            self.units[u] = src.units[u];
-        }
-    }
 }
 
-/// The units whose bit is set in `mask`, in order.
+/// The units whose bit is set in `mask`, in order (one step per set bit).
 #[inline]
 pub fn live_units(mask: u8) -> impl Iterator<Item = usize> {
-    (0..MAX_UNITS).filter(move |u| mask & (1 << u) != 0)
+    let mut rest = mask;
+    std::iter::from_fn(move || {
+        (rest != 0).then(|| {
+            let u = rest.trailing_zeros() as usize;
+            rest &= rest - 1;
+            u
+        })
+    })
 }
 
 #[cfg(test)]

@@ -16,7 +16,7 @@ use super::fragment::{
     DrawTargets, FragmentSetup, Lerp, Span, SpanInterpolation, Targets, pack_unit_color, select_span_fn,
 };
 use super::per_pixel::{self, ColorSource, PerPixelSetup};
-use super::varyings::TexCoords;
+use super::varyings::{MAX_UNITS, TexCoords};
 use super::{EyeAttribs, Vertex};
 use crate::framebuffer::{DEPTH_MAX, Framebuffer};
 use scene::Scene;
@@ -72,8 +72,8 @@ impl Rect {
 }
 
 /// A vertex in window coordinates, with the colours of the face drawn.
-#[derive(Clone, Copy, Debug, Default)]
-pub struct WinVertex {
+#[derive(Clone, Copy, Debug)]
+pub struct WinVertex<'v> {
     pub x: f32,
     pub y: f32,
     /// Window depth in depth-buffer units (0 ..= 2^24 − 1).
@@ -84,8 +84,31 @@ pub struct WinVertex {
     pub eye: EyeAttribs,
     /// The fog coordinate (zero unless fog is on).
     pub fog: f32,
-    /// Texture coordinates (s, t, r, q) per unit.
-    pub tex: TexCoords,
+    /// Texture coordinates (s, t, r, q) per unit: the vertex's own (a
+    /// reference, so a window vertex stays small to copy).
+    pub tex: &'v TexCoords,
+}
+
+/// The coordinates of a window vertex made without a vertex (none live).
+static NO_TEXCOORDS: TexCoords = TexCoords {
+    units: [Vec4::ZERO; MAX_UNITS],
+    mask: 0,
+};
+
+impl Default for WinVertex<'_> {
+    fn default() -> Self {
+        WinVertex {
+            x: 0.0,
+            y: 0.0,
+            z: 0.0,
+            inv_w: 0.0,
+            color: Vec4::ZERO,
+            secondary: Vec4::ZERO,
+            eye: EyeAttribs::default(),
+            fog: 0.0,
+            tex: &NO_TEXCOORDS,
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -248,7 +271,7 @@ pub(crate) fn targets<'a>(fb: &'a mut Framebuffer, which: DrawTargets) -> Target
 }
 
 impl RasterSetup {
-    pub fn to_window(&self, v: &Vertex, side: usize) -> WinVertex {
+    pub fn to_window<'v>(&self, v: &'v Vertex, side: usize) -> WinVertex<'v> {
         let (x, y, z, inv_w) = self.viewport.map(v.clip);
         WinVertex {
             x,
@@ -259,7 +282,7 @@ impl RasterSetup {
             secondary: v.secondary[side],
             eye: v.eye,
             fog: v.fog,
-            tex: v.texcoord,
+            tex: &v.texcoord,
         }
     }
 
@@ -544,6 +567,7 @@ impl RasterSetup {
             fragment,
             self.fog,
             f.texture.as_ref().map(|t| &*t.0),
+            &mut scene.tex_planes,
         );
         if let Some(setup) = setup {
             scene.add(setup, fb);
@@ -626,6 +650,7 @@ impl RasterSetup {
                         fragment,
                         self.fog,
                         f.texture.as_ref().map(|t| &*t.0),
+                        &mut scene.tex_planes,
                     );
                     if let Some(setup) = setup {
                         scene.add(setup, fb);

@@ -18,7 +18,7 @@
 
 use std::sync::{Mutex, OnceLock};
 
-use super::triangle::TriangleSetup;
+use super::triangle::{TriangleSetup, UnitPlanes};
 use crate::framebuffer::Framebuffer;
 use crate::pipeline::fragment::{DrawTargets, FragmentSetup, Targets};
 
@@ -64,6 +64,9 @@ fn configured_parallel_work() -> u64 {
 
 pub struct Scene {
     triangles: Vec<TriangleSetup>,
+    /// The texture planes of the binned triangles' second and further
+    /// textured units (see `TriangleSetup::new`).
+    pub tex_planes: Vec<UnitPlanes>,
     fragments: Vec<FragmentSetup>,
     /// Indices into `triangles`, per band.
     bands: Vec<Vec<u32>>,
@@ -144,6 +147,7 @@ impl Scene {
     pub fn with_threads(threads: usize) -> Scene {
         Scene {
             triangles: Vec::new(),
+            tex_planes: Vec::new(),
             fragments: Vec::new(),
             bands: Vec::new(),
             band_height: 0,
@@ -213,7 +217,8 @@ impl Scene {
                 planes,
             })
             .collect();
-        let shade = |job: BandJob<'_>| shade_band(job, &self.triangles, &self.fragments, width, double);
+        let shade =
+            |job: BandJob<'_>| shade_band(job, &self.triangles, &self.tex_planes, &self.fragments, width, double);
         let threads = if self.work >= self.parallel_work {
             self.threads.min(jobs.len())
         } else {
@@ -247,6 +252,7 @@ impl Scene {
             list.clear();
         }
         self.triangles.clear();
+        self.tex_planes.clear();
         self.fragments.clear();
         self.work = 0;
     }
@@ -259,7 +265,14 @@ impl Scene {
 }
 
 /// Shades a band's triangles, in the order they were drawn, into its rows.
-fn shade_band(job: BandJob<'_>, triangles: &[TriangleSetup], fragments: &[FragmentSetup], width: usize, double: bool) {
+fn shade_band(
+    job: BandJob<'_>,
+    triangles: &[TriangleSetup],
+    tex_planes: &[UnitPlanes],
+    fragments: &[FragmentSetup],
+    width: usize,
+    double: bool,
+) {
     let BandJob { rows, list, planes } = job;
     let BandPlanes {
         front,
@@ -283,7 +296,7 @@ fn shade_band(job: BandJob<'_>, triangles: &[TriangleSetup], fragments: &[Fragme
             depth: &mut *depth,
             stencil: &mut *stencil,
         };
-        tri.shade_rows(rows.0 as i32, rows.1 as i32, &mut t, frag);
+        tri.shade_rows(rows.0 as i32, rows.1 as i32, &mut t, frag, tex_planes);
     }
 }
 

@@ -38,24 +38,29 @@ pub fn snapped_area(p: &[(i64, i64); 3]) -> i64 {
 /// An attribute plane: value = base + dx·(x − rx) + dy·(y − ry) at the
 /// centre of pixel (x, y), relative to the setup's reference pixel.
 #[derive(Clone, Copy, Debug, Default)]
-struct Plane {
+pub struct Plane {
     base: f32,
     dx: f32,
     dy: f32,
 }
 
+/// A unit's texture coordinate planes: s/w, t/w, q/w and r/w.
+pub type UnitPlanes = [Plane; 4];
+
 /// The texture coordinate planes of the textured units: the first unit's
-/// inline (one textured unit, the common case, allocates nothing), the
-/// others' boxed.
-#[derive(Clone, Debug, Default)]
+/// inline, the others' in the scene's side list (`rest`: where they start
+/// and how many), so that a triangle stays plain data (no drop, no
+/// allocation) whatever the number of units.
+#[derive(Clone, Copy, Debug, Default)]
 struct TexPlanes {
-    first: Option<[Plane; 4]>,
-    rest: Option<Box<[[Plane; 4]]>>,
+    first: Option<UnitPlanes>,
+    rest: (u32, u32),
 }
 
 impl TexPlanes {
-    fn iter(&self) -> impl Iterator<Item = &[Plane; 4]> {
-        self.first.iter().chain(self.rest.iter().flat_map(|r| r.iter()))
+    fn iter<'a>(&'a self, side: &'a [UnitPlanes]) -> impl Iterator<Item = &'a UnitPlanes> {
+        let (start, len) = (self.rest.0 as usize, self.rest.1 as usize);
+        self.first.iter().chain(side[start..start + len].iter())
     }
 }
 
@@ -189,6 +194,7 @@ impl TriangleSetup {
         fragment: u32,
         fog: bool,
         textures: Option<&[TextureStage]>,
+        side: &mut Vec<UnitPlanes>,
     ) -> Option<TriangleSetup> {
         let area = snapped_area(&p);
         if area == 0 {
@@ -277,7 +283,8 @@ impl TriangleSetup {
             };
             setup.tex.first = stages.first().map(|s| planes(s.unit()));
             if stages.len() > 1 {
-                setup.tex.rest = Some(stages[1..].iter().map(|s| planes(s.unit())).collect());
+                setup.tex.rest = (side.len() as u32, stages.len() as u32 - 1);
+                side.extend(stages[1..].iter().map(|s| planes(s.unit())));
             }
         }
         if shading != SpanInterpolation::Flat {
@@ -309,13 +316,26 @@ impl TriangleSetup {
     }
 
     /// Shades rows `y0..y1` (clipped to the triangle's own rows).
-    pub fn shade_rows(&self, y0: i32, y1: i32, targets: &mut Targets<'_>, fragment: &FragmentSetup) {
+    /// `side` is the scene's list of further units' planes.
+    pub fn shade_rows(
+        &self,
+        y0: i32,
+        y1: i32,
+        targets: &mut Targets<'_>,
+        fragment: &FragmentSetup,
+        side: &[UnitPlanes],
+    ) {
         let lerp = |pl: &Plane, x: i32, y: i32| Lerp {
             start: pl.base + pl.dx * (x - self.rx) as f32 + pl.dy * (y - self.ry) as f32,
             step: pl.dx,
         };
         // Narrow triangles step along their few columns; wide ones divide.
         let narrow = self.cols.1 - self.cols.0 < 8;
+        // One span for every row (it is large): each row sets what it uses.
+        let mut s = Span {
+            flat: self.flat,
+            ..Span::default()
+        };
         for py in y0.max(self.rows.0)..y1.min(self.rows.1 + 1) {
             let (mut lo, mut hi) = (i64::from(self.cols.0), i64::from(self.cols.1));
             let inside = if narrow {
@@ -329,13 +349,7 @@ impl TriangleSetup {
                 continue;
             }
             let (lo, hi) = (lo as i32, hi as i32);
-            let mut s = Span {
-                y: py as usize,
-                x0: lo as usize,
-                x1: hi as usize + 1,
-                flat: self.flat,
-                ..Span::default()
-            };
+            (s.y, s.x0, s.x1) = (py as usize, lo as usize, hi as usize + 1);
             s.z = lerp(&self.z, lo, py);
             if self.shading != SpanInterpolation::Flat {
                 s.q = lerp(&self.q, lo, py);
@@ -352,7 +366,7 @@ impl TriangleSetup {
                 s.q = lerp(q, lo, py);
                 s.fog = lerp(f, lo, py);
             }
-            for (slot, t) in self.tex.iter().enumerate() {
+            for (slot, t) in self.tex.iter(side).enumerate() {
                 for (k, plane) in t.iter().enumerate() {
                     s.tex[slot][k] = lerp(plane, lo, py);
                     s.tex_dy[slot][k] = plane.dy;
@@ -450,6 +464,7 @@ mod tests {
                 0,
                 false,
                 None,
+                &mut Vec::new(),
             )
             .expect("covers pixels");
             for py in setup.rows.0..=setup.rows.1 {
