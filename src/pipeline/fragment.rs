@@ -311,8 +311,7 @@ fn sample_chunk(tex: &TextureStage, s: &Span, slot: usize, lanes: &[f32; LANES],
     };
     let row_in_quad = (s.y & 1) as f32;
     let mut quad_lod = (f32::NAN, 0.0f32);
-    for k in 0..LANES {
-        let i = lanes[k];
+    for (k, &i) in lanes.iter().enumerate() {
         let c = coords(i, 0.0);
         let lambda = if tex.needs_lod() {
             // The quad's left column, relative to the span's start.

@@ -696,7 +696,7 @@ impl RasterSetup {
 mod tests {
     use super::*;
 
-    fn w(x: f32, y: f32, z: f32) -> WinVertex {
+    fn w(x: f32, y: f32, z: f32) -> WinVertex<'static> {
         WinVertex {
             x,
             y,

@@ -181,7 +181,7 @@ pub fn draw(
 mod tests {
     use super::*;
 
-    fn v(x: f32, y: f32) -> WinVertex {
+    fn v(x: f32, y: f32) -> WinVertex<'static> {
         WinVertex {
             x,
             y,
