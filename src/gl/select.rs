@@ -427,10 +427,10 @@ impl RenderModeState {
 /// Selection and feedback as the sinks of clipped primitives, in the order
 /// Mesa's feedback reports them.
 impl Sink for RenderModeState {
-    type Win = SinkVertex;
+    type Win<'v> = SinkVertex;
     const ORDER: Order = Order::Draw;
 
-    fn window(&self, setup: &RasterSetup, v: &Vertex) -> SinkVertex {
+    fn window<'v>(&self, setup: &RasterSetup, v: &'v Vertex) -> SinkVertex {
         SinkVertex {
             window: sink::window(setup, v.clip),
             color: v.color[0].clamp(Vec4::ZERO, Vec4::ONE),

@@ -60,36 +60,36 @@ pub struct Face<'v> {
 /// A consumer of clipped primitives in window coordinates.
 pub trait Sink {
     /// The sink's vertex in window coordinates.
-    type Win: Copy + Default;
+    type Win<'v>: Copy + Default;
     const ORDER: Order;
     /// `v` in window coordinates, with its front colours.
-    fn window(&self, setup: &RasterSetup, v: &Vertex) -> Self::Win;
+    fn window<'v>(&self, setup: &RasterSetup, v: &'v Vertex) -> Self::Win<'v>;
     /// The window x and y of `w`.
-    fn xy(w: &Self::Win) -> (f32, f32);
+    fn xy(w: &Self::Win<'_>) -> (f32, f32);
     /// Twice the signed window area of a polygon, positive when counter-
     /// clockwise; `None` when it is not drawn at all. `unclipped_fill`: an
     /// unclipped triangle under `GL_FILL` for both faces.
     #[inline]
-    fn area(&mut self, win: &[Self::Win], unclipped_fill: bool) -> Option<f64> {
+    fn area(&mut self, win: &[Self::Win<'_>], unclipped_fill: bool) -> Option<f64> {
         let _ = unclipped_fill;
         let area = signed_area(win, Self::xy);
         area.is_finite().then_some(area)
     }
     /// Gives `w` (the window vertex of `v`) the colours of `face`.
-    fn shade(&self, w: &mut Self::Win, v: &Vertex, face: Face<'_>);
+    fn shade<'v>(&self, w: &mut Self::Win<'v>, v: &'v Vertex, face: Face<'_>);
     /// Polygon offset for a polygon drawn in `mode` (the rasterizer's; it
     /// moves fragment depths, which feedback and selection never see).
-    fn offset(&self, _setup: &RasterSetup, _mode: PolygonMode, _win: &mut [Self::Win]) {}
+    fn offset(&self, _setup: &RasterSetup, _mode: PolygonMode, _win: &mut [Self::Win<'_>]) {}
     /// The line stipple restarts at the next segment.
     fn restart_stipple(&mut self);
     /// A point: a `GL_POINTS` vertex (`outline` `None`) or a vertex of a
     /// polygon drawn as points.
-    fn point(&mut self, setup: &RasterSetup, w: &Self::Win, v: &Vertex, outline: Option<Face<'_>>);
+    fn point(&mut self, setup: &RasterSetup, w: &Self::Win<'_>, v: &Vertex, outline: Option<Face<'_>>);
     /// A segment of a line primitive, or (`outline`) an edge of a polygon
     /// drawn as lines.
-    fn line(&mut self, setup: &RasterSetup, a: &Self::Win, b: &Self::Win, face: Face<'_>, outline: bool);
+    fn line(&mut self, setup: &RasterSetup, a: &Self::Win<'_>, b: &Self::Win<'_>, face: Face<'_>, outline: bool);
     /// A filled convex polygon (a triangle unless clipped).
-    fn fill(&mut self, setup: &RasterSetup, win: &[Self::Win], face: Face<'_>, clipped: bool);
+    fn fill(&mut self, setup: &RasterSetup, win: &[Self::Win<'_>], face: Face<'_>, clipped: bool);
 }
 
 /// Twice the signed area of a polygon (§3.5.1), in f64.
@@ -236,7 +236,7 @@ fn triangle<S: Sink>(
     let p = poly.vertices();
     let n = p.len();
     debug_assert!(n <= MAX_CLIPPED);
-    let mut win = [S::Win::default(); MAX_CLIPPED];
+    let mut win = [S::Win::<'_>::default(); MAX_CLIPPED];
     let mut refs = [&p[0]; MAX_CLIPPED];
     let mut flags = [false; MAX_CLIPPED];
     for (i, q) in p.iter().enumerate() {
@@ -270,11 +270,14 @@ struct Polygon<'p> {
     outline_starts: bool,
 }
 
-impl Polygon<'_> {
+impl<'p> Polygon<'p> {
     /// Facing, culling, two-sided colour, polygon mode and offset, then
     /// the sink; `win` are the window vertices of `verts`.
     #[inline(always)]
-    fn send<S: Sink>(&self, setup: &RasterSetup, win: &mut [S::Win], sink: &mut S) {
+    fn send<'v, S: Sink>(&self, setup: &RasterSetup, win: &mut [S::Win<'v>], sink: &mut S)
+    where
+        'p: 'v,
+    {
         let Some(area) = sink.area(win, self.unclipped_fill) else {
             return;
         };
@@ -328,7 +331,7 @@ impl Polygon<'_> {
     }
 
     /// Vertex `i` drawn as a point, when it starts a boundary edge.
-    fn point<S: Sink>(&self, setup: &RasterSetup, win: &[S::Win], i: usize, face: Face<'_>, sink: &mut S) {
+    fn point<S: Sink>(&self, setup: &RasterSetup, win: &[S::Win<'_>], i: usize, face: Face<'_>, sink: &mut S) {
         if self.edges[i] {
             sink.point(setup, &win[i], self.verts[i], Some(face));
         }
