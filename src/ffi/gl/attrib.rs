@@ -35,6 +35,7 @@ fn null_pointer(name: &'static str) {
 }
 
 /// Runs `f` on `v`, or raises `GL_INVALID_VALUE` for a null array.
+#[inline(always)]
 fn with_array<const N: usize>(name: &'static str, v: Option<[f32; N]>, f: fn(&'static str, [f32; N])) {
     match v {
         Some(v) => f(name, v),
@@ -42,6 +43,10 @@ fn with_array<const N: usize>(name: &'static str, v: Option<[f32; N]>, f: fn(&'s
     }
 }
 
+// The per-vertex helpers are inlined into each entry point: called, they
+// read back the array the entry point had just stored component by
+// component, and the load waited for the stores (a third of glColor3f).
+#[inline(always)]
 pub fn vertex(name: &'static str, v: [f32; 4]) {
     attribute(
         name,
@@ -49,10 +54,12 @@ pub fn vertex(name: &'static str, v: [f32; 4]) {
         move |ctx| run_vertex(ctx, v),
     );
 }
+#[inline(always)]
 pub fn vertexv(name: &'static str, v: Option<[f32; 4]>) {
     with_array(name, v, vertex);
 }
 
+#[inline(always)]
 pub fn color(name: &'static str, c: [f32; 4]) {
     attribute(
         name,
@@ -60,10 +67,12 @@ pub fn color(name: &'static str, c: [f32; 4]) {
         move |ctx| ctx.set_color(Vec4::from_array(c)),
     );
 }
+#[inline(always)]
 pub fn colorv(name: &'static str, c: Option<[f32; 4]>) {
     with_array(name, c, color);
 }
 
+#[inline(always)]
 pub fn normal(name: &'static str, n: [f32; 3]) {
     attribute(
         name,
@@ -71,6 +80,7 @@ pub fn normal(name: &'static str, n: [f32; 3]) {
         move |ctx| ctx.set_normal(Vec3::from_array(n)),
     );
 }
+#[inline(always)]
 pub fn normalv(name: &'static str, n: Option<[f32; 3]>) {
     with_array(name, n, normal);
 }
