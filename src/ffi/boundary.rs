@@ -144,7 +144,9 @@ pub fn current_handle() -> *mut OsMesaContext {
 
 /// Runs `f` on the calling thread's current context; returns `default`
 /// when there is none, when called re-entrantly, or when `f` panics.
-#[inline]
+/// Always inlined, so that a per-vertex entry point's arguments reach `f`
+/// in registers (through a call they were stored and read back at once).
+#[inline(always)]
 pub fn with_current<R>(name: &'static str, default: R, f: impl FnOnce(&mut OsMesaContext) -> R) -> R {
     if let Some((p, busy)) = fast::lookup() {
         return enter(name, p, busy, default, f);
@@ -332,7 +334,7 @@ where
 /// list ([`attribute_or_record`]). `immediate` is what the GL does with
 /// `c()`, as a closure of its own so that each entry point's immediate path
 /// is direct code.
-#[inline]
+#[inline(always)]
 pub fn attribute(name: &'static str, c: impl FnOnce() -> Compiled, immediate: impl FnOnce(&mut Context)) {
     with_current(name, (), |os| attribute_or_record(&mut os.gl, c, immediate))
 }
