@@ -430,7 +430,7 @@ impl Sink for RenderModeState {
     type Win<'v> = SinkVertex;
     const ORDER: Order = Order::Draw;
 
-    fn window<'v>(&self, setup: &RasterSetup, v: &'v Vertex) -> SinkVertex {
+    fn window(&self, setup: &RasterSetup, v: &Vertex) -> SinkVertex {
         SinkVertex {
             window: sink::window(setup, v.clip),
             color: v.color[0].clamp(Vec4::ZERO, Vec4::ONE),

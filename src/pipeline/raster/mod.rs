@@ -16,8 +16,8 @@ use super::fragment::{
     DrawTargets, FragmentSetup, Lerp, Span, SpanInterpolation, Targets, pack_unit_color, select_span_fn,
 };
 use super::per_pixel::{self, ColorSource, PerPixelSetup};
-use super::varyings::{MAX_UNITS, TexCoords};
 use super::sink::{self, Face, Order, Sink};
+use super::varyings::{MAX_UNITS, TexCoords};
 use super::{EyeAttribs, Vertex};
 use crate::framebuffer::{DEPTH_MAX, Framebuffer};
 use scene::Scene;
