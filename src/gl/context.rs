@@ -575,35 +575,19 @@ impl Context {
     /// `glVertex`: transforms, lights and assembles a vertex. Outside
     /// `glBegin`/`glEnd` it does nothing (as in Mesa).
     pub fn vertex(&mut self, object: Vec4) {
-        let Context {
-            begin,
-            current,
-            state,
-            fb,
-            scene,
-            quads,
-            render_mode,
-            ..
-        } = self;
-        let Some(b) = begin.as_mut() else {
-            return;
-        };
-        let setup = &b.derived.vertex;
-        let mut t = Targets {
-            fb,
-            scene,
-            batch: quads,
-            render: render_mode,
-        };
-        b.assembler.push_with(
-            |slot| setup.process_into(object, current, &state.lighting, slot),
-            &mut |p| dispatch(&p, &b.derived, &mut t),
-        );
+        self.push_vertex(object, None);
     }
 
     /// The vertex of element `index` of a `glDrawElements` (its attributes
     /// already set): processed once however many primitives share it.
     pub fn element_vertex(&mut self, object: Vec4, index: usize) {
+        self.push_vertex(object, Some(index));
+    }
+
+    /// Processes a vertex (or takes element `index`'s from the cache) and
+    /// assembles it. Inlined, so `glVertex` has no cache test.
+    #[inline(always)]
+    fn push_vertex(&mut self, object: Vec4, index: Option<usize>) {
         let Context {
             begin,
             current,
@@ -617,7 +601,7 @@ impl Context {
         let Some(b) = begin.as_mut() else {
             return;
         };
-        let cache = b.elements.get_or_insert_with(ElementCache::new);
+        let mut cache = index.map(|i| (i, b.elements.get_or_insert_with(ElementCache::new)));
         let setup = &b.derived.vertex;
         let mut t = Targets {
             fb,
@@ -626,13 +610,16 @@ impl Context {
             render: render_mode,
         };
         b.assembler.push_with(
-            |slot| {
-                let entry = &mut cache.slots[index % ELEMENT_CACHE];
-                if entry.0 == index {
-                    *slot = entry.1;
-                } else {
-                    setup.process_into(object, current, &state.lighting, slot);
-                    *entry = (index, *slot);
+            |slot| match &mut cache {
+                None => setup.process_into(object, current, &state.lighting, slot),
+                Some((index, cache)) => {
+                    let entry = &mut cache.slots[*index % ELEMENT_CACHE];
+                    if entry.0 == *index {
+                        *slot = entry.1;
+                    } else {
+                        setup.process_into(object, current, &state.lighting, slot);
+                        *entry = (*index, *slot);
+                    }
                 }
             },
             &mut |p| dispatch(&p, &b.derived, &mut t),

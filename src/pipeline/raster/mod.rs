@@ -385,30 +385,32 @@ impl RasterSetup {
         let Some((x0, y0, x1, y1)) = point::clipped_square(w.x, w.y, size, clip) else {
             return;
         };
-        let mut c = w.color;
-        if self.secondary {
-            c += w.secondary.truncate().extend(0.0);
-        }
         let f = &self.fragment;
         let span_fn = select_span_fn(f, SpanInterpolation::Flat, false);
         let mut t = targets(fb, f.targets);
-        let mut s = Span {
-            x0,
-            x1,
-            flat: pack_unit_color(c),
-            ..Span::default()
-        };
-        s.z.start = w.z;
-        s.q.start = 1.0;
-        s.fog.start = w.fog;
-        // A point's fragments all take its texture coordinates.
-        for (slot, stage) in f.texture.iter().flat_map(|t| t.0.iter()).enumerate() {
-            s.tex[slot] = constant_tex(w.tex.units[stage.unit()]);
-        }
+        let (c, mut s) = self.point_span(w);
+        (s.x0, s.x1, s.flat) = (x0, x1, pack_unit_color(c));
         for y in y0..y1 {
             s.y = y;
             span_fn(&mut t, f, &s);
         }
+    }
+
+    /// A point's colour sum and the span its fragments share: its depth,
+    /// fog and each textured unit's coordinates, constant over the point.
+    fn point_span(&self, w: &WinVertex) -> (Vec4, Span) {
+        let mut c = w.color;
+        if self.secondary {
+            c += w.secondary.truncate().extend(0.0);
+        }
+        let mut s = Span::default();
+        s.z.start = w.z;
+        s.q.start = 1.0;
+        s.fog.start = w.fog;
+        for (slot, stage) in self.fragment.texture.iter().flat_map(|t| t.0.iter()).enumerate() {
+            s.tex[slot] = constant_tex(w.tex.units[stage.unit()]);
+        }
+        (c, s)
     }
 
     /// A smooth point: each fragment's alpha takes the point's factor (the
@@ -420,20 +422,10 @@ impl RasterSetup {
         let Some((x0, y0, x1, y1)) = p.bounds(clip) else {
             return;
         };
-        let mut c = w.color;
-        if self.secondary {
-            c += w.secondary.truncate().extend(0.0);
-        }
         let f = &self.fragment;
         let span_fn = select_span_fn(f, SpanInterpolation::Flat, false);
         let mut t = targets(fb, f.targets);
-        let mut s = Span::default();
-        s.z.start = w.z;
-        s.q.start = 1.0;
-        s.fog.start = w.fog;
-        for (slot, stage) in f.texture.iter().flat_map(|t| t.0.iter()).enumerate() {
-            s.tex[slot] = constant_tex(w.tex.units[stage.unit()]);
-        }
+        let (c, mut s) = self.point_span(w);
         for y in y0..y1 {
             s.y = y;
             for x in x0..x1 {
