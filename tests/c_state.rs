@@ -191,6 +191,10 @@ fn mesa_drivers_agree_except_known_lines() {
         "read.depth.i",
         "read.depth.scale.5.bias.25.ui",
         "read.depth.scale.5.bias.25.i",
+        // Stencil values lines and points leave: softpipe tests them with
+        // the last polygon's facing, llvmpipe (and the spec) as front faces
+        // (c_tests/state/stencil_two_side.c).
+        "lines_points",
     ];
     let mut problems = Vec::new();
     for p in support::c_programs("state") {

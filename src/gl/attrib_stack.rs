@@ -28,7 +28,7 @@ use super::matrix::MatrixMode;
 use super::pixels::PixelStore;
 use super::pixels::transfer::PixelMode;
 use super::raster_pos::RasterPos;
-use super::stencil::StencilState;
+use super::stencil::{GL_STENCIL_TEST_TWO_SIDE_EXT, StencilState};
 use super::texture::{MAX_UNITS, Params, Target, TexEnv};
 use crate::abi::gl::*;
 use crate::abi::glext::GL_COLOR_SUM;
@@ -70,6 +70,7 @@ pub const CAPABILITY_GROUPS: &[(GLenum, GLbitfield)] = &[
     (GL_COLOR_MATERIAL, GL_LIGHTING_BIT),
     (GL_DEPTH_TEST, GL_DEPTH_BUFFER_BIT),
     (GL_STENCIL_TEST, GL_STENCIL_BUFFER_BIT),
+    (GL_STENCIL_TEST_TWO_SIDE_EXT, GL_STENCIL_BUFFER_BIT),
     (GL_NORMALIZE, GL_TRANSFORM_BIT),
     (GL_RESCALE_NORMAL, GL_TRANSFORM_BIT),
     (GL_CLIP_PLANE0, GL_TRANSFORM_BIT),
@@ -164,7 +165,8 @@ struct SavedServer {
     /// `GL_STENCIL_BUFFER_BIT`: the stencil clear value.
     stencil_clear: Option<i32>,
     /// `GL_STENCIL_BUFFER_BIT`: the test's function, reference, masks and
-    /// operations (`enabled` is a capability).
+    /// operations of each face and the active face (`enabled` and
+    /// `two_side` are capabilities).
     stencil: Option<StencilState>,
     /// `GL_COLOR_BUFFER_BIT`: the logic op.
     logic_op: Option<GLenum>,
@@ -424,6 +426,7 @@ pub fn pop_attrib(ctx: &mut Context) -> GlResult {
     if let Some(stencil) = saved.stencil {
         s.stencil = StencilState {
             enabled: s.stencil.enabled,
+            two_side: s.stencil.two_side,
             ..stencil
         };
     }

@@ -744,7 +744,7 @@ impl Context {
         if mask & GL_STENCIL_BUFFER_BIT != 0 && fb.config.stencil {
             // Only the bits of the stencil write mask change.
             let v = s.stencil_clear as u8;
-            let keep = !(s.stencil.write_mask as u8);
+            let keep = !(s.stencil.front().write_mask as u8);
             for y in rect.y0..rect.y1 {
                 for p in &mut fb.stencil[y * width + rect.x0..y * width + rect.x1] {
                     *p = (*p & keep) | (v & !keep);

@@ -7,6 +7,7 @@ use std::sync::Arc;
 
 use super::context::State;
 use super::polygon::{rasterized_line_width, rasterized_point_size};
+use super::stencil::StencilFace;
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
 use crate::framebuffer::Framebuffer;
@@ -120,16 +121,7 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
                 FogSetup::new(f.mode, f.density, f.start, f.end, f.color.truncate().to_array())
             }),
         }),
-        stencil: (s.stencil.enabled && fb.config.stencil).then(|| {
-            let st = &s.stencil;
-            StencilSetup {
-                func: st.func,
-                reference: st.clamped_reference() as u8,
-                value_mask: st.value_mask as u8,
-                write_mask: st.write_mask as u8,
-                ops: st.ops,
-            }
-        }),
+        stencil: (s.stencil.enabled && fb.config.stencil).then(|| stencil_setup(s.stencil.front())),
         logic_op: s.logic_op.enabled.then_some(s.logic_op.mode),
         stipple: None,
         samples: s.occlusion.as_ref().map(|q| q.counter.clone()),
@@ -137,6 +129,11 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
     let fill_fragment = FragmentSetup {
         stipple: s.polygon_stipple.enabled.then(|| Arc::new(s.polygon_stipple.rows)),
         ..fragment.clone()
+    };
+    // Back-facing polygons take the back face's stencil state.
+    let back_fill_fragment = FragmentSetup {
+        stencil: fill_fragment.stencil.as_ref().map(|_| stencil_setup(s.stencil.back())),
+        ..fill_fragment.clone()
     };
     let lit = s.lighting.enabled;
     let o = options;
@@ -215,6 +212,7 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
         }),
         fragment,
         fill_fragment,
+        back_fill_fragment,
         perspective_color: o.quality != Quality::Fast,
         batch_quads: o.quality != Quality::Fast,
         per_pixel,
@@ -301,6 +299,17 @@ pub fn with_new_matrices(old: &Derived, state: &State, options: &RenderOptions) 
     Derived {
         vertex,
         raster: old.raster.clone(),
+    }
+}
+
+/// The stencil test of one face's state.
+fn stencil_setup(st: &StencilFace) -> StencilSetup {
+    StencilSetup {
+        func: st.func,
+        reference: st.clamped_reference() as u8,
+        value_mask: st.value_mask as u8,
+        write_mask: st.write_mask as u8,
+        ops: st.ops,
     }
 }
 

@@ -3,6 +3,7 @@
 use super::clip_plane::GL_CLIP_PLANE_LAST;
 use super::context::{Context, State};
 use super::error::{GlError, GlResult};
+use super::stencil::GL_STENCIL_TEST_TWO_SIDE_EXT;
 use crate::abi::gl::*;
 use crate::abi::glext::{GL_COLOR_SUM, GL_FOG_COORDINATE_ARRAY, GL_SECONDARY_COLOR_ARRAY};
 use crate::abi::types::GLenum;
@@ -86,6 +87,7 @@ fn flag(s: &mut State, cap: GLenum) -> Option<&mut bool> {
             &mut s.texgen[s.texture.active_unit].coords[(cap - GL_TEXTURE_GEN_S) as usize].enabled
         }
         GL_STENCIL_TEST => &mut s.stencil.enabled,
+        GL_STENCIL_TEST_TWO_SIDE_EXT => &mut s.stencil.two_side,
         GL_COLOR_LOGIC_OP => &mut s.logic_op.enabled,
         GL_POLYGON_STIPPLE => &mut s.polygon_stipple.enabled,
         GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP => {
@@ -171,6 +173,7 @@ pub fn is_enabled(ctx: &Context, cap: GLenum) -> GlResult<bool> {
             s.texgen[s.texture.active_unit].coords[(cap - GL_TEXTURE_GEN_S) as usize].enabled
         }
         GL_STENCIL_TEST => s.stencil.enabled,
+        GL_STENCIL_TEST_TWO_SIDE_EXT => s.stencil.two_side,
         GL_COLOR_LOGIC_OP => s.logic_op.enabled,
         GL_POLYGON_STIPPLE => s.polygon_stipple.enabled,
         GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP => {
@@ -210,6 +213,7 @@ pub fn is_capability(cap: GLenum) -> bool {
                 | GL_TEXTURE_GEN_S
                 ..=GL_TEXTURE_GEN_Q
                 | GL_STENCIL_TEST
+                | GL_STENCIL_TEST_TWO_SIDE_EXT
                 | GL_COLOR_LOGIC_OP
                 | GL_POLYGON_STIPPLE
                 | GL_TEXTURE_1D

@@ -12,6 +12,11 @@ use super::lighting::MAX_LIGHTS;
 use super::matrix::{MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH, MAX_TEXTURE_STACK_DEPTH, MatrixMode};
 use super::polygon::{MAX_LINE_WIDTH, MAX_POINT_SIZE};
 use super::raster_pos::GL_CURRENT_RASTER_SECONDARY_COLOR;
+use super::stencil::{
+    BACK, BACK_EXT, GL_ACTIVE_STENCIL_FACE_EXT, GL_STENCIL_BACK_FAIL, GL_STENCIL_BACK_FUNC,
+    GL_STENCIL_BACK_PASS_DEPTH_FAIL, GL_STENCIL_BACK_PASS_DEPTH_PASS, GL_STENCIL_BACK_REF, GL_STENCIL_BACK_VALUE_MASK,
+    GL_STENCIL_BACK_WRITEMASK,
+};
 use crate::abi::gl::*;
 use crate::abi::glext::{
     GL_ARRAY_BUFFER_BINDING, GL_BLEND_DST_ALPHA, GL_BLEND_DST_RGB, GL_BLEND_SRC_ALPHA, GL_BLEND_SRC_RGB,
@@ -231,19 +236,39 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
         GL_FOG_COLOR => Value::norm(&s.fog.color.to_array()),
         GL_FOG_COORDINATE_SOURCE => Value::enums(&[s.fog.coord_source]),
         GL_STENCIL_CLEAR_VALUE => Value::int(s.stencil_clear.into()),
-        GL_STENCIL_FUNC => Value::enums(&[s.stencil.func]),
+        // The active face's state (EXT_stencil_two_side), then the back
+        // face's of ATI_separate_stencil.
+        GL_STENCIL_FUNC => Value::enums(&[s.stencil.active().func]),
+        GL_STENCIL_BACK_FUNC => Value::enums(&[s.stencil.faces[BACK].func]),
         // Clamped to the buffer's range, which is 0 without a buffer (Mesa).
-        GL_STENCIL_REF => Value::int(if fb.config.stencil {
-            s.stencil.clamped_reference().into()
-        } else {
-            0
-        }),
+        GL_STENCIL_REF | GL_STENCIL_BACK_REF => {
+            let face = if pname == GL_STENCIL_REF {
+                s.stencil.active()
+            } else {
+                &s.stencil.faces[BACK]
+            };
+            Value::int(if fb.config.stencil {
+                face.clamped_reference().into()
+            } else {
+                0
+            })
+        }
         // The masks as given, as signed integers (as Mesa has them).
-        GL_STENCIL_VALUE_MASK => Value::int((s.stencil.value_mask as i32).into()),
-        GL_STENCIL_WRITEMASK => Value::int((s.stencil.write_mask as i32).into()),
-        GL_STENCIL_FAIL => Value::enums(&[s.stencil.ops[0]]),
-        GL_STENCIL_PASS_DEPTH_FAIL => Value::enums(&[s.stencil.ops[1]]),
-        GL_STENCIL_PASS_DEPTH_PASS => Value::enums(&[s.stencil.ops[2]]),
+        GL_STENCIL_VALUE_MASK => Value::int((s.stencil.active().value_mask as i32).into()),
+        GL_STENCIL_WRITEMASK => Value::int((s.stencil.active().write_mask as i32).into()),
+        GL_STENCIL_BACK_VALUE_MASK => Value::int((s.stencil.faces[BACK].value_mask as i32).into()),
+        GL_STENCIL_BACK_WRITEMASK => Value::int((s.stencil.faces[BACK].write_mask as i32).into()),
+        GL_STENCIL_FAIL => Value::enums(&[s.stencil.active().ops[0]]),
+        GL_STENCIL_PASS_DEPTH_FAIL => Value::enums(&[s.stencil.active().ops[1]]),
+        GL_STENCIL_PASS_DEPTH_PASS => Value::enums(&[s.stencil.active().ops[2]]),
+        GL_STENCIL_BACK_FAIL => Value::enums(&[s.stencil.faces[BACK].ops[0]]),
+        GL_STENCIL_BACK_PASS_DEPTH_FAIL => Value::enums(&[s.stencil.faces[BACK].ops[1]]),
+        GL_STENCIL_BACK_PASS_DEPTH_PASS => Value::enums(&[s.stencil.faces[BACK].ops[2]]),
+        GL_ACTIVE_STENCIL_FACE_EXT => Value::enums(&[if s.stencil.active_face == BACK_EXT {
+            GL_BACK
+        } else {
+            GL_FRONT
+        }]),
         GL_LOGIC_OP_MODE => Value::enums(&[s.logic_op.mode]),
         GL_DOUBLEBUFFER => b(fb.config.double_buffered),
         GL_STEREO => b(false),

@@ -1,5 +1,6 @@
-//! State of the stencil test (OpenGL 1.5 §4.1.5), the logic op (§4.1.10)
-//! and the polygon stipple (§3.5.2), and the commands that set it.
+//! State of the stencil test (OpenGL 1.5 §4.1.5) with its per-face state
+//! (`ATI_separate_stencil`, `EXT_stencil_two_side`), the logic op
+//! (§4.1.10) and the polygon stipple (§3.5.2), and the commands that set it.
 
 use super::error::{GlResult, check_enum};
 use crate::abi::gl::*;
@@ -11,10 +12,30 @@ pub const STENCIL_BITS: u32 = 8;
 /// The largest stencil value, 2^s − 1.
 pub const STENCIL_MAX: u32 = (1 << STENCIL_BITS) - 1;
 
-/// `glStencilFunc`, `glStencilOp`, `glStencilMask`.
+/// `EXT_stencil_two_side`'s enable and the query of its active face.
+pub const GL_STENCIL_TEST_TWO_SIDE_EXT: GLenum = 0x8910;
+pub const GL_ACTIVE_STENCIL_FACE_EXT: GLenum = 0x8911;
+/// The back face's state (`ATI_separate_stencil`'s names, GL 2.0's values).
+pub const GL_STENCIL_BACK_FUNC: GLenum = 0x8800;
+pub const GL_STENCIL_BACK_FAIL: GLenum = 0x8801;
+pub const GL_STENCIL_BACK_PASS_DEPTH_FAIL: GLenum = 0x8802;
+pub const GL_STENCIL_BACK_PASS_DEPTH_PASS: GLenum = 0x8803;
+pub const GL_STENCIL_BACK_REF: GLenum = 0x8CA3;
+pub const GL_STENCIL_BACK_VALUE_MASK: GLenum = 0x8CA4;
+pub const GL_STENCIL_BACK_WRITEMASK: GLenum = 0x8CA5;
+
+/// The front face's state.
+pub const FRONT: usize = 0;
+/// The back face's state of `glStencilFuncSeparate` / `ATI_separate_stencil`
+/// (used by back faces while the two-sided test is off).
+pub const BACK: usize = 1;
+/// The back face's state of `EXT_stencil_two_side` (used by back faces
+/// while `GL_STENCIL_TEST_TWO_SIDE_EXT` is on), as Mesa keeps it.
+pub const BACK_EXT: usize = 2;
+
+/// `glStencilFunc`, `glStencilOp`, `glStencilMask` of one face.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct StencilState {
-    pub enabled: bool,
+pub struct StencilFace {
     pub func: GLenum,
     /// As given; the test and queries clamp it to 0 ..= 2^s − 1.
     pub reference: i32,
@@ -24,10 +45,9 @@ pub struct StencilState {
     pub write_mask: u32,
 }
 
-impl Default for StencilState {
+impl Default for StencilFace {
     fn default() -> Self {
-        StencilState {
-            enabled: false,
+        StencilFace {
             func: GL_ALWAYS,
             reference: 0,
             // All ones of the 8-bit buffer, as Mesa has them.
@@ -36,6 +56,25 @@ impl Default for StencilState {
             write_mask: STENCIL_MAX,
         }
     }
+}
+
+impl StencilFace {
+    /// The reference value the test compares with.
+    pub fn clamped_reference(&self) -> u32 {
+        self.reference.clamp(0, STENCIL_MAX as i32) as u32
+    }
+}
+
+/// The stencil test's enable and the state of its faces.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct StencilState {
+    pub enabled: bool,
+    /// `GL_STENCIL_TEST_TWO_SIDE_EXT`.
+    pub two_side: bool,
+    /// `glActiveStencilFaceEXT`: [`FRONT`] or [`BACK_EXT`].
+    pub active_face: usize,
+    /// Indexed by [`FRONT`], [`BACK`], [`BACK_EXT`].
+    pub faces: [StencilFace; 3],
 }
 
 /// The eight stencil operations (`GL_INCR_WRAP`/`GL_DECR_WRAP` are GL 1.4's,
@@ -47,22 +86,97 @@ pub fn is_stencil_op(op: GLenum) -> bool {
     )
 }
 
+fn is_stencil_func(func: GLenum) -> bool {
+    (GL_NEVER..=GL_ALWAYS).contains(&func)
+}
+
+/// The faces a `GL_FRONT` / `GL_BACK` / `GL_FRONT_AND_BACK` argument names.
+fn separate_faces(face: GLenum) -> Result<&'static [usize], super::error::GlError> {
+    match face {
+        GL_FRONT => Ok(&[FRONT]),
+        GL_BACK => Ok(&[BACK]),
+        GL_FRONT_AND_BACK => Ok(&[FRONT, BACK]),
+        _ => Err(super::error::GlError::InvalidEnum),
+    }
+}
+
 impl StencilState {
+    /// The faces the one-face commands set: the active face of
+    /// `EXT_stencil_two_side` when that is the back, else front and back.
+    fn set_faces(&self) -> &'static [usize] {
+        if self.active_face == BACK_EXT {
+            &[BACK_EXT]
+        } else {
+            &[FRONT, BACK]
+        }
+    }
+
+    /// The face `glGet` reports for `GL_STENCIL_FUNC` and the others.
+    pub fn active(&self) -> &StencilFace {
+        &self.faces[self.active_face]
+    }
+
+    pub fn front(&self) -> &StencilFace {
+        &self.faces[FRONT]
+    }
+
+    /// The state back-facing polygons are tested with.
+    pub fn back(&self) -> &StencilFace {
+        &self.faces[if self.two_side { BACK_EXT } else { BACK }]
+    }
+
     pub fn set_func(&mut self, func: GLenum, reference: i32, mask: u32) -> GlResult {
-        check_enum((GL_NEVER..=GL_ALWAYS).contains(&func))?;
-        (self.func, self.reference, self.value_mask) = (func, reference, mask);
+        check_enum(is_stencil_func(func))?;
+        for &f in self.set_faces() {
+            let face = &mut self.faces[f];
+            (face.func, face.reference, face.value_mask) = (func, reference, mask);
+        }
         Ok(())
     }
 
     pub fn set_ops(&mut self, fail: GLenum, zfail: GLenum, zpass: GLenum) -> GlResult {
         check_enum([fail, zfail, zpass].into_iter().all(is_stencil_op))?;
-        self.ops = [fail, zfail, zpass];
+        for &f in self.set_faces() {
+            self.faces[f].ops = [fail, zfail, zpass];
+        }
         Ok(())
     }
 
-    /// The reference value the test compares with.
-    pub fn clamped_reference(&self) -> u32 {
-        self.reference.clamp(0, STENCIL_MAX as i32) as u32
+    pub fn set_write_mask(&mut self, mask: u32) {
+        for &f in self.set_faces() {
+            self.faces[f].write_mask = mask;
+        }
+    }
+
+    /// `glStencilFuncSeparateATI`: one function per face, one reference
+    /// and mask for both.
+    pub fn set_func_separate_ati(&mut self, front: GLenum, back: GLenum, reference: i32, mask: u32) -> GlResult {
+        check_enum(is_stencil_func(front) && is_stencil_func(back))?;
+        for (f, func) in [(FRONT, front), (BACK, back)] {
+            let face = &mut self.faces[f];
+            (face.func, face.reference, face.value_mask) = (func, reference, mask);
+        }
+        Ok(())
+    }
+
+    /// `glStencilOpSeparateATI` (GL 2.0's `glStencilOpSeparate`).
+    pub fn set_ops_separate(&mut self, face: GLenum, fail: GLenum, zfail: GLenum, zpass: GLenum) -> GlResult {
+        let faces = separate_faces(face)?;
+        check_enum([fail, zfail, zpass].into_iter().all(is_stencil_op))?;
+        for &f in faces {
+            self.faces[f].ops = [fail, zfail, zpass];
+        }
+        Ok(())
+    }
+
+    /// `glActiveStencilFaceEXT`.
+    pub fn set_active_face(&mut self, face: GLenum) -> GlResult {
+        self.active_face = match face {
+            GL_FRONT => FRONT,
+            GL_BACK => BACK_EXT,
+            _ => return Err(super::error::GlError::InvalidEnum),
+        };
+        Ok(())
     }
 }
 
@@ -132,11 +246,37 @@ mod tests {
         let mut s = StencilState::default();
         assert!(s.set_func(GL_ZERO, 1, 1).is_err());
         assert!(s.set_ops(GL_KEEP, GL_INCR_WRAP, GL_LESS).is_err());
+        assert!(
+            s.set_ops_separate(GL_FRONT_AND_BACK, GL_KEEP, GL_LESS, GL_KEEP)
+                .is_err()
+        );
+        assert!(s.set_ops_separate(GL_LEFT, GL_KEEP, GL_KEEP, GL_KEEP).is_err());
+        assert!(s.set_func_separate_ati(GL_EQUAL, GL_ZERO, 0, 0).is_err());
+        assert!(s.set_active_face(GL_FRONT_AND_BACK).is_err());
         assert_eq!(s, StencilState::default());
         s.set_func(GL_EQUAL, 300, 0x0f).unwrap();
-        assert_eq!(s.clamped_reference(), 255);
+        assert_eq!(s.front().clamped_reference(), 255);
         s.set_ops(GL_DECR_WRAP, GL_INVERT, GL_REPLACE).unwrap();
-        assert_eq!(s.ops, [GL_DECR_WRAP, GL_INVERT, GL_REPLACE]);
+        assert_eq!(s.back().ops, [GL_DECR_WRAP, GL_INVERT, GL_REPLACE]);
+    }
+
+    #[test]
+    fn the_active_face_and_the_two_side_enable_pick_the_faces() {
+        let mut s = StencilState::default();
+        s.set_func_separate_ati(GL_LESS, GL_GREATER, 3, 7).unwrap();
+        s.set_ops_separate(GL_BACK, GL_ZERO, GL_INCR, GL_DECR).unwrap();
+        assert_eq!((s.front().func, s.back().func), (GL_LESS, GL_GREATER));
+        assert_eq!(s.front().ops, [GL_KEEP; 3]);
+        // The EXT back face is set only while it is the active face, and
+        // used only under the two-sided test.
+        s.set_active_face(GL_BACK).unwrap();
+        s.set_func(GL_NEVER, 1, 1).unwrap();
+        s.set_write_mask(0x0f);
+        assert_eq!(s.active().func, GL_NEVER);
+        assert_eq!((s.front().func, s.back().func), (GL_LESS, GL_GREATER));
+        s.two_side = true;
+        assert_eq!((s.back().func, s.back().write_mask), (GL_NEVER, 0x0f));
+        assert_eq!(s.front().write_mask, STENCIL_MAX);
     }
 
     #[test]

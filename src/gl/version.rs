@@ -30,6 +30,8 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_EXT_separate_specular_color",
     "GL_MESA_window_pos",
     "GL_EXT_stencil_wrap",
+    "GL_ATI_separate_stencil",
+    "GL_EXT_stencil_two_side",
     "GL_EXT_texture_env_add",
     // GL 1.x-era extensions Mesa lists too, each whole in softgl: depth
     // textures and their comparison (every function), wrap modes, square

@@ -22,8 +22,31 @@ pub extern "C" fn glStencilOp(fail: GLenum, zfail: GLenum, zpass: GLenum) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glStencilMask(mask: GLuint) {
     command("glStencilMask", move |ctx| {
-        ctx.state_mut().stencil.write_mask = mask;
+        ctx.state_mut().stencil.set_write_mask(mask);
         Ok(())
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glStencilFuncSeparateATI(frontfunc: GLenum, backfunc: GLenum, ref_: GLint, mask: GLuint) {
+    command("glStencilFuncSeparateATI", move |ctx| {
+        ctx.state_mut()
+            .stencil
+            .set_func_separate_ati(frontfunc, backfunc, ref_, mask)
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glStencilOpSeparateATI(face: GLenum, sfail: GLenum, dpfail: GLenum, dppass: GLenum) {
+    command("glStencilOpSeparateATI", move |ctx| {
+        ctx.state_mut().stencil.set_ops_separate(face, sfail, dpfail, dppass)
+    });
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glActiveStencilFaceEXT(face: GLenum) {
+    command("glActiveStencilFaceEXT", move |ctx| {
+        ctx.state_mut().stencil.set_active_face(face)
     });
 }
 

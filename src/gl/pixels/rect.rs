@@ -126,7 +126,7 @@ pub fn draw_pixels(ctx: &mut Context, image: &GlResult<DrawImage>) -> GlResult {
     let derived = ctx.raster_setup();
     let setup = &derived.raster;
     let cover = pixel_rect::coverage(setup, &place);
-    let stencil_mask = ctx.state().stencil.write_mask as u8;
+    let stencil_mask = ctx.state().stencil.front().write_mask as u8;
     let fb = ctx.framebuffer_mut();
     let mut colors = Vec::new();
     let mut depths = Vec::new();
@@ -254,7 +254,7 @@ pub fn copy_pixels(ctx: &mut Context, x: i32, y: i32, width: i32, height: i32, t
     let derived = ctx.raster_setup();
     let setup = &derived.raster;
     let cover: Coverage = pixel_rect::coverage(setup, &place);
-    let stencil_mask = ctx.state().stencil.write_mask as u8;
+    let stencil_mask = ctx.state().stencil.front().write_mask as u8;
     let fb = ctx.framebuffer_mut();
     let row_of = |v: &[u32], j: usize| v[j * w..(j + 1) * w].to_vec();
     match kind {

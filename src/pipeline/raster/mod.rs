@@ -230,6 +230,8 @@ pub struct RasterSetup {
     /// The fragment setup of filled polygons: `fragment` with the polygon
     /// stipple (which applies to them alone).
     pub fill_fragment: FragmentSetup,
+    /// `fill_fragment` for back-facing polygons (their stencil state).
+    pub back_fill_fragment: FragmentSetup,
     /// Smooth colours perspective-correct (off in the `fast` mode).
     pub perspective_color: bool,
     /// Quads are held back in batches so that they split as llvmpipe
@@ -306,6 +308,7 @@ impl RasterSetup {
         tri: [&WinVertex; 3],
         side: usize,
         flat_color: Option<u32>,
+        f: &FragmentSetup,
         fb: &mut Framebuffer,
         scene: &mut Scene,
     ) -> bool {
@@ -319,7 +322,6 @@ impl RasterSetup {
             (None, Some(shader)) => ColorSource::Phong(shader, side),
             (None, None) => ColorSource::Smooth,
         };
-        let f = &self.fill_fragment;
         let mut t = targets(fb, f.targets);
         per_pixel::draw_triangle(
             pp,
@@ -354,6 +356,7 @@ impl RasterSetup {
                 fb,
                 scene,
                 snapped: None,
+                counter_clockwise: false,
             },
         );
     }
@@ -511,6 +514,9 @@ pub struct Rasterizer<'a> {
     /// The snapped positions an unclipped filled triangle's facing came
     /// from, for its setup.
     snapped: Option<[(i64, i64); 3]>,
+    /// The winding of the polygon the last facing came from, which picks
+    /// its fill's fragment setup.
+    counter_clockwise: bool,
 }
 
 impl Sink for Rasterizer<'_> {
@@ -543,6 +549,7 @@ impl Sink for Rasterizer<'_> {
             Some(p) => triangle::snapped_area(p) as f64,
             None => sink::signed_area(win, Self::xy),
         };
+        self.counter_clockwise = area > 0.0;
         (area != 0.0 && area.is_finite()).then_some(area)
     }
 
@@ -606,12 +613,19 @@ impl Sink for Rasterizer<'_> {
             Some(_) => SpanInterpolation::Flat,
             None => setup.smooth_shading(win),
         };
-        let f = &setup.fill_fragment;
+        // Back faces have their own stencil state (points and lines, also
+        // of polygons, are tested as front faces).
+        let front = self.counter_clockwise == setup.front_is_ccw;
+        let f = if front {
+            &setup.fill_fragment
+        } else {
+            &setup.back_fill_fragment
+        };
         let span_fn = select_span_fn(f, shading, setup.secondary);
         let mut fragment = None;
         for i in 1..win.len() - 1 {
             let tri = [&win[0], &win[i], &win[i + 1]];
-            if setup.per_pixel_triangle(tri, side, flat_color, self.fb, self.scene) {
+            if setup.per_pixel_triangle(tri, side, flat_color, f, self.fb, self.scene) {
                 continue;
             }
             let fragment = *fragment.get_or_insert_with(|| self.scene.fragment_index(f));
