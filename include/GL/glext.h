@@ -425,6 +425,12 @@ void glPointParameteri(GLenum pname, GLint param);
 
 void glPointParameteriv(GLenum pname, const GLint *params);
 
+void glStencilFuncSeparateATI(GLenum frontfunc, GLenum backfunc, GLint ref_, GLuint mask);
+
+void glStencilOpSeparateATI(GLenum face, GLenum sfail, GLenum dpfail, GLenum dppass);
+
+void glActiveStencilFaceEXT(GLenum face);
+
 void glTexImage3DEXT(GLenum target,
                      GLint level,
                      GLenum internalFormat,

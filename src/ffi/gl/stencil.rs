@@ -28,29 +28,6 @@ pub extern "C" fn glStencilMask(mask: GLuint) {
 }
 
 #[unsafe(no_mangle)]
-pub extern "C" fn glStencilFuncSeparateATI(frontfunc: GLenum, backfunc: GLenum, ref_: GLint, mask: GLuint) {
-    command("glStencilFuncSeparateATI", move |ctx| {
-        ctx.state_mut()
-            .stencil
-            .set_func_separate_ati(frontfunc, backfunc, ref_, mask)
-    });
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glStencilOpSeparateATI(face: GLenum, sfail: GLenum, dpfail: GLenum, dppass: GLenum) {
-    command("glStencilOpSeparateATI", move |ctx| {
-        ctx.state_mut().stencil.set_ops_separate(face, sfail, dpfail, dppass)
-    });
-}
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glActiveStencilFaceEXT(face: GLenum) {
-    command("glActiveStencilFaceEXT", move |ctx| {
-        ctx.state_mut().stencil.set_active_face(face)
-    });
-}
-
-#[unsafe(no_mangle)]
 pub extern "C" fn glLogicOp(opcode: GLenum) {
     command("glLogicOp", move |ctx| ctx.state_mut().logic_op.set(opcode));
 }
