@@ -22,7 +22,7 @@ pub extern "C" fn glStencilOp(fail: GLenum, zfail: GLenum, zpass: GLenum) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glStencilMask(mask: GLuint) {
     command("glStencilMask", move |ctx| {
-        ctx.state_mut().stencil.write_mask = mask;
+        ctx.state_mut().stencil.set_write_mask(mask);
         Ok(())
     });
 }
