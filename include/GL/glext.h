@@ -192,6 +192,14 @@ typedef intptr_t GLintptr;
 
 #define GL_SRC2_ALPHA 34186
 
+#define GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION_EXT 36428
+
+#define GL_FIRST_VERTEX_CONVENTION_EXT 36429
+
+#define GL_LAST_VERTEX_CONVENTION_EXT 36430
+
+#define GL_PROVOKING_VERTEX_EXT 36431
+
 #endif  /* __gl_glext_h_ */
 
 #if defined(GL_GLEXT_PROTOTYPES) && !defined(SOFTGL_GLEXT_PROTOTYPES)
@@ -424,6 +432,8 @@ void glPointParameterfvEXT(GLenum pname, const GLfloat *params);
 void glPointParameteri(GLenum pname, GLint param);
 
 void glPointParameteriv(GLenum pname, const GLint *params);
+
+void glProvokingVertexEXT(GLenum mode);
 
 void glTexImage3DEXT(GLenum target,
                      GLint level,

@@ -96,3 +96,8 @@ pub const GL_SRC1_RGB: GLenum = 0x8581;
 pub const GL_SRC2_RGB: GLenum = 0x8582;
 pub const GL_SRC0_ALPHA: GLenum = 0x8588;
 pub const GL_SRC2_ALPHA: GLenum = 0x858A;
+// GL_EXT_provoking_vertex.
+pub const GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION_EXT: GLenum = 0x8E4C;
+pub const GL_FIRST_VERTEX_CONVENTION_EXT: GLenum = 0x8E4D;
+pub const GL_LAST_VERTEX_CONVENTION_EXT: GLenum = 0x8E4E;
+pub const GL_PROVOKING_VERTEX_EXT: GLenum = 0x8E4F;

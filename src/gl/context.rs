@@ -540,7 +540,7 @@ impl Context {
         self.scene.stipple_counter = 0;
         self.render_mode.feedback.line_reset = true;
         self.begin = Some(Begin {
-            assembler: Assembler::new(mode),
+            assembler: Assembler::new(mode, derived.raster.flat_first),
             derived,
             elements: None,
         });

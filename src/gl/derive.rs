@@ -180,6 +180,7 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
         front_is_ccw: p.front_face == GL_CCW,
         polygon_mode: [mode(p.mode[0]), mode(p.mode[1])],
         flat: s.lighting.flat,
+        flat_first: s.lighting.flat_first,
         two_side: lit && s.lighting.model.two_side,
         // Lit, the secondary colour is the separate specular term; unlit,
         // the current secondary colour under GL_COLOR_SUM (§3.9).

@@ -25,6 +25,10 @@ use crate::abi::glext::{
     GL_FOG_COORDINATE_ARRAY_TYPE, GL_FOG_COORDINATE_SOURCE, GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING,
     GL_SECONDARY_COLOR_ARRAY_SIZE, GL_SECONDARY_COLOR_ARRAY_STRIDE, GL_SECONDARY_COLOR_ARRAY_TYPE,
 };
+use crate::abi::glext::{
+    GL_FIRST_VERTEX_CONVENTION_EXT, GL_LAST_VERTEX_CONVENTION_EXT, GL_PROVOKING_VERTEX_EXT,
+    GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION_EXT,
+};
 use crate::abi::types::GLenum;
 use crate::framebuffer::{ACCUM_BITS, DEPTH_BITS, MAX_DIMENSION};
 use crate::pipeline::snap::SUBPIXEL_BITS;
@@ -178,6 +182,13 @@ pub fn get(ctx: &Context, pname: GLenum) -> GlResult<Value> {
             GL_SINGLE_COLOR
         }]),
         GL_SHADE_MODEL => Value::enums(&[if l.flat { GL_FLAT } else { GL_SMOOTH }]),
+        GL_PROVOKING_VERTEX_EXT => Value::enums(&[if l.flat_first {
+            GL_FIRST_VERTEX_CONVENTION_EXT
+        } else {
+            GL_LAST_VERTEX_CONVENTION_EXT
+        }]),
+        // Quads keep their last vertex, as in Mesa's llvmpipe and softpipe.
+        GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION_EXT => b(false),
         GL_COLOR_MATERIAL_FACE => Value::enums(&[l.color_material.faces.to_gl()]),
         GL_COLOR_MATERIAL_PARAMETER => Value::enums(&[l.color_material.mode]),
         GL_MAX_LIGHTS => Value::int(MAX_LIGHTS as i64),

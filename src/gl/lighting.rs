@@ -154,6 +154,9 @@ pub struct Lighting {
     pub rescale_normal: bool,
     /// `GL_SHADE_MODEL` is `GL_FLAT`.
     pub flat: bool,
+    /// `GL_PROVOKING_VERTEX_EXT` is `GL_FIRST_VERTEX_CONVENTION_EXT`. In
+    /// no attribute group: Mesa's `glPopAttrib(GL_LIGHTING_BIT)` leaves it.
+    pub flat_first: bool,
 }
 
 impl Default for Lighting {
@@ -176,6 +179,7 @@ impl Default for Lighting {
             normalize: false,
             rescale_normal: false,
             flat: false,
+            flat_first: false,
         }
     }
 }

@@ -25,6 +25,7 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_EXT_fog_coord",
     "GL_EXT_multi_draw_arrays",
     "GL_EXT_point_parameters",
+    "GL_EXT_provoking_vertex",
     "GL_EXT_rescale_normal",
     "GL_EXT_secondary_color",
     "GL_EXT_separate_specular_color",

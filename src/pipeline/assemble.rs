@@ -126,6 +126,10 @@ pub struct Assembler {
     first: Vertex,
     /// The last four vertices: vertex i is in `ring[i % 4]`.
     ring: [Vertex; 4],
+    /// `GL_FIRST_VERTEX_CONVENTION_EXT`: lines and triangles take their
+    /// flat colour from their first vertex (GL_EXT_provoking_vertex's
+    /// table; quads and polygons keep theirs, quads as in Mesa).
+    flat_first: bool,
     /// A polygon's newest fan triangle (first, i − 1, i) as i, and whether
     /// its first edge is a boundary edge, held back until we know whether
     /// its closing edge is the polygon's last edge.
@@ -133,9 +137,10 @@ pub struct Assembler {
 }
 
 impl Assembler {
-    pub fn new(mode: Mode) -> Self {
+    pub fn new(mode: Mode, flat_first: bool) -> Self {
         Assembler {
             mode,
+            flat_first,
             count: 0,
             first: Vertex::default(),
             ring: [Vertex::default(); 4],
@@ -167,24 +172,32 @@ impl Assembler {
         let ring = &self.ring;
         let at = |back: usize| &ring[(i + 4 - back) % 4]; // vertex i - back
         let (v, p0, p1, p2) = (at(0), at(1), at(2), at(3));
+        let ff = self.flat_first;
+        // The provoking vertex of a line (p0, v) and of a triangle whose
+        // first vertex is p1.
+        let (line_flat, tri_flat) = if ff { (p0, p1) } else { (v, v) };
         match self.mode {
             Mode::Points => emit(Primitive::Point(v)),
             Mode::Lines if i % 2 == 1 => emit(Primitive::Line {
                 v: [p0, v],
-                flat: v,
+                flat: line_flat,
                 restart: true,
             }),
             Mode::LineStrip | Mode::LineLoop if i >= 1 => emit(Primitive::Line {
                 v: [p0, v],
-                flat: v,
+                flat: line_flat,
                 restart: false,
             }),
-            Mode::Triangles if i % 3 == 2 => emit(triangle([p1, p0, v], v, [p1.edge, p0.edge, v.edge])),
+            Mode::Triangles if i % 3 == 2 => emit(triangle([p1, p0, v], tri_flat, [p1.edge, p0.edge, v.edge])),
             Mode::TriangleStrip if i >= 2 => {
                 let order = if i.is_multiple_of(2) { [p1, p0, v] } else { [p0, p1, v] };
-                emit(triangle(order, v, [true; 3]));
+                emit(triangle(order, tri_flat, [true; 3]));
             }
-            Mode::TriangleFan if i >= 2 => emit(triangle([&self.first, p0, v], v, [true; 3])),
+            Mode::TriangleFan if i >= 2 => {
+                // A fan's triangle i is (v1, vi+1, vi+2): first means vi+1.
+                let flat = if ff { p0 } else { v };
+                emit(triangle([&self.first, p0, v], flat, [true; 3]));
+            }
             Mode::Quads if i % 4 == 3 => emit(Primitive::Quad([p2, p1, p0, v])),
             Mode::QuadStrip if i >= 3 && !i.is_multiple_of(2) => {
                 // Quad (2k, 2k+1, 2k+3, 2k+2); flat colour from 2k+3.
@@ -213,7 +226,7 @@ impl Assembler {
         match self.mode {
             Mode::LineLoop if n >= 2 => emit(Primitive::Line {
                 v: [last, &self.first],
-                flat: &self.first,
+                flat: if self.flat_first { last } else { &self.first },
                 restart: false,
             }),
             Mode::Polygon => {
@@ -279,7 +292,11 @@ mod tests {
     }
 
     fn run(mode: Mode, n: usize, edge_off: &[usize]) -> Vec<Rec> {
-        let mut asm = Assembler::new(mode);
+        run_with(mode, n, edge_off, false)
+    }
+
+    fn run_with(mode: Mode, n: usize, edge_off: &[usize], flat_first: bool) -> Vec<Rec> {
+        let mut asm = Assembler::new(mode, flat_first);
         let mut out = Vec::new();
         for i in 0..n {
             asm.push(vertex(i, !edge_off.contains(&i)), &mut |p| record(p, &mut out));
@@ -330,6 +347,30 @@ mod tests {
             vec![([0, 1, 2], 0), ([0, 2, 3], 0), ([0, 3, 4], 0)]
         );
         assert_eq!(run(Mode::Points, 2, &[]), vec![Rec::Point(0), Rec::Point(1)]);
+    }
+
+    #[test]
+    fn first_vertex_convention_follows_the_extension_table() {
+        let first = |mode, n| run_with(mode, n, &[], true);
+        assert_eq!(tris(&first(Mode::Triangles, 6)), vec![([0, 1, 2], 0), ([3, 4, 5], 3)]);
+        assert_eq!(
+            tris(&first(Mode::TriangleStrip, 5)),
+            vec![([0, 1, 2], 0), ([2, 1, 3], 1), ([2, 3, 4], 2)]
+        );
+        assert_eq!(
+            tris(&first(Mode::TriangleFan, 5)),
+            vec![([0, 1, 2], 1), ([0, 2, 3], 2), ([0, 3, 4], 3)]
+        );
+        assert_eq!(first(Mode::Lines, 4), vec![Rec::Line([0, 1], 0), Rec::Line([2, 3], 2)]);
+        assert_eq!(
+            first(Mode::LineLoop, 3),
+            vec![Rec::Line([0, 1], 0), Rec::Line([1, 2], 1), Rec::Line([2, 0], 2)]
+        );
+        // Quads do not follow the convention (Mesa's answer); polygons
+        // keep their first vertex.
+        assert_eq!(tris(&first(Mode::Quads, 4)), tris(&run(Mode::Quads, 4, &[])));
+        assert_eq!(tris(&first(Mode::QuadStrip, 6)), tris(&run(Mode::QuadStrip, 6, &[])));
+        assert_eq!(tris(&first(Mode::Polygon, 5)), tris(&run(Mode::Polygon, 5, &[])));
     }
 
     #[test]

@@ -147,16 +147,7 @@ pub fn send<S: Sink>(prim: &Primitive<'_>, setup: &RasterSetup, sink: &mut S) {
                 sink.line(setup, &wa, &wb, face, false);
             }
         }
-        Primitive::Triangle { v, flat, edges } => {
-            // Feedback: the provoking vertex last, as Mesa orders a
-            // polygon's fan.
-            let (v, edges) = if draw_order && std::ptr::eq(*flat, v[0]) {
-                ([v[1], v[2], v[0]], [edges[1], edges[2], edges[0]])
-            } else {
-                (*v, *edges)
-            };
-            triangle(setup, v, edges, flat, true, sink);
-        }
+        Primitive::Triangle { v, flat, edges } => triangle(setup, *v, *edges, flat, true, sink),
         Primitive::Quad(q) => {
             let split = if draw_order {
                 QuadSplit::OtherDiagonal
@@ -198,6 +189,11 @@ fn triangle<S: Sink>(
     outline_starts: bool,
     sink: &mut S,
 ) {
+    let (v, edges) = if S::ORDER == Order::Draw {
+        provoking_order(v, edges, flat, setup.flat_first)
+    } else {
+        (v, edges)
+    };
     if S::ORDER == Order::Setup && v.iter().all(|v| v.window.inside) {
         // Inside the near and far planes and the guard band (the transform
         // stage found out): no clipping.
@@ -253,6 +249,26 @@ fn triangle<S: Sink>(
         outline_starts: outline_starts || (S::ORDER == Order::Draw && poly.clipped),
     };
     polygon.send(setup, &mut win[..n], sink);
+}
+
+/// A triangle rotated (its winding kept) so that its provoking vertex
+/// comes last, or first under the first-vertex convention: the order in
+/// which Mesa's feedback and selection see it.
+fn provoking_order<'v>(
+    v: [&'v Vertex; 3],
+    edges: [bool; 3],
+    flat: &Vertex,
+    flat_first: bool,
+) -> ([&'v Vertex; 3], [bool; 3]) {
+    let Some(k) = v.iter().position(|&x| std::ptr::eq(x, flat)) else {
+        return (v, edges);
+    };
+    let target = if flat_first { 0 } else { 2 };
+    let shift = (k + 3 - target) % 3;
+    (
+        std::array::from_fn(|j| v[(j + shift) % 3]),
+        std::array::from_fn(|j| edges[(j + shift) % 3]),
+    )
 }
 
 /// A convex polygon after clipping.

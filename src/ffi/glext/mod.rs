@@ -10,6 +10,7 @@ pub mod fog_secondary;
 pub mod multi_draw;
 pub mod occlusion_query;
 pub mod point_params;
+pub mod provoking_vertex;
 pub mod texture3d;
 pub mod transpose;
 pub mod vertex_array;

@@ -210,6 +210,8 @@ pub struct RasterSetup {
     /// Front, back.
     pub polygon_mode: [PolygonMode; 2],
     pub flat: bool,
+    /// The provoking vertex convention is the first vertex.
+    pub flat_first: bool,
     pub two_side: bool,
     pub secondary: bool,
     pub point_size: u32,
