@@ -465,18 +465,18 @@ impl RasterSetup {
             SpanInterpolation::Linear
         };
         let mut t = targets(fb, f.targets);
-        if let Some(width) = self.line_smooth {
-            // Coverage goes into each fragment's own colour.
-            let span_fn = select_span_fn(f, SpanInterpolation::Flat, false);
-            smooth::draw(a, b, width, flat, self.secondary, clip, f, span_fn, &mut t);
-            return;
-        }
-        let span_fn = select_span_fn(f, shading, self.secondary);
         let stipple = self.line_stipple.map(|(pattern, factor)| line::Stipple {
             pattern,
             factor,
             counter: stipple_counter,
         });
+        if let Some(width) = self.line_smooth {
+            // Coverage goes into each fragment's own colour.
+            let span_fn = select_span_fn(f, SpanInterpolation::Flat, false);
+            smooth::draw(a, b, width, flat, self.secondary, clip, f, span_fn, &mut t, stipple);
+            return;
+        }
+        let span_fn = select_span_fn(f, shading, self.secondary);
         line::draw(
             a,
             b,

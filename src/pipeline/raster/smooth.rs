@@ -13,11 +13,14 @@
 //! fragment's colour, depth, fog and texture coordinates are the endpoints'
 //! interpolated at (d_∥ + h_l) / 2h_l.
 //!
-//! Each segment is drawn whole (the joints of a strip overlap, as in Mesa);
-//! the line stipple does not apply.
+//! Each segment is drawn whole (the joints of a strip overlap, as in Mesa).
+//! A stippled segment is cut first, as Mesa's draw module cuts it: one
+//! pattern bit per pixel of its Euclidean length, each run of set bits
+//! drawn as a smooth segment of its own (so each step fades over a pixel).
 
 use glam::Vec4;
 
+use super::line::Stipple;
 use super::{Rect, WinVertex};
 use crate::pipeline::fragment::{FragmentSetup, Span, SpanFn, Targets, pack_unit_color};
 
@@ -128,8 +131,75 @@ pub fn draw(
     f: &FragmentSetup,
     span_fn: SpanFn,
     t: &mut Targets<'_>,
+    stipple: Option<Stipple<'_>>,
 ) {
-    let Some(r) = Rectangle::new(a, b, width) else { return };
+    match stipple {
+        None => draw_part(a, b, (0.0, 1.0), width, flat, secondary, clip, f, span_fn, t),
+        Some(st) => {
+            for range in stipple_runs(a, b, st) {
+                draw_part(a, b, range, width, flat, secondary, clip, f, span_fn, t);
+            }
+        }
+    }
+}
+
+/// The parts of a→b (as ranges of its parameter) that the stipple draws:
+/// bit `counter + i` of the pattern for the i-th pixel of its length
+/// (Euclidean, rounded up, as Mesa measures smooth lines); the counter then
+/// moves on by that many pixels.
+fn stipple_runs(a: &WinVertex, b: &WinVertex, st: Stipple<'_>) -> Vec<(f32, f32)> {
+    let length = (b.x - a.x).hypot(b.y - a.y);
+    let mut runs = Vec::new();
+    if !(length > 0.0 && length.is_finite()) {
+        return runs;
+    }
+    let steps = length.ceil() as u32;
+    let on = |i: u32| {
+        let bit = (st.counter.wrapping_add(i) / st.factor) % 16;
+        st.pattern >> bit & 1 != 0
+    };
+    let mut start = None;
+    for i in 0..steps {
+        match (on(i), start) {
+            (true, None) => start = Some(i),
+            (false, Some(s)) => {
+                runs.push((s as f32 / length, i as f32 / length));
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    if let Some(s) = start {
+        runs.push((s as f32 / length, 1.0));
+    }
+    *st.counter = st.counter.wrapping_add(steps);
+    runs
+}
+
+/// Draws the part `range` (t0, t1) of a→b: a smooth segment from a's and
+/// b's values interpolated at t0 to those at t1.
+#[allow(clippy::too_many_arguments)]
+fn draw_part(
+    a: &WinVertex,
+    b: &WinVertex,
+    (t0, t1): (f32, f32),
+    width: f32,
+    flat: Option<u32>,
+    secondary: bool,
+    clip: &Rect,
+    f: &FragmentSetup,
+    span_fn: SpanFn,
+    t: &mut Targets<'_>,
+) {
+    let at = |p: f32, q: f32, k: f32| p + (q - p) * k;
+    let ends = |k: f32| WinVertex {
+        x: at(a.x, b.x, k),
+        y: at(a.y, b.y, k),
+        ..WinVertex::default()
+    };
+    let Some(r) = Rectangle::new(&ends(t0), &ends(t1), width) else {
+        return;
+    };
     let Some((y0, y1, bx0, bx1)) = r.bounds(clip) else {
         return;
     };
@@ -158,7 +228,7 @@ pub fn draw(
                 continue;
             }
             let (along, across) = r.offsets(x, y);
-            let k = ((along + r.half_length) / (2.0 * r.half_length)).clamp(0.0, 1.0);
+            let k = t0 + (t1 - t0) * ((along + r.half_length) / (2.0 * r.half_length)).clamp(0.0, 1.0);
             let mut c = ca.lerp(cb, k);
             c.w *= r.coverage(along, across);
             s.y = y;
