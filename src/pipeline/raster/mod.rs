@@ -210,6 +210,8 @@ pub struct RasterSetup {
     /// Front, back.
     pub polygon_mode: [PolygonMode; 2],
     pub flat: bool,
+    /// The provoking vertex convention is the first vertex.
+    pub flat_first: bool,
     pub two_side: bool,
     pub secondary: bool,
     pub point_size: u32,
@@ -458,18 +460,18 @@ impl RasterSetup {
             SpanInterpolation::Linear
         };
         let mut t = targets(fb, f.targets);
-        if let Some(width) = self.line_smooth {
-            // Coverage goes into each fragment's own colour.
-            let span_fn = select_span_fn(f, SpanInterpolation::Flat, false);
-            smooth::draw(a, b, width, flat, self.secondary, clip, f, span_fn, &mut t);
-            return;
-        }
-        let span_fn = select_span_fn(f, shading, self.secondary);
         let stipple = self.line_stipple.map(|(pattern, factor)| line::Stipple {
             pattern,
             factor,
             counter: stipple_counter,
         });
+        if let Some(width) = self.line_smooth {
+            // Coverage goes into each fragment's own colour.
+            let span_fn = select_span_fn(f, SpanInterpolation::Flat, false);
+            smooth::draw(a, b, width, flat, self.secondary, clip, f, span_fn, &mut t, stipple);
+            return;
+        }
+        let span_fn = select_span_fn(f, shading, self.secondary);
         line::draw(
             a,
             b,
