@@ -1,9 +1,9 @@
 //! GLU's image scaling and mipmap builders against SGI's:
 //! `c_tests/glu/mipmap.c` prints the bytes `gluScaleImage` writes and the
-//! levels `gluBuild1DMipmaps`, `gluBuild2DMipmaps` and the `*MipmapLevels`
-//! forms (1D, 2D and 3D) upload (read back from the texture), for many
-//! sizes, formats, types and pixel-store modes, and the error codes of bad
-//! arguments.
+//! levels `gluBuild1DMipmaps`, `gluBuild2DMipmaps`, `gluBuild3DMipmaps` and
+//! the `*MipmapLevels` forms (1D, 2D and 3D) upload (read back from the
+//! texture), for many sizes, formats, types and pixel-store modes, and the
+//! error codes of bad arguments.
 //! Built against the system's GLU (SGI's sample implementation, as Mesa
 //! ships it) over Mesa and against softgl, the two listings must be
 //! identical byte for byte.
@@ -40,6 +40,12 @@ fn builders_match_sgi_glu() {
         "  level 3 1x1x1 ",
         "build3dlevels 1908 8033 4x4x2 0 0 2: 0",
         "build3dlevels errors 100901 100900 100900 100904 100901 100901",
+        "build3d 1908 1401 5x3x6: 0",
+        "build3d 1908 1401 3x3x3: 0",
+        "build3d 1908 1406 6x2x5: 0",
+        "build3d 1908 1401 3x2x4: 0",
+        "  level 3 1x1x1 ",
+        "build3d errors 100901 100901 100900 100900 100904",
         "scale errors 100901 0 100900 100904 100904",
         "build2d errors 100901 100900 100900 100900 100904",
         "unpack alignment restored 4",

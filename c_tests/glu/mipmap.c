@@ -190,6 +190,22 @@ static void build3d_levels(GLenum format, GLenum type, int w, int h, int d, int 
     show_levels_3d(format, type);
 }
 
+/* gluBuild3DMipmaps: the nearest power-of-two size the 3D proxy takes,
+ * the volume box-filtered to it when it is not that size, then halved. */
+static void build3d(GLenum format, GLenum type, int w, int h, int d)
+{
+    GLint r;
+    size_t n = (size_t)w * (h + 2) * (d + 1) * bytes_per_pixel(format, type) + 64;
+    if (type == GL_FLOAT)
+        fill_floats(n / 4);
+    else
+        fill_input(n);
+    fresh_texture(GL_TEXTURE_3D);
+    r = gluBuild3DMipmaps(GL_TEXTURE_3D, GL_RGBA8, w, h, d, format, type, input);
+    printf("build3d %04x %04x %dx%dx%d: %d\n", format, type, w, h, d, r);
+    show_levels_3d(format, type);
+}
+
 int main(void)
 {
     static const GLenum plain[] = {GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT,
@@ -324,6 +340,35 @@ int main(void)
            gluBuild3DMipmapLevels(GL_TEXTURE_3D, GL_RGBA, 4, 4, 4, GL_RGB, GL_UNSIGNED_SHORT_4_4_4_4, 0, 0, 0, input),
            gluBuild3DMipmapLevels(GL_TEXTURE_3D, GL_RGBA, 4, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, 0, 0, 3, input),
            gluBuild3DMipmapLevels(GL_TEXTURE_3D, GL_RGBA, 3, 5, 6, GL_RGBA, GL_UNSIGNED_BYTE, 0, 0, 0, input));
+    /* gluBuild3DMipmaps on power-of-two and other volumes, with the
+     * pairs above; the same limits on row sizes and swapping apply. */
+    build3d(GL_RGBA, GL_UNSIGNED_BYTE, 4, 4, 4);
+    build3d(GL_RGBA, GL_UNSIGNED_BYTE, 5, 3, 6);
+    build3d(GL_RGBA, GL_UNSIGNED_BYTE, 3, 3, 3);
+    build3d(GL_RGBA, GL_UNSIGNED_BYTE, 1, 1, 5);
+    build3d(GL_RGBA, GL_SHORT, 1, 5, 3);
+    build3d(GL_RGBA, GL_FLOAT, 6, 2, 5);
+    build3d(GL_RGBA, GL_UNSIGNED_INT, 3, 2, 2);
+    build3d(GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE, 6, 2, 3);
+    build3d(GL_RGBA, GL_UNSIGNED_SHORT_4_4_4_4, 5, 4, 2);
+    build3d(GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, 3, 2, 4);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    build3d(GL_LUMINANCE, GL_UNSIGNED_BYTE, 7, 1, 3);
+    build3d(GL_LUMINANCE, GL_INT, 3, 3, 4);
+    build3d(GL_RGB, GL_UNSIGNED_SHORT_5_6_5, 3, 2, 4);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glPixelStorei(GL_UNPACK_SKIP_IMAGES, 1);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 1);
+    build3d(GL_RGBA, GL_UNSIGNED_BYTE, 3, 2, 4);
+    build3d(GL_RGBA, GL_UNSIGNED_BYTE, 2, 2, 4);
+    glPixelStorei(GL_UNPACK_SKIP_IMAGES, 0);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    printf("build3d errors %d %d %d %d %d\n",
+           gluBuild3DMipmaps(GL_TEXTURE_3D, GL_RGBA, 4, 0, 4, GL_RGBA, GL_UNSIGNED_BYTE, input),
+           gluBuild3DMipmaps(GL_TEXTURE_3D, GL_RGBA, 4, 4, -1, GL_RGBA, GL_UNSIGNED_BYTE, input),
+           gluBuild3DMipmaps(GL_TEXTURE_3D, GL_RGBA, 4, 4, 4, GL_COLOR_INDEX, GL_BITMAP, input),
+           gluBuild3DMipmaps(GL_TEXTURE_3D, GL_RGBA, 4, 4, 4, 0x1234, GL_UNSIGNED_BYTE, input),
+           gluBuild3DMipmaps(GL_TEXTURE_3D, GL_RGBA, 4, 4, 4, GL_RGB, GL_UNSIGNED_SHORT_4_4_4_4, input));
     printf("gl error %d\n", (int)glGetError());
     return 0;
 }

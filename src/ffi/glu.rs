@@ -6,7 +6,7 @@ use std::ffi::CStr;
 
 use super::boundary::{array, contained, write_array};
 use crate::abi::gl::*;
-use crate::abi::glu::{GLU_INVALID_OPERATION, GLU_OUT_OF_MEMORY};
+use crate::abi::glu::GLU_OUT_OF_MEMORY;
 use crate::abi::types::*;
 use crate::client::texture::tex_gl;
 use crate::client::{GlSink, gl};
@@ -414,23 +414,7 @@ pub extern "C" fn gluPartialDisk(
     });
 }
 
-// ---- not implemented yet: mipmaps ----
-//
-// Programs link and run; each reports itself once on stderr. gluNew* return
-// null, which every other GLU function accepts and ignores.
-
-fn ignored(name: &'static str) {
-    // Registers the misuse report's at-exit print when it is on; the note
-    // itself is always taken (it also feeds SOFTGL_UNIMPLEMENTED_FILE).
-    super::boundary::report_on();
-    crate::gl::diagnostics::unimplemented(name);
-    static REPORTED: std::sync::Mutex<Vec<&'static str>> = std::sync::Mutex::new(Vec::new());
-    let mut r = REPORTED.lock().unwrap_or_else(|p| p.into_inner());
-    if !r.contains(&name) {
-        r.push(name);
-        eprintln!("softgl: {name} is not implemented yet; the call is ignored");
-    }
-}
+// ---- mipmaps ----
 
 /// # Safety
 /// `data` must be null or hold the image as the unpack modes lay it out.
@@ -572,20 +556,17 @@ pub unsafe extern "C" fn gluBuild3DMipmapLevels(
         max,
     };
     let size = (width, height, depth);
-    let len = mipmap::volume_extent(size, format, type_, &tex_gl().unpack_modes()).unwrap_or(0);
-    let image: &[u8] = if data.is_null() || len == 0 {
-        &[]
-    } else {
-        // SAFETY: the caller guarantees the volume's bytes at `data`.
-        unsafe { std::slice::from_raw_parts(data.cast::<u8>(), len) }
-    };
+    // SAFETY: the volume is read as GLU reads it; null is an empty volume.
+    let image = unsafe { volume_source(size, format, type_, data) };
     mipmap_result("gluBuild3DMipmapLevels", || {
         mipmap::build_3d_levels(tex_gl(), &b, size, image)
     })
 }
 
+/// # Safety
+/// `data` must be null or hold the volume as the unpack modes lay it out.
 #[unsafe(no_mangle)]
-pub extern "C" fn gluBuild3DMipmaps(
+pub unsafe extern "C" fn gluBuild3DMipmaps(
     target: GLenum,
     internalFormat: GLint,
     width: GLsizei,
@@ -595,9 +576,39 @@ pub extern "C" fn gluBuild3DMipmaps(
     type_: GLenum,
     data: *const GLvoid,
 ) -> GLint {
-    let _ = (target, internalFormat, width, height, depth, format, type_, data);
-    ignored("gluBuild3DMipmaps");
-    GLU_INVALID_OPERATION as GLint
+    let b = Build {
+        target,
+        internal: internalFormat,
+        format,
+        ty: type_,
+        user_level: 0,
+        base: 0,
+        max: 0,
+    };
+    let size = (width, height, depth);
+    // SAFETY: the volume is read as GLU reads it; null is an empty volume.
+    let image = unsafe { volume_source(size, format, type_, data) };
+    mipmap_result("gluBuild3DMipmaps", || mipmap::build_3d(tex_gl(), &b, size, image))
+}
+
+/// The client volume a 3D builder reads: its extent under the unpack
+/// modes, or nothing for null data or a volume too large to address.
+///
+/// # Safety
+/// `data` must be null or hold that many bytes.
+unsafe fn volume_source<'a>(
+    size: (GLsizei, GLsizei, GLsizei),
+    format: GLenum,
+    ty: GLenum,
+    data: *const GLvoid,
+) -> &'a [u8] {
+    let len = mipmap::volume_extent(size, format, ty, &tex_gl().unpack_modes()).unwrap_or(0);
+    if data.is_null() || len == 0 {
+        &[]
+    } else {
+        // SAFETY: the caller guarantees the volume's bytes at `data`.
+        unsafe { std::slice::from_raw_parts(data.cast::<u8>(), len) }
+    }
 }
 
 /// # Safety

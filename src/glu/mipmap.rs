@@ -606,6 +606,116 @@ fn empty_image(m: &StoreModes, width: usize, height: usize, format: GLenum, ty: 
     }
 }
 
+/// The input pixels under output pixel `i` of a box filter from `n_in` to
+/// `n_out` pixels, as (index, coverage), with SGI's single-precision
+/// edges and wrapping at the ends.
+fn box_pieces(n_in: usize, n_out: usize, i: usize) -> Vec<(usize, f32)> {
+    let conv = n_in as f32 / n_out as f32;
+    let centre = (f64::from(conv) * (i as f64 + 0.5)) as f32;
+    let (low, high) = if n_in > n_out {
+        let half = conv / 2.0;
+        (centre - half, centre + half)
+    } else {
+        ((f64::from(centre) - 0.5) as f32, (f64::from(centre) + 0.5) as f32)
+    };
+    let mut v = Vec::new();
+    let mut pos = low;
+    let mut whole = f64::from(pos).floor() as i64;
+    while pos < high {
+        let index = (whole + n_in as i64).rem_euclid(n_in as i64) as usize;
+        let next = (whole + 1) as f32;
+        let part = if high < next { high - pos } else { next - pos };
+        v.push((index, part));
+        whole += 1;
+        pos = whole as f32;
+    }
+    v
+}
+
+/// SGI's `scaleInternal3D`: 16-bit components box-filtered from `size`
+/// to `out` voxels (coverage-weighted, wrapping at the edges, rounded).
+/// Unlike the 2D filter it has no special case for exact halvings.
+fn scale_16_3d(c: usize, size: (usize, usize, usize), src: &[u16], out: (usize, usize, usize)) -> GluResult<Vec<u16>> {
+    let (win, hin, din) = size;
+    let (wout, hout, dout) = out;
+    let mut dst = scratch::<u16>(volume_len(out, c)?)?;
+    let xs: Vec<_> = (0..wout).map(|j| box_pieces(win, wout, j)).collect();
+    let ys: Vec<_> = (0..hout).map(|i| box_pieces(hin, hout, i)).collect();
+    let mut at = 0;
+    for d in 0..dout {
+        let zs = box_pieces(din, dout, d);
+        for y_pieces in &ys {
+            for x_pieces in &xs {
+                let mut totals = [0.0f32; 4];
+                let mut volume = 0.0f32;
+                for &(zi, zp) in &zs {
+                    for &(yi, yp) in y_pieces {
+                        for &(xi, xp) in x_pieces {
+                            let percent = xp * yp * zp;
+                            volume += percent;
+                            let from = (xi + yi * win + zi * win * hin) * c;
+                            for (k, t) in totals.iter_mut().enumerate().take(c) {
+                                *t += f32::from(src[from + k]) * percent;
+                            }
+                        }
+                    }
+                }
+                for (k, t) in totals.iter().enumerate().take(c) {
+                    let v = (f64::from(*t) + 0.5) / f64::from(volume);
+                    dst[at + k] = c_to_int(v) as u16;
+                }
+                at += c;
+            }
+        }
+    }
+    Ok(dst)
+}
+
+/// `w × h × d × k`, or `GLU_OUT_OF_MEMORY` when it does not fit a `usize`.
+fn volume_len(size: (usize, usize, usize), k: usize) -> GluResult<usize> {
+    size.0
+        .checked_mul(size.1)
+        .and_then(|n| n.checked_mul(size.2))
+        .and_then(|n| n.checked_mul(k))
+        .ok_or(GLU_OUT_OF_MEMORY)
+}
+
+/// SGI's `gluScaleImage3D` as `gluBuild3DMipmaps` uses it: the client
+/// volume (under the unpack modes `m`) read as 16-bit components, scaled
+/// to `out`, and written back in its own type, tightly packed.
+fn scale_volume(
+    m: &StoreModes,
+    format: GLenum,
+    ty: Type,
+    size: (usize, usize, usize),
+    data: &[u8],
+    out: (usize, usize, usize),
+) -> GluResult<Vec<u8>> {
+    let (w, h, _) = size;
+    let c = format_components(format);
+    let slice_len = volume_len((w, h, 1), c)?;
+    let mut before = scratch::<u16>(volume_len(size, c)?)?;
+    let l = layout(w, format, ty, m);
+    let per_image = if m.image_height > 0 { m.image_height as usize } else { h };
+    let image_bytes = per_image.saturating_mul(l.row);
+    let first = (m.skip_images.max(0) as usize).saturating_mul(image_bytes);
+    for (z, dst) in before.chunks_exact_mut(slice_len).enumerate() {
+        let at = first.saturating_add(z.saturating_mul(image_bytes));
+        let slice = data.get(at..).unwrap_or(&[]);
+        dst.copy_from_slice(&fill_image(m, w, h, format, ty, slice)?);
+    }
+    let after = scale_16_3d(c, size, &before, out)?;
+    let group = Pixels::new(format, ty).group();
+    let mut bytes = scratch::<u8>(volume_len(out, group)?)?;
+    let tight = StoreModes {
+        alignment: 1,
+        ..StoreModes::default()
+    };
+    // A tight volume is one image of height × depth rows.
+    empty_image(&tight, out.0, out.1 * out.2, format, ty, &after, &mut bytes);
+    Ok(bytes)
+}
+
 /// SGI's `scale_internal`: 16-bit components box-filtered from
 /// `win × hin` to `wout × hout` (coverage-weighted, wrapping at the edges,
 /// rounded); an exact halving is the rounded mean of 2×2 blocks.
@@ -624,38 +734,10 @@ fn scale_16(c: usize, win: usize, hin: usize, src: &[u16], wout: usize, hout: us
         }
         return Ok(out);
     }
-    // Box edges in input pixels, in float as SGI computes them.
-    let bounds = |n_in: usize, n_out: usize, i: usize| -> (f32, f32) {
-        let conv = n_in as f32 / n_out as f32;
-        let centre = (f64::from(conv) * (i as f64 + 0.5)) as f32;
-        if n_in > n_out {
-            let half = conv / 2.0;
-            (centre - half, centre + half)
-        } else {
-            ((f64::from(centre) - 0.5) as f32, (f64::from(centre) + 0.5) as f32)
-        }
-    };
-    // The pieces of [low, high) in whole pixels: (index, coverage).
-    let pieces = |low: f32, high: f32, n: usize| {
-        let mut v = Vec::new();
-        let mut pos = low;
-        let mut whole = f64::from(pos).floor() as i64;
-        while pos < high {
-            let index = (whole + n as i64).rem_euclid(n as i64) as usize;
-            let next = (whole + 1) as f32;
-            let part = if high < next { high - pos } else { next - pos };
-            v.push((index, part));
-            whole += 1;
-            pos = whole as f32;
-        }
-        v
-    };
     for i in 0..hout {
-        let (lowy, highy) = bounds(hin, hout, i);
-        let ys = pieces(lowy, highy, hin);
+        let ys = box_pieces(hin, hout, i);
         for j in 0..wout {
-            let (lowx, highx) = bounds(win, wout, j);
-            let xs = pieces(lowx, highx, win);
+            let xs = box_pieces(win, wout, j);
             let mut totals = [0.0f32; 4];
             let mut area = 0.0f32;
             for &(yi, yp) in &ys {
@@ -1342,31 +1424,88 @@ pub fn build_3d_levels(gl: &dyn TexSink, b: &Build, size: (i32, i32, i32), data:
     }
     let log = exact_log2(size.0).max(exact_log2(size.1)).max(exact_log2(size.2));
     check_levels(b, log)?;
-    build_3d_core(gl, b, size, ty, data)
+    build_3d_core(gl, b, size, size, ty, data)
 }
 
-/// SGI's `gluBuild3DMipmapLevelsCore` for an image used at its own size:
-/// level `user_level` is the client's volume, each further one the
-/// halving of the one before, down to 1×1×1.
-fn build_3d_core(gl: &dyn TexSink, b: &Build, size: (i32, i32, i32), ty: Type, data: &[u8]) -> GluResult {
+/// SGI's `closestFit3D`: the largest power-of-two size near the volume's
+/// whose level 1 the GL's 3D proxy accepts (1×1×1 when none does).
+fn closest_fit_3d(gl: &dyn TexSink, b: &Build, size: (i32, i32, i32)) -> (i32, i32, i32) {
+    let half = |v: i32| if v > 1 { v >> 1 } else { v };
+    let mut fit = (nearest_power(size.0), nearest_power(size.1), nearest_power(size.2));
+    loop {
+        let one = (half(fit.0), half(fit.1), half(fit.2));
+        gl.tex_image_3d(GL_PROXY_TEXTURE_3D, 1, b.internal, one, b.format, b.ty, &[]);
+        if gl.proxy_width(GL_PROXY_TEXTURE_3D) != 0 || fit == (1, 1, 1) {
+            return fit;
+        }
+        fit = one;
+    }
+}
+
+/// `gluBuild3DMipmaps`.
+pub fn build_3d(gl: &dyn TexSink, b: &Build, size: (i32, i32, i32), data: &[u8]) -> GluResult {
+    let ty = check_args(b.format, b.ty)?;
+    if size.0 < 1 || size.1 < 1 || size.2 < 1 {
+        return Err(GLU_INVALID_VALUE);
+    }
+    if ty == Type::Bitmap {
+        return Err(GLU_INVALID_ENUM);
+    }
+    let fit = closest_fit_3d(gl, b, size);
+    let all = Build {
+        user_level: 0,
+        base: 0,
+        max: exact_log2(fit.0).max(exact_log2(fit.1)).max(exact_log2(fit.2)),
+        ..*b
+    };
+    build_3d_core(gl, &all, size, fit, ty, data)
+}
+
+/// SGI's `gluBuild3DMipmapLevelsCore`: level `user_level` is the client's
+/// volume (box-filtered to `fit` when that is not its size), each further
+/// one the halving of the one before, down to 1×1×1.
+fn build_3d_core(
+    gl: &dyn TexSink,
+    b: &Build,
+    size: (i32, i32, i32),
+    fit: (i32, i32, i32),
+    ty: Type,
+    data: &[u8],
+) -> GluResult {
     let px = Pixels::new(b.format, ty);
     let group = px.group();
     let modes = gl.unpack_modes();
     let l = layout(size.0 as usize, b.format, ty, &modes);
-    let (mut w, mut h, mut d) = (size.0 as usize, size.1 as usize, size.2 as usize);
-    let per_image = if modes.image_height > 0 {
-        modes.image_height as usize
+    let dims = |s: (i32, i32, i32)| (s.0.max(1) as usize, s.1.max(1) as usize, s.2.max(1) as usize);
+    let scaled;
+    let (user, (mut w, mut h, mut d)) = if size == fit {
+        let h = size.1 as usize;
+        let per_image = if modes.image_height > 0 {
+            modes.image_height as usize
+        } else {
+            h
+        };
+        let user = Volume {
+            data,
+            start: l.start + modes.skip_images.max(0) as usize * per_image * l.row,
+            row: l.row,
+            image: per_image * l.row,
+            swap: l.swap,
+        };
+        (user, dims(size))
     } else {
-        h
+        let (fw, fh, fd) = dims(fit);
+        scaled = scale_volume(&modes, b.format, ty, dims(size), data, (fw, fh, fd))?;
+        let user = Volume {
+            data: &scaled,
+            start: 0,
+            row: fw * group,
+            image: fw * fh * group,
+            swap: false,
+        };
+        (user, (fw, fh, fd))
     };
-    let user = Volume {
-        data,
-        start: l.start + modes.skip_images.max(0) as usize * per_image * l.row,
-        row: l.row,
-        image: per_image * l.row,
-        swap: l.swap,
-    };
-    let levels = exact_log2(size.0).max(exact_log2(size.1)).max(exact_log2(size.2)) + b.user_level;
+    let levels = exact_log2(fit.0).max(exact_log2(fit.1)).max(exact_log2(fit.2)) + b.user_level;
     let _restore = Restore { gl, modes };
     tight(gl);
     let upload = |level: i32, dims: (usize, usize, usize), bytes: &[u8]| {
@@ -1378,10 +1517,10 @@ fn build_3d_core(gl: &dyn TexSink, b: &Build, size: (i32, i32, i32), ty: Type, d
     let mut level = b.user_level;
     if b.wanted(level) {
         // The client's volume, tightly packed in native byte order.
-        let mut copy = scratch::<u8>(w * h * d * group)?;
+        let mut copy = scratch::<u8>(volume_len((w, h, d), group)?)?;
         for (i, dst) in copy.chunks_exact_mut(w * group).enumerate() {
             let from = user.start + (i / h) * user.image + (i % h) * user.row;
-            if let Some(src) = data.get(from..from + w * group) {
+            if let Some(src) = user.data.get(from..from + w * group) {
                 dst.copy_from_slice(src);
             }
         }
