@@ -341,7 +341,9 @@ int main(void)
            gluBuild3DMipmapLevels(GL_TEXTURE_3D, GL_RGBA, 4, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, 0, 0, 3, input),
            gluBuild3DMipmapLevels(GL_TEXTURE_3D, GL_RGBA, 3, 5, 6, GL_RGBA, GL_UNSIGNED_BYTE, 0, 0, 0, input));
     /* gluBuild3DMipmaps on power-of-two and other volumes, with the
-     * pairs above; the same limits on row sizes and swapping apply. */
+     * pairs above; the same limits on row sizes and swapping apply, and
+     * no rescaled volume is one row high and deeper than 2: SGI's halving
+     * then keeps the first level's image size and reads past the level. */
     build3d(GL_RGBA, GL_UNSIGNED_BYTE, 4, 4, 4);
     build3d(GL_RGBA, GL_UNSIGNED_BYTE, 5, 3, 6);
     build3d(GL_RGBA, GL_UNSIGNED_BYTE, 3, 3, 3);
@@ -353,7 +355,7 @@ int main(void)
     build3d(GL_RGBA, GL_UNSIGNED_SHORT_4_4_4_4, 5, 4, 2);
     build3d(GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, 3, 2, 4);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    build3d(GL_LUMINANCE, GL_UNSIGNED_BYTE, 7, 1, 3);
+    build3d(GL_LUMINANCE, GL_UNSIGNED_BYTE, 7, 2, 3);
     build3d(GL_LUMINANCE, GL_INT, 3, 3, 4);
     build3d(GL_RGB, GL_UNSIGNED_SHORT_5_6_5, 3, 2, 4);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
