@@ -54,8 +54,9 @@ options:
                     scene's own count)
   --process-runs N  processes per repeat for the whole-process scene (default 10)
   --scenes LIST     comma-separated scenes (default all): lecture_sphere,
-                    dense_sphere, fill_rate, gears, gears_lists,
-                    tiny_triangles, calls, calls_lists, process_sphere
+                    dense_sphere, fill_rate, textured_fill, gears,
+                    gears_lists, tiny_triangles, calls, calls_lists,
+                    process_sphere
   --impls LIST      comma-separated implementations (default all): softgl,
                     softgl-1, llvmpipe-1, llvmpipe-2, softpipe
   --write FILE      also write the tables into FILE (between its marker
@@ -163,7 +164,7 @@ struct Scene {
     process: bool,
 }
 
-const SCENES: [Scene; 9] = [
+const SCENES: [Scene; 10] = [
     Scene {
         name: "lecture_sphere",
         about: "(a) the lecture's sphere: tetrahedron subdivided 5 times, wire/flat/smooth, 500×500",
@@ -182,6 +183,13 @@ const SCENES: [Scene; 9] = [
         name: "fill_rate",
         about: "(c) 32 full-screen smooth quads, depth-tested, 1920×1080",
         source: "bench/fill_rate.c",
+        args: &[],
+        process: false,
+    },
+    Scene {
+        name: "textured_fill",
+        about: "(h) 12 full-screen layers of a mipmapped 256×256 texture, trilinear, modulated, 6 of them receding in perspective, depth-tested, 1920×1080",
+        source: "bench/textured_fill.c",
         args: &[],
         process: false,
     },

@@ -56,7 +56,8 @@ options:
   --modes LIST    comma-separated modes, each QUALITY or QUALITY/SHADING/SPECULAR
                   (e.g. exact or fast/phong/blinn; default: all 12)
   --scenes LIST   comma-separated scenes (default all): lecture_sphere,
-                  dense_sphere, fill_rate, gears, tiny_triangles, lit_sphere
+                  dense_sphere, fill_rate, textured_fill, gears,
+                  tiny_triangles, lit_sphere
   --levels LIST   subdivision depths of the lit sphere (default 2,4,7)
   --no-corpus     leave out the C corpus
   --no-toggles    leave out the feature-toggle benchmarks
