@@ -243,7 +243,7 @@ impl TextureStage {
                     GL_LINEAR
                 };
                 // The nearest level: λ rounded.
-                let d = (lambda + 0.5).floor().max(0.0) as usize;
+                let d = floor(lambda + 0.5).max(0.0) as usize;
                 self.sample_level(&chain[d.min(last)], filter, c)
             }
             _ => {
@@ -252,7 +252,7 @@ impl TextureStage {
                 } else {
                     GL_LINEAR
                 };
-                let d = lambda.floor();
+                let d = floor(lambda);
                 let lo = d as usize;
                 if lo >= last {
                     return self.sample_level(&chain[last], filter, c);
@@ -305,6 +305,20 @@ impl TextureStage {
             (lo[k], hi[k], w[k]) = wrap_linear(self.wrap[k], c[k], level.size[k]);
         }
         let [a, b, g] = w;
+        // The common case, a 2D colour texture with all four texels inside
+        // (no border, no depth comparison): read them straight from the level.
+        if dims == 2 && !self.depth && self.compare.is_none() {
+            if let (Some(i0), Some(i1), Some(j0), Some(j1)) = (lo[0], hi[0], lo[1], hi[1]) {
+                let width = level.size[0];
+                let at = |i: usize, j: usize| level.texels[j * width + i].map(f32::from);
+                let (t00, t10, t01, t11) = (at(i0, j0), at(i1, j0), at(i0, j1), at(i1, j1));
+                return std::array::from_fn(|k| {
+                    let lo = t00[k] + (t10[k] - t00[k]) * a;
+                    let hi = t01[k] + (t11[k] - t01[k]) * a;
+                    lo + (hi - lo) * b
+                });
+            }
+        }
         let bilinear = |z: Option<usize>| {
             let t00 = self.texel(level, [lo[0], lo[1], z], r);
             let t10 = self.texel(level, [hi[0], lo[1], z], r);
@@ -409,9 +423,9 @@ impl TextureStage {
 fn wrap_nearest(mode: GLenum, s: f32, size: usize) -> Option<usize> {
     let n = size as f32;
     let last = size as i64 - 1;
-    let index = |u: f32| (u.floor() as i64).clamp(i64::MIN / 2, i64::MAX / 2);
+    let index = |u: f32| (floor(u) as i64).clamp(i64::MIN / 2, i64::MAX / 2);
     match mode {
-        GL_REPEAT => Some(index((s - s.floor()) * n).clamp(0, last) as usize),
+        GL_REPEAT => Some(index((s - floor(s)) * n).clamp(0, last) as usize),
         GL_MIRRORED_REPEAT => Some(index(mirror(s) * n).clamp(0, last) as usize),
         GL_CLAMP_TO_BORDER => {
             let i = index(s * n);
@@ -429,13 +443,13 @@ fn wrap_linear(mode: GLenum, s: f32, size: usize) -> (Option<usize>, Option<usiz
     let last = size as i64 - 1;
     let split = |u: f32| {
         let u = u - 0.5;
-        let f = u.floor();
+        let f = floor(u);
         ((f as i64).clamp(i64::MIN / 2, i64::MAX / 2), u - f)
     };
     let in_range = |i: i64| (0..=last).contains(&i).then_some(i as usize);
     match mode {
         GL_REPEAT => {
-            let (i, a) = split((s - s.floor()) * n);
+            let (i, a) = split((s - floor(s)) * n);
             let m = size as i64;
             (Some(i.rem_euclid(m) as usize), Some((i + 1).rem_euclid(m) as usize), a)
         }
@@ -461,9 +475,22 @@ fn wrap_linear(mode: GLenum, s: f32, size: usize) -> (Option<usize>, Option<usiz
     }
 }
 
+/// `x.floor()`, without the library call `f32::floor` becomes on the
+/// baseline x86-64 target (no SSE4.1 rounding instruction): values of 2^23
+/// and more in magnitude are whole already, and NaN stays NaN.
+#[inline]
+fn floor(x: f32) -> f32 {
+    if x.abs() < 8_388_608.0 {
+        let t = x as i32 as f32;
+        if t > x { t - 1.0 } else { t }
+    } else {
+        x
+    }
+}
+
 /// MIRRORED_REPEAT's coordinate: the fraction, reversed on odd repeats.
 fn mirror(s: f32) -> f32 {
-    let f = s.floor();
+    let f = floor(s);
     let frac = s - f;
     if (f as i64).rem_euclid(2) == 0 {
         frac
@@ -577,6 +604,39 @@ mod tests {
             t(GL_CLAMP_TO_BORDER).sample([-0.1, 0.5, 0.5], 0.0),
             [0.0, 0.0, 255.0, 255.0]
         );
+    }
+
+    #[test]
+    fn floor_is_f32_floor() {
+        for x in [
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.0,
+            -1.0,
+            1.5,
+            -1.5,
+            2.75,
+            -2.75,
+            1e-30,
+            -1e-30,
+            8_388_607.5,
+            -8_388_607.5,
+            8_388_608.0,
+            -8_388_609.0,
+            3e9,
+            -3e9,
+            1e30,
+            -1e30,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::MAX,
+            f32::MIN,
+        ] {
+            assert_eq!(floor(x), x.floor(), "{x}");
+        }
+        assert!(floor(f32::NAN).is_nan());
     }
 
     #[test]
