@@ -307,17 +307,19 @@ impl TextureStage {
         let [a, b, g] = w;
         // The common case, a 2D colour texture with all four texels inside
         // (no border, no depth comparison): read them straight from the level.
-        if dims == 2 && !self.depth && self.compare.is_none() {
-            if let (Some(i0), Some(i1), Some(j0), Some(j1)) = (lo[0], hi[0], lo[1], hi[1]) {
-                let width = level.size[0];
-                let at = |i: usize, j: usize| level.texels[j * width + i].map(f32::from);
-                let (t00, t10, t01, t11) = (at(i0, j0), at(i1, j0), at(i0, j1), at(i1, j1));
-                return std::array::from_fn(|k| {
-                    let lo = t00[k] + (t10[k] - t00[k]) * a;
-                    let hi = t01[k] + (t11[k] - t01[k]) * a;
-                    lo + (hi - lo) * b
-                });
-            }
+        if dims == 2
+            && !self.depth
+            && self.compare.is_none()
+            && let (Some(i0), Some(i1), Some(j0), Some(j1)) = (lo[0], hi[0], lo[1], hi[1])
+        {
+            let width = level.size[0];
+            let at = |i: usize, j: usize| level.texels[j * width + i].map(f32::from);
+            let (t00, t10, t01, t11) = (at(i0, j0), at(i1, j0), at(i0, j1), at(i1, j1));
+            return std::array::from_fn(|k| {
+                let lo = t00[k] + (t10[k] - t00[k]) * a;
+                let hi = t01[k] + (t11[k] - t01[k]) * a;
+                lo + (hi - lo) * b
+            });
         }
         let bilinear = |z: Option<usize>| {
             let t00 = self.texel(level, [lo[0], lo[1], z], r);
