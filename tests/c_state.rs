@@ -195,6 +195,12 @@ fn mesa_drivers_agree_except_known_lines() {
         // the last polygon's facing, llvmpipe (and the spec) as front faces
         // (c_tests/state/stencil_two_side.c).
         "lines_points",
+        // Which pixels a line loop's closing segment covers: the drivers
+        // rasterize lines differently (c_tests/state/provoking_vertex.c
+        // reads the flat colours along them; softgl is compared with
+        // llvmpipe's).
+        "pixels.first.line_loop",
+        "pixels.last.line_loop",
     ];
     let mut problems = Vec::new();
     for p in support::c_programs("state") {
