@@ -457,15 +457,7 @@ pub unsafe extern "C" fn gluBuild1DMipmaps(
     type_: GLenum,
     data: *const GLvoid,
 ) -> GLint {
-    let b = Build {
-        target,
-        internal: internalFormat,
-        format,
-        ty: type_,
-        user_level: 0,
-        base: 0,
-        max: 0,
-    };
+    let b = Build::all_levels(target, internalFormat, format, type_);
     // SAFETY: the image is read as GLU reads it; null is an empty image.
     let image = unsafe { mipmap_source(width, 1, format, type_, data) };
     mipmap_result("gluBuild1DMipmaps", || mipmap::build_1d(tex_gl(), &b, width, image))
@@ -514,15 +506,7 @@ pub unsafe extern "C" fn gluBuild2DMipmaps(
     type_: GLenum,
     data: *const GLvoid,
 ) -> GLint {
-    let b = Build {
-        target,
-        internal: internalFormat,
-        format,
-        ty: type_,
-        user_level: 0,
-        base: 0,
-        max: 0,
-    };
+    let b = Build::all_levels(target, internalFormat, format, type_);
     // SAFETY: the image is read as GLU reads it; null is an empty image.
     let image = unsafe { mipmap_source(width, height, format, type_, data) };
     mipmap_result("gluBuild2DMipmaps", || {
@@ -576,15 +560,7 @@ pub unsafe extern "C" fn gluBuild3DMipmaps(
     type_: GLenum,
     data: *const GLvoid,
 ) -> GLint {
-    let b = Build {
-        target,
-        internal: internalFormat,
-        format,
-        ty: type_,
-        user_level: 0,
-        base: 0,
-        max: 0,
-    };
+    let b = Build::all_levels(target, internalFormat, format, type_);
     let size = (width, height, depth);
     // SAFETY: the volume is read as GLU reads it; null is an empty volume.
     let image = unsafe { volume_source(size, format, type_, data) };

@@ -1103,6 +1103,20 @@ pub struct Build {
 }
 
 impl Build {
+    /// A `gluBuild*Mipmaps` call: every level from 0, all uploaded (the
+    /// builder sets `max` once it knows the level count).
+    pub fn all_levels(target: GLenum, internal: i32, format: GLenum, ty: GLenum) -> Build {
+        Build {
+            target,
+            internal,
+            format,
+            ty,
+            user_level: 0,
+            base: 0,
+            max: 0,
+        }
+    }
+
     fn wanted(&self, level: i32) -> bool {
         self.base <= level && level <= self.max
     }
