@@ -29,6 +29,8 @@ use super::fragment_stages;
 use super::light::LightSetup;
 use super::raster::{Rect, WinVertex};
 use super::snap::snap_coordinate;
+use super::texture::{TextureStage, rho_squared};
+use super::varyings::MAX_UNITS;
 use crate::framebuffer::DEPTH_FAR;
 use crate::gl::lighting::{Material, set_props};
 
@@ -144,13 +146,6 @@ pub fn draw_triangle(
     // Edge k runs from q[k] to q[k+1]; its function at a centre is twice
     // the area of the triangle the centre makes with it, which is the
     // barycentric weight of the vertex opposite, q[k+2].
-    struct Edge {
-        dx: i128,
-        dy: i128,
-        ax: i128,
-        ay: i128,
-        bias: i128,
-    }
     let edges: [Edge; 3] = std::array::from_fn(|k| {
         let (a, b) = (q[k], q[(k + 1) % 3]);
         let (dx, dy) = (b.0 - a.0, b.1 - a.1);
@@ -163,22 +158,29 @@ pub fn draw_triangle(
             bias: if included { 0 } else { 1 },
         }
     });
+    let weights = Weights {
+        edges: &edges,
+        one,
+        half,
+        inv_area: 1.0 / area as f64,
+    };
     let opposite = [order[2], order[0], order[1]];
-    let inv_area = 1.0 / area as f64;
     let w = opposite.map(|i| v[i]);
     let inv_w = w.map(|x| if perspective { f64::from(x.inv_w) } else { 1.0 });
+    let texturing = frag.texture.as_ref().map(|t| Texturing::new(&t.0, w));
 
     let lens = w.map(|x| f64::from(x.eye.normal.length()));
     // Colours (with the secondary colour added) and the unlit colours, as
-    // doubles.
+    // doubles; textured triangles add the secondary colour after texturing.
     let smooth = w.map(|x| {
         let c = x.color.as_dvec4();
-        if secondary {
+        if secondary && texturing.is_none() {
             c + x.secondary.truncate().as_dvec3().extend(0.0)
         } else {
             c
         }
     });
+    let smooth_secondary = w.map(|x| if secondary { x.secondary.as_dvec4() } else { DVec4::ZERO });
     let base = w.map(|x| x.eye.color.as_dvec4());
     for py in py_lo..=py_hi {
         let cy = py * one + half;
@@ -204,8 +206,8 @@ pub fn draw_triangle(
         }
         // Barycentric weights at the first centre, exactly, then stepped
         // (in double precision: the drift over a row is ~1e-13).
-        let mut l: [f64; 3] = std::array::from_fn(|k| (start[k] + (-edges[k].dy * one) * lo) as f64 * inv_area);
-        let step: [f64; 3] = std::array::from_fn(|k| (-edges[k].dy * one) as f64 * inv_area);
+        let mut l: [f64; 3] = std::array::from_fn(|k| (start[k] + (-edges[k].dy * one) * lo) as f64 * weights.inv_area);
+        let step = weights.dx();
         for px in lo..=hi {
             {
                 let z = round_even(
@@ -218,18 +220,30 @@ pub fn draw_triangle(
                     let norm = 1.0 / (pw[0] + pw[1] + pw[2]);
                     let pw = pw.map(|x| x * norm);
                     let lerp = |a: &[DVec4; 3]| a[0] * pw[0] + a[1] * pw[1] + a[2] * pw[2];
-                    match &color_source {
-                        ColorSource::Flat(c) => *c,
-                        ColorSource::Smooth => pack_f64(lerp(&smooth).to_array()),
-                        ColorSource::Phong(shader, side) => {
-                            let pos = lerp3(w.map(|x| x.eye.position), pw);
-                            let n = lerp3(w.map(|x| x.eye.normal), pw);
-                            let len = lens[0] * pw[0] + lens[1] * pw[1] + lens[2] * pw[2];
-                            let n = n.normalize_or_zero() * len;
-                            let n = if *side == 1 { -n } else { n };
-                            shader.shade(*side, pos, n, lerp(&base).to_array())
+                    let Some(tex) = &texturing else {
+                        return match &color_source {
+                            ColorSource::Flat(c) => *c,
+                            ColorSource::Smooth => pack_f64(lerp(&smooth).to_array()),
+                            ColorSource::Phong(shader, side) => {
+                                let (pos, n) = phong_inputs(w, &lens, pw, *side);
+                                shader.shade(*side, pos, n, lerp(&base).to_array())
+                            }
+                        };
+                    };
+                    // The primary and secondary colours × 255, unrounded,
+                    // for the texture environment.
+                    let (primary, secondary) = match &color_source {
+                        ColorSource::Flat(c) => (c.to_le_bytes().map(f32::from), [0.0; 3]),
+                        ColorSource::Smooth => {
+                            let (c, s) = (lerp(&smooth) * 255.0, lerp(&smooth_secondary) * 255.0);
+                            (c.as_vec4().to_array(), s.truncate().as_vec3().to_array())
                         }
-                    }
+                        ColorSource::Phong(shader, side) => {
+                            let (pos, n) = phong_inputs(w, &lens, pw, *side);
+                            shader.lit(*side, pos, n, lerp(&base).to_array())
+                        }
+                    };
+                    tex.color(&weights, px, py, l, primary, secondary)
                 };
                 // The fog coordinate, perspective-correct.
                 let pw = [l[0] * inv_w[0], l[1] * inv_w[1], l[2] * inv_w[2]];
@@ -257,13 +271,144 @@ pub fn draw_triangle(
     }
 }
 
+/// The eye-space position and normal at a pixel with perspective-correct
+/// weights `pw`, the normal facing `side`.
+fn phong_inputs(w: [&WinVertex; 3], lens: &[f64; 3], pw: [f64; 3], side: usize) -> (DVec3, DVec3) {
+    let pos = lerp3(w.map(|x| x.eye.position), pw);
+    let n = lerp3(w.map(|x| x.eye.normal), pw);
+    let len = lens[0] * pw[0] + lens[1] * pw[1] + lens[2] * pw[2];
+    let n = n.normalize_or_zero() * len;
+    (pos, if side == 1 { -n } else { n })
+}
+
+/// An edge of the triangle from (ax, ay), counter-clockwise, on the grid of
+/// `subpixel_bits`.
+struct Edge {
+    dx: i128,
+    dy: i128,
+    ax: i128,
+    ay: i128,
+    bias: i128,
+}
+
+/// The barycentric weights as functions of the pixel: weight k belongs to
+/// the vertex opposite edge k.
+struct Weights<'e> {
+    edges: &'e [Edge; 3],
+    one: i128,
+    half: i128,
+    inv_area: f64,
+}
+
+impl Weights<'_> {
+    /// The weights at the centre of pixel (`px`, `py`), from the exact edge
+    /// functions (outside the triangle too: a quad's other pixels).
+    fn at(&self, px: i128, py: i128) -> [f64; 3] {
+        let (cx, cy) = (px * self.one + self.half, py * self.one + self.half);
+        self.edges
+            .each_ref()
+            .map(|e| (e.dx * (cy - e.ay) - e.dy * (cx - e.ax)) as f64 * self.inv_area)
+    }
+
+    /// Their change from one pixel to the next along x.
+    fn dx(&self) -> [f64; 3] {
+        self.edges.each_ref().map(|e| (-e.dy * self.one) as f64 * self.inv_area)
+    }
+}
+
+/// The texturing of one triangle: each textured unit's coordinates at the
+/// vertices, in the order of the weights.
+struct Texturing<'a> {
+    stages: &'a [TextureStage],
+    /// Per unit slot, (s, t, r, q) over w at each vertex: linear in the
+    /// barycentric weights, so (s/q, t/q, r/q) is perspective-correct.
+    over_w: [[DVec4; 3]; MAX_UNITS],
+}
+
+impl<'a> Texturing<'a> {
+    fn new(stages: &'a [TextureStage], w: [&WinVertex; 3]) -> Texturing<'a> {
+        let mut over_w = [[DVec4::ZERO; 3]; MAX_UNITS];
+        for (slot, stage) in stages.iter().enumerate().take(MAX_UNITS) {
+            // Always perspective-correct (§3.8: coordinates over w).
+            over_w[slot] = w.map(|x| x.tex.units[stage.unit()].as_dvec4() * f64::from(x.inv_w));
+        }
+        Texturing { stages, over_w }
+    }
+
+    /// Unit `slot`'s (s, t, r, q)/w at weights `l`.
+    fn homogeneous(&self, slot: usize, l: [f64; 3]) -> DVec4 {
+        let a = &self.over_w[slot];
+        a[0] * l[0] + a[1] * l[1] + a[2] * l[2]
+    }
+
+    /// The packed colour of the pixel (`px`, `py`) with weights `l`: each
+    /// unit's texel, the environments in unit order from the primary
+    /// colour, then the secondary colour added (§3.9), as the default path
+    /// ([`super::fragment`]) does.
+    fn color(
+        &self,
+        weights: &Weights<'_>,
+        px: i128,
+        py: i128,
+        l: [f64; 3],
+        primary: [f32; 4],
+        secondary: [f32; 3],
+    ) -> u32 {
+        let mut texels = [[0.0f32; 4]; MAX_UNITS];
+        let n = self.stages.len().min(MAX_UNITS);
+        for (slot, stage) in self.stages[..n].iter().enumerate() {
+            let h = self.homogeneous(slot, l);
+            let c = [h.x / h.w, h.y / h.w, h.z / h.w];
+            let lambda = if stage.needs_lod() {
+                self.lambda(stage, slot, weights, px, py)
+            } else {
+                0.0
+            };
+            texels[slot] = stage.sample(c.map(|v| v as f32), lambda);
+        }
+        let texels = &texels[..n];
+        let cf = primary.map(|v| v.clamp(0.0, 255.0));
+        let mut c = cf;
+        for (stage, texel) in self.stages.iter().zip(texels) {
+            c = stage.combine(c, *texel, cf, texels).map(|v| v.clamp(0.0, 255.0));
+        }
+        let mut packed = 0;
+        for (ch, v) in c.iter().enumerate() {
+            let v = if ch < 3 { v + secondary[ch] } else { *v };
+            packed |= to_byte(v) << (8 * ch);
+        }
+        packed
+    }
+
+    /// Unit `slot`'s level of detail at pixel (`px`, `py`): one λ per 2×2
+    /// quad, from the differences of the coordinates from its upper left
+    /// pixel to the right and down, as the default path (and llvmpipe)
+    /// takes it. (The analytic derivatives of the projective mapping at
+    /// the pixel are further from llvmpipe on minified textures: see
+    /// docs/textures.md.)
+    fn lambda(&self, stage: &TextureStage, slot: usize, weights: &Weights<'_>, px: i128, py: i128) -> f32 {
+        let at = |x: i128, y: i128| {
+            let h = self.homogeneous(slot, weights.at(x, y));
+            stage.lod_coords([h.x / h.w, h.y / h.w, h.z / h.w].map(|v| v as f32))
+        };
+        let diff = |a: [f32; 3], b: [f32; 3]| std::array::from_fn(|k| a[k] - b[k]);
+        // The quad's upper row is the odd one (llvmpipe's first: y runs
+        // down there).
+        let (left, upper) = (px & !1, py | 1);
+        let p0 = at(left, upper);
+        let (dx, dy) = (diff(at(left + 1, upper), p0), diff(at(left, upper - 1), p0));
+        stage.lambda(rho_squared(dx, dy, stage.size()))
+    }
+}
+
 fn lerp3(a: [Vec3; 3], w: [f64; 3]) -> DVec3 {
     a[0].as_dvec3() * w[0] + a[1].as_dvec3() * w[1] + a[2].as_dvec3() * w[2]
 }
 
 impl PhongShader {
-    /// The packed colour of one pixel: `n` already faces the side lit.
-    fn shade(&self, side: usize, eye: DVec3, n: DVec3, base: [f64; 4]) -> u32 {
+    /// The material of face `side`, with colour material's properties from
+    /// the unlit colour `base`.
+    fn material(&self, side: usize, base: [f64; 4]) -> Material {
         let mut m = self.material[side];
         if let Some((bits, faces)) = self.color_material
             && faces[side]
@@ -271,6 +416,12 @@ impl PhongShader {
             let c = Vec4::new(base[0] as f32, base[1] as f32, base[2] as f32, base[3] as f32);
             set_props(&mut m, bits, c);
         }
+        m
+    }
+
+    /// The packed colour of one pixel: `n` already faces the side lit.
+    fn shade(&self, side: usize, eye: DVec3, n: DVec3, base: [f64; 4]) -> u32 {
+        let m = self.material(side, base);
         if self.double {
             let lit = self.light.shade_f64(&m, eye, n);
             let c = lit.primary + lit.secondary;
@@ -280,6 +431,20 @@ impl PhongShader {
             let c = lit.primary + lit.secondary;
             let c = c.min(Vec4::ONE) * 255.0;
             to_byte(c.x) | to_byte(c.y) << 8 | to_byte(c.z) << 16 | to_byte(lit.primary.w * 255.0) << 24
+        }
+    }
+
+    /// The lit primary colour (RGBA) and separate specular colour (RGB) of
+    /// one pixel, × 255 and unrounded, for the texture environment.
+    fn lit(&self, side: usize, eye: DVec3, n: DVec3, base: [f64; 4]) -> ([f32; 4], [f32; 3]) {
+        let m = self.material(side, base);
+        if self.double {
+            let lit = self.light.shade_f64(&m, eye, n);
+            let p = (lit.primary.extend(lit.alpha) * 255.0).as_vec4();
+            (p.to_array(), (lit.secondary * 255.0).as_vec3().to_array())
+        } else {
+            let lit = self.light.shade(&m, eye.as_vec3(), n.as_vec3());
+            ((lit.primary * 255.0).to_array(), (lit.secondary.truncate() * 255.0).to_array())
         }
     }
 }
