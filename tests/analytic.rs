@@ -35,6 +35,15 @@ fn pop_attrib_restores_the_clip_plane_clipping_uses() {
     );
 }
 
+#[test]
+fn pixel_rectangles_and_bitmaps_take_each_units_raster_texcoords() {
+    assert_eq!(
+        output_of("raster_texcoords"),
+        "pixels 60 100 130\npixels_unit1_alone 0 0 120\npixels_q2 60 20 90\n\
+         bitmap_texture_matrix 60 100 100\nbitmap_current_changed 140 60 80\n"
+    );
+}
+
 /// softgl's output of the state programs, as (name, value) lines.
 fn state_lines() -> Vec<(String, String)> {
     support::c_programs("state")

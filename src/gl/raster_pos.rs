@@ -189,6 +189,7 @@ pub fn bitmap(
                 color: crate::pipeline::fragment::pack_unit_color(color),
                 depth: r.window.z * DEPTH_MAX as f32,
                 fog: r.distance,
+                tex: r.texcoord,
             };
             bitmap::draw(raster, ctx.framebuffer_mut(), x as i64, y as i64, &image, fragment);
         }

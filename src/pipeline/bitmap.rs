@@ -6,8 +6,12 @@
 //!
 //! Runs of set bits in a row become spans for the fragment stage.
 
+use glam::Vec4;
+
 use super::fragment::{Span, SpanInterpolation, select_span_fn};
+use super::pixel_rect::raster_texcoords;
 use super::raster::{RasterSetup, targets};
+use super::varyings::MAX_UNITS;
 use crate::framebuffer::Framebuffer;
 use crate::gl::pixels::PixelLayout;
 
@@ -90,6 +94,8 @@ pub struct Fragment {
     pub depth: f32,
     /// The fog coordinate (the raster distance).
     pub fog: f32,
+    /// The raster position's texture coordinates (s, t, r, q), per unit.
+    pub tex: [Vec4; MAX_UNITS],
 }
 
 /// Draws `image` with its lower left corner at window pixel (`x0`, `y0`).
@@ -105,6 +111,7 @@ pub fn draw(setup: &RasterSetup, fb: &mut Framebuffer, x0: i64, y0: i64, image: 
     span.z.start = frag.depth;
     span.q.start = 1.0;
     span.fog.start = frag.fog;
+    raster_texcoords(&mut span, f, &frag.tex);
     for j in 0..image.height {
         let y = y0 + j as i64;
         if y < clip.y0 as i64 || y >= clip.y1 as i64 {

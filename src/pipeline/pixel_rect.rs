@@ -14,8 +14,11 @@
 //! boundary between two groups (fractional zooms) shows the upper one, as
 //! softpipe does (llvmpipe's interpolation goes either way there).
 
-use super::fragment::{Lerp, Span, SpanInterpolation, select_span_fn};
-use super::raster::{RasterSetup, targets};
+use glam::Vec4;
+
+use super::fragment::{FragmentSetup, Span, SpanInterpolation, select_span_fn};
+use super::raster::{RasterSetup, constant_tex, targets};
+use super::varyings::MAX_UNITS;
 use crate::framebuffer::Framebuffer;
 
 /// Where a `width × height` image goes in the window.
@@ -61,8 +64,18 @@ pub struct Fragment {
     pub color: u32,
     /// The fog coordinate (the raster distance).
     pub fog: f32,
-    /// The raster position's texture coordinates s, t, q.
-    pub tex: [f32; 3],
+    /// The raster position's texture coordinates (s, t, r, q), per unit.
+    pub tex: [Vec4; MAX_UNITS],
+}
+
+/// Gives each textured unit of `f` its own raster texture coordinates
+/// (`tex`, per unit), constant over the fragments of `span` (§3.6.4, §3.7:
+/// a pixel rectangle's and a bitmap's fragments take the raster position's
+/// associated data).
+pub(crate) fn raster_texcoords(span: &mut Span, f: &FragmentSetup, tex: &[Vec4; MAX_UNITS]) {
+    for (slot, stage) in f.texture.iter().flat_map(|t| t.0.iter()).enumerate() {
+        span.tex[slot] = constant_tex(tex[stage.unit()]);
+    }
 }
 
 /// One image row's values, filled by the caller of [`draw`].
@@ -105,12 +118,7 @@ pub fn draw(
     let mut span = Span::default();
     span.q.start = 1.0;
     span.fog.start = frag.fog;
-    // Every textured unit samples at the raster position's coordinates.
-    for unit in span.tex.iter_mut() {
-        for (s, &l) in unit.iter_mut().zip(&frag.tex) {
-            *s = Lerp { start: l, step: 0.0 };
-        }
-    }
+    raster_texcoords(&mut span, f, &frag.tex);
     let mut values = RowValues::default();
     let mut current = None;
     for &(y, j) in &cover.rows {

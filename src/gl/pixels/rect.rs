@@ -76,7 +76,7 @@ fn fragment(ctx: &Context) -> Fragment {
         depth: r.window.z * DEPTH_MAX as f32,
         color: pack_unit_color(r.color),
         fog: r.distance,
-        tex: [r.texcoord[0].x, r.texcoord[0].y, r.texcoord[0].w],
+        tex: r.texcoord,
     }
 }
 
