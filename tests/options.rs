@@ -1,14 +1,18 @@
 //! The rendering options beyond fixed-function GL (`SOFTGL_QUALITY`,
 //! `SOFTGL_SHADING`, `SOFTGL_SPECULAR`), checked against the equations: each
 //! program in `c_tests/options/` draws a scene whose exact answer is worked
-//! out here, and is run with the options set in its environment.
+//! out here, and is run with the options set in its environment. The
+//! textured programs of the corpus are also drawn in the modes that take
+//! triangles pixel by pixel and compared with llvmpipe.
 
 mod support;
 
+use std::path::Path;
 use std::process::Command;
 use std::time::Duration;
 
-use support::Target;
+use softgl_harness::compare::{self, Options, RgbaImage};
+use support::{Driver, Target};
 
 /// Runs c_tests/options/<program>.c on softgl with `env` and `args`.
 fn output(program: &str, env: &[(&str, &str)], args: &[&str]) -> String {
@@ -123,4 +127,110 @@ fn fast_mode_interpolates_colour_without_perspective() {
     }
     // Perspective correction keeps the near half dark for longer.
     assert!(largest_gap > 40, "{largest_gap}");
+}
+
+/// The modes that send triangles through the per-pixel path.
+const EXACT: &[(&str, &str)] = &[("SOFTGL_QUALITY", "exact")];
+const PER_PIXEL: &[(&str, &str)] = &[("SOFTGL_SHADING", "phong")];
+const EXACT_PER_PIXEL: &[(&str, &str)] = &[("SOFTGL_QUALITY", "exact"), ("SOFTGL_SHADING", "phong")];
+
+/// Textured programs of `c_tests/render/` in a per-pixel mode against
+/// llvmpipe (RGBA): the largest share of pixels (percent) off by more than
+/// 2/255 and the largest difference. Each bound is what
+/// `softgl diff c_tests/render/PROG.c --osmesa --alpha --quality exact`
+/// (or `--shading phong`) measured, plus 0.1% and 2/255. The large
+/// differences are a few pixels the default mode has too (texture_cube,
+/// texture_receding, multitexture_arrays_lists: edge pixels and texel
+/// boundaries) or per-pixel lighting itself (texgen, multitexture_texgen:
+/// the lit sphere). Untextured, as the per-pixel path drew them before, the
+/// same programs were 22% to 92% off.
+const TEXTURED: &[(&str, &[(&str, &str)], f64, u8)] = &[
+    ("multitexture_arrays_lists", EXACT, 0.2, 155),
+    ("multitexture_combine", EXACT, 0.1, 3),
+    ("multitexture_four_units", EXACT, 0.1, 4),
+    ("multitexture_texgen", EXACT, 0.1, 3),
+    ("multitexture_two_units", EXACT, 0.1, 3),
+    ("secondary_color", EXACT, 0.1, 3),
+    ("texgen", EXACT, 0.1, 3),
+    ("texture_1d", EXACT, 0.1, 3),
+    ("texture_3d", EXACT, 0.1, 3),
+    ("texture_border", EXACT, 0.1, 3),
+    ("texture_change_after_draw", EXACT, 0.1, 3),
+    ("texture_combine", EXACT, 0.1, 3),
+    ("texture_copy", EXACT, 0.1, 3),
+    ("texture_cube", EXACT, 0.2, 197),
+    ("texture_dot3_bump", EXACT, 0.2, 5),
+    ("texture_env", EXACT, 0.1, 4),
+    ("texture_formats", EXACT, 0.1, 3),
+    ("texture_genmipmap", EXACT, 0.1, 4),
+    ("texture_lod", EXACT, 0.1, 3),
+    ("texture_receding", EXACT, 0.3, 217),
+    ("texture_shadow", EXACT, 0.1, 3),
+    ("texture_wrap", EXACT, 0.1, 3),
+    // The lit textured programs, lit per pixel.
+    ("texgen", PER_PIXEL, 2.6, 186),
+    ("multitexture_texgen", PER_PIXEL, 0.4, 204),
+    ("texgen", EXACT_PER_PIXEL, 2.5, 7),
+    ("multitexture_texgen", EXACT_PER_PIXEL, 0.4, 12),
+];
+
+/// Renders a corpus program for `target`, with `env` set for softgl.
+fn render(source: &Path, target: Target, env: &[(&str, &str)], out: &Path) -> Result<RgbaImage, String> {
+    let exe = support::build(source, target)?;
+    let _ = std::fs::remove_file(out);
+    let run = match target {
+        Target::Softgl => {
+            let mut cmd = Command::new(&exe);
+            cmd.arg(out);
+            for name in ["SOFTGL_QUALITY", "SOFTGL_SHADING", "SOFTGL_SPECULAR"] {
+                cmd.env_remove(name);
+            }
+            cmd.envs(env.iter().copied());
+            support::run_with_timeout(cmd, Duration::from_secs(120)).map_err(|e| e.to_string())?
+        }
+        Target::Mesa(_) => support::run(&exe, target, &[out], Duration::from_secs(60)),
+    };
+    if !run.success() {
+        return Err(format!("{}: {}", target.name(), run.describe()));
+    }
+    compare::read_image(out).map_err(|e| e.to_string())
+}
+
+#[test]
+fn textured_programs_in_per_pixel_modes_match_llvmpipe() {
+    if let Err(e) = support::mesa_available() {
+        panic!("{e}");
+    }
+    let dir = support::output_dir("options");
+    let failures = support::parallel_map(TEXTURED, 2, |&(program, env, percent, max)| {
+        let source = support::c_tests_dir().join("render").join(format!("{program}.c"));
+        let mode = env.iter().map(|(_, v)| *v).collect::<Vec<_>>().join("-");
+        let mesa = render(
+            &source,
+            Target::Mesa(Driver::Llvmpipe),
+            &[],
+            &dir.join(format!("{program}.{mode}.llvmpipe.pam")),
+        );
+        let softgl = render(
+            &source,
+            Target::Softgl,
+            env,
+            &dir.join(format!("{program}.{mode}.softgl.pam")),
+        );
+        let m = match (mesa, softgl) {
+            (Ok(r), Ok(s)) => compare::compare(&r, &s, Options::with_alpha()).map_err(|e| e.to_string()),
+            (Err(e), _) | (_, Err(e)) => Err(e),
+        };
+        match m {
+            Ok(m) if 100.0 * m.share_over_2() <= percent + 1e-9 && m.max_diff <= max => None,
+            Ok(m) => Some(format!(
+                "{program} {mode}: {:.3}% off by more than 2 (allowed {percent}%), largest {} (allowed {max})",
+                100.0 * m.share_over_2(),
+                m.max_diff
+            )),
+            Err(e) => Some(format!("{program} {mode}: {e}")),
+        }
+    });
+    let failures: Vec<String> = failures.into_iter().flatten().collect();
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

@@ -444,7 +444,10 @@ impl PhongShader {
             (p.to_array(), (lit.secondary * 255.0).as_vec3().to_array())
         } else {
             let lit = self.light.shade(&m, eye.as_vec3(), n.as_vec3());
-            ((lit.primary * 255.0).to_array(), (lit.secondary.truncate() * 255.0).to_array())
+            (
+                (lit.primary * 255.0).to_array(),
+                (lit.secondary.truncate() * 255.0).to_array(),
+            )
         }
     }
 }
