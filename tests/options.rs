@@ -129,10 +129,13 @@ fn fast_mode_interpolates_colour_without_perspective() {
     assert!(largest_gap > 40, "{largest_gap}");
 }
 
+/// Environment variables that set a mode.
+type Mode = &'static [(&'static str, &'static str)];
+
 /// The modes that send triangles through the per-pixel path.
-const EXACT: &[(&str, &str)] = &[("SOFTGL_QUALITY", "exact")];
-const PER_PIXEL: &[(&str, &str)] = &[("SOFTGL_SHADING", "phong")];
-const EXACT_PER_PIXEL: &[(&str, &str)] = &[("SOFTGL_QUALITY", "exact"), ("SOFTGL_SHADING", "phong")];
+const EXACT: Mode = &[("SOFTGL_QUALITY", "exact")];
+const PER_PIXEL: Mode = &[("SOFTGL_SHADING", "phong")];
+const EXACT_PER_PIXEL: Mode = &[("SOFTGL_QUALITY", "exact"), ("SOFTGL_SHADING", "phong")];
 
 /// Textured programs of `c_tests/render/` in a per-pixel mode against
 /// llvmpipe (RGBA): the largest share of pixels (percent) off by more than
@@ -144,7 +147,7 @@ const EXACT_PER_PIXEL: &[(&str, &str)] = &[("SOFTGL_QUALITY", "exact"), ("SOFTGL
 /// boundaries) or per-pixel lighting itself (texgen, multitexture_texgen:
 /// the lit sphere). Untextured, as the per-pixel path drew them before, the
 /// same programs were 22% to 92% off.
-const TEXTURED: &[(&str, &[(&str, &str)], f64, u8)] = &[
+const TEXTURED: &[(&str, Mode, f64, u8)] = &[
     ("multitexture_arrays_lists", EXACT, 0.2, 155),
     ("multitexture_combine", EXACT, 0.1, 3),
     ("multitexture_four_units", EXACT, 0.1, 4),
