@@ -27,7 +27,13 @@ pub struct ClipPlanes {
     /// The equations in eye coordinates (all zero initially).
     pub eye: [Vec4; MAX_CLIP_PLANES],
     pub enabled: [bool; MAX_CLIP_PLANES],
+    /// `GL_DEPTH_CLAMP` (ARB_depth_clamp): the near and far planes do not
+    /// clip, window depths are clamped to the depth range instead.
+    pub depth_clamp: bool,
 }
+
+/// `GL_DEPTH_CLAMP` (ARB_depth_clamp, `GL_DEPTH_CLAMP_NV` too).
+pub const GL_DEPTH_CLAMP: GLenum = 0x864F;
 
 /// The index of `GL_CLIP_PLANEi`, or `GL_INVALID_ENUM`.
 pub fn plane_index(plane: GLenum) -> GlResult<usize> {

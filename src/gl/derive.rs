@@ -10,7 +10,7 @@ use super::polygon::{rasterized_line_width, rasterized_point_size};
 use super::stencil::StencilFace;
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::{DEPTH_MAX, Framebuffer};
 use crate::pipeline::clip::ClipVolume;
 use crate::pipeline::color_ops::{BlendSetup, ColorOps, ColorParams, FogSetup};
 use crate::pipeline::combine::UnitSlots;
@@ -95,6 +95,7 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
         depth: (s.depth.test && fb.config.depth).then_some(DepthTest {
             func: s.depth.func,
             write: s.depth.write_mask,
+            range: depth_clamp_range(s),
         }),
         color_mask: if targets == DrawTargets::None {
             0
@@ -163,7 +164,8 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
             guard(viewport.ox, viewport.sx),
             guard(viewport.oy, viewport.sy),
             user_planes,
-        ),
+        )
+        .with_depth_clamp(s.clip_planes.depth_clamp),
         guard: (guard(viewport.ox, viewport.sx), guard(viewport.oy, viewport.sy)),
         cull: if !p.cull_enabled {
             CullMode::None
@@ -460,4 +462,16 @@ mod tests {
         OSMesaMakeCurrent(std::ptr::null_mut(), std::ptr::null_mut(), GL_UNSIGNED_BYTE, 0, 0);
         OSMesaDestroyContext(ctx);
     }
+}
+
+/// The window depths fragments are clamped to (depth-buffer units): the
+/// whole buffer, or with `GL_DEPTH_CLAMP` the depth range's
+/// [min(n, f), max(n, f)] (ARB_depth_clamp).
+fn depth_clamp_range(s: &State) -> [u32; 2] {
+    if !s.clip_planes.depth_clamp {
+        return [0, DEPTH_MAX];
+    }
+    let (n, f) = (s.viewport.near, s.viewport.far);
+    let units = |v: f64| (v.clamp(0.0, 1.0) * f64::from(DEPTH_MAX)).round() as u32;
+    [units(n.min(f)), units(n.max(f))]
 }

@@ -1,6 +1,6 @@
 //! `glEnable`, `glDisable` and `glIsEnabled` (OpenGL 1.5 §2.13, §6.1.1).
 
-use super::clip_plane::GL_CLIP_PLANE_LAST;
+use super::clip_plane::{GL_CLIP_PLANE_LAST, GL_DEPTH_CLAMP};
 use super::context::{Context, State};
 use super::error::{GlError, GlResult};
 use super::stencil::GL_STENCIL_TEST_TWO_SIDE_EXT;
@@ -79,6 +79,7 @@ fn flag(s: &mut State, cap: GLenum) -> Option<&mut bool> {
         GL_POLYGON_OFFSET_LINE => &mut s.polygon.offset.line,
         GL_POLYGON_OFFSET_POINT => &mut s.polygon.offset.point,
         GL_CLIP_PLANE0..=GL_CLIP_PLANE_LAST => &mut s.clip_planes.enabled[(cap - GL_CLIP_PLANE0) as usize],
+        GL_DEPTH_CLAMP => &mut s.clip_planes.depth_clamp,
         GL_ALPHA_TEST => &mut s.alpha_test.enabled,
         GL_BLEND => &mut s.blend.enabled,
         GL_FOG => &mut s.fog.enabled,
@@ -165,6 +166,7 @@ pub fn is_enabled(ctx: &Context, cap: GLenum) -> GlResult<bool> {
         GL_POLYGON_OFFSET_LINE => s.polygon.offset.line,
         GL_POLYGON_OFFSET_POINT => s.polygon.offset.point,
         GL_CLIP_PLANE0..=GL_CLIP_PLANE_LAST => s.clip_planes.enabled[(cap - GL_CLIP_PLANE0) as usize],
+        GL_DEPTH_CLAMP => s.clip_planes.depth_clamp,
         GL_ALPHA_TEST => s.alpha_test.enabled,
         GL_BLEND => s.blend.enabled,
         GL_FOG => s.fog.enabled,
@@ -206,6 +208,7 @@ pub fn is_capability(cap: GLenum) -> bool {
                 | GL_POLYGON_OFFSET_POINT
                 | GL_CLIP_PLANE0
                 ..=GL_CLIP_PLANE_LAST
+                | GL_DEPTH_CLAMP
                 | GL_ALPHA_TEST
                 | GL_BLEND
                 | GL_FOG

@@ -59,6 +59,10 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_EXT_vertex_array_bgra",
     "GL_OES_read_format",
     "GL_ARB_map_buffer_range",
+    // Depth clamping (near and far planes off, depths clamped to the
+    // range), both names llvmpipe lists.
+    "GL_ARB_depth_clamp",
+    "GL_NV_depth_clamp",
 ];
 
 /// The lowest version softgl reports even where its API is not complete:

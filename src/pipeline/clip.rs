@@ -7,6 +7,10 @@
 //! rounding differences along the viewport edges). Lines are clipped
 //! against the full view volume; points are kept or dropped whole.
 //!
+//! With `GL_DEPTH_CLAMP` (ARB_depth_clamp) the near and far planes do not
+//! clip (the fragments' depths are clamped to the depth range instead);
+//! w > 0 and the other planes still do.
+//!
 //! The enabled user clip planes come after the view volume's, in the same
 //! clipper: their distances are taken on the vertices' eye coordinates
 //! (which the transform stage computes only while a plane is enabled), and
@@ -47,6 +51,12 @@ impl Plane {
         self.coef.dot(p) - self.offset
     }
 
+    /// Whether this is the near or the far plane (the only ones that
+    /// weigh z), which `GL_DEPTH_CLAMP` turns off.
+    fn is_depth(&self) -> bool {
+        self.coef.z != 0.0
+    }
+
     /// The distance in f64 (each product of two f32 values is exact).
     fn distance_f64(&self, p: Vec4) -> f64 {
         let c = self.coef;
@@ -64,6 +74,8 @@ pub struct ClipVolume {
     planes: [Plane; 7],
     /// The enabled user clip planes, in eye coordinates.
     pub user: UserPlanes,
+    /// `GL_DEPTH_CLAMP`: the near and far planes do not clip.
+    pub depth_clamp: bool,
 }
 
 /// A user clip plane's distance, on a vertex's eye coordinates.
@@ -82,6 +94,7 @@ impl ClipVolume {
     pub fn new(guard_x: f32, guard_y: f32, user: UserPlanes) -> ClipVolume {
         ClipVolume {
             user,
+            depth_clamp: false,
             planes: [
                 Plane {
                     coef: Vec4::W,
@@ -104,6 +117,7 @@ impl ClipVolume {
     pub fn exact(user: UserPlanes) -> ClipVolume {
         ClipVolume {
             user,
+            depth_clamp: false,
             planes: [
                 Plane::new(-1.0, 0.0, 0.0, 1.0),
                 Plane::new(1.0, 0.0, 0.0, 1.0),
@@ -119,6 +133,17 @@ impl ClipVolume {
         }
     }
 
+    /// The volume with `GL_DEPTH_CLAMP` set to `on`.
+    pub fn with_depth_clamp(self, on: bool) -> ClipVolume {
+        ClipVolume { depth_clamp: on, ..self }
+    }
+
+    /// The planes that clip: all but near and far under depth clamping.
+    fn clipping_planes(&self) -> impl Iterator<Item = (usize, &Plane)> {
+        let clamp = self.depth_clamp;
+        self.planes.iter().enumerate().filter(move |(_, p)| !(clamp && p.is_depth()))
+    }
+
     /// The guard band's half-size in NDC units, x and y.
     fn guard(&self) -> (f32, f32) {
         let x = self.planes.iter().find(|p| p.coef.x != 0.0).map_or(1.0, |p| p.coef.w);
@@ -132,13 +157,16 @@ impl ClipVolume {
 /// can miss its plane by far more than the guard band (coordinates of
 /// 1e30 err by 1e23), and the rasterizer's fixed point must not see that.
 /// `None` when interpolation overflowed to a non-finite position.
-fn onto_volume(p: Vec4, gx: f32, gy: f32) -> Option<Vec4> {
+/// `depth_clamp`: z is not bounded by the near and far planes (the
+/// fragments' depths are clamped later).
+fn onto_volume(p: Vec4, gx: f32, gy: f32, depth_clamp: bool) -> Option<Vec4> {
     if !p.is_finite() {
         return None;
     }
     let w = p.w.max(W_MIN);
     let (bx, by) = (gx * w, gy * w);
-    Some(Vec4::new(p.x.clamp(-bx, bx), p.y.clamp(-by, by), p.z.clamp(-w, w), w))
+    let z = if depth_clamp { p.z } else { p.z.clamp(-w, w) };
+    Some(Vec4::new(p.x.clamp(-bx, bx), p.y.clamp(-by, by), z, w))
 }
 
 /// A clipped polygon: `v[..len]`, where `v[i].edge` says whether the edge
@@ -164,7 +192,7 @@ pub fn clip_triangle(tri: &[Vertex; 3], volume: &ClipVolume) -> Option<ClippedPo
         return None; // NaN or infinite positions: drop, never guess.
     }
     let mut out_mask = 0u16;
-    for (k, plane) in volume.planes.iter().enumerate() {
+    for (k, plane) in volume.clipping_planes() {
         let outside = tri.iter().filter(|v| plane.distance(v.clip) < 0.0).count();
         if outside == 3 {
             return None;
@@ -192,7 +220,7 @@ pub fn clip_triangle(tri: &[Vertex; 3], volume: &ClipVolume) -> Option<ClippedPo
         return Some(poly);
     }
     let mut scratch = [Vertex::default(); MAX_CLIPPED];
-    for (k, plane) in volume.planes.iter().enumerate() {
+    for (k, plane) in volume.clipping_planes() {
         if out_mask & (1 << k) == 0 {
             continue;
         }
@@ -228,7 +256,7 @@ pub fn clip_triangle(tri: &[Vertex; 3], volume: &ClipVolume) -> Option<ClippedPo
     }
     let (gx, gy) = volume.guard();
     for v in &mut poly.v[..poly.len] {
-        v.clip = onto_volume(v.clip, gx, gy)?;
+        v.clip = onto_volume(v.clip, gx, gy, volume.depth_clamp)?;
     }
     Some(poly)
 }
@@ -294,9 +322,10 @@ fn clip_against(
     n
 }
 
-/// Clips a segment against the view volume and the user clip planes;
-/// `None` when nothing is left.
-pub fn clip_line(a: &Vertex, b: &Vertex, user: &UserPlanes) -> Option<(Vertex, Vertex)> {
+/// Clips a segment against the view volume (without its near and far
+/// planes under `depth_clamp`) and the user clip planes; `None` when
+/// nothing is left.
+pub fn clip_line(a: &Vertex, b: &Vertex, user: &UserPlanes, depth_clamp: bool) -> Option<(Vertex, Vertex)> {
     if !a.clip.is_finite() || !b.clip.is_finite() {
         return None;
     }
@@ -315,7 +344,7 @@ pub fn clip_line(a: &Vertex, b: &Vertex, user: &UserPlanes) -> Option<(Vertex, V
     // In f64, as for triangles: far-away endpoints must not move the part
     // of the segment that is drawn.
     let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for plane in &planes {
+    for plane in planes.iter().filter(|p| !(depth_clamp && p.is_depth())) {
         let (da, db) = (plane.distance_f64(a.clip), plane.distance_f64(b.clip));
         match (da >= 0.0, db >= 0.0) {
             (true, true) => {}
@@ -347,20 +376,21 @@ pub fn clip_line(a: &Vertex, b: &Vertex, user: &UserPlanes) -> Option<(Vertex, V
     };
     let mut na = if t0 > 0.0 { at(t0) } else { *a };
     let mut nb = if t1 < 1.0 { at(t1) } else { *b };
-    na.clip = onto_volume(na.clip, 1.0, 1.0)?;
-    nb.clip = onto_volume(nb.clip, 1.0, 1.0)?;
+    na.clip = onto_volume(na.clip, 1.0, 1.0, depth_clamp)?;
+    nb.clip = onto_volume(nb.clip, 1.0, 1.0, depth_clamp)?;
     Some((na, nb))
 }
 
-/// Whether a point is inside the view volume (points are never split).
-pub fn point_visible(p: Vec4) -> bool {
-    p.is_finite() && p.w > W_MIN && p.x.abs() <= p.w && p.y.abs() <= p.w && p.z.abs() <= p.w
+/// Whether a point is inside the view volume (points are never split);
+/// `depth_clamp`: whatever its z.
+pub fn point_visible(p: Vec4, depth_clamp: bool) -> bool {
+    p.is_finite() && p.w > W_MIN && p.x.abs() <= p.w && p.y.abs() <= p.w && (depth_clamp || p.z.abs() <= p.w)
 }
 
 /// Whether a point vertex is inside the view volume and every user clip
 /// plane.
-pub fn point_vertex_visible(v: &Vertex, user: &UserPlanes) -> bool {
-    point_visible(v.clip) && user.contains(v.eye_position)
+pub fn point_vertex_visible(v: &Vertex, user: &UserPlanes, depth_clamp: bool) -> bool {
+    point_visible(v.clip, depth_clamp) && user.contains(v.eye_position)
 }
 
 #[cfg(test)]
@@ -445,20 +475,41 @@ mod tests {
         let none = ClipVolume::new(8.0, 8.0, UserPlanes::default());
         assert_eq!(clip_triangle(&out, &none).unwrap().len, 3);
 
-        let (a, b) = clip_line(&ve(-1.0, 0.0), &ve(0.75, 0.0), &user).unwrap();
+        let (a, b) = clip_line(&ve(-1.0, 0.0), &ve(0.75, 0.0), &user, false).unwrap();
         assert!((a.clip.x - 0.25).abs() < 1e-6 && (a.color[0].x - 0.25).abs() < 1e-6);
         assert_eq!(b.clip.x, 0.75);
-        assert!(clip_line(&ve(-1.0, 0.0), &ve(0.2, 0.0), &user).is_none());
+        assert!(clip_line(&ve(-1.0, 0.0), &ve(0.2, 0.0), &user, false).is_none());
 
-        assert!(point_vertex_visible(&ve(0.3, 0.0), &user));
-        assert!(!point_vertex_visible(&ve(0.2, 0.0), &user));
+        assert!(point_vertex_visible(&ve(0.3, 0.0), &user, false));
+        assert!(!point_vertex_visible(&ve(0.2, 0.0), &user, false));
     }
 
     #[test]
     fn line_is_cut_to_the_volume() {
-        let (a, b) = clip_line(&v(-3.0, 0.0, 0.0, 1.0), &v(0.5, 0.0, 0.0, 1.0), &UserPlanes::default()).unwrap();
+        let (a, b) = clip_line(&v(-3.0, 0.0, 0.0, 1.0), &v(0.5, 0.0, 0.0, 1.0), &UserPlanes::default(), false).unwrap();
         assert!((a.clip.x + 1.0).abs() < 1e-6);
         assert_eq!(b.clip.x, 0.5);
-        assert!(clip_line(&v(2.0, 0.0, 0.0, 1.0), &v(3.0, 0.0, 0.0, 1.0), &UserPlanes::default()).is_none());
+        assert!(clip_line(&v(2.0, 0.0, 0.0, 1.0), &v(3.0, 0.0, 0.0, 1.0), &UserPlanes::default(), false).is_none());
+    }
+
+    #[test]
+    fn depth_clamp_keeps_what_near_and_far_cut_but_not_what_is_behind_the_eye() {
+        // One vertex in front of the near plane (z < -w), w > 0 everywhere.
+        let t = [v(0.0, 0.0, 0.0, 1.0), v(1.0, 0.0, 0.0, 1.0), v(0.0, 1.0, -3.0, 1.0)];
+        let clamped = ClipVolume::new(8.0, 8.0, UserPlanes::default()).with_depth_clamp(true);
+        let p = clip_triangle(&t, &clamped).unwrap();
+        assert_eq!(p.len, 3);
+        assert!(!p.clipped);
+        // w crossing zero is still cut, and z is then left unclamped.
+        let behind = [v(0.0, 0.0, -3.0, 1.0), v(0.5, 0.0, -3.0, 1.0), v(0.0, 0.5, 3.0, -1.0)];
+        let p = clip_triangle(&behind, &clamped).unwrap();
+        assert!(p.vertices().iter().all(|q| q.clip.w > 0.0));
+        assert!(p.vertices().iter().any(|q| q.clip.z < -q.clip.w));
+        // Lines and points too.
+        let (a, b) = clip_line(&v(0.0, 0.0, -5.0, 1.0), &v(0.0, 0.0, 5.0, 1.0), &UserPlanes::default(), true).unwrap();
+        assert_eq!((a.clip.z, b.clip.z), (-5.0, 5.0));
+        assert!(point_visible(Vec4::new(0.0, 0.0, 9.0, 1.0), true));
+        assert!(!point_visible(Vec4::new(0.0, 0.0, 9.0, 1.0), false));
+        assert!(!point_visible(Vec4::new(0.0, 0.0, 0.0, -1.0), true));
     }
 }

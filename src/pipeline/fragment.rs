@@ -23,7 +23,7 @@ use super::texture::TextureStage;
 use super::varyings::MAX_UNITS;
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
-use crate::framebuffer::DEPTH_FAR;
+use crate::framebuffer::DEPTH_MAX;
 use crate::gl::occlusion::SampleCounter;
 
 /// The depth test as the state configures it.
@@ -32,6 +32,19 @@ pub struct DepthTest {
     /// One of the eight `GL_NEVER` … `GL_ALWAYS`.
     pub func: GLenum,
     pub write: bool,
+    /// The window depths (depth-buffer units) a fragment's depth is
+    /// clamped to before the test: the whole buffer, or under
+    /// `GL_DEPTH_CLAMP` the depth range's [min(n, f), max(n, f)].
+    pub range: [u32; 2],
+}
+
+impl DepthTest {
+    /// No depth test: every fragment passes, nothing is written.
+    pub(super) const NONE: DepthTest = DepthTest {
+        func: GL_ALWAYS,
+        write: false,
+        range: [0, DEPTH_MAX],
+    };
 }
 
 /// Which colour buffers are drawn into.
@@ -339,7 +352,7 @@ fn sample_chunk(tex: &TextureStage, s: &Span, slot: usize, lanes: &[f32; LANES],
 pub(super) fn depth_chunk<const DEPTH: u8, const ZWRITE: bool>(
     s: &Span,
     lane: f32x8,
-    func: GLenum,
+    test: DepthTest,
     valid: u32x8,
     depth: &mut [f32; LANES],
 ) -> u32x8 {
@@ -348,9 +361,10 @@ pub(super) fn depth_chunk<const DEPTH: u8, const ZWRITE: bool>(
     }
     let z = round_depth(
         lerp8(&s.z, lane)
-            .fast_max(f32x8::ZERO)
-            .fast_min(f32x8::splat(DEPTH_FAR)),
+            .fast_max(f32x8::splat(test.range[0] as f32))
+            .fast_min(f32x8::splat(test.range[1] as f32)),
     );
+    let func = test.func;
     let stored = f32x8::from(*depth);
     let pass: f32x8 = match DEPTH {
         DEPTH_LESS => z.simd_lt(stored),
@@ -405,7 +419,7 @@ impl ToDepth for u32x8 {
 #[allow(clippy::too_many_arguments)]
 fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>(
     s: &Span,
-    func: GLenum,
+    test: DepthTest,
     mask: u32,
     ops: Option<&ColorOps>,
     tex: Option<&[TextureStage]>,
@@ -423,7 +437,7 @@ fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>
             Some(front) => front(&ops.params, s, lane, c, valid),
             None => (c, valid),
         };
-        let pass = depth_chunk::<DEPTH, ZWRITE>(s, lane, func, valid, depth);
+        let pass = depth_chunk::<DEPTH, ZWRITE>(s, lane, test, valid, depth);
         if mask == 0 || !pass.any() {
             return;
         }
@@ -442,7 +456,7 @@ fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>
         }
         return;
     }
-    let pass = depth_chunk::<DEPTH, ZWRITE>(s, lane, func, valid, depth);
+    let pass = depth_chunk::<DEPTH, ZWRITE>(s, lane, test, valid, depth);
     if DEPTH != DEPTH_OFF && !pass.any() {
         return;
     }
@@ -488,7 +502,7 @@ fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>(
     let start = (s.y - t.y0) * t.width + s.x0;
     let n = s.x1 - s.x0;
     let mask = f.color_mask;
-    let func = f.depth.map_or(GL_ALWAYS, |d| d.func);
+    let test = f.depth.unwrap_or(DepthTest::NONE);
     let color = &mut t.color[start..start + n];
     let mut color2 = t.color2.as_deref_mut().map(|c| &mut c[start..start + n]);
     let mut no_depth = [0.0f32; LANES];
@@ -510,7 +524,7 @@ fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>(
         } else {
             &mut no_depth
         };
-        chunk::<SHADE, DEPTH, ZWRITE, POST>(s, func, mask, ops, tex, (ci * LANES) as f32, all, c, c2, d);
+        chunk::<SHADE, DEPTH, ZWRITE, POST>(s, test, mask, ops, tex, (ci * LANES) as f32, all, c, c2, d);
     }
     let rest = n - full * LANES;
     if rest > 0 {
@@ -536,7 +550,7 @@ fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>(
         let has2 = color2.is_some();
         chunk::<SHADE, DEPTH, ZWRITE, POST>(
             s,
-            func,
+            test,
             mask,
             ops,
             tex,
@@ -677,6 +691,7 @@ mod tests {
             depth: Some(DepthTest {
                 func: GL_LESS,
                 write: true,
+                range: [0, DEPTH_MAX],
             }),
             color_mask: !0,
             targets: DrawTargets::Front,
@@ -703,11 +718,46 @@ mod tests {
     }
 
     #[test]
+    fn clamped_depths_are_tested_and_written_within_the_range() {
+        // GL_DEPTH_CLAMP with a depth range of [40, 60] units: depths
+        // running from 0 to 120 along the span are tested as 40 … 60.
+        let f = FragmentSetup {
+            depth: Some(DepthTest {
+                func: GL_LEQUAL,
+                write: true,
+                range: [40, 60],
+            }),
+            color_mask: !0,
+            targets: DrawTargets::Front,
+            ops: None,
+            texture: None,
+            stencil: None,
+            logic_op: None,
+            stipple: None,
+            samples: None,
+        };
+        let mut color = [0u32; 4];
+        let mut depth = [100.0, 100.0, 100.0, 59.0];
+        let s = Span {
+            y: 0,
+            x0: 0,
+            x1: 4,
+            z: Lerp { start: 0.0, step: 40.0 },
+            flat: 7,
+            ..Span::default()
+        };
+        run(f, SpanInterpolation::Flat, s, &mut color, &mut depth);
+        assert_eq!(depth, [40.0, 40.0, 60.0, 59.0]);
+        assert_eq!(color, [7, 7, 7, 0]);
+    }
+
+    #[test]
     fn color_mask_and_no_depth_write() {
         let f = FragmentSetup {
             depth: Some(DepthTest {
                 func: GL_ALWAYS,
                 write: false,
+                range: [0, DEPTH_MAX],
             }),
             color_mask: 0x0000_00ff,
             targets: DrawTargets::Front,

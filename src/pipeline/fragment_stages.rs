@@ -15,7 +15,7 @@
 
 use wide::{f32x8, u32x8};
 
-use super::fragment::{DEPTH_OFF, DEPTH_OTHER, FragmentSetup, LANES, Span, Targets, depth_chunk};
+use super::fragment::{DEPTH_OFF, DEPTH_OTHER, DepthTest, FragmentSetup, LANES, Span, Targets, depth_chunk};
 use crate::abi::gl::*;
 use crate::abi::glext::{GL_DECR_WRAP, GL_INCR_WRAP};
 use crate::abi::types::GLenum;
@@ -137,9 +137,9 @@ pub fn run<const DEPTH: u8, const ZWRITE: bool>(
         color = Some(c);
         valid = v;
     }
-    let func = f.depth.map_or(GL_ALWAYS, |d| d.func);
+    let test = f.depth.unwrap_or(DepthTest::NONE);
     let pass = match &f.stencil {
-        None => depth_chunk::<DEPTH, ZWRITE>(s, lane, func, valid, &mut px.depth),
+        None => depth_chunk::<DEPTH, ZWRITE>(s, lane, test, valid, &mut px.depth),
         Some(st) => {
             let valid_lanes = valid.to_array();
             let stencil_pass: [u32; LANES] = std::array::from_fn(|k| {
@@ -149,7 +149,7 @@ pub fn run<const DEPTH: u8, const ZWRITE: bool>(
                     0
                 }
             });
-            let pass = depth_chunk::<DEPTH, ZWRITE>(s, lane, func, u32x8::from(stencil_pass), &mut px.depth);
+            let pass = depth_chunk::<DEPTH, ZWRITE>(s, lane, test, u32x8::from(stencil_pass), &mut px.depth);
             let depth_pass = pass.to_array();
             for k in 0..LANES {
                 if valid_lanes[k] == 0 {

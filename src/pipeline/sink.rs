@@ -127,7 +127,7 @@ pub fn send<S: Sink>(prim: &Primitive<'_>, setup: &RasterSetup, sink: &mut S) {
     let draw_order = S::ORDER == Order::Draw;
     match prim {
         Primitive::Point(v) => {
-            if point_vertex_visible(v, &setup.volume.user) {
+            if point_vertex_visible(v, &setup.volume.user, setup.volume.depth_clamp) {
                 let w = sink.window(setup, v);
                 sink.point(setup, &w, v, None);
             }
@@ -136,7 +136,7 @@ pub fn send<S: Sink>(prim: &Primitive<'_>, setup: &RasterSetup, sink: &mut S) {
             if *restart {
                 sink.restart_stipple();
             }
-            if let Some((a, b)) = clip_line(v[0], v[1], &setup.volume.user) {
+            if let Some((a, b)) = clip_line(v[0], v[1], &setup.volume.user, setup.volume.depth_clamp) {
                 let face = Face {
                     side: 0,
                     flat: setup.flat.then_some(*flat),
@@ -218,7 +218,7 @@ fn triangle<S: Sink>(
     let volume = match S::ORDER {
         Order::Setup => &setup.volume,
         Order::Draw => {
-            exact = ClipVolume::exact(setup.volume.user);
+            exact = ClipVolume::exact(setup.volume.user).with_depth_clamp(setup.volume.depth_clamp);
             &exact
         }
     };
