@@ -63,6 +63,10 @@ pub const EXTENSIONS: &[&str] = &[
     // range), both names llvmpipe lists.
     "GL_ARB_depth_clamp",
     "GL_NV_depth_clamp",
+    // GL_DEPTH_STENCIL with GL_UNSIGNED_INT_24_8 in every pixel command
+    // and as a texture format (the NV name is the same tokens).
+    "GL_EXT_packed_depth_stencil",
+    "GL_NV_packed_depth_stencil",
 ];
 
 /// The lowest version softgl reports even where its API is not complete:

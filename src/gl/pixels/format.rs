@@ -28,7 +28,16 @@ pub enum Kind {
     Index,
     Stencil,
     Depth,
+    /// Depth and stencil together (`GL_DEPTH_STENCIL`,
+    /// EXT_packed_depth_stencil): 24 bits of depth over 8 of stencil.
+    DepthStencil,
 }
+
+/// `GL_DEPTH_STENCIL_EXT` (EXT_packed_depth_stencil; `GL_DEPTH_STENCIL` in
+/// OpenGL 3.0): a format, an internal format and a `glCopyPixels` type.
+pub const GL_DEPTH_STENCIL: GLenum = 0x84F9;
+/// `GL_UNSIGNED_INT_24_8_EXT`: depth in the top 24 bits, stencil below.
+pub const GL_UNSIGNED_INT_24_8: GLenum = 0x84FA;
 
 /// The components of `format`, in memory order (`GL_INVALID_ENUM` for a
 /// value that is no format).
@@ -48,6 +57,7 @@ pub fn components(format: GLenum) -> GlResult<(&'static [Component], Kind)> {
         GL_COLOR_INDEX => (&[Index], Kind::Index),
         GL_STENCIL_INDEX => (&[Stencil], Kind::Stencil),
         GL_DEPTH_COMPONENT => (&[Depth], Kind::Depth),
+        GL_DEPTH_STENCIL => (&[Depth, Stencil], Kind::DepthStencil),
         _ => return Err(GlError::InvalidEnum),
     })
 }
@@ -99,6 +109,7 @@ fn packed(ty: GLenum) -> Option<Packed> {
         GL_UNSIGNED_INT_8_8_8_8_REV => p(4, &[8, 8, 8, 8], true),
         GL_UNSIGNED_INT_10_10_10_2 => p(4, &[10, 10, 10, 2], false),
         GL_UNSIGNED_INT_2_10_10_10_REV => p(4, &[2, 10, 10, 10], true),
+        GL_UNSIGNED_INT_24_8 => p(4, &[24, 8], false),
         _ => None,
     }
 }
@@ -133,12 +144,19 @@ impl ClientFormat {
     /// colour or stencil indices, `GL_INVALID_OPERATION` for a packed type
     /// whose field count does not match the format's components (Mesa
     /// allows three-field types with `GL_RGB` only, as table 3.8 lists).
+    /// EXT_packed_depth_stencil: `GL_DEPTH_STENCIL` takes
+    /// `GL_UNSIGNED_INT_24_8` only (`GL_INVALID_ENUM`), which no other
+    /// format takes (`GL_INVALID_OPERATION`).
     pub fn new(format: GLenum, ty: GLenum) -> GlResult<ClientFormat> {
         let (components, kind) = components(format)?;
         let storage = storage(ty)?;
+        if kind == Kind::DepthStencil && ty != GL_UNSIGNED_INT_24_8 {
+            return Err(GlError::InvalidEnum);
+        }
         match storage {
             Storage::Packed(p) => {
                 let fits = match p.widths.len() {
+                    2 => kind == Kind::DepthStencil,
                     3 => format == GL_RGB,
                     _ => matches!(format, GL_RGBA | GL_BGRA),
                 };
@@ -188,6 +206,16 @@ mod tests {
         assert!(ClientFormat::new(GL_STENCIL_INDEX, GL_BITMAP).is_ok());
         assert_eq!(ClientFormat::new(0x1234, GL_FLOAT).err(), Some(GlError::InvalidEnum));
         assert_eq!(ClientFormat::new(GL_RGBA, 0x1234).err(), Some(GlError::InvalidEnum));
+        // Packed depth and stencil: one type with one format.
+        assert!(ClientFormat::new(GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8).is_ok());
+        assert_eq!(
+            ClientFormat::new(GL_DEPTH_STENCIL, GL_UNSIGNED_INT).err(),
+            Some(GlError::InvalidEnum)
+        );
+        assert_eq!(
+            ClientFormat::new(GL_DEPTH_COMPONENT, GL_UNSIGNED_INT_24_8).err(),
+            Some(GlError::InvalidOperation)
+        );
     }
 
     #[test]

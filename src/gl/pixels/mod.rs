@@ -139,7 +139,8 @@ pub fn extent(width: i32, height: i32, group: usize, element: usize, modes: &Pix
 
 /// Checks a `glReadPixels` call against the framebuffer: the client image
 /// it writes. `GL_INVALID_OPERATION` for colour indices (an RGBA context)
-/// and for depth or stencil the framebuffer lacks.
+/// and for depth or stencil the framebuffer lacks (`GL_DEPTH_STENCIL`
+/// needs both).
 pub fn check_read(
     fb: &Framebuffer,
     width: i32,
@@ -154,6 +155,7 @@ pub fn check_read(
         Kind::Index => Err(GlError::InvalidOperation),
         Kind::Depth if !fb.config.depth => Err(GlError::InvalidOperation),
         Kind::Stencil if !fb.config.stencil => Err(GlError::InvalidOperation),
+        Kind::DepthStencil if !(fb.config.depth && fb.config.stencil) => Err(GlError::InvalidOperation),
         _ => Ok(image),
     }
 }
@@ -211,7 +213,7 @@ pub fn read_row(
                 ops.depths(&mut rows.depths);
             }
         }
-        Kind::Stencil => {
+        Kind::Stencil | Kind::DepthStencil => {
             rows.indices.clear();
             rows.indices
                 .extend(cols.map(|c| i64::from(fb.stencil.get(idx(c)).copied().unwrap_or(0))));
@@ -220,6 +222,28 @@ pub fn read_row(
             }
         }
     }
+}
+
+/// One framebuffer row's depths (`cols` from column `x0`) as 24-bit
+/// depth-buffer units, through depth scale and bias when they change
+/// anything (`GL_DEPTH_STENCIL` reads and draws).
+fn depth_units(fb: &Framebuffer, x0: i32, y: usize, cols: std::ops::Range<usize>, ops: &TransferOps, out: &mut Vec<u32>) {
+    let start = y * fb.width + x0.max(0) as usize;
+    let raw = cols.map(|c| fb.depth.get(start + c).copied().unwrap_or(0.0));
+    out.clear();
+    if ops.depth_unchanged() {
+        out.extend(raw.map(|d| d as u32));
+    } else {
+        out.extend(raw.map(|d| scaled_depth_units(d / DEPTH_MAX as f32, ops)));
+    }
+}
+
+/// A depth in [0, 1] through depth scale and bias (clamped), in
+/// depth-buffer units, truncated as Mesa packs a 24-bit depth.
+pub(crate) fn scaled_depth_units(d: f32, ops: &TransferOps) -> u32 {
+    let mut v = [d];
+    ops.depths(&mut v);
+    (f64::from(v[0]) * f64::from(DEPTH_MAX)) as u32
 }
 
 /// `glReadPixels` into `out` (at least `image.total` bytes), the pixel
@@ -249,6 +273,7 @@ pub fn read(
     };
     let mut rows = Rows::default();
     let mut depths = Vec::new();
+    let mut units = Vec::new();
     for row in inside(y, image.height, fb.height) {
         let fy = (i64::from(y) + row as i64) as usize;
         let first = cols.start;
@@ -273,6 +298,13 @@ pub fn read(
             Kind::Stencil => {
                 read_row(fb, buffer, kind, x0, fy, range, Some(ops), &mut rows);
                 image.pack_indices(row, first, &rows.indices, out);
+            }
+            Kind::DepthStencil => {
+                // Depth as a depth read, stencil as a stencil read, packed
+                // together (EXT_packed_depth_stencil).
+                depth_units(fb, x0, fy, range.clone(), ops, &mut units);
+                read_row(fb, buffer, Kind::Stencil, x0, fy, range, Some(ops), &mut rows);
+                image.pack_depth_stencil(row, first, &units, &rows.indices, out);
             }
             _ => {
                 read_row(fb, buffer, kind, x0, fy, range, color_ops, &mut rows);

@@ -136,6 +136,16 @@ impl ClientImage {
         }
     }
 
+    /// Packs `GL_DEPTH_STENCIL` groups (`GL_UNSIGNED_INT_24_8`) into row
+    /// `row` from column `first` on: each 24-bit depth (depth-buffer
+    /// units) over the low 8 bits of its stencil index.
+    pub fn pack_depth_stencil(&self, row: usize, first: usize, depths: &[u32], stencil: &[i64], out: &mut [u8]) {
+        for ((col, &d), &s) in (first..self.width).zip(depths).zip(stencil) {
+            let word = (d.min(DEPTH_MAX) << 8) | (s & 0xff) as u32;
+            self.write_word(out, self.at(col, row), 4, word);
+        }
+    }
+
     /// Packs colour or stencil indices into row `row` from column `first`
     /// on: integer types take the value masked as table 4.6 says (the bits
     /// of the type, less the sign bit for signed types), floats the value,

@@ -9,7 +9,7 @@
 use std::sync::Arc;
 
 use super::client::ClientImage;
-use super::format::Kind;
+use super::format::{GL_DEPTH_STENCIL, Kind};
 use super::transfer::{self, TransferOps};
 use super::{Rows, inside, read_row};
 use crate::abi::gl::*;
@@ -43,6 +43,7 @@ fn check_buffers(fb: &Framebuffer, kind: Kind) -> GlResult {
     match kind {
         Kind::Depth if !fb.config.depth => Err(GlError::InvalidOperation),
         Kind::Stencil if !fb.config.stencil => Err(GlError::InvalidOperation),
+        Kind::DepthStencil if !(fb.config.depth && fb.config.stencil) => Err(GlError::InvalidOperation),
         _ => Ok(()),
     }
 }
@@ -127,11 +128,19 @@ pub fn draw_pixels(ctx: &mut Context, image: &GlResult<DrawImage>) -> GlResult {
     let setup = &derived.raster;
     let cover = pixel_rect::coverage(setup, &place);
     let stencil_mask = ctx.state().stencil.front().write_mask as u8;
+    let depth_write = ctx.state().depth.write_mask;
     let fb = ctx.framebuffer_mut();
     let mut colors = Vec::new();
     let mut depths = Vec::new();
     let mut indices = Vec::new();
     match kind {
+        Kind::DepthStencil => {
+            let write = Writes {
+                depth: depth_write,
+                stencil_mask,
+            };
+            draw_depth_stencil(fb, &cover, image, data, &ops, write);
+        }
         Kind::Color | Kind::Index => pixel_rect::draw(setup, fb, &cover, frag, false, |j, out| {
             if kind == Kind::Index {
                 image.unpack_indices(data, j, &mut indices);
@@ -160,8 +169,55 @@ pub fn draw_pixels(ctx: &mut Context, image: &GlResult<DrawImage>) -> GlResult {
     Ok(())
 }
 
-/// `GL_DEPTH_STENCIL` (EXT_packed_depth_stencil, GL 3.0).
-const GL_DEPTH_STENCIL: GLenum = 0x84F9;
+/// What a `GL_DEPTH_STENCIL` image may change: depth (`glDepthMask`) and
+/// the stencil bits of the front write mask.
+#[derive(Clone, Copy)]
+struct Writes {
+    depth: bool,
+    stencil_mask: u8,
+}
+
+/// `glDrawPixels` of `GL_DEPTH_STENCIL` (EXT_packed_depth_stencil): each
+/// group's depth (through depth scale and bias) and stencil index (through
+/// shift, offset and `GL_MAP_STENCIL`) go straight into the depth and
+/// stencil buffers at the pixels the image covers (scissored, zoomed), as
+/// both Mesa drivers write them: no depth or stencil test and no colour;
+/// the depth mask and the stencil write mask apply.
+fn draw_depth_stencil(
+    fb: &mut Framebuffer,
+    cover: &Coverage,
+    image: &ClientImage,
+    data: &[u8],
+    ops: &TransferOps,
+    write: Writes,
+) {
+    let width = fb.width;
+    let (mut units, mut stencil) = (Vec::new(), Vec::new());
+    let mut current = None;
+    for &(y, j) in &cover.rows {
+        if current != Some(j) {
+            image.unpack_depth_stencil(data, j, &mut units, &mut stencil);
+            if !ops.depth_unchanged() {
+                for d in &mut units {
+                    *d = super::scaled_depth_units(*d as f32 / DEPTH_MAX as f32, ops);
+                }
+            }
+            ops.stencil(&mut stencil);
+            current = Some(j);
+        }
+        for &(x, i) in &cover.columns {
+            let at = y * width + x;
+            if write.depth
+                && let (Some(dst), Some(&d)) = (fb.depth.get_mut(at), units.get(i))
+            {
+                *dst = d as f32;
+            }
+            if let (Some(dst), Some(&s)) = (fb.stencil.get_mut(at), stencil.get(i)) {
+                *dst = (*dst & !write.stencil_mask) | (s as u8 & write.stencil_mask);
+            }
+        }
+    }
+}
 
 /// `glCopyPixels`: the framebuffer's `width × height` rectangle at
 /// (`x`, `y`) drawn at the raster position. The source is read whole
@@ -170,9 +226,8 @@ const GL_DEPTH_STENCIL: GLenum = 0x84F9;
 pub fn copy_pixels(ctx: &mut Context, x: i32, y: i32, width: i32, height: i32, ty: GLenum) -> GlResult {
     check_value(width >= 0 && height >= 0)?;
     if ty == GL_DEPTH_STENCIL {
-        // EXT_packed_depth_stencil's copy of both, which Mesa accepts (and
-        // programs use) though softgl lists no such extension: the depth
-        // copy, then the stencil copy.
+        // EXT_packed_depth_stencil's copy of both: the depth copy, then
+        // the stencil copy.
         let fb = ctx.framebuffer();
         check_buffers(fb, Kind::Depth)?;
         check_buffers(fb, Kind::Stencil)?;
@@ -243,7 +298,8 @@ pub fn copy_pixels(ctx: &mut Context, x: i32, y: i32, width: i32, height: i32, t
                     }
                 }
             }
-            Kind::Stencil => {
+            // (A GL_DEPTH_STENCIL copy is a depth copy and a stencil copy.)
+            Kind::Stencil | Kind::DepthStencil => {
                 read_row(fb, buffer, kind, x0, fy, 0..w, Some(&ops), &mut source);
                 stencil.extend(source.indices.iter().map(|&s| s as u8));
             }
@@ -265,7 +321,7 @@ pub fn copy_pixels(ctx: &mut Context, x: i32, y: i32, width: i32, height: i32, t
             out.depths.clear();
             out.depths.extend_from_slice(&depths[j * w..(j + 1) * w]);
         }),
-        Kind::Stencil => pixel_rect::draw_stencil(fb, &cover, stencil_mask, |j, out| {
+        Kind::Stencil | Kind::DepthStencil => pixel_rect::draw_stencil(fb, &cover, stencil_mask, |j, out| {
             out.clear();
             out.extend_from_slice(&stencil[j * w..(j + 1) * w]);
         }),

@@ -158,6 +158,11 @@ impl TransferOps {
         m.scale == [1.0; 4] && m.bias == [0.0; 4] && !m.map_color
     }
 
+    /// Whether depths pass unchanged (no depth scale or bias).
+    pub fn depth_unchanged(&self) -> bool {
+        self.mode.depth_scale == 1.0 && self.mode.depth_bias == 0.0
+    }
+
     /// Scale and bias, then the colour maps (each component, clamped to
     /// [0, 1], picks entry round(c × (size − 1))), then the clamp to
     /// [0, 1] (§3.6.5, §3.6.4 "Final conversion").

@@ -99,6 +99,19 @@ impl ClientImage {
         out.extend((0..self.width).map(|col| self.group(data, col, row, true)[0] as f32));
     }
 
+    /// Row `row` of a `GL_DEPTH_STENCIL` image (`GL_UNSIGNED_INT_24_8`):
+    /// each group's 24-bit depth, in depth-buffer units (exact), and its
+    /// stencil index.
+    pub fn unpack_depth_stencil(&self, data: &[u8], row: usize, depths: &mut Vec<u32>, stencil: &mut Vec<i64>) {
+        depths.clear();
+        stencil.clear();
+        for col in 0..self.width {
+            let word = self.read_word(data, self.at(col, row), 4);
+            depths.push(word >> 8);
+            stencil.push(i64::from(word & 0xff));
+        }
+    }
+
     /// Row `row` of a colour-index or stencil image: integers (floats
     /// truncated toward zero, as Mesa converts them).
     pub fn unpack_indices(&self, data: &[u8], row: usize, out: &mut Vec<i64>) {
@@ -150,5 +163,25 @@ mod tests {
         let img = ClientImage::new(4, 1, GL_STENCIL_INDEX, GL_BITMAP, &PixelLayout::default()).unwrap();
         img.unpack_indices(&[0b1010_0000], 0, &mut out);
         assert_eq!(out, vec![1, 0, 1, 0]);
+    }
+
+    #[test]
+    fn depth_stencil_words_split_and_swap() {
+        use crate::gl::pixels::format::{GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8};
+        let data: Vec<u8> = [0x4000_00bbu32, 0xffff_ff01].iter().flat_map(|v| v.to_ne_bytes()).collect();
+        let img = ClientImage::new(2, 1, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, &PixelLayout::default()).unwrap();
+        let (mut d, mut s) = (Vec::new(), Vec::new());
+        img.unpack_depth_stencil(&data, 0, &mut d, &mut s);
+        assert_eq!((d, s.clone()), (vec![0x40_0000, 0xff_ffff], vec![0xbb, 1]));
+        // Swapped bytes: the words read from the other end.
+        let swapped = PixelLayout {
+            swap_bytes: true,
+            ..PixelLayout::default()
+        };
+        let img = ClientImage::new(2, 1, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, &swapped).unwrap();
+        let data: Vec<u8> = [0x4000_00bbu32, 0xffff_ff01].iter().flat_map(|v| v.swap_bytes().to_ne_bytes()).collect();
+        let mut d = Vec::new();
+        img.unpack_depth_stencil(&data, 0, &mut d, &mut s);
+        assert_eq!((d, s), (vec![0x40_0000, 0xff_ffff], vec![0xbb, 1]));
     }
 }

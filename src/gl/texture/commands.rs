@@ -7,7 +7,7 @@ use std::sync::Arc;
 
 use super::TextureObject;
 use super::formats::quantize;
-use super::image::{BaseFormat, TexImage, Transfer};
+use super::image::{BaseFormat, TexImage, Transfer, has_stencil};
 use super::targets::{ImageTarget, MAX_IMAGE_BYTES, Target, image_target, stored_bytes};
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
@@ -79,7 +79,7 @@ pub fn tex_image(
     }
     let base = BaseFormat::of_internal(internal).ok_or(GlError::InvalidValue)?;
     let (transfer, data) = image.as_ref().map_err(|e| *e)?;
-    if transfer.is_depth() != (base == BaseFormat::Depth) {
+    if !transfer.unpacks_into(base, internal) {
         return Err(GlError::InvalidOperation);
     }
     if base == BaseFormat::Depth && t.target == Target::D3 {
@@ -242,13 +242,17 @@ pub fn tex_sub_image(
 ) -> GlResult {
     let (t, level, at) = sub_image_target(ctx, dims, target, level, offset, size)?;
     let (transfer, data) = image.as_ref().map_err(|e| *e)?;
-    let base = ctx
+    let image_format = ctx
         .state()
         .texture
         .bound(t.target)
         .face_level(t.face, level)
-        .map(|i| i.base);
-    if transfer.is_depth() != (base == Some(BaseFormat::Depth)) {
+        .map(|i| (i.base, i.internal_format));
+    let fits = match image_format {
+        Some((base, internal)) => transfer.unpacks_into(base, internal),
+        None => !transfer.is_depth() && !transfer.is_depth_stencil(),
+    };
+    if !fits {
         return Err(GlError::InvalidOperation);
     }
     let Some(bytes) = data else { return Ok(()) };
@@ -306,7 +310,7 @@ pub fn get_compressed_tex_image(target: GLenum, level: i32) -> GlResult {
     check_level(t.target, level)?;
     Err(GlError::InvalidOperation)
 }
-/// `GL_TEXTURE_STENCIL_SIZE` (EXT_packed_depth_stencil, OpenGL 3.0).
+/// `GL_TEXTURE_STENCIL_SIZE_EXT` (EXT_packed_depth_stencil, OpenGL 3.0).
 const GL_TEXTURE_STENCIL_SIZE: GLenum = 0x88F1;
 
 /// `glGetTexLevelParameter*` for every image target and proxy.
@@ -336,8 +340,8 @@ pub fn get_tex_level_parameter(ctx: &mut Context, target: GLenum, level: i32, pn
         GL_TEXTURE_LUMINANCE_SIZE => sizes[4],
         GL_TEXTURE_INTENSITY_SIZE => sizes[5],
         crate::abi::glext::GL_TEXTURE_DEPTH_SIZE => sizes[6],
-        // No internal format softgl takes has stencil.
-        GL_TEXTURE_STENCIL_SIZE => 0,
+        // Depth-stencil images keep 8 bits of stencil.
+        GL_TEXTURE_STENCIL_SIZE => img.map_or(0, |i| if has_stencil(i.internal_format) { 8 } else { 0 }),
         GL_TEXTURE_COMPRESSED => 0,
         _ => return Err(GlError::InvalidEnum),
     })
@@ -351,7 +355,7 @@ pub fn get_tex_image(ctx: &mut Context, target: GLenum, level: i32, transfer: &T
     let Some(img) = ctx.state().texture.bound(t.target).face_level(t.face, level) else {
         return Ok(());
     };
-    if transfer.is_depth() != (img.base == BaseFormat::Depth) {
+    if !transfer.packs_from(img.base, img.internal_format) {
         return Err(GlError::InvalidOperation);
     }
     // The components as table 6.1 returns them (luminance and intensity in

@@ -6,7 +6,7 @@
 use std::sync::Arc;
 
 use super::formats::quantize;
-use super::image::{BaseFormat, TexImage};
+use super::image::{BaseFormat, TexImage, has_stencil};
 use super::targets::{MAX_IMAGE_BYTES, Target, image_target, stored_bytes};
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
@@ -15,8 +15,9 @@ use crate::gl::context::Context;
 use crate::gl::error::{GlError, GlResult, check_value};
 
 /// The read buffer's pixels of the `width × height` rectangle at (x, y)
-/// as texels of `base` (pixels outside the framebuffer read as zero).
-fn read_block(fb: &Framebuffer, buffer: ColorBuffer, base: BaseFormat, rect: [i32; 4]) -> Vec<[u8; 4]> {
+/// as texels of `base` (pixels outside the framebuffer read as zero);
+/// `stencil`: a depth-stencil image, which takes the stencil too.
+fn read_block(fb: &Framebuffer, buffer: ColorBuffer, base: BaseFormat, stencil: bool, rect: [i32; 4]) -> Vec<[u8; 4]> {
     let [x, y, width, height] = rect;
     let (w, h) = (width.max(0) as usize, height.max(0) as usize);
     let color = fb.color(buffer);
@@ -30,7 +31,10 @@ fn read_block(fb: &Framebuffer, buffer: ColorBuffer, base: BaseFormat, rect: [i3
             } else {
                 usize::MAX
             };
-            let texel = if base == BaseFormat::Depth {
+            let texel = if stencil {
+                let d = fb.depth.get(idx).map_or(0, |&d| d as u32);
+                super::formats::encode_depth_stencil(d, fb.stencil.get(idx).copied().unwrap_or(0))
+            } else if base == BaseFormat::Depth {
                 let d = fb.depth.get(idx).map_or(0.0, |&d| f64::from(d) / f64::from(DEPTH_MAX));
                 super::formats::encode_depth(d)
             } else {
@@ -52,9 +56,11 @@ fn read_buffer(ctx: &Context) -> ColorBuffer {
     }
 }
 
-/// Depth textures need a depth buffer to copy from.
-fn check_source(ctx: &Context, base: BaseFormat) -> GlResult {
-    if base == BaseFormat::Depth && !ctx.framebuffer().config.depth {
+/// Depth textures need a depth buffer to copy from, depth-stencil ones a
+/// stencil buffer too.
+fn check_source(ctx: &Context, base: BaseFormat, stencil: bool) -> GlResult {
+    let config = ctx.framebuffer().config;
+    if (base == BaseFormat::Depth && !config.depth) || (stencil && !config.stencil) {
         return Err(GlError::InvalidOperation);
     }
     Ok(())
@@ -96,12 +102,13 @@ pub fn copy_tex_image(
         return Err(GlError::InvalidEnum);
     }
     let base = BaseFormat::of_internal(internal).ok_or(GlError::InvalidEnum)?;
-    check_source(ctx, base)?;
+    let stencil = has_stencil(internal);
+    check_source(ctx, base, stencil)?;
     if (w * h) as u64 * stored_bytes(internal, base) > MAX_IMAGE_BYTES {
         return Err(GlError::OutOfMemory);
     }
     ctx.flush_batch();
-    let texels = read_block(ctx.framebuffer(), read_buffer(ctx), base, [x, y, width, height]);
+    let texels = read_block(ctx.framebuffer(), read_buffer(ctx), base, stencil, [x, y, width, height]);
     let fw = width as usize;
     // The border texels are read and dropped, as the drivers strip them.
     let b = border as usize;
@@ -147,14 +154,15 @@ pub fn copy_tex_sub_image(
     let b = i64::from(img.border);
     let size = img.size().map(|n| n as i64);
     let base = img.base;
+    let stencil = has_stencil(img.internal_format);
     let (ox, oy, oz) = (i64::from(offset[0]), i64::from(offset[1]), i64::from(offset[2]));
     let fits_x = ox >= -b && ox + i64::from(width) <= size[0] + b;
     let fits_y = dims == 1 || (oy >= -b && oy + i64::from(height) <= size[1] + b);
     let fits_z = dims < 3 || (oz >= -b && oz < size[2] + b);
     check_value(fits_x && fits_y && fits_z)?;
-    check_source(ctx, base)?;
+    check_source(ctx, base, stencil)?;
     ctx.flush_batch();
-    let texels = read_block(ctx.framebuffer(), read_buffer(ctx), base, [x, y, width, height]);
+    let texels = read_block(ctx.framebuffer(), read_buffer(ctx), base, stencil, [x, y, width, height]);
     let (w, h) = (width as usize, height as usize);
     let (oy, oz) = (if dims == 1 { 0 } else { oy }, if dims < 3 { 0 } else { oz });
     let obj = ctx.state_mut().texture.bound_mut(t.target);

@@ -38,6 +38,9 @@ pub fn component_bits(internal: i32, base: BaseFormat) -> [i32; 7] {
         GL_DEPTH_COMPONENT16 => [0, 0, 0, 0, 0, 0, 16],
         GL_DEPTH_COMPONENT32 => [0, 0, 0, 0, 0, 0, 32],
         GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT24 => [0, 0, 0, 0, 0, 0, 24],
+        // Depth-stencil formats: 24 bits of depth (the stencil's 8 are
+        // GL_TEXTURE_STENCIL_SIZE).
+        super::image::GL_DEPTH24_STENCIL8 | crate::gl::pixels::format::GL_DEPTH_STENCIL => [0, 0, 0, 0, 0, 0, 24],
         // Every other format of a base is stored with 8 bits (ALPHA4,
         // LUMINANCE4, LUMINANCE6_ALPHA2, INTENSITY4 included).
         _ => match base {
@@ -91,6 +94,20 @@ pub fn encode_depth(d: f64) -> [u8; 4] {
     let v = (d.clamp(0.0, 1.0) * f64::from(DEPTH_ONE)).round() as u32;
     let b = v.to_le_bytes();
     [b[0], b[1], b[2], 255]
+}
+
+/// A depth-stencil texel (EXT_packed_depth_stencil): the 24-bit depth in
+/// depth-buffer units as [`encode_depth`] keeps it, the stencil index in
+/// the fourth byte (which the sampler, reading depth, ignores).
+pub fn encode_depth_stencil(depth_units: u32, stencil: u8) -> [u8; 4] {
+    let b = depth_units.min(DEPTH_ONE).to_le_bytes();
+    [b[0], b[1], b[2], stencil]
+}
+
+/// The depth (depth-buffer units) and stencil index of a texel made by
+/// [`encode_depth_stencil`].
+pub fn decode_depth_stencil(t: [u8; 4]) -> (u32, u8) {
+    (u32::from_le_bytes([t[0], t[1], t[2], 0]), t[3])
 }
 
 /// The depth in [0, 1] of a texel made by [`encode_depth`].

@@ -15,7 +15,7 @@ use crate::abi::types::GLenum;
 use crate::gl::error::{GlError, GlResult, check_value};
 use crate::gl::pixels::ClientImage;
 use crate::gl::pixels::PixelLayout;
-use crate::gl::pixels::format::{Component, Kind, components};
+use crate::gl::pixels::format::{Component, GL_DEPTH_STENCIL, Kind, components};
 use crate::gl::pixels::pack::ColorSource;
 use crate::gl::pixels::transfer::TransferOps;
 
@@ -67,6 +67,9 @@ impl BaseFormat {
             GL_RGB | GL_R3_G3_B2 | GL_RGB4 | GL_RGB5 | GL_RGB8 | GL_RGB10 | GL_RGB12 | GL_RGB16 => Rgb,
             GL_RGBA | GL_RGBA2 | GL_RGBA4 | GL_RGB5_A1 | GL_RGBA8 | GL_RGB10_A2 | GL_RGBA12 | GL_RGBA16 => Rgba,
             GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT16 | GL_DEPTH_COMPONENT24 | GL_DEPTH_COMPONENT32 => Depth,
+            // Depth-stencil images are depth textures to the sampler; the
+            // internal format says they hold stencil too ([`has_stencil`]).
+            GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 => Depth,
             _ => return None,
         })
     }
@@ -115,6 +118,15 @@ impl BaseFormat {
             Rgba => [r, g, b, a],
         }
     }
+}
+
+/// `GL_DEPTH24_STENCIL8_EXT` (EXT_packed_depth_stencil).
+pub const GL_DEPTH24_STENCIL8: GLenum = 0x88F0;
+
+/// Whether the internal format `internal` is a depth-stencil one
+/// (EXT_packed_depth_stencil): depth texels that keep a stencil index.
+pub fn has_stencil(internal: i32) -> bool {
+    GLenum::try_from(internal).is_ok_and(|e| matches!(e, GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8))
 }
 
 /// One mipmap level of a texture (its border stripped, as Mesa does).
@@ -173,14 +185,14 @@ pub struct Transfer {
 }
 
 /// Validates a format/type pair (`GL_INVALID_ENUM` for unknown values and
-/// for stencil indices, `GL_INVALID_OPERATION` for a packed type whose
+/// for stencil indices alone, `GL_INVALID_OPERATION` for a packed type whose
 /// component count does not match the format) and lays out a
 /// `width × height` transfer. Colour indices are accepted (texture images
 /// take them through the I_TO_* maps, §3.8.1); `glGetTexImage` refuses them.
 pub fn transfer(width: i32, height: i32, format: GLenum, ty: GLenum, modes: &PixelLayout) -> GlResult<Transfer> {
     check_value(width >= 0 && height >= 0)?;
     let (_, kind) = components(format)?;
-    if !matches!(kind, Kind::Color | Kind::Depth | Kind::Index) {
+    if !matches!(kind, Kind::Color | Kind::Depth | Kind::DepthStencil | Kind::Index) {
         return Err(GlError::InvalidEnum);
     }
     let image = ClientImage::new(width, height, format, ty, modes)?;
@@ -196,6 +208,32 @@ impl Transfer {
     /// Whether the client format carries depth rather than colour.
     pub fn is_depth(&self) -> bool {
         self.format == GL_DEPTH_COMPONENT
+    }
+
+    /// Whether the client format is `GL_DEPTH_STENCIL`.
+    pub fn is_depth_stencil(&self) -> bool {
+        self.format == GL_DEPTH_STENCIL
+    }
+
+    /// Whether this client image may be unpacked into an image of internal
+    /// format `internal` (base `base`), as Mesa decides it
+    /// (`GL_INVALID_OPERATION` otherwise): depth into depth, depth and
+    /// stencil into depth-stencil, colour into colour.
+    pub fn unpacks_into(&self, base: BaseFormat, internal: i32) -> bool {
+        let stencil = has_stencil(internal);
+        self.is_depth() == (base == BaseFormat::Depth && !stencil) && self.is_depth_stencil() == stencil
+    }
+
+    /// Whether `glGetTexImage` may return an image of internal format
+    /// `internal` (base `base`) in this format: depth from any depth
+    /// image, depth and stencil from depth-stencil ones only, colour from
+    /// colour images.
+    pub fn packs_from(&self, base: BaseFormat, internal: i32) -> bool {
+        if self.is_depth_stencil() {
+            has_stencil(internal)
+        } else {
+            self.is_depth() == (base == BaseFormat::Depth)
+        }
     }
 
     /// Whether the client format holds colour indices.
@@ -272,6 +310,7 @@ impl Transfer {
         let mut colors = Vec::new();
         let mut depths = Vec::new();
         let mut indices = Vec::new();
+        let mut units = Vec::new();
         for row in 0..self.image.height {
             let y = y0 + row as i64;
             if !(0..height).contains(&y) {
@@ -292,6 +331,26 @@ impl Transfer {
                     }
                 };
                 ops.index_colors(&indices, &mut colors);
+            } else if self.is_depth_stencil() {
+                // Depth as a depth image unpacks (scale and bias), the
+                // stencil index as glDrawPixels takes it (shift, offset,
+                // GL_MAP_STENCIL); both kept in the texel.
+                self.image.unpack_depth_stencil(data, row, &mut units, &mut indices);
+                if let Some(ops) = ops {
+                    if !ops.depth_unchanged() {
+                        for d in &mut units {
+                            *d = crate::gl::pixels::scaled_depth_units(*d as f32 / DEPTH_UNITS, ops);
+                        }
+                    }
+                    ops.stencil(&mut indices);
+                }
+                for (col, (&d, &s)) in units.iter().zip(&indices).enumerate() {
+                    let x = x0 + col as i64;
+                    if (0..width).contains(&x) {
+                        texels[(y * width + x) as usize] = super::formats::encode_depth_stencil(d, s as u8);
+                    }
+                }
+                continue;
             } else if self.is_depth() {
                 self.image.unpack_depths(data, row, &mut depths);
                 match ops {
@@ -357,6 +416,17 @@ impl Transfer {
         let mut depths = Vec::new();
         for row in 0..self.image.height.min(image.height) {
             let texels = &image.texels[row * image.width..][..self.image.width.min(image.width)];
+            if self.is_depth_stencil() {
+                let (d, s): (Vec<u32>, Vec<i64>) = texels
+                    .iter()
+                    .map(|t| {
+                        let (d, s) = super::formats::decode_depth_stencil(*t);
+                        (d, i64::from(s))
+                    })
+                    .unzip();
+                self.image.pack_depth_stencil(row, 0, &d, &s, out);
+                continue;
+            }
             if self.is_depth() {
                 depths.clear();
                 depths.extend(texels.iter().map(|t| f64::from(super::formats::decode_depth(*t))));
@@ -375,6 +445,9 @@ impl Transfer {
         }
     }
 }
+
+/// A depth of 1 in depth-buffer units, as a float.
+const DEPTH_UNITS: f32 = crate::framebuffer::DEPTH_MAX as f32;
 
 /// A value in [0, 1] as a byte, rounded to nearest.
 pub fn unit_to_byte(v: f32) -> u8 {
