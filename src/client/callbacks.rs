@@ -63,6 +63,7 @@ impl Call {
     /// Runs the callback (with no GLUT lock held).
     pub fn run(self) {
         use Handler::{Plain, User};
+        crate::glut::present::note_program_code();
         let p = |d: usize| d as *mut c_void;
         // SAFETY: each pointer was registered by the program through the
         // glut*Func or glut*FuncUcall entry point whose C prototype has

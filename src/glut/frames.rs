@@ -367,14 +367,15 @@ fn encode_png(frame: &Frame, alpha: bool, path: &str) -> Result<(), String> {
     let mut writer = encoder.write_header().map_err(err)?;
     let mut stream = writer.stream_writer().map_err(err)?;
     let w = frame.width as usize;
-    let mut rgb = Vec::with_capacity(w * 3);
+    // One row at a time, into a buffer of the row's size (a loop with no
+    // length checks or growth per pixel).
+    let mut rgb = vec![0; w * 3];
     for row in frame.rgba.chunks_exact(w * 4).rev() {
         let bytes = if alpha {
             row
         } else {
-            rgb.clear();
-            for px in row.chunks_exact(4) {
-                rgb.extend_from_slice(&px[..3]);
+            for (out, px) in rgb.chunks_exact_mut(3).zip(row.chunks_exact(4)) {
+                out.copy_from_slice(&px[..3]);
             }
             &rgb[..]
         };

@@ -14,7 +14,7 @@
 use super::clock::IDLE_TICK_MS;
 use super::script::{Event, Phase, Step};
 use super::state::Glut;
-use super::{GlutError, GlutResult, frames, with};
+use super::{GlutError, GlutResult, frames, present, with};
 use crate::abi::glut as g;
 use crate::client::api;
 use crate::client::callbacks::Call;
@@ -30,6 +30,14 @@ const MAX_CALLS_AFTER_END: u32 = 1_000;
 
 /// glutMainLoop.
 pub fn main_loop() -> GlutResult<()> {
+    // The program ran before, and runs again if the loop returns.
+    present::note_program_code();
+    let result = run_main_loop();
+    present::note_program_code();
+    result
+}
+
+fn run_main_loop() -> GlutResult<()> {
     with(|g| -> GlutResult<()> {
         g.require_init("glutMainLoop")?;
         if g.windows.is_empty() {
@@ -59,8 +67,12 @@ pub fn main_loop() -> GlutResult<()> {
 
 /// glutMainLoopEvent.
 pub fn main_loop_event() -> GlutResult<()> {
+    // The program runs between the calls.
+    present::note_program_code();
     with(|g| g.require_init("glutMainLoopEvent"))?;
-    step()
+    let result = step();
+    present::note_program_code();
+    result
 }
 
 /// glutExit: closes every window and forgets the session, as freeglut's
@@ -563,7 +575,7 @@ fn resize_surface(g: &mut Glut, id: i32, width: i32, height: i32) -> bool {
         return false;
     }
     (w.width, w.height) = w.surface.size();
-    w.last_frame_hash = super::present::pixel_hash(w.surface.pixels());
+    w.last_frame_hash = w.surface.new_buffer_hash();
     // The resized context is current now.
     g.current = Some(id);
     g.set_current(id);
@@ -674,6 +686,11 @@ fn display(id: i32) -> GlutResult<()> {
         if g.in_display == 0 && g.windows.get(&id).is_some_and(|w| !w.is_double()) {
             // A single-buffered frame ends with its display callback.
             g.capture(id);
+            if g.current == Some(id) {
+                // What the next check for drawing outside callbacks would
+                // find is this frame, until program code runs again.
+                present::forget_program_code();
+            }
         }
         if g.gldebug {
             let _ = g.report_gl_errors();

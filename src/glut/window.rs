@@ -4,7 +4,6 @@
 
 use core::ffi::c_int;
 
-use super::present::pixel_hash;
 use super::query::{SCREEN_HEIGHT, SCREEN_WIDTH};
 use super::state::{Glut, no_window, too_large, too_large_message};
 use super::{GlutError, GlutResult};
@@ -180,9 +179,16 @@ impl Surface {
             return false;
         }
         // Start as the context's own new pixels, so that a first flush of
-        // untouched pixels does not count as a changed (new) frame.
-        let empty = [0, 0, 0, if self.no_alpha { 255 } else { 0 }];
-        let mut buffer = empty.repeat(width as usize * height as usize).into_boxed_slice();
+        // untouched pixels does not count as a changed (new) frame. Zeros
+        // are a zeroed allocation, whose pages the system maps only when
+        // they are first written.
+        let pixels = width as usize * height as usize;
+        let empty = self.empty_pixel();
+        let mut buffer = if empty == [0; 4] {
+            vec![0; pixels * 4].into_boxed_slice()
+        } else {
+            empty.repeat(pixels).into_boxed_slice()
+        };
         if !api.make_current(self.ctx, &mut buffer, width, height) {
             return false;
         }
@@ -195,6 +201,17 @@ impl Surface {
 
     pub fn make_current(&mut self, api: &Api) -> bool {
         api.make_current(self.ctx, &mut self.buffer, self.width, self.height)
+    }
+
+    /// What every pixel of a new buffer holds.
+    fn empty_pixel(&self) -> [u8; 4] {
+        [0, 0, 0, if self.no_alpha { 255 } else { 0 }]
+    }
+
+    /// [`super::present::pixel_hash`] of the buffer as [`Self::resize`] left it, computed
+    /// without reading it.
+    pub fn new_buffer_hash(&self) -> u64 {
+        super::present::filled_hash(self.width as usize * self.height as usize, self.empty_pixel())
     }
 
     /// The buffer OSMesa draws into (bottom row first).
@@ -246,7 +263,7 @@ pub struct Window {
     pub saved_geometry: (i32, i32, i32, i32),
     /// The close callback has been called (destruction in progress).
     pub closing: bool,
-    /// [`super::state::pixel_hash`] of the buffer when it last became a frame
+    /// [`super::present::pixel_hash`] of the buffer when it last became a frame
     /// (or was cleared by a resize).
     pub last_frame_hash: u64,
 }
@@ -331,7 +348,7 @@ impl Glut {
         self.last_window_id += 1;
         let id = self.last_window_id;
         let shown = parent.is_some() || !self.iconic;
-        let last_frame_hash = pixel_hash(surface.pixels());
+        let last_frame_hash = surface.new_buffer_hash();
         self.windows.insert(
             id,
             Window {

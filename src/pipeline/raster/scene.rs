@@ -178,6 +178,12 @@ impl Scene {
     /// Bins a triangle set up with [`Self::fragment_index`]; flushes into
     /// `fb` when the scene is full.
     pub fn add(&mut self, tri: TriangleSetup, fb: &mut Framebuffer) {
+        if self.triangles.capacity() == 0 {
+            // Room for a full scene at once: growing by doubling would copy
+            // the triangles (and touch fresh pages) at every step, and pages
+            // of the reserve that are never written are never mapped.
+            self.triangles.reserve_exact(MAX_TRIANGLES);
+        }
         if self.bands.is_empty() {
             let row_bytes = (fb.width * 4).max(1);
             self.band_height = (BAND_BYTES / row_bytes).clamp(4, 64);
