@@ -91,13 +91,31 @@ pub fn run_vertex(ctx: &mut Context, v: [f32; 4]) {
 /// ones are legal anywhere and raise no error).
 #[inline]
 pub fn run_compiled(ctx: &mut Context, c: &Compiled) {
+    if super::diagnostics::enabled() {
+        replay::<true>(ctx, c);
+    } else {
+        replay::<false>(ctx, c);
+    }
+}
+
+/// [`run_compiled`], with the misuse report's vertex hook (`WATCH`) decided
+/// by the caller: once per list in [`Context::call_list`], so that a
+/// replayed vertex goes straight to the vertex path.
+#[inline(always)]
+fn replay<const WATCH: bool>(ctx: &mut Context, c: &Compiled) {
+    let vertex = |ctx: &mut Context, v: glam::Vec4| {
+        if WATCH {
+            super::diagnostics::on_vertex(ctx);
+        }
+        ctx.vertex(v);
+    };
     match c {
-        Compiled::Vertex([x, y, z]) => run_vertex(ctx, [*x, *y, *z, 1.0]),
+        Compiled::Vertex([x, y, z]) => vertex(ctx, glam::Vec4::new(*x, *y, *z, 1.0)),
         Compiled::Color([r, g, b]) => ctx.set_color(glam::Vec4::new(*r, *g, *b, 1.0)),
         Compiled::Normal(n) => ctx.set_normal(glam::Vec3::from_array(*n)),
         Compiled::TexCoord([s, t, r]) => ctx.set_texcoord(glam::Vec4::new(*s, *t, *r, 1.0)),
         Compiled::Wide(w) => match **w {
-            (Attribute::Vertex, v) => run_vertex(ctx, v),
+            (Attribute::Vertex, v) => vertex(ctx, glam::Vec4::from_array(v)),
             (Attribute::Color, c) => ctx.set_color(glam::Vec4::from_array(c)),
             (Attribute::TexCoord, t) => ctx.set_texcoord(glam::Vec4::from_array(t)),
         },
@@ -294,8 +312,12 @@ impl Context {
             return;
         };
         self.lists_mut().nesting += 1;
-        for c in list.iter() {
-            run_compiled(self, c);
+        // The report's mode is read once for the whole list (it is set once
+        // per process), not at every vertex.
+        if super::diagnostics::enabled() {
+            list.iter().for_each(|c| replay::<true>(self, c));
+        } else {
+            list.iter().for_each(|c| replay::<false>(self, c));
         }
         self.lists_mut().nesting -= 1;
     }
