@@ -234,12 +234,12 @@ fn shade_chunk<const SHADE: u8>(s: &Span, lane: f32x8) -> u32x8 {
 /// (§3.9: added after texturing).
 #[inline(never)]
 fn textured_chunk<const SHADE: u8>(tex: &[TextureStage], s: &Span, lane: f32x8) -> u32x8 {
-    let mut primary = [[0.0f32; LANES]; 4];
-    let mut secondary = [[0.0f32; LANES]; 3];
+    let mut primary = [f32x8::ZERO; 4];
+    let mut secondary = [f32x8::ZERO; 3];
     if SHADE & SMOOTH == 0 {
         let b = s.flat.to_le_bytes();
         for (p, b) in primary.iter_mut().zip(b) {
-            *p = [f32::from(b); LANES];
+            *p = f32x8::splat(f32::from(b));
         }
     } else {
         let inv_q = if SHADE & PERSPECTIVE != 0 {
@@ -248,15 +248,32 @@ fn textured_chunk<const SHADE: u8>(tex: &[TextureStage], s: &Span, lane: f32x8) 
             f32x8::ONE
         };
         for (p, l) in primary.iter_mut().zip(&s.color) {
-            *p = (lerp8(l, lane) * inv_q).to_array();
+            *p = lerp8(l, lane) * inv_q;
         }
         if SHADE & SECONDARY != 0 {
             for (p, l) in secondary.iter_mut().zip(&s.secondary) {
-                *p = (lerp8(l, lane) * inv_q).to_array();
+                *p = lerp8(l, lane) * inv_q;
             }
         }
     }
+    // The fragment's colour clamped as the environment takes it (NaN kept,
+    // as `f32::clamp` keeps it).
+    let cf = primary.map(|v| clamp_keep_nan(v, 255.0));
+    // One unit sampled eight lanes at a time, the common case: its texels,
+    // and with REPLACE or MODULATE the environment too, by vectors.
+    let mut one_unit = None;
+    if let [stage] = tex
+        && stage.samples_by_8()
+    {
+        let ct = sample_chunk8(stage, s, 0, lane);
+        if let Some(c) = stage.combine8(cf, ct) {
+            return pack8(c, &secondary);
+        }
+        one_unit = Some(per_lane(ct));
+    }
     let lanes = lane.to_array();
+    let secondary = secondary.map(|v| v.to_array());
+    let cf = cf.map(|v| v.to_array());
     let pack = |c: [f32; 4], k: usize| {
         let mut packed = 0;
         for (ch, v) in c.iter().enumerate() {
@@ -265,13 +282,15 @@ fn textured_chunk<const SHADE: u8>(tex: &[TextureStage], s: &Span, lane: f32x8) 
         }
         packed
     };
-    let primary_at =
-        |k: usize| [primary[0][k], primary[1][k], primary[2][k], primary[3][k]].map(|v| v.clamp(0.0, 255.0));
+    let primary_at = |k: usize| [cf[0][k], cf[1][k], cf[2][k], cf[3][k]];
     let mut out = [0u32; LANES];
     if let [stage] = tex {
-        // One unit, the common case: no per-unit texel table.
-        let mut texels = [[0.0f32; 4]; LANES];
-        sample_chunk(stage, s, 0, &lanes, |k, t| texels[k] = t);
+        // One unit: no per-unit texel table.
+        let texels = one_unit.unwrap_or_else(|| {
+            let mut texels = [[0.0f32; 4]; LANES];
+            sample_chunk(stage, s, 0, lane, &lanes, |k, t| texels[k] = t);
+            texels
+        });
         for (k, o) in out.iter_mut().enumerate() {
             let cf = primary_at(k);
             *o = pack(stage.combine(cf, texels[k], cf, &texels[k..=k]), k);
@@ -282,7 +301,7 @@ fn textured_chunk<const SHADE: u8>(tex: &[TextureStage], s: &Span, lane: f32x8) 
     // environments in unit order, each taking the previous one's colour.
     let mut texels = [[[0.0f32; 4]; MAX_UNITS]; LANES];
     for (slot, stage) in tex.iter().enumerate() {
-        sample_chunk(stage, s, slot, &lanes, |k, t| texels[k][slot] = t);
+        sample_chunk(stage, s, slot, lane, &lanes, |k, t| texels[k][slot] = t);
     }
     for (k, o) in out.iter_mut().enumerate() {
         let cf = primary_at(k);
@@ -296,14 +315,84 @@ fn textured_chunk<const SHADE: u8>(tex: &[TextureStage], s: &Span, lane: f32x8) 
     u32x8::from(out)
 }
 
+/// Eight texels by channel as one RGBA texel per lane.
+#[inline(always)]
+fn per_lane(c: [f32x8; 4]) -> [[f32; 4]; LANES] {
+    let c = c.map(|v| v.to_array());
+    std::array::from_fn(|k| [c[0][k], c[1][k], c[2][k], c[3][k]])
+}
+
+/// `v` clamped to [0, `hi`], NaN staying NaN (as `f32::clamp`).
+#[inline(always)]
+fn clamp_keep_nan(v: f32x8, hi: f32) -> f32x8 {
+    let v = v.simd_lt(f32x8::ZERO).bitselect(f32x8::ZERO, v);
+    let hi = f32x8::splat(hi);
+    v.simd_gt(hi).bitselect(hi, v)
+}
+
+/// Packs eight colours (× 255) with the secondary colour added, each
+/// channel rounded as [`to_byte`] rounds it.
+#[inline(always)]
+fn pack8(c: [f32x8; 4], secondary: &[f32x8; 3]) -> u32x8 {
+    let mut out = i32x8::ZERO;
+    for (ch, v) in c.into_iter().enumerate() {
+        let v = if ch < 3 { v + secondary[ch] } else { v };
+        // NaN becomes 0 (maxps returns its second operand), as in to_byte.
+        let byte = v.fast_max(f32x8::ZERO).fast_min(f32x8::splat(255.0)).fast_round_int();
+        out |= byte << (8 * ch as i32);
+    }
+    cast(out)
+}
+
 /// The texels (× 255) of unit slot `slot` for the lanes of a chunk, each
 /// given to `put` with its lane.
 #[inline(always)]
-fn sample_chunk(tex: &TextureStage, s: &Span, slot: usize, lanes: &[f32; LANES], mut put: impl FnMut(usize, [f32; 4])) {
+fn sample_chunk(
+    tex: &TextureStage,
+    s: &Span,
+    slot: usize,
+    lane: f32x8,
+    lanes: &[f32; LANES],
+    mut put: impl FnMut(usize, [f32; 4]),
+) {
+    if tex.samples_by_8() {
+        for (k, t) in per_lane(sample_chunk8(tex, s, slot, lane)).into_iter().enumerate() {
+            put(k, t);
+        }
+        return;
+    }
+    let lambda = quad_lambdas(tex, s, slot, lanes);
+    let (l, dy) = (&s.tex[slot], &s.tex_dy[slot]);
+    for (k, &i) in lanes.iter().enumerate() {
+        let at = |c: usize| l[c].at(i) + dy[c] * 0.0;
+        let q = at(2);
+        put(k, tex.sample([at(0) / q, at(1) / q, at(3) / q], lambda[k]));
+    }
+}
+
+/// The texels (× 255, per channel) of unit slot `slot` for a chunk,
+/// sampled eight lanes at a time.
+#[inline(always)]
+fn sample_chunk8(tex: &TextureStage, s: &Span, slot: usize, lane: f32x8) -> [f32x8; 4] {
+    let (l, dy) = (&s.tex[slot], &s.tex_dy[slot]);
+    // The same arithmetic as the one-lane coordinates of `quad_lambdas`.
+    let at = |c: usize| lerp8(&l[c], lane) + f32x8::splat(dy[c] * 0.0);
+    let q = at(2);
+    let lambda = quad_lambdas(tex, s, slot, &lane.to_array());
+    tex.sample8([at(0) / q, at(1) / q, at(3) / q], &lambda)
+}
+
+/// Each lane's level of detail: λ is shared by each 2×2 quad of pixels (as
+/// llvmpipe computes it), from the differences of the coordinates across
+/// the quad; 0 when the texture's filters do not need it.
+#[inline(always)]
+fn quad_lambdas(tex: &TextureStage, s: &Span, slot: usize, lanes: &[f32; LANES]) -> [f32; LANES] {
+    let mut out = [0.0f32; LANES];
+    if !tex.needs_lod() {
+        return out;
+    }
     let size = tex.size();
     let (l, dy) = (&s.tex[slot], &s.tex_dy[slot]);
-    // λ is shared by each 2×2 quad of pixels (as llvmpipe computes it),
-    // from the differences of the coordinates across the quad.
     let coords = |dx: f32, d: f32| {
         let at = |k: usize| l[k].at(dx) + dy[k] * d;
         let q = at(2);
@@ -311,26 +400,21 @@ fn sample_chunk(tex: &TextureStage, s: &Span, slot: usize, lanes: &[f32; LANES],
     };
     let row_in_quad = (s.y & 1) as f32;
     let mut quad_lod = (f32::NAN, 0.0f32);
-    for (k, &i) in lanes.iter().enumerate() {
-        let c = coords(i, 0.0);
-        let lambda = if tex.needs_lod() {
-            // The quad's left column, relative to the span's start.
-            let left = i - ((s.x0 as f32 + i) as usize & 1) as f32;
-            if quad_lod.0 != left {
-                // Its upper row is llvmpipe's first (y runs down there).
-                let p0 = tex.lod_coords(coords(left, 1.0 - row_in_quad));
-                let px = tex.lod_coords(coords(left + 1.0, 1.0 - row_in_quad));
-                let py = tex.lod_coords(coords(left, -row_in_quad));
-                let d = |a: [f32; 3]| std::array::from_fn(|k| a[k] - p0[k]);
-                let rho2 = super::texture::rho_squared(d(px), d(py), size);
-                quad_lod = (left, tex.lambda(rho2));
-            }
-            quad_lod.1
-        } else {
-            0.0
-        };
-        put(k, tex.sample(c, lambda));
+    for (o, &i) in out.iter_mut().zip(lanes) {
+        // The quad's left column, relative to the span's start.
+        let left = i - ((s.x0 as f32 + i) as usize & 1) as f32;
+        if quad_lod.0 != left {
+            // Its upper row is llvmpipe's first (y runs down there).
+            let p0 = tex.lod_coords(coords(left, 1.0 - row_in_quad));
+            let px = tex.lod_coords(coords(left + 1.0, 1.0 - row_in_quad));
+            let py = tex.lod_coords(coords(left, -row_in_quad));
+            let d = |a: [f32; 3]| std::array::from_fn(|k| a[k] - p0[k]);
+            let rho2 = super::texture::rho_squared(d(px), d(py), size);
+            quad_lod = (left, tex.lambda(rho2));
+        }
+        *o = quad_lod.1;
     }
+    out
 }
 
 /// The depth test of a chunk: the lanes that pass (all ones) among `valid`;

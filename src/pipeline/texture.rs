@@ -10,6 +10,7 @@
 use std::sync::Arc;
 
 use glam::Vec4;
+use wide::{f32x8, i32x8};
 
 use super::combine::{CombineSetup, Inputs, UnitSlots};
 use crate::abi::gl::*;
@@ -81,6 +82,60 @@ pub struct TextureStage {
     env_color: [f32; 4],
     /// The combiner, with `Env::Combine`.
     combiner: Option<CombineSetup>,
+    /// The eight-lane sampler, when the state is its common case.
+    wide: Option<Wide2d>,
+}
+
+/// How the eight-lane sampler wraps a coordinate.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum WideWrap {
+    Repeat,
+    ClampToEdge,
+}
+
+/// How the eight-lane sampler chooses mipmap levels when minifying.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum WideMip {
+    /// `GL_LINEAR`: the base level only.
+    Base,
+    /// `GL_LINEAR_MIPMAP_NEAREST`.
+    Nearest,
+    /// `GL_LINEAR_MIPMAP_LINEAR`: two bilinear lookups blended.
+    Linear,
+}
+
+/// The state the eight-lane sampler handles, chosen once per state: a 2D
+/// colour texture, `GL_LINEAR` magnification, bilinear minification (with
+/// or without mipmaps), REPEAT or CLAMP_TO_EDGE on both axes. It computes
+/// what [`TextureStage::sample`] does, operation for operation in f32, so
+/// its texels are bit-identical to the one-fragment path.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Wide2d {
+    wrap: [WideWrap; 2],
+    mip: WideMip,
+}
+
+impl Wide2d {
+    fn of(target: Target, depth: bool, min: GLenum, mag: GLenum, wrap: [GLenum; 2]) -> Option<Wide2d> {
+        if target != Target::D2 || depth || mag != GL_LINEAR {
+            return None;
+        }
+        let mip = match min {
+            GL_LINEAR => WideMip::Base,
+            GL_LINEAR_MIPMAP_NEAREST => WideMip::Nearest,
+            GL_LINEAR_MIPMAP_LINEAR => WideMip::Linear,
+            _ => return None,
+        };
+        let wrap_of = |w: GLenum| match w {
+            GL_REPEAT => Some(WideWrap::Repeat),
+            GL_CLAMP_TO_EDGE => Some(WideWrap::ClampToEdge),
+            _ => None,
+        };
+        Some(Wide2d {
+            wrap: [wrap_of(wrap[0])?, wrap_of(wrap[1])?],
+            mip,
+        })
+    }
 }
 
 impl TextureStage {
@@ -123,6 +178,7 @@ impl TextureStage {
         } else {
             first.base
         };
+        let wide = Wide2d::of(target, depth, p.min_filter, p.mag_filter, [p.wrap_s, p.wrap_t]);
         Some(TextureStage {
             unit: 0,
             target,
@@ -148,6 +204,7 @@ impl TextureStage {
             env,
             env_color: (env_color * 255.0).to_array(),
             combiner: None,
+            wide,
         })
     }
 
@@ -418,6 +475,160 @@ impl TextureStage {
         }
         out
     }
+}
+
+impl TextureStage {
+    /// Whether [`Self::sample8`] samples the eight lanes together (else it
+    /// samples them one at a time).
+    pub fn samples_by_8(&self) -> bool {
+        self.wide.is_some()
+    }
+
+    /// The texels (× 255, one vector per channel) of eight fragments at
+    /// coordinates `c` = (s, t, r) with levels of detail `lambda`: the same
+    /// values as [`Self::sample`] per lane.
+    pub fn sample8(&self, c: [f32x8; 3], lambda: &[f32; 8]) -> [f32x8; 4] {
+        let Some(wide) = self.wide else {
+            let [s, t, r] = c.map(|v| v.to_array());
+            let mut out = [[0.0f32; 8]; 4];
+            for k in 0..8 {
+                let texel = self.sample([s[k], t[k], r[k]], lambda[k]);
+                for (o, v) in out.iter_mut().zip(texel) {
+                    o[k] = v;
+                }
+            }
+            return out.map(f32x8::from);
+        };
+        let chain = &self.faces[0];
+        let last = chain.len() - 1;
+        // Each lane's two levels and the weight of the second (0 when one
+        // level is sampled), as `sample_chain` chooses them.
+        let mut near = [0usize; 8];
+        let mut far = [0usize; 8];
+        let mut blend = [0.0f32; 8];
+        for (k, &lambda) in lambda.iter().enumerate() {
+            if lambda.is_nan() || lambda <= 0.0 {
+                continue;
+            }
+            match wide.mip {
+                WideMip::Base => {}
+                WideMip::Nearest => {
+                    let d = (floor(lambda + 0.5).max(0.0) as usize).min(last);
+                    (near[k], far[k]) = (d, d);
+                }
+                WideMip::Linear => {
+                    let d = floor(lambda);
+                    let lo = d as usize;
+                    if lo >= last {
+                        (near[k], far[k]) = (last, last);
+                    } else {
+                        (near[k], far[k], blend[k]) = (lo, lo + 1, lambda - d);
+                    }
+                }
+            }
+        }
+        let a = bilinear8(chain, &near, wide.wrap, c[0], c[1]);
+        if near == far {
+            return a;
+        }
+        let b = bilinear8(chain, &far, wide.wrap, c[0], c[1]);
+        let f = f32x8::from(blend);
+        std::array::from_fn(|k| a[k] + (b[k] - a[k]) * f)
+    }
+
+    /// The environment of eight fragments at once, for REPLACE and MODULATE
+    /// (the same arithmetic as [`Self::combine`]); `None` for the others.
+    pub fn combine8(&self, cf: [f32x8; 4], ct: [f32x8; 4]) -> Option<[f32x8; 4]> {
+        use BaseFormat::*;
+        let has_color = self.base != Alpha;
+        let has_alpha = matches!(self.base, Alpha | LuminanceAlpha | Intensity | Rgba);
+        let mix = |k: usize| match self.env {
+            Env::Replace => ct[k],
+            _ => cf[k] * ct[k] / f32x8::splat(255.0),
+        };
+        if !matches!(self.env, Env::Replace | Env::Modulate) {
+            return None;
+        }
+        Some(std::array::from_fn(|k| {
+            if (k < 3 && has_color) || (k == 3 && has_alpha) {
+                mix(k)
+            } else {
+                cf[k]
+            }
+        }))
+    }
+}
+
+/// Bilinear filtering of eight lanes, each in its level `levels[k]` of
+/// `chain`: what `sample_level` computes for a 2D colour texture whose
+/// wrap modes keep all four texels inside.
+fn bilinear8(chain: &[Level], levels: &[usize; 8], wrap: [WideWrap; 2], s: f32x8, t: f32x8) -> [f32x8; 4] {
+    let width: [i32; 8] = std::array::from_fn(|k| chain[levels[k]].size[0] as i32);
+    let height: [i32; 8] = std::array::from_fn(|k| chain[levels[k]].size[1] as i32);
+    let (i0, i1, a) = wrap_linear8(wrap[0], s, i32x8::from(width));
+    let (j0, j1, b) = wrap_linear8(wrap[1], t, i32x8::from(height));
+    let (i0, i1, j0, j1) = (i0.to_array(), i1.to_array(), j0.to_array(), j1.to_array());
+    let mut t00 = [0i32; 8];
+    let mut t10 = [0i32; 8];
+    let mut t01 = [0i32; 8];
+    let mut t11 = [0i32; 8];
+    for k in 0..8 {
+        let texels = &chain[levels[k]].texels;
+        let w = width[k] as usize;
+        let (row0, row1) = (j0[k] as usize * w, j1[k] as usize * w);
+        let at = |i: i32, row: usize| i32::from_le_bytes(texels[row + i as usize]);
+        t00[k] = at(i0[k], row0);
+        t10[k] = at(i1[k], row0);
+        t01[k] = at(i0[k], row1);
+        t11[k] = at(i1[k], row1);
+    }
+    let [t00, t10, t01, t11] = [t00, t10, t01, t11].map(i32x8::from);
+    let channel = |t: i32x8, k: usize| ((t >> (8 * k as i32)) & i32x8::splat(0xff)).round_float();
+    std::array::from_fn(|k| {
+        let (t00, t10, t01, t11) = (channel(t00, k), channel(t10, k), channel(t01, k), channel(t11, k));
+        let lo = t00 + (t10 - t00) * a;
+        let hi = t01 + (t11 - t01) * a;
+        lo + (hi - lo) * b
+    })
+}
+
+/// [`wrap_linear`] for eight lanes of REPEAT or CLAMP_TO_EDGE, with each
+/// lane's dimension `size`. The indices are kept inside even for NaN
+/// coordinates (whose weights are NaN, as in the one-lane path).
+fn wrap_linear8(mode: WideWrap, s: f32x8, size: i32x8) -> (i32x8, i32x8, f32x8) {
+    let n = size.round_float();
+    let u = match mode {
+        WideWrap::Repeat => (s - floor8(s)) * n,
+        // The clamp keeps NaN, as `f32::clamp` does.
+        WideWrap::ClampToEdge => {
+            let lo = s.simd_lt(f32x8::ZERO).bitselect(f32x8::ZERO, s);
+            lo.simd_gt(f32x8::ONE).bitselect(f32x8::ONE, lo) * n
+        }
+    } - f32x8::splat(0.5);
+    let f = floor8(u);
+    let i = f.fast_trunc_int();
+    let last = size - i32x8::splat(1);
+    let inside = |i: i32x8| i.max(i32x8::splat(0)).min(last);
+    let (i0, i1) = match mode {
+        // u is in [-0.5, n - 0.5], so i in [-1, n - 1]: one wrap at most.
+        WideWrap::Repeat => {
+            let i1 = i + i32x8::splat(1);
+            let i0 = i.simd_lt(i32x8::splat(0)).select(i + size, i);
+            let i1 = i1.simd_ge(size).select(i1 - size, i1);
+            (inside(i0), inside(i1))
+        }
+        WideWrap::ClampToEdge => (inside(i), inside(i + i32x8::splat(1))),
+    };
+    (i0, i1, u - f)
+}
+
+/// [`floor`] on eight lanes.
+#[inline(always)]
+fn floor8(x: f32x8) -> f32x8 {
+    let small = x.abs().simd_lt(f32x8::splat(8_388_608.0));
+    let t = x.fast_trunc_int().round_float();
+    let t = t - (t.simd_gt(x) & f32x8::ONE);
+    small.bitselect(t, x)
 }
 
 /// The texel index for NEAREST filtering at coordinate `s` of a dimension
