@@ -378,8 +378,33 @@ fn sample_chunk8(tex: &TextureStage, s: &Span, slot: usize, lane: f32x8) -> [f32
     // The same arithmetic as the one-lane coordinates of `quad_lambdas`.
     let at = |c: usize| lerp8(&l[c], lane) + f32x8::splat(dy[c] * 0.0);
     let q = at(2);
-    let lambda = quad_lambdas(tex, s, slot, &lane.to_array());
+    let lambda = quad_lambdas8(tex, s, slot, lane).to_array();
     tex.sample8([at(0) / q, at(1) / q, at(3) / q], &lambda)
+}
+
+/// [`quad_lambdas`] for a 2D texture, eight lanes at a time: each lane
+/// computes its quad's λ (both lanes of a quad the same value), with the
+/// same arithmetic as the one-lane code.
+#[inline(always)]
+fn quad_lambdas8(tex: &TextureStage, s: &Span, slot: usize, lane: f32x8) -> f32x8 {
+    if !tex.needs_lod() {
+        return f32x8::ZERO;
+    }
+    let (l, dy) = (&s.tex[slot], &s.tex_dy[slot]);
+    let coords = |dx: f32x8, d: f32| {
+        let at = |k: usize| lerp8(&l[k], dx) + f32x8::splat(dy[k] * d);
+        let q = at(2);
+        [at(0) / q, at(1) / q, at(3) / q]
+    };
+    let row_in_quad = (s.y & 1) as f32;
+    // The quad's left column, relative to the span's start.
+    let odd = (f32x8::splat(s.x0 as f32) + lane).fast_trunc_int() & i32x8::splat(1);
+    let left = lane - odd.round_float();
+    let p0 = coords(left, 1.0 - row_in_quad);
+    let px = coords(left + f32x8::ONE, 1.0 - row_in_quad);
+    let py = coords(left, -row_in_quad);
+    let d = |a: [f32x8; 3]| std::array::from_fn(|k| a[k] - p0[k]);
+    tex.lambda8(super::texture::rho_squared8(d(px), d(py), tex.size()))
 }
 
 /// Each lane's level of detail: λ is shared by each 2×2 quad of pixels (as

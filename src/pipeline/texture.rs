@@ -536,6 +536,19 @@ impl TextureStage {
         std::array::from_fn(|k| a[k] + (b[k] - a[k]) * f)
     }
 
+    /// [`Self::lambda`] for eight squared scale factors.
+    pub fn lambda8(&self, rho2: f32x8) -> f32x8 {
+        if self.adjusted || self.mip_linear() {
+            let v = f32x8::splat(0.5) * fast_log2_8(rho2) + f32x8::splat(self.bias);
+            // f32::clamp's order, which keeps NaN.
+            let (lo, hi) = (f32x8::splat(self.min_lod), f32x8::splat(self.max_lod));
+            let v = v.simd_lt(lo).bitselect(lo, v);
+            v.simd_gt(hi).bitselect(hi, v)
+        } else {
+            f32x8::from(rho2.to_array().map(|r| self.lambda(r)))
+        }
+    }
+
     /// The environment of eight fragments at once, for REPLACE and MODULATE
     /// (the same arithmetic as [`Self::combine`]); `None` for the others.
     pub fn combine8(&self, cf: [f32x8; 4], ct: [f32x8; 4]) -> Option<[f32x8; 4]> {
@@ -568,21 +581,15 @@ fn bilinear8(chain: &[Level], levels: &[usize; 8], wrap: [WideWrap; 2], s: f32x8
     let (i0, i1, a) = wrap_linear8(wrap[0], s, i32x8::from(width));
     let (j0, j1, b) = wrap_linear8(wrap[1], t, i32x8::from(height));
     let (i0, i1, j0, j1) = (i0.to_array(), i1.to_array(), j0.to_array(), j1.to_array());
-    let mut t00 = [0i32; 8];
-    let mut t10 = [0i32; 8];
-    let mut t01 = [0i32; 8];
-    let mut t11 = [0i32; 8];
-    for k in 0..8 {
-        let texels = &chain[levels[k]].texels;
-        let w = width[k] as usize;
-        let (row0, row1) = (j0[k] as usize * w, j1[k] as usize * w);
-        let at = |i: i32, row: usize| i32::from_le_bytes(texels[row + i as usize]);
-        t00[k] = at(i0[k], row0);
-        t10[k] = at(i1[k], row0);
-        t01[k] = at(i0[k], row1);
-        t11[k] = at(i1[k], row1);
-    }
-    let [t00, t10, t01, t11] = [t00, t10, t01, t11].map(i32x8::from);
+    let rows = |j: [i32; 8]| -> [usize; 8] { std::array::from_fn(|k| j[k] as usize * width[k] as usize) };
+    let (row0, row1) = (rows(j0), rows(j1));
+    // Usually all eight lanes read one level: its texels looked up once.
+    let [t00, t10, t01, t11] = if levels.iter().all(|&l| l == levels[0]) {
+        let texels = &chain[levels[0]].texels[..];
+        gather4(|_| texels, &i0, &i1, &row0, &row1)
+    } else {
+        gather4(|k| &chain[levels[k]].texels[..], &i0, &i1, &row0, &row1)
+    };
     let channel = |t: i32x8, k: usize| ((t >> (8 * k as i32)) & i32x8::splat(0xff)).round_float();
     std::array::from_fn(|k| {
         let (t00, t10, t01, t11) = (channel(t00, k), channel(t10, k), channel(t01, k), channel(t11, k));
@@ -590,6 +597,28 @@ fn bilinear8(chain: &[Level], levels: &[usize; 8], wrap: [WideWrap; 2], s: f32x8
         let hi = t01 + (t11 - t01) * a;
         lo + (hi - lo) * b
     })
+}
+
+/// The four bilinear texels of each lane `k` (columns `i0`/`i1`, rows
+/// starting at `row0`/`row1` in `texels_of(k)`), as packed RGBA.
+#[inline(always)]
+fn gather4<'a>(
+    texels_of: impl Fn(usize) -> &'a [[u8; 4]],
+    i0: &[i32; 8],
+    i1: &[i32; 8],
+    row0: &[usize; 8],
+    row1: &[usize; 8],
+) -> [i32x8; 4] {
+    let mut t = [[0i32; 8]; 4];
+    for k in 0..8 {
+        let texels = texels_of(k);
+        let at = |i: i32, row: usize| i32::from_le_bytes(texels[row + i as usize]);
+        t[0][k] = at(i0[k], row0[k]);
+        t[1][k] = at(i1[k], row0[k]);
+        t[2][k] = at(i0[k], row1[k]);
+        t[3][k] = at(i1[k], row1[k]);
+    }
+    t.map(i32x8::from)
 }
 
 /// [`wrap_linear`] for eight lanes of REPEAT or CLAMP_TO_EDGE, with each
@@ -726,6 +755,32 @@ fn fast_log2(x: f32) -> f32 {
     let exponent = ((bits >> 23) & 0xff) as i32 - 127;
     let mantissa = f32::from_bits((bits & 0x007f_ffff) | 0x3f80_0000);
     exponent as f32 + (mantissa - 1.0)
+}
+
+/// [`fast_log2`] on eight lanes.
+#[inline(always)]
+fn fast_log2_8(x: f32x8) -> f32x8 {
+    let bits: i32x8 = bytemuck::cast(x);
+    let exponent: i32x8 = ((bits >> 23_i32) & i32x8::splat(0xff)) - i32x8::splat(127);
+    let mantissa: f32x8 = bytemuck::cast((bits & i32x8::splat(0x007f_ffff)) | i32x8::splat(0x3f80_0000));
+    let v = exponent.round_float() + (mantissa - f32x8::ONE);
+    let v = x
+        .simd_eq(f32x8::splat(f32::INFINITY))
+        .bitselect(f32x8::splat(f32::INFINITY), v);
+    // NaN and x <= 0: the positive test fails for both.
+    x.simd_gt(f32x8::ZERO).bitselect(v, f32x8::splat(f32::NEG_INFINITY))
+}
+
+/// [`rho_squared`] on eight lanes, the same arithmetic lane by lane.
+#[inline(always)]
+pub fn rho_squared8(dx: [f32x8; 3], dy: [f32x8; 3], size: [f32; 3]) -> f32x8 {
+    let len2 = |d: [f32x8; 3]| {
+        let v: [f32x8; 3] = std::array::from_fn(|k| d[k] * f32x8::splat(size[k]));
+        v[0] * v[0] + v[1] * v[1] + v[2] * v[2]
+    };
+    // `max` returns the other operand for a NaN one, as f32::max does.
+    let r = len2(dx).max(len2(dy));
+    r.is_finite().bitselect(r, f32x8::ZERO)
 }
 
 /// The squared scale factor ρ² from the derivatives of the normalized
