@@ -89,7 +89,7 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
         GL_LEFT if double => DrawTargets::FrontAndBack,
         _ => DrawTargets::Front,
     };
-    let texture = texture_stages(s);
+    let texture = texture_stages(s, options.quality == Quality::Exact);
     let fragment = FragmentSetup {
         texture,
         depth: (s.depth.test && fb.config.depth).then_some(DepthTest {
@@ -244,13 +244,16 @@ pub fn derive(state: &State, fb: &Framebuffer, options: &RenderOptions) -> Deriv
 
 /// The texture stages of the units that texture (enabled, with a complete
 /// texture), in unit order; `None` when none does.
-fn texture_stages(s: &State) -> Option<SharedTexture> {
+/// With `exact`, they filter in f32 rather than in llvmpipe's 8-bit fixed
+/// point.
+fn texture_stages(s: &State, exact: bool) -> Option<SharedTexture> {
     let t = &s.texture;
     let stages: Vec<(usize, TextureStage)> = (0..MAX_UNITS)
         .filter_map(|u| {
             let (target, obj) = t.unit_texture(u)?;
             let env = &t.units[u].env;
             let stage = TextureStage::new(target, obj, env.mode, env.color, env.lod_bias)?;
+            let stage = if exact { stage.with_float_filtering() } else { stage };
             Some((u, stage.for_unit(u)))
         })
         .collect();

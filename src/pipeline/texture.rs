@@ -10,7 +10,7 @@
 use std::sync::Arc;
 
 use glam::Vec4;
-use wide::{f32x8, i32x8};
+use wide::{f32x8, i32x8, u8x16, u16x8};
 
 use super::combine::{CombineSetup, Inputs, UnitSlots};
 use crate::abi::gl::*;
@@ -113,6 +113,9 @@ enum WideMip {
 struct Wide2d {
     wrap: [WideWrap; 2],
     mip: WideMip,
+    /// Filtering with 8-bit weights in 16-bit integers, as llvmpipe filters
+    /// 8-bit textures (the default); else in f32.
+    fixed: bool,
 }
 
 impl Wide2d {
@@ -134,6 +137,7 @@ impl Wide2d {
         Some(Wide2d {
             wrap: [wrap_of(wrap[0])?, wrap_of(wrap[1])?],
             mip,
+            fixed: true,
         })
     }
 }
@@ -527,6 +531,9 @@ impl TextureStage {
                 }
             }
         }
+        if wide.fixed {
+            return fixed_trilinear8(chain, &near, &far, &blend, wide.wrap, c[0], c[1]);
+        }
         let a = bilinear8(chain, &near, wide.wrap, c[0], c[1]);
         if near == far {
             return a;
@@ -534,6 +541,15 @@ impl TextureStage {
         let b = bilinear8(chain, &far, wide.wrap, c[0], c[1]);
         let f = f32x8::from(blend);
         std::array::from_fn(|k| a[k] + (b[k] - a[k]) * f)
+    }
+
+    /// The stage with filtering in f32 (the one-fragment path's arithmetic)
+    /// in place of 8-bit fixed point, for `--quality exact`.
+    pub fn with_float_filtering(mut self) -> TextureStage {
+        if let Some(w) = &mut self.wide {
+            w.fixed = false;
+        }
+        self
     }
 
     /// [`Self::lambda`] for eight squared scale factors.
@@ -619,6 +635,124 @@ fn gather4<'a>(
         t[3][k] = at(i1[k], row1[k]);
     }
     t.map(i32x8::from)
+}
+
+/// Trilinear (or bilinear, where `near == far`) filtering of eight lanes
+/// in 8.8 fixed point, as llvmpipe filters 8-bit textures: coordinates
+/// rounded to 1/256 of a texel, 8-bit weights, each lerp
+/// `a + (w·(b − a) + 128) >> 8`, the two levels blended by the level of
+/// detail's fraction truncated to 8 bits. The result is by channel (× 255),
+/// whole numbers.
+fn fixed_trilinear8(
+    chain: &[Level],
+    near: &[usize; 8],
+    far: &[usize; 8],
+    blend: &[f32; 8],
+    wrap: [WideWrap; 2],
+    s: f32x8,
+    t: f32x8,
+) -> [f32x8; 4] {
+    let mut texels = fixed_bilinear8(chain, near, wrap, s, t);
+    if near != far {
+        let other = fixed_bilinear8(chain, far, wrap, s, t);
+        let w = (f32x8::from(*blend) * f32x8::splat(256.0))
+            .fast_trunc_int()
+            .max(i32x8::splat(0))
+            .min(i32x8::splat(255));
+        let w = spread_bytes(in_every_byte(w));
+        for k in 0..4 {
+            texels[k] = lerp_u8(texels[k], other[k], w[k]);
+        }
+    }
+    // Back to one packed RGBA texel per lane, then by channel.
+    let packed: [i32x8; 1] = bytemuck::cast([
+        u8x16::narrow_i16x8(bytemuck::cast(texels[0]), bytemuck::cast(texels[1])),
+        u8x16::narrow_i16x8(bytemuck::cast(texels[2]), bytemuck::cast(texels[3])),
+    ]);
+    std::array::from_fn(|k| ((packed[0] >> (8 * k as i32)) & i32x8::splat(0xff)).round_float())
+}
+
+/// `a + (w·(b − a) + 128) >> 8` on 8-bit values held in 16 bits, computed
+/// as `(a·(256 − w) + b·w + 128) >> 8`, which stays within 16 bits.
+#[inline(always)]
+fn lerp_u8(a: u16x8, b: u16x8, w: u16x8) -> u16x8 {
+    (a * (u16x8::splat(256) - w) + b * w + u16x8::splat(128)) >> 8_u16
+}
+
+/// A byte value (0..=255 in each lane) copied into all four bytes.
+#[inline(always)]
+fn in_every_byte(v: i32x8) -> i32x8 {
+    let v = v | (v << 8_i32);
+    v | (v << 16_i32)
+}
+
+/// Eight packed 4-byte values (a texel or a weight in each byte) as four
+/// vectors of two lanes' bytes each, widened to 16 bits.
+#[inline(always)]
+fn spread_bytes(v: i32x8) -> [u16x8; 4] {
+    let [lo, hi]: [u8x16; 2] = bytemuck::cast(v);
+    [
+        u16x8::from_u8x16_low(lo),
+        u16x8::from_u8x16_high(lo),
+        u16x8::from_u8x16_low(hi),
+        u16x8::from_u8x16_high(hi),
+    ]
+}
+
+/// Fixed-point bilinear filtering of eight lanes, each in its level
+/// `levels[k]`: two lanes' RGBA in each of the four vectors.
+fn fixed_bilinear8(chain: &[Level], levels: &[usize; 8], wrap: [WideWrap; 2], s: f32x8, t: f32x8) -> [u16x8; 4] {
+    let width: [i32; 8] = std::array::from_fn(|k| chain[levels[k]].size[0] as i32);
+    let height: [i32; 8] = std::array::from_fn(|k| chain[levels[k]].size[1] as i32);
+    let (i0, i1, a) = wrap_fixed8(wrap[0], s, i32x8::from(width));
+    let (j0, j1, b) = wrap_fixed8(wrap[1], t, i32x8::from(height));
+    let (i0, i1, j0, j1) = (i0.to_array(), i1.to_array(), j0.to_array(), j1.to_array());
+    let rows = |j: [i32; 8]| -> [usize; 8] { std::array::from_fn(|k| j[k] as usize * width[k] as usize) };
+    let (row0, row1) = (rows(j0), rows(j1));
+    let [t00, t10, t01, t11] = if levels.iter().all(|&l| l == levels[0]) {
+        let texels = &chain[levels[0]].texels[..];
+        gather4(|_| texels, &i0, &i1, &row0, &row1)
+    } else {
+        gather4(|k| &chain[levels[k]].texels[..], &i0, &i1, &row0, &row1)
+    };
+    let [t00, t10, t01, t11] = [t00, t10, t01, t11].map(spread_bytes);
+    // Each weight in all four bytes of its lane, so in all four channels.
+    let a = spread_bytes(in_every_byte(a));
+    let b = spread_bytes(in_every_byte(b));
+    std::array::from_fn(|k| {
+        let lo = lerp_u8(t00[k], t10[k], a[k]);
+        let hi = lerp_u8(t01[k], t11[k], a[k]);
+        lerp_u8(lo, hi, b[k])
+    })
+}
+
+/// The two texel indices and the 8-bit weight of the second for
+/// fixed-point LINEAR filtering: the coordinate in 1/256 texels, rounded,
+/// less half a texel. NaN coordinates give some texel inside.
+fn wrap_fixed8(mode: WideWrap, s: f32x8, size: i32x8) -> (i32x8, i32x8, i32x8) {
+    let n256: f32x8 = (size << 8_i32).round_float();
+    let u = match mode {
+        WideWrap::Repeat => s - floor8(s),
+        WideWrap::ClampToEdge => {
+            let lo = s.simd_lt(f32x8::ZERO).bitselect(f32x8::ZERO, s);
+            lo.simd_gt(f32x8::ONE).bitselect(f32x8::ONE, lo)
+        }
+    };
+    let x = (u * n256).fast_round_int() - i32x8::splat(128);
+    let i: i32x8 = x >> 8_i32;
+    let weight = x & i32x8::splat(0xff);
+    let last = size - i32x8::splat(1);
+    let inside = |i: i32x8| i.max(i32x8::splat(0)).min(last);
+    let (i0, i1) = match mode {
+        WideWrap::Repeat => {
+            let i1 = i + i32x8::splat(1);
+            let i0 = i.simd_lt(i32x8::splat(0)).select(i + size, i);
+            let i1 = i1.simd_ge(size).select(i1 - size, i1);
+            (inside(i0), inside(i1))
+        }
+        WideWrap::ClampToEdge => (inside(i), inside(i + i32x8::splat(1))),
+    };
+    (i0, i1, weight)
 }
 
 /// [`wrap_linear`] for eight lanes of REPEAT or CLAMP_TO_EDGE, with each
