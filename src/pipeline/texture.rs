@@ -10,6 +10,7 @@
 use std::sync::Arc;
 
 use glam::Vec4;
+use wide::{f32x8, i32x8, u8x16, u16x8};
 
 use super::combine::{CombineSetup, Inputs, UnitSlots};
 use crate::abi::gl::*;
@@ -81,6 +82,64 @@ pub struct TextureStage {
     env_color: [f32; 4],
     /// The combiner, with `Env::Combine`.
     combiner: Option<CombineSetup>,
+    /// The eight-lane sampler, when the state is its common case.
+    wide: Option<Wide2d>,
+}
+
+/// How the eight-lane sampler wraps a coordinate.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum WideWrap {
+    Repeat,
+    ClampToEdge,
+}
+
+/// How the eight-lane sampler chooses mipmap levels when minifying.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum WideMip {
+    /// `GL_LINEAR`: the base level only.
+    Base,
+    /// `GL_LINEAR_MIPMAP_NEAREST`.
+    Nearest,
+    /// `GL_LINEAR_MIPMAP_LINEAR`: two bilinear lookups blended.
+    Linear,
+}
+
+/// The state the eight-lane sampler handles, chosen once per state: a 2D
+/// colour texture, `GL_LINEAR` magnification, bilinear minification (with
+/// or without mipmaps), REPEAT or CLAMP_TO_EDGE on both axes. It computes
+/// what [`TextureStage::sample`] does, operation for operation in f32, so
+/// its texels are bit-identical to the one-fragment path.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Wide2d {
+    wrap: [WideWrap; 2],
+    mip: WideMip,
+    /// Filtering with 8-bit weights in 16-bit integers, as llvmpipe filters
+    /// 8-bit textures (the default); else in f32.
+    fixed: bool,
+}
+
+impl Wide2d {
+    fn of(target: Target, depth: bool, min: GLenum, mag: GLenum, wrap: [GLenum; 2]) -> Option<Wide2d> {
+        if target != Target::D2 || depth || mag != GL_LINEAR {
+            return None;
+        }
+        let mip = match min {
+            GL_LINEAR => WideMip::Base,
+            GL_LINEAR_MIPMAP_NEAREST => WideMip::Nearest,
+            GL_LINEAR_MIPMAP_LINEAR => WideMip::Linear,
+            _ => return None,
+        };
+        let wrap_of = |w: GLenum| match w {
+            GL_REPEAT => Some(WideWrap::Repeat),
+            GL_CLAMP_TO_EDGE => Some(WideWrap::ClampToEdge),
+            _ => None,
+        };
+        Some(Wide2d {
+            wrap: [wrap_of(wrap[0])?, wrap_of(wrap[1])?],
+            mip,
+            fixed: true,
+        })
+    }
 }
 
 impl TextureStage {
@@ -123,6 +182,7 @@ impl TextureStage {
         } else {
             first.base
         };
+        let wide = Wide2d::of(target, depth, p.min_filter, p.mag_filter, [p.wrap_s, p.wrap_t]);
         Some(TextureStage {
             unit: 0,
             target,
@@ -148,6 +208,7 @@ impl TextureStage {
             env,
             env_color: (env_color * 255.0).to_array(),
             combiner: None,
+            wide,
         })
     }
 
@@ -420,6 +481,319 @@ impl TextureStage {
     }
 }
 
+impl TextureStage {
+    /// Whether [`Self::sample8`] samples the eight lanes together (else it
+    /// samples them one at a time).
+    pub fn samples_by_8(&self) -> bool {
+        self.wide.is_some()
+    }
+
+    /// The texels (× 255, one vector per channel) of eight fragments at
+    /// coordinates `c` = (s, t, r) with levels of detail `lambda`: the same
+    /// values as [`Self::sample`] per lane.
+    pub fn sample8(&self, c: [f32x8; 3], lambda: &[f32; 8]) -> [f32x8; 4] {
+        let Some(wide) = self.wide else {
+            let [s, t, r] = c.map(|v| v.to_array());
+            let mut out = [[0.0f32; 8]; 4];
+            for k in 0..8 {
+                let texel = self.sample([s[k], t[k], r[k]], lambda[k]);
+                for (o, v) in out.iter_mut().zip(texel) {
+                    o[k] = v;
+                }
+            }
+            return out.map(f32x8::from);
+        };
+        let chain = &self.faces[0];
+        let last = chain.len() - 1;
+        // Each lane's two levels and the weight of the second (0 when one
+        // level is sampled), as `sample_chain` chooses them.
+        let mut near = [0usize; 8];
+        let mut far = [0usize; 8];
+        let mut blend = [0.0f32; 8];
+        for (k, &lambda) in lambda.iter().enumerate() {
+            if lambda.is_nan() || lambda <= 0.0 {
+                continue;
+            }
+            match wide.mip {
+                WideMip::Base => {}
+                WideMip::Nearest => {
+                    let d = (floor(lambda + 0.5).max(0.0) as usize).min(last);
+                    (near[k], far[k]) = (d, d);
+                }
+                WideMip::Linear => {
+                    let d = floor(lambda);
+                    let lo = d as usize;
+                    if lo >= last {
+                        (near[k], far[k]) = (last, last);
+                    } else {
+                        (near[k], far[k], blend[k]) = (lo, lo + 1, lambda - d);
+                    }
+                }
+            }
+        }
+        if wide.fixed {
+            return fixed_trilinear8(chain, &near, &far, &blend, wide.wrap, c[0], c[1]);
+        }
+        let a = bilinear8(chain, &near, wide.wrap, c[0], c[1]);
+        if near == far {
+            return a;
+        }
+        let b = bilinear8(chain, &far, wide.wrap, c[0], c[1]);
+        let f = f32x8::from(blend);
+        std::array::from_fn(|k| a[k] + (b[k] - a[k]) * f)
+    }
+
+    /// The stage with filtering in f32 (the one-fragment path's arithmetic)
+    /// in place of 8-bit fixed point, for `--quality exact`.
+    pub fn with_float_filtering(mut self) -> TextureStage {
+        if let Some(w) = &mut self.wide {
+            w.fixed = false;
+        }
+        self
+    }
+
+    /// [`Self::lambda`] for eight squared scale factors.
+    pub fn lambda8(&self, rho2: f32x8) -> f32x8 {
+        if self.adjusted || self.mip_linear() {
+            let v = f32x8::splat(0.5) * fast_log2_8(rho2) + f32x8::splat(self.bias);
+            // f32::clamp's order, which keeps NaN.
+            let (lo, hi) = (f32x8::splat(self.min_lod), f32x8::splat(self.max_lod));
+            let v = v.simd_lt(lo).bitselect(lo, v);
+            v.simd_gt(hi).bitselect(hi, v)
+        } else {
+            f32x8::from(rho2.to_array().map(|r| self.lambda(r)))
+        }
+    }
+
+    /// The environment of eight fragments at once, for REPLACE and MODULATE
+    /// (the same arithmetic as [`Self::combine`]); `None` for the others.
+    pub fn combine8(&self, cf: [f32x8; 4], ct: [f32x8; 4]) -> Option<[f32x8; 4]> {
+        use BaseFormat::*;
+        let has_color = self.base != Alpha;
+        let has_alpha = matches!(self.base, Alpha | LuminanceAlpha | Intensity | Rgba);
+        let mix = |k: usize| match self.env {
+            Env::Replace => ct[k],
+            _ => cf[k] * ct[k] / f32x8::splat(255.0),
+        };
+        if !matches!(self.env, Env::Replace | Env::Modulate) {
+            return None;
+        }
+        Some(std::array::from_fn(|k| {
+            if (k < 3 && has_color) || (k == 3 && has_alpha) {
+                mix(k)
+            } else {
+                cf[k]
+            }
+        }))
+    }
+}
+
+/// Bilinear filtering of eight lanes, each in its level `levels[k]` of
+/// `chain`: what `sample_level` computes for a 2D colour texture whose
+/// wrap modes keep all four texels inside.
+fn bilinear8(chain: &[Level], levels: &[usize; 8], wrap: [WideWrap; 2], s: f32x8, t: f32x8) -> [f32x8; 4] {
+    let width: [i32; 8] = std::array::from_fn(|k| chain[levels[k]].size[0] as i32);
+    let height: [i32; 8] = std::array::from_fn(|k| chain[levels[k]].size[1] as i32);
+    let (i0, i1, a) = wrap_linear8(wrap[0], s, i32x8::from(width));
+    let (j0, j1, b) = wrap_linear8(wrap[1], t, i32x8::from(height));
+    let (i0, i1, j0, j1) = (i0.to_array(), i1.to_array(), j0.to_array(), j1.to_array());
+    let rows = |j: [i32; 8]| -> [usize; 8] { std::array::from_fn(|k| j[k] as usize * width[k] as usize) };
+    let (row0, row1) = (rows(j0), rows(j1));
+    // Usually all eight lanes read one level: its texels looked up once.
+    let [t00, t10, t01, t11] = if levels.iter().all(|&l| l == levels[0]) {
+        let texels = &chain[levels[0]].texels[..];
+        gather4(|_| texels, &i0, &i1, &row0, &row1)
+    } else {
+        gather4(|k| &chain[levels[k]].texels[..], &i0, &i1, &row0, &row1)
+    };
+    let channel = |t: i32x8, k: usize| ((t >> (8 * k as i32)) & i32x8::splat(0xff)).round_float();
+    std::array::from_fn(|k| {
+        let (t00, t10, t01, t11) = (channel(t00, k), channel(t10, k), channel(t01, k), channel(t11, k));
+        let lo = t00 + (t10 - t00) * a;
+        let hi = t01 + (t11 - t01) * a;
+        lo + (hi - lo) * b
+    })
+}
+
+/// The four bilinear texels of each lane `k` (columns `i0`/`i1`, rows
+/// starting at `row0`/`row1` in `texels_of(k)`), as packed RGBA.
+#[inline(always)]
+fn gather4<'a>(
+    texels_of: impl Fn(usize) -> &'a [[u8; 4]],
+    i0: &[i32; 8],
+    i1: &[i32; 8],
+    row0: &[usize; 8],
+    row1: &[usize; 8],
+) -> [i32x8; 4] {
+    let mut t = [[0i32; 8]; 4];
+    for k in 0..8 {
+        let texels = texels_of(k);
+        let at = |i: i32, row: usize| i32::from_le_bytes(texels[row + i as usize]);
+        t[0][k] = at(i0[k], row0[k]);
+        t[1][k] = at(i1[k], row0[k]);
+        t[2][k] = at(i0[k], row1[k]);
+        t[3][k] = at(i1[k], row1[k]);
+    }
+    t.map(i32x8::from)
+}
+
+/// Trilinear (or bilinear, where `near == far`) filtering of eight lanes
+/// in 8.8 fixed point, as llvmpipe filters 8-bit textures: coordinates
+/// rounded to 1/256 of a texel, 8-bit weights, each lerp
+/// `a + (w·(b − a) + 128) >> 8`, the two levels blended by the level of
+/// detail's fraction truncated to 8 bits. The result is by channel (× 255),
+/// whole numbers.
+fn fixed_trilinear8(
+    chain: &[Level],
+    near: &[usize; 8],
+    far: &[usize; 8],
+    blend: &[f32; 8],
+    wrap: [WideWrap; 2],
+    s: f32x8,
+    t: f32x8,
+) -> [f32x8; 4] {
+    let mut texels = fixed_bilinear8(chain, near, wrap, s, t);
+    if near != far {
+        let other = fixed_bilinear8(chain, far, wrap, s, t);
+        let w = (f32x8::from(*blend) * f32x8::splat(256.0))
+            .fast_trunc_int()
+            .max(i32x8::splat(0))
+            .min(i32x8::splat(255));
+        let w = spread_bytes(in_every_byte(w));
+        for k in 0..4 {
+            texels[k] = lerp_u8(texels[k], other[k], w[k]);
+        }
+    }
+    // Back to one packed RGBA texel per lane, then by channel.
+    let packed: [i32x8; 1] = bytemuck::cast([
+        u8x16::narrow_i16x8(bytemuck::cast(texels[0]), bytemuck::cast(texels[1])),
+        u8x16::narrow_i16x8(bytemuck::cast(texels[2]), bytemuck::cast(texels[3])),
+    ]);
+    std::array::from_fn(|k| ((packed[0] >> (8 * k as i32)) & i32x8::splat(0xff)).round_float())
+}
+
+/// `a + (w·(b − a) + 128) >> 8` on 8-bit values held in 16 bits, computed
+/// as `(a·(256 − w) + b·w + 128) >> 8`, which stays within 16 bits.
+#[inline(always)]
+fn lerp_u8(a: u16x8, b: u16x8, w: u16x8) -> u16x8 {
+    (a * (u16x8::splat(256) - w) + b * w + u16x8::splat(128)) >> 8_u16
+}
+
+/// A byte value (0..=255 in each lane) copied into all four bytes.
+#[inline(always)]
+fn in_every_byte(v: i32x8) -> i32x8 {
+    let v = v | (v << 8_i32);
+    v | (v << 16_i32)
+}
+
+/// Eight packed 4-byte values (a texel or a weight in each byte) as four
+/// vectors of two lanes' bytes each, widened to 16 bits.
+#[inline(always)]
+fn spread_bytes(v: i32x8) -> [u16x8; 4] {
+    let [lo, hi]: [u8x16; 2] = bytemuck::cast(v);
+    [
+        u16x8::from_u8x16_low(lo),
+        u16x8::from_u8x16_high(lo),
+        u16x8::from_u8x16_low(hi),
+        u16x8::from_u8x16_high(hi),
+    ]
+}
+
+/// Fixed-point bilinear filtering of eight lanes, each in its level
+/// `levels[k]`: two lanes' RGBA in each of the four vectors.
+fn fixed_bilinear8(chain: &[Level], levels: &[usize; 8], wrap: [WideWrap; 2], s: f32x8, t: f32x8) -> [u16x8; 4] {
+    let width: [i32; 8] = std::array::from_fn(|k| chain[levels[k]].size[0] as i32);
+    let height: [i32; 8] = std::array::from_fn(|k| chain[levels[k]].size[1] as i32);
+    let (i0, i1, a) = wrap_fixed8(wrap[0], s, i32x8::from(width));
+    let (j0, j1, b) = wrap_fixed8(wrap[1], t, i32x8::from(height));
+    let (i0, i1, j0, j1) = (i0.to_array(), i1.to_array(), j0.to_array(), j1.to_array());
+    let rows = |j: [i32; 8]| -> [usize; 8] { std::array::from_fn(|k| j[k] as usize * width[k] as usize) };
+    let (row0, row1) = (rows(j0), rows(j1));
+    let [t00, t10, t01, t11] = if levels.iter().all(|&l| l == levels[0]) {
+        let texels = &chain[levels[0]].texels[..];
+        gather4(|_| texels, &i0, &i1, &row0, &row1)
+    } else {
+        gather4(|k| &chain[levels[k]].texels[..], &i0, &i1, &row0, &row1)
+    };
+    let [t00, t10, t01, t11] = [t00, t10, t01, t11].map(spread_bytes);
+    // Each weight in all four bytes of its lane, so in all four channels.
+    let a = spread_bytes(in_every_byte(a));
+    let b = spread_bytes(in_every_byte(b));
+    std::array::from_fn(|k| {
+        let lo = lerp_u8(t00[k], t10[k], a[k]);
+        let hi = lerp_u8(t01[k], t11[k], a[k]);
+        lerp_u8(lo, hi, b[k])
+    })
+}
+
+/// The two texel indices and the 8-bit weight of the second for
+/// fixed-point LINEAR filtering: the coordinate in 1/256 texels, rounded,
+/// less half a texel. NaN coordinates give some texel inside.
+fn wrap_fixed8(mode: WideWrap, s: f32x8, size: i32x8) -> (i32x8, i32x8, i32x8) {
+    let n256: f32x8 = (size << 8_i32).round_float();
+    let u = match mode {
+        WideWrap::Repeat => s - floor8(s),
+        WideWrap::ClampToEdge => {
+            let lo = s.simd_lt(f32x8::ZERO).bitselect(f32x8::ZERO, s);
+            lo.simd_gt(f32x8::ONE).bitselect(f32x8::ONE, lo)
+        }
+    };
+    let x = (u * n256).fast_round_int() - i32x8::splat(128);
+    let i: i32x8 = x >> 8_i32;
+    let weight = x & i32x8::splat(0xff);
+    let last = size - i32x8::splat(1);
+    let inside = |i: i32x8| i.max(i32x8::splat(0)).min(last);
+    let (i0, i1) = match mode {
+        WideWrap::Repeat => {
+            let i1 = i + i32x8::splat(1);
+            let i0 = i.simd_lt(i32x8::splat(0)).select(i + size, i);
+            let i1 = i1.simd_ge(size).select(i1 - size, i1);
+            (inside(i0), inside(i1))
+        }
+        WideWrap::ClampToEdge => (inside(i), inside(i + i32x8::splat(1))),
+    };
+    (i0, i1, weight)
+}
+
+/// [`wrap_linear`] for eight lanes of REPEAT or CLAMP_TO_EDGE, with each
+/// lane's dimension `size`. The indices are kept inside even for NaN
+/// coordinates (whose weights are NaN, as in the one-lane path).
+fn wrap_linear8(mode: WideWrap, s: f32x8, size: i32x8) -> (i32x8, i32x8, f32x8) {
+    let n = size.round_float();
+    let u = match mode {
+        WideWrap::Repeat => (s - floor8(s)) * n,
+        // The clamp keeps NaN, as `f32::clamp` does.
+        WideWrap::ClampToEdge => {
+            let lo = s.simd_lt(f32x8::ZERO).bitselect(f32x8::ZERO, s);
+            lo.simd_gt(f32x8::ONE).bitselect(f32x8::ONE, lo) * n
+        }
+    } - f32x8::splat(0.5);
+    let f = floor8(u);
+    let i = f.fast_trunc_int();
+    let last = size - i32x8::splat(1);
+    let inside = |i: i32x8| i.max(i32x8::splat(0)).min(last);
+    let (i0, i1) = match mode {
+        // u is in [-0.5, n - 0.5], so i in [-1, n - 1]: one wrap at most.
+        WideWrap::Repeat => {
+            let i1 = i + i32x8::splat(1);
+            let i0 = i.simd_lt(i32x8::splat(0)).select(i + size, i);
+            let i1 = i1.simd_ge(size).select(i1 - size, i1);
+            (inside(i0), inside(i1))
+        }
+        WideWrap::ClampToEdge => (inside(i), inside(i + i32x8::splat(1))),
+    };
+    (i0, i1, u - f)
+}
+
+/// [`floor`] on eight lanes.
+#[inline(always)]
+fn floor8(x: f32x8) -> f32x8 {
+    let small = x.abs().simd_lt(f32x8::splat(8_388_608.0));
+    let t = x.fast_trunc_int().round_float();
+    let t = t - (t.simd_gt(x) & f32x8::ONE);
+    small.bitselect(t, x)
+}
+
 /// The texel index for NEAREST filtering at coordinate `s` of a dimension
 /// of `size` texels; `None` for the border.
 fn wrap_nearest(mode: GLenum, s: f32, size: usize) -> Option<usize> {
@@ -515,6 +889,32 @@ fn fast_log2(x: f32) -> f32 {
     let exponent = ((bits >> 23) & 0xff) as i32 - 127;
     let mantissa = f32::from_bits((bits & 0x007f_ffff) | 0x3f80_0000);
     exponent as f32 + (mantissa - 1.0)
+}
+
+/// [`fast_log2`] on eight lanes.
+#[inline(always)]
+fn fast_log2_8(x: f32x8) -> f32x8 {
+    let bits: i32x8 = bytemuck::cast(x);
+    let exponent: i32x8 = ((bits >> 23_i32) & i32x8::splat(0xff)) - i32x8::splat(127);
+    let mantissa: f32x8 = bytemuck::cast((bits & i32x8::splat(0x007f_ffff)) | i32x8::splat(0x3f80_0000));
+    let v = exponent.round_float() + (mantissa - f32x8::ONE);
+    let v = x
+        .simd_eq(f32x8::splat(f32::INFINITY))
+        .bitselect(f32x8::splat(f32::INFINITY), v);
+    // NaN and x <= 0: the positive test fails for both.
+    x.simd_gt(f32x8::ZERO).bitselect(v, f32x8::splat(f32::NEG_INFINITY))
+}
+
+/// [`rho_squared`] on eight lanes, the same arithmetic lane by lane.
+#[inline(always)]
+pub fn rho_squared8(dx: [f32x8; 3], dy: [f32x8; 3], size: [f32; 3]) -> f32x8 {
+    let len2 = |d: [f32x8; 3]| {
+        let v: [f32x8; 3] = std::array::from_fn(|k| d[k] * f32x8::splat(size[k]));
+        v[0] * v[0] + v[1] * v[1] + v[2] * v[2]
+    };
+    // `max` returns the other operand for a NaN one, as f32::max does.
+    let r = len2(dx).max(len2(dy));
+    r.is_finite().bitselect(r, f32x8::ZERO)
 }
 
 /// The squared scale factor ρ² from the derivatives of the normalized
