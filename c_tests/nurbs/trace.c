@@ -28,6 +28,24 @@ static void CALLBACK cbd_vertex(GLfloat *p, void *d) { check(d); printf("    vd 
 
 static GLUnurbs *nb;
 
+/* A NURBS object in tessellator mode with the printing callbacks (SGI
+ * keeps using its untrimmed domain-distance shortcut once that method has
+ * been chosen, so the other methods' surfaces are traced on a fresh one). */
+static GLUnurbs *new_renderer(int normals)
+{
+    GLUnurbs *n = gluNewNurbsRenderer();
+    gluNurbsCallback(n, GLU_NURBS_ERROR, (_GLUfuncptr)cb_error);
+    gluNurbsProperty(n, GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR);
+    gluNurbsCallback(n, GLU_NURBS_BEGIN, (_GLUfuncptr)cb_begin);
+    gluNurbsCallback(n, GLU_NURBS_END, (_GLUfuncptr)cb_end);
+    gluNurbsCallback(n, GLU_NURBS_VERTEX, (_GLUfuncptr)cb_vertex);
+    gluNurbsCallback(n, GLU_NURBS_COLOR, (_GLUfuncptr)cb_color);
+    gluNurbsCallback(n, GLU_NURBS_TEXTURE_COORD, (_GLUfuncptr)cb_tex);
+    if (normals)
+        gluNurbsCallback(n, GLU_NURBS_NORMAL, (_GLUfuncptr)cb_normal);
+    return n;
+}
+
 static void method(GLenum m, float tolerance)
 {
     gluNurbsProperty(nb, GLU_SAMPLING_METHOD, (GLfloat)m);
@@ -193,6 +211,18 @@ int main(void)
     gluNurbsProperty(nb, GLU_U_STEP, 2);
     gluNurbsProperty(nb, GLU_V_STEP, 5);
     surfaces();
+
+    printf("surfaces under every method\n");
+    gluDeleteNurbsRenderer(nb);
+    nb = new_renderer(1);
+    for (m = 0; m < 5; m++) {
+        if (methods[m] == GLU_DOMAIN_DISTANCE)
+            continue;
+        for (t = 0; t < 3; t++) {
+            method(methods[m], tolerances[m] * (t == 0 ? 1.0f : t == 1 ? 0.5f : 4.0f));
+            surfaces();
+        }
+    }
 
     printf("data callbacks\n");
     gluNurbsCallbackData(nb, &tag);

@@ -11,6 +11,7 @@
 
 pub mod bspline;
 pub mod sampling;
+mod slicer;
 mod surface;
 
 use crate::abi::gl::*;

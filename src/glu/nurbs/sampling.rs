@@ -160,97 +160,176 @@ pub fn subdivide(points: &mut [HPoint], v: f32) -> Vec<HPoint> {
     lower
 }
 
-/// A patch's step sizes in s and t (SGI's `Patch::getstepsize`, the interior
-/// rate); `points` are `s_order` rows of `t_order` points in sampling space.
-pub fn patch_steps(s: &Sampling, points: &[HPoint], s_order: usize, t_order: usize, range: [f32; 2]) -> [f32; 2] {
-    let fixed = |rate: f32, r: f32| if rate >= 1.0 { r / rate } else { r };
-    match s.method {
-        Method::DomainDistance => [
-            fixed(s.s_steps * range[0], range[0]),
-            fixed(s.t_steps * range[1], range[1]),
-        ],
-        _ => {
-            let Some(p) = project(points) else {
-                return [fixed(s.s_steps, range[0]), fixed(s.t_steps, range[1])];
-            };
-            let row = |i: usize| -> Vec<[f32; 3]> { (0..t_order).map(|j| p[i * t_order + j]).collect() };
-            let column = |j: usize| -> Vec<[f32; 3]> { (0..s_order).map(|i| p[i * t_order + j]).collect() };
-            let along_s = |partial| {
-                (0..t_order)
-                    .map(|j| partial_velocity(&column(j), partial, range[0]))
-                    .fold(0.0f32, f32::max)
-            };
-            let along_t = |partial| {
-                (0..s_order)
-                    .map(|i| partial_velocity(&row(i), partial, range[1]))
-                    .fold(0.0f32, f32::max)
-            };
-            let parametric = matches!(s.method, Method::ParametricError | Method::ObjectParametricError);
-            let (ss, tt) = if parametric {
-                parametric_steps(
-                    s.parametric_tolerance,
-                    along_s(2),
-                    mixed_velocity(&p, s_order, t_order, range),
-                    along_t(2),
-                    range,
-                )
-            } else {
-                let t1 = s.pixel_tolerance;
-                let (ms, mt) = (along_s(1), along_t(1));
-                let half = if ms != 0.0 && mt != 0.0 { 2.0 } else { 1.0 };
-                (
-                    if ms > 0.0 { t1 / (half * ms) } else { range[0] },
-                    if mt > 0.0 { t1 / (half * mt) } else { range[1] },
-                )
-            };
-            [ss.min(range[0]), tt.min(range[1])]
-        }
-    }
+/// How SGI samples one patch (`Patch::getstepsize`): the interior step in
+/// s and t, the steps along the four sides, and whether a direction needs
+/// more steps than `GLU_U_STEP`/`GLU_V_STEP` allow (then SGI halves it).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PatchRates {
+    pub step: [f32; 2],
+    /// `side[0]`: s steps along t = t0 and t = t1; `side[1]`: t steps along
+    /// s = s0 and s = s1.
+    pub side: [[f32; 2]; 2],
+    pub subdivide: [bool; 2],
 }
 
-/// The largest magnitude of the mixed (s, t) derivative of a patch.
-fn mixed_velocity(p: &[[f32; 3]], s_order: usize, t_order: usize, range: [f32; 2]) -> f32 {
-    if s_order < 2 || t_order < 2 {
-        return 0.0;
+/// The partial derivative (`partial` = s order, t order) control points of
+/// a patch: their largest magnitude, and the largest along the first and
+/// last line across `side` (0: the t = t0, t1 columns, 1: the s = s0, s1
+/// rows), scaled to the parameter ranges as SGI's `calcPartialVelocity`.
+fn surface_velocity(
+    p: &[[f32; 3]],
+    order: [usize; 2],
+    partial: [usize; 2],
+    range: [f32; 2],
+    side: usize,
+) -> (f32, [f32; 2]) {
+    let [rows, cols] = order;
+    let mut d = p.to_vec();
+    let at = |i: usize, j: usize| i * cols + j;
+    for level in 0..partial[0] {
+        for i in 0..rows - 1 - level {
+            for j in 0..cols {
+                let next = d[at(i + 1, j)];
+                for (x, y) in d[at(i, j)].iter_mut().zip(next) {
+                    *x = y - *x;
+                }
+            }
+        }
     }
-    let at = |i: usize, j: usize| p[i * t_order + j];
+    let live_rows = rows - partial[0];
+    for level in 0..partial[1] {
+        for j in 0..cols - 1 - level {
+            for i in 0..live_rows {
+                let next = d[at(i, j + 1)];
+                for (x, y) in d[at(i, j)].iter_mut().zip(next) {
+                    *x = y - *x;
+                }
+            }
+        }
+    }
+    let live_cols = cols - partial[1];
+    let mag = |i: usize, j: usize| {
+        let v = d[at(i, j)];
+        v[0] * v[0] + v[1] * v[1] + v[2] * v[2]
+    };
     let mut max = 0.0f32;
-    for i in 0..s_order - 1 {
-        for j in 0..t_order - 1 {
-            let d: [f32; 3] = std::array::from_fn(|k| {
-                let ds0 = at(i + 1, j)[k] - at(i, j)[k];
-                let ds1 = at(i + 1, j + 1)[k] - at(i, j + 1)[k];
-                ds1 - ds0
-            });
-            max = max.max(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    for i in 0..live_rows {
+        for j in 0..live_cols {
+            max = max.max(mag(i, j));
         }
     }
-    let factor = (s_order - 1) as f32 / range[0] * ((t_order - 1) as f32 / range[1]);
-    factor * max.sqrt()
+    let mut fac = 1.0f32;
+    for (k, &n) in order.iter().enumerate() {
+        let inverse = 1.0 / range[k];
+        for t in (n - partial[k]..n).rev() {
+            fac *= t as f32 * inverse;
+        }
+    }
+    let mut dist = [0.0f32; 2];
+    if side == 0 {
+        for i in 0..live_rows {
+            dist[0] = dist[0].max(mag(i, 0));
+            dist[1] = dist[1].max(mag(i, live_cols - 1));
+        }
+    } else {
+        for j in 0..live_cols {
+            dist[0] = dist[0].max(mag(0, j));
+            dist[1] = dist[1].max(mag(live_rows - 1, j));
+        }
+    }
+    (fac * max.sqrt(), dist.map(|x| fac * x.sqrt()))
 }
 
-/// SGI's parametric-error step sizes from the second derivatives `ss`,
-/// `tt` and the mixed one `st`: the largest steps whose bilinear
-/// interpolation stays within `t2` of the patch.
-fn parametric_steps(t2: f32, ss: f32, st: f32, tt: f32, range: [f32; 2]) -> (f32, f32) {
-    let (ss, st, tt) = (ss.abs(), st.abs(), tt.abs());
-    if ss != 0.0 && tt != 0.0 {
-        let ttq = ss.sqrt();
-        let ssq = tt.sqrt();
-        let ds = (4.0 * t2 * ttq / (ss * ttq + st * ssq)).sqrt();
-        let dt = (4.0 * t2 * ssq / (tt * ssq + st * ttq)).sqrt();
-        (ds, dt)
-    } else if ss != 0.0 {
-        let x = range[1] * st;
-        ((((x * x + 8.0 * t2 * ss).sqrt()) - x) / ss, range[1])
-    } else if tt != 0.0 {
-        let x = range[0] * st;
-        (range[0], (((x * x + 8.0 * t2 * tt).sqrt()) - x) / tt)
-    } else if 4.0 * t2 > st * range[0] * range[1] {
-        (range[0], range[1])
+/// A patch's sampling (SGI's `Patch::getstepsize`); `points` are
+/// `order[0]` rows of `order[1]` points in sampling space, `range` the
+/// patch's parameter extents.
+pub fn patch_rates(s: &Sampling, points: &[HPoint], order: [usize; 2], range: [f32; 2]) -> PatchRates {
+    let single = |r: f32| (r.abs(), [r.abs(); 2]);
+    let fixed = |rate: f32, r: f32| {
+        let step = (if rate >= 1.0 { r / rate } else { r }).abs();
+        (step, [step; 2])
+    };
+    let finish = |(s0, side0): (f32, [f32; 2]), (s1, side1): (f32, [f32; 2]), min: [f32; 2]| PatchRates {
+        step: [s0, s1],
+        side: [side0, side1],
+        subdivide: [s0 < min[0], s1 < min[1]],
+    };
+    if s.method == Method::DomainDistance {
+        let (a, b) = (fixed(s.s_steps * range[0], range[0]), fixed(s.t_steps * range[1], range[1]));
+        return finish(a, b, [a.0, b.0]);
+    }
+    let Some(p) = project(points) else {
+        let (a, b) = (fixed(s.s_steps, range[0]), fixed(s.t_steps, range[1]));
+        return finish(a, b, [a.0, b.0]);
+    };
+    let min = [
+        if s.s_steps > 0.0 { range[0] / s.s_steps } else { 0.0 },
+        if s.t_steps > 0.0 { range[1] / s.t_steps } else { 0.0 },
+    ];
+    let [r0, r1] = range;
+    if matches!(s.method, Method::ParametricError | Method::ObjectParametricError) {
+        let t2 = s.parametric_tolerance;
+        let (ss, ssv) = surface_velocity(&p, order, [2, 0], range, 0);
+        let (st, _) = surface_velocity(&p, order, [1, 1], range, 2);
+        let (tt, ttv) = surface_velocity(&p, order, [0, 2], range, 1);
+        let (ss, st, tt) = (ss.abs(), st.abs(), tt.abs());
+        // The side steps whose chord error stays within t2 (C's double
+        // arithmetic where SGI writes double constants).
+        let sides = |v: [f32; 2], r: f32| {
+            let cutoff = (2.0 * f64::from(t2) / (f64::from(r) * f64::from(r))) as f32;
+            v.map(|x| {
+                if x > cutoff {
+                    ((2.0 * f64::from(t2) / f64::from(x)) as f32).sqrt()
+                } else {
+                    r
+                }
+            })
+        };
+        let quadratic = |x: f32, d: f32| {
+            let x = f64::from(x);
+            (((x * x + 8.0 * f64::from(t2) * f64::from(d)) as f32).sqrt() - x as f32) / d
+        };
+        if ss != 0.0 && tt != 0.0 {
+            let ttq = ss.sqrt();
+            let ssq = tt.sqrt();
+            let ds = (4.0 * t2 * ttq / (ss * ttq + st * ssq)).sqrt();
+            let dt = (4.0 * t2 * ssq / (tt * ssq + st * ttq)).sqrt();
+            finish((ds.min(r0), sides(ssv, r0)), (dt.min(r1), sides(ttv, r1)), min)
+        } else if ss != 0.0 {
+            let ds = quadratic(r1 * st, ss);
+            finish((ds.min(r0), sides(ssv, r0)), single(r1), min)
+        } else if tt != 0.0 {
+            let dt = quadratic(r0 * st, tt);
+            finish(single(r0), (dt.min(r1), sides(ttv, r1)), min)
+        } else if 4.0 * f64::from(t2) > f64::from(st) * f64::from(r0) * f64::from(r1) {
+            finish(single(r0), single(r1), min)
+        } else {
+            let area = (4.0 * f64::from(t2) / f64::from(st)) as f32;
+            let ds = (area * r0 / r1).sqrt();
+            let dt = (area * r1 / r0).sqrt();
+            finish((ds.min(r0), [r0; 2]), (dt.min(r1), [r1; 2]), min)
+        }
     } else {
-        let area = 4.0 * t2 / st;
-        ((area * range[0] / range[1]).sqrt(), (area * range[1] / range[0]).sqrt())
+        let t1 = s.pixel_tolerance;
+        let (ms, msv) = surface_velocity(&p, order, [1, 0], range, 0);
+        let (mt, mtv) = surface_velocity(&p, order, [0, 1], range, 1);
+        let sides = |v: [f32; 2], r: f32| v.map(|x| if x * r > t1 { t1 / x } else { r });
+        match (ms != 0.0, mt != 0.0) {
+            (true, true) => {
+                let ds = (f64::from(t1) / (2.0 * f64::from(ms))) as f32;
+                let dt = (f64::from(t1) / (2.0 * f64::from(mt))) as f32;
+                finish((ds.min(r0), sides(msv, r0)), (dt.min(r1), sides(mtv, r1)), min)
+            }
+            (true, false) => {
+                let ds = if t1 < ms * r0 { t1 / ms } else { r0 };
+                finish((ds, sides(msv, r0)), single(r1), min)
+            }
+            (false, true) => {
+                let dt = if t1 < mt * r1 { t1 / mt } else { r1 };
+                finish(single(r0), (dt, sides(mtv, r1)), min)
+            }
+            (false, false) => finish(single(r0), single(r1), min),
+        }
     }
 }
 

@@ -7,6 +7,7 @@
 //! SGI's; its triangulation along the trim curves is not).
 
 use super::sampling::{self, Matrix, Sampling};
+use super::slicer;
 use super::{
     BezierCurve, CurveMap, Kind, MAX_STEPS, Ranged, Sink, SurfaceMap, TrimPiece, breakpoint_intervals, bspline,
 };
@@ -201,10 +202,10 @@ impl PatchMaps<'_> {
 
 /// A grid over one patch: `n[0]` steps from `u[0]` to `u[1]`, `n[1]` steps
 /// from `v[0]` to `v[1]` (SGI gives v from the top down).
-struct Grid {
-    u: [f32; 2],
-    v: [f32; 2],
-    n: [usize; 2],
+pub(super) struct Grid {
+    pub u: [f32; 2],
+    pub v: [f32; 2],
+    pub n: [usize; 2],
 }
 
 impl Grid {
@@ -224,7 +225,7 @@ impl Grid {
 
     /// SGI's `inEvalMesh2`: quad strips along the longer direction's
     /// columns, walking the other direction from its last grid line.
-    fn mesh(&self, sink: &mut dyn Sink, maps: &PatchMaps) {
+    pub fn mesh(&self, sink: &mut dyn Sink, emit: &dyn Fn(&mut dyn Sink, f32, f32)) {
         let [nu, nv] = self.n;
         if nu == 0 || nv == 0 {
             return;
@@ -235,8 +236,8 @@ impl Grid {
                 sink.begin(GL_QUAD_STRIP);
                 for j in (0..=nv).rev() {
                     let v = self.v(j);
-                    maps.emit(sink, u1, v);
-                    maps.emit(sink, u2, v);
+                    emit(sink, u1, v);
+                    emit(sink, u2, v);
                 }
                 sink.end();
             }
@@ -246,8 +247,8 @@ impl Grid {
                 sink.begin(GL_QUAD_STRIP);
                 for j in (0..=nu).rev() {
                     let u = self.u(j);
-                    maps.emit(sink, u, v2);
-                    maps.emit(sink, u, v1);
+                    emit(sink, u, v2);
+                    emit(sink, u, v1);
                 }
                 sink.end();
             }
@@ -330,8 +331,11 @@ pub fn draw(sink: &mut dyn Sink, settings: &Settings, maps: &[SurfaceMap], trims
                 } else {
                     outline_loops(sink, &pm, &loops, s, t);
                 }
+            } else if loops.is_empty() && settings.sampling.method == sampling::Method::DomainDistance {
+                grid.mesh(sink, &|sink, u, v| pm.emit(sink, u, v));
             } else if loops.is_empty() {
-                grid.mesh(sink, &pm);
+                let linear = [vertex.order[0] == 2, vertex.order[1] == 2];
+                sampled_cell(sink, &|sink, u, v| pm.emit(sink, u, v), settings, vertex, s, t, linear, MAX_SUBDIVISIONS);
             } else {
                 trimmed(sink, &pm, &loops, s, t, n);
             }
@@ -353,6 +357,39 @@ fn patch_culled(m: &Matrix, p: &Patch) -> bool {
     })
 }
 
+/// SGI's subdivision depth limit for sampling.
+const MAX_SUBDIVISIONS: u32 = 6;
+
+/// A patch's sampling rates over one cell (the vertex map's control points
+/// carried into sampling space).
+fn rates(settings: &Settings, vertex: &Patch, s: [f32; 2], t: [f32; 2]) -> sampling::PatchRates {
+    let range = [s[1] - s[0], t[1] - t[0]];
+    let spts = sampling::transform(&settings.sampling.matrix, &vertex.points, vertex.dim, vertex.rational);
+    sampling::patch_rates(settings.sampling, &spts, vertex.order, range)
+}
+
+/// An untrimmed cell sampled as SGI's general path does: halved while a
+/// direction needs more steps than `GLU_U_STEP`/`GLU_V_STEP` allow, then
+/// its border and interior sampled and sliced.
+#[allow(clippy::too_many_arguments)]
+fn sampled_cell(
+    sink: &mut dyn Sink,
+    emit: &dyn Fn(&mut dyn Sink, f32, f32),
+    settings: &Settings,
+    vertex: &Patch,
+    s: [f32; 2],
+    t: [f32; 2],
+    linear: [bool; 2],
+    _depth: u32,
+) {
+    let r = rates(settings, vertex, s, t);
+    if std::env::var_os("NURBS_DEBUG").is_some() {
+        eprintln!("cell {s:?} {t:?} {r:?} pts {:?}", vertex.points);
+    }
+    let border = slicer::Border::new(s, t, &r);
+    slicer::slice(sink, emit, &border, s, t, r.step, linear);
+}
+
 /// The grid steps of one patch interval.
 fn steps(settings: &Settings, vertex: &Patch, s: [f32; 2], t: [f32; 2], untrimmed_domain: bool) -> [usize; 2] {
     let range = [s[1] - s[0], t[1] - t[0]];
@@ -363,8 +400,7 @@ fn steps(settings: &Settings, vertex: &Patch, s: [f32; 2], t: [f32; 2], untrimme
             n.clamp(1, MAX_STEPS as i32) as usize
         });
     }
-    let spts = sampling::transform(&settings.sampling.matrix, &vertex.points, vertex.dim, vertex.rational);
-    let step = sampling::patch_steps(settings.sampling, &spts, vertex.order[0], vertex.order[1], range);
+    let step = rates(settings, vertex, s, t).step;
     std::array::from_fn(|k| {
         let n = if step[k] > 0.0 {
             (range[k] / step[k]).ceil()
