@@ -103,6 +103,7 @@ static float rpatch[3][3][4];
 static float knots6[10] = {0, 0, 0, 0, 1, 3, 4, 4, 4, 4};
 static float q_knots[6] = {0, 0, 0, 1, 1, 1};
 static float l_knots[4] = {0, 0, 1, 1};
+static float q2_knots[7] = {0, 0, 0, 0.45f, 1, 1, 1};
 
 static void surfaces(void)
 {
@@ -117,6 +118,10 @@ static void surfaces(void)
     printf(" rational quadratic\n");
     gluBeginSurface(nb);
     gluNurbsSurface(nb, 6, q_knots, 6, q_knots, 12, 4, &rpatch[0][0][0], 3, 3, GL_MAP2_VERTEX_4);
+    gluEndSurface(nb);
+    printf(" cubic by quadratic, two spans in t\n");
+    gluBeginSurface(nb);
+    gluNurbsSurface(nb, 8, cubic_knots, 7, q2_knots, 12, 3, &patch[0][0][0], 4, 3, GL_MAP2_VERTEX_3);
     gluEndSurface(nb);
     printf(" bilinear with colour\n");
     gluBeginSurface(nb);
@@ -219,10 +224,56 @@ int main(void)
         if (methods[m] == GLU_DOMAIN_DISTANCE)
             continue;
         for (t = 0; t < 3; t++) {
-            method(methods[m], tolerances[m] * (t == 0 ? 1.0f : t == 1 ? 0.5f : 4.0f));
+            method(methods[m], tolerances[m] * (t == 0 ? 1.0f : t == 1 ? 0.3f : 3.7f));
             surfaces();
         }
     }
+
+    printf("a magnified, rotated view\n");
+    method(GLU_PATH_LENGTH, 20);
+    glPushMatrix();
+    glRotatef(30, 0, 0, 1);
+    glScalef(1.5f, 1.5f, 1.5f);
+    surfaces();
+    method(GLU_PARAMETRIC_ERROR, 0.7f);
+    surfaces();
+    glPopMatrix();
+    printf("a perspective view\n");
+    glMatrixMode(GL_PROJECTION);
+    glPushMatrix();
+    glLoadIdentity();
+    gluPerspective(50, 4.0 / 3.0, 1, 20);
+    glMatrixMode(GL_MODELVIEW);
+    glPushMatrix();
+    glLoadIdentity();
+    glTranslatef(-1.5f, -1.5f, -6);
+    glRotatef(-50, 1, 0, 0);
+    method(GLU_PATH_LENGTH, 15);
+    surfaces();
+    printf("matrices loaded by hand\n");
+    {
+        GLfloat model[16], proj[16];
+        GLint view[4] = {0, 0, 200, 100};
+        glGetFloatv(GL_MODELVIEW_MATRIX, model);
+        glGetFloatv(GL_PROJECTION_MATRIX, proj);
+        gluNurbsProperty(nb, GLU_AUTO_LOAD_MATRIX, GL_FALSE);
+        gluLoadSamplingMatrices(nb, model, proj, view);
+        glLoadIdentity();
+        surfaces();
+        gluNurbsProperty(nb, GLU_AUTO_LOAD_MATRIX, GL_TRUE);
+    }
+    glPopMatrix();
+    glMatrixMode(GL_PROJECTION);
+    glPopMatrix();
+    glMatrixMode(GL_MODELVIEW);
+    printf("object-space methods, scaled\n");
+    glPushMatrix();
+    glScalef(3, 3, 3);
+    method(GLU_OBJECT_PATH_LENGTH, 0.7f);
+    surfaces();
+    method(GLU_OBJECT_PARAMETRIC_ERROR, 0.03f);
+    surfaces();
+    glPopMatrix();
 
     printf("data callbacks\n");
     gluNurbsCallbackData(nb, &tag);
