@@ -28,6 +28,24 @@ static void CALLBACK cbd_vertex(GLfloat *p, void *d) { check(d); printf("    vd 
 
 static GLUnurbs *nb;
 
+/* A NURBS object in tessellator mode with the printing callbacks (SGI
+ * keeps using its untrimmed domain-distance shortcut once that method has
+ * been chosen, so the other methods' surfaces are traced on a fresh one). */
+static GLUnurbs *new_renderer(int normals)
+{
+    GLUnurbs *n = gluNewNurbsRenderer();
+    gluNurbsCallback(n, GLU_NURBS_ERROR, (_GLUfuncptr)cb_error);
+    gluNurbsProperty(n, GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR);
+    gluNurbsCallback(n, GLU_NURBS_BEGIN, (_GLUfuncptr)cb_begin);
+    gluNurbsCallback(n, GLU_NURBS_END, (_GLUfuncptr)cb_end);
+    gluNurbsCallback(n, GLU_NURBS_VERTEX, (_GLUfuncptr)cb_vertex);
+    gluNurbsCallback(n, GLU_NURBS_COLOR, (_GLUfuncptr)cb_color);
+    gluNurbsCallback(n, GLU_NURBS_TEXTURE_COORD, (_GLUfuncptr)cb_tex);
+    if (normals)
+        gluNurbsCallback(n, GLU_NURBS_NORMAL, (_GLUfuncptr)cb_normal);
+    return n;
+}
+
 static void method(GLenum m, float tolerance)
 {
     gluNurbsProperty(nb, GLU_SAMPLING_METHOD, (GLfloat)m);
@@ -85,6 +103,7 @@ static float rpatch[3][3][4];
 static float knots6[10] = {0, 0, 0, 0, 1, 3, 4, 4, 4, 4};
 static float q_knots[6] = {0, 0, 0, 1, 1, 1};
 static float l_knots[4] = {0, 0, 1, 1};
+static float q2_knots[7] = {0, 0, 0, 0.45f, 1, 1, 1};
 
 static void surfaces(void)
 {
@@ -99,6 +118,10 @@ static void surfaces(void)
     printf(" rational quadratic\n");
     gluBeginSurface(nb);
     gluNurbsSurface(nb, 6, q_knots, 6, q_knots, 12, 4, &rpatch[0][0][0], 3, 3, GL_MAP2_VERTEX_4);
+    gluEndSurface(nb);
+    printf(" cubic by quadratic, two spans in t\n");
+    gluBeginSurface(nb);
+    gluNurbsSurface(nb, 8, cubic_knots, 7, q2_knots, 12, 3, &patch[0][0][0], 4, 3, GL_MAP2_VERTEX_3);
     gluEndSurface(nb);
     printf(" bilinear with colour\n");
     gluBeginSurface(nb);
@@ -193,6 +216,64 @@ int main(void)
     gluNurbsProperty(nb, GLU_U_STEP, 2);
     gluNurbsProperty(nb, GLU_V_STEP, 5);
     surfaces();
+
+    printf("surfaces under every method\n");
+    gluDeleteNurbsRenderer(nb);
+    nb = new_renderer(1);
+    for (m = 0; m < 5; m++) {
+        if (methods[m] == GLU_DOMAIN_DISTANCE)
+            continue;
+        for (t = 0; t < 3; t++) {
+            method(methods[m], tolerances[m] * (t == 0 ? 1.0f : t == 1 ? 0.3f : 3.7f));
+            surfaces();
+        }
+    }
+
+    printf("a magnified, rotated view\n");
+    method(GLU_PATH_LENGTH, 20);
+    glPushMatrix();
+    glRotatef(30, 0, 0, 1);
+    glScalef(1.5f, 1.5f, 1.5f);
+    surfaces();
+    method(GLU_PARAMETRIC_ERROR, 0.7f);
+    surfaces();
+    glPopMatrix();
+    printf("a perspective view\n");
+    glMatrixMode(GL_PROJECTION);
+    glPushMatrix();
+    glLoadIdentity();
+    gluPerspective(50, 4.0 / 3.0, 1, 20);
+    glMatrixMode(GL_MODELVIEW);
+    glPushMatrix();
+    glLoadIdentity();
+    glTranslatef(-1.5f, -1.5f, -6);
+    glRotatef(-50, 1, 0, 0);
+    method(GLU_PATH_LENGTH, 15);
+    surfaces();
+    printf("matrices loaded by hand\n");
+    {
+        GLfloat model[16], proj[16];
+        GLint view[4] = {0, 0, 200, 100};
+        glGetFloatv(GL_MODELVIEW_MATRIX, model);
+        glGetFloatv(GL_PROJECTION_MATRIX, proj);
+        gluNurbsProperty(nb, GLU_AUTO_LOAD_MATRIX, GL_FALSE);
+        gluLoadSamplingMatrices(nb, model, proj, view);
+        glLoadIdentity();
+        surfaces();
+        gluNurbsProperty(nb, GLU_AUTO_LOAD_MATRIX, GL_TRUE);
+    }
+    glPopMatrix();
+    glMatrixMode(GL_PROJECTION);
+    glPopMatrix();
+    glMatrixMode(GL_MODELVIEW);
+    printf("object-space methods, scaled\n");
+    glPushMatrix();
+    glScalef(3, 3, 3);
+    method(GLU_OBJECT_PATH_LENGTH, 0.7f);
+    surfaces();
+    method(GLU_OBJECT_PARAMETRIC_ERROR, 0.03f);
+    surfaces();
+    glPopMatrix();
 
     printf("data callbacks\n");
     gluNurbsCallbackData(nb, &tag);
