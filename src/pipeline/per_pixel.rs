@@ -19,6 +19,12 @@
 //! normals give unit pixel normals and a program's unnormalised normals
 //! light as they would per vertex. Under colour material the interpolated
 //! unlit colour stands for the tracked material properties.
+//!
+//! Textured triangles texture here as in the default path (see
+//! [`Texturing`]): each unit's coordinates over w from the same weights,
+//! divided by q per pixel, λ per 2×2 quad, the environments in unit order
+//! from the primary colour (the lit colour under per-pixel shading), then
+//! the secondary colour, then fog.
 
 use std::sync::Arc;
 
@@ -233,6 +239,8 @@ pub fn draw_triangle(
                     // The primary and secondary colours × 255, unrounded,
                     // for the texture environment.
                     let (primary, secondary) = match &color_source {
+                        // A flat colour has its secondary colour in it
+                        // already, as the default path draws it.
                         ColorSource::Flat(c) => (c.to_le_bytes().map(f32::from), [0.0; 3]),
                         ColorSource::Smooth => {
                             let (c, s) = (lerp(&smooth) * 255.0, lerp(&smooth_secondary) * 255.0);
