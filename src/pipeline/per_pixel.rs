@@ -20,8 +20,8 @@
 //! light as they would per vertex. Under colour material the interpolated
 //! unlit colour stands for the tracked material properties.
 //!
-//! Textured triangles texture here as in the default path (see
-//! [`Texturing`]): each unit's coordinates over w from the same weights,
+//! Textured triangles texture here as in the default path (`Texturing`):
+//! each unit's coordinates over w from the same weights,
 //! divided by q per pixel, λ per 2×2 quad, the environments in unit order
 //! from the primary colour (the lit colour under per-pixel shading), then
 //! the secondary colour, then fog.
