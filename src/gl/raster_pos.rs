@@ -58,17 +58,6 @@ impl Default for RasterPos {
     }
 }
 
-/// A raster position's window depth: under `GL_DEPTH_CLAMP`, which keeps
-/// positions beyond the near and far planes, clamped to the depth range
-/// (ARB_depth_clamp).
-fn window_depth(z: f32, vp: &crate::gl::buffers::Viewport, depth_clamp: bool) -> f32 {
-    if !depth_clamp {
-        return z;
-    }
-    let (n, f) = (vp.near as f32, vp.far as f32);
-    z.max(n.min(f)).min(n.max(f))
-}
-
 fn clamp_color(c: Vec4) -> Vec4 {
     c.clamp(Vec4::ZERO, Vec4::ONE)
 }
@@ -80,8 +69,8 @@ pub fn raster_pos(ctx: &mut Context, object: Vec4) {
     let s = ctx.state();
     let m = &s.matrices;
     let v = derived.vertex.process(object, &ctx.current, &s.lighting);
-    let depth_clamp = s.clip_planes.depth_clamp;
-    if !point_vertex_visible(&v, &derived.vertex.user_planes, depth_clamp) {
+    // GL_DEPTH_CLAMP: the near and far planes do not make it invalid.
+    if !point_vertex_visible(&v, &derived.vertex.user_planes, s.clip_planes.depth_clamp) {
         ctx.raster.valid = false;
         return;
     }
@@ -98,7 +87,10 @@ pub fn raster_pos(ctx: &mut Context, object: Vec4) {
         window: Vec4::new(
             ox + sx * (v.clip.x * inv_w),
             oy + sy * (v.clip.y * inv_w),
-            window_depth(oz + sz * (v.clip.z * inv_w), vp, depth_clamp),
+            // Under GL_DEPTH_CLAMP a position beyond near or far keeps its
+            // depth as it is (as Mesa); the fragments of what is drawn
+            // there are clamped.
+            oz + sz * (v.clip.z * inv_w),
             v.clip.w,
         ),
         valid: true,

@@ -28,6 +28,23 @@ use crate::gl::clip_plane::{MAX_CLIP_PLANES, UserPlanes};
 /// Smallest w kept: geometry at or behind the eye plane is cut away.
 const W_MIN: f32 = 1.0e-20;
 
+/// Under `GL_DEPTH_CLAMP` the w plane sits at this fraction of a
+/// primitive's largest w instead of at [`W_MIN`]: with no near plane,
+/// vertices clipped at w ≈ 0 would make 1/w (and every perspective-corrected
+/// attribute) too large for f32 interpolation across the primitive. What it
+/// cuts away is geometry within that fraction of the eye plane, which the
+/// view volume shows only where it passes as close to the eye.
+const CLAMP_W_FRACTION: f32 = 1.0e-3;
+
+/// The smallest w kept of a primitive whose vertices have clip `w`s `ws`.
+fn w_floor(depth_clamp: bool, ws: impl Iterator<Item = f32>) -> f32 {
+    if depth_clamp {
+        (ws.fold(0.0f32, f32::max) * CLAMP_W_FRACTION).max(W_MIN)
+    } else {
+        W_MIN
+    }
+}
+
 /// The most vertices a clipped triangle can have (3 + one per plane).
 pub const MAX_CLIPPED: usize = 3 + 7 + MAX_CLIP_PLANES;
 
@@ -138,10 +155,18 @@ impl ClipVolume {
         ClipVolume { depth_clamp: on, ..self }
     }
 
-    /// The planes that clip: all but near and far under depth clamping.
-    fn clipping_planes(&self) -> impl Iterator<Item = (usize, &Plane)> {
+    /// The planes that clip: all but near and far under depth clamping,
+    /// the w plane at `w_min`.
+    fn clipping_planes(&self, w_min: f32) -> impl Iterator<Item = (usize, Plane)> {
         let clamp = self.depth_clamp;
-        self.planes.iter().enumerate().filter(move |(_, p)| !(clamp && p.is_depth()))
+        self.planes
+            .iter()
+            .enumerate()
+            .filter(move |(_, p)| !(clamp && p.is_depth()))
+            .map(move |(k, p)| {
+                let is_w = p.coef == Vec4::W;
+                (k, if is_w { Plane { offset: w_min, ..*p } } else { *p })
+            })
     }
 
     /// The guard band's half-size in NDC units, x and y.
@@ -191,8 +216,9 @@ pub fn clip_triangle(tri: &[Vertex; 3], volume: &ClipVolume) -> Option<ClippedPo
     if tri.iter().any(|v| !v.clip.is_finite()) {
         return None; // NaN or infinite positions: drop, never guess.
     }
+    let w_min = w_floor(volume.depth_clamp, tri.iter().map(|v| v.clip.w));
     let mut out_mask = 0u16;
-    for (k, plane) in volume.clipping_planes() {
+    for (k, plane) in volume.clipping_planes(w_min) {
         let outside = tri.iter().filter(|v| plane.distance(v.clip) < 0.0).count();
         if outside == 3 {
             return None;
@@ -220,7 +246,7 @@ pub fn clip_triangle(tri: &[Vertex; 3], volume: &ClipVolume) -> Option<ClippedPo
         return Some(poly);
     }
     let mut scratch = [Vertex::default(); MAX_CLIPPED];
-    for (k, plane) in volume.clipping_planes() {
+    for (k, plane) in volume.clipping_planes(w_min) {
         if out_mask & (1 << k) == 0 {
             continue;
         }
@@ -332,7 +358,7 @@ pub fn clip_line(a: &Vertex, b: &Vertex, user: &UserPlanes, depth_clamp: bool) -
     let planes = [
         Plane {
             coef: Vec4::W,
-            offset: W_MIN,
+            offset: w_floor(depth_clamp, [a.clip.w, b.clip.w].into_iter()),
         },
         Plane::new(0.0, 0.0, 1.0, 1.0),
         Plane::new(0.0, 0.0, -1.0, 1.0),

@@ -191,18 +191,32 @@ fn draw_depth_stencil(
     ops: &TransferOps,
     write: Writes,
 ) {
+    write_depth_stencil(fb, cover, write, |j, units, stencil| {
+        image.unpack_depth_stencil(data, j, units, stencil);
+        if !ops.depth_unchanged() {
+            for d in units.iter_mut() {
+                *d = super::scaled_depth_units(*d as f32 / DEPTH_MAX as f32, ops);
+            }
+        }
+        ops.stencil(stencil);
+    });
+}
+
+/// Writes depths (depth-buffer units) and stencil indices straight into
+/// the pixels `cover` says, as [`draw_depth_stencil`] describes;
+/// `row(j, depths, stencil)` fills image row `j`.
+fn write_depth_stencil(
+    fb: &mut Framebuffer,
+    cover: &Coverage,
+    write: Writes,
+    mut row: impl FnMut(usize, &mut Vec<u32>, &mut Vec<i64>),
+) {
     let width = fb.width;
     let (mut units, mut stencil) = (Vec::new(), Vec::new());
     let mut current = None;
     for &(y, j) in &cover.rows {
         if current != Some(j) {
-            image.unpack_depth_stencil(data, j, &mut units, &mut stencil);
-            if !ops.depth_unchanged() {
-                for d in &mut units {
-                    *d = super::scaled_depth_units(*d as f32 / DEPTH_MAX as f32, ops);
-                }
-            }
-            ops.stencil(&mut stencil);
+            row(j, &mut units, &mut stencil);
             current = Some(j);
         }
         for &(x, i) in &cover.columns {
@@ -222,26 +236,16 @@ fn draw_depth_stencil(
 /// `glCopyPixels`: the framebuffer's `width × height` rectangle at
 /// (`x`, `y`) drawn at the raster position. The source is read whole
 /// before anything is drawn, so overlapping rectangles copy correctly;
-/// source pixels outside the framebuffer are not drawn.
+/// source pixels outside the framebuffer are not drawn. `GL_DEPTH_STENCIL`
+/// (EXT_packed_depth_stencil) copies both, written as glDrawPixels writes
+/// such an image.
 pub fn copy_pixels(ctx: &mut Context, x: i32, y: i32, width: i32, height: i32, ty: GLenum) -> GlResult {
     check_value(width >= 0 && height >= 0)?;
-    if ty == GL_DEPTH_STENCIL {
-        // EXT_packed_depth_stencil's copy of both: the depth copy, then
-        // the stencil copy.
-        let fb = ctx.framebuffer();
-        check_buffers(fb, Kind::Depth)?;
-        check_buffers(fb, Kind::Stencil)?;
-        // Selection and feedback see one command.
-        if raster_rectangle_outside_render(ctx, GL_COPY_PIXEL_TOKEN) {
-            return Ok(());
-        }
-        copy_pixels(ctx, x, y, width, height, GL_DEPTH)?;
-        return copy_pixels(ctx, x, y, width, height, GL_STENCIL);
-    }
     let kind = match ty {
         GL_COLOR => Kind::Color,
         GL_DEPTH => Kind::Depth,
         GL_STENCIL => Kind::Stencil,
+        GL_DEPTH_STENCIL => Kind::DepthStencil,
         _ => return Err(GlError::InvalidEnum),
     };
     check_buffers(ctx.framebuffer(), kind)?;
@@ -268,6 +272,8 @@ pub fn copy_pixels(ctx: &mut Context, x: i32, y: i32, width: i32, height: i32, t
     let mut colors = Vec::new();
     let mut depths = Vec::new();
     let mut stencil = Vec::new();
+    // GL_DEPTH_STENCIL: depths in depth-buffer units, stencil indices.
+    let (mut units, mut ds_depths, mut ds_stencil) = (Vec::new(), Vec::new(), Vec::new());
     let color_ops = (!ops.colors_unchanged()).then_some(&ops);
     let depth_ops = (ops.mode.depth_scale != 1.0 || ops.mode.depth_bias != 0.0).then_some(&ops);
     for r in rows.clone() {
@@ -298,8 +304,14 @@ pub fn copy_pixels(ctx: &mut Context, x: i32, y: i32, width: i32, height: i32, t
                     }
                 }
             }
-            // (A GL_DEPTH_STENCIL copy is a depth copy and a stencil copy.)
-            Kind::Stencil | Kind::DepthStencil => {
+            Kind::DepthStencil => {
+                // Depth as a depth read, stencil as a stencil read.
+                super::depth_units(fb, x0, fy, 0..w, &ops, &mut units);
+                ds_depths.extend_from_slice(&units);
+                read_row(fb, buffer, Kind::Stencil, x0, fy, 0..w, Some(&ops), &mut source);
+                ds_stencil.extend_from_slice(&source.indices);
+            }
+            Kind::Stencil => {
                 read_row(fb, buffer, kind, x0, fy, 0..w, Some(&ops), &mut source);
                 stencil.extend(source.indices.iter().map(|&s| s as u8));
             }
@@ -311,6 +323,7 @@ pub fn copy_pixels(ctx: &mut Context, x: i32, y: i32, width: i32, height: i32, t
     let setup = &derived.raster;
     let cover: Coverage = pixel_rect::coverage(setup, &place);
     let stencil_mask = ctx.state().stencil.front().write_mask as u8;
+    let depth_write = ctx.state().depth.write_mask;
     let fb = ctx.framebuffer_mut();
     let row_of = |v: &[u32], j: usize| v[j * w..(j + 1) * w].to_vec();
     match kind {
@@ -321,10 +334,23 @@ pub fn copy_pixels(ctx: &mut Context, x: i32, y: i32, width: i32, height: i32, t
             out.depths.clear();
             out.depths.extend_from_slice(&depths[j * w..(j + 1) * w]);
         }),
-        Kind::Stencil | Kind::DepthStencil => pixel_rect::draw_stencil(fb, &cover, stencil_mask, |j, out| {
+        Kind::Stencil => pixel_rect::draw_stencil(fb, &cover, stencil_mask, |j, out| {
             out.clear();
             out.extend_from_slice(&stencil[j * w..(j + 1) * w]);
         }),
+        // Written as glDrawPixels writes a GL_DEPTH_STENCIL image.
+        Kind::DepthStencil => {
+            let write = Writes {
+                depth: depth_write,
+                stencil_mask,
+            };
+            write_depth_stencil(fb, &cover, write, |j, d, s| {
+                d.clear();
+                d.extend_from_slice(&ds_depths[j * w..(j + 1) * w]);
+                s.clear();
+                s.extend_from_slice(&ds_stencil[j * w..(j + 1) * w]);
+            });
+        }
     }
     Ok(())
 }
