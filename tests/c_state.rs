@@ -62,6 +62,15 @@ const ALLOWED_TO_DIFFER: &[(&str, &str)] = &[
         "an unknown format: the spec says GL_INVALID_ENUM, Mesa raises GL_INVALID_OPERATION",
     ),
     (
+        "draw.swapped.zoom2",
+        "Mesa's glDrawPixels(GL_DEPTH_STENCIL) takes the depth from the unswapped word under GL_UNPACK_SWAP_BYTES (the stencil from the swapped one); softgl swaps the whole GL_UNSIGNED_INT_24_8 word, as the spec's element swapping does",
+    ),
+    (
+        "draw.transfer.depth",
+        "Mesa's glDrawPixels(GL_DEPTH_STENCIL) skips pixel transfer; the spec applies depth scale and bias to its depths and index shift and offset to its stencil indices, as softgl does",
+    ),
+    ("draw.transfer.stencil", "as draw.transfer.depth"),
+    (
         "glDrawBuffer(GL_BACK)",
         "a single-buffered context has no back buffer: GL_INVALID_OPERATION per the spec; Mesa accepts it",
     ),

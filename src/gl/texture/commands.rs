@@ -79,7 +79,7 @@ pub fn tex_image(
     }
     let base = BaseFormat::of_internal(internal).ok_or(GlError::InvalidValue)?;
     let (transfer, data) = image.as_ref().map_err(|e| *e)?;
-    if !transfer.unpacks_into(base, internal) {
+    if !transfer.unpacks_into(base) {
         return Err(GlError::InvalidOperation);
     }
     if base == BaseFormat::Depth && t.target == Target::D3 {
@@ -242,14 +242,14 @@ pub fn tex_sub_image(
 ) -> GlResult {
     let (t, level, at) = sub_image_target(ctx, dims, target, level, offset, size)?;
     let (transfer, data) = image.as_ref().map_err(|e| *e)?;
-    let image_format = ctx
+    let base = ctx
         .state()
         .texture
         .bound(t.target)
         .face_level(t.face, level)
-        .map(|i| (i.base, i.internal_format));
-    let fits = match image_format {
-        Some((base, internal)) => transfer.unpacks_into(base, internal),
+        .map(|i| i.base);
+    let fits = match base {
+        Some(base) => transfer.unpacks_into(base),
         None => !transfer.is_depth() && !transfer.is_depth_stencil(),
     };
     if !fits {

@@ -215,13 +215,14 @@ impl Transfer {
         self.format == GL_DEPTH_STENCIL
     }
 
-    /// Whether this client image may be unpacked into an image of internal
-    /// format `internal` (base `base`), as Mesa decides it
-    /// (`GL_INVALID_OPERATION` otherwise): depth into depth, depth and
-    /// stencil into depth-stencil, colour into colour.
-    pub fn unpacks_into(&self, base: BaseFormat, internal: i32) -> bool {
-        let stencil = has_stencil(internal);
-        self.is_depth() == (base == BaseFormat::Depth && !stencil) && self.is_depth_stencil() == stencil
+    /// Whether this client image may be unpacked into an image of base
+    /// format `base` (`GL_INVALID_OPERATION` otherwise): depth or
+    /// depth-stencil data into depth and depth-stencil images, colour into
+    /// colour ones (OpenGL 3.0 §3.8.1, as Mesa checks it). Depth data
+    /// leaves a depth-stencil image's stencil as it was; the stencil of
+    /// depth-stencil data is dropped by a depth image.
+    pub fn unpacks_into(&self, base: BaseFormat) -> bool {
+        (self.is_depth() || self.is_depth_stencil()) == (base == BaseFormat::Depth)
     }
 
     /// Whether `glGetTexImage` may return an image of internal format
@@ -282,6 +283,7 @@ impl Transfer {
             return;
         }
         let (width, height) = (dest.width as i64, dest.height as i64);
+        let stencil = has_stencil(dest.internal_format);
         let texels = Arc::make_mut(&mut dest.texels);
         if self.is_plain_rgba8(ops, base) {
             // The bytes are the texels, rearranged for the base format
@@ -347,7 +349,9 @@ impl Transfer {
                 for (col, (&d, &s)) in units.iter().zip(&indices).enumerate() {
                     let x = x0 + col as i64;
                     if (0..width).contains(&x) {
-                        texels[(y * width + x) as usize] = super::formats::encode_depth_stencil(d, s as u8);
+                        // A depth image keeps 255 where the stencil would go.
+                        let s = if stencil { s as u8 } else { 255 };
+                        texels[(y * width + x) as usize] = super::formats::encode_depth_stencil(d, s);
                     }
                 }
                 continue;
@@ -358,11 +362,17 @@ impl Transfer {
                     None => depths.iter_mut().for_each(|d| *d = d.clamp(0.0, 1.0)),
                 }
                 if base == BaseFormat::Depth {
-                    // Depth texels keep 24 bits (see `formats::encode_depth`).
+                    // Depth texels keep 24 bits (see `formats::encode_depth`),
+                    // a depth-stencil texel its stencil.
                     for (col, &d) in depths.iter().enumerate() {
                         let x = x0 + col as i64;
                         if (0..width).contains(&x) {
-                            texels[(y * width + x) as usize] = super::formats::encode_depth(f64::from(d));
+                            let t = &mut texels[(y * width + x) as usize];
+                            let kept = t[3];
+                            *t = super::formats::encode_depth(f64::from(d));
+                            if stencil {
+                                t[3] = kept;
+                            }
                         }
                     }
                     continue;
