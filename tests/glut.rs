@@ -567,6 +567,25 @@ fn single_buffered_drawing_outside_display_is_a_frame() {
 }
 
 #[test]
+fn drawing_between_the_programs_own_event_calls_is_a_frame() {
+    each_mode("own-loop-draws", "own_loop_draws", |mode, dir, run| {
+        let r = run(&[], &[("SOFTGL_EVENTS", "idle:10"), ("SOFTGL_FRAMES", "all")]);
+        r.assert_status(0, mode.name());
+        let names = png_names(dir);
+        let colours: Vec<_> = names
+            .iter()
+            .map(|n| Png::open(&dir.join(n)).pixel(1, 1).to_vec())
+            .collect();
+        assert_eq!(
+            colours,
+            [[0, 0, 0].to_vec(), RED.to_vec(), BLUE.to_vec(), GREEN.to_vec()],
+            "{}: {names:?}",
+            mode.name()
+        );
+    });
+}
+
+#[test]
 fn drawing_in_a_reshape_callback_is_a_frame() {
     each_mode("reshape-draws", "reshape_draws", |mode, dir, run| {
         let r = run(&[], &[("SOFTGL_EVENTS", "reshape:40x30"), ("SOFTGL_FRAMES", "all")]);

@@ -139,11 +139,17 @@ pub fn record(width: i32, height: i32, rgba: &[u8], at_ms: u64) {
         return;
     };
     r.count += 1;
+    // The last frame's buffer is reused (only an animation or a sheet keeps
+    // more than one frame, as copies), so a long run does not map fresh
+    // memory for every frame.
+    let mut rgba = r.last.take().map(|last| last.rgba).unwrap_or_default();
+    rgba.clear();
+    rgba.extend_from_slice(pixels);
     let frame = Frame {
         number: r.count,
         width: width as u32,
         height: height as u32,
-        rgba: pixels.to_vec(),
+        rgba,
     };
     let selected = r.selection.selects(frame.number);
     if r.animation.is_some() {
