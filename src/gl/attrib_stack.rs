@@ -270,6 +270,8 @@ pub fn push_attrib(ctx: &mut Context, mask: GLbitfield) -> GlResult {
             capabilities.push((cap, enable::is_enabled(ctx, cap)?));
         }
     }
+    // The materials as a glColor under colour material left them.
+    ctx.write_pending_color();
     let s = ctx.state();
     let l = &s.lighting;
     let saved = SavedServer {

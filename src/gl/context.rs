@@ -49,6 +49,7 @@ use crate::framebuffer::{BufferConfig, DEPTH_MAX, Framebuffer, MAX_DIMENSION};
 use crate::pipeline::Vertex;
 use crate::pipeline::assemble::{Assembler, Mode, Primitive, QuadSplit, split_quad};
 use crate::pipeline::fragment::DrawTargets;
+use crate::pipeline::light::MaterialProducts;
 use crate::pipeline::options::RenderOptions;
 use crate::pipeline::raster::PolygonMode;
 use crate::pipeline::raster::scene::Scene;
@@ -126,6 +127,42 @@ impl ElementCache {
             slots: vec![(usize::MAX, Vertex::default()); ELEMENT_CACHE].into_boxed_slice(),
         })
     }
+}
+
+/// The material × light products of `derived`'s lighting set-up with the
+/// current materials: made again when either changes (a new set-up, a
+/// material write, a new colour-material colour), not per vertex.
+struct LitCache {
+    derived: Arc<Derived>,
+    products: MaterialProducts,
+}
+
+/// The products for `derived` and `lighting`, from `cache` when they are
+/// still current; `None` when the vertex stage makes none.
+#[inline(always)]
+fn lit_products<'a>(
+    cache: &'a mut Option<LitCache>,
+    derived: &Arc<Derived>,
+    lighting: &Lighting,
+) -> Option<&'a MaterialProducts> {
+    let current = cache
+        .as_ref()
+        .is_some_and(|c| Arc::ptr_eq(&c.derived, derived) && c.products.current_for(lighting));
+    if !current {
+        remake_products(cache, derived, lighting);
+    }
+    cache.as_ref().map(|c| &c.products)
+}
+
+/// Out of line: kept in the vertex path, the products' code pushed the
+/// rest of it out of `glVertex`.
+#[cold]
+#[inline(never)]
+fn remake_products(cache: &mut Option<LitCache>, derived: &Arc<Derived>, lighting: &Lighting) {
+    *cache = derived.vertex.products(lighting).map(|products| LitCache {
+        derived: Arc::clone(derived),
+        products,
+    });
 }
 
 /// Quads whose split is decided when the batch ends.
@@ -206,6 +243,8 @@ pub struct Context {
     matrices_changed: bool,
     /// How many times `derived` has been computed.
     derivations: u64,
+    /// The material products the vertex stage lights with.
+    lit: Option<LitCache>,
     error: Option<GlError>,
     pub current: CurrentAttribs,
     /// The current raster position (`glRasterPos`, `glWindowPos`, `glBitmap`).
@@ -291,6 +330,7 @@ impl Context {
             derived: None,
             matrices_changed: false,
             derivations: 0,
+            lit: None,
             error: None,
             current: CurrentAttribs::default(),
             raster: Default::default(),
@@ -328,8 +368,19 @@ impl Context {
     /// primitive.
     pub fn state_mut(&mut self) -> &mut State {
         self.end_quad_batch();
+        self.write_pending_color();
         self.derived = None;
         &mut self.state
+    }
+
+    /// Writes the colour a `glColor` gave the colour-material properties
+    /// into the materials ([`Lighting::pending_color`]): call before the
+    /// materials are read from the state directly (queries, the attribute
+    /// stack) or written.
+    pub fn write_pending_color(&mut self) {
+        if self.state.lighting.write_pending_color() {
+            self.lit = None;
+        }
     }
 
     /// State that no derived setup reads (clear values, hints, pixel
@@ -350,9 +401,11 @@ impl Context {
     /// it changed anything: only then are the derived setups recomputed.
     pub fn change_state<R>(&mut self, f: impl FnOnce(&mut State) -> (R, bool)) -> R {
         self.end_quad_batch();
+        self.write_pending_color();
         let (result, changed) = f(&mut self.state);
         if changed {
             self.derived = None;
+            self.lit = None;
         }
         result
     }
@@ -412,6 +465,8 @@ impl Context {
     /// derived setups do not depend on (the equation reads materials per
     /// vertex). Allowed between `glBegin` and `glEnd`.
     pub fn materials_mut(&mut self) -> &mut Lighting {
+        self.write_pending_color();
+        self.lit = None;
         &mut self.state.lighting
     }
 
@@ -573,7 +628,9 @@ impl Context {
     }
 
     /// `glVertex`: transforms, lights and assembles a vertex. Outside
-    /// `glBegin`/`glEnd` it does nothing (as in Mesa).
+    /// `glBegin`/`glEnd` it does nothing (as in Mesa). Inlined into the
+    /// entry points: called, it cost a tenth of the vertex's own work.
+    #[inline(always)]
     pub fn vertex(&mut self, object: Vec4) {
         self.push_vertex(object, None);
     }
@@ -596,6 +653,7 @@ impl Context {
             scene,
             quads,
             render_mode,
+            lit,
             ..
         } = self;
         let Some(b) = begin.as_mut() else {
@@ -603,6 +661,10 @@ impl Context {
         };
         let mut cache = index.map(|i| (i, b.elements.get_or_insert_with(ElementCache::new)));
         let setup = &b.derived.vertex;
+        let products = match setup.lighting {
+            Some(_) => lit_products(lit, &b.derived, &state.lighting),
+            None => None,
+        };
         let mut t = Targets {
             fb,
             scene,
@@ -611,13 +673,13 @@ impl Context {
         };
         b.assembler.push_with(
             |slot| match &mut cache {
-                None => setup.process_into(object, current, &state.lighting, slot),
+                None => setup.process_into(object, current, &state.lighting, products, slot),
                 Some((index, cache)) => {
                     let entry = &mut cache.slots[*index % ELEMENT_CACHE];
                     if entry.0 == *index {
                         *slot = entry.1;
                     } else {
-                        setup.process_into(object, current, &state.lighting, slot);
+                        setup.process_into(object, current, &state.lighting, products, slot);
                         *entry = (*index, *slot);
                     }
                 }
@@ -626,10 +688,12 @@ impl Context {
         );
     }
 
-    /// `glColor`: also sets the material properties colour material tracks.
+    /// `glColor`: also gives the material properties colour material
+    /// tracks this colour (noted, written when the materials are read).
+    #[inline(always)]
     pub fn set_color(&mut self, c: Vec4) {
         self.current.color = c;
-        self.state.lighting.track_color(c);
+        self.state.lighting.note_color(c);
     }
 
     pub fn set_normal(&mut self, n: Vec3) {

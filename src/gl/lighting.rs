@@ -150,6 +150,13 @@ pub struct Lighting {
     /// Front (0) and back (1).
     pub material: [Material; 2],
     pub color_material: ColorMaterial,
+    /// The colour `glColor` last gave the properties colour material
+    /// tracks, not yet written into `material`: a `glColor` only notes it
+    /// here, and the vertex stage takes the tracked properties from it.
+    /// It is written ([`Lighting::write_pending_color`]) before the
+    /// materials are read or changed otherwise, so what is observed is what
+    /// writing at every `glColor` would have left (§2.14.3).
+    pub pending_color: Option<Vec4>,
     pub normalize: bool,
     pub rescale_normal: bool,
     /// `GL_SHADE_MODEL` is `GL_FLAT`.
@@ -176,6 +183,7 @@ impl Default for Lighting {
                 faces: Faces::Both,
                 mode: GL_AMBIENT_AND_DIFFUSE,
             },
+            pending_color: None,
             normalize: false,
             rescale_normal: false,
             flat: false,
@@ -320,11 +328,11 @@ impl Lighting {
         Ok(())
     }
 
-    /// `glGetMaterialfv`.
+    /// `glGetMaterialfv`: the material with a pending tracked colour.
     pub fn get_material(&self, face: GLenum, pname: GLenum) -> GlResult<Vec<f32>> {
-        let m = match face {
-            GL_FRONT => &self.material[0],
-            GL_BACK => &self.material[1],
+        let m = &match face {
+            GL_FRONT => self.effective_material(0),
+            GL_BACK => self.effective_material(1),
             _ => return Err(GlError::InvalidEnum),
         };
         Ok(match pname {
@@ -348,6 +356,40 @@ impl Lighting {
         self.color_material.faces = faces;
         self.color_material.mode = mode;
         Ok(())
+    }
+
+    /// `glColor` under colour material: the tracked properties take
+    /// `color`, written later ([`Self::pending_color`]).
+    #[inline(always)]
+    pub fn note_color(&mut self, color: Vec4) {
+        if self.color_material.enabled {
+            self.pending_color = Some(color);
+        }
+    }
+
+    /// Writes the pending tracked colour into the materials; whether there
+    /// was one.
+    pub fn write_pending_color(&mut self) -> bool {
+        match self.pending_color.take() {
+            Some(c) => {
+                self.track_color(c);
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// Face `side`'s material (0 front, 1 back) as the equation sees it:
+    /// with the pending tracked colour.
+    pub fn effective_material(&self, side: usize) -> Material {
+        let mut m = self.material[side];
+        if let Some(c) = self.pending_color
+            && self.color_material.enabled
+            && self.color_material.faces.indices().contains(&side)
+        {
+            set_props(&mut m, self.color_material.tracked(), c);
+        }
+        m
     }
 
     /// Colour material: while enabled, the current colour sets the tracked
@@ -440,5 +482,26 @@ mod tests {
         assert_eq!(l.material[0].diffuse, Vec4::new(1.0, 0.0, 0.0, 1.0));
         l.set_material(GL_FRONT, GL_SPECULAR, &[0.0, 1.0, 0.0, 1.0]).unwrap();
         assert_eq!(l.material[0].specular, Vec4::new(0.0, 1.0, 0.0, 1.0));
+    }
+
+    #[test]
+    fn a_noted_colour_is_seen_before_it_is_written() {
+        let mut l = Lighting::default();
+        l.color_material.enabled = true;
+        l.color_material.faces = Faces::Back;
+        l.color_material.mode = GL_EMISSION;
+        let red = Vec4::new(1.0, 0.0, 0.0, 1.0);
+        l.note_color(red);
+        assert_eq!(l.material[1].emission, Material::default().emission, "not written yet");
+        assert_eq!(l.effective_material(1).emission, red);
+        assert_eq!(l.effective_material(0), Material::default());
+        assert_eq!(l.get_material(GL_BACK, GL_EMISSION).unwrap(), red.to_array().to_vec());
+        assert!(l.write_pending_color());
+        assert_eq!(l.material[1].emission, red);
+        assert!(!l.write_pending_color());
+        // Disabled, a colour is not noted.
+        l.color_material.enabled = false;
+        l.note_color(Vec4::ONE);
+        assert_eq!(l.pending_color, None);
     }
 }

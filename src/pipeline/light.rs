@@ -28,7 +28,7 @@ use std::ops::{Add, Mul, Neg, Sub};
 use glam::{DVec3, Vec3, Vec4, Vec4Swizzles};
 
 use super::options::{Quality, RenderOptions, Specular};
-use crate::gl::lighting::{Lighting, Material};
+use crate::gl::lighting::{Lighting, MAX_LIGHTS, Material};
 
 /// Where a light is, in the form the equation needs.
 #[derive(Clone, Copy, Debug)]
@@ -92,9 +92,71 @@ pub struct LitF64 {
     pub secondary: DVec3,
 }
 
+/// One light's terms with one face's material: a_cm·a_cli, d_cm·d_cli and
+/// s_cm·s_cli, the last `None` when it is black (no highlight to compute).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LightProducts<V> {
+    pub ambient: V,
+    pub diffuse: V,
+    pub specular: Option<V>,
+}
+
+/// What the equation needs of one face's material, multiplied out with the
+/// lights of a [`LightSetup`]: computed when the lights or the material
+/// change ([`LightSetup::products`]), not per vertex. The products are the
+/// very operations the equation made per vertex before, so the colours are
+/// the same to the bit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FaceProducts<R: Real> {
+    /// e_cm + a_cm·a_cs.
+    pub base: R::V3,
+    /// The diffuse material's alpha, the lit colour's.
+    pub alpha: f32,
+    pub shininess: R,
+    /// Per enabled light, in the order of [`LightSetup::lights`].
+    pub lights: [LightProducts<R::V3>; MAX_LIGHTS],
+}
+
+/// Both faces' products for the current lights and materials, kept by the
+/// context while neither changes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MaterialProducts {
+    pub front: FaceProducts<f32>,
+    /// With two-sided lighting only.
+    pub back: Option<FaceProducts<f32>>,
+    /// The pending colour-material colour they were made with
+    /// ([`Lighting::pending_color`]).
+    pub tracked: Option<Vec4>,
+}
+
+impl MaterialProducts {
+    pub fn new(setup: &LightSetup, lighting: &Lighting) -> MaterialProducts {
+        MaterialProducts {
+            front: setup.products(&lighting.effective_material(0)),
+            back: setup
+                .two_side
+                .then(|| setup.products(&lighting.effective_material(1))),
+            tracked: lighting.pending_color,
+        }
+    }
+
+    /// Whether these are still the products of `lighting`'s materials,
+    /// given that they are remade whenever a material is written.
+    #[inline(always)]
+    pub fn current_for(&self, lighting: &Lighting) -> bool {
+        match (self.tracked, lighting.pending_color) {
+            (None, None) => true,
+            // By bits: −0 and 0 give different products, and NaN is NaN.
+            (Some(a), Some(b)) => a.to_array().map(f32::to_bits) == b.to_array().map(f32::to_bits),
+            _ => false,
+        }
+    }
+}
+
 /// A floating-point type the lighting equation can be evaluated in.
 pub trait Real: Copy + PartialOrd + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> {
     type V3: Copy
+        + Default
         + PartialEq
         + Add<Output = Self::V3>
         + Sub<Output = Self::V3>
@@ -272,26 +334,56 @@ impl LightSetup {
         }
     }
 
-    /// Lights one face: `eye` is the eye-space position (only read when
-    /// [`Self::needs_eye_position`]), `n` the eye-space normal as the
-    /// equation should see it (already negated for a back face). Always
+    /// The products of `m` with the enabled lights, in precision `R`.
+    pub fn products<R: Real>(&self, m: &Material) -> FaceProducts<R> {
+        let v = |c: Vec4| R::vec(c.xyz());
+        let mut lights = [LightProducts::default(); MAX_LIGHTS];
+        for (p, light) in lights.iter_mut().zip(&self.lights) {
+            // Multiplied in single precision (and only then widened), as
+            // the equation always has.
+            let specular = m.specular.xyz() * light.specular.xyz();
+            *p = LightProducts {
+                ambient: v(m.ambient) * v(light.ambient),
+                diffuse: v(m.diffuse) * v(light.diffuse),
+                specular: (specular != Vec3::ZERO).then(|| R::vec(specular)),
+            };
+        }
+        FaceProducts {
+            base: v(m.emission) + v(m.ambient) * v(self.scene_ambient),
+            alpha: m.diffuse.w,
+            shininess: R::of(m.shininess),
+            lights,
+        }
+    }
+
+    /// Lights one face of material `m`: `eye` is the eye-space position
+    /// (only read when [`Self::needs_eye_position`]), `n` the eye-space
+    /// normal as the equation should see it (already negated for a back
+    /// face).
+    #[inline(always)]
+    pub fn shade(&self, m: &Material, eye: Vec3, n: Vec3) -> Lit {
+        self.shade_products(&self.products(m), eye, n)
+    }
+
+    /// [`Self::shade`] with the material's products already made. Always
     /// inlined into the vertex stage, for the reason
     /// `VertexSetup::window_clipped` is.
     #[inline(always)]
-    pub fn shade(&self, m: &Material, eye: Vec3, n: Vec3) -> Lit {
-        let (color, specular) = self.equation::<f32>(m, eye, n);
+    pub fn shade_products(&self, p: &FaceProducts<f32>, eye: Vec3, n: Vec3) -> Lit {
+        let (color, specular) = self.equation::<f32>(p, eye, n);
         Lit {
-            primary: clamp_unit(color.extend(m.diffuse.w)),
+            primary: clamp_unit(color.extend(p.alpha)),
             secondary: clamp_unit(specular.extend(0.0)),
         }
     }
 
     /// [`Self::shade`] in double precision.
     pub fn shade_f64(&self, m: &Material, eye: DVec3, n: DVec3) -> LitF64 {
-        let (color, specular) = self.equation::<f64>(m, eye, n);
+        let p = self.products::<f64>(m);
+        let (color, specular) = self.equation::<f64>(&p, eye, n);
         LitF64 {
             primary: color.map(clamp_unit_f64),
-            alpha: clamp_unit_f64(f64::from(m.diffuse.w)),
+            alpha: clamp_unit_f64(f64::from(p.alpha)),
             secondary: specular.map(clamp_unit_f64),
         }
     }
@@ -302,12 +394,12 @@ impl LightSetup {
     }
 
     /// The lighting equation: the primary colour and, with separate
-    /// specular, the specular sum (both unclamped).
+    /// specular, the specular sum (both unclamped), for the face whose
+    /// material products are `p`.
     #[inline(always)]
-    fn equation<R: Real>(&self, m: &Material, eye: R::V3, n: R::V3) -> (R::V3, R::V3) {
-        let v = |c: Vec4| R::vec(c.xyz());
+    fn equation<R: Real>(&self, p: &FaceProducts<R>, eye: R::V3, n: R::V3) -> (R::V3, R::V3) {
         let zero = R::vec(Vec3::ZERO);
-        let mut color = v(m.emission) + v(m.ambient) * v(self.scene_ambient);
+        let mut color = p.base;
         let mut specular_sum = zero;
         let to_eye = if self.local_viewer {
             normalized::<R>(-eye)
@@ -315,7 +407,9 @@ impl LightSetup {
             R::vec(Vec3::Z)
         };
 
-        for light in &self.lights {
+        // By index (a zip of the two cost a tenth of the equation).
+        for i in 0..self.lights.len().min(MAX_LIGHTS) {
+            let (light, products) = (&self.lights[i], &p.lights[i]);
             let (to_light, mut factor, half_infinite) = match light.placement {
                 Placement::Directional {
                     to_light,
@@ -346,12 +440,11 @@ impl LightSetup {
                 continue;
             }
 
-            let mut term = v(m.ambient) * v(light.ambient);
+            let mut term = products.ambient;
             let n_dot_l = R::dot(n, to_light);
             if n_dot_l > R::ZERO {
-                term = term + (v(m.diffuse) * v(light.diffuse)) * n_dot_l;
-                let spec_color = m.specular.xyz() * light.specular.xyz();
-                if spec_color != Vec3::ZERO {
+                term = term + products.diffuse * n_dot_l;
+                if let Some(spec_color) = products.specular {
                     // The cosine the shininess exponent applies to.
                     let cos = match self.specular_model {
                         Specular::Blinn => {
@@ -366,9 +459,9 @@ impl LightSetup {
                             R::dot(r, to_eye)
                         }
                     };
-                    let shininess = R::of(m.shininess);
+                    let shininess = p.shininess;
                     if cos > R::ZERO || shininess == R::ZERO {
-                        let s = R::vec(spec_color) * (self.pow(max0(cos), shininess) * factor);
+                        let s = spec_color * (self.pow(max0(cos), shininess) * factor);
                         if self.separate_specular {
                             specular_sum = specular_sum + s;
                         } else {

@@ -4,7 +4,7 @@
 
 use glam::{DMat3, DMat4, DVec3, Mat3, Mat4, Vec3, Vec4, Vec4Swizzles};
 
-use super::light::LightSetup;
+use super::light::{LightSetup, MaterialProducts};
 use super::options::{LightingMode, Quality, RenderOptions};
 use super::raster::ViewportMap;
 use super::snap::snap_coordinate;
@@ -319,7 +319,7 @@ impl VertexSetup {
                     };
                 }
                 let lit = |side: usize, n: DVec3| {
-                    let l = light.shade_f64(&lighting.material[side], eye, n);
+                    let l = light.shade_f64(&lighting.effective_material(side), eye, n);
                     (
                         l.primary.as_vec3().extend(l.alpha as f32),
                         l.secondary.as_vec3().extend(0.0),
@@ -398,13 +398,31 @@ impl VertexSetup {
     /// Transforms and lights one vertex.
     pub fn process(&self, object: Vec4, current: &CurrentAttribs, lighting: &Lighting) -> Vertex {
         let mut v = Vertex::default();
-        self.process_into(object, current, lighting, &mut v);
+        self.process_into(object, current, lighting, None, &mut v);
         v
     }
 
+    /// The material products [`Self::process_into`] can reuse between
+    /// vertices (`None` when it makes none: unlit, or the `exact` mode).
+    pub fn products(&self, lighting: &Lighting) -> Option<MaterialProducts> {
+        match &self.lighting {
+            Some(light) if self.double.is_none() => Some(MaterialProducts::new(light, lighting)),
+            _ => None,
+        }
+    }
+
     /// [`Self::process`] into `out`, in place: a vertex is large, and
-    /// returning one costs a copy of it.
-    pub fn process_into(&self, object: Vec4, current: &CurrentAttribs, lighting: &Lighting, out: &mut Vertex) {
+    /// returning one costs a copy of it. `products` are those of
+    /// [`Self::products`] for the current materials, if the caller keeps
+    /// them; else they are made for this vertex.
+    pub fn process_into(
+        &self,
+        object: Vec4,
+        current: &CurrentAttribs,
+        lighting: &Lighting,
+        products: Option<&MaterialProducts>,
+        out: &mut Vertex,
+    ) {
         if let Some(d) = &self.double {
             *out = self.process_f64(d, object, current, lighting);
             return;
@@ -436,11 +454,18 @@ impl VertexSetup {
                         color: current.color,
                     };
                 }
-                let front = light.shade(&lighting.material[0], eye, n);
-                let back = if light.two_side {
-                    light.shade(&lighting.material[1], eye, -n)
-                } else {
-                    front
+                let made;
+                let p = match products {
+                    Some(p) => p,
+                    None => {
+                        made = MaterialProducts::new(light, lighting);
+                        &made
+                    }
+                };
+                let front = light.shade_products(&p.front, eye, n);
+                let back = match &p.back {
+                    Some(back) => light.shade_products(back, eye, -n),
+                    None => front,
                 };
                 ([front.primary, back.primary], [front.secondary, back.secondary])
             }

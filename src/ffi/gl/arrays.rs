@@ -224,9 +224,13 @@ fn apply_attributes(ctx: &mut Context, e: &Element) {
 /// the materials GL_COLOR_MATERIAL tracks) as they were before the draw,
 /// from a display list too. (glArrayElement does set them, as glColor.)
 fn keeping_current(ctx: &mut Context, f: impl FnOnce(&mut Context) -> GlResult) -> GlResult {
+    ctx.write_pending_color();
     let (current, material) = (ctx.current, ctx.state().lighting.material);
     let result = f(ctx);
     ctx.current = current;
+    // The colour the draw gave the tracked properties, written so that
+    // the materials can be compared and put back.
+    ctx.write_pending_color();
     // Only a tracked colour changes the materials; restoring them is a
     // state change (which ends a batch of quads), so only then.
     if ctx.state().lighting.material != material {
