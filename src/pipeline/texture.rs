@@ -218,7 +218,11 @@ impl TextureStage {
     pub fn with_combine(mut self, c: &Combine, units: &UnitSlots<'_>) -> TextureStage {
         self.env = Env::Combine;
         self.combiner = Some(CombineSetup::new(c, units));
-        self
+        // The combiner's DOT3 and scales multiply a texel's last bit up to
+        // eightfold; there f32 filtering stays nearer llvmpipe (measured
+        // in docs/trade.md) than 8-bit weights, whose rounding a coordinate
+        // a hair from llvmpipe's can tip.
+        self.with_float_filtering()
     }
 
     /// The stage as texture unit `unit`'s.
@@ -985,6 +989,114 @@ mod tests {
         // CLAMP blends the edge texel with the border colour.
         let c = stage(2, 1, vec![[0; 4], [200; 4]], GL_LINEAR, GL_LINEAR, GL_CLAMP);
         assert_eq!(c.sample([1.0, 0.5, 0.5], 0.0), [100.0, 100.0, 227.5, 227.5]);
+    }
+
+    /// A 2D RGBA texture of `size`² texels with all its mipmaps, each texel
+    /// pseudo-random, under the given filters and wrap mode.
+    fn mipmapped(size: usize, min: GLenum, wrap: [GLenum; 2], exact: bool) -> TextureStage {
+        let mut o = TextureObject::default();
+        let mut seed = 0x2545_f491_u32;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed
+        };
+        let (mut n, mut level) = (size, 0);
+        while n >= 1 {
+            let mut img = TexImage::filled(n, n, 4, BaseFormat::Rgba, 0, [0; 4]).unwrap();
+            img.texels = Arc::new((0..n * n).map(|_| next().to_le_bytes()).collect());
+            o.set_level(level, Some(img));
+            level += 1;
+            n /= 2;
+        }
+        o.params.min_filter = min;
+        o.params.mag_filter = GL_LINEAR;
+        o.params.wrap_s = wrap[0];
+        o.params.wrap_t = wrap[1];
+        let t = TextureStage::new(Target::D2, &o, GL_MODULATE, Vec4::ZERO, 0.0).unwrap();
+        assert!(t.samples_by_8());
+        if exact { t.with_float_filtering() } else { t }
+    }
+
+    /// Coordinates over several repeats (and outside [0, 1]), levels of
+    /// detail from magnification to past the last level, eight at a time.
+    fn chunks() -> impl Iterator<Item = ([f32x8; 3], [f32; 8])> {
+        (0..400).map(|i| {
+            let f = |k: usize, m: f32| ((i * 8 + k) as f32 * m).sin() * 2.7 + 0.3;
+            let c = [0.731, 0.377, 0.0].map(|m| f32x8::from(std::array::from_fn::<f32, 8, _>(|k| f(k, m))));
+            let lambda = std::array::from_fn(|k| ((i + k / 2) as f32 * 0.173).sin() * 5.0 + 2.0);
+            (c, lambda)
+        })
+    }
+
+    #[test]
+    fn eight_lanes_in_f32_are_the_one_fragment_path_bit_for_bit() {
+        for min in [GL_LINEAR, GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_LINEAR] {
+            for wrap in [
+                [GL_REPEAT, GL_REPEAT],
+                [GL_CLAMP_TO_EDGE, GL_REPEAT],
+                [GL_REPEAT, GL_CLAMP_TO_EDGE],
+            ] {
+                let t = mipmapped(16, min, wrap, true);
+                for (c, lambda) in chunks() {
+                    let got = t.sample8(c, &lambda).map(|v| v.to_array());
+                    let [s, tt, r] = c.map(|v| v.to_array());
+                    for k in 0..8 {
+                        let want = t.sample([s[k], tt[k], r[k]], lambda[k]);
+                        let got = [got[0][k], got[1][k], got[2][k], got[3][k]];
+                        assert_eq!(got.map(f32::to_bits), want.map(f32::to_bits), "{min:#x} {wrap:?} {k}");
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn fixed_point_filtering_stays_within_a_step_of_f32() {
+        // 8-bit weights and an 8-bit result per lerp: at most about one
+        // unit from the f32 filter per lerp, three lerps deep.
+        let mut worst = 0.0f32;
+        for min in [GL_LINEAR, GL_LINEAR_MIPMAP_LINEAR] {
+            let fixed = mipmapped(16, min, [GL_REPEAT, GL_CLAMP_TO_EDGE], false);
+            let float = mipmapped(16, min, [GL_REPEAT, GL_CLAMP_TO_EDGE], true);
+            for (c, lambda) in chunks() {
+                let a = fixed.sample8(c, &lambda);
+                let b = float.sample8(c, &lambda);
+                for k in 0..4 {
+                    for (x, y) in a[k].to_array().into_iter().zip(b[k].to_array()) {
+                        assert_eq!(x, x.round(), "whole numbers");
+                        worst = worst.max((x - y).abs());
+                    }
+                }
+            }
+        }
+        assert!(worst <= 4.0, "{worst}");
+        assert!(worst >= 0.5, "the two filters do differ: {worst}");
+    }
+
+    #[test]
+    fn fixed_point_lerp_rounds_like_the_wide_formula() {
+        for a in 0..=255u16 {
+            for b in (0..=255u16).step_by(3) {
+                for w in (0..=255u16).step_by(5) {
+                    let got = lerp_u8(u16x8::splat(a), u16x8::splat(b), u16x8::splat(w)).to_array()[0];
+                    let want = i32::from(a) + ((i32::from(w) * (i32::from(b) - i32::from(a)) + 128) >> 8);
+                    assert_eq!(i32::from(got), want, "{a} {b} {w}");
+                }
+            }
+        }
+        // Halfway between texel centres, and at a centre.
+        let t = mipmapped(4, GL_LINEAR, [GL_REPEAT, GL_REPEAT], false);
+        let texel = |i: usize, j: usize| t.faces[0][0].texels[j * 4 + i].map(f32::from);
+        let at = |s: f32, tt: f32| t.sample8([f32x8::splat(s), f32x8::splat(tt), f32x8::ZERO], &[0.0; 8]);
+        let centre = at(0.375, 0.625).map(|v| v.to_array()[0]);
+        assert_eq!(centre, texel(1, 2));
+        let half = at(0.5, 0.625).map(|v| v.to_array()[0]);
+        for k in 0..4 {
+            let (x, y) = (texel(1, 2)[k], texel(2, 2)[k]);
+            assert_eq!(half[k], x + ((y - x) * 128.0 / 256.0 + 0.5).floor(), "{k}");
+        }
     }
 
     #[test]
