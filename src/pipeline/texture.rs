@@ -1093,9 +1093,9 @@ mod tests {
         let centre = at(0.375, 0.625).map(|v| v.to_array()[0]);
         assert_eq!(centre, texel(1, 2));
         let half = at(0.5, 0.625).map(|v| v.to_array()[0]);
-        for k in 0..4 {
+        for (k, h) in half.into_iter().enumerate() {
             let (x, y) = (texel(1, 2)[k], texel(2, 2)[k]);
-            assert_eq!(half[k], x + ((y - x) * 128.0 / 256.0 + 0.5).floor(), "{k}");
+            assert_eq!(h, x + ((y - x) * 128.0 / 256.0 + 0.5).floor(), "{k}");
         }
     }
 
