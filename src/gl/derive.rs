@@ -316,6 +316,18 @@ fn stencil_setup(st: &StencilFace) -> StencilSetup {
     }
 }
 
+/// The window depths fragments are clamped to (depth-buffer units): the
+/// whole buffer, or with `GL_DEPTH_CLAMP` the depth range's
+/// [min(n, f), max(n, f)] (ARB_depth_clamp).
+fn depth_clamp_range(s: &State) -> [u32; 2] {
+    if !s.clip_planes.depth_clamp {
+        return [0, DEPTH_MAX];
+    }
+    let (n, f) = (s.viewport.near, s.viewport.far);
+    let units = |v: f64| (v.clamp(0.0, 1.0) * f64::from(DEPTH_MAX)).round() as u32;
+    [units(n.min(f)), units(n.max(f))]
+}
+
 #[cfg(test)]
 mod tests {
     use std::sync::Arc;
@@ -462,16 +474,4 @@ mod tests {
         OSMesaMakeCurrent(std::ptr::null_mut(), std::ptr::null_mut(), GL_UNSIGNED_BYTE, 0, 0);
         OSMesaDestroyContext(ctx);
     }
-}
-
-/// The window depths fragments are clamped to (depth-buffer units): the
-/// whole buffer, or with `GL_DEPTH_CLAMP` the depth range's
-/// [min(n, f), max(n, f)] (ARB_depth_clamp).
-fn depth_clamp_range(s: &State) -> [u32; 2] {
-    if !s.clip_planes.depth_clamp {
-        return [0, DEPTH_MAX];
-    }
-    let (n, f) = (s.viewport.near, s.viewport.far);
-    let units = |v: f64| (v.clamp(0.0, 1.0) * f64::from(DEPTH_MAX)).round() as u32;
-    [units(n.min(f)), units(n.max(f))]
 }

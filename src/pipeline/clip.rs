@@ -152,7 +152,10 @@ impl ClipVolume {
 
     /// The volume with `GL_DEPTH_CLAMP` set to `on`.
     pub fn with_depth_clamp(self, on: bool) -> ClipVolume {
-        ClipVolume { depth_clamp: on, ..self }
+        ClipVolume {
+            depth_clamp: on,
+            ..self
+        }
     }
 
     /// The planes that clip: all but near and far under depth clamping,
@@ -512,10 +515,24 @@ mod tests {
 
     #[test]
     fn line_is_cut_to_the_volume() {
-        let (a, b) = clip_line(&v(-3.0, 0.0, 0.0, 1.0), &v(0.5, 0.0, 0.0, 1.0), &UserPlanes::default(), false).unwrap();
+        let (a, b) = clip_line(
+            &v(-3.0, 0.0, 0.0, 1.0),
+            &v(0.5, 0.0, 0.0, 1.0),
+            &UserPlanes::default(),
+            false,
+        )
+        .unwrap();
         assert!((a.clip.x + 1.0).abs() < 1e-6);
         assert_eq!(b.clip.x, 0.5);
-        assert!(clip_line(&v(2.0, 0.0, 0.0, 1.0), &v(3.0, 0.0, 0.0, 1.0), &UserPlanes::default(), false).is_none());
+        assert!(
+            clip_line(
+                &v(2.0, 0.0, 0.0, 1.0),
+                &v(3.0, 0.0, 0.0, 1.0),
+                &UserPlanes::default(),
+                false
+            )
+            .is_none()
+        );
     }
 
     #[test]
@@ -532,7 +549,13 @@ mod tests {
         assert!(p.vertices().iter().all(|q| q.clip.w > 0.0));
         assert!(p.vertices().iter().any(|q| q.clip.z < -q.clip.w));
         // Lines and points too.
-        let (a, b) = clip_line(&v(0.0, 0.0, -5.0, 1.0), &v(0.0, 0.0, 5.0, 1.0), &UserPlanes::default(), true).unwrap();
+        let (a, b) = clip_line(
+            &v(0.0, 0.0, -5.0, 1.0),
+            &v(0.0, 0.0, 5.0, 1.0),
+            &UserPlanes::default(),
+            true,
+        )
+        .unwrap();
         assert_eq!((a.clip.z, b.clip.z), (-5.0, 5.0));
         assert!(point_visible(Vec4::new(0.0, 0.0, 9.0, 1.0), true));
         assert!(!point_visible(Vec4::new(0.0, 0.0, 9.0, 1.0), false));

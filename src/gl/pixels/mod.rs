@@ -227,7 +227,14 @@ pub fn read_row(
 /// One framebuffer row's depths (`cols` from column `x0`) as 24-bit
 /// depth-buffer units, through depth scale and bias when they change
 /// anything (`GL_DEPTH_STENCIL` reads and draws).
-pub(crate) fn depth_units(fb: &Framebuffer, x0: i32, y: usize, cols: std::ops::Range<usize>, ops: &TransferOps, out: &mut Vec<u32>) {
+pub(crate) fn depth_units(
+    fb: &Framebuffer,
+    x0: i32,
+    y: usize,
+    cols: std::ops::Range<usize>,
+    ops: &TransferOps,
+    out: &mut Vec<u32>,
+) {
     let start = y * fb.width + x0.max(0) as usize;
     let raw = cols.map(|c| fb.depth.get(start + c).copied().unwrap_or(0.0));
     out.clear();

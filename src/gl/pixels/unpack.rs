@@ -168,7 +168,10 @@ mod tests {
     #[test]
     fn depth_stencil_words_split_and_swap() {
         use crate::gl::pixels::format::{GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8};
-        let data: Vec<u8> = [0x4000_00bbu32, 0xffff_ff01].iter().flat_map(|v| v.to_ne_bytes()).collect();
+        let data: Vec<u8> = [0x4000_00bbu32, 0xffff_ff01]
+            .iter()
+            .flat_map(|v| v.to_ne_bytes())
+            .collect();
         let img = ClientImage::new(2, 1, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, &PixelLayout::default()).unwrap();
         let (mut d, mut s) = (Vec::new(), Vec::new());
         img.unpack_depth_stencil(&data, 0, &mut d, &mut s);
@@ -179,7 +182,10 @@ mod tests {
             ..PixelLayout::default()
         };
         let img = ClientImage::new(2, 1, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, &swapped).unwrap();
-        let data: Vec<u8> = [0x4000_00bbu32, 0xffff_ff01].iter().flat_map(|v| v.swap_bytes().to_ne_bytes()).collect();
+        let data: Vec<u8> = [0x4000_00bbu32, 0xffff_ff01]
+            .iter()
+            .flat_map(|v| v.swap_bytes().to_ne_bytes())
+            .collect();
         let mut d = Vec::new();
         img.unpack_depth_stencil(&data, 0, &mut d, &mut s);
         assert_eq!((d, s), (vec![0x40_0000, 0xff_ffff], vec![0xbb, 1]));

@@ -108,7 +108,13 @@ pub fn copy_tex_image(
         return Err(GlError::OutOfMemory);
     }
     ctx.flush_batch();
-    let texels = read_block(ctx.framebuffer(), read_buffer(ctx), base, stencil, [x, y, width, height]);
+    let texels = read_block(
+        ctx.framebuffer(),
+        read_buffer(ctx),
+        base,
+        stencil,
+        [x, y, width, height],
+    );
     let fw = width as usize;
     // The border texels are read and dropped, as the drivers strip them.
     let b = border as usize;
@@ -162,7 +168,13 @@ pub fn copy_tex_sub_image(
     check_value(fits_x && fits_y && fits_z)?;
     check_source(ctx, base, stencil)?;
     ctx.flush_batch();
-    let texels = read_block(ctx.framebuffer(), read_buffer(ctx), base, stencil, [x, y, width, height]);
+    let texels = read_block(
+        ctx.framebuffer(),
+        read_buffer(ctx),
+        base,
+        stencil,
+        [x, y, width, height],
+    );
     let (w, h) = (width as usize, height as usize);
     let (oy, oz) = (if dims == 1 { 0 } else { oy }, if dims < 3 { 0 } else { oz });
     let obj = ctx.state_mut().texture.bound_mut(t.target);
