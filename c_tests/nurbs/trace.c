@@ -275,6 +275,16 @@ int main(void)
     surfaces();
     glPopMatrix();
 
+    printf("a step limit below the tolerance's: subdivided patches\n");
+    gluNurbsProperty(nb, GLU_U_STEP, 4);
+    gluNurbsProperty(nb, GLU_V_STEP, 3);
+    method(GLU_PATH_LENGTH, 20);
+    surfaces();
+    method(GLU_PARAMETRIC_ERROR, 0.3f);
+    surfaces();
+    gluNurbsProperty(nb, GLU_U_STEP, 100);
+    gluNurbsProperty(nb, GLU_V_STEP, 100);
+
     printf("data callbacks\n");
     gluNurbsCallbackData(nb, &tag);
     gluNurbsCallback(nb, GLU_NURBS_BEGIN_DATA, (_GLUfuncptr)cbd_begin);

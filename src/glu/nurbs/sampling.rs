@@ -255,7 +255,10 @@ pub fn patch_rates(s: &Sampling, points: &[HPoint], order: [usize; 2], range: [f
         subdivide: [s0 < min[0], s1 < min[1]],
     };
     if s.method == Method::DomainDistance {
-        let (a, b) = (fixed(s.s_steps * range[0], range[0]), fixed(s.t_steps * range[1], range[1]));
+        let (a, b) = (
+            fixed(s.s_steps * range[0], range[0]),
+            fixed(s.t_steps * range[1], range[1]),
+        );
         return finish(a, b, [a.0, b.0]);
     }
     let Some(p) = project(points) else {

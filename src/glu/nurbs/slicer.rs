@@ -13,18 +13,29 @@ use crate::abi::gl::{GL_QUAD_STRIP, GL_TRIANGLE_FAN};
 pub type Uv = [f32; 2];
 
 /// The border of a patch cell `[s0, s1] × [t0, t1]` as SGI's loop holds
-/// it, each side in loop (counter-clockwise) order.
+/// it: bottom, right, top and left sides, each in loop (counter-clockwise)
+/// order; `None` for a side not yet sampled (a cell's own border, or the
+/// line a subdivision cut along).
+#[derive(Clone, Debug, Default)]
 pub struct Border {
-    bottom: Vec<Uv>,
-    right: Vec<Uv>,
-    top: Vec<Uv>,
-    left: Vec<Uv>,
+    sides: [Option<Vec<Uv>>; 4],
+    /// The sides in the order SGI's bin holds them (head first).
+    order: [usize; 4],
 }
+
+const BOTTOM: usize = 0;
+const RIGHT: usize = 1;
+const TOP: usize = 2;
+const LEFT: usize = 3;
 
 /// SGI's step count for a side: at least 1, 1 + ⌊length / rate⌋.
 fn side_steps(length: f32, rate: f32) -> usize {
     let n = 1.0 + (length / rate).floor();
-    if n.is_nan() { 1 } else { n.clamp(1.0, MAX_STEPS) as usize }
+    if n.is_nan() {
+        1
+    } else {
+        n.clamp(1.0, MAX_STEPS) as usize
+    }
 }
 
 /// `n` steps from `from` to `to`, accumulated in single precision as SGI's
@@ -41,11 +52,57 @@ fn accumulate(from: f32, to: f32, n: usize) -> Vec<f32> {
     out
 }
 
+/// Cuts a side (monotone in `axis`) where it crosses `value`, as SGI's
+/// `arc_split`: at a vertex both parts share it, else both get a new
+/// vertex on the line and the cut edge becomes a degenerate triangle
+/// (returned; SGI draws it once a cell has been drawn).
+fn cut(points: &[Uv], axis: usize, value: f32) -> (Vec<Uv>, Vec<Uv>, Option<[Uv; 3]>) {
+    let Some(k) = (0..points.len().saturating_sub(1)).find(|&k| {
+        let (a, b) = (points[k][axis], points[k + 1][axis]);
+        (a - value) * (b - value) <= 0.0 && a != value
+    }) else {
+        return (
+            points.to_vec(),
+            points.last().map(|p| vec![*p]).unwrap_or_default(),
+            None,
+        );
+    };
+    let (l, r) = (points[k], points[k + 1]);
+    if r[axis] == value {
+        return (points[..=k + 1].to_vec(), points[k + 1..].to_vec(), None);
+    }
+    let mut new = [0.0; 2];
+    new[axis] = value;
+    let other = 1 - axis;
+    // SGI interpolates from the vertex on the lower side of the line.
+    let (lo, hi) = if l[axis] < r[axis] { (l, r) } else { (r, l) };
+    new[other] = if lo[other] != hi[other] {
+        let ratio = (value - lo[axis]) / (hi[axis] - lo[axis]);
+        lo[other] + ratio * (hi[other] - lo[other])
+    } else {
+        lo[other]
+    };
+    let mut first = points[..=k].to_vec();
+    first.push(new);
+    let mut second = vec![new];
+    second.extend_from_slice(&points[k + 1..]);
+    (first, second, Some([r, new, l]))
+}
+
 impl Border {
-    /// The sides of a cell sampled at `rates`' side steps.
-    pub fn new(s: [f32; 2], t: [f32; 2], rates: &PatchRates) -> Border {
-        let along_s = |rate: f32| accumulate(s[0], s[1], side_steps(s[1] - s[0], rate));
-        let along_t = |rate: f32| accumulate(t[0], t[1], side_steps(t[1] - t[0], rate));
+    /// A cell's border before sampling, its sides in the order SGI's bin
+    /// holds them after the breakpoint splits ([`cell_orders`]).
+    pub fn new(order: [usize; 4]) -> Border {
+        Border {
+            sides: Default::default(),
+            order,
+        }
+    }
+
+    /// Samples the sides not sampled yet at `rates`' side steps (SGI's
+    /// `pwl_bottom`, `pwl_right`, `pwl_top`, `pwl_left`).
+    pub fn tessellate(&mut self, s: [f32; 2], t: [f32; 2], rates: &PatchRates) {
+        let along = |r: [f32; 2], rate: f32| accumulate(r[0], r[1], side_steps(r[1] - r[0], rate));
         // The top and left sides run backwards: SGI fills them from their
         // far end, the first point exact.
         let backwards = |mut v: Vec<f32>, first: f32| {
@@ -54,17 +111,95 @@ impl Border {
             v.reverse();
             v
         };
-        let bottom = along_s(rates.side[0][0]).into_iter().map(|u| [u, t[0]]).collect();
-        let right = along_t(rates.side[1][1]).into_iter().map(|v| [s[1], v]).collect();
-        let top = backwards(along_s(rates.side[0][1]), s[1]);
-        let left = backwards(along_t(rates.side[1][0]), t[1]);
-        Border {
-            bottom,
-            right,
-            top: top.into_iter().map(|u| [u, t[1]]).collect(),
-            left: left.into_iter().map(|v| [s[0], v]).collect(),
+        let [bottom, right, top, left] = &mut self.sides;
+        bottom.get_or_insert_with(|| along(s, rates.side[0][0]).into_iter().map(|u| [u, t[0]]).collect());
+        right.get_or_insert_with(|| along(t, rates.side[1][1]).into_iter().map(|v| [s[1], v]).collect());
+        top.get_or_insert_with(|| {
+            let u = backwards(along(s, rates.side[0][1]), s[1]);
+            u.into_iter().map(|u| [u, t[1]]).collect()
+        });
+        left.get_or_insert_with(|| {
+            let v = backwards(along(t, rates.side[1][0]), t[1]);
+            v.into_iter().map(|v| [s[0], v]).collect()
+        });
+    }
+
+    /// Splits the (sampled) border along `param` = `mid` into the lower
+    /// and the upper cell's, the cut line not yet sampled; the degenerate
+    /// triangles of the cut edges are appended to `cuts` in the order SGI
+    /// meets the sides (its bin order).
+    pub fn split(self, param: usize, mid: f32, cuts: &mut Vec<[Uv; 3]>) -> (Border, Border) {
+        let mut halves: [(Option<Vec<Uv>>, Option<Vec<Uv>>); 4] = Default::default();
+        let crossing = if param == 0 { [BOTTOM, TOP] } else { [RIGHT, LEFT] };
+        let mut sides = self.sides;
+        for &k in &self.order {
+            if crossing.contains(&k) {
+                let (a, b, triangle) = cut(&sides[k].take().unwrap_or_default(), param, mid);
+                cuts.extend(triangle);
+                halves[k] = (Some(a), Some(b));
+            }
+        }
+        let [bottom, right, top, left] = sides;
+        // SGI's bins after a split: each child's sides, first met first.
+        let (lower, upper) = if param == 0 {
+            let [(bottom_lo, bottom_hi), _, (top_hi, top_lo), _] = halves;
+            (
+                Border {
+                    sides: [bottom_lo, None, top_lo, left],
+                    order: [BOTTOM, RIGHT, TOP, LEFT],
+                },
+                Border {
+                    sides: [bottom_hi, right, top_hi, None],
+                    order: [TOP, LEFT, BOTTOM, RIGHT],
+                },
+            )
+        } else {
+            let [_, (right_lo, right_hi), _, (left_hi, left_lo)] = halves;
+            (
+                Border {
+                    sides: [bottom, right_lo, None, left_lo],
+                    order: [RIGHT, TOP, LEFT, BOTTOM],
+                },
+                Border {
+                    sides: [None, right_hi, top, left_hi],
+                    order: [LEFT, BOTTOM, RIGHT, TOP],
+                },
+            )
+        };
+        (lower, upper)
+    }
+
+    fn side(&self, k: usize) -> &[Uv] {
+        self.sides[k].as_deref().unwrap_or_default()
+    }
+}
+
+/// The order of a cell's sides in SGI's bin after it cut the surface
+/// along its t breakpoints (`splitInT`: halving the breakpoint list, the
+/// last cut decides), for each of the `cells` cells in t.
+pub fn cell_orders(cells: usize) -> Vec<[usize; 4]> {
+    fn walk(start: usize, end: usize, region: [usize; 2], order: [usize; 4], out: &mut Vec<[usize; 4]>) {
+        if start == end {
+            if start > 0 && start <= out.len() {
+                out[start - 1] = order;
+            }
+            return;
+        }
+        let i = start + (end - start) / 2;
+        let [lo, hi] = region;
+        if i == hi {
+            // Cut along the top: everything stays below.
+            walk(start, i, region, [RIGHT, LEFT, TOP, BOTTOM], out);
+        } else if i == lo {
+            walk(i + 1, end, region, [LEFT, RIGHT, BOTTOM, TOP], out);
+        } else {
+            walk(start, i, [lo, i], [RIGHT, TOP, LEFT, BOTTOM], out);
+            walk(i + 1, end, [i, hi], [LEFT, BOTTOM, RIGHT, TOP], out);
         }
     }
+    let mut out = vec![[BOTTOM, RIGHT, TOP, LEFT]; cells];
+    walk(0, cells + 1, [0, cells], [BOTTOM, RIGHT, TOP, LEFT], &mut out);
+    out
 }
 
 /// Slices one untrimmed patch cell (SGI's `Slicer::slice_new` on a
@@ -95,16 +230,21 @@ pub fn slice(
             Major::TopBottom
         } else if linear[0] {
             Major::LeftRight
-        } else if border.top.len() + border.bottom.len() < border.left.len() + border.right.len() {
+        } else if border.side(TOP).len() + border.side(BOTTOM).len()
+            < border.side(LEFT).len() + border.side(RIGHT).len()
+        {
             Major::LeftRight
         } else {
             Major::TopBottom
         };
-        let b = border;
+        let [bottom, right, top, left] = [BOTTOM, RIGHT, TOP, LEFT].map(|k| border.side(k));
+        if [bottom, right, top, left].iter().any(|side| side.len() < 2) {
+            return;
+        }
         let mut out = Out { sink, emit };
         match mode {
-            Major::TopBottom => rect_aux(&mut out, &b.top, &b.bottom, &b.left, &b.right),
-            Major::LeftRight => rect_aux(&mut out, &b.left, &b.right, &b.bottom, &b.top),
+            Major::TopBottom => rect_aux(&mut out, top, bottom, left, right),
+            Major::LeftRight => rect_aux(&mut out, left, right, bottom, top),
         }
     } else {
         rect_gen(sink, emit, border, s, t, [u_lines - 2, v_lines - 2]);
@@ -138,12 +278,20 @@ impl Out<'_, '_> {
 fn rect_aux(out: &mut Out, top: &[Uv], bot: &[Uv], left: &[Uv], right: &[Uv]) {
     let (tn, bn, ln, rn) = (top.len(), bot.len(), left.len(), right.len());
     if tn == 2 {
-        out.fan(std::iter::once(top[0]).chain(left.iter().copied()).chain(bot[1..bn - 1].iter().copied()));
+        out.fan(
+            std::iter::once(top[0])
+                .chain(left.iter().copied())
+                .chain(bot[1..bn - 1].iter().copied()),
+        );
         out.fan(std::iter::once(bot[bn - 2]).chain(right.iter().copied()));
         return;
     }
     if bn == 2 {
-        out.fan(std::iter::once(bot[0]).chain(right.iter().copied()).chain(top[1..tn - 1].iter().copied()));
+        out.fan(
+            std::iter::once(bot[0])
+                .chain(right.iter().copied())
+                .chain(top[1..tn - 1].iter().copied()),
+        );
         out.fan(std::iter::once(top[tn - 2]).chain(left.iter().copied()));
         return;
     }
@@ -154,7 +302,11 @@ fn rect_aux(out: &mut Out, top: &[Uv], bot: &[Uv], left: &[Uv], right: &[Uv]) {
     if d + 1 < rn {
         out.fan(std::iter::once(top[1]).chain(right[d..].iter().copied()));
     }
-    out.fan(std::iter::once(bot[bn - 2]).chain(right[..=d].iter().copied()).chain([top[1]]));
+    out.fan(
+        std::iter::once(bot[bn - 2])
+            .chain(right[..=d].iter().copied())
+            .chain([top[1]]),
+    );
     let (mut top_left, mut top_right, mut bot_left) = (tn - 2, 1, 1);
     if tn < bn {
         let delta = bn - tn;
@@ -219,16 +371,16 @@ fn rect_gen(
     let mut out = Out { sink, emit };
     let us = |side: &[Uv]| side.iter().map(|p| p[0]).collect::<Vec<_>>();
     let vs = |side: &[Uv]| side.iter().map(|p| p[1]).collect::<Vec<_>>();
-    let mut top = us(&border.top);
+    let mut top = us(border.side(TOP));
     top.reverse();
-    let mut left = vs(&border.left);
+    let mut left = vs(border.side(LEFT));
     left.reverse();
     let across_u = |a: f32, line: f32| [a, line];
     let across_v = |a: f32, line: f32| [line, a];
     strip(&mut out, &across_u, (&top, t[1]), (&u_val, v_last));
-    strip(&mut out, &across_u, (&u_val, v_first), (&us(&border.bottom), t[0]));
+    strip(&mut out, &across_u, (&u_val, v_first), (&us(border.side(BOTTOM)), t[0]));
     strip(&mut out, &across_v, (&left, s[0]), (&v_val, u_first));
-    strip(&mut out, &across_v, (&v_val, u_last), (&vs(&border.right), s[1]));
+    strip(&mut out, &across_v, (&v_val, u_last), (&vs(border.side(RIGHT)), s[1]));
     if n[0] > 1 && n[1] > 1 {
         let grid = super::surface::Grid {
             u: [u_first, u_last],

@@ -302,6 +302,7 @@ pub fn draw(sink: &mut dyn Sink, settings: &Settings, maps: &[SurfaceMap], trims
     if settings.last_patch_first {
         intervals.reverse();
     }
+    let t_orders = slicer::cell_orders(t_intervals.len());
     for (s, t) in intervals {
         {
             let Some(vertex) = find(Kind::Vertex, s, t) else {
@@ -335,7 +336,22 @@ pub fn draw(sink: &mut dyn Sink, settings: &Settings, maps: &[SurfaceMap], trims
                 grid.mesh(sink, &|sink, u, v| pm.emit(sink, u, v));
             } else if loops.is_empty() {
                 let linear = [vertex.order[0] == 2, vertex.order[1] == 2];
-                sampled_cell(sink, &|sink, u, v| pm.emit(sink, u, v), settings, vertex, s, t, linear, MAX_SUBDIVISIONS);
+                let spts = sampling::transform(&settings.sampling.matrix, &vertex.points, vertex.dim, vertex.rational);
+                let emit = |sink: &mut dyn Sink, u: f32, v: f32| pm.emit(sink, u, v);
+                let k = t_intervals.iter().position(|&x| x == t).unwrap_or(0);
+                let border = slicer::Border::new(t_orders[k]);
+                sampled_cell(
+                    sink,
+                    &emit,
+                    settings,
+                    spts,
+                    vertex.order,
+                    [s, t],
+                    border,
+                    linear,
+                    MAX_SUBDIVISIONS,
+                    0,
+                );
             } else {
                 trimmed(sink, &pm, &loops, s, t, n);
             }
@@ -368,26 +384,99 @@ fn rates(settings: &Settings, vertex: &Patch, s: [f32; 2], t: [f32; 2]) -> sampl
     sampling::patch_rates(settings.sampling, &spts, vertex.order, range)
 }
 
-/// An untrimmed cell sampled as SGI's general path does: halved while a
-/// direction needs more steps than `GLU_U_STEP`/`GLU_V_STEP` allow, then
-/// its border and interior sampled and sliced.
+/// An untrimmed cell sampled as SGI's general path does (its
+/// `samplingSplit`): the border sampled at the cell's side steps, then,
+/// while a direction needs more steps than `GLU_U_STEP`/`GLU_V_STEP`
+/// allow, the cell halved (up to `depth` times) and each half sampled
+/// again; the last cells are sliced at their interior steps.
 #[allow(clippy::too_many_arguments)]
 fn sampled_cell(
     sink: &mut dyn Sink,
     emit: &dyn Fn(&mut dyn Sink, f32, f32),
     settings: &Settings,
-    vertex: &Patch,
-    s: [f32; 2],
-    t: [f32; 2],
+    spts: Vec<sampling::HPoint>,
+    order: [usize; 2],
+    cell: [[f32; 2]; 2],
+    mut border: slicer::Border,
     linear: [bool; 2],
-    _depth: u32,
+    depth: u32,
+    param: usize,
 ) {
-    let r = rates(settings, vertex, s, t);
-    if std::env::var_os("NURBS_DEBUG").is_some() {
-        eprintln!("cell {s:?} {t:?} {r:?} pts {:?}", vertex.points);
+    let [s, t] = cell;
+    let range = [s[1] - s[0], t[1] - t[0]];
+    let r = sampling::patch_rates(settings.sampling, &spts, order, range);
+    border.tessellate(s, t, &r);
+    // SGI's patch list ORs the s direction's need into both directions
+    // (its `needsSamplingSubdivision`): a cell is halved only when s needs
+    // it, then in t and s alternately.
+    if r.subdivide[0] && depth > 0 {
+        let param = 1 - param;
+        let [lo, hi] = cell[param];
+        let mid = (lo + hi) * 0.5;
+        let (lower, upper) = split_patch(spts, order, param, (mid - lo) / range[param]);
+        let mut cuts = Vec::new();
+        let (lower_border, upper_border) = border.split(param, mid, &mut cuts);
+        // SGI draws each cut edge as a (degenerate) triangle.
+        for triangle in cuts {
+            sink.begin(GL_TRIANGLE_FAN);
+            for [u, v] in triangle {
+                emit(sink, u, v);
+            }
+            sink.end();
+        }
+        let (mut lower_cell, mut upper_cell) = (cell, cell);
+        lower_cell[param][1] = mid;
+        upper_cell[param][0] = mid;
+        sampled_cell(
+            sink,
+            emit,
+            settings,
+            lower,
+            order,
+            lower_cell,
+            lower_border,
+            linear,
+            depth - 1,
+            param,
+        );
+        sampled_cell(
+            sink,
+            emit,
+            settings,
+            upper,
+            order,
+            upper_cell,
+            upper_border,
+            linear,
+            depth - 1,
+            param,
+        );
+    } else {
+        slicer::slice(sink, emit, &border, s, t, r.step, linear);
     }
-    let border = slicer::Border::new(s, t, &r);
-    slicer::slice(sink, emit, &border, s, t, r.step, linear);
+}
+
+/// Splits a patch's (sampling-space) control points at `d` (0..1) of
+/// `param`'s range, as SGI's `Mapdesc::subdivide`: (lower, upper).
+fn split_patch(
+    mut points: Vec<sampling::HPoint>,
+    order: [usize; 2],
+    param: usize,
+    d: f32,
+) -> (Vec<sampling::HPoint>, Vec<sampling::HPoint>) {
+    let [so, to] = order;
+    let index = |line: usize, k: usize| if param == 0 { k * to + line } else { line * to + k };
+    let (lines, along) = if param == 0 { (to, so) } else { (so, to) };
+    let mut lower = points.clone();
+    for line in 0..lines {
+        let mut curve: Vec<sampling::HPoint> = (0..along).map(|k| points[index(line, k)]).collect();
+        let low = sampling::subdivide(&mut curve, d);
+        for k in 0..along {
+            lower[index(line, k)] = low[k];
+            points[index(line, k)] = curve[k];
+        }
+    }
+    (lower, points)
 }
 
 /// The grid steps of one patch interval.
