@@ -1,7 +1,10 @@
 //! The vertex front end's shortcuts give the bytes of the long way: a
 //! `glDrawElements` whose vertices are shared (each processed once) draws
 //! exactly what the same vertices sent one by one with `glBegin`/`glEnd`
-//! draw, lit, with colour material and per-vertex colours and normals.
+//! draw, lit, with colour material and per-vertex colours and normals; and
+//! a `glColor` under colour material (noted, lit from the vertex's colour)
+//! draws what a `glMaterial` of that colour before each vertex draws (a
+//! material write, the material × light products made again).
 
 use std::ptr;
 
@@ -12,10 +15,10 @@ use softgl::ffi::gl::arrays::{glColorPointer, glDrawElements, glEnableClientStat
 use softgl::ffi::gl::attrib::{glBegin, glEnd};
 use softgl::ffi::gl::attribs::{glColor4fv, glNormal3fv, glVertex3fv};
 use softgl::ffi::gl::framebuffer::{glClear, glFinish};
-use softgl::ffi::gl::lighting::{glColorMaterial, glLightf, glLightfv, glMaterialf};
+use softgl::ffi::gl::lighting::{glColorMaterial, glLightf, glLightfv, glMaterialf, glMaterialfv};
 use softgl::ffi::gl::matrix::{glLoadIdentity, glMatrixMode, glRotatef};
 use softgl::ffi::gl::query::glGetError;
-use softgl::ffi::gl::state::{glClearColor, glEnable};
+use softgl::ffi::gl::state::{glClearColor, glDisable, glEnable};
 use softgl::ffi::osmesa::{OSMesaCreateContextExt, OSMesaDestroyContext, OSMesaMakeCurrent};
 
 const SIZE: usize = 64;
@@ -68,9 +71,21 @@ fn rows(mode: GLenum) -> Vec<Vec<u16>> {
     }
 }
 
-/// Renders the mesh lit, with colour material, either with glDrawElements
-/// or vertex by vertex; returns the pixels.
-fn render(mode: GLenum, elements: bool) -> Vec<u8> {
+/// How the mesh's vertices are sent.
+#[derive(Clone, Copy, PartialEq)]
+enum Feed {
+    /// `glColor`, `glNormal`, `glVertex` under colour material.
+    Immediate,
+    /// `glDrawElements` of the same, under colour material.
+    Elements,
+    /// Colour material off, and a `glMaterial` of the vertex's colour
+    /// before each vertex instead.
+    Materials,
+}
+
+/// Renders the mesh lit, with colour material or its equivalent, fed as
+/// `feed` says; returns the pixels.
+fn render(mode: GLenum, feed: Feed) -> Vec<u8> {
     let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, ptr::null_mut());
     assert!(!ctx.is_null());
     let mut buffer = vec![0u8; SIZE * SIZE * 4];
@@ -93,6 +108,9 @@ fn render(mode: GLenum, elements: bool) -> Vec<u8> {
     glEnable(GL_NORMALIZE);
     glEnable(GL_COLOR_MATERIAL);
     glColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE);
+    if feed == Feed::Materials {
+        glDisable(GL_COLOR_MATERIAL);
+    }
     let white = [1.0f32, 1.0, 1.0, 1.0];
     let position = [0.5f32, 1.0, 2.0, 1.0];
     // SAFETY: 4 values each.
@@ -107,7 +125,7 @@ fn render(mode: GLenum, elements: bool) -> Vec<u8> {
     glRotatef(-35.0, 1.0, 0.0, 0.0);
     glRotatef(20.0, 0.0, 0.0, 1.0);
     for row in rows(mode) {
-        if elements {
+        if feed == Feed::Elements {
             glEnableClientState(GL_VERTEX_ARRAY);
             glEnableClientState(GL_NORMAL_ARRAY);
             glEnableClientState(GL_COLOR_ARRAY);
@@ -121,6 +139,9 @@ fn render(mode: GLenum, elements: bool) -> Vec<u8> {
                 let k = k as usize;
                 // SAFETY: 4 colour, 3 normal and 3 position values at k.
                 unsafe {
+                    if feed == Feed::Materials {
+                        glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, m.colors[4 * k..].as_ptr());
+                    }
                     glColor4fv(m.colors[4 * k..].as_ptr());
                     glNormal3fv(m.normals[3 * k..].as_ptr());
                     glVertex3fv(m.positions[3 * k..].as_ptr());
@@ -139,9 +160,25 @@ fn render(mode: GLenum, elements: bool) -> Vec<u8> {
 #[test]
 fn draw_elements_with_shared_vertices_draws_what_immediate_mode_draws() {
     for mode in [GL_QUADS, GL_TRIANGLE_STRIP] {
-        let immediate = render(mode, false);
+        let immediate = render(mode, Feed::Immediate);
         let background = immediate.chunks_exact(4).filter(|p| p[..3] == [26, 26, 26]).count();
         assert!(background < SIZE * SIZE / 2, "the mesh covers most of the image");
-        assert!(render(mode, true) == immediate, "mode {mode:#x}: the images differ");
+        assert!(
+            render(mode, Feed::Elements) == immediate,
+            "mode {mode:#x}: the images differ"
+        );
+    }
+}
+
+#[test]
+fn colour_material_lights_as_the_same_material_set_per_vertex() {
+    for mode in [GL_QUADS, GL_TRIANGLE_STRIP] {
+        let tracked = render(mode, Feed::Immediate);
+        let distinct: std::collections::HashSet<&[u8]> = tracked.chunks_exact(4).collect();
+        assert!(distinct.len() > 100, "the colours vary over the mesh");
+        assert!(
+            render(mode, Feed::Materials) == tracked,
+            "mode {mode:#x}: the images differ"
+        );
     }
 }

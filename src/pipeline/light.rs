@@ -133,9 +133,7 @@ impl MaterialProducts {
     pub fn new(setup: &LightSetup, lighting: &Lighting) -> MaterialProducts {
         MaterialProducts {
             front: setup.products(&lighting.effective_material(0)),
-            back: setup
-                .two_side
-                .then(|| setup.products(&lighting.effective_material(1))),
+            back: setup.two_side.then(|| setup.products(&lighting.effective_material(1))),
             tracked: lighting.pending_color,
         }
     }
