@@ -8,6 +8,9 @@
  * the top); the others face the viewer, each with its own texture scale.
  * 12 x 1920 x 1080 = 25 million fragments a frame. 1920x1080.
  *
+ * With TEXFILL_NEAREST set in the environment the filters are
+ * GL_NEAREST_MIPMAP_LINEAR and GL_NEAREST instead (to time nearest sampling).
+ *
  * -p draws the receding planes only (the facing quads hide them), to check
  * their picture against another implementation; it is not timed by the
  * runner.
@@ -68,8 +71,13 @@ static void setup(void)
         if (size > 1)
             halve(level_texels, size);
     }
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    if (getenv("TEXFILL_NEAREST")) {
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    } else {
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    }
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);

@@ -90,6 +90,9 @@ pub struct TextureStage {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum WideWrap {
     Repeat,
+    /// `GL_REPEAT` where every level's dimension is a power of two: the
+    /// two texel indices wrapped by a bit mask.
+    RepeatPow2,
     ClampToEdge,
 }
 
@@ -105,38 +108,47 @@ enum WideMip {
 }
 
 /// The state the eight-lane sampler handles, chosen once per state: a 2D
-/// colour texture, `GL_LINEAR` magnification, bilinear minification (with
-/// or without mipmaps), REPEAT or CLAMP_TO_EDGE on both axes. It computes
-/// what [`TextureStage::sample`] does, operation for operation in f32, so
-/// its texels are bit-identical to the one-fragment path.
+/// colour texture, `GL_LINEAR` magnification with bilinear minification
+/// (with or without mipmaps) or `GL_NEAREST` magnification with nearest
+/// minification (with or without mipmaps), REPEAT or CLAMP_TO_EDGE on both
+/// axes. In f32 it computes what [`TextureStage::sample`] does, operation
+/// for operation, so its texels are bit-identical to the one-fragment path.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 struct Wide2d {
     wrap: [WideWrap; 2],
     mip: WideMip,
+    /// NEAREST within each level (else LINEAR).
+    nearest: bool,
     /// Filtering with 8-bit weights in 16-bit integers, as llvmpipe filters
     /// 8-bit textures (the default); else in f32.
     fixed: bool,
 }
 
 impl Wide2d {
-    fn of(target: Target, depth: bool, min: GLenum, mag: GLenum, wrap: [GLenum; 2]) -> Option<Wide2d> {
-        if target != Target::D2 || depth || mag != GL_LINEAR {
+    /// `pow2[k]`: every level's dimension `k` is a power of two.
+    fn of(target: Target, depth: bool, min: GLenum, mag: GLenum, wrap: [GLenum; 2], pow2: [bool; 2]) -> Option<Wide2d> {
+        if target != Target::D2 || depth {
             return None;
         }
-        let mip = match min {
-            GL_LINEAR => WideMip::Base,
-            GL_LINEAR_MIPMAP_NEAREST => WideMip::Nearest,
-            GL_LINEAR_MIPMAP_LINEAR => WideMip::Linear,
+        let (nearest, mip) = match (mag, min) {
+            (GL_LINEAR, GL_LINEAR) => (false, WideMip::Base),
+            (GL_LINEAR, GL_LINEAR_MIPMAP_NEAREST) => (false, WideMip::Nearest),
+            (GL_LINEAR, GL_LINEAR_MIPMAP_LINEAR) => (false, WideMip::Linear),
+            (GL_NEAREST, GL_NEAREST) => (true, WideMip::Base),
+            (GL_NEAREST, GL_NEAREST_MIPMAP_NEAREST) => (true, WideMip::Nearest),
+            (GL_NEAREST, GL_NEAREST_MIPMAP_LINEAR) => (true, WideMip::Linear),
             _ => return None,
         };
-        let wrap_of = |w: GLenum| match w {
+        let wrap_of = |w: GLenum, pow2: bool| match w {
+            GL_REPEAT if pow2 => Some(WideWrap::RepeatPow2),
             GL_REPEAT => Some(WideWrap::Repeat),
             GL_CLAMP_TO_EDGE => Some(WideWrap::ClampToEdge),
             _ => None,
         };
         Some(Wide2d {
-            wrap: [wrap_of(wrap[0])?, wrap_of(wrap[1])?],
+            wrap: [wrap_of(wrap[0], pow2[0])?, wrap_of(wrap[1], pow2[1])?],
             mip,
+            nearest,
             fixed: true,
         })
     }
@@ -182,7 +194,15 @@ impl TextureStage {
         } else {
             first.base
         };
-        let wide = Wide2d::of(target, depth, p.min_filter, p.mag_filter, [p.wrap_s, p.wrap_t]);
+        let pow2 = |k: usize| faces[0].iter().all(|l| l.size[k].is_power_of_two());
+        let wide = Wide2d::of(
+            target,
+            depth,
+            p.min_filter,
+            p.mag_filter,
+            [p.wrap_s, p.wrap_t],
+            [pow2(0), pow2(1)],
+        );
         Some(TextureStage {
             unit: 0,
             target,
@@ -535,6 +555,17 @@ impl TextureStage {
                 }
             }
         }
+        if wide.nearest {
+            // Texels, no weights: f32 and fixed point are the same, and the
+            // levels blend in f32 as `sample_chain` blends them.
+            let a = nearest8(chain, &near, wide.wrap, c[0], c[1]);
+            if near == far {
+                return a;
+            }
+            let b = nearest8(chain, &far, wide.wrap, c[0], c[1]);
+            let f = f32x8::from(blend);
+            return std::array::from_fn(|k| a[k] + (b[k] - a[k]) * f);
+        }
         if wide.fixed {
             return fixed_trilinear8(chain, &near, &far, &blend, wide.wrap, c[0], c[1]);
         }
@@ -736,7 +767,7 @@ fn fixed_bilinear8(chain: &[Level], levels: &[usize; 8], wrap: [WideWrap; 2], s:
 fn wrap_fixed8(mode: WideWrap, s: f32x8, size: i32x8) -> (i32x8, i32x8, i32x8) {
     let n256: f32x8 = (size << 8_i32).round_float();
     let u = match mode {
-        WideWrap::Repeat => s - floor8(s),
+        WideWrap::Repeat | WideWrap::RepeatPow2 => s - floor8(s),
         WideWrap::ClampToEdge => {
             let lo = s.simd_lt(f32x8::ZERO).bitselect(f32x8::ZERO, s);
             lo.simd_gt(f32x8::ONE).bitselect(f32x8::ONE, lo)
@@ -754,6 +785,8 @@ fn wrap_fixed8(mode: WideWrap, s: f32x8, size: i32x8) -> (i32x8, i32x8, i32x8) {
             let i1 = i1.simd_ge(size).select(i1 - size, i1);
             (inside(i0), inside(i1))
         }
+        // The mask keeps any index inside, NaN's too.
+        WideWrap::RepeatPow2 => (i & last, (i + i32x8::splat(1)) & last),
         WideWrap::ClampToEdge => (inside(i), inside(i + i32x8::splat(1))),
     };
     (i0, i1, weight)
@@ -765,7 +798,7 @@ fn wrap_fixed8(mode: WideWrap, s: f32x8, size: i32x8) -> (i32x8, i32x8, i32x8) {
 fn wrap_linear8(mode: WideWrap, s: f32x8, size: i32x8) -> (i32x8, i32x8, f32x8) {
     let n = size.round_float();
     let u = match mode {
-        WideWrap::Repeat => (s - floor8(s)) * n,
+        WideWrap::Repeat | WideWrap::RepeatPow2 => (s - floor8(s)) * n,
         // The clamp keeps NaN, as `f32::clamp` does.
         WideWrap::ClampToEdge => {
             let lo = s.simd_lt(f32x8::ZERO).bitselect(f32x8::ZERO, s);
@@ -784,9 +817,46 @@ fn wrap_linear8(mode: WideWrap, s: f32x8, size: i32x8) -> (i32x8, i32x8, f32x8) 
             let i1 = i1.simd_ge(size).select(i1 - size, i1);
             (inside(i0), inside(i1))
         }
+        // The mask keeps any index inside, NaN's too.
+        WideWrap::RepeatPow2 => (i & last, (i + i32x8::splat(1)) & last),
         WideWrap::ClampToEdge => (inside(i), inside(i + i32x8::splat(1))),
     };
     (i0, i1, u - f)
+}
+
+/// NEAREST filtering of eight lanes, each in its level `levels[k]` of
+/// `chain`: the texels (× 255, by channel) `sample_level` reads.
+fn nearest8(chain: &[Level], levels: &[usize; 8], wrap: [WideWrap; 2], s: f32x8, t: f32x8) -> [f32x8; 4] {
+    let width: [i32; 8] = std::array::from_fn(|k| chain[levels[k]].size[0] as i32);
+    let height: [i32; 8] = std::array::from_fn(|k| chain[levels[k]].size[1] as i32);
+    let i = wrap_nearest8(wrap[0], s, i32x8::from(width)).to_array();
+    let j = wrap_nearest8(wrap[1], t, i32x8::from(height)).to_array();
+    let at =
+        |texels: &[[u8; 4]], k: usize| i32::from_le_bytes(texels[j[k] as usize * width[k] as usize + i[k] as usize]);
+    let texels: [i32; 8] = if levels.iter().all(|&l| l == levels[0]) {
+        let texels = &chain[levels[0]].texels[..];
+        std::array::from_fn(|k| at(texels, k))
+    } else {
+        std::array::from_fn(|k| at(&chain[levels[k]].texels[..], k))
+    };
+    let texels = i32x8::from(texels);
+    std::array::from_fn(|k| ((texels >> (8 * k as i32)) & i32x8::splat(0xff)).round_float())
+}
+
+/// [`wrap_nearest`] for eight lanes of REPEAT or CLAMP_TO_EDGE. Clamped
+/// to the dimension in f32 first (NaN kept), so that the conversion to
+/// integers cannot overflow upwards; NaN and values far below zero
+/// convert to `i32::MIN`, which the last clamp takes to 0, as `as i64`
+/// takes NaN to 0.
+fn wrap_nearest8(mode: WideWrap, s: f32x8, size: i32x8) -> i32x8 {
+    let n = size.round_float();
+    let u = match mode {
+        WideWrap::Repeat | WideWrap::RepeatPow2 => (s - floor8(s)) * n,
+        WideWrap::ClampToEdge => s * n,
+    };
+    let u = u.simd_gt(n).bitselect(n, u);
+    let i = floor8(u).fast_trunc_int();
+    i.max(i32x8::splat(0)).min(size - i32x8::splat(1))
 }
 
 /// [`floor`] on eight lanes.
@@ -992,7 +1062,8 @@ mod tests {
     }
 
     /// A 2D RGBA texture of `size`² texels with all its mipmaps, each texel
-    /// pseudo-random, under the given filters and wrap mode.
+    /// pseudo-random, under the minification filter `min` (magnification
+    /// NEAREST with the nearest ones, else LINEAR) and wrap modes.
     fn mipmapped(size: usize, min: GLenum, wrap: [GLenum; 2], exact: bool) -> TextureStage {
         let mut o = TextureObject::default();
         let mut seed = 0x2545_f491_u32;
@@ -1011,7 +1082,11 @@ mod tests {
             n /= 2;
         }
         o.params.min_filter = min;
-        o.params.mag_filter = GL_LINEAR;
+        o.params.mag_filter = if matches!(min, GL_NEAREST | GL_NEAREST_MIPMAP_NEAREST | GL_NEAREST_MIPMAP_LINEAR) {
+            GL_NEAREST
+        } else {
+            GL_LINEAR
+        };
         o.params.wrap_s = wrap[0];
         o.params.wrap_t = wrap[1];
         let t = TextureStage::new(Target::D2, &o, GL_MODULATE, Vec4::ZERO, 0.0).unwrap();
@@ -1032,21 +1107,54 @@ mod tests {
 
     #[test]
     fn eight_lanes_in_f32_are_the_one_fragment_path_bit_for_bit() {
-        for min in [GL_LINEAR, GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_LINEAR] {
-            for wrap in [
-                [GL_REPEAT, GL_REPEAT],
-                [GL_CLAMP_TO_EDGE, GL_REPEAT],
-                [GL_REPEAT, GL_CLAMP_TO_EDGE],
+        for min in [
+            GL_LINEAR,
+            GL_LINEAR_MIPMAP_NEAREST,
+            GL_LINEAR_MIPMAP_LINEAR,
+            GL_NEAREST,
+            GL_NEAREST_MIPMAP_NEAREST,
+            GL_NEAREST_MIPMAP_LINEAR,
+        ] {
+            for (size, wrap) in [
+                (16, [GL_REPEAT, GL_REPEAT]),
+                (16, [GL_CLAMP_TO_EDGE, GL_REPEAT]),
+                (16, [GL_REPEAT, GL_CLAMP_TO_EDGE]),
+                // Not a power of two: REPEAT without the mask.
+                (12, [GL_REPEAT, GL_REPEAT]),
             ] {
-                let t = mipmapped(16, min, wrap, true);
+                let t = mipmapped(size, min, wrap, true);
+                let pow2 = t.wide.unwrap().wrap.contains(&WideWrap::RepeatPow2);
+                assert_eq!(pow2, size == 16 && wrap.contains(&GL_REPEAT));
                 for (c, lambda) in chunks() {
                     let got = t.sample8(c, &lambda).map(|v| v.to_array());
                     let [s, tt, r] = c.map(|v| v.to_array());
                     for k in 0..8 {
                         let want = t.sample([s[k], tt[k], r[k]], lambda[k]);
                         let got = [got[0][k], got[1][k], got[2][k], got[3][k]];
-                        assert_eq!(got.map(f32::to_bits), want.map(f32::to_bits), "{min:#x} {wrap:?} {k}");
+                        assert_eq!(
+                            got.map(f32::to_bits),
+                            want.map(f32::to_bits),
+                            "{min:#x} {size} {wrap:?} {k}"
+                        );
                     }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn power_of_two_repeat_by_mask_reads_the_texels_general_repeat_reads() {
+        for exact in [false, true] {
+            for min in [GL_LINEAR, GL_LINEAR_MIPMAP_LINEAR, GL_NEAREST_MIPMAP_LINEAR] {
+                let masked = mipmapped(16, min, [GL_REPEAT, GL_REPEAT], exact);
+                let mut general = masked.clone();
+                let wide = general.wide.as_mut().unwrap();
+                assert_eq!(wide.wrap, [WideWrap::RepeatPow2; 2]);
+                wide.wrap = [WideWrap::Repeat; 2];
+                for (c, lambda) in chunks() {
+                    let a = masked.sample8(c, &lambda).map(|v| v.to_array().map(f32::to_bits));
+                    let b = general.sample8(c, &lambda).map(|v| v.to_array().map(f32::to_bits));
+                    assert_eq!(a, b, "{min:#x} exact {exact}");
                 }
             }
         }
