@@ -2,11 +2,12 @@
 //! tessellator-mode callback (primitives, vertices, normals, colours,
 //! texture coordinates, errors) for curves of several orders and knot
 //! vectors under every sampling method and tolerance, and for untrimmed
-//! surfaces with domain-distance sampling; built against the system's GLU
-//! (SGI's sample implementation, as Mesa ships it) and against softgl's,
-//! the two traces must be identical line for line. The values are printed
-//! to three decimals (both evaluate in single precision, in a different
-//! order).
+//! surfaces under every sampling method (several tolerances, orders,
+//! patches and views, rational or not, subdivided or not); built against
+//! the system's GLU (SGI's sample implementation, as Mesa ships it) and
+//! against softgl's, the two traces must be identical line for line. The
+//! values are printed to three decimals (both evaluate in single
+//! precision, in a different order).
 
 mod support;
 
@@ -23,6 +24,10 @@ fn trace_matches_sgi_glu() {
     for needed in [
         "  begin 3\n", // GL_LINE_STRIP
         "  begin 8\n", // GL_QUAD_STRIP
+        "  begin 6\n", // GL_TRIANGLE_FAN (sampled surfaces)
+        "method 100215 tolerance 50\n",
+        "method 100209 tolerance 1\n",
+        "subdivided patches\n",
         "    n ",
         "    c ",
         "    t ",

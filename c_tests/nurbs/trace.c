@@ -1,9 +1,11 @@
 /* Prints every GLU NURBS tessellator-mode callback for a set of curves and
  * untrimmed surfaces: several orders, uniform, non-uniform and repeated
  * knots, rational maps, colour, normal and texture-coordinate maps, every
- * sampling method at several tolerances, the _DATA callbacks, the
- * properties' defaults and the error cases. The same program is built
- * against SGI's GLU (the system's) and softgl's; the traces must match. */
+ * sampling method at several tolerances (for surfaces too, in several
+ * views, with hand-loaded matrices and with patches SGI subdivides), the
+ * _DATA callbacks, the properties' defaults and the error cases. The same
+ * program is built against SGI's GLU (the system's) and softgl's; the
+ * traces must match. */
 #include "../common.h"
 
 #ifndef CALLBACK

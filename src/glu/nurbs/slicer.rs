@@ -23,6 +23,9 @@ pub struct Border {
     order: [usize; 4],
 }
 
+/// A side cut in two (`None` for a side the cut does not cross).
+type Halves = (Option<Vec<Uv>>, Option<Vec<Uv>>);
+
 const BOTTOM: usize = 0;
 const RIGHT: usize = 1;
 const TOP: usize = 2;
@@ -129,7 +132,7 @@ impl Border {
     /// triangles of the cut edges are appended to `cuts` in the order SGI
     /// meets the sides (its bin order).
     pub fn split(self, param: usize, mid: f32, cuts: &mut Vec<[Uv; 3]>) -> (Border, Border) {
-        let mut halves: [(Option<Vec<Uv>>, Option<Vec<Uv>>); 4] = Default::default();
+        let mut halves: [Halves; 4] = Default::default();
         let crossing = if param == 0 { [BOTTOM, TOP] } else { [RIGHT, LEFT] };
         let mut sides = self.sides;
         for &k in &self.order {
@@ -228,10 +231,8 @@ pub fn slice(
     if u_lines <= 2 || v_lines <= 2 {
         let mode = if linear[1] {
             Major::TopBottom
-        } else if linear[0] {
-            Major::LeftRight
-        } else if border.side(TOP).len() + border.side(BOTTOM).len()
-            < border.side(LEFT).len() + border.side(RIGHT).len()
+        } else if linear[0]
+            || border.side(TOP).len() + border.side(BOTTOM).len() < border.side(LEFT).len() + border.side(RIGHT).len()
         {
             Major::LeftRight
         } else {
@@ -421,7 +422,8 @@ fn strip(out: &mut Out, at: &dyn Fn(f32, f32) -> Uv, upper: (&[f32], f32), lower
         }
         if up[i] <= low[j] {
             let mut k = i;
-            while k < nu && !(up[k] > low[j]) {
+            // (Negated as SGI writes it, so that a NaN still advances.)
+            while k < nu && up[k].partial_cmp(&low[j]) != Some(std::cmp::Ordering::Greater) {
                 k += 1;
             }
             k -= 1;
@@ -431,7 +433,12 @@ fn strip(out: &mut Out, at: &dyn Fn(f32, f32) -> Uv, upper: (&[f32], f32), lower
             first = at(up[k], up_line);
         } else {
             let mut k = j;
-            while k < nl && !(low[k] >= up[i]) {
+            while k < nl
+                && !matches!(
+                    low[k].partial_cmp(&up[i]),
+                    Some(std::cmp::Ordering::Greater | std::cmp::Ordering::Equal)
+                )
+            {
                 k += 1;
             }
             let lowers = low[j..k].iter().map(|&x| at(x, low_line));
