@@ -448,3 +448,47 @@ fn strip(out: &mut Out, at: &dyn Fn(f32, f32) -> Uv, upper: (&[f32], f32), lower
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_single_cell_is_met_left_right_bottom_top() {
+        // Cut along its top (all below), then its bottom (all above).
+        assert_eq!(cell_orders(1), vec![[LEFT, RIGHT, BOTTOM, TOP]]);
+        // Three cells: the middle one is the upper part of an interior cut.
+        let orders = cell_orders(3);
+        assert_eq!(orders.len(), 3);
+        assert_eq!(orders[1], [LEFT, BOTTOM, RIGHT, TOP]);
+    }
+
+    #[test]
+    fn sides_get_one_more_point_than_whole_steps() {
+        let rates = PatchRates {
+            step: [0.5, 0.5],
+            side: [[0.3, 1.0], [0.5, 2.0]],
+            subdivide: [false, false],
+        };
+        let mut b = Border::new([BOTTOM, RIGHT, TOP, LEFT]);
+        b.tessellate([0.0, 1.0], [0.0, 1.0], &rates);
+        // 1 + ⌊1 / 0.3⌋ = 4 segments along the bottom, 1 + ⌊1 / 1⌋ = 2 on top.
+        assert_eq!(b.side(BOTTOM).len(), 5);
+        assert_eq!(b.side(TOP).len(), 3);
+        assert_eq!(b.side(TOP)[0], [1.0, 1.0]);
+        assert_eq!(b.side(LEFT).first(), Some(&[0.0, 1.0]));
+        assert_eq!(b.side(LEFT).last(), Some(&[0.0, 0.0]));
+    }
+
+    #[test]
+    fn a_cut_between_vertices_adds_one_and_a_degenerate_triangle() {
+        let side = [[0.0, 0.0], [0.4, 0.0], [1.0, 0.0]];
+        let (a, b, triangle) = cut(&side, 0, 0.5);
+        assert_eq!(a, vec![[0.0, 0.0], [0.4, 0.0], [0.5, 0.0]]);
+        assert_eq!(b, vec![[0.5, 0.0], [1.0, 0.0]]);
+        assert_eq!(triangle, Some([[1.0, 0.0], [0.5, 0.0], [0.4, 0.0]]));
+        // On a vertex both parts share it and nothing is drawn.
+        let (a, b, triangle) = cut(&side, 0, 0.4);
+        assert_eq!((a.len(), b.len(), triangle), (2, 2, None));
+    }
+}
