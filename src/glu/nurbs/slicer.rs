@@ -23,6 +23,9 @@ pub struct Border {
     order: [usize; 4],
 }
 
+/// A side cut in two (`None` for a side the cut does not cross).
+type Halves = (Option<Vec<Uv>>, Option<Vec<Uv>>);
+
 const BOTTOM: usize = 0;
 const RIGHT: usize = 1;
 const TOP: usize = 2;
@@ -129,7 +132,7 @@ impl Border {
     /// triangles of the cut edges are appended to `cuts` in the order SGI
     /// meets the sides (its bin order).
     pub fn split(self, param: usize, mid: f32, cuts: &mut Vec<[Uv; 3]>) -> (Border, Border) {
-        let mut halves: [(Option<Vec<Uv>>, Option<Vec<Uv>>); 4] = Default::default();
+        let mut halves: [Halves; 4] = Default::default();
         let crossing = if param == 0 { [BOTTOM, TOP] } else { [RIGHT, LEFT] };
         let mut sides = self.sides;
         for &k in &self.order {
@@ -228,10 +231,8 @@ pub fn slice(
     if u_lines <= 2 || v_lines <= 2 {
         let mode = if linear[1] {
             Major::TopBottom
-        } else if linear[0] {
-            Major::LeftRight
-        } else if border.side(TOP).len() + border.side(BOTTOM).len()
-            < border.side(LEFT).len() + border.side(RIGHT).len()
+        } else if linear[0]
+            || border.side(TOP).len() + border.side(BOTTOM).len() < border.side(LEFT).len() + border.side(RIGHT).len()
         {
             Major::LeftRight
         } else {
@@ -421,7 +422,8 @@ fn strip(out: &mut Out, at: &dyn Fn(f32, f32) -> Uv, upper: (&[f32], f32), lower
         }
         if up[i] <= low[j] {
             let mut k = i;
-            while k < nu && !(up[k] > low[j]) {
+            // (Negated as SGI writes it, so that a NaN still advances.)
+            while k < nu && up[k].partial_cmp(&low[j]) != Some(std::cmp::Ordering::Greater) {
                 k += 1;
             }
             k -= 1;
@@ -431,7 +433,12 @@ fn strip(out: &mut Out, at: &dyn Fn(f32, f32) -> Uv, upper: (&[f32], f32), lower
             first = at(up[k], up_line);
         } else {
             let mut k = j;
-            while k < nl && !(low[k] >= up[i]) {
+            while k < nl
+                && !matches!(
+                    low[k].partial_cmp(&up[i]),
+                    Some(std::cmp::Ordering::Greater | std::cmp::Ordering::Equal)
+                )
+            {
                 k += 1;
             }
             let lowers = low[j..k].iter().map(|&x| at(x, low_line));
@@ -439,5 +446,49 @@ fn strip(out: &mut Out, at: &dyn Fn(f32, f32) -> Uv, upper: (&[f32], f32), lower
             j = k;
             first = at(low[j - 1], low_line);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_single_cell_is_met_left_right_bottom_top() {
+        // Cut along its top (all below), then its bottom (all above).
+        assert_eq!(cell_orders(1), vec![[LEFT, RIGHT, BOTTOM, TOP]]);
+        // Three cells: the middle one is the upper part of an interior cut.
+        let orders = cell_orders(3);
+        assert_eq!(orders.len(), 3);
+        assert_eq!(orders[1], [LEFT, BOTTOM, RIGHT, TOP]);
+    }
+
+    #[test]
+    fn sides_get_one_more_point_than_whole_steps() {
+        let rates = PatchRates {
+            step: [0.5, 0.5],
+            side: [[0.3, 1.0], [0.5, 2.0]],
+            subdivide: [false, false],
+        };
+        let mut b = Border::new([BOTTOM, RIGHT, TOP, LEFT]);
+        b.tessellate([0.0, 1.0], [0.0, 1.0], &rates);
+        // 1 + ⌊1 / 0.3⌋ = 4 segments along the bottom, 1 + ⌊1 / 1⌋ = 2 on top.
+        assert_eq!(b.side(BOTTOM).len(), 5);
+        assert_eq!(b.side(TOP).len(), 3);
+        assert_eq!(b.side(TOP)[0], [1.0, 1.0]);
+        assert_eq!(b.side(LEFT).first(), Some(&[0.0, 1.0]));
+        assert_eq!(b.side(LEFT).last(), Some(&[0.0, 0.0]));
+    }
+
+    #[test]
+    fn a_cut_between_vertices_adds_one_and_a_degenerate_triangle() {
+        let side = [[0.0, 0.0], [0.4, 0.0], [1.0, 0.0]];
+        let (a, b, triangle) = cut(&side, 0, 0.5);
+        assert_eq!(a, vec![[0.0, 0.0], [0.4, 0.0], [0.5, 0.0]]);
+        assert_eq!(b, vec![[0.5, 0.0], [1.0, 0.0]]);
+        assert_eq!(triangle, Some([[1.0, 0.0], [0.5, 0.0], [0.4, 0.0]]));
+        // On a vertex both parts share it and nothing is drawn.
+        let (a, b, triangle) = cut(&side, 0, 0.4);
+        assert_eq!((a.len(), b.len(), triangle), (2, 2, None));
     }
 }
