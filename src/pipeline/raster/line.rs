@@ -14,7 +14,9 @@
 //! ends where both Mesa drivers put them.)
 
 use super::{Rect, WinVertex};
-use crate::pipeline::fragment::{FragmentSetup, Lerp, Span, SpanFn, Targets};
+use crate::abi::gl::{GL_LEQUAL, GL_LESS};
+use crate::framebuffer::DEPTH_FAR;
+use crate::pipeline::fragment::{DrawTargets, FragmentSetup, Lerp, Span, SpanFn, Targets};
 
 /// Fixed-point position units per pixel (8 sub-pixel bits).
 const ONE: i128 = 256;
@@ -239,6 +241,13 @@ pub fn draw(
     targets: &mut Targets<'_>,
     stipple: Option<Stipple<'_>>,
 ) {
+    if width <= 1
+        && stipple.is_none()
+        && let Some(plot) = Plot::new(frag, targets)
+    {
+        aliased(a, b, flat, secondary, clip, plot, targets);
+        return;
+    }
     let (dx, dy) = (b.x - a.x, b.y - a.y);
     let len2 = dx * dx + dy * dy;
     let x_major = dx.abs() >= dy.abs();
@@ -348,6 +357,141 @@ pub fn draw(
             }
         }
     }
+}
+
+/// How a fragment of an aliased line is written in the common state (no
+/// texture, fog, alpha test, blending, stencil, logic op or query; one
+/// colour buffer; depth test off, `GL_LESS` or `GL_LEQUAL`): chosen once per
+/// line, so each fragment is a scalar test and store instead of a span call.
+#[derive(Clone, Copy)]
+struct Plot {
+    /// The depth function, `None` when depth is neither read nor written.
+    depth: Option<(bool, bool)>, // (less-or-equal, write)
+    mask: u32,
+}
+
+impl Plot {
+    fn new(frag: &FragmentSetup, targets: &Targets<'_>) -> Option<Plot> {
+        let simple = frag.texture.is_none()
+            && frag.ops.is_none()
+            && frag.stencil.is_none()
+            && frag.logic_op.is_none()
+            && frag.stipple.is_none()
+            && frag.samples.is_none()
+            && frag.targets != DrawTargets::FrontAndBack
+            && targets.color2.is_none();
+        if !simple {
+            return None;
+        }
+        let depth = match frag.depth {
+            None => None,
+            Some(d) if d.func == GL_LESS => Some((false, d.write)),
+            Some(d) if d.func == GL_LEQUAL => Some((true, d.write)),
+            Some(_) => return None,
+        };
+        Some(Plot {
+            depth,
+            mask: frag.color_mask,
+        })
+    }
+
+    /// One fragment, as the span functions would write it: depth clamped to
+    /// the buffer's range and rounded, tested and written, then the colour
+    /// under the mask.
+    #[inline(always)]
+    fn put(self, t: &mut Targets<'_>, x: usize, y: usize, z: f32, color: impl FnOnce() -> u32) {
+        let i = (y - t.y0) * t.width + x;
+        if let Some((or_equal, write)) = self.depth {
+            // The span functions' max/min: NaN becomes 0.
+            let z = if z > 0.0 { z } else { 0.0 };
+            let z = if z < DEPTH_FAR { z } else { DEPTH_FAR };
+            const TWO23: f32 = 8_388_608.0;
+            let z = if z < TWO23 { (z + TWO23) - TWO23 } else { z };
+            let stored = t.depth[i];
+            if !(z < stored || or_equal && z <= stored) {
+                return;
+            }
+            if write {
+                t.depth[i] = z;
+            }
+        }
+        let c = color();
+        let old = t.color[i];
+        t.color[i] = (c & self.mask) | (old & !self.mask);
+    }
+}
+
+/// A colour channel in [0, 255] units to a byte as the span functions
+/// convert it: clamped (NaN to 0), rounded to nearest, ties to even.
+#[inline(always)]
+fn channel_byte(v: f32) -> u32 {
+    let v = if v > 0.0 { v } else { 0.0 };
+    let v = if v < 255.0 { v } else { 255.0 };
+    v.round_ties_even() as u32
+}
+
+/// A width-1, unstippled, non-smooth segment in the common state: the
+/// per-line constants computed once, each fragment evaluated from its
+/// parameter t exactly as the general path does (so the bytes are the same).
+fn aliased(
+    a: &WinVertex,
+    b: &WinVertex,
+    flat: Option<u32>,
+    secondary: bool,
+    clip: &Rect,
+    plot: Plot,
+    targets: &mut Targets<'_>,
+) {
+    let (dx, dy) = (b.x - a.x, b.y - a.y);
+    let len2 = dx * dx + dy * dy;
+    let x_major = dx.abs() >= dy.abs();
+    let limit = if x_major {
+        (clip.x0 as i64 - 1, clip.x1 as i64 + 1)
+    } else {
+        (clip.y0 as i64 - 1, clip.y1 as i64 + 1)
+    };
+    let (za, dz) = (a.z, b.z - a.z);
+    let (qa, dq) = (a.inv_w, b.inv_w - a.inv_w);
+    // c·255/w at a, and its change to b, per channel (secondary in 4..7).
+    let mut ca = [0.0f32; 7];
+    let mut cd = [0.0f32; 7];
+    for k in 0..4 {
+        ca[k] = a.color[k] * 255.0 * a.inv_w;
+        cd[k] = b.color[k] * 255.0 * b.inv_w - ca[k];
+    }
+    for k in 0..3 {
+        ca[4 + k] = a.secondary[k] * 255.0 * a.inv_w;
+        cd[4 + k] = b.secondary[k] * 255.0 * b.inv_w - ca[4 + k];
+    }
+    let emit = |px: i64, py: i64| {
+        if !clip.contains(px, py) {
+            return;
+        }
+        // The fragment's parameter along the segment (spec eq. 3.1).
+        let t = if len2 > 0.0 {
+            (((px as f32 + 0.5 - a.x) * dx + (py as f32 + 0.5 - a.y) * dy) / len2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let z = za + dz * t;
+        let color = || match flat {
+            Some(c) => c,
+            None => {
+                let q = qa + dq * t;
+                let mut out = 0;
+                for k in 0..4 {
+                    let mut v = (ca[k] + cd[k] * t) / q;
+                    if secondary && k < 3 {
+                        v += (ca[4 + k] + cd[4 + k] * t) / q;
+                    }
+                    out |= channel_byte(v) << (8 * k);
+                }
+                out
+            }
+        };
+        plot.put(targets, px as usize, py as usize, z, color);
+    };
+    diamond_exit((a.x, a.y), (b.x, b.y), Some(limit), emit);
 }
 
 #[cfg(test)]
