@@ -248,6 +248,23 @@ pub fn draw(
         aliased(a, b, flat, secondary, clip, plot, targets);
         return;
     }
+    general(a, b, width, flat, secondary, clip, frag, span_fn, targets, stipple);
+}
+
+/// Any segment, each fragment a one-pixel span through `span_fn`.
+#[allow(clippy::too_many_arguments)]
+fn general(
+    a: &WinVertex,
+    b: &WinVertex,
+    width: u32,
+    flat: Option<u32>,
+    secondary: bool,
+    clip: &Rect,
+    frag: &FragmentSetup,
+    span_fn: SpanFn,
+    targets: &mut Targets<'_>,
+    stipple: Option<Stipple<'_>>,
+) {
     let (dx, dy) = (b.x - a.x, b.y - a.y);
     let len2 = dx * dx + dy * dy;
     let x_major = dx.abs() >= dy.abs();
@@ -532,6 +549,95 @@ mod tests {
             walk(a, b, None, false, |x, y| exact.push((x, y)));
             assert_eq!(fast, exact, "{a:?} -> {b:?}");
         }
+    }
+
+    #[test]
+    fn aliased_lines_write_what_the_span_path_writes() {
+        use crate::pipeline::fragment::{DepthTest, SpanInterpolation, select_span_fn};
+        use crate::pipeline::varyings::TexCoords;
+        use glam::Vec4;
+        let mut seed = 777u64;
+        let mut next = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 33) as f32 / (1u64 << 31) as f32
+        };
+        let tex = TexCoords::default();
+        let (w, h) = (40usize, 30usize);
+        let mut drawn = 0;
+        let clip = Rect {
+            x0: 2,
+            y0: 3,
+            x1: w - 4,
+            y1: h - 2,
+        };
+        for case in 0..600 {
+            let depth = match case % 3 {
+                0 => None,
+                1 => Some(DepthTest {
+                    func: GL_LESS,
+                    write: true,
+                }),
+                _ => Some(DepthTest {
+                    func: GL_LEQUAL,
+                    write: case % 2 == 0,
+                }),
+            };
+            let frag = FragmentSetup {
+                depth,
+                color_mask: if case % 5 == 0 { 0x00ff_00ff } else { !0 },
+                targets: DrawTargets::Front,
+                ops: None,
+                texture: None,
+                stencil: None,
+                logic_op: None,
+                stipple: None,
+                samples: None,
+            };
+            let mut vertex = || WinVertex {
+                x: next() * 50.0 - 5.0,
+                y: next() * 40.0 - 5.0,
+                z: next() * 16_777_215.0,
+                inv_w: 0.2 + next(),
+                color: Vec4::new(next(), next(), next(), next()),
+                secondary: Vec4::new(next(), next(), next(), 0.0),
+                eye: Default::default(),
+                fog: 0.0,
+                tex: &tex,
+            };
+            let (a, b) = (vertex(), vertex());
+            let flat = (case % 4 == 0).then_some(0x8040_20ff);
+            let secondary = case % 7 == 0;
+            let shading = if flat.is_some() {
+                SpanInterpolation::Flat
+            } else {
+                SpanInterpolation::Linear
+            };
+            let span_fn = select_span_fn(&frag, shading, secondary);
+            let start_depth: Vec<f32> = (0..w * h).map(|i| (i * 7919 % 16_777_216) as f32).collect();
+            let mut out = Vec::new();
+            for fast in [true, false] {
+                let mut color = vec![0x1234_5678u32; w * h];
+                let mut depth_buf = start_depth.clone();
+                let mut t = Targets {
+                    width: w,
+                    y0: 0,
+                    color: &mut color,
+                    color2: None,
+                    depth: &mut depth_buf,
+                    stencil: &mut [],
+                };
+                if fast {
+                    draw(&a, &b, 1, flat, secondary, &clip, &frag, span_fn, &mut t, None);
+                } else {
+                    general(&a, &b, 1, flat, secondary, &clip, &frag, span_fn, &mut t, None);
+                }
+                out.push((color, depth_buf));
+            }
+            assert!(out[0] == out[1], "case {case}");
+            drawn += usize::from(out[0].0.iter().any(|&c| c != 0x1234_5678));
+        }
+        // Many segments reach the clip rectangle and pass the depth test.
+        assert!(drawn > 250, "{drawn} of 600 segments drew");
     }
 
     #[test]
