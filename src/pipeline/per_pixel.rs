@@ -73,10 +73,22 @@ impl PerPixelSetup {
     }
 }
 
+/// A flat-shaded primitive's colours.
+#[derive(Clone, Copy, Debug)]
+pub struct FlatColor {
+    /// The packed colour sum, for untextured fragments.
+    pub sum: u32,
+    /// The primary colour's bytes and the secondary colour × 255
+    /// (unrounded; zero without a colour sum), for the texture
+    /// environment: the secondary colour is added after it (§3.9).
+    pub primary: [f32; 4],
+    pub secondary: [f32; 3],
+}
+
 /// How a triangle's pixels get their colour.
 pub enum ColorSource<'a> {
-    /// One packed colour.
-    Flat(u32),
+    /// The provoking vertex's colours.
+    Flat(FlatColor),
     /// The vertices' colours, interpolated.
     Smooth,
     /// The lighting equation per pixel, for the face `side` (0 front, 1 back).
@@ -228,7 +240,7 @@ pub fn draw_triangle(
                     let lerp = |a: &[DVec4; 3]| a[0] * pw[0] + a[1] * pw[1] + a[2] * pw[2];
                     let Some(tex) = &texturing else {
                         return match &color_source {
-                            ColorSource::Flat(c) => *c,
+                            ColorSource::Flat(c) => c.sum,
                             ColorSource::Smooth => pack_f64(lerp(&smooth).to_array()),
                             ColorSource::Phong(shader, side) => {
                                 let (pos, n) = phong_inputs(w, &lens, pw, *side);
@@ -239,9 +251,7 @@ pub fn draw_triangle(
                     // The primary and secondary colours × 255, unrounded,
                     // for the texture environment.
                     let (primary, secondary) = match &color_source {
-                        // A flat colour has its secondary colour in it
-                        // already, as the default path draws it.
-                        ColorSource::Flat(c) => (c.to_le_bytes().map(f32::from), [0.0; 3]),
+                        ColorSource::Flat(c) => (c.primary, c.secondary),
                         ColorSource::Smooth => {
                             let (c, s) = (lerp(&smooth) * 255.0, lerp(&smooth_secondary) * 255.0);
                             (c.as_vec4().to_array(), s.truncate().as_vec3().to_array())

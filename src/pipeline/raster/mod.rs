@@ -15,7 +15,7 @@ use super::clip::ClipVolume;
 use super::fragment::{
     DrawTargets, FragmentSetup, Lerp, Span, SpanInterpolation, Targets, pack_unit_color, select_span_fn,
 };
-use super::per_pixel::{self, ColorSource, PerPixelSetup};
+use super::per_pixel::{self, ColorSource, FlatColor, PerPixelSetup};
 use super::sink::{self, Face, Order, Sink};
 use super::varyings::{MAX_UNITS, TexCoords};
 use super::{EyeAttribs, Vertex};
@@ -309,7 +309,7 @@ impl RasterSetup {
         &self,
         tri: [&WinVertex; 3],
         side: usize,
-        flat_color: Option<u32>,
+        flat_color: Option<FlatColor>,
         f: &FragmentSetup,
         fb: &mut Framebuffer,
         scene: &mut Scene,
@@ -345,6 +345,25 @@ impl RasterSetup {
             c += flat.secondary[side].truncate().extend(0.0);
         }
         pack_unit_color(c)
+    }
+
+    /// The colours of a flat triangle whose provoking vertex is `flat`:
+    /// the sum for untextured fragments, the primary and secondary colours
+    /// apart for textured ones. Without a colour sum the primary colour is
+    /// the packed one a flat span carries; with one, the spans interpolate
+    /// it unrounded (as llvmpipe does), and the per-pixel path takes the same.
+    fn flat_colors(&self, flat: &Vertex, side: usize) -> FlatColor {
+        let (primary, secondary) = if self.secondary {
+            let c = flat.color[side].clamp(Vec4::ZERO, Vec4::ONE) * 255.0;
+            (c.to_array(), (flat.secondary[side].truncate() * 255.0).to_array())
+        } else {
+            (pack_unit_color(flat.color[side]).to_le_bytes().map(f32::from), [0.0; 3])
+        };
+        FlatColor {
+            sum: self.flat_color(flat, side),
+            primary,
+            secondary,
+        }
     }
 
     /// Rasterizes a primitive through clipping, facing, culling and
@@ -602,11 +621,6 @@ impl Sink for Rasterizer<'_> {
     fn fill(&mut self, setup: &RasterSetup, win: &[WinVertex], face: Face<'_>, _clipped: bool) {
         let snapped = self.snapped.take();
         let side = face.side;
-        let flat_color = face.flat.map(|f| setup.flat_color(f, side));
-        let shading = match flat_color {
-            Some(_) => SpanInterpolation::Flat,
-            None => setup.smooth_shading(win),
-        };
         // Back faces have their own stencil state (points and lines, also
         // of polygons, are tested as front faces).
         let front = self.counter_clockwise == setup.front_is_ccw;
@@ -615,13 +629,32 @@ impl Sink for Rasterizer<'_> {
         } else {
             &setup.back_fill_fragment
         };
+        let flat_colors = face.flat.map(|v| setup.flat_colors(v, side));
+        let mut flat_color = flat_colors.map(|c| c.sum);
+        // A textured flat polygon adds its secondary colour after texturing
+        // (§3.9): its spans interpolate the constant primary and secondary
+        // colours as a smooth polygon's do (a flat span has one colour).
+        let constant: Vec<WinVertex>;
+        let mut spans_win = win;
+        if let (Some(c), true) = (flat_colors, setup.secondary && f.texture.is_some()) {
+            let color = Vec4::from_array(c.primary) / 255.0;
+            let secondary = Vec4::from_array([c.secondary[0], c.secondary[1], c.secondary[2], 0.0]) / 255.0;
+            constant = win.iter().map(|w| WinVertex { color, secondary, ..*w }).collect();
+            spans_win = &constant;
+            flat_color = None;
+        }
+        let shading = match flat_color {
+            Some(_) => SpanInterpolation::Flat,
+            None => setup.smooth_shading(spans_win),
+        };
         let span_fn = select_span_fn(f, shading, setup.secondary);
         let mut fragment = None;
         for i in 1..win.len() - 1 {
             let tri = [&win[0], &win[i], &win[i + 1]];
-            if setup.per_pixel_triangle(tri, side, flat_color, f, self.fb, self.scene) {
+            if setup.per_pixel_triangle(tri, side, flat_colors, f, self.fb, self.scene) {
                 continue;
             }
+            let tri = [&spans_win[0], &spans_win[i], &spans_win[i + 1]];
             let fragment = *fragment.get_or_insert_with(|| self.scene.fragment_index(f));
             let tri_setup = TriangleSetup::new(
                 tri,
