@@ -200,6 +200,7 @@ pub fn draw_triangle(
     });
     let smooth_secondary = w.map(|x| if secondary { x.secondary.as_dvec4() } else { DVec4::ZERO });
     let base = w.map(|x| x.eye.color.as_dvec4());
+    let mut lods = LodCache::new(px_lo, px_hi);
     for py in py_lo..=py_hi {
         let cy = py * one + half;
         // The row's covered columns, exactly: edge k is E(px) = c_k + k_k·px
@@ -261,7 +262,7 @@ pub fn draw_triangle(
                             shader.lit(*side, pos, n, lerp(&base).to_array())
                         }
                     };
-                    tex.color(&weights, px, py, l, primary, secondary)
+                    tex.color(&weights, &mut lods, px, py, l, primary, secondary)
                 };
                 // The fog coordinate, perspective-correct.
                 let pw = [l[0] * inv_w[0], l[1] * inv_w[1], l[2] * inv_w[2]];
@@ -363,9 +364,11 @@ impl<'a> Texturing<'a> {
     /// unit's texel, the environments in unit order from the primary
     /// colour, then the secondary colour added (§3.9), as the default path
     /// ([`super::fragment`]) does.
+    #[allow(clippy::too_many_arguments)]
     fn color(
         &self,
         weights: &Weights<'_>,
+        lods: &mut LodCache,
         px: i128,
         py: i128,
         l: [f64; 3],
@@ -378,7 +381,7 @@ impl<'a> Texturing<'a> {
             let h = self.homogeneous(slot, l);
             let c = [h.x / h.w, h.y / h.w, h.z / h.w];
             let lambda = if stage.needs_lod() {
-                self.lambda(stage, slot, weights, px, py)
+                lods.get(slot, px, py, || self.lambda(stage, slot, weights, px, py))
             } else {
                 0.0
             };
@@ -416,6 +419,48 @@ impl<'a> Texturing<'a> {
         let p0 = at(left, upper);
         let (dx, dy) = (diff(at(left + 1, upper), p0), diff(at(left, upper - 1), p0));
         stage.lambda(rho_squared(dx, dy, stage.size()))
+    }
+}
+
+/// Each unit's λ of the 2×2 quads of one quad row (pixel rows 2k, 2k+1)
+/// of a triangle, computed at the quad's first covered pixel and taken by
+/// its others: λ is a function of the quad alone.
+struct LodCache {
+    /// The quad row held (`py >> 1`).
+    row: Option<i128>,
+    /// The first quad column (`px_lo >> 1`).
+    col0: i128,
+    /// Per quad column, per unit slot: λ, or NaN while not computed.
+    lambdas: Vec<[f32; MAX_UNITS]>,
+}
+
+impl LodCache {
+    fn new(px_lo: i128, px_hi: i128) -> LodCache {
+        let (col0, col1) = (px_lo >> 1, px_hi >> 1);
+        LodCache {
+            row: None,
+            col0,
+            lambdas: vec![[f32::NAN; MAX_UNITS]; (col1 - col0 + 1).max(0) as usize],
+        }
+    }
+
+    /// Unit `slot`'s λ at pixel (`px`, `py`), from `compute` the first time
+    /// its quad asks. Rows come in order, so a new quad row starts afresh.
+    fn get(&mut self, slot: usize, px: i128, py: i128, compute: impl FnOnce() -> f32) -> f32 {
+        if self.row != Some(py >> 1) {
+            self.row = Some(py >> 1);
+            self.lambdas.fill([f32::NAN; MAX_UNITS]);
+        }
+        let Some(quad) = usize::try_from((px >> 1) - self.col0)
+            .ok()
+            .and_then(|i| self.lambdas.get_mut(i))
+        else {
+            return compute();
+        };
+        if quad[slot].is_nan() {
+            quad[slot] = compute();
+        }
+        quad[slot]
     }
 }
 
