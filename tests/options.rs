@@ -148,6 +148,7 @@ const EXACT_PER_PIXEL: Mode = &[("SOFTGL_QUALITY", "exact"), ("SOFTGL_SHADING", 
 /// the lit sphere). Untextured, as the per-pixel path drew them before, the
 /// same programs were 22% to 92% off.
 const TEXTURED: &[(&str, Mode, f64, u8)] = &[
+    ("flat_secondary_texture", EXACT, 0.1, 2),
     ("multitexture_arrays_lists", EXACT, 0.2, 155),
     ("multitexture_combine", EXACT, 0.1, 3),
     ("multitexture_four_units", EXACT, 0.1, 4),
