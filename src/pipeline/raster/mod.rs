@@ -636,7 +636,7 @@ impl Sink for Rasterizer<'_> {
                 f.texture.as_ref().map(|t| &*t.0),
                 &mut self.scene.tex_planes,
             );
-            if let Some(t) = tri_setup {
+            if let Some(t) = &tri_setup {
                 self.scene.add(t, self.fb);
             }
         }

@@ -177,7 +177,7 @@ impl Scene {
 
     /// Bins a triangle set up with [`Self::fragment_index`]; flushes into
     /// `fb` when the scene is full.
-    pub fn add(&mut self, tri: TriangleSetup, fb: &mut Framebuffer) {
+    pub fn add(&mut self, tri: &TriangleSetup, fb: &mut Framebuffer) {
         if self.bands.is_empty() {
             let row_bytes = (fb.width * 4).max(1);
             self.band_height = (BAND_BYTES / row_bytes).clamp(4, 64);
@@ -190,7 +190,8 @@ impl Scene {
             self.bands[b as usize].push(index);
         }
         self.work += tri.bounding_pixels() + TRIANGLE_WORK;
-        self.triangles.push(tri);
+        // By reference: the set-up is copied once, into the scene.
+        self.triangles.push(tri.clone());
         if self.triangles.len() >= MAX_TRIANGLES {
             self.flush(fb);
         }
