@@ -177,7 +177,7 @@ impl Scene {
 
     /// Bins a triangle set up with [`Self::fragment_index`]; flushes into
     /// `fb` when the scene is full.
-    pub fn add(&mut self, tri: TriangleSetup, fb: &mut Framebuffer) {
+    pub fn add(&mut self, tri: &TriangleSetup, fb: &mut Framebuffer) {
         if self.triangles.capacity() == 0 {
             // Room for a full scene at once: growing by doubling would copy
             // the triangles (and touch fresh pages) at every step, and pages
@@ -196,7 +196,8 @@ impl Scene {
             self.bands[b as usize].push(index);
         }
         self.work += tri.bounding_pixels() + TRIANGLE_WORK;
-        self.triangles.push(tri);
+        // By reference: the set-up is copied once, into the scene.
+        self.triangles.push(tri.clone());
         if self.triangles.len() >= MAX_TRIANGLES {
             self.flush(fb);
         }
