@@ -15,7 +15,7 @@
 
 use super::{Rect, WinVertex};
 use crate::abi::gl::{GL_LEQUAL, GL_LESS};
-use crate::framebuffer::DEPTH_FAR;
+use crate::framebuffer::{DEPTH_FAR, DEPTH_MAX};
 use crate::pipeline::fragment::{DrawTargets, FragmentSetup, Lerp, Span, SpanFn, Targets};
 
 /// Fixed-point position units per pixel (8 sub-pixel bits).
@@ -402,6 +402,8 @@ impl Plot {
         }
         let depth = match frag.depth {
             None => None,
+            // GL_DEPTH_CLAMP narrows the range: the span functions clamp.
+            Some(d) if d.range != [0, DEPTH_MAX] => return None,
             Some(d) if d.func == GL_LESS => Some((false, d.write)),
             Some(d) if d.func == GL_LEQUAL => Some((true, d.write)),
             Some(_) => return None,
@@ -576,10 +578,12 @@ mod tests {
                 1 => Some(DepthTest {
                     func: GL_LESS,
                     write: true,
+                    range: [0, DEPTH_MAX],
                 }),
                 _ => Some(DepthTest {
                     func: GL_LEQUAL,
                     write: case % 2 == 0,
+                    range: [0, DEPTH_MAX],
                 }),
             };
             let frag = FragmentSetup {
