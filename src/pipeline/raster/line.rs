@@ -576,10 +576,12 @@ mod tests {
                 1 => Some(DepthTest {
                     func: GL_LESS,
                     write: true,
+                    range: [0, crate::framebuffer::DEPTH_MAX],
                 }),
                 _ => Some(DepthTest {
                     func: GL_LEQUAL,
                     write: case % 2 == 0,
+                    range: [0, crate::framebuffer::DEPTH_MAX],
                 }),
             };
             let frag = FragmentSetup {
