@@ -281,7 +281,7 @@ fn every_declared_function_is_exported() {
     let syms = String::from_utf8_lossy(&nm.stdout).to_string();
     let exported: std::collections::BTreeSet<&str> = syms.lines().filter_map(|l| l.split_whitespace().nth(2)).collect();
     let mut missing = Vec::new();
-    for h in ["gl.h", "glu.h", "osmesa.h", "glut.h"] {
+    for h in ["gl.h", "glext.h", "glu.h", "osmesa.h", "glut.h"] {
         let text = std::fs::read_to_string(root().join("include/GL").join(h)).unwrap();
         for line in text.lines() {
             let line = line.trim_start();
@@ -301,5 +301,88 @@ fn every_declared_function_is_exported() {
         missing.is_empty(),
         "declared but not exported by {}: {missing:?}",
         lib.display()
+    );
+}
+
+/// The names of the functions softgl's `glext.h` declares (under
+/// `GL_GLEXT_PROTOTYPES`).
+fn glext_declared_functions() -> std::collections::BTreeSet<String> {
+    let text = std::fs::read_to_string(root().join("include/GL/glext.h")).unwrap();
+    text.lines()
+        .filter(|l| !l.starts_with('#') && !l.contains("typedef"))
+        .filter_map(|l| l.split('(').next())
+        .filter_map(|head| head.rsplit([' ', '*']).next())
+        .filter(|n| n.starts_with("gl"))
+        .map(str::to_string)
+        .collect()
+}
+
+/// The text of one `#ifndef NAME` ... `#endif /* NAME */` block of the
+/// system glext.h (a version's or an extension's).
+fn system_glext_block(text: &str, name: &str) -> Option<String> {
+    let start = text.find(&format!("#ifndef {name}\n"))?;
+    let end = text[start..].find(&format!("#endif /* {name} */"))?;
+    Some(text[start..start + end].to_string())
+}
+
+/// glext.h carries, for every extension softgl lists that the system glext.h
+/// knows, its `#ifdef` macro and the system's prototypes of its functions
+/// (and those of GL 1.4 and 1.5), with the same types.
+#[test]
+fn glext_h_has_the_listed_extensions_macros_and_prototypes() {
+    require_system_header("glext.h");
+    let system = std::fs::read_to_string("/usr/include/GL/glext.h").unwrap();
+    // Parsed as the other headers' prototypes are: `APIENTRY` is glext.h's
+    // spelling of `GLAPIENTRY`.
+    let system_named = system
+        .replace("APIENTRY gl", "GLAPIENTRY gl")
+        .replace("GLGLAPIENTRY", "GLAPIENTRY");
+    let ours_gl = std::fs::read_to_string(root().join("include/GL/gl.h")).unwrap();
+    let ours_glext = std::fs::read_to_string(root().join("include/GL/glext.h")).unwrap();
+    let declared = glext_declared_functions();
+    let mut wrong = Vec::new();
+    let mut decls = Vec::new();
+    let groups = ["GL_VERSION_1_4", "GL_VERSION_1_5"]
+        .into_iter()
+        .chain(softgl::gl::version::EXTENSIONS.iter().copied());
+    for group in groups {
+        let Some(block) = system_glext_block(&system_named, group) else {
+            continue;
+        };
+        let define = format!("#define {group} 1\n");
+        if !ours_gl.contains(&define) && !ours_glext.contains(&define) {
+            wrong.push(format!("{group} is not defined"));
+        }
+        let path = scratch(&format!("{group}.h"));
+        std::fs::write(&path, &block).unwrap();
+        for (name, decl) in system_prototypes(path.to_str().unwrap(), None) {
+            if !declared.contains(&name) && !ours_gl.contains(&format!(" {name}(")) {
+                wrong.push(format!("{group}'s {name} is not declared"));
+            }
+            decls.push(decl);
+        }
+    }
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+    assert!(decls.len() > 150, "only {} prototypes found", decls.len());
+    let mut src = String::from("#define GL_GLEXT_PROTOTYPES 1\n#include <GL/gl.h>\n#include <GL/glext.h>\n");
+    src.push_str("#undef GLAPI\n#define GLAPI extern\n");
+    for d in &decls {
+        src.push_str(d);
+        src.push_str(";\n");
+    }
+    let c = scratch("glext_protos.c");
+    std::fs::write(&c, &src).unwrap();
+    let out = Command::new("cc")
+        .arg("-c")
+        .arg(format!("-I{}", root().join("include").display()))
+        .arg(&c)
+        .arg("-o")
+        .arg(scratch("glext_protos.o"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "glext.h prototype mismatch:\n{}",
+        String::from_utf8_lossy(&out.stderr)
     );
 }

@@ -120,7 +120,7 @@ extern void *glutBitmapHelvetica18;
 /// prototypes can come before its body (gl.h includes glext.h after its own
 /// include guard, and glext.h includes gl.h).
 const PTR_TYPES: &str = "#ifndef SOFTGL_GL_PTR_TYPES\n#define SOFTGL_GL_PTR_TYPES 1\n#include <stdint.h>\n\
-typedef intptr_t GLsizeiptr;\ntypedef intptr_t GLintptr;\n#endif";
+typedef intptr_t GLsizeiptr;\ntypedef intptr_t GLintptr;\ntypedef intptr_t GLsizeiptrARB;\ntypedef intptr_t GLintptrARB;\n#endif";
 
 /// The OpenGL 1.4+ entry points softgl exports (src/ffi/glext/), declared
 /// in glext.h only under GL_GLEXT_PROTOTYPES as Mesa's glext.h does (so that
@@ -181,7 +181,7 @@ fn headers() -> Vec<(Header, Vec<String>)> {
             Header {
                 file: "glext.h",
                 guard: "__gl_glext_h_",
-                sources: &["src/abi/glext.rs"],
+                sources: &["src/abi/glext.rs", "src/abi/glext_ext.rs"],
                 sys_includes: &["GL/gl.h"],
                 after_includes: format!("{PTR_TYPES}\n#define GL_VERSION_1_4 1\n#define GL_VERSION_1_5 1\n"),
                 trailer: Some(glext_prototypes()),

@@ -9,10 +9,110 @@
 #include <stdint.h>
 typedef intptr_t GLsizeiptr;
 typedef intptr_t GLintptr;
+typedef intptr_t GLsizeiptrARB;
+typedef intptr_t GLintptrARB;
 #endif
 #define GL_VERSION_1_4 1
 #define GL_VERSION_1_5 1
 
+
+#define GL_ARB_point_parameters 1
+
+#define GL_ARB_occlusion_query 1
+
+#define GL_ARB_texture_env_add 1
+
+#define GL_ARB_texture_env_combine 1
+
+#define GL_ARB_texture_cube_map 1
+
+#define GL_ARB_texture_env_crossbar 1
+
+#define GL_ARB_texture_env_dot3 1
+
+#define GL_ARB_transpose_matrix 1
+
+#define GL_ARB_window_pos 1
+
+#define GL_ARB_vertex_buffer_object 1
+
+#define GL_EXT_blend_color 1
+
+#define GL_EXT_blend_func_separate 1
+
+#define GL_EXT_blend_minmax 1
+
+#define GL_EXT_blend_subtract 1
+
+#define GL_EXT_fog_coord 1
+
+#define GL_EXT_multi_draw_arrays 1
+
+#define GL_EXT_point_parameters 1
+
+#define GL_EXT_provoking_vertex 1
+
+#define GL_EXT_rescale_normal 1
+
+#define GL_EXT_secondary_color 1
+
+#define GL_EXT_separate_specular_color 1
+
+#define GL_MESA_window_pos 1
+
+#define GL_EXT_stencil_wrap 1
+
+#define GL_ATI_separate_stencil 1
+
+#define GL_EXT_stencil_two_side 1
+
+#define GL_EXT_texture_env_add 1
+
+#define GL_ARB_depth_texture 1
+
+#define GL_ARB_shadow 1
+
+#define GL_EXT_shadow_funcs 1
+
+#define GL_ARB_texture_border_clamp 1
+
+#define GL_SGIS_texture_border_clamp 1
+
+#define GL_SGIS_texture_edge_clamp 1
+
+#define GL_ARB_texture_mirrored_repeat 1
+
+#define GL_IBM_texture_mirrored_repeat 1
+
+#define GL_NV_blend_square 1
+
+#define GL_EXT_bgra 1
+
+#define GL_EXT_packed_pixels 1
+
+#define GL_SGIS_generate_mipmap 1
+
+#define GL_SGIS_texture_lod 1
+
+#define GL_EXT_texture_lod_bias 1
+
+#define GL_EXT_texture3D 1
+
+#define GL_EXT_vertex_array 1
+
+#define GL_EXT_vertex_array_bgra 1
+
+#define GL_OES_read_format 1
+
+#define GL_ARB_map_buffer_range 1
+
+#define GL_ARB_depth_clamp 1
+
+#define GL_NV_depth_clamp 1
+
+#define GL_EXT_packed_depth_stencil 1
+
+#define GL_NV_packed_depth_stencil 1
 
 #define GL_BLEND_DST_RGB 32968
 
@@ -200,6 +300,430 @@ typedef intptr_t GLintptr;
 
 #define GL_PROVOKING_VERTEX_EXT 36431
 
+#define GL_POINT_SIZE_MIN_ARB 33062
+
+#define GL_POINT_SIZE_MAX_ARB 33063
+
+#define GL_POINT_FADE_THRESHOLD_SIZE_ARB 33064
+
+#define GL_POINT_DISTANCE_ATTENUATION_ARB 33065
+
+#define GL_QUERY_COUNTER_BITS_ARB 34916
+
+#define GL_CURRENT_QUERY_ARB 34917
+
+#define GL_QUERY_RESULT_ARB 34918
+
+#define GL_QUERY_RESULT_AVAILABLE_ARB 34919
+
+#define GL_SAMPLES_PASSED_ARB 35092
+
+#define GL_COMBINE_ARB 34160
+
+#define GL_COMBINE_RGB_ARB 34161
+
+#define GL_COMBINE_ALPHA_ARB 34162
+
+#define GL_SOURCE0_RGB_ARB 34176
+
+#define GL_SOURCE1_RGB_ARB 34177
+
+#define GL_SOURCE2_RGB_ARB 34178
+
+#define GL_SOURCE0_ALPHA_ARB 34184
+
+#define GL_SOURCE1_ALPHA_ARB 34185
+
+#define GL_SOURCE2_ALPHA_ARB 34186
+
+#define GL_OPERAND0_RGB_ARB 34192
+
+#define GL_OPERAND1_RGB_ARB 34193
+
+#define GL_OPERAND2_RGB_ARB 34194
+
+#define GL_OPERAND0_ALPHA_ARB 34200
+
+#define GL_OPERAND1_ALPHA_ARB 34201
+
+#define GL_OPERAND2_ALPHA_ARB 34202
+
+#define GL_RGB_SCALE_ARB 34163
+
+#define GL_ADD_SIGNED_ARB 34164
+
+#define GL_INTERPOLATE_ARB 34165
+
+#define GL_SUBTRACT_ARB 34023
+
+#define GL_CONSTANT_ARB 34166
+
+#define GL_PRIMARY_COLOR_ARB 34167
+
+#define GL_PREVIOUS_ARB 34168
+
+#define GL_NORMAL_MAP_ARB 34065
+
+#define GL_REFLECTION_MAP_ARB 34066
+
+#define GL_TEXTURE_CUBE_MAP_ARB 34067
+
+#define GL_TEXTURE_BINDING_CUBE_MAP_ARB 34068
+
+#define GL_TEXTURE_CUBE_MAP_POSITIVE_X_ARB 34069
+
+#define GL_TEXTURE_CUBE_MAP_NEGATIVE_X_ARB 34070
+
+#define GL_TEXTURE_CUBE_MAP_POSITIVE_Y_ARB 34071
+
+#define GL_TEXTURE_CUBE_MAP_NEGATIVE_Y_ARB 34072
+
+#define GL_TEXTURE_CUBE_MAP_POSITIVE_Z_ARB 34073
+
+#define GL_TEXTURE_CUBE_MAP_NEGATIVE_Z_ARB 34074
+
+#define GL_PROXY_TEXTURE_CUBE_MAP_ARB 34075
+
+#define GL_MAX_CUBE_MAP_TEXTURE_SIZE_ARB 34076
+
+#define GL_DOT3_RGB_ARB 34478
+
+#define GL_DOT3_RGBA_ARB 34479
+
+#define GL_TRANSPOSE_MODELVIEW_MATRIX_ARB 34019
+
+#define GL_TRANSPOSE_PROJECTION_MATRIX_ARB 34020
+
+#define GL_TRANSPOSE_TEXTURE_MATRIX_ARB 34021
+
+#define GL_TRANSPOSE_COLOR_MATRIX_ARB 34022
+
+#define GL_BUFFER_SIZE_ARB 34660
+
+#define GL_BUFFER_USAGE_ARB 34661
+
+#define GL_ARRAY_BUFFER_ARB 34962
+
+#define GL_ELEMENT_ARRAY_BUFFER_ARB 34963
+
+#define GL_ARRAY_BUFFER_BINDING_ARB 34964
+
+#define GL_ELEMENT_ARRAY_BUFFER_BINDING_ARB 34965
+
+#define GL_VERTEX_ARRAY_BUFFER_BINDING_ARB 34966
+
+#define GL_NORMAL_ARRAY_BUFFER_BINDING_ARB 34967
+
+#define GL_COLOR_ARRAY_BUFFER_BINDING_ARB 34968
+
+#define GL_INDEX_ARRAY_BUFFER_BINDING_ARB 34969
+
+#define GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING_ARB 34970
+
+#define GL_EDGE_FLAG_ARRAY_BUFFER_BINDING_ARB 34971
+
+#define GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING_ARB 34972
+
+#define GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING_ARB 34973
+
+#define GL_WEIGHT_ARRAY_BUFFER_BINDING_ARB 34974
+
+#define GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING_ARB 34975
+
+#define GL_READ_ONLY_ARB 35000
+
+#define GL_WRITE_ONLY_ARB 35001
+
+#define GL_READ_WRITE_ARB 35002
+
+#define GL_BUFFER_ACCESS_ARB 35003
+
+#define GL_BUFFER_MAPPED_ARB 35004
+
+#define GL_BUFFER_MAP_POINTER_ARB 35005
+
+#define GL_STREAM_DRAW_ARB 35040
+
+#define GL_STREAM_READ_ARB 35041
+
+#define GL_STREAM_COPY_ARB 35042
+
+#define GL_STATIC_DRAW_ARB 35044
+
+#define GL_STATIC_READ_ARB 35045
+
+#define GL_STATIC_COPY_ARB 35046
+
+#define GL_DYNAMIC_DRAW_ARB 35048
+
+#define GL_DYNAMIC_READ_ARB 35049
+
+#define GL_DYNAMIC_COPY_ARB 35050
+
+#define GL_CONSTANT_COLOR_EXT 32769
+
+#define GL_ONE_MINUS_CONSTANT_COLOR_EXT 32770
+
+#define GL_CONSTANT_ALPHA_EXT 32771
+
+#define GL_ONE_MINUS_CONSTANT_ALPHA_EXT 32772
+
+#define GL_BLEND_COLOR_EXT 32773
+
+#define GL_BLEND_DST_RGB_EXT 32968
+
+#define GL_BLEND_SRC_RGB_EXT 32969
+
+#define GL_BLEND_DST_ALPHA_EXT 32970
+
+#define GL_BLEND_SRC_ALPHA_EXT 32971
+
+#define GL_MIN_EXT 32775
+
+#define GL_MAX_EXT 32776
+
+#define GL_FUNC_ADD_EXT 32774
+
+#define GL_BLEND_EQUATION_EXT 32777
+
+#define GL_FUNC_SUBTRACT_EXT 32778
+
+#define GL_FUNC_REVERSE_SUBTRACT_EXT 32779
+
+#define GL_FOG_COORDINATE_SOURCE_EXT 33872
+
+#define GL_FOG_COORDINATE_EXT 33873
+
+#define GL_FRAGMENT_DEPTH_EXT 33874
+
+#define GL_CURRENT_FOG_COORDINATE_EXT 33875
+
+#define GL_FOG_COORDINATE_ARRAY_TYPE_EXT 33876
+
+#define GL_FOG_COORDINATE_ARRAY_STRIDE_EXT 33877
+
+#define GL_FOG_COORDINATE_ARRAY_POINTER_EXT 33878
+
+#define GL_FOG_COORDINATE_ARRAY_EXT 33879
+
+#define GL_POINT_SIZE_MIN_EXT 33062
+
+#define GL_POINT_SIZE_MAX_EXT 33063
+
+#define GL_POINT_FADE_THRESHOLD_SIZE_EXT 33064
+
+#define GL_DISTANCE_ATTENUATION_EXT 33065
+
+#define GL_RESCALE_NORMAL_EXT 32826
+
+#define GL_COLOR_SUM_EXT 33880
+
+#define GL_CURRENT_SECONDARY_COLOR_EXT 33881
+
+#define GL_SECONDARY_COLOR_ARRAY_SIZE_EXT 33882
+
+#define GL_SECONDARY_COLOR_ARRAY_TYPE_EXT 33883
+
+#define GL_SECONDARY_COLOR_ARRAY_STRIDE_EXT 33884
+
+#define GL_SECONDARY_COLOR_ARRAY_POINTER_EXT 33885
+
+#define GL_SECONDARY_COLOR_ARRAY_EXT 33886
+
+#define GL_LIGHT_MODEL_COLOR_CONTROL_EXT 33272
+
+#define GL_SINGLE_COLOR_EXT 33273
+
+#define GL_SEPARATE_SPECULAR_COLOR_EXT 33274
+
+#define GL_INCR_WRAP_EXT 34055
+
+#define GL_DECR_WRAP_EXT 34056
+
+#define GL_STENCIL_BACK_FUNC_ATI 34816
+
+#define GL_STENCIL_BACK_FAIL_ATI 34817
+
+#define GL_STENCIL_BACK_PASS_DEPTH_FAIL_ATI 34818
+
+#define GL_STENCIL_BACK_PASS_DEPTH_PASS_ATI 34819
+
+#define GL_STENCIL_TEST_TWO_SIDE_EXT 35088
+
+#define GL_ACTIVE_STENCIL_FACE_EXT 35089
+
+#define GL_DEPTH_COMPONENT16_ARB 33189
+
+#define GL_DEPTH_COMPONENT24_ARB 33190
+
+#define GL_DEPTH_COMPONENT32_ARB 33191
+
+#define GL_TEXTURE_DEPTH_SIZE_ARB 34890
+
+#define GL_DEPTH_TEXTURE_MODE_ARB 34891
+
+#define GL_TEXTURE_COMPARE_MODE_ARB 34892
+
+#define GL_TEXTURE_COMPARE_FUNC_ARB 34893
+
+#define GL_COMPARE_R_TO_TEXTURE_ARB 34894
+
+#define GL_CLAMP_TO_BORDER_ARB 33069
+
+#define GL_CLAMP_TO_BORDER_SGIS 33069
+
+#define GL_CLAMP_TO_EDGE_SGIS 33071
+
+#define GL_MIRRORED_REPEAT_ARB 33648
+
+#define GL_MIRRORED_REPEAT_IBM 33648
+
+#define GL_BGR_EXT 32992
+
+#define GL_BGRA_EXT 32993
+
+#define GL_UNSIGNED_BYTE_3_3_2_EXT 32818
+
+#define GL_UNSIGNED_SHORT_4_4_4_4_EXT 32819
+
+#define GL_UNSIGNED_SHORT_5_5_5_1_EXT 32820
+
+#define GL_UNSIGNED_INT_8_8_8_8_EXT 32821
+
+#define GL_UNSIGNED_INT_10_10_10_2_EXT 32822
+
+#define GL_GENERATE_MIPMAP_SGIS 33169
+
+#define GL_GENERATE_MIPMAP_HINT_SGIS 33170
+
+#define GL_TEXTURE_MIN_LOD_SGIS 33082
+
+#define GL_TEXTURE_MAX_LOD_SGIS 33083
+
+#define GL_TEXTURE_BASE_LEVEL_SGIS 33084
+
+#define GL_TEXTURE_MAX_LEVEL_SGIS 33085
+
+#define GL_MAX_TEXTURE_LOD_BIAS_EXT 34045
+
+#define GL_TEXTURE_FILTER_CONTROL_EXT 34048
+
+#define GL_TEXTURE_LOD_BIAS_EXT 34049
+
+#define GL_PACK_SKIP_IMAGES_EXT 32875
+
+#define GL_PACK_IMAGE_HEIGHT_EXT 32876
+
+#define GL_UNPACK_SKIP_IMAGES_EXT 32877
+
+#define GL_UNPACK_IMAGE_HEIGHT_EXT 32878
+
+#define GL_TEXTURE_3D_EXT 32879
+
+#define GL_PROXY_TEXTURE_3D_EXT 32880
+
+#define GL_TEXTURE_DEPTH_EXT 32881
+
+#define GL_TEXTURE_WRAP_R_EXT 32882
+
+#define GL_MAX_3D_TEXTURE_SIZE_EXT 32883
+
+#define GL_VERTEX_ARRAY_EXT 32884
+
+#define GL_NORMAL_ARRAY_EXT 32885
+
+#define GL_COLOR_ARRAY_EXT 32886
+
+#define GL_INDEX_ARRAY_EXT 32887
+
+#define GL_TEXTURE_COORD_ARRAY_EXT 32888
+
+#define GL_EDGE_FLAG_ARRAY_EXT 32889
+
+#define GL_VERTEX_ARRAY_SIZE_EXT 32890
+
+#define GL_VERTEX_ARRAY_TYPE_EXT 32891
+
+#define GL_VERTEX_ARRAY_STRIDE_EXT 32892
+
+#define GL_VERTEX_ARRAY_COUNT_EXT 32893
+
+#define GL_NORMAL_ARRAY_TYPE_EXT 32894
+
+#define GL_NORMAL_ARRAY_STRIDE_EXT 32895
+
+#define GL_NORMAL_ARRAY_COUNT_EXT 32896
+
+#define GL_COLOR_ARRAY_SIZE_EXT 32897
+
+#define GL_COLOR_ARRAY_TYPE_EXT 32898
+
+#define GL_COLOR_ARRAY_STRIDE_EXT 32899
+
+#define GL_COLOR_ARRAY_COUNT_EXT 32900
+
+#define GL_INDEX_ARRAY_TYPE_EXT 32901
+
+#define GL_INDEX_ARRAY_STRIDE_EXT 32902
+
+#define GL_INDEX_ARRAY_COUNT_EXT 32903
+
+#define GL_TEXTURE_COORD_ARRAY_SIZE_EXT 32904
+
+#define GL_TEXTURE_COORD_ARRAY_TYPE_EXT 32905
+
+#define GL_TEXTURE_COORD_ARRAY_STRIDE_EXT 32906
+
+#define GL_TEXTURE_COORD_ARRAY_COUNT_EXT 32907
+
+#define GL_EDGE_FLAG_ARRAY_STRIDE_EXT 32908
+
+#define GL_EDGE_FLAG_ARRAY_COUNT_EXT 32909
+
+#define GL_VERTEX_ARRAY_POINTER_EXT 32910
+
+#define GL_NORMAL_ARRAY_POINTER_EXT 32911
+
+#define GL_COLOR_ARRAY_POINTER_EXT 32912
+
+#define GL_INDEX_ARRAY_POINTER_EXT 32913
+
+#define GL_TEXTURE_COORD_ARRAY_POINTER_EXT 32914
+
+#define GL_EDGE_FLAG_ARRAY_POINTER_EXT 32915
+
+#define GL_IMPLEMENTATION_COLOR_READ_TYPE_OES 35738
+
+#define GL_IMPLEMENTATION_COLOR_READ_FORMAT_OES 35739
+
+#define GL_MAP_READ_BIT 1
+
+#define GL_MAP_WRITE_BIT 2
+
+#define GL_MAP_INVALIDATE_RANGE_BIT 4
+
+#define GL_MAP_INVALIDATE_BUFFER_BIT 8
+
+#define GL_MAP_FLUSH_EXPLICIT_BIT 16
+
+#define GL_MAP_UNSYNCHRONIZED_BIT 32
+
+#define GL_DEPTH_CLAMP 34383
+
+#define GL_DEPTH_CLAMP_NV 34383
+
+#define GL_DEPTH_STENCIL_EXT 34041
+
+#define GL_UNSIGNED_INT_24_8_EXT 34042
+
+#define GL_DEPTH24_STENCIL8_EXT 35056
+
+#define GL_TEXTURE_STENCIL_SIZE_EXT 35057
+
+#define GL_DEPTH_STENCIL_NV 34041
+
+#define GL_UNSIGNED_INT_24_8_NV 34042
+
 #endif  /* __gl_glext_h_ */
 
 #if defined(GL_GLEXT_PROTOTYPES) && !defined(SOFTGL_GLEXT_PROTOTYPES)
@@ -209,6 +733,8 @@ typedef intptr_t GLintptr;
 #include <stdint.h>
 typedef intptr_t GLsizeiptr;
 typedef intptr_t GLintptr;
+typedef intptr_t GLsizeiptrARB;
+typedef intptr_t GLintptrARB;
 #endif
 #ifdef __cplusplus
 extern "C" {
@@ -335,15 +861,15 @@ GLboolean glIsBufferARB(GLuint buffer);
 
 void glBufferData(GLenum target, GLsizeiptr size, const void *data, GLenum usage);
 
-void glBufferDataARB(GLenum target, GLsizeiptr size, const void *data, GLenum usage);
+void glBufferDataARB(GLenum target, GLsizeiptrARB size, const void *data, GLenum usage);
 
 void glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const void *data);
 
-void glBufferSubDataARB(GLenum target, GLintptr offset, GLsizeiptr size, const void *data);
+void glBufferSubDataARB(GLenum target, GLintptrARB offset, GLsizeiptrARB size, const void *data);
 
 void glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, void *data);
 
-void glGetBufferSubDataARB(GLenum target, GLintptr offset, GLsizeiptr size, void *data);
+void glGetBufferSubDataARB(GLenum target, GLintptrARB offset, GLsizeiptrARB size, void *data);
 
 void *glMapBuffer(GLenum target, GLenum access);
 

@@ -5,6 +5,7 @@
 
 use super::types::GLenum;
 
+pub use super::glext_ext::*;
 pub use super::glext_types::*;
 
 pub const GL_BLEND_DST_RGB: GLenum = 0x80C8;

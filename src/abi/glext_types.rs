@@ -4,3 +4,6 @@
 
 pub type GLsizeiptr = isize;
 pub type GLintptr = isize;
+/// ARB_vertex_buffer_object's names of the same types.
+pub type GLsizeiptrARB = isize;
+pub type GLintptrARB = isize;

@@ -5,6 +5,7 @@
 
 pub mod gl;
 pub mod glext;
+pub mod glext_ext;
 pub mod glext_types;
 pub mod glu;
 pub mod glut;

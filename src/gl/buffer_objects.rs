@@ -30,13 +30,13 @@ pub struct MapRange {
     pub flags: u32,
 }
 
+pub use crate::abi::glext::GL_MAP_FLUSH_EXPLICIT_BIT;
+pub use crate::abi::glext::GL_MAP_INVALIDATE_BUFFER_BIT;
+pub use crate::abi::glext::GL_MAP_INVALIDATE_RANGE_BIT;
 /// ARB_map_buffer_range's access bits and queries.
-pub const GL_MAP_READ_BIT: u32 = 0x0001;
-pub const GL_MAP_WRITE_BIT: u32 = 0x0002;
-pub const GL_MAP_INVALIDATE_RANGE_BIT: u32 = 0x0004;
-pub const GL_MAP_INVALIDATE_BUFFER_BIT: u32 = 0x0008;
-pub const GL_MAP_FLUSH_EXPLICIT_BIT: u32 = 0x0010;
-pub const GL_MAP_UNSYNCHRONIZED_BIT: u32 = 0x0020;
+pub use crate::abi::glext::GL_MAP_READ_BIT;
+pub use crate::abi::glext::GL_MAP_UNSYNCHRONIZED_BIT;
+pub use crate::abi::glext::GL_MAP_WRITE_BIT;
 pub const GL_BUFFER_ACCESS_FLAGS: GLenum = 0x911F;
 pub const GL_BUFFER_MAP_LENGTH: GLenum = 0x9120;
 pub const GL_BUFFER_MAP_OFFSET: GLenum = 0x9121;

@@ -33,7 +33,7 @@ pub struct ClipPlanes {
 }
 
 /// `GL_DEPTH_CLAMP` (ARB_depth_clamp, `GL_DEPTH_CLAMP_NV` too).
-pub const GL_DEPTH_CLAMP: GLenum = 0x864F;
+pub use crate::abi::glext::GL_DEPTH_CLAMP;
 
 /// The index of `GL_CLIP_PLANEi`, or `GL_INVALID_ENUM`.
 pub fn plane_index(plane: GLenum) -> GlResult<usize> {

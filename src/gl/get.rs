@@ -38,9 +38,9 @@ use crate::abi::types::GLenum;
 use crate::framebuffer::{ACCUM_BITS, DEPTH_BITS, MAX_DIMENSION};
 use crate::pipeline::snap::SUBPIXEL_BITS;
 
+use crate::abi::glext::GL_IMPLEMENTATION_COLOR_READ_FORMAT_OES;
 /// `OES_read_format`'s queries (from OpenGL ES 1.0; core in ES 2.0 and GL 4.1).
-const GL_IMPLEMENTATION_COLOR_READ_TYPE_OES: GLenum = 0x8B9A;
-const GL_IMPLEMENTATION_COLOR_READ_FORMAT_OES: GLenum = 0x8B9B;
+use crate::abi::glext::GL_IMPLEMENTATION_COLOR_READ_TYPE_OES;
 
 /// How a value converts to the other query types.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -12,14 +12,14 @@ pub const STENCIL_BITS: u32 = 8;
 /// The largest stencil value, 2^s − 1.
 pub const STENCIL_MAX: u32 = (1 << STENCIL_BITS) - 1;
 
-/// `EXT_stencil_two_side`'s enable and the query of its active face.
-pub const GL_STENCIL_TEST_TWO_SIDE_EXT: GLenum = 0x8910;
-pub const GL_ACTIVE_STENCIL_FACE_EXT: GLenum = 0x8911;
+pub use crate::abi::glext::GL_ACTIVE_STENCIL_FACE_EXT;
+pub use crate::abi::glext::GL_STENCIL_BACK_FAIL_ATI as GL_STENCIL_BACK_FAIL;
 /// The back face's state (`ATI_separate_stencil`'s names, GL 2.0's values).
-pub const GL_STENCIL_BACK_FUNC: GLenum = 0x8800;
-pub const GL_STENCIL_BACK_FAIL: GLenum = 0x8801;
-pub const GL_STENCIL_BACK_PASS_DEPTH_FAIL: GLenum = 0x8802;
-pub const GL_STENCIL_BACK_PASS_DEPTH_PASS: GLenum = 0x8803;
+pub use crate::abi::glext::GL_STENCIL_BACK_FUNC_ATI as GL_STENCIL_BACK_FUNC;
+pub use crate::abi::glext::GL_STENCIL_BACK_PASS_DEPTH_FAIL_ATI as GL_STENCIL_BACK_PASS_DEPTH_FAIL;
+pub use crate::abi::glext::GL_STENCIL_BACK_PASS_DEPTH_PASS_ATI as GL_STENCIL_BACK_PASS_DEPTH_PASS;
+/// `EXT_stencil_two_side`'s enable and the query of its active face.
+pub use crate::abi::glext::GL_STENCIL_TEST_TWO_SIDE_EXT;
 pub const GL_STENCIL_BACK_REF: GLenum = 0x8CA3;
 pub const GL_STENCIL_BACK_VALUE_MASK: GLenum = 0x8CA4;
 pub const GL_STENCIL_BACK_WRITEMASK: GLenum = 0x8CA5;

@@ -227,7 +227,7 @@ pub unsafe extern "C" fn glBufferData(target: GLenum, size: GLsizeiptr, data: *c
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn glBufferDataARB(target: GLenum, size: GLsizeiptr, data: *const c_void, usage: GLenum) {
+pub unsafe extern "C" fn glBufferDataARB(target: GLenum, size: GLsizeiptrARB, data: *const c_void, usage: GLenum) {
     buffer_data("glBufferDataARB", target, size, data, usage);
 }
 
@@ -237,7 +237,12 @@ pub unsafe extern "C" fn glBufferSubData(target: GLenum, offset: GLintptr, size:
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn glBufferSubDataARB(target: GLenum, offset: GLintptr, size: GLsizeiptr, data: *const c_void) {
+pub unsafe extern "C" fn glBufferSubDataARB(
+    target: GLenum,
+    offset: GLintptrARB,
+    size: GLsizeiptrARB,
+    data: *const c_void,
+) {
     buffer_sub_data("glBufferSubDataARB", target, offset, size, data);
 }
 
@@ -247,7 +252,12 @@ pub unsafe extern "C" fn glGetBufferSubData(target: GLenum, offset: GLintptr, si
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn glGetBufferSubDataARB(target: GLenum, offset: GLintptr, size: GLsizeiptr, data: *mut c_void) {
+pub unsafe extern "C" fn glGetBufferSubDataARB(
+    target: GLenum,
+    offset: GLintptrARB,
+    size: GLsizeiptrARB,
+    data: *mut c_void,
+) {
     get_buffer_sub_data("glGetBufferSubDataARB", target, offset, size, data);
 }
 

@@ -35,9 +35,9 @@ pub enum Kind {
 
 /// `GL_DEPTH_STENCIL_EXT` (EXT_packed_depth_stencil; `GL_DEPTH_STENCIL` in
 /// OpenGL 3.0): a format, an internal format and a `glCopyPixels` type.
-pub const GL_DEPTH_STENCIL: GLenum = 0x84F9;
+pub use crate::abi::glext::GL_DEPTH_STENCIL_EXT as GL_DEPTH_STENCIL;
 /// `GL_UNSIGNED_INT_24_8_EXT`: depth in the top 24 bits, stencil below.
-pub const GL_UNSIGNED_INT_24_8: GLenum = 0x84FA;
+pub use crate::abi::glext::GL_UNSIGNED_INT_24_8_EXT as GL_UNSIGNED_INT_24_8;
 
 /// The components of `format`, in memory order (`GL_INVALID_ENUM` for a
 /// value that is no format).

@@ -311,7 +311,7 @@ pub fn get_compressed_tex_image(target: GLenum, level: i32) -> GlResult {
     Err(GlError::InvalidOperation)
 }
 /// `GL_TEXTURE_STENCIL_SIZE_EXT` (EXT_packed_depth_stencil, OpenGL 3.0).
-const GL_TEXTURE_STENCIL_SIZE: GLenum = 0x88F1;
+use crate::abi::glext::GL_TEXTURE_STENCIL_SIZE_EXT as GL_TEXTURE_STENCIL_SIZE;
 
 /// `glGetTexLevelParameter*` for every image target and proxy.
 pub fn get_tex_level_parameter(ctx: &mut Context, target: GLenum, level: i32, pname: GLenum) -> GlResult<i32> {

@@ -121,7 +121,7 @@ impl BaseFormat {
 }
 
 /// `GL_DEPTH24_STENCIL8_EXT` (EXT_packed_depth_stencil).
-pub const GL_DEPTH24_STENCIL8: GLenum = 0x88F0;
+pub use crate::abi::glext::GL_DEPTH24_STENCIL8_EXT as GL_DEPTH24_STENCIL8;
 
 /// Whether the internal format `internal` is a depth-stencil one
 /// (EXT_packed_depth_stencil): depth texels that keep a stencil index.
