@@ -326,8 +326,8 @@ fn system_glext_block(text: &str, name: &str) -> Option<String> {
 }
 
 /// glext.h carries, for every extension softgl lists that the system glext.h
-/// knows, its `#ifdef` macro and the system's prototypes of its functions
-/// (and those of GL 1.4 and 1.5), with the same types.
+/// knows, its `#ifdef` macro and the system's prototypes and `PFNGL*PROC`
+/// types of its functions (and those of GL 1.4 and 1.5), with the same types.
 #[test]
 fn glext_h_has_the_listed_extensions_macros_and_prototypes() {
     require_system_header("glext.h");
@@ -342,6 +342,7 @@ fn glext_h_has_the_listed_extensions_macros_and_prototypes() {
     let declared = glext_declared_functions();
     let mut wrong = Vec::new();
     let mut decls = Vec::new();
+    let mut typedefs = Vec::new();
     let groups = ["GL_VERSION_1_4", "GL_VERSION_1_5"]
         .into_iter()
         .chain(softgl::gl::version::EXTENSIONS.iter().copied());
@@ -355,12 +356,44 @@ fn glext_h_has_the_listed_extensions_macros_and_prototypes() {
         }
         let path = scratch(&format!("{group}.h"));
         std::fs::write(&path, &block).unwrap();
+        for typedef in block
+            .lines()
+            .filter(|l| l.starts_with("typedef") && l.contains("PFNGL"))
+        {
+            let pfn = typedef
+                .split("APIENTRYP ")
+                .nth(1)
+                .and_then(|s| s.split(')').next())
+                .unwrap_or("");
+            if !ours_glext.contains(&format!("(*{pfn})")) {
+                wrong.push(format!("{group}'s {pfn} is not declared"));
+            }
+            typedefs.push(typedef.to_string());
+        }
         for (name, decl) in system_prototypes(path.to_str().unwrap(), None) {
             if !declared.contains(&name) && !ours_gl.contains(&format!(" {name}(")) {
                 wrong.push(format!("{group}'s {name} is not declared"));
             }
             decls.push(decl);
         }
+    }
+    // And the pointer types Mesa's gl.h has (GL 1.2, 1.3, ARB_multitexture).
+    // (Those of the extensions after them are not softgl's.)
+    let system_gl = std::fs::read_to_string("/usr/include/GL/gl.h").unwrap();
+    let system_gl = system_gl.split("#ifndef GL_MESA_packed_depth_stencil").next().unwrap();
+    for typedef in system_gl
+        .lines()
+        .filter(|l| l.starts_with("typedef") && l.contains("PFNGL"))
+    {
+        let pfn = typedef
+            .split("APIENTRYP ")
+            .nth(1)
+            .and_then(|s| s.split(')').next())
+            .unwrap_or("");
+        if !ours_glext.contains(&format!("(*{pfn})")) {
+            wrong.push(format!("gl.h's {pfn} is not declared"));
+        }
+        typedefs.push(typedef.to_string());
     }
     assert!(wrong.is_empty(), "{}", wrong.join("\n"));
     assert!(decls.len() > 150, "only {} prototypes found", decls.len());
@@ -370,10 +403,17 @@ fn glext_h_has_the_listed_extensions_macros_and_prototypes() {
         src.push_str(d);
         src.push_str(";\n");
     }
+    // The same function-pointer types again: C11 allows a typedef repeated
+    // with the same type, and a different one is an error.
+    for t in &typedefs {
+        src.push_str(t);
+        src.push('\n');
+    }
     let c = scratch("glext_protos.c");
     std::fs::write(&c, &src).unwrap();
     let out = Command::new("cc")
         .arg("-c")
+        .arg("-std=gnu11")
         .arg(format!("-I{}", root().join("include").display()))
         .arg(&c)
         .arg("-o")

@@ -125,7 +125,38 @@ typedef intptr_t GLsizeiptr;\ntypedef intptr_t GLintptr;\ntypedef intptr_t GLsiz
 /// The OpenGL 1.4+ entry points softgl exports (src/ffi/glext/), declared
 /// in glext.h only under GL_GLEXT_PROTOTYPES as Mesa's glext.h does (so that
 /// programs defining their own function pointers of the same names compile).
-fn glext_prototypes() -> String {
+fn glext_prototypes() -> (String, String) {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(root().join("src/ffi/glext"))
+        .expect("src/ffi/glext exists")
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|e| e == "rs") && !p.ends_with("mod.rs"))
+        .collect();
+    files.sort();
+    let text = prototypes(&files);
+    // gl.h's functions of GL 1.2 to 1.4 and ARB_multitexture have their
+    // pointer types too (Mesa's gl.h and glext.h have them).
+    let gl_files: Vec<PathBuf> = ffi_gl_sources().iter().map(|f| root().join(f)).collect();
+    let with_pointers: std::collections::HashSet<&str> = ["1.2", "1.3", "1.4", "GL_ARB_multitexture"]
+        .into_iter()
+        .flat_map(softgl::gl::version::functions)
+        .collect();
+    let gl_text: String = prototypes(&gl_files)
+        .split_inclusive(';')
+        .filter(|d| function_name(d).is_some_and(|n| with_pointers.contains(n)))
+        .collect();
+    // The trailer follows the include guard, so it has its own (and its own
+    // C linkage for C++).
+    let trailer = format!(
+        "#if defined(GL_GLEXT_PROTOTYPES) && !defined(SOFTGL_GLEXT_PROTOTYPES)\n#define SOFTGL_GLEXT_PROTOTYPES 1\n{PTR_TYPES}\n\
+         #ifdef __cplusplus\nextern \"C\" {{\n#endif\n\n{}\n\n#ifdef __cplusplus\n}}\n#endif\n#endif",
+        text.trim()
+    );
+    (pointer_typedefs(&format!("{gl_text}{text}")), trailer)
+}
+
+/// cbindgen's C prototypes of the `extern "C"` functions of `files`.
+fn prototypes(files: &[PathBuf]) -> String {
     let mut config = cbindgen::Config {
         language: cbindgen::Language::C,
         no_includes: true,
@@ -135,33 +166,52 @@ fn glext_prototypes() -> String {
     };
     config.function.sort_by = Some(cbindgen::SortKey::None);
     config.export.item_types = vec![cbindgen::ItemType::Functions];
-    let mut files: Vec<PathBuf> = std::fs::read_dir(root().join("src/ffi/glext"))
-        .expect("src/ffi/glext exists")
-        .flatten()
-        .map(|e| e.path())
-        .filter(|p| p.extension().is_some_and(|e| e == "rs") && !p.ends_with("mod.rs"))
-        .collect();
-    files.sort();
     let mut builder = cbindgen::Builder::new().with_config(config);
     for f in files {
         builder = builder.with_src(f);
     }
     let bindings = builder
         .generate()
-        .unwrap_or_else(|e| panic!("cbindgen failed for glext.h's prototypes: {e}"));
+        .unwrap_or_else(|e| panic!("cbindgen failed for prototypes: {e}"));
     let mut out = Vec::new();
     bindings.write(&mut out);
-    let text = String::from_utf8(out).expect("cbindgen writes UTF-8");
-    // The trailer follows the include guard, so it has its own (and its own
-    // C linkage for C++).
-    format!(
-        "#if defined(GL_GLEXT_PROTOTYPES) && !defined(SOFTGL_GLEXT_PROTOTYPES)\n#define SOFTGL_GLEXT_PROTOTYPES 1\n{PTR_TYPES}\n\
-         #ifdef __cplusplus\nextern \"C\" {{\n#endif\n\n{}\n\n#ifdef __cplusplus\n}}\n#endif\n#endif",
-        text.trim()
-    )
+    String::from_utf8(out).expect("cbindgen writes UTF-8")
+}
+
+/// The function a C prototype `ret glName(params);` declares.
+fn function_name(decl: &str) -> Option<&str> {
+    let head = &decl[..decl.find('(')?];
+    let name = head.rsplit([' ', '*', '\n']).next()?;
+    name.starts_with("gl").then_some(name)
+}
+
+/// The `PFNGL<NAME>PROC` function-pointer types of the prototypes in `decls`
+/// (`ret glName(params);`), as glext.h declares them whether or not
+/// `GL_GLEXT_PROTOTYPES` is defined: programs declare the pointers they load
+/// with `glXGetProcAddress` by these names. They are in glext.h's guarded
+/// body, so a loader header that claims glext.h's guard (GLEW's) keeps its
+/// own; `*` is `APIENTRYP` on this platform, which such a header may undefine.
+fn pointer_typedefs(decls: &str) -> String {
+    let mut out = String::new();
+    for decl in decls.split(';') {
+        let decl = decl.split_whitespace().collect::<Vec<_>>().join(" ");
+        let Some(open) = decl.find('(') else { continue };
+        let (head, params) = decl.split_at(open);
+        let Some(at) = head.rfind([' ', '*']) else {
+            continue;
+        };
+        let (ret, name) = head.split_at(at + 1);
+        if !name.starts_with("gl") {
+            continue;
+        }
+        let ret = ret.trim_end();
+        out.push_str(&format!("typedef {ret} (*PFN{}PROC) {params};\n", name.to_uppercase()));
+    }
+    out
 }
 
 fn headers() -> Vec<(Header, Vec<String>)> {
+    let (glext_pointers, glext_trailer) = glext_prototypes();
     vec![
         (
             Header {
@@ -183,8 +233,10 @@ fn headers() -> Vec<(Header, Vec<String>)> {
                 guard: "__gl_glext_h_",
                 sources: &["src/abi/glext.rs", "src/abi/glext_ext.rs"],
                 sys_includes: &["GL/gl.h"],
-                after_includes: format!("{PTR_TYPES}\n#define GL_VERSION_1_4 1\n#define GL_VERSION_1_5 1\n"),
-                trailer: Some(glext_prototypes()),
+                after_includes: format!(
+                    "{PTR_TYPES}\n#define GL_VERSION_1_4 1\n#define GL_VERSION_1_5 1\n\n{glext_pointers}"
+                ),
+                trailer: Some(glext_trailer),
                 force: &[],
             },
             vec![],
