@@ -326,8 +326,8 @@ fn system_glext_block(text: &str, name: &str) -> Option<String> {
 }
 
 /// glext.h carries, for every extension softgl lists that the system glext.h
-/// knows, its `#ifdef` macro and the system's prototypes and `PFNGL*PROC`
-/// types of its functions (and those of GL 1.4 and 1.5), with the same types.
+/// knows, its `#ifdef` macro, its enumerants, and the system's prototypes and
+/// `PFNGL*PROC` types of its functions (and those of GL 1.4 and 1.5), with the same types.
 #[test]
 fn glext_h_has_the_listed_extensions_macros_and_prototypes() {
     require_system_header("glext.h");
@@ -353,6 +353,14 @@ fn glext_h_has_the_listed_extensions_macros_and_prototypes() {
         let define = format!("#define {group} 1\n");
         if !ours_gl.contains(&define) && !ours_glext.contains(&define) {
             wrong.push(format!("{group} is not defined"));
+        }
+        // Its enumerants (their values are compared above).
+        for line in block.lines().filter(|l| l.starts_with("#define GL_")) {
+            let name = line.split_whitespace().nth(1).unwrap_or("");
+            let ours_define = format!("#define {name} ");
+            if name != group && !ours_gl.contains(&ours_define) && !ours_glext.contains(&ours_define) {
+                wrong.push(format!("{group}'s {name} is not defined"));
+            }
         }
         let path = scratch(&format!("{group}.h"));
         std::fs::write(&path, &block).unwrap();
