@@ -631,16 +631,7 @@ fn bilinear8(chain: &[Level], levels: &[usize; 8], wrap: [WideWrap; 2], s: f32x8
     let height: [i32; 8] = std::array::from_fn(|k| chain[levels[k]].size[1] as i32);
     let (i0, i1, a) = wrap_linear8(wrap[0], s, i32x8::from(width));
     let (j0, j1, b) = wrap_linear8(wrap[1], t, i32x8::from(height));
-    let (i0, i1, j0, j1) = (i0.to_array(), i1.to_array(), j0.to_array(), j1.to_array());
-    let rows = |j: [i32; 8]| -> [usize; 8] { std::array::from_fn(|k| j[k] as usize * width[k] as usize) };
-    let (row0, row1) = (rows(j0), rows(j1));
-    // Usually all eight lanes read one level: its texels looked up once.
-    let [t00, t10, t01, t11] = if levels.iter().all(|&l| l == levels[0]) {
-        let texels = &chain[levels[0]].texels[..];
-        gather4(|_| texels, &i0, &i1, &row0, &row1)
-    } else {
-        gather4(|k| &chain[levels[k]].texels[..], &i0, &i1, &row0, &row1)
-    };
+    let [t00, t10, t01, t11] = quad_texels(chain, levels, &width, [i0, i1], [j0, j1]);
     let channel = |t: i32x8, k: usize| ((t >> (8 * k as i32)) & i32x8::splat(0xff)).round_float();
     std::array::from_fn(|k| {
         let (t00, t10, t01, t11) = (channel(t00, k), channel(t10, k), channel(t01, k), channel(t11, k));
@@ -648,6 +639,24 @@ fn bilinear8(chain: &[Level], levels: &[usize; 8], wrap: [WideWrap; 2], s: f32x8
         let hi = t01 + (t11 - t01) * a;
         lo + (hi - lo) * b
     })
+}
+
+/// The four texels around each of eight lanes (columns `i`, rows `j` of
+/// its level `levels[k]`, whose widths are `width`), as packed RGBA.
+fn quad_texels(chain: &[Level], levels: &[usize; 8], width: &[i32; 8], i: [i32x8; 2], j: [i32x8; 2]) -> [i32x8; 4] {
+    let (i0, i1) = (i[0].to_array(), i[1].to_array());
+    let rows = |j: i32x8| -> [usize; 8] {
+        let j = j.to_array();
+        std::array::from_fn(|k| j[k] as usize * width[k] as usize)
+    };
+    let (row0, row1) = (rows(j[0]), rows(j[1]));
+    // Usually all eight lanes read one level: its texels looked up once.
+    if levels.iter().all(|&l| l == levels[0]) {
+        let texels = &chain[levels[0]].texels[..];
+        gather4(|_| texels, &i0, &i1, &row0, &row1)
+    } else {
+        gather4(|k| &chain[levels[k]].texels[..], &i0, &i1, &row0, &row1)
+    }
 }
 
 /// The four bilinear texels of each lane `k` (columns `i0`/`i1`, rows
@@ -741,15 +750,7 @@ fn fixed_bilinear8(chain: &[Level], levels: &[usize; 8], wrap: [WideWrap; 2], s:
     let height: [i32; 8] = std::array::from_fn(|k| chain[levels[k]].size[1] as i32);
     let (i0, i1, a) = wrap_fixed8(wrap[0], s, i32x8::from(width));
     let (j0, j1, b) = wrap_fixed8(wrap[1], t, i32x8::from(height));
-    let (i0, i1, j0, j1) = (i0.to_array(), i1.to_array(), j0.to_array(), j1.to_array());
-    let rows = |j: [i32; 8]| -> [usize; 8] { std::array::from_fn(|k| j[k] as usize * width[k] as usize) };
-    let (row0, row1) = (rows(j0), rows(j1));
-    let [t00, t10, t01, t11] = if levels.iter().all(|&l| l == levels[0]) {
-        let texels = &chain[levels[0]].texels[..];
-        gather4(|_| texels, &i0, &i1, &row0, &row1)
-    } else {
-        gather4(|k| &chain[levels[k]].texels[..], &i0, &i1, &row0, &row1)
-    };
+    let [t00, t10, t01, t11] = quad_texels(chain, levels, &width, [i0, i1], [j0, j1]);
     let [t00, t10, t01, t11] = [t00, t10, t01, t11].map(spread_bytes);
     // Each weight in all four bytes of its lane, so in all four channels.
     let a = spread_bytes(in_every_byte(a));
