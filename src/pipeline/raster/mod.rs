@@ -410,10 +410,25 @@ impl RasterSetup {
             return;
         };
         let f = &self.fragment;
-        let span_fn = select_span_fn(f, SpanInterpolation::Flat, false);
-        let mut t = targets(fb, f.targets);
         let (c, mut s) = self.point_span(w);
         (s.x0, s.x1, s.flat) = (x0, x1, pack_unit_color(c));
+        // Textured, the secondary colour is added after texturing (§3.9):
+        // the span carries both colours, constant, instead of their sum.
+        let apart = self.secondary && f.texture.is_some();
+        if apart {
+            let primary = w.color.clamp(Vec4::ZERO, Vec4::ONE) * 255.0;
+            s.color = primary.to_array().map(|start| Lerp { start, step: 0.0 });
+            s.secondary = (w.secondary.truncate() * 255.0)
+                .to_array()
+                .map(|start| Lerp { start, step: 0.0 });
+        }
+        let shading = if apart {
+            SpanInterpolation::Linear
+        } else {
+            SpanInterpolation::Flat
+        };
+        let span_fn = select_span_fn(f, shading, apart);
+        let mut t = targets(fb, f.targets);
         for y in y0..y1 {
             s.y = y;
             span_fn(&mut t, f, &s);
@@ -606,12 +621,30 @@ impl Sink for Rasterizer<'_> {
     /// the viewport.
     fn line(&mut self, setup: &RasterSetup, a: &WinVertex, b: &WinVertex, face: Face<'_>, outline: bool) {
         self.scene.flush(self.fb);
-        let flat = face.flat.map(|f| setup.flat_color(f, face.side));
         let clip = if outline {
             &setup.viewport_rect
         } else {
             &setup.buffer_rect
         };
+        // A textured flat line adds its secondary colour after texturing
+        // (§3.9): both colours constant along it, as a textured flat
+        // polygon's spans carry them.
+        if let Some(v) = face.flat
+            && setup.secondary
+            && setup.fragment.texture.is_some()
+            && setup.line_smooth.is_none()
+        {
+            let c = setup.flat_colors(v, face.side);
+            let color = Vec4::from_array(c.primary) / 255.0;
+            let secondary = Vec4::from_array([c.secondary[0], c.secondary[1], c.secondary[2], 0.0]) / 255.0;
+            let (a, b) = (
+                WinVertex { color, secondary, ..*a },
+                WinVertex { color, secondary, ..*b },
+            );
+            setup.line(&a, &b, None, clip, self.fb, &mut self.scene.stipple_counter);
+            return;
+        }
+        let flat = face.flat.map(|f| setup.flat_color(f, face.side));
         setup.line(a, b, flat, clip, self.fb, &mut self.scene.stipple_counter);
     }
 
