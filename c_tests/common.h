@@ -134,6 +134,26 @@ static void panel(int col, int row, int cols, int rows)
     glViewport(col * w, row * h, w, h);
 }
 
+/* An 8x8 RGBA checker (dark/light in red and green, blue ramping along s),
+ * NEAREST filtered, under GL_MODULATE, in the bound 2D texture. */
+static void modulated_checker_texture(void)
+{
+    GLubyte tex[8][8][4];
+    int i, j;
+    for (j = 0; j < 8; j++)
+        for (i = 0; i < 8; i++) {
+            GLubyte v = ((i ^ j) & 1) ? 224 : 48;
+            tex[j][i][0] = v;
+            tex[j][i][1] = (GLubyte)(255 - v);
+            tex[j][i][2] = (GLubyte)(24 * i + 40);
+            tex[j][i][3] = 255;
+        }
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, tex);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+}
+
 /* A 2D projection where one unit is one pixel of the current viewport. */
 static void pixel_projection(int w, int h)
 {

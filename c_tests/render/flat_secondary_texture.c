@@ -10,24 +10,6 @@
 #include "../common.h"
 #include <GL/glext.h>
 
-static void checker_texture(void)
-{
-    GLubyte tex[8][8][4];
-    int i, j;
-    for (j = 0; j < 8; j++)
-        for (i = 0; i < 8; i++) {
-            GLubyte v = ((i ^ j) & 1) ? 224 : 48;
-            tex[j][i][0] = v;
-            tex[j][i][1] = (GLubyte)(255 - v);
-            tex[j][i][2] = (GLubyte)(24 * i + 40);
-            tex[j][i][3] = 255;
-        }
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, tex);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-}
-
 /* Two triangles covering the panel; each vertex may set its colours
  * first through `colors` (the last vertex provokes). */
 static void triangles(void (*colors)(int))
@@ -68,7 +50,7 @@ int main(int argc, char **argv)
     begin_test(argc, argv, 256, 128);
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
-    checker_texture();
+    modulated_checker_texture();
     glEnable(GL_TEXTURE_2D);
     glShadeModel(GL_FLAT);
 
