@@ -182,3 +182,355 @@ fn colour_material_lights_as_the_same_material_set_per_vertex() {
         );
     }
 }
+
+/// A small deterministic generator for the random scenes.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u32 {
+        // xorshift64*
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 32) as u32
+    }
+    fn f(&mut self, lo: f32, hi: f32) -> f32 {
+        lo + (hi - lo) * (self.next() as f32 / u32::MAX as f32)
+    }
+    fn chance(&mut self, p: f32) -> bool {
+        self.f(0.0, 1.0) < p
+    }
+    fn pick(&mut self, n: usize) -> usize {
+        self.next() as usize % n
+    }
+    fn color(&mut self) -> [f32; 4] {
+        [self.f(0.0, 1.0), self.f(0.0, 1.0), self.f(0.0, 1.0), self.f(0.0, 1.0)]
+    }
+}
+
+mod random_scenes {
+    use super::*;
+    use softgl::abi::glext::{GL_COLOR_SUM, GL_FOG_COORDINATE, GL_FOG_COORDINATE_SOURCE};
+    use softgl::ffi::boundary::with_current;
+    use softgl::ffi::gl::attrib::glEdgeFlag;
+    use softgl::ffi::gl::attribs::{glColor4f, glNormal3f, glTexCoord4f, glVertex4f};
+    use softgl::ffi::gl::fragment_ops::{glFogf, glFogi};
+    use softgl::ffi::gl::lighting::{glLightModeli, glMaterialfv};
+    use softgl::ffi::gl::lists::{glCallList, glEndList, glNewList};
+    use softgl::ffi::gl::matrix::{glFrustum, glScalef, glTranslatef};
+    use softgl::ffi::gl::select::{glFeedbackBuffer, glRenderMode};
+    use softgl::ffi::gl::state::{glClipPlane, glShadeModel};
+    use softgl::ffi::gl::texgen::{glTexGenfv, glTexGeni};
+    use softgl::ffi::gl::texture::{glTexImage2D, glTexParameteri};
+    use softgl::ffi::glext::attribs::{glFogCoordf, glSecondaryColor3f};
+
+    const MODES: [GLenum; 10] = [
+        GL_POINTS,
+        GL_LINES,
+        GL_LINE_LOOP,
+        GL_LINE_STRIP,
+        GL_TRIANGLES,
+        GL_TRIANGLE_STRIP,
+        GL_TRIANGLE_FAN,
+        GL_QUADS,
+        GL_QUAD_STRIP,
+        GL_POLYGON,
+    ];
+
+    /// How a scene's vertices are sent.
+    #[derive(Clone, Copy, Debug)]
+    enum Feed {
+        Immediate,
+        Elements,
+        List,
+    }
+
+    struct Attribs {
+        position: [f32; 4],
+        color: [f32; 4],
+        normal: [f32; 3],
+        texcoord: [f32; 4],
+        secondary: [f32; 3],
+        fog: f32,
+        edge: bool,
+        /// A glMaterial before this vertex (between glBegin and glEnd).
+        material: Option<[f32; 4]>,
+    }
+
+    /// Sets up random state from `r` (lights, materials, fog, texturing,
+    /// clip planes, shading) and returns the vertices, the mode and the feed.
+    fn random_state(r: &mut Rng) -> (Vec<Attribs>, GLenum, Feed) {
+        glEnable(GL_DEPTH_TEST);
+        glMatrixMode(GL_PROJECTION);
+        glLoadIdentity();
+        if r.chance(0.7) {
+            glFrustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0);
+        }
+        glMatrixMode(GL_MODELVIEW);
+        glLoadIdentity();
+        glTranslatef(0.0, 0.0, if r.chance(0.7) { -3.0 } else { 0.0 });
+        glRotatef(r.f(-180.0, 180.0), r.f(-1.0, 1.0), r.f(-1.0, 1.0), 1.0);
+        if r.chance(0.4) {
+            glScalef(r.f(0.3, 2.0), r.f(0.3, 2.0), r.f(0.3, 2.0));
+        }
+        let lit = r.chance(0.7);
+        if lit {
+            glEnable(GL_LIGHTING);
+            for i in 0..=r.pick(8) {
+                let light = GL_LIGHT0 + i as GLenum;
+                glEnable(light);
+                let w = if r.chance(0.5) { 0.0 } else { 1.0 };
+                let position = [r.f(-3.0, 3.0), r.f(-3.0, 3.0), r.f(-1.0, 4.0), w];
+                let (ambient, diffuse) = (r.color(), r.color());
+                let specular = if r.chance(0.3) { [0.0, 0.0, 0.0, 1.0] } else { r.color() };
+                // SAFETY: four values each.
+                unsafe {
+                    glLightfv(light, GL_POSITION, position.as_ptr());
+                    glLightfv(light, GL_AMBIENT, ambient.as_ptr());
+                    glLightfv(light, GL_DIFFUSE, diffuse.as_ptr());
+                    glLightfv(light, GL_SPECULAR, specular.as_ptr());
+                }
+                if r.chance(0.3) {
+                    let direction = [r.f(-1.0, 1.0), r.f(-1.0, 1.0), r.f(-1.0, 1.0), 0.0];
+                    // SAFETY: three values.
+                    unsafe { glLightfv(light, GL_SPOT_DIRECTION, direction.as_ptr()) };
+                    glLightf(light, GL_SPOT_CUTOFF, r.f(10.0, 90.0));
+                    glLightf(light, GL_SPOT_EXPONENT, r.f(0.0, 20.0));
+                }
+                if r.chance(0.3) {
+                    glLightf(light, GL_CONSTANT_ATTENUATION, r.f(0.5, 2.0));
+                    glLightf(light, GL_LINEAR_ATTENUATION, r.f(0.0, 1.0));
+                    glLightf(light, GL_QUADRATIC_ATTENUATION, r.f(0.0, 0.5));
+                }
+            }
+            glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, r.chance(0.3) as GLint);
+            glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, r.chance(0.3) as GLint);
+            if r.chance(0.3) {
+                glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR as GLint);
+            }
+            for face in [GL_FRONT, GL_BACK] {
+                let (a, d, s, e) = (r.color(), r.color(), r.color(), r.color());
+                // SAFETY: four values each.
+                unsafe {
+                    glMaterialfv(face, GL_AMBIENT, a.as_ptr());
+                    glMaterialfv(face, GL_DIFFUSE, d.as_ptr());
+                    glMaterialfv(face, GL_SPECULAR, s.as_ptr());
+                    glMaterialfv(face, GL_EMISSION, e.map(|c| c * 0.3).as_ptr());
+                }
+                glMaterialf(face, GL_SHININESS, if r.chance(0.2) { 0.0 } else { r.f(1.0, 128.0) });
+            }
+            if r.chance(0.2) {
+                glEnable(GL_COLOR_MATERIAL);
+                glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+            }
+            match r.pick(3) {
+                0 => glEnable(GL_NORMALIZE),
+                1 => glEnable(GL_RESCALE_NORMAL),
+                _ => {}
+            }
+        } else if r.chance(0.3) {
+            glEnable(GL_COLOR_SUM);
+        }
+        if r.chance(0.3) {
+            glEnable(GL_FOG);
+            glFogi(GL_FOG_MODE, GL_LINEAR as GLint);
+            glFogf(GL_FOG_START, 1.0);
+            glFogf(GL_FOG_END, 5.0);
+            if r.chance(0.4) {
+                glFogi(GL_FOG_COORDINATE_SOURCE, GL_FOG_COORDINATE as GLint);
+            }
+        }
+        if r.chance(0.4) {
+            let texels: Vec<u8> = (0..16)
+                .flat_map(|i| if i % 3 == 0 { [255u8; 4] } else { [40, 90, 200, 255] })
+                .collect();
+            // SAFETY: 4 × 4 RGBA bytes.
+            unsafe {
+                glTexImage2D(
+                    GL_TEXTURE_2D,
+                    0,
+                    GL_RGBA as GLint,
+                    4,
+                    4,
+                    0,
+                    GL_RGBA,
+                    GL_UNSIGNED_BYTE,
+                    texels.as_ptr().cast(),
+                );
+            }
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST as GLint);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST as GLint);
+            glEnable(GL_TEXTURE_2D);
+            if r.chance(0.5) {
+                let mode = [GL_OBJECT_LINEAR, GL_EYE_LINEAR, GL_SPHERE_MAP][r.pick(3)];
+                let plane = [r.f(-1.0, 1.0), r.f(-1.0, 1.0), r.f(-1.0, 1.0), r.f(-1.0, 1.0)];
+                for (coord, enable) in [(GL_S, GL_TEXTURE_GEN_S), (GL_T, GL_TEXTURE_GEN_T)] {
+                    glTexGeni(coord, GL_TEXTURE_GEN_MODE, mode as GLint);
+                    // SAFETY: four values.
+                    unsafe {
+                        glTexGenfv(coord, GL_OBJECT_PLANE, plane.as_ptr());
+                        glTexGenfv(coord, GL_EYE_PLANE, plane.as_ptr());
+                    }
+                    glEnable(enable);
+                }
+            }
+            if r.chance(0.3) {
+                glMatrixMode(GL_TEXTURE);
+                glRotatef(r.f(0.0, 90.0), 0.0, 0.0, 1.0);
+                glMatrixMode(GL_MODELVIEW);
+            }
+        }
+        if r.chance(0.3) {
+            let plane = [r.f(-1.0, 1.0) as f64, r.f(-1.0, 1.0) as f64, r.f(-1.0, 1.0) as f64, 0.3];
+            // SAFETY: four doubles.
+            unsafe { glClipPlane(GL_CLIP_PLANE0, plane.as_ptr()) };
+            glEnable(GL_CLIP_PLANE0);
+        }
+        if r.chance(0.3) {
+            glShadeModel(GL_FLAT);
+        }
+        let mode = MODES[r.pick(MODES.len())];
+        let feed = [Feed::Immediate, Feed::Elements, Feed::List][r.pick(3)];
+        let count = 1 + r.pick(200);
+        let vertices = (0..count)
+            .map(|_| Attribs {
+                position: [
+                    r.f(-1.5, 1.5),
+                    r.f(-1.5, 1.5),
+                    r.f(-1.5, 1.5),
+                    if r.chance(0.1) { r.f(0.5, 2.0) } else { 1.0 },
+                ],
+                color: r.color(),
+                normal: [r.f(-1.0, 1.0), r.f(-1.0, 1.0), r.f(-1.0, 1.0)],
+                texcoord: [r.f(-1.0, 2.0), r.f(-1.0, 2.0), 0.0, 1.0],
+                secondary: [r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0)],
+                fog: r.f(-4.0, 6.0),
+                edge: r.chance(0.8),
+                material: r.chance(0.03).then(|| r.color()),
+            })
+            .collect();
+        (vertices, mode, feed)
+    }
+
+    fn send(v: &Attribs) {
+        if let Some(m) = v.material {
+            // SAFETY: four values.
+            unsafe { glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, m.as_ptr()) };
+        }
+        let [r, g, b, a] = v.color;
+        glColor4f(r, g, b, a);
+        let [x, y, z] = v.normal;
+        glNormal3f(x, y, z);
+        let [s, t, p, q] = v.texcoord;
+        glTexCoord4f(s, t, p, q);
+        let [r, g, b] = v.secondary;
+        glSecondaryColor3f(r, g, b);
+        glFogCoordf(v.fog);
+        glEdgeFlag(v.edge as GLboolean);
+        let [x, y, z, w] = v.position;
+        glVertex4f(x, y, z, w);
+    }
+
+    /// Draws the vertices: one by one, as a display list, or (the positions,
+    /// colours and normals only) as glDrawElements of repeating indices.
+    fn draw(vertices: &[Attribs], mode: GLenum, feed: Feed, r: &mut Rng) {
+        match feed {
+            Feed::Immediate => {
+                glBegin(mode);
+                vertices.iter().for_each(send);
+                glEnd();
+            }
+            Feed::List => {
+                glNewList(1, GL_COMPILE);
+                glBegin(mode);
+                vertices.iter().for_each(send);
+                glEnd();
+                glEndList();
+                glCallList(1);
+            }
+            Feed::Elements => {
+                let positions: Vec<f32> = vertices.iter().flat_map(|v| v.position).collect();
+                let colors: Vec<f32> = vertices.iter().flat_map(|v| v.color).collect();
+                let normals: Vec<f32> = vertices.iter().flat_map(|v| v.normal).collect();
+                // Mostly near the last index, so vertices repeat within and
+                // across batches.
+                let n = vertices.len();
+                let mut last = 0usize;
+                let indices: Vec<u16> = (0..n + r.pick(n + 1))
+                    .map(|_| {
+                        last = if r.chance(0.7) {
+                            (last + r.pick(5)).saturating_sub(2).min(n - 1)
+                        } else {
+                            r.pick(n)
+                        };
+                        last as u16
+                    })
+                    .collect();
+                glEnableClientState(GL_VERTEX_ARRAY);
+                glEnableClientState(GL_NORMAL_ARRAY);
+                glEnableClientState(GL_COLOR_ARRAY);
+                glVertexPointer(4, GL_FLOAT, 0, positions.as_ptr().cast());
+                glNormalPointer(GL_FLOAT, 0, normals.as_ptr().cast());
+                glColorPointer(4, GL_FLOAT, 0, colors.as_ptr().cast());
+                glDrawElements(mode, indices.len() as i32, GL_UNSIGNED_SHORT, indices.as_ptr().cast());
+            }
+        }
+    }
+
+    /// Scene `seed` rendered with the batched or the scalar front end: the
+    /// pixels, the feedback values (window position, colour and texture
+    /// coordinates of every vertex, as bits) and the vertices batched.
+    fn render(seed: u64, scalar: bool) -> (Vec<u8>, Vec<u32>, u64) {
+        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, ptr::null_mut());
+        assert!(!ctx.is_null());
+        let mut buffer = vec![0u8; SIZE * SIZE * 4];
+        assert_eq!(
+            OSMesaMakeCurrent(
+                ctx,
+                buffer.as_mut_ptr().cast(),
+                GL_UNSIGNED_BYTE,
+                SIZE as i32,
+                SIZE as i32
+            ),
+            GL_TRUE
+        );
+        with_current("test", (), |os| os.gl.set_scalar_front_end(scalar));
+        let mut r = Rng(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1);
+        let (vertices, mode, feed) = random_state(&mut r);
+        let draw_seed = r.next();
+        glClearColor(0.1, 0.1, 0.1, 1.0);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        draw(&vertices, mode, feed, &mut Rng(u64::from(draw_seed) | 1));
+        glFinish();
+        let mut feedback = vec![0f32; 200_000];
+        glFeedbackBuffer(feedback.len() as i32, GL_4D_COLOR_TEXTURE, feedback.as_mut_ptr());
+        glRenderMode(GL_FEEDBACK);
+        draw(&vertices, mode, feed, &mut Rng(u64::from(draw_seed) | 1));
+        let n = glRenderMode(GL_RENDER);
+        assert!(n >= 0, "seed {seed}: the feedback buffer overflowed");
+        assert_eq!(glGetError(), GL_NO_ERROR, "seed {seed}");
+        let batched = with_current("test", 0, |os| os.gl.batched_vertices());
+        OSMesaMakeCurrent(ptr::null_mut(), ptr::null_mut(), GL_UNSIGNED_BYTE, 0, 0);
+        OSMesaDestroyContext(ctx);
+        let values = feedback[..n as usize].iter().map(|v| v.to_bits()).collect();
+        (buffer, values, batched)
+    }
+
+    #[test]
+    fn the_batched_front_end_gives_the_bytes_of_the_scalar_one() {
+        let (mut batched_scenes, mut drawn) = (0, 0);
+        for seed in 0..300 {
+            let (pixels, feedback, batched) = render(seed, false);
+            let (scalar_pixels, scalar_feedback, none) = render(seed, true);
+            assert_eq!(none, 0, "seed {seed}: the scalar path batched vertices");
+            assert!(pixels == scalar_pixels, "seed {seed}: the pictures differ");
+            assert!(feedback == scalar_feedback, "seed {seed}: the feedback differs");
+            batched_scenes += usize::from(batched > 0);
+            drawn += usize::from(pixels.chunks_exact(4).any(|p| p[..3] != [26, 26, 26]));
+        }
+        // Most scenes go through the batch (not those lit under colour
+        // material) and draw something.
+        assert!(batched_scenes > 200, "{batched_scenes} scenes batched");
+        assert!(drawn > 200, "{drawn} scenes drew something");
+    }
+}

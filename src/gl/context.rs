@@ -55,6 +55,7 @@ use crate::pipeline::raster::PolygonMode;
 use crate::pipeline::raster::scene::Scene;
 use crate::pipeline::sink;
 use crate::pipeline::transform::CurrentAttribs;
+use crate::pipeline::vertex_batch::VertexBatch;
 
 /// `GL_RENDERER` with the default options.
 const RENDERER: &str = "softgl software rasterizer";
@@ -106,6 +107,9 @@ struct Begin {
     derived: Arc<Derived>,
     /// The vertices of a `glDrawElements` processed so far.
     elements: Option<Box<ElementCache>>,
+    /// Vertices go through the context's [`VertexBatch`]; else each is
+    /// processed as it arrives.
+    batched: bool,
 }
 
 /// Slots of [`ElementCache`]: more than the vertices a strip or a mesh of
@@ -250,6 +254,13 @@ pub struct Context {
     /// The current raster position (`glRasterPos`, `glWindowPos`, `glBitmap`).
     pub raster: super::raster_pos::RasterPos,
     begin: Option<Begin>,
+    /// The vertices of the primitive being assembled not yet processed.
+    vertex_batch: Box<VertexBatch>,
+    /// Sends every vertex through the scalar path (a test hook: the
+    /// batched path must give the same bytes).
+    scalar_front_end: bool,
+    /// Vertices processed by the batch so far (for the tests).
+    batched_vertices: u64,
     quads: Option<QuadBatch>,
     /// Triangles set up but not yet shaded.
     scene: Scene,
@@ -335,6 +346,9 @@ impl Context {
             current: CurrentAttribs::default(),
             raster: Default::default(),
             begin: None,
+            vertex_batch: VertexBatch::new(),
+            scalar_front_end: false,
+            batched_vertices: 0,
             quads: None,
             scene: Scene::default(),
             fb: Framebuffer::new(config),
@@ -465,6 +479,8 @@ impl Context {
     /// derived setups do not depend on (the equation reads materials per
     /// vertex). Allowed between `glBegin` and `glEnd`.
     pub fn materials_mut(&mut self) -> &mut Lighting {
+        // The vertices so far are lit with the materials they were given.
+        self.run_vertex_batch();
         self.write_pending_color();
         self.lit = None;
         &mut self.state.lighting
@@ -517,8 +533,10 @@ impl Context {
             // Made current with a new size between glBegin and glEnd: the
             // rest of the primitive is drawn for the new size, never with
             // the old size's rectangles (which no longer fit the buffers).
+            self.run_vertex_batch();
             let d = Arc::new(derive(&self.state, &self.fb, &self.options));
             if let Some(b) = self.begin.as_mut() {
+                self.vertex_batch.start(&d.vertex);
                 b.derived = d;
             }
         }
@@ -594,10 +612,21 @@ impl Context {
         let derived = self.derived();
         self.scene.stipple_counter = 0;
         self.render_mode.feedback.line_reset = true;
+        // Not batched: the `exact` mode's double-precision path, and
+        // lighting under colour material, whose material (and so its
+        // products) may change at every glColor.
+        let setup = &derived.vertex;
+        let batched = !self.scalar_front_end
+            && setup.double.is_none()
+            && !(setup.lighting.is_some() && self.state.lighting.color_material.enabled);
+        if batched {
+            self.vertex_batch.start(setup);
+        }
         self.begin = Some(Begin {
             assembler: Assembler::new(mode, derived.raster.flat_first),
             derived,
             elements: None,
+            batched,
         });
         if super::diagnostics::enabled() {
             super::diagnostics::on_begin(self);
@@ -607,6 +636,7 @@ impl Context {
 
     /// `glEnd`.
     pub fn end(&mut self) -> GlResult {
+        self.run_vertex_batch();
         let Some(mut b) = self.begin.take() else {
             return Err(GlError::InvalidOperation);
         };
@@ -641,10 +671,102 @@ impl Context {
         self.push_vertex(object, Some(index));
     }
 
+    /// Sends every vertex of later primitives through the scalar vertex
+    /// path (`false`: batched where the state allows), for the tests that
+    /// compare the two.
+    pub fn set_scalar_front_end(&mut self, scalar: bool) {
+        self.scalar_front_end = scalar;
+    }
+
+    /// How many vertices went through the batched path so far.
+    pub fn batched_vertices(&self) -> u64 {
+        self.batched_vertices
+    }
+
     /// Processes a vertex (or takes element `index`'s from the cache) and
-    /// assembles it. Inlined, so `glVertex` has no cache test.
+    /// assembles it, or adds it to the batch. Inlined, so `glVertex` has no
+    /// cache test.
     #[inline(always)]
     fn push_vertex(&mut self, object: Vec4, index: Option<usize>) {
+        let Some(b) = self.begin.as_mut() else {
+            return;
+        };
+        if b.batched {
+            let batch = &mut self.vertex_batch;
+            match index {
+                None => batch.push(object, &self.current, None),
+                Some(i) => {
+                    // An element this batch or an earlier one processed is
+                    // taken as it is.
+                    if !batch.push_pending_element(i) {
+                        let cache = b.elements.get_or_insert_with(ElementCache::new);
+                        let entry = &cache.slots[i % ELEMENT_CACHE];
+                        if entry.0 == i {
+                            batch.push_processed(&entry.1);
+                        } else {
+                            batch.push(object, &self.current, Some(i));
+                        }
+                    }
+                }
+            }
+            if batch.is_full() {
+                self.run_vertex_batch();
+            }
+            return;
+        }
+        self.push_vertex_scalar(object, index);
+    }
+
+    /// Processes the batched vertices and assembles them, in order.
+    fn run_vertex_batch(&mut self) {
+        let Context {
+            begin,
+            vertex_batch,
+            state,
+            fb,
+            scene,
+            quads,
+            render_mode,
+            lit,
+            batched_vertices,
+            ..
+        } = self;
+        let Some(b) = begin.as_mut() else {
+            return;
+        };
+        if vertex_batch.is_empty() {
+            return;
+        }
+        let setup = &b.derived.vertex;
+        let products = match setup.lighting {
+            Some(_) => lit_products(lit, &b.derived, &state.lighting),
+            None => None,
+        };
+        vertex_batch.process(setup, &state.lighting, products);
+        *batched_vertices += vertex_batch.len() as u64;
+        let mut t = Targets {
+            fb,
+            scene,
+            batch: quads,
+            render: render_mode,
+        };
+        let cache = &mut b.elements;
+        for i in 0..vertex_batch.len() {
+            b.assembler.push_with(
+                |slot| {
+                    if let (Some(e), Some(cache)) = (vertex_batch.write(setup, i, slot), cache.as_mut()) {
+                        cache.slots[e % ELEMENT_CACHE] = (e, *slot);
+                    }
+                },
+                &mut |p| dispatch(&p, &b.derived, &mut t),
+            );
+        }
+        vertex_batch.finish();
+    }
+
+    /// [`Self::push_vertex`] one vertex at a time.
+    #[inline(always)]
+    fn push_vertex_scalar(&mut self, object: Vec4, index: Option<usize>) {
         let Context {
             begin,
             current,

@@ -387,7 +387,7 @@ impl LightSetup {
     }
 
     #[inline(always)]
-    fn pow<R: Real>(&self, x: R, e: R) -> R {
+    pub(crate) fn pow<R: Real>(&self, x: R, e: R) -> R {
         if self.fast_pow { x.fast_powf(e) } else { x.powf(e) }
     }
 

@@ -42,6 +42,7 @@ pub mod texgen;
 pub mod texture;
 pub mod transform;
 pub mod varyings;
+pub mod vertex_batch;
 
 use glam::{Vec3, Vec4};
 

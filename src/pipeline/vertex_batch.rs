@@ -1,0 +1,644 @@
+//! The batched vertex front end: the vertices of a `glBegin`/`glEnd` (and
+//! so of vertex arrays and display lists, which feed the same path) are
+//! collected as a struct of arrays and transformed and lit eight at a time
+//! (`wide`'s `f32x8`), then handed to the assembler in order.
+//!
+//! Every lane computes exactly what [`VertexSetup::process_into`] computes
+//! for that vertex: the same single-precision operations in the same order
+//! (no fused multiply-add, which the scalar path does not use either), the
+//! same branches as lane masks, and the same power function per lane. The
+//! pictures are the same to the byte (`tests/front_end.rs` checks it).
+//!
+//! What runs eight at a time: the modelview-projection transform, the
+//! eye-space position and normal (rescaled or normalised), the lighting
+//! equation for every enabled light (directional or positional, attenuated,
+//! spot, local or infinite viewer, one or two faces, Blinn or Phong
+//! highlights) and its clamping. What stays per vertex, with the scalar
+//! path's own functions: the window mapping and snapping (cheap), the
+//! texture coordinates (generation and matrices), user clip planes, fog and
+//! point size. The `exact` mode's double-precision transform and lighting
+//! under colour material (whose material changes at every `glColor`) are not
+//! batched: the context sends those vertices one by one, as before.
+//!
+//! The batch has a fixed capacity ([`CAPACITY`] vertices); the context runs
+//! it when it is full, at `glEnd`, and before anything the vertex stage
+//! reads changes between `glBegin` and `glEnd` (a `glMaterial`).
+
+use glam::{Mat3, Mat4, Vec3, Vec4};
+use wide::f32x8;
+
+use super::light::{FaceProducts, LightSetup, MaterialProducts, Placement, clamp_unit};
+use super::options::Specular;
+use super::transform::{CurrentAttribs, NormalScaling, UnitCoords, VertexSetup};
+use super::varyings::live_units;
+use super::{EyeAttribs, Vertex};
+use crate::gl::lighting::{Lighting, MAX_LIGHTS};
+use crate::gl::texture::MAX_UNITS;
+
+/// Vertices a batch holds.
+pub const CAPACITY: usize = 64;
+const LANES: usize = 8;
+
+type Lanes = [f32; CAPACITY];
+
+/// One vertex in the order the assembler takes them: a lane of the batch
+/// (a vertex to process, or the same element of a `glDrawElements` again),
+/// or an element's vertex processed by an earlier batch.
+#[derive(Clone, Copy, Debug)]
+enum Entry {
+    Lane(u8),
+    Copy(u8),
+}
+
+/// What the batch keeps of the current attributes for the current setup.
+#[derive(Clone, Copy, Debug, Default)]
+struct Needs {
+    normal: bool,
+    color: bool,
+    secondary: bool,
+    fog_coord: bool,
+    /// The units whose current coordinates are kept.
+    units: u8,
+}
+
+/// The vertices of a primitive not yet processed, as a struct of arrays.
+pub struct VertexBatch {
+    lanes: usize,
+    entries: [Entry; CAPACITY],
+    len: usize,
+    needs: Needs,
+    // Inputs, per lane.
+    object: [Lanes; 4],
+    normal: [Lanes; 3],
+    color: [Lanes; 4],
+    secondary: [Vec4; CAPACITY],
+    fog_coord: Lanes,
+    edge: [bool; CAPACITY],
+    texcoord: [[Vec4; CAPACITY]; MAX_UNITS],
+    /// The element index of a `glDrawElements` vertex (`usize::MAX` for
+    /// the others).
+    element: [usize; CAPACITY],
+    /// Element index modulo [`CAPACITY`] → the lane that holds it.
+    pending: [u8; CAPACITY],
+    copies: Vec<Vertex>,
+    // Outputs, per lane.
+    clip: [Lanes; 4],
+    eye: [Lanes; 3],
+    eye_normal: [Lanes; 3],
+    /// Front and back primary colours, then secondary colours.
+    primary: [[Lanes; 4]; 2],
+    specular: [[Lanes; 4]; 2],
+}
+
+impl VertexBatch {
+    pub fn new() -> Box<VertexBatch> {
+        let zero = [0.0; CAPACITY];
+        Box::new(VertexBatch {
+            lanes: 0,
+            entries: [Entry::Lane(0); CAPACITY],
+            len: 0,
+            needs: Needs::default(),
+            object: [zero; 4],
+            normal: [zero; 3],
+            color: [zero; 4],
+            secondary: [Vec4::ZERO; CAPACITY],
+            fog_coord: zero,
+            edge: [true; CAPACITY],
+            texcoord: [[Vec4::ZERO; CAPACITY]; MAX_UNITS],
+            element: [usize::MAX; CAPACITY],
+            pending: [0; CAPACITY],
+            copies: Vec::with_capacity(CAPACITY),
+            clip: [zero; 4],
+            eye: [zero; 3],
+            eye_normal: [zero; 3],
+            primary: [[zero; 4]; 2],
+            specular: [[zero; 4]; 2],
+        })
+    }
+
+    /// Empties the batch for vertices processed by `setup`.
+    pub fn start(&mut self, setup: &VertexSetup) {
+        self.clear();
+        let lit = setup.lighting.is_some();
+        let texgen = setup.tex_units.iter().any(|u| u.texgen.is_some());
+        self.needs = Needs {
+            normal: lit || texgen,
+            color: !lit || setup.per_pixel,
+            secondary: !lit && setup.color_sum,
+            fog_coord: setup.fog && setup.fog_from_coord,
+            units: setup.tex_mask,
+        };
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// No room for another vertex.
+    pub fn is_full(&self) -> bool {
+        self.len == CAPACITY || self.lanes == CAPACITY
+    }
+
+    fn clear(&mut self) {
+        self.lanes = 0;
+        self.len = 0;
+        self.copies.clear();
+    }
+
+    /// Adds a vertex at `object` with the attributes `current` (of element
+    /// `element` of a `glDrawElements`, if it is one). The caller runs the
+    /// batch when it [is full](Self::is_full).
+    #[inline(always)]
+    pub fn push(&mut self, object: Vec4, current: &CurrentAttribs, element: Option<usize>) {
+        let k = self.lanes;
+        if k >= CAPACITY || self.len >= CAPACITY {
+            return;
+        }
+        let n = self.needs;
+        for (c, v) in self.object.iter_mut().zip(object.to_array()) {
+            c[k] = v;
+        }
+        if n.normal {
+            for (c, v) in self.normal.iter_mut().zip(current.normal.to_array()) {
+                c[k] = v;
+            }
+        }
+        if n.color {
+            for (c, v) in self.color.iter_mut().zip(current.color.to_array()) {
+                c[k] = v;
+            }
+        }
+        if n.secondary {
+            self.secondary[k] = current.secondary_color;
+        }
+        if n.fog_coord {
+            self.fog_coord[k] = current.fog_coord;
+        }
+        for u in live_units(n.units) {
+            self.texcoord[u][k] = current.texcoord[u];
+        }
+        self.edge[k] = current.edge_flag;
+        self.element[k] = element.unwrap_or(usize::MAX);
+        if let Some(i) = element {
+            self.pending[i % CAPACITY] = k as u8;
+        }
+        self.entries[self.len] = Entry::Lane(k as u8);
+        self.lanes += 1;
+        self.len += 1;
+    }
+
+    /// Adds element `index` again if this batch already holds it: true
+    /// then.
+    #[inline]
+    pub fn push_pending_element(&mut self, index: usize) -> bool {
+        let k = self.pending[index % CAPACITY] as usize;
+        if k < self.lanes && self.element[k] == index && self.len < CAPACITY {
+            self.entries[self.len] = Entry::Lane(k as u8);
+            self.len += 1;
+            true
+        } else {
+            false
+        }
+    }
+
+    /// Adds a vertex an earlier batch processed.
+    pub fn push_processed(&mut self, v: &Vertex) {
+        if self.len < CAPACITY && self.copies.len() < CAPACITY {
+            self.entries[self.len] = Entry::Copy(self.copies.len() as u8);
+            self.copies.push(*v);
+            self.len += 1;
+        }
+    }
+
+    /// Vertices in the batch, in the order the assembler takes them.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Transforms and lights the batch's vertices; then [`Self::write`]
+    /// gives each. `products` are the material products of the current
+    /// lights and materials (made here if `None`).
+    pub fn process(&mut self, setup: &VertexSetup, lighting: &Lighting, products: Option<&MaterialProducts>) {
+        if let Some(light) = &setup.lighting {
+            let made;
+            let p = match products {
+                Some(p) => p,
+                None => {
+                    made = MaterialProducts::new(light, lighting);
+                    &made
+                }
+            };
+            for start in (0..self.lanes).step_by(LANES) {
+                self.light_lanes(setup, light, p, start, (self.lanes - start).min(LANES));
+            }
+        } else {
+            for start in (0..self.lanes).step_by(LANES) {
+                let clip = transform(&setup.mvp, load::<4>(&self.object, start));
+                store(&mut self.clip, start, clip);
+            }
+        }
+    }
+
+    /// Empties the batch once its vertices are written.
+    pub fn finish(&mut self) {
+        self.clear();
+    }
+
+    /// Transforms and lights lanes `start..start + valid`.
+    fn light_lanes(
+        &mut self,
+        setup: &VertexSetup,
+        light: &LightSetup,
+        p: &MaterialProducts,
+        start: usize,
+        valid: usize,
+    ) {
+        let o = load::<4>(&self.object, start);
+        store(&mut self.clip, start, transform(&setup.mvp, o));
+        let eye = if light.needs_eye_position {
+            let [x, y, z, w] = transform(&setup.modelview, o);
+            // Divided only where w is neither 0 nor 1 (NaN included).
+            let divide = w.simd_ne(f32x8::ZERO) & w.simd_ne(f32x8::ONE);
+            V3 {
+                x: divide.bitselect(x / w, x),
+                y: divide.bitselect(y / w, y),
+                z: divide.bitselect(z / w, z),
+            }
+        } else {
+            V3::splat(Vec3::ZERO)
+        };
+        let n = eye_normal(setup, V3::load(&self.normal, start));
+        if setup.per_pixel {
+            store(&mut self.eye, start, [eye.x, eye.y, eye.z]);
+            store(&mut self.eye_normal, start, [n.x, n.y, n.z]);
+        }
+        let front = shade(light, &p.front, eye, n, valid);
+        let back = match &p.back {
+            Some(back) => shade(light, back, eye, -n, valid),
+            None => front,
+        };
+        for (face, (primary, specular)) in [front, back].into_iter().enumerate() {
+            store(&mut self.primary[face], start, primary);
+            store(&mut self.specular[face], start, specular);
+        }
+    }
+
+    /// Writes the processed vertex `i` (in order) into `out`, as
+    /// [`VertexSetup::process_into`] would have; returns its element index
+    /// when this batch processed it for a `glDrawElements`.
+    #[inline(always)]
+    pub fn write(&self, setup: &VertexSetup, i: usize, out: &mut Vertex) -> Option<usize> {
+        let k = match self.entries[i] {
+            Entry::Lane(k) => k as usize,
+            Entry::Copy(c) => {
+                *out = self.copies[c as usize];
+                return None;
+            }
+        };
+        let lane4 = |a: &[Lanes; 4]| Vec4::new(a[0][k], a[1][k], a[2][k], a[3][k]);
+        let lane3 = |a: &[Lanes; 3]| Vec3::new(a[0][k], a[1][k], a[2][k]);
+        let object = lane4(&self.object);
+        let clip = lane4(&self.clip);
+        out.clip = clip;
+        match &setup.lighting {
+            None => {
+                out.color = [clamp_unit(lane4(&self.color)); 2];
+                let secondary = if setup.color_sum {
+                    clamp_unit(self.secondary[k])
+                } else {
+                    Vec4::ZERO
+                };
+                out.secondary = [secondary; 2];
+                out.eye = EyeAttribs::default();
+            }
+            Some(light) => {
+                out.color = [lane4(&self.primary[0]), lane4(&self.primary[1])];
+                out.secondary = [lane4(&self.specular[0]), lane4(&self.specular[1])];
+                out.eye = if setup.per_pixel {
+                    EyeAttribs {
+                        position: if light.needs_eye_position {
+                            lane3(&self.eye)
+                        } else {
+                            Vec3::ZERO
+                        },
+                        normal: lane3(&self.eye_normal),
+                        color: lane4(&self.color),
+                    }
+                } else {
+                    EyeAttribs::default()
+                };
+            }
+        }
+        let t = &mut out.texcoord;
+        t.mask = setup.tex_mask;
+        if setup.tex_mask == 1 && setup.tex_units[0] == UnitCoords::default() {
+            t.units[0] = self.texcoord[0][k];
+        } else {
+            let current = CurrentAttribs {
+                normal: lane3(&self.normal),
+                ..CurrentAttribs::default()
+            };
+            for u in live_units(setup.tex_mask) {
+                t.units[u] = setup.unit_texcoord(&setup.tex_units[u], self.texcoord[u][k], &current, object);
+            }
+        }
+        out.edge = self.edge[k];
+        let eye_position = if setup.user_planes.is_empty() {
+            Vec4::ZERO
+        } else {
+            setup.modelview * object
+        };
+        out.window = setup.window_clipped(clip, eye_position);
+        out.eye_position = eye_position;
+        out.fog = if !setup.fog {
+            0.0
+        } else if setup.fog_from_coord {
+            self.fog_coord[k].abs()
+        } else {
+            setup.modelview.row(2).dot(object).abs()
+        };
+        out.point_size = setup.point.map_or(0.0, |p| p.size_at(setup.modelview * object));
+        (self.element[k] != usize::MAX).then_some(self.element[k])
+    }
+}
+
+/// Eight vectors of three components.
+#[derive(Clone, Copy)]
+struct V3 {
+    x: f32x8,
+    y: f32x8,
+    z: f32x8,
+}
+
+impl V3 {
+    fn splat(v: Vec3) -> V3 {
+        V3 {
+            x: f32x8::splat(v.x),
+            y: f32x8::splat(v.y),
+            z: f32x8::splat(v.z),
+        }
+    }
+
+    fn load(a: &[Lanes; 3], start: usize) -> V3 {
+        let [x, y, z] = load::<3>(a, start);
+        V3 { x, y, z }
+    }
+
+    /// (x·x' + y·y') + z·z', as `Vec3::dot`.
+    #[inline(always)]
+    fn dot(self, o: V3) -> f32x8 {
+        self.x * o.x + self.y * o.y + self.z * o.z
+    }
+
+    /// Each component times `s`, as `Vec3 * f32`.
+    #[inline(always)]
+    fn scale(self, s: f32x8) -> V3 {
+        V3 {
+            x: self.x * s,
+            y: self.y * s,
+            z: self.z * s,
+        }
+    }
+
+    /// `a` in the lanes of `mask`, `b` in the others.
+    #[inline(always)]
+    fn select(mask: f32x8, a: V3, b: V3) -> V3 {
+        V3 {
+            x: mask.bitselect(a.x, b.x),
+            y: mask.bitselect(a.y, b.y),
+            z: mask.bitselect(a.z, b.z),
+        }
+    }
+}
+
+impl std::ops::Add for V3 {
+    type Output = V3;
+    #[inline(always)]
+    fn add(self, o: V3) -> V3 {
+        V3 {
+            x: self.x + o.x,
+            y: self.y + o.y,
+            z: self.z + o.z,
+        }
+    }
+}
+
+impl std::ops::Sub for V3 {
+    type Output = V3;
+    #[inline(always)]
+    fn sub(self, o: V3) -> V3 {
+        V3 {
+            x: self.x - o.x,
+            y: self.y - o.y,
+            z: self.z - o.z,
+        }
+    }
+}
+
+impl std::ops::Mul for V3 {
+    type Output = V3;
+    #[inline(always)]
+    fn mul(self, o: V3) -> V3 {
+        V3 {
+            x: self.x * o.x,
+            y: self.y * o.y,
+            z: self.z * o.z,
+        }
+    }
+}
+
+impl std::ops::Neg for V3 {
+    type Output = V3;
+    /// A sign flip, as the scalar negation (−0 stays distinct from 0).
+    #[inline(always)]
+    fn neg(self) -> V3 {
+        V3 {
+            x: -self.x,
+            y: -self.y,
+            z: -self.z,
+        }
+    }
+}
+
+#[inline(always)]
+fn load<const N: usize>(a: &[Lanes; N], start: usize) -> [f32x8; N] {
+    std::array::from_fn(|c| {
+        let mut v = [0.0; LANES];
+        v.copy_from_slice(&a[c][start..start + LANES]);
+        f32x8::new(v)
+    })
+}
+
+#[inline(always)]
+fn store<const N: usize>(a: &mut [Lanes; N], start: usize, v: [f32x8; N]) {
+    for (c, v) in a.iter_mut().zip(v) {
+        c[start..start + LANES].copy_from_slice(&v.to_array());
+    }
+}
+
+/// `m * v` for eight vectors, in the order of glam's `Mat4 * Vec4`:
+/// ((x-column·x + y-column·y) + z-column·z) + w-column·w.
+#[inline(always)]
+fn transform(m: &Mat4, [x, y, z, w]: [f32x8; 4]) -> [f32x8; 4] {
+    let cols = [m.x_axis, m.y_axis, m.z_axis, m.w_axis].map(|c| c.to_array().map(f32x8::splat));
+    std::array::from_fn(|r| cols[0][r] * x + cols[1][r] * y + cols[2][r] * z + cols[3][r] * w)
+}
+
+/// `m * v` for eight vectors, as glam's `Mat3 * Vec3`.
+#[inline(always)]
+fn transform3(m: &Mat3, v: V3) -> V3 {
+    let c = |a: Vec3| V3::splat(a);
+    let (a, b, d) = (c(m.x_axis), c(m.y_axis), c(m.z_axis));
+    V3 {
+        x: a.x * v.x + b.x * v.y + d.x * v.z,
+        y: a.y * v.x + b.y * v.y + d.y * v.z,
+        z: a.z * v.x + b.z * v.y + d.z * v.z,
+    }
+}
+
+/// The normal as the lighting equation sees it (`VertexSetup::eye_normal`).
+#[inline(always)]
+fn eye_normal(setup: &VertexSetup, normal: V3) -> V3 {
+    let n = transform3(&setup.normal_matrix, normal);
+    match setup.normal_scaling {
+        NormalScaling::None => n,
+        NormalScaling::Rescale(f) => n.scale(f32x8::splat(f)),
+        NormalScaling::Normalize => {
+            let len2 = n.dot(n);
+            let len = len2.sqrt();
+            let divided = V3 {
+                x: n.x / len,
+                y: n.y / len,
+                z: n.z / len,
+            };
+            V3::select(len2.simd_gt(f32x8::ZERO), divided, n)
+        }
+    }
+}
+
+/// `v` scaled to unit length where it is not zero (the equation's
+/// `normalized`: times the reciprocal of the length).
+#[inline(always)]
+fn normalized(v: V3) -> V3 {
+    let len2 = v.dot(v);
+    let inv = f32x8::ONE / len2.sqrt();
+    V3::select(len2.simd_gt(f32x8::ZERO), v.scale(inv), v)
+}
+
+/// max(v, 0), NaN to 0, as the equation's `max0`.
+#[inline(always)]
+fn max0(v: f32) -> f32 {
+    if v > 0.0 { v } else { 0.0 }
+}
+
+/// `light`'s power of max(x, 0) to `e` in the lanes of `mask` below
+/// `valid`, zero elsewhere: per lane, the function the scalar path calls.
+#[inline(always)]
+fn pow_lanes(light: &LightSetup, x: f32x8, e: f32, mask: f32x8, valid: usize) -> f32x8 {
+    let bits = mask.to_bitmask();
+    if bits == 0 {
+        return f32x8::ZERO;
+    }
+    let xs = x.to_array();
+    let mut out = [0.0; LANES];
+    for (i, o) in out.iter_mut().enumerate().take(valid) {
+        if bits & (1 << i) != 0 {
+            *o = light.pow(max0(xs[i]), e);
+        }
+    }
+    f32x8::new(out)
+}
+
+/// Colour clamping as `clamp_unit`: to [0, 1], NaN to 1 (−0 stays −0).
+#[inline(always)]
+fn clamp8(v: f32x8) -> f32x8 {
+    let r = v.simd_lt(f32x8::ZERO).bitselect(f32x8::ZERO, v);
+    let r = r.simd_gt(f32x8::ONE).bitselect(f32x8::ONE, r);
+    v.is_nan().bitselect(f32x8::ONE, r)
+}
+
+/// One face lit for eight vertices: the primary colour (with the
+/// material's alpha) and the secondary colour, clamped, as
+/// `LightSetup::shade_products`. Each step mirrors `LightSetup::equation`.
+#[inline(always)]
+fn shade(light: &LightSetup, p: &FaceProducts<f32>, eye: V3, n: V3, valid: usize) -> ([f32x8; 4], [f32x8; 4]) {
+    let zero = f32x8::ZERO;
+    let mut color = V3::splat(p.base);
+    let mut specular_sum = V3::splat(Vec3::ZERO);
+    let to_eye = if light.local_viewer {
+        normalized(-eye)
+    } else {
+        V3::splat(Vec3::Z)
+    };
+    for i in 0..light.lights.len().min(MAX_LIGHTS) {
+        let (l, products) = (&light.lights[i], &p.lights[i]);
+        let (to_light, mut factor, half_infinite) = match l.placement {
+            Placement::Directional {
+                to_light,
+                half_infinite,
+            } => (V3::splat(to_light), f32x8::ONE, Some(half_infinite)),
+            Placement::Positional { position, attenuation } => {
+                let d_vec = V3::splat(position) - eye;
+                let d = d_vec.dot(d_vec).sqrt();
+                let to_light = V3::select(d.simd_gt(zero), d_vec.scale(f32x8::ONE / d), d_vec);
+                let att = match attenuation {
+                    None => f32x8::ONE,
+                    Some([k0, k1, k2]) => {
+                        let (k0, k1, k2) = (f32x8::splat(k0), f32x8::splat(k1), f32x8::splat(k2));
+                        f32x8::ONE / (k0 + k1 * d + k2 * d * d)
+                    }
+                };
+                (to_light, att, None)
+            }
+        };
+        if let Some(spot) = &l.spot {
+            let cos = (-to_light).dot(V3::splat(spot.direction));
+            let inside = cos.simd_gt(f32x8::splat(spot.cos_cutoff));
+            factor = factor * pow_lanes(light, cos, spot.exponent, inside, valid);
+        }
+        // The scalar path skips a light whose factor is 0 (NaN is not).
+        let active = factor.simd_ne(zero);
+        if active.to_bitmask() == 0 {
+            continue;
+        }
+        let ambient = V3::splat(products.ambient);
+        let n_dot_l = n.dot(to_light);
+        let facing = active & n_dot_l.simd_gt(zero);
+        let term = V3::select(facing, ambient + V3::splat(products.diffuse).scale(n_dot_l), ambient);
+        if let Some(spec_color) = products.specular
+            && facing.to_bitmask() != 0
+        {
+            let cos = match light.specular_model {
+                Specular::Blinn => {
+                    let h = match (light.local_viewer, half_infinite) {
+                        (false, Some(h)) => V3::splat(h),
+                        _ => normalized(to_light + to_eye),
+                    };
+                    n.dot(h)
+                }
+                Specular::Phong => {
+                    let r = n.scale(n_dot_l + n_dot_l) - to_light;
+                    r.dot(to_eye)
+                }
+            };
+            let shininess = p.shininess;
+            let highlight = if shininess == 0.0 {
+                facing
+            } else {
+                facing & cos.simd_gt(zero)
+            };
+            let s = V3::splat(spec_color).scale(pow_lanes(light, cos, shininess, highlight, valid) * factor);
+            if light.separate_specular {
+                specular_sum = V3::select(highlight, specular_sum + s, specular_sum);
+            } else {
+                color = V3::select(highlight, color + s, color);
+            }
+        }
+        color = V3::select(active, color + term.scale(factor), color);
+    }
+    let alpha = f32x8::splat(p.alpha);
+    (
+        [color.x, color.y, color.z, alpha].map(clamp8),
+        [specular_sum.x, specular_sum.y, specular_sum.z, zero].map(clamp8),
+    )
+}
