@@ -55,6 +55,18 @@ pub struct Framebuffer {
     pub accum: Vec<[i16; 4]>,
 }
 
+/// The planes triangles are shaded into, taken out of a [`Framebuffer`]
+/// while a batch of binned triangles is shaded on another thread (see
+/// `pipeline::raster::scene`), and put back when it is done. A plane the
+/// framebuffer does not have is empty.
+#[derive(Debug, Default)]
+pub struct Planes {
+    pub front: Vec<u32>,
+    pub back: Vec<u32>,
+    pub depth: Vec<f32>,
+    pub stencil: Vec<u8>,
+}
+
 /// Packs a colour with components already in 0..=255.
 #[inline]
 pub fn pack_rgba(r: u8, g: u8, b: u8, a: u8) -> u32 {
@@ -159,6 +171,31 @@ impl Framebuffer {
         }
     }
 
+    /// Takes the colour, depth and stencil planes out (no copy), leaving
+    /// them empty; the size and configuration stay. [`Self::attach_planes`]
+    /// puts them back.
+    pub fn detach_planes(&mut self) -> Planes {
+        Planes {
+            front: std::mem::take(&mut self.front),
+            back: std::mem::take(&mut self.back),
+            depth: std::mem::take(&mut self.depth),
+            stencil: std::mem::take(&mut self.stencil),
+        }
+    }
+
+    /// Puts back planes taken by [`Self::detach_planes`] (the size has not
+    /// changed in between).
+    pub fn attach_planes(&mut self, planes: Planes) {
+        debug_assert!(self.front.is_empty(), "planes attached twice");
+        let Planes {
+            front,
+            back,
+            depth,
+            stencil,
+        } = planes;
+        (self.front, self.back, self.depth, self.stencil) = (front, back, depth, stencil);
+    }
+
     /// A new pixel: zero, with alpha 1.0 when the buffer has no alpha.
     fn empty_color(&self) -> u32 {
         if self.config.alpha { 0 } else { pack_rgba(0, 0, 0, 255) }
@@ -216,6 +253,23 @@ mod tests {
         assert_eq!(fb.stencil, vec![0xf0, 0xf0, 0xf0, 0xf2, 0xf3, 0xf4]);
         fb.write_stencil(0, 2, &[9], 0xff);
         assert_eq!(fb.stencil[..3], [0xf0; 3]);
+    }
+
+    #[test]
+    fn planes_detach_and_attach_without_copying() {
+        let mut fb = Framebuffer::new(BufferConfig {
+            depth: true,
+            ..BufferConfig::default()
+        });
+        fb.resize(2, 1);
+        fb.front[1] = 7;
+        let at = fb.front.as_ptr();
+        let planes = fb.detach_planes();
+        assert!(fb.front.is_empty() && fb.depth.is_empty());
+        assert_eq!((fb.width, fb.height), (2, 1), "the size stays while detached");
+        fb.attach_planes(planes);
+        assert_eq!(fb.front.as_ptr(), at);
+        assert_eq!((fb.front[1], fb.depth.len()), (7, 2));
     }
 
     #[test]

@@ -60,9 +60,29 @@ fn registry() -> std::sync::MutexGuard<'static, Vec<Registered>> {
 }
 
 pub fn register(ctx: *mut OsMesaContext) {
+    wait_for_batches_before_fork();
     registry().push(Registered {
         addr: ctx as usize,
         current_on: None,
+    });
+}
+
+/// A context shades batches of triangles on a worker thread, with its
+/// framebuffer's planes (see `pipeline::raster::scene`). A child of `fork`
+/// has only the forking thread, so before the host forks, the batches in
+/// flight are waited for: the child's contexts then hold their planes.
+fn wait_for_batches_before_fork() {
+    static REGISTERED: std::sync::Once = std::sync::Once::new();
+    extern "C" fn prepare() {
+        // Nothing may unwind out of a fork handler.
+        let _ = catch_unwind(crate::pipeline::raster::scene::wait_for_all_batches);
+    }
+    REGISTERED.call_once(|| {
+        // SAFETY: registers a function of this library taking nothing, run
+        // before fork in the forking thread (the library stays mapped).
+        unsafe {
+            libc::pthread_atfork(Some(prepare), None, None);
+        }
     });
 }
 

@@ -454,7 +454,8 @@ impl Context {
         draw_quads(self.quads.take(), &mut self.fb, &mut self.scene);
     }
 
-    /// Draws everything held back (batched quads, binned triangles): call
+    /// Draws everything held back (batched quads, binned triangles, the
+    /// batch being shaded on the worker), the planes back in place: call
     /// before the framebuffer is read or written otherwise.
     pub fn flush_batch(&mut self) {
         self.end_quad_batch();
@@ -480,7 +481,9 @@ impl Context {
     }
 
     /// The framebuffer, for its size and configuration; its pixels lag
-    /// behind the binned triangles until [`Self::flush_batch`].
+    /// behind the binned triangles until [`Self::flush_batch`], and while a
+    /// batch is being shaded beside the program its planes are detached
+    /// (empty): read pixels only after [`Self::flush_batch`].
     pub fn framebuffer(&self) -> &Framebuffer {
         &self.fb
     }

@@ -700,7 +700,7 @@ impl Sink for Rasterizer<'_> {
                 fragment,
                 setup.fog,
                 f.texture.as_ref().map(|t| &*t.0),
-                &mut self.scene.tex_planes,
+                self.scene.tex_planes_mut(),
             );
             if let Some(t) = &tri_setup {
                 self.scene.add(t, self.fb);

@@ -15,11 +15,25 @@
 //! flushed before anything reads or writes the framebuffer otherwise
 //! (clears, points and lines, read-back, presenting a frame), and when it
 //! holds [`MAX_TRIANGLES`], which bounds its memory.
+//!
+//! A full scene is not shaded while the program waits: with more than one
+//! thread, [`Scene::submit`] moves it, and the framebuffer's planes, to a
+//! worker thread and the program goes on binning into a second scene. The
+//! next submit or flush first waits for that batch and puts the planes
+//! back, so batches are shaded one after another in the order drawn, each
+//! exactly as a synchronous flush shades it: the bytes are the same for any
+//! number of threads. At most two scenes' triangles exist at a time. The
+//! worker is a thread started per batch (a batch is milliseconds of
+//! shading; starting a thread, tens of microseconds) and joined when the
+//! batch is waited for, at the latest when the scene is dropped.
 
-use std::sync::{Mutex, OnceLock};
+use std::panic::{AssertUnwindSafe, catch_unwind, resume_unwind};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Condvar, Mutex, MutexGuard, OnceLock};
+use std::thread::JoinHandle;
 
 use super::triangle::{TriangleSetup, UnitPlanes};
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::{Framebuffer, Planes};
 use crate::pipeline::fragment::{DrawTargets, FragmentSetup, Targets};
 
 /// Triangles held before the scene flushes itself.
@@ -62,18 +76,121 @@ fn configured_parallel_work() -> u64 {
     *WORK.get_or_init(|| env_number("SOFTGL_THREAD_WORK").unwrap_or(PARALLEL_WORK))
 }
 
-pub struct Scene {
+/// Binned triangles waiting to be shaded, with what they need: one scene's
+/// worth. A [`Scene`] holds at most two: the one being binned and the one
+/// being shaded on the worker (or kept, emptied, to be binned into next).
+#[derive(Default)]
+struct Batch {
     triangles: Vec<TriangleSetup>,
     /// The texture planes of the binned triangles' second and further
     /// textured units (see `TriangleSetup::new`).
-    pub tex_planes: Vec<UnitPlanes>,
+    tex_planes: Vec<UnitPlanes>,
     fragments: Vec<FragmentSetup>,
     /// Indices into `triangles`, per band.
     bands: Vec<Vec<u32>>,
     band_height: usize,
     /// The work binned since the last flush (see [`PARALLEL_WORK`]).
     work: u64,
-    /// Threads a flush may use (1: shade on the calling thread only).
+}
+
+impl Batch {
+    /// Empties the batch, keeping its storage and bands for the next one.
+    fn clear(&mut self) {
+        for list in &mut self.bands {
+            list.clear();
+        }
+        self.triangles.clear();
+        self.tex_planes.clear();
+        self.fragments.clear();
+        self.work = 0;
+    }
+}
+
+/// What a flush knows of the framebuffer besides its planes.
+#[derive(Clone, Copy)]
+struct Layout {
+    width: usize,
+    height: usize,
+    double: bool,
+}
+
+impl Layout {
+    fn of(fb: &Framebuffer) -> Layout {
+        Layout {
+            width: fb.width,
+            height: fb.height,
+            double: fb.config.double_buffered,
+        }
+    }
+}
+
+/// The threads that shade a batch: `start` at once, up to `most` once the
+/// program's thread waits for the batch (its core is then free).
+#[derive(Clone, Copy)]
+struct Threads {
+    start: usize,
+    most: usize,
+}
+
+/// A batch handed to the worker thread, and the planes it shades into.
+struct Job {
+    batch: Batch,
+    planes: Planes,
+}
+
+/// Between the program's thread and the worker shading a batch.
+struct Handoff {
+    /// The job, until the worker takes it (or the program's thread takes it
+    /// back when the worker could not be started).
+    job: Mutex<Option<Job>>,
+    /// The shaded job, and whether shading panicked.
+    done: Mutex<Option<(Job, bool)>>,
+    finished: Condvar,
+    /// The program's thread is waiting: the worker may use its core.
+    waiting: AtomicBool,
+}
+
+/// A batch being shaded on the worker thread.
+struct InFlight {
+    handoff: Arc<Handoff>,
+    worker: JoinHandle<()>,
+    /// The process that started the worker (a forked child has no worker).
+    pid: u32,
+    layout: Layout,
+}
+
+/// The batches being shaded in this process, for `fork` (see
+/// [`wait_for_all_batches`]).
+static OUTSTANDING: Mutex<usize> = Mutex::new(0);
+static SETTLED: Condvar = Condvar::new();
+
+fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Returns once no batch is being shaded on a worker in this process. A
+/// `fork` prepare handler calls it, so that a child never inherits a
+/// framebuffer whose planes are on a thread that the child does not have.
+pub fn wait_for_all_batches() {
+    let mut n = lock(&OUTSTANDING);
+    while *n > 0 {
+        n = SETTLED.wait(n).unwrap_or_else(|e| e.into_inner());
+    }
+}
+
+pub struct Scene {
+    /// The triangles being binned.
+    batch: Batch,
+    /// An emptied batch whose storage the next one reuses.
+    spare: Option<Batch>,
+    /// The batch being shaded beside the program, if any.
+    in_flight: Option<InFlight>,
+    /// Workers whose batch the program's thread took back before they
+    /// started (see [`Self::wait`]), joined once they have ended.
+    /// With the process that started each.
+    idle_workers: Vec<(JoinHandle<()>, u32)>,
+    /// Threads a flush may use (1: shade on the calling thread only, and
+    /// never beside the program).
     threads: usize,
     /// The least work for which a flush uses them.
     parallel_work: u64,
@@ -85,6 +202,22 @@ pub struct Scene {
 impl Default for Scene {
     fn default() -> Scene {
         Scene::with_threads(configured_threads())
+    }
+}
+
+impl Drop for Scene {
+    /// No worker outlives its scene (nor its context).
+    fn drop(&mut self) {
+        self.finish_in_flight();
+        let here = std::process::id();
+        for (worker, pid) in self.idle_workers.drain(..) {
+            if pid == here {
+                let _ = worker.join();
+            } else {
+                // A forked child: the thread is the parent's.
+                std::mem::forget(worker);
+            }
+        }
     }
 }
 
@@ -117,17 +250,21 @@ fn split_plane<T>(plane: &mut [T], len: usize, band_len: usize) -> impl Iterator
         .map(Option::unwrap_or_default)
 }
 
-/// Every plane of `fb` cut into `count` bands of `band_height` rows. A new
-/// plane is one more line here and one more field in [`BandPlanes`].
-fn band_planes(fb: &mut Framebuffer, band_height: usize, count: usize) -> Vec<BandPlanes<'_>> {
-    let (len, band_len) = (fb.width * fb.height, fb.width * band_height);
-    let Framebuffer {
+/// Every plane cut into `count` bands of `band_height` rows of `width`. A
+/// new plane is one more line here and one more field in [`BandPlanes`].
+fn band_planes(
+    planes: &mut Planes,
+    (width, height): (usize, usize),
+    band_height: usize,
+    count: usize,
+) -> Vec<BandPlanes<'_>> {
+    let (len, band_len) = (width * height, width * band_height);
+    let Planes {
         front,
         back,
         depth,
         stencil,
-        ..
-    } = fb;
+    } = planes;
     let mut front = split_plane(front, len, band_len);
     let mut back = split_plane(back, len, band_len);
     let mut depth = split_plane(depth, len, band_len);
@@ -142,16 +279,85 @@ fn band_planes(fb: &mut Framebuffer, band_height: usize, count: usize) -> Vec<Ba
         .collect()
 }
 
+/// Shades every triangle of `batch` into `planes`, band by band. Bands are
+/// taken from a shared queue as threads become free, so uneven bands
+/// balance; which thread shades a band does not change what it writes.
+fn shade_batch(batch: &Batch, planes: &mut Planes, layout: Layout, threads: Threads, waiting: &AtomicBool) {
+    let h = batch.band_height;
+    let bands = band_planes(planes, (layout.width, layout.height), h, batch.bands.len());
+    let mut jobs: Vec<BandJob<'_>> = batch
+        .bands
+        .iter()
+        .zip(bands)
+        .enumerate()
+        .filter(|(_, (list, _))| !list.is_empty())
+        .map(|(b, (list, planes))| BandJob {
+            rows: (b * h, ((b + 1) * h).min(layout.height)),
+            list,
+            planes,
+        })
+        .collect();
+    let shade = |job: BandJob<'_>| {
+        shade_band(
+            job,
+            &batch.triangles,
+            &batch.tex_planes,
+            &batch.fragments,
+            layout.width,
+            layout.double,
+        )
+    };
+    let most = threads.most.min(jobs.len()).max(1);
+    if most <= 1 {
+        jobs.into_iter().for_each(shade);
+        return;
+    }
+    jobs.reverse();
+    let queue = Mutex::new(jobs);
+    let next = || lock(&queue).pop();
+    let helper = || {
+        while let Some(job) = next() {
+            shade(job);
+        }
+    };
+    std::thread::scope(|s| {
+        let mut running = 1;
+        let spawn = |running: &mut usize, up_to: usize| {
+            while *running < up_to {
+                // A thread the system refuses leaves its bands to the others.
+                if std::thread::Builder::new().spawn_scoped(s, helper).is_err() {
+                    *running = most;
+                    return;
+                }
+                *running += 1;
+            }
+        };
+        spawn(&mut running, threads.start.min(most));
+        while let Some(job) = next() {
+            shade(job);
+            if running < most && waiting.load(Ordering::Relaxed) {
+                spawn(&mut running, most);
+            }
+        }
+    });
+}
+
+/// Says once per process that a batch could not be shaded whole.
+fn report_worker_panic() {
+    static REPORTED: std::sync::Once = std::sync::Once::new();
+    REPORTED.call_once(|| {
+        eprintln!("softgl: internal error while shading triangles; some of them may be missing from the picture");
+    });
+}
+
 impl Scene {
     /// An empty scene whose flushes use up to `threads` threads.
     pub fn with_threads(threads: usize) -> Scene {
         Scene {
-            triangles: Vec::new(),
-            tex_planes: Vec::new(),
-            fragments: Vec::new(),
-            bands: Vec::new(),
-            band_height: 0,
-            work: 0,
+            batch: Batch::default(),
+            spare: None,
+            in_flight: None,
+            idle_workers: Vec::new(),
             threads: threads.clamp(1, MAX_THREADS),
             parallel_work: configured_parallel_work(),
             stipple_counter: 0,
@@ -163,112 +369,251 @@ impl Scene {
         self.threads
     }
 
+    /// Nothing is binned and nothing is being shaded.
     pub fn is_empty(&self) -> bool {
-        self.triangles.is_empty()
+        self.batch.triangles.is_empty() && self.in_flight.is_none()
+    }
+
+    /// Whether a batch is being shaded beside the program (the
+    /// framebuffer's planes are detached until [`Self::flush`] or
+    /// [`Self::wait`]).
+    pub fn in_flight(&self) -> bool {
+        self.in_flight.is_some()
+    }
+
+    /// The texture planes of the triangles being binned, for
+    /// `TriangleSetup::new`.
+    pub fn tex_planes_mut(&mut self) -> &mut Vec<UnitPlanes> {
+        &mut self.batch.tex_planes
     }
 
     /// The fragment state's index, reusing the last one when unchanged.
     pub fn fragment_index(&mut self, f: &FragmentSetup) -> u32 {
-        if self.fragments.last() != Some(f) {
-            self.fragments.push(f.clone());
+        let fragments = &mut self.batch.fragments;
+        if fragments.last() != Some(f) {
+            fragments.push(f.clone());
         }
-        (self.fragments.len() - 1) as u32
+        (fragments.len() - 1) as u32
     }
 
-    /// Bins a triangle set up with [`Self::fragment_index`]; flushes into
-    /// `fb` when the scene is full.
+    /// Bins a triangle set up with [`Self::fragment_index`]; when the scene
+    /// is full, hands it to be shaded into `fb` ([`Self::submit`]).
     pub fn add(&mut self, tri: &TriangleSetup, fb: &mut Framebuffer) {
-        if self.triangles.capacity() == 0 {
+        let batch = &mut self.batch;
+        if batch.triangles.capacity() == 0 {
             // Room for a full scene at once: growing by doubling would copy
             // the triangles (and touch fresh pages) at every step, and pages
             // of the reserve that are never written are never mapped.
-            self.triangles.reserve_exact(MAX_TRIANGLES);
+            batch.triangles.reserve_exact(MAX_TRIANGLES);
         }
-        if self.bands.is_empty() {
+        if batch.bands.is_empty() {
             let row_bytes = (fb.width * 4).max(1);
-            self.band_height = (BAND_BYTES / row_bytes).clamp(4, 64);
-            self.bands = vec![Vec::new(); fb.height.div_ceil(self.band_height).max(1)];
+            batch.band_height = (BAND_BYTES / row_bytes).clamp(4, 64);
+            batch.bands = vec![Vec::new(); fb.height.div_ceil(batch.band_height).max(1)];
         }
-        let h = self.band_height as i32;
-        let index = self.triangles.len() as u32;
+        let h = batch.band_height as i32;
+        let index = batch.triangles.len() as u32;
         let (first, last) = (tri.rows.0 / h, tri.rows.1 / h);
-        for b in first.max(0)..=last.min(self.bands.len() as i32 - 1) {
-            self.bands[b as usize].push(index);
+        for b in first.max(0)..=last.min(batch.bands.len() as i32 - 1) {
+            batch.bands[b as usize].push(index);
         }
-        self.work += tri.bounding_pixels() + TRIANGLE_WORK;
+        batch.work += tri.bounding_pixels() + TRIANGLE_WORK;
         // By reference: the set-up is copied once, into the scene.
-        self.triangles.push(tri.clone());
-        if self.triangles.len() >= MAX_TRIANGLES {
-            self.flush(fb);
+        batch.triangles.push(tri.clone());
+        if batch.triangles.len() >= MAX_TRIANGLES {
+            self.submit(fb);
         }
     }
 
-    /// Shades every binned triangle into `fb`.
-    pub fn flush(&mut self, fb: &mut Framebuffer) {
-        if self.triangles.is_empty() {
-            self.fragments.clear();
+    /// Starts shading the binned triangles into `fb` and returns: with more
+    /// than one thread and enough work, a worker thread shades them while
+    /// the caller bins the next batch, `fb`'s planes detached until
+    /// [`Self::wait`] or [`Self::flush`]. Batches are shaded in the order
+    /// they were submitted, each exactly as a synchronous flush would.
+    pub fn submit(&mut self, fb: &mut Framebuffer) {
+        self.wait(fb);
+        if self.threads <= 1 || self.batch.work < self.parallel_work {
+            self.flush(fb);
             return;
         }
-        let (width, height, h) = (fb.width, fb.height, self.band_height);
-        let double = fb.config.double_buffered;
-        let planes = band_planes(fb, h, self.bands.len());
-        let mut jobs: Vec<BandJob<'_>> = self
-            .bands
-            .iter()
-            .zip(planes)
-            .enumerate()
-            .filter(|(_, (list, _))| !list.is_empty())
-            .map(|(b, (list, planes))| BandJob {
-                rows: (b * h, ((b + 1) * h).min(height)),
-                list,
-                planes,
-            })
-            .collect();
-        let shade =
-            |job: BandJob<'_>| shade_band(job, &self.triangles, &self.tex_planes, &self.fragments, width, double);
-        let threads = if self.work >= self.parallel_work {
-            self.threads.min(jobs.len())
+        let next = self.spare.take().unwrap_or_default();
+        let batch = std::mem::replace(&mut self.batch, next);
+        let layout = Layout::of(fb);
+        let threads = Threads {
+            // The program's thread keeps one core busy meanwhile.
+            start: self.threads - 1,
+            most: self.threads,
+        };
+        let handoff = Arc::new(Handoff {
+            job: Mutex::new(Some(Job {
+                batch,
+                planes: fb.detach_planes(),
+            })),
+            done: Mutex::new(None),
+            finished: Condvar::new(),
+            waiting: AtomicBool::new(false),
+        });
+        *lock(&OUTSTANDING) += 1;
+        let theirs = Arc::clone(&handoff);
+        let spawned = std::thread::Builder::new()
+            .name("softgl-raster".into())
+            .spawn(move || work(&theirs, layout, threads));
+        match spawned {
+            Ok(worker) => {
+                self.in_flight = Some(InFlight {
+                    handoff,
+                    worker,
+                    pid: std::process::id(),
+                    layout,
+                })
+            }
+            Err(_) => {
+                // No worker: shade here, as a synchronous flush does.
+                settle();
+                if let Some(Job { batch, planes }) = lock(&handoff.job).take() {
+                    fb.attach_planes(planes);
+                    self.spare = Some(std::mem::replace(&mut self.batch, batch));
+                    self.flush(fb);
+                }
+            }
+        }
+    }
+
+    /// Waits for the batch being shaded beside the program, if any, and
+    /// puts `fb`'s planes back. The program's thread lends its core to the
+    /// batch while it waits.
+    pub fn wait(&mut self, fb: &mut Framebuffer) {
+        if self.in_flight.is_none() {
+            return;
+        }
+        let Some((job, panicked)) = self.finish_in_flight() else {
+            // Lost in a fork (see `finish_in_flight`): fresh planes, so
+            // that the framebuffer stays usable.
+            let (w, h) = (fb.width, fb.height);
+            fb.resize(0, 0);
+            fb.resize(w, h);
+            return;
+        };
+        fb.attach_planes(job.planes);
+        let mut batch = job.batch;
+        batch.clear();
+        self.spare = Some(batch);
+        if panicked {
+            report_worker_panic();
+        }
+    }
+
+    /// The finished job of the batch in flight, its worker joined.
+    fn finish_in_flight(&mut self) -> Option<(Job, bool)> {
+        let InFlight {
+            handoff,
+            worker,
+            pid,
+            layout,
+        } = self.in_flight.take()?;
+        if pid == std::process::id()
+            && let Some(mut job) = lock(&handoff.job).take()
+        {
+            // The worker has not started yet (it waits for a core): shade
+            // the batch here rather than wait for it to be scheduled.
+            self.idle_workers.retain(|(w, _)| !w.is_finished());
+            self.idle_workers.push((worker, pid));
+            let threads = Threads {
+                start: self.threads,
+                most: self.threads,
+            };
+            let shaded = catch_unwind(AssertUnwindSafe(|| {
+                shade_batch(&job.batch, &mut job.planes, layout, threads, &AtomicBool::new(false))
+            }));
+            return Some((job, shaded.is_err()));
+        }
+        handoff.waiting.store(true, Ordering::Relaxed);
+        let mut done = lock(&handoff.done);
+        if pid != std::process::id() {
+            // A forked child: it has no worker. The fork handler waited for
+            // the batch, so it is done; the worker's handle belongs to the
+            // parent, joining it here could wait for ever.
+            std::mem::forget(worker);
+            let finished = done.take();
+            if finished.is_none() {
+                eprintln!("softgl: a batch of triangles was being shaded when the process forked; it is lost");
+            }
+            return finished;
+        }
+        while done.is_none() {
+            done = handoff.finished.wait(done).unwrap_or_else(|e| e.into_inner());
+        }
+        let finished = done.take();
+        drop(done);
+        // The worker has handed its job back and only returns now.
+        let _ = worker.join();
+        finished
+    }
+
+    /// Shades every binned triangle into `fb` before returning (after the
+    /// batch in flight, if any).
+    pub fn flush(&mut self, fb: &mut Framebuffer) {
+        self.wait(fb);
+        let batch = &mut self.batch;
+        if batch.triangles.is_empty() {
+            batch.fragments.clear();
+            return;
+        }
+        let threads = if batch.work >= self.parallel_work {
+            self.threads
         } else {
             1
         };
-        if threads <= 1 {
-            jobs.into_iter().for_each(shade);
-        } else {
-            // Bands are taken from a shared queue as threads become free,
-            // so uneven bands balance; which thread shades a band does not
-            // change what it writes.
-            jobs.reverse();
-            let queue = Mutex::new(jobs);
-            let next = || queue.lock().unwrap_or_else(|e| e.into_inner()).pop();
-            let worker = || {
-                while let Some(job) = next() {
-                    shade(job);
-                }
-            };
-            std::thread::scope(|s| {
-                for _ in 1..threads {
-                    // A thread the system refuses leaves its bands to the others.
-                    if std::thread::Builder::new().spawn_scoped(s, worker).is_err() {
-                        break;
-                    }
-                }
-                worker();
-            });
+        let layout = Layout::of(fb);
+        let mut planes = fb.detach_planes();
+        // The planes go back into `fb` even if shading panics.
+        let shaded = catch_unwind(AssertUnwindSafe(|| {
+            shade_batch(
+                batch,
+                &mut planes,
+                layout,
+                Threads {
+                    start: threads,
+                    most: threads,
+                },
+                &AtomicBool::new(false),
+            )
+        }));
+        fb.attach_planes(planes);
+        batch.clear();
+        if let Err(panic) = shaded {
+            resume_unwind(panic);
         }
-        for list in &mut self.bands {
-            list.clear();
-        }
-        self.triangles.clear();
-        self.tex_planes.clear();
-        self.fragments.clear();
-        self.work = 0;
     }
 
     /// Forgets the bands (the framebuffer changed size); nothing may be binned.
     pub fn reset(&mut self) {
-        debug_assert!(self.triangles.is_empty());
-        self.bands.clear();
+        debug_assert!(self.batch.triangles.is_empty() && self.in_flight.is_none());
+        self.batch.bands.clear();
+        self.spare = None;
     }
+}
+
+/// One fewer batch outstanding in the process.
+fn settle() {
+    let mut n = lock(&OUTSTANDING);
+    *n = n.saturating_sub(1);
+    SETTLED.notify_all();
+}
+
+/// The worker: shades the job and hands it back, the planes kept whole even
+/// if shading panics.
+fn work(handoff: &Handoff, layout: Layout, threads: Threads) {
+    let Some(mut job) = lock(&handoff.job).take() else {
+        settle();
+        return;
+    };
+    let shaded = catch_unwind(AssertUnwindSafe(|| {
+        shade_batch(&job.batch, &mut job.planes, layout, threads, &handoff.waiting)
+    }));
+    *lock(&handoff.done) = Some((job, shaded.is_err()));
+    handoff.finished.notify_all();
+    settle();
 }
 
 /// Shades a band's triangles, in the order they were drawn, into its rows.
@@ -318,7 +663,8 @@ mod tests {
             ..Default::default()
         });
         fb.resize(3, 5);
-        let bands = band_planes(&mut fb, 2, 3);
+        let mut planes = fb.detach_planes();
+        let bands = band_planes(&mut planes, (3, 5), 2, 3);
         let sizes: Vec<_> = bands
             .iter()
             .map(|b| (b.front.len(), b.back.len(), b.depth.len()))
