@@ -7,6 +7,14 @@
 //! The corpus programs are small, so their flushes would stay below the
 //! work at which threads start; `SOFTGL_THREAD_WORK=0` puts every flush on
 //! the threads. The benchmark scenes run with the default threshold.
+//!
+//! With more than one thread, a full scene is shaded on a worker while the
+//! program goes on drawing: the benchmark scenes of many triangles (gears
+//! in lists, the spheres, tiny triangles) overlap so, and
+//! `c_tests/state/reads_in_flight.c` reads in every way right after such
+//! scenes (it prints the same for any thread count here, and what llvmpipe
+//! prints in tests/c_state.rs). `c_tests/threads/fork_in_flight.c` forks
+//! and destroys its context while a scene is being shaded.
 
 mod support;
 
@@ -103,13 +111,63 @@ fn benchmark_scenes_are_the_same_for_any_thread_count() {
     let bench = support::crate_dir().join("bench");
     // Scenes with many triangles over large buffers: gears (lit, depth),
     // tiny triangles (flushes by a full scene), the dense sphere.
-    let scenes: [(&str, &[&str]); 4] = [
+    // The lecture sphere: a full scene shaded beside the program, then the
+    // rest at the frame's end.
+    let scenes: [(&str, &[&str]); 5] = [
         ("gears.c", &["-f", "2", "-o"]),
         ("gears.c", &["-f", "2", "-l", "-o"]),
         ("tiny_triangles.c", &["-f", "1", "-o"]),
         ("dense_sphere.c", &["-f", "1", "-o"]),
+        ("lecture_sphere.c", &["-f", "3", "-o"]),
     ];
     let sources: Vec<(PathBuf, &[&str])> = scenes.iter().map(|(s, a)| (bench.join(s), *a)).collect();
     let results = support::parallel_map(&sources, 2, |(p, args)| compare_thread_counts(p, args, None));
     report(results.into_iter().flatten().collect());
+}
+
+/// Runs `exe` with `threads` threads and the default work threshold.
+fn run_with_threads(exe: &Path, threads: usize) -> support::RunOutput {
+    let mut cmd = Command::new(exe);
+    cmd.env_remove("LD_PRELOAD")
+        .env_remove("SOFTGL_THREAD_WORK")
+        .env("SOFTGL_THREADS", threads.to_string());
+    support::run_with_timeout(cmd, Duration::from_secs(60))
+        .unwrap_or_else(|e| panic!("cannot run {}: {e}", exe.display()))
+}
+
+#[test]
+fn reads_right_after_full_scenes_print_the_same_for_any_thread_count() {
+    let source = support::c_tests_dir().join("state/reads_in_flight.c");
+    let exe = support::build(&source, Target::Softgl).unwrap_or_else(|e| panic!("{e}"));
+    let outputs: Vec<String> = THREAD_COUNTS
+        .iter()
+        .map(|&t| {
+            let run = run_with_threads(&exe, t);
+            assert!(run.success(), "{t} threads: {}", run.describe());
+            run.stdout
+        })
+        .collect();
+    // Every grid covers the whole buffer (384 x 256 pixels).
+    assert!(outputs[0].contains("read_pixels 98304 "), "{}", outputs[0]);
+    assert!(outputs[0].contains("occlusion_samples 98304\n"), "{}", outputs[0]);
+    for (t, out) in THREAD_COUNTS.iter().zip(&outputs).skip(1) {
+        assert_eq!(out, &outputs[0], "{t} threads print otherwise than 1 thread");
+    }
+}
+
+#[test]
+fn fork_and_destroy_with_a_scene_in_flight_are_contained() {
+    let source = support::c_tests_dir().join("threads/fork_in_flight.c");
+    let exe = support::build(&source, Target::Softgl).unwrap_or_else(|e| panic!("{e}"));
+    for threads in THREAD_COUNTS {
+        let run = run_with_threads(&exe, threads);
+        assert!(run.success(), "{threads} threads: {}", run.describe());
+        for check in ["parent.read ok", "child.read ok", "destroyed.threads ok"] {
+            assert!(
+                run.stdout.contains(check),
+                "{threads} threads: no `{check}` in\n{}",
+                run.stdout
+            );
+        }
+    }
 }

@@ -462,6 +462,20 @@ impl Context {
         self.scene.flush(&mut self.fb);
     }
 
+    /// Whether binned triangles are being shaded on the worker thread now
+    /// (the framebuffer's planes are detached until [`Self::flush_batch`]).
+    pub fn shading_in_flight(&self) -> bool {
+        self.scene.in_flight()
+    }
+
+    /// Shades with `threads` threads from now on (the tests' way to overlap
+    /// on a machine of any size); nothing may be binned.
+    #[cfg(test)]
+    pub(crate) fn set_shading_threads(&mut self, threads: usize) {
+        self.flush_batch();
+        self.scene = Scene::with_threads(threads);
+    }
+
     /// Lighting state for material and colour-material changes, which the
     /// derived setups do not depend on (the equation reads materials per
     /// vertex). Allowed between `glBegin` and `glEnd`.
@@ -809,5 +823,70 @@ impl Context {
             accum::clear(fb, rect, s.accum.clear);
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 64 × 64 context drawing with `threads` threads, window coordinates
+    /// as pixels.
+    fn context(threads: usize) -> Context {
+        let mut ctx = Context::with_options(
+            BufferConfig {
+                alpha: true,
+                depth: true,
+                ..BufferConfig::default()
+            },
+            RenderOptions::default(),
+        );
+        ctx.resize_drawable(64, 64);
+        ctx.set_shading_threads(threads);
+        let pixels = crate::gl::matrix::ortho(0.0, 64.0, 0.0, 64.0, -1.0, 1.0).unwrap();
+        ctx.matrices_mut(|m| *m.current().top_mut() = pixels);
+        ctx
+    }
+
+    /// `n` one-pixel-high triangles over row `n % 64`, their colour from
+    /// their index: full scenes for any `n` beyond `MAX_TRIANGLES`.
+    fn draw(ctx: &mut Context, n: usize) {
+        ctx.begin(GL_TRIANGLES).unwrap();
+        for i in 0..n {
+            let (x, y) = ((i / 64 % 64) as f32, (i % 64) as f32);
+            ctx.set_color(Vec4::new((i % 251) as f32 / 255.0, 0.5, 1.0, 1.0));
+            for (dx, dy) in [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 0.0), (1.0, 1.0), (0.0, 1.0)] {
+                ctx.vertex(Vec4::new(x + dx, y + dy, 0.0, 1.0));
+            }
+        }
+        ctx.end().unwrap();
+    }
+
+    #[test]
+    fn a_full_scene_is_shaded_beside_the_program_and_reads_wait_for_it() {
+        let n = crate::pipeline::raster::scene::MAX_TRIANGLES; // 2 triangles each: 2 scenes
+        let mut sync = context(1);
+        draw(&mut sync, n);
+        assert!(!sync.shading_in_flight(), "one thread never overlaps");
+        let expected = sync.framebuffer_mut().front.clone();
+        let mut overlapped = context(2);
+        draw(&mut overlapped, n);
+        assert!(overlapped.shading_in_flight());
+        assert_eq!(overlapped.framebuffer().width, 64, "the size is known in flight");
+        assert!(
+            overlapped.framebuffer().front.is_empty(),
+            "the planes are on the worker"
+        );
+        assert_eq!(overlapped.framebuffer_mut().front, expected);
+        assert!(!overlapped.shading_in_flight());
+        assert!(expected.iter().all(|&p| p != 0), "every pixel drawn");
+    }
+
+    #[test]
+    fn a_context_dropped_in_flight_joins_its_worker() {
+        let mut ctx = context(2);
+        draw(&mut ctx, crate::pipeline::raster::scene::MAX_TRIANGLES);
+        assert!(ctx.shading_in_flight());
+        drop(ctx);
     }
 }

@@ -674,6 +674,27 @@ mod tests {
     }
 
     #[test]
+    fn a_panicking_worker_hands_the_planes_back() {
+        let mut fb = Framebuffer::new(crate::framebuffer::BufferConfig::default());
+        fb.resize(4, 4);
+        fb.front.fill(7);
+        let mut scene = Scene::with_threads(2);
+        // A band naming a triangle the batch does not hold: shading it
+        // panics on the worker.
+        scene.batch.bands = vec![vec![5]];
+        scene.batch.band_height = 4;
+        scene.batch.work = u64::MAX / 2;
+        scene.submit(&mut fb);
+        assert!(scene.in_flight() && fb.front.is_empty());
+        scene.wait(&mut fb);
+        assert!(!scene.in_flight());
+        assert_eq!(fb.front, vec![7; 16], "the planes are back, as they were");
+        // The scene goes on working.
+        scene.flush(&mut fb);
+        assert!(scene.is_empty());
+    }
+
+    #[test]
     fn thread_count_is_at_least_one() {
         assert_eq!(Scene::with_threads(0).threads(), 1);
         assert_eq!(Scene::with_threads(3).threads(), 3);
