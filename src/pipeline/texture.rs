@@ -10,7 +10,7 @@
 use std::sync::Arc;
 
 use glam::Vec4;
-use wide::{f32x8, i32x8, u8x16, u16x8};
+use wide::{f32x8, i16x8, i32x8, u8x16, u16x8};
 
 use super::combine::{CombineSetup, Inputs, UnitSlots};
 use crate::abi::gl::*;
@@ -528,33 +528,11 @@ impl TextureStage {
             return out.map(f32x8::from);
         };
         let chain = &self.faces[0];
-        let last = chain.len() - 1;
-        // Each lane's two levels and the weight of the second (0 when one
-        // level is sampled), as `sample_chain` chooses them.
-        let mut near = [0usize; 8];
-        let mut far = [0usize; 8];
-        let mut blend = [0.0f32; 8];
-        for (k, &lambda) in lambda.iter().enumerate() {
-            if lambda.is_nan() || lambda <= 0.0 {
-                continue;
-            }
-            match wide.mip {
-                WideMip::Base => {}
-                WideMip::Nearest => {
-                    let d = (floor(lambda + 0.5).max(0.0) as usize).min(last);
-                    (near[k], far[k]) = (d, d);
-                }
-                WideMip::Linear => {
-                    let d = floor(lambda);
-                    let lo = d as usize;
-                    if lo >= last {
-                        (near[k], far[k]) = (last, last);
-                    } else {
-                        (near[k], far[k], blend[k]) = (lo, lo + 1, lambda - d);
-                    }
-                }
-            }
+        let (near, far, blend) = choose_levels8(wide.mip, chain.len() - 1, f32x8::from(*lambda));
+        if wide.fixed && !wide.nearest {
+            return fixed_trilinear8(chain, near, far, blend, wide.wrap, c[0], c[1]);
         }
+        let (near, far, blend) = (level_indices(near), level_indices(far), blend.to_array());
         if wide.nearest {
             // Texels, no weights: f32 and fixed point are the same, and the
             // levels blend in f32 as `sample_chain` blends them.
@@ -565,9 +543,6 @@ impl TextureStage {
             let b = nearest8(chain, &far, wide.wrap, c[0], c[1]);
             let f = f32x8::from(blend);
             return std::array::from_fn(|k| a[k] + (b[k] - a[k]) * f);
-        }
-        if wide.fixed {
-            return fixed_trilinear8(chain, &near, &far, &blend, wide.wrap, c[0], c[1]);
         }
         let a = bilinear8(chain, &near, wide.wrap, c[0], c[1]);
         if near == far {
@@ -623,6 +598,49 @@ impl TextureStage {
     }
 }
 
+/// Each lane's two mipmap levels (below `last`, the chain's last) and the
+/// weight of the second (0 when one level is sampled), as `sample_chain`
+/// chooses them for the level of detail `lambda`, in vectors: λ ≤ 0 or NaN
+/// magnifies (the base level).
+#[inline(always)]
+fn choose_levels8(mip: WideMip, last: usize, lambda: f32x8) -> (i32x8, i32x8, f32x8) {
+    let minified = lambda.simd_gt(f32x8::ZERO);
+    let last_f = f32x8::splat(last as f32);
+    let minified_i: i32x8 = bytemuck::cast(minified);
+    let (near, far, blend) = match mip {
+        WideMip::Base => return (i32x8::ZERO, i32x8::ZERO, f32x8::ZERO),
+        WideMip::Nearest => {
+            // floor(λ + 0.5) ≥ 0 here; the clamp in f32 first takes +∞ to
+            // the last level, as the saturating `as usize` and `min` do.
+            let d = floor8(lambda + f32x8::splat(0.5)).fast_min(last_f).fast_trunc_int();
+            (d, d, f32x8::ZERO)
+        }
+        WideMip::Linear => {
+            let d = floor8(lambda);
+            let past = d.simd_ge(last_f);
+            let past_i: i32x8 = bytemuck::cast(past);
+            let lo = d.fast_min(last_f).fast_trunc_int();
+            let last_i = i32x8::splat(last as i32);
+            (
+                past_i.select(last_i, lo),
+                past_i.select(last_i, lo + i32x8::splat(1)),
+                past.bitselect(f32x8::ZERO, lambda - d),
+            )
+        }
+    };
+    (
+        minified_i.select(near, i32x8::ZERO),
+        minified_i.select(far, i32x8::ZERO),
+        minified.bitselect(blend, f32x8::ZERO),
+    )
+}
+
+/// Level indices from [`choose_levels8`] (0 ≤ index ≤ the last level).
+#[inline(always)]
+fn level_indices(v: i32x8) -> [usize; 8] {
+    v.to_array().map(|l| l as usize)
+}
+
 /// Bilinear filtering of eight lanes, each in its level `levels[k]` of
 /// `chain`: what `sample_level` computes for a 2D colour texture whose
 /// wrap modes keep all four texels inside.
@@ -644,39 +662,77 @@ fn bilinear8(chain: &[Level], levels: &[usize; 8], wrap: [WideWrap; 2], s: f32x8
 /// The four texels around each of eight lanes (columns `i`, rows `j` of
 /// its level `levels[k]`, whose widths are `width`), as packed RGBA.
 fn quad_texels(chain: &[Level], levels: &[usize; 8], width: &[i32; 8], i: [i32x8; 2], j: [i32x8; 2]) -> [i32x8; 4] {
+    // Usually all eight lanes read one level.
+    if levels.iter().all(|&l| l == levels[0]) {
+        return level_texels(&chain[levels[0]], i, j);
+    }
     let (i0, i1) = (i[0].to_array(), i[1].to_array());
-    let rows = |j: i32x8| -> [usize; 8] {
+    let rows = |j: i32x8| -> [i32; 8] {
         let j = j.to_array();
-        std::array::from_fn(|k| j[k] as usize * width[k] as usize)
+        std::array::from_fn(|k| j[k] * width[k])
     };
     let (row0, row1) = (rows(j[0]), rows(j[1]));
-    // Usually all eight lanes read one level: its texels looked up once.
-    if levels.iter().all(|&l| l == levels[0]) {
-        let texels = &chain[levels[0]].texels[..];
-        gather4(|_| texels, &i0, &i1, &row0, &row1)
-    } else {
-        gather4(|k| &chain[levels[k]].texels[..], &i0, &i1, &row0, &row1)
-    }
+    let at = |row: [i32; 8], i: [i32; 8]| -> [i32; 8] { std::array::from_fn(|k| row[k] + i[k]) };
+    gather4(
+        |k| &chain[levels[k]].texels[..],
+        [at(row0, i0), at(row0, i1), at(row1, i0), at(row1, i1)],
+    )
 }
 
-/// The four bilinear texels of each lane `k` (columns `i0`/`i1`, rows
-/// starting at `row0`/`row1` in `texels_of(k)`), as packed RGBA.
+/// The four texels around each of eight lanes in one level (columns `i`,
+/// rows `j`), as packed RGBA.
 #[inline(always)]
-fn gather4<'a>(
-    texels_of: impl Fn(usize) -> &'a [[u8; 4]],
-    i0: &[i32; 8],
-    i1: &[i32; 8],
-    row0: &[usize; 8],
-    row1: &[usize; 8],
-) -> [i32x8; 4] {
+fn level_texels(level: &Level, i: [i32x8; 2], j: [i32x8; 2]) -> [i32x8; 4] {
+    let texels = &level.texels[..];
+    // Rows and widths are below 2^15 (`MAX_TEXTURE_SIZE`): each row's
+    // offset is one 16 × 16-bit product.
+    let width = i16x8::splat(level.size[0] as i16);
+    let row = |j: i32x8| i16x8::from_i32x8_saturate(j).widening_mul(width);
+    let (row0, row1) = (row(j[0]), row(j[1]));
+    // Away from a REPEAT wrap and from a clamped edge, each lane's second
+    // column follows its first in memory: a row's two texels are one
+    // 8-byte read.
+    if (i[1] - i[0]).simd_eq(i32x8::splat(1)).all() {
+        return gather_pairs(texels, (row0 + i[0]).to_array(), (row1 + i[0]).to_array());
+    }
+    gather4(
+        |_| texels,
+        [row0 + i[0], row0 + i[1], row1 + i[0], row1 + i[1]].map(|v| v.to_array()),
+    )
+}
+
+/// The bilinear texels of lanes whose two columns are adjacent: texels
+/// `at0[k]` and the next (row 0), `at1[k]` and the next (row 1), as packed
+/// RGBA in [`gather4`]'s order.
+#[inline(always)]
+fn gather_pairs(texels: &[[u8; 4]], at0: [i32; 8], at1: [i32; 8]) -> [i32x8; 4] {
+    let pair = |at: i32| -> u64 {
+        let at = at as usize;
+        let p: [[u8; 4]; 2] = texels[at..at + 2].try_into().expect("two texels");
+        u64::from_le_bytes(bytemuck::cast(p))
+    };
+    let mut t = [[0i32; 8]; 4];
+    for k in 0..8 {
+        let (p0, p1) = (pair(at0[k]), pair(at1[k]));
+        t[0][k] = p0 as i32;
+        t[1][k] = (p0 >> 32) as i32;
+        t[2][k] = p1 as i32;
+        t[3][k] = (p1 >> 32) as i32;
+    }
+    t.map(i32x8::from)
+}
+
+/// The texels at indices `at[n][k]` of `texels_of(k)` (for each lane `k`
+/// the four bilinear texels: row 0's two columns, then row 1's), as packed
+/// RGBA.
+#[inline(always)]
+fn gather4<'a>(texels_of: impl Fn(usize) -> &'a [[u8; 4]], at: [[i32; 8]; 4]) -> [i32x8; 4] {
     let mut t = [[0i32; 8]; 4];
     for k in 0..8 {
         let texels = texels_of(k);
-        let at = |i: i32, row: usize| i32::from_le_bytes(texels[row + i as usize]);
-        t[0][k] = at(i0[k], row0[k]);
-        t[1][k] = at(i1[k], row0[k]);
-        t[2][k] = at(i0[k], row1[k]);
-        t[3][k] = at(i1[k], row1[k]);
+        for n in 0..4 {
+            t[n][k] = i32::from_le_bytes(texels[at[n][k] as usize]);
+        }
     }
     t.map(i32x8::from)
 }
@@ -689,20 +745,22 @@ fn gather4<'a>(
 /// whole numbers.
 fn fixed_trilinear8(
     chain: &[Level],
-    near: &[usize; 8],
-    far: &[usize; 8],
-    blend: &[f32; 8],
+    near: i32x8,
+    far: i32x8,
+    blend: f32x8,
     wrap: [WideWrap; 2],
     s: f32x8,
     t: f32x8,
 ) -> [f32x8; 4] {
-    let mut texels = fixed_bilinear8(chain, near, wrap, s, t);
-    if near != far {
-        let other = fixed_bilinear8(chain, far, wrap, s, t);
-        let w = (f32x8::from(*blend) * f32x8::splat(256.0))
-            .fast_trunc_int()
-            .max(i32x8::splat(0))
-            .min(i32x8::splat(255));
+    let mut texels = fixed_bilinear_levels8(chain, near, wrap, s, t);
+    let w = (blend * f32x8::splat(256.0))
+        .fast_trunc_int()
+        .max(i32x8::splat(0))
+        .min(i32x8::splat(255));
+    // A weight of 0 keeps the first level's value as it is: the second
+    // level is read only when some lane blends it in.
+    if w.simd_ne(i32x8::ZERO).any() {
+        let other = fixed_bilinear_levels8(chain, far, wrap, s, t);
         let w = spread_bytes(in_every_byte(w));
         for k in 0..4 {
             texels[k] = lerp_u8(texels[k], other[k], w[k]);
@@ -744,14 +802,39 @@ fn spread_bytes(v: i32x8) -> [u16x8; 4] {
 }
 
 /// Fixed-point bilinear filtering of eight lanes, each in its level
-/// `levels[k]`: two lanes' RGBA in each of the four vectors.
+/// `levels[k]` of `chain`: two lanes' RGBA in each of the four vectors.
+#[inline(always)]
+fn fixed_bilinear_levels8(chain: &[Level], levels: i32x8, wrap: [WideWrap; 2], s: f32x8, t: f32x8) -> [u16x8; 4] {
+    let first = levels.to_array()[0];
+    // Usually all eight lanes read one level: its size and texels looked
+    // up once.
+    if levels.simd_eq(i32x8::splat(first)).all() {
+        let level = &chain[first as usize];
+        let size = level.size.map(|n| i32x8::splat(n as i32));
+        let (i0, i1, a) = wrap_fixed8(wrap[0], s, size[0]);
+        let (j0, j1, b) = wrap_fixed8(wrap[1], t, size[1]);
+        fixed_filter(level_texels(level, [i0, i1], [j0, j1]), a, b)
+    } else {
+        fixed_bilinear8(chain, &level_indices(levels), wrap, s, t)
+    }
+}
+
+/// [`fixed_bilinear_levels8`] where the lanes read different levels.
+#[inline(never)]
 fn fixed_bilinear8(chain: &[Level], levels: &[usize; 8], wrap: [WideWrap; 2], s: f32x8, t: f32x8) -> [u16x8; 4] {
     let width: [i32; 8] = std::array::from_fn(|k| chain[levels[k]].size[0] as i32);
     let height: [i32; 8] = std::array::from_fn(|k| chain[levels[k]].size[1] as i32);
     let (i0, i1, a) = wrap_fixed8(wrap[0], s, i32x8::from(width));
     let (j0, j1, b) = wrap_fixed8(wrap[1], t, i32x8::from(height));
-    let [t00, t10, t01, t11] = quad_texels(chain, levels, &width, [i0, i1], [j0, j1]);
-    let [t00, t10, t01, t11] = [t00, t10, t01, t11].map(spread_bytes);
+    fixed_filter(quad_texels(chain, levels, &width, [i0, i1], [j0, j1]), a, b)
+}
+
+/// The 8-bit bilinear filter of four texels per lane (packed RGBA: row 0's
+/// two columns, then row 1's) with the 8-bit weights `a` (between the
+/// columns) and `b` (between the rows).
+#[inline(always)]
+fn fixed_filter(texels: [i32x8; 4], a: i32x8, b: i32x8) -> [u16x8; 4] {
+    let [t00, t10, t01, t11] = texels.map(spread_bytes);
     // Each weight in all four bytes of its lane, so in all four channels.
     let a = spread_bytes(in_every_byte(a));
     let b = spread_bytes(in_every_byte(b));
@@ -1066,8 +1149,13 @@ mod tests {
     /// pseudo-random, under the minification filter `min` (magnification
     /// NEAREST with the nearest ones, else LINEAR) and wrap modes.
     fn mipmapped(size: usize, min: GLenum, wrap: [GLenum; 2], exact: bool) -> TextureStage {
+        mipmapped_rect([size, size], min, wrap, exact)
+    }
+
+    /// [`mipmapped`] with a base level of `size[0]` × `size[1]` texels.
+    fn mipmapped_rect(size: [usize; 2], min: GLenum, wrap: [GLenum; 2], exact: bool) -> TextureStage {
         let mut o = TextureObject::default();
-        let mut seed = 0x2545_f491_u32;
+        let mut seed = 0x2545_f491_u32 ^ (size[0] * 31 + size[1]) as u32;
         let mut next = move || {
             seed ^= seed << 13;
             seed ^= seed >> 17;
@@ -1075,12 +1163,15 @@ mod tests {
             seed
         };
         let (mut n, mut level) = (size, 0);
-        while n >= 1 {
-            let mut img = TexImage::filled(n, n, 4, BaseFormat::Rgba, 0, [0; 4]).unwrap();
-            img.texels = Arc::new((0..n * n).map(|_| next().to_le_bytes()).collect());
+        loop {
+            let mut img = TexImage::filled(n[0], n[1], 4, BaseFormat::Rgba, 0, [0; 4]).unwrap();
+            img.texels = Arc::new((0..n[0] * n[1]).map(|_| next().to_le_bytes()).collect());
             o.set_level(level, Some(img));
+            if n == [1, 1] {
+                break;
+            }
             level += 1;
-            n /= 2;
+            n = n.map(|n| (n / 2).max(1));
         }
         o.params.min_filter = min;
         o.params.mag_filter = if matches!(min, GL_NEAREST | GL_NEAREST_MIPMAP_NEAREST | GL_NEAREST_MIPMAP_LINEAR) {
@@ -1137,6 +1228,132 @@ mod tests {
                             want.map(f32::to_bits),
                             "{min:#x} {size} {wrap:?} {k}"
                         );
+                    }
+                }
+            }
+        }
+    }
+
+    /// The 8-bit filtering one lane at a time, as llvmpipe's 8-bit path
+    /// computes it: the reference the eight-lane fixed-point sampler
+    /// (level choice, wrap, texel reads, lerps) must match bit for bit.
+    fn fixed_reference(t: &TextureStage, s: f32, tt: f32, lambda: f32) -> [f32; 4] {
+        let chain = &t.faces[0];
+        let last = chain.len() - 1;
+        let (near, far, blend) = if lambda.is_nan() || lambda <= 0.0 {
+            (0, 0, 0.0)
+        } else {
+            match t.min_filter {
+                GL_LINEAR => (0, 0, 0.0),
+                GL_LINEAR_MIPMAP_NEAREST => {
+                    let d = (floor(lambda + 0.5) as usize).min(last);
+                    (d, d, 0.0)
+                }
+                _ => {
+                    let d = floor(lambda);
+                    if d as usize >= last {
+                        (last, last, 0.0)
+                    } else {
+                        (d as usize, d as usize + 1, lambda - d)
+                    }
+                }
+            }
+        };
+        let lerp = |a: u32, b: u32, w: u32| (a * (256 - w) + b * w + 128) >> 8;
+        let bilinear = |level: &Level| -> [u32; 4] {
+            let axis = |k: usize, c: f32| {
+                let n = level.size[k] as i32;
+                let u = if t.wrap[k] == GL_REPEAT {
+                    c - floor(c)
+                } else {
+                    c.clamp(0.0, 1.0)
+                };
+                let x = (u * (n * 256) as f32).round_ties_even() as i32 - 128;
+                let i = x >> 8;
+                let (i0, i1) = if t.wrap[k] == GL_REPEAT {
+                    (i.rem_euclid(n), (i + 1).rem_euclid(n))
+                } else {
+                    (i.clamp(0, n - 1), (i + 1).clamp(0, n - 1))
+                };
+                (i0 as usize, i1 as usize, (x & 0xff) as u32)
+            };
+            let (i0, i1, a) = axis(0, s);
+            let (j0, j1, b) = axis(1, tt);
+            let at = |i: usize, j: usize| level.texels[j * level.size[0] + i].map(u32::from);
+            let (t00, t10, t01, t11) = (at(i0, j0), at(i1, j0), at(i0, j1), at(i1, j1));
+            std::array::from_fn(|c| lerp(lerp(t00[c], t10[c], a), lerp(t01[c], t11[c], a), b))
+        };
+        let a = bilinear(&chain[near]);
+        let b = bilinear(&chain[far]);
+        let w = ((blend * 256.0) as u32).min(255);
+        std::array::from_fn(|c| lerp(a[c], b[c], w) as f32)
+    }
+
+    #[test]
+    fn eight_lanes_in_fixed_point_are_the_one_lane_reference_bit_for_bit() {
+        // Random coordinates far over several repeats, random levels of
+        // detail (magnified, between levels, past the last), sizes that are
+        // and are not powers of two, rectangles, both wrap modes; and every
+        // lane at the texture's edges, where the two columns of a lane are
+        // not adjacent in memory.
+        let mut seed = 0x9e37_79b9_u32;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed as f32 / u32::MAX as f32
+        };
+        for min in [GL_LINEAR, GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_LINEAR] {
+            for size in [[16, 16], [12, 12], [64, 4], [5, 7], [1, 1], [2, 32]] {
+                for wrap in [
+                    [GL_REPEAT, GL_REPEAT],
+                    [GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE],
+                    [GL_REPEAT, GL_CLAMP_TO_EDGE],
+                    [GL_CLAMP_TO_EDGE, GL_REPEAT],
+                ] {
+                    let t = mipmapped_rect(size, min, wrap, false);
+                    for round in 0..300 {
+                        let edge = |n: usize, k: usize| {
+                            // Near texel 0's and the last texel's centres and the wrap.
+                            let n = n as f32;
+                            [
+                                0.0,
+                                0.5 / n,
+                                1.0 - 0.5 / n,
+                                1.0,
+                                -0.25 / n,
+                                1.0 + 0.25 / n,
+                                0.75 / n,
+                                2.0,
+                            ][k]
+                        };
+                        let (s, tt): ([f32; 8], [f32; 8]) = if round % 3 == 0 {
+                            (
+                                std::array::from_fn(|k| edge(size[0], k) + (next() - 0.5) * 0.01),
+                                std::array::from_fn(|k| edge(size[1], 7 - k) + (next() - 0.5) * 0.01),
+                            )
+                        } else {
+                            (
+                                std::array::from_fn(|_| (next() - 0.5) * 9.0),
+                                std::array::from_fn(|_| (next() - 0.5) * 9.0),
+                            )
+                        };
+                        let lambda: [f32; 8] = if round % 2 == 0 {
+                            [(next() - 0.3) * 12.0; 8]
+                        } else {
+                            std::array::from_fn(|_| (next() - 0.3) * 12.0)
+                        };
+                        let got = t.sample8([f32x8::from(s), f32x8::from(tt), f32x8::ZERO], &lambda);
+                        let got = got.map(|v| v.to_array());
+                        for k in 0..8 {
+                            let want = fixed_reference(&t, s[k], tt[k], lambda[k]);
+                            let got = [got[0][k], got[1][k], got[2][k], got[3][k]];
+                            assert_eq!(
+                                got, want,
+                                "{min:#x} {size:?} {wrap:?} {round} lane {k}: {} {} {}",
+                                s[k], tt[k], lambda[k]
+                            );
+                        }
                     }
                 }
             }
