@@ -391,15 +391,32 @@ fn sample_chunk8(tex: &TextureStage, s: &Span, slot: usize, lane: f32x8) -> [f32
     // The same arithmetic as the one-lane coordinates of `quad_lambdas`.
     let at = |c: usize| lerp8(&l[c], lane) + f32x8::splat(dy[c] * 0.0);
     let q = at(2);
-    let lambda = quad_lambdas8(tex, s, slot, lane).to_array();
-    tex.sample8([at(0) / q, at(1) / q, at(3) / q], &lambda)
+    let st = [at(0) / q, at(1) / q];
+    let lambda = quad_lambdas8(tex, s, slot, lane, st, q).to_array();
+    // The eight-lane sampler reads 2D textures only: r is not needed.
+    tex.sample8([st[0], st[1], f32x8::ZERO], &lambda)
+}
+
+/// Lanes (0, 0, 2, 2, 4, 4, 6, 6) of `v`.
+#[inline(always)]
+fn even_lanes(v: f32x8) -> f32x8 {
+    let a = v.to_array();
+    f32x8::from([a[0], a[0], a[2], a[2], a[4], a[4], a[6], a[6]])
+}
+
+/// Lanes (1, 1, 3, 3, 5, 5, 7, 7) of `v`.
+#[inline(always)]
+fn odd_lanes(v: f32x8) -> f32x8 {
+    let a = v.to_array();
+    f32x8::from([a[1], a[1], a[3], a[3], a[5], a[5], a[7], a[7]])
 }
 
 /// [`quad_lambdas`] for a 2D texture, eight lanes at a time: each lane
 /// computes its quad's λ (both lanes of a quad the same value), with the
-/// same arithmetic as the one-lane code.
+/// same arithmetic as the one-lane code. `st` and `q` are the chunk's own
+/// coordinates (as `sample_chunk8` computes them).
 #[inline(always)]
-fn quad_lambdas8(tex: &TextureStage, s: &Span, slot: usize, lane: f32x8) -> f32x8 {
+fn quad_lambdas8(tex: &TextureStage, s: &Span, slot: usize, lane: f32x8, st: [f32x8; 2], q: f32x8) -> f32x8 {
     if !tex.needs_lod() {
         return f32x8::ZERO;
     }
@@ -413,9 +430,25 @@ fn quad_lambdas8(tex: &TextureStage, s: &Span, slot: usize, lane: f32x8) -> f32x
     // The quad's left column, relative to the span's start.
     let odd = (f32x8::splat(s.x0 as f32) + lane).fast_trunc_int() & i32x8::splat(1);
     let left = lane - odd.round_float();
-    let p0 = coords(left, 1.0 - row_in_quad);
-    let px = coords(left + f32x8::ONE, 1.0 - row_in_quad);
+    let right = left + f32x8::ONE;
     let py = coords(left, -row_in_quad);
+    // When the chunk's lanes pair into whole quads (it starts on an even
+    // column), a quad's upper-left and upper-right points are lanes of one
+    // row of the chunk: on an odd row its own coordinates (the same
+    // arithmetic as `coords(_, 0.0)`), on an even row the row above,
+    // computed once for all eight lanes instead of twice.
+    let paired = left.simd_eq(even_lanes(lane)) & right.simd_eq(odd_lanes(lane));
+    let (p0, px) = if paired.all() {
+        let upper = if s.y & 1 == 1 {
+            let r = (lerp8(&l[3], lane) + f32x8::splat(dy[3] * 0.0)) / q;
+            [st[0], st[1], r]
+        } else {
+            coords(lane, 1.0)
+        };
+        (upper.map(even_lanes), upper.map(odd_lanes))
+    } else {
+        (coords(left, 1.0 - row_in_quad), coords(right, 1.0 - row_in_quad))
+    };
     let d = |a: [f32x8; 3]| std::array::from_fn(|k| a[k] - p0[k]);
     tex.lambda8(super::texture::rho_squared8(d(px), d(py), tex.size()))
 }
@@ -889,5 +922,65 @@ mod tests {
         run(f, SpanInterpolation::Flat, s, &mut color, &mut depth);
         assert_eq!(color, [0x1122_33dd]);
         assert_eq!(depth, [9.0]);
+    }
+
+    #[test]
+    fn quad_lambdas8_for_a_texture_are_the_one_lane_values() {
+        use crate::gl::texture::{BaseFormat, Target, TexImage, TextureObject};
+        let mut o = TextureObject::default();
+        let (mut n, mut level) = ([64, 32], 0);
+        loop {
+            o.set_level(level, TexImage::filled(n[0], n[1], 4, BaseFormat::Rgba, 0, [9; 4]).ok());
+            if n == [1, 1] {
+                break;
+            }
+            level += 1;
+            n = n.map(|n: usize| (n / 2).max(1));
+        }
+        o.params.min_filter = GL_LINEAR_MIPMAP_LINEAR;
+        o.params.mag_filter = GL_LINEAR;
+        let tex = TextureStage::new(Target::D2, &o, GL_MODULATE, glam::Vec4::ZERO, 0.0).unwrap();
+        assert!(tex.samples_by_8());
+        let mut seed = 0x1234_5678_u32;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed as f32 / u32::MAX as f32 - 0.5
+        };
+        for case in 0..4000 {
+            let mut s = Span {
+                y: case % 7,
+                x0: (case / 7) % 5,
+                x1: 64,
+                ..Span::default()
+            };
+            for k in 0..4 {
+                s.tex[0][k] = Lerp {
+                    start: next() * 4.0,
+                    step: next() * 0.05,
+                };
+                s.tex_dy[0][k] = next() * 0.05;
+            }
+            // q: positive, or (one case in four) crossing zero in the chunk,
+            // where the coordinates and λ become infinite or NaN.
+            if case % 4 != 0 {
+                s.tex[0][2].start = 1.0 + next();
+            } else {
+                s.tex[0][2].start = next() * 0.1;
+            }
+            for base in [0.0f32, 8.0, 16.0] {
+                let lane = f32x8::splat(base) + OFFSETS;
+                let (l, dy) = (&s.tex[0], &s.tex_dy[0]);
+                let at = |c: usize| lerp8(&l[c], lane) + f32x8::splat(dy[c] * 0.0);
+                let q = at(2);
+                let got = quad_lambdas8(&tex, &s, 0, lane, [at(0) / q, at(1) / q], q).to_array();
+                let want = quad_lambdas(&tex, &s, 0, &lane.to_array());
+                for k in 0..LANES {
+                    let same = got[k].to_bits() == want[k].to_bits() || (got[k].is_nan() && want[k].is_nan());
+                    assert!(same, "case {case} base {base} lane {k}: {} {}", got[k], want[k]);
+                }
+            }
+        }
     }
 }
