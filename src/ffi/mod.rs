@@ -14,5 +14,6 @@ pub mod glut;
 pub mod glut_ucall;
 pub mod glx;
 pub mod osmesa;
+pub mod pages;
 pub mod procs;
 pub mod stand_ins;
