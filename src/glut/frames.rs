@@ -356,8 +356,12 @@ pub fn top_down_pixels(frame: &Frame, alpha: bool) -> Vec<u8> {
 }
 
 /// Writes the frame as PNG, row by row from the top (no flipped copy of the
-/// frame) with fdeflate's fast compression: writing the PNG is a good part
-/// of a course program's time from start to PNG.
+/// frame) with the png crate's fastest setting: fdeflate's fast compression
+/// after the `Up` filter on every row. Writing the PNG is a good part of a
+/// course program's time from start to PNG, and choosing a filter per row
+/// (`Compression::Fast`'s adaptive filter) cost sphere.c 2.1 M of its 7.7 M
+/// instructions of PNG; the file is about an eighth larger (68 178 bytes
+/// instead of 59 979), the pixels the same.
 fn encode_png(frame: &Frame, alpha: bool, path: &str) -> Result<(), String> {
     use std::io::Write;
     let err = |e: png::EncodingError| e.to_string();
@@ -369,7 +373,7 @@ fn encode_png(frame: &Frame, alpha: bool, path: &str) -> Result<(), String> {
         png::ColorType::Rgb
     });
     encoder.set_depth(png::BitDepth::Eight);
-    encoder.set_compression(png::Compression::Fast);
+    encoder.set_compression(png::Compression::Fastest);
     let mut writer = encoder.write_header().map_err(err)?;
     let mut stream = writer.stream_writer().map_err(err)?;
     let w = frame.width as usize;
