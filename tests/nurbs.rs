@@ -64,6 +64,41 @@ fn trace_matches_sgi_glu() {
     }
 }
 
+/// The part of a trace from its first outlined case on.
+fn outlined_part(trace: &str) -> &str {
+    let at = trace.find("outlined patches").expect("the trace has outlined cases");
+    &trace[at..]
+}
+
+/// `c_tests/nurbs/trimmed.c` under `GLU_OUTLINE_PATCH`: trimmed patches
+/// (holes bounded by piecewise-linear loops and by NURBS curves, rational
+/// or not, an outer loop inside the domain, two holes) and untrimmed ones
+/// of one to three patches, under three sampling methods: the sampled
+/// trimming arcs and patch borders, in SGI's order, must be SGI's.
+#[test]
+fn outlined_patches_match_sgi() {
+    if let Err(e) = support::mesa_available() {
+        panic!("{e}");
+    }
+    let sgi = support::glu_trace("nurbs/trimmed.c", Target::Mesa(Driver::Llvmpipe));
+    let softgl = support::glu_trace("nurbs/trimmed.c", Target::Softgl);
+    let (sgi, softgl) = (outlined_part(&sgi), outlined_part(&softgl));
+    for needed in [
+        "outlined patches, path length 20\n",
+        "outlined patches, parametric error 0.2\n",
+        "outlined patches, domain distance 6 by 4\n",
+        " a hole bounded by a NURBS curve\n",
+        " two holes\n",
+        " three patches in s\n",
+        "  begin 3\n", // GL_LINE_STRIP
+    ] {
+        assert!(sgi.contains(needed), "the reference trace lacks {needed:?}");
+    }
+    if let Some(d) = support::first_trace_difference(sgi, softgl) {
+        panic!("{d}");
+    }
+}
+
 #[test]
 fn misuse_is_survived() {
     let source = support::c_tests_dir().join("nurbs/robust.c");

@@ -13,6 +13,7 @@ pub mod bspline;
 pub mod sampling;
 mod slicer;
 mod surface;
+mod trim;
 
 use crate::abi::gl::*;
 use crate::abi::glu::*;

@@ -172,6 +172,16 @@ impl Border {
         (lower, upper)
     }
 
+    /// The sides as SGI's `outline` draws them (`GLU_OUTLINE_PATCH`): from
+    /// the side the bin holds first, backwards round the loop, each side
+    /// from its last point to its first.
+    pub fn outline(&self) -> Vec<Vec<Uv>> {
+        let head = self.order[0];
+        (0..4)
+            .map(|n| self.side((head + 4 - n) % 4).iter().rev().copied().collect())
+            .collect()
+    }
+
     fn side(&self, k: usize) -> &[Uv] {
         self.sides[k].as_deref().unwrap_or_default()
     }

@@ -8,9 +8,8 @@
 
 use super::sampling::{self, Matrix, Sampling};
 use super::slicer;
-use super::{
-    BezierCurve, CurveMap, Kind, MAX_STEPS, Ranged, Sink, SurfaceMap, TrimPiece, breakpoint_intervals, bspline,
-};
+use super::trim;
+use super::{Kind, MAX_STEPS, Ranged, Sink, SurfaceMap, TrimPiece, breakpoint_intervals, bspline};
 use crate::abi::gl::{GL_LINE_STRIP, GL_QUAD_STRIP, GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP, GL_TRIANGLES};
 use crate::abi::glu::*;
 use crate::abi::types::GLenum;
@@ -254,23 +253,6 @@ impl Grid {
             }
         }
     }
-
-    /// The patch's border as line strips (`GLU_OUTLINE_PATCH`).
-    fn outline(&self, sink: &mut dyn Sink, maps: &PatchMaps) {
-        let [nu, nv] = self.n;
-        let side = |sink: &mut dyn Sink, n: usize, point: &dyn Fn(usize) -> (f32, f32)| {
-            sink.begin(GL_LINE_STRIP);
-            for i in 0..=n {
-                let (u, v) = point(i);
-                maps.emit(sink, u, v);
-            }
-            sink.end();
-        };
-        side(sink, nu, &|i| (self.u(i), self.v[1]));
-        side(sink, nv, &|j| (self.u[1], self.v(nv - j)));
-        side(sink, nu, &|i| (self.u(nu - i), self.v[0]));
-        side(sink, nv, &|j| (self.u[0], self.v(j)));
-    }
 }
 
 /// Draws a surface: every patch interval, s outer, t inner.
@@ -289,7 +271,21 @@ pub fn draw(sink: &mut dyn Sink, settings: &Settings, maps: &[SurfaceMap], trims
             .and_then(|(_, list)| list.iter().find(|p| p.covers(s, t)))
     };
     let auto_normal = maps.iter().all(|m| m.ty.kind != Kind::Normal) && sink.wants_normals();
-    let loops = trim_loops(trims);
+    let trim_arcs = if trims.is_empty() {
+        trim::Loops::default()
+    } else {
+        let vertex_patches = maps
+            .iter()
+            .zip(&patches)
+            .rev()
+            .find(|(m, _)| m.ty.kind == Kind::Vertex)
+            .map(|(_, p)| p.as_slice())
+            .unwrap_or_default();
+        let step = trim_step(settings, vertex_patches, &s_intervals, &t_intervals);
+        trim::Loops::new(trims, step)
+    };
+    let loops = trim_arcs.polylines();
+    let single_cell = s_intervals.len() == 1 && t_intervals.len() == 1;
     let outline = settings.display == GLU_OUTLINE_PATCH;
     let polygons = settings.display == GLU_OUTLINE_POLYGON;
     if polygons {
@@ -327,8 +323,13 @@ pub fn draw(sink: &mut dyn Sink, settings: &Settings, maps: &[SurfaceMap], trims
                 n,
             };
             if outline {
+                let k = t_intervals.iter().position(|&x| x == t).unwrap_or(0);
                 if loops.is_empty() {
-                    grid.outline(sink, &pm);
+                    let mut border = slicer::Border::new(t_orders[k]);
+                    border.tessellate(s, t, &rates(settings, vertex, s, t));
+                    line_strips(sink, &pm, &border.outline());
+                } else if single_cell {
+                    line_strips(sink, &pm, &trim_arcs.outline_strips());
                 } else {
                     outline_loops(sink, &pm, &loops, s, t);
                 }
@@ -500,41 +501,29 @@ fn steps(settings: &Settings, vertex: &Patch, s: [f32; 2], t: [f32; 2], untrimme
     })
 }
 
-/// The trimming loops as closed polylines in the parameter plane (NURBS
-/// trim curves sampled finely).
-fn trim_loops(trims: &[Vec<TrimPiece>]) -> Vec<Vec<[f32; 2]>> {
-    trims
-        .iter()
-        .map(|pieces| {
-            let mut points: Vec<[f32; 2]> = Vec::new();
-            for piece in pieces {
-                match piece {
-                    TrimPiece::Pwl(p) => points.extend_from_slice(p),
-                    TrimPiece::Nurbs(map) => points.extend(sample_trim_curve(map)),
-                }
+/// The step SGI samples trimming curves at (its `Quilt::findRates`): the
+/// smallest over the patch cells of the interior step per unit of the
+/// cell's extent (at most 1), starting from 0.4 of the whole range, the
+/// smaller of the two directions.
+fn trim_step(settings: &Settings, patches: &[Patch], s_cells: &[[f32; 2]], t_cells: &[[f32; 2]]) -> f32 {
+    let whole = |c: &[[f32; 2]]| c.last().map_or(0.0, |l| l[1]) - c.first().map_or(0.0, |f| f[0]);
+    let mut rate = [
+        trim::PATCH_STEP_PER_RANGE * whole(s_cells),
+        trim::PATCH_STEP_PER_RANGE * whole(t_cells),
+    ];
+    for &s in s_cells {
+        for &t in t_cells {
+            let Some(patch) = patches.iter().find(|p| p.covers(s, t)) else {
+                continue;
+            };
+            let step = rates(settings, patch, s, t).step;
+            let edge = [(s[1] - s[0]).abs().min(1.0), (t[1] - t[0]).abs().min(1.0)];
+            for k in 0..2 {
+                rate[k] = rate[k].min(step[k] / edge[k]);
             }
-            points.dedup();
-            if points.len() > 1 && points.first() == points.last() {
-                points.pop();
-            }
-            points
-        })
-        .filter(|l| l.len() >= 3)
-        .collect()
-}
-
-fn sample_trim_curve(map: &CurveMap) -> Vec<[f32; 2]> {
-    let steps = if map.order <= 2 { 1 } else { 16 * (map.order - 2) };
-    let mut out = Vec::new();
-    for span in BezierCurve::all(map) {
-        for i in 0..=steps {
-            let u = Grid::at(span.from, span.to, steps, i);
-            let p = span.eval(u);
-            let w = if span.rational { p[2] } else { 1.0 };
-            out.push([p[0] / w, p[1] / w]);
         }
     }
-    out
+    rate[0].min(rate[1])
 }
 
 /// The winding number of the loops around a point.
@@ -731,6 +720,17 @@ fn trimmed(sink: &mut dyn Sink, maps: &PatchMaps, loops: &[Vec<[f32; 2]>], s: [f
         }
     }
     if begun {
+        sink.end();
+    }
+}
+
+/// Points of the parameter plane as line strips.
+fn line_strips(sink: &mut dyn Sink, maps: &PatchMaps, strips: &[Vec<[f32; 2]>]) {
+    for strip in strips {
+        sink.begin(GL_LINE_STRIP);
+        for p in strip {
+            maps.emit(sink, p[0], p[1]);
+        }
         sink.end();
     }
 }

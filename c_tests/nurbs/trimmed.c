@@ -1,0 +1,200 @@
+/* Prints every GLU NURBS tessellator-mode callback for trimmed surfaces: a
+ * hole bounded by a piecewise-linear loop, a hole bounded by a NURBS
+ * trimming curve, an outer trimming loop smaller than the domain, and two
+ * holes, on a bicubic patch in an orthographic view, under the path-length
+ * and the domain-distance sampling methods. The same program is built
+ * against SGI's GLU (the system's) and softgl's; the traces are compared. */
+#include "../common.h"
+
+#ifndef CALLBACK
+#define CALLBACK
+#endif
+
+static double r(double x) { return fabs(x) < 5e-4 ? 0.0 : x; }
+
+static void CALLBACK cb_begin(GLenum m) { printf("  begin %u\n", m); }
+static void CALLBACK cb_end(void) { printf("  end\n"); }
+static void CALLBACK cb_vertex(GLfloat *p) { printf("    v %.3f %.3f %.3f\n", r(p[0]), r(p[1]), r(p[2])); }
+static void CALLBACK cb_error(GLenum e) { printf("  error %u %s\n", e, (const char *)gluErrorString(e)); }
+
+static GLUnurbs *nb;
+static float patch[4][4][3];
+static float cubic_knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+
+static GLUnurbs *new_renderer(void)
+{
+    GLUnurbs *n = gluNewNurbsRenderer();
+    gluNurbsCallback(n, GLU_NURBS_ERROR, (_GLUfuncptr)cb_error);
+    gluNurbsProperty(n, GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR);
+    gluNurbsCallback(n, GLU_NURBS_BEGIN, (_GLUfuncptr)cb_begin);
+    gluNurbsCallback(n, GLU_NURBS_END, (_GLUfuncptr)cb_end);
+    gluNurbsCallback(n, GLU_NURBS_VERTEX, (_GLUfuncptr)cb_vertex);
+    return n;
+}
+
+/* The whole domain, counter-clockwise. */
+static void border(void)
+{
+    static GLfloat edge[5][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+    gluBeginTrim(nb);
+    gluPwlCurve(nb, 5, &edge[0][0], 2, GLU_MAP1_TRIM_2);
+    gluEndTrim(nb);
+}
+
+/* A clockwise quadrilateral hole. */
+static void pwl_hole(float u0, float v0, float u1, float v1)
+{
+    GLfloat q[5][2] = {{u0, v0}, {u0 + 0.05f, v1}, {u1, v1 - 0.03f}, {u1, v0}, {u0, v0}};
+    gluBeginTrim(nb);
+    gluPwlCurve(nb, 5, &q[0][0], 2, GLU_MAP1_TRIM_2);
+    gluEndTrim(nb);
+}
+
+static void cases(void)
+{
+    /* A rational quadratic circle (four arcs) about (0.5, 0.5), clockwise. */
+    static GLfloat circle[9][3];
+    static GLfloat circle_knots[12] = {0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4};
+    /* A cubic arch closed by a line, clockwise. */
+    static GLfloat arch[4][2] = {{0.3f, 0.4f}, {0.35f, 0.85f}, {0.7f, 0.8f}, {0.75f, 0.4f}};
+    static GLfloat arch_close[2][2] = {{0.75f, 0.4f}, {0.3f, 0.4f}};
+    /* An outer loop inside the domain, counter-clockwise. */
+    static GLfloat diamond[5][2] = {{0.5f, 0.1f}, {0.9f, 0.45f}, {0.55f, 0.9f}, {0.15f, 0.5f}, {0.5f, 0.1f}};
+    int i;
+
+    for (i = 0; i < 9; i++) {
+        static const float dx[9] = {1, 1, 0, -1, -1, -1, 0, 1, 1};
+        static const float dy[9] = {0, -1, -1, -1, 0, 1, 1, 1, 0};
+        float w = (i % 2) ? 0.70710678f : 1.0f;
+        circle[i][0] = (0.5f + 0.3f * dx[i]) * w;
+        circle[i][1] = (0.5f + 0.3f * dy[i]) * w;
+        circle[i][2] = w;
+    }
+
+    printf(" a piecewise-linear hole\n");
+    gluBeginSurface(nb);
+    gluNurbsSurface(nb, 8, cubic_knots, 8, cubic_knots, 12, 3, &patch[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    border();
+    pwl_hole(0.3f, 0.35f, 0.7f, 0.6f);
+    gluEndSurface(nb);
+
+    printf(" a hole bounded by a NURBS curve\n");
+    gluBeginSurface(nb);
+    gluNurbsSurface(nb, 8, cubic_knots, 8, cubic_knots, 12, 3, &patch[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    border();
+    gluBeginTrim(nb);
+    gluNurbsCurve(nb, 12, circle_knots, 3, &circle[0][0], 3, GLU_MAP1_TRIM_3);
+    gluEndTrim(nb);
+    gluEndSurface(nb);
+
+    printf(" a NURBS arch and a line\n");
+    gluBeginSurface(nb);
+    gluNurbsSurface(nb, 8, cubic_knots, 8, cubic_knots, 12, 3, &patch[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    border();
+    gluBeginTrim(nb);
+    gluNurbsCurve(nb, 8, cubic_knots, 2, &arch[0][0], 4, GLU_MAP1_TRIM_2);
+    gluPwlCurve(nb, 2, &arch_close[0][0], 2, GLU_MAP1_TRIM_2);
+    gluEndTrim(nb);
+    gluEndSurface(nb);
+
+    printf(" an outer loop inside the domain\n");
+    gluBeginSurface(nb);
+    gluNurbsSurface(nb, 8, cubic_knots, 8, cubic_knots, 12, 3, &patch[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    gluBeginTrim(nb);
+    gluPwlCurve(nb, 5, &diamond[0][0], 2, GLU_MAP1_TRIM_2);
+    gluEndTrim(nb);
+    gluEndSurface(nb);
+
+    printf(" two holes\n");
+    gluBeginSurface(nb);
+    gluNurbsSurface(nb, 8, cubic_knots, 8, cubic_knots, 12, 3, &patch[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    border();
+    pwl_hole(0.15f, 0.2f, 0.4f, 0.45f);
+    pwl_hole(0.55f, 0.5f, 0.85f, 0.8f);
+    gluEndSurface(nb);
+}
+
+/* Untrimmed surfaces of one, two and three patches (outlined, SGI draws
+ * the sampled borders of every patch). */
+static void untrimmed(void)
+{
+    static float knots6[10] = {0, 0, 0, 0, 1, 3, 4, 4, 4, 4};
+    static float q2_knots[7] = {0, 0, 0, 0.45f, 1, 1, 1};
+    static float wide[6][4][3];
+    int i, j;
+
+    for (i = 0; i < 6; i++)
+        for (j = 0; j < 4; j++) {
+            wide[i][j][0] = i * 0.6f;
+            wide[i][j][1] = (float)j;
+            wide[i][j][2] = (float)((i * 7 + j * 3) % 5) * 0.3f;
+        }
+    printf(" bicubic\n");
+    gluBeginSurface(nb);
+    gluNurbsSurface(nb, 8, cubic_knots, 8, cubic_knots, 12, 3, &patch[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    gluEndSurface(nb);
+    printf(" cubic by quadratic, two spans in t\n");
+    gluBeginSurface(nb);
+    gluNurbsSurface(nb, 8, cubic_knots, 7, q2_knots, 12, 3, &patch[0][0][0], 4, 3, GL_MAP2_VERTEX_3);
+    gluEndSurface(nb);
+    printf(" three patches in s\n");
+    gluBeginSurface(nb);
+    gluNurbsSurface(nb, 10, knots6, 8, cubic_knots, 12, 3, &wide[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    gluEndSurface(nb);
+}
+
+int main(void)
+{
+    int i, j;
+
+    begin_state_test();
+    glViewport(0, 0, 400, 300);
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(-1, 4, -1, 4, -10, 10);
+    glMatrixMode(GL_MODELVIEW);
+    for (i = 0; i < 4; i++)
+        for (j = 0; j < 4; j++) {
+            patch[i][j][0] = (float)i;
+            patch[i][j][1] = (float)j;
+            patch[i][j][2] = (i == 1 || i == 2) && (j == 1 || j == 2) ? 1.0f : 0.0f;
+        }
+
+    nb = new_renderer();
+    printf("path length 20\n");
+    gluNurbsProperty(nb, GLU_SAMPLING_TOLERANCE, 20);
+    cases();
+    printf("path length 60\n");
+    gluNurbsProperty(nb, GLU_SAMPLING_TOLERANCE, 60);
+    cases();
+    gluDeleteNurbsRenderer(nb);
+
+    nb = new_renderer();
+    printf("domain distance 6 by 4\n");
+    gluNurbsProperty(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    gluNurbsProperty(nb, GLU_U_STEP, 6);
+    gluNurbsProperty(nb, GLU_V_STEP, 4);
+    cases();
+    printf("outlined patches, path length 20\n");
+    gluNurbsProperty(nb, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
+    gluNurbsProperty(nb, GLU_SAMPLING_METHOD, GLU_PATH_LENGTH);
+    gluNurbsProperty(nb, GLU_SAMPLING_TOLERANCE, 20);
+    cases();
+    untrimmed();
+    printf("outlined patches, parametric error 0.2\n");
+    gluNurbsProperty(nb, GLU_SAMPLING_METHOD, GLU_PARAMETRIC_ERROR);
+    gluNurbsProperty(nb, GLU_PARAMETRIC_TOLERANCE, 0.2f);
+    cases();
+    untrimmed();
+    gluDeleteNurbsRenderer(nb);
+    nb = new_renderer();
+    printf("outlined patches, domain distance 6 by 4\n");
+    gluNurbsProperty(nb, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
+    gluNurbsProperty(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    gluNurbsProperty(nb, GLU_U_STEP, 6);
+    gluNurbsProperty(nb, GLU_V_STEP, 4);
+    cases();
+    untrimmed();
+    gluDeleteNurbsRenderer(nb);
+    printf("done\n");
+    return 0;
+}
