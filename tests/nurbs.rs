@@ -73,8 +73,10 @@ fn outlined_part(trace: &str) -> &str {
 /// `c_tests/nurbs/trimmed.c` under `GLU_OUTLINE_PATCH`: trimmed patches
 /// (holes bounded by piecewise-linear loops and by NURBS curves, rational
 /// or not, an outer loop inside the domain, two holes) and untrimmed ones
-/// of one to three patches, under three sampling methods: the sampled
-/// trimming arcs and patch borders, in SGI's order, must be SGI's.
+/// of one to three patches, under three sampling methods, and with
+/// `GLU_CULLING` patches partly and wholly out of view (filled too): the
+/// sampled trimming arcs and patch borders, in SGI's order, and the culled
+/// patches must be SGI's.
 #[test]
 fn outlined_patches_match_sgi() {
     if let Err(e) = support::mesa_available() {
@@ -90,6 +92,7 @@ fn outlined_patches_match_sgi() {
         " a hole bounded by a NURBS curve\n",
         " two holes\n",
         " three patches in s\n",
+        "culling, partly in view, filled\n",
         "  begin 3\n", // GL_LINE_STRIP
     ] {
         assert!(sgi.contains(needed), "the reference trace lacks {needed:?}");

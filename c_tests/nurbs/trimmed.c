@@ -195,6 +195,24 @@ int main(void)
     cases();
     untrimmed();
     gluDeleteNurbsRenderer(nb);
+
+    /* GLU_CULLING: patches wholly outside the view are dropped. */
+    nb = new_renderer();
+    gluNurbsProperty(nb, GLU_CULLING, GL_TRUE);
+    gluNurbsProperty(nb, GLU_SAMPLING_TOLERANCE, 20);
+    glPushMatrix();
+    glTranslatef(-3.5f, 0, 0);
+    printf("culling, partly in view, filled\n");
+    untrimmed();
+    printf("culling, partly in view, outlined\n");
+    gluNurbsProperty(nb, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
+    untrimmed();
+    glTranslatef(-2, 0, 0);
+    printf("culling, out of view, outlined\n");
+    cases();
+    untrimmed();
+    glPopMatrix();
+    gluDeleteNurbsRenderer(nb);
     printf("done\n");
     return 0;
 }

@@ -354,6 +354,16 @@ pub fn draw(sink: &mut dyn Sink, settings: &Settings, maps: &[SurfaceMap], trims
                     0,
                 );
             } else {
+                // SGI's slicer grid over a region as wide as the patch.
+                let step = rates(settings, vertex, s, t).step;
+                let lines = |range: f32, step: f32, extra: f32| {
+                    if step >= range {
+                        1
+                    } else {
+                        (extra + (range / step).floor()).min(MAX_STEPS) as usize
+                    }
+                };
+                let n = [lines(s[1] - s[0], step[0], 2.0), lines(t[1] - t[0], step[1], 1.0)];
                 trimmed(sink, &pm, &loops, s, t, n);
             }
         }
@@ -626,19 +636,31 @@ impl tess::Callbacks for CellTriangles {
     }
 }
 
-fn tessellate_cell(loops: &[Vec<[f32; 2]>], lo: [f32; 2], hi: [f32; 2]) -> CellTriangles {
+/// The part of a patch `lo`..`hi` inside the loops and outside the given
+/// grid cells (each added as a clockwise contour, which cancels it).
+fn tessellate_band(
+    loops: &[Vec<[f32; 2]>],
+    lo: [f32; 2],
+    hi: [f32; 2],
+    cells: &[([f32; 2], [f32; 2])],
+) -> CellTriangles {
+    let mut contours: Vec<Vec<[f32; 2]>> = loops.iter().map(|l| clip_to_rect(l, lo, hi)).collect();
+    contours.extend(cells.iter().map(|&(a, b)| vec![a, [a[0], b[1]], b, [b[0], a[1]]]));
+    tessellate_contours(&contours)
+}
+
+fn tessellate_contours(contours: &[Vec<[f32; 2]>]) -> CellTriangles {
     let mut out = CellTriangles::default();
     let mut t = Tessellator::new();
     t.set_property(&mut out, GLU_TESS_WINDING_RULE, f64::from(GLU_TESS_WINDING_POSITIVE));
     t.set_normal([0.0, 0.0, 1.0]);
     t.begin_polygon(&mut out, 0);
-    for l in loops {
-        let clipped = clip_to_rect(l, lo, hi);
+    for clipped in contours {
         if clipped.len() < 3 {
             continue;
         }
         t.begin_contour(&mut out);
-        for p in clipped {
+        for &p in clipped {
             out.coords.push(p);
             let data = out.coords.len();
             t.vertex(&mut out, [f64::from(p[0]), f64::from(p[1]), 0.0], data);
@@ -647,6 +669,30 @@ fn tessellate_cell(loops: &[Vec<[f32; 2]>], lo: [f32; 2], hi: [f32; 2]) -> CellT
     }
     t.end_polygon(&mut out);
     out
+}
+
+/// Whether the segment `a`-`b` touches the closed rectangle `lo`..`hi`
+/// (Liang–Barsky).
+fn segment_meets_rect(a: [f32; 2], b: [f32; 2], lo: [f32; 2], hi: [f32; 2]) -> bool {
+    let (mut t0, mut t1) = (0.0f32, 1.0f32);
+    for axis in 0..2 {
+        let d = b[axis] - a[axis];
+        for (p, q) in [(-d, a[axis] - lo[axis]), (d, hi[axis] - a[axis])] {
+            if p == 0.0 {
+                if q < 0.0 {
+                    return false;
+                }
+            } else {
+                let r = q / p;
+                if p < 0.0 {
+                    t0 = t0.max(r);
+                } else {
+                    t1 = t1.min(r);
+                }
+            }
+        }
+    }
+    t0 <= t1
 }
 
 /// A trimmed patch: inside cells as quad strips per column, cells the
@@ -675,7 +721,9 @@ fn trimmed(sink: &mut dyn Sink, maps: &PatchMaps, loops: &[Vec<[f32; 2]>], s: [f
             let clamp = |x: f32, n: usize| x.clamp(0.0, (n - 1) as f32) as usize;
             for i in clamp(iu[0], nu)..=clamp(iu[1], nu) {
                 for j in clamp(iv[0], nv)..=clamp(iv[1], nv) {
-                    crossed[i * nv + j] = true;
+                    if segment_meets_rect(*a, b, [u_at(i), v_at(j)], [u_at(i + 1), v_at(j + 1)]) {
+                        crossed[i * nv + j] = true;
+                    }
                 }
             }
         }
@@ -702,24 +750,21 @@ fn trimmed(sink: &mut dyn Sink, maps: &PatchMaps, loops: &[Vec<[f32; 2]>], s: [f
             sink.end();
         }
     }
-    let mut begun = false;
-    for i in 0..nu {
-        for j in 0..nv {
-            if !crossed[i * nv + j] {
-                continue;
-            }
-            let cell = tessellate_cell(loops, [u_at(i), v_at(j)], [u_at(i + 1), v_at(j + 1)]);
-            for &k in &cell.triangles {
-                if !begun {
-                    sink.begin(GL_TRIANGLES);
-                    begun = true;
-                }
-                let [u, v] = cell.coords[k];
-                maps.emit(sink, u, v);
-            }
+    // The rest (the band between the inside cells and the trimming
+    // loops) in one piece: the loops keep only their own vertices, as
+    // SGI's triangulation joins the trimming arcs to the grid.
+    let cells: Vec<([f32; 2], [f32; 2])> = (0..nu)
+        .flat_map(|i| (0..nv).map(move |j| (i, j)))
+        .filter(|&(i, j)| inside(i, j))
+        .map(|(i, j)| ([u_at(i), v_at(j)], [u_at(i + 1), v_at(j + 1)]))
+        .collect();
+    let band = tessellate_band(loops, [s[0], t[0]], [s[1], t[1]], &cells);
+    if !band.triangles.is_empty() {
+        sink.begin(GL_TRIANGLES);
+        for &k in &band.triangles {
+            let [u, v] = band.coords[k];
+            maps.emit(sink, u, v);
         }
-    }
-    if begun {
         sink.end();
     }
 }
@@ -781,7 +826,7 @@ mod tests {
     #[test]
     fn a_cell_half_inside_gives_half_its_area() {
         let triangle = vec![vec![[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]];
-        let cell = tessellate_cell(&triangle, [0.0, 0.0], [1.0, 1.0]);
+        let cell = tessellate_band(&triangle, [0.0, 0.0], [1.0, 1.0], &[]);
         assert_eq!(cell.triangles.len() % 3, 0);
         let area: f32 = cell
             .triangles
