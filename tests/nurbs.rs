@@ -74,9 +74,10 @@ fn outlined_part(trace: &str) -> &str {
 /// (holes bounded by piecewise-linear loops and by NURBS curves, rational
 /// or not, an outer loop inside the domain, two holes) and untrimmed ones
 /// of one to three patches, under three sampling methods, and with
-/// `GLU_CULLING` patches partly and wholly out of view (filled too): the
-/// sampled trimming arcs and patch borders, in SGI's order, and the culled
-/// patches must be SGI's.
+/// `GLU_CULLING` patches partly and wholly out of view (filled too), and a
+/// flat patch with a wildly varying colour map (SGI's sampling looks at the
+/// vertex map only): the sampled trimming arcs and patch borders, in SGI's
+/// order, the culled patches and the steps must be SGI's.
 #[test]
 fn outlined_patches_match_sgi() {
     if let Err(e) = support::mesa_available() {
@@ -93,6 +94,8 @@ fn outlined_patches_match_sgi() {
         " two holes\n",
         " three patches in s\n",
         "culling, partly in view, filled\n",
+        "colour map over a flat patch, filled and outlined\n",
+        "    c ",
         "  begin 3\n", // GL_LINE_STRIP
     ] {
         assert!(sgi.contains(needed), "the reference trace lacks {needed:?}");

@@ -15,6 +15,7 @@ static double r(double x) { return fabs(x) < 5e-4 ? 0.0 : x; }
 static void CALLBACK cb_begin(GLenum m) { printf("  begin %u\n", m); }
 static void CALLBACK cb_end(void) { printf("  end\n"); }
 static void CALLBACK cb_vertex(GLfloat *p) { printf("    v %.3f %.3f %.3f\n", r(p[0]), r(p[1]), r(p[2])); }
+static void CALLBACK cb_color(GLfloat *p) { printf("    c %.3f %.3f %.3f %.3f\n", r(p[0]), r(p[1]), r(p[2]), r(p[3])); }
 static void CALLBACK cb_error(GLenum e) { printf("  error %u %s\n", e, (const char *)gluErrorString(e)); }
 
 static GLUnurbs *nb;
@@ -212,6 +213,33 @@ int main(void)
     cases();
     untrimmed();
     glPopMatrix();
+    gluDeleteNurbsRenderer(nb);
+
+    /* Only the vertex map sets the sampling: a flat bilinear patch with a
+     * wildly varying bicubic colour map is sampled as the patch alone. */
+    nb = new_renderer();
+    gluNurbsCallback(nb, GLU_NURBS_COLOR, (_GLUfuncptr)cb_color);
+    {
+        static float l_knots[4] = {0, 0, 1, 1};
+        static float flat[2][2][3] = {{{0, 0, 0}, {0, 3, 0}}, {{3, 0, 0}, {3, 3, 0}}};
+        static float colors[4][4][4];
+        for (i = 0; i < 4; i++)
+            for (j = 0; j < 4; j++) {
+                colors[i][j][0] = (float)((i * 5 + j * 3) % 7) * 40.0f;
+                colors[i][j][1] = (float)i;
+                colors[i][j][2] = (float)j;
+                colors[i][j][3] = 1;
+            }
+        printf("colour map over a flat patch, filled and outlined\n");
+        gluNurbsProperty(nb, GLU_SAMPLING_TOLERANCE, 20);
+        for (i = 0; i < 2; i++) {
+            gluBeginSurface(nb);
+            gluNurbsSurface(nb, 4, l_knots, 4, l_knots, 6, 3, &flat[0][0][0], 2, 2, GL_MAP2_VERTEX_3);
+            gluNurbsSurface(nb, 8, cubic_knots, 8, cubic_knots, 16, 4, &colors[0][0][0], 4, 4, GL_MAP2_COLOR_4);
+            gluEndSurface(nb);
+            gluNurbsProperty(nb, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
+        }
+    }
     gluDeleteNurbsRenderer(nb);
     printf("done\n");
     return 0;
