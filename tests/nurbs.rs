@@ -73,7 +73,9 @@ fn outlined_part(trace: &str) -> &str {
 /// `c_tests/nurbs/trimmed.c` under `GLU_OUTLINE_PATCH`: trimmed patches
 /// (holes bounded by piecewise-linear loops and by NURBS curves, rational
 /// or not, an outer loop inside the domain, two holes) and untrimmed ones
-/// of one to three patches, under three sampling methods, and with
+/// of one to three patches, under three sampling methods; untrimmed ones
+/// under `GLU_OUTLINE_POLYGON` (in tessellator mode SGI reports the filled
+/// primitives); with
 /// `GLU_CULLING` patches partly and wholly out of view (filled too), and a
 /// flat patch with a wildly varying colour map (SGI's sampling looks at the
 /// vertex map only): the sampled trimming arcs and patch borders, in SGI's
@@ -93,6 +95,7 @@ fn outlined_patches_match_sgi() {
         " a hole bounded by a NURBS curve\n",
         " two holes\n",
         " three patches in s\n",
+        "outlined polygons, domain distance 6 by 4\n",
         "culling, partly in view, filled\n",
         "colour map over a flat patch, filled and outlined\n",
         "    c ",

@@ -1,9 +1,16 @@
 /* Prints every GLU NURBS tessellator-mode callback for trimmed surfaces: a
- * hole bounded by a piecewise-linear loop, a hole bounded by a NURBS
- * trimming curve, an outer trimming loop smaller than the domain, and two
- * holes, on a bicubic patch in an orthographic view, under the path-length
- * and the domain-distance sampling methods. The same program is built
- * against SGI's GLU (the system's) and softgl's; the traces are compared. */
+ * hole bounded by a piecewise-linear loop, a hole bounded by a rational
+ * NURBS circle, a hole bounded by a cubic NURBS arch and a line, an outer
+ * trimming loop smaller than the domain, and two holes, on a bicubic patch
+ * in an orthographic view: filled (path length, domain distance) and
+ * outlined (GLU_OUTLINE_PATCH: path length, parametric error, domain
+ * distance, with untrimmed surfaces of one to three patches too); then
+ * untrimmed surfaces under GLU_OUTLINE_POLYGON, GLU_CULLING with patches
+ * partly and wholly out of view, and a colour map that varies far more
+ * than its flat vertex map. The same program is built against SGI's GLU
+ * (the system's) and softgl's; tests/nurbs.rs compares the traces from the
+ * first outlined case on (the filled trimmed cases are SGI's monotone-
+ * polygon triangulation, which softgl does not reproduce). */
 #include "../common.h"
 
 #ifndef CALLBACK
@@ -213,6 +220,18 @@ int main(void)
     cases();
     untrimmed();
     glPopMatrix();
+    gluDeleteNurbsRenderer(nb);
+
+    nb = new_renderer();
+    printf("outlined polygons, path length 20\n");
+    gluNurbsProperty(nb, GLU_DISPLAY_MODE, GLU_OUTLINE_POLYGON);
+    gluNurbsProperty(nb, GLU_SAMPLING_TOLERANCE, 20);
+    untrimmed();
+    printf("outlined polygons, domain distance 6 by 4\n");
+    gluNurbsProperty(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    gluNurbsProperty(nb, GLU_U_STEP, 6);
+    gluNurbsProperty(nb, GLU_V_STEP, 4);
+    untrimmed();
     gluDeleteNurbsRenderer(nb);
 
     /* Only the vertex map sets the sampling: a flat bilinear patch with a
