@@ -362,7 +362,7 @@ impl VertexSetup {
     /// position was read back before its stores could forward (a third of
     /// `process_into`'s time in the lit scenes).
     #[inline(always)]
-    pub(crate) fn window_clipped(&self, clip: Vec4, eye_position: Vec4) -> WindowPos {
+    fn window_clipped(&self, clip: Vec4, eye_position: Vec4) -> WindowPos {
         let mut w = self.window(clip);
         if !self.user_planes.is_empty() && !self.user_planes.contains(eye_position) {
             w.inside = false;

@@ -13,9 +13,9 @@
 //! eye-space position and normal (rescaled or normalised), the lighting
 //! equation for every enabled light (directional or positional, attenuated,
 //! spot, local or infinite viewer, one or two faces, Blinn or Phong
-//! highlights) and its clamping. What stays per vertex, with the scalar
-//! path's own functions: the window mapping and snapping (cheap), the
-//! texture coordinates (generation and matrices), user clip planes, fog and
+//! highlights) and its clamping, the clip tests and the window mapping and
+//! snapping. What stays per vertex, with the scalar
+//! path's own functions: the texture coordinates (generation and matrices), user clip planes, fog and
 //! point size. The `exact` mode's double-precision transform and lighting
 //! under colour material (whose material changes at every `glColor`) are not
 //! batched: the context sends those vertices one by one, as before.
@@ -29,9 +29,11 @@ use wide::f32x8;
 
 use super::light::{FaceProducts, LightSetup, MaterialProducts, Placement, clamp_unit};
 use super::options::Specular;
+use super::snap::SUBPIXEL_BITS;
 use super::transform::{CurrentAttribs, NormalScaling, UnitCoords, VertexSetup};
 use super::varyings::live_units;
-use super::{EyeAttribs, Vertex};
+use super::{EyeAttribs, Vertex, WindowPos};
+use crate::framebuffer::DEPTH_MAX;
 use crate::gl::lighting::{Lighting, MAX_LIGHTS};
 use crate::gl::texture::MAX_UNITS;
 
@@ -88,6 +90,11 @@ pub struct VertexBatch {
     /// Front and back primary colours, then secondary colours.
     primary: [[Lanes; 4]; 2],
     specular: [[Lanes; 4]; 2],
+    /// Window x, y, depth and 1/w, where `inside`.
+    window: [Lanes; 4],
+    snap: [[i32; CAPACITY]; 2],
+    /// Inside the near and far planes and the guard band.
+    inside: [bool; CAPACITY],
 }
 
 impl VertexBatch {
@@ -113,6 +120,9 @@ impl VertexBatch {
             eye_normal: [zero; 3],
             primary: [[zero; 4]; 2],
             specular: [[zero; 4]; 2],
+            window: [zero; 4],
+            snap: [[0; CAPACITY]; 2],
+            inside: [false; CAPACITY],
         })
     }
 
@@ -235,7 +245,47 @@ impl VertexBatch {
             for start in (0..self.lanes).step_by(LANES) {
                 let clip = transform(&setup.mvp, load::<4>(&self.object, start));
                 store(&mut self.clip, start, clip);
+                self.window_lanes(setup, start, clip);
             }
+        }
+    }
+
+    /// The window positions of lanes `start..start + 8`, as
+    /// `VertexSetup::window`: the same tests, the viewport map of
+    /// `ViewportMap::map`, and the snapping of `snap_coordinate` (a product
+    /// by 256 is exact in single precision as in double, and rounding it to
+    /// the nearest integer, ties to even, gives the same integer).
+    #[inline(always)]
+    fn window_lanes(&mut self, setup: &VertexSetup, start: usize, [x, y, z, w]: [f32x8; 4]) {
+        let max = f32x8::splat(f32::MAX);
+        // (guard · w).min(f32::MAX): ∞ and NaN become the maximum.
+        let bound = |g: f32| {
+            let b = f32x8::splat(g) * w;
+            b.simd_lt(max).bitselect(b, max)
+        };
+        let inside = w.simd_gt(f32x8::ZERO)
+            & w.simd_lt(f32x8::splat(f32::INFINITY))
+            & z.abs().simd_le(w)
+            & x.abs().simd_le(bound(setup.guard.0))
+            & y.abs().simd_le(bound(setup.guard.1));
+        let vp = &setup.viewport;
+        let inv_w = f32x8::ONE / w;
+        let z01 = f32x8::splat(vp.oz) + f32x8::splat(vp.sz) * (z * inv_w);
+        let wx = f32x8::splat(vp.ox) + f32x8::splat(vp.sx) * (x * inv_w);
+        let wy = f32x8::splat(vp.oy) + f32x8::splat(vp.sy) * (y * inv_w);
+        let wz = z01 * f32x8::splat(DEPTH_MAX as f32);
+        store(&mut self.window, start, [wx, wy, wz, inv_w]);
+        let grid = f32x8::splat((1u32 << SUBPIXEL_BITS) as f32);
+        let limit = f32x8::splat((1u32 << 30) as f32);
+        for (axis, v) in [wx, wy].into_iter().enumerate() {
+            let t = v * grid;
+            let t = t.simd_lt(-limit).bitselect(-limit, t);
+            let t = t.simd_gt(limit).bitselect(limit, t);
+            self.snap[axis][start..start + LANES].copy_from_slice(&t.round_int().to_array());
+        }
+        let bits = inside.to_bitmask();
+        for (i, flag) in self.inside[start..start + LANES].iter_mut().enumerate() {
+            *flag = bits & (1 << i) != 0;
         }
     }
 
@@ -254,7 +304,9 @@ impl VertexBatch {
         valid: usize,
     ) {
         let o = load::<4>(&self.object, start);
-        store(&mut self.clip, start, transform(&setup.mvp, o));
+        let clip = transform(&setup.mvp, o);
+        store(&mut self.clip, start, clip);
+        self.window_lanes(setup, start, clip);
         let eye = if light.needs_eye_position {
             let [x, y, z, w] = transform(&setup.modelview, o);
             // Divided only where w is neither 0 nor 1 (NaN included).
@@ -348,7 +400,18 @@ impl VertexBatch {
         } else {
             setup.modelview * object
         };
-        out.window = setup.window_clipped(clip, eye_position);
+        out.window = if self.inside[k] {
+            WindowPos {
+                x: self.window[0][k],
+                y: self.window[1][k],
+                z: self.window[2][k],
+                inv_w: self.window[3][k],
+                snap: [self.snap[0][k], self.snap[1][k]],
+                inside: setup.user_planes.is_empty() || setup.user_planes.contains(eye_position),
+            }
+        } else {
+            WindowPos::default()
+        };
         out.eye_position = eye_position;
         out.fog = if !setup.fog {
             0.0
