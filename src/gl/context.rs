@@ -754,7 +754,10 @@ impl Context {
         for i in 0..vertex_batch.len() {
             b.assembler.push_with(
                 |slot| {
-                    if let (Some(e), Some(cache)) = (vertex_batch.write(setup, i, slot), cache.as_mut()) {
+                    if let (Some(e), Some(cache)) = (
+                        vertex_batch.write(setup, &state.lighting, products, i, slot),
+                        cache.as_mut(),
+                    ) {
                         cache.slots[e % ELEMENT_CACHE] = (e, *slot);
                     }
                 },

@@ -40,6 +40,10 @@ use crate::gl::texture::MAX_UNITS;
 /// Vertices a batch holds.
 pub const CAPACITY: usize = 64;
 const LANES: usize = 8;
+/// Fewer vertices than this (a primitive of its own, as in a
+/// `glBegin(GL_TRIANGLES)` per triangle) are processed one by one: most of
+/// eight lanes would be wasted.
+const SCALAR_BELOW: usize = 4;
 
 type Lanes = [f32; CAPACITY];
 
@@ -66,6 +70,8 @@ struct Needs {
 /// The vertices of a primitive not yet processed, as a struct of arrays.
 pub struct VertexBatch {
     lanes: usize,
+    /// The batch is processed by the scalar path (it is small).
+    scalar: bool,
     entries: [Entry; CAPACITY],
     len: usize,
     needs: Needs,
@@ -102,6 +108,7 @@ impl VertexBatch {
         let zero = [0.0; CAPACITY];
         Box::new(VertexBatch {
             lanes: 0,
+            scalar: false,
             entries: [Entry::Lane(0); CAPACITY],
             len: 0,
             needs: Needs::default(),
@@ -229,6 +236,10 @@ impl VertexBatch {
     /// gives each. `products` are the material products of the current
     /// lights and materials (made here if `None`).
     pub fn process(&mut self, setup: &VertexSetup, lighting: &Lighting, products: Option<&MaterialProducts>) {
+        self.scalar = self.lanes < SCALAR_BELOW;
+        if self.scalar {
+            return;
+        }
         if let Some(light) = &setup.lighting {
             let made;
             let p = match products {
@@ -336,10 +347,18 @@ impl VertexBatch {
     }
 
     /// Writes the processed vertex `i` (in order) into `out`, as
-    /// [`VertexSetup::process_into`] would have; returns its element index
-    /// when this batch processed it for a `glDrawElements`.
+    /// [`VertexSetup::process_into`] would have (with `lighting` and
+    /// `products`, as [`Self::process`]); returns its element index when
+    /// this batch processed it for a `glDrawElements`.
     #[inline(always)]
-    pub fn write(&self, setup: &VertexSetup, i: usize, out: &mut Vertex) -> Option<usize> {
+    pub fn write(
+        &self,
+        setup: &VertexSetup,
+        lighting: &Lighting,
+        products: Option<&MaterialProducts>,
+        i: usize,
+        out: &mut Vertex,
+    ) -> Option<usize> {
         let k = match self.entries[i] {
             Entry::Lane(k) => k as usize,
             Entry::Copy(c) => {
@@ -350,6 +369,24 @@ impl VertexBatch {
         let lane4 = |a: &[Lanes; 4]| Vec4::new(a[0][k], a[1][k], a[2][k], a[3][k]);
         let lane3 = |a: &[Lanes; 3]| Vec3::new(a[0][k], a[1][k], a[2][k]);
         let object = lane4(&self.object);
+        let element = (self.element[k] != usize::MAX).then_some(self.element[k]);
+        if self.scalar {
+            // What the scalar path reads of the attributes is what the
+            // batch kept.
+            let mut current = CurrentAttribs {
+                color: lane4(&self.color),
+                secondary_color: self.secondary[k],
+                normal: lane3(&self.normal),
+                fog_coord: self.fog_coord[k],
+                edge_flag: self.edge[k],
+                ..CurrentAttribs::default()
+            };
+            for u in live_units(self.needs.units) {
+                current.texcoord[u] = self.texcoord[u][k];
+            }
+            setup.process_into(object, &current, lighting, products, out);
+            return element;
+        }
         let clip = lane4(&self.clip);
         out.clip = clip;
         match &setup.lighting {
@@ -421,7 +458,7 @@ impl VertexBatch {
             setup.modelview.row(2).dot(object).abs()
         };
         out.point_size = setup.point.map_or(0.0, |p| p.size_at(setup.modelview * object));
-        (self.element[k] != usize::MAX).then_some(self.element[k])
+        element
     }
 }
 
