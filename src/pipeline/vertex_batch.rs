@@ -694,7 +694,7 @@ fn shade(light: &LightSetup, p: &FaceProducts<f32>, eye: V3, n: V3, valid: usize
         if let Some(spot) = &l.spot {
             let cos = (-to_light).dot(V3::splat(spot.direction));
             let inside = cos.simd_gt(f32x8::splat(spot.cos_cutoff));
-            factor = factor * pow_lanes(light, cos, spot.exponent, inside, valid);
+            factor *= pow_lanes(light, cos, spot.exponent, inside, valid);
         }
         // The scalar path skips a light whose factor is 0 (NaN is not).
         let active = factor.simd_ne(zero);
