@@ -9,8 +9,8 @@
 //! the threads. The benchmark scenes run with the default threshold.
 //!
 //! With more than one thread, a full scene is shaded on a worker while the
-//! program goes on drawing: the benchmark scenes of many triangles (gears
-//! in lists, the spheres, tiny triangles) overlap so, and
+//! program goes on drawing: the benchmark scenes of many triangles (the
+//! dense sphere, tiny triangles) overlap so, and
 //! `c_tests/state/reads_in_flight.c` reads in every way right after such
 //! scenes (it prints the same for any thread count here, and what llvmpipe
 //! prints in tests/c_state.rs). `c_tests/threads/fork_in_flight.c` forks
@@ -111,8 +111,8 @@ fn benchmark_scenes_are_the_same_for_any_thread_count() {
     let bench = support::crate_dir().join("bench");
     // Scenes with many triangles over large buffers: gears (lit, depth),
     // tiny triangles (flushes by a full scene), the dense sphere.
-    // The lecture sphere: a full scene shaded beside the program, then the
-    // rest at the frame's end.
+    // The lecture sphere: lines drawn at once between triangles, and a
+    // scene filled by the frame's last triangle.
     let scenes: [(&str, &[&str]); 5] = [
         ("gears.c", &["-f", "2", "-o"]),
         ("gears.c", &["-f", "2", "-l", "-o"]),
