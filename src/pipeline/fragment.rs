@@ -397,6 +397,15 @@ fn sample_chunk8(tex: &TextureStage, s: &Span, slot: usize, lane: f32x8) -> [f32
     tex.sample8([st[0], st[1], f32x8::ZERO], &lambda)
 }
 
+/// The texture coordinates (s, t, r) divided by q at lanes `dx` of a
+/// span, `d` rows from its own.
+#[inline(always)]
+fn coords8(l: &[Lerp; 4], dy: &[f32; 4], dx: f32x8, d: f32) -> [f32x8; 3] {
+    let at = |k: usize| lerp8(&l[k], dx) + f32x8::splat(dy[k] * d);
+    let q = at(2);
+    [at(0) / q, at(1) / q, at(3) / q]
+}
+
 /// Lanes (0, 0, 2, 2, 4, 4, 6, 6) of `v`.
 #[inline(always)]
 fn even_lanes(v: f32x8) -> f32x8 {
@@ -421,11 +430,7 @@ fn quad_lambdas8(tex: &TextureStage, s: &Span, slot: usize, lane: f32x8, st: [f3
         return f32x8::ZERO;
     }
     let (l, dy) = (&s.tex[slot], &s.tex_dy[slot]);
-    let coords = |dx: f32x8, d: f32| {
-        let at = |k: usize| lerp8(&l[k], dx) + f32x8::splat(dy[k] * d);
-        let q = at(2);
-        [at(0) / q, at(1) / q, at(3) / q]
-    };
+    let coords = |dx: f32x8, d: f32| coords8(l, dy, dx, d);
     let row_in_quad = (s.y & 1) as f32;
     // The quad's left column, relative to the span's start.
     let odd = (f32x8::splat(s.x0 as f32) + lane).fast_trunc_int() & i32x8::splat(1);

@@ -706,20 +706,32 @@ fn level_texels(level: &Level, i: [i32x8; 2], j: [i32x8; 2]) -> [i32x8; 4] {
 /// RGBA in [`gather4`]'s order.
 #[inline(always)]
 fn gather_pairs(texels: &[[u8; 4]], at0: [i32; 8], at1: [i32; 8]) -> [i32x8; 4] {
-    let pair = |at: i32| -> u64 {
-        let at = at as usize;
-        let p: [[u8; 4]; 2] = texels[at..at + 2].try_into().expect("two texels");
-        u64::from_le_bytes(bytemuck::cast(p))
-    };
-    let mut t = [[0i32; 8]; 4];
-    for k in 0..8 {
-        let (p0, p1) = (pair(at0[k]), pair(at1[k]));
-        t[0][k] = p0 as i32;
-        t[1][k] = (p0 >> 32) as i32;
-        t[2][k] = p1 as i32;
-        t[3][k] = (p1 >> 32) as i32;
-    }
-    t.map(i32x8::from)
+    let [t00, t10] = pair_columns(texels, at0);
+    let [t01, t11] = pair_columns(texels, at1);
+    [t00, t10, t01, t11]
+}
+
+/// Texels `at[k]` and `at[k] + 1` of eight lanes, as two vectors (the
+/// first texels, the second ones): two lanes' pairs read into a vector,
+/// then the columns taken apart by shuffles rather than lane by lane.
+#[inline(always)]
+fn pair_columns(texels: &[[u8; 4]], at: [i32; 8]) -> [i32x8; 2] {
+    let two =
+        |m: usize| -> [i32; 4] { bytemuck::cast([texel_pair(texels, at[2 * m]), texel_pair(texels, at[2 * m + 1])]) };
+    let v = [two(0), two(1), two(2), two(3)];
+    [
+        i32x8::from([v[0][0], v[0][2], v[1][0], v[1][2], v[2][0], v[2][2], v[3][0], v[3][2]]),
+        i32x8::from([v[0][1], v[0][3], v[1][1], v[1][3], v[2][1], v[2][3], v[3][1], v[3][3]]),
+    ]
+}
+
+/// Texels `at` and `at + 1` as one 8-byte read (the index is not
+/// negative: as u32 it needs only the upper bound checked).
+#[inline(always)]
+fn texel_pair(texels: &[[u8; 4]], at: i32) -> u64 {
+    let at = at as u32 as usize;
+    let p = &texels[at..at + 2];
+    u64::from(u32::from_le_bytes(p[0])) | u64::from(u32::from_le_bytes(p[1])) << 32
 }
 
 /// The texels at indices `at[n][k]` of `texels_of(k)` (for each lane `k`
@@ -731,7 +743,7 @@ fn gather4<'a>(texels_of: impl Fn(usize) -> &'a [[u8; 4]], at: [[i32; 8]; 4]) ->
     for k in 0..8 {
         let texels = texels_of(k);
         for n in 0..4 {
-            t[n][k] = i32::from_le_bytes(texels[at[n][k] as usize]);
+            t[n][k] = i32::from_le_bytes(texels[at[n][k] as u32 as usize]);
         }
     }
     t.map(i32x8::from)
