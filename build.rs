@@ -31,12 +31,14 @@ fn main() {
     let exports = write_procs_table();
     write_stand_ins(&exports);
     println!("cargo:rustc-cdylib-link-arg=-Wl,-soname,libGL.so.1");
-    // References from the library to its own exports (the GetProcAddress
-    // table takes the address of every one: 950 of its 1040 symbol
-    // relocations) are bound at link time instead of looked up by name at
-    // every start. The lookups by name that must see another GL first (a
-    // preloaded Mesa) go through dlsym, which this does not change.
-    println!("cargo:rustc-cdylib-link-arg=-Wl,-Bsymbolic");
+    // References from the library to its own exported functions (the
+    // GetProcAddress table takes the address of every one: 950 of its 1040
+    // symbol relocations) are bound at link time instead of looked up by
+    // name at every start. Not `-Bsymbolic`: that marks the library
+    // DT_SYMBOLIC, and glibc's dlsym(RTLD_DEFAULT) called from such a
+    // library searches the library itself first, so GLU and GLUT would no
+    // longer find a preloaded Mesa's GL and OSMesa first.
+    println!("cargo:rustc-cdylib-link-arg=-Wl,-Bsymbolic-functions");
 
     // OUT_DIR is <profile>/build/softgl-<hash>/out.
     let out_dir = PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR"));
