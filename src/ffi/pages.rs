@@ -18,8 +18,13 @@
 //! `realloc` of a large block moves its pages with `mremap` instead of
 //! copying them (as glibc does for its own mapped blocks), so a display list
 //! growing by doubling never holds two copies at once.
+//!
+//! `SOFTGL_HUGE_PAGES=0` leaves every block to `malloc`, for the tools that
+//! watch `malloc` (valgrind's leak check, AddressSanitizer's bounds checks)
+//! and for measuring the difference.
 
 use core::alloc::{GlobalAlloc, Layout};
+use core::sync::atomic::{AtomicU8, Ordering};
 use std::alloc::System;
 use std::ptr;
 
@@ -36,7 +41,34 @@ static ALLOCATOR: Allocator = Allocator;
 /// Whether `layout` is served by a mapping of its own (a mapping is aligned
 /// to [`HUGE`], so any alignment up to that is met).
 fn is_large(layout: Layout) -> bool {
-    layout.size() >= LARGE && layout.align() <= HUGE
+    layout.size() >= LARGE && layout.align() <= HUGE && mappings_on()
+}
+
+/// `SOFTGL_HUGE_PAGES` as first read: 0 unread, 1 on, 2 off. Read once, so
+/// that a block is freed the way it was allocated.
+static MAPPINGS: AtomicU8 = AtomicU8::new(0);
+
+fn mappings_on() -> bool {
+    match MAPPINGS.load(Ordering::Relaxed) {
+        1 => true,
+        2 => false,
+        _ => {
+            // SAFETY: getenv reads the environment without allocating (an
+            // allocator must not allocate); the name is NUL-terminated and
+            // the result is only read, at once.
+            let off = unsafe {
+                let v = libc::getenv(c"SOFTGL_HUGE_PAGES".as_ptr());
+                !v.is_null() && *v == b'0' as libc::c_char
+            };
+            // The first answer stands for the whole process, whichever
+            // thread stored it.
+            let mine = if off { 2 } else { 1 };
+            match MAPPINGS.compare_exchange(0, mine, Ordering::Relaxed, Ordering::Relaxed) {
+                Ok(_) => mine == 1,
+                Err(first) => first == 1,
+            }
+        }
+    }
 }
 
 /// The length of the mapping for a large block of `size` bytes.
