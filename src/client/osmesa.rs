@@ -23,6 +23,7 @@ type CreateContextAttribsFn = unsafe extern "C" fn(*const c_int, *mut c_void) ->
 type CreateContextExtFn = unsafe extern "C" fn(GLenum, GLint, GLint, GLint, *mut c_void) -> *mut c_void;
 type DestroyContextFn = unsafe extern "C" fn(*mut c_void);
 type MakeCurrentFn = unsafe extern "C" fn(*mut c_void, *mut c_void, GLenum, GLsizei, GLsizei) -> GLboolean;
+type MakeCurrentOwnFn = unsafe extern "C" fn(*mut c_void, GLsizei, GLsizei) -> GLboolean;
 type VoidFn = unsafe extern "C" fn();
 type ViewportFn = unsafe extern "C" fn(GLint, GLint, GLsizei, GLsizei);
 type GetStringFn = unsafe extern "C" fn(GLenum) -> *const GLubyte;
@@ -36,6 +37,9 @@ pub struct Api {
     create_context_ext: Option<CreateContextExtFn>,
     destroy_context: Option<DestroyContextFn>,
     make_current: Option<MakeCurrentFn>,
+    /// softgl's MakeCurrent without a buffer: the window's pixels are the
+    /// context's front buffer (see [`Api::with_own_pixels`]).
+    softgl_make_current_own: Option<MakeCurrentOwnFn>,
     softgl_swap_buffers: Option<VoidFn>,
     softgl_end_frame: Option<VoidFn>,
     viewport: Option<ViewportFn>,
@@ -57,6 +61,14 @@ impl Api {
             create_context_ext: resolve!("OSMesaCreateContextExt", CreateContextExtFn),
             destroy_context: resolve!("OSMesaDestroyContext", DestroyContextFn),
             make_current: resolve!("OSMesaMakeCurrent", MakeCurrentFn),
+            // The front buffer's bytes are RGBA on a little-endian machine only.
+            softgl_make_current_own: native("softglMakeCurrentOwnBuffer")
+                .filter(|_| cfg!(target_endian = "little"))
+                .map(|p| {
+                    // SAFETY: softglMakeCurrentOwnBuffer is
+                    // `GLboolean (OSMesaContext, GLsizei, GLsizei)`.
+                    unsafe { std::mem::transmute::<*const c_void, MakeCurrentOwnFn>(p) }
+                }),
             softgl_swap_buffers: native("softglSwapBuffers").map(|p| {
                 // SAFETY: softglSwapBuffers is `void (void)`.
                 unsafe { std::mem::transmute::<*const c_void, VoidFn>(p) }
@@ -137,6 +149,35 @@ impl Api {
             )
         };
         ok != 0
+    }
+
+    /// Whether contexts keep the window's pixels themselves (softgl's
+    /// OSMesa): [`Self::make_current_own`] and [`Self::with_own_pixels`].
+    pub fn has_own_buffer(&self) -> bool {
+        self.softgl_make_current_own.is_some()
+    }
+
+    /// `softglMakeCurrentOwnBuffer(ctx, w, h)`: current on a drawable of
+    /// that size whose pixels stay in the context.
+    pub fn make_current_own(&self, ctx: ContextHandle, width: i32, height: i32) -> bool {
+        let Some(f) = self.softgl_make_current_own else {
+            return false;
+        };
+        // SAFETY: a context handle from OSMesaCreateContext* and two sizes;
+        // no memory of the caller's is handed over.
+        unsafe { f(ctx.as_ptr(), width, height) != 0 }
+    }
+
+    /// Runs `f` on the pixels of `ctx` made current with
+    /// [`Self::make_current_own`] (RGBA, bottom row first), in place; `None`
+    /// unless `ctx` is softgl's and current.
+    pub fn with_own_pixels<R>(&self, ctx: ContextHandle, f: impl FnOnce(&[u8]) -> R) -> Option<R> {
+        if !self.has_own_buffer() {
+            return None;
+        }
+        // The handle is one of softgl's own contexts: `native` found this
+        // library's OSMesa. It is checked against the current one there.
+        quiet(|| crate::ffi::osmesa::with_front_pixels(ctx.as_ptr().cast(), |pixels, _, _| f(pixels)))
     }
 
     /// Unbinds the current context (`OSMesaMakeCurrent(NULL, NULL, 0, 0, 0)`).

@@ -20,7 +20,9 @@ use crate::gl::Context;
 /// The caller's colour buffer.
 #[derive(Clone, Copy, Debug)]
 struct Binding {
-    /// The buffer's address (kept as an integer so contexts are `Send`).
+    /// The buffer's address (kept as an integer so contexts are `Send`); 0
+    /// when the context was made current without one
+    /// ([`softglMakeCurrentOwnBuffer`]): its front buffer is the picture.
     addr: usize,
     ty: GLenum,
     width: usize,
@@ -59,7 +61,7 @@ impl osmesa_context {
     /// Copies the front buffer into the caller's buffer.
     pub fn present(&mut self) {
         self.gl.flush_batch();
-        let Some(b) = self.binding else {
+        let Some(b) = self.binding.filter(|b| b.addr != 0) else {
             return;
         };
         let Some(bpp) = bytes_per_pixel(self.format, b.ty) else {
@@ -273,41 +275,85 @@ pub extern "C" fn OSMesaMakeCurrent(
     height: GLsizei,
 ) -> GLboolean {
     contained("OSMesaMakeCurrent", GL_FALSE, || {
-        // Leaving the old context: bring its caller's buffer up to date.
-        with_current("OSMesaMakeCurrent", (), |old| old.present());
+        make_current(ctx, Some(buffer as usize), type_, width, height)
+    })
+}
+
+/// softgl only: makes `ctx` current on a `width`×`height` drawable without
+/// a caller's buffer: its front buffer is the picture, which softgl's GLUT
+/// reads in place ([`with_front_pixels`]) instead of having every flush
+/// copy it into a buffer of its own.
+#[unsafe(no_mangle)]
+pub extern "C" fn softglMakeCurrentOwnBuffer(ctx: OSMesaContext, width: GLsizei, height: GLsizei) -> GLboolean {
+    contained("softglMakeCurrentOwnBuffer", GL_FALSE, || {
         if ctx.is_null() {
-            let _ = boundary::set_current(ptr::null_mut());
-            return GL_TRUE;
-        }
-        if !boundary::is_registered(ctx) || buffer.is_null() {
             return GL_FALSE;
         }
-        let max = MAX_DIMENSION as GLsizei;
-        if width < 1 || height < 1 || width > max || height > max {
+        make_current(ctx, None, GL_UNSIGNED_BYTE, width, height)
+    })
+}
+
+/// OSMesaMakeCurrent with the buffer's address (`None`: no buffer, the
+/// front buffer is the picture); `ctx` null releases the current context.
+fn make_current(
+    ctx: OSMesaContext,
+    buffer: Option<usize>,
+    type_: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+) -> GLboolean {
+    // Leaving the old context: bring its caller's buffer up to date.
+    with_current("OSMesaMakeCurrent", (), |old| old.present());
+    if ctx.is_null() {
+        let _ = boundary::set_current(ptr::null_mut());
+        return GL_TRUE;
+    }
+    if !boundary::is_registered(ctx) || buffer == Some(0) {
+        return GL_FALSE;
+    }
+    let max = MAX_DIMENSION as GLsizei;
+    if width < 1 || height < 1 || width > max || height > max {
+        return GL_FALSE;
+    }
+    let previous = boundary::current_handle();
+    if boundary::set_current(ctx).is_err() {
+        return GL_FALSE;
+    }
+    let made = with_current("OSMesaMakeCurrent", GL_FALSE, |os| {
+        if bytes_per_pixel(os.format, type_).is_none() {
             return GL_FALSE;
         }
-        let previous = boundary::current_handle();
-        if boundary::set_current(ctx).is_err() {
-            return GL_FALSE;
-        }
-        let made = with_current("OSMesaMakeCurrent", GL_FALSE, |os| {
-            if bytes_per_pixel(os.format, type_).is_none() {
-                return GL_FALSE;
-            }
-            os.binding = Some(Binding {
-                addr: buffer as usize,
-                ty: type_,
-                width: width as usize,
-                height: height as usize,
-            });
-            os.gl.resize_drawable(width as usize, height as usize);
-            GL_TRUE
+        os.binding = Some(Binding {
+            addr: buffer.unwrap_or(0),
+            ty: type_,
+            width: width as usize,
+            height: height as usize,
         });
-        if made == GL_FALSE {
-            // A refused call leaves the previous context current, as in Mesa.
-            let _ = boundary::set_current(previous);
-        }
-        made
+        os.gl.resize_drawable(width as usize, height as usize);
+        GL_TRUE
+    });
+    if made == GL_FALSE {
+        // A refused call leaves the previous context current, as in Mesa.
+        let _ = boundary::set_current(previous);
+    }
+    made
+}
+
+/// Runs `f` on the front buffer of `ctx` (RGBA bytes, bottom row first,
+/// width × height pixels) when `ctx` is the calling thread's current
+/// context, after the drawing so far has reached it. `None` when it is not
+/// current, or when called from inside a GL call.
+pub fn with_front_pixels<R>(ctx: OSMesaContext, f: impl FnOnce(&[u8], usize, usize) -> R) -> Option<R> {
+    if ctx.is_null() || boundary::current_handle() != ctx {
+        return None;
+    }
+    with_current("softglFrontPixels", None, |os| {
+        os.gl.flush_batch();
+        let fb = os.gl.framebuffer();
+        // A colour's little-endian bytes are R, G, B, A: the buffer's own
+        // bytes are the RGBA picture.
+        let bytes: &[u8] = bytemuck::cast_slice(&fb.front);
+        Some(f(bytes, fb.width, fb.height))
     })
 }
 
@@ -459,5 +505,40 @@ pub extern "C" fn softglSwapBuffers() {
 pub extern "C" fn softglEndFrame() {
     if boundary::report_on() {
         with_current("softglEndFrame", (), |os| crate::gl::diagnostics::frame_ended(&os.gl));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ffi::gl::framebuffer::glClear;
+    use crate::ffi::gl::state::glClearColor;
+
+    #[test]
+    fn a_context_without_a_buffer_shows_its_front_buffer_in_place() {
+        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, ptr::null_mut());
+        assert!(!ctx.is_null());
+        assert_eq!(softglMakeCurrentOwnBuffer(ptr::null_mut(), 3, 2), GL_FALSE);
+        assert_eq!(softglMakeCurrentOwnBuffer(ctx, 0, 2), GL_FALSE, "sizes are checked");
+        assert_eq!(softglMakeCurrentOwnBuffer(ctx, 3, 2), GL_TRUE);
+        glClearColor(1.0, 0.0, 0.5, 1.0);
+        glClear(GL_COLOR_BUFFER_BIT);
+        let seen = with_front_pixels(ctx, |pixels, w, h| (pixels.to_vec(), w, h));
+        assert_eq!(seen, Some(([255, 0, 128, 255].repeat(6), 3, 2)));
+        // There is no caller's buffer to give back, and flushes copy nothing.
+        crate::ffi::gl::framebuffer::glFlush();
+        let mut p: *mut c_void = ptr::without_provenance_mut(1);
+        // SAFETY: each out-parameter is a live local or null.
+        let found = unsafe { OSMesaGetColorBuffer(ctx, ptr::null_mut(), ptr::null_mut(), ptr::null_mut(), &mut p) };
+        assert_eq!((found, p), (GL_FALSE, ptr::null_mut()));
+        // A buffer is still needed by the standard call.
+        assert_eq!(
+            OSMesaMakeCurrent(ctx, ptr::null_mut(), GL_UNSIGNED_BYTE, 3, 2),
+            GL_FALSE
+        );
+        // Not current: nothing to read.
+        assert_eq!(OSMesaMakeCurrent(ptr::null_mut(), ptr::null_mut(), 0, 0, 0), GL_TRUE);
+        assert_eq!(with_front_pixels(ctx, |pixels, _, _| pixels.len()), None);
+        OSMesaDestroyContext(ctx);
     }
 }

@@ -32,10 +32,16 @@ impl Glut {
         }
         frames::own_flush(|| api().finish());
         api().end_frame();
+        let at_ms = self.clock.now();
         let w = self.windows.get_mut(&id).expect("set_current found it");
         let (width, height) = w.surface.size();
-        frames::record(width, height, w.surface.pixels(), self.clock.now());
-        w.last_frame_hash = pixel_hash(w.surface.pixels());
+        let hash = w.surface.with_pixels(api(), |pixels| {
+            frames::record(width, height, pixels, at_ms);
+            pixel_hash(pixels)
+        });
+        if let Some(hash) = hash {
+            w.last_frame_hash = hash;
+        }
         // Flushes before this point belong to this frame.
         frames::take_flush();
     }
@@ -89,11 +95,19 @@ impl Glut {
             }
             frames::own_flush(|| api().finish());
         }
+        let at_ms = self.clock.now();
         let w = self.windows.get_mut(&id).expect("checked above");
-        let hash = pixel_hash(w.surface.pixels());
-        if flushed || hash != w.last_frame_hash {
-            let (width, height) = w.surface.size();
-            frames::record(width, height, w.surface.pixels(), self.clock.now());
+        let (width, height) = w.surface.size();
+        let last = w.last_frame_hash;
+        let recorded = w.surface.with_pixels(api(), |pixels| {
+            let hash = pixel_hash(pixels);
+            let changed = flushed || hash != last;
+            if changed {
+                frames::record(width, height, pixels, at_ms);
+            }
+            changed.then_some(hash)
+        });
+        if let Some(hash) = recorded.flatten() {
             w.last_frame_hash = hash;
             if with_gl {
                 api().end_frame();

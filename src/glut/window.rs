@@ -59,7 +59,13 @@ pub struct ContextRequest {
 /// front buffer when the context is natively double-buffered).
 pub struct Surface {
     ctx: ContextHandle,
+    /// The buffer OSMesa draws into; empty when the context keeps the
+    /// pixels itself (`own_buffer`).
     buffer: Box<[u8]>,
+    /// softgl's OSMesa: the window's pixels are the context's front buffer,
+    /// read in place, so no buffer of the window's own is filled and no
+    /// flush copies the frame into one.
+    own_buffer: bool,
     width: i32,
     height: i32,
     /// softgl gave the context its own back buffer; glutSwapBuffers copies it.
@@ -157,6 +163,7 @@ impl Surface {
         let mut surface = Surface {
             ctx,
             buffer: Box::default(),
+            own_buffer: api.has_own_buffer(),
             width: 0,
             height: 0,
             native_double,
@@ -177,6 +184,14 @@ impl Surface {
         if super::state::too_large(width, height) {
             // Refused before the buffer is allocated.
             return false;
+        }
+        if self.own_buffer {
+            if !api.make_current_own(self.ctx, width, height) {
+                return false;
+            }
+            self.width = width;
+            self.height = height;
+            return true;
         }
         // Start as the context's own new pixels, so that a first flush of
         // untouched pixels does not count as a changed (new) frame. Zeros
@@ -200,6 +215,9 @@ impl Surface {
     }
 
     pub fn make_current(&mut self, api: &Api) -> bool {
+        if self.own_buffer {
+            return api.make_current_own(self.ctx, self.width, self.height);
+        }
         api.make_current(self.ctx, &mut self.buffer, self.width, self.height)
     }
 
@@ -214,9 +232,16 @@ impl Surface {
         super::present::filled_hash(self.width as usize * self.height as usize, self.empty_pixel())
     }
 
-    /// The buffer OSMesa draws into (bottom row first).
-    pub fn pixels(&self) -> &[u8] {
-        &self.buffer
+    /// Runs `f` on the window's pixels (RGBA, bottom row first): those the
+    /// last flush presented, or with `own_buffer` everything drawn so far;
+    /// `None` when they cannot be read now (a context of its own that is not
+    /// current, or a GL call under way). GLUT reads them after its own
+    /// glFinish, where the two are the same.
+    pub fn with_pixels<R>(&self, api: &Api, f: impl FnOnce(&[u8]) -> R) -> Option<R> {
+        if self.own_buffer {
+            return api.with_own_pixels(self.ctx, f);
+        }
+        Some(f(&self.buffer))
     }
 
     pub fn size(&self) -> (i32, i32) {
