@@ -25,13 +25,17 @@ use super::config::{FrameSelection, frame_path};
 /// without end cannot use up the memory.
 pub const KEEP_LIMIT: usize = 512 << 20;
 
-/// A copy of a window's colour buffer: RGBA bytes, bottom row first (as
-/// OSMesa lays out its buffer).
+/// A copy of a window's colour buffer, bottom row first (as OSMesa lays out
+/// its buffer): RGBA bytes, or RGB when the frame only goes to a PNG without
+/// alpha (converted as it is copied, so that the PNG writer passes its rows
+/// on as they are).
 pub struct Frame {
     pub number: u32,
     pub width: u32,
     pub height: u32,
-    pub rgba: Vec<u8>,
+    /// 4 (RGBA) or 3 (RGB).
+    pub channels: usize,
+    pub pixels: Vec<u8>,
 }
 
 struct Recorder {
@@ -142,14 +146,22 @@ pub fn record(width: i32, height: i32, rgba: &[u8], at_ms: u64) {
     // The last frame's buffer is reused (only an animation or a sheet keeps
     // more than one frame, as copies), so a long run does not map fresh
     // memory for every frame.
-    let mut rgba = r.last.take().map(|last| last.rgba).unwrap_or_default();
-    rgba.clear();
-    rgba.extend_from_slice(pixels);
+    let mut copy = r.last.take().map(|last| last.pixels).unwrap_or_default();
+    copy.clear();
+    let keeps = r.animation.is_some() || r.sheet.is_some() || r.side_animation.is_some();
+    let channels = if r.alpha || keeps { 4 } else { 3 };
+    if channels == 4 {
+        copy.extend_from_slice(pixels);
+    } else {
+        copy.resize(len / 4 * 3, 0);
+        rgba_to_rgb(pixels, &mut copy);
+    }
     let frame = Frame {
         number: r.count,
         width: width as u32,
         height: height as u32,
-        rgba,
+        channels,
+        pixels: copy,
     };
     let selected = r.selection.selects(frame.number);
     if r.animation.is_some() {
@@ -171,7 +183,7 @@ pub fn record(width: i32, height: i32, rgba: &[u8], at_ms: u64) {
 /// Keeps a copy of the frame for the animation or the sheet, within
 /// [`KEEP_LIMIT`].
 fn keep(r: &mut Recorder, frame: &Frame, at_ms: u64) {
-    if r.kept_bytes + frame.rgba.len() > KEEP_LIMIT {
+    if r.kept_bytes + frame.pixels.len() > KEEP_LIMIT {
         if !r.kept_full {
             r.kept_full = true;
             eprintln!(
@@ -183,13 +195,14 @@ fn keep(r: &mut Recorder, frame: &Frame, at_ms: u64) {
         }
         return;
     }
-    r.kept_bytes += frame.rgba.len();
+    r.kept_bytes += frame.pixels.len();
     r.kept.push(Timed {
         frame: Frame {
             number: frame.number,
             width: frame.width,
             height: frame.height,
-            rgba: frame.rgba.clone(),
+            channels: frame.channels,
+            pixels: frame.pixels.clone(),
         },
         at_ms,
     });
@@ -338,21 +351,46 @@ fn write(r: &mut Recorder, frame: &Frame, several: bool) {
     }
 }
 
-/// The frame as PNG bytes' source: rows top first, RGB or RGBA.
+/// The frame as PNG bytes' source: rows top first, RGB or RGBA (alpha 255
+/// for a frame kept as RGB).
 pub fn top_down_pixels(frame: &Frame, alpha: bool) -> Vec<u8> {
     let w = frame.width as usize;
     let channels = if alpha { 4 } else { 3 };
     let mut out = Vec::with_capacity(w * frame.height as usize * channels);
-    for row in frame.rgba.chunks_exact(w * 4).rev() {
-        if alpha {
-            out.extend_from_slice(row);
-        } else {
-            for px in row.chunks_exact(4) {
-                out.extend_from_slice(&px[..3]);
+    for row in frame.pixels.chunks_exact(w * frame.channels).rev() {
+        match (frame.channels, channels) {
+            (from, to) if from == to => out.extend_from_slice(row),
+            (4, _) => {
+                let start = out.len();
+                out.resize(start + w * 3, 0);
+                rgba_to_rgb(row, &mut out[start..]);
             }
+            _ => out.extend(row.chunks_exact(3).flat_map(|px| [px[0], px[1], px[2], 255])),
         }
     }
     out
+}
+
+/// RGBA pixels to RGB, four pixels (16 bytes, two words) at a time into 12:
+/// the frame of a PNG without alpha goes through here once (5 instructions
+/// a pixel, against 6 for a copy of 3 bytes at a time).
+pub fn rgba_to_rgb(rgba: &[u8], rgb: &mut [u8]) {
+    let (from, from_rest) = rgba.as_chunks::<16>();
+    let (to, to_rest) = rgb.as_chunks_mut::<12>();
+    for (s, d) in from.iter().zip(to.iter_mut()) {
+        // r0 g0 b0 a0 r1 g1 b1 a1 | r2 g2 b2 a2 r3 g3 b3 a3
+        let q0 = u64::from_le_bytes([s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7]]);
+        let q1 = u64::from_le_bytes([s[8], s[9], s[10], s[11], s[12], s[13], s[14], s[15]]);
+        // r0 g0 b0 r1 g1 b1 r2 g2 | b2 r3 g3 b3
+        let lo = (q0 & 0xff_ffff | (q0 >> 8) & 0xffff_ff00_0000 | q1 << 48).to_le_bytes();
+        let hi = (((q1 >> 16) & 0xff) as u32 | ((q1 >> 24) as u32 & 0xffff_ff00)).to_le_bytes();
+        *d = [
+            lo[0], lo[1], lo[2], lo[3], lo[4], lo[5], lo[6], lo[7], hi[0], hi[1], hi[2], hi[3],
+        ];
+    }
+    for (s, d) in from_rest.chunks_exact(4).zip(to_rest.chunks_exact_mut(3)) {
+        d.copy_from_slice(&s[..3]);
+    }
 }
 
 /// Writes the frame as PNG, row by row from the top (no flipped copy of the
@@ -377,17 +415,16 @@ fn encode_png(frame: &Frame, alpha: bool, path: &str) -> Result<(), String> {
     let mut writer = encoder.write_header().map_err(err)?;
     let mut stream = writer.stream_writer().map_err(err)?;
     let w = frame.width as usize;
-    // One row at a time, into a buffer of the row's size (a loop with no
-    // length checks or growth per pixel).
-    let mut rgb = vec![0; w * 3];
-    for row in frame.rgba.chunks_exact(w * 4).rev() {
-        let bytes = if alpha {
-            row
-        } else {
-            for (out, px) in rgb.chunks_exact_mut(3).zip(row.chunks_exact(4)) {
-                out.copy_from_slice(&px[..3]);
-            }
+    // One row at a time; RGBA rows of a PNG without alpha (a frame also
+    // kept for an animation) are converted into a buffer of the row's size.
+    let convert = !alpha && frame.channels == 4;
+    let mut rgb = vec![0; if convert { w * 3 } else { 0 }];
+    for row in frame.pixels.chunks_exact(w * frame.channels).rev() {
+        let bytes = if convert {
+            rgba_to_rgb(row, &mut rgb);
             &rgb[..]
+        } else {
+            row
         };
         stream.write_all(bytes).map_err(|e| e.to_string())?;
     }
@@ -405,9 +442,28 @@ mod tests {
             number: 1,
             width: 1,
             height: 2,
-            rgba: vec![255, 0, 0, 10, 0, 255, 0, 20],
+            channels: 4,
+            pixels: vec![255, 0, 0, 10, 0, 255, 0, 20],
         };
         assert_eq!(top_down_pixels(&frame, false), vec![0, 255, 0, 255, 0, 0]);
         assert_eq!(top_down_pixels(&frame, true), vec![0, 255, 0, 20, 255, 0, 0, 10]);
+        let rgb = Frame {
+            channels: 3,
+            pixels: vec![255, 0, 0, 0, 255, 0],
+            ..frame
+        };
+        assert_eq!(top_down_pixels(&rgb, false), vec![0, 255, 0, 255, 0, 0]);
+        assert_eq!(top_down_pixels(&rgb, true), vec![0, 255, 0, 255, 255, 0, 0, 255]);
+    }
+
+    #[test]
+    fn rgba_to_rgb_drops_every_fourth_byte() {
+        for pixels in 0..11 {
+            let rgba: Vec<u8> = (0..pixels * 4).map(|i| (i * 37 + 1) as u8).collect();
+            let want: Vec<u8> = rgba.chunks_exact(4).flat_map(|p| [p[0], p[1], p[2]]).collect();
+            let mut got = vec![0; pixels * 3];
+            rgba_to_rgb(&rgba, &mut got);
+            assert_eq!(got, want, "{pixels} pixels");
+        }
     }
 }
