@@ -118,6 +118,7 @@ fn misuse_is_survived() {
         "nulls ok -1\n\
          bad arguments: 2 errors, 0 vertices\n\
          tiny tolerance: bounded\n\
+         tiny tolerance, trimming curves: bounded\n\
          re-entry: 6 vertices\n\
          tolerance unchanged: 1e-30\n\
          done\n"

@@ -1,7 +1,8 @@
 /* GLU NURBS misuse that must not crash: null and deleted objects, an
  * oversized knot count, callbacks that call back into the same object
  * (ignored while it is drawing) or delete it, and a very fine tolerance
- * (the step count is capped). Prints one line per case. */
+ * (the step counts of curves and of trimming curves are capped). Prints
+ * one line per case. */
 #include "../common.h"
 
 #ifndef CALLBACK
@@ -59,6 +60,28 @@ int main(void)
     vertices = 0;
     curve();
     printf("tiny tolerance: %s\n", vertices > 0 && vertices < 5000000 ? "bounded" : "unbounded");
+    {
+        /* The trimming curves' samples are capped too. */
+        static GLfloat edge[5][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+        static GLfloat arch[4][2] = {{0.2f, 0.5f}, {0.3f, 0.9f}, {0.7f, 0.9f}, {0.8f, 0.5f}};
+        static GLfloat close[2][2] = {{0.8f, 0.5f}, {0.2f, 0.5f}};
+        static GLfloat flat[2][2][3] = {{{0, 0, 0}, {0, 1, 0}}, {{1, 0, 0}, {1, 1, 0}}};
+        static GLfloat l_knots[4] = {0, 0, 1, 1};
+        gluNurbsProperty(nb, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
+        vertices = 0;
+        gluBeginSurface(nb);
+        gluNurbsSurface(nb, 4, l_knots, 4, l_knots, 6, 3, &flat[0][0][0], 2, 2, GL_MAP2_VERTEX_3);
+        gluBeginTrim(nb);
+        gluPwlCurve(nb, 5, &edge[0][0], 2, GLU_MAP1_TRIM_2);
+        gluEndTrim(nb);
+        gluBeginTrim(nb);
+        gluNurbsCurve(nb, 8, knots, 2, &arch[0][0], 4, GLU_MAP1_TRIM_2);
+        gluPwlCurve(nb, 2, &close[0][0], 2, GLU_MAP1_TRIM_2);
+        gluEndTrim(nb);
+        gluEndSurface(nb);
+        gluNurbsProperty(nb, GLU_DISPLAY_MODE, GLU_FILL);
+        printf("tiny tolerance, trimming curves: %s\n", vertices > 0 && vertices < 5000000 ? "bounded" : "unbounded");
+    }
 
     gluNurbsProperty(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
     gluNurbsProperty(nb, GLU_U_STEP, 4);

@@ -637,16 +637,54 @@ impl tess::Callbacks for CellTriangles {
 }
 
 /// The part of a patch `lo`..`hi` inside the loops and outside the given
-/// grid cells (each added as a clockwise contour, which cancels it).
-fn tessellate_band(
-    loops: &[Vec<[f32; 2]>],
-    lo: [f32; 2],
-    hi: [f32; 2],
-    cells: &[([f32; 2], [f32; 2])],
-) -> CellTriangles {
+/// clockwise outlines (which cancel what they enclose).
+fn tessellate_band(loops: &[Vec<[f32; 2]>], lo: [f32; 2], hi: [f32; 2], holes: &[Vec<[f32; 2]>]) -> CellTriangles {
     let mut contours: Vec<Vec<[f32; 2]>> = loops.iter().map(|l| clip_to_rect(l, lo, hi)).collect();
-    contours.extend(cells.iter().map(|&(a, b)| vec![a, [a[0], b[1]], b, [b[0], a[1]]]));
+    contours.extend_from_slice(holes);
     tessellate_contours(&contours)
+}
+
+/// The outlines of the union of the inside cells of an `nu` × `nv` grid,
+/// clockwise, as grid corners: each cell's clockwise edges, those two
+/// neighbours share cancelled, the rest followed round.
+fn inside_outlines(nu: usize, nv: usize, inside: &dyn Fn(usize, usize) -> bool) -> Vec<Vec<(usize, usize)>> {
+    use std::collections::BTreeMap;
+    type Corner = (usize, usize);
+    let mut edges: BTreeMap<Corner, Vec<Corner>> = BTreeMap::new();
+    let mut add = |a: Corner, b: Corner| {
+        // The neighbour's opposite edge cancels this one.
+        if let Some(from_b) = edges.get_mut(&b)
+            && let Some(k) = from_b.iter().position(|&x| x == a)
+        {
+            from_b.swap_remove(k);
+            return;
+        }
+        edges.entry(a).or_default().push(b);
+    };
+    for i in 0..nu {
+        for j in 0..nv {
+            if inside(i, j) {
+                let corners = [(i, j), (i, j + 1), (i + 1, j + 1), (i + 1, j)];
+                for k in 0..4 {
+                    add(corners[k], corners[(k + 1) % 4]);
+                }
+            }
+        }
+    }
+    let mut out = Vec::new();
+    while let Some((&start, _)) = edges.iter().find(|(_, to)| !to.is_empty()) {
+        let mut outline = vec![start];
+        let mut at = start;
+        while let Some(next) = edges.get_mut(&at).and_then(Vec::pop) {
+            if next == start {
+                break;
+            }
+            outline.push(next);
+            at = next;
+        }
+        out.push(outline);
+    }
+    out
 }
 
 fn tessellate_contours(contours: &[Vec<[f32; 2]>]) -> CellTriangles {
@@ -753,12 +791,11 @@ fn trimmed(sink: &mut dyn Sink, maps: &PatchMaps, loops: &[Vec<[f32; 2]>], s: [f
     // The rest (the band between the inside cells and the trimming
     // loops) in one piece: the loops keep only their own vertices, as
     // SGI's triangulation joins the trimming arcs to the grid.
-    let cells: Vec<([f32; 2], [f32; 2])> = (0..nu)
-        .flat_map(|i| (0..nv).map(move |j| (i, j)))
-        .filter(|&(i, j)| inside(i, j))
-        .map(|(i, j)| ([u_at(i), v_at(j)], [u_at(i + 1), v_at(j + 1)]))
+    let holes: Vec<Vec<[f32; 2]>> = inside_outlines(nu, nv, &inside)
+        .into_iter()
+        .map(|l| l.into_iter().map(|(i, j)| [u_at(i), v_at(j)]).collect())
         .collect();
-    let band = tessellate_band(loops, [s[0], t[0]], [s[1], t[1]], &cells);
+    let band = tessellate_band(loops, [s[0], t[0]], [s[1], t[1]], &holes);
     if !band.triangles.is_empty() {
         sink.begin(GL_TRIANGLES);
         for &k in &band.triangles {
@@ -821,6 +858,15 @@ mod tests {
             .sum::<f32>()
             / 2.0;
         assert!((area - 1.0).abs() < 1e-6, "{c:?}");
+    }
+
+    #[test]
+    fn inside_cells_make_one_outline() {
+        // An L of three cells: one outline of eight corners.
+        let inside = |i: usize, j: usize| (i, j) != (1, 1);
+        let outlines = inside_outlines(2, 2, &inside);
+        assert_eq!(outlines.len(), 1, "{outlines:?}");
+        assert_eq!(outlines[0].len(), 8, "{outlines:?}");
     }
 
     #[test]

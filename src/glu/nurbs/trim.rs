@@ -5,7 +5,7 @@
 //! pieces monotone in u and v (`monotonize`). The arcs are kept in the
 //! order SGI's bin holds them, which decides where an outline starts.
 
-use super::{BezierCurve, TrimPiece};
+use super::{BezierCurve, MAX_STEPS, TrimPiece};
 
 /// A point of the parameter plane.
 pub type Uv = [f32; 2];
@@ -59,33 +59,31 @@ impl Loops {
     /// piece in place; the others are pushed on the bin as they are made;
     /// degenerate pieces are dropped.
     fn monotonize(&mut self) {
-        let originals = self.bin.clone();
-        for id in originals {
-            let pieces = monotone_pieces(&self.arcs[id]);
-            let (l, k) = self.position(id);
-            if pieces.is_empty() {
-                self.bin.retain(|&x| x != id);
-                self.loops[l].remove(k);
-                continue;
+        let originals = std::mem::take(&mut self.bin);
+        let mut pieces_of: Vec<Vec<usize>> = vec![Vec::new(); self.arcs.len()];
+        let mut pushed = Vec::new();
+        for &id in &originals {
+            let mut pieces = monotone_pieces(&self.arcs[id]).into_iter();
+            if let Some(first) = pieces.next() {
+                self.arcs[id] = first;
+                pieces_of[id].push(id);
             }
-            let mut pieces = pieces.into_iter();
-            self.arcs[id] = pieces.next().unwrap_or_default();
-            for (n, piece) in pieces.enumerate() {
+            for piece in pieces {
                 let new = self.arcs.len();
                 self.arcs.push(piece);
-                self.bin.insert(0, new);
-                self.loops[l].insert(k + 1 + n, new);
+                pieces_of[id].push(new);
+                pushed.push(new);
             }
         }
-    }
-
-    /// The loop holding an arc and the arc's place in it.
-    fn position(&self, id: usize) -> (usize, usize) {
-        self.loops
+        self.bin = pushed
             .iter()
-            .enumerate()
-            .find_map(|(l, arcs)| arcs.iter().position(|&x| x == id).map(|k| (l, k)))
-            .unwrap_or((0, 0))
+            .rev()
+            .copied()
+            .chain(originals.into_iter().filter(|&id| !pieces_of[id].is_empty()))
+            .collect();
+        for arcs in &mut self.loops {
+            *arcs = arcs.iter().flat_map(|&id| pieces_of[id].iter().copied()).collect();
+        }
     }
 
     /// Each loop as one closed polyline (the last point not repeated).
@@ -111,10 +109,16 @@ impl Loops {
     /// each loop walked backwards from the first of its arcs the bin
     /// holds, each arc from its last point to its first.
     pub fn outline_strips(&self) -> Vec<Vec<Uv>> {
+        let mut place = vec![(0, 0); self.arcs.len()];
+        for (l, arcs) in self.loops.iter().enumerate() {
+            for (k, &id) in arcs.iter().enumerate() {
+                place[id] = (l, k);
+            }
+        }
         let mut drawn = vec![false; self.loops.len()];
         let mut out = Vec::new();
         for &id in &self.bin {
-            let (l, k) = self.position(id);
+            let (l, k) = place[id];
             if drawn[l] {
                 continue;
             }
@@ -214,7 +218,7 @@ fn power_coefficients(coords: &[f32]) -> Vec<f32> {
             let mut sum = 0.0f32;
             for (j, &c) in coords.iter().enumerate() {
                 let m = if j <= power {
-                    let sign = if (power - j) % 2 == 0 { 1.0 } else { -1.0 };
+                    let sign = if (power - j).is_multiple_of(2) { 1.0 } else { -1.0 };
                     sign * binomial(degree, j) * binomial(degree - j, power - j)
                 } else {
                     0.0
@@ -258,7 +262,8 @@ fn tessellate_arc(span: &BezierCurve, geo_step: f32) -> Vec<Uv> {
         hi - lo
     };
     let size = extent(0).max(extent(1));
-    let steps = ((size / step) as i32).max(1) as usize;
+    // Bounded (SGI is not): a tiny tolerance must not exhaust memory.
+    let steps = ((size / step) as i32).clamp(1, MAX_STEPS as i32) as usize;
     let dp = 1.0 / steps as f32;
     let coefficients: Vec<Vec<f32>> = (0..dim)
         .map(|c| power_coefficients(&(0..order).map(|k| coord(k, c)).collect::<Vec<_>>()))
@@ -283,7 +288,7 @@ fn tessellate_arc(span: &BezierCurve, geo_step: f32) -> Vec<Uv> {
 /// directions' counts; each point accumulated from the start, the last
 /// exact (the left and top sides are filled from their far end).
 fn linear_arc(a: Uv, b: Uv, step: f32) -> Vec<Uv> {
-    let count = |d: f32| (1.0 + (d.abs() / step)).floor().max(1.0) as usize;
+    let count = |d: f32| ((1.0 + (d.abs() / step)).floor().min(MAX_STEPS) as usize).max(1);
     let fill = |from: Uv, to: Uv, n: usize| {
         let d = [(to[0] - from[0]) / n as f32, (to[1] - from[1]) / n as f32];
         let mut p = from;
