@@ -153,7 +153,12 @@ pub fn record(width: i32, height: i32, rgba: &[u8], at_ms: u64) {
     if channels == 4 {
         copy.extend_from_slice(pixels);
     } else {
-        copy.resize(len / 4 * 3, 0);
+        let n = len / 4 * 3;
+        if copy.capacity() < n {
+            // A zeroed block is not written (a fresh mapping reads as zeros).
+            copy = vec![0; n];
+        }
+        copy.resize(n, 0);
         rgba_to_rgb(pixels, &mut copy);
     }
     let frame = Frame {
