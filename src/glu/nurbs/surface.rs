@@ -1,10 +1,12 @@
 //! NURBS surfaces: Bezier patches, sampled on a grid per patch.
 //!
-//! Untrimmed surfaces are quad strips per grid column (or row), in SGI's
-//! order; with `GLU_DOMAIN_DISTANCE` the grid and the strips are exactly
-//! SGI's. Trimmed surfaces keep the grid cells inside the trimming loops
-//! and cut the cells the loops cross with the GLU tessellator (the shape is
-//! SGI's; its triangulation along the trim curves is not).
+//! Untrimmed surfaces are SGI's exactly: its domain-distance grid of quad
+//! strips, or its sampled cells (`slicer.rs`). Trimmed surfaces keep the
+//! grid cells inside the trimming loops (sampled as SGI samples them,
+//! `trim.rs`) as quad strips and hand the band between those cells and
+//! the loops to the GLU tessellator (the shape is SGI's; its triangulation
+//! of trimmed regions is not). `GLU_OUTLINE_PATCH` draws SGI's sampled
+//! borders and trimming arcs.
 
 use super::sampling::{self, Matrix, Sampling};
 use super::slicer;
@@ -364,7 +366,8 @@ pub fn draw(sink: &mut dyn Sink, settings: &Settings, maps: &[SurfaceMap], trims
                     }
                 };
                 let n = [lines(s[1] - s[0], step[0], 2.0), lines(t[1] - t[0], step[1], 1.0)];
-                trimmed(sink, &pm, &loops, s, t, n);
+                let cut = with_cuts(&loops, &trim_arcs.irregular_s());
+                trimmed(sink, &pm, &cut, s, t, n);
             }
         }
     }
@@ -707,6 +710,34 @@ fn tessellate_contours(contours: &[Vec<[f32; 2]>]) -> CellTriangles {
     }
     t.end_polygon(&mut out);
     out
+}
+
+/// The loops with a vertex added wherever an edge crosses one of the
+/// lines s = `cuts` (SGI cuts its trimmed regions there).
+fn with_cuts(loops: &[Vec<[f32; 2]>], cuts: &[f32]) -> Vec<Vec<[f32; 2]>> {
+    loops
+        .iter()
+        .map(|l| {
+            let mut out = Vec::with_capacity(l.len());
+            for (k, &a) in l.iter().enumerate() {
+                let b = l[(k + 1) % l.len()];
+                out.push(a);
+                let mut crossing: Vec<f32> = cuts
+                    .iter()
+                    .copied()
+                    .filter(|&c| a[0].min(b[0]) < c && c < a[0].max(b[0]))
+                    .collect();
+                if b[0] < a[0] {
+                    crossing.reverse();
+                }
+                for c in crossing {
+                    let f = (c - a[0]) / (b[0] - a[0]);
+                    out.push([c, a[1] + f * (b[1] - a[1])]);
+                }
+            }
+            out
+        })
+        .collect()
 }
 
 /// Whether the segment `a`-`b` touches the closed rectangle `lo`..`hi`

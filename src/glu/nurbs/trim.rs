@@ -86,6 +86,45 @@ impl Loops {
         }
     }
 
+    /// The s values SGI cuts a trimmed patch along before triangulating it
+    /// (its `findIrregularS`): where two arcs meet at a t extreme turning
+    /// clockwise, sorted, without repeats.
+    pub fn irregular_s(&self) -> Vec<f32> {
+        let mut out = Vec::new();
+        for arcs in &self.loops {
+            for (k, &id) in arcs.iter().enumerate() {
+                let arc = &self.arcs[id];
+                let prev = &self.arcs[arcs[(k + arcs.len() - 1) % arcs.len()]];
+                let (Some(&b), Some(&head), Some(&tail)) = (arc.first(), arc.last(), prev.first()) else {
+                    continue;
+                };
+                let (mut a, mut c) = (tail, head);
+                if b[1] == a[1] && b[1] == c[1] {
+                    continue;
+                }
+                let extreme = (b[1] <= a[1] && b[1] <= c[1]) || (b[1] >= a[1] && b[1] >= c[1]);
+                if !extreme {
+                    continue;
+                }
+                // Two arcs alone make a loop: look at their inner points.
+                if a == c {
+                    if arc.len() > 2 {
+                        c = arc[arc.len() - 2];
+                    } else if prev.len() > 2 {
+                        a = prev[prev.len() - 2];
+                    }
+                }
+                let area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
+                if area < 0.0 {
+                    out.push(b[0]);
+                }
+            }
+        }
+        out.sort_by(f32::total_cmp);
+        out.dedup();
+        out
+    }
+
     /// Each loop as one closed polyline (the last point not repeated).
     pub fn polylines(&self) -> Vec<Vec<Uv>> {
         self.loops
