@@ -784,7 +784,7 @@ fn trimmed(sink: &mut dyn Sink, maps: &PatchMaps, loops: &[Vec<[f32; 2]>], s: [f
                 cell_of(a[1].min(b[1]), t[0], t[1], nv),
                 cell_of(a[1].max(b[1]), t[0], t[1], nv),
             ];
-            if iu[1] < 0.0 || iv[1] < 0.0 || iu[0] >= nu as f32 || iv[0] >= nv as f32 {
+            if iu[1] < 0.0 || iv[1] < 0.0 || iu[0] > nu as f32 || iv[0] > nv as f32 {
                 continue;
             }
             let clamp = |x: f32, n: usize| x.clamp(0.0, (n - 1) as f32) as usize;
