@@ -141,7 +141,8 @@ struct Job {
 /// Between the program's thread and the worker shading a batch.
 struct Handoff {
     /// The job, until the worker takes it (or the program's thread takes it
-    /// back when the worker could not be started).
+    /// back: the worker could not be started, or has not started yet when
+    /// the program waits).
     job: Mutex<Option<Job>>,
     /// The shaded job, and whether shading panicked.
     done: Mutex<Option<(Job, bool)>>,
@@ -186,8 +187,8 @@ pub struct Scene {
     /// The batch being shaded beside the program, if any.
     in_flight: Option<InFlight>,
     /// Workers whose batch the program's thread took back before they
-    /// started (see [`Self::wait`]), joined once they have ended.
-    /// With the process that started each.
+    /// started (see `finish_in_flight`), with the process that started
+    /// each: joined when the scene is dropped.
     idle_workers: Vec<(JoinHandle<()>, u32)>,
     /// Threads a flush may use (1: shade on the calling thread only, and
     /// never beside the program).
