@@ -923,19 +923,27 @@ fn wrap_linear8(mode: WideWrap, s: f32x8, size: i32x8) -> (i32x8, i32x8, f32x8) 
 /// NEAREST filtering of eight lanes, each in its level `levels[k]` of
 /// `chain`: the texels (× 255, by channel) `sample_level` reads.
 fn nearest8(chain: &[Level], levels: &[usize; 8], wrap: [WideWrap; 2], s: f32x8, t: f32x8) -> [f32x8; 4] {
-    let width: [i32; 8] = std::array::from_fn(|k| chain[levels[k]].size[0] as i32);
-    let height: [i32; 8] = std::array::from_fn(|k| chain[levels[k]].size[1] as i32);
-    let i = wrap_nearest8(wrap[0], s, i32x8::from(width)).to_array();
-    let j = wrap_nearest8(wrap[1], t, i32x8::from(height)).to_array();
-    let at =
-        |texels: &[[u8; 4]], k: usize| i32::from_le_bytes(texels[j[k] as usize * width[k] as usize + i[k] as usize]);
-    let texels: [i32; 8] = if levels.iter().all(|&l| l == levels[0]) {
-        let texels = &chain[levels[0]].texels[..];
-        std::array::from_fn(|k| at(texels, k))
+    let texels = if levels.iter().all(|&l| l == levels[0]) {
+        // All eight lanes in one level: its size splat, the texel indices
+        // in vectors (rows by 16-bit products, as in `level_texels`).
+        let level = &chain[levels[0]];
+        let size = level.size.map(|n| i32x8::splat(n as i32));
+        let i = wrap_nearest8(wrap[0], s, size[0]);
+        let j = wrap_nearest8(wrap[1], t, size[1]);
+        let row = i16x8::from_i32x8_saturate(j).widening_mul(i16x8::splat(level.size[0] as i16));
+        let at = (row + i).to_array();
+        let texels = &level.texels[..];
+        i32x8::from(at.map(|at| i32::from_le_bytes(texels[at as u32 as usize])))
     } else {
-        std::array::from_fn(|k| at(&chain[levels[k]].texels[..], k))
+        let width: [i32; 8] = std::array::from_fn(|k| chain[levels[k]].size[0] as i32);
+        let height: [i32; 8] = std::array::from_fn(|k| chain[levels[k]].size[1] as i32);
+        let i = wrap_nearest8(wrap[0], s, i32x8::from(width)).to_array();
+        let j = wrap_nearest8(wrap[1], t, i32x8::from(height)).to_array();
+        i32x8::from(std::array::from_fn::<i32, 8, _>(|k| {
+            let texels = &chain[levels[k]].texels[..];
+            i32::from_le_bytes(texels[j[k] as usize * width[k] as usize + i[k] as usize])
+        }))
     };
-    let texels = i32x8::from(texels);
     std::array::from_fn(|k| ((texels >> (8 * k as i32)) & i32x8::splat(0xff)).round_float())
 }
 
@@ -1229,7 +1237,9 @@ mod tests {
                 let t = mipmapped(size, min, wrap, true);
                 let pow2 = t.wide.unwrap().wrap.contains(&WideWrap::RepeatPow2);
                 assert_eq!(pow2, size == 16 && wrap.contains(&GL_REPEAT));
-                for (c, lambda) in chunks() {
+                // Each chunk with its lanes' levels of detail, and with the
+                // first lane's for all (every lane in one level).
+                for (c, lambda) in chunks().flat_map(|(c, l)| [(c, l), (c, [l[0]; 8])]) {
                     let got = t.sample8(c, &lambda).map(|v| v.to_array());
                     let [s, tt, r] = c.map(|v| v.to_array());
                     for k in 0..8 {
