@@ -598,7 +598,7 @@ impl TextureStage {
     }
 }
 
-/// Each lane's two mipmap levels (below `last`, the chain's last) and the
+/// Each lane's two mipmap levels (at most `last`, the chain's last) and the
 /// weight of the second (0 when one level is sampled), as `sample_chain`
 /// chooses them for the level of detail `lambda`, in vectors: λ ≤ 0 or NaN
 /// magnifies (the base level).
