@@ -392,16 +392,29 @@ mod random_scenes {
         let mode = MODES[r.pick(MODES.len())];
         let feed = [Feed::Immediate, Feed::Elements, Feed::List][r.pick(3)];
         let count = 1 + r.pick(200);
+        // Now and then a value at the extremes: infinite, NaN, huge, or a
+        // zero normal (what normalisation leaves as it is).
+        let odd = |r: &mut Rng, lo: f32, hi: f32| match (r.f(lo, hi), r.chance(0.02), r.pick(4)) {
+            (v, false, _) => v,
+            (_, true, 0) => f32::INFINITY,
+            (_, true, 1) => f32::NAN,
+            (_, true, 2) => -1e30,
+            _ => 0.0,
+        };
         let vertices = (0..count)
             .map(|_| Attribs {
                 position: [
-                    r.f(-1.5, 1.5),
+                    odd(r, -1.5, 1.5),
                     r.f(-1.5, 1.5),
                     r.f(-1.5, 1.5),
                     if r.chance(0.1) { r.f(0.5, 2.0) } else { 1.0 },
                 ],
                 color: r.color(),
-                normal: [r.f(-1.0, 1.0), r.f(-1.0, 1.0), r.f(-1.0, 1.0)],
+                normal: if r.chance(0.03) {
+                    [0.0; 3]
+                } else {
+                    [odd(r, -1.0, 1.0), r.f(-1.0, 1.0), r.f(-1.0, 1.0)]
+                },
                 texcoord: [r.f(-1.0, 2.0), r.f(-1.0, 2.0), 0.0, 1.0],
                 secondary: [r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0)],
                 fog: r.f(-4.0, 6.0),
