@@ -11,6 +11,12 @@
 //! never invalidate anything. No state change flushes the binned scene: each
 //! binned triangle keeps the fragment state it was drawn with.
 //!
+//! The vertices of a primitive are collected in a [`VertexBatch`] and
+//! processed eight at a time (at `glEnd`, when the batch is full, and before
+//! a `glMaterial` changes what they are lit with), then assembled in order;
+//! the `exact` mode and lighting under colour material process each vertex
+//! as it arrives.
+//!
 //! Independent quads are held back in a batch until something ends it (a
 //! state change, another primitive type, a clear, a flush or read-back),
 //! because the way a quad is split into two triangles — which shows in its
