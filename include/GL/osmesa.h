@@ -88,6 +88,8 @@ GLboolean OSMesaMakeCurrent(OSMesaContext ctx,
                             GLsizei width,
                             GLsizei height);
 
+GLboolean softglMakeCurrentOwnBuffer(OSMesaContext ctx, GLsizei width, GLsizei height);
+
 OSMesaContext OSMesaGetCurrentContext(void);
 
 void OSMesaPixelStore(GLint pname, GLint value);
