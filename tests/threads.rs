@@ -14,7 +14,9 @@
 //! `c_tests/state/reads_in_flight.c` reads in every way right after such
 //! scenes (it prints the same for any thread count here, and what llvmpipe
 //! prints in tests/c_state.rs). `c_tests/threads/fork_in_flight.c` forks
-//! and destroys its context while a scene is being shaded.
+//! and destroys its context while a scene is being shaded, and
+//! `c_tests/threads/streaming_textures.c` checks that a texture image per
+//! quad does not pile up in the binned scene.
 
 mod support;
 
@@ -169,5 +171,23 @@ fn fork_and_destroy_with_a_scene_in_flight_are_contained() {
                 run.stdout
             );
         }
+    }
+}
+
+#[test]
+fn streamed_textures_do_not_pile_up_in_the_scene() {
+    let source = support::c_tests_dir().join("threads/streaming_textures.c");
+    let exe = support::build(&source, Target::Softgl).unwrap_or_else(|e| panic!("{e}"));
+    for threads in THREAD_COUNTS {
+        let run = run_with_threads(&exe, threads);
+        assert!(run.success(), "{threads} threads: {}", run.describe());
+        let want = format!("last_quad {0} {0} {0} {0} (want {0})", 999 % 251);
+        assert!(run.stdout.contains(&want), "{threads} threads: {}", run.stdout);
+        assert!(
+            run.stdout.contains("peak_resident ok"),
+            "{threads} threads: {}{}",
+            run.stdout,
+            run.stderr
+        );
     }
 }

@@ -29,6 +29,10 @@ struct Level {
 }
 
 impl Level {
+    fn bytes(&self) -> usize {
+        self.texels.len() * 4
+    }
+
     fn of(img: &TexImage) -> Level {
         Level {
             size: img.size(),
@@ -155,6 +159,12 @@ impl Wide2d {
 }
 
 impl TextureStage {
+    /// The bytes of texels this stage keeps alive (every level of every
+    /// face), which a binned triangle's state holds until it is shaded.
+    pub fn texel_bytes(&self) -> usize {
+        self.faces.iter().flatten().map(Level::bytes).sum()
+    }
+
     /// The stage for `object` bound to `target` under `env_mode`, or `None`
     /// when the texture is not complete (texturing is then as if disabled,
     /// §3.8.10).

@@ -39,6 +39,14 @@ use crate::pipeline::fragment::{DrawTargets, FragmentSetup, Targets};
 /// Triangles held before the scene flushes itself.
 pub const MAX_TRIANGLES: usize = 8192;
 
+/// A scene is also shaded once the fragment states of its triangles hold
+/// this many bytes of texels: a binned triangle keeps its texture's
+/// images alive, so a program that streams a new image for every quad
+/// (video, `glTexImage2D` per frame) would otherwise keep up to
+/// [`MAX_TRIANGLES`] images at once (piglit's streaming-texture-leak held
+/// 16 GiB of 4 MiB images).
+pub const MAX_TEXTURE_BYTES: usize = 64 << 20;
+
 /// About this many bytes of one buffer per band: small enough for the
 /// colour and depth rows of a band to stay in a core's cache.
 const BAND_BYTES: usize = 64 * 1024;
@@ -91,6 +99,9 @@ struct Batch {
     band_height: usize,
     /// The work binned since the last flush (see [`PARALLEL_WORK`]).
     work: u64,
+    /// The texel bytes of the textures in `fragments`, counted once per
+    /// change of texture state (see [`MAX_TEXTURE_BYTES`]).
+    texture_bytes: usize,
 }
 
 impl Batch {
@@ -103,6 +114,7 @@ impl Batch {
         self.tex_planes.clear();
         self.fragments.clear();
         self.work = 0;
+        self.texture_bytes = 0;
     }
 }
 
@@ -392,6 +404,11 @@ impl Scene {
     pub fn fragment_index(&mut self, f: &FragmentSetup) -> u32 {
         let fragments = &mut self.batch.fragments;
         if fragments.last() != Some(f) {
+            if let Some(t) = &f.texture
+                && fragments.last().is_none_or(|last| last.texture.as_ref() != Some(t))
+            {
+                self.batch.texture_bytes += t.0.iter().map(|s| s.texel_bytes()).sum::<usize>();
+            }
             fragments.push(f.clone());
         }
         (fragments.len() - 1) as u32
@@ -421,7 +438,7 @@ impl Scene {
         batch.work += tri.bounding_pixels() + TRIANGLE_WORK;
         // By reference: the set-up is copied once, into the scene.
         batch.triangles.push(tri.clone());
-        if batch.triangles.len() >= MAX_TRIANGLES {
+        if batch.triangles.len() >= MAX_TRIANGLES || batch.texture_bytes >= MAX_TEXTURE_BYTES {
             self.submit(fb);
         }
     }
