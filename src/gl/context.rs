@@ -61,7 +61,7 @@ use crate::pipeline::raster::PolygonMode;
 use crate::pipeline::raster::scene::Scene;
 use crate::pipeline::sink;
 use crate::pipeline::transform::CurrentAttribs;
-use crate::pipeline::vertex_batch::VertexBatch;
+use crate::pipeline::vertex_batch::{SCALAR_BELOW, VertexBatch};
 
 /// `GL_RENDERER` with the default options.
 const RENDERER: &str = "softgl software rasterizer";
@@ -116,6 +116,8 @@ struct Begin {
     /// Vertices go through the context's [`VertexBatch`]; else each is
     /// processed as it arrives.
     batched: bool,
+    /// The vertices sent so far.
+    vertices: usize,
 }
 
 /// Slots of [`ElementCache`]: more than the vertices a strip or a mesh of
@@ -265,6 +267,11 @@ pub struct Context {
     /// Sends every vertex through the scalar path (a test hook: the
     /// batched path must give the same bytes).
     scalar_front_end: bool,
+    /// How many `glBegin`/`glEnd` in a row had fewer vertices than the
+    /// batch would process in lanes: after two, the next primitives skip the
+    /// batch (a program with a `glBegin` per triangle would only pay for
+    /// filling it), until a larger one comes.
+    small_primitives: u8,
     /// Vertices processed by the batch so far (for the tests).
     batched_vertices: u64,
     quads: Option<QuadBatch>,
@@ -354,6 +361,7 @@ impl Context {
             begin: None,
             vertex_batch: VertexBatch::new(),
             scalar_front_end: false,
+            small_primitives: 0,
             batched_vertices: 0,
             quads: None,
             scene: Scene::default(),
@@ -641,7 +649,8 @@ impl Context {
         let setup = &derived.vertex;
         let batched = !self.scalar_front_end
             && setup.double.is_none()
-            && !(setup.lighting.is_some() && self.state.lighting.color_material.enabled);
+            && !(setup.lighting.is_some() && self.state.lighting.color_material.enabled)
+            && self.small_primitives < 2;
         if batched {
             self.vertex_batch.start(setup);
         }
@@ -650,6 +659,7 @@ impl Context {
             derived,
             elements: None,
             batched,
+            vertices: 0,
         });
         if super::diagnostics::enabled() {
             super::diagnostics::on_begin(self);
@@ -662,6 +672,11 @@ impl Context {
         self.run_vertex_batch();
         let Some(mut b) = self.begin.take() else {
             return Err(GlError::InvalidOperation);
+        };
+        self.small_primitives = if b.vertices < SCALAR_BELOW {
+            self.small_primitives.saturating_add(1)
+        } else {
+            0
         };
         let Context {
             fb,
@@ -714,6 +729,7 @@ impl Context {
         let Some(b) = self.begin.as_mut() else {
             return;
         };
+        b.vertices += 1;
         if b.batched {
             let batch = &mut self.vertex_batch;
             match index {

@@ -43,7 +43,7 @@ const LANES: usize = 8;
 /// Fewer vertices than this (a primitive of its own, as in a
 /// `glBegin(GL_TRIANGLES)` per triangle) are processed one by one: most of
 /// eight lanes would be wasted.
-const SCALAR_BELOW: usize = 4;
+pub const SCALAR_BELOW: usize = 4;
 
 type Lanes = [f32; CAPACITY];
 
