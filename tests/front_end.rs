@@ -19,7 +19,7 @@ use softgl::ffi::gl::lighting::{glColorMaterial, glLightf, glLightfv, glMaterial
 use softgl::ffi::gl::matrix::{glLoadIdentity, glMatrixMode, glRotatef};
 use softgl::ffi::gl::query::glGetError;
 use softgl::ffi::gl::state::{glClearColor, glDisable, glEnable};
-use softgl::ffi::osmesa::{OSMesaCreateContextExt, OSMesaDestroyContext, OSMesaMakeCurrent};
+use softgl::ffi::osmesa::{OSMesaContext, OSMesaCreateContextExt, OSMesaDestroyContext, OSMesaMakeCurrent};
 
 const SIZE: usize = 64;
 /// Grid of N × N cells, (N + 1)² shared vertices.
@@ -83,9 +83,9 @@ enum Feed {
     Materials,
 }
 
-/// Renders the mesh lit, with colour material or its equivalent, fed as
-/// `feed` says; returns the pixels.
-fn render(mode: GLenum, feed: Feed) -> Vec<u8> {
+/// A new RGBA context with a depth buffer, current on a SIZE×SIZE buffer
+/// (returned with it: it must outlive the drawing).
+fn current_context() -> (OSMesaContext, Vec<u8>) {
     let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, ptr::null_mut());
     assert!(!ctx.is_null());
     let mut buffer = vec![0u8; SIZE * SIZE * 4];
@@ -99,6 +99,13 @@ fn render(mode: GLenum, feed: Feed) -> Vec<u8> {
         ),
         GL_TRUE
     );
+    (ctx, buffer)
+}
+
+/// Renders the mesh lit, with colour material or its equivalent, fed as
+/// `feed` says; returns the pixels.
+fn render(mode: GLenum, feed: Feed) -> Vec<u8> {
+    let (ctx, buffer) = current_context();
     let m = mesh();
     glClearColor(0.1, 0.1, 0.1, 1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -494,19 +501,7 @@ mod random_scenes {
     /// pixels, the feedback values (window position, colour and texture
     /// coordinates of every vertex, as bits) and the vertices batched.
     fn render(seed: u64, scalar: bool) -> (Vec<u8>, Vec<u32>, u64) {
-        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, ptr::null_mut());
-        assert!(!ctx.is_null());
-        let mut buffer = vec![0u8; SIZE * SIZE * 4];
-        assert_eq!(
-            OSMesaMakeCurrent(
-                ctx,
-                buffer.as_mut_ptr().cast(),
-                GL_UNSIGNED_BYTE,
-                SIZE as i32,
-                SIZE as i32
-            ),
-            GL_TRUE
-        );
+        let (ctx, buffer) = current_context();
         with_current("test", (), |os| os.gl.set_scalar_front_end(scalar));
         let mut r = Rng(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1);
         let (vertices, mode, feed) = random_state(&mut r);

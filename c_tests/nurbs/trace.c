@@ -6,23 +6,12 @@
  * _DATA callbacks, the properties' defaults and the error cases. The same
  * program is built against SGI's GLU (the system's) and softgl's; the
  * traces must match. */
-#include "../common.h"
+#include "trace.h"
 
-#ifndef CALLBACK
-#define CALLBACK
-#endif
-
-/* Rounds away the last bits of single-precision evaluation (and -0). */
-static double r(double x) { return fabs(x) < 5e-4 ? 0.0 : x; }
 
 static int tag = 7;
-static void CALLBACK cb_begin(GLenum m) { printf("  begin %u\n", m); }
-static void CALLBACK cb_end(void) { printf("  end\n"); }
-static void CALLBACK cb_vertex(GLfloat *p) { printf("    v %.3f %.3f %.3f\n", r(p[0]), r(p[1]), r(p[2])); }
 static void CALLBACK cb_normal(GLfloat *p) { printf("    n %.2f %.2f %.2f\n", r(p[0]), r(p[1]), r(p[2])); }
-static void CALLBACK cb_color(GLfloat *p) { printf("    c %.3f %.3f %.3f %.3f\n", r(p[0]), r(p[1]), r(p[2]), r(p[3])); }
 static void CALLBACK cb_tex(GLfloat *p) { printf("    t %.3f %.3f\n", r(p[0]), r(p[1])); }
-static void CALLBACK cb_error(GLenum e) { printf("  error %u %s\n", e, (const char *)gluErrorString(e)); }
 static void check(void *d) { if (d != &tag) printf("  (wrong user data)\n"); }
 static void CALLBACK cbd_begin(GLenum m, void *d) { check(d); printf("  begin_data %u\n", m); }
 static void CALLBACK cbd_end(void *d) { check(d); printf("  end_data\n"); }
@@ -35,12 +24,7 @@ static GLUnurbs *nb;
  * been chosen, so the other methods' surfaces are traced on a fresh one). */
 static GLUnurbs *new_renderer(int normals)
 {
-    GLUnurbs *n = gluNewNurbsRenderer();
-    gluNurbsCallback(n, GLU_NURBS_ERROR, (_GLUfuncptr)cb_error);
-    gluNurbsProperty(n, GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR);
-    gluNurbsCallback(n, GLU_NURBS_BEGIN, (_GLUfuncptr)cb_begin);
-    gluNurbsCallback(n, GLU_NURBS_END, (_GLUfuncptr)cb_end);
-    gluNurbsCallback(n, GLU_NURBS_VERTEX, (_GLUfuncptr)cb_vertex);
+    GLUnurbs *n = new_tessellator();
     gluNurbsCallback(n, GLU_NURBS_COLOR, (_GLUfuncptr)cb_color);
     gluNurbsCallback(n, GLU_NURBS_TEXTURE_COORD, (_GLUfuncptr)cb_tex);
     if (normals)
@@ -99,7 +83,6 @@ static void curves(void)
     gluEndCurve(nb);
 }
 
-static float patch[4][4][3];
 static float wide[6][4][3];
 static float rpatch[3][3][4];
 static float knots6[10] = {0, 0, 0, 0, 1, 3, 4, 4, 4, 4};
@@ -143,17 +126,7 @@ int main(void)
     int i, j, m, t;
     float f;
 
-    begin_state_test();
-    glViewport(0, 0, 400, 300);
-    glMatrixMode(GL_PROJECTION);
-    glOrtho(-1, 4, -1, 4, -10, 10);
-    glMatrixMode(GL_MODELVIEW);
-    for (i = 0; i < 4; i++)
-        for (j = 0; j < 4; j++) {
-            patch[i][j][0] = (float)i;
-            patch[i][j][1] = (float)j;
-            patch[i][j][2] = (i == 1 || i == 2) && (j == 1 || j == 2) ? 1.0f : 0.0f;
-        }
+    begin_trace();
     for (i = 0; i < 6; i++)
         for (j = 0; j < 4; j++) {
             wide[i][j][0] = i * 0.6f;

@@ -11,34 +11,12 @@
  * (the system's) and softgl's; tests/nurbs.rs compares the traces from the
  * first outlined case on (the filled trimmed cases are SGI's monotone-
  * polygon triangulation, which softgl does not reproduce). */
-#include "../common.h"
+#include "trace.h"
 
-#ifndef CALLBACK
-#define CALLBACK
-#endif
 
-static double r(double x) { return fabs(x) < 5e-4 ? 0.0 : x; }
-
-static void CALLBACK cb_begin(GLenum m) { printf("  begin %u\n", m); }
-static void CALLBACK cb_end(void) { printf("  end\n"); }
-static void CALLBACK cb_vertex(GLfloat *p) { printf("    v %.3f %.3f %.3f\n", r(p[0]), r(p[1]), r(p[2])); }
-static void CALLBACK cb_color(GLfloat *p) { printf("    c %.3f %.3f %.3f %.3f\n", r(p[0]), r(p[1]), r(p[2]), r(p[3])); }
-static void CALLBACK cb_error(GLenum e) { printf("  error %u %s\n", e, (const char *)gluErrorString(e)); }
 
 static GLUnurbs *nb;
-static float patch[4][4][3];
 static float cubic_knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
-
-static GLUnurbs *new_renderer(void)
-{
-    GLUnurbs *n = gluNewNurbsRenderer();
-    gluNurbsCallback(n, GLU_NURBS_ERROR, (_GLUfuncptr)cb_error);
-    gluNurbsProperty(n, GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR);
-    gluNurbsCallback(n, GLU_NURBS_BEGIN, (_GLUfuncptr)cb_begin);
-    gluNurbsCallback(n, GLU_NURBS_END, (_GLUfuncptr)cb_end);
-    gluNurbsCallback(n, GLU_NURBS_VERTEX, (_GLUfuncptr)cb_vertex);
-    return n;
-}
 
 /* The whole domain, counter-clockwise. */
 static void border(void)
@@ -155,19 +133,9 @@ int main(void)
 {
     int i, j;
 
-    begin_state_test();
-    glViewport(0, 0, 400, 300);
-    glMatrixMode(GL_PROJECTION);
-    glOrtho(-1, 4, -1, 4, -10, 10);
-    glMatrixMode(GL_MODELVIEW);
-    for (i = 0; i < 4; i++)
-        for (j = 0; j < 4; j++) {
-            patch[i][j][0] = (float)i;
-            patch[i][j][1] = (float)j;
-            patch[i][j][2] = (i == 1 || i == 2) && (j == 1 || j == 2) ? 1.0f : 0.0f;
-        }
+    begin_trace();
 
-    nb = new_renderer();
+    nb = new_tessellator();
     printf("path length 20\n");
     gluNurbsProperty(nb, GLU_SAMPLING_TOLERANCE, 20);
     cases();
@@ -176,7 +144,7 @@ int main(void)
     cases();
     gluDeleteNurbsRenderer(nb);
 
-    nb = new_renderer();
+    nb = new_tessellator();
     printf("domain distance 6 by 4\n");
     gluNurbsProperty(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
     gluNurbsProperty(nb, GLU_U_STEP, 6);
@@ -194,7 +162,7 @@ int main(void)
     cases();
     untrimmed();
     gluDeleteNurbsRenderer(nb);
-    nb = new_renderer();
+    nb = new_tessellator();
     printf("outlined patches, domain distance 6 by 4\n");
     gluNurbsProperty(nb, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
     gluNurbsProperty(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
@@ -205,7 +173,7 @@ int main(void)
     gluDeleteNurbsRenderer(nb);
 
     /* GLU_CULLING: patches wholly outside the view are dropped. */
-    nb = new_renderer();
+    nb = new_tessellator();
     gluNurbsProperty(nb, GLU_CULLING, GL_TRUE);
     gluNurbsProperty(nb, GLU_SAMPLING_TOLERANCE, 20);
     glPushMatrix();
@@ -222,7 +190,7 @@ int main(void)
     glPopMatrix();
     gluDeleteNurbsRenderer(nb);
 
-    nb = new_renderer();
+    nb = new_tessellator();
     printf("outlined polygons, path length 20\n");
     gluNurbsProperty(nb, GLU_DISPLAY_MODE, GLU_OUTLINE_POLYGON);
     gluNurbsProperty(nb, GLU_SAMPLING_TOLERANCE, 20);
@@ -236,7 +204,7 @@ int main(void)
 
     /* Only the vertex map sets the sampling: a flat bilinear patch with a
      * wildly varying bicubic colour map is sampled as the patch alone. */
-    nb = new_renderer();
+    nb = new_tessellator();
     gluNurbsCallback(nb, GLU_NURBS_COLOR, (_GLUfuncptr)cb_color);
     {
         static float l_knots[4] = {0, 0, 1, 1};
