@@ -10,6 +10,7 @@
 //! callbacks (tessellator mode). Surfaces are drawn by [`surface`].
 
 pub mod bspline;
+mod monopoly;
 pub mod sampling;
 mod slicer;
 mod surface;

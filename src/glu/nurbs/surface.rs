@@ -8,6 +8,7 @@
 //! of trimmed regions is not). `GLU_OUTLINE_PATCH` draws SGI's sampled
 //! borders and trimming arcs.
 
+use super::monopoly;
 use super::sampling::{self, Matrix, Sampling};
 use super::slicer;
 use super::trim;
@@ -228,14 +229,22 @@ impl Grid {
     /// columns, walking the other direction from its last grid line.
     pub fn mesh(&self, sink: &mut dyn Sink, emit: &dyn Fn(&mut dyn Sink, f32, f32)) {
         let [nu, nv] = self.n;
+        self.mesh_part(sink, emit, [0, nu], [0, nv]);
+    }
+
+    /// The cells `u[0]..u[1]` × `v[0]..v[1]` of the grid as SGI's
+    /// evaluator meshes them (the grid's shape chooses the direction).
+    pub fn mesh_part(&self, sink: &mut dyn Sink, emit: &dyn Fn(&mut dyn Sink, f32, f32), u: [usize; 2], v: [usize; 2]) {
+        let [nu, nv] = self.n;
         if nu == 0 || nv == 0 {
             return;
         }
+        let (u, v) = ([u[0].min(nu), u[1].min(nu)], [v[0].min(nv), v[1].min(nv)]);
         if nu >= nv {
-            for i in 0..nu {
+            for i in u[0]..u[1] {
                 let (u1, u2) = (self.u(i), self.u(i + 1));
                 sink.begin(GL_QUAD_STRIP);
-                for j in (0..=nv).rev() {
+                for j in (v[0]..=v[1]).rev() {
                     let v = self.v(j);
                     emit(sink, u1, v);
                     emit(sink, u2, v);
@@ -243,10 +252,10 @@ impl Grid {
                 sink.end();
             }
         } else {
-            for i in 0..nv {
+            for i in v[0]..v[1] {
                 let (v1, v2) = (self.v(i), self.v(i + 1));
                 sink.begin(GL_QUAD_STRIP);
-                for j in (0..=nu).rev() {
+                for j in (u[0]..=u[1]).rev() {
                     let u = self.u(j);
                     emit(sink, u, v2);
                     emit(sink, u, v1);
@@ -366,8 +375,10 @@ pub fn draw(sink: &mut dyn Sink, settings: &Settings, maps: &[SurfaceMap], trims
                     }
                 };
                 let n = [lines(s[1] - s[0], step[0], 2.0), lines(t[1] - t[0], step[1], 1.0)];
-                let cut = with_cuts(&loops, &trim_arcs.irregular_s());
-                trimmed(sink, &pm, &cut, s, t, n);
+                if !monotone_region(sink, &pm, &loops, s, t, step) {
+                    let cut = with_cuts(&loops, &trim_arcs.irregular_s());
+                    trimmed(sink, &pm, &cut, s, t, n);
+                }
             }
         }
     }
@@ -835,6 +846,92 @@ fn trimmed(sink: &mut dyn Sink, maps: &PatchMaps, loops: &[Vec<[f32; 2]>], s: [f
         }
         sink.end();
     }
+}
+
+/// A trimmed cell whose only loop is convex, counter-clockwise and
+/// strictly inside the cell: SGI cuts nothing off it and its slicer
+/// triangulates the loop over a grid spanning the loop's bounding box
+/// (`Slicer::slice_new` → `sampleMonoPoly`), fans first, then the whole
+/// cells. Returns false (nothing drawn) for any other cell.
+fn monotone_region(
+    sink: &mut dyn Sink,
+    maps: &PatchMaps,
+    loops: &[Vec<[f32; 2]>],
+    s: [f32; 2],
+    t: [f32; 2],
+    step: [f32; 2],
+) -> bool {
+    let [l] = loops else {
+        return false;
+    };
+    let n = l.len();
+    if n < 3 {
+        return false;
+    }
+    let inside = l
+        .iter()
+        .all(|p| s[0] < p[0] && p[0] < s[1] && t[0] < p[1] && p[1] < t[1]);
+    let turn = |a: [f32; 2], b: [f32; 2], c: [f32; 2]| (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
+    let convex = (0..n).all(|k| turn(l[(k + n - 1) % n], l[k], l[(k + 1) % n]) >= 0.0);
+    let twice_area: f32 = (0..n).map(|k| turn([0.0, 0.0], l[k], l[(k + 1) % n])).sum();
+    if !(inside && convex && twice_area > 0.0) {
+        return false;
+    }
+    let (mut lo, mut hi) = (l[0], l[0]);
+    for p in l {
+        for k in 0..2 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    let (width, height) = (hi[0] - lo[0], hi[1] - lo[1]);
+    let (du, dv) = (step[0].abs(), step[1].abs());
+    if width == 0.0 || !(du > 0.0 && dv > 0.0) {
+        return false;
+    }
+    // SGI's slicer counts (one more line in u, a strict test in u only).
+    let nu = if du > width {
+        2
+    } else {
+        3 + (width / du).min(MAX_STEPS) as usize
+    };
+    let nv = if dv >= height {
+        2
+    } else {
+        2 + (height / dv).min(MAX_STEPS) as usize
+    };
+    let grid = monopoly::Grid::new(nu, nv, [lo[0], hi[0]], [lo[1], hi[1]]);
+    let polygon: monopoly::Polygon = (0..n).map(|k| vec![l[k], l[(k + 1) % n]]).collect();
+    let Some((fans, blocks)) = monopoly::sample(&polygon, &grid) else {
+        return false;
+    };
+    for fan in &fans.fans {
+        sink.begin(GL_TRIANGLE_FAN);
+        for p in fan {
+            maps.emit(sink, p[0], p[1]);
+        }
+        sink.end();
+    }
+    // SGI's `evalRBArray`: v flipped so that the strips turn the right way.
+    let mesh = Grid {
+        u: [lo[0], hi[0]],
+        v: [hi[1], lo[1]],
+        n: [nu - 1, nv - 1],
+    };
+    let emit = |sink: &mut dyn Sink, u: f32, v: f32| maps.emit(sink, u, v);
+    for b in &blocks {
+        for (k, line) in (b.bottom + 1..=b.top).rev().enumerate() {
+            let (Some(&l), Some(&r)) = (b.left.get(k + 1), b.right.get(k + 1)) else {
+                continue;
+            };
+            let row = nv as isize - 1 - line;
+            if l < 0 || r < l || row < 0 {
+                continue;
+            }
+            mesh.mesh_part(sink, &emit, [l as usize, r as usize], [row as usize, row as usize + 1]);
+        }
+    }
+    true
 }
 
 /// Points of the parameter plane as line strips.
