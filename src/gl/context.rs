@@ -973,6 +973,39 @@ impl Context {
     }
 }
 
+/// Display lists' vertex blocks, fed to the batch.
+impl Context {
+    /// Feeds `count` vertices to the vertex batch, when the current
+    /// primitive's vertices go through it (else does nothing and returns
+    /// false): `fill(batch, current, from)` adds the next vertices from
+    /// vertex `from` on, as many as the batch has room for, and says how
+    /// many; the batch runs each time it is full.
+    pub(crate) fn feed_batch(
+        &mut self,
+        count: usize,
+        mut fill: impl FnMut(&mut VertexBatch, &CurrentAttribs, usize) -> usize,
+    ) -> bool {
+        if !self.begin.as_ref().is_some_and(|b| b.batched) {
+            return false;
+        }
+        let mut from = 0;
+        while from < count {
+            let n = fill(&mut self.vertex_batch, &self.current, from);
+            if n == 0 {
+                break;
+            }
+            from += n;
+            if let Some(b) = self.begin.as_mut() {
+                b.vertices += n;
+            }
+            if self.vertex_batch.is_full() {
+                self.run_vertex_batch();
+            }
+        }
+        true
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -12,10 +12,14 @@
 use std::collections::BTreeMap;
 use std::sync::Arc;
 
+use block::{BlockBuilder, VertexBlock};
+
 use super::context::Context;
 use super::error::{GlError, GlResult};
 use crate::abi::gl::{GL_COMPILE, GL_COMPILE_AND_EXECUTE};
 use crate::abi::types::GLenum;
+
+mod block;
 
 /// `GL_MAX_LIST_NESTING`.
 pub const MAX_LIST_NESTING: usize = 64;
@@ -43,6 +47,8 @@ pub enum Compiled {
     /// `glVertex`, `glColor` or `glTexCoord` with any fourth component.
     Wide(Box<(Attribute, [f32; 4])>),
     Command(Arc<Recorded>),
+    /// A run of per-vertex commands (see [`block`]).
+    Block(Box<VertexBlock>),
 }
 
 /// Which per-vertex command a [`Compiled::Wide`] is.
@@ -120,6 +126,7 @@ fn replay<const WATCH: bool>(ctx: &mut Context, c: &Compiled) {
             (Attribute::TexCoord, t) => ctx.set_texcoord(glam::Vec4::from_array(t)),
         },
         Compiled::Command(r) => run_command(ctx, r.anywhere, &*r.run),
+        Compiled::Block(b) => ctx.replay_block::<WATCH>(b),
     }
 }
 
@@ -127,14 +134,33 @@ struct Compiling {
     id: u32,
     execute: bool,
     commands: Vec<Compiled>,
+    /// The run of per-vertex commands since the last other command.
+    run: BlockBuilder,
 }
 
-#[derive(Default)]
 pub struct DisplayLists {
     lists: BTreeMap<u32, Arc<Vec<Compiled>>>,
     compiling: Option<Compiling>,
     pub base: u32,
     nesting: usize,
+    /// Runs of per-vertex commands are compiled into vertex blocks (off:
+    /// kept as commands, for the tests that compare the two).
+    blocks: bool,
+    /// Blocks replayed into the vertex batch so far (for the tests).
+    blocks_fed: u64,
+}
+
+impl Default for DisplayLists {
+    fn default() -> DisplayLists {
+        DisplayLists {
+            lists: BTreeMap::new(),
+            compiling: None,
+            base: 0,
+            nesting: 0,
+            blocks: true,
+            blocks_fed: 0,
+        }
+    }
 }
 
 /// Runs a command as the boundary would: illegal between `glBegin`/`glEnd`
@@ -201,9 +227,27 @@ impl DisplayLists {
     }
 
     pub fn record(&mut self, c: Compiled) {
+        let blocks = self.blocks;
         if let Some(list) = self.compiling.as_mut() {
-            list.commands.push(c);
+            if blocks && block::per_vertex(&c) {
+                list.run.add(c);
+            } else {
+                list.run.finish_into(&mut list.commands);
+                list.commands.push(c);
+            }
         }
+    }
+
+    /// Whether lists compiled from now on keep runs of per-vertex commands
+    /// as vertex blocks (the default) or as commands (for the tests that
+    /// compare the two).
+    pub fn set_vertex_blocks(&mut self, on: bool) {
+        self.blocks = on;
+    }
+
+    /// How many vertex blocks were replayed into the vertex batch so far.
+    pub fn blocks_fed(&self) -> u64 {
+        self.blocks_fed
     }
 
     /// `GL_LIST_INDEX` and `GL_LIST_MODE`.
@@ -282,6 +326,7 @@ impl DisplayLists {
             id,
             execute,
             commands: Vec::new(),
+            run: BlockBuilder::default(),
         });
         Ok(())
     }
@@ -289,6 +334,7 @@ impl DisplayLists {
     /// `glEndList`: the list replaces any earlier one of that name.
     pub fn end_list(&mut self) -> GlResult {
         let mut c = self.compiling.take().ok_or(GlError::InvalidOperation)?;
+        c.run.finish_into(&mut c.commands);
         // Kept in its own allocation (an `Arc<[_]>` would copy it, doubling
         // the peak memory of a long list); the spare capacity is returned.
         c.commands.shrink_to_fit();

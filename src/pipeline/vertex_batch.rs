@@ -742,3 +742,118 @@ fn shade(light: &LightSetup, p: &FaceProducts<f32>, eye: V3, n: V3, valid: usize
         [specular_sum.x, specular_sum.y, specular_sum.z, zero].map(clamp8),
     )
 }
+
+/// The values of one attribute for a run of vertices given to
+/// [`VertexBatch::push_run`].
+#[derive(Clone, Copy, Debug)]
+pub enum Column<'a> {
+    /// The current attribute's value, for every vertex.
+    Current,
+    /// One value for every vertex.
+    Constant([f32; 4]),
+    /// One value per vertex: x, y, z, and the fourth components unless
+    /// they are all 1.
+    PerVertex(&'a [[f32; 3]], Option<&'a [f32]>),
+}
+
+impl Column<'_> {
+    /// Writes the `n` values' components `0..N` into lanes `k..k + n` of
+    /// `lanes`, or `current`'s where the column is [`Column::Current`].
+    #[inline(always)]
+    fn write<const N: usize>(&self, lanes: &mut [Lanes; N], k: usize, n: usize, current: [f32; N]) {
+        match *self {
+            Column::Current => {
+                for (c, v) in lanes.iter_mut().zip(current) {
+                    c[k..k + n].fill(v);
+                }
+            }
+            Column::Constant(v) => {
+                for (c, v) in lanes.iter_mut().zip(v) {
+                    c[k..k + n].fill(v);
+                }
+            }
+            Column::PerVertex(xyz, w) => {
+                for (c, lane) in lanes.iter_mut().enumerate().take(3) {
+                    for (dst, src) in lane[k..k + n].iter_mut().zip(xyz) {
+                        *dst = src[c];
+                    }
+                }
+                if N == 4 {
+                    match w {
+                        Some(w) => lanes[3][k..k + n].copy_from_slice(&w[..n]),
+                        None => lanes[3][k..k + n].fill(1.0),
+                    }
+                }
+            }
+        }
+    }
+
+    /// Value `j` of the column (`current` where it is [`Column::Current`]).
+    #[inline(always)]
+    fn at(&self, j: usize, current: Vec4) -> Vec4 {
+        match *self {
+            Column::Current => current,
+            Column::Constant(v) => Vec4::from_array(v),
+            Column::PerVertex(xyz, w) => {
+                let [x, y, z] = xyz[j];
+                Vec4::new(x, y, z, w.map_or(1.0, |w| w[j]))
+            }
+        }
+    }
+}
+
+/// Runs of vertices copied in at once (display lists' vertex blocks).
+impl VertexBatch {
+    /// How many more vertices the batch takes.
+    pub fn room(&self) -> usize {
+        CAPACITY - self.lanes.max(self.len)
+    }
+
+    /// Adds `n` vertices (at most [`Self::room`]) as `n` calls of
+    /// [`Self::push`] would with `current` changed to each vertex's values:
+    /// positions from `position`, colours, normals and unit 0's
+    /// coordinates from their columns, the other attributes `current`'s.
+    pub fn push_run(
+        &mut self,
+        n: usize,
+        current: &CurrentAttribs,
+        position: Column<'_>,
+        color: Column<'_>,
+        normal: Column<'_>,
+        texcoord: Column<'_>,
+    ) {
+        let n = n.min(self.room());
+        let k = self.lanes;
+        let needs = self.needs;
+        position.write(&mut self.object, k, n, [0.0, 0.0, 0.0, 1.0]);
+        if needs.normal {
+            normal.write(&mut self.normal, k, n, current.normal.to_array());
+        }
+        if needs.color {
+            color.write(&mut self.color, k, n, current.color.to_array());
+        }
+        if needs.secondary {
+            self.secondary[k..k + n].fill(current.secondary_color);
+        }
+        if needs.fog_coord {
+            self.fog_coord[k..k + n].fill(current.fog_coord);
+        }
+        for u in live_units(needs.units) {
+            let lanes = &mut self.texcoord[u][k..k + n];
+            if u == 0 {
+                for (j, t) in lanes.iter_mut().enumerate() {
+                    *t = texcoord.at(j, current.texcoord[0]);
+                }
+            } else {
+                lanes.fill(current.texcoord[u]);
+            }
+        }
+        self.edge[k..k + n].fill(current.edge_flag);
+        self.element[k..k + n].fill(usize::MAX);
+        for (j, e) in self.entries[self.len..self.len + n].iter_mut().enumerate() {
+            *e = Entry::Lane((k + j) as u8);
+        }
+        self.lanes += n;
+        self.len += n;
+    }
+}
