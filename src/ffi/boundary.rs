@@ -171,6 +171,15 @@ pub fn with_current<R>(name: &'static str, default: R, f: impl FnOnce(&mut OsMes
     if let Some((p, busy)) = fast::lookup() {
         return enter(name, p, busy, default, f);
     }
+    with_thread_local(name, default, f)
+}
+
+/// [`with_current`] for a thread that does not own the fast slot: out of
+/// line, so that the entry points' fast path keeps its arguments in
+/// registers (for this path they were stored to the stack up front).
+#[cold]
+#[inline(never)]
+fn with_thread_local<R>(name: &'static str, default: R, f: impl FnOnce(&mut OsMesaContext) -> R) -> R {
     CURRENT.with(|slot| enter(name, slot.context.get(), &slot.busy, default, f))
 }
 
@@ -221,16 +230,26 @@ fn enter<R>(
 /// until it exits; it recognises itself by its thread pointer (one
 /// register read), and finds its context and re-entry flag in statics.
 /// Other threads take the thread-local path. While a thread owns the slot,
-/// `CONTEXT` equals that thread's [`CurrentSlot::context`] and only that
-/// thread writes `CONTEXT` and `BUSY`, so their loads and stores need no
+/// the slot's context equals that thread's [`CurrentSlot::context`] and only that
+/// thread writes the slot's context and its re-entry flag, so their loads and stores need no
 /// ordering beyond this thread's own program order.
 mod fast {
     use super::*;
 
-    /// The owner's thread pointer; 0 while no thread owns the slot.
-    static OWNER: AtomicUsize = AtomicUsize::new(0);
-    static CONTEXT: AtomicPtr<OsMesaContext> = AtomicPtr::new(ptr::null_mut());
-    static BUSY: AtomicBool = AtomicBool::new(false);
+    /// The slot, in one static: an entry point finds its address once (in
+    /// a shared library through one global-offset-table load, not three).
+    struct Slot {
+        /// The owner's thread pointer; 0 while no thread owns the slot.
+        owner: AtomicUsize,
+        context: AtomicPtr<OsMesaContext>,
+        busy: AtomicBool,
+    }
+
+    static SLOT: Slot = Slot {
+        owner: AtomicUsize::new(0),
+        context: AtomicPtr::new(ptr::null_mut()),
+        busy: AtomicBool::new(false),
+    };
 
     /// The calling thread's thread pointer: distinct for every live thread,
     /// 0 where softgl does not know how to read it (no fast slot then).
@@ -269,9 +288,10 @@ mod fast {
     #[inline(always)]
     pub fn lookup() -> Option<(*mut OsMesaContext, &'static AtomicBool)> {
         let me = thread_pointer();
-        // Only this thread stores its own pointer into OWNER, so reading it
+        // Only this thread stores its own pointer into the owner, so reading it
         // back means this thread owns the slot.
-        (me != 0 && OWNER.load(Ordering::Relaxed) == me).then(|| (CONTEXT.load(Ordering::Relaxed), &BUSY))
+        (me != 0 && SLOT.owner.load(Ordering::Relaxed) == me)
+            .then(|| (SLOT.context.load(Ordering::Relaxed), &SLOT.busy))
     }
 
     /// Called when the calling thread's current context becomes `ctx`:
@@ -282,17 +302,18 @@ mod fast {
         if me == 0 {
             return;
         }
-        let owner = OWNER.load(Ordering::Acquire);
+        let owner = SLOT.owner.load(Ordering::Acquire);
         if owner == me {
-            CONTEXT.store(ctx, Ordering::Relaxed);
+            SLOT.context.store(ctx, Ordering::Relaxed);
         } else if owner == 0
             && !ctx.is_null()
-            && OWNER
+            && SLOT
+                .owner
                 .compare_exchange(0, me, Ordering::AcqRel, Ordering::Acquire)
                 .is_ok()
         {
-            CONTEXT.store(ctx, Ordering::Relaxed);
-            BUSY.store(false, Ordering::Relaxed);
+            SLOT.context.store(ctx, Ordering::Relaxed);
+            SLOT.busy.store(false, Ordering::Relaxed);
             forget_in_forked_children();
         }
     }
@@ -301,9 +322,9 @@ mod fast {
     /// thread with the same thread pointer does not find this context.
     pub fn release() {
         let me = thread_pointer();
-        if me != 0 && OWNER.load(Ordering::Relaxed) == me {
-            CONTEXT.store(ptr::null_mut(), Ordering::Relaxed);
-            OWNER.store(0, Ordering::Release);
+        if me != 0 && SLOT.owner.load(Ordering::Relaxed) == me {
+            SLOT.context.store(ptr::null_mut(), Ordering::Relaxed);
+            SLOT.owner.store(0, Ordering::Release);
         }
     }
 
@@ -314,9 +335,9 @@ mod fast {
         static REGISTERED: std::sync::Once = std::sync::Once::new();
         extern "C" fn in_child() {
             let me = thread_pointer();
-            if OWNER.load(Ordering::Relaxed) != me {
-                CONTEXT.store(ptr::null_mut(), Ordering::Relaxed);
-                OWNER.store(0, Ordering::Release);
+            if SLOT.owner.load(Ordering::Relaxed) != me {
+                SLOT.context.store(ptr::null_mut(), Ordering::Relaxed);
+                SLOT.owner.store(0, Ordering::Release);
             }
         }
         REGISTERED.call_once(|| {

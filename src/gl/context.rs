@@ -109,7 +109,6 @@ pub struct State {
 }
 
 struct Begin {
-    assembler: Assembler,
     derived: Arc<Derived>,
     /// The vertices of a `glDrawElements` processed so far.
     elements: Option<Box<ElementCache>>,
@@ -262,6 +261,10 @@ pub struct Context {
     /// The current raster position (`glRasterPos`, `glWindowPos`, `glBitmap`).
     pub raster: super::raster_pos::RasterPos,
     begin: Option<Begin>,
+    /// Assembles the primitive being drawn; restarted at every `glBegin`
+    /// (it holds five vertices: made afresh and moved into place, it was
+    /// most of the cost of a small `glBegin`).
+    assembler: Assembler,
     /// The vertices of the primitive being assembled not yet processed.
     vertex_batch: Box<VertexBatch>,
     /// Sends every vertex through the scalar path (a test hook: the
@@ -359,6 +362,7 @@ impl Context {
             current: CurrentAttribs::default(),
             raster: Default::default(),
             begin: None,
+            assembler: Assembler::new(Mode::Points, false),
             vertex_batch: VertexBatch::new(),
             scalar_front_end: false,
             small_primitives: 0,
@@ -654,8 +658,8 @@ impl Context {
         if batched {
             self.vertex_batch.start(setup);
         }
+        self.assembler.restart(mode, derived.raster.flat_first);
         self.begin = Some(Begin {
-            assembler: Assembler::new(mode, derived.raster.flat_first),
             derived,
             elements: None,
             batched,
@@ -670,7 +674,7 @@ impl Context {
     /// `glEnd`.
     pub fn end(&mut self) -> GlResult {
         self.run_vertex_batch();
-        let Some(mut b) = self.begin.take() else {
+        let Some(b) = self.begin.take() else {
             return Err(GlError::InvalidOperation);
         };
         self.small_primitives = if b.vertices < SCALAR_BELOW {
@@ -679,6 +683,7 @@ impl Context {
             0
         };
         let Context {
+            assembler,
             fb,
             scene,
             quads,
@@ -691,7 +696,7 @@ impl Context {
             batch: quads,
             render: render_mode,
         };
-        b.assembler.finish(&mut |p| dispatch(&p, &b.derived, &mut t));
+        assembler.finish(&mut |p| dispatch(&p, &b.derived, &mut t));
         Ok(())
     }
 
@@ -760,6 +765,7 @@ impl Context {
     fn run_vertex_batch(&mut self) {
         let Context {
             begin,
+            assembler,
             vertex_batch,
             state,
             fb,
@@ -790,8 +796,25 @@ impl Context {
             render: render_mode,
         };
         let cache = &mut b.elements;
-        for i in 0..vertex_batch.len() {
-            b.assembler.push_with(
+        // Points outside the view volume are clipped away whole: they are
+        // only counted (a call-bound program's points cost no vertex
+        // writes, no assembly and no clipping).
+        let len = vertex_batch.len();
+        let outside = match assembler.mode {
+            Mode::Points => vertex_batch.points_outside(b.derived.raster.volume.depth_clamp),
+            _ => 0,
+        };
+        if outside.count_ones() as usize == len {
+            assembler.skip_points(len);
+            vertex_batch.finish();
+            return;
+        }
+        for i in 0..len {
+            if outside >> i & 1 != 0 {
+                assembler.skip_points(1);
+                continue;
+            }
+            assembler.push_with(
                 |slot| {
                     if let (Some(e), Some(cache)) = (
                         vertex_batch.write(setup, &state.lighting, products, i, slot),
@@ -811,6 +834,7 @@ impl Context {
     fn push_vertex_scalar(&mut self, object: Vec4, index: Option<usize>) {
         let Context {
             begin,
+            assembler,
             current,
             state,
             fb,
@@ -835,7 +859,7 @@ impl Context {
             batch: quads,
             render: render_mode,
         };
-        b.assembler.push_with(
+        assembler.push_with(
             |slot| match &mut cache {
                 None => setup.process_into(object, current, &state.lighting, products, slot),
                 Some((index, cache)) => {

@@ -148,6 +148,26 @@ impl Assembler {
         }
     }
 
+    /// Starts a new `glBegin`/`glEnd` in place: a small primitive no longer
+    /// pays for making (and moving) a fresh assembler of five vertices. The
+    /// vertices left in the ring are never read: every primitive reads only
+    /// vertices of its own `glBegin`/`glEnd`, written before.
+    pub fn restart(&mut self, mode: Mode, flat_first: bool) {
+        self.mode = mode;
+        self.flat_first = flat_first;
+        self.count = 0;
+        self.pending = None;
+    }
+
+    /// Counts `n` vertices of `GL_POINTS` that lie outside the view volume
+    /// without assembling them: each point they would make is clipped away
+    /// whole, so nothing is emitted, as [`Self::push_with`] followed by the
+    /// clipper would do.
+    pub fn skip_points(&mut self, n: usize) {
+        debug_assert_eq!(self.mode, Mode::Points);
+        self.count += n;
+    }
+
     pub fn vertex_count(&self) -> usize {
         self.count
     }

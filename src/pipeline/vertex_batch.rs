@@ -37,8 +37,10 @@ use crate::framebuffer::DEPTH_MAX;
 use crate::gl::lighting::{Lighting, MAX_LIGHTS};
 use crate::gl::texture::MAX_UNITS;
 
-/// Vertices a batch holds.
+/// Vertices a batch holds (at most 64: [`VertexBatch::points_outside`]
+/// answers in the bits of a `u64`).
 pub const CAPACITY: usize = 64;
+const _: () = assert!(CAPACITY <= 64);
 const LANES: usize = 8;
 /// Fewer vertices than this (a primitive of its own, as in a
 /// `glBegin(GL_TRIANGLES)` per triangle) are processed one by one: most of
@@ -101,6 +103,12 @@ pub struct VertexBatch {
     snap: [[i32; CAPACITY]; 2],
     /// Inside the near and far planes and the guard band.
     inside: [bool; CAPACITY],
+    /// Bit k: lane k fails the view volume's x or y test (|x| ≤ w,
+    /// |y| ≤ w), so a point there is clipped away whole.
+    outside_xy: u64,
+    /// Bit k: lane k fails the z test (|z| ≤ w), which depth clamping
+    /// skips.
+    outside_z: u64,
 }
 
 impl VertexBatch {
@@ -130,6 +138,8 @@ impl VertexBatch {
             window: [zero; 4],
             snap: [[0; CAPACITY]; 2],
             inside: [false; CAPACITY],
+            outside_xy: 0,
+            outside_z: 0,
         })
     }
 
@@ -237,6 +247,8 @@ impl VertexBatch {
     /// lights and materials (made here if `None`).
     pub fn process(&mut self, setup: &VertexSetup, lighting: &Lighting, products: Option<&MaterialProducts>) {
         self.scalar = self.lanes < SCALAR_BELOW;
+        self.outside_xy = 0;
+        self.outside_z = 0;
         if self.scalar {
             return;
         }
@@ -298,6 +310,38 @@ impl VertexBatch {
         for (i, flag) in self.inside[start..start + LANES].iter_mut().enumerate() {
             *flag = bits & (1 << i) != 0;
         }
+        // The tests of `clip::point_visible` that can fail for a finite
+        // point, with the same comparisons: where one fails, so does it.
+        let xy_in = x.abs().simd_le(w) & y.abs().simd_le(w);
+        let z_in = z.abs().simd_le(w);
+        let lanes = |m: f32x8| u64::from(!(m.to_bitmask() as u8)) << start;
+        self.outside_xy |= lanes(xy_in);
+        self.outside_z |= lanes(z_in);
+    }
+
+    /// Which of the batch's vertices (bit i: the i-th in order) lie outside
+    /// the view volume, found in lanes by [`Self::process`]: as points they
+    /// would be clipped away whole, so they need not be written and sent.
+    /// Conservative: a vertex not marked may still be clipped. `depth_clamp`:
+    /// the near and far planes do not clip.
+    pub fn points_outside(&self, depth_clamp: bool) -> u64 {
+        if self.scalar {
+            return 0;
+        }
+        let lanes = self.outside_xy | if depth_clamp { 0 } else { self.outside_z };
+        if self.len == self.lanes {
+            // Every vertex is its own lane, in order.
+            return lanes & low_bits(self.len);
+        }
+        let mut out = 0;
+        for (i, e) in self.entries[..self.len].iter().enumerate() {
+            if let Entry::Lane(k) = e
+                && lanes >> k & 1 != 0
+            {
+                out |= 1 << i;
+            }
+        }
+        out
     }
 
     /// Empties the batch once its vertices are written.
@@ -460,6 +504,11 @@ impl VertexBatch {
         out.point_size = setup.point.map_or(0.0, |p| p.size_at(setup.modelview * object));
         element
     }
+}
+
+/// The mask of the `n` lowest bits (n ≤ 64).
+fn low_bits(n: usize) -> u64 {
+    if n >= 64 { u64::MAX } else { (1 << n) - 1 }
 }
 
 /// Eight vectors of three components.

@@ -6,7 +6,8 @@ use crate::abi::types::*;
 pub use crate::ffi::boundary::array;
 use crate::ffi::boundary::{attribute, command, command_anywhere};
 use crate::gl::GlError;
-use crate::gl::lists::{Attribute, Compiled, run_vertex};
+use crate::gl::diagnostics;
+use crate::gl::lists::{Attribute, Compiled};
 use glam::{Vec3, Vec4};
 
 /// Signed integer colour/normal components map to [-1, 1]: (2c + 1)/(2^b − 1).
@@ -46,12 +47,21 @@ fn with_array<const N: usize>(name: &'static str, v: Option<[f32; N]>, f: fn(&'s
 // The per-vertex helpers are inlined into each entry point: called, they
 // read back the array the entry point had just stored component by
 // component, and the load waited for the stores (a third of glColor3f).
+// The components become one vector first, in registers: captured as four
+// floats, they were stored one by one for the thread-local path and read
+// back as a vector, a load that waits for the stores to retire.
 #[inline(always)]
 pub fn vertex(name: &'static str, v: [f32; 4]) {
+    let object = Vec4::new(v[0], v[1], v[2], v[3]);
     attribute(
         name,
-        || Compiled::attribute(Attribute::Vertex, v),
-        move |ctx| run_vertex(ctx, v),
+        || Compiled::attribute(Attribute::Vertex, object.to_array()),
+        move |ctx| {
+            if diagnostics::enabled() {
+                diagnostics::on_vertex(ctx);
+            }
+            ctx.vertex(object);
+        },
     );
 }
 #[inline(always)]
@@ -61,10 +71,11 @@ pub fn vertexv(name: &'static str, v: Option<[f32; 4]>) {
 
 #[inline(always)]
 pub fn color(name: &'static str, c: [f32; 4]) {
+    let color = Vec4::new(c[0], c[1], c[2], c[3]);
     attribute(
         name,
-        || Compiled::attribute(Attribute::Color, c),
-        move |ctx| ctx.set_color(Vec4::from_array(c)),
+        || Compiled::attribute(Attribute::Color, color.to_array()),
+        move |ctx| ctx.set_color(color),
     );
 }
 #[inline(always)]
@@ -74,10 +85,11 @@ pub fn colorv(name: &'static str, c: Option<[f32; 4]>) {
 
 #[inline(always)]
 pub fn normal(name: &'static str, n: [f32; 3]) {
+    let normal = Vec3::new(n[0], n[1], n[2]);
     attribute(
         name,
-        || Compiled::Normal(n),
-        move |ctx| ctx.set_normal(Vec3::from_array(n)),
+        || Compiled::Normal(normal.to_array()),
+        move |ctx| ctx.set_normal(normal),
     );
 }
 #[inline(always)]
