@@ -129,13 +129,25 @@ fn l1_distance(a: (f64, f64), b: (f64, f64), c: (f64, f64)) -> f64 {
     m
 }
 
+/// Coordinates of at most this size (in 1/256 pixel) have exact differences
+/// in f64, so the major axis can be chosen there without the exact segment.
+const EXACT_UNITS: f64 = (1u64 << 50) as f64;
+
 /// [`diamond_exit`], deciding clear cases in f64 when `fast`, and every
 /// case exactly otherwise (what the tests compare it with).
 fn walk(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, fast: bool, mut emit: impl FnMut(i64, i64)) {
-    let seg = Segment::new(a.0, a.1, b.0, b.1);
-    // The snapped endpoints, as the exact test sees them (unperturbed).
-    let snapped = |v: f32| (f64::from(v) * ONE as f64).round_ties_even() / ONE as f64;
-    let (af, bf) = ((snapped(a.0), snapped(a.1)), (snapped(b.0), snapped(b.1)));
+    // The exact segment (i128 arithmetic) is made only when a test is too
+    // close to call in f64: most short lines never need it.
+    let exact_segment = std::cell::OnceCell::new();
+    let seg = || exact_segment.get_or_init(|| Segment::new(a.0, a.1, b.0, b.1));
+    // The snapped endpoints, as the exact test sees them (unperturbed), in
+    // 1/256 pixel and in pixels.
+    let units = |v: f32| (f64::from(v) * ONE as f64).round_ties_even();
+    let (ua, ub) = ((units(a.0), units(a.1)), (units(b.0), units(b.1)));
+    let (af, bf) = (
+        (ua.0 / ONE as f64, ua.1 / ONE as f64),
+        (ub.0 / ONE as f64, ub.1 / ONE as f64),
+    );
     let decide = |distance: f64, exact: &dyn Fn() -> bool| {
         if fast && distance < 0.5 - CLEAR_MARGIN {
             true
@@ -145,7 +157,14 @@ fn walk(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, fast: bool, mut
             exact()
         }
     };
-    let x_major = seg.d.0.abs() >= seg.d.1.abs();
+    // The perturbation moves both ends alike, so the exact segment's
+    // direction is the difference of the snapped ends.
+    let x_major = if [ua.0, ua.1, ub.0, ub.1].iter().all(|u| u.abs() < EXACT_UNITS) {
+        (ub.0 - ua.0).abs() >= (ub.1 - ua.1).abs()
+    } else {
+        let d = seg().d;
+        d.0.abs() >= d.1.abs()
+    };
     let centre = |px: i64, py: i64| {
         (
             (i128::from(px) * ONE + ONE / 2) * FINE,
@@ -185,20 +204,22 @@ fn walk(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, fast: bool, mut
     let (mlo_f, mhi_f) = (maf.min(mbf), maf.max(mbf));
     let slope_f = if mbf != maf { (nbf - naf) / (mbf - maf) } else { 0.0 };
     for major in first..=last {
-        if fast {
-            let m0 = major as f64;
-            if mlo_f < m0 - CLEAR_MARGIN && mhi_f > m0 + 1.0 + CLEAR_MARGIN {
-                let n = naf + slope_f * (m0 + 0.5 - maf);
-                let floor = n.floor();
-                if n - floor > CLEAR_MARGIN && floor + 1.0 - n > CLEAR_MARGIN {
-                    let minor = floor as i64;
-                    if x_major {
-                        emit(major, minor);
-                    } else {
-                        emit(minor, major);
-                    }
-                    continue;
+        let m0 = major as f64;
+        // Where the line through the segment crosses the column's centre
+        // line: with |slope| ≤ 1 the L1 distance from a centre of this
+        // column to the line is its distance to this point along the minor
+        // axis, a lower bound of its distance to the segment.
+        let crossing = naf + slope_f * (m0 + 0.5 - maf);
+        if fast && mlo_f < m0 - CLEAR_MARGIN && mhi_f > m0 + 1.0 + CLEAR_MARGIN {
+            let floor = crossing.floor();
+            if crossing - floor > CLEAR_MARGIN && floor + 1.0 - crossing > CLEAR_MARGIN {
+                let minor = floor as i64;
+                if x_major {
+                    emit(major, minor);
+                } else {
+                    emit(minor, major);
                 }
+                continue;
             }
         }
         let mc = major as f32 + 0.5;
@@ -206,11 +227,17 @@ fn walk(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, fast: bool, mut
         let minor_at = na + (nb - na) * t.clamp(0.0, 1.0);
         let guess = minor_at.floor() as i64;
         for minor in guess - 1..=guess + 1 {
+            // Clearly outside the diamond: the full test would say so in
+            // f64 (twice the margin covers both evaluations' rounding).
+            if fast && (crossing - (minor as f64 + 0.5)).abs() > 0.5 + 2.0 * CLEAR_MARGIN {
+                continue;
+            }
             let (px, py) = if x_major { (major, minor) } else { (minor, major) };
-            let c = centre(px, py);
             let cf = (px as f64 + 0.5, py as f64 + 0.5);
-            if decide(l1_distance(af, bf, cf), &|| seg.meets(c))
-                && !decide((bf.0 - cf.0).abs() + (bf.1 - cf.1).abs(), &|| seg.contains_end(c))
+            if decide(l1_distance(af, bf, cf), &|| seg().meets(centre(px, py)))
+                && !decide((bf.0 - cf.0).abs() + (bf.1 - cf.1).abs(), &|| {
+                    seg().contains_end(centre(px, py))
+                })
             {
                 emit(px, py);
             }
@@ -228,6 +255,8 @@ pub struct Stipple<'a> {
 }
 
 /// Rasterizes a segment of `width` pixels with smooth or flat colour.
+/// `span_fn` gives the span function, when the segment needs one (the
+/// common state writes fragments without it).
 #[allow(clippy::too_many_arguments)]
 pub fn draw(
     a: &WinVertex,
@@ -237,7 +266,7 @@ pub fn draw(
     secondary: bool,
     clip: &Rect,
     frag: &FragmentSetup,
-    span_fn: SpanFn,
+    span_fn: impl FnOnce() -> SpanFn,
     targets: &mut Targets<'_>,
     stipple: Option<Stipple<'_>>,
 ) {
@@ -248,7 +277,7 @@ pub fn draw(
         aliased(a, b, flat, secondary, clip, plot, targets);
         return;
     }
-    general(a, b, width, flat, secondary, clip, frag, span_fn, targets, stipple);
+    general(a, b, width, flat, secondary, clip, frag, span_fn(), targets, stipple);
 }
 
 /// Any segment, each fragment a one-pixel span through `span_fn`.
@@ -482,6 +511,24 @@ fn aliased(
         ca[4 + k] = a.secondary[k] * 255.0 * a.inv_w;
         cd[4 + k] = b.secondary[k] * 255.0 * b.inv_w - ca[4 + k];
     }
+    // The colour at parameter t ∈ [0, 1].
+    let smooth_color = |t: f32| {
+        let q = qa + dq * t;
+        let mut out = 0;
+        for k in 0..4 {
+            let mut v = (ca[k] + cd[k] * t) / q;
+            if secondary && k < 3 {
+                v += (ca[4 + k] + cd[4 + k] * t) / q;
+            }
+            out |= channel_byte(v) << (8 * k);
+        }
+        out
+    };
+    // One colour at both ends and one 1/w (a wire frame without lighting,
+    // an orthographic view): every fragment computes the same bytes as at
+    // t = 0 (a zero change times a finite t adds a zero), so once per line.
+    let unchanging = qa > 0.0 && dq == 0.0 && len2.is_finite() && cd.iter().all(|&d| d == 0.0);
+    let constant = flat.or_else(|| unchanging.then(|| smooth_color(0.0)));
     let emit = |px: i64, py: i64| {
         if !clip.contains(px, py) {
             return;
@@ -493,20 +540,9 @@ fn aliased(
             0.0
         };
         let z = za + dz * t;
-        let color = || match flat {
+        let color = || match constant {
             Some(c) => c,
-            None => {
-                let q = qa + dq * t;
-                let mut out = 0;
-                for k in 0..4 {
-                    let mut v = (ca[k] + cd[k] * t) / q;
-                    if secondary && k < 3 {
-                        v += (ca[4 + k] + cd[4 + k] * t) / q;
-                    }
-                    out |= channel_byte(v) << (8 * k);
-                }
-                out
-            }
+            None => smooth_color(t),
         };
         plot.put(targets, px as usize, py as usize, z, color);
     };
@@ -608,7 +644,11 @@ mod tests {
                 fog: 0.0,
                 tex: &tex,
             };
-            let (a, b) = (vertex(), vertex());
+            let (a, mut b) = (vertex(), vertex());
+            if case % 6 == 1 {
+                // One colour and one 1/w along the line (a wire frame).
+                (b.color, b.secondary, b.inv_w) = (a.color, a.secondary, a.inv_w);
+            }
             let flat = (case % 4 == 0).then_some(0x8040_20ff);
             let secondary = case % 7 == 0;
             let shading = if flat.is_some() {
@@ -631,7 +671,7 @@ mod tests {
                     stencil: &mut [],
                 };
                 if fast {
-                    draw(&a, &b, 1, flat, secondary, &clip, &frag, span_fn, &mut t, None);
+                    draw(&a, &b, 1, flat, secondary, &clip, &frag, || span_fn, &mut t, None);
                 } else {
                     general(&a, &b, 1, flat, secondary, &clip, &frag, span_fn, &mut t, None);
                 }

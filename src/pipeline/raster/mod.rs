@@ -505,7 +505,6 @@ impl RasterSetup {
             smooth::draw(a, b, width, flat, self.secondary, clip, f, span_fn, &mut t, stipple);
             return;
         }
-        let span_fn = select_span_fn(f, shading, self.secondary);
         line::draw(
             a,
             b,
@@ -514,7 +513,7 @@ impl RasterSetup {
             self.secondary,
             clip,
             f,
-            span_fn,
+            || select_span_fn(f, shading, self.secondary),
             &mut t,
             stipple,
         );
@@ -700,10 +699,10 @@ impl Sink for Rasterizer<'_> {
                 fragment,
                 setup.fog,
                 f.texture.as_ref().map(|t| &*t.0),
-                self.scene.tex_planes_mut(),
+                self.scene.side_planes_mut(),
             );
-            if let Some(t) = &tri_setup {
-                self.scene.add(t, self.fb);
+            if let Some(t) = tri_setup {
+                self.scene.push(t, self.fb);
             }
         }
     }

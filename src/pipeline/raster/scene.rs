@@ -32,7 +32,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard, OnceLock};
 use std::thread::JoinHandle;
 
-use super::triangle::{TriangleSetup, UnitPlanes};
+use super::triangle::{Plane, TriangleSetup};
 use crate::framebuffer::{Framebuffer, Planes};
 use crate::pipeline::fragment::{DrawTargets, FragmentSetup, Targets};
 
@@ -90,9 +90,9 @@ fn configured_parallel_work() -> u64 {
 #[derive(Default)]
 struct Batch {
     triangles: Vec<TriangleSetup>,
-    /// The texture planes of the binned triangles' second and further
-    /// textured units (see `TriangleSetup::new`).
-    tex_planes: Vec<UnitPlanes>,
+    /// The binned triangles' planes beyond their inline ones (secondary
+    /// colour, fog, texture coordinates: see `TriangleSetup`).
+    side_planes: Vec<Plane>,
     fragments: Vec<FragmentSetup>,
     /// Indices into `triangles`, per band.
     bands: Vec<Vec<u32>>,
@@ -111,7 +111,7 @@ impl Batch {
             list.clear();
         }
         self.triangles.clear();
-        self.tex_planes.clear();
+        self.side_planes.clear();
         self.fragments.clear();
         self.work = 0;
         self.texture_bytes = 0;
@@ -314,7 +314,7 @@ fn shade_batch(batch: &Batch, planes: &mut Planes, layout: Layout, threads: Thre
         shade_band(
             job,
             &batch.triangles,
-            &batch.tex_planes,
+            &batch.side_planes,
             &batch.fragments,
             layout.width,
             layout.double,
@@ -394,10 +394,10 @@ impl Scene {
         self.in_flight.is_some()
     }
 
-    /// The texture planes of the triangles being binned, for
+    /// The side list of planes of the triangles being binned, for
     /// `TriangleSetup::new`.
-    pub fn tex_planes_mut(&mut self) -> &mut Vec<UnitPlanes> {
-        &mut self.batch.tex_planes
+    pub fn side_planes_mut(&mut self) -> &mut Vec<Plane> {
+        &mut self.batch.side_planes
     }
 
     /// The fragment state's index, reusing the last one when unchanged.
@@ -417,6 +417,11 @@ impl Scene {
     /// Bins a triangle set up with [`Self::fragment_index`]; when the scene
     /// is full, hands it to be shaded into `fb` ([`Self::submit`]).
     pub fn add(&mut self, tri: &TriangleSetup, fb: &mut Framebuffer) {
+        self.push(tri.clone(), fb);
+    }
+
+    /// [`Self::add`], taking the set-up (moved once, into the scene).
+    pub fn push(&mut self, tri: TriangleSetup, fb: &mut Framebuffer) {
         let batch = &mut self.batch;
         if batch.triangles.capacity() == 0 {
             // Room for a full scene at once: growing by doubling would copy
@@ -436,8 +441,7 @@ impl Scene {
             batch.bands[b as usize].push(index);
         }
         batch.work += tri.bounding_pixels() + TRIANGLE_WORK;
-        // By reference: the set-up is copied once, into the scene.
-        batch.triangles.push(tri.clone());
+        batch.triangles.push(tri);
         if batch.triangles.len() >= MAX_TRIANGLES || batch.texture_bytes >= MAX_TEXTURE_BYTES {
             self.submit(fb);
         }
@@ -638,7 +642,7 @@ fn work(handoff: &Handoff, layout: Layout, threads: Threads) {
 fn shade_band(
     job: BandJob<'_>,
     triangles: &[TriangleSetup],
-    tex_planes: &[UnitPlanes],
+    side_planes: &[Plane],
     fragments: &[FragmentSetup],
     width: usize,
     double: bool,
@@ -666,7 +670,7 @@ fn shade_band(
             depth: &mut *depth,
             stencil: &mut *stencil,
         };
-        tri.shade_rows(rows.0 as i32, rows.1 as i32, &mut t, frag, tex_planes);
+        tri.shade_rows(rows.0 as i32, rows.1 as i32, &mut t, frag, side_planes);
     }
 }
 

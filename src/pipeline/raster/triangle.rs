@@ -44,26 +44,6 @@ pub struct Plane {
     dy: f32,
 }
 
-/// A unit's texture coordinate planes: s/w, t/w, q/w and r/w.
-pub type UnitPlanes = [Plane; 4];
-
-/// The texture coordinate planes of the textured units: the first unit's
-/// inline, the others' in the scene's side list (`rest`: where they start
-/// and how many), so that a triangle stays plain data (no drop, no
-/// allocation) whatever the number of units.
-#[derive(Clone, Copy, Debug, Default)]
-struct TexPlanes {
-    first: Option<UnitPlanes>,
-    rest: (u32, u32),
-}
-
-impl TexPlanes {
-    fn iter<'a>(&'a self, side: &'a [UnitPlanes]) -> impl Iterator<Item = &'a UnitPlanes> {
-        let (start, len) = (self.rest.0 as usize, self.rest.1 as usize);
-        self.first.iter().chain(side[start..start + len].iter())
-    }
-}
-
 /// The edge from `a` to `b` of a counter-clockwise triangle, in fixed point.
 #[derive(Clone, Copy, Debug)]
 struct Edge {
@@ -153,6 +133,12 @@ impl Edge {
 }
 
 /// A triangle ready to be shaded row by row.
+///
+/// The planes most triangles use (depth, 1/w, colour) are inline; the rest
+/// (secondary colour, fog, texture coordinates) go to the scene's side list
+/// of planes (`side`), so that a triangle stays small plain data (no drop,
+/// no allocation) whatever the state: it is written once when binned and
+/// read once per band it touches.
 #[derive(Clone, Debug)]
 pub struct TriangleSetup {
     edges: [Edge; 3],
@@ -165,14 +151,15 @@ pub struct TriangleSetup {
     z: Plane,
     q: Plane,
     color: [Plane; 4],
-    secondary: [Plane; 3],
-    /// With fog: the 1/w plane and the fog coordinate's plane.
-    fog: Option<(Plane, Plane)>,
-    /// With texturing: the planes of s/w, t/w, q/w and r/w per textured
-    /// unit, by slot.
-    tex: TexPlanes,
-    shading: SpanInterpolation,
+    /// Where this triangle's planes start in the side list: the secondary
+    /// colour's three (with `has_secondary`), then the 1/w plane and the fog
+    /// coordinate's (with `fog`), then s/w, t/w, q/w and r/w per textured
+    /// unit, by slot (`tex_units` of them).
+    side: u32,
+    tex_units: u8,
+    fog: bool,
     has_secondary: bool,
+    shading: SpanInterpolation,
     flat: u32,
     span_fn: SpanFn,
     /// The fragment state, by index into the scene's list.
@@ -181,7 +168,8 @@ pub struct TriangleSetup {
 
 impl TriangleSetup {
     /// Sets a triangle up, or `None` when it covers no pixel centre. `p` are
-    /// the vertices' snapped positions ([`snap_position`]).
+    /// the vertices' snapped positions ([`snap_position`]); planes beyond
+    /// the inline ones are appended to `side`.
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         v: [&WinVertex; 3],
@@ -194,7 +182,7 @@ impl TriangleSetup {
         fragment: u32,
         fog: bool,
         textures: Option<&[TextureStage]>,
-        side: &mut Vec<UnitPlanes>,
+        side: &mut Vec<Plane>,
     ) -> Option<TriangleSetup> {
         let area = snapped_area(&p);
         if area == 0 {
@@ -245,24 +233,31 @@ impl TriangleSetup {
             }
         };
         let (w0, w1, w2) = (v[0], v[1], v[2]);
-        let mut setup = TriangleSetup {
-            edges,
-            rows: (py_lo as i32, py_hi as i32),
-            cols: (px_lo as i32, px_hi as i32),
-            rx: rx as i32,
-            ry: ry as i32,
-            z: plane(w0.z, w1.z, w2.z),
-            q: Plane::default(),
-            color: [Plane::default(); 4],
-            secondary: [Plane::default(); 3],
-            fog: None,
-            tex: TexPlanes::default(),
-            shading,
-            has_secondary,
-            flat,
-            span_fn,
-            fragment,
-        };
+        let start = side.len() as u32;
+        let (mut q_plane, mut color) = (Plane::default(), [Plane::default(); 4]);
+        if shading != SpanInterpolation::Flat {
+            let (q0, q1, q2) = if shading == SpanInterpolation::Perspective {
+                (w0.inv_w, w1.inv_w, w2.inv_w)
+            } else {
+                (1.0, 1.0, 1.0)
+            };
+            // Equal 1/w at the vertices is the constant 1 (what the plane of
+            // three ones is), without the arithmetic.
+            q_plane = if shading == SpanInterpolation::Perspective {
+                plane(q0, q1, q2)
+            } else {
+                Plane {
+                    base: 1.0,
+                    dx: 0.0,
+                    dy: 0.0,
+                }
+            };
+            let (s0, s1, s2) = (255.0 * q0, 255.0 * q1, 255.0 * q2);
+            color = std::array::from_fn(|k| plane(w0.color[k] * s0, w1.color[k] * s1, w2.color[k] * s2));
+            if has_secondary {
+                side.extend((0..3).map(|k| plane(w0.secondary[k] * s0, w1.secondary[k] * s1, w2.secondary[k] * s2)));
+            }
+        }
         if fog {
             // Perspective-correct whatever the shading (a flat triangle's
             // colour needs no q, its fog coordinate does).
@@ -271,40 +266,38 @@ impl TriangleSetup {
             } else {
                 (w0.inv_w, w1.inv_w, w2.inv_w)
             };
-            setup.fog = Some((plane(q0, q1, q2), plane(w0.fog * q0, w1.fog * q1, w2.fog * q2)));
+            side.extend([plane(q0, q1, q2), plane(w0.fog * q0, w1.fog * q1, w2.fog * q2)]);
         }
+        let mut tex_units = 0;
         if let Some(stages) = textures {
             // Always perspective-correct (§3.8: coordinates over w).
             let (q0, q1, q2) = (w0.inv_w, w1.inv_w, w2.inv_w);
-            let planes = |u: usize| {
+            for stage in stages {
+                let u = stage.unit();
                 let (t0, t1, t2) = (w0.tex.units[u], w1.tex.units[u], w2.tex.units[u]);
                 let at = |k: usize| plane(t0[k] * q0, t1[k] * q1, t2[k] * q2);
-                [at(0), at(1), at(3), at(2)]
-            };
-            setup.tex.first = stages.first().map(|s| planes(s.unit()));
-            if stages.len() > 1 {
-                setup.tex.rest = (side.len() as u32, stages.len() as u32 - 1);
-                side.extend(stages[1..].iter().map(|s| planes(s.unit())));
+                side.extend([at(0), at(1), at(3), at(2)]);
             }
+            tex_units = stages.len() as u8;
         }
-        if shading != SpanInterpolation::Flat {
-            let (q0, q1, q2) = if shading == SpanInterpolation::Perspective {
-                (w0.inv_w, w1.inv_w, w2.inv_w)
-            } else {
-                (1.0, 1.0, 1.0)
-            };
-            setup.q = plane(q0, q1, q2);
-            let (s0, s1, s2) = (255.0 * q0, 255.0 * q1, 255.0 * q2);
-            for k in 0..4 {
-                setup.color[k] = plane(w0.color[k] * s0, w1.color[k] * s1, w2.color[k] * s2);
-            }
-            if has_secondary {
-                for k in 0..3 {
-                    setup.secondary[k] = plane(w0.secondary[k] * s0, w1.secondary[k] * s1, w2.secondary[k] * s2);
-                }
-            }
-        }
-        Some(setup)
+        Some(TriangleSetup {
+            edges,
+            rows: (py_lo as i32, py_hi as i32),
+            cols: (px_lo as i32, px_hi as i32),
+            rx: rx as i32,
+            ry: ry as i32,
+            z: plane(w0.z, w1.z, w2.z),
+            q: q_plane,
+            color,
+            side: start,
+            tex_units,
+            fog,
+            has_secondary: has_secondary && shading != SpanInterpolation::Flat,
+            shading,
+            flat,
+            span_fn,
+            fragment,
+        })
     }
 
     /// The pixels of its bounding box within the clip rect: a bound on its
@@ -316,19 +309,22 @@ impl TriangleSetup {
     }
 
     /// Shades rows `y0..y1` (clipped to the triangle's own rows).
-    /// `side` is the scene's list of further units' planes.
-    pub fn shade_rows(
-        &self,
-        y0: i32,
-        y1: i32,
-        targets: &mut Targets<'_>,
-        fragment: &FragmentSetup,
-        side: &[UnitPlanes],
-    ) {
+    /// `side` is the scene's side list of planes.
+    pub fn shade_rows(&self, y0: i32, y1: i32, targets: &mut Targets<'_>, fragment: &FragmentSetup, side: &[Plane]) {
         let lerp = |pl: &Plane, x: i32, y: i32| Lerp {
             start: pl.base + pl.dx * (x - self.rx) as f32 + pl.dy * (y - self.ry) as f32,
             step: pl.dx,
         };
+        // This triangle's side planes, in the order `new` appends them.
+        let mut rest = &side[self.side as usize..];
+        let mut take = |n: usize| {
+            let (mine, after) = rest.split_at(n);
+            rest = after;
+            mine
+        };
+        let secondary = take(if self.has_secondary { 3 } else { 0 });
+        let fog = take(if self.fog { 2 } else { 0 });
+        let tex = take(4 * usize::from(self.tex_units));
         // Narrow triangles step along their few columns; wide ones divide.
         let narrow = self.cols.1 - self.cols.0 < 8;
         // One span for every row (it is large): each row sets what it uses.
@@ -356,17 +352,15 @@ impl TriangleSetup {
                 for k in 0..4 {
                     s.color[k] = lerp(&self.color[k], lo, py);
                 }
-                if self.has_secondary {
-                    for k in 0..3 {
-                        s.secondary[k] = lerp(&self.secondary[k], lo, py);
-                    }
+                for (l, plane) in s.secondary.iter_mut().zip(secondary) {
+                    *l = lerp(plane, lo, py);
                 }
             }
-            if let Some((q, f)) = &self.fog {
+            if let [q, f] = fog {
                 s.q = lerp(q, lo, py);
                 s.fog = lerp(f, lo, py);
             }
-            for (slot, t) in self.tex.iter(side).enumerate() {
+            for (slot, t) in tex.chunks_exact(4).enumerate() {
                 for (k, plane) in t.iter().enumerate() {
                     s.tex[slot][k] = lerp(plane, lo, py);
                     s.tex_dy[slot][k] = plane.dy;
