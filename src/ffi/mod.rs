@@ -6,6 +6,7 @@
 //! without a current context.
 
 pub mod boundary;
+pub mod cpu;
 pub mod gl;
 pub mod glext;
 pub mod glu;

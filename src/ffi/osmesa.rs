@@ -160,6 +160,7 @@ fn create(format: GLenum, r: Request) -> OSMesaContext {
         stencil: r.stencil_bits > 0,
         accum: r.accum_bits > 0,
     };
+    crate::ffi::cpu::install();
     let ctx = Box::new(osmesa_context {
         gl: Context::new(config),
         format,

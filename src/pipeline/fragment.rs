@@ -12,7 +12,7 @@
 //! place); the others a fused chunk with the same order, which never reads
 //! the stencil plane.
 
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 use bytemuck::cast;
 use wide::{f32x8, i32x8, u32x8};
@@ -185,13 +185,13 @@ pub fn pack_unit_color(c: glam::Vec4) -> u32 {
     to_byte(c.x * 255.0) | to_byte(c.y * 255.0) << 8 | to_byte(c.z * 255.0) << 16 | to_byte(c.w * 255.0) << 24
 }
 
-const SMOOTH: u8 = 1;
-const PERSPECTIVE: u8 = 2;
-const SECONDARY: u8 = 4;
+pub(super) const SMOOTH: u8 = 1;
+pub(super) const PERSPECTIVE: u8 = 2;
+pub(super) const SECONDARY: u8 = 4;
 
 pub(super) const DEPTH_OFF: u8 = 0;
-const DEPTH_LESS: u8 = 1;
-const DEPTH_LEQUAL: u8 = 2;
+pub(super) const DEPTH_LESS: u8 = 1;
+pub(super) const DEPTH_LEQUAL: u8 = 2;
 pub(super) const DEPTH_OTHER: u8 = 3;
 
 /// Pixels shaded together: the loops over a chunk's lanes have no branches,
@@ -721,8 +721,34 @@ fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>(
     }
 }
 
+/// Picks a span function compiled for a wider instruction set than the
+/// baseline target's, for a shading (`SMOOTH` … flags) and a depth mode
+/// (`DEPTH_OFF` …, and whether depth is written); it covers the states of
+/// the fused chunk without post-shading operations or texturing.
+pub type WideSpanPicker = fn(shade: u8, depth: u8, write: bool) -> SpanFn;
+
+/// The picker the FFI layer installs once it knows what the CPU has.
+static WIDE_SPANS: OnceLock<WideSpanPicker> = OnceLock::new();
+
+/// Makes [`select_span_fn`] take the states `picker` covers from it, for
+/// the rest of the process (the first picker installed stays).
+pub fn install_wide_spans(picker: WideSpanPicker) {
+    let _ = WIDE_SPANS.get_or_init(|| picker);
+}
+
 /// The span function for a primitive's shading under the fragment state.
 pub fn select_span_fn(f: &FragmentSetup, shading: SpanInterpolation, secondary: bool) -> SpanFn {
+    select_span_fn_with(f, shading, secondary, WIDE_SPANS.get().copied())
+}
+
+/// [`select_span_fn`] with the wider span functions of `wide` (`None`: the
+/// baseline target's only).
+pub fn select_span_fn_with(
+    f: &FragmentSetup,
+    shading: SpanInterpolation,
+    secondary: bool,
+    wide: Option<WideSpanPicker>,
+) -> SpanFn {
     let shade = match shading {
         SpanInterpolation::Flat => 0,
         SpanInterpolation::Linear => SMOOTH,
@@ -773,6 +799,13 @@ pub fn select_span_fn(f: &FragmentSetup, shading: SpanInterpolation, secondary: 
                 _ => by_depth!(SMOOTH | PERSPECTIVE | SECONDARY, $post),
             }
         };
+    }
+    if let Some(pick) = wide
+        && !f.staged()
+        && f.ops.is_none()
+        && f.texture.is_none()
+    {
+        return pick(shade, depth, write);
     }
     if f.staged() {
         by_shade!(staged)

@@ -30,6 +30,8 @@ pub mod clip;
 pub mod color_ops;
 pub mod combine;
 pub mod fragment;
+#[cfg(target_arch = "x86_64")]
+pub mod fragment_avx2;
 pub mod fragment_stages;
 pub mod light;
 pub mod options;

@@ -1,0 +1,199 @@
+//! What the CPU has beyond the baseline x86-64 target (SSE2), detected once
+//! at run time, and the one place where kernels compiled for more are
+//! called: `SOFTGL_SIMD=baseline` keeps the baseline kernels whatever the
+//! CPU has. The pictures are the same either way.
+
+/// Installs the kernels the CPU can run; called when a context is made.
+pub fn install() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        if baseline_only() {
+            return;
+        }
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            crate::pipeline::fragment::install_wide_spans(avx2::picker());
+        }
+    });
+}
+
+/// Whether `SOFTGL_SIMD` asks for the baseline target's kernels only.
+fn baseline_only() -> bool {
+    std::env::var("SOFTGL_SIMD").is_ok_and(|v| v.trim().eq_ignore_ascii_case("baseline"))
+}
+
+#[cfg(target_arch = "x86_64")]
+mod avx2 {
+    use crate::pipeline::fragment::{FragmentSetup, Span, SpanFn, Targets, WideSpanPicker};
+    use crate::pipeline::fragment_avx2::{self, Avx2Entry};
+
+    /// The AVX2 span functions. Only [`picker`] hands them out, and only
+    /// `install` (and the tests) call it, after checking for AVX2.
+    struct Checked;
+
+    impl Avx2Entry for Checked {
+        fn entry<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>() -> SpanFn {
+            span::<SHADE, DEPTH, ZWRITE>
+        }
+    }
+
+    fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(t: &mut Targets<'_>, f: &FragmentSetup, s: &Span) {
+        // SAFETY: this function is only reachable through `picker`, whose
+        // callers first check that the CPU has AVX2.
+        unsafe { fragment_avx2::span::<SHADE, DEPTH, ZWRITE>(t, f, s) }
+    }
+
+    /// The AVX2 spans' picker; call only when the CPU has AVX2.
+    pub(super) fn picker() -> WideSpanPicker {
+        fragment_avx2::pick::<Checked>
+    }
+}
+
+#[cfg(all(test, target_arch = "x86_64"))]
+mod tests {
+    use crate::abi::gl::*;
+    use crate::pipeline::fragment::{
+        DepthTest, DrawTargets, FragmentSetup, Lerp, Span, SpanInterpolation, Targets, select_span_fn_with,
+    };
+
+    /// A xorshift generator: the same cases on every run.
+    struct Rng(u32);
+
+    impl Rng {
+        fn next(&mut self) -> u32 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 17;
+            self.0 ^= self.0 << 5;
+            self.0
+        }
+
+        /// A float in [lo, hi).
+        fn range(&mut self, lo: f32, hi: f32) -> f32 {
+            lo + (hi - lo) * (self.next() >> 8) as f32 / (1 << 24) as f32
+        }
+
+        fn pick<T: Copy>(&mut self, items: &[T]) -> T {
+            items[self.next() as usize % items.len()]
+        }
+    }
+
+    #[test]
+    fn avx2_spans_write_the_baseline_bytes() {
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            eprintln!("no AVX2 on this CPU: nothing to compare");
+            return;
+        }
+        let wide = super::avx2::picker();
+        let mut rng = Rng(0x9e37_79b9);
+        const W: usize = 48;
+        const H: usize = 3;
+        let funcs = [
+            GL_NEVER,
+            GL_LESS,
+            GL_EQUAL,
+            GL_LEQUAL,
+            GL_GREATER,
+            GL_NOTEQUAL,
+            GL_GEQUAL,
+            GL_ALWAYS,
+        ];
+        let shadings = [
+            SpanInterpolation::Flat,
+            SpanInterpolation::Linear,
+            SpanInterpolation::Perspective,
+        ];
+        let max = crate::framebuffer::DEPTH_MAX;
+        for case in 0..20_000 {
+            let depth = match rng.next() % 5 {
+                0 => None,
+                _ => {
+                    let range = if rng.next() % 4 == 0 {
+                        let a = rng.next() % (max + 1);
+                        let b = rng.next() % (max + 1);
+                        [a.min(b), a.max(b)]
+                    } else {
+                        [0, max]
+                    };
+                    Some(DepthTest {
+                        func: rng.pick(&funcs),
+                        write: rng.next() % 3 != 0,
+                        range,
+                    })
+                }
+            };
+            let f = FragmentSetup {
+                depth,
+                color_mask: rng.pick(&[!0, !0, 0, 0xff, 0x00ff_ff00, 0xff00_0000]),
+                targets: DrawTargets::Front,
+                ops: None,
+                texture: None,
+                stencil: None,
+                logic_op: None,
+                stipple: None,
+                samples: None,
+            };
+            let x0 = rng.next() as usize % W;
+            let x1 = x0 + rng.next() as usize % (W - x0 + 1);
+            let lerp = |rng: &mut Rng, lo: f32, hi: f32, step: f32| Lerp {
+                start: rng.range(lo, hi),
+                step: rng.range(-step, step),
+            };
+            let z_top = max as f32 * 1.01;
+            let y = 1 + rng.next() as usize % (H - 1);
+            let flat = rng.next();
+            let mut s = Span {
+                y,
+                x0,
+                x1,
+                z: lerp(&mut rng, -0.01 * max as f32, z_top, 0.02 * max as f32),
+                q: lerp(&mut rng, 0.2, 2.0, 0.05),
+                color: [(); 4].map(|_| lerp(&mut rng, -40.0, 300.0, 20.0)),
+                secondary: [(); 3].map(|_| lerp(&mut rng, -20.0, 100.0, 10.0)),
+                flat,
+                ..Span::default()
+            };
+            // Now and then q through zero: infinite and NaN colours.
+            if case % 16 == 0 {
+                s.q = lerp(&mut rng, -0.1, 0.1, 0.05);
+            }
+            let shading = rng.pick(&shadings);
+            let secondary = rng.next() % 2 == 0;
+            let two = rng.next() % 4 == 0;
+            // Stored depths: integers, as spans write them, and the
+            // clamped span's own values, so that EQUAL passes now and then.
+            let stored: Vec<f32> = (0..W * H)
+                .map(|i| match rng.next() % 3 {
+                    0 => (rng.next() % (max + 1)) as f32,
+                    1 => {
+                        s.z.at(i as f32 % W as f32 - x0 as f32)
+                            .round_ties_even()
+                            .clamp(0.0, max as f32)
+                    }
+                    _ => max as f32,
+                })
+                .collect();
+            let colors: Vec<u32> = (0..W * H).map(|_| rng.next()).collect();
+            let run = |wide| {
+                let mut color = colors.clone();
+                let mut color2 = colors.iter().map(|c| c.rotate_left(8)).collect::<Vec<_>>();
+                let mut depth = stored.clone();
+                let mut t = Targets {
+                    width: W,
+                    y0: 1,
+                    color: &mut color[W..],
+                    color2: two.then_some(&mut color2[W..]),
+                    depth: &mut depth[W..],
+                    stencil: &mut [],
+                };
+                select_span_fn_with(&f, shading, secondary, wide)(&mut t, &f, &s);
+                (color, color2, depth.iter().map(|d| d.to_bits()).collect::<Vec<_>>())
+            };
+            let want = run(None);
+            let got = run(Some(wide));
+            assert!(
+                got == want,
+                "case {case}: {f:?} {shading:?} secondary {secondary} two {two} {s:?}"
+            );
+        }
+    }
+}
