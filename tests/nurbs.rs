@@ -64,6 +64,87 @@ fn trace_matches_sgi_glu() {
     }
 }
 
+/// The filled cases of a trace (before its first outlined case), each as
+/// its sampling section, its case title and its lines.
+fn filled_cases(trace: &str) -> Vec<(String, String, Vec<&str>)> {
+    let filled = &trace[..trace.find("outlined patches").expect("the trace has outlined cases")];
+    let mut out: Vec<(String, String, Vec<&str>)> = Vec::new();
+    let mut section = String::new();
+    for line in filled.lines() {
+        if !line.starts_with(' ') {
+            section = line.to_string();
+        } else if !line.starts_with("  ") {
+            out.push((section.clone(), line.trim().to_string(), Vec::new()));
+        } else if let Some(case) = out.last_mut() {
+            case.2.push(line);
+        }
+    }
+    out
+}
+
+/// The filled trimmed cases of `c_tests/nurbs/trimmed.c` softgl
+/// triangulates as SGI does: a convex loop inside the patch (SGI's
+/// `sampleMonoPoly` over the loop's own grid), under path length 20 and
+/// 60 and domain distance. The cases with holes (SGI first cuts the
+/// patch into monotone regions along its irregular s and t lines) are not
+/// SGI's yet and are not compared.
+#[test]
+fn filled_convex_loops_match_sgi() {
+    if let Err(e) = support::mesa_available() {
+        panic!("{e}");
+    }
+    let sgi = support::glu_trace("nurbs/trimmed.c", Target::Mesa(Driver::Llvmpipe));
+    let softgl = support::glu_trace("nurbs/trimmed.c", Target::Softgl);
+    let (sgi, softgl) = (filled_cases(&sgi), filled_cases(&softgl));
+    let exact = ["path length 20", "path length 60", "domain distance 6 by 4"];
+    let mut compared = 0;
+    for (section, title, lines) in &sgi {
+        if title != "an outer loop inside the domain" || !exact.contains(&section.as_str()) {
+            continue;
+        }
+        // The reference really draws fans and whole cells here.
+        assert!(
+            lines.contains(&"  begin 6") && lines.contains(&"  begin 8"),
+            "{section}: {title}"
+        );
+        let ours = softgl
+            .iter()
+            .find(|(s, t, _)| s == section && t == title)
+            .unwrap_or_else(|| panic!("softgl's trace lacks {section}: {title}"));
+        if let Some(d) = support::first_trace_difference(&lines.join("\n"), &ours.2.join("\n")) {
+            panic!("{section}: {title}: {d}");
+        }
+        compared += 1;
+    }
+    assert_eq!(compared, exact.len());
+}
+
+/// `c_tests/nurbs/convex.c`: one convex loop inside a bicubic patch
+/// (a rectangle, a triangle, a hexagon, a pentagon with a horizontal edge,
+/// a 200-gon) under path length and domain distance at two rates each:
+/// SGI's rectangle triangulation and its monotone-polygon triangulation
+/// over the loop's own grid, line for line.
+#[test]
+fn convex_loops_match_sgi() {
+    if let Err(e) = support::mesa_available() {
+        panic!("{e}");
+    }
+    let sgi = support::glu_trace("nurbs/convex.c", Target::Mesa(Driver::Llvmpipe));
+    let softgl = support::glu_trace("nurbs/convex.c", Target::Softgl);
+    for needed in [
+        " round\n",
+        " rect\n",
+        "domain distance 13 by 17\n",
+        "  begin 6\n",
+        "  begin 8\n",
+    ] {
+        assert!(sgi.contains(needed), "the reference trace lacks {needed:?}");
+    }
+    if let Some(d) = support::first_trace_difference(&sgi, &softgl) {
+        panic!("{d}");
+    }
+}
+
 /// The part of a trace from its first outlined case on.
 fn outlined_part(trace: &str) -> &str {
     let at = trace.find("outlined patches").expect("the trace has outlined cases");
@@ -121,6 +202,7 @@ fn misuse_is_survived() {
          tiny tolerance, trimming curves: bounded\n\
          re-entry: 6 vertices\n\
          tolerance unchanged: 1e-30\n\
+         degenerate convex loops: 3 drawn, 0 vertices outside\n\
          done\n"
     );
 }

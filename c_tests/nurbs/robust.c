@@ -1,8 +1,10 @@
 /* GLU NURBS misuse that must not crash: null and deleted objects, an
  * oversized knot count, callbacks that call back into the same object
  * (ignored while it is drawing) or delete it, and a very fine tolerance
- * (the step counts of curves and of trimming curves are capped). Prints
- * one line per case. */
+ * (the step counts of curves and of trimming curves are capped), and
+ * degenerate convex trimming loops (tiny, a sliver, repeated points,
+ * edges along the grid lines, many points) whose triangles must stay
+ * inside the loop. Prints one line per case. */
 #include "../common.h"
 
 #ifndef CALLBACK
@@ -15,6 +17,41 @@ static GLfloat knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
 static GLfloat points[4][3] = {{0, 0, 0}, {1, 1, 0}, {2, -1, 0}, {3, 0, 0}};
 
 static void CALLBACK count_vertex(GLfloat *p) { (void)p; vertices++; }
+static float box[4]; /* u0, v0, u1, v1 of the current loop */
+static int outside;
+static void CALLBACK check_vertex(GLfloat *p)
+{
+    vertices++;
+    if (p[0] < box[0] - 1e-4f || p[0] > box[2] + 1e-4f || p[1] < box[1] - 1e-4f || p[1] > box[3] + 1e-4f)
+        outside++;
+}
+
+/* A flat unit patch trimmed to one loop of n points (closed here). */
+static void convex_loop(GLUnurbs *n, int count, GLfloat (*pts)[2])
+{
+    static GLfloat l_knots[4] = {0, 0, 1, 1};
+    static GLfloat flat[2][2][3] = {{{0, 0, 0}, {0, 1, 0}}, {{1, 0, 0}, {1, 1, 0}}};
+    GLfloat loop[260][2];
+    int i;
+    box[0] = box[2] = pts[0][0];
+    box[1] = box[3] = pts[0][1];
+    for (i = 0; i < count; i++) {
+        loop[i][0] = pts[i][0];
+        loop[i][1] = pts[i][1];
+        if (pts[i][0] < box[0]) box[0] = pts[i][0];
+        if (pts[i][0] > box[2]) box[2] = pts[i][0];
+        if (pts[i][1] < box[1]) box[1] = pts[i][1];
+        if (pts[i][1] > box[3]) box[3] = pts[i][1];
+    }
+    loop[count][0] = pts[0][0];
+    loop[count][1] = pts[0][1];
+    gluBeginSurface(n);
+    gluNurbsSurface(n, 4, l_knots, 4, l_knots, 6, 3, &flat[0][0][0], 2, 2, GL_MAP2_VERTEX_3);
+    gluBeginTrim(n);
+    gluPwlCurve(n, count + 1, &loop[0][0], 2, GLU_MAP1_TRIM_2);
+    gluEndTrim(n);
+    gluEndSurface(n);
+}
 static void CALLBACK count_error(GLenum e) { (void)e; errors++; }
 static void CALLBACK reenter(GLfloat *p)
 {
@@ -94,6 +131,39 @@ int main(void)
 
     gluDeleteNurbsRenderer(nb);
     gluBeginCurve(nb); /* deleted: ignored */
+
+    {
+        static GLfloat tiny[3][2] = {{0.5f, 0.5f}, {0.5000005f, 0.5f}, {0.5f, 0.5000005f}};
+        static GLfloat sliver[3][2] = {{0.2f, 0.5f}, {0.8f, 0.5000001f}, {0.5f, 0.5000002f}};
+        static GLfloat repeated[7][2] = {{0.2f, 0.2f}, {0.2f, 0.2f}, {0.8f, 0.2f}, {0.8f, 0.2f},
+                                         {0.8f, 0.8f}, {0.2f, 0.8f}, {0.2f, 0.8f}};
+        static GLfloat on_grid[4][2] = {{0.25f, 0.25f}, {0.75f, 0.25f}, {0.75f, 0.75f}, {0.25f, 0.75f}};
+        static GLfloat round[250][2];
+        int i, lines = 0;
+        for (i = 0; i < 250; i++) {
+            round[i][0] = 0.5f + 0.45f * (float)cos(i * 6.2831853 / 250);
+            round[i][1] = 0.5f + 0.45f * (float)sin(i * 6.2831853 / 250);
+        }
+        nb = gluNewNurbsRenderer();
+        gluNurbsProperty(nb, GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR);
+        gluNurbsCallback(nb, GLU_NURBS_VERTEX, (_GLUfuncptr)check_vertex);
+        gluNurbsProperty(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+        gluNurbsProperty(nb, GLU_U_STEP, 20);
+        gluNurbsProperty(nb, GLU_V_STEP, 20);
+        vertices = outside = 0;
+        convex_loop(nb, 3, tiny);
+        convex_loop(nb, 3, sliver);
+        convex_loop(nb, 7, repeated);
+        lines += vertices > 0;
+        vertices = 0;
+        convex_loop(nb, 4, on_grid);
+        lines += vertices > 0;
+        vertices = 0;
+        convex_loop(nb, 250, round);
+        lines += vertices > 0;
+        printf("degenerate convex loops: %d drawn, %d vertices outside\n", lines, outside);
+        gluDeleteNurbsRenderer(nb);
+    }
     printf("done\n");
     return 0;
 }

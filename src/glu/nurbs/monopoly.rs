@@ -493,13 +493,8 @@ fn interior_cusp_x(p: &Polygon, k: usize) -> bool {
 /// in v as SGI does when it finds no diagonal (not SGI's triangles).
 fn mono_opt(p: &Polygon, out: &mut Fans) {
     let cusps = (0..p.len()).filter(|&k| interior_cusp_x(p, k)).count();
-    if cusps == 0 {
-        mono_fun(p, cmp_x, out);
-    } else if cusps == 1 {
-        mono_fun(p, cmp_x, out);
-    } else {
-        mono_fun(p, cmp_y, out);
-    }
+    // With one cusp SGI first cuts along a diagonal (not done here).
+    mono_fun(p, if cusps <= 1 { cmp_x } else { cmp_y }, out);
 }
 
 /// A polygon of two-point lines through `points` (closed).
@@ -832,7 +827,7 @@ fn left_grid_indices(p: &Polygon, top: usize, first: isize, last: isize, grid: &
             let mut guard = 0;
             loop {
                 vtail = tail(p, line)[1];
-                if !(vtail > gv) || guard > p.len() {
+                if vtail.partial_cmp(&gv) != Some(std::cmp::Ordering::Greater) || guard > p.len() {
                     break;
                 }
                 max_u = max_u.max(tail(p, line)[0]);
@@ -889,7 +884,7 @@ fn right_grid_indices(p: &Polygon, top: usize, first: isize, last: isize, grid: 
             let mut guard = 0;
             loop {
                 vhead = head(p, line)[1];
-                if !(vhead > gv) || guard > p.len() {
+                if vhead.partial_cmp(&gv) != Some(std::cmp::Ordering::Greater) || guard > p.len() {
                     break;
                 }
                 min_u = min_u.min(head(p, line)[0]);

@@ -102,6 +102,15 @@ impl Border {
         }
     }
 
+    /// A rectangular trimming loop's four sides (bottom, right, top,
+    /// left, each in loop order), already sampled.
+    pub fn from_sides(sides: [Vec<Uv>; 4]) -> Border {
+        Border {
+            sides: sides.map(Some),
+            order: [BOTTOM, RIGHT, TOP, LEFT],
+        }
+    }
+
     /// Samples the sides not sampled yet at `rates`' side steps (SGI's
     /// `pwl_bottom`, `pwl_right`, `pwl_top`, `pwl_left`).
     pub fn tessellate(&mut self, s: [f32; 2], t: [f32; 2], rates: &PatchRates) {

@@ -375,7 +375,8 @@ pub fn draw(sink: &mut dyn Sink, settings: &Settings, maps: &[SurfaceMap], trims
                     }
                 };
                 let n = [lines(s[1] - s[0], step[0], 2.0), lines(t[1] - t[0], step[1], 1.0)];
-                if !monotone_region(sink, &pm, &loops, s, t, step) {
+                let linear = [vertex.order[0] == 2, vertex.order[1] == 2];
+                if !monotone_region(sink, &pm, &loops, [s, t], step, linear) {
                     let cut = with_cuts(&loops, &trim_arcs.irregular_s());
                     trimmed(sink, &pm, &cut, s, t, n);
                 }
@@ -857,9 +858,9 @@ fn monotone_region(
     sink: &mut dyn Sink,
     maps: &PatchMaps,
     loops: &[Vec<[f32; 2]>],
-    s: [f32; 2],
-    t: [f32; 2],
+    [s, t]: [[f32; 2]; 2],
     step: [f32; 2],
+    linear: [bool; 2],
 ) -> bool {
     let [l] = loops else {
         return false;
@@ -900,6 +901,13 @@ fn monotone_region(
     } else {
         2 + (height / dv).min(MAX_STEPS) as usize
     };
+    if let Some(sides) = rectangle_sides(l, lo, hi) {
+        // SGI's `is_rect` loop: its rectangle triangulation.
+        let emit = |sink: &mut dyn Sink, u: f32, v: f32| maps.emit(sink, u, v);
+        let border = slicer::Border::from_sides(sides);
+        slicer::slice(sink, &emit, &border, [lo[0], hi[0]], [lo[1], hi[1]], step, linear);
+        return true;
+    }
     let grid = monopoly::Grid::new(nu, nv, [lo[0], hi[0]], [lo[1], hi[1]]);
     let polygon: monopoly::Polygon = (0..n).map(|k| vec![l[k], l[(k + 1) % n]]).collect();
     let Some((fans, blocks)) = monopoly::sample(&polygon, &grid) else {
@@ -932,6 +940,37 @@ fn monotone_region(
         }
     }
     true
+}
+
+/// The sides of a loop that runs round its bounding box `lo`..`hi`
+/// counter-clockwise, every edge along it: bottom, right, top, left, each
+/// from corner to corner in loop order.
+fn rectangle_sides(l: &[[f32; 2]], lo: [f32; 2], hi: [f32; 2]) -> Option<[Vec<[f32; 2]>; 4]> {
+    let n = l.len();
+    let start = l.iter().position(|&p| p == lo)?;
+    let corners = [lo, [hi[0], lo[1]], hi, [lo[0], hi[1]]];
+    let mut sides: [Vec<[f32; 2]>; 4] = Default::default();
+    let mut side = 0;
+    sides[0].push(lo);
+    for k in 1..=n {
+        let p = l[(start + k) % n];
+        // Each side stays on its line of the box.
+        let on = match side {
+            0 => p[1] == lo[1],
+            1 => p[0] == hi[0],
+            2 => p[1] == hi[1],
+            _ => p[0] == lo[0],
+        };
+        if !on {
+            return None;
+        }
+        sides[side].push(p);
+        if side < 3 && p == corners[side + 1] {
+            side += 1;
+            sides[side].push(p);
+        }
+    }
+    (side == 3 && sides.iter().all(|s| s.len() >= 2)).then_some(sides)
 }
 
 /// Points of the parameter plane as line strips.

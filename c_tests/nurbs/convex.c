@@ -1,0 +1,65 @@
+/* Prints every GLU NURBS tessellator-mode callback for a bicubic patch
+ * trimmed to one convex counter-clockwise loop inside its domain: a
+ * rectangle (SGI's rectangle triangulation), a triangle, a hexagon, a
+ * pentagon with a horizontal top edge and a 200-gon (SGI's monotone-
+ * polygon triangulation over the loop's own grid), under path length 20
+ * and 7 and domain distance 6 by 4 and 13 by 17. Built against SGI's GLU
+ * (the system's) and softgl's; tests/nurbs.rs compares the traces line for
+ * line. */
+#include "trace.h"
+static GLUnurbs *nb;
+static float cubic_knots[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+static void loop(const char *name, int count, GLfloat (*pts)[2])
+{
+    GLfloat l[300][2]; int i;
+    for (i = 0; i < count; i++) { l[i][0] = pts[i][0]; l[i][1] = pts[i][1]; }
+    l[count][0] = pts[0][0]; l[count][1] = pts[0][1];
+    printf(" %s\n", name);
+    gluBeginSurface(nb);
+    gluNurbsSurface(nb, 8, cubic_knots, 8, cubic_knots, 12, 3, &patch[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+    gluBeginTrim(nb);
+    gluPwlCurve(nb, count + 1, &l[0][0], 2, GLU_MAP1_TRIM_2);
+    gluEndTrim(nb);
+    gluEndSurface(nb);
+}
+static void cases(void)
+{
+    static GLfloat rect[4][2] = {{0.25f, 0.3f}, {0.8f, 0.3f}, {0.8f, 0.7f}, {0.25f, 0.7f}};
+    static GLfloat hex[6][2] = {{0.4f, 0.1f}, {0.7f, 0.15f}, {0.9f, 0.5f}, {0.65f, 0.88f}, {0.3f, 0.8f}, {0.12f, 0.45f}};
+    static GLfloat tri[3][2] = {{0.1f, 0.1f}, {0.9f, 0.3f}, {0.3f, 0.85f}};
+    static GLfloat flat_top[5][2] = {{0.5f, 0.1f}, {0.85f, 0.4f}, {0.8f, 0.7f}, {0.2f, 0.7f}, {0.15f, 0.4f}};
+    static GLfloat round[200][2];
+    int i;
+    for (i = 0; i < 200; i++) {
+        round[i][0] = 0.5f + 0.4f * (float)cos(i * 6.2831853 / 200);
+        round[i][1] = 0.5f + 0.4f * (float)sin(i * 6.2831853 / 200);
+    }
+    loop("rect", 4, rect);
+    loop("hexagon", 6, hex);
+    loop("triangle", 3, tri);
+    loop("flat top", 5, flat_top);
+    loop("round", 200, round);
+}
+int main(void)
+{
+    begin_trace();
+    nb = new_tessellator();
+    printf("path length 20\n");
+    gluNurbsProperty(nb, GLU_SAMPLING_TOLERANCE, 20);
+    cases();
+    printf("path length 7\n");
+    gluNurbsProperty(nb, GLU_SAMPLING_TOLERANCE, 7);
+    cases();
+    gluDeleteNurbsRenderer(nb);
+    nb = new_tessellator();
+    printf("domain distance 6 by 4\n");
+    gluNurbsProperty(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    gluNurbsProperty(nb, GLU_U_STEP, 6);
+    gluNurbsProperty(nb, GLU_V_STEP, 4);
+    cases();
+    printf("domain distance 13 by 17\n");
+    gluNurbsProperty(nb, GLU_U_STEP, 13);
+    gluNurbsProperty(nb, GLU_V_STEP, 17);
+    cases();
+    return 0;
+}
