@@ -119,9 +119,10 @@ fn filled_convex_loops_match_sgi() {
     assert_eq!(compared, exact.len());
 }
 
-/// `c_tests/nurbs/convex.c`: one convex loop inside a bicubic patch
-/// (a rectangle, a triangle, a hexagon, a pentagon with a horizontal edge,
-/// a 200-gon) under path length and domain distance at two rates each:
+/// `c_tests/nurbs/convex.c`: one loop inside a bicubic patch that SGI
+/// does not cut (a rectangle, a triangle, a hexagon, a pentagon with a
+/// horizontal edge, a 200-gon, two non-convex loops monotone in u and v)
+/// under path length and domain distance at two rates each:
 /// SGI's rectangle triangulation and its monotone-polygon triangulation
 /// over the loop's own grid, line for line.
 #[test]
@@ -134,6 +135,7 @@ fn convex_loops_match_sgi() {
     for needed in [
         " round\n",
         " rect\n",
+        " dented\n",
         "domain distance 13 by 17\n",
         "  begin 6\n",
         "  begin 8\n",

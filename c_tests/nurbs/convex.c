@@ -1,9 +1,10 @@
 /* Prints every GLU NURBS tessellator-mode callback for a bicubic patch
- * trimmed to one convex counter-clockwise loop inside its domain: a
- * rectangle (SGI's rectangle triangulation), a triangle, a hexagon, a
- * pentagon with a horizontal top edge and a 200-gon (SGI's monotone-
- * polygon triangulation over the loop's own grid), under path length 20
- * and 7 and domain distance 6 by 4 and 13 by 17. Built against SGI's GLU
+ * trimmed to one counter-clockwise loop inside its domain that SGI does
+ * not cut (no clockwise turn at an extreme in u or v): a rectangle (SGI's
+ * rectangle triangulation), a triangle, a hexagon, a pentagon with a
+ * horizontal top edge, a 200-gon, and two non-convex loops monotone in u
+ * and v (SGI's monotone-polygon triangulation over the loop's own grid),
+ * under path length 20 and 7 and domain distance 6 by 4 and 13 by 17. Built against SGI's GLU
  * (the system's) and softgl's; tests/nurbs.rs compares the traces line for
  * line. */
 #include "trace.h"
@@ -28,6 +29,9 @@ static void cases(void)
     static GLfloat hex[6][2] = {{0.4f, 0.1f}, {0.7f, 0.15f}, {0.9f, 0.5f}, {0.65f, 0.88f}, {0.3f, 0.8f}, {0.12f, 0.45f}};
     static GLfloat tri[3][2] = {{0.1f, 0.1f}, {0.9f, 0.3f}, {0.3f, 0.85f}};
     static GLfloat flat_top[5][2] = {{0.5f, 0.1f}, {0.85f, 0.4f}, {0.8f, 0.7f}, {0.2f, 0.7f}, {0.15f, 0.4f}};
+    static GLfloat stair[6][2] = {{0.2f, 0.15f}, {0.85f, 0.2f}, {0.8f, 0.5f}, {0.55f, 0.58f}, {0.5f, 0.85f}, {0.15f, 0.6f}};
+    static GLfloat dented[8][2] = {{0.3f, 0.1f}, {0.6f, 0.12f}, {0.62f, 0.3f}, {0.9f, 0.35f},
+                                   {0.85f, 0.9f}, {0.4f, 0.88f}, {0.38f, 0.6f}, {0.1f, 0.55f}};
     static GLfloat round[200][2];
     int i;
     for (i = 0; i < 200; i++) {
@@ -39,6 +43,8 @@ static void cases(void)
     loop("triangle", 3, tri);
     loop("flat top", 5, flat_top);
     loop("round", 200, round);
+    loop("stair", 6, stair);
+    loop("dented", 8, dented);
 }
 int main(void)
 {

@@ -849,8 +849,9 @@ fn trimmed(sink: &mut dyn Sink, maps: &PatchMaps, loops: &[Vec<[f32; 2]>], s: [f
     }
 }
 
-/// A trimmed cell whose only loop is convex, counter-clockwise and
-/// strictly inside the cell: SGI cuts nothing off it and its slicer
+/// A trimmed cell whose only loop is counter-clockwise, strictly inside
+/// the cell and without a clockwise turn at an extreme in u or v (a convex
+/// loop, or one monotone both ways): SGI cuts nothing off it and its slicer
 /// triangulates the loop over a grid spanning the loop's bounding box
 /// (`Slicer::slice_new` → `sampleMonoPoly`), fans first, then the whole
 /// cells. Returns false (nothing drawn) for any other cell.
@@ -873,9 +874,16 @@ fn monotone_region(
         .iter()
         .all(|p| s[0] < p[0] && p[0] < s[1] && t[0] < p[1] && p[1] < t[1]);
     let turn = |a: [f32; 2], b: [f32; 2], c: [f32; 2]| (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
-    let convex = (0..n).all(|k| turn(l[(k + n - 1) % n], l[k], l[(k + 1) % n]) >= 0.0);
+    // SGI cuts a loop where it turns clockwise at an extreme in u or v
+    // (`findIrregularS`/`findIrregularT`); a loop without such a vertex
+    // goes to the slicer whole.
+    let uncut = (0..n).all(|k| {
+        let (a, b, c) = (l[(k + n - 1) % n], l[k], l[(k + 1) % n]);
+        let extreme = |i: usize| (b[i] <= a[i] && b[i] <= c[i]) || (b[i] >= a[i] && b[i] >= c[i]);
+        turn(a, b, c) >= 0.0 || !(extreme(0) || extreme(1))
+    });
     let twice_area: f32 = (0..n).map(|k| turn([0.0, 0.0], l[k], l[(k + 1) % n])).sum();
-    if !(inside && convex && twice_area > 0.0) {
+    if !(inside && uncut && twice_area > 0.0) {
         return false;
     }
     let (mut lo, mut hi) = (l[0], l[0]);
