@@ -1,11 +1,12 @@
 //! NURBS surfaces: Bezier patches, sampled on a grid per patch.
 //!
 //! Untrimmed surfaces are SGI's exactly: its domain-distance grid of quad
-//! strips, or its sampled cells (`slicer.rs`). Trimmed surfaces keep the
-//! grid cells inside the trimming loops (sampled as SGI samples them,
-//! `trim.rs`) as quad strips and hand the band between those cells and
-//! the loops to the GLU tessellator (the shape is SGI's; its triangulation
-//! of trimmed regions is not). `GLU_OUTLINE_PATCH` draws SGI's sampled
+//! strips, or its sampled cells (`slicer.rs`). A trimmed cell with one
+//! loop SGI does not cut is SGI's too (`monopoly.rs`, or the rectangle
+//! case of `slicer.rs`). Other trimmed cells keep the grid cells inside
+//! the trimming loops (sampled as SGI samples them, `trim.rs`) as quad
+//! strips and hand the band between those cells and the loops to the GLU
+//! tessellator (the shape is SGI's; its triangulation of them is not). `GLU_OUTLINE_PATCH` draws SGI's sampled
 //! borders and trimming arcs.
 
 use super::monopoly;
