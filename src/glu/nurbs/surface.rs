@@ -1,11 +1,12 @@
 //! NURBS surfaces: Bezier patches, sampled on a grid per patch.
 //!
 //! Untrimmed surfaces are SGI's exactly: its domain-distance grid of quad
-//! strips, or its sampled cells (`slicer.rs`). Trimmed surfaces keep the
-//! grid cells inside the trimming loops (sampled as SGI samples them,
-//! `trim.rs`) as quad strips and hand the band between those cells and
-//! the loops to the GLU tessellator (the shape is SGI's; its triangulation
-//! of trimmed regions is not). `GLU_OUTLINE_PATCH` draws SGI's sampled
+//! strips, or its sampled cells (`slicer.rs`). A trimmed cell with one
+//! loop SGI does not cut is SGI's too (`monopoly.rs`, or the rectangle
+//! case of `slicer.rs`). Other trimmed cells keep the grid cells inside
+//! the trimming loops (sampled as SGI samples them, `trim.rs`) as quad
+//! strips and hand the band between those cells and the loops to the GLU
+//! tessellator (the shape is SGI's; its triangulation of them is not). `GLU_OUTLINE_PATCH` draws SGI's sampled
 //! borders and trimming arcs.
 
 use super::monopoly;
@@ -375,7 +376,8 @@ pub fn draw(sink: &mut dyn Sink, settings: &Settings, maps: &[SurfaceMap], trims
                     }
                 };
                 let n = [lines(s[1] - s[0], step[0], 2.0), lines(t[1] - t[0], step[1], 1.0)];
-                if !monotone_region(sink, &pm, &loops, s, t, step) {
+                let linear = [vertex.order[0] == 2, vertex.order[1] == 2];
+                if !monotone_region(sink, &pm, &loops, [s, t], step, linear) {
                     let cut = with_cuts(&loops, &trim_arcs.irregular_s());
                     trimmed(sink, &pm, &cut, s, t, n);
                 }
@@ -848,8 +850,9 @@ fn trimmed(sink: &mut dyn Sink, maps: &PatchMaps, loops: &[Vec<[f32; 2]>], s: [f
     }
 }
 
-/// A trimmed cell whose only loop is convex, counter-clockwise and
-/// strictly inside the cell: SGI cuts nothing off it and its slicer
+/// A trimmed cell whose only loop is counter-clockwise, strictly inside
+/// the cell and without a clockwise turn at an extreme in u or v (a convex
+/// loop, or one monotone both ways): SGI cuts nothing off it and its slicer
 /// triangulates the loop over a grid spanning the loop's bounding box
 /// (`Slicer::slice_new` → `sampleMonoPoly`), fans first, then the whole
 /// cells. Returns false (nothing drawn) for any other cell.
@@ -857,9 +860,9 @@ fn monotone_region(
     sink: &mut dyn Sink,
     maps: &PatchMaps,
     loops: &[Vec<[f32; 2]>],
-    s: [f32; 2],
-    t: [f32; 2],
+    [s, t]: [[f32; 2]; 2],
     step: [f32; 2],
+    linear: [bool; 2],
 ) -> bool {
     let [l] = loops else {
         return false;
@@ -872,9 +875,16 @@ fn monotone_region(
         .iter()
         .all(|p| s[0] < p[0] && p[0] < s[1] && t[0] < p[1] && p[1] < t[1]);
     let turn = |a: [f32; 2], b: [f32; 2], c: [f32; 2]| (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
-    let convex = (0..n).all(|k| turn(l[(k + n - 1) % n], l[k], l[(k + 1) % n]) >= 0.0);
+    // SGI cuts a loop where it turns clockwise at an extreme in u or v
+    // (`findIrregularS`/`findIrregularT`); a loop without such a vertex
+    // goes to the slicer whole.
+    let uncut = (0..n).all(|k| {
+        let (a, b, c) = (l[(k + n - 1) % n], l[k], l[(k + 1) % n]);
+        let extreme = |i: usize| (b[i] <= a[i] && b[i] <= c[i]) || (b[i] >= a[i] && b[i] >= c[i]);
+        turn(a, b, c) >= 0.0 || !(extreme(0) || extreme(1))
+    });
     let twice_area: f32 = (0..n).map(|k| turn([0.0, 0.0], l[k], l[(k + 1) % n])).sum();
-    if !(inside && convex && twice_area > 0.0) {
+    if !(inside && uncut && twice_area > 0.0) {
         return false;
     }
     let (mut lo, mut hi) = (l[0], l[0]);
@@ -900,6 +910,13 @@ fn monotone_region(
     } else {
         2 + (height / dv).min(MAX_STEPS) as usize
     };
+    if let Some(sides) = rectangle_sides(l, lo, hi) {
+        // SGI's `is_rect` loop: its rectangle triangulation.
+        let emit = |sink: &mut dyn Sink, u: f32, v: f32| maps.emit(sink, u, v);
+        let border = slicer::Border::from_sides(sides);
+        slicer::slice(sink, &emit, &border, [lo[0], hi[0]], [lo[1], hi[1]], step, linear);
+        return true;
+    }
     let grid = monopoly::Grid::new(nu, nv, [lo[0], hi[0]], [lo[1], hi[1]]);
     let polygon: monopoly::Polygon = (0..n).map(|k| vec![l[k], l[(k + 1) % n]]).collect();
     let Some((fans, blocks)) = monopoly::sample(&polygon, &grid) else {
@@ -932,6 +949,37 @@ fn monotone_region(
         }
     }
     true
+}
+
+/// The sides of a loop that runs round its bounding box `lo`..`hi`
+/// counter-clockwise, every edge along it: bottom, right, top, left, each
+/// from corner to corner in loop order.
+fn rectangle_sides(l: &[[f32; 2]], lo: [f32; 2], hi: [f32; 2]) -> Option<[Vec<[f32; 2]>; 4]> {
+    let n = l.len();
+    let start = l.iter().position(|&p| p == lo)?;
+    let corners = [lo, [hi[0], lo[1]], hi, [lo[0], hi[1]]];
+    let mut sides: [Vec<[f32; 2]>; 4] = Default::default();
+    let mut side = 0;
+    sides[0].push(lo);
+    for k in 1..=n {
+        let p = l[(start + k) % n];
+        // Each side stays on its line of the box.
+        let on = match side {
+            0 => p[1] == lo[1],
+            1 => p[0] == hi[0],
+            2 => p[1] == hi[1],
+            _ => p[0] == lo[0],
+        };
+        if !on {
+            return None;
+        }
+        sides[side].push(p);
+        if side < 3 && p == corners[side + 1] {
+            side += 1;
+            sides[side].push(p);
+        }
+    }
+    (side == 3 && sides.iter().all(|s| s.len() >= 2)).then_some(sides)
 }
 
 /// Points of the parameter plane as line strips.
