@@ -302,3 +302,64 @@ impl Context {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn vertex(x: f32) -> Compiled {
+        Compiled::Vertex([x, 0.0, 0.0])
+    }
+
+    fn run(commands: Vec<Compiled>) -> Vec<Compiled> {
+        let mut b = BlockBuilder::default();
+        commands.into_iter().for_each(|c| b.add(c));
+        let mut out = Vec::new();
+        b.finish_into(&mut out);
+        out
+    }
+
+    #[test]
+    fn a_short_run_stays_commands() {
+        let out = run((0..MIN_BLOCK_VERTICES - 1).map(|i| vertex(i as f32)).collect());
+        assert_eq!(out.len(), MIN_BLOCK_VERTICES - 1);
+        assert!(out.iter().all(|c| matches!(c, Compiled::Vertex(_))));
+    }
+
+    #[test]
+    fn a_block_keeps_what_each_vertex_is_drawn_with() {
+        // The normal is set once, before the third vertex; the colour at
+        // every vertex but the last value after them; texture coordinates
+        // never; one vertex has w = 2.
+        let mut commands = Vec::new();
+        for i in 0..20 {
+            if i == 2 {
+                commands.push(Compiled::Normal([0.0, 1.0, 0.0]));
+            }
+            commands.push(Compiled::Color([i as f32, 0.0, 0.0]));
+            commands.push(match i {
+                5 => Compiled::attribute(Attribute::Vertex, [5.0, 0.0, 0.0, 2.0]),
+                _ => vertex(i as f32),
+            });
+        }
+        commands.push(Compiled::attribute(Attribute::Color, [9.0, 9.0, 9.0, 0.5]));
+        let out = run(commands);
+        let [Compiled::Block(b)] = &out[..] else {
+            panic!("one block")
+        };
+        assert_eq!(b.count, 20);
+        assert_eq!(b.position.at(5), [5.0, 0.0, 0.0, 2.0]);
+        assert_eq!(b.position.at(6), [6.0, 0.0, 0.0, 1.0]);
+        let color = b.color.as_ref().unwrap();
+        assert_eq!(
+            (color.first, color.at(7), color.last),
+            (0, [7.0, 0.0, 0.0, 1.0], [9.0, 9.0, 9.0, 0.5])
+        );
+        assert!(color.w.is_none(), "every alpha drawn is 1");
+        let normal = b.normal.as_ref().unwrap();
+        assert_eq!(normal.first, 2);
+        assert_eq!(normal.xyz.len(), 1, "the same normal is kept once");
+        assert_eq!(normal.at(19), [0.0, 1.0, 0.0, 1.0]);
+        assert!(b.texcoord.is_none());
+    }
+}
