@@ -571,7 +571,7 @@ impl Context {
             self.run_vertex_batch();
             let d = Arc::new(derive(&self.state, &self.fb, &self.options));
             if let Some(b) = self.begin.as_mut() {
-                self.vertex_batch.start(&d.vertex);
+                self.vertex_batch.start(&d.vertex, self.assembler.mode == Mode::Points);
                 b.derived = d;
             }
         }
@@ -656,7 +656,7 @@ impl Context {
             && !(setup.lighting.is_some() && self.state.lighting.color_material.enabled)
             && self.small_primitives < 2;
         if batched {
-            self.vertex_batch.start(setup);
+            self.vertex_batch.start(setup, mode == Mode::Points);
         }
         self.assembler.restart(mode, derived.raster.flat_first);
         self.begin = Some(Begin {

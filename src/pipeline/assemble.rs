@@ -186,7 +186,8 @@ impl Assembler {
         self.count += 1;
         let slot = &mut self.ring[i % 4];
         make(slot);
-        if i == 0 {
+        // Only loops, fans and polygons go back to their first vertex.
+        if i == 0 && matches!(self.mode, Mode::LineLoop | Mode::TriangleFan | Mode::Polygon) {
             self.first = *slot;
         }
         let ring = &self.ring;

@@ -67,11 +67,16 @@ struct Needs {
     fog_coord: bool,
     /// The units whose current coordinates are kept.
     units: u8,
+    /// Anything beyond the position, colour and unit 0's coordinates (one
+    /// test per vertex for the unlit case).
+    more: bool,
 }
 
 /// The vertices of a primitive not yet processed, as a struct of arrays.
 pub struct VertexBatch {
     lanes: usize,
+    /// The vertices are drawn as points (see [`Self::points_outside`]).
+    points: bool,
     /// The batch is processed by the scalar path (it is small).
     scalar: bool,
     entries: [Entry; CAPACITY],
@@ -116,6 +121,7 @@ impl VertexBatch {
         let zero = [0.0; CAPACITY];
         Box::new(VertexBatch {
             lanes: 0,
+            points: false,
             scalar: false,
             entries: [Entry::Lane(0); CAPACITY],
             len: 0,
@@ -143,17 +149,24 @@ impl VertexBatch {
         })
     }
 
-    /// Empties the batch for vertices processed by `setup`.
-    pub fn start(&mut self, setup: &VertexSetup) {
+    /// Empties the batch for vertices processed by `setup`; `points`: they
+    /// are drawn as `GL_POINTS`.
+    pub fn start(&mut self, setup: &VertexSetup, points: bool) {
         self.clear();
+        self.points = points;
         let lit = setup.lighting.is_some();
         let texgen = setup.tex_units.iter().any(|u| u.texgen.is_some());
-        self.needs = Needs {
+        let needs = Needs {
             normal: lit || texgen,
             color: !lit || setup.per_pixel,
             secondary: !lit && setup.color_sum,
             fog_coord: setup.fog && setup.fog_from_coord,
             units: setup.tex_mask,
+            more: false,
+        };
+        self.needs = Needs {
+            more: needs.normal || needs.secondary || needs.fog_coord || needs.units & !1 != 0,
+            ..needs
         };
     }
 
@@ -161,9 +174,10 @@ impl VertexBatch {
         self.len == 0
     }
 
-    /// No room for another vertex.
+    /// No room for another vertex (there are never more lanes than
+    /// vertices).
     pub fn is_full(&self) -> bool {
-        self.len == CAPACITY || self.lanes == CAPACITY
+        self.len >= CAPACITY
     }
 
     fn clear(&mut self) {
@@ -185,24 +199,16 @@ impl VertexBatch {
         for (c, v) in self.object.iter_mut().zip(object.to_array()) {
             c[k] = v;
         }
-        if n.normal {
-            for (c, v) in self.normal.iter_mut().zip(current.normal.to_array()) {
-                c[k] = v;
-            }
-        }
         if n.color {
             for (c, v) in self.color.iter_mut().zip(current.color.to_array()) {
                 c[k] = v;
             }
         }
-        if n.secondary {
-            self.secondary[k] = current.secondary_color;
+        if n.units & 1 != 0 {
+            self.texcoord[0][k] = current.texcoord[0];
         }
-        if n.fog_coord {
-            self.fog_coord[k] = current.fog_coord;
-        }
-        for u in live_units(n.units) {
-            self.texcoord[u][k] = current.texcoord[u];
+        if n.more {
+            self.push_more(k, current);
         }
         self.edge[k] = current.edge_flag;
         self.element[k] = element.unwrap_or(usize::MAX);
@@ -212,6 +218,26 @@ impl VertexBatch {
         self.entries[self.len] = Entry::Lane(k as u8);
         self.lanes += 1;
         self.len += 1;
+    }
+
+    /// The attributes of lane `k` beyond its position and colour.
+    #[inline(always)]
+    fn push_more(&mut self, k: usize, current: &CurrentAttribs) {
+        let n = self.needs;
+        if n.normal {
+            for (c, v) in self.normal.iter_mut().zip(current.normal.to_array()) {
+                c[k] = v;
+            }
+        }
+        if n.secondary {
+            self.secondary[k] = current.secondary_color;
+        }
+        if n.fog_coord {
+            self.fog_coord[k] = current.fog_coord;
+        }
+        for u in live_units(n.units & !1) {
+            self.texcoord[u][k] = current.texcoord[u];
+        }
     }
 
     /// Adds element `index` again if this batch already holds it: true
@@ -291,6 +317,24 @@ impl VertexBatch {
             & z.abs().simd_le(w)
             & x.abs().simd_le(bound(setup.guard.0))
             & y.abs().simd_le(bound(setup.guard.1));
+        // The tests of `clip::point_visible` that can fail for a finite
+        // point, with the same comparisons: where one fails, so does it.
+        let xy_in = x.abs().simd_le(w) & y.abs().simd_le(w);
+        let z_in = z.abs().simd_le(w);
+        let lanes = |m: f32x8| u64::from(!(m.to_bitmask() as u8)) << start;
+        self.outside_xy |= lanes(xy_in);
+        self.outside_z |= lanes(z_in);
+        let bits = inside.to_bitmask();
+        for (i, flag) in self.inside[start..start + LANES].iter_mut().enumerate() {
+            *flag = bits & (1 << i) != 0;
+        }
+        // Window positions are read only for a vertex inside (`write`),
+        // and never for a point outside the view volume (the context does
+        // not write it).
+        let points_outside = self.points && (!xy_in.to_bitmask() as u8) == u8::MAX;
+        if bits == 0 || points_outside {
+            return;
+        }
         let vp = &setup.viewport;
         let inv_w = f32x8::ONE / w;
         let z01 = f32x8::splat(vp.oz) + f32x8::splat(vp.sz) * (z * inv_w);
@@ -306,17 +350,6 @@ impl VertexBatch {
             let t = t.simd_gt(limit).bitselect(limit, t);
             self.snap[axis][start..start + LANES].copy_from_slice(&t.round_int().to_array());
         }
-        let bits = inside.to_bitmask();
-        for (i, flag) in self.inside[start..start + LANES].iter_mut().enumerate() {
-            *flag = bits & (1 << i) != 0;
-        }
-        // The tests of `clip::point_visible` that can fail for a finite
-        // point, with the same comparisons: where one fails, so does it.
-        let xy_in = x.abs().simd_le(w) & y.abs().simd_le(w);
-        let z_in = z.abs().simd_le(w);
-        let lanes = |m: f32x8| u64::from(!(m.to_bitmask() as u8)) << start;
-        self.outside_xy |= lanes(xy_in);
-        self.outside_z |= lanes(z_in);
     }
 
     /// Which of the batch's vertices (bit i: the i-th in order) lie outside
