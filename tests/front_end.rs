@@ -218,6 +218,7 @@ impl Rng {
 mod random_scenes {
     use super::*;
     use softgl::abi::glext::{GL_COLOR_SUM, GL_FOG_COORDINATE, GL_FOG_COORDINATE_SOURCE};
+    use softgl::abi::glext_ext::GL_DEPTH_CLAMP;
     use softgl::ffi::boundary::with_current;
     use softgl::ffi::gl::attrib::glEdgeFlag;
     use softgl::ffi::gl::attribs::{glColor4f, glNormal3f, glTexCoord4f, glVertex4f};
@@ -264,9 +265,19 @@ mod random_scenes {
         material: Option<[f32; 4]>,
     }
 
+    /// What the scenes draw.
+    #[derive(Clone, Copy, PartialEq)]
+    enum Scenes {
+        /// Any mode, positions about the view volume.
+        Any,
+        /// Points, most of them outside the view volume (in x, y or depth),
+        /// now and then with depth clamping: what the batch culls in lanes.
+        FarPoints,
+    }
+
     /// Sets up random state from `r` (lights, materials, fog, texturing,
     /// clip planes, shading) and returns the vertices, the mode and the feed.
-    fn random_state(r: &mut Rng) -> (Vec<Attribs>, GLenum, Feed) {
+    fn random_state(r: &mut Rng, scenes: Scenes) -> (Vec<Attribs>, GLenum, Feed) {
         glEnable(GL_DEPTH_TEST);
         glMatrixMode(GL_PROJECTION);
         glLoadIdentity();
@@ -396,7 +407,17 @@ mod random_scenes {
         if r.chance(0.3) {
             glShadeModel(GL_FLAT);
         }
-        let mode = MODES[r.pick(MODES.len())];
+        let mut mode = MODES[r.pick(MODES.len())];
+        let spread = match scenes {
+            Scenes::Any => 1.0,
+            Scenes::FarPoints => {
+                mode = GL_POINTS;
+                if r.chance(0.3) {
+                    glEnable(GL_DEPTH_CLAMP);
+                }
+                r.f(1.5, 6.0)
+            }
+        };
         let feed = [Feed::Immediate, Feed::Elements, Feed::List][r.pick(3)];
         let count = 1 + r.pick(200);
         // Now and then a value at the extremes: infinite, NaN, huge, or a
@@ -411,9 +432,9 @@ mod random_scenes {
         let vertices = (0..count)
             .map(|_| Attribs {
                 position: [
-                    odd(r, -1.5, 1.5),
-                    r.f(-1.5, 1.5),
-                    r.f(-1.5, 1.5),
+                    odd(r, -1.5, 1.5) * spread,
+                    r.f(-1.5, 1.5) * spread,
+                    r.f(-1.5, 1.5) * spread,
                     if r.chance(0.1) { r.f(0.5, 2.0) } else { 1.0 },
                 ],
                 color: r.color(),
@@ -500,11 +521,11 @@ mod random_scenes {
     /// Scene `seed` rendered with the batched or the scalar front end: the
     /// pixels, the feedback values (window position, colour and texture
     /// coordinates of every vertex, as bits) and the vertices batched.
-    fn render(seed: u64, scalar: bool) -> (Vec<u8>, Vec<u32>, u64) {
+    fn render(seed: u64, scalar: bool, scenes: Scenes) -> (Vec<u8>, Vec<u32>, u64) {
         let (ctx, buffer) = current_context();
         with_current("test", (), |os| os.gl.set_scalar_front_end(scalar));
         let mut r = Rng(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1);
-        let (vertices, mode, feed) = random_state(&mut r);
+        let (vertices, mode, feed) = random_state(&mut r, scenes);
         let draw_seed = r.next();
         glClearColor(0.1, 0.1, 0.1, 1.0);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -528,8 +549,8 @@ mod random_scenes {
     fn the_batched_front_end_gives_the_bytes_of_the_scalar_one() {
         let (mut batched_scenes, mut drawn) = (0, 0);
         for seed in 0..300 {
-            let (pixels, feedback, batched) = render(seed, false);
-            let (scalar_pixels, scalar_feedback, none) = render(seed, true);
+            let (pixels, feedback, batched) = render(seed, false, Scenes::Any);
+            let (scalar_pixels, scalar_feedback, none) = render(seed, true, Scenes::Any);
             assert_eq!(none, 0, "seed {seed}: the scalar path batched vertices");
             assert!(pixels == scalar_pixels, "seed {seed}: the pictures differ");
             assert!(feedback == scalar_feedback, "seed {seed}: the feedback differs");
@@ -540,5 +561,27 @@ mod random_scenes {
         // material) and draw something.
         assert!(batched_scenes > 200, "{batched_scenes} scenes batched");
         assert!(drawn > 200, "{drawn} scenes drew something");
+    }
+
+    /// Points outside the view volume are culled by the batch's clip tests
+    /// in lanes, never written or clipped one by one: the same points are
+    /// drawn and fed back as by the scalar path, which clips each.
+    #[test]
+    fn points_outside_the_view_volume_are_culled_as_the_scalar_path_clips_them() {
+        let (mut batched_scenes, mut drawn, mut culled) = (0, 0, 0);
+        for seed in 0..120 {
+            let (pixels, feedback, batched) = render(seed, false, Scenes::FarPoints);
+            let (scalar_pixels, scalar_feedback, _) = render(seed, true, Scenes::FarPoints);
+            assert!(pixels == scalar_pixels, "seed {seed}: the pictures differ");
+            assert!(feedback == scalar_feedback, "seed {seed}: the feedback differs");
+            // GL_4D_COLOR_TEXTURE: a point token and 12 values.
+            let points = feedback.len() / 13;
+            batched_scenes += usize::from(batched > 0);
+            drawn += usize::from(points > 0);
+            culled += usize::from(batched > 0 && (points as u64) < batched / 2);
+        }
+        assert!(batched_scenes > 80, "{batched_scenes} scenes batched");
+        assert!(drawn > 40, "{drawn} scenes drew a point");
+        assert!(culled > 40, "{culled} scenes lost most points to clipping");
     }
 }
