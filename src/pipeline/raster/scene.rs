@@ -23,10 +23,12 @@
 //! back, so batches are shaded one after another in the order drawn, each
 //! exactly as a synchronous flush shades it: the bytes are the same for any
 //! number of threads. At most two scenes' triangles exist at a time. The
-//! worker is a thread started per batch (a batch is milliseconds of
-//! shading; starting a thread, tens of microseconds) and joined when the
-//! batch is waited for, at the latest when the scene is dropped.
+//! worker is one thread per scene, started with its first batch and kept
+//! for the next ones (a program with small scenes hands over hundreds a
+//! frame, and starting a thread costs tens of microseconds), joined when
+//! the scene is dropped.
 
+use std::collections::VecDeque;
 use std::panic::{AssertUnwindSafe, catch_unwind, resume_unwind};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard, OnceLock};
@@ -96,7 +98,10 @@ struct Batch {
     fragments: Vec<FragmentSetup>,
     /// Indices into `triangles`, per band.
     bands: Vec<Vec<u32>>,
+    /// Rows per band: a power of two, `1 << band_shift` (binning a
+    /// triangle is then a shift, not a division).
     band_height: usize,
+    band_shift: u32,
     /// The work binned since the last flush (see [`PARALLEL_WORK`]).
     work: u64,
     /// The texel bytes of the textures in `fragments`, counted once per
@@ -166,10 +171,86 @@ struct Handoff {
 /// A batch being shaded on the worker thread.
 struct InFlight {
     handoff: Arc<Handoff>,
-    worker: JoinHandle<()>,
-    /// The process that started the worker (a forked child has no worker).
+    /// The process that handed it over (a forked child has no worker).
     pid: u32,
     layout: Layout,
+}
+
+/// A batch for the worker: where it is, how it is laid out, its threads.
+type Order = (Arc<Handoff>, Layout, Threads);
+
+/// The batches handed to a scene's worker, in order, and whether the scene
+/// is gone (the worker then returns).
+#[derive(Default)]
+struct Orders {
+    state: Mutex<(VecDeque<Order>, bool)>,
+    wake: Condvar,
+}
+
+/// A scene's worker thread, kept between batches.
+struct Worker {
+    orders: Arc<Orders>,
+    thread: JoinHandle<()>,
+    /// The process that started it: a forked child has none of its
+    /// parent's threads and starts its own.
+    pid: u32,
+}
+
+impl Worker {
+    fn start() -> Option<Worker> {
+        let orders = Arc::new(Orders::default());
+        let theirs = Arc::clone(&orders);
+        let thread = std::thread::Builder::new()
+            .name("softgl-raster".into())
+            .spawn(move || serve(&theirs))
+            .ok()?;
+        Some(Worker {
+            orders,
+            thread,
+            pid: std::process::id(),
+        })
+    }
+
+    fn send(&self, order: Order) {
+        lock(&self.orders.state).0.push_back(order);
+        self.orders.wake.notify_one();
+    }
+
+    /// Tells the worker to return once its orders are done, and joins it
+    /// (in the process that started it: a forked child leaves it be, its
+    /// locks may be held by a thread the child does not have).
+    fn stop(self) {
+        if self.pid != std::process::id() {
+            std::mem::forget(self);
+            return;
+        }
+        lock(&self.orders.state).1 = true;
+        self.orders.wake.notify_one();
+        let _ = self.thread.join();
+    }
+}
+
+/// The worker's loop: shades the batches handed to it, in order, until its
+/// scene is gone.
+fn serve(orders: &Orders) {
+    loop {
+        let next = {
+            let mut state = lock(&orders.state);
+            loop {
+                if let Some(order) = state.0.pop_front() {
+                    break Some(order);
+                }
+                if state.1 {
+                    break None;
+                }
+                state = orders.wake.wait(state).unwrap_or_else(|e| e.into_inner());
+            }
+        };
+        let Some((handoff, layout, threads)) = next else {
+            return;
+        };
+        work(&handoff, layout, threads);
+    }
 }
 
 /// The batches being shaded in this process, for `fork` (see
@@ -198,10 +279,8 @@ pub struct Scene {
     spare: Option<Batch>,
     /// The batch being shaded beside the program, if any.
     in_flight: Option<InFlight>,
-    /// Workers whose batch the program's thread took back before they
-    /// started (see `finish_in_flight`), with the process that started
-    /// each: joined when the scene is dropped.
-    idle_workers: Vec<(JoinHandle<()>, u32)>,
+    /// The thread that shades batches beside the program, once one was.
+    worker: Option<Worker>,
     /// Threads a flush may use (1: shade on the calling thread only, and
     /// never beside the program).
     threads: usize,
@@ -222,14 +301,8 @@ impl Drop for Scene {
     /// No worker outlives its scene (nor its context).
     fn drop(&mut self) {
         self.finish_in_flight();
-        let here = std::process::id();
-        for (worker, pid) in self.idle_workers.drain(..) {
-            if pid == here {
-                let _ = worker.join();
-            } else {
-                // A forked child: the thread is the parent's.
-                std::mem::forget(worker);
-            }
+        if let Some(worker) = self.worker.take() {
+            worker.stop();
         }
     }
 }
@@ -370,7 +443,7 @@ impl Scene {
             batch: Batch::default(),
             spare: None,
             in_flight: None,
-            idle_workers: Vec::new(),
+            worker: None,
             threads: threads.clamp(1, MAX_THREADS),
             parallel_work: configured_parallel_work(),
             stipple_counter: 0,
@@ -431,12 +504,14 @@ impl Scene {
         }
         if batch.bands.is_empty() {
             let row_bytes = (fb.width * 4).max(1);
-            batch.band_height = (BAND_BYTES / row_bytes).clamp(4, 64);
+            let rows = (BAND_BYTES / row_bytes).clamp(4, 64);
+            batch.band_shift = rows.ilog2();
+            batch.band_height = 1 << batch.band_shift;
             batch.bands = vec![Vec::new(); fb.height.div_ceil(batch.band_height).max(1)];
         }
-        let h = batch.band_height as i32;
         let index = batch.triangles.len() as u32;
-        let (first, last) = (tri.rows.0 / h, tri.rows.1 / h);
+        // Rows are within the clip rect, so not negative.
+        let (first, last) = (tri.rows.0 >> batch.band_shift, tri.rows.1 >> batch.band_shift);
         for b in first.max(0)..=last.min(batch.bands.len() as i32 - 1) {
             batch.bands[b as usize].push(index);
         }
@@ -476,20 +551,16 @@ impl Scene {
             waiting: AtomicBool::new(false),
         });
         *lock(&OUTSTANDING) += 1;
-        let theirs = Arc::clone(&handoff);
-        let spawned = std::thread::Builder::new()
-            .name("softgl-raster".into())
-            .spawn(move || work(&theirs, layout, threads));
-        match spawned {
-            Ok(worker) => {
+        match self.worker() {
+            Some(worker) => {
+                worker.send((Arc::clone(&handoff), layout, threads));
                 self.in_flight = Some(InFlight {
                     handoff,
-                    worker,
                     pid: std::process::id(),
                     layout,
                 })
             }
-            Err(_) => {
+            None => {
                 // No worker: shade here, as a synchronous flush does.
                 settle();
                 if let Some(Job { batch, planes }) = lock(&handoff.job).take() {
@@ -525,21 +596,28 @@ impl Scene {
         }
     }
 
-    /// The finished job of the batch in flight, its worker joined.
+    /// This process's worker, started if need be; `None` when the system
+    /// refuses a thread.
+    fn worker(&mut self) -> Option<&Worker> {
+        if self.worker.as_ref().is_some_and(|w| w.pid != std::process::id()) {
+            // A forked child: the worker is the parent's.
+            self.worker.take().map(Worker::stop);
+        }
+        if self.worker.is_none() {
+            self.worker = Worker::start();
+        }
+        self.worker.as_ref()
+    }
+
+    /// The finished job of the batch in flight.
     fn finish_in_flight(&mut self) -> Option<(Job, bool)> {
-        let InFlight {
-            handoff,
-            worker,
-            pid,
-            layout,
-        } = self.in_flight.take()?;
+        let InFlight { handoff, pid, layout } = self.in_flight.take()?;
         if pid == std::process::id()
             && let Some(mut job) = lock(&handoff.job).take()
         {
-            // The worker has not started yet (it waits for a core): shade
-            // the batch here rather than wait for it to be scheduled.
-            self.idle_workers.retain(|(w, _)| !w.is_finished());
-            self.idle_workers.push((worker, pid));
+            // The worker has not taken it yet (it waits for a core): shade
+            // the batch here rather than wait for it to be scheduled (the
+            // worker finds the order empty).
             let threads = Threads {
                 start: self.threads,
                 most: self.threads,
@@ -553,9 +631,7 @@ impl Scene {
         let mut done = lock(&handoff.done);
         if pid != std::process::id() {
             // A forked child: it has no worker. The fork handler waited for
-            // the batch, so it is done; the worker's handle belongs to the
-            // parent, joining it here could wait for ever.
-            std::mem::forget(worker);
+            // the batch, so it is done.
             let finished = done.take();
             if finished.is_none() {
                 eprintln!("softgl: a batch of triangles was being shaded when the process forked; it is lost");
@@ -565,11 +641,7 @@ impl Scene {
         while done.is_none() {
             done = handoff.finished.wait(done).unwrap_or_else(|e| e.into_inner());
         }
-        let finished = done.take();
-        drop(done);
-        // The worker has handed its job back and only returns now.
-        let _ = worker.join();
-        finished
+        done.take()
     }
 
     /// Shades every binned triangle into `fb` before returning (after the
@@ -704,7 +776,7 @@ mod tests {
         // A band naming a triangle the batch does not hold: shading it
         // panics on the worker.
         scene.batch.bands = vec![vec![5]];
-        scene.batch.band_height = 4;
+        (scene.batch.band_height, scene.batch.band_shift) = (4, 2);
         scene.batch.work = u64::MAX / 2;
         scene.submit(&mut fb);
         assert!(scene.in_flight() && fb.front.is_empty());
