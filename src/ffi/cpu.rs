@@ -13,6 +13,7 @@ pub fn install() {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             crate::pipeline::fragment::install_wide_spans(avx2::picker());
+            crate::pipeline::texture::install_wide_trilinear(avx2::trilinear_kernel());
         }
     });
 }
@@ -26,6 +27,8 @@ fn baseline_only() -> bool {
 mod avx2 {
     use crate::pipeline::fragment::{FragmentSetup, Span, SpanFn, Targets, WideSpanPicker};
     use crate::pipeline::fragment_avx2::{self, Avx2Entry};
+    use crate::pipeline::texture::{self, Trilinear, TrilinearFn};
+    use wide::f32x8;
 
     /// The AVX2 span functions. Only [`picker`] hands them out, and only
     /// `install` (and the tests) call it, after checking for AVX2.
@@ -47,14 +50,117 @@ mod avx2 {
     pub(super) fn picker() -> WideSpanPicker {
         fragment_avx2::pick::<Checked>
     }
+
+    fn trilinear(args: &Trilinear<'_>) -> [f32x8; 4] {
+        // SAFETY: only reachable through `trilinear_kernel`, whose callers
+        // first check that the CPU has AVX2.
+        unsafe { texture::avx2::fixed_trilinear(args) }
+    }
+
+    /// The AVX2 fixed-point trilinear filter; call only when the CPU has
+    /// AVX2.
+    pub(super) fn trilinear_kernel() -> TrilinearFn {
+        trilinear
+    }
 }
 
 #[cfg(all(test, target_arch = "x86_64"))]
 mod tests {
     use crate::abi::gl::*;
+    use crate::abi::types::GLenum;
+    use crate::gl::texture::{BaseFormat, Target, TexImage, TextureObject};
     use crate::pipeline::fragment::{
         DepthTest, DrawTargets, FragmentSetup, Lerp, Span, SpanInterpolation, Targets, select_span_fn_with,
     };
+    use crate::pipeline::texture::TextureStage;
+    use wide::f32x8;
+
+    /// A 2D RGBA texture of `size` texels with all its mipmaps, pseudo-random
+    /// texels, trilinear (or `min`) filtering, 8-bit fixed point.
+    fn mipmapped(size: [usize; 2], min: GLenum, wrap: [GLenum; 2], rng: &mut Rng) -> TextureStage {
+        let mut o = TextureObject::default();
+        let (mut n, mut level) = (size, 0);
+        loop {
+            let mut img = TexImage::filled(n[0], n[1], 4, BaseFormat::Rgba, 0, [0; 4]).unwrap();
+            img.texels = std::sync::Arc::new((0..n[0] * n[1]).map(|_| rng.next().to_le_bytes()).collect());
+            o.set_level(level, Some(img));
+            if n == [1, 1] {
+                break;
+            }
+            level += 1;
+            n = n.map(|n| (n / 2).max(1));
+        }
+        o.params.min_filter = min;
+        o.params.mag_filter = GL_LINEAR;
+        o.params.wrap_s = wrap[0];
+        o.params.wrap_t = wrap[1];
+        let stage = TextureStage::new(Target::D2, &o, GL_MODULATE, glam::Vec4::ZERO, 0.0).unwrap();
+        assert!(stage.samples_by_8());
+        stage
+    }
+
+    #[test]
+    fn avx2_trilinear_filters_the_baseline_texels() {
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            eprintln!("no AVX2 on this CPU: nothing to compare");
+            return;
+        }
+        let kernel = super::avx2::trilinear_kernel();
+        let mut rng = Rng(0x2545_f491);
+        for min in [GL_LINEAR, GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_LINEAR] {
+            for size in [[256, 256], [16, 16], [12, 12], [64, 4], [5, 7], [1, 1], [2, 32]] {
+                for wrap in [
+                    [GL_REPEAT, GL_REPEAT],
+                    [GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE],
+                    [GL_REPEAT, GL_CLAMP_TO_EDGE],
+                    [GL_CLAMP_TO_EDGE, GL_REPEAT],
+                ] {
+                    let stage = mipmapped(size, min, wrap, &mut rng);
+                    for round in 0..400 {
+                        let coord = |rng: &mut Rng| -> [f32; 8] {
+                            match round % 4 {
+                                // Runs of neighbouring fragments, as spans have.
+                                0 | 1 => {
+                                    let (start, step) = (rng.range(-3.0, 3.0), rng.range(-0.2, 0.2));
+                                    std::array::from_fn(|k| start + step * k as f32)
+                                }
+                                // Texel edges and centres, the wrap.
+                                2 => std::array::from_fn(|_| {
+                                    let n = size[0].max(size[1]) as f32;
+                                    let i = (rng.next() % (2 * n as u32 + 3)) as f32 - 1.0;
+                                    i * 0.5 / n + rng.range(-1e-4, 1e-4)
+                                }),
+                                // Anything, infinities and NaN included.
+                                _ => std::array::from_fn(|_| match rng.next() % 8 {
+                                    0 => f32::NAN,
+                                    1 => f32::INFINITY,
+                                    2 => -1e9,
+                                    _ => rng.range(-100.0, 100.0),
+                                }),
+                            }
+                        };
+                        let (s, t) = (coord(&mut rng), coord(&mut rng));
+                        let lambda: [f32; 8] = if round % 2 == 0 {
+                            [rng.range(-2.0, 10.0); 8]
+                        } else {
+                            std::array::from_fn(|_| rng.range(-2.0, 10.0))
+                        };
+                        let c = [f32x8::from(s), f32x8::from(t), f32x8::ZERO];
+                        let want = stage
+                            .sample8_with(c, &lambda, None)
+                            .map(|v| v.to_array().map(f32::to_bits));
+                        let got = stage
+                            .sample8_with(c, &lambda, Some(kernel))
+                            .map(|v| v.to_array().map(f32::to_bits));
+                        assert_eq!(
+                            got, want,
+                            "{min:#x} {size:?} {wrap:?} round {round}: {s:?} {t:?} {lambda:?}"
+                        );
+                    }
+                }
+            }
+        }
+    }
 
     /// A xorshift generator: the same cases on every run.
     struct Rng(u32);

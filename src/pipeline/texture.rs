@@ -7,7 +7,7 @@
 //! A [`TextureStage`] is made once per state from a complete texture
 //! object; the fragment stage calls [`TextureStage::apply`] per fragment.
 
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 use glam::Vec4;
 use wide::{f32x8, i16x8, i32x8, u8x16, u16x8};
@@ -526,6 +526,12 @@ impl TextureStage {
     /// coordinates `c` = (s, t, r) with levels of detail `lambda`: the same
     /// values as [`Self::sample`] per lane.
     pub fn sample8(&self, c: [f32x8; 3], lambda: &[f32; 8]) -> [f32x8; 4] {
+        self.sample8_with(c, lambda, WIDE_TRILINEAR.get().copied())
+    }
+
+    /// [`Self::sample8`] with fixed-point trilinear filtering by `trilinear`
+    /// (`None`: the baseline target's).
+    pub fn sample8_with(&self, c: [f32x8; 3], lambda: &[f32; 8], trilinear: Option<TrilinearFn>) -> [f32x8; 4] {
         let Some(wide) = self.wide else {
             let [s, t, r] = c.map(|v| v.to_array());
             let mut out = [[0.0f32; 8]; 4];
@@ -540,7 +546,19 @@ impl TextureStage {
         let chain = &self.faces[0];
         let (near, far, blend) = choose_levels8(wide.mip, chain.len() - 1, f32x8::from(*lambda));
         if wide.fixed && !wide.nearest {
-            return fixed_trilinear8(chain, near, far, blend, wide.wrap, c[0], c[1]);
+            let args = Trilinear {
+                chain,
+                near,
+                far,
+                blend,
+                wrap: wide.wrap,
+                s: c[0],
+                t: c[1],
+            };
+            return match trilinear {
+                Some(kernel) => kernel(&args),
+                None => args.baseline(),
+            };
         }
         let (near, far, blend) = (level_indices(near), level_indices(far), blend.to_array());
         if wide.nearest {
@@ -758,6 +776,41 @@ fn gather4<'a>(texels_of: impl Fn(usize) -> &'a [[u8; 4]], at: [[i32; 8]; 4]) ->
     }
     t.map(i32x8::from)
 }
+
+/// The arguments of [`fixed_trilinear8`]: eight lanes' levels, the weight
+/// of the second, the wrap modes and the coordinates.
+pub struct Trilinear<'a> {
+    chain: &'a [Level],
+    near: i32x8,
+    far: i32x8,
+    blend: f32x8,
+    wrap: [WideWrap; 2],
+    s: f32x8,
+    t: f32x8,
+}
+
+impl Trilinear<'_> {
+    /// [`fixed_trilinear8`] on the baseline target.
+    fn baseline(&self) -> [f32x8; 4] {
+        fixed_trilinear8(self.chain, self.near, self.far, self.blend, self.wrap, self.s, self.t)
+    }
+}
+
+/// A kernel computing what [`fixed_trilinear8`] computes (bit for bit),
+/// compiled for a wider instruction set than the baseline target's.
+pub type TrilinearFn = fn(&Trilinear<'_>) -> [f32x8; 4];
+
+/// The kernel the FFI layer installs once it knows what the CPU has.
+static WIDE_TRILINEAR: OnceLock<TrilinearFn> = OnceLock::new();
+
+/// Makes the eight-lane sampler filter in fixed point with `kernel` for the
+/// rest of the process (the first kernel installed stays).
+pub fn install_wide_trilinear(kernel: TrilinearFn) {
+    let _ = WIDE_TRILINEAR.get_or_init(|| kernel);
+}
+
+#[cfg(target_arch = "x86_64")]
+pub mod avx2;
 
 /// Trilinear (or bilinear, where `near == far`) filtering of eight lanes
 /// in 8.8 fixed point, as llvmpipe filters 8-bit textures: coordinates
