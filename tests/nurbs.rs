@@ -121,8 +121,9 @@ fn filled_convex_loops_match_sgi() {
 
 /// `c_tests/nurbs/convex.c`: one loop inside a bicubic patch that SGI
 /// does not cut (a rectangle, a triangle, a hexagon, a pentagon with a
-/// horizontal edge, a 200-gon, two non-convex loops monotone in u and v)
-/// under path length and domain distance at two rates each:
+/// horizontal edge, a 200-gon, two non-convex loops monotone in u and v,
+/// loops narrower than a step, straight NURBS sides) under path length
+/// and domain distance at two rates each:
 /// SGI's rectangle triangulation and its monotone-polygon triangulation
 /// over the loop's own grid, line for line.
 #[test]
@@ -136,6 +137,8 @@ fn convex_loops_match_sgi() {
         " round\n",
         " rect\n",
         " dented\n",
+        " straight NURBS sides\n",
+        " flat triangle\n",
         "domain distance 13 by 17\n",
         "  begin 6\n",
         "  begin 8\n",

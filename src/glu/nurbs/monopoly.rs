@@ -762,12 +762,188 @@ impl Chains<'_> {
     }
 }
 
-/// The whole of SGI's `sampleMonoPoly` for a region with at least three
-/// grid lines each way; `None` for the narrow regions SGI triangulates
-/// otherwise (the caller keeps its own path for them).
-pub fn sample(poly: &Polygon, grid: &Grid) -> Option<(Fans, Vec<Block>)> {
-    if poly.len() < 3 || grid.u.len() <= 2 || grid.v.len() <= 2 {
+/// Whether every turn of the polygon is to the left (SGI's
+/// `DBG_isConvex`).
+fn is_convex(p: &Polygon) -> bool {
+    (0..p.len()).all(|k| area(head(p, k), tail(p, k), tail(p, next(p, k))) >= 0.0)
+}
+
+/// Whether the polygon's lines run more along u than along v, counting
+/// points (SGI's `DBG_is_U_direction`).
+fn is_u_direction(p: &Polygon) -> bool {
+    let (mut u, mut v) = (0, 0);
+    for k in 0..p.len() {
+        let (h, t) = (head(p, k), tail(p, k));
+        if (h[0] - t[0]).abs() <= (h[1] - t[1]).abs() {
+            v += p[k].len();
+        } else {
+            u += p[k].len();
+        }
+    }
+    u > v
+}
+
+/// SGI's `triangulateConvexPoly`: a convex region one grid step wide,
+/// as a strip between its lower and upper chains (or its left and right
+/// ones), taken exactly as SGI collects them.
+fn convex_poly(p: &Polygon, [ulinear, vlinear]: [bool; 2], out: &mut Fans) {
+    let (top, bot) = top_and_bottom(p, cmp_y);
+    let mut left = top;
+    let mut guard = 0;
+    while left != bot && tail(p, left)[0] < head(p, left)[0] && guard < p.len() {
+        left = next(p, left);
+        guard += 1;
+    }
+    let mut right = bot;
+    let mut guard = 0;
+    while right != top && tail(p, right)[0] > head(p, right)[0] && guard < p.len() {
+        right = next(p, right);
+        guard += 1;
+    }
+    let horizontal = if vlinear {
+        true
+    } else if ulinear {
+        false
+    } else {
+        is_u_direction(p)
+    };
+    // (Both walks are bounded by the number of lines.)
+    let walk = |from: usize, to: usize, step: fn(&Polygon, usize) -> usize| {
+        let mut out = Vec::new();
+        let mut k = from;
+        for _ in 0..p.len() {
+            if k == to {
+                break;
+            }
+            out.push(k);
+            k = step(p, k);
+        }
+        out
+    };
+    if horizontal {
+        let lower: Vec<Uv> = walk(left, right, next)
+            .into_iter()
+            .flat_map(|k| p[k].iter().copied())
+            .collect();
+        let upper: Vec<Uv> = walk(prev(p, left), prev(p, right), prev)
+            .into_iter()
+            .flat_map(|k| p[k].iter().rev().copied())
+            .collect();
+        xy_mono(&upper, &lower, out);
+    } else {
+        let left_verts: Vec<Uv> = walk(top, bot, next)
+            .into_iter()
+            .flat_map(|k| p[k][1..].iter().copied())
+            .collect();
+        let right_verts: Vec<Uv> = walk(prev(p, top), prev(p, bot), prev)
+            .into_iter()
+            .flat_map(|k| p[k][1..].iter().rev().copied())
+            .collect();
+        xy_mono_tb(&left_verts, &right_verts, out);
+    }
+}
+
+/// SGI's `triangulateXYMonoTB`: the strip between a left and a right
+/// column of points, both running down (including SGI's repetition of
+/// one vertex in its last fan).
+fn xy_mono_tb(left: &[Uv], right: &[Uv], out: &mut Fans) {
+    let (nl, nr) = (left.len(), right.len());
+    if nl == 0 || nr == 0 {
+        return;
+    }
+    let (mut i, mut j, mut top) = if left[0][1] >= right[0][1] {
+        (1, 0, left[0])
+    } else {
+        (0, 1, right[0])
+    };
+    loop {
+        if i >= nl {
+            if j + 1 < nr {
+                out.begin();
+                out.insert(top);
+                for _ in j..nr {
+                    out.insert(right[j]);
+                }
+                out.end();
+            }
+            return;
+        }
+        if j >= nr {
+            if i + 1 < nl {
+                out.begin();
+                out.insert(top);
+                for &q in &left[i..] {
+                    out.insert(q);
+                }
+                out.end();
+            }
+            return;
+        }
+        if left[i][1] >= right[j][1] {
+            out.begin();
+            out.insert(right[j]);
+            out.insert(top);
+            let mut k = i;
+            while k < nl && left[k][1] >= right[j][1] {
+                k += 1;
+            }
+            let k = k.saturating_sub(1).max(i);
+            for &q in &left[i..=k] {
+                out.insert(q);
+            }
+            out.end();
+            i = k + 1;
+            top = left[k];
+        } else {
+            out.begin();
+            out.insert(left[i]);
+            let mut k = j;
+            while k < nr && right[k][1] > left[i][1] {
+                k += 1;
+            }
+            let k = k.saturating_sub(1).max(j);
+            for &q in right[j..=k].iter().rev() {
+                out.insert(q);
+            }
+            out.insert(top);
+            out.end();
+            j = k + 1;
+            top = right[k];
+        }
+    }
+}
+
+/// SGI's slicer on one loop that is not a rectangle (`Slicer::slice_new`
+/// after its `is_rect` test): the narrow cases as one monotone polygon,
+/// the rest by `sampleMonoPoly` over `grid`.
+pub fn sample(poly: &Polygon, grid: &Grid, linear: [bool; 2]) -> Option<(Fans, Vec<Block>)> {
+    if poly.len() < 3 || grid.u.len() < 2 || grid.v.len() < 2 {
         return None;
+    }
+    let (nu, nv) = (grid.u.len(), grid.v.len());
+    let [ulinear, vlinear] = linear;
+    let mut out = Fans::default();
+    if ((nu <= 2 || nv <= 2) && ulinear) || (!ulinear && !vlinear && nu == 2 && nv > 2) {
+        mono_fun(poly, cmp_y, &mut out);
+        return Some((out, Vec::new()));
+    }
+    if nu == 2 || nv == 2 {
+        if ulinear && nu == 2 {
+            mono_fun(poly, cmp_y, &mut out);
+            return Some((out, Vec::new()));
+        }
+        if is_convex(poly) && poly.len() >= 4 {
+            convex_poly(poly, linear, &mut out);
+            return Some((out, Vec::new()));
+        }
+        if vlinear || is_u_direction(poly) {
+            let cusps = (0..poly.len()).filter(|&k| interior_cusp_x(poly, k)).count();
+            // With one cusp SGI first cuts along a diagonal (not done here).
+            if cusps <= 1 {
+                mono_fun(poly, cmp_x, &mut out);
+                return Some((out, Vec::new()));
+            }
+        }
     }
     let (top, bot) = top_and_bottom(poly, cmp_y);
     let [vmin, vmax] = grid.v_range();
@@ -793,7 +969,6 @@ pub fn sample(poly: &Polygon, grid: &Grid) -> Option<(Fans, Vec<Block>)> {
         inner: right_inner,
     };
     let (left, right) = chains(poly, top, bot);
-    let mut out = Fans::default();
     let mut blocks = Vec::new();
     let mut sampler = Sampler {
         c: Chains {

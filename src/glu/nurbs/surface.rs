@@ -377,7 +377,8 @@ pub fn draw(sink: &mut dyn Sink, settings: &Settings, maps: &[SurfaceMap], trims
                 };
                 let n = [lines(s[1] - s[0], step[0], 2.0), lines(t[1] - t[0], step[1], 1.0)];
                 let linear = [vertex.order[0] == 2, vertex.order[1] == 2];
-                if !monotone_region(sink, &pm, &loops, [s, t], step, linear) {
+                let lines = trim_arcs.single_loop_lines();
+                if !monotone_region(sink, &pm, (&loops, lines), [s, t], step, linear) {
                     let cut = with_cuts(&loops, &trim_arcs.irregular_s());
                     trimmed(sink, &pm, &cut, s, t, n);
                 }
@@ -859,7 +860,7 @@ fn trimmed(sink: &mut dyn Sink, maps: &PatchMaps, loops: &[Vec<[f32; 2]>], s: [f
 fn monotone_region(
     sink: &mut dyn Sink,
     maps: &PatchMaps,
-    loops: &[Vec<[f32; 2]>],
+    (loops, lines): (&[Vec<[f32; 2]>], Option<monopoly::Polygon>),
     [s, t]: [[f32; 2]; 2],
     step: [f32; 2],
     linear: [bool; 2],
@@ -918,8 +919,9 @@ fn monotone_region(
         return true;
     }
     let grid = monopoly::Grid::new(nu, nv, [lo[0], hi[0]], [lo[1], hi[1]]);
-    let polygon: monopoly::Polygon = (0..n).map(|k| vec![l[k], l[(k + 1) % n]]).collect();
-    let Some((fans, blocks)) = monopoly::sample(&polygon, &grid) else {
+    // SGI's directed lines: one per straight arc, one per segment else.
+    let polygon = lines.unwrap_or_else(|| (0..n).map(|k| vec![l[k], l[(k + 1) % n]]).collect());
+    let Some((fans, blocks)) = monopoly::sample(&polygon, &grid, linear) else {
         return false;
     };
     for fan in &fans.fans {

@@ -125,6 +125,38 @@ impl Loops {
         out
     }
 
+    /// The only loop as SGI's slicer takes it (`arcLoopToDLineLoop`), from
+    /// the first of its arcs the bin holds: an arc is one line when it is
+    /// straight (two points, or its second and last points in line with
+    /// its first), else one line per segment. `None` unless there is
+    /// exactly one loop.
+    pub fn single_loop_lines(&self) -> Option<Vec<Vec<Uv>>> {
+        let [arcs] = self.loops.as_slice() else {
+            return None;
+        };
+        let start = self
+            .bin
+            .iter()
+            .find_map(|id| arcs.iter().position(|a| a == id))
+            .unwrap_or(0);
+        let mut lines = Vec::new();
+        for k in 0..arcs.len() {
+            let mut points = self.arcs[arcs[(start + k) % arcs.len()]].clone();
+            points.dedup();
+            if points.len() < 2 {
+                continue;
+            }
+            let (a, b, c) = (points[0], points[1], points[points.len() - 1]);
+            let area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
+            if points.len() == 2 || area == 0.0 {
+                lines.push(points);
+            } else {
+                lines.extend(points.windows(2).map(|w| w.to_vec()));
+            }
+        }
+        Some(lines)
+    }
+
     /// Each loop as one closed polyline (the last point not repeated).
     pub fn polylines(&self) -> Vec<Vec<Uv>> {
         self.loops
