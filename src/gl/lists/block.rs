@@ -97,6 +97,7 @@ struct StreamBuilder {
 impl StreamBuilder {
     /// A vertex is drawn (the `n`th): it takes the current value, if the
     /// run has set one.
+    #[inline(always)]
     fn on_vertex(&mut self, n: usize) {
         let Some(v) = self.current else { return };
         self.first.get_or_insert(n);
@@ -157,6 +158,7 @@ struct Building {
 }
 
 impl Building {
+    #[inline]
     fn add(&mut self, c: &Compiled) {
         let (a, v) = match c {
             Compiled::Vertex([x, y, z]) => (Attribute::Vertex, [*x, *y, *z, 1.0]),
@@ -175,14 +177,10 @@ impl Building {
             Attribute::Vertex => {
                 self.position.current = Some(v);
                 let n = self.count;
-                for s in [
-                    &mut self.position,
-                    &mut self.color,
-                    &mut self.normal,
-                    &mut self.texcoord,
-                ] {
-                    s.on_vertex(n);
-                }
+                self.position.on_vertex(n);
+                self.color.on_vertex(n);
+                self.normal.on_vertex(n);
+                self.texcoord.on_vertex(n);
                 self.count += 1;
             }
         }
