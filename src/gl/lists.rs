@@ -7,7 +7,9 @@
 //! Errors are raised when the list is executed, as the spec says. Commands
 //! that the spec executes immediately even while compiling (queries,
 //! `glFlush`, pixel storage, client state, list management) never reach a
-//! list.
+//! list. A run of per-vertex commands with nothing else between them is
+//! kept as a vertex block ([`block`]), which replay copies into the vertex
+//! batch.
 
 use std::collections::BTreeMap;
 use std::sync::Arc;
@@ -30,10 +32,11 @@ pub type CommandFn = dyn Fn(&mut Context) -> GlResult + Send + Sync;
 /// One compiled command. The per-vertex commands, most of what a list
 /// holds, are stored inline and replayed without a call through a pointer;
 /// every other command keeps the closure its entry point would have run.
-/// A command is 16 bytes (a list of two million calls is 32 MB): the
-/// per-vertex forms inline keep three components, the fourth being the
-/// default one (w = 1, alpha = 1, q = 1); the rare ones with another fourth
-/// component are stored out of line.
+/// A command is 16 bytes: the per-vertex forms inline keep three
+/// components, the fourth being the default one (w = 1, alpha = 1, q = 1);
+/// the rare ones with another fourth component are stored out of line.
+/// A run of at least [`block::MIN_BLOCK_VERTICES`] vertices becomes one
+/// [`Compiled::Block`] when the run ends.
 #[derive(Clone)]
 pub enum Compiled {
     /// `glVertex` with w = 1.
