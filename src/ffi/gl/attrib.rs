@@ -49,13 +49,17 @@ fn with_array<const N: usize>(name: &'static str, v: Option<[f32; N]>, f: fn(&'s
 // component, and the load waited for the stores (a third of glColor3f).
 // The components become one vector first, in registers: captured as four
 // floats, they were stored one by one for the thread-local path and read
-// back as a vector, a load that waits for the stores to retire.
+// back as a vector, a load that waits for the stores to retire. Both
+// closures take the vector by value: the compiling one took it by
+// reference, and the closures' pointer (8 bytes) was copied into the
+// panic guard's frame by a 16-byte load, which waited in the same way
+// (four fifths of glVertex3f's time).
 #[inline(always)]
 pub fn vertex(name: &'static str, v: [f32; 4]) {
     let object = Vec4::new(v[0], v[1], v[2], v[3]);
     attribute(
         name,
-        || Compiled::attribute(Attribute::Vertex, object.to_array()),
+        move || Compiled::attribute(Attribute::Vertex, object.to_array()),
         move |ctx| {
             if diagnostics::enabled() {
                 diagnostics::on_vertex(ctx);
@@ -74,7 +78,7 @@ pub fn color(name: &'static str, c: [f32; 4]) {
     let color = Vec4::new(c[0], c[1], c[2], c[3]);
     attribute(
         name,
-        || Compiled::attribute(Attribute::Color, color.to_array()),
+        move || Compiled::attribute(Attribute::Color, color.to_array()),
         move |ctx| ctx.set_color(color),
     );
 }
@@ -88,7 +92,7 @@ pub fn normal(name: &'static str, n: [f32; 3]) {
     let normal = Vec3::new(n[0], n[1], n[2]);
     attribute(
         name,
-        || Compiled::Normal(normal.to_array()),
+        move || Compiled::Normal(normal.to_array()),
         move |ctx| ctx.set_normal(normal),
     );
 }
