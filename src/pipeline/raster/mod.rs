@@ -679,7 +679,6 @@ impl Sink for Rasterizer<'_> {
             Some(_) => SpanInterpolation::Flat,
             None => setup.smooth_shading(spans_win),
         };
-        let span_fn = select_span_fn(f, shading, setup.secondary);
         let mut fragment = None;
         for i in 1..win.len() - 1 {
             let tri = [&win[0], &win[i], &win[i + 1]];
@@ -687,7 +686,10 @@ impl Sink for Rasterizer<'_> {
                 continue;
             }
             let tri = [&spans_win[0], &spans_win[i], &spans_win[i + 1]];
-            let fragment = *fragment.get_or_insert_with(|| self.scene.fragment_index(f));
+            let (fragment, span_fn) = *fragment.get_or_insert_with(|| {
+                let i = self.scene.fragment_index(f);
+                (i, self.scene.span_fn(i, f, shading, setup.secondary))
+            });
             let tri_setup = TriangleSetup::new(
                 tri,
                 snapped.unwrap_or_else(|| tri.map(triangle::snap_position)),

@@ -36,7 +36,7 @@ use std::thread::JoinHandle;
 
 use super::triangle::{Plane, TriangleSetup};
 use crate::framebuffer::{Framebuffer, Planes};
-use crate::pipeline::fragment::{DrawTargets, FragmentSetup, Targets};
+use crate::pipeline::fragment::{DrawTargets, FragmentSetup, SpanFn, SpanInterpolation, Targets, select_span_fn};
 
 /// Triangles held before the scene flushes itself.
 pub const MAX_TRIANGLES: usize = 8192;
@@ -107,6 +107,10 @@ struct Batch {
     /// The texel bytes of the textures in `fragments`, counted once per
     /// change of texture state (see [`MAX_TEXTURE_BYTES`]).
     texture_bytes: usize,
+    /// The span function last chosen, with the fragment state (by index:
+    /// an index names one state within a batch), shading and secondary
+    /// colour it was chosen for.
+    last_span: Option<(u32, SpanInterpolation, bool, SpanFn)>,
 }
 
 impl Batch {
@@ -120,6 +124,7 @@ impl Batch {
         self.fragments.clear();
         self.work = 0;
         self.texture_bytes = 0;
+        self.last_span = None;
     }
 }
 
@@ -487,6 +492,20 @@ impl Scene {
         (fragments.len() - 1) as u32
     }
 
+    /// The span function for the fragment state of index `fragment` (from
+    /// [`Self::fragment_index`], `f` its state): the last one chosen while
+    /// the state and the interpolation stay the same.
+    pub fn span_fn(&mut self, fragment: u32, f: &FragmentSetup, shading: SpanInterpolation, secondary: bool) -> SpanFn {
+        match self.batch.last_span {
+            Some((i, s, sec, span_fn)) if (i, s, sec) == (fragment, shading, secondary) => span_fn,
+            _ => {
+                let span_fn = select_span_fn(f, shading, secondary);
+                self.batch.last_span = Some((fragment, shading, secondary, span_fn));
+                span_fn
+            }
+        }
+    }
+
     /// Bins a triangle set up with [`Self::fragment_index`]; when the scene
     /// is full, hands it to be shaded into `fb` ([`Self::submit`]).
     pub fn add(&mut self, tri: &TriangleSetup, fb: &mut Framebuffer) {
@@ -650,7 +669,9 @@ impl Scene {
         self.wait(fb);
         let batch = &mut self.batch;
         if batch.triangles.is_empty() {
+            // Fragment indices start again (and name other states).
             batch.fragments.clear();
+            batch.last_span = None;
             return;
         }
         let threads = if batch.work >= self.parallel_work {
@@ -786,6 +807,25 @@ mod tests {
         // The scene goes on working.
         scene.flush(&mut fb);
         assert!(scene.is_empty());
+    }
+
+    #[test]
+    fn one_worker_shades_every_batch_of_a_scene() {
+        let mut fb = Framebuffer::new(crate::framebuffer::BufferConfig::default());
+        fb.resize(4, 4);
+        let mut scene = Scene::with_threads(2);
+        let mut workers = Vec::new();
+        for _ in 0..5 {
+            scene.batch.work = u64::MAX / 2;
+            scene.submit(&mut fb);
+            assert!(scene.in_flight() && fb.front.is_empty());
+            workers.push(scene.worker.as_ref().map(|w| w.thread.thread().id()));
+            scene.wait(&mut fb);
+            assert!(!scene.in_flight() && fb.front.len() == 16);
+        }
+        assert!(workers[0].is_some() && workers.iter().all(|w| *w == workers[0]));
+        // Dropping the scene stops and joins its worker.
+        drop(scene);
     }
 
     #[test]

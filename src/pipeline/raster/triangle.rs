@@ -253,7 +253,8 @@ impl TriangleSetup {
                 }
             };
             let (s0, s1, s2) = (255.0 * q0, 255.0 * q1, 255.0 * q2);
-            color = std::array::from_fn(|k| plane(w0.color[k] * s0, w1.color[k] * s1, w2.color[k] * s2));
+            let channel = |k: usize| plane(w0.color[k] * s0, w1.color[k] * s1, w2.color[k] * s2);
+            color = [channel(0), channel(1), channel(2), channel(3)];
             if has_secondary {
                 side.extend((0..3).map(|k| plane(w0.secondary[k] * s0, w1.secondary[k] * s1, w2.secondary[k] * s2)));
             }
