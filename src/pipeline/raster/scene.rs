@@ -618,9 +618,9 @@ impl Scene {
     /// This process's worker, started if need be; `None` when the system
     /// refuses a thread.
     fn worker(&mut self) -> Option<&Worker> {
-        if self.worker.as_ref().is_some_and(|w| w.pid != std::process::id()) {
-            // A forked child: the worker is the parent's.
-            self.worker.take().map(Worker::stop);
+        // A forked child: the worker is the parent's.
+        if let Some(parents) = self.worker.take_if(|w| w.pid != std::process::id()) {
+            parents.stop();
         }
         if self.worker.is_none() {
             self.worker = Worker::start();
