@@ -2105,8 +2105,70 @@ mod tests {
         let ring = [[0.5, 0.1], [0.9, 0.45], [0.55, 0.9], [0.15, 0.5]];
         let poly = polygon_of(&ring);
         let grid = Grid::new(7, 5, [0.15, 0.9], [0.1, 0.9]);
-        let (fans, blocks) = sample(&poly, &grid).expect("a grid");
+        let (fans, blocks) = sample(&poly, &grid, [false, false]).expect("a grid");
         assert_eq!(blocks.len(), 1);
         assert!(fans.fans.len() > 4, "{fans:?}");
+    }
+
+    /// Random star-shaped loops (monotone or not, some with repeated or
+    /// collinear points) over random grids: every run ends, and every
+    /// vertex drawn is a loop or grid point inside the loop's box.
+    #[test]
+    fn any_loop_ends_inside_its_box() {
+        let mut seed = 12345u32;
+        let mut rnd = move || {
+            seed = seed.wrapping_mul(1_103_515_245).wrapping_add(12345);
+            (seed >> 8) as f32 / (1u32 << 24) as f32
+        };
+        for case in 0..400 {
+            let n = 3 + (rnd() * 12.0) as usize;
+            let mut angles: Vec<f32> = (0..n).map(|_| rnd() * std::f32::consts::TAU).collect();
+            angles.sort_by(f32::total_cmp);
+            let mut ring: Vec<Uv> = angles
+                .iter()
+                .map(|a| {
+                    let r = 0.05 + 0.4 * rnd();
+                    let p = [0.5 + r * a.cos(), 0.5 + r * a.sin()];
+                    // Some points snapped to a coarse lattice: repeats,
+                    // horizontal and vertical edges.
+                    if case % 3 == 0 {
+                        p.map(|x| (x * 8.0).round() / 8.0)
+                    } else {
+                        p
+                    }
+                })
+                .collect();
+            ring.dedup();
+            if ring.len() < 3 {
+                continue;
+            }
+            let (mut lo, mut hi) = (ring[0], ring[0]);
+            for p in &ring {
+                for k in 0..2 {
+                    lo[k] = lo[k].min(p[k]);
+                    hi[k] = hi[k].max(p[k]);
+                }
+            }
+            if lo[0] == hi[0] || lo[1] == hi[1] {
+                continue;
+            }
+            let grid = Grid::new(
+                2 + (rnd() * 30.0) as usize,
+                2 + (rnd() * 30.0) as usize,
+                [lo[0], hi[0]],
+                [lo[1], hi[1]],
+            );
+            let linear = [case % 5 == 1, case % 7 == 2];
+            let Some((fans, blocks)) = sample(&polygon_of(&ring), &grid, linear) else {
+                continue;
+            };
+            for p in fans.fans.iter().flatten() {
+                let inside = (0..2).all(|k| p[k] >= lo[k] - 1e-5 && p[k] <= hi[k] + 1e-5);
+                assert!(inside, "case {case}: {p:?} outside {lo:?}..{hi:?}");
+            }
+            for b in &blocks {
+                assert!(b.left.len() == b.right.len(), "case {case}");
+            }
+        }
     }
 }
