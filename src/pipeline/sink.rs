@@ -17,7 +17,7 @@ use glam::Vec4;
 
 use super::Vertex;
 use super::assemble::{Primitive, QuadSplit, split_quad, split_strip_quad};
-use super::clip::{ClipVolume, MAX_CLIPPED, clip_line, clip_triangle, point_vertex_visible};
+use super::clip::{ClipVolume, MAX_CLIPPED, clip_line, clip_triangle, point_vertex_visible, point_visible};
 use super::raster::{PolygonMode, RasterSetup};
 
 /// A vertex as selection and feedback report it.
@@ -136,16 +136,23 @@ pub fn send<S: Sink>(prim: &Primitive<'_>, setup: &RasterSetup, sink: &mut S) {
             if *restart {
                 sink.restart_stipple();
             }
-            if let Some((a, b)) = clip_line(v[0], v[1], &setup.volume.user, setup.volume.depth_clamp) {
-                let face = Face {
-                    side: 0,
-                    flat: setup.flat.then_some(*flat),
-                };
-                let (mut wa, mut wb) = (sink.window(setup, &a), sink.window(setup, &b));
-                sink.shade(&mut wa, &a, face);
-                sink.shade(&mut wb, &b, face);
-                sink.line(setup, &wa, &wb, face, false);
-            }
+            let clipped;
+            let (a, b) = if line_inside(v[0], v[1], setup) {
+                (v[0], v[1])
+            } else if let Some(c) = clip_line(v[0], v[1], &setup.volume.user, setup.volume.depth_clamp) {
+                clipped = c;
+                (&clipped.0, &clipped.1)
+            } else {
+                return;
+            };
+            let face = Face {
+                side: 0,
+                flat: setup.flat.then_some(*flat),
+            };
+            let (mut wa, mut wb) = (sink.window(setup, a), sink.window(setup, b));
+            sink.shade(&mut wa, a, face);
+            sink.shade(&mut wb, b, face);
+            sink.line(setup, &wa, &wb, face, false);
         }
         Primitive::Triangle { v, flat, edges } => triangle(setup, *v, *edges, flat, true, sink),
         Primitive::Quad(q) => {
@@ -175,6 +182,17 @@ pub fn send<S: Sink>(prim: &Primitive<'_>, setup: &RasterSetup, sink: &mut S) {
             }
         }
     }
+}
+
+/// Whether the segment (a, b) lies inside the view volume, with no user
+/// clip plane and no depth clamping: then `clip_line` would give back both
+/// vertices as they are (every plane distance is at least 0, and each
+/// endpoint is already on the volume), and they are drawn without its two
+/// copies of a vertex (most of a short line's front-end time).
+#[inline]
+fn line_inside(a: &Vertex, b: &Vertex, setup: &RasterSetup) -> bool {
+    let volume = &setup.volume;
+    !volume.depth_clamp && volume.user.is_empty() && point_visible(a.clip, false) && point_visible(b.clip, false)
 }
 
 /// A triangle, `edges[i]` the boundary flag of the edge from `v[i]`, its
