@@ -116,7 +116,7 @@ mod tests {
                     [GL_CLAMP_TO_EDGE, GL_REPEAT],
                 ] {
                     let stage = mipmapped(size, min, wrap, &mut rng);
-                    for round in 0..400 {
+                    for round in 0..400u32 {
                         let coord = |rng: &mut Rng| -> [f32; 8] {
                             match round % 4 {
                                 // Runs of neighbouring fragments, as spans have.
@@ -140,7 +140,7 @@ mod tests {
                             }
                         };
                         let (s, t) = (coord(&mut rng), coord(&mut rng));
-                        let lambda: [f32; 8] = if round % 2 == 0 {
+                        let lambda: [f32; 8] = if round.is_multiple_of(2) {
                             [rng.range(-2.0, 10.0); 8]
                         } else {
                             std::array::from_fn(|_| rng.range(-2.0, 10.0))
@@ -209,11 +209,11 @@ mod tests {
             SpanInterpolation::Perspective,
         ];
         let max = crate::framebuffer::DEPTH_MAX;
-        for case in 0..20_000 {
+        for case in 0..20_000u32 {
             let depth = match rng.next() % 5 {
                 0 => None,
                 _ => {
-                    let range = if rng.next() % 4 == 0 {
+                    let range = if rng.next().is_multiple_of(4) {
                         let a = rng.next() % (max + 1);
                         let b = rng.next() % (max + 1);
                         [a.min(b), a.max(b)]
@@ -222,7 +222,7 @@ mod tests {
                     };
                     Some(DepthTest {
                         func: rng.pick(&funcs),
-                        write: rng.next() % 3 != 0,
+                        write: !rng.next().is_multiple_of(3),
                         range,
                     })
                 }
@@ -259,12 +259,12 @@ mod tests {
                 ..Span::default()
             };
             // Now and then q through zero: infinite and NaN colours.
-            if case % 16 == 0 {
+            if case.is_multiple_of(16) {
                 s.q = lerp(&mut rng, -0.1, 0.1, 0.05);
             }
             let shading = rng.pick(&shadings);
-            let secondary = rng.next() % 2 == 0;
-            let two = rng.next() % 4 == 0;
+            let secondary = rng.next().is_multiple_of(2);
+            let two = rng.next().is_multiple_of(4);
             // Stored depths: integers, as spans write them, and the
             // clamped span's own values, so that EQUAL passes now and then.
             let stored: Vec<f32> = (0..W * H)

@@ -240,6 +240,10 @@ fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(
 
 /// The span, as the baseline's `span` runs it with no post-shading
 /// operations.
+///
+/// # Safety
+///
+/// The CPU must have AVX2 (the call is `unsafe` outside AVX2 code).
 #[target_feature(enable = "avx2")]
 pub fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(t: &mut Targets<'_>, f: &FragmentSetup, s: &Span) {
     let test = f.depth.unwrap_or(DepthTest::NONE);

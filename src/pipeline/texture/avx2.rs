@@ -177,6 +177,10 @@ fn level_bilinear(level: &Level, wrap: [WideWrap; 2], s: __m256, t: __m256) -> [
 }
 
 /// What [`super::fixed_trilinear8`] returns for `args`.
+///
+/// # Safety
+///
+/// The CPU must have AVX2 (the call is `unsafe` outside AVX2 code).
 #[target_feature(enable = "avx2")]
 pub fn fixed_trilinear(args: &Trilinear<'_>) -> [f32x8; 4] {
     let near: __m256i = cast(args.near);

@@ -62,6 +62,8 @@ Read by the GL when a context is created:
                   1: none started); the pictures are the same for any
   SOFTGL_THREAD_WORK  least work (pixels) a flush needs to use them
                   (default 65536; 0: always)
+  SOFTGL_SIMD     baseline: SSE2 kernels only (default: AVX2 ones where
+                  the CPU has AVX2); the pictures are the same
 Read by the tool:
   SOFTGL_LIBDIR   softgl's libraries (default: <dir of softgl>/lib, or
                   <dir of softgl>/../lib when installed)
