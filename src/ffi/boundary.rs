@@ -230,9 +230,10 @@ fn enter<R>(
 /// until it exits; it recognises itself by its thread pointer (one
 /// register read), and finds its context and re-entry flag in statics.
 /// Other threads take the thread-local path. While a thread owns the slot,
-/// the slot's context equals that thread's [`CurrentSlot::context`] and only that
-/// thread writes the slot's context and its re-entry flag, so their loads and stores need no
-/// ordering beyond this thread's own program order.
+/// the slot's context equals that thread's [`CurrentSlot::context`] and
+/// only that thread writes the slot's context and its re-entry flag, so
+/// their loads and stores need no ordering beyond this thread's own
+/// program order.
 mod fast {
     use super::*;
 
