@@ -8,6 +8,9 @@
 
 use std::ptr;
 
+mod scenes;
+
+use scenes::{MODES, Rng, enable_small_texture};
 use softgl::abi::gl::*;
 use softgl::abi::osmesa::*;
 use softgl::abi::types::*;
@@ -190,31 +193,6 @@ fn colour_material_lights_as_the_same_material_set_per_vertex() {
     }
 }
 
-/// A small deterministic generator for the random scenes.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u32 {
-        // xorshift64*
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 32) as u32
-    }
-    fn f(&mut self, lo: f32, hi: f32) -> f32 {
-        lo + (hi - lo) * (self.next() as f32 / u32::MAX as f32)
-    }
-    fn chance(&mut self, p: f32) -> bool {
-        self.f(0.0, 1.0) < p
-    }
-    fn pick(&mut self, n: usize) -> usize {
-        self.next() as usize % n
-    }
-    fn color(&mut self) -> [f32; 4] {
-        [self.f(0.0, 1.0), self.f(0.0, 1.0), self.f(0.0, 1.0), self.f(0.0, 1.0)]
-    }
-}
-
 mod random_scenes {
     use super::*;
     use softgl::abi::glext::{GL_COLOR_SUM, GL_FOG_COORDINATE, GL_FOG_COORDINATE_SOURCE};
@@ -229,21 +207,7 @@ mod random_scenes {
     use softgl::ffi::gl::select::{glFeedbackBuffer, glRenderMode};
     use softgl::ffi::gl::state::{glClipPlane, glShadeModel};
     use softgl::ffi::gl::texgen::{glTexGenfv, glTexGeni};
-    use softgl::ffi::gl::texture::{glTexImage2D, glTexParameteri};
     use softgl::ffi::glext::attribs::{glFogCoordf, glSecondaryColor3f};
-
-    const MODES: [GLenum; 10] = [
-        GL_POINTS,
-        GL_LINES,
-        GL_LINE_LOOP,
-        GL_LINE_STRIP,
-        GL_TRIANGLES,
-        GL_TRIANGLE_STRIP,
-        GL_TRIANGLE_FAN,
-        GL_QUADS,
-        GL_QUAD_STRIP,
-        GL_POLYGON,
-    ];
 
     /// How a scene's vertices are sent.
     #[derive(Clone, Copy, Debug)]
@@ -359,26 +323,7 @@ mod random_scenes {
             }
         }
         if r.chance(0.4) {
-            let texels: Vec<u8> = (0..16)
-                .flat_map(|i| if i % 3 == 0 { [255u8; 4] } else { [40, 90, 200, 255] })
-                .collect();
-            // SAFETY: 4 × 4 RGBA bytes.
-            unsafe {
-                glTexImage2D(
-                    GL_TEXTURE_2D,
-                    0,
-                    GL_RGBA as GLint,
-                    4,
-                    4,
-                    0,
-                    GL_RGBA,
-                    GL_UNSIGNED_BYTE,
-                    texels.as_ptr().cast(),
-                );
-            }
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST as GLint);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST as GLint);
-            glEnable(GL_TEXTURE_2D);
+            enable_small_texture();
             if r.chance(0.5) {
                 let mode = [GL_OBJECT_LINEAR, GL_EYE_LINEAR, GL_SPHERE_MAP][r.pick(3)];
                 let plane = [r.f(-1.0, 1.0), r.f(-1.0, 1.0), r.f(-1.0, 1.0), r.f(-1.0, 1.0)];

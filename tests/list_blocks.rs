@@ -11,6 +11,9 @@
 
 use std::ptr;
 
+mod scenes;
+
+use scenes::{MODES, Rng, enable_small_texture};
 use softgl::abi::gl::*;
 use softgl::abi::osmesa::*;
 use softgl::abi::types::*;
@@ -24,7 +27,6 @@ use softgl::ffi::gl::matrix::{glFrustum, glLoadIdentity, glMatrixMode, glRotatef
 use softgl::ffi::gl::query::{glGetBooleanv, glGetError, glGetFloatv};
 use softgl::ffi::gl::select::{glFeedbackBuffer, glInitNames, glPushName, glRenderMode, glSelectBuffer};
 use softgl::ffi::gl::state::{glClearColor, glEnable, glShadeModel};
-use softgl::ffi::gl::texture::{glTexImage2D, glTexParameteri};
 use softgl::ffi::osmesa::{OSMesaContext, OSMesaCreateContextExt, OSMesaDestroyContext, OSMesaMakeCurrent};
 
 const SIZE: usize = 64;
@@ -84,41 +86,6 @@ fn current_state() -> Vec<u32> {
     v.extend(m);
     v.into_iter().map(f32::to_bits).collect()
 }
-
-/// A small deterministic generator.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u32 {
-        // xorshift64*
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 32) as u32
-    }
-    fn f(&mut self, lo: f32, hi: f32) -> f32 {
-        lo + (hi - lo) * (self.next() as f32 / u32::MAX as f32)
-    }
-    fn chance(&mut self, p: f32) -> bool {
-        self.f(0.0, 1.0) < p
-    }
-    fn pick(&mut self, n: usize) -> usize {
-        self.next() as usize % n
-    }
-}
-
-const MODES: [GLenum; 10] = [
-    GL_POINTS,
-    GL_LINES,
-    GL_LINE_LOOP,
-    GL_LINE_STRIP,
-    GL_TRIANGLES,
-    GL_TRIANGLE_STRIP,
-    GL_TRIANGLE_FAN,
-    GL_QUADS,
-    GL_QUAD_STRIP,
-    GL_POLYGON,
-];
 
 /// How often a run sets an attribute.
 #[derive(Clone, Copy)]
@@ -232,26 +199,7 @@ fn random_state(r: &mut Rng) {
         glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
     }
     if r.chance(0.4) {
-        let texels: Vec<u8> = (0..16)
-            .flat_map(|i| if i % 3 == 0 { [255u8; 4] } else { [40, 90, 200, 255] })
-            .collect();
-        // SAFETY: 4 × 4 RGBA bytes.
-        unsafe {
-            glTexImage2D(
-                GL_TEXTURE_2D,
-                0,
-                GL_RGBA as GLint,
-                4,
-                4,
-                0,
-                GL_RGBA,
-                GL_UNSIGNED_BYTE,
-                texels.as_ptr().cast(),
-            );
-        }
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST as GLint);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST as GLint);
-        glEnable(GL_TEXTURE_2D);
+        enable_small_texture();
     }
     if r.chance(0.3) {
         glShadeModel(GL_FLAT);
