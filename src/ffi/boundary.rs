@@ -376,9 +376,27 @@ where
 /// list ([`attribute_or_record`]). `immediate` is what the GL does with
 /// `c()`, as a closure of its own so that each entry point's immediate path
 /// is direct code.
+///
+/// Compiling is tested here and its work is out of line: inlined, the
+/// building of the recorded command (an allocation) made the panic guard's
+/// body too big to be inlined into `glVertex`, which then called it.
 #[inline(always)]
 pub fn attribute(name: &'static str, c: impl FnOnce() -> Compiled, immediate: impl FnOnce(&mut Context)) {
-    with_current(name, (), |os| attribute_or_record(&mut os.gl, c, immediate))
+    with_current(name, (), |os| {
+        let ctx = &mut os.gl;
+        if ctx.lists().compiling().is_none() {
+            immediate(ctx);
+        } else {
+            record_attribute(ctx, c, immediate);
+        }
+    })
+}
+
+/// [`attribute`] while a display list is being compiled.
+#[cold]
+#[inline(never)]
+fn record_attribute(ctx: &mut Context, c: impl FnOnce() -> Compiled, immediate: impl FnOnce(&mut Context)) {
+    attribute_or_record(ctx, c, immediate);
 }
 
 /// A GL command that is illegal between `glBegin` and `glEnd` (most are):

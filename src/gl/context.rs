@@ -758,7 +758,18 @@ impl Context {
             }
             return;
         }
-        self.push_vertex_scalar(object, index);
+        match index {
+            None => self.vertex_scalar(object),
+            Some(_) => self.push_vertex_scalar(object, index),
+        }
+    }
+
+    /// `glVertex`'s scalar path, out of line: inlined, it made the body
+    /// behind the entry point's panic guard too big to be inlined there
+    /// (a call, and the vertex stored to the stack and read back).
+    #[inline(never)]
+    fn vertex_scalar(&mut self, object: Vec4) {
+        self.push_vertex_scalar(object, None);
     }
 
     /// Processes the batched vertices and assembles them, in order.
