@@ -193,11 +193,8 @@ fn enter<R>(
     default: R,
     f: impl FnOnce(&mut OsMesaContext) -> R,
 ) -> R {
-    if report_on() {
-        diagnostics::enter(name);
-        if p.is_null() {
-            diagnostics::no_context(name);
-        }
+    if diagnostics::enabled() {
+        report_entry(name, p.is_null());
     }
     // The flag is only ever touched by this thread (it is this thread's
     // slot, or the fast slot this thread owns): relaxed is enough.
@@ -218,6 +215,20 @@ fn enter<R>(
         Err(_) => {
             eprintln!("softgl: internal error in {name}; the call was ignored");
             default
+        }
+    }
+}
+
+/// What the misuse report notes as an entry point starts, out of line: the
+/// report is off in the common case, and inlined, its calls made every
+/// entry point keep its arguments on the stack.
+#[cold]
+#[inline(never)]
+fn report_entry(name: &'static str, no_context: bool) {
+    if report_on() {
+        diagnostics::enter(name);
+        if no_context {
+            diagnostics::no_context(name);
         }
     }
 }
