@@ -213,10 +213,24 @@ fn enter<R>(
     match result {
         Ok(r) => r,
         Err(_) => {
-            eprintln!("softgl: internal error in {name}; the call was ignored");
+            internal_error(name);
             default
         }
     }
+}
+
+/// Says that a panic was contained in `name`. Out of line, with the name
+/// by value: formatted in place, the name was stored to the stack at every
+/// call of every entry point, for this path. Writing to a closed stderr is
+/// ignored (`eprintln!` would panic, here outside the guard).
+#[cold]
+#[inline(never)]
+fn internal_error(name: &'static str) {
+    use std::io::Write;
+    let _ = writeln!(
+        std::io::stderr(),
+        "softgl: internal error in {name}; the call was ignored"
+    );
 }
 
 /// What the misuse report notes as an entry point starts, out of line: the
@@ -367,7 +381,7 @@ pub fn contained<R>(name: &'static str, default: R, f: impl FnOnce() -> R) -> R 
     match catch_unwind(AssertUnwindSafe(f)) {
         Ok(r) => r,
         Err(_) => {
-            eprintln!("softgl: internal error in {name}; the call was ignored");
+            internal_error(name);
             default
         }
     }
