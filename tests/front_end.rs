@@ -10,9 +10,8 @@ use std::ptr;
 
 mod scenes;
 
-use scenes::{MODES, Rng, enable_small_texture};
+use scenes::{MODES, Rng, SIZE, current_context, enable_small_texture, random_view};
 use softgl::abi::gl::*;
-use softgl::abi::osmesa::*;
 use softgl::abi::types::*;
 use softgl::ffi::gl::arrays::{glColorPointer, glDrawElements, glEnableClientState, glNormalPointer, glVertexPointer};
 use softgl::ffi::gl::attrib::{glBegin, glEnd};
@@ -22,9 +21,8 @@ use softgl::ffi::gl::lighting::{glColorMaterial, glLightf, glLightfv, glMaterial
 use softgl::ffi::gl::matrix::{glLoadIdentity, glMatrixMode, glRotatef};
 use softgl::ffi::gl::query::glGetError;
 use softgl::ffi::gl::state::{glClearColor, glDisable, glEnable};
-use softgl::ffi::osmesa::{OSMesaContext, OSMesaCreateContextExt, OSMesaDestroyContext, OSMesaMakeCurrent};
+use softgl::ffi::osmesa::{OSMesaDestroyContext, OSMesaMakeCurrent};
 
-const SIZE: usize = 64;
 /// Grid of N × N cells, (N + 1)² shared vertices.
 const N: usize = 12;
 
@@ -84,25 +82,6 @@ enum Feed {
     /// Colour material off, and a `glMaterial` of the vertex's colour
     /// before each vertex instead.
     Materials,
-}
-
-/// A new RGBA context with a depth buffer, current on a SIZE×SIZE buffer
-/// (returned with it: it must outlive the drawing).
-fn current_context() -> (OSMesaContext, Vec<u8>) {
-    let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, ptr::null_mut());
-    assert!(!ctx.is_null());
-    let mut buffer = vec![0u8; SIZE * SIZE * 4];
-    assert_eq!(
-        OSMesaMakeCurrent(
-            ctx,
-            buffer.as_mut_ptr().cast(),
-            GL_UNSIGNED_BYTE,
-            SIZE as i32,
-            SIZE as i32
-        ),
-        GL_TRUE
-    );
-    (ctx, buffer)
 }
 
 /// Renders the mesh lit, with colour material or its equivalent, fed as
@@ -203,7 +182,7 @@ mod random_scenes {
     use softgl::ffi::gl::fragment_ops::{glFogf, glFogi};
     use softgl::ffi::gl::lighting::{glLightModeli, glMaterialfv};
     use softgl::ffi::gl::lists::{glCallList, glEndList, glNewList};
-    use softgl::ffi::gl::matrix::{glFrustum, glScalef, glTranslatef};
+    use softgl::ffi::gl::matrix::glScalef;
     use softgl::ffi::gl::select::{glFeedbackBuffer, glRenderMode};
     use softgl::ffi::gl::state::{glClipPlane, glShadeModel};
     use softgl::ffi::gl::texgen::{glTexGenfv, glTexGeni};
@@ -242,16 +221,7 @@ mod random_scenes {
     /// Sets up random state from `r` (lights, materials, fog, texturing,
     /// clip planes, shading) and returns the vertices, the mode and the feed.
     fn random_state(r: &mut Rng, scenes: Scenes) -> (Vec<Attribs>, GLenum, Feed) {
-        glEnable(GL_DEPTH_TEST);
-        glMatrixMode(GL_PROJECTION);
-        glLoadIdentity();
-        if r.chance(0.7) {
-            glFrustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0);
-        }
-        glMatrixMode(GL_MODELVIEW);
-        glLoadIdentity();
-        glTranslatef(0.0, 0.0, if r.chance(0.7) { -3.0 } else { 0.0 });
-        glRotatef(r.f(-180.0, 180.0), r.f(-1.0, 1.0), r.f(-1.0, 1.0), 1.0);
+        random_view(r);
         if r.chance(0.4) {
             glScalef(r.f(0.3, 2.0), r.f(0.3, 2.0), r.f(0.3, 2.0));
         }

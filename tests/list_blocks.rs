@@ -13,9 +13,8 @@ use std::ptr;
 
 mod scenes;
 
-use scenes::{MODES, Rng, enable_small_texture};
+use scenes::{MODES, Rng, current_context, enable_small_texture, random_view};
 use softgl::abi::gl::*;
-use softgl::abi::osmesa::*;
 use softgl::abi::types::*;
 use softgl::ffi::boundary::with_current;
 use softgl::ffi::gl::attrib::{glBegin, glEdgeFlag, glEnd};
@@ -23,32 +22,10 @@ use softgl::ffi::gl::attribs::{glColor3f, glColor4f, glNormal3f, glTexCoord2f, g
 use softgl::ffi::gl::framebuffer::{glClear, glFinish};
 use softgl::ffi::gl::lighting::{glColorMaterial, glGetMaterialfv, glLightfv, glMaterialfv};
 use softgl::ffi::gl::lists::{glCallList, glEndList, glNewList};
-use softgl::ffi::gl::matrix::{glFrustum, glLoadIdentity, glMatrixMode, glRotatef, glTranslatef};
 use softgl::ffi::gl::query::{glGetBooleanv, glGetError, glGetFloatv};
 use softgl::ffi::gl::select::{glFeedbackBuffer, glInitNames, glPushName, glRenderMode, glSelectBuffer};
 use softgl::ffi::gl::state::{glClearColor, glEnable, glShadeModel};
-use softgl::ffi::osmesa::{OSMesaContext, OSMesaCreateContextExt, OSMesaDestroyContext, OSMesaMakeCurrent};
-
-const SIZE: usize = 64;
-
-/// A new RGBA context with a depth buffer, current on a SIZE×SIZE buffer
-/// (returned with it: it must outlive the drawing).
-fn current_context() -> (OSMesaContext, Vec<u8>) {
-    let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, ptr::null_mut());
-    assert!(!ctx.is_null());
-    let mut buffer = vec![0u8; SIZE * SIZE * 4];
-    assert_eq!(
-        OSMesaMakeCurrent(
-            ctx,
-            buffer.as_mut_ptr().cast(),
-            GL_UNSIGNED_BYTE,
-            SIZE as i32,
-            SIZE as i32
-        ),
-        GL_TRUE
-    );
-    (ctx, buffer)
-}
+use softgl::ffi::osmesa::{OSMesaContext, OSMesaDestroyContext, OSMesaMakeCurrent};
 
 fn done(ctx: OSMesaContext) {
     OSMesaMakeCurrent(ptr::null_mut(), ptr::null_mut(), GL_UNSIGNED_BYTE, 0, 0);
@@ -177,16 +154,7 @@ fn vertices(r: &mut Rng, count: usize, extras: bool) {
 
 /// Random state: lighting, colour material, texturing, shading.
 fn random_state(r: &mut Rng) {
-    glEnable(GL_DEPTH_TEST);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    if r.chance(0.7) {
-        glFrustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0);
-    }
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glTranslatef(0.0, 0.0, if r.chance(0.7) { -3.0 } else { 0.0 });
-    glRotatef(r.f(-180.0, 180.0), r.f(-1.0, 1.0), r.f(-1.0, 1.0), 1.0);
+    random_view(r);
     if r.chance(0.6) {
         glEnable(GL_LIGHTING);
         glEnable(GL_LIGHT0);

@@ -1,13 +1,40 @@
 //! What the random-scene tests (`front_end.rs`, `list_blocks.rs`) share: a
-//! small deterministic generator, the ten primitive modes and a small
-//! texture.
+//! context on a small buffer, a small deterministic generator, the ten
+//! primitive modes, a random view and a small texture.
 
 #![allow(dead_code)]
 
+use std::ptr;
+
 use softgl::abi::gl::*;
+use softgl::abi::osmesa::*;
 use softgl::abi::types::*;
+use softgl::ffi::gl::matrix::{glFrustum, glLoadIdentity, glMatrixMode, glRotatef, glTranslatef};
 use softgl::ffi::gl::state::glEnable;
 use softgl::ffi::gl::texture::{glTexImage2D, glTexParameteri};
+use softgl::ffi::osmesa::{OSMesaContext, OSMesaCreateContextExt, OSMesaMakeCurrent};
+
+/// The side of the scenes' square buffer.
+pub const SIZE: usize = 64;
+
+/// A new RGBA context with a depth buffer, current on a SIZE×SIZE buffer
+/// (returned with it: it must outlive the drawing).
+pub fn current_context() -> (OSMesaContext, Vec<u8>) {
+    let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, ptr::null_mut());
+    assert!(!ctx.is_null());
+    let mut buffer = vec![0u8; SIZE * SIZE * 4];
+    assert_eq!(
+        OSMesaMakeCurrent(
+            ctx,
+            buffer.as_mut_ptr().cast(),
+            GL_UNSIGNED_BYTE,
+            SIZE as i32,
+            SIZE as i32
+        ),
+        GL_TRUE
+    );
+    (ctx, buffer)
+}
 
 /// A small deterministic generator (xorshift64*): the same scenes on every run.
 pub struct Rng(pub u64);
@@ -46,6 +73,21 @@ pub const MODES: [GLenum; 10] = [
     GL_QUAD_STRIP,
     GL_POLYGON,
 ];
+
+/// Depth testing on, and a random view from `r`: a frustum or none, the
+/// model pushed back or not and turned about a random axis.
+pub fn random_view(r: &mut Rng) {
+    glEnable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    if r.chance(0.7) {
+        glFrustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0);
+    }
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glTranslatef(0.0, 0.0, if r.chance(0.7) { -3.0 } else { 0.0 });
+    glRotatef(r.f(-180.0, 180.0), r.f(-1.0, 1.0), r.f(-1.0, 1.0), 1.0);
+}
 
 /// Loads a 4 × 4 RGBA texture of two colours into `GL_TEXTURE_2D`, filtered
 /// by nearest texel, and enables texturing.
