@@ -646,10 +646,27 @@ fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>(
 ) {
     let ops = f.ops.as_ref();
     let tex = f.texture.as_ref().map(|t| &*t.0);
-    let start = (s.y - t.y0) * t.width + s.x0;
-    let n = s.x1 - s.x0;
     let mask = f.color_mask;
     let test = f.depth.unwrap_or(DepthTest::NONE);
+    for_each_chunk::<DEPTH>(t, s, |x, valid, c, c2, d| {
+        chunk::<SHADE, DEPTH, ZWRITE, POST>(s, test, mask, ops, tex, x, u32x8::from(valid), c, c2, d)
+    });
+}
+
+/// Runs `chunk(x, valid, colour, second colour, depth)` over a span's
+/// fragments eight at a time: each whole chunk in place, the last, partial
+/// one through full-size copies (element by element: short, so cheaper
+/// than a memcpy call) whose lanes past the span are not valid. `x` is the
+/// chunk's first fragment's offset in the span. The spans of every
+/// instruction set share it.
+#[inline(always)]
+pub(super) fn for_each_chunk<const DEPTH: u8>(
+    t: &mut Targets<'_>,
+    s: &Span,
+    mut chunk: impl FnMut(f32, [u32; LANES], &mut [u32; LANES], Option<&mut [u32; LANES]>, &mut [f32; LANES]),
+) {
+    let start = (s.y - t.y0) * t.width + s.x0;
+    let n = s.x1 - s.x0;
     let color = &mut t.color[start..start + n];
     let mut color2 = t.color2.as_deref_mut().map(|c| &mut c[start..start + n]);
     let mut no_depth = [0.0f32; LANES];
@@ -659,7 +676,6 @@ fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>(
         &mut []
     };
     let full = n / LANES;
-    let all = u32x8::splat(!0);
     for ci in 0..full {
         let r = ci * LANES..(ci + 1) * LANES;
         let c: &mut [u32; LANES] = (&mut color[r.clone()]).try_into().expect("a whole chunk");
@@ -671,52 +687,40 @@ fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>(
         } else {
             &mut no_depth
         };
-        chunk::<SHADE, DEPTH, ZWRITE, POST>(s, test, mask, ops, tex, (ci * LANES) as f32, all, c, c2, d);
+        chunk((ci * LANES) as f32, [!0; LANES], c, c2, d);
     }
     let rest = n - full * LANES;
-    if rest > 0 {
-        // The last, partial chunk, through full-size copies (element by
-        // element: short, so cheaper than a memcpy call).
-        let at = full * LANES;
-        let mut valid = [0u32; LANES];
-        let mut c = [0u32; LANES];
-        let mut c2 = [0u32; LANES];
-        let mut d = [0.0f32; LANES];
-        for k in 0..rest {
-            valid[k] = !0;
-            c[k] = color[at + k];
-            if DEPTH != DEPTH_OFF {
-                d[k] = depth[at + k];
-            }
+    if rest == 0 {
+        return;
+    }
+    let at = full * LANES;
+    let mut valid = [0u32; LANES];
+    let mut c = [0u32; LANES];
+    let mut c2 = [0u32; LANES];
+    let mut d = [0.0f32; LANES];
+    for k in 0..rest {
+        valid[k] = !0;
+        c[k] = color[at + k];
+        if DEPTH != DEPTH_OFF {
+            d[k] = depth[at + k];
         }
-        if let Some(src) = color2.as_deref() {
-            for (d, s) in c2[..rest].iter_mut().zip(&src[at..]) {
-                *d = *s;
-            }
+    }
+    if let Some(src) = color2.as_deref() {
+        for (d, s) in c2[..rest].iter_mut().zip(&src[at..]) {
+            *d = *s;
         }
-        let has2 = color2.is_some();
-        chunk::<SHADE, DEPTH, ZWRITE, POST>(
-            s,
-            test,
-            mask,
-            ops,
-            tex,
-            at as f32,
-            u32x8::from(valid),
-            &mut c,
-            has2.then_some(&mut c2),
-            &mut d,
-        );
-        for k in 0..rest {
-            color[at + k] = c[k];
-            if DEPTH != DEPTH_OFF {
-                depth[at + k] = d[k];
-            }
+    }
+    let has2 = color2.is_some();
+    chunk(at as f32, valid, &mut c, has2.then_some(&mut c2), &mut d);
+    for k in 0..rest {
+        color[at + k] = c[k];
+        if DEPTH != DEPTH_OFF {
+            depth[at + k] = d[k];
         }
-        if let Some(dst) = color2 {
-            for (d, s) in dst[at..].iter_mut().zip(&c2[..rest]) {
-                *d = *s;
-            }
+    }
+    if let Some(dst) = color2 {
+        for (d, s) in dst[at..].iter_mut().zip(&c2[..rest]) {
+            *d = *s;
         }
     }
 }

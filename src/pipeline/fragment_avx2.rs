@@ -16,7 +16,7 @@ use bytemuck::cast;
 
 use super::fragment::{
     DEPTH_LEQUAL, DEPTH_LESS, DEPTH_OFF, DEPTH_OTHER, DepthTest, FragmentSetup, LANES, Lerp, PERSPECTIVE, SECONDARY,
-    SMOOTH, Span, SpanFn, Targets,
+    SMOOTH, Span, SpanFn, Targets, for_each_chunk,
 };
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
@@ -248,58 +248,7 @@ fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(
 pub fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(t: &mut Targets<'_>, f: &FragmentSetup, s: &Span) {
     let test = f.depth.unwrap_or(DepthTest::NONE);
     let k = SpanConsts::new(s, &test, f.color_mask);
-    let start = (s.y - t.y0) * t.width + s.x0;
-    let n = s.x1 - s.x0;
-    let color = &mut t.color[start..start + n];
-    let mut color2 = t.color2.as_deref_mut().map(|c| &mut c[start..start + n]);
-    let mut no_depth = [0.0f32; LANES];
-    let depth: &mut [f32] = if DEPTH != DEPTH_OFF {
-        &mut t.depth[start..start + n]
-    } else {
-        &mut []
-    };
-    let full = n / LANES;
-    let all = _mm256_set1_epi32(-1);
-    for ci in 0..full {
-        let r = ci * LANES..(ci + 1) * LANES;
-        let c: &mut [u32; LANES] = (&mut color[r.clone()]).try_into().expect("a whole chunk");
-        let c2 = color2
-            .as_deref_mut()
-            .map(|c2| <&mut [u32; LANES]>::try_from(&mut c2[r.clone()]).expect("a whole chunk"));
-        let d: &mut [f32; LANES] = if DEPTH != DEPTH_OFF {
-            (&mut depth[r]).try_into().expect("a whole chunk")
-        } else {
-            &mut no_depth
-        };
-        chunk::<SHADE, DEPTH, ZWRITE>(&k, (ci * LANES) as f32, all, c, c2, d);
-    }
-    let rest = n - full * LANES;
-    if rest == 0 {
-        return;
-    }
-    // The last, partial chunk, through full-size copies.
-    let at = full * LANES;
-    let mut valid = [0u32; LANES];
-    let mut c = [0u32; LANES];
-    let mut c2 = [0u32; LANES];
-    let mut d = [0.0f32; LANES];
-    for k in 0..rest {
-        valid[k] = !0;
-        c[k] = color[at + k];
-        if DEPTH != DEPTH_OFF {
-            d[k] = depth[at + k];
-        }
-    }
-    if let Some(src) = color2.as_deref() {
-        c2[..rest].copy_from_slice(&src[at..]);
-    }
-    let has2 = color2.is_some();
-    chunk::<SHADE, DEPTH, ZWRITE>(&k, at as f32, cast(valid), &mut c, has2.then_some(&mut c2), &mut d);
-    color[at..].copy_from_slice(&c[..rest]);
-    if DEPTH != DEPTH_OFF {
-        depth[at..].copy_from_slice(&d[..rest]);
-    }
-    if let Some(dst) = color2 {
-        dst[at..].copy_from_slice(&c2[..rest]);
-    }
+    for_each_chunk::<DEPTH>(t, s, |x, valid, c, c2, d| {
+        chunk::<SHADE, DEPTH, ZWRITE>(&k, x, cast(valid), c, c2, d)
+    });
 }
