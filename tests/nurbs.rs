@@ -64,59 +64,46 @@ fn trace_matches_sgi_glu() {
     }
 }
 
-/// The filled cases of a trace (before its first outlined case), each as
-/// its sampling section, its case title and its lines.
-fn filled_cases(trace: &str) -> Vec<(String, String, Vec<&str>)> {
-    let filled = &trace[..trace.find("outlined patches").expect("the trace has outlined cases")];
-    let mut out: Vec<(String, String, Vec<&str>)> = Vec::new();
-    let mut section = String::new();
-    for line in filled.lines() {
-        if !line.starts_with(' ') {
-            section = line.to_string();
-        } else if !line.starts_with("  ") {
-            out.push((section.clone(), line.trim().to_string(), Vec::new()));
-        } else if let Some(case) = out.last_mut() {
-            case.2.push(line);
-        }
-    }
-    out
+/// The filled part of a trace (before its first outlined case).
+fn filled_part(trace: &str) -> &str {
+    &trace[..trace.find("outlined patches").expect("the trace has outlined cases")]
 }
 
-/// The filled trimmed cases of `c_tests/nurbs/trimmed.c` softgl
-/// triangulates as SGI does: a convex loop inside the patch (SGI's
-/// `sampleMonoPoly` over the loop's own grid), under path length 20 and
-/// 60 and domain distance. The cases with holes (SGI first cuts the
-/// patch into monotone regions along its irregular s and t lines) are not
-/// SGI's yet and are not compared.
+/// The filled trimmed cases of `c_tests/nurbs/trimmed.c`: a
+/// piecewise-linear hole, a hole bounded by a rational NURBS circle, a
+/// cubic NURBS arch closed by a line, an outer loop inside the domain and
+/// two holes, under path length 20 and 60 and domain distance. SGI cuts
+/// the patch along the irregular s and t of the loops into regions, joins
+/// the pieces with arcs along the cut lines (a degenerate triangle for each
+/// cut edge) and slices every region on its own: the same primitives and
+/// vertices, in SGI's order, line for line.
 #[test]
-fn filled_convex_loops_match_sgi() {
+fn filled_trimmed_surfaces_match_sgi() {
     if let Err(e) = support::mesa_available() {
         panic!("{e}");
     }
     let sgi = support::glu_trace("nurbs/trimmed.c", Target::Mesa(Driver::Llvmpipe));
     let softgl = support::glu_trace("nurbs/trimmed.c", Target::Softgl);
-    let (sgi, softgl) = (filled_cases(&sgi), filled_cases(&softgl));
-    let exact = ["path length 20", "path length 60", "domain distance 6 by 4"];
-    let mut compared = 0;
-    for (section, title, lines) in &sgi {
-        if title != "an outer loop inside the domain" || !exact.contains(&section.as_str()) {
-            continue;
-        }
-        // The reference really draws fans and whole cells here.
-        assert!(
-            lines.contains(&"  begin 6") && lines.contains(&"  begin 8"),
-            "{section}: {title}"
-        );
-        let ours = softgl
-            .iter()
-            .find(|(s, t, _)| s == section && t == title)
-            .unwrap_or_else(|| panic!("softgl's trace lacks {section}: {title}"));
-        if let Some(d) = support::first_trace_difference(&lines.join("\n"), &ours.2.join("\n")) {
-            panic!("{section}: {title}: {d}");
-        }
-        compared += 1;
+    let (sgi, softgl) = (filled_part(&sgi), filled_part(&softgl));
+    for needed in [
+        "path length 20\n",
+        "path length 60\n",
+        "domain distance 6 by 4\n",
+        " a piecewise-linear hole\n",
+        " a hole bounded by a NURBS curve\n",
+        " a NURBS arch and a line\n",
+        " an outer loop inside the domain\n",
+        " two holes\n",
+        "  begin 6\n", // GL_TRIANGLE_FAN: fans and degenerate cut triangles
+        "  begin 8\n", // GL_QUAD_STRIP: whole grid cells
+    ] {
+        assert!(sgi.contains(needed), "the reference trace lacks {needed:?}");
     }
-    assert_eq!(compared, exact.len());
+    // The reference is long enough to cover every case's regions.
+    assert!(sgi.lines().count() > 10_000, "{}", sgi.lines().count());
+    if let Some(d) = support::first_trace_difference(sgi, softgl) {
+        panic!("{d}");
+    }
 }
 
 /// `c_tests/nurbs/convex.c`: one loop inside a bicubic patch that SGI

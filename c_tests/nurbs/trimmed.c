@@ -8,9 +8,8 @@
  * untrimmed surfaces under GLU_OUTLINE_POLYGON, GLU_CULLING with patches
  * partly and wholly out of view, and a colour map that varies far more
  * than its flat vertex map. The same program is built against SGI's GLU
- * (the system's) and softgl's; tests/nurbs.rs compares the traces from the
- * first outlined case on (the filled trimmed cases are SGI's monotone-
- * polygon triangulation, which softgl does not reproduce). */
+ * (the system's) and softgl's; tests/nurbs.rs compares the two traces line
+ * for line (the filled part and the outlined part in separate tests). */
 #include "trace.h"
 
 
@@ -129,6 +128,49 @@ static void untrimmed(void)
     gluEndSurface(nb);
 }
 
+/* A trimmed surface of three patches in s and two in t: the domain's
+ * border, a clockwise quadrilateral hole across the s = 1 and t = 0.45
+ * breakpoints and a clockwise NURBS circle across s = 3 (SGI cuts the
+ * arcs along every breakpoint and joins them along the cut lines). */
+static void several_patches(void)
+{
+    static float knots6[10] = {0, 0, 0, 0, 1, 3, 4, 4, 4, 4};
+    static float q2_knots[7] = {0, 0, 0, 0.45f, 1, 1, 1};
+    static GLfloat edge[5][2] = {{0, 0}, {4, 0}, {4, 1}, {0, 1}, {0, 0}};
+    static GLfloat hole[5][2] = {{0.5f, 0.2f}, {0.6f, 0.7f}, {2.2f, 0.65f}, {2.2f, 0.2f}, {0.5f, 0.2f}};
+    static GLfloat circle_knots[12] = {0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4};
+    static float wide[6][4][3];
+    static GLfloat circle[9][3];
+    int i, j;
+
+    for (i = 0; i < 6; i++)
+        for (j = 0; j < 4; j++) {
+            wide[i][j][0] = i * 0.6f;
+            wide[i][j][1] = (float)j;
+            wide[i][j][2] = (float)((i * 7 + j * 3) % 5) * 0.3f;
+        }
+    for (i = 0; i < 9; i++) {
+        static const float dx[9] = {1, 1, 0, -1, -1, -1, 0, 1, 1};
+        static const float dy[9] = {0, -1, -1, -1, 0, 1, 1, 1, 0};
+        float w = (i % 2) ? 0.70710678f : 1.0f;
+        circle[i][0] = (3.1f + 0.5f * dx[i]) * w;
+        circle[i][1] = (0.5f + 0.3f * dy[i]) * w;
+        circle[i][2] = w;
+    }
+    gluBeginSurface(nb);
+    gluNurbsSurface(nb, 10, knots6, 7, q2_knots, 12, 3, &wide[0][0][0], 4, 3, GL_MAP2_VERTEX_3);
+    gluBeginTrim(nb);
+    gluPwlCurve(nb, 5, &edge[0][0], 2, GLU_MAP1_TRIM_2);
+    gluEndTrim(nb);
+    gluBeginTrim(nb);
+    gluPwlCurve(nb, 5, &hole[0][0], 2, GLU_MAP1_TRIM_2);
+    gluEndTrim(nb);
+    gluBeginTrim(nb);
+    gluNurbsCurve(nb, 12, circle_knots, 3, &circle[0][0], 3, GLU_MAP1_TRIM_3);
+    gluEndTrim(nb);
+    gluEndSurface(nb);
+}
+
 int main(void)
 {
     int i, j;
@@ -227,6 +269,25 @@ int main(void)
             gluNurbsProperty(nb, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
         }
     }
+    gluDeleteNurbsRenderer(nb);
+
+    nb = new_tessellator();
+    gluNurbsProperty(nb, GLU_SAMPLING_TOLERANCE, 20);
+    printf("several patches, trimmed, path length 20, filled\n");
+    several_patches();
+    printf("several patches, trimmed, path length 20, outlined\n");
+    gluNurbsProperty(nb, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
+    several_patches();
+    gluDeleteNurbsRenderer(nb);
+    nb = new_tessellator();
+    gluNurbsProperty(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    gluNurbsProperty(nb, GLU_U_STEP, 6);
+    gluNurbsProperty(nb, GLU_V_STEP, 4);
+    printf("several patches, trimmed, domain distance 6 by 4, filled\n");
+    several_patches();
+    printf("several patches, trimmed, domain distance 6 by 4, outlined\n");
+    gluNurbsProperty(nb, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
+    several_patches();
     gluDeleteNurbsRenderer(nb);
     printf("done\n");
     return 0;

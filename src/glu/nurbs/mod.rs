@@ -9,6 +9,7 @@
 //! primitives to a [`Sink`]: the GL (renderer mode) or the program's
 //! callbacks (tessellator mode). Surfaces are drawn by [`surface`].
 
+mod bin;
 pub mod bspline;
 mod monopoly;
 pub mod sampling;

@@ -1,23 +1,23 @@
 //! NURBS surfaces: Bezier patches, sampled on a grid per patch.
 //!
 //! Untrimmed surfaces are SGI's exactly: its domain-distance grid of quad
-//! strips, or its sampled cells (`slicer.rs`). A trimmed cell with one
-//! loop SGI does not cut is SGI's too (`monopoly.rs`, or the rectangle
-//! case of `slicer.rs`). Other trimmed cells keep the grid cells inside
-//! the trimming loops (sampled as SGI samples them, `trim.rs`) as quad
-//! strips and hand the band between those cells and the loops to the GLU
-//! tessellator (the shape is SGI's; its triangulation of them is not). `GLU_OUTLINE_PATCH` draws SGI's sampled
-//! borders and trimming arcs.
+//! strips, or its sampled cells (`slicer.rs`). Trimmed surfaces take SGI's
+//! subdivider (`Subdivider` here, the bins of `bin.rs`): the trimming arcs
+//! cut along the patch breakpoints, each cell's arcs along their irregular
+//! s and t lines into regions, each region sliced on its own (the
+//! rectangle case of `slicer.rs` or the monotone-polygon sampler of
+//! `monopoly.rs`). `GLU_OUTLINE_PATCH` draws SGI's sampled borders and
+//! trimming arcs.
 
+use super::bin::{self, Bin, Joins};
 use super::monopoly;
 use super::sampling::{self, Matrix, Sampling};
 use super::slicer;
 use super::trim;
 use super::{Kind, MAX_STEPS, Ranged, Sink, SurfaceMap, TrimPiece, breakpoint_intervals, bspline};
-use crate::abi::gl::{GL_LINE_STRIP, GL_QUAD_STRIP, GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP, GL_TRIANGLES};
+use crate::abi::gl::{GL_LINE_STRIP, GL_QUAD_STRIP, GL_TRIANGLE_FAN};
 use crate::abi::glu::*;
 use crate::abi::types::GLenum;
-use crate::glu::tess::{self, Tessellator};
 
 pub struct Settings<'a> {
     pub sampling: &'a Sampling,
@@ -297,7 +297,6 @@ pub fn draw(sink: &mut dyn Sink, settings: &Settings, maps: &[SurfaceMap], trims
         trim::Loops::new(trims, step)
     };
     let loops = trim_arcs.polylines();
-    let single_cell = s_intervals.len() == 1 && t_intervals.len() == 1;
     let outline = settings.display == GLU_OUTLINE_PATCH;
     let polygons = settings.display == GLU_OUTLINE_POLYGON;
     if polygons {
@@ -311,6 +310,40 @@ pub fn draw(sink: &mut dyn Sink, settings: &Settings, maps: &[SurfaceMap], trims
         intervals.reverse();
     }
     let t_orders = slicer::cell_orders(t_intervals.len());
+    if !loops.is_empty() {
+        let (arc_loops, order) = trim_arcs.arc_loops();
+        let (arcs, bin) = bin::Arcs::new(&arc_loops, &order);
+        let points = |cells: &[[f32; 2]]| {
+            let mut p: Vec<f32> = cells.iter().map(|c| c[0]).collect();
+            p.extend(cells.last().map(|c| c[1]));
+            p
+        };
+        let mut sub = Subdivider {
+            settings,
+            find: &find,
+            auto_normal,
+            outline,
+            kept: Vec::new(),
+            arcs,
+            breaks: [points(&s_intervals), points(&t_intervals)],
+        };
+        let n = sub.breaks[0].len();
+        let result = sub.split_in_s(sink, bin, 0, n);
+        // SGI's tessellator mode keeps each cell's primitives and hands the
+        // cells over last first.
+        for cell in sub.kept.iter().rev() {
+            for call in cell {
+                call.replay(sink);
+            }
+        }
+        if let Err(e) = result {
+            super::nurbs_error(sink, e);
+        }
+        if polygons {
+            sink.outline_polygons(false);
+        }
+        return;
+    }
     for (s, t) in intervals {
         {
             let Some(vertex) = find(Kind::Vertex, s, t) else {
@@ -328,7 +361,7 @@ pub fn draw(sink: &mut dyn Sink, settings: &Settings, maps: &[SurfaceMap], trims
             {
                 continue;
             }
-            let n = steps(settings, vertex, s, t, loops.is_empty() && !outline);
+            let n = steps(settings, vertex, s, t, !outline);
             let grid = Grid {
                 u: s,
                 v: [t[1], t[0]],
@@ -336,18 +369,12 @@ pub fn draw(sink: &mut dyn Sink, settings: &Settings, maps: &[SurfaceMap], trims
             };
             if outline {
                 let k = t_intervals.iter().position(|&x| x == t).unwrap_or(0);
-                if loops.is_empty() {
-                    let mut border = slicer::Border::new(t_orders[k]);
-                    border.tessellate(s, t, &rates(settings, vertex, s, t));
-                    line_strips(sink, &pm, &border.outline());
-                } else if single_cell {
-                    line_strips(sink, &pm, &trim_arcs.outline_strips());
-                } else {
-                    outline_loops(sink, &pm, &loops, s, t);
-                }
-            } else if loops.is_empty() && settings.sampling.method == sampling::Method::DomainDistance {
+                let mut border = slicer::Border::new(t_orders[k]);
+                border.tessellate(s, t, &rates(settings, vertex, s, t));
+                line_strips(sink, &pm, &border.outline());
+            } else if settings.sampling.method == sampling::Method::DomainDistance {
                 grid.mesh(sink, &|sink, u, v| pm.emit(sink, u, v));
-            } else if loops.is_empty() {
+            } else {
                 let linear = [vertex.order[0] == 2, vertex.order[1] == 2];
                 let spts = sampling::transform(&settings.sampling.matrix, &vertex.points, vertex.dim, vertex.rational);
                 let emit = |sink: &mut dyn Sink, u: f32, v: f32| pm.emit(sink, u, v);
@@ -365,23 +392,6 @@ pub fn draw(sink: &mut dyn Sink, settings: &Settings, maps: &[SurfaceMap], trims
                     MAX_SUBDIVISIONS,
                     0,
                 );
-            } else {
-                // SGI's slicer grid over a region as wide as the patch.
-                let step = rates(settings, vertex, s, t).step;
-                let lines = |range: f32, step: f32, extra: f32| {
-                    if step >= range {
-                        1
-                    } else {
-                        (extra + (range / step).floor()).min(MAX_STEPS) as usize
-                    }
-                };
-                let n = [lines(s[1] - s[0], step[0], 2.0), lines(t[1] - t[0], step[1], 1.0)];
-                let linear = [vertex.order[0] == 2, vertex.order[1] == 2];
-                let lines = trim_arcs.single_loop_lines();
-                if !monotone_region(sink, &pm, (&loops, lines), [s, t], step, linear) {
-                    let cut = with_cuts(&loops, &trim_arcs.irregular_s());
-                    trimmed(sink, &pm, &cut, s, t, n);
-                }
             }
         }
     }
@@ -553,437 +563,6 @@ fn trim_step(settings: &Settings, patches: &[Patch], s_cells: &[[f32; 2]], t_cel
     rate[0].min(rate[1])
 }
 
-/// The winding number of the loops around a point.
-fn winding(loops: &[Vec<[f32; 2]>], p: [f32; 2]) -> i32 {
-    let mut w = 0;
-    for l in loops {
-        for (k, a) in l.iter().enumerate() {
-            let b = l[(k + 1) % l.len()];
-            let side = (b[0] - a[0]) * (p[1] - a[1]) - (p[0] - a[0]) * (b[1] - a[1]);
-            if a[1] <= p[1] {
-                if b[1] > p[1] && side > 0.0 {
-                    w += 1;
-                }
-            } else if b[1] <= p[1] && side < 0.0 {
-                w -= 1;
-            }
-        }
-    }
-    w
-}
-
-/// Clips a closed polygon to a rectangle (Sutherland–Hodgman): inside the
-/// rectangle the winding numbers are kept.
-fn clip_to_rect(polygon: &[[f32; 2]], lo: [f32; 2], hi: [f32; 2]) -> Vec<[f32; 2]> {
-    let mut out = polygon.to_vec();
-    for axis in 0..2 {
-        for (bound, keep_below) in [(lo[axis], false), (hi[axis], true)] {
-            let inside = |p: &[f32; 2]| if keep_below { p[axis] <= bound } else { p[axis] >= bound };
-            let input = std::mem::take(&mut out);
-            for (k, a) in input.iter().enumerate() {
-                let b = input[(k + 1) % input.len()];
-                let cut = |a: &[f32; 2], b: &[f32; 2]| {
-                    let f = (bound - a[axis]) / (b[axis] - a[axis]);
-                    let mut p = [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])];
-                    p[axis] = bound;
-                    p
-                };
-                match (inside(a), inside(&b)) {
-                    (true, true) => out.push(b),
-                    (true, false) => out.push(cut(a, &b)),
-                    (false, true) => {
-                        out.push(cut(a, &b));
-                        out.push(b);
-                    }
-                    (false, false) => {}
-                }
-            }
-        }
-    }
-    out
-}
-
-/// Triangles of the part of a cell inside the loops, from the tessellator
-/// (positive winding, separate triangles).
-#[derive(Default)]
-struct CellTriangles {
-    coords: Vec<[f32; 2]>,
-    triangles: Vec<usize>,
-    /// The primitive being received and its vertices.
-    mode: GLenum,
-    primitive: Vec<usize>,
-}
-
-impl tess::Callbacks for CellTriangles {
-    fn begin(&mut self, mode: GLenum, _polygon: usize) {
-        self.mode = mode;
-        self.primitive.clear();
-    }
-    fn edge_flag(&mut self, _boundary: bool, _polygon: usize) {}
-    fn vertex(&mut self, data: usize, _polygon: usize) {
-        if data > 0 {
-            self.primitive.push(data - 1);
-        }
-    }
-    fn end(&mut self, _polygon: usize) {
-        // Fans and strips (a convex contour comes back as one fan) as
-        // separate triangles.
-        let p = std::mem::take(&mut self.primitive);
-        for k in 2..p.len() {
-            let triangle = match self.mode {
-                GL_TRIANGLE_FAN => [p[0], p[k - 1], p[k]],
-                GL_TRIANGLE_STRIP if k % 2 == 1 => [p[k - 1], p[k - 2], p[k]],
-                GL_TRIANGLE_STRIP => [p[k - 2], p[k - 1], p[k]],
-                _ if k % 3 == 2 => [p[k - 2], p[k - 1], p[k]],
-                _ => continue,
-            };
-            self.triangles.extend(triangle);
-        }
-    }
-    fn error(&mut self, _code: GLenum, _polygon: usize) {}
-    fn combine(&mut self, coords: [f64; 3], _data: [usize; 4], _weights: [f32; 4], _polygon: usize) -> usize {
-        self.coords.push([coords[0] as f32, coords[1] as f32]);
-        self.coords.len()
-    }
-    fn renders(&self) -> bool {
-        true
-    }
-    fn flags_boundary(&self) -> bool {
-        true
-    }
-}
-
-/// The part of a patch `lo`..`hi` inside the loops and outside the given
-/// clockwise outlines (which cancel what they enclose).
-fn tessellate_band(loops: &[Vec<[f32; 2]>], lo: [f32; 2], hi: [f32; 2], holes: &[Vec<[f32; 2]>]) -> CellTriangles {
-    let mut contours: Vec<Vec<[f32; 2]>> = loops.iter().map(|l| clip_to_rect(l, lo, hi)).collect();
-    contours.extend_from_slice(holes);
-    tessellate_contours(&contours)
-}
-
-/// The outlines of the union of the inside cells of an `nu` × `nv` grid,
-/// clockwise, as grid corners: each cell's clockwise edges, those two
-/// neighbours share cancelled, the rest followed round.
-fn inside_outlines(nu: usize, nv: usize, inside: &dyn Fn(usize, usize) -> bool) -> Vec<Vec<(usize, usize)>> {
-    use std::collections::BTreeMap;
-    type Corner = (usize, usize);
-    let mut edges: BTreeMap<Corner, Vec<Corner>> = BTreeMap::new();
-    let mut add = |a: Corner, b: Corner| {
-        // The neighbour's opposite edge cancels this one.
-        if let Some(from_b) = edges.get_mut(&b)
-            && let Some(k) = from_b.iter().position(|&x| x == a)
-        {
-            from_b.swap_remove(k);
-            return;
-        }
-        edges.entry(a).or_default().push(b);
-    };
-    for i in 0..nu {
-        for j in 0..nv {
-            if inside(i, j) {
-                let corners = [(i, j), (i, j + 1), (i + 1, j + 1), (i + 1, j)];
-                for k in 0..4 {
-                    add(corners[k], corners[(k + 1) % 4]);
-                }
-            }
-        }
-    }
-    let mut out = Vec::new();
-    while let Some((&start, _)) = edges.iter().find(|(_, to)| !to.is_empty()) {
-        let mut outline = vec![start];
-        let mut at = start;
-        while let Some(next) = edges.get_mut(&at).and_then(Vec::pop) {
-            if next == start {
-                break;
-            }
-            outline.push(next);
-            at = next;
-        }
-        out.push(outline);
-    }
-    out
-}
-
-fn tessellate_contours(contours: &[Vec<[f32; 2]>]) -> CellTriangles {
-    let mut out = CellTriangles::default();
-    let mut t = Tessellator::new();
-    t.set_property(&mut out, GLU_TESS_WINDING_RULE, f64::from(GLU_TESS_WINDING_POSITIVE));
-    t.set_normal([0.0, 0.0, 1.0]);
-    t.begin_polygon(&mut out, 0);
-    for clipped in contours {
-        if clipped.len() < 3 {
-            continue;
-        }
-        t.begin_contour(&mut out);
-        for &p in clipped {
-            out.coords.push(p);
-            let data = out.coords.len();
-            t.vertex(&mut out, [f64::from(p[0]), f64::from(p[1]), 0.0], data);
-        }
-        t.end_contour(&mut out);
-    }
-    t.end_polygon(&mut out);
-    out
-}
-
-/// The loops with a vertex added wherever an edge crosses one of the
-/// lines s = `cuts` (SGI cuts its trimmed regions there).
-fn with_cuts(loops: &[Vec<[f32; 2]>], cuts: &[f32]) -> Vec<Vec<[f32; 2]>> {
-    loops
-        .iter()
-        .map(|l| {
-            let mut out = Vec::with_capacity(l.len());
-            for (k, &a) in l.iter().enumerate() {
-                let b = l[(k + 1) % l.len()];
-                out.push(a);
-                let mut crossing: Vec<f32> = cuts
-                    .iter()
-                    .copied()
-                    .filter(|&c| a[0].min(b[0]) < c && c < a[0].max(b[0]))
-                    .collect();
-                if b[0] < a[0] {
-                    crossing.reverse();
-                }
-                for c in crossing {
-                    let f = (c - a[0]) / (b[0] - a[0]);
-                    out.push([c, a[1] + f * (b[1] - a[1])]);
-                }
-            }
-            out
-        })
-        .collect()
-}
-
-/// Whether the segment `a`-`b` touches the closed rectangle `lo`..`hi`
-/// (Liang–Barsky).
-fn segment_meets_rect(a: [f32; 2], b: [f32; 2], lo: [f32; 2], hi: [f32; 2]) -> bool {
-    let (mut t0, mut t1) = (0.0f32, 1.0f32);
-    for axis in 0..2 {
-        let d = b[axis] - a[axis];
-        for (p, q) in [(-d, a[axis] - lo[axis]), (d, hi[axis] - a[axis])] {
-            if p == 0.0 {
-                if q < 0.0 {
-                    return false;
-                }
-            } else {
-                let r = q / p;
-                if p < 0.0 {
-                    t0 = t0.max(r);
-                } else {
-                    t1 = t1.min(r);
-                }
-            }
-        }
-    }
-    t0 <= t1
-}
-
-/// A trimmed patch: inside cells as quad strips per column, cells the
-/// loops cross as triangles.
-fn trimmed(sink: &mut dyn Sink, maps: &PatchMaps, loops: &[Vec<[f32; 2]>], s: [f32; 2], t: [f32; 2], n: [usize; 2]) {
-    let [nu, nv] = n;
-    let u_at = |i: usize| Grid::at(s[0], s[1], nu, i);
-    let v_at = |j: usize| Grid::at(t[0], t[1], nv, j);
-    // Cells a loop edge's bounding box touches.
-    let mut crossed = vec![false; nu * nv];
-    let cell_of = |x: f32, from: f32, to: f32, n: usize| ((x - from) / (to - from) * n as f32).floor();
-    for l in loops {
-        for (k, a) in l.iter().enumerate() {
-            let b = l[(k + 1) % l.len()];
-            let iu = [
-                cell_of(a[0].min(b[0]), s[0], s[1], nu),
-                cell_of(a[0].max(b[0]), s[0], s[1], nu),
-            ];
-            let iv = [
-                cell_of(a[1].min(b[1]), t[0], t[1], nv),
-                cell_of(a[1].max(b[1]), t[0], t[1], nv),
-            ];
-            if iu[1] < 0.0 || iv[1] < 0.0 || iu[0] > nu as f32 || iv[0] > nv as f32 {
-                continue;
-            }
-            let clamp = |x: f32, n: usize| x.clamp(0.0, (n - 1) as f32) as usize;
-            for i in clamp(iu[0], nu)..=clamp(iu[1], nu) {
-                for j in clamp(iv[0], nv)..=clamp(iv[1], nv) {
-                    if segment_meets_rect(*a, b, [u_at(i), v_at(j)], [u_at(i + 1), v_at(j + 1)]) {
-                        crossed[i * nv + j] = true;
-                    }
-                }
-            }
-        }
-    }
-    let inside = |i: usize, j: usize| {
-        !crossed[i * nv + j] && winding(loops, [(u_at(i) + u_at(i + 1)) * 0.5, (v_at(j) + v_at(j + 1)) * 0.5]) > 0
-    };
-    for i in 0..nu {
-        let mut j = 0;
-        while j < nv {
-            if !inside(i, j) {
-                j += 1;
-                continue;
-            }
-            let start = j;
-            while j < nv && inside(i, j) {
-                j += 1;
-            }
-            sink.begin(GL_QUAD_STRIP);
-            for k in start..=j {
-                maps.emit(sink, u_at(i), v_at(k));
-                maps.emit(sink, u_at(i + 1), v_at(k));
-            }
-            sink.end();
-        }
-    }
-    // The rest (the band between the inside cells and the trimming
-    // loops) in one piece: the loops keep only their own vertices, as
-    // SGI's triangulation joins the trimming arcs to the grid.
-    let holes: Vec<Vec<[f32; 2]>> = inside_outlines(nu, nv, &inside)
-        .into_iter()
-        .map(|l| l.into_iter().map(|(i, j)| [u_at(i), v_at(j)]).collect())
-        .collect();
-    let band = tessellate_band(loops, [s[0], t[0]], [s[1], t[1]], &holes);
-    if !band.triangles.is_empty() {
-        sink.begin(GL_TRIANGLES);
-        for &k in &band.triangles {
-            let [u, v] = band.coords[k];
-            maps.emit(sink, u, v);
-        }
-        sink.end();
-    }
-}
-
-/// A trimmed cell whose only loop is counter-clockwise, strictly inside
-/// the cell and without a clockwise turn at an extreme in u or v (a convex
-/// loop, or one monotone both ways): SGI cuts nothing off it and its slicer
-/// triangulates the loop over a grid spanning the loop's bounding box
-/// (`Slicer::slice_new` → `sampleMonoPoly`), fans first, then the whole
-/// cells. Returns false (nothing drawn) for any other cell.
-fn monotone_region(
-    sink: &mut dyn Sink,
-    maps: &PatchMaps,
-    (loops, lines): (&[Vec<[f32; 2]>], Option<monopoly::Polygon>),
-    [s, t]: [[f32; 2]; 2],
-    step: [f32; 2],
-    linear: [bool; 2],
-) -> bool {
-    let [l] = loops else {
-        return false;
-    };
-    let n = l.len();
-    if n < 3 {
-        return false;
-    }
-    let inside = l
-        .iter()
-        .all(|p| s[0] < p[0] && p[0] < s[1] && t[0] < p[1] && p[1] < t[1]);
-    let turn = |a: [f32; 2], b: [f32; 2], c: [f32; 2]| (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
-    // SGI cuts a loop where it turns clockwise at an extreme in u or v
-    // (`findIrregularS`/`findIrregularT`); a loop without such a vertex
-    // goes to the slicer whole.
-    let uncut = (0..n).all(|k| {
-        let (a, b, c) = (l[(k + n - 1) % n], l[k], l[(k + 1) % n]);
-        let extreme = |i: usize| (b[i] <= a[i] && b[i] <= c[i]) || (b[i] >= a[i] && b[i] >= c[i]);
-        turn(a, b, c) >= 0.0 || !(extreme(0) || extreme(1))
-    });
-    let twice_area: f32 = (0..n).map(|k| turn([0.0, 0.0], l[k], l[(k + 1) % n])).sum();
-    if !(inside && uncut && twice_area > 0.0) {
-        return false;
-    }
-    let (mut lo, mut hi) = (l[0], l[0]);
-    for p in l {
-        for k in 0..2 {
-            lo[k] = lo[k].min(p[k]);
-            hi[k] = hi[k].max(p[k]);
-        }
-    }
-    let (width, height) = (hi[0] - lo[0], hi[1] - lo[1]);
-    let (du, dv) = (step[0].abs(), step[1].abs());
-    if width == 0.0 || !(du > 0.0 && dv > 0.0) {
-        return false;
-    }
-    // SGI's slicer counts (one more line in u, a strict test in u only).
-    let nu = if du > width {
-        2
-    } else {
-        3 + (width / du).min(MAX_STEPS) as usize
-    };
-    let nv = if dv >= height {
-        2
-    } else {
-        2 + (height / dv).min(MAX_STEPS) as usize
-    };
-    if let Some(sides) = rectangle_sides(l, lo, hi) {
-        // SGI's `is_rect` loop: its rectangle triangulation.
-        let emit = |sink: &mut dyn Sink, u: f32, v: f32| maps.emit(sink, u, v);
-        let border = slicer::Border::from_sides(sides);
-        slicer::slice(sink, &emit, &border, [lo[0], hi[0]], [lo[1], hi[1]], step, linear);
-        return true;
-    }
-    let grid = monopoly::Grid::new(nu, nv, [lo[0], hi[0]], [lo[1], hi[1]]);
-    // SGI's directed lines: one per straight arc, one per segment else.
-    let polygon = lines.unwrap_or_else(|| (0..n).map(|k| vec![l[k], l[(k + 1) % n]]).collect());
-    let Some((fans, blocks)) = monopoly::sample(&polygon, &grid, linear) else {
-        return false;
-    };
-    for fan in &fans.fans {
-        sink.begin(GL_TRIANGLE_FAN);
-        for p in fan {
-            maps.emit(sink, p[0], p[1]);
-        }
-        sink.end();
-    }
-    // SGI's `evalRBArray`: v flipped so that the strips turn the right way.
-    let mesh = Grid {
-        u: [lo[0], hi[0]],
-        v: [hi[1], lo[1]],
-        n: [nu - 1, nv - 1],
-    };
-    let emit = |sink: &mut dyn Sink, u: f32, v: f32| maps.emit(sink, u, v);
-    for b in &blocks {
-        for (k, line) in (b.bottom + 1..=b.top).rev().enumerate() {
-            let (Some(&l), Some(&r)) = (b.left.get(k + 1), b.right.get(k + 1)) else {
-                continue;
-            };
-            let row = nv as isize - 1 - line;
-            if l < 0 || r < l || row < 0 {
-                continue;
-            }
-            mesh.mesh_part(sink, &emit, [l as usize, r as usize], [row as usize, row as usize + 1]);
-        }
-    }
-    true
-}
-
-/// The sides of a loop that runs round its bounding box `lo`..`hi`
-/// counter-clockwise, every edge along it: bottom, right, top, left, each
-/// from corner to corner in loop order.
-fn rectangle_sides(l: &[[f32; 2]], lo: [f32; 2], hi: [f32; 2]) -> Option<[Vec<[f32; 2]>; 4]> {
-    let n = l.len();
-    let start = l.iter().position(|&p| p == lo)?;
-    let corners = [lo, [hi[0], lo[1]], hi, [lo[0], hi[1]]];
-    let mut sides: [Vec<[f32; 2]>; 4] = Default::default();
-    let mut side = 0;
-    sides[0].push(lo);
-    for k in 1..=n {
-        let p = l[(start + k) % n];
-        // Each side stays on its line of the box.
-        let on = match side {
-            0 => p[1] == lo[1],
-            1 => p[0] == hi[0],
-            2 => p[1] == hi[1],
-            _ => p[0] == lo[0],
-        };
-        if !on {
-            return None;
-        }
-        sides[side].push(p);
-        if side < 3 && p == corners[side + 1] {
-            side += 1;
-            sides[side].push(p);
-        }
-    }
-    (side == 3 && sides.iter().all(|s| s.len() >= 2)).then_some(sides)
-}
-
 /// Points of the parameter plane as line strips.
 fn line_strips(sink: &mut dyn Sink, maps: &PatchMaps, strips: &[Vec<[f32; 2]>]) {
     for strip in strips {
@@ -995,71 +574,427 @@ fn line_strips(sink: &mut dyn Sink, maps: &PatchMaps, strips: &[Vec<[f32; 2]>]) 
     }
 }
 
-/// The trimming loops inside one patch as line strips (`GLU_OUTLINE_PATCH`).
-fn outline_loops(sink: &mut dyn Sink, maps: &PatchMaps, loops: &[Vec<[f32; 2]>], s: [f32; 2], t: [f32; 2]) {
-    for l in loops {
-        let clipped = clip_to_rect(l, [s[0], t[0]], [s[1], t[1]]);
-        if clipped.len() < 2 {
+/// A patch lookup: the patch of a kind covering a cell.
+type Find<'a> = dyn Fn(Kind, [f32; 2], [f32; 2]) -> Option<&'a Patch> + 'a;
+
+/// SGI's subdivider on a filled trimmed surface: the bin of trimming arcs
+/// cut along the patch breakpoints in s, then in t (`splitInS`,
+/// `splitInT`: halving the breakpoint list each time, the parts outside
+/// the domain given away), each patch cell halved while its sampling needs
+/// it (`samplingSplit`), then cut along its irregular s values and each
+/// slab along its irregular t values (`findIrregularS`/`monosplitInS`,
+/// `findIrregularT`/`monosplitInT`); every loop of the resulting bins is
+/// sliced on its own (`render`, `Slicer::slice_new`).
+struct Subdivider<'a, 'f> {
+    settings: &'a Settings<'a>,
+    find: &'f Find<'a>,
+    auto_normal: bool,
+    /// `GLU_OUTLINE_PATCH`: each cell's arcs drawn instead of filled.
+    outline: bool,
+    /// In tessellator mode, each cell's primitives, to be sent last first.
+    kept: Vec<Vec<Call>>,
+    arcs: bin::Arcs,
+    /// The breakpoints in s and t, the domain's ends included.
+    breaks: [Vec<f32>; 2],
+}
+
+/// The patch cell being cut: its maps.
+struct Cell<'p> {
+    maps: PatchMaps<'p>,
+}
+
+impl<'a> Subdivider<'a, '_> {
+    fn cut(
+        &mut self,
+        sink: &mut dyn Sink,
+        maps: Option<&PatchMaps>,
+        bin: Bin,
+        param: usize,
+        value: f32,
+        joins: Joins,
+    ) -> Result<(Bin, Bin), u32> {
+        let out = self.arcs.split(bin, param, value, joins);
+        // SGI draws each cut edge as a degenerate triangle.
+        for triangle in std::mem::take(&mut self.arcs.triangles) {
+            if let Some(m) = maps {
+                sink.begin(GL_TRIANGLE_FAN);
+                for [u, v] in triangle {
+                    m.emit(sink, u, v);
+                }
+                sink.end();
+            }
+        }
+        out
+    }
+
+    fn split_in_s(&mut self, sink: &mut dyn Sink, bin: Bin, start: usize, end: usize) -> Result<(), u32> {
+        if bin.is_empty() {
+            return Ok(());
+        }
+        if start != end {
+            let i = start + (end - start) / 2;
+            self.arcs.show_degenerate = false;
+            let (left, right) = self.cut(sink, None, bin, 0, self.breaks[0][i], Joins::Bezier)?;
+            self.split_in_s(sink, left, start, i)?;
+            return self.split_in_s(sink, right, i + 1, end);
+        }
+        let mut bin = bin;
+        if start == 0 || start == self.breaks[0].len() {
+            self.arcs.adopt(&mut bin);
+            return Ok(());
+        }
+        let n = self.breaks[1].len();
+        self.split_in_t(sink, bin, start, 0, n)
+    }
+
+    fn split_in_t(
+        &mut self,
+        sink: &mut dyn Sink,
+        bin: Bin,
+        s_index: usize,
+        start: usize,
+        end: usize,
+    ) -> Result<(), u32> {
+        if bin.is_empty() {
+            return Ok(());
+        }
+        if start != end {
+            let i = start + (end - start) / 2;
+            self.arcs.show_degenerate = false;
+            let (left, right) = self.cut(sink, None, bin, 1, self.breaks[1][i], Joins::Bezier)?;
+            self.split_in_t(sink, left, s_index, start, i)?;
+            return self.split_in_t(sink, right, s_index, i + 1, end);
+        }
+        let mut bin = bin;
+        if start == 0 || start == self.breaks[1].len() {
+            self.arcs.adopt(&mut bin);
+            return Ok(());
+        }
+        let s = [self.breaks[0][s_index - 1], self.breaks[0][s_index]];
+        let t = [self.breaks[1][start - 1], self.breaks[1][start]];
+        let find = self.find;
+        let Some(vertex) = find(Kind::Vertex, s, t) else {
+            self.arcs.adopt(&mut bin);
+            return Ok(());
+        };
+        if let Some(m) = self.settings.cull
+            && patch_culled(m, vertex)
+        {
+            self.arcs.adopt(&mut bin);
+            return Ok(());
+        }
+        let cell = Cell {
+            maps: PatchMaps {
+                vertex,
+                normal: find(Kind::Normal, s, t),
+                color: find(Kind::Color, s, t),
+                tex: find(Kind::TexCoord, s, t),
+                auto_normal: self.auto_normal,
+            },
+        };
+        let spts = sampling::transform(
+            &self.settings.sampling.matrix,
+            &vertex.points,
+            vertex.dim,
+            vertex.rational,
+        );
+        if self.settings.last_patch_first {
+            let mut recorder = Recorder::default();
+            let result = self.cell(&mut recorder, &cell, bin, spts, [s, t]);
+            self.kept.push(recorder.calls);
+            return result;
+        }
+        self.cell(sink, &cell, bin, spts, [s, t])
+    }
+
+    /// One patch cell's bin: outlined, or cut and sliced.
+    fn cell(
+        &mut self,
+        sink: &mut dyn Sink,
+        cell: &Cell,
+        mut bin: Bin,
+        spts: Vec<sampling::HPoint>,
+        [s, t]: [[f32; 2]; 2],
+    ) -> Result<(), u32> {
+        let vertex = cell.maps.vertex;
+        if self.outline {
+            // SGI's outline: the cell's arcs (the cut lines along patch
+            // boundaries included), sampled at the cell's side steps.
+            let r = sampling::patch_rates(self.settings.sampling, &spts, vertex.order, [s[1] - s[0], t[1] - t[0]]);
+            self.arcs.tessellate(&bin, r.side);
+            for a in self.arcs.outline(&bin) {
+                let pts = self.arcs.points(a);
+                if pts.len() >= 2 {
+                    sink.begin(GL_LINE_STRIP);
+                    for p in pts.iter().rev() {
+                        cell.maps.emit(sink, p[0], p[1]);
+                    }
+                    sink.end();
+                }
+            }
+            self.arcs.adopt(&mut bin);
+            return Ok(());
+        }
+        self.arcs.show_degenerate = true;
+        self.sampling_split(sink, cell, bin, spts, [s, t], MAX_SUBDIVISIONS, 0)
+    }
+
+    /// SGI's `samplingSplit`: the cell's Bezier lines sampled at its side
+    /// steps, the cell halved while s needs more steps than allowed.
+    #[allow(clippy::too_many_arguments)]
+    fn sampling_split(
+        &mut self,
+        sink: &mut dyn Sink,
+        cell: &Cell,
+        bin: Bin,
+        spts: Vec<sampling::HPoint>,
+        range: [[f32; 2]; 2],
+        depth: u32,
+        param: usize,
+    ) -> Result<(), u32> {
+        if bin.is_empty() {
+            return Ok(());
+        }
+        let order = cell.maps.vertex.order;
+        let size = [range[0][1] - range[0][0], range[1][1] - range[1][0]];
+        let r = sampling::patch_rates(self.settings.sampling, &spts, order, size);
+        self.arcs.tessellate(&bin, r.side);
+        if r.subdivide[0] && depth > 0 {
+            let param = 1 - param;
+            let [lo, hi] = range[param];
+            let mid = (lo + hi) * 0.5;
+            let (lower, upper) = split_patch(spts, order, param, (mid - lo) / size[param]);
+            let (left, right) = self.cut(sink, Some(&cell.maps), bin, param, mid, Joins::Bezier)?;
+            let (mut lower_range, mut upper_range) = (range, range);
+            lower_range[param][1] = mid;
+            upper_range[param][0] = mid;
+            self.sampling_split(sink, cell, left, lower, lower_range, depth - 1, param)?;
+            return self.sampling_split(sink, cell, right, upper, upper_range, depth - 1, param);
+        }
+        let linear = [order[0] == 2, order[1] == 2];
+        let steps = Steps { step: r.step, linear };
+        let cuts = self.arcs.irregular(&bin, 0)?;
+        self.mono_split(sink, cell, &steps, bin, 0, &cuts, 0, cuts.len())
+    }
+
+    /// SGI's `monosplitInS` (`param` 0) and `monosplitInT` (1): the bin cut
+    /// along `cuts[start..end]` by halving, each slab in s then cut in t,
+    /// each last bin rendered.
+    #[allow(clippy::too_many_arguments)]
+    fn mono_split(
+        &mut self,
+        sink: &mut dyn Sink,
+        cell: &Cell,
+        steps: &Steps,
+        bin: Bin,
+        param: usize,
+        cuts: &[f32],
+        start: usize,
+        end: usize,
+    ) -> Result<(), u32> {
+        if bin.is_empty() {
+            return Ok(());
+        }
+        if start != end {
+            let i = start + (end - start) / 2;
+            let joins = Joins::Sampled([steps.step[1], steps.step[0]]);
+            let (left, right) = self.cut(sink, Some(&cell.maps), bin, param, cuts[i], joins)?;
+            self.mono_split(sink, cell, steps, left, param, cuts, start, i)?;
+            return self.mono_split(sink, cell, steps, right, param, cuts, i + 1, end);
+        }
+        if param == 0 {
+            let t_cuts = self.arcs.irregular(&bin, 1)?;
+            return self.mono_split(sink, cell, steps, bin, 1, &t_cuts, 0, t_cuts.len());
+        }
+        for l in self.arcs.loops(&bin) {
+            let arcs: Vec<Vec<[f32; 2]>> = l.iter().map(|&a| self.arcs.points(a).to_vec()).collect();
+            slice_loop(sink, &cell.maps, &arcs, steps.step, steps.linear);
+        }
+        Ok(())
+    }
+}
+
+/// A cell's interior steps and which directions are linear.
+struct Steps {
+    step: [f32; 2],
+    linear: [bool; 2],
+}
+
+/// SGI's `is_rect` slack.
+const RECT_SLACK: f32 = 0.00001;
+
+/// SGI's `Slicer::slice_new` on one loop (its arcs in loop order, from the
+/// one the bin met first): the grid spans the arcs' tails; a loop of four
+/// arcs alternating along u and v is a rectangle (`triangulateRect*`),
+/// any other goes to the monotone-polygon sampler.
+fn slice_loop(sink: &mut dyn Sink, maps: &PatchMaps, arcs: &[Vec<[f32; 2]>], step: [f32; 2], linear: [bool; 2]) {
+    let tails: Vec<[f32; 2]> = arcs.iter().filter_map(|a| a.first().copied()).collect();
+    let Some(&first) = tails.first() else {
+        return;
+    };
+    let (mut lo, mut hi) = (first, first);
+    for p in &tails {
+        for k in 0..2 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    if hi[0] == lo[0] {
+        return;
+    }
+    let (width, height) = (hi[0] - lo[0], hi[1] - lo[1]);
+    let (du, dv) = (step[0].abs(), step[1].abs());
+    if !(du > 0.0 && dv > 0.0) {
+        return;
+    }
+    let nu = if du > width {
+        2
+    } else {
+        3 + (width / du).min(MAX_STEPS) as usize
+    };
+    let nv = if dv >= height {
+        2
+    } else {
+        2 + (height / dv).min(MAX_STEPS) as usize
+    };
+    let n = arcs.len();
+    let head = |k: usize| tails[(k + 1) % n];
+    let along = |k: usize, axis: usize| (tails[k][axis] - head(k)[axis]).abs() <= RECT_SLACK;
+    let is_rect = n == 4
+        && ((along(0, 0) && along(1, 1) && along(3, 1) && along(2, 0))
+            || (along(0, 1) && along(1, 0) && along(3, 0) && along(2, 1)));
+    if is_rect {
+        // SGI's `triangulateRect`: which arc is the top.
+        let top = if tails[0][1] == head(0)[1] {
+            if tails[0][1] > tails[2][1] { 0 } else { 2 }
+        } else if tails[0][0] > tails[2][0] {
+            1
+        } else {
+            3
+        };
+        let side = |k: usize| arcs[(top + k) % 4].clone();
+        let border = slicer::Border::from_sides([side(2), side(3), side(0), side(1)]);
+        let emit = |sink: &mut dyn Sink, u: f32, v: f32| maps.emit(sink, u, v);
+        slicer::slice(sink, &emit, &border, [lo[0], hi[0]], [lo[1], hi[1]], step, linear);
+        return;
+    }
+    // SGI's directed lines: one per straight arc, one per segment else.
+    let mut polygon: monopoly::Polygon = Vec::new();
+    for a in arcs {
+        if a.len() < 2 {
             continue;
         }
-        sink.begin(GL_LINE_STRIP);
-        for p in clipped.iter().chain(clipped.first()) {
+        if a.len() == 2 || bin::area(a[0], a[1], a[a.len() - 1]) == 0.0 {
+            polygon.push(a.clone());
+        } else {
+            polygon.extend(a.windows(2).map(|w| w.to_vec()));
+        }
+    }
+    let grid = monopoly::Grid::new(nu, nv, [lo[0], hi[0]], [lo[1], hi[1]]);
+    let Some((fans, blocks)) = monopoly::sample(&polygon, &grid, linear) else {
+        return;
+    };
+    emit_sampled(sink, maps, &fans, &blocks, lo, hi, [nu, nv]);
+}
+
+/// The fans and whole-cell blocks of the monotone-polygon sampler, as SGI's
+/// `evalStream` and `evalRBArray` send them.
+fn emit_sampled(
+    sink: &mut dyn Sink,
+    maps: &PatchMaps,
+    fans: &monopoly::Fans,
+    blocks: &[monopoly::Block],
+    lo: [f32; 2],
+    hi: [f32; 2],
+    [nu, nv]: [usize; 2],
+) {
+    for fan in &fans.fans {
+        sink.begin(GL_TRIANGLE_FAN);
+        for p in fan {
             maps.emit(sink, p[0], p[1]);
         }
         sink.end();
     }
+    // v flipped so that the strips turn the right way.
+    let mesh = Grid {
+        u: [lo[0], hi[0]],
+        v: [hi[1], lo[1]],
+        n: [nu - 1, nv - 1],
+    };
+    let emit = |sink: &mut dyn Sink, u: f32, v: f32| maps.emit(sink, u, v);
+    for b in blocks {
+        for (k, line) in (b.bottom + 1..=b.top).rev().enumerate() {
+            let (Some(&l), Some(&r)) = (b.left.get(k + 1), b.right.get(k + 1)) else {
+                continue;
+            };
+            let row = nv as isize - 1 - line;
+            if l < 0 || r < l || row < 0 {
+                continue;
+            }
+            mesh.mesh_part(sink, &emit, [l as usize, r as usize], [row as usize, row as usize + 1]);
+        }
+    }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
+/// One primitive call kept for later.
+enum Call {
+    Begin(GLenum),
+    End,
+    Vertex(Vec<f32>),
+    Normal([f32; 3]),
+    Color(Vec<f32>),
+    TexCoord(Vec<f32>),
+}
 
-    #[test]
-    fn winding_of_a_square_with_a_hole() {
-        let outer = vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
-        let hole = vec![[0.3, 0.3], [0.3, 0.7], [0.7, 0.7], [0.7, 0.3]];
-        let loops = vec![outer, hole];
-        assert_eq!(winding(&loops, [0.1, 0.1]), 1);
-        assert_eq!(winding(&loops, [0.5, 0.5]), 0);
-        assert_eq!(winding(&loops, [1.5, 0.5]), 0);
+impl Call {
+    fn replay(&self, sink: &mut dyn Sink) {
+        match self {
+            Call::Begin(mode) => sink.begin(*mode),
+            Call::End => sink.end(),
+            Call::Vertex(v) => sink.vertex(v),
+            Call::Normal(n) => sink.normal(*n),
+            Call::Color(c) => sink.color(c),
+            Call::TexCoord(t) => sink.tex_coord(t),
+        }
     }
+}
 
-    #[test]
-    fn clipping_keeps_the_part_inside() {
-        let square = [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]];
-        let c = clip_to_rect(&square, [1.0, 1.0], [3.0, 3.0]);
-        let area: f32 = (0..c.len())
-            .map(|k| {
-                let (a, b) = (c[k], c[(k + 1) % c.len()]);
-                a[0] * b[1] - b[0] * a[1]
-            })
-            .sum::<f32>()
-            / 2.0;
-        assert!((area - 1.0).abs() < 1e-6, "{c:?}");
+/// Keeps a patch cell's primitives.
+#[derive(Default)]
+struct Recorder {
+    calls: Vec<Call>,
+}
+
+impl Recorder {
+    fn push(&mut self, call: Call) {
+        self.calls.push(call);
     }
+}
 
-    #[test]
-    fn inside_cells_make_one_outline() {
-        // An L of three cells: one outline of eight corners.
-        let inside = |i: usize, j: usize| (i, j) != (1, 1);
-        let outlines = inside_outlines(2, 2, &inside);
-        assert_eq!(outlines.len(), 1, "{outlines:?}");
-        assert_eq!(outlines[0].len(), 8, "{outlines:?}");
+impl Sink for Recorder {
+    fn begin(&mut self, mode: GLenum) {
+        self.push(Call::Begin(mode));
     }
-
-    #[test]
-    fn a_cell_half_inside_gives_half_its_area() {
-        let triangle = vec![vec![[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]];
-        let cell = tessellate_band(&triangle, [0.0, 0.0], [1.0, 1.0], &[]);
-        assert_eq!(cell.triangles.len() % 3, 0);
-        let area: f32 = cell
-            .triangles
-            .chunks(3)
-            .map(|t| {
-                let [a, b, c] = [cell.coords[t[0]], cell.coords[t[1]], cell.coords[t[2]]];
-                ((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1])).abs() / 2.0
-            })
-            .sum();
-        assert!((area - 0.5).abs() < 1e-6, "{area}");
+    fn end(&mut self) {
+        self.push(Call::End);
+    }
+    fn vertex(&mut self, v: &[f32]) {
+        self.push(Call::Vertex(v.to_vec()));
+    }
+    fn normal(&mut self, n: [f32; 3]) {
+        self.push(Call::Normal(n));
+    }
+    fn color(&mut self, c: &[f32]) {
+        self.push(Call::Color(c.to_vec()));
+    }
+    fn tex_coord(&mut self, t: &[f32]) {
+        self.push(Call::TexCoord(t.to_vec()));
+    }
+    fn error(&mut self, _code: GLenum) {}
+    fn wants_normals(&mut self) -> bool {
+        false
+    }
+    fn gl_matrices(&mut self) -> Option<([f32; 16], [f32; 16], [i32; 4])> {
+        None
     }
 }

@@ -10,6 +10,9 @@ use super::{BezierCurve, MAX_STEPS, TrimPiece};
 /// A point of the parameter plane.
 pub type Uv = [f32; 2];
 
+/// A loop as its arcs, each its points.
+pub type ArcLoop = Vec<Vec<Uv>>;
+
 /// SGI's `DEF_PATCH_STEPSIZE`: the coarsest trim step, per unit of range.
 pub const PATCH_STEP_PER_RANGE: f32 = 0.4;
 
@@ -86,75 +89,22 @@ impl Loops {
         }
     }
 
-    /// The s values SGI cuts a trimmed patch along before triangulating it
-    /// (its `findIrregularS`): where two arcs meet at a t extreme turning
-    /// clockwise, sorted, without repeats.
-    pub fn irregular_s(&self) -> Vec<f32> {
-        let mut out = Vec::new();
-        for arcs in &self.loops {
-            for (k, &id) in arcs.iter().enumerate() {
-                let arc = &self.arcs[id];
-                let prev = &self.arcs[arcs[(k + arcs.len() - 1) % arcs.len()]];
-                let (Some(&b), Some(&head), Some(&tail)) = (arc.first(), arc.last(), prev.first()) else {
-                    continue;
-                };
-                let (mut a, mut c) = (tail, head);
-                if b[1] == a[1] && b[1] == c[1] {
-                    continue;
-                }
-                let extreme = (b[1] <= a[1] && b[1] <= c[1]) || (b[1] >= a[1] && b[1] >= c[1]);
-                if !extreme {
-                    continue;
-                }
-                // Two arcs alone make a loop: look at their inner points.
-                if a == c {
-                    if arc.len() > 2 {
-                        c = arc[arc.len() - 2];
-                    } else if prev.len() > 2 {
-                        a = prev[prev.len() - 2];
-                    }
-                }
-                let area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
-                if area < 0.0 {
-                    out.push(b[0]);
-                }
-            }
-        }
-        out.sort_by(f32::total_cmp);
-        out.dedup();
-        out
-    }
-
-    /// The only loop as SGI's slicer takes it (`arcLoopToDLineLoop`), from
-    /// the first of its arcs the bin holds: an arc is one line when it is
-    /// straight (two points, or its second and last points in line with
-    /// its first), else one line per segment. `None` unless there is
-    /// exactly one loop.
-    pub fn single_loop_lines(&self) -> Option<Vec<Vec<Uv>>> {
-        let [arcs] = self.loops.as_slice() else {
-            return None;
-        };
-        let start = self
-            .bin
+    /// The loops as lists of arcs (each its points), and the place (loop,
+    /// arc) of every arc in the order SGI's bin holds them, head first.
+    pub fn arc_loops(&self) -> (Vec<ArcLoop>, Vec<(usize, usize)>) {
+        let loops = self
+            .loops
             .iter()
-            .find_map(|id| arcs.iter().position(|a| a == id))
-            .unwrap_or(0);
-        let mut lines = Vec::new();
-        for k in 0..arcs.len() {
-            let mut points = self.arcs[arcs[(start + k) % arcs.len()]].clone();
-            points.dedup();
-            if points.len() < 2 {
-                continue;
-            }
-            let (a, b, c) = (points[0], points[1], points[points.len() - 1]);
-            let area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
-            if points.len() == 2 || area == 0.0 {
-                lines.push(points);
-            } else {
-                lines.extend(points.windows(2).map(|w| w.to_vec()));
+            .map(|arcs| arcs.iter().map(|&id| self.arcs[id].clone()).collect())
+            .collect();
+        let mut place = vec![None; self.arcs.len()];
+        for (l, arcs) in self.loops.iter().enumerate() {
+            for (k, &id) in arcs.iter().enumerate() {
+                place[id] = Some((l, k));
             }
         }
-        Some(lines)
+        let order = self.bin.iter().filter_map(|&id| place[id]).collect();
+        (loops, order)
     }
 
     /// Each loop as one closed polyline (the last point not repeated).
@@ -174,35 +124,6 @@ impl Loops {
             })
             .filter(|l| l.len() >= 3)
             .collect()
-    }
-
-    /// The arcs as SGI's `outline` draws them: loop by loop in bin order,
-    /// each loop walked backwards from the first of its arcs the bin
-    /// holds, each arc from its last point to its first.
-    pub fn outline_strips(&self) -> Vec<Vec<Uv>> {
-        let mut place = vec![(0, 0); self.arcs.len()];
-        for (l, arcs) in self.loops.iter().enumerate() {
-            for (k, &id) in arcs.iter().enumerate() {
-                place[id] = (l, k);
-            }
-        }
-        let mut drawn = vec![false; self.loops.len()];
-        let mut out = Vec::new();
-        for &id in &self.bin {
-            let (l, k) = place[id];
-            if drawn[l] {
-                continue;
-            }
-            drawn[l] = true;
-            let arcs = &self.loops[l];
-            for n in 0..arcs.len() {
-                let arc = &self.arcs[arcs[(k + arcs.len() - n) % arcs.len()]];
-                if arc.len() >= 2 {
-                    out.push(arc.iter().rev().copied().collect());
-                }
-            }
-        }
-        out
     }
 }
 
@@ -415,11 +336,11 @@ mod tests {
     }
 
     #[test]
-    fn the_outline_starts_at_the_last_arc_made() {
+    fn the_bin_starts_at_the_last_arc_made() {
         let square = vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]];
         let loops = Loops::new(&[vec![TrimPiece::Pwl(square)]], 0.1);
-        let strips = loops.outline_strips();
-        assert_eq!(strips[0], vec![[0.0, 0.0], [0.0, 1.0]]);
-        assert_eq!(strips[3], vec![[1.0, 0.0], [0.0, 0.0]]);
+        let (arcs, order) = loops.arc_loops();
+        assert_eq!(order, vec![(0, 3), (0, 2), (0, 1), (0, 0)]);
+        assert_eq!(arcs[0][3], vec![[0.0, 1.0], [0.0, 0.0]]);
     }
 }
