@@ -488,13 +488,57 @@ fn interior_cusp_x(p: &Polygon, k: usize) -> bool {
 }
 
 /// SGI's `monoTriangulationOpt`: a polygon that should be monotone in u,
-/// triangulated as one when it has no interior cusp in u. SGI splits a
-/// polygon with cusps along diagonals first; softgl then triangulates it
-/// in v as SGI does when it finds no diagonal (not SGI's triangles).
+/// triangulated as one when it has no interior cusp in u, cut in two along
+/// a diagonal from its cusp when it has one; with more SGI gives up on u
+/// and triangulates it in v.
 fn mono_opt(p: &Polygon, out: &mut Fans) {
-    let cusps = (0..p.len()).filter(|&k| interior_cusp_x(p, k)).count();
-    // With one cusp SGI first cuts along a diagonal (not done here).
-    mono_fun(p, if cusps <= 1 { cmp_x } else { cmp_y }, out);
+    if !mono_x(p, out) {
+        mono_fun(p, cmp_y, out);
+    }
+}
+
+/// The u-monotone triangulation of a polygon with at most one interior
+/// cusp in u (SGI's `findInteriorCuspsX`, then `polygonConvert`,
+/// `findDiagonal_singleCuspX` and `connectDiagonal_2slines`); false, with
+/// nothing drawn, when it has more.
+fn mono_x(p: &Polygon, out: &mut Fans) -> bool {
+    let cusps: Vec<usize> = (0..p.len()).filter(|&k| interior_cusp_x(p, k)).collect();
+    match cusps.as_slice() {
+        [] => mono_fun(p, cmp_x, out),
+        &[cusp] => match split_at_cusp(p, cusp) {
+            Some((first, second)) => {
+                mono_fun(&first, cmp_x, out);
+                mono_fun(&second, cmp_x, out);
+            }
+            None => mono_fun(p, cmp_x, out),
+        },
+        _ => return false,
+    }
+    true
+}
+
+/// A polygon cut along the diagonal from its cusp (the head of line
+/// `cusp`) to the first vertex after it lying beyond the cusp in u: the
+/// part from the cusp to that vertex, then the rest, each starting with
+/// its diagonal (SGI's order, which decides its ties).
+fn split_at_cusp(p: &Polygon, cusp: usize) -> Option<(Polygon, Polygon)> {
+    // Every segment its own line, from the cusp on.
+    let mut segments: Vec<[Uv; 2]> = Vec::new();
+    for k in 0..p.len() {
+        let line = &p[(cusp + k) % p.len()];
+        segments.extend(line.windows(2).map(|w| [w[0], w[1]]));
+    }
+    let first = segments.first()?;
+    let apex = first[0];
+    let minimal = cmp_x(apex, first[1]) == -1;
+    let want = if minimal { 1 } else { -1 };
+    let other = (1..segments.len()).find(|&k| cmp_x(apex, segments[k][0]) == want)?;
+    let target = segments[other][0];
+    let mut part1: Polygon = vec![vec![target, apex]];
+    part1.extend(segments[..other].iter().map(|s| s.to_vec()));
+    let mut part2: Polygon = vec![vec![apex, target]];
+    part2.extend(segments[other..].iter().map(|s| s.to_vec()));
+    Some((part1, part2))
 }
 
 /// A polygon of two-point lines through `points` (closed).
@@ -527,11 +571,9 @@ fn mono_rec_gen_opt(
         ring.push(at(dec, i));
     }
     let p = polygon_of(&ring);
-    let cusps = (0..p.len()).filter(|&k| interior_cusp_x(&p, k)).count();
-    if cusps <= 1 {
-        mono_fun(&p, cmp_x, out);
-    } else {
-        // SGI partitions it into u-monotone pieces (`monoPolyPart`).
+    if !mono_x(&p, out) {
+        // SGI partitions it into u-monotone pieces (`monoPolyPart`; not
+        // done here).
         mono_fun(&p, cmp_y, out);
     }
 }
@@ -936,13 +978,8 @@ pub fn sample(poly: &Polygon, grid: &Grid, linear: [bool; 2]) -> Option<(Fans, V
             convex_poly(poly, linear, &mut out);
             return Some((out, Vec::new()));
         }
-        if vlinear || is_u_direction(poly) {
-            let cusps = (0..poly.len()).filter(|&k| interior_cusp_x(poly, k)).count();
-            // With one cusp SGI first cuts along a diagonal (not done here).
-            if cusps <= 1 {
-                mono_fun(poly, cmp_x, &mut out);
-                return Some((out, Vec::new()));
-            }
+        if (vlinear || is_u_direction(poly)) && mono_x(poly, &mut out) {
+            return Some((out, Vec::new()));
         }
     }
     let (top, bot) = top_and_bottom(poly, cmp_y);
