@@ -151,8 +151,10 @@ fn outlined_part(trace: &str) -> &str {
 /// primitives); with
 /// `GLU_CULLING` patches partly and wholly out of view (filled too), and a
 /// flat patch with a wildly varying colour map (SGI's sampling looks at the
-/// vertex map only): the sampled trimming arcs and patch borders, in SGI's
-/// order, the culled patches and the steps must be SGI's.
+/// vertex map only), and a trimmed surface of three by two patches (holes
+/// across the breakpoints) filled and outlined: the sampled trimming arcs,
+/// the cut lines along the patch boundaries and patch borders, in SGI's
+/// order, the culled patches, the steps and the regions must be SGI's.
 #[test]
 fn outlined_patches_match_sgi() {
     if let Err(e) = support::mesa_available() {
@@ -171,6 +173,8 @@ fn outlined_patches_match_sgi() {
         "outlined polygons, domain distance 6 by 4\n",
         "culling, partly in view, filled\n",
         "colour map over a flat patch, filled and outlined\n",
+        "several patches, trimmed, path length 20, filled\n",
+        "several patches, trimmed, domain distance 6 by 4, outlined\n",
         "    c ",
         "  begin 3\n", // GL_LINE_STRIP
     ] {
@@ -195,6 +199,7 @@ fn misuse_is_survived() {
          re-entry: 6 vertices\n\
          tolerance unchanged: 1e-30\n\
          degenerate convex loops: 3 drawn, 0 vertices outside\n\
+         bad loops: survived, bounded\n\
          done\n"
     );
 }

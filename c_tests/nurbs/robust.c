@@ -4,7 +4,9 @@
  * (the step counts of curves and of trimming curves are capped), and
  * degenerate convex trimming loops (tiny, a sliver, repeated points,
  * edges along the grid lines, many points) whose triangles must stay
- * inside the loop. Prints one line per case. */
+ * inside the loop, and loops SGI's subdivider cannot cut cleanly (self-
+ * intersecting, open, leaving the domain, doubled, NaN, huge, hundreds of
+ * holes). Prints one line per case. */
 #include "../common.h"
 
 #ifndef CALLBACK
@@ -162,6 +164,56 @@ int main(void)
         convex_loop(nb, 250, round);
         lines += vertices > 0;
         printf("degenerate convex loops: %d drawn, %d vertices outside\n", lines, outside);
+        gluDeleteNurbsRenderer(nb);
+    }
+    {
+        /* Loops SGI's subdivider cannot cut cleanly: a figure eight, an
+         * open loop, one leaving the domain, one along the border twice,
+         * a NaN and a huge point, and many small holes (many cuts). */
+        static GLfloat eight[5][2] = {{0.2f, 0.2f}, {0.8f, 0.8f}, {0.8f, 0.2f}, {0.2f, 0.8f}, {0.2f, 0.2f}};
+        static GLfloat open[4][2] = {{0.2f, 0.2f}, {0.8f, 0.2f}, {0.8f, 0.8f}, {0.3f, 0.7f}};
+        static GLfloat outside_loop[5][2] = {{-0.5f, 0.3f}, {1.5f, 0.3f}, {1.5f, 0.6f}, {-0.5f, 0.6f}, {-0.5f, 0.3f}};
+        static GLfloat border[9][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+        static GLfloat bad[5][2] = {{0.2f, 0.2f}, {0.8f, 0.2f}, {0.8f, 0.8f}, {0.2f, 0.8f}, {0.2f, 0.2f}};
+        static GLfloat edge[5][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+        static GLfloat l_knots[4] = {0, 0, 1, 1};
+        static GLfloat flat[2][2][3] = {{{0, 0, 0}, {0, 1, 0}}, {{1, 0, 0}, {1, 1, 0}}};
+        GLfloat (*loops[6])[2] = {eight, open, outside_loop, border, bad, bad};
+        static const int counts[6] = {5, 4, 5, 9, 5, 5};
+        int k, i, j;
+        nb = gluNewNurbsRenderer();
+        gluNurbsProperty(nb, GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR);
+        gluNurbsCallback(nb, GLU_NURBS_VERTEX, (_GLUfuncptr)count_vertex);
+        gluNurbsCallback(nb, GLU_NURBS_ERROR, (_GLUfuncptr)count_error);
+        gluNurbsProperty(nb, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+        gluNurbsProperty(nb, GLU_U_STEP, 20);
+        gluNurbsProperty(nb, GLU_V_STEP, 20);
+        vertices = 0;
+        for (k = 0; k < 6; k++) {
+            if (k == 4) bad[2][0] = (GLfloat)sqrt(-1.0);
+            if (k == 5) bad[2][0] = 1e30f;
+            gluBeginSurface(nb);
+            gluNurbsSurface(nb, 4, l_knots, 4, l_knots, 6, 3, &flat[0][0][0], 2, 2, GL_MAP2_VERTEX_3);
+            gluBeginTrim(nb);
+            gluPwlCurve(nb, counts[k], &loops[k][0][0], 2, GLU_MAP1_TRIM_2);
+            gluEndTrim(nb);
+            gluEndSurface(nb);
+        }
+        gluBeginSurface(nb);
+        gluNurbsSurface(nb, 4, l_knots, 4, l_knots, 6, 3, &flat[0][0][0], 2, 2, GL_MAP2_VERTEX_3);
+        gluBeginTrim(nb);
+        gluPwlCurve(nb, 5, &edge[0][0], 2, GLU_MAP1_TRIM_2);
+        gluEndTrim(nb);
+        for (i = 0; i < 15; i++)
+            for (j = 0; j < 15; j++) {
+                GLfloat u = 0.03f + i * 0.064f, v = 0.03f + j * 0.064f;
+                GLfloat hole[5][2] = {{u, v}, {u, v + 0.03f}, {u + 0.03f, v + 0.02f}, {u + 0.03f, v}, {u, v}};
+                gluBeginTrim(nb);
+                gluPwlCurve(nb, 5, &hole[0][0], 2, GLU_MAP1_TRIM_2);
+                gluEndTrim(nb);
+            }
+        gluEndSurface(nb);
+        printf("bad loops: %s\n", vertices > 0 && vertices < 5000000 ? "survived, bounded" : "unbounded or nothing drawn");
         gluDeleteNurbsRenderer(nb);
     }
     printf("done\n");

@@ -15,6 +15,12 @@ use super::slicer::Uv;
 pub const BAD_CROSSING: u32 = 28;
 /// SGI's error for an odd number of arcs meeting a cut line.
 pub const ODD_CROSSINGS: u32 = 29;
+/// Not a NURBS error: the cuts made more points than softgl allows
+/// ([`POINT_BUDGET`]); reported as `GLU_OUT_OF_MEMORY`.
+pub const TOO_MANY_POINTS: u32 = 0;
+/// The most points the arcs of one surface may hold (pathological loops
+/// cut many times cannot grow without bound).
+const POINT_BUDGET: usize = 1 << 24;
 
 /// Which side of a patch a line arc made by a cut runs along (SGI samples
 /// it later at that side's step when it was made as a Bezier line).
@@ -69,6 +75,8 @@ pub struct Arcs {
     pub show_degenerate: bool,
     /// The degenerate triangles of the last cuts, in order.
     pub triangles: Vec<[Uv; 3]>,
+    /// The points the cuts have made so far.
+    made: usize,
 }
 
 /// SGI's `steps_function`: at least one step, 1 + ⌊length / rate⌋.
@@ -478,6 +486,7 @@ impl Arcs {
             second.extend_from_slice(&pts[i..]);
             (first, second)
         };
+        self.made += first.len() + second.len();
         let b = self.arcs.len();
         let next = self.arcs[a].next;
         let mut arc = self.arcs[a].clone();
@@ -687,6 +696,7 @@ impl Arcs {
     }
 
     fn new_arc(&mut self, pts: Vec<Uv>, bezier: Option<Side>) -> usize {
+        self.made += pts.len();
         self.arcs.push(Arc {
             pts,
             prev: 0,
@@ -776,6 +786,9 @@ impl Arcs {
             }
         }
         self.adopt(&mut unknown);
+        if self.made > POINT_BUDGET {
+            return Err(TOO_MANY_POINTS);
+        }
         Ok((left, right))
     }
 

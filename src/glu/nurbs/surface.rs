@@ -336,8 +336,10 @@ pub fn draw(sink: &mut dyn Sink, settings: &Settings, maps: &[SurfaceMap], trims
                 call.replay(sink);
             }
         }
-        if let Err(e) = result {
-            super::nurbs_error(sink, e);
+        match result {
+            Err(bin::TOO_MANY_POINTS) => sink.error(GLU_OUT_OF_MEMORY),
+            Err(e) => super::nurbs_error(sink, e),
+            Ok(()) => {}
         }
         if polygons {
             sink.outline_polygons(false);
