@@ -35,15 +35,19 @@ mod avx2 {
     struct Checked;
 
     impl Avx2Entry for Checked {
-        fn entry<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>() -> SpanFn {
-            span::<SHADE, DEPTH, ZWRITE>
+        fn entry<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const TEXTURED: bool>() -> SpanFn {
+            span::<SHADE, DEPTH, ZWRITE, TEXTURED>
         }
     }
 
-    fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(t: &mut Targets<'_>, f: &FragmentSetup, s: &Span) {
+    fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const TEXTURED: bool>(
+        t: &mut Targets<'_>,
+        f: &FragmentSetup,
+        s: &Span,
+    ) {
         // SAFETY: this function is only reachable through `picker`, whose
         // callers first check that the CPU has AVX2.
-        unsafe { fragment_avx2::span::<SHADE, DEPTH, ZWRITE>(t, f, s) }
+        unsafe { fragment_avx2::span::<SHADE, DEPTH, ZWRITE, TEXTURED>(t, f, s) }
     }
 
     /// The AVX2 spans' picker; call only when the CPU has AVX2.
@@ -70,7 +74,8 @@ mod tests {
     use crate::abi::types::GLenum;
     use crate::gl::texture::{BaseFormat, Target, TexImage, TextureObject};
     use crate::pipeline::fragment::{
-        DepthTest, DrawTargets, FragmentSetup, Lerp, Span, SpanInterpolation, Targets, select_span_fn_with,
+        DepthTest, DrawTargets, FragmentSetup, Lerp, SharedTexture, Span, SpanInterpolation, Targets,
+        select_span_fn_with,
     };
     use crate::pipeline::texture::TextureStage;
     use wide::f32x8;
@@ -189,8 +194,126 @@ mod tests {
             eprintln!("no AVX2 on this CPU: nothing to compare");
             return;
         }
+        compare_random_spans(20_000, 0x9e37_79b9, &[]);
+    }
+
+    /// A 2D texture of `size` with all its mipmaps (pseudo-random texels of
+    /// base format `base`), LINEAR magnification, minification `min`, the
+    /// environment `env`, LOD bias `bias` and LOD range `lod`.
+    fn textured_stage(
+        size: [usize; 2],
+        base: BaseFormat,
+        (min, wrap, env): (GLenum, [GLenum; 2], GLenum),
+        (bias, lod): (f32, [f32; 2]),
+        rng: &mut Rng,
+    ) -> TextureStage {
+        let mut o = TextureObject::default();
+        let (mut n, mut level) = (size, 0);
+        loop {
+            let mut img = TexImage::filled(n[0], n[1], 4, base, 0, [0; 4]).unwrap();
+            img.texels = std::sync::Arc::new((0..n[0] * n[1]).map(|_| rng.next().to_le_bytes()).collect());
+            o.set_level(level, Some(img));
+            if n == [1, 1] {
+                break;
+            }
+            level += 1;
+            n = n.map(|n| (n / 2).max(1));
+        }
+        o.params.min_filter = min;
+        o.params.mag_filter = GL_LINEAR;
+        o.params.wrap_s = wrap[0];
+        o.params.wrap_t = wrap[1];
+        o.params.min_lod = lod[0];
+        o.params.max_lod = lod[1];
+        TextureStage::new(Target::D2, &o, env, glam::Vec4::ZERO, bias).unwrap()
+    }
+
+    #[test]
+    fn avx2_textured_spans_write_the_baseline_bytes() {
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            eprintln!("no AVX2 on this CPU: nothing to compare");
+            return;
+        }
+        let mut rng = Rng(0x7f4a_7c15);
+        let all = (-1000.0, [-1000.0, 1000.0]);
+        let stages = [
+            (
+                [256, 256],
+                BaseFormat::Rgb,
+                (GL_LINEAR_MIPMAP_LINEAR, [GL_REPEAT; 2], GL_MODULATE),
+                all,
+            ),
+            (
+                [64, 64],
+                BaseFormat::Rgba,
+                (GL_LINEAR_MIPMAP_LINEAR, [GL_REPEAT; 2], GL_REPLACE),
+                all,
+            ),
+            (
+                [16, 16],
+                BaseFormat::Rgba,
+                (GL_LINEAR_MIPMAP_NEAREST, [GL_CLAMP_TO_EDGE; 2], GL_MODULATE),
+                all,
+            ),
+            (
+                [12, 12],
+                BaseFormat::Luminance,
+                (GL_LINEAR_MIPMAP_LINEAR, [GL_REPEAT; 2], GL_MODULATE),
+                all,
+            ),
+            (
+                [5, 7],
+                BaseFormat::Alpha,
+                (GL_LINEAR_MIPMAP_LINEAR, [GL_REPEAT, GL_CLAMP_TO_EDGE], GL_MODULATE),
+                all,
+            ),
+            (
+                [64, 4],
+                BaseFormat::LuminanceAlpha,
+                (GL_LINEAR_MIPMAP_NEAREST, [GL_CLAMP_TO_EDGE, GL_REPEAT], GL_REPLACE),
+                all,
+            ),
+            (
+                [32, 32],
+                BaseFormat::Intensity,
+                (GL_LINEAR, [GL_REPEAT; 2], GL_MODULATE),
+                all,
+            ),
+            (
+                [1, 1],
+                BaseFormat::Rgb,
+                (GL_LINEAR_MIPMAP_LINEAR, [GL_REPEAT; 2], GL_REPLACE),
+                all,
+            ),
+            // A bias and a LOD range (the clamped fast log2).
+            (
+                [32, 32],
+                BaseFormat::Rgba,
+                (GL_LINEAR_MIPMAP_LINEAR, [GL_REPEAT; 2], GL_MODULATE),
+                (0.7, [0.5, 3.2]),
+            ),
+            (
+                [32, 16],
+                BaseFormat::Rgb,
+                (GL_LINEAR_MIPMAP_NEAREST, [GL_REPEAT; 2], GL_MODULATE),
+                (-1.3, [-2.0, 9.0]),
+            ),
+        ]
+        .map(|(size, base, modes, lod)| {
+            let stage = textured_stage(size, base, modes, lod, &mut rng);
+            assert!(stage.fixed_linear_by_8(), "{size:?} {base:?} {modes:?}");
+            SharedTexture(std::sync::Arc::from([stage]))
+        });
+        compare_random_spans(12_000, 0x1b87_3593, &stages);
+    }
+
+    /// Random spans drawn by the baseline and the AVX2 span functions, the
+    /// colour and depth buffers compared bit for bit; textured by one of
+    /// `textures` (random coordinates, q crossing zero now and then) when
+    /// it is not empty.
+    fn compare_random_spans(cases: u32, seed: u32, textures: &[SharedTexture]) {
         let wide = super::avx2::picker();
-        let mut rng = Rng(0x9e37_79b9);
+        let mut rng = Rng(seed);
         const W: usize = 48;
         const H: usize = 3;
         let funcs = [
@@ -209,7 +332,7 @@ mod tests {
             SpanInterpolation::Perspective,
         ];
         let max = crate::framebuffer::DEPTH_MAX;
-        for case in 0..20_000u32 {
+        for case in 0..cases {
             let depth = match rng.next() % 5 {
                 0 => None,
                 _ => {
@@ -232,7 +355,7 @@ mod tests {
                 color_mask: rng.pick(&[!0, !0, 0, 0xff, 0x00ff_ff00, 0xff00_0000]),
                 targets: DrawTargets::Front,
                 ops: None,
-                texture: None,
+                texture: (!textures.is_empty()).then(|| textures[rng.next() as usize % textures.len()].clone()),
                 stencil: None,
                 logic_op: None,
                 stipple: None,
@@ -261,6 +384,21 @@ mod tests {
             // Now and then q through zero: infinite and NaN colours.
             if case.is_multiple_of(16) {
                 s.q = lerp(&mut rng, -0.1, 0.1, 0.05);
+            }
+            if !textures.is_empty() {
+                // s and t over w from magnified to far minified, q (over w)
+                // positive or now and then through zero, r anything.
+                let step = rng.pick(&[0.002, 0.02, 0.2, 2.0]);
+                let t = &mut s.tex[0];
+                t[0] = lerp(&mut rng, -4.0, 4.0, step);
+                t[1] = lerp(&mut rng, -4.0, 4.0, step);
+                t[2] = if case.is_multiple_of(8) {
+                    lerp(&mut rng, -0.1, 0.1, 0.05)
+                } else {
+                    lerp(&mut rng, 0.3, 2.0, 0.02)
+                };
+                t[3] = lerp(&mut rng, -2.0, 2.0, 0.1);
+                s.tex_dy[0] = [(); 4].map(|_| rng.range(-step, step));
             }
             let shading = rng.pick(&shadings);
             let secondary = rng.next().is_multiple_of(2);

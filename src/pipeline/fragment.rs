@@ -639,7 +639,7 @@ fn span_staged<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(t: &mut Tar
     }
 }
 
-fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>(
+pub(super) fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const POST: bool>(
     t: &mut Targets<'_>,
     f: &FragmentSetup,
     s: &Span,
@@ -726,10 +726,11 @@ pub(super) fn for_each_chunk<const DEPTH: u8>(
 }
 
 /// Picks a span function compiled for a wider instruction set than the
-/// baseline target's, for a shading (`SMOOTH` … flags) and a depth mode
-/// (`DEPTH_OFF` …, and whether depth is written); it covers the states of
-/// the fused chunk without post-shading operations or texturing.
-pub type WideSpanPicker = fn(shade: u8, depth: u8, write: bool) -> SpanFn;
+/// baseline target's, for a shading (`SMOOTH` … flags), a depth mode
+/// (`DEPTH_OFF` …, and whether depth is written) and whether one texture
+/// unit of [`TextureStage::fixed_linear_by_8`] textures it; it covers the
+/// states of the fused chunk without post-shading operations.
+pub type WideSpanPicker = fn(shade: u8, depth: u8, write: bool, textured: bool) -> SpanFn;
 
 /// The picker the FFI layer installs once it knows what the CPU has.
 static WIDE_SPANS: OnceLock<WideSpanPicker> = OnceLock::new();
@@ -807,9 +808,12 @@ pub fn select_span_fn_with(
     if let Some(pick) = wide
         && !f.staged()
         && f.ops.is_none()
-        && f.texture.is_none()
     {
-        return pick(shade, depth, write);
+        match f.texture.as_ref().map(|t| &*t.0) {
+            None => return pick(shade, depth, write, false),
+            Some([stage]) if stage.fixed_linear_by_8() => return pick(shade, depth, write, true),
+            Some(_) => {}
+        }
     }
     if f.staged() {
         by_shade!(staged)

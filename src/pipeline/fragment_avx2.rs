@@ -1,6 +1,7 @@
-//! The fused span of [`super::fragment`] (no texture, fog, alpha test or
-//! blending; no stencil, logic op, stipple or query) in AVX2: eight lanes
-//! per instruction where the baseline x86-64 target (SSE2) needs two.
+//! The fused span of [`super::fragment`] (no fog, alpha test or blending;
+//! no stencil, logic op, stipple or query; untextured, or one unit whose
+//! stage is [`TextureStage::fixed_linear_by_8`]) in AVX2: eight lanes per
+//! instruction where the baseline x86-64 target (SSE2) needs two.
 //!
 //! Every value is computed with the same IEEE operations in the same order
 //! as the baseline chunk (no fused multiply-add), so the bytes are the same
@@ -15,41 +16,48 @@ use core::arch::x86_64::*;
 use bytemuck::cast;
 
 use super::fragment::{
-    DEPTH_LEQUAL, DEPTH_LESS, DEPTH_OFF, DEPTH_OTHER, DepthTest, FragmentSetup, LANES, Lerp, PERSPECTIVE, SECONDARY,
-    SMOOTH, Span, SpanFn, Targets, for_each_chunk,
+    self, DEPTH_LEQUAL, DEPTH_LESS, DEPTH_OFF, DEPTH_OTHER, DepthTest, FragmentSetup, LANES, Lerp, PERSPECTIVE,
+    SECONDARY, SMOOTH, Span, SpanFn, Targets, for_each_chunk,
 };
+use super::texture::{TextureStage, avx2 as sampler};
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
 
 /// Hands out the AVX2 span of one state as a safe span function. Only the
 /// FFI layer implements it, after checking that the CPU has AVX2.
 pub trait Avx2Entry {
-    fn entry<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>() -> SpanFn;
+    fn entry<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const TEXTURED: bool>() -> SpanFn;
 }
 
 /// The AVX2 span function for a shading (`SMOOTH` … flags) and a depth
-/// mode, as [`super::fragment::select_span_fn`] names them.
-pub fn pick<E: Avx2Entry>(shade: u8, depth: u8, write: bool) -> SpanFn {
+/// mode, as [`super::fragment::select_span_fn`] names them, textured by
+/// one unit or not.
+pub fn pick<E: Avx2Entry>(shade: u8, depth: u8, write: bool, textured: bool) -> SpanFn {
     macro_rules! by_depth {
-        ($shade:expr) => {
+        ($shade:expr, $tex:expr) => {
             match (depth, write) {
-                (DEPTH_OFF, _) => E::entry::<{ $shade }, DEPTH_OFF, false>(),
-                (DEPTH_LESS, true) => E::entry::<{ $shade }, DEPTH_LESS, true>(),
-                (DEPTH_LESS, false) => E::entry::<{ $shade }, DEPTH_LESS, false>(),
-                (DEPTH_LEQUAL, true) => E::entry::<{ $shade }, DEPTH_LEQUAL, true>(),
-                (DEPTH_LEQUAL, false) => E::entry::<{ $shade }, DEPTH_LEQUAL, false>(),
-                (_, true) => E::entry::<{ $shade }, DEPTH_OTHER, true>(),
-                (_, false) => E::entry::<{ $shade }, DEPTH_OTHER, false>(),
+                (DEPTH_OFF, _) => E::entry::<{ $shade }, DEPTH_OFF, false, $tex>(),
+                (DEPTH_LESS, true) => E::entry::<{ $shade }, DEPTH_LESS, true, $tex>(),
+                (DEPTH_LESS, false) => E::entry::<{ $shade }, DEPTH_LESS, false, $tex>(),
+                (DEPTH_LEQUAL, true) => E::entry::<{ $shade }, DEPTH_LEQUAL, true, $tex>(),
+                (DEPTH_LEQUAL, false) => E::entry::<{ $shade }, DEPTH_LEQUAL, false, $tex>(),
+                (_, true) => E::entry::<{ $shade }, DEPTH_OTHER, true, $tex>(),
+                (_, false) => E::entry::<{ $shade }, DEPTH_OTHER, false, $tex>(),
             }
         };
     }
-    match shade {
-        0 => by_depth!(0),
-        SMOOTH => by_depth!(SMOOTH),
-        x if x == SMOOTH | SECONDARY => by_depth!(SMOOTH | SECONDARY),
-        x if x == SMOOTH | PERSPECTIVE => by_depth!(SMOOTH | PERSPECTIVE),
-        _ => by_depth!(SMOOTH | PERSPECTIVE | SECONDARY),
+    macro_rules! by_shade {
+        ($tex:expr) => {
+            match shade {
+                0 => by_depth!(0, $tex),
+                SMOOTH => by_depth!(SMOOTH, $tex),
+                x if x == SMOOTH | SECONDARY => by_depth!(SMOOTH | SECONDARY, $tex),
+                x if x == SMOOTH | PERSPECTIVE => by_depth!(SMOOTH | PERSPECTIVE, $tex),
+                _ => by_depth!(SMOOTH | PERSPECTIVE | SECONDARY, $tex),
+            }
+        };
     }
+    if textured { by_shade!(true) } else { by_shade!(false) }
 }
 
 /// A [`Lerp`] splat across eight lanes.
@@ -77,7 +85,7 @@ impl Lerp8 {
 }
 
 /// What a span's chunks share, splat once per span.
-struct SpanConsts {
+struct SpanConsts<'a> {
     z: Lerp8,
     q: Lerp8,
     color: [Lerp8; 4],
@@ -88,11 +96,13 @@ struct SpanConsts {
     z_hi: __m256,
     func: GLenum,
     mask: __m256i,
+    /// The textured span's unit.
+    tex: Option<TexConsts<'a>>,
 }
 
-impl SpanConsts {
+impl SpanConsts<'_> {
     #[target_feature(enable = "avx2")]
-    fn new(s: &Span, test: &DepthTest, mask: u32) -> SpanConsts {
+    fn new(s: &Span, test: &DepthTest, mask: u32) -> SpanConsts<'static> {
         SpanConsts {
             z: Lerp8::new(&s.z),
             q: Lerp8::new(&s.q),
@@ -112,7 +122,133 @@ impl SpanConsts {
             z_hi: _mm256_set1_ps(test.range[1] as f32),
             func: test.func,
             mask: _mm256_set1_epi32(mask as i32),
+            tex: None,
         }
+    }
+}
+
+/// What a textured span's chunks share of its one unit (slot 0).
+struct TexConsts<'a> {
+    stage: &'a TextureStage,
+    /// s, t, q, r over w along the span.
+    l: [Lerp8; 4],
+    /// The row steps times the rows (relative to the span's) the
+    /// coordinates are taken at, each `dy * d` as the baseline's
+    /// `coords8` splats it: d = 0 (the fragment's own row), 1, and for
+    /// the quad's rows −(y mod 2) and 1 − (y mod 2).
+    own: [__m256; 4],
+    above: [__m256; 4],
+    quad_lower: [__m256; 4],
+    quad_upper: [__m256; 4],
+    /// The span's first column.
+    x0: __m256,
+    odd_row: bool,
+}
+
+impl TexConsts<'_> {
+    #[target_feature(enable = "avx2")]
+    fn new<'a>(stage: &'a TextureStage, s: &Span) -> TexConsts<'a> {
+        let (l, dy) = (&s.tex[0], &s.tex_dy[0]);
+        let row_in_quad = (s.y & 1) as f32;
+        let times = |d: f32| {
+            [
+                _mm256_set1_ps(dy[0] * d),
+                _mm256_set1_ps(dy[1] * d),
+                _mm256_set1_ps(dy[2] * d),
+                _mm256_set1_ps(dy[3] * d),
+            ]
+        };
+        TexConsts {
+            stage,
+            l: [
+                Lerp8::new(&l[0]),
+                Lerp8::new(&l[1]),
+                Lerp8::new(&l[2]),
+                Lerp8::new(&l[3]),
+            ],
+            own: times(0.0),
+            above: times(1.0),
+            quad_lower: times(-row_in_quad),
+            quad_upper: times(1.0 - row_in_quad),
+            x0: _mm256_set1_ps(s.x0 as f32),
+            odd_row: s.y & 1 == 1,
+        }
+    }
+
+    /// Coordinate `k` at lanes `dx`, offset by `off` rows.
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    fn at(&self, k: usize, dx: __m256, off: &[__m256; 4]) -> __m256 {
+        _mm256_add_ps(self.l[k].at(dx), off[k])
+    }
+
+    /// (s, t, r) divided by q at lanes `dx`, `off` rows away (the
+    /// baseline's `coords8`).
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    fn coords(&self, dx: __m256, off: &[__m256; 4]) -> [__m256; 3] {
+        let q = self.at(2, dx, off);
+        [
+            _mm256_div_ps(self.at(0, dx, off), q),
+            _mm256_div_ps(self.at(1, dx, off), q),
+            _mm256_div_ps(self.at(3, dx, off), q),
+        ]
+    }
+
+    /// Each lane's level of detail, shared by 2×2 quads (the baseline's
+    /// `quad_lambdas8`); `st` and `q` are the chunk's own coordinates.
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    fn quad_lambdas(&self, lane: __m256, st: [__m256; 2], q: __m256) -> __m256 {
+        if !self.stage.needs_lod() {
+            return _mm256_setzero_ps();
+        }
+        let one = _mm256_set1_ps(1.0);
+        // The quad's left column, relative to the span's start.
+        let odd = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_add_ps(self.x0, lane)), _mm256_set1_epi32(1));
+        let left = _mm256_sub_ps(lane, _mm256_cvtepi32_ps(odd));
+        let right = _mm256_add_ps(left, one);
+        let py = self.coords(left, &self.quad_lower);
+        // Lanes (0, 0, 2, 2 …) and (1, 1, 3, 3 …): when the chunk's lanes
+        // pair into whole quads, the upper points are lanes of one row.
+        let paired = _mm256_and_ps(
+            _mm256_cmp_ps::<_CMP_EQ_OQ>(left, _mm256_moveldup_ps(lane)),
+            _mm256_cmp_ps::<_CMP_EQ_OQ>(right, _mm256_movehdup_ps(lane)),
+        );
+        let (p0, px) = if _mm256_movemask_ps(paired) == 0xff {
+            let upper = if self.odd_row {
+                let r = _mm256_div_ps(self.at(3, lane, &self.own), q);
+                [st[0], st[1], r]
+            } else {
+                self.coords(lane, &self.above)
+            };
+            (
+                [
+                    _mm256_moveldup_ps(upper[0]),
+                    _mm256_moveldup_ps(upper[1]),
+                    _mm256_moveldup_ps(upper[2]),
+                ],
+                [
+                    _mm256_movehdup_ps(upper[0]),
+                    _mm256_movehdup_ps(upper[1]),
+                    _mm256_movehdup_ps(upper[2]),
+                ],
+            )
+        } else {
+            (
+                self.coords(left, &self.quad_upper),
+                self.coords(right, &self.quad_upper),
+            )
+        };
+        let d = |a: [__m256; 3]| {
+            [
+                _mm256_sub_ps(a[0], p0[0]),
+                _mm256_sub_ps(a[1], p0[1]),
+                _mm256_sub_ps(a[2], p0[2]),
+            ]
+        };
+        let rho2 = sampler::rho_squared(d(px), d(py), self.stage.size());
+        sampler::lambda(self.stage, rho2)
     }
 }
 
@@ -168,6 +304,82 @@ fn shade<const SHADE: u8>(k: &SpanConsts, lane: __m256) -> __m256i {
     out
 }
 
+/// `v` clamped to [0, 255], NaN kept (the baseline's `clamp_keep_nan`):
+/// maxps and minps return their second operand for NaN.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn clamp_keep_nan(v: __m256) -> __m256 {
+    _mm256_min_ps(_mm256_set1_ps(255.0), _mm256_max_ps(_mm256_setzero_ps(), v))
+}
+
+/// The packed colours of a textured chunk (the baseline's
+/// `textured_chunk` for one unit sampled and combined by eights): the
+/// primary colour unrounded, the texture environment, then the secondary
+/// colour added.
+#[target_feature(enable = "avx2")]
+#[inline(never)]
+fn textured<const SHADE: u8>(k: &SpanConsts<'_>, x: &TexConsts<'_>, lane: __m256) -> __m256i {
+    let zero = _mm256_setzero_ps();
+    let mut primary = [zero; 4];
+    let mut secondary = [zero; 3];
+    if SHADE & SMOOTH == 0 {
+        let b = (_mm256_cvtsi256_si32(k.flat) as u32).to_le_bytes();
+        for (p, b) in primary.iter_mut().zip(b) {
+            *p = _mm256_set1_ps(f32::from(b));
+        }
+    } else {
+        // Without perspective the baseline multiplies by 1: the same value.
+        let inv_q = if SHADE & PERSPECTIVE != 0 {
+            _mm256_div_ps(_mm256_set1_ps(1.0), k.q.at(lane))
+        } else {
+            _mm256_set1_ps(1.0)
+        };
+        let times_inv_q = |v: __m256| {
+            if SHADE & PERSPECTIVE != 0 {
+                _mm256_mul_ps(v, inv_q)
+            } else {
+                v
+            }
+        };
+        for (p, l) in primary.iter_mut().zip(&k.color) {
+            *p = times_inv_q(l.at(lane));
+        }
+        if SHADE & SECONDARY != 0 {
+            for (p, l) in secondary.iter_mut().zip(&k.secondary) {
+                *p = times_inv_q(l.at(lane));
+            }
+        }
+    }
+    let cf = [
+        clamp_keep_nan(primary[0]),
+        clamp_keep_nan(primary[1]),
+        clamp_keep_nan(primary[2]),
+        clamp_keep_nan(primary[3]),
+    ];
+    let q = x.at(2, lane, &x.own);
+    let st = [
+        _mm256_div_ps(x.at(0, lane, &x.own), q),
+        _mm256_div_ps(x.at(1, lane, &x.own), q),
+    ];
+    let lambda = x.quad_lambdas(lane, st, q);
+    let ct = sampler::sample(x.stage, st[0], st[1], lambda);
+    let c = sampler::combine(x.stage, cf, ct);
+    let max = _mm256_set1_ps(255.0);
+    let mut out = _mm256_setzero_si256();
+    for ch in 0..4 {
+        let mut v = c[ch];
+        // The baseline adds 0 without a secondary colour: no change
+        // that the clamp below does not undo (−0, NaN).
+        if SHADE & SECONDARY != 0 && ch < 3 {
+            v = _mm256_add_ps(v, secondary[ch]);
+        }
+        // maxps returns its second operand for NaN: 0, as the baseline.
+        let byte = _mm256_cvtps_epi32(_mm256_min_ps(_mm256_max_ps(v, zero), max));
+        out = _mm256_or_si256(out, to_channel(byte, ch));
+    }
+    out
+}
+
 /// The depth test of a chunk (the baseline's `depth_chunk`): the lanes
 /// that pass among `valid`, `depth` updated when the test writes.
 #[target_feature(enable = "avx2")]
@@ -213,8 +425,8 @@ fn depth_test<const DEPTH: u8, const ZWRITE: bool>(
 /// baseline's `chunk` without the post-shading operations).
 #[target_feature(enable = "avx2")]
 #[inline]
-fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(
-    k: &SpanConsts,
+fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const TEXTURED: bool>(
+    k: &SpanConsts<'_>,
     base: f32,
     valid: __m256i,
     color: &mut [u32; LANES],
@@ -230,7 +442,10 @@ fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(
     if _mm256_testz_si256(k.mask, k.mask) != 0 {
         return;
     }
-    let c = shade::<SHADE>(k, lane);
+    let c = match &k.tex {
+        Some(x) if TEXTURED => textured::<SHADE>(k, x, lane),
+        _ => shade::<SHADE>(k, lane),
+    };
     let write = _mm256_and_si256(pass, k.mask);
     *color = cast(select_bits(c, cast(*color), write));
     if let Some(c2) = color2 {
@@ -239,16 +454,27 @@ fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(
 }
 
 /// The span, as the baseline's `span` runs it with no post-shading
-/// operations.
+/// operations; `TEXTURED`: through the setup's one texture unit.
 ///
 /// # Safety
 ///
 /// The CPU must have AVX2 (the call is `unsafe` outside AVX2 code).
 #[target_feature(enable = "avx2")]
-pub fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(t: &mut Targets<'_>, f: &FragmentSetup, s: &Span) {
+pub fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const TEXTURED: bool>(
+    t: &mut Targets<'_>,
+    f: &FragmentSetup,
+    s: &Span,
+) {
     let test = f.depth.unwrap_or(DepthTest::NONE);
-    let k = SpanConsts::new(s, &test, f.color_mask);
+    let mut k = SpanConsts::new(s, &test, f.color_mask);
+    if TEXTURED {
+        match f.texture.as_ref().map(|t| &*t.0) {
+            Some([stage]) if stage.fixed_linear_by_8() => k.tex = Some(TexConsts::new(stage, s)),
+            // Not a state `pick` is asked for with a texture: the baseline.
+            _ => return fragment::span::<SHADE, DEPTH, ZWRITE, false>(t, f, s),
+        }
+    }
     for_each_chunk::<DEPTH>(t, s, |x, valid, c, c2, d| {
-        chunk::<SHADE, DEPTH, ZWRITE>(&k, x, cast(valid), c, c2, d)
+        chunk::<SHADE, DEPTH, ZWRITE, TEXTURED>(&k, x, cast(valid), c, c2, d)
     });
 }

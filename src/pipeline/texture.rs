@@ -581,6 +581,13 @@ impl TextureStage {
         std::array::from_fn(|k| a[k] + (b[k] - a[k]) * f)
     }
 
+    /// Whether the AVX2 textured span takes the stage whole: the
+    /// eight-lane sampler's fixed-point LINEAR filtering (with or without
+    /// mipmaps) and the REPLACE or MODULATE environment.
+    pub fn fixed_linear_by_8(&self) -> bool {
+        matches!(self.wide, Some(w) if w.fixed && !w.nearest) && matches!(self.env, Env::Replace | Env::Modulate)
+    }
+
     /// The stage with filtering in f32 (the one-fragment path's arithmetic)
     /// in place of 8-bit fixed point, for `--quality exact`.
     pub fn with_float_filtering(mut self) -> TextureStage {

@@ -14,7 +14,7 @@ use core::arch::x86_64::*;
 use bytemuck::cast;
 use wide::f32x8;
 
-use super::{Level, Trilinear, WideWrap};
+use super::{Env, Level, TextureStage, Trilinear, WideMip, WideWrap};
 
 /// Whether every lane of `v` holds its first lane's value, and that value.
 #[target_feature(enable = "avx2")]
@@ -167,13 +167,14 @@ fn level_bilinear(level: &Level, wrap: [WideWrap; 2], s: __m256, t: __m256) -> [
             texels_at(texels, _mm256_add_epi32(row1, i1)),
         ]
     };
-    let [t00, t10, t01, t11] = [t00, t10, t01, t11].map(|v| widen(v));
+    // Written out (no closures): each step stays in registers.
+    let (t00, t10, t01, t11) = (widen(t00), widen(t10), widen(t01), widen(t11));
     let (a, b) = (weights(a), weights(b));
-    [0, 1].map(|k| {
-        let lo = lerp(t00[k], t10[k], a[k]);
-        let hi = lerp(t01[k], t11[k], a[k]);
-        lerp(lo, hi, b[k])
-    })
+    let lo0 = lerp(t00[0], t10[0], a[0]);
+    let hi0 = lerp(t01[0], t11[0], a[0]);
+    let lo1 = lerp(t00[1], t10[1], a[1]);
+    let hi1 = lerp(t01[1], t11[1], a[1]);
+    [lerp(lo0, hi0, b[0]), lerp(lo1, hi1, b[1])]
 }
 
 /// What [`super::fixed_trilinear8`] returns for `args`.
@@ -183,31 +184,223 @@ fn level_bilinear(level: &Level, wrap: [WideWrap; 2], s: __m256, t: __m256) -> [
 /// The CPU must have AVX2 (the call is `unsafe` outside AVX2 code).
 #[target_feature(enable = "avx2")]
 pub fn fixed_trilinear(args: &Trilinear<'_>) -> [f32x8; 4] {
-    let near: __m256i = cast(args.near);
-    let far: __m256i = cast(args.far);
-    let (Some(near), Some(far)) = (uniform(near), uniform(far)) else {
-        return args.baseline();
+    trilinear(
+        args.chain,
+        cast(args.near),
+        cast(args.far),
+        cast(args.blend),
+        args.wrap,
+        cast(args.s),
+        cast(args.t),
+    )
+    .map(cast)
+}
+
+/// [`super::fixed_trilinear8`] on vectors: the texels (× 255, by channel)
+/// of eight lanes in levels `near` and `far` of `chain`, blended by
+/// `blend`.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn trilinear(
+    chain: &[Level],
+    near: __m256i,
+    far: __m256i,
+    blend: __m256,
+    wrap: [WideWrap; 2],
+    s: __m256,
+    t: __m256,
+) -> [__m256; 4] {
+    let (Some(near_level), Some(far_level)) = (uniform(near), uniform(far)) else {
+        let args = Trilinear {
+            chain,
+            near: cast(near),
+            far: cast(far),
+            blend: cast(blend),
+            wrap,
+            s: cast(s),
+            t: cast(t),
+        };
+        return args.baseline().map(cast);
     };
-    let s: __m256 = cast(args.s);
-    let t: __m256 = cast(args.t);
-    let mut texels = level_bilinear(&args.chain[near as usize], args.wrap, s, t);
-    let blend: __m256 = cast(args.blend);
+    let mut texels = level_bilinear(&chain[near_level as usize], wrap, s, t);
     let w = _mm256_cvttps_epi32(_mm256_mul_ps(blend, _mm256_set1_ps(256.0)));
     let w = _mm256_min_epi32(_mm256_max_epi32(w, _mm256_setzero_si256()), _mm256_set1_epi32(255));
     // A weight of 0 keeps the first level's value: the second level is
     // read only when some lane blends it in.
     if _mm256_testz_si256(w, w) == 0 {
-        let other = level_bilinear(&args.chain[far as usize], args.wrap, s, t);
+        let other = level_bilinear(&chain[far_level as usize], wrap, s, t);
         let w = weights(w);
-        texels = [0, 1].map(|k| lerp(texels[k], other[k], w[k]));
+        texels = [lerp(texels[0], other[0], w[0]), lerp(texels[1], other[1], w[1])];
     }
     let packed = _mm256_packus_epi16(texels[0], texels[1]);
     let byte = _mm256_set1_epi32(0xff);
-    let channel = |v: __m256i| -> f32x8 { cast(_mm256_cvtepi32_ps(_mm256_and_si256(v, byte))) };
     [
-        channel(packed),
-        channel(_mm256_srli_epi32::<8>(packed)),
-        channel(_mm256_srli_epi32::<16>(packed)),
-        channel(_mm256_srli_epi32::<24>(packed)),
+        _mm256_cvtepi32_ps(_mm256_and_si256(packed, byte)),
+        _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32::<8>(packed), byte)),
+        _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32::<16>(packed), byte)),
+        _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32::<24>(packed), byte)),
     ]
+}
+
+/// `mask ? a : b` on floats, lane by lane (`bitselect` of the baseline
+/// for an all-ones or all-zeros mask).
+#[target_feature(enable = "avx2")]
+#[inline]
+fn select(mask: __m256, a: __m256, b: __m256) -> __m256 {
+    _mm256_blendv_ps(b, a, mask)
+}
+
+/// The baseline's `choose_levels8`: each lane's two levels (at most
+/// `last`) and the weight of the second.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn choose_levels(mip: WideMip, last: usize, lambda: __m256) -> (__m256i, __m256i, __m256) {
+    let zero = _mm256_setzero_ps();
+    let minified = _mm256_cmp_ps::<_CMP_GT_OS>(lambda, zero);
+    let last_f = _mm256_set1_ps(last as f32);
+    let (near, far, blend) = match mip {
+        WideMip::Base => return (_mm256_setzero_si256(), _mm256_setzero_si256(), zero),
+        WideMip::Nearest => {
+            let d = _mm256_min_ps(floor(_mm256_add_ps(lambda, _mm256_set1_ps(0.5))), last_f);
+            let d = _mm256_cvttps_epi32(d);
+            (d, d, zero)
+        }
+        WideMip::Linear => {
+            let d = floor(lambda);
+            let past = _mm256_cmp_ps::<_CMP_GE_OS>(d, last_f);
+            let past_i = _mm256_castps_si256(past);
+            let lo = _mm256_cvttps_epi32(_mm256_min_ps(d, last_f));
+            let last_i = _mm256_set1_epi32(last as i32);
+            (
+                _mm256_blendv_epi8(lo, last_i, past_i),
+                _mm256_blendv_epi8(_mm256_add_epi32(lo, _mm256_set1_epi32(1)), last_i, past_i),
+                select(past, zero, _mm256_sub_ps(lambda, d)),
+            )
+        }
+    };
+    let minified_i = _mm256_castps_si256(minified);
+    (
+        _mm256_and_si256(near, minified_i),
+        _mm256_and_si256(far, minified_i),
+        select(minified, blend, zero),
+    )
+}
+
+/// The baseline's `fast_log2_8`.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn fast_log2(x: __m256) -> __m256 {
+    let bits = _mm256_castps_si256(x);
+    let exponent = _mm256_sub_epi32(
+        _mm256_and_si256(_mm256_srai_epi32::<23>(bits), _mm256_set1_epi32(0xff)),
+        _mm256_set1_epi32(127),
+    );
+    let mantissa = _mm256_castsi256_ps(_mm256_or_si256(
+        _mm256_and_si256(bits, _mm256_set1_epi32(0x007f_ffff)),
+        _mm256_set1_epi32(0x3f80_0000),
+    ));
+    let one = _mm256_set1_ps(1.0);
+    let v = _mm256_add_ps(_mm256_cvtepi32_ps(exponent), _mm256_sub_ps(mantissa, one));
+    let inf = _mm256_set1_ps(f32::INFINITY);
+    let v = select(_mm256_cmp_ps::<_CMP_EQ_OQ>(x, inf), inf, v);
+    select(
+        _mm256_cmp_ps::<_CMP_GT_OS>(x, _mm256_setzero_ps()),
+        v,
+        _mm256_set1_ps(f32::NEG_INFINITY),
+    )
+}
+
+/// The squared length in texels of a difference of coordinates `d`.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn length2(d: [__m256; 3], size: &[__m256; 3]) -> __m256 {
+    let v0 = _mm256_mul_ps(d[0], size[0]);
+    let v1 = _mm256_mul_ps(d[1], size[1]);
+    let v2 = _mm256_mul_ps(d[2], size[2]);
+    _mm256_add_ps(
+        _mm256_add_ps(_mm256_mul_ps(v0, v0), _mm256_mul_ps(v1, v1)),
+        _mm256_mul_ps(v2, v2),
+    )
+}
+
+/// The baseline's `rho_squared8` (the squared scale factor from the
+/// coordinates' differences across a quad).
+#[target_feature(enable = "avx2")]
+#[inline]
+pub(crate) fn rho_squared(dx: [__m256; 3], dy: [__m256; 3], size: [f32; 3]) -> __m256 {
+    let size = [
+        _mm256_set1_ps(size[0]),
+        _mm256_set1_ps(size[1]),
+        _mm256_set1_ps(size[2]),
+    ];
+    let (a, b) = (length2(dx, &size), length2(dy, &size));
+    // wide's `max`: maxps, except that a NaN in `b` gives `a`.
+    let b_nan = _mm256_cmp_ps::<_CMP_UNORD_Q>(b, b);
+    let r = select(b_nan, a, _mm256_max_ps(a, b));
+    // Finite: the exponent bits are not all ones.
+    let exp = _mm256_set1_epi32(0x7f80_0000);
+    let bits = _mm256_and_si256(_mm256_castps_si256(r), exp);
+    let infinite = _mm256_castsi256_ps(_mm256_cmpeq_epi32(bits, exp));
+    select(infinite, _mm256_setzero_ps(), r)
+}
+
+/// The baseline's `TextureStage::lambda8`: each lane's level of detail
+/// for its squared scale factor.
+#[target_feature(enable = "avx2")]
+#[inline]
+pub(crate) fn lambda(stage: &TextureStage, rho2: __m256) -> __m256 {
+    if !(stage.adjusted || stage.mip_linear()) {
+        // log2 itself, lane by lane (no vector form with its bits).
+        return cast(stage.lambda8(cast(rho2)));
+    }
+    let v = _mm256_add_ps(
+        _mm256_mul_ps(_mm256_set1_ps(0.5), fast_log2(rho2)),
+        _mm256_set1_ps(stage.bias),
+    );
+    // f32::clamp's order, which keeps NaN.
+    let (lo, hi) = (_mm256_set1_ps(stage.min_lod), _mm256_set1_ps(stage.max_lod));
+    let v = select(_mm256_cmp_ps::<_CMP_LT_OS>(v, lo), lo, v);
+    select(_mm256_cmp_ps::<_CMP_GT_OS>(v, hi), hi, v)
+}
+
+/// The texels (× 255, by channel) of eight fragments at (`s`, `t`) with
+/// levels of detail `lambda`: what [`TextureStage::sample8`] returns, for
+/// a stage of [`TextureStage::fixed_linear_by_8`].
+#[target_feature(enable = "avx2")]
+#[inline]
+pub(crate) fn sample(stage: &TextureStage, s: __m256, t: __m256, lambda: __m256) -> [__m256; 4] {
+    let chain = &stage.faces[0];
+    match stage.wide {
+        Some(w) if w.fixed && !w.nearest => {
+            let (near, far, blend) = choose_levels(w.mip, chain.len() - 1, lambda);
+            trilinear(chain, near, far, blend, w.wrap, s, t)
+        }
+        // Not the span's case: the general eight-lane sampler.
+        _ => stage.sample8([cast(s), cast(t), f32x8::ZERO], &cast(lambda)).map(cast),
+    }
+}
+
+/// The environment of eight fragments, colour `cf` and texel `ct` (× 255,
+/// by channel): what [`TextureStage::combine8`] returns for REPLACE and
+/// MODULATE (other environments give `cf`; the span does not take them).
+#[target_feature(enable = "avx2")]
+#[inline]
+pub(crate) fn combine(stage: &TextureStage, cf: [__m256; 4], ct: [__m256; 4]) -> [__m256; 4] {
+    use crate::gl::texture::BaseFormat::*;
+    let has_color = stage.base != Alpha;
+    let has_alpha = matches!(stage.base, Alpha | LuminanceAlpha | Intensity | Rgba);
+    let replace = stage.env == Env::Replace;
+    let modulate = stage.env == Env::Modulate;
+    let k255 = _mm256_set1_ps(255.0);
+    let mut out = cf;
+    for k in 0..4 {
+        if (k < 3 && has_color) || (k == 3 && has_alpha) {
+            if replace {
+                out[k] = ct[k];
+            } else if modulate {
+                out[k] = _mm256_div_ps(_mm256_mul_ps(cf[k], ct[k]), k255);
+            }
+        }
+    }
+    out
 }
