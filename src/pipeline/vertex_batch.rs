@@ -79,6 +79,14 @@ pub struct VertexBatch {
     points: bool,
     /// The batch is processed by the scalar path (it is small).
     scalar: bool,
+    /// Lit with two faces: the back face's colours are in lanes of their
+    /// own (else they are the front's).
+    two_faces: bool,
+    /// Texture unit 0's coordinates are written as they came (the units
+    /// are unit 0 alone, neither generated nor transformed).
+    plain_unit0: bool,
+    /// The powers of the lighting equation computed lately.
+    pow_memo: PowMemo,
     entries: [Entry; CAPACITY],
     len: usize,
     needs: Needs,
@@ -123,6 +131,9 @@ impl VertexBatch {
             lanes: 0,
             points: false,
             scalar: false,
+            two_faces: false,
+            plain_unit0: false,
+            pow_memo: PowMemo::new(),
             entries: [Entry::Lane(0); CAPACITY],
             len: 0,
             needs: Needs::default(),
@@ -278,6 +289,7 @@ impl VertexBatch {
         if self.scalar {
             return;
         }
+        self.plain_unit0 = setup.tex_mask == 1 && setup.tex_units[0] == UnitCoords::default();
         if let Some(light) = &setup.lighting {
             let made;
             let p = match products {
@@ -287,9 +299,9 @@ impl VertexBatch {
                     &made
                 }
             };
-            for start in (0..self.lanes).step_by(LANES) {
-                self.light_lanes(setup, light, p, start, (self.lanes - start).min(LANES));
-            }
+            self.two_faces = p.back.is_some();
+            self.pow_memo.keep_for(light);
+            self.light_lanes(setup, light, p);
         } else {
             for start in (0..self.lanes).step_by(LANES) {
                 let clip = transform(&setup.mvp, load::<4>(&self.object, start));
@@ -382,8 +394,18 @@ impl VertexBatch {
         self.clear();
     }
 
+    /// Transforms and lights the batch's lanes, eight at a time. One loop
+    /// over the chunks here, so that what every chunk splats of the
+    /// matrices and the state is splatted once.
+    fn light_lanes(&mut self, setup: &VertexSetup, light: &LightSetup, p: &MaterialProducts) {
+        for start in (0..self.lanes).step_by(LANES) {
+            self.light_chunk(setup, light, p, start, (self.lanes - start).min(LANES));
+        }
+    }
+
     /// Transforms and lights lanes `start..start + valid`.
-    fn light_lanes(
+    #[inline(always)]
+    fn light_chunk(
         &mut self,
         setup: &VertexSetup,
         light: &LightSetup,
@@ -412,14 +434,21 @@ impl VertexBatch {
             store(&mut self.eye, start, [eye.x, eye.y, eye.z]);
             store(&mut self.eye_normal, start, [n.x, n.y, n.z]);
         }
-        let front = shade(light, &p.front, eye, n, valid);
-        let back = match &p.back {
-            Some(back) => shade(light, back, eye, -n, valid),
-            None => front,
-        };
-        for (face, (primary, specular)) in [front, back].into_iter().enumerate() {
+        // Only what `write` reads is stored: the back face's colours with
+        // two faces, the secondary colours with separate specular (zero
+        // otherwise: the specular sum then stays +0, and so does its
+        // clamp).
+        let faces = [Some(&p.front), p.back.as_ref()];
+        for (face, products) in faces.into_iter().enumerate() {
+            let Some(products) = products else {
+                continue;
+            };
+            let normal = if face == 0 { n } else { -n };
+            let (primary, specular) = shade(light, products, eye, normal, valid, &mut self.pow_memo);
             store(&mut self.primary[face], start, primary);
-            store(&mut self.specular[face], start, specular);
+            if light.separate_specular {
+                store(&mut self.specular[face], start, specular);
+            }
         }
     }
 
@@ -478,8 +507,17 @@ impl VertexBatch {
                 out.eye = EyeAttribs::default();
             }
             Some(light) => {
-                out.color = [lane4(&self.primary[0]), lane4(&self.primary[1])];
-                out.secondary = [lane4(&self.specular[0]), lane4(&self.specular[1])];
+                // As `light_lanes` stored them.
+                let face = |a: &[[Lanes; 4]; 2]| {
+                    let front = lane4(&a[0]);
+                    [front, if self.two_faces { lane4(&a[1]) } else { front }]
+                };
+                out.color = face(&self.primary);
+                out.secondary = if light.separate_specular {
+                    face(&self.specular)
+                } else {
+                    [Vec4::ZERO; 2]
+                };
                 out.eye = if setup.per_pixel {
                     EyeAttribs {
                         position: if light.needs_eye_position {
@@ -497,7 +535,9 @@ impl VertexBatch {
         }
         let t = &mut out.texcoord;
         t.mask = setup.tex_mask;
-        if setup.tex_mask == 1 && setup.tex_units[0] == UnitCoords::default() {
+        if setup.tex_mask == 0 {
+            // No unit's coordinates to write.
+        } else if self.plain_unit0 {
             t.units[0] = self.texcoord[0][k];
         } else {
             let current = CurrentAttribs {
@@ -714,21 +754,72 @@ fn max0(v: f32) -> f32 {
 }
 
 /// `light`'s power of max(x, 0) to `e` in the lanes of `mask` below
-/// `valid`, zero elsewhere: per lane, the function the scalar path calls.
+/// `valid`, zero elsewhere: per lane, the function the scalar path calls
+/// (or the value it gave for the same bits).
 #[inline(always)]
-fn pow_lanes(light: &LightSetup, x: f32x8, e: f32, mask: f32x8, valid: usize) -> f32x8 {
+fn pow_lanes(memo: &mut PowMemo, light: &LightSetup, x: f32x8, e: f32, mask: f32x8, valid: usize) -> f32x8 {
     let bits = mask.to_bitmask();
     if bits == 0 {
         return f32x8::ZERO;
     }
     let xs = x.to_array();
     let mut out = [0.0; LANES];
-    for (i, o) in out.iter_mut().enumerate().take(valid) {
-        if bits & (1 << i) != 0 {
-            *o = light.pow(max0(xs[i]), e);
-        }
+    // Only the lanes that need it, one set bit after another.
+    let mut todo = bits & low_bits(valid) as u32;
+    while todo != 0 {
+        let i = todo.trailing_zeros() as usize;
+        out[i] = memo.pow(light, max0(xs[i]), e);
+        todo &= todo - 1;
     }
     f32x8::new(out)
+}
+
+/// Slots of [`PowMemo`] (a power of two).
+const POW_MEMO: usize = 256;
+
+/// The last powers computed, by the bits of base and exponent: a vertex
+/// drawn again (a mesh sent as separate triangles repeats each vertex for
+/// each triangle around it) needs the very powers it needed before, and a
+/// power is a function of its two arguments' bits, so a remembered value
+/// is the one the call would give.
+struct PowMemo {
+    /// Powers by `fast_pow` (`LightSetup::fast_pow`), else by `powf`.
+    fast: bool,
+    /// Base bits, exponent bits, power. The base is never NaN (a power is
+    /// taken of max(x, 0)), so the empty slots' NaN bits never match.
+    slots: [(u32, u32, f32); POW_MEMO],
+}
+
+impl PowMemo {
+    const EMPTY: (u32, u32, f32) = (u32::MAX, u32::MAX, 0.0);
+
+    fn new() -> PowMemo {
+        PowMemo {
+            fast: false,
+            slots: [Self::EMPTY; POW_MEMO],
+        }
+    }
+
+    /// Forgets the powers if `light` computes them another way.
+    fn keep_for(&mut self, light: &LightSetup) {
+        if self.fast != light.fast_pow {
+            self.fast = light.fast_pow;
+            self.slots = [Self::EMPTY; POW_MEMO];
+        }
+    }
+
+    /// `light.pow(x, e)`, remembered.
+    #[inline(always)]
+    fn pow(&mut self, light: &LightSetup, x: f32, e: f32) -> f32 {
+        let (xb, eb) = (x.to_bits(), e.to_bits());
+        let slot = &mut self.slots[((xb ^ (xb >> 13) ^ eb) as usize) & (POW_MEMO - 1)];
+        if slot.0 == xb && slot.1 == eb {
+            return slot.2;
+        }
+        let p = light.pow(x, e);
+        *slot = (xb, eb, p);
+        p
+    }
 }
 
 /// Colour clamping as `clamp_unit`: to [0, 1], NaN to 1 (−0 stays −0).
@@ -743,7 +834,14 @@ fn clamp8(v: f32x8) -> f32x8 {
 /// material's alpha) and the secondary colour, clamped, as
 /// `LightSetup::shade_products`. Each step mirrors `LightSetup::equation`.
 #[inline(always)]
-fn shade(light: &LightSetup, p: &FaceProducts<f32>, eye: V3, n: V3, valid: usize) -> ([f32x8; 4], [f32x8; 4]) {
+fn shade(
+    light: &LightSetup,
+    p: &FaceProducts<f32>,
+    eye: V3,
+    n: V3,
+    valid: usize,
+    memo: &mut PowMemo,
+) -> ([f32x8; 4], [f32x8; 4]) {
     let zero = f32x8::ZERO;
     let mut color = V3::splat(p.base);
     let mut specular_sum = V3::splat(Vec3::ZERO);
@@ -776,7 +874,7 @@ fn shade(light: &LightSetup, p: &FaceProducts<f32>, eye: V3, n: V3, valid: usize
         if let Some(spot) = &l.spot {
             let cos = (-to_light).dot(V3::splat(spot.direction));
             let inside = cos.simd_gt(f32x8::splat(spot.cos_cutoff));
-            factor *= pow_lanes(light, cos, spot.exponent, inside, valid);
+            factor *= pow_lanes(memo, light, cos, spot.exponent, inside, valid);
         }
         // The scalar path skips a light whose factor is 0 (NaN is not).
         let active = factor.simd_ne(zero);
@@ -809,7 +907,7 @@ fn shade(light: &LightSetup, p: &FaceProducts<f32>, eye: V3, n: V3, valid: usize
             } else {
                 facing & cos.simd_gt(zero)
             };
-            let s = V3::splat(spec_color).scale(pow_lanes(light, cos, shininess, highlight, valid) * factor);
+            let s = V3::splat(spec_color).scale(pow_lanes(memo, light, cos, shininess, highlight, valid) * factor);
             if light.separate_specular {
                 specular_sum = V3::select(highlight, specular_sum + s, specular_sum);
             } else {
@@ -937,5 +1035,56 @@ impl VertexBatch {
         }
         self.lanes += n;
         self.len += n;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::pipeline::options::{Quality, RenderOptions};
+
+    fn light_setup(quality: Quality) -> LightSetup {
+        let options = RenderOptions {
+            quality,
+            ..RenderOptions::default()
+        };
+        LightSetup::new(&Lighting::default(), &options)
+    }
+
+    /// The memo gives what `LightSetup::pow` gives, for bases and exponents
+    /// that come again, collide in its slots and differ only in the
+    /// exponent, and after the way of computing powers changes.
+    #[test]
+    fn remembered_powers_are_the_powers() {
+        let mut memo = PowMemo::new();
+        let mut seed = 0x2545_f491_u32;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed
+        };
+        let mut hits = 0;
+        for quality in [Quality::Conformant, Quality::Fast, Quality::Conformant] {
+            let light = light_setup(quality);
+            memo.keep_for(&light);
+            let bases: Vec<f32> = (0..300).map(|_| (next() % 1000) as f32 / 999.0).collect();
+            for round in 0..4000 {
+                let x = bases[next() as usize % bases.len()];
+                let e: f32 = [0.0, 1.0, 7.5, 40.0, 40.000_004, 128.0][(next() % 6) as usize];
+                let i = ((x.to_bits() ^ (x.to_bits() >> 13) ^ e.to_bits()) as usize) & (POW_MEMO - 1);
+                hits += usize::from(memo.slots[i].0 == x.to_bits() && memo.slots[i].1 == e.to_bits());
+                let want = light.pow(x, e);
+                assert_eq!(
+                    memo.pow(&light, x, e).to_bits(),
+                    want.to_bits(),
+                    "{quality:?} {round}: {x}^{e}"
+                );
+            }
+        }
+        assert!(hits > 1000, "{hits} remembered");
+        // Fast powers differ from exact ones, so remembering across the
+        // change would have shown above.
+        assert_ne!(light_setup(Quality::Fast).pow(0.7f32, 40.0), 0.7f32.powf(40.0));
     }
 }
