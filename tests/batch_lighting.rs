@@ -89,7 +89,15 @@ fn random_lighting(r: &mut Rng) {
             if let Some((direction, cutoff)) = spot {
                 light(l, GL_SPOT_DIRECTION, direction);
                 glLightf(l, GL_SPOT_CUTOFF, cutoff);
-                glLightf(l, GL_SPOT_EXPONENT, r.f(0.0, 60.0));
+                // Now and then a power of two: exponents whose bits differ
+                // only in the exponent field (the memo's slots must tell
+                // them apart).
+                let exponent = if r.chance(0.5) {
+                    [0.5, 2.0, 8.0, 32.0][r.pick(4)]
+                } else {
+                    r.f(0.0, 60.0)
+                };
+                glLightf(l, GL_SPOT_EXPONENT, exponent);
             }
             if r.chance(0.3) {
                 glLightf(l, GL_LINEAR_ATTENUATION, r.f(0.0, 1.0));

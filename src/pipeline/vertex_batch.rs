@@ -1053,7 +1053,8 @@ mod tests {
 
     /// The memo gives what `LightSetup::pow` gives, for bases and exponents
     /// that come again, collide in its slots and differ only in the
-    /// exponent, and after the way of computing powers changes.
+    /// exponent (1, 2 and 8 differ only in their exponent field, so they
+    /// share slots), and after the way of computing powers changes.
     #[test]
     fn remembered_powers_are_the_powers() {
         let mut memo = PowMemo::new();
@@ -1071,7 +1072,7 @@ mod tests {
             let bases: Vec<f32> = (0..300).map(|_| (next() % 1000) as f32 / 999.0).collect();
             for round in 0..4000 {
                 let x = bases[next() as usize % bases.len()];
-                let e: f32 = [0.0, 1.0, 7.5, 40.0, 40.000_004, 128.0][(next() % 6) as usize];
+                let e: f32 = [0.0, 1.0, 2.0, 8.0, 7.5, 40.0, 40.000_004, 128.0][(next() % 8) as usize];
                 let i = ((x.to_bits() ^ (x.to_bits() >> 13) ^ e.to_bits()) as usize) & (POW_MEMO - 1);
                 hits += usize::from(memo.slots[i].0 == x.to_bits() && memo.slots[i].1 == e.to_bits());
                 let want = light.pow(x, e);
@@ -1082,7 +1083,7 @@ mod tests {
                 );
             }
         }
-        assert!(hits > 1000, "{hits} remembered");
+        assert!(hits > 500, "{hits} remembered");
         // Fast powers differ from exact ones, so remembering across the
         // change would have shown above.
         assert_ne!(light_setup(Quality::Fast).pow(0.7f32, 40.0), 0.7f32.powf(40.0));
