@@ -180,11 +180,15 @@ mod random_scenes {
     use softgl::ffi::gl::attrib::glEdgeFlag;
     use softgl::ffi::gl::attribs::{glColor4f, glNormal3f, glTexCoord4f, glVertex4f};
     use softgl::ffi::gl::fragment_ops::{glFogf, glFogi};
+    use softgl::ffi::gl::framebuffer::glFlush;
     use softgl::ffi::gl::lighting::{glLightModeli, glMaterialfv};
     use softgl::ffi::gl::lists::{glCallList, glEndList, glNewList};
-    use softgl::ffi::gl::matrix::glScalef;
-    use softgl::ffi::gl::select::{glFeedbackBuffer, glRenderMode};
-    use softgl::ffi::gl::state::{glClipPlane, glShadeModel};
+    use softgl::ffi::gl::matrix::{glScalef, glTranslatef};
+    use softgl::ffi::gl::query::glGetFloatv;
+    use softgl::ffi::gl::select::{
+        glFeedbackBuffer, glInitNames, glLoadName, glPassThrough, glPushName, glRenderMode, glSelectBuffer,
+    };
+    use softgl::ffi::gl::state::{glClipPlane, glLineStipple, glShadeModel};
     use softgl::ffi::gl::texgen::{glTexGenfv, glTexGeni};
     use softgl::ffi::glext::attribs::{glFogCoordf, glSecondaryColor3f};
 
@@ -194,6 +198,10 @@ mod random_scenes {
         Immediate,
         Elements,
         List,
+        /// A `glBegin`/`glEnd` per few vertices (what the batch holds after
+        /// `glEnd` and continues at the next `glBegin`), now and then a
+        /// command between two of them.
+        Small,
     }
 
     struct Attribs {
@@ -216,6 +224,8 @@ mod random_scenes {
         /// Points, most of them outside the view volume (in x, y or depth),
         /// now and then with depth clamping: what the batch culls in lanes.
         FarPoints,
+        /// Any mode, sent as many small primitives ([`Feed::Small`]).
+        Small,
     }
 
     /// Sets up random state from `r` (lights, materials, fog, texturing,
@@ -324,7 +334,7 @@ mod random_scenes {
         }
         let mut mode = MODES[r.pick(MODES.len())];
         let spread = match scenes {
-            Scenes::Any => 1.0,
+            Scenes::Any | Scenes::Small => 1.0,
             Scenes::FarPoints => {
                 mode = GL_POINTS;
                 if r.chance(0.3) {
@@ -333,7 +343,10 @@ mod random_scenes {
                 r.f(1.5, 6.0)
             }
         };
-        let feed = [Feed::Immediate, Feed::Elements, Feed::List][r.pick(3)];
+        let feed = match scenes {
+            Scenes::Small => Feed::Small,
+            _ => [Feed::Immediate, Feed::Elements, Feed::List][r.pick(3)],
+        };
         let count = 1 + r.pick(200);
         // Now and then a value at the extremes: infinite, NaN, huge, or a
         // zero normal (what normalisation leaves as it is).
@@ -404,6 +417,7 @@ mod random_scenes {
                 glEndList();
                 glCallList(1);
             }
+            Feed::Small => draw_small(vertices, mode, r),
             Feed::Elements => {
                 let positions: Vec<f32> = vertices.iter().flat_map(|v| v.position).collect();
                 let colors: Vec<f32> = vertices.iter().flat_map(|v| v.color).collect();
@@ -433,9 +447,71 @@ mod random_scenes {
         }
     }
 
+    /// The vertices as primitives of 1–6 vertices (now and then up to 70),
+    /// mostly of `mode`; between two of them, now and then, a command that
+    /// the held primitives must be drawn before (or, for the per-vertex
+    /// attributes, need not be): a material, a matrix, the shading or line
+    /// stipple, a feedback token, a selection name, a query, a flush, an
+    /// empty primitive, another mode.
+    fn draw_small(vertices: &[Attribs], mode: GLenum, r: &mut Rng) {
+        glInitNames();
+        glPushName(0);
+        let mut rest = vertices;
+        let mut k = 0;
+        while !rest.is_empty() {
+            let n = if r.chance(0.05) { 1 + r.pick(70) } else { 1 + r.pick(6) }.min(rest.len());
+            let this_mode = if r.chance(0.1) {
+                MODES[r.pick(MODES.len())]
+            } else {
+                mode
+            };
+            glBegin(this_mode);
+            rest[..n].iter().for_each(send);
+            glEnd();
+            rest = &rest[n..];
+            k += 1;
+            if r.chance(0.6) {
+                continue;
+            }
+            match r.pick(12) {
+                0 => glColor4f(r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0), 1.0),
+                1 => glNormal3f(r.f(-1.0, 1.0), r.f(-1.0, 1.0), r.f(-1.0, 1.0)),
+                2 => {
+                    let m = r.color();
+                    // SAFETY: four values.
+                    unsafe { glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, m.as_ptr()) };
+                }
+                3 => glTranslatef(r.f(-0.2, 0.2), r.f(-0.2, 0.2), 0.0),
+                4 => glShadeModel(if r.chance(0.5) { GL_FLAT } else { GL_SMOOTH }),
+                5 => glPassThrough(k as f32),
+                6 => glLoadName(k),
+                7 => {
+                    let mut c = [0f32; 4];
+                    // SAFETY: room for the four values of the current colour.
+                    unsafe { glGetFloatv(GL_CURRENT_COLOR, c.as_mut_ptr()) };
+                }
+                8 => glFlush(),
+                9 => {
+                    glBegin(mode);
+                    glEnd();
+                }
+                10 => {
+                    glLineStipple(1 + r.pick(3) as GLint, r.next() as u16);
+                    if r.chance(0.5) {
+                        glEnable(GL_LINE_STIPPLE);
+                    } else {
+                        glDisable(GL_LINE_STIPPLE);
+                    }
+                }
+                _ => glEdgeFlag(r.chance(0.5) as GLboolean),
+            }
+        }
+    }
+
     /// Scene `seed` rendered with the batched or the scalar front end: the
     /// pixels, the feedback values (window position, colour and texture
-    /// coordinates of every vertex, as bits) and the vertices batched.
+    /// coordinates of every vertex, as bits; for small primitives also the
+    /// selection's hit records) and the vertices batched.
     fn render(seed: u64, scalar: bool, scenes: Scenes) -> (Vec<u8>, Vec<u32>, u64) {
         let (ctx, buffer) = current_context();
         with_current("test", (), |os| os.gl.set_scalar_front_end(scalar));
@@ -452,11 +528,21 @@ mod random_scenes {
         draw(&vertices, mode, feed, &mut Rng(u64::from(draw_seed) | 1));
         let n = glRenderMode(GL_RENDER);
         assert!(n >= 0, "seed {seed}: the feedback buffer overflowed");
+        let mut values: Vec<u32> = feedback[..n as usize].iter().map(|v| v.to_bits()).collect();
+        if scenes == Scenes::Small {
+            let mut hits = vec![0u32; 4096];
+            glSelectBuffer(hits.len() as i32, hits.as_mut_ptr());
+            glRenderMode(GL_SELECT);
+            draw(&vertices, mode, feed, &mut Rng(u64::from(draw_seed) | 1));
+            let records = glRenderMode(GL_RENDER);
+            assert!(records >= 0, "seed {seed}: the selection buffer overflowed");
+            values.push(records as u32);
+            values.extend(&hits);
+        }
         assert_eq!(glGetError(), GL_NO_ERROR, "seed {seed}");
         let batched = with_current("test", 0, |os| os.gl.batched_vertices());
         OSMesaMakeCurrent(ptr::null_mut(), ptr::null_mut(), GL_UNSIGNED_BYTE, 0, 0);
         OSMesaDestroyContext(ctx);
-        let values = feedback[..n as usize].iter().map(|v| v.to_bits()).collect();
         (buffer, values, batched)
     }
 
@@ -498,5 +584,30 @@ mod random_scenes {
         assert!(batched_scenes > 80, "{batched_scenes} scenes batched");
         assert!(drawn > 40, "{drawn} scenes drew a point");
         assert!(culled > 40, "{culled} scenes lost most points to clipping");
+    }
+
+    /// Many small primitives (a `glBegin`/`glEnd` per triangle, as the
+    /// lecture's sphere draws) share the batch across their `glEnd` and
+    /// `glBegin`, and whatever comes between them ends it in time: the same
+    /// pixels, feedback and selection hits as the scalar path.
+    #[test]
+    fn small_primitives_held_in_the_batch_give_the_bytes_of_the_scalar_path() {
+        let (mut batched_scenes, mut drawn, mut hits) = (0, 0, 0);
+        for seed in 0..300 {
+            let (pixels, feedback, batched) = render(seed, false, Scenes::Small);
+            let (scalar_pixels, scalar_feedback, none) = render(seed, true, Scenes::Small);
+            assert_eq!(none, 0, "seed {seed}: the scalar path batched vertices");
+            assert!(pixels == scalar_pixels, "seed {seed}: the pictures differ");
+            assert!(
+                feedback == scalar_feedback,
+                "seed {seed}: the feedback or selection differs"
+            );
+            batched_scenes += usize::from(batched > 0);
+            drawn += usize::from(pixels.chunks_exact(4).any(|p| p[..3] != [26, 26, 26]));
+            hits += usize::from(feedback.len() > 4096 && feedback[feedback.len() - 4097] > 1);
+        }
+        assert!(batched_scenes > 200, "{batched_scenes} scenes batched");
+        assert!(drawn > 200, "{drawn} scenes drew something");
+        assert!(hits > 50, "{hits} scenes had more than one selection hit");
     }
 }

@@ -166,8 +166,22 @@ pub fn current_handle() -> *mut OsMesaContext {
 /// when there is none, when called re-entrantly, or when `f` panics.
 /// Always inlined, so that a per-vertex entry point's arguments reach `f`
 /// in registers (through a call they were stored and read back at once).
+///
+/// The primitives the context holds in its vertex batch after their
+/// `glEnd` are drawn first: any command may depend on them or change what
+/// they are drawn with (only `glBegin`, `glEnd` and the per-vertex
+/// attributes keep them, through [`with_current_holding`]).
 #[inline(always)]
 pub fn with_current<R>(name: &'static str, default: R, f: impl FnOnce(&mut OsMesaContext) -> R) -> R {
+    with_current_holding(name, default, |os| {
+        os.gl.end_held_primitives();
+        f(os)
+    })
+}
+
+/// [`with_current`] leaving the held primitives held.
+#[inline(always)]
+fn with_current_holding<R>(name: &'static str, default: R, f: impl FnOnce(&mut OsMesaContext) -> R) -> R {
     if let Some((p, busy)) = fast::lookup() {
         return enter(name, p, busy, default, f);
     }
@@ -407,7 +421,9 @@ where
 /// body too big to be inlined into `glVertex`, which then called it.
 #[inline(always)]
 pub fn attribute(name: &'static str, c: impl FnOnce() -> Compiled, immediate: impl FnOnce(&mut Context)) {
-    with_current(name, (), |os| {
+    // A current attribute is copied into the batch at each vertex: it
+    // changes nothing the held primitives are drawn with.
+    with_current_holding(name, (), |os| {
         let ctx = &mut os.gl;
         if ctx.lists().compiling().is_none() {
             immediate(ctx);
@@ -422,6 +438,27 @@ pub fn attribute(name: &'static str, c: impl FnOnce() -> Compiled, immediate: im
 #[inline(never)]
 fn record_attribute(ctx: &mut Context, c: impl FnOnce() -> Compiled, immediate: impl FnOnce(&mut Context)) {
     attribute_or_record(ctx, c, immediate);
+}
+
+/// `glBegin` or `glEnd`: `immediate` when called by the program (which
+/// may hold or continue the primitives held in the vertex batch), `f`
+/// recorded (and run, under `GL_COMPILE_AND_EXECUTE`) while a list is being
+/// compiled, like [`command_anywhere`].
+pub fn primitive_edge<F>(name: &'static str, immediate: impl FnOnce(&mut Context) -> GlResult, f: F)
+where
+    F: Fn(&mut Context) -> GlResult + Send + Sync + 'static,
+{
+    with_current_holding(name, (), |os| {
+        let ctx = &mut os.gl;
+        if ctx.lists().compiling().is_none() {
+            if let Err(e) = immediate(ctx) {
+                ctx.record_error(e);
+            }
+        } else {
+            ctx.end_held_primitives();
+            run_or_record(ctx, name, true, f);
+        }
+    })
 }
 
 /// A GL command that is illegal between `glBegin` and `glEnd` (most are):

@@ -275,6 +275,19 @@ pub struct Context {
     /// batch (a program with a `glBegin` per triangle would only pay for
     /// filling it), until a larger one comes.
     small_primitives: u8,
+    /// A primitive ended by `glEnd` whose vertices still wait in the batch
+    /// (with those of the primitives before it): a `glBegin` of the same
+    /// mode with nothing changed in between continues the batch, so that
+    /// a program drawing one triangle per `glBegin` still fills its lanes.
+    /// Anything else runs the batch first ([`Self::end_held_primitives`]):
+    /// the entry points do so for every command but `glBegin`, `glEnd` and
+    /// the per-vertex attributes, and so do the state gateways.
+    held: Option<Begin>,
+    /// Bit i: a primitive ends after the batch's vertex i.
+    ends: u64,
+    /// The assembler finished a primitive at the last end in the batch:
+    /// the next vertex starts a new one (restarted then, as `glBegin` would).
+    restart_due: bool,
     /// Vertices processed by the batch so far (for the tests).
     batched_vertices: u64,
     quads: Option<QuadBatch>,
@@ -366,6 +379,9 @@ impl Context {
             vertex_batch: VertexBatch::new(),
             scalar_front_end: false,
             small_primitives: 0,
+            held: None,
+            ends: 0,
+            restart_due: false,
             batched_vertices: 0,
             quads: None,
             scene: Scene::default(),
@@ -483,7 +499,29 @@ impl Context {
     /// Draws the held-back quads (a state change ends their batch, as it
     /// ends llvmpipe's).
     pub fn end_quad_batch(&mut self) {
+        // The held primitives come first: they may add quads.
+        self.end_held_primitives();
         draw_quads(self.quads.take(), &mut self.fb, &mut self.scene);
+    }
+
+    /// Processes and draws the primitives held in the batch after their
+    /// `glEnd` ([`Self::end_immediate`]): call before anything they could
+    /// depend on changes or anything they draw is looked at.
+    #[inline(always)]
+    pub fn end_held_primitives(&mut self) {
+        if self.held.is_some() {
+            self.run_held();
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn run_held(&mut self) {
+        self.begin = self.held.take();
+        self.run_vertex_batch();
+        self.begin = None;
+        // The last vertex ended a primitive: the assembler is finished.
+        self.restart_due = false;
     }
 
     /// Draws everything held back (batched quads, binned triangles, the
@@ -513,6 +551,7 @@ impl Context {
     /// vertex). Allowed between `glBegin` and `glEnd`.
     pub fn materials_mut(&mut self) -> &mut Lighting {
         // The vertices so far are lit with the materials they were given.
+        self.end_held_primitives();
         self.run_vertex_batch();
         self.write_pending_color();
         self.lit = None;
@@ -637,10 +676,42 @@ impl Context {
 
     /// `glBegin`.
     pub fn begin(&mut self, mode: GLenum) -> GlResult {
+        self.begin_primitive(mode, false)
+    }
+
+    /// `glBegin` as the program calls it (not from a display list or an
+    /// array draw): continues the primitives held in the batch when they
+    /// are of the same mode and nothing they depend on has changed (the
+    /// entry points ran them at any other command), and batches a small
+    /// primitive too, since its `glEnd` may be held.
+    pub fn begin_immediate(&mut self, mode: GLenum) -> GlResult {
+        self.begin_primitive(mode, true)
+    }
+
+    fn begin_primitive(&mut self, gl_mode: GLenum, immediate: bool) -> GlResult {
         if self.begin.is_some() {
             return Err(GlError::InvalidOperation);
         }
-        let mode = Mode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
+        let mode = Mode::from_gl(gl_mode).ok_or(GlError::InvalidEnum)?;
+        if let Some(h) = self.held.as_ref() {
+            let unchanged = !self.matrices_changed
+                && self.derived.as_ref().is_some_and(|d| Arc::ptr_eq(d, &h.derived))
+                && self.assembler.mode == mode;
+            if immediate && unchanged && !self.scalar_front_end {
+                self.begin = self.held.take();
+                if let Some(b) = self.begin.as_mut() {
+                    b.vertices = 0;
+                }
+                // The assembler is restarted (stipple and feedback's line
+                // reset too) at its first vertex, after the held primitives
+                // are drawn: the last one's end in the batch says so.
+                if super::diagnostics::enabled() {
+                    super::diagnostics::on_begin(self);
+                }
+                return Ok(());
+            }
+            self.end_held_primitives();
+        }
         if mode != Mode::Quads {
             self.end_quad_batch();
         }
@@ -654,7 +725,7 @@ impl Context {
         let batched = !self.scalar_front_end
             && setup.double.is_none()
             && !(setup.lighting.is_some() && self.state.lighting.color_material.enabled)
-            && self.small_primitives < 2;
+            && (immediate || self.small_primitives < 2);
         if batched {
             self.vertex_batch.start(setup, mode == Mode::Points);
         }
@@ -673,6 +744,25 @@ impl Context {
 
     /// `glEnd`.
     pub fn end(&mut self) -> GlResult {
+        self.end_primitive(false)
+    }
+
+    /// `glEnd` as the program calls it: a batched primitive's vertices are
+    /// held in the batch (see [`Self::begin_immediate`]).
+    pub fn end_immediate(&mut self) -> GlResult {
+        self.end_primitive(true)
+    }
+
+    fn end_primitive(&mut self, hold: bool) -> GlResult {
+        let Some(b) = self.begin.as_ref() else {
+            return Err(GlError::InvalidOperation);
+        };
+        let len = self.vertex_batch.len();
+        if hold && b.batched && b.elements.is_none() && len > 0 {
+            self.ends |= 1 << (len - 1);
+            self.held = self.begin.take();
+            return Ok(());
+        }
         self.run_vertex_batch();
         let Some(b) = self.begin.take() else {
             return Err(GlError::InvalidOperation);
@@ -688,8 +778,15 @@ impl Context {
             scene,
             quads,
             render_mode,
+            restart_due,
             ..
         } = self;
+        if std::mem::take(restart_due) {
+            // An empty primitive after held ones: begun here.
+            assembler.restart(assembler.mode, b.derived.raster.flat_first);
+            scene.stipple_counter = 0;
+            render_mode.feedback.line_reset = true;
+        }
         let mut t = Targets {
             fb,
             scene,
@@ -785,6 +882,8 @@ impl Context {
             render_mode,
             lit,
             batched_vertices,
+            ends,
+            restart_due,
             ..
         } = self;
         let Some(b) = begin.as_mut() else {
@@ -793,6 +892,7 @@ impl Context {
         if vertex_batch.is_empty() {
             return;
         }
+        let ends = std::mem::take(ends);
         let setup = &b.derived.vertex;
         let products = match setup.lighting {
             Some(_) => lit_products(lit, &b.derived, &state.lighting),
@@ -815,27 +915,38 @@ impl Context {
             Mode::Points => vertex_batch.points_outside(b.derived.raster.volume.depth_clamp),
             _ => 0,
         };
-        if outside.count_ones() as usize == len {
+        if ends == 0 && !*restart_due && outside.count_ones() as usize == len {
             assembler.skip_points(len);
             vertex_batch.finish();
             return;
         }
+        let flat_first = b.derived.raster.flat_first;
         for i in 0..len {
+            if std::mem::take(restart_due) {
+                // The next held primitive begins (as `glBegin` began it).
+                assembler.restart(assembler.mode, flat_first);
+                t.scene.stipple_counter = 0;
+                t.render.feedback.line_reset = true;
+            }
             if outside >> i & 1 != 0 {
                 assembler.skip_points(1);
-                continue;
+            } else {
+                assembler.push_with(
+                    |slot| {
+                        if let (Some(e), Some(cache)) = (
+                            vertex_batch.write(setup, &state.lighting, products, i, slot),
+                            cache.as_mut(),
+                        ) {
+                            cache.slots[e % ELEMENT_CACHE] = (e, *slot);
+                        }
+                    },
+                    &mut |p| dispatch(&p, &b.derived, &mut t),
+                );
             }
-            assembler.push_with(
-                |slot| {
-                    if let (Some(e), Some(cache)) = (
-                        vertex_batch.write(setup, &state.lighting, products, i, slot),
-                        cache.as_mut(),
-                    ) {
-                        cache.slots[e % ELEMENT_CACHE] = (e, *slot);
-                    }
-                },
-                &mut |p| dispatch(&p, &b.derived, &mut t),
-            );
+            if ends >> i & 1 != 0 {
+                assembler.finish(&mut |p| dispatch(&p, &b.derived, &mut t));
+                *restart_due = true;
+            }
         }
         vertex_batch.finish();
     }

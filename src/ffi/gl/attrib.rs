@@ -4,7 +4,7 @@
 use crate::abi::gl::*;
 use crate::abi::types::*;
 pub use crate::ffi::boundary::array;
-use crate::ffi::boundary::{attribute, command, command_anywhere};
+use crate::ffi::boundary::{attribute, command, command_anywhere, primitive_edge};
 use crate::gl::GlError;
 use crate::gl::diagnostics;
 use crate::gl::lists::{Attribute, Compiled};
@@ -175,12 +175,12 @@ pub fn rectv(name: &'static str, r: Option<[f32; 4]>) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glBegin(mode: GLenum) {
-    command_anywhere("glBegin", move |ctx| ctx.begin(mode));
+    primitive_edge("glBegin", |ctx| ctx.begin_immediate(mode), move |ctx| ctx.begin(mode));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glEnd() {
-    command_anywhere("glEnd", move |ctx| ctx.end());
+    primitive_edge("glEnd", |ctx| ctx.end_immediate(), move |ctx| ctx.end());
 }
 
 #[unsafe(no_mangle)]
