@@ -112,21 +112,57 @@ pub fn diamond_exit(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, emi
 const CLEAR_MARGIN: f64 = 1e-5;
 
 /// The L1 distance from `c` to the segment a→b: the function is convex and
-/// piecewise linear along the segment, so its minimum is at an end or where
-/// x or y crosses the centre's.
+/// piecewise linear along the segment, falling until the major coordinate
+/// crosses the centre's and rising after it (the major axis's change
+/// outweighs the minor's), so its minimum is there, or at the nearer end.
+#[inline(always)]
 fn l1_distance(a: (f64, f64), b: (f64, f64), c: (f64, f64)) -> f64 {
     let d = (b.0 - a.0, b.1 - a.1);
-    let f = |t: f64| (a.0 + d.0 * t - c.0).abs() + (a.1 + d.1 * t - c.1).abs();
-    let mut m = f(0.0).min(f(1.0));
-    for (dk, ck, ak) in [(d.0, c.0, a.0), (d.1, c.1, a.1)] {
-        if dk != 0.0 {
-            let t = (ck - ak) / dk;
-            if (0.0..=1.0).contains(&t) {
-                m = m.min(f(t));
-            }
-        }
+    let (dm, cm, am) = if d.0.abs() >= d.1.abs() {
+        (d.0, c.0, a.0)
+    } else {
+        (d.1, c.1, a.1)
+    };
+    let t = if dm != 0.0 {
+        ((cm - am) / dm).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (a.0 + d.0 * t - c.0).abs() + (a.1 + d.1 * t - c.1).abs()
+}
+
+/// `v.floor()`, without the library call the baseline x86-64 target makes
+/// for it (it has no rounding instruction).
+#[inline(always)]
+fn floor_f64(v: f64) -> f64 {
+    const EXACT: f64 = (1u64 << 52) as f64;
+    // At and above 2^52 every value is an integer (and ±∞, NaN, ±0 are
+    // their own floor).
+    if !(v.abs() < EXACT) || v == 0.0 {
+        return v;
     }
-    m
+    let t = v as i64 as f64;
+    if t > v { t - 1.0 } else { t }
+}
+
+/// `v.floor() as i64` (saturating, NaN to 0), without a library call.
+#[inline(always)]
+fn floor_i64(v: f64) -> i64 {
+    let i = v as i64;
+    if (i as f64) > v { i.saturating_sub(1) } else { i }
+}
+
+/// `v.round_ties_even()`, without a library call: adding and taking away
+/// 2^52 rounds to an integer in the default rounding mode (to nearest, ties
+/// to even); the sign is kept for a result of zero.
+#[inline(always)]
+fn round_ties_even_f64(v: f64) -> f64 {
+    const EXACT: f64 = (1u64 << 52) as f64;
+    if !(v.abs() < EXACT) {
+        return v;
+    }
+    let m = EXACT.copysign(v);
+    ((v + m) - m).copysign(v)
 }
 
 /// Coordinates of at most this size (in 1/256 pixel) have exact differences
@@ -142,7 +178,7 @@ fn walk(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, fast: bool, mut
     let seg = || exact_segment.get_or_init(|| Segment::new(a.0, a.1, b.0, b.1));
     // The snapped endpoints, as the exact test sees them (unperturbed), in
     // 1/256 pixel and in pixels.
-    let units = |v: f32| (f64::from(v) * ONE as f64).round_ties_even();
+    let units = |v: f32| round_ties_even_f64(f64::from(v) * ONE as f64);
     let (ua, ub) = ((units(a.0), units(a.1)), (units(b.0), units(b.1)));
     let (af, bf) = (
         (ua.0 / ONE as f64, ua.1 / ONE as f64),
@@ -185,8 +221,8 @@ fn walk(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, fast: bool, mut
     // Columns whose diamond (open, one pixel wide along the major axis) can
     // reach the segment; the exact walk also tries one more on each side.
     let reach = if fast { 1e-3 } else { 1.0 };
-    let mut first = (m_lo - reach).floor() as i64;
-    let mut last = (m_hi + reach).floor() as i64;
+    let mut first = floor_i64(f64::from(m_lo - reach));
+    let mut last = floor_i64(f64::from(m_hi + reach));
     if let Some((lo, hi)) = limit {
         first = first.max(lo);
         last = last.min(hi);
@@ -211,7 +247,7 @@ fn walk(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, fast: bool, mut
         // axis, a lower bound of its distance to the segment.
         let crossing = naf + slope_f * (m0 + 0.5 - maf);
         if fast && mlo_f < m0 - CLEAR_MARGIN && mhi_f > m0 + 1.0 + CLEAR_MARGIN {
-            let floor = crossing.floor();
+            let floor = floor_f64(crossing);
             if crossing - floor > CLEAR_MARGIN && floor + 1.0 - crossing > CLEAR_MARGIN {
                 let minor = floor as i64;
                 if x_major {
@@ -225,7 +261,7 @@ fn walk(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, fast: bool, mut
         let mc = major as f32 + 0.5;
         let t = if mb != ma { (mc - ma) / (mb - ma) } else { 0.0 };
         let minor_at = na + (nb - na) * t.clamp(0.0, 1.0);
-        let guess = minor_at.floor() as i64;
+        let guess = floor_i64(f64::from(minor_at));
         for minor in guess - 1..=guess + 1 {
             // Clearly outside the diamond: the full test would say so in
             // f64 (twice the margin covers both evaluations' rounding).
@@ -475,7 +511,10 @@ impl Plot {
 fn channel_byte(v: f32) -> u32 {
     let v = if v > 0.0 { v } else { 0.0 };
     let v = if v < 255.0 { v } else { 255.0 };
-    v.round_ties_even() as u32
+    // To nearest, ties to even, as `round_ties_even` (a library call on
+    // the baseline target): exact for 0 ≤ v < 2^23.
+    const TWO23: f32 = 8_388_608.0;
+    ((v + TWO23) - TWO23) as u32
 }
 
 /// A width-1, unstippled, non-smooth segment in the common state: the
@@ -558,6 +597,59 @@ mod tests {
         diamond_exit(a, b, None, |x, y| v.push((x, y)));
         v.sort();
         v
+    }
+
+    #[test]
+    fn the_rounding_helpers_give_what_the_library_gives() {
+        let mut seed = 99u64;
+        let mut values = vec![
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.5,
+            2.5,
+            -2.5,
+            0.49999999999999994,
+            -0.49999999999999994,
+            f64::MIN_POSITIVE,
+            -f64::MIN_POSITIVE,
+            4503599627370495.5,
+            -4503599627370495.5,
+            4503599627370496.0,
+            9.3e18,
+            -9.3e18,
+            f64::MAX,
+            f64::MIN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ];
+        for _ in 0..20000 {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            let scale = [1.0, 256.0, 1e6, 1e15, 1e20][(seed >> 60) as usize % 5];
+            let v = ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * scale;
+            values.extend([v, (v * 2.0).round() / 2.0, v.round()]);
+        }
+        for v in values {
+            assert_eq!(floor_f64(v).to_bits(), v.floor().to_bits(), "floor {v:e}");
+            assert_eq!(floor_i64(v), v.floor() as i64, "floor as i64 {v:e}");
+            assert_eq!(
+                round_ties_even_f64(v).to_bits(),
+                v.round_ties_even().to_bits(),
+                "round {v:e}"
+            );
+            let c = v as f32;
+            let clamped = if c > 0.0 { c.min(255.0) } else { 0.0 };
+            assert_eq!(channel_byte(c), clamped.round_ties_even() as u32, "byte {c:e}");
+            assert_eq!(channel_byte(c / 1e3), channel_byte_std(c / 1e3), "byte {c:e}");
+        }
+    }
+
+    fn channel_byte_std(v: f32) -> u32 {
+        let v = if v > 0.0 { v } else { 0.0 };
+        let v = if v < 255.0 { v } else { 255.0 };
+        v.round_ties_even() as u32
     }
 
     #[test]
