@@ -64,14 +64,21 @@ pub trait Sink {
     const ORDER: Order;
     /// `v` in window coordinates, with its front colours.
     fn window<'v>(&self, setup: &RasterSetup, v: &'v Vertex) -> Self::Win<'v>;
+    /// [`Self::window`] for a vertex that needs no clipping, whose
+    /// `v.window` the transform stage worked out (a sink may take it).
+    #[inline(always)]
+    fn window_unclipped<'v>(&self, setup: &RasterSetup, v: &'v Vertex) -> Self::Win<'v> {
+        self.window(setup, v)
+    }
     /// The window x and y of `w`.
     fn xy(w: &Self::Win<'_>) -> (f32, f32);
     /// Twice the signed window area of a polygon, positive when counter-
-    /// clockwise; `None` when it is not drawn at all. `unclipped_fill`: an
-    /// unclipped triangle under `GL_FILL` for both faces.
+    /// clockwise; `None` when it is not drawn at all. `win` are the window
+    /// vertices of `verts`; `unclipped_fill`: an unclipped triangle under
+    /// `GL_FILL` for both faces (its `verts` need no clipping).
     #[inline]
-    fn area(&mut self, win: &[Self::Win<'_>], unclipped_fill: bool) -> Option<f64> {
-        let _ = unclipped_fill;
+    fn area(&mut self, win: &[Self::Win<'_>], verts: &[&Vertex], unclipped_fill: bool) -> Option<f64> {
+        let _ = (verts, unclipped_fill);
         let area = signed_area(win, Self::xy);
         area.is_finite().then_some(area)
     }
@@ -216,9 +223,9 @@ fn triangle<S: Sink>(
         // Inside the near and far planes and the guard band (the transform
         // stage found out): no clipping.
         let mut win = [
-            sink.window(setup, v[0]),
-            sink.window(setup, v[1]),
-            sink.window(setup, v[2]),
+            sink.window_unclipped(setup, v[0]),
+            sink.window_unclipped(setup, v[1]),
+            sink.window_unclipped(setup, v[2]),
         ];
         let unclipped_fill = setup.polygon_mode == [PolygonMode::Fill; 2];
         let polygon = Polygon {
@@ -312,7 +319,7 @@ impl<'p> Polygon<'p> {
     where
         'p: 'v,
     {
-        let Some(area) = sink.area(win, self.unclipped_fill) else {
+        let Some(area) = sink.area(win, self.verts, self.unclipped_fill) else {
             return;
         };
         let Some(front) = setup.facing(area > 0.0) else {

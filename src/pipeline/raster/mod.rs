@@ -21,7 +21,7 @@ use super::varyings::{MAX_UNITS, TexCoords};
 use super::{EyeAttribs, Vertex};
 use crate::framebuffer::{DEPTH_MAX, Framebuffer};
 use scene::Scene;
-use triangle::TriangleSetup;
+use triangle::{Bounds, PendingTriangle, TriangleSetup};
 
 /// A pixel rectangle, `x0..x1` × `y0..y1`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -286,6 +286,19 @@ impl RasterSetup {
             y,
             z,
             inv_w,
+            ..Self::window_attributes(v, side)
+        }
+    }
+
+    /// A window vertex with the attributes of `v` of face `side`, and no
+    /// position.
+    #[inline(always)]
+    fn window_attributes(v: &Vertex, side: usize) -> WinVertex<'_> {
+        WinVertex {
+            x: 0.0,
+            y: 0.0,
+            z: 0.0,
+            inv_w: 0.0,
             color: v.color[side],
             secondary: v.secondary[side],
             eye: v.eye,
@@ -555,22 +568,38 @@ impl Sink for Rasterizer<'_> {
         setup.to_window(v, 0)
     }
 
+    /// The position the transform stage mapped the vertex to, with the
+    /// same arithmetic as [`RasterSetup::to_window`].
+    #[inline(always)]
+    fn window_unclipped<'v>(&self, setup: &RasterSetup, v: &'v Vertex) -> WinVertex<'v> {
+        let p = &v.window;
+        debug_assert!(p.inside);
+        debug_assert_eq!(setup.viewport.map(v.clip), (p.x, p.y, p.z, p.inv_w));
+        WinVertex {
+            x: p.x,
+            y: p.y,
+            z: p.z,
+            inv_w: p.inv_w,
+            ..RasterSetup::window_attributes(v, 0)
+        }
+    }
+
     #[inline(always)]
     fn xy(w: &WinVertex) -> (f32, f32) {
         (w.x, w.y)
     }
 
     /// An unclipped filled triangle faces as its snapped positions do (as
-    /// llvmpipe sets it up); others by their window area. Zero-area
-    /// polygons draw nothing.
+    /// llvmpipe sets it up: the transform stage snapped them); others by
+    /// their window area. Zero-area polygons draw nothing.
     #[inline(always)]
-    fn area(&mut self, win: &[WinVertex], unclipped_fill: bool) -> Option<f64> {
+    fn area(&mut self, win: &[WinVertex], verts: &[&Vertex], unclipped_fill: bool) -> Option<f64> {
         self.snapped = unclipped_fill.then(|| {
-            [
-                triangle::snap_position(&win[0]),
-                triangle::snap_position(&win[1]),
-                triangle::snap_position(&win[2]),
-            ]
+            std::array::from_fn(|i| {
+                let [x, y] = verts[i].window.snap;
+                debug_assert_eq!((i64::from(x), i64::from(y)), triangle::snap_position(&win[i]));
+                (i64::from(x), i64::from(y))
+            })
         });
         let area = match &self.snapped {
             Some(p) => triangle::snapped_area(p) as f64,
@@ -679,6 +708,9 @@ impl Sink for Rasterizer<'_> {
             Some(_) => SpanInterpolation::Flat,
             None => setup.smooth_shading(spans_win),
         };
+        // Without side planes (secondary colour, fog, textures) a triangle
+        // is binned as it is and set up where it is shaded.
+        let deferred = !setup.secondary && !setup.fog && f.texture.is_none();
         let mut fragment = None;
         for i in 1..win.len() - 1 {
             let tri = [&win[0], &win[i], &win[i + 1]];
@@ -690,9 +722,19 @@ impl Sink for Rasterizer<'_> {
                 let i = self.scene.fragment_index(f);
                 (i, self.scene.span_fn(i, f, shading, setup.secondary))
             });
+            let p = snapped.unwrap_or_else(|| tri.map(triangle::snap_position));
+            if deferred {
+                // Only the bounds here: the thread that shades it sets it up.
+                if let Some(bounds) = Bounds::of(&p, &setup.viewport_rect) {
+                    let flat = flat_color.unwrap_or(0);
+                    let t = PendingTriangle::new(tri, p, bounds, shading, flat, span_fn, fragment);
+                    self.scene.push_pending(t, self.fb);
+                }
+                continue;
+            }
             let tri_setup = TriangleSetup::new(
                 tri,
-                snapped.unwrap_or_else(|| tri.map(triangle::snap_position)),
+                p,
                 shading,
                 setup.secondary,
                 flat_color.unwrap_or(0),

@@ -34,12 +34,16 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard, OnceLock};
 use std::thread::JoinHandle;
 
-use super::triangle::{Plane, TriangleSetup};
+use super::triangle::{PendingTriangle, Plane, TriangleSetup};
 use crate::framebuffer::{Framebuffer, Planes};
 use crate::pipeline::fragment::{DrawTargets, FragmentSetup, SpanFn, SpanInterpolation, Targets, select_span_fn};
 
 /// Triangles held before the scene flushes itself.
 pub const MAX_TRIANGLES: usize = 8192;
+
+/// A band's entry naming a triangle of [`Batch::pending`] (set up when it
+/// is shaded) rather than of [`Batch::triangles`].
+const PENDING: u32 = 1 << 31;
 
 /// A scene is also shaded once the fragment states of its triangles hold
 /// this many bytes of texels: a binned triangle keeps its texture's
@@ -92,11 +96,15 @@ fn configured_parallel_work() -> u64 {
 #[derive(Default)]
 struct Batch {
     triangles: Vec<TriangleSetup>,
+    /// Triangles binned before their set-up, which the thread shading them
+    /// does (the program's thread is then free for the next vertices).
+    pending: Vec<PendingTriangle>,
     /// The binned triangles' planes beyond their inline ones (secondary
     /// colour, fog, texture coordinates: see `TriangleSetup`).
     side_planes: Vec<Plane>,
     fragments: Vec<FragmentSetup>,
-    /// Indices into `triangles`, per band.
+    /// Indices into `triangles`, or into `pending` with [`PENDING`] set,
+    /// per band, in the order the triangles were drawn.
     bands: Vec<Vec<u32>>,
     /// Rows per band: a power of two, `1 << band_shift` (binning a
     /// triangle is then a shift, not a division).
@@ -114,12 +122,36 @@ struct Batch {
 }
 
 impl Batch {
+    /// No triangle is binned.
+    fn is_empty(&self) -> bool {
+        self.triangles.is_empty() && self.pending.is_empty()
+    }
+
+    /// The number of triangles binned.
+    fn len(&self) -> usize {
+        self.triangles.len() + self.pending.len()
+    }
+
+    /// Enters band entry `entry` in the bands of rows `rows` (inclusive),
+    /// and its work, `pixels` those of its bounding box.
+    #[inline]
+    fn bin(&mut self, entry: u32, rows: (i32, i32), pixels: u64) {
+        // Rows are within the clip rect, so not negative.
+        let (first, last) = (rows.0 >> self.band_shift, rows.1 >> self.band_shift);
+        let last = last.min(self.bands.len() as i32 - 1);
+        for b in first.max(0)..=last {
+            self.bands[b as usize].push(entry);
+        }
+        self.work += pixels + TRIANGLE_WORK;
+    }
+
     /// Empties the batch, keeping its storage and bands for the next one.
     fn clear(&mut self) {
         for list in &mut self.bands {
             list.clear();
         }
         self.triangles.clear();
+        self.pending.clear();
         self.side_planes.clear();
         self.fragments.clear();
         self.work = 0;
@@ -392,6 +424,7 @@ fn shade_batch(batch: &Batch, planes: &mut Planes, layout: Layout, threads: Thre
         shade_band(
             job,
             &batch.triangles,
+            &batch.pending,
             &batch.side_planes,
             &batch.fragments,
             layout.width,
@@ -462,7 +495,7 @@ impl Scene {
 
     /// Nothing is binned and nothing is being shaded.
     pub fn is_empty(&self) -> bool {
-        self.batch.triangles.is_empty() && self.in_flight.is_none()
+        self.batch.is_empty() && self.in_flight.is_none()
     }
 
     /// Whether a batch is being shaded beside the program (the
@@ -514,6 +547,7 @@ impl Scene {
 
     /// [`Self::add`], taking the set-up (moved once, into the scene).
     pub fn push(&mut self, tri: TriangleSetup, fb: &mut Framebuffer) {
+        self.make_bands(fb);
         let batch = &mut self.batch;
         if batch.triangles.capacity() == 0 {
             // Room for a full scene at once: growing by doubling would copy
@@ -521,6 +555,32 @@ impl Scene {
             // of the reserve that are never written are never mapped.
             batch.triangles.reserve_exact(MAX_TRIANGLES);
         }
+        let entry = batch.triangles.len() as u32;
+        batch.bin(entry, tri.rows, tri.bounding_pixels());
+        batch.triangles.push(tri);
+        self.submit_if_full(fb);
+    }
+
+    /// Bins a triangle to be set up when it is shaded (on the thread that
+    /// shades it); when the scene is full, hands it to be shaded into `fb`.
+    #[inline]
+    pub fn push_pending(&mut self, tri: PendingTriangle, fb: &mut Framebuffer) {
+        self.make_bands(fb);
+        let batch = &mut self.batch;
+        if batch.pending.capacity() == 0 {
+            // As for `triangles` (see `push`).
+            batch.pending.reserve_exact(MAX_TRIANGLES);
+        }
+        let entry = batch.pending.len() as u32 | PENDING;
+        batch.bin(entry, tri.bounds.rows, tri.bounds.pixels());
+        batch.pending.push(tri);
+        self.submit_if_full(fb);
+    }
+
+    /// The bands of `fb`'s rows, made for the first triangle binned.
+    #[inline]
+    fn make_bands(&mut self, fb: &Framebuffer) {
+        let batch = &mut self.batch;
         if batch.bands.is_empty() {
             let row_bytes = (fb.width * 4).max(1);
             let rows = (BAND_BYTES / row_bytes).clamp(4, 64);
@@ -528,15 +588,13 @@ impl Scene {
             batch.band_height = 1 << batch.band_shift;
             batch.bands = vec![Vec::new(); fb.height.div_ceil(batch.band_height).max(1)];
         }
-        let index = batch.triangles.len() as u32;
-        // Rows are within the clip rect, so not negative.
-        let (first, last) = (tri.rows.0 >> batch.band_shift, tri.rows.1 >> batch.band_shift);
-        for b in first.max(0)..=last.min(batch.bands.len() as i32 - 1) {
-            batch.bands[b as usize].push(index);
-        }
-        batch.work += tri.bounding_pixels() + TRIANGLE_WORK;
-        batch.triangles.push(tri);
-        if batch.triangles.len() >= MAX_TRIANGLES || batch.texture_bytes >= MAX_TEXTURE_BYTES {
+    }
+
+    /// Hands the batch to be shaded once it holds [`MAX_TRIANGLES`] or
+    /// [`MAX_TEXTURE_BYTES`].
+    #[inline]
+    fn submit_if_full(&mut self, fb: &mut Framebuffer) {
+        if self.batch.len() >= MAX_TRIANGLES || self.batch.texture_bytes >= MAX_TEXTURE_BYTES {
             self.submit(fb);
         }
     }
@@ -668,7 +726,7 @@ impl Scene {
     pub fn flush(&mut self, fb: &mut Framebuffer) {
         self.wait(fb);
         let batch = &mut self.batch;
-        if batch.triangles.is_empty() {
+        if batch.is_empty() {
             // Fragment indices start again (and name other states).
             batch.fragments.clear();
             batch.last_span = None;
@@ -735,6 +793,7 @@ fn work(handoff: &Handoff, layout: Layout, threads: Threads) {
 fn shade_band(
     job: BandJob<'_>,
     triangles: &[TriangleSetup],
+    pending: &[PendingTriangle],
     side_planes: &[Plane],
     fragments: &[FragmentSetup],
     width: usize,
@@ -747,8 +806,15 @@ fn shade_band(
         depth,
         stencil,
     } = planes;
+    let mut set_up;
     for &i in list {
-        let tri = &triangles[i as usize];
+        let tri = if i & PENDING != 0 {
+            // Set up here, by each band it touches (most touch one).
+            set_up = pending[(i & !PENDING) as usize].setup();
+            &set_up
+        } else {
+            &triangles[i as usize]
+        };
         let frag = &fragments[tri.fragment as usize];
         let (color, color2): (&mut [u32], Option<&mut [u32]>) = match frag.targets {
             DrawTargets::Back if double => (&mut *back, None),

@@ -14,6 +14,8 @@
 //! The two halves are separate so that triangles can be binned by rows
 //! (see `scene`) and shaded band by band.
 
+use glam::Vec4;
+
 use super::{Rect, WinVertex};
 use crate::pipeline::fragment::{FragmentSetup, Lerp, Span, SpanFn, SpanInterpolation, Targets};
 use crate::pipeline::snap::{SUBPIXEL_BITS, snap_coordinate};
@@ -166,25 +168,23 @@ pub struct TriangleSetup {
     pub fragment: u32,
 }
 
-impl TriangleSetup {
-    /// Sets a triangle up, or `None` when it covers no pixel centre. `p` are
-    /// the vertices' snapped positions ([`snap_position`]); planes beyond
-    /// the inline ones are appended to `side`.
-    #[allow(clippy::too_many_arguments)]
-    pub fn new(
-        v: [&WinVertex; 3],
-        p: [(i64, i64); 3],
-        shading: SpanInterpolation,
-        has_secondary: bool,
-        flat: u32,
-        clip: &Rect,
-        span_fn: SpanFn,
-        fragment: u32,
-        fog: bool,
-        textures: Option<&[TextureStage]>,
-        side: &mut Vec<Plane>,
-    ) -> Option<TriangleSetup> {
-        let area = snapped_area(&p);
+/// What binning needs of a triangle before its set-up: twice its snapped
+/// area and the pixels whose centres its bounding box may hold, within the
+/// clip rect.
+#[derive(Clone, Copy, Debug)]
+pub struct Bounds {
+    area: i64,
+    /// Rows and columns, inclusive.
+    pub rows: (i32, i32),
+    cols: (i32, i32),
+}
+
+impl Bounds {
+    /// The bounds of a triangle at snapped positions `p`, or `None` when it
+    /// covers no pixel centre (zero area, or between two centres).
+    #[inline]
+    pub fn of(p: &[(i64, i64); 3], clip: &Rect) -> Option<Bounds> {
+        let area = snapped_area(p);
         if area == 0 {
             return None;
         }
@@ -202,6 +202,148 @@ impl TriangleSetup {
         if px_lo > px_hi || py_lo > py_hi {
             return None;
         }
+        // Within the clip rect (a framebuffer's), so these fit.
+        Some(Bounds {
+            area,
+            rows: (py_lo as i32, py_hi as i32),
+            cols: (px_lo as i32, px_hi as i32),
+        })
+    }
+
+    /// The pixels of the bounding box within the clip rect: a bound on the
+    /// triangle's fragments, by which the scene weighs its work.
+    pub fn pixels(&self) -> u64 {
+        let rows = (self.rows.1 - self.rows.0 + 1) as u64;
+        let cols = (self.cols.1 - self.cols.0 + 1) as u64;
+        rows * cols
+    }
+}
+
+/// A triangle binned before its set-up, to be set up by the thread that
+/// shades it ([`Self::setup`]): what [`TriangleSetup::new`] reads of a
+/// triangle without a secondary colour, fog or textures (no side planes),
+/// the values exactly as they were, so that the set-up is the same
+/// arithmetic on the same numbers wherever it runs.
+#[derive(Clone, Copy, Debug)]
+pub struct PendingTriangle {
+    /// Snapped positions (within ±2^30, see `snap_coordinate`).
+    p: [[i32; 2]; 3],
+    pub bounds: Bounds,
+    z: [f32; 3],
+    inv_w: [f32; 3],
+    color: [[f32; 4]; 3],
+    shading: SpanInterpolation,
+    flat: u32,
+    span_fn: SpanFn,
+    /// The fragment state, by index into the scene's list.
+    pub fragment: u32,
+}
+
+impl PendingTriangle {
+    /// A triangle at snapped positions `p` within `bounds` (from
+    /// [`Bounds::of`]), to be set up as `TriangleSetup::new` would with no
+    /// secondary colour, no fog and no textures.
+    #[inline]
+    pub fn new(
+        v: [&WinVertex; 3],
+        p: [(i64, i64); 3],
+        bounds: Bounds,
+        shading: SpanInterpolation,
+        flat: u32,
+        span_fn: SpanFn,
+        fragment: u32,
+    ) -> PendingTriangle {
+        PendingTriangle {
+            p: p.map(|(x, y)| [x as i32, y as i32]),
+            bounds,
+            z: v.map(|w| w.z),
+            inv_w: v.map(|w| w.inv_w),
+            color: v.map(|w| w.color.to_array()),
+            shading,
+            flat,
+            span_fn,
+            fragment,
+        }
+    }
+
+    /// The set-up `TriangleSetup::new` gives this triangle.
+    #[inline]
+    pub fn setup(&self) -> TriangleSetup {
+        let win = std::array::from_fn::<_, 3, _>(|i| WinVertex {
+            z: self.z[i],
+            inv_w: self.inv_w[i],
+            color: Vec4::from_array(self.color[i]),
+            ..WinVertex::default()
+        });
+        let p = self.p.map(|[x, y]| (i64::from(x), i64::from(y)));
+        TriangleSetup::within(
+            [&win[0], &win[1], &win[2]],
+            p,
+            self.bounds,
+            self.shading,
+            false,
+            self.flat,
+            self.span_fn,
+            self.fragment,
+            false,
+            None,
+            &mut Vec::new(),
+        )
+    }
+}
+
+impl TriangleSetup {
+    /// Sets a triangle up, or `None` when it covers no pixel centre. `p` are
+    /// the vertices' snapped positions ([`snap_position`]); planes beyond
+    /// the inline ones are appended to `side`.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub fn new(
+        v: [&WinVertex; 3],
+        p: [(i64, i64); 3],
+        shading: SpanInterpolation,
+        has_secondary: bool,
+        flat: u32,
+        clip: &Rect,
+        span_fn: SpanFn,
+        fragment: u32,
+        fog: bool,
+        textures: Option<&[TextureStage]>,
+        side: &mut Vec<Plane>,
+    ) -> Option<TriangleSetup> {
+        let bounds = Bounds::of(&p, clip)?;
+        Some(Self::within(
+            v,
+            p,
+            bounds,
+            shading,
+            has_secondary,
+            flat,
+            span_fn,
+            fragment,
+            fog,
+            textures,
+            side,
+        ))
+    }
+
+    /// [`Self::new`] for a triangle whose bounds are known.
+    #[allow(clippy::too_many_arguments)]
+    fn within(
+        v: [&WinVertex; 3],
+        p: [(i64, i64); 3],
+        bounds: Bounds,
+        shading: SpanInterpolation,
+        has_secondary: bool,
+        flat: u32,
+        span_fn: SpanFn,
+        fragment: u32,
+        fog: bool,
+        textures: Option<&[TextureStage]>,
+        side: &mut Vec<Plane>,
+    ) -> TriangleSetup {
+        let Bounds { area, rows, cols } = bounds;
+        let (px_lo, py_lo) = (i64::from(cols.0), i64::from(rows.0));
         // Counter-clockwise order for the edge functions.
         let q = if area > 0 {
             [p[0], p[1], p[2]]
@@ -281,10 +423,10 @@ impl TriangleSetup {
             }
             tex_units = stages.len() as u8;
         }
-        Some(TriangleSetup {
+        TriangleSetup {
             edges,
-            rows: (py_lo as i32, py_hi as i32),
-            cols: (px_lo as i32, px_hi as i32),
+            rows,
+            cols,
             rx: rx as i32,
             ry: ry as i32,
             z: plane(w0.z, w1.z, w2.z),
@@ -298,7 +440,7 @@ impl TriangleSetup {
             flat,
             span_fn,
             fragment,
-        })
+        }
     }
 
     /// The pixels of its bounding box within the clip rect: a bound on its
