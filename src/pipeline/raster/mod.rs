@@ -711,10 +711,14 @@ impl Sink for Rasterizer<'_> {
         // Without side planes (secondary colour, fog, textures) a triangle
         // is binned as it is and set up where it is shaded.
         let deferred = !setup.secondary && !setup.fog && f.texture.is_none();
+        let per_pixel = setup
+            .per_pixel
+            .as_ref()
+            .is_some_and(|pp| pp.applies(flat_colors.is_some()));
         let mut fragment = None;
         for i in 1..win.len() - 1 {
             let tri = [&win[0], &win[i], &win[i + 1]];
-            if setup.per_pixel_triangle(tri, side, flat_colors, f, self.fb, self.scene) {
+            if per_pixel && setup.per_pixel_triangle(tri, side, flat_colors, f, self.fb, self.scene) {
                 continue;
             }
             let tri = [&spans_win[0], &spans_win[i], &spans_win[i + 1]];
@@ -727,8 +731,9 @@ impl Sink for Rasterizer<'_> {
                 // Only the bounds here: the thread that shades it sets it up.
                 if let Some(bounds) = Bounds::of(&p, &setup.viewport_rect) {
                     let flat = flat_color.unwrap_or(0);
-                    let t = PendingTriangle::new(tri, p, bounds, shading, flat, span_fn, fragment);
-                    self.scene.push_pending(t, self.fb);
+                    self.scene.push_pending(self.fb, || {
+                        PendingTriangle::new(tri, p, bounds, shading, flat, span_fn, fragment)
+                    });
                 }
                 continue;
             }

@@ -561,10 +561,11 @@ impl Scene {
         self.submit_if_full(fb);
     }
 
-    /// Bins a triangle to be set up when it is shaded (on the thread that
-    /// shades it); when the scene is full, hands it to be shaded into `fb`.
-    #[inline]
-    pub fn push_pending(&mut self, tri: PendingTriangle, fb: &mut Framebuffer) {
+    /// Bins the triangle `tri` makes, to be set up when it is shaded (on
+    /// the thread that shades it); when the scene is full, hands it to be
+    /// shaded into `fb`. (Made where it is stored, not moved there.)
+    #[inline(always)]
+    pub fn push_pending(&mut self, fb: &mut Framebuffer, tri: impl FnOnce() -> PendingTriangle) {
         self.make_bands(fb);
         let batch = &mut self.batch;
         if batch.pending.capacity() == 0 {
@@ -572,8 +573,9 @@ impl Scene {
             batch.pending.reserve_exact(MAX_TRIANGLES);
         }
         let entry = batch.pending.len() as u32 | PENDING;
-        batch.bin(entry, tri.bounds.rows, tri.bounds.pixels());
-        batch.pending.push(tri);
+        batch.pending.push(tri());
+        let bounds = batch.pending[batch.pending.len() - 1].bounds;
+        batch.bin(entry, bounds.rows, bounds.pixels());
         self.submit_if_full(fb);
     }
 

@@ -243,7 +243,7 @@ impl PendingTriangle {
     /// A triangle at snapped positions `p` within `bounds` (from
     /// [`Bounds::of`]), to be set up as `TriangleSetup::new` would with no
     /// secondary colour, no fog and no textures.
-    #[inline]
+    #[inline(always)]
     pub fn new(
         v: [&WinVertex; 3],
         p: [(i64, i64); 3],
@@ -555,6 +555,71 @@ mod tests {
                 assert_eq!((l1, h1), (l2, h2), "{a:?} {b:?} row {py} cols {lo0}..={hi0}");
             }
         }
+    }
+
+    #[test]
+    fn a_pending_triangle_sets_up_as_at_once() {
+        let f = FragmentSetup {
+            depth: None,
+            color_mask: !0,
+            targets: crate::pipeline::fragment::DrawTargets::Front,
+            ops: None,
+            texture: None,
+            stencil: None,
+            logic_op: None,
+            stipple: None,
+            samples: None,
+        };
+        let clip = Rect {
+            x0: 3,
+            y0: 2,
+            x1: 13,
+            y1: 11,
+        };
+        let mut seed = 11;
+        let unit = |seed: &mut u64| (next(seed) + 2048) as f32 / 4096.0;
+        let mut set_up = 0;
+        for k in 0..3000 {
+            let shading = [
+                SpanInterpolation::Flat,
+                SpanInterpolation::Linear,
+                SpanInterpolation::Perspective,
+            ][k % 3];
+            let span_fn = crate::pipeline::fragment::select_span_fn(&f, shading, false);
+            // Small triangles over the clip rect's edges, some of no area.
+            let w: [WinVertex; 3] = std::array::from_fn(|_| WinVertex {
+                x: 8.0 + next(&mut seed) as f32 / 256.0,
+                y: 6.0 + next(&mut seed) as f32 / 256.0,
+                z: unit(&mut seed) * 16_777_215.0,
+                inv_w: 0.25 + unit(&mut seed),
+                color: Vec4::new(unit(&mut seed), unit(&mut seed), unit(&mut seed), unit(&mut seed)),
+                ..WinVertex::default()
+            });
+            let v = [&w[0], &w[1], &w[2]];
+            let p = v.map(snap_position);
+            let flat = k as u32 * 77;
+            let at_once = TriangleSetup::new(
+                v,
+                p,
+                shading,
+                false,
+                flat,
+                &clip,
+                span_fn,
+                5,
+                false,
+                None,
+                &mut Vec::new(),
+            );
+            let pending = Bounds::of(&p, &clip).map(|b| PendingTriangle::new(v, p, b, shading, flat, span_fn, 5));
+            assert_eq!(at_once.is_some(), pending.is_some(), "{p:?}");
+            if let (Some(a), Some(b)) = (at_once, pending) {
+                // Debug shows each f32 exactly (the shortest form that reads back).
+                assert_eq!(format!("{a:?}"), format!("{:?}", b.setup()), "{p:?}");
+                set_up += 1;
+            }
+        }
+        assert!(set_up > 1000, "{set_up} of the triangles cover pixels");
     }
 
     #[test]
