@@ -14,6 +14,8 @@
 //! The two halves are separate so that triangles can be binned by rows
 //! (see `scene`) and shaded band by band.
 
+use glam::Vec4;
+
 use super::{Rect, WinVertex};
 use crate::pipeline::fragment::{FragmentSetup, Lerp, Span, SpanFn, SpanInterpolation, Targets};
 use crate::pipeline::snap::{SUBPIXEL_BITS, snap_coordinate};
@@ -166,25 +168,23 @@ pub struct TriangleSetup {
     pub fragment: u32,
 }
 
-impl TriangleSetup {
-    /// Sets a triangle up, or `None` when it covers no pixel centre. `p` are
-    /// the vertices' snapped positions ([`snap_position`]); planes beyond
-    /// the inline ones are appended to `side`.
-    #[allow(clippy::too_many_arguments)]
-    pub fn new(
-        v: [&WinVertex; 3],
-        p: [(i64, i64); 3],
-        shading: SpanInterpolation,
-        has_secondary: bool,
-        flat: u32,
-        clip: &Rect,
-        span_fn: SpanFn,
-        fragment: u32,
-        fog: bool,
-        textures: Option<&[TextureStage]>,
-        side: &mut Vec<Plane>,
-    ) -> Option<TriangleSetup> {
-        let area = snapped_area(&p);
+/// What binning needs of a triangle before its set-up: twice its snapped
+/// area and the pixels whose centres its bounding box may hold, within the
+/// clip rect.
+#[derive(Clone, Copy, Debug)]
+pub struct Bounds {
+    area: i64,
+    /// Rows and columns, inclusive.
+    pub rows: (i32, i32),
+    cols: (i32, i32),
+}
+
+impl Bounds {
+    /// The bounds of a triangle at snapped positions `p`, or `None` when it
+    /// covers no pixel centre (zero area, or between two centres).
+    #[inline]
+    pub fn of(p: &[(i64, i64); 3], clip: &Rect) -> Option<Bounds> {
+        let area = snapped_area(p);
         if area == 0 {
             return None;
         }
@@ -202,6 +202,148 @@ impl TriangleSetup {
         if px_lo > px_hi || py_lo > py_hi {
             return None;
         }
+        // Within the clip rect (a framebuffer's), so these fit.
+        Some(Bounds {
+            area,
+            rows: (py_lo as i32, py_hi as i32),
+            cols: (px_lo as i32, px_hi as i32),
+        })
+    }
+
+    /// The pixels of the bounding box within the clip rect: a bound on the
+    /// triangle's fragments, by which the scene weighs its work.
+    pub fn pixels(&self) -> u64 {
+        let rows = (self.rows.1 - self.rows.0 + 1) as u64;
+        let cols = (self.cols.1 - self.cols.0 + 1) as u64;
+        rows * cols
+    }
+}
+
+/// A triangle binned before its set-up, to be set up by the thread that
+/// shades it ([`Self::setup`]): what [`TriangleSetup::new`] reads of a
+/// triangle without a secondary colour, fog or textures (no side planes),
+/// the values exactly as they were, so that the set-up is the same
+/// arithmetic on the same numbers wherever it runs.
+#[derive(Clone, Copy, Debug)]
+pub struct PendingTriangle {
+    /// Snapped positions (within ±2^30, see `snap_coordinate`).
+    p: [[i32; 2]; 3],
+    pub bounds: Bounds,
+    z: [f32; 3],
+    inv_w: [f32; 3],
+    color: [[f32; 4]; 3],
+    shading: SpanInterpolation,
+    flat: u32,
+    span_fn: SpanFn,
+    /// The fragment state, by index into the scene's list.
+    pub fragment: u32,
+}
+
+impl PendingTriangle {
+    /// A triangle at snapped positions `p` within `bounds` (from
+    /// [`Bounds::of`]), to be set up as `TriangleSetup::new` would with no
+    /// secondary colour, no fog and no textures.
+    #[inline(always)]
+    pub fn new(
+        v: [&WinVertex; 3],
+        p: [(i64, i64); 3],
+        bounds: Bounds,
+        shading: SpanInterpolation,
+        flat: u32,
+        span_fn: SpanFn,
+        fragment: u32,
+    ) -> PendingTriangle {
+        PendingTriangle {
+            p: p.map(|(x, y)| [x as i32, y as i32]),
+            bounds,
+            z: v.map(|w| w.z),
+            inv_w: v.map(|w| w.inv_w),
+            color: v.map(|w| w.color.to_array()),
+            shading,
+            flat,
+            span_fn,
+            fragment,
+        }
+    }
+
+    /// The set-up `TriangleSetup::new` gives this triangle.
+    #[inline]
+    pub fn setup(&self) -> TriangleSetup {
+        let win = std::array::from_fn::<_, 3, _>(|i| WinVertex {
+            z: self.z[i],
+            inv_w: self.inv_w[i],
+            color: Vec4::from_array(self.color[i]),
+            ..WinVertex::default()
+        });
+        let p = self.p.map(|[x, y]| (i64::from(x), i64::from(y)));
+        TriangleSetup::within(
+            [&win[0], &win[1], &win[2]],
+            p,
+            self.bounds,
+            self.shading,
+            false,
+            self.flat,
+            self.span_fn,
+            self.fragment,
+            false,
+            None,
+            &mut Vec::new(),
+        )
+    }
+}
+
+impl TriangleSetup {
+    /// Sets a triangle up, or `None` when it covers no pixel centre. `p` are
+    /// the vertices' snapped positions ([`snap_position`]); planes beyond
+    /// the inline ones are appended to `side`.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub fn new(
+        v: [&WinVertex; 3],
+        p: [(i64, i64); 3],
+        shading: SpanInterpolation,
+        has_secondary: bool,
+        flat: u32,
+        clip: &Rect,
+        span_fn: SpanFn,
+        fragment: u32,
+        fog: bool,
+        textures: Option<&[TextureStage]>,
+        side: &mut Vec<Plane>,
+    ) -> Option<TriangleSetup> {
+        let bounds = Bounds::of(&p, clip)?;
+        Some(Self::within(
+            v,
+            p,
+            bounds,
+            shading,
+            has_secondary,
+            flat,
+            span_fn,
+            fragment,
+            fog,
+            textures,
+            side,
+        ))
+    }
+
+    /// [`Self::new`] for a triangle whose bounds are known.
+    #[allow(clippy::too_many_arguments)]
+    fn within(
+        v: [&WinVertex; 3],
+        p: [(i64, i64); 3],
+        bounds: Bounds,
+        shading: SpanInterpolation,
+        has_secondary: bool,
+        flat: u32,
+        span_fn: SpanFn,
+        fragment: u32,
+        fog: bool,
+        textures: Option<&[TextureStage]>,
+        side: &mut Vec<Plane>,
+    ) -> TriangleSetup {
+        let Bounds { area, rows, cols } = bounds;
+        let (px_lo, py_lo) = (i64::from(cols.0), i64::from(rows.0));
         // Counter-clockwise order for the edge functions.
         let q = if area > 0 {
             [p[0], p[1], p[2]]
@@ -281,10 +423,10 @@ impl TriangleSetup {
             }
             tex_units = stages.len() as u8;
         }
-        Some(TriangleSetup {
+        TriangleSetup {
             edges,
-            rows: (py_lo as i32, py_hi as i32),
-            cols: (px_lo as i32, px_hi as i32),
+            rows,
+            cols,
             rx: rx as i32,
             ry: ry as i32,
             z: plane(w0.z, w1.z, w2.z),
@@ -298,7 +440,7 @@ impl TriangleSetup {
             flat,
             span_fn,
             fragment,
-        })
+        }
     }
 
     /// The pixels of its bounding box within the clip rect: a bound on its
@@ -413,6 +555,71 @@ mod tests {
                 assert_eq!((l1, h1), (l2, h2), "{a:?} {b:?} row {py} cols {lo0}..={hi0}");
             }
         }
+    }
+
+    #[test]
+    fn a_pending_triangle_sets_up_as_at_once() {
+        let f = FragmentSetup {
+            depth: None,
+            color_mask: !0,
+            targets: crate::pipeline::fragment::DrawTargets::Front,
+            ops: None,
+            texture: None,
+            stencil: None,
+            logic_op: None,
+            stipple: None,
+            samples: None,
+        };
+        let clip = Rect {
+            x0: 3,
+            y0: 2,
+            x1: 13,
+            y1: 11,
+        };
+        let mut seed = 11;
+        let unit = |seed: &mut u64| (next(seed) + 2048) as f32 / 4096.0;
+        let mut set_up = 0;
+        for k in 0..3000 {
+            let shading = [
+                SpanInterpolation::Flat,
+                SpanInterpolation::Linear,
+                SpanInterpolation::Perspective,
+            ][k % 3];
+            let span_fn = crate::pipeline::fragment::select_span_fn(&f, shading, false);
+            // Small triangles over the clip rect's edges, some of no area.
+            let w: [WinVertex; 3] = std::array::from_fn(|_| WinVertex {
+                x: 8.0 + next(&mut seed) as f32 / 256.0,
+                y: 6.0 + next(&mut seed) as f32 / 256.0,
+                z: unit(&mut seed) * 16_777_215.0,
+                inv_w: 0.25 + unit(&mut seed),
+                color: Vec4::new(unit(&mut seed), unit(&mut seed), unit(&mut seed), unit(&mut seed)),
+                ..WinVertex::default()
+            });
+            let v = [&w[0], &w[1], &w[2]];
+            let p = v.map(snap_position);
+            let flat = k as u32 * 77;
+            let at_once = TriangleSetup::new(
+                v,
+                p,
+                shading,
+                false,
+                flat,
+                &clip,
+                span_fn,
+                5,
+                false,
+                None,
+                &mut Vec::new(),
+            );
+            let pending = Bounds::of(&p, &clip).map(|b| PendingTriangle::new(v, p, b, shading, flat, span_fn, 5));
+            assert_eq!(at_once.is_some(), pending.is_some(), "{p:?}");
+            if let (Some(a), Some(b)) = (at_once, pending) {
+                // Debug shows each f32 exactly (the shortest form that reads back).
+                assert_eq!(format!("{a:?}"), format!("{:?}", b.setup()), "{p:?}");
+                set_up += 1;
+            }
+        }
+        assert!(set_up > 1000, "{set_up} of the triangles cover pixels");
     }
 
     #[test]
