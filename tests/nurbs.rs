@@ -72,7 +72,9 @@ fn filled_part(trace: &str) -> &str {
 /// The filled trimmed cases of `c_tests/nurbs/trimmed.c`: a
 /// piecewise-linear hole, a hole bounded by a rational NURBS circle, a
 /// cubic NURBS arch closed by a line, an outer loop inside the domain and
-/// two holes, under path length 20 and 60 and domain distance. SGI cuts
+/// two holes, under path length 20 and 60 and domain distance, and under
+/// path length with step limits low enough that SGI halves the cells
+/// first (the halving cuts' degenerate triangles included). SGI cuts
 /// the patch along the irregular s and t of the loops into regions, joins
 /// the pieces with arcs along the cut lines (a degenerate triangle for each
 /// cut edge) and slices every region on its own: the same primitives and
@@ -89,6 +91,7 @@ fn filled_trimmed_surfaces_match_sgi() {
         "path length 20\n",
         "path length 60\n",
         "domain distance 6 by 4\n",
+        "subdivided trimmed patches, path length 20, steps at most 4 by 3\n",
         " a piecewise-linear hole\n",
         " a hole bounded by a NURBS curve\n",
         " a NURBS arch and a line\n",
@@ -100,7 +103,7 @@ fn filled_trimmed_surfaces_match_sgi() {
         assert!(sgi.contains(needed), "the reference trace lacks {needed:?}");
     }
     // The reference is long enough to cover every case's regions.
-    assert!(sgi.lines().count() > 10_000, "{}", sgi.lines().count());
+    assert!(sgi.lines().count() > 30_000, "{}", sgi.lines().count());
     if let Some(d) = support::first_trace_difference(sgi, softgl) {
         panic!("{d}");
     }

@@ -2,12 +2,14 @@
  * hole bounded by a piecewise-linear loop, a hole bounded by a rational
  * NURBS circle, a hole bounded by a cubic NURBS arch and a line, an outer
  * trimming loop smaller than the domain, and two holes, on a bicubic patch
- * in an orthographic view: filled (path length, domain distance) and
+ * in an orthographic view: filled (path length, domain distance, path
+ * length with step limits low enough that SGI halves the cells) and
  * outlined (GLU_OUTLINE_PATCH: path length, parametric error, domain
  * distance, with untrimmed surfaces of one to three patches too); then
  * untrimmed surfaces under GLU_OUTLINE_POLYGON, GLU_CULLING with patches
- * partly and wholly out of view, and a colour map that varies far more
- * than its flat vertex map. The same program is built against SGI's GLU
+ * partly and wholly out of view, a colour map that varies far more than
+ * its flat vertex map, and a trimmed surface of three by two patches,
+ * filled and outlined. The same program is built against SGI's GLU
  * (the system's) and softgl's; tests/nurbs.rs compares the two traces line
  * for line (the filled part and the outlined part in separate tests). */
 #include "trace.h"
@@ -192,6 +194,15 @@ int main(void)
     gluNurbsProperty(nb, GLU_U_STEP, 6);
     gluNurbsProperty(nb, GLU_V_STEP, 4);
     cases();
+    printf("subdivided trimmed patches, path length 20, steps at most 4 by 3\n");
+    gluDeleteNurbsRenderer(nb);
+    nb = new_tessellator();
+    gluNurbsProperty(nb, GLU_SAMPLING_TOLERANCE, 20);
+    gluNurbsProperty(nb, GLU_U_STEP, 4);
+    gluNurbsProperty(nb, GLU_V_STEP, 3);
+    cases();
+    gluNurbsProperty(nb, GLU_U_STEP, 100);
+    gluNurbsProperty(nb, GLU_V_STEP, 100);
     printf("outlined patches, path length 20\n");
     gluNurbsProperty(nb, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
     gluNurbsProperty(nb, GLU_SAMPLING_METHOD, GLU_PATH_LENGTH);
