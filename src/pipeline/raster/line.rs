@@ -138,7 +138,7 @@ fn floor_f64(v: f64) -> f64 {
     const EXACT: f64 = (1u64 << 52) as f64;
     // At and above 2^52 every value is an integer (and ±∞, NaN, ±0 are
     // their own floor).
-    if !(v.abs() < EXACT) || v == 0.0 {
+    if v.is_nan() || v.abs() >= EXACT || v == 0.0 {
         return v;
     }
     let t = v as i64 as f64;
@@ -158,7 +158,7 @@ fn floor_i64(v: f64) -> i64 {
 #[inline(always)]
 fn round_ties_even_f64(v: f64) -> f64 {
     const EXACT: f64 = (1u64 << 52) as f64;
-    if !(v.abs() < EXACT) {
+    if v.is_nan() || v.abs() >= EXACT {
         return v;
     }
     let m = EXACT.copysign(v);
