@@ -15,7 +15,10 @@
 //! processed eight at a time (at `glEnd`, when the batch is full, and before
 //! a `glMaterial` changes what they are lit with), then assembled in order;
 //! the `exact` mode and lighting under colour material process each vertex
-//! as it arrives.
+//! as it arrives. The program's `glEnd` holds a batched primitive in the
+//! batch, and its next `glBegin` of the same mode and state continues it,
+//! so that small primitives share the lanes; any other command draws the
+//! held primitives first (the entry points and the state gateways do).
 //!
 //! Independent quads are held back in a batch until something ends it (a
 //! state change, another primitive type, a clear, a flush or read-back),
