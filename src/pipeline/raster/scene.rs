@@ -1,4 +1,4 @@
-//! Binning: triangles are set up as they arrive but shaded later, band by
+//! Binning: triangles are binned as they arrive but shaded later, band by
 //! band (a band is a run of whole rows), so that the colour and depth rows
 //! being written stay in the processor's caches while every triangle that
 //! touches them is shaded. Within a band, triangles are shaded in the order
@@ -8,6 +8,11 @@
 //! the framebuffer, so a flush with enough work shades them on several
 //! threads ([`Scene::threads`]; `SOFTGL_THREADS` sets the number), and the
 //! bytes written are the same for any number of threads.
+//!
+//! A triangle with side planes (secondary colour, fog, textures) is set up
+//! as it arrives; one without is binned as a `PendingTriangle` (its bounds
+//! and vertex values) and set up by the thread that shades its band, with
+//! the same arithmetic, which leaves the program's thread to the vertices.
 //!
 //! Each binned triangle carries everything it needs to be shaded (its planes
 //! and a copy of the fragment state, textures shared by `Arc` with

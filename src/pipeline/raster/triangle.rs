@@ -12,7 +12,8 @@
 //! then finds each row's covered run of pixels directly from the three edge
 //! functions (no per-pixel inside tests) and hands it to the fragment stage.
 //! The two halves are separate so that triangles can be binned by rows
-//! (see `scene`) and shaded band by band.
+//! (see `scene`) and shaded band by band; a [`PendingTriangle`] is binned
+//! with only its [`Bounds`], and set up by the thread that shades it.
 
 use glam::Vec4;
 
