@@ -95,6 +95,23 @@ pub struct FragmentSetup {
 }
 
 impl FragmentSetup {
+    /// No test, no operation: every fragment written to the front buffer
+    /// (the tests' starting point).
+    #[cfg(test)]
+    pub(crate) fn plain() -> Self {
+        FragmentSetup {
+            depth: None,
+            color_mask: !0,
+            targets: DrawTargets::Front,
+            ops: None,
+            texture: None,
+            stencil: None,
+            logic_op: None,
+            stipple: None,
+            samples: None,
+        }
+    }
+
     /// Whether the state needs the stage list rather than the fused chunk.
     fn staged(&self) -> bool {
         self.stencil.is_some() || self.logic_op.is_some() || self.stipple.is_some() || self.samples.is_some()
@@ -882,13 +899,7 @@ mod tests {
                 range: [0, DEPTH_MAX],
             }),
             color_mask: !0,
-            targets: DrawTargets::Front,
-            ops: None,
-            texture: None,
-            stencil: None,
-            logic_op: None,
-            stipple: None,
-            samples: None,
+            ..FragmentSetup::plain()
         };
         let mut color = [0u32; 4];
         let mut depth = [100.0, 100.0, 0.0, 100.0];
@@ -916,13 +927,7 @@ mod tests {
                 range: [40, 60],
             }),
             color_mask: !0,
-            targets: DrawTargets::Front,
-            ops: None,
-            texture: None,
-            stencil: None,
-            logic_op: None,
-            stipple: None,
-            samples: None,
+            ..FragmentSetup::plain()
         };
         let mut color = [0u32; 4];
         let mut depth = [100.0, 100.0, 100.0, 59.0];
@@ -948,13 +953,7 @@ mod tests {
                 range: [0, DEPTH_MAX],
             }),
             color_mask: 0x0000_00ff,
-            targets: DrawTargets::Front,
-            ops: None,
-            texture: None,
-            stencil: None,
-            logic_op: None,
-            stipple: None,
-            samples: None,
+            ..FragmentSetup::plain()
         };
         let mut color = [0x1122_3344u32];
         let mut depth = [9.0];

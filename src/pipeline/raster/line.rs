@@ -717,13 +717,7 @@ mod tests {
             let frag = FragmentSetup {
                 depth,
                 color_mask: if case % 5 == 0 { 0x00ff_00ff } else { !0 },
-                targets: DrawTargets::Front,
-                ops: None,
-                texture: None,
-                stencil: None,
-                logic_op: None,
-                stipple: None,
-                samples: None,
+                ..FragmentSetup::plain()
             };
             let mut vertex = || WinVertex {
                 x: next() * 50.0 - 5.0,

@@ -560,17 +560,7 @@ mod tests {
 
     #[test]
     fn a_pending_triangle_sets_up_as_at_once() {
-        let f = FragmentSetup {
-            depth: None,
-            color_mask: !0,
-            targets: crate::pipeline::fragment::DrawTargets::Front,
-            ops: None,
-            texture: None,
-            stencil: None,
-            logic_op: None,
-            stipple: None,
-            samples: None,
-        };
+        let f = FragmentSetup::plain();
         let clip = Rect {
             x0: 3,
             y0: 2,
@@ -649,21 +639,7 @@ mod tests {
                 false,
                 0,
                 &clip,
-                crate::pipeline::fragment::select_span_fn(
-                    &FragmentSetup {
-                        depth: None,
-                        color_mask: !0,
-                        targets: crate::pipeline::fragment::DrawTargets::Front,
-                        ops: None,
-                        texture: None,
-                        stencil: None,
-                        logic_op: None,
-                        stipple: None,
-                        samples: None,
-                    },
-                    SpanInterpolation::Flat,
-                    false,
-                ),
+                crate::pipeline::fragment::select_span_fn(&FragmentSetup::plain(), SpanInterpolation::Flat, false),
                 0,
                 false,
                 None,
