@@ -61,7 +61,7 @@ use crate::pipeline::fragment::DrawTargets;
 use crate::pipeline::light::MaterialProducts;
 use crate::pipeline::options::RenderOptions;
 use crate::pipeline::raster::PolygonMode;
-use crate::pipeline::raster::scene::Scene;
+use crate::pipeline::raster::scene::{Clear, ColorClear, Scene};
 use crate::pipeline::sink;
 use crate::pipeline::transform::CurrentAttribs;
 use crate::pipeline::vertex_batch::{SCALAR_BELOW, VertexBatch};
@@ -1065,46 +1065,40 @@ impl Context {
             // Selection and feedback write no pixels (as in Mesa).
             return Ok(());
         }
-        self.flush_batch();
+        // The held quads are binned first: the clear comes after them.
+        self.end_quad_batch();
         let raster = self.derived().raster.clone();
         let rect = raster.buffer_rect;
         let s = &self.state;
+        let double = self.fb.config.double_buffered;
+        let write = raster.fragment.color_mask;
+        let (front, back) = match raster.fragment.targets {
+            DrawTargets::None => (false, false),
+            DrawTargets::Back if double => (false, true),
+            DrawTargets::FrontAndBack if double => (true, true),
+            _ => (true, false),
+        };
+        let color = (mask & GL_COLOR_BUFFER_BIT != 0 && write != 0).then(|| ColorClear {
+            value: crate::pipeline::fragment::pack_unit_color(s.color.clear),
+            keep: !write,
+            front,
+            back,
+        });
+        let depth = (mask & GL_DEPTH_BUFFER_BIT != 0 && self.fb.config.depth && s.depth.write_mask)
+            .then(|| (s.depth.clear * f64::from(DEPTH_MAX)).round() as f32);
+        let clear = Clear { rect, color, depth };
+        // Colour and depth alone, before anything is binned: the bands
+        // clear their rows as they shade (stencil and accumulation are
+        // cleared here, after the scene is flushed).
+        let in_bands = mask & (GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT) == 0;
+        if in_bands && self.scene.record_clear(clear, &self.fb) {
+            return Ok(());
+        }
+        self.flush_batch();
+        let s = &self.state;
         let fb = &mut self.fb;
         let width = fb.width;
-        let fill = |buf: &mut [u32], value: u32, keep: u32| {
-            for y in rect.y0..rect.y1 {
-                let row = &mut buf[y * width + rect.x0..y * width + rect.x1];
-                if keep == 0 {
-                    row.fill(value);
-                } else {
-                    for p in row {
-                        *p = (*p & keep) | (value & !keep);
-                    }
-                }
-            }
-        };
-        if mask & GL_COLOR_BUFFER_BIT != 0 {
-            let c = crate::pipeline::fragment::pack_unit_color(s.color.clear);
-            let write = raster.fragment.color_mask;
-            if write != 0 {
-                let double = fb.config.double_buffered;
-                match raster.fragment.targets {
-                    DrawTargets::None => {}
-                    DrawTargets::Back if double => fill(&mut fb.back, c, !write),
-                    DrawTargets::FrontAndBack if double => {
-                        fill(&mut fb.front, c, !write);
-                        fill(&mut fb.back, c, !write);
-                    }
-                    _ => fill(&mut fb.front, c, !write),
-                }
-            }
-        }
-        if mask & GL_DEPTH_BUFFER_BIT != 0 && fb.config.depth && s.depth.write_mask {
-            let d = (s.depth.clear * f64::from(DEPTH_MAX)).round() as f32;
-            for y in rect.y0..rect.y1 {
-                fb.depth[y * width + rect.x0..y * width + rect.x1].fill(d);
-            }
-        }
+        clear.apply(width, 0, &mut fb.front, &mut fb.back, &mut fb.depth);
         if mask & GL_STENCIL_BUFFER_BIT != 0 && fb.config.stencil {
             // Only the bits of the stencil write mask change.
             let v = s.stencil_clear as u8;

@@ -21,6 +21,12 @@
 //! (clears, points and lines, read-back, presenting a frame), and when it
 //! holds [`MAX_TRIANGLES`], which bounds its memory.
 //!
+//! A `glClear` of colour and depth while nothing is binned (the start of a
+//! frame) is recorded in the batch rather than done at once ([`Clear`]):
+//! each band clears its own rows first, then shades its triangles, so the
+//! planes are filled by the threads that shade them, while they are in
+//! cache. A flush with only clears still does them, band by band.
+//!
 //! A full scene is not shaded while the program waits: with more than one
 //! thread, [`Scene::submit`] moves it, and the framebuffer's planes, to a
 //! worker thread and the program goes on binning into a second scene. The
@@ -39,6 +45,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard, OnceLock};
 use std::thread::JoinHandle;
 
+use super::Rect;
 use super::triangle::{PendingTriangle, Plane, TriangleSetup};
 use crate::framebuffer::{Framebuffer, Planes};
 use crate::pipeline::fragment::{DrawTargets, FragmentSetup, SpanFn, SpanInterpolation, Targets, select_span_fn};
@@ -70,6 +77,10 @@ const PARALLEL_WORK: u64 = 1 << 16;
 
 /// The work a triangle costs besides its pixels (setting up each row).
 const TRIANGLE_WORK: u64 = 32;
+
+/// The most clears a batch records before its first triangle; a further
+/// one flushes the batch and clears at once.
+const MAX_CLEARS: usize = 4;
 
 /// The most threads a flush uses, whatever `SOFTGL_THREADS` says.
 const MAX_THREADS: usize = 64;
@@ -124,6 +135,9 @@ struct Batch {
     /// an index names one state within a batch), shading and secondary
     /// colour it was chosen for.
     last_span: Option<(u32, SpanInterpolation, bool, SpanFn)>,
+    /// Clears recorded before the first triangle, done in order by each
+    /// band before its triangles.
+    clears: Vec<Clear>,
 }
 
 impl Batch {
@@ -162,6 +176,83 @@ impl Batch {
         self.work = 0;
         self.texture_bytes = 0;
         self.last_span = None;
+        self.clears.clear();
+    }
+}
+
+/// A `glClear` of the colour and depth buffers within `rect` (the scissor
+/// box), which the bands do ([`Scene::record_clear`]) or the caller at once
+/// ([`Clear::apply`]): the same writes either way.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Clear {
+    pub rect: Rect,
+    pub color: Option<ColorClear>,
+    /// The depth written, in depth-buffer units (`None`: depth is kept).
+    pub depth: Option<f32>,
+}
+
+/// The colour part of a [`Clear`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ColorClear {
+    /// The packed clear colour.
+    pub value: u32,
+    /// The bits the colour write mask keeps (0: all are written).
+    pub keep: u32,
+    /// The colour buffers written (the back one only when there is one).
+    pub front: bool,
+    pub back: bool,
+}
+
+impl Clear {
+    /// Whether the clear writes any of rows `rows.0..rows.1`.
+    fn touches(&self, rows: (usize, usize)) -> bool {
+        let r = &self.rect;
+        r.x0 < r.x1 && r.y0.max(rows.0) < r.y1.min(rows.1) && (self.color.is_some() || self.depth.is_some())
+    }
+
+    /// Clears the rows of the planes given, which start at row `first_row`
+    /// of a framebuffer `width` wide (a band's rows, or whole planes with
+    /// `first_row` 0; an empty plane is skipped).
+    pub fn apply(&self, width: usize, first_row: usize, front: &mut [u32], back: &mut [u32], depth: &mut [f32]) {
+        if let Some(c) = self.color {
+            if c.front {
+                fill_rows(front, width, first_row, &self.rect, |row| {
+                    fill_color(row, c.value, c.keep)
+                });
+            }
+            if c.back {
+                fill_rows(back, width, first_row, &self.rect, |row| {
+                    fill_color(row, c.value, c.keep)
+                });
+            }
+        }
+        if let Some(d) = self.depth {
+            fill_rows(depth, width, first_row, &self.rect, |row| row.fill(d));
+        }
+    }
+}
+
+/// Calls `fill` with each row of `rect` that `plane` holds (its rows start
+/// at row `first_row`).
+fn fill_rows<T>(plane: &mut [T], width: usize, first_row: usize, rect: &Rect, mut fill: impl FnMut(&mut [T])) {
+    if width == 0 || rect.x0 >= rect.x1 {
+        return;
+    }
+    let rows = plane.len() / width;
+    for y in rect.y0.max(first_row)..rect.y1.min(first_row + rows) {
+        let start = (y - first_row) * width;
+        fill(&mut plane[start + rect.x0..start + rect.x1]);
+    }
+}
+
+/// Writes `value` into the bits of `row` that `keep` does not keep.
+fn fill_color(row: &mut [u32], value: u32, keep: u32) {
+    if keep == 0 {
+        row.fill(value);
+    } else {
+        for p in row {
+            *p = (*p & keep) | (value & !keep);
+        }
     }
 }
 
@@ -418,12 +509,12 @@ fn shade_batch(batch: &Batch, planes: &mut Planes, layout: Layout, threads: Thre
         .iter()
         .zip(bands)
         .enumerate()
-        .filter(|(_, (list, _))| !list.is_empty())
         .map(|(b, (list, planes))| BandJob {
             rows: (b * h, ((b + 1) * h).min(layout.height)),
             list,
             planes,
         })
+        .filter(|job| !job.list.is_empty() || batch.clears.iter().any(|c| c.touches(job.rows)))
         .collect();
     let shade = |job: BandJob<'_>| {
         shade_band(
@@ -432,6 +523,7 @@ fn shade_batch(batch: &Batch, planes: &mut Planes, layout: Layout, threads: Thre
             &batch.pending,
             &batch.side_planes,
             &batch.fragments,
+            &batch.clears,
             layout.width,
             layout.double,
         )
@@ -498,9 +590,9 @@ impl Scene {
         self.threads
     }
 
-    /// Nothing is binned and nothing is being shaded.
+    /// Nothing is binned or recorded and nothing is being shaded.
     pub fn is_empty(&self) -> bool {
-        self.batch.is_empty() && self.in_flight.is_none()
+        self.batch.is_empty() && self.batch.clears.is_empty() && self.in_flight.is_none()
     }
 
     /// Whether a batch is being shaded beside the program (the
@@ -595,6 +687,20 @@ impl Scene {
             batch.band_height = 1 << batch.band_shift;
             batch.bands = vec![Vec::new(); fb.height.div_ceil(batch.band_height).max(1)];
         }
+    }
+
+    /// Records `clear` for the bands to do before their triangles, when
+    /// nothing is binned yet (a batch in flight is shaded before this one,
+    /// so order holds); false when the caller must flush and clear itself.
+    pub fn record_clear(&mut self, clear: Clear, fb: &Framebuffer) -> bool {
+        if !self.batch.is_empty() || self.batch.clears.len() >= MAX_CLEARS {
+            return false;
+        }
+        self.make_bands(fb);
+        let r = &clear.rect;
+        self.batch.work += ((r.x1 - r.x0) * (r.y1 - r.y0)) as u64;
+        self.batch.clears.push(clear);
+        true
     }
 
     /// Hands the batch to be shaded once it holds [`MAX_TRIANGLES`] or
@@ -733,7 +839,7 @@ impl Scene {
     pub fn flush(&mut self, fb: &mut Framebuffer) {
         self.wait(fb);
         let batch = &mut self.batch;
-        if batch.is_empty() {
+        if batch.is_empty() && batch.clears.is_empty() {
             // Fragment indices start again (and name other states).
             batch.fragments.clear();
             batch.last_span = None;
@@ -768,7 +874,7 @@ impl Scene {
 
     /// Forgets the bands (the framebuffer changed size); nothing may be binned.
     pub fn reset(&mut self) {
-        debug_assert!(self.batch.triangles.is_empty() && self.in_flight.is_none());
+        debug_assert!(self.batch.is_empty() && self.batch.clears.is_empty() && self.in_flight.is_none());
         self.batch.bands.clear();
         self.spare = None;
     }
@@ -803,6 +909,7 @@ fn shade_band(
     pending: &[PendingTriangle],
     side_planes: &[Plane],
     fragments: &[FragmentSetup],
+    clears: &[Clear],
     width: usize,
     double: bool,
 ) {
@@ -813,6 +920,9 @@ fn shade_band(
         depth,
         stencil,
     } = planes;
+    for clear in clears {
+        clear.apply(width, rows.0, front, back, depth);
+    }
     let mut set_up;
     for &i in list {
         let tri = if i & PENDING != 0 {
@@ -899,6 +1009,65 @@ mod tests {
         assert!(workers[0].is_some() && workers.iter().all(|w| *w == workers[0]));
         // Dropping the scene stops and joins its worker.
         drop(scene);
+    }
+
+    #[test]
+    fn recorded_clears_are_done_by_the_bands_in_order() {
+        let mut fb = Framebuffer::new(crate::framebuffer::BufferConfig {
+            depth: true,
+            ..Default::default()
+        });
+        // Bands of 32 rows: the rectangle crosses three of them.
+        fb.resize(512, 100);
+        let rect = Rect {
+            x0: 3,
+            y0: 20,
+            x1: 500,
+            y1: 70,
+        };
+        let color = |value, keep| ColorClear {
+            value,
+            keep,
+            front: true,
+            back: false,
+        };
+        let mut scene = Scene::with_threads(2);
+        let first = Clear {
+            rect,
+            color: Some(color(0x1122_3344, 0)),
+            depth: Some(9.0),
+        };
+        let second = Clear {
+            color: Some(color(0xffff_ffff, 0xff00_00ff)),
+            depth: None,
+            ..first
+        };
+        let before = (fb.front.clone(), fb.depth.clone());
+        assert!(scene.record_clear(first, &fb) && scene.record_clear(second, &fb));
+        assert!(
+            !scene.is_empty() && (&fb.front, &fb.depth) == (&before.0, &before.1),
+            "nothing written yet"
+        );
+        scene.flush(&mut fb);
+        assert!(scene.is_empty());
+        for y in 0..100 {
+            for x in 0..512 {
+                let i = y * 512 + x;
+                let inside = rect.contains(x as i64, y as i64);
+                let (c, d) = if inside {
+                    (0x11ff_ff44, 9.0)
+                } else {
+                    (before.0[i], before.1[i])
+                };
+                assert_eq!((fb.front[i], fb.depth[i]), (c, d), "at {x}, {y}");
+            }
+        }
+        // Beyond MAX_CLEARS, a clear is the caller's.
+        for _ in 0..MAX_CLEARS {
+            assert!(scene.record_clear(first, &fb));
+        }
+        assert!(!scene.record_clear(first, &fb));
+        scene.flush(&mut fb);
     }
 
     #[test]
