@@ -516,18 +516,7 @@ fn shade_batch(batch: &Batch, planes: &mut Planes, layout: Layout, threads: Thre
         })
         .filter(|job| !job.list.is_empty() || batch.clears.iter().any(|c| c.touches(job.rows)))
         .collect();
-    let shade = |job: BandJob<'_>| {
-        shade_band(
-            job,
-            &batch.triangles,
-            &batch.pending,
-            &batch.side_planes,
-            &batch.fragments,
-            &batch.clears,
-            layout.width,
-            layout.double,
-        )
-    };
+    let shade = |job: BandJob<'_>| shade_band(job, batch, layout.width, layout.double);
     let most = threads.most.min(jobs.len()).max(1);
     if most <= 1 {
         jobs.into_iter().for_each(shade);
@@ -902,17 +891,17 @@ fn work(handoff: &Handoff, layout: Layout, threads: Threads) {
     settle();
 }
 
-/// Shades a band's triangles, in the order they were drawn, into its rows.
-fn shade_band(
-    job: BandJob<'_>,
-    triangles: &[TriangleSetup],
-    pending: &[PendingTriangle],
-    side_planes: &[Plane],
-    fragments: &[FragmentSetup],
-    clears: &[Clear],
-    width: usize,
-    double: bool,
-) {
+/// Clears a band's rows as the batch recorded, then shades its triangles,
+/// in the order they were drawn, into its rows.
+fn shade_band(job: BandJob<'_>, batch: &Batch, width: usize, double: bool) {
+    let Batch {
+        triangles,
+        pending,
+        side_planes,
+        fragments,
+        clears,
+        ..
+    } = batch;
     let BandJob { rows, list, planes } = job;
     let BandPlanes {
         front,
