@@ -60,8 +60,8 @@ use crate::pipeline::assemble::{Assembler, Mode, Primitive, QuadSplit, split_qua
 use crate::pipeline::fragment::DrawTargets;
 use crate::pipeline::light::MaterialProducts;
 use crate::pipeline::options::RenderOptions;
-use crate::pipeline::raster::PolygonMode;
 use crate::pipeline::raster::scene::{Clear, ColorClear, Scene};
+use crate::pipeline::raster::{FillCache, PolygonMode};
 use crate::pipeline::sink;
 use crate::pipeline::transform::CurrentAttribs;
 use crate::pipeline::vertex_batch::{SCALAR_BELOW, VertexBatch};
@@ -204,6 +204,9 @@ struct Targets<'a> {
     scene: &'a mut Scene,
     batch: &'a mut Option<QuadBatch>,
     render: &'a mut RenderModeState,
+    /// What the fills drawn with this `Derived` share (a `Targets` lives
+    /// within one primitive's set-ups).
+    fill: FillCache,
 }
 
 /// Draws a primitive, adds a quad to the batch, or (while the render mode
@@ -229,7 +232,7 @@ fn dispatch(p: &Primitive<'_>, derived: &Arc<Derived>, t: &mut Targets<'_>) {
                 draw_quads(batch.take(), fb, scene);
             }
         }
-        other => derived.raster.draw(other, fb, scene),
+        other => derived.raster.draw_with(other, fb, scene, &mut t.fill),
     }
 }
 
@@ -242,9 +245,10 @@ fn draw_quads(batch: Option<QuadBatch>, fb: &mut Framebuffer, scene: &mut Scene)
     } else {
         QuadSplit::Fan
     };
+    let mut cache = FillCache::default();
     for q in &b.quads {
         for t in split_quad(&q.each_ref(), split) {
-            raster.draw(&t, fb, scene);
+            raster.draw_with(&t, fb, scene, &mut cache);
         }
     }
 }
@@ -795,6 +799,7 @@ impl Context {
             scene,
             batch: quads,
             render: render_mode,
+            fill: FillCache::default(),
         };
         assembler.finish(&mut |p| dispatch(&p, &b.derived, &mut t));
         Ok(())
@@ -908,6 +913,7 @@ impl Context {
             scene,
             batch: quads,
             render: render_mode,
+            fill: FillCache::default(),
         };
         let cache = &mut b.elements;
         // Points outside the view volume are clipped away whole: they are
@@ -983,6 +989,7 @@ impl Context {
             scene,
             batch: quads,
             render: render_mode,
+            fill: FillCache::default(),
         };
         assembler.push_with(
             |slot| match &mut cache {

@@ -70,6 +70,15 @@ pub trait Sink {
     fn window_unclipped<'v>(&self, setup: &RasterSetup, v: &'v Vertex) -> Self::Win<'v> {
         self.window(setup, v)
     }
+    /// A triangle whose vertices need no clipping (each `window.inside`),
+    /// drawn by the sink's own short way when the state allows one (the
+    /// same result as the general path); false when it takes the general
+    /// path.
+    #[inline(always)]
+    fn unclipped_triangle(&mut self, setup: &RasterSetup, v: [&Vertex; 3], flat: &Vertex) -> bool {
+        let _ = (setup, v, flat);
+        false
+    }
     /// The window x and y of `w`.
     fn xy(w: &Self::Win<'_>) -> (f32, f32);
     /// Twice the signed window area of a polygon, positive when counter-
@@ -222,6 +231,9 @@ fn triangle<S: Sink>(
     if S::ORDER == Order::Setup && v.iter().all(|v| v.window.inside) {
         // Inside the near and far planes and the guard band (the transform
         // stage found out): no clipping.
+        if sink.unclipped_triangle(setup, v, flat) {
+            return;
+        }
         let mut win = [
             sink.window_unclipped(setup, v[0]),
             sink.window_unclipped(setup, v[1]),

@@ -383,6 +383,13 @@ impl RasterSetup {
     /// polygon mode (`sink::send`): triangles are binned in `scene`; points
     /// and lines are drawn at once, after the scene is flushed.
     pub fn draw(&self, prim: &Primitive<'_>, fb: &mut Framebuffer, scene: &mut Scene) {
+        self.draw_with(prim, fb, scene, &mut FillCache::default());
+    }
+
+    /// [`Self::draw`] for one of many primitives drawn with this setup:
+    /// `cache` keeps what their fills share (made for this setup alone).
+    #[inline(always)]
+    pub fn draw_with(&self, prim: &Primitive<'_>, fb: &mut Framebuffer, scene: &mut Scene, cache: &mut FillCache) {
         sink::send(
             prim,
             self,
@@ -391,8 +398,23 @@ impl RasterSetup {
                 scene,
                 snapped: None,
                 counter_clockwise: false,
+                cache,
             },
         );
+    }
+
+    /// Whether an unclipped triangle's fill may take the short way
+    /// ([`Rasterizer::quick_fill`]): filled both ways, binned before its
+    /// set-up (no secondary colour, fog or textures), no polygon offset for
+    /// fills, no per-pixel path.
+    fn quick_fill(&self) -> bool {
+        self.polygon_mode == [PolygonMode::Fill; 2]
+            && self.offset.is_none_or(|o| !o.fill)
+            && self.per_pixel.is_none()
+            && !self.secondary
+            && !self.fog
+            && self.fill_fragment.texture.is_none()
+            && self.back_fill_fragment.texture.is_none()
     }
 
     /// The size a point at vertex `v` is rasterized at.
@@ -547,10 +569,40 @@ impl RasterSetup {
     }
 }
 
+/// What the fills of primitives drawn with one [`RasterSetup`] share,
+/// worked out for the first: whether they take the short way, and the
+/// fragment state's index in the scene for each face (a triangle compared
+/// its whole fragment state with the last binned one).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct FillCache {
+    quick: Option<bool>,
+    /// Front and back fills: the scene's fragment serial and the index.
+    fragments: [Option<(u64, u32)>; 2],
+}
+
+impl FillCache {
+    /// [`Scene::fragment_index`] of `f`, the fill fragment state of face
+    /// `back` of the setup this cache belongs to.
+    #[inline(always)]
+    fn fragment_index(&mut self, scene: &mut Scene, back: bool, f: &FragmentSetup) -> u32 {
+        let slot = &mut self.fragments[usize::from(back)];
+        if let Some((serial, i)) = *slot
+            && scene.is_last_fragment(serial, i)
+        {
+            return i;
+        }
+        let i = scene.fragment_index(f);
+        *slot = Some((scene.fragment_serial(), i));
+        i
+    }
+}
+
 /// The rasterizer as the sink of clipped primitives.
 pub struct Rasterizer<'a> {
     pub fb: &'a mut Framebuffer,
     pub scene: &'a mut Scene,
+    /// Shared by the primitives drawn with this setup.
+    cache: &'a mut FillCache,
     /// The snapped positions an unclipped filled triangle's facing came
     /// from, for its setup.
     snapped: Option<[(i64, i64); 3]>,
@@ -559,9 +611,64 @@ pub struct Rasterizer<'a> {
     counter_clockwise: bool,
 }
 
+impl Rasterizer<'_> {
+    /// [`Sink::unclipped_triangle`] when the state allows it: the triangle
+    /// is binned to be set up where it is shaded, with what
+    /// `Polygon::send` and [`Sink::fill`] would work out for it (facing
+    /// from the snapped area, culling, the face's colours, the flat colour,
+    /// the shading, the fragment state and span function, the bounds), in
+    /// the same order, without making its window vertices.
+    /// False (before binning anything) for a triangle too wide to bin
+    /// pending, which then takes the general path.
+    #[inline(always)]
+    fn quick_fill(&mut self, setup: &RasterSetup, v: [&Vertex; 3], flat: &Vertex) -> bool {
+        let snap = v.map(|v| v.window.snap);
+        let p = snap.map(|[x, y]| (i64::from(x), i64::from(y)));
+        let area = triangle::snapped_area(&p);
+        if area == 0 {
+            return true;
+        }
+        let Some(front) = setup.facing(area > 0) else {
+            return true;
+        };
+        let side = usize::from(setup.two_side && !front);
+        let f = if front {
+            &setup.fill_fragment
+        } else {
+            &setup.back_fill_fragment
+        };
+        let flat_color = setup.flat.then(|| setup.flat_color(flat, side));
+        let shading = match flat_color {
+            Some(_) => SpanInterpolation::Flat,
+            None if !setup.perspective_color || v.iter().all(|w| w.window.inv_w == v[0].window.inv_w) => {
+                SpanInterpolation::Linear
+            }
+            None => SpanInterpolation::Perspective,
+        };
+        let fragment = self.cache.fragment_index(self.scene, !front, f);
+        let span_fn = self.scene.span_fn(fragment, f, shading, false);
+        let Some(bounds) = Bounds::of(&p, &setup.viewport_rect) else {
+            return true;
+        };
+        if !PendingTriangle::fits(&bounds) {
+            return false;
+        }
+        let flat = flat_color.unwrap_or(0);
+        self.scene.push_pending(self.fb, || {
+            PendingTriangle::of_vertices(v, side, snap, bounds, shading, flat, span_fn, fragment)
+        });
+        true
+    }
+}
+
 impl Sink for Rasterizer<'_> {
     type Win<'v> = WinVertex<'v>;
     const ORDER: Order = Order::Setup;
+
+    #[inline(always)]
+    fn unclipped_triangle(&mut self, setup: &RasterSetup, v: [&Vertex; 3], flat: &Vertex) -> bool {
+        *self.cache.quick.get_or_insert_with(|| setup.quick_fill()) && self.quick_fill(setup, v, flat)
+    }
 
     #[inline(always)]
     fn window<'v>(&self, setup: &RasterSetup, v: &'v Vertex) -> WinVertex<'v> {
@@ -723,19 +830,23 @@ impl Sink for Rasterizer<'_> {
             }
             let tri = [&spans_win[0], &spans_win[i], &spans_win[i + 1]];
             let (fragment, span_fn) = *fragment.get_or_insert_with(|| {
-                let i = self.scene.fragment_index(f);
+                let i = self.cache.fragment_index(self.scene, !front, f);
                 (i, self.scene.span_fn(i, f, shading, setup.secondary))
             });
             let p = snapped.unwrap_or_else(|| tri.map(triangle::snap_position));
             if deferred {
                 // Only the bounds here: the thread that shades it sets it up.
-                if let Some(bounds) = Bounds::of(&p, &setup.viewport_rect) {
-                    let flat = flat_color.unwrap_or(0);
-                    self.scene.push_pending(self.fb, || {
-                        PendingTriangle::new(tri, p, bounds, shading, flat, span_fn, fragment)
-                    });
+                match Bounds::of(&p, &setup.viewport_rect) {
+                    Some(bounds) if PendingTriangle::fits(&bounds) => {
+                        let flat = flat_color.unwrap_or(0);
+                        self.scene.push_pending(self.fb, || {
+                            PendingTriangle::new(tri, p, bounds, shading, flat, span_fn, fragment)
+                        });
+                        continue;
+                    }
+                    Some(_) => {}
+                    None => continue,
                 }
-                continue;
             }
             let tri_setup = TriangleSetup::new(
                 tri,

@@ -153,15 +153,28 @@ impl Batch {
 
     /// Enters band entry `entry` in the bands of rows `rows` (inclusive),
     /// and its work, `pixels` those of its bounding box.
-    #[inline]
+    #[inline(always)]
     fn bin(&mut self, entry: u32, rows: (i32, i32), pixels: u64) {
         // Rows are within the clip rect, so not negative.
         let (first, last) = (rows.0 >> self.band_shift, rows.1 >> self.band_shift);
+        self.work += pixels + TRIANGLE_WORK;
+        if first == last
+            && let Some(band) = self.bands.get_mut(first as usize)
+        {
+            // Most triangles of a busy scene touch one band.
+            band.push(entry);
+            return;
+        }
+        self.bin_bands(entry, first, last);
+    }
+
+    /// [`Self::bin`] of a triangle over bands `first..=last`.
+    #[inline(never)]
+    fn bin_bands(&mut self, entry: u32, first: i32, last: i32) {
         let last = last.min(self.bands.len() as i32 - 1);
         for b in first.max(0)..=last {
             self.bands[b as usize].push(entry);
         }
-        self.work += pixels + TRIANGLE_WORK;
     }
 
     /// Empties the batch, keeping its storage and bands for the next one.
@@ -422,6 +435,8 @@ pub struct Scene {
     /// The line stipple counter s (§3.4.2): reset by `glBegin` and before
     /// each independent segment, counting fragments along strips.
     pub stipple_counter: u32,
+    /// See [`Self::fragment_serial`].
+    fragment_serial: u64,
 }
 
 impl Default for Scene {
@@ -571,6 +586,7 @@ impl Scene {
             threads: threads.clamp(1, MAX_THREADS),
             parallel_work: configured_parallel_work(),
             stipple_counter: 0,
+            fragment_serial: 0,
         }
     }
 
@@ -597,6 +613,20 @@ impl Scene {
         &mut self.batch.side_planes
     }
 
+    /// Counts the changes of the binned batch's list of fragment states
+    /// other than appends (a flush or a hand-over starts a new list).
+    pub fn fragment_serial(&self) -> u64 {
+        self.fragment_serial
+    }
+
+    /// Whether index `i`, given by [`Self::fragment_index`] at fragment
+    /// serial `serial`, still names the last fragment state binned: then
+    /// `fragment_index` of the same state gives `i` again.
+    #[inline(always)]
+    pub fn is_last_fragment(&self, serial: u64, i: u32) -> bool {
+        serial == self.fragment_serial && self.batch.fragments.len() == i as usize + 1
+    }
+
     /// The fragment state's index, reusing the last one when unchanged.
     pub fn fragment_index(&mut self, f: &FragmentSetup) -> u32 {
         let fragments = &mut self.batch.fragments;
@@ -614,15 +644,26 @@ impl Scene {
     /// The span function for the fragment state of index `fragment` (from
     /// [`Self::fragment_index`], `f` its state): the last one chosen while
     /// the state and the interpolation stay the same.
+    #[inline(always)]
     pub fn span_fn(&mut self, fragment: u32, f: &FragmentSetup, shading: SpanInterpolation, secondary: bool) -> SpanFn {
         match self.batch.last_span {
             Some((i, s, sec, span_fn)) if (i, s, sec) == (fragment, shading, secondary) => span_fn,
-            _ => {
-                let span_fn = select_span_fn(f, shading, secondary);
-                self.batch.last_span = Some((fragment, shading, secondary, span_fn));
-                span_fn
-            }
+            _ => self.choose_span_fn(fragment, f, shading, secondary),
         }
+    }
+
+    /// [`Self::span_fn`] when the state or interpolation changed.
+    #[inline(never)]
+    fn choose_span_fn(
+        &mut self,
+        fragment: u32,
+        f: &FragmentSetup,
+        shading: SpanInterpolation,
+        secondary: bool,
+    ) -> SpanFn {
+        let span_fn = select_span_fn(f, shading, secondary);
+        self.batch.last_span = Some((fragment, shading, secondary, span_fn));
+        span_fn
     }
 
     /// Bins a triangle set up with [`Self::fragment_index`]; when the scene
@@ -660,8 +701,9 @@ impl Scene {
         }
         let entry = batch.pending.len() as u32 | PENDING;
         batch.pending.push(tri());
-        let bounds = batch.pending[batch.pending.len() - 1].bounds;
-        batch.bin(entry, bounds.rows, bounds.pixels());
+        let tri = &batch.pending[batch.pending.len() - 1];
+        let (rows, pixels) = (tri.rows, tri.pixels());
+        batch.bin(entry, rows, pixels);
         self.submit_if_full(fb);
     }
 
@@ -714,6 +756,7 @@ impl Scene {
         }
         let next = self.spare.take().unwrap_or_default();
         let batch = std::mem::replace(&mut self.batch, next);
+        self.fragment_serial += 1;
         let layout = Layout::of(fb);
         let threads = Threads {
             // The program's thread keeps one core busy meanwhile.
@@ -827,6 +870,7 @@ impl Scene {
     /// batch in flight, if any).
     pub fn flush(&mut self, fb: &mut Framebuffer) {
         self.wait(fb);
+        self.fragment_serial += 1;
         let batch = &mut self.batch;
         if batch.is_empty() && batch.clears.is_empty() {
             // Fragment indices start again (and name other states).
@@ -866,6 +910,7 @@ impl Scene {
         debug_assert!(self.batch.is_empty() && self.batch.clears.is_empty() && self.in_flight.is_none());
         self.batch.bands.clear();
         self.spare = None;
+        self.fragment_serial += 1;
     }
 }
 

@@ -18,6 +18,7 @@
 use glam::Vec4;
 
 use super::{Rect, WinVertex};
+use crate::pipeline::Vertex;
 use crate::pipeline::fragment::{FragmentSetup, Lerp, Span, SpanFn, SpanInterpolation, Targets};
 use crate::pipeline::snap::{SUBPIXEL_BITS, snap_coordinate};
 use crate::pipeline::texture::TextureStage;
@@ -183,7 +184,7 @@ pub struct Bounds {
 impl Bounds {
     /// The bounds of a triangle at snapped positions `p`, or `None` when it
     /// covers no pixel centre (zero area, or between two centres).
-    #[inline]
+    #[inline(always)]
     pub fn of(p: &[(i64, i64); 3], clip: &Rect) -> Option<Bounds> {
         let area = snapped_area(p);
         if area == 0 {
@@ -224,12 +225,19 @@ impl Bounds {
 /// shades it ([`Self::setup`]): what [`TriangleSetup::new`] reads of a
 /// triangle without a secondary colour, fog or textures (no side planes),
 /// the values exactly as they were, so that the set-up is the same
-/// arithmetic on the same numbers wherever it runs.
+/// arithmetic on the same numbers wherever it runs. Its [`Bounds`] are
+/// kept without the area (the set-up works it out again from `p`) and
+/// with the columns in 16 bits, so that the record is 128 bytes (binning
+/// writes a million a frame; larger, each was copied into the scene by a
+/// call of `memcpy`).
 #[derive(Clone, Copy, Debug)]
 pub struct PendingTriangle {
     /// Snapped positions (within ±2^30, see `snap_coordinate`).
     p: [[i32; 2]; 3],
-    pub bounds: Bounds,
+    /// The bounds' rows, inclusive.
+    pub rows: (i32, i32),
+    /// The bounds' columns, inclusive (see [`Self::fits`]).
+    cols: [u16; 2],
     z: [f32; 3],
     inv_w: [f32; 3],
     color: [[f32; 4]; 3],
@@ -241,9 +249,38 @@ pub struct PendingTriangle {
 }
 
 impl PendingTriangle {
+    /// Whether a triangle of these bounds can be binned pending: its
+    /// columns fit in 16 bits (always, within a framebuffer of at most
+    /// `MAX_DIMENSION` columns; bounds are within the clip rect, so not
+    /// negative).
+    #[inline(always)]
+    pub fn fits(bounds: &Bounds) -> bool {
+        bounds.cols.0 >= 0 && bounds.cols.1 <= i32::from(u16::MAX)
+    }
+
+    /// The pixels of its bounding box ([`Bounds::pixels`]).
+    #[inline(always)]
+    pub fn pixels(&self) -> u64 {
+        let rows = (self.rows.1 - self.rows.0 + 1) as u64;
+        let cols = u64::from(self.cols[1] - self.cols[0]) + 1;
+        rows * cols
+    }
+
+    /// The bounds it was binned with.
+    #[inline]
+    fn bounds(&self) -> Bounds {
+        let p = self.p.map(|[x, y]| (i64::from(x), i64::from(y)));
+        Bounds {
+            area: snapped_area(&p),
+            rows: self.rows,
+            cols: (i32::from(self.cols[0]), i32::from(self.cols[1])),
+        }
+    }
+
     /// A triangle at snapped positions `p` within `bounds` (from
-    /// [`Bounds::of`]), to be set up as `TriangleSetup::new` would with no
-    /// secondary colour, no fog and no textures.
+    /// [`Bounds::of`], which [`Self::fits`]), to be set up as
+    /// `TriangleSetup::new` would with no secondary colour, no fog and no
+    /// textures.
     #[inline(always)]
     pub fn new(
         v: [&WinVertex; 3],
@@ -254,12 +291,44 @@ impl PendingTriangle {
         span_fn: SpanFn,
         fragment: u32,
     ) -> PendingTriangle {
+        debug_assert!(Self::fits(&bounds));
         PendingTriangle {
             p: p.map(|(x, y)| [x as i32, y as i32]),
-            bounds,
+            rows: bounds.rows,
+            cols: [bounds.cols.0 as u16, bounds.cols.1 as u16],
             z: v.map(|w| w.z),
             inv_w: v.map(|w| w.inv_w),
             color: v.map(|w| w.color.to_array()),
+            shading,
+            flat,
+            span_fn,
+            fragment,
+        }
+    }
+
+    /// [`Self::new`] from the vertices themselves: their snapped window
+    /// positions `snap`, depth and 1/w, and the colours of face `side` (what
+    /// their window vertices would carry).
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    pub fn of_vertices(
+        v: [&Vertex; 3],
+        side: usize,
+        snap: [[i32; 2]; 3],
+        bounds: Bounds,
+        shading: SpanInterpolation,
+        flat: u32,
+        span_fn: SpanFn,
+        fragment: u32,
+    ) -> PendingTriangle {
+        debug_assert!(Self::fits(&bounds));
+        PendingTriangle {
+            p: snap,
+            rows: bounds.rows,
+            cols: [bounds.cols.0 as u16, bounds.cols.1 as u16],
+            z: v.map(|v| v.window.z),
+            inv_w: v.map(|v| v.window.inv_w),
+            color: v.map(|v| v.color[side].to_array()),
             shading,
             flat,
             span_fn,
@@ -280,7 +349,7 @@ impl PendingTriangle {
         TriangleSetup::within(
             [&win[0], &win[1], &win[2]],
             p,
-            self.bounds,
+            self.bounds(),
             self.shading,
             false,
             self.flat,
@@ -556,6 +625,21 @@ mod tests {
                 assert_eq!((l1, h1), (l2, h2), "{a:?} {b:?} row {py} cols {lo0}..={hi0}");
             }
         }
+    }
+
+    #[test]
+    fn a_pending_triangle_is_small() {
+        // Larger, binning copied each into the scene by a call of memcpy.
+        assert!(std::mem::size_of::<PendingTriangle>() <= 128);
+        let clip = Rect {
+            x0: 0,
+            y0: 0,
+            x1: 70_000,
+            y1: 4,
+        };
+        let wide = |x: i64| Bounds::of(&[(x, 0), (x + 512, 0), (x, 512)], &clip);
+        assert!(wide(0).is_some_and(|b| PendingTriangle::fits(&b)));
+        assert!(wide(66_000 * 256).is_some_and(|b| !PendingTriangle::fits(&b)));
     }
 
     #[test]
