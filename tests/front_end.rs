@@ -174,7 +174,9 @@ fn colour_material_lights_as_the_same_material_set_per_vertex() {
 
 mod random_scenes {
     use super::*;
-    use softgl::abi::glext::{GL_COLOR_SUM, GL_FOG_COORDINATE, GL_FOG_COORDINATE_SOURCE};
+    use softgl::abi::glext::{
+        GL_COLOR_SUM, GL_FIRST_VERTEX_CONVENTION_EXT, GL_FOG_COORDINATE, GL_FOG_COORDINATE_SOURCE,
+    };
     use softgl::abi::glext_ext::GL_DEPTH_CLAMP;
     use softgl::ffi::boundary::with_current;
     use softgl::ffi::gl::attrib::glEdgeFlag;
@@ -188,9 +190,12 @@ mod random_scenes {
     use softgl::ffi::gl::select::{
         glFeedbackBuffer, glInitNames, glLoadName, glPassThrough, glPushName, glRenderMode, glSelectBuffer,
     };
-    use softgl::ffi::gl::state::{glClipPlane, glLineStipple, glShadeModel};
+    use softgl::ffi::gl::state::{
+        glClipPlane, glCullFace, glFrontFace, glLineStipple, glPolygonMode, glPolygonOffset, glShadeModel,
+    };
     use softgl::ffi::gl::texgen::{glTexGenfv, glTexGeni};
     use softgl::ffi::glext::attribs::{glFogCoordf, glSecondaryColor3f};
+    use softgl::ffi::glext::provoking_vertex::glProvokingVertexEXT;
 
     /// How a scene's vertices are sent.
     #[derive(Clone, Copy, Debug)]
@@ -331,6 +336,31 @@ mod random_scenes {
         }
         if r.chance(0.3) {
             glShadeModel(GL_FLAT);
+        }
+        // Facing, culling, polygon modes and offset, the provoking vertex
+        // and the depth test: the scalar path's triangles take the
+        // rasterizer's general fill, the batched path's the short way where
+        // it applies.
+        if r.chance(0.3) {
+            glEnable(GL_CULL_FACE);
+            glCullFace([GL_FRONT, GL_BACK, GL_FRONT_AND_BACK][r.pick(3)]);
+        }
+        if r.chance(0.3) {
+            glFrontFace(GL_CW);
+        }
+        if r.chance(0.2) {
+            let face = [GL_FRONT, GL_BACK, GL_FRONT_AND_BACK][r.pick(3)];
+            glPolygonMode(face, [GL_POINT, GL_LINE, GL_FILL][r.pick(3)]);
+        }
+        if r.chance(0.2) {
+            glEnable(GL_POLYGON_OFFSET_FILL);
+            glPolygonOffset(r.f(-2.0, 2.0), r.f(-4.0, 4.0));
+        }
+        if r.chance(0.2) {
+            glProvokingVertexEXT(GL_FIRST_VERTEX_CONVENTION_EXT);
+        }
+        if r.chance(0.4) {
+            glEnable(GL_DEPTH_TEST);
         }
         let mut mode = MODES[r.pick(MODES.len())];
         let spread = match scenes {

@@ -185,6 +185,8 @@ struct QuadBatch {
     /// Some vertex lies outside the view volume.
     clipped: bool,
     derived: Arc<Derived>,
+    /// Fills may take the short way (see [`FillCache::new`]).
+    quick: bool,
 }
 
 /// A batch ends after this many quads at the latest (Mesa's immediate-mode
@@ -225,6 +227,7 @@ fn dispatch(p: &Primitive<'_>, derived: &Arc<Derived>, t: &mut Targets<'_>) {
                 quads: Vec::new(),
                 clipped: false,
                 derived: Arc::clone(derived),
+                quick: t.fill.quick_allowed(),
             });
             b.clipped |= q.iter().any(|v| outside_view_volume(v, derived));
             b.quads.push(q.map(|v| *v));
@@ -245,7 +248,7 @@ fn draw_quads(batch: Option<QuadBatch>, fb: &mut Framebuffer, scene: &mut Scene)
     } else {
         QuadSplit::Fan
     };
-    let mut cache = FillCache::default();
+    let mut cache = FillCache::new(b.quick);
     for q in &b.quads {
         for t in split_quad(&q.each_ref(), split) {
             raster.draw_with(&t, fb, scene, &mut cache);
@@ -274,8 +277,10 @@ pub struct Context {
     assembler: Assembler,
     /// The vertices of the primitive being assembled not yet processed.
     vertex_batch: Box<VertexBatch>,
-    /// Sends every vertex through the scalar path (a test hook: the
-    /// batched path must give the same bytes).
+    /// Sends every vertex through the scalar path, and every filled
+    /// triangle through the rasterizer's general fill (a test hook: the
+    /// batched path and the short way of unclipped triangles must give the
+    /// same bytes).
     scalar_front_end: bool,
     /// How many `glBegin`/`glEnd` in a row had fewer vertices than the
     /// batch would process in lanes: after two, the next primitives skip the
@@ -786,6 +791,7 @@ impl Context {
             quads,
             render_mode,
             restart_due,
+            scalar_front_end,
             ..
         } = self;
         if std::mem::take(restart_due) {
@@ -799,7 +805,7 @@ impl Context {
             scene,
             batch: quads,
             render: render_mode,
-            fill: FillCache::default(),
+            fill: FillCache::new(!*scalar_front_end),
         };
         assembler.finish(&mut |p| dispatch(&p, &b.derived, &mut t));
         Ok(())
@@ -973,6 +979,7 @@ impl Context {
             quads,
             render_mode,
             lit,
+            scalar_front_end,
             ..
         } = self;
         let Some(b) = begin.as_mut() else {
@@ -989,7 +996,7 @@ impl Context {
             scene,
             batch: quads,
             render: render_mode,
-            fill: FillCache::default(),
+            fill: FillCache::new(!*scalar_front_end),
         };
         assembler.push_with(
             |slot| match &mut cache {

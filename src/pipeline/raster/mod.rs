@@ -581,6 +581,21 @@ pub struct FillCache {
 }
 
 impl FillCache {
+    /// A cache whose fills take the short way when the state allows
+    /// (`quick`), or always the general path (a test hook: both give the
+    /// same bytes).
+    pub fn new(quick: bool) -> FillCache {
+        FillCache {
+            quick: (!quick).then_some(false),
+            ..FillCache::default()
+        }
+    }
+
+    /// Whether fills may take the short way ([`Self::new`]).
+    pub fn quick_allowed(&self) -> bool {
+        self.quick != Some(false)
+    }
+
     /// [`Scene::fragment_index`] of `f`, the fill fragment state of face
     /// `back` of the setup this cache belongs to.
     #[inline(always)]
