@@ -184,6 +184,18 @@ impl Assembler {
     pub fn push_with(&mut self, make: impl FnOnce(&mut Vertex), emit: &mut impl FnMut(Primitive<'_>)) {
         let i = self.count;
         self.count += 1;
+        if self.mode == Mode::Triangles {
+            // The commonest mode on its own: only the slots it reads are
+            // looked up (all four were, for every vertex).
+            make(&mut self.ring[i % 4]);
+            if i % 3 == 2 {
+                let ring = &self.ring;
+                let (p1, p0, v) = (&ring[(i + 2) % 4], &ring[(i + 3) % 4], &ring[i % 4]);
+                let flat = if self.flat_first { p1 } else { v };
+                emit(triangle([p1, p0, v], flat, [p1.edge, p0.edge, v.edge]));
+            }
+            return;
+        }
         let slot = &mut self.ring[i % 4];
         make(slot);
         // Only loops, fans and polygons go back to their first vertex.
@@ -209,7 +221,6 @@ impl Assembler {
                 flat: line_flat,
                 restart: false,
             }),
-            Mode::Triangles if i % 3 == 2 => emit(triangle([p1, p0, v], tri_flat, [p1.edge, p0.edge, v.edge])),
             Mode::TriangleStrip if i >= 2 => {
                 let order = if i.is_multiple_of(2) { [p1, p0, v] } else { [p0, p1, v] };
                 emit(triangle(order, tri_flat, [true; 3]));
