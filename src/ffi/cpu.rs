@@ -14,6 +14,7 @@ pub fn install() {
         if std::arch::is_x86_feature_detected!("avx2") {
             crate::pipeline::fragment::install_wide_spans(avx2::picker());
             crate::pipeline::texture::install_wide_trilinear(avx2::trilinear_kernel());
+            crate::pipeline::vertex_batch::install_wide_lanes(avx2::batch_lanes());
         }
     });
 }
@@ -27,7 +28,10 @@ fn baseline_only() -> bool {
 mod avx2 {
     use crate::pipeline::fragment::{FragmentSetup, Span, SpanFn, Targets, WideSpanPicker};
     use crate::pipeline::fragment_avx2::{self, Avx2Entry};
+    use crate::pipeline::light::MaterialProducts;
     use crate::pipeline::texture::{self, Trilinear, TrilinearFn};
+    use crate::pipeline::transform::VertexSetup;
+    use crate::pipeline::vertex_batch::{self, LanesFn, VertexBatch};
     use wide::f32x8;
 
     /// The AVX2 span functions. Only [`picker`] hands them out, and only
@@ -66,18 +70,37 @@ mod avx2 {
     pub(super) fn trilinear_kernel() -> TrilinearFn {
         trilinear
     }
+
+    fn lanes(batch: &mut VertexBatch, setup: &VertexSetup, products: Option<&MaterialProducts>) {
+        // SAFETY: only reachable through `batch_lanes`, whose callers first
+        // check that the CPU has AVX2.
+        unsafe { vertex_batch::lanes_avx2(batch, setup, products) }
+    }
+
+    /// The vertex batch's lanes in AVX2; call only when the CPU has AVX2.
+    pub(super) fn batch_lanes() -> LanesFn {
+        lanes
+    }
 }
 
 #[cfg(all(test, target_arch = "x86_64"))]
 mod tests {
     use crate::abi::gl::*;
     use crate::abi::types::GLenum;
+    use crate::gl::clip_plane::UserPlanes;
+    use crate::gl::lighting::Lighting;
     use crate::gl::texture::{BaseFormat, Target, TexImage, TextureObject};
+    use crate::pipeline::Vertex;
     use crate::pipeline::fragment::{
         DepthTest, DrawTargets, FragmentSetup, Lerp, SharedTexture, Span, SpanInterpolation, Targets,
         select_span_fn_with,
     };
+    use crate::pipeline::options::{LightingMode, Quality, RenderOptions, Specular};
+    use crate::pipeline::raster::ViewportMap;
     use crate::pipeline::texture::TextureStage;
+    use crate::pipeline::transform::{CurrentAttribs, VertexSetup};
+    use crate::pipeline::vertex_batch::{CAPACITY, VertexBatch};
+    use glam::{Mat4, Quat, Vec3, Vec4};
     use wide::f32x8;
 
     /// A 2D RGBA texture of `size` texels with all its mipmaps, pseudo-random
@@ -439,5 +462,242 @@ mod tests {
                 "case {case}: {f:?} {shading:?} secondary {secondary} two {two} {s:?}"
             );
         }
+    }
+
+    /// Random batches of vertices through the baseline and the AVX2 lane
+    /// code: every value the lanes compute and every vertex written have
+    /// the same bits. Lit by 1–8 lights (directional or positional,
+    /// attenuated or not, spots), local or infinite viewer, one face or
+    /// two, separate specular, Blinn or Phong highlights, fast or exact
+    /// powers, shininess 0 now and then, per-pixel shading, normals
+    /// rescaled, normalised or neither; and unlit. As points now and then,
+    /// and two batches in a row on one batch (its powers remembered).
+    #[test]
+    fn avx2_batch_lanes_compute_the_baseline_bits() {
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            eprintln!("no AVX2 on this CPU: nothing to compare");
+            return;
+        }
+        let wide = super::avx2::batch_lanes();
+        let mut rng = Rng(0x5851_f42d);
+        for case in 0..2500u32 {
+            let (lighting, options) = random_lighting(&mut rng, !case.is_multiple_of(5));
+            let setup = random_vertex_setup(&mut rng, &lighting, &options);
+            let points = rng.next().is_multiple_of(4);
+            let count = 4 + rng.next() as usize % 125;
+            let mut vertices: Vec<(Vec4, CurrentAttribs)> = Vec::new();
+            for _ in 0..count {
+                // A third are vertices again, as meshes of triangles send them.
+                if !vertices.is_empty() && rng.next().is_multiple_of(3) {
+                    let again = vertices[rng.next() as usize % vertices.len()];
+                    vertices.push(again);
+                    continue;
+                }
+                let w = rng.pick(&[1.0, 1.0, 1.0, 0.0, -0.5, 2.0, 1e-30]);
+                let object = Vec4::new(rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), w);
+                let normal = match rng.next() % 8 {
+                    0 => Vec3::ZERO,
+                    1 => Vec3::new(rng.range(-50.0, 50.0), 0.0, rng.range(-1.0, 1.0)),
+                    _ => Vec3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)),
+                };
+                let color = if rng.next().is_multiple_of(50) {
+                    Vec4::new(f32::NAN, 0.5, -0.0, 2.0)
+                } else {
+                    Vec4::new(
+                        rng.range(-0.5, 1.5),
+                        rng.range(-0.5, 1.5),
+                        rng.range(-0.5, 1.5),
+                        rng.range(0.0, 1.0),
+                    )
+                };
+                let current = CurrentAttribs {
+                    color,
+                    normal,
+                    ..CurrentAttribs::default()
+                };
+                vertices.push((object, current));
+            }
+            let split = rng.next() as usize % vertices.len();
+            let run = |wide| {
+                let mut batch = VertexBatch::new();
+                let mut seen = Vec::new();
+                for part in [&vertices[..split], &vertices[split..]] {
+                    for chunk in part.chunks(CAPACITY) {
+                        batch.start(&setup, points);
+                        for (object, current) in chunk {
+                            batch.push(*object, current, None);
+                        }
+                        batch.process_with(&setup, &lighting, None, wide);
+                        seen.push(format!("{:?}", batch.lane_bits()));
+                        seen.push(format!(
+                            "{} {}",
+                            batch.points_outside(false),
+                            batch.points_outside(true)
+                        ));
+                        for i in 0..batch.len() {
+                            let mut v = Vertex::default();
+                            batch.write(&setup, &lighting, None, i, &mut v);
+                            seen.push(format!("{v:?}"));
+                        }
+                        batch.finish();
+                    }
+                }
+                seen
+            };
+            let want = run(None);
+            let got = run(Some(wide));
+            if let Some(i) = (0..want.len()).find(|&i| want.get(i) != got.get(i)) {
+                panic!(
+                    "case {case} ({} vertices, points {points}): {:?}\nwant {}\ngot  {}",
+                    vertices.len(),
+                    setup.lighting,
+                    want[i],
+                    got[i]
+                );
+            }
+            assert_eq!(got.len(), want.len());
+        }
+    }
+
+    /// Lights and materials at random (lit or not), and the options.
+    fn random_lighting(rng: &mut Rng, lit: bool) -> (Lighting, RenderOptions) {
+        let mut l = Lighting {
+            enabled: lit,
+            normalize: rng.next().is_multiple_of(3),
+            rescale_normal: rng.next().is_multiple_of(3),
+            ..Lighting::default()
+        };
+        let color = |rng: &mut Rng| {
+            Vec4::new(
+                rng.range(0.0, 1.0),
+                rng.range(0.0, 1.0),
+                rng.range(0.0, 1.0),
+                rng.range(0.0, 1.0),
+            )
+        };
+        l.model.ambient = color(rng);
+        l.model.local_viewer = rng.next().is_multiple_of(2);
+        l.model.two_side = rng.next().is_multiple_of(2);
+        l.model.separate_specular = rng.next().is_multiple_of(2);
+        let count = 1 + rng.next() as usize % 8;
+        for light in l.lights.iter_mut().take(count) {
+            light.enabled = true;
+            light.ambient = color(rng);
+            light.diffuse = color(rng);
+            light.specular = if rng.next().is_multiple_of(5) {
+                Vec4::ZERO
+            } else {
+                color(rng)
+            };
+            light.position = Vec4::new(
+                rng.range(-3.0, 3.0),
+                rng.range(-3.0, 3.0),
+                rng.range(-1.0, 4.0),
+                rng.pick(&[0.0, 1.0]),
+            );
+            if rng.next().is_multiple_of(2) {
+                light.spot_cutoff = rng.range(5.0, 90.0);
+                light.spot_direction = Vec3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0));
+                let any = rng.range(0.0, 128.0);
+                light.spot_exponent = rng.pick(&[0.0, 1.0, 7.5, 40.0, 128.0, any]);
+            }
+            if rng.next().is_multiple_of(2) {
+                light.attenuation = [rng.range(0.0, 2.0), rng.range(0.0, 1.0), rng.range(0.0, 0.5)];
+            }
+        }
+        for m in &mut l.material {
+            m.ambient = color(rng);
+            m.diffuse = color(rng);
+            m.specular = if rng.next().is_multiple_of(6) {
+                Vec4::ZERO
+            } else {
+                color(rng)
+            };
+            m.emission = color(rng) * 0.3;
+            let any = rng.range(0.0, 128.0);
+            m.shininess = rng.pick(&[0.0, 1.0, 10.0, 64.5, 128.0, any]);
+        }
+        let options = RenderOptions {
+            quality: rng.pick(&[Quality::Conformant, Quality::Fast]),
+            shading: rng.pick(&[LightingMode::Gouraud, LightingMode::Phong]),
+            specular: rng.pick(&[Specular::Blinn, Specular::Phong]),
+        };
+        (l, options)
+    }
+
+    /// A modelview of scales (uniform or not), a rotation and a step back,
+    /// a perspective or orthographic projection, a viewport and a guard
+    /// band at random.
+    fn random_vertex_setup(rng: &mut Rng, lighting: &Lighting, options: &RenderOptions) -> VertexSetup {
+        let scale = if rng.next().is_multiple_of(2) {
+            Vec3::splat(rng.range(0.3, 3.0))
+        } else {
+            Vec3::new(rng.range(0.3, 3.0), rng.range(0.3, 3.0), rng.range(0.3, 3.0))
+        };
+        let axis = Vec3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(0.1, 1.0)).normalize();
+        let rotation = Quat::from_axis_angle(axis, rng.range(-3.0, 3.0));
+        let step = Vec3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), -rng.range(1.0, 8.0));
+        let modelview = Mat4::from_scale_rotation_translation(scale, rotation, step);
+        // glOrtho's and glFrustum's matrices (column by column).
+        let (near, far) = (rng.range(0.1, 2.0), rng.range(5.0, 50.0));
+        let projection = if rng.next().is_multiple_of(3) {
+            let (sx, sy, d) = (rng.range(0.2, 1.0), rng.range(0.2, 1.0), far - near);
+            Mat4::from_cols_array(&[
+                sx,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                sy,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                -2.0 / d,
+                0.0,
+                0.0,
+                0.0,
+                -(far + near) / d,
+                1.0,
+            ])
+        } else {
+            let (fx, fy, d) = (rng.range(0.5, 3.0), rng.range(0.5, 3.0), near - far);
+            Mat4::from_cols_array(&[
+                fx,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                fy,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                (far + near) / d,
+                -1.0,
+                0.0,
+                0.0,
+                2.0 * far * near / d,
+                0.0,
+            ])
+        };
+        let viewport = ViewportMap {
+            ox: rng.range(0.0, 200.0),
+            oy: rng.range(0.0, 200.0),
+            sx: rng.range(1.0, 200.0),
+            sy: rng.range(1.0, 200.0),
+            oz: 0.5,
+            sz: rng.range(0.0, 0.5),
+        };
+        let guard = (rng.range(1.0, 8.0), rng.range(1.0, 8.0));
+        VertexSetup::new(
+            &modelview,
+            &projection,
+            lighting,
+            viewport,
+            guard,
+            UserPlanes::default(),
+            options,
+        )
     }
 }

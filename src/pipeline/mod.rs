@@ -33,6 +33,7 @@ pub mod fragment;
 #[cfg(target_arch = "x86_64")]
 pub mod fragment_avx2;
 pub mod fragment_stages;
+pub mod lanes;
 pub mod light;
 pub mod options;
 pub mod per_pixel;

@@ -24,8 +24,14 @@
 //! it when it is full, at `glEnd`, and before anything the vertex stage
 //! reads changes between `glBegin` and `glEnd` (a `glMaterial`).
 
+use std::sync::OnceLock;
+
 use glam::{Mat3, Mat4, Vec3, Vec4};
 use wide::f32x8;
+
+#[cfg(target_arch = "x86_64")]
+use super::lanes::Array8;
+use super::lanes::Lane;
 
 use super::light::{FaceProducts, LightSetup, MaterialProducts, Placement, clamp_unit};
 use super::options::Specular;
@@ -48,6 +54,32 @@ const LANES: usize = 8;
 pub const SCALAR_BELOW: usize = 4;
 
 type Lanes = [f32; CAPACITY];
+
+/// The batch's lane work ([`VertexBatch::process_with`]) compiled for a
+/// wider instruction set than the baseline target's: the batch, its
+/// set-up, and the products of the set-up's lighting when it is lit.
+pub type LanesFn = fn(&mut VertexBatch, &VertexSetup, Option<&MaterialProducts>);
+
+/// The lane work the FFI layer installs once it knows what the CPU has.
+static WIDE_LANES: OnceLock<LanesFn> = OnceLock::new();
+
+/// Makes [`VertexBatch::process`] run the lanes with `lanes`, for the rest
+/// of the process (the first installed stays).
+pub fn install_wide_lanes(lanes: LanesFn) {
+    let _ = WIDE_LANES.get_or_init(|| lanes);
+}
+
+/// The lane work in AVX2: the same code as the baseline's, on [`Array8`]
+/// lanes, which compile to one 256-bit register per operation here.
+///
+/// # Safety
+///
+/// The CPU must have AVX2 (the FFI layer checks before it installs this).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+pub fn lanes_avx2(batch: &mut VertexBatch, setup: &VertexSetup, products: Option<&MaterialProducts>) {
+    batch.lanes::<Array8>(setup, products);
+}
 
 /// One vertex in the order the assembler takes them: a lane of the batch
 /// (a vertex to process, or the same element of a `glDrawElements` again),
@@ -283,6 +315,18 @@ impl VertexBatch {
     /// gives each. `products` are the material products of the current
     /// lights and materials (made here if `None`).
     pub fn process(&mut self, setup: &VertexSetup, lighting: &Lighting, products: Option<&MaterialProducts>) {
+        self.process_with(setup, lighting, products, WIDE_LANES.get().copied());
+    }
+
+    /// [`Self::process`] with the lane code of `wide` (`None`: the
+    /// baseline target's).
+    pub fn process_with(
+        &mut self,
+        setup: &VertexSetup,
+        lighting: &Lighting,
+        products: Option<&MaterialProducts>,
+        wide: Option<LanesFn>,
+    ) {
         self.scalar = self.lanes < SCALAR_BELOW;
         self.outside_xy = 0;
         self.outside_z = 0;
@@ -290,21 +334,34 @@ impl VertexBatch {
             return;
         }
         self.plain_unit0 = setup.tex_mask == 1 && setup.tex_units[0] == UnitCoords::default();
-        if let Some(light) = &setup.lighting {
-            let made;
-            let p = match products {
-                Some(p) => p,
-                None => {
-                    made = MaterialProducts::new(light, lighting);
-                    &made
-                }
-            };
+        let made;
+        let p = match (&setup.lighting, products) {
+            (None, _) => None,
+            (Some(_), Some(p)) => Some(p),
+            (Some(light), None) => {
+                made = MaterialProducts::new(light, lighting);
+                Some(&made)
+            }
+        };
+        if let (Some(light), Some(p)) = (&setup.lighting, p) {
             self.two_faces = p.back.is_some();
             self.pow_memo.keep_for(light);
-            self.light_lanes(setup, light, p);
+        }
+        match wide {
+            Some(lanes) => lanes(self, setup, p),
+            None => self.lanes::<f32x8>(setup, p),
+        }
+    }
+
+    /// The lanes' work of [`Self::process_with`], built for the lane type
+    /// `F` (`products`: those of `setup`'s lighting, when it is lit).
+    #[inline(always)]
+    fn lanes<F: Lane>(&mut self, setup: &VertexSetup, products: Option<&MaterialProducts>) {
+        if let (Some(light), Some(p)) = (&setup.lighting, products) {
+            self.light_lanes::<F>(setup, light, p);
         } else {
             for start in (0..self.lanes).step_by(LANES) {
-                let clip = transform(&setup.mvp, load::<4>(&self.object, start));
+                let clip = transform(&setup.mvp, load::<F, 4>(&self.object, start));
                 store(&mut self.clip, start, clip);
                 self.window_lanes(setup, start, clip);
             }
@@ -317,15 +374,15 @@ impl VertexBatch {
     /// by 256 is exact in single precision as in double, and rounding it to
     /// the nearest integer, ties to even, gives the same integer).
     #[inline(always)]
-    fn window_lanes(&mut self, setup: &VertexSetup, start: usize, [x, y, z, w]: [f32x8; 4]) {
-        let max = f32x8::splat(f32::MAX);
+    fn window_lanes<F: Lane>(&mut self, setup: &VertexSetup, start: usize, [x, y, z, w]: [F; 4]) {
+        let max = F::splat(f32::MAX);
         // (guard · w).min(f32::MAX): ∞ and NaN become the maximum.
         let bound = |g: f32| {
-            let b = f32x8::splat(g) * w;
+            let b = F::splat(g) * w;
             b.simd_lt(max).bitselect(b, max)
         };
-        let inside = w.simd_gt(f32x8::ZERO)
-            & w.simd_lt(f32x8::splat(f32::INFINITY))
+        let inside = w.simd_gt(F::ZERO)
+            & w.simd_lt(F::splat(f32::INFINITY))
             & z.abs().simd_le(w)
             & x.abs().simd_le(bound(setup.guard.0))
             & y.abs().simd_le(bound(setup.guard.1));
@@ -333,7 +390,7 @@ impl VertexBatch {
         // point, with the same comparisons: where one fails, so does it.
         let xy_in = x.abs().simd_le(w) & y.abs().simd_le(w);
         let z_in = z.abs().simd_le(w);
-        let lanes = |m: f32x8| u64::from(!(m.to_bitmask() as u8)) << start;
+        let lanes = |m: F| u64::from(!(m.to_bitmask() as u8)) << start;
         self.outside_xy |= lanes(xy_in);
         self.outside_z |= lanes(z_in);
         let bits = inside.to_bitmask();
@@ -348,19 +405,19 @@ impl VertexBatch {
             return;
         }
         let vp = &setup.viewport;
-        let inv_w = f32x8::ONE / w;
-        let z01 = f32x8::splat(vp.oz) + f32x8::splat(vp.sz) * (z * inv_w);
-        let wx = f32x8::splat(vp.ox) + f32x8::splat(vp.sx) * (x * inv_w);
-        let wy = f32x8::splat(vp.oy) + f32x8::splat(vp.sy) * (y * inv_w);
-        let wz = z01 * f32x8::splat(DEPTH_MAX as f32);
+        let inv_w = F::ONE / w;
+        let z01 = F::splat(vp.oz) + F::splat(vp.sz) * (z * inv_w);
+        let wx = F::splat(vp.ox) + F::splat(vp.sx) * (x * inv_w);
+        let wy = F::splat(vp.oy) + F::splat(vp.sy) * (y * inv_w);
+        let wz = z01 * F::splat(DEPTH_MAX as f32);
         store(&mut self.window, start, [wx, wy, wz, inv_w]);
-        let grid = f32x8::splat((1u32 << SUBPIXEL_BITS) as f32);
-        let limit = f32x8::splat((1u32 << 30) as f32);
+        let grid = F::splat((1u32 << SUBPIXEL_BITS) as f32);
+        let limit = F::splat((1u32 << 30) as f32);
         for (axis, v) in [wx, wy].into_iter().enumerate() {
             let t = v * grid;
             let t = t.simd_lt(-limit).bitselect(-limit, t);
             let t = t.simd_gt(limit).bitselect(limit, t);
-            self.snap[axis][start..start + LANES].copy_from_slice(&t.round_int().to_array());
+            self.snap[axis][start..start + LANES].copy_from_slice(&t.round_int());
         }
     }
 
@@ -397,15 +454,16 @@ impl VertexBatch {
     /// Transforms and lights the batch's lanes, eight at a time. One loop
     /// over the chunks here, so that what every chunk splats of the
     /// matrices and the state is splatted once.
-    fn light_lanes(&mut self, setup: &VertexSetup, light: &LightSetup, p: &MaterialProducts) {
+    #[inline(always)]
+    fn light_lanes<F: Lane>(&mut self, setup: &VertexSetup, light: &LightSetup, p: &MaterialProducts) {
         for start in (0..self.lanes).step_by(LANES) {
-            self.light_chunk(setup, light, p, start, (self.lanes - start).min(LANES));
+            self.light_chunk::<F>(setup, light, p, start, (self.lanes - start).min(LANES));
         }
     }
 
     /// Transforms and lights lanes `start..start + valid`.
     #[inline(always)]
-    fn light_chunk(
+    fn light_chunk<F: Lane>(
         &mut self,
         setup: &VertexSetup,
         light: &LightSetup,
@@ -413,14 +471,14 @@ impl VertexBatch {
         start: usize,
         valid: usize,
     ) {
-        let o = load::<4>(&self.object, start);
+        let o = load::<F, 4>(&self.object, start);
         let clip = transform(&setup.mvp, o);
         store(&mut self.clip, start, clip);
         self.window_lanes(setup, start, clip);
         let eye = if light.needs_eye_position {
             let [x, y, z, w] = transform(&setup.modelview, o);
             // Divided only where w is neither 0 nor 1 (NaN included).
-            let divide = w.simd_ne(f32x8::ZERO) & w.simd_ne(f32x8::ONE);
+            let divide = w.simd_ne(F::ZERO) & w.simd_ne(F::ONE);
             V3 {
                 x: divide.bitselect(x / w, x),
                 y: divide.bitselect(y / w, y),
@@ -586,35 +644,37 @@ fn low_bits(n: usize) -> u64 {
 
 /// Eight vectors of three components.
 #[derive(Clone, Copy)]
-struct V3 {
-    x: f32x8,
-    y: f32x8,
-    z: f32x8,
+struct V3<F> {
+    x: F,
+    y: F,
+    z: F,
 }
 
-impl V3 {
-    fn splat(v: Vec3) -> V3 {
+impl<F: Lane> V3<F> {
+    #[inline(always)]
+    fn splat(v: Vec3) -> V3<F> {
         V3 {
-            x: f32x8::splat(v.x),
-            y: f32x8::splat(v.y),
-            z: f32x8::splat(v.z),
+            x: F::splat(v.x),
+            y: F::splat(v.y),
+            z: F::splat(v.z),
         }
     }
 
-    fn load(a: &[Lanes; 3], start: usize) -> V3 {
-        let [x, y, z] = load::<3>(a, start);
+    #[inline(always)]
+    fn load(a: &[Lanes; 3], start: usize) -> V3<F> {
+        let [x, y, z] = load::<F, 3>(a, start);
         V3 { x, y, z }
     }
 
     /// (x·x' + y·y') + z·z', as `Vec3::dot`.
     #[inline(always)]
-    fn dot(self, o: V3) -> f32x8 {
+    fn dot(self, o: V3<F>) -> F {
         self.x * o.x + self.y * o.y + self.z * o.z
     }
 
     /// Each component times `s`, as `Vec3 * f32`.
     #[inline(always)]
-    fn scale(self, s: f32x8) -> V3 {
+    fn scale(self, s: F) -> V3<F> {
         V3 {
             x: self.x * s,
             y: self.y * s,
@@ -624,7 +684,7 @@ impl V3 {
 
     /// `a` in the lanes of `mask`, `b` in the others.
     #[inline(always)]
-    fn select(mask: f32x8, a: V3, b: V3) -> V3 {
+    fn select(mask: F, a: V3<F>, b: V3<F>) -> V3<F> {
         V3 {
             x: mask.bitselect(a.x, b.x),
             y: mask.bitselect(a.y, b.y),
@@ -633,10 +693,10 @@ impl V3 {
     }
 }
 
-impl std::ops::Add for V3 {
-    type Output = V3;
+impl<F: Lane> std::ops::Add for V3<F> {
+    type Output = V3<F>;
     #[inline(always)]
-    fn add(self, o: V3) -> V3 {
+    fn add(self, o: V3<F>) -> V3<F> {
         V3 {
             x: self.x + o.x,
             y: self.y + o.y,
@@ -645,10 +705,10 @@ impl std::ops::Add for V3 {
     }
 }
 
-impl std::ops::Sub for V3 {
-    type Output = V3;
+impl<F: Lane> std::ops::Sub for V3<F> {
+    type Output = V3<F>;
     #[inline(always)]
-    fn sub(self, o: V3) -> V3 {
+    fn sub(self, o: V3<F>) -> V3<F> {
         V3 {
             x: self.x - o.x,
             y: self.y - o.y,
@@ -657,10 +717,10 @@ impl std::ops::Sub for V3 {
     }
 }
 
-impl std::ops::Mul for V3 {
-    type Output = V3;
+impl<F: Lane> std::ops::Mul for V3<F> {
+    type Output = V3<F>;
     #[inline(always)]
-    fn mul(self, o: V3) -> V3 {
+    fn mul(self, o: V3<F>) -> V3<F> {
         V3 {
             x: self.x * o.x,
             y: self.y * o.y,
@@ -669,11 +729,11 @@ impl std::ops::Mul for V3 {
     }
 }
 
-impl std::ops::Neg for V3 {
-    type Output = V3;
+impl<F: Lane> std::ops::Neg for V3<F> {
+    type Output = V3<F>;
     /// A sign flip, as the scalar negation (−0 stays distinct from 0).
     #[inline(always)]
-    fn neg(self) -> V3 {
+    fn neg(self) -> V3<F> {
         V3 {
             x: -self.x,
             y: -self.y,
@@ -683,33 +743,67 @@ impl std::ops::Neg for V3 {
 }
 
 #[inline(always)]
-fn load<const N: usize>(a: &[Lanes; N], start: usize) -> [f32x8; N] {
-    std::array::from_fn(|c| {
+fn load<F: Lane, const N: usize>(a: &[Lanes; N], start: usize) -> [F; N] {
+    // A loop rather than `array::from_fn`, whose closure is not inlined
+    // into the AVX2 build.
+    let mut out = [F::ZERO; N];
+    for (o, c) in out.iter_mut().zip(a) {
         let mut v = [0.0; LANES];
-        v.copy_from_slice(&a[c][start..start + LANES]);
-        f32x8::new(v)
-    })
+        v.copy_from_slice(&c[start..start + LANES]);
+        *o = F::new(v);
+    }
+    out
 }
 
 #[inline(always)]
-fn store<const N: usize>(a: &mut [Lanes; N], start: usize, v: [f32x8; N]) {
+fn store<F: Lane, const N: usize>(a: &mut [Lanes; N], start: usize, v: [F; N]) {
     for (c, v) in a.iter_mut().zip(v) {
         c[start..start + LANES].copy_from_slice(&v.to_array());
+    }
+}
+
+/// A matrix column splat across the lanes.
+struct V4<F> {
+    x: F,
+    y: F,
+    z: F,
+    w: F,
+}
+
+impl<F: Lane> V4<F> {
+    #[inline(always)]
+    fn splat(v: Vec4) -> V4<F> {
+        V4 {
+            x: F::splat(v.x),
+            y: F::splat(v.y),
+            z: F::splat(v.z),
+            w: F::splat(v.w),
+        }
     }
 }
 
 /// `m * v` for eight vectors, in the order of glam's `Mat4 * Vec4`:
 /// ((x-column·x + y-column·y) + z-column·z) + w-column·w.
 #[inline(always)]
-fn transform(m: &Mat4, [x, y, z, w]: [f32x8; 4]) -> [f32x8; 4] {
-    let cols = [m.x_axis, m.y_axis, m.z_axis, m.w_axis].map(|c| c.to_array().map(f32x8::splat));
-    std::array::from_fn(|r| cols[0][r] * x + cols[1][r] * y + cols[2][r] * z + cols[3][r] * w)
+fn transform<F: Lane>(m: &Mat4, [x, y, z, w]: [F; 4]) -> [F; 4] {
+    let (a, b, c, d) = (
+        V4::<F>::splat(m.x_axis),
+        V4::<F>::splat(m.y_axis),
+        V4::<F>::splat(m.z_axis),
+        V4::<F>::splat(m.w_axis),
+    );
+    [
+        a.x * x + b.x * y + c.x * z + d.x * w,
+        a.y * x + b.y * y + c.y * z + d.y * w,
+        a.z * x + b.z * y + c.z * z + d.z * w,
+        a.w * x + b.w * y + c.w * z + d.w * w,
+    ]
 }
 
 /// `m * v` for eight vectors, as glam's `Mat3 * Vec3`.
 #[inline(always)]
-fn transform3(m: &Mat3, v: V3) -> V3 {
-    let c = |a: Vec3| V3::splat(a);
+fn transform3<F: Lane>(m: &Mat3, v: V3<F>) -> V3<F> {
+    let c = |a: Vec3| V3::<F>::splat(a);
     let (a, b, d) = (c(m.x_axis), c(m.y_axis), c(m.z_axis));
     V3 {
         x: a.x * v.x + b.x * v.y + d.x * v.z,
@@ -720,11 +814,11 @@ fn transform3(m: &Mat3, v: V3) -> V3 {
 
 /// The normal as the lighting equation sees it (`VertexSetup::eye_normal`).
 #[inline(always)]
-fn eye_normal(setup: &VertexSetup, normal: V3) -> V3 {
+fn eye_normal<F: Lane>(setup: &VertexSetup, normal: V3<F>) -> V3<F> {
     let n = transform3(&setup.normal_matrix, normal);
     match setup.normal_scaling {
         NormalScaling::None => n,
-        NormalScaling::Rescale(f) => n.scale(f32x8::splat(f)),
+        NormalScaling::Rescale(f) => n.scale(F::splat(f)),
         NormalScaling::Normalize => {
             let len2 = n.dot(n);
             let len = len2.sqrt();
@@ -733,7 +827,7 @@ fn eye_normal(setup: &VertexSetup, normal: V3) -> V3 {
                 y: n.y / len,
                 z: n.z / len,
             };
-            V3::select(len2.simd_gt(f32x8::ZERO), divided, n)
+            V3::select(len2.simd_gt(F::ZERO), divided, n)
         }
     }
 }
@@ -741,10 +835,10 @@ fn eye_normal(setup: &VertexSetup, normal: V3) -> V3 {
 /// `v` scaled to unit length where it is not zero (the equation's
 /// `normalized`: times the reciprocal of the length).
 #[inline(always)]
-fn normalized(v: V3) -> V3 {
+fn normalized<F: Lane>(v: V3<F>) -> V3<F> {
     let len2 = v.dot(v);
-    let inv = f32x8::ONE / len2.sqrt();
-    V3::select(len2.simd_gt(f32x8::ZERO), v.scale(inv), v)
+    let inv = F::ONE / len2.sqrt();
+    V3::select(len2.simd_gt(F::ZERO), v.scale(inv), v)
 }
 
 /// max(v, 0), NaN to 0, as the equation's `max0`.
@@ -757,10 +851,10 @@ fn max0(v: f32) -> f32 {
 /// `valid`, zero elsewhere: per lane, the function the scalar path calls
 /// (or the value it gave for the same bits).
 #[inline(always)]
-fn pow_lanes(memo: &mut PowMemo, light: &LightSetup, x: f32x8, e: f32, mask: f32x8, valid: usize) -> f32x8 {
+fn pow_lanes<F: Lane>(memo: &mut PowMemo, light: &LightSetup, x: F, e: f32, mask: F, valid: usize) -> F {
     let bits = mask.to_bitmask();
     if bits == 0 {
-        return f32x8::ZERO;
+        return F::ZERO;
     }
     let xs = x.to_array();
     let mut out = [0.0; LANES];
@@ -771,7 +865,7 @@ fn pow_lanes(memo: &mut PowMemo, light: &LightSetup, x: f32x8, e: f32, mask: f32
         out[i] = memo.pow(light, max0(xs[i]), e);
         todo &= todo - 1;
     }
-    f32x8::new(out)
+    F::new(out)
 }
 
 /// Slots of [`PowMemo`] (a power of two).
@@ -824,25 +918,25 @@ impl PowMemo {
 
 /// Colour clamping as `clamp_unit`: to [0, 1], NaN to 1 (−0 stays −0).
 #[inline(always)]
-fn clamp8(v: f32x8) -> f32x8 {
-    let r = v.simd_lt(f32x8::ZERO).bitselect(f32x8::ZERO, v);
-    let r = r.simd_gt(f32x8::ONE).bitselect(f32x8::ONE, r);
-    v.is_nan().bitselect(f32x8::ONE, r)
+fn clamp8<F: Lane>(v: F) -> F {
+    let r = v.simd_lt(F::ZERO).bitselect(F::ZERO, v);
+    let r = r.simd_gt(F::ONE).bitselect(F::ONE, r);
+    v.is_nan().bitselect(F::ONE, r)
 }
 
 /// One face lit for eight vertices: the primary colour (with the
 /// material's alpha) and the secondary colour, clamped, as
 /// `LightSetup::shade_products`. Each step mirrors `LightSetup::equation`.
 #[inline(always)]
-fn shade(
+fn shade<F: Lane>(
     light: &LightSetup,
     p: &FaceProducts<f32>,
-    eye: V3,
-    n: V3,
+    eye: V3<F>,
+    n: V3<F>,
     valid: usize,
     memo: &mut PowMemo,
-) -> ([f32x8; 4], [f32x8; 4]) {
-    let zero = f32x8::ZERO;
+) -> ([F; 4], [F; 4]) {
+    let zero = F::ZERO;
     let mut color = V3::splat(p.base);
     let mut specular_sum = V3::splat(Vec3::ZERO);
     let to_eye = if light.local_viewer {
@@ -856,16 +950,16 @@ fn shade(
             Placement::Directional {
                 to_light,
                 half_infinite,
-            } => (V3::splat(to_light), f32x8::ONE, Some(half_infinite)),
+            } => (V3::splat(to_light), F::ONE, Some(half_infinite)),
             Placement::Positional { position, attenuation } => {
                 let d_vec = V3::splat(position) - eye;
                 let d = d_vec.dot(d_vec).sqrt();
-                let to_light = V3::select(d.simd_gt(zero), d_vec.scale(f32x8::ONE / d), d_vec);
+                let to_light = V3::select(d.simd_gt(zero), d_vec.scale(F::ONE / d), d_vec);
                 let att = match attenuation {
-                    None => f32x8::ONE,
+                    None => F::ONE,
                     Some([k0, k1, k2]) => {
-                        let (k0, k1, k2) = (f32x8::splat(k0), f32x8::splat(k1), f32x8::splat(k2));
-                        f32x8::ONE / (k0 + k1 * d + k2 * d * d)
+                        let (k0, k1, k2) = (F::splat(k0), F::splat(k1), F::splat(k2));
+                        F::ONE / (k0 + k1 * d + k2 * d * d)
                     }
                 };
                 (to_light, att, None)
@@ -873,7 +967,7 @@ fn shade(
         };
         if let Some(spot) = &l.spot {
             let cos = (-to_light).dot(V3::splat(spot.direction));
-            let inside = cos.simd_gt(f32x8::splat(spot.cos_cutoff));
+            let inside = cos.simd_gt(F::splat(spot.cos_cutoff));
             factor *= pow_lanes(memo, light, cos, spot.exponent, inside, valid);
         }
         // The scalar path skips a light whose factor is 0 (NaN is not).
@@ -916,10 +1010,15 @@ fn shade(
         }
         color = V3::select(active, color + term.scale(factor), color);
     }
-    let alpha = f32x8::splat(p.alpha);
+    let alpha = F::splat(p.alpha);
     (
-        [color.x, color.y, color.z, alpha].map(clamp8),
-        [specular_sum.x, specular_sum.y, specular_sum.z, zero].map(clamp8),
+        [clamp8(color.x), clamp8(color.y), clamp8(color.z), clamp8(alpha)],
+        [
+            clamp8(specular_sum.x),
+            clamp8(specular_sum.y),
+            clamp8(specular_sum.z),
+            clamp8(zero),
+        ],
     )
 }
 
@@ -1035,6 +1134,32 @@ impl VertexBatch {
         }
         self.lanes += n;
         self.len += n;
+    }
+}
+
+/// For tests comparing builds of the lane code.
+#[cfg(test)]
+impl VertexBatch {
+    /// The bits of everything the lanes computed for the batch's lanes:
+    /// clip, eye and eye-normal positions, both faces' colours, window
+    /// positions and snaps, the inside flags and the outside masks.
+    pub(crate) fn lane_bits(&self) -> Vec<u32> {
+        let n = self.lanes;
+        let mut bits = Vec::new();
+        let columns = self.clip.iter().chain(&self.eye).chain(&self.eye_normal);
+        let faces = self.primary.iter().chain(&self.specular).flatten();
+        // Any NaN counts as one (the compiler may swap the operands of a
+        // sum or a product, and with them which NaN of two comes out).
+        for c in columns.chain(faces).chain(&self.window) {
+            bits.extend(c[..n].iter().map(|v| if v.is_nan() { u32::MAX } else { v.to_bits() }));
+        }
+        for s in &self.snap {
+            bits.extend(s[..n].iter().map(|&v| v as u32));
+        }
+        bits.extend(self.inside[..n].iter().map(|&b| u32::from(b)));
+        bits.extend([self.outside_xy, self.outside_z].map(|m| (m & low_bits(n)) as u32));
+        bits.extend([self.outside_xy, self.outside_z].map(|m| ((m & low_bits(n)) >> 32) as u32));
+        bits
     }
 }
 
