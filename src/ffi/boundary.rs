@@ -433,6 +433,37 @@ pub fn attribute(name: &'static str, c: impl FnOnce() -> Compiled, immediate: im
     })
 }
 
+/// The fast path of a per-vertex command: runs `f` on the context when
+/// the calling thread owns the fast slot, a context is current there, no
+/// call into softgl is in progress, the misuse report is off and no display
+/// list is being compiled; false when it did not, or when `f` says it did
+/// nothing (the command then takes its full path, [`attribute`]).
+///
+/// Neither the re-entry flag nor the panic guard is set up: `f` must only
+/// store into the context, call nothing (so nothing can re-enter while it
+/// runs) and be unable to panic (every index bounded by a mask or a checked
+/// `get`, no arithmetic that can overflow). The guard was most of the cost:
+/// the body behind it was not inlined (a call, and the arguments stored to
+/// the stack and read back). `f` is a function, always inlined, with its
+/// argument `a`: a closure here is one function shared by every entry
+/// point that inlines its command's helper, too big to be inlined into
+/// them (a call again).
+#[inline(always)]
+pub fn quick<A>(a: A, f: fn(&mut Context, A) -> bool) -> bool {
+    let Some((p, busy)) = fast::lookup() else {
+        return false;
+    };
+    if p.is_null() || busy.load(Ordering::Relaxed) || diagnostics::enabled() {
+        return false;
+    }
+    // SAFETY: as in `enter`: `p` is this thread's current context (the fast
+    // slot this thread owns), and with no call in progress on this thread
+    // (`busy` clear) no other reference to it exists; `f` makes no call that
+    // could take one.
+    let ctx = unsafe { &mut (*p).gl };
+    ctx.lists().compiling().is_none() && f(ctx, a)
+}
+
 /// [`attribute`] while a display list is being compiled.
 #[cold]
 #[inline(never)]

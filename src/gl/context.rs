@@ -808,6 +808,25 @@ impl Context {
         self.push_vertex(object, None);
     }
 
+    /// `glVertex`'s fast path: adds the vertex to the batch of the batched
+    /// primitive being drawn, unless it would fill the batch (that vertex,
+    /// whose batch then runs, and every vertex outside a batched primitive
+    /// take [`Self::vertex`]); false when it did nothing. Only stores, no
+    /// call: the boundary's fast path ([`crate::ffi::boundary::quick`])
+    /// relies on it.
+    #[inline(always)]
+    pub fn push_vertex_quick(&mut self, object: Vec4) -> bool {
+        match self.begin.as_mut() {
+            Some(b) if b.batched && self.vertex_batch.push_unless_last(object, &self.current) => {
+                // Cannot overflow (one per vertex); wrapping, so that no
+                // overflow check could panic here.
+                b.vertices = b.vertices.wrapping_add(1);
+                true
+            }
+            _ => false,
+        }
+    }
+
     /// The vertex of element `index` of a `glDrawElements` (its attributes
     /// already set): processed once however many primitives share it.
     pub fn element_vertex(&mut self, object: Vec4, index: usize) {
@@ -1009,11 +1028,13 @@ impl Context {
         self.state.lighting.note_color(c);
     }
 
+    #[inline(always)]
     pub fn set_normal(&mut self, n: Vec3) {
         self.current.normal = n;
     }
 
     /// `glTexCoord`: unit 0's coordinates.
+    #[inline(always)]
     pub fn set_texcoord(&mut self, t: Vec4) {
         self.current.texcoord[0] = t;
     }

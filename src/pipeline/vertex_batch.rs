@@ -202,10 +202,33 @@ impl VertexBatch {
     /// batch when it [is full](Self::is_full).
     #[inline(always)]
     pub fn push(&mut self, object: Vec4, current: &CurrentAttribs, element: Option<usize>) {
-        let k = self.lanes;
-        if k >= CAPACITY || self.len >= CAPACITY {
+        if self.len >= CAPACITY {
             return;
         }
+        self.push_lane(object, current, element);
+    }
+
+    /// [`Self::push`] unless the batch is full or this vertex would fill it
+    /// (the caller would have to run the batch then): false, nothing added.
+    /// Neither panics nor calls anything (the entry points' fast path).
+    #[inline(always)]
+    pub fn push_unless_last(&mut self, object: Vec4, current: &CurrentAttribs) -> bool {
+        if self.len >= CAPACITY - 1 {
+            return false;
+        }
+        self.push_lane(object, current, None);
+        true
+    }
+
+    /// Adds a vertex to the next lane; the batch is not full. The indices
+    /// are taken modulo [`CAPACITY`] (a power of two), which changes none
+    /// (there are never more lanes than entries, and fewer entries than
+    /// [`CAPACITY`] here) and leaves no bound to check: this cannot panic.
+    #[inline(always)]
+    fn push_lane(&mut self, object: Vec4, current: &CurrentAttribs, element: Option<usize>) {
+        const MASK: usize = CAPACITY - 1;
+        const _: () = assert!(CAPACITY.is_power_of_two());
+        let k = self.lanes & MASK;
         let n = self.needs;
         for (c, v) in self.object.iter_mut().zip(object.to_array()) {
             c[k] = v;
@@ -224,14 +247,16 @@ impl VertexBatch {
         self.edge[k] = current.edge_flag;
         self.element[k] = element.unwrap_or(usize::MAX);
         if let Some(i) = element {
-            self.pending[i % CAPACITY] = k as u8;
+            self.pending[i & MASK] = k as u8;
         }
-        self.entries[self.len] = Entry::Lane(k as u8);
-        self.lanes += 1;
-        self.len += 1;
+        self.entries[self.len & MASK] = Entry::Lane(k as u8);
+        // Both are below CAPACITY here: no overflow (and no check of one).
+        self.lanes = self.lanes.wrapping_add(1);
+        self.len = self.len.wrapping_add(1);
     }
 
-    /// The attributes of lane `k` beyond its position and colour.
+    /// The attributes of lane `k` (< [`CAPACITY`]) beyond its position and
+    /// colour.
     #[inline(always)]
     fn push_more(&mut self, k: usize, current: &CurrentAttribs) {
         let n = self.needs;
@@ -247,7 +272,9 @@ impl VertexBatch {
             self.fog_coord[k] = current.fog_coord;
         }
         for u in live_units(n.units & !1) {
-            self.texcoord[u][k] = current.texcoord[u];
+            if let (Some(lanes), Some(t)) = (self.texcoord.get_mut(u), current.texcoord.get(u)) {
+                lanes[k] = *t;
+            }
         }
     }
 

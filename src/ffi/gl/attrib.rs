@@ -4,10 +4,10 @@
 use crate::abi::gl::*;
 use crate::abi::types::*;
 pub use crate::ffi::boundary::array;
-use crate::ffi::boundary::{attribute, command, command_anywhere, primitive_edge};
-use crate::gl::GlError;
+use crate::ffi::boundary::{attribute, command, command_anywhere, primitive_edge, quick};
 use crate::gl::diagnostics;
 use crate::gl::lists::{Attribute, Compiled};
+use crate::gl::{Context, GlError};
 use glam::{Vec3, Vec4};
 
 /// Signed integer colour/normal components map to [-1, 1]: (2c + 1)/(2^b − 1).
@@ -44,19 +44,46 @@ fn with_array<const N: usize>(name: &'static str, v: Option<[f32; N]>, f: fn(&'s
     }
 }
 
+// The current attributes' setters for [`quick`]: stores only.
+#[inline(always)]
+fn set_color(ctx: &mut Context, c: Vec4) -> bool {
+    ctx.set_color(c);
+    true
+}
+#[inline(always)]
+fn set_normal(ctx: &mut Context, n: Vec3) -> bool {
+    ctx.set_normal(n);
+    true
+}
+#[inline(always)]
+fn set_texcoord(ctx: &mut Context, t: Vec4) -> bool {
+    ctx.set_texcoord(t);
+    true
+}
+
 // The per-vertex helpers are inlined into each entry point: called, they
 // read back the array the entry point had just stored component by
 // component, and the load waited for the stores (a third of glColor3f).
-// The components become one vector first, in registers: captured as four
-// floats, they were stored one by one for the thread-local path and read
-// back as a vector, a load that waits for the stores to retire. Both
-// closures take the vector by value: the compiling one took it by
-// reference, and the closures' pointer (8 bytes) was copied into the
-// panic guard's frame by a 16-byte load, which waited in the same way
-// (four fifths of glVertex3f's time).
+// Each tries the command's fast path first ([`quick`]: a few tests, then
+// the stores of the attribute or of the vertex into the batch, with no
+// call); everything else (no context on the fast slot, a list being
+// compiled, the misuse report, a vertex the batch does not take) goes
+// through the full path, out of line, with the components in registers:
+// inlined, its cold paths made the entry point keep a frame and store its
+// arguments up front.
 #[inline(always)]
 pub fn vertex(name: &'static str, v: [f32; 4]) {
     let object = Vec4::new(v[0], v[1], v[2], v[3]);
+    if !quick(object, Context::push_vertex_quick) {
+        vertex_full(name, v[0], v[1], v[2], v[3]);
+    }
+}
+#[inline(never)]
+fn vertex_full(name: &'static str, x: f32, y: f32, z: f32, w: f32) {
+    // The vector is built in registers and both closures take it by value:
+    // captured by reference, the closures' pointer was copied into the
+    // panic guard's frame by a 16-byte load that waited for the stores.
+    let object = Vec4::new(x, y, z, w);
     attribute(
         name,
         move || Compiled::attribute(Attribute::Vertex, object.to_array()),
@@ -76,6 +103,13 @@ pub fn vertexv(name: &'static str, v: Option<[f32; 4]>) {
 #[inline(always)]
 pub fn color(name: &'static str, c: [f32; 4]) {
     let color = Vec4::new(c[0], c[1], c[2], c[3]);
+    if !quick(color, set_color) {
+        color_full(name, c[0], c[1], c[2], c[3]);
+    }
+}
+#[inline(never)]
+fn color_full(name: &'static str, r: f32, g: f32, b: f32, a: f32) {
+    let color = Vec4::new(r, g, b, a);
     attribute(
         name,
         move || Compiled::attribute(Attribute::Color, color.to_array()),
@@ -90,6 +124,13 @@ pub fn colorv(name: &'static str, c: Option<[f32; 4]>) {
 #[inline(always)]
 pub fn normal(name: &'static str, n: [f32; 3]) {
     let normal = Vec3::new(n[0], n[1], n[2]);
+    if !quick(normal, set_normal) {
+        normal_full(name, n[0], n[1], n[2]);
+    }
+}
+#[inline(never)]
+fn normal_full(name: &'static str, x: f32, y: f32, z: f32) {
+    let normal = Vec3::new(x, y, z);
     attribute(
         name,
         move || Compiled::Normal(normal.to_array()),
@@ -101,13 +142,23 @@ pub fn normalv(name: &'static str, n: Option<[f32; 3]>) {
     with_array(name, n, normal);
 }
 
+#[inline(always)]
 pub fn texcoord(name: &'static str, t: [f32; 4]) {
+    let coords = Vec4::from_array(t);
+    if !quick(coords, set_texcoord) {
+        texcoord_full(name, t[0], t[1], t[2], t[3]);
+    }
+}
+#[inline(never)]
+fn texcoord_full(name: &'static str, s: f32, t: f32, r: f32, q: f32) {
+    let coords = Vec4::new(s, t, r, q);
     attribute(
         name,
-        || Compiled::attribute(Attribute::TexCoord, t),
-        move |ctx| ctx.set_texcoord(Vec4::from_array(t)),
+        move || Compiled::attribute(Attribute::TexCoord, coords.to_array()),
+        move |ctx| ctx.set_texcoord(coords),
     );
 }
+#[inline(always)]
 pub fn texcoordv(name: &'static str, t: Option<[f32; 4]>) {
     with_array(name, t, texcoord);
 }
