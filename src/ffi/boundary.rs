@@ -334,6 +334,15 @@ mod fast {
             .then(|| (SLOT.context.load(Ordering::Relaxed), &SLOT.busy))
     }
 
+    /// [`lookup`] without its test of the thread pointer: where it is not
+    /// known (0), this finds the slot's context only while no thread owns
+    /// it, when the context is null.
+    #[inline(always)]
+    pub fn lookup_quick() -> Option<(*mut OsMesaContext, &'static AtomicBool)> {
+        (SLOT.owner.load(Ordering::Relaxed) == thread_pointer())
+            .then(|| (SLOT.context.load(Ordering::Relaxed), &SLOT.busy))
+    }
+
     /// Called when the calling thread's current context becomes `ctx`:
     /// keeps the slot equal to it when this thread owns the slot, and
     /// takes the slot for a context when no thread owns it.
@@ -450,10 +459,10 @@ pub fn attribute(name: &'static str, c: impl FnOnce() -> Compiled, immediate: im
 /// them (a call again).
 #[inline(always)]
 pub fn quick<A>(a: A, f: fn(&mut Context, A) -> bool) -> bool {
-    let Some((p, busy)) = fast::lookup() else {
+    let Some((p, busy)) = fast::lookup_quick() else {
         return false;
     };
-    if p.is_null() || busy.load(Ordering::Relaxed) || diagnostics::enabled() {
+    if p.is_null() || busy.load(Ordering::Relaxed) || !diagnostics::known_off() {
         return false;
     }
     // SAFETY: as in `enter`: `p` is this thread's current context (the fast

@@ -58,6 +58,14 @@ pub fn enabled() -> bool {
     }
 }
 
+/// Whether the report is known to be off (false while `SOFTGL_DEBUG` has
+/// not been read yet): one load and no call, for the entry points' fast
+/// path, which leaves the other cases to the full path.
+#[inline(always)]
+pub fn known_off() -> bool {
+    MODE.load(Ordering::Relaxed) == OFF
+}
+
 #[cold]
 fn init() -> bool {
     let on = std::env::var_os("SOFTGL_DEBUG").is_some_and(|v| !v.is_empty() && v != "0");

@@ -93,7 +93,8 @@ pub struct VertexBatch {
     // Inputs, per lane.
     object: [Lanes; 4],
     normal: [Lanes; 3],
-    color: [Lanes; 4],
+    /// Primary colours, read per vertex (never in lanes): one store each.
+    color: [Vec4; CAPACITY],
     secondary: [Vec4; CAPACITY],
     fog_coord: Lanes,
     edge: [bool; CAPACITY],
@@ -139,7 +140,7 @@ impl VertexBatch {
             needs: Needs::default(),
             object: [zero; 4],
             normal: [zero; 3],
-            color: [zero; 4],
+            color: [Vec4::ZERO; CAPACITY],
             secondary: [Vec4::ZERO; CAPACITY],
             fog_coord: zero,
             edge: [true; CAPACITY],
@@ -233,14 +234,10 @@ impl VertexBatch {
         for (c, v) in self.object.iter_mut().zip(object.to_array()) {
             c[k] = v;
         }
-        if n.color {
-            for (c, v) in self.color.iter_mut().zip(current.color.to_array()) {
-                c[k] = v;
-            }
-        }
-        if n.units & 1 != 0 {
-            self.texcoord[0][k] = current.texcoord[0];
-        }
+        // The colour and unit 0's coordinates are kept whether needed or
+        // not: one store each, no test.
+        self.color[k] = current.color;
+        self.texcoord[0][k] = current.texcoord[0];
         if n.more {
             self.push_more(k, current);
         }
@@ -507,7 +504,7 @@ impl VertexBatch {
             // What the scalar path reads of the attributes is what the
             // batch kept.
             let mut current = CurrentAttribs {
-                color: lane4(&self.color),
+                color: self.color[k],
                 secondary_color: self.secondary[k],
                 normal: lane3(&self.normal),
                 fog_coord: self.fog_coord[k],
@@ -524,7 +521,7 @@ impl VertexBatch {
         out.clip = clip;
         match &setup.lighting {
             None => {
-                out.color = [clamp_unit(lane4(&self.color)); 2];
+                out.color = [clamp_unit(self.color[k]); 2];
                 let secondary = if setup.color_sum {
                     clamp_unit(self.secondary[k])
                 } else {
@@ -553,7 +550,7 @@ impl VertexBatch {
                             Vec3::ZERO
                         },
                         normal: lane3(&self.eye_normal),
-                        color: lane4(&self.color),
+                        color: self.color[k],
                     }
                 } else {
                     EyeAttribs::default()
@@ -1037,7 +1034,9 @@ impl VertexBatch {
             normal.write(&mut self.normal, k, n, current.normal.to_array());
         }
         if needs.color {
-            color.write(&mut self.color, k, n, current.color.to_array());
+            for (j, c) in self.color[k..k + n].iter_mut().enumerate() {
+                *c = color.at(j, current.color);
+            }
         }
         if needs.secondary {
             self.secondary[k..k + n].fill(current.secondary_color);
