@@ -183,7 +183,7 @@ pub fn with_current<R>(name: &'static str, default: R, f: impl FnOnce(&mut OsMes
 #[inline(always)]
 fn with_current_holding<R>(name: &'static str, default: R, f: impl FnOnce(&mut OsMesaContext) -> R) -> R {
     if let Some((p, busy)) = fast::lookup() {
-        return enter(name, p, busy, default, f);
+        return enter::<true, R>(name, p, busy, default, f);
     }
     with_thread_local(name, default, f)
 }
@@ -194,13 +194,15 @@ fn with_current_holding<R>(name: &'static str, default: R, f: impl FnOnce(&mut O
 #[cold]
 #[inline(never)]
 fn with_thread_local<R>(name: &'static str, default: R, f: impl FnOnce(&mut OsMesaContext) -> R) -> R {
-    CURRENT.with(|slot| enter(name, slot.context.get(), &slot.busy, default, f))
+    CURRENT.with(|slot| enter::<false, R>(name, slot.context.get(), &slot.busy, default, f))
 }
 
 /// [`with_current`] once the context `p` (null when none) and the thread's
-/// re-entry flag are found.
+/// re-entry flag are found (`FAST`: those of the fast slot, whose quick
+/// context, see [`quick`], is withdrawn during the call and found again
+/// after it).
 #[inline(always)]
-fn enter<R>(
+fn enter<const FAST: bool, R>(
     name: &'static str,
     p: *mut OsMesaContext,
     busy: &AtomicBool,
@@ -216,6 +218,9 @@ fn enter<R>(
         return default;
     }
     busy.store(true, Ordering::Relaxed);
+    if FAST {
+        fast::withdraw_quick();
+    }
     // SAFETY: `p` came from Box::into_raw in OSMesaCreateContext* and is
     // registered as current on this thread, so no other thread uses it and
     // OSMesaDestroyContext clears it from this thread (and from the fast
@@ -224,6 +229,9 @@ fn enter<R>(
     let ctx = unsafe { &mut *p };
     let result = catch_unwind(AssertUnwindSafe(|| f(ctx)));
     busy.store(false, Ordering::Relaxed);
+    if FAST {
+        fast::refresh_quick();
+    }
     match result {
         Ok(r) => r,
         Err(_) => {
@@ -283,12 +291,21 @@ mod fast {
         owner: AtomicUsize,
         context: AtomicPtr<OsMesaContext>,
         busy: AtomicBool,
+        /// The context again while the per-vertex commands may take their
+        /// fast path on it (see [`super::quick`]), else null: set only at
+        /// the end of a call through the slot ([`refresh_quick`]), when
+        /// no call is in progress, the report is known to be off and no
+        /// list is being compiled; cleared as a call starts and whenever
+        /// the context changes. (`diagnostics::set_enabled`, for tests,
+        /// applies to the per-vertex commands from the next other call.)
+        quick: AtomicPtr<OsMesaContext>,
     }
 
     static SLOT: Slot = Slot {
         owner: AtomicUsize::new(0),
         context: AtomicPtr::new(ptr::null_mut()),
         busy: AtomicBool::new(false),
+        quick: AtomicPtr::new(ptr::null_mut()),
     };
 
     /// The calling thread's thread pointer: distinct for every live thread,
@@ -334,13 +351,37 @@ mod fast {
             .then(|| (SLOT.context.load(Ordering::Relaxed), &SLOT.busy))
     }
 
-    /// [`lookup`] without its test of the thread pointer: where it is not
-    /// known (0), this finds the slot's context only while no thread owns
-    /// it, when the context is null.
+    /// The quick context, when the calling thread owns the slot. Without
+    /// [`lookup`]'s test of the thread pointer: where it is not known (0),
+    /// this finds the slot's quick context only while no thread owns the
+    /// slot, when it is null.
     #[inline(always)]
-    pub fn lookup_quick() -> Option<(*mut OsMesaContext, &'static AtomicBool)> {
-        (SLOT.owner.load(Ordering::Relaxed) == thread_pointer())
-            .then(|| (SLOT.context.load(Ordering::Relaxed), &SLOT.busy))
+    pub fn quick_context() -> Option<*mut OsMesaContext> {
+        if SLOT.owner.load(Ordering::Relaxed) != thread_pointer() {
+            return None;
+        }
+        let p = SLOT.quick.load(Ordering::Relaxed);
+        (!p.is_null()).then_some(p)
+    }
+
+    /// Clears the quick context (a call through the slot begins).
+    #[inline(always)]
+    pub fn withdraw_quick() {
+        SLOT.quick.store(ptr::null_mut(), Ordering::Relaxed);
+    }
+
+    /// Sets the quick context when the per-vertex commands may take their
+    /// fast path on the slot's context, once a call through the slot has
+    /// ended (only the owner calls through the slot).
+    #[inline(always)]
+    pub fn refresh_quick() {
+        let p = SLOT.context.load(Ordering::Relaxed);
+        // SAFETY: a non-null slot context is the owner's (this thread's)
+        // current context, live until it is released, which nulls the slot;
+        // no call is in progress, so nothing else refers to it.
+        let quick = !p.is_null() && diagnostics::known_off() && unsafe { (*p).gl.lists().compiling().is_none() };
+        SLOT.quick
+            .store(if quick { p } else { ptr::null_mut() }, Ordering::Relaxed);
     }
 
     /// Called when the calling thread's current context becomes `ctx`:
@@ -353,6 +394,7 @@ mod fast {
         }
         let owner = SLOT.owner.load(Ordering::Acquire);
         if owner == me {
+            SLOT.quick.store(ptr::null_mut(), Ordering::Relaxed);
             SLOT.context.store(ctx, Ordering::Relaxed);
         } else if owner == 0
             && !ctx.is_null()
@@ -361,6 +403,7 @@ mod fast {
                 .compare_exchange(0, me, Ordering::AcqRel, Ordering::Acquire)
                 .is_ok()
         {
+            SLOT.quick.store(ptr::null_mut(), Ordering::Relaxed);
             SLOT.context.store(ctx, Ordering::Relaxed);
             SLOT.busy.store(false, Ordering::Relaxed);
             forget_in_forked_children();
@@ -372,6 +415,7 @@ mod fast {
     pub fn release() {
         let me = thread_pointer();
         if me != 0 && SLOT.owner.load(Ordering::Relaxed) == me {
+            SLOT.quick.store(ptr::null_mut(), Ordering::Relaxed);
             SLOT.context.store(ptr::null_mut(), Ordering::Relaxed);
             SLOT.owner.store(0, Ordering::Release);
         }
@@ -385,6 +429,7 @@ mod fast {
         extern "C" fn in_child() {
             let me = thread_pointer();
             if SLOT.owner.load(Ordering::Relaxed) != me {
+                SLOT.quick.store(ptr::null_mut(), Ordering::Relaxed);
                 SLOT.context.store(ptr::null_mut(), Ordering::Relaxed);
                 SLOT.owner.store(0, Ordering::Release);
             }
@@ -443,10 +488,11 @@ pub fn attribute(name: &'static str, c: impl FnOnce() -> Compiled, immediate: im
 }
 
 /// The fast path of a per-vertex command: runs `f` on the context when
-/// the calling thread owns the fast slot, a context is current there, no
-/// call into softgl is in progress, the misuse report is off and no display
-/// list is being compiled; false when it did not, or when `f` says it did
-/// nothing (the command then takes its full path, [`attribute`]).
+/// the calling thread owns the fast slot and its quick context is set (a
+/// context is current, no call into softgl is in progress, the misuse
+/// report is off and no display list is being compiled: one load tells);
+/// false when it did not, or when `f` says it did nothing (the command then
+/// takes its full path, [`attribute`]).
 ///
 /// Neither the re-entry flag nor the panic guard is set up: `f` must only
 /// store into the context, call nothing (so nothing can re-enter while it
@@ -459,18 +505,15 @@ pub fn attribute(name: &'static str, c: impl FnOnce() -> Compiled, immediate: im
 /// them (a call again).
 #[inline(always)]
 pub fn quick<A>(a: A, f: fn(&mut Context, A) -> bool) -> bool {
-    let Some((p, busy)) = fast::lookup_quick() else {
+    let Some(p) = fast::quick_context() else {
         return false;
     };
-    if p.is_null() || busy.load(Ordering::Relaxed) || !diagnostics::known_off() {
-        return false;
-    }
-    // SAFETY: as in `enter`: `p` is this thread's current context (the fast
-    // slot this thread owns), and with no call in progress on this thread
-    // (`busy` clear) no other reference to it exists; `f` makes no call that
-    // could take one.
+    // SAFETY: the quick context is this thread's current context (the fast
+    // slot this thread owns) while no call is in progress on this thread,
+    // so no other reference to it exists; `f` makes no call that could take
+    // one.
     let ctx = unsafe { &mut (*p).gl };
-    ctx.lists().compiling().is_none() && f(ctx, a)
+    f(ctx, a)
 }
 
 /// [`attribute`] while a display list is being compiled.
