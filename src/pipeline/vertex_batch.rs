@@ -992,6 +992,27 @@ impl Column<'_> {
         }
     }
 
+    /// Writes the column's values into `out` (one per vertex, as many as
+    /// `out` holds), `current`'s where the column is [`Column::Current`]:
+    /// one loop per kind of column, none tested per vertex.
+    #[inline(always)]
+    fn write_vectors(&self, out: &mut [Vec4], current: Vec4) {
+        match *self {
+            Column::Current => out.fill(current),
+            Column::Constant(v) => out.fill(Vec4::from_array(v)),
+            Column::PerVertex(xyz, None) => {
+                for (dst, &[x, y, z]) in out.iter_mut().zip(xyz) {
+                    *dst = Vec4::new(x, y, z, 1.0);
+                }
+            }
+            Column::PerVertex(xyz, Some(w)) => {
+                for ((dst, &[x, y, z]), &w) in out.iter_mut().zip(xyz).zip(w) {
+                    *dst = Vec4::new(x, y, z, w);
+                }
+            }
+        }
+    }
+
     /// Value `j` of the column (`current` where it is [`Column::Current`]).
     #[inline(always)]
     fn at(&self, j: usize, current: Vec4) -> Vec4 {
@@ -1034,9 +1055,7 @@ impl VertexBatch {
             normal.write(&mut self.normal, k, n, current.normal.to_array());
         }
         if needs.color {
-            for (j, c) in self.color[k..k + n].iter_mut().enumerate() {
-                *c = color.at(j, current.color);
-            }
+            color.write_vectors(&mut self.color[k..k + n], current.color);
         }
         if needs.secondary {
             self.secondary[k..k + n].fill(current.secondary_color);
