@@ -125,7 +125,8 @@ pub struct VertexBatch {
     // Inputs, per lane.
     object: [Lanes; 4],
     normal: [Lanes; 3],
-    color: [Lanes; 4],
+    /// Primary colours, read per vertex (never in lanes): one store each.
+    color: [Vec4; CAPACITY],
     secondary: [Vec4; CAPACITY],
     fog_coord: Lanes,
     edge: [bool; CAPACITY],
@@ -171,7 +172,7 @@ impl VertexBatch {
             needs: Needs::default(),
             object: [zero; 4],
             normal: [zero; 3],
-            color: [zero; 4],
+            color: [Vec4::ZERO; CAPACITY],
             secondary: [Vec4::ZERO; CAPACITY],
             fog_coord: zero,
             edge: [true; CAPACITY],
@@ -234,36 +235,57 @@ impl VertexBatch {
     /// batch when it [is full](Self::is_full).
     #[inline(always)]
     pub fn push(&mut self, object: Vec4, current: &CurrentAttribs, element: Option<usize>) {
-        let k = self.lanes;
-        if k >= CAPACITY || self.len >= CAPACITY {
+        if self.len >= CAPACITY {
             return;
         }
+        self.push_lane(object, current, element);
+    }
+
+    /// [`Self::push`] unless the batch is full or this vertex would fill it
+    /// (the caller would have to run the batch then): false, nothing added.
+    /// Neither panics nor calls anything (the entry points' fast path).
+    #[inline(always)]
+    pub fn push_unless_last(&mut self, object: Vec4, current: &CurrentAttribs) -> bool {
+        if self.len >= CAPACITY - 1 {
+            return false;
+        }
+        self.push_lane(object, current, None);
+        true
+    }
+
+    /// Adds a vertex to the next lane; the batch is not full. The indices
+    /// are taken modulo [`CAPACITY`] (a power of two), which changes none
+    /// (there are never more lanes than entries, and fewer entries than
+    /// [`CAPACITY`] here) and leaves no bound to check: this cannot panic.
+    #[inline(always)]
+    fn push_lane(&mut self, object: Vec4, current: &CurrentAttribs, element: Option<usize>) {
+        const MASK: usize = CAPACITY - 1;
+        const _: () = assert!(CAPACITY.is_power_of_two());
+        let k = self.lanes & MASK;
         let n = self.needs;
         for (c, v) in self.object.iter_mut().zip(object.to_array()) {
             c[k] = v;
         }
-        if n.color {
-            for (c, v) in self.color.iter_mut().zip(current.color.to_array()) {
-                c[k] = v;
-            }
-        }
-        if n.units & 1 != 0 {
-            self.texcoord[0][k] = current.texcoord[0];
-        }
+        // The colour and unit 0's coordinates are kept whether needed or
+        // not: one store each, no test.
+        self.color[k] = current.color;
+        self.texcoord[0][k] = current.texcoord[0];
         if n.more {
             self.push_more(k, current);
         }
         self.edge[k] = current.edge_flag;
         self.element[k] = element.unwrap_or(usize::MAX);
         if let Some(i) = element {
-            self.pending[i % CAPACITY] = k as u8;
+            self.pending[i & MASK] = k as u8;
         }
-        self.entries[self.len] = Entry::Lane(k as u8);
-        self.lanes += 1;
-        self.len += 1;
+        self.entries[self.len & MASK] = Entry::Lane(k as u8);
+        // Both are below CAPACITY here: no overflow (and no check of one).
+        self.lanes = self.lanes.wrapping_add(1);
+        self.len = self.len.wrapping_add(1);
     }
 
-    /// The attributes of lane `k` beyond its position and colour.
+    /// The attributes of lane `k` (< [`CAPACITY`]) beyond its position and
+    /// colour.
     #[inline(always)]
     fn push_more(&mut self, k: usize, current: &CurrentAttribs) {
         let n = self.needs;
@@ -279,7 +301,9 @@ impl VertexBatch {
             self.fog_coord[k] = current.fog_coord;
         }
         for u in live_units(n.units & !1) {
-            self.texcoord[u][k] = current.texcoord[u];
+            if let (Some(lanes), Some(t)) = (self.texcoord.get_mut(u), current.texcoord.get(u)) {
+                lanes[k] = *t;
+            }
         }
     }
 
@@ -538,7 +562,7 @@ impl VertexBatch {
             // What the scalar path reads of the attributes is what the
             // batch kept.
             let mut current = CurrentAttribs {
-                color: lane4(&self.color),
+                color: self.color[k],
                 secondary_color: self.secondary[k],
                 normal: lane3(&self.normal),
                 fog_coord: self.fog_coord[k],
@@ -555,7 +579,7 @@ impl VertexBatch {
         out.clip = clip;
         match &setup.lighting {
             None => {
-                out.color = [clamp_unit(lane4(&self.color)); 2];
+                out.color = [clamp_unit(self.color[k]); 2];
                 let secondary = if setup.color_sum {
                     clamp_unit(self.secondary[k])
                 } else {
@@ -584,7 +608,7 @@ impl VertexBatch {
                             Vec3::ZERO
                         },
                         normal: lane3(&self.eye_normal),
-                        color: lane4(&self.color),
+                        color: self.color[k],
                     }
                 } else {
                     EyeAttribs::default()
@@ -1067,6 +1091,27 @@ impl Column<'_> {
         }
     }
 
+    /// Writes the column's values into `out` (one per vertex, as many as
+    /// `out` holds), `current`'s where the column is [`Column::Current`]:
+    /// one loop per kind of column, none tested per vertex.
+    #[inline(always)]
+    fn write_vectors(&self, out: &mut [Vec4], current: Vec4) {
+        match *self {
+            Column::Current => out.fill(current),
+            Column::Constant(v) => out.fill(Vec4::from_array(v)),
+            Column::PerVertex(xyz, None) => {
+                for (dst, &[x, y, z]) in out.iter_mut().zip(xyz) {
+                    *dst = Vec4::new(x, y, z, 1.0);
+                }
+            }
+            Column::PerVertex(xyz, Some(w)) => {
+                for ((dst, &[x, y, z]), &w) in out.iter_mut().zip(xyz).zip(w) {
+                    *dst = Vec4::new(x, y, z, w);
+                }
+            }
+        }
+    }
+
     /// Value `j` of the column (`current` where it is [`Column::Current`]).
     #[inline(always)]
     fn at(&self, j: usize, current: Vec4) -> Vec4 {
@@ -1109,7 +1154,7 @@ impl VertexBatch {
             normal.write(&mut self.normal, k, n, current.normal.to_array());
         }
         if needs.color {
-            color.write(&mut self.color, k, n, current.color.to_array());
+            color.write_vectors(&mut self.color[k..k + n], current.color);
         }
         if needs.secondary {
             self.secondary[k..k + n].fill(current.secondary_color);
