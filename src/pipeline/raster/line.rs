@@ -99,9 +99,146 @@ impl Segment {
 }
 
 /// Calls `emit(x, y)` for every fragment of the unit-width segment a→b
-/// whose major-axis coordinate is within `limit` (inclusive).
-pub fn diamond_exit(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, emit: impl FnMut(i64, i64)) {
-    walk(a, b, limit, true, emit);
+/// whose major-axis coordinate is within `limit` (inclusive), in the order
+/// of that coordinate.
+pub fn diamond_exit(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, mut emit: impl FnMut(i64, i64)) {
+    if !incremental(a, b, limit, &mut emit) {
+        walk(a, b, limit, true, emit);
+    }
+}
+
+/// Snapped coordinates (1/256 pixel) below this size (2^21 pixels, beyond
+/// the guard band) take the incremental walk: every product it forms then
+/// fits in i64.
+const INCREMENTAL_UNITS: f64 = (1u64 << 29) as f64;
+
+/// The pixel whose open diamond holds the snapped end (x, y) (1/256 pixel)
+/// moved by −(ε, ε²), if one does. It can only be the pixel whose square
+/// holds the moved end. On the diamond's boundary (L1 distance exactly ½)
+/// the move takes the end inside only when it lies right of the centre:
+/// moving left by ε brings it closer, and ε² down cannot outweigh ε.
+#[inline(always)]
+fn end_pixel(x: i64, y: i64) -> Option<(i64, i64)> {
+    // floor((v − ε) / 256) for an integer v.
+    let (px, py) = ((x - 1) >> 8, (y - 1) >> 8);
+    let (ox, oy) = (x - (px * 256 + 128), y - (py * 256 + 128));
+    let l1 = ox.abs() + oy.abs();
+    (l1 < 128 || l1 == 128 && ox > 0).then_some((px, py))
+}
+
+/// The diamond-exit rule walked along the major axis in integers, with the
+/// same −(ε, ε²) perturbation as the exact test (ε = 2^−16 of the 1/256
+/// grid, ε² = 2^−32 of it), so it decides every pixel as that test does.
+///
+/// With |slope| ≤ 1 the L1 distance from a centre to a point of the segment
+/// falls until the major coordinate reaches the centre's and rises after,
+/// so at most one pixel of a column is met:
+/// * in a column whose centre line the segment crosses, the one whose
+///   diamond holds the crossing (none when it is on a pixel boundary);
+/// * in the other columns, the one whose diamond holds the nearer end (the
+///   first end's pixel; the second end's is never drawn).
+///
+/// The crossing, n(c) = a_n − p_n + d_n/d_m · (c − a_m + p_m) for the
+/// column centre c, is stepped as the quotient q and remainder r of
+/// M = a_n·d_m + d_n·(c − a_m) by 256·d_m (Bresenham's), the perturbation
+/// P = d_n·p_m − d_m·p_n (in 2^−32 units) entering only the decision.
+/// Returns false, having emitted nothing, for ends beyond its range (or
+/// not finite), which the diamond-by-diamond walk takes.
+fn incremental(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, emit: &mut impl FnMut(i64, i64)) -> bool {
+    let units = |v: f32| round_ties_even_f64(f64::from(v) * ONE as f64);
+    let u = [units(a.0), units(a.1), units(b.0), units(b.1)];
+    if !u.iter().all(|v| v.abs() < INCREMENTAL_UNITS) {
+        return false;
+    }
+    let [ax, ay, bx, by] = u.map(|v| v as i64);
+    let x_major = (bx - ax).abs() >= (by - ay).abs();
+    let (first_end, last_end) = (end_pixel(ax, ay), end_pixel(bx, by));
+    // Major and minor axes: coordinates, and the perturbation in fine
+    // steps (2^−32 of a 1/256 unit).
+    let (am, an, bm, bn, pm, pn) = if x_major {
+        (ax, ay, bx, by, EPS as i64, 1)
+    } else {
+        (ay, ax, by, bx, 1, EPS as i64)
+    };
+    let order = |m: i64, n: i64| if x_major { (m, n) } else { (n, m) };
+    let major_of = |p: (i64, i64)| if x_major { p.0 } else { p.1 };
+    let (lo, hi) = limit.unwrap_or((i64::MIN, i64::MAX));
+    // The same line with d_m > 0.
+    let (dm, dn) = if bm >= am {
+        (bm - am, bn - an)
+    } else {
+        (am - bm, an - bn)
+    };
+    let (m_lo, m_hi) = (am.min(bm), am.max(bm));
+    // The columns crossed: centre 256k + 128 within [m_lo − p_m, m_hi − p_m)
+    // (0 < p_m < 2^32 below a unit) is 256k + 128 ∈ [m_lo, m_hi).
+    let (k0, k1) = ((m_lo + 127) >> 8, (m_hi - 129) >> 8);
+    // The first end's pixel, unless its column is crossed (the crossing
+    // finds it there) or it is also the last end's.
+    let first_alone = first_end.filter(|&p| {
+        let m = major_of(p);
+        (m < k0 || m > k1) && lo <= m && m <= hi && Some(p) != last_end
+    });
+    if let Some(p) = first_alone
+        && major_of(p) < k0
+    {
+        emit(p.0, p.1);
+    }
+    let (first, last) = (k0.max(lo), k1.min(hi));
+    if first <= last {
+        let span = 256 * dm;
+        let m = an * dm + dn * (first * 256 + 128 - am);
+        let (mut q, mut r) = (m.div_euclid(span), m.rem_euclid(span));
+        let step = 256 * dn;
+        let (q_step, r_step) = (step.div_euclid(span), step.rem_euclid(span));
+        let p = i128::from(dn) * i128::from(pm) - i128::from(dm) * i128::from(pn);
+        // |P| below one fine unit's 2^32 steps moves the crossing only
+        // when it is exactly on a row boundary (r = 0).
+        let small = p.abs() < FINE;
+        for k in first..=last {
+            let row = if small && r != 0 {
+                Some(q)
+            } else {
+                crossing_row(q, r, p, span)
+            };
+            if let Some(row) = row {
+                let px = order(k, row);
+                if Some(px) != last_end {
+                    emit(px.0, px.1);
+                }
+            }
+            q += q_step;
+            r += r_step;
+            if r >= span {
+                r -= span;
+                q += 1;
+            }
+        }
+    }
+    if let Some(p) = first_alone
+        && major_of(p) > k1
+    {
+        emit(p.0, p.1);
+    }
+    true
+}
+
+/// The row whose diamond holds the perturbed crossing F·M + P, M = q·span +
+/// r (0 ≤ r < span), F = 2^32, in units of F·span; `None` when it falls on
+/// a row boundary. |P| < F·span, so it moves the crossing by at most a row.
+#[inline(never)]
+fn crossing_row(q: i64, r: i64, p: i128, span: i64) -> Option<i64> {
+    let v = i128::from(r) * FINE + p;
+    let d = i128::from(span) * FINE;
+    if v == 0 || v == d {
+        None
+    } else if v < 0 {
+        Some(q - 1)
+    } else if v < d {
+        Some(q)
+    } else {
+        Some(q + 1)
+    }
 }
 
 /// Pixels whose diamond test is decided in f64: the L1 distance from a
@@ -679,6 +816,150 @@ mod tests {
             walk(a, b, None, false, |x, y| exact.push((x, y)));
             assert_eq!(fast, exact, "{a:?} -> {b:?}");
         }
+    }
+
+    /// Random segments of the kinds a wire frame and the corpus draw, and
+    /// of the ties the perturbation breaks: ends snapped to 1/256 pixel, on
+    /// pixel centres, on diamond corners and pixel corners; horizontal,
+    /// vertical, exact diagonals, zero length; short and window-crossing;
+    /// some far outside (up to 2^20 pixels, with a limit, as the rasterizer
+    /// passes one).
+    fn random_segments(count: usize) -> Vec<((f32, f32), (f32, f32), Option<(i64, i64)>)> {
+        let mut seed = 2024u64;
+        let mut next = move || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 33) as u32
+        };
+        // A coordinate of the given kind from two random numbers.
+        let coordinate = |kind: u32, v: u32, half: u32, range: f64, offset: f64| {
+            let v = ((f64::from(v) / (1u64 << 31) as f64 * range + offset) * 256.0).round() / 256.0;
+            match kind {
+                0 => v,
+                1 => v.floor() + 0.5,
+                2 => v.floor(),
+                _ => v.floor() + [0.0, 0.5][half as usize % 2],
+            }
+        };
+        let short = |n: u32| f64::from(n % 2049) / 256.0 - 4.0;
+        // Ties of long lines: the crossing exactly on a row boundary with a
+        // perturbation of a fine unit or more either way, and with none
+        // (d_n·ε = d_m·ε²: 256 pixels across, 1/256 up).
+        let mut out = vec![
+            ((0.5, 0.0), (1024.5, 512.0), None),
+            ((0.5, 512.0), (1024.5, 0.0), None),
+            ((0.0, 0.5), (512.0, 1024.5), Some((0, 40))),
+            ((512.0, 0.5), (0.0, 1024.5), Some((0, 40))),
+            ((3.5, 7.0), (259.5, 7.0 + 1.0 / 256.0), None),
+            ((259.5, 7.0 + 1.0 / 256.0), (3.5, 7.0), None),
+            ((3.5, 7.0), (259.5, 7.0 - 1.0 / 256.0), None),
+        ];
+        for i in out.len()..count {
+            let (range, offset) = match i % 10 {
+                8 => (2_000_000.0, -1_000_000.0),
+                9 => (20_000.0, -10_000.0),
+                _ => (96.0, -16.0),
+            };
+            let kind = next() % 4;
+            let a = (
+                coordinate(kind, next(), next(), range, offset),
+                coordinate(kind, next(), next(), range, offset),
+            );
+            let b = match next() % 8 {
+                0 => (a.0 + short(next()), a.1), // horizontal
+                1 => (a.0, a.1 + short(next())), // vertical
+                2 => {
+                    // An exact diagonal, either way.
+                    let t = short(next());
+                    (a.0 + t, a.1 + if next() % 2 == 0 { t } else { -t })
+                }
+                3 => a,
+                4 | 5 => (a.0 + short(next()), a.1 + short(next())),
+                _ => {
+                    let kind = if next() % 2 == 0 { kind } else { next() % 4 };
+                    (
+                        coordinate(kind, next(), next(), range, offset),
+                        coordinate(kind, next(), next(), range, offset),
+                    )
+                }
+            };
+            let limit = match next() % 3 {
+                0 if range < 1000.0 => None,
+                1 => {
+                    let lo = i64::from(next() % 80) - 10;
+                    Some((lo, lo + i64::from(next() % 60)))
+                }
+                _ => Some((-1, 65)),
+            };
+            out.push(((a.0 as f32, a.1 as f32), (b.0 as f32, b.1 as f32), limit));
+        }
+        out
+    }
+
+    #[test]
+    fn the_incremental_walk_gives_the_exact_tests_pixels() {
+        let (mut segments, mut fragments) = (0, 0);
+        for (a, b, limit) in random_segments(24_000) {
+            let mut new = Vec::new();
+            let mut exact = Vec::new();
+            let mut fast = Vec::new();
+            assert!(incremental(a, b, limit, &mut |x, y| new.push((x, y))));
+            walk(a, b, limit, false, |x, y| exact.push((x, y)));
+            walk(a, b, limit, true, |x, y| fast.push((x, y)));
+            assert_eq!(new, exact, "{a:?} -> {b:?} within {limit:?}");
+            assert_eq!(new, fast, "{a:?} -> {b:?} within {limit:?}");
+            segments += usize::from(!new.is_empty());
+            fragments += new.len();
+        }
+        // Most segments draw something, and the long ones many fragments.
+        assert!(
+            segments > 11_000 && fragments > 200_000,
+            "{segments} segments, {fragments} fragments"
+        );
+    }
+
+    #[test]
+    fn the_crossing_row_is_the_exact_floor() {
+        // floor((F·M + P) / (F·span)), none on a row boundary, for
+        // remainders near 0 and near the span and perturbations of either
+        // size; and below one fine unit only a zero remainder can move.
+        let mut seed = 31u64;
+        let mut next = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 24) as i64
+        };
+        for _ in 0..20_000 {
+            let dm = 1 + next() % (1 << 30);
+            let span = 256 * dm;
+            let r = match next() % 4 {
+                0 => next() % 8,
+                1 => span - 1 - next() % 8,
+                _ => next() % span,
+            };
+            let dn = next() % (2 * dm + 1) - dm;
+            let p = match next() % 3 {
+                0 => i128::from(dn) * EPS - i128::from(dm),
+                1 => i128::from(dn) - i128::from(dm) * EPS,
+                _ => i128::from(next() % 5 - 2),
+            };
+            let q = next() % 1000 - 500;
+            let v = FINE * (i128::from(q) * i128::from(span) + i128::from(r)) + p;
+            let d = FINE * i128::from(span);
+            let exact = (v.rem_euclid(d) != 0).then(|| v.div_euclid(d) as i64);
+            assert_eq!(crossing_row(q, r, p, span), exact, "q {q} r {r} p {p} span {span}");
+            if p.abs() < FINE && r != 0 {
+                assert_eq!(exact, Some(q));
+            }
+        }
+    }
+
+    #[test]
+    fn ends_beyond_the_incremental_range_take_the_diamond_walk() {
+        assert!(!incremental((3e6, 0.5), (3e6 + 10.0, 2.5), None, &mut |_, _| {}));
+        assert!(!incremental((f32::NAN, 0.5), (4.0, 2.5), None, &mut |_, _| {}));
+        assert!(!incremental((f32::INFINITY, 0.5), (4.0, 2.5), None, &mut |_, _| {}));
+        let mut p = Vec::new();
+        diamond_exit((-3e6, 0.5), (3e6, 0.5), Some((0, 3)), |x, y| p.push((x, y)));
+        assert_eq!(p, vec![(0, 0), (1, 0), (2, 0), (3, 0)]);
     }
 
     #[test]
