@@ -102,8 +102,20 @@ impl Segment {
 /// whose major-axis coordinate is within `limit` (inclusive), in the order
 /// of that coordinate.
 pub fn diamond_exit(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, mut emit: impl FnMut(i64, i64)) {
-    if !incremental(a, b, limit, &mut emit) {
-        walk(a, b, limit, true, emit);
+    // One call of `emit` for both walks, so that it is inlined.
+    let mut listed = Vec::new().into_iter();
+    let mut incremental = Walk::new(a, b, limit);
+    if incremental.is_none() {
+        let mut v = Vec::new();
+        walk(a, b, limit, true, |x, y| v.push((x, y)));
+        listed = v.into_iter();
+    }
+    let pixels = std::iter::from_fn(|| match &mut incremental {
+        Some(w) => w.next(),
+        None => listed.next(),
+    });
+    for (x, y) in pixels {
+        emit(x, y);
     }
 }
 
@@ -142,83 +154,150 @@ fn end_pixel(x: i64, y: i64) -> Option<(i64, i64)> {
 /// column centre c, is stepped as the quotient q and remainder r of
 /// M = a_n·d_m + d_n·(c − a_m) by 256·d_m (Bresenham's), the perturbation
 /// P = d_n·p_m − d_m·p_n (in 2^−32 units) entering only the decision.
-/// Returns false, having emitted nothing, for ends beyond its range (or
-/// not finite), which the diamond-by-diamond walk takes.
-fn incremental(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, emit: &mut impl FnMut(i64, i64)) -> bool {
-    let units = |v: f32| round_ties_even_f64(f64::from(v) * ONE as f64);
-    let u = [units(a.0), units(a.1), units(b.0), units(b.1)];
-    if !u.iter().all(|v| v.abs() < INCREMENTAL_UNITS) {
-        return false;
-    }
-    let [ax, ay, bx, by] = u.map(|v| v as i64);
-    let x_major = (bx - ax).abs() >= (by - ay).abs();
-    let (first_end, last_end) = (end_pixel(ax, ay), end_pixel(bx, by));
-    // Major and minor axes: coordinates, and the perturbation in fine
-    // steps (2^−32 of a 1/256 unit).
-    let (am, an, bm, bn, pm, pn) = if x_major {
-        (ax, ay, bx, by, EPS as i64, 1)
-    } else {
-        (ay, ax, by, bx, 1, EPS as i64)
-    };
-    let order = |m: i64, n: i64| if x_major { (m, n) } else { (n, m) };
-    let major_of = |p: (i64, i64)| if x_major { p.0 } else { p.1 };
-    let (lo, hi) = limit.unwrap_or((i64::MIN, i64::MAX));
-    // The same line with d_m > 0.
-    let (dm, dn) = if bm >= am {
-        (bm - am, bn - an)
-    } else {
-        (am - bm, an - bn)
-    };
-    let (m_lo, m_hi) = (am.min(bm), am.max(bm));
-    // The columns crossed: centre 256k + 128 within [m_lo − p_m, m_hi − p_m)
-    // (0 < p_m < 2^32 below a unit) is 256k + 128 ∈ [m_lo, m_hi).
-    let (k0, k1) = ((m_lo + 127) >> 8, (m_hi - 129) >> 8);
-    // The first end's pixel, unless its column is crossed (the crossing
-    // finds it there) or it is also the last end's.
-    let first_alone = first_end.filter(|&p| {
-        let m = major_of(p);
-        (m < k0 || m > k1) && lo <= m && m <= hi && Some(p) != last_end
-    });
-    if let Some(p) = first_alone
-        && major_of(p) < k0
-    {
-        emit(p.0, p.1);
-    }
-    let (first, last) = (k0.max(lo), k1.min(hi));
-    if first <= last {
+///
+/// Its state: the next column and the last, the crossing's quotient and
+/// remainder at the next crossed column.
+struct Walk {
+    x_major: bool,
+    k: i64,
+    end: i64,
+    /// The crossed columns within the limit.
+    first: i64,
+    last: i64,
+    q: i64,
+    r: i64,
+    q_step: i64,
+    r_step: i64,
+    span: i64,
+    /// The perturbation P, and whether it is below a fine unit.
+    p: i128,
+    small: bool,
+    /// The first end's pixel when its column is not crossed.
+    first_alone: Option<(i64, i64)>,
+    last_end: Option<(i64, i64)>,
+}
+
+impl Walk {
+    /// `None`, for ends beyond its range (or not finite), which the
+    /// diamond-by-diamond walk takes.
+    #[inline(always)]
+    fn new(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>) -> Option<Walk> {
+        let scaled = [a.0, a.1, b.0, b.1].map(|v| f64::from(v) * ONE as f64);
+        // (NaN fails the test too.)
+        if !scaled.iter().all(|v| v.abs() < INCREMENTAL_UNITS) {
+            return None;
+        }
+        // To nearest, ties to even, as the exact test snaps: adding and
+        // taking away 1.5·2^52 rounds a value this small to an integer.
+        const ROUND: f64 = 6_755_399_441_055_744.0;
+        let [ax, ay, bx, by] = scaled.map(|v| ((v + ROUND) - ROUND) as i64);
+        let x_major = (bx - ax).abs() >= (by - ay).abs();
+        let (first_end, last_end) = (end_pixel(ax, ay), end_pixel(bx, by));
+        // Major and minor axes: coordinates, and the perturbation in fine
+        // steps (2^−32 of a 1/256 unit).
+        let (am, an, bm, bn, pm, pn) = if x_major {
+            (ax, ay, bx, by, EPS as i64, 1)
+        } else {
+            (ay, ax, by, bx, 1, EPS as i64)
+        };
+        let major_of = |p: (i64, i64)| if x_major { p.0 } else { p.1 };
+        let (lo, hi) = limit.unwrap_or((i64::MIN, i64::MAX));
+        // The same line with d_m > 0.
+        let (dm, dn) = if bm >= am {
+            (bm - am, bn - an)
+        } else {
+            (am - bm, an - bn)
+        };
+        let (m_lo, m_hi) = (am.min(bm), am.max(bm));
+        // The columns crossed: centre 256k + 128 within [m_lo − p_m,
+        // m_hi − p_m) (0 < p_m < 2^32 below a unit) is 256k + 128 ∈
+        // [m_lo, m_hi).
+        let (k0, k1) = ((m_lo + 127) >> 8, (m_hi - 129) >> 8);
+        // The first end's pixel, unless its column is crossed (the crossing
+        // finds it there) or it is also the last end's.
+        let first_alone = first_end.filter(|&p| {
+            let m = major_of(p);
+            (m < k0 || m > k1) && lo <= m && m <= hi && Some(p) != last_end
+        });
+        let (first, last) = (k0.max(lo), k1.min(hi));
+        // The columns walked: the crossed ones within the limit and the
+        // first end's beside them.
+        let (k, end) = match first_alone {
+            Some(p) => (first.min(major_of(p)), last.max(major_of(p))),
+            None => (first, last),
+        };
         let span = 256 * dm;
-        let m = an * dm + dn * (first * 256 + 128 - am);
-        let (mut q, mut r) = (m.div_euclid(span), m.rem_euclid(span));
-        let step = 256 * dn;
-        let (q_step, r_step) = (step.div_euclid(span), step.rem_euclid(span));
+        let (mut q, mut r) = (0, 0);
+        if first <= last {
+            let m = an * dm + dn * (first * 256 + 128 - am);
+            (q, r) = (m.div_euclid(span), m.rem_euclid(span));
+        }
+        // M's change per column, 256·d_n with |d_n| ≤ d_m: a quotient of
+        // −1, 0 or 1 (only for d_n = d_m) and a remainder.
+        let q_step = if dn == dm { 1 } else { i64::from(dn < 0).wrapping_neg() };
+        let r_step = 256 * dn - q_step * span;
         let p = i128::from(dn) * i128::from(pm) - i128::from(dm) * i128::from(pn);
-        // |P| below one fine unit's 2^32 steps moves the crossing only
-        // when it is exactly on a row boundary (r = 0).
-        let small = p.abs() < FINE;
-        for k in first..=last {
-            let row = if small && r != 0 {
-                Some(q)
+        Some(Walk {
+            x_major,
+            k,
+            end,
+            first,
+            last,
+            q,
+            r,
+            q_step,
+            r_step,
+            span,
+            p,
+            // |P| below one fine unit's 2^32 steps moves the crossing only
+            // when it is exactly on a row boundary (r = 0).
+            small: p.abs() < FINE,
+            first_alone,
+            last_end,
+        })
+    }
+
+    /// The next fragment, in the order of the major coordinate.
+    #[inline(always)]
+    fn next(&mut self) -> Option<(i64, i64)> {
+        while self.k <= self.end {
+            let k = self.k;
+            self.k += 1;
+            let pixel = if k < self.first || k > self.last {
+                self.first_alone
+                    .filter(|&p| (if self.x_major { p.0 } else { p.1 }) == k)
             } else {
-                crossing_row(q, r, p, span)
-            };
-            if let Some(row) = row {
-                let px = order(k, row);
-                if Some(px) != last_end {
-                    emit(px.0, px.1);
+                let row = if self.small && self.r != 0 {
+                    Some(self.q)
+                } else {
+                    crossing_row(self.q, self.r, self.p, self.span)
+                };
+                self.q += self.q_step;
+                self.r += self.r_step;
+                if self.r >= self.span {
+                    self.r -= self.span;
+                    self.q += 1;
                 }
-            }
-            q += q_step;
-            r += r_step;
-            if r >= span {
-                r -= span;
-                q += 1;
+                row.map(|row| if self.x_major { (k, row) } else { (row, k) })
+                    .filter(|&p| Some(p) != self.last_end)
+            };
+            if pixel.is_some() {
+                return pixel;
             }
         }
+        None
     }
-    if let Some(p) = first_alone
-        && major_of(p) > k1
-    {
-        emit(p.0, p.1);
+}
+
+/// The incremental walk alone (for the tests): false, having emitted
+/// nothing, where it does not apply.
+#[cfg(test)]
+fn incremental(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, emit: &mut impl FnMut(i64, i64)) -> bool {
+    let Some(mut w) = Walk::new(a, b, limit) else {
+        return false;
+    };
+    while let Some((x, y)) = w.next() {
+        emit(x, y);
     }
     true
 }
