@@ -755,16 +755,22 @@ fn aliased(
     };
     let (za, dz) = (a.z, b.z - a.z);
     let (qa, dq) = (a.inv_w, b.inv_w - a.inv_w);
-    // c·255/w at a, and its change to b, per channel (secondary in 4..7).
+    // c·255/w at a, and its change to b, per channel (secondary in 4..7),
+    // for a smooth line (the vectors read as arrays: indexing a `Vec4` is
+    // a branch per channel).
     let mut ca = [0.0f32; 7];
     let mut cd = [0.0f32; 7];
-    for k in 0..4 {
-        ca[k] = a.color[k] * 255.0 * a.inv_w;
-        cd[k] = b.color[k] * 255.0 * b.inv_w - ca[k];
-    }
-    for k in 0..3 {
-        ca[4 + k] = a.secondary[k] * 255.0 * a.inv_w;
-        cd[4 + k] = b.secondary[k] * 255.0 * b.inv_w - ca[4 + k];
+    if flat.is_none() {
+        let (color_a, color_b) = (a.color.to_array(), b.color.to_array());
+        let (secondary_a, secondary_b) = (a.secondary.to_array(), b.secondary.to_array());
+        for k in 0..4 {
+            ca[k] = color_a[k] * 255.0 * a.inv_w;
+            cd[k] = color_b[k] * 255.0 * b.inv_w - ca[k];
+        }
+        for k in 0..3 {
+            ca[4 + k] = secondary_a[k] * 255.0 * a.inv_w;
+            cd[4 + k] = secondary_b[k] * 255.0 * b.inv_w - ca[4 + k];
+        }
     }
     // The colour at parameter t ∈ [0, 1].
     let smooth_color = |t: f32| {
