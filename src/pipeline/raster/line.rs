@@ -903,13 +903,17 @@ mod tests {
         }
     }
 
+    /// A segment's ends and the limit of its major coordinate.
+    type Case = ((f32, f32), (f32, f32), Option<(i64, i64)>);
+
     /// Random segments of the kinds a wire frame and the corpus draw, and
     /// of the ties the perturbation breaks: ends snapped to 1/256 pixel, on
     /// pixel centres, on diamond corners and pixel corners; horizontal,
     /// vertical, exact diagonals, zero length; short and window-crossing;
     /// some far outside (up to 2^20 pixels, with a limit, as the rasterizer
     /// passes one).
-    fn random_segments(count: usize) -> Vec<((f32, f32), (f32, f32), Option<(i64, i64)>)> {
+
+    fn random_segments(count: usize) -> Vec<Case> {
         let mut seed = 2024u64;
         let mut next = move || {
             seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
