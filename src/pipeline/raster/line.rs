@@ -912,7 +912,6 @@ mod tests {
     /// vertical, exact diagonals, zero length; short and window-crossing;
     /// some far outside (up to 2^20 pixels, with a limit, as the rasterizer
     /// passes one).
-
     fn random_segments(count: usize) -> Vec<Case> {
         let mut seed = 2024u64;
         let mut next = move || {
