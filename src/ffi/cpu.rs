@@ -417,27 +417,33 @@ mod tests {
                 })
                 .collect();
             let colors: Vec<u32> = (0..W * H).map(|_| rng.next()).collect();
-            let run = |wide| {
+            // `cut`: the planes end with the span (its last chunk is then
+            // shaded through copies, not in place).
+            let run = |wide, cut: bool| {
                 let mut color = colors.clone();
                 let mut color2 = colors.iter().map(|c| c.rotate_left(8)).collect::<Vec<_>>();
                 let mut depth = stored.clone();
+                let end = if cut { W * y + x1 } else { W * H };
                 let mut t = Targets {
                     width: W,
                     y0: 1,
-                    color: &mut color[W..],
-                    color2: two.then_some(&mut color2[W..]),
-                    depth: &mut depth[W..],
+                    color: &mut color[W..end],
+                    color2: two.then_some(&mut color2[W..end]),
+                    depth: &mut depth[W..end],
                     stencil: &mut [],
                 };
                 select_span_fn_with(&f, shading, secondary, wide)(&mut t, &f, &s);
                 (color, color2, depth.iter().map(|d| d.to_bits()).collect::<Vec<_>>())
             };
-            let want = run(None);
-            let got = run(Some(wide));
-            assert!(
-                got == want,
-                "case {case}: {f:?} {shading:?} secondary {secondary} two {two} {s:?}"
-            );
+            let want = run(None, true);
+            for (wide, cut) in [(None, false), (Some(wide), true), (Some(wide), false)] {
+                let got = run(wide, cut);
+                assert!(
+                    got == want,
+                    "case {case} (wide {}, cut {cut}): {f:?} {shading:?} secondary {secondary} two {two} {s:?}",
+                    wide.is_some()
+                );
+            }
         }
     }
 }

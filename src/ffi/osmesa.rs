@@ -57,8 +57,28 @@ fn bytes_per_pixel(format: GLenum, ty: GLenum) -> Option<usize> {
     }
 }
 
+/// Pixels a thread copies at least when [`osmesa_context::present`] splits
+/// the copy: below about this many a thread costs more than it saves.
+const PRESENT_PIXELS_PER_THREAD: usize = 1 << 17;
+
+/// Where and how the caller's buffer receives the picture.
+#[derive(Clone, Copy, Debug)]
+struct Dest {
+    addr: usize,
+    format: GLenum,
+    ty: GLenum,
+    bpp: usize,
+    /// Bytes from one row of the buffer to the next.
+    stride: usize,
+    /// The buffer's rows.
+    height: usize,
+    y_up: bool,
+}
+
 impl osmesa_context {
-    /// Copies the front buffer into the caller's buffer.
+    /// Copies the front buffer into the caller's buffer. A large picture
+    /// is copied by up to as many threads as flushes use, each a run of
+    /// whole rows: every byte written is the one a single thread writes.
     pub fn present(&mut self) {
         self.gl.flush_batch();
         let Some(b) = self.binding.filter(|b| b.addr != 0) else {
@@ -69,54 +89,101 @@ impl osmesa_context {
         };
         let fb = self.gl.framebuffer();
         let (w, h) = (b.width.min(fb.width), b.height.min(fb.height));
-        let stride = self.row_length.max(b.width) * bpp;
-        // RGBA bytes are the buffer's own layout (a colour's little-endian
-        // bytes are R, G, B, A): rows are copied as they are.
-        let same_layout = self.format == OSMESA_RGBA && b.ty == GL_UNSIGNED_BYTE && cfg!(target_endian = "little");
-        let mut row = if same_layout { Vec::new() } else { vec![0u8; w * bpp] };
-        for y in 0..h {
-            let src = &fb.front[y * fb.width..y * fb.width + w];
-            let dest_row = if self.y_up { y } else { b.height - 1 - y };
-            let bytes: &[u8] = if same_layout {
-                bytemuck::cast_slice(src)
-            } else {
-                self.convert_row(src, bpp, b.ty, &mut row);
-                &row
-            };
-            // SAFETY: OSMesaMakeCurrent's contract: the buffer holds `height`
-            // rows of `stride` bytes (row length ≥ width); dest_row < height
-            // and the row written is w·bpp ≤ stride bytes.
-            unsafe {
-                ptr::copy_nonoverlapping(bytes.as_ptr(), (b.addr as *mut u8).add(dest_row * stride), bytes.len());
+        let dest = Dest {
+            addr: b.addr,
+            format: self.format,
+            ty: b.ty,
+            bpp,
+            stride: self.row_length.max(b.width) * bpp,
+            height: b.height,
+            y_up: self.y_up,
+        };
+        let (front, fb_width) = (&fb.front[..], fb.width);
+        let parts = crate::pipeline::raster::scene::configured_threads()
+            .min((w * h) / PRESENT_PIXELS_PER_THREAD)
+            .clamp(1, h.max(1));
+        if parts <= 1 {
+            copy_rows(dest, front, fb_width, w, 0..h);
+            return;
+        }
+        let per = h.div_ceil(parts);
+        let copy = move |first: usize| copy_rows(dest, front, fb_width, w, first..(first + per).min(h));
+        std::thread::scope(|s| {
+            for first in (per..h).step_by(per) {
+                // A thread the system refuses: this one copies those rows.
+                if std::thread::Builder::new()
+                    .spawn_scoped(s, move || copy(first))
+                    .is_err()
+                {
+                    copy(first);
+                }
             }
+            copy(0);
+        });
+    }
+}
+
+/// Copies rows `rows` of the front buffer `front` (`fb_width` wide, bottom
+/// row first), their first `w` pixels, into the caller's buffer, converted
+/// to its format and type.
+fn copy_rows(dest: Dest, front: &[u32], fb_width: usize, w: usize, rows: std::ops::Range<usize>) {
+    // RGBA bytes are the buffer's own layout (a colour's little-endian
+    // bytes are R, G, B, A): rows are copied as they are.
+    let same_layout = dest.format == OSMESA_RGBA && dest.ty == GL_UNSIGNED_BYTE && cfg!(target_endian = "little");
+    let mut row = if same_layout {
+        Vec::new()
+    } else {
+        vec![0u8; w * dest.bpp]
+    };
+    for y in rows {
+        let src = &front[y * fb_width..y * fb_width + w];
+        let dest_row = if dest.y_up { y } else { dest.height - 1 - y };
+        let bytes: &[u8] = if same_layout {
+            bytemuck::cast_slice(src)
+        } else {
+            convert_row(src, dest.format, dest.bpp, dest.ty, &mut row);
+            &row
+        };
+        // SAFETY: OSMesaMakeCurrent's contract: the buffer holds `height`
+        // rows of `stride` bytes (row length ≥ width); dest_row < height
+        // (y < the framebuffer's height ≤ the buffer's) and the row written
+        // is w·bpp ≤ stride bytes. Threads copying at once write disjoint
+        // rows, and nothing else writes the buffer meanwhile (the call that
+        // presents holds the context until they are done).
+        unsafe {
+            ptr::copy_nonoverlapping(
+                bytes.as_ptr(),
+                (dest.addr as *mut u8).add(dest_row * dest.stride),
+                bytes.len(),
+            );
         }
     }
+}
 
-    /// One row of colours in the caller's format and type.
-    fn convert_row(&self, src: &[u32], bpp: usize, ty: GLenum, row: &mut [u8]) {
-        for (x, &px) in src.iter().enumerate() {
-            let [r, g, bl, a] = px.to_le_bytes();
-            let out = &mut row[x * bpp..(x + 1) * bpp];
-            match (self.format, ty) {
-                (OSMESA_RGBA, GL_UNSIGNED_BYTE) => out.copy_from_slice(&[r, g, bl, a]),
-                (OSMESA_BGRA, GL_UNSIGNED_BYTE) => out.copy_from_slice(&[bl, g, r, a]),
-                (OSMESA_ARGB, GL_UNSIGNED_BYTE) => out.copy_from_slice(&[a, r, g, bl]),
-                (OSMESA_RGB, _) => out.copy_from_slice(&[r, g, bl]),
-                (OSMESA_BGR, _) => out.copy_from_slice(&[bl, g, r]),
-                (OSMESA_RGB_565, _) => {
-                    let v = (u16::from(r) >> 3) << 11 | (u16::from(g) >> 2) << 5 | u16::from(bl) >> 3;
-                    out.copy_from_slice(&v.to_ne_bytes());
-                }
-                (format, _) => {
-                    let c = [r, g, bl, a].map(|c| f32::from(c) / 255.0);
-                    let ordered = match format {
-                        OSMESA_BGRA => [c[2], c[1], c[0], c[3]],
-                        OSMESA_ARGB => [c[3], c[0], c[1], c[2]],
-                        _ => c,
-                    };
-                    for (k, v) in ordered.iter().enumerate() {
-                        out[k * 4..k * 4 + 4].copy_from_slice(&v.to_ne_bytes());
-                    }
+/// One row of colours in the caller's format and type.
+fn convert_row(src: &[u32], format: GLenum, bpp: usize, ty: GLenum, row: &mut [u8]) {
+    for (x, &px) in src.iter().enumerate() {
+        let [r, g, bl, a] = px.to_le_bytes();
+        let out = &mut row[x * bpp..(x + 1) * bpp];
+        match (format, ty) {
+            (OSMESA_RGBA, GL_UNSIGNED_BYTE) => out.copy_from_slice(&[r, g, bl, a]),
+            (OSMESA_BGRA, GL_UNSIGNED_BYTE) => out.copy_from_slice(&[bl, g, r, a]),
+            (OSMESA_ARGB, GL_UNSIGNED_BYTE) => out.copy_from_slice(&[a, r, g, bl]),
+            (OSMESA_RGB, _) => out.copy_from_slice(&[r, g, bl]),
+            (OSMESA_BGR, _) => out.copy_from_slice(&[bl, g, r]),
+            (OSMESA_RGB_565, _) => {
+                let v = (u16::from(r) >> 3) << 11 | (u16::from(g) >> 2) << 5 | u16::from(bl) >> 3;
+                out.copy_from_slice(&v.to_ne_bytes());
+            }
+            (format, _) => {
+                let c = [r, g, bl, a].map(|c| f32::from(c) / 255.0);
+                let ordered = match format {
+                    OSMESA_BGRA => [c[2], c[1], c[0], c[3]],
+                    OSMESA_ARGB => [c[3], c[0], c[1], c[2]],
+                    _ => c,
+                };
+                for (k, v) in ordered.iter().enumerate() {
+                    out[k * 4..k * 4 + 4].copy_from_slice(&v.to_ne_bytes());
                 }
             }
         }

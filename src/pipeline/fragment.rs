@@ -684,6 +684,10 @@ pub(super) fn for_each_chunk<const DEPTH: u8>(
 ) {
     let start = (s.y - t.y0) * t.width + s.x0;
     let n = s.x1 - s.x0;
+    let fits = |len: usize| start + n.next_multiple_of(LANES) <= len;
+    let in_place_tail = fits(t.color.len())
+        && t.color2.as_deref().is_none_or(|c2| fits(c2.len()))
+        && (DEPTH == DEPTH_OFF || fits(t.depth.len()));
     let color = &mut t.color[start..start + n];
     let mut color2 = t.color2.as_deref_mut().map(|c| &mut c[start..start + n]);
     let mut no_depth = [0.0f32; LANES];
@@ -711,6 +715,27 @@ pub(super) fn for_each_chunk<const DEPTH: u8>(
         return;
     }
     let at = full * LANES;
+    // When the planes go on for a whole chunk past the span (most spans:
+    // all but those ending near the band's last pixels), the last chunk is
+    // shaded in place too: a chunk leaves the colour and depth of lanes
+    // that are not valid as they were, and no lane's result depends on
+    // another's, so the bytes are those of the copies below.
+    if in_place_tail {
+        let tail = start + at..start + at + LANES;
+        let valid = std::array::from_fn(|k| if k < rest { !0 } else { 0 });
+        let c: &mut [u32; LANES] = (&mut t.color[tail.clone()]).try_into().expect("a whole chunk");
+        let c2 = t
+            .color2
+            .as_deref_mut()
+            .map(|c2| <&mut [u32; LANES]>::try_from(&mut c2[tail.clone()]).expect("a whole chunk"));
+        let d: &mut [f32; LANES] = if DEPTH != DEPTH_OFF {
+            (&mut t.depth[tail]).try_into().expect("a whole chunk")
+        } else {
+            &mut no_depth
+        };
+        chunk(at as f32, valid, c, c2, d);
+        return;
+    }
     let mut valid = [0u32; LANES];
     let mut c = [0u32; LANES];
     let mut c2 = [0u32; LANES];
