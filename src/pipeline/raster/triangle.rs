@@ -108,41 +108,9 @@ impl Edge {
         lo <= hi
     }
 
-    /// The bound this edge puts on the columns of row `py` and the rows
-    /// after it, to be stepped row by row ([`EdgeWalk::next_row`]).
-    #[inline]
-    fn walk(&self, py: i64) -> EdgeWalk {
-        let (dx, dy, ax, ay) = (
-            i64::from(self.dx),
-            i64::from(self.dy),
-            i64::from(self.ax),
-            i64::from(self.ay),
-        );
-        // As in `clamp_row`: k·px ≥ need, need growing by −dx·ONE a row.
-        let cy = py * ONE + HALF;
-        let need = i64::from(self.bias) - (dx * (cy - ay) - dy * (HALF - ax));
-        let (k, step) = (-dy * ONE, -dx * ONE);
-        // ⌈need / k⌉ is ⌊(need + k − 1) / k⌋; a horizontal edge divides by 1.
-        let (n, d, kind) = match k.signum() {
-            1 => (need + k - 1, step, EdgeBound::Lower),
-            -1 => (-need, -step, EdgeBound::Upper),
-            _ => (need, step, EdgeBound::Row),
-        };
-        let k = k.abs().max(1);
-        EdgeWalk {
-            q: n.div_euclid(k),
-            r: n.rem_euclid(k),
-            dq: d.div_euclid(k),
-            dr: d.rem_euclid(k),
-            k,
-            kind,
-        }
-    }
-
     /// Narrows `[lo, hi]` (pixel columns) to the centres of row `py` inside
-    /// this edge; returns false when none are. (The definition the row
-    /// walks of `shade_rows` are tested against.)
-    #[cfg(test)]
+    /// this edge; returns false when none are.
+    #[inline]
     fn clamp_row(&self, py: i64, lo: &mut i64, hi: &mut i64) -> bool {
         let (dx, dy, ax, ay) = (
             i64::from(self.dx),
@@ -164,57 +132,6 @@ impl Edge {
             return false;
         }
         lo <= hi
-    }
-}
-
-/// What an edge bounds along a row (see [`Edge::walk`]); `q` is:
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum EdgeBound {
-    /// The first column inside, ⌈need / k⌉ (k > 0).
-    Lower,
-    /// The last column inside, ⌊−need / −k⌋ (k < 0).
-    Upper,
-    /// need, for a horizontal edge: the whole row is inside when it is at
-    /// most 0, else none of it.
-    Row,
-}
-
-/// [`Edge::clamp_row`]'s quotient for successive rows, stepped without
-/// dividing: the numerator n grows by the same d every row, so its
-/// quotient q and remainder r by k grow by d's (dq, dr), with a carry when
-/// r reaches k (k is 1 and r 0 for a horizontal edge). The columns are
-/// exactly those `clamp_row` finds.
-#[derive(Clone, Copy, Debug)]
-struct EdgeWalk {
-    q: i64,
-    r: i64,
-    dq: i64,
-    dr: i64,
-    k: i64,
-    kind: EdgeBound,
-}
-
-impl EdgeWalk {
-    /// Narrows `[lo, hi]` to this row's columns inside the edge; false when
-    /// none are.
-    #[inline(always)]
-    fn clamp(&self, lo: &mut i64, hi: &mut i64) -> bool {
-        match self.kind {
-            EdgeBound::Lower => *lo = (*lo).max(self.q),
-            EdgeBound::Upper => *hi = (*hi).min(self.q),
-            EdgeBound::Row => return self.q <= 0,
-        }
-        true
-    }
-
-    /// Moves to the next row.
-    #[inline(always)]
-    fn next_row(&mut self) {
-        // The carry follows no pattern a branch predictor learns: selected.
-        let r = self.r + self.dr;
-        let carry = r >= self.k;
-        self.r = std::hint::select_unpredictable(carry, r - self.k, r);
-        self.q += self.dq + i64::from(carry);
     }
 }
 
@@ -559,22 +476,14 @@ impl TriangleSetup {
             flat: self.flat,
             ..Span::default()
         };
-        let first = y0.max(self.rows.0);
-        // Wide triangles' edges are walked from row to row (a division per
-        // edge for the first row, additions after).
-        let mut walks = (!narrow).then(|| self.edges.map(|e| e.walk(i64::from(first))));
-        for py in first..y1.min(self.rows.1 + 1) {
+        for py in y0.max(self.rows.0)..y1.min(self.rows.1 + 1) {
             let (mut lo, mut hi) = (i64::from(self.cols.0), i64::from(self.cols.1));
-            let inside = if let Some([a, b, c]) = &mut walks {
-                let inside = a.clamp(&mut lo, &mut hi) & b.clamp(&mut lo, &mut hi) & c.clamp(&mut lo, &mut hi);
-                a.next_row();
-                b.next_row();
-                c.next_row();
-                inside && lo <= hi
-            } else {
+            let inside = if narrow {
                 self.edges
                     .iter()
                     .all(|e| e.clamp_row_narrow(i64::from(py), &mut lo, &mut hi))
+            } else {
+                self.edges.iter().all(|e| e.clamp_row(i64::from(py), &mut lo, &mut hi))
             };
             if !inside {
                 continue;
@@ -751,41 +660,6 @@ mod tests {
             for (x, &h) in row.iter().enumerate() {
                 let inside = (1..=4).contains(&x) && (1..=4).contains(&y);
                 assert_eq!(h, u8::from(inside), "pixel {x},{y}");
-            }
-        }
-    }
-
-    #[test]
-    fn walking_rows_finds_the_columns_dividing_does() {
-        let mut seed = 11;
-        for round in 0..4_000 {
-            // Small and large edges (up to ±2^19 pixels, the guard band),
-            // and horizontal and vertical ones.
-            let scale = [1, 256, 1 << 14][round % 3];
-            let mut a = (next(&mut seed) * scale, next(&mut seed) * scale);
-            let mut b = (next(&mut seed) * scale, next(&mut seed) * scale);
-            match round % 7 {
-                0 => b.1 = a.1,
-                1 => b.0 = a.0,
-                _ => {}
-            }
-            if round % 11 == 0 {
-                std::mem::swap(&mut a, &mut b);
-            }
-            let e = Edge::new(a, b);
-            let first = next(&mut seed) * scale / 256;
-            let mut walk = e.walk(first);
-            for py in first..first + 40 {
-                let lo0 = next(&mut seed) * 4;
-                let hi0 = lo0 + next(&mut seed).rem_euclid(4096) * 4;
-                let (mut l1, mut h1, mut l2, mut h2) = (lo0, hi0, lo0, hi0);
-                let r1 = e.clamp_row(py, &mut l1, &mut h1);
-                let r2 = walk.clamp(&mut l2, &mut h2) && l2 <= h2;
-                walk.next_row();
-                assert_eq!(r1, r2, "{a:?} {b:?} row {py} cols {lo0}..={hi0}");
-                if r1 {
-                    assert_eq!((l1, h1), (l2, h2), "{a:?} {b:?} row {py} cols {lo0}..={hi0}");
-                }
             }
         }
     }
