@@ -9,9 +9,12 @@
 //! Every read-back and the final picture must be the same bytes, with 1
 //! and 2 threads (each in a child process: the thread count is read once).
 
+mod scenes;
+
 use std::process::Command;
 use std::ptr;
 
+use scenes::Rng;
 use softgl::abi::gl::*;
 use softgl::abi::osmesa::*;
 use softgl::abi::types::*;
@@ -34,30 +37,6 @@ const FULL_SCENE: usize = 8192;
 
 /// Set in the child processes, to their thread count.
 const CHILD: &str = "SOFTGL_CLEAR_BANDS_CHILD";
-
-/// xorshift64*: the same sequences on every run.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u32 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 32) as u32
-    }
-    fn f(&mut self, lo: f32, hi: f32) -> f32 {
-        lo + (hi - lo) * (self.next() as f32 / u32::MAX as f32)
-    }
-    fn chance(&mut self, p: f32) -> bool {
-        self.f(0.0, 1.0) < p
-    }
-    fn pick(&mut self, n: usize) -> usize {
-        self.next() as usize % n
-    }
-    fn flag(&mut self, p: f32) -> GLboolean {
-        if self.chance(p) { GL_TRUE } else { GL_FALSE }
-    }
-}
 
 fn random_triangle(r: &mut Rng) {
     glColor3f(r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0));

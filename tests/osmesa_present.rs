@@ -9,9 +9,12 @@
 //! be untouched, and nothing may be written before the next flush. With 1
 //! and 2 threads, each in a child process (the thread count is read once).
 
+mod scenes;
+
 use std::process::Command;
 use std::ptr;
 
+use scenes::Rng;
 use softgl::abi::gl::*;
 use softgl::abi::osmesa::*;
 use softgl::abi::types::*;
@@ -44,24 +47,6 @@ const FORMATS: [(GLenum, GLenum, usize); 9] = [
 /// Sizes: small (one thread copies), and large enough for the copy to be
 /// split, into equal and unequal runs of rows.
 const SIZES: [(usize, usize); 4] = [(37, 23), (640, 420), (700, 401), (1024, 300)];
-
-/// xorshift64*: the same frames on every run.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u32 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 32) as u32
-    }
-    fn f(&mut self, lo: f32, hi: f32) -> f32 {
-        lo + (hi - lo) * (self.next() as f32 / u32::MAX as f32)
-    }
-    fn pick(&mut self, n: usize) -> usize {
-        self.next() as usize % n
-    }
-}
 
 fn random_triangles(r: &mut Rng, n: usize) {
     glBegin(GL_TRIANGLES);

@@ -1,4 +1,5 @@
-//! What the random-scene tests (`front_end.rs`, `list_blocks.rs`) share: a
+//! What the random-scene tests (`front_end.rs`, `list_blocks.rs`,
+//! `clear_bands.rs`, `osmesa_present.rs`) share: a
 //! context on a small buffer, a small deterministic generator, the ten
 //! primitive modes, a random view and a small texture.
 
@@ -54,6 +55,9 @@ impl Rng {
     }
     pub fn pick(&mut self, n: usize) -> usize {
         self.next() as usize % n
+    }
+    pub fn flag(&mut self, p: f32) -> GLboolean {
+        if self.chance(p) { GL_TRUE } else { GL_FALSE }
     }
     pub fn color(&mut self) -> [f32; 4] {
         [self.f(0.0, 1.0), self.f(0.0, 1.0), self.f(0.0, 1.0), self.f(0.0, 1.0)]
