@@ -11,7 +11,6 @@
 
 mod scenes;
 
-use std::process::Command;
 use std::ptr;
 
 use scenes::Rng;
@@ -187,27 +186,10 @@ fn clears_in_the_bands_write_what_immediate_clears_write() {
         compare_sequences();
         return;
     }
-    let exe = std::env::current_exe().expect("the test binary");
-    for threads in [1, 2] {
-        let out = Command::new(&exe)
-            .args([
-                "--exact",
-                "clears_in_the_bands_write_what_immediate_clears_write",
-                "--nocapture",
-            ])
-            .env(CHILD, threads.to_string())
-            .env("SOFTGL_THREADS", threads.to_string())
-            // Every flush on the threads, however small.
-            .env("SOFTGL_THREAD_WORK", "0")
-            .output()
-            .expect("the test binary runs");
-        assert!(
-            out.status.success(),
-            "with {threads} threads:\n{}{}",
-            String::from_utf8_lossy(&out.stdout),
-            String::from_utf8_lossy(&out.stderr)
-        );
-        // The child ran the comparison, not nothing.
-        assert!(String::from_utf8_lossy(&out.stdout).contains("1 passed"));
-    }
+    // Every flush on the threads, however small.
+    scenes::run_in_children_with_1_and_2_threads(
+        "clears_in_the_bands_write_what_immediate_clears_write",
+        CHILD,
+        &[("SOFTGL_THREAD_WORK", "0")],
+    );
 }

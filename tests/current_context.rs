@@ -6,47 +6,17 @@
 //! them for threads that take the thread-local path, and after the owning
 //! thread has exited (its thread pointer is then reused by new threads).
 
+mod scenes;
+
 use std::ptr;
 
+use scenes::Current;
 use softgl::abi::gl::*;
-use softgl::abi::osmesa::*;
 use softgl::ffi::gl::query::{glGetError, glGetFloatv};
 use softgl::ffi::gl::state::glClearColor;
-use softgl::ffi::osmesa::{
-    OSMesaContext, OSMesaCreateContextExt, OSMesaDestroyContext, OSMesaGetCurrentContext, OSMesaMakeCurrent,
-};
+use softgl::ffi::osmesa::{OSMesaContext, OSMesaDestroyContext, OSMesaGetCurrentContext, OSMesaMakeCurrent};
 
 const SIZE: usize = 4;
-
-/// A context with its own buffer, made current on the calling thread.
-struct Current {
-    ctx: OSMesaContext,
-    _buffer: Box<[u8]>,
-}
-
-impl Current {
-    fn new() -> Current {
-        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, ptr::null_mut());
-        assert!(!ctx.is_null());
-        let mut buffer = vec![0u8; SIZE * SIZE * 4].into_boxed_slice();
-        let ok = OSMesaMakeCurrent(
-            ctx,
-            buffer.as_mut_ptr().cast(),
-            GL_UNSIGNED_BYTE,
-            SIZE as i32,
-            SIZE as i32,
-        );
-        assert_eq!(ok, GL_TRUE);
-        Current { ctx, _buffer: buffer }
-    }
-}
-
-impl Drop for Current {
-    fn drop(&mut self) {
-        OSMesaMakeCurrent(ptr::null_mut(), ptr::null_mut(), GL_UNSIGNED_BYTE, 0, 0);
-        OSMesaDestroyContext(self.ctx);
-    }
-}
 
 /// `GL_COLOR_CLEAR_VALUE` of the current context; the sentinel -1s when
 /// there is none (nothing is written then).
@@ -67,8 +37,8 @@ fn check_no_context() {
 
 /// A context of this thread's own: its state is its own.
 fn check_own_context(value: f32) {
-    let c = Current::new();
-    assert_eq!(OSMesaGetCurrentContext(), c.ctx);
+    let c = Current::new(SIZE, 0);
+    assert_eq!(OSMesaGetCurrentContext(), c.ctx());
     assert_eq!(clear_color(), [0.0; 4]);
     glClearColor(value, value, value, value);
     assert_eq!(clear_color(), [value; 4]);
@@ -81,9 +51,9 @@ fn each_thread_sees_only_its_own_current_context() {
     // get the same thread control block back from the C library's cache)
     // must not find that context.
     let ended = std::thread::spawn(|| {
-        let c = Current::new();
+        let c = Current::new(SIZE, 0);
         glClearColor(0.75, 0.75, 0.75, 0.75);
-        let handle = c.ctx as usize;
+        let handle = c.ctx() as usize;
         std::mem::forget(c);
         handle
     })
@@ -94,7 +64,7 @@ fn each_thread_sees_only_its_own_current_context() {
     }
 
     // This thread takes the fast lookup over, now free.
-    let main = Current::new();
+    let main = Current::new(SIZE, 0);
     glClearColor(0.5, 0.5, 0.5, 0.5);
     std::thread::scope(|s| {
         // Threads that take the thread-local path while the owner lives.
@@ -106,7 +76,7 @@ fn each_thread_sees_only_its_own_current_context() {
             });
         }
     });
-    assert_eq!(OSMesaGetCurrentContext(), main.ctx);
+    assert_eq!(OSMesaGetCurrentContext(), main.ctx());
     assert_eq!(clear_color(), [0.5; 4]);
 
     // A destroyed context is gone from the fast lookup too.

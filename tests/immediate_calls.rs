@@ -7,11 +7,12 @@
 //! of its own, so that its thread is the first to make a context current
 //! (and so owns the fast slot).
 
-use std::ffi::c_void;
-use std::ptr;
+mod scenes;
 
+use std::ffi::c_void;
+
+use scenes::Current;
 use softgl::abi::gl::*;
-use softgl::abi::osmesa::*;
 use softgl::abi::types::*;
 use softgl::ffi::gl::attrib::{glBegin, glEnd};
 use softgl::ffi::gl::attribs::*;
@@ -21,39 +22,8 @@ use softgl::ffi::gl::lists::{glCallList, glEndList, glGenLists, glNewList};
 use softgl::ffi::gl::matrix::{glLoadIdentity, glMatrixMode, glOrtho};
 use softgl::ffi::gl::query::{glGetError, glGetFloatv};
 use softgl::ffi::gl::state::{glClearColor, glDisable, glEnable};
-use softgl::ffi::osmesa::{OSMesaContext, OSMesaCreateContextExt, OSMesaDestroyContext, OSMesaMakeCurrent};
 
 const SIZE: usize = 32;
-
-/// A context with its own buffer, made current on the calling thread.
-struct Current {
-    ctx: OSMesaContext,
-    _buffer: Box<[u8]>,
-}
-
-impl Current {
-    fn new() -> Current {
-        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, ptr::null_mut());
-        assert!(!ctx.is_null());
-        let mut buffer = vec![0u8; SIZE * SIZE * 4].into_boxed_slice();
-        let ok = OSMesaMakeCurrent(
-            ctx,
-            buffer.as_mut_ptr().cast::<c_void>(),
-            GL_UNSIGNED_BYTE,
-            SIZE as i32,
-            SIZE as i32,
-        );
-        assert_eq!(ok, GL_TRUE);
-        Current { ctx, _buffer: buffer }
-    }
-}
-
-impl Drop for Current {
-    fn drop(&mut self) {
-        OSMesaMakeCurrent(ptr::null_mut(), ptr::null_mut(), GL_UNSIGNED_BYTE, 0, 0);
-        OSMesaDestroyContext(self.ctx);
-    }
-}
 
 /// What a run shows: its pictures, current attributes and errors, in
 /// order.
@@ -298,15 +268,15 @@ fn run() -> Record {
 fn every_path_of_the_per_vertex_calls_records_the_same() {
     // This thread is the first to make a context current: the fast path.
     let fast = {
-        let _c = Current::new();
+        let _c = Current::new(SIZE, 16);
         run()
     };
     // Another thread, while this one keeps a context current (so the
     // fast slot stays this thread's): the full path, through thread-local
     // storage.
-    let _held = Current::new();
+    let _held = Current::new(SIZE, 16);
     let other = std::thread::spawn(|| {
-        let _c = Current::new();
+        let _c = Current::new(SIZE, 16);
         run()
     })
     .join()
@@ -315,7 +285,7 @@ fn every_path_of_the_per_vertex_calls_records_the_same() {
     // The misuse report on: the full path on this thread too.
     softgl::gl::diagnostics::set_enabled(true);
     let reported = {
-        let _c = Current::new();
+        let _c = Current::new(SIZE, 16);
         run()
     };
     softgl::gl::diagnostics::set_enabled(false);

@@ -11,7 +11,6 @@
 
 mod scenes;
 
-use std::process::Command;
 use std::ptr;
 
 use scenes::Rng;
@@ -173,25 +172,5 @@ fn present_writes_the_callers_format_rows_and_order() {
         }
         return;
     }
-    let exe = std::env::current_exe().expect("the test binary");
-    for threads in [1, 2] {
-        let out = Command::new(&exe)
-            .args([
-                "--exact",
-                "present_writes_the_callers_format_rows_and_order",
-                "--nocapture",
-            ])
-            .env(CHILD, threads.to_string())
-            .env("SOFTGL_THREADS", threads.to_string())
-            .output()
-            .expect("the test binary runs");
-        assert!(
-            out.status.success(),
-            "with {threads} threads:\n{}{}",
-            String::from_utf8_lossy(&out.stdout),
-            String::from_utf8_lossy(&out.stderr)
-        );
-        // The child ran the comparison, not nothing.
-        assert!(String::from_utf8_lossy(&out.stdout).contains("1 passed"));
-    }
+    scenes::run_in_children_with_1_and_2_threads("present_writes_the_callers_format_rows_and_order", CHILD, &[]);
 }

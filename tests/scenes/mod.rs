@@ -5,6 +5,7 @@
 
 #![allow(dead_code)]
 
+use std::process::Command;
 use std::ptr;
 
 use softgl::abi::gl::*;
@@ -13,7 +14,7 @@ use softgl::abi::types::*;
 use softgl::ffi::gl::matrix::{glFrustum, glLoadIdentity, glMatrixMode, glRotatef, glTranslatef};
 use softgl::ffi::gl::state::glEnable;
 use softgl::ffi::gl::texture::{glTexImage2D, glTexParameteri};
-use softgl::ffi::osmesa::{OSMesaContext, OSMesaCreateContextExt, OSMesaMakeCurrent};
+use softgl::ffi::osmesa::{OSMesaContext, OSMesaCreateContextExt, OSMesaDestroyContext, OSMesaMakeCurrent};
 
 /// The side of the scenes' square buffer.
 pub const SIZE: usize = 64;
@@ -116,4 +117,65 @@ pub fn enable_small_texture() {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST as GLint);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST as GLint);
     glEnable(GL_TEXTURE_2D);
+}
+
+/// Runs test `name` of this test binary again in a child process with
+/// `SOFTGL_THREADS` 1 and then 2 (the thread count is read once per
+/// process), `child` set in its environment (the test then does its work
+/// instead of spawning) and `env` besides; each child must pass, and must
+/// have run the test rather than nothing.
+pub fn run_in_children_with_1_and_2_threads(name: &str, child: &str, env: &[(&str, &str)]) {
+    let exe = std::env::current_exe().expect("the test binary");
+    for threads in [1, 2] {
+        let out = Command::new(&exe)
+            .args(["--exact", name, "--nocapture"])
+            .env(child, threads.to_string())
+            .env("SOFTGL_THREADS", threads.to_string())
+            .envs(env.iter().copied())
+            .output()
+            .expect("the test binary runs");
+        assert!(
+            out.status.success(),
+            "with {threads} threads:\n{}{}",
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert!(String::from_utf8_lossy(&out.stdout).contains("1 passed"));
+    }
+}
+
+/// A context with its own `size`×`size` RGBA buffer and a depth buffer of
+/// `depth` bits, made current on the calling thread; released and destroyed
+/// when dropped.
+pub struct Current {
+    ctx: OSMesaContext,
+    _buffer: Box<[u8]>,
+}
+
+impl Current {
+    pub fn new(size: usize, depth: GLint) -> Current {
+        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, depth, 0, 0, ptr::null_mut());
+        assert!(!ctx.is_null());
+        let mut buffer = vec![0u8; size * size * 4].into_boxed_slice();
+        let ok = OSMesaMakeCurrent(
+            ctx,
+            buffer.as_mut_ptr().cast(),
+            GL_UNSIGNED_BYTE,
+            size as i32,
+            size as i32,
+        );
+        assert_eq!(ok, GL_TRUE);
+        Current { ctx, _buffer: buffer }
+    }
+
+    pub fn ctx(&self) -> OSMesaContext {
+        self.ctx
+    }
+}
+
+impl Drop for Current {
+    fn drop(&mut self) {
+        OSMesaMakeCurrent(ptr::null_mut(), ptr::null_mut(), GL_UNSIGNED_BYTE, 0, 0);
+        OSMesaDestroyContext(self.ctx);
+    }
 }
