@@ -16,5 +16,6 @@ pub mod glut_ucall;
 pub mod glx;
 pub mod osmesa;
 pub mod pages;
+pub mod pool;
 pub mod procs;
 pub mod stand_ins;

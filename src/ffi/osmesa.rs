@@ -8,6 +8,7 @@
 use core::ffi::{c_char, c_int, c_void};
 use std::ffi::CStr;
 use std::ptr;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use super::boundary::{self, HandleError, array, contained, with_current, write_array};
 use super::procs;
@@ -77,8 +78,9 @@ struct Dest {
 
 impl osmesa_context {
     /// Copies the front buffer into the caller's buffer. A large picture
-    /// is copied by up to as many threads as flushes use, each a run of
-    /// whole rows: every byte written is the one a single thread writes.
+    /// is copied by up to as many threads as flushes use (the pool's), in
+    /// runs of whole rows: every byte written is the one a single thread
+    /// writes.
     pub fn present(&mut self) {
         self.gl.flush_batch();
         let Some(b) = self.binding.filter(|b| b.addr != 0) else {
@@ -106,20 +108,19 @@ impl osmesa_context {
             copy_rows(dest, front, fb_width, w, 0..h);
             return;
         }
+        // Runs of whole rows, taken in turn by the threads that take part.
         let per = h.div_ceil(parts);
-        let copy = move |first: usize| copy_rows(dest, front, fb_width, w, first..(first + per).min(h));
-        std::thread::scope(|s| {
-            for first in (per..h).step_by(per) {
-                // A thread the system refuses: this one copies those rows.
-                if std::thread::Builder::new()
-                    .spawn_scoped(s, move || copy(first))
-                    .is_err()
-                {
-                    copy(first);
+        let taken = AtomicUsize::new(0);
+        let copy = || {
+            loop {
+                let first = taken.fetch_add(1, Ordering::Relaxed) * per;
+                if first >= h {
+                    return;
                 }
+                copy_rows(dest, front, fb_width, w, first..(first + per).min(h));
             }
-            copy(0);
-        });
+        };
+        crate::pipeline::raster::pool::run(parts - 1, &copy);
     }
 }
 
@@ -228,6 +229,7 @@ fn create(format: GLenum, r: Request) -> OSMesaContext {
         accum: r.accum_bits > 0,
     };
     crate::ffi::cpu::install();
+    crate::ffi::pool::install();
     let ctx = Box::new(osmesa_context {
         gl: Context::new(config),
         format,

@@ -4,6 +4,7 @@
 
 pub mod line;
 pub mod point;
+pub mod pool;
 pub mod scene;
 pub mod smooth;
 pub mod triangle;

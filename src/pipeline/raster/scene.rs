@@ -46,6 +46,7 @@ use std::sync::{Arc, Condvar, Mutex, MutexGuard, OnceLock};
 use std::thread::JoinHandle;
 
 use super::Rect;
+use super::pool;
 use super::triangle::{PendingTriangle, Plane, TriangleSetup};
 use crate::framebuffer::{Framebuffer, Planes};
 use crate::pipeline::fragment::{DrawTargets, FragmentSetup, SpanFn, SpanInterpolation, Targets, select_span_fn};
@@ -540,29 +541,24 @@ fn shade_batch(batch: &Batch, planes: &mut Planes, layout: Layout, threads: Thre
     jobs.reverse();
     let queue = Mutex::new(jobs);
     let next = || lock(&queue).pop();
-    let helper = || {
-        while let Some(job) = next() {
-            shade(job);
+    let start = threads.start.clamp(1, most);
+    if start < most {
+        // Until the program's thread waits for the batch (its core is
+        // busy binning the next one), `start` threads shade.
+        pool::run(start - 1, &|| {
+            while !waiting.load(Ordering::Relaxed)
+                && let Some(job) = next()
+            {
+                shade(job);
+            }
+        });
+        if lock(&queue).is_empty() {
+            return;
         }
-    };
-    std::thread::scope(|s| {
-        let mut running = 1;
-        let spawn = |running: &mut usize, up_to: usize| {
-            while *running < up_to {
-                // A thread the system refuses leaves its bands to the others.
-                if std::thread::Builder::new().spawn_scoped(s, helper).is_err() {
-                    *running = most;
-                    return;
-                }
-                *running += 1;
-            }
-        };
-        spawn(&mut running, threads.start.min(most));
+    }
+    pool::run(most - 1, &|| {
         while let Some(job) = next() {
             shade(job);
-            if running < most && waiting.load(Ordering::Relaxed) {
-                spawn(&mut running, most);
-            }
         }
     });
 }
