@@ -6,8 +6,11 @@
 //! of the width and longer, both row orders, sizes below and above the
 //! size at which the copy is split: the buffer must hold exactly what this
 //! test computes from glReadPixels, the bytes past each row's pixels must
-//! be untouched, and nothing may be written before the next flush. With 1
-//! and 2 threads, each in a child process (the thread count is read once).
+//! be untouched, and nothing may be written before the next flush. A flush
+//! that shades copies each band as it is done (one small triangle: the
+//! other bands are copied all the same); one with nothing to shade copies
+//! the whole picture. With 1 and 2 threads, each in a child process (the
+//! thread count is read once).
 
 mod scenes;
 
@@ -159,6 +162,22 @@ fn run_case(case: usize, r: &mut Rng) {
     glFlush();
     let want = expected(&rgba, (w, h), (format, ty, bpp), stride, y_up);
     assert!(bytes(&buffer) == want, "{what}: the buffer after glFlush");
+
+    // A flush that shades one small triangle and no clear: the bands it
+    // does not touch are copied too.
+    glBegin(GL_TRIANGLES);
+    glColor4f(r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0), 1.0);
+    let (x, y) = (r.f(-1.0, 0.9), r.f(-1.0, 0.9));
+    for (dx, dy) in [(0.0, 0.0), (0.1, 0.0), (0.0, 0.1)] {
+        glVertex3f(x + dx, y + dy, 0.0);
+    }
+    glEnd();
+    glFinish();
+    let want = expected(&read_back(w, h), (w, h), (format, ty, bpp), stride, y_up);
+    assert!(
+        bytes(&buffer) == want,
+        "{what}: the buffer after a glFinish of one triangle"
+    );
     assert_eq!(glGetError(), GL_NO_ERROR, "{what}");
     OSMesaDestroyContext(ctx);
 }

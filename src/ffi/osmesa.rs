@@ -77,35 +77,31 @@ struct Dest {
 }
 
 impl osmesa_context {
-    /// Copies the front buffer into the caller's buffer. A large picture
-    /// is copied by up to as many threads as flushes use (the pool's), in
-    /// runs of whole rows: every byte written is the one a single thread
-    /// writes.
+    /// Copies the front buffer into the caller's buffer. When the flush
+    /// shades bands, each band's rows are copied by the thread that shaded
+    /// it as soon as it is done (they are still in cache); otherwise a
+    /// large picture is copied by up to as many threads as flushes use (the
+    /// pool's), in runs of whole rows. Every byte written is the one a
+    /// single copy after the flush writes.
     pub fn present(&mut self) {
-        self.gl.flush_batch();
-        let Some(b) = self.binding.filter(|b| b.addr != 0) else {
+        let Some((dest, w, h)) = self.destination() else {
+            self.gl.flush_batch();
             return;
         };
-        let Some(bpp) = bytes_per_pixel(self.format, b.ty) else {
+        let fb_width = self.gl.framebuffer().width;
+        let band = |first: usize, front: &[u32]| {
+            let last = (first + front.len() / fb_width.max(1)).min(h);
+            copy_rows(dest, front, first, fb_width, w, first..last);
+        };
+        if self.gl.flush_batch_presenting(&band) {
             return;
-        };
-        let fb = self.gl.framebuffer();
-        let (w, h) = (b.width.min(fb.width), b.height.min(fb.height));
-        let dest = Dest {
-            addr: b.addr,
-            format: self.format,
-            ty: b.ty,
-            bpp,
-            stride: self.row_length.max(b.width) * bpp,
-            height: b.height,
-            y_up: self.y_up,
-        };
-        let (front, fb_width) = (&fb.front[..], fb.width);
+        }
+        let (front, fb_width) = (&self.gl.framebuffer().front[..], fb_width);
         let parts = crate::pipeline::raster::scene::configured_threads()
             .min((w * h) / PRESENT_PIXELS_PER_THREAD)
             .clamp(1, h.max(1));
         if parts <= 1 {
-            copy_rows(dest, front, fb_width, w, 0..h);
+            copy_rows(dest, front, 0, fb_width, w, 0..h);
             return;
         }
         // Runs of whole rows, taken in turn by the threads that take part.
@@ -117,17 +113,36 @@ impl osmesa_context {
                 if first >= h {
                     return;
                 }
-                copy_rows(dest, front, fb_width, w, first..(first + per).min(h));
+                copy_rows(dest, front, 0, fb_width, w, first..(first + per).min(h));
             }
         };
         crate::pipeline::raster::pool::run(parts - 1, &copy);
     }
+
+    /// Where the picture goes, and its width and height there: `None`
+    /// without a caller's buffer (or with a format and type it refused).
+    fn destination(&self) -> Option<(Dest, usize, usize)> {
+        let b = self.binding.filter(|b| b.addr != 0)?;
+        let bpp = bytes_per_pixel(self.format, b.ty)?;
+        let fb = self.gl.framebuffer();
+        let (w, h) = (b.width.min(fb.width), b.height.min(fb.height));
+        let dest = Dest {
+            addr: b.addr,
+            format: self.format,
+            ty: b.ty,
+            bpp,
+            stride: self.row_length.max(b.width) * bpp,
+            height: b.height,
+            y_up: self.y_up,
+        };
+        Some((dest, w, h))
+    }
 }
 
-/// Copies rows `rows` of the front buffer `front` (`fb_width` wide, bottom
-/// row first), their first `w` pixels, into the caller's buffer, converted
-/// to its format and type.
-fn copy_rows(dest: Dest, front: &[u32], fb_width: usize, w: usize, rows: std::ops::Range<usize>) {
+/// Copies rows `rows` of the front buffer (`fb_width` wide, bottom row
+/// first), their first `w` pixels, into the caller's buffer, converted to
+/// its format and type; `front` holds the rows from row `first_row` on.
+fn copy_rows(dest: Dest, front: &[u32], first_row: usize, fb_width: usize, w: usize, rows: std::ops::Range<usize>) {
     // RGBA bytes are the buffer's own layout (a colour's little-endian
     // bytes are R, G, B, A): rows are copied as they are.
     let same_layout = dest.format == OSMESA_RGBA && dest.ty == GL_UNSIGNED_BYTE && cfg!(target_endian = "little");
@@ -137,7 +152,8 @@ fn copy_rows(dest: Dest, front: &[u32], fb_width: usize, w: usize, rows: std::op
         vec![0u8; w * dest.bpp]
     };
     for y in rows {
-        let src = &front[y * fb_width..y * fb_width + w];
+        let at = (y - first_row) * fb_width;
+        let src = &front[at..at + w];
         let dest_row = if dest.y_up { y } else { dest.height - 1 - y };
         let bytes: &[u8] = if same_layout {
             bytemuck::cast_slice(src)
@@ -149,8 +165,9 @@ fn copy_rows(dest: Dest, front: &[u32], fb_width: usize, w: usize, rows: std::op
         // rows of `stride` bytes (row length ≥ width); dest_row < height
         // (y < the framebuffer's height ≤ the buffer's) and the row written
         // is w·bpp ≤ stride bytes. Threads copying at once write disjoint
-        // rows, and nothing else writes the buffer meanwhile (the call that
-        // presents holds the context until they are done).
+        // rows (runs of rows, or bands), and nothing else writes the buffer
+        // meanwhile (the call that presents holds the context until they
+        // are done: the flush returns after its bands).
         unsafe {
             ptr::copy_nonoverlapping(
                 bytes.as_ptr(),
@@ -229,7 +246,7 @@ fn create(format: GLenum, r: Request) -> OSMesaContext {
         accum: r.accum_bits > 0,
     };
     crate::ffi::cpu::install();
-    crate::ffi::pool::install();
+    crate::ffi::pool::enter();
     let ctx = Box::new(osmesa_context {
         gl: Context::new(config),
         format,
@@ -327,6 +344,7 @@ pub extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
                 // SAFETY: registered handles come from Box::into_raw in `create`,
                 // and unregistering guarantees this is the only release.
                 drop(unsafe { Box::from_raw(ctx) });
+                crate::ffi::pool::leave();
             }
             Err(HandleError::CurrentElsewhere) => {
                 eprintln!("softgl: OSMesaDestroyContext: the context is current in another thread; not destroyed");

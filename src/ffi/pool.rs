@@ -1,7 +1,8 @@
 //! The process's pool of helper threads for
 //! [`crate::pipeline::raster::pool::run`]: started as tasks first need
 //! them (none while flushes use one thread), parked on a condition variable
-//! between tasks, never stopped. It lives here because a parked thread runs
+//! between tasks, stopped and joined when the last context is destroyed (a
+//! program that destroys its contexts is left with its own threads only). It lives here because a parked thread runs
 //! a task borrowed from its caller, a lifetime the compiler cannot check
 //! (see the `SAFETY` note in [`run`]); everything else about it is safe.
 //!
@@ -12,7 +13,9 @@
 
 use std::any::Any;
 use std::panic::{AssertUnwindSafe, catch_unwind, resume_unwind};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard, TryLockError};
+use std::thread::JoinHandle;
 
 /// The most helpers the pool starts (a flush uses at most 64 threads).
 const MAX_HELPERS: usize = 63;
@@ -30,6 +33,8 @@ struct State {
     active: usize,
     /// The first panic of a helper in it.
     panic: Option<Box<dyn Any + Send>>,
+    /// The helpers are to return.
+    stop: bool,
 }
 
 #[derive(Default)]
@@ -43,7 +48,7 @@ struct Shared {
 
 struct Pool {
     shared: Arc<Shared>,
-    helpers: usize,
+    helpers: Vec<JoinHandle<()>>,
     /// The process that started the helpers.
     pid: u32,
 }
@@ -51,9 +56,37 @@ struct Pool {
 /// The pool, locked by a caller for the whole of its task.
 static POOL: Mutex<Option<Pool>> = Mutex::new(None);
 
-/// Makes flushes and presents run their threads on the pool.
-pub fn install() {
+/// The contexts alive (see [`enter`] and [`leave`]).
+static CONTEXTS: AtomicUsize = AtomicUsize::new(0);
+
+/// A context was made: flushes and presents run their threads on the pool.
+pub fn enter() {
+    CONTEXTS.fetch_add(1, Ordering::Relaxed);
     crate::pipeline::raster::pool::install(run);
+}
+
+/// A context was destroyed: the last one stops the helpers and joins them
+/// (in the process that started them; a pool busy with a task, in another
+/// thread or in a parent that forked meanwhile, is left be).
+pub fn leave() {
+    if CONTEXTS.fetch_sub(1, Ordering::Relaxed) != 1 {
+        return;
+    }
+    let Ok(mut pool) = POOL.try_lock() else {
+        return;
+    };
+    let Some(pool) = pool.take() else {
+        return;
+    };
+    if pool.pid != std::process::id() {
+        std::mem::forget(pool);
+        return;
+    }
+    lock(&pool.shared.state).stop = true;
+    pool.shared.wake.notify_all();
+    for helper in pool.helpers {
+        let _ = helper.join();
+    }
 }
 
 fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
@@ -64,22 +97,22 @@ impl Pool {
     fn new() -> Pool {
         Pool {
             shared: Arc::default(),
-            helpers: 0,
+            helpers: Vec::new(),
             pid: std::process::id(),
         }
     }
 
     /// Starts helpers until there are `n`, or the system refuses one.
     fn grow(&mut self, n: usize) {
-        while self.helpers < n.min(MAX_HELPERS) {
+        while self.helpers.len() < n.min(MAX_HELPERS) {
             let shared = Arc::clone(&self.shared);
             let started = std::thread::Builder::new()
                 .name("softgl-band".into())
                 .spawn(move || serve(&shared));
-            if started.is_err() {
+            let Ok(helper) = started else {
                 return;
-            }
-            self.helpers += 1;
+            };
+            self.helpers.push(helper);
         }
     }
 }
@@ -99,7 +132,7 @@ fn run(helpers: usize, task: &(dyn Fn() + Sync)) {
     }
     let pool = pool.get_or_insert_with(Pool::new);
     pool.grow(helpers);
-    let wanted = helpers.min(pool.helpers);
+    let wanted = helpers.min(pool.helpers.len());
     if wanted == 0 {
         return task();
     }
@@ -137,10 +170,11 @@ fn run(helpers: usize, task: &(dyn Fn() + Sync)) {
     }
 }
 
-/// A helper's loop: joins each task posted while it is wanted.
+/// A helper's loop: joins each task posted while it is wanted, until the
+/// pool stops.
 fn serve(shared: &Shared) {
     let mut state = lock(&shared.state);
-    loop {
+    while !state.stop {
         match state.task {
             Some(task) if state.wanted > 0 => {
                 state.wanted -= 1;
@@ -166,7 +200,7 @@ pub fn helpers() -> usize {
     lock(&POOL)
         .as_ref()
         .filter(|p| p.pid == std::process::id())
-        .map_or(0, |p| p.helpers)
+        .map_or(0, |p| p.helpers.len())
 }
 
 #[cfg(test)]

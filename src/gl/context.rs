@@ -60,7 +60,7 @@ use crate::pipeline::assemble::{Assembler, Mode, Primitive, QuadSplit, split_qua
 use crate::pipeline::fragment::DrawTargets;
 use crate::pipeline::light::MaterialProducts;
 use crate::pipeline::options::RenderOptions;
-use crate::pipeline::raster::scene::{Clear, ColorClear, Scene};
+use crate::pipeline::raster::scene::{BandDone, Clear, ColorClear, Scene};
 use crate::pipeline::raster::{FillCache, PolygonMode};
 use crate::pipeline::sink;
 use crate::pipeline::transform::CurrentAttribs;
@@ -542,6 +542,15 @@ impl Context {
     pub fn flush_batch(&mut self) {
         self.end_quad_batch();
         self.scene.flush(&mut self.fb);
+    }
+
+    /// [`Self::flush_batch`], handing each band's rows of the front buffer
+    /// to `done` as soon as they are final, on the thread that shaded them
+    /// (`Scene::flush_presenting`): true when every band's were; false when
+    /// there was nothing to shade and `done` was not called.
+    pub fn flush_batch_presenting(&mut self, done: BandDone<'_>) -> bool {
+        self.end_quad_batch();
+        self.scene.flush_presenting(&mut self.fb, done)
     }
 
     /// Whether binned triangles are being shaded on the worker thread now

@@ -514,10 +514,24 @@ fn band_planes(
         .collect()
 }
 
+/// Called by [`Scene::flush_presenting`] with each band's first row and
+/// its rows of the front buffer, as soon as the band is done (the present
+/// copy, while the rows are in cache, on the thread that shaded them).
+pub type BandDone<'a> = &'a (dyn Fn(usize, &[u32]) + Sync);
+
 /// Shades every triangle of `batch` into `planes`, band by band. Bands are
 /// taken from a shared queue as threads become free, so uneven bands
 /// balance; which thread shades a band does not change what it writes.
-fn shade_batch(batch: &Batch, planes: &mut Planes, layout: Layout, threads: Threads, waiting: &AtomicBool) {
+/// With `done`, every band is a job (one with nothing to shade only calls
+/// `done`).
+fn shade_batch(
+    batch: &Batch,
+    planes: &mut Planes,
+    layout: Layout,
+    threads: Threads,
+    waiting: &AtomicBool,
+    done: Option<BandDone<'_>>,
+) {
     let h = batch.band_height;
     let bands = band_planes(planes, (layout.width, layout.height), h, batch.bands.len());
     let mut jobs: Vec<BandJob<'_>> = batch
@@ -530,9 +544,28 @@ fn shade_batch(batch: &Batch, planes: &mut Planes, layout: Layout, threads: Thre
             list,
             planes,
         })
-        .filter(|job| !job.list.is_empty() || batch.clears.iter().any(|c| c.touches(job.rows)))
+        .filter(|job| done.is_some() || !job.list.is_empty() || batch.clears.iter().any(|c| c.touches(job.rows)))
         .collect();
-    let shade = |job: BandJob<'_>| shade_band(job, batch, layout.width, layout.double);
+    let shade = |job: BandJob<'_>| {
+        let Some(done) = done else {
+            return shade_band(job, batch, layout.width, layout.double);
+        };
+        let BandJob { rows, list, planes } = job;
+        let BandPlanes {
+            front,
+            back,
+            depth,
+            stencil,
+        } = planes;
+        let planes = BandPlanes {
+            front: &mut *front,
+            back,
+            depth,
+            stencil,
+        };
+        shade_band(BandJob { rows, list, planes }, batch, layout.width, layout.double);
+        done(rows.0, front);
+    };
     let most = threads.most.min(jobs.len()).max(1);
     if most <= 1 {
         jobs.into_iter().for_each(shade);
@@ -841,7 +874,14 @@ impl Scene {
                 most: self.threads,
             };
             let shaded = catch_unwind(AssertUnwindSafe(|| {
-                shade_batch(&job.batch, &mut job.planes, layout, threads, &AtomicBool::new(false))
+                shade_batch(
+                    &job.batch,
+                    &mut job.planes,
+                    layout,
+                    threads,
+                    &AtomicBool::new(false),
+                    None,
+                )
             }));
             return Some((job, shaded.is_err()));
         }
@@ -865,6 +905,19 @@ impl Scene {
     /// Shades every binned triangle into `fb` before returning (after the
     /// batch in flight, if any).
     pub fn flush(&mut self, fb: &mut Framebuffer) {
+        self.flush_then(fb, None);
+    }
+
+    /// [`Self::flush`], calling `done` with each band's rows of the front
+    /// buffer once they are final (see [`BandDone`]): every band's, when
+    /// this returns true; false when there was nothing to shade and `done`
+    /// was not called.
+    pub fn flush_presenting(&mut self, fb: &mut Framebuffer, done: BandDone<'_>) -> bool {
+        self.flush_then(fb, Some(done))
+    }
+
+    /// [`Self::flush`], with `done` for the bands shaded (true if there were).
+    fn flush_then(&mut self, fb: &mut Framebuffer, done: Option<BandDone<'_>>) -> bool {
         self.wait(fb);
         self.fragment_serial += 1;
         let batch = &mut self.batch;
@@ -872,7 +925,7 @@ impl Scene {
             // Fragment indices start again (and name other states).
             batch.fragments.clear();
             batch.last_span = None;
-            return;
+            return false;
         }
         let threads = if batch.work >= self.parallel_work {
             self.threads
@@ -892,6 +945,7 @@ impl Scene {
                     most: threads,
                 },
                 &AtomicBool::new(false),
+                done,
             )
         }));
         fb.attach_planes(planes);
@@ -899,6 +953,7 @@ impl Scene {
         if let Err(panic) = shaded {
             resume_unwind(panic);
         }
+        true
     }
 
     /// Forgets the bands (the framebuffer changed size); nothing may be binned.
@@ -925,7 +980,7 @@ fn work(handoff: &Handoff, layout: Layout, threads: Threads) {
         return;
     };
     let shaded = catch_unwind(AssertUnwindSafe(|| {
-        shade_batch(&job.batch, &mut job.planes, layout, threads, &handoff.waiting)
+        shade_batch(&job.batch, &mut job.planes, layout, threads, &handoff.waiting, None)
     }));
     *lock(&handoff.done) = Some((job, shaded.is_err()));
     handoff.finished.notify_all();
