@@ -195,8 +195,9 @@ fn serve(shared: &Shared) {
     }
 }
 
-/// The helpers started in this process, for tests.
-pub fn helpers() -> usize {
+/// The helpers started in this process.
+#[cfg(test)]
+fn helpers() -> usize {
     lock(&POOL)
         .as_ref()
         .filter(|p| p.pid == std::process::id())
