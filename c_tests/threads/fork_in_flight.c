@@ -1,9 +1,9 @@
 /* softgl only (not compared with Mesa): a process that forks, or destroys
  * its context, while triangles are being shaded on softgl's worker thread.
  *
- * Draws a frame of a grid of 32,768 triangles (c_tests/grid.h), which
- * starts softgl's helper threads, then another, and forks at once: the
- * child, which has none of the parent's threads, reads the buffer, draws
+ * Clears (on softgl's helper threads), then draws a grid of 32,768
+ * triangles (c_tests/grid.h) and forks at once: the child, which has none
+ * of the parent's threads (worker, helpers), reads the buffer, draws
  * another grid and reads again; it must see every triangle both times and
  * exit within its alarm (a child waiting for a thread it does not have is
  * killed by SIGALRM, and the parent says so). The parent reads too. Then a
@@ -53,10 +53,9 @@ int main(void)
     make_test_context(GRID_W, GRID_H, 0);
     grid_projection();
     glClearColor(0, 0, 0, 0);
-    /* A frame shaded on the threads first: the pool's helpers are alive
-     * when the process forks. */
+    /* A clear alone, done by the bands on the threads: the pool's helpers
+     * are started, and alive when the process forks. */
     glClear(GL_COLOR_BUFFER_BIT);
-    draw_grid(0);
     glFinish();
     glClear(GL_COLOR_BUFFER_BIT);
     draw_grid(0);
