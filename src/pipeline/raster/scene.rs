@@ -6,8 +6,11 @@
 //!
 //! Bands are independent: each writes only its own rows of every plane of
 //! the framebuffer, so a flush with enough work shades them on several
-//! threads ([`Scene::threads`]; `SOFTGL_THREADS` sets the number), and the
-//! bytes written are the same for any number of threads.
+//! threads ([`Scene::threads`]; `SOFTGL_THREADS` sets the number; the
+//! threads beside the caller are [`super::pool`]'s, started once), and the
+//! bytes written are the same for any number of threads. The flush that
+//! presents a frame hands each band's rows of the front buffer to the copy
+//! into the caller's buffer as the band is done ([`Scene::flush_presenting`]).
 //!
 //! A triangle with side planes (secondary colour, fog, textures) is set up
 //! as it arrives; one without is binned as a `PendingTriangle` (its bounds
