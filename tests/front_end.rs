@@ -231,11 +231,16 @@ mod random_scenes {
         FarPoints,
         /// Any mode, sent as many small primitives ([`Feed::Small`]).
         Small,
+        /// `GL_TRIANGLES` under the state whose unclipped triangles are
+        /// drawn from the batch's columns (no fog, texture, colour sum,
+        /// clip plane, polygon mode or offset), any feed.
+        Plain,
     }
 
     /// Sets up random state from `r` (lights, materials, fog, texturing,
     /// clip planes, shading) and returns the vertices, the mode and the feed.
     fn random_state(r: &mut Rng, scenes: Scenes) -> (Vec<Attribs>, GLenum, Feed) {
+        let plain = scenes == Scenes::Plain;
         random_view(r);
         if r.chance(0.4) {
             glScalef(r.f(0.3, 2.0), r.f(0.3, 2.0), r.f(0.3, 2.0));
@@ -295,10 +300,10 @@ mod random_scenes {
                 1 => glEnable(GL_RESCALE_NORMAL),
                 _ => {}
             }
-        } else if r.chance(0.3) {
+        } else if !plain && r.chance(0.3) {
             glEnable(GL_COLOR_SUM);
         }
-        if r.chance(0.3) {
+        if !plain && r.chance(0.3) {
             glEnable(GL_FOG);
             glFogi(GL_FOG_MODE, GL_LINEAR as GLint);
             glFogf(GL_FOG_START, 1.0);
@@ -307,7 +312,7 @@ mod random_scenes {
                 glFogi(GL_FOG_COORDINATE_SOURCE, GL_FOG_COORDINATE as GLint);
             }
         }
-        if r.chance(0.4) {
+        if !plain && r.chance(0.4) {
             enable_small_texture();
             if r.chance(0.5) {
                 let mode = [GL_OBJECT_LINEAR, GL_EYE_LINEAR, GL_SPHERE_MAP][r.pick(3)];
@@ -328,7 +333,7 @@ mod random_scenes {
                 glMatrixMode(GL_MODELVIEW);
             }
         }
-        if r.chance(0.3) {
+        if !plain && r.chance(0.3) {
             let plane = [r.f(-1.0, 1.0) as f64, r.f(-1.0, 1.0) as f64, r.f(-1.0, 1.0) as f64, 0.3];
             // SAFETY: four doubles.
             unsafe { glClipPlane(GL_CLIP_PLANE0, plane.as_ptr()) };
@@ -348,11 +353,11 @@ mod random_scenes {
         if r.chance(0.3) {
             glFrontFace(GL_CW);
         }
-        if r.chance(0.2) {
+        if !plain && r.chance(0.2) {
             let face = [GL_FRONT, GL_BACK, GL_FRONT_AND_BACK][r.pick(3)];
             glPolygonMode(face, [GL_POINT, GL_LINE, GL_FILL][r.pick(3)]);
         }
-        if r.chance(0.2) {
+        if !plain && r.chance(0.2) {
             glEnable(GL_POLYGON_OFFSET_FILL);
             glPolygonOffset(r.f(-2.0, 2.0), r.f(-4.0, 4.0));
         }
@@ -365,6 +370,10 @@ mod random_scenes {
         let mut mode = MODES[r.pick(MODES.len())];
         let spread = match scenes {
             Scenes::Any | Scenes::Small => 1.0,
+            Scenes::Plain => {
+                mode = GL_TRIANGLES;
+                1.0
+            }
             Scenes::FarPoints => {
                 mode = GL_POINTS;
                 if r.chance(0.3) {
@@ -377,7 +386,8 @@ mod random_scenes {
             Scenes::Small => Feed::Small,
             _ => [Feed::Immediate, Feed::Elements, Feed::List][r.pick(3)],
         };
-        let count = 1 + r.pick(200);
+        // Plain scenes' triangles span several batches of 64 vertices.
+        let count = 1 + r.pick(if plain { 400 } else { 200 });
         // Now and then a value at the extremes: infinite, NaN, huge, or a
         // zero normal (what normalisation leaves as it is).
         let odd = |r: &mut Rng, lo: f32, hi: f32| match (r.f(lo, hi), r.chance(0.02), r.pick(4)) {
@@ -541,8 +551,9 @@ mod random_scenes {
     /// Scene `seed` rendered with the batched or the scalar front end: the
     /// pixels, the feedback values (window position, colour and texture
     /// coordinates of every vertex, as bits; for small primitives also the
-    /// selection's hit records) and the vertices batched.
-    fn render(seed: u64, scalar: bool, scenes: Scenes) -> (Vec<u8>, Vec<u32>, u64) {
+    /// selection's hit records), the vertices batched and the triangles
+    /// drawn from the batch's columns.
+    fn render(seed: u64, scalar: bool, scenes: Scenes) -> (Vec<u8>, Vec<u32>, u64, u64) {
         let (ctx, buffer) = current_context();
         with_current("test", (), |os| os.gl.set_scalar_front_end(scalar));
         let mut r = Rng(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1);
@@ -559,7 +570,7 @@ mod random_scenes {
         let n = glRenderMode(GL_RENDER);
         assert!(n >= 0, "seed {seed}: the feedback buffer overflowed");
         let mut values: Vec<u32> = feedback[..n as usize].iter().map(|v| v.to_bits()).collect();
-        if scenes == Scenes::Small {
+        if matches!(scenes, Scenes::Small | Scenes::Plain) {
             let mut hits = vec![0u32; 4096];
             glSelectBuffer(hits.len() as i32, hits.as_mut_ptr());
             glRenderMode(GL_SELECT);
@@ -571,17 +582,18 @@ mod random_scenes {
         }
         assert_eq!(glGetError(), GL_NO_ERROR, "seed {seed}");
         let batched = with_current("test", 0, |os| os.gl.batched_vertices());
+        let columns = with_current("test", 0, |os| os.gl.column_triangles());
         OSMesaMakeCurrent(ptr::null_mut(), ptr::null_mut(), GL_UNSIGNED_BYTE, 0, 0);
         OSMesaDestroyContext(ctx);
-        (buffer, values, batched)
+        (buffer, values, batched, columns)
     }
 
     #[test]
     fn the_batched_front_end_gives_the_bytes_of_the_scalar_one() {
         let (mut batched_scenes, mut drawn) = (0, 0);
         for seed in 0..300 {
-            let (pixels, feedback, batched) = render(seed, false, Scenes::Any);
-            let (scalar_pixels, scalar_feedback, none) = render(seed, true, Scenes::Any);
+            let (pixels, feedback, batched, _) = render(seed, false, Scenes::Any);
+            let (scalar_pixels, scalar_feedback, none, _) = render(seed, true, Scenes::Any);
             assert_eq!(none, 0, "seed {seed}: the scalar path batched vertices");
             assert!(pixels == scalar_pixels, "seed {seed}: the pictures differ");
             assert!(feedback == scalar_feedback, "seed {seed}: the feedback differs");
@@ -601,8 +613,8 @@ mod random_scenes {
     fn points_outside_the_view_volume_are_culled_as_the_scalar_path_clips_them() {
         let (mut batched_scenes, mut drawn, mut culled) = (0, 0, 0);
         for seed in 0..120 {
-            let (pixels, feedback, batched) = render(seed, false, Scenes::FarPoints);
-            let (scalar_pixels, scalar_feedback, _) = render(seed, true, Scenes::FarPoints);
+            let (pixels, feedback, batched, _) = render(seed, false, Scenes::FarPoints);
+            let (scalar_pixels, scalar_feedback, _, _) = render(seed, true, Scenes::FarPoints);
             assert!(pixels == scalar_pixels, "seed {seed}: the pictures differ");
             assert!(feedback == scalar_feedback, "seed {seed}: the feedback differs");
             // GL_4D_COLOR_TEXTURE: a point token and 12 values.
@@ -624,8 +636,8 @@ mod random_scenes {
     fn small_primitives_held_in_the_batch_give_the_bytes_of_the_scalar_path() {
         let (mut batched_scenes, mut drawn, mut hits) = (0, 0, 0);
         for seed in 0..300 {
-            let (pixels, feedback, batched) = render(seed, false, Scenes::Small);
-            let (scalar_pixels, scalar_feedback, none) = render(seed, true, Scenes::Small);
+            let (pixels, feedback, batched, _) = render(seed, false, Scenes::Small);
+            let (scalar_pixels, scalar_feedback, none, _) = render(seed, true, Scenes::Small);
             assert_eq!(none, 0, "seed {seed}: the scalar path batched vertices");
             assert!(pixels == scalar_pixels, "seed {seed}: the pictures differ");
             assert!(
@@ -639,5 +651,30 @@ mod random_scenes {
         assert!(batched_scenes > 200, "{batched_scenes} scenes batched");
         assert!(drawn > 200, "{drawn} scenes drew something");
         assert!(hits > 50, "{hits} scenes had more than one selection hit");
+    }
+
+    /// Unclipped triangles of `GL_TRIANGLES` drawn from the batch's columns
+    /// (their vertices never written out), culled or two-sided, flat with
+    /// either provoking vertex, across batches, from arrays, lists and
+    /// small primitives, beside clipped ones that are assembled: the same
+    /// pixels, feedback and selection hits as the scalar path, whose
+    /// triangles take the rasterizer's general fill.
+    #[test]
+    fn triangles_from_the_batch_columns_give_the_bytes_of_the_scalar_path() {
+        let (mut column_scenes, mut drawn) = (0, 0);
+        for seed in 0..300 {
+            let (pixels, feedback, _, columns) = render(seed, false, Scenes::Plain);
+            let (scalar_pixels, scalar_feedback, none, no_columns) = render(seed, true, Scenes::Plain);
+            assert_eq!((none, no_columns), (0, 0), "seed {seed}: the scalar path batched vertices");
+            assert!(pixels == scalar_pixels, "seed {seed}: the pictures differ");
+            assert!(
+                feedback == scalar_feedback,
+                "seed {seed}: the feedback or selection differs"
+            );
+            column_scenes += usize::from(columns > 0);
+            drawn += usize::from(pixels.chunks_exact(4).any(|p| p[..3] != [26, 26, 26]));
+        }
+        assert!(column_scenes > 150, "{column_scenes} scenes drew triangles from the columns");
+        assert!(drawn > 200, "{drawn} scenes drew something");
     }
 }

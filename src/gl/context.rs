@@ -302,6 +302,9 @@ pub struct Context {
     restart_due: bool,
     /// Vertices processed by the batch so far (for the tests).
     batched_vertices: u64,
+    /// Triangles drawn straight from the batch's columns so far (for the
+    /// tests).
+    column_triangles: u64,
     quads: Option<QuadBatch>,
     /// Triangles set up but not yet shaded.
     scene: Scene,
@@ -395,6 +398,7 @@ impl Context {
             ends: 0,
             restart_due: false,
             batched_vertices: 0,
+            column_triangles: 0,
             quads: None,
             scene: Scene::default(),
             fb: Framebuffer::new(config),
@@ -856,6 +860,12 @@ impl Context {
         self.batched_vertices
     }
 
+    /// How many triangles were drawn from the batch's columns so far,
+    /// their vertices never written out.
+    pub fn column_triangles(&self) -> u64 {
+        self.column_triangles
+    }
+
     /// Processes a vertex (or takes element `index`'s from the cache) and
     /// assembles it, or adds it to the batch. Inlined, so `glVertex` has no
     /// cache test.
@@ -915,6 +925,7 @@ impl Context {
             render_mode,
             lit,
             batched_vertices,
+            column_triangles,
             ends,
             restart_due,
             ..
@@ -955,12 +966,41 @@ impl Context {
             return;
         }
         let flat_first = b.derived.raster.flat_first;
-        for i in 0..len {
+        // Triangles of `GL_TRIANGLES` that need no clipping go from the
+        // batch's columns to the rasterizer's short way when the state
+        // allows it (the vertices are then never written out); the others,
+        // and the vertices of a triangle the batch splits, are assembled.
+        let columns = assembler.mode == Mode::Triangles
+            && t.render.mode == RenderMode::Render
+            && setup.user_planes.is_empty()
+            && t.fill.quick(&b.derived.raster);
+        let keep_elements = cache.is_some();
+        let flat = if flat_first { 0 } else { 2 };
+        let mut i = 0;
+        while i < len {
             if std::mem::take(restart_due) {
                 // The next held primitive begins (as `glBegin` began it).
                 assembler.restart(assembler.mode, flat_first);
                 t.scene.stipple_counter = 0;
                 t.render.feedback.line_reset = true;
+            }
+            // No primitive ends after the triangle's first or second vertex.
+            if columns
+                && ends >> i & 0b11 == 0
+                && assembler.at_triangle_start()
+                && let Some(k) = vertex_batch.unclipped_lanes(i, keep_elements)
+                && b.derived
+                    .raster
+                    .quick_triangle(&vertex_batch.corners(setup, k, flat), t.fb, t.scene, &mut t.fill)
+            {
+                assembler.skip_triangle();
+                *column_triangles += 1;
+                i += 3;
+                if ends >> (i - 1) & 1 != 0 {
+                    assembler.finish(&mut |p| dispatch(&p, &b.derived, &mut t));
+                    *restart_due = true;
+                }
+                continue;
             }
             if outside >> i & 1 != 0 {
                 assembler.skip_points(1);
@@ -981,6 +1021,7 @@ impl Context {
                 assembler.finish(&mut |p| dispatch(&p, &b.derived, &mut t));
                 *restart_due = true;
             }
+            i += 1;
         }
         vertex_batch.finish();
     }

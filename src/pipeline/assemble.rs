@@ -168,6 +168,23 @@ impl Assembler {
         self.count += n;
     }
 
+    /// The next vertex starts a triangle of `GL_TRIANGLES` (none of the
+    /// vertices received is waiting for the rest of its triangle).
+    #[inline(always)]
+    pub fn at_triangle_start(&self) -> bool {
+        self.mode == Mode::Triangles && self.count.is_multiple_of(3)
+    }
+
+    /// Counts the three vertices of a triangle of `GL_TRIANGLES` that the
+    /// caller drew itself from its processed vertices, at a triangle's
+    /// start ([`Self::at_triangle_start`]). No later primitive reads them:
+    /// a triangle reads only its own three vertices.
+    #[inline(always)]
+    pub fn skip_triangle(&mut self) {
+        debug_assert!(self.at_triangle_start());
+        self.count += 3;
+    }
+
     pub fn vertex_count(&self) -> usize {
         self.count
     }

@@ -35,6 +35,7 @@ use super::lanes::Lane;
 
 use super::light::{FaceProducts, LightSetup, MaterialProducts, Placement, clamp_unit};
 use super::options::Specular;
+use super::raster::Corners;
 use super::snap::SUBPIXEL_BITS;
 use super::transform::{CurrentAttribs, NormalScaling, UnitCoords, VertexSetup};
 use super::varyings::live_units;
@@ -658,6 +659,93 @@ impl VertexBatch {
         };
         out.point_size = setup.point.map_or(0.0, |p| p.size_at(setup.modelview * object));
         element
+    }
+}
+
+/// Triangles drawn from the batch's columns, without writing their
+/// vertices out (`gl::context` draws `GL_TRIANGLES` so when their
+/// corners need no clipping).
+impl VertexBatch {
+    /// The lanes of vertices `i..i + 3` (in order) when the three were
+    /// processed in lanes by this batch and lie inside the near and far
+    /// planes and the guard band, so that their triangle needs no clipping
+    /// (the caller checks there is no user clip plane); `keep_elements`:
+    /// not when one is a `glDrawElements` vertex (the caller keeps those
+    /// written, for later batches).
+    #[inline(always)]
+    pub fn unclipped_lanes(&self, i: usize, keep_elements: bool) -> Option<[usize; 3]> {
+        if self.scalar || i + 3 > self.len {
+            return None;
+        }
+        let lane = |e: &Entry| match *e {
+            Entry::Lane(k) => Some(usize::from(k)),
+            Entry::Copy(_) => None,
+        };
+        let [a, b, c] = [&self.entries[i], &self.entries[i + 1], &self.entries[i + 2]];
+        let k = [lane(a)?, lane(b)?, lane(c)?];
+        let drawable = |k: usize| self.inside[k] && !(keep_elements && self.element[k] != usize::MAX);
+        (drawable(k[0]) && drawable(k[1]) && drawable(k[2])).then_some(k)
+    }
+
+    /// The corners of the triangle of lanes `k` (from
+    /// [`Self::unclipped_lanes`]) whose provoking vertex is `k[flat]`, as
+    /// [`Self::write`] would write them for `setup`.
+    #[inline(always)]
+    pub fn corners(&self, setup: &VertexSetup, k: [usize; 3], flat: usize) -> LaneCorners<'_> {
+        LaneCorners {
+            batch: self,
+            k,
+            flat: k[flat.min(2)],
+            lit: setup.lighting.is_some(),
+        }
+    }
+
+    /// The primary colour of face `side` that [`Self::write`] gives lane
+    /// `k`: the current colour clamped, or the face's lit colour.
+    #[inline(always)]
+    fn lane_color(&self, k: usize, side: usize, lit: bool) -> Vec4 {
+        if !lit {
+            return clamp_unit(self.color[k]);
+        }
+        let face = &self.primary[usize::from(side == 1 && self.two_faces)];
+        Vec4::new(face[0][k], face[1][k], face[2][k], face[3][k])
+    }
+}
+
+/// A triangle's corners in the batch's columns.
+pub struct LaneCorners<'a> {
+    batch: &'a VertexBatch,
+    k: [usize; 3],
+    /// The provoking vertex's lane.
+    flat: usize,
+    lit: bool,
+}
+
+// Arrays written out element by element: `[T; 3]::map` was not inlined
+// here (a call per element, a third of the triangle's time).
+impl Corners for LaneCorners<'_> {
+    #[inline(always)]
+    fn snap(&self) -> [[i32; 2]; 3] {
+        let ([x, y], [a, b, c]) = (&self.batch.snap, self.k);
+        [[x[a], y[a]], [x[b], y[b]], [x[c], y[c]]]
+    }
+
+    #[inline(always)]
+    fn depth(&self) -> ([f32; 3], [f32; 3]) {
+        let ([_, _, z, inv_w], [a, b, c]) = (&self.batch.window, self.k);
+        ([z[a], z[b], z[c]], [inv_w[a], inv_w[b], inv_w[c]])
+    }
+
+    #[inline(always)]
+    fn colors(&self, side: usize) -> [[f32; 4]; 3] {
+        let color = |k| self.batch.lane_color(k, side, self.lit).to_array();
+        let [a, b, c] = self.k;
+        [color(a), color(b), color(c)]
+    }
+
+    #[inline(always)]
+    fn flat_color(&self, side: usize) -> Vec4 {
+        self.batch.lane_color(self.flat, side, self.lit)
     }
 }
 

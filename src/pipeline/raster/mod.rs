@@ -596,6 +596,13 @@ impl FillCache {
         self.quick != Some(false)
     }
 
+    /// Whether the fills of `setup` (the setup this cache belongs to) take
+    /// the short way, worked out for the first.
+    #[inline(always)]
+    pub fn quick(&mut self, setup: &RasterSetup) -> bool {
+        *self.quick.get_or_insert_with(|| setup.quick_fill())
+    }
+
     /// [`Scene::fragment_index`] of `f`, the fill fragment state of face
     /// `back` of the setup this cache belongs to.
     #[inline(always)]
@@ -636,9 +643,10 @@ impl Rasterizer<'_> {
     /// False (before binning anything) for a triangle too wide to bin
     /// pending, which then takes the general path.
     #[inline(always)]
-    fn quick_fill(&mut self, setup: &RasterSetup, v: [&Vertex; 3], flat: &Vertex) -> bool {
-        let snap = v.map(|v| v.window.snap);
-        let p = snap.map(|[x, y]| (i64::from(x), i64::from(y)));
+    fn quick_fill(&mut self, setup: &RasterSetup, corners: &impl Corners) -> bool {
+        let snap = corners.snap();
+        let wide = |[x, y]: [i32; 2]| (i64::from(x), i64::from(y));
+        let p = [wide(snap[0]), wide(snap[1]), wide(snap[2])];
         let area = triangle::snapped_area(&p);
         if area == 0 {
             return true;
@@ -652,12 +660,13 @@ impl Rasterizer<'_> {
         } else {
             &setup.back_fill_fragment
         };
-        let flat_color = setup.flat.then(|| setup.flat_color(flat, side));
+        // No secondary colour here (`RasterSetup::quick_fill`): the flat
+        // colour is the provoking vertex's primary colour, packed.
+        let flat_color = setup.flat.then(|| pack_unit_color(corners.flat_color(side)));
+        let (z, inv_w) = corners.depth();
         let shading = match flat_color {
             Some(_) => SpanInterpolation::Flat,
-            None if !setup.perspective_color || v.iter().all(|w| w.window.inv_w == v[0].window.inv_w) => {
-                SpanInterpolation::Linear
-            }
+            None if !setup.perspective_color || inv_w.iter().all(|&w| w == inv_w[0]) => SpanInterpolation::Linear,
             None => SpanInterpolation::Perspective,
         };
         let fragment = self.cache.fragment_index(self.scene, !front, f);
@@ -670,9 +679,78 @@ impl Rasterizer<'_> {
         }
         let flat = flat_color.unwrap_or(0);
         self.scene.push_pending(self.fb, || {
-            PendingTriangle::of_vertices(v, side, snap, bounds, shading, flat, span_fn, fragment)
+            let color = corners.colors(side);
+            PendingTriangle::of_parts(snap, z, inv_w, color, bounds, shading, flat, span_fn, fragment)
         });
         true
+    }
+}
+
+/// What the short way of an unclipped fill ([`Rasterizer::quick_fill`])
+/// reads of a triangle's three corners: their vertices, or the columns of
+/// the vertex batch that processed them (which then need not be written
+/// out as vertices).
+pub trait Corners {
+    /// The snapped window positions (`WindowPos::snap`).
+    fn snap(&self) -> [[i32; 2]; 3];
+    /// The window depths and 1/w.
+    fn depth(&self) -> ([f32; 3], [f32; 3]);
+    /// The primary colours of face `side` (0: front, 1: back).
+    fn colors(&self, side: usize) -> [[f32; 4]; 3];
+    /// The provoking vertex's primary colour of face `side`.
+    fn flat_color(&self, side: usize) -> Vec4;
+}
+
+/// A triangle's vertices and its provoking vertex.
+struct VertexCorners<'v> {
+    v: [&'v Vertex; 3],
+    flat: &'v Vertex,
+}
+
+impl Corners for VertexCorners<'_> {
+    #[inline(always)]
+    fn snap(&self) -> [[i32; 2]; 3] {
+        self.v.map(|v| v.window.snap)
+    }
+
+    #[inline(always)]
+    fn depth(&self) -> ([f32; 3], [f32; 3]) {
+        (self.v.map(|v| v.window.z), self.v.map(|v| v.window.inv_w))
+    }
+
+    #[inline(always)]
+    fn colors(&self, side: usize) -> [[f32; 4]; 3] {
+        self.v.map(|v| v.color[side].to_array())
+    }
+
+    #[inline(always)]
+    fn flat_color(&self, side: usize) -> Vec4 {
+        self.flat.color[side]
+    }
+}
+
+impl RasterSetup {
+    /// An unclipped triangle (all three corners inside, no user clip
+    /// plane) drawn the short way when the state allows, as
+    /// [`Self::draw_with`] draws a `Primitive::Triangle` of vertices with
+    /// those values; false, with nothing drawn, when it must take the
+    /// general path.
+    #[inline(always)]
+    pub fn quick_triangle(
+        &self,
+        corners: &impl Corners,
+        fb: &mut Framebuffer,
+        scene: &mut Scene,
+        cache: &mut FillCache,
+    ) -> bool {
+        let mut r = Rasterizer {
+            fb,
+            scene,
+            snapped: None,
+            counter_clockwise: false,
+            cache,
+        };
+        r.cache.quick(self) && r.quick_fill(self, corners)
     }
 }
 
@@ -682,7 +760,7 @@ impl Sink for Rasterizer<'_> {
 
     #[inline(always)]
     fn unclipped_triangle(&mut self, setup: &RasterSetup, v: [&Vertex; 3], flat: &Vertex) -> bool {
-        *self.cache.quick.get_or_insert_with(|| setup.quick_fill()) && self.quick_fill(setup, v, flat)
+        self.cache.quick(setup) && self.quick_fill(setup, &VertexCorners { v, flat })
     }
 
     #[inline(always)]

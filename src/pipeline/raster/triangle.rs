@@ -18,7 +18,6 @@
 use glam::Vec4;
 
 use super::{Rect, WinVertex};
-use crate::pipeline::Vertex;
 use crate::pipeline::fragment::{FragmentSetup, Lerp, Span, SpanFn, SpanInterpolation, Targets};
 use crate::pipeline::snap::{SUBPIXEL_BITS, snap_coordinate};
 use crate::pipeline::texture::TextureStage;
@@ -306,15 +305,16 @@ impl PendingTriangle {
         }
     }
 
-    /// [`Self::new`] from the vertices themselves: their snapped window
-    /// positions `snap`, depth and 1/w, and the colours of face `side` (what
-    /// their window vertices would carry).
+    /// [`Self::new`] from the parts its window vertices would carry: the
+    /// snapped positions `snap`, depths `z`, `inv_w` and the colours of the
+    /// face drawn.
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
-    pub fn of_vertices(
-        v: [&Vertex; 3],
-        side: usize,
+    pub fn of_parts(
         snap: [[i32; 2]; 3],
+        z: [f32; 3],
+        inv_w: [f32; 3],
+        color: [[f32; 4]; 3],
         bounds: Bounds,
         shading: SpanInterpolation,
         flat: u32,
@@ -326,9 +326,9 @@ impl PendingTriangle {
             p: snap,
             rows: bounds.rows,
             cols: [bounds.cols.0 as u16, bounds.cols.1 as u16],
-            z: v.map(|v| v.window.z),
-            inv_w: v.map(|v| v.window.inv_w),
-            color: v.map(|v| v.color[side].to_array()),
+            z,
+            inv_w,
+            color,
             shading,
             flat,
             span_fn,
