@@ -974,7 +974,6 @@ impl Context {
             && t.render.mode == RenderMode::Render
             && setup.user_planes.is_empty()
             && t.fill.quick(&b.derived.raster);
-        let keep_elements = cache.is_some();
         let flat = if flat_first { 0 } else { 2 };
         let mut i = 0;
         while i < len {
@@ -988,11 +987,23 @@ impl Context {
             if columns
                 && ends >> i & 0b11 == 0
                 && assembler.at_triangle_start()
-                && let Some(k) = vertex_batch.unclipped_lanes(i, keep_elements)
+                && let Some(k) = vertex_batch.unclipped_lanes(i)
                 && b.derived
                     .raster
                     .quick_triangle(&vertex_batch.corners(setup, k, flat), t.fb, t.scene, &mut t.fill)
             {
+                if let Some(cache) = cache.as_mut() {
+                    // Elements are kept for later batches as the assembler
+                    // would have kept them, in order (written straight
+                    // into their slots).
+                    for (j, &k) in k.iter().enumerate() {
+                        if let Some(e) = vertex_batch.lane_element(k) {
+                            let slot = &mut cache.slots[e % ELEMENT_CACHE];
+                            vertex_batch.write(setup, &state.lighting, products, i + j, &mut slot.1);
+                            slot.0 = e;
+                        }
+                    }
+                }
                 assembler.skip_triangle();
                 *column_triangles += 1;
                 i += 3;

@@ -270,14 +270,8 @@ impl Lane for Array8 {
     }
     #[inline(always)]
     fn round_int(self) -> [i32; 8] {
-        // `as` saturates and takes NaN to 0, as `wide`'s fix-ups do. An
-        // indexed loop: through `[f32; 8]::map` every lane was converted
-        // on its own.
-        let mut out = [0; 8];
-        for (o, a) in out.iter_mut().zip(self.0) {
-            *o = a.round_ties_even() as i32;
-        }
-        out
+        // `as` saturates and takes NaN to 0, as `wide`'s fix-ups do.
+        self.0.map(|a| a.round_ties_even() as i32)
     }
 }
 

@@ -139,6 +139,8 @@ pub struct VertexBatch {
     pending: [u8; CAPACITY],
     copies: Vec<Vertex>,
     // Outputs, per lane.
+    /// Unlit, the primary colours clamped (both faces' colour).
+    unit_color: [Vec4; CAPACITY],
     clip: [Lanes; 4],
     eye: [Lanes; 3],
     eye_normal: [Lanes; 3],
@@ -181,6 +183,7 @@ impl VertexBatch {
             element: [usize::MAX; CAPACITY],
             pending: [0; CAPACITY],
             copies: Vec::with_capacity(CAPACITY),
+            unit_color: [Vec4::ZERO; CAPACITY],
             clip: [zero; 4],
             eye: [zero; 3],
             eye_normal: [zero; 3],
@@ -389,7 +392,22 @@ impl VertexBatch {
                 let clip = transform(&setup.mvp, load::<F, 4>(&self.object, start));
                 store(&mut self.clip, start, clip);
                 self.window_lanes(setup, start, clip);
+                self.clamp_colors::<F>(start);
             }
+        }
+    }
+
+    /// The colours of lanes `start..start + 8` clamped as `clamp_unit`
+    /// clamps them, two vertices' four components to a lane value (a
+    /// triangle drawn from the columns read each three times clamped one
+    /// component at a time).
+    #[inline(always)]
+    fn clamp_colors<F: Lane>(&mut self, start: usize) {
+        for j in (start..start + LANES).step_by(2) {
+            let (a, b) = (self.color[j].to_array(), self.color[j + 1].to_array());
+            let c = clamp8(F::new([a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]])).to_array();
+            self.unit_color[j] = Vec4::new(c[0], c[1], c[2], c[3]);
+            self.unit_color[j + 1] = Vec4::new(c[4], c[5], c[6], c[7]);
         }
     }
 
@@ -580,7 +598,7 @@ impl VertexBatch {
         out.clip = clip;
         match &setup.lighting {
             None => {
-                out.color = [clamp_unit(self.color[k]); 2];
+                out.color = [self.unit_color[k]; 2];
                 let secondary = if setup.color_sum {
                     clamp_unit(self.secondary[k])
                 } else {
@@ -669,11 +687,9 @@ impl VertexBatch {
     /// The lanes of vertices `i..i + 3` (in order) when the three were
     /// processed in lanes by this batch and lie inside the near and far
     /// planes and the guard band, so that their triangle needs no clipping
-    /// (the caller checks there is no user clip plane); `keep_elements`:
-    /// not when one is a `glDrawElements` vertex (the caller keeps those
-    /// written, for later batches).
+    /// (the caller checks there is no user clip plane).
     #[inline(always)]
-    pub fn unclipped_lanes(&self, i: usize, keep_elements: bool) -> Option<[usize; 3]> {
+    pub fn unclipped_lanes(&self, i: usize) -> Option<[usize; 3]> {
         if self.scalar || i + 3 > self.len {
             return None;
         }
@@ -683,8 +699,15 @@ impl VertexBatch {
         };
         let [a, b, c] = [&self.entries[i], &self.entries[i + 1], &self.entries[i + 2]];
         let k = [lane(a)?, lane(b)?, lane(c)?];
-        let drawable = |k: usize| self.inside[k] && !(keep_elements && self.element[k] != usize::MAX);
-        (drawable(k[0]) && drawable(k[1]) && drawable(k[2])).then_some(k)
+        (self.inside[k[0]] && self.inside[k[1]] && self.inside[k[2]]).then_some(k)
+    }
+
+    /// The element index of lane `k` when it holds a `glDrawElements`
+    /// vertex.
+    #[inline(always)]
+    pub fn lane_element(&self, k: usize) -> Option<usize> {
+        let e = self.element[k % CAPACITY];
+        (e != usize::MAX).then_some(e)
     }
 
     /// The corners of the triangle of lanes `k` (from
@@ -701,11 +724,11 @@ impl VertexBatch {
     }
 
     /// The primary colour of face `side` that [`Self::write`] gives lane
-    /// `k`: the current colour clamped, or the face's lit colour.
+    /// `k`: the current colour clamped (in lanes), or the face's lit colour.
     #[inline(always)]
     fn lane_color(&self, k: usize, side: usize, lit: bool) -> Vec4 {
         if !lit {
-            return clamp_unit(self.color[k]);
+            return self.unit_color[k];
         }
         let face = &self.primary[usize::from(side == 1 && self.two_faces)];
         Vec4::new(face[0][k], face[1][k], face[2][k], face[3][k])
@@ -1275,7 +1298,8 @@ impl VertexBatch {
 impl VertexBatch {
     /// The bits of everything the lanes computed for the batch's lanes:
     /// clip, eye and eye-normal positions, both faces' colours, window
-    /// positions and snaps, the inside flags and the outside masks.
+    /// positions and snaps, the clamped unlit colours, the inside flags and
+    /// the outside masks.
     pub(crate) fn lane_bits(&self) -> Vec<u32> {
         let n = self.lanes;
         let mut bits = Vec::new();
@@ -1289,6 +1313,7 @@ impl VertexBatch {
         for s in &self.snap {
             bits.extend(s[..n].iter().map(|&v| v as u32));
         }
+        bits.extend(self.unit_color[..n].iter().flat_map(|c| c.to_array().map(f32::to_bits)));
         bits.extend(self.inside[..n].iter().map(|&b| u32::from(b)));
         bits.extend([self.outside_xy, self.outside_z].map(|m| (m & low_bits(n)) as u32));
         bits.extend([self.outside_xy, self.outside_z].map(|m| ((m & low_bits(n)) >> 32) as u32));
