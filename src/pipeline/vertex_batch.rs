@@ -139,7 +139,8 @@ pub struct VertexBatch {
     pending: [u8; CAPACITY],
     copies: Vec<Vertex>,
     // Outputs, per lane.
-    /// Unlit, the primary colours clamped (both faces' colour).
+    /// Unlit and not points, the primary colours clamped (both faces'
+    /// colour).
     unit_color: [Vec4; CAPACITY],
     clip: [Lanes; 4],
     eye: [Lanes; 3],
@@ -392,7 +393,11 @@ impl VertexBatch {
                 let clip = transform(&setup.mvp, load::<F, 4>(&self.object, start));
                 store(&mut self.clip, start, clip);
                 self.window_lanes(setup, start, clip);
-                self.clamp_colors::<F>(start);
+                // Points are mostly call-bound and clipped away whole:
+                // theirs are clamped as they are written.
+                if !self.points {
+                    self.clamp_colors::<F>(start);
+                }
             }
         }
     }
@@ -598,7 +603,11 @@ impl VertexBatch {
         out.clip = clip;
         match &setup.lighting {
             None => {
-                out.color = [self.unit_color[k]; 2];
+                out.color = [if self.points {
+                    clamp_unit(self.color[k])
+                } else {
+                    self.unit_color[k]
+                }; 2];
                 let secondary = if setup.color_sum {
                     clamp_unit(self.secondary[k])
                 } else {
