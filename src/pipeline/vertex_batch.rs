@@ -35,6 +35,7 @@ use super::lanes::Lane;
 
 use super::light::{FaceProducts, LightSetup, MaterialProducts, Placement, clamp_unit};
 use super::options::Specular;
+use super::raster::Corners;
 use super::snap::SUBPIXEL_BITS;
 use super::transform::{CurrentAttribs, NormalScaling, UnitCoords, VertexSetup};
 use super::varyings::live_units;
@@ -138,6 +139,9 @@ pub struct VertexBatch {
     pending: [u8; CAPACITY],
     copies: Vec<Vertex>,
     // Outputs, per lane.
+    /// Unlit and not points, the primary colours clamped (both faces'
+    /// colour).
+    unit_color: [Vec4; CAPACITY],
     clip: [Lanes; 4],
     eye: [Lanes; 3],
     eye_normal: [Lanes; 3],
@@ -180,6 +184,7 @@ impl VertexBatch {
             element: [usize::MAX; CAPACITY],
             pending: [0; CAPACITY],
             copies: Vec::with_capacity(CAPACITY),
+            unit_color: [Vec4::ZERO; CAPACITY],
             clip: [zero; 4],
             eye: [zero; 3],
             eye_normal: [zero; 3],
@@ -388,7 +393,26 @@ impl VertexBatch {
                 let clip = transform(&setup.mvp, load::<F, 4>(&self.object, start));
                 store(&mut self.clip, start, clip);
                 self.window_lanes(setup, start, clip);
+                // Points are mostly call-bound and clipped away whole:
+                // theirs are clamped as they are written.
+                if !self.points {
+                    self.clamp_colors::<F>(start);
+                }
             }
+        }
+    }
+
+    /// The colours of lanes `start..start + 8` clamped as `clamp_unit`
+    /// clamps them, two vertices' four components to a lane value (a
+    /// triangle drawn from the columns read each three times clamped one
+    /// component at a time).
+    #[inline(always)]
+    fn clamp_colors<F: Lane>(&mut self, start: usize) {
+        for j in (start..start + LANES).step_by(2) {
+            let (a, b) = (self.color[j].to_array(), self.color[j + 1].to_array());
+            let c = clamp8(F::new([a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]])).to_array();
+            self.unit_color[j] = Vec4::new(c[0], c[1], c[2], c[3]);
+            self.unit_color[j + 1] = Vec4::new(c[4], c[5], c[6], c[7]);
         }
     }
 
@@ -579,7 +603,11 @@ impl VertexBatch {
         out.clip = clip;
         match &setup.lighting {
             None => {
-                out.color = [clamp_unit(self.color[k]); 2];
+                out.color = [if self.points {
+                    clamp_unit(self.color[k])
+                } else {
+                    self.unit_color[k]
+                }; 2];
                 let secondary = if setup.color_sum {
                     clamp_unit(self.secondary[k])
                 } else {
@@ -658,6 +686,98 @@ impl VertexBatch {
         };
         out.point_size = setup.point.map_or(0.0, |p| p.size_at(setup.modelview * object));
         element
+    }
+}
+
+/// Triangles drawn from the batch's columns, without writing their
+/// vertices out (`gl::context` draws `GL_TRIANGLES` so when their
+/// corners need no clipping).
+impl VertexBatch {
+    /// The lanes of vertices `i..i + 3` (in order) when the three were
+    /// processed in lanes by this batch and lie inside the near and far
+    /// planes and the guard band, so that their triangle needs no clipping
+    /// (the caller checks there is no user clip plane).
+    #[inline(always)]
+    pub fn unclipped_lanes(&self, i: usize) -> Option<[usize; 3]> {
+        if self.scalar || i + 3 > self.len {
+            return None;
+        }
+        let lane = |e: &Entry| match *e {
+            Entry::Lane(k) => Some(usize::from(k)),
+            Entry::Copy(_) => None,
+        };
+        let [a, b, c] = [&self.entries[i], &self.entries[i + 1], &self.entries[i + 2]];
+        let k = [lane(a)?, lane(b)?, lane(c)?];
+        (self.inside[k[0]] && self.inside[k[1]] && self.inside[k[2]]).then_some(k)
+    }
+
+    /// The element index of lane `k` when it holds a `glDrawElements`
+    /// vertex.
+    #[inline(always)]
+    pub fn lane_element(&self, k: usize) -> Option<usize> {
+        let e = self.element[k % CAPACITY];
+        (e != usize::MAX).then_some(e)
+    }
+
+    /// The corners of the triangle of lanes `k` (from
+    /// [`Self::unclipped_lanes`]) whose provoking vertex is `k[flat]`, as
+    /// [`Self::write`] would write them for `setup`.
+    #[inline(always)]
+    pub fn corners(&self, setup: &VertexSetup, k: [usize; 3], flat: usize) -> LaneCorners<'_> {
+        LaneCorners {
+            batch: self,
+            k,
+            flat: k[flat.min(2)],
+            lit: setup.lighting.is_some(),
+        }
+    }
+
+    /// The primary colour of face `side` that [`Self::write`] gives lane
+    /// `k`: the current colour clamped (in lanes), or the face's lit colour.
+    #[inline(always)]
+    fn lane_color(&self, k: usize, side: usize, lit: bool) -> Vec4 {
+        if !lit {
+            return self.unit_color[k];
+        }
+        let face = &self.primary[usize::from(side == 1 && self.two_faces)];
+        Vec4::new(face[0][k], face[1][k], face[2][k], face[3][k])
+    }
+}
+
+/// A triangle's corners in the batch's columns.
+pub struct LaneCorners<'a> {
+    batch: &'a VertexBatch,
+    k: [usize; 3],
+    /// The provoking vertex's lane.
+    flat: usize,
+    lit: bool,
+}
+
+// Arrays written out element by element: `[T; 3]::map` was not inlined
+// here (a call per element, a third of the triangle's time).
+impl Corners for LaneCorners<'_> {
+    #[inline(always)]
+    fn snap(&self) -> [[i32; 2]; 3] {
+        let ([x, y], [a, b, c]) = (&self.batch.snap, self.k);
+        [[x[a], y[a]], [x[b], y[b]], [x[c], y[c]]]
+    }
+
+    #[inline(always)]
+    fn depth(&self) -> ([f32; 3], [f32; 3]) {
+        let ([_, _, z, inv_w], [a, b, c]) = (&self.batch.window, self.k);
+        ([z[a], z[b], z[c]], [inv_w[a], inv_w[b], inv_w[c]])
+    }
+
+    #[inline(always)]
+    fn colors(&self, side: usize) -> [[f32; 4]; 3] {
+        let color = |k| self.batch.lane_color(k, side, self.lit).to_array();
+        let [a, b, c] = self.k;
+        [color(a), color(b), color(c)]
+    }
+
+    #[inline(always)]
+    fn flat_color(&self, side: usize) -> Vec4 {
+        self.batch.lane_color(self.flat, side, self.lit)
     }
 }
 
@@ -1187,7 +1307,8 @@ impl VertexBatch {
 impl VertexBatch {
     /// The bits of everything the lanes computed for the batch's lanes:
     /// clip, eye and eye-normal positions, both faces' colours, window
-    /// positions and snaps, the inside flags and the outside masks.
+    /// positions and snaps, the clamped unlit colours, the inside flags and
+    /// the outside masks.
     pub(crate) fn lane_bits(&self) -> Vec<u32> {
         let n = self.lanes;
         let mut bits = Vec::new();
@@ -1201,6 +1322,7 @@ impl VertexBatch {
         for s in &self.snap {
             bits.extend(s[..n].iter().map(|&v| v as u32));
         }
+        bits.extend(self.unit_color[..n].iter().flat_map(|c| c.to_array().map(f32::to_bits)));
         bits.extend(self.inside[..n].iter().map(|&b| u32::from(b)));
         bits.extend([self.outside_xy, self.outside_z].map(|m| (m & low_bits(n)) as u32));
         bits.extend([self.outside_xy, self.outside_z].map(|m| ((m & low_bits(n)) >> 32) as u32));
