@@ -136,7 +136,17 @@ mod tests {
         let kernel = super::avx2::trilinear_kernel();
         let mut rng = Rng(0x2545_f491);
         for min in [GL_LINEAR, GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_LINEAR] {
-            for size in [[256, 256], [16, 16], [12, 12], [64, 4], [5, 7], [1, 1], [2, 32]] {
+            for size in [
+                [256, 256],
+                [16, 16],
+                [12, 12],
+                [64, 4],
+                [5, 7],
+                [1, 1],
+                [2, 32],
+                [40, 24],
+                [20, 3],
+            ] {
                 for wrap in [
                     [GL_REPEAT, GL_REPEAT],
                     [GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE],
@@ -167,7 +177,19 @@ mod tests {
                                 }),
                             }
                         };
-                        let (s, t) = (coord(&mut rng), coord(&mut rng));
+                        let (s, t) = if round % 8 >= 6 {
+                            // Along a screen row where t is constant: the
+                            // lanes read the same two rows of a level,
+                            // their columns up to 3 texels of level 0 apart.
+                            let step = rng.range(-3.0, 3.0) / size[0] as f32;
+                            let start = rng.range(-2.0, 2.0);
+                            (
+                                std::array::from_fn(|k| start + step * k as f32),
+                                [rng.range(-2.0, 2.0); 8],
+                            )
+                        } else {
+                            (coord(&mut rng), coord(&mut rng))
+                        };
                         let lambda: [f32; 8] = if round.is_multiple_of(2) {
                             [rng.range(-2.0, 10.0); 8]
                         } else {
@@ -422,6 +444,19 @@ mod tests {
                 };
                 t[3] = lerp(&mut rng, -2.0, 2.0, 0.1);
                 s.tex_dy[0] = [(); 4].map(|_| rng.range(-step, step));
+                // Now and then coordinates (q too) exactly ±0 at a fragment
+                // of the span, or all along it: the signs of the zeros
+                // where λ's quad points are a row away.
+                if case % 8 == 5 {
+                    for l in s.tex[0].iter_mut() {
+                        match rng.next() % 6 {
+                            0 => *l = Lerp { start: 0.0, step: 0.0 },
+                            1 => *l = Lerp { start: -0.0, step: 0.0 },
+                            2 | 3 => l.start = -(l.step * (rng.next() % 8) as f32),
+                            _ => {}
+                        }
+                    }
+                }
             }
             let shading = rng.pick(&shadings);
             let secondary = rng.next().is_multiple_of(2);

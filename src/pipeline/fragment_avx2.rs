@@ -195,6 +195,22 @@ impl TexConsts<'_> {
         ]
     }
 
+    /// Whether, on an even row, the quad's lower points (`dy * −0` away)
+    /// are the chunk's own coordinates (`dy * 0` away): they are unless a
+    /// coordinate or q before the offset is ±0, where the two zeros' signs
+    /// could give sums of other signs (and ±∞ after the division).
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    fn own_is_lower(&self, lane: __m256) -> bool {
+        let zero = _mm256_setzero_ps();
+        let is_zero = |k: usize| _mm256_cmp_ps::<_CMP_EQ_OQ>(self.l[k].at(lane), zero);
+        let any = _mm256_or_ps(
+            _mm256_or_ps(is_zero(0), is_zero(1)),
+            _mm256_or_ps(is_zero(2), is_zero(3)),
+        );
+        _mm256_movemask_ps(any) == 0
+    }
+
     /// Each lane's level of detail, shared by 2×2 quads (the baseline's
     /// `quad_lambdas8`); `st` and `q` are the chunk's own coordinates.
     #[target_feature(enable = "avx2")]
@@ -208,34 +224,30 @@ impl TexConsts<'_> {
         let odd = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_add_ps(self.x0, lane)), _mm256_set1_epi32(1));
         let left = _mm256_sub_ps(lane, _mm256_cvtepi32_ps(odd));
         let right = _mm256_add_ps(left, one);
-        let py = self.coords(left, &self.quad_lower);
         // Lanes (0, 0, 2, 2 …) and (1, 1, 3, 3 …): when the chunk's lanes
         // pair into whole quads, the upper points are lanes of one row.
         let paired = _mm256_and_ps(
             _mm256_cmp_ps::<_CMP_EQ_OQ>(left, _mm256_moveldup_ps(lane)),
             _mm256_cmp_ps::<_CMP_EQ_OQ>(right, _mm256_movehdup_ps(lane)),
         );
-        let (p0, px) = if _mm256_movemask_ps(paired) == 0xff {
-            let upper = if self.odd_row {
-                let r = _mm256_div_ps(self.at(3, lane, &self.own), q);
-                [st[0], st[1], r]
+        let (py, p0, px) = if _mm256_movemask_ps(paired) == 0xff {
+            let r = _mm256_div_ps(self.at(3, lane, &self.own), q);
+            let own = [st[0], st[1], r];
+            let (lower, upper) = if self.odd_row {
+                // The quad's upper row is this one: `quad_upper` is
+                // `dy * 0`, `own` itself.
+                (self.coords(lane, &self.quad_lower), own)
+            } else if self.own_is_lower(lane) {
+                (own, self.coords(lane, &self.above))
             } else {
-                self.coords(lane, &self.above)
+                (self.coords(lane, &self.quad_lower), self.coords(lane, &self.above))
             };
-            (
-                [
-                    _mm256_moveldup_ps(upper[0]),
-                    _mm256_moveldup_ps(upper[1]),
-                    _mm256_moveldup_ps(upper[2]),
-                ],
-                [
-                    _mm256_movehdup_ps(upper[0]),
-                    _mm256_movehdup_ps(upper[1]),
-                    _mm256_movehdup_ps(upper[2]),
-                ],
-            )
+            let left_of = |v: [__m256; 3]| v.map(|v| _mm256_moveldup_ps(v));
+            let right_of = |v: [__m256; 3]| v.map(|v| _mm256_movehdup_ps(v));
+            (left_of(lower), left_of(upper), right_of(upper))
         } else {
             (
+                self.coords(left, &self.quad_lower),
                 self.coords(left, &self.quad_upper),
                 self.coords(right, &self.quad_upper),
             )

@@ -1,7 +1,9 @@
 //! The eight-lane fixed-point trilinear filter ([`super::fixed_trilinear8`])
 //! in AVX2: the wrap in 8 × 32-bit lanes, four lanes' RGBA in 16-bit
 //! channels per vector where SSE2 holds two, the columns of the texel
-//! pairs taken apart by one cross-lane permute.
+//! pairs taken apart by one cross-lane permute, or, where the lanes read
+//! two rows within 16 texels, a row's texels loaded as one or two vectors
+//! and each lane's picked by a permute.
 //!
 //! It computes the same integers with the same operations as the baseline
 //! (same rounding, same wrapping arithmetic), so the texels are the same
@@ -114,6 +116,90 @@ fn texels_at(texels: &[[u8; 4]], at: __m256i) -> __m256i {
     cast(at.map(|a| i32::from_le_bytes(texels[a as u32 as usize])))
 }
 
+/// The least of the eight lanes of `v`.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn least(v: __m256i) -> i32 {
+    let v = _mm_min_epi32(_mm256_castsi256_si128(v), _mm256_extracti128_si256::<1>(v));
+    let v = _mm_min_epi32(v, _mm_shuffle_epi32::<0b01_00_11_10>(v));
+    _mm_cvtsi128_si32(_mm_min_epi32(v, _mm_shuffle_epi32::<0b10_11_00_01>(v)))
+}
+
+/// The greatest of the eight lanes of `v`.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn greatest(v: __m256i) -> i32 {
+    let v = _mm_max_epi32(_mm256_castsi256_si128(v), _mm256_extracti128_si256::<1>(v));
+    let v = _mm_max_epi32(v, _mm_shuffle_epi32::<0b01_00_11_10>(v));
+    _mm_cvtsi128_si32(_mm_max_epi32(v, _mm_shuffle_epi32::<0b10_11_00_01>(v)))
+}
+
+/// Eight texels from `at` on, one vector (`None` past the end).
+#[target_feature(enable = "avx2")]
+#[inline]
+fn window(texels: &[[u8; 4]], at: usize) -> Option<__m256i> {
+    let w: [[u8; 4]; 8] = texels.get(at..at + 8)?.try_into().ok()?;
+    Some(cast(w))
+}
+
+/// The texels (t00, t10, t01, t11) of eight lanes at columns `i` and rows
+/// `j` of a level `width` texels wide, when all the lanes read the same
+/// two rows and their columns lie within 8 or 16 texels of each other (as
+/// along a screen row where t is constant and the texels are about the
+/// pixels' size): one or two loads a row and a permute a texel instead of
+/// a load a lane. `None` otherwise.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn row_windows(texels: &[[u8; 4]], width: usize, i: [__m256i; 2], j: [__m256i; 2]) -> Option<[__m256i; 4]> {
+    let (Some(j0), Some(j1)) = (uniform(j[0]), uniform(j[1])) else {
+        return None;
+    };
+    // The wrap keeps the indices inside the level: 0 ≤ first ≤ last < width.
+    let first = least(_mm256_min_epi32(i[0], i[1]));
+    let last = greatest(_mm256_max_epi32(i[0], i[1]));
+    let width = width as i32;
+    if first < 0 || last >= width || j0 < 0 || j1 < 0 {
+        return None;
+    }
+    let (j0, j1, reach) = (j0 as usize, j1 as usize, last - first);
+    // The window starts at `first`, or earlier where it would pass the
+    // row's end, and it stays in the row.
+    let (n, start) = if reach < 8 && width >= 8 {
+        (8, first.min(width - 8))
+    } else if reach < 16 && width >= 16 {
+        (16, first.min(width - 16))
+    } else {
+        return None;
+    };
+    let offset = _mm256_set1_epi32(start);
+    let c = [_mm256_sub_epi32(i[0], offset), _mm256_sub_epi32(i[1], offset)];
+    let (width, start) = (width as usize, start as usize);
+    let (r0, r1) = (j0 * width + start, j1 * width + start);
+    if n == 8 {
+        let (w0, w1) = (window(texels, r0)?, window(texels, r1)?);
+        return Some([
+            _mm256_permutevar8x32_epi32(w0, c[0]),
+            _mm256_permutevar8x32_epi32(w0, c[1]),
+            _mm256_permutevar8x32_epi32(w1, c[0]),
+            _mm256_permutevar8x32_epi32(w1, c[1]),
+        ]);
+    }
+    let w0 = [window(texels, r0)?, window(texels, r0 + 8)?];
+    let w1 = [window(texels, r1)?, window(texels, r1 + 8)?];
+    Some([pick16(w0, c[0]), pick16(w0, c[1]), pick16(w1, c[0]), pick16(w1, c[1])])
+}
+
+/// Texel `c` (0 to 15) of the 16 in `w`, lane by lane.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn pick16(w: [__m256i; 2], c: __m256i) -> __m256i {
+    let a = _mm256_castsi256_ps(_mm256_permutevar8x32_epi32(w[0], c));
+    let b = _mm256_castsi256_ps(_mm256_permutevar8x32_epi32(w[1], c));
+    // Columns 8 to 15 (bit 3 of c, moved to the sign) from the second half.
+    let upper = _mm256_castsi256_ps(_mm256_slli_epi32::<28>(c));
+    _mm256_castps_si256(_mm256_blendv_ps(a, b, upper))
+}
+
 /// An 8-bit value per 32-bit lane as the weight of each of the lane's four
 /// channels, in the layout of [`widen`].
 #[target_feature(enable = "avx2")]
@@ -141,21 +227,18 @@ fn lerp(a: __m256i, b: __m256i, w: __m256i) -> __m256i {
     _mm256_srli_epi16::<8>(_mm256_add_epi16(_mm256_add_epi16(aw, bw), _mm256_set1_epi16(128)))
 }
 
-/// Bilinear filtering of eight lanes in one level, in [`widen`]'s layout.
+/// The texels (t00, t10, t01, t11) of eight lanes at columns `i` and rows
+/// `j` of a level `width` texels wide, read lane by lane.
 #[target_feature(enable = "avx2")]
 #[inline]
-fn level_bilinear(level: &Level, wrap: [WideWrap; 2], s: __m256, t: __m256) -> [__m256i; 2] {
-    let width = _mm256_set1_epi32(level.size[0] as i32);
-    let height = _mm256_set1_epi32(level.size[1] as i32);
-    let (i0, i1, a) = wrap_fixed(wrap[0], s, width);
-    let (j0, j1, b) = wrap_fixed(wrap[1], t, height);
+fn lane_texels(texels: &[[u8; 4]], width: __m256i, i: [__m256i; 2], j: [__m256i; 2]) -> [__m256i; 4] {
+    let [i0, i1] = i;
     // The rows are inside the level: the products are the baseline's
     // 16 × 16-bit ones.
-    let row0 = _mm256_mullo_epi32(j0, width);
-    let row1 = _mm256_mullo_epi32(j1, width);
-    let texels = &level.texels[..];
+    let row0 = _mm256_mullo_epi32(j[0], width);
+    let row1 = _mm256_mullo_epi32(j[1], width);
     let adjacent = _mm256_cmpeq_epi32(_mm256_sub_epi32(i1, i0), _mm256_set1_epi32(1));
-    let [t00, t10, t01, t11] = if _mm256_movemask_epi8(adjacent) == -1 {
+    if _mm256_movemask_epi8(adjacent) == -1 {
         let (t00, t10) = pair_columns(texels, _mm256_add_epi32(row0, i0));
         let (t01, t11) = pair_columns(texels, _mm256_add_epi32(row1, i0));
         [t00, t10, t01, t11]
@@ -166,6 +249,21 @@ fn level_bilinear(level: &Level, wrap: [WideWrap; 2], s: __m256, t: __m256) -> [
             texels_at(texels, _mm256_add_epi32(row1, i0)),
             texels_at(texels, _mm256_add_epi32(row1, i1)),
         ]
+    }
+}
+
+/// Bilinear filtering of eight lanes in one level, in [`widen`]'s layout.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn level_bilinear(level: &Level, wrap: [WideWrap; 2], s: __m256, t: __m256) -> [__m256i; 2] {
+    let width = _mm256_set1_epi32(level.size[0] as i32);
+    let height = _mm256_set1_epi32(level.size[1] as i32);
+    let (i0, i1, a) = wrap_fixed(wrap[0], s, width);
+    let (j0, j1, b) = wrap_fixed(wrap[1], t, height);
+    let texels = &level.texels[..];
+    let [t00, t10, t01, t11] = match row_windows(texels, level.size[0], [i0, i1], [j0, j1]) {
+        Some(t) => t,
+        None => lane_texels(texels, width, [i0, i1], [j0, j1]),
     };
     // Written out (no closures): each step stays in registers.
     let (t00, t10, t01, t11) = (widen(t00), widen(t10), widen(t01), widen(t11));
