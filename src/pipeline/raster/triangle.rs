@@ -290,19 +290,17 @@ impl PendingTriangle {
         span_fn: SpanFn,
         fragment: u32,
     ) -> PendingTriangle {
-        debug_assert!(Self::fits(&bounds));
-        PendingTriangle {
-            p: p.map(|(x, y)| [x as i32, y as i32]),
-            rows: bounds.rows,
-            cols: [bounds.cols.0 as u16, bounds.cols.1 as u16],
-            z: v.map(|w| w.z),
-            inv_w: v.map(|w| w.inv_w),
-            color: v.map(|w| w.color.to_array()),
+        Self::of_parts(
+            p.map(|(x, y)| [x as i32, y as i32]),
+            v.map(|w| w.z),
+            v.map(|w| w.inv_w),
+            v.map(|w| w.color.to_array()),
+            bounds,
             shading,
             flat,
             span_fn,
             fragment,
-        }
+        )
     }
 
     /// [`Self::new`] from the parts its window vertices would carry: the
