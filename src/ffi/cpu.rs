@@ -212,6 +212,70 @@ mod tests {
         }
     }
 
+    /// Runs of chunks sampled in turn as a span samples them (the rows of
+    /// the last chunk's levels kept while t stays the same): t the same
+    /// for a few chunks, then another; the levels the same or not from one
+    /// chunk to the next. Each chunk's texels are the baseline's.
+    #[test]
+    fn avx2_trilinear_in_turn_filters_the_baseline_texels() {
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            eprintln!("no AVX2 on this CPU: nothing to compare");
+            return;
+        }
+        let mut rng = Rng(0x3c6e_f372);
+        for min in [GL_LINEAR, GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_LINEAR] {
+            for size in [[256, 256], [16, 16], [12, 12], [64, 4], [5, 7], [2, 32], [40, 24]] {
+                for wrap in [
+                    [GL_REPEAT, GL_REPEAT],
+                    [GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE],
+                    [GL_REPEAT, GL_CLAMP_TO_EDGE],
+                    [GL_CLAMP_TO_EDGE, GL_REPEAT],
+                ] {
+                    let stage = mipmapped(size, min, wrap, &mut rng);
+                    for _ in 0..40 {
+                        let mut t = [rng.range(-2.0, 2.0); 8];
+                        let chunks: Vec<([f32x8; 3], [f32; 8])> = (0..8)
+                            .map(|_| {
+                                match rng.next() % 4 {
+                                    // Another t, all lanes alike or not.
+                                    0 => t = [rng.range(-2.0, 2.0); 8],
+                                    1 => t = std::array::from_fn(|_| rng.range(-2.0, 2.0)),
+                                    _ => {}
+                                }
+                                let (start, step) = (rng.range(-3.0, 3.0), rng.range(-3.0, 3.0) / size[0] as f32);
+                                let s: [f32; 8] = std::array::from_fn(|k| start + step * k as f32);
+                                // Levels of detail of one level or two, the
+                                // same for all lanes or not.
+                                let lambda: [f32; 8] = match rng.next() % 4 {
+                                    0 => std::array::from_fn(|_| rng.range(-2.0, 10.0)),
+                                    1 => [rng.range(-2.0, 10.0); 8],
+                                    _ => [(rng.next() % 8) as f32 + rng.pick(&[0.0, 0.25, 0.5]); 8],
+                                };
+                                ([f32x8::from(s), f32x8::from(t), f32x8::ZERO], lambda)
+                            })
+                            .collect();
+                        let args: Vec<_> = chunks
+                            .iter()
+                            .map(|(c, lambda)| stage.trilinear_args(*c, lambda).expect("a trilinear stage"))
+                            .collect();
+                        // SAFETY: the CPU has AVX2 (checked above).
+                        let got = unsafe { crate::pipeline::texture::avx2::fixed_trilinear_in_turn(&args) };
+                        for (k, ((c, lambda), got)) in chunks.iter().zip(got).enumerate() {
+                            let want = stage
+                                .sample8_with(*c, lambda, None)
+                                .map(|v| v.to_array().map(f32::to_bits));
+                            assert_eq!(
+                                got.map(|v| v.to_array().map(f32::to_bits)),
+                                want,
+                                "{min:#x} {size:?} {wrap:?} chunk {k}: {c:?} {lambda:?}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+
     /// A xorshift generator: the same cases on every run.
     struct Rng(u32);
 
@@ -444,6 +508,13 @@ mod tests {
                 };
                 t[3] = lerp(&mut rng, -2.0, 2.0, 0.1);
                 s.tex_dy[0] = [(); 4].map(|_| rng.range(-step, step));
+                // Now and then t and q that do not change along the span,
+                // as on screen-aligned and receding planes: every chunk
+                // reads the same rows.
+                if case % 4 == 1 {
+                    t[1].step = 0.0;
+                    t[2].step = 0.0;
+                }
                 // Now and then coordinates (q too) exactly ±0 at a fragment
                 // of the span, or all along it: the signs of the zeros
                 // where λ's quad points are a row away.

@@ -19,7 +19,8 @@ use super::fragment::{
     self, DEPTH_LEQUAL, DEPTH_LESS, DEPTH_OFF, DEPTH_OTHER, DepthTest, FragmentSetup, LANES, Lerp, PERSPECTIVE,
     SECONDARY, SMOOTH, Span, SpanFn, Targets, for_each_chunk,
 };
-use super::texture::{TextureStage, avx2 as sampler};
+use super::texture::TextureStage;
+use super::texture::avx2::{self as sampler, RowMemo};
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
 
@@ -143,6 +144,8 @@ struct TexConsts<'a> {
     /// The span's first column.
     x0: __m256,
     odd_row: bool,
+    /// The texture's size, splat for the level of detail.
+    size: [__m256; 3],
 }
 
 impl TexConsts<'_> {
@@ -172,6 +175,7 @@ impl TexConsts<'_> {
             quad_upper: times(1.0 - row_in_quad),
             x0: _mm256_set1_ps(s.x0 as f32),
             odd_row: s.y & 1 == 1,
+            size: stage.size().map(|n| _mm256_set1_ps(n)),
         }
     }
 
@@ -259,7 +263,7 @@ impl TexConsts<'_> {
                 _mm256_sub_ps(a[2], p0[2]),
             ]
         };
-        let rho2 = sampler::rho_squared(d(px), d(py), self.stage.size());
+        let rho2 = sampler::rho_squared(d(px), d(py), &self.size);
         sampler::lambda(self.stage, rho2)
     }
 }
@@ -330,7 +334,7 @@ fn clamp_keep_nan(v: __m256) -> __m256 {
 /// colour added.
 #[target_feature(enable = "avx2")]
 #[inline(never)]
-fn textured<const SHADE: u8>(k: &SpanConsts<'_>, x: &TexConsts<'_>, lane: __m256) -> __m256i {
+fn textured<const SHADE: u8>(k: &SpanConsts<'_>, x: &TexConsts<'_>, memo: &mut RowMemo, lane: __m256) -> __m256i {
     let zero = _mm256_setzero_ps();
     let mut primary = [zero; 4];
     let mut secondary = [zero; 3];
@@ -374,7 +378,7 @@ fn textured<const SHADE: u8>(k: &SpanConsts<'_>, x: &TexConsts<'_>, lane: __m256
         _mm256_div_ps(x.at(1, lane, &x.own), q),
     ];
     let lambda = x.quad_lambdas(lane, st, q);
-    let ct = sampler::sample(x.stage, st[0], st[1], lambda);
+    let ct = sampler::sample(x.stage, memo, st[0], st[1], lambda);
     let c = sampler::combine(x.stage, cf, ct);
     let max = _mm256_set1_ps(255.0);
     let mut out = _mm256_setzero_si256();
@@ -439,6 +443,7 @@ fn depth_test<const DEPTH: u8, const ZWRITE: bool>(
 #[inline]
 fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const TEXTURED: bool>(
     k: &SpanConsts<'_>,
+    memo: &mut RowMemo,
     base: f32,
     valid: __m256i,
     color: &mut [u32; LANES],
@@ -455,7 +460,7 @@ fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const TEXTURED: b
         return;
     }
     let c = match &k.tex {
-        Some(x) if TEXTURED => textured::<SHADE>(k, x, lane),
+        Some(x) if TEXTURED => textured::<SHADE>(k, x, memo, lane),
         _ => shade::<SHADE>(k, lane),
     };
     let write = _mm256_and_si256(pass, k.mask);
@@ -486,7 +491,9 @@ pub fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const TEXTURED
             _ => return fragment::span::<SHADE, DEPTH, ZWRITE, false>(t, f, s),
         }
     }
+    // The textured chunks' rows, kept from chunk to chunk of the span.
+    let mut memo = RowMemo::new();
     for_each_chunk::<DEPTH>(t, s, |x, valid, c, c2, d| {
-        chunk::<SHADE, DEPTH, ZWRITE, TEXTURED>(&k, x, cast(valid), c, c2, d)
+        chunk::<SHADE, DEPTH, ZWRITE, TEXTURED>(&k, &mut memo, x, cast(valid), c, c2, d)
     });
 }

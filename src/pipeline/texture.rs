@@ -633,6 +633,27 @@ impl TextureStage {
     }
 }
 
+#[cfg(test)]
+impl TextureStage {
+    /// What [`Self::sample8_with`] hands a fixed-point trilinear kernel for
+    /// coordinates `c` and levels of detail `lambda` (`None`: not a stage
+    /// that filters so).
+    pub fn trilinear_args(&self, c: [f32x8; 3], lambda: &[f32; 8]) -> Option<Trilinear<'_>> {
+        let wide = self.wide.filter(|w| w.fixed && !w.nearest)?;
+        let chain = &self.faces[0];
+        let (near, far, blend) = choose_levels8(wide.mip, chain.len() - 1, f32x8::from(*lambda));
+        Some(Trilinear {
+            chain,
+            near,
+            far,
+            blend,
+            wrap: wide.wrap,
+            s: c[0],
+            t: c[1],
+        })
+    }
+}
+
 /// Each lane's two mipmap levels (at most `last`, the chain's last) and the
 /// weight of the second (0 when one level is sampled), as `sample_chain`
 /// chooses them for the level of detail `lambda`, in vectors: λ ≤ 0 or NaN

@@ -45,13 +45,12 @@ fn inside(v: __m256i, last: __m256i) -> __m256i {
     _mm256_min_epi32(_mm256_max_epi32(v, _mm256_setzero_si256()), last)
 }
 
-/// The baseline's `wrap_fixed8`: the two texel indices and the 8-bit
-/// weight of the second.
+/// The first step of the baseline's `wrap_fixed8`: the coordinate as a
+/// fraction of the level (the same for every level of the chain).
 #[target_feature(enable = "avx2")]
 #[inline]
-fn wrap_fixed(mode: WideWrap, s: __m256, size: __m256i) -> (__m256i, __m256i, __m256i) {
-    let n256 = _mm256_cvtepi32_ps(_mm256_slli_epi32::<8>(size));
-    let u = match mode {
+fn fraction(mode: WideWrap, s: __m256) -> __m256 {
+    match mode {
         WideWrap::Repeat | WideWrap::RepeatPow2 => _mm256_sub_ps(s, floor(s)),
         WideWrap::ClampToEdge => {
             let zero = _mm256_setzero_ps();
@@ -59,7 +58,15 @@ fn wrap_fixed(mode: WideWrap, s: __m256, size: __m256i) -> (__m256i, __m256i, __
             let lo = _mm256_blendv_ps(s, zero, _mm256_cmp_ps::<_CMP_LT_OS>(s, zero));
             _mm256_blendv_ps(lo, one, _mm256_cmp_ps::<_CMP_LT_OS>(one, lo))
         }
-    };
+    }
+}
+
+/// The rest of the baseline's `wrap_fixed8` for the [`fraction`] `u` of a
+/// coordinate: the two texel indices and the 8-bit weight of the second.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn wrap_fixed(mode: WideWrap, u: __m256, size: __m256i) -> (__m256i, __m256i, __m256i) {
+    let n256 = _mm256_cvtepi32_ps(_mm256_slli_epi32::<8>(size));
     let x = _mm256_sub_epi32(_mm256_cvtps_epi32(_mm256_mul_ps(u, n256)), _mm256_set1_epi32(128));
     let i = _mm256_srai_epi32::<8>(x);
     let weight = _mm256_and_si256(x, _mm256_set1_epi32(0xff));
@@ -80,6 +87,89 @@ fn wrap_fixed(mode: WideWrap, s: __m256, size: __m256i) -> (__m256i, __m256i, __
         WideWrap::ClampToEdge => (inside(i, last), inside(next, last)),
     };
     (i0, i1, weight)
+}
+
+/// The rows one level reads for eight lanes' t: the two row indices, the
+/// weight of the second in [`weights`]' layout and, when every lane reads
+/// the same two rows, where they start.
+#[derive(Clone, Copy)]
+struct Rows {
+    j: [__m256i; 2],
+    weight: [__m256i; 2],
+    starts: Option<[usize; 2]>,
+}
+
+impl Rows {
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    fn of(level: &Level, mode: WideWrap, t: __m256) -> Rows {
+        let height = _mm256_set1_epi32(level.size[1] as i32);
+        let (j0, j1, b) = wrap_fixed(mode, fraction(mode, t), height);
+        let starts = match (uniform(j0), uniform(j1)) {
+            (Some(j0), Some(j1)) if j0 >= 0 && j1 >= 0 => {
+                Some([j0 as usize * level.size[0], j1 as usize * level.size[0]])
+            }
+            _ => None,
+        };
+        Rows {
+            j: [j0, j1],
+            weight: weights(b),
+            starts,
+        }
+    }
+}
+
+/// The [`Rows`] of the last chunks' two levels, kept while t and the
+/// levels stay the same: along a span where t and q do not change with x
+/// (screen-aligned and receding planes), every chunk reads the same rows.
+/// The rows are a function of t's bits and the level alone, so reusing
+/// them changes no value.
+pub(crate) struct RowMemo {
+    t: __m256i,
+    /// The level each slot's rows are of (`usize::MAX`: none yet).
+    level: [usize; 2],
+    rows: [Rows; 2],
+}
+
+impl RowMemo {
+    #[target_feature(enable = "avx2")]
+    pub(crate) fn new() -> RowMemo {
+        let zero = _mm256_setzero_si256();
+        let rows = Rows {
+            j: [zero; 2],
+            weight: [zero; 2],
+            starts: None,
+        };
+        RowMemo {
+            t: zero,
+            level: [usize::MAX; 2],
+            rows: [rows; 2],
+        }
+    }
+
+    /// Starts a chunk at `t`: the slots are kept only if t is the last
+    /// chunk's, bit for bit.
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    fn at(&mut self, t: __m256) {
+        let t = _mm256_castps_si256(t);
+        if _mm256_movemask_epi8(_mm256_cmpeq_epi32(t, self.t)) != -1 {
+            self.t = t;
+            self.level = [usize::MAX; 2];
+        }
+    }
+
+    /// The rows of level `index` of `chain` in `slot`, computed when the
+    /// slot holds another level's.
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    fn rows(&mut self, slot: usize, chain: &[Level], index: usize, mode: WideWrap, t: __m256) -> Rows {
+        if self.level[slot] != index {
+            self.rows[slot] = Rows::of(&chain[index], mode, t);
+            self.level[slot] = index;
+        }
+        self.rows[slot]
+    }
 }
 
 /// Texels `at` and `at + 1` as one 8-byte read.
@@ -142,39 +232,39 @@ fn window(texels: &[[u8; 4]], at: usize) -> Option<__m256i> {
     Some(cast(w))
 }
 
-/// The texels (t00, t10, t01, t11) of eight lanes at columns `i` and rows
-/// `j` of a level `width` texels wide, when all the lanes read the same
-/// two rows and their columns lie within 8 or 16 texels of each other (as
-/// along a screen row where t is constant and the texels are about the
-/// pixels' size): one or two loads a row and a permute a texel instead of
-/// a load a lane. `None` otherwise.
+/// The texels (t00, t10, t01, t11) of eight lanes at columns `i` of a
+/// level `width` texels wide, when all the lanes read the same two rows
+/// (starting at texels `starts`) and their columns lie within 8 or 16
+/// texels of each other, or of a seam (as along a screen row where t is
+/// constant and the texels are about the pixels' size): one or two loads a
+/// row and a permute a texel instead of a load a lane. `None` otherwise.
 #[target_feature(enable = "avx2")]
 #[inline]
-fn row_windows(texels: &[[u8; 4]], width: usize, i: [__m256i; 2], j: [__m256i; 2]) -> Option<[__m256i; 4]> {
-    let (Some(j0), Some(j1)) = (uniform(j[0]), uniform(j[1])) else {
-        return None;
-    };
+fn row_windows(texels: &[[u8; 4]], width: usize, i: [__m256i; 2], starts: Option<[usize; 2]>) -> Option<[__m256i; 4]> {
+    let [row0, row1] = starts?;
     // The wrap keeps the indices inside the level: 0 ≤ first ≤ last < width.
     let first = least(_mm256_min_epi32(i[0], i[1]));
     let last = greatest(_mm256_max_epi32(i[0], i[1]));
     let width = width as i32;
-    if first < 0 || last >= width || j0 < 0 || j1 < 0 {
+    if first < 0 || last >= width {
         return None;
     }
-    let (j0, j1, reach) = (j0 as usize, j1 as usize, last - first);
+    let reach = last - first;
     // The window starts at `first`, or earlier where it would pass the
     // row's end, and it stays in the row.
     let (n, start) = if reach < 8 && width >= 8 {
         (8, first.min(width - 8))
     } else if reach < 16 && width >= 16 {
         (16, first.min(width - 16))
+    } else if width >= 16 {
+        return seam_windows(texels, width as usize, i, [row0, row1]);
     } else {
         return None;
     };
     let offset = _mm256_set1_epi32(start);
     let c = [_mm256_sub_epi32(i[0], offset), _mm256_sub_epi32(i[1], offset)];
-    let (width, start) = (width as usize, start as usize);
-    let (r0, r1) = (j0 * width + start, j1 * width + start);
+    let start = start as usize;
+    let (r0, r1) = (row0 + start, row1 + start);
     if n == 8 {
         let (w0, w1) = (window(texels, r0)?, window(texels, r1)?);
         return Some([
@@ -186,6 +276,30 @@ fn row_windows(texels: &[[u8; 4]], width: usize, i: [__m256i; 2], j: [__m256i; 2
     }
     let w0 = [window(texels, r0)?, window(texels, r0 + 8)?];
     let w1 = [window(texels, r1)?, window(texels, r1 + 8)?];
+    Some([pick16(w0, c[0]), pick16(w0, c[1]), pick16(w1, c[0]), pick16(w1, c[1])])
+}
+
+/// [`row_windows`] where the lanes' columns wrap from the row's end to its
+/// start (a repeating texture's seam): when every column lies in the last
+/// 8 texels of the row or the first 8, the window is those 16, the last
+/// ones first. `width` is at least 16.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn seam_windows(texels: &[[u8; 4]], width: usize, i: [__m256i; 2], rows: [usize; 2]) -> Option<[__m256i; 4]> {
+    // Column k is k + 8 − width in the window from the row's last 8, and
+    // k + 8 in the first 8 after them.
+    let (eight, n) = (_mm256_set1_epi32(8), _mm256_set1_epi32(width as i32));
+    let at = |k: __m256i| {
+        let c = _mm256_add_epi32(k, eight);
+        let past = _mm256_cmpgt_epi32(n, c);
+        _mm256_blendv_epi8(_mm256_sub_epi32(c, n), c, past)
+    };
+    let c = [at(i[0]), at(i[1])];
+    if greatest(_mm256_max_epi32(c[0], c[1])) >= 16 {
+        return None;
+    }
+    let pair = |row: usize| Some([window(texels, row + width - 8)?, window(texels, row)?]);
+    let (w0, w1) = (pair(rows[0])?, pair(rows[1])?);
     Some([pick16(w0, c[0]), pick16(w0, c[1]), pick16(w1, c[0]), pick16(w1, c[1])])
 }
 
@@ -252,22 +366,21 @@ fn lane_texels(texels: &[[u8; 4]], width: __m256i, i: [__m256i; 2], j: [__m256i;
     }
 }
 
-/// Bilinear filtering of eight lanes in one level, in [`widen`]'s layout.
+/// Bilinear filtering of eight lanes in one level, in [`widen`]'s layout:
+/// columns at the [`fraction`] `su` of s, rows `rows`.
 #[target_feature(enable = "avx2")]
 #[inline]
-fn level_bilinear(level: &Level, wrap: [WideWrap; 2], s: __m256, t: __m256) -> [__m256i; 2] {
+fn level_bilinear(level: &Level, wrap: WideWrap, su: __m256, rows: &Rows) -> [__m256i; 2] {
     let width = _mm256_set1_epi32(level.size[0] as i32);
-    let height = _mm256_set1_epi32(level.size[1] as i32);
-    let (i0, i1, a) = wrap_fixed(wrap[0], s, width);
-    let (j0, j1, b) = wrap_fixed(wrap[1], t, height);
+    let (i0, i1, a) = wrap_fixed(wrap, su, width);
     let texels = &level.texels[..];
-    let [t00, t10, t01, t11] = match row_windows(texels, level.size[0], [i0, i1], [j0, j1]) {
+    let [t00, t10, t01, t11] = match row_windows(texels, level.size[0], [i0, i1], rows.starts) {
         Some(t) => t,
-        None => lane_texels(texels, width, [i0, i1], [j0, j1]),
+        None => lane_texels(texels, width, [i0, i1], rows.j),
     };
     // Written out (no closures): each step stays in registers.
     let (t00, t10, t01, t11) = (widen(t00), widen(t10), widen(t01), widen(t11));
-    let (a, b) = (weights(a), weights(b));
+    let (a, b) = (weights(a), rows.weight);
     let lo0 = lerp(t00[0], t10[0], a[0]);
     let hi0 = lerp(t01[0], t11[0], a[0]);
     let lo1 = lerp(t00[1], t10[1], a[1]);
@@ -283,6 +396,7 @@ fn level_bilinear(level: &Level, wrap: [WideWrap; 2], s: __m256, t: __m256) -> [
 #[target_feature(enable = "avx2")]
 pub fn fixed_trilinear(args: &Trilinear<'_>) -> [f32x8; 4] {
     trilinear(
+        &mut RowMemo::new(),
         args.chain,
         cast(args.near),
         cast(args.far),
@@ -294,12 +408,31 @@ pub fn fixed_trilinear(args: &Trilinear<'_>) -> [f32x8; 4] {
     .map(cast)
 }
 
+/// [`fixed_trilinear`] of `args` in turn through one [`RowMemo`], as a
+/// span's chunks are sampled (the tests compare it with the baseline).
+///
+/// # Safety
+///
+/// The CPU must have AVX2 (the call is `unsafe` outside AVX2 code).
+#[cfg(test)]
+#[target_feature(enable = "avx2")]
+pub fn fixed_trilinear_in_turn(args: &[Trilinear<'_>]) -> Vec<[f32x8; 4]> {
+    let mut memo = RowMemo::new();
+    args.iter()
+        .map(|a| {
+            let (near, far, blend) = (cast(a.near), cast(a.far), cast(a.blend));
+            trilinear(&mut memo, a.chain, near, far, blend, a.wrap, cast(a.s), cast(a.t)).map(cast)
+        })
+        .collect()
+}
+
 /// [`super::fixed_trilinear8`] on vectors: the texels (× 255, by channel)
 /// of eight lanes in levels `near` and `far` of `chain`, blended by
 /// `blend`.
 #[target_feature(enable = "avx2")]
 #[inline]
 fn trilinear(
+    memo: &mut RowMemo,
     chain: &[Level],
     near: __m256i,
     far: __m256i,
@@ -320,15 +453,26 @@ fn trilinear(
         };
         return args.baseline().map(cast);
     };
-    let mut texels = level_bilinear(&chain[near_level as usize], wrap, s, t);
     let w = _mm256_cvttps_epi32(_mm256_mul_ps(blend, _mm256_set1_ps(256.0)));
     let w = _mm256_min_epi32(_mm256_max_epi32(w, _mm256_setzero_si256()), _mm256_set1_epi32(255));
     // A weight of 0 keeps the first level's value: the second level is
     // read only when some lane blends it in.
-    if _mm256_testz_si256(w, w) == 0 {
-        let other = level_bilinear(&chain[far_level as usize], wrap, s, t);
-        let w = weights(w);
-        texels = [lerp(texels[0], other[0], w[0]), lerp(texels[1], other[1], w[1])];
+    let levels = if _mm256_testz_si256(w, w) == 0 { 2 } else { 1 };
+    let su = fraction(wrap[0], s);
+    memo.at(t);
+    // One call site (a loop over the levels), so that the filter is
+    // inlined here.
+    let mut texels = [_mm256_setzero_si256(); 2];
+    for (slot, index) in [near_level, far_level].into_iter().take(levels).enumerate() {
+        let index = index as usize;
+        let rows = memo.rows(slot, chain, index, wrap[1], t);
+        let v = level_bilinear(&chain[index], wrap[0], su, &rows);
+        texels = if slot == 0 {
+            v
+        } else {
+            let w = weights(w);
+            [lerp(texels[0], v[0], w[0]), lerp(texels[1], v[1], w[1])]
+        };
     }
     let packed = _mm256_packus_epi16(texels[0], texels[1]);
     let byte = _mm256_set1_epi32(0xff);
@@ -422,16 +566,12 @@ fn length2(d: [__m256; 3], size: &[__m256; 3]) -> __m256 {
 }
 
 /// The baseline's `rho_squared8` (the squared scale factor from the
-/// coordinates' differences across a quad).
+/// coordinates' differences across a quad), for the texture's `size`
+/// splat ([`TextureStage::size`]).
 #[target_feature(enable = "avx2")]
 #[inline]
-pub(crate) fn rho_squared(dx: [__m256; 3], dy: [__m256; 3], size: [f32; 3]) -> __m256 {
-    let size = [
-        _mm256_set1_ps(size[0]),
-        _mm256_set1_ps(size[1]),
-        _mm256_set1_ps(size[2]),
-    ];
-    let (a, b) = (length2(dx, &size), length2(dy, &size));
+pub(crate) fn rho_squared(dx: [__m256; 3], dy: [__m256; 3], size: &[__m256; 3]) -> __m256 {
+    let (a, b) = (length2(dx, size), length2(dy, size));
     // wide's `max`: maxps, except that a NaN in `b` gives `a`.
     let b_nan = _mm256_cmp_ps::<_CMP_UNORD_Q>(b, b);
     let r = select(b_nan, a, _mm256_max_ps(a, b));
@@ -463,15 +603,16 @@ pub(crate) fn lambda(stage: &TextureStage, rho2: __m256) -> __m256 {
 
 /// The texels (× 255, by channel) of eight fragments at (`s`, `t`) with
 /// levels of detail `lambda`: what [`TextureStage::sample8`] returns, for
-/// a stage of [`TextureStage::fixed_linear_by_8`].
+/// a stage of [`TextureStage::fixed_linear_by_8`]; `memo` keeps the rows
+/// of the span's last chunk.
 #[target_feature(enable = "avx2")]
 #[inline]
-pub(crate) fn sample(stage: &TextureStage, s: __m256, t: __m256, lambda: __m256) -> [__m256; 4] {
+pub(crate) fn sample(stage: &TextureStage, memo: &mut RowMemo, s: __m256, t: __m256, lambda: __m256) -> [__m256; 4] {
     let chain = &stage.faces[0];
     match stage.wide {
         Some(w) if w.fixed && !w.nearest => {
             let (near, far, blend) = choose_levels(w.mip, chain.len() - 1, lambda);
-            trilinear(chain, near, far, blend, w.wrap, s, t)
+            trilinear(memo, chain, near, far, blend, w.wrap, s, t)
         }
         // Not the span's case: the general eight-lane sampler.
         _ => stage.sample8([cast(s), cast(t), f32x8::ZERO], &cast(lambda)).map(cast),
