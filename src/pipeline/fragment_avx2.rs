@@ -443,7 +443,7 @@ fn depth_test<const DEPTH: u8, const ZWRITE: bool>(
 #[inline]
 fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const TEXTURED: bool>(
     k: &SpanConsts<'_>,
-    memo: &mut RowMemo,
+    memo: Option<&mut RowMemo>,
     base: f32,
     valid: __m256i,
     color: &mut [u32; LANES],
@@ -459,8 +459,9 @@ fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const TEXTURED: b
     if _mm256_testz_si256(k.mask, k.mask) != 0 {
         return;
     }
-    let c = match &k.tex {
-        Some(x) if TEXTURED => textured::<SHADE>(k, x, memo, lane),
+    // Textured spans pass their memo; untextured ones none.
+    let c = match (&k.tex, memo) {
+        (Some(x), Some(memo)) if TEXTURED => textured::<SHADE>(k, x, memo, lane),
         _ => shade::<SHADE>(k, lane),
     };
     let write = _mm256_and_si256(pass, k.mask);
@@ -491,9 +492,15 @@ pub fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const TEXTURED
             _ => return fragment::span::<SHADE, DEPTH, ZWRITE, false>(t, f, s),
         }
     }
-    // The textured chunks' rows, kept from chunk to chunk of the span.
+    if !TEXTURED {
+        return for_each_chunk::<DEPTH>(t, s, |x, valid, c, c2, d| {
+            chunk::<SHADE, DEPTH, ZWRITE, false>(&k, None, x, cast(valid), c, c2, d)
+        });
+    }
+    // The textured chunks' rows, kept from chunk to chunk of the span
+    // (made only here: untextured spans do not pay for it).
     let mut memo = RowMemo::new();
     for_each_chunk::<DEPTH>(t, s, |x, valid, c, c2, d| {
-        chunk::<SHADE, DEPTH, ZWRITE, TEXTURED>(&k, &mut memo, x, cast(valid), c, c2, d)
+        chunk::<SHADE, DEPTH, ZWRITE, TEXTURED>(&k, Some(&mut memo), x, cast(valid), c, c2, d)
     });
 }

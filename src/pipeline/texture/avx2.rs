@@ -402,8 +402,7 @@ pub fn fixed_trilinear(args: &Trilinear<'_>) -> [f32x8; 4] {
         cast(args.far),
         cast(args.blend),
         args.wrap,
-        cast(args.s),
-        cast(args.t),
+        [cast(args.s), cast(args.t)],
     )
     .map(cast)
 }
@@ -421,7 +420,7 @@ pub fn fixed_trilinear_in_turn(args: &[Trilinear<'_>]) -> Vec<[f32x8; 4]> {
     args.iter()
         .map(|a| {
             let (near, far, blend) = (cast(a.near), cast(a.far), cast(a.blend));
-            trilinear(&mut memo, a.chain, near, far, blend, a.wrap, cast(a.s), cast(a.t)).map(cast)
+            trilinear(&mut memo, a.chain, near, far, blend, a.wrap, [cast(a.s), cast(a.t)]).map(cast)
         })
         .collect()
 }
@@ -438,8 +437,7 @@ fn trilinear(
     far: __m256i,
     blend: __m256,
     wrap: [WideWrap; 2],
-    s: __m256,
-    t: __m256,
+    [s, t]: [__m256; 2],
 ) -> [__m256; 4] {
     let (Some(near_level), Some(far_level)) = (uniform(near), uniform(far)) else {
         let args = Trilinear {
@@ -612,7 +610,7 @@ pub(crate) fn sample(stage: &TextureStage, memo: &mut RowMemo, s: __m256, t: __m
     match stage.wide {
         Some(w) if w.fixed && !w.nearest => {
             let (near, far, blend) = choose_levels(w.mip, chain.len() - 1, lambda);
-            trilinear(memo, chain, near, far, blend, w.wrap, s, t)
+            trilinear(memo, chain, near, far, blend, w.wrap, [s, t])
         }
         // Not the span's case: the general eight-lane sampler.
         _ => stage.sample8([cast(s), cast(t), f32x8::ZERO], &cast(lambda)).map(cast),
