@@ -1,13 +1,12 @@
-/* Reads right after a glClear of a buffer large enough that softgl, with
- * more than one thread, hands the clear to another thread at once (the
- * clear does not wait for the frame's triangles): every way of reading or
- * writing the framebuffer must see the clear done, and a clear made while
- * another is still being done must come after it. glReadPixels of colour
- * and depth, the OSMesa buffer after glFinish and glFlush, glCopyPixels,
+/* Reads right after a glClear of a large buffer, made before anything is
+ * drawn (softgl records such a clear for the bands of the binned scene to
+ * do, so every read or write of the framebuffer must do it first), and
+ * clears in a row, each after the one before: glReadPixels of colour and
+ * depth, the OSMesa buffer after glFinish and glFlush, glCopyPixels,
  * glDrawPixels, glBitmap, glCopyTexImage2D, points, clears in a row
- * (scissored, masked, more than are kept for later), a frame loop and a
- * context switch right after a clear. Each line: drawn pixels (alpha not
- * 0) and a hash, or depths. */
+ * (scissored, masked, more than are recorded), a frame loop and a context
+ * switch right after a clear. Each line: drawn pixels (alpha not 0) and a
+ * hash, or depths. */
 #include "../common.h"
 #include "../grid.h"
 

@@ -1187,7 +1187,7 @@ impl Context {
         // clear their rows as they shade (stencil and accumulation are
         // cleared here, after the scene is flushed).
         let in_bands = mask & (GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT) == 0;
-        if in_bands && self.scene.record_clear(clear, &mut self.fb) {
+        if in_bands && self.scene.record_clear(clear, &self.fb) {
             return Ok(());
         }
         self.flush_batch();

@@ -755,14 +755,7 @@ impl Scene {
     /// Records `clear` for the bands to do before their triangles, when
     /// nothing is binned yet (a batch in flight is shaded before this one,
     /// so order holds); false when the caller must flush and clear itself.
-    ///
-    /// With more than one thread, nothing in flight and enough to clear,
-    /// the clears are handed to the worker at once ([`Self::submit`]): a
-    /// band's clear does not depend on the triangles to come, so the
-    /// worker's core fills the planes while the program's thread bins the
-    /// frame (otherwise it idles until the flush). A later clear is then
-    /// recorded in the next batch, done by its bands after this one.
-    pub fn record_clear(&mut self, clear: Clear, fb: &mut Framebuffer) -> bool {
+    pub fn record_clear(&mut self, clear: Clear, fb: &Framebuffer) -> bool {
         if !self.batch.is_empty() || self.batch.clears.len() >= MAX_CLEARS {
             return false;
         }
@@ -770,9 +763,6 @@ impl Scene {
         let r = &clear.rect;
         self.batch.work += ((r.x1 - r.x0) * (r.y1 - r.y0)) as u64;
         self.batch.clears.push(clear);
-        if self.threads > 1 && self.in_flight.is_none() && self.batch.work >= self.parallel_work {
-            self.submit(fb);
-        }
         true
     }
 
@@ -1130,8 +1120,6 @@ mod tests {
             back: false,
         };
         let mut scene = Scene::with_threads(2);
-        // Kept in the batch (see the next test for the hand-over).
-        scene.parallel_work = u64::MAX;
         let first = Clear {
             rect,
             color: Some(color(0x1122_3344, 0)),
@@ -1143,7 +1131,7 @@ mod tests {
             ..first
         };
         let before = (fb.front.clone(), fb.depth.clone());
-        assert!(scene.record_clear(first, &mut fb) && scene.record_clear(second, &mut fb));
+        assert!(scene.record_clear(first, &fb) && scene.record_clear(second, &fb));
         assert!(
             !scene.is_empty() && (&fb.front, &fb.depth) == (&before.0, &before.1),
             "nothing written yet"
@@ -1164,74 +1152,10 @@ mod tests {
         }
         // Beyond MAX_CLEARS, a clear is the caller's.
         for _ in 0..MAX_CLEARS {
-            assert!(scene.record_clear(first, &mut fb));
+            assert!(scene.record_clear(first, &fb));
         }
-        assert!(!scene.record_clear(first, &mut fb));
+        assert!(!scene.record_clear(first, &fb));
         scene.flush(&mut fb);
-    }
-
-    #[test]
-    fn a_clear_with_threads_is_handed_to_the_worker_at_once() {
-        for threads in [1, 2] {
-            let mut fb = Framebuffer::new(crate::framebuffer::BufferConfig {
-                depth: true,
-                double_buffered: true,
-                ..Default::default()
-            });
-            fb.resize(300, 70);
-            let whole = Rect {
-                x0: 0,
-                y0: 0,
-                x1: 300,
-                y1: 70,
-            };
-            let part = Rect {
-                x0: 10,
-                y0: 5,
-                x1: 200,
-                y1: 40,
-            };
-            let mut scene = Scene::with_threads(threads);
-            scene.parallel_work = 1000;
-            let first = Clear {
-                rect: whole,
-                color: Some(ColorClear {
-                    value: 0x0102_0304,
-                    keep: 0,
-                    front: true,
-                    back: true,
-                }),
-                depth: Some(5.0),
-            };
-            // Recorded in the next batch: done after the first.
-            let second = Clear {
-                rect: part,
-                color: Some(ColorClear {
-                    value: 0xa0b0_c0d0,
-                    keep: 0x0000_ff00,
-                    front: false,
-                    back: true,
-                }),
-                depth: None,
-            };
-            assert!(scene.record_clear(first, &mut fb));
-            assert_eq!(scene.in_flight(), threads > 1, "{threads} threads");
-            assert_eq!(fb.front.is_empty(), threads > 1, "the planes go with the clear");
-            assert!(scene.record_clear(second, &mut fb));
-            scene.flush(&mut fb);
-            assert!(scene.is_empty() && !scene.in_flight());
-            for y in 0..70 {
-                for x in 0..300 {
-                    let i = y * 300 + x;
-                    let back = if part.contains(x as i64, y as i64) {
-                        0xa0b0_03d0
-                    } else {
-                        0x0102_0304
-                    };
-                    assert_eq!((fb.front[i], fb.back[i], fb.depth[i]), (0x0102_0304, back, 5.0), "at {x}, {y}");
-                }
-            }
-        }
     }
 
     #[test]
