@@ -13,8 +13,10 @@
 //! dense sphere, tiny triangles) overlap so, and
 //! `c_tests/state/reads_in_flight.c` reads in every way right after such
 //! scenes (it prints the same for any thread count here, and what llvmpipe
-//! prints in tests/c_state.rs). `c_tests/threads/fork_in_flight.c` forks
-//! and destroys its context while a scene is being shaded, and
+//! prints in tests/c_state.rs), as `c_tests/state/reads_after_clear.c` does
+//! right after clears recorded for the bands.
+//! `c_tests/threads/fork_in_flight.c` forks and destroys its context while
+//! a scene is being shaded, and
 //! `c_tests/threads/streaming_textures.c` checks that a texture image per
 //! quad does not pile up in the binned scene.
 
@@ -152,6 +154,25 @@ fn reads_right_after_full_scenes_print_the_same_for_any_thread_count() {
     // Every grid covers the whole buffer (384 x 256 pixels).
     assert!(outputs[0].contains("read_pixels 98304 "), "{}", outputs[0]);
     assert!(outputs[0].contains("occlusion_samples 98304\n"), "{}", outputs[0]);
+    for (t, out) in THREAD_COUNTS.iter().zip(&outputs).skip(1) {
+        assert_eq!(out, &outputs[0], "{t} threads print otherwise than 1 thread");
+    }
+}
+
+#[test]
+fn reads_right_after_clears_print_the_same_for_any_thread_count() {
+    let source = support::c_tests_dir().join("state/reads_after_clear.c");
+    let exe = support::build(&source, Target::Softgl).unwrap_or_else(|e| panic!("{e}"));
+    let outputs: Vec<String> = THREAD_COUNTS
+        .iter()
+        .map(|&t| {
+            let run = run_with_threads(&exe, t);
+            assert!(run.success(), "{t} threads: {}", run.describe());
+            run.stdout
+        })
+        .collect();
+    // The first clear covers the whole buffer (384 x 256 pixels).
+    assert!(outputs[0].starts_with("read_pixels 98304 "), "{}", outputs[0]);
     for (t, out) in THREAD_COUNTS.iter().zip(&outputs).skip(1) {
         assert_eq!(out, &outputs[0], "{t} threads print otherwise than 1 thread");
     }
