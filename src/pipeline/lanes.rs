@@ -51,6 +51,10 @@ pub trait Lane:
     /// To the nearest integer, ties to even; NaN to 0, beyond the range
     /// of `i32` to its end (`cvtps2dq` with `wide`'s fix-ups).
     fn round_int(self) -> [i32; 8];
+    /// [`Self::round_int`] of lanes known to be NaN or within ±2^30 (the
+    /// window snaps, clamped): the same integers, where a build can get them
+    /// more cheaply than with the saturating conversion.
+    fn round_int_within(self) -> [i32; 8];
 }
 
 impl Lane for f32x8 {
@@ -107,6 +111,10 @@ impl Lane for f32x8 {
     #[inline(always)]
     fn round_int(self) -> [i32; 8] {
         f32x8::round_int(self).to_array()
+    }
+    #[inline(always)]
+    fn round_int_within(self) -> [i32; 8] {
+        Lane::round_int(self)
     }
 }
 
@@ -252,13 +260,12 @@ impl Lane for Array8 {
         }
         Array8(out)
     }
+    /// By `wide`'s sign-bit moves: written as shifts of the lanes' bits,
+    /// the compiler took a mask made of compares and ands apart into scalar
+    /// tests, lane by lane (a hundred instructions for eight lanes).
     #[inline(always)]
     fn to_bitmask(self) -> u32 {
-        let mut bits = 0;
-        for (k, v) in self.0.iter().enumerate() {
-            bits |= (v.to_bits() >> 31) << k;
-        }
-        bits
+        f32x8::new(self.0).to_bitmask()
     }
     #[inline(always)]
     fn abs(self) -> Self {
@@ -272,6 +279,22 @@ impl Lane for Array8 {
     fn round_int(self) -> [i32; 8] {
         // `as` saturates and takes NaN to 0, as `wide`'s fix-ups do.
         self.0.map(|a| a.round_ties_even() as i32)
+    }
+    /// In double precision: a lane within ±2^30 plus 1.5·2^52 rounds to
+    /// the integer nearest it, ties to even (the one rounding of the sum,
+    /// whose unit in the last place is 1), and that integer is the low 32
+    /// bits of the sum's bits, in two's complement. NaN is taken to 0 first.
+    /// Eight lanes compile to two conversions, two sums and a shuffle (the
+    /// saturating `as i32` was a scalar conversion and its fix-ups per lane).
+    #[inline(always)]
+    fn round_int_within(self) -> [i32; 8] {
+        const MAGIC: f64 = 6_755_399_441_055_744.0; // 1.5 · 2^52
+        let mut out = [0; 8];
+        for (o, a) in out.iter_mut().zip(self.0) {
+            let a = if a.is_nan() { 0.0 } else { a };
+            *o = (f64::from(a) + MAGIC).to_bits() as u32 as i32;
+        }
+        out
     }
 }
 
@@ -372,6 +395,18 @@ mod tests {
             }
             assert_eq!(Lane::to_bitmask(wa), Lane::to_bitmask(pa), "{a:?}");
             assert_eq!(Lane::round_int(wa), Lane::round_int(pa), "{a:?}");
+            // Within ±2^30 (as the snaps are clamped), NaN kept.
+            let limit = (1u32 << 30) as f32;
+            let within = a.map(|v| if v.is_nan() { v } else { v.clamp(-limit, limit) });
+            assert_eq!(
+                Lane::round_int_within(Array8(within)),
+                Lane::round_int(f32x8::new(within)),
+                "{within:?}"
+            );
+            assert_eq!(
+                Lane::round_int_within(f32x8::new(within)),
+                Lane::round_int(f32x8::new(within))
+            );
         }
     }
 }

@@ -141,7 +141,7 @@ pub struct VertexBatch {
     // Outputs, per lane.
     /// Unlit and not points, the primary colours clamped (both faces'
     /// colour).
-    unit_color: [Vec4; CAPACITY],
+    unit_color: [[f32; 4]; CAPACITY],
     clip: [Lanes; 4],
     eye: [Lanes; 3],
     eye_normal: [Lanes; 3],
@@ -151,8 +151,9 @@ pub struct VertexBatch {
     /// Window x, y, depth and 1/w, where `inside`.
     window: [Lanes; 4],
     snap: [[i32; CAPACITY]; 2],
-    /// Inside the near and far planes and the guard band.
-    inside: [bool; CAPACITY],
+    /// Bit k: lane k lies inside the near and far planes and the guard
+    /// band.
+    inside: u64,
     /// Bit k: lane k fails the view volume's x or y test (|x| ≤ w,
     /// |y| ≤ w), so a point there is clipped away whole.
     outside_xy: u64,
@@ -184,7 +185,7 @@ impl VertexBatch {
             element: [usize::MAX; CAPACITY],
             pending: [0; CAPACITY],
             copies: Vec::with_capacity(CAPACITY),
-            unit_color: [Vec4::ZERO; CAPACITY],
+            unit_color: [[0.0; 4]; CAPACITY],
             clip: [zero; 4],
             eye: [zero; 3],
             eye_normal: [zero; 3],
@@ -192,7 +193,7 @@ impl VertexBatch {
             specular: [[zero; 4]; 2],
             window: [zero; 4],
             snap: [[0; CAPACITY]; 2],
-            inside: [false; CAPACITY],
+            inside: 0,
             outside_xy: 0,
             outside_z: 0,
         })
@@ -359,6 +360,7 @@ impl VertexBatch {
         self.scalar = self.lanes < SCALAR_BELOW;
         self.outside_xy = 0;
         self.outside_z = 0;
+        self.inside = 0;
         if self.scalar {
             return;
         }
@@ -396,23 +398,22 @@ impl VertexBatch {
                 // Points are mostly call-bound and clipped away whole:
                 // theirs are clamped as they are written.
                 if !self.points {
-                    self.clamp_colors::<F>(start);
+                    self.clamp_colors(start);
                 }
             }
         }
     }
 
     /// The colours of lanes `start..start + 8` clamped as `clamp_unit`
-    /// clamps them, two vertices' four components to a lane value (a
-    /// triangle drawn from the columns read each three times clamped one
-    /// component at a time).
+    /// clamps them, in the lanes of each vector (a triangle drawn from the
+    /// columns read each three times clamped one component at a time).
     #[inline(always)]
-    fn clamp_colors<F: Lane>(&mut self, start: usize) {
-        for j in (start..start + LANES).step_by(2) {
-            let (a, b) = (self.color[j].to_array(), self.color[j + 1].to_array());
-            let c = clamp8(F::new([a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]])).to_array();
-            self.unit_color[j] = Vec4::new(c[0], c[1], c[2], c[3]);
-            self.unit_color[j + 1] = Vec4::new(c[4], c[5], c[6], c[7]);
+    fn clamp_colors(&mut self, start: usize) {
+        for (out, &c) in self.unit_color[start..start + LANES]
+            .iter_mut()
+            .zip(&self.color[start..start + LANES])
+        {
+            *out = clamp_vec4(c).to_array();
         }
     }
 
@@ -434,22 +435,24 @@ impl VertexBatch {
             & z.abs().simd_le(w)
             & x.abs().simd_le(bound(setup.guard.0))
             & y.abs().simd_le(bound(setup.guard.1));
-        // The tests of `clip::point_visible` that can fail for a finite
-        // point, with the same comparisons: where one fails, so does it.
-        let xy_in = x.abs().simd_le(w) & y.abs().simd_le(w);
-        let z_in = z.abs().simd_le(w);
-        let lanes = |m: F| u64::from(!(m.to_bitmask() as u8)) << start;
-        self.outside_xy |= lanes(xy_in);
-        self.outside_z |= lanes(z_in);
-        let bits = inside.to_bitmask();
-        for (i, flag) in self.inside[start..start + LANES].iter_mut().enumerate() {
-            *flag = bits & (1 << i) != 0;
+        let inside = inside.to_bitmask() as u8;
+        self.inside |= u64::from(inside) << start;
+        let mut points_outside = false;
+        if self.points {
+            // The tests of `clip::point_visible` that can fail for a finite
+            // point, with the same comparisons: where one fails, so does
+            // it. Only points read them ([`Self::points_outside`]).
+            let xy_in = x.abs().simd_le(w) & y.abs().simd_le(w);
+            let z_in = z.abs().simd_le(w);
+            let outside = !(xy_in.to_bitmask() as u8);
+            self.outside_xy |= u64::from(outside) << start;
+            self.outside_z |= u64::from(!(z_in.to_bitmask() as u8)) << start;
+            points_outside = outside == u8::MAX;
         }
         // Window positions are read only for a vertex inside (`write`),
         // and never for a point outside the view volume (the context does
         // not write it).
-        let points_outside = self.points && (!xy_in.to_bitmask() as u8) == u8::MAX;
-        if bits == 0 || points_outside {
+        if points_outside || inside == 0 {
             return;
         }
         let vp = &setup.viewport;
@@ -465,7 +468,8 @@ impl VertexBatch {
             let t = v * grid;
             let t = t.simd_lt(-limit).bitselect(-limit, t);
             let t = t.simd_gt(limit).bitselect(limit, t);
-            self.snap[axis][start..start + LANES].copy_from_slice(&t.round_int());
+            // Within ±2^30 or NaN now.
+            self.snap[axis][start..start + LANES].copy_from_slice(&t.round_int_within());
         }
     }
 
@@ -473,7 +477,8 @@ impl VertexBatch {
     /// the view volume, found in lanes by [`Self::process`]: as points they
     /// would be clipped away whole, so they need not be written and sent.
     /// Conservative: a vertex not marked may still be clipped. `depth_clamp`:
-    /// the near and far planes do not clip.
+    /// the near and far planes do not clip. None but in a batch of points
+    /// (the lanes test only those).
     pub fn points_outside(&self, depth_clamp: bool) -> u64 {
         if self.scalar {
             return 0;
@@ -606,7 +611,7 @@ impl VertexBatch {
                 out.color = [if self.points {
                     clamp_unit(self.color[k])
                 } else {
-                    self.unit_color[k]
+                    Vec4::from_array(self.unit_color[k])
                 }; 2];
                 let secondary = if setup.color_sum {
                     clamp_unit(self.secondary[k])
@@ -664,7 +669,7 @@ impl VertexBatch {
         } else {
             setup.modelview * object
         };
-        out.window = if self.inside[k] {
+        out.window = if self.inside >> k & 1 != 0 {
             WindowPos {
                 x: self.window[0][k],
                 y: self.window[1][k],
@@ -702,13 +707,26 @@ impl VertexBatch {
         if self.scalar || i + 3 > self.len {
             return None;
         }
+        let all_inside = |k: [usize; 3]| {
+            let bits = (self.inside >> k[0]) & (self.inside >> k[1]) & (self.inside >> k[2]);
+            (bits & 1 != 0).then_some(k)
+        };
+        if self.len == self.lanes {
+            // Every vertex is its own lane, in order (as in
+            // `points_outside`); below CAPACITY, as i + 3 ≤ len.
+            let k = i & (CAPACITY - 1);
+            return all_inside([k, (k + 1) & (CAPACITY - 1), (k + 2) & (CAPACITY - 1)]);
+        }
         let lane = |e: &Entry| match *e {
-            Entry::Lane(k) => Some(usize::from(k)),
+            // Below CAPACITY: the mask changes nothing, and the lanes'
+            // columns are then read without a bound check.
+            Entry::Lane(k) => Some(usize::from(k) & (CAPACITY - 1)),
             Entry::Copy(_) => None,
         };
-        let [a, b, c] = [&self.entries[i], &self.entries[i + 1], &self.entries[i + 2]];
-        let k = [lane(a)?, lane(b)?, lane(c)?];
-        (self.inside[k[0]] && self.inside[k[1]] && self.inside[k[2]]).then_some(k)
+        let [a, b, c] = self.entries.get(i..i + 3)? else {
+            return None;
+        };
+        all_inside([lane(a)?, lane(b)?, lane(c)?])
     }
 
     /// The element index of lane `k` when it holds a `glDrawElements`
@@ -735,12 +753,12 @@ impl VertexBatch {
     /// The primary colour of face `side` that [`Self::write`] gives lane
     /// `k`: the current colour clamped (in lanes), or the face's lit colour.
     #[inline(always)]
-    fn lane_color(&self, k: usize, side: usize, lit: bool) -> Vec4 {
+    fn lane_color(&self, k: usize, side: usize, lit: bool) -> [f32; 4] {
         if !lit {
             return self.unit_color[k];
         }
         let face = &self.primary[usize::from(side == 1 && self.two_faces)];
-        Vec4::new(face[0][k], face[1][k], face[2][k], face[3][k])
+        [face[0][k], face[1][k], face[2][k], face[3][k]]
     }
 }
 
@@ -770,14 +788,14 @@ impl Corners for LaneCorners<'_> {
 
     #[inline(always)]
     fn colors(&self, side: usize) -> [[f32; 4]; 3] {
-        let color = |k| self.batch.lane_color(k, side, self.lit).to_array();
+        let color = |k| self.batch.lane_color(k, side, self.lit);
         let [a, b, c] = self.k;
         [color(a), color(b), color(c)]
     }
 
     #[inline(always)]
     fn flat_color(&self, side: usize) -> Vec4 {
-        self.batch.lane_color(self.flat, side, self.lit)
+        Vec4::from_array(self.batch.lane_color(self.flat, side, self.lit))
     }
 }
 
@@ -1068,6 +1086,17 @@ fn clamp8<F: Lane>(v: F) -> F {
     v.is_nan().bitselect(F::ONE, r)
 }
 
+/// [`clamp8`] of one vector, in its four lanes (glam's compares and
+/// selects: the same comparisons and bit selections). Eight colours
+/// gathered into lanes of eight were clamped component by component: the
+/// compiler transposed them.
+#[inline(always)]
+fn clamp_vec4(v: Vec4) -> Vec4 {
+    let r = Vec4::select(v.cmplt(Vec4::ZERO), Vec4::ZERO, v);
+    let r = Vec4::select(r.cmpgt(Vec4::ONE), Vec4::ONE, r);
+    Vec4::select(v.is_nan_mask(), Vec4::ONE, r)
+}
+
 /// One face lit for eight vertices: the primary colour (with the
 /// material's alpha) and the secondary colour, clamped, as
 /// `LightSetup::shade_products`. Each step mirrors `LightSetup::equation`.
@@ -1322,8 +1351,8 @@ impl VertexBatch {
         for s in &self.snap {
             bits.extend(s[..n].iter().map(|&v| v as u32));
         }
-        bits.extend(self.unit_color[..n].iter().flat_map(|c| c.to_array().map(f32::to_bits)));
-        bits.extend(self.inside[..n].iter().map(|&b| u32::from(b)));
+        bits.extend(self.unit_color[..n].iter().flat_map(|c| c.map(f32::to_bits)));
+        bits.extend((0..n).map(|k| (self.inside >> k & 1) as u32));
         bits.extend([self.outside_xy, self.outside_z].map(|m| (m & low_bits(n)) as u32));
         bits.extend([self.outside_xy, self.outside_z].map(|m| ((m & low_bits(n)) >> 32) as u32));
         bits

@@ -679,10 +679,11 @@ impl Rasterizer<'_> {
             return false;
         }
         let flat = flat_color.unwrap_or(0);
-        self.scene.push_pending(self.fb, || {
-            let color = corners.colors(side);
-            PendingTriangle::of_parts(snap, z, inv_w, color, bounds, shading, flat, span_fn, fragment)
-        });
+        // Made here, not in the closure: the closure was called out of line,
+        // its dozen captured references stored for it and read back.
+        let color = corners.colors(side);
+        let tri = PendingTriangle::of_parts(snap, z, inv_w, color, bounds, shading, flat, span_fn, fragment);
+        self.scene.push_pending(self.fb, move || tri);
         true
     }
 }
