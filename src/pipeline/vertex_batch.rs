@@ -141,7 +141,7 @@ pub struct VertexBatch {
     // Outputs, per lane.
     /// Unlit and not points, the primary colours clamped (both faces'
     /// colour).
-    unit_color: [[f32; 4]; CAPACITY],
+    unit_color: [Vec4; CAPACITY],
     clip: [Lanes; 4],
     eye: [Lanes; 3],
     eye_normal: [Lanes; 3],
@@ -185,7 +185,7 @@ impl VertexBatch {
             element: [usize::MAX; CAPACITY],
             pending: [0; CAPACITY],
             copies: Vec::with_capacity(CAPACITY),
-            unit_color: [[0.0; 4]; CAPACITY],
+            unit_color: [Vec4::ZERO; CAPACITY],
             clip: [zero; 4],
             eye: [zero; 3],
             eye_normal: [zero; 3],
@@ -413,7 +413,7 @@ impl VertexBatch {
             .iter_mut()
             .zip(&self.color[start..start + LANES])
         {
-            *out = clamp_vec4(c).to_array();
+            *out = clamp_vec4(c);
         }
     }
 
@@ -611,7 +611,7 @@ impl VertexBatch {
                 out.color = [if self.points {
                     clamp_unit(self.color[k])
                 } else {
-                    Vec4::from_array(self.unit_color[k])
+                    self.unit_color[k]
                 }; 2];
                 let secondary = if setup.color_sum {
                     clamp_unit(self.secondary[k])
@@ -753,12 +753,14 @@ impl VertexBatch {
     /// The primary colour of face `side` that [`Self::write`] gives lane
     /// `k`: the current colour clamped (in lanes), or the face's lit colour.
     #[inline(always)]
-    fn lane_color(&self, k: usize, side: usize, lit: bool) -> [f32; 4] {
+    fn lane_color(&self, k: usize, side: usize, lit: bool) -> Vec4 {
         if !lit {
+            // One vector: as four floats, the record's colours were
+            // copied (and spilled) one float at a time.
             return self.unit_color[k];
         }
         let face = &self.primary[usize::from(side == 1 && self.two_faces)];
-        [face[0][k], face[1][k], face[2][k], face[3][k]]
+        Vec4::new(face[0][k], face[1][k], face[2][k], face[3][k])
     }
 }
 
@@ -788,14 +790,14 @@ impl Corners for LaneCorners<'_> {
 
     #[inline(always)]
     fn colors(&self, side: usize) -> [[f32; 4]; 3] {
-        let color = |k| self.batch.lane_color(k, side, self.lit);
+        let color = |k| self.batch.lane_color(k, side, self.lit).to_array();
         let [a, b, c] = self.k;
         [color(a), color(b), color(c)]
     }
 
     #[inline(always)]
     fn flat_color(&self, side: usize) -> Vec4 {
-        Vec4::from_array(self.batch.lane_color(self.flat, side, self.lit))
+        self.batch.lane_color(self.flat, side, self.lit)
     }
 }
 
@@ -1351,7 +1353,7 @@ impl VertexBatch {
         for s in &self.snap {
             bits.extend(s[..n].iter().map(|&v| v as u32));
         }
-        bits.extend(self.unit_color[..n].iter().flat_map(|c| c.map(f32::to_bits)));
+        bits.extend(self.unit_color[..n].iter().flat_map(|c| c.to_array().map(f32::to_bits)));
         bits.extend((0..n).map(|k| (self.inside >> k & 1) as u32));
         bits.extend([self.outside_xy, self.outside_z].map(|m| (m & low_bits(n)) as u32));
         bits.extend([self.outside_xy, self.outside_z].map(|m| ((m & low_bits(n)) >> 32) as u32));
