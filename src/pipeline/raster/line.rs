@@ -760,7 +760,12 @@ fn aliased(
     // a branch per channel).
     let mut ca = [0.0f32; 7];
     let mut cd = [0.0f32; 7];
-    if flat.is_none() {
+    let quick = if flat.is_none() {
+        unchanging_color(a, b, secondary, len2)
+    } else {
+        None
+    };
+    if flat.is_none() && quick.is_none() {
         let (color_a, color_b) = (a.color.to_array(), b.color.to_array());
         let (secondary_a, secondary_b) = (a.secondary.to_array(), b.secondary.to_array());
         for k in 0..4 {
@@ -788,10 +793,16 @@ fn aliased(
     // One colour at both ends and one 1/w (a wire frame without lighting,
     // an orthographic view): every fragment computes the same bytes as at
     // t = 0 (a zero change times a finite t adds a zero), so once per line.
-    let unchanging = qa > 0.0 && dq == 0.0 && len2.is_finite() && cd.iter().all(|&d| d == 0.0);
-    let constant = flat.or_else(|| unchanging.then(|| smooth_color(0.0)));
+    // (`quick` finds it when both ends are the same, without the changes.)
+    let constant = flat.or(quick).or_else(|| {
+        let unchanging = qa > 0.0 && dq == 0.0 && len2.is_finite() && cd.iter().all(|&d| d == 0.0);
+        unchanging.then(|| smooth_color(0.0))
+    });
+    // Most lines need no test of each fragment against the clip rectangle
+    // (a test of a flag instead: one walk, so that `emit` is inlined).
+    let inside = within((a.x, a.y), (b.x, b.y), clip);
     let emit = |px: i64, py: i64| {
-        if !clip.contains(px, py) {
+        if !inside && !clip.contains(px, py) {
             return;
         }
         // The fragment's parameter along the segment (spec eq. 3.1).
@@ -808,6 +819,49 @@ fn aliased(
         plot.put(targets, px as usize, py as usize, z, color);
     };
     diamond_exit((a.x, a.y), (b.x, b.y), Some(limit), emit);
+}
+
+/// The one colour of a smooth line whose ends have the same colours and
+/// the same 1/w, if each c·255/w is finite: what [`aliased`] finds from
+/// the ends' changes (all zero, since c·255/w is the same at both) and its
+/// colour at t = 0, (c·255/w + 0) / (1/w + 0) per channel, which differs
+/// from c·255/w / (1/w) at most in the sign of a zero (a byte 0 either
+/// way). `None` sends the line the longer way.
+#[inline(always)]
+fn unchanging_color(a: &WinVertex, b: &WinVertex, secondary: bool, len2: f32) -> Option<u32> {
+    let q = a.inv_w;
+    if !(q > 0.0 && q == b.inv_w && a.color == b.color && a.secondary == b.secondary && len2.is_finite()) {
+        return None;
+    }
+    // c·255/w per channel, as the longer way computes it; it requires the
+    // secondary colour's changes to be zero too, used or not.
+    let primary = a.color * 255.0 * q;
+    let added = a.secondary * 255.0 * q;
+    if !(primary.is_finite() && added.truncate().is_finite()) {
+        return None;
+    }
+    let (primary, added) = ((primary / q).to_array(), (added / q).to_array());
+    let mut out = 0;
+    for k in 0..4 {
+        let mut v = primary[k];
+        if secondary && k < 3 {
+            v += added[k];
+        }
+        out |= channel_byte(v) << (8 * k);
+    }
+    Some(out)
+}
+
+/// Whether every fragment of the segment a→b is inside `clip`: each is
+/// within a pixel of the segment (its open diamond meets it, after the ends
+/// are snapped to 1/256 and moved by −(ε, ε²)), so ends two pixels inside
+/// every edge keep them in. False for ends not finite.
+#[inline(always)]
+fn within(a: (f32, f32), b: (f32, f32), clip: &Rect) -> bool {
+    let (x0, x1) = (clip.x0 as f32 + 2.0, clip.x1 as f32 - 2.0);
+    let (y0, y1) = (clip.y0 as f32 + 2.0, clip.y1 as f32 - 2.0);
+    let inside = |p: (f32, f32)| x0 <= p.0 && p.0 < x1 && y0 <= p.1 && p.1 < y1;
+    inside(a) && inside(b)
 }
 
 #[cfg(test)]
@@ -1137,6 +1191,140 @@ mod tests {
         }
         // Many segments reach the clip rectangle and pass the depth test.
         assert!(drawn > 250, "{drawn} of 600 segments drew");
+    }
+
+    #[test]
+    fn segments_within_the_clip_have_every_fragment_inside_it() {
+        // `within`'s two pixels of margin against the walk itself: random
+        // segments near the clip rectangle's edges, ends snapped, on
+        // centres and on diamond corners.
+        let clip = Rect {
+            x0: 3,
+            y0: 5,
+            x1: 37,
+            y1: 29,
+        };
+        let (mut inside, mut near) = (0, 0);
+        for (a, b, _) in random_segments(30_000) {
+            // Into a 50×40 window around the rectangle.
+            let fold = |v: f32, n: f32| v.rem_euclid(n) - 5.0;
+            let (a, b) = ((fold(a.0, 50.0), fold(a.1, 40.0)), (fold(b.0, 50.0), fold(b.1, 40.0)));
+            if !within(a, b, &clip) {
+                continue;
+            }
+            inside += 1;
+            diamond_exit(a, b, None, |x, y| {
+                assert!(clip.contains(x, y), "{a:?} -> {b:?}: ({x}, {y})");
+                // A pixel from the edge: as close as the margin lets one.
+                let edge = x == 4 || y == 6 || x == 34 || y == 26;
+                near += usize::from(edge);
+            });
+        }
+        // Many segments take the unclipped writes, some a pixel from an edge.
+        assert!(inside > 5_000 && near > 100, "{inside} within, {near} on an edge");
+        assert!(!within((f32::NAN, 10.0), (10.0, 10.0), &clip));
+        assert!(!within((10.0, 10.0), (10.0, f32::INFINITY), &clip));
+        assert!(!within((4.9, 10.0), (10.0, 10.0), &clip));
+        assert!(within((5.0, 7.0), (34.9, 26.9), &clip));
+    }
+
+    #[test]
+    fn wire_frame_lines_write_what_the_span_path_writes() {
+        // One colour and one 1/w along each line (the unchanging colour),
+        // inside the clip rectangle or crossing it, against the span path:
+        // with and without the secondary colour, signed zeros, colours
+        // whose c·255/w is not finite, 1/w not positive, and now and then
+        // ends that differ in one channel.
+        use crate::pipeline::fragment::{DepthTest, SpanInterpolation, select_span_fn};
+        use crate::pipeline::varyings::TexCoords;
+        use glam::Vec4;
+        let mut seed = 4242u64;
+        let mut next = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 33) as f32 / (1u64 << 31) as f32
+        };
+        let tex = TexCoords::default();
+        let (w, h) = (48usize, 36usize);
+        let clip = Rect {
+            x0: 1,
+            y0: 2,
+            x1: w - 3,
+            y1: h - 1,
+        };
+        let (mut drawn, mut unclipped) = (0, 0);
+        for case in 0..1500 {
+            let frag = FragmentSetup {
+                depth: (case % 4 != 0).then_some(DepthTest {
+                    func: if case % 3 == 0 { GL_LEQUAL } else { GL_LESS },
+                    write: case % 5 != 1,
+                    range: [0, DEPTH_MAX],
+                }),
+                color_mask: if case % 9 == 0 { 0xff00_ffff } else { !0 },
+                ..FragmentSetup::plain()
+            };
+            let mut channel = |k: usize| match (case / 7 + k) % 11 {
+                0 => 0.0,
+                1 => -0.0,
+                2 => 1.0,
+                3 => 1e38,
+                4 => -3.0,
+                _ => next() * 1.2 - 0.1,
+            };
+            let color = Vec4::new(channel(0), channel(1), channel(2), channel(3));
+            let added = Vec4::new(channel(4), channel(5), channel(6), channel(7));
+            let inv_w = match case % 13 {
+                0 => 0.0,
+                1 => -1.0,
+                2 => 1e-30,
+                _ => 0.25 + next() * 2.0,
+            };
+            let range = if case % 2 == 0 { 40.0 } else { 56.0 };
+            let mut vertex = || WinVertex {
+                x: next() * range - (range - 44.0) / 2.0,
+                y: next() * range * 0.75 - (range * 0.75 - 32.0) / 2.0,
+                z: next() * 16_777_215.0,
+                inv_w,
+                color,
+                secondary: added,
+                eye: Default::default(),
+                fog: 0.0,
+                tex: &tex,
+            };
+            let (a, mut b) = (vertex(), vertex());
+            match case % 17 {
+                0 => b.color.y = -b.color.y,
+                1 => b.secondary.z += 0.25,
+                2 => b.secondary.w = 0.5,
+                3 => b.inv_w *= 1.5,
+                _ => {}
+            }
+            let secondary = case % 3 == 1;
+            let span_fn = select_span_fn(&frag, SpanInterpolation::Linear, secondary);
+            let start_depth: Vec<f32> = (0..w * h).map(|i| (i * 7919 % 16_777_216) as f32).collect();
+            let mut out = Vec::new();
+            for fast in [true, false] {
+                let mut color = vec![0x1234_5678u32; w * h];
+                let mut depth_buf = start_depth.clone();
+                let mut t = Targets {
+                    width: w,
+                    y0: 0,
+                    color: &mut color,
+                    color2: None,
+                    depth: &mut depth_buf,
+                    stencil: &mut [],
+                };
+                if fast {
+                    draw(&a, &b, 1, None, secondary, &clip, &frag, || span_fn, &mut t, None);
+                } else {
+                    general(&a, &b, 1, None, secondary, &clip, &frag, span_fn, &mut t, None);
+                }
+                out.push((color, depth_buf));
+            }
+            assert!(out[0] == out[1], "case {case}");
+            drawn += usize::from(out[0].0.iter().any(|&c| c != 0x1234_5678));
+            unclipped += usize::from(within((a.x, a.y), (b.x, b.y), &clip));
+        }
+        assert!(drawn > 700 && unclipped > 400, "{drawn} drew, {unclipped} unclipped");
     }
 
     #[test]

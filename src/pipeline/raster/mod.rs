@@ -832,7 +832,12 @@ impl Sink for Rasterizer<'_> {
     /// `GL_POINTS` are clipped by the framebuffer, a polygon's points by the
     /// viewport.
     fn point(&mut self, setup: &RasterSetup, w: &WinVertex, v: &Vertex, outline: Option<Face<'_>>) {
-        self.scene.flush(self.fb);
+        // Drawn at once, after what is binned. With nothing binned, recorded
+        // or in flight, a flush would only start the fragment states' list
+        // again; kept as it is, it stays consistent with its serial.
+        if !self.scene.is_empty() {
+            self.scene.flush(self.fb);
+        }
         let Some(face) = outline else {
             setup.point_at(w, v, &setup.buffer_rect, self.fb);
             return;
@@ -849,7 +854,10 @@ impl Sink for Rasterizer<'_> {
     /// Line primitives are clipped by the framebuffer, a polygon's edges by
     /// the viewport.
     fn line(&mut self, setup: &RasterSetup, a: &WinVertex, b: &WinVertex, face: Face<'_>, outline: bool) {
-        self.scene.flush(self.fb);
+        // As a point: flushed only when there is something to shade first.
+        if !self.scene.is_empty() {
+            self.scene.flush(self.fb);
+        }
         let clip = if outline {
             &setup.viewport_rect
         } else {
