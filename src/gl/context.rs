@@ -1219,16 +1219,45 @@ impl Context {
     /// false): `fill(batch, current, from)` adds the next vertices from
     /// vertex `from` on, as many as the batch has room for, and says how
     /// many; the batch runs each time it is full.
+    ///
+    /// Points are first offered to `outside(setup, depth_clamp, from)`
+    /// while the batch is empty: it says how many of the vertices from
+    /// `from` on lie outside the view volume (as the batch would find
+    /// them); those are counted and skipped as the batch would skip them,
+    /// without being copied into it. Once a point is found inside, the
+    /// rest goes to the batch (a visible run pays the test once).
     pub(crate) fn feed_batch(
         &mut self,
         count: usize,
+        mut outside: impl FnMut(&crate::pipeline::transform::VertexSetup, bool, usize) -> usize,
         mut fill: impl FnMut(&mut VertexBatch, &CurrentAttribs, usize) -> usize,
     ) -> bool {
         if !self.begin.as_ref().is_some_and(|b| b.batched) {
             return false;
         }
+        let mut cull = self.assembler.mode == Mode::Points;
         let mut from = 0;
         while from < count {
+            // Nothing held in the batch that must be drawn first, and no
+            // primitive to begin: the skipped points are all there is.
+            if cull && self.vertex_batch.is_empty() && self.ends == 0 && !self.restart_due {
+                let n = match self.begin.as_mut() {
+                    Some(b) => {
+                        let n = outside(&b.derived.vertex, b.derived.raster.volume.depth_clamp, from);
+                        let n = n.min(count - from);
+                        b.vertices += n;
+                        n
+                    }
+                    None => 0,
+                };
+                if n > 0 {
+                    self.assembler.skip_points(n);
+                    self.batched_vertices += n as u64;
+                    from += n;
+                    continue;
+                }
+                cull = false;
+            }
             let n = fill(&mut self.vertex_batch, &self.current, from);
             if n == 0 {
                 break;

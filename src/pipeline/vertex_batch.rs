@@ -1174,14 +1174,15 @@ pub enum Column<'a> {
     Current,
     /// One value for every vertex.
     Constant([f32; 4]),
-    /// One value per vertex: x, y, z, and the fourth components unless
-    /// they are all 1.
-    PerVertex(&'a [[f32; 3]], Option<&'a [f32]>),
+    /// One value per vertex, a slice per component: x, y, z, and the
+    /// fourth components unless they are all 1.
+    PerVertex([&'a [f32]; 3], Option<&'a [f32]>),
 }
 
 impl Column<'_> {
     /// Writes the `n` values' components `0..N` into lanes `k..k + n` of
-    /// `lanes`, or `current`'s where the column is [`Column::Current`].
+    /// `lanes`, or `current`'s where the column is [`Column::Current`]: a
+    /// copy per component.
     #[inline(always)]
     fn write<const N: usize>(&self, lanes: &mut [Lanes; N], k: usize, n: usize, current: [f32; N]) {
         match *self {
@@ -1196,10 +1197,8 @@ impl Column<'_> {
                 }
             }
             Column::PerVertex(xyz, w) => {
-                for (c, lane) in lanes.iter_mut().enumerate().take(3) {
-                    for (dst, src) in lane[k..k + n].iter_mut().zip(xyz) {
-                        *dst = src[c];
-                    }
+                for (lane, src) in lanes.iter_mut().zip(xyz) {
+                    lane[k..k + n].copy_from_slice(&src[..n]);
                 }
                 if N == 4 {
                     match w {
@@ -1219,28 +1218,19 @@ impl Column<'_> {
         match *self {
             Column::Current => out.fill(current),
             Column::Constant(v) => out.fill(Vec4::from_array(v)),
-            Column::PerVertex(xyz, None) => {
-                for (dst, &[x, y, z]) in out.iter_mut().zip(xyz) {
-                    *dst = Vec4::new(x, y, z, 1.0);
+            Column::PerVertex([x, y, z], None) => {
+                let n = out.len();
+                let (x, y, z) = (&x[..n], &y[..n], &z[..n]);
+                for (j, dst) in out.iter_mut().enumerate() {
+                    *dst = Vec4::new(x[j], y[j], z[j], 1.0);
                 }
             }
-            Column::PerVertex(xyz, Some(w)) => {
-                for ((dst, &[x, y, z]), &w) in out.iter_mut().zip(xyz).zip(w) {
-                    *dst = Vec4::new(x, y, z, w);
+            Column::PerVertex([x, y, z], Some(w)) => {
+                let n = out.len();
+                let (x, y, z, w) = (&x[..n], &y[..n], &z[..n], &w[..n]);
+                for (j, dst) in out.iter_mut().enumerate() {
+                    *dst = Vec4::new(x[j], y[j], z[j], w[j]);
                 }
-            }
-        }
-    }
-
-    /// Value `j` of the column (`current` where it is [`Column::Current`]).
-    #[inline(always)]
-    fn at(&self, j: usize, current: Vec4) -> Vec4 {
-        match *self {
-            Column::Current => current,
-            Column::Constant(v) => Vec4::from_array(v),
-            Column::PerVertex(xyz, w) => {
-                let [x, y, z] = xyz[j];
-                Vec4::new(x, y, z, w.map_or(1.0, |w| w[j]))
             }
         }
     }
@@ -1285,9 +1275,7 @@ impl VertexBatch {
         for u in live_units(needs.units) {
             let lanes = &mut self.texcoord[u][k..k + n];
             if u == 0 {
-                for (j, t) in lanes.iter_mut().enumerate() {
-                    *t = texcoord.at(j, current.texcoord[0]);
-                }
+                texcoord.write_vectors(lanes, current.texcoord[0]);
             } else {
                 lanes.fill(current.texcoord[u]);
             }
@@ -1300,6 +1288,96 @@ impl VertexBatch {
         self.lanes += n;
         self.len += n;
     }
+}
+
+/// How many of the points at `position` (a run of `n`), from the first
+/// on, lie outside the view volume, tested as the batch tests them
+/// ([`VertexBatch::process`] then [`VertexBatch::points_outside`]): the
+/// same transform and comparisons, eight at a time, read from the columns
+/// where they lie (a display list's vertex block) instead of copied into
+/// the batch. Such points are clipped away whole; a run of them costs no
+/// copy and no batch. Counts in whole chunks of eight (or to the end of
+/// the run): stops at the first chunk with a point inside.
+pub fn points_outside_run(setup: &VertexSetup, position: Column<'_>, n: usize, depth_clamp: bool) -> usize {
+    match position {
+        Column::PerVertex(xyz, w) if xyz.iter().chain(&w).all(|c| c.len() >= n) => {
+            outside_run::<f32x8>(&setup.mvp, xyz, w, n, depth_clamp)
+        }
+        Column::Constant(v) => {
+            let one = v.map(|c| [c]);
+            let [x, y, z, w] = one.each_ref().map(|c| &c[..]);
+            match outside_run::<f32x8>(&setup.mvp, [x, y, z], Some(w), 1, depth_clamp) {
+                0 => 0,
+                _ => n,
+            }
+        }
+        _ => 0,
+    }
+}
+
+/// [`points_outside_run`] of columns (each at least `n` long), on the
+/// lane type `F`.
+#[inline(always)]
+fn outside_run<F: Lane>(m: &Mat4, xyz: [&[f32]; 3], w: Option<&[f32]>, n: usize, depth_clamp: bool) -> usize {
+    // The matrix splat once (`transform`'s operations, in its order).
+    let (a, b, c, d) = (
+        V4::<F>::splat(m.x_axis),
+        V4::<F>::splat(m.y_axis),
+        V4::<F>::splat(m.z_axis),
+        V4::<F>::splat(m.w_axis),
+    );
+    let row = |a: F, b: F, c: F, d: F, [x, y, z]: [F; 3], w: Option<F>| {
+        // With w = 1, `d * w` is `d` (a product by 1 is exact).
+        a * x + b * y + c * z + w.map_or(d, |w| d * w)
+    };
+    // Whether a point of the chunk is kept (`valid`: its lanes in the
+    // run): the x test first, then y, then z; a chunk all outside on one
+    // needs no more (where the batch would test them all, and-ed).
+    let kept = |v: [F; 3], vw: Option<F>, valid: u32| {
+        let cw = row(a.w, b.w, c.w, d.w, v, vw);
+        let inside = |m: F| m.to_bitmask() & valid != 0;
+        let x_in = row(a.x, b.x, c.x, d.x, v, vw).abs().simd_le(cw);
+        if !inside(x_in) {
+            return false;
+        }
+        let xy_in = x_in & row(a.y, b.y, c.y, d.y, v, vw).abs().simd_le(cw);
+        if !inside(xy_in) || depth_clamp {
+            return inside(xy_in);
+        }
+        inside(xy_in & row(a.z, b.z, c.z, d.z, v, vw).abs().simd_le(cw))
+    };
+    let [xs, ys, zs] = xyz.map(|c| &c[..n.min(c.len())]);
+    let full = n / LANES;
+    if w.is_none() {
+        // Whole chunks straight from the columns.
+        let (xc, yc, zc) = (
+            xs.as_chunks::<LANES>().0,
+            ys.as_chunks::<LANES>().0,
+            zs.as_chunks::<LANES>().0,
+        );
+        for (i, ((x, y), z)) in xc.iter().zip(yc).zip(zc).enumerate().take(full) {
+            if kept([F::new(*x), F::new(*y), F::new(*z)], None, u32::from(u8::MAX)) {
+                return i * LANES;
+            }
+        }
+    }
+    // The rest (or all, with w), eight at a time, past the run filled.
+    let chunk = |col: &[f32], start: usize, fill: f32| {
+        let mut v = [fill; LANES];
+        let src = col.get(start..n.min(start + LANES)).unwrap_or_default();
+        v[..src.len()].copy_from_slice(src);
+        F::new(v)
+    };
+    let mut start = if w.is_none() { full * LANES } else { 0 };
+    while start < n {
+        let v = [chunk(xs, start, 0.0), chunk(ys, start, 0.0), chunk(zs, start, 0.0)];
+        let vw = w.map(|col| chunk(col, start, 1.0));
+        if kept(v, vw, low_bits((n - start).min(LANES)) as u32) {
+            break;
+        }
+        start += LANES;
+    }
+    start.min(n)
 }
 
 /// For tests comparing builds of the lane code.

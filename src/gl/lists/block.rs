@@ -18,21 +18,24 @@ use glam::{Vec3, Vec4};
 
 use super::super::context::Context;
 use super::{Attribute, Compiled};
-use crate::pipeline::vertex_batch::Column;
+use crate::pipeline::vertex_batch::{Column, points_outside_run};
 
 /// Per-vertex commands are held back as commands until a run has this
 /// many vertices: a shorter run (a `glBegin` per triangle) gains little
 /// from a block and its commands are smaller.
 pub const MIN_BLOCK_VERTICES: usize = 8;
 
-/// The values of one attribute for vertices `first..count` of a block.
+/// The values of one attribute for vertices `first..count` of a block, a
+/// column per component (the batch's own layout: replay copies a column
+/// at a time, and tests positions eight at a time where they lie).
 #[derive(Clone)]
 pub struct Stream {
     /// The first vertex drawn with a value the block set; those before
     /// take the caller's current value.
     first: usize,
-    /// x, y, z per vertex, or one entry for them all.
-    xyz: Vec<[f32; 3]>,
+    /// x, y and z, one column each: a value per vertex, or one entry for
+    /// them all.
+    xyz: [Vec<f32>; 3],
     /// The fourth components, when some is not 1 (bits compared).
     w: Option<Vec<f32>>,
     /// The value left current after the block.
@@ -42,18 +45,21 @@ pub struct Stream {
 impl Stream {
     /// Vertex `i`'s value (`i >= first`).
     fn at(&self, i: usize) -> [f32; 4] {
-        let k = if self.xyz.len() == 1 { 0 } else { i - self.first };
-        let [x, y, z] = self.xyz[k];
+        let k = if self.xyz[0].len() == 1 { 0 } else { i - self.first };
+        let [x, y, z] = self.xyz.each_ref().map(|c| c[k]);
         [x, y, z, self.w.as_ref().map_or(1.0, |w| w[k])]
     }
 
     /// Vertices `from..from + n` (all at or past `first`) as a batch column.
     fn column(&self, from: usize, n: usize) -> Column<'_> {
-        if self.xyz.len() == 1 {
+        if self.xyz[0].len() == 1 {
             return Column::Constant(self.at(self.first));
         }
         let k = from - self.first;
-        Column::PerVertex(&self.xyz[k..k + n], self.w.as_ref().map(|w| &w[k..k + n]))
+        Column::PerVertex(
+            self.xyz.each_ref().map(|c| &c[k..k + n]),
+            self.w.as_ref().map(|w| &w[k..k + n]),
+        )
     }
 
     /// Limits `n` so that vertices `from..from + n` lie on one side of
@@ -89,7 +95,7 @@ pub struct VertexBlock {
 #[derive(Default)]
 struct StreamBuilder {
     first: Option<usize>,
-    xyz: Vec<[f32; 3]>,
+    xyz: [Vec<f32>; 3],
     w: Option<Vec<f32>>,
     current: Option<[f32; 4]>,
 }
@@ -103,31 +109,26 @@ impl StreamBuilder {
         self.first.get_or_insert(n);
         let [x, y, z, w] = v;
         if self.w.is_none() && w.to_bits() != 1.0f32.to_bits() {
-            self.w = Some(vec![1.0; self.xyz.len()]);
+            self.w = Some(vec![1.0; self.xyz[0].len()]);
         }
         if let Some(ws) = &mut self.w {
             ws.push(w);
         }
-        self.xyz.push([x, y, z]);
+        for (c, v) in self.xyz.iter_mut().zip([x, y, z]) {
+            c.push(v);
+        }
     }
 
     fn finish(mut self, count: usize) -> Option<Stream> {
         let last = self.current?;
-        let same = |a: &[f32; 3], b: &[f32; 3]| a.map(f32::to_bits) == b.map(f32::to_bits);
-        let constant = self.xyz.windows(2).all(|p| same(&p[0], &p[1]))
-            && self
-                .w
-                .as_ref()
-                .is_none_or(|w| w.windows(2).all(|p| p[0].to_bits() == p[1].to_bits()));
-        if constant && self.xyz.len() > 1 {
-            self.xyz.truncate(1);
-            if let Some(w) = &mut self.w {
-                w.truncate(1);
+        let same = |c: &Vec<f32>| c.windows(2).all(|p| p[0].to_bits() == p[1].to_bits());
+        let constant = self.xyz.iter().all(same) && self.w.as_ref().is_none_or(same);
+        let columns = self.xyz.iter_mut().chain(self.w.as_mut());
+        for c in columns {
+            if constant {
+                c.truncate(1);
             }
-        }
-        self.xyz.shrink_to_fit();
-        if let Some(w) = &mut self.w {
-            w.shrink_to_fit();
+            c.shrink_to_fit();
         }
         Some(Stream {
             first: self.first.unwrap_or(count),
@@ -245,23 +246,30 @@ impl Context {
     /// misuse report's vertex hook is on).
     pub(super) fn replay_block<const WATCH: bool>(&mut self, b: &VertexBlock) {
         let fed = !WATCH
-            && self.feed_batch(b.count, |batch, current, from| {
-                // A chunk that fits and lies on one side of each stream's
-                // first vertex.
-                let mut n = (b.count - from).min(batch.room());
-                for s in [&b.color, &b.normal, &b.texcoord].into_iter().flatten() {
-                    s.limit(from, &mut n);
-                }
-                batch.push_run(
-                    n,
-                    current,
-                    b.position.column(from, n),
-                    column_of(b.color.as_ref(), from, n),
-                    column_of(b.normal.as_ref(), from, n),
-                    column_of(b.texcoord.as_ref(), from, n),
-                );
-                n
-            });
+            && self.feed_batch(
+                b.count,
+                |setup, depth_clamp, from| {
+                    let n = b.count - from;
+                    points_outside_run(setup, b.position.column(from, n), n, depth_clamp)
+                },
+                |batch, current, from| {
+                    // A chunk that fits and lies on one side of each stream's
+                    // first vertex.
+                    let mut n = (b.count - from).min(batch.room());
+                    for s in [&b.color, &b.normal, &b.texcoord].into_iter().flatten() {
+                        s.limit(from, &mut n);
+                    }
+                    batch.push_run(
+                        n,
+                        current,
+                        b.position.column(from, n),
+                        column_of(b.color.as_ref(), from, n),
+                        column_of(b.normal.as_ref(), from, n),
+                        column_of(b.texcoord.as_ref(), from, n),
+                    );
+                    n
+                },
+            );
         if fed {
             self.lists_mut().blocks_fed += 1;
         } else {
@@ -356,7 +364,7 @@ mod tests {
         assert!(color.w.is_none(), "every alpha drawn is 1");
         let normal = b.normal.as_ref().unwrap();
         assert_eq!(normal.first, 2);
-        assert_eq!(normal.xyz.len(), 1, "the same normal is kept once");
+        assert!(normal.xyz.iter().all(|c| c.len() == 1), "the same normal is kept once");
         assert_eq!(normal.at(19), [0.0, 1.0, 0.0, 1.0]);
         assert!(b.texcoord.is_none());
     }
