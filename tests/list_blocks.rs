@@ -15,6 +15,7 @@ mod scenes;
 
 use scenes::{MODES, Rng, current_context, enable_small_texture, random_view};
 use softgl::abi::gl::*;
+use softgl::abi::glext::GL_DEPTH_CLAMP;
 use softgl::abi::types::*;
 use softgl::ffi::boundary::with_current;
 use softgl::ffi::gl::attrib::{glBegin, glEdgeFlag, glEnd};
@@ -24,7 +25,7 @@ use softgl::ffi::gl::lighting::{glColorMaterial, glGetMaterialfv, glLightfv, glM
 use softgl::ffi::gl::lists::{glCallList, glEndList, glNewList};
 use softgl::ffi::gl::query::{glGetBooleanv, glGetError, glGetFloatv};
 use softgl::ffi::gl::select::{glFeedbackBuffer, glInitNames, glPushName, glRenderMode, glSelectBuffer};
-use softgl::ffi::gl::state::{glClearColor, glEnable, glShadeModel};
+use softgl::ffi::gl::state::{glClearColor, glEnable, glPointSize, glShadeModel};
 use softgl::ffi::osmesa::{OSMesaContext, OSMesaDestroyContext, OSMesaMakeCurrent};
 
 fn done(ctx: OSMesaContext) {
@@ -38,6 +39,10 @@ fn set_vertex_blocks(on: bool) {
 
 fn blocks_fed() -> u64 {
     with_current("test", 0, |os| os.gl.lists().blocks_fed())
+}
+
+fn points_skipped() -> u64 {
+    with_current("test", 0, |os| os.gl.lists().points_skipped())
 }
 
 fn get_floats(pname: GLenum, n: usize) -> Vec<f32> {
@@ -224,14 +229,32 @@ struct Outcome {
     /// selection values, as bits.
     values: Vec<u32>,
     fed: u64,
+    /// Points of blocks skipped outside the view volume.
+    skipped: u64,
 }
 
 /// Scene `seed` drawn with lists compiled into blocks or kept as commands.
 fn render(seed: u64, blocks: bool) -> Outcome {
+    render_scene(seed, blocks, random_state, compile, |r| {
+        let mode = MODES[r.pick(MODES.len())];
+        move || draw(mode)
+    })
+}
+
+/// Scene `seed`: the state `state` sets, the lists `compile` compiles,
+/// drawn by the function `pick_draw` picks (three times: rendered, fed
+/// back, selected), with lists compiled into blocks or kept as commands.
+fn render_scene<D: Fn()>(
+    seed: u64,
+    blocks: bool,
+    state: fn(&mut Rng),
+    compile: fn(&mut Rng),
+    pick_draw: impl FnOnce(&mut Rng) -> D,
+) -> Outcome {
     let (ctx, buffer) = current_context();
     set_vertex_blocks(blocks);
     let mut r = Rng(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1);
-    random_state(&mut r);
+    state(&mut r);
     glClearColor(0.1, 0.1, 0.1, 1.0);
     // What the caller has current before the lists run.
     glColor4f(0.3, 0.6, 0.9, 0.5);
@@ -239,15 +262,15 @@ fn render(seed: u64, blocks: bool) -> Outcome {
     glTexCoord4f(0.25, 0.75, 0.0, 1.0);
     compile(&mut r);
     let mut values = current_state();
-    let mode = MODES[r.pick(MODES.len())];
+    let draw = pick_draw(&mut r);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    draw(mode);
+    draw();
     glFinish();
     values.extend(current_state());
     let mut feedback = vec![0f32; 100_000];
     glFeedbackBuffer(feedback.len() as i32, GL_4D_COLOR_TEXTURE, feedback.as_mut_ptr());
     glRenderMode(GL_FEEDBACK);
-    draw(mode);
+    draw();
     let n = glRenderMode(GL_RENDER);
     assert!(n >= 0, "seed {seed}: the feedback buffer overflowed");
     values.extend(feedback[..n as usize].iter().map(|v| v.to_bits()));
@@ -256,7 +279,7 @@ fn render(seed: u64, blocks: bool) -> Outcome {
     glRenderMode(GL_SELECT);
     glInitNames();
     glPushName(7);
-    draw(mode);
+    draw();
     let hits = glRenderMode(GL_RENDER);
     assert!(hits >= 0, "seed {seed}: the selection buffer overflowed");
     values.push(hits as u32);
@@ -264,11 +287,13 @@ fn render(seed: u64, blocks: bool) -> Outcome {
     values.extend(current_state());
     values.push(glGetError());
     let fed = blocks_fed();
+    let skipped = points_skipped();
     done(ctx);
     Outcome {
         pixels: buffer,
         values,
         fed,
+        skipped,
     }
 }
 
@@ -325,4 +350,147 @@ fn a_list_leaves_current_the_last_values_it_set() {
         assert_eq!(blocks_fed(), u64::from(blocks), "blocks {blocks}");
         done(ctx);
     }
+}
+
+/// Identity matrices (clip coordinates are the object's) or a random view;
+/// wide points or not, depth clamping or not, lit or not.
+fn points_state(r: &mut Rng) {
+    if r.chance(0.5) {
+        glEnable(GL_DEPTH_TEST);
+    } else {
+        random_view(r);
+    }
+    if r.chance(0.5) {
+        glPointSize(r.f(1.0, 5.0));
+    }
+    if r.chance(0.3) {
+        glEnable(GL_DEPTH_CLAMP);
+    }
+    if r.chance(0.3) {
+        glEnable(GL_LIGHTING);
+        glEnable(GL_LIGHT0);
+    }
+}
+
+/// A point of stretch kind `kind`: inside the unit volume (on its faces
+/// now and then), beyond it in x, y or z (by as little as a float
+/// allows), on a face of it, at some w (negative included), or anywhere
+/// near it.
+fn point(r: &mut Rng, kind: usize) {
+    let mut p = [r.f(-1.0, 1.0), r.f(-1.0, 1.0), r.f(-1.0, 1.0)];
+    let sign = if r.chance(0.5) { 1.0 } else { -1.0 };
+    match kind {
+        0 if r.chance(0.2) => p[r.pick(3)] = sign,
+        0 => {}
+        1..=3 => {
+            let beyond = if r.chance(0.2) {
+                f32::from_bits(1.0f32.to_bits() + 1)
+            } else {
+                r.f(1.0, 3.0)
+            };
+            p[kind - 1] = sign * beyond;
+        }
+        4 if r.chance(0.5) => {
+            // On a face of the volume (|x|, |y| or |z| = w): inside.
+            let w = [0.5, 1.0, 2.0][r.pick(3)];
+            let mut q = p.map(|c| c * w);
+            q[r.pick(3)] = sign * w;
+            glVertex4f(q[0], q[1], q[2], w);
+            return;
+        }
+        4 => {
+            let w = [-1.0, 0.0, 0.5, 2.0][r.pick(4)];
+            glVertex4f(p[0], p[1], p[2], w);
+            return;
+        }
+        _ => p = [r.f(-4.0, 4.0), r.f(-4.0, 4.0), r.f(-4.0, 4.0)],
+    }
+    glVertex3f(p[0], p[1], p[2]);
+}
+
+/// Stretches of `count` points in all: a kind each, 1–100 points long;
+/// the colour set at every point, at some or never.
+fn points(r: &mut Rng, count: usize) {
+    let every = r.pick(3);
+    let mut left = count;
+    while left > 0 {
+        let (kind, n) = (r.pick(6), (1 + r.pick(100)).min(left));
+        for _ in 0..n {
+            if every == 0 || every == 1 && r.chance(0.2) {
+                color(r);
+            }
+            point(r, kind);
+        }
+        left -= n;
+    }
+}
+
+/// List 1: `glBegin(GL_POINTS)` with long stretches of points; list 2:
+/// points without `glBegin`, called between `glBegin` and `glEnd`.
+fn compile_points(r: &mut Rng) {
+    glNewList(2, GL_COMPILE);
+    let n = 8 + r.pick(200);
+    points(r, n);
+    glEndList();
+    glNewList(
+        1,
+        if r.chance(0.2) {
+            GL_COMPILE_AND_EXECUTE
+        } else {
+            GL_COMPILE
+        },
+    );
+    for _ in 0..1 + r.pick(2) {
+        glBegin(GL_POINTS);
+        let n = 8 + r.pick(600);
+        points(r, n);
+        glEnd();
+    }
+    glEndList();
+}
+
+/// A point drawn before list 1 (its primitive held in the batch), list 1,
+/// then list 2 after some points of a `glBegin(GL_POINTS)` (the batch not
+/// empty) or as its first vertices.
+fn draw_points(before: usize) {
+    glBegin(GL_POINTS);
+    glVertex3f(0.25, 0.25, 0.0);
+    glEnd();
+    glCallList(1);
+    glBegin(GL_POINTS);
+    for i in 0..before {
+        glVertex3f(i as f32 * 0.01, -0.5, 0.0);
+    }
+    glCallList(2);
+    glVertex3f(-0.25, 0.5, 0.0);
+    glEnd();
+}
+
+/// Points of a block that lie outside the view volume are tested where
+/// they lie and skipped without a copy into the batch: the pictures,
+/// feedback, selection and state are those of the same lists kept as
+/// commands, whatever the stretches of points inside and outside (on the
+/// volume's faces, a float beyond them, at w ≤ 0), with depth clamping,
+/// wide points, lighting, and a batch not empty when the block comes.
+#[test]
+fn points_outside_the_volume_are_skipped_as_the_batch_skips_them() {
+    let (mut skipped, mut drawn) = (0, 0);
+    for seed in 0..200 {
+        let pick = |r: &mut Rng| {
+            let before = [0, 1, 5][r.pick(3)];
+            move || draw_points(before)
+        };
+        let blocks = render_scene(seed, true, points_state, compile_points, pick);
+        let commands = render_scene(seed, false, points_state, compile_points, pick);
+        assert_eq!(commands.skipped, 0, "seed {seed}: skipped without blocks");
+        assert!(blocks.pixels == commands.pixels, "seed {seed}: the pictures differ");
+        assert!(
+            blocks.values == commands.values,
+            "seed {seed}: the state, feedback or selection differs"
+        );
+        skipped += usize::from(blocks.skipped > 0);
+        drawn += usize::from(blocks.pixels.chunks_exact(4).any(|p| p[..3] != [26, 26, 26]));
+    }
+    assert!(skipped > 100, "{skipped} scenes skipped points");
+    assert!(drawn > 150, "{drawn} scenes drew something");
 }

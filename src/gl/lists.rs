@@ -151,6 +151,9 @@ pub struct DisplayLists {
     blocks: bool,
     /// Blocks replayed into the vertex batch so far (for the tests).
     blocks_fed: u64,
+    /// Points of blocks skipped outside the view volume without a copy
+    /// into the batch (for the tests).
+    points_skipped: u64,
 }
 
 impl Default for DisplayLists {
@@ -162,6 +165,7 @@ impl Default for DisplayLists {
             nesting: 0,
             blocks: true,
             blocks_fed: 0,
+            points_skipped: 0,
         }
     }
 }
@@ -251,6 +255,12 @@ impl DisplayLists {
     /// How many vertex blocks were replayed into the vertex batch so far.
     pub fn blocks_fed(&self) -> u64 {
         self.blocks_fed
+    }
+
+    /// How many points of blocks were skipped outside the view volume
+    /// without being copied into the vertex batch so far.
+    pub fn points_skipped(&self) -> u64 {
+        self.points_skipped
     }
 
     /// `GL_LIST_INDEX` and `GL_LIST_MODE`.

@@ -245,12 +245,15 @@ impl Context {
     /// uses it, else as the commands it was compiled from (`WATCH`: the
     /// misuse report's vertex hook is on).
     pub(super) fn replay_block<const WATCH: bool>(&mut self, b: &VertexBlock) {
+        let mut skipped = 0;
         let fed = !WATCH
             && self.feed_batch(
                 b.count,
                 |setup, depth_clamp, from| {
                     let n = b.count - from;
-                    points_outside_run(setup, b.position.column(from, n), n, depth_clamp)
+                    let k = points_outside_run(setup, b.position.column(from, n), n, depth_clamp);
+                    skipped += k;
+                    k
                 },
                 |batch, current, from| {
                     // A chunk that fits and lies on one side of each stream's
@@ -271,7 +274,9 @@ impl Context {
                 },
             );
         if fed {
-            self.lists_mut().blocks_fed += 1;
+            let lists = self.lists_mut();
+            lists.blocks_fed += 1;
+            lists.points_skipped += skipped as u64;
         } else {
             for i in 0..b.count {
                 self.set_block_attributes(b, i);
