@@ -411,12 +411,7 @@ fn walk(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, fast: bool, mut
     };
     // The perturbation moves both ends alike, so the exact segment's
     // direction is the difference of the snapped ends.
-    let x_major = if [ua.0, ua.1, ub.0, ub.1].iter().all(|u| u.abs() < EXACT_UNITS) {
-        (ub.0 - ua.0).abs() >= (ub.1 - ua.1).abs()
-    } else {
-        let d = seg().d;
-        d.0.abs() >= d.1.abs()
-    };
+    let x_major = walks_x_major(a, b);
     let centre = |px: i64, py: i64| {
         (
             (i128::from(px) * ONE + ONE / 2) * FINE,
@@ -497,6 +492,33 @@ fn walk(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, fast: bool, mut
     }
 }
 
+/// Whether the walks take x as the major axis of the segment a→b: from its
+/// snapped ends (unperturbed: the perturbation moves both ends alike), as
+/// the exact test sees it. Ends whose |dx| and |dy| nearly agree can decide
+/// otherwise than the unsnapped ends. ([`Walk::new`] decides the same from
+/// its integer ends.)
+fn walks_x_major(a: (f32, f32), b: (f32, f32)) -> bool {
+    let units = |v: f32| round_ties_even_f64(f64::from(v) * ONE as f64);
+    let (ua, ub) = ((units(a.0), units(a.1)), (units(b.0), units(b.1)));
+    if [ua.0, ua.1, ub.0, ub.1].iter().all(|u| u.abs() < EXACT_UNITS) {
+        (ub.0 - ua.0).abs() >= (ub.1 - ua.1).abs()
+    } else {
+        let d = Segment::new(a.0, a.1, b.0, b.1).d;
+        d.0.abs() >= d.1.abs()
+    }
+}
+
+/// The limit of the walk's major coordinate that keeps every fragment in
+/// `clip`, `extra` beyond it either way: on the axis the walk takes, which
+/// is not always the one the unsnapped ends give.
+fn clip_limit(a: (f32, f32), b: (f32, f32), clip: &Rect, extra: i64) -> (i64, i64) {
+    if walks_x_major(a, b) {
+        (clip.x0 as i64 - extra, clip.x1 as i64 + extra)
+    } else {
+        (clip.y0 as i64 - extra, clip.y1 as i64 + extra)
+    }
+}
+
 /// Line stippling (§3.4.2): the fragment columns of a segment are counted
 /// from its starting vertex; column s is drawn when bit (s / factor) mod 16
 /// of the pattern is set.
@@ -551,11 +573,7 @@ fn general(
     let x_major = dx.abs() >= dy.abs();
     let w = width.max(1) as i64;
     let shift = (w - 1) as f32 / 2.0;
-    let limit = if x_major {
-        (clip.x0 as i64 - w, clip.x1 as i64 + w)
-    } else {
-        (clip.y0 as i64 - w, clip.y1 as i64 + w)
-    };
+    let limit = clip_limit((a.x, a.y), (b.x, b.y), clip, w);
     // The lowest (x-major) or leftmost (y-major) fragment of a wide line's
     // column: where the segment moved by −(w−1)/2 crosses the pixel's centre
     // line, ties broken by the spec's −(ε, ε²) perturbation.
@@ -747,12 +765,7 @@ fn aliased(
 ) {
     let (dx, dy) = (b.x - a.x, b.y - a.y);
     let len2 = dx * dx + dy * dy;
-    let x_major = dx.abs() >= dy.abs();
-    let limit = if x_major {
-        (clip.x0 as i64 - 1, clip.x1 as i64 + 1)
-    } else {
-        (clip.y0 as i64 - 1, clip.y1 as i64 + 1)
-    };
+    let limit = clip_limit((a.x, a.y), (b.x, b.y), clip, 1);
     let (za, dz) = (a.z, b.z - a.z);
     let (qa, dq) = (a.inv_w, b.inv_w - a.inv_w);
     // c·255/w at a, and its change to b, per channel (secondary in 4..7),
@@ -1045,6 +1058,9 @@ mod tests {
             let mut exact = Vec::new();
             let mut fast = Vec::new();
             assert!(incremental(a, b, limit, &mut |x, y| new.push((x, y))));
+            // The limit's axis is the incremental walk's.
+            let w = Walk::new(a, b, limit).map(|w| w.x_major);
+            assert_eq!(w, Some(walks_x_major(a, b)), "{a:?} -> {b:?}");
             walk(a, b, limit, false, |x, y| exact.push((x, y)));
             walk(a, b, limit, true, |x, y| fast.push((x, y)));
             assert_eq!(new, exact, "{a:?} -> {b:?} within {limit:?}");
@@ -1325,6 +1341,96 @@ mod tests {
             unclipped += usize::from(within((a.x, a.y), (b.x, b.y), &clip));
         }
         assert!(drawn > 700 && unclipped > 400, "{drawn} drew, {unclipped} unclipped");
+    }
+
+    #[test]
+    fn nearly_diagonal_lines_keep_their_fragments_in_narrow_clips() {
+        // Ends off the 1/256 grid whose |dx| and |dy| nearly agree, so that
+        // snapping can change the major axis, crossing clip rectangles
+        // taller than wide and wider than tall: the drawn fragments are the
+        // walk's without a limit, clipped afterwards.
+        use crate::pipeline::fragment::{SpanInterpolation, select_span_fn};
+        use crate::pipeline::varyings::TexCoords;
+        let mut seed = 99u64;
+        let mut next = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 33) as f32 / (1u64 << 31) as f32
+        };
+        let tex = TexCoords::default();
+        let n = 64usize;
+        let clips = [
+            Rect {
+                x0: 3,
+                y0: 2,
+                x1: 13,
+                y1: 58,
+            },
+            Rect {
+                x0: 2,
+                y0: 3,
+                x1: 58,
+                y1: 13,
+            },
+        ];
+        let frag = FragmentSetup::plain();
+        let span_fn = select_span_fn(&frag, SpanInterpolation::Flat, false);
+        let (mut flipped, mut drawn) = (0, 0);
+        for case in 0..4000 {
+            let clip = &clips[case % 2];
+            let vertex = |x: f32, y: f32| WinVertex {
+                x,
+                y,
+                z: 0.0,
+                inv_w: 1.0,
+                color: Default::default(),
+                secondary: Default::default(),
+                eye: Default::default(),
+                fog: 0.0,
+                tex: &tex,
+            };
+            let a = (next() * 84.0 - 10.0, next() * 84.0 - 10.0);
+            let t = 4.0 + next() * 56.0;
+            let (sx, sy) = (
+                if next() < 0.5 { 1.0 } else { -1.0 },
+                if next() < 0.5 { 1.0 } else { -1.0 },
+            );
+            let b = (
+                a.0 + sx * (t + (next() - 0.5) / 128.0),
+                a.1 + sy * (t + (next() - 0.5) / 128.0),
+            );
+            let (va, vb) = (vertex(a.0, a.1), vertex(b.0, b.1));
+            let mut expected = vec![0u32; n * n];
+            diamond_exit(a, b, None, |x, y| {
+                if clip.contains(x, y) {
+                    expected[y as usize * n + x as usize] = 0xff;
+                }
+            });
+            for fast in [true, false] {
+                let mut color = vec![0u32; n * n];
+                let mut t = Targets {
+                    width: n,
+                    y0: 0,
+                    color: &mut color,
+                    color2: None,
+                    depth: &mut [],
+                    stencil: &mut [],
+                };
+                if fast {
+                    draw(&va, &vb, 1, Some(0xff), false, clip, &frag, || span_fn, &mut t, None);
+                } else {
+                    general(&va, &vb, 1, Some(0xff), false, clip, &frag, span_fn, &mut t, None);
+                }
+                assert!(color == expected, "{a:?} -> {b:?} in {clip:?}, fast: {fast}");
+            }
+            let snapped = |v: f32| (v * 256.0).round_ties_even();
+            let unsnapped_x = (b.0 - a.0).abs() >= (b.1 - a.1).abs();
+            let snapped_x = (snapped(b.0) - snapped(a.0)).abs() >= (snapped(b.1) - snapped(a.1)).abs();
+            let any = expected.iter().any(|&c| c != 0);
+            flipped += usize::from(unsnapped_x != snapped_x && any);
+            drawn += usize::from(any);
+        }
+        // Many lines reach the clip rectangle, a hundred after a flip of axis.
+        assert!(drawn > 800 && flipped > 100, "{drawn} drew, {flipped} flipped");
     }
 
     #[test]
