@@ -765,7 +765,6 @@ fn aliased(
 ) {
     let (dx, dy) = (b.x - a.x, b.y - a.y);
     let len2 = dx * dx + dy * dy;
-    let limit = clip_limit((a.x, a.y), (b.x, b.y), clip, 1);
     let (za, dz) = (a.z, b.z - a.z);
     let (qa, dq) = (a.inv_w, b.inv_w - a.inv_w);
     // c·255/w at a, and its change to b, per channel (secondary in 4..7),
@@ -831,7 +830,10 @@ fn aliased(
         };
         plot.put(targets, px as usize, py as usize, z, color);
     };
-    diamond_exit((a.x, a.y), (b.x, b.y), Some(limit), emit);
+    // A line within the rectangle needs no limit: its fragments are all
+    // inside.
+    let limit = (!inside).then(|| clip_limit((a.x, a.y), (b.x, b.y), clip, 1));
+    diamond_exit((a.x, a.y), (b.x, b.y), limit, emit);
 }
 
 /// The one colour of a smooth line whose ends have the same colours and
