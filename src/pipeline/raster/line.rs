@@ -660,7 +660,13 @@ fn general(
             // Columns in the order they are produced, from the start.
             let mut columns = Vec::new();
             diamond_exit((a.x, a.y), (b.x, b.y), Some(limit), |px, py| columns.push((px, py)));
-            let backwards = if x_major { b.x < a.x } else { b.y < a.y };
+            // (In the order of the walk's major axis, which is not always
+            // the unsnapped ends'.)
+            let backwards = if walks_x_major((a.x, a.y), (b.x, b.y)) {
+                b.x < a.x
+            } else {
+                b.y < a.y
+            };
             if backwards {
                 columns.reverse();
             }
@@ -1433,6 +1439,117 @@ mod tests {
         }
         // Many lines reach the clip rectangle, a hundred after a flip of axis.
         assert!(drawn > 800 && flipped > 100, "{drawn} drew, {flipped} flipped");
+    }
+
+    #[test]
+    fn stipple_counts_from_the_first_vertex_whatever_the_walks_axis() {
+        // Nearly diagonal lines, some whose axis snapping flips, drawn from
+        // either end with the pattern 0x00ff: the fragments drawn are the
+        // first 8 of each 16 counted from a (ordered by distance from a).
+        use crate::pipeline::fragment::{SpanInterpolation, select_span_fn};
+        use crate::pipeline::varyings::TexCoords;
+        let mut seed = 5u64;
+        let mut next = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 33) as f32 / (1u64 << 31) as f32
+        };
+        let tex = TexCoords::default();
+        let n = 64usize;
+        let clip = Rect {
+            x0: 0,
+            y0: 0,
+            x1: n,
+            y1: n,
+        };
+        let frag = FragmentSetup::plain();
+        let span_fn = select_span_fn(&frag, SpanInterpolation::Flat, false);
+        let u = 1.0 / 256.0;
+        let mut ends = vec![
+            // |dx| above |dy| unsnapped, below it snapped; and the reverse.
+            (
+                (1.0 + 10.0 / 16.0 * u, 50.0 + 9.0 / 16.0 * u),
+                (47.0 + 13.0 / 16.0 * u, 4.0 + 7.0 / 16.0 * u),
+            ),
+            (
+                (1.0 + 7.0 / 16.0 * u, 50.0 + 13.0 / 16.0 * u),
+                (47.0 + 9.0 / 16.0 * u, 4.0 + 10.0 / 16.0 * u),
+            ),
+            (
+                (1.0 + 10.0 / 16.0 * u, 4.0 + 7.0 / 16.0 * u),
+                (47.0 + 13.0 / 16.0 * u, 50.0 + 9.0 / 16.0 * u),
+            ),
+        ];
+        for _ in 0..400 {
+            let a = (4.0 + next() * 20.0, 4.0 + next() * 56.0);
+            let t = 4.0 + next() * 34.0;
+            let sy = if next() < 0.5 { 1.0 } else { -1.0 };
+            let b = (
+                a.0 + t + (next() - 0.5) / 128.0,
+                a.1 + sy * (t + (next() - 0.5) / 128.0),
+            );
+            ends.push((a, b));
+        }
+        let mut flipped = 0;
+        for (a, b) in ends.iter().flat_map(|&(a, b)| [(a, b), (b, a)]) {
+            // (Within the buffer.)
+            if ![a.0, a.1, b.0, b.1].iter().all(|v| (1.0..n as f32 - 1.0).contains(v)) {
+                continue;
+            }
+            let vertex = |x: f32, y: f32| WinVertex {
+                x,
+                y,
+                z: 0.0,
+                inv_w: 1.0,
+                color: Default::default(),
+                secondary: Default::default(),
+                eye: Default::default(),
+                fog: 0.0,
+                tex: &tex,
+            };
+            let mut fragments = Vec::new();
+            diamond_exit(a, b, None, |x, y| fragments.push((x, y)));
+            let distance = |&(x, y): &(i64, i64)| (x as f32 + 0.5 - a.0).powi(2) + (y as f32 + 0.5 - a.1).powi(2);
+            fragments.sort_by(|p, q| distance(p).total_cmp(&distance(q)));
+            let mut expected = vec![0u32; n * n];
+            for (i, &(x, y)) in fragments.iter().enumerate() {
+                if i % 16 < 8 {
+                    expected[y as usize * n + x as usize] = 0xff;
+                }
+            }
+            let mut color = vec![0u32; n * n];
+            let mut counter = 0;
+            let mut t = Targets {
+                width: n,
+                y0: 0,
+                color: &mut color,
+                color2: None,
+                depth: &mut [],
+                stencil: &mut [],
+            };
+            let stipple = Stipple {
+                pattern: 0x00ff,
+                factor: 1,
+                counter: &mut counter,
+            };
+            let (va, vb) = (vertex(a.0, a.1), vertex(b.0, b.1));
+            draw(
+                &va,
+                &vb,
+                1,
+                Some(0xff),
+                false,
+                &clip,
+                &frag,
+                || span_fn,
+                &mut t,
+                Some(stipple),
+            );
+            assert!(color == expected, "{a:?} -> {b:?}");
+            assert_eq!(counter as usize, fragments.len());
+            let unsnapped_x = (b.0 - a.0).abs() >= (b.1 - a.1).abs();
+            flipped += usize::from(unsnapped_x != walks_x_major(a, b));
+        }
+        assert!(flipped > 10, "{flipped} flipped");
     }
 
     #[test]
