@@ -543,23 +543,14 @@ impl TextureStage {
             }
             return out.map(f32x8::from);
         };
-        let chain = &self.faces[0];
-        let (near, far, blend) = choose_levels8(wide.mip, chain.len() - 1, f32x8::from(*lambda));
-        if wide.fixed && !wide.nearest {
-            let args = Trilinear {
-                chain,
-                near,
-                far,
-                blend,
-                wrap: wide.wrap,
-                s: c[0],
-                t: c[1],
-            };
+        if let Some(args) = self.trilinear_args(c, lambda) {
             return match trilinear {
                 Some(kernel) => kernel(&args),
                 None => args.baseline(),
             };
         }
+        let chain = &self.faces[0];
+        let (near, far, blend) = choose_levels8(wide.mip, chain.len() - 1, f32x8::from(*lambda));
         let (near, far, blend) = (level_indices(near), level_indices(far), blend.to_array());
         if wide.nearest {
             // Texels, no weights: f32 and fixed point are the same, and the
@@ -633,11 +624,10 @@ impl TextureStage {
     }
 }
 
-#[cfg(test)]
 impl TextureStage {
     /// What [`Self::sample8_with`] hands a fixed-point trilinear kernel for
     /// coordinates `c` and levels of detail `lambda` (`None`: not a stage
-    /// that filters so).
+    /// that filters so); the AVX2 tests hand the same to both kernels.
     pub fn trilinear_args(&self, c: [f32x8; 3], lambda: &[f32; 8]) -> Option<Trilinear<'_>> {
         let wide = self.wide.filter(|w| w.fixed && !w.nearest)?;
         let chain = &self.faces[0];
