@@ -139,43 +139,42 @@ fn run_with_threads(exe: &Path, threads: usize) -> support::RunOutput {
         .unwrap_or_else(|e| panic!("cannot run {}: {e}", exe.display()))
 }
 
-#[test]
-fn reads_right_after_full_scenes_print_the_same_for_any_thread_count() {
-    let source = support::c_tests_dir().join("state/reads_in_flight.c");
+/// What `c_tests/state/NAME.c` prints with each of `THREAD_COUNTS`
+/// threads (each run must succeed).
+fn outputs_for_thread_counts(name: &str) -> Vec<String> {
+    let source = support::c_tests_dir().join(format!("state/{name}.c"));
     let exe = support::build(&source, Target::Softgl).unwrap_or_else(|e| panic!("{e}"));
-    let outputs: Vec<String> = THREAD_COUNTS
+    THREAD_COUNTS
         .iter()
         .map(|&t| {
             let run = run_with_threads(&exe, t);
             assert!(run.success(), "{t} threads: {}", run.describe());
             run.stdout
         })
-        .collect();
-    // Every grid covers the whole buffer (384 x 256 pixels).
-    assert!(outputs[0].contains("read_pixels 98304 "), "{}", outputs[0]);
-    assert!(outputs[0].contains("occlusion_samples 98304\n"), "{}", outputs[0]);
-    for (t, out) in THREAD_COUNTS.iter().zip(&outputs).skip(1) {
+        .collect()
+}
+
+fn assert_all_the_same(outputs: &[String]) {
+    for (t, out) in THREAD_COUNTS.iter().zip(outputs).skip(1) {
         assert_eq!(out, &outputs[0], "{t} threads print otherwise than 1 thread");
     }
 }
 
 #[test]
+fn reads_right_after_full_scenes_print_the_same_for_any_thread_count() {
+    let outputs = outputs_for_thread_counts("reads_in_flight");
+    // Every grid covers the whole buffer (384 x 256 pixels).
+    assert!(outputs[0].contains("read_pixels 98304 "), "{}", outputs[0]);
+    assert!(outputs[0].contains("occlusion_samples 98304\n"), "{}", outputs[0]);
+    assert_all_the_same(&outputs);
+}
+
+#[test]
 fn reads_right_after_clears_print_the_same_for_any_thread_count() {
-    let source = support::c_tests_dir().join("state/reads_after_clear.c");
-    let exe = support::build(&source, Target::Softgl).unwrap_or_else(|e| panic!("{e}"));
-    let outputs: Vec<String> = THREAD_COUNTS
-        .iter()
-        .map(|&t| {
-            let run = run_with_threads(&exe, t);
-            assert!(run.success(), "{t} threads: {}", run.describe());
-            run.stdout
-        })
-        .collect();
+    let outputs = outputs_for_thread_counts("reads_after_clear");
     // The first clear covers the whole buffer (384 x 256 pixels).
     assert!(outputs[0].starts_with("read_pixels 98304 "), "{}", outputs[0]);
-    for (t, out) in THREAD_COUNTS.iter().zip(&outputs).skip(1) {
-        assert_eq!(out, &outputs[0], "{t} threads print otherwise than 1 thread");
-    }
+    assert_all_the_same(&outputs);
 }
 
 #[test]

@@ -889,6 +889,39 @@ fn within(a: (f32, f32), b: (f32, f32), clip: &Rect) -> bool {
 mod tests {
     use super::*;
 
+    /// A width-1 segment drawn by `draw` and by `general` into `w`×`h`
+    /// planes that start with the same colour and depths: both pictures.
+    #[allow(clippy::too_many_arguments)]
+    fn drawn_both_ways(
+        a: &WinVertex,
+        b: &WinVertex,
+        flat: Option<u32>,
+        secondary: bool,
+        clip: &Rect,
+        frag: &FragmentSetup,
+        span_fn: SpanFn,
+        (w, h): (usize, usize),
+    ) -> [(Vec<u32>, Vec<f32>); 2] {
+        [true, false].map(|fast| {
+            let mut color = vec![0x1234_5678u32; w * h];
+            let mut depth: Vec<f32> = (0..w * h).map(|i| (i * 7919 % 16_777_216) as f32).collect();
+            let mut t = Targets {
+                width: w,
+                y0: 0,
+                color: &mut color,
+                color2: None,
+                depth: &mut depth,
+                stencil: &mut [],
+            };
+            if fast {
+                draw(a, b, 1, flat, secondary, clip, frag, || span_fn, &mut t, None);
+            } else {
+                general(a, b, 1, flat, secondary, clip, frag, span_fn, &mut t, None);
+            }
+            (color, depth)
+        })
+    }
+
     fn pixels(a: (f32, f32), b: (f32, f32)) -> Vec<(i64, i64)> {
         let mut v = Vec::new();
         diamond_exit(a, b, None, |x, y| v.push((x, y)));
@@ -1190,26 +1223,7 @@ mod tests {
                 SpanInterpolation::Linear
             };
             let span_fn = select_span_fn(&frag, shading, secondary);
-            let start_depth: Vec<f32> = (0..w * h).map(|i| (i * 7919 % 16_777_216) as f32).collect();
-            let mut out = Vec::new();
-            for fast in [true, false] {
-                let mut color = vec![0x1234_5678u32; w * h];
-                let mut depth_buf = start_depth.clone();
-                let mut t = Targets {
-                    width: w,
-                    y0: 0,
-                    color: &mut color,
-                    color2: None,
-                    depth: &mut depth_buf,
-                    stencil: &mut [],
-                };
-                if fast {
-                    draw(&a, &b, 1, flat, secondary, &clip, &frag, || span_fn, &mut t, None);
-                } else {
-                    general(&a, &b, 1, flat, secondary, &clip, &frag, span_fn, &mut t, None);
-                }
-                out.push((color, depth_buf));
-            }
+            let out = drawn_both_ways(&a, &b, flat, secondary, &clip, &frag, span_fn, (w, h));
             assert!(out[0] == out[1], "case {case}");
             drawn += usize::from(out[0].0.iter().any(|&c| c != 0x1234_5678));
         }
@@ -1324,26 +1338,7 @@ mod tests {
             }
             let secondary = case % 3 == 1;
             let span_fn = select_span_fn(&frag, SpanInterpolation::Linear, secondary);
-            let start_depth: Vec<f32> = (0..w * h).map(|i| (i * 7919 % 16_777_216) as f32).collect();
-            let mut out = Vec::new();
-            for fast in [true, false] {
-                let mut color = vec![0x1234_5678u32; w * h];
-                let mut depth_buf = start_depth.clone();
-                let mut t = Targets {
-                    width: w,
-                    y0: 0,
-                    color: &mut color,
-                    color2: None,
-                    depth: &mut depth_buf,
-                    stencil: &mut [],
-                };
-                if fast {
-                    draw(&a, &b, 1, None, secondary, &clip, &frag, || span_fn, &mut t, None);
-                } else {
-                    general(&a, &b, 1, None, secondary, &clip, &frag, span_fn, &mut t, None);
-                }
-                out.push((color, depth_buf));
-            }
+            let out = drawn_both_ways(&a, &b, None, secondary, &clip, &frag, span_fn, (w, h));
             assert!(out[0] == out[1], "case {case}");
             drawn += usize::from(out[0].0.iter().any(|&c| c != 0x1234_5678));
             unclipped += usize::from(within((a.x, a.y), (b.x, b.y), &clip));
