@@ -509,8 +509,14 @@ impl VertexBatch {
     /// matrices and the state is splatted once.
     #[inline(always)]
     fn light_lanes<F: Lane>(&mut self, setup: &VertexSetup, light: &LightSetup, p: &MaterialProducts) {
+        // The lit alpha is the material's, the same in every lane: clamped
+        // once.
+        let alpha = [
+            clamp8(F::splat(p.front.alpha)),
+            p.back.as_ref().map_or(F::ZERO, |b| clamp8(F::splat(b.alpha))),
+        ];
         for start in (0..self.lanes).step_by(LANES) {
-            self.light_chunk::<F>(setup, light, p, start, (self.lanes - start).min(LANES));
+            self.light_chunk::<F>(setup, light, p, alpha, start, (self.lanes - start).min(LANES));
         }
     }
 
@@ -521,6 +527,7 @@ impl VertexBatch {
         setup: &VertexSetup,
         light: &LightSetup,
         p: &MaterialProducts,
+        alpha: [F; 2],
         start: usize,
         valid: usize,
     ) {
@@ -555,7 +562,7 @@ impl VertexBatch {
                 continue;
             };
             let normal = if face == 0 { n } else { -n };
-            let (primary, specular) = shade(light, products, eye, normal, valid, &mut self.pow_memo);
+            let (primary, specular) = shade(light, products, alpha[face], eye, normal, valid, &mut self.pow_memo);
             store(&mut self.primary[face], start, primary);
             if light.separate_specular {
                 store(&mut self.specular[face], start, specular);
@@ -1016,17 +1023,27 @@ fn max0(v: f32) -> f32 {
 /// (or the value it gave for the same bits).
 #[inline(always)]
 fn pow_lanes<F: Lane>(memo: &mut PowMemo, light: &LightSetup, x: F, e: f32, mask: F, valid: usize) -> F {
-    let bits = mask.to_bitmask();
-    if bits == 0 {
+    let mut todo = mask.to_bitmask() & low_bits(valid) as u32;
+    if todo == 0 {
         return F::ZERO;
     }
+    // The bases and their memo slots for all eight lanes at once (vector
+    // operations), then only the lanes that need a power, one set bit
+    // after another.
     let xs = x.to_array();
+    let mut bases = [0u32; LANES];
+    let mut slots = [0u32; LANES];
+    let eb = e.to_bits();
+    for k in 0..LANES {
+        let b = max0(xs[k]).to_bits();
+        bases[k] = b;
+        slots[k] = PowMemo::slot(b, eb);
+    }
+    let exponent = u64::from(eb) << 32;
     let mut out = [0.0; LANES];
-    // Only the lanes that need it, one set bit after another.
-    let mut todo = bits & low_bits(valid) as u32;
     while todo != 0 {
-        let i = todo.trailing_zeros() as usize;
-        out[i] = memo.pow(light, max0(xs[i]), e);
+        let i = todo.trailing_zeros() as usize & (LANES - 1);
+        out[i] = memo.pow_at(light, slots[i], u64::from(bases[i]) | exponent);
         todo &= todo - 1;
     }
     F::new(out)
@@ -1043,18 +1060,21 @@ const POW_MEMO: usize = 256;
 struct PowMemo {
     /// Powers by `fast_pow` (`LightSetup::fast_pow`), else by `powf`.
     fast: bool,
-    /// Base bits, exponent bits, power. The base is never NaN (a power is
-    /// taken of max(x, 0)), so the empty slots' NaN bits never match.
-    slots: [(u32, u32, f32); POW_MEMO],
+    /// Per slot the base's bits (low half) and the exponent's (high half).
+    /// The base is never NaN (a power is taken of max(x, 0)), so the empty
+    /// slots' all-ones key never matches.
+    keys: [u64; POW_MEMO],
+    powers: [f32; POW_MEMO],
 }
 
 impl PowMemo {
-    const EMPTY: (u32, u32, f32) = (u32::MAX, u32::MAX, 0.0);
+    const EMPTY: u64 = u64::MAX;
 
     fn new() -> PowMemo {
         PowMemo {
             fast: false,
-            slots: [Self::EMPTY; POW_MEMO],
+            keys: [Self::EMPTY; POW_MEMO],
+            powers: [0.0; POW_MEMO],
         }
     }
 
@@ -1062,20 +1082,34 @@ impl PowMemo {
     fn keep_for(&mut self, light: &LightSetup) {
         if self.fast != light.fast_pow {
             self.fast = light.fast_pow;
-            self.slots = [Self::EMPTY; POW_MEMO];
+            self.keys = [Self::EMPTY; POW_MEMO];
         }
     }
 
-    /// `light.pow(x, e)`, remembered.
+    /// The slot of base bits `x` and exponent bits `e` (below [`POW_MEMO`]).
     #[inline(always)]
+    fn slot(x: u32, e: u32) -> u32 {
+        (x ^ (x >> 13) ^ e) & (POW_MEMO as u32 - 1)
+    }
+
+    /// `light.pow(x, e)`, remembered (the lanes take [`Self::pow_at`]).
+    #[cfg(test)]
     fn pow(&mut self, light: &LightSetup, x: f32, e: f32) -> f32 {
         let (xb, eb) = (x.to_bits(), e.to_bits());
-        let slot = &mut self.slots[((xb ^ (xb >> 13) ^ eb) as usize) & (POW_MEMO - 1)];
-        if slot.0 == xb && slot.1 == eb {
-            return slot.2;
+        self.pow_at(light, Self::slot(xb, eb), u64::from(xb) | u64::from(eb) << 32)
+    }
+
+    /// The power of `key` (base bits, exponent bits above them) in `slot`
+    /// (its [`Self::slot`]), remembered.
+    #[inline(always)]
+    fn pow_at(&mut self, light: &LightSetup, slot: u32, key: u64) -> f32 {
+        let slot = slot as usize & (POW_MEMO - 1);
+        if self.keys[slot] == key {
+            return self.powers[slot];
         }
-        let p = light.pow(x, e);
-        *slot = (xb, eb, p);
+        let p = light.pow(f32::from_bits(key as u32), f32::from_bits((key >> 32) as u32));
+        self.keys[slot] = key;
+        self.powers[slot] = p;
         p
     }
 }
@@ -1100,12 +1134,13 @@ fn clamp_vec4(v: Vec4) -> Vec4 {
 }
 
 /// One face lit for eight vertices: the primary colour (with the
-/// material's alpha) and the secondary colour, clamped, as
+/// material's alpha, `alpha` already clamped) and the secondary colour, clamped, as
 /// `LightSetup::shade_products`. Each step mirrors `LightSetup::equation`.
 #[inline(always)]
 fn shade<F: Lane>(
     light: &LightSetup,
     p: &FaceProducts<f32>,
+    alpha: F,
     eye: V3<F>,
     n: V3<F>,
     valid: usize,
@@ -1185,14 +1220,13 @@ fn shade<F: Lane>(
         }
         color = V3::select(active, color + term.scale(factor), color);
     }
-    let alpha = F::splat(p.alpha);
     (
-        [clamp8(color.x), clamp8(color.y), clamp8(color.z), clamp8(alpha)],
+        [clamp8(color.x), clamp8(color.y), clamp8(color.z), alpha],
         [
             clamp8(specular_sum.x),
             clamp8(specular_sum.y),
             clamp8(specular_sum.z),
-            clamp8(zero),
+            zero,
         ],
     )
 }
@@ -1474,8 +1508,8 @@ mod tests {
             for round in 0..4000 {
                 let x = bases[next() as usize % bases.len()];
                 let e: f32 = [0.0, 1.0, 2.0, 8.0, 7.5, 40.0, 40.000_004, 128.0][(next() % 8) as usize];
-                let i = ((x.to_bits() ^ (x.to_bits() >> 13) ^ e.to_bits()) as usize) & (POW_MEMO - 1);
-                hits += usize::from(memo.slots[i].0 == x.to_bits() && memo.slots[i].1 == e.to_bits());
+                let i = PowMemo::slot(x.to_bits(), e.to_bits()) as usize;
+                hits += usize::from(memo.keys[i] == u64::from(x.to_bits()) | u64::from(e.to_bits()) << 32);
                 let want = light.pow(x, e);
                 assert_eq!(
                     memo.pow(&light, x, e).to_bits(),
