@@ -33,7 +33,7 @@ use wide::f32x8;
 use super::lanes::Array8;
 use super::lanes::Lane;
 
-use super::light::{FaceProducts, LightSetup, MaterialProducts, Placement, clamp_unit};
+use super::light::{FaceProducts, LightProducts, LightSetup, MaterialProducts, Placement, clamp_unit};
 use super::options::Specular;
 use super::raster::Corners;
 use super::snap::SUBPIXEL_BITS;
@@ -1180,45 +1180,24 @@ fn shade<F: Lane>(
             let inside = cos.simd_gt(F::splat(spot.cos_cutoff));
             factor *= pow_lanes(memo, light, cos, spot.exponent, inside, valid);
         }
-        // The scalar path skips a light whose factor is 0 (NaN is not).
-        let active = factor.simd_ne(zero);
-        if active.to_bitmask() == 0 {
-            continue;
-        }
-        let ambient = V3::splat(products.ambient);
-        let n_dot_l = n.dot(to_light);
-        let facing = active & n_dot_l.simd_gt(zero);
-        let term = V3::select(facing, ambient + V3::splat(products.diffuse).scale(n_dot_l), ambient);
-        if let Some(spec_color) = products.specular
-            && facing.to_bitmask() != 0
-        {
-            let cos = match light.specular_model {
-                Specular::Blinn => {
-                    let h = match (light.local_viewer, half_infinite) {
-                        (false, Some(h)) => V3::splat(h),
-                        _ => normalized(to_light + to_eye),
-                    };
-                    n.dot(h)
-                }
-                Specular::Phong => {
-                    let r = n.scale(n_dot_l + n_dot_l) - to_light;
-                    r.dot(to_eye)
-                }
+        let light_dir = LightDir {
+            to_light,
+            half_infinite,
+            factor,
+        };
+        let sums = (&mut color, &mut specular_sum);
+        // A factor of 1 in every lane (no attenuation, no spot) is left
+        // out: the scalar path's products by 1 change no number.
+        let unit = l.spot.is_none()
+            && match l.placement {
+                Placement::Directional { .. } => true,
+                Placement::Positional { attenuation, .. } => attenuation.is_none(),
             };
-            let shininess = p.shininess;
-            let highlight = if shininess == 0.0 {
-                facing
-            } else {
-                facing & cos.simd_gt(zero)
-            };
-            let s = V3::splat(spec_color).scale(pow_lanes(memo, light, cos, shininess, highlight, valid) * factor);
-            if light.separate_specular {
-                specular_sum = V3::select(highlight, specular_sum + s, specular_sum);
-            } else {
-                color = V3::select(highlight, color + s, color);
-            }
+        if unit {
+            add_light::<F, true>(light, p, products, light_dir, n, to_eye, sums, valid, memo);
+        } else {
+            add_light::<F, false>(light, p, products, light_dir, n, to_eye, sums, valid, memo);
         }
-        color = V3::select(active, color + term.scale(factor), color);
     }
     (
         [clamp8(color.x), clamp8(color.y), clamp8(color.z), alpha],
@@ -1229,6 +1208,90 @@ fn shade<F: Lane>(
             zero,
         ],
     )
+}
+
+/// A light as seen from eight vertices: the unit vectors towards it, the
+/// infinite viewer's halfway vector for a directional light, and the
+/// attenuation times the spot factor.
+#[derive(Clone, Copy)]
+struct LightDir<F> {
+    to_light: V3<F>,
+    half_infinite: Option<Vec3>,
+    factor: F,
+}
+
+/// Adds one light's terms for face products `p` (the light's are
+/// `products`) to `sums` (the colour and the specular sum), as the loop of
+/// `LightSetup::equation` does; `UNIT`: the factor is 1 in every lane, so
+/// that its products and its test for zero are left out (they change no
+/// number: x · 1 is x, and NaN stays NaN, clamped to 1 alike).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn add_light<F: Lane, const UNIT: bool>(
+    light: &LightSetup,
+    p: &FaceProducts<f32>,
+    products: &LightProducts<Vec3>,
+    dir: LightDir<F>,
+    n: V3<F>,
+    to_eye: V3<F>,
+    (color, specular_sum): (&mut V3<F>, &mut V3<F>),
+    valid: usize,
+    memo: &mut PowMemo,
+) {
+    let zero = F::ZERO;
+    let LightDir {
+        to_light,
+        half_infinite,
+        factor,
+    } = dir;
+    // The scalar path skips a light whose factor is 0 (NaN is not).
+    let active = factor.simd_ne(zero);
+    if !UNIT && active.to_bitmask() == 0 {
+        return;
+    }
+    let ambient = V3::splat(products.ambient);
+    let n_dot_l = n.dot(to_light);
+    let facing = if UNIT {
+        n_dot_l.simd_gt(zero)
+    } else {
+        active & n_dot_l.simd_gt(zero)
+    };
+    let term = V3::select(facing, ambient + V3::splat(products.diffuse).scale(n_dot_l), ambient);
+    if let Some(spec_color) = products.specular
+        && facing.to_bitmask() != 0
+    {
+        let cos = match light.specular_model {
+            Specular::Blinn => {
+                let h = match (light.local_viewer, half_infinite) {
+                    (false, Some(h)) => V3::splat(h),
+                    _ => normalized(to_light + to_eye),
+                };
+                n.dot(h)
+            }
+            Specular::Phong => {
+                let r = n.scale(n_dot_l + n_dot_l) - to_light;
+                r.dot(to_eye)
+            }
+        };
+        let shininess = p.shininess;
+        let highlight = if shininess == 0.0 {
+            facing
+        } else {
+            facing & cos.simd_gt(zero)
+        };
+        let power = pow_lanes(memo, light, cos, shininess, highlight, valid);
+        let s = V3::splat(spec_color).scale(if UNIT { power } else { power * factor });
+        if light.separate_specular {
+            *specular_sum = V3::select(highlight, *specular_sum + s, *specular_sum);
+        } else {
+            *color = V3::select(highlight, *color + s, *color);
+        }
+    }
+    *color = if UNIT {
+        *color + term
+    } else {
+        V3::select(active, *color + term.scale(factor), *color)
+    };
 }
 
 /// The values of one attribute for a run of vertices given to
