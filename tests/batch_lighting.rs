@@ -143,11 +143,16 @@ fn draw(corners: &[([f32; 3], [f32; 3])], list: bool) {
 /// Scene `seed` with the batched or the scalar front end: the pixels, the
 /// feedback values (as bits) and the vertices batched.
 fn render(seed: u64, scalar: bool) -> (Vec<u8>, Vec<u32>, u64) {
+    render_lit(seed, scalar, &random_lighting)
+}
+
+/// [`render`] with the lights and materials `lights` sets.
+fn render_lit(seed: u64, scalar: bool, lights: &dyn Fn(&mut Rng)) -> (Vec<u8>, Vec<u32>, u64) {
     let (ctx, buffer) = current_context();
     with_current("test", (), |os| os.gl.set_scalar_front_end(scalar));
     let mut r = Rng(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1);
     random_view(&mut r);
-    random_lighting(&mut r);
+    lights(&mut r);
     // Back faces are drawn (two-sided lighting shows on them).
     glDisable(GL_CULL_FACE);
     let list = r.chance(0.4);
@@ -191,4 +196,98 @@ fn repeated_vertices_are_lit_as_the_scalar_path_lights_them() {
     // many of them.
     assert_eq!(batched_scenes, 120);
     assert!(lit_pixels > 120 * SIZE * SIZE / 40, "{lit_pixels} lit pixels");
+}
+
+/// A light of each kind the batch lights in its own way: directional
+/// (its factor 1 in every lane), positional without attenuation (1 too),
+/// positional attenuated, and with a spot (a factor per lane).
+#[derive(Clone, Copy, Debug)]
+enum Kind {
+    Directional,
+    Positional,
+    Attenuated,
+    Spot,
+}
+
+/// Fixed rigs of lights (dense_sphere's pair among them: a directional
+/// light and a positional one with linear attenuation, both with a white
+/// highlight of shininess 40), each alone and in company, with a local
+/// viewer, two faces, separate specular and a black specular material:
+/// the batch must light them as the scalar path does.
+#[test]
+fn each_kind_of_light_is_lit_as_the_scalar_path_lights_it() {
+    use Kind::*;
+    let rigs: [&[Kind]; 9] = [
+        &[Directional],
+        &[Positional],
+        &[Attenuated],
+        &[Spot],
+        &[Directional, Attenuated],
+        &[Attenuated, Directional],
+        &[Positional, Directional, Spot],
+        &[
+            Directional,
+            Positional,
+            Attenuated,
+            Spot,
+            Directional,
+            Positional,
+            Attenuated,
+            Spot,
+        ],
+        &[Directional, Directional],
+    ];
+    let mut lit_pixels = 0;
+    for (r, rig) in rigs.iter().enumerate() {
+        for variant in 0..8u32 {
+            let (local, two_side, separate, black) =
+                (variant & 1 != 0, variant & 2 != 0, variant & 4 != 0, variant == 6);
+            let lights = |_: &mut Rng| {
+                glEnable(GL_LIGHTING);
+                for (i, kind) in rig.iter().enumerate() {
+                    let l = GL_LIGHT0 + i as GLenum;
+                    let a = i as f32 * 0.7;
+                    glEnable(l);
+                    let w = if matches!(kind, Directional) { 0.0 } else { 1.0 };
+                    light(l, GL_POSITION, [2.0 * a.cos() - 1.0, 1.5 * a.sin() + 0.5, 2.0, w]);
+                    light(l, GL_DIFFUSE, [0.5, 0.6, 0.9, 1.0]);
+                    light(l, GL_SPECULAR, [1.0, 0.9, 0.8, 1.0]);
+                    match kind {
+                        Attenuated => glLightf(l, GL_LINEAR_ATTENUATION, 0.1),
+                        Spot => {
+                            light(l, GL_SPOT_DIRECTION, [0.1, -0.3, -1.0, 0.0]);
+                            glLightf(l, GL_SPOT_CUTOFF, 60.0);
+                            glLightf(l, GL_SPOT_EXPONENT, 8.0);
+                        }
+                        Directional | Positional => {}
+                    }
+                }
+                glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, local as GLint);
+                glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, two_side as GLint);
+                if separate {
+                    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR as GLint);
+                }
+                let specular = if black { [0.0; 4] } else { [1.0; 4] };
+                material(GL_FRONT, GL_AMBIENT, [0.2, 0.2, 0.2, 1.0]);
+                material(GL_FRONT, GL_DIFFUSE, [0.7, 0.7, 0.75, 1.0]);
+                material(GL_FRONT, GL_SPECULAR, specular);
+                glMaterialf(GL_FRONT, GL_SHININESS, 40.0);
+                material(GL_BACK, GL_DIFFUSE, [0.9, 0.3, 0.2, 0.5]);
+                material(GL_BACK, GL_SPECULAR, specular);
+                glMaterialf(GL_BACK, GL_SHININESS, 10.0);
+            };
+            let seed = (r * 8) as u64 + u64::from(variant);
+            let (pixels, feedback, batched) = render_lit(seed, false, &lights);
+            let (scalar_pixels, scalar_feedback, _) = render_lit(seed, true, &lights);
+            let what = format!("rig {rig:?}, local {local}, two-sided {two_side}, separate {separate}, black {black}");
+            assert!(batched > 0, "{what}: nothing batched");
+            assert!(pixels == scalar_pixels, "{what}: the pictures differ");
+            assert!(feedback == scalar_feedback, "{what}: the feedback differs");
+            lit_pixels += pixels
+                .chunks_exact(4)
+                .filter(|p| p[..3].iter().any(|&c| c > 40))
+                .count();
+        }
+    }
+    assert!(lit_pixels > 72 * SIZE * SIZE / 40, "{lit_pixels} lit pixels");
 }

@@ -515,14 +515,21 @@ impl VertexBatch {
             clamp8(F::splat(p.front.alpha)),
             p.back.as_ref().map_or(F::ZERO, |b| clamp8(F::splat(b.alpha))),
         ];
+        // The viewer's kind chosen once per batch: a local viewer's vector
+        // is made only for it.
         for start in (0..self.lanes).step_by(LANES) {
-            self.light_chunk::<F>(setup, light, p, alpha, start, (self.lanes - start).min(LANES));
+            let valid = (self.lanes - start).min(LANES);
+            if light.local_viewer {
+                self.light_chunk::<F, true>(setup, light, p, alpha, start, valid);
+            } else {
+                self.light_chunk::<F, false>(setup, light, p, alpha, start, valid);
+            }
         }
     }
 
     /// Transforms and lights lanes `start..start + valid`.
     #[inline(always)]
-    fn light_chunk<F: Lane>(
+    fn light_chunk<F: Lane, const LOCAL: bool>(
         &mut self,
         setup: &VertexSetup,
         light: &LightSetup,
@@ -562,7 +569,8 @@ impl VertexBatch {
                 continue;
             };
             let normal = if face == 0 { n } else { -n };
-            let (primary, specular) = shade(light, products, alpha[face], eye, normal, valid, &mut self.pow_memo);
+            let (primary, specular) =
+                shade::<F, LOCAL>(light, products, alpha[face], eye, normal, valid, &mut self.pow_memo);
             store(&mut self.primary[face], start, primary);
             if light.separate_specular {
                 store(&mut self.specular[face], start, specular);
@@ -1137,7 +1145,7 @@ fn clamp_vec4(v: Vec4) -> Vec4 {
 /// material's alpha, `alpha` already clamped) and the secondary colour, clamped, as
 /// `LightSetup::shade_products`. Each step mirrors `LightSetup::equation`.
 #[inline(always)]
-fn shade<F: Lane>(
+fn shade<F: Lane, const LOCAL: bool>(
     light: &LightSetup,
     p: &FaceProducts<f32>,
     alpha: F,
@@ -1149,11 +1157,7 @@ fn shade<F: Lane>(
     let zero = F::ZERO;
     let mut color = V3::splat(p.base);
     let mut specular_sum = V3::splat(Vec3::ZERO);
-    let to_eye = if light.local_viewer {
-        normalized(-eye)
-    } else {
-        V3::splat(Vec3::Z)
-    };
+    let to_eye = if LOCAL { normalized(-eye) } else { V3::splat(Vec3::Z) };
     for i in 0..light.lights.len().min(MAX_LIGHTS) {
         let (l, products) = (&light.lights[i], &p.lights[i]);
         let (to_light, mut factor, half_infinite) = match l.placement {
