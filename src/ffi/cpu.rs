@@ -528,6 +528,16 @@ mod tests {
                         }
                     }
                 }
+                // Mostly r over w ±0 all along, as with 2D coordinates (λ
+                // then leaves r out while q is neither 0 nor NaN).
+                if !case.is_multiple_of(3) {
+                    let mut zero = || if rng.next().is_multiple_of(2) { 0.0 } else { -0.0 };
+                    s.tex[0][3] = Lerp {
+                        start: zero(),
+                        step: zero(),
+                    };
+                    s.tex_dy[0][3] = zero();
+                }
             }
             let shading = rng.pick(&shadings);
             let secondary = rng.next().is_multiple_of(2);

@@ -20,7 +20,7 @@ use super::fragment::{
     SECONDARY, SMOOTH, Span, SpanFn, Targets, for_each_chunk,
 };
 use super::texture::TextureStage;
-use super::texture::avx2::{self as sampler, RowMemo};
+use super::texture::avx2::{self as sampler, SpanSampler};
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
 
@@ -146,6 +146,10 @@ struct TexConsts<'a> {
     odd_row: bool,
     /// The texture's size, splat for the level of detail.
     size: [__m256; 3],
+    /// A texture with no r extent whose r over w is ±0 all over the span
+    /// (as with 2D texture coordinates): r over q is then ±0 wherever q
+    /// is neither 0 nor NaN, so λ needs no r.
+    flat_r: bool,
 }
 
 impl TexConsts<'_> {
@@ -176,6 +180,7 @@ impl TexConsts<'_> {
             x0: _mm256_set1_ps(s.x0 as f32),
             odd_row: s.y & 1 == 1,
             size: stage.size().map(|n| _mm256_set1_ps(n)),
+            flat_r: stage.size()[2] == 0.0 && l[3].start == 0.0 && l[3].step == 0.0 && dy[3] == 0.0,
         }
     }
 
@@ -187,31 +192,39 @@ impl TexConsts<'_> {
     }
 
     /// (s, t, r) divided by q at lanes `dx`, `off` rows away (the
-    /// baseline's `coords8`).
+    /// baseline's `coords8`); without `R`, r is left at 0 and the lanes
+    /// where q is 0 or NaN are added to `bad_q`.
     #[target_feature(enable = "avx2")]
     #[inline]
-    fn coords(&self, dx: __m256, off: &[__m256; 4]) -> [__m256; 3] {
+    fn coords<const R: bool>(&self, dx: __m256, off: &[__m256; 4], bad_q: &mut __m256) -> [__m256; 3] {
         let q = self.at(2, dx, off);
+        let r = if R {
+            _mm256_div_ps(self.at(3, dx, off), q)
+        } else {
+            *bad_q = _mm256_or_ps(*bad_q, _mm256_cmp_ps::<_CMP_EQ_UQ>(q, _mm256_setzero_ps()));
+            _mm256_setzero_ps()
+        };
         [
             _mm256_div_ps(self.at(0, dx, off), q),
             _mm256_div_ps(self.at(1, dx, off), q),
-            _mm256_div_ps(self.at(3, dx, off), q),
+            r,
         ]
     }
 
     /// Whether, on an even row, the quad's lower points (`dy * −0` away)
     /// are the chunk's own coordinates (`dy * 0` away): they are unless a
     /// coordinate or q before the offset is ±0, where the two zeros' signs
-    /// could give sums of other signs (and ±∞ after the division).
+    /// could give sums of other signs (and ±∞ after the division). r is
+    /// looked at only with `R` (without, λ does not take it).
     #[target_feature(enable = "avx2")]
     #[inline]
-    fn own_is_lower(&self, lane: __m256) -> bool {
+    fn own_is_lower<const R: bool>(&self, lane: __m256) -> bool {
         let zero = _mm256_setzero_ps();
         let is_zero = |k: usize| _mm256_cmp_ps::<_CMP_EQ_OQ>(self.l[k].at(lane), zero);
-        let any = _mm256_or_ps(
-            _mm256_or_ps(is_zero(0), is_zero(1)),
-            _mm256_or_ps(is_zero(2), is_zero(3)),
-        );
+        let mut any = _mm256_or_ps(_mm256_or_ps(is_zero(0), is_zero(1)), is_zero(2));
+        if R {
+            any = _mm256_or_ps(any, is_zero(3));
+        }
         _mm256_movemask_ps(any) == 0
     }
 
@@ -223,7 +236,25 @@ impl TexConsts<'_> {
         if !self.stage.needs_lod() {
             return _mm256_setzero_ps();
         }
+        // Without r where r over q is ±0 at every point (q neither 0 nor
+        // NaN): the same λ (`sampler::rho_squared`).
+        if self.flat_r
+            && let Some(lambda) = self.quad_lambdas_with::<false>(lane, st, q)
+        {
+            return lambda;
+        }
+        self.quad_lambdas_with::<true>(lane, st, q)
+            .unwrap_or_else(|| _mm256_setzero_ps())
+    }
+
+    /// [`Self::quad_lambdas`] with r (`R`) or without: then `None` where
+    /// q is 0 or NaN at a point.
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    fn quad_lambdas_with<const R: bool>(&self, lane: __m256, st: [__m256; 2], q: __m256) -> Option<__m256> {
         let one = _mm256_set1_ps(1.0);
+        let zero = _mm256_setzero_ps();
+        let mut bad_q = if R { zero } else { _mm256_cmp_ps::<_CMP_EQ_UQ>(q, zero) };
         // The quad's left column, relative to the span's start.
         let odd = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_add_ps(self.x0, lane)), _mm256_set1_epi32(1));
         let left = _mm256_sub_ps(lane, _mm256_cvtepi32_ps(odd));
@@ -235,27 +266,37 @@ impl TexConsts<'_> {
             _mm256_cmp_ps::<_CMP_EQ_OQ>(right, _mm256_movehdup_ps(lane)),
         );
         let (py, p0, px) = if _mm256_movemask_ps(paired) == 0xff {
-            let r = _mm256_div_ps(self.at(3, lane, &self.own), q);
+            let r = if R {
+                _mm256_div_ps(self.at(3, lane, &self.own), q)
+            } else {
+                zero
+            };
             let own = [st[0], st[1], r];
             let (lower, upper) = if self.odd_row {
                 // The quad's upper row is this one: `quad_upper` is
                 // `dy * 0`, `own` itself.
-                (self.coords(lane, &self.quad_lower), own)
-            } else if self.own_is_lower(lane) {
-                (own, self.coords(lane, &self.above))
+                (self.coords::<R>(lane, &self.quad_lower, &mut bad_q), own)
+            } else if self.own_is_lower::<R>(lane) {
+                (own, self.coords::<R>(lane, &self.above, &mut bad_q))
             } else {
-                (self.coords(lane, &self.quad_lower), self.coords(lane, &self.above))
+                (
+                    self.coords::<R>(lane, &self.quad_lower, &mut bad_q),
+                    self.coords::<R>(lane, &self.above, &mut bad_q),
+                )
             };
             let left_of = |v: [__m256; 3]| v.map(|v| _mm256_moveldup_ps(v));
             let right_of = |v: [__m256; 3]| v.map(|v| _mm256_movehdup_ps(v));
             (left_of(lower), left_of(upper), right_of(upper))
         } else {
             (
-                self.coords(left, &self.quad_lower),
-                self.coords(left, &self.quad_upper),
-                self.coords(right, &self.quad_upper),
+                self.coords::<R>(left, &self.quad_lower, &mut bad_q),
+                self.coords::<R>(left, &self.quad_upper, &mut bad_q),
+                self.coords::<R>(right, &self.quad_upper, &mut bad_q),
             )
         };
+        if !R && _mm256_movemask_ps(bad_q) != 0 {
+            return None;
+        }
         let d = |a: [__m256; 3]| {
             [
                 _mm256_sub_ps(a[0], p0[0]),
@@ -263,8 +304,8 @@ impl TexConsts<'_> {
                 _mm256_sub_ps(a[2], p0[2]),
             ]
         };
-        let rho2 = sampler::rho_squared(d(px), d(py), &self.size);
-        sampler::lambda(self.stage, rho2)
+        let rho2 = sampler::rho_squared::<R>(d(px), d(py), &self.size);
+        Some(sampler::lambda(self.stage, rho2))
     }
 }
 
@@ -334,7 +375,12 @@ fn clamp_keep_nan(v: __m256) -> __m256 {
 /// colour added.
 #[target_feature(enable = "avx2")]
 #[inline(never)]
-fn textured<const SHADE: u8>(k: &SpanConsts<'_>, x: &TexConsts<'_>, memo: &mut RowMemo, lane: __m256) -> __m256i {
+fn textured<const SHADE: u8>(
+    k: &SpanConsts<'_>,
+    x: &TexConsts<'_>,
+    smp: &mut SpanSampler<'_>,
+    lane: __m256,
+) -> __m256i {
     let zero = _mm256_setzero_ps();
     let mut primary = [zero; 4];
     let mut secondary = [zero; 3];
@@ -378,22 +424,23 @@ fn textured<const SHADE: u8>(k: &SpanConsts<'_>, x: &TexConsts<'_>, memo: &mut R
         _mm256_div_ps(x.at(1, lane, &x.own), q),
     ];
     let lambda = x.quad_lambdas(lane, st, q);
-    let ct = sampler::sample(x.stage, memo, st[0], st[1], lambda);
-    let c = sampler::combine(x.stage, cf, ct);
+    let texels = smp.texels(st[0], st[1], lambda);
+    let c = smp.combine(cf, texels);
     let max = _mm256_set1_ps(255.0);
-    let mut out = _mm256_setzero_si256();
-    for ch in 0..4 {
+    let bytes = [0, 1, 2, 3].map(|ch| {
         let mut v = c[ch];
         // The baseline adds 0 without a secondary colour: no change
         // that the clamp below does not undo (−0, NaN).
         if SHADE & SECONDARY != 0 && ch < 3 {
             v = _mm256_add_ps(v, secondary[ch]);
+            v = _mm256_min_ps(v, max);
         }
         // maxps returns its second operand for NaN: 0, as the baseline.
-        let byte = _mm256_cvtps_epi32(_mm256_min_ps(_mm256_max_ps(v, zero), max));
-        out = _mm256_or_si256(out, to_channel(byte, ch));
-    }
-    out
+        // Without a secondary colour the environment's values are at
+        // most 255 already (or NaN).
+        _mm256_cvtps_epi32(_mm256_max_ps(v, zero))
+    });
+    sampler::pack_bytes(bytes)
 }
 
 /// The depth test of a chunk (the baseline's `depth_chunk`): the lanes
@@ -443,7 +490,7 @@ fn depth_test<const DEPTH: u8, const ZWRITE: bool>(
 #[inline]
 fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const TEXTURED: bool>(
     k: &SpanConsts<'_>,
-    memo: Option<&mut RowMemo>,
+    smp: Option<&mut SpanSampler<'_>>,
     base: f32,
     valid: __m256i,
     color: &mut [u32; LANES],
@@ -459,9 +506,9 @@ fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const TEXTURED: b
     if _mm256_testz_si256(k.mask, k.mask) != 0 {
         return;
     }
-    // Textured spans pass their memo; untextured ones none.
-    let c = match (&k.tex, memo) {
-        (Some(x), Some(memo)) if TEXTURED => textured::<SHADE>(k, x, memo, lane),
+    // Textured spans pass their sampler; untextured ones none.
+    let c = match (&k.tex, smp) {
+        (Some(x), Some(smp)) if TEXTURED => textured::<SHADE>(k, x, smp, lane),
         _ => shade::<SHADE>(k, lane),
     };
     let write = _mm256_and_si256(pass, k.mask);
@@ -485,22 +532,23 @@ pub fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const TEXTURED
 ) {
     let test = f.depth.unwrap_or(DepthTest::NONE);
     let mut k = SpanConsts::new(s, &test, f.color_mask);
-    if TEXTURED {
-        match f.texture.as_ref().map(|t| &*t.0) {
-            Some([stage]) if stage.fixed_linear_by_8() => k.tex = Some(TexConsts::new(stage, s)),
-            // Not a state `pick` is asked for with a texture: the baseline.
-            _ => return fragment::span::<SHADE, DEPTH, ZWRITE, false>(t, f, s),
-        }
-    }
     if !TEXTURED {
         return for_each_chunk::<DEPTH>(t, s, |x, valid, c, c2, d| {
             chunk::<SHADE, DEPTH, ZWRITE, false>(&k, None, x, cast(valid), c, c2, d)
         });
     }
-    // The textured chunks' rows, kept from chunk to chunk of the span
-    // (made only here: untextured spans do not pay for it).
-    let mut memo = RowMemo::new();
+    // The sampler keeps the textured chunks' rows from chunk to chunk of
+    // the span (made only here: untextured spans do not pay for it).
+    let (stage, mut smp) = match f.texture.as_ref().map(|t| &*t.0) {
+        Some([stage]) => match SpanSampler::new(stage) {
+            Some(smp) => (stage, smp),
+            None => return fragment::span::<SHADE, DEPTH, ZWRITE, false>(t, f, s),
+        },
+        // Not a state `pick` is asked for with a texture: the baseline.
+        _ => return fragment::span::<SHADE, DEPTH, ZWRITE, false>(t, f, s),
+    };
+    k.tex = Some(TexConsts::new(stage, s));
     for_each_chunk::<DEPTH>(t, s, |x, valid, c, c2, d| {
-        chunk::<SHADE, DEPTH, ZWRITE, TEXTURED>(&k, Some(&mut memo), x, cast(valid), c, c2, d)
+        chunk::<SHADE, DEPTH, ZWRITE, TEXTURED>(&k, Some(&mut smp), x, cast(valid), c, c2, d)
     });
 }

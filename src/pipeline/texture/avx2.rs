@@ -27,15 +27,16 @@ fn uniform(v: __m256i) -> Option<i32> {
     (_mm256_movemask_epi8(same) == -1).then_some(first)
 }
 
-/// The baseline's `floor8`, operation for operation.
+/// The baseline's `floor8` by one rounding: the same value for every
+/// input but −0, where `floor8` gives +0 and this −0. Neither use here
+/// tells the two apart: a coordinate's [`fraction`] ±0 times the level's
+/// size rounds to the integer 0 either way, and a level of detail of ±0
+/// is not minified ([`choose_levels`] then returns the base level and no
+/// weight whatever its floor).
 #[target_feature(enable = "avx2")]
 #[inline]
 fn floor(x: __m256) -> __m256 {
-    let abs = _mm256_and_ps(x, _mm256_castsi256_ps(_mm256_set1_epi32(i32::MAX)));
-    let small = _mm256_cmp_ps::<_CMP_LT_OS>(abs, _mm256_set1_ps(8_388_608.0));
-    let t = _mm256_cvtepi32_ps(_mm256_cvttps_epi32(x));
-    let t = _mm256_sub_ps(t, _mm256_and_ps(_mm256_cmp_ps::<_CMP_LT_OS>(x, t), _mm256_set1_ps(1.0)));
-    _mm256_blendv_ps(x, t, small)
+    _mm256_round_ps::<{ _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC }>(x)
 }
 
 /// `v` between 0 and `last` (signed).
@@ -315,10 +316,11 @@ fn pick16(w: [__m256i; 2], c: __m256i) -> __m256i {
 }
 
 /// An 8-bit value per 32-bit lane as the weight of each of the lane's four
-/// channels, in the layout of [`widen`].
+/// channels, in the layout of [`widen`], times 128 (as [`lerp`] takes it).
 #[target_feature(enable = "avx2")]
 #[inline]
 fn weights(w: __m256i) -> [__m256i; 2] {
+    let w = _mm256_slli_epi32::<7>(w);
     let w = _mm256_or_si256(w, _mm256_slli_epi32::<16>(w));
     [_mm256_unpacklo_epi32(w, w), _mm256_unpackhi_epi32(w, w)]
 }
@@ -332,13 +334,15 @@ fn widen(v: __m256i) -> [__m256i; 2] {
     [_mm256_unpacklo_epi8(v, zero), _mm256_unpackhi_epi8(v, zero)]
 }
 
-/// The baseline's `lerp_u8`: `(a·(256 − w) + b·w + 128) >> 8` in 16 bits.
+/// The baseline's `lerp_u8`, `(a·(256 − w) + b·w + 128) >> 8`, for the
+/// weight `w128` = 128·w ([`weights`]): that is `a + ⌊((b − a)·w + 128) / 256⌋`
+/// (256·a is a multiple of 256), and `vpmulhrsw` of `b − a` (at most 255
+/// either way) and 128·w (at most 32 640) gives the floor term exactly:
+/// `⌊((b − a)·128·w + 2^14) / 2^15⌋`.
 #[target_feature(enable = "avx2")]
 #[inline]
-fn lerp(a: __m256i, b: __m256i, w: __m256i) -> __m256i {
-    let aw = _mm256_mullo_epi16(a, _mm256_sub_epi16(_mm256_set1_epi16(256), w));
-    let bw = _mm256_mullo_epi16(b, w);
-    _mm256_srli_epi16::<8>(_mm256_add_epi16(_mm256_add_epi16(aw, bw), _mm256_set1_epi16(128)))
+fn lerp(a: __m256i, b: __m256i, w128: __m256i) -> __m256i {
+    _mm256_add_epi16(a, _mm256_mulhrs_epi16(_mm256_sub_epi16(b, a), w128))
 }
 
 /// The texels (t00, t10, t01, t11) of eight lanes at columns `i` and rows
@@ -388,6 +392,27 @@ fn level_bilinear(level: &Level, wrap: WideWrap, su: __m256, rows: &Rows) -> [__
     [lerp(lo0, hi0, b[0]), lerp(lo1, hi1, b[1])]
 }
 
+/// Packed RGBA texels (a byte a channel) by channel, × 255.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn channels(packed: __m256i) -> [__m256; 4] {
+    [0, 1, 2, 3].map(|k| channel(packed, k))
+}
+
+/// Channel `k` of packed RGBA texels, × 255.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn channel(packed: __m256i, k: usize) -> __m256 {
+    let byte = _mm256_set1_epi32(0xff);
+    let v = match k {
+        0 => packed,
+        1 => _mm256_srli_epi32::<8>(packed),
+        2 => _mm256_srli_epi32::<16>(packed),
+        _ => return _mm256_cvtepi32_ps(_mm256_srli_epi32::<24>(packed)),
+    };
+    _mm256_cvtepi32_ps(_mm256_and_si256(v, byte))
+}
+
 /// What [`super::fixed_trilinear8`] returns for `args`.
 ///
 /// # Safety
@@ -395,7 +420,7 @@ fn level_bilinear(level: &Level, wrap: WideWrap, su: __m256, rows: &Rows) -> [__
 /// The CPU must have AVX2 (the call is `unsafe` outside AVX2 code).
 #[target_feature(enable = "avx2")]
 pub fn fixed_trilinear(args: &Trilinear<'_>) -> [f32x8; 4] {
-    trilinear(
+    let packed = trilinear(
         &mut RowMemo::new(),
         args.chain,
         cast(args.near),
@@ -403,8 +428,8 @@ pub fn fixed_trilinear(args: &Trilinear<'_>) -> [f32x8; 4] {
         cast(args.blend),
         args.wrap,
         [cast(args.s), cast(args.t)],
-    )
-    .map(cast)
+    );
+    channels(packed).map(cast)
 }
 
 /// [`fixed_trilinear`] of `args` in turn through one [`RowMemo`], as a
@@ -420,14 +445,14 @@ pub fn fixed_trilinear_in_turn(args: &[Trilinear<'_>]) -> Vec<[f32x8; 4]> {
     args.iter()
         .map(|a| {
             let (near, far, blend) = (cast(a.near), cast(a.far), cast(a.blend));
-            trilinear(&mut memo, a.chain, near, far, blend, a.wrap, [cast(a.s), cast(a.t)]).map(cast)
+            let packed = trilinear(&mut memo, a.chain, near, far, blend, a.wrap, [cast(a.s), cast(a.t)]);
+            channels(packed).map(cast)
         })
         .collect()
 }
 
-/// [`super::fixed_trilinear8`] on vectors: the texels (× 255, by channel)
-/// of eight lanes in levels `near` and `far` of `chain`, blended by
-/// `blend`.
+/// [`super::fixed_trilinear8`] on vectors: the texels of eight lanes in
+/// levels `near` and `far` of `chain`, blended by `blend`, as packed RGBA.
 #[target_feature(enable = "avx2")]
 #[inline]
 fn trilinear(
@@ -438,7 +463,7 @@ fn trilinear(
     blend: __m256,
     wrap: [WideWrap; 2],
     [s, t]: [__m256; 2],
-) -> [__m256; 4] {
+) -> __m256i {
     let (Some(near_level), Some(far_level)) = (uniform(near), uniform(far)) else {
         let args = Trilinear {
             chain,
@@ -449,7 +474,9 @@ fn trilinear(
             s: cast(s),
             t: cast(t),
         };
-        return args.baseline().map(cast);
+        // Whole numbers from 0 to 255 by channel: packed again exactly.
+        let c: [__m256; 4] = args.baseline().map(cast);
+        return pack_bytes(c.map(|v| _mm256_cvtps_epi32(v)));
     };
     let w = _mm256_cvttps_epi32(_mm256_mul_ps(blend, _mm256_set1_ps(256.0)));
     let w = _mm256_min_epi32(_mm256_max_epi32(w, _mm256_setzero_si256()), _mm256_set1_epi32(255));
@@ -461,8 +488,8 @@ fn trilinear(
     // One call site (a loop over the levels), so that the filter is
     // inlined here.
     let mut texels = [_mm256_setzero_si256(); 2];
-    for (slot, index) in [near_level, far_level].into_iter().take(levels).enumerate() {
-        let index = index as usize;
+    for slot in 0..levels {
+        let index = if slot == 0 { near_level } else { far_level } as usize;
         let rows = memo.rows(slot, chain, index, wrap[1], t);
         let v = level_bilinear(&chain[index], wrap[0], su, &rows);
         texels = if slot == 0 {
@@ -472,14 +499,20 @@ fn trilinear(
             [lerp(texels[0], v[0], w[0]), lerp(texels[1], v[1], w[1])]
         };
     }
-    let packed = _mm256_packus_epi16(texels[0], texels[1]);
-    let byte = _mm256_set1_epi32(0xff);
-    [
-        _mm256_cvtepi32_ps(_mm256_and_si256(packed, byte)),
-        _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32::<8>(packed), byte)),
-        _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32::<16>(packed), byte)),
-        _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32::<24>(packed), byte)),
-    ]
+    _mm256_packus_epi16(texels[0], texels[1])
+}
+
+/// Four channels' values (each 0 to 255 in 32 bits) as packed RGBA.
+#[target_feature(enable = "avx2")]
+#[inline]
+pub(crate) fn pack_bytes(c: [__m256i; 4]) -> __m256i {
+    // Per 128-bit half: lanes 0–3 (4–7) of R, G, B, A, a byte each; then
+    // each lane's four bytes gathered.
+    let bytes = _mm256_packus_epi16(_mm256_packus_epi32(c[0], c[1]), _mm256_packus_epi32(c[2], c[3]));
+    let order = _mm256_setr_epi8(
+        0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15, 0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15,
+    );
+    _mm256_shuffle_epi8(bytes, order)
 }
 
 /// `mask ? a : b` on floats, lane by lane (`bitselect` of the baseline
@@ -550,26 +583,30 @@ fn fast_log2(x: __m256) -> __m256 {
     )
 }
 
-/// The squared length in texels of a difference of coordinates `d`.
+/// The squared length in texels of a difference of coordinates `d`; of
+/// s and t alone without `R`.
 #[target_feature(enable = "avx2")]
 #[inline]
-fn length2(d: [__m256; 3], size: &[__m256; 3]) -> __m256 {
-    let v0 = _mm256_mul_ps(d[0], size[0]);
-    let v1 = _mm256_mul_ps(d[1], size[1]);
-    let v2 = _mm256_mul_ps(d[2], size[2]);
-    _mm256_add_ps(
-        _mm256_add_ps(_mm256_mul_ps(v0, v0), _mm256_mul_ps(v1, v1)),
-        _mm256_mul_ps(v2, v2),
-    )
+fn length2<const R: bool>(d: [__m256; 3], size: &[__m256; 3]) -> __m256 {
+    let square = |k: usize| {
+        let v = _mm256_mul_ps(d[k], size[k]);
+        _mm256_mul_ps(v, v)
+    };
+    let st = _mm256_add_ps(square(0), square(1));
+    if R { _mm256_add_ps(st, square(2)) } else { st }
 }
 
 /// The baseline's `rho_squared8` (the squared scale factor from the
 /// coordinates' differences across a quad), for the texture's `size`
 /// splat ([`TextureStage::size`]).
+///
+/// Without `R` the r differences are taken as finite on a texture with no
+/// r extent (`size[2]` 0): their term, `(dr·0)² = +0`, adds nothing to the
+/// sum of two squares (never −0), so it is left out.
 #[target_feature(enable = "avx2")]
 #[inline]
-pub(crate) fn rho_squared(dx: [__m256; 3], dy: [__m256; 3], size: &[__m256; 3]) -> __m256 {
-    let (a, b) = (length2(dx, size), length2(dy, size));
+pub(crate) fn rho_squared<const R: bool>(dx: [__m256; 3], dy: [__m256; 3], size: &[__m256; 3]) -> __m256 {
+    let (a, b) = (length2::<R>(dx, size), length2::<R>(dy, size));
     // wide's `max`: maxps, except that a NaN in `b` gives `a`.
     let b_nan = _mm256_cmp_ps::<_CMP_UNORD_Q>(b, b);
     let r = select(b_nan, a, _mm256_max_ps(a, b));
@@ -599,45 +636,70 @@ pub(crate) fn lambda(stage: &TextureStage, rho2: __m256) -> __m256 {
     select(_mm256_cmp_ps::<_CMP_GT_OS>(v, hi), hi, v)
 }
 
-/// The texels (× 255, by channel) of eight fragments at (`s`, `t`) with
-/// levels of detail `lambda`: what [`TextureStage::sample8`] returns, for
-/// a stage of [`TextureStage::fixed_linear_by_8`]; `memo` keeps the rows
-/// of the span's last chunk.
-#[target_feature(enable = "avx2")]
-#[inline]
-pub(crate) fn sample(stage: &TextureStage, memo: &mut RowMemo, s: __m256, t: __m256, lambda: __m256) -> [__m256; 4] {
-    let chain = &stage.faces[0];
-    match stage.wide {
-        Some(w) if w.fixed && !w.nearest => {
-            let (near, far, blend) = choose_levels(w.mip, chain.len() - 1, lambda);
-            trilinear(memo, chain, near, far, blend, w.wrap, [s, t])
-        }
-        // Not the span's case: the general eight-lane sampler.
-        _ => stage.sample8([cast(s), cast(t), f32x8::ZERO], &cast(lambda)).map(cast),
-    }
+/// A textured span's sampler for a stage of
+/// [`TextureStage::fixed_linear_by_8`]: its chain, modes and environment
+/// looked up once, and the rows of the span's last chunk kept.
+pub(crate) struct SpanSampler<'a> {
+    chain: &'a [Level],
+    wrap: [WideWrap; 2],
+    mip: WideMip,
+    memo: RowMemo,
+    /// MODULATE (else REPLACE).
+    modulate: bool,
+    /// The environment takes the texel's colour, its alpha.
+    color: bool,
+    alpha: bool,
 }
 
-/// The environment of eight fragments, colour `cf` and texel `ct` (× 255,
-/// by channel): what [`TextureStage::combine8`] returns for REPLACE and
-/// MODULATE (other environments give `cf`; the span does not take them).
-#[target_feature(enable = "avx2")]
-#[inline]
-pub(crate) fn combine(stage: &TextureStage, cf: [__m256; 4], ct: [__m256; 4]) -> [__m256; 4] {
-    use crate::gl::texture::BaseFormat::*;
-    let has_color = stage.base != Alpha;
-    let has_alpha = matches!(stage.base, Alpha | LuminanceAlpha | Intensity | Rgba);
-    let replace = stage.env == Env::Replace;
-    let modulate = stage.env == Env::Modulate;
-    let k255 = _mm256_set1_ps(255.0);
-    let mut out = cf;
-    for k in 0..4 {
-        if (k < 3 && has_color) || (k == 3 && has_alpha) {
-            if replace {
-                out[k] = ct[k];
-            } else if modulate {
-                out[k] = _mm256_div_ps(_mm256_mul_ps(cf[k], ct[k]), k255);
+impl<'a> SpanSampler<'a> {
+    /// The sampler of `stage`, `None` for a stage the span does not take.
+    #[target_feature(enable = "avx2")]
+    pub(crate) fn new(stage: &'a TextureStage) -> Option<SpanSampler<'a>> {
+        use crate::gl::texture::BaseFormat::*;
+        if !stage.fixed_linear_by_8() {
+            return None;
+        }
+        let w = stage.wide?;
+        Some(SpanSampler {
+            chain: &stage.faces[0],
+            wrap: w.wrap,
+            mip: w.mip,
+            memo: RowMemo::new(),
+            modulate: stage.env == Env::Modulate,
+            color: stage.base != Alpha,
+            alpha: matches!(stage.base, Alpha | LuminanceAlpha | Intensity | Rgba),
+        })
+    }
+
+    /// The packed texels of eight fragments at (`s`, `t`) with levels of
+    /// detail `lambda`: what [`TextureStage::sample8`] returns (there by
+    /// channel, × 255).
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    pub(crate) fn texels(&mut self, s: __m256, t: __m256, lambda: __m256) -> __m256i {
+        let (near, far, blend) = choose_levels(self.mip, self.chain.len() - 1, lambda);
+        trilinear(&mut self.memo, self.chain, near, far, blend, self.wrap, [s, t])
+    }
+
+    /// The environment of eight fragments, colour `cf` (× 255, by channel)
+    /// and packed texels `texels`: what [`TextureStage::combine8`] returns
+    /// for REPLACE and MODULATE, each channel in [0, 255] or NaN when `cf`'s
+    /// are.
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    pub(crate) fn combine(&self, cf: [__m256; 4], texels: __m256i) -> [__m256; 4] {
+        let k255 = _mm256_set1_ps(255.0);
+        let mut out = cf;
+        for (k, o) in out.iter_mut().enumerate() {
+            if (k < 3 && self.color) || (k == 3 && self.alpha) {
+                let ct = channel(texels, k);
+                *o = if self.modulate {
+                    _mm256_div_ps(_mm256_mul_ps(cf[k], ct), k255)
+                } else {
+                    ct
+                };
             }
         }
+        out
     }
-    out
 }
