@@ -709,8 +709,44 @@ impl Context {
     /// are of the same mode and nothing they depend on has changed (the
     /// entry points ran them at any other command), and batches a small
     /// primitive too, since its `glEnd` may be held.
+    #[inline]
     pub fn begin_immediate(&mut self, mode: GLenum) -> GlResult {
+        if self.continue_held(mode) {
+            return Ok(());
+        }
         self.begin_primitive(mode, true)
+    }
+
+    /// `glBegin` continuing the primitives held in the batch, when they are
+    /// of `gl_mode` and nothing they depend on changed (no derivation, no
+    /// flush, no dispatch: a one-triangle `glBegin` costs a few tests and
+    /// stores); false, having done nothing, otherwise.
+    #[inline(always)]
+    fn continue_held(&mut self, gl_mode: GLenum) -> bool {
+        let Some(h) = self.held.as_ref() else {
+            return false;
+        };
+        let unchanged = !self.matrices_changed
+            && !self.scalar_front_end
+            && self.derived.as_ref().is_some_and(|d| Arc::ptr_eq(d, &h.derived))
+            && Mode::from_gl(gl_mode) == Some(self.assembler.mode);
+        if !unchanged {
+            return false;
+        }
+        // Nothing is begun while primitives are held: swapped, no `Begin`
+        // is dropped.
+        debug_assert!(self.begin.is_none());
+        std::mem::swap(&mut self.begin, &mut self.held);
+        if let Some(b) = self.begin.as_mut() {
+            b.vertices = 0;
+        }
+        // The assembler is restarted (stipple and feedback's line reset
+        // too) at its first vertex, after the held primitives are drawn:
+        // the last one's end in the batch says so.
+        if super::diagnostics::enabled() {
+            super::diagnostics::on_begin(self);
+        }
+        true
     }
 
     fn begin_primitive(&mut self, gl_mode: GLenum, immediate: bool) -> GlResult {
@@ -718,25 +754,9 @@ impl Context {
             return Err(GlError::InvalidOperation);
         }
         let mode = Mode::from_gl(gl_mode).ok_or(GlError::InvalidEnum)?;
-        if let Some(h) = self.held.as_ref() {
-            let unchanged = !self.matrices_changed
-                && self.derived.as_ref().is_some_and(|d| Arc::ptr_eq(d, &h.derived))
-                && self.assembler.mode == mode;
-            if immediate && unchanged && !self.scalar_front_end {
-                self.begin = self.held.take();
-                if let Some(b) = self.begin.as_mut() {
-                    b.vertices = 0;
-                }
-                // The assembler is restarted (stipple and feedback's line
-                // reset too) at its first vertex, after the held primitives
-                // are drawn: the last one's end in the batch says so.
-                if super::diagnostics::enabled() {
-                    super::diagnostics::on_begin(self);
-                }
-                return Ok(());
-            }
-            self.end_held_primitives();
-        }
+        // Held primitives that `continue_held` could not continue are drawn
+        // first.
+        self.end_held_primitives();
         if mode != Mode::Quads {
             self.end_quad_batch();
         }
@@ -769,24 +789,32 @@ impl Context {
 
     /// `glEnd`.
     pub fn end(&mut self) -> GlResult {
-        self.end_primitive(false)
+        self.end_primitive()
     }
 
     /// `glEnd` as the program calls it: a batched primitive's vertices are
-    /// held in the batch (see [`Self::begin_immediate`]).
+    /// held in the batch (see [`Self::begin_immediate`]); its end is marked
+    /// and nothing else is done.
+    #[inline]
     pub fn end_immediate(&mut self) -> GlResult {
-        self.end_primitive(true)
+        if let Some(b) = self.begin.as_ref()
+            && b.batched
+            && b.elements.is_none()
+            && let Some(last) = self.vertex_batch.len().checked_sub(1)
+        {
+            self.ends |= 1 << last;
+            // Nothing is held while a primitive is begun: swapped, no
+            // `Begin` is dropped.
+            debug_assert!(self.held.is_none());
+            std::mem::swap(&mut self.held, &mut self.begin);
+            return Ok(());
+        }
+        self.end_primitive()
     }
 
-    fn end_primitive(&mut self, hold: bool) -> GlResult {
-        let Some(b) = self.begin.as_ref() else {
+    fn end_primitive(&mut self) -> GlResult {
+        if self.begin.is_none() {
             return Err(GlError::InvalidOperation);
-        };
-        let len = self.vertex_batch.len();
-        if hold && b.batched && b.elements.is_none() && len > 0 {
-            self.ends |= 1 << (len - 1);
-            self.held = self.begin.take();
-            return Ok(());
         }
         self.run_vertex_batch();
         let Some(b) = self.begin.take() else {

@@ -213,10 +213,17 @@ impl Assembler {
             }
             return;
         }
+        // A loop's first vertex is kept in the ring while it lasts there (a
+        // copy of a whole vertex was a tenth of a three-vertex loop's
+        // assembly): it moves to `first` only when the fifth vertex takes
+        // its slot.
+        if i == 4 && self.mode == Mode::LineLoop {
+            self.first = self.ring[0];
+        }
         let slot = &mut self.ring[i % 4];
         make(slot);
-        // Only loops, fans and polygons go back to their first vertex.
-        if i == 0 && matches!(self.mode, Mode::LineLoop | Mode::TriangleFan | Mode::Polygon) {
+        // Fans and polygons go back to their first vertex at every triangle.
+        if i == 0 && matches!(self.mode, Mode::TriangleFan | Mode::Polygon) {
             self.first = *slot;
         }
         let ring = &self.ring;
@@ -273,11 +280,14 @@ impl Assembler {
         let n = self.count;
         let last = &self.ring[(n + 3) % 4];
         match self.mode {
-            Mode::LineLoop if n >= 2 => emit(Primitive::Line {
-                v: [last, &self.first],
-                flat: if self.flat_first { last } else { &self.first },
-                restart: false,
-            }),
+            Mode::LineLoop if n >= 2 => {
+                let first = if n <= 4 { &self.ring[0] } else { &self.first };
+                emit(Primitive::Line {
+                    v: [last, first],
+                    flat: if self.flat_first { last } else { first },
+                    restart: false,
+                })
+            }
             Mode::Polygon => {
                 if let Some((_, first_edge)) = self.pending.take() {
                     let before = &self.ring[(n + 2) % 4];
@@ -437,6 +447,44 @@ mod tests {
             vec![Rec::Line([0, 1], 1), Rec::Line([1, 2], 2), Rec::Line([2, 0], 0)]
         );
         assert!(run(Mode::LineLoop, 1, &[]).is_empty());
+    }
+
+    #[test]
+    fn loops_close_on_their_first_vertex_however_long() {
+        // The first vertex is read from the ring up to four vertices and
+        // from its copy after: both sides of the fifth vertex, either
+        // provoking vertex.
+        for n in 2..=10 {
+            for flat_first in [false, true] {
+                let mut expected: Vec<Rec> = (1..n)
+                    .map(|i| Rec::Line([i - 1, i], if flat_first { i - 1 } else { i }))
+                    .collect();
+                expected.push(Rec::Line([n - 1, 0], if flat_first { n - 1 } else { 0 }));
+                assert_eq!(run_with(Mode::LineLoop, n, &[], flat_first), expected, "{n} vertices");
+            }
+        }
+        // A loop restarted in place after a longer one closes on its own
+        // first vertex, not the longer one's copy.
+        let mut asm = Assembler::new(Mode::LineLoop, false);
+        let mut out = Vec::new();
+        for i in 0..7 {
+            asm.push(vertex(i, true), &mut |p| record(p, &mut out));
+        }
+        asm.finish(&mut |p| record(p, &mut out));
+        out.clear();
+        asm.restart(Mode::LineLoop, false);
+        for i in 10..13 {
+            asm.push(vertex(i, true), &mut |p| record(p, &mut out));
+        }
+        asm.finish(&mut |p| record(p, &mut out));
+        assert_eq!(
+            out,
+            vec![
+                Rec::Line([10, 11], 11),
+                Rec::Line([11, 12], 12),
+                Rec::Line([12, 10], 10)
+            ]
+        );
     }
 
     #[test]

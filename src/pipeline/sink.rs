@@ -206,7 +206,7 @@ pub fn send<S: Sink>(prim: &Primitive<'_>, setup: &RasterSetup, sink: &mut S) {
 /// endpoint is already on the volume), and they are drawn without its two
 /// copies of a vertex (most of a short line's front-end time).
 #[inline]
-fn line_inside(a: &Vertex, b: &Vertex, setup: &RasterSetup) -> bool {
+pub(crate) fn line_inside(a: &Vertex, b: &Vertex, setup: &RasterSetup) -> bool {
     let volume = &setup.volume;
     !volume.depth_clamp && volume.user.is_empty() && point_visible(a.clip, false) && point_visible(b.clip, false)
 }

@@ -13,6 +13,8 @@
 //! axis crosses it. (Taking the columns from the unmoved segment keeps the
 //! ends where both Mesa drivers put them.)
 
+use glam::{BVec4A, Vec4};
+
 use super::{Rect, WinVertex};
 use crate::abi::gl::{GL_LEQUAL, GL_LESS};
 use crate::framebuffer::{DEPTH_FAR, DEPTH_MAX};
@@ -101,10 +103,28 @@ impl Segment {
 /// Calls `emit(x, y)` for every fragment of the unit-width segment a→b
 /// whose major-axis coordinate is within `limit` (inclusive), in the order
 /// of that coordinate.
-pub fn diamond_exit(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, mut emit: impl FnMut(i64, i64)) {
+pub fn diamond_exit(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, emit: impl FnMut(i64, i64)) {
+    diamond_exit_snapped(a, b, None, limit, emit);
+}
+
+/// [`diamond_exit`], given the ends already snapped (`units`: a_x, a_y,
+/// b_x, b_y in 1/256 pixel, as [`Walk::new`] snaps them) when the caller
+/// knows them and they are in the incremental walk's range
+/// ([`in_incremental_range`]).
+#[inline(always)]
+fn diamond_exit_snapped(
+    a: (f32, f32),
+    b: (f32, f32),
+    units: Option<[i64; 4]>,
+    limit: Option<(i64, i64)>,
+    mut emit: impl FnMut(i64, i64),
+) {
     // One call of `emit` for both walks, so that it is inlined.
     let mut listed = Vec::new().into_iter();
-    let mut incremental = Walk::new(a, b, limit);
+    let mut incremental = match units {
+        Some(u) => Some(Walk::from_units(u, limit)),
+        None => Walk::new(a, b, limit),
+    };
     if incremental.is_none() {
         let mut v = Vec::new();
         walk(a, b, limit, true, |x, y| v.push((x, y)));
@@ -123,6 +143,14 @@ pub fn diamond_exit(a: (f32, f32), b: (f32, f32), limit: Option<(i64, i64)>, mut
 /// the guard band) take the incremental walk: every product it forms then
 /// fits in i64.
 const INCREMENTAL_UNITS: f64 = (1u64 << 29) as f64;
+
+/// Whether the window coordinate `v` is within the incremental walk's
+/// range: |256·v| < 2^29 (exact in f32: a power of two), the test
+/// [`Walk::new`] makes. False for NaN and ±∞.
+#[inline(always)]
+fn in_incremental_range(v: f32) -> bool {
+    v.abs() < (1u32 << 21) as f32
+}
 
 /// The pixel whose open diamond holds the snapped end (x, y) (1/256 pixel)
 /// moved by −(ε, ε²), if one does. It can only be the pixel whose square
@@ -170,7 +198,7 @@ struct Walk {
     r_step: i64,
     span: i64,
     /// The perturbation P, and whether it is below a fine unit.
-    p: i128,
+    p: i64,
     small: bool,
     /// The first end's pixel when its column is not crossed.
     first_alone: Option<(i64, i64)>,
@@ -190,7 +218,14 @@ impl Walk {
         // To nearest, ties to even, as the exact test snaps: adding and
         // taking away 1.5·2^52 rounds a value this small to an integer.
         const ROUND: f64 = 6_755_399_441_055_744.0;
-        let [ax, ay, bx, by] = scaled.map(|v| ((v + ROUND) - ROUND) as i64);
+        Some(Walk::from_units(scaled.map(|v| ((v + ROUND) - ROUND) as i64), limit))
+    }
+
+    /// The walk of the segment whose ends snapped to `[ax, ay, bx, by]`
+    /// (1/256 pixel), each of magnitude below 2^29.
+    #[inline(always)]
+    fn from_units([ax, ay, bx, by]: [i64; 4], limit: Option<(i64, i64)>) -> Walk {
+        debug_assert!([ax, ay, bx, by].iter().all(|u| u.abs() <= 1 << 29));
         let x_major = (bx - ax).abs() >= (by - ay).abs();
         let (first_end, last_end) = (end_pixel(ax, ay), end_pixel(bx, by));
         // Major and minor axes: coordinates, and the perturbation in fine
@@ -236,8 +271,9 @@ impl Walk {
         // −1, 0 or 1 (only for d_n = d_m) and a remainder.
         let q_step = if dn == dm { 1 } else { i64::from(dn < 0).wrapping_neg() };
         let r_step = 256 * dn - q_step * span;
-        let p = i128::from(dn) * i128::from(pm) - i128::from(dm) * i128::from(pn);
-        Some(Walk {
+        // |d| < 2^30 and p_m, p_n ≤ 2^16: within i64.
+        let p = dn * pm - dm * pn;
+        Walk {
             x_major,
             k,
             end,
@@ -251,10 +287,10 @@ impl Walk {
             p,
             // |P| below one fine unit's 2^32 steps moves the crossing only
             // when it is exactly on a row boundary (r = 0).
-            small: p.abs() < FINE,
+            small: i128::from(p).abs() < FINE,
             first_alone,
             last_end,
-        })
+        }
     }
 
     /// The next fragment, in the order of the major coordinate.
@@ -270,7 +306,7 @@ impl Walk {
                 let row = if self.small && self.r != 0 {
                     Some(self.q)
                 } else {
-                    crossing_row(self.q, self.r, self.p, self.span)
+                    crossing_row(self.q, self.r, i128::from(self.p), self.span)
                 };
                 self.q += self.q_step;
                 self.r += self.r_step;
@@ -546,9 +582,9 @@ pub fn draw(
 ) {
     if width <= 1
         && stipple.is_none()
-        && let Some(plot) = Plot::new(frag, targets)
+        && let Some(plot) = Plot::new(frag)
     {
-        aliased(a, b, flat, secondary, clip, plot, targets);
+        aliased(&End::of(a), &End::of(b), None, flat, secondary, clip, plot, targets);
         return;
     }
     general(a, b, width, flat, secondary, clip, frag, span_fn(), targets, stipple);
@@ -686,22 +722,24 @@ fn general(
 /// colour buffer; depth test off, `GL_LESS` or `GL_LEQUAL`): chosen once per
 /// line, so each fragment is a scalar test and store instead of a span call.
 #[derive(Clone, Copy)]
-struct Plot {
+pub struct Plot {
     /// The depth function, `None` when depth is neither read nor written.
     depth: Option<(bool, bool)>, // (less-or-equal, write)
     mask: u32,
 }
 
 impl Plot {
-    fn new(frag: &FragmentSetup, targets: &Targets<'_>) -> Option<Plot> {
+    /// `None` when `frag` is not the common state. (Its targets are then
+    /// one colour buffer: only `FrontAndBack` gives a second.)
+    #[inline(always)]
+    pub fn new(frag: &FragmentSetup) -> Option<Plot> {
         let simple = frag.texture.is_none()
             && frag.ops.is_none()
             && frag.stencil.is_none()
             && frag.logic_op.is_none()
             && frag.stipple.is_none()
             && frag.samples.is_none()
-            && frag.targets != DrawTargets::FrontAndBack
-            && targets.color2.is_none();
+            && frag.targets != DrawTargets::FrontAndBack;
         if !simple {
             return None;
         }
@@ -724,6 +762,7 @@ impl Plot {
     /// under the mask.
     #[inline(always)]
     fn put(self, t: &mut Targets<'_>, x: usize, y: usize, z: f32, color: impl FnOnce() -> u32) {
+        debug_assert!(t.color2.is_none());
         let i = (y - t.y0) * t.width + x;
         if let Some((or_equal, write)) = self.depth {
             // The span functions' max/min: NaN becomes 0.
@@ -757,14 +796,109 @@ fn channel_byte(v: f32) -> u32 {
     ((v + TWO23) - TWO23) as u32
 }
 
+/// What the aliased walk reads of a segment's end: its window position,
+/// depth (in depth-buffer units) and 1/w, and the colours of the face drawn.
+#[derive(Clone, Copy, Debug)]
+pub struct End {
+    pub x: f32,
+    pub y: f32,
+    pub z: f32,
+    pub inv_w: f32,
+    pub color: Vec4,
+    pub secondary: Vec4,
+}
+
+impl End {
+    #[inline(always)]
+    fn of(w: &WinVertex) -> End {
+        End {
+            x: w.x,
+            y: w.y,
+            z: w.z,
+            inv_w: w.inv_w,
+            color: w.color,
+            secondary: w.secondary,
+        }
+    }
+}
+
+/// A width-1, unstippled segment in the common state (`plot`) between two
+/// vertices that needed no clipping: the fragments [`draw`] gives for their
+/// window vertices, the walk starting from the ends as the transform stage
+/// snapped them (`snap`, 1/256 pixel: what the walk would compute again;
+/// each vertex of a strip or loop is snapped once).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub fn unclipped(
+    a: &End,
+    b: &End,
+    snap: [[i32; 2]; 2],
+    flat: Option<u32>,
+    secondary: bool,
+    clip: &Rect,
+    plot: Plot,
+    targets: &mut Targets<'_>,
+) {
+    // Within the incremental walk's range the snapped ends are the walk's
+    // own (the transform stage rounds 256·v, exact in f32, to nearest, ties
+    // to even, as the walk does); beyond it the walk decides for itself.
+    let in_range = [a.x, a.y, b.x, b.y].into_iter().all(in_incremental_range);
+    let units = in_range.then(|| {
+        let [[ax, ay], [bx, by]] = snap;
+        [ax, ay, bx, by].map(i64::from)
+    });
+    aliased(a, b, units, flat, secondary, clip, plot, targets);
+}
+
 /// A width-1, unstippled, non-smooth segment in the common state: the
 /// per-line constants computed once, each fragment evaluated from its
 /// parameter t exactly as the general path does (so the bytes are the same).
+/// `units`: the ends snapped, when the caller has them (see
+/// [`diamond_exit_snapped`]).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
 fn aliased(
-    a: &WinVertex,
-    b: &WinVertex,
+    a: &End,
+    b: &End,
+    units: Option<[i64; 4]>,
     flat: Option<u32>,
     secondary: bool,
+    clip: &Rect,
+    plot: Plot,
+    targets: &mut Targets<'_>,
+) {
+    let len2 = {
+        let (dx, dy) = (b.x - a.x, b.y - a.y);
+        dx * dx + dy * dy
+    };
+    let quick = if flat.is_none() {
+        unchanging_color(a, b, secondary, len2)
+    } else {
+        None
+    };
+    // Most lines need no test of each fragment against the clip rectangle.
+    let inside = within((a.x, a.y), (b.x, b.y), clip);
+    // The commonest line (a wire frame's): one colour, every fragment
+    // inside, the ends snapped already.
+    if let (Some(color), Some(units), true) = (flat.or(quick), units, inside) {
+        one_color_inside(a, b, units, color, plot, targets);
+        return;
+    }
+    any_aliased(a, b, units, flat, quick, secondary, inside, clip, plot, targets);
+}
+
+/// [`aliased`] for any line: `quick` is its unchanging colour, `inside`
+/// whether every fragment is inside `clip`.
+#[allow(clippy::too_many_arguments)]
+#[inline(never)]
+fn any_aliased(
+    a: &End,
+    b: &End,
+    units: Option<[i64; 4]>,
+    flat: Option<u32>,
+    quick: Option<u32>,
+    secondary: bool,
+    inside: bool,
     clip: &Rect,
     plot: Plot,
     targets: &mut Targets<'_>,
@@ -778,11 +912,6 @@ fn aliased(
     // a branch per channel).
     let mut ca = [0.0f32; 7];
     let mut cd = [0.0f32; 7];
-    let quick = if flat.is_none() {
-        unchanging_color(a, b, secondary, len2)
-    } else {
-        None
-    };
     if flat.is_none() && quick.is_none() {
         let (color_a, color_b) = (a.color.to_array(), b.color.to_array());
         let (secondary_a, secondary_b) = (a.secondary.to_array(), b.secondary.to_array());
@@ -816,19 +945,13 @@ fn aliased(
         let unchanging = qa > 0.0 && dq == 0.0 && len2.is_finite() && cd.iter().all(|&d| d == 0.0);
         unchanging.then(|| smooth_color(0.0))
     });
-    // Most lines need no test of each fragment against the clip rectangle
-    // (a test of a flag instead: one walk, so that `emit` is inlined).
-    let inside = within((a.x, a.y), (b.x, b.y), clip);
+    // The clip test is a test of a flag for a line inside: one walk, so
+    // that `emit` is inlined.
     let emit = |px: i64, py: i64| {
         if !inside && !clip.contains(px, py) {
             return;
         }
-        // The fragment's parameter along the segment (spec eq. 3.1).
-        let t = if len2 > 0.0 {
-            (((px as f32 + 0.5 - a.x) * dx + (py as f32 + 0.5 - a.y) * dy) / len2).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
+        let t = parameter(a, (dx, dy), len2, px, py);
         let z = za + dz * t;
         let color = || match constant {
             Some(c) => c,
@@ -839,7 +962,34 @@ fn aliased(
     // A line within the rectangle needs no limit: its fragments are all
     // inside.
     let limit = (!inside).then(|| clip_limit((a.x, a.y), (b.x, b.y), clip, 1));
-    diamond_exit((a.x, a.y), (b.x, b.y), limit, emit);
+    diamond_exit_snapped((a.x, a.y), (b.x, b.y), units, limit, emit);
+}
+
+/// The fragment's parameter t along the segment from `a` (spec eq. 3.1),
+/// `d` = b − a, `len2` = |d|².
+#[inline(always)]
+fn parameter(a: &End, (dx, dy): (f32, f32), len2: f32, px: i64, py: i64) -> f32 {
+    if len2 > 0.0 {
+        (((px as f32 + 0.5 - a.x) * dx + (py as f32 + 0.5 - a.y) * dy) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    }
+}
+
+/// [`aliased`] for a line of one colour whose fragments are all inside the
+/// clip rectangle, its ends snapped (`units`): the same walk, parameters
+/// and depths, with no clip test, no colour to work out and no other walk
+/// to fall back on (a loop whose state stays in registers).
+#[inline(never)]
+fn one_color_inside(a: &End, b: &End, units: [i64; 4], color: u32, plot: Plot, targets: &mut Targets<'_>) {
+    let (dx, dy) = (b.x - a.x, b.y - a.y);
+    let len2 = dx * dx + dy * dy;
+    let (za, dz) = (a.z, b.z - a.z);
+    let mut walk = Walk::from_units(units, None);
+    while let Some((px, py)) = walk.next() {
+        let t = parameter(a, (dx, dy), len2, px, py);
+        plot.put(targets, px as usize, py as usize, za + dz * t, || color);
+    }
 }
 
 /// The one colour of a smooth line whose ends have the same colours and
@@ -849,7 +999,7 @@ fn aliased(
 /// from c·255/w / (1/w) at most in the sign of a zero (a byte 0 either
 /// way). `None` sends the line the longer way.
 #[inline(always)]
-fn unchanging_color(a: &WinVertex, b: &WinVertex, secondary: bool, len2: f32) -> Option<u32> {
+fn unchanging_color(a: &End, b: &End, secondary: bool, len2: f32) -> Option<u32> {
     let q = a.inv_w;
     if !(q > 0.0 && q == b.inv_w && a.color == b.color && a.secondary == b.secondary && len2.is_finite()) {
         return None;
@@ -858,19 +1008,30 @@ fn unchanging_color(a: &WinVertex, b: &WinVertex, secondary: bool, len2: f32) ->
     // secondary colour's changes to be zero too, used or not.
     let primary = a.color * 255.0 * q;
     let added = a.secondary * 255.0 * q;
-    if !(primary.is_finite() && added.truncate().is_finite()) {
+    // (The fourth secondary channel's is not required finite.)
+    let added_finite = added.is_finite_mask() | BVec4A::new(false, false, false, true);
+    if !(primary.is_finite() && added_finite.all()) {
         return None;
     }
-    let (primary, added) = ((primary / q).to_array(), (added / q).to_array());
-    let mut out = 0;
-    for k in 0..4 {
-        let mut v = primary[k];
-        if secondary && k < 3 {
-            v += added[k];
-        }
-        out |= channel_byte(v) << (8 * k);
+    let mut v = primary / q;
+    if secondary {
+        // The fourth channel adds nothing (+0 turns a −0 into a 0: the
+        // byte is 0 either way).
+        v += Vec4::select(BVec4A::new(true, true, true, false), added / q, Vec4::ZERO);
     }
-    Some(out)
+    Some(channel_bytes(v))
+}
+
+/// [`channel_byte`] of each channel, packed (channel k in byte k), in
+/// vector operations: `max` and `min` with the operands in this order give
+/// the comparisons' results (NaN to 0), and at v + 2^23 (v ≤ 255) the low
+/// byte of the float's bits is v rounded to nearest, ties to even.
+#[inline(always)]
+fn channel_bytes(v: Vec4) -> u32 {
+    const TWO23: f32 = 8_388_608.0;
+    let v = v.max(Vec4::ZERO).min(Vec4::splat(255.0)) + Vec4::splat(TWO23);
+    let [r, g, b, a] = v.to_array().map(|c| c.to_bits() & 0xff);
+    r | g << 8 | b << 16 | a << 24
 }
 
 /// Whether every fragment of the segment a→b is inside `clip`: each is
@@ -879,8 +1040,11 @@ fn unchanging_color(a: &WinVertex, b: &WinVertex, secondary: bool, len2: f32) ->
 /// every edge keep them in. False for ends not finite.
 #[inline(always)]
 fn within(a: (f32, f32), b: (f32, f32), clip: &Rect) -> bool {
-    let (x0, x1) = (clip.x0 as f32 + 2.0, clip.x1 as f32 - 2.0);
-    let (y0, y1) = (clip.y0 as f32 + 2.0, clip.y1 as f32 - 2.0);
+    // (Through i64, converted without the unsigned fix-up: the same value
+    // for a rectangle of a buffer, at most MAX_DIMENSION wide.)
+    let f = |v: usize| v as i64 as f32;
+    let (x0, x1) = (f(clip.x0) + 2.0, f(clip.x1) - 2.0);
+    let (y0, y1) = (f(clip.y0) + 2.0, f(clip.y1) - 2.0);
     let inside = |p: (f32, f32)| x0 <= p.0 && p.0 < x1 && y0 <= p.1 && p.1 < y1;
     inside(a) && inside(b)
 }
@@ -889,10 +1053,19 @@ fn within(a: (f32, f32), b: (f32, f32), clip: &Rect) -> bool {
 mod tests {
     use super::*;
 
-    /// A width-1 segment drawn by `draw` and by `general` into `w`×`h`
-    /// planes that start with the same colour and depths: both pictures.
+    /// The snapped position the transform stage gives an unclipped
+    /// vertex (`WindowPos::snap`).
+    fn transform_snap(w: &WinVertex) -> [i32; 2] {
+        use crate::pipeline::snap::snap_coordinate;
+        [snap_coordinate(w.x) as i32, snap_coordinate(w.y) as i32]
+    }
+
+    /// A width-1 segment drawn by `draw`, by `general` and (in the common
+    /// state) by `unclipped` from the ends' snapped positions, into `w`×`h`
+    /// planes that start with the same colour and depths: the three
+    /// pictures.
     #[allow(clippy::too_many_arguments)]
-    fn drawn_both_ways(
+    fn drawn_three_ways(
         a: &WinVertex,
         b: &WinVertex,
         flat: Option<u32>,
@@ -901,8 +1074,8 @@ mod tests {
         frag: &FragmentSetup,
         span_fn: SpanFn,
         (w, h): (usize, usize),
-    ) -> [(Vec<u32>, Vec<f32>); 2] {
-        [true, false].map(|fast| {
+    ) -> [(Vec<u32>, Vec<f32>); 3] {
+        [0, 1, 2].map(|way| {
             let mut color = vec![0x1234_5678u32; w * h];
             let mut depth: Vec<f32> = (0..w * h).map(|i| (i * 7919 % 16_777_216) as f32).collect();
             let mut t = Targets {
@@ -913,10 +1086,13 @@ mod tests {
                 depth: &mut depth,
                 stencil: &mut [],
             };
-            if fast {
-                draw(a, b, 1, flat, secondary, clip, frag, || span_fn, &mut t, None);
-            } else {
-                general(a, b, 1, flat, secondary, clip, frag, span_fn, &mut t, None);
+            match (way, Plot::new(frag)) {
+                (1, _) => general(a, b, 1, flat, secondary, clip, frag, span_fn, &mut t, None),
+                (2, Some(plot)) => {
+                    let snap = [transform_snap(a), transform_snap(b)];
+                    unclipped(&End::of(a), &End::of(b), snap, flat, secondary, clip, plot, &mut t);
+                }
+                _ => draw(a, b, 1, flat, secondary, clip, frag, || span_fn, &mut t, None),
             }
             (color, depth)
         })
@@ -1223,8 +1399,8 @@ mod tests {
                 SpanInterpolation::Linear
             };
             let span_fn = select_span_fn(&frag, shading, secondary);
-            let out = drawn_both_ways(&a, &b, flat, secondary, &clip, &frag, span_fn, (w, h));
-            assert!(out[0] == out[1], "case {case}");
+            let out = drawn_three_ways(&a, &b, flat, secondary, &clip, &frag, span_fn, (w, h));
+            assert!(out[0] == out[1] && out[0] == out[2], "case {case}");
             drawn += usize::from(out[0].0.iter().any(|&c| c != 0x1234_5678));
         }
         // Many segments reach the clip rectangle and pass the depth test.
@@ -1264,6 +1440,82 @@ mod tests {
         assert!(!within((10.0, 10.0), (10.0, f32::INFINITY), &clip));
         assert!(!within((4.9, 10.0), (10.0, 10.0), &clip));
         assert!(within((5.0, 7.0), (34.9, 26.9), &clip));
+    }
+
+    #[test]
+    fn unclipped_segments_walk_from_the_transform_stages_snap() {
+        // The incremental walk's random segments (ends on the 1/256 grid,
+        // centres and corners, short and window-crossing, far out) and
+        // ends at and beyond its range, where the snapped positions are
+        // not used: `unclipped` from the snapped ends writes what `draw`
+        // writes, depth test on.
+        use crate::pipeline::fragment::{DepthTest, SpanInterpolation, select_span_fn};
+        use crate::pipeline::varyings::TexCoords;
+        let tex = TexCoords::default();
+        let (w, h) = (70usize, 60usize);
+        let clip = Rect {
+            x0: 0,
+            y0: 0,
+            x1: w,
+            y1: h,
+        };
+        let frag = FragmentSetup {
+            depth: Some(DepthTest {
+                func: GL_LESS,
+                write: true,
+                range: [0, DEPTH_MAX],
+            }),
+            ..FragmentSetup::plain()
+        };
+        let plot = Plot::new(&frag).expect("the common state");
+        let span_fn = select_span_fn(&frag, SpanInterpolation::Linear, false);
+        let edge = (1u32 << 21) as f32;
+        let mut segments: Vec<_> = random_segments(6000).into_iter().map(|(a, b, _)| (a, b)).collect();
+        segments.extend([
+            ((-3e6, 30.5), (3e6, 31.5)),
+            ((20.25, -3e6), (21.75, 3e6)),
+            ((edge, 10.0), (-5.0, 20.0)),
+            ((-5.0, 20.0), (edge - 0.5, 10.0)),
+            ((30.0, 40.0), (30.0, -edge)),
+        ]);
+        let (mut drawn, mut beyond) = (0, 0);
+        for (i, (a, b)) in segments.into_iter().enumerate() {
+            let vertex = |(x, y): (f32, f32), z: f32| WinVertex {
+                x,
+                y,
+                z,
+                inv_w: 1.0,
+                color: Vec4::new(0.9, 0.9, 0.9, 1.0),
+                secondary: Vec4::ZERO,
+                eye: Default::default(),
+                fog: 0.0,
+                tex: &tex,
+            };
+            let (va, vb) = (vertex(a, (i * 7919 % 16_000_000) as f32), vertex(b, 1000.0));
+            beyond += usize::from(![a.0, a.1, b.0, b.1].into_iter().all(in_incremental_range));
+            let [by_draw, by_snap] = [false, true].map(|quick| {
+                let mut color = vec![0u32; w * h];
+                let mut depth: Vec<f32> = (0..w * h).map(|k| (k * 104_729 % 16_777_216) as f32).collect();
+                let mut t = Targets {
+                    width: w,
+                    y0: 0,
+                    color: &mut color,
+                    color2: None,
+                    depth: &mut depth,
+                    stencil: &mut [],
+                };
+                if quick {
+                    let snap = [transform_snap(&va), transform_snap(&vb)];
+                    unclipped(&End::of(&va), &End::of(&vb), snap, None, false, &clip, plot, &mut t);
+                } else {
+                    draw(&va, &vb, 1, None, false, &clip, &frag, || span_fn, &mut t, None);
+                }
+                (color, depth)
+            });
+            assert!(by_draw == by_snap, "{a:?} -> {b:?}");
+            drawn += usize::from(by_draw.0.iter().any(|&c| c != 0));
+        }
+        assert!(drawn > 2000 && beyond >= 4, "{drawn} drew, {beyond} beyond the range");
     }
 
     #[test]
@@ -1338,8 +1590,8 @@ mod tests {
             }
             let secondary = case % 3 == 1;
             let span_fn = select_span_fn(&frag, SpanInterpolation::Linear, secondary);
-            let out = drawn_both_ways(&a, &b, None, secondary, &clip, &frag, span_fn, (w, h));
-            assert!(out[0] == out[1], "case {case}");
+            let out = drawn_three_ways(&a, &b, None, secondary, &clip, &frag, span_fn, (w, h));
+            assert!(out[0] == out[1] && out[0] == out[2], "case {case}");
             drawn += usize::from(out[0].0.iter().any(|&c| c != 0x1234_5678));
             unclipped += usize::from(within((a.x, a.y), (b.x, b.y), &clip));
         }

@@ -391,17 +391,19 @@ impl RasterSetup {
     /// `cache` keeps what their fills share (made for this setup alone).
     #[inline(always)]
     pub fn draw_with(&self, prim: &Primitive<'_>, fb: &mut Framebuffer, scene: &mut Scene, cache: &mut FillCache) {
-        sink::send(
-            prim,
-            self,
-            &mut Rasterizer {
-                fb,
-                scene,
-                snapped: None,
-                counter_clockwise: false,
-                cache,
-            },
-        );
+        let mut r = Rasterizer {
+            fb,
+            scene,
+            snapped: None,
+            counter_clockwise: false,
+            cache,
+        };
+        if let Primitive::Line { v, flat, restart } = prim
+            && r.unclipped_line(self, *v, flat, *restart)
+        {
+            return;
+        }
+        sink::send(prim, self, &mut r);
     }
 
     /// Whether an unclipped triangle's fill may take the short way
@@ -635,6 +637,65 @@ pub struct Rasterizer<'a> {
 }
 
 impl Rasterizer<'_> {
+    /// A segment of a line primitive (`restart`: of `GL_LINES`) whose ends
+    /// need no clipping (inside the view volume, no user clip plane or
+    /// depth clamping, each `window.inside`) in the common state (width 1,
+    /// no stipple or smoothing, a plain fragment state, [`line::Plot`]),
+    /// walked from the positions the transform stage mapped and snapped,
+    /// without making window vertices, as `sink::send` and [`Sink::line`]
+    /// would draw it (clipped by the framebuffer, the front colours, the
+    /// flat colour of `flat`); false, with nothing done, when it must take
+    /// that way. Not for the scalar front end's test hook (see
+    /// [`FillCache::new`]).
+    #[inline(always)]
+    fn unclipped_line(&mut self, setup: &RasterSetup, [a, b]: [&Vertex; 2], flat: &Vertex, restart: bool) -> bool {
+        if setup.line_width > 1 || setup.line_stipple.is_some() || setup.line_smooth.is_some() {
+            return false;
+        }
+        if !(a.window.inside && b.window.inside && sink::line_inside(a, b, setup)) {
+            return false;
+        }
+        let Some(plot) = line::Plot::new(&setup.fragment) else {
+            return false;
+        };
+        if !self.cache.quick_allowed() {
+            return false;
+        }
+        if restart {
+            self.restart_stipple();
+        }
+        // As `line`: flushed only when there is something to shade first.
+        if !self.scene.is_empty() {
+            self.scene.flush(self.fb);
+        }
+        let end = |v: &Vertex| {
+            let p = &v.window;
+            debug_assert_eq!(setup.viewport.map(v.clip), (p.x, p.y, p.z, p.inv_w));
+            line::End {
+                x: p.x,
+                y: p.y,
+                z: p.z,
+                inv_w: p.inv_w,
+                color: v.color[0],
+                secondary: v.secondary[0],
+            }
+        };
+        let flat = setup.flat.then(|| setup.flat_color(flat, 0));
+        let mut t = targets(self.fb, setup.fragment.targets);
+        let snap = [a.window.snap, b.window.snap];
+        line::unclipped(
+            &end(a),
+            &end(b),
+            snap,
+            flat,
+            setup.secondary,
+            &setup.buffer_rect,
+            plot,
+            &mut t,
+        );
+        true
+    }
+
     /// [`Sink::unclipped_triangle`] when the state allows it: the triangle
     /// is binned to be set up where it is shaded, with what
     /// `Polygon::send` and [`Sink::fill`] would work out for it (facing
