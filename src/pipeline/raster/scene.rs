@@ -52,7 +52,7 @@ use super::Rect;
 use super::pool;
 use super::triangle::{PendingTriangle, Plane, TriangleSetup};
 use crate::framebuffer::{Framebuffer, Planes};
-use crate::pipeline::fragment::{DrawTargets, FragmentSetup, SpanFn, SpanInterpolation, Targets, select_span_fn};
+use crate::pipeline::fragment::{DrawTargets, FragmentSetup, Span, SpanFn, SpanInterpolation, Targets, select_span_fn};
 
 /// Triangles held before the scene flushes itself.
 pub const MAX_TRIANGLES: usize = 8192;
@@ -1011,15 +1011,10 @@ fn shade_band(job: BandJob<'_>, batch: &Batch, width: usize, double: bool) {
     for clear in clears {
         clear.apply(width, rows.0, front, back, depth);
     }
-    let mut set_up;
-    for &i in list {
-        let tri = if i & PENDING != 0 {
-            // Set up here, by each band it touches (most touch one).
-            set_up = pending[(i & !PENDING) as usize].setup();
-            &set_up
-        } else {
-            &triangles[i as usize]
-        };
+    // One span for the band's triangles without side planes (see
+    // `TriangleSetup::shade_rows_reusing`).
+    let mut plain = Span::default();
+    let mut shade = |tri: &TriangleSetup| {
         let frag = &fragments[tri.fragment as usize];
         let (color, color2): (&mut [u32], Option<&mut [u32]>) = match frag.targets {
             DrawTargets::Back if double => (&mut *back, None),
@@ -1034,7 +1029,16 @@ fn shade_band(job: BandJob<'_>, batch: &Batch, width: usize, double: bool) {
             depth: &mut *depth,
             stencil: &mut *stencil,
         };
-        tri.shade_rows(rows.0 as i32, rows.1 as i32, &mut t, frag, side_planes);
+        tri.shade_rows_reusing(&mut plain, rows.0 as i32, rows.1 as i32, &mut t, frag, side_planes);
+    };
+    for &i in list {
+        if i & PENDING != 0 {
+            // Set up here, by each band it touches (most touch one), and
+            // shaded from where it was made (not copied).
+            shade(&pending[(i & !PENDING) as usize].setup());
+        } else {
+            shade(&triangles[i as usize]);
+        }
     }
 }
 

@@ -15,7 +15,7 @@
 //! (see `scene`) and shaded band by band; a [`PendingTriangle`] is binned
 //! with only its [`Bounds`], and set up by the thread that shades it.
 
-use glam::Vec4;
+use wide::f32x8;
 
 use super::{Rect, WinVertex};
 use crate::pipeline::fragment::{FragmentSetup, Lerp, Span, SpanFn, SpanInterpolation, Targets};
@@ -45,6 +45,76 @@ pub struct Plane {
     base: f32,
     dx: f32,
     dy: f32,
+}
+
+/// The inline planes side by side, a lane each: depth ([`Z`]), 1/w ([`Q`])
+/// and the four colour channels (from [`COLOR`]; the last two lanes are
+/// unused). The set-up and each row work on all of them at once, with the
+/// same IEEE operations in the same order for every lane as [`Plane`]'s
+/// one at a time, so each value is the one a plane of its own would hold.
+#[derive(Clone, Copy, Debug, Default)]
+struct InlinePlanes {
+    base: [f32; 8],
+    dx: [f32; 8],
+    dy: [f32; 8],
+}
+
+const Z: usize = 0;
+const Q: usize = 1;
+const COLOR: usize = 2;
+
+/// What a triangle's planes are made from: its snapped positions relative
+/// to the reference pixel (so values stay small and exact in f32), and the
+/// reciprocal of its exact snapped area, which scales every plane.
+#[derive(Clone, Copy)]
+struct PlaneFrame {
+    e1: (f32, f32),
+    e2: (f32, f32),
+    inv_det: f32,
+    /// The reference pixel's centre relative to the first vertex.
+    c: (f32, f32),
+}
+
+impl PlaneFrame {
+    #[inline(always)]
+    fn new(p: &[(i64, i64); 3], area: i64, rx: i64, ry: i64) -> PlaneFrame {
+        let inv_one = 1.0 / ONE as f32;
+        let rel = |c: (i64, i64)| ((c.0 - rx * ONE) as f32 * inv_one, (c.1 - ry * ONE) as f32 * inv_one);
+        let (p0, p1, p2) = (rel(p[0]), rel(p[1]), rel(p[2]));
+        PlaneFrame {
+            e1: (p1.0 - p0.0, p1.1 - p0.1),
+            e2: (p2.0 - p0.0, p2.1 - p0.1),
+            inv_det: (ONE * ONE) as f32 / area as f32,
+            c: (0.5 - p0.0, 0.5 - p0.1),
+        }
+    }
+
+    /// The plane through values `a0`, `a1`, `a2` at the vertices.
+    #[inline(always)]
+    fn plane(&self, a0: f32, a1: f32, a2: f32) -> Plane {
+        let ((e1x, e1y), (e2x, e2y), (cx, cy)) = (self.e1, self.e2, self.c);
+        let (d1, d2) = (a1 - a0, a2 - a0);
+        let dx = (d1 * e2y - d2 * e1y) * self.inv_det;
+        let dy = (d2 * e1x - d1 * e2x) * self.inv_det;
+        // The value at the reference pixel's centre.
+        Plane {
+            base: a0 + dx * cx + dy * cy,
+            dx,
+            dy,
+        }
+    }
+
+    /// [`Self::plane`] of eight values at once, a lane each: (base, dx, dy).
+    #[inline(always)]
+    fn planes(&self, a0: f32x8, a1: f32x8, a2: f32x8) -> (f32x8, f32x8, f32x8) {
+        let splat = f32x8::splat;
+        let ((e1x, e1y), (e2x, e2y), (cx, cy)) = (self.e1, self.e2, self.c);
+        let (d1, d2) = (a1 - a0, a2 - a0);
+        let inv_det = splat(self.inv_det);
+        let dx = (d1 * splat(e2y) - d2 * splat(e1y)) * inv_det;
+        let dy = (d2 * splat(e1x) - d1 * splat(e2x)) * inv_det;
+        (a0 + dx * splat(cx) + dy * splat(cy), dx, dy)
+    }
 }
 
 /// The edge from `a` to `b` of a counter-clockwise triangle, in fixed point.
@@ -151,9 +221,9 @@ pub struct TriangleSetup {
     /// The reference pixel of the planes.
     rx: i32,
     ry: i32,
-    z: Plane,
-    q: Plane,
-    color: [Plane; 4],
+    /// Depth, 1/w and colour (1/w and colour all zero when flat; 1/w the
+    /// constant 1 when linear).
+    planes: InlinePlanes,
     /// Where this triangle's planes start in the side list: the secondary
     /// colour's three (with `has_secondary`), then the 1/w plane and the fog
     /// coordinate's (with `fog`), then s/w, t/w, q/w and r/w per textured
@@ -162,7 +232,6 @@ pub struct TriangleSetup {
     tex_units: u8,
     fog: bool,
     has_secondary: bool,
-    shading: SpanInterpolation,
     flat: u32,
     span_fn: SpanFn,
     /// The fragment state, by index into the scene's list.
@@ -335,27 +404,19 @@ impl PendingTriangle {
     }
 
     /// The set-up `TriangleSetup::new` gives this triangle.
-    #[inline]
+    #[inline(always)]
     pub fn setup(&self) -> TriangleSetup {
-        let win = std::array::from_fn::<_, 3, _>(|i| WinVertex {
-            z: self.z[i],
-            inv_w: self.inv_w[i],
-            color: Vec4::from_array(self.color[i]),
-            ..WinVertex::default()
-        });
         let p = self.p.map(|[x, y]| (i64::from(x), i64::from(y)));
-        TriangleSetup::within(
-            [&win[0], &win[1], &win[2]],
+        TriangleSetup::plain(
+            self.z,
+            self.inv_w,
+            self.color,
             p,
             self.bounds(),
             self.shading,
-            false,
             self.flat,
             self.span_fn,
             self.fragment,
-            false,
-            None,
-            &mut Vec::new(),
         )
     }
 }
@@ -410,64 +471,29 @@ impl TriangleSetup {
         textures: Option<&[TextureStage]>,
         side: &mut Vec<Plane>,
     ) -> TriangleSetup {
-        let Bounds { area, rows, cols } = bounds;
-        let (px_lo, py_lo) = (i64::from(cols.0), i64::from(rows.0));
-        // Counter-clockwise order for the edge functions.
-        let q = if area > 0 {
-            [p[0], p[1], p[2]]
-        } else {
-            [p[0], p[2], p[1]]
-        };
-        let edges = [Edge::new(q[0], q[1]), Edge::new(q[1], q[2]), Edge::new(q[2], q[0])];
-
-        // Attribute planes from the snapped positions, relative to the
-        // reference pixel (so values stay small and exact in f32).
-        let (rx, ry) = (px_lo, py_lo);
-        let inv_one = 1.0 / ONE as f32;
-        let rel = |c: (i64, i64)| ((c.0 - rx * ONE) as f32 * inv_one, (c.1 - ry * ONE) as f32 * inv_one);
-        let (p0, p1, p2) = (rel(p[0]), rel(p[1]), rel(p[2]));
-        let (e1x, e1y) = (p1.0 - p0.0, p1.1 - p0.1);
-        let (e2x, e2y) = (p2.0 - p0.0, p2.1 - p0.1);
-        // The snapped area is exact; its reciprocal scales every plane.
-        let inv_det = (ONE * ONE) as f32 / area as f32;
-        let (cx, cy) = (0.5 - p0.0, 0.5 - p0.1);
-        let plane = |a0: f32, a1: f32, a2: f32| -> Plane {
-            let (d1, d2) = (a1 - a0, a2 - a0);
-            let dx = (d1 * e2y - d2 * e1y) * inv_det;
-            let dy = (d2 * e1x - d1 * e2x) * inv_det;
-            // The value at the reference pixel's centre.
-            Plane {
-                base: a0 + dx * cx + dy * cy,
-                dx,
-                dy,
-            }
-        };
+        let (mut tri, frame) = Self::plain_in_frame(
+            v.map(|w| w.z),
+            v.map(|w| w.inv_w),
+            v.map(|w| w.color.to_array()),
+            p,
+            bounds,
+            shading,
+            flat,
+            span_fn,
+            fragment,
+        );
+        let plane = |a0: f32, a1: f32, a2: f32| frame.plane(a0, a1, a2);
         let (w0, w1, w2) = (v[0], v[1], v[2]);
-        let start = side.len() as u32;
-        let (mut q_plane, mut color) = (Plane::default(), [Plane::default(); 4]);
-        if shading != SpanInterpolation::Flat {
+        tri.side = side.len() as u32;
+        let smooth = shading != SpanInterpolation::Flat;
+        if smooth && has_secondary {
             let (q0, q1, q2) = if shading == SpanInterpolation::Perspective {
                 (w0.inv_w, w1.inv_w, w2.inv_w)
             } else {
                 (1.0, 1.0, 1.0)
             };
-            // Equal 1/w at the vertices is the constant 1 (what the plane of
-            // three ones is), without the arithmetic.
-            q_plane = if shading == SpanInterpolation::Perspective {
-                plane(q0, q1, q2)
-            } else {
-                Plane {
-                    base: 1.0,
-                    dx: 0.0,
-                    dy: 0.0,
-                }
-            };
             let (s0, s1, s2) = (255.0 * q0, 255.0 * q1, 255.0 * q2);
-            let channel = |k: usize| plane(w0.color[k] * s0, w1.color[k] * s1, w2.color[k] * s2);
-            color = [channel(0), channel(1), channel(2), channel(3)];
-            if has_secondary {
-                side.extend((0..3).map(|k| plane(w0.secondary[k] * s0, w1.secondary[k] * s1, w2.secondary[k] * s2)));
-            }
+            side.extend((0..3).map(|k| plane(w0.secondary[k] * s0, w1.secondary[k] * s1, w2.secondary[k] * s2)));
         }
         if fog {
             // Perspective-correct whatever the shading (a flat triangle's
@@ -479,7 +505,6 @@ impl TriangleSetup {
             };
             side.extend([plane(q0, q1, q2), plane(w0.fog * q0, w1.fog * q1, w2.fog * q2)]);
         }
-        let mut tex_units = 0;
         if let Some(stages) = textures {
             // Always perspective-correct (§3.8: coordinates over w).
             let (q0, q1, q2) = (w0.inv_w, w1.inv_w, w2.inv_w);
@@ -489,26 +514,104 @@ impl TriangleSetup {
                 let at = |k: usize| plane(t0[k] * q0, t1[k] * q1, t2[k] * q2);
                 side.extend([at(0), at(1), at(3), at(2)]);
             }
-            tex_units = stages.len() as u8;
+            tri.tex_units = stages.len() as u8;
         }
-        TriangleSetup {
+        tri.fog = fog;
+        tri.has_secondary = has_secondary && smooth;
+        tri
+    }
+
+    /// The set-up of a triangle without side planes (no secondary colour,
+    /// fog or textures) from its vertices' depths `z`, `inv_w` and colours:
+    /// what [`Self::within`] gives it, made where it is needed (a band's
+    /// [`PendingTriangle::setup`] inlines it: no window vertices, no call).
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn plain(
+        z: [f32; 3],
+        inv_w: [f32; 3],
+        color: [[f32; 4]; 3],
+        p: [(i64, i64); 3],
+        bounds: Bounds,
+        shading: SpanInterpolation,
+        flat: u32,
+        span_fn: SpanFn,
+        fragment: u32,
+    ) -> TriangleSetup {
+        Self::plain_in_frame(z, inv_w, color, p, bounds, shading, flat, span_fn, fragment).0
+    }
+
+    /// [`Self::plain`], with the frame its planes were made in (for the
+    /// side planes of [`Self::within`]).
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn plain_in_frame(
+        z: [f32; 3],
+        inv_w: [f32; 3],
+        color: [[f32; 4]; 3],
+        p: [(i64, i64); 3],
+        bounds: Bounds,
+        shading: SpanInterpolation,
+        flat: u32,
+        span_fn: SpanFn,
+        fragment: u32,
+    ) -> (TriangleSetup, PlaneFrame) {
+        let Bounds { area, rows, cols } = bounds;
+        let (rx, ry) = (i64::from(cols.0), i64::from(rows.0));
+        // Counter-clockwise order for the edge functions.
+        let q = if area > 0 {
+            [p[0], p[1], p[2]]
+        } else {
+            [p[0], p[2], p[1]]
+        };
+        let edges = [Edge::new(q[0], q[1]), Edge::new(q[1], q[2]), Edge::new(q[2], q[0])];
+        let frame = PlaneFrame::new(&p, area, rx, ry);
+        // Flat: only depth is interpolated (the other planes stay zero).
+        let q = if shading == SpanInterpolation::Perspective {
+            inv_w
+        } else {
+            [1.0; 3]
+        };
+        let smooth = shading != SpanInterpolation::Flat;
+        let lanes = |i: usize| -> f32x8 {
+            if !smooth {
+                return f32x8::from([z[i], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+            }
+            let (s, c) = (255.0 * q[i], color[i]);
+            f32x8::from([z[i], q[i], c[0] * s, c[1] * s, c[2] * s, c[3] * s, 0.0, 0.0])
+        };
+        let (base, dx, dy) = frame.planes(lanes(0), lanes(1), lanes(2));
+        let mut planes = InlinePlanes {
+            base: base.to_array(),
+            dx: dx.to_array(),
+            dy: dy.to_array(),
+        };
+        if !smooth {
+            // Zero planes, whatever the signs of the products of zero.
+            for k in Q..8 {
+                (planes.base[k], planes.dx[k], planes.dy[k]) = (0.0, 0.0, 0.0);
+            }
+        } else if shading == SpanInterpolation::Linear {
+            // Equal 1/w at the vertices is the constant 1 (what the plane
+            // of three ones is), without the arithmetic's signs of zero.
+            (planes.base[Q], planes.dx[Q], planes.dy[Q]) = (1.0, 0.0, 0.0);
+        }
+        let tri = TriangleSetup {
             edges,
             rows,
             cols,
             rx: rx as i32,
             ry: ry as i32,
-            z: plane(w0.z, w1.z, w2.z),
-            q: q_plane,
-            color,
-            side: start,
-            tex_units,
-            fog,
-            has_secondary: has_secondary && shading != SpanInterpolation::Flat,
-            shading,
+            planes,
+            side: 0,
+            tex_units: 0,
+            fog: false,
+            has_secondary: false,
             flat,
             span_fn,
             fragment,
-        }
+        };
+        (tri, frame)
     }
 
     /// The pixels of its bounding box within the clip rect: a bound on its
@@ -519,9 +622,55 @@ impl TriangleSetup {
         rows * cols
     }
 
+    /// Whether it has planes in the scene's side list (secondary colour,
+    /// fog or texture coordinates).
+    #[inline]
+    fn has_side_planes(&self) -> bool {
+        self.has_secondary || self.fog || self.tex_units != 0
+    }
+
     /// Shades rows `y0..y1` (clipped to the triangle's own rows).
     /// `side` is the scene's side list of planes.
     pub fn shade_rows(&self, y0: i32, y1: i32, targets: &mut Targets<'_>, fragment: &FragmentSetup, side: &[Plane]) {
+        // One span for every row (it is large): each row sets what it uses.
+        let mut s = Span::default();
+        self.shade_rows_in(&mut s, y0, y1, targets, fragment, side);
+    }
+
+    /// [`Self::shade_rows`] through `plain`, a span kept by the caller from
+    /// triangle to triangle (a band's), which holds the default value in
+    /// every field but those a triangle without side planes sets for each
+    /// row (row, columns, depth, 1/w, colour) and `flat`: such a triangle
+    /// shades through it, leaving it so, and saves making a cleared span
+    /// (a large one) for each. A triangle with side planes makes its own.
+    #[inline]
+    pub fn shade_rows_reusing(
+        &self,
+        plain: &mut Span,
+        y0: i32,
+        y1: i32,
+        targets: &mut Targets<'_>,
+        fragment: &FragmentSetup,
+        side: &[Plane],
+    ) {
+        if self.has_side_planes() {
+            self.shade_rows(y0, y1, targets, fragment, side);
+        } else {
+            self.shade_rows_in(plain, y0, y1, targets, fragment, side);
+        }
+    }
+
+    /// [`Self::shade_rows`] through span `s`, which holds default values
+    /// in the fields this triangle does not set for each row.
+    fn shade_rows_in(
+        &self,
+        s: &mut Span,
+        y0: i32,
+        y1: i32,
+        targets: &mut Targets<'_>,
+        fragment: &FragmentSetup,
+        side: &[Plane],
+    ) {
         let lerp = |pl: &Plane, x: i32, y: i32| Lerp {
             start: pl.base + pl.dx * (x - self.rx) as f32 + pl.dy * (y - self.ry) as f32,
             step: pl.dx,
@@ -538,11 +687,12 @@ impl TriangleSetup {
         let tex = take(4 * usize::from(self.tex_units));
         // Narrow triangles step along their few columns; wide ones divide.
         let narrow = self.cols.1 - self.cols.0 < 8;
-        // One span for every row (it is large): each row sets what it uses.
-        let mut s = Span {
-            flat: self.flat,
-            ..Span::default()
-        };
+        let (base, dx, dy) = (
+            f32x8::from(self.planes.base),
+            f32x8::from(self.planes.dx),
+            f32x8::from(self.planes.dy),
+        );
+        s.flat = self.flat;
         for py in y0.max(self.rows.0)..y1.min(self.rows.1 + 1) {
             let (mut lo, mut hi) = (i64::from(self.cols.0), i64::from(self.cols.1));
             let inside = if narrow {
@@ -557,15 +707,28 @@ impl TriangleSetup {
             }
             let (lo, hi) = (lo as i32, hi as i32);
             (s.y, s.x0, s.x1) = (py as usize, lo as usize, hi as usize + 1);
-            s.z = lerp(&self.z, lo, py);
-            if self.shading != SpanInterpolation::Flat {
-                s.q = lerp(&self.q, lo, py);
-                for k in 0..4 {
-                    s.color[k] = lerp(&self.color[k], lo, py);
-                }
-                for (l, plane) in s.secondary.iter_mut().zip(secondary) {
-                    *l = lerp(plane, lo, py);
-                }
+            // `lerp` of every inline plane at once. A flat triangle's zero
+            // planes give zero (+0: the offsets are not negative), the
+            // default its span holds.
+            let at = |d: i32| f32x8::splat(d as f32);
+            let start = (base + dx * at(lo - self.rx) + dy * at(py - self.ry)).to_array();
+            let step = self.planes.dx;
+            s.z = Lerp {
+                start: start[Z],
+                step: step[Z],
+            };
+            s.q = Lerp {
+                start: start[Q],
+                step: step[Q],
+            };
+            for k in 0..4 {
+                s.color[k] = Lerp {
+                    start: start[COLOR + k],
+                    step: step[COLOR + k],
+                };
+            }
+            for (l, plane) in s.secondary.iter_mut().zip(secondary) {
+                *l = lerp(plane, lo, py);
             }
             if let [q, f] = fog {
                 s.q = lerp(q, lo, py);
@@ -577,7 +740,7 @@ impl TriangleSetup {
                     s.tex_dy[slot][k] = plane.dy;
                 }
             }
-            (self.span_fn)(targets, fragment, &s);
+            (self.span_fn)(targets, fragment, s);
         }
     }
 }
@@ -598,6 +761,7 @@ mod tests {
     }
 
     use super::*;
+    use glam::Vec4;
 
     /// A small deterministic generator (no test dependency needed).
     fn next(seed: &mut u64) -> i64 {
