@@ -670,6 +670,11 @@ pub(super) fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const P
     });
 }
 
+/// Eight valid lanes, then eight not: `FIRST_LANES[LANES - n..][..LANES]`
+/// is the valid mask of a chunk's first `n` lanes (one load, where the
+/// mask built lane by lane took some thirty instructions a span).
+const FIRST_LANES: [u32; 2 * LANES] = [!0, !0, !0, !0, !0, !0, !0, !0, 0, 0, 0, 0, 0, 0, 0, 0];
+
 /// Runs `chunk(x, valid, colour, second colour, depth)` over a span's
 /// fragments eight at a time: each whole chunk in place, the last, partial
 /// one through full-size copies (element by element: short, so cheaper
@@ -722,7 +727,7 @@ pub(super) fn for_each_chunk<const DEPTH: u8>(
     // another's, so the bytes are those of the copies below.
     if in_place_tail {
         let tail = start + at..start + at + LANES;
-        let valid = std::array::from_fn(|k| if k < rest { !0 } else { 0 });
+        let valid: [u32; LANES] = FIRST_LANES[LANES - rest..][..LANES].try_into().expect("a whole chunk");
         let c: &mut [u32; LANES] = (&mut t.color[tail.clone()]).try_into().expect("a whole chunk");
         let c2 = t
             .color2

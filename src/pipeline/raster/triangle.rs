@@ -671,6 +671,28 @@ impl TriangleSetup {
         fragment: &FragmentSetup,
         side: &[Plane],
     ) {
+        // Narrow triangles step along their few columns; wide ones divide.
+        // Each way is a loop of its own, so that a small triangle (a row
+        // or two) does not pay for what the other way prepares.
+        if self.cols.1 - self.cols.0 < 8 {
+            self.rows_in::<true>(s, y0, y1, targets, fragment, side);
+        } else {
+            self.rows_in::<false>(s, y0, y1, targets, fragment, side);
+        }
+    }
+
+    /// [`Self::shade_rows_in`], finding each row's columns by stepping
+    /// (`NARROW`) or by dividing.
+    #[inline(never)]
+    fn rows_in<const NARROW: bool>(
+        &self,
+        s: &mut Span,
+        y0: i32,
+        y1: i32,
+        targets: &mut Targets<'_>,
+        fragment: &FragmentSetup,
+        side: &[Plane],
+    ) {
         let lerp = |pl: &Plane, x: i32, y: i32| Lerp {
             start: pl.base + pl.dx * (x - self.rx) as f32 + pl.dy * (y - self.ry) as f32,
             step: pl.dx,
@@ -685,8 +707,6 @@ impl TriangleSetup {
         let secondary = take(if self.has_secondary { 3 } else { 0 });
         let fog = take(if self.fog { 2 } else { 0 });
         let tex = take(4 * usize::from(self.tex_units));
-        // Narrow triangles step along their few columns; wide ones divide.
-        let narrow = self.cols.1 - self.cols.0 < 8;
         let (base, dx, dy) = (
             f32x8::from(self.planes.base),
             f32x8::from(self.planes.dx),
@@ -695,7 +715,7 @@ impl TriangleSetup {
         s.flat = self.flat;
         for py in y0.max(self.rows.0)..y1.min(self.rows.1 + 1) {
             let (mut lo, mut hi) = (i64::from(self.cols.0), i64::from(self.cols.1));
-            let inside = if narrow {
+            let inside = if NARROW {
                 self.edges
                     .iter()
                     .all(|e| e.clamp_row_narrow(i64::from(py), &mut lo, &mut hi))
