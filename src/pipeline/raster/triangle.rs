@@ -879,6 +879,179 @@ mod tests {
         assert!(set_up > 1000, "{set_up} of the triangles cover pixels");
     }
 
+    /// Random small triangles around (8, 6) with random depths, 1/w and
+    /// colours (some of no area).
+    fn random_vertices(seed: &mut u64) -> [WinVertex<'static>; 3] {
+        let unit = |seed: &mut u64| (next(seed) + 2048) as f32 / 4096.0;
+        std::array::from_fn(|_| WinVertex {
+            x: 8.0 + next(seed) as f32 / 256.0,
+            y: 6.0 + next(seed) as f32 / 256.0,
+            z: unit(seed) * 16_777_215.0,
+            inv_w: 0.25 + unit(seed),
+            color: Vec4::new(unit(seed), unit(seed), unit(seed), unit(seed)),
+            ..WinVertex::default()
+        })
+    }
+
+    const SHADINGS: [SpanInterpolation; 3] = [
+        SpanInterpolation::Flat,
+        SpanInterpolation::Linear,
+        SpanInterpolation::Perspective,
+    ];
+
+    #[test]
+    fn inline_planes_are_the_planes_one_at_a_time() {
+        // The eight-lane set-up against `PlaneFrame::plane` per attribute
+        // (the arithmetic of a plane of its own), bit for bit.
+        let clip = Rect {
+            x0: 3,
+            y0: 2,
+            x1: 13,
+            y1: 11,
+        };
+        let f = FragmentSetup::plain();
+        let mut seed = 5;
+        let mut checked = 0;
+        for k in 0..3000 {
+            let shading = SHADINGS[k % 3];
+            let w = random_vertices(&mut seed);
+            let p = [&w[0], &w[1], &w[2]].map(snap_position);
+            let Some(bounds) = Bounds::of(&p, &clip) else {
+                continue;
+            };
+            let span_fn = crate::pipeline::fragment::select_span_fn(&f, shading, false);
+            let (tri, frame) = TriangleSetup::plain_in_frame(
+                w.each_ref().map(|v| v.z),
+                w.each_ref().map(|v| v.inv_w),
+                w.each_ref().map(|v| v.color.to_array()),
+                p,
+                bounds,
+                shading,
+                0,
+                span_fn,
+                0,
+            );
+            let q = w.each_ref().map(|v| {
+                if shading == SpanInterpolation::Perspective {
+                    v.inv_w
+                } else {
+                    1.0
+                }
+            });
+            let one = |a: [f32; 3]| frame.plane(a[0], a[1], a[2]);
+            let zero = Plane::default();
+            let expected: [Plane; 6] = match shading {
+                SpanInterpolation::Flat => [one(w.each_ref().map(|v| v.z)), zero, zero, zero, zero, zero],
+                _ => {
+                    let channel = |c: usize| one([0, 1, 2].map(|i| w[i].color[c] * (255.0 * q[i])));
+                    let q_plane = if shading == SpanInterpolation::Linear {
+                        Plane {
+                            base: 1.0,
+                            dx: 0.0,
+                            dy: 0.0,
+                        }
+                    } else {
+                        one(q)
+                    };
+                    [
+                        one(w.each_ref().map(|v| v.z)),
+                        q_plane,
+                        channel(0),
+                        channel(1),
+                        channel(2),
+                        channel(3),
+                    ]
+                }
+            };
+            for (lane, e) in expected.iter().enumerate() {
+                let got = [tri.planes.base[lane], tri.planes.dx[lane], tri.planes.dy[lane]];
+                let want = [e.base, e.dx, e.dy];
+                assert_eq!(
+                    got.map(f32::to_bits),
+                    want.map(f32::to_bits),
+                    "lane {lane}, {shading:?}, {p:?}"
+                );
+            }
+            checked += 1;
+        }
+        assert!(checked > 1000, "{checked} of the triangles cover pixels");
+    }
+
+    thread_local! {
+        /// The spans [`record_span`] was called with, as Debug text.
+        static SPANS: std::cell::RefCell<Vec<String>> = const { std::cell::RefCell::new(Vec::new()) };
+    }
+
+    fn record_span(_: &mut Targets<'_>, _: &FragmentSetup, s: &Span) {
+        SPANS.with(|spans| spans.borrow_mut().push(format!("{s:?}")));
+    }
+
+    #[test]
+    fn a_reused_span_is_the_span_made_for_each_triangle() {
+        // Flat, linear and perspective triangles, some with side planes
+        // (secondary colour, fog), one after another through one span:
+        // each row's span is the one a fresh span gives.
+        let clip = Rect {
+            x0: 0,
+            y0: 0,
+            x1: 16,
+            y1: 16,
+        };
+        let f = FragmentSetup::plain();
+        let mut seed = 9;
+        let mut side = Vec::new();
+        let mut tris = Vec::new();
+        for k in 0..600 {
+            let mut w = random_vertices(&mut seed);
+            for v in &mut w {
+                v.secondary = Vec4::new(v.color.z, v.color.x, v.color.y, 0.0);
+                v.fog = v.color.w;
+            }
+            let (secondary, fog) = (k % 7 == 3, k % 11 == 5);
+            let p = [&w[0], &w[1], &w[2]].map(snap_position);
+            let flat = 0x0102_0304 * k as u32;
+            let tri = TriangleSetup::new(
+                [&w[0], &w[1], &w[2]],
+                p,
+                SHADINGS[k % 3],
+                secondary,
+                flat,
+                &clip,
+                record_span,
+                0,
+                fog,
+                None,
+                &mut side,
+            );
+            tris.extend(tri);
+        }
+        assert!(tris.iter().any(|t| t.has_side_planes()) && tris.iter().any(|t| !t.has_side_planes()));
+        let (mut color, mut depth) = (vec![0u32; 256], vec![0.0f32; 256]);
+        let mut run = |reuse: bool| {
+            SPANS.with(|spans| spans.borrow_mut().clear());
+            let mut plain = Span::default();
+            for tri in &tris {
+                let mut t = Targets {
+                    width: 16,
+                    y0: 0,
+                    color: &mut color,
+                    color2: None,
+                    depth: &mut depth,
+                    stencil: &mut [],
+                };
+                if reuse {
+                    tri.shade_rows_reusing(&mut plain, 0, 16, &mut t, &f, &side);
+                } else {
+                    tri.shade_rows(0, 16, &mut t, &f, &side);
+                }
+            }
+            SPANS.with(|spans| spans.take())
+        };
+        let fresh = run(false);
+        assert!(fresh.len() > 1000, "{} spans", fresh.len());
+        assert_eq!(fresh, run(true));
+    }
+
     #[test]
     fn shared_edge_pixels_go_to_one_triangle() {
         // Two triangles sharing the diagonal of a square, edges through
