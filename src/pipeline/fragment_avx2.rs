@@ -97,8 +97,6 @@ struct SpanConsts<'a> {
     z_hi: __m256,
     func: GLenum,
     mask: __m256i,
-    /// The colour write mask writes nothing.
-    no_color: bool,
     /// The textured span's unit.
     tex: Option<TexConsts<'a>>,
 }
@@ -125,7 +123,6 @@ impl SpanConsts<'_> {
             z_hi: _mm256_set1_ps(test.range[1] as f32),
             func: test.func,
             mask: _mm256_set1_epi32(mask as i32),
-            no_color: mask == 0,
             tex: None,
         }
     }
@@ -459,7 +456,7 @@ fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const TEXTURED: b
     if DEPTH != DEPTH_OFF && _mm256_testz_si256(pass, pass) != 0 {
         return;
     }
-    if k.no_color {
+    if _mm256_testz_si256(k.mask, k.mask) != 0 {
         return;
     }
     // Textured spans pass their memo; untextured ones none.
