@@ -1009,7 +1009,7 @@ mod tests {
             }
             let (secondary, fog) = (k % 7 == 3, k % 11 == 5);
             let p = [&w[0], &w[1], &w[2]].map(snap_position);
-            let flat = 0x0102_0304 * k as u32;
+            let flat = 0x0102_0304u32.wrapping_mul(k as u32);
             let tri = TriangleSetup::new(
                 [&w[0], &w[1], &w[2]],
                 p,
