@@ -636,6 +636,9 @@ impl Context {
             let d = Arc::new(derive(&self.state, &self.fb, &self.options));
             if let Some(b) = self.begin.as_mut() {
                 self.vertex_batch.start(&d.vertex, self.assembler.mode == Mode::Points);
+                if self.assembler.mode == Mode::Triangles {
+                    self.vertex_batch.keep_triangles_whole();
+                }
                 b.derived = d;
             }
         }
@@ -753,6 +756,9 @@ impl Context {
             && (immediate || self.small_primitives < 2);
         if batched {
             self.vertex_batch.start(setup, mode == Mode::Points);
+            if mode == Mode::Triangles {
+                self.vertex_batch.keep_triangles_whole();
+            }
         }
         self.assembler.restart(mode, derived.raster.flat_first);
         self.begin = Some(Begin {
@@ -984,6 +990,11 @@ impl Context {
             && setup.user_planes.is_empty()
             && t.fill.quick(&b.derived.raster);
         let flat = if flat_first { 0 } else { 2 };
+        let raster = &b.derived.raster;
+        // The last vertex was a column triangle's third, within its
+        // primitive: the next starts a triangle (the assembler's count is
+        // not divided again).
+        let mut after_column_triangle = false;
         let mut i = 0;
         while i < len {
             if std::mem::take(restart_due) {
@@ -993,13 +1004,18 @@ impl Context {
                 t.render.feedback.line_reset = true;
             }
             // No primitive ends after the triangle's first or second vertex.
+            // Lanes in order are read side by side.
             if columns
                 && ends >> i & 0b11 == 0
-                && assembler.at_triangle_start()
-                && let Some(k) = vertex_batch.unclipped_lanes(i)
-                && b.derived
-                    .raster
-                    .quick_triangle(&vertex_batch.corners(setup, k, flat), t.fb, t.scene, &mut t.fill)
+                && (after_column_triangle || assembler.at_triangle_start())
+                && let Some(k) = match vertex_batch.unclipped_run(i) {
+                    Some(r) => raster
+                        .quick_triangle(&vertex_batch.run_corners(setup, r, flat), t.fb, t.scene, &mut t.fill)
+                        .then_some([r, r + 1, r + 2]),
+                    None => vertex_batch.unclipped_lanes(i).filter(|&k| {
+                        raster.quick_triangle(&vertex_batch.corners(setup, k, flat), t.fb, t.scene, &mut t.fill)
+                    }),
+                }
             {
                 if let Some(cache) = cache.as_mut() {
                     // Elements are kept for later batches as the assembler
@@ -1016,12 +1032,15 @@ impl Context {
                 assembler.skip_triangle();
                 *column_triangles += 1;
                 i += 3;
+                after_column_triangle = true;
                 if ends >> (i - 1) & 1 != 0 {
                     assembler.finish(&mut |p| dispatch(&p, &b.derived, &mut t));
                     *restart_due = true;
+                    after_column_triangle = false;
                 }
                 continue;
             }
+            after_column_triangle = false;
             if outside >> i & 1 != 0 {
                 assembler.skip_points(1);
             } else {

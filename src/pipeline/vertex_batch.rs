@@ -110,6 +110,9 @@ pub struct VertexBatch {
     lanes: usize,
     /// The vertices are drawn as points (see [`Self::points_outside`]).
     points: bool,
+    /// The vertices the batch takes before it is full (at most
+    /// [`CAPACITY`]; see [`Self::keep_triangles_whole`]).
+    limit: usize,
     /// The batch is processed by the scalar path (it is small).
     scalar: bool,
     /// Lit with two faces: the back face's colours are in lanes of their
@@ -168,6 +171,7 @@ impl VertexBatch {
         Box::new(VertexBatch {
             lanes: 0,
             points: false,
+            limit: CAPACITY,
             scalar: false,
             two_faces: false,
             plain_unit0: false,
@@ -204,6 +208,7 @@ impl VertexBatch {
     pub fn start(&mut self, setup: &VertexSetup, points: bool) {
         self.clear();
         self.points = points;
+        self.limit = CAPACITY;
         let lit = setup.lighting.is_some();
         let texgen = setup.tex_units.iter().any(|u| u.texgen.is_some());
         let needs = Needs {
@@ -224,10 +229,18 @@ impl VertexBatch {
         self.len == 0
     }
 
+    /// Makes the batch started last full at a multiple of three vertices,
+    /// for `GL_TRIANGLES`: its batches then split no triangle (one split
+    /// took the vertex-by-vertex path, a triangle in every 21 or so).
+    pub fn keep_triangles_whole(&mut self) {
+        debug_assert!(self.is_empty());
+        self.limit = CAPACITY - CAPACITY % 3;
+    }
+
     /// No room for another vertex (there are never more lanes than
     /// vertices).
     pub fn is_full(&self) -> bool {
-        self.len >= CAPACITY
+        self.len >= self.limit
     }
 
     fn clear(&mut self) {
@@ -241,7 +254,7 @@ impl VertexBatch {
     /// batch when it [is full](Self::is_full).
     #[inline(always)]
     pub fn push(&mut self, object: Vec4, current: &CurrentAttribs, element: Option<usize>) {
-        if self.len >= CAPACITY {
+        if self.len >= self.limit {
             return;
         }
         self.push_lane(object, current, element);
@@ -252,7 +265,7 @@ impl VertexBatch {
     /// Neither panics nor calls anything (the entry points' fast path).
     #[inline(always)]
     pub fn push_unless_last(&mut self, object: Vec4, current: &CurrentAttribs) -> bool {
-        if self.len >= CAPACITY - 1 {
+        if self.len >= self.limit - 1 {
             return false;
         }
         self.push_lane(object, current, None);
@@ -318,7 +331,7 @@ impl VertexBatch {
     #[inline]
     pub fn push_pending_element(&mut self, index: usize) -> bool {
         let k = self.pending[index % CAPACITY] as usize;
-        if k < self.lanes && self.element[k] == index && self.len < CAPACITY {
+        if k < self.lanes && self.element[k] == index && self.len < self.limit {
             self.entries[self.len] = Entry::Lane(k as u8);
             self.len += 1;
             true
@@ -329,7 +342,7 @@ impl VertexBatch {
 
     /// Adds a vertex an earlier batch processed.
     pub fn push_processed(&mut self, v: &Vertex) {
-        if self.len < CAPACITY && self.copies.len() < CAPACITY {
+        if self.len < self.limit && self.copies.len() < CAPACITY {
             self.entries[self.len] = Entry::Copy(self.copies.len() as u8);
             self.copies.push(*v);
             self.len += 1;
@@ -713,9 +726,14 @@ impl VertexBatch {
         };
         if self.len == self.lanes {
             // Every vertex is its own lane, in order (as in
-            // `points_outside`); below CAPACITY, as i + 3 ≤ len.
+            // `points_outside`): lanes i..i + 3, below CAPACITY as
+            // i + 3 ≤ len, their three bits tested at once.
             let k = i & (CAPACITY - 1);
-            return all_inside([k, (k + 1) & (CAPACITY - 1), (k + 2) & (CAPACITY - 1)]);
+            return (self.inside >> k & 0b111 == 0b111).then_some([
+                k,
+                (k + 1) & (CAPACITY - 1),
+                (k + 2) & (CAPACITY - 1),
+            ]);
         }
         let lane = |e: &Entry| match *e {
             // Below CAPACITY: the mask changes nothing, and the lanes'
@@ -727,6 +745,32 @@ impl VertexBatch {
             return None;
         };
         all_inside([lane(a)?, lane(b)?, lane(c)?])
+    }
+
+    /// [`Self::unclipped_lanes`] when the batch holds its vertices in lane
+    /// order (no copies: vertex i is lane i): the first of the three lanes,
+    /// whose triangle's corners [`Self::run_corners`] reads side by side.
+    #[inline(always)]
+    pub fn unclipped_run(&self, i: usize) -> Option<usize> {
+        if self.scalar || self.len != self.lanes || i + 3 > self.len {
+            return None;
+        }
+        // Below CAPACITY - 2, as i + 3 ≤ len ≤ CAPACITY.
+        (self.inside >> i & 0b111 == 0b111).then_some(i)
+    }
+
+    /// [`Self::corners`] of lanes `k..k + 3` (from [`Self::unclipped_run`]).
+    #[inline(always)]
+    pub fn run_corners(&self, setup: &VertexSetup, k: usize, flat: usize) -> RunCorners<'_> {
+        // Within the columns (k + 3 ≤ CAPACITY): their reads need no
+        // bound check.
+        let k = k.min(CAPACITY - 3);
+        RunCorners {
+            batch: self,
+            k,
+            flat: k + flat.min(2),
+            lit: setup.lighting.is_some(),
+        }
     }
 
     /// The element index of lane `k` when it holds a `glDrawElements`
@@ -793,6 +837,42 @@ impl Corners for LaneCorners<'_> {
         let color = |k| self.batch.lane_color(k, side, self.lit).to_array();
         let [a, b, c] = self.k;
         [color(a), color(b), color(c)]
+    }
+
+    #[inline(always)]
+    fn flat_color(&self, side: usize) -> Vec4 {
+        self.batch.lane_color(self.flat, side, self.lit)
+    }
+}
+
+/// The corners of a triangle of three lanes side by side, `k..k + 3`
+/// (`k + 3 ≤ CAPACITY`): [`LaneCorners`] read three columns' neighbours.
+pub struct RunCorners<'a> {
+    batch: &'a VertexBatch,
+    k: usize,
+    /// The provoking vertex's lane.
+    flat: usize,
+    lit: bool,
+}
+
+impl Corners for RunCorners<'_> {
+    #[inline(always)]
+    fn snap(&self) -> [[i32; 2]; 3] {
+        let ([x, y], k) = (&self.batch.snap, self.k);
+        [[x[k], y[k]], [x[k + 1], y[k + 1]], [x[k + 2], y[k + 2]]]
+    }
+
+    #[inline(always)]
+    fn depth(&self) -> ([f32; 3], [f32; 3]) {
+        let ([_, _, z, inv_w], k) = (&self.batch.window, self.k);
+        ([z[k], z[k + 1], z[k + 2]], [inv_w[k], inv_w[k + 1], inv_w[k + 2]])
+    }
+
+    #[inline(always)]
+    fn colors(&self, side: usize) -> [[f32; 4]; 3] {
+        let color = |k| self.batch.lane_color(k, side, self.lit).to_array();
+        let k = self.k;
+        [color(k), color(k + 1), color(k + 2)]
     }
 
     #[inline(always)]
@@ -1271,7 +1351,7 @@ impl Column<'_> {
 impl VertexBatch {
     /// How many more vertices the batch takes.
     pub fn room(&self) -> usize {
-        CAPACITY - self.lanes.max(self.len)
+        self.limit.saturating_sub(self.lanes.max(self.len))
     }
 
     /// Adds `n` vertices (at most [`Self::room`]) as `n` calls of

@@ -14,7 +14,7 @@ use glam::Vec4;
 use super::assemble::Primitive;
 use super::clip::ClipVolume;
 use super::fragment::{
-    DrawTargets, FragmentSetup, Lerp, Span, SpanInterpolation, Targets, pack_unit_color, select_span_fn,
+    DrawTargets, FragmentSetup, Lerp, Span, SpanFn, SpanInterpolation, Targets, pack_unit_color, select_span_fn,
 };
 use super::per_pixel::{self, ColorSource, FlatColor, PerPixelSetup};
 use super::sink::{self, Face, Order, Sink};
@@ -579,6 +579,14 @@ pub struct FillCache {
     quick: Option<bool>,
     /// Front and back fills: the scene's fragment serial and the index.
     fragments: [Option<(u64, u32)>; 2],
+    /// Front and back fills: the span function chosen for each shading (by
+    /// [`SpanInterpolation`]'s order), a function of the fill's fragment
+    /// state and the shading alone (no secondary colour on the short way),
+    /// so kept whatever the scene's index of that state.
+    spans: [[Option<SpanFn>; 3]; 2],
+    /// What facing gives a winding (by `counter_clockwise`), worked out
+    /// for the first fill.
+    faces: Option<[Option<bool>; 2]>,
 }
 
 impl FillCache {
@@ -602,6 +610,49 @@ impl FillCache {
     #[inline(always)]
     pub fn quick(&mut self, setup: &RasterSetup) -> bool {
         *self.quick.get_or_insert_with(|| setup.quick_fill())
+    }
+
+    /// [`RasterSetup::facing`] of the setup this cache belongs to.
+    #[inline(always)]
+    fn facing(&mut self, setup: &RasterSetup, counter_clockwise: bool) -> Option<bool> {
+        let faces = self
+            .faces
+            .get_or_insert_with(|| [setup.facing(false), setup.facing(true)]);
+        faces[usize::from(counter_clockwise)]
+    }
+
+    /// [`Scene::span_fn`] for the short way's fill of face `back` (fragment
+    /// state `f`, of index `fragment`), without a secondary colour.
+    #[inline(always)]
+    fn span_fn(
+        &mut self,
+        scene: &mut Scene,
+        back: bool,
+        fragment: u32,
+        f: &FragmentSetup,
+        shading: SpanInterpolation,
+    ) -> SpanFn {
+        match self.spans[usize::from(back)][shading as usize] {
+            Some(span_fn) => span_fn,
+            None => self.choose_span_fn(scene, back, fragment, f, shading),
+        }
+    }
+
+    /// [`Self::span_fn`] the first time (`get_or_insert_with` was called
+    /// out of line for every triangle, its closure stored for it).
+    #[cold]
+    #[inline(never)]
+    fn choose_span_fn(
+        &mut self,
+        scene: &mut Scene,
+        back: bool,
+        fragment: u32,
+        f: &FragmentSetup,
+        shading: SpanInterpolation,
+    ) -> SpanFn {
+        let span_fn = scene.span_fn(fragment, f, shading, false);
+        self.spans[usize::from(back)][shading as usize] = Some(span_fn);
+        span_fn
     }
 
     /// [`Scene::fragment_index`] of `f`, the fill fragment state of face
@@ -639,8 +690,11 @@ impl Rasterizer<'_> {
     /// is binned to be set up where it is shaded, with what
     /// `Polygon::send` and [`Sink::fill`] would work out for it (facing
     /// from the snapped area, culling, the face's colours, the flat colour,
-    /// the shading, the fragment state and span function, the bounds), in
-    /// the same order, without making its window vertices.
+    /// the shading, the fragment state and span function), without making
+    /// its window vertices. The bounds come first, while the snapped
+    /// positions are at hand: a triangle between pixel centres draws
+    /// nothing whatever its facing (the fragment state the general path
+    /// would then enter in the scene is never read).
     /// False (before binning anything) for a triangle too wide to bin
     /// pending, which then takes the general path.
     #[inline(always)]
@@ -649,10 +703,13 @@ impl Rasterizer<'_> {
         let wide = |[x, y]: [i32; 2]| (i64::from(x), i64::from(y));
         let p = [wide(snap[0]), wide(snap[1]), wide(snap[2])];
         let area = triangle::snapped_area(&p);
-        if area == 0 {
+        let Some(bounds) = Bounds::of_snapped(&snap, area, &setup.viewport_rect) else {
             return true;
+        };
+        if !PendingTriangle::fits(&bounds) {
+            return false;
         }
-        let Some(front) = setup.facing(area > 0) else {
+        let Some(front) = self.cache.facing(setup, area > 0) else {
             return true;
         };
         let side = usize::from(setup.two_side && !front);
@@ -671,13 +728,7 @@ impl Rasterizer<'_> {
             None => SpanInterpolation::Perspective,
         };
         let fragment = self.cache.fragment_index(self.scene, !front, f);
-        let span_fn = self.scene.span_fn(fragment, f, shading, false);
-        let Some(bounds) = Bounds::of(&p, &setup.viewport_rect) else {
-            return true;
-        };
-        if !PendingTriangle::fits(&bounds) {
-            return false;
-        }
+        let span_fn = self.cache.span_fn(self.scene, !front, fragment, f, shading);
         let flat = flat_color.unwrap_or(0);
         // Made here, not in the closure: the closure was called out of line,
         // its dozen captured references stored for it and read back.

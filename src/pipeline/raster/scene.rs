@@ -181,6 +181,17 @@ impl Batch {
         }
     }
 
+    /// The bands of `fb`'s rows ([`Scene::make_bands`]).
+    #[cold]
+    #[inline(never)]
+    fn make_bands(&mut self, fb: &Framebuffer) {
+        let row_bytes = (fb.width * 4).max(1);
+        let rows = (BAND_BYTES / row_bytes).clamp(4, 64);
+        self.band_shift = rows.ilog2();
+        self.band_height = 1 << self.band_shift;
+        self.bands = vec![Vec::new(); fb.height.div_ceil(self.band_height).max(1)];
+    }
+
     /// Empties the batch, keeping its storage and bands for the next one.
     fn clear(&mut self) {
         for list in &mut self.bands {
@@ -732,23 +743,21 @@ impl Scene {
             batch.pending.reserve_exact(MAX_TRIANGLES);
         }
         let entry = batch.pending.len() as u32 | PENDING;
-        batch.pending.push(tri());
-        let tri = &batch.pending[batch.pending.len() - 1];
+        let tri = tri();
+        // Taken before the push: read back from the record, they were
+        // loaded again from memory.
         let (rows, pixels) = (tri.rows, tri.pixels());
+        batch.pending.push(tri);
         batch.bin(entry, rows, pixels);
         self.submit_if_full(fb);
     }
 
-    /// The bands of `fb`'s rows, made for the first triangle binned.
-    #[inline]
+    /// The bands of `fb`'s rows, made for the first triangle binned (the
+    /// test inline: it was a call per triangle).
+    #[inline(always)]
     fn make_bands(&mut self, fb: &Framebuffer) {
-        let batch = &mut self.batch;
-        if batch.bands.is_empty() {
-            let row_bytes = (fb.width * 4).max(1);
-            let rows = (BAND_BYTES / row_bytes).clamp(4, 64);
-            batch.band_shift = rows.ilog2();
-            batch.band_height = 1 << batch.band_shift;
-            batch.bands = vec![Vec::new(); fb.height.div_ceil(batch.band_height).max(1)];
+        if self.batch.bands.is_empty() {
+            self.batch.make_bands(fb);
         }
     }
 

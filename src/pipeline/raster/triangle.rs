@@ -211,6 +211,36 @@ impl Bounds {
         })
     }
 
+    /// [`Self::of`] for snapped positions in 32 bits (as the transform
+    /// stage keeps them, within ±2^30) whose twice signed area is `area`
+    /// ([`snapped_area`] of them): the same bounds, the corners' extremes
+    /// and their pixels found in 32-bit integers (which hold them: within
+    /// ±2^30, a centre's offsets of under a pixel do not overflow).
+    #[inline(always)]
+    pub fn of_snapped(p: &[[i32; 2]; 3], area: i64, clip: &Rect) -> Option<Bounds> {
+        debug_assert!(p.iter().flatten().all(|c| c.unsigned_abs() <= 1 << 30));
+        if area == 0 {
+            return None;
+        }
+        let [[x0, y0], [x1, y1], [x2, y2]] = *p;
+        let (half, one) = (HALF as i32, ONE as i32);
+        let (min_x, max_x) = (x0.min(x1).min(x2), x0.max(x1).max(x2));
+        let (min_y, max_y) = (y0.min(y1).min(y2), y0.max(y1).max(y2));
+        // The clip rect is a framebuffer's (at most `MAX_DIMENSION` a side).
+        let px_lo = ((min_x - half + one - 1) >> SUBPIXEL_BITS).max(clip.x0 as i32);
+        let px_hi = ((max_x - half) >> SUBPIXEL_BITS).min(clip.x1 as i32 - 1);
+        let py_lo = ((min_y - half + one - 1) >> SUBPIXEL_BITS).max(clip.y0 as i32);
+        let py_hi = ((max_y - half) >> SUBPIXEL_BITS).min(clip.y1 as i32 - 1);
+        if px_lo > px_hi || py_lo > py_hi {
+            return None;
+        }
+        Some(Bounds {
+            area,
+            rows: (py_lo, py_hi),
+            cols: (px_lo, px_hi),
+        })
+    }
+
     /// The pixels of the bounding box within the clip rect: a bound on the
     /// triangle's fragments, by which the scene weighs its work.
     pub fn pixels(&self) -> u64 {
