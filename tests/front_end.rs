@@ -235,12 +235,15 @@ mod random_scenes {
         /// drawn from the batch's columns (no fog, texture, colour sum,
         /// clip plane, polygon mode or offset), any feed.
         Plain,
+        /// [`Scenes::Plain`] of tiny triangles (a few pixels at most, many
+        /// between pixel centres), any feed including small primitives.
+        Tiny,
     }
 
     /// Sets up random state from `r` (lights, materials, fog, texturing,
     /// clip planes, shading) and returns the vertices, the mode and the feed.
     fn random_state(r: &mut Rng, scenes: Scenes) -> (Vec<Attribs>, GLenum, Feed) {
-        let plain = scenes == Scenes::Plain;
+        let plain = matches!(scenes, Scenes::Plain | Scenes::Tiny);
         random_view(r);
         if r.chance(0.4) {
             glScalef(r.f(0.3, 2.0), r.f(0.3, 2.0), r.f(0.3, 2.0));
@@ -370,7 +373,7 @@ mod random_scenes {
         let mut mode = MODES[r.pick(MODES.len())];
         let spread = match scenes {
             Scenes::Any | Scenes::Small => 1.0,
-            Scenes::Plain => {
+            Scenes::Plain | Scenes::Tiny => {
                 mode = GL_TRIANGLES;
                 1.0
             }
@@ -384,6 +387,7 @@ mod random_scenes {
         };
         let feed = match scenes {
             Scenes::Small => Feed::Small,
+            Scenes::Tiny => [Feed::Immediate, Feed::Elements, Feed::List, Feed::Small][r.pick(4)],
             _ => [Feed::Immediate, Feed::Elements, Feed::List][r.pick(3)],
         };
         // Plain scenes' triangles span several batches of 64 vertices.
@@ -397,7 +401,7 @@ mod random_scenes {
             (_, true, 2) => -1e30,
             _ => 0.0,
         };
-        let vertices = (0..count)
+        let mut vertices: Vec<Attribs> = (0..count)
             .map(|_| Attribs {
                 position: [
                     odd(r, -1.5, 1.5) * spread,
@@ -418,6 +422,18 @@ mod random_scenes {
                 material: r.chance(0.03).then(|| r.color()),
             })
             .collect();
+        if scenes == Scenes::Tiny {
+            // Each triangle's corners within a pixel or two of a point.
+            let d = r.f(0.2, 2.0) / SIZE as f32;
+            for t in vertices.chunks_mut(3) {
+                let c = [r.f(-1.2, 1.2), r.f(-1.2, 1.2), r.f(-1.0, 1.0)];
+                for v in t {
+                    for (p, c) in v.position.iter_mut().zip(c) {
+                        *p = c + r.f(-d, d);
+                    }
+                }
+            }
+        }
         (vertices, mode, feed)
     }
 
@@ -570,7 +586,7 @@ mod random_scenes {
         let n = glRenderMode(GL_RENDER);
         assert!(n >= 0, "seed {seed}: the feedback buffer overflowed");
         let mut values: Vec<u32> = feedback[..n as usize].iter().map(|v| v.to_bits()).collect();
-        if matches!(scenes, Scenes::Small | Scenes::Plain) {
+        if matches!(scenes, Scenes::Small | Scenes::Plain | Scenes::Tiny) {
             let mut hits = vec![0u32; 4096];
             glSelectBuffer(hits.len() as i32, hits.as_mut_ptr());
             glRenderMode(GL_SELECT);
@@ -683,5 +699,32 @@ mod random_scenes {
             "{column_scenes} scenes drew triangles from the columns"
         );
         assert!(drawn > 200, "{drawn} scenes drew something");
+    }
+
+    /// [`triangles_from_the_batch_columns_give_the_bytes_of_the_scalar_path`]
+    /// for triangles of a pixel or two, many of them covering no pixel
+    /// centre, or culled, across batches (a batch of `GL_TRIANGLES` takes
+    /// whole triangles only) and small primitives: the short way's bounds,
+    /// taken before its facing and state, cull what the general fill culls.
+    #[test]
+    fn tiny_triangles_from_the_batch_columns_give_the_bytes_of_the_scalar_path() {
+        let (mut column_scenes, mut drawn) = (0, 0);
+        for seed in 0..200 {
+            let (pixels, feedback, _, columns) = render(seed, false, Scenes::Tiny);
+            let (scalar_pixels, scalar_feedback, _, no_columns) = render(seed, true, Scenes::Tiny);
+            assert_eq!(no_columns, 0, "seed {seed}: the scalar path drew from the columns");
+            assert!(pixels == scalar_pixels, "seed {seed}: the pictures differ");
+            assert!(
+                feedback == scalar_feedback,
+                "seed {seed}: the feedback or selection differs"
+            );
+            column_scenes += usize::from(columns > 0);
+            drawn += usize::from(pixels.chunks_exact(4).any(|p| p[..3] != [26, 26, 26]));
+        }
+        assert!(
+            column_scenes > 80,
+            "{column_scenes} scenes drew triangles from the columns"
+        );
+        assert!(drawn > 80, "{drawn} scenes drew something");
     }
 }

@@ -21,9 +21,22 @@ pub fn snorm32(c: GLint) -> f32 {
     ((2.0 * f64::from(c) + 1.0) / 4294967295.0) as f32
 }
 /// Unsigned ones map to [0, 1]: c/(2^b − 1).
+#[inline(always)]
 pub fn unorm8(c: GLubyte) -> f32 {
-    f32::from(c) / 255.0
+    UNORM8[usize::from(c)]
 }
+
+/// c/255 for every byte c, divided when compiled (the same correctly
+/// rounded quotients): `glColor3ub` looks its three up instead of dividing.
+static UNORM8: [f32; 256] = {
+    let mut t = [0.0; 256];
+    let mut c = 0;
+    while c < 256 {
+        t[c] = c as f32 / 255.0;
+        c += 1;
+    }
+    t
+};
 pub fn unorm16(c: GLushort) -> f32 {
     f32::from(c) / 65535.0
 }
@@ -250,5 +263,16 @@ pub unsafe extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
     match unsafe { array::<GLboolean, 1>(flag) } {
         Some([f]) => glEdgeFlag(f),
         None => null_pointer("glEdgeFlagv"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn unorm8_looks_up_the_quotients_of_a_division_at_run_time() {
+        for c in 0..=u8::MAX {
+            let divided = f32::from(std::hint::black_box(c)) / std::hint::black_box(255.0);
+            assert_eq!(super::unorm8(c).to_bits(), divided.to_bits(), "{c}");
+        }
     }
 }
