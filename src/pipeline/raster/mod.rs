@@ -691,10 +691,11 @@ impl Rasterizer<'_> {
     /// `Polygon::send` and [`Sink::fill`] would work out for it (facing
     /// from the snapped area, culling, the face's colours, the flat colour,
     /// the shading, the fragment state and span function), without making
-    /// its window vertices. The bounds come first, while the snapped
-    /// positions are at hand: a triangle between pixel centres draws
-    /// nothing whatever its facing (the fragment state the general path
-    /// would then enter in the scene is never read).
+    /// its window vertices. The bounds come right after the facing (a
+    /// culled triangle needs none), while the snapped positions are at
+    /// hand, before the state look-ups: a triangle between pixel centres
+    /// draws nothing whatever its state (the fragment state the general
+    /// path would then enter in the scene is never read).
     /// False (before binning anything) for a triangle too wide to bin
     /// pending, which then takes the general path.
     #[inline(always)]
@@ -703,15 +704,18 @@ impl Rasterizer<'_> {
         let wide = |[x, y]: [i32; 2]| (i64::from(x), i64::from(y));
         let p = [wide(snap[0]), wide(snap[1]), wide(snap[2])];
         let area = triangle::snapped_area(&p);
+        if area == 0 {
+            return true;
+        }
+        let Some(front) = self.cache.facing(setup, area > 0) else {
+            return true;
+        };
         let Some(bounds) = Bounds::of_snapped(&snap, area, &setup.viewport_rect) else {
             return true;
         };
         if !PendingTriangle::fits(&bounds) {
             return false;
         }
-        let Some(front) = self.cache.facing(setup, area > 0) else {
-            return true;
-        };
         let side = usize::from(setup.two_side && !front);
         let f = if front {
             &setup.fill_fragment
