@@ -705,7 +705,7 @@ mod random_scenes {
     /// for triangles of a pixel or two, many of them covering no pixel
     /// centre, or culled, across batches (a batch of `GL_TRIANGLES` takes
     /// whole triangles only) and small primitives: the short way's bounds,
-    /// taken before its facing and state, cull what the general fill culls.
+    /// taken before its state, cull what the general fill culls.
     #[test]
     fn tiny_triangles_from_the_batch_columns_give_the_bytes_of_the_scalar_path() {
         let (mut column_scenes, mut drawn) = (0, 0);
