@@ -677,10 +677,28 @@ mod random_scenes {
     /// triangles take the rasterizer's general fill.
     #[test]
     fn triangles_from_the_batch_columns_give_the_bytes_of_the_scalar_path() {
+        columns_give_the_bytes_of_the_scalar_path(Scenes::Plain, 300, 100, 200);
+    }
+
+    /// [`triangles_from_the_batch_columns_give_the_bytes_of_the_scalar_path`]
+    /// for triangles of a pixel or two, many of them covering no pixel
+    /// centre, or culled, across batches (a batch of `GL_TRIANGLES` takes
+    /// whole triangles only) and small primitives: the short way's bounds,
+    /// taken before its state, cull what the general fill culls.
+    #[test]
+    fn tiny_triangles_from_the_batch_columns_give_the_bytes_of_the_scalar_path() {
+        columns_give_the_bytes_of_the_scalar_path(Scenes::Tiny, 200, 80, 80);
+    }
+
+    /// Renders `seeds` random scenes of `scenes` through the batch and the
+    /// scalar path and asserts the same pixels, feedback and selection;
+    /// more than `min_columns` of them must draw triangles from the columns
+    /// and more than `min_drawn` must draw something.
+    fn columns_give_the_bytes_of_the_scalar_path(scenes: Scenes, seeds: u64, min_columns: usize, min_drawn: usize) {
         let (mut column_scenes, mut drawn) = (0, 0);
-        for seed in 0..300 {
-            let (pixels, feedback, _, columns) = render(seed, false, Scenes::Plain);
-            let (scalar_pixels, scalar_feedback, none, no_columns) = render(seed, true, Scenes::Plain);
+        for seed in 0..seeds {
+            let (pixels, feedback, _, columns) = render(seed, false, scenes);
+            let (scalar_pixels, scalar_feedback, none, no_columns) = render(seed, true, scenes);
             assert_eq!(
                 (none, no_columns),
                 (0, 0),
@@ -695,36 +713,9 @@ mod random_scenes {
             drawn += usize::from(pixels.chunks_exact(4).any(|p| p[..3] != [26, 26, 26]));
         }
         assert!(
-            column_scenes > 100,
+            column_scenes > min_columns,
             "{column_scenes} scenes drew triangles from the columns"
         );
-        assert!(drawn > 200, "{drawn} scenes drew something");
-    }
-
-    /// [`triangles_from_the_batch_columns_give_the_bytes_of_the_scalar_path`]
-    /// for triangles of a pixel or two, many of them covering no pixel
-    /// centre, or culled, across batches (a batch of `GL_TRIANGLES` takes
-    /// whole triangles only) and small primitives: the short way's bounds,
-    /// taken before its state, cull what the general fill culls.
-    #[test]
-    fn tiny_triangles_from_the_batch_columns_give_the_bytes_of_the_scalar_path() {
-        let (mut column_scenes, mut drawn) = (0, 0);
-        for seed in 0..200 {
-            let (pixels, feedback, _, columns) = render(seed, false, Scenes::Tiny);
-            let (scalar_pixels, scalar_feedback, _, no_columns) = render(seed, true, Scenes::Tiny);
-            assert_eq!(no_columns, 0, "seed {seed}: the scalar path drew from the columns");
-            assert!(pixels == scalar_pixels, "seed {seed}: the pictures differ");
-            assert!(
-                feedback == scalar_feedback,
-                "seed {seed}: the feedback or selection differs"
-            );
-            column_scenes += usize::from(columns > 0);
-            drawn += usize::from(pixels.chunks_exact(4).any(|p| p[..3] != [26, 26, 26]));
-        }
-        assert!(
-            column_scenes > 80,
-            "{column_scenes} scenes drew triangles from the columns"
-        );
-        assert!(drawn > 80, "{drawn} scenes drew something");
+        assert!(drawn > min_drawn, "{drawn} scenes drew something");
     }
 }
