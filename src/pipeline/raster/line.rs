@@ -1053,6 +1053,30 @@ fn within(a: (f32, f32), b: (f32, f32), clip: &Rect) -> bool {
 mod tests {
     use super::*;
 
+    /// Floats in [0, 1) from a linear congruential sequence started at
+    /// `seed` (the tests' reproducible input).
+    fn unit_floats(mut seed: u64) -> impl FnMut() -> f32 {
+        move || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 33) as f32 / (1u64 << 31) as f32
+        }
+    }
+
+    /// A window vertex at (`x`, `y`) with depth 0, 1/w 1 and black colours.
+    fn plain_vertex(x: f32, y: f32, tex: &crate::pipeline::varyings::TexCoords) -> WinVertex<'_> {
+        WinVertex {
+            x,
+            y,
+            z: 0.0,
+            inv_w: 1.0,
+            color: Default::default(),
+            secondary: Default::default(),
+            eye: Default::default(),
+            fog: 0.0,
+            tex,
+        }
+    }
+
     /// The snapped position the transform stage gives an unclipped
     /// vertex (`WindowPos::snap`).
     fn transform_snap(w: &WinVertex) -> [i32; 2] {
@@ -1162,11 +1186,7 @@ mod tests {
     fn the_f64_shortcut_decides_as_the_exact_test() {
         // Pixel-aligned, half-pixel, diagonal, 1/256-snapped and arbitrary
         // segments: the same fragments with and without the shortcut.
-        let mut seed = 12345u64;
-        let mut next = || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (seed >> 33) as f32 / (1u64 << 31) as f32
-        };
+        let mut next = unit_floats(12345);
         let mut cases = Vec::new();
         for i in 0..4000 {
             let q = match i % 4 {
@@ -1342,11 +1362,7 @@ mod tests {
         use crate::pipeline::fragment::{DepthTest, SpanInterpolation, select_span_fn};
         use crate::pipeline::varyings::TexCoords;
         use glam::Vec4;
-        let mut seed = 777u64;
-        let mut next = || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (seed >> 33) as f32 / (1u64 << 31) as f32
-        };
+        let mut next = unit_floats(777);
         let tex = TexCoords::default();
         let (w, h) = (40usize, 30usize);
         let mut drawn = 0;
@@ -1528,11 +1544,7 @@ mod tests {
         use crate::pipeline::fragment::{DepthTest, SpanInterpolation, select_span_fn};
         use crate::pipeline::varyings::TexCoords;
         use glam::Vec4;
-        let mut seed = 4242u64;
-        let mut next = || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (seed >> 33) as f32 / (1u64 << 31) as f32
-        };
+        let mut next = unit_floats(4242);
         let tex = TexCoords::default();
         let (w, h) = (48usize, 36usize);
         let clip = Rect {
@@ -1606,11 +1618,7 @@ mod tests {
         // walk's without a limit, clipped afterwards.
         use crate::pipeline::fragment::{SpanInterpolation, select_span_fn};
         use crate::pipeline::varyings::TexCoords;
-        let mut seed = 99u64;
-        let mut next = || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (seed >> 33) as f32 / (1u64 << 31) as f32
-        };
+        let mut next = unit_floats(99);
         let tex = TexCoords::default();
         let n = 64usize;
         let clips = [
@@ -1632,17 +1640,7 @@ mod tests {
         let (mut flipped, mut drawn) = (0, 0);
         for case in 0..4000 {
             let clip = &clips[case % 2];
-            let vertex = |x: f32, y: f32| WinVertex {
-                x,
-                y,
-                z: 0.0,
-                inv_w: 1.0,
-                color: Default::default(),
-                secondary: Default::default(),
-                eye: Default::default(),
-                fog: 0.0,
-                tex: &tex,
-            };
+            let vertex = |x: f32, y: f32| plain_vertex(x, y, &tex);
             let a = (next() * 84.0 - 10.0, next() * 84.0 - 10.0);
             let t = 4.0 + next() * 56.0;
             let (sx, sy) = (
@@ -1695,11 +1693,7 @@ mod tests {
         // first 8 of each 16 counted from a (ordered by distance from a).
         use crate::pipeline::fragment::{SpanInterpolation, select_span_fn};
         use crate::pipeline::varyings::TexCoords;
-        let mut seed = 5u64;
-        let mut next = || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (seed >> 33) as f32 / (1u64 << 31) as f32
-        };
+        let mut next = unit_floats(5);
         let tex = TexCoords::default();
         let n = 64usize;
         let clip = Rect {
@@ -1742,17 +1736,7 @@ mod tests {
             if ![a.0, a.1, b.0, b.1].iter().all(|v| (1.0..n as f32 - 1.0).contains(v)) {
                 continue;
             }
-            let vertex = |x: f32, y: f32| WinVertex {
-                x,
-                y,
-                z: 0.0,
-                inv_w: 1.0,
-                color: Default::default(),
-                secondary: Default::default(),
-                eye: Default::default(),
-                fog: 0.0,
-                tex: &tex,
-            };
+            let vertex = |x: f32, y: f32| plain_vertex(x, y, &tex);
             let mut fragments = Vec::new();
             diamond_exit(a, b, None, |x, y| fragments.push((x, y)));
             let distance = |&(x, y): &(i64, i64)| (x as f32 + 0.5 - a.0).powi(2) + (y as f32 + 0.5 - a.1).powi(2);
