@@ -644,6 +644,108 @@ fn shade_or_texture<const SHADE: u8>(tex: Option<&[TextureStage]>, s: &Span, lan
     }
 }
 
+/// The lanes of the values [`FusedPixel::write`] takes for a fragment:
+/// depth, 1/w, then the four colour channels (× 255, over w when
+/// perspective-correct); the last two lanes are not read.
+pub const PIXEL_Z: usize = 0;
+pub const PIXEL_Q: usize = 1;
+pub const PIXEL_COLOR: usize = 2;
+
+/// [`span`]'s fused chunk one fragment at a time, for the states it covers
+/// without post-shading operations or texture ([`Self::takes`]; the spans
+/// of every instruction set give these states the same bytes): the same
+/// IEEE operations in the same order on the fragment's values, so a
+/// fragment given the values its span's chunk would compute for it is
+/// written as that chunk writes it. For primitives of a pixel or two,
+/// where a span's set-up is most of the cost.
+#[derive(Clone, Copy, Debug)]
+pub struct FusedPixel {
+    depth: Option<DepthTest>,
+    mask: u32,
+    shading: SpanInterpolation,
+    flat: u32,
+}
+
+impl FusedPixel {
+    /// Whether a state is one this covers: no fog, alpha test, blending,
+    /// stencil, logic op, stipple, occlusion query or texture.
+    #[inline(always)]
+    pub fn takes(f: &FragmentSetup) -> bool {
+        f.ops.is_none() && f.texture.is_none() && !f.staged()
+    }
+
+    /// The fragments of a primitive of `shading` (without a secondary
+    /// colour) whose flat colour is `flat`, under `f` (which [`Self::takes`]).
+    #[inline(always)]
+    pub fn new(f: &FragmentSetup, shading: SpanInterpolation, flat: u32) -> FusedPixel {
+        debug_assert!(Self::takes(f));
+        FusedPixel {
+            depth: f.depth,
+            mask: f.color_mask,
+            shading,
+            flat,
+        }
+    }
+
+    /// Tests and writes the fragment at (`x`, `y`) whose values are `v`
+    /// (lanes [`PIXEL_Z`], [`PIXEL_Q`], [`PIXEL_COLOR`]..): `depth_chunk`,
+    /// then `shade_chunk` and the masked write of `chunk`.
+    #[inline(always)]
+    pub fn write(&self, t: &mut Targets<'_>, x: usize, y: usize, v: f32x8) {
+        let at = (y - t.y0) * t.width + x;
+        if let Some(test) = self.depth {
+            let z = round_depth(
+                v.fast_max(f32x8::splat(test.range[0] as f32))
+                    .fast_min(f32x8::splat(test.range[1] as f32)),
+            )
+            .to_array()[PIXEL_Z];
+            let stored = t.depth[at];
+            // The chunk's compares: ordered but for `!=` (no depth here is
+            // NaN: the clamp above sends NaN to the range's low end).
+            let pass = match test.func {
+                GL_NEVER => false,
+                GL_LESS => z < stored,
+                GL_EQUAL => z == stored,
+                GL_LEQUAL => z <= stored,
+                GL_GREATER => z > stored,
+                GL_NOTEQUAL => z != stored,
+                GL_GEQUAL => z >= stored,
+                _ => true,
+            };
+            if !pass {
+                return;
+            }
+            if test.write {
+                t.depth[at] = z;
+            }
+        }
+        if self.mask == 0 {
+            return;
+        }
+        let color = if self.shading == SpanInterpolation::Flat {
+            self.flat
+        } else {
+            let inv_q = if self.shading == SpanInterpolation::Perspective {
+                1.0 / v.to_array()[PIXEL_Q]
+            } else {
+                1.0
+            };
+            let byte = (v * f32x8::splat(inv_q))
+                .fast_max(f32x8::ZERO)
+                .fast_min(f32x8::splat(255.0))
+                .fast_round_int()
+                .to_array();
+            let c = |k: usize| (byte[PIXEL_COLOR + k] as u32) << (8 * k);
+            c(0) | c(1) | c(2) | c(3)
+        };
+        let write = |dst: &mut u32| *dst = (color & self.mask) | (*dst & !self.mask);
+        write(&mut t.color[at]);
+        if let Some(c2) = t.color2.as_deref_mut() {
+            write(&mut c2[at]);
+        }
+    }
+}
+
 /// A span through the stage list, a chunk at a time.
 fn span_staged<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(t: &mut Targets<'_>, f: &FragmentSetup, s: &Span) {
     let tex = f.texture.as_ref().map(|t| &*t.0);

@@ -52,7 +52,9 @@ use super::Rect;
 use super::pool;
 use super::triangle::{PendingTriangle, Plane, TriangleSetup};
 use crate::framebuffer::{Framebuffer, Planes};
-use crate::pipeline::fragment::{DrawTargets, FragmentSetup, Span, SpanFn, SpanInterpolation, Targets, select_span_fn};
+use crate::pipeline::fragment::{
+    DrawTargets, FragmentSetup, FusedPixel, Span, SpanFn, SpanInterpolation, Targets, select_span_fn,
+};
 
 /// Triangles held before the scene flushes itself.
 pub const MAX_TRIANGLES: usize = 8192;
@@ -1038,7 +1040,13 @@ fn shade_band(job: BandJob<'_>, batch: &Batch, width: usize, double: bool) {
             depth: &mut *depth,
             stencil: &mut *stencil,
         };
-        tri.shade_rows_reusing(&mut plain, rows.0 as i32, rows.1 as i32, &mut t, frag, side_planes);
+        let (y0, y1) = (rows.0 as i32, rows.1 as i32);
+        if tri.is_small() && FusedPixel::takes(frag) {
+            // A pixel or two: no span (the same bytes).
+            tri.shade_small(y0, y1, &mut t, frag);
+        } else {
+            tri.shade_rows_reusing(&mut plain, y0, y1, &mut t, frag, side_planes);
+        }
     };
     for &i in list {
         if i & PENDING != 0 {

@@ -18,7 +18,9 @@
 use wide::f32x8;
 
 use super::{Rect, WinVertex};
-use crate::pipeline::fragment::{FragmentSetup, Lerp, Span, SpanFn, SpanInterpolation, Targets};
+use crate::pipeline::fragment::{
+    FragmentSetup, FusedPixel, Lerp, PIXEL_COLOR, PIXEL_Q, PIXEL_Z, Span, SpanFn, SpanInterpolation, Targets,
+};
 use crate::pipeline::snap::{SUBPIXEL_BITS, snap_coordinate};
 use crate::pipeline::texture::TextureStage;
 
@@ -59,9 +61,15 @@ struct InlinePlanes {
     dy: [f32; 8],
 }
 
-const Z: usize = 0;
-const Q: usize = 1;
-const COLOR: usize = 2;
+// The lanes a fragment's values take in `FusedPixel::write`.
+const Z: usize = PIXEL_Z;
+const Q: usize = PIXEL_Q;
+const COLOR: usize = PIXEL_COLOR;
+
+/// The largest bounding box [`TriangleSetup::shade_small`] takes, in
+/// columns and rows: a triangle of about a pixel has one or two of each.
+const SMALL_COLS: i32 = 2;
+const SMALL_ROWS: i32 = 4;
 
 /// What a triangle's planes are made from: its snapped positions relative
 /// to the reference pixel (so values stay small and exact in f32), and the
@@ -143,6 +151,15 @@ impl Edge {
             ay: a.1 as i32,
             bias: if included { 0 } else { 1 },
         }
+    }
+
+    /// Whether the centre at fixed-point (`cx`, `cy`) is inside this edge:
+    /// the test [`Self::clamp_row`] and [`Self::clamp_row_narrow`] solve
+    /// for a row's columns, the same integers and tie rule.
+    #[inline(always)]
+    fn holds(&self, cx: i64, cy: i64) -> bool {
+        let (dx, dy) = (i64::from(self.dx), i64::from(self.dy));
+        dx * (cy - i64::from(self.ay)) - dy * (cx - i64::from(self.ax)) >= i64::from(self.bias)
     }
 
     /// [`Self::clamp_row`] for a narrow column range: steps along the row
@@ -232,6 +249,9 @@ pub struct TriangleSetup {
     tex_units: u8,
     fog: bool,
     has_secondary: bool,
+    /// How its colour is interpolated (for [`Self::shade_small`]; the
+    /// span function was chosen for it).
+    shading: SpanInterpolation,
     flat: u32,
     span_fn: SpanFn,
     /// The fragment state, by index into the scene's list.
@@ -637,6 +657,7 @@ impl TriangleSetup {
             tex_units: 0,
             fog: false,
             has_secondary: false,
+            shading,
             flat,
             span_fn,
             fragment,
@@ -657,6 +678,54 @@ impl TriangleSetup {
     #[inline]
     fn has_side_planes(&self) -> bool {
         self.has_secondary || self.fog || self.tex_units != 0
+    }
+
+    /// Whether [`Self::shade_small`] may shade it: no side planes, and a
+    /// bounding box of at most [`SMALL_COLS`] × [`SMALL_ROWS`] pixels.
+    #[inline(always)]
+    pub fn is_small(&self) -> bool {
+        !self.has_side_planes() && self.cols.1 - self.cols.0 < SMALL_COLS && self.rows.1 - self.rows.0 < SMALL_ROWS
+    }
+
+    /// [`Self::shade_rows`] of a small triangle ([`Self::is_small`]) under
+    /// a state [`FusedPixel::takes`], pixel by pixel, with the bytes of its
+    /// span function: each centre of the bounding box is tested against
+    /// the three edges directly (the integers and tie rule of the row
+    /// walk, so a row's covered pixels are the run the walk finds: the
+    /// triangle is convex), and each covered pixel's values are those its
+    /// span's chunk computes (the row's start at its first covered pixel,
+    /// then start + step · offset), written by [`FusedPixel::write`].
+    /// Without the span, its set-up and the row walk, a pixel or two cost
+    /// a fraction of a span call.
+    pub fn shade_small(&self, y0: i32, y1: i32, targets: &mut Targets<'_>, fragment: &FragmentSetup) {
+        debug_assert!(self.is_small() && FusedPixel::takes(fragment));
+        let pixel = FusedPixel::new(fragment, self.shading, self.flat);
+        let (base, dx, dy) = (
+            f32x8::from(self.planes.base),
+            f32x8::from(self.planes.dx),
+            f32x8::from(self.planes.dy),
+        );
+        let at = |d: i32| f32x8::splat(d as f32);
+        let (c0, c1) = self.cols;
+        for py in y0.max(self.rows.0)..y1.min(self.rows.1 + 1) {
+            let cy = i64::from(py) * ONE + HALF;
+            let (mut lo, mut hi) = (c1 + 1, c1);
+            for px in c0..=c1 {
+                let cx = i64::from(px) * ONE + HALF;
+                if self.edges.iter().all(|e| e.holds(cx, cy)) {
+                    lo = lo.min(px);
+                    hi = px;
+                }
+            }
+            if lo > hi {
+                continue;
+            }
+            // The row's span starts at `lo` (see `rows_in`).
+            let start = base + dx * at(lo - self.rx) + dy * at(py - self.ry);
+            for px in lo..=hi {
+                pixel.write(targets, px as usize, py as usize, start + dx * at(px - lo));
+            }
+        }
     }
 
     /// Shades rows `y0..y1` (clipped to the triangle's own rows).
@@ -811,6 +880,7 @@ mod tests {
     }
 
     use super::*;
+    use crate::abi::gl::*;
     use glam::Vec4;
 
     /// A small deterministic generator (no test dependency needed).
@@ -1080,6 +1150,180 @@ mod tests {
         let fresh = run(false);
         assert!(fresh.len() > 1000, "{} spans", fresh.len());
         assert_eq!(fresh, run(true));
+    }
+
+    /// A small mesh of tiny triangles (cells of about a pixel, corners
+    /// jittered to any 1/256 position, two triangles a cell sharing their
+    /// edges, either winding), then loose tiny triangles anywhere over
+    /// the clip rect's edges, with random depths, 1/w and colours.
+    fn tiny_triangles(seed: &mut u64) -> Vec<[WinVertex<'static>; 3]> {
+        let unit = |seed: &mut u64| (next(seed) + 2048) as f32 / 4096.0;
+        // Half the corners exactly where they were put (so edges of the
+        // grids below run through pixel centres: the tie rule decides).
+        let jitter = |seed: &mut u64| {
+            if next(seed) & 1 == 0 {
+                0.0
+            } else {
+                next(seed) as f32 / 8192.0
+            }
+        };
+        let corner = |x: f32, y: f32, seed: &mut u64| WinVertex {
+            x: x + jitter(seed),
+            y: y + jitter(seed),
+            z: unit(seed) * 16_777_215.0,
+            inv_w: 0.25 + unit(seed),
+            color: Vec4::new(unit(seed), unit(seed), unit(seed), unit(seed)),
+            ..WinVertex::default()
+        };
+        // Cells of a pixel or half a pixel with corners on pixel centres,
+        // tiny_triangles' cells, or any size about a pixel.
+        let (cw, ch, at) = match next(seed) & 3 {
+            0 => (1.0, 1.0, 0.5),
+            1 => (0.5, 1.0, 1.5),
+            2 => (1.024, 2.048, 1.0),
+            _ => (0.75 + unit(seed), 0.75 + 1.5 * unit(seed), 1.0),
+        };
+        let grid: Vec<Vec<WinVertex>> = (0..12)
+            .map(|j| {
+                (0..14)
+                    .map(|i| corner(at + cw * i as f32, at + ch * j as f32, seed))
+                    .collect()
+            })
+            .collect();
+        let mut tris = Vec::new();
+        for j in 0..11 {
+            for i in 0..13 {
+                let (a, b, c, d) = (grid[j][i], grid[j][i + 1], grid[j + 1][i + 1], grid[j + 1][i]);
+                let flip = next(seed) & 1 == 0;
+                for t in [[a, b, c], [a, c, d]] {
+                    tris.push(if flip { [t[0], t[2], t[1]] } else { t });
+                }
+            }
+        }
+        for _ in 0..300 {
+            let (x, y) = (16.0 * unit(seed), 14.0 * unit(seed));
+            let size = [0.5, 1.5, 3.0][(next(seed) & 3) as usize % 3];
+            let mut v = || {
+                let mut w = corner(x, y, seed);
+                (w.x, w.y) = (x + size * unit(seed), y + size * unit(seed));
+                w
+            };
+            tris.push([v(), v(), v()]);
+        }
+        tris
+    }
+
+    #[test]
+    fn small_triangles_give_the_bytes_of_their_spans() {
+        // Tiny triangles drawn in turn by `shade_small` (those it takes)
+        // and by the span path, in two bands, under flat, linear and
+        // perspective shading and states with and without a depth test
+        // (each function, writing or not, a clamped range), colour masks
+        // and a second colour buffer: the same colour and depth bytes.
+        let (width, height) = (16usize, 14usize);
+        let clip = Rect {
+            x0: 2,
+            y0: 1,
+            x1: 15,
+            y1: 13,
+        };
+        let funcs = [
+            GL_LESS,
+            GL_LEQUAL,
+            GL_GREATER,
+            GL_GEQUAL,
+            GL_EQUAL,
+            GL_NOTEQUAL,
+            GL_ALWAYS,
+            GL_NEVER,
+        ];
+        let mut seed = 23;
+        let (mut small, mut drawn, mut failed) = (0, 0, Vec::new());
+        for round in 0..48 {
+            let shading = SHADINGS[round % 3];
+            let mut f = FragmentSetup::plain();
+            f.depth = match round / 3 % 4 {
+                0 => None,
+                k => Some(crate::pipeline::fragment::DepthTest {
+                    func: funcs[(round / 12 + k) % funcs.len()],
+                    write: k != 2,
+                    range: if k == 3 {
+                        [3_000_000, 12_000_000]
+                    } else {
+                        [0, 16_777_215]
+                    },
+                }),
+            };
+            f.color_mask = [!0, 0x00ff_00ff, 0][round % 5 / 2];
+            let two = round % 4 == 1;
+            let span_fn = crate::pipeline::fragment::select_span_fn(&f, shading, false);
+            let tris = tiny_triangles(&mut seed);
+            let first_depth: Vec<f32> = (0..width * height)
+                .map(|i| {
+                    if i % 3 == 0 {
+                        6_000_000.0
+                    } else {
+                        (next(&mut seed) + 2048) as f32 * 4096.0
+                    }
+                })
+                .collect();
+            let first_color: Vec<u32> = (0..width * height)
+                .map(|i| 0x9e37_79b9u32.wrapping_mul(i as u32))
+                .collect();
+            let draw = |use_small: bool, small: &mut usize| {
+                let (mut color, mut color2, mut depth) =
+                    (first_color.clone(), first_color.clone(), first_depth.clone());
+                for (k, w) in tris.iter().enumerate() {
+                    let v = [&w[0], &w[1], &w[2]];
+                    let flat = 0x0102_0304u32.wrapping_mul(k as u32 + 1);
+                    let Some(tri) = TriangleSetup::new(
+                        v,
+                        v.map(snap_position),
+                        shading,
+                        false,
+                        flat,
+                        &clip,
+                        span_fn,
+                        0,
+                        false,
+                        None,
+                        &mut Vec::new(),
+                    ) else {
+                        continue;
+                    };
+                    // Two bands, rows 0..6 and 6..14.
+                    for (y0, y1) in [(0, 6), (6, height)] {
+                        let r = y0 * width..y1 * width;
+                        let mut t = Targets {
+                            width,
+                            y0,
+                            color: &mut color[r.clone()],
+                            color2: two.then_some(&mut color2[r.clone()]),
+                            depth: &mut depth[r],
+                            stencil: &mut [],
+                        };
+                        if use_small && tri.is_small() {
+                            *small += 1;
+                            tri.shade_small(y0 as i32, y1 as i32, &mut t, &f);
+                        } else {
+                            tri.shade_rows(y0 as i32, y1 as i32, &mut t, &f, &[]);
+                        }
+                    }
+                }
+                (color, color2, depth.iter().map(|d| d.to_bits()).collect::<Vec<_>>())
+            };
+            let spans = draw(false, &mut 0);
+            let pixels = draw(true, &mut small);
+            if spans != pixels {
+                failed.push(round);
+            }
+            drawn += (0..width * height)
+                .filter(|&i| spans.0[i] != first_color[i] || spans.2[i] != first_depth[i].to_bits())
+                .count();
+        }
+        assert!(failed.is_empty(), "rounds {failed:?} differ");
+        assert!(small > 10_000, "{small} small triangles a band");
+        assert!(drawn > 3000, "{drawn} pixels drawn");
     }
 
     #[test]
