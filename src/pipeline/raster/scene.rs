@@ -1025,8 +1025,14 @@ fn shade_band(job: BandJob<'_>, batch: &Batch, width: usize, double: bool) {
     // One span for the band's triangles without side planes (see
     // `TriangleSetup::shade_rows_reusing`).
     let mut plain = Span::default();
-    let mut shade = |tri: &TriangleSetup| {
-        let frag = &fragments[tri.fragment as usize];
+    let (y0, y1) = (rows.0 as i32, rows.1 as i32);
+    for &i in list {
+        let held = (i & PENDING != 0).then(|| &pending[(i & !PENDING) as usize]);
+        let fragment = match held {
+            Some(tri) => tri.fragment,
+            None => triangles[i as usize].fragment,
+        };
+        let frag = &fragments[fragment as usize];
         let (color, color2): (&mut [u32], Option<&mut [u32]>) = match frag.targets {
             DrawTargets::Back if double => (&mut *back, None),
             DrawTargets::FrontAndBack if double => (&mut *front, Some(&mut *back)),
@@ -1040,21 +1046,24 @@ fn shade_band(job: BandJob<'_>, batch: &Batch, width: usize, double: bool) {
             depth: &mut *depth,
             stencil: &mut *stencil,
         };
-        let (y0, y1) = (rows.0 as i32, rows.1 as i32);
-        if tri.is_small() && FusedPixel::takes(frag) {
-            // A pixel or two: no span (the same bytes).
-            tri.shade_small(y0, y1, &mut t, frag);
-        } else {
-            tri.shade_rows_reusing(&mut plain, y0, y1, &mut t, frag, side_planes);
-        }
-    };
-    for &i in list {
-        if i & PENDING != 0 {
+        // A pixel or two: no span (the same bytes); a pending one is set
+        // up only when it covers a pixel.
+        let pixels = FusedPixel::takes(frag);
+        match held {
+            Some(tri) if pixels && tri.is_small() => tri.shade_small(y0, y1, &mut t, frag),
             // Set up here, by each band it touches (most touch one), and
             // shaded from where it was made (not copied).
-            shade(&pending[(i & !PENDING) as usize].setup());
-        } else {
-            shade(&triangles[i as usize]);
+            Some(tri) => tri
+                .setup()
+                .shade_rows_reusing(&mut plain, y0, y1, &mut t, frag, side_planes),
+            None => {
+                let tri = &triangles[i as usize];
+                if pixels && tri.is_small() {
+                    tri.shade_small(y0, y1, &mut t, frag);
+                } else {
+                    tri.shade_rows_reusing(&mut plain, y0, y1, &mut t, frag, side_planes);
+                }
+            }
         }
     }
 }

@@ -222,6 +222,60 @@ impl Edge {
     }
 }
 
+/// The edges of a triangle at snapped positions `p` of twice signed area
+/// `area`, in counter-clockwise order for the edge functions.
+#[inline(always)]
+fn ccw_edges(p: &[(i64, i64); 3], area: i64) -> [Edge; 3] {
+    let q = if area > 0 {
+        [p[0], p[1], p[2]]
+    } else {
+        [p[0], p[2], p[1]]
+    };
+    [Edge::new(q[0], q[1]), Edge::new(q[1], q[2]), Edge::new(q[2], q[0])]
+}
+
+/// The covered runs of a small triangle's rows (see
+/// [`TriangleSetup::shade_small`]): for each row `rows.0 + k` of
+/// `rows.0..rows.1`, its first and last covered columns (first > last:
+/// none).
+#[derive(Clone, Copy)]
+struct SmallRuns {
+    rows: (i32, i32),
+    runs: [(i32, i32); SMALL_ROWS as usize],
+}
+
+impl SmallRuns {
+    /// The runs of rows `rows.0..rows.1` (within the bounding box, at most
+    /// [`SMALL_ROWS`]) over columns `cols` (inclusive, at most
+    /// [`SMALL_COLS`]): each
+    /// centre tested against the three edges directly, the integers and
+    /// tie rule of the row walk, so a row's covered pixels are the run the
+    /// walk finds (the triangle is convex). `None` when no centre is.
+    #[inline(always)]
+    fn of(edges: &[Edge; 3], rows: (i32, i32), cols: (i32, i32)) -> Option<SmallRuns> {
+        let mut out = SmallRuns {
+            rows,
+            runs: [(1, 0); SMALL_ROWS as usize],
+        };
+        debug_assert!(rows.1 - rows.0 <= SMALL_ROWS && cols.1 - cols.0 < SMALL_COLS);
+        let mut any = false;
+        for (py, run) in (rows.0..rows.1).zip(&mut out.runs) {
+            let cy = i64::from(py) * ONE + HALF;
+            let (mut lo, mut hi) = (cols.1 + 1, cols.1);
+            for px in cols.0..=cols.1 {
+                let cx = i64::from(px) * ONE + HALF;
+                if edges.iter().all(|e| e.holds(cx, cy)) {
+                    lo = lo.min(px);
+                    hi = px;
+                }
+            }
+            *run = (lo, hi);
+            any |= lo <= hi;
+        }
+        any.then_some(out)
+    }
+}
+
 /// A triangle ready to be shaded row by row.
 ///
 /// The planes most triangles use (depth, 1/w, colour) are inline; the rest
@@ -453,6 +507,28 @@ impl PendingTriangle {
         }
     }
 
+    /// Whether [`Self::shade_small`] may shade it: a bounding box of at
+    /// most [`SMALL_COLS`] × [`SMALL_ROWS`] pixels.
+    #[inline(always)]
+    pub fn is_small(&self) -> bool {
+        i32::from(self.cols[1] - self.cols[0]) < SMALL_COLS && self.rows.1 - self.rows.0 < SMALL_ROWS
+    }
+
+    /// [`TriangleSetup::shade_small`] of its set-up ([`Self::setup`]) in
+    /// rows `y0..y1`, the set-up's planes made only when a centre there is
+    /// covered (the edges first: a tiny triangle often covers none), and
+    /// kept where they are made.
+    #[inline(never)]
+    pub fn shade_small(&self, y0: i32, y1: i32, targets: &mut Targets<'_>, fragment: &FragmentSetup) {
+        debug_assert!(self.is_small() && FusedPixel::takes(fragment));
+        let p = self.p.map(|[x, y]| (i64::from(x), i64::from(y)));
+        let rows = (y0.max(self.rows.0), y1.min(self.rows.1 + 1));
+        let cols = (i32::from(self.cols[0]), i32::from(self.cols[1]));
+        if let Some(runs) = SmallRuns::of(&ccw_edges(&p, snapped_area(&p)), rows, cols) {
+            self.setup().write_runs(&runs, targets, fragment);
+        }
+    }
+
     /// The set-up `TriangleSetup::new` gives this triangle.
     #[inline(always)]
     pub fn setup(&self) -> TriangleSetup {
@@ -608,13 +684,7 @@ impl TriangleSetup {
     ) -> (TriangleSetup, PlaneFrame) {
         let Bounds { area, rows, cols } = bounds;
         let (rx, ry) = (i64::from(cols.0), i64::from(rows.0));
-        // Counter-clockwise order for the edge functions.
-        let q = if area > 0 {
-            [p[0], p[1], p[2]]
-        } else {
-            [p[0], p[2], p[1]]
-        };
-        let edges = [Edge::new(q[0], q[1]), Edge::new(q[1], q[2]), Edge::new(q[2], q[0])];
+        let edges = ccw_edges(&p, area);
         let frame = PlaneFrame::new(&p, area, rx, ry);
         // Flat: only depth is interpolated (the other planes stay zero).
         let q = if shading == SpanInterpolation::Perspective {
@@ -689,16 +759,23 @@ impl TriangleSetup {
 
     /// [`Self::shade_rows`] of a small triangle ([`Self::is_small`]) under
     /// a state [`FusedPixel::takes`], pixel by pixel, with the bytes of its
-    /// span function: each centre of the bounding box is tested against
-    /// the three edges directly (the integers and tie rule of the row
-    /// walk, so a row's covered pixels are the run the walk finds: the
-    /// triangle is convex), and each covered pixel's values are those its
-    /// span's chunk computes (the row's start at its first covered pixel,
+    /// span function: the covered centres found by testing each
+    /// ([`SmallRuns`]), then each covered pixel's values as its span's
+    /// chunk computes them (the row's start at its first covered pixel,
     /// then start + step · offset), written by [`FusedPixel::write`].
     /// Without the span, its set-up and the row walk, a pixel or two cost
     /// a fraction of a span call.
     pub fn shade_small(&self, y0: i32, y1: i32, targets: &mut Targets<'_>, fragment: &FragmentSetup) {
         debug_assert!(self.is_small() && FusedPixel::takes(fragment));
+        let rows = (y0.max(self.rows.0), y1.min(self.rows.1 + 1));
+        if let Some(runs) = SmallRuns::of(&self.edges, rows, self.cols) {
+            self.write_runs(&runs, targets, fragment);
+        }
+    }
+
+    /// The pixels of `runs` (found from this triangle's edges), written.
+    #[inline(always)]
+    fn write_runs(&self, runs: &SmallRuns, targets: &mut Targets<'_>, fragment: &FragmentSetup) {
         let pixel = FusedPixel::new(fragment, self.shading, self.flat);
         let (base, dx, dy) = (
             f32x8::from(self.planes.base),
@@ -706,17 +783,7 @@ impl TriangleSetup {
             f32x8::from(self.planes.dy),
         );
         let at = |d: i32| f32x8::splat(d as f32);
-        let (c0, c1) = self.cols;
-        for py in y0.max(self.rows.0)..y1.min(self.rows.1 + 1) {
-            let cy = i64::from(py) * ONE + HALF;
-            let (mut lo, mut hi) = (c1 + 1, c1);
-            for px in c0..=c1 {
-                let cx = i64::from(px) * ONE + HALF;
-                if self.edges.iter().all(|e| e.holds(cx, cy)) {
-                    lo = lo.min(px);
-                    hi = px;
-                }
-            }
+        for (py, &(lo, hi)) in (runs.rows.0..runs.rows.1).zip(&runs.runs) {
             if lo > hi {
                 continue;
             }
@@ -1215,8 +1282,9 @@ mod tests {
 
     #[test]
     fn small_triangles_give_the_bytes_of_their_spans() {
-        // Tiny triangles drawn in turn by `shade_small` (those it takes)
-        // and by the span path, in two bands, under flat, linear and
+        // Tiny triangles drawn in turn by the span path, by
+        // `TriangleSetup::shade_small` and by `PendingTriangle::shade_small`
+        // (those they take), in two bands, under flat, linear and
         // perspective shading and states with and without a depth test
         // (each function, writing or not, a clamped range), colour masks
         // and a second colour buffer: the same colour and depth bytes.
@@ -1270,7 +1338,9 @@ mod tests {
             let first_color: Vec<u32> = (0..width * height)
                 .map(|i| 0x9e37_79b9u32.wrapping_mul(i as u32))
                 .collect();
-            let draw = |use_small: bool, small: &mut usize| {
+            // 0: spans; 1: `TriangleSetup::shade_small`; 2: a pending
+            // triangle's `shade_small`.
+            let draw = |way: u8, small: &mut usize| {
                 let (mut color, mut color2, mut depth) =
                     (first_color.clone(), first_color.clone(), first_depth.clone());
                 for (k, w) in tris.iter().enumerate() {
@@ -1291,6 +1361,8 @@ mod tests {
                     ) else {
                         continue;
                     };
+                    let bounds = Bounds::of(&v.map(snap_position), &clip).expect("covers centres");
+                    let pending = PendingTriangle::new(v, v.map(snap_position), bounds, shading, flat, span_fn, 0);
                     // Two bands, rows 0..6 and 6..14.
                     for (y0, y1) in [(0, 6), (6, height)] {
                         let r = y0 * width..y1 * width;
@@ -1302,19 +1374,22 @@ mod tests {
                             depth: &mut depth[r],
                             stencil: &mut [],
                         };
-                        if use_small && tri.is_small() {
+                        let (y0, y1) = (y0 as i32, y1 as i32);
+                        if way == 1 && tri.is_small() {
                             *small += 1;
-                            tri.shade_small(y0 as i32, y1 as i32, &mut t, &f);
+                            tri.shade_small(y0, y1, &mut t, &f);
+                        } else if way == 2 && pending.is_small() {
+                            *small += 1;
+                            pending.shade_small(y0, y1, &mut t, &f);
                         } else {
-                            tri.shade_rows(y0 as i32, y1 as i32, &mut t, &f, &[]);
+                            tri.shade_rows(y0, y1, &mut t, &f, &[]);
                         }
                     }
                 }
                 (color, color2, depth.iter().map(|d| d.to_bits()).collect::<Vec<_>>())
             };
-            let spans = draw(false, &mut 0);
-            let pixels = draw(true, &mut small);
-            if spans != pixels {
+            let spans = draw(0, &mut 0);
+            if spans != draw(1, &mut small) || spans != draw(2, &mut small) {
                 failed.push(round);
             }
             drawn += (0..width * height)
