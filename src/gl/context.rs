@@ -909,6 +909,11 @@ impl Context {
         self.column_triangles
     }
 
+    /// How many line segments were binned for the bands so far.
+    pub fn binned_lines(&self) -> u64 {
+        self.scene.lines_binned()
+    }
+
     /// Processes a vertex (or takes element `index`'s from the cache) and
     /// assembles it, or adds it to the batch. Inlined, so `glVertex` has no
     /// cache test.

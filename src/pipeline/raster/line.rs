@@ -969,8 +969,14 @@ fn any_aliased(
 /// `d` = b − a, `len2` = |d|².
 #[inline(always)]
 fn parameter(a: &End, (dx, dy): (f32, f32), len2: f32, px: i64, py: i64) -> f32 {
+    parameter_from((a.x, a.y), (dx, dy), len2, px, py)
+}
+
+/// [`parameter`] from the start's position alone.
+#[inline(always)]
+fn parameter_from((ax, ay): (f32, f32), (dx, dy): (f32, f32), len2: f32, px: i64, py: i64) -> f32 {
     if len2 > 0.0 {
-        (((px as f32 + 0.5 - a.x) * dx + (py as f32 + 0.5 - a.y) * dy) / len2).clamp(0.0, 1.0)
+        (((px as f32 + 0.5 - ax) * dx + (py as f32 + 0.5 - ay) * dy) / len2).clamp(0.0, 1.0)
     } else {
         0.0
     }
@@ -982,14 +988,132 @@ fn parameter(a: &End, (dx, dy): (f32, f32), len2: f32, px: i64, py: i64) -> f32 
 /// to fall back on (a loop whose state stays in registers).
 #[inline(never)]
 fn one_color_inside(a: &End, b: &End, units: [i64; 4], color: u32, plot: Plot, targets: &mut Targets<'_>) {
-    let (dx, dy) = (b.x - a.x, b.y - a.y);
-    let len2 = dx * dx + dy * dy;
-    let (za, dz) = (a.z, b.z - a.z);
-    let mut walk = Walk::from_units(units, None);
-    while let Some((px, py)) = walk.next() {
-        let t = parameter(a, (dx, dy), len2, px, py);
-        plot.put(targets, px as usize, py as usize, za + dz * t, || color);
+    let line = BandLine {
+        units: units.map(|u| u as i32),
+        a: [a.x, a.y, a.z],
+        b: [b.x, b.y, b.z],
+        color,
+        plot,
+        targets: DrawTargets::None,
+    };
+    line.walk(None, targets);
+}
+
+/// A width-1, unstippled segment of one colour whose fragments are all
+/// inside the clip rectangle, its ends snapped (what [`one_color_inside`]
+/// draws), kept to be walked later by each band of rows it touches
+/// (`Scene::push_line`): the band's part of the walk, in drawing order with
+/// the band's triangles, writes there exactly what the whole walk writes.
+#[derive(Clone, Copy)]
+pub struct BandLine {
+    /// The ends as the walk snaps them (1/256 pixel; |u| < 2^29).
+    units: [i32; 4],
+    /// The ends' window x, y and depth (depth-buffer units).
+    a: [f32; 3],
+    b: [f32; 3],
+    color: u32,
+    plot: Plot,
+    /// The colour buffer drawn (as the fragment state names it).
+    pub targets: DrawTargets,
+}
+
+impl BandLine {
+    /// The first and last rows that may hold a fragment (see
+    /// [`Walk::from_units`]): a y-major walk's crossed rows and the first
+    /// end's; for an x-major one, those of the snapped ends moved by −ε
+    /// (a crossing lies between them).
+    #[inline(always)]
+    pub fn rows(&self) -> (i32, i32) {
+        let [ax, ay, bx, by] = self.units;
+        let (lo, hi) = (ay.min(by), ay.max(by));
+        if (bx - ax).abs() >= (by - ay).abs() {
+            return ((lo - 1) >> 8, hi >> 8);
+        }
+        let first_end = (ay - 1) >> 8;
+        (((lo + 127) >> 8).min(first_end), ((hi - 129) >> 8).max(first_end))
     }
+
+    /// The pixels along its longer axis, its share of a flush's work.
+    #[inline(always)]
+    pub fn pixels(&self) -> u64 {
+        let [ax, ay, bx, by] = self.units.map(i64::from);
+        ((bx - ax).abs().max((by - ay).abs()) >> 8) as u64 + 1
+    }
+
+    /// The fragments of rows `rows.0..rows.1` (the band of `targets`,
+    /// whose slices start at row `targets.y0`).
+    pub fn shade(&self, rows: (usize, usize), targets: &mut Targets<'_>) {
+        self.walk(Some(rows), targets);
+    }
+
+    /// The walk's fragments (of rows `rows.0..rows.1` only, if given), as
+    /// [`one_color_inside`] writes them: the same walk, parameter, depth
+    /// and [`Plot::put`].
+    #[inline(always)]
+    fn walk(&self, rows: Option<(usize, usize)>, targets: &mut Targets<'_>) {
+        let (a, b) = (self.a, self.b);
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+        let len2 = dx * dx + dy * dy;
+        let (za, dz) = (a[2], b[2] - a[2]);
+        let units = self.units.map(i64::from);
+        let [ax, ay, bx, by] = units;
+        // A y-major walk steps row by row: its limit keeps it to these rows
+        // (the same fragments there). An x-major one is filtered by row.
+        let y_major = (bx - ax).abs() < (by - ay).abs();
+        let limit = rows
+            .filter(|_| y_major)
+            .map(|(first, end)| (first as i64, end as i64 - 1));
+        let mut walk = Walk::from_units(units, limit);
+        while let Some((px, py)) = walk.next() {
+            let (x, y) = (px as usize, py as usize);
+            if rows.is_some_and(|(first, end)| y < first || y >= end) {
+                continue;
+            }
+            let t = parameter_from((a[0], a[1]), (dx, dy), len2, px, py);
+            let color = self.color;
+            self.plot.put(targets, x, y, za + dz * t, || color);
+        }
+    }
+}
+
+/// The [`BandLine`] of a segment [`unclipped`] would draw with one colour,
+/// all its fragments inside `clip` (the commonest line: a wire frame's);
+/// `None` for any other, which `unclipped` draws at once.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub fn band_line(
+    a: &End,
+    b: &End,
+    snap: [[i32; 2]; 2],
+    flat: Option<u32>,
+    secondary: bool,
+    clip: &Rect,
+    plot: Plot,
+    targets: DrawTargets,
+) -> Option<BandLine> {
+    // As `unclipped` and `aliased` decide.
+    if ![a.x, a.y, b.x, b.y].into_iter().all(in_incremental_range) || !within((a.x, a.y), (b.x, b.y), clip) {
+        return None;
+    }
+    let color = match flat {
+        Some(c) => c,
+        None => {
+            let len2 = {
+                let (dx, dy) = (b.x - a.x, b.y - a.y);
+                dx * dx + dy * dy
+            };
+            unchanging_color(a, b, secondary, len2)?
+        }
+    };
+    let [[ax, ay], [bx, by]] = snap;
+    Some(BandLine {
+        units: [ax, ay, bx, by],
+        a: [a.x, a.y, a.z],
+        b: [b.x, b.y, b.z],
+        color,
+        plot,
+        targets,
+    })
 }
 
 /// The one colour of a smooth line whose ends have the same colours and

@@ -715,10 +715,6 @@ impl Rasterizer<'_> {
         if restart {
             self.restart_stipple();
         }
-        // As `line`: flushed only when there is something to shade first.
-        if !self.scene.is_empty() {
-            self.scene.flush(self.fb);
-        }
         let end = |v: &Vertex| {
             let p = &v.window;
             debug_assert_eq!(setup.viewport.map(v.clip), (p.x, p.y, p.z, p.inv_w));
@@ -732,18 +728,22 @@ impl Rasterizer<'_> {
             }
         };
         let flat = setup.flat.then(|| setup.flat_color(flat, 0));
-        let mut t = targets(self.fb, setup.fragment.targets);
         let snap = [a.window.snap, b.window.snap];
-        line::unclipped(
-            &end(a),
-            &end(b),
-            snap,
-            flat,
-            setup.secondary,
-            &setup.buffer_rect,
-            plot,
-            &mut t,
-        );
+        let (a, b) = (end(a), end(b));
+        // A line of one colour inside the clip is binned: the bands walk it
+        // in order with their triangles, and nothing is flushed.
+        let clip = &setup.buffer_rect;
+        let which = setup.fragment.targets;
+        if let Some(band_line) = line::band_line(&a, &b, snap, flat, setup.secondary, clip, plot, which) {
+            self.scene.push_line(self.fb, band_line);
+            return true;
+        }
+        // As `line`: flushed only when there is something to shade first.
+        if !self.scene.is_empty() {
+            self.scene.flush(self.fb);
+        }
+        let mut t = targets(self.fb, which);
+        line::unclipped(&a, &b, snap, flat, setup.secondary, &setup.buffer_rect, plot, &mut t);
         true
     }
 

@@ -49,6 +49,7 @@ use std::sync::{Arc, Condvar, Mutex, MutexGuard, OnceLock};
 use std::thread::JoinHandle;
 
 use super::Rect;
+use super::line::BandLine;
 use super::pool;
 use super::triangle::{PendingTriangle, Plane, TriangleSetup};
 use crate::framebuffer::{Framebuffer, Planes};
@@ -60,6 +61,9 @@ pub const MAX_TRIANGLES: usize = 8192;
 /// A band's entry naming a triangle of [`Batch::pending`] (set up when it
 /// is shaded) rather than of [`Batch::triangles`].
 const PENDING: u32 = 1 << 31;
+
+/// A band's entry naming a line segment of [`Batch::lines`].
+const LINE: u32 = 1 << 30;
 
 /// A scene is also shaded once the fragment states of its triangles hold
 /// this many bytes of texels: a binned triangle keeps its texture's
@@ -119,12 +123,15 @@ struct Batch {
     /// Triangles binned before their set-up, which the thread shading them
     /// does (the program's thread is then free for the next vertices).
     pending: Vec<PendingTriangle>,
+    /// Line segments of one colour, walked by each band they touch.
+    lines: Vec<BandLine>,
     /// The binned triangles' planes beyond their inline ones (secondary
     /// colour, fog, texture coordinates: see `TriangleSetup`).
     side_planes: Vec<Plane>,
     fragments: Vec<FragmentSetup>,
     /// Indices into `triangles`, or into `pending` with [`PENDING`] set,
-    /// per band, in the order the triangles were drawn.
+    /// or into `lines` with [`LINE`] set, per band, in the order the
+    /// primitives were drawn.
     bands: Vec<Vec<u32>>,
     /// Rows per band: a power of two, `1 << band_shift` (binning a
     /// triangle is then a shift, not a division).
@@ -145,14 +152,14 @@ struct Batch {
 }
 
 impl Batch {
-    /// No triangle is binned.
+    /// No triangle or line is binned.
     fn is_empty(&self) -> bool {
-        self.triangles.is_empty() && self.pending.is_empty()
+        self.triangles.is_empty() && self.pending.is_empty() && self.lines.is_empty()
     }
 
-    /// The number of triangles binned.
+    /// The number of triangles and lines binned.
     fn len(&self) -> usize {
-        self.triangles.len() + self.pending.len()
+        self.triangles.len() + self.pending.len() + self.lines.len()
     }
 
     /// Enters band entry `entry` in the bands of rows `rows` (inclusive),
@@ -199,6 +206,7 @@ impl Batch {
         }
         self.triangles.clear();
         self.pending.clear();
+        self.lines.clear();
         self.side_planes.clear();
         self.fragments.clear();
         self.work = 0;
@@ -452,6 +460,8 @@ pub struct Scene {
     pub stipple_counter: u32,
     /// See [`Self::fragment_serial`].
     fragment_serial: u64,
+    /// See [`Self::lines_binned`].
+    lines_binned: u64,
 }
 
 impl Default for Scene {
@@ -630,6 +640,7 @@ impl Scene {
             parallel_work: configured_parallel_work(),
             stipple_counter: 0,
             fragment_serial: 0,
+            lines_binned: 0,
         }
     }
 
@@ -750,6 +761,30 @@ impl Scene {
         batch.pending.push(tri);
         batch.bin(entry, rows, pixels);
         self.submit_if_full(fb);
+    }
+
+    /// Bins a line segment, walked by each band of rows it touches in order
+    /// with the band's triangles; when the scene is full, hands it to be
+    /// shaded into `fb`.
+    #[inline(always)]
+    pub fn push_line(&mut self, fb: &mut Framebuffer, line: BandLine) {
+        self.make_bands(fb);
+        let batch = &mut self.batch;
+        if batch.lines.capacity() == 0 {
+            // As for `triangles` (see `push`).
+            batch.lines.reserve_exact(MAX_TRIANGLES);
+        }
+        let entry = batch.lines.len() as u32 | LINE;
+        let (rows, pixels) = (line.rows(), line.pixels());
+        batch.lines.push(line);
+        batch.bin(entry, rows, pixels);
+        self.lines_binned += 1;
+        self.submit_if_full(fb);
+    }
+
+    /// How many line segments were binned so far (for the tests).
+    pub fn lines_binned(&self) -> u64 {
+        self.lines_binned
     }
 
     /// The bands of `fb`'s rows, made for the first triangle binned (the
@@ -1005,48 +1040,55 @@ fn shade_band(job: BandJob<'_>, batch: &Batch, width: usize, double: bool) {
     let Batch {
         triangles,
         pending,
+        lines,
         side_planes,
         fragments,
         clears,
         ..
     } = batch;
-    let BandJob { rows, list, planes } = job;
-    let BandPlanes {
-        front,
-        back,
-        depth,
-        stencil,
-    } = planes;
+    let BandJob { rows, list, mut planes } = job;
     for clear in clears {
-        clear.apply(width, rows.0, front, back, depth);
+        clear.apply(width, rows.0, planes.front, planes.back, planes.depth);
     }
     // One span for the band's triangles without side planes (see
     // `TriangleSetup::shade_rows_reusing`).
     let mut plain = Span::default();
-    let mut shade = |tri: &TriangleSetup| {
+    let mut shade = |tri: &TriangleSetup, planes: &mut BandPlanes<'_>| {
         let frag = &fragments[tri.fragment as usize];
-        let (color, color2): (&mut [u32], Option<&mut [u32]>) = match frag.targets {
-            DrawTargets::Back if double => (&mut *back, None),
-            DrawTargets::FrontAndBack if double => (&mut *front, Some(&mut *back)),
-            _ => (&mut *front, None),
-        };
-        let mut t = Targets {
-            width,
-            y0: rows.0,
-            color,
-            color2,
-            depth: &mut *depth,
-            stencil: &mut *stencil,
-        };
+        let mut t = planes.targets(frag.targets, double, width, rows.0);
         tri.shade_rows_reusing(&mut plain, rows.0 as i32, rows.1 as i32, &mut t, frag, side_planes);
     };
     for &i in list {
         if i & PENDING != 0 {
             // Set up here, by each band it touches (most touch one), and
             // shaded from where it was made (not copied).
-            shade(&pending[(i & !PENDING) as usize].setup());
+            shade(&pending[(i & !PENDING) as usize].setup(), &mut planes);
+        } else if i & LINE != 0 {
+            let line = &lines[(i & !LINE) as usize];
+            line.shade(rows, &mut planes.targets(line.targets, double, width, rows.0));
         } else {
-            shade(&triangles[i as usize]);
+            shade(&triangles[i as usize], &mut planes);
+        }
+    }
+}
+
+impl BandPlanes<'_> {
+    /// The band's colour buffers `which` names (as `raster::targets`
+    /// picks them) and its depth and stencil rows; its first row is `y0`.
+    #[inline(always)]
+    fn targets(&mut self, which: DrawTargets, double: bool, width: usize, y0: usize) -> Targets<'_> {
+        let (color, color2): (&mut [u32], Option<&mut [u32]>) = match which {
+            DrawTargets::Back if double => (&mut *self.back, None),
+            DrawTargets::FrontAndBack if double => (&mut *self.front, Some(&mut *self.back)),
+            _ => (&mut *self.front, None),
+        };
+        Targets {
+            width,
+            y0,
+            color,
+            color2,
+            depth: &mut *self.depth,
+            stencil: &mut *self.stencil,
         }
     }
 }
