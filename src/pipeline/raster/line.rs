@@ -1041,7 +1041,9 @@ impl BandLine {
     }
 
     /// The fragments of rows `rows.0..rows.1` (the band of `targets`,
-    /// whose slices start at row `targets.y0`).
+    /// whose slices start at row `targets.y0`). Inlined into the band
+    /// loop, which then makes no targets for it in memory.
+    #[inline(always)]
     pub fn shade(&self, rows: (usize, usize), targets: &mut Targets<'_>) {
         self.walk(Some(rows), targets);
     }
