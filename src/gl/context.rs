@@ -867,9 +867,10 @@ impl Context {
     }
 
     /// `glVertex`'s fast path: adds the vertex to the batch of the batched
-    /// primitive being drawn, unless it would fill the batch (that vertex,
-    /// whose batch then runs, and every vertex outside a batched primitive
-    /// take [`Self::vertex`]); false when it did nothing. Only stores, no
+    /// primitive being drawn, unless it would be the batch's 64th (that
+    /// vertex, whose batch then runs, and every vertex outside a batched
+    /// primitive take [`Self::vertex`], which runs a batch of triangles
+    /// left full at 63 first); false when it did nothing. Only stores, no
     /// call: the boundary's fast path ([`crate::ffi::boundary::quick`])
     /// relies on it.
     #[inline(always)]
@@ -914,6 +915,11 @@ impl Context {
     /// cache test.
     #[inline(always)]
     fn push_vertex(&mut self, object: Vec4, index: Option<usize>) {
+        // A batch of triangles the fast path left full (at 63 vertices) is
+        // run before the next vertex is added.
+        if self.begin.as_ref().is_some_and(|b| b.batched) && self.vertex_batch.is_full() {
+            self.run_vertex_batch();
+        }
         let Some(b) = self.begin.as_mut() else {
             return;
         };
@@ -1304,6 +1310,10 @@ impl Context {
                     continue;
                 }
                 cull = false;
+            }
+            // As in `push_vertex`: a batch the fast path left full.
+            if self.vertex_batch.is_full() {
+                self.run_vertex_batch();
             }
             let n = fill(&mut self.vertex_batch, &self.current, from);
             if n == 0 {

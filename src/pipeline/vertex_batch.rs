@@ -231,14 +231,17 @@ impl VertexBatch {
 
     /// Makes the batch started last full at a multiple of three vertices,
     /// for `GL_TRIANGLES`: its batches then split no triangle (one split
-    /// took the vertex-by-vertex path, a triangle in every 21 or so).
+    /// took the vertex-by-vertex path, a triangle in every 21 or so). The
+    /// limit is read where a vertex is added the slow way only (see
+    /// [`Self::push_unless_last`]).
     pub fn keep_triangles_whole(&mut self) {
         debug_assert!(self.is_empty());
         self.limit = CAPACITY - CAPACITY % 3;
     }
 
     /// No room for another vertex (there are never more lanes than
-    /// vertices).
+    /// vertices). [`Self::push_unless_last`] may leave a batch of triangles
+    /// full: run it before adding a vertex by any other way.
     pub fn is_full(&self) -> bool {
         self.len >= self.limit
     }
@@ -260,12 +263,16 @@ impl VertexBatch {
         self.push_lane(object, current, element);
     }
 
-    /// [`Self::push`] unless the batch is full or this vertex would fill it
-    /// (the caller would have to run the batch then): false, nothing added.
-    /// Neither panics nor calls anything (the entry points' fast path).
+    /// [`Self::push`] unless this vertex would be the batch's
+    /// [`CAPACITY`]th (the caller would have to run the batch then): false,
+    /// nothing added. Neither panics nor calls anything (the entry points'
+    /// fast path). Tested against the constant, not the batch's limit: a
+    /// batch [kept to whole triangles](Self::keep_triangles_whole) may be
+    /// left [full](Self::is_full) here, and whoever adds the next vertex by
+    /// another way runs it first (a load and a subtraction a vertex less).
     #[inline(always)]
     pub fn push_unless_last(&mut self, object: Vec4, current: &CurrentAttribs) -> bool {
-        if self.len >= self.limit - 1 {
+        if self.len >= CAPACITY - 1 {
             return false;
         }
         self.push_lane(object, current, None);
