@@ -876,11 +876,12 @@ impl Context {
     #[inline(always)]
     pub fn push_vertex_quick(&mut self, object: Vec4) -> bool {
         match self.begin.as_mut() {
-            Some(b) if b.batched && self.vertex_batch.push_unless_last(object, &self.current) => {
+            Some(b) if b.batched && !self.vertex_batch.next_is_last() => {
                 // Cannot overflow (one per vertex); wrapping, so that no
-                // overflow check could panic here.
+                // overflow check could panic here. Counted first: the push
+                // ends with a call when there are more units.
                 b.vertices = b.vertices.wrapping_add(1);
-                true
+                self.vertex_batch.push_unless_last(object, &self.current)
             }
             _ => false,
         }
@@ -1025,6 +1026,10 @@ impl Context {
             && t.fill.quick(&b.derived.raster);
         let flat = if flat_first { 0 } else { 2 };
         let raster = &b.derived.raster;
+        // Lanes in order and no elements to keep for later batches: runs of
+        // column triangles take the loop below, with a test or two a
+        // triangle instead of the general loop's dozen.
+        let runs = columns && cache.is_none() && vertex_batch.in_lane_order();
         // The last vertex was a column triangle's third, within its
         // primitive: the next starts a triangle (the assembler's count is
         // not divided again).
@@ -1036,6 +1041,36 @@ impl Context {
                 assembler.restart(assembler.mode, flat_first);
                 t.scene.stipple_counter = 0;
                 t.render.feedback.line_reset = true;
+            }
+            if runs && (after_column_triangle || assembler.at_triangle_start()) {
+                // Up to a primitive's end, a triangle outside the guard band
+                // or one the short way refuses (each left to the loop's
+                // general path, as there).
+                let start = i;
+                while i + 3 <= len
+                    && ends >> i & 0b11 == 0
+                    && vertex_batch.run_inside(i)
+                    && raster.quick_triangle(&vertex_batch.run_corners(setup, i, flat), t.fb, t.scene, &mut t.fill)
+                {
+                    i += 3;
+                    if ends >> (i - 1) & 1 != 0 {
+                        break;
+                    }
+                }
+                let n = (i - start) / 3;
+                if n > 0 {
+                    for _ in 0..n {
+                        assembler.skip_triangle();
+                    }
+                    *column_triangles += n as u64;
+                    after_column_triangle = true;
+                    if ends >> (i - 1) & 1 != 0 {
+                        assembler.finish(&mut |p| dispatch(&p, &b.derived, &mut t));
+                        *restart_due = true;
+                        after_column_triangle = false;
+                    }
+                    continue;
+                }
             }
             // No primitive ends after the triangle's first or second vertex.
             // Lanes in order are read side by side.

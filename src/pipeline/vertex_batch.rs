@@ -265,18 +265,26 @@ impl VertexBatch {
 
     /// [`Self::push`] unless this vertex would be the batch's
     /// [`CAPACITY`]th (the caller would have to run the batch then): false,
-    /// nothing added. Neither panics nor calls anything (the entry points'
-    /// fast path). Tested against the constant, not the batch's limit: a
+    /// nothing added. Never panics, and calls nothing that reaches the
+    /// context (the entry points' fast path). Tested against the constant,
+    /// not the batch's limit: a
     /// batch [kept to whole triangles](Self::keep_triangles_whole) may be
     /// left [full](Self::is_full) here, and whoever adds the next vertex by
     /// another way runs it first (a load and a subtraction a vertex less).
     #[inline(always)]
     pub fn push_unless_last(&mut self, object: Vec4, current: &CurrentAttribs) -> bool {
-        if self.len >= CAPACITY - 1 {
+        if self.next_is_last() {
             return false;
         }
         self.push_lane(object, current, None);
         true
+    }
+
+    /// The next vertex would be the batch's [`CAPACITY`]th (or the batch
+    /// is full): [`Self::push_unless_last`] takes none.
+    #[inline(always)]
+    pub fn next_is_last(&self) -> bool {
+        self.len >= CAPACITY - 1
     }
 
     /// Adds a vertex to the next lane; the batch is not full. The indices
@@ -296,9 +304,6 @@ impl VertexBatch {
         // not: one store each, no test.
         self.color[k] = current.color;
         self.texcoord[0][k] = current.texcoord[0];
-        if n.more {
-            self.push_more(k, current);
-        }
         self.edge[k] = current.edge_flag;
         self.element[k] = element.unwrap_or(usize::MAX);
         if let Some(i) = element {
@@ -308,6 +313,10 @@ impl VertexBatch {
         // Both are below CAPACITY here: no overflow (and no check of one).
         self.lanes = self.lanes.wrapping_add(1);
         self.len = self.len.wrapping_add(1);
+        // Last, so that nothing is live after `push_units`' call.
+        if n.more {
+            self.push_more(k, current);
+        }
     }
 
     /// The attributes of lane `k` (< [`CAPACITY`]) beyond its position and
@@ -326,9 +335,22 @@ impl VertexBatch {
         if n.fog_coord {
             self.fog_coord[k] = current.fog_coord;
         }
-        for u in live_units(n.units & !1) {
-            if let (Some(lanes), Some(t)) = (self.texcoord.get_mut(u), current.texcoord.get(u)) {
-                lanes[k] = *t;
+        if n.units & !1 != 0 {
+            self.push_units(k, current);
+        }
+    }
+
+    /// The coordinates of the units beyond unit 0 for lane `k`, out of
+    /// line: inlined, the loop's registers made every `glVertex` save and
+    /// restore two (seven instructions a vertex that multitexturing alone
+    /// needs).
+    #[inline(never)]
+    fn push_units(&mut self, k: usize, current: &CurrentAttribs) {
+        for u in live_units(self.needs.units & !1) {
+            if let (Some(lanes), Some(t)) = (self.texcoord.get_mut(u), current.texcoord.get(u))
+                && let Some(lane) = lanes.get_mut(k)
+            {
+                *lane = *t;
             }
         }
     }
@@ -779,6 +801,22 @@ impl VertexBatch {
         }
         // Below CAPACITY - 2, as i + 3 ≤ len ≤ CAPACITY.
         (self.inside >> i & 0b111 == 0b111).then_some(i)
+    }
+
+    /// The batch holds its vertices in lane order (vertex i is lane i) and
+    /// went through the lanes: [`Self::unclipped_run`] then needs only
+    /// [`Self::run_inside`].
+    #[inline(always)]
+    pub fn in_lane_order(&self) -> bool {
+        !self.scalar && self.len == self.lanes
+    }
+
+    /// [`Self::unclipped_run`] of a batch [in lane order](Self::in_lane_order)
+    /// for `i + 3 ≤ len`: lanes `i..i + 3` are all inside.
+    #[inline(always)]
+    pub fn run_inside(&self, i: usize) -> bool {
+        // Below CAPACITY - 2 (i + 3 ≤ len): the mask changes nothing.
+        self.inside >> (i & (CAPACITY - 1)) & 0b111 == 0b111
     }
 
     /// [`Self::corners`] of lanes `k..k + 3` (from [`Self::unclipped_run`]).
