@@ -416,6 +416,148 @@ mod tests {
         compare_random_spans(12_000, 0x1b87_3593, &stages);
     }
 
+    /// Textured spans along which q does not change, as on screen-parallel
+    /// quads (q the same on every row) and planes receding along the
+    /// screen's y (q changing from row to row): the AVX2 span takes one
+    /// level choice for the whole span or a run of its chunks where the
+    /// bounds of the quads' ρ² allow, and λ per quad elsewhere. Long spans
+    /// with texel steps from magnified to minified by several levels, so
+    /// that λ lies near a weight's or a level's edge now and then, through
+    /// every LINEAR filter the span takes, a bias and LOD clamps, both wrap
+    /// modes; the bytes against the baseline's.
+    #[test]
+    fn avx2_textured_spans_of_constant_q_write_the_baseline_bytes() {
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            eprintln!("no AVX2 on this CPU: nothing to compare");
+            return;
+        }
+        let wide = super::avx2::picker();
+        let mut rng = Rng(0x5bd1_e995);
+        let all = (0.0, [-1000.0, 1000.0]);
+        let stages = [
+            (
+                [256, 256],
+                BaseFormat::Rgb,
+                (GL_LINEAR_MIPMAP_LINEAR, [GL_REPEAT; 2], GL_MODULATE),
+                all,
+            ),
+            (
+                [64, 32],
+                BaseFormat::Rgba,
+                (GL_LINEAR_MIPMAP_LINEAR, [GL_CLAMP_TO_EDGE, GL_REPEAT], GL_REPLACE),
+                (0.7, [0.5, 3.2]),
+            ),
+            (
+                [128, 8],
+                BaseFormat::Luminance,
+                (GL_LINEAR_MIPMAP_LINEAR, [GL_REPEAT; 2], GL_MODULATE),
+                (0.0, [1.25, 1000.0]),
+            ),
+            // The fast log2 by a bias; log2 itself (λ per quad).
+            (
+                [32, 32],
+                BaseFormat::Rgba,
+                (GL_LINEAR_MIPMAP_NEAREST, [GL_REPEAT; 2], GL_MODULATE),
+                (-1.3, [-2.0, 9.0]),
+            ),
+            (
+                [16, 16],
+                BaseFormat::Rgba,
+                (GL_LINEAR_MIPMAP_NEAREST, [GL_CLAMP_TO_EDGE; 2], GL_MODULATE),
+                all,
+            ),
+            // No level of detail.
+            ([32, 16], BaseFormat::Rgb, (GL_LINEAR, [GL_REPEAT; 2], GL_MODULATE), all),
+        ]
+        .map(|(size, base, modes, lod)| {
+            let stage = textured_stage(size, base, modes, lod, &mut rng);
+            assert!(stage.fixed_linear_by_8(), "{size:?} {base:?} {modes:?}");
+            SharedTexture(std::sync::Arc::from([stage]))
+        });
+        const W: usize = 700;
+        const H: usize = 2;
+        for case in 0..3000u32 {
+            let f = FragmentSetup {
+                depth: None,
+                color_mask: !0,
+                targets: DrawTargets::Front,
+                ops: None,
+                texture: Some(stages[case as usize % stages.len()].clone()),
+                stencil: None,
+                logic_op: None,
+                stipple: None,
+                samples: None,
+            };
+            let x0 = rng.next() as usize % 40;
+            let x1 = x0 + 1 + rng.next() as usize % (W - x0);
+            let y = rng.next() as usize % H;
+            let q = rng.range(0.2, 2.0) * if case % 7 == 3 { -1.0 } else { 1.0 };
+            let mut s = Span {
+                y,
+                x0,
+                x1,
+                color: [(); 4].map(|_| Lerp {
+                    start: rng.range(0.0, 255.0),
+                    step: rng.range(-0.1, 0.1),
+                }),
+                flat: rng.next(),
+                ..Span::default()
+            };
+            // Texels a pixel from a tenth to about 20 (λ from −3 to 4.5),
+            // over texture coordinates from 0 (or anywhere) on.
+            let texels = 0.1 * 200f32.powf(rng.range(0.0, 1.0));
+            let per_pixel = |rng: &mut Rng| texels / 256.0 * q * rng.range(-1.0, 1.0);
+            let t = &mut s.tex[0];
+            for (l, dy) in t.iter_mut().zip(&mut s.tex_dy[0]).take(2) {
+                let start = if rng.next().is_multiple_of(2) {
+                    0.0
+                } else {
+                    rng.range(-50.0, 50.0) * q
+                };
+                *l = Lerp {
+                    start,
+                    step: per_pixel(&mut rng),
+                };
+                *dy = per_pixel(&mut rng);
+            }
+            t[2] = Lerp {
+                start: q,
+                step: if rng.next().is_multiple_of(2) { 0.0 } else { -0.0 },
+            };
+            match case % 3 {
+                // Screen-parallel: t constant along the row, s along the
+                // column, q everywhere.
+                0 => {
+                    t[1].step = 0.0;
+                    s.tex_dy[0][0] = 0.0;
+                }
+                // Receding: q changes from row to row.
+                1 => s.tex_dy[0][2] = q * rng.range(-0.01, 0.01),
+                _ => {}
+            }
+            let shading = if case % 5 == 0 {
+                SpanInterpolation::Flat
+            } else {
+                SpanInterpolation::Linear
+            };
+            let colors: Vec<u32> = (0..W * H).map(|_| rng.next()).collect();
+            let run = |wide| {
+                let mut color = colors.clone();
+                let mut t = Targets {
+                    width: W,
+                    y0: 0,
+                    color: &mut color,
+                    color2: None,
+                    depth: &mut [],
+                    stencil: &mut [],
+                };
+                select_span_fn_with(&f, shading, false, wide)(&mut t, &f, &s);
+                color
+            };
+            assert!(run(Some(wide)) == run(None), "case {case}: {f:?} {s:?}");
+        }
+    }
+
     /// Random spans drawn by the baseline and the AVX2 span functions, the
     /// colour and depth buffers compared bit for bit; textured by one of
     /// `textures` (random coordinates, q crossing zero now and then) when

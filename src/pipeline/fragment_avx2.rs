@@ -20,7 +20,8 @@ use super::fragment::{
     SECONDARY, SMOOTH, Span, SpanFn, Targets, for_each_chunk,
 };
 use super::texture::TextureStage;
-use super::texture::avx2::{self as sampler, SpanSampler};
+use super::texture::avx2::{self as sampler, Levels, SpanSampler};
+use super::texture::span_lod::SpanRho;
 use crate::abi::gl::*;
 use crate::abi::types::GLenum;
 
@@ -150,12 +151,31 @@ struct TexConsts<'a> {
     /// (as with 2D texture coordinates): r over q is then ±0 wherever q
     /// is neither 0 nor NaN, so λ needs no r.
     flat_r: bool,
+    /// Where q is the same all along the span (and λ leaves r out): the
+    /// bounds of the quads' ρ² over runs of the span.
+    rho: Option<SpanRho>,
+    /// The span's length.
+    len: f32,
+}
+
+/// Pixels a run of chunks takes one level choice for when the whole
+/// span's quads do not share one.
+const RUN: f32 = 64.0;
+
+/// A textured span's sampler and the levels known for its chunks up to
+/// `until` (pixels into the span).
+struct Sampling<'a> {
+    smp: SpanSampler<'a>,
+    until: f32,
+    levels: Option<Levels>,
 }
 
 impl TexConsts<'_> {
     #[target_feature(enable = "avx2")]
     fn new<'a>(stage: &'a TextureStage, s: &Span) -> TexConsts<'a> {
         let (l, dy) = (&s.tex[0], &s.tex_dy[0]);
+        let size = stage.size();
+        let flat_r = size[2] == 0.0 && l[3].start == 0.0 && l[3].step == 0.0 && dy[3] == 0.0;
         let row_in_quad = (s.y & 1) as f32;
         let times = |d: f32| {
             [
@@ -179,9 +199,50 @@ impl TexConsts<'_> {
             quad_upper: times(1.0 - row_in_quad),
             x0: _mm256_set1_ps(s.x0 as f32),
             odd_row: s.y & 1 == 1,
-            size: stage.size().map(|n| _mm256_set1_ps(n)),
-            flat_r: stage.size()[2] == 0.0 && l[3].start == 0.0 && l[3].step == 0.0 && dy[3] == 0.0,
+            size: size.map(|n| _mm256_set1_ps(n)),
+            flat_r,
+            rho: if flat_r && stage.needs_lod() {
+                SpanRho::new(l, dy, s.y & 1 == 1, [size[0], size[1]], s.x1 - s.x0)
+            } else {
+                None
+            },
+            len: (s.x1 - s.x0) as f32,
         }
+    }
+
+    /// The levels every quad of the chunk `base` pixels into the span
+    /// chooses, when they are known to be one choice: without a level of
+    /// detail for the whole span (λ = 0), else where the bounds of ρ² over
+    /// the span, or over the run of [`RUN`] pixels from the chunk on, give
+    /// one choice. The chunks of a run compute λ themselves otherwise.
+    #[target_feature(enable = "avx2")]
+    #[inline(never)]
+    fn known_levels(&self, state: &mut Sampling<'_>, base: f32) -> Option<Levels> {
+        let Some(rho) = &self.rho else {
+            state.until = f32::INFINITY;
+            state.levels = if self.stage.needs_lod() {
+                None
+            } else {
+                state.smp.levels_between([0.0; 2])
+            };
+            return state.levels;
+        };
+        // A quad's points lie within a column of its fragments: the
+        // fragments `from..to` have theirs in `from − 1..=to`.
+        let levels_over = |from: f32, to: f32| {
+            let [lo, hi] = rho.rho2_bounds(f64::from(from) - 1.0, f64::from(to.min(self.len)))?;
+            state.smp.levels_of_rho2(self.stage, [lo, hi])
+        };
+        if base == 0.0
+            && let Some(levels) = levels_over(0.0, self.len)
+        {
+            state.until = f32::INFINITY;
+            state.levels = Some(levels);
+            return state.levels;
+        }
+        state.until = base + RUN;
+        state.levels = levels_over(base, base + RUN);
+        state.levels
     }
 
     /// Coordinate `k` at lanes `dx`, offset by `off` rows.
@@ -378,7 +439,8 @@ fn clamp_keep_nan(v: __m256) -> __m256 {
 fn textured<const SHADE: u8>(
     k: &SpanConsts<'_>,
     x: &TexConsts<'_>,
-    smp: &mut SpanSampler<'_>,
+    state: &mut Sampling<'_>,
+    base: f32,
     lane: __m256,
 ) -> __m256i {
     let zero = _mm256_setzero_ps();
@@ -423,9 +485,15 @@ fn textured<const SHADE: u8>(
         _mm256_div_ps(x.at(0, lane, &x.own), q),
         _mm256_div_ps(x.at(1, lane, &x.own), q),
     ];
-    let lambda = x.quad_lambdas(lane, st, q);
-    let texels = smp.texels(st[0], st[1], lambda);
-    let c = smp.combine(cf, texels);
+    // The levels of the chunk's run, else from λ per quad.
+    let known = if base < state.until {
+        state.levels
+    } else {
+        x.known_levels(state, base)
+    };
+    let levels = known.ok_or_else(|| x.quad_lambdas(lane, st, q));
+    let texels = state.smp.texels_by(st[0], st[1], levels);
+    let c = state.smp.combine(cf, texels);
     let max = _mm256_set1_ps(255.0);
     let bytes = [0, 1, 2, 3].map(|ch| {
         let mut v = c[ch];
@@ -490,7 +558,7 @@ fn depth_test<const DEPTH: u8, const ZWRITE: bool>(
 #[inline]
 fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const TEXTURED: bool>(
     k: &SpanConsts<'_>,
-    smp: Option<&mut SpanSampler<'_>>,
+    smp: Option<&mut Sampling<'_>>,
     base: f32,
     valid: __m256i,
     color: &mut [u32; LANES],
@@ -508,7 +576,7 @@ fn chunk<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const TEXTURED: b
     }
     // Textured spans pass their sampler; untextured ones none.
     let c = match (&k.tex, smp) {
-        (Some(x), Some(smp)) if TEXTURED => textured::<SHADE>(k, x, smp, lane),
+        (Some(x), Some(smp)) if TEXTURED => textured::<SHADE>(k, x, smp, base, lane),
         _ => shade::<SHADE>(k, lane),
     };
     let write = _mm256_and_si256(pass, k.mask);
@@ -539,7 +607,7 @@ pub fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const TEXTURED
     }
     // The sampler keeps the textured chunks' rows from chunk to chunk of
     // the span (made only here: untextured spans do not pay for it).
-    let (stage, mut smp) = match f.texture.as_ref().map(|t| &*t.0) {
+    let (stage, smp) = match f.texture.as_ref().map(|t| &*t.0) {
         Some([stage]) => match SpanSampler::new(stage) {
             Some(smp) => (stage, smp),
             None => return fragment::span::<SHADE, DEPTH, ZWRITE, false>(t, f, s),
@@ -548,7 +616,12 @@ pub fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const TEXTURED
         _ => return fragment::span::<SHADE, DEPTH, ZWRITE, false>(t, f, s),
     };
     k.tex = Some(TexConsts::new(stage, s));
+    let mut state = Sampling {
+        smp,
+        until: 0.0,
+        levels: None,
+    };
     for_each_chunk::<DEPTH>(t, s, |x, valid, c, c2, d| {
-        chunk::<SHADE, DEPTH, ZWRITE, TEXTURED>(&k, Some(&mut smp), x, cast(valid), c, c2, d)
+        chunk::<SHADE, DEPTH, ZWRITE, TEXTURED>(&k, Some(&mut state), x, cast(valid), c, c2, d)
     });
 }

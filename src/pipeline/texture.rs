@@ -829,6 +829,7 @@ pub fn install_wide_trilinear(kernel: TrilinearFn) {
 
 #[cfg(target_arch = "x86_64")]
 pub mod avx2;
+pub(crate) mod span_lod;
 
 /// Trilinear (or bilinear, where `near == far`) filtering of eight lanes
 /// in 8.8 fixed point, as llvmpipe filters 8-bit textures: coordinates

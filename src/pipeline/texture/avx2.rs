@@ -465,21 +465,58 @@ fn trilinear(
     [s, t]: [__m256; 2],
 ) -> __m256i {
     let (Some(near_level), Some(far_level)) = (uniform(near), uniform(far)) else {
-        let args = Trilinear {
-            chain,
-            near: cast(near),
-            far: cast(far),
-            blend: cast(blend),
-            wrap,
-            s: cast(s),
-            t: cast(t),
-        };
-        // Whole numbers from 0 to 255 by channel: packed again exactly.
-        let c: [__m256; 4] = args.baseline().map(cast);
-        return pack_bytes(c.map(|v| _mm256_cvtps_epi32(v)));
+        return mixed_levels(chain, near, far, blend, wrap, [s, t]);
     };
+    let levels = [near_level as usize, far_level as usize];
+    filter_levels(memo, chain, levels, blend_weight(blend), wrap, [s, t])
+}
+
+/// [`trilinear`] where the lanes read different levels: the baseline's
+/// filter.
+#[target_feature(enable = "avx2")]
+#[inline(never)]
+fn mixed_levels(
+    chain: &[Level],
+    near: __m256i,
+    far: __m256i,
+    blend: __m256,
+    wrap: [WideWrap; 2],
+    [s, t]: [__m256; 2],
+) -> __m256i {
+    let args = Trilinear {
+        chain,
+        near: cast(near),
+        far: cast(far),
+        blend: cast(blend),
+        wrap,
+        s: cast(s),
+        t: cast(t),
+    };
+    // Whole numbers from 0 to 255 by channel: packed again exactly.
+    let c: [__m256; 4] = args.baseline().map(cast);
+    pack_bytes(c.map(|v| _mm256_cvtps_epi32(v)))
+}
+
+/// The 8-bit weight of the second level for the blend factor `blend`.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn blend_weight(blend: __m256) -> __m256i {
     let w = _mm256_cvttps_epi32(_mm256_mul_ps(blend, _mm256_set1_ps(256.0)));
-    let w = _mm256_min_epi32(_mm256_max_epi32(w, _mm256_setzero_si256()), _mm256_set1_epi32(255));
+    _mm256_min_epi32(_mm256_max_epi32(w, _mm256_setzero_si256()), _mm256_set1_epi32(255))
+}
+
+/// [`trilinear`] once every lane's levels are `index` (near, far): the
+/// two levels' bilinear texels blended by the 8-bit weights `w`.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn filter_levels(
+    memo: &mut RowMemo,
+    chain: &[Level],
+    index: [usize; 2],
+    w: __m256i,
+    wrap: [WideWrap; 2],
+    [s, t]: [__m256; 2],
+) -> __m256i {
     // A weight of 0 keeps the first level's value: the second level is
     // read only when some lane blends it in.
     let levels = if _mm256_testz_si256(w, w) == 0 { 2 } else { 1 };
@@ -489,7 +526,7 @@ fn trilinear(
     // inlined here.
     let mut texels = [_mm256_setzero_si256(); 2];
     for slot in 0..levels {
-        let index = if slot == 0 { near_level } else { far_level } as usize;
+        let index = index[slot];
         let rows = memo.rows(slot, chain, index, wrap[1], t);
         let v = level_bilinear(&chain[index], wrap[0], su, &rows);
         texels = if slot == 0 {
@@ -636,6 +673,14 @@ pub(crate) fn lambda(stage: &TextureStage, rho2: __m256) -> __m256 {
     select(_mm256_cmp_ps::<_CMP_GT_OS>(v, hi), hi, v)
 }
 
+/// The levels (near, far) and the 8-bit weight of the far one that a run
+/// of fragments shares.
+#[derive(Clone, Copy)]
+pub(crate) struct Levels {
+    index: [usize; 2],
+    w: __m256i,
+}
+
 /// A textured span's sampler for a stage of
 /// [`TextureStage::fixed_linear_by_8`]: its chain, modes and environment
 /// looked up once, and the rows of the span's last chunk kept.
@@ -671,14 +716,64 @@ impl<'a> SpanSampler<'a> {
         })
     }
 
-    /// The packed texels of eight fragments at (`s`, `t`) with levels of
-    /// detail `lambda`: what [`TextureStage::sample8`] returns (there by
-    /// channel, × 255).
+    /// The levels and weight that every λ from `lambda[0]` to `lambda[1]`
+    /// chooses, when they are the same: the level choice is monotonic in
+    /// λ (whether it minifies, then the near level, then the weight, with
+    /// the far level following the near one), so the same choice at both
+    /// ends is the choice of every λ between them.
+    #[target_feature(enable = "avx2")]
+    pub(crate) fn levels_between(&self, lambda: [f32; 2]) -> Option<Levels> {
+        let l = _mm256_setr_ps(
+            lambda[0], lambda[1], lambda[1], lambda[1], lambda[1], lambda[1], lambda[1], lambda[1],
+        );
+        let (near, far, blend) = choose_levels(self.mip, self.chain.len() - 1, l);
+        let minified = _mm256_castps_si256(_mm256_cmp_ps::<_CMP_GT_OS>(l, _mm256_setzero_ps()));
+        let w = blend_weight(blend);
+        // Both ends minified or neither, then the same choice.
+        uniform(minified)?;
+        let (near, far, w) = (uniform(near)?, uniform(far)?, uniform(w)?);
+        Some(Levels {
+            index: [near as usize, far as usize],
+            w: _mm256_set1_epi32(w),
+        })
+    }
+
+    /// The levels and weight of every ρ² from `rho2[0]` to `rho2[1]`
+    /// ([`Self::levels_between`] of their λ), where λ is taken by
+    /// `fast_log2` (monotonic; `log2` is not looked into).
+    #[target_feature(enable = "avx2")]
+    pub(crate) fn levels_of_rho2(&self, stage: &TextureStage, rho2: [f32; 2]) -> Option<Levels> {
+        if !(stage.adjusted || stage.mip_linear()) {
+            return None;
+        }
+        let l: [f32; 8] = cast(lambda(
+            stage,
+            _mm256_setr_ps(rho2[0], rho2[1], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+        ));
+        self.levels_between([l[0], l[1]])
+    }
+
+    /// [`Self::texels`] for fragments whose levels are known
+    /// ([`Self::levels_between`]) or whose λ is given: one call of the
+    /// filter either way, so that it is inlined here.
     #[target_feature(enable = "avx2")]
     #[inline]
-    pub(crate) fn texels(&mut self, s: __m256, t: __m256, lambda: __m256) -> __m256i {
-        let (near, far, blend) = choose_levels(self.mip, self.chain.len() - 1, lambda);
-        trilinear(&mut self.memo, self.chain, near, far, blend, self.wrap, [s, t])
+    pub(crate) fn texels_by(&mut self, s: __m256, t: __m256, levels: Result<Levels, __m256>) -> __m256i {
+        let levels = match levels {
+            Ok(levels) => levels,
+            Err(lambda) => {
+                let (near, far, blend) = choose_levels(self.mip, self.chain.len() - 1, lambda);
+                match (uniform(near), uniform(far)) {
+                    (Some(near), Some(far)) => Levels {
+                        index: [near as usize, far as usize],
+                        w: blend_weight(blend),
+                    },
+                    // Lanes of several levels: the baseline's filter.
+                    _ => return mixed_levels(self.chain, near, far, blend, self.wrap, [s, t]),
+                }
+            }
+        };
+        filter_levels(&mut self.memo, self.chain, levels.index, levels.w, self.wrap, [s, t])
     }
 
     /// The environment of eight fragments, colour `cf` (× 255, by channel)
