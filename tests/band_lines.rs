@@ -13,11 +13,8 @@
 
 mod scenes;
 
-use std::ptr;
-
 use scenes::Rng;
 use softgl::abi::gl::*;
-use softgl::abi::osmesa::*;
 use softgl::ffi::boundary::with_current;
 use softgl::ffi::gl::attrib::{glBegin, glEnd};
 use softgl::ffi::gl::attribs::{glColor3f, glVertex3f};
@@ -25,7 +22,6 @@ use softgl::ffi::gl::framebuffer::{glClear, glFinish, glReadPixels};
 use softgl::ffi::gl::matrix::{glLoadIdentity, glMatrixMode, glOrtho};
 use softgl::ffi::gl::query::glGetError;
 use softgl::ffi::gl::state::{glClearColor, glColorMask, glDepthFunc, glDepthMask, glDisable, glEnable, glShadeModel};
-use softgl::ffi::osmesa::{OSMesaCreateContextExt, OSMesaDestroyContext, OSMesaMakeCurrent};
 
 /// 4 KiB rows: bands of 16 rows, five and a half of them.
 const WIDTH: usize = 1024;
@@ -114,17 +110,7 @@ fn random_primitive(r: &mut Rng) {
 /// Scene `seed` drawn with the batched front end (`scalar` false) or the
 /// scalar one: the colour buffer, the depth buffer and the segments binned.
 fn render(seed: u64, scalar: bool) -> (Vec<u8>, Vec<u32>, u64) {
-    let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, ptr::null_mut());
-    assert!(!ctx.is_null());
-    let mut buffer = vec![0u8; WIDTH * HEIGHT * 4];
-    let ok = OSMesaMakeCurrent(
-        ctx,
-        buffer.as_mut_ptr().cast(),
-        GL_UNSIGNED_BYTE,
-        WIDTH as i32,
-        HEIGHT as i32,
-    );
-    assert_eq!(ok, GL_TRUE);
+    let current = scenes::Current::sized(WIDTH, HEIGHT, 24);
     with_current("test", (), |os| os.gl.set_scalar_front_end(scalar));
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
@@ -155,9 +141,7 @@ fn render(seed: u64, scalar: bool) -> (Vec<u8>, Vec<u32>, u64) {
     }
     assert_eq!(glGetError(), GL_NO_ERROR, "seed {seed}");
     let binned = with_current("test", 0, |os| os.gl.binned_lines());
-    OSMesaMakeCurrent(ptr::null_mut(), ptr::null_mut(), GL_UNSIGNED_BYTE, 0, 0);
-    OSMesaDestroyContext(ctx);
-    (buffer, depth, binned)
+    (current.pixels().to_vec(), depth, binned)
 }
 
 fn compare_scenes() {
@@ -166,6 +150,11 @@ fn compare_scenes() {
         let (pixels, depth, binned) = render(seed, false);
         let (scalar_pixels, scalar_depth, none) = render(seed, true);
         assert_eq!(none, 0, "seed {seed}: the scalar front end binned segments");
+        // The buffer read is the one drawn into: not all the clear colour.
+        assert!(
+            pixels.chunks(4).any(|p| p[..3] != pixels[..3]),
+            "seed {seed}: nothing drawn"
+        );
         assert!(pixels == scalar_pixels, "seed {seed}: the colour buffers differ");
         assert!(depth == scalar_depth, "seed {seed}: the depth buffers differ");
         binned_total += binned;

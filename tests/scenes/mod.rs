@@ -144,32 +144,41 @@ pub fn run_in_children_with_1_and_2_threads(name: &str, child: &str, env: &[(&st
     }
 }
 
-/// A context with its own `size`×`size` RGBA buffer and a depth buffer of
-/// `depth` bits, made current on the calling thread; released and destroyed
-/// when dropped.
+/// A context with its own `size`×`size` (or `width`×`height`) RGBA buffer
+/// and a depth buffer of `depth` bits, made current on the calling thread;
+/// released and destroyed when dropped.
 pub struct Current {
     ctx: OSMesaContext,
-    _buffer: Box<[u8]>,
+    buffer: Box<[u8]>,
 }
 
 impl Current {
     pub fn new(size: usize, depth: GLint) -> Current {
+        Current::sized(size, size, depth)
+    }
+
+    pub fn sized(width: usize, height: usize, depth: GLint) -> Current {
         let ctx = OSMesaCreateContextExt(OSMESA_RGBA, depth, 0, 0, ptr::null_mut());
         assert!(!ctx.is_null());
-        let mut buffer = vec![0u8; size * size * 4].into_boxed_slice();
+        let mut buffer = vec![0u8; width * height * 4].into_boxed_slice();
         let ok = OSMesaMakeCurrent(
             ctx,
             buffer.as_mut_ptr().cast(),
             GL_UNSIGNED_BYTE,
-            size as i32,
-            size as i32,
+            width as i32,
+            height as i32,
         );
         assert_eq!(ok, GL_TRUE);
-        Current { ctx, _buffer: buffer }
+        Current { ctx, buffer }
     }
 
     pub fn ctx(&self) -> OSMesaContext {
         self.ctx
+    }
+
+    /// The colour buffer's bytes (read after `glFinish`).
+    pub fn pixels(&self) -> &[u8] {
+        &self.buffer
     }
 }
 
