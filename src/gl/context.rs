@@ -1428,6 +1428,29 @@ mod tests {
     }
 
     #[test]
+    fn full_scenes_grow_to_the_limit_and_start_small_after_a_flush() {
+        use crate::pipeline::raster::scene::{FIRST_TRIANGLES, MAX_TRIANGLES};
+        // Limits 1, 2, 4, 4... × FIRST_TRIANGLES: three full scenes hold
+        // 7 × FIRST_TRIANGLES triangles, and the next one 4 × more.
+        assert_eq!(MAX_TRIANGLES, 4 * FIRST_TRIANGLES);
+        for threads in [1, 2] {
+            let mut ctx = context(threads);
+            draw(&mut ctx, 7 * FIRST_TRIANGLES / 2 - 1);
+            assert_eq!(ctx.scene.full_batches(), 2, "{threads} threads");
+            draw(&mut ctx, 1);
+            assert_eq!(ctx.scene.full_batches(), 3, "{threads} threads");
+            draw(&mut ctx, 2 * FIRST_TRIANGLES - 1);
+            assert_eq!(ctx.scene.full_batches(), 3, "{threads} threads");
+            draw(&mut ctx, 1);
+            assert_eq!(ctx.scene.full_batches(), 4, "{threads} threads");
+            // A flush starts again from the first limit.
+            ctx.flush_batch();
+            draw(&mut ctx, FIRST_TRIANGLES / 2);
+            assert_eq!(ctx.scene.full_batches(), 5, "{threads} threads");
+        }
+    }
+
+    #[test]
     fn a_context_dropped_in_flight_joins_its_worker() {
         let mut ctx = context(2);
         draw(&mut ctx, crate::pipeline::raster::scene::MAX_TRIANGLES);

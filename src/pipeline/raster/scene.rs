@@ -22,7 +22,12 @@
 //! copy-on-write texels), so state changes do not flush the scene. It is
 //! flushed before anything reads or writes the framebuffer otherwise
 //! (clears, points and lines, read-back, presenting a frame), and when it
-//! holds [`MAX_TRIANGLES`], which bounds its memory.
+//! holds its limit of triangles: [`FIRST_TRIANGLES`] after a flush, twice
+//! as many at each full scene handed over, up to [`MAX_TRIANGLES`], which
+//! bounds its memory. (Each hand-over costs the threads a wake-up, tens of
+//! microseconds on a virtual machine: a stream of tiny triangles handed
+//! over 8,192 at a time paid it more than a hundred times a frame; the
+//! first scene stays small so that the worker starts early.)
 //!
 //! A `glClear` of colour and depth while nothing is binned (the start of a
 //! frame) is recorded in the batch rather than done at once ([`Clear`]):
@@ -57,8 +62,11 @@ use crate::pipeline::fragment::{
     DrawTargets, FragmentSetup, FusedPixel, Span, SpanFn, SpanInterpolation, Targets, select_span_fn,
 };
 
-/// Triangles held before the scene flushes itself.
-pub const MAX_TRIANGLES: usize = 8192;
+/// The most triangles a scene holds before it is shaded.
+pub const MAX_TRIANGLES: usize = 32768;
+
+/// The triangles the first scene after a flush holds before it is shaded.
+pub const FIRST_TRIANGLES: usize = 8192;
 
 /// A band's entry naming a triangle of [`Batch::pending`] (set up when it
 /// is shaded) rather than of [`Batch::triangles`].
@@ -464,6 +472,11 @@ pub struct Scene {
     fragment_serial: u64,
     /// See [`Self::lines_binned`].
     lines_binned: u64,
+    /// The triangles and lines the batch being binned holds before it is
+    /// handed over (see the module's notes).
+    limit: usize,
+    /// See [`Self::full_batches`].
+    full_batches: u64,
 }
 
 impl Default for Scene {
@@ -643,6 +656,8 @@ impl Scene {
             stipple_counter: 0,
             fragment_serial: 0,
             lines_binned: 0,
+            limit: FIRST_TRIANGLES,
+            full_batches: 0,
         }
     }
 
@@ -784,6 +799,11 @@ impl Scene {
         self.submit_if_full(fb);
     }
 
+    /// How many batches were shaded for being full so far (for the tests).
+    pub fn full_batches(&self) -> u64 {
+        self.full_batches
+    }
+
     /// How many line segments were binned so far (for the tests).
     pub fn lines_binned(&self) -> u64 {
         self.lines_binned
@@ -812,12 +832,16 @@ impl Scene {
         true
     }
 
-    /// Hands the batch to be shaded once it holds [`MAX_TRIANGLES`] or
-    /// [`MAX_TEXTURE_BYTES`].
+    /// Hands the batch to be shaded once it holds its limit of triangles
+    /// or [`MAX_TEXTURE_BYTES`]; the next one may hold twice as many, up to
+    /// [`MAX_TRIANGLES`].
     #[inline]
     fn submit_if_full(&mut self, fb: &mut Framebuffer) {
-        if self.batch.len() >= MAX_TRIANGLES || self.batch.texture_bytes >= MAX_TEXTURE_BYTES {
+        if self.batch.len() >= self.limit || self.batch.texture_bytes >= MAX_TEXTURE_BYTES {
+            let next = (self.limit * 2).min(MAX_TRIANGLES);
             self.submit(fb);
+            self.limit = next;
+            self.full_batches += 1;
         }
     }
 
@@ -969,6 +993,7 @@ impl Scene {
     fn flush_then(&mut self, fb: &mut Framebuffer, done: Option<BandDone<'_>>) -> bool {
         self.wait(fb);
         self.fragment_serial += 1;
+        self.limit = FIRST_TRIANGLES;
         let batch = &mut self.batch;
         if batch.is_empty() && batch.clears.is_empty() {
             // Fragment indices start again (and name other states).
