@@ -15,7 +15,9 @@
 //! (see `scene`) and shaded band by band; a [`PendingTriangle`] is binned
 //! with only its [`Bounds`], and set up by the thread that shades it.
 
-use wide::f32x8;
+use std::ops::{Add, Mul, Sub};
+
+use wide::{f32x4, f32x8};
 
 use super::{Rect, WinVertex};
 use crate::pipeline::fragment::{
@@ -115,7 +117,22 @@ impl PlaneFrame {
     /// [`Self::plane`] of eight values at once, a lane each: (base, dx, dy).
     #[inline(always)]
     fn planes(&self, a0: f32x8, a1: f32x8, a2: f32x8) -> (f32x8, f32x8, f32x8) {
-        let splat = f32x8::splat;
+        self.planes_of(a0, a1, a2, f32x8::splat)
+    }
+
+    /// [`Self::planes`] of four values (the colour channels alone).
+    #[inline(always)]
+    fn planes4(&self, a0: f32x4, a1: f32x4, a2: f32x4) -> (f32x4, f32x4, f32x4) {
+        self.planes_of(a0, a1, a2, f32x4::splat)
+    }
+
+    /// [`Self::plane`] of a vector of values, `splat` making a vector of
+    /// one: every lane through the one-plane arithmetic, in its order.
+    #[inline(always)]
+    fn planes_of<V>(&self, a0: V, a1: V, a2: V, splat: impl Fn(f32) -> V) -> (V, V, V)
+    where
+        V: Copy + Add<Output = V> + Sub<Output = V> + Mul<Output = V>,
+    {
         let ((e1x, e1y), (e2x, e2y), (cx, cy)) = (self.e1, self.e2, self.c);
         let (d1, d2) = (a1 - a0, a2 - a0);
         let inv_det = splat(self.inv_det);
@@ -156,10 +173,19 @@ impl Edge {
     /// Whether the centre at fixed-point (`cx`, `cy`) is inside this edge:
     /// the test [`Self::clamp_row`] and [`Self::clamp_row_narrow`] solve
     /// for a row's columns, the same integers and tie rule.
-    #[inline(always)]
+    #[cfg(test)]
     fn holds(&self, cx: i64, cy: i64) -> bool {
         let (dx, dy) = (i64::from(self.dx), i64::from(self.dy));
         dx * (cy - i64::from(self.ay)) - dy * (cx - i64::from(self.ax)) >= i64::from(self.bias)
+    }
+
+    /// The edge function at the centre at fixed-point (`cx`, `cy`) less
+    /// the bias: the centre is inside when it is not negative (the
+    /// integers of [`Self::holds`]).
+    #[inline(always)]
+    fn less_bias(&self, cx: i64, cy: i64) -> i64 {
+        let (dx, dy) = (i64::from(self.dx), i64::from(self.dy));
+        dx * (cy - i64::from(self.ay)) - dy * (cx - i64::from(self.ax)) - i64::from(self.bias)
     }
 
     /// [`Self::clamp_row`] for a narrow column range: steps along the row
@@ -247,32 +273,93 @@ struct SmallRuns {
 impl SmallRuns {
     /// The runs of rows `rows.0..rows.1` (within the bounding box, at most
     /// [`SMALL_ROWS`]) over columns `cols` (inclusive, at most
-    /// [`SMALL_COLS`]): each
-    /// centre tested against the three edges directly, the integers and
-    /// tie rule of the row walk, so a row's covered pixels are the run the
-    /// walk finds (the triangle is convex). `None` when no centre is.
+    /// [`SMALL_COLS`]) whose first centre's edge functions are `edges`:
+    /// each centre tested against the three edges, the integers and tie
+    /// rule of the row walk ([`Edge::holds`]), so a row's covered pixels
+    /// are the run the walk finds (the triangle is convex). `None` when no
+    /// centre is covered.
     #[inline(always)]
-    fn of(edges: &[Edge; 3], rows: (i32, i32), cols: (i32, i32)) -> Option<SmallRuns> {
+    fn of(edges: &EdgeSteps, rows: (i32, i32), cols: (i32, i32)) -> Option<SmallRuns> {
         let mut out = SmallRuns {
             rows,
             runs: [(1, 0); SMALL_ROWS as usize],
         };
         debug_assert!(rows.1 - rows.0 <= SMALL_ROWS && cols.1 - cols.0 < SMALL_COLS);
+        let EdgeSteps { mut at, right, up } = *edges;
+        let two = cols.1 > cols.0;
+        // A centre is inside when none of the three is negative: when
+        // their bitwise or is not.
+        let inside = |e: [i64; 3]| (e[0] | e[1] | e[2]) >= 0;
         let mut any = false;
-        for (py, run) in (rows.0..rows.1).zip(&mut out.runs) {
-            let cy = i64::from(py) * ONE + HALF;
-            let (mut lo, mut hi) = (cols.1 + 1, cols.1);
-            for px in cols.0..=cols.1 {
-                let cx = i64::from(px) * ONE + HALF;
-                if edges.iter().all(|e| e.holds(cx, cy)) {
-                    lo = lo.min(px);
-                    hi = px;
-                }
-            }
-            *run = (lo, hi);
-            any |= lo <= hi;
+        let n = (rows.1 - rows.0).max(0) as usize;
+        for run in &mut out.runs[..n] {
+            let first = inside(at);
+            let second = two && inside([0, 1, 2].map(|k| at[k] + right[k]));
+            *run = match (first, second) {
+                (true, true) => (cols.0, cols.1),
+                (true, false) => (cols.0, cols.0),
+                (false, true) => (cols.1, cols.1),
+                (false, false) => (1, 0),
+            };
+            any |= first | second;
+            // The next row's (past the last row a centre outside the box,
+            // whose values are not read: wrapping, not overflow).
+            at = [0, 1, 2].map(|k| at[k].wrapping_add(up[k]));
         }
         any.then_some(out)
+    }
+}
+
+/// A triangle's three edge functions less their biases ([`Edge::less_bias`])
+/// at the centre of a pixel, and what a step a column right (−dy, in
+/// pixels) and a row up (dx) adds to each: from centre to centre by
+/// additions, the same integers as each made anew.
+#[derive(Clone, Copy)]
+struct EdgeSteps {
+    at: [i64; 3],
+    right: [i64; 3],
+    up: [i64; 3],
+}
+
+impl EdgeSteps {
+    /// Of `edges`, at the centre of pixel (`col`, `row`).
+    #[inline(always)]
+    fn of_edges(edges: &[Edge; 3], col: i32, row: i32) -> EdgeSteps {
+        let (cx, cy) = (i64::from(col) * ONE + HALF, i64::from(row) * ONE + HALF);
+        EdgeSteps {
+            at: edges.map(|e| e.less_bias(cx, cy)),
+            right: edges.map(|e| -i64::from(e.dy) * ONE),
+            up: edges.map(|e| i64::from(e.dx) * ONE),
+        }
+    }
+
+    /// [`Self::of_edges`] of `ccw_edges(p, area)`, from the positions
+    /// without branches: the edges taken in `p`'s order, each turned round
+    /// when `area` is negative (clockwise), which is what `ccw_edges`'
+    /// reordering gives (the same three edges, each run the other way: its
+    /// function negated, the tie rule of that direction; a function's
+    /// integers do not depend on which end it is taken from).
+    #[inline(always)]
+    fn of_positions(p: &[(i64, i64); 3], area: i64, col: i32, row: i32) -> EdgeSteps {
+        let (cx, cy) = (i64::from(col) * ONE + HALF, i64::from(row) * ONE + HALF);
+        // 0 when counter-clockwise, −1 when not: `turn(x)` is x or −x.
+        let m = area >> 63;
+        let turn = |x: i64| (x ^ m) - m;
+        let mut out = EdgeSteps {
+            at: [0; 3],
+            right: [0; 3],
+            up: [0; 3],
+        };
+        for k in 0..3 {
+            let (a, b) = (p[k], p[(k + 1) % 3]);
+            let (dx, dy) = (turn(b.0 - a.0), turn(b.1 - a.1));
+            // `Edge::new`'s tie rule for the edge as it is run.
+            let included = (dy < 0) | ((dy == 0) & (dx > 0));
+            out.at[k] = dx * (cy - a.1) - dy * (cx - a.0) - i64::from(!included);
+            out.right[k] = -dy * ONE;
+            out.up[k] = dx * ONE;
+        }
+        out
     }
 }
 
@@ -518,14 +605,81 @@ impl PendingTriangle {
     /// rows `y0..y1`, the set-up's planes made only when a centre there is
     /// covered (the edges first: a tiny triangle often covers none), and
     /// kept where they are made.
+    /// Without a depth test and perspective, only the colour planes are
+    /// made ([`Self::write_color_runs`]).
     #[inline(never)]
     pub fn shade_small(&self, y0: i32, y1: i32, targets: &mut Targets<'_>, fragment: &FragmentSetup) {
         debug_assert!(self.is_small() && FusedPixel::takes(fragment));
         let p = self.p.map(|[x, y]| (i64::from(x), i64::from(y)));
         let rows = (y0.max(self.rows.0), y1.min(self.rows.1 + 1));
         let cols = (i32::from(self.cols[0]), i32::from(self.cols[1]));
-        if let Some(runs) = SmallRuns::of(&ccw_edges(&p, snapped_area(&p)), rows, cols) {
+        let area = snapped_area(&p);
+        let edges = EdgeSteps::of_positions(&p, area, cols.0, rows.0);
+        let Some(runs) = SmallRuns::of(&edges, rows, cols) else {
+            return;
+        };
+        if fragment.depth.is_none() && self.shading != SpanInterpolation::Perspective {
+            self.write_color_runs(&p, area, &runs, targets, fragment.color_mask);
+        } else {
             self.setup().write_runs(&runs, targets, fragment);
+        }
+    }
+
+    /// The pixels of `runs` (found from its edges; `p` are its positions,
+    /// `area` twice its signed area) under a state without a depth test,
+    /// flat or linear, whose colour mask is `mask`: what
+    /// [`TriangleSetup::write_runs`] writes, without the planes it does not
+    /// read. Linear, the four colour planes are made as the set-up's eight
+    /// lanes make them (the same operations on each lane, four lanes instead
+    /// of eight: no depth, no 1/w), and each pixel's colour is
+    /// [`FusedPixel::write`]'s from their values (times 1/w = 1, clamped to
+    /// [0, 255], rounded); flat, the triangle's flat colour.
+    #[inline(always)]
+    fn write_color_runs(&self, p: &[(i64, i64); 3], area: i64, runs: &SmallRuns, t: &mut Targets<'_>, mask: u32) {
+        debug_assert!(self.shading != SpanInterpolation::Perspective);
+        if mask == 0 {
+            return;
+        }
+        let mut write = |px: i32, py: i32, color: u32| {
+            let at = (py as usize - t.y0) * t.width + px as usize;
+            let put = |dst: &mut u32| *dst = (color & mask) | (*dst & !mask);
+            put(&mut t.color[at]);
+            if let Some(c2) = t.color2.as_deref_mut() {
+                put(&mut c2[at]);
+            }
+        };
+        let covered = (runs.rows.0..runs.rows.1)
+            .zip(runs.runs)
+            .filter(|&(_, (lo, hi))| lo <= hi);
+        if self.shading == SpanInterpolation::Flat {
+            for (py, (lo, hi)) in covered {
+                for px in lo..=hi {
+                    write(px, py, self.flat);
+                }
+            }
+            return;
+        }
+        // `plain_in_frame`'s planes: the reference pixel is the bounds'
+        // first, the colours scaled by 255 · q with q = 1.
+        let (rx, ry) = (i32::from(self.cols[0]), self.rows.0);
+        let frame = PlaneFrame::new(p, area, i64::from(rx), i64::from(ry));
+        let scale = f32x4::splat(255.0 * 1.0);
+        let lanes = |i: usize| f32x4::from(self.color[i]) * scale;
+        let (base, dx, dy) = frame.planes4(lanes(0), lanes(1), lanes(2));
+        let at = |d: i32| f32x4::splat(d as f32);
+        for (py, (lo, hi)) in covered {
+            // The row's span starts at `lo` (see `rows_in`).
+            let start = base + dx * at(lo - rx) + dy * at(py - ry);
+            for px in lo..=hi {
+                let v = start + dx * at(px - lo);
+                let byte = (v * f32x4::ONE)
+                    .fast_max(f32x4::ZERO)
+                    .fast_min(f32x4::splat(255.0))
+                    .fast_round_int()
+                    .to_array();
+                let c = |k: usize| (byte[k] as u32) << (8 * k);
+                write(px, py, c(0) | c(1) | c(2) | c(3));
+            }
         }
     }
 
@@ -768,7 +922,8 @@ impl TriangleSetup {
     pub fn shade_small(&self, y0: i32, y1: i32, targets: &mut Targets<'_>, fragment: &FragmentSetup) {
         debug_assert!(self.is_small() && FusedPixel::takes(fragment));
         let rows = (y0.max(self.rows.0), y1.min(self.rows.1 + 1));
-        if let Some(runs) = SmallRuns::of(&self.edges, rows, self.cols) {
+        let edges = EdgeSteps::of_edges(&self.edges, self.cols.0, rows.0);
+        if let Some(runs) = SmallRuns::of(&edges, rows, self.cols) {
             self.write_runs(&runs, targets, fragment);
         }
     }
@@ -1399,6 +1554,72 @@ mod tests {
         assert!(failed.is_empty(), "rounds {failed:?} differ");
         assert!(small > 10_000, "{small} small triangles a band");
         assert!(drawn > 3000, "{drawn} pixels drawn");
+    }
+
+    #[test]
+    fn small_runs_are_the_centres_inside_every_edge() {
+        // Triangles of a pixel or a few, and large ones (a small box then
+        // being a corner of one clipped), either winding, half of them with
+        // corners on pixel centres (the tie rule decides): for boxes of up
+        // to 2 × 4 pixels over them, the runs found from the positions and
+        // from the edges hold exactly the centres `Edge::holds` puts inside
+        // all three edges.
+        let mut seed = 77;
+        let (mut centres, mut inside) = (0, 0);
+        for round in 0..20_000 {
+            let size = [1, 3, 8, 1 << 12][round % 4];
+            let exact = round % 2 == 0;
+            let corner = |seed: &mut u64| {
+                let at = |seed: &mut u64| {
+                    let c = 32 * ONE + next(seed) * size * ONE / 2048;
+                    if exact { (c >> SUBPIXEL_BITS) * ONE + HALF } else { c }
+                };
+                (at(seed), at(seed))
+            };
+            let p = [corner(&mut seed), corner(&mut seed), corner(&mut seed)];
+            let area = snapped_area(&p);
+            if area == 0 {
+                continue;
+            }
+            let edges = ccw_edges(&p, area);
+            let cols = |seed: &mut u64| {
+                let c0 = 28 + (next(seed) + 2048) as i32 % 8;
+                (c0, c0 + (next(seed) & 1) as i32)
+            };
+            let cols = cols(&mut seed);
+            let r0 = 28 + (next(&mut seed) + 2048) as i32 % 8;
+            let rows = (r0, r0 + (next(&mut seed) + 2048) as i32 % 5);
+            let ways = [
+                SmallRuns::of(&EdgeSteps::of_positions(&p, area, cols.0, rows.0), rows, cols),
+                SmallRuns::of(&EdgeSteps::of_edges(&edges, cols.0, rows.0), rows, cols),
+            ];
+            let mut want = [(1, 0); SMALL_ROWS as usize];
+            for (py, run) in (rows.0..rows.1).zip(&mut want) {
+                for px in cols.0..=cols.1 {
+                    let (cx, cy) = (i64::from(px) * ONE + HALF, i64::from(py) * ONE + HALF);
+                    centres += 1;
+                    if edges.iter().all(|e| e.holds(cx, cy)) {
+                        inside += 1;
+                        *run = (if run.0 > run.1 { px } else { run.0 }, px);
+                    }
+                }
+            }
+            let want_any = want.iter().any(|r| r.0 <= r.1);
+            for (way, runs) in ways.into_iter().enumerate() {
+                match runs {
+                    Some(runs) => assert!(
+                        want_any && runs.runs == want,
+                        "round {round}, way {way}: {:?} against {want:?}",
+                        runs.runs
+                    ),
+                    None => assert!(!want_any, "round {round}, way {way}: none against {want:?}"),
+                }
+            }
+        }
+        assert!(
+            inside > 5_000 && centres - inside > 5_000,
+            "{inside} of {centres} centres inside"
+        );
     }
 
     #[test]
