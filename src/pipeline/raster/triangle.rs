@@ -17,7 +17,8 @@
 
 use std::ops::{Add, Mul, Sub};
 
-use wide::{f32x4, f32x8};
+use bytemuck::cast;
+use wide::{f32x4, f32x8, i16x8, u8x16};
 
 use super::{Rect, WinVertex};
 use crate::pipeline::fragment::{
@@ -675,10 +676,11 @@ impl PendingTriangle {
                 let byte = (v * f32x4::ONE)
                     .fast_max(f32x4::ZERO)
                     .fast_min(f32x4::splat(255.0))
-                    .fast_round_int()
-                    .to_array();
-                let c = |k: usize| (byte[k] as u32) << (8 * k);
-                write(px, py, c(0) | c(1) | c(2) | c(3));
+                    .fast_round_int();
+                // Channel k to byte k: packs that saturate nothing (the
+                // values are in [0, 255]).
+                let word = i16x8::from_i32x8_saturate(cast([byte, byte]));
+                write(px, py, cast::<u8x16, [u32; 4]>(u8x16::narrow_i16x8(word, word))[0]);
             }
         }
     }
