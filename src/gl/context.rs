@@ -1051,18 +1051,9 @@ impl Context {
                 // Up to a primitive's end, a triangle outside the guard band
                 // or one the short way refuses (each left to the loop's
                 // general path, as there).
-                let start = i;
-                while i + 3 <= len
-                    && ends >> i & 0b11 == 0
-                    && vertex_batch.run_inside(i)
-                    && raster.quick_triangle(&vertex_batch.run_corners(setup, i, flat), t.fb, t.scene, &mut t.fill)
-                {
-                    i += 3;
-                    if ends >> (i - 1) & 1 != 0 {
-                        break;
-                    }
-                }
-                let n = (i - start) / 3;
+                let corners = |m: usize| vertex_batch.run_corners(setup, i + 3 * m, flat);
+                let n = raster.quick_run(vertex_batch.run_triangles(i, ends), corners, t.fb, t.scene, &mut t.fill);
+                i += 3 * n;
                 if n > 0 {
                     for _ in 0..n {
                         assembler.skip_triangle();

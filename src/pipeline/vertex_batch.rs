@@ -27,7 +27,7 @@
 use std::sync::OnceLock;
 
 use glam::{Mat3, Mat4, Vec3, Vec4};
-use wide::f32x8;
+use wide::{f32x4, f32x8};
 
 #[cfg(target_arch = "x86_64")]
 use super::lanes::Array8;
@@ -804,19 +804,30 @@ impl VertexBatch {
     }
 
     /// The batch holds its vertices in lane order (vertex i is lane i) and
-    /// went through the lanes: [`Self::unclipped_run`] then needs only
-    /// [`Self::run_inside`].
+    /// went through the lanes: [`Self::unclipped_run`] then needs only the
+    /// inside bits ([`Self::run_triangles`]).
     #[inline(always)]
     pub fn in_lane_order(&self) -> bool {
         !self.scalar && self.len == self.lanes
     }
 
-    /// [`Self::unclipped_run`] of a batch [in lane order](Self::in_lane_order)
-    /// for `i + 3 ≤ len`: lanes `i..i + 3` are all inside.
+    /// How many triangles of `GL_TRIANGLES` from vertex `i` (in a batch
+    /// [in lane order](Self::in_lane_order), `i < len`) a run may take, as
+    /// testing each in turn would find: while a whole triangle is left,
+    /// its three lanes are all inside and no primitive ends (bit j of
+    /// `ends`: after vertex j) after its first or second vertex; the one
+    /// after whose third a primitive ends is the last. Found from the bits
+    /// of every third vertex at once.
     #[inline(always)]
-    pub fn run_inside(&self, i: usize) -> bool {
-        // Below CAPACITY - 2 (i + 3 ≤ len): the mask changes nothing.
-        self.inside >> (i & (CAPACITY - 1)) & 0b111 == 0b111
+    pub fn run_triangles(&self, i: usize, ends: u64) -> usize {
+        // Bits 0, 3, 6, …, 63: the first vertices of the triangles from i.
+        const FIRSTS: u64 = 0x9249_2492_4924_9249;
+        let i = i & (CAPACITY - 1);
+        let (inside, ends) = (self.inside >> i, ends >> i);
+        let whole = inside & inside >> 1 & inside >> 2 & !(ends | ends >> 1);
+        let taken = (!whole & FIRSTS).trailing_zeros() as usize / 3;
+        let last = (ends >> 2 & FIRSTS).trailing_zeros() as usize / 3 + 1;
+        taken.min(last).min(self.len.saturating_sub(i) / 3)
     }
 
     /// [`Self::corners`] of lanes `k..k + 3` (from [`Self::unclipped_run`]).
@@ -1255,15 +1266,17 @@ fn clamp8<F: Lane>(v: F) -> F {
     v.is_nan().bitselect(F::ONE, r)
 }
 
-/// [`clamp8`] of one vector, in its four lanes (glam's compares and
-/// selects: the same comparisons and bit selections). Eight colours
-/// gathered into lanes of eight were clamped component by component: the
-/// compiler transposed them.
+/// [`clamp8`] of one vector, in its four lanes, by `maxps` and `minps`
+/// (`wide`'s `fast_max` / `fast_min`), whose operands are ordered so that
+/// they give `clamp_unit`'s bits: max(0, v) is `0 > v ? 0 : v` (−0 and NaN
+/// stay), then min(r, 1) is `r < 1 ? r : 1` (NaN becomes 1). Two
+/// instructions instead of glam's compares and selects (a third of the
+/// unlit lanes' work). Eight colours gathered into lanes of eight were
+/// clamped component by component: the compiler transposed them.
 #[inline(always)]
 fn clamp_vec4(v: Vec4) -> Vec4 {
-    let r = Vec4::select(v.cmplt(Vec4::ZERO), Vec4::ZERO, v);
-    let r = Vec4::select(r.cmpgt(Vec4::ONE), Vec4::ONE, r);
-    Vec4::select(v.is_nan_mask(), Vec4::ONE, r)
+    let r = f32x4::ZERO.fast_max(f32x4::new(v.to_array()));
+    Vec4::from_array(r.fast_min(f32x4::ONE).to_array())
 }
 
 /// One face lit for eight vertices: the primary colour (with the
@@ -1669,6 +1682,39 @@ impl VertexBatch {
 mod tests {
     use super::*;
     use crate::pipeline::options::{Quality, RenderOptions};
+
+    /// The unlit lanes' clamp gives `clamp_unit`'s bits: ±0, NaN of
+    /// either sign, the infinities, subnormals, the ends and their
+    /// neighbours, and a sweep of values from −2 to 2.
+    #[test]
+    fn the_lanes_colour_clamp_is_clamp_unit() {
+        let mut values = vec![
+            0.0,
+            -0.0,
+            f32::NAN,
+            -f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::MIN_POSITIVE / 2.0,
+            -f32::MIN_POSITIVE / 2.0,
+            1.0,
+            f32::from_bits(1.0f32.to_bits() + 1),
+            f32::from_bits(1.0f32.to_bits() - 1),
+            f32::MAX,
+            f32::MIN,
+        ];
+        values.extend((0..=4096).map(|i| -2.0 + i as f32 / 1024.0));
+        for quad in values.chunks(4).chain(values.windows(4)) {
+            let mut v = [0.5; 4];
+            v[..quad.len()].copy_from_slice(quad);
+            let (got, want) = (clamp_vec4(Vec4::from_array(v)), clamp_unit(Vec4::from_array(v)));
+            assert_eq!(
+                got.to_array().map(f32::to_bits),
+                want.to_array().map(f32::to_bits),
+                "{v:?}"
+            );
+        }
+    }
 
     fn light_setup(quality: Quality) -> LightSetup {
         let options = RenderOptions {

@@ -872,6 +872,156 @@ impl RasterSetup {
     }
 }
 
+/// What drawing a run of triangles the short way
+/// ([`RasterSetup::quick_run`]) keeps from one to the next: the facing of
+/// either winding, and the fragment state's index of each face, looked up
+/// for its first triangle. The index names that state in the scene's list
+/// for the whole run (the list only grows until the scene is handed to be
+/// shaded, which ends the run), though the other face's state may have
+/// been entered after it: [`FillCache::fragment_index`] would then enter
+/// the state again, equal, under a new index.
+struct FillRun {
+    faces: [Option<bool>; 2],
+    /// Front and back fills: the index looked up ([`NO_INDEX`]: none
+    /// yet).
+    fragments: [u32; 2],
+    /// Pending triangles the scene takes before it is full, from the
+    /// first binned (0: not yet known).
+    room: usize,
+}
+
+impl FillRun {
+    /// [`FillCache::fragment_index`] of face `back`'s fill state `f`.
+    #[inline(always)]
+    fn fragment_index(&mut self, cache: &mut FillCache, scene: &mut Scene, back: bool, f: &FragmentSetup) -> u32 {
+        match self.fragments[usize::from(back)] {
+            NO_INDEX => self.look_up(cache, scene, back, f),
+            i => i,
+        }
+    }
+
+    /// [`Self::fragment_index`] for a face's first triangle of the run.
+    #[cold]
+    #[inline(never)]
+    fn look_up(&mut self, cache: &mut FillCache, scene: &mut Scene, back: bool, f: &FragmentSetup) -> u32 {
+        let i = cache.fragment_index(scene, back, f);
+        self.fragments[usize::from(back)] = i;
+        i
+    }
+}
+
+/// [`FillRun`]'s mark of an index not looked up (a scene never holds this
+/// many fragment states).
+const NO_INDEX: u32 = u32::MAX;
+
+/// What [`Rasterizer::quick_fill`] did with a triangle.
+enum QuickFill {
+    /// Binned (true), or nothing to draw (false).
+    Drawn(bool),
+    /// Too wide to bin pending: the general path must take it.
+    Refused,
+}
+
+impl RasterSetup {
+    /// [`Self::quick_triangle`] of `n` triangles in a row, the j-th's
+    /// corners `corners(j)`: the same triangles binned with the same
+    /// records, the state's tests and look-ups made once a run (the
+    /// scene's fill test too, from its room). Stops at the first the short
+    /// way refuses, or after the one that filled the scene (handed to be
+    /// shaded, which starts a new list of fragment states: the next run
+    /// looks them up again). Returns how many it drew.
+    #[inline(always)]
+    pub fn quick_run<C: Corners>(
+        &self,
+        n: usize,
+        corners: impl Fn(usize) -> C,
+        fb: &mut Framebuffer,
+        scene: &mut Scene,
+        cache: &mut FillCache,
+    ) -> usize {
+        if n == 0 || !cache.quick(self) {
+            return 0;
+        }
+        let mut run = FillRun {
+            faces: [self.facing(false), self.facing(true)],
+            fragments: [NO_INDEX; 2],
+            room: 0,
+        };
+        let clip = self.viewport_rect;
+        for j in 0..n {
+            match self.quick_fill_in_run(&corners(j), &clip, fb, scene, cache, &mut run) {
+                QuickFill::Refused => return j,
+                QuickFill::Drawn(false) => {}
+                QuickFill::Drawn(true) => {
+                    run.room -= 1;
+                    if run.room == 0 {
+                        scene.submit(fb);
+                        return j + 1;
+                    }
+                }
+            }
+        }
+        n
+    }
+
+    /// [`Rasterizer::quick_fill`] of a triangle of a run: the same steps
+    /// and record, the facing and the fragment state's index from `run`,
+    /// the bounds within `clip` (the viewport rect); the record is binned
+    /// but the scene not tested for being full ([`Self::quick_run`] counts
+    /// its room, found here for the run's first, in `fb`).
+    #[inline(always)]
+    fn quick_fill_in_run(
+        &self,
+        corners: &impl Corners,
+        clip: &Rect,
+        fb: &Framebuffer,
+        scene: &mut Scene,
+        cache: &mut FillCache,
+        run: &mut FillRun,
+    ) -> QuickFill {
+        let snap = corners.snap();
+        let wide = |[x, y]: [i32; 2]| (i64::from(x), i64::from(y));
+        let p = [wide(snap[0]), wide(snap[1]), wide(snap[2])];
+        let area = triangle::snapped_area(&p);
+        if area == 0 {
+            return QuickFill::Drawn(false);
+        }
+        let Some(front) = run.faces[usize::from(area > 0)] else {
+            return QuickFill::Drawn(false);
+        };
+        let Some(bounds) = Bounds::of_snapped(&snap, area, clip) else {
+            return QuickFill::Drawn(false);
+        };
+        if !PendingTriangle::fits(&bounds) {
+            return QuickFill::Refused;
+        }
+        let side = usize::from(self.two_side && !front);
+        let f = if front {
+            &self.fill_fragment
+        } else {
+            &self.back_fill_fragment
+        };
+        let flat_color = self.flat.then(|| pack_unit_color(corners.flat_color(side)));
+        let (z, inv_w) = corners.depth();
+        let shading = match flat_color {
+            Some(_) => SpanInterpolation::Flat,
+            None if !self.perspective_color || inv_w.iter().all(|&w| w == inv_w[0]) => SpanInterpolation::Linear,
+            None => SpanInterpolation::Perspective,
+        };
+        let fragment = run.fragment_index(cache, scene, !front, f);
+        let span_fn = cache.span_fn(scene, !front, fragment, f, shading);
+        let color = corners.colors(side);
+        let flat = flat_color.unwrap_or(0);
+        if run.room == 0 {
+            run.room = scene.pending_room(fb);
+        }
+        scene.bin_pending(PendingTriangle::of_parts(
+            snap, z, inv_w, color, bounds, shading, flat, span_fn, fragment,
+        ));
+        QuickFill::Drawn(true)
+    }
+}
+
 impl Sink for Rasterizer<'_> {
     type Win<'v> = WinVertex<'v>;
     const ORDER: Order = Order::Setup;

@@ -765,6 +765,34 @@ impl Scene {
         self.submit_if_full(fb);
     }
 
+    /// How many pending triangles ([`Self::bin_pending`]) the scene takes
+    /// before it is full ([`Self::submit_if_full`] would hand it to be
+    /// shaded after the last), at least one; the bands and the room for
+    /// the records made first.
+    pub fn pending_room(&mut self, fb: &Framebuffer) -> usize {
+        self.make_bands(fb);
+        let batch = &mut self.batch;
+        if batch.pending.capacity() == 0 {
+            // As for `triangles` (see `push`).
+            batch.pending.reserve_exact(MAX_TRIANGLES);
+        }
+        if batch.texture_bytes >= MAX_TEXTURE_BYTES {
+            return 1;
+        }
+        MAX_TRIANGLES.saturating_sub(batch.len()).max(1)
+    }
+
+    /// [`Self::push_pending`] of `tri` without the test for a full scene:
+    /// the caller counts [`Self::pending_room`] (made first) and submits.
+    #[inline(always)]
+    pub fn bin_pending(&mut self, tri: PendingTriangle) {
+        let batch = &mut self.batch;
+        let entry = batch.pending.len() as u32 | PENDING;
+        let (rows, pixels) = (tri.rows, tri.pixels());
+        batch.pending.push(tri);
+        batch.bin(entry, rows, pixels);
+    }
+
     /// Bins a line segment, walked by each band of rows it touches in order
     /// with the band's triangles; when the scene is full, hands it to be
     /// shaded into `fb`.
