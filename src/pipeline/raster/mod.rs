@@ -942,6 +942,18 @@ impl RasterSetup {
         if n == 0 || !cache.quick(self) {
             return 0;
         }
+        if n == 1 {
+            // A run of one (a program drawing a triangle a `glBegin`) pays
+            // for no run's set-up.
+            let mut r = Rasterizer {
+                fb,
+                scene,
+                snapped: None,
+                counter_clockwise: false,
+                cache,
+            };
+            return usize::from(r.quick_fill(self, &corners(0)));
+        }
         let mut run = FillRun {
             faces: [self.facing(false), self.facing(true)],
             fragments: [NO_INDEX; 2],
