@@ -780,6 +780,34 @@ impl Scene {
         self.submit_if_full(fb);
     }
 
+    /// How many pending triangles ([`Self::bin_pending`]) the scene takes
+    /// before it is full ([`Self::submit_if_full`] would hand it to be
+    /// shaded after the last), at least one; the bands and the room for
+    /// the records made first.
+    pub fn pending_room(&mut self, fb: &Framebuffer) -> usize {
+        self.make_bands(fb);
+        let batch = &mut self.batch;
+        if batch.pending.capacity() == 0 {
+            // As for `triangles` (see `push`).
+            batch.pending.reserve_exact(MAX_TRIANGLES);
+        }
+        if batch.texture_bytes >= MAX_TEXTURE_BYTES {
+            return 1;
+        }
+        self.limit.saturating_sub(batch.len()).max(1)
+    }
+
+    /// [`Self::push_pending`] of `tri` without the test for a full scene:
+    /// the caller counts [`Self::pending_room`] (made first) and submits.
+    #[inline(always)]
+    pub fn bin_pending(&mut self, tri: PendingTriangle) {
+        let batch = &mut self.batch;
+        let entry = batch.pending.len() as u32 | PENDING;
+        let (rows, pixels) = (tri.rows, tri.pixels());
+        batch.pending.push(tri);
+        batch.bin(entry, rows, pixels);
+    }
+
     /// Bins a line segment, walked by each band of rows it touches in order
     /// with the band's triangles; when the scene is full, hands it to be
     /// shaded into `fb`.
@@ -838,11 +866,17 @@ impl Scene {
     #[inline]
     fn submit_if_full(&mut self, fb: &mut Framebuffer) {
         if self.batch.len() >= self.limit || self.batch.texture_bytes >= MAX_TEXTURE_BYTES {
-            let next = (self.limit * 2).min(MAX_TRIANGLES);
-            self.submit(fb);
-            self.limit = next;
-            self.full_batches += 1;
+            self.submit_full(fb);
         }
+    }
+
+    /// [`Self::submit`] of a full batch: the next one may hold twice as
+    /// many triangles, up to [`MAX_TRIANGLES`].
+    pub fn submit_full(&mut self, fb: &mut Framebuffer) {
+        let next = (self.limit * 2).min(MAX_TRIANGLES);
+        self.submit(fb);
+        self.limit = next;
+        self.full_batches += 1;
     }
 
     /// Starts shading the binned triangles into `fb` and returns: with more
