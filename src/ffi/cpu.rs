@@ -12,7 +12,12 @@ pub fn install() {
         }
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
-            crate::pipeline::fragment::install_wide_spans(avx2::picker());
+            let spans = if avx2::has_avx512() {
+                avx2::picker_avx512()
+            } else {
+                avx2::picker()
+            };
+            crate::pipeline::fragment::install_wide_spans(spans);
             crate::pipeline::texture::install_wide_trilinear(avx2::trilinear_kernel());
             crate::pipeline::vertex_batch::install_wide_lanes(avx2::batch_lanes());
         }
@@ -59,6 +64,45 @@ mod avx2 {
         fragment_avx2::pick::<Checked>
     }
 
+    /// Whether the CPU has the AVX-512 subsets the textured span takes
+    /// (F, BW, VL), besides AVX2.
+    pub(super) fn has_avx512() -> bool {
+        std::arch::is_x86_feature_detected!("avx2")
+            && std::arch::is_x86_feature_detected!("avx512f")
+            && std::arch::is_x86_feature_detected!("avx512bw")
+            && std::arch::is_x86_feature_detected!("avx512vl")
+    }
+
+    /// The AVX2 spans with the textured ones in AVX-512. Only
+    /// [`picker_avx512`] hands them out, after [`has_avx512`].
+    struct CheckedAvx512;
+
+    impl Avx2Entry for CheckedAvx512 {
+        fn entry<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const TEXTURED: bool>() -> SpanFn {
+            if TEXTURED {
+                textured_span_avx512::<SHADE, DEPTH, ZWRITE>
+            } else {
+                span::<SHADE, DEPTH, ZWRITE, false>
+            }
+        }
+    }
+
+    fn textured_span_avx512<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(
+        t: &mut Targets<'_>,
+        f: &FragmentSetup,
+        s: &Span,
+    ) {
+        // SAFETY: this function is only reachable through `picker_avx512`,
+        // whose callers first check `has_avx512`.
+        unsafe { fragment_avx2::textured_span_avx512::<SHADE, DEPTH, ZWRITE>(t, f, s) }
+    }
+
+    /// [`picker`] with the textured spans in AVX-512; call only when
+    /// [`has_avx512`].
+    pub(super) fn picker_avx512() -> WideSpanPicker {
+        fragment_avx2::pick::<CheckedAvx512>
+    }
+
     fn trilinear(args: &Trilinear<'_>) -> [f32x8; 4] {
         // SAFETY: only reachable through `trilinear_kernel`, whose callers
         // first check that the CPU has AVX2.
@@ -92,7 +136,7 @@ mod tests {
     use crate::gl::texture::{BaseFormat, Target, TexImage, TextureObject};
     use crate::pipeline::Vertex;
     use crate::pipeline::fragment::{
-        DepthTest, DrawTargets, FragmentSetup, Lerp, SharedTexture, Span, SpanInterpolation, Targets,
+        DepthTest, DrawTargets, FragmentSetup, Lerp, SharedTexture, Span, SpanInterpolation, Targets, WideSpanPicker,
         select_span_fn_with,
     };
     use crate::pipeline::options::{LightingMode, Quality, RenderOptions, Specular};
@@ -343,9 +387,28 @@ mod tests {
             eprintln!("no AVX2 on this CPU: nothing to compare");
             return;
         }
+        compare_random_spans(12_000, 0x1b87_3593, &random_span_stages());
+    }
+
+    /// The textured spans in AVX-512 against the baseline, as
+    /// [`avx2_textured_spans_write_the_baseline_bytes`] compares the AVX2
+    /// ones.
+    #[test]
+    fn avx512_textured_spans_write_the_baseline_bytes() {
+        if !super::avx2::has_avx512() {
+            eprintln!("no AVX-512 (F, BW, VL) with AVX2 on this CPU: nothing to compare");
+            return;
+        }
+        compare_random_spans_of(super::avx2::picker_avx512(), 12_000, 0x1b87_3593, &random_span_stages());
+    }
+
+    /// The textures of the random textured spans: every base format, both
+    /// wrap modes, each LINEAR filter, REPLACE and MODULATE, sizes from 1×1
+    /// to 256×256, a bias and LOD clamps.
+    fn random_span_stages() -> [SharedTexture; 10] {
         let mut rng = Rng(0x7f4a_7c15);
         let all = (-1000.0, [-1000.0, 1000.0]);
-        let stages = [
+        [
             (
                 [256, 256],
                 BaseFormat::Rgb,
@@ -412,8 +475,7 @@ mod tests {
             let stage = textured_stage(size, base, modes, lod, &mut rng);
             assert!(stage.fixed_linear_by_8(), "{size:?} {base:?} {modes:?}");
             SharedTexture(std::sync::Arc::from([stage]))
-        });
-        compare_random_spans(12_000, 0x1b87_3593, &stages);
+        })
     }
 
     /// Textured spans along which q does not change, as on screen-parallel
@@ -431,7 +493,23 @@ mod tests {
             eprintln!("no AVX2 on this CPU: nothing to compare");
             return;
         }
-        let wide = super::avx2::picker();
+        compare_spans_of_constant_q(super::avx2::picker());
+    }
+
+    /// [`avx2_textured_spans_of_constant_q_write_the_baseline_bytes`] for
+    /// the textured spans in AVX-512.
+    #[test]
+    fn avx512_textured_spans_of_constant_q_write_the_baseline_bytes() {
+        if !super::avx2::has_avx512() {
+            eprintln!("no AVX-512 (F, BW, VL) with AVX2 on this CPU: nothing to compare");
+            return;
+        }
+        compare_spans_of_constant_q(super::avx2::picker_avx512());
+    }
+
+    /// The spans of constant q of the tests above, drawn by `wide` and by
+    /// the baseline.
+    fn compare_spans_of_constant_q(wide: WideSpanPicker) {
         let mut rng = Rng(0x5bd1_e995);
         let all = (0.0, [-1000.0, 1000.0]);
         let stages = [
@@ -563,7 +641,11 @@ mod tests {
     /// `textures` (random coordinates, q crossing zero now and then) when
     /// it is not empty.
     fn compare_random_spans(cases: u32, seed: u32, textures: &[SharedTexture]) {
-        let wide = super::avx2::picker();
+        compare_random_spans_of(super::avx2::picker(), cases, seed, textures);
+    }
+
+    /// [`compare_random_spans`] with the span functions of `wide`.
+    fn compare_random_spans_of(wide: WideSpanPicker, cases: u32, seed: u32, textures: &[SharedTexture]) {
         let mut rng = Rng(seed);
         const W: usize = 48;
         const H: usize = 3;

@@ -511,6 +511,81 @@ fn textured<const SHADE: u8>(
     sampler::pack_bytes(bytes)
 }
 
+/// [`textured`] with AVX-512 (F, BW, VL): the texels filtered in 512-bit
+/// vectors ([`SpanSampler::texels_by_avx512`]); the same values.
+#[target_feature(enable = "avx2,avx512f,avx512bw,avx512vl")]
+#[inline(never)]
+fn textured_avx512<const SHADE: u8>(
+    k: &SpanConsts<'_>,
+    x: &TexConsts<'_>,
+    state: &mut Sampling<'_>,
+    base: f32,
+    lane: __m256,
+) -> __m256i {
+    let zero = _mm256_setzero_ps();
+    let mut primary = [zero; 4];
+    let mut secondary = [zero; 3];
+    if SHADE & SMOOTH == 0 {
+        let b = (_mm256_cvtsi256_si32(k.flat) as u32).to_le_bytes();
+        for (p, b) in primary.iter_mut().zip(b) {
+            *p = _mm256_set1_ps(f32::from(b));
+        }
+    } else {
+        let inv_q = if SHADE & PERSPECTIVE != 0 {
+            _mm256_div_ps(_mm256_set1_ps(1.0), k.q.at(lane))
+        } else {
+            _mm256_set1_ps(1.0)
+        };
+        let times_inv_q = |v: __m256| {
+            if SHADE & PERSPECTIVE != 0 {
+                _mm256_mul_ps(v, inv_q)
+            } else {
+                v
+            }
+        };
+        for (p, l) in primary.iter_mut().zip(&k.color) {
+            *p = times_inv_q(l.at(lane));
+        }
+        if SHADE & SECONDARY != 0 {
+            for (p, l) in secondary.iter_mut().zip(&k.secondary) {
+                *p = times_inv_q(l.at(lane));
+            }
+        }
+    }
+    let cf = [
+        clamp_keep_nan(primary[0]),
+        clamp_keep_nan(primary[1]),
+        clamp_keep_nan(primary[2]),
+        clamp_keep_nan(primary[3]),
+    ];
+    let q = x.at(2, lane, &x.own);
+    let st = [
+        _mm256_div_ps(x.at(0, lane, &x.own), q),
+        _mm256_div_ps(x.at(1, lane, &x.own), q),
+    ];
+    if base >= state.until {
+        x.known_levels(state, base);
+    }
+    // The run's levels read where they are kept: a 64-byte copy of them
+    // into a `Result` would be one load of values just stored by narrower
+    // stores, which waits for them.
+    let levels = state.levels.as_ref();
+    let texels = state
+        .smp
+        .texels_by_avx512(st[0], st[1], levels, || x.quad_lambdas(lane, st, q));
+    let c = state.smp.combine(cf, texels);
+    let max = _mm256_set1_ps(255.0);
+    let bytes = [0, 1, 2, 3].map(|ch| {
+        let mut v = c[ch];
+        if SHADE & SECONDARY != 0 && ch < 3 {
+            v = _mm256_add_ps(v, secondary[ch]);
+            v = _mm256_min_ps(v, max);
+        }
+        _mm256_cvtps_epi32(_mm256_max_ps(v, zero))
+    });
+    sampler::pack_bytes(bytes)
+}
+
 /// The depth test of a chunk (the baseline's `depth_chunk`): the lanes
 /// that pass among `valid`, `depth` updated when the test writes.
 #[target_feature(enable = "avx2")]
@@ -605,23 +680,72 @@ pub fn span<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool, const TEXTURED
             chunk::<SHADE, DEPTH, ZWRITE, false>(&k, None, x, cast(valid), c, c2, d)
         });
     }
-    // The sampler keeps the textured chunks' rows from chunk to chunk of
-    // the span (made only here: untextured spans do not pay for it).
-    let (stage, smp) = match f.texture.as_ref().map(|t| &*t.0) {
-        Some([stage]) => match SpanSampler::new(stage) {
-            Some(smp) => (stage, smp),
-            None => return fragment::span::<SHADE, DEPTH, ZWRITE, false>(t, f, s),
-        },
-        // Not a state `pick` is asked for with a texture: the baseline.
-        _ => return fragment::span::<SHADE, DEPTH, ZWRITE, false>(t, f, s),
-    };
-    k.tex = Some(TexConsts::new(stage, s));
-    let mut state = Sampling {
-        smp,
-        until: 0.0,
-        levels: None,
+    let Some(mut state) = sampling(&mut k, f, s) else {
+        return fragment::span::<SHADE, DEPTH, ZWRITE, false>(t, f, s);
     };
     for_each_chunk::<DEPTH>(t, s, |x, valid, c, c2, d| {
         chunk::<SHADE, DEPTH, ZWRITE, TEXTURED>(&k, Some(&mut state), x, cast(valid), c, c2, d)
+    });
+}
+
+/// The sampling of a textured span's one unit, its constants set in `k`;
+/// `None` where the span does not take the unit's stage (the baseline's
+/// span draws it then). The sampler keeps the textured chunks' rows from
+/// chunk to chunk of the span (made only here: untextured spans do not
+/// pay for it).
+#[target_feature(enable = "avx2")]
+#[inline]
+fn sampling<'a>(k: &mut SpanConsts<'a>, f: &'a FragmentSetup, s: &Span) -> Option<Sampling<'a>> {
+    let stage = match f.texture.as_ref().map(|t| &*t.0) {
+        Some([stage]) => stage,
+        // Not a state `pick` is asked for with a texture.
+        _ => return None,
+    };
+    let smp = SpanSampler::new(stage)?;
+    k.tex = Some(TexConsts::new(stage, s));
+    Some(Sampling {
+        smp,
+        until: 0.0,
+        levels: None,
+    })
+}
+
+/// A textured [`span`] with AVX-512: its chunks' texels filtered in
+/// 512-bit vectors ([`textured_avx512`]), the rest as in AVX2 (compiled
+/// with AVX-512 enabled); the same bytes.
+///
+/// # Safety
+///
+/// The CPU must have AVX2 and AVX-512 F, BW and VL (the call is `unsafe`
+/// outside such code).
+#[target_feature(enable = "avx2,avx512f,avx512bw,avx512vl")]
+pub fn textured_span_avx512<const SHADE: u8, const DEPTH: u8, const ZWRITE: bool>(
+    t: &mut Targets<'_>,
+    f: &FragmentSetup,
+    s: &Span,
+) {
+    let test = f.depth.unwrap_or(DepthTest::NONE);
+    let mut k = SpanConsts::new(s, &test, f.color_mask);
+    let Some(mut state) = sampling(&mut k, f, s) else {
+        return fragment::span::<SHADE, DEPTH, ZWRITE, false>(t, f, s);
+    };
+    for_each_chunk::<DEPTH>(t, s, |x, valid, color, color2, depth| {
+        // `chunk` with the textured colour of `textured_avx512`.
+        let offsets = _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0);
+        let lane = _mm256_add_ps(_mm256_set1_ps(x), offsets);
+        let pass = depth_test::<DEPTH, ZWRITE>(&k, lane, cast(valid), depth);
+        if DEPTH != DEPTH_OFF && _mm256_testz_si256(pass, pass) != 0 {
+            return;
+        }
+        if _mm256_testz_si256(k.mask, k.mask) != 0 {
+            return;
+        }
+        let Some(tex) = &k.tex else { return };
+        let c = textured_avx512::<SHADE>(&k, tex, &mut state, x, lane);
+        let write = _mm256_and_si256(pass, k.mask);
+        *color = cast(select_bits(c, cast(*color), write));
+        if let Some(c2) = color2 {
+            *c2 = cast(select_bits(c, cast(*c2), write));
+        }
     });
 }

@@ -18,6 +18,8 @@ use wide::f32x8;
 
 use super::{Env, Level, TextureStage, Trilinear, WideMip, WideWrap};
 
+pub(crate) mod avx512;
+
 /// Whether every lane of `v` holds its first lane's value, and that value.
 #[target_feature(enable = "avx2")]
 #[inline]
