@@ -305,6 +305,9 @@ pub struct Context {
     /// Triangles drawn straight from the batch's columns so far (for the
     /// tests).
     column_triangles: u64,
+    /// Line primitives drawn straight from the batch's columns so far (for
+    /// the tests).
+    column_line_primitives: u64,
     quads: Option<QuadBatch>,
     /// Triangles set up but not yet shaded.
     scene: Scene,
@@ -399,6 +402,7 @@ impl Context {
             restart_due: false,
             batched_vertices: 0,
             column_triangles: 0,
+            column_line_primitives: 0,
             quads: None,
             scene: Scene::default(),
             fb: Framebuffer::new(config),
@@ -911,6 +915,12 @@ impl Context {
         self.column_triangles
     }
 
+    /// How many line primitives were drawn from the batch's columns so
+    /// far, their vertices never written out.
+    pub fn column_line_primitives(&self) -> u64 {
+        self.column_line_primitives
+    }
+
     /// How many line segments were binned for the bands so far.
     pub fn binned_lines(&self) -> u64 {
         self.scene.lines_binned()
@@ -981,6 +991,7 @@ impl Context {
             lit,
             batched_vertices,
             column_triangles,
+            column_line_primitives,
             ends,
             restart_due,
             ..
@@ -1035,6 +1046,15 @@ impl Context {
         // column triangles take the loop below, with a test or two a
         // triangle instead of the general loop's dozen.
         let runs = columns && cache.is_none() && vertex_batch.in_lane_order();
+        // Line primitives held whole in the batch go from its columns to
+        // the rasterizer when no vertex needs clipping (no vertex written,
+        // nothing assembled): in this state.
+        let line_plot = matches!(assembler.mode, Mode::Lines | Mode::LineStrip | Mode::LineLoop)
+            && t.render.mode == RenderMode::Render
+            && setup.user_planes.is_empty()
+            && cache.is_none()
+            && vertex_batch.in_lane_order();
+        let line_plot = line_plot.then(|| raster.column_line_state(&t.fill)).flatten();
         // The last vertex was a column triangle's third, within its
         // primitive: the next starts a triangle (the assembler's count is
         // not divided again).
@@ -1046,6 +1066,20 @@ impl Context {
                 assembler.restart(assembler.mode, flat_first);
                 t.scene.stipple_counter = 0;
                 t.render.feedback.line_reset = true;
+            }
+            // A line primitive from its first vertex to its end, here.
+            if let Some(plot) = line_plot
+                && assembler.vertex_count() == 0
+                && ends >> i != 0
+            {
+                let last = i + (ends >> i).trailing_zeros() as usize;
+                let (mode, fill) = (assembler.mode, &mut t.fill);
+                if raster.column_lines(vertex_batch, setup, (i, last), mode, plot, t.fb, t.scene, fill) {
+                    *column_line_primitives += 1;
+                    i = last + 1;
+                    *restart_due = true;
+                    continue;
+                }
             }
             if runs && (after_column_triangle || assembler.at_triangle_start()) {
                 // Up to a primitive's end, a triangle outside the guard band

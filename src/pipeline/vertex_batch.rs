@@ -33,9 +33,11 @@ use wide::f32x8;
 use super::lanes::Array8;
 use super::lanes::Lane;
 
+use super::clip::point_visible;
 use super::light::{FaceProducts, LightProducts, LightSetup, MaterialProducts, Placement, clamp_unit};
 use super::options::Specular;
 use super::raster::Corners;
+use super::raster::line::End;
 use super::snap::SUBPIXEL_BITS;
 use super::transform::{CurrentAttribs, NormalScaling, UnitCoords, VertexSetup};
 use super::varyings::live_units;
@@ -865,6 +867,50 @@ impl VertexBatch {
         }
         let face = &self.primary[usize::from(side == 1 && self.two_faces)];
         Vec4::new(face[0][k], face[1][k], face[2][k], face[3][k])
+    }
+}
+
+/// Line segments drawn from the batch's columns, without writing their
+/// vertices out (`gl::context` draws a held line primitive so when none of
+/// its vertices needs clipping).
+impl VertexBatch {
+    /// Whether vertex `i` of a batch [in lane order](Self::in_lane_order)
+    /// needs no clipping as a line's end: inside the near and far planes
+    /// and the guard band (its window position was made) and inside the
+    /// view volume, as `sink::line_inside` tests it (the caller checks
+    /// there is no user clip plane and no depth clamping).
+    #[inline(always)]
+    pub fn line_end_inside(&self, i: usize) -> bool {
+        // Below CAPACITY (i < len): the mask changes nothing.
+        let k = i & (CAPACITY - 1);
+        let c = &self.clip;
+        self.inside >> k & 1 != 0 && point_visible(Vec4::new(c[0][k], c[1][k], c[2][k], c[3][k]), false)
+    }
+
+    /// The line end [`Self::write`] would give vertex `i` of a batch [in
+    /// lane order](Self::in_lane_order) inside the guard band: its window
+    /// position and front colours, and its snapped position.
+    #[inline(always)]
+    pub fn line_end(&self, setup: &VertexSetup, i: usize) -> (End, [i32; 2]) {
+        let k = i & (CAPACITY - 1);
+        let [x, y, z, inv_w] = &self.window;
+        let secondary = match &setup.lighting {
+            None if setup.color_sum => clamp_unit(self.secondary[k]),
+            Some(light) if light.separate_specular => {
+                let s = &self.specular[0];
+                Vec4::new(s[0][k], s[1][k], s[2][k], s[3][k])
+            }
+            _ => Vec4::ZERO,
+        };
+        let end = End {
+            x: x[k],
+            y: y[k],
+            z: z[k],
+            inv_w: inv_w[k],
+            color: self.lane_color(k, 0, setup.lighting.is_some()),
+            secondary,
+        };
+        (end, [self.snap[0][k], self.snap[1][k]])
     }
 }
 

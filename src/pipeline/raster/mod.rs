@@ -11,14 +11,16 @@ pub mod triangle;
 
 use glam::Vec4;
 
-use super::assemble::Primitive;
+use super::assemble::{Mode, Primitive};
 use super::clip::ClipVolume;
 use super::fragment::{
     DrawTargets, FragmentSetup, Lerp, Span, SpanFn, SpanInterpolation, Targets, pack_unit_color, select_span_fn,
 };
 use super::per_pixel::{self, ColorSource, FlatColor, PerPixelSetup};
 use super::sink::{self, Face, Order, Sink};
+use super::transform::VertexSetup;
 use super::varyings::{MAX_UNITS, TexCoords};
+use super::vertex_batch::VertexBatch;
 use super::{EyeAttribs, Vertex};
 use crate::framebuffer::{DEPTH_MAX, Framebuffer};
 use scene::Scene;
@@ -354,9 +356,14 @@ impl RasterSetup {
 
     /// The flat colour of a primitive whose provoking vertex is `flat`.
     fn flat_color(&self, flat: &Vertex, side: usize) -> u32 {
-        let mut c = flat.color[side];
+        self.flat_color_of(flat.color[side], flat.secondary[side])
+    }
+
+    /// [`Self::flat_color`] of a provoking vertex of these colours.
+    #[inline(always)]
+    fn flat_color_of(&self, mut c: Vec4, secondary: Vec4) -> u32 {
         if self.secondary {
-            c += flat.secondary[side].truncate().extend(0.0);
+            c += secondary.truncate().extend(0.0);
         }
         pack_unit_color(c)
     }
@@ -404,6 +411,95 @@ impl RasterSetup {
             return;
         }
         sink::send(prim, self, &mut r);
+    }
+
+    /// The fragment writes of an unclipped line segment in the common state
+    /// (width 1, no stipple or smoothing, a plain fragment state), which
+    /// `Rasterizer::unclipped_segment` draws; `None` for any other state,
+    /// and for the scalar front end's test hook (see [`FillCache::new`]).
+    #[inline(always)]
+    fn plain_line(&self, cache: &FillCache) -> Option<line::Plot> {
+        if self.line_width > 1 || self.line_stipple.is_some() || self.line_smooth.is_some() {
+            return None;
+        }
+        line::Plot::new(&self.fragment).filter(|_| cache.quick_allowed())
+    }
+
+    /// What [`Self::column_lines`] draws with: the state of
+    /// [`Self::plain_line`], with no user clip plane and no depth clamping
+    /// (so that an end inside the view volume needs no clipping); worked
+    /// out once per batch.
+    #[inline(always)]
+    pub fn column_line_state(&self, cache: &FillCache) -> Option<line::Plot> {
+        if self.volume.depth_clamp || !self.volume.user.is_empty() {
+            return None;
+        }
+        self.plain_line(cache)
+    }
+
+    /// The segments of the line primitive of `mode` whose vertices are
+    /// `first..=last` of `batch` (in lane order, processed by `vertex`),
+    /// from their ends in the batch's columns, in the order and with the
+    /// provoking vertices the assembler gives, drawn as [`Self::draw_with`]
+    /// draws each (`plot`: from [`Self::column_line_state`]); false, with
+    /// nothing drawn, when a vertex needs clipping (the caller assembles
+    /// the primitive then).
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    pub fn column_lines(
+        &self,
+        batch: &VertexBatch,
+        vertex: &VertexSetup,
+        (first, last): (usize, usize),
+        mode: Mode,
+        plot: line::Plot,
+        fb: &mut Framebuffer,
+        scene: &mut Scene,
+        cache: &mut FillCache,
+    ) -> bool {
+        let lines = matches!(mode, Mode::Lines | Mode::LineStrip | Mode::LineLoop);
+        if !lines || !(first..=last).all(|i| batch.line_end_inside(i)) {
+            return false;
+        }
+        let mut r = Rasterizer {
+            fb,
+            scene,
+            snapped: None,
+            counter_clockwise: false,
+            cache,
+        };
+        let mut segment = |a: usize, b: usize, provoking: usize, restart: bool| {
+            if restart {
+                r.restart_stipple();
+            }
+            let ((ea, sa), (eb, sb)) = (batch.line_end(vertex, a), batch.line_end(vertex, b));
+            let flat = self.flat.then(|| {
+                let p = if provoking == a { ea } else { eb };
+                self.flat_color_of(p.color, p.secondary)
+            });
+            r.unclipped_segment(self, [ea, eb], [sa, sb], flat, plot);
+        };
+        // The provoking vertex of a segment (a, b): b, or a under the first
+        // vertex convention (as `Assembler::push_with` and `finish` pick).
+        let ff = self.flat_first;
+        match mode {
+            Mode::Lines => {
+                // Each segment restarts the stipple.
+                for a in (first..last).step_by(2) {
+                    segment(a, a + 1, if ff { a } else { a + 1 }, true);
+                }
+            }
+            Mode::LineStrip | Mode::LineLoop => {
+                for a in first..last {
+                    segment(a, a + 1, if ff { a } else { a + 1 }, false);
+                }
+                if mode == Mode::LineLoop && last > first {
+                    segment(last, first, if ff { last } else { first }, false);
+                }
+            }
+            _ => {}
+        }
+        true
     }
 
     /// Whether an unclipped triangle's fill may take the short way
@@ -700,18 +796,12 @@ impl Rasterizer<'_> {
     /// [`FillCache::new`]).
     #[inline(always)]
     fn unclipped_line(&mut self, setup: &RasterSetup, [a, b]: [&Vertex; 2], flat: &Vertex, restart: bool) -> bool {
-        if setup.line_width > 1 || setup.line_stipple.is_some() || setup.line_smooth.is_some() {
-            return false;
-        }
         if !(a.window.inside && b.window.inside && sink::line_inside(a, b, setup)) {
             return false;
         }
-        let Some(plot) = line::Plot::new(&setup.fragment) else {
+        let Some(plot) = setup.plain_line(self.cache) else {
             return false;
         };
-        if !self.cache.quick_allowed() {
-            return false;
-        }
         if restart {
             self.restart_stipple();
         }
@@ -728,15 +818,30 @@ impl Rasterizer<'_> {
             }
         };
         let flat = setup.flat.then(|| setup.flat_color(flat, 0));
-        let snap = [a.window.snap, b.window.snap];
-        let (a, b) = (end(a), end(b));
+        self.unclipped_segment(setup, [end(a), end(b)], [a.window.snap, b.window.snap], flat, plot);
+        true
+    }
+
+    /// The segment between the unclipped ends `a` and `b` (snapped to
+    /// `snap`) of [`Self::unclipped_line`], of flat colour `flat` when
+    /// flat shaded, in the state `plot` ([`RasterSetup::plain_line`]):
+    /// binned when of one colour inside the clip, else drawn at once.
+    #[inline(always)]
+    fn unclipped_segment(
+        &mut self,
+        setup: &RasterSetup,
+        [a, b]: [line::End; 2],
+        snap: [[i32; 2]; 2],
+        flat: Option<u32>,
+        plot: line::Plot,
+    ) {
         // A line of one colour inside the clip is binned: the bands walk it
         // in order with their triangles, and nothing is flushed.
         let clip = &setup.buffer_rect;
         let which = setup.fragment.targets;
         if let Some(band_line) = line::band_line(&a, &b, snap, flat, setup.secondary, clip, plot, which) {
             self.scene.push_line(self.fb, band_line);
-            return true;
+            return;
         }
         // As `line`: flushed only when there is something to shade first.
         if !self.scene.is_empty() {
@@ -744,7 +849,6 @@ impl Rasterizer<'_> {
         }
         let mut t = targets(self.fb, which);
         line::unclipped(&a, &b, snap, flat, setup.secondary, &setup.buffer_rect, plot, &mut t);
-        true
     }
 
     /// [`Sink::unclipped_triangle`] when the state allows it: the triangle
