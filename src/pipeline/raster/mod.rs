@@ -428,8 +428,8 @@ impl RasterSetup {
     /// What [`Self::column_lines`] draws with: the state of
     /// [`Self::plain_line`], with no user clip plane and no depth clamping
     /// (so that an end inside the view volume needs no clipping); worked
-    /// out once per batch.
-    #[inline(always)]
+    /// out once per batch (out of line: it is not on a vertex's path).
+    #[inline(never)]
     pub fn column_line_state(&self, cache: &FillCache) -> Option<line::Plot> {
         if self.volume.depth_clamp || !self.volume.user.is_empty() {
             return None;
@@ -443,9 +443,10 @@ impl RasterSetup {
     /// provoking vertices the assembler gives, drawn as [`Self::draw_with`]
     /// draws each (`plot`: from [`Self::column_line_state`]); false, with
     /// nothing drawn, when a vertex needs clipping (the caller assembles
-    /// the primitive then).
+    /// the primitive then). Out of line: inlined, it changed how the
+    /// triangles' path of `run_vertex_batch` was inlined.
     #[allow(clippy::too_many_arguments)]
-    #[inline(always)]
+    #[inline(never)]
     pub fn column_lines(
         &self,
         batch: &VertexBatch,
