@@ -430,19 +430,11 @@ fn clamp_keep_nan(v: __m256) -> __m256 {
     _mm256_min_ps(_mm256_set1_ps(255.0), _mm256_max_ps(_mm256_setzero_ps(), v))
 }
 
-/// The packed colours of a textured chunk (the baseline's
-/// `textured_chunk` for one unit sampled and combined by eights): the
-/// primary colour unrounded, the texture environment, then the secondary
-/// colour added.
+/// A textured chunk's primary colour, unrounded and clamped, and its
+/// secondary colour (zero without one), lane by lane.
 #[target_feature(enable = "avx2")]
-#[inline(never)]
-fn textured<const SHADE: u8>(
-    k: &SpanConsts<'_>,
-    x: &TexConsts<'_>,
-    state: &mut Sampling<'_>,
-    base: f32,
-    lane: __m256,
-) -> __m256i {
+#[inline]
+fn chunk_colours<const SHADE: u8>(k: &SpanConsts<'_>, lane: __m256) -> ([__m256; 4], [__m256; 3]) {
     let zero = _mm256_setzero_ps();
     let mut primary = [zero; 4];
     let mut secondary = [zero; 3];
@@ -480,21 +472,26 @@ fn textured<const SHADE: u8>(
         clamp_keep_nan(primary[2]),
         clamp_keep_nan(primary[3]),
     ];
+    (cf, secondary)
+}
+
+/// A chunk's texture coordinates: q, and s/q and t/q.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn chunk_coords(x: &TexConsts<'_>, lane: __m256) -> (__m256, [__m256; 2]) {
     let q = x.at(2, lane, &x.own);
     let st = [
         _mm256_div_ps(x.at(0, lane, &x.own), q),
         _mm256_div_ps(x.at(1, lane, &x.own), q),
     ];
-    // The levels of the chunk's run, else from λ per quad.
-    let known = if base < state.until {
-        state.levels
-    } else {
-        x.known_levels(state, base)
-    };
-    let levels = known.ok_or_else(|| x.quad_lambdas(lane, st, q));
-    let texels = state.smp.texels_by(st[0], st[1], levels);
-    let c = state.smp.combine(cf, texels);
-    let max = _mm256_set1_ps(255.0);
+    (q, st)
+}
+
+/// The combined colour `c` with the secondary colour added, packed.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn chunk_bytes<const SHADE: u8>(c: [__m256; 4], secondary: [__m256; 3]) -> __m256i {
+    let (zero, max) = (_mm256_setzero_ps(), _mm256_set1_ps(255.0));
     let bytes = [0, 1, 2, 3].map(|ch| {
         let mut v = c[ch];
         // The baseline adds 0 without a secondary colour: no change
@@ -511,6 +508,32 @@ fn textured<const SHADE: u8>(
     sampler::pack_bytes(bytes)
 }
 
+/// The packed colours of a textured chunk (the baseline's
+/// `textured_chunk` for one unit sampled and combined by eights): the
+/// primary colour unrounded, the texture environment, then the secondary
+/// colour added.
+#[target_feature(enable = "avx2")]
+#[inline(never)]
+fn textured<const SHADE: u8>(
+    k: &SpanConsts<'_>,
+    x: &TexConsts<'_>,
+    state: &mut Sampling<'_>,
+    base: f32,
+    lane: __m256,
+) -> __m256i {
+    let (cf, secondary) = chunk_colours::<SHADE>(k, lane);
+    let (q, st) = chunk_coords(x, lane);
+    // The levels of the chunk's run, else from λ per quad.
+    let known = if base < state.until {
+        state.levels
+    } else {
+        x.known_levels(state, base)
+    };
+    let levels = known.ok_or_else(|| x.quad_lambdas(lane, st, q));
+    let texels = state.smp.texels_by(st[0], st[1], levels);
+    chunk_bytes::<SHADE>(state.smp.combine(cf, texels), secondary)
+}
+
 /// [`textured`] with AVX-512 (F, BW, VL): the texels filtered in 512-bit
 /// vectors ([`SpanSampler::texels_by_avx512`]); the same values.
 #[target_feature(enable = "avx2,avx512f,avx512bw,avx512vl")]
@@ -522,47 +545,8 @@ fn textured_avx512<const SHADE: u8>(
     base: f32,
     lane: __m256,
 ) -> __m256i {
-    let zero = _mm256_setzero_ps();
-    let mut primary = [zero; 4];
-    let mut secondary = [zero; 3];
-    if SHADE & SMOOTH == 0 {
-        let b = (_mm256_cvtsi256_si32(k.flat) as u32).to_le_bytes();
-        for (p, b) in primary.iter_mut().zip(b) {
-            *p = _mm256_set1_ps(f32::from(b));
-        }
-    } else {
-        let inv_q = if SHADE & PERSPECTIVE != 0 {
-            _mm256_div_ps(_mm256_set1_ps(1.0), k.q.at(lane))
-        } else {
-            _mm256_set1_ps(1.0)
-        };
-        let times_inv_q = |v: __m256| {
-            if SHADE & PERSPECTIVE != 0 {
-                _mm256_mul_ps(v, inv_q)
-            } else {
-                v
-            }
-        };
-        for (p, l) in primary.iter_mut().zip(&k.color) {
-            *p = times_inv_q(l.at(lane));
-        }
-        if SHADE & SECONDARY != 0 {
-            for (p, l) in secondary.iter_mut().zip(&k.secondary) {
-                *p = times_inv_q(l.at(lane));
-            }
-        }
-    }
-    let cf = [
-        clamp_keep_nan(primary[0]),
-        clamp_keep_nan(primary[1]),
-        clamp_keep_nan(primary[2]),
-        clamp_keep_nan(primary[3]),
-    ];
-    let q = x.at(2, lane, &x.own);
-    let st = [
-        _mm256_div_ps(x.at(0, lane, &x.own), q),
-        _mm256_div_ps(x.at(1, lane, &x.own), q),
-    ];
+    let (cf, secondary) = chunk_colours::<SHADE>(k, lane);
+    let (q, st) = chunk_coords(x, lane);
     if base >= state.until {
         x.known_levels(state, base);
     }
@@ -573,17 +557,7 @@ fn textured_avx512<const SHADE: u8>(
     let texels = state
         .smp
         .texels_by_avx512(st[0], st[1], levels, || x.quad_lambdas(lane, st, q));
-    let c = state.smp.combine(cf, texels);
-    let max = _mm256_set1_ps(255.0);
-    let bytes = [0, 1, 2, 3].map(|ch| {
-        let mut v = c[ch];
-        if SHADE & SECONDARY != 0 && ch < 3 {
-            v = _mm256_add_ps(v, secondary[ch]);
-            v = _mm256_min_ps(v, max);
-        }
-        _mm256_cvtps_epi32(_mm256_max_ps(v, zero))
-    });
-    sampler::pack_bytes(bytes)
+    chunk_bytes::<SHADE>(state.smp.combine(cf, texels), secondary)
 }
 
 /// The depth test of a chunk (the baseline's `depth_chunk`): the lanes
