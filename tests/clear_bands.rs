@@ -11,11 +11,8 @@
 
 mod scenes;
 
-use std::ptr;
-
 use scenes::Rng;
 use softgl::abi::gl::*;
-use softgl::abi::osmesa::*;
 use softgl::abi::types::*;
 use softgl::ffi::gl::attrib::{glBegin, glEnd};
 use softgl::ffi::gl::attribs::{glColor3f, glVertex3f};
@@ -24,7 +21,6 @@ use softgl::ffi::gl::query::glGetError;
 use softgl::ffi::gl::state::{
     glClearColor, glClearDepth, glColorMask, glDepthFunc, glDepthMask, glDisable, glEnable, glScissor,
 };
-use softgl::ffi::osmesa::{OSMesaCreateContextExt, OSMesaDestroyContext, OSMesaMakeCurrent};
 
 /// Wide enough for bands of 32 rows, tall enough for several of them (the
 /// last one short).
@@ -105,17 +101,7 @@ fn read_back() -> Vec<u8> {
 /// to every clear. Returns every read-back and the presented picture.
 fn run(seed: u64, immediate: bool) -> Vec<Vec<u8>> {
     let extra = if immediate { GL_STENCIL_BUFFER_BIT } else { 0 };
-    let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, ptr::null_mut());
-    assert!(!ctx.is_null());
-    let mut buffer = vec![0u8; WIDTH * HEIGHT * 4];
-    let made = OSMesaMakeCurrent(
-        ctx,
-        buffer.as_mut_ptr().cast(),
-        GL_UNSIGNED_BYTE,
-        WIDTH as i32,
-        HEIGHT as i32,
-    );
-    assert_eq!(made, GL_TRUE);
+    let current = scenes::Current::sized(WIDTH, HEIGHT, 24);
     let mut r = Rng(seed);
     let mut reads = Vec::new();
     for _ in 0..40 {
@@ -160,8 +146,7 @@ fn run(seed: u64, immediate: bool) -> Vec<Vec<u8>> {
     glFinish();
     reads.push(read_back());
     assert_eq!(glGetError(), GL_NO_ERROR);
-    OSMesaDestroyContext(ctx);
-    reads.push(buffer);
+    reads.push(current.pixels().to_vec());
     reads
 }
 
