@@ -18,7 +18,7 @@ use softgl::abi::gl::*;
 use softgl::ffi::boundary::with_current;
 use softgl::ffi::gl::attrib::{glBegin, glEnd};
 use softgl::ffi::gl::attribs::{glColor3f, glVertex3f};
-use softgl::ffi::gl::framebuffer::{glClear, glFinish, glReadPixels};
+use softgl::ffi::gl::framebuffer::{glClear, glFinish};
 use softgl::ffi::gl::matrix::{glLoadIdentity, glMatrixMode, glOrtho};
 use softgl::ffi::gl::query::glGetError;
 use softgl::ffi::gl::state::{glClearColor, glColorMask, glDepthFunc, glDepthMask, glDisable, glEnable, glShadeModel};
@@ -125,20 +125,7 @@ fn render(seed: u64, scalar: bool) -> (Vec<u8>, Vec<u32>, u64) {
         random_primitive(&mut r);
     }
     glFinish();
-    let mut depth = vec![0u32; WIDTH * HEIGHT];
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    // SAFETY: the buffer holds WIDTH × HEIGHT depth values of the type read.
-    unsafe {
-        glReadPixels(
-            0,
-            0,
-            WIDTH as i32,
-            HEIGHT as i32,
-            GL_DEPTH_COMPONENT,
-            GL_UNSIGNED_INT,
-            depth.as_mut_ptr().cast(),
-        );
-    }
+    let depth = scenes::read_depth(WIDTH, HEIGHT);
     assert_eq!(glGetError(), GL_NO_ERROR, "seed {seed}");
     let binned = with_current("test", 0, |os| os.gl.binned_lines());
     (current.pixels().to_vec(), depth, binned)
@@ -150,13 +137,7 @@ fn compare_scenes() {
         let (pixels, depth, binned) = render(seed, false);
         let (scalar_pixels, scalar_depth, none) = render(seed, true);
         assert_eq!(none, 0, "seed {seed}: the scalar front end binned segments");
-        // The buffer read is the one drawn into: not all the clear colour.
-        assert!(
-            pixels.chunks(4).any(|p| p[..3] != pixels[..3]),
-            "seed {seed}: nothing drawn"
-        );
-        assert!(pixels == scalar_pixels, "seed {seed}: the colour buffers differ");
-        assert!(depth == scalar_depth, "seed {seed}: the depth buffers differ");
+        scenes::assert_same_buffers(seed, (&pixels, &depth), (&scalar_pixels, &scalar_depth));
         binned_total += binned;
     }
     // Most segments are binned (four in five primitives are lines, four

@@ -16,7 +16,7 @@ use softgl::abi::gl::*;
 use softgl::abi::types::*;
 use softgl::ffi::gl::attrib::{glBegin, glEnd};
 use softgl::ffi::gl::attribs::{glColor3f, glVertex3f};
-use softgl::ffi::gl::framebuffer::{glClear, glFinish, glReadPixels};
+use softgl::ffi::gl::framebuffer::{glClear, glFinish};
 use softgl::ffi::gl::query::glGetError;
 use softgl::ffi::gl::state::{
     glClearColor, glClearDepth, glColorMask, glDepthFunc, glDepthMask, glDisable, glEnable, glScissor,
@@ -70,30 +70,8 @@ fn random_clear(r: &mut Rng, extra: GLbitfield) {
 /// The colour and depth planes, as glReadPixels gives them.
 fn read_back() -> Vec<u8> {
     glDisable(GL_SCISSOR_TEST);
-    let mut color = vec![0u8; WIDTH * HEIGHT * 4];
-    let mut depth = vec![0u32; WIDTH * HEIGHT];
-    // SAFETY: both buffers hold WIDTH × HEIGHT pixels of the format read.
-    unsafe {
-        glReadPixels(
-            0,
-            0,
-            WIDTH as i32,
-            HEIGHT as i32,
-            GL_RGBA,
-            GL_UNSIGNED_BYTE,
-            color.as_mut_ptr().cast(),
-        );
-        glReadPixels(
-            0,
-            0,
-            WIDTH as i32,
-            HEIGHT as i32,
-            GL_DEPTH_COMPONENT,
-            GL_UNSIGNED_INT,
-            depth.as_mut_ptr().cast(),
-        );
-    }
-    color.extend(depth.iter().flat_map(|d| d.to_le_bytes()));
+    let mut color: Vec<u8> = scenes::read_pixels(WIDTH, HEIGHT, GL_RGBA, GL_UNSIGNED_BYTE, 4);
+    color.extend(scenes::read_depth(WIDTH, HEIGHT).iter().flat_map(|d| d.to_le_bytes()));
     color
 }
 

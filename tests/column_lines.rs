@@ -22,7 +22,7 @@ use softgl::abi::types::GLint;
 use softgl::ffi::boundary::with_current;
 use softgl::ffi::gl::attrib::{glBegin, glEnd};
 use softgl::ffi::gl::attribs::{glColor3f, glNormal3f, glVertex4f};
-use softgl::ffi::gl::framebuffer::{glClear, glFinish, glReadPixels};
+use softgl::ffi::gl::framebuffer::{glClear, glFinish};
 use softgl::ffi::gl::lighting::{glLightModeli, glLightfv, glMaterialfv};
 use softgl::ffi::gl::matrix::{glLoadIdentity, glMatrixMode, glOrtho};
 use softgl::ffi::gl::query::glGetError;
@@ -169,20 +169,7 @@ fn render(seed: u64, scalar: bool) -> (Vec<u8>, Vec<u32>, u64) {
         }
     }
     glFinish();
-    let mut depth = vec![0u32; WIDTH * HEIGHT];
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    // SAFETY: the buffer holds WIDTH × HEIGHT depth values of the type read.
-    unsafe {
-        glReadPixels(
-            0,
-            0,
-            WIDTH as i32,
-            HEIGHT as i32,
-            GL_DEPTH_COMPONENT,
-            GL_UNSIGNED_INT,
-            depth.as_mut_ptr().cast(),
-        );
-    }
+    let depth = scenes::read_depth(WIDTH, HEIGHT);
     assert_eq!(glGetError(), GL_NO_ERROR, "seed {seed}");
     let columns = with_current("test", 0, |os| os.gl.column_line_primitives());
     (current.pixels().to_vec(), depth, columns)
@@ -194,13 +181,7 @@ fn compare_scenes() {
         let (pixels, depth, columns) = render(seed, false);
         let (scalar_pixels, scalar_depth, none) = render(seed, true);
         assert_eq!(none, 0, "seed {seed}: the scalar front end drew from columns");
-        // The buffer read is the one drawn into: not all the clear colour.
-        assert!(
-            pixels.chunks(4).any(|p| p[..3] != pixels[..3]),
-            "seed {seed}: nothing drawn"
-        );
-        assert!(pixels == scalar_pixels, "seed {seed}: the colour buffers differ");
-        assert!(depth == scalar_depth, "seed {seed}: the depth buffers differ");
+        scenes::assert_same_buffers(seed, (&pixels, &depth), (&scalar_pixels, &scalar_depth));
         columns_total += columns;
     }
     // Most primitives are drawn from the columns (those with a vertex

@@ -11,6 +11,7 @@ use std::ptr;
 use softgl::abi::gl::*;
 use softgl::abi::osmesa::*;
 use softgl::abi::types::*;
+use softgl::ffi::gl::framebuffer::glReadPixels;
 use softgl::ffi::gl::matrix::{glFrustum, glLoadIdentity, glMatrixMode, glRotatef, glTranslatef};
 use softgl::ffi::gl::state::glEnable;
 use softgl::ffi::gl::texture::{glTexImage2D, glTexParameteri};
@@ -187,4 +188,43 @@ impl Drop for Current {
         OSMesaMakeCurrent(ptr::null_mut(), ptr::null_mut(), GL_UNSIGNED_BYTE, 0, 0);
         OSMesaDestroyContext(self.ctx);
     }
+}
+
+/// The current buffer's `width`×`height` pixels of `format` and `kind`
+/// as glReadPixels gives them: `per_pixel` values of `T` each (four `u8`
+/// for `GL_RGBA` in `GL_UNSIGNED_BYTE`, one `u32` for depth in
+/// `GL_UNSIGNED_INT`).
+pub fn read_pixels<T: Copy + Default>(
+    width: usize,
+    height: usize,
+    format: GLenum,
+    kind: GLenum,
+    per_pixel: usize,
+) -> Vec<T> {
+    let mut out = vec![T::default(); width * height * per_pixel];
+    // SAFETY: `out` holds width × height pixels of `per_pixel` values of
+    // `T`, the size the caller's format and type name.
+    unsafe {
+        glReadPixels(0, 0, width as i32, height as i32, format, kind, out.as_mut_ptr().cast());
+    }
+    out
+}
+
+/// The current buffer's depth values, as glReadPixels gives them in
+/// `GL_UNSIGNED_INT`.
+pub fn read_depth(width: usize, height: usize) -> Vec<u32> {
+    read_pixels(width, height, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, 1)
+}
+
+/// Asserts that scene `seed` drew something (not every pixel the first
+/// one's colour) and that its colour and depth buffers `a` equal those of
+/// the same scene drawn the other way, `b`.
+pub fn assert_same_buffers(seed: u64, a: (&[u8], &[u32]), b: (&[u8], &[u32])) {
+    let pixels = a.0;
+    assert!(
+        pixels.chunks(4).any(|p| p[..3] != pixels[..3]),
+        "seed {seed}: nothing drawn"
+    );
+    assert!(a.0 == b.0, "seed {seed}: the colour buffers differ");
+    assert!(a.1 == b.1, "seed {seed}: the depth buffers differ");
 }
