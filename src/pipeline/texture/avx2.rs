@@ -241,9 +241,17 @@ fn window(texels: &[[u8; 4]], at: usize) -> Option<__m256i> {
 /// texels of each other, or of a seam (as along a screen row where t is
 /// constant and the texels are about the pixels' size): one or two loads a
 /// row and a permute a texel instead of a load a lane. `None` otherwise.
+/// `pick16` picks a lane's texel of a 16-texel window ([`pick16`] here,
+/// one permute with AVX-512).
 #[target_feature(enable = "avx2")]
 #[inline]
-fn row_windows(texels: &[[u8; 4]], width: usize, i: [__m256i; 2], starts: Option<[usize; 2]>) -> Option<[__m256i; 4]> {
+fn row_windows(
+    texels: &[[u8; 4]],
+    width: usize,
+    i: [__m256i; 2],
+    starts: Option<[usize; 2]>,
+    pick16: impl Fn([__m256i; 2], __m256i) -> __m256i + Copy,
+) -> Option<[__m256i; 4]> {
     let [row0, row1] = starts?;
     // The wrap keeps the indices inside the level: 0 ≤ first ≤ last < width.
     let first = least(_mm256_min_epi32(i[0], i[1]));
@@ -260,7 +268,7 @@ fn row_windows(texels: &[[u8; 4]], width: usize, i: [__m256i; 2], starts: Option
     } else if reach < 16 && width >= 16 {
         (16, first.min(width - 16))
     } else if width >= 16 {
-        return seam_windows(texels, width as usize, i, [row0, row1]);
+        return seam_windows(texels, width as usize, i, [row0, row1], pick16);
     } else {
         return None;
     };
@@ -288,7 +296,13 @@ fn row_windows(texels: &[[u8; 4]], width: usize, i: [__m256i; 2], starts: Option
 /// ones first. `width` is at least 16.
 #[target_feature(enable = "avx2")]
 #[inline]
-fn seam_windows(texels: &[[u8; 4]], width: usize, i: [__m256i; 2], rows: [usize; 2]) -> Option<[__m256i; 4]> {
+fn seam_windows(
+    texels: &[[u8; 4]],
+    width: usize,
+    i: [__m256i; 2],
+    rows: [usize; 2],
+    pick16: impl Fn([__m256i; 2], __m256i) -> __m256i,
+) -> Option<[__m256i; 4]> {
     // Column k is k + 8 − width in the window from the row's last 8, and
     // k + 8 in the first 8 after them.
     let (eight, n) = (_mm256_set1_epi32(8), _mm256_set1_epi32(width as i32));
@@ -380,7 +394,7 @@ fn level_bilinear(level: &Level, wrap: WideWrap, su: __m256, rows: &Rows) -> [__
     let width = _mm256_set1_epi32(level.size[0] as i32);
     let (i0, i1, a) = wrap_fixed(wrap, su, width);
     let texels = &level.texels[..];
-    let [t00, t10, t01, t11] = match row_windows(texels, level.size[0], [i0, i1], rows.starts) {
+    let [t00, t10, t01, t11] = match row_windows(texels, level.size[0], [i0, i1], rows.starts, |w, c| pick16(w, c)) {
         Some(t) => t,
         None => lane_texels(texels, width, [i0, i1], rows.j),
     };

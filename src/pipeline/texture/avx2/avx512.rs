@@ -13,8 +13,8 @@
 
 use core::arch::x86_64::*;
 
-use super::{Level, Levels, Rows, SpanSampler, WideWrap, choose_levels, fraction, greatest, lane_texels, least};
-use super::{blend_weight, mixed_levels, uniform, window, wrap_fixed};
+use super::{Level, Levels, Rows, SpanSampler, WideWrap, choose_levels, fraction, lane_texels};
+use super::{blend_weight, mixed_levels, row_windows, uniform, wrap_fixed};
 
 /// Packed RGBA texels widened to 16 bits, lane by lane: lane k's four
 /// channels are words 4k to 4k + 3.
@@ -61,65 +61,6 @@ fn pick16(w: [__m256i; 2], c: __m256i) -> __m256i {
     _mm256_permutex2var_epi32(w[0], c, w[1])
 }
 
-/// [`super::row_windows`] with [`pick16`]: the same windows, the same
-/// texels.
-#[target_feature(enable = "avx2,avx512f,avx512bw,avx512vl")]
-#[inline]
-fn row_windows(texels: &[[u8; 4]], width: usize, i: [__m256i; 2], starts: Option<[usize; 2]>) -> Option<[__m256i; 4]> {
-    let [row0, row1] = starts?;
-    let first = least(_mm256_min_epi32(i[0], i[1]));
-    let last = greatest(_mm256_max_epi32(i[0], i[1]));
-    let width = width as i32;
-    if first < 0 || last >= width {
-        return None;
-    }
-    let reach = last - first;
-    let (n, start) = if reach < 8 && width >= 8 {
-        (8, first.min(width - 8))
-    } else if reach < 16 && width >= 16 {
-        (16, first.min(width - 16))
-    } else if width >= 16 {
-        return seam_windows(texels, width as usize, i, [row0, row1]);
-    } else {
-        return None;
-    };
-    let offset = _mm256_set1_epi32(start);
-    let c = [_mm256_sub_epi32(i[0], offset), _mm256_sub_epi32(i[1], offset)];
-    let start = start as usize;
-    let (r0, r1) = (row0 + start, row1 + start);
-    if n == 8 {
-        let (w0, w1) = (window(texels, r0)?, window(texels, r1)?);
-        return Some([
-            _mm256_permutevar8x32_epi32(w0, c[0]),
-            _mm256_permutevar8x32_epi32(w0, c[1]),
-            _mm256_permutevar8x32_epi32(w1, c[0]),
-            _mm256_permutevar8x32_epi32(w1, c[1]),
-        ]);
-    }
-    let w0 = [window(texels, r0)?, window(texels, r0 + 8)?];
-    let w1 = [window(texels, r1)?, window(texels, r1 + 8)?];
-    Some([pick16(w0, c[0]), pick16(w0, c[1]), pick16(w1, c[0]), pick16(w1, c[1])])
-}
-
-/// [`super::seam_windows`] with [`pick16`].
-#[target_feature(enable = "avx2,avx512f,avx512bw,avx512vl")]
-#[inline]
-fn seam_windows(texels: &[[u8; 4]], width: usize, i: [__m256i; 2], rows: [usize; 2]) -> Option<[__m256i; 4]> {
-    let (eight, n) = (_mm256_set1_epi32(8), _mm256_set1_epi32(width as i32));
-    let at = |k: __m256i| {
-        let c = _mm256_add_epi32(k, eight);
-        let past = _mm256_cmpgt_epi32(n, c);
-        _mm256_blendv_epi8(_mm256_sub_epi32(c, n), c, past)
-    };
-    let c = [at(i[0]), at(i[1])];
-    if greatest(_mm256_max_epi32(c[0], c[1])) >= 16 {
-        return None;
-    }
-    let pair = |row: usize| Some([window(texels, row + width - 8)?, window(texels, row)?]);
-    let (w0, w1) = (pair(rows[0])?, pair(rows[1])?);
-    Some([pick16(w0, c[0]), pick16(w0, c[1]), pick16(w1, c[0]), pick16(w1, c[1])])
-}
-
 /// [`super::level_bilinear`] in [`widen`]'s layout.
 #[target_feature(enable = "avx2,avx512f,avx512bw,avx512vl")]
 #[inline]
@@ -127,7 +68,8 @@ fn level_bilinear(level: &Level, wrap: WideWrap, su: __m256, rows: &Rows) -> __m
     let width = _mm256_set1_epi32(level.size[0] as i32);
     let (i0, i1, a) = wrap_fixed(wrap, su, width);
     let texels = &level.texels[..];
-    let [t00, t10, t01, t11] = match row_windows(texels, level.size[0], [i0, i1], rows.starts) {
+    // The AVX2 windows, each texel picked by one permute.
+    let [t00, t10, t01, t11] = match row_windows(texels, level.size[0], [i0, i1], rows.starts, |w, c| pick16(w, c)) {
         Some(t) => t,
         None => lane_texels(texels, width, [i0, i1], rows.j),
     };
