@@ -882,21 +882,14 @@ impl Rasterizer<'_> {
         if !PendingTriangle::fits(&bounds) {
             return false;
         }
-        let side = usize::from(setup.two_side && !front);
-        let f = if front {
-            &setup.fill_fragment
-        } else {
-            &setup.back_fill_fragment
-        };
-        // No secondary colour here (`RasterSetup::quick_fill`): the flat
-        // colour is the provoking vertex's primary colour, packed.
-        let flat_color = setup.flat.then(|| pack_unit_color(corners.flat_color(side)));
-        let (z, inv_w) = corners.depth();
-        let shading = match flat_color {
-            Some(_) => SpanInterpolation::Flat,
-            None if !setup.perspective_color || inv_w.iter().all(|&w| w == inv_w[0]) => SpanInterpolation::Linear,
-            None => SpanInterpolation::Perspective,
-        };
+        let QuickFace {
+            side,
+            f,
+            flat_color,
+            z,
+            inv_w,
+            shading,
+        } = setup.quick_face(corners, front);
         let fragment = self.cache.fragment_index(self.scene, !front, f);
         let span_fn = self.cache.span_fn(self.scene, !front, fragment, f, shading);
         let flat = flat_color.unwrap_or(0);
@@ -975,6 +968,16 @@ impl RasterSetup {
         };
         r.cache.quick(self) && r.quick_fill(self, corners)
     }
+}
+
+/// See [`RasterSetup::quick_face`].
+struct QuickFace<'s> {
+    side: usize,
+    f: &'s FragmentSetup,
+    flat_color: Option<u32>,
+    z: [f32; 3],
+    inv_w: [f32; 3],
+    shading: SpanInterpolation,
 }
 
 /// What drawing a run of triangles the short way
@@ -1081,6 +1084,36 @@ impl RasterSetup {
         n
     }
 
+    /// What a triangle binned the short way shades its face `front`
+    /// with ([`Rasterizer::quick_fill`], [`Self::quick_run`]): the face's
+    /// colour side and fill state, the flat colour (no secondary colour
+    /// there: the provoking vertex's primary colour, packed), the depths
+    /// and 1/w, and the interpolation.
+    #[inline(always)]
+    fn quick_face(&self, corners: &impl Corners, front: bool) -> QuickFace<'_> {
+        let side = usize::from(self.two_side && !front);
+        let f = if front {
+            &self.fill_fragment
+        } else {
+            &self.back_fill_fragment
+        };
+        let flat_color = self.flat.then(|| pack_unit_color(corners.flat_color(side)));
+        let (z, inv_w) = corners.depth();
+        let shading = match flat_color {
+            Some(_) => SpanInterpolation::Flat,
+            None if !self.perspective_color || inv_w.iter().all(|&w| w == inv_w[0]) => SpanInterpolation::Linear,
+            None => SpanInterpolation::Perspective,
+        };
+        QuickFace {
+            side,
+            f,
+            flat_color,
+            z,
+            inv_w,
+            shading,
+        }
+    }
+
     /// [`Rasterizer::quick_fill`] of a triangle of a run: the same steps
     /// and record, the facing and the fragment state's index from `run`,
     /// the bounds within `clip` (the viewport rect); the record is binned
@@ -1112,19 +1145,14 @@ impl RasterSetup {
         if !PendingTriangle::fits(&bounds) {
             return QuickFill::Refused;
         }
-        let side = usize::from(self.two_side && !front);
-        let f = if front {
-            &self.fill_fragment
-        } else {
-            &self.back_fill_fragment
-        };
-        let flat_color = self.flat.then(|| pack_unit_color(corners.flat_color(side)));
-        let (z, inv_w) = corners.depth();
-        let shading = match flat_color {
-            Some(_) => SpanInterpolation::Flat,
-            None if !self.perspective_color || inv_w.iter().all(|&w| w == inv_w[0]) => SpanInterpolation::Linear,
-            None => SpanInterpolation::Perspective,
-        };
+        let QuickFace {
+            side,
+            f,
+            flat_color,
+            z,
+            inv_w,
+            shading,
+        } = self.quick_face(corners, front);
         let fragment = run.fragment_index(cache, scene, !front, f);
         let span_fn = cache.span_fn(scene, !front, fragment, f, shading);
         let color = corners.colors(side);
